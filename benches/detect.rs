@@ -1,0 +1,2 @@
+//! Criterion benchmarks (filled by the detect work).
+fn main() {}

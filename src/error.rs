@@ -1,0 +1,55 @@
+//! The one error type for bad input. Every message is written for the person who gave
+//! the input: it says what is wrong and, where it helps, what would be right.
+//! "No path" is not an error: it is a [`crate::plan::Plan`] with `reachable == false`.
+
+use std::fmt;
+
+/// Largest image side the vision stages accept (pixels).
+pub const MAX_IMAGE_SIDE: u32 = 4096;
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Error {
+    /// The bytes are not an image we can decode (truncated, wrong format, ...).
+    ImageDecode(String),
+    /// Width or height is zero.
+    EmptyImage,
+    /// Larger than [`MAX_IMAGE_SIDE`] on a side.
+    ImageTooLarge { width: u32, height: u32 },
+    /// RGBA buffer length does not match width × height × 4.
+    RgbaLength { expected: u64, actual: u64 },
+    /// A detection or planning option is out of range or malformed.
+    BadOption { name: String, message: String },
+    /// The scene is malformed; `field` is a path such as `obstacles[3][1]`.
+    BadScene { field: String, message: String },
+    /// A share link cannot be read.
+    BadLink(String),
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::ImageDecode(why) => write!(f, "this file is not an image turnpath can read: {why}"),
+            Error::EmptyImage => write!(f, "the image is empty (zero width or height)"),
+            Error::ImageTooLarge { width, height } => write!(
+                f,
+                "the image is {width}×{height} pixels; the largest turnpath processes is \
+                 {MAX_IMAGE_SIDE}×{MAX_IMAGE_SIDE} (scale it down first)"
+            ),
+            Error::RgbaLength { expected, actual } => write!(
+                f,
+                "the pixel buffer has {actual} bytes but width × height × 4 is {expected}"
+            ),
+            Error::BadOption { name, message } => write!(f, "option {name}: {message}"),
+            Error::BadScene { field, message } => {
+                if field.is_empty() {
+                    write!(f, "scene: {message}")
+                } else {
+                    write!(f, "scene: {field}: {message}")
+                }
+            }
+            Error::BadLink(why) => write!(f, "this share link cannot be opened: {why}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}

@@ -1,0 +1,36 @@
+//! # turnpath
+//!
+//! Image → obstacles → turning points → safety band → visibility graph → shortest path,
+//! after Wu, Tsai, Hu & Chen, "Combining turning point detection and Dijkstra's algorithm
+//! to search the shortest path" (Advances in Mechanical Engineering 9(2), 2017), with an
+//! exact method beside each of the paper's brittle steps.
+//!
+//! | # | stage                         | module                         | main type                     | paper            |
+//! |---|-------------------------------|--------------------------------|-------------------------------|------------------|
+//! | 1 | grayscale                     | [`stages::gray`]               | [`image::GrayImage`]          | formula 1        |
+//! | 2 | binarize (Otsu)               | [`stages::threshold`]          | [`stages::threshold::Binary`] | formula 2        |
+//! | 3 | Sobel edges                   | [`stages::edges`]              | [`stages::edges::EdgeMap`]    | "Edge detection" |
+//! | 4 | boundary sequence tracing     | [`stages::boundaries`]         | [`stages::boundaries::Boundary`] | formula 3, Fig. 1–2 |
+//! | 5 | k-cosine turning points       | [`stages::corners`]            | [`stages::corners::TurningPoints`] | formulas 4–5 |
+//! | 6 | polygons, convexify, merge    | [`stages::obstacles`]          | [`stages::obstacles::Obstacles`] | "Convex model" |
+//! | 7 | vehicle geometry, safety band | [`stages::margin`]             | [`stages::margin::Vehicle`]   | formulas 6–10    |
+//! | 8 | forbidden paths, graph        | [`stages::visibility`]         | [`stages::visibility::VisibilityGraph`] | formulas 11–15 |
+//! | 9 | Dijkstra, modified Dijkstra   | [`stages::path`]               | [`stages::path::SearchResult`] | Fig. 9          |
+//!
+//! Around the stages: [`geom`] is the one predicates kernel; [`detect`] runs stages 1–5
+//! with reusable buffers; [`plan`] runs stages 6–9 on a [`scene::Scene`]; [`scene`] holds
+//! the scene model, its JSON form and the share-link codec; `wasm` (wasm32 only) is the
+//! browser boundary; `src/bin/turnpath.rs` is the CLI. Nothing here does I/O.
+
+pub mod detect;
+pub mod error;
+pub mod geom;
+pub mod plan;
+pub mod raster;
+pub mod scene;
+pub mod stages;
+
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
+
+pub use error::Error;

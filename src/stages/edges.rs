@@ -1,0 +1,1 @@
+//! Sobel edge detection (paper, "Edge detection").

@@ -1,0 +1,13 @@
+//! The pipeline's stages, in order. Each is a pure function from the previous stage's
+//! type to the next: no I/O, no printing, no wasm-bindgen.
+
+pub mod gray;
+pub mod threshold;
+pub mod edges;
+pub mod boundaries;
+pub mod corners;
+pub mod obstacles;
+pub mod margin;
+pub mod visibility;
+pub mod path;
+pub mod smooth;

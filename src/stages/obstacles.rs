@@ -1,0 +1,1 @@
+//! Obstacle polygons: clean, merge touching ones, convexify (paper, "Convex model of obstacle distribution").

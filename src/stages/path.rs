@@ -1,0 +1,1 @@
+//! Shortest path: Dijkstra and the paper's modified Dijkstra (paper Figure 9).

@@ -1,0 +1,1 @@
+//! Forbidden-path tests and the visibility graph (paper formulas 11–15).
