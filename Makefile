@@ -63,7 +63,7 @@ test-native:
 	$(CARGO) test
 
 test-wasm: wasm-target wasm-bindgen-cli
-	$(CARGO) test --target $(WASM_TARGET)
+	$(CARGO) test --target $(WASM_TARGET) --lib --test '*'
 
 typecheck: node-deps pkg
 	npx tsc --noEmit -p tsconfig.json

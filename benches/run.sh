@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# `make bench`: every benchmark piece in one run, on this machine, as one Markdown report.
+# Each piece prints a Markdown section (### title + table) on stdout; their chatter goes to
+# target/bench.log. The report is also written to target/bench.md.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+mkdir -p target
+log=target/bench.log
+out=target/bench.md
+: > "$log"
+cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
+{
+  echo "## turnpath benchmarks"
+  echo
+  echo "$(date -u +%Y-%m-%d), ${cpu:-unknown CPU}, $(nproc) cores, rustc $(rustc --version | cut -d' ' -f2), node $(node --version)"
+  echo
+} | tee "$out"
+
+status=0
+piece() { # name, command…
+  local name=$1; shift
+  echo "== $name: $*" >> "$log"
+  if ! "$@" 2>> "$log" | tee -a "$log" | sed -n '/^###/,$p' | tee -a "$out"; then
+    echo "(bench piece '$name' failed; see $log)" | tee -a "$out"
+    status=1
+  fi
+  echo | tee -a "$out"
+}
+
+# Native (criterion); each bench's main prints its Markdown summary after criterion runs.
+piece detect-native cargo bench --bench detect
+piece plan-native cargo bench --bench plan
+# The same workloads in the wasm build under Node.
+[ -f benches/wasm_detect.mjs ] && piece detect-wasm node benches/wasm_detect.mjs
+[ -f benches/wasm_plan.mjs ] && piece plan-wasm node benches/wasm_plan.mjs
+# Peers measured in the same run.
+[ -f benches/opencv_detect.py ] && piece opencv python3 benches/opencv_detect.py
+[ -f benches/pyvisgraph_plan.py ] && piece pyvisgraph python3 benches/pyvisgraph_plan.py
+# The app in headless Chromium.
+[ -f benches/browser_bench.mjs ] && piece browser node benches/browser_bench.mjs
+echo "report: $out (full log: $log)"
+exit $status
