@@ -1,0 +1,130 @@
+// @ts-check
+// Paper vs exact (issue 7 item 3): the same map planned twice, once with the exact segment
+// test and once with the paper's sampled detection points, the segments where the two
+// tests disagree highlighted, and both resulting paths with their lengths.
+import { el, checkbox, clear, fmt, dname } from './dom.js';
+import { call, nums, pairs } from './wasm.js';
+import { planWith, pairKey } from './model.js';
+import { COLORS, line, polyline, tag } from './draw.js';
+
+/** @typedef {import('./model.js').PlanView} PlanView */
+/** @typedef {import('./draw.js').View} View */
+
+const MAX_LIST = 12;
+
+/**
+ * @param {{exactEngine: () => any, paperEngine: () => any, scene: () => any, redraw: () => void}} shared
+ */
+export function createCompare(shared) {
+  const root = el('div', { class: 'teach-compare' });
+  root.append(
+    el('p', {
+      class: 'teach-note',
+      text:
+        'The paper decides whether a segment is forbidden by sampling: it steps x by one pixel along the segment ' +
+        'and asks whether any of those detection points is inside an obstacle. That misses vertical segments and ' +
+        'thin corners. The exact test checks the whole segment. Turn on the overlay to see where they disagree.',
+    }),
+  );
+  let on = false;
+  const toggle = checkbox('Overlay the paper’s test on the exact one', (v) => {
+    on = v;
+    if (on) update();
+    else shared.redraw();
+    out.hidden = !on;
+  });
+  toggle.input.classList.add('teach-compare-toggle');
+  const out = el('div', { class: 'teach-compare-out', attrs: { 'aria-live': 'polite' } });
+  out.hidden = true;
+  root.append(toggle.wrap, out);
+  const legend = el('ul', { class: 'teach-legend' }, [
+    el('li', { class: 'teach-key-exact', text: 'exact test’s path' }),
+    el('li', { class: 'teach-key-paper', text: 'paper’s test’s path' }),
+    el('li', { class: 'teach-key-disagree', text: 'segments the tests disagree on' }),
+  ]);
+
+  /** @type {PlanView|null} */
+  let exact = null;
+  /** @type {PlanView|null} */
+  let paper = null;
+  /** @type {{a: number, b: number, paperAllows: boolean}[]} */
+  let disagree = [];
+  let dirty = true;
+
+  function update() {
+    dirty = false;
+    clear(out);
+    const scene = shared.scene();
+    exact = scene ? planWith(shared.exactEngine(), scene, { visibility: 'exact' }) : null;
+    paper = scene ? planWith(shared.paperEngine(), scene, { visibility: 'paper' }) : null;
+    disagree = [];
+    if (!exact || !paper) {
+      out.append(el('p', { text: 'Nothing to compare yet.' }));
+      shared.redraw();
+      return;
+    }
+    const exactSet = new Set(exact.visible.map(([a, b]) => pairKey(a, b)));
+    const paperSet = new Set(paper.visible.map(([a, b]) => pairKey(a, b)));
+    let list = pairs(nums(call(exact.engine, 'disagreements')));
+    if (list.length === 0) {
+      // No accessor: the symmetric difference of the two graphs is the same thing.
+      for (const k of paperSet) if (!exactSet.has(k)) list.push(/** @type {[number, number]} */ (k.split(',').map(Number)));
+      for (const k of exactSet) if (!paperSet.has(k)) list.push(/** @type {[number, number]} */ (k.split(',').map(Number)));
+    }
+    disagree = list.map(([a, b]) => ({ a, b, paperAllows: !exactSet.has(pairKey(a, b)) }));
+    const allowBad = disagree.filter((d) => d.paperAllows).length;
+    const missGood = disagree.length - allowBad;
+    const paperCuts = paper.path.some((n, i) => i > 0 && !exactSet.has(pairKey(paper?.path[i - 1] ?? n, n)));
+    out.append(
+      legend,
+      el('p', { class: 'teach-exact-len', text: `Exact test: ${exact.length === null ? 'no path' : `path ${fmt(exact.length)} px through ${exact.path.length} nodes`}.` }),
+      el('p', { class: 'teach-paper-len', text: `Paper’s test: ${paper.length === null ? 'no path' : `path ${fmt(paper.length)} px through ${paper.path.length} nodes`}${paperCuts ? ' — it cuts through an obstacle' : ''}.` }),
+      el('p', {
+        class: 'teach-disagree-count',
+        text:
+          disagree.length === 0
+            ? 'The two tests agree on every segment of this map.'
+            : `They disagree on ${disagree.length} segment${disagree.length === 1 ? '' : 's'}: the paper’s test lets ${allowBad} through that cross an obstacle` +
+              (missGood ? ` and forbids ${missGood} that are free` : '') + '.',
+      }),
+    );
+    if (disagree.length) {
+      const ul = el('ul', { class: 'teach-disagree-list' });
+      for (const d of disagree.slice(0, MAX_LIST)) {
+        ul.append(el('li', { text: `${dname(d.a)} – ${dname(d.b)}: ${d.paperAllows ? 'the paper allows it, but it crosses an obstacle' : 'the paper forbids it, but it is free'}` }));
+      }
+      if (disagree.length > MAX_LIST) ul.append(el('li', { text: `… and ${disagree.length - MAX_LIST} more` }));
+      out.append(ul);
+    }
+    shared.redraw();
+  }
+
+  /** @param {CanvasRenderingContext2D} g @param {View} v */
+  function draw(g, v) {
+    if (!on || !exact || !paper) return;
+    for (const d of disagree) {
+      const A = exact.nodes[d.a];
+      const B = exact.nodes[d.b];
+      if (A && B) line(g, v, A, B, COLORS.disagree, 3, d.paperAllows ? [] : [3, 4]);
+    }
+    polyline(g, v, exact.nodes, exact.path, COLORS.exact, 5);
+    polyline(g, v, paper.nodes, paper.path, COLORS.paper, 3, [10, 6]);
+    const ge = exact.nodes[exact.nodes.length - 1];
+    if (ge && exact.length !== null) tag(g, v, ge, `exact ${fmt(exact.length)}`, COLORS.exact);
+    const gp = paper.nodes[paper.nodes.length - 1];
+    if (gp && paper.length !== null && gp) tag(g, v, [gp[0], gp[1] + 16 / Math.max(v.scale, 1e-9)], `paper ${fmt(paper.length)}`, COLORS.paper);
+  }
+
+  return {
+    element: root,
+    invalidate() {
+      dirty = true;
+    },
+    refresh() {
+      if (on && dirty) update();
+    },
+    draw,
+    isOn: () => on,
+    disagreements: () => disagree,
+  };
+}

@@ -1,0 +1,170 @@
+// @ts-check
+// Canvas helpers for the teaching overlay. Everything is drawn in screen space through the
+// app's view transform, with a dark halo under each stroke so it reads on photos and white.
+
+/** @typedef {[number, number]} Pt */
+/** @typedef {{toScreen: (x: number, y: number) => [number, number], scale: number}} View */
+
+export const COLORS = {
+  forward: '#1f6feb',
+  reverse: '#d97706',
+  dijkstra: '#0f9d8a',
+  start: '#6b7280',
+  path: '#16a34a',
+  forbidden: '#dc2626',
+  sees: '#16a34a',
+  paper: '#d97706',
+  exact: '#1f6feb',
+  disagree: '#c026d3',
+  halo: 'rgba(255,255,255,0.85)',
+  ink: '#111827',
+};
+
+/**
+ * A segment with a light halo.
+ * @param {CanvasRenderingContext2D} g
+ * @param {View} v
+ * @param {Pt} a
+ * @param {Pt} b
+ * @param {string} color
+ * @param {number} width
+ * @param {number[]} [dash]
+ */
+export function line(g, v, a, b, color, width, dash = []) {
+  const [x0, y0] = v.toScreen(a[0], a[1]);
+  const [x1, y1] = v.toScreen(b[0], b[1]);
+  g.save();
+  g.lineCap = 'round';
+  g.setLineDash(dash);
+  g.strokeStyle = COLORS.halo;
+  g.lineWidth = width + 3;
+  g.beginPath();
+  g.moveTo(x0, y0);
+  g.lineTo(x1, y1);
+  g.stroke();
+  g.strokeStyle = color;
+  g.lineWidth = width;
+  g.stroke();
+  g.restore();
+}
+
+/**
+ * A polyline through node indices.
+ * @param {CanvasRenderingContext2D} g @param {View} v @param {Pt[]} nodes @param {number[]} idx
+ * @param {string} color @param {number} width @param {number[]} [dash]
+ */
+export function polyline(g, v, nodes, idx, color, width, dash = []) {
+  for (let i = 0; i + 1 < idx.length; i++) {
+    const a = nodes[idx[i]];
+    const b = nodes[idx[i + 1]];
+    if (a && b) line(g, v, a, b, color, width, dash);
+  }
+}
+
+/**
+ * A filled dot (r in screen px).
+ * @param {CanvasRenderingContext2D} g @param {View} v @param {Pt} p @param {string} color @param {number} r
+ */
+export function dot(g, v, p, color, r) {
+  const [x, y] = v.toScreen(p[0], p[1]);
+  g.save();
+  g.fillStyle = color;
+  g.strokeStyle = COLORS.halo;
+  g.lineWidth = 2;
+  g.beginPath();
+  g.arc(x, y, r, 0, Math.PI * 2);
+  g.fill();
+  g.stroke();
+  g.restore();
+}
+
+/**
+ * A ring around a point.
+ * @param {CanvasRenderingContext2D} g @param {View} v @param {Pt} p @param {string} color @param {number} r
+ */
+export function ring(g, v, p, color, r) {
+  const [x, y] = v.toScreen(p[0], p[1]);
+  g.save();
+  g.strokeStyle = COLORS.halo;
+  g.lineWidth = 5;
+  g.beginPath();
+  g.arc(x, y, r, 0, Math.PI * 2);
+  g.stroke();
+  g.strokeStyle = color;
+  g.lineWidth = 2.5;
+  g.stroke();
+  g.restore();
+}
+
+/**
+ * A cross (detection point).
+ * @param {CanvasRenderingContext2D} g @param {View} v @param {Pt} p @param {string} color @param {number} r
+ */
+export function cross(g, v, p, color, r) {
+  const [x, y] = v.toScreen(p[0], p[1]);
+  g.save();
+  for (const [c, w] of [[COLORS.halo, 5], [color, 2.5]]) {
+    g.strokeStyle = /** @type {string} */ (c);
+    g.lineWidth = /** @type {number} */ (w);
+    g.beginPath();
+    g.moveTo(x - r, y - r);
+    g.lineTo(x + r, y + r);
+    g.moveTo(x + r, y - r);
+    g.lineTo(x - r, y + r);
+    g.stroke();
+  }
+  g.restore();
+}
+
+/**
+ * A text tag beside a point.
+ * @param {CanvasRenderingContext2D} g @param {View} v @param {Pt} p @param {string} text @param {string} color
+ */
+export function tag(g, v, p, text, color) {
+  const [x, y] = v.toScreen(p[0], p[1]);
+  g.save();
+  g.font = '600 12px system-ui, sans-serif';
+  g.textBaseline = 'bottom';
+  g.lineWidth = 4;
+  g.strokeStyle = COLORS.halo;
+  g.strokeText(text, x + 7, y - 5);
+  g.fillStyle = color;
+  g.fillText(text, x + 7, y - 5);
+  g.restore();
+}
+
+/**
+ * A translucent polygon.
+ * @param {CanvasRenderingContext2D} g @param {View} v @param {Pt[]} poly @param {string} fill @param {string} stroke
+ */
+export function polygon(g, v, poly, fill, stroke) {
+  if (poly.length < 2) return;
+  g.save();
+  g.beginPath();
+  poly.forEach((p, i) => {
+    const [x, y] = v.toScreen(p[0], p[1]);
+    if (i === 0) g.moveTo(x, y);
+    else g.lineTo(x, y);
+  });
+  g.closePath();
+  g.fillStyle = fill;
+  g.fill();
+  g.strokeStyle = stroke;
+  g.lineWidth = 2;
+  g.stroke();
+  g.restore();
+}
+
+/**
+ * The full line through a and b, clipped to a long span around them (a half-plane's edge).
+ * @param {CanvasRenderingContext2D} g @param {View} v @param {Pt} a @param {Pt} b @param {string} color
+ */
+export function extendedLine(g, v, a, b, color) {
+  const dx = b[0] - a[0];
+  const dy = b[1] - a[1];
+  const len = Math.hypot(dx, dy) || 1;
+  const span = 2000 / Math.max(v.scale, 1e-6);
+  const p = /** @type {Pt} */ ([a[0] - (dx / len) * span, a[1] - (dy / len) * span]);
+  const q = /** @type {Pt} */ ([a[0] + (dx / len) * span, a[1] + (dy / len) * span]);
+  line(g, v, p, q, color, 1.2, [6, 5]);
+}

@@ -1,0 +1,276 @@
+// @ts-check
+// "Why is this path forbidden?" (issue 7 item 2). Point at (hover, or tap on a touch
+// screen) a candidate segment between two nodes and the panel says what blocks it: which
+// obstacle, the edge and half-plane aᵀD ≤ b of formula 15 it crosses into, and what the
+// paper's detection-point test finds on it. Point at a node to see the nodes it sees.
+// A select lists the forbidden segments too, so the same explanations work by keyboard.
+import { el, select, clear, fmt, fmtPoint, dname } from './dom.js';
+import { call, nums, parseJSON } from './wasm.js';
+import { explainExact, paperTest, segmentDistance, dist } from './geometry.js';
+import { COLORS, line, dot, ring, cross, tag, polygon, extendedLine } from './draw.js';
+
+/** @typedef {[number, number]} Pt */
+/** @typedef {import('./model.js').PlanView} PlanView */
+/** @typedef {import('./draw.js').View} View */
+
+const MAX_NODES = 400; // forbidden_edges is O(k²): beyond this only the node hover works
+const NODE_PX = 9;
+const SEGMENT_PX = 10;
+
+/**
+ * @param {{plan: () => PlanView|null, redraw: () => void, scale: () => number}} shared
+ */
+export function createForbidden(shared) {
+  const root = el('div', { class: 'teach-forbidden' });
+  root.append(
+    el('p', {
+      class: 'teach-note',
+      text:
+        'A segment between two nodes is a forbidden path when it runs through an obstacle: its distance in the ' +
+        'matrix M is ∞. Point at a red dashed segment on the map (or pick one below) to see what blocks it; ' +
+        'point at a node to see every node it can see.',
+    }),
+  );
+  const pick = select('Forbidden segment', [['', '—']], (v) => {
+    const m = /^(\d+),(\d+)$/.exec(v);
+    hover = m ? { kind: 'segment', a: Number(m[1]), b: Number(m[2]) } : null;
+    explain();
+    shared.redraw();
+  });
+  pick.select.classList.add('teach-forbidden-pick');
+  const out = el('div', { class: 'teach-explain', attrs: { 'aria-live': 'polite' } });
+  root.append(pick.wrap, out);
+
+  /** @type {{kind: 'segment', a: number, b: number} | {kind: 'node', n: number} | null} */
+  let hover = null;
+  /** @type {[number, number][]} */
+  let forbidden = [];
+  /** @type {PlanView|null} */
+  let lastPlan = null;
+  /** @type {any} */
+  let detail = null;
+
+  /** Re-read the forbidden segments after a re-plan. */
+  function update() {
+    const plan = shared.plan();
+    lastPlan = plan;
+    forbidden = [];
+    if (plan && plan.nodes.length <= MAX_NODES) {
+      const flat = nums(call(plan.engine, 'forbidden_edges', MAX_NODES));
+      for (let i = 0; i + 1 < flat.length; i += 2) forbidden.push([flat[i], flat[i + 1]]);
+    }
+    const sel = pick.select;
+    const keep = sel.value;
+    clear(sel);
+    sel.append(el('option', { attrs: { value: '' }, text: forbidden.length ? `— ${forbidden.length} forbidden segments —` : '—' }));
+    for (const [a, b] of forbidden.slice(0, 500)) {
+      sel.append(el('option', { attrs: { value: `${a},${b}` }, text: `${dname(a)} – ${dname(b)}` }));
+    }
+    sel.value = keep && forbidden.some(([a, b]) => `${a},${b}` === keep) ? keep : '';
+    if (hover) explain();
+  }
+
+  /**
+   * The pointer moved to world point w.
+   * @param {Pt} w
+   */
+  function pointAt(w) {
+    const plan = lastPlan;
+    if (!plan) return;
+    const px = 1 / Math.max(shared.scale(), 1e-9);
+    let best = -1;
+    let bestD = NODE_PX * px;
+    plan.nodes.forEach((p, i) => {
+      const d = dist(p, w);
+      if (d < bestD) {
+        bestD = d;
+        best = i;
+      }
+    });
+    /** @type {typeof hover} */
+    let next = null;
+    if (best >= 0) next = { kind: 'node', n: best };
+    else {
+      let bd = SEGMENT_PX * px;
+      for (const [a, b] of forbidden) {
+        const pa = plan.nodes[a];
+        const pb = plan.nodes[b];
+        if (!pa || !pb) continue;
+        const d = segmentDistance(w, pa, pb);
+        if (d < bd) {
+          bd = d;
+          next = { kind: 'segment', a, b };
+        }
+      }
+    }
+    const same =
+      (next === null && hover === null) ||
+      (next && hover && next.kind === hover.kind &&
+        (next.kind === 'node' ? hover.kind === 'node' && hover.n === next.n : hover.kind === 'segment' && hover.a === next.a && hover.b === next.b));
+    if (same) return;
+    if (next === null && hover?.kind === 'segment' && pick.select.value) return; // keep a picked segment
+    hover = next;
+    explain();
+    shared.redraw();
+  }
+
+  function explain() {
+    clear(out);
+    detail = null;
+    const plan = lastPlan;
+    if (!plan || !hover) return;
+    if (hover.kind === 'node') {
+      const n = hover.n;
+      const sees = nums(call(plan.engine, 'visible_from', n));
+      const seen = sees.length ? sees : plan.visible.filter(([a, b]) => a === n || b === n).map(([a, b]) => (a === n ? b : a));
+      detail = { kind: 'node', n, sees: seen };
+      out.append(
+        el('p', { text: `${dname(n)} ${fmtPoint(...plan.nodes[n])} sees ${seen.length} node${seen.length === 1 ? '' : 's'}: ${seen.map(dname).join(', ') || 'none'}.` }),
+        el('p', { class: 'teach-small', text: 'A node sees another when the straight segment between them stays out of every obstacle’s interior; only those segments can be part of a path.' }),
+      );
+      return;
+    }
+    const { a, b } = hover;
+    const A = plan.nodes[a];
+    const B = plan.nodes[b];
+    if (!A || !B) return;
+    const eng = parseJSON(call(plan.engine, 'explain_segment_json', a, b));
+    const js = explainExact(A, B, plan.obstacles);
+    const paper = eng?.paper && typeof eng.paper === 'object' ? normalisePaper(eng.paper) : paperTest(A, B, plan.obstacles);
+    const visible = typeof eng?.visible === 'boolean' ? eng.visible : js === null;
+    const engObstacle = typeof eng?.exact?.obstacle === 'number' ? eng.exact.obstacle : null;
+    const obstacle = engObstacle ?? js?.obstacle ?? null;
+    const chord = js && (obstacle === null || js.obstacle === obstacle) ? js : null;
+    detail = { kind: 'segment', a, b, visible, obstacle, chord, paper, engine: eng ?? null };
+
+    const head = `${dname(a)} ${fmtPoint(...A)} – ${dname(b)} ${fmtPoint(...B)}, length ${fmt(dist(A, B))}`;
+    out.append(el('p', { class: 'teach-explain-head', text: head }));
+    if (visible) {
+      out.append(el('p', { text: 'The exact test finds this segment free: it may touch an obstacle’s corner or run along an edge, but never enters an interior.' }));
+    } else {
+      const oName = obstacle === null ? 'an obstacle' : `obstacle O${obstacle + 1}`;
+      out.append(el('p', { class: 'teach-verdict-forbidden', text: `Forbidden: it runs through ${oName}, so M(${a + 1}, ${b + 1}) = ∞.` }));
+      if (chord && obstacle !== null) {
+        const ids = plan.obstacleNodes[obstacle] ?? [];
+        /** @param {number} j */
+        const vname = (j) => (ids[j] >= 0 ? dname(ids[j]) : `vertex ${j + 1}`);
+        const hs = plan.obstacles[obstacle].length;
+        const words = [];
+        if (chord.enter) {
+          const h = chord.enter;
+          words.push(
+            `It crosses into the half-plane of edge ${vname(h.from)}–${vname(h.to)} at ${fmtPoint(...chord.pIn)}: ` +
+              `there aᵀD ≤ b with a = ${fmtPoint(...h.a)} (outward normal), b = ${fmt(h.b)}.`,
+          );
+        } else {
+          words.push(`It starts on the obstacle’s boundary at ${dname(a)} and heads inward.`);
+        }
+        if (chord.leave) {
+          const h = chord.leave;
+          words.push(`It leaves across edge ${vname(h.from)}–${vname(h.to)} at ${fmtPoint(...chord.pOut)}.`);
+        } else {
+          words.push(`It reaches ${dname(b)} from inside.`);
+        }
+        words.push(
+          `In between, a point such as ${fmtPoint(...chord.mid)} satisfies all ${hs} inequalities aⱼᵀD ≤ bⱼ of formula 15 strictly: it lies inside O${obstacle + 1}.`,
+        );
+        for (const w of words) out.append(el('p', { text: w }));
+      }
+      if (eng?.exact && typeof eng.exact === 'object') out.append(el('p', { class: 'teach-small', text: engineWords(eng.exact) }));
+    }
+    // The paper's sampled test on the same segment.
+    if (paper.forbidden && paper.detection_point) {
+      out.append(
+        el('p', {
+          text:
+            `The paper’s test steps x by 1 from ${dname(a)} towards ${dname(b)} and checks each detection point Dt; ` +
+            `Dt = ${fmtPoint(...paper.detection_point)} falls inside${paper.obstacle === null ? ' an obstacle' : ` O${paper.obstacle + 1}`}, so it also calls the segment forbidden.`,
+        }),
+      );
+    } else {
+      const why = Math.abs(A[0] - B[0]) < 1 ? 'the segment is (nearly) vertical, so there is no x between the ends to sample' : 'no detection point lands inside an obstacle';
+      out.append(
+        el('p', {
+          class: visible ? '' : 'teach-verdict-disagree',
+          text: `The paper’s test calls it free: ${why}.${visible ? '' : ' Here the paper’s method is wrong, which is why the exact test exists.'}`,
+        }),
+      );
+    }
+  }
+
+  /** @param {CanvasRenderingContext2D} g @param {View} v */
+  function draw(g, v) {
+    const plan = lastPlan;
+    if (!plan || !detail) return;
+    if (detail.kind === 'node') {
+      const p = plan.nodes[detail.n];
+      if (!p) return;
+      for (const j of detail.sees) if (plan.nodes[j]) line(g, v, p, plan.nodes[j], COLORS.sees, 2);
+      for (const j of detail.sees) if (plan.nodes[j]) dot(g, v, plan.nodes[j], COLORS.sees, 4);
+      ring(g, v, p, COLORS.sees, 10);
+      tag(g, v, p, `${dname(detail.n)} sees ${detail.sees.length}`, COLORS.ink);
+      return;
+    }
+    const A = plan.nodes[detail.a];
+    const B = plan.nodes[detail.b];
+    if (!A || !B) return;
+    if (detail.obstacle !== null && plan.obstacles[detail.obstacle]) {
+      polygon(g, v, plan.obstacles[detail.obstacle], 'rgba(220,38,38,0.18)', COLORS.forbidden);
+    }
+    const c = detail.chord;
+    if (c && !detail.visible && detail.obstacle !== null) {
+      const poly = plan.obstacles[detail.obstacle];
+      for (const h of [c.enter, c.leave]) if (h) extendedLine(g, v, poly[h.from], poly[h.to], COLORS.ink);
+    }
+    line(g, v, A, B, detail.visible ? COLORS.sees : COLORS.forbidden, 3, [8, 5]);
+    if (c && !detail.visible) {
+      line(g, v, c.pIn, c.pOut, COLORS.forbidden, 6);
+      dot(g, v, c.pIn, COLORS.forbidden, 4);
+      dot(g, v, c.pOut, COLORS.forbidden, 4);
+    }
+    const pp = detail.paper;
+    if (pp.detection_point) cross(g, v, pp.detection_point, COLORS.paper, 6);
+    tag(g, v, A, dname(detail.a), COLORS.ink);
+    tag(g, v, B, dname(detail.b), COLORS.ink);
+  }
+
+  return {
+    element: root,
+    update,
+    pointAt,
+    draw,
+    /** What is being explained (for tests and the compare view). */
+    current: () => detail,
+    clear() {
+      hover = null;
+      detail = null;
+      pick.select.value = '';
+      clear(out);
+    },
+  };
+}
+
+/**
+ * The engine's paper verdict in this module's shape.
+ * @param {any} p
+ * @returns {{forbidden: boolean, detection_point: Pt|null, obstacle: number|null}}
+ */
+function normalisePaper(p) {
+  const dp = Array.isArray(p.detection_point) && p.detection_point.length === 2 ? /** @type {Pt} */ ([Number(p.detection_point[0]), Number(p.detection_point[1])]) : null;
+  return { forbidden: !!p.forbidden, detection_point: dp, obstacle: typeof p.obstacle === 'number' ? p.obstacle : null };
+}
+
+/**
+ * A one-line summary of the engine's exact verdict, whatever fields it carries.
+ * @param {Record<string, any>} exact
+ */
+function engineWords(exact) {
+  const parts = [];
+  for (const [k, v] of Object.entries(exact)) {
+    if (v === null || v === undefined) continue;
+    if (Array.isArray(v) && v.length === 2 && v.every((x) => typeof x === 'number')) parts.push(`${k.replace(/_/g, ' ')} ${fmtPoint(v[0], v[1])}`);
+    else if (typeof v === 'number') parts.push(`${k.replace(/_/g, ' ')} ${Number.isInteger(v) ? v : fmt(v)}`);
+    else if (typeof v === 'string' || typeof v === 'boolean') parts.push(`${k.replace(/_/g, ' ')} ${v}`);
+  }
+  return parts.length ? `Engine: ${parts.join(', ')}.` : '';
+}

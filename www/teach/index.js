@@ -1,0 +1,251 @@
+// @ts-check
+// The teaching panel (issue 7): step through the search, ask why a segment is forbidden,
+// compare the paper's forbidden-path test with the exact one, and walk through every
+// stage. The app wires it with one call:
+//
+//   mountTeaching(container, { engine, getScene, onPlanned, requestRedraw, setOverlay, canvasEl, toWorld })
+//
+// It plans on engines of its own (so choosing a search or a test here never changes the
+// app's map or plan) and reads the app's engine for what the user sees: the graph under the
+// pointer and the detection of an uploaded picture.
+import { el } from './dom.js';
+import { ensureWasm, newEngine, rawEngine, call, freeFn, has, nums } from './wasm.js';
+import { readPlan, sceneObject } from './model.js';
+import { createStepper } from './stepper.js';
+import { createForbidden } from './forbidden.js';
+import { createCompare } from './compare.js';
+import { createStages } from './stages.js';
+
+/** @typedef {import('./draw.js').View} View */
+/**
+ * @typedef {{
+ *   engine: any,
+ *   getScene: () => any,
+ *   onPlanned: (cb: () => void) => void,
+ *   requestRedraw: () => void,
+ *   setOverlay: (draw: (g: CanvasRenderingContext2D, view: View) => void) => void,
+ *   canvasEl: HTMLCanvasElement,
+ *   toWorld: (clientX: number, clientY: number) => [number, number],
+ *   getImageData?: () => ImageData | null,
+ *   detectParams?: () => {k?: number, c?: number, r?: number} | null,
+ * }} TeachContext
+ */
+
+const REFRESH_MS = 120; // re-plan the teaching engines this long after the last edit
+
+/**
+ * Build the panel into `container` and hook it to the app.
+ * @param {HTMLElement} container
+ * @param {TeachContext} ctx
+ */
+export function mountTeaching(container, ctx) {
+  const appEngine = rawEngine(ctx.engine);
+  // One engine per use, so each keeps its own plan: the step-through's search, and the
+  // exact and paper plans of the comparison. The package is already initialised by the
+  // app; ensureWasm is for hosts that load it lazily.
+  /** @type {{step: any, exact: any, paper: any, vision: any}} */
+  const engines = { step: null, exact: null, paper: null, vision: null };
+  const scene = () => sceneObject(ctx.getScene);
+  /** @type {View|null} */
+  let lastView = null;
+  /** The app's plan, re-read after each re-plan. @type {import('./model.js').PlanView|null} */
+  let appPlan = null;
+  const planOfApp = () => {
+    if (!appPlan) appPlan = appEngine ? readPlan(appEngine) : null;
+    return appPlan;
+  };
+
+  const stepper = createStepper({ engine: () => engines.step, scene, redraw: ctx.requestRedraw });
+  const forbidden = createForbidden({ plan: planOfApp, redraw: ctx.requestRedraw, scale: () => currentScale() });
+  const compare = createCompare({ exactEngine: () => engines.exact, paperEngine: () => engines.paper, scene, redraw: ctx.requestRedraw });
+  const stages = createStages({
+    vision: () => visionEngine(),
+    plan: planOfApp,
+    scene,
+    limits: (v) => vehicleLimits(v),
+    detectParams: () => ({ k: 4, c: 1, r: 6, ...(ctx.detectParams?.() ?? {}) }),
+  });
+
+  const sections = [
+    section('teach-step', 'Step through the search', stepper.element),
+    section('teach-why', 'Why is this path forbidden?', forbidden.element),
+    section('teach-compare', 'Paper vs exact', compare.element),
+    section('teach-explain', 'Explain each stage', stages.element),
+  ];
+  const root = el('section', { class: 'teach', attrs: { 'aria-label': 'Learn the method' } }, [
+    el('h2', { class: 'teach-title', text: 'Learn the method' }),
+    ...sections.map((s) => s.details),
+  ]);
+  container.append(root);
+  const [stepSec, whySec, compareSec, explainSec] = sections;
+
+  // Engines are made lazily (after the app's wasm init) and shared by the sections.
+  let ready = false;
+  const boot = ensureWasm().then(() => {
+    engines.step = newEngine();
+    engines.exact = newEngine();
+    engines.paper = newEngine();
+    ready = true;
+    refreshOpen();
+  });
+
+  function currentScale() {
+    if (lastView) return lastView.scale;
+    const r = ctx.canvasEl.getBoundingClientRect();
+    const a = ctx.toWorld(r.left, r.top);
+    const b = ctx.toWorld(r.left + 100, r.top);
+    const d = Math.hypot(b[0] - a[0], b[1] - a[1]);
+    return d > 0 ? 100 / d : 1;
+  }
+
+  /** The engine holding a detection: the app's if it has one, else a picture of the map. */
+  function visionEngine() {
+    if (Number(call(appEngine, 'image_width') ?? 0) > 0 && nums(call(appEngine, 'gray')).length > 0) return appEngine;
+    if (!ready) return null;
+    if (!engines.vision) engines.vision = newEngine();
+    const img = ctx.getImageData?.() ?? renderScene(scene());
+    if (!img) return null;
+    if (!detectInto(engines.vision, img)) return null;
+    return engines.vision;
+  }
+
+  /** @param {any} v @returns {[number, number] | null} */
+  function vehicleLimits(v) {
+    const f = freeFn('vehicle_limits');
+    if (!f || !v) return null;
+    try {
+      const r = nums(f(v.wheelbase_m, v.tread_m, v.max_steer_deg, v.length_m, v.width_m, v.turn_angle_deg));
+      return r.length >= 2 ? [r[0], r[1]] : null;
+    } catch {
+      return null;
+    }
+  }
+
+  /** @type {number|null} */
+  let timer = null;
+  function refreshOpen() {
+    timer = null;
+    if (!ready) return;
+    if (stepSec.details.open) stepper.refresh();
+    if (compareSec.details.open) compare.refresh();
+    if (explainSec.details.open) stages.refresh();
+  }
+
+  ctx.onPlanned(() => {
+    appPlan = null;
+    stepper.invalidate();
+    compare.invalidate();
+    if (whySec.details.open) forbidden.update();
+    if (timer !== null) clearTimeout(timer);
+    timer = window.setTimeout(refreshOpen, REFRESH_MS);
+  });
+
+  for (const s of sections) {
+    s.details.addEventListener('toggle', () => {
+      if (s === whySec) {
+        if (s.details.open) forbidden.update();
+        else forbidden.clear();
+      }
+      if (s === stepSec && !s.details.open) stepper.stop();
+      if (s.details.open) refreshOpen();
+      ctx.requestRedraw();
+    });
+  }
+
+  // Hover / tap explanations only while that section is open, and never capture the
+  // pointer: the app's dragging works as before.
+  /** @param {PointerEvent} e */
+  const onPointer = (e) => {
+    if (!whySec.details.open) return;
+    if (e.type === 'pointermove' && e.pointerType === 'touch') return;
+    if (e.buttons && e.type === 'pointermove') return; // dragging: the app is editing
+    forbidden.pointAt(ctx.toWorld(e.clientX, e.clientY));
+  };
+  ctx.canvasEl.addEventListener('pointermove', onPointer);
+  ctx.canvasEl.addEventListener('pointerdown', onPointer);
+
+  ctx.setOverlay((g, view) => {
+    lastView = view;
+    if (compareSec.details.open) compare.draw(g, view);
+    if (stepSec.details.open) stepper.draw(g, view);
+    if (whySec.details.open) forbidden.draw(g, view);
+  });
+
+  return {
+    root,
+    ready: boot,
+    stepper,
+    forbidden,
+    compare,
+    stages,
+    destroy() {
+      ctx.canvasEl.removeEventListener('pointermove', onPointer);
+      ctx.canvasEl.removeEventListener('pointerdown', onPointer);
+      stepper.stop();
+      root.remove();
+      for (const e of Object.values(engines)) if (e && has(e, 'free')) e.free();
+    },
+  };
+}
+
+/**
+ * A collapsible section.
+ * @param {string} id
+ * @param {string} title
+ * @param {HTMLElement} body
+ */
+function section(id, title, body) {
+  const details = el('details', { class: 'teach-section', attrs: { id } }, [el('summary', { text: title }), body]);
+  return { details };
+}
+
+/**
+ * A picture of a hand-drawn map (dark obstacles on white), for the vision walkthrough.
+ * @param {any} scene
+ * @returns {ImageData|null}
+ */
+function renderScene(scene) {
+  if (!scene || !Array.isArray(scene.obstacles) || scene.obstacles.length === 0) return null;
+  const pts = scene.obstacles.flat().filter((/** @type {any} */ q) => Array.isArray(q));
+  const maxX = Math.max(Number(scene.width) || 0, ...pts.map((/** @type {any[]} */ q) => Number(q[0]) || 0));
+  const maxY = Math.max(Number(scene.height) || 0, ...pts.map((/** @type {any[]} */ q) => Number(q[1]) || 0));
+  // Small maps (the paper's 25×25 units) are drawn larger so the pixel stages have room.
+  const s = Math.max(1, Math.min(8, 320 / Math.max(maxX, maxY, 1)));
+  const w = Math.min(1024, Math.max(16, Math.ceil(maxX * s) + 8));
+  const h = Math.min(1024, Math.max(16, Math.ceil(maxY * s) + 8));
+  const c = document.createElement('canvas');
+  c.width = w;
+  c.height = h;
+  const g = c.getContext('2d');
+  if (!g) return null;
+  g.fillStyle = '#fff';
+  g.fillRect(0, 0, w, h);
+  g.fillStyle = '#000';
+  for (const o of scene.obstacles) {
+    if (!Array.isArray(o) || o.length < 3) continue;
+    g.beginPath();
+    o.forEach((/** @type {any[]} */ q, /** @type {number} */ i) => (i === 0 ? g.moveTo(q[0] * s + 4, q[1] * s + 4) : g.lineTo(q[0] * s + 4, q[1] * s + 4)));
+    g.closePath();
+    g.fill();
+  }
+  return g.getImageData(0, 0, w, h);
+}
+
+/**
+ * Run the engine's detection on RGBA pixels; true when it holds a detection afterwards.
+ * @param {any} engine
+ * @param {ImageData} img
+ */
+function detectInto(engine, img) {
+  const bytes = new Uint8Array(img.data.buffer, img.data.byteOffset, img.data.byteLength);
+  for (const name of ['detect', 'detect_rgba', 'set_image']) {
+    if (!has(engine, name)) continue;
+    try {
+      engine[name](bytes, img.width, img.height, '{}');
+      return Number(call(engine, 'image_width') ?? 0) > 0;
+    } catch {
+      return false;
+    }
+  }
+  return false;
+}

@@ -1,0 +1,289 @@
+// @ts-check
+// Search traces for the step-through: a list of small events (evaluate a node, try an edge,
+// set a label, switch mode, trace the path) that replays Dijkstra or the paper's modified
+// Dijkstra one step at a time, and `stateAt` which folds the first n events into the
+// node-label table of the paper's Figure 9 hand count. Node indices are 0-based here;
+// the page shows them 1-based as D1…Dk.
+//
+// The engine's own trace (`search_trace_json`) is used when it has one in a shape
+// `fromEngineTrace` understands; otherwise the same search is replayed here on the
+// engine's graph (it is small: k nodes, the visible edges).
+
+import { dist } from './geometry.js';
+
+/** @typedef {'start'|'forward'|'reverse'|'dijkstra'} Mode */
+/**
+ * @typedef {{kind: 'label', node: number, source: number|null, cost: number, mode: Mode, old: number|null}
+ *   | {kind: 'settle', node: number, mode: Mode}
+ *   | {kind: 'relax', from: number, to: number, cost: number, better: boolean, current: number|null, mode: Mode}
+ *   | {kind: 'mode', mode: Mode, node: number, pass: number}
+ *   | {kind: 'path', nodes: number[], cost: number|null}} TraceEvent
+ */
+/** @typedef {{source: number|null, cost: number|null, mode: Mode|null}} Label */
+/** @typedef {[number, number]} Pt */
+
+/**
+ * Adjacency lists with Euclidean weights.
+ * @param {Pt[]} nodes
+ * @param {[number, number][]} edges
+ * @returns {Map<number, number>[]}
+ */
+export function adjacency(nodes, edges) {
+  /** @type {Map<number, number>[]} */
+  const adj = nodes.map(() => new Map());
+  for (const [a, b] of edges) {
+    if (a === b || !adj[a] || !adj[b]) continue;
+    const w = dist(nodes[a], nodes[b]);
+    adj[a].set(b, w);
+    adj[b].set(a, w);
+  }
+  return adj;
+}
+
+/**
+ * Follow sources back from the goal (the last node).
+ * @param {Label[]} labels
+ * @returns {number[]} node indices start … goal, or [] when the goal has no label
+ */
+export function traceBack(labels) {
+  const goal = labels.length - 1;
+  if (goal < 0 || labels[goal].cost === null) return [];
+  const path = [goal];
+  const seen = new Set(path);
+  let at = goal;
+  while (labels[at].source !== null) {
+    at = /** @type {number} */ (labels[at].source);
+    if (seen.has(at)) return []; // a cycle would be a bug in the trace; show no path
+    seen.add(at);
+    path.push(at);
+  }
+  return at === 0 ? path.reverse() : [];
+}
+
+/**
+ * Dijkstra from D1, stopping when Dk is settled.
+ * @param {Pt[]} nodes
+ * @param {[number, number][]} edges
+ * @returns {TraceEvent[]}
+ */
+export function dijkstraTrace(nodes, edges) {
+  const k = nodes.length;
+  const adj = adjacency(nodes, edges);
+  /** @type {TraceEvent[]} */
+  const ev = [];
+  if (k === 0) return ev;
+  const cost = new Array(k).fill(Infinity);
+  /** @type {(number|null)[]} */
+  const source = new Array(k).fill(null);
+  const done = new Array(k).fill(false);
+  cost[0] = 0;
+  ev.push({ kind: 'label', node: 0, source: null, cost: 0, mode: 'start', old: null });
+  for (;;) {
+    let u = -1;
+    for (let i = 0; i < k; i++) if (!done[i] && Number.isFinite(cost[i]) && (u < 0 || cost[i] < cost[u])) u = i;
+    if (u < 0) break;
+    done[u] = true;
+    ev.push({ kind: 'settle', node: u, mode: 'dijkstra' });
+    if (u === k - 1) break;
+    for (const [v, w] of adj[u]) {
+      if (done[v]) continue;
+      const c = cost[u] + w;
+      const better = c < cost[v] - 1e-12;
+      const current = Number.isFinite(cost[v]) ? cost[v] : null;
+      ev.push({ kind: 'relax', from: u, to: v, cost: c, better, current, mode: 'dijkstra' });
+      if (better) {
+        ev.push({ kind: 'label', node: v, source: u, cost: c, mode: 'dijkstra', old: current });
+        cost[v] = c;
+        source[v] = u;
+      }
+    }
+  }
+  ev.push(pathEvent(ev, k));
+  return ev;
+}
+
+/**
+ * The paper's modified Dijkstra (its Figure 9 hand count): in forward mode node Di takes
+ * the best cᵢ = cⱼ + dⱼᵢ over j < i; when cᵢ comes out smaller than cᵢ₋₁ a shorter way
+ * back may exist, so reverse mode re-evaluates Dp for p = i−1 … 2 from the later nodes
+ * q = p+1 … i and keeps the better label. Passes repeat until no label changes, so the
+ * result is the true shortest path even where one pass of the paper's scheme is not.
+ * @param {Pt[]} nodes
+ * @param {[number, number][]} edges
+ * @returns {TraceEvent[]}
+ */
+export function modifiedTrace(nodes, edges) {
+  const k = nodes.length;
+  const adj = adjacency(nodes, edges);
+  /** @type {TraceEvent[]} */
+  const ev = [];
+  if (k === 0) return ev;
+  const cost = new Array(k).fill(Infinity);
+  cost[0] = 0;
+  ev.push({ kind: 'label', node: 0, source: null, cost: 0, mode: 'start', old: null });
+  /**
+   * Try every edge into `to` from nodes in [lo, hi]; label `to` with the best improvement.
+   * @param {number} to @param {number} lo @param {number} hi @param {Mode} mode
+   */
+  const evaluate = (to, lo, hi, mode) => {
+    ev.push({ kind: 'settle', node: to, mode });
+    let best = cost[to];
+    let from = -1;
+    for (let j = lo; j <= hi; j++) {
+      const w = adj[to].get(j);
+      if (w === undefined || j === to || !Number.isFinite(cost[j])) continue;
+      const c = cost[j] + w;
+      const better = c < best - 1e-12;
+      ev.push({ kind: 'relax', from: j, to, cost: c, better, current: Number.isFinite(best) ? best : null, mode });
+      if (better) {
+        best = c;
+        from = j;
+      }
+    }
+    if (from >= 0) {
+      ev.push({ kind: 'label', node: to, source: from, cost: best, mode, old: Number.isFinite(cost[to]) ? cost[to] : null });
+      cost[to] = best;
+      return true;
+    }
+    return false;
+  };
+  for (let pass = 1; pass <= k + 1; pass++) {
+    let changed = false;
+    ev.push({ kind: 'mode', mode: 'forward', node: 1, pass });
+    for (let i = 1; i < k; i++) {
+      if (evaluate(i, 0, i - 1, 'forward')) changed = true;
+      if (i >= 2 && cost[i] < cost[i - 1]) {
+        ev.push({ kind: 'mode', mode: 'reverse', node: i, pass });
+        for (let p = i - 1; p >= 1; p--) if (evaluate(p, p + 1, i, 'reverse')) changed = true;
+        if (i + 1 < k) ev.push({ kind: 'mode', mode: 'forward', node: i + 1, pass });
+      }
+    }
+    if (!changed) break;
+  }
+  ev.push(pathEvent(ev, k));
+  return ev;
+}
+
+/** @param {TraceEvent[]} ev @param {number} k @returns {TraceEvent} */
+function pathEvent(ev, k) {
+  const labels = stateAt(ev, ev.length, k).labels;
+  const nodes = traceBack(labels);
+  return { kind: 'path', nodes, cost: nodes.length ? labels[k - 1].cost : null };
+}
+
+/**
+ * The table after the first `n` events.
+ * @param {TraceEvent[]} ev
+ * @param {number} n
+ * @param {number} k number of nodes
+ * @returns {{labels: Label[], settled: Set<number>, mode: Mode|null, pass: number, path: number[]|null, current: TraceEvent|null, changed: number|null}}
+ */
+export function stateAt(ev, n, k) {
+  /** @type {Label[]} */
+  const labels = Array.from({ length: k }, () => ({ source: null, cost: null, mode: null }));
+  const settled = new Set();
+  /** @type {Mode|null} */
+  let mode = null;
+  let pass = 0;
+  /** @type {number[]|null} */
+  let path = null;
+  /** @type {number|null} */
+  let changed = null;
+  const m = Math.max(0, Math.min(n, ev.length));
+  for (let i = 0; i < m; i++) {
+    const e = ev[i];
+    changed = null;
+    if (e.kind === 'label' && labels[e.node]) {
+      labels[e.node] = { source: e.source, cost: e.cost, mode: e.mode };
+      changed = e.node;
+    } else if (e.kind === 'settle') {
+      settled.add(e.node);
+      if (e.mode !== 'dijkstra') mode = e.mode;
+      else mode = 'dijkstra';
+    } else if (e.kind === 'mode') {
+      mode = e.mode;
+      pass = e.pass;
+    } else if (e.kind === 'path') {
+      path = e.nodes;
+    }
+  }
+  return { labels, settled, mode, pass, path, current: m > 0 ? ev[m - 1] : null, changed };
+}
+
+/**
+ * One event in words, like a line of the hand count.
+ * @param {TraceEvent} e
+ * @param {(i: number) => string} name
+ * @param {(v: number|null) => string} num
+ */
+export function describe(e, name, num) {
+  switch (e.kind) {
+    case 'label':
+      if (e.mode === 'start') return `${name(e.node)} is the start: c1 = 0.`;
+      return `${name(e.node)} gets the label L = [${e.source === null ? '–' : name(e.source)}, ${num(e.cost)}]` +
+        (e.old === null ? '' : ` (was ${num(e.old)})`) + ` in ${e.mode} mode.`;
+    case 'settle':
+      return e.mode === 'dijkstra'
+        ? `${name(e.node)} has the smallest cost of the open nodes: it is settled, and its edges are tried next.`
+        : `Evaluating ${name(e.node)} in ${e.mode} mode: every way into it from ${e.mode === 'forward' ? 'an earlier' : 'a later'} node is tried.`;
+    case 'relax':
+      return `Try ${name(e.from)} → ${name(e.to)}: c = ${num(e.cost)}` +
+        (e.better ? ` is better than ${num(e.current)}.` : ` is not better than ${num(e.current)}.`);
+    case 'mode':
+      return e.mode === 'reverse'
+        ? `c${e.node + 1} came out smaller than c${e.node}: switch to reverse mode and re-evaluate the earlier nodes from the later ones.`
+        : `Forward mode (pass ${e.pass}) from ${name(e.node)}: each node takes its best label from the nodes before it.`;
+    case 'path':
+      return e.nodes.length
+        ? `Follow the sources back from ${name(e.nodes[e.nodes.length - 1])}: ${e.nodes.map(name).join(' → ')}, length ${num(e.cost)}.`
+        : 'The goal has no label: there is no path.';
+  }
+}
+
+/**
+ * Normalise the engine's `search_trace_json()` into TraceEvents, or null when its shape is
+ * not one this understands (then the page replays the search itself). Accepts an array of
+ * events or {events:[…]}, with 1-based or 0-based node fields as documented by the planner.
+ * @param {any} raw parsed JSON
+ * @param {number} k
+ * @returns {TraceEvent[]|null}
+ */
+export function fromEngineTrace(raw, k) {
+  const list = Array.isArray(raw) ? raw : raw && Array.isArray(raw.events) ? raw.events : Array.isArray(raw?.steps) ? raw.steps : null;
+  if (!list || list.length === 0) return null;
+  const oneBased = raw && !Array.isArray(raw) && raw.one_based === true;
+  /** @param {any} v @returns {number|null} */
+  const idx = (v) => (typeof v === 'number' && Number.isInteger(v) ? v - (oneBased ? 1 : 0) : null);
+  /** @param {any} v @returns {number|null} */
+  const numOrNull = (v) => (typeof v === 'number' && Number.isFinite(v) ? v : null);
+  /** @param {any} v @returns {Mode} */
+  const modeOf = (v) => (v === 'forward' || v === 'reverse' || v === 'start' || v === 'dijkstra' ? v : 'dijkstra');
+  /** @type {TraceEvent[]} */
+  const out = [];
+  for (const e of list) {
+    const kind = e?.kind ?? e?.type ?? e?.event;
+    if (kind === 'label' || kind === 'update' || kind === 'set') {
+      const node = idx(e.node);
+      const cost = numOrNull(e.cost);
+      if (node === null || cost === null || node < 0 || node >= k) return null;
+      out.push({ kind: 'label', node, source: idx(e.source), cost, mode: modeOf(e.mode), old: numOrNull(e.old) });
+    } else if (kind === 'settle' || kind === 'visit' || kind === 'evaluate') {
+      const node = idx(e.node);
+      if (node === null || node < 0 || node >= k) return null;
+      out.push({ kind: 'settle', node, mode: modeOf(e.mode) });
+    } else if (kind === 'relax' || kind === 'edge' || kind === 'try') {
+      const from = idx(e.from);
+      const to = idx(e.to);
+      const cost = numOrNull(e.cost);
+      if (from === null || to === null || cost === null) return null;
+      out.push({ kind: 'relax', from, to, cost, better: !!(e.better ?? e.improved), current: numOrNull(e.current ?? e.old), mode: modeOf(e.mode) });
+    } else if (kind === 'mode' || kind === 'switch') {
+      out.push({ kind: 'mode', mode: modeOf(e.mode), node: idx(e.node) ?? 0, pass: numOrNull(e.pass) ?? 1 });
+    } else {
+      return null;
+    }
+  }
+  if (!out.some((e) => e.kind === 'label')) return null;
+  out.push(pathEvent(out, k));
+  return out;
+}

@@ -1,0 +1,245 @@
+// @ts-check
+// Step-through of the search (issue 7 item 1): Step / Back / Run / Reset over a trace of
+// Dijkstra or the paper's modified Dijkstra, the node-label table of Figure 9 updating at
+// each step, the node being evaluated and the edge being tried highlighted on the canvas,
+// and at the end the path traced back from Dk through the sources.
+import { el, button, select, clear, fmt, fmtPoint, dname } from './dom.js';
+import { call, parseJSON } from './wasm.js';
+import { planWith } from './model.js';
+import { dijkstraTrace, modifiedTrace, stateAt, describe, fromEngineTrace } from './search.js';
+import { COLORS, line, dot, ring, polyline, tag } from './draw.js';
+
+/** @typedef {import('./search.js').TraceEvent} TraceEvent */
+/** @typedef {import('./model.js').PlanView} PlanView */
+/** @typedef {import('./draw.js').View} View */
+
+const MAX_ROWS = 400;
+const RUN_MS = 90;
+
+const MODE_WORDS = { start: 'start', forward: 'forward', reverse: 'reverse', dijkstra: 'Dijkstra' };
+
+/**
+ * @param {{engine: () => any, scene: () => any, redraw: () => void}} shared
+ */
+export function createStepper(shared) {
+  const root = el('div', { class: 'teach-stepper' });
+  const intro = el('p', {
+    class: 'teach-note',
+    text:
+      'Every node Di carries a label L(i) = [source, cost]: the node it is best reached from and the length of ' +
+      'that best route from D1. Step through the search and watch the labels fill in; the path is read ' +
+      'backwards from the goal Dk through the sources.',
+  });
+  /** @type {'modified'|'dijkstra'} */
+  let method = 'modified';
+  const methodSel = select(
+    'Search',
+    [
+      ['modified', "Modified Dijkstra (the paper's forward and reverse modes)"],
+      ['dijkstra', 'Dijkstra'],
+    ],
+    (v) => {
+      method = v === 'dijkstra' ? 'dijkstra' : 'modified';
+      methodChosen = true;
+      rebuild(true);
+    },
+  );
+  methodSel.select.classList.add('teach-method');
+  let methodChosen = false;
+
+  const stepBtn = button('Step', () => go(step + 1));
+  const backBtn = button('Back', () => go(step - 1));
+  const runBtn = button('Run', () => toggleRun());
+  const resetBtn = button('Reset', () => {
+    stopRun();
+    go(0);
+  });
+  const bar = el('div', { class: 'teach-buttons', attrs: { role: 'group', 'aria-label': 'Search steps' } }, [
+    stepBtn,
+    backBtn,
+    runBtn,
+    resetBtn,
+  ]);
+  const counter = el('p', { class: 'teach-counter', attrs: { 'aria-live': 'off' } });
+  const narration = el('p', { class: 'teach-narration', attrs: { 'aria-live': 'polite' } });
+  const modeBadge = el('span', { class: 'teach-mode' });
+  const source = el('p', { class: 'teach-small' });
+  const table = el('table', { class: 'teach-labels' });
+  const caption = el('caption', { text: 'Node labels, as in the paper’s Figure 9 hand count' });
+  const thead = el('thead', {}, [
+    el('tr', {}, ['Node', '(x, y)', 'Source', 'Cost', 'Mode'].map((h) => el('th', { attrs: { scope: 'col' }, text: h }))),
+  ]);
+  const tbody = el('tbody');
+  table.append(caption, thead, tbody);
+  const tableWrap = el('div', { class: 'teach-table-wrap' }, [table]);
+  root.append(intro, methodSel.wrap, bar, el('div', { class: 'teach-status' }, [modeBadge, counter]), narration, tableWrap, source);
+
+  /** @type {PlanView|null} */
+  let plan = null;
+  /** @type {TraceEvent[]} */
+  let trace = [];
+  let step = 0;
+  let dirty = true;
+  /** @type {number|null} */
+  let timer = null;
+  /** @type {HTMLTableRowElement[]} */
+  let rows = [];
+
+  /** Re-plan on the teaching engine with the chosen search and rebuild the trace. @param {boolean} keepStep */
+  function rebuild(keepStep) {
+    dirty = false;
+    const scene = shared.scene();
+    if (scene && !methodChosen && (scene.search === 'dijkstra' || scene.search === 'modified')) {
+      method = scene.search;
+      methodSel.select.value = method;
+    }
+    plan = scene ? planWith(shared.engine(), scene, { search: method }) : null;
+    trace = [];
+    if (plan && plan.nodes.length >= 2) {
+      const k = plan.nodes.length;
+      const fromEngine = fromEngineTrace(parseJSON(call(plan.engine, 'search_trace_json')), k);
+      if (fromEngine) {
+        trace = fromEngine;
+        source.textContent = 'Steps from the engine’s own search.';
+      } else {
+        trace = method === 'dijkstra' ? dijkstraTrace(plan.nodes, plan.visible) : modifiedTrace(plan.nodes, plan.visible);
+        source.textContent = 'Steps replayed in the page on the engine’s visibility graph.';
+      }
+    } else {
+      source.textContent = 'Nothing to search yet: the map has no start and goal.';
+    }
+    buildRows();
+    go(keepStep ? step : 0);
+  }
+
+  function buildRows() {
+    clear(tbody);
+    rows = [];
+    if (!plan) return;
+    const n = Math.min(plan.nodes.length, MAX_ROWS);
+    for (let i = 0; i < n; i++) {
+      const [x, y] = plan.nodes[i];
+      const tr = el('tr', { attrs: { 'data-node': String(i + 1) } }, [
+        el('th', { attrs: { scope: 'row' }, text: dname(i) }),
+        el('td', { text: fmtPoint(x, y) }),
+        el('td', { text: '–' }),
+        el('td', { text: '∞' }),
+        el('td', { text: '' }),
+      ]);
+      rows.push(tr);
+      tbody.append(tr);
+    }
+    if (plan.nodes.length > MAX_ROWS) {
+      tbody.append(el('tr', {}, [el('td', { attrs: { colspan: '5' }, text: `… and ${plan.nodes.length - MAX_ROWS} more nodes` })]));
+    }
+  }
+
+  /** @param {number} n */
+  function go(n) {
+    if (dirty) rebuild(true);
+    step = Math.max(0, Math.min(n, trace.length));
+    render();
+    shared.redraw();
+  }
+
+  function render() {
+    const k = plan ? plan.nodes.length : 0;
+    const st = stateAt(trace, step, k);
+    counter.textContent = trace.length ? `Step ${step} of ${trace.length}` : '';
+    narration.textContent = st.current ? describe(st.current, dname, fmt) : trace.length ? 'Press Step to begin at D1.' : '';
+    modeBadge.textContent = st.mode ? `${MODE_WORDS[st.mode]} mode` : '';
+    modeBadge.className = `teach-mode${st.mode ? ' teach-mode-' + st.mode : ''}`;
+    const onPath = new Set(st.path ?? []);
+    const cur = st.current;
+    rows.forEach((tr, i) => {
+      const l = st.labels[i];
+      const cells = tr.children;
+      cells[2].textContent = l.source === null ? '–' : dname(l.source);
+      cells[3].textContent = l.cost === null ? '∞' : fmt(l.cost);
+      cells[4].textContent = l.mode ? MODE_WORDS[l.mode] : '';
+      tr.className = [
+        l.mode ? `teach-row-${l.mode}` : '',
+        st.settled.has(i) ? 'teach-settled' : '',
+        onPath.has(i) ? 'teach-on-path' : '',
+        st.changed === i ? 'teach-changed' : '',
+        cur && ((cur.kind === 'settle' && cur.node === i) || (cur.kind === 'relax' && cur.to === i)) ? 'teach-current' : '',
+      ]
+        .filter(Boolean)
+        .join(' ');
+    });
+    stepBtn.disabled = step >= trace.length;
+    backBtn.disabled = step <= 0;
+    runBtn.disabled = trace.length === 0;
+    resetBtn.disabled = step === 0 && timer === null;
+  }
+
+  function toggleRun() {
+    if (timer !== null) {
+      stopRun();
+      render();
+      return;
+    }
+    if (step >= trace.length) go(0);
+    runBtn.textContent = 'Pause';
+    timer = window.setInterval(() => {
+      if (step >= trace.length) {
+        stopRun();
+        render();
+        return;
+      }
+      go(step + 1);
+    }, RUN_MS);
+  }
+
+  function stopRun() {
+    if (timer !== null) window.clearInterval(timer);
+    timer = null;
+    runBtn.textContent = 'Run';
+  }
+
+  /** @param {CanvasRenderingContext2D} g @param {View} v */
+  function draw(g, v) {
+    if (!plan || step === 0) return;
+    const nodes = plan.nodes;
+    const st = stateAt(trace, step, nodes.length);
+    // The label tree so far: each labelled node joined to its source, in its mode's colour.
+    st.labels.forEach((l, i) => {
+      if (l.source !== null && nodes[l.source] && l.mode) line(g, v, nodes[l.source], nodes[i], COLORS[l.mode], 2, [5, 4]);
+    });
+    for (const i of st.settled) if (nodes[i]) dot(g, v, nodes[i], COLORS[st.labels[i].mode ?? 'start'], 4);
+    const cur = st.current;
+    if (cur?.kind === 'relax' && nodes[cur.from] && nodes[cur.to]) {
+      line(g, v, nodes[cur.from], nodes[cur.to], cur.better ? COLORS[cur.mode] : COLORS.start, 4);
+      ring(g, v, nodes[cur.to], COLORS[cur.mode], 9);
+      tag(g, v, nodes[cur.to], `${dname(cur.to)}: ${fmt(cur.cost)}`, COLORS.ink);
+    } else if (cur?.kind === 'settle' && nodes[cur.node]) {
+      ring(g, v, nodes[cur.node], COLORS[cur.mode], 10);
+      tag(g, v, nodes[cur.node], dname(cur.node), COLORS.ink);
+    } else if (cur?.kind === 'label' && nodes[cur.node]) {
+      if (cur.source !== null && nodes[cur.source]) line(g, v, nodes[cur.source], nodes[cur.node], COLORS[cur.mode], 4);
+      ring(g, v, nodes[cur.node], COLORS[cur.mode], 10);
+      tag(g, v, nodes[cur.node], `L(${cur.node + 1}) = [${cur.source === null ? '–' : dname(cur.source)}, ${fmt(cur.cost)}]`, COLORS.ink);
+    }
+    if (st.path && st.path.length) {
+      polyline(g, v, nodes, st.path, COLORS.path, 6);
+      st.path.forEach((i) => tag(g, v, nodes[i], dname(i), COLORS.path));
+    }
+  }
+
+  return {
+    element: root,
+    /** The map changed: the trace is rebuilt the next time it is shown. */
+    invalidate() {
+      dirty = true;
+    },
+    /** Rebuild now if the map changed (called when the section is open). */
+    refresh() {
+      if (dirty) {
+        stopRun();
+        rebuild(true);
+      }
+    },
+    draw,
+    stop: stopRun,
+  };
+}
