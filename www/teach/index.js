@@ -45,6 +45,7 @@ export function mountTeaching(container, ctx) {
   // app; ensureWasm is for hosts that load it lazily.
   /** @type {{step: any, exact: any, paper: any, vision: any}} */
   const engines = { step: null, exact: null, paper: null, vision: null };
+  let ready = false;
   const scene = () => sceneObject(ctx.getScene);
   /** @type {View|null} */
   let lastView = null;
@@ -79,8 +80,7 @@ export function mountTeaching(container, ctx) {
   container.append(root);
   const [stepSec, whySec, compareSec, explainSec] = sections;
 
-  // Engines are made lazily (after the app's wasm init) and shared by the sections.
-  let ready = false;
+  // Engines are made once the wasm module is ready and shared by the sections.
   const boot = ensureWasm().then(() => {
     engines.step = newEngine();
     engines.exact = newEngine();

@@ -1,0 +1,256 @@
+// The teaching panel (issue 7). Three layers:
+//  1. the search and geometry modules alone, in Node, on the paper's Figure 9;
+//  2. the panel in headless Chromium on a fixture host with a test double of the engine
+//     (tests/browser/teach/fake-pkg.js), so its DOM and canvas behaviour is tested apart
+//     from the engine;
+//  3. the panel inside the app on the real engine (dist/), as a user would use it.
+import { test, describe, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { createServer } from 'node:http';
+import { readFile } from 'node:fs/promises';
+import { extname, join, normalize } from 'node:path';
+import { ROOT, launch, openPage, screenshot } from './harness.mjs';
+import { visiblePairs, paperTest, explainExact, halfPlanes } from '../../www/teach/geometry.js';
+import { dijkstraTrace, modifiedTrace, stateAt, traceBack, fromEngineTrace } from '../../www/teach/search.js';
+
+const O1 = [[5, 5], [3, 9], [5, 13], [10, 13], [12, 9], [10, 5]];
+const O2 = [[14, 15], [13, 16], [17, 23], [19, 23], [23, 16], [22, 15]];
+const FIG9 = [[0, 0], ...O1, ...O2, [25, 25]];
+
+describe('search and geometry (Node)', () => {
+  const vis = visiblePairs(FIG9, [O1, O2]);
+
+  test('Figure 9: D1–D5 is forbidden by O1, as the paper says (M(1,5) = ∞)', () => {
+    const why = explainExact(FIG9[0], FIG9[4], [O1, O2]);
+    assert.ok(why);
+    assert.equal(why.obstacle, 0);
+    assert.ok(!vis.some(([a, b]) => a === 0 && b === 4));
+    // Obstacle edges are visible (a path may run along them).
+    assert.ok(vis.some(([a, b]) => a === 5 && b === 6));
+  });
+
+  test('Figure 9 with Dijkstra: D14 from D12 at 37.43, path D1 D7 D13 D12 D14', () => {
+    const ev = dijkstraTrace(FIG9, vis);
+    const st = stateAt(ev, ev.length, FIG9.length);
+    assert.equal(st.labels[13].source, 11);
+    assert.equal(st.labels[13].cost.toFixed(2), '37.43');
+    assert.deepEqual(traceBack(st.labels), [0, 6, 12, 11, 13]);
+    assert.deepEqual(st.path, [0, 6, 12, 11, 13]);
+  });
+
+  test('Figure 9 with the modified search: D6 and D12 take D7 and D13 in reverse mode', () => {
+    const ev = modifiedTrace(FIG9, vis);
+    const st = stateAt(ev, ev.length, FIG9.length);
+    assert.deepEqual(st.labels[5], { source: 6, cost: st.labels[5].cost, mode: 'reverse' });
+    assert.deepEqual(st.labels[11], { source: 12, cost: st.labels[11].cost, mode: 'reverse' });
+    assert.equal(st.labels[13].source, 11);
+    assert.equal(st.labels[13].cost.toFixed(2), '37.43');
+    assert.equal(st.labels[13].mode, 'forward');
+    // Reverse mode is entered exactly where the paper says: at D7 (c7 < c6) and D13 (c13 < c12).
+    const reverseAt = ev.filter((e) => e.kind === 'mode' && e.mode === 'reverse' && e.pass === 1).map((e) => e.node);
+    assert.deepEqual(reverseAt, [6, 12]);
+  });
+
+  test('stepping back replays to the same table', () => {
+    const ev = modifiedTrace(FIG9, vis);
+    const mid = ev.findIndex((e) => e.kind === 'mode' && e.mode === 'reverse');
+    const a = stateAt(ev, mid, FIG9.length);
+    const b = stateAt(ev, mid, FIG9.length);
+    assert.deepEqual(a.labels, b.labels);
+    assert.notDeepEqual(a.labels, stateAt(ev, ev.length, FIG9.length).labels);
+    assert.equal(a.labels[5].mode, 'forward', 'before the first reverse pass D6 still has its forward label');
+  });
+
+  test('the paper’s test misses a vertical segment through an obstacle; the exact one does not', () => {
+    const square = [[80, 80], [120, 80], [120, 120], [80, 120]];
+    assert.equal(paperTest([100, 10], [100, 190], [square]).forbidden, false);
+    assert.ok(explainExact([100, 10], [100, 190], [square]));
+    const slanted = paperTest([90, 10], [110, 190], [square]);
+    assert.equal(slanted.forbidden, true);
+    assert.ok(slanted.detection_point);
+  });
+
+  test('half-planes point outward for either vertex order', () => {
+    for (const poly of [O1, [...O1].reverse()]) {
+      for (const h of halfPlanes(poly)) assert.ok(h.a[0] * 7 + h.a[1] * 9 < h.b, 'centre inside');
+    }
+  });
+
+  test('an engine trace in an unknown shape is refused, a known one read', () => {
+    assert.equal(fromEngineTrace([{ what: 1 }], 3), null);
+    const ev = fromEngineTrace(
+      [
+        { kind: 'label', node: 0, source: null, cost: 0, mode: 'start' },
+        { kind: 'label', node: 2, source: 0, cost: 5, mode: 'forward' },
+      ],
+      3,
+    );
+    assert.ok(ev);
+    assert.deepEqual(ev.at(-1), { kind: 'path', nodes: [0, 2], cost: 5 });
+  });
+});
+
+// ---- the panel on a fixture host with the engine double ----------------------------------
+
+const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css', '.wasm': 'application/wasm' };
+
+/** Serve the repository root, with pkg/turnpath.js replaced by the engine double. */
+async function serveFixture() {
+  const server = createServer(async (req, res) => {
+    const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
+    const rel = path === '/pkg/turnpath.js' ? 'tests/browser/teach/fake-pkg.js' : path.slice(1);
+    const file = normalize(join(ROOT, rel));
+    if (!file.startsWith(ROOT)) return void res.writeHead(403).end();
+    try {
+      const body = await readFile(file);
+      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' }).end(body);
+    } catch {
+      res.writeHead(404).end('not found');
+    }
+  });
+  await new Promise((ok) => server.listen(0, '127.0.0.1', () => ok(undefined)));
+  const a = server.address();
+  return { url: `http://127.0.0.1:${typeof a === 'object' && a ? a.port : 0}/`, close: () => new Promise((ok) => server.close(ok)) };
+}
+
+/** Text of a label-table row: [node, (x, y), source, cost, mode]. */
+async function row(page, n) {
+  return page.locator(`.teach-labels tr[data-node="${n}"]`).evaluate((tr) => [...tr.children].map((c) => c.textContent));
+}
+
+/** Press Step until it is disabled (the trace's end); returns the number of steps. */
+async function stepToEnd(page) {
+  return page.evaluate(() => {
+    const b = [...document.querySelectorAll('.teach-stepper button')].find((x) => x.textContent === 'Step');
+    let n = 0;
+    while (b && !b.disabled && n < 100000) {
+      b.click();
+      n++;
+    }
+    return n;
+  });
+}
+
+/** Count non-white pixels of a canvas. */
+async function inked(page, selector) {
+  return page.locator(selector).evaluate((c) => {
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] < 250 || d[i + 1] < 250 || d[i + 2] < 250) n++;
+    return n;
+  });
+}
+
+describe('the panel on a fixture host', () => {
+  let server;
+  let browser;
+  before(async () => {
+    server = await serveFixture();
+    browser = await launch();
+  });
+  after(async () => {
+    await browser?.close();
+    await server?.close();
+  });
+
+  /** @param {string} scene */
+  async function open(scene) {
+    const o = await openPage(browser, `${server.url}tests/browser/teach/fixture.html?scene=${scene}`);
+    await o.page.waitForSelector('body[data-ready="true"]');
+    return o;
+  }
+
+  test('step-through of Figure 9: Dijkstra, then the modified search', async () => {
+    const { page, problems, context } = await open('figure9');
+    await page.locator('#teach-step > summary').click();
+    await page.selectOption('.teach-method', 'dijkstra');
+    const before = await inked(page, '#view');
+    await page.getByRole('button', { name: 'Step', exact: true }).click();
+    await page.getByRole('button', { name: 'Step', exact: true }).click();
+    assert.match(await page.locator('.teach-counter').textContent(), /^Step 2 of \d+$/);
+    const n = await stepToEnd(page);
+    assert.ok(n > 10);
+    assert.deepEqual((await row(page, 14)).slice(2, 4), ['D12', '37.43']);
+    assert.match(await page.locator('.teach-narration').textContent(), /D1 → D7 → D13 → D12 → D14, length 37\.43/);
+    await page.waitForTimeout(50);
+    assert.ok((await inked(page, '#view')) > before, 'the traced path is drawn on the canvas');
+    await page.getByRole('button', { name: 'Back' }).click();
+    assert.equal((await page.locator('tr.teach-on-path').count()), 0, 'one step back the path is not traced yet');
+
+    await page.selectOption('.teach-method', 'modified');
+    await stepToEnd(page);
+    assert.deepEqual((await row(page, 6)).slice(2), ['D7', '15.65', 'reverse']);
+    assert.deepEqual((await row(page, 12)).slice(2), ['D13', '28.22', 'reverse']);
+    assert.deepEqual((await row(page, 14)).slice(2, 4), ['D12', '37.43']);
+    assert.equal(await page.locator('tr.teach-on-path').count(), 5);
+    await screenshot(page, 'teach-fixture-step');
+    await page.getByRole('button', { name: 'Reset' }).click();
+    assert.deepEqual((await row(page, 14)).slice(2, 4), ['–', '∞']);
+    // Run animates to the end by itself.
+    await page.getByRole('button', { name: 'Run' }).click();
+    await page.waitForFunction(() => document.querySelectorAll('tr.teach-on-path').length === 5, null, { timeout: 60000 });
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
+  test('why forbidden: hovering a blocked segment names the obstacle and its half-plane', async () => {
+    const { page, problems, context } = await open('figure9');
+    await page.locator('#teach-why > summary').click();
+    // D1–D5 (the paper's own example): point at its middle, away from every node.
+    const [x, y] = await page.evaluate(() => window.worldToClient(7.5, 9.75));
+    await page.mouse.move(x, y);
+    const out = page.locator('.teach-explain');
+    await page.waitForFunction(() => /Forbidden/.test(document.querySelector('.teach-explain')?.textContent ?? ''));
+    const text = await out.textContent();
+    assert.match(text, /D1 \(0, 0\) – D5 \(10, 13\)/);
+    assert.match(text, /runs through obstacle O1, so M\(1, 5\) = ∞/);
+    assert.match(text, /half-plane of edge D\d+–D\d+/);
+    assert.match(text, /all 6 inequalities/);
+    assert.match(text, /detection point|Dt = /);
+    // Hovering a node lists what it sees.
+    const [nx, ny] = await page.evaluate(() => window.worldToClient(10, 5));
+    await page.mouse.move(nx, ny);
+    await page.waitForFunction(() => /D7 \(10, 5\) sees \d+ nodes/.test(document.querySelector('.teach-explain')?.textContent ?? ''));
+    assert.match(await out.textContent(), /D1/);
+    // The keyboard route: the select of forbidden segments.
+    const options = await page.locator('.teach-forbidden-pick option').count();
+    assert.ok(options > 10);
+    await page.selectOption('.teach-forbidden-pick', '1,5');
+    assert.match(await out.textContent(), /D2 \(5, 5\) – D6 \(12, 9\)/);
+    await screenshot(page, 'teach-fixture-why');
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
+  test('paper vs exact: the vertical segment through the square is a disagreement', async () => {
+    const { page, problems, context } = await open('vertical');
+    await page.locator('#teach-compare > summary').click();
+    const before = await inked(page, '#view');
+    await page.locator('.teach-compare-toggle').check();
+    await page.waitForSelector('.teach-disagree-count');
+    assert.match(await page.locator('.teach-disagree-count').textContent(), /disagree on \d+ segment/);
+    assert.match(await page.locator('.teach-disagree-list').textContent(), /D1 – D6: the paper allows it, but it crosses an obstacle/);
+    assert.match(await page.locator('.teach-paper-len').textContent(), /path 180\.00 px.*cuts through an obstacle/);
+    assert.match(await page.locator('.teach-exact-len').textContent(), /path \d+\.\d\d px/);
+    await page.waitForTimeout(50);
+    assert.ok((await inked(page, '#view')) > before);
+    await screenshot(page, 'teach-fixture-compare');
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
+  test('explain views: the planner stages render from the plan', async () => {
+    const { page, problems, context } = await open('figure9');
+    await page.locator('#teach-explain > summary').click();
+    for (const id of ['band', 'visibility', 'path']) {
+      await page.selectOption('.teach-stage-pick', id);
+      const fig = page.locator(`figure.teach-stage[data-stage="${id}"]`);
+      assert.equal(await fig.getAttribute('data-rendered'), 'true', id);
+      assert.ok((await fig.locator('.teach-formula').textContent()).length > 10);
+      assert.ok((await inked(page, '.teach-stage-canvas')) > 200, id);
+    }
+    assert.match(await page.locator('figure.teach-stage').textContent(), /D1 → D7 → D13 → D12 → D14/);
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+});
