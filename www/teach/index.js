@@ -61,6 +61,7 @@ export function mountTeaching(container, ctx) {
   const compare = createCompare({ exactEngine: () => engines.exact, paperEngine: () => engines.paper, scene, redraw: ctx.requestRedraw });
   const stages = createStages({
     vision: () => visionEngine(),
+    visionNote: () => (visionNote === 'none' ? null : visionNote),
     plan: planOfApp,
     scene,
     limits: (v) => vehicleLimits(v),
@@ -98,14 +99,32 @@ export function mountTeaching(container, ctx) {
     return d > 0 ? 100 / d : 1;
   }
 
+  /** Which plan the vision engine last detected for (re-detect at most once per re-plan). */
+  let visionFor = -1;
+  let planGen = 0;
+  /** @type {string|null} */
+  let visionNote = null;
   /** The engine holding a detection: the app's if it has one, else a picture of the map. */
   function visionEngine() {
-    if (Number(call(appEngine, 'image_width') ?? 0) > 0 && nums(call(appEngine, 'gray')).length > 0) return appEngine;
+    if (Number(call(appEngine, 'image_width') ?? 0) > 0 && nums(call(appEngine, 'gray')).length > 0) {
+      visionNote = null;
+      return appEngine;
+    }
     if (!ready) return null;
     if (!engines.vision) engines.vision = newEngine();
-    const img = ctx.getImageData?.() ?? renderScene(scene());
-    if (!img) return null;
-    if (!detectInto(engines.vision, img)) return null;
+    if (visionFor === planGen) return visionNote === 'none' ? null : engines.vision;
+    visionFor = planGen;
+    const photo = ctx.getImageData?.() ?? null;
+    const img = photo ?? renderScene(scene());
+    const p = ctx.detectParams?.() ?? {};
+    const options = { k: p.k ?? 4, c: p.c ?? 1, radius: p.r ?? 6 };
+    if (!img || !detectInto(engines.vision, img, options)) {
+      visionNote = 'none';
+      return null;
+    }
+    visionNote = photo
+      ? null
+      : 'This map was drawn, not photographed: these views show what the vision stages make of a picture of it.';
     return engines.vision;
   }
 
@@ -133,6 +152,7 @@ export function mountTeaching(container, ctx) {
 
   ctx.onPlanned(() => {
     appPlan = null;
+    planGen++;
     stepper.invalidate();
     compare.invalidate();
     if (whySec.details.open) forbidden.update();
@@ -235,13 +255,14 @@ function renderScene(scene) {
  * Run the engine's detection on RGBA pixels; true when it holds a detection afterwards.
  * @param {any} engine
  * @param {ImageData} img
+ * @param {Record<string, number>} options
  */
-function detectInto(engine, img) {
+function detectInto(engine, img, options) {
   const bytes = new Uint8Array(img.data.buffer, img.data.byteOffset, img.data.byteLength);
   for (const name of ['detect', 'detect_rgba', 'set_image']) {
     if (!has(engine, name)) continue;
     try {
-      engine[name](bytes, img.width, img.height, '{}');
+      engine[name](bytes, img.width, img.height, JSON.stringify(options));
       return Number(call(engine, 'image_width') ?? 0) > 0;
     } catch {
       return false;

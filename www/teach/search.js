@@ -172,42 +172,55 @@ function pathEvent(ev, k) {
 }
 
 /**
+ * @typedef {{labels: Label[], settled: Set<number>, mode: Mode|null, pass: number, path: number[]|null,
+ *   current: TraceEvent|null, changed: number|null, step: number}} SearchState
+ */
+
+/** The table before any event. @param {number} k number of nodes @returns {SearchState} */
+export function initialState(k) {
+  return {
+    labels: Array.from({ length: k }, () => ({ source: null, cost: null, mode: null })),
+    settled: new Set(),
+    mode: null,
+    pass: 0,
+    path: null,
+    current: null,
+    changed: null,
+    step: 0,
+  };
+}
+
+/** Apply one event to a state (in place). @param {SearchState} st @param {TraceEvent} e */
+export function applyEvent(st, e) {
+  st.changed = null;
+  if (e.kind === 'label' && st.labels[e.node]) {
+    st.labels[e.node] = { source: e.source, cost: e.cost, mode: e.mode };
+    st.changed = e.node;
+  } else if (e.kind === 'settle') {
+    st.settled.add(e.node);
+    st.mode = e.mode;
+  } else if (e.kind === 'mode') {
+    st.mode = e.mode;
+    st.pass = e.pass;
+  } else if (e.kind === 'path') {
+    st.path = e.nodes;
+  }
+  st.current = e;
+  st.step++;
+}
+
+/**
  * The table after the first `n` events.
  * @param {TraceEvent[]} ev
  * @param {number} n
  * @param {number} k number of nodes
- * @returns {{labels: Label[], settled: Set<number>, mode: Mode|null, pass: number, path: number[]|null, current: TraceEvent|null, changed: number|null}}
+ * @returns {SearchState}
  */
 export function stateAt(ev, n, k) {
-  /** @type {Label[]} */
-  const labels = Array.from({ length: k }, () => ({ source: null, cost: null, mode: null }));
-  const settled = new Set();
-  /** @type {Mode|null} */
-  let mode = null;
-  let pass = 0;
-  /** @type {number[]|null} */
-  let path = null;
-  /** @type {number|null} */
-  let changed = null;
+  const st = initialState(k);
   const m = Math.max(0, Math.min(n, ev.length));
-  for (let i = 0; i < m; i++) {
-    const e = ev[i];
-    changed = null;
-    if (e.kind === 'label' && labels[e.node]) {
-      labels[e.node] = { source: e.source, cost: e.cost, mode: e.mode };
-      changed = e.node;
-    } else if (e.kind === 'settle') {
-      settled.add(e.node);
-      if (e.mode !== 'dijkstra') mode = e.mode;
-      else mode = 'dijkstra';
-    } else if (e.kind === 'mode') {
-      mode = e.mode;
-      pass = e.pass;
-    } else if (e.kind === 'path') {
-      path = e.nodes;
-    }
-  }
-  return { labels, settled, mode, pass, path, current: m > 0 ? ev[m - 1] : null, changed };
+  for (let i = 0; i < m; i++) applyEvent(st, ev[i]);
+  return st;
 }
 
 /**

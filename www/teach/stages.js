@@ -23,7 +23,7 @@ const H = 220;
 
 /**
  * @param {{
- *   vision: () => any, plan: () => PlanView|null, scene: () => any,
+ *   vision: () => any, visionNote: () => string|null, plan: () => PlanView|null, scene: () => any,
  *   limits: (vehicle: any) => [number, number] | null, detectParams: () => {k: number, c: number, r: number}
  * }} shared
  */
@@ -171,6 +171,8 @@ export function createStages(shared) {
       g.fillStyle = '#fff';
       g.fillRect(0, 0, W, H);
       ok = view.render(g, extra, src);
+      const note = view.needs === 'vision' ? shared.visionNote() : null;
+      if (ok && note) extra.prepend(el('p', { class: 'teach-small', text: note }));
     }
     if (!ok) {
       extra.append(el('p', { class: 'teach-small', text: view.needs === 'vision' ? 'No picture has been detected for this map yet.' : 'Nothing planned yet.' }));

@@ -6,7 +6,7 @@
 import { el, button, select, clear, fmt, fmtPoint, dname } from './dom.js';
 import { call, parseJSON } from './wasm.js';
 import { planWith } from './model.js';
-import { dijkstraTrace, modifiedTrace, stateAt, describe, fromEngineTrace } from './search.js';
+import { dijkstraTrace, modifiedTrace, stateAt, applyEvent, describe, fromEngineTrace } from './search.js';
 import { COLORS, line, dot, ring, polyline, tag } from './draw.js';
 
 /** @typedef {import('./search.js').TraceEvent} TraceEvent */
@@ -15,6 +15,8 @@ import { COLORS, line, dot, ring, polyline, tag } from './draw.js';
 
 const MAX_ROWS = 400;
 const RUN_MS = 90;
+const RUN_TOTAL_MS = 8000; // Run speeds up on long traces so it ends within about this
+const MAX_REPLAY_NODES = 300; // the page's own replay of the modified search is O(k²) per pass
 
 const MODE_WORDS = { start: 'start', forward: 'forward', reverse: 'reverse', dijkstra: 'Dijkstra' };
 
@@ -84,6 +86,8 @@ export function createStepper(shared) {
   let timer = null;
   /** @type {HTMLTableRowElement[]} */
   let rows = [];
+  /** The state at `step`, advanced event by event (Back replays from the start). */
+  let st = stateAt([], 0, 0);
 
   /** Re-plan on the teaching engine with the chosen search and rebuild the trace. @param {boolean} keepStep */
   function rebuild(keepStep) {
@@ -101,6 +105,8 @@ export function createStepper(shared) {
       if (fromEngine) {
         trace = fromEngine;
         source.textContent = 'Steps from the engine’s own search.';
+      } else if (method === 'modified' && k > MAX_REPLAY_NODES) {
+        source.textContent = `This map has ${k} nodes: too many to step through the modified search by hand. Try Dijkstra, or a smaller map.`;
       } else {
         trace = method === 'dijkstra' ? dijkstraTrace(plan.nodes, plan.visible) : modifiedTrace(plan.nodes, plan.visible);
         source.textContent = 'Steps replayed in the page on the engine’s visibility graph.';
@@ -108,6 +114,7 @@ export function createStepper(shared) {
     } else {
       source.textContent = 'Nothing to search yet: the map has no start and goal.';
     }
+    st = stateAt([], 0, plan ? plan.nodes.length : 0);
     buildRows();
     go(keepStep ? step : 0);
   }
@@ -137,14 +144,16 @@ export function createStepper(shared) {
   /** @param {number} n */
   function go(n) {
     if (dirty) rebuild(true);
-    step = Math.max(0, Math.min(n, trace.length));
+    const next = Math.max(0, Math.min(n, trace.length));
+    const k = plan ? plan.nodes.length : 0;
+    if (next < st.step || st.labels.length !== k || st.step > trace.length) st = stateAt(trace, next, k);
+    else while (st.step < next) applyEvent(st, trace[st.step]);
+    step = next;
     render();
     shared.redraw();
   }
 
   function render() {
-    const k = plan ? plan.nodes.length : 0;
-    const st = stateAt(trace, step, k);
     counter.textContent = trace.length ? `Step ${step} of ${trace.length}` : '';
     narration.textContent = st.current ? describe(st.current, dname, fmt) : trace.length ? 'Press Step to begin at D1.' : '';
     modeBadge.textContent = st.mode ? `${MODE_WORDS[st.mode]} mode` : '';
@@ -181,13 +190,14 @@ export function createStepper(shared) {
     }
     if (step >= trace.length) go(0);
     runBtn.textContent = 'Pause';
+    const per = Math.max(1, Math.ceil((trace.length - step) / (RUN_TOTAL_MS / RUN_MS)));
     timer = window.setInterval(() => {
       if (step >= trace.length) {
         stopRun();
         render();
         return;
       }
-      go(step + 1);
+      go(step + per);
     }, RUN_MS);
   }
 
@@ -201,7 +211,6 @@ export function createStepper(shared) {
   function draw(g, v) {
     if (!plan || step === 0) return;
     const nodes = plan.nodes;
-    const st = stateAt(trace, step, nodes.length);
     // The label tree so far: each labelled node joined to its source, in its mode's colour.
     st.labels.forEach((l, i) => {
       if (l.source !== null && nodes[l.source] && l.mode) line(g, v, nodes[l.source], nodes[i], COLORS[l.mode], 2, [5, 4]);
