@@ -28,7 +28,9 @@ pub enum Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::ImageDecode(why) => write!(f, "this file is not an image turnpath can read: {why}"),
+            Error::ImageDecode(why) => {
+                write!(f, "this file is not an image turnpath can read: {why}")
+            }
             Error::EmptyImage => write!(f, "the image is empty (zero width or height)"),
             Error::ImageTooLarge { width, height } => write!(
                 f,

@@ -177,7 +177,13 @@ mod tests {
 
     #[test]
     fn distance_to_segment() {
-        assert_eq!(dist_point_segment(pt(1.0, 1.0), pt(0.0, 0.0), pt(2.0, 0.0)), 1.0);
-        assert_eq!(dist_point_segment(pt(3.0, 0.0), pt(0.0, 0.0), pt(2.0, 0.0)), 1.0);
+        assert_eq!(
+            dist_point_segment(pt(1.0, 1.0), pt(0.0, 0.0), pt(2.0, 0.0)),
+            1.0
+        );
+        assert_eq!(
+            dist_point_segment(pt(3.0, 0.0), pt(0.0, 0.0), pt(2.0, 0.0)),
+            1.0
+        );
     }
 }

@@ -57,7 +57,10 @@ impl Scene {
     /// Parse and validate the JSON form. Errors name the field, e.g. `obstacles[3]`.
     pub fn from_json(text: &str) -> Result<Scene, Error> {
         let _ = text;
-        Err(Error::BadScene { field: String::new(), message: "not implemented yet".into() })
+        Err(Error::BadScene {
+            field: String::new(),
+            message: "not implemented yet".into(),
+        })
     }
 
     /// The JSON form (version 1), which [`Scene::from_json`] reads back equal.

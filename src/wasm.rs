@@ -45,7 +45,12 @@ pub struct Engine {
 impl Engine {
     #[wasm_bindgen(constructor)]
     pub fn new() -> Engine {
-        Engine { detector: Detector::new(), detection: None, scene: None, plan: None }
+        Engine {
+            detector: Detector::new(),
+            detection: None,
+            scene: None,
+            plan: None,
+        }
     }
 }
 
