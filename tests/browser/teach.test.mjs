@@ -88,6 +88,26 @@ describe('search and geometry (Node)', () => {
     assert.ok(ev);
     assert.deepEqual(ev.at(-1), { kind: 'path', nodes: [0, 2], cost: 5 });
   });
+
+  test('an engine trace shaped like the planner’s (sweeps, reverse, relax old/new) keeps its modes', () => {
+    // 0 —1— 2 —1— 1: node 1 is reached only through the later node 2, in reverse mode.
+    const raw = [
+      { kind: 'sweep', sweep: 1 },
+      { kind: 'relax', from: 0, to: 2, old: null, new: 1 },
+      { kind: 'label', node: 2, source: 0, cost: 1, mode: 'forward' },
+      { kind: 'reverse', at: 2 },
+      { Relax: { from: 2, to: 1, old: null, new: 2 } },
+      { Label: { node: 1, source: 2, cost: 2, mode: 'reverse' } },
+    ];
+    const ev = fromEngineTrace(raw, 3);
+    assert.ok(ev);
+    const st = stateAt(ev, ev.length, 3);
+    assert.deepEqual(st.labels[0], { source: null, cost: 0, mode: 'start' });
+    assert.deepEqual(st.labels[1], { source: 2, cost: 2, mode: 'reverse' });
+    assert.equal(ev.find((e) => e.kind === 'relax' && e.to === 1).mode, 'reverse');
+    assert.equal(ev.find((e) => e.kind === 'relax' && e.to === 2).better, true);
+    assert.deepEqual(st.path, [0, 2]);
+  });
 });
 
 // ---- the panel on a fixture host with the engine double ----------------------------------

@@ -256,47 +256,89 @@ export function describe(e, name, num) {
 /**
  * Normalise the engine's `search_trace_json()` into TraceEvents, or null when its shape is
  * not one this understands (then the page replays the search itself). Accepts an array of
- * events or {events:[…]}, with 1-based or 0-based node fields as documented by the planner.
+ * events or {events:[…]}; each event names its kind in `kind`/`type`/`event` or is a
+ * one-key object ({"relax": {…}}), as serde writes enums. Kinds: sweep {sweep}, reverse
+ * {at}, settle {node, cost}, relax {from, to, old, new} (or {cost, current}), label {node,
+ * source, cost, mode}. Node indices are 0-based unless none is 0 and some is k (1-based).
  * @param {any} raw parsed JSON
  * @param {number} k
  * @returns {TraceEvent[]|null}
  */
 export function fromEngineTrace(raw, k) {
-  const list = Array.isArray(raw) ? raw : raw && Array.isArray(raw.events) ? raw.events : Array.isArray(raw?.steps) ? raw.steps : null;
-  if (!list || list.length === 0) return null;
-  const oneBased = raw && !Array.isArray(raw) && raw.one_based === true;
+  const list = Array.isArray(raw) ? raw : Array.isArray(raw?.events) ? raw.events : Array.isArray(raw?.steps) ? raw.steps : Array.isArray(raw?.trace) ? raw.trace : null;
+  if (!list || list.length === 0 || k < 1) return null;
+  /** @type {{kind: string, [key: string]: any}[]} */
+  const flat = [];
+  for (const e of list) {
+    if (!e || typeof e !== 'object') return null;
+    const kind = e.kind ?? e.type ?? e.event;
+    if (typeof kind === 'string') flat.push({ ...e, kind: kind.toLowerCase() });
+    else {
+      const keys = Object.keys(e);
+      if (keys.length !== 1 || typeof e[keys[0]] !== 'object') return null;
+      flat.push({ ...e[keys[0]], kind: keys[0].toLowerCase() });
+    }
+  }
+  // Index base: 1-based when no node field is 0 and one reaches k.
+  const ids = [];
+  for (const e of flat) for (const f of ['node', 'from', 'to', 'at', 'source']) if (typeof e[f] === 'number') ids.push(e[f]);
+  const oneBased = typeof raw?.one_based === 'boolean' ? raw.one_based : !ids.includes(0) && ids.includes(k);
   /** @param {any} v @returns {number|null} */
   const idx = (v) => (typeof v === 'number' && Number.isInteger(v) ? v - (oneBased ? 1 : 0) : null);
+  /** @param {number|null} v */
+  const ok = (v) => v !== null && v >= 0 && v < k;
   /** @param {any} v @returns {number|null} */
-  const numOrNull = (v) => (typeof v === 'number' && Number.isFinite(v) ? v : null);
-  /** @param {any} v @returns {Mode} */
-  const modeOf = (v) => (v === 'forward' || v === 'reverse' || v === 'start' || v === 'dijkstra' ? v : 'dijkstra');
+  const num = (v) => (typeof v === 'number' && Number.isFinite(v) ? v : null);
+  const modified = flat.some((e) => e.kind === 'sweep' || e.kind === 'reverse' || e.mode === 'forward' || e.mode === 'reverse');
+  /** @type {Mode} */
+  let mode = modified ? 'forward' : 'dijkstra';
+  /** @param {any} v @returns {Mode|null} */
+  const modeOf = (v) => (v === 'forward' || v === 'reverse' || v === 'start' || v === 'dijkstra' ? v : null);
   /** @type {TraceEvent[]} */
   const out = [];
-  for (const e of list) {
-    const kind = e?.kind ?? e?.type ?? e?.event;
-    if (kind === 'label' || kind === 'update' || kind === 'set') {
+  if (!flat.some((e) => e.kind === 'label' && idx(e.node) === 0)) {
+    out.push({ kind: 'label', node: 0, source: null, cost: 0, mode: 'start', old: null });
+  }
+  /** @type {(number|null)[]} */
+  const costs = new Array(k).fill(null);
+  costs[0] = 0;
+  for (const e of flat) {
+    if (e.kind === 'sweep' || e.kind === 'pass' || e.kind === 'forward') {
+      mode = 'forward';
+      out.push({ kind: 'mode', mode, node: 1, pass: num(e.sweep ?? e.pass) ?? 1 });
+    } else if (e.kind === 'reverse') {
+      const at = idx(e.at ?? e.node);
+      if (!ok(at)) return null;
+      mode = 'reverse';
+      out.push({ kind: 'mode', mode, node: /** @type {number} */ (at), pass: 0 });
+    } else if (e.kind === 'settle' || e.kind === 'visit') {
       const node = idx(e.node);
-      const cost = numOrNull(e.cost);
-      if (node === null || cost === null || node < 0 || node >= k) return null;
-      out.push({ kind: 'label', node, source: idx(e.source), cost, mode: modeOf(e.mode), old: numOrNull(e.old) });
-    } else if (kind === 'settle' || kind === 'visit' || kind === 'evaluate') {
-      const node = idx(e.node);
-      if (node === null || node < 0 || node >= k) return null;
-      out.push({ kind: 'settle', node, mode: modeOf(e.mode) });
-    } else if (kind === 'relax' || kind === 'edge' || kind === 'try') {
+      if (!ok(node)) return null;
+      out.push({ kind: 'settle', node: /** @type {number} */ (node), mode: modeOf(e.mode) ?? mode });
+    } else if (e.kind === 'relax' || e.kind === 'edge' || e.kind === 'try') {
       const from = idx(e.from);
       const to = idx(e.to);
-      const cost = numOrNull(e.cost);
-      if (from === null || to === null || cost === null) return null;
-      out.push({ kind: 'relax', from, to, cost, better: !!(e.better ?? e.improved), current: numOrNull(e.current ?? e.old), mode: modeOf(e.mode) });
-    } else if (kind === 'mode' || kind === 'switch') {
-      out.push({ kind: 'mode', mode: modeOf(e.mode), node: idx(e.node) ?? 0, pass: numOrNull(e.pass) ?? 1 });
+      const cost = num(e.new ?? e.cost);
+      if (!ok(from) || !ok(to) || cost === null) return null;
+      const f = /** @type {number} */ (from);
+      const t = /** @type {number} */ (to);
+      const current = num(e.old ?? e.current);
+      // The modified search's forward mode relaxes upwards, its reverse mode downwards.
+      const m = modeOf(e.mode) ?? (modified ? (f < t ? 'forward' : 'reverse') : 'dijkstra');
+      out.push({ kind: 'relax', from: f, to: t, cost, better: current === null || cost < current, current, mode: m });
+    } else if (e.kind === 'label' || e.kind === 'update') {
+      const node = idx(e.node);
+      const cost = num(e.cost);
+      if (!ok(node) || cost === null) return null;
+      const n = /** @type {number} */ (node);
+      const src = e.source === null || e.source === undefined ? null : idx(e.source);
+      out.push({ kind: 'label', node: n, source: src, cost, mode: modeOf(e.mode) ?? mode, old: costs[n] });
+      costs[n] = cost;
     } else {
       return null;
     }
   }
-  if (!out.some((e) => e.kind === 'label')) return null;
+  if (!out.some((e) => e.kind === 'label' && e.node !== 0) && k > 1 && !out.some((e) => e.kind === 'relax')) return null;
   out.push(pathEvent(out, k));
   return out;
 }
