@@ -16,7 +16,7 @@ import { dist } from './geometry.js';
  * @typedef {{kind: 'label', node: number, source: number|null, cost: number, mode: Mode, old: number|null}
  *   | {kind: 'settle', node: number, mode: Mode}
  *   | {kind: 'relax', from: number, to: number, cost: number, better: boolean, current: number|null, mode: Mode}
- *   | {kind: 'mode', mode: Mode, node: number, pass: number}
+ *   | {kind: 'mode', mode: Mode, node: number, pass: number, closing?: boolean}
  *   | {kind: 'path', nodes: number[], cost: number|null}} TraceEvent
  */
 /** @typedef {{source: number|null, cost: number|null, mode: Mode|null}} Label */
@@ -155,7 +155,7 @@ export function modifiedTrace(nodes, edges) {
       if (i >= 2 && cost[i] < cost[i - 1]) {
         ev.push({ kind: 'mode', mode: 'reverse', node: i, pass });
         for (let p = i - 1; p >= 1; p--) if (evaluate(p, p + 1, i, 'reverse')) changed = true;
-        if (i + 1 < k) ev.push({ kind: 'mode', mode: 'forward', node: i + 1, pass });
+        if (i + 1 < k) ev.push({ kind: 'mode', mode: 'forward', node: i + 1, pass: 0 });
       }
     }
     if (!changed) break;
@@ -201,7 +201,7 @@ export function applyEvent(st, e) {
     st.mode = e.mode;
   } else if (e.kind === 'mode') {
     st.mode = e.mode;
-    st.pass = e.pass;
+    if (e.pass > 0) st.pass = e.pass;
   } else if (e.kind === 'path') {
     st.path = e.nodes;
   }
@@ -244,8 +244,12 @@ export function describe(e, name, num) {
         (e.better ? ` is better than ${num(e.current)}.` : ` is not better than ${num(e.current)}.`);
     case 'mode':
       return e.mode === 'reverse'
-        ? `c${e.node + 1} came out smaller than c${e.node}: switch to reverse mode and re-evaluate the earlier nodes from the later ones.`
-        : `Forward mode (pass ${e.pass}) from ${name(e.node)}: each node takes its best label from the nodes before it.`;
+        ? e.closing
+          ? `End of the sweep: a complete reverse pass re-evaluates every node from the later ones.`
+          : `c${e.node + 1} came out smaller than c${e.node}: switch to reverse mode and re-evaluate the earlier nodes from the later ones.`
+        : e.pass > 0
+          ? `Forward mode, sweep ${e.pass}: each node in turn takes its best label from the nodes before it.`
+          : `Back to forward mode from ${name(e.node)}.`;
     case 'path':
       return e.nodes.length
         ? `Follow the sources back from ${name(e.nodes[e.nodes.length - 1])}: ${e.nodes.map(name).join(' → ')}, length ${num(e.cost)}.`
@@ -259,7 +263,7 @@ export function describe(e, name, num) {
  * events or {events:[…]}; each event names its kind in `kind`/`type`/`event` or is a
  * one-key object ({"relax": {…}}), as serde writes enums. Kinds: sweep {sweep}, reverse
  * {at}, settle {node, cost}, relax {from, to, old, new} (or {cost, current}), label {node,
- * source, cost, mode}. Node indices are 0-based unless none is 0 and some is k (1-based).
+ * source, cost, mode}. Node indices are 0-based unless none is 0 (then 1-based).
  * @param {any} raw parsed JSON
  * @param {number} k
  * @returns {TraceEvent[]|null}
@@ -282,7 +286,9 @@ export function fromEngineTrace(raw, k) {
   // Index base: 1-based when no node field is 0 and one reaches k.
   const ids = [];
   for (const e of flat) for (const f of ['node', 'from', 'to', 'at', 'source']) if (typeof e[f] === 'number') ids.push(e[f]);
-  const oneBased = typeof raw?.one_based === 'boolean' ? raw.one_based : !ids.includes(0) && ids.includes(k);
+  // The start (node 0 when 0-based) is the source of the very first relaxation, so a trace
+  // without any 0 is 1-based.
+  const oneBased = typeof raw?.one_based === 'boolean' ? raw.one_based : ids.length > 0 && !ids.includes(0);
   /** @param {any} v @returns {number|null} */
   const idx = (v) => (typeof v === 'number' && Number.isInteger(v) ? v - (oneBased ? 1 : 0) : null);
   /** @param {number|null} v */
@@ -310,7 +316,12 @@ export function fromEngineTrace(raw, k) {
       const at = idx(e.at ?? e.node);
       if (!ok(at)) return null;
       mode = 'reverse';
-      out.push({ kind: 'mode', mode, node: /** @type {number} */ (at), pass: 0 });
+      const a = /** @type {number} */ (at);
+      const here = costs[a];
+      const before = a > 0 ? costs[a - 1] : null;
+      // Not after a drop c_at < c_at−1: the closing reverse pass of a sweep.
+      const closing = !(here !== null && (before === null || here < before));
+      out.push({ kind: 'mode', mode, node: a, pass: 0, closing });
     } else if (e.kind === 'settle' || e.kind === 'visit') {
       const node = idx(e.node);
       if (!ok(node)) return null;
