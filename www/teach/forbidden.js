@@ -6,7 +6,7 @@
 // A select lists the forbidden segments too, so the same explanations work by keyboard.
 import { el, select, clear, fmt, fmtPoint, dname } from './dom.js';
 import { call, nums, parseJSON } from './wasm.js';
-import { explainExact, paperTest, segmentDistance, dist } from './geometry.js';
+import { explainExact, paperTest, segmentDistance, dist, halfPlanes } from './geometry.js';
 import { COLORS, line, dot, ring, cross, tag, polygon, extendedLine } from './draw.js';
 
 /** @typedef {[number, number]} Pt */
@@ -140,7 +140,15 @@ export function createForbidden(shared) {
     const visible = typeof eng?.visible === 'boolean' ? eng.visible : js === null;
     const engObstacle = typeof eng?.exact?.obstacle === 'number' ? eng.exact.obstacle : null;
     const obstacle = engObstacle ?? js?.obstacle ?? null;
-    const chord = js && (obstacle === null || js.obstacle === obstacle) ? js : null;
+    let chord = js && (obstacle === null || js.obstacle === obstacle) ? js : null;
+    // The engine names the edge it enters by and where: use those over the page's own clip.
+    const ex = eng?.exact && typeof eng.exact === 'object' ? eng.exact : null;
+    if (chord && obstacle !== null && ex && typeof ex.edge === 'number') {
+      const poly = plan.obstacles[obstacle];
+      const h = poly ? halfPlaneOf(poly, ex.edge) : null;
+      const p = Array.isArray(ex.point) && ex.point.length === 2 ? /** @type {Pt} */ ([Number(ex.point[0]), Number(ex.point[1])]) : chord.pIn;
+      if (h) chord = { ...chord, enter: h, pIn: p };
+    }
     detail = { kind: 'segment', a, b, visible, obstacle, chord, paper, engine: eng ?? null };
 
     const head = `${dname(a)} ${fmtPoint(...A)} – ${dname(b)} ${fmtPoint(...B)}, length ${fmt(dist(A, B))}`;
@@ -149,7 +157,8 @@ export function createForbidden(shared) {
       out.append(el('p', { text: 'The exact test finds this segment free: it may touch an obstacle’s corner or run along an edge, but never enters an interior.' }));
     } else {
       const oName = obstacle === null ? 'an obstacle' : `obstacle O${obstacle + 1}`;
-      out.append(el('p', { class: 'teach-verdict-forbidden', text: `Forbidden: it runs through ${oName}, so M(${a + 1}, ${b + 1}) = ∞.` }));
+      const sceneName = typeof ex?.name === 'string' && ex.name ? ` (from the map’s ${ex.name})` : '';
+      out.append(el('p', { class: 'teach-verdict-forbidden', text: `Forbidden: it runs through ${oName}${sceneName}, so M(${a + 1}, ${b + 1}) = ∞.` }));
       if (chord && obstacle !== null) {
         const ids = plan.obstacleNodes[obstacle] ?? [];
         /** @param {number} j */
@@ -160,10 +169,10 @@ export function createForbidden(shared) {
           const h = chord.enter;
           words.push(
             `It crosses into the half-plane of edge ${vname(h.from)}–${vname(h.to)} at ${fmtPoint(...chord.pIn)}: ` +
-              `there aᵀD ≤ b with a = ${fmtPoint(...h.a)} (outward normal), b = ${fmt(h.b)}.`,
+              `inside it aᵀD ≤ b with a = ${fmtPoint(...h.a)} (the edge’s outward normal) and b = ${fmt(h.b)}.`,
           );
         } else {
-          words.push(`It starts on the obstacle’s boundary at ${dname(a)} and heads inward.`);
+          words.push(`It leaves ${dname(a)}, a corner of O${obstacle + 1}, straight into its interior.`);
         }
         if (chord.leave) {
           const h = chord.leave;
@@ -175,8 +184,9 @@ export function createForbidden(shared) {
           `In between, a point such as ${fmtPoint(...chord.mid)} satisfies all ${hs} inequalities aⱼᵀD ≤ bⱼ of formula 15 strictly: it lies inside O${obstacle + 1}.`,
         );
         for (const w of words) out.append(el('p', { text: w }));
+      } else if (ex && Array.isArray(ex.point)) {
+        out.append(el('p', { text: `It enters the obstacle at ${fmtPoint(Number(ex.point[0]), Number(ex.point[1]))}.` }));
       }
-      if (eng?.exact && typeof eng.exact === 'object') out.append(el('p', { class: 'teach-small', text: engineWords(eng.exact) }));
     }
     // The paper's sampled test on the same segment.
     if (paper.forbidden && paper.detection_point) {
@@ -261,16 +271,13 @@ function normalisePaper(p) {
 }
 
 /**
- * A one-line summary of the engine's exact verdict, whatever fields it carries.
- * @param {Record<string, any>} exact
+ * The half-plane of edge j (vertex j → j+1) of a convex polygon, outward normal.
+ * @param {Pt[]} poly
+ * @param {number} j
+ * @returns {import('./geometry.js').HalfPlane|null}
  */
-function engineWords(exact) {
-  const parts = [];
-  for (const [k, v] of Object.entries(exact)) {
-    if (v === null || v === undefined) continue;
-    if (Array.isArray(v) && v.length === 2 && v.every((x) => typeof x === 'number')) parts.push(`${k.replace(/_/g, ' ')} ${fmtPoint(v[0], v[1])}`);
-    else if (typeof v === 'number') parts.push(`${k.replace(/_/g, ' ')} ${Number.isInteger(v) ? v : fmt(v)}`);
-    else if (typeof v === 'string' || typeof v === 'boolean') parts.push(`${k.replace(/_/g, ' ')} ${v}`);
-  }
-  return parts.length ? `Engine: ${parts.join(', ')}.` : '';
+function halfPlaneOf(poly, j) {
+  const n = poly.length;
+  if (!Number.isInteger(j) || j < 0 || j >= n) return null;
+  return halfPlanes(poly).find((h) => h.from === j) ?? null;
 }
