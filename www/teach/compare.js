@@ -105,7 +105,8 @@ export function createCompare(shared) {
     for (const d of disagree) {
       const A = exact.nodes[d.a];
       const B = exact.nodes[d.b];
-      if (A && B) line(g, v, A, B, COLORS.disagree, 3, d.paperAllows ? [] : [3, 4]);
+      // A wide glow under the paths, so a disagreement that is also a path segment shows.
+      if (A && B) line(g, v, A, B, d.paperAllows ? COLORS.disagreeGlow : COLORS.disagree, d.paperAllows ? 9 : 2, d.paperAllows ? [] : [3, 4]);
     }
     polyline(g, v, exact.nodes, exact.path, COLORS.exact, 5);
     polyline(g, v, paper.nodes, paper.path, COLORS.paper, 3, [10, 6]);

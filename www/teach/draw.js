@@ -16,6 +16,7 @@ export const COLORS = {
   paper: '#d97706',
   exact: '#1f6feb',
   disagree: '#c026d3',
+  disagreeGlow: '#e08ef0',
   halo: 'rgba(255,255,255,0.85)',
   ink: '#111827',
 };
