@@ -206,6 +206,11 @@ describe('the panel on a fixture host', () => {
     await screenshot(page, 'teach-fixture-step');
     await page.getByRole('button', { name: 'Reset' }).click();
     assert.deepEqual((await row(page, 14)).slice(2, 4), ['–', '∞']);
+    await page.getByRole('button', { name: 'Next label' }).click();
+    await page.getByRole('button', { name: 'Next label' }).click();
+    assert.match(await page.locator('.teach-narration').textContent(), /^D2 gets the label L = \[D1, 7\.07\] in forward mode\.$/);
+    assert.match(await page.locator('.teach-mode').textContent(), /forward mode/);
+    await page.getByRole('button', { name: 'Reset' }).click();
     // Run animates to the end by itself.
     await page.getByRole('button', { name: 'Run' }).click();
     await page.waitForFunction(() => document.querySelectorAll('tr.teach-on-path').length === 5, null, { timeout: 60000 });
@@ -232,7 +237,9 @@ describe('the panel on a fixture host', () => {
     await page.mouse.move(nx, ny);
     await page.waitForFunction(() => /D7 \(10, 5\) sees \d+ nodes/.test(document.querySelector('.teach-explain')?.textContent ?? ''));
     assert.match(await out.textContent(), /D1/);
-    // The keyboard route: the select of forbidden segments.
+    // The keyboard routes: a select of nodes and one of forbidden segments.
+    await page.selectOption('.teach-node-pick', '6');
+    assert.match(await out.textContent(), /D7 \(10, 5\) sees \d+ nodes/);
     const options = await page.locator('.teach-forbidden-pick option').count();
     assert.ok(options > 10);
     await page.selectOption('.teach-forbidden-pick', '1,5');

@@ -34,12 +34,20 @@ export function createForbidden(shared) {
   const pick = select('Forbidden segment', [['', '—']], (v) => {
     const m = /^(\d+),(\d+)$/.exec(v);
     hover = m ? { kind: 'segment', a: Number(m[1]), b: Number(m[2]) } : null;
+    nodePick.select.value = '';
     explain();
     shared.redraw();
   });
   pick.select.classList.add('teach-forbidden-pick');
+  const nodePick = select('Node', [['', '—']], (v) => {
+    hover = v === '' ? null : { kind: 'node', n: Number(v) };
+    pick.select.value = '';
+    explain();
+    shared.redraw();
+  });
+  nodePick.select.classList.add('teach-node-pick');
   const out = el('div', { class: 'teach-explain', attrs: { 'aria-live': 'polite' } });
-  root.append(pick.wrap, out);
+  root.append(pick.wrap, nodePick.wrap, out);
 
   /** @type {{kind: 'segment', a: number, b: number} | {kind: 'node', n: number} | null} */
   let hover = null;
@@ -67,6 +75,12 @@ export function createForbidden(shared) {
       sel.append(el('option', { attrs: { value: `${a},${b}` }, text: `${dname(a)} – ${dname(b)}` }));
     }
     sel.value = keep && forbidden.some(([a, b]) => `${a},${b}` === keep) ? keep : '';
+    const ns = nodePick.select;
+    const keepNode = ns.value;
+    clear(ns);
+    ns.append(el('option', { attrs: { value: '' }, text: '— what does a node see? —' }));
+    (plan?.nodes ?? []).slice(0, 1000).forEach((_, i) => ns.append(el('option', { attrs: { value: String(i) }, text: dname(i) })));
+    ns.value = keepNode && Number(keepNode) < (plan?.nodes.length ?? 0) ? keepNode : '';
     if (hover) explain();
   }
 
@@ -108,7 +122,7 @@ export function createForbidden(shared) {
       (next && hover && next.kind === hover.kind &&
         (next.kind === 'node' ? hover.kind === 'node' && hover.n === next.n : hover.kind === 'segment' && hover.a === next.a && hover.b === next.b));
     if (same) return;
-    if (next === null && hover?.kind === 'segment' && pick.select.value) return; // keep a picked segment
+    if (next === null && (pick.select.value || nodePick.select.value)) return; // keep a picked one
     hover = next;
     explain();
     shared.redraw();

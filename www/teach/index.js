@@ -76,6 +76,17 @@ export function mountTeaching(container, ctx) {
   ];
   const root = el('section', { class: 'teach', attrs: { 'aria-label': 'Learn the method' } }, [
     el('h2', { class: 'teach-title', text: 'Learn the method' }),
+    el('p', {
+      class: 'teach-note',
+      text:
+        'How turnpath finds the path, in four ideas. (1) The obstacles are found in the picture and each one ' +
+        'is reduced to a polygon through its corners, the turning points. (2) Every polygon gets a safety band ' +
+        'as wide as the vehicle needs to turn around it. (3) The shortest way around convex obstacles only ever ' +
+        'bends at their corners, so the corners, the start D1 and the goal Dk are the nodes of a network; two ' +
+        'nodes are joined when the straight line between them stays clear (otherwise it is a forbidden path). ' +
+        '(4) A shortest-path search over that network labels each node with its best cost and where it came ' +
+        'from; reading those labels back from the goal gives the path. Open a section below to see each idea on this map.',
+    }),
     ...sections.map((s) => s.details),
   ]);
   container.append(root);

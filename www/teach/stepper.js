@@ -51,6 +51,12 @@ export function createStepper(shared) {
 
   const stepBtn = button('Step', () => go(step + 1));
   const backBtn = button('Back', () => go(step - 1));
+  // Skip the edge-by-edge detail to the next label change (long traces are tedious to click).
+  const labelBtn = button('Next label', () => {
+    let n = step + 1;
+    while (n < trace.length && trace[n - 1].kind !== 'label' && trace[n - 1].kind !== 'path') n++;
+    go(n);
+  });
   const runBtn = button('Run', () => toggleRun());
   const resetBtn = button('Reset', () => {
     stopRun();
@@ -61,6 +67,7 @@ export function createStepper(shared) {
     backBtn,
     runBtn,
     resetBtn,
+    labelBtn,
   ]);
   const counter = el('p', { class: 'teach-counter', attrs: { 'aria-live': 'off' } });
   const narration = el('p', { class: 'teach-narration', attrs: { 'aria-live': 'polite' } });
@@ -177,6 +184,7 @@ export function createStepper(shared) {
         .join(' ');
     });
     stepBtn.disabled = step >= trace.length;
+    labelBtn.disabled = step >= trace.length;
     backBtn.disabled = step <= 0;
     runBtn.disabled = trace.length === 0;
     resetBtn.disabled = step === 0 && timer === null;
