@@ -487,7 +487,88 @@ function band(c, extra, p, shared) {
   else lines.push('No vehicle is set for this map; the paper’s example car (r = 1.5 m, 2b = 0.75 m, φmax = 25°) has R_min = 1.5·cot 25° − 0.75 ≈ 2.47 m.');
   if (typeof margin === 'number') lines.push(`Band width used here: ${fmt(margin)} px${typeof rmin === 'number' && rmin > 0 ? `, R_min = ${fmt(rmin)} px` : ''}.`);
   for (const t of lines) extra.append(el('p', { class: 'teach-small', text: t }));
+  vehicleFigure(extra, v ?? { wheelbase_m: 1.5, tread_m: 0.75, max_steer_deg: 25, length_m: 2, width_m: 1 }, lim);
   return p.obstacles.length > 0 || sceneObstacles(scene).length > 0;
+}
+
+/**
+ * The vehicle seen from above turning at full lock: the front wheels' axes meet the rear
+ * axle's at the instantaneous centre of rotation (ICR); R_min is drawn from it.
+ * @param {HTMLElement} extra @param {any} v @param {[number, number] | null} lim
+ */
+function vehicleFigure(extra, v, lim) {
+  const r = Number(v.wheelbase_m) || 1.5;
+  const tread = Number(v.tread_m) || 0.75;
+  const b = tread / 2;
+  const phi = ((Number(v.max_steer_deg) || 25) * Math.PI) / 180;
+  const len = Number(v.length_m) || r * 1.4;
+  const wid = Number(v.width_m) || tread * 1.3;
+  const icr = r / Math.tan(phi); // rear-axle centre to ICR
+  const rmin = lim ? lim[0] : icr - tread;
+  const cw = W;
+  const ch = 170;
+  const cv = el('canvas', { class: 'teach-histogram', attrs: { width: String(cw), height: String(ch), role: 'img', 'aria-label': 'The vehicle turning at full lock, with its turning centre and R_min' } });
+  const g = cv.getContext('2d');
+  if (!g) return;
+  const x0 = -len / 2 + r / 2 - 0.2;
+  const x1 = Math.max(r + len / 2, rmin) + 0.2;
+  const y0 = -wid / 2 - 0.3;
+  const y1 = icr + 0.4;
+  const s = Math.min((cw - 20) / (x1 - x0), (ch - 20) / (y1 - y0));
+  const X = (/** @type {number} */ x) => 10 + (x - x0) * s;
+  const Y = (/** @type {number} */ y) => 10 + (y - y0) * s;
+  g.fillStyle = '#fff';
+  g.fillRect(0, 0, cw, ch);
+  g.strokeStyle = '#374151';
+  g.lineWidth = 1.5;
+  g.strokeRect(X(r / 2 - len / 2), Y(-wid / 2), len * s, wid * s);
+  /** @param {number} cx @param {number} cy @param {number} ang */
+  const wheel = (cx, cy, ang) => {
+    const dx = Math.cos(ang) * 0.25;
+    const dy = Math.sin(ang) * 0.25;
+    g.lineWidth = 4;
+    g.strokeStyle = '#111827';
+    g.beginPath();
+    g.moveTo(X(cx - dx), Y(cy - dy));
+    g.lineTo(X(cx + dx), Y(cy + dy));
+    g.stroke();
+  };
+  // Rear wheels straight; front wheels at their Ackermann angles (turning towards +y).
+  wheel(0, -b, 0);
+  wheel(0, b, 0);
+  const inner = Math.atan2(r, icr - b);
+  const outer = Math.atan2(r, icr + b);
+  wheel(r, b, inner);
+  wheel(r, -b, outer);
+  // Axes to the ICR.
+  g.setLineDash([4, 4]);
+  g.lineWidth = 1;
+  g.strokeStyle = '#6b7280';
+  for (const [wx, wy] of [[0, -b], [r, b], [r, -b]]) {
+    g.beginPath();
+    g.moveTo(X(wx), Y(wy));
+    g.lineTo(X(0), Y(icr));
+    g.stroke();
+  }
+  g.setLineDash([]);
+  g.fillStyle = '#dc2626';
+  g.beginPath();
+  g.arc(X(0), Y(icr), 3.5, 0, Math.PI * 2);
+  g.fill();
+  g.font = '11px system-ui, sans-serif';
+  g.fillText('ICR', X(0) + 6, Y(icr) + 4);
+  // R_min as an arc about the ICR.
+  g.strokeStyle = '#d97706';
+  g.lineWidth = 2;
+  g.beginPath();
+  g.arc(X(0), Y(icr), Math.max(rmin, 0) * s, -Math.PI / 2 - 0.2, -Math.PI / 2 + 0.9);
+  g.stroke();
+  g.fillStyle = '#d97706';
+  g.fillText(`R_min ${rmin.toFixed(2)} m`, X(Math.min(rmin, x1 - 1.2)) - 10, Y(icr - rmin * 0.75));
+  g.fillStyle = '#374151';
+  g.fillText(`r = ${r} m`, X(r / 2) - 16, Y(-wid / 2) - 4);
+  g.fillText(`φmax = ${Number(v.max_steer_deg) || 25}°`, X(r) + 8, Y(b) + 14);
+  extra.append(cv);
 }
 
 /** @param {CanvasRenderingContext2D} c @param {HTMLElement} extra @param {PlanView} p */
