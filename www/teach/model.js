@@ -45,18 +45,22 @@ function nodeAt(nodes, p) {
 }
 
 /**
- * Plan a scene JSON on a teaching engine with some fields overridden.
+ * Plan a scene JSON on a teaching engine with some fields overridden; with `trace` the
+ * engine records its search's steps (when it can).
  * @param {any} engine
  * @param {any} scene parsed scene object
  * @param {Record<string, any>} overrides
+ * @param {boolean} [trace]
  * @returns {PlanView|null}
  */
-export function planWith(engine, scene, overrides) {
+export function planWith(engine, scene, overrides, trace = false) {
   if (!engine || !scene || !has(engine, 'set_scene')) return null;
   const text = JSON.stringify({ ...scene, ...overrides });
   try {
     engine.set_scene(text);
-    if (has(engine, 'plan')) engine.plan();
+    if (trace && has(engine, 'set_trace')) engine.set_trace(true);
+    if (trace && has(engine, 'plan_traced')) engine.plan_traced();
+    else if (has(engine, 'plan')) engine.plan();
   } catch {
     return null;
   }

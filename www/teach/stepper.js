@@ -104,7 +104,7 @@ export function createStepper(shared) {
       method = scene.search;
       methodSel.select.value = method;
     }
-    plan = scene ? planWith(shared.engine(), scene, { search: method }) : null;
+    plan = scene ? planWith(shared.engine(), scene, { search: method }, true) : null;
     trace = [];
     if (plan && plan.nodes.length >= 2) {
       const k = plan.nodes.length;
