@@ -1,8 +1,27 @@
 //! The vision pipeline (stages 1–5): RGBA pixels → objects with ordered boundaries,
 //! k-cosine values and turning points. [`Detector`] owns every intermediate buffer and
 //! reuses it across frames, so a live re-detect allocates nothing per pixel.
+//!
+//! Coordinates: pixel (x, y) covers the square [x, x+1) × [y, y+1), y down, so its centre
+//! is (x + ½, y + ½). Turning points are in that continuous frame; boundary points are
+//! pixel indices.
+//!
+//! ```
+//! use turnpath::detect::{DetectOptions, Detector};
+//! use turnpath::geom::pt;
+//! use turnpath::raster::{render_polygons, DARK, WHITE};
+//! let square = vec![pt(8.0, 8.0), pt(8.0, 40.0), pt(40.0, 40.0), pt(40.0, 8.0)];
+//! let rgba = render_polygons(&[square], 48, 48, DARK, WHITE, true);
+//! let found = Detector::new().detect(&rgba, 48, 48, &DetectOptions::default()).unwrap();
+//! assert_eq!(found.objects.len(), 1);
+//! let v = &found.objects[0].turning_points;
+//! assert_eq!(v.len(), 4);
+//! assert!((v[0] - pt(8.0, 8.0)).norm() < 0.1);
+//! ```
 
+use crate::error::MAX_IMAGE_SIDE;
 use crate::geom::Point;
+use crate::stages::{boundaries, corners, edges, gray, threshold};
 use crate::Error;
 
 /// Which side of the threshold is obstacle.
@@ -27,15 +46,19 @@ pub enum ThresholdMode {
 pub struct DetectOptions {
     /// k-cosine step (paper: 4; 4–6 recommended).
     pub k: usize,
-    /// C in Tc = cos(2·atan(C)) (formula 5; 1..2, default 1).
+    /// C in Tc = cos(2·atan C) (formula 5). Default 4 (= k, Tc ≈ −0.88): the paper's
+    /// C = 1 gives Tc = 0, which only admits corners of 90° or sharper and would miss
+    /// the pentagon of its own Table 1; the garbled text reads "1 … k". Straight sides
+    /// that the looser threshold lets through are removed by the refinement step.
     pub c: f64,
     /// Non-maximum-suppression radius r along the boundary (paper: 6).
     pub radius: usize,
-    /// Noise threshold Tb on edge points; `None` scales a default with image size.
+    /// Noise threshold Tb on edge points; `None` scales a default with image size
+    /// ([`default_tb`]).
     pub tb: Option<usize>,
     pub threshold: ThresholdMode,
     pub polarity: Polarity,
-    /// Report the paper's raw pixel corners instead of sub-pixel refined vertices.
+    /// Report the paper's raw pixel corners (pixel centres) instead of sub-pixel vertices.
     pub raw: bool,
 }
 
@@ -43,13 +66,97 @@ impl Default for DetectOptions {
     fn default() -> Self {
         DetectOptions {
             k: 4,
-            c: 1.0,
+            c: 4.0,
             radius: 6,
             tb: None,
             threshold: ThresholdMode::Otsu,
             polarity: Polarity::Dark,
             raw: false,
         }
+    }
+}
+
+/// Default Tb: objects with fewer boundary points are noise. 35 on 1024×768 (drops
+/// specks up to about 8 px across), 11 on 320×240, never below 10.
+pub fn default_tb(width: u32, height: u32) -> usize {
+    ((width as usize + height as usize) / 50).max(10)
+}
+
+fn bad(name: &str, message: impl Into<String>) -> Error {
+    Error::BadOption {
+        name: name.to_string(),
+        message: message.into(),
+    }
+}
+
+impl DetectOptions {
+    /// Parse `{"k":4,"c":4,"radius":6,"tb":null,"threshold":"otsu"|N,
+    /// "obstacles":"dark"|"light","raw":false}`; every field is optional, unknown fields
+    /// and out-of-range values are errors.
+    pub fn from_json(text: &str) -> Result<DetectOptions, Error> {
+        let mut o = DetectOptions::default();
+        if text.trim().is_empty() {
+            return Ok(o);
+        }
+        let value: serde_json::Value = serde_json::from_str(text)
+            .map_err(|e| bad("options", format!("not valid JSON: {e}")))?;
+        let map = value
+            .as_object()
+            .ok_or_else(|| bad("options", "must be a JSON object"))?;
+        for (key, v) in map {
+            let int = |lo: u64, hi: u64| -> Result<u64, Error> {
+                v.as_u64()
+                    .filter(|n| (lo..=hi).contains(n))
+                    .ok_or_else(|| bad(key, format!("must be a whole number from {lo} to {hi}")))
+            };
+            match key.as_str() {
+                "k" => o.k = int(1, 64)? as usize,
+                "radius" => o.radius = int(0, 1000)? as usize,
+                "c" => {
+                    o.c = v
+                        .as_f64()
+                        .filter(|c| c.is_finite() && *c > 0.0 && *c <= 100.0)
+                        .ok_or_else(|| bad("c", "must be a number above 0 and at most 100"))?
+                }
+                "tb" => {
+                    o.tb = if v.is_null() {
+                        None
+                    } else {
+                        Some(int(0, 100_000_000)? as usize)
+                    }
+                }
+                "threshold" => {
+                    o.threshold = match v {
+                        serde_json::Value::String(s) if s == "otsu" => ThresholdMode::Otsu,
+                        _ => ThresholdMode::Manual(int(0, 255).map_err(|_| {
+                            bad(
+                                "threshold",
+                                "must be \"otsu\" or a grey level from 0 to 255",
+                            )
+                        })? as u8),
+                    }
+                }
+                "obstacles" => {
+                    o.polarity = match v.as_str() {
+                        Some("dark") => Polarity::Dark,
+                        Some("light") => Polarity::Light,
+                        _ => return Err(bad("obstacles", "must be \"dark\" or \"light\"")),
+                    }
+                }
+                "raw" => {
+                    o.raw = v
+                        .as_bool()
+                        .ok_or_else(|| bad("raw", "must be true or false"))?
+                }
+                other => {
+                    return Err(bad(
+                        other,
+                        "unknown option (known: k, c, radius, tb, threshold, obstacles, raw)",
+                    ))
+                }
+            }
+        }
+        Ok(o)
     }
 }
 
@@ -62,7 +169,7 @@ pub struct DetectedObject {
     pub g: Vec<f32>,
     /// Indices into `boundary` of candidates (g > Tc).
     pub candidates: Vec<u32>,
-    /// Indices into `boundary` of the turning points kept after suppression.
+    /// Indices into `boundary` of the turning points kept after suppression and refinement.
     pub corners: Vec<u32>,
     /// The polygon's vertices: sub-pixel refined, or the raw corner pixels with `raw`.
     pub turning_points: Vec<Point>,
@@ -86,16 +193,391 @@ pub struct Detection {
     pub height: u32,
     /// The threshold used (Otsu's or the manual one).
     pub threshold: u8,
+    /// The curvature threshold Tc used (formula 5).
+    pub tc: f64,
     pub objects: Vec<DetectedObject>,
     pub timings: DetectTimings,
 }
 
-/// Reusable pipeline state.
-#[derive(Debug, Default)]
-pub struct Detector {}
+/// Rounded to 1/100 px for printing.
+fn round2(v: f64) -> f64 {
+    (v * 100.0).round() / 100.0
+}
+
+/// A number as JSON (`4.0`, `12.35`).
+fn json_num(v: f64) -> String {
+    serde_json::to_string(&v).unwrap_or_else(|_| "null".into())
+}
+
+impl Detection {
+    /// The CLI's JSON, fields in the documented order (serde_json's map would sort them).
+    fn write_json(&self, timings: Option<&DetectTimings>) -> String {
+        use std::fmt::Write;
+        let mut s = String::new();
+        let _ = write!(
+            s,
+            r#"{{"width":{},"height":{},"threshold":{},"objects":["#,
+            self.width, self.height, self.threshold
+        );
+        for (i, o) in self.objects.iter().enumerate() {
+            if i > 0 {
+                s.push(',');
+            }
+            let _ = write!(
+                s,
+                r#"{{"edge_points":{},"turning_points":["#,
+                o.boundary.len()
+            );
+            for (j, p) in o.turning_points.iter().enumerate() {
+                if j > 0 {
+                    s.push(',');
+                }
+                let _ = write!(s, "[{},{}]", json_num(round2(p.x)), json_num(round2(p.y)));
+            }
+            s.push_str("]}");
+        }
+        s.push(']');
+        if let Some(t) = timings {
+            let r = |v: f64| json_num((v * 1000.0).round() / 1000.0);
+            let _ = write!(
+                s,
+                r#","timing_ms":{{"total":{},"gray":{},"threshold":{},"edges":{},"boundaries":{},"corners":{}}}"#,
+                r(t.total),
+                r(t.gray),
+                r(t.threshold),
+                r(t.edges),
+                r(t.boundaries),
+                r(t.corners)
+            );
+        }
+        s.push('}');
+        s
+    }
+
+    /// `{"width":W,"height":H,"threshold":T,"objects":[{"edge_points":n,"turning_points":[[x,y],…]},…]}`
+    pub fn to_json(&self) -> String {
+        self.write_json(None)
+    }
+
+    /// [`Detection::to_json`] plus `"timing_ms":{"total":…,"gray":…,"threshold":…,
+    /// "edges":…,"boundaries":…,"corners":…}` from `timings`.
+    pub fn to_json_with_timings(&self, timings: &DetectTimings) -> String {
+        self.write_json(Some(timings))
+    }
+
+    /// The turning points of every object with at least three, as polygons.
+    pub fn polygons(&self) -> Vec<Vec<Point>> {
+        self.objects
+            .iter()
+            .filter(|o| o.turning_points.len() >= 3)
+            .map(|o| o.turning_points.clone())
+            .collect()
+    }
+}
+
+/// Check an image's size and buffer length before any work.
+pub fn check_image(rgba_len: usize, width: u32, height: u32) -> Result<(), Error> {
+    if width == 0 || height == 0 {
+        return Err(Error::EmptyImage);
+    }
+    if width > MAX_IMAGE_SIDE || height > MAX_IMAGE_SIDE {
+        return Err(Error::ImageTooLarge { width, height });
+    }
+    let expected = width as u64 * height as u64 * 4;
+    if rgba_len as u64 != expected {
+        return Err(Error::RgbaLength {
+            expected,
+            actual: rgba_len as u64,
+        });
+    }
+    Ok(())
+}
+
+/// Reusable pipeline state: every per-pixel buffer lives here between frames.
+#[derive(Debug)]
+pub struct Detector {
+    width: u32,
+    height: u32,
+    gray: Vec<u8>,
+    binary: Vec<u8>,
+    edges: Vec<u8>,
+    histogram: [u32; 256],
+    tracer: boundaries::Tracer,
+    traced: Vec<boundaries::Boundary>,
+}
+
+impl Default for Detector {
+    fn default() -> Self {
+        Detector {
+            width: 0,
+            height: 0,
+            gray: Vec::new(),
+            binary: Vec::new(),
+            edges: Vec::new(),
+            histogram: [0; 256],
+            tracer: boundaries::Tracer::new(),
+            traced: Vec::new(),
+        }
+    }
+}
 
 impl Detector {
     pub fn new() -> Self {
         Detector::default()
+    }
+
+    /// Run stages 1–5 on `rgba` (`width × height × 4` bytes).
+    pub fn detect(
+        &mut self,
+        rgba: &[u8],
+        width: u32,
+        height: u32,
+        opts: &DetectOptions,
+    ) -> Result<Detection, Error> {
+        self.run(rgba, width, height, opts, None)
+    }
+
+    /// [`Detector::detect`] timing each stage with `clock` (milliseconds) into
+    /// `Detection::timings`.
+    pub fn detect_with_clock(
+        &mut self,
+        rgba: &[u8],
+        width: u32,
+        height: u32,
+        opts: &DetectOptions,
+        clock: &dyn Fn() -> f64,
+    ) -> Result<Detection, Error> {
+        self.run(rgba, width, height, opts, Some(clock))
+    }
+
+    fn run(
+        &mut self,
+        rgba: &[u8],
+        width: u32,
+        height: u32,
+        opts: &DetectOptions,
+        clock: Option<&dyn Fn() -> f64>,
+    ) -> Result<Detection, Error> {
+        check_image(rgba.len(), width, height)?;
+        if opts.k == 0 {
+            return Err(bad("k", "must be at least 1"));
+        }
+        let now = || clock.map_or(0.0, |c| c());
+        let (w, h) = (width as usize, height as usize);
+        let n = w * h;
+        self.width = width;
+        self.height = height;
+        let mut timings = DetectTimings::default();
+        let t0 = now();
+
+        self.gray.resize(n, 0);
+        gray::gray_into(rgba, &mut self.gray);
+        let t1 = now();
+        timings.gray = t1 - t0;
+
+        threshold::histogram_into(&self.gray, &mut self.histogram);
+        let otsu = threshold::otsu_threshold(&self.histogram);
+        let t = match opts.threshold {
+            ThresholdMode::Otsu => otsu.unwrap_or(self.gray[0]),
+            ThresholdMode::Manual(t) => t,
+        };
+        self.binary.resize(n, 0);
+        if otsu.is_none() {
+            // One grey level: nothing stands out from the ground.
+            self.binary.fill(0);
+        } else {
+            threshold::binarize_into(&self.gray, t, opts.polarity, &mut self.binary);
+        }
+        let t2 = now();
+        timings.threshold = t2 - t1;
+
+        self.edges.resize(n, 0);
+        edges::sobel_edges_into(&self.binary, w, h, &mut self.edges);
+        let t3 = now();
+        timings.edges = t3 - t2;
+
+        let tb = opts.tb.unwrap_or_else(|| default_tb(width, height)).max(1);
+        self.tracer
+            .trace_into(&self.binary, w, h, tb, &mut self.traced);
+        let t4 = now();
+        timings.boundaries = t4 - t3;
+
+        let tc = corners::curvature_threshold(opts.c);
+        let img = corners::Subpixel {
+            gray: &self.gray,
+            binary: &self.binary,
+            width: w,
+            height: h,
+            level: t as f64 + 0.5,
+        };
+        let mut objects = Vec::with_capacity(self.traced.len());
+        for boundary in self.traced.drain(..) {
+            let mut o = DetectedObject::default();
+            corners::k_cosine_into(&boundary, opts.k, &mut o.g);
+            corners::candidates_into(&o.g, tc, &mut o.candidates);
+            corners::suppress_non_maxima(
+                &o.g,
+                &o.candidates,
+                opts.radius,
+                boundary.len(),
+                &mut o.corners,
+            );
+            o.turning_points =
+                corners::refine_corners(&boundary, &mut o.corners, opts.k, opts.raw, &img);
+            o.boundary = boundary;
+            objects.push(o);
+        }
+        let t5 = now();
+        timings.corners = t5 - t4;
+        timings.total = t5 - t0;
+
+        Ok(Detection {
+            width,
+            height,
+            threshold: t,
+            tc,
+            objects,
+            timings,
+        })
+    }
+
+    /// Width and height of the last image.
+    pub fn size(&self) -> (u32, u32) {
+        (self.width, self.height)
+    }
+
+    /// Grey levels of the last image (width × height).
+    pub fn gray(&self) -> &[u8] {
+        &self.gray
+    }
+
+    /// The last binary image (width × height, 1 = obstacle).
+    pub fn binary(&self) -> &[u8] {
+        &self.binary
+    }
+
+    /// The last Sobel edge map (width × height, 1 = edge).
+    pub fn edges(&self) -> &[u8] {
+        &self.edges
+    }
+
+    /// The last grey-level histogram.
+    pub fn histogram(&self) -> &[u32; 256] {
+        &self.histogram
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    use super::*;
+
+    #[test]
+    fn options_parse_and_reject() {
+        let o = DetectOptions::from_json(
+            r#"{"k":5,"c":1.5,"radius":4,"tb":20,"threshold":100,"obstacles":"light","raw":true}"#,
+        )
+        .unwrap();
+        assert_eq!(
+            (o.k, o.c, o.radius, o.tb, o.raw),
+            (5, 1.5, 4, Some(20), true)
+        );
+        assert_eq!(
+            (o.threshold, o.polarity),
+            (ThresholdMode::Manual(100), Polarity::Light)
+        );
+        assert_eq!(
+            DetectOptions::from_json("{}").unwrap(),
+            DetectOptions::default()
+        );
+        assert_eq!(
+            DetectOptions::from_json(r#"{"tb":null,"threshold":"otsu"}"#).unwrap(),
+            DetectOptions::default()
+        );
+        for (text, name) in [
+            (r#"{"k":0}"#, "k"),
+            (r#"{"k":2.5}"#, "k"),
+            (r#"{"c":-1}"#, "c"),
+            (r#"{"threshold":256}"#, "threshold"),
+            (r#"{"threshold":"mean"}"#, "threshold"),
+            (r#"{"obstacles":"grey"}"#, "obstacles"),
+            (r#"{"raw":1}"#, "raw"),
+            (r#"{"kk":4}"#, "kk"),
+            ("[1]", "options"),
+            ("{", "options"),
+        ] {
+            match DetectOptions::from_json(text) {
+                Err(Error::BadOption { name: n, .. }) => assert_eq!(n, name, "{text}"),
+                other => panic!("{text}: {other:?}"),
+            }
+        }
+    }
+
+    #[test]
+    fn bad_images_are_errors() {
+        let mut d = Detector::new();
+        let o = DetectOptions::default();
+        assert_eq!(d.detect(&[], 0, 5, &o), Err(Error::EmptyImage));
+        assert_eq!(
+            d.detect(&[0; 4], 4097, 1, &o),
+            Err(Error::ImageTooLarge {
+                width: 4097,
+                height: 1
+            })
+        );
+        assert_eq!(
+            d.detect(&[0; 7], 1, 2, &o),
+            Err(Error::RgbaLength {
+                expected: 8,
+                actual: 7
+            })
+        );
+    }
+
+    #[test]
+    fn uniform_images_are_empty() {
+        let mut d = Detector::new();
+        for level in [0u8, 255, 90] {
+            let rgba: Vec<u8> = (0..40 * 30)
+                .flat_map(|_| [level, level, level, 255])
+                .collect();
+            let r = d.detect(&rgba, 40, 30, &DetectOptions::default()).unwrap();
+            assert!(r.objects.is_empty());
+            assert!(d.binary().iter().all(|&b| b == 0));
+            assert_eq!(
+                r.to_json(),
+                format!(r#"{{"width":40,"height":30,"threshold":{level},"objects":[]}}"#)
+            );
+        }
+    }
+
+    #[test]
+    fn json_has_the_cli_shape() {
+        let mut rgba = vec![255u8; 20 * 20 * 4];
+        for y in 4..16 {
+            for x in 4..16 {
+                rgba[(y * 20 + x) * 4..(y * 20 + x) * 4 + 3].fill(0);
+            }
+        }
+        let mut d = Detector::new();
+        let r = d.detect(&rgba, 20, 20, &DetectOptions::default()).unwrap();
+        assert_eq!(
+            r.to_json(),
+            r#"{"width":20,"height":20,"threshold":127,"objects":[{"edge_points":44,"turning_points":[[4.0,4.0],[4.0,16.0],[16.0,16.0],[16.0,4.0]]}]}"#
+        );
+        let t = DetectTimings {
+            total: 1.5,
+            gray: 0.25,
+            ..Default::default()
+        };
+        assert!(r.to_json_with_timings(&t).ends_with(
+            r#"]}],"timing_ms":{"total":1.5,"gray":0.25,"threshold":0.0,"edges":0.0,"boundaries":0.0,"corners":0.0}}"#
+        ));
+        let parsed: serde_json::Value = serde_json::from_str(&r.to_json_with_timings(&t)).unwrap();
+        assert_eq!(parsed["objects"][0]["edge_points"], 44);
+        assert_eq!(d.histogram()[0], 144);
+        assert_eq!(d.edges().iter().filter(|&&e| e == 1).count(), 44);
     }
 }

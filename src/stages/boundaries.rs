@@ -1,1 +1,351 @@
-//! Boundary sequence tracing by 8-neighbour search, counter-clockwise (paper formula 3, Figures 1–2).
+//! Stage 4, boundary sequence tracing (paper formula 3, Figures 1–2): scan left→right,
+//! top→bottom; the first unvisited obstacle pixel with ground on its left starts a
+//! trace, which follows the boundary by 8-neighbour search in counter-clockwise order
+//! (as seen on screen: W, SW, S, SE, E, NE, N, NW), marking visited pixels, until it is
+//! back at the start about to repeat its first step. Objects with fewer than `Tb`
+//! edge points are noise and dropped.
+//!
+//! Beyond the paper: only *outer* boundaries make objects. A trace that starts on the
+//! rim of a hole runs the other way round (positive shoelace area) and is dropped, and
+//! an object lying inside another object's hole is dropped too, so holes are filled.
+//! Traced points are pixel indices (x, y); the pixel's centre is at (x + ½, y + ½).
+//!
+//! ```
+//! use turnpath::stages::boundaries::trace_boundaries;
+//! let binary = [0, 0, 0, 0,
+//!               0, 1, 1, 0,
+//!               0, 1, 1, 0,
+//!               0, 0, 0, 0];
+//! let objects = trace_boundaries(&binary, 4, 4, 1);
+//! assert_eq!(objects, vec![vec![[1, 1], [1, 2], [2, 2], [2, 1]]]);
+//! ```
+
+/// One object's ordered outer boundary: pixel indices (x, y), closed implicitly
+/// (the last point is a neighbour of the first).
+pub type Boundary = Vec<[u32; 2]>;
+
+/// The eight neighbour steps in the paper's counter-clockwise search order (on screen).
+pub const DIRECTIONS: [(i32, i32); 8] = [
+    (-1, 0),
+    (-1, 1),
+    (0, 1),
+    (1, 1),
+    (1, 0),
+    (1, -1),
+    (0, -1),
+    (-1, -1),
+];
+
+/// Reusable tracing state (the visited marks), owned by the caller across frames.
+#[derive(Debug, Default, Clone)]
+pub struct Tracer {
+    visited: Vec<u8>,
+    scratch: Vec<[u32; 2]>,
+}
+
+impl Tracer {
+    pub fn new() -> Self {
+        Tracer::default()
+    }
+
+    /// Trace every outer boundary of `binary` (`width × height`, 1 = obstacle), keeping
+    /// objects with at least `min_points` boundary points. `out` is cleared first.
+    pub fn trace_into(
+        &mut self,
+        binary: &[u8],
+        width: usize,
+        height: usize,
+        min_points: usize,
+        out: &mut Vec<Boundary>,
+    ) {
+        out.clear();
+        debug_assert_eq!(binary.len(), width * height);
+        if width == 0 || height == 0 || binary.len() != width * height {
+            return;
+        }
+        self.visited.clear();
+        self.visited.resize(width * height, 0);
+        // Kept outer objects, for the "inside a hole of another object" test.
+        let mut kept_outer: Vec<(Boundary, [u32; 4])> = Vec::new();
+        for y in 0..height {
+            let row = &binary[y * width..(y + 1) * width];
+            let mut x = 0;
+            while x < width {
+                // Skip quickly over runs without a ground→obstacle step.
+                if row[x] == 0 || (x > 0 && row[x - 1] == 1) {
+                    x += 1;
+                    continue;
+                }
+                if self.visited[y * width + x] != 0 {
+                    x += 1;
+                    continue;
+                }
+                trace_one(
+                    binary,
+                    width,
+                    height,
+                    x,
+                    y,
+                    &mut self.visited,
+                    &mut self.scratch,
+                );
+                let area2 = shoelace2(&self.scratch);
+                if area2 <= 0 {
+                    let start = [x as u32, y as u32];
+                    let inside_another = kept_outer
+                        .iter()
+                        .any(|(b, bbox)| in_bbox(start, bbox) && point_in_boundary(start, b));
+                    if !inside_another {
+                        let b = self.scratch.clone();
+                        let bbox = bounding_box(&b);
+                        kept_outer.push((b, bbox));
+                    }
+                }
+                x += 1;
+            }
+        }
+        out.extend(
+            kept_outer
+                .into_iter()
+                .map(|(b, _)| b)
+                .filter(|b| b.len() >= min_points),
+        );
+    }
+}
+
+/// Trace every outer boundary (convenience wrapper allocating its own state).
+pub fn trace_boundaries(
+    binary: &[u8],
+    width: usize,
+    height: usize,
+    min_points: usize,
+) -> Vec<Boundary> {
+    let mut out = Vec::new();
+    Tracer::new().trace_into(binary, width, height, min_points, &mut out);
+    out
+}
+
+/// Moore-neighbour trace from `(sx, sy)`, whose left neighbour is ground, into `points`.
+fn trace_one(
+    binary: &[u8],
+    width: usize,
+    height: usize,
+    sx: usize,
+    sy: usize,
+    visited: &mut [u8],
+    points: &mut Vec<[u32; 2]>,
+) {
+    points.clear();
+    let fg = |x: i32, y: i32| -> bool {
+        x >= 0
+            && y >= 0
+            && (x as usize) < width
+            && (y as usize) < height
+            && binary[y as usize * width + x as usize] != 0
+    };
+    // From p, search counter-clockwise starting after direction `from` (a ground pixel).
+    let find = |px: i32, py: i32, from: usize| -> Option<(usize, i32, i32)> {
+        (1..=8).map(|i| (from + i) % 8).find_map(|d| {
+            let (dx, dy) = DIRECTIONS[d];
+            fg(px + dx, py + dy).then_some((d, px + dx, py + dy))
+        })
+    };
+    // After stepping in direction d, the pixel checked just before it (ground) seen
+    // from the new pixel: two steps back for straight moves, three for diagonal ones.
+    let back = |d: usize| if d % 2 == 0 { (d + 6) % 8 } else { (d + 5) % 8 };
+    let (s, start) = ((sx as i32, sy as i32), [sx as u32, sy as u32]);
+    points.push(start);
+    visited[sy * width + sx] = 1;
+    let Some((d0, x0, y0)) = find(s.0, s.1, 0) else {
+        return; // a single isolated pixel
+    };
+    let first = (x0, y0);
+    let (mut p, mut d) = (first, d0);
+    // Each pixel is entered at most from 4 sides; the bound only guards invariants.
+    let limit = 4 * width * height + 8;
+    for _ in 0..limit {
+        let Some((dn, xn, yn)) = find(p.0, p.1, back(d)) else {
+            debug_assert!(false, "a traced pixel lost its neighbours");
+            return;
+        };
+        if p == s && (xn, yn) == first {
+            return;
+        }
+        points.push([p.0 as u32, p.1 as u32]);
+        visited[p.1 as usize * width + p.0 as usize] = 1;
+        p = (xn, yn);
+        d = dn;
+    }
+    debug_assert!(false, "boundary trace did not close");
+}
+
+/// Twice the signed shoelace area of a pixel chain (y down): negative for the outer
+/// boundaries this tracer produces, positive for hole rims.
+pub fn shoelace2(points: &[[u32; 2]]) -> i64 {
+    let n = points.len();
+    let mut s = 0i64;
+    for i in 0..n {
+        let (p, q) = (points[i], points[(i + 1) % n]);
+        s += p[0] as i64 * q[1] as i64 - q[0] as i64 * p[1] as i64;
+    }
+    s
+}
+
+fn bounding_box(points: &[[u32; 2]]) -> [u32; 4] {
+    let mut bb = [u32::MAX, u32::MAX, 0, 0];
+    for p in points {
+        bb[0] = bb[0].min(p[0]);
+        bb[1] = bb[1].min(p[1]);
+        bb[2] = bb[2].max(p[0]);
+        bb[3] = bb[3].max(p[1]);
+    }
+    bb
+}
+
+fn in_bbox(p: [u32; 2], bb: &[u32; 4]) -> bool {
+    p[0] >= bb[0] && p[0] <= bb[2] && p[1] >= bb[1] && p[1] <= bb[3]
+}
+
+/// Even-odd test of a pixel centre against the polygon through the boundary's pixel
+/// centres. A pixel not on the chain is never on that polygon, so there is no tie.
+fn point_in_boundary(p: [u32; 2], boundary: &[[u32; 2]]) -> bool {
+    let (px, py) = (p[0] as f64, p[1] as f64 + 0.25);
+    let n = boundary.len();
+    let mut inside = false;
+    for i in 0..n {
+        let (a, b) = (boundary[i], boundary[(i + 1) % n]);
+        let (ax, ay, bx, by) = (a[0] as f64, a[1] as f64, b[0] as f64, b[1] as f64);
+        if (ay > py) != (by > py) {
+            let x = ax + (py - ay) * (bx - ax) / (by - ay);
+            if x > px {
+                inside = !inside;
+            }
+        }
+    }
+    inside
+}
+
+#[cfg(test)]
+mod tests {
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    use super::*;
+
+    fn grid(rows: &[&str]) -> (Vec<u8>, usize, usize) {
+        let w = rows[0].len();
+        let b = rows
+            .iter()
+            .flat_map(|r| r.bytes().map(|c| (c == b'#') as u8))
+            .collect();
+        (b, w, rows.len())
+    }
+
+    fn is_neighbour(a: [u32; 2], b: [u32; 2]) -> bool {
+        let dx = (a[0] as i64 - b[0] as i64).abs();
+        let dy = (a[1] as i64 - b[1] as i64).abs();
+        dx <= 1 && dy <= 1 && (dx, dy) != (0, 0)
+    }
+
+    #[test]
+    fn single_pixel_and_empty() {
+        let (b, w, h) = grid(&["...", ".#.", "..."]);
+        assert_eq!(trace_boundaries(&b, w, h, 1), vec![vec![[1, 1]]]);
+        assert!(trace_boundaries(&[0; 9], 3, 3, 1).is_empty());
+        assert!(trace_boundaries(&[], 0, 0, 1).is_empty());
+    }
+
+    #[test]
+    fn goes_down_the_left_side_first_and_closes() {
+        let (b, w, h) = grid(&[".....", ".###.", ".###.", ".###.", "....."]);
+        let t = trace_boundaries(&b, w, h, 1);
+        assert_eq!(t.len(), 1);
+        let o = &t[0];
+        assert_eq!(o.len(), 8);
+        assert_eq!(&o[..3], &[[1, 1], [1, 2], [1, 3]]);
+        assert!(is_neighbour(o[7], o[0]));
+        assert!(shoelace2(o) < 0);
+    }
+
+    #[test]
+    fn thin_line_is_walked_both_ways() {
+        let (b, w, h) = grid(&[".....", ".###.", "....."]);
+        let t = trace_boundaries(&b, w, h, 1);
+        assert_eq!(t, vec![vec![[1, 1], [2, 1], [3, 1], [2, 1]]]);
+    }
+
+    #[test]
+    fn holes_are_filled_and_islands_in_holes_dropped() {
+        let (b, w, h) = grid(&[
+            "#########", //
+            "#.......#",
+            "#.##....#",
+            "#.##..#.#",
+            "#.......#",
+            "#########",
+        ]);
+        let t = trace_boundaries(&b, w, h, 1);
+        assert_eq!(t.len(), 1, "{t:?}");
+        assert_eq!(t[0].len(), 2 * 9 + 2 * 4);
+        assert!(t[0]
+            .iter()
+            .all(|p| p[0] == 0 || p[0] == 8 || p[1] == 0 || p[1] == 5));
+    }
+
+    #[test]
+    fn separate_objects_and_noise() {
+        let (b, w, h) = grid(&["##....#", "##.....", ".....##", ".....##"]);
+        let t = trace_boundaries(&b, w, h, 1);
+        assert_eq!(t.len(), 3);
+        let t = trace_boundaries(&b, w, h, 2);
+        assert_eq!(t.len(), 2, "the one-pixel speck is noise");
+        assert_eq!(t[0][0], [0, 0]);
+        assert_eq!(t[1][0], [5, 2]);
+    }
+
+    #[test]
+    fn diagonal_pixels_are_one_object() {
+        let (b, w, h) = grid(&["#...", ".#..", "..#.", "...#"]);
+        let t = trace_boundaries(&b, w, h, 1);
+        assert_eq!(t.len(), 1);
+        assert_eq!(t[0].len(), 6);
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(200))]
+        #[test]
+        fn traces_are_closed_foreground_chains(
+            (w, h, bits) in (1usize..12, 1usize..12).prop_flat_map(|(w, h)| {
+                (Just(w), Just(h), proptest::collection::vec(0u8..2, w * h))
+            })
+        ) {
+            let objects = trace_boundaries(&bits, w, h, 1);
+            for o in &objects {
+                for (i, p) in o.iter().enumerate() {
+                    prop_assert!((p[0] as usize) < w && (p[1] as usize) < h);
+                    prop_assert_eq!(bits[p[1] as usize * w + p[0] as usize], 1);
+                    if o.len() > 1 {
+                        let q = o[(i + 1) % o.len()];
+                        let (dx, dy) = (p[0].abs_diff(q[0]), p[1].abs_diff(q[1]));
+                        prop_assert!(dx <= 1 && dy <= 1 && dx + dy > 0, "step {:?} -> {:?}", p, q);
+                    }
+                }
+            }
+            // Objects start at their raster-first pixel, so the starts come in scan order.
+            let starts: Vec<(u32, u32)> = objects.iter().map(|o| (o[0][1], o[0][0])).collect();
+            let mut sorted = starts.clone();
+            sorted.sort();
+            prop_assert_eq!(starts, sorted);
+            // The first obstacle pixel in scan order always starts an object.
+            if let Some(i) = bits.iter().position(|&b| b == 1) {
+                prop_assert_eq!(objects[0][0], [(i % w) as u32, (i / w) as u32]);
+            }
+        }
+    }
+}

@@ -1,1 +1,174 @@
-//! Binarization with Otsu's threshold (paper formula 2) or a manual one.
+//! Stage 2, binarization: Otsu's threshold (paper formula 2) or a manual one, and which
+//! side is obstacle (dark obstacles on a light ground by default).
+//!
+//! Output is a flat `Vec<u8>` with 1 = obstacle, 0 = ground. A uniform image (one grey
+//! level) has no obstacles: Otsu returns `None` and the caller clears the binary image.
+//!
+//! ```
+//! use turnpath::detect::Polarity;
+//! use turnpath::stages::threshold::{binarize, histogram, otsu_threshold};
+//! let gray = [10, 12, 200, 210, 11, 205];
+//! let t = otsu_threshold(&histogram(&gray)).unwrap();
+//! assert!((12..200).contains(&t));
+//! assert_eq!(binarize(&gray, t, Polarity::Dark), vec![1, 1, 0, 0, 1, 0]);
+//! ```
+
+use crate::detect::Polarity;
+
+/// A binary image: one byte per pixel, 1 = obstacle.
+pub type Binary = Vec<u8>;
+
+/// Grey-level histogram into `hist` (cleared first). Four interleaved sub-histograms
+/// keep consecutive equal pixels from stalling on one counter.
+pub fn histogram_into(gray: &[u8], hist: &mut [u32; 256]) {
+    let mut h = [[0u32; 256]; 4];
+    let mut chunks = gray.chunks_exact(4);
+    for c in &mut chunks {
+        h[0][c[0] as usize] += 1;
+        h[1][c[1] as usize] += 1;
+        h[2][c[2] as usize] += 1;
+        h[3][c[3] as usize] += 1;
+    }
+    for &v in chunks.remainder() {
+        h[0][v as usize] += 1;
+    }
+    for (i, out) in hist.iter_mut().enumerate() {
+        *out = h[0][i] + h[1][i] + h[2][i] + h[3][i];
+    }
+}
+
+/// The histogram as a new array.
+pub fn histogram(gray: &[u8]) -> [u32; 256] {
+    let mut hist = [0; 256];
+    histogram_into(gray, &mut hist);
+    hist
+}
+
+/// Otsu's threshold t (classes `≤ t` and `> t`) maximising the between-class variance,
+/// or `None` when the image has fewer than two grey levels. Of equal maxima the middle
+/// of the plateau is taken, so a two-level image splits half-way between its levels.
+pub fn otsu_threshold(hist: &[u32; 256]) -> Option<u8> {
+    let total: f64 = hist.iter().map(|&n| n as f64).sum();
+    if hist.iter().filter(|&&n| n > 0).count() < 2 {
+        return None;
+    }
+    let sum_all: f64 = hist
+        .iter()
+        .enumerate()
+        .map(|(i, &n)| i as f64 * n as f64)
+        .sum();
+    let (mut w0, mut sum0) = (0.0f64, 0.0f64);
+    let mut best = -1.0f64;
+    let (mut best_lo, mut best_hi) = (0usize, 0usize);
+    for (t, &n) in hist.iter().enumerate().take(255) {
+        w0 += n as f64;
+        sum0 += t as f64 * n as f64;
+        let w1 = total - w0;
+        if w0 == 0.0 || w1 == 0.0 {
+            continue;
+        }
+        let mu0 = sum0 / w0;
+        let mu1 = (sum_all - sum0) / w1;
+        let between = w0 * w1 * (mu0 - mu1) * (mu0 - mu1);
+        // Relative tolerance: the plateau between two levels has exactly equal variance.
+        if between > best * (1.0 + 1e-12) {
+            best = between;
+            best_lo = t;
+            best_hi = t;
+        } else if (between - best).abs() <= best * 1e-12 {
+            best_hi = t;
+        }
+    }
+    Some(((best_lo + best_hi) / 2) as u8)
+}
+
+/// Binarize into `out` (one byte per pixel): 1 where the pixel is obstacle.
+/// Dark: `gray ≤ t`; light: `gray > t`.
+pub fn binarize_into(gray: &[u8], t: u8, polarity: Polarity, out: &mut [u8]) {
+    debug_assert_eq!(gray.len(), out.len());
+    match polarity {
+        Polarity::Dark => {
+            for (o, &g) in out.iter_mut().zip(gray) {
+                *o = (g <= t) as u8;
+            }
+        }
+        Polarity::Light => {
+            for (o, &g) in out.iter_mut().zip(gray) {
+                *o = (g > t) as u8;
+            }
+        }
+    }
+}
+
+/// Binarize as a new buffer.
+pub fn binarize(gray: &[u8], t: u8, polarity: Polarity) -> Binary {
+    let mut out = vec![0; gray.len()];
+    binarize_into(gray, t, polarity, &mut out);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    use super::*;
+
+    #[test]
+    fn histogram_counts_every_pixel() {
+        let gray = [0u8, 0, 255, 7, 7, 7, 7];
+        let h = histogram(&gray);
+        assert_eq!((h[0], h[7], h[255]), (2, 4, 1));
+        assert_eq!(h.iter().sum::<u32>(), 7);
+    }
+
+    #[test]
+    fn uniform_image_has_no_threshold() {
+        assert_eq!(otsu_threshold(&histogram(&[0; 9])), None);
+        assert_eq!(otsu_threshold(&histogram(&[255; 9])), None);
+        assert_eq!(otsu_threshold(&histogram(&[])), None);
+    }
+
+    #[test]
+    fn two_levels_split_half_way() {
+        let mut gray = vec![32u8; 50];
+        gray.extend(vec![255u8; 150]);
+        assert_eq!(otsu_threshold(&histogram(&gray)), Some(143));
+    }
+
+    #[test]
+    fn otsu_matches_brute_force() {
+        // Three clusters: the best split is found by exhaustive search.
+        let mut gray = Vec::new();
+        for (level, n) in [(20u8, 30), (25, 10), (120, 25), (130, 5), (240, 40)] {
+            gray.extend(std::iter::repeat(level).take(n));
+        }
+        let h = histogram(&gray);
+        let t = otsu_threshold(&h).unwrap() as usize;
+        let var = |t: usize| {
+            let (mut w0, mut s0, mut w1, mut s1) = (0.0, 0.0, 0.0, 0.0);
+            for (i, &n) in h.iter().enumerate() {
+                if i <= t {
+                    w0 += n as f64;
+                    s0 += (i as f64) * n as f64;
+                } else {
+                    w1 += n as f64;
+                    s1 += (i as f64) * n as f64;
+                }
+            }
+            if w0 == 0.0 || w1 == 0.0 {
+                return 0.0;
+            }
+            w0 * w1 * (s0 / w0 - s1 / w1).powi(2)
+        };
+        let best = (0..255).map(var).fold(0.0, f64::max);
+        assert!((var(t) - best).abs() <= best * 1e-9);
+    }
+
+    #[test]
+    fn polarity_picks_the_side() {
+        let gray = [0u8, 100, 101, 255];
+        assert_eq!(binarize(&gray, 100, Polarity::Dark), vec![1, 1, 0, 0]);
+        assert_eq!(binarize(&gray, 100, Polarity::Light), vec![0, 0, 1, 1]);
+    }
+}
