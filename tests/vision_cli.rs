@@ -1,0 +1,141 @@
+//! The `detect` and `scene` subcommands end to end (native only: they read files).
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use turnpath::geom::pt;
+use turnpath::raster::{render_polygons, DARK, WHITE};
+
+fn dir() -> PathBuf {
+    let d = std::env::temp_dir().join(format!("turnpath-vision-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn square_png(name: &str) -> PathBuf {
+    let sq = vec![pt(10.0, 8.0), pt(10.0, 30.0), pt(40.0, 30.0), pt(40.0, 8.0)];
+    let rgba = render_polygons(&[sq], 64, 48, DARK, WHITE, true);
+    let path = dir().join(name);
+    image::save_buffer(&path, &rgba, 64, 48, image::ExtendedColorType::Rgba8).unwrap();
+    path
+}
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_turnpath"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn detect_prints_the_json() {
+    let png = square_png("square.png");
+    let (code, out, _) = run(&["detect", png.to_str().unwrap()]);
+    assert_eq!(code, 0);
+    assert_eq!(
+        out.trim(),
+        r#"{"width":64,"height":48,"threshold":143,"objects":[{"edge_points":100,"turning_points":[[10.0,8.0],[10.0,30.0],[40.0,30.0],[40.0,8.0]]}]}"#
+    );
+    let (code, out, _) = run(&["detect", png.to_str().unwrap(), "--raw", "--bench", "3"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(
+        v["objects"][0]["turning_points"][0],
+        serde_json::json!([10.5, 8.5])
+    );
+    for key in [
+        "total",
+        "gray",
+        "threshold",
+        "edges",
+        "boundaries",
+        "corners",
+    ] {
+        assert!(v["timing_ms"][key].as_f64().unwrap() >= 0.0, "{key}");
+    }
+}
+
+#[test]
+fn stage_pictures_are_written() {
+    let png = square_png("stage.png");
+    for stage in ["gray", "binary", "edges", "boundaries", "corners"] {
+        let out = dir().join(format!("{stage}.png"));
+        let (code, _, err) = run(&[
+            "detect",
+            png.to_str().unwrap(),
+            "--stage",
+            stage,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{stage}: {err}");
+        let img = image::open(&out).unwrap();
+        assert_eq!((img.width(), img.height()), (64, 48));
+    }
+    let img = image::open(dir().join("binary.png")).unwrap().to_luma8();
+    assert_eq!(img.get_pixel(20, 20).0[0], 0);
+    assert_eq!(img.get_pixel(2, 2).0[0], 255);
+}
+
+#[test]
+fn scene_holds_the_polygons() {
+    let png = square_png("scene.png");
+    let (code, out, _) = run(&[
+        "scene",
+        png.to_str().unwrap(),
+        "--start",
+        "1,1",
+        "--goal",
+        "60,40",
+    ]);
+    assert_eq!(code, 0);
+    assert_eq!(
+        out.trim(),
+        r#"{"version":1,"width":64,"height":48,"start":[1.0,1.0],"goal":[60.0,40.0],"obstacles":[[[10.0,8.0],[10.0,30.0],[40.0,30.0],[40.0,8.0]]]}"#
+    );
+}
+
+#[test]
+fn errors_are_one_line_with_status_2() {
+    let png = square_png("err.png");
+    let bad = dir().join("truncated.png");
+    std::fs::write(&bad, b"\x89PNG\r\n\x1a\nxxxx").unwrap();
+    let p = png.to_str().unwrap();
+    for args in [
+        vec!["detect", bad.to_str().unwrap()],
+        vec!["detect", "/no/such/file.png"],
+        vec!["detect"],
+        vec!["detect", p, "--k", "0"],
+        vec!["detect", p, "--threshold", "300"],
+        vec!["detect", p, "--obstacles", "grey"],
+        vec!["detect", p, "--stage", "gray"],
+        vec!["detect", p, "--frobnicate"],
+        vec!["scene", p, "--start", "1,1"],
+        vec!["scene", p, "--start", "1,1", "--goal", "100,1"],
+        vec!["scene", p, "--start", "1;1", "--goal", "2,2"],
+    ] {
+        let (code, out, err) = run(&args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(out.is_empty(), "{args:?}");
+        assert!(
+            err.starts_with("turnpath: ") && err.trim().lines().count() == 1,
+            "{args:?}: {err}"
+        );
+    }
+}
+
+#[test]
+fn oversized_images_are_refused_before_decoding() {
+    let path = dir().join("wide.png");
+    let img = image::GrayImage::new(4097, 2);
+    img.save(&path).unwrap();
+    let (code, _, err) = run(&["detect", path.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("4096"), "{err}");
+}
