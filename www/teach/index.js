@@ -65,7 +65,7 @@ export function mountTeaching(container, ctx) {
     plan: planOfApp,
     scene,
     limits: (v) => vehicleLimits(v),
-    detectParams: () => ({ k: 4, c: 1, r: 6, ...(ctx.detectParams?.() ?? {}) }),
+    detectParams: () => ({ k: 4, c: 4, r: 6, ...(ctx.detectParams?.() ?? {}) }),
   });
 
   const sections = [
@@ -128,7 +128,12 @@ export function mountTeaching(container, ctx) {
     const photo = ctx.getImageData?.() ?? null;
     const img = photo ?? renderScene(scene());
     const p = ctx.detectParams?.() ?? {};
-    const options = { k: p.k ?? 4, c: p.c ?? 1, radius: p.r ?? 6 };
+    // Only what the app sets; the engine's defaults otherwise.
+    /** @type {Record<string, number>} */
+    const options = {};
+    if (typeof p.k === 'number') options.k = p.k;
+    if (typeof p.c === 'number') options.c = p.c;
+    if (typeof p.r === 'number') options.radius = p.r;
     if (!img || !detectInto(engines.vision, img, options)) {
       visionNote = 'none';
       return null;

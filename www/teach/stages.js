@@ -384,7 +384,7 @@ function curvature(c, extra, e, params) {
       c.arc(X(i), Y(g[i] ?? 0), 5, 0, Math.PI * 2);
       c.stroke();
     }
-    note.textContent = `Boundary ${which + 1}: ${(cands[which] ?? []).length} candidates above Tc, ${(corners[which] ?? []).length} turning points kept (k = ${params.k}, C = ${params.c}, r = ${params.r}; the shaded bands are ±r).`;
+    note.textContent = `Boundary ${which + 1}: ${(cands[which] ?? []).length} candidates above Tc, ${(corners[which] ?? []).length} turning points kept (k = ${params.k}, C = ${fmt(Math.tan(Math.acos(Math.max(-1, Math.min(1, tc))) / 2))}, r = ${params.r}; the shaded bands are ±r).`;
   };
   const note = el('p', { class: 'teach-small' });
   extra.append(el('label', { class: 'teach-select' }, ['Boundary ', sel]), note);
