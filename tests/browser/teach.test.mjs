@@ -114,11 +114,11 @@ describe('search and geometry (Node)', () => {
 
 const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css', '.wasm': 'application/wasm' };
 
-/** Serve the repository root, with pkg/turnpath.js replaced by the engine double. */
-async function serveFixture() {
+/** Serve the repository root; with `fake`, pkg/turnpath.js is replaced by the engine double. */
+async function serveFixture(fake = true) {
   const server = createServer(async (req, res) => {
     const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
-    const rel = path === '/pkg/turnpath.js' ? 'tests/browser/teach/fake-pkg.js' : path.slice(1);
+    const rel = fake && path === '/pkg/turnpath.js' ? 'tests/browser/teach/fake-pkg.js' : path.slice(1);
     const file = normalize(join(ROOT, rel));
     if (!file.startsWith(ROOT)) return void res.writeHead(403).end();
     try {
@@ -277,6 +277,46 @@ describe('the panel on a fixture host', () => {
       assert.ok((await inked(page, '.teach-stage-canvas')) > 200, id);
     }
     assert.match(await page.locator('figure.teach-stage').textContent(), /D1 → D7 → D13 → D12 → D14/);
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+});
+
+describe('the panel on a fixture host with the real engine', () => {
+  let server;
+  let browser;
+  before(async () => {
+    server = await serveFixture(false);
+    browser = await launch();
+  });
+  after(async () => {
+    await browser?.close();
+    await server?.close();
+  });
+
+  test('the vision explain views render from a picture of the drawn Figure 9 map', async () => {
+    const { page, problems, context } = await openPage(browser, `${server.url}tests/browser/teach/fixture.html?scene=figure9`);
+    await page.waitForSelector('body[data-ready="true"]');
+    await page.locator('#teach-explain > summary').click();
+    for (const id of ['gray', 'binary', 'edges', 'boundaries', 'curvature', 'turning']) {
+      await page.selectOption('.teach-stage-pick', id);
+      const fig = page.locator(`figure.teach-stage[data-stage="${id}"]`);
+      assert.equal(await fig.getAttribute('data-rendered'), 'true', id);
+      assert.match(await fig.textContent(), /drawn, not photographed/, id);
+      await new Promise((ok) => setTimeout(ok, 50));
+      assert.ok((await inked(page, '.teach-stage-canvas')) > 100, id);
+    }
+    await page.selectOption('.teach-stage-pick', 'binary');
+    assert.ok((await inked(page, '.teach-histogram')) > 50, 'histogram drawn');
+    assert.match(await page.locator('figure.teach-stage').textContent(), /Threshold t = \d+/);
+    await page.selectOption('.teach-stage-pick', 'curvature');
+    // O1 is a hexagon with no short side: six turning points on its boundary.
+    assert.match(await page.locator('figure.teach-stage').textContent(), /Boundary 1: \d+ candidates above Tc, 6 turning points kept/);
+    await page.selectOption('.teach-boundary-pick', '1');
+    assert.match(await page.locator('figure.teach-stage').textContent(), /Boundary 2: \d+ candidates above Tc, \d turning points kept/);
+    await page.selectOption('.teach-stage-pick', 'boundaries');
+    assert.match(await page.locator('figure.teach-stage').textContent(), /2 objects, \d+ boundary points/);
+    await screenshot(page, 'teach-fixture-vision');
     assert.deepEqual(problems, []);
     await context.close();
   });

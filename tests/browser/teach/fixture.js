@@ -32,8 +32,13 @@ let overlay = null;
 await import('/pkg/turnpath.js').then((m) => m.default());
 const engine = new Engine();
 function replan() {
-  engine.set_scene(JSON.stringify(scene));
-  engine.plan();
+  try {
+    engine.set_scene(JSON.stringify(scene));
+    engine.plan();
+  } catch (e) {
+    // An engine build without the planner: the vision views still work.
+    console.info(`fixture: no plan (${e.message})`);
+  }
   for (const cb of planned) cb();
   draw();
 }
