@@ -135,6 +135,228 @@ pub fn point_strictly_inside(p: Point, poly: &[Point]) -> bool {
     inside
 }
 
+/// Axis-aligned bounding box.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bbox {
+    pub min_x: f64,
+    pub min_y: f64,
+    pub max_x: f64,
+    pub max_y: f64,
+}
+
+impl Bbox {
+    /// The box around some points (an empty slice gives an inverted, empty box).
+    pub fn of(points: &[Point]) -> Bbox {
+        let mut b = Bbox {
+            min_x: f64::INFINITY,
+            min_y: f64::INFINITY,
+            max_x: f64::NEG_INFINITY,
+            max_y: f64::NEG_INFINITY,
+        };
+        for p in points {
+            b.min_x = b.min_x.min(p.x);
+            b.min_y = b.min_y.min(p.y);
+            b.max_x = b.max_x.max(p.x);
+            b.max_y = b.max_y.max(p.y);
+        }
+        b
+    }
+
+    /// Whether two closed boxes share a point.
+    #[inline]
+    pub fn overlaps(&self, o: &Bbox) -> bool {
+        self.min_x <= o.max_x
+            && o.min_x <= self.max_x
+            && self.min_y <= o.max_y
+            && o.min_y <= self.max_y
+    }
+}
+
+/// Convex hull (Andrew's monotone chain) with exact turns, counter-clockwise in maths axes
+/// (positive [`signed_area2`]), collinear and repeated points dropped. Fewer than 3
+/// non-collinear points give the distinct extreme points only.
+pub fn convex_hull(points: &[Point]) -> Polygon {
+    let mut pts: Vec<Point> = points.to_vec();
+    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    pts.dedup();
+    if pts.len() < 3 {
+        return pts;
+    }
+    let mut hull: Vec<Point> = Vec::with_capacity(pts.len() + 1);
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &Point>> = if pass == 0 {
+            Box::new(pts.iter())
+        } else {
+            Box::new(pts.iter().rev())
+        };
+        for &p in iter {
+            while hull.len() >= start + 2
+                && orient(hull[hull.len() - 2], hull[hull.len() - 1], p)
+                    != Orientation::CounterClockwise
+            {
+                hull.pop();
+            }
+            hull.push(p);
+        }
+        hull.pop();
+    }
+    hull
+}
+
+/// Whether the closed segments `a b` and `c d` share at least one point (exact).
+pub fn segments_intersect(a: Point, b: Point, c: Point, d: Point) -> bool {
+    let o1 = orient(a, b, c);
+    let o2 = orient(a, b, d);
+    let o3 = orient(c, d, a);
+    let o4 = orient(c, d, b);
+    // Different sides on both (a collinear one counts as different): they meet.
+    if o1 != o2 && o3 != o4 {
+        return true;
+    }
+    on_segment(c, a, b) || on_segment(d, a, b) || on_segment(a, c, d) || on_segment(b, c, d)
+}
+
+/// The point where the lines through `a b` and `c d` meet (rounded; `None` if parallel).
+pub fn line_intersection(a: Point, b: Point, c: Point, d: Point) -> Option<Point> {
+    let r = b - a;
+    let s = d - c;
+    let den = r.x * s.y - r.y * s.x;
+    if den == 0.0 {
+        return None;
+    }
+    let t = ((c - a).x * s.y - (c - a).y * s.x) / den;
+    Some(a + r * t)
+}
+
+/// Winding number of the closed polygon around `p` (exact turns; 0 outside). Points on
+/// the boundary get an arbitrary value: test [`on_boundary`] first.
+pub fn winding_number(p: Point, poly: &[Point]) -> i32 {
+    let n = poly.len();
+    let mut w = 0;
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        if a.y <= p.y {
+            if b.y > p.y && orient(a, b, p) == Orientation::CounterClockwise {
+                w += 1;
+            }
+        } else if b.y <= p.y && orient(a, b, p) == Orientation::Clockwise {
+            w -= 1;
+        }
+    }
+    w
+}
+
+/// Whether `p` lies on the polygon's boundary (exact).
+pub fn on_boundary(p: Point, poly: &[Point]) -> bool {
+    let n = poly.len();
+    (0..n).any(|i| on_segment(p, poly[i], poly[(i + 1) % n]))
+}
+
+/// Whether `p` is strictly inside the region a (possibly self-overlapping) closed
+/// polygon covers under the nonzero-winding rule, boundary excluded.
+pub fn point_strictly_inside_nonzero(p: Point, poly: &[Point]) -> bool {
+    !on_boundary(p, poly) && winding_number(p, poly) != 0
+}
+
+/// Whether the open interior of segment `u v` meets the open interior of the convex,
+/// counter-clockwise polygon `poly` (exact). Running along an edge or through a vertex is
+/// allowed. Separating-axis test: the interiors are disjoint exactly when the segment's
+/// line or one of the polygon's edge lines weakly separates them.
+pub fn segment_enters_convex(u: Point, v: Point, poly: &[Point]) -> bool {
+    if u == v || poly.len() < 3 {
+        return false;
+    }
+    let (mut left, mut right) = (false, false);
+    for &q in poly {
+        match orient(u, v, q) {
+            Orientation::CounterClockwise => left = true,
+            Orientation::Clockwise => right = true,
+            Orientation::Collinear => {}
+        }
+        if left && right {
+            break;
+        }
+    }
+    if !(left && right) {
+        return false;
+    }
+    let n = poly.len();
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        if orient(a, b, u) != Orientation::CounterClockwise
+            && orient(a, b, v) != Orientation::CounterClockwise
+        {
+            return false;
+        }
+    }
+    true
+}
+
+/// Whether the open interior of segment `u v` meets the interior of a simple (or
+/// nonzero-winding) polygon of any shape (exact crossings; the pieces between boundary
+/// contacts are classified at their midpoints).
+pub fn segment_enters_polygon(u: Point, v: Point, poly: &[Point]) -> bool {
+    let n = poly.len();
+    if u == v || n < 3 {
+        return false;
+    }
+    let mut ts: Vec<f64> = vec![0.0, 1.0];
+    // Pieces of u v that run along an edge: boundary, whatever a rounded midpoint says.
+    let mut along: Vec<(f64, f64)> = Vec::new();
+    let d = v - u;
+    let len2 = d.norm_squared();
+    let param = |p: Point| (p - u).dot(&d) / len2;
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        if segments_cross_properly(u, v, a, b) {
+            return true;
+        }
+        if on_segment(a, u, v) {
+            ts.push(param(a));
+        }
+        if orient(u, v, a) == Orientation::Collinear && orient(u, v, b) == Orientation::Collinear {
+            let (ta, tb) = (param(a), param(b));
+            along.push((ta.min(tb), ta.max(tb)));
+        }
+    }
+    ts.sort_by(f64::total_cmp);
+    ts.dedup();
+    ts.windows(2).any(|w| {
+        if along.iter().any(|&(lo, hi)| lo <= w[0] && w[1] <= hi) {
+            return false;
+        }
+        let m = u + d * ((w[0] + w[1]) * 0.5);
+        point_strictly_inside_nonzero(m, poly)
+    })
+}
+
+/// Whether two closed convex polygons share a point (exact).
+pub fn convex_polygons_touch(a: &[Point], b: &[Point]) -> bool {
+    let (na, nb) = (a.len(), b.len());
+    for i in 0..na {
+        for j in 0..nb {
+            if segments_intersect(a[i], a[(i + 1) % na], b[j], b[(j + 1) % nb]) {
+                return true;
+            }
+        }
+    }
+    // No boundary contact: touching only if one lies inside the other.
+    (!a.is_empty() && point_strictly_inside(a[0], b))
+        || (!b.is_empty() && point_strictly_inside(b[0], a))
+}
+
+/// Distance between two closed segments.
+pub fn dist_segment_segment(a: Point, b: Point, c: Point, d: Point) -> f64 {
+    if segments_intersect(a, b, c, d) {
+        return 0.0;
+    }
+    dist_point_segment(a, c, d)
+        .min(dist_point_segment(b, c, d))
+        .min(dist_point_segment(c, a, b))
+        .min(dist_point_segment(d, a, b))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -177,7 +399,13 @@ mod tests {
 
     #[test]
     fn distance_to_segment() {
-        assert_eq!(dist_point_segment(pt(1.0, 1.0), pt(0.0, 0.0), pt(2.0, 0.0)), 1.0);
-        assert_eq!(dist_point_segment(pt(3.0, 0.0), pt(0.0, 0.0), pt(2.0, 0.0)), 1.0);
+        assert_eq!(
+            dist_point_segment(pt(1.0, 1.0), pt(0.0, 0.0), pt(2.0, 0.0)),
+            1.0
+        );
+        assert_eq!(
+            dist_point_segment(pt(3.0, 0.0), pt(0.0, 0.0), pt(2.0, 0.0)),
+            1.0
+        );
     }
 }

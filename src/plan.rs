@@ -1,9 +1,22 @@
 //! The planning pipeline (stages 6–9): a [`Scene`] → obstacles → safety band →
 //! visibility graph → shortest path, as one [`Plan`] that keeps every stage's result
 //! for drawing and teaching.
+//!
+//! ```
+//! use turnpath::scene::Scene;
+//! let scene = Scene::from_json(r#"{"start":[0,0],"goal":[10,0],
+//!     "obstacles":[[[4,-1],[6,-1],[6,1],[4,1]]]}"#).unwrap();
+//! let p = turnpath::plan::plan(&scene);
+//! assert!(p.reachable);
+//! assert!((p.length - 2.0 * (17f64).sqrt() - 2.0).abs() < 1e-12);
+//! ```
 
 use crate::geom::{Point, Polygon};
-use crate::scene::Scene;
+use crate::scene::{json_f64, json_point, Scene, SearchMethod, VisibilityMethod};
+use crate::stages::obstacles::build_obstacles;
+use crate::stages::path::{dijkstra, modified_dijkstra, Label, TraceEvent};
+use crate::stages::smooth::{smooth_path, SmoothPath};
+use crate::stages::visibility::{build_visibility, explain_exact, ObstacleIndex, VisibilityGraph};
 
 /// Planner stage timings in milliseconds (filled when a clock is given).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -14,30 +27,499 @@ pub struct PlanTimings {
     pub total: f64,
 }
 
+/// Options that change what is recorded, not the result.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PlanOptions {
+    /// Record the search's step trace (for teaching; costs time on big scenes).
+    pub trace: bool,
+}
+
 /// Everything the planner worked out.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Plan {
     /// Cleaned, merged (and, with `convexify`, convex) obstacles before the band.
     pub obstacles: Vec<Polygon>,
+    /// For each obstacle, the scene's obstacle indices merged into it.
+    pub obstacle_sources: Vec<Vec<usize>>,
     /// The same obstacles offset by the margin: what the path must avoid.
     pub inflated: Vec<Polygon>,
+    /// Whether the obstacles are convex (the scene's `convexify`).
+    pub convex: bool,
     /// Network nodes: D1 = start, the inflated obstacles' vertices in order, Dk = goal.
     pub nodes: Vec<Point>,
-    /// Visibility-graph edges as node-index pairs.
+    /// Visibility-graph edges as node-index pairs (a < b), pruned to the segments a
+    /// shortest path can use (exact test) or all connected pairs (paper's test).
     pub visible: Vec<[u32; 2]>,
+    /// Length of each visible edge.
+    pub lengths: Vec<f64>,
+    /// Segments the forbidden-path test examined, and how many it rejected
+    /// (see [`crate::stages::visibility`]).
+    pub candidates: usize,
+    pub forbidden: usize,
+    /// Nodes strictly inside a banded obstacle (connect to nothing).
+    pub blocked: Vec<bool>,
+    pub visibility: VisibilityMethod,
+    pub search: SearchMethod,
     pub reachable: bool,
     /// Why there is no path, in words (None when reachable).
     pub reason: Option<String>,
     /// Node indices of the shortest path, D1 … Dk.
     pub path_nodes: Vec<u32>,
     pub path: Vec<Point>,
+    /// Path length (∞ when unreachable).
     pub length: f64,
     pub margin: f64,
+    /// R_min in pixels (0 without a vehicle and scale).
+    pub r_min_px: f64,
+    /// Node labels L(i) after the search (0-based here).
+    pub labels: Vec<Label>,
+    /// The search's steps (only with [`PlanOptions::trace`]).
+    pub trace: Vec<TraceEvent>,
+    pub sweeps: u32,
+    /// The car-like smoothed path (scene `smooth` with a vehicle).
+    pub smoothed: Option<SmoothPath>,
     pub timings: PlanTimings,
 }
 
 /// Plan a scene.
 pub fn plan(scene: &Scene) -> Plan {
-    let _ = scene;
-    Plan::default()
+    plan_with(scene, PlanOptions::default(), None)
+}
+
+/// Plan a scene, timing the stages with `clock` (milliseconds).
+pub fn plan_with_clock(scene: &Scene, clock: &dyn Fn() -> f64) -> Plan {
+    plan_with(scene, PlanOptions::default(), Some(clock))
+}
+
+/// Plan with options and an optional clock.
+pub fn plan_with(scene: &Scene, options: PlanOptions, clock: Option<&dyn Fn() -> f64>) -> Plan {
+    let now = || clock.map_or(0.0, |c| c());
+    let t0 = now();
+    let margin = scene.effective_margin();
+    let obs = build_obstacles(&scene.obstacles, scene.convexify, margin);
+    let t1 = now();
+    let graph = build_visibility(
+        scene.start,
+        scene.goal,
+        &obs.inflated,
+        obs.convex,
+        scene.visibility,
+    );
+    let t2 = now();
+    let k = graph.nodes.len();
+    let result = match scene.search {
+        SearchMethod::Dijkstra => dijkstra(k, &graph.edges, &graph.lengths, options.trace),
+        SearchMethod::Modified => modified_dijkstra(k, &graph.edges, &graph.lengths, options.trace),
+    };
+    let reachable = result.reachable();
+    let path: Vec<Point> = result
+        .path_nodes
+        .iter()
+        .map(|&i| graph.nodes[i as usize])
+        .collect();
+    let r_min_px = scene.r_min_px();
+    let smoothed = (scene.smooth && reachable && r_min_px > 0.0).then(|| {
+        smooth_path(
+            &path,
+            &result.path_nodes,
+            r_min_px,
+            &obs.polygons,
+            obs.convex,
+        )
+    });
+    let t3 = now();
+    let mut p = Plan {
+        reason: None,
+        reachable,
+        path_nodes: result.path_nodes,
+        path,
+        length: result.length,
+        labels: result.labels,
+        trace: result.trace,
+        sweeps: result.sweeps,
+        obstacles: obs.polygons,
+        obstacle_sources: obs.sources,
+        inflated: obs.inflated,
+        convex: obs.convex,
+        candidates: graph.candidates,
+        forbidden: graph.forbidden,
+        visibility: scene.visibility,
+        search: scene.search,
+        margin,
+        r_min_px,
+        smoothed,
+        timings: PlanTimings {
+            obstacles: t1 - t0,
+            visibility: t2 - t1,
+            search: t3 - t2,
+            total: t3 - t0,
+        },
+        nodes: Vec::new(),
+        visible: Vec::new(),
+        lengths: Vec::new(),
+        blocked: Vec::new(),
+    };
+    if !reachable {
+        p.reason = Some(unreachable_reason(&p, &graph));
+    }
+    p.nodes = graph.nodes;
+    p.visible = graph.edges;
+    p.lengths = graph.lengths;
+    p.blocked = graph.blocked;
+    p
+}
+
+impl Plan {
+    /// Name an obstacle for people: its scene index, and what it was merged with.
+    pub fn obstacle_name(&self, i: usize) -> String {
+        match self.obstacle_sources.get(i).map(Vec::as_slice) {
+            Some([one]) => format!("obstacle {one}"),
+            Some([first, rest @ ..]) => {
+                let rest: Vec<String> = rest.iter().map(|r| r.to_string()).collect();
+                format!("obstacle {first} (merged with {})", rest.join(", "))
+            }
+            _ => format!("obstacle {i}"),
+        }
+    }
+
+    /// Why the exact test forbids segment a–b (node indices), or `None` if it does not.
+    pub fn explain_exact(
+        &self,
+        a: usize,
+        b: usize,
+    ) -> Option<crate::stages::visibility::ExactReason> {
+        let (pa, pb) = (*self.nodes.get(a)?, *self.nodes.get(b)?);
+        explain_exact(pa, pb, &self.inflated, self.convex)
+    }
+
+    /// The paper's test on segment a–b: the first detection point inside an obstacle and
+    /// that obstacle, or `None` when the paper connects them.
+    pub fn explain_paper(&self, a: usize, b: usize) -> Option<(Point, usize)> {
+        let (pa, pb) = (*self.nodes.get(a)?, *self.nodes.get(b)?);
+        ObstacleIndex::new(&self.inflated, self.convex).paper_detection(pa, pb)
+    }
+
+    /// `explain_segment` as JSON (0-based node indices; see the wasm API):
+    /// `{"visible":bool,"exact":{"obstacle":i,"name":…,"edge":j|null,"edge_from":[x,y]|null,
+    /// "edge_to":[x,y]|null,"point":[x,y]}|null,"paper":{"forbidden":bool,
+    /// "detection_point":[x,y]|null,"obstacle":i|null}}` — `visible` is the answer of the
+    /// scene's own test.
+    pub fn explain_segment_json(&self, a: usize, b: usize) -> String {
+        if a >= self.nodes.len() || b >= self.nodes.len() {
+            return "{\"visible\":false,\"exact\":null,\"paper\":null,\"error\":\"no such node\"}"
+                .into();
+        }
+        let exact = self.explain_exact(a, b);
+        let paper = self.explain_paper(a, b);
+        let blocked_end = self.blocked.get(a) == Some(&true) || self.blocked.get(b) == Some(&true);
+        let visible = !blocked_end
+            && match self.visibility {
+                VisibilityMethod::Exact => exact.is_none(),
+                VisibilityMethod::Paper => paper.is_none(),
+            };
+        let mut o = format!("{{\"visible\":{visible},\"exact\":");
+        match exact {
+            None => o.push_str("null"),
+            Some(r) => {
+                o.push_str(&format!(
+                    "{{\"obstacle\":{},\"name\":{},\"edge\":",
+                    r.obstacle,
+                    json_string(&self.obstacle_name(r.obstacle))
+                ));
+                o.push_str(&r.edge.map_or("null".into(), |e| e.to_string()));
+                for (key, p) in [
+                    ("edge_from", r.edge_from),
+                    ("edge_to", r.edge_to),
+                    ("point", Some(r.point)),
+                ] {
+                    o.push_str(&format!(",\"{key}\":"));
+                    match p {
+                        Some(p) => json_point(&mut o, p),
+                        None => o.push_str("null"),
+                    }
+                }
+                o.push('}');
+            }
+        }
+        o.push_str(&format!(
+            ",\"paper\":{{\"forbidden\":{},\"detection_point\":",
+            paper.is_some()
+        ));
+        match paper {
+            Some((d, pi)) => {
+                json_point(&mut o, d);
+                o.push_str(&format!(",\"obstacle\":{pi}}}"));
+            }
+            None => o.push_str("null,\"obstacle\":null}"),
+        }
+        o.push('}');
+        o
+    }
+
+    /// Node pairs (a < b) on which the paper's test and the exact one disagree, for
+    /// scenes of at most `max_nodes` nodes (empty above: it is O(n²) tests).
+    pub fn disagreements(&self, max_nodes: usize) -> Vec<[u32; 2]> {
+        let k = self.nodes.len();
+        if k > max_nodes {
+            return Vec::new();
+        }
+        let mut index = ObstacleIndex::new(&self.inflated, self.convex);
+        let mut out = Vec::new();
+        for a in 0..k {
+            for b in a + 1..k {
+                let (pa, pb) = (self.nodes[a], self.nodes[b]);
+                let exact = index.segment_blocked(pa, pb, [u32::MAX; 2]);
+                let paper = index.paper_detection(pa, pb).is_some();
+                if exact != paper {
+                    out.push([a as u32, b as u32]);
+                }
+            }
+        }
+        out
+    }
+
+    /// Every node pair (a < b) the scene's test forbids, for scenes of at most
+    /// `max_nodes` nodes (for drawing; O(n²) tests).
+    pub fn forbidden_pairs(&self, max_nodes: usize) -> Vec<[u32; 2]> {
+        let k = self.nodes.len();
+        if k > max_nodes {
+            return Vec::new();
+        }
+        let mut index = ObstacleIndex::new(&self.inflated, self.convex);
+        let mut out = Vec::new();
+        for a in 0..k {
+            for b in a + 1..k {
+                let (pa, pb) = (self.nodes[a], self.nodes[b]);
+                let forbidden = self.blocked[a]
+                    || self.blocked[b]
+                    || match self.visibility {
+                        VisibilityMethod::Exact => index.segment_blocked(pa, pb, [u32::MAX; 2]),
+                        VisibilityMethod::Paper => index.paper_detection(pa, pb).is_some(),
+                    };
+                if forbidden {
+                    out.push([a as u32, b as u32]);
+                }
+            }
+        }
+        out
+    }
+
+    /// Nodes visible from `node` in the graph the search used.
+    pub fn visible_from(&self, node: u32) -> Vec<u32> {
+        let mut out: Vec<u32> = self
+            .visible
+            .iter()
+            .filter_map(|&[a, b]| {
+                if a == node {
+                    Some(b)
+                } else if b == node {
+                    Some(a)
+                } else {
+                    None
+                }
+            })
+            .collect();
+        out.sort_unstable();
+        out.dedup();
+        out
+    }
+
+    /// The label table as JSON, 1-based like the paper's D1 … Dk:
+    /// `[{"node":1,"source":null|i,"cost":c|null,"mode":"start"|"forward"|"reverse"|"dijkstra"},…]`.
+    pub fn labels_json(&self) -> String {
+        let mut o = String::from("[");
+        for (i, l) in self.labels.iter().enumerate() {
+            if i > 0 {
+                o.push(',');
+            }
+            let mode = if l.cost.is_finite() {
+                l.mode.name()
+            } else {
+                "none"
+            };
+            o.push_str(&format!(
+                "{{\"node\":{},\"source\":{},\"cost\":{},\"mode\":\"{}\"}}",
+                i + 1,
+                l.source.map_or("null".into(), |s| (s + 1).to_string()),
+                json_f64(l.cost),
+                mode
+            ));
+        }
+        o.push(']');
+        o
+    }
+
+    /// The search's step trace as JSON, nodes 1-based. Each event is one object:
+    /// `{"event":"sweep","sweep":s}` (modified search: a new forward pass),
+    /// `{"event":"reverse","at":i}` (reverse re-evaluation from node i),
+    /// `{"event":"settle","node":i,"cost":c}` (Dijkstra: label final),
+    /// `{"event":"relax","from":i,"to":j,"old":c|null,"new":c}` (edge examined),
+    /// `{"event":"label","node":j,"source":i,"cost":c,"mode":"forward"|"reverse"|"dijkstra"}`
+    /// (label changed). Empty when the plan was made without a trace.
+    pub fn search_trace_json(&self) -> String {
+        let mut o = String::from("[");
+        for (i, e) in self.trace.iter().enumerate() {
+            if i > 0 {
+                o.push(',');
+            }
+            match *e {
+                TraceEvent::Sweep { sweep } => {
+                    o.push_str(&format!("{{\"event\":\"sweep\",\"sweep\":{sweep}}}"))
+                }
+                TraceEvent::Reverse { at } => {
+                    o.push_str(&format!("{{\"event\":\"reverse\",\"at\":{}}}", at + 1))
+                }
+                TraceEvent::Settle { node, cost } => o.push_str(&format!(
+                    "{{\"event\":\"settle\",\"node\":{},\"cost\":{}}}",
+                    node + 1,
+                    json_f64(cost)
+                )),
+                TraceEvent::Relax { from, to, old, new } => o.push_str(&format!(
+                    "{{\"event\":\"relax\",\"from\":{},\"to\":{},\"old\":{},\"new\":{}}}",
+                    from + 1,
+                    to + 1,
+                    json_f64(old),
+                    json_f64(new)
+                )),
+                TraceEvent::Label {
+                    node,
+                    source,
+                    cost,
+                    mode,
+                } => o.push_str(&format!(
+                    "{{\"event\":\"label\",\"node\":{},\"source\":{},\"cost\":{},\"mode\":\"{}\"}}",
+                    node + 1,
+                    source + 1,
+                    json_f64(cost),
+                    mode.name()
+                )),
+            }
+        }
+        o.push(']');
+        o
+    }
+
+    /// The CLI's JSON:
+    /// `{"reachable":…,"reason":…,"length":L|null,"path":[[x,y],…],"nodes":k,
+    /// "visible_edges":e,"forbidden_edges":f,"sweeps":s}` where `visible_edges` counts the
+    /// graph's edges and `forbidden_edges` the examined segments the forbidden-path test
+    /// rejected (the exact build examines only segments tangent at both ends, the paper's
+    /// every pair). With smoothing a `"smooth":{"length":…,"arcs":n,"infeasible":[…]}`
+    /// member follows.
+    pub fn to_json(&self) -> String {
+        self.json(None)
+    }
+
+    /// [`Plan::to_json`] plus `"timing_ms":{"total":…,"obstacles":…,"visibility":…,"search":…}`.
+    pub fn to_json_with_timings(&self, t: &PlanTimings) -> String {
+        self.json(Some(t))
+    }
+
+    fn json(&self, t: Option<&PlanTimings>) -> String {
+        let mut o = String::with_capacity(128 + self.path.len() * 24);
+        o.push_str(&format!("{{\"reachable\":{},\"reason\":", self.reachable));
+        match &self.reason {
+            Some(r) => o.push_str(&json_string(r)),
+            None => o.push_str("null"),
+        }
+        o.push_str(",\"length\":");
+        o.push_str(&json_f64(self.length));
+        o.push_str(",\"path\":[");
+        for (i, &p) in self.path.iter().enumerate() {
+            if i > 0 {
+                o.push(',');
+            }
+            json_point(&mut o, p);
+        }
+        o.push_str(&format!(
+            "],\"nodes\":{},\"visible_edges\":{},\"forbidden_edges\":{},\"sweeps\":{}",
+            self.nodes.len(),
+            self.visible.len(),
+            self.forbidden,
+            self.sweeps
+        ));
+        if let Some(s) = &self.smoothed {
+            let inf: Vec<String> = s
+                .infeasible
+                .iter()
+                .map(|c| json_string(&c.reason))
+                .collect();
+            o.push_str(&format!(
+                ",\"smooth\":{{\"length\":{},\"arcs\":{},\"infeasible\":[{}]}}",
+                json_f64(s.length),
+                s.arcs.len(),
+                inf.join(",")
+            ));
+        }
+        if let Some(t) = t {
+            o.push_str(&format!(
+                ",\"timing_ms\":{{\"total\":{},\"obstacles\":{},\"visibility\":{},\"search\":{}}}",
+                json_f64(t.total),
+                json_f64(t.obstacles),
+                json_f64(t.visibility),
+                json_f64(t.search)
+            ));
+        }
+        o.push('}');
+        o
+    }
+}
+
+fn json_string(s: &str) -> String {
+    serde_json::to_string(s).unwrap_or_else(|_| "\"\"".into())
+}
+
+/// Words for why the goal cannot be reached.
+fn unreachable_reason(p: &Plan, g: &VisibilityGraph) -> String {
+    let k = g.nodes.len();
+    let index = ObstacleIndex::new(&p.inflated, p.convex);
+    for (what, node) in [("start", 0usize), ("goal", k.saturating_sub(1))] {
+        if g.blocked.get(node) == Some(&true) {
+            let pt = g.nodes[node];
+            if let Some(pi) = index.containing(pt) {
+                let core = ObstacleIndex::new(&p.obstacles, p.convex);
+                let in_core = core.containing(pt) == Some(pi);
+                let band = if in_core || p.margin == 0.0 {
+                    ""
+                } else {
+                    " (with its safety margin)"
+                };
+                return format!("{what} is inside {}{band}", p.obstacle_name(pi));
+            }
+            return format!("{what} is inside an obstacle");
+        }
+    }
+    // Walled in: whichever end cannot reach the outermost node (the leftmost one, which
+    // no enclosure can contain).
+    let mut adj = vec![Vec::new(); k];
+    for &[a, b] in &g.edges {
+        adj[a as usize].push(b as usize);
+        adj[b as usize].push(a as usize);
+    }
+    let mut seen = vec![false; k];
+    let mut stack = vec![0usize];
+    seen[0] = true;
+    while let Some(u) = stack.pop() {
+        for &v in &adj[u] {
+            if !seen[v] {
+                seen[v] = true;
+                stack.push(v);
+            }
+        }
+    }
+    let outer = (0..k).min_by(|&a, &b| {
+        g.nodes[a]
+            .x
+            .total_cmp(&g.nodes[b].x)
+            .then(g.nodes[a].y.total_cmp(&g.nodes[b].y))
+    });
+    let method = if p.visibility == VisibilityMethod::Paper {
+        " (by the paper's detection-point test)"
+    } else {
+        ""
+    };
+    match outer {
+        Some(o) if !seen[o] => format!("start is walled in by obstacles{method}"),
+        _ => format!("goal is walled in by obstacles{method}"),
+    }
 }

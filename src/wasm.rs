@@ -45,7 +45,12 @@ pub struct Engine {
 impl Engine {
     #[wasm_bindgen(constructor)]
     pub fn new() -> Engine {
-        Engine { detector: Detector::new(), detection: None, scene: None, plan: None }
+        Engine {
+            detector: Detector::new(),
+            detection: None,
+            scene: None,
+            plan: None,
+        }
     }
 }
 
@@ -58,5 +63,287 @@ impl Default for Engine {
 // ---- vision: detection entry points and stage arrays ---------------------------------
 
 // ---- planner: scene, plan and teaching accessors -------------------------------------
+
+/// Plan a scene given as JSON and return exactly the CLI's JSON (without timings).
+#[wasm_bindgen]
+pub fn plan_json(scene_json: &str) -> Result<String, JsError> {
+    let scene = Scene::from_json(scene_json).map_err(js_error)?;
+    Ok(crate::plan::plan(&scene).to_json())
+}
+
+/// `[r_min_m, l_min_m]` for a vehicle (formulas 7 and 10); an invalid vehicle gives NaNs.
+#[wasm_bindgen]
+pub fn vehicle_limits(
+    wheelbase_m: f64,
+    tread_m: f64,
+    max_steer_deg: f64,
+    length_m: f64,
+    width_m: f64,
+    turn_angle_deg: f64,
+) -> Vec<f64> {
+    let v = crate::stages::margin::Vehicle {
+        wheelbase_m,
+        tread_m,
+        max_steer_deg,
+        length_m,
+        width_m,
+        turn_angle_deg,
+    };
+    if v.validate().is_err() {
+        return vec![f64::NAN, f64::NAN];
+    }
+    vec![v.r_min_m(), v.l_min_m()]
+}
+
+fn flat_points(points: &[crate::geom::Point]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(points.len() * 2);
+    for p in points {
+        out.push(p.x);
+        out.push(p.y);
+    }
+    out
+}
+
+fn flat_polygon_offsets(polys: &[crate::geom::Polygon]) -> Vec<u32> {
+    let mut out = Vec::with_capacity(polys.len() + 1);
+    let mut acc = 0u32;
+    out.push(0);
+    for p in polys {
+        acc += p.len() as u32;
+        out.push(acc);
+    }
+    out
+}
+
+fn flat_pairs(pairs: &[[u32; 2]]) -> Vec<u32> {
+    pairs.iter().flat_map(|p| p.iter().copied()).collect()
+}
+
+/// Scenes up to this many nodes get a search trace (teaching); larger ones skip it.
+const TRACE_MAX_NODES: usize = 500;
+
+#[wasm_bindgen]
+impl Engine {
+    /// Parse, validate and store a scene (obstacles and all settings).
+    pub fn set_scene(&mut self, scene_json: &str) -> Result<(), JsError> {
+        self.scene = Some(Scene::from_json(scene_json).map_err(js_error)?);
+        Ok(())
+    }
+
+    /// The stored scene as JSON ("" when none).
+    pub fn scene_json(&self) -> String {
+        self.scene.as_ref().map(Scene::to_json).unwrap_or_default()
+    }
+
+    /// Replace start, goal and obstacles of the stored scene (or of a default scene)
+    /// without JSON: `start_goal` = [sx, sy, gx, gy], polygons as flat points + offsets.
+    /// On error the stored scene is unchanged.
+    pub fn set_geometry(
+        &mut self,
+        start_goal: &[f64],
+        xy: &[f64],
+        offsets: &[u32],
+    ) -> Result<(), JsError> {
+        let bad = |m: &str| JsError::new(&format!("scene: {m}"));
+        if start_goal.len() != 4 {
+            return Err(bad("start_goal must be [sx, sy, gx, gy]"));
+        }
+        if xy.len() % 2 != 0 {
+            return Err(bad("obstacle points must be x, y pairs"));
+        }
+        let npts = (xy.len() / 2) as u32;
+        if offsets.is_empty()
+            || offsets[0] != 0
+            || offsets.windows(2).any(|w| w[1] < w[0])
+            || offsets.last() != Some(&npts)
+        {
+            return Err(bad(
+                "obstacle offsets must start at 0, never decrease and end at the number of points",
+            ));
+        }
+        let pts: Vec<crate::geom::Point> = xy
+            .chunks_exact(2)
+            .map(|c| crate::geom::pt(c[0], c[1]))
+            .collect();
+        let obstacles: Vec<crate::geom::Polygon> = offsets
+            .windows(2)
+            .map(|w| pts[w[0] as usize..w[1] as usize].to_vec())
+            .collect();
+        let start = crate::geom::pt(start_goal[0], start_goal[1]);
+        let goal = crate::geom::pt(start_goal[2], start_goal[3]);
+        let mut scene = match &self.scene {
+            Some(s) => s.clone(),
+            None => Scene::new(start, goal, Vec::new()),
+        };
+        scene.start = start;
+        scene.goal = goal;
+        scene.obstacles = obstacles;
+        scene.validate().map_err(js_error)?;
+        self.scene = Some(scene);
+        Ok(())
+    }
+
+    /// Plan the stored scene and keep the result (timings from the host clock).
+    pub fn plan(&mut self) -> Result<(), JsError> {
+        let scene = self
+            .scene
+            .as_ref()
+            .ok_or_else(|| JsError::new("no scene: call set_scene first"))?;
+        let nodes = scene.obstacles.iter().map(Vec::len).sum::<usize>() + 2;
+        let options = crate::plan::PlanOptions {
+            trace: nodes <= TRACE_MAX_NODES,
+        };
+        let clock = || now_ms();
+        self.plan = Some(crate::plan::plan_with(scene, options, Some(&clock)));
+        Ok(())
+    }
+
+    pub fn reachable(&self) -> bool {
+        self.plan.as_ref().is_some_and(|p| p.reachable)
+    }
+
+    pub fn reason(&self) -> Option<String> {
+        self.plan.as_ref().and_then(|p| p.reason.clone())
+    }
+
+    /// Path length (∞ when unreachable, NaN before planning).
+    pub fn length(&self) -> f64 {
+        self.plan.as_ref().map_or(f64::NAN, |p| p.length)
+    }
+
+    /// The safety band width used (pixels).
+    pub fn margin(&self) -> f64 {
+        self.plan.as_ref().map_or_else(
+            || self.scene.as_ref().map_or(0.0, Scene::effective_margin),
+            |p| p.margin,
+        )
+    }
+
+    /// R_min in pixels (0 when the scene has no vehicle and scale).
+    pub fn r_min_px(&self) -> f64 {
+        self.plan.as_ref().map_or_else(
+            || self.scene.as_ref().map_or(0.0, Scene::r_min_px),
+            |p| p.r_min_px,
+        )
+    }
+
+    pub fn sweeps(&self) -> u32 {
+        self.plan.as_ref().map_or(0, |p| p.sweeps)
+    }
+
+    pub fn path_points(&self) -> Vec<f64> {
+        self.plan
+            .as_ref()
+            .map_or_else(Vec::new, |p| flat_points(&p.path))
+    }
+
+    pub fn path_nodes(&self) -> Vec<u32> {
+        self.plan
+            .as_ref()
+            .map_or_else(Vec::new, |p| p.path_nodes.clone())
+    }
+
+    /// The smoothed path with arcs sampled (empty when smoothing is off).
+    pub fn smoothed_path_points(&self) -> Vec<f64> {
+        self.plan
+            .as_ref()
+            .and_then(|p| p.smoothed.as_ref())
+            .map_or_else(Vec::new, |s| flat_points(&s.points))
+    }
+
+    /// D1 … Dk as flat points.
+    pub fn nodes(&self) -> Vec<f64> {
+        self.plan
+            .as_ref()
+            .map_or_else(Vec::new, |p| flat_points(&p.nodes))
+    }
+
+    /// Merged (and convexified) obstacles before the band.
+    pub fn obstacle_points(&self) -> Vec<f64> {
+        self.plan.as_ref().map_or_else(Vec::new, |p| {
+            p.obstacles.iter().flat_map(|q| flat_points(q)).collect()
+        })
+    }
+
+    pub fn obstacle_offsets(&self) -> Vec<u32> {
+        self.plan
+            .as_ref()
+            .map_or_else(|| vec![0], |p| flat_polygon_offsets(&p.obstacles))
+    }
+
+    /// Obstacles with the safety band.
+    pub fn inflated_points(&self) -> Vec<f64> {
+        self.plan.as_ref().map_or_else(Vec::new, |p| {
+            p.inflated.iter().flat_map(|q| flat_points(q)).collect()
+        })
+    }
+
+    pub fn inflated_offsets(&self) -> Vec<u32> {
+        self.plan
+            .as_ref()
+            .map_or_else(|| vec![0], |p| flat_polygon_offsets(&p.inflated))
+    }
+
+    /// Visibility-graph edges as flat node-index pairs (0-based).
+    pub fn visible_edges(&self) -> Vec<u32> {
+        self.plan
+            .as_ref()
+            .map_or_else(Vec::new, |p| flat_pairs(&p.visible))
+    }
+
+    /// Every node pair the scene's test forbids, flat; empty above `max_nodes` nodes.
+    pub fn forbidden_edges(&self, max_nodes: u32) -> Vec<u32> {
+        self.plan.as_ref().map_or_else(Vec::new, |p| {
+            flat_pairs(&p.forbidden_pairs(max_nodes as usize))
+        })
+    }
+
+    /// [obstacles, visibility, search, total] in ms.
+    pub fn plan_timings(&self) -> Vec<f64> {
+        self.plan.as_ref().map_or_else(
+            || vec![0.0; 4],
+            |p| {
+                let t = p.timings;
+                vec![t.obstacles, t.visibility, t.search, t.total]
+            },
+        )
+    }
+
+    /// The label table, 1-based (see `Plan::labels_json`).
+    pub fn labels_json(&self) -> String {
+        self.plan
+            .as_ref()
+            .map_or_else(|| "[]".into(), |p| p.labels_json())
+    }
+
+    /// The search's steps (see `Plan::search_trace_json`; empty above 500 nodes).
+    pub fn search_trace_json(&self) -> String {
+        self.plan
+            .as_ref()
+            .map_or_else(|| "[]".into(), |p| p.search_trace_json())
+    }
+
+    /// Why segment a–b (0-based nodes) is or is not forbidden (see `Plan::explain_segment_json`).
+    pub fn explain_segment_json(&self, a: u32, b: u32) -> String {
+        self.plan.as_ref().map_or_else(
+            || "null".into(),
+            |p| p.explain_segment_json(a as usize, b as usize),
+        )
+    }
+
+    /// Pairs where the paper's test and the exact one disagree (empty above 300 nodes).
+    pub fn disagreements(&self) -> Vec<u32> {
+        self.plan
+            .as_ref()
+            .map_or_else(Vec::new, |p| flat_pairs(&p.disagreements(300)))
+    }
+
+    /// Nodes visible from `node` in the searched graph.
+    pub fn visible_from(&self, node: u32) -> Vec<u32> {
+        self.plan
+            .as_ref()
+            .map_or_else(Vec::new, |p| p.visible_from(node))
+    }
+}
 
 // ---- share links ------------------------------------------------------------------------

@@ -1,1 +1,237 @@
-//! Obstacle polygons: clean, merge touching ones, convexify (paper, "Convex model of obstacle distribution").
+//! Stage 6: obstacle polygons — clean, merge touching ones, convexify (paper, "Convex
+//! model of obstacle distribution": "the concave-shaped obstacles were made convex-shaped").
+//!
+//! Each input polygon is cleaned (repeated and collinear vertices dropped; its orientation
+//! and first vertex are kept so nodes are numbered as given). With `convexify` (the paper's model) it is replaced
+//! by its convex hull; obstacles whose *banded* shapes touch or overlap are merged into
+//! the hull of their union, repeated until no two bands touch, so no path squeezes
+//! between them. Without `convexify`, simple concave polygons are kept as they are and
+//! the planner avoids the union of their bands exactly.
+//!
+//! ```
+//! use turnpath::geom::pt;
+//! use turnpath::stages::obstacles::build_obstacles;
+//! // Two touching squares act as one (convex) obstacle.
+//! let a = vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(1.0, 1.0), pt(0.0, 1.0)];
+//! let b = vec![pt(1.0, 0.0), pt(2.0, 0.0), pt(2.0, 1.0), pt(1.0, 1.0)];
+//! let obs = build_obstacles(&[a, b], true, 0.0);
+//! assert_eq!(obs.polygons.len(), 1);
+//! assert_eq!(obs.sources[0], vec![0, 1]);
+//! ```
+
+use crate::geom::{
+    convex_hull, convex_polygons_touch, orient, signed_area2, Bbox, Orientation, Point, Polygon,
+};
+use crate::stages::margin::{inflate_convex, inflate_simple};
+
+/// The planner's obstacles: before and after the safety band.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Obstacles {
+    /// Cleaned (and, with `convexify`, merged and convex) polygons in the input's
+    /// orientation (merged hulls: counter-clockwise in maths axes).
+    pub polygons: Vec<Polygon>,
+    /// The same polygons offset outward by the margin: what a path must avoid.
+    pub inflated: Vec<Polygon>,
+    /// For each polygon, the input obstacle indices it came from (sorted).
+    pub sources: Vec<Vec<usize>>,
+    /// Whether every polygon is convex (true with `convexify`).
+    pub convex: bool,
+    /// The band width used (pixels).
+    pub margin: f64,
+}
+
+/// Drop repeated and collinear vertices (exact), keeping the input's orientation and
+/// first vertex (so nodes are numbered as the user gave them, like the paper's D2 … D7).
+/// Returns fewer than 3 points when nothing with area is left.
+pub fn clean_polygon(poly: &[Point]) -> Polygon {
+    let mut pts: Vec<Point> = Vec::with_capacity(poly.len());
+    for &p in poly {
+        if pts.last() != Some(&p) {
+            pts.push(p);
+        }
+    }
+    while pts.len() > 1 && pts.first() == pts.last() {
+        pts.pop();
+    }
+    // Remove collinear vertices until none is left (each pass is linear).
+    loop {
+        let n = pts.len();
+        if n < 3 {
+            return pts;
+        }
+        let keep: Vec<Point> = (0..n)
+            .filter(|&i| {
+                orient(pts[(i + n - 1) % n], pts[i], pts[(i + 1) % n]) != Orientation::Collinear
+            })
+            .map(|i| pts[i])
+            .collect();
+        if keep.len() == n {
+            break;
+        }
+        pts = keep;
+    }
+    pts
+}
+
+/// The convex obstacle for one input polygon: the cleaned polygon itself when it is
+/// already convex (keeping its vertex order), else its convex hull.
+pub fn convexify_polygon(poly: &[Point]) -> Polygon {
+    let cleaned = clean_polygon(poly);
+    let hull = convex_hull(poly);
+    if cleaned.len() == hull.len() && hull.len() >= 3 {
+        let (a, h) = (signed_area2(&cleaned).abs(), signed_area2(&hull));
+        if (a - h).abs() <= 1e-12 * h.abs() {
+            return cleaned;
+        }
+    }
+    hull
+}
+
+/// Build the obstacle model: clean, (convexify and merge until stable), band.
+pub fn build_obstacles(input: &[Polygon], convexify: bool, margin: f64) -> Obstacles {
+    let mut polygons: Vec<Polygon> = Vec::new();
+    let mut sources: Vec<Vec<usize>> = Vec::new();
+    for (i, p) in input.iter().enumerate() {
+        let mut c = if convexify {
+            convexify_polygon(p)
+        } else {
+            clean_polygon(p)
+        };
+        if c.len() < 3 {
+            // A wall with no area: nothing to block without a band, a band around the segment with one.
+            c = convex_hull(p);
+        }
+        if c.len() >= 3 || (c.len() == 2 && margin > 0.0) {
+            polygons.push(c);
+            sources.push(vec![i]);
+        }
+    }
+    if !convexify {
+        let inflated = polygons.iter().map(|p| inflate_simple(p, margin)).collect();
+        return Obstacles {
+            polygons,
+            inflated,
+            sources,
+            convex: false,
+            margin,
+        };
+    }
+    loop {
+        let inflated: Vec<Polygon> = polygons.iter().map(|p| inflate_convex(p, margin)).collect();
+        let groups = touching_groups(&inflated);
+        if groups.iter().all(|g| g.len() == 1) {
+            return Obstacles {
+                polygons,
+                inflated,
+                sources,
+                convex: true,
+                margin,
+            };
+        }
+        let mut next_polys = Vec::with_capacity(groups.len());
+        let mut next_sources = Vec::with_capacity(groups.len());
+        for g in groups {
+            if g.len() == 1 {
+                next_polys.push(std::mem::take(&mut polygons[g[0]]));
+                next_sources.push(std::mem::take(&mut sources[g[0]]));
+            } else {
+                let pts: Vec<Point> = g
+                    .iter()
+                    .flat_map(|&i| polygons[i].iter().copied())
+                    .collect();
+                let mut src: Vec<usize> =
+                    g.iter().flat_map(|&i| sources[i].iter().copied()).collect();
+                src.sort_unstable();
+                next_polys.push(convex_hull(&pts));
+                next_sources.push(src);
+            }
+        }
+        polygons = next_polys;
+        sources = next_sources;
+    }
+}
+
+/// Groups of convex polygons connected by touching (closed intersection), each group in
+/// increasing index order, groups ordered by their first index. Sweep over x on bounding
+/// boxes, so only nearby pairs are tested exactly.
+pub fn touching_groups(polys: &[Polygon]) -> Vec<Vec<usize>> {
+    let n = polys.len();
+    let boxes: Vec<Bbox> = polys.iter().map(|p| Bbox::of(p)).collect();
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&a, &b| boxes[a].min_x.total_cmp(&boxes[b].min_x));
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn find(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    let mut active: Vec<usize> = Vec::new();
+    for &i in &order {
+        active.retain(|&j| boxes[j].max_x >= boxes[i].min_x);
+        for &j in &active {
+            if boxes[i].overlaps(&boxes[j]) && convex_polygons_touch(&polys[i], &polys[j]) {
+                let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
+                if ri != rj {
+                    parent[ri.max(rj)] = ri.min(rj);
+                }
+            }
+        }
+        active.push(i);
+    }
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    let mut slot = vec![usize::MAX; n];
+    for i in 0..n {
+        let r = find(&mut parent, i);
+        if slot[r] == usize::MAX {
+            slot[r] = groups.len();
+            groups.push(Vec::new());
+        }
+        groups[slot[r]].push(i);
+    }
+    groups
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::pt;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn cleaning_drops_repeats_and_collinear() {
+        let p = vec![
+            pt(0.0, 0.0),
+            pt(0.0, 2.0),
+            pt(0.0, 2.0),
+            pt(2.0, 2.0),
+            pt(2.0, 1.0),
+            pt(2.0, 0.0),
+            pt(1.0, 0.0),
+            pt(0.0, 0.0),
+        ];
+        let c = clean_polygon(&p);
+        assert_eq!(
+            c,
+            vec![pt(0.0, 0.0), pt(0.0, 2.0), pt(2.0, 2.0), pt(2.0, 0.0)]
+        );
+        assert!(signed_area2(&c) < 0.0); // orientation kept
+        assert_eq!(convexify_polygon(&p), c);
+        assert!(clean_polygon(&[pt(0.0, 0.0), pt(1.0, 1.0), pt(2.0, 2.0)]).len() < 3);
+    }
+
+    #[test]
+    fn bands_that_touch_merge_until_stable() {
+        let sq = |x: f64| vec![pt(x, 0.0), pt(x + 1.0, 0.0), pt(x + 1.0, 1.0), pt(x, 1.0)];
+        // Gaps of 2: margin 0.9 keeps them apart, margin 1 makes the bands touch.
+        let input = vec![sq(0.0), sq(3.0), sq(6.0), sq(20.0)];
+        assert_eq!(build_obstacles(&input, true, 0.9).polygons.len(), 4);
+        let o = build_obstacles(&input, true, 1.0);
+        assert_eq!(o.sources, vec![vec![0, 1, 2], vec![3]]);
+        assert_eq!(o.polygons[0].len(), 4);
+        // Concave mode keeps them apart (the union is avoided exactly).
+        assert_eq!(build_obstacles(&input, false, 1.0).polygons.len(), 4);
+    }
+}

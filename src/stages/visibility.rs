@@ -1,1 +1,825 @@
-//! Forbidden-path tests and the visibility graph (paper formulas 11–15).
+//! Stage 8: network nodes, forbidden paths and the visibility graph (paper formulas 11–15).
+//!
+//! Nodes (formulas 11–12): D1 = start, then every vertex of every banded obstacle in
+//! order, Dk = goal. A segment Da Db is a *forbidden path* (M(a, b) = ∞, formula 13) when it
+//! passes through an obstacle's interior. Two tests:
+//!
+//! * [`VisibilityMethod::Exact`] (default): exact, on the kernel's robust predicates. A
+//!   segment may run along an edge or through a vertex, never through an interior —
+//!   right for vertical segments, slivers thinner than a pixel, collinear vertices and
+//!   end points on a boundary.
+//! * [`VisibilityMethod::Paper`]: the paper's detection points: x stepped from x_a + 1 to
+//!   x_b − 1, the point on the line tested for *strict* inclusion in all half-planes
+//!   a_jᵀD ≤ b_j of an obstacle (formula 15). Faithful, so it misses vertical segments
+//!   and crossings thinner than a pixel step.
+//!
+//! The exact graph keeps only the segments a shortest path can use: a shortest path bends
+//! only at obstacle vertices and leaves each bend along a line that supports the obstacle
+//! there, so a candidate must be tangent at each end that is a vertex (between convex
+//! obstacles: the bitangents and the obstacles' own edges). Candidates come from a linear
+//! scan of each other polygon's edge signs, and each is tested only against the polygons
+//! in the grid cells it crosses (a uniform grid over the banded obstacles), never against
+//! every edge: no O(n³) step. The paper's build tests every pair, as the paper does.
+//!
+//! Counts: `candidates` is the number of segments the test examined (tangent pairs for the
+//! exact build, all pairs for the paper's), `forbidden` how many of them it rejected;
+//! visible pairs that cannot be on a shortest path are not counted at all.
+//!
+//! ```
+//! use turnpath::geom::pt;
+//! use turnpath::scene::VisibilityMethod;
+//! use turnpath::stages::visibility::build_visibility;
+//! let sq = vec![pt(4.0, -1.0), pt(6.0, -1.0), pt(6.0, 1.0), pt(4.0, 1.0)];
+//! let g = build_visibility(pt(0.0, 0.0), pt(10.0, 0.0), &[sq], true, VisibilityMethod::Exact);
+//! assert_eq!(g.nodes.len(), 6);
+//! assert!(!g.edges.contains(&[0, 5])); // start–goal goes through the square
+//! assert!(g.edges.contains(&[0, 1])); // start → (4,−1)
+//! ```
+
+use crate::geom::{
+    orient, orient_value, point_strictly_inside_nonzero, segment_enters_convex,
+    segment_enters_polygon, segments_cross_properly, Bbox, Orientation, Point, Polygon,
+};
+use crate::scene::VisibilityMethod;
+
+/// The network and its visible segments.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct VisibilityGraph {
+    /// D1 = start, the banded obstacles' vertices in order, Dk = goal.
+    pub nodes: Vec<Point>,
+    /// For each node the (polygon, vertex) it is, `None` for start and goal.
+    pub node_polygon: Vec<Option<(u32, u32)>>,
+    /// Nodes strictly inside some banded obstacle: they connect to nothing.
+    pub blocked: Vec<bool>,
+    /// Visible segments as node pairs `[a, b]` with a < b, and their lengths.
+    pub edges: Vec<[u32; 2]>,
+    pub lengths: Vec<f64>,
+    /// Segments examined by the forbidden-path test (see the module doc).
+    pub candidates: usize,
+    /// Examined segments the test rejected.
+    pub forbidden: usize,
+}
+
+impl VisibilityGraph {
+    /// Nodes visible from `node` (in this graph, i.e. after pruning).
+    pub fn neighbours(&self, node: u32) -> Vec<u32> {
+        let mut out: Vec<u32> = self
+            .edges
+            .iter()
+            .filter_map(|&[a, b]| {
+                if a == node {
+                    Some(b)
+                } else if b == node {
+                    Some(a)
+                } else {
+                    None
+                }
+            })
+            .collect();
+        out.sort_unstable();
+        out
+    }
+}
+
+/// The banded obstacles with a uniform grid for fast segment rejection.
+#[derive(Debug, Clone)]
+pub struct ObstacleIndex {
+    /// The polygons, counter-clockwise (maths axes) copies of the input.
+    pub polygons: Vec<Polygon>,
+    /// Whether each copy reverses its input polygon (node numbers follow the input).
+    pub reversed: Vec<bool>,
+    /// Polygons are convex and counter-clockwise (enables the fast exact test).
+    pub convex: bool,
+    boxes: Vec<Bbox>,
+    origin: Point,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    cell_start: Vec<u32>,
+    cell_items: Vec<u32>,
+    stamp: Vec<u32>,
+    epoch: u32,
+}
+
+impl ObstacleIndex {
+    /// Index banded polygons of either orientation (convex when `convex`).
+    pub fn new(input: &[Polygon], convex: bool) -> ObstacleIndex {
+        let reversed: Vec<bool> = input
+            .iter()
+            .map(|p| crate::geom::signed_area2(p) < 0.0)
+            .collect();
+        let polygons: Vec<Polygon> = input
+            .iter()
+            .zip(&reversed)
+            .map(|(p, &r)| {
+                if r {
+                    p.iter().rev().copied().collect()
+                } else {
+                    p.clone()
+                }
+            })
+            .collect();
+        let boxes: Vec<Bbox> = polygons.iter().map(|p| Bbox::of(p)).collect();
+        let mut all = Bbox {
+            min_x: f64::INFINITY,
+            min_y: f64::INFINITY,
+            max_x: f64::NEG_INFINITY,
+            max_y: f64::NEG_INFINITY,
+        };
+        for b in &boxes {
+            all.min_x = all.min_x.min(b.min_x);
+            all.min_y = all.min_y.min(b.min_y);
+            all.max_x = all.max_x.max(b.max_x);
+            all.max_y = all.max_y.max(b.max_y);
+        }
+        let (nx, ny, cell, origin);
+        if input.is_empty() || !all.min_x.is_finite() {
+            (nx, ny, cell, origin) = (0, 0, 1.0, Point::new(0.0, 0.0));
+        } else {
+            let w = (all.max_x - all.min_x).max(1e-9);
+            let h = (all.max_y - all.min_y).max(1e-9);
+            // About two cells per polygon: cells rarely hold more than one polygon.
+            let target = (2 * input.len()).clamp(1, 1 << 16) as f64;
+            cell = ((w * h) / target).sqrt().max(w.max(h) / 4096.0);
+            nx = ((w / cell).ceil() as usize).max(1);
+            ny = ((h / cell).ceil() as usize).max(1);
+            origin = Point::new(all.min_x, all.min_y);
+        }
+        let count = polygons.len();
+        let mut index = ObstacleIndex {
+            polygons,
+            reversed,
+            convex,
+            boxes,
+            origin,
+            cell,
+            nx,
+            ny,
+            cell_start: vec![0; nx * ny + 1],
+            cell_items: Vec::new(),
+            stamp: vec![0; count],
+            epoch: 0,
+        };
+        if nx > 0 {
+            let mut counts = vec![0u32; nx * ny];
+            for b in &index.boxes {
+                let (x0, y0, x1, y1) = index.cell_range(b);
+                for cy in y0..=y1 {
+                    for cx in x0..=x1 {
+                        counts[cy * nx + cx] += 1;
+                    }
+                }
+            }
+            let mut acc = 0u32;
+            for (i, c) in counts.iter().enumerate() {
+                index.cell_start[i] = acc;
+                acc += c;
+            }
+            index.cell_start[nx * ny] = acc;
+            index.cell_items = vec![0; acc as usize];
+            let mut fill = index.cell_start.clone();
+            for (pi, b) in index.boxes.iter().enumerate() {
+                let (x0, y0, x1, y1) = index.cell_range(b);
+                for cy in y0..=y1 {
+                    for cx in x0..=x1 {
+                        let c = cy * nx + cx;
+                        index.cell_items[fill[c] as usize] = pi as u32;
+                        fill[c] += 1;
+                    }
+                }
+            }
+        }
+        index
+    }
+
+    fn cell_of(&self, x: f64, y: f64) -> (usize, usize) {
+        let cx = ((x - self.origin.x) / self.cell).floor();
+        let cy = ((y - self.origin.y) / self.cell).floor();
+        (
+            cx.clamp(0.0, (self.nx - 1) as f64) as usize,
+            cy.clamp(0.0, (self.ny - 1) as f64) as usize,
+        )
+    }
+
+    /// Cells a box covers, widened by a rounding guard.
+    fn cell_range(&self, b: &Bbox) -> (usize, usize, usize, usize) {
+        let eps = self.cell * 1e-6;
+        let (x0, y0) = self.cell_of(b.min_x - eps, b.min_y - eps);
+        let (x1, y1) = self.cell_of(b.max_x + eps, b.max_y + eps);
+        (x0, y0, x1, y1)
+    }
+
+    fn next_epoch(&mut self) {
+        self.epoch = self.epoch.wrapping_add(1);
+        if self.epoch == 0 {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.epoch = 1;
+        }
+    }
+
+    /// Visit each polygon whose grid cells the segment crosses, once; stop when `f` says so.
+    fn for_each_polygon_near(
+        &mut self,
+        a: Point,
+        b: Point,
+        mut f: impl FnMut(&Self, usize) -> bool,
+    ) -> bool {
+        if self.nx == 0 {
+            return false;
+        }
+        self.next_epoch();
+        // Grid coordinates.
+        let ga = (
+            (a.x - self.origin.x) / self.cell,
+            (a.y - self.origin.y) / self.cell,
+        );
+        let gb = (
+            (b.x - self.origin.x) / self.cell,
+            (b.y - self.origin.y) / self.cell,
+        );
+        let (dx, dy) = (gb.0 - ga.0, gb.1 - ga.1);
+        // Clip to the grid (Liang–Barsky) with a small guard band.
+        let (nxf, nyf) = (self.nx as f64, self.ny as f64);
+        let g = 1e-7;
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        for (p, q) in [
+            (-dx, ga.0 + g),
+            (dx, nxf + g - ga.0),
+            (-dy, ga.1 + g),
+            (dy, nyf + g - ga.1),
+        ] {
+            if p == 0.0 {
+                if q < 0.0 {
+                    return false;
+                }
+            } else {
+                let r = q / p;
+                if p < 0.0 {
+                    t0 = t0.max(r);
+                } else {
+                    t1 = t1.min(r);
+                }
+            }
+        }
+        if t0 > t1 {
+            return false;
+        }
+        let sx = ga.0 + dx * t0;
+        let sy = ga.1 + dy * t0;
+        let clampi = |v: f64, n: usize| (v.floor().max(0.0) as usize).min(n - 1);
+        let (mut cx, mut cy) = (clampi(sx, self.nx), clampi(sy, self.ny));
+        let (ex, ey) = (
+            clampi(ga.0 + dx * t1, self.nx),
+            clampi(ga.1 + dy * t1, self.ny),
+        );
+        let step_x: i64 = if dx > 0.0 { 1 } else { -1 };
+        let step_y: i64 = if dy > 0.0 { 1 } else { -1 };
+        let inv_x = if dx != 0.0 {
+            1.0 / dx.abs()
+        } else {
+            f64::INFINITY
+        };
+        let inv_y = if dy != 0.0 {
+            1.0 / dy.abs()
+        } else {
+            f64::INFINITY
+        };
+        let mut tmax_x = if dx > 0.0 {
+            ((cx + 1) as f64 - ga.0) * inv_x
+        } else if dx < 0.0 {
+            (ga.0 - cx as f64) * inv_x
+        } else {
+            f64::INFINITY
+        };
+        let mut tmax_y = if dy > 0.0 {
+            ((cy + 1) as f64 - ga.1) * inv_y
+        } else if dy < 0.0 {
+            (ga.1 - cy as f64) * inv_y
+        } else {
+            f64::INFINITY
+        };
+        let max_steps = self.nx + self.ny + 4;
+        for _ in 0..max_steps {
+            // Visit this cell and, near cell corners, tolerate rounding by the guard in boxes.
+            let c = cy * self.nx + cx;
+            let (s, e) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
+            for k in s..e {
+                let pi = self.cell_items[k] as usize;
+                if self.stamp[pi] != self.epoch {
+                    self.stamp[pi] = self.epoch;
+                    if f(self, pi) {
+                        return true;
+                    }
+                }
+            }
+            if cx == ex && cy == ey {
+                break;
+            }
+            if tmax_x < tmax_y {
+                let nx = cx as i64 + step_x;
+                if nx < 0 || nx >= self.nx as i64 {
+                    break;
+                }
+                cx = nx as usize;
+                tmax_x += inv_x;
+            } else {
+                let ny = cy as i64 + step_y;
+                if ny < 0 || ny >= self.ny as i64 {
+                    break;
+                }
+                cy = ny as usize;
+                tmax_y += inv_y;
+            }
+        }
+        false
+    }
+
+    /// Exact: does the open segment `u v` pass through the interior of some obstacle?
+    /// Polygons in `skip` are not tested (the caller knows the segment supports them).
+    pub fn segment_blocked(&mut self, u: Point, v: Point, skip: [u32; 2]) -> bool {
+        let sb = Bbox::of(&[u, v]);
+        let convex = self.convex;
+        self.for_each_polygon_near(u, v, |me, pi| {
+            if pi as u32 == skip[0] || pi as u32 == skip[1] || !me.boxes[pi].overlaps(&sb) {
+                return false;
+            }
+            let poly = &me.polygons[pi];
+            if convex {
+                segment_enters_convex(u, v, poly)
+            } else {
+                segment_enters_polygon(u, v, poly)
+            }
+        })
+    }
+
+    /// Index of an obstacle whose interior strictly contains `p`, if any.
+    pub fn containing(&self, p: Point) -> Option<usize> {
+        if self.nx == 0 {
+            return None;
+        }
+        let (cx, cy) = self.cell_of(p.x, p.y);
+        let c = cy * self.nx + cx;
+        (self.cell_start[c] as usize..self.cell_start[c + 1] as usize)
+            .map(|k| self.cell_items[k] as usize)
+            .find(|&pi| {
+                let b = &self.boxes[pi];
+                p.x > b.min_x
+                    && p.x < b.max_x
+                    && p.y > b.min_y
+                    && p.y < b.max_y
+                    && self.strictly_inside(p, pi)
+            })
+    }
+
+    fn strictly_inside(&self, p: Point, pi: usize) -> bool {
+        let poly = &self.polygons[pi];
+        if self.convex {
+            let n = poly.len();
+            n >= 3
+                && (0..n)
+                    .all(|j| orient(poly[j], poly[(j + 1) % n], p) == Orientation::CounterClockwise)
+        } else {
+            point_strictly_inside_nonzero(p, poly)
+        }
+    }
+
+    /// The paper's test (formula 15 with detection points): the first detection point
+    /// strictly inside an obstacle, and that obstacle. `None`: the pair is connected.
+    pub fn paper_detection(&self, a: Point, b: Point) -> Option<(Point, usize)> {
+        let (p, q) = if a.x <= b.x { (a, b) } else { (b, a) };
+        if q.x == p.x {
+            return None; // no x steps: the paper never looks (its blind spot)
+        }
+        let slope = (q.y - p.y) / (q.x - p.x);
+        let mut x = p.x + 1.0;
+        while x <= q.x - 1.0 {
+            let d = Point::new(x, p.y + slope * (x - p.x));
+            if let Some(pi) = self.containing(d) {
+                return Some((d, pi));
+            }
+            x += 1.0;
+        }
+        None
+    }
+}
+
+/// Node list D1 … Dk (formulas 11–12) and each node's polygon.
+pub fn network_nodes(
+    start: Point,
+    goal: Point,
+    inflated: &[Polygon],
+) -> (Vec<Point>, Vec<Option<(u32, u32)>>) {
+    let k = inflated.iter().map(|p| p.len()).sum::<usize>() + 2;
+    let mut nodes = Vec::with_capacity(k);
+    let mut owner = Vec::with_capacity(k);
+    nodes.push(start);
+    owner.push(None);
+    for (pi, poly) in inflated.iter().enumerate() {
+        for (vi, &p) in poly.iter().enumerate() {
+            nodes.push(p);
+            owner.push(Some((pi as u32, vi as u32)));
+        }
+    }
+    nodes.push(goal);
+    owner.push(None);
+    (nodes, owner)
+}
+
+/// Build the visibility graph over start, goal and the banded obstacles. `convex` says
+/// the polygons are convex, counter-clockwise and pairwise disjoint (the obstacles stage
+/// guarantees it with `convexify`).
+pub fn build_visibility(
+    start: Point,
+    goal: Point,
+    inflated: &[Polygon],
+    convex: bool,
+    method: VisibilityMethod,
+) -> VisibilityGraph {
+    let (nodes, owner) = network_nodes(start, goal, inflated);
+    let mut index = ObstacleIndex::new(inflated, convex);
+    let k = nodes.len();
+    let mut blocked = vec![false; k];
+    // A node strictly inside an obstacle (start, goal, or a vertex of an overlapping
+    // concave band) connects to nothing.
+    for i in 0..k {
+        if owner[i].is_none() || !convex {
+            blocked[i] = index.containing(nodes[i]).is_some();
+        }
+    }
+    let mut g = VisibilityGraph {
+        nodes,
+        node_polygon: owner,
+        blocked,
+        ..Default::default()
+    };
+    match method {
+        VisibilityMethod::Paper => build_paper(&mut g, &index),
+        VisibilityMethod::Exact if convex => build_exact_convex(&mut g, &mut index, inflated),
+        VisibilityMethod::Exact => build_exact_general(&mut g, &mut index, inflated),
+    }
+    g
+}
+
+fn push_edge(g: &mut VisibilityGraph, a: usize, b: usize) {
+    let (a, b) = if a < b { (a, b) } else { (b, a) };
+    g.edges.push([a as u32, b as u32]);
+    g.lengths.push((g.nodes[b] - g.nodes[a]).norm());
+}
+
+/// Whether the line u → w supports u's own polygon at u (both neighbours on one closed side).
+#[inline]
+fn tangent_at(u: Point, w: Point, prev: Point, next: Point) -> bool {
+    let a = orient(u, w, prev);
+    let b = orient(u, w, next);
+    !matches!(
+        (a, b),
+        (Orientation::CounterClockwise, Orientation::Clockwise)
+            | (Orientation::Clockwise, Orientation::CounterClockwise)
+    )
+}
+
+fn neighbours_of(inflated: &[Polygon], pv: (u32, u32)) -> (Point, Point) {
+    let poly = &inflated[pv.0 as usize];
+    let n = poly.len();
+    let i = pv.1 as usize;
+    (poly[(i + n - 1) % n], poly[(i + 1) % n])
+}
+
+fn build_exact_convex(g: &mut VisibilityGraph, index: &mut ObstacleIndex, inflated: &[Polygon]) {
+    let k = g.nodes.len();
+    let goal = k - 1;
+    let mut first_node = Vec::with_capacity(inflated.len() + 1);
+    let mut acc = 1usize;
+    for p in inflated {
+        first_node.push(acc);
+        acc += p.len();
+    }
+    first_node.push(acc);
+    let mut signs: Vec<i8> = Vec::new();
+    let mut cands: Vec<(usize, usize)> = Vec::new();
+    for u in 0..goal {
+        if g.blocked[u] {
+            continue;
+        }
+        let pu = g.nodes[u];
+        let own = g.node_polygon[u];
+        let nb = own.map(|pv| neighbours_of(inflated, pv));
+        cands.clear();
+        // Polygons after u's own (pairs are taken once, u < v).
+        let first_poly = match own {
+            Some((pi, vi)) => {
+                // The polygon's own edge to its next vertex (edge lines support a convex polygon).
+                let n = inflated[pi as usize].len();
+                let f = first_node[pi as usize];
+                for nv in [f + (vi as usize + 1) % n, f + (vi as usize + n - 1) % n] {
+                    if nv > u && !cands.contains(&(nv, usize::MAX)) {
+                        cands.push((nv, usize::MAX));
+                    }
+                }
+                pi as usize + 1
+            }
+            None => 0,
+        };
+        for (qi, q) in index.polygons.iter().enumerate().skip(first_poly) {
+            let m = q.len();
+            let rev = index.reversed[qi];
+            signs.clear();
+            for j in 0..m {
+                signs.push(match orient(pu, q[j], q[(j + 1) % m]) {
+                    Orientation::CounterClockwise => 1,
+                    Orientation::Clockwise => -1,
+                    Orientation::Collinear => 0,
+                });
+            }
+            for j in 0..m {
+                let before = signs[(j + m - 1) % m];
+                if before * signs[j] <= 0 {
+                    cands.push((first_node[qi] + if rev { m - 1 - j } else { j }, qi));
+                }
+            }
+        }
+        cands.push((goal, usize::MAX));
+        for ci in 0..cands.len() {
+            let (v, _) = cands[ci];
+            if g.blocked[v] {
+                continue;
+            }
+            let pv = g.nodes[v];
+            if let Some((prev, next)) = nb {
+                if !tangent_at(pu, pv, prev, next) {
+                    continue;
+                }
+            }
+            let skip_u = own.map_or(u32::MAX, |o| o.0);
+            let skip_v = g.node_polygon[v].map_or(u32::MAX, |o| o.0);
+            g.candidates += 1;
+            if pu == pv || !index.segment_blocked(pu, pv, [skip_u, skip_v]) {
+                push_edge(g, u, v);
+            } else {
+                g.forbidden += 1;
+            }
+        }
+    }
+}
+
+fn build_exact_general(g: &mut VisibilityGraph, index: &mut ObstacleIndex, inflated: &[Polygon]) {
+    let k = g.nodes.len();
+    for u in 0..k {
+        if g.blocked[u] {
+            continue;
+        }
+        let pu = g.nodes[u];
+        let nbu = g.node_polygon[u].map(|pv| neighbours_of(inflated, pv));
+        for v in u + 1..k {
+            if g.blocked[v] {
+                continue;
+            }
+            let pv = g.nodes[v];
+            if let Some((a, b)) = nbu {
+                if !tangent_at(pu, pv, a, b) {
+                    continue;
+                }
+            }
+            if let Some(pvv) = g.node_polygon[v] {
+                let (a, b) = neighbours_of(inflated, pvv);
+                if !tangent_at(pv, pu, a, b) {
+                    continue;
+                }
+            }
+            g.candidates += 1;
+            if pu == pv || !index.segment_blocked(pu, pv, [u32::MAX, u32::MAX]) {
+                push_edge(g, u, v);
+            } else {
+                g.forbidden += 1;
+            }
+        }
+    }
+}
+
+fn build_paper(g: &mut VisibilityGraph, index: &ObstacleIndex) {
+    let k = g.nodes.len();
+    for u in 0..k {
+        if g.blocked[u] {
+            continue;
+        }
+        for v in u + 1..k {
+            if g.blocked[v] {
+                continue;
+            }
+            g.candidates += 1;
+            if index.paper_detection(g.nodes[u], g.nodes[v]).is_none() {
+                push_edge(g, u, v);
+            } else {
+                g.forbidden += 1;
+            }
+        }
+    }
+}
+
+/// The naive exact build for comparison: every pair against every edge of every
+/// obstacle, O(n³). Benchmarks only; same edges as the full (unpruned) visibility graph.
+pub fn build_visibility_naive(start: Point, goal: Point, inflated: &[Polygon]) -> VisibilityGraph {
+    let (nodes, owner) = network_nodes(start, goal, inflated);
+    let k = nodes.len();
+    let mut g = VisibilityGraph {
+        nodes,
+        node_polygon: owner,
+        blocked: vec![false; k],
+        ..Default::default()
+    };
+    for u in 0..k {
+        for v in u + 1..k {
+            g.candidates += 1;
+            let (a, b) = (g.nodes[u], g.nodes[v]);
+            if inflated.iter().any(|p| segment_enters_polygon(a, b, p)) {
+                g.forbidden += 1;
+            } else {
+                push_edge(&mut g, u, v);
+            }
+        }
+    }
+    g
+}
+
+/// Why the exact test forbids a segment: the obstacle, the edge whose half-plane
+/// (formula 15) the segment enters through, and where.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExactReason {
+    pub obstacle: usize,
+    /// Edge j runs from vertex j to vertex j + 1 of the banded obstacle.
+    pub edge: Option<usize>,
+    pub edge_from: Option<Point>,
+    pub edge_to: Option<Point>,
+    /// Where the segment enters the obstacle's interior (rounded).
+    pub point: Point,
+}
+
+/// Explain the exact test on segment `u v`: `None` when it is not forbidden; otherwise the
+/// obstacle it enters first along u → v.
+pub fn explain_exact(
+    u: Point,
+    v: Point,
+    inflated: &[Polygon],
+    convex: bool,
+) -> Option<ExactReason> {
+    let mut best: Option<(f64, ExactReason)> = None;
+    for (pi, given) in inflated.iter().enumerate() {
+        // Work on a counter-clockwise copy; report edges in the given numbering.
+        let rev = crate::geom::signed_area2(given) < 0.0;
+        let ccw: Polygon = if rev {
+            given.iter().rev().copied().collect()
+        } else {
+            given.clone()
+        };
+        let poly = &ccw;
+        let n_given = given.len();
+        let given_edge = |j: usize| {
+            if rev {
+                (2 * n_given - 2 - j) % n_given
+            } else {
+                j
+            }
+        };
+        let enters = if convex {
+            segment_enters_convex(u, v, poly)
+        } else {
+            segment_enters_polygon(u, v, poly)
+        };
+        if !enters {
+            continue;
+        }
+        let n = poly.len();
+        let mut entry: (f64, Option<usize>) = (0.0, None);
+        if convex {
+            // Cyrus–Beck: the last half-plane the segment enters is the edge it crosses.
+            let mut t_in = f64::NEG_INFINITY;
+            for j in 0..n {
+                let (a, b) = (poly[j], poly[(j + 1) % n]);
+                let f0 = orient_value(a, b, u);
+                let f1 = orient_value(a, b, v);
+                if f0 <= 0.0 && f1 > f0 {
+                    let t = -f0 / (f1 - f0);
+                    if t > t_in {
+                        t_in = t;
+                        entry = (t.max(0.0), Some(j));
+                    }
+                }
+            }
+        } else {
+            let mut t_min = f64::INFINITY;
+            for j in 0..n {
+                let (a, b) = (poly[j], poly[(j + 1) % n]);
+                if segments_cross_properly(u, v, a, b) {
+                    let f0 = orient_value(a, b, u);
+                    let f1 = orient_value(a, b, v);
+                    let t = f0 / (f0 - f1);
+                    if t < t_min {
+                        t_min = t;
+                        entry = (t, Some(j));
+                    }
+                }
+            }
+            if entry.1.is_none() {
+                // Enters through a vertex contact: report the first contact at or after u.
+                let d = v - u;
+                let mut contact: Option<(f64, usize)> = None;
+                for j in 0..n {
+                    if crate::geom::on_segment(poly[j], u, v) {
+                        let t = (poly[j] - u).dot(&d) / d.norm_squared();
+                        if contact.map_or(true, |(bt, _)| t < bt) {
+                            contact = Some((t, j));
+                        }
+                    }
+                }
+                entry = contact.map_or((0.0, None), |(t, j)| (t, Some(j)));
+            }
+        }
+        let (t, edge) = entry;
+        let edge = if convex || entry.1.is_some() {
+            edge.map(given_edge)
+        } else {
+            None
+        };
+        let r = ExactReason {
+            obstacle: pi,
+            edge,
+            edge_from: edge.map(|j| given[j]),
+            edge_to: edge.map(|j| given[(j + 1) % n]),
+            point: u + (v - u) * t,
+        };
+        if best.as_ref().map_or(true, |(bt, _)| t < *bt) {
+            best = Some((t, r));
+        }
+    }
+    best.map(|(_, r)| r)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::pt;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    fn square(x: f64, y: f64, s: f64) -> Polygon {
+        vec![pt(x, y), pt(x + s, y), pt(x + s, y + s), pt(x, y + s)]
+    }
+
+    #[test]
+    fn vertical_segment_blocked_exactly_but_not_by_the_paper() {
+        let obs = vec![square(-1.0, 4.0, 2.0)];
+        let mut idx = ObstacleIndex::new(&obs, true);
+        assert!(idx.segment_blocked(pt(0.0, 0.0), pt(0.0, 10.0), [u32::MAX; 2]));
+        assert!(idx.paper_detection(pt(0.0, 0.0), pt(0.0, 10.0)).is_none());
+        // Along an edge is allowed.
+        assert!(!idx.segment_blocked(pt(-1.0, 0.0), pt(-1.0, 10.0), [u32::MAX; 2]));
+    }
+
+    #[test]
+    fn sliver_thinner_than_a_step() {
+        // A wall 0.2 px thick between detection points x = 1 and x = 2.
+        let obs = vec![vec![
+            pt(1.4, -5.0),
+            pt(1.6, -5.0),
+            pt(1.6, 5.0),
+            pt(1.4, 5.0),
+        ]];
+        let mut idx = ObstacleIndex::new(&obs, true);
+        assert!(idx.segment_blocked(pt(0.0, 0.0), pt(3.0, 0.0), [u32::MAX; 2]));
+        assert!(idx.paper_detection(pt(0.0, 0.0), pt(3.0, 0.0)).is_none());
+        let why = explain_exact(pt(0.0, 0.0), pt(3.0, 0.0), &obs, true).unwrap();
+        assert_eq!(why.edge, Some(3)); // enters through the left side x = 1.4
+        assert!((why.point.x - 1.4).abs() < 1e-12);
+    }
+
+    #[test]
+    fn exact_graph_matches_naive_on_a_small_scene() {
+        let obs = vec![
+            square(2.0, 2.0, 2.0),
+            square(6.0, 0.0, 3.0),
+            square(3.0, 6.0, 1.0),
+        ];
+        let g = build_visibility(
+            pt(0.0, 0.0),
+            pt(10.0, 8.0),
+            &obs,
+            true,
+            VisibilityMethod::Exact,
+        );
+        let naive = build_visibility_naive(pt(0.0, 0.0), pt(10.0, 8.0), &obs);
+        // Every pruned edge is visible in the full graph.
+        for e in &g.edges {
+            assert!(naive.edges.contains(e), "{e:?}");
+        }
+        let general = build_visibility(
+            pt(0.0, 0.0),
+            pt(10.0, 8.0),
+            &obs,
+            false,
+            VisibilityMethod::Exact,
+        );
+        for e in &general.edges {
+            assert!(naive.edges.contains(e), "{e:?}");
+        }
+    }
+}

@@ -1,0 +1,611 @@
+//! Planner reference cases (paper Figure 9, Case 2, formula 7), degenerate geometry,
+//! the paper's sampled test's blind spots, and (natively) property tests against a
+//! brute-force O(n³) oracle written here independently of the planner.
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use turnpath::geom::{
+    dist_segment_segment, orient, pt, winding_number, Orientation, Point, Polygon,
+};
+use turnpath::plan::{plan, plan_with, Plan, PlanOptions};
+use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
+use turnpath::stages::margin::Vehicle;
+use turnpath::stages::path::LabelMode;
+
+const FIGURE9: &str = include_str!("data/figure9.json");
+const CASE2A: &str = include_str!("data/case2a.json");
+const CASE2B: &str = include_str!("data/case2b.json");
+
+// ---- the oracle -------------------------------------------------------------------
+
+fn proper_cross(a: Point, b: Point, c: Point, d: Point) -> bool {
+    let o = |p, q, r| orient(p, q, r);
+    let (o1, o2, o3, o4) = (o(a, b, c), o(a, b, d), o(c, d, a), o(c, d, b));
+    [o1, o2, o3, o4]
+        .iter()
+        .all(|&x| x != Orientation::Collinear)
+        && o1 != o2
+        && o3 != o4
+}
+
+fn on_seg(p: Point, a: Point, b: Point) -> bool {
+    orient(a, b, p) == Orientation::Collinear
+        && p.x >= a.x.min(b.x)
+        && p.x <= a.x.max(b.x)
+        && p.y >= a.y.min(b.y)
+        && p.y <= a.y.max(b.y)
+}
+
+fn inside(p: Point, poly: &[Point]) -> bool {
+    let n = poly.len();
+    !(0..n).any(|i| on_seg(p, poly[i], poly[(i + 1) % n])) && winding_number(p, poly) != 0
+}
+
+/// Brute force: the open segment meets some polygon's interior. Every edge of every
+/// polygon is examined (O(n) per segment, O(n³) for the graph).
+fn oracle_blocked(a: Point, b: Point, polys: &[Polygon]) -> bool {
+    if a == b {
+        return false;
+    }
+    for poly in polys {
+        let n = poly.len();
+        if n < 3 {
+            continue;
+        }
+        let t_of = |c: Point| (c - a).dot(&(b - a)) / (b - a).norm_squared();
+        let mut ts = vec![0.0, 1.0];
+        let mut along = Vec::new();
+        for i in 0..n {
+            let (c, d) = (poly[i], poly[(i + 1) % n]);
+            if proper_cross(a, b, c, d) {
+                return true;
+            }
+            if on_seg(c, a, b) {
+                ts.push(t_of(c));
+            }
+            if orient(a, b, c) == Orientation::Collinear
+                && orient(a, b, d) == Orientation::Collinear
+            {
+                along.push((t_of(c).min(t_of(d)), t_of(c).max(t_of(d))));
+            }
+        }
+        ts.sort_by(f64::total_cmp);
+        for w in ts.windows(2) {
+            let on_edge = along.iter().any(|&(lo, hi)| lo <= w[0] && w[1] <= hi);
+            if w[1] > w[0] && !on_edge && inside(a + (b - a) * ((w[0] + w[1]) / 2.0), poly) {
+                return true;
+            }
+        }
+    }
+    false
+}
+
+/// Shortest path length over the full visibility graph of the plan's nodes and banded
+/// obstacles, by O(n²) Dijkstra on a dense matrix.
+fn oracle_length(p: &Plan) -> f64 {
+    let k = p.nodes.len();
+    let ok: Vec<bool> = p
+        .nodes
+        .iter()
+        .map(|&v| !p.inflated.iter().any(|poly| inside(v, poly)))
+        .collect();
+    let mut dist = vec![f64::INFINITY; k];
+    let mut done = vec![false; k];
+    if !ok[0] || !ok[k - 1] {
+        return f64::INFINITY;
+    }
+    dist[0] = 0.0;
+    for _ in 0..k {
+        let u = match (0..k)
+            .filter(|&i| !done[i] && dist[i].is_finite())
+            .min_by(|&a, &b| dist[a].total_cmp(&dist[b]))
+        {
+            Some(u) => u,
+            None => break,
+        };
+        done[u] = true;
+        for v in 0..k {
+            if !done[v] && ok[v] && !oracle_blocked(p.nodes[u], p.nodes[v], &p.inflated) {
+                let d = dist[u] + (p.nodes[v] - p.nodes[u]).norm();
+                if d < dist[v] {
+                    dist[v] = d;
+                }
+            }
+        }
+    }
+    dist[k - 1]
+}
+
+fn dist_segment_polygon(a: Point, b: Point, poly: &[Point]) -> f64 {
+    let n = poly.len();
+    if oracle_blocked(a, b, &[poly.to_vec()]) || inside(a, poly) {
+        return 0.0;
+    }
+    (0..n)
+        .map(|i| dist_segment_segment(a, b, poly[i], poly[(i + 1) % n]))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Everything a plan must satisfy, checked against the oracle.
+fn check_plan(scene: &Scene) -> Plan {
+    let p = plan(scene);
+    let want = oracle_length(&p);
+    if want.is_finite() {
+        assert!(
+            p.reachable,
+            "oracle finds {want}, planner says {:?}",
+            p.reason
+        );
+        assert!(
+            (p.length - want).abs() <= 1e-9 * want.max(1.0),
+            "length {} vs oracle {want}",
+            p.length
+        );
+        let measured: f64 = p.path.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        assert!((measured - p.length).abs() <= 1e-9 * want.max(1.0));
+        assert_eq!(p.path.first(), Some(&scene.start));
+        assert_eq!(p.path.last(), Some(&scene.goal));
+        for w in p.path.windows(2) {
+            assert!(
+                !oracle_blocked(w[0], w[1], &p.inflated),
+                "segment {:?} enters an obstacle",
+                w
+            );
+            for (oi, o) in p.obstacles.iter().enumerate() {
+                let d = dist_segment_polygon(w[0], w[1], o);
+                assert!(
+                    d >= p.margin - 1e-9 * p.margin.max(1.0),
+                    "clearance {d} < margin {} at obstacle {oi}",
+                    p.margin
+                );
+            }
+        }
+    } else {
+        assert!(
+            !p.reachable,
+            "planner found {} where the oracle finds none",
+            p.length
+        );
+        assert!(p.reason.is_some());
+    }
+    let mut m = scene.clone();
+    m.search = SearchMethod::Modified;
+    let pm = plan(&m);
+    assert_eq!(pm.reachable, p.reachable);
+    if p.reachable {
+        assert!(
+            (pm.length - p.length).abs() <= 1e-9 * p.length.max(1.0),
+            "modified {} vs dijkstra {}",
+            pm.length,
+            p.length
+        );
+    }
+    p
+}
+
+// ---- paper reference cases -----------------------------------------------------------
+
+#[test]
+fn figure9_shortest_path() {
+    let scene = Scene::from_json(FIGURE9).unwrap();
+    assert_eq!(scene.search, SearchMethod::Modified);
+    for search in [SearchMethod::Dijkstra, SearchMethod::Modified] {
+        let mut s = scene.clone();
+        s.search = search;
+        let p = check_plan(&s);
+        assert_eq!(p.nodes.len(), 14);
+        // D1 → D7 → D13 → D12 → D14 (0-based node indices).
+        assert_eq!(p.path_nodes, vec![0, 6, 12, 11, 13], "{search:?}");
+        assert!((p.length - 37.4346).abs() < 5e-5, "{}", p.length);
+    }
+}
+
+#[test]
+fn figure9_reverse_mode_labels() {
+    let scene = Scene::from_json(FIGURE9).unwrap();
+    let p = plan_with(&scene, PlanOptions { trace: true }, None);
+    // "Worth noting are nodes D6 and D12. A reverse search found that when source nodes
+    // were D7 and D13, it obtained the cost function with the shortest path."
+    let d6 = p.labels[5];
+    assert_eq!((d6.source, d6.mode), (Some(6), LabelMode::Reverse));
+    let d12 = p.labels[11];
+    assert_eq!((d12.source, d12.mode), (Some(12), LabelMode::Reverse));
+    // c7 < c6 and c13 < c12, and D14's source is D12.
+    assert!(p.labels[6].cost < p.labels[5].cost && p.labels[12].cost < p.labels[11].cost);
+    assert_eq!(p.labels[13].source, Some(11));
+    assert!(p.sweeps >= 1);
+    let labels = p.labels_json();
+    assert!(
+        labels.contains(r#"{"node":6,"source":7,"#) && labels.contains(r#""mode":"reverse"}"#),
+        "{labels}"
+    );
+    let trace = p.search_trace_json();
+    assert!(trace.contains(r#"{"event":"reverse","at":7}"#), "{trace}");
+    assert!(trace.contains(r#"{"event":"label","node":6,"source":7,"#));
+}
+
+#[test]
+fn figure9_with_the_papers_test() {
+    let mut scene = Scene::from_json(FIGURE9).unwrap();
+    scene.visibility = VisibilityMethod::Paper;
+    let p = plan(&scene);
+    // The paper's build tests every pair.
+    assert_eq!(p.candidates, 14 * 13 / 2);
+    // Its unit x steps miss the corner D13–D12–D11 of O2 (the segment is inside it only
+    // for 22 < x < 22.5): it accepts D13 → D14 through the obstacle and cuts D12 out.
+    assert_eq!(p.path_nodes, vec![0, 6, 12, 13]);
+    assert!(p.length < 37.4346);
+    assert!(p.disagreements(300).contains(&[12, 13]));
+    let why = p.explain_segment_json(12, 13);
+    assert!(
+        why.starts_with(r#"{"visible":true,"exact":{"obstacle":1,"#),
+        "{why}"
+    );
+    let exact = p.explain_exact(12, 13).unwrap();
+    // It enters at D13 itself, across the line of edge D12 → D13 (edge 4 of O2).
+    assert_eq!(exact.point, pt(22.0, 15.0));
+    assert_eq!(exact.edge, Some(4));
+    assert_eq!(
+        (exact.edge_from, exact.edge_to),
+        (Some(pt(23.0, 16.0)), Some(pt(22.0, 15.0)))
+    );
+    assert!(p.explain_paper(12, 13).is_none());
+}
+
+#[test]
+fn case2_scenes() {
+    let a = check_plan(&Scene::from_json(CASE2A).unwrap());
+    let b = check_plan(&Scene::from_json(CASE2B).unwrap());
+    assert_eq!(a.nodes.len(), 3 + 5 + 6 + 2);
+    let polys = |p: &Plan| -> Vec<usize> {
+        let mut v: Vec<usize> = p.path_nodes[1..p.path_nodes.len() - 1]
+            .iter()
+            .map(|&i| match i {
+                1..=3 => 0,
+                4..=8 => 1,
+                _ => 2,
+            })
+            .collect();
+        v.dedup();
+        v
+    };
+    // (15,15): start → a pentagon vertex → a hexagon vertex → goal, like the paper's
+    // D1 → D9 → D15 → D19; moved to (12,15) the route changes completely.
+    assert_eq!(polys(&a), vec![1, 2], "{:?}", a.path_nodes);
+    assert_ne!(
+        polys(&a),
+        polys(&b),
+        "{:?} {:?}",
+        a.path_nodes,
+        b.path_nodes
+    );
+}
+
+#[test]
+fn formula7_example() {
+    let v = Vehicle {
+        wheelbase_m: 1.5,
+        tread_m: 0.75,
+        max_steer_deg: 25.0,
+        length_m: 2.0,
+        width_m: 1.0,
+        turn_angle_deg: 90.0,
+    };
+    assert!((v.r_min_m() - 2.47).abs() < 5e-3);
+    // The band from the vehicle when no margin is given: L_min / scale.
+    let mut s = Scene::from_json(FIGURE9).unwrap();
+    s.vehicle = Some(v);
+    s.scale_m_per_px = Some(0.5);
+    let p = check_plan(&s);
+    assert!((p.margin - v.l_min_m() / 0.5).abs() < 1e-12);
+}
+
+// ---- degenerate geometry ---------------------------------------------------------------
+
+fn scene(start: Point, goal: Point, obstacles: Vec<Polygon>) -> Scene {
+    Scene::new(start, goal, obstacles)
+}
+
+fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Polygon {
+    vec![pt(x0, y0), pt(x1, y0), pt(x1, y1), pt(x0, y1)]
+}
+
+#[test]
+fn vertical_segment_through_an_obstacle() {
+    let s = scene(
+        pt(0.0, 0.0),
+        pt(0.0, 20.0),
+        vec![rect(-2.0, 8.0, 2.0, 12.0)],
+    );
+    let exact = check_plan(&s);
+    assert!(exact.length > 20.0 + 1e-9);
+    // The paper's detection points never sample a vertical segment: it drives straight through.
+    let mut paper = s.clone();
+    paper.visibility = VisibilityMethod::Paper;
+    let p = plan(&paper);
+    assert_eq!(p.path_nodes, vec![0, 5]);
+    assert_eq!(p.length, 20.0);
+    assert!(p.disagreements(300).contains(&[0, 5]));
+    let why = p.explain_segment_json(0, 5);
+    assert!(
+        why.starts_with(r#"{"visible":true,"exact":{"obstacle":0,"#),
+        "{why}"
+    );
+    assert!(
+        why.ends_with(r#""paper":{"forbidden":false,"detection_point":null,"obstacle":null}}"#),
+        "{why}"
+    );
+}
+
+#[test]
+fn sliver_thinner_than_a_pixel() {
+    // A 0.3 px wall the paper's unit x steps jump over.
+    let s = scene(pt(0.0, 0.0), pt(10.0, 0.0), vec![rect(4.6, -5.0, 4.9, 5.0)]);
+    let exact = check_plan(&s);
+    assert!(exact.length > 10.0 + 1e-9);
+    let mut paper = s.clone();
+    paper.visibility = VisibilityMethod::Paper;
+    assert_eq!(plan(&paper).length, 10.0);
+}
+
+#[test]
+fn collinear_vertices_and_running_along_edges() {
+    // Three squares in a row with aligned edges: the path may run along the edge line
+    // and through the vertices.
+    let s = scene(
+        pt(0.0, 0.0),
+        pt(30.0, 0.0),
+        vec![
+            rect(5.0, 0.0, 8.0, 3.0),
+            rect(12.0, 0.0, 15.0, 3.0),
+            rect(20.0, -3.0, 23.0, 0.0),
+        ],
+    );
+    let p = check_plan(&s);
+    assert_eq!(p.length, 30.0);
+    // Collinear input vertices are cleaned away.
+    let s2 = scene(
+        pt(0.0, 0.0),
+        pt(10.0, 10.0),
+        vec![vec![
+            pt(3.0, 3.0),
+            pt(5.0, 3.0),
+            pt(7.0, 3.0),
+            pt(7.0, 7.0),
+            pt(3.0, 7.0),
+        ]],
+    );
+    let p2 = check_plan(&s2);
+    assert_eq!(p2.obstacles[0].len(), 4);
+}
+
+#[test]
+fn start_and_goal_on_boundaries() {
+    // Start on an edge, goal on a vertex: both allowed.
+    let s = scene(pt(2.0, 0.0), pt(4.0, 4.0), vec![rect(0.0, 0.0, 4.0, 4.0)]);
+    let p = check_plan(&s);
+    assert!(p.reachable);
+    assert!((p.length - 2.0 - 4.0).abs() < 1e-12);
+    // Start on a vertex and goal across the square: around two sides.
+    let s = scene(pt(0.0, 0.0), pt(4.0, 4.0), vec![rect(0.0, 0.0, 4.0, 4.0)]);
+    assert_eq!(check_plan(&s).length, 8.0);
+}
+
+#[test]
+fn touching_obstacles_act_as_one() {
+    // Two squares touching at a corner: no path squeezes through the corner.
+    let s = scene(
+        pt(0.0, 10.0),
+        pt(10.0, 0.0),
+        vec![rect(0.0, 0.0, 5.0, 5.0), rect(5.0, 5.0, 10.0, 10.0)],
+    );
+    let p = check_plan(&s);
+    assert_eq!(p.obstacles.len(), 1);
+    assert!(p.length > 10.0 * 2f64.sqrt() + 1e-9);
+}
+
+#[test]
+fn unreachable_reasons() {
+    let mut s = scene(
+        pt(5.0, 5.0),
+        pt(20.0, 20.0),
+        vec![rect(0.0, 0.0, 10.0, 10.0), rect(30.0, 30.0, 40.0, 40.0)],
+    );
+    let p = check_plan(&s);
+    assert!(!p.reachable);
+    assert_eq!(p.reason.as_deref(), Some("start is inside obstacle 0"));
+    s.start = pt(-1.0, 5.0);
+    s.goal = pt(29.0, 35.0);
+    s.margin = Some(2.0);
+    let p = check_plan(&s);
+    assert_eq!(
+        p.reason.as_deref(),
+        Some("start is inside obstacle 0 (with its safety margin)")
+    );
+    assert!(p.to_json().starts_with(r#"{"reachable":false,"reason":"start is inside obstacle 0 (with its safety margin)","length":null,"path":[]"#));
+    // A concave ring around the goal (convexify off): walled in.
+    let ring = vec![
+        pt(0.0, 0.0),
+        pt(20.0, 0.0),
+        pt(20.0, 20.0),
+        pt(0.0, 20.0),
+        pt(0.0, 12.0),
+        pt(2.0, 12.0),
+        pt(2.0, 18.0),
+        pt(18.0, 18.0),
+        pt(18.0, 2.0),
+        pt(2.0, 2.0),
+        pt(2.0, 8.0),
+        pt(0.0, 8.0),
+    ];
+    let mut w = scene(
+        pt(-10.0, 10.0),
+        pt(10.0, 10.0),
+        vec![ring, rect(-1.0, 7.0, 1.0, 13.0)],
+    );
+    w.convexify = false;
+    let p = check_plan(&w);
+    assert!(!p.reachable);
+    assert_eq!(p.reason.as_deref(), Some("goal is walled in by obstacles"));
+}
+
+#[test]
+fn concave_obstacle_planned_exactly() {
+    // A U-shaped obstacle opening upward; the goal sits in its pocket.
+    let u = vec![
+        pt(0.0, 0.0),
+        pt(10.0, 0.0),
+        pt(10.0, 10.0),
+        pt(8.0, 10.0),
+        pt(8.0, 2.0),
+        pt(2.0, 2.0),
+        pt(2.0, 10.0),
+        pt(0.0, 10.0),
+    ];
+    let mut s = scene(pt(5.0, -5.0), pt(5.0, 5.0), vec![u]);
+    s.convexify = false;
+    let p = check_plan(&s);
+    assert!(p.reachable);
+    // With the paper's convex model the pocket is filled: the goal is inside.
+    s.convexify = true;
+    let p = plan(&s);
+    assert!(!p.reachable);
+    assert_eq!(p.reason.as_deref(), Some("goal is inside obstacle 0"));
+}
+
+#[test]
+fn json_output_shape() {
+    let p = plan(&Scene::from_json(FIGURE9).unwrap());
+    let j = p.to_json();
+    assert!(
+        j.starts_with(r#"{"reachable":true,"reason":null,"length":37.434"#),
+        "{j}"
+    );
+    assert!(
+        j.contains(r#""path":[[0,0],[10,5],[22,15],[23,16],[25,25]],"nodes":14,"#),
+        "{j}"
+    );
+    let v: serde_json::Value = serde_json::from_str(&j).unwrap();
+    assert_eq!(
+        v["visible_edges"].as_u64().unwrap() as usize,
+        p.visible.len()
+    );
+    assert_eq!(v["forbidden_edges"].as_u64().unwrap() as usize, p.forbidden);
+    let t = p.to_json_with_timings(&p.timings);
+    assert!(
+        t.ends_with(r#","timing_ms":{"total":0,"obstacles":0,"visibility":0,"search":0}}"#),
+        "{t}"
+    );
+}
+
+#[test]
+fn smoothing_keeps_clear_and_names_corners() {
+    let mut s = Scene::from_json(CASE2A).unwrap();
+    s.vehicle = Some(Vehicle {
+        wheelbase_m: 1.5,
+        tread_m: 0.75,
+        max_steer_deg: 25.0,
+        length_m: 2.0,
+        width_m: 1.0,
+        turn_angle_deg: 60.0,
+    });
+    s.scale_m_per_px = Some(1.0);
+    s.smooth = true;
+    let p = plan(&s);
+    let sm = p.smoothed.clone().expect("smoothing requested");
+    assert_eq!(sm.arcs.len() + sm.infeasible.len(), p.path.len() - 2);
+    for a in &sm.arcs {
+        assert!(a.radius >= p.r_min_px - 1e-12);
+    }
+    // Sampled smoothed path stays outside every original obstacle.
+    for w in sm.points.windows(2) {
+        assert!(!oracle_blocked(w[0], w[1], &p.obstacles));
+    }
+    assert!(p.to_json().contains(r#","smooth":{"length":"#));
+}
+
+// ---- properties over random scenes (native only) -----------------------------------------
+
+#[cfg(not(target_arch = "wasm32"))]
+mod props {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn regular(cx: f64, cy: f64, r: f64, n: usize, rot: f64) -> Polygon {
+        (0..n)
+            .map(|j| {
+                let a = rot + std::f64::consts::TAU * j as f64 / n as f64;
+                pt((cx + r * a.cos()).round(), (cy + r * a.sin()).round())
+            })
+            .collect()
+    }
+
+    fn star(cx: f64, cy: f64, r: f64, n: usize, rot: f64) -> Polygon {
+        (0..2 * n)
+            .map(|j| {
+                let a = rot + std::f64::consts::PI * j as f64 / n as f64;
+                let rr = if j % 2 == 0 { r } else { r * 0.45 };
+                pt(cx + rr * a.cos(), cy + rr * a.sin())
+            })
+            .collect()
+    }
+
+    fn obstacle() -> impl Strategy<Value = (f64, f64, f64, usize, f64)> {
+        (
+            0.0..100.0f64,
+            0.0..100.0f64,
+            3.0..18.0f64,
+            3usize..9,
+            0.0..6.3f64,
+        )
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(96))]
+
+        #[test]
+        fn convex_scenes_match_the_oracle(
+            obs in prop::collection::vec(obstacle(), 0..7),
+            start in (0.0..100.0f64, 0.0..100.0f64),
+            goal in (0.0..100.0f64, 0.0..100.0f64),
+            margin in prop_oneof![Just(0.0), 0.0..4.0f64],
+        ) {
+            let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| regular(x, y, r, n, a)).collect();
+            let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys);
+            s.margin = Some(margin);
+            check_plan(&s);
+        }
+
+        #[test]
+        fn concave_scenes_match_the_oracle(
+            obs in prop::collection::vec(obstacle(), 0..5),
+            start in (0.0..100.0f64, 0.0..100.0f64),
+            goal in (0.0..100.0f64, 0.0..100.0f64),
+        ) {
+            let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
+            let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys);
+            s.convexify = false;
+            check_plan(&s);
+        }
+
+        #[test]
+        fn band_is_within_three_percent_of_the_round_offset(
+            obs in prop::collection::vec(obstacle(), 1..5),
+            margin in 0.5..5.0f64,
+        ) {
+            use turnpath::stages::margin::inflate_convex_with_step;
+            let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| regular(x, y, r, n, a)).collect();
+            let mut s = scene(pt(-30.0, -30.0), pt(130.0, 130.0), polys);
+            s.margin = Some(margin);
+            let p = plan(&s);
+            prop_assume!(p.reachable);
+            // Near-round offset of the same obstacles (1° steps) as the reference optimum.
+            let fine: Vec<Polygon> = p.obstacles.iter().map(|o| inflate_convex_with_step(o, margin, 1f64.to_radians())).collect();
+            let g = turnpath::stages::visibility::build_visibility(s.start, s.goal, &fine, true, VisibilityMethod::Exact);
+            let opt = turnpath::stages::path::dijkstra(g.nodes.len(), &g.edges, &g.lengths, false).length;
+            prop_assume!(opt.is_finite());
+            prop_assert!(p.length <= opt * 1.03, "{} vs {}", p.length, opt);
+        }
+    }
+}
