@@ -1,0 +1,590 @@
+//! The share-link codec: round trips, size targets (Table 2 star map, 1,000 vertices) and
+//! every kind of bad link. Reference cases run natively and in wasm; the property tests
+//! (random scenes, random bytes) run natively only.
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use turnpath::detect::{DetectOptions, Polarity, ThresholdMode};
+use turnpath::geom::{pt, Point};
+use turnpath::scene::link::{
+    decode_link, encode_link, Layers, ViewSettings, MAX_OBSTACLES, MAX_VERTICES,
+    MAX_VERTICES_PER_OBSTACLE,
+};
+use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
+use turnpath::stages::margin::Vehicle;
+use turnpath::Error;
+
+fn scene_with(width: f64, height: f64, obstacles: Vec<Vec<Point>>) -> Scene {
+    Scene {
+        width,
+        height,
+        start: pt(10.0, 10.0),
+        goal: pt(width - 10.0, height - 10.0),
+        obstacles,
+        convexify: true,
+        margin: None,
+        vehicle: None,
+        scale_m_per_px: None,
+        visibility: VisibilityMethod::Exact,
+        search: SearchMethod::Dijkstra,
+        smooth: false,
+    }
+}
+
+/// The paper's Table 2: five stars (60 true vertices) in a 1024×768 image.
+fn table2_stars() -> Scene {
+    let data: serde_json::Value =
+        serde_json::from_str(include_str!("data/table2_stars.json")).expect("test data");
+    let stars = data["stars"].as_array().expect("stars");
+    let obstacles = stars
+        .iter()
+        .map(|s| {
+            s.as_array()
+                .expect("star")
+                .iter()
+                .map(|v| pt(v[0].as_f64().expect("x"), v[1].as_f64().expect("y")))
+                .collect()
+        })
+        .collect();
+    scene_with(1024.0, 768.0, obstacles)
+}
+
+/// Deterministic pseudo-random numbers in [0, 1) (no `rand` in the wasm build).
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// `count` star-like decagons with sub-pixel (0.01 px) vertices, as detection gives.
+fn detected_like(count: usize, seed: u64) -> Scene {
+    let mut rng = Lcg(seed);
+    let obstacles = (0..count)
+        .map(|_| {
+            let (cx, cy) = (40.0 + rng.next() * 944.0, 40.0 + rng.next() * 688.0);
+            (0..10)
+                .map(|i| {
+                    let a = i as f64 * std::f64::consts::TAU / 10.0;
+                    let r = if i % 2 == 0 { 30.0 } else { 14.0 } + rng.next() * 4.0;
+                    let q = |v: f64| (v * 100.0).round() / 100.0;
+                    pt(q(cx + r * a.cos()), q(cy + r * a.sin()))
+                })
+                .collect()
+        })
+        .collect();
+    scene_with(1024.0, 768.0, obstacles)
+}
+
+/// The worst case for deltas: vertices uniformly random over the image at 0.01 px.
+fn uniform_random(count: usize, seed: u64) -> Scene {
+    let mut rng = Lcg(seed);
+    let poly = (0..count)
+        .map(|_| {
+            pt(
+                (rng.next() * 102400.0).round() / 100.0,
+                (rng.next() * 76800.0).round() / 100.0,
+            )
+        })
+        .collect();
+    scene_with(1024.0, 768.0, vec![poly])
+}
+
+fn bad_link_message(link: &str) -> String {
+    match decode_link(link) {
+        Err(Error::BadLink(m)) => m,
+        Err(other) => panic!("expected BadLink for {link:.60}, got {other:?}"),
+        Ok(_) => panic!("expected an error for {link:.60}"),
+    }
+}
+
+fn zlib_link(body: &[u8]) -> String {
+    let packed = miniz_oxide::deflate::compress_to_vec_zlib(body, 6);
+    format!("v1.{}", base64url(&packed))
+}
+
+fn base64url(bytes: &[u8]) -> String {
+    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_";
+    let mut out = String::new();
+    for chunk in bytes.chunks(3) {
+        let b = [
+            chunk[0],
+            *chunk.get(1).unwrap_or(&0),
+            *chunk.get(2).unwrap_or(&0),
+        ];
+        let n = (b[0] as u32) << 16 | (b[1] as u32) << 8 | b[2] as u32;
+        for i in 0..=chunk.len() {
+            out.push(A[(n >> (18 - 6 * i) & 63) as usize] as char);
+        }
+    }
+    out
+}
+
+// ---- round trips ----------------------------------------------------------------------------
+
+#[test]
+fn table2_star_map_round_trips_exactly_in_at_most_500_characters() {
+    let scene = table2_stars();
+    assert_eq!(scene.obstacles.iter().map(Vec::len).sum::<usize>(), 60);
+    let link = encode_link(&scene, &ViewSettings::default());
+    let hash = format!("#{link}");
+    assert!(
+        hash.len() <= 500,
+        "Table 2 star map: {} characters",
+        hash.len()
+    );
+    let (back, view) = decode_link(&hash).expect("decodes");
+    assert_eq!(back, scene);
+    assert_eq!(view, ViewSettings::default());
+}
+
+#[test]
+fn table2_star_map_with_subpixel_vertices_fits_500_characters() {
+    // The same stars as detection reports them: refined to hundredths of a pixel.
+    let mut scene = table2_stars();
+    let mut rng = Lcg(7);
+    for v in scene.obstacles.iter_mut().flatten() {
+        v.x = ((v.x + rng.next() * 2.0 - 1.0) * 100.0).round() / 100.0;
+        v.y = ((v.y + rng.next() * 2.0 - 1.0) * 100.0).round() / 100.0;
+    }
+    let hash = format!("#{}", encode_link(&scene, &ViewSettings::default()));
+    assert!(
+        hash.len() <= 500,
+        "sub-pixel star map: {} characters",
+        hash.len()
+    );
+    assert_eq!(decode_link(&hash).expect("decodes").0, scene);
+}
+
+#[test]
+fn a_thousand_vertices_fit_6000_characters() {
+    for (name, scene) in [
+        ("detected-like", detected_like(100, 1)),
+        ("uniform random", uniform_random(1000, 2)),
+    ] {
+        assert_eq!(scene.obstacles.iter().map(Vec::len).sum::<usize>(), 1000);
+        let hash = format!("#{}", encode_link(&scene, &ViewSettings::default()));
+        assert!(
+            hash.len() <= 6000,
+            "1,000 vertices ({name}): {} characters",
+            hash.len()
+        );
+        assert_eq!(decode_link(&hash).expect("decodes").0, scene, "{name}");
+    }
+}
+
+#[test]
+fn every_field_and_setting_survives() {
+    let mut scene = table2_stars();
+    scene.width = 1024.5;
+    scene.start = pt(12.34, 56.78);
+    scene.goal = pt(1000.01, 700.99);
+    scene.convexify = false;
+    scene.smooth = true;
+    scene.margin = Some(7.125);
+    scene.vehicle = Some(Vehicle {
+        wheelbase_m: 1.5,
+        tread_m: 0.75,
+        max_steer_deg: 25.0,
+        length_m: 2.2,
+        width_m: 1.1,
+        turn_angle_deg: 90.0,
+    });
+    scene.scale_m_per_px = Some(std::f64::consts::PI / 1000.0);
+    scene.visibility = VisibilityMethod::Paper;
+    scene.search = SearchMethod::Modified;
+    let view = ViewSettings {
+        layers: Layers(Layers::BINARY | Layers::FORBIDDEN | Layers::LABELS),
+        detect: DetectOptions {
+            k: 6,
+            c: 1.75,
+            radius: 9,
+            tb: Some(40),
+            threshold: ThresholdMode::Manual(131),
+            polarity: Polarity::Light,
+            raw: true,
+        },
+        from_image: true,
+    };
+    let link = encode_link(&scene, &view);
+    let (back, back_view) = decode_link(&link).expect("decodes");
+    assert_eq!(back, scene);
+    assert_eq!(back_view, view);
+    // Numbers that are not coordinates are kept bit for bit, even without a short decimal.
+    assert_eq!(
+        back.scale_m_per_px.map(f64::to_bits),
+        scene.scale_m_per_px.map(f64::to_bits)
+    );
+    assert_eq!(
+        encode_link(&back, &back_view),
+        link,
+        "re-encoding gives the same link"
+    );
+}
+
+#[test]
+fn coordinates_are_quantised_to_hundredths() {
+    let scene = scene_with(
+        800.0,
+        600.0,
+        vec![vec![
+            pt(100.004, 100.006),
+            pt(200.12345, 100.0),
+            pt(150.0, 199.995),
+        ]],
+    );
+    let (back, _) = decode_link(&encode_link(&scene, &ViewSettings::default())).expect("decodes");
+    let got: Vec<(f64, f64)> = back.obstacles[0].iter().map(|p| (p.x, p.y)).collect();
+    assert_eq!(got, [(100.0, 100.01), (200.12, 100.0), (150.0, 200.0)]);
+}
+
+#[test]
+fn empty_map_round_trips() {
+    let scene = scene_with(320.0, 240.0, vec![]);
+    let (back, _) = decode_link(&encode_link(&scene, &ViewSettings::default())).expect("decodes");
+    assert_eq!(back, scene);
+}
+
+#[test]
+fn hash_sign_percent_encoding_and_whitespace_are_accepted() {
+    let scene = table2_stars();
+    let link = encode_link(&scene, &ViewSettings::default());
+    let encoded: String = link
+        .chars()
+        .map(|c| {
+            if c == '.' || c == '-' || c == 'A' {
+                format!("%{:02X}", c as u8)
+            } else {
+                c.to_string()
+            }
+        })
+        .collect();
+    assert_ne!(encoded, link);
+    for text in [
+        link.clone(),
+        format!("#{link}"),
+        format!("#{encoded}"),
+        format!("  #{link}\n"),
+    ] {
+        assert_eq!(decode_link(&text).expect("decodes").0, scene);
+    }
+}
+
+#[test]
+fn view_settings_json_round_trips_and_reads_the_documented_form() {
+    let json = r#"{"layers":{"image":false,"binary":true,"edges":false,"boundaries":false,
+        "turningPoints":true,"obstacles":true,"margin":false,"visibility":true,
+        "forbidden":true,"path":true,"labels":true},
+        "detect":{"k":5,"c":1.5,"radius":6,"tb":null,"threshold":120,"obstacles":"light","raw":false},
+        "fromImage":true}"#;
+    let view = ViewSettings::from_json(json).expect("reads");
+    assert_eq!(
+        view.layers,
+        Layers(
+            Layers::BINARY
+                | Layers::TURNING_POINTS
+                | Layers::OBSTACLES
+                | Layers::VISIBILITY
+                | Layers::FORBIDDEN
+                | Layers::PATH
+                | Layers::LABELS
+        )
+    );
+    assert_eq!(view.detect.k, 5);
+    assert_eq!(view.detect.threshold, ThresholdMode::Manual(120));
+    assert_eq!(view.detect.polarity, Polarity::Light);
+    assert!(view.from_image);
+    assert_eq!(
+        ViewSettings::from_json(&view.to_json()).expect("re-reads"),
+        view
+    );
+
+    let defaults = ViewSettings::from_json("{}").expect("all optional");
+    assert_eq!(defaults, ViewSettings::default());
+    let otsu: serde_json::Value = serde_json::from_str(&defaults.to_json()).expect("json");
+    assert_eq!(otsu["detect"]["threshold"], "otsu");
+    assert_eq!(otsu["detect"]["tb"], serde_json::Value::Null);
+    assert_eq!(otsu["fromImage"], false);
+
+    assert!(matches!(
+        ViewSettings::from_json(r#"{"detect":{"threshold":"mean"}}"#),
+        Err(Error::BadOption { .. })
+    ));
+    assert!(ViewSettings::from_json(r#"{"detect":{"k":0}}"#).is_err());
+    assert!(ViewSettings::from_json("not json").is_err());
+}
+
+// ---- bad links ------------------------------------------------------------------------------
+
+#[test]
+fn truncated_links_are_refused() {
+    let link = encode_link(&table2_stars(), &ViewSettings::default());
+    for cut in (3..link.len())
+        .step_by(7)
+        .chain([link.len() - 1, link.len() - 2])
+    {
+        let m = bad_link_message(&link[..cut]);
+        assert!(!m.is_empty());
+    }
+    assert!(bad_link_message(&link[..link.len() - 1]).contains("damaged or incomplete"));
+}
+
+#[test]
+fn corrupted_links_are_refused_by_the_checksum() {
+    let link = encode_link(&table2_stars(), &ViewSettings::default());
+    let mut refused = 0;
+    for i in (3..link.len()).step_by(5) {
+        let mut bytes = link.clone().into_bytes();
+        bytes[i] = if bytes[i] == b'A' { b'B' } else { b'A' };
+        let text = String::from_utf8(bytes).expect("ascii");
+        if decode_link(&text).is_err() {
+            refused += 1;
+        }
+    }
+    // Every single-character change is caught (deflate + Adler-32).
+    assert_eq!(refused, (3..link.len()).step_by(5).count());
+}
+
+#[test]
+fn garbage_is_refused() {
+    for text in [
+        "", "#", "hello", "#v1.", "#v1.!!!!", "#v1.AAAA", "#v1.é", "#v1x", "#vv.abc", "#v1.a b",
+    ] {
+        let m = bad_link_message(text);
+        assert!(!m.is_empty(), "{text}");
+    }
+    assert!(bad_link_message("#hello").contains("not a turnpath map link"));
+    assert!(bad_link_message("#").contains("no map"));
+    assert!(bad_link_message("#v1.ab!cd").contains("'!'"));
+}
+
+#[test]
+fn wrong_and_future_versions_are_refused_with_their_number() {
+    let link = encode_link(&table2_stars(), &ViewSettings::default());
+    let payload = &link[3..];
+    let future = bad_link_message(&format!("#v2.{payload}"));
+    assert!(
+        future.contains("newer turnpath") && future.contains("v2"),
+        "{future}"
+    );
+    let old = bad_link_message(&format!("#v0.{payload}"));
+    assert!(old.contains("v0"), "{old}");
+    assert!(bad_link_message(&format!("#v99999999999.{payload}")).contains("not a turnpath"));
+}
+
+#[test]
+fn links_over_100_kb_are_refused() {
+    let text = format!("#v1.{}", "A".repeat(100_001));
+    assert!(bad_link_message(&text).contains("100 KB"));
+}
+
+#[test]
+fn invalid_percent_encoding_and_unicode_are_refused() {
+    assert!(bad_link_message("#v1.%zzAB").contains("percent-encoding"));
+    assert!(bad_link_message("#v1.AB%4").contains("percent-encoding"));
+    assert!(bad_link_message("#v1.%FF%FE").contains("UTF-8"));
+    assert!(bad_link_message("#v1.%C3").contains("UTF-8"));
+    assert!(bad_link_message("#v1.%C3%A9").contains("cannot appear"));
+}
+
+#[test]
+fn inflate_bombs_are_refused() {
+    // 4 MB of zeros deflate to a few kilobytes.
+    let link = zlib_link(&vec![0u8; 4 << 20]);
+    assert!(link.len() < 100_000);
+    assert!(bad_link_message(&link).contains("expands to more than"));
+}
+
+#[test]
+fn counts_over_the_limits_are_refused_with_the_limit() {
+    let tri = |i: usize| {
+        let x = (i % 100) as f64 * 10.0;
+        let y = (i / 100) as f64 * 10.0;
+        vec![pt(x, y), pt(x + 5.0, y), pt(x, y + 5.0)]
+    };
+    let many = scene_with(1000.0, 1000.0, (0..=MAX_OBSTACLES).map(tri).collect());
+    let m = bad_link_message(&encode_link(&many, &ViewSettings::default()));
+    assert!(m.contains(&MAX_OBSTACLES.to_string()), "{m}");
+
+    let ring = |n: usize, cx: f64| -> Vec<Point> {
+        (0..n)
+            .map(|i| {
+                let a = i as f64 * std::f64::consts::TAU / n as f64;
+                pt(cx + 100.0 * a.cos(), 500.0 + 100.0 * a.sin())
+            })
+            .collect()
+    };
+    let big = scene_with(
+        1000.0,
+        1000.0,
+        vec![ring(MAX_VERTICES_PER_OBSTACLE + 1, 500.0)],
+    );
+    let m = bad_link_message(&encode_link(&big, &ViewSettings::default()));
+    assert!(m.contains("per obstacle"), "{m}");
+
+    let split = scene_with(
+        1000.0,
+        1000.0,
+        vec![
+            ring(MAX_VERTICES / 2, 250.0),
+            ring(MAX_VERTICES / 2 + 1, 750.0),
+        ],
+    );
+    let m = bad_link_message(&encode_link(&split, &ViewSettings::default()));
+    assert!(
+        m.contains(&MAX_VERTICES.to_string()) && m.contains("in all"),
+        "{m}"
+    );
+
+    // Right at the limits is fine.
+    let at = scene_with(1000.0, 1000.0, vec![ring(MAX_VERTICES, 500.0)]);
+    assert!(decode_link(&encode_link(&at, &ViewSettings::default())).is_ok());
+    assert!(turnpath::scene::link::check_limits(&split).is_err());
+    assert!(turnpath::scene::link::check_limits(&at).is_ok());
+}
+
+#[test]
+fn the_error_message_reads_as_a_sentence() {
+    let e = decode_link("#v2.AAAA").expect_err("refused");
+    let text = e.to_string();
+    assert!(
+        text.starts_with("this share link cannot be opened: it was made by a newer turnpath"),
+        "{text}"
+    );
+}
+
+// ---- properties (native only) ---------------------------------------------------------------
+
+#[cfg(not(target_arch = "wasm32"))]
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn point() -> impl Strategy<Value = Point> {
+        (-50_000i64..150_000, -50_000i64..150_000)
+            .prop_map(|(x, y)| pt(x as f64 / 100.0 + 0.003, y as f64 / 100.0))
+    }
+
+    fn vehicle() -> impl Strategy<Value = Vehicle> {
+        (
+            0.1f64..5.0,
+            0.1f64..3.0,
+            1.0f64..60.0,
+            0.5f64..6.0,
+            0.3f64..3.0,
+            0.0f64..180.0,
+        )
+            .prop_map(
+                |(wheelbase_m, tread_m, max_steer_deg, length_m, width_m, turn_angle_deg)| {
+                    Vehicle {
+                        wheelbase_m,
+                        tread_m,
+                        max_steer_deg,
+                        length_m,
+                        width_m,
+                        turn_angle_deg,
+                    }
+                },
+            )
+    }
+
+    prop_compose! {
+        fn scene()(
+            size in (1.0f64..4000.0, 1.0f64..4000.0),
+            start in point(), goal in point(),
+            obstacles in prop::collection::vec(prop::collection::vec(point(), 0..30), 0..12),
+            flags in any::<[bool; 5]>(),
+            margin in prop::option::of(0.0f64..100.0),
+            vehicle in prop::option::of(vehicle()),
+            scale in prop::option::of(1e-4f64..1.0),
+        ) -> Scene {
+            Scene {
+                width: size.0, height: size.1, start, goal, obstacles,
+                convexify: flags[0], smooth: flags[1],
+                visibility: if flags[2] { VisibilityMethod::Paper } else { VisibilityMethod::Exact },
+                search: if flags[3] { SearchMethod::Modified } else { SearchMethod::Dijkstra },
+                margin: if flags[4] { margin.map(|m| (m * 4.0).round() / 4.0) } else { margin },
+                vehicle, scale_m_per_px: scale,
+            }
+        }
+    }
+
+    prop_compose! {
+        fn view()(
+            layers in 0u16..(1 << 11), k in 1usize..20, c in 0.01f64..4.0, radius in 0usize..30,
+            tb in prop::option::of(0usize..100_000), manual in prop::option::of(any::<u8>()),
+            light in any::<bool>(), raw in any::<bool>(), from_image in any::<bool>(),
+        ) -> ViewSettings {
+            ViewSettings {
+                layers: Layers(layers),
+                detect: DetectOptions {
+                    k, c, radius, tb,
+                    threshold: manual.map_or(ThresholdMode::Otsu, ThresholdMode::Manual),
+                    polarity: if light { Polarity::Light } else { Polarity::Dark },
+                    raw,
+                },
+                from_image,
+            }
+        }
+    }
+
+    fn quantised(mut s: Scene) -> Scene {
+        let q = |v: f64| (v * 100.0).round() / 100.0;
+        s.width = q(s.width);
+        s.height = q(s.height);
+        s.start = pt(q(s.start.x), q(s.start.y));
+        s.goal = pt(q(s.goal.x), q(s.goal.y));
+        for p in s.obstacles.iter_mut().flatten() {
+            *p = pt(q(p.x), q(p.y));
+        }
+        s
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(300))]
+
+        #[test]
+        fn random_scenes_round_trip_after_quantisation(scene in scene(), view in view()) {
+            let link = encode_link(&scene, &view);
+            let (back, back_view) = decode_link(&link).map_err(|e| TestCaseError::fail(e.to_string()))?;
+            prop_assert_eq!(&back, &quantised(scene));
+            prop_assert_eq!(&back_view, &view);
+            prop_assert_eq!(encode_link(&back, &back_view), link);
+        }
+
+        #[test]
+        fn decode_never_panics_on_random_strings(text in ".{0,300}") {
+            let _ = decode_link(&text);
+            let _ = decode_link(&format!("#v1.{text}"));
+        }
+
+        #[test]
+        fn decode_never_panics_on_random_base64(bytes in prop::collection::vec(any::<u8>(), 0..400)) {
+            let _ = decode_link(&format!("#v1.{}", base64url(&bytes)));
+        }
+
+        #[test]
+        fn decode_never_panics_on_random_inflated_bodies(bytes in prop::collection::vec(any::<u8>(), 0..400)) {
+            // Valid zlib around random bits: this reaches the body parser.
+            let _ = decode_link(&zlib_link(&bytes));
+        }
+
+        #[test]
+        fn decode_never_panics_on_mutated_links(
+            scene in scene(), at in any::<prop::sample::Index>(), byte in any::<u8>(), cut in any::<bool>()
+        ) {
+            let link = encode_link(&scene, &ViewSettings::default());
+            let packed_len = link.len();
+            let i = at.index(packed_len);
+            let mut bytes = link.into_bytes();
+            if cut { bytes.truncate(i) } else { bytes[i] = byte }
+            let text = String::from_utf8_lossy(&bytes);
+            let _ = decode_link(&text);
+        }
+    }
+}
