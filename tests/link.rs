@@ -133,6 +133,7 @@ fn table2_star_map_round_trips_exactly_in_at_most_500_characters() {
     assert_eq!(scene.obstacles.iter().map(Vec::len).sum::<usize>(), 60);
     let link = encode_link(&scene, &ViewSettings::default());
     let hash = format!("#{link}");
+    eprintln!("Table 2 star map: {} characters", hash.len());
     assert!(
         hash.len() <= 500,
         "Table 2 star map: {} characters",
@@ -153,6 +154,7 @@ fn table2_star_map_with_subpixel_vertices_fits_500_characters() {
         v.y = ((v.y + rng.next() * 2.0 - 1.0) * 100.0).round() / 100.0;
     }
     let hash = format!("#{}", encode_link(&scene, &ViewSettings::default()));
+    eprintln!("sub-pixel star map: {} characters", hash.len());
     assert!(
         hash.len() <= 500,
         "sub-pixel star map: {} characters",
@@ -169,6 +171,7 @@ fn a_thousand_vertices_fit_6000_characters() {
     ] {
         assert_eq!(scene.obstacles.iter().map(Vec::len).sum::<usize>(), 1000);
         let hash = format!("#{}", encode_link(&scene, &ViewSettings::default()));
+        eprintln!("1,000 vertices ({name}): {} characters", hash.len());
         assert!(
             hash.len() <= 6000,
             "1,000 vertices ({name}): {} characters",
@@ -176,6 +179,28 @@ fn a_thousand_vertices_fit_6000_characters() {
         );
         assert_eq!(decode_link(&hash).expect("decodes").0, scene, "{name}");
     }
+}
+
+#[test]
+fn a_full_vehicle_and_settings_cost_little() {
+    let mut scene = table2_stars();
+    scene.margin = Some(12.5);
+    scene.vehicle = Some(Vehicle {
+        wheelbase_m: 1.5,
+        tread_m: 0.75,
+        max_steer_deg: 25.0,
+        length_m: 2.0,
+        width_m: 1.0,
+        turn_angle_deg: 90.0,
+    });
+    scene.scale_m_per_px = Some(0.05);
+    let plain = encode_link(&table2_stars(), &ViewSettings::default()).len();
+    let full = encode_link(&scene, &ViewSettings::default()).len();
+    eprintln!(
+        "Table 2 star map with margin, vehicle and scale: {} characters of hash",
+        full + 1
+    );
+    assert!(full + 1 <= 500 && full - plain <= 40, "{plain} → {full}");
 }
 
 #[test]
