@@ -17,6 +17,8 @@
 export const HASH_DEBOUNCE_MS = 250;
 /** Hashes longer than this are refused before they reach the decoder (it refuses 100 KB). */
 const MAX_HASH_CHARS = 300_000;
+/** How the codec's messages start (Error::BadLink's Display in Rust). */
+const LINK_ERROR_PREFIX = 'this share link cannot be opened: ';
 
 /** @param {unknown} e */
 function messageOf(e) {
@@ -46,16 +48,19 @@ export function readHash(api) {
   if (hash === '' || hash === '#') return null;
   try {
     if (hash.length > MAX_HASH_CHARS) {
-      throw new Error(`this share link cannot be opened: it is ${Math.ceil(hash.length / 1000)} KB long; links longer than 100 KB are refused`);
+      throw new Error(`${LINK_ERROR_PREFIX}it is ${Math.ceil(hash.length / 1000)} KB long; links longer than 100 KB are refused`);
     }
-    const parsed = JSON.parse(api.decode_link(hash));
+    const decoded = api.decode_link(hash);
+    const parsed = safeParse(decoded);
     if (!parsed || typeof parsed !== 'object' || !('scene' in parsed) || !('ui' in parsed)) {
-      throw new Error('this share link cannot be opened: it decoded to something that is not a map');
+      throw new Error(`${LINK_ERROR_PREFIX}it decoded to something that is not a map`);
     }
     return { scene: parsed.scene, ui: parsed.ui };
   } catch (e) {
+    let message = messageOf(e);
+    if (!message.startsWith(LINK_ERROR_PREFIX)) message = `${LINK_ERROR_PREFIX}${message}`;
     try {
-      api.alert(`${messageOf(e)}. The default map is loaded instead.`);
+      api.alert(`${message}. The default map is loaded instead.`);
     } catch {
       // The app's alert failing must not stop it from loading the default map.
     }

@@ -198,3 +198,147 @@ test('markup in the hash is never inserted as HTML', async () => {
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+// ---- www/share.js on its own (a stub codec; no app or wasm needed) --------------------------
+
+const STUB_ORIGIN = 'http://127.0.0.1:9';
+const STUB_PAGE = `<!doctype html><meta charset="utf-8"><title>share.js</title>
+<script type="module">
+import * as share from './www/share.js';
+window.share = share;
+window.alerts = [];
+window.encodes = 0;
+window.api = {
+  decode_link(hash) {
+    if (hash.startsWith('#v1.')) return JSON.stringify({ scene: JSON.parse(atob(hash.slice(4))), ui: {} });
+    if (hash === '#notjson') return 'oops';
+    throw new Error('this share link cannot be opened: stub says no');
+  },
+  encode_link(sceneJson, uiJson) {
+    window.encodes += 1;
+    if (JSON.parse(sceneJson).tooBig) throw new Error('too many obstacles');
+    return 'v1.' + btoa(sceneJson).replace(/=+$/, '');
+  },
+  alert(message) { window.alerts.push(message); },
+};
+window.ready = true;
+</script>`;
+
+/** A page at STUB_ORIGIN serving www/share.js and the stub page (via request routing). */
+async function stubPage(hash = '') {
+  const { readFile } = await import('node:fs/promises');
+  const source = await readFile(new URL('../../www/share.js', import.meta.url), 'utf8');
+  const context = await browser.newContext();
+  const problems = [];
+  await context.route(`${STUB_ORIGIN}/**`, (route) => {
+    const path = new URL(route.request().url()).pathname;
+    if (path.endsWith('/www/share.js')) {
+      return route.fulfill({ contentType: 'text/javascript', body: source });
+    }
+    return route.fulfill({ contentType: 'text/html', body: STUB_PAGE });
+  });
+  const page = await context.newPage();
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  await page.goto(`${STUB_ORIGIN}/app/${hash}`);
+  await page.waitForFunction(() => /** @type {any} */ (window).ready === true);
+  return { page, context, problems };
+}
+
+test('share.js: readHash reads a good hash and alerts (never throws) on a bad one', async () => {
+  const good = `#v1.${Buffer.from(JSON.stringify({ width: 5 })).toString('base64').replace(/=+$/, '')}`;
+  const cases = [
+    ['', null, 0],
+    [good, { scene: { width: 5 }, ui: {} }, 0],
+    ['#garbage', null, 1],
+    ['#notjson', null, 1],
+  ];
+  for (const [hash, expected, alerts] of cases) {
+    const { page, context, problems } = await stubPage(hash);
+    const result = await page.evaluate(() => {
+      const w = /** @type {any} */ (window);
+      return { map: w.share.readHash(w.api), alerts: w.alerts };
+    });
+    assert.deepEqual(result.map, expected, hash);
+    assert.equal(result.alerts.length, alerts, hash);
+    if (alerts) assert.match(result.alerts[0], /cannot be opened/);
+    // An alert that throws is survived too.
+    const survived = await page.evaluate(() => {
+      const w = /** @type {any} */ (window);
+      return w.share.readHash({ decode_link: () => { throw 42; }, alert: () => { throw new Error('x'); } });
+    });
+    assert.equal(survived, null);
+    assert.deepEqual(problems, []);
+    await context.close();
+  }
+});
+
+test('share.js: followEdits debounces into one replaceState and clears an unsharable map', async () => {
+  const { page, context, problems } = await stubPage();
+  const result = await page.evaluate(async () => {
+    const w = /** @type {any} */ (window);
+    const state = { scene: { width: 1 }, ui: {} };
+    const before = history.length;
+    const follower = w.share.followEdits(state, w.api);
+    for (let i = 2; i <= 30; i++) {
+      state.scene = { width: i };
+      follower.schedule();
+      await new Promise((ok) => setTimeout(ok, 10));
+    }
+    const during = location.hash;
+    await new Promise((ok) => setTimeout(ok, w.share.HASH_DEBOUNCE_MS + 100));
+    const after = location.hash;
+    const encodes = w.encodes;
+    state.scene = { tooBig: true };
+    follower.flush();
+    const cleared = location.href;
+    follower.stop();
+    return { before, length: history.length, during, after, encodes, cleared };
+  });
+  assert.equal(result.during, '', 'nothing written while dragging');
+  assert.equal(result.after, `#v1.${Buffer.from(JSON.stringify({ width: 30 })).toString('base64').replace(/=+$/, '')}`);
+  assert.equal(result.encodes, 1, 'one encode per pause');
+  assert.equal(result.length, result.before, 'no history entries added');
+  assert.equal(result.cleared, `${STUB_ORIGIN}/app/`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('share.js: copyLink copies the URL, says when the image is not included, falls back to a field', async () => {
+  const { page, context, problems } = await stubPage();
+  await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: STUB_ORIGIN });
+  const result = await page.evaluate(async () => {
+    const w = /** @type {any} */ (window);
+    const fromImage = await w.share.copyLink({ scene: { width: 7 }, ui: { fromImage: true } }, w.api);
+    const clipboard = await navigator.clipboard.readText();
+    const drawn = await w.share.copyLink({ scene: { width: 8 }, ui: '{"fromImage":false}' }, w.api);
+    const tooBig = await w.share.copyLink({ scene: { tooBig: true }, ui: {} }, w.api);
+    return { fromImage, clipboard, drawn, tooBig, href: location.href };
+  });
+  assert.equal(result.fromImage.url, result.clipboard);
+  assert.ok(result.fromImage.url.startsWith(`${STUB_ORIGIN}/app/#v1.`));
+  assert.ok(result.fromImage.copied);
+  assert.match(result.fromImage.message, /detected polygons, not the image/);
+  assert.doesNotMatch(result.drawn.message, /image/);
+  assert.equal(result.href, result.drawn.url, 'the address bar shows the copied link');
+  assert.equal(result.tooBig.url, null);
+  assert.match(result.tooBig.message, /cannot be shared.*too many obstacles/);
+  assert.deepEqual(problems, []);
+  await context.close();
+
+  // Without clipboard permission the link is selected in the given field instead.
+  const denied = await stubPage();
+  const fallback = await denied.page.evaluate(async () => {
+    const w = /** @type {any} */ (window);
+    Object.defineProperty(navigator, 'clipboard', { value: { writeText: () => Promise.reject(new Error('denied')) } });
+    const field = document.createElement('input');
+    document.body.append(field);
+    const r = await w.share.copyLink({ scene: { width: 9 }, ui: {} }, w.api, field);
+    return { r, value: field.value, selected: field.selectionEnd - field.selectionStart };
+  });
+  assert.equal(fallback.value, fallback.r.url);
+  assert.equal(fallback.selected, fallback.r.url.length);
+  assert.equal(fallback.r.copied, false);
+  assert.match(fallback.r.message, /Ctrl\+C/);
+  assert.deepEqual(denied.problems, []);
+  await denied.context.close();
+});
