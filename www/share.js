@@ -1,15 +1,22 @@
 // @ts-check
 // Share links: the URL hash is the map (`#v1.…`, made and read by the Rust codec through
 // the wasm functions `encode_link` / `decode_link`). Nothing read from the hash is ever
-// inserted as HTML: the decoded map goes back to the app as data, and messages are shown
-// by the app as text.
+// inserted as HTML: the decoded map goes back to the app as data, and messages are handed
+// to the app, which shows them as text.
 
 /**
  * @typedef {{ scene: unknown, ui: unknown }} SharedMap
- *   The scene JSON (Scene::from_json form) and the UI JSON (ViewSettings::from_json form),
- *   as objects or as JSON text.
- * @typedef {{ decode_link: (hash: string) => string, alert: (message: string) => void }} ReadApi
- * @typedef {{ encode_link: (sceneJson: string, uiJson: string) => string }} WriteApi
+ *   The scene (Scene::from_json form) and the UI state (ViewSettings::from_json form), as
+ *   objects or as JSON text. The app's own spellings are accepted too (see toLinkUi).
+ * @typedef {{
+ *   decode_link?: (hash: string) => string, decodeLink?: (hash: string) => string,
+ *   encode_link?: (sceneJson: string, uiJson: string) => string,
+ *   encodeLink?: (sceneJson: string, uiJson: string) => string,
+ *   alert?: (message: string) => void,
+ * }} ShareApi
+ *   The codec: the wasm module's free functions (snake_case) or the app's engine wrapper
+ *   (camelCase). Where none is given, the last one seen is used, else the wasm package
+ *   (../pkg/turnpath.js, which the app has initialised) is imported.
  * @typedef {{ schedule: () => void, flush: () => void, stop: () => void }} Follower
  */
 
@@ -20,10 +27,52 @@ const MAX_HASH_CHARS = 300_000;
 /** How the codec's messages start (Error::BadLink's Display in Rust). */
 const LINK_ERROR_PREFIX = 'this share link cannot be opened: ';
 
+/** @type {ShareApi | null} */
+let rememberedApi = null;
+/** @type {any} */
+let wasmModule = null;
+
+/** Import the wasm package's JS glue (already initialised by the app's engine.js). */
+async function loadWasm() {
+  if (wasmModule) return;
+  try {
+    wasmModule = await import(new URL('../pkg/turnpath.js', import.meta.url).href);
+  } catch {
+    wasmModule = null;
+  }
+}
+
+/** @param {ShareApi | null | undefined} api */
+function decoderOf(api) {
+  const a = api ?? rememberedApi;
+  if (a && typeof a.decode_link === 'function') return a.decode_link.bind(a);
+  if (a && typeof a.decodeLink === 'function') return a.decodeLink.bind(a);
+  if (wasmModule && typeof wasmModule.decode_link === 'function') return wasmModule.decode_link;
+  return null;
+}
+
+/** @param {ShareApi | null | undefined} api */
+function encoderOf(api) {
+  const a = api ?? rememberedApi;
+  if (a && typeof a.encode_link === 'function') return a.encode_link.bind(a);
+  if (a && typeof a.encodeLink === 'function') return a.encodeLink.bind(a);
+  if (wasmModule && typeof wasmModule.encode_link === 'function') return wasmModule.encode_link;
+  return null;
+}
+
 /** @param {unknown} e */
 function messageOf(e) {
   if (e instanceof Error && e.message) return e.message;
   return String(e);
+}
+
+/** @param {string} text */
+function safeParse(text) {
+  try {
+    return JSON.parse(text);
+  } catch {
+    return null;
+  }
 }
 
 /** @param {unknown} value */
@@ -32,13 +81,46 @@ function asJson(value) {
 }
 
 /**
- * The map in the current URL's hash, or null when there is none or it cannot be read; in
- * that case `api.alert` gets a message a person understands, and the app loads its default
- * map. Never throws.
- * @param {ReadApi} api
+ * The UI state in the link's JSON form. The app's spellings are mapped: `layers.turning` →
+ * `layers.turningPoints`, a top-level `labels` → `layers.labels`, threshold `"auto"` → `"otsu"`.
+ * @param {unknown} value
+ */
+function toLinkUi(value) {
+  /** @type {any} */
+  const ui = typeof value === 'string' ? safeParse(value) : value;
+  if (!ui || typeof ui !== 'object') return {};
+  const layers = { ...(ui.layers ?? {}) };
+  if (layers.turningPoints === undefined && typeof layers.turning === 'boolean') layers.turningPoints = layers.turning;
+  if (layers.labels === undefined && typeof ui.labels === 'boolean') layers.labels = ui.labels;
+  delete layers.turning;
+  const detect = { ...(ui.detect ?? {}) };
+  if (detect.threshold === 'auto') detect.threshold = 'otsu';
+  return { layers, detect, fromImage: !!ui.fromImage };
+}
+
+/**
+ * The decoded UI state with the app's spellings added beside the link's: `layers.turning`
+ * and a top-level `labels`.
+ * @param {any} ui
+ */
+function fromLinkUi(ui) {
+  if (!ui || typeof ui !== 'object') return ui;
+  const layers = { ...(ui.layers ?? {}) };
+  if (typeof layers.turningPoints === 'boolean') layers.turning = layers.turningPoints;
+  return { ...ui, layers, labels: !!layers.labels };
+}
+
+/**
+ * The map in the current URL's hash, or null when there is none or it cannot be read; then
+ * the alert gets a message a person understands, and the app loads its default map. The
+ * message is delivered in a microtask, after the caller has synchronously loaded its default
+ * map (which may clear older messages). Never throws.
+ * @param {ShareApi} api the codec; its `alert`, else `alertFn`, shows the message
+ * @param {(message: string) => void} [alertFn]
  * @returns {{ scene: any, ui: any } | null}
  */
-export function readHash(api) {
+export function readHash(api, alertFn) {
+  if (api && encoderOf(api)) rememberedApi = api;
   let hash = '';
   try {
     hash = location.hash;
@@ -50,33 +132,39 @@ export function readHash(api) {
     if (hash.length > MAX_HASH_CHARS) {
       throw new Error(`${LINK_ERROR_PREFIX}it is ${Math.ceil(hash.length / 1000)} KB long; links longer than 100 KB are refused`);
     }
-    const decoded = api.decode_link(hash);
-    const parsed = safeParse(decoded);
+    const decode = decoderOf(api);
+    if (!decode) throw new Error(`${LINK_ERROR_PREFIX}this build has no link decoder`);
+    const parsed = safeParse(decode(hash));
     if (!parsed || typeof parsed !== 'object' || !('scene' in parsed) || !('ui' in parsed)) {
       throw new Error(`${LINK_ERROR_PREFIX}it decoded to something that is not a map`);
     }
-    return { scene: parsed.scene, ui: parsed.ui };
+    return { scene: parsed.scene, ui: fromLinkUi(parsed.ui) };
   } catch (e) {
     let message = messageOf(e);
     if (!message.startsWith(LINK_ERROR_PREFIX)) message = `${LINK_ERROR_PREFIX}${message}`;
-    try {
-      api.alert(`${message}. The default map is loaded instead.`);
-    } catch {
-      // The app's alert failing must not stop it from loading the default map.
-    }
+    const show = api && typeof api.alert === 'function' ? api.alert.bind(api) : alertFn;
+    queueMicrotask(() => {
+      try {
+        show?.(`${message}. The default map is loaded instead.`);
+      } catch {
+        // The app's alert failing must not stop it from loading the default map.
+      }
+    });
     return null;
   }
 }
 
 /**
- * The share code (`v1.…`) for the current map, or an Error saying why there is none.
+ * The share code (`v1.…`) for a map, or an Error saying why there is none.
  * @param {SharedMap} state
- * @param {WriteApi} api
+ * @param {ShareApi | null | undefined} api
  * @returns {string | Error}
  */
 function codeFor(state, api) {
   try {
-    return api.encode_link(asJson(state.scene), asJson(state.ui ?? {}));
+    const encode = encoderOf(api);
+    if (!encode) throw new Error('this build has no link encoder');
+    return encode(asJson(state.scene), JSON.stringify(toLinkUi(state.ui)));
   } catch (e) {
     return e instanceof Error ? e : new Error(messageOf(e));
   }
@@ -87,32 +175,50 @@ function baseUrl() {
   return location.href.replace(/#.*$/s, '');
 }
 
+/** The one follower of this page, with the state and codec of the latest call. */
+let follower = /** @type {Follower | null} */ (null);
+let followedState = /** @type {SharedMap | null} */ (null);
+let followedApi = /** @type {ShareApi | null} */ (null);
+
 /**
- * Keep the URL hash equal to the current map. Call `schedule()` after every edit (drag,
- * parameter, layer toggle): the hash is rewritten with `history.replaceState` once the
- * edits pause for {@link HASH_DEBOUNCE_MS}, so a drag adds no history entries. If `state`
- * is an EventTarget, its `change` events schedule too. A map the link cannot carry (over
- * the limits) clears the hash rather than leave a stale one. A hash present at start
- * (a good link, or a bad one now replaced by the default map) is rewritten at once.
+ * Keep the URL hash equal to the current map. Call it after every edit (drag, parameter,
+ * layer toggle) with the current state, or once and then `schedule()` on the returned
+ * follower: the hash is rewritten with `history.replaceState` once the edits pause for
+ * {@link HASH_DEBOUNCE_MS}, so a drag adds no history entries. If `state` is an EventTarget,
+ * its `change` events schedule too. A map the link cannot carry (over the limits) clears the
+ * hash rather than leave a stale one. A hash present at the first call (a good link, or a
+ * bad one the default map replaced) is rewritten at once.
  * @param {SharedMap} state read again on every write, so the app may mutate it
- * @param {WriteApi} api
+ * @param {ShareApi} [api] the codec (see ShareApi for what is used without one)
  * @returns {Follower}
  */
 export function followEdits(state, api) {
+  followedState = state;
+  if (api) followedApi = api;
+  if (follower) {
+    follower.schedule();
+    return follower;
+  }
   /** @type {ReturnType<typeof setTimeout> | undefined} */
   let timer;
   let stopped = false;
 
   const write = () => {
     timer = undefined;
-    if (stopped) return;
-    const code = codeFor(state, api);
+    if (stopped || !followedState) return;
+    if (!encoderOf(followedApi) && !wasmModule) {
+      loadWasm().then(() => {
+        if (encoderOf(followedApi)) write();
+      });
+      return;
+    }
+    const code = codeFor(followedState, followedApi);
     const next = typeof code === 'string' ? `${baseUrl()}#${code}` : baseUrl();
     if (next !== location.href) {
       try {
         history.replaceState(history.state, '', next);
       } catch {
-        // Some hosts (file://, sandboxed frames) refuse; the link button still works.
+        // Some hosts (file://, sandboxed frames) refuse; the copy button still works.
       }
     }
   };
@@ -128,36 +234,45 @@ export function followEdits(state, api) {
   const onHidden = () => {
     if (document.visibilityState === 'hidden' && timer !== undefined) flush();
   };
+  const onPageHide = () => {
+    if (timer !== undefined) flush();
+  };
   const target = /** @type {EventTarget | null} */ (
     state && typeof (/** @type {any} */ (state).addEventListener) === 'function' ? state : null
   );
   target?.addEventListener('change', schedule);
   document.addEventListener('visibilitychange', onHidden);
-  window.addEventListener('pagehide', flush);
+  window.addEventListener('pagehide', onPageHide);
   const stop = () => {
     stopped = true;
     if (timer !== undefined) clearTimeout(timer);
     target?.removeEventListener('change', schedule);
     document.removeEventListener('visibilitychange', onHidden);
-    window.removeEventListener('pagehide', flush);
+    window.removeEventListener('pagehide', onPageHide);
+    follower = null;
+    followedState = null;
+    followedApi = null;
   };
+  follower = { schedule, flush, stop };
   if (location.hash !== '' && location.hash !== '#') flush();
-  return { schedule, flush, stop };
+  else schedule();
+  return follower;
 }
 
 /**
  * Copy a link to the current map. Uses the async clipboard; where that is refused, the link
- * is put into `field` (or a temporary read-only text field) and selected for Ctrl+C.
- * Resolves to the URL (null when the map cannot be shared) and a message for the app to
- * show as text; never rejects. A map detected from an image says that the link carries the
- * detected polygons, not the image.
+ * is put into `field` (or a temporary read-only text field) and selected for Ctrl+C. Also
+ * puts the link in the address bar. Resolves to the URL (null when the map cannot be
+ * shared) and a message for the app to show as text; never rejects. A map detected from an
+ * image says that the link carries the detected polygons, not the image.
  * @param {SharedMap} state
- * @param {WriteApi} api
+ * @param {ShareApi} [api] the codec (see ShareApi for what is used without one)
  * @param {HTMLInputElement | HTMLTextAreaElement} [field]
  * @returns {Promise<{ url: string | null, message: string, copied: boolean }>}
  */
 export async function copyLink(state, api, field) {
-  const code = codeFor(state, api);
+  if (!encoderOf(api ?? followedApi)) await loadWasm();
+  const code = codeFor(state, api ?? followedApi);
   if (typeof code !== 'string') {
     return { url: null, message: `This map cannot be shared as a link: ${code.message}`, copied: false };
   }
@@ -167,8 +282,7 @@ export async function copyLink(state, api, field) {
   } catch {
     // Ignored: the copied text is what matters.
   }
-  const ui = /** @type {any} */ (typeof state.ui === 'string' ? safeParse(state.ui) : state.ui);
-  const note = ui && ui.fromImage
+  const note = toLinkUi(state.ui).fromImage
     ? ' It carries the detected polygons, not the image: whoever opens it sees the obstacles without the picture.'
     : '';
   let copied = false;
@@ -180,27 +294,15 @@ export async function copyLink(state, api, field) {
   } catch {
     copied = false;
   }
-  if (copied) {
-    return { url, message: `Link copied (${url.length} characters).${note}`, copied };
-  }
-  if (selectInField(url, field)) {
+  if (copied || selectInField(url, field)) {
     return { url, message: `Link copied (${url.length} characters).${note}`, copied: true };
   }
   return { url, message: `Press Ctrl+C (⌘C) to copy the selected link.${note}`, copied: false };
 }
 
-/** @param {string} text */
-function safeParse(text) {
-  try {
-    return JSON.parse(text);
-  } catch {
-    return null;
-  }
-}
-
 /**
  * Put `url` in a text field and select it; with no field given, a temporary one is used
- * and `document.execCommand('copy')` tried (older browsers without the async clipboard).
+ * and `document.execCommand('copy')` tried (browsers without the async clipboard).
  * @param {string} url
  * @param {HTMLInputElement | HTMLTextAreaElement} [field]
  * @returns {boolean} whether the text was copied (only ever with the temporary field)
@@ -234,13 +336,14 @@ function selectInField(url, field) {
 /**
  * Call `onMap` when the user edits or pastes a different link into the address bar (our own
  * replaceState writes fire no hashchange). A bad link alerts as in {@link readHash}.
- * @param {ReadApi} api
+ * @param {ShareApi} api
  * @param {(map: { scene: any, ui: any }) => void} onMap
+ * @param {(message: string) => void} [alertFn]
  * @returns {() => void} stops watching
  */
-export function watchHash(api, onMap) {
+export function watchHash(api, onMap, alertFn) {
   const onChange = () => {
-    const map = readHash(api);
+    const map = readHash(api, alertFn);
     if (map) onMap(map);
   };
   window.addEventListener('hashchange', onChange);

@@ -248,16 +248,20 @@ test('share.js: readHash reads a good hash and alerts (never throws) on a bad on
   const good = `#v1.${Buffer.from(JSON.stringify({ width: 5 })).toString('base64').replace(/=+$/, '')}`;
   const cases = [
     ['', null, 0],
-    [good, { scene: { width: 5 }, ui: {} }, 0],
+    [good, { scene: { width: 5 }, ui: { layers: {}, labels: false } }, 0],
     ['#garbage', null, 1],
     ['#notjson', null, 1],
   ];
   for (const [hash, expected, alerts] of cases) {
     const { page, context, problems } = await stubPage(hash);
-    const result = await page.evaluate(() => {
+    const result = await page.evaluate(async () => {
       const w = /** @type {any} */ (window);
-      return { map: w.share.readHash(w.api), alerts: w.alerts };
+      const map = w.share.readHash(w.api);
+      const sync = w.alerts.length;
+      await Promise.resolve();
+      return { map, sync, alerts: w.alerts };
     });
+    assert.equal(result.sync, 0, 'the alert comes after the caller loaded its default map');
     assert.deepEqual(result.map, expected, hash);
     assert.equal(result.alerts.length, alerts, hash);
     if (alerts) assert.match(result.alerts[0], /cannot be opened/);
@@ -341,4 +345,39 @@ test('share.js: copyLink copies the URL, says when the image is not included, fa
   assert.match(fallback.r.message, /Ctrl\+C/);
   assert.deepEqual(denied.problems, []);
   await denied.context.close();
+});
+
+test('share.js: the app\'s calling style (engine wrapper, followEdits(state) per edit, its UI spellings)', async () => {
+  const { page, context, problems } = await stubPage('#garbage');
+  const result = await page.evaluate(async () => {
+    const w = /** @type {any} */ (window);
+    const seen = [];
+    const engine = {
+      decodeLink: (/** @type {string} */ h) => w.api.decode_link(h),
+      encodeLink: (/** @type {string} */ s, /** @type {string} */ u) => { seen.push(JSON.parse(u)); return w.api.encode_link(s, u); },
+    };
+    const messages = [];
+    const restored = w.share.readHash(engine, (/** @type {string} */ m) => messages.push(m));
+    const ui = { layers: { turning: false, path: true }, labels: true, detect: { k: 5, threshold: 'auto' }, fromImage: true };
+    // The default map loads and is edited: the app calls followEdits(state) each time.
+    for (let i = 0; i < 5; i++) w.share.followEdits({ scene: { width: i }, ui });
+    const first = location.hash;
+    await new Promise((ok) => setTimeout(ok, w.share.HASH_DEBOUNCE_MS + 100));
+    const copy = await w.share.copyLink({ scene: { width: 4 }, ui });
+    return { restored, messages, first, last: location.hash, seen, copy };
+  });
+  assert.equal(result.restored, null);
+  assert.equal(result.messages.length, 1);
+  assert.match(result.messages[0], /^this share link cannot be opened: .*default map is loaded instead\.$/);
+  assert.equal(result.first, `#v1.${Buffer.from(JSON.stringify({ width: 0 })).toString('base64').replace(/=+$/, '')}`,
+    'the bad hash is replaced at once by the default map');
+  assert.equal(result.last, `#v1.${Buffer.from(JSON.stringify({ width: 4 })).toString('base64').replace(/=+$/, '')}`);
+  assert.deepEqual(result.seen.at(-1), {
+    layers: { turningPoints: false, path: true, labels: true },
+    detect: { k: 5, threshold: 'otsu' },
+    fromImage: true,
+  });
+  assert.match(result.copy.message, /not the image/);
+  assert.deepEqual(problems, []);
+  await context.close();
 });
