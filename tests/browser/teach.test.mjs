@@ -294,6 +294,64 @@ describe('the panel on a fixture host with the real engine', () => {
     await server?.close();
   });
 
+  test('Figure 9 stepped to the end on the engine’s own trace: D14 from D12 at 37.43; D6, D12 reverse', async () => {
+    const { page, problems, context } = await openPage(browser, `${server.url}tests/browser/teach/fixture.html?scene=figure9`);
+    await page.waitForSelector('body[data-ready="true"]');
+    await page.locator('#teach-step > summary').click();
+    await page.selectOption('.teach-method', 'dijkstra');
+    assert.match(await page.locator('.teach-stepper').textContent(), /Steps from the engine’s own search/);
+    await stepToEnd(page);
+    assert.deepEqual((await row(page, 14)).slice(2, 4), ['D12', '37.43']);
+    assert.equal((await row(page, 14))[4], 'Dijkstra');
+    await page.selectOption('.teach-method', 'modified');
+    assert.match(await page.locator('.teach-stepper').textContent(), /Steps from the engine’s own search/);
+    await stepToEnd(page);
+    assert.deepEqual((await row(page, 6)).slice(2), ['D7', '15.65', 'reverse']);
+    assert.deepEqual((await row(page, 12)).slice(2), ['D13', '28.22', 'reverse']);
+    assert.deepEqual((await row(page, 14)).slice(2, 4), ['D12', '37.43']);
+    assert.match(await page.locator('.teach-narration').textContent(), /D1 → D7 → D13 → D12 → D14, length 37\.43/);
+    // The reverse switches are in the trace, where the paper puts them (c7 < c6, c13 < c12).
+    await page.getByRole('button', { name: 'Reset' }).click();
+    const narrations = await page.evaluate(() => {
+      const b = [...document.querySelectorAll('.teach-stepper button')].find((x) => x.textContent === 'Step');
+      const out = [];
+      while (b && !b.disabled) {
+        b.click();
+        out.push(document.querySelector('.teach-narration')?.textContent ?? '');
+      }
+      return out;
+    });
+    assert.ok(narrations.includes('c7 came out smaller than c6: switch to reverse mode and re-evaluate the earlier nodes from the later ones.'));
+    assert.ok(narrations.includes('c13 came out smaller than c12: switch to reverse mode and re-evaluate the earlier nodes from the later ones.'));
+    await screenshot(page, 'teach-fixture-real-step');
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
+  test('why forbidden and paper vs exact on the engine’s answers', async () => {
+    const { page, problems, context } = await openPage(browser, `${server.url}tests/browser/teach/fixture.html?scene=figure9`);
+    await page.waitForSelector('body[data-ready="true"]');
+    await page.locator('#teach-why > summary').click();
+    await page.selectOption('.teach-forbidden-pick', '0,4');
+    const text = await page.locator('.teach-explain').textContent();
+    assert.match(text, /Forbidden: it runs through obstacle O1 \(from the map’s obstacle 0\), so M\(1, 5\) = ∞/);
+    // The engine's entering edge is O1's first, D2–D3, crossed at (4.55, 5.91).
+    assert.match(text, /half-plane of edge D2–D3 at \(4\.55, 5\.91\)/);
+    assert.match(text, /Dt = \(5, 6\.50\) falls inside O1/);
+    await page.selectOption('.teach-node-pick', '0');
+    assert.match(await page.locator('.teach-explain').textContent(), /D1 \(0, 0\) sees \d+ nodes in the graph/);
+    await page.locator('#teach-compare > summary').click();
+    await page.locator('.teach-compare-toggle').check();
+    await page.waitForSelector('.teach-disagree-list');
+    // D2–D4 and D5–D7 are vertical chords of O1: the paper's sampling misses both.
+    const list = await page.locator('.teach-disagree-list').textContent();
+    assert.match(list, /D2 – D4: the paper allows it, but it crosses an obstacle/);
+    assert.match(list, /D5 – D7: the paper allows it, but it crosses an obstacle/);
+    assert.match(await page.locator('.teach-exact-len').textContent(), /path 37\.43 px/);
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
   test('the vision explain views render from a picture of the drawn Figure 9 map', async () => {
     const { page, problems, context } = await openPage(browser, `${server.url}tests/browser/teach/fixture.html?scene=figure9`);
     await page.waitForSelector('body[data-ready="true"]');

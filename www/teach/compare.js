@@ -11,6 +11,7 @@ import { COLORS, line, polyline, tag } from './draw.js';
 /** @typedef {import('./draw.js').View} View */
 
 const MAX_LIST = 12;
+const MAX_NODES = 400; // the forbidden sets are O(k²) tests
 
 /**
  * @param {{exactEngine: () => any, paperEngine: () => any, scene: () => any, redraw: () => void}} shared
@@ -63,18 +64,20 @@ export function createCompare(shared) {
       shared.redraw();
       return;
     }
-    const exactSet = new Set(exact.visible.map(([a, b]) => pairKey(a, b)));
-    const paperSet = new Set(paper.visible.map(([a, b]) => pairKey(a, b)));
+    // Compare the two tests' verdicts (forbidden sets), not the two graphs: the engine keeps
+    // only segments a shortest path can use, so a clear segment may be in neither graph.
+    const forbiddenOf = (/** @type {PlanView} */ p) => new Set(pairs(nums(call(p.engine, 'forbidden_edges', MAX_NODES))).map(([a, b]) => pairKey(a, b)));
+    const exactForbidden = forbiddenOf(exact);
+    const paperForbidden = forbiddenOf(paper);
     let list = pairs(nums(call(exact.engine, 'disagreements')));
     if (list.length === 0) {
-      // No accessor: the symmetric difference of the two graphs is the same thing.
-      for (const k of paperSet) if (!exactSet.has(k)) list.push(/** @type {[number, number]} */ (k.split(',').map(Number)));
-      for (const k of exactSet) if (!paperSet.has(k)) list.push(/** @type {[number, number]} */ (k.split(',').map(Number)));
+      for (const k of paperForbidden) if (!exactForbidden.has(k)) list.push(/** @type {[number, number]} */ (k.split(',').map(Number)));
+      for (const k of exactForbidden) if (!paperForbidden.has(k)) list.push(/** @type {[number, number]} */ (k.split(',').map(Number)));
     }
-    disagree = list.map(([a, b]) => ({ a, b, paperAllows: !exactSet.has(pairKey(a, b)) }));
+    disagree = list.map(([a, b]) => ({ a, b, paperAllows: exactForbidden.has(pairKey(a, b)) }));
     const allowBad = disagree.filter((d) => d.paperAllows).length;
     const missGood = disagree.length - allowBad;
-    const paperCuts = paper.path.some((n, i) => i > 0 && !exactSet.has(pairKey(paper?.path[i - 1] ?? n, n)));
+    const paperCuts = paper.path.some((n, i) => i > 0 && exactForbidden.has(pairKey(paper?.path[i - 1] ?? n, n)));
     out.append(
       legend,
       el('p', { class: 'teach-exact-len', text: `Exact test: ${exact.length === null ? 'no path' : `path ${fmt(exact.length)} px through ${exact.path.length} nodes`}.` }),

@@ -137,11 +137,30 @@ export function createForbidden(shared) {
       const n = hover.n;
       const sees = nums(call(plan.engine, 'visible_from', n));
       const seen = sees.length ? sees : plan.visible.filter(([a, b]) => a === n || b === n).map(([a, b]) => (a === n ? b : a));
-      detail = { kind: 'node', n, sees: seen };
+      // Clear segments the graph leaves out: neither forbidden nor kept (the engine keeps
+      // only segments a shortest path can use).
+      const blocked = new Set(forbidden.filter(([a, b]) => a === n || b === n).map(([a, b]) => (a === n ? b : a)));
+      const seenSet = new Set(seen);
+      /** @type {number[]} */
+      const clearOnly = [];
+      if (forbidden.length > 0 || plan.nodes.length <= MAX_NODES) {
+        for (let j = 0; j < plan.nodes.length; j++) if (j !== n && !seenSet.has(j) && !blocked.has(j)) clearOnly.push(j);
+      }
+      detail = { kind: 'node', n, sees: seen, clearOnly };
       out.append(
-        el('p', { text: `${dname(n)} ${fmtPoint(...plan.nodes[n])} sees ${seen.length} node${seen.length === 1 ? '' : 's'}: ${seen.map(dname).join(', ') || 'none'}.` }),
+        el('p', { text: `${dname(n)} ${fmtPoint(...plan.nodes[n])} sees ${seen.length} node${seen.length === 1 ? '' : 's'} in the graph: ${seen.map(dname).join(', ') || 'none'}.` }),
         el('p', { class: 'teach-small', text: 'A node sees another when the straight segment between them stays out of every obstacle’s interior; only those segments can be part of a path.' }),
       );
+      if (clearOnly.length) {
+        out.append(
+          el('p', {
+            class: 'teach-small',
+            text:
+              `It also has a clear line to ${clearOnly.map(dname).join(', ')} (grey), but those segments are left out of the graph: ` +
+              'at one end the path would have to turn back into the obstacle whose corner it touches, so no shortest path can use them.',
+          }),
+        );
+      }
       return;
     }
     const { a, b } = hover;
@@ -229,6 +248,7 @@ export function createForbidden(shared) {
     if (detail.kind === 'node') {
       const p = plan.nodes[detail.n];
       if (!p) return;
+      for (const j of detail.clearOnly) if (plan.nodes[j]) line(g, v, p, plan.nodes[j], COLORS.start, 1, [4, 4]);
       for (const j of detail.sees) if (plan.nodes[j]) line(g, v, p, plan.nodes[j], COLORS.sees, 2);
       for (const j of detail.sees) if (plan.nodes[j]) dot(g, v, plan.nodes[j], COLORS.sees, 4);
       ring(g, v, p, COLORS.sees, 10);
