@@ -58,10 +58,19 @@ export function createForbidden(shared) {
   /** @type {any} */
   let detail = null;
 
-  /** Re-read the forbidden segments after a re-plan. */
-  function update() {
+  /**
+   * Re-read the plan after a re-plan. The forbidden list is O(k²) tests, so during a drag
+   * only the nodes are refreshed (`full` false) and the list follows when the edit settles.
+   * @param {boolean} [full]
+   */
+  function update(full = true) {
     const plan = shared.plan();
+    const sameNodes = lastPlan && plan && lastPlan.nodes.length === plan.nodes.length;
     lastPlan = plan;
+    if (!full && sameNodes) {
+      if (hover) explain();
+      return;
+    }
     forbidden = [];
     if (plan && plan.nodes.length <= MAX_NODES) {
       const flat = nums(call(plan.engine, 'forbidden_edges', MAX_NODES));

@@ -162,6 +162,7 @@ export function mountTeaching(container, ctx) {
     timer = null;
     if (!ready) return;
     if (stepSec.details.open) stepper.refresh();
+    if (whySec.details.open) forbidden.update(true);
     if (compareSec.details.open) compare.refresh();
     if (explainSec.details.open) stages.refresh();
   }
@@ -171,7 +172,7 @@ export function mountTeaching(container, ctx) {
     planGen++;
     stepper.invalidate();
     compare.invalidate();
-    if (whySec.details.open) forbidden.update();
+    if (whySec.details.open) forbidden.update(false);
     if (timer !== null) clearTimeout(timer);
     timer = window.setTimeout(refreshOpen, REFRESH_MS);
   });
