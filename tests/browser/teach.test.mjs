@@ -229,7 +229,7 @@ describe('the panel on a fixture host', () => {
     const text = await out.textContent();
     assert.match(text, /D1 \(0, 0\) – D5 \(10, 13\)/);
     assert.match(text, /runs through obstacle O1, so M\(1, 5\) = ∞/);
-    assert.match(text, /half-plane of edge D\d+–D\d+/);
+    assert.match(text, /line of edge D\d+–D\d+ at \([\d.]+, [\d.]+\) into that edge’s half-plane/);
     assert.match(text, /all 6 inequalities/);
     assert.match(text, /detection point|Dt = /);
     // Hovering a node lists what it sees.
@@ -334,9 +334,9 @@ describe('the panel on a fixture host with the real engine', () => {
     await page.locator('#teach-why > summary').click();
     await page.selectOption('.teach-forbidden-pick', '0,4');
     const text = await page.locator('.teach-explain').textContent();
-    assert.match(text, /Forbidden: it runs through obstacle O1 \(from the map’s obstacle 0\), so M\(1, 5\) = ∞/);
+    assert.match(text, /Forbidden: it runs through obstacle O1, so M\(1, 5\) = ∞/);
     // The engine's entering edge is O1's first, D2–D3, crossed at (4.55, 5.91).
-    assert.match(text, /half-plane of edge D2–D3 at \(4\.55, 5\.91\)/);
+    assert.match(text, /crosses the line of edge D2–D3 at \(4\.55, 5\.91\) into that edge’s half-plane/);
     assert.match(text, /Dt = \(5, 6\.50\) falls inside O1/);
     await page.selectOption('.teach-node-pick', '0');
     assert.match(await page.locator('.teach-explain').textContent(), /D1 \(0, 0\) sees \d+ nodes in the graph/);

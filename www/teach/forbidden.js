@@ -6,7 +6,7 @@
 // A select lists the forbidden segments too, so the same explanations work by keyboard.
 import { el, select, clear, fmt, fmtPoint, dname } from './dom.js';
 import { call, nums, parseJSON } from './wasm.js';
-import { explainExact, paperTest, segmentDistance, dist, halfPlanes } from './geometry.js';
+import { explainExact, paperTest, segmentDistance, dist, halfPlanes, detectionPoints } from './geometry.js';
 import { COLORS, line, dot, ring, cross, tag, polygon, extendedLine } from './draw.js';
 
 /** @typedef {[number, number]} Pt */
@@ -191,7 +191,14 @@ export function createForbidden(shared) {
       const p = Array.isArray(ex.point) && ex.point.length === 2 ? /** @type {Pt} */ ([Number(ex.point[0]), Number(ex.point[1])]) : chord.pIn;
       if (h) chord = { ...chord, enter: h, pIn: p };
     }
-    detail = { kind: 'segment', a, b, visible, obstacle, chord, paper, engine: eng ?? null };
+    // The detection points the paper's test looks at, up to the one that fell inside.
+    let samples = detectionPoints(A, B, 2000);
+    if (paper.detection_point) {
+      const [hx, hy] = paper.detection_point;
+      const hit = samples.findIndex((q) => Math.abs(q[0] - hx) < 1e-6 && Math.abs(q[1] - hy) < 1e-6);
+      if (hit >= 0) samples = samples.slice(0, hit);
+    }
+    detail = { kind: 'segment', a, b, visible, obstacle, chord, paper, samples, engine: eng ?? null };
 
     const head = `${dname(a)} ${fmtPoint(...A)} – ${dname(b)} ${fmtPoint(...B)}, length ${fmt(dist(A, B))}`;
     out.append(el('p', { class: 'teach-explain-head', text: head }));
@@ -199,7 +206,8 @@ export function createForbidden(shared) {
       out.append(el('p', { text: 'The exact test finds this segment free: it may touch an obstacle’s corner or run along an edge, but never enters an interior.' }));
     } else {
       const oName = obstacle === null ? 'an obstacle' : `obstacle O${obstacle + 1}`;
-      const sceneName = typeof ex?.name === 'string' && ex.name ? ` (from the map’s ${ex.name})` : '';
+      // The engine names merged obstacles by their parts; a plain one needs no second name.
+      const sceneName = typeof ex?.name === 'string' && /merged/.test(ex.name) ? ` (the map’s ${ex.name})` : '';
       out.append(el('p', { class: 'teach-verdict-forbidden', text: `Forbidden: it runs through ${oName}${sceneName}, so M(${a + 1}, ${b + 1}) = ∞.` }));
       if (chord && obstacle !== null) {
         const ids = plan.obstacleNodes[obstacle] ?? [];
@@ -210,8 +218,9 @@ export function createForbidden(shared) {
         if (chord.enter) {
           const h = chord.enter;
           words.push(
-            `It crosses into the half-plane of edge ${vname(h.from)}–${vname(h.to)} at ${fmtPoint(...chord.pIn)}: ` +
-              `inside it aᵀD ≤ b with a = ${fmtPoint(...h.a)} (the edge’s outward normal) and b = ${fmt(h.b)}.`,
+            `It crosses the line of edge ${vname(h.from)}–${vname(h.to)} at ${fmtPoint(...chord.pIn)} into that edge’s half-plane ` +
+              `aᵀD ≤ b, with a = ${fmtPoint(...h.a)} (the edge’s outward normal, the arrow) and b = ${fmt(h.b)}. ` +
+              `It is the last of O${obstacle + 1}’s half-planes the segment enters: the others already hold there.`,
           );
         } else {
           words.push(`It leaves ${dname(a)}, a corner of O${obstacle + 1}, straight into its interior.`);
@@ -281,8 +290,14 @@ export function createForbidden(shared) {
       dot(g, v, c.pIn, COLORS.forbidden, 4);
       dot(g, v, c.pOut, COLORS.forbidden, 4);
     }
+    // Detection points (thinned to about one per 4 screen pixels).
+    const every = Math.max(1, Math.ceil(4 / Math.max(v.scale, 1e-9)));
+    detail.samples.forEach((/** @type {Pt} */ q, /** @type {number} */ i) => {
+      if (i % every === 0) dot(g, v, q, COLORS.paper, 1.6);
+    });
     const pp = detail.paper;
     if (pp.detection_point) cross(g, v, pp.detection_point, COLORS.paper, 6);
+    if (c && !detail.visible && c.enter) normalArrow(g, v, c.enter, plan.obstacles[detail.obstacle]);
     tag(g, v, A, dname(detail.a), COLORS.ink);
     tag(g, v, B, dname(detail.b), COLORS.ink);
   }
@@ -301,6 +316,42 @@ export function createForbidden(shared) {
       clear(out);
     },
   };
+}
+
+/**
+ * The outward normal a of a half-plane, drawn at its edge's midpoint, labelled "a".
+ * @param {CanvasRenderingContext2D} g @param {View} v
+ * @param {import('./geometry.js').HalfPlane} h @param {Pt[]} poly
+ */
+function normalArrow(g, v, h, poly) {
+  const p = poly[h.from];
+  const q = poly[h.to];
+  if (!p || !q) return;
+  const [mx, my] = v.toScreen((p[0] + q[0]) / 2, (p[1] + q[1]) / 2);
+  // Screen direction of a (the view has no rotation, only scale and shift).
+  const [ox, oy] = v.toScreen(0, 0);
+  const [ax, ay] = v.toScreen(h.a[0], h.a[1]);
+  const len = Math.hypot(ax - ox, ay - oy) || 1;
+  const ux = (ax - ox) / len;
+  const uy = (ay - oy) / len;
+  const L = 26;
+  g.save();
+  g.strokeStyle = COLORS.ink;
+  g.fillStyle = COLORS.ink;
+  g.lineWidth = 2;
+  g.beginPath();
+  g.moveTo(mx, my);
+  g.lineTo(mx + ux * L, my + uy * L);
+  g.stroke();
+  g.beginPath();
+  g.moveTo(mx + ux * (L + 6), my + uy * (L + 6));
+  g.lineTo(mx + ux * L - uy * 4, my + uy * L + ux * 4);
+  g.lineTo(mx + ux * L + uy * 4, my + uy * L - ux * 4);
+  g.closePath();
+  g.fill();
+  g.font = 'italic 600 12px system-ui, sans-serif';
+  g.fillText('a', mx + ux * (L + 10) + 2, my + uy * (L + 10) + 4);
+  g.restore();
 }
 
 /**

@@ -148,6 +148,26 @@ export function paperTest(A, B, obstacles) {
 }
 
 /**
+ * The paper's detection points on AB (x stepped by 1 from A towards B, ends excluded).
+ * @param {Pt} A
+ * @param {Pt} B
+ * @param {number} [max] at most this many
+ * @returns {Pt[]}
+ */
+export function detectionPoints(A, B, max = 10000) {
+  const steps = Math.min(max, Math.floor(Math.abs(B[0] - A[0]) - 1e-9));
+  const dir = B[0] >= A[0] ? 1 : -1;
+  const slope = B[0] !== A[0] ? (B[1] - A[1]) / (B[0] - A[0]) : 0;
+  /** @type {Pt[]} */
+  const out = [];
+  for (let s = 1; s <= steps; s++) {
+    const x = A[0] + dir * s;
+    out.push([x, A[1] + slope * (x - A[0])]);
+  }
+  return out;
+}
+
+/**
  * Visible node pairs by the exact test, for when the engine gives no graph.
  * @param {Pt[]} nodes
  * @param {Pt[][]} obstacles
