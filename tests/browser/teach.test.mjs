@@ -194,8 +194,15 @@ describe('the panel on a fixture host', () => {
     assert.match(await page.locator('.teach-narration').textContent(), /D1 → D7 → D13 → D12 → D14, length 37\.43/);
     await page.waitForTimeout(50);
     assert.ok((await inked(page, '#view')) > before, 'the traced path is drawn on the canvas');
-    await page.getByRole('button', { name: 'Back' }).click();
-    assert.equal((await page.locator('tr.teach-on-path').count()), 0, 'one step back the path is not traced yet');
+    // Before the whole path: the hops read back from D14, one step each.
+    const back = page.getByRole('button', { name: 'Back' });
+    await back.click();
+    assert.match(await page.locator('.teach-narration').textContent(), /^Reading back: L\(7\) names D1 as the source of D7/);
+    for (let i = 0; i < 3; i++) await back.click();
+    assert.match(await page.locator('.teach-narration').textContent(), /^Reading back: L\(14\) names D12 as the source of D14/);
+    assert.equal(await page.locator('tr.teach-on-path').count(), 2);
+    await back.click();
+    assert.equal(await page.locator('tr.teach-on-path').count(), 0, 'before the read-back no node is on the path');
 
     await page.selectOption('.teach-method', 'modified');
     await stepToEnd(page);

@@ -17,6 +17,7 @@ import { dist } from './geometry.js';
  *   | {kind: 'settle', node: number, mode: Mode}
  *   | {kind: 'relax', from: number, to: number, cost: number, better: boolean, current: number|null, mode: Mode}
  *   | {kind: 'mode', mode: Mode, node: number, pass: number, closing?: boolean}
+ *   | {kind: 'back', node: number, source: number, cost: number}
  *   | {kind: 'path', nodes: number[], cost: number|null}} TraceEvent
  */
 /** @typedef {{source: number|null, cost: number|null, mode: Mode|null}} Label */
@@ -98,7 +99,7 @@ export function dijkstraTrace(nodes, edges) {
       }
     }
   }
-  ev.push(pathEvent(ev, k));
+  ev.push(...traceBackEvents(ev, k));
   return ev;
 }
 
@@ -160,20 +161,29 @@ export function modifiedTrace(nodes, edges) {
     }
     if (!changed) break;
   }
-  ev.push(pathEvent(ev, k));
+  ev.push(...traceBackEvents(ev, k));
   return ev;
 }
 
-/** @param {TraceEvent[]} ev @param {number} k @returns {TraceEvent} */
-function pathEvent(ev, k) {
+/**
+ * The path read back from Dk: one event per hop (Dk's source, its source, …), then the path.
+ * @param {TraceEvent[]} ev @param {number} k @returns {TraceEvent[]}
+ */
+function traceBackEvents(ev, k) {
   const labels = stateAt(ev, ev.length, k).labels;
   const nodes = traceBack(labels);
-  return { kind: 'path', nodes, cost: nodes.length ? labels[k - 1].cost : null };
+  /** @type {TraceEvent[]} */
+  const out = [];
+  for (let i = nodes.length - 1; i > 0; i--) {
+    out.push({ kind: 'back', node: nodes[i], source: nodes[i - 1], cost: labels[nodes[i]].cost ?? 0 });
+  }
+  out.push({ kind: 'path', nodes, cost: nodes.length ? labels[k - 1].cost : null });
+  return out;
 }
 
 /**
  * @typedef {{labels: Label[], settled: Set<number>, mode: Mode|null, pass: number, path: number[]|null,
- *   current: TraceEvent|null, changed: number|null, step: number}} SearchState
+ *   current: TraceEvent|null, changed: number|null, step: number, back: number[]}} SearchState
  */
 
 /** The table before any event. @param {number} k number of nodes @returns {SearchState} */
@@ -187,6 +197,7 @@ export function initialState(k) {
     current: null,
     changed: null,
     step: 0,
+    back: [],
   };
 }
 
@@ -202,6 +213,9 @@ export function applyEvent(st, e) {
   } else if (e.kind === 'mode') {
     st.mode = e.mode;
     if (e.pass > 0) st.pass = e.pass;
+  } else if (e.kind === 'back') {
+    if (st.back.length === 0) st.back.push(e.node);
+    st.back.push(e.source);
   } else if (e.kind === 'path') {
     st.path = e.nodes;
   }
@@ -250,6 +264,8 @@ export function describe(e, name, num) {
         : e.pass > 0
           ? `Forward mode, sweep ${e.pass}: each node in turn takes its best label from the nodes before it.`
           : `Back to forward mode from ${name(e.node)}.`;
+    case 'back':
+      return `Reading back: L(${e.node + 1}) names ${name(e.source)} as the source of ${name(e.node)}, so the path comes to ${name(e.node)} from ${name(e.source)}.`;
     case 'path':
       return e.nodes.length
         ? `Follow the sources back from ${name(e.nodes[e.nodes.length - 1])}: ${e.nodes.map(name).join(' → ')}, length ${num(e.cost)}.`
@@ -350,6 +366,6 @@ export function fromEngineTrace(raw, k) {
     }
   }
   if (!out.some((e) => e.kind === 'label' && e.node !== 0) && k > 1 && !out.some((e) => e.kind === 'relax')) return null;
-  out.push(pathEvent(out, k));
+  out.push(...traceBackEvents(out, k));
   return out;
 }

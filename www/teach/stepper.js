@@ -54,7 +54,7 @@ export function createStepper(shared) {
   // Skip the edge-by-edge detail to the next label change (long traces are tedious to click).
   const labelBtn = button('Next label', () => {
     let n = step + 1;
-    while (n < trace.length && trace[n - 1].kind !== 'label' && trace[n - 1].kind !== 'path') n++;
+    while (n < trace.length && !['label', 'back', 'path'].includes(trace[n - 1].kind)) n++;
     go(n);
   });
   const runBtn = button('Run', () => toggleRun());
@@ -165,7 +165,7 @@ export function createStepper(shared) {
     narration.textContent = st.current ? describe(st.current, dname, fmt) : trace.length ? 'Press Step to begin at D1.' : '';
     modeBadge.textContent = st.mode ? `${MODE_WORDS[st.mode]} mode` : '';
     modeBadge.className = `teach-mode${st.mode ? ' teach-mode-' + st.mode : ''}`;
-    const onPath = new Set(st.path ?? []);
+    const onPath = new Set(st.path ?? st.back);
     const cur = st.current;
     rows.forEach((tr, i) => {
       const l = st.labels[i];
@@ -232,6 +232,10 @@ export function createStepper(shared) {
     } else if (cur?.kind === 'settle' && nodes[cur.node]) {
       ring(g, v, nodes[cur.node], COLORS[cur.mode], 10);
       tag(g, v, nodes[cur.node], dname(cur.node), COLORS.ink);
+    } else if (cur?.kind === 'back' && nodes[cur.node] && nodes[cur.source]) {
+      polyline(g, v, nodes, st.back, COLORS.path, 6);
+      ring(g, v, nodes[cur.source], COLORS.path, 10);
+      tag(g, v, nodes[cur.node], `L(${cur.node + 1}) = [${dname(cur.source)}, ${fmt(cur.cost)}]`, COLORS.ink);
     } else if (cur?.kind === 'label' && nodes[cur.node]) {
       if (cur.source !== null && nodes[cur.source]) line(g, v, nodes[cur.source], nodes[cur.node], COLORS[cur.mode], 4);
       ring(g, v, nodes[cur.node], COLORS[cur.mode], 10);
