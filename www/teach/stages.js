@@ -576,7 +576,7 @@ function graph(c, extra, p) {
   if (p.nodes.length < 2) return false;
   const fit = planFit(p, null);
   for (const poly of p.obstacles) fillPoly(c, fit, poly, 'rgba(55,65,81,0.35)', '#374151');
-  const forb = nums(call(p.engine, 'forbidden_edges', 200));
+  const forb = p.nodes.length <= 200 ? nums(call(p.engine, 'forbidden_edges', 200)) : [];
   c.strokeStyle = 'rgba(220,38,38,0.6)';
   c.setLineDash([3, 3]);
   c.lineWidth = 0.8;
@@ -591,7 +591,15 @@ function graph(c, extra, p) {
     c.fillRect(x - 2, y - 2, 4, 4);
   }
   const k = p.nodes.length;
-  extra.append(el('p', { class: 'teach-small', text: `${k} nodes, ${p.visible.length} visible pairs of ${(k * (k - 1)) / 2}; the rest are forbidden.` }));
+  const pairsAll = (k * (k - 1)) / 2;
+  const nForb = forb.length / 2;
+  const lines = [`${k} nodes, ${pairsAll} pairs: ${p.visible.length} joined in the graph (thin lines)`];
+  if (k <= 200) {
+    lines.push(`${nForb} forbidden (red dashed)`);
+    const unused = pairsAll - p.visible.length - nForb;
+    if (unused > 0) lines.push(`${unused} clear but left out, because a path along them would have to turn back into an obstacle at a corner, so no shortest path uses them`);
+  }
+  extra.append(el('p', { class: 'teach-small', text: lines.join('; ') + '.' }));
   return true;
 }
 
