@@ -35,8 +35,8 @@ fn scene_with(width: f64, height: f64, obstacles: Vec<Vec<Point>>) -> Scene {
 /// The paper's Table 2: five stars (60 true vertices) in a 1024×768 image.
 fn table2_stars() -> Scene {
     let data: serde_json::Value =
-        serde_json::from_str(include_str!("data/table2_stars.json")).expect("test data");
-    let stars = data["stars"].as_array().expect("stars");
+        serde_json::from_str(include_str!("data/table2.json")).expect("test data");
+    let stars = data["objects"].as_array().expect("objects");
     let obstacles = stars
         .iter()
         .map(|s| {
