@@ -1,11 +1,436 @@
 // @ts-check
-// Boots the app.
-import { loadEngine } from './engine.js';
+// Boots the app: one App owns the engine handle, the editing model, the view and the
+// worker; every edit is planned and drawn in the same animation frame.
+import { loadEngine, messageOf } from './engine.js';
+import { Editor } from './editor.js';
+import { View } from './view.js';
+import { draw, DEFAULT_LAYERS } from './render.js';
+import { Input } from './input.js';
+import { setupControls, syncControls } from './controls.js';
+import { EXAMPLES, IMAGE_ENDPOINTS, exampleById, cloneScene, regularPolygon, makeScene } from './examples.js';
+import * as io from './io.js';
+
+/** @typedef {import('./render.js').DetectionView} DetectionView */
+
+/** @param {string} id */
+const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
+
+/** The detection settings as the engine's options JSON. @param {any} d */
+export function detectOptions(d) {
+  /** @type {Record<string, any>} */
+  const o = { k: d.k, c: d.c, radius: d.radius, polarity: d.obstacles === 'light' ? 'light' : 'dark' };
+  o.threshold = d.threshold === 'auto' ? 'otsu' : d.threshold;
+  if (d.tb != null) o.tb = d.tb;
+  return o;
+}
+
+class App {
+  /** @param {import('./engine.js').EngineApi} engine */
+  constructor(engine) {
+    this.engine = engine;
+    this.canvas = /** @type {HTMLCanvasElement} */ (el('view'));
+    this.ctx = /** @type {CanvasRenderingContext2D} */ (this.canvas.getContext('2d', { alpha: false }));
+    this.view = new View();
+    this.editor = new Editor((why) => this.edited(why));
+    this.ui = {
+      layers: { ...DEFAULT_LAYERS },
+      labels: false,
+      detect: { k: 4, c: 1, radius: 6, tb: /** @type {number|null} */ (null), threshold: /** @type {'auto'|number} */ ('auto'), obstacles: 'dark' },
+      fromImage: false,
+    };
+    /** @type {import('./engine.js').PlanView|null} */ this.plan = null;
+    /** @type {DetectionView|null} */ this.detection = null;
+    /** Detections by image id, so undo across an image load brings its layers back. @type {Map<number, DetectionView>} */
+    this.detections = new Map();
+    /** @type {import('./editor.js').Hit|null} */ this.hover = null;
+    /** Drawing hooks for teaching overlays (issue 7). @type {import('./render.js').Overlay[]} */
+    this.overlays = [];
+    this.needCompute = false;
+    this.needDraw = false;
+    this.frameRequested = false;
+    /** compute + draw milliseconds of recent frames (read by the browser benchmark). @type {number[]} */
+    this.frameTimes = [];
+    this.lastTimings = { plan: /** @type {number[]|null} */ (null), detect: /** @type {number[]|null} */ (null), frame: 0 };
+    /** @type {any} */ this.share = null;
+    this.imageSeq = 0;
+    this.requestSeq = 0;
+    /** @type {Map<number, {resolve:(v:any)=>void, reject:(e:any)=>void, onProgress?:(t:string, f:number)=>void}>} */
+    this.pending = new Map();
+    this.worker = null;
+    this.input = new Input(this);
+    setupControls(this);
+    this.observeSize();
+    io.setupIO(this);
+  }
+
+  // ---- frame loop ----------------------------------------------------------------------
+
+  /** Plan again and draw, in the next animation frame. */
+  requestCompute() {
+    this.needCompute = true;
+    this.schedule();
+  }
+
+  redraw() {
+    this.needDraw = true;
+    this.schedule();
+  }
+
+  schedule() {
+    if (this.frameRequested) return;
+    this.frameRequested = true;
+    requestAnimationFrame(() => this.frame());
+  }
+
+  frame() {
+    this.frameRequested = false;
+    const t0 = performance.now();
+    const dragged = this.input.flush();
+    const computed = this.needCompute || dragged;
+    if (computed) this.compute();
+    this.needCompute = false;
+    this.needDraw = false;
+    this.render();
+    const dt = performance.now() - t0;
+    if (computed) {
+      this.frameTimes.push(dt);
+      if (this.frameTimes.length > 2000) this.frameTimes.splice(0, 1000);
+      this.lastTimings.frame = dt;
+    }
+    this.showStatus();
+  }
+
+  /** Hand the scene to the engine and plan. On bad geometry the last good plan stays. */
+  compute() {
+    const scene = this.editor.scene;
+    try {
+      this.engine.update(scene);
+      this.plan = this.engine.plan({ forbidden: this.ui.layers.forbidden });
+      this.lastTimings.plan = this.plan.timings;
+      this.planError = null;
+    } catch (e) {
+      this.planError = messageOf(e);
+    }
+  }
+
+  render() {
+    draw(this.ctx, this.view, {
+      scene: this.editor.scene, plan: this.plan, detection: this.detection, layers: this.ui.layers,
+      labels: this.ui.labels, selected: this.editor.selected, hover: this.hover,
+      draft: this.input.draft, draftCursor: this.input.draftCursor, overlays: this.overlays,
+    });
+  }
+
+  observeSize() {
+    const ro = new ResizeObserver(() => this.resize());
+    ro.observe(this.canvas);
+    this.resize();
+  }
+
+  resize() {
+    const r = this.canvas.getBoundingClientRect();
+    const dpr = Math.min(window.devicePixelRatio || 1, 3);
+    const w = Math.max(1, Math.round(r.width)), h = Math.max(1, Math.round(r.height));
+    const first = this.view.width <= 1;
+    if (w === this.view.width && h === this.view.height && dpr === this.view.dpr) return;
+    this.canvas.width = Math.round(w * dpr);
+    this.canvas.height = Math.round(h * dpr);
+    this.view.width = w;
+    this.view.height = h;
+    this.view.dpr = dpr;
+    if (first || this.fitted) this.fit(); else this.redraw();
+  }
+
+  fit() {
+    const s = this.editor.scene;
+    if (!s) return;
+    this.view.fit(s.width, s.height);
+    this.fitted = true;
+    this.redraw();
+  }
+
+  // ---- edits ---------------------------------------------------------------------------
+
+  /** Called by the editor after every change. @param {string} why */
+  edited(why) {
+    this.ui.fromImage = this.editor.fromImage;
+    if (why === 'load' || why === 'undo' || why === 'redo') this.attachDetection();
+    if (why === 'load') { this.fit(); }
+    this.alert('');
+    this.compute();
+    this.needCompute = false;
+    this.redraw();
+    syncControls(this);
+    this.updateExampleSelect();
+    this.share?.followEdits?.(this.state());
+  }
+
+  /** The image layers belong to the map they were detected from. */
+  attachDetection() {
+    this.detection = this.detections.get(this.editor.imageId) ?? null;
+  }
+
+  /** @param {number} i */
+  select(i) {
+    this.editor.selected = i;
+    el('delete').toggleAttribute('disabled', i < 0);
+    this.redraw();
+  }
+
+  undo() {
+    this.input.cancelDraft();
+    this.editor.undo();
+  }
+
+  redo() {
+    this.input.cancelDraft();
+    this.editor.redo();
+  }
+
+  /** @param {string} id */
+  layersChanged(id) {
+    if (id === 'forbidden') this.requestCompute(); else this.redraw();
+    this.share?.followEdits?.(this.state());
+  }
+
+  regularRadius() {
+    const v = /** @type {HTMLInputElement} */ (el('reg-radius')).valueAsNumber;
+    return v > 0 ? v : 40;
+  }
+
+  /** @param {number[]} c @param {number} r */
+  regularAt(c, r) {
+    const n = Math.min(24, Math.max(3, Math.round(/** @type {HTMLInputElement} */ (el('reg-sides')).valueAsNumber || 6)));
+    return regularPolygon(c[0], c[1], r, n).map((q) => this.editor.clamp(q));
+  }
+
+  /** The state share links carry. */
+  state() {
+    return { scene: this.editor.scene, ui: { layers: { ...this.ui.layers }, labels: this.ui.labels, detect: { ...this.ui.detect }, fromImage: this.ui.fromImage } };
+  }
+
+  // ---- maps ----------------------------------------------------------------------------
+
+  /** @param {string} id */
+  async loadExample(id) {
+    const ex = exampleById(id);
+    if (!ex) return;
+    el('example-note').textContent = ex.note;
+    if (ex.scene) {
+      this.editor.load(cloneScene(ex.scene), false);
+      return;
+    }
+    if (ex.image) {
+      const { width, height, polygons } = ex.image;
+      const xy = new Float64Array(polygons.flat(2));
+      const offsets = new Uint32Array(polygons.length + 1);
+      let n = 0;
+      polygons.forEach((p, i) => { n += p.length; offsets[i + 1] = n; });
+      const rgba = this.engine.renderPolygons(xy, offsets, width, height, true);
+      await this.detectImage({ type: 'rgba', rgba, width, height }, IMAGE_ENDPOINTS[id]);
+    }
+  }
+
+  updateExampleSelect() {
+    const select = /** @type {HTMLSelectElement} */ (el('example'));
+    const s = this.editor.scene;
+    const match = EXAMPLES.find((e) => e.scene && JSON.stringify(e.scene) === JSON.stringify(s));
+    if (match) select.value = match.id;
+    else if (!this.editor.imageId || this.editor.fromImage === false) select.value = 'custom';
+  }
+
+  /** @returns {Worker} */
+  getWorker() {
+    if (this.worker) return this.worker;
+    const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    w.addEventListener('message', (ev) => {
+      const m = ev.data;
+      const p = this.pending.get(m.id);
+      if (!p) return;
+      if (m.type === 'progress') p.onProgress?.(m.text, m.fraction);
+      else {
+        this.pending.delete(m.id);
+        if (m.type === 'error') p.reject(new Error(m.message)); else p.resolve(m);
+      }
+    });
+    w.addEventListener('error', () => {
+      for (const p of this.pending.values()) p.reject(new Error('The image worker stopped unexpectedly.'));
+      this.pending.clear();
+      this.worker = null;
+    });
+    this.worker = w;
+    return w;
+  }
+
+  /**
+   * Run detection in the worker and turn the result into the map.
+   * @param {any} msg {type:'file', file} | {type:'rgba', rgba, width, height} | {type:'redetect'}
+   * @param {{start:number[], goal:number[]}} [endpoints]
+   */
+  async detectImage(msg, endpoints) {
+    const id = ++this.requestSeq;
+    const worker = this.getWorker();
+    const big = (msg.file && msg.file.size > 500_000) || (msg.width * msg.height > 2_000_000);
+    const bar = el('progress');
+    const text = el('progress-text');
+    /** @param {string} t @param {number} f */
+    const onProgress = (t, f) => {
+      bar.hidden = false;
+      text.textContent = t;
+      /** @type {HTMLProgressElement} */ (bar.querySelector('progress')).value = f;
+    };
+    if (big) onProgress('Reading the image…', 0.02);
+    const result = new Promise((resolve, reject) => this.pending.set(id, { resolve, reject, onProgress }));
+    const transfer = msg.rgba ? [msg.rgba.buffer] : [];
+    worker.postMessage({ ...msg, id, options: detectOptions(this.ui.detect) }, transfer);
+    try {
+      const r = await result;
+      if (id !== this.requestSeq) return; // a newer request superseded this one
+      this.useDetection(r, endpoints, msg.type === 'redetect');
+    } catch (e) {
+      if (id === this.requestSeq) this.alert(messageOf(e));
+    } finally {
+      if (id === this.requestSeq) bar.hidden = true;
+    }
+  }
+
+  /** @param {any} r worker result @param {{start:number[], goal:number[]}|undefined} endpoints @param {boolean} keepEnds */
+  useDetection(r, endpoints, keepEnds) {
+    /** @type {DetectionView} */
+    const det = {
+      width: r.width, height: r.height, image: r.image, binary: r.binary, edges: r.edges,
+      boundaryPoints: r.boundaryPoints, boundaryOffsets: r.boundaryOffsets,
+      turningPoints: r.turningPoints, turningOffsets: r.turningOffsets, threshold: r.threshold, timings: r.timings,
+    };
+    const polys = [];
+    for (let i = 0; i + 1 < r.turningOffsets.length; i++) {
+      const p = [];
+      for (let j = r.turningOffsets[i]; j < r.turningOffsets[i + 1]; j++) {
+        p.push([Math.round(r.turningPoints[2 * j] * 100) / 100, Math.round(r.turningPoints[2 * j + 1] * 100) / 100]);
+      }
+      if (p.length >= 3) polys.push(p);
+    }
+    const old = this.editor.scene;
+    const same = old && old.width === r.width && old.height === r.height;
+    const ends = endpoints ?? (same && (keepEnds || this.editor.imageId)
+      ? { start: old.start, goal: old.goal }
+      : { start: [Math.round(r.width * 0.03), Math.round(r.height * 0.03)], goal: [Math.round(r.width * 0.97), Math.round(r.height * 0.97)] });
+    const imageId = ++this.imageSeq;
+    this.detections.set(imageId, det);
+    if (this.detections.size > 4) this.detections.delete(/** @type {number} */ (this.detections.keys().next().value));
+    const settings = old ? { vehicle: old.vehicle, scale_m_per_px: old.scale_m_per_px, visibility: old.visibility, search: old.search } : {};
+    const scene = makeScene({ ...settings, width: r.width, height: r.height, start: ends.start.slice(), goal: ends.goal.slice(), obstacles: polys });
+    this.lastTimings.detect = r.timings;
+    el('detect-info').textContent = `Otsu threshold ${r.threshold}; ${polys.length} objects, ${r.turningPoints.length / 2} turning points.`;
+    if (r.downscaledFrom) this.notice(`The image was ${r.downscaledFrom[0]}×${r.downscaledFrom[1]} pixels; it was scaled down to ${r.width}×${r.height} to fit 4096×4096.`);
+    this.editor.load(scene, true, true, imageId);
+  }
+
+  redetect() {
+    if (!this.detection) return;
+    this.detectImage({ type: 'redetect' });
+  }
+
+  /** @param {File|Blob} file */
+  async openFile(file) {
+    const name = /** @type {File} */ (file).name ?? '';
+    if (/\.json$/i.test(name) || file.type === 'application/json') return io.openSceneFile(this, file);
+    if (file.type && !file.type.startsWith('image/')) {
+      this.alert(`“${name || 'That file'}” is not an image or a scene file; the map is unchanged.`);
+      return;
+    }
+    const select = /** @type {HTMLSelectElement} */ (el('example'));
+    await this.detectImage({ type: 'file', file });
+    if (this.ui.fromImage) select.value = 'custom';
+  }
+
+  // ---- messages ------------------------------------------------------------------------
+
+  /** @param {string} text */
+  alert(text) {
+    el('alert').textContent = text;
+    clearTimeout(this.alertTimer);
+    if (text) this.alertTimer = setTimeout(() => { el('alert').textContent = ''; }, 9000);
+  }
+
+  /** @param {string} text */
+  notice(text) {
+    el('notice').textContent = text;
+    clearTimeout(this.noticeTimer);
+    if (text) this.noticeTimer = setTimeout(() => { el('notice').textContent = ''; }, 8000);
+  }
+
+  /** @param {string} text */
+  hint(text) {
+    el('hint').textContent = text;
+  }
+
+  showStatus() {
+    const s = this.editor.scene, p = this.plan;
+    if (!s) return;
+    const n = s.obstacles.length;
+    const parts = [`${n} obstacle${n === 1 ? '' : 's'}`];
+    if (this.ui.fromImage && this.detection) parts.push(`${this.detection.turningPoints.length / 2} turning points`);
+    if (this.planError) parts.push(`no path: ${this.planError}`);
+    else if (p && p.reachable) parts.push(`path ${p.length.toFixed(2)} px`);
+    else if (p) parts.push(`no path: ${p.reason ?? 'the goal cannot be reached'}`);
+    const summary = parts.join(' · ');
+    if (el('summary').textContent !== summary) el('summary').textContent = summary;
+    const t = this.lastTimings;
+    const ms = (/** @type {number} */ v) => (v < 10 ? v.toFixed(2) : v.toFixed(1));
+    const bits = [];
+    if (this.detection && t.detect) bits.push(`detect ${ms(t.detect[5])} ms (gray ${ms(t.detect[0])}, threshold ${ms(t.detect[1])}, edges ${ms(t.detect[2])}, boundaries ${ms(t.detect[3])}, corners ${ms(t.detect[4])})`);
+    if (t.plan) bits.push(`plan ${ms(t.plan[3])} ms (obstacles ${ms(t.plan[0])}, visibility ${ms(t.plan[1])}, search ${ms(t.plan[2])})`);
+    if (t.frame) bits.push(`frame ${ms(t.frame)} ms`);
+    el('timings').textContent = bits.join(' · ');
+  }
+}
+
+/** Load the share-link module when this build has it; the app works without it. */
+async function loadShare() {
+  try {
+    const url = './share.js'; // a variable: share.js is optional and may be absent
+    return await import(url);
+  } catch {
+    return null;
+  }
+}
 
 async function boot() {
-  const summary = /** @type {HTMLElement} */ (document.getElementById('summary'));
-  await loadEngine();
-  summary.textContent = '0 obstacles';
+  const t0 = performance.now();
+  let engine;
+  try {
+    [engine] = await Promise.all([loadEngine()]);
+  } catch (e) {
+    el('summary').textContent = 'The engine could not start.';
+    el('alert').textContent = `This browser could not start turnpath’s engine (${messageOf(e)}). Try a current Chrome, Firefox or Safari.`;
+    return;
+  }
+  const app = new App(engine);
+  /** @type {any} */ (window).turnpath = app;
+  app.share = await loadShare();
+  let restored = null;
+  if (app.share?.readHash) {
+    restored = app.share.readHash(engine, (/** @type {string} */ msg) => app.alert(msg));
+  }
+  if (restored && restored.scene) {
+    if (restored.ui) {
+      Object.assign(app.ui.layers, restored.ui.layers ?? {});
+      app.ui.labels = !!restored.ui.labels;
+      Object.assign(app.ui.detect, restored.ui.detect ?? {});
+    }
+    app.editor.load(restored.scene, !!restored.ui?.fromImage, false);
+    /** @type {HTMLSelectElement} */ (el('example')).value = 'custom';
+  } else {
+    const ex = EXAMPLES[0];
+    el('example-note').textContent = ex.note;
+    app.editor.load(cloneScene(/** @type {any} */ (ex.scene)), false, false);
+  }
+  app.frame();
+  /** First useful paint: engine loaded, default map planned and drawn. */
+  /** @type {any} */ (window).turnpathFirstPaint = performance.now() - t0;
+  document.documentElement.dataset.ready = 'true';
+  if (engine.missing.length) console.info(`turnpath: this engine build lacks ${engine.missing.join(', ')}; using stand-ins.`);
 }
 
 boot();

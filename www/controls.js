@@ -1,0 +1,173 @@
+// @ts-check
+// The side panel: examples, layers, detection, vehicle and method settings, export and
+// share buttons. Reads and writes the app's state; never builds HTML from data.
+import { LAYERS } from './render.js';
+import { EXAMPLES, DEFAULT_VEHICLE, DEFAULT_SCALE } from './examples.js';
+
+/** @param {string} id */
+const $ = (id) => /** @type {HTMLInputElement} */ (document.getElementById(id));
+
+const VEHICLE_FIELDS = /** @type {const} */ ([
+  ['v-wheelbase', 'wheelbase_m'], ['v-tread', 'tread_m'], ['v-steer', 'max_steer_deg'],
+  ['v-length', 'length_m'], ['v-width', 'width_m'], ['v-turn', 'turn_angle_deg'],
+]);
+
+/** Build the panel's dynamic parts and wire every control. @param {any} app */
+export function setupControls(app) {
+  const select = /** @type {HTMLSelectElement} */ (document.getElementById('example'));
+  for (const ex of EXAMPLES) {
+    const o = document.createElement('option');
+    o.value = ex.id;
+    o.textContent = ex.label;
+    select.append(o);
+  }
+  const custom = document.createElement('option');
+  custom.value = 'custom';
+  custom.textContent = 'Your map';
+  custom.hidden = true;
+  select.append(custom);
+  select.addEventListener('change', () => app.loadExample(select.value));
+
+  const layers = /** @type {HTMLElement} */ (document.getElementById('layers'));
+  for (const l of [...LAYERS, { id: 'labels', label: 'Node labels D1…Dk', color: '#0f172a' }]) {
+    const label = document.createElement('label');
+    label.className = 'check';
+    const box = document.createElement('input');
+    box.type = 'checkbox';
+    box.id = `layer-${l.id}`;
+    box.dataset.layer = l.id;
+    const sw = document.createElement('span');
+    sw.className = 'swatch';
+    sw.setAttribute('aria-hidden', 'true');
+    sw.style.background = l.color;
+    // The accessible name is exactly the layer's label.
+    const text = document.createElement('span');
+    text.textContent = l.label;
+    label.append(box, sw, text);
+    layers.append(label);
+    box.addEventListener('change', () => {
+      if (l.id === 'labels') app.ui.labels = box.checked;
+      else app.ui.layers[l.id] = box.checked;
+      app.layersChanged(l.id);
+    });
+  }
+
+  // Detection parameters re-run detection on the image the map came from.
+  const detectInputs = ['p-k', 'p-c', 'p-radius', 'p-tb', 'p-threshold-mode', 'p-threshold', 'p-polarity'];
+  for (const id of detectInputs) {
+    $(id).addEventListener('change', () => {
+      const d = readDetect();
+      if (!d) return;
+      $('p-threshold').disabled = d.threshold === 'auto';
+      app.ui.detect = d;
+      app.redetect();
+    });
+  }
+
+  // Vehicle fields and the band.
+  for (const [id] of VEHICLE_FIELDS) $(id).addEventListener('change', () => vehicleChanged(app));
+  $('v-scale').addEventListener('change', () => vehicleChanged(app));
+  $('v-margin').addEventListener('change', () => vehicleChanged(app));
+  $('v-auto').addEventListener('change', () => vehicleChanged(app));
+
+  for (const r of document.querySelectorAll('input[name="visibility"], input[name="search"]')) {
+    r.addEventListener('change', () => {
+      const el = /** @type {HTMLInputElement} */ (r);
+      if (el.checked) app.editor.setFields({ [el.name]: el.value });
+    });
+  }
+  $('m-convexify').addEventListener('change', () => app.editor.setFields({ convexify: $('m-convexify').checked }));
+
+  for (const b of document.querySelectorAll('[data-tool]')) {
+    b.addEventListener('click', () => app.input.setTool(/** @type {any} */ (b.getAttribute('data-tool'))));
+  }
+  $('delete').addEventListener('click', () => app.editor.deleteSelected());
+  $('undo').addEventListener('click', () => app.undo());
+  $('redo').addEventListener('click', () => app.redo());
+  $('fit').addEventListener('click', () => app.fit());
+  $('zoom-in').addEventListener('click', () => { app.view.zoomAt(app.view.width / 2, app.view.height / 2, 1.25); app.redraw(); });
+  $('zoom-out').addEventListener('click', () => { app.view.zoomAt(app.view.width / 2, app.view.height / 2, 0.8); app.redraw(); });
+
+  const toggle = $('panel-toggle');
+  toggle.addEventListener('click', () => {
+    const panel = /** @type {HTMLElement} */ (document.getElementById('panel'));
+    const collapsed = panel.classList.toggle('collapsed');
+    toggle.setAttribute('aria-expanded', String(!collapsed));
+  });
+}
+
+/** The detection fields, or null when one is out of range (the field says why). */
+export function readDetect() {
+  const num = (/** @type {string} */ id) => $(id).valueAsNumber;
+  const k = num('p-k'), c = num('p-c'), radius = num('p-radius');
+  const tbRaw = $('p-tb').value.trim();
+  const mode = $('p-threshold-mode').value;
+  if (!(k >= 1) || !(c > 0) || !(radius >= 1)) return null;
+  return {
+    k: Math.round(k), c, radius: Math.round(radius),
+    tb: tbRaw === '' ? null : Math.max(0, Math.round(Number(tbRaw))),
+    threshold: mode === 'auto' ? 'auto' : Math.min(255, Math.max(0, Math.round(num('p-threshold') || 0))),
+    obstacles: $('p-polarity').value === 'light' ? 'light' : 'dark',
+  };
+}
+
+/** @param {any} app */
+function vehicleChanged(app) {
+  /** @type {any} */ const v = {};
+  for (const [id, key] of VEHICLE_FIELDS) {
+    const x = $(id).valueAsNumber;
+    if (!Number.isFinite(x)) return;
+    v[key] = x;
+  }
+  const scale = $('v-scale').valueAsNumber;
+  if (!(scale > 0)) return;
+  const auto = $('v-auto').checked;
+  const margin = $('v-margin').valueAsNumber;
+  app.editor.setFields({
+    vehicle: v, scale_m_per_px: scale,
+    margin: auto ? undefined : (Number.isFinite(margin) && margin >= 0 ? margin : 0),
+  });
+}
+
+/** Show the app's current state in the panel. @param {any} app */
+export function syncControls(app) {
+  const s = app.editor.scene, ui = app.ui;
+  for (const l of LAYERS) $(`layer-${l.id}`).checked = !!ui.layers[l.id];
+  $('layer-labels').checked = !!ui.labels;
+  const d = ui.detect;
+  $('p-k').value = String(d.k);
+  $('p-c').value = String(d.c);
+  $('p-radius').value = String(d.radius);
+  $('p-tb').value = d.tb == null ? '' : String(d.tb);
+  $('p-threshold-mode').value = d.threshold === 'auto' ? 'auto' : 'manual';
+  $('p-threshold').disabled = d.threshold === 'auto';
+  if (d.threshold !== 'auto') $('p-threshold').value = String(d.threshold);
+  $('p-polarity').value = d.obstacles;
+  const v = s.vehicle ?? DEFAULT_VEHICLE;
+  for (const [id, key] of VEHICLE_FIELDS) $(id).value = String(v[key]);
+  $('v-scale').value = String(s.scale_m_per_px ?? DEFAULT_SCALE);
+  $('v-auto').checked = typeof s.margin !== 'number';
+  $('v-margin').disabled = typeof s.margin !== 'number';
+  $('v-margin').value = String(round(app.engine.marginOf(s), 2));
+  for (const r of document.querySelectorAll('input[name="visibility"]')) {
+    const el = /** @type {HTMLInputElement} */ (r);
+    el.checked = el.value === (s.visibility ?? 'exact');
+  }
+  for (const r of document.querySelectorAll('input[name="search"]')) {
+    const el = /** @type {HTMLInputElement} */ (r);
+    el.checked = el.value === (s.search ?? 'dijkstra');
+  }
+  $('m-convexify').checked = s.convexify !== false;
+  const [rMin, lMin] = app.engine.vehicleLimits(v);
+  const scale = s.scale_m_per_px ?? DEFAULT_SCALE;
+  $('limits').textContent = `R_min ${round(rMin, 2)} m (${round(rMin / scale, 1)} px) · L_min ${round(lMin, 2)} m (${round(lMin / scale, 1)} px)`;
+  $('undo').disabled = !app.editor.canUndo();
+  $('redo').disabled = !app.editor.canRedo();
+  $('delete').disabled = app.editor.selected < 0;
+}
+
+/** @param {number} v @param {number} d */
+function round(v, d) {
+  const f = 10 ** d;
+  return Math.round(v * f) / f;
+}

@@ -1,0 +1,196 @@
+// @ts-check
+// The editing model: the scene (plain JSON), an undo/redo history of snapshots, hit
+// testing and the edits themselves. Nothing here draws or talks to the engine.
+
+/**
+ * @typedef {{kind:'start'|'goal'|'vertex'|'obstacle', index:number, vertex?:number}} Hit
+ * @typedef {{scene:any, fromImage:boolean, imageId:number}} Snapshot
+ */
+
+const MAX_HISTORY = 200;
+
+/** @param {number[]} pt @param {number[][]} poly */
+export function pointInPolygon(pt, poly) {
+  let c = false;
+  for (let i = 0, j = poly.length - 1; i < poly.length; j = i++) {
+    const a = poly[i], b = poly[j];
+    if ((a[1] > pt[1]) !== (b[1] > pt[1]) && pt[0] < ((b[0] - a[0]) * (pt[1] - a[1])) / (b[1] - a[1]) + a[0]) c = !c;
+  }
+  return c;
+}
+
+export class Editor {
+  /** @param {(why: string) => void} onChange */
+  constructor(onChange) {
+    /** @type {any} */ this.scene = null;
+    this.fromImage = false;
+    /** Which detected image the map's image layers come from (0: none). */
+    this.imageId = 0;
+    /** @type {string[]} */ this.undoStack = [];
+    /** @type {string[]} */ this.redoStack = [];
+    this.selected = -1;
+    this.onChange = onChange;
+  }
+
+  snapshot() {
+    return JSON.stringify({ scene: this.scene, fromImage: this.fromImage, imageId: this.imageId });
+  }
+
+  /** Remember the current map before an edit. */
+  push() {
+    this.undoStack.push(this.snapshot());
+    if (this.undoStack.length > MAX_HISTORY) this.undoStack.shift();
+    this.redoStack = [];
+  }
+
+  /**
+   * Replace the whole map (an example, an image, a file) — undoable.
+   * @param {any} scene @param {boolean} fromImage @param {boolean} [undoable] @param {number} [imageId]
+   */
+  load(scene, fromImage, undoable = true, imageId = 0) {
+    if (undoable && this.scene) this.push();
+    this.scene = scene;
+    this.fromImage = fromImage;
+    this.imageId = imageId;
+    this.selected = -1;
+    this.onChange('load');
+  }
+
+  canUndo() { return this.undoStack.length > 0; }
+  canRedo() { return this.redoStack.length > 0; }
+
+  undo() {
+    const s = this.undoStack.pop();
+    if (!s) return false;
+    this.redoStack.push(this.snapshot());
+    this.restore(s);
+    this.onChange('undo');
+    return true;
+  }
+
+  redo() {
+    const s = this.redoStack.pop();
+    if (!s) return false;
+    this.undoStack.push(this.snapshot());
+    this.restore(s);
+    this.onChange('redo');
+    return true;
+  }
+
+  /** @param {string} s */
+  restore(s) {
+    const snap = /** @type {Snapshot} */ (JSON.parse(s));
+    this.scene = snap.scene;
+    this.fromImage = snap.fromImage;
+    this.imageId = snap.imageId ?? 0;
+    if (this.selected >= this.scene.obstacles.length) this.selected = -1;
+  }
+
+  /** Drop the last pushed snapshot (an edit that turned out to change nothing or failed). */
+  discardLast() {
+    this.undoStack.pop();
+  }
+
+  /**
+   * What is under a world point: markers first, then corners, then obstacle interiors.
+   * @param {number[]} p world point @param {number} tol world distance
+   * @returns {Hit|null}
+   */
+  hitTest(p, tol) {
+    const s = this.scene;
+    const d2 = (/** @type {number[]} */ q) => (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2;
+    const t2 = tol * tol;
+    if (d2(s.goal) <= t2 * 1.6) return { kind: 'goal', index: -1 };
+    if (d2(s.start) <= t2 * 1.6) return { kind: 'start', index: -1 };
+    let best = null, bestD = t2;
+    for (let i = 0; i < s.obstacles.length; i++) {
+      const poly = s.obstacles[i];
+      for (let j = 0; j < poly.length; j++) {
+        const d = d2(poly[j]);
+        if (d <= bestD) { bestD = d; best = { kind: /** @type {'vertex'} */ ('vertex'), index: i, vertex: j }; }
+      }
+    }
+    if (best) return best;
+    for (let i = s.obstacles.length - 1; i >= 0; i--) {
+      if (pointInPolygon(p, s.obstacles[i])) return { kind: 'obstacle', index: i };
+    }
+    return null;
+  }
+
+  /** Keep a point on the workspace. @param {number[]} p */
+  clamp(p) {
+    return [
+      Math.min(this.scene.width, Math.max(0, p[0])),
+      Math.min(this.scene.height, Math.max(0, p[1])),
+    ];
+  }
+
+  /**
+   * Move what `hit` names so that it sits at `origin + delta` (origin = its geometry at drag start).
+   * @param {Hit} hit @param {any} origin @param {number[]} delta
+   */
+  moveTo(hit, origin, delta) {
+    const s = this.scene;
+    const r2 = (/** @type {number} */ v) => Math.round(v * 100) / 100;
+    const at = (/** @type {number[]} */ q) => {
+      const c = this.clamp([q[0] + delta[0], q[1] + delta[1]]);
+      return [r2(c[0]), r2(c[1])];
+    };
+    if (hit.kind === 'start') s.start = at(origin);
+    else if (hit.kind === 'goal') s.goal = at(origin);
+    else if (hit.kind === 'vertex' && hit.vertex !== undefined) s.obstacles[hit.index][hit.vertex] = at(origin);
+    else if (hit.kind === 'obstacle') {
+      // Keep the whole shape on the map: limit the delta by its bounding box.
+      const poly = /** @type {number[][]} */ (origin);
+      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+      for (const [x, y] of poly) { x0 = Math.min(x0, x); y0 = Math.min(y0, y); x1 = Math.max(x1, x); y1 = Math.max(y1, y); }
+      const dx = Math.min(s.width - x1, Math.max(-x0, delta[0]));
+      const dy = Math.min(s.height - y1, Math.max(-y0, delta[1]));
+      s.obstacles[hit.index] = poly.map(([x, y]) => [r2(x + dx), r2(y + dy)]);
+    }
+    this.touched();
+  }
+
+  /** The geometry a drag starts from. @param {Hit} hit */
+  originOf(hit) {
+    const s = this.scene;
+    if (hit.kind === 'start') return s.start.slice();
+    if (hit.kind === 'goal') return s.goal.slice();
+    if (hit.kind === 'vertex' && hit.vertex !== undefined) return s.obstacles[hit.index][hit.vertex].slice();
+    return s.obstacles[hit.index].map((/** @type {number[]} */ q) => q.slice());
+  }
+
+  /** Editing a detected map makes its polygons ordinary obstacles. */
+  touched() {
+    this.fromImage = false;
+  }
+
+  /** @param {number[][]} poly */
+  addObstacle(poly) {
+    this.push();
+    this.scene.obstacles.push(poly.map((q) => this.clamp(q)));
+    this.selected = this.scene.obstacles.length - 1;
+    this.touched();
+    this.onChange('add');
+  }
+
+  deleteSelected() {
+    if (this.selected < 0 || this.selected >= this.scene.obstacles.length) return false;
+    this.push();
+    this.scene.obstacles.splice(this.selected, 1);
+    this.selected = -1;
+    this.touched();
+    this.onChange('delete');
+    return true;
+  }
+
+  /** Change settings fields of the scene (undoable). @param {Record<string, any>} fields */
+  setFields(fields) {
+    this.push();
+    for (const [k, v] of Object.entries(fields)) {
+      if (v === undefined) delete this.scene[k];
+      else this.scene[k] = v;
+    }
+    this.onChange('settings');
+  }
+}

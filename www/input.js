@@ -1,0 +1,279 @@
+// @ts-check
+// Pointer (mouse, touch, pen), wheel and keyboard gestures on the map canvas. Pointer
+// moves are only recorded here; the app applies the latest one in its animation frame.
+
+/**
+ * @typedef {import('./editor.js').Hit} Hit
+ * @typedef {{hit:Hit, origin:any, down:number[], pushed:boolean}} Drag
+ */
+
+const HANDLE_PX = 9;
+
+export class Input {
+  /** @param {any} app the App from main.js */
+  constructor(app) {
+    this.app = app;
+    this.canvas = /** @type {HTMLCanvasElement} */ (app.canvas);
+    /** @type {'move'|'polygon'|'regular'} */ this.tool = 'move';
+    /** @type {Map<number, number[]>} */ this.pointers = new Map();
+    /** @type {Drag|null} */ this.drag = null;
+    /** @type {number[]|null} screen point of a pan in progress */ this.panFrom = null;
+    /** @type {{dist:number, mid:number[]}|null} */ this.pinch = null;
+    /** @type {number[]|null} latest world point of a drag, applied in the next frame */ this.pending = null;
+    /** @type {number[][]|null} */ this.draft = null;
+    /** @type {number[]|null} */ this.draftCursor = null;
+    /** @type {number[]|null} */ this.regularCentre = null;
+    /** @type {number[]|null} */ this.downAt = null;
+    this.moved = false;
+    this.bind();
+  }
+
+  /** @param {PointerEvent | WheelEvent | MouseEvent} e */
+  local(e) {
+    const r = this.canvas.getBoundingClientRect();
+    return [e.clientX - r.left, e.clientY - r.top];
+  }
+
+  /** @param {'move'|'polygon'|'regular'} tool */
+  setTool(tool) {
+    if (this.tool === 'polygon' && tool !== 'polygon') this.cancelDraft();
+    this.tool = tool;
+    this.canvas.className = tool === 'move' ? '' : 'crosshair';
+    for (const b of document.querySelectorAll('[data-tool]')) {
+      b.setAttribute('aria-pressed', String(b.getAttribute('data-tool') === tool));
+    }
+    this.app.hint(tool === 'polygon' ? 'Click the corners; click the first corner or press Enter to finish, Esc to cancel.'
+      : tool === 'regular' ? 'Press at the centre and drag out the radius (or just click for the set radius).' : '');
+    this.app.redraw();
+  }
+
+  cancelDraft() {
+    this.draft = null;
+    this.draftCursor = null;
+    this.regularCentre = null;
+    this.app.redraw();
+  }
+
+  finishDraft() {
+    const d = this.draft;
+    this.draft = null;
+    this.draftCursor = null;
+    if (d && d.length >= 3) this.app.editor.addObstacle(d);
+    this.app.redraw();
+  }
+
+  bind() {
+    const c = this.canvas;
+    c.addEventListener('pointerdown', (e) => this.onDown(e));
+    c.addEventListener('pointermove', (e) => this.onMove(e));
+    c.addEventListener('pointerup', (e) => this.onUp(e));
+    c.addEventListener('pointercancel', (e) => this.onUp(e));
+    c.addEventListener('pointerleave', () => {
+      if (!this.pointers.size && this.app.hover) { this.app.hover = null; this.app.redraw(); }
+    });
+    c.addEventListener('dblclick', (e) => {
+      if (this.tool === 'polygon') { e.preventDefault(); this.finishDraft(); }
+    });
+    c.addEventListener('wheel', (e) => {
+      e.preventDefault();
+      const [x, y] = this.local(e);
+      const dy = e.deltaMode === 1 ? e.deltaY * 16 : e.deltaY;
+      this.app.view.zoomAt(x, y, Math.exp(-dy * 0.0015));
+      this.app.redraw();
+    }, { passive: false });
+    c.addEventListener('contextmenu', (e) => e.preventDefault());
+    window.addEventListener('keydown', (e) => this.onKey(e));
+  }
+
+  /** @param {PointerEvent} e */
+  onDown(e) {
+    if (e.button !== 0 && e.pointerType === 'mouse' && e.button !== 1) return;
+    this.canvas.focus({ preventScroll: true });
+    this.canvas.setPointerCapture(e.pointerId);
+    const p = this.local(e);
+    this.pointers.set(e.pointerId, p);
+    if (this.pointers.size === 2) {
+      // Second finger: stop whatever one finger was doing and pinch instead.
+      this.endDrag();
+      this.panFrom = null;
+      this.regularCentre = null;
+      const [a, b] = [...this.pointers.values()];
+      this.pinch = { dist: Math.hypot(a[0] - b[0], a[1] - b[1]), mid: [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2] };
+      return;
+    }
+    if (this.pointers.size > 2) return;
+    this.downAt = p;
+    this.moved = false;
+    const w = this.app.view.toWorld(p[0], p[1]);
+    if (e.button === 1) { this.panFrom = p; return; }
+    if (this.tool === 'move') {
+      const hit = this.app.editor.hitTest(w, this.tolerance(e));
+      if (hit) {
+        this.drag = { hit, origin: this.app.editor.originOf(hit), down: w, pushed: false };
+        if (hit.kind === 'vertex' || hit.kind === 'obstacle') this.app.select(hit.index);
+        this.canvas.className = 'grabbing';
+      } else {
+        this.panFrom = p;
+        this.canvas.className = 'grabbing';
+      }
+    } else if (this.tool === 'regular') {
+      this.regularCentre = this.app.editor.clamp(w);
+    }
+  }
+
+  /** @param {PointerEvent} e */
+  tolerance(e) {
+    return (e.pointerType === 'touch' ? HANDLE_PX * 2 : HANDLE_PX) / this.app.view.scale;
+  }
+
+  /** @param {PointerEvent} e */
+  onMove(e) {
+    const p = this.local(e);
+    if (!this.pointers.has(e.pointerId)) {
+      this.hover(e, p);
+      return;
+    }
+    this.pointers.set(e.pointerId, p);
+    if (this.downAt && Math.hypot(p[0] - this.downAt[0], p[1] - this.downAt[1]) > 3) this.moved = true;
+    if (this.pinch && this.pointers.size >= 2) {
+      const [a, b] = [...this.pointers.values()];
+      const dist = Math.hypot(a[0] - b[0], a[1] - b[1]);
+      const mid = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
+      const v = this.app.view;
+      v.pan(mid[0] - this.pinch.mid[0], mid[1] - this.pinch.mid[1]);
+      if (this.pinch.dist > 0) v.zoomAt(mid[0], mid[1], dist / this.pinch.dist);
+      this.pinch = { dist, mid };
+      this.app.redraw();
+      return;
+    }
+    const w = this.app.view.toWorld(p[0], p[1]);
+    if (this.drag) {
+      if (!this.moved) return;
+      this.pending = w;
+      this.app.requestCompute();
+    } else if (this.panFrom) {
+      this.app.view.pan(p[0] - this.panFrom[0], p[1] - this.panFrom[1]);
+      this.panFrom = p;
+      this.app.redraw();
+    } else if (this.regularCentre) {
+      const r = Math.hypot(w[0] - this.regularCentre[0], w[1] - this.regularCentre[1]);
+      this.draft = this.app.regularAt(this.regularCentre, r);
+      this.app.redraw();
+    }
+  }
+
+  /** @param {PointerEvent} e @param {number[]} p */
+  hover(e, p) {
+    const w = this.app.view.toWorld(p[0], p[1]);
+    if (this.tool === 'polygon') {
+      this.draftCursor = this.draft ? this.app.editor.clamp(w) : null;
+      if (this.draft) this.app.redraw();
+      return;
+    }
+    if (this.tool !== 'move') return;
+    const hit = this.app.editor.hitTest(w, this.tolerance(e));
+    const before = JSON.stringify(this.app.hover);
+    this.app.hover = hit;
+    this.canvas.className = hit ? (hit.kind === 'obstacle' ? 'grab' : 'pointer') : '';
+    if (JSON.stringify(hit) !== before) this.app.redraw();
+  }
+
+  /** Apply the latest drag position (called by the app at the start of its frame). */
+  flush() {
+    const d = this.drag, w = this.pending;
+    this.pending = null;
+    if (!d || !w) return false;
+    if (!d.pushed) { this.app.editor.push(); d.pushed = true; }
+    this.app.editor.moveTo(d.hit, d.origin, [w[0] - d.down[0], w[1] - d.down[1]]);
+    return true;
+  }
+
+  endDrag() {
+    if (this.drag) {
+      this.flush();
+      if (this.drag.pushed) this.app.edited('drag');
+    }
+    this.drag = null;
+  }
+
+  /** @param {PointerEvent} e */
+  onUp(e) {
+    if (!this.pointers.has(e.pointerId)) return;
+    const p = this.local(e);
+    this.pointers.delete(e.pointerId);
+    if (this.pinch) {
+      if (this.pointers.size < 2) this.pinch = null;
+      return;
+    }
+    const w = this.app.view.toWorld(p[0], p[1]);
+    if (this.tool === 'move') {
+      const wasDrag = this.drag;
+      this.endDrag();
+      if (this.panFrom && !this.moved) this.app.select(-1);
+      if (wasDrag && !this.moved && wasDrag.hit.kind !== 'start' && wasDrag.hit.kind !== 'goal') this.app.select(wasDrag.hit.index);
+      this.panFrom = null;
+      this.canvas.className = '';
+      this.hover(e, p);
+    } else if (this.tool === 'polygon') {
+      if (e.type === 'pointercancel') return;
+      const q = this.app.editor.clamp(w);
+      this.draft ??= [];
+      const first = this.draft[0];
+      if (this.draft.length >= 3 && first && Math.hypot(first[0] - q[0], first[1] - q[1]) * this.app.view.scale < 10) {
+        this.finishDraft();
+        return;
+      }
+      const last = this.draft[this.draft.length - 1];
+      if (!last || Math.hypot(last[0] - q[0], last[1] - q[1]) * this.app.view.scale > 2) this.draft.push(q.map((/** @type {number} */ v) => Math.round(v * 100) / 100));
+      this.app.redraw();
+    } else if (this.tool === 'regular' && this.regularCentre) {
+      const c = this.regularCentre;
+      const r = this.moved ? Math.hypot(w[0] - c[0], w[1] - c[1]) : this.app.regularRadius();
+      this.regularCentre = null;
+      this.draft = null;
+      if (r > 1) this.app.editor.addObstacle(this.app.regularAt(c, r));
+      this.app.redraw();
+    }
+    this.downAt = null;
+  }
+
+  /** @param {KeyboardEvent} e */
+  onKey(e) {
+    const t = /** @type {HTMLElement} */ (e.target);
+    const typing = t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA');
+    const mod = e.ctrlKey || e.metaKey;
+    const key = e.key.toLowerCase();
+    if (mod && key === 'z' && !typing) {
+      e.preventDefault();
+      if (e.shiftKey) this.app.redo(); else this.app.undo();
+      return;
+    }
+    if (mod && key === 'y' && !typing) { e.preventDefault(); this.app.redo(); return; }
+    if (typing || mod || e.altKey) return;
+    const onCanvas = t === this.canvas;
+    const v = this.app.view;
+    switch (e.key) {
+      case 'Escape': this.cancelDraft(); this.setTool('move'); break;
+      case 'Enter': if (this.tool === 'polygon') this.finishDraft(); else return; break;
+      case 'Delete': case 'Backspace':
+        if (this.tool === 'polygon' && this.draft?.length) { this.draft.pop(); this.app.redraw(); }
+        else if (!this.app.editor.deleteSelected()) return;
+        break;
+      case 'm': case 'M': this.setTool('move'); break;
+      case 'p': case 'P': this.setTool('polygon'); break;
+      case 'r': case 'R': this.setTool('regular'); break;
+      case '+': case '=': v.zoomAt(v.width / 2, v.height / 2, 1.25); this.app.redraw(); break;
+      case '-': case '_': v.zoomAt(v.width / 2, v.height / 2, 0.8); this.app.redraw(); break;
+      case '0': this.app.fit(); break;
+      case 'ArrowLeft': case 'ArrowRight': case 'ArrowUp': case 'ArrowDown': {
+        if (!onCanvas) return;
+        const s = 40;
+        v.pan(e.key === 'ArrowLeft' ? s : e.key === 'ArrowRight' ? -s : 0, e.key === 'ArrowUp' ? s : e.key === 'ArrowDown' ? -s : 0);
+        this.app.redraw();
+        break;
+      }
+      default: return;
+    }
+    e.preventDefault();
+  }
+}

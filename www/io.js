@@ -1,0 +1,153 @@
+// @ts-check
+// Getting maps in and out: file inputs, drag-and-drop, paste; PNG / SVG / scene JSON
+// downloads; scene JSON import; the share link button.
+import { sceneSVG } from './render.js';
+
+/** @param {string} id */
+const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
+
+const MAX_SCENE_BYTES = 20_000_000;
+
+/** @param {any} app */
+export function setupIO(app) {
+  const image = /** @type {HTMLInputElement} */ (el('open-image'));
+  image.addEventListener('change', () => {
+    const f = image.files?.[0];
+    image.value = '';
+    if (f) app.openFile(f);
+  });
+  const sceneInput = /** @type {HTMLInputElement} */ (el('open-scene'));
+  sceneInput.addEventListener('change', () => {
+    const f = sceneInput.files?.[0];
+    sceneInput.value = '';
+    if (f) openSceneFile(app, f);
+  });
+
+  const stage = el('stage');
+  const drop = el('drop');
+  let depth = 0;
+  stage.addEventListener('dragenter', (e) => {
+    if (!e.dataTransfer?.types.includes('Files')) return;
+    e.preventDefault();
+    depth++;
+    drop.hidden = false;
+  });
+  stage.addEventListener('dragover', (e) => {
+    if (!e.dataTransfer?.types.includes('Files')) return;
+    e.preventDefault();
+    e.dataTransfer.dropEffect = 'copy';
+  });
+  stage.addEventListener('dragleave', () => {
+    depth = Math.max(0, depth - 1);
+    if (!depth) drop.hidden = true;
+  });
+  stage.addEventListener('drop', (e) => {
+    e.preventDefault();
+    depth = 0;
+    drop.hidden = true;
+    const f = e.dataTransfer?.files?.[0];
+    if (f) app.openFile(f);
+  });
+  window.addEventListener('paste', (e) => {
+    const items = e.clipboardData?.items ?? [];
+    for (const it of items) {
+      if (it.kind === 'file' && it.type.startsWith('image/')) {
+        const f = it.getAsFile();
+        if (f) { e.preventDefault(); app.openFile(f); return; }
+      }
+    }
+  });
+
+  el('export-png').addEventListener('click', () => {
+    app.canvas.toBlob((/** @type {Blob|null} */ b) => {
+      if (b) download(b, 'turnpath-view.png');
+      else app.alert('The view could not be saved as PNG.');
+    }, 'image/png');
+  });
+  el('export-svg').addEventListener('click', () => {
+    const svg = sceneSVG(app.editor.scene, app.plan, app.ui.layers);
+    download(new Blob([svg], { type: 'image/svg+xml' }), 'turnpath-scene.svg');
+  });
+  el('export-json').addEventListener('click', () => {
+    download(new Blob([JSON.stringify(app.editor.scene, null, 1)], { type: 'application/json' }), 'turnpath-scene.json');
+  });
+  el('copy-link').addEventListener('click', async () => {
+    const note = el('share-note');
+    if (!app.share?.copyLink) {
+      note.textContent = 'Share links are not part of this build yet.';
+      return;
+    }
+    try {
+      await app.share.copyLink(app.state());
+      note.textContent = app.ui.fromImage
+        ? 'Link copied. It carries the detected polygons, not the image.'
+        : 'Link copied.';
+    } catch (e) {
+      note.textContent = `The link could not be copied: ${e instanceof Error ? e.message : String(e)}`;
+    }
+  });
+}
+
+/** @param {Blob} blob @param {string} name */
+function download(blob, name) {
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+/**
+ * Restore a scene JSON file. The engine validates it; on any problem the map stays.
+ * @param {any} app @param {Blob} file
+ */
+export async function openSceneFile(app, file) {
+  if (file.size > MAX_SCENE_BYTES) {
+    app.alert('That scene file is too large (over 20 MB); the map is unchanged.');
+    return;
+  }
+  let scene;
+  try {
+    scene = JSON.parse(await file.text());
+  } catch {
+    app.alert('That file is not valid JSON, so it is not a turnpath scene; the map is unchanged.');
+    return;
+  }
+  const problem = checkScene(scene);
+  if (problem) {
+    app.alert(`That is not a turnpath scene: ${problem}. The map is unchanged.`);
+    return;
+  }
+  if (typeof scene.width !== 'number' || typeof scene.height !== 'number') {
+    const all = [scene.start, scene.goal, ...scene.obstacles.flat()];
+    scene.width = Math.ceil(Math.max(...all.map((/** @type {number[]} */ p) => p[0])) * 1.05) || 100;
+    scene.height = Math.ceil(Math.max(...all.map((/** @type {number[]} */ p) => p[1])) * 1.05) || 100;
+  }
+  scene.version = 1;
+  try {
+    app.engine.update(scene); // the engine's own validation, with its message
+  } catch (e) {
+    app.alert(`That scene cannot be planned: ${e instanceof Error ? e.message : String(e)}. The map is unchanged.`);
+    app.engine.key = null;
+    return;
+  }
+  app.editor.load(scene, false);
+}
+
+/** A first shape check, so a wrong file gets a clear message. @param {any} s */
+function checkScene(s) {
+  const pt = (/** @type {any} */ p) => Array.isArray(p) && p.length === 2 && p.every((v) => typeof v === 'number' && Number.isFinite(v));
+  if (!s || typeof s !== 'object' || Array.isArray(s)) return 'it is not a JSON object';
+  if (s.version !== undefined && s.version !== 1) return `its version ${String(s.version)} is not one this app reads`;
+  if (!pt(s.start)) return '“start” must be [x, y]';
+  if (!pt(s.goal)) return '“goal” must be [x, y]';
+  if (!Array.isArray(s.obstacles)) return '“obstacles” must be a list of polygons';
+  for (let i = 0; i < s.obstacles.length; i++) {
+    const p = s.obstacles[i];
+    if (!Array.isArray(p) || !p.every(pt)) return `obstacles[${i}] must be a list of [x, y] points`;
+  }
+  return null;
+}

@@ -1,0 +1,413 @@
+// @ts-check
+// Draws every layer of the map on the canvas. Geometry is drawn in world coordinates
+// (one transform), text and markers in screen coordinates so they stay legible at any zoom.
+
+/**
+ * @typedef {import('./view.js').View} View
+ * @typedef {import('./engine.js').PlanView} PlanView
+ * @typedef {{width:number, height:number, image:ImageBitmap|null, binary:Uint8Array, edges:Uint8Array,
+ *   boundaryPoints:Uint32Array, boundaryOffsets:Uint32Array, turningPoints:Float64Array, turningOffsets:Uint32Array,
+ *   threshold:number, timings:number[], binaryCanvas?:OffscreenCanvas, edgesCanvas?:OffscreenCanvas}} DetectionView
+ * @typedef {(ctx: CanvasRenderingContext2D, view: View) => void} Overlay
+ * @typedef {{scene:any, plan:PlanView|null, detection:DetectionView|null, layers:Record<string, boolean>, labels:boolean,
+ *   selected:number, hover:{kind:string, index:number, vertex?:number}|null, draft:number[][]|null, draftCursor:number[]|null,
+ *   overlays:Overlay[]}} RenderState
+ */
+
+/** Layer ids, their labels (exactly as the issue names them) and colours. */
+export const LAYERS = [
+  { id: 'image', label: 'Image', color: '#94a3b8', image: true },
+  { id: 'binary', label: 'Binary', color: '#1e3a8a', image: true },
+  { id: 'edges', label: 'Edges', color: '#0891b2', image: true },
+  { id: 'boundaries', label: 'Boundaries', color: '#16a34a', image: true },
+  { id: 'turning', label: 'Turning points', color: '#db2777', image: true },
+  { id: 'obstacles', label: 'Obstacles', color: '#334155' },
+  { id: 'margin', label: 'Safety margin', color: '#d97706' },
+  { id: 'visibility', label: 'Visibility graph', color: '#0ea5e9' },
+  { id: 'forbidden', label: 'Forbidden paths', color: '#ef4444' },
+  { id: 'path', label: 'Path', color: '#7c3aed' },
+];
+
+export const DEFAULT_LAYERS = {
+  image: true, binary: false, edges: false, boundaries: true, turning: true,
+  obstacles: true, margin: true, visibility: true, forbidden: false, path: true,
+};
+
+const C = {
+  outside: '#e8edf3',
+  map: '#ffffff',
+  grid: 'rgba(15, 23, 42, 0.05)',
+  obstacleFill: 'rgba(51, 65, 85, 0.55)',
+  obstacleLine: '#1e293b',
+  marginFill: 'rgba(251, 191, 36, 0.22)',
+  marginLine: 'rgba(217, 119, 6, 0.9)',
+  visible: 'rgba(14, 165, 233, 0.5)',
+  forbidden: 'rgba(239, 68, 68, 0.75)',
+  path: '#7c3aed',
+  halo: 'rgba(255, 255, 255, 0.92)',
+  boundary: '#16a34a',
+  turning: '#db2777',
+  start: '#16a34a',
+  goal: '#dc2626',
+  select: '#7c3aed',
+  handle: '#ffffff',
+};
+
+/** Make a tinted overlay image of a 0/1 mask. @param {Uint8Array} mask @param {number} w @param {number} h @param {number[]} rgba */
+function maskCanvas(mask, w, h, rgba) {
+  const c = new OffscreenCanvas(w, h);
+  const g = /** @type {OffscreenCanvasRenderingContext2D} */ (c.getContext('2d'));
+  const img = g.createImageData(w, h);
+  const d = img.data;
+  const n = Math.min(mask.length, w * h);
+  for (let i = 0; i < n; i++) {
+    if (mask[i]) {
+      d[4 * i] = rgba[0]; d[4 * i + 1] = rgba[1]; d[4 * i + 2] = rgba[2]; d[4 * i + 3] = rgba[3];
+    }
+  }
+  g.putImageData(img, 0, 0);
+  return c;
+}
+
+/** @param {CanvasRenderingContext2D} ctx @param {Float64Array} xy @param {Uint32Array} offsets */
+function polysPath(ctx, xy, offsets) {
+  ctx.beginPath();
+  for (let i = 0; i + 1 < offsets.length; i++) {
+    const a = offsets[i], b = offsets[i + 1];
+    if (b - a < 2) continue;
+    ctx.moveTo(xy[2 * a], xy[2 * a + 1]);
+    for (let j = a + 1; j < b; j++) ctx.lineTo(xy[2 * j], xy[2 * j + 1]);
+    ctx.closePath();
+  }
+}
+
+/** @param {CanvasRenderingContext2D} ctx @param {number[][][]} polys */
+function scenePolysPath(ctx, polys) {
+  ctx.beginPath();
+  for (const p of polys) {
+    if (p.length < 2) continue;
+    ctx.moveTo(p[0][0], p[0][1]);
+    for (let j = 1; j < p.length; j++) ctx.lineTo(p[j][0], p[j][1]);
+    ctx.closePath();
+  }
+}
+
+/** @param {CanvasRenderingContext2D} ctx @param {Float64Array} nodes @param {Uint32Array} pairs */
+function pairsPath(ctx, nodes, pairs) {
+  ctx.beginPath();
+  for (let i = 0; i + 1 < pairs.length; i += 2) {
+    const a = pairs[i], b = pairs[i + 1];
+    ctx.moveTo(nodes[2 * a], nodes[2 * a + 1]);
+    ctx.lineTo(nodes[2 * b], nodes[2 * b + 1]);
+  }
+}
+
+/**
+ * Draw the whole view.
+ * @param {CanvasRenderingContext2D} ctx @param {View} view @param {RenderState} s
+ */
+export function draw(ctx, view, s) {
+  const { scene, plan, detection: det, layers: L } = s;
+  const k = view.dpr;
+  ctx.setTransform(k, 0, 0, k, 0, 0);
+  ctx.fillStyle = C.outside;
+  ctx.fillRect(0, 0, view.width, view.height);
+
+  const px = 1 / view.scale; // one CSS pixel in world units
+  ctx.setTransform(k * view.scale, 0, 0, k * view.scale, k * view.tx, k * view.ty);
+  ctx.lineJoin = 'round';
+  ctx.lineCap = 'round';
+
+  // The workspace.
+  const W = scene.width, H = scene.height;
+  ctx.shadowColor = 'rgba(15, 23, 42, 0.18)';
+  ctx.shadowBlur = 12;
+  ctx.fillStyle = C.map;
+  ctx.fillRect(0, 0, W, H);
+  ctx.shadowBlur = 0;
+  ctx.shadowColor = 'transparent';
+  const step = gridStep(view.scale);
+  if (step * view.scale > 12) {
+    ctx.beginPath();
+    for (let x = step; x < W; x += step) { ctx.moveTo(x, 0); ctx.lineTo(x, H); }
+    for (let y = step; y < H; y += step) { ctx.moveTo(0, y); ctx.lineTo(W, y); }
+    ctx.strokeStyle = C.grid;
+    ctx.lineWidth = px;
+    ctx.stroke();
+  }
+
+  // Image stages.
+  if (det) {
+    ctx.imageSmoothingEnabled = view.scale < 2;
+    if (L.image && det.image) ctx.drawImage(det.image, 0, 0, det.width, det.height);
+    ctx.imageSmoothingEnabled = false;
+    if (L.binary) {
+      det.binaryCanvas ??= maskCanvas(det.binary, det.width, det.height, [30, 58, 138, 150]);
+      ctx.drawImage(det.binaryCanvas, 0, 0);
+    }
+    if (L.edges) {
+      det.edgesCanvas ??= maskCanvas(det.edges, det.width, det.height, [8, 145, 178, 255]);
+      ctx.drawImage(det.edgesCanvas, 0, 0);
+    }
+    if (L.boundaries) {
+      const bp = det.boundaryPoints, bo = det.boundaryOffsets;
+      ctx.beginPath();
+      for (let i = 0; i + 1 < bo.length; i++) {
+        const a = bo[i], b = bo[i + 1];
+        if (b <= a) continue;
+        ctx.moveTo(bp[2 * a] + 0.5, bp[2 * a + 1] + 0.5);
+        for (let j = a + 1; j < b; j++) ctx.lineTo(bp[2 * j] + 0.5, bp[2 * j + 1] + 0.5);
+        ctx.closePath();
+      }
+      ctx.strokeStyle = C.boundary;
+      ctx.lineWidth = 1.6 * px;
+      ctx.stroke();
+    }
+  }
+
+  if (plan && L.margin && plan.margin > 0) {
+    polysPath(ctx, plan.inflated.xy, plan.inflated.offsets);
+    ctx.fillStyle = C.marginFill;
+    ctx.fill('evenodd');
+    ctx.strokeStyle = C.marginLine;
+    ctx.lineWidth = 1.2 * px;
+    ctx.setLineDash([5 * px, 4 * px]);
+    ctx.stroke();
+    ctx.setLineDash([]);
+  }
+
+  if (L.obstacles) {
+    scenePolysPath(ctx, scene.obstacles);
+    ctx.fillStyle = C.obstacleFill;
+    ctx.fill();
+    ctx.strokeStyle = C.obstacleLine;
+    ctx.lineWidth = 1.5 * px;
+    ctx.stroke();
+    // The convex hulls the planner used, where they differ from what was drawn.
+    if (plan && scene.convexify !== false) {
+      polysPath(ctx, plan.obstacles.xy, plan.obstacles.offsets);
+      ctx.strokeStyle = 'rgba(30, 41, 59, 0.55)';
+      ctx.setLineDash([3 * px, 3 * px]);
+      ctx.lineWidth = px;
+      ctx.stroke();
+      ctx.setLineDash([]);
+    }
+  }
+
+  if (plan && L.forbidden && plan.forbidden && plan.forbidden.length) {
+    pairsPath(ctx, plan.nodes, plan.forbidden);
+    ctx.strokeStyle = C.forbidden;
+    ctx.lineWidth = px;
+    ctx.setLineDash([4 * px, 4 * px]);
+    ctx.stroke();
+    ctx.setLineDash([]);
+  }
+
+  if (plan && L.visibility && plan.visible.length) {
+    pairsPath(ctx, plan.nodes, plan.visible);
+    ctx.strokeStyle = C.visible;
+    ctx.lineWidth = px;
+    ctx.stroke();
+  }
+
+  if (plan && L.path && plan.reachable && plan.path.length >= 4) {
+    ctx.beginPath();
+    ctx.moveTo(plan.path[0], plan.path[1]);
+    for (let i = 2; i + 1 < plan.path.length; i += 2) ctx.lineTo(plan.path[i], plan.path[i + 1]);
+    ctx.strokeStyle = C.halo;
+    ctx.lineWidth = 8 * px;
+    ctx.stroke();
+    ctx.strokeStyle = C.path;
+    ctx.lineWidth = 4.5 * px;
+    ctx.stroke();
+  }
+
+  // Screen-space marks.
+  ctx.setTransform(k, 0, 0, k, 0, 0);
+  if (det && L.turning) {
+    const tp = det.turningPoints;
+    ctx.beginPath();
+    for (let i = 0; i + 1 < tp.length; i += 2) {
+      const [x, y] = view.toScreen(tp[i] + 0.5, tp[i + 1] + 0.5);
+      ctx.moveTo(x + 5.5, y);
+      ctx.arc(x, y, 5.5, 0, 2 * Math.PI);
+    }
+    ctx.strokeStyle = C.halo;
+    ctx.lineWidth = 4;
+    ctx.stroke();
+    ctx.strokeStyle = C.turning;
+    ctx.lineWidth = 2;
+    ctx.stroke();
+  }
+
+  drawHandles(ctx, view, s);
+
+  if (plan && L.path && plan.reachable) {
+    ctx.fillStyle = C.path;
+    for (let i = 2; i + 3 < plan.path.length; i += 2) {
+      const [x, y] = view.toScreen(plan.path[i], plan.path[i + 1]);
+      ctx.beginPath();
+      ctx.arc(x, y, 3.5, 0, 2 * Math.PI);
+      ctx.fill();
+    }
+  }
+
+  if (plan && s.labels) drawLabels(ctx, view, plan);
+
+  marker(ctx, view, scene.start, C.start, 'S', s.hover?.kind === 'start');
+  marker(ctx, view, scene.goal, C.goal, 'G', s.hover?.kind === 'goal');
+
+  for (const o of s.overlays) o(ctx, view);
+}
+
+/** @param {number} scale */
+function gridStep(scale) {
+  const target = 40 / scale;
+  const p = Math.pow(10, Math.floor(Math.log10(target)));
+  for (const m of [1, 2, 5, 10]) if (m * p >= target) return m * p;
+  return 10 * p;
+}
+
+/** @param {CanvasRenderingContext2D} ctx @param {View} view @param {RenderState} s */
+function drawHandles(ctx, view, s) {
+  const obs = s.scene.obstacles;
+  let total = 0;
+  for (const p of obs) total += p.length;
+  const showAll = total <= 400;
+  const hoverObstacle = s.hover && (s.hover.kind === 'vertex' || s.hover.kind === 'obstacle') ? s.hover.index : -1;
+  for (let i = 0; i < obs.length; i++) {
+    const selected = i === s.selected;
+    if (selected) {
+      ctx.beginPath();
+      for (const [x, y] of obs[i]) {
+        const [sx, sy] = view.toScreen(x, y);
+        ctx.lineTo(sx, sy);
+      }
+      ctx.closePath();
+      ctx.strokeStyle = C.select;
+      ctx.lineWidth = 2.5;
+      ctx.setLineDash([6, 4]);
+      ctx.stroke();
+      ctx.setLineDash([]);
+    }
+    if (!(showAll || selected || i === hoverObstacle)) continue;
+    for (let j = 0; j < obs[i].length; j++) {
+      const [sx, sy] = view.toScreen(obs[i][j][0], obs[i][j][1]);
+      const hot = s.hover?.kind === 'vertex' && s.hover.index === i && s.hover.vertex === j;
+      ctx.beginPath();
+      ctx.rect(sx - (hot ? 5 : 3.5), sy - (hot ? 5 : 3.5), hot ? 10 : 7, hot ? 10 : 7);
+      ctx.fillStyle = hot ? C.select : C.handle;
+      ctx.fill();
+      ctx.strokeStyle = selected || hot ? C.select : C.obstacleLine;
+      ctx.lineWidth = 1.5;
+      ctx.stroke();
+    }
+  }
+  if (s.draft && s.draft.length) {
+    ctx.beginPath();
+    for (const [x, y] of s.draft) {
+      const [sx, sy] = view.toScreen(x, y);
+      ctx.lineTo(sx, sy);
+    }
+    if (s.draftCursor) {
+      const [sx, sy] = view.toScreen(s.draftCursor[0], s.draftCursor[1]);
+      ctx.lineTo(sx, sy);
+    }
+    ctx.strokeStyle = C.select;
+    ctx.lineWidth = 2;
+    ctx.setLineDash([6, 4]);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    for (let j = 0; j < s.draft.length; j++) {
+      const [sx, sy] = view.toScreen(s.draft[j][0], s.draft[j][1]);
+      ctx.beginPath();
+      ctx.arc(sx, sy, j === 0 ? 6 : 4, 0, 2 * Math.PI);
+      ctx.fillStyle = j === 0 ? C.select : C.handle;
+      ctx.fill();
+      ctx.strokeStyle = C.select;
+      ctx.stroke();
+    }
+  }
+}
+
+/** @param {CanvasRenderingContext2D} ctx @param {View} view @param {PlanView} plan */
+function drawLabels(ctx, view, plan) {
+  const n = plan.nodes.length / 2;
+  if (n > 600) return;
+  ctx.font = '600 11px system-ui, sans-serif';
+  ctx.textBaseline = 'bottom';
+  ctx.lineWidth = 3;
+  ctx.strokeStyle = C.halo;
+  ctx.fillStyle = '#0f172a';
+  for (let i = 0; i < n; i++) {
+    const [x, y] = view.toScreen(plan.nodes[2 * i], plan.nodes[2 * i + 1]);
+    const t = `D${i + 1}`;
+    ctx.strokeText(t, x + 5, y - 3);
+    ctx.fillText(t, x + 5, y - 3);
+  }
+}
+
+/** @param {CanvasRenderingContext2D} ctx @param {View} view @param {number[]} p @param {string} color @param {string} letter @param {boolean} hot */
+function marker(ctx, view, p, color, letter, hot) {
+  const [x, y] = view.toScreen(p[0], p[1]);
+  const r = hot ? 12 : 10;
+  ctx.beginPath();
+  ctx.arc(x, y, r + 2.5, 0, 2 * Math.PI);
+  ctx.fillStyle = C.halo;
+  ctx.fill();
+  ctx.beginPath();
+  ctx.arc(x, y, r, 0, 2 * Math.PI);
+  ctx.fillStyle = color;
+  ctx.fill();
+  ctx.fillStyle = '#fff';
+  ctx.font = '700 12px system-ui, sans-serif';
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'middle';
+  ctx.fillText(letter, x, y + 0.5);
+  ctx.textAlign = 'start';
+}
+
+/**
+ * The scene (and its plan) as a standalone SVG document string. Text content only.
+ * @param {any} scene @param {PlanView|null} plan @param {Record<string, boolean>} L
+ */
+export function sceneSVG(scene, plan, L) {
+  const f = (/** @type {number} */ v) => (Math.round(v * 100) / 100).toString();
+  const pts = (/** @type {number[][]} */ p) => p.map(([x, y]) => `${f(x)},${f(y)}`).join(' ');
+  const flatPolys = (/** @type {Float64Array} */ xy, /** @type {Uint32Array} */ off) => {
+    const out = [];
+    for (let i = 0; i + 1 < off.length; i++) {
+      const p = [];
+      for (let j = off[i]; j < off[i + 1]; j++) p.push([xy[2 * j], xy[2 * j + 1]]);
+      out.push(p);
+    }
+    return out;
+  };
+  const parts = [
+    `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${f(scene.width)} ${f(scene.height)}" width="${f(scene.width)}" height="${f(scene.height)}">`,
+    `<rect width="100%" height="100%" fill="#fff"/>`,
+  ];
+  if (plan && L.margin && plan.margin > 0) {
+    for (const p of flatPolys(plan.inflated.xy, plan.inflated.offsets)) {
+      parts.push(`<polygon points="${pts(p)}" fill="rgba(251,191,36,0.22)" stroke="#d97706" stroke-dasharray="5 4"/>`);
+    }
+  }
+  for (const p of scene.obstacles) parts.push(`<polygon points="${pts(p)}" fill="#64748b" stroke="#1e293b" stroke-width="1.5"/>`);
+  if (plan && L.visibility) {
+    const d = [];
+    for (let i = 0; i + 1 < plan.visible.length; i += 2) {
+      const a = plan.visible[i], b = plan.visible[i + 1];
+      d.push(`M${f(plan.nodes[2 * a])} ${f(plan.nodes[2 * a + 1])}L${f(plan.nodes[2 * b])} ${f(plan.nodes[2 * b + 1])}`);
+    }
+    parts.push(`<path d="${d.join('')}" stroke="#0ea5e9" stroke-opacity="0.5" stroke-width="1" fill="none"/>`);
+  }
+  if (plan && plan.reachable) {
+    const p = [];
+    for (let i = 0; i + 1 < plan.path.length; i += 2) p.push([plan.path[i], plan.path[i + 1]]);
+    parts.push(`<polyline points="${pts(p)}" fill="none" stroke="#7c3aed" stroke-width="4" stroke-linejoin="round" stroke-linecap="round"/>`);
+  }
+  parts.push(`<circle cx="${f(scene.start[0])}" cy="${f(scene.start[1])}" r="8" fill="#16a34a"/>`);
+  parts.push(`<circle cx="${f(scene.goal[0])}" cy="${f(scene.goal[1])}" r="8" fill="#dc2626"/>`);
+  parts.push('</svg>');
+  return parts.join('\n');
+}

@@ -1,0 +1,83 @@
+// @ts-check
+// The vision worker: decodes images (createImageBitmap → OffscreenCanvas → getImageData),
+// downscales anything over 4096×4096, runs the engine's detection stages and posts every
+// stage's arrays back with their buffers transferred.
+import { loadEngine, messageOf } from './engine.js';
+
+const MAX_SIDE = 4096;
+const BIG = 2_000_000; // pixels over which the page shows progress
+
+/** @type {Promise<import('./engine.js').EngineApi>} */
+const enginePromise = loadEngine();
+/** @type {{rgba:Uint8Array, width:number, height:number}|null} */
+let last = null;
+
+/** @param {number} id @param {string} text @param {number} fraction */
+function progress(id, text, fraction) {
+  self.postMessage({ id, type: 'progress', text, fraction });
+}
+
+/** @param {Blob} blob @param {number} id */
+async function decode(blob, id) {
+  let bitmap;
+  try {
+    bitmap = await createImageBitmap(blob);
+  } catch {
+    throw new Error('That file is not an image this browser can read (try PNG, JPEG, WebP, GIF or BMP).');
+  }
+  let w = bitmap.width, h = bitmap.height;
+  if (!w || !h) throw new Error('That image is empty.');
+  /** @type {number[]|null} */ let downscaledFrom = null;
+  if (w > MAX_SIDE || h > MAX_SIDE) {
+    downscaledFrom = [w, h];
+    const f = MAX_SIDE / Math.max(w, h);
+    w = Math.max(1, Math.round(w * f));
+    h = Math.max(1, Math.round(h * f));
+  }
+  if (w * h > BIG) progress(id, 'Reading pixels…', 0.2);
+  const canvas = new OffscreenCanvas(w, h);
+  const g = /** @type {OffscreenCanvasRenderingContext2D} */ (canvas.getContext('2d', { willReadFrequently: true }));
+  g.fillStyle = '#fff'; // transparent pixels read as background
+  g.fillRect(0, 0, w, h);
+  g.drawImage(bitmap, 0, 0, w, h);
+  bitmap.close();
+  const rgba = new Uint8Array(g.getImageData(0, 0, w, h).data.buffer);
+  return { rgba, width: w, height: h, downscaledFrom };
+}
+
+/** @param {number} id @param {Uint8Array} rgba @param {number} width @param {number} height @param {any} options @param {number[]|null} downscaledFrom */
+async function detect(id, rgba, width, height, options, downscaledFrom) {
+  const engine = await enginePromise;
+  if (width * height > BIG) progress(id, 'Finding obstacles and turning points…', 0.5);
+  const t0 = performance.now();
+  const r = engine.detect(rgba, width, height, options);
+  const ms = performance.now() - t0;
+  if (width * height > BIG) progress(id, 'Drawing…', 0.9);
+  const image = await createImageBitmap(new ImageData(new Uint8ClampedArray(rgba), width, height));
+  const msg = { id, type: 'result', ...r, image, downscaledFrom, workerMs: ms };
+  const transfer = [image, r.histogram.buffer, r.gray.buffer, r.binary.buffer, r.edges.buffer,
+    r.boundaryPoints.buffer, r.boundaryOffsets.buffer, r.cornerIndices.buffer, r.cornerOffsets.buffer,
+    r.turningPoints.buffer, r.turningOffsets.buffer];
+  self.postMessage(msg, /** @type {any} */ (transfer));
+}
+
+self.addEventListener('message', async (ev) => {
+  const m = ev.data;
+  try {
+    if (m.type === 'file') {
+      if (m.file.size > 0 && m.file.size > 8_000_000) progress(m.id, 'Decoding the image…', 0.05);
+      const d = await decode(m.file, m.id);
+      last = { rgba: d.rgba, width: d.width, height: d.height };
+      await detect(m.id, d.rgba, d.width, d.height, m.options, d.downscaledFrom);
+    } else if (m.type === 'rgba') {
+      last = { rgba: m.rgba, width: m.width, height: m.height };
+      await detect(m.id, m.rgba, m.width, m.height, m.options, null);
+    } else if (m.type === 'redetect') {
+      if (!last) throw new Error('There is no image to detect in.');
+      await detect(m.id, last.rgba, last.width, last.height, m.options, null);
+    }
+  } catch (e) {
+    self.postMessage({ id: m.id, type: 'error', message: messageOf(e) });
+  }
+});
+self.postMessage({ type: 'ready' });
