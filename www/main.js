@@ -52,6 +52,13 @@ class App {
     this.frameTimes = [];
     this.lastTimings = { plan: /** @type {number[]|null} */ (null), detect: /** @type {number[]|null} */ (null), frame: 0 };
     /** @type {any} */ this.share = null;
+    /** @type {any} */ this.teach = null;
+    /** Called after every plan (the teaching panel listens). @type {(() => void)[]} */
+    this.plannedHooks = [];
+    /** @type {string|null} */ this.planError = null;
+    /** @type {any} */ this.alertTimer = 0;
+    /** @type {any} */ this.noticeTimer = 0;
+    this.fitted = false;
     this.imageSeq = 0;
     this.requestSeq = 0;
     /** @type {Map<number, {resolve:(v:any)=>void, reject:(e:any)=>void, onProgress?:(t:string, f:number)=>void}>} */
@@ -109,7 +116,12 @@ class App {
       this.lastTimings.plan = this.plan.timings;
       this.planError = null;
     } catch (e) {
+      // Bad geometry (the engine says why): keep the last good plan on screen.
       this.planError = messageOf(e);
+      this.alert(`That shape cannot be planned: ${this.planError}`);
+    }
+    for (const cb of this.plannedHooks) {
+      try { cb(); } catch (e) { console.warn(e); }
     }
   }
 
@@ -144,7 +156,9 @@ class App {
   fit() {
     const s = this.editor.scene;
     if (!s) return;
-    this.view.fit(s.width, s.height);
+    const bar = document.querySelector('.toolbar');
+    const top = bar ? bar.getBoundingClientRect().bottom - this.canvas.getBoundingClientRect().top + 10 : 60;
+    this.view.fit(s.width, s.height, Math.max(20, top));
     this.fitted = true;
     this.redraw();
   }
@@ -185,6 +199,16 @@ class App {
   redo() {
     this.input.cancelDraft();
     this.editor.redo();
+  }
+
+  /** The pixels of the image the map came from, if any (for the stage walkthrough). */
+  imageData() {
+    const d = this.detection;
+    if (!d || !d.image) return null;
+    const c = new OffscreenCanvas(d.width, d.height);
+    const g = /** @type {OffscreenCanvasRenderingContext2D} */ (c.getContext('2d'));
+    g.drawImage(d.image, 0, 0);
+    return g.getImageData(0, 0, d.width, d.height);
   }
 
   /** @param {string} id */
@@ -371,8 +395,7 @@ class App {
     const n = s.obstacles.length;
     const parts = [`${n} obstacle${n === 1 ? '' : 's'}`];
     if (this.ui.fromImage && this.detection) parts.push(`${this.detection.turningPoints.length / 2} turning points`);
-    if (this.planError) parts.push(`no path: ${this.planError}`);
-    else if (p && p.reachable) parts.push(`path ${p.length.toFixed(2)} px`);
+    if (p && p.reachable) parts.push(`path ${p.length.toFixed(2)} px`);
     else if (p) parts.push(`no path: ${p.reason ?? 'the goal cannot be reached'}`);
     const summary = parts.join(' · ');
     if (el('summary').textContent !== summary) el('summary').textContent = summary;
@@ -386,14 +409,41 @@ class App {
   }
 }
 
-/** Load the share-link module when this build has it; the app works without it. */
-async function loadShare() {
+/**
+ * Load an optional module (share links, the teaching panel) when this build has it; the
+ * app works without either. @param {string} url relative to this file
+ */
+async function loadOptional(url) {
   try {
-    const url = './share.js'; // a variable: share.js is optional and may be absent
     return await import(url);
   } catch {
     return null;
   }
+}
+
+/** Mount the teaching panel (issue 7) into the "Learn" section. @param {App} app @param {any} mod */
+function mountTeach(app, mod) {
+  if (!mod?.mountTeaching) return;
+  const css = document.createElement('link');
+  css.rel = 'stylesheet';
+  css.href = new URL('./teach.css', import.meta.url).href;
+  document.head.append(css);
+  const body = el('teach-body');
+  body.textContent = '';
+  app.teach = mod.mountTeaching(body, {
+    engine: app.engine,
+    getScene: () => app.editor.scene,
+    onPlanned: (/** @type {() => void} */ cb) => app.plannedHooks.push(cb),
+    requestRedraw: () => app.redraw(),
+    setOverlay: (/** @type {import('./render.js').Overlay} */ fn) => { app.overlays = [fn]; app.redraw(); },
+    canvasEl: app.canvas,
+    toWorld: (/** @type {number} */ cx, /** @type {number} */ cy) => {
+      const r = app.canvas.getBoundingClientRect();
+      return app.view.toWorld(cx - r.left, cy - r.top);
+    },
+    getImageData: () => app.imageData(),
+    detectParams: () => ({ k: app.ui.detect.k, c: app.ui.detect.c, r: app.ui.detect.radius }),
+  });
 }
 
 async function boot() {
@@ -408,7 +458,8 @@ async function boot() {
   }
   const app = new App(engine);
   /** @type {any} */ (window).turnpath = app;
-  app.share = await loadShare();
+  const [share, teach] = await Promise.all([loadOptional('./share.js'), loadOptional('./teach/index.js')]);
+  app.share = share;
   let restored = null;
   if (app.share?.readHash) {
     restored = app.share.readHash(engine, (/** @type {string} */ msg) => app.alert(msg));
@@ -430,6 +481,11 @@ async function boot() {
   /** First useful paint: engine loaded, default map planned and drawn. */
   /** @type {any} */ (window).turnpathFirstPaint = performance.now() - t0;
   document.documentElement.dataset.ready = 'true';
+  try {
+    mountTeach(app, teach);
+  } catch (e) {
+    console.warn('turnpath: the teaching panel could not start:', e);
+  }
   if (engine.missing.length) console.info(`turnpath: this engine build lacks ${engine.missing.join(', ')}; using stand-ins.`);
 }
 

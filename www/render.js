@@ -37,7 +37,7 @@ const C = {
   outside: '#e8edf3',
   map: '#ffffff',
   grid: 'rgba(15, 23, 42, 0.05)',
-  obstacleFill: 'rgba(51, 65, 85, 0.55)',
+  obstacleFill: 'rgba(51, 65, 85, 0.72)',
   obstacleLine: '#1e293b',
   marginFill: 'rgba(251, 191, 36, 0.22)',
   marginLine: 'rgba(217, 119, 6, 0.9)',

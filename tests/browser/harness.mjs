@@ -3,6 +3,7 @@
 // playwright-core, failing on any page error or console error.
 import { createServer } from 'node:http';
 import { readFile, mkdir } from 'node:fs/promises';
+import { existsSync } from 'node:fs';
 import { extname, join, normalize } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -69,7 +70,7 @@ export async function openPage(browser, url, viewport = { width: 1280, height: 8
   const problems = [];
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.on('console', (m) => {
-    if (m.type() === 'error') problems.push(`console.error: ${m.text()}`);
+    if (m.type() === 'error' && !missingOptional(m)) problems.push(`console.error: ${m.text()}`);
   });
   await page.goto(url);
   return { page, context, problems };
@@ -80,4 +81,54 @@ export async function screenshot(page, name) {
   const path = join(SHOTS, `${name}.png`);
   await page.screenshot({ path });
   return path;
+}
+
+// Modules the page loads only when the build has them (share links, teaching panel); a
+// branch without them gets one 404 per module, which is not an error of the page.
+const OPTIONAL = ['www/share.js', 'www/teach/index.js', 'www/teach.css'];
+
+function missingOptional(m) {
+  const url = m.location()?.url ?? '';
+  return /Failed to load resource/.test(m.text()) &&
+    OPTIONAL.some((p) => url.endsWith(`/${p}`) && !existsSync(join(DIST, p)));
+}
+
+/** Wait until the app has booted and drawn its first map. */
+export async function waitReady(page) {
+  await page.waitForFunction(() => document.documentElement.dataset.ready === 'true', null, { timeout: 15000 });
+}
+
+/** Let `n` animation frames pass (edits are planned and drawn in the next frame). */
+export async function frames(page, n = 2) {
+  await page.evaluate((k) => new Promise((ok) => {
+    const step = (i) => (i <= 0 ? ok(undefined) : requestAnimationFrame(() => step(i - 1)));
+    step(k);
+  }), n);
+}
+
+/** A cheap fingerprint of the map canvas's pixels. */
+export async function canvasHash(page, selector = '#view') {
+  return page.evaluate((sel) => {
+    const c = document.querySelector(sel);
+    const g = c.getContext('2d');
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    let h1 = 0x811c9dc5, h2 = 0;
+    for (let i = 0; i < d.length; i += 1) { h1 = Math.imul(h1 ^ d[i], 16777619); h2 = (h2 + d[i] * (i % 251)) >>> 0; }
+    return `${(h1 >>> 0).toString(16)}-${h2.toString(16)}`;
+  }, selector);
+}
+
+/** The summary sentence. */
+export async function summaryText(page) {
+  return (await page.locator('#summary').textContent()) ?? '';
+}
+
+/** Page coordinates of a world point on the map canvas. */
+export async function screenOf(page, world) {
+  return page.evaluate(([x, y]) => {
+    const app = window.turnpath;
+    const r = app.canvas.getBoundingClientRect();
+    const [sx, sy] = app.view.toScreen(x, y);
+    return [r.left + sx, r.top + sy];
+  }, world);
 }

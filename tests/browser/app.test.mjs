@@ -1,0 +1,367 @@
+// The app as a new user meets it, in headless Chromium: the default map's path, the
+// examples, dragging, undo/redo, adding and deleting obstacles, layer toggles, images,
+// bad files, scene files, small screens and accessible names.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import {
+  serveDist, launch, openPage, screenshot, waitReady, frames, canvasHash, summaryText, screenOf,
+} from './harness.mjs';
+
+let server;
+let browser;
+before(async () => {
+  server = await serveDist('/');
+  browser = await launch();
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+const PATH_RE = /^(\d+) obstacles? · (?:(\d+) turning points · )?path (\d+\.\d\d) px$/;
+
+async function open(viewport) {
+  const o = await openPage(browser, server.url, viewport);
+  await waitReady(o.page);
+  return o;
+}
+
+async function pathLength(page) {
+  const m = PATH_RE.exec(await summaryText(page));
+  assert.ok(m, `summary should report a path, got: ${await summaryText(page)}`);
+  return Number(m[3]);
+}
+
+async function chooseExample(page, label) {
+  await page.getByLabel('Example').selectOption({ label });
+  await frames(page, 3);
+}
+
+/** Table 1's polygons drawn by the browser itself into a PNG (not by the engine). */
+async function table1Png(page) {
+  const bytes = await page.evaluate(async () => {
+    const polys = [
+      [[31, 23], [31, 75], [131, 75], [131, 23]],
+      [[215, 59], [215, 113], [299, 113], [299, 59]],
+      [[153, 84], [112, 125], [153, 166], [194, 125]],
+      [[254, 135], [205, 170], [224, 227], [283, 226], [302, 170]],
+      [[41, 158], [41, 226], [110, 226], [110, 157]],
+    ];
+    const c = new OffscreenCanvas(320, 240);
+    const g = c.getContext('2d');
+    g.fillStyle = '#fff';
+    g.fillRect(0, 0, 320, 240);
+    g.fillStyle = '#222';
+    for (const p of polys) {
+      g.beginPath();
+      p.forEach(([x, y]) => g.lineTo(x, y));
+      g.closePath();
+      g.fill();
+    }
+    const blob = await c.convertToBlob({ type: 'image/png' });
+    return Array.from(new Uint8Array(await blob.arrayBuffer()));
+  });
+  return Buffer.from(bytes);
+}
+
+async function canDetect(page) {
+  return page.evaluate(() => window.turnpath.engine.native.detect);
+}
+
+test('the default map (Case 2) shows a path, fast, without errors', async () => {
+  const { page, problems, context } = await open();
+  const m = PATH_RE.exec(await summaryText(page));
+  assert.ok(m, await summaryText(page));
+  assert.equal(m[1], '3');
+  assert.equal(m[2], undefined, 'no turning points part for a drawn map');
+  assert.equal(await page.locator('#summary').getAttribute('role'), 'status');
+  assert.match((await page.locator('#timings').textContent()) ?? '', /plan [\d.]+ ms/);
+  const firstPaint = await page.evaluate(() => window.turnpathFirstPaint);
+  assert.ok(firstPaint > 0 && firstPaint < 5000, `first paint ${firstPaint} ms`);
+  await screenshot(page, 'app-default');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('Figure 9 reproduces the paper’s path length (37.4346 × 20 px)', async () => {
+  const { page, problems, context } = await open();
+  await chooseExample(page, 'Figure 9');
+  assert.equal(await summaryText(page), '2 obstacles · path 748.69 px');
+  // D1 → D7 → D13 → D12 → D14 in the paper's coordinates (y up), here × 20 with y down.
+  const path = await page.evaluate(() => Array.from(window.turnpath.plan.path, (v) => Math.round(v * 100) / 100));
+  const paper = [[0, 0], [10, 5], [22, 15], [23, 16], [25, 25]].flatMap(([x, y]) => [x * 20, (25 - y) * 20]);
+  assert.deepEqual(path, paper);
+  await page.getByLabel('Node labels D1…Dk').check();
+  await frames(page);
+  await screenshot(page, 'app-figure9');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('every drawn example plans; the concave U needs exact (non-convex) planning', async () => {
+  const { page, problems, context } = await open();
+  for (const label of ['Maze of staggered walls', 'Concave U', 'Case 2']) {
+    await chooseExample(page, label);
+    await pathLength(page);
+  }
+  await chooseExample(page, 'Maze of staggered walls');
+  await screenshot(page, 'app-maze');
+  await chooseExample(page, 'Concave U');
+  await screenshot(page, 'app-concave-u');
+  await page.getByText('Methods', { exact: true }).click();
+  await page.getByLabel('Make obstacles convex (the paper’s model)').check();
+  await frames(page, 3);
+  assert.match(await summaryText(page), /^1 obstacle · no path: .+/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('dragging the goal changes the path; undo and redo restore it', async () => {
+  const { page, problems, context } = await open();
+  const before = await pathLength(page);
+  const goal = await page.evaluate(() => window.turnpath.editor.scene.goal.slice());
+  const [gx, gy] = await screenOf(page, goal);
+  const [tx, ty] = await screenOf(page, [goal[0] - 120, goal[1] - 40]);
+  await page.mouse.move(gx, gy);
+  await page.mouse.down();
+  await page.mouse.move(tx, ty, { steps: 12 });
+  await page.mouse.up();
+  await frames(page, 3);
+  const after1 = await pathLength(page);
+  assert.notEqual(after1, before);
+  const moved = await page.evaluate(() => window.turnpath.editor.scene.goal.slice());
+  assert.ok(Math.abs(moved[0] - (goal[0] - 120)) < 2 && Math.abs(moved[1] - (goal[1] - 40)) < 2, `goal at ${moved}`);
+  await screenshot(page, 'app-dragged-goal');
+
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await frames(page, 3);
+  assert.equal(await pathLength(page), before);
+  assert.deepEqual(await page.evaluate(() => window.turnpath.editor.scene.goal), goal);
+  await page.getByRole('button', { name: 'Redo' }).click();
+  await frames(page, 3);
+  assert.equal(await pathLength(page), after1);
+  await page.locator('#view').focus();
+  await page.keyboard.press('Control+z');
+  await frames(page, 3);
+  assert.equal(await pathLength(page), before);
+  await page.keyboard.press('Control+Shift+z');
+  await frames(page, 3);
+  assert.equal(await pathLength(page), after1);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('dragging a whole obstacle moves all its corners; a vertex moves alone', async () => {
+  const { page, problems, context } = await open();
+  const before = await page.evaluate(() => window.turnpath.editor.scene.obstacles.map((p) => p.map((q) => q.slice())));
+  // The pentagon's centre (300, 300) is inside it.
+  const [cx, cy] = await screenOf(page, [300, 300]);
+  const [dx, dy] = await screenOf(page, [240, 300]);
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  await page.mouse.move(dx, dy, { steps: 8 });
+  await page.mouse.up();
+  await frames(page, 3);
+  const after = await page.evaluate(() => window.turnpath.editor.scene.obstacles);
+  for (let j = 0; j < before[1].length; j++) {
+    assert.ok(Math.abs(after[1][j][0] - (before[1][j][0] - 60)) < 1.5, 'moved by −60 in x');
+    assert.ok(Math.abs(after[1][j][1] - before[1][j][1]) < 1.5);
+  }
+  assert.deepEqual(after[0], before[0]);
+  // One corner of the triangle.
+  const v = before[0][0];
+  const [vx, vy] = await screenOf(page, v);
+  const [wx, wy] = await screenOf(page, [v[0] + 30, v[1] - 20]);
+  await page.mouse.move(vx, vy);
+  await page.mouse.down();
+  await page.mouse.move(wx, wy, { steps: 5 });
+  await page.mouse.up();
+  await frames(page, 3);
+  const tri = await page.evaluate(() => window.turnpath.editor.scene.obstacles[0]);
+  assert.ok(Math.abs(tri[0][0] - (v[0] + 30)) < 1.5 && Math.abs(tri[0][1] - (v[1] - 20)) < 1.5);
+  assert.deepEqual(tri.slice(1), before[0].slice(1));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('add an obstacle by its corners and a regular polygon; delete; undo', async () => {
+  const { page, problems, context } = await open();
+  const count = () => page.evaluate(() => window.turnpath.editor.scene.obstacles.length);
+  assert.equal(await count(), 3);
+  await page.getByRole('button', { name: 'Add polygon' }).click();
+  for (const p of [[400, 60], [470, 60], [470, 140], [400, 60]]) {
+    const [x, y] = await screenOf(page, p);
+    await page.mouse.click(x, y);
+  }
+  await frames(page, 3);
+  assert.equal(await count(), 4);
+  assert.match(await summaryText(page), /^4 obstacles · /);
+
+  await page.getByRole('button', { name: 'Add regular' }).click();
+  await page.getByLabel('Sides').fill('8');
+  await page.getByLabel('Sides').press('Tab');
+  const [cx, cy] = await screenOf(page, [100, 400]);
+  const [rx, ry] = await screenOf(page, [130, 400]);
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  await page.mouse.move(rx, ry, { steps: 4 });
+  await page.mouse.up();
+  await frames(page, 3);
+  assert.equal(await count(), 5);
+  const oct = await page.evaluate(() => window.turnpath.editor.scene.obstacles[4]);
+  assert.equal(oct.length, 8);
+  for (const [x, y] of oct) assert.ok(Math.abs(Math.hypot(x - 100, y - 400) - 30) < 1.5);
+  await screenshot(page, 'app-added');
+
+  // The new one is selected; Delete removes it, undo brings it back.
+  await page.getByRole('button', { name: 'Move' }).click();
+  await page.getByRole('button', { name: 'Delete' }).click();
+  await frames(page, 3);
+  assert.equal(await count(), 4);
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await frames(page, 3);
+  assert.equal(await count(), 5);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('each layer toggle changes the canvas', async (t) => {
+  const { page, problems, context } = await open();
+  const planLayers = ['Obstacles', 'Safety margin', 'Visibility graph', 'Forbidden paths', 'Path', 'Node labels D1…Dk'];
+  const imageLayers = ['Image', 'Binary', 'Edges', 'Boundaries', 'Turning points'];
+  const detect = await canDetect(page);
+  if (detect) await chooseExample(page, 'Table 1 polygons');
+  if (detect) await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent));
+  for (const name of detect ? [...imageLayers, ...planLayers] : planLayers) {
+    const box = page.getByRole('checkbox', { name, exact: true });
+    const was = await box.isChecked();
+    const h0 = await canvasHash(page);
+    await box.setChecked(!was);
+    await frames(page, 3);
+    const h1 = await canvasHash(page);
+    assert.notEqual(h1, h0, `toggling ${name} changes the canvas`);
+    await box.setChecked(was);
+    await frames(page, 3);
+  }
+  if (!detect) t.diagnostic('image layers not checked: this engine build has no detection yet');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('uploading a rendered image gives the expected obstacles and turning points', async (t) => {
+  const { page, problems, context } = await open();
+  if (!(await canDetect(page))) {
+    t.skip('this engine build has no detection yet');
+    await context.close();
+    return;
+  }
+  await page.locator('#open-image').setInputFiles({ name: 'table1.png', mimeType: 'image/png', buffer: await table1Png(page) });
+  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+  const m = PATH_RE.exec(await summaryText(page));
+  assert.ok(m, await summaryText(page));
+  assert.equal(m[1], '5');
+  assert.equal(m[2], '21');
+  for (const name of ['Binary', 'Edges']) await page.getByRole('checkbox', { name, exact: true }).check();
+  await frames(page, 3);
+  await screenshot(page, 'app-table1-upload');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the Table 2 stars example detects 5 stars with 60 turning points', async (t) => {
+  const { page, problems, context } = await open();
+  if (!(await canDetect(page))) {
+    t.skip('this engine build has no detection yet');
+    await context.close();
+    return;
+  }
+  await chooseExample(page, 'Table 2 stars');
+  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+  const text = await summaryText(page);
+  assert.match(text, /^5 obstacles · 60 turning points · (path \d+\.\d\d px|no path: .+)$/);
+  await screenshot(page, 'app-table2');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a bad file raises an alert and keeps the map', async () => {
+  const { page, problems, context } = await open();
+  const before = await summaryText(page);
+  const scene = await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene));
+  await page.locator('#open-image').setInputFiles({ name: 'broken.png', mimeType: 'image/png', buffer: Buffer.from('this is not a PNG at all') });
+  const alert = page.getByRole('alert');
+  await page.waitForFunction(() => (document.querySelector('#alert').textContent ?? '').length > 0, null, { timeout: 10000 });
+  assert.match((await alert.textContent()) ?? '', /not an image/i);
+  assert.equal(await summaryText(page), before);
+  assert.equal(await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene)), scene);
+  await screenshot(page, 'app-bad-file');
+
+  await page.locator('#open-scene').setInputFiles({ name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from('{"start": [1, 2]') });
+  await page.waitForFunction(() => /JSON/.test(document.querySelector('#alert').textContent ?? ''));
+  assert.equal(await summaryText(page), before);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a scene JSON file restores its map', async () => {
+  const { page, problems, context } = await open();
+  await chooseExample(page, 'Figure 9');
+  const json = await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene));
+  await chooseExample(page, 'Case 2');
+  assert.notEqual(await summaryText(page), '2 obstacles · path 748.69 px');
+  await page.locator('#open-scene').setInputFiles({ name: 'fig9.json', mimeType: 'application/json', buffer: Buffer.from(json) });
+  await page.waitForFunction(() => document.querySelector('#summary').textContent === '2 obstacles · path 748.69 px');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('exports: PNG, SVG and scene JSON downloads', async () => {
+  const { page, problems, context } = await open();
+  await page.getByText('Export & share').click();
+  for (const [name, ext] of [['PNG of view', '.png'], ['SVG of scene', '.svg'], ['Scene JSON', '.json']]) {
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name }).click()]);
+    assert.ok(dl.suggestedFilename().endsWith(ext));
+    const path = await dl.path();
+    assert.ok(path);
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a 360 px phone gets the whole map and a usable panel; every control has a name', async () => {
+  const { page, problems, context } = await open({ width: 360, height: 740 });
+  await pathLength(page);
+  const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+  assert.ok(overflow <= 0, `no sideways scrolling (${overflow} px)`);
+  await screenshot(page, 'app-phone');
+  const unnamed = await page.evaluate(() => {
+    const out = [];
+    for (const e of document.querySelectorAll('button, input, select, canvas, summary')) {
+      const named = e.getAttribute('aria-label') || (e.labels && e.labels.length) || (e.textContent ?? '').trim();
+      if (!named) out.push(e.outerHTML.slice(0, 80));
+    }
+    return out;
+  });
+  assert.deepEqual(unnamed, []);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('wheel zooms about the pointer and the Fit button restores the view', async () => {
+  const { page, problems, context } = await open();
+  const v0 = await page.evaluate(() => ({ ...window.turnpath.view }));
+  const [x, y] = await screenOf(page, [250, 250]);
+  await page.mouse.move(x, y);
+  await page.mouse.wheel(0, -400);
+  await frames(page, 2);
+  const v1 = await page.evaluate(() => ({ ...window.turnpath.view }));
+  assert.ok(v1.scale > v0.scale * 1.5);
+  const [x1, y1] = await screenOf(page, [250, 250]);
+  assert.ok(Math.abs(x1 - x) < 1 && Math.abs(y1 - y) < 1, 'the point under the pointer stays put');
+  await page.getByRole('button', { name: 'Fit' }).click();
+  await frames(page, 2);
+  const v2 = await page.evaluate(() => ({ ...window.turnpath.view }));
+  assert.ok(Math.abs(v2.scale - v0.scale) < 1e-9);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
