@@ -480,6 +480,8 @@ async function boot() {
   app.frame();
   /** First useful paint: engine loaded, default map planned and drawn. */
   /** @type {any} */ (window).turnpathFirstPaint = performance.now() - t0;
+  /** Since navigation start (the benchmark's "first useful paint"). */
+  /** @type {any} */ (window).turnpathReadyAt = performance.now();
   document.documentElement.dataset.ready = 'true';
   try {
     mountTeach(app, teach);
