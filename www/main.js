@@ -35,7 +35,7 @@ class App {
     this.ui = {
       layers: { ...DEFAULT_LAYERS },
       labels: false,
-      detect: { k: 4, c: 1, radius: 6, tb: /** @type {number|null} */ (null), threshold: /** @type {'auto'|number} */ ('auto'), obstacles: 'dark' },
+      detect: { k: 4, c: 2, radius: 6, tb: /** @type {number|null} */ (null), threshold: /** @type {'auto'|number} */ ('auto'), obstacles: 'dark' },
       fromImage: false,
     };
     /** @type {import('./engine.js').PlanView|null} */ this.plan = null;
@@ -405,7 +405,9 @@ class App {
     if (this.detection && t.detect) bits.push(`detect ${ms(t.detect[5])} ms (gray ${ms(t.detect[0])}, threshold ${ms(t.detect[1])}, edges ${ms(t.detect[2])}, boundaries ${ms(t.detect[3])}, corners ${ms(t.detect[4])})`);
     if (t.plan) bits.push(`plan ${ms(t.plan[3])} ms (obstacles ${ms(t.plan[0])}, visibility ${ms(t.plan[1])}, search ${ms(t.plan[2])})`);
     if (t.frame) bits.push(`frame ${ms(t.frame)} ms`);
-    el('timings').textContent = bits.join(' · ');
+    const tt = bits.join(' · ');
+    const te = el('timings');
+    if (te.textContent !== tt) { te.textContent = tt; te.title = tt; }
   }
 }
 

@@ -273,7 +273,7 @@ function drawHandles(ctx, view, s) {
   const obs = s.scene.obstacles;
   let total = 0;
   for (const p of obs) total += p.length;
-  const showAll = total <= 400;
+  const showAll = total <= 60 && !s.detection;
   const hoverObstacle = s.hover && (s.hover.kind === 'vertex' || s.hover.kind === 'obstacle') ? s.hover.index : -1;
   for (let i = 0; i < obs.length; i++) {
     const selected = i === s.selected;
