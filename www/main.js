@@ -260,7 +260,12 @@ class App {
     const s = this.editor.scene;
     const match = EXAMPLES.find((e) => e.scene && JSON.stringify(e.scene) === JSON.stringify(s));
     if (match) select.value = match.id;
-    else if (!this.editor.imageId || this.editor.fromImage === false) select.value = 'custom';
+    else if (!this.editor.imageId || this.editor.fromImage === false) {
+      if (select.value !== 'custom') el('example-note').textContent = 'Your map: drag the start, the goal, any corner or a whole obstacle.';
+      select.value = 'custom';
+    }
+    const ex = exampleById(select.value);
+    if (ex && match) el('example-note').textContent = ex.note;
   }
 
   /** @returns {Worker} */
@@ -364,8 +369,12 @@ class App {
       return;
     }
     const select = /** @type {HTMLSelectElement} */ (el('example'));
+    const before = this.imageSeq;
     await this.detectImage({ type: 'file', file });
-    if (this.ui.fromImage) select.value = 'custom';
+    if (this.imageSeq !== before) {
+      select.value = 'custom';
+      el('example-note').textContent = `Detected from ${name || 'the pasted image'}. Drag any corner to edit.`;
+    }
   }
 
   // ---- messages ------------------------------------------------------------------------

@@ -38,6 +38,7 @@ const C = {
   map: '#ffffff',
   grid: 'rgba(15, 23, 42, 0.05)',
   obstacleFill: 'rgba(51, 65, 85, 0.72)',
+  obstacleOverImage: 'rgba(51, 65, 85, 0.22)',
   obstacleLine: '#1e293b',
   marginFill: 'rgba(251, 191, 36, 0.22)',
   marginLine: 'rgba(217, 119, 6, 0.9)',
@@ -178,7 +179,8 @@ export function draw(ctx, view, s) {
 
   if (L.obstacles) {
     scenePolysPath(ctx, scene.obstacles);
-    ctx.fillStyle = C.obstacleFill;
+    // Over a picture, let its pixels and the stage layers show through.
+    ctx.fillStyle = det && (L.image || L.binary || L.edges) ? C.obstacleOverImage : C.obstacleFill;
     ctx.fill();
     ctx.strokeStyle = C.obstacleLine;
     ctx.lineWidth = 1.5 * px;

@@ -27,6 +27,8 @@ async function decode(blob, id) {
   }
   let w = bitmap.width, h = bitmap.height;
   if (!w || !h) throw new Error('That image is empty.');
+  const big = w * h > BIG;
+  if (big) progress(id, `Decoding ${w}×${h} pixels…`, 0.1);
   /** @type {number[]|null} */ let downscaledFrom = null;
   if (w > MAX_SIDE || h > MAX_SIDE) {
     downscaledFrom = [w, h];
@@ -34,7 +36,7 @@ async function decode(blob, id) {
     w = Math.max(1, Math.round(w * f));
     h = Math.max(1, Math.round(h * f));
   }
-  if (w * h > BIG) progress(id, 'Reading pixels…', 0.2);
+  if (big) progress(id, 'Reading pixels…', 0.2);
   const canvas = new OffscreenCanvas(w, h);
   const g = /** @type {OffscreenCanvasRenderingContext2D} */ (canvas.getContext('2d', { willReadFrequently: true }));
   g.fillStyle = '#fff'; // transparent pixels read as background
@@ -42,17 +44,18 @@ async function decode(blob, id) {
   g.drawImage(bitmap, 0, 0, w, h);
   bitmap.close();
   const rgba = new Uint8Array(g.getImageData(0, 0, w, h).data.buffer);
-  return { rgba, width: w, height: h, downscaledFrom };
+  return { rgba, width: w, height: h, downscaledFrom, big };
 }
 
-/** @param {number} id @param {Uint8Array} rgba @param {number} width @param {number} height @param {any} options @param {number[]|null} downscaledFrom */
-async function detect(id, rgba, width, height, options, downscaledFrom) {
+/** @param {number} id @param {Uint8Array} rgba @param {number} width @param {number} height @param {any} options @param {number[]|null} downscaledFrom @param {boolean} [bigSource] */
+async function detect(id, rgba, width, height, options, downscaledFrom, bigSource = false) {
   const engine = await enginePromise;
-  if (width * height > BIG) progress(id, 'Finding obstacles and turning points…', 0.5);
+  const big = bigSource || width * height > BIG;
+  if (big) progress(id, 'Finding obstacles and turning points…', 0.5);
   const t0 = performance.now();
   const r = engine.detect(rgba, width, height, options);
   const ms = performance.now() - t0;
-  if (width * height > BIG) progress(id, 'Drawing…', 0.9);
+  if (big) progress(id, 'Drawing…', 0.9);
   const image = await createImageBitmap(new ImageData(new Uint8ClampedArray(rgba), width, height));
   const msg = { id, type: 'result', ...r, image, downscaledFrom, workerMs: ms };
   const transfer = [image, r.histogram.buffer, r.gray.buffer, r.binary.buffer, r.edges.buffer,
@@ -68,7 +71,7 @@ self.addEventListener('message', async (ev) => {
       if (m.file.size > 0 && m.file.size > 8_000_000) progress(m.id, 'Decoding the image…', 0.05);
       const d = await decode(m.file, m.id);
       last = { rgba: d.rgba, width: d.width, height: d.height };
-      await detect(m.id, d.rgba, d.width, d.height, m.options, d.downscaledFrom);
+      await detect(m.id, d.rgba, d.width, d.height, m.options, d.downscaledFrom, d.big);
     } else if (m.type === 'rgba') {
       last = { rgba: m.rgba, width: m.width, height: m.height };
       await detect(m.id, m.rgba, m.width, m.height, m.options, null);

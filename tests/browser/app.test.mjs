@@ -371,3 +371,66 @@ test('wheel zooms about the pointer and the Fit button restores the view', async
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+/** Make a PNG File in the page (dark rectangles on white) and stash it on window.__file. */
+async function makeFile(page, w, h, rects, name = 'map.png') {
+  await page.evaluate(async ({ w, h, rects, name }) => {
+    const c = new OffscreenCanvas(w, h);
+    const g = c.getContext('2d');
+    g.fillStyle = '#fff';
+    g.fillRect(0, 0, w, h);
+    g.fillStyle = '#111';
+    for (const [x, y, rw, rh] of rects) g.fillRect(x, y, rw, rh);
+    const blob = await c.convertToBlob({ type: 'image/png' });
+    window.__file = new File([blob], name, { type: 'image/png' });
+  }, { w, h, rects, name });
+}
+
+test('paste and drag-and-drop of an image both detect its obstacles', async () => {
+  const { page, problems, context } = await open();
+  await makeFile(page, 400, 300, [[60, 60, 80, 60], [240, 150, 90, 70]]);
+  await page.evaluate(() => {
+    const dt = new DataTransfer();
+    dt.items.add(window.__file);
+    window.dispatchEvent(new ClipboardEvent('paste', { clipboardData: dt }));
+  });
+  await page.waitForFunction(() => /^2 obstacles · 8 turning points · /.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+  await makeFile(page, 400, 300, [[40, 40, 60, 60], [160, 40, 60, 60], [280, 180, 60, 60]], 'three.png');
+  await page.evaluate(() => {
+    const dt = new DataTransfer();
+    dt.items.add(window.__file);
+    const stage = document.getElementById('stage');
+    stage.dispatchEvent(new DragEvent('dragenter', { dataTransfer: dt, bubbles: true }));
+    stage.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  });
+  await page.waitForFunction(() => /^3 obstacles · 12 turning points · /.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+  assert.equal(await page.locator('#drop').isHidden(), true);
+  // Undo goes back to the pasted map, with its image layers.
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await frames(page, 3);
+  assert.match(await summaryText(page), /^2 obstacles · 8 turning points · /);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a huge image is scaled down to 4096 px with a notice; big images show progress', async () => {
+  const { page, problems, context } = await open();
+  await page.evaluate(() => {
+    window.__progressShown = false;
+    new MutationObserver(() => {
+      if (!document.getElementById('progress').hidden) window.__progressShown = true;
+    }).observe(document.getElementById('progress'), { attributes: true });
+  });
+  await makeFile(page, 5000, 600, [[400, 100, 600, 300], [3000, 100, 800, 300]], 'wide.png');
+  await page.evaluate(() => window.turnpath.openFile(window.__file));
+  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, { timeout: 30000 });
+  const notice = (await page.locator('#notice').textContent()) ?? '';
+  assert.match(notice, /5000×600/);
+  assert.match(notice, /4096×492/);
+  assert.deepEqual(await page.evaluate(() => [window.turnpath.editor.scene.width, window.turnpath.editor.scene.height]), [4096, 492]);
+  assert.match(await summaryText(page), /^2 obstacles · 8 turning points · /);
+  assert.equal(await page.evaluate(() => window.__progressShown), true, 'a 2-megapixel image shows progress');
+  assert.equal(await page.locator('#progress').isHidden(), true);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
