@@ -8,7 +8,7 @@
 import { serveDist, launch, openPage, waitReady, frames, screenOf } from '../tests/browser/harness.mjs';
 
 const LOADS = 5;
-const FRAMES = 120;
+const FRAMES = Number(process.env.FRAMES ?? 120);
 
 /** 100 decagons (10 vertices each) on a 10 × 10 grid: 1,000 vertices. */
 function bigScene() {
@@ -64,6 +64,11 @@ try {
     await new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
     return document.querySelector('#summary').textContent;
   }, scene);
+  const drawOnly = await page.evaluate(() => {
+    const app = window.turnpath, out = [];
+    for (let i = 0; i < 30; i++) { const t = performance.now(); app.render(); out.push(performance.now() - t); }
+    return out;
+  });
   const nodes = await page.evaluate(() => window.turnpath.plan.nodes.length / 2);
   const edges = await page.evaluate(() => window.turnpath.plan.visible.length / 2);
   // A vertex of the obstacle in the middle of the map.
@@ -96,6 +101,7 @@ try {
   console.log(`| compute + draw per frame, p50 | ${f(quantile(times, 0.5))} ms |`);
   console.log(`| compute + draw per frame, p95 | ${f(quantile(times, 0.95))} ms |`);
   console.log(`| compute + draw per frame, max | ${f(Math.max(...times))} ms |`);
+  console.log(`| draw only (all default layers), p50 / p95 | ${f(quantile(drawOnly, 0.5))} / ${f(quantile(drawOnly, 0.95))} ms |`);
   console.log(`| last plan's stages (obstacles / visibility / search / total) | ${planTimes.map(f).join(' / ')} ms |`);
   console.log(`| engine | ${engineNote} |`);
   console.log('');

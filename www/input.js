@@ -89,7 +89,7 @@ export class Input {
   onDown(e) {
     if (e.button !== 0 && e.pointerType === 'mouse' && e.button !== 1) return;
     this.canvas.focus({ preventScroll: true });
-    this.canvas.setPointerCapture(e.pointerId);
+    try { this.canvas.setPointerCapture(e.pointerId); } catch { /* synthetic or already released pointer */ }
     const p = this.local(e);
     this.pointers.set(e.pointerId, p);
     if (this.pointers.size === 2) {

@@ -459,9 +459,11 @@ function mountTeach(app, mod) {
 
 async function boot() {
   const t0 = performance.now();
+  // A shared link decides the first map, so only then wait for the share module.
+  const sharePromise = location.hash.length > 1 ? loadOptional('./share.js') : null;
   let engine;
   try {
-    [engine] = await Promise.all([loadEngine()]);
+    engine = await loadEngine();
   } catch (e) {
     el('summary').textContent = 'The engine could not start.';
     el('alert').textContent = `This browser could not start turnpath’s engine (${messageOf(e)}). Try a current Chrome, Firefox or Safari.`;
@@ -469,11 +471,10 @@ async function boot() {
   }
   const app = new App(engine);
   /** @type {any} */ (window).turnpath = app;
-  const [share, teach] = await Promise.all([loadOptional('./share.js'), loadOptional('./teach/index.js')]);
-  app.share = share;
   let restored = null;
-  if (app.share?.readHash) {
-    restored = app.share.readHash(engine, (/** @type {string} */ msg) => app.alert(msg));
+  if (sharePromise) {
+    app.share = await sharePromise;
+    if (app.share?.readHash) restored = app.share.readHash(engine, (/** @type {string} */ msg) => app.alert(msg));
   }
   if (restored && restored.scene) {
     if (restored.ui) {
@@ -483,6 +484,7 @@ async function boot() {
     }
     app.editor.load(restored.scene, !!restored.ui?.fromImage, false);
     /** @type {HTMLSelectElement} */ (el('example')).value = 'custom';
+    el('example-note').textContent = 'A shared map. Drag anything to edit it.';
   } else {
     const ex = EXAMPLES[0];
     el('example-note').textContent = ex.note;
@@ -493,13 +495,16 @@ async function boot() {
   /** @type {any} */ (window).turnpathFirstPaint = performance.now() - t0;
   /** Since navigation start (the benchmark's "first useful paint"). */
   /** @type {any} */ (window).turnpathReadyAt = performance.now();
-  document.documentElement.dataset.ready = 'true';
+  if (engine.missing.length) console.info(`turnpath: this engine build lacks ${engine.missing.join(', ')}; using stand-ins.`);
+  // Optional modules after the first paint.
+  const [share, teach] = await Promise.all([app.share ? app.share : loadOptional('./share.js'), loadOptional('./teach/index.js')]);
+  app.share = share;
   try {
     mountTeach(app, teach);
   } catch (e) {
     console.warn('turnpath: the teaching panel could not start:', e);
   }
-  if (engine.missing.length) console.info(`turnpath: this engine build lacks ${engine.missing.join(', ')}; using stand-ins.`);
+  document.documentElement.dataset.ready = 'true';
 }
 
 boot();
