@@ -160,9 +160,18 @@ export class Editor {
     return s.obstacles[hit.index].map((/** @type {number[]} */ q) => q.slice());
   }
 
-  /** Editing a detected map makes its polygons ordinary obstacles. */
-  touched() {
-    this.fromImage = false;
+  /** A map detected from an image keeps that origin (its polygons are ordinary, editable obstacles). */
+  touched() {}
+
+  /** Nudge the selected obstacle (keyboard editing). @param {number} dx @param {number} dy */
+  nudgeSelected(dx, dy) {
+    const i = this.selected;
+    if (i < 0 || i >= this.scene.obstacles.length) return false;
+    this.push();
+    const hit = /** @type {Hit} */ ({ kind: 'obstacle', index: i });
+    this.moveTo(hit, this.originOf(hit), [dx, dy]);
+    this.onChange('nudge');
+    return true;
   }
 
   /** @param {number[][]} poly */

@@ -267,6 +267,10 @@ export class Input {
       case '0': this.app.fit(); break;
       case 'ArrowLeft': case 'ArrowRight': case 'ArrowUp': case 'ArrowDown': {
         if (!onCanvas) return;
+        const step = e.shiftKey ? 10 : 1;
+        const ndx = e.key === 'ArrowLeft' ? -step : e.key === 'ArrowRight' ? step : 0;
+        const ndy = e.key === 'ArrowUp' ? -step : e.key === 'ArrowDown' ? step : 0;
+        if (this.app.editor.nudgeSelected(ndx, ndy)) break;
         const s = 40;
         v.pan(e.key === 'ArrowLeft' ? s : e.key === 'ArrowRight' ? -s : 0, e.key === 'ArrowUp' ? s : e.key === 'ArrowDown' ? -s : 0);
         this.app.redraw();

@@ -403,7 +403,12 @@ class App {
     if (!s) return;
     const n = s.obstacles.length;
     const parts = [`${n} obstacle${n === 1 ? '' : 's'}`];
-    if (this.ui.fromImage && this.detection) parts.push(`${this.detection.turningPoints.length / 2} turning points`);
+    if (this.ui.fromImage) {
+      // The detected polygons' corners are the turning points (also for a shared map, which has no image).
+      let m = 0;
+      for (const poly of s.obstacles) m += poly.length;
+      parts.push(`${m} turning points`);
+    }
     if (p && p.reachable) parts.push(`path ${p.length.toFixed(2)} px`);
     else if (p) parts.push(`no path: ${p.reason ?? 'the goal cannot be reached'}`);
     const summary = parts.join(' · ');

@@ -434,3 +434,61 @@ test('a huge image is scaled down to 4096 px with a notice; big images show prog
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('keyboard: Tab reaches the controls with a visible focus ring; arrows nudge the selected obstacle', async () => {
+  const { page, problems, context } = await open();
+  await page.keyboard.press('Tab');
+  const seen = new Set();
+  for (let i = 0; i < 12; i++) {
+    const info = await page.evaluate(() => {
+      const e = document.activeElement;
+      const cs = getComputedStyle(e);
+      return { id: e.id || e.textContent?.trim().slice(0, 20), outline: cs.outlineStyle !== 'none' && parseFloat(cs.outlineWidth) > 0 };
+    });
+    assert.ok(info.outline, `focus ring on ${info.id}`);
+    seen.add(info.id);
+    await page.keyboard.press('Tab');
+  }
+  assert.ok(seen.has('view'), 'the map canvas takes focus');
+  assert.ok(seen.has('Move') && seen.has('Add polygon'), 'the tools are reachable');
+  // Select the pentagon by clicking it, then nudge it with the keyboard.
+  const before = await page.evaluate(() => window.turnpath.editor.scene.obstacles[1][0].slice());
+  const [x, y] = await screenOf(page, [300, 300]);
+  await page.mouse.click(x, y);
+  await page.keyboard.press('Shift+ArrowRight');
+  await page.keyboard.press('ArrowDown');
+  await frames(page, 3);
+  const after = await page.evaluate(() => window.turnpath.editor.scene.obstacles[1][0]);
+  assert.ok(Math.abs(after[0] - before[0] - 10) < 0.01 && Math.abs(after[1] - before[1] - 1) < 0.01, `${before} → ${after}`);
+  await page.keyboard.press('Delete');
+  await frames(page, 2);
+  assert.match(await summaryText(page), /^2 obstacles · /);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('two-finger pinch zooms the view', async () => {
+  const { page, problems, context } = await open({ width: 390, height: 800 });
+  const s0 = await page.evaluate(() => window.turnpath.view.scale);
+  const before = await summaryText(page);
+  await page.evaluate(() => {
+    const c = document.getElementById('view');
+    const r = c.getBoundingClientRect();
+    const cx = r.left + r.width / 2, cy = r.top + r.height / 2;
+    const ev = (type, id, x, y) => c.dispatchEvent(new PointerEvent(type, {
+      pointerId: id, pointerType: 'touch', clientX: x, clientY: y, isPrimary: id === 1, bubbles: true, button: 0, buttons: type === 'pointerup' ? 0 : 1,
+    }));
+    ev('pointerdown', 1, cx - 20, cy);
+    ev('pointerdown', 2, cx + 20, cy);
+    for (let i = 1; i <= 10; i++) { ev('pointermove', 1, cx - 20 - 6 * i, cy); ev('pointermove', 2, cx + 20 + 6 * i, cy); }
+    ev('pointerup', 1, cx - 80, cy);
+    ev('pointerup', 2, cx + 80, cy);
+  });
+  await frames(page, 2);
+  const s1 = await page.evaluate(() => window.turnpath.view.scale);
+  assert.ok(s1 > s0 * 3.5 && s1 < s0 * 4.5, `scale ${s0} → ${s1} (fingers 40 → 160 px apart)`);
+  // The map is unchanged by a pinch.
+  assert.equal(await summaryText(page), before);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
