@@ -2,7 +2,7 @@
 // The side panel: examples, layers, detection, vehicle and method settings, export and
 // share buttons. Reads and writes the app's state; never builds HTML from data.
 import { LAYERS } from './render.js';
-import { EXAMPLES, DEFAULT_VEHICLE, DEFAULT_SCALE } from './examples.js';
+import { EXAMPLES, DEFAULT_VEHICLE, DEFAULT_SCALE, PAPER_VEHICLE } from './examples.js';
 
 /** @param {string} id */
 const $ = (id) => /** @type {HTMLInputElement} */ (document.getElementById(id));
@@ -77,6 +77,9 @@ export function setupControls(app) {
     });
   }
   $('m-convexify').addEventListener('change', () => app.editor.setFields({ convexify: $('m-convexify').checked }));
+  $('m-smooth').addEventListener('change', () => app.editor.setFields({ smooth: $('m-smooth').checked }));
+  $('v-paper').addEventListener('click', () => app.editor.setFields({ vehicle: { ...PAPER_VEHICLE }, margin: undefined }));
+  $('v-robot').addEventListener('click', () => app.editor.setFields({ vehicle: { ...DEFAULT_VEHICLE }, margin: undefined }));
 
   for (const b of document.querySelectorAll('[data-tool]')) {
     b.addEventListener('click', () => app.input.setTool(/** @type {any} */ (b.getAttribute('data-tool'))));
@@ -158,6 +161,7 @@ export function syncControls(app) {
     el.checked = el.value === (s.search ?? 'dijkstra');
   }
   $('m-convexify').checked = s.convexify !== false;
+  $('m-smooth').checked = !!s.smooth;
   const [rMin, lMin] = app.engine.vehicleLimits(v);
   const scale = s.scale_m_per_px ?? DEFAULT_SCALE;
   $('limits').textContent = `R_min ${round(rMin, 2)} m (${round(rMin / scale, 1)} px) · L_min ${round(lMin, 2)} m (${round(lMin / scale, 1)} px)`;

@@ -10,7 +10,7 @@ import { detectRGBA } from './vision-fallback.js';
  * @typedef {{xy: Float64Array, offsets: Uint32Array}} Polys
  * @typedef {{reachable:boolean, reason:string|undefined, length:number, margin:number,
  *   obstacles:Polys, inflated:Polys, nodes:Float64Array, visible:Uint32Array, forbidden:Uint32Array|null,
- *   path:Float64Array, pathNodes:Uint32Array, timings:number[]}} PlanView
+ *   path:Float64Array, pathNodes:Uint32Array, smoothed:Float64Array|null, timings:number[]}} PlanView
  */
 
 /** @type {any} */
@@ -109,7 +109,7 @@ export class EngineApi {
     const max = opts.maxForbiddenNodes ?? 400;
     if (!this.native.planner) {
       const r = fallback.planScene(this.scene, this.marginOf(this.scene));
-      return { ...r, forbidden: opts.forbidden ? r.forbiddenOf(max) : null };
+      return { ...r, forbidden: opts.forbidden ? r.forbiddenOf(max) : null, smoothed: null };
     }
     const e = this.engine;
     e.plan();
@@ -126,6 +126,7 @@ export class EngineApi {
       forbidden: opts.forbidden ? e.forbidden_edges(max) : null,
       path: e.path_points(),
       pathNodes: e.path_nodes(),
+      smoothed: this.scene?.smooth && typeof e.smoothed_path_points === 'function' ? e.smoothed_path_points() : null,
       timings: Array.from(e.plan_timings()),
     };
   }

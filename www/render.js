@@ -219,9 +219,24 @@ export function draw(ctx, view, s) {
     ctx.strokeStyle = C.halo;
     ctx.lineWidth = 8 * px;
     ctx.stroke();
+    const smooth = plan.smoothed && plan.smoothed.length >= 4 ? plan.smoothed : null;
     ctx.strokeStyle = C.path;
-    ctx.lineWidth = 4.5 * px;
+    ctx.lineWidth = (smooth ? 2 : 4.5) * px;
+    if (smooth) ctx.setLineDash([6 * px, 5 * px]);
     ctx.stroke();
+    ctx.setLineDash([]);
+    if (smooth) {
+      // The car-like path: straight runs joined by arcs no tighter than R_min.
+      ctx.beginPath();
+      ctx.moveTo(smooth[0], smooth[1]);
+      for (let i = 2; i + 1 < smooth.length; i += 2) ctx.lineTo(smooth[i], smooth[i + 1]);
+      ctx.strokeStyle = C.halo;
+      ctx.lineWidth = 8 * px;
+      ctx.stroke();
+      ctx.strokeStyle = C.path;
+      ctx.lineWidth = 4.5 * px;
+      ctx.stroke();
+    }
   }
 
   // Screen-space marks.
