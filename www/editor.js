@@ -183,6 +183,43 @@ export class Editor {
     this.onChange('add');
   }
 
+  /** Remove one corner (a polygon keeps at least three). @param {number} i @param {number} j */
+  deleteVertex(i, j) {
+    const poly = this.scene.obstacles[i];
+    if (!poly || poly.length <= 3) return false;
+    this.push();
+    poly.splice(j, 1);
+    this.onChange('vertex');
+    return true;
+  }
+
+  /**
+   * Add a corner on the edge of an obstacle nearest to p, if within tol.
+   * @param {number[]} p @param {number} tol
+   */
+  insertVertexNear(p, tol) {
+    let best = null, bestD = tol;
+    const obs = this.scene.obstacles;
+    for (let i = 0; i < obs.length; i++) {
+      const poly = obs[i];
+      for (let j = 0; j < poly.length; j++) {
+        const a = poly[j], b = poly[(j + 1) % poly.length];
+        const dx = b[0] - a[0], dy = b[1] - a[1];
+        const len2 = dx * dx + dy * dy || 1;
+        const t = Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2));
+        const q = [a[0] + t * dx, a[1] + t * dy];
+        const d = Math.hypot(q[0] - p[0], q[1] - p[1]);
+        if (d <= bestD) { bestD = d; best = { i, j, q }; }
+      }
+    }
+    if (!best) return false;
+    this.push();
+    obs[best.i].splice(best.j + 1, 0, best.q.map((v) => Math.round(v * 100) / 100));
+    this.selected = best.i;
+    this.onChange('vertex');
+    return true;
+  }
+
   deleteSelected() {
     if (this.selected < 0 || this.selected >= this.scene.obstacles.length) return false;
     this.push();

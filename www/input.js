@@ -72,7 +72,15 @@ export class Input {
       if (!this.pointers.size && this.app.hover) { this.app.hover = null; this.app.redraw(); }
     });
     c.addEventListener('dblclick', (e) => {
-      if (this.tool === 'polygon') { e.preventDefault(); this.finishDraft(); }
+      if (this.tool === 'polygon') { e.preventDefault(); this.finishDraft(); return; }
+      if (this.tool !== 'move') return;
+      // Double-click a corner to remove it, an edge to add one.
+      const [x, y] = this.local(e);
+      const w = this.app.view.toWorld(x, y);
+      const tol = HANDLE_PX / this.app.view.scale;
+      const hit = this.app.editor.hitTest(w, tol);
+      if (hit && hit.kind === 'vertex' && hit.vertex !== undefined) this.app.editor.deleteVertex(hit.index, hit.vertex);
+      else this.app.editor.insertVertexNear(w, tol);
     });
     c.addEventListener('wheel', (e) => {
       e.preventDefault();

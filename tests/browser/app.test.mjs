@@ -492,3 +492,21 @@ test('two-finger pinch zooms the view', async () => {
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('double-click an edge adds a corner; double-click a corner removes it', async () => {
+  const { page, problems, context } = await open();
+  const tri = await page.evaluate(() => window.turnpath.editor.scene.obstacles[0].map((q) => q.slice()));
+  const mid = [(tri[1][0] + tri[2][0]) / 2, (tri[1][1] + tri[2][1]) / 2];
+  const [x, y] = await screenOf(page, mid);
+  await page.mouse.dblclick(x, y);
+  await frames(page, 3);
+  const four = await page.evaluate(() => window.turnpath.editor.scene.obstacles[0]);
+  assert.equal(four.length, 4);
+  assert.ok(Math.hypot(four[2][0] - mid[0], four[2][1] - mid[1]) < 1);
+  const [vx, vy] = await screenOf(page, four[2]);
+  await page.mouse.dblclick(vx, vy);
+  await frames(page, 3);
+  assert.deepEqual(await page.evaluate(() => window.turnpath.editor.scene.obstacles[0]), tri);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
