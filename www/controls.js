@@ -29,7 +29,7 @@ export function setupControls(app) {
   select.addEventListener('change', () => app.loadExample(select.value));
 
   const layers = /** @type {HTMLElement} */ (document.getElementById('layers'));
-  for (const l of [...LAYERS, { id: 'labels', label: 'Node labels D1…Dk', color: '#0f172a' }]) {
+  for (const l of LAYERS) {
     const label = document.createElement('label');
     label.className = 'check';
     const box = document.createElement('input');
@@ -46,8 +46,7 @@ export function setupControls(app) {
     label.append(box, sw, text);
     layers.append(label);
     box.addEventListener('change', () => {
-      if (l.id === 'labels') app.ui.labels = box.checked;
-      else app.ui.layers[l.id] = box.checked;
+      app.ui.layers[l.id] = box.checked;
       app.layersChanged(l.id);
     });
   }
@@ -58,7 +57,7 @@ export function setupControls(app) {
     $(id).addEventListener('change', () => {
       const d = readDetect();
       if (!d) return;
-      $('p-threshold').disabled = d.threshold === 'auto';
+      $('p-threshold').disabled = d.threshold === 'otsu';
       app.ui.detect = d;
       app.redetect();
     });
@@ -109,7 +108,7 @@ export function readDetect() {
   return {
     k: Math.round(k), c, radius: Math.round(radius),
     tb: tbRaw === '' ? null : Math.max(0, Math.round(Number(tbRaw))),
-    threshold: mode === 'auto' ? 'auto' : Math.min(255, Math.max(0, Math.round(num('p-threshold') || 0))),
+    threshold: mode === 'auto' ? 'otsu' : Math.min(255, Math.max(0, Math.round(num('p-threshold') || 0))),
     obstacles: $('p-polarity').value === 'light' ? 'light' : 'dark',
   };
 }
@@ -136,15 +135,14 @@ function vehicleChanged(app) {
 export function syncControls(app) {
   const s = app.editor.scene, ui = app.ui;
   for (const l of LAYERS) $(`layer-${l.id}`).checked = !!ui.layers[l.id];
-  $('layer-labels').checked = !!ui.labels;
   const d = ui.detect;
   $('p-k').value = String(d.k);
   $('p-c').value = String(d.c);
   $('p-radius').value = String(d.radius);
   $('p-tb').value = d.tb == null ? '' : String(d.tb);
-  $('p-threshold-mode').value = d.threshold === 'auto' ? 'auto' : 'manual';
-  $('p-threshold').disabled = d.threshold === 'auto';
-  if (d.threshold !== 'auto') $('p-threshold').value = String(d.threshold);
+  $('p-threshold-mode').value = d.threshold === 'otsu' ? 'auto' : 'manual';
+  $('p-threshold').disabled = d.threshold === 'otsu';
+  if (d.threshold !== 'otsu') $('p-threshold').value = String(d.threshold);
   $('p-polarity').value = d.obstacles;
   const v = s.vehicle ?? DEFAULT_VEHICLE;
   for (const [id, key] of VEHICLE_FIELDS) $(id).value = String(v[key]);

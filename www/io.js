@@ -78,10 +78,8 @@ export function setupIO(app) {
       return;
     }
     try {
-      await app.share.copyLink(app.state());
-      note.textContent = app.ui.fromImage
-        ? 'Link copied. It carries the detected polygons, not the image.'
-        : 'Link copied.';
+      const r = await app.share.copyLink(app.shareState ?? { scene: app.editor.scene, ui: app.uiState() }, app.shareApi);
+      note.textContent = r.message;
     } catch (e) {
       note.textContent = `The link could not be copied: ${e instanceof Error ? e.message : String(e)}`;
     }

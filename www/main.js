@@ -19,7 +19,7 @@ const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
 export function detectOptions(d) {
   /** @type {Record<string, any>} */
   const o = { k: d.k, c: d.c, radius: d.radius, polarity: d.obstacles === 'light' ? 'light' : 'dark' };
-  o.threshold = d.threshold === 'auto' ? 'otsu' : d.threshold;
+  o.threshold = typeof d.threshold === 'number' ? d.threshold : 'otsu';
   if (d.tb != null) o.tb = d.tb;
   return o;
 }
@@ -33,9 +33,8 @@ class App {
     this.view = new View();
     this.editor = new Editor((why) => this.edited(why));
     this.ui = {
-      layers: { ...DEFAULT_LAYERS },
-      labels: false,
-      detect: { k: 4, c: 2, radius: 6, tb: /** @type {number|null} */ (null), threshold: /** @type {'auto'|number} */ ('auto'), obstacles: 'dark' },
+      layers: /** @type {Record<string, boolean>} */ ({ ...DEFAULT_LAYERS }),
+      detect: { k: 4, c: 2, radius: 6, tb: /** @type {number|null} */ (null), threshold: /** @type {'otsu'|number} */ ('otsu'), obstacles: 'dark' },
       fromImage: false,
     };
     /** @type {import('./engine.js').PlanView|null} */ this.plan = null;
@@ -52,6 +51,14 @@ class App {
     this.frameTimes = [];
     this.lastTimings = { plan: /** @type {number[]|null} */ (null), detect: /** @type {number[]|null} */ (null), frame: 0 };
     /** @type {any} */ this.share = null;
+    /** @type {{schedule: () => void}|null} */ this.follower = null;
+    /** @type {any} */ this.shareState = null;
+    /** What share.js needs from the engine and the page. */
+    this.shareApi = {
+      decode_link: (/** @type {string} */ h) => engine.decodeLink(h),
+      encode_link: (/** @type {string} */ s, /** @type {string} */ u) => engine.encodeLink(s, u),
+      alert: (/** @type {string} */ m) => this.alert(m),
+    };
     /** @type {any} */ this.teach = null;
     /** Called after every plan (the teaching panel listens). @type {(() => void)[]} */
     this.plannedHooks = [];
@@ -128,7 +135,7 @@ class App {
   render() {
     draw(this.ctx, this.view, {
       scene: this.editor.scene, plan: this.plan, detection: this.detection, layers: this.ui.layers,
-      labels: this.ui.labels, selected: this.editor.selected, hover: this.hover,
+      selected: this.editor.selected, hover: this.hover,
       draft: this.input.draft, draftCursor: this.input.draftCursor, overlays: this.overlays,
     });
   }
@@ -170,13 +177,13 @@ class App {
     this.ui.fromImage = this.editor.fromImage;
     if (why === 'load' || why === 'undo' || why === 'redo') this.attachDetection();
     if (why === 'load') { this.fit(); }
-    this.alert('');
+    if (this.planError) this.alert(''); // the edit may have fixed what the engine refused
     this.compute();
     this.needCompute = false;
     this.redraw();
     syncControls(this);
     this.updateExampleSelect();
-    this.share?.followEdits?.(this.state());
+    this.follower?.schedule();
   }
 
   /** The image layers belong to the map they were detected from. */
@@ -214,7 +221,7 @@ class App {
   /** @param {string} id */
   layersChanged(id) {
     if (id === 'forbidden') this.requestCompute(); else this.redraw();
-    this.share?.followEdits?.(this.state());
+    this.follower?.schedule();
   }
 
   regularRadius() {
@@ -228,9 +235,22 @@ class App {
     return regularPolygon(c[0], c[1], r, n).map((q) => this.editor.clamp(q));
   }
 
-  /** The state share links carry. */
-  state() {
-    return { scene: this.editor.scene, ui: { layers: { ...this.ui.layers }, labels: this.ui.labels, detect: { ...this.ui.detect }, fromImage: this.ui.fromImage } };
+  /** The view settings a share link carries (the codec's UI JSON). */
+  uiState() {
+    return { layers: { ...this.ui.layers }, detect: { ...this.ui.detect }, fromImage: this.ui.fromImage };
+  }
+
+  /** Start following edits into the URL hash (share.js). */
+  startSharing() {
+    const share = this.share;
+    if (!share?.followEdits) return;
+    const app = this;
+    /** Read again on every write: always the current map. */
+    this.shareState = {
+      get scene() { return app.editor.scene; },
+      get ui() { return app.uiState(); },
+    };
+    this.follower = share.followEdits(this.shareState, this.shareApi);
   }
 
   // ---- maps ----------------------------------------------------------------------------
@@ -381,7 +401,7 @@ class App {
 
   /** @param {string} text */
   alert(text) {
-    el('alert').textContent = text;
+    el('alert').textContent = text ? text[0].toUpperCase() + text.slice(1) : '';
     clearTimeout(this.alertTimer);
     if (text) this.alertTimer = setTimeout(() => { el('alert').textContent = ''; }, 9000);
   }
@@ -479,15 +499,19 @@ async function boot() {
   let restored = null;
   if (sharePromise) {
     app.share = await sharePromise;
-    if (app.share?.readHash) restored = app.share.readHash(engine, (/** @type {string} */ msg) => app.alert(msg));
+    if (app.share?.readHash) restored = app.share.readHash(app.shareApi);
   }
   if (restored && restored.scene) {
-    if (restored.ui) {
-      Object.assign(app.ui.layers, restored.ui.layers ?? {});
-      app.ui.labels = !!restored.ui.labels;
-      Object.assign(app.ui.detect, restored.ui.detect ?? {});
-    }
-    app.editor.load(restored.scene, !!restored.ui?.fromImage, false);
+    const ui = restored.ui && typeof restored.ui === 'object' ? restored.ui : {};
+    for (const [k, v] of Object.entries(ui.layers ?? {})) if (k in app.ui.layers && typeof v === 'boolean') app.ui.layers[k] = v;
+    const d = ui.detect ?? {};
+    if (d.k > 0) app.ui.detect.k = d.k;
+    if (d.c > 0) app.ui.detect.c = d.c;
+    if (d.radius > 0) app.ui.detect.radius = d.radius;
+    app.ui.detect.tb = typeof d.tb === 'number' ? d.tb : null;
+    if (d.threshold === 'otsu' || typeof d.threshold === 'number') app.ui.detect.threshold = d.threshold;
+    if (d.obstacles === 'dark' || d.obstacles === 'light') app.ui.detect.obstacles = d.obstacles;
+    app.editor.load(restored.scene, !!ui.fromImage, false);
     /** @type {HTMLSelectElement} */ (el('example')).value = 'custom';
     el('example-note').textContent = 'A shared map. Drag anything to edit it.';
   } else {
@@ -504,6 +528,7 @@ async function boot() {
   // Optional modules after the first paint.
   const [share, teach] = await Promise.all([app.share ? app.share : loadOptional('./share.js'), loadOptional('./teach/index.js')]);
   app.share = share;
+  app.startSharing();
   try {
     mountTeach(app, teach);
   } catch (e) {

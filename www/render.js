@@ -9,28 +9,29 @@
  *   boundaryPoints:Uint32Array, boundaryOffsets:Uint32Array, turningPoints:Float64Array, turningOffsets:Uint32Array,
  *   threshold:number, timings:number[], binaryCanvas?:OffscreenCanvas, edgesCanvas?:OffscreenCanvas}} DetectionView
  * @typedef {(ctx: CanvasRenderingContext2D, view: View) => void} Overlay
- * @typedef {{scene:any, plan:PlanView|null, detection:DetectionView|null, layers:Record<string, boolean>, labels:boolean,
+ * @typedef {{scene:any, plan:PlanView|null, detection:DetectionView|null, layers:Record<string, boolean>,
  *   selected:number, hover:{kind:string, index:number, vertex?:number}|null, draft:number[][]|null, draftCursor:number[]|null,
  *   overlays:Overlay[]}} RenderState
  */
 
-/** Layer ids, their labels (exactly as the issue names them) and colours. */
+/** Layer ids (the share link's layer keys), their labels (exactly as the issue names them) and colours. */
 export const LAYERS = [
   { id: 'image', label: 'Image', color: '#94a3b8', image: true },
   { id: 'binary', label: 'Binary', color: '#1e3a8a', image: true },
   { id: 'edges', label: 'Edges', color: '#0891b2', image: true },
   { id: 'boundaries', label: 'Boundaries', color: '#16a34a', image: true },
-  { id: 'turning', label: 'Turning points', color: '#db2777', image: true },
+  { id: 'turningPoints', label: 'Turning points', color: '#db2777', image: true },
   { id: 'obstacles', label: 'Obstacles', color: '#334155' },
   { id: 'margin', label: 'Safety margin', color: '#d97706' },
   { id: 'visibility', label: 'Visibility graph', color: '#0ea5e9' },
   { id: 'forbidden', label: 'Forbidden paths', color: '#ef4444' },
   { id: 'path', label: 'Path', color: '#7c3aed' },
+  { id: 'labels', label: 'Node labels D1…Dk', color: '#0f172a' },
 ];
 
 export const DEFAULT_LAYERS = {
-  image: true, binary: false, edges: false, boundaries: true, turning: true,
-  obstacles: true, margin: true, visibility: true, forbidden: false, path: true,
+  image: true, binary: false, edges: false, boundaries: true, turningPoints: true,
+  obstacles: true, margin: true, visibility: true, forbidden: false, path: true, labels: false,
 };
 
 const C = {
@@ -241,7 +242,7 @@ export function draw(ctx, view, s) {
 
   // Screen-space marks.
   ctx.setTransform(k, 0, 0, k, 0, 0);
-  if (det && L.turning) {
+  if (det && L.turningPoints) {
     const tp = det.turningPoints;
     ctx.beginPath();
     for (let i = 0; i + 1 < tp.length; i += 2) {
@@ -269,7 +270,7 @@ export function draw(ctx, view, s) {
     }
   }
 
-  if (plan && s.labels) drawLabels(ctx, view, plan);
+  if (plan && L.labels) drawLabels(ctx, view, plan);
 
   marker(ctx, view, scene.start, C.start, 'S', s.hover?.kind === 'start');
   marker(ctx, view, scene.goal, C.goal, 'G', s.hover?.kind === 'goal');
