@@ -4,7 +4,6 @@
 // falls back to www/fallback.js and says so in `missing`.
 import init, * as wasm from '../pkg/turnpath.js';
 import * as fallback from './fallback.js';
-import { detectRGBA } from './vision-fallback.js';
 
 /**
  * @typedef {{xy: Float64Array, offsets: Uint32Array}} Polys
@@ -142,7 +141,7 @@ export class EngineApi {
    * @param {Uint8Array} rgba @param {number} w @param {number} h @param {object} options
    */
   detect(rgba, w, h, options) {
-    if (!this.native.detect) return detectRGBA(rgba, w, h, /** @type {any} */ (options));
+    if (!this.native.detect) throw new Error('This build of the engine cannot detect obstacles in images.');
     const e = this.engine;
     e.detect(rgba, w, h, JSON.stringify(options));
     return {

@@ -18,7 +18,7 @@ const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
 /** The detection settings as the engine's options JSON. @param {any} d */
 export function detectOptions(d) {
   /** @type {Record<string, any>} */
-  const o = { k: d.k, c: d.c, radius: d.radius, polarity: d.obstacles === 'light' ? 'light' : 'dark' };
+  const o = { k: d.k, c: d.c, radius: d.radius, obstacles: d.obstacles === 'light' ? 'light' : 'dark' };
   o.threshold = typeof d.threshold === 'number' ? d.threshold : 'otsu';
   if (d.tb != null) o.tb = d.tb;
   return o;
@@ -34,7 +34,7 @@ class App {
     this.editor = new Editor((why) => this.edited(why));
     this.ui = {
       layers: /** @type {Record<string, boolean>} */ ({ ...DEFAULT_LAYERS }),
-      detect: { k: 4, c: 2, radius: 6, tb: /** @type {number|null} */ (null), threshold: /** @type {'otsu'|number} */ ('otsu'), obstacles: 'dark' },
+      detect: { k: 4, c: 4, radius: 6, tb: /** @type {number|null} */ (null), threshold: /** @type {'otsu'|number} */ ('otsu'), obstacles: 'dark' },
       fromImage: false,
     };
     /** @type {import('./engine.js').PlanView|null} */ this.plan = null;

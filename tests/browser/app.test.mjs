@@ -64,10 +64,6 @@ async function table1Png(page) {
   return Buffer.from(bytes);
 }
 
-// Detection runs in the engine, or in the JS stand-in while the engine build lacks it.
-async function canDetect() {
-  return true;
-}
 
 test('the default map (Case 2) shows a path, fast, without errors', async () => {
   const { page, problems, context } = await open();
@@ -226,14 +222,13 @@ test('add an obstacle by its corners and a regular polygon; delete; undo', async
   await context.close();
 });
 
-test('each layer toggle changes the canvas', async (t) => {
+test('each layer toggle changes the canvas', async () => {
   const { page, problems, context } = await open();
   const planLayers = ['Obstacles', 'Safety margin', 'Visibility graph', 'Forbidden paths', 'Path', 'Node labels D1…Dk'];
   const imageLayers = ['Image', 'Binary', 'Edges', 'Boundaries', 'Turning points'];
-  const detect = await canDetect(page);
-  if (detect) await chooseExample(page, 'Table 1 polygons');
-  if (detect) await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent));
-  for (const name of detect ? [...imageLayers, ...planLayers] : planLayers) {
+  await chooseExample(page, 'Table 1 polygons');
+  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent));
+  for (const name of [...imageLayers, ...planLayers]) {
     const box = page.getByRole('checkbox', { name, exact: true });
     const was = await box.isChecked();
     const h0 = await canvasHash(page);
@@ -244,18 +239,12 @@ test('each layer toggle changes the canvas', async (t) => {
     await box.setChecked(was);
     await frames(page, 3);
   }
-  if (!detect) t.diagnostic('image layers not checked: this engine build has no detection yet');
   assert.deepEqual(problems, []);
   await context.close();
 });
 
-test('uploading a rendered image gives the expected obstacles and turning points', async (t) => {
+test('uploading a rendered image gives the expected obstacles and turning points', async () => {
   const { page, problems, context } = await open();
-  if (!(await canDetect(page))) {
-    t.skip('this engine build has no detection yet');
-    await context.close();
-    return;
-  }
   await page.locator('#open-image').setInputFiles({ name: 'table1.png', mimeType: 'image/png', buffer: await table1Png(page) });
   await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
   const m = PATH_RE.exec(await summaryText(page));
@@ -269,23 +258,13 @@ test('uploading a rendered image gives the expected obstacles and turning points
   await context.close();
 });
 
-test('the Table 2 stars example detects 5 stars with 60 turning points', async (t) => {
+test('the Table 2 stars example detects 5 stars with 60 turning points', async () => {
   const { page, problems, context } = await open();
-  if (!(await canDetect(page))) {
-    t.skip('this engine build has no detection yet');
-    await context.close();
-    return;
-  }
   await chooseExample(page, 'Table 2 stars');
   await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
   const text = await summaryText(page);
   await screenshot(page, 'app-table2');
-  assert.match(text, /^5 obstacles · \d+ turning points · (path \d+\.\d\d px|no path: .+)$/);
-  if (!(await page.evaluate(() => window.turnpath.engine.native.detect))) {
-    t.skip('the JS stand-in finds the stars but not all their concave corners; 60 needs the engine');
-  } else {
-    assert.match(text, / 60 turning points /);
-  }
+  assert.match(text, /^5 obstacles · 60 turning points · (path \d+\.\d\d px|no path: .+)$/);
   assert.deepEqual(problems, []);
   await context.close();
 });
