@@ -151,6 +151,7 @@ export class EngineApi {
       cornerIndices: e.corner_indices(), cornerOffsets: e.corner_offsets(),
       turningPoints: e.turning_points(), turningOffsets: e.turning_point_offsets(),
       timings: Array.from(e.detect_timings()),
+      tc: typeof e.tc === 'function' ? e.tc() : NaN,
     };
   }
 

@@ -370,7 +370,8 @@ class App {
     const settings = old ? { vehicle: old.vehicle, scale_m_per_px: old.scale_m_per_px, visibility: old.visibility, search: old.search } : {};
     const scene = makeScene({ ...settings, width: r.width, height: r.height, start: ends.start.slice(), goal: ends.goal.slice(), obstacles: polys });
     this.lastTimings.detect = r.timings;
-    el('detect-info').textContent = `Otsu threshold ${r.threshold}; ${polys.length} objects, ${r.turningPoints.length / 2} turning points.`;
+    const tc = Number.isFinite(r.tc) ? `, Tc = ${r.tc.toFixed(3)}` : '';
+    el('detect-info').textContent = `Threshold ${r.threshold}${this.ui.detect.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} objects, ${r.turningPoints.length / 2} turning points.`;
     if (r.downscaledFrom) this.notice(`The image was ${r.downscaledFrom[0]}×${r.downscaledFrom[1]} pixels; it was scaled down to ${r.width}×${r.height} to fit 4096×4096.`);
     this.editor.load(scene, true, true, imageId);
   }

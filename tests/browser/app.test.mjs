@@ -489,3 +489,44 @@ test('double-click an edge adds a corner; double-click a corner removes it', asy
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the paper’s methods (sampled forbidden-path test, modified Dijkstra) find Figure 9’s path too', async () => {
+  const { page, problems, context } = await open();
+  await chooseExample(page, 'Figure 9');
+  await page.getByText('Methods', { exact: true }).click();
+  await page.getByLabel('Paper’s detection points').check();
+  await frames(page, 3);
+  assert.equal(await summaryText(page), '2 obstacles · path 748.69 px');
+  await page.getByLabel('Paper’s modified Dijkstra').check();
+  await frames(page, 3);
+  assert.equal(await summaryText(page), '2 obstacles · path 748.69 px');
+  assert.equal(await page.evaluate(() => window.turnpath.editor.scene.search), 'modified');
+  assert.equal(await page.evaluate(() => window.turnpath.editor.scene.visibility), 'paper');
+  // Settings are edits too: undo goes back to Dijkstra.
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await frames(page, 2);
+  assert.equal(await page.evaluate(() => window.turnpath.editor.scene.search), 'dijkstra');
+  assert.equal(await page.getByLabel('Dijkstra', { exact: true }).isChecked(), true);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('vehicle settings show R_min and L_min live and size the band', async () => {
+  const { page, problems, context } = await open();
+  await page.getByText('Vehicle & safety band').click();
+  const limits = page.locator('#limits');
+  assert.match((await limits.textContent()) ?? '', /R_min 0\.41 m .* L_min 0\.38 m \(7\.5 px\)/);
+  await page.getByRole('button', { name: 'Paper’s vehicle' }).click();
+  await frames(page, 3);
+  // Paper: R_min = 1.5·cot 25° − 0.75 = 2.47 m.
+  assert.match((await limits.textContent()) ?? '', /R_min 2\.47 m/);
+  assert.ok(Number(await page.locator('#v-margin').inputValue()) > 20);
+  const wide = await page.evaluate(() => window.turnpath.plan.margin);
+  await page.getByLabel('Metres per pixel').fill('0.2');
+  await page.getByLabel('Metres per pixel').press('Enter');
+  await frames(page, 3);
+  const narrow = await page.evaluate(() => window.turnpath.plan.margin);
+  assert.ok(Math.abs(narrow * 4 - wide) < 0.01, `band ${wide} px at 5 cm/px, ${narrow} px at 20 cm/px`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
