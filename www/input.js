@@ -69,7 +69,11 @@ export class Input {
     c.addEventListener('pointerup', (e) => this.onUp(e));
     c.addEventListener('pointercancel', (e) => this.onUp(e));
     c.addEventListener('pointerleave', () => {
-      if (!this.pointers.size && this.app.hover) { this.app.hover = null; this.app.redraw(); }
+      if (!this.pointers.size && this.app.hover) {
+        this.app.hover = null;
+        if (this.tool === 'move') this.app.hint('');
+        this.app.redraw();
+      }
     });
     c.addEventListener('dblclick', (e) => {
       if (this.tool === 'polygon') { e.preventDefault(); this.finishDraft(); return; }
@@ -183,7 +187,23 @@ export class Input {
     const before = JSON.stringify(this.app.hover);
     this.app.hover = hit;
     this.canvas.className = hit ? (hit.kind === 'obstacle' ? 'grab' : 'pointer') : '';
-    if (JSON.stringify(hit) !== before) this.app.redraw();
+    if (JSON.stringify(hit) !== before) {
+      this.app.redraw();
+      this.app.hint(this.describe(hit));
+    }
+  }
+
+  /** What the pointer is over, in words (shown in the hint bar). @param {import('./editor.js').Hit|null} hit */
+  describe(hit) {
+    if (!hit) return '';
+    const s = this.app.editor.scene;
+    const xy = (/** @type {number[]} */ p) => `(${p[0].toFixed(1)}, ${p[1].toFixed(1)})`;
+    if (hit.kind === 'start') return `Start ${xy(s.start)}: drag to move`;
+    if (hit.kind === 'goal') return `Goal ${xy(s.goal)}: drag to move`;
+    if (hit.kind === 'vertex' && hit.vertex !== undefined) {
+      return `Obstacle ${hit.index + 1}, corner ${hit.vertex + 1} ${xy(s.obstacles[hit.index][hit.vertex])}: drag to move, double-click to remove`;
+    }
+    return `Obstacle ${hit.index + 1} (${s.obstacles[hit.index].length} corners): drag to move, Delete to remove`;
   }
 
   /** Apply the latest drag position (called by the app at the start of its frame). */
