@@ -530,3 +530,51 @@ test('vehicle settings show R_min and L_min live and size the band', async () =>
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+/** A 24-bit BMP (bottom-up rows) of dark rectangles on white, written here byte by byte. */
+function bmp(w, h, rects) {
+  const row = Math.ceil((w * 3) / 4) * 4;
+  const buf = Buffer.alloc(54 + row * h, 0);
+  buf.write('BM', 0, 'ascii');
+  buf.writeUInt32LE(buf.length, 2);
+  buf.writeUInt32LE(54, 10);
+  buf.writeUInt32LE(40, 14);
+  buf.writeInt32LE(w, 18);
+  buf.writeInt32LE(h, 22);
+  buf.writeUInt16LE(1, 26);
+  buf.writeUInt16LE(24, 28);
+  buf.writeUInt32LE(row * h, 34);
+  for (let y = 0; y < h; y++) {
+    for (let x = 0; x < w; x++) {
+      const dark = rects.some(([rx, ry, rw, rh]) => x >= rx && x < rx + rw && y >= ry && y < ry + rh);
+      const o = 54 + (h - 1 - y) * row + 3 * x;
+      buf.fill(dark ? 20 : 255, o, o + 3);
+    }
+  }
+  return buf;
+}
+
+test('JPEG, WebP and BMP images are read too', async () => {
+  const { page, problems, context } = await open();
+  const rects = [[50, 50, 100, 70], [220, 140, 110, 90]];
+  for (const type of ['image/jpeg', 'image/webp']) {
+    const bytes = await page.evaluate(async ({ rects, type }) => {
+      const c = new OffscreenCanvas(400, 300);
+      const g = c.getContext('2d');
+      g.fillStyle = '#fff';
+      g.fillRect(0, 0, 400, 300);
+      g.fillStyle = '#111';
+      for (const [x, y, w, h] of rects) g.fillRect(x, y, w, h);
+      const blob = await c.convertToBlob({ type, quality: 0.92 });
+      return Array.from(new Uint8Array(await blob.arrayBuffer()));
+    }, { rects, type });
+    await page.locator('#open-image').setInputFiles({ name: `map.${type.split('/')[1]}`, mimeType: type, buffer: Buffer.from(bytes) });
+    await page.waitForFunction(() => /^2 obstacles · 8 turning points · /.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+    await page.getByLabel('Example').selectOption({ label: 'Case 2' });
+    await frames(page, 2);
+  }
+  await page.locator('#open-image').setInputFiles({ name: 'map.bmp', mimeType: 'image/bmp', buffer: bmp(400, 300, rects) });
+  await page.waitForFunction(() => /^2 obstacles · 8 turning points · /.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
