@@ -201,16 +201,20 @@ export function draw(ctx, view, s) {
     pairsPath(ctx, plan.nodes, plan.forbidden);
     ctx.strokeStyle = C.forbidden;
     ctx.lineWidth = px;
+    ctx.lineCap = 'butt';
     ctx.setLineDash([4 * px, 4 * px]);
     ctx.stroke();
     ctx.setLineDash([]);
+    ctx.lineCap = 'round';
   }
 
   if (plan && L.visibility && plan.visible.length) {
     pairsPath(ctx, plan.nodes, plan.visible);
     ctx.strokeStyle = C.visible;
     ctx.lineWidth = px;
+    ctx.lineCap = 'butt'; // thousands of thin segments: square ends are cheaper and look the same
     ctx.stroke();
+    ctx.lineCap = 'round';
   }
 
   if (plan && L.path && plan.reachable && plan.path.length >= 4) {
