@@ -578,3 +578,18 @@ test('JPEG, WebP and BMP images are read too', async () => {
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('under a sub-path the page, its worker and the wasm all load', async () => {
+  const sub = await serveDist('/some/sub/path/');
+  try {
+    const { page, problems, context } = await openPage(browser, sub.url);
+    await waitReady(page);
+    await pathLength(page);
+    await chooseExample(page, 'Table 1 polygons');
+    await page.waitForFunction(() => /^5 obstacles · 21 turning points · /.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+    assert.deepEqual(problems, []);
+    await context.close();
+  } finally {
+    await sub.close();
+  }
+});
