@@ -134,7 +134,14 @@ function vehicleChanged(app) {
 /** Show the app's current state in the panel. @param {any} app */
 export function syncControls(app) {
   const s = app.editor.scene, ui = app.ui;
-  for (const l of LAYERS) $(`layer-${l.id}`).checked = !!ui.layers[l.id];
+  for (const l of LAYERS) {
+    const box = $(`layer-${l.id}`);
+    box.checked = !!ui.layers[l.id];
+    // Image stages only exist for a map detected from a picture: dim them otherwise.
+    const label = /** @type {HTMLElement} */ (box.parentElement);
+    label.classList.toggle('inactive', !!l.image && !app.detection);
+    label.title = l.image && !app.detection ? 'Open an image to see this stage' : '';
+  }
   const d = ui.detect;
   $('p-k').value = String(d.k);
   $('p-c').value = String(d.c);
