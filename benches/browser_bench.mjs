@@ -89,8 +89,8 @@ try {
   await context.close();
 
   const engineNote = native && native.length
-    ? `engine build lacks: ${native.join(', ')} (JS stand-ins used)`
-    : 'all engine entry points native (wasm)';
+    ? `engine build lacks: ${native.join(', ')}`
+    : 'wasm engine, every entry point present';
   console.log('### Browser: first paint and live editing (headless Chromium, loopback)');
   console.log('');
   console.log('| measure | value |');

@@ -1,9 +1,8 @@
 // @ts-check
 // The only module that imports the wasm package. It wraps the Engine behind a small API
-// the page and the worker use; where this build of the engine lacks an entry point it
-// falls back to www/fallback.js and says so in `missing`.
+// the page and the worker use: settings through set_scene, geometry through set_geometry
+// (flat typed arrays), and the plan's arrays read back for drawing.
 import init, * as wasm from '../pkg/turnpath.js';
-import * as fallback from './fallback.js';
 
 /**
  * @typedef {{xy: Float64Array, offsets: Uint32Array}} Polys
@@ -61,7 +60,7 @@ export class EngineApi {
       trace: has('search_trace_json'),
       explain: has('explain_segment_json'),
     };
-    /** Entry points this build lacks (the page works around them). @type {string[]} */
+    /** Entry points this build lacks (reported at boot). @type {string[]} */
     this.missing = Object.entries(this.native).filter(([, v]) => !v).map(([k]) => k);
     /** @type {string|null} */ this.key = null;
     /** @type {any} */ this.scene = null;
@@ -70,8 +69,7 @@ export class EngineApi {
   /** R_min and L_min in metres for a vehicle. @param {any} v @returns {number[]} */
   vehicleLimits(v) {
     const args = [v.wheelbase_m, v.tread_m, v.max_steer_deg, v.length_m, v.width_m, v.turn_angle_deg];
-    if (this.native.limits) return Array.from(W.vehicle_limits(...args));
-    return fallback.vehicleLimits(args);
+    return Array.from(W.vehicle_limits(...args));
   }
 
   /** The margin the planner uses for a scene, in pixels. @param {any} scene */
@@ -88,7 +86,6 @@ export class EngineApi {
    */
   update(scene) {
     this.scene = scene;
-    if (!this.native.planner) return;
     const key = settingsKey(scene);
     if (key !== this.key) {
       this.engine.set_scene(JSON.stringify(scene));
@@ -106,10 +103,6 @@ export class EngineApi {
    */
   plan(opts = {}) {
     const max = opts.maxForbiddenNodes ?? 400;
-    if (!this.native.planner) {
-      const r = fallback.planScene(this.scene, this.marginOf(this.scene));
-      return { ...r, forbidden: opts.forbidden ? r.forbiddenOf(max) : null, smoothed: null };
-    }
     const e = this.engine;
     e.plan();
     const reachable = !!e.reachable();
@@ -132,8 +125,7 @@ export class EngineApi {
 
   /** Dark polygons on white as RGBA. @param {Float64Array} xy @param {Uint32Array} offsets @param {number} w @param {number} h */
   renderPolygons(xy, offsets, w, h, antialias = true) {
-    if (this.native.render) return W.render_polygons_rgba(xy, offsets, w, h, antialias);
-    return fallback.renderPolygonsRGBA(xy, offsets, w, h, antialias);
+    return W.render_polygons_rgba(xy, offsets, w, h, antialias);
   }
 
   /**

@@ -80,6 +80,7 @@ export function setupIO(app) {
     try {
       const r = await app.share.copyLink(app.shareState ?? { scene: app.editor.scene, ui: app.uiState() }, app.shareApi);
       note.textContent = r.message;
+      app.notice(r.message);
     } catch (e) {
       note.textContent = `The link could not be copied: ${e instanceof Error ? e.message : String(e)}`;
     }

@@ -525,7 +525,7 @@ async function boot() {
   /** @type {any} */ (window).turnpathFirstPaint = performance.now() - t0;
   /** Since navigation start (the benchmark's "first useful paint"). */
   /** @type {any} */ (window).turnpathReadyAt = performance.now();
-  if (engine.missing.length) console.info(`turnpath: this engine build lacks ${engine.missing.join(', ')}; using stand-ins.`);
+  if (engine.missing.length) console.warn(`turnpath: this engine build lacks ${engine.missing.join(', ')}.`);
   // Optional modules after the first paint.
   const [share, teach] = await Promise.all([app.share ? app.share : loadOptional('./share.js'), loadOptional('./teach/index.js')]);
   app.share = share;

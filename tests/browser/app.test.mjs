@@ -89,9 +89,7 @@ test('Figure 9 reproduces the paper’s path length (37.4346 × 20 px)', async (
   const paper = [[0, 0], [10, 5], [22, 15], [23, 16], [25, 25]].flatMap(([x, y]) => [x * 20, (25 - y) * 20]);
   assert.deepEqual(path, paper);
   // The engine keeps the paper's node numbering.
-  if (await page.evaluate(() => window.turnpath.engine.native.planner)) {
-    assert.deepEqual(await page.evaluate(() => Array.from(window.turnpath.plan.pathNodes, (i) => i + 1)), [1, 7, 13, 12, 14]);
-  }
+  assert.deepEqual(await page.evaluate(() => Array.from(window.turnpath.plan.pathNodes, (i) => i + 1)), [1, 7, 13, 12, 14]);
   await page.getByRole('checkbox', { name: 'Node labels D1…Dk' }).check();
   await frames(page);
   await screenshot(page, 'app-figure9');
