@@ -5,6 +5,7 @@
 //     each animation frame as the app measures it (engine.set_geometry + plan + read-back
 //     + canvas draw), p50 / p95 / max.
 // Prints one Markdown section on stdout. Run after `make dist`: node benches/browser_bench.mjs
+import { readFileSync } from 'node:fs';
 import { serveDist, launch, openPage, waitReady, frames, screenOf } from '../tests/browser/harness.mjs';
 
 const LOADS = 5;
@@ -105,6 +106,9 @@ try {
   console.log(`| last plan's stages (obstacles / visibility / search / total) | ${planTimes.map(f).join(' / ')} ms |`);
   console.log(`| engine | ${engineNote} |`);
   console.log('');
+  let load = '';
+  try { load = readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' '); } catch { /* not Linux */ }
+  if (load) console.log(`Machine load average during the run: ${load} (these figures scale with it).`);
   console.log(`Before the drag: ${summary0}.${problems.length ? ` Page problems: ${problems.join('; ')}` : ''}`);
 } finally {
   await browser.close();
