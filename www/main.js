@@ -66,6 +66,7 @@ class App {
     /** @type {any} */ this.alertTimer = 0;
     /** @type {any} */ this.noticeTimer = 0;
     this.fitted = false;
+    this.dims = '';
     this.imageSeq = 0;
     this.requestSeq = 0;
     /** @type {Map<number, {resolve:(v:any)=>void, reject:(e:any)=>void, onProgress?:(t:string, f:number)=>void}>} */
@@ -176,7 +177,10 @@ class App {
   edited(why) {
     this.ui.fromImage = this.editor.fromImage;
     if (why === 'load' || why === 'undo' || why === 'redo') this.attachDetection();
-    if (why === 'load') { this.fit(); }
+    const s = this.editor.scene;
+    const dims = `${s.width}x${s.height}`;
+    if (why === 'load' || dims !== this.dims) this.fit(); // a new map, or undo back to one of another size
+    this.dims = dims;
     if (this.planError) this.alert(''); // the edit may have fixed what the engine refused
     this.compute();
     this.needCompute = false;
