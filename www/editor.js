@@ -86,9 +86,11 @@ export class Editor {
     if (this.selected >= this.scene.obstacles.length) this.selected = -1;
   }
 
-  /** Drop the last pushed snapshot (an edit that turned out to change nothing or failed). */
-  discardLast() {
-    this.undoStack.pop();
+  /** Take back the last edit without a redo entry (the engine refused it). */
+  revertLast() {
+    const s = this.undoStack.pop();
+    if (s) this.restore(s);
+    return !!s;
   }
 
   /**

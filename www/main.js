@@ -183,6 +183,12 @@ class App {
     this.dims = dims;
     if (this.planError) this.alert(''); // the edit may have fixed what the engine refused
     this.compute();
+    if (this.planError && why === 'settings' && this.editor.revertLast()) {
+      // A setting the engine refuses (it says why): keep the map the user had.
+      const why2 = this.planError;
+      this.compute();
+      this.alert(`${why2}. The setting was not applied.`);
+    }
     this.needCompute = false;
     this.redraw();
     syncControls(this);

@@ -595,3 +595,19 @@ test('under a sub-path the page, its worker and the wasm all load', async () => 
     await sub.close();
   }
 });
+
+test('a setting the engine refuses raises an alert and keeps the map', async () => {
+  const { page, problems, context } = await open();
+  const before = await summaryText(page);
+  await page.getByText('Vehicle & safety band').click();
+  await page.getByLabel('Max steering (°)').fill('0');
+  await page.getByLabel('Max steering (°)').press('Enter');
+  await page.waitForFunction(() => (document.querySelector('#alert').textContent ?? '').length > 0);
+  assert.match((await page.getByRole('alert').textContent()) ?? '', /not applied/);
+  await frames(page, 2);
+  assert.equal(await summaryText(page), before);
+  assert.equal(await page.evaluate(() => window.turnpath.editor.scene.vehicle.max_steer_deg), 35);
+  assert.equal(await page.locator('#v-steer').inputValue(), '35');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
