@@ -24,6 +24,20 @@ export function detectOptions(d) {
   return o;
 }
 
+/** The panel's names for the scene fields the engine names in its messages. */
+const FIELD_LABELS = /** @type {Record<string, string>} */ ({
+  'vehicle.wheelbase_m': 'The wheelbase', 'vehicle.tread_m': 'The tread', 'vehicle.max_steer_deg': 'The maximum steering angle',
+  'vehicle.length_m': 'The body length', 'vehicle.width_m': 'The body width', 'vehicle.turn_angle_deg': 'The turning angle',
+  scale_m_per_px: 'Metres per pixel', margin: 'The band',
+});
+
+/** "scene: vehicle.max_steer_deg: must be positive" → "The maximum steering angle must be positive". @param {string} m */
+function humanize(m) {
+  const r = /^scene: ([\w.]+): (.*)$/i.exec(m);
+  const label = r && FIELD_LABELS[r[1]];
+  return label && r ? `${label} ${r[2]}` : m;
+}
+
 class App {
   /** @param {import('./engine.js').EngineApi} engine */
   constructor(engine) {
@@ -185,7 +199,7 @@ class App {
     this.compute();
     if (this.planError && why === 'settings' && this.editor.revertLast()) {
       // A setting the engine refuses (it says why): keep the map the user had.
-      const why2 = this.planError;
+      const why2 = humanize(this.planError);
       this.compute();
       this.alert(`${why2}. The setting was not applied.`);
     }
