@@ -9,13 +9,19 @@ import assert from 'node:assert/strict';
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join, normalize } from 'node:path';
-import { ROOT, launch, openPage, screenshot } from './harness.mjs';
+import { ROOT, serveDist, launch, openPage, screenshot } from './harness.mjs';
 import { visiblePairs, paperTest, explainExact, halfPlanes } from '../../www/teach/geometry.js';
 import { dijkstraTrace, modifiedTrace, stateAt, traceBack, fromEngineTrace } from '../../www/teach/search.js';
 
 const O1 = [[5, 5], [3, 9], [5, 13], [10, 13], [12, 9], [10, 5]];
 const O2 = [[14, 15], [13, 16], [17, 23], [19, 23], [23, 16], [22, 15]];
 const FIG9 = [[0, 0], ...O1, ...O2, [25, 25]];
+// A vertical segment from start to goal through a square: the paper's sampling cannot see it.
+const VERTICAL = {
+  version: 1, width: 200, height: 200, start: [100, 10], goal: [100, 190],
+  obstacles: [[[80, 80], [120, 80], [120, 120], [80, 120]]],
+  margin: 0, convexify: true, visibility: 'exact', search: 'dijkstra',
+};
 
 describe('search and geometry (Node)', () => {
   const vis = visiblePairs(FIG9, [O1, O2]);
@@ -382,6 +388,104 @@ describe('the panel on a fixture host with the real engine', () => {
     await page.selectOption('.teach-stage-pick', 'boundaries');
     assert.match(await page.locator('figure.teach-stage').textContent(), /2 objects, \d+ boundary points/);
     await screenshot(page, 'teach-fixture-vision');
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+});
+
+// ---- the panel inside the app, on the real engine ----------------------------------------
+
+describe('the panel in the app', () => {
+  let server;
+  let browser;
+  before(async () => {
+    server = await serveDist('/');
+    browser = await launch();
+  });
+  after(async () => {
+    await browser?.close();
+    await server?.close();
+  });
+
+  async function openApp() {
+    const o = await openPage(browser, server.url);
+    await o.page.waitForFunction(() => document.documentElement.dataset.ready === 'true' && !!document.querySelector('.teach'), null, { timeout: 20000 });
+    await o.page.locator('#teach > summary').click();
+    return o;
+  }
+
+  /** Load a scene through the app's "Open scene…" input, as a user would. */
+  async function openScene(page, scene) {
+    await page.setInputFiles('#open-scene', { name: 'map.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scene)) });
+    await page.waitForFunction((n) => (document.querySelector('#summary')?.textContent ?? '').startsWith(`${n} obstacle`), scene.obstacles.length);
+  }
+
+  test('Figure 9 stepped to the end: D14 from D12; the modified search marks D6 and D12 reverse', async () => {
+    const { page, problems, context } = await openApp();
+    await page.selectOption('#example', 'figure9');
+    await page.locator('#teach-step > summary').click();
+    await page.selectOption('.teach-method', 'dijkstra');
+    await stepToEnd(page);
+    // The app's Figure 9 is the paper's ×20 px: 37.4346 units = 748.69 px.
+    assert.deepEqual((await row(page, 14)).slice(2, 4), ['D12', '748.69']);
+    await page.selectOption('.teach-method', 'modified');
+    await stepToEnd(page);
+    assert.deepEqual([(await row(page, 6))[2], (await row(page, 6))[4]], ['D7', 'reverse']);
+    assert.deepEqual([(await row(page, 12))[2], (await row(page, 12))[4]], ['D13', 'reverse']);
+    assert.deepEqual((await row(page, 14)).slice(2, 4), ['D12', '748.69']);
+    assert.match(await page.locator('.teach-narration').textContent(), /D1 → D7 → D13 → D12 → D14/);
+    await screenshot(page, 'teach-app-step');
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
+  test('the disagreement overlay appears where the paper’s test fails (a vertical segment)', async () => {
+    const { page, problems, context } = await openApp();
+    await openScene(page, VERTICAL);
+    await page.locator('#teach-compare > summary').click();
+    const before = await inked(page, '#view');
+    await page.locator('.teach-compare-toggle').check();
+    await page.waitForSelector('.teach-disagree-count');
+    assert.match(await page.locator('.teach-disagree-list').textContent(), /D1 – D6: the paper allows it, but it crosses an obstacle/);
+    assert.match(await page.locator('.teach-paper-len').textContent(), /path 180\.00 px/);
+    assert.doesNotMatch(await page.locator('.teach-exact-len').textContent(), /180\.00/);
+    await new Promise((ok) => setTimeout(ok, 100));
+    assert.notEqual(await inked(page, '#view'), before);
+    await screenshot(page, 'teach-app-compare');
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
+  test('why forbidden on the real engine: the obstacle, its half-plane and the paper’s detection point', async () => {
+    const { page, problems, context } = await openApp();
+    await page.selectOption('#example', 'figure9');
+    await page.locator('#teach-why > summary').click();
+    await page.selectOption('.teach-forbidden-pick', '0,4');
+    const text = await page.locator('.teach-explain').textContent();
+    assert.match(text, /Forbidden: it runs through obstacle O1/);
+    assert.match(text, /line of edge D\d+–D\d+ at .* into that edge’s half-plane/);
+    assert.match(text, /Dt = \(/);
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
+  test('each explain view renders', async () => {
+    const { page, problems, context } = await openApp();
+    await page.locator('#teach-explain > summary').click();
+    const ids = await page.locator('.teach-stage-pick option').evaluateAll((os) => os.map((o) => o.value));
+    assert.equal(ids.length, 9);
+    for (const id of ids) {
+      await page.selectOption('.teach-stage-pick', id);
+      const fig = page.locator(`figure.teach-stage[data-stage="${id}"]`);
+      assert.equal(await fig.getAttribute('data-rendered'), 'true', id);
+      assert.ok((await inked(page, '.teach-stage-canvas')) > 100, id);
+      assert.ok(((await fig.locator('.teach-formula').textContent()) ?? '').length > 10, id);
+    }
+    await page.selectOption('.teach-stage-pick', 'binary');
+    assert.ok((await inked(page, '.teach-histogram')) > 100, 'the Otsu histogram is drawn');
+    await page.selectOption('.teach-stage-pick', 'curvature');
+    assert.match(await page.locator('figure.teach-stage').textContent(), /Tc|candidates above Tc/);
+    await screenshot(page, 'teach-app-explain');
     assert.deepEqual(problems, []);
     await context.close();
   });
