@@ -469,6 +469,22 @@ describe('the panel in the app', () => {
     await context.close();
   });
 
+  test('explain views of an image map use the picture itself', async () => {
+    const { page, problems, context } = await openApp();
+    await page.selectOption('#example', 'table1');
+    await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary')?.textContent ?? ''), null, { timeout: 20000 });
+    await page.locator('#teach-explain > summary').click();
+    await page.selectOption('.teach-stage-pick', 'gray');
+    const fig = page.locator('figure.teach-stage[data-stage="gray"]');
+    assert.equal(await fig.getAttribute('data-rendered'), 'true');
+    assert.doesNotMatch(await fig.textContent(), /drawn, not photographed/);
+    await page.selectOption('.teach-stage-pick', 'boundaries');
+    // Table 1 has five objects.
+    assert.match(await page.locator('figure.teach-stage').textContent(), /5 objects, \d+ boundary points/);
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
   test('each explain view renders', async () => {
     const { page, problems, context } = await openApp();
     await page.locator('#teach-explain > summary').click();
