@@ -167,6 +167,18 @@ async function inked(page, selector) {
   });
 }
 
+/** Wait until a canvas has more than `min` non-white pixels (animations draw over frames). */
+async function waitInked(page, selector, min) {
+  await page.waitForFunction(([sel, m]) => {
+    const c = document.querySelector(sel);
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] < 250 || d[i + 1] < 250 || d[i + 2] < 250) n++;
+    return n > m;
+  }, [selector, min], { timeout: 5000 });
+  return true;
+}
+
 describe('the panel on a fixture host', () => {
   let server;
   let browser;
@@ -374,8 +386,7 @@ describe('the panel on a fixture host with the real engine', () => {
       const fig = page.locator(`figure.teach-stage[data-stage="${id}"]`);
       assert.equal(await fig.getAttribute('data-rendered'), 'true', id);
       assert.match(await fig.textContent(), /drawn, not photographed/, id);
-      await new Promise((ok) => setTimeout(ok, 50));
-      assert.ok((await inked(page, '.teach-stage-canvas')) > 100, id);
+      assert.ok(await waitInked(page, '.teach-stage-canvas', 100), id);
     }
     await page.selectOption('.teach-stage-pick', 'binary');
     assert.ok((await inked(page, '.teach-histogram')) > 50, 'histogram drawn');
@@ -494,7 +505,7 @@ describe('the panel in the app', () => {
       await page.selectOption('.teach-stage-pick', id);
       const fig = page.locator(`figure.teach-stage[data-stage="${id}"]`);
       assert.equal(await fig.getAttribute('data-rendered'), 'true', id);
-      assert.ok((await inked(page, '.teach-stage-canvas')) > 100, id);
+      assert.ok(await waitInked(page, '.teach-stage-canvas', 100), id);
       assert.ok(((await fig.locator('.teach-formula').textContent()) ?? '').length > 10, id);
     }
     await page.selectOption('.teach-stage-pick', 'binary');

@@ -204,6 +204,8 @@ export function initialState(k) {
 /** Apply one event to a state (in place). @param {SearchState} st @param {TraceEvent} e */
 export function applyEvent(st, e) {
   st.changed = null;
+  // The engine's trace returns to forward mode without an event: each step carries its mode.
+  if ((e.kind === 'relax' || e.kind === 'label') && e.mode !== 'start') st.mode = e.mode;
   if (e.kind === 'label' && st.labels[e.node]) {
     st.labels[e.node] = { source: e.source, cost: e.cost, mode: e.mode };
     st.changed = e.node;

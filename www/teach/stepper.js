@@ -37,7 +37,7 @@ export function createStepper(shared) {
   const methodSel = select(
     'Search',
     [
-      ['modified', "Modified Dijkstra (the paper's forward and reverse modes)"],
+      ['modified', 'Modified Dijkstra (the paper’s)'],
       ['dijkstra', 'Dijkstra'],
     ],
     (v) => {
