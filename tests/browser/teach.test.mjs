@@ -480,6 +480,31 @@ describe('the panel in the app', () => {
     await context.close();
   });
 
+  test('every example map: all four sections work without an error', async () => {
+    const { page, problems, context } = await openApp();
+    const examples = await page.locator('#example option').evaluateAll((os) => os.map((o) => o.value).filter((v) => v && v !== 'custom'));
+    assert.ok(examples.length >= 4);
+    for (const s of ['#teach-step', '#teach-why', '#teach-compare', '#teach-explain']) await page.locator(`${s} > summary`).click();
+    await page.locator('.teach-compare-toggle').check();
+    for (const id of examples) {
+      await page.selectOption('#example', id);
+      await page.waitForFunction(() => /obstacle/.test(document.querySelector('#summary')?.textContent ?? ''), null, { timeout: 20000 });
+      await new Promise((ok) => setTimeout(ok, 300)); // the panel re-plans after the edit settles
+      await page.getByRole('button', { name: 'Run' }).click();
+      await page.getByRole('button', { name: 'Run' }).click(); // pause again
+      await stepToEnd(page);
+      const last = await page.locator('.teach-narration').textContent();
+      assert.match(last, /Follow the sources back|no path|too many/, id);
+      const stages = await page.locator('.teach-stage-pick option').evaluateAll((os) => os.map((o) => o.value));
+      for (const st of stages) await page.selectOption('.teach-stage-pick', st);
+      const options = await page.locator('.teach-forbidden-pick option').count();
+      if (options > 1) await page.selectOption('.teach-forbidden-pick', { index: 1 });
+      assert.match(await page.locator('.teach-disagree-count').textContent(), /agree|disagree/, id);
+    }
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
   test('explain views of an image map use the picture itself', async () => {
     const { page, problems, context } = await openApp();
     await page.selectOption('#example', 'table1');
