@@ -474,6 +474,49 @@ fn counts_over_the_limits_are_refused_with_the_limit() {
 }
 
 #[test]
+fn decoded_maps_are_validated_like_scene_json() {
+    // A two-vertex obstacle encodes, but the link is refused when opened.
+    let bad = scene_with(320.0, 240.0, vec![vec![pt(1.0, 1.0), pt(5.0, 5.0)]]);
+    let m = bad_link_message(&encode_link(&bad, &ViewSettings::default()));
+    assert!(m.contains("not valid") && m.contains("obstacles[0]"), "{m}");
+}
+
+#[test]
+fn scene_json_survives_a_link() {
+    let json = r#"{"version":1,"width":1024,"height":768,"start":[10.5,20.25],"goal":[1000,700],
+        "obstacles":[[[100,100],[200,100.5],[150,180]],[[400,400],[500,400],[500,500],[400,500]]],
+        "convexify":false,"margin":3.5,"visibility":"paper","search":"modified"}"#;
+    let scene = Scene::from_json(json).expect("planner reads it");
+    let (back, _) = decode_link(&encode_link(&scene, &ViewSettings::default())).expect("decodes");
+    assert_eq!(back, scene);
+    assert_eq!(back.to_json(), scene.to_json());
+    assert_eq!(Scene::from_json(&back.to_json()).expect("re-reads"), scene);
+}
+
+#[cfg(target_arch = "wasm32")]
+#[test]
+fn wasm_functions_round_trip_json() {
+    let scene_json = r#"{"width":320,"height":240,"start":[10,10],"goal":[300,200],"obstacles":[[[100,100],[150,100],[125,160]]]}"#;
+    let ui_json = r#"{"layers":{"labels":true},"detect":{"k":5},"fromImage":true}"#;
+    let link = match turnpath::wasm::encode_link(scene_json, ui_json) {
+        Ok(link) => link,
+        Err(_) => panic!("encode_link refused a valid scene"),
+    };
+    let out = match turnpath::wasm::decode_link(&format!("#{link}")) {
+        Ok(out) => out,
+        Err(_) => panic!("decode_link refused its own link"),
+    };
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    assert_eq!(v["scene"]["goal"][0].as_f64(), Some(300.0));
+    assert_eq!(v["scene"]["obstacles"][0][2][1].as_f64(), Some(160.0));
+    assert_eq!(v["ui"]["layers"]["labels"], true);
+    assert_eq!(v["ui"]["detect"]["k"], 5);
+    assert_eq!(v["ui"]["fromImage"], true);
+    assert!(turnpath::wasm::decode_link("#v2.AAAA").is_err());
+    assert!(turnpath::wasm::encode_link("{}", "{}").is_err());
+}
+
+#[test]
 fn the_error_message_reads_as_a_sentence() {
     let e = decode_link("#v2.AAAA").expect_err("refused");
     let text = e.to_string();
@@ -496,19 +539,20 @@ mod properties {
     }
 
     fn vehicle() -> impl Strategy<Value = Vehicle> {
+        // Valid vehicles only (decode validates): tread below r·cot(φmax).
         (
             0.1f64..5.0,
-            0.1f64..3.0,
+            0.0f64..0.9,
             1.0f64..60.0,
             0.5f64..6.0,
             0.3f64..3.0,
-            0.0f64..180.0,
+            1.0f64..180.0,
         )
             .prop_map(
-                |(wheelbase_m, tread_m, max_steer_deg, length_m, width_m, turn_angle_deg)| {
+                |(wheelbase_m, tread_share, max_steer_deg, length_m, width_m, turn_angle_deg)| {
                     Vehicle {
                         wheelbase_m,
-                        tread_m,
+                        tread_m: tread_share * wheelbase_m / max_steer_deg.to_radians().tan(),
                         max_steer_deg,
                         length_m,
                         width_m,
@@ -522,7 +566,7 @@ mod properties {
         fn scene()(
             size in (1.0f64..4000.0, 1.0f64..4000.0),
             start in point(), goal in point(),
-            obstacles in prop::collection::vec(prop::collection::vec(point(), 0..30), 0..12),
+            obstacles in prop::collection::vec(prop::collection::vec(point(), 3..30), 0..12),
             flags in any::<[bool; 5]>(),
             margin in prop::option::of(0.0f64..100.0),
             vehicle in prop::option::of(vehicle()),

@@ -749,7 +749,8 @@ pub fn encode_link(scene: &Scene, view: &ViewSettings) -> String {
 /// Read a share link: `v1.…`, with or without a leading `#`, percent-encoded or not.
 /// Anything else — a wrong or future version, truncation, garbage, more than
 /// [`MAX_LINK_BYTES`], bad percent-encoding or UTF-8, an inflate bomb, counts over the
-/// limits — is an [`Error::BadLink`] whose message says what is wrong.
+/// limits, a map that [`Scene::validate`] refuses — is an [`Error::BadLink`] whose message
+/// says what is wrong.
 pub fn decode_link(text: &str) -> Result<(Scene, ViewSettings), Error> {
     if text.len() > MAX_LINK_BYTES {
         return Err(Error::BadLink(format!(
@@ -782,7 +783,12 @@ pub fn decode_link(text: &str) -> Result<(Scene, ViewSettings), Error> {
             )),
             _ => damaged(),
         })?;
-    read_body(&body)
+    let (scene, view) = read_body(&body)?;
+    // The same checks as a scene read from JSON (finite, ≥ 3 distinct vertices, vehicle).
+    scene
+        .validate()
+        .map_err(|e| Error::BadLink(format!("the map in it is not valid ({e})")))?;
+    Ok((scene, view))
 }
 
 fn strip_version(text: &str) -> Result<&str, Error> {
