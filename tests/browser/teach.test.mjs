@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join, normalize } from 'node:path';
-import { ROOT, serveDist, launch, openPage, screenshot } from './harness.mjs';
+import { ROOT, serveDist, launch, openPage, screenshot, screenOf, canvasHash, frames } from './harness.mjs';
 import { visiblePairs, paperTest, explainExact, halfPlanes } from '../../www/teach/geometry.js';
 import { dijkstraTrace, modifiedTrace, stateAt, traceBack, fromEngineTrace } from '../../www/teach/search.js';
 
@@ -517,6 +517,46 @@ describe('the panel in the app', () => {
     await page.selectOption('.teach-stage-pick', 'boundaries');
     // Table 1 has five objects.
     assert.match(await page.locator('figure.teach-stage').textContent(), /5 objects, \d+ boundary points/);
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
+  test('hovering the map explains a forbidden segment and a node, and dragging still edits', async () => {
+    const { page, problems, context } = await openApp();
+    await page.selectOption('#example', 'figure9');
+    await page.locator('#teach-why > summary').click();
+    await new Promise((ok) => setTimeout(ok, 300));
+    // Midway along D1 (0, 500) – D5 (200, 240): the paper's own forbidden example.
+    const [x, y] = await screenOf(page, [100, 370]);
+    await page.mouse.move(x, y);
+    await page.waitForFunction(() => /Forbidden/.test(document.querySelector('.teach-explain')?.textContent ?? ''));
+    const text = await page.locator('.teach-explain').textContent();
+    assert.match(text, /D1 \(0, 500\) – D5 \(200, 240\)/);
+    assert.match(text, /runs through obstacle O1, so M\(1, 5\) = ∞/);
+    const [nx, ny] = await screenOf(page, [200, 400]);
+    await page.mouse.move(nx, ny);
+    await page.waitForFunction(() => /D7 \(200, 400\) sees \d+ node/.test(document.querySelector('.teach-explain')?.textContent ?? ''));
+    await screenshot(page, 'teach-app-why');
+    // Folding the Learn card takes the overlay off the map; unfolding brings it back.
+    // (The pointer goes back to the node each time: the app highlights what is under it.)
+    await frames(page, 3);
+    const withOverlay = await canvasHash(page);
+    await page.locator('#teach > summary').click();
+    await page.mouse.move(nx, ny);
+    await frames(page, 3);
+    assert.notEqual(await canvasHash(page), withOverlay);
+    await page.locator('#teach > summary').click();
+    await page.mouse.move(nx, ny);
+    await frames(page, 3);
+    assert.equal(await canvasHash(page), withOverlay);
+    // The goal can still be dragged with the section open.
+    const before = await page.locator('#summary').textContent();
+    const [gx, gy] = await screenOf(page, [500, 0]);
+    await page.mouse.move(gx, gy);
+    await page.mouse.down();
+    await page.mouse.move(gx - 60, gy + 40, { steps: 5 });
+    await page.mouse.up();
+    await page.waitForFunction((b) => document.querySelector('#summary')?.textContent !== b, before);
     assert.deepEqual(problems, []);
     await context.close();
   });

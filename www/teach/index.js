@@ -91,6 +91,11 @@ export function mountTeaching(container, ctx) {
   ]);
   container.append(root);
   const [stepSec, whySec, compareSec, explainSec] = sections;
+  // The host may fold the whole panel (the app's "Learn" card is a <details>).
+  const host = container.closest('details');
+  const shown = () => (!host || host.open) && (typeof root.checkVisibility !== 'function' || root.checkVisibility());
+  /** A section is live when open and actually shown. @param {{details: HTMLDetailsElement}} sec */
+  const live = (sec) => sec.details.open && shown();
 
   // Engines are made once the wasm module is ready and shared by the sections.
   const boot = ensureWasm().then(() => {
@@ -161,10 +166,10 @@ export function mountTeaching(container, ctx) {
   function refreshOpen() {
     timer = null;
     if (!ready) return;
-    if (stepSec.details.open) stepper.refresh();
-    if (whySec.details.open) forbidden.update(true);
-    if (compareSec.details.open) compare.refresh();
-    if (explainSec.details.open) stages.refresh();
+    if (live(stepSec)) stepper.refresh();
+    if (live(whySec)) forbidden.update(true);
+    if (live(compareSec)) compare.refresh();
+    if (live(explainSec)) stages.refresh();
   }
 
   ctx.onPlanned(() => {
@@ -172,7 +177,7 @@ export function mountTeaching(container, ctx) {
     planGen++;
     stepper.invalidate();
     compare.invalidate();
-    if (whySec.details.open) forbidden.update(false);
+    if (live(whySec)) forbidden.update(false);
     if (timer !== null) clearTimeout(timer);
     timer = window.setTimeout(refreshOpen, REFRESH_MS);
   });
@@ -189,11 +194,18 @@ export function mountTeaching(container, ctx) {
     });
   }
 
+  // When the host panel opens, catch up; either way redraw so the overlay follows it.
+  const onHostToggle = () => {
+    if (host?.open) refreshOpen();
+    ctx.requestRedraw();
+  };
+  host?.addEventListener('toggle', onHostToggle);
+
   // Hover / tap explanations only while that section is open, and never capture the
   // pointer: the app's dragging works as before.
   /** @param {PointerEvent} e */
   const onPointer = (e) => {
-    if (!whySec.details.open) return;
+    if (!live(whySec)) return;
     if (e.type === 'pointermove' && e.pointerType === 'touch') return;
     if (e.buttons && e.type === 'pointermove') return; // dragging: the app is editing
     forbidden.pointAt(ctx.toWorld(e.clientX, e.clientY));
@@ -203,6 +215,7 @@ export function mountTeaching(container, ctx) {
 
   ctx.setOverlay((g, view) => {
     lastView = view;
+    if (!shown()) return;
     if (compareSec.details.open) compare.draw(g, view);
     if (stepSec.details.open) stepper.draw(g, view);
     if (whySec.details.open) forbidden.draw(g, view);
@@ -218,6 +231,7 @@ export function mountTeaching(container, ctx) {
     destroy() {
       ctx.canvasEl.removeEventListener('pointermove', onPointer);
       ctx.canvasEl.removeEventListener('pointerdown', onPointer);
+      host?.removeEventListener('toggle', onHostToggle);
       stepper.stop();
       root.remove();
       for (const e of Object.values(engines)) if (e && has(e, 'free')) e.free();
