@@ -371,11 +371,11 @@ impl Detector {
         let t0 = now();
 
         self.gray.resize(n, 0);
-        gray::gray_into(rgba, &mut self.gray);
+        // The histogram is built in the same pass (timed with gray).
+        gray::gray_histogram_into(rgba, &mut self.gray, &mut self.histogram);
         let t1 = now();
         timings.gray = t1 - t0;
 
-        threshold::histogram_into(&self.gray, &mut self.histogram);
         let otsu = threshold::otsu_threshold(&self.histogram);
         let t = match opts.threshold {
             ThresholdMode::Otsu => otsu.unwrap_or(self.gray[0]),
@@ -391,16 +391,18 @@ impl Detector {
         let t2 = now();
         timings.threshold = t2 - t1;
 
-        self.edges.resize(n, 0);
-        edges::sobel_edges_into(&self.binary, w, h, &mut self.edges);
-        let t3 = now();
-        timings.edges = t3 - t2;
-
+        // Tracing reads the binary image; the Sobel map is then computed only inside
+        // the traced objects' boxes, which hold every obstacle (hence edge) pixel.
         let tb = opts.tb.unwrap_or_else(|| default_tb(width, height)).max(1);
         self.tracer
             .trace_into(&self.binary, w, h, tb, &mut self.traced);
+        let t3 = now();
+        timings.boundaries = t3 - t2;
+
+        self.edges.resize(n, 0);
+        edges::sobel_edges_in_boxes_into(&self.binary, w, h, self.tracer.boxes(), &mut self.edges);
         let t4 = now();
-        timings.boundaries = t4 - t3;
+        timings.edges = t4 - t3;
 
         let tc = corners::curvature_threshold(opts.c);
         let img = corners::Subpixel {

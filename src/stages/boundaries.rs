@@ -40,12 +40,19 @@ pub const DIRECTIONS: [(i32, i32); 8] = [
 #[derive(Debug, Default, Clone)]
 pub struct Tracer {
     visited: Vec<u8>,
+    boxes: Vec<[u32; 4]>,
     scratch: Vec<[u32; 2]>,
 }
 
 impl Tracer {
     pub fn new() -> Self {
         Tracer::default()
+    }
+
+    /// Bounding boxes `[x0, y0, x1, y1]` of every outer object of the last trace, noise
+    /// included: together they hold every obstacle pixel (holes' islands lie inside).
+    pub fn boxes(&self) -> &[[u32; 4]] {
+        &self.boxes
     }
 
     /// Trace every outer boundary of `binary` (`width × height`, 1 = obstacle), keeping
@@ -69,47 +76,79 @@ impl Tracer {
         let mut kept_outer: Vec<(Boundary, [u32; 4])> = Vec::new();
         for y in 0..height {
             let row = &binary[y * width..(y + 1) * width];
-            let mut x = 0;
-            while x < width {
-                // Skip quickly over runs without a ground→obstacle step.
-                if row[x] == 0 || (x > 0 && row[x - 1] == 1) {
-                    x += 1;
-                    continue;
+            // Eight pixels at a time: a start is an obstacle byte whose left byte is
+            // ground, i.e. a set low bit in `w & !(w << 8 | previous byte)`.
+            let mut prev = 0u64;
+            let mut chunks = row.chunks_exact(8);
+            let mut base = 0;
+            for chunk in &mut chunks {
+                let mut bytes = [0u8; 8];
+                bytes.copy_from_slice(chunk);
+                let w = u64::from_le_bytes(bytes);
+                let mut starts = w & !((w << 8) | prev) & 0x0101_0101_0101_0101;
+                prev = w >> 56;
+                while starts != 0 {
+                    let x = base + (starts.trailing_zeros() / 8) as usize;
+                    starts &= starts - 1;
+                    self.start_at(binary, width, height, x, y, &mut kept_outer);
                 }
-                if self.visited[y * width + x] != 0 {
-                    x += 1;
-                    continue;
+                base += 8;
+            }
+            for (i, &b) in chunks.remainder().iter().enumerate() {
+                let x = base + i;
+                let left = if x == 0 { 0 } else { row[x - 1] };
+                if b != 0 && left == 0 {
+                    self.start_at(binary, width, height, x, y, &mut kept_outer);
                 }
-                trace_one(
-                    binary,
-                    width,
-                    height,
-                    x,
-                    y,
-                    &mut self.visited,
-                    &mut self.scratch,
-                );
-                let area2 = shoelace2(&self.scratch);
-                if area2 <= 0 {
-                    let start = [x as u32, y as u32];
-                    let inside_another = kept_outer
-                        .iter()
-                        .any(|(b, bbox)| in_bbox(start, bbox) && point_in_boundary(start, b));
-                    if !inside_another {
-                        let b = self.scratch.clone();
-                        let bbox = bounding_box(&b);
-                        kept_outer.push((b, bbox));
-                    }
-                }
-                x += 1;
             }
         }
+        self.boxes.clear();
+        self.boxes.extend(kept_outer.iter().map(|(_, bb)| *bb));
         out.extend(
             kept_outer
                 .into_iter()
                 .map(|(b, _)| b)
                 .filter(|b| b.len() >= min_points),
         );
+    }
+}
+
+impl Tracer {
+    /// Trace from a ground→obstacle step at (x, y) unless already traced; keep outer
+    /// boundaries that are not inside another kept object.
+    fn start_at(
+        &mut self,
+        binary: &[u8],
+        width: usize,
+        height: usize,
+        x: usize,
+        y: usize,
+        kept_outer: &mut Vec<(Boundary, [u32; 4])>,
+    ) {
+        if self.visited[y * width + x] != 0 {
+            return;
+        }
+        trace_one(
+            binary,
+            width,
+            height,
+            x,
+            y,
+            &mut self.visited,
+            &mut self.scratch,
+        );
+        if shoelace2(&self.scratch) > 0 {
+            return; // the rim of a hole
+        }
+        let start = [x as u32, y as u32];
+        let inside_another = kept_outer
+            .iter()
+            .any(|(b, bbox)| in_bbox(start, bbox) && point_in_boundary(start, b));
+        if !inside_another {
+            let b = self.scratch.clone();
+            let bbox = bounding_box(&b);
+            kept_outer.push((b, bbox));
+        }
     }
 }
 

@@ -28,28 +28,56 @@ pub fn sobel_edges_into(binary: &[u8], width: usize, height: usize, out: &mut [u
     if width == 0 || height == 0 {
         return;
     }
-    // Rows padded by one zero on each side, so one loop covers the border columns too.
-    let zero = vec![0u8; width + 2];
-    let mut rows = [zero.clone(), zero.clone(), zero.clone()];
-    let padded = |dst: &mut Vec<u8>, y: usize| {
-        dst[1..width + 1].copy_from_slice(&binary[y * width..(y + 1) * width]);
-    };
-    padded(&mut rows[1], 0);
-    if height > 1 {
-        padded(&mut rows[2], 1);
+    sobel_window(binary, width, height, [0, 0, width - 1, height - 1], out);
+}
+
+/// Sobel edges computed only inside `boxes` (`[x0, y0, x1, y1]`, inclusive); `out` is
+/// cleared first. Exact when every obstacle pixel lies in some box (the tracer's
+/// bounding boxes of all objects, noise included), since edge pixels are obstacle pixels.
+pub fn sobel_edges_in_boxes_into(
+    binary: &[u8],
+    width: usize,
+    height: usize,
+    boxes: &[[u32; 4]],
+    out: &mut [u8],
+) {
+    debug_assert_eq!(binary.len(), width * height);
+    out.fill(0);
+    for b in boxes {
+        let (x0, y0) = (b[0] as usize, b[1] as usize);
+        let (x1, y1) = ((b[2] as usize).min(width - 1), (b[3] as usize).min(height - 1));
+        if x0 <= x1 && y0 <= y1 {
+            sobel_window(binary, width, height, [x0, y0, x1, y1], out);
+        }
     }
-    for y in 0..height {
+}
+
+/// Sobel over the inclusive window; pixels outside the image read as ground.
+fn sobel_window(binary: &[u8], width: usize, height: usize, win: [usize; 4], out: &mut [u8]) {
+    let [x0, y0, x1, y1] = win;
+    let ww = x1 - x0 + 1;
+    // Rows of the window padded by one pixel each side (from the image or zero).
+    let load = |dst: &mut [u8], y: Option<usize>| {
+        dst.fill(0);
+        if let Some(y) = y.filter(|&y| y < height) {
+            let row = &binary[y * width..(y + 1) * width];
+            let from = x0.saturating_sub(1);
+            let to = (x1 + 1).min(width - 1);
+            let at = from + 1 - x0; // 0 when the window starts at column 0
+            dst[at..at + (to - from + 1)].copy_from_slice(&row[from..=to]);
+        }
+    };
+    let mut rows = [vec![0u8; ww + 2], vec![0u8; ww + 2], vec![0u8; ww + 2]];
+    load(&mut rows[0], y0.checked_sub(1));
+    load(&mut rows[1], Some(y0));
+    load(&mut rows[2], Some(y0 + 1));
+    for y in y0..=y1 {
         {
-            let (a, c, b) = (&rows[0], &rows[1], &rows[2]);
-            let o = &mut out[y * width..(y + 1) * width];
-            sobel_row(&a[..width + 2], &c[..width + 2], &b[..width + 2], o);
+            let o = &mut out[y * width + x0..y * width + x0 + ww];
+            sobel_row(&rows[0], &rows[1], &rows[2], o);
         }
         rows.rotate_left(1);
-        if y + 2 < height {
-            padded(&mut rows[2], y + 2);
-        } else {
-            rows[2].copy_from_slice(&zero);
-        }
+        load(&mut rows[2], Some(y + 2));
     }
 }
 
@@ -90,6 +118,16 @@ mod tests {
         // A full image touches the border everywhere: its ring is edge, its inside is not.
         let e = sobel_edges(&[1; 16], 4, 4);
         assert_eq!(e, vec![1, 1, 1, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 1, 1, 1]);
+    }
+
+    #[test]
+    fn boxes_give_the_same_map() {
+        let (w, h) = (9, 7);
+        let binary: Vec<u8> = (0..w * h).map(|i| ((i * 5 + i / 4) % 7 < 4) as u8).collect();
+        let full = sobel_edges(&binary, w, h);
+        let mut boxed = vec![7u8; w * h];
+        sobel_edges_in_boxes_into(&binary, w, h, &[[0, 0, 4, 6], [3, 2, 8, 6], [0, 0, 8, 1]], &mut boxed);
+        assert_eq!(boxed, full);
     }
 
     #[test]

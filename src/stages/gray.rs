@@ -17,9 +17,37 @@ const WB: u32 = 7471;
 /// Grayscale of RGBA pixels (alpha ignored) into `out`, which must hold one byte per pixel.
 pub fn gray_into(rgba: &[u8], out: &mut [u8]) {
     debug_assert_eq!(rgba.len(), out.len() * 4);
+    // Whole pixels as little-endian words vectorise better than byte gathers.
     for (px, y) in rgba.chunks_exact(4).zip(out.iter_mut()) {
-        let v = WR * px[0] as u32 + WG * px[1] as u32 + WB * px[2] as u32 + 32768;
-        *y = (v >> 16) as u8;
+        let v = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
+        let (r, g, b) = (v & 0xff, (v >> 8) & 0xff, (v >> 16) & 0xff);
+        *y = ((WR * r + WG * g + WB * b + 32768) >> 16) as u8;
+    }
+}
+
+/// [`gray_into`] and the grey-level histogram (cleared first) in one pass over memory.
+pub fn gray_histogram_into(rgba: &[u8], out: &mut [u8], hist: &mut [u32; 256]) {
+    debug_assert_eq!(rgba.len(), out.len() * 4);
+    // Four sub-histograms keep runs of equal pixels from stalling on one counter.
+    let mut h = [[0u32; 256]; 4];
+    let mut src = rgba.chunks_exact(16);
+    let mut dst = out.chunks_exact_mut(4);
+    for (px, y) in (&mut src).zip(&mut dst) {
+        for j in 0..4 {
+            let v = u32::from_le_bytes([px[4 * j], px[4 * j + 1], px[4 * j + 2], px[4 * j + 3]]);
+            let (r, g, b) = (v & 0xff, (v >> 8) & 0xff, (v >> 16) & 0xff);
+            let l = ((WR * r + WG * g + WB * b + 32768) >> 16) as u8;
+            y[j] = l;
+            h[j][l as usize] += 1;
+        }
+    }
+    let rest = dst.into_remainder();
+    gray_into(src.remainder(), rest);
+    for &l in rest.iter() {
+        h[0][l as usize] += 1;
+    }
+    for (i, o) in hist.iter_mut().enumerate() {
+        *o = h[0][i] + h[1][i] + h[2][i] + h[3][i];
     }
 }
 
@@ -57,6 +85,16 @@ mod tests {
             );
         }
         assert_eq!(y[3], 128);
+    }
+
+    #[test]
+    fn fused_histogram_matches() {
+        let rgba: Vec<u8> = (0..4 * 37).map(|i| (i * 37 % 251) as u8).collect();
+        let mut y = vec![0; 37];
+        let mut h = [9u32; 256];
+        gray_histogram_into(&rgba, &mut y, &mut h);
+        assert_eq!(y, gray_from_rgba(&rgba));
+        assert_eq!(h, crate::stages::threshold::histogram(&y));
     }
 
     #[test]
