@@ -45,7 +45,10 @@ pub fn sobel_edges_in_boxes_into(
     out.fill(0);
     for b in boxes {
         let (x0, y0) = (b[0] as usize, b[1] as usize);
-        let (x1, y1) = ((b[2] as usize).min(width - 1), (b[3] as usize).min(height - 1));
+        let (x1, y1) = (
+            (b[2] as usize).min(width - 1),
+            (b[3] as usize).min(height - 1),
+        );
         if x0 <= x1 && y0 <= y1 {
             sobel_window(binary, width, height, [x0, y0, x1, y1], out);
         }
@@ -123,10 +126,18 @@ mod tests {
     #[test]
     fn boxes_give_the_same_map() {
         let (w, h) = (9, 7);
-        let binary: Vec<u8> = (0..w * h).map(|i| ((i * 5 + i / 4) % 7 < 4) as u8).collect();
+        let binary: Vec<u8> = (0..w * h)
+            .map(|i| ((i * 5 + i / 4) % 7 < 4) as u8)
+            .collect();
         let full = sobel_edges(&binary, w, h);
         let mut boxed = vec![7u8; w * h];
-        sobel_edges_in_boxes_into(&binary, w, h, &[[0, 0, 4, 6], [3, 2, 8, 6], [0, 0, 8, 1]], &mut boxed);
+        sobel_edges_in_boxes_into(
+            &binary,
+            w,
+            h,
+            &[[0, 0, 4, 6], [3, 2, 8, 6], [0, 0, 8, 1]],
+            &mut boxed,
+        );
         assert_eq!(boxed, full);
     }
 
