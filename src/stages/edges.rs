@@ -88,16 +88,43 @@ fn sobel_window(binary: &[u8], width: usize, height: usize, win: [usize; 4], out
 #[inline]
 fn sobel_row(a: &[u8], c: &[u8], b: &[u8], out: &mut [u8]) {
     let w = out.len();
-    let (a0, a1, a2) = (&a[0..w], &a[1..w + 1], &a[2..w + 2]);
-    let (c0, c1, c2) = (&c[0..w], &c[1..w + 1], &c[2..w + 2]);
-    let (b0, b2) = (&b[0..w], &b[2..w + 2]);
-    let b1 = &b[1..w + 1];
-    for i in 0..w {
-        let gx = (a2[i] as i16 + 2 * c2[i] as i16 + b2[i] as i16)
-            - (a0[i] as i16 + 2 * c0[i] as i16 + b0[i] as i16);
-        let gy = (b0[i] as i16 + 2 * b1[i] as i16 + b2[i] as i16)
-            - (a0[i] as i16 + 2 * a1[i] as i16 + a2[i] as i16);
-        out[i] = c1[i] & ((gx | gy) != 0) as u8;
+    let word = |s: &[u8], i: usize| {
+        let mut bytes = [0u8; 8];
+        bytes.copy_from_slice(&s[i..i + 8]);
+        u64::from_le_bytes(bytes)
+    };
+    const ONES: u64 = 0x0101_0101_0101_0101;
+    // Eight pixels at a time, most of them settled without arithmetic: ground in the
+    // centre row gives 0, a 3×3 block of obstacle on all eight gives 0 (zero gradient).
+    let mut i = 0;
+    while i + 8 <= w {
+        let centre = word(c, i + 1);
+        if centre == 0 {
+            out[i..i + 8].fill(0);
+        } else if (word(a, i) & word(a, i + 1) & word(a, i + 2))
+            & (word(c, i) & centre & word(c, i + 2))
+            & (word(b, i) & word(b, i + 1) & word(b, i + 2))
+            == ONES
+        {
+            out[i..i + 8].fill(0);
+        } else {
+            sobel_pixels(a, c, b, &mut out[i..i + 8], i);
+        }
+        i += 8;
+    }
+    sobel_pixels(a, c, b, &mut out[i..w], i);
+}
+
+/// Sobel on `out.len()` pixels starting at column `start` of the padded rows.
+#[inline]
+fn sobel_pixels(a: &[u8], c: &[u8], b: &[u8], out: &mut [u8], start: usize) {
+    for (k, o) in out.iter_mut().enumerate() {
+        let i = start + k;
+        let gx = (a[i + 2] as i16 + 2 * c[i + 2] as i16 + b[i + 2] as i16)
+            - (a[i] as i16 + 2 * c[i] as i16 + b[i] as i16);
+        let gy = (b[i] as i16 + 2 * b[i + 1] as i16 + b[i + 2] as i16)
+            - (a[i] as i16 + 2 * a[i + 1] as i16 + a[i + 2] as i16);
+        *o = c[i + 1] & ((gx | gy) != 0) as u8;
     }
 }
 
@@ -125,7 +152,7 @@ mod tests {
 
     #[test]
     fn boxes_give_the_same_map() {
-        let (w, h) = (9, 7);
+        let (w, h) = (29, 7);
         let binary: Vec<u8> = (0..w * h)
             .map(|i| ((i * 5 + i / 4) % 7 < 4) as u8)
             .collect();
@@ -135,10 +162,51 @@ mod tests {
             &binary,
             w,
             h,
-            &[[0, 0, 4, 6], [3, 2, 8, 6], [0, 0, 8, 1]],
+            &[[0, 0, 14, 6], [10, 2, 28, 6], [0, 0, 28, 1]],
             &mut boxed,
         );
         assert_eq!(boxed, full);
+    }
+
+    /// Formula-by-formula Sobel, for checking the eight-at-a-time shortcuts.
+    fn naive(binary: &[u8], w: usize, h: usize) -> Vec<u8> {
+        let at = |x: i64, y: i64| -> i32 {
+            if x < 0 || y < 0 || x >= w as i64 || y >= h as i64 {
+                0
+            } else {
+                binary[y as usize * w + x as usize] as i32
+            }
+        };
+        let mut out = vec![0; w * h];
+        for y in 0..h as i64 {
+            for x in 0..w as i64 {
+                let gx = at(x + 1, y - 1) + 2 * at(x + 1, y) + at(x + 1, y + 1)
+                    - at(x - 1, y - 1)
+                    - 2 * at(x - 1, y)
+                    - at(x - 1, y + 1);
+                let gy = at(x - 1, y + 1) + 2 * at(x, y + 1) + at(x + 1, y + 1)
+                    - at(x - 1, y - 1)
+                    - 2 * at(x, y - 1)
+                    - at(x + 1, y - 1);
+                out[y as usize * w + x as usize] = (at(x, y) == 1 && (gx != 0 || gy != 0)) as u8;
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn matches_the_formula_on_blocks_and_noise() {
+        let (w, h) = (53, 21);
+        // Solid blocks (the shortcut cases) with noisy borders.
+        let binary: Vec<u8> = (0..w * h)
+            .map(|i| {
+                let (x, y) = (i % w, i / w);
+                let block = (5..40).contains(&x) && (3..17).contains(&y);
+                let noise = (i * 2654435761usize >> 7) % 9 == 0;
+                (block ^ noise) as u8
+            })
+            .collect();
+        assert_eq!(sobel_edges(&binary, w, h), naive(&binary, w, h));
     }
 
     #[test]
