@@ -46,10 +46,12 @@ pub enum ThresholdMode {
 pub struct DetectOptions {
     /// k-cosine step (paper: 4; 4–6 recommended).
     pub k: usize,
-    /// C in Tc = cos(2·atan C) (formula 5). Default 4 (= k, Tc ≈ −0.88): the paper's
-    /// C = 1 gives Tc = 0, which only admits corners of 90° or sharper and would miss
-    /// the pentagon of its own Table 1; the garbled text reads "1 … k". Straight sides
-    /// that the looser threshold lets through are removed by the refinement step.
+    /// C in Tc = cos(2·atan C) (formula 5). Default 6 (Tc ≈ −0.95, corners up to about
+    /// 160°): the paper's C = 1 gives Tc = 0, which admits only corners of 90° or sharper
+    /// and would miss the pentagon of its own Table 1 (its garbled text reads "1 … k").
+    /// On a digitised boundary k = 4 also blunts corners (a 136° corner can read
+    /// g ≈ −0.92), hence the margin. Staircase and noise candidates that the loose
+    /// threshold lets through are removed by the refinement step.
     pub c: f64,
     /// Non-maximum-suppression radius r along the boundary (paper: 6).
     pub radius: usize,
@@ -66,7 +68,7 @@ impl Default for DetectOptions {
     fn default() -> Self {
         DetectOptions {
             k: 4,
-            c: 4.0,
+            c: 6.0,
             radius: 6,
             tb: None,
             threshold: ThresholdMode::Otsu,
