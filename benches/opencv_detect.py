@@ -71,36 +71,58 @@ def main():
             return {}
 
     native, wasm = load("bench-detect-native.json"), load("bench-detect-wasm.json")
-    print(f"### OpenCV {cv2.__version__} (cvtColor + Otsu + findContours + approxPolyDP), same images\n")
-    print(f"OpenCV threads: {cv2.getNumThreads()}. Ratio = turnpath median / OpenCV median (below 1: turnpath faster).\n")
-    print("| image | OpenCV ms (median) | OpenCV 1 thread | turnpath native | native / OpenCV | turnpath wasm | wasm / OpenCV |")
-    print("|---|---|---|---|---|---|---|")
+    cli = os.path.join(ROOT, "target", "release", "turnpath")
+    have_cli = os.path.exists(cli)
+    print(f"### OpenCV {cv2.__version__} (cvtColor + Otsu + findContours + approxPolyDP) beside turnpath, same images\n")
+    print(f"OpenCV with {cv2.getNumThreads()} threads and with 1; the ratios use the faster OpenCV figure "
+          "(below 1: turnpath faster). 'interleaved' runs `turnpath detect --bench` (release build) in "
+          "alternating rounds with OpenCV, so both see the same machine load; the other turnpath columns "
+          "come from the criterion and wasm pieces earlier in this run.\n")
+    print("| image | OpenCV ms | OpenCV 1 thread | turnpath interleaved | ratio | turnpath native | ratio | turnpath wasm | ratio |")
+    print("|---|---|---|---|---|---|---|---|---|")
+
+    def time_opencv(img, runs, threads):
+        cv2.setNumThreads(threads)
+        for _ in range(3):
+            pipeline(cv2, img)
+        times = []
+        for _ in range(runs):
+            t0 = time.perf_counter()
+            pipeline(cv2, img)
+            times.append((time.perf_counter() - t0) * 1000)
+        return statistics.median(times)
+
+    def time_turnpath(path, runs):
+        out = subprocess.run([cli, "detect", path, "--bench", str(runs)], capture_output=True, text=True)
+        if out.returncode != 0:
+            return None
+        return json.loads(out.stdout)["timing_ms"]["total"]
+
+    default_threads = cv2.getNumThreads()
     for w, h in SIZES:
         path = os.path.join(IMAGES, f"stars-{w}x{h}.png")
         img = cv2.imread(path, cv2.IMREAD_UNCHANGED)
         if img is None:
-            print(f"| {w}×{h} | missing {path} (run cargo bench --bench detect) | | | | | |")
+            print(f"| {w}×{h} | missing {path} (run cargo bench --bench detect) | | | | | | | |")
             continue
-        runs = 200 if w <= 1024 else (60 if w <= 2048 else 20)
-        res = {}
-        for threads in (cv2.getNumThreads(), 1):
-            cv2.setNumThreads(threads)
-            for _ in range(5):
-                pipeline(cv2, img)
-            times = []
-            for _ in range(runs):
-                t0 = time.perf_counter()
-                pipeline(cv2, img)
-                times.append((time.perf_counter() - t0) * 1000)
-            res[threads] = statistics.median(times)
-        cv2.setNumThreads(-1)
-        ocv = res[max(res)] if len(res) > 1 else res[1]
+        runs = 100 if w <= 1024 else (30 if w <= 2048 else 10)
+        multi, single, ours = [], [], []
+        for _ in range(3):  # alternating rounds
+            multi.append(time_opencv(img, runs, default_threads))
+            single.append(time_opencv(img, runs, 1))
+            if have_cli:
+                t = time_turnpath(path, runs)
+                if t is not None:
+                    ours.append(t)
+        cv2.setNumThreads(default_threads)
+        m, s1 = statistics.median(multi), statistics.median(single)
+        ocv = min(m, s1)
         key = f"{w}x{h}"
-        n = native.get(key)
-        wm = wasm.get(key)
+        inter = statistics.median(ours) if ours else None
+        n, wm = native.get(key), wasm.get(key)
         fmt = lambda v: f"{v:.3f}" if v is not None else "—"
         ratio = lambda v: f"{v / ocv:.2f}" if v is not None else "—"
-        print(f"| {w}×{h} | {ocv:.3f} | {res[1]:.3f} | {fmt(n)} | {ratio(n)} | {fmt(wm)} | {ratio(wm)} |")
+        print(f"| {w}×{h} | {m:.3f} | {s1:.3f} | {fmt(inter)} | {ratio(inter)} | {fmt(n)} | {ratio(n)} | {fmt(wm)} | {ratio(wm)} |")
     print()
     path = os.path.join(IMAGES, "stars-1024x768.png")
     img = cv2.imread(path, cv2.IMREAD_UNCHANGED)
