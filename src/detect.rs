@@ -46,10 +46,12 @@ pub enum ThresholdMode {
 pub struct DetectOptions {
     /// k-cosine step (paper: 4; 4–6 recommended).
     pub k: usize,
-    /// C in Tc = cos(2·atan C) (formula 5). Default 4 (= k, Tc ≈ −0.88): the paper's
-    /// C = 1 gives Tc = 0, which only admits corners of 90° or sharper and would miss
-    /// the pentagon of its own Table 1; the garbled text reads "1 … k". Straight sides
-    /// that the looser threshold lets through are removed by the refinement step.
+    /// C in Tc = cos(2·atan C) (formula 5). Default 6 (Tc ≈ −0.95, corners up to about
+    /// 160°): the paper's C = 1 gives Tc = 0, which admits only corners of 90° or sharper
+    /// and would miss the pentagon of its own Table 1 (its garbled text reads "1 … k").
+    /// On a digitised boundary k = 4 also blunts corners (a 136° corner can read
+    /// g ≈ −0.92), hence the margin. Staircase and noise candidates that the loose
+    /// threshold lets through are removed by the refinement step.
     pub c: f64,
     /// Non-maximum-suppression radius r along the boundary (paper: 6).
     pub radius: usize,
@@ -66,7 +68,7 @@ impl Default for DetectOptions {
     fn default() -> Self {
         DetectOptions {
             k: 4,
-            c: 4.0,
+            c: 6.0,
             radius: 6,
             tb: None,
             threshold: ThresholdMode::Otsu,
@@ -371,11 +373,11 @@ impl Detector {
         let t0 = now();
 
         self.gray.resize(n, 0);
-        gray::gray_into(rgba, &mut self.gray);
+        // The histogram is built in the same pass (timed with gray).
+        gray::gray_histogram_into(rgba, &mut self.gray, &mut self.histogram);
         let t1 = now();
         timings.gray = t1 - t0;
 
-        threshold::histogram_into(&self.gray, &mut self.histogram);
         let otsu = threshold::otsu_threshold(&self.histogram);
         let t = match opts.threshold {
             ThresholdMode::Otsu => otsu.unwrap_or(self.gray[0]),
@@ -391,16 +393,18 @@ impl Detector {
         let t2 = now();
         timings.threshold = t2 - t1;
 
-        self.edges.resize(n, 0);
-        edges::sobel_edges_into(&self.binary, w, h, &mut self.edges);
-        let t3 = now();
-        timings.edges = t3 - t2;
-
+        // Tracing reads the binary image; the Sobel map is then computed only inside
+        // the traced objects' boxes, which hold every obstacle (hence edge) pixel.
         let tb = opts.tb.unwrap_or_else(|| default_tb(width, height)).max(1);
         self.tracer
             .trace_into(&self.binary, w, h, tb, &mut self.traced);
+        let t3 = now();
+        timings.boundaries = t3 - t2;
+
+        self.edges.resize(n, 0);
+        edges::sobel_edges_in_boxes_into(&self.binary, w, h, self.tracer.boxes(), &mut self.edges);
         let t4 = now();
-        timings.boundaries = t4 - t3;
+        timings.edges = t4 - t3;
 
         let tc = corners::curvature_threshold(opts.c);
         let img = corners::Subpixel {
