@@ -577,6 +577,9 @@ describe('the panel in the app', () => {
     assert.ok((await inked(page, '.teach-histogram')) > 100, 'the Otsu histogram is drawn');
     await page.selectOption('.teach-stage-pick', 'curvature');
     assert.match(await page.locator('figure.teach-stage').textContent(), /Tc|candidates above Tc/);
+    // The default map's vehicle: R_min and L_min from the engine (formulas 7 and 10).
+    await page.selectOption('.teach-stage-pick', 'band');
+    assert.match(await page.locator('figure.teach-stage').textContent(), /This vehicle: R_min = \d+\.\d\d m, L_min = \d+\.\d\d m\./);
     await screenshot(page, 'teach-app-explain');
     assert.deepEqual(problems, []);
     await context.close();

@@ -9,7 +9,7 @@
 // app's map or plan) and reads the app's engine for what the user sees: the graph under the
 // pointer and the detection of an uploaded picture.
 import { el } from './dom.js';
-import { ensureWasm, newEngine, rawEngine, call, freeFn, has, nums } from './wasm.js';
+import { newEngine, rawEngine, call, has, nums } from './wasm.js';
 import { readPlan, sceneObject } from './model.js';
 import { createStepper } from './stepper.js';
 import { createForbidden } from './forbidden.js';
@@ -41,8 +41,8 @@ const REFRESH_MS = 120; // re-plan the teaching engines this long after the last
 export function mountTeaching(container, ctx) {
   const appEngine = rawEngine(ctx.engine);
   // One engine per use, so each keeps its own plan: the step-through's search, and the
-  // exact and paper plans of the comparison. The package is already initialised by the
-  // app; ensureWasm is for hosts that load it lazily.
+  // exact and paper plans of the comparison; made from the app's engine class (the app has
+  // initialised the wasm module before mounting the panel).
   /** @type {{step: any, exact: any, paper: any, vision: any}} */
   const engines = { step: null, exact: null, paper: null, vision: null };
   let ready = false;
@@ -98,10 +98,10 @@ export function mountTeaching(container, ctx) {
   const live = (sec) => sec.details.open && shown();
 
   // Engines are made once the wasm module is ready and shared by the sections.
-  const boot = ensureWasm().then(() => {
-    engines.step = newEngine();
-    engines.exact = newEngine();
-    engines.paper = newEngine();
+  const boot = Promise.resolve().then(() => {
+    engines.step = newEngine(appEngine);
+    engines.exact = newEngine(appEngine);
+    engines.paper = newEngine(appEngine);
     ready = true;
     refreshOpen();
   });
@@ -127,7 +127,7 @@ export function mountTeaching(container, ctx) {
       return appEngine;
     }
     if (!ready) return null;
-    if (!engines.vision) engines.vision = newEngine();
+    if (!engines.vision) engines.vision = newEngine(appEngine);
     if (visionFor === planGen) return visionNote === 'none' ? null : engines.vision;
     visionFor = planGen;
     const photo = ctx.getImageData?.() ?? null;
@@ -149,13 +149,13 @@ export function mountTeaching(container, ctx) {
     return engines.vision;
   }
 
-  /** @param {any} v @returns {[number, number] | null} */
+  /** R_min and L_min in metres, from the app's engine wrapper. @param {any} v @returns {[number, number] | null} */
   function vehicleLimits(v) {
-    const f = freeFn('vehicle_limits');
-    if (!f || !v) return null;
+    const w = ctx.engine;
+    if (!v || !w || typeof w.vehicleLimits !== 'function') return null;
     try {
-      const r = nums(f(v.wheelbase_m, v.tread_m, v.max_steer_deg, v.length_m, v.width_m, v.turn_angle_deg));
-      return r.length >= 2 ? [r[0], r[1]] : null;
+      const r = nums(w.vehicleLimits(v));
+      return r.length >= 2 && r.every(Number.isFinite) ? [r[0], r[1]] : null;
     } catch {
       return null;
     }

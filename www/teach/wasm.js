@@ -1,26 +1,23 @@
 // @ts-check
-// Loose access to the wasm engine for the teaching panel. The panel runs its own Engine
-// (so choosing a search here never disturbs the app's plan) and reads the app's engine
-// only through methods it checks for first: a method the build lacks gives `undefined`
+// Loose access to the wasm engine for the teaching panel. The panel runs Engines of its own
+// (so choosing a search here never disturbs the app's plan), made from the class of the
+// engine the app hands over: the app's engine.js stays the only module that imports the
+// wasm package. Every method is checked for first: one the build lacks gives `undefined`
 // and the panel falls back to computing the same thing in JS (see geometry.js, search.js).
-import * as pkg from '../../pkg/turnpath.js';
 
-/** @type {any} */
-const wasm = pkg;
-
-/** Initialise the wasm module (a no-op when the app already did). */
-export async function ensureWasm() {
-  if (typeof wasm.default === 'function') await wasm.default();
-}
-
-/** A fresh Engine, or null when the package has none. @returns {any} */
-export function newEngine() {
-  return typeof wasm.Engine === 'function' ? new wasm.Engine() : null;
-}
-
-/** A free function of the package by name, or null. @param {string} name @returns {((...a: any[]) => any) | null} */
-export function freeFn(name) {
-  return typeof wasm[name] === 'function' ? wasm[name] : null;
+/**
+ * A fresh Engine of the same class as `like`, or null.
+ * @param {any} like
+ * @returns {any}
+ */
+export function newEngine(like) {
+  const C = like?.constructor;
+  if (typeof C !== 'function' || C === Object) return null;
+  try {
+    return new C();
+  } catch {
+    return null;
+  }
 }
 
 /**
