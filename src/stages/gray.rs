@@ -17,37 +17,66 @@ const WB: u32 = 7471;
 /// Grayscale of RGBA pixels (alpha ignored) into `out`, which must hold one byte per pixel.
 pub fn gray_into(rgba: &[u8], out: &mut [u8]) {
     debug_assert_eq!(rgba.len(), out.len() * 4);
+    gray_kernel_body(rgba, out)
+}
+
+/// [`gray_into`] and the grey-level histogram (cleared first) in one pass over memory.
+///
+/// Works in blocks that stay in L1: each block is converted by the vectorised
+/// [`gray_into`] kernel, then counted while it is still in cache. (Counting inside the
+/// conversion loop would stop it vectorising: the counts scatter.)
+pub fn gray_histogram_into(rgba: &[u8], out: &mut [u8], hist: &mut [u32; 256]) {
+    debug_assert_eq!(rgba.len(), out.len() * 4);
+    const BLOCK: usize = 4096; // pixels: 16 KiB in, 4 KiB out
+    let kernel = gray_kernel();
+    // Four sub-histograms keep runs of equal pixels from stalling on one counter.
+    let mut h = [[0u32; 256]; 4];
+    for (src, dst) in rgba.chunks(BLOCK * 4).zip(out.chunks_mut(BLOCK)) {
+        kernel(src, dst);
+        let mut quads = dst.chunks_exact(4);
+        for q in &mut quads {
+            h[0][q[0] as usize] += 1;
+            h[1][q[1] as usize] += 1;
+            h[2][q[2] as usize] += 1;
+            h[3][q[3] as usize] += 1;
+        }
+        for &l in quads.remainder() {
+            h[0][l as usize] += 1;
+        }
+    }
+    for (i, o) in hist.iter_mut().enumerate() {
+        *o = h[0][i] + h[1][i] + h[2][i] + h[3][i];
+    }
+}
+
+/// The fastest conversion kernel this processor runs: the same code compiled for AVX2
+/// when the CPU has it (32-bit multiplies in vectors; baseline x86-64 has none).
+fn gray_kernel() -> fn(&[u8], &mut [u8]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") {
+            return |rgba, out| {
+                // SAFETY: only reached when the CPU reports AVX2.
+                unsafe { gray_into_avx2(rgba, out) }
+            };
+        }
+    }
+    gray_into
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn gray_into_avx2(rgba: &[u8], out: &mut [u8]) {
+    gray_kernel_body(rgba, out)
+}
+
+#[inline(always)]
+fn gray_kernel_body(rgba: &[u8], out: &mut [u8]) {
     // Whole pixels as little-endian words vectorise better than byte gathers.
     for (px, y) in rgba.chunks_exact(4).zip(out.iter_mut()) {
         let v = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
         let (r, g, b) = (v & 0xff, (v >> 8) & 0xff, (v >> 16) & 0xff);
         *y = ((WR * r + WG * g + WB * b + 32768) >> 16) as u8;
-    }
-}
-
-/// [`gray_into`] and the grey-level histogram (cleared first) in one pass over memory.
-pub fn gray_histogram_into(rgba: &[u8], out: &mut [u8], hist: &mut [u32; 256]) {
-    debug_assert_eq!(rgba.len(), out.len() * 4);
-    // Four sub-histograms keep runs of equal pixels from stalling on one counter.
-    let mut h = [[0u32; 256]; 4];
-    let mut src = rgba.chunks_exact(16);
-    let mut dst = out.chunks_exact_mut(4);
-    for (px, y) in (&mut src).zip(&mut dst) {
-        for j in 0..4 {
-            let v = u32::from_le_bytes([px[4 * j], px[4 * j + 1], px[4 * j + 2], px[4 * j + 3]]);
-            let (r, g, b) = (v & 0xff, (v >> 8) & 0xff, (v >> 16) & 0xff);
-            let l = ((WR * r + WG * g + WB * b + 32768) >> 16) as u8;
-            y[j] = l;
-            h[j][l as usize] += 1;
-        }
-    }
-    let rest = dst.into_remainder();
-    gray_into(src.remainder(), rest);
-    for &l in rest.iter() {
-        h[0][l as usize] += 1;
-    }
-    for (i, o) in hist.iter_mut().enumerate() {
-        *o = h[0][i] + h[1][i] + h[2][i] + h[3][i];
     }
 }
 
@@ -95,6 +124,19 @@ mod tests {
         gray_histogram_into(&rgba, &mut y, &mut h);
         assert_eq!(y, gray_from_rgba(&rgba));
         assert_eq!(h, crate::stages::threshold::histogram(&y));
+    }
+
+    #[test]
+    fn blocked_fast_kernel_matches_portable_over_many_blocks() {
+        // Three whole blocks and a ragged tail, through whichever kernel this CPU runs.
+        let n = 3 * 4096 + 123;
+        let rgba: Vec<u8> = (0..4 * n).map(|i| ((i * 7919) % 256) as u8).collect();
+        let mut y = vec![0; n];
+        let mut h = [0u32; 256];
+        gray_histogram_into(&rgba, &mut y, &mut h);
+        assert_eq!(y, gray_from_rgba(&rgba));
+        assert_eq!(h, crate::stages::threshold::histogram(&y));
+        assert_eq!(h.iter().sum::<u32>() as usize, n);
     }
 
     #[test]
