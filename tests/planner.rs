@@ -578,6 +578,21 @@ mod props {
         }
 
         #[test]
+        fn dense_grids_match_the_oracle(
+            jitter in prop::collection::vec((-8.0..8.0f64, -8.0..8.0f64, 5.0..14.0f64, 3usize..7, 0.0..6.3f64), 36),
+            start in (-20.0..200.0f64, -20.0..200.0f64),
+            goal in (-20.0..200.0f64, -20.0..200.0f64),
+        ) {
+            // Many polygons on a 6×6 grid: exercises the occlusion shortcut of the exact build.
+            let polys: Vec<Polygon> = jitter
+                .iter()
+                .enumerate()
+                .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 6) as f64 + dx, 15.0 + 30.0 * (i / 6) as f64 + dy, r, n, a))
+                .collect();
+            check_plan(&scene(pt(start.0, start.1), pt(goal.0, goal.1), polys));
+        }
+
+        #[test]
         fn concave_scenes_match_the_oracle(
             obs in prop::collection::vec(obstacle(), 0..5),
             start in (0.0..100.0f64, 0.0..100.0f64),

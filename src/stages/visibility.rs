@@ -91,6 +91,10 @@ pub struct ObstacleIndex {
     /// Polygons are convex and counter-clockwise (enables the fast exact test).
     pub convex: bool,
     boxes: Vec<Bbox>,
+    /// A bounding circle per polygon (centre, radius) for cheap float rejections.
+    circles: Vec<(Point, f64)>,
+    /// Radius of a disk around the circle's centre inside each convex polygon (0 if none).
+    inner_radius: Vec<f64>,
     origin: Point,
     cell: f64,
     nx: usize,
@@ -146,11 +150,48 @@ impl ObstacleIndex {
             origin = Point::new(all.min_x, all.min_y);
         }
         let count = polygons.len();
+        let circles: Vec<(Point, f64)> = polygons
+            .iter()
+            .zip(&boxes)
+            .map(|(p, b)| {
+                let c = Point::new((b.min_x + b.max_x) / 2.0, (b.min_y + b.max_y) / 2.0);
+                let r = p.iter().map(|q| (q - c).norm()).fold(0.0, f64::max);
+                (c, r * (1.0 + 1e-9) + 1e-9)
+            })
+            .collect();
+        let inner_radius: Vec<f64> = polygons
+            .iter()
+            .zip(&circles)
+            .map(|(p, &(c, _))| {
+                let n = p.len();
+                if !convex || n < 3 {
+                    return 0.0;
+                }
+                // Distance from the centre to every edge line (negative if outside one).
+                let mut m = f64::INFINITY;
+                for j in 0..n {
+                    let (a, b) = (p[j], p[(j + 1) % n]);
+                    let e = b - a;
+                    let len = e.norm();
+                    if len == 0.0 {
+                        continue;
+                    }
+                    m = m.min((e.x * (c - a).y - e.y * (c - a).x) / len);
+                }
+                if m.is_finite() && m > 0.0 {
+                    m * (1.0 - 1e-9)
+                } else {
+                    0.0
+                }
+            })
+            .collect();
         let mut index = ObstacleIndex {
             polygons,
             reversed,
             convex,
             boxes,
+            inner_radius,
+            circles,
             origin,
             cell,
             nx,
@@ -343,6 +384,10 @@ impl ObstacleIndex {
             if pi as u32 == skip[0] || pi as u32 == skip[1] || !me.boxes[pi].overlaps(&sb) {
                 return false;
             }
+            let (c, r) = me.circles[pi];
+            if crate::geom::dist_point_segment(c, u, v) > r {
+                return false;
+            }
             let poly = &me.polygons[pi];
             if convex {
                 segment_enters_convex(u, v, poly)
@@ -350,6 +395,33 @@ impl ObstacleIndex {
                 segment_enters_polygon(u, v, poly)
             }
         })
+    }
+
+    /// Polygons whose boxes meet the square of half-side `r` around `p` (each once).
+    pub fn polygons_within(&mut self, p: Point, r: f64, out: &mut Vec<usize>) {
+        if self.nx == 0 {
+            return;
+        }
+        self.next_epoch();
+        let b = Bbox {
+            min_x: p.x - r,
+            min_y: p.y - r,
+            max_x: p.x + r,
+            max_y: p.y + r,
+        };
+        let (x0, y0, x1, y1) = self.cell_range(&b);
+        for cy in y0..=y1 {
+            for cx in x0..=x1 {
+                let c = cy * self.nx + cx;
+                for k in self.cell_start[c] as usize..self.cell_start[c + 1] as usize {
+                    let pi = self.cell_items[k] as usize;
+                    if self.stamp[pi] != self.epoch {
+                        self.stamp[pi] = self.epoch;
+                        out.push(pi);
+                    }
+                }
+            }
+        }
     }
 
     /// Index of an obstacle whose interior strictly contains `p`, if any.
@@ -401,6 +473,42 @@ impl ObstacleIndex {
         }
         None
     }
+}
+
+/// Angle guard (radians) for the float occlusion shortcut.
+const ANGLE_GUARD: f64 = 1e-9;
+
+/// Add the angular interval [a, b] (b − a < π), split at ±π.
+fn push_interval(out: &mut Vec<(f64, f64)>, a: f64, b: f64) {
+    use std::f64::consts::PI;
+    if a < -PI {
+        out.push((a + 2.0 * PI, PI));
+        out.push((-PI, b));
+    } else if b > PI {
+        out.push((a, PI));
+        out.push((-PI, b - 2.0 * PI));
+    } else {
+        out.push((a, b));
+    }
+}
+
+/// Sort and merge intervals that overlap by more than the guard.
+fn merge_intervals(v: &mut Vec<(f64, f64)>) {
+    v.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(v.len());
+    for &(a, b) in v.iter() {
+        match out.last_mut() {
+            Some(last) if a < last.1 - ANGLE_GUARD => last.1 = last.1.max(b),
+            _ => out.push((a, b)),
+        }
+    }
+    *v = out;
+}
+
+/// Whether [a, b] lies strictly inside one merged interval, with the guard to spare.
+fn covered(v: &[(f64, f64)], a: f64, b: f64) -> bool {
+    let i = v.partition_point(|iv| iv.0 <= a - ANGLE_GUARD);
+    (i >= 1 && b + ANGLE_GUARD <= v[i - 1].1) || (i >= 2 && b + ANGLE_GUARD <= v[i - 2].1)
 }
 
 /// Node list D1 … Dk (formulas 11–12) and each node's polygon.
@@ -497,6 +605,13 @@ fn build_exact_convex(g: &mut VisibilityGraph, index: &mut ObstacleIndex, inflat
     first_node.push(acc);
     let mut signs: Vec<i8> = Vec::new();
     let mut cands: Vec<(usize, usize)> = Vec::new();
+    let mut occluders: Vec<(f64, f64)> = Vec::new();
+    let mut near: Vec<usize> = Vec::new();
+    // Occlusion radius: a few typical polygon spacings.
+    let r0 = 4.0
+        * ((index.nx as f64 * index.ny as f64 * index.cell * index.cell)
+            / inflated.len().max(1) as f64)
+            .sqrt();
     for u in 0..goal {
         if g.blocked[u] {
             continue;
@@ -520,9 +635,64 @@ fn build_exact_convex(g: &mut VisibilityGraph, index: &mut ObstacleIndex, inflat
             }
             None => 0,
         };
+        // u's tangent double cone: directions d with prev and next on one side of d.
+        let cone = nb.map(|(prev, next)| (prev - pu, next - pu));
+        // Occluders: polygons wholly within r0 of u. A ray strictly inside one's angular
+        // interval enters it before reaching anything farther than r0, so such far
+        // candidates are forbidden without a walk (float angles with a guard; a ray near
+        // an interval's end is left to the exact test).
+        occluders.clear();
+        near.clear();
+        index.polygons_within(pu, r0, &mut near);
+        for &qi in &near {
+            if own.map(|o| o.0 as usize) == Some(qi) {
+                continue;
+            }
+            let (c, r) = index.circles[qi];
+            let dc = c - pu;
+            let d = dc.norm();
+            if d <= r || d + r >= r0 {
+                continue;
+            }
+            // The inscribed disk's angular interval: rays inside it hit the interior.
+            let rin = index.inner_radius[qi];
+            if rin <= 0.0 {
+                continue;
+            }
+            let th = dc.y.atan2(dc.x);
+            let half = (rin / d).asin();
+            push_interval(&mut occluders, th - half, th + half);
+        }
+        merge_intervals(&mut occluders);
         for (qi, q) in index.polygons.iter().enumerate().skip(first_poly) {
             let m = q.len();
             let rev = index.reversed[qi];
+            if !occluders.is_empty() {
+                // A far polygon wholly hidden behind the occluders has no visible tangent.
+                let (c, r) = index.circles[qi];
+                let dc = c - pu;
+                let d = dc.norm();
+                if d - r >= r0 {
+                    let th = dc.y.atan2(dc.x);
+                    let half = (r / d).asin();
+                    if covered(&occluders, th - half, th + half) {
+                        continue;
+                    }
+                }
+            }
+            if let Some((a, b)) = cone {
+                // Skip polygons whose bounding circle lies wholly outside the cone.
+                let (c, r) = index.circles[qi];
+                let d = c - pu;
+                let (ca, cb) = (d.x * a.y - d.y * a.x, d.x * b.y - d.y * b.x);
+                let guard = 1.0 + 1e-9;
+                if ca * cb < 0.0
+                    && ca.abs() > r * a.norm() * guard
+                    && cb.abs() > r * b.norm() * guard
+                {
+                    continue;
+                }
+            }
             signs.clear();
             for j in 0..m {
                 signs.push(match orient(pu, q[j], q[(j + 1) % m]) {
@@ -553,6 +723,16 @@ fn build_exact_convex(g: &mut VisibilityGraph, index: &mut ObstacleIndex, inflat
             let skip_u = own.map_or(u32::MAX, |o| o.0);
             let skip_v = g.node_polygon[v].map_or(u32::MAX, |o| o.0);
             g.candidates += 1;
+            if !occluders.is_empty() {
+                let w = pv - pu;
+                if w.norm() >= r0 {
+                    let th = w.y.atan2(w.x);
+                    if covered(&occluders, th, th) {
+                        g.forbidden += 1;
+                        continue;
+                    }
+                }
+            }
             if pu == pv || !index.segment_blocked(pu, pv, [skip_u, skip_v]) {
                 push_edge(g, u, v);
             } else {
