@@ -18,8 +18,12 @@
 //! there, so a candidate must be tangent at each end that is a vertex (between convex
 //! obstacles: the bitangents and the obstacles' own edges). Candidates come from a linear
 //! scan of each other polygon's edge signs, and each is tested only against the polygons
-//! in the grid cells it crosses (a uniform grid over the banded obstacles), never against
-//! every edge: no O(n³) step. The paper's build tests every pair, as the paper does.
+//! in the grid cells it crosses (a uniform grid over the banded obstacles, with
+//! bounding-circle rejections), never against every edge: no O(n³) step. Polygons outside
+//! a vertex's tangent cone are skipped, and far candidates whose ray lies strictly inside
+//! the inscribed-disk angle of a polygon wholly nearer than them are forbidden without a
+//! walk (an occlusion shortcut; rays near an interval's end get the exact test). The
+//! paper's build tests every pair, as the paper does.
 //!
 //! Counts: `candidates` is the number of segments the test examined (tangent pairs for the
 //! exact build, all pairs for the paper's), `forbidden` how many of them it rejected;
@@ -463,15 +467,31 @@ impl ObstacleIndex {
             return None; // no x steps: the paper never looks (its blind spot)
         }
         let slope = (q.y - p.y) / (q.x - p.x);
-        let mut x = p.x + 1.0;
-        while x <= q.x - 1.0 {
+        // At most MAX_DETECTION_POINTS steps (and never a step that rounds to nothing),
+        // so absurd coordinates cannot hang the test.
+        let steps = (q.x - p.x - 1.0)
+            .floor()
+            .clamp(0.0, MAX_DETECTION_POINTS as f64) as usize;
+        for s in 1..=steps {
+            let x = p.x + s as f64;
             let d = Point::new(x, p.y + slope * (x - p.x));
             if let Some(pi) = self.containing(d) {
                 return Some((d, pi));
             }
-            x += 1.0;
         }
         None
+    }
+}
+
+/// Most detection points the paper's test samples on one segment (a 10⁶-pixel-wide scene).
+pub const MAX_DETECTION_POINTS: usize = 1_000_000;
+
+/// The internal (counter-clockwise) edge index whose given-numbering index is `g`.
+fn given_edge_inverse(g: usize, rev: bool, n: usize) -> usize {
+    if rev {
+        (2 * n - 2 - g) % n
+    } else {
+        g
     }
 }
 
@@ -667,19 +687,6 @@ fn build_exact_convex(g: &mut VisibilityGraph, index: &mut ObstacleIndex, inflat
         for (qi, q) in index.polygons.iter().enumerate().skip(first_poly) {
             let m = q.len();
             let rev = index.reversed[qi];
-            if !occluders.is_empty() {
-                // A far polygon wholly hidden behind the occluders has no visible tangent.
-                let (c, r) = index.circles[qi];
-                let dc = c - pu;
-                let d = dc.norm();
-                if d - r >= r0 {
-                    let th = dc.y.atan2(dc.x);
-                    let half = (r / d).asin();
-                    if covered(&occluders, th - half, th + half) {
-                        continue;
-                    }
-                }
-            }
             if let Some((a, b)) = cone {
                 // Skip polygons whose bounding circle lies wholly outside the cone.
                 let (c, r) = index.circles[qi];
@@ -691,6 +698,19 @@ fn build_exact_convex(g: &mut VisibilityGraph, index: &mut ObstacleIndex, inflat
                     && cb.abs() > r * b.norm() * guard
                 {
                     continue;
+                }
+            }
+            if !occluders.is_empty() {
+                // A far polygon wholly hidden behind the occluders has no visible tangent.
+                let (c, r) = index.circles[qi];
+                let dc = c - pu;
+                let d = dc.norm();
+                if d - r >= r0 {
+                    let th = dc.y.atan2(dc.x);
+                    let half = (r / d).asin();
+                    if covered(&occluders, th - half, th + half) {
+                        continue;
+                    }
                 }
             }
             signs.clear();
@@ -911,7 +931,11 @@ pub fn explain_exact(
                         }
                     }
                 }
-                entry = contact.map_or((0.0, None), |(t, j)| (t, Some(j)));
+                // A vertex, not an edge: name the given edge that starts at it.
+                let given_vertex = |j: usize| if rev { n_given - 1 - j } else { j };
+                entry = contact.map_or((0.0, None), |(t, j)| {
+                    (t, Some(given_edge_inverse(given_vertex(j), rev, n_given)))
+                });
             }
         }
         let (t, edge) = entry;

@@ -1,0 +1,68 @@
+// Planner in wasm under Node: loads target/pkg-node/turnpath.js (`make pkg-node`), plans the
+// benchmark scenes with Engine (set_scene once, then plan() per frame) and prints a Markdown
+// section. Scenes come from target/bench-scenes/ (written by benches/scene_gen.py or
+// benches/plan.rs); missing ones are generated here with the same generator.
+import { readFileSync, existsSync, mkdirSync, writeFileSync } from "node:fs";
+import { createRequire } from "node:module";
+import { performance } from "node:perf_hooks";
+
+const require = createRequire(import.meta.url);
+const root = new URL("..", import.meta.url).pathname;
+const tp = require(root + "target/pkg-node/turnpath.js");
+
+function minstd(seed) {
+  let x = seed;
+  return () => { x = (x * 48271) % 2147483647; return x / 2147483647; };
+}
+const round3 = (v) => Math.round(v * 1000) / 1000;
+function disjointScene(n) {
+  const r = minstd(12345), polys = Math.floor(n / 10);
+  const cols = Math.ceil(Math.sqrt(polys)), rows = Math.ceil(polys / cols);
+  const obstacles = [];
+  for (let i = 0; i < polys; i++) {
+    const cx = 100 * ((i % cols) + 0.5) + (r() - 0.5) * 20;
+    const cy = 100 * (Math.floor(i / cols) + 0.5) + (r() - 0.5) * 20;
+    const rad = 25 + r() * 15, rot = r() * 2 * Math.PI;
+    const poly = [];
+    for (let j = 0; j < 10; j++) {
+      const a = rot + (2 * Math.PI * j) / 10;
+      poly.push([round3(cx + rad * Math.cos(a)), round3(cy + rad * Math.sin(a))]);
+    }
+    obstacles.push(poly);
+  }
+  return { version: 1, width: cols * 100, height: rows * 100, start: [0, 0], goal: [cols * 100, rows * 100], obstacles };
+}
+
+function sceneText(n) {
+  const dir = root + "target/bench-scenes/";
+  const file = `${dir}disjoint_${n}.json`;
+  if (!existsSync(file)) {
+    mkdirSync(dir, { recursive: true });
+    writeFileSync(file, JSON.stringify(disjointScene(n)));
+  }
+  return readFileSync(file, "utf8");
+}
+
+const median = (v) => { const s = [...v].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
+
+console.log("\n### Planner in wasm (Node, Engine.plan)\n");
+console.log("| vertices | nodes | plan ms (median) | visibility ms | search ms | frames ≤ 16 ms |");
+console.log("|---:|---:|---:|---:|---:|---:|");
+for (const n of [1000, 5000]) {
+  const engine = new tp.Engine();
+  engine.set_scene(sceneText(n));
+  const runs = n <= 1000 ? 51 : 11;
+  for (let i = 0; i < 3; i++) engine.plan();
+  const totals = [], vis = [], search = [];
+  for (let i = 0; i < runs; i++) {
+    const t0 = performance.now();
+    engine.plan();
+    totals.push(performance.now() - t0);
+    const t = engine.plan_timings();
+    vis.push(t[1]);
+    search.push(t[2]);
+  }
+  const within = totals.filter((t) => t <= 16).length;
+  console.log(`| ${n} | ${engine.nodes().length / 2} | ${median(totals).toFixed(2)} | ${median(vis).toFixed(2)} | ${median(search).toFixed(2)} | ${within}/${runs} |`);
+  engine.free();
+}

@@ -1,0 +1,86 @@
+//! The planner's wasm API (src/wasm.rs, planner section) under Node: the same answers as
+//! the core, in the flat layouts the front end reads.
+#![cfg(target_arch = "wasm32")]
+
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use turnpath::scene::Scene;
+use turnpath::wasm::{plan_json, vehicle_limits, Engine};
+
+const FIGURE9: &str = include_str!("data/figure9.json");
+
+#[test]
+fn plan_json_is_the_cli_json() {
+    let want = turnpath::plan::plan(&Scene::from_json(FIGURE9).unwrap()).to_json();
+    assert_eq!(plan_json(FIGURE9).ok().unwrap(), want);
+    assert!(plan_json("{}").is_err());
+}
+
+#[test]
+fn engine_figure9() {
+    let mut e = Engine::new();
+    e.set_scene(FIGURE9).ok().unwrap();
+    e.plan().ok().unwrap();
+    assert!(e.reachable());
+    assert!((e.length() - 37.4346).abs() < 5e-5);
+    assert_eq!(e.path_nodes(), vec![0, 6, 12, 11, 13]);
+    assert_eq!(
+        e.path_points(),
+        vec![0.0, 0.0, 10.0, 5.0, 22.0, 15.0, 23.0, 16.0, 25.0, 25.0]
+    );
+    assert_eq!(e.nodes().len(), 28);
+    assert_eq!(e.obstacle_offsets(), vec![0, 6, 12]);
+    assert_eq!(e.inflated_offsets(), vec![0, 6, 12]);
+    assert_eq!(e.visible_edges().len() % 2, 0);
+    assert!(e.visible_from(6).contains(&12));
+    let labels = e.labels_json();
+    assert!(labels.contains(r#"{"node":6,"source":7,"#), "{labels}");
+    assert!(e.search_trace_json().contains(r#""event":"reverse""#));
+    assert_eq!(e.plan_timings().len(), 4);
+    // The paper's test disagrees with the exact one on D13–D14.
+    let d = e.disagreements();
+    assert!(d.chunks(2).any(|p| p == [12, 13]));
+    assert!(e
+        .explain_segment_json(12, 13)
+        .contains(r#""exact":{"obstacle":1"#));
+    assert!(!e.forbidden_edges(300).is_empty());
+    assert!(e.forbidden_edges(5).is_empty());
+}
+
+#[test]
+fn set_geometry_validates_and_keeps_the_scene() {
+    let mut e = Engine::new();
+    e.set_scene(FIGURE9).ok().unwrap();
+    let before = e.scene_json();
+    assert!(e
+        .set_geometry(
+            &[0.0, 0.0, 10.0, 0.0],
+            &[4.0, -1.0, 6.0, -1.0, f64::NAN, 1.0],
+            &[0, 3]
+        )
+        .is_err());
+    assert!(e
+        .set_geometry(&[0.0, 0.0, 10.0, 0.0], &[4.0, -1.0, 6.0, -1.0], &[0, 2])
+        .is_err());
+    assert_eq!(e.scene_json(), before);
+    e.set_geometry(
+        &[0.0, 0.0, 10.0, 0.0],
+        &[4.0, -1.0, 6.0, -1.0, 6.0, 1.0, 4.0, 1.0],
+        &[0, 4],
+    )
+    .ok()
+    .unwrap();
+    e.plan().ok().unwrap();
+    assert!((e.length() - (2.0 * 17f64.sqrt() + 2.0)).abs() < 1e-12);
+    // Settings survive a geometry update.
+    assert!(e.scene_json().contains(r#""search":"modified""#));
+}
+
+#[test]
+fn vehicle_limits_formula_7_and_10() {
+    let v = vehicle_limits(1.5, 0.75, 25.0, 2.0, 1.0, 90.0);
+    assert!((v[0] - 2.46676).abs() < 1e-4);
+    let s = (45f64).to_radians().sin();
+    assert!((v[1] - (v[0] * (1.0 - s) + (5f64).sqrt() / 2.0 * s)).abs() < 1e-12);
+    assert!(vehicle_limits(1.5, 10.0, 25.0, 2.0, 1.0, 90.0)[0].is_nan());
+}
