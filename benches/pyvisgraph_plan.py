@@ -18,7 +18,8 @@ def ensure_venv():
     if not os.path.exists(PY):
         subprocess.run([sys.executable, "-m", "venv", VENV], check=True)
     if subprocess.run([PY, "-c", "import pyvisgraph"], capture_output=True).returncode != 0:
-        subprocess.run([PY, "-m", "pip", "install", "--quiet", "pyvisgraph"], check=True)
+        # pyvisgraph imports tqdm without declaring it.
+        subprocess.run([PY, "-m", "pip", "install", "--quiet", "pyvisgraph", "tqdm"], check=True)
 
 
 def time_pyvisgraph(path):

@@ -8,6 +8,10 @@ import { performance } from "node:perf_hooks";
 
 const require = createRequire(import.meta.url);
 const root = new URL("..", import.meta.url).pathname;
+// wasm-bindgen's nodejs output is CommonJS, but the project's package.json says
+// "type": "module": mark the generated directory as CommonJS so require() can load it.
+const pkgJson = root + "target/pkg-node/package.json";
+if (!existsSync(pkgJson)) writeFileSync(pkgJson, '{"type":"commonjs"}\n');
 const tp = require(root + "target/pkg-node/turnpath.js");
 
 function minstd(seed) {
@@ -46,14 +50,17 @@ function sceneText(n) {
 const median = (v) => { const s = [...v].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
 
 console.log("\n### Planner in wasm (Node, Engine.plan)\n");
-console.log("| vertices | nodes | plan ms (median) | visibility ms | search ms | frames ≤ 16 ms |");
-console.log("|---:|---:|---:|---:|---:|---:|");
+// CPU ms per plan (process.cpuUsage) beside wall time: on a shared machine wall time
+// includes waiting for a core.
+console.log("| vertices | nodes | plan ms wall (median) | plan ms CPU (mean) | visibility ms | search ms | frames ≤ 16 ms wall |");
+console.log("|---:|---:|---:|---:|---:|---:|---:|");
 for (const n of [1000, 5000]) {
   const engine = new tp.Engine();
   engine.set_scene(sceneText(n));
   const runs = n <= 1000 ? 51 : 11;
   for (let i = 0; i < 3; i++) engine.plan();
   const totals = [], vis = [], search = [];
+  const cpu0 = process.cpuUsage();
   for (let i = 0; i < runs; i++) {
     const t0 = performance.now();
     engine.plan();
@@ -62,7 +69,9 @@ for (const n of [1000, 5000]) {
     vis.push(t[1]);
     search.push(t[2]);
   }
+  const cpu = process.cpuUsage(cpu0);
+  const cpuMs = (cpu.user + cpu.system) / 1000 / runs;
   const within = totals.filter((t) => t <= 16).length;
-  console.log(`| ${n} | ${engine.nodes().length / 2} | ${median(totals).toFixed(2)} | ${median(vis).toFixed(2)} | ${median(search).toFixed(2)} | ${within}/${runs} |`);
+  console.log(`| ${n} | ${engine.nodes().length / 2} | ${median(totals).toFixed(2)} | ${cpuMs.toFixed(2)} | ${median(vis).toFixed(2)} | ${median(search).toFixed(2)} | ${within}/${runs} |`);
   engine.free();
 }
