@@ -68,6 +68,16 @@ fn median_ms(runs: usize, mut f: impl FnMut()) -> f64 {
     v[v.len() / 2]
 }
 
+/// This process's CPU time in ms (Linux /proc; None elsewhere). On a shared machine wall
+/// time includes waiting for a core, so the summary shows both.
+fn cpu_ms() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    let rest = stat.rsplit_once(')')?.1;
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: f64 = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
+    Some(ticks * 10.0) // USER_HZ = 100 on Linux
+}
+
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
     let sizes = [1000usize, 5000];
@@ -89,13 +99,18 @@ fn main() {
     c.final_summary();
 
     println!("\n### Planner (native): whole plan on disjoint convex 10-gons\n");
-    println!("| vertices | nodes | visible edges | plan ms (median) | visibility ms | naive O(n³) build ms | paper detection-point build ms | naive ÷ plan | paper ÷ plan |");
-    println!("|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    println!("| vertices | nodes | visible edges | plan ms wall (median) | plan ms CPU (mean) | visibility ms | naive O(n³) build ms | paper detection-point build ms | naive ÷ plan | paper ÷ plan |");
+    println!("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     for (n, s) in sizes.iter().zip(&scenes) {
         let p = plan(s);
+        let cpu0 = cpu_ms();
         let total = median_ms(31, || {
             black_box(plan(s));
         });
+        let cpu = match (cpu0, cpu_ms()) {
+            (Some(a), Some(b)) => format!("{:.2}", (b - a) / 31.0),
+            _ => "—".to_string(),
+        };
         let obs = build_obstacles(&s.obstacles, true, 0.0);
         let vis = median_ms(31, || {
             black_box(build_visibility(
@@ -127,7 +142,7 @@ fn main() {
         let cell = |x: Option<f64>| x.map_or("not run".to_string(), |v| format!("{v:.1}"));
         let ratio = |x: Option<f64>| x.map_or("—".to_string(), |v| format!("{:.0}×", v / total));
         println!(
-            "| {n} | {} | {} | {total:.2} | {vis:.2} | {} | {} | {} | {} |",
+            "| {n} | {} | {} | {total:.2} | {cpu} | {vis:.2} | {} | {} | {} | {} |",
             p.nodes.len(),
             p.visible.len(),
             cell(naive),

@@ -4,7 +4,20 @@
 //! JSON (pixel coordinates, y down); only `start`, `goal` and `obstacles` are required:
 //! `{"version":1,"width":W,"height":H,"start":[x,y],"goal":[x,y],"obstacles":[[[x,y],…],…],
 //!   "convexify":true,"margin":px,"vehicle":{…},"scale_m_per_px":s,
-//!   "visibility":"exact"|"paper","search":"dijkstra"|"modified"}`
+//!   "visibility":"exact"|"paper","search":"dijkstra"|"modified","smooth":false}`
+//!
+//! Strict: unknown fields, wrong types, NaN/∞ (which JSON cannot even spell) and polygons
+//! with fewer than 3 distinct vertices are errors naming the field, e.g.
+//! `scene: obstacles[3]: fewer than 3 distinct vertices`. `width`/`height` default to the
+//! content's extent, `margin` to L_min/scale when `vehicle` and `scale_m_per_px` are given,
+//! else 0. [`Scene::to_json`] writes every field, and [`Scene::from_json`] reads it back
+//! equal.
+//!
+//! ```
+//! use turnpath::scene::Scene;
+//! let s = Scene::from_json(r#"{"start":[0,0],"goal":[9,9],"obstacles":[[[1,1],[4,1],[4,4]]]}"#).unwrap();
+//! assert_eq!(Scene::from_json(&s.to_json()).unwrap(), s);
+//! ```
 
 use crate::geom::{Point, Polygon};
 use crate::stages::margin::Vehicle;
@@ -241,7 +254,7 @@ impl Scene {
                 format!("must be a JSON object, not {}", type_name(&root)),
             )
         })?;
-        const KNOWN: [&str; 14] = [
+        const KNOWN: [&str; 13] = [
             "version",
             "width",
             "height",
@@ -255,7 +268,6 @@ impl Scene {
             "visibility",
             "search",
             "smooth",
-            "$schema",
         ];
         if let Some(k) = obj.keys().find(|k| !KNOWN.contains(&k.as_str())) {
             return Err(bad(k.as_str(), "unknown field (known: version, width, height, start, goal, obstacles, convexify, margin, vehicle, scale_m_per_px, visibility, search, smooth)"));
