@@ -42,6 +42,8 @@ pkg: wasm-target wasm-bindgen-cli
 pkg-node: wasm-target wasm-bindgen-cli
 	$(CARGO) build --release --lib --target $(WASM_TARGET)
 	wasm-bindgen --target nodejs --out-dir target/pkg-node $(WASM_OUT)
+	@# wasm-bindgen's Node output is CommonJS, but this folder's package.json says "module".
+	@echo '{"type":"commonjs"}' > target/pkg-node/package.json
 
 # A self-contained static site; every URL in it is relative, so it works under a sub-path.
 dist: pkg

@@ -12,9 +12,7 @@ import { performance } from 'node:perf_hooks';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const require = createRequire(import.meta.url);
-// wasm-bindgen's nodejs output is CommonJS, but the project's package.json says
-// "type": "module"; a package.json beside the output restores CommonJS for it.
-writeFileSync(join(root, 'target/pkg-node/package.json'), '{"type":"commonjs"}\n');
+// target/pkg-node is CommonJS (`make pkg-node` marks it so).
 const wasm = require(join(root, 'target/pkg-node/turnpath.js'));
 
 const stars = JSON.parse(readFileSync(join(root, 'tests/data/table2.json'), 'utf8')).objects;

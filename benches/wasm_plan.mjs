@@ -8,10 +8,7 @@ import { performance } from "node:perf_hooks";
 
 const require = createRequire(import.meta.url);
 const root = new URL("..", import.meta.url).pathname;
-// wasm-bindgen's nodejs output is CommonJS, but the project's package.json says
-// "type": "module": mark the generated directory as CommonJS so require() can load it.
-const pkgJson = root + "target/pkg-node/package.json";
-if (!existsSync(pkgJson)) writeFileSync(pkgJson, '{"type":"commonjs"}\n');
+// target/pkg-node is CommonJS (`make pkg-node` marks it so).
 const tp = require(root + "target/pkg-node/turnpath.js");
 
 function minstd(seed) {

@@ -61,7 +61,54 @@ fn gray_kernel() -> fn(&[u8], &mut [u8]) {
             };
         }
     }
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    {
+        return gray_into_simd128;
+    }
+    #[allow(unreachable_code)]
     gray_into
+}
+
+/// The kernel in wasm SIMD: 16 pixels a step, 32-bit lanes, narrowed to bytes.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+fn gray_into_simd128(rgba: &[u8], out: &mut [u8]) {
+    use core::arch::wasm32::*;
+    let n = out.len().min(rgba.len() / 4);
+    let whole = n / 16 * 16;
+    let mask = u32x4_splat(0xff);
+    let (wr, wg, wb, half) = (
+        u32x4_splat(WR),
+        u32x4_splat(WG),
+        u32x4_splat(WB),
+        u32x4_splat(32768),
+    );
+    let luma = |p: v128| {
+        let r = v128_and(p, mask);
+        let g = v128_and(u32x4_shr(p, 8), mask);
+        let b = v128_and(u32x4_shr(p, 16), mask);
+        let sum = u32x4_add(
+            u32x4_add(u32x4_mul(r, wr), u32x4_mul(g, wg)),
+            u32x4_add(u32x4_mul(b, wb), half),
+        );
+        u32x4_shr(sum, 16)
+    };
+    for (src, dst) in rgba[..whole * 4]
+        .chunks_exact(64)
+        .zip(out[..whole].chunks_exact_mut(16))
+    {
+        // SAFETY: each chunk holds exactly 64 (or 16) bytes; wasm loads need no alignment.
+        let l = unsafe {
+            let at = |k: usize| core::ptr::read_unaligned(src.as_ptr().add(16 * k) as *const v128);
+            [luma(at(0)), luma(at(1)), luma(at(2)), luma(at(3))]
+        };
+        let bytes = u8x16_narrow_i16x8(
+            u16x8_narrow_i32x4(l[0], l[1]),
+            u16x8_narrow_i32x4(l[2], l[3]),
+        );
+        // SAFETY: `dst` is exactly 16 bytes.
+        unsafe { core::ptr::write_unaligned(dst.as_mut_ptr() as *mut v128, bytes) };
+    }
+    gray_kernel_body(&rgba[whole * 4..n * 4], &mut out[whole..n]);
 }
 
 #[cfg(target_arch = "x86_64")]
