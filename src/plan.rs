@@ -306,22 +306,7 @@ impl Plan {
 
     /// Nodes visible from `node` in the graph the search used.
     pub fn visible_from(&self, node: u32) -> Vec<u32> {
-        let mut out: Vec<u32> = self
-            .visible
-            .iter()
-            .filter_map(|&[a, b]| {
-                if a == node {
-                    Some(b)
-                } else if b == node {
-                    Some(a)
-                } else {
-                    None
-                }
-            })
-            .collect();
-        out.sort_unstable();
-        out.dedup();
-        out
+        crate::stages::visibility::neighbours(&self.visible, node)
     }
 
     /// The label table as JSON, 1-based like the paper's D1 … Dk:

@@ -16,20 +16,9 @@ use turnpath::stages::margin::Vehicle;
 use turnpath::Error;
 
 fn scene_with(width: f64, height: f64, obstacles: Vec<Vec<Point>>) -> Scene {
-    Scene {
-        width,
-        height,
-        start: pt(10.0, 10.0),
-        goal: pt(width - 10.0, height - 10.0),
-        obstacles,
-        convexify: true,
-        margin: None,
-        vehicle: None,
-        scale_m_per_px: None,
-        visibility: VisibilityMethod::Exact,
-        search: SearchMethod::Dijkstra,
-        smooth: false,
-    }
+    let mut scene = Scene::new(pt(10.0, 10.0), pt(width - 10.0, height - 10.0), obstacles);
+    (scene.width, scene.height) = (width, height);
+    scene
 }
 
 /// The paper's Table 2: five stars (60 true vertices) in a 1024×768 image.

@@ -64,25 +64,19 @@ pub struct VisibilityGraph {
     pub forbidden: usize,
 }
 
-impl VisibilityGraph {
-    /// Nodes visible from `node` (in this graph, i.e. after pruning).
-    pub fn neighbours(&self, node: u32) -> Vec<u32> {
-        let mut out: Vec<u32> = self
-            .edges
-            .iter()
-            .filter_map(|&[a, b]| {
-                if a == node {
-                    Some(b)
-                } else if b == node {
-                    Some(a)
-                } else {
-                    None
-                }
-            })
-            .collect();
-        out.sort_unstable();
-        out
-    }
+/// The nodes joined to `node` by `edges` (pairs of node indices), sorted, each once.
+pub fn neighbours(edges: &[[u32; 2]], node: u32) -> Vec<u32> {
+    let mut out: Vec<u32> = edges
+        .iter()
+        .filter_map(|&[a, b]| match (a == node, b == node) {
+            (true, _) => Some(b),
+            (_, true) => Some(a),
+            _ => None,
+        })
+        .collect();
+    out.sort_unstable();
+    out.dedup();
+    out
 }
 
 /// The banded obstacles with a uniform grid for fast segment rejection.
