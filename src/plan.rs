@@ -259,28 +259,32 @@ impl Plan {
     /// Node pairs (a < b) on which the paper's test and the exact one disagree, for
     /// scenes of at most `max_nodes` nodes (empty above: it is O(n²) tests).
     pub fn disagreements(&self, max_nodes: usize) -> Vec<[u32; 2]> {
-        let k = self.nodes.len();
-        if k > max_nodes {
-            return Vec::new();
-        }
-        let mut index = ObstacleIndex::new(&self.inflated, self.convex);
-        let mut out = Vec::new();
-        for a in 0..k {
-            for b in a + 1..k {
-                let (pa, pb) = (self.nodes[a], self.nodes[b]);
-                let exact = index.segment_blocked(pa, pb, [u32::MAX; 2]);
-                let paper = index.paper_detection(pa, pb).is_some();
-                if exact != paper {
-                    out.push([a as u32, b as u32]);
-                }
-            }
-        }
-        out
+        self.pairs_where(max_nodes, |index, a, b| {
+            let (pa, pb) = (self.nodes[a], self.nodes[b]);
+            index.segment_blocked(pa, pb, [u32::MAX; 2]) != index.paper_detection(pa, pb).is_some()
+        })
     }
 
     /// Every node pair (a < b) the scene's test forbids, for scenes of at most
     /// `max_nodes` nodes (for drawing; O(n²) tests).
     pub fn forbidden_pairs(&self, max_nodes: usize) -> Vec<[u32; 2]> {
+        self.pairs_where(max_nodes, |index, a, b| {
+            let (pa, pb) = (self.nodes[a], self.nodes[b]);
+            self.blocked[a]
+                || self.blocked[b]
+                || match self.visibility {
+                    VisibilityMethod::Exact => index.segment_blocked(pa, pb, [u32::MAX; 2]),
+                    VisibilityMethod::Paper => index.paper_detection(pa, pb).is_some(),
+                }
+        })
+    }
+
+    /// All node pairs (a < b) for which `keep` holds, or none above `max_nodes` nodes.
+    fn pairs_where(
+        &self,
+        max_nodes: usize,
+        mut keep: impl FnMut(&mut ObstacleIndex, usize, usize) -> bool,
+    ) -> Vec<[u32; 2]> {
         let k = self.nodes.len();
         if k > max_nodes {
             return Vec::new();
@@ -289,14 +293,7 @@ impl Plan {
         let mut out = Vec::new();
         for a in 0..k {
             for b in a + 1..k {
-                let (pa, pb) = (self.nodes[a], self.nodes[b]);
-                let forbidden = self.blocked[a]
-                    || self.blocked[b]
-                    || match self.visibility {
-                        VisibilityMethod::Exact => index.segment_blocked(pa, pb, [u32::MAX; 2]),
-                        VisibilityMethod::Paper => index.paper_detection(pa, pb).is_some(),
-                    };
-                if forbidden {
+                if keep(&mut index, a, b) {
                     out.push([a as u32, b as u32]);
                 }
             }

@@ -9,6 +9,8 @@
 //! assert_eq!(gray_from_rgba(&rgba), vec![255, 0, 76]);
 //! ```
 
+use crate::stages::threshold::{count_levels, sum_counts};
+
 /// Weights of formula 1 in units of 1/65536: 0.299, 0.587, 0.114.
 const WR: u32 = 19595;
 const WG: u32 = 38470;
@@ -29,24 +31,12 @@ pub fn gray_histogram_into(rgba: &[u8], out: &mut [u8], hist: &mut [u32; 256]) {
     debug_assert_eq!(rgba.len(), out.len() * 4);
     const BLOCK: usize = 4096; // pixels: 16 KiB in, 4 KiB out
     let kernel = gray_kernel();
-    // Four sub-histograms keep runs of equal pixels from stalling on one counter.
     let mut h = [[0u32; 256]; 4];
     for (src, dst) in rgba.chunks(BLOCK * 4).zip(out.chunks_mut(BLOCK)) {
         kernel(src, dst);
-        let mut quads = dst.chunks_exact(4);
-        for q in &mut quads {
-            h[0][q[0] as usize] += 1;
-            h[1][q[1] as usize] += 1;
-            h[2][q[2] as usize] += 1;
-            h[3][q[3] as usize] += 1;
-        }
-        for &l in quads.remainder() {
-            h[0][l as usize] += 1;
-        }
+        count_levels(dst, &mut h);
     }
-    for (i, o) in hist.iter_mut().enumerate() {
-        *o = h[0][i] + h[1][i] + h[2][i] + h[3][i];
-    }
+    sum_counts(&h, hist);
 }
 
 /// The fastest conversion kernel this processor runs: the same code compiled for AVX2

@@ -22,16 +22,27 @@ pub type Binary = Vec<u8>;
 /// keep consecutive equal pixels from stalling on one counter.
 pub fn histogram_into(gray: &[u8], hist: &mut [u32; 256]) {
     let mut h = [[0u32; 256]; 4];
-    let mut chunks = gray.chunks_exact(4);
-    for c in &mut chunks {
-        h[0][c[0] as usize] += 1;
-        h[1][c[1] as usize] += 1;
-        h[2][c[2] as usize] += 1;
-        h[3][c[3] as usize] += 1;
+    count_levels(gray, &mut h);
+    sum_counts(&h, hist);
+}
+
+/// Add each level of `gray` to four interleaved sub-histograms, so runs of equal pixels do
+/// not stall on one counter; [`sum_counts`] folds them into one.
+pub fn count_levels(gray: &[u8], h: &mut [[u32; 256]; 4]) {
+    let mut quads = gray.chunks_exact(4);
+    for q in &mut quads {
+        h[0][q[0] as usize] += 1;
+        h[1][q[1] as usize] += 1;
+        h[2][q[2] as usize] += 1;
+        h[3][q[3] as usize] += 1;
     }
-    for &v in chunks.remainder() {
+    for &v in quads.remainder() {
         h[0][v as usize] += 1;
     }
+}
+
+/// The histogram that [`count_levels`]' sub-histograms add up to.
+pub fn sum_counts(h: &[[u32; 256]; 4], hist: &mut [u32; 256]) {
     for (i, out) in hist.iter_mut().enumerate() {
         *out = h[0][i] + h[1][i] + h[2][i] + h[3][i];
     }
