@@ -137,16 +137,23 @@ fn inflate_convex_ccw(poly: &[Point], margin: f64, step: f64) -> Vec<Point> {
         while alpha >= 2.0 * std::f64::consts::PI {
             alpha -= 2.0 * std::f64::consts::PI;
         }
-        let k = ((alpha / step).ceil() as usize).max(1);
-        let half = alpha / (2.0 * k as f64);
-        // Slightly beyond m / cos(half) so rounding never brings an edge inside the disk.
-        let r = margin / half.cos() * (1.0 + 4.0 * f64::EPSILON);
-        for j in 0..k {
-            let ang = a1 + half * (2 * j + 1) as f64;
-            out.push(v + Vector::new(ang.cos(), ang.sin()) * r);
-        }
+        push_corner_steps(&mut out, v, a1, alpha, margin, step);
     }
     out
+}
+
+/// The band around a convex corner at `v` whose outward normal turns by `alpha` from the
+/// direction `a1`: the fewest vertices, each step at most `step`, on tangents to the
+/// round offset (so the band never cuts inside it).
+fn push_corner_steps(out: &mut Vec<Point>, v: Point, a1: f64, alpha: f64, margin: f64, step: f64) {
+    let k = ((alpha / step).ceil() as usize).max(1);
+    let half = alpha / (2.0 * k as f64);
+    // Slightly beyond m / cos(half) so rounding never brings an edge inside the disk.
+    let r = margin / half.cos() * (1.0 + 4.0 * f64::EPSILON);
+    for j in 0..k {
+        let ang = a1 + half * (2 * j + 1) as f64;
+        out.push(v + Vector::new(ang.cos(), ang.sin()) * r);
+    }
 }
 
 /// Raw offset of a simple polygon (either orientation) of any shape: convex corners as in
@@ -170,15 +177,8 @@ fn inflate_simple_ccw(poly: &[Point], margin: f64) -> Vec<Point> {
         let n2 = outward_normal(v, next);
         let cross = n1.x * n2.y - n1.y * n2.x;
         if cross > 0.0 {
-            let a1 = n1.y.atan2(n1.x);
             let alpha = cross.atan2(n1.dot(&n2));
-            let k = ((alpha / MITER_STEP).ceil() as usize).max(1);
-            let half = alpha / (2.0 * k as f64);
-            let r = margin / half.cos() * (1.0 + 4.0 * f64::EPSILON);
-            for j in 0..k {
-                let ang = a1 + half * (2 * j + 1) as f64;
-                out.push(v + Vector::new(ang.cos(), ang.sin()) * r);
-            }
+            push_corner_steps(&mut out, v, n1.y.atan2(n1.x), alpha, margin, MITER_STEP);
         } else {
             // Reflex (or straight) corner: the offset lines meet on the bisector.
             let bis = n1 + n2;
