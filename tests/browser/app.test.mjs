@@ -1,27 +1,18 @@
 // The app as a new user meets it, in headless Chromium: the default map's path, the
 // examples, dragging, undo/redo, adding and deleting obstacles, layer toggles, images,
 // bad files, scene files, small screens and accessible names.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  serveDist, launch, openPage, screenshot, waitReady, frames, canvasHash, summaryText, screenOf,
+  serveDist, useServerAndBrowser, openPage, screenshot, waitReady, frames, canvasHash, summaryText, screenOf,
 } from './harness.mjs';
 
-let server;
-let browser;
-before(async () => {
-  server = await serveDist('/');
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const site = useServerAndBrowser();
 
 const PATH_RE = /^(\d+) obstacles? · (?:(\d+) turning points · )?path (\d+\.\d\d) px$/;
 
 async function open(viewport) {
-  const o = await openPage(browser, server.url, viewport);
+  const o = await openPage(site.browser, site.server.url, viewport);
   await waitReady(o.page);
   return o;
 }
@@ -584,7 +575,7 @@ test('JPEG, WebP and BMP images are read too', async () => {
 test('under a sub-path the page, its worker and the wasm all load', async () => {
   const sub = await serveDist('/some/sub/path/');
   try {
-    const { page, problems, context } = await openPage(browser, sub.url);
+    const { page, problems, context } = await openPage(site.browser, sub.url);
     await waitReady(page);
     await pathLength(page);
     await chooseExample(page, 'Table 1 polygons');

@@ -7,6 +7,7 @@ import { existsSync } from 'node:fs';
 import { extname, join, normalize } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { before, after } from 'node:test';
 
 export const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 export const DIST = join(ROOT, 'dist');
@@ -131,4 +132,24 @@ export async function screenOf(page, world) {
     const [sx, sy] = app.view.toScreen(x, y);
     return [r.left + sx, r.top + sy];
   }, world);
+}
+
+/**
+ * Start a server (dist/ at the root unless `start` says otherwise) and a browser before
+ * the tests of the calling scope, and close both after them. The returned object's
+ * `server` and `browser` are set once the hook has run.
+ * @param {() => Promise<{url: string, close: () => Promise<unknown>}>} [start]
+ */
+export function useServerAndBrowser(start = () => serveDist('/')) {
+  /** @type {{server: any, browser: any}} */
+  const ctx = { server: undefined, browser: undefined };
+  before(async () => {
+    ctx.server = await start();
+    ctx.browser = await launch();
+  });
+  after(async () => {
+    await ctx.browser?.close();
+    await ctx.server?.close();
+  });
+  return ctx;
 }

@@ -1,22 +1,13 @@
 // The foundation's smoke test: dist/ loads in headless Chromium, the default map's
 // summary appears, nothing errors, and a screenshot is saved under target/.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, openPage, screenshot } from './harness.mjs';
+import { useServerAndBrowser, openPage, screenshot } from './harness.mjs';
 
-let server;
-let browser;
-before(async () => {
-  server = await serveDist('/');
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const site = useServerAndBrowser();
 
 test('default map loads with a summary and no errors', async () => {
-  const { page, problems, context } = await openPage(browser, server.url);
+  const { page, problems, context } = await openPage(site.browser, site.server.url);
   const summary = page.locator('#summary');
   await summary.waitFor();
   await page.waitForFunction(() => /obstacles/.test(document.querySelector('#summary')?.textContent ?? ''));

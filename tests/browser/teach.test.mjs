@@ -4,12 +4,12 @@
 //     (tests/browser/teach/fake-pkg.js), so its DOM and canvas behaviour is tested apart
 //     from the engine;
 //  3. the panel inside the app on the real engine (dist/), as a user would use it.
-import { test, describe, before, after } from 'node:test';
+import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join, normalize } from 'node:path';
-import { ROOT, serveDist, launch, openPage, screenshot, screenOf, canvasHash, frames } from './harness.mjs';
+import { ROOT, useServerAndBrowser, openPage, screenshot, screenOf, canvasHash, frames } from './harness.mjs';
 import { visiblePairs, paperTest, explainExact, halfPlanes } from '../../www/teach/geometry.js';
 import { dijkstraTrace, modifiedTrace, stateAt, traceBack, fromEngineTrace } from '../../www/teach/search.js';
 
@@ -180,20 +180,11 @@ async function waitInked(page, selector, min) {
 }
 
 describe('the panel on a fixture host', () => {
-  let server;
-  let browser;
-  before(async () => {
-    server = await serveFixture();
-    browser = await launch();
-  });
-  after(async () => {
-    await browser?.close();
-    await server?.close();
-  });
+  const site = useServerAndBrowser(() => serveFixture());
 
   /** @param {string} scene */
   async function open(scene) {
-    const o = await openPage(browser, `${server.url}tests/browser/teach/fixture.html?scene=${scene}`);
+    const o = await openPage(site.browser, `${site.server.url}tests/browser/teach/fixture.html?scene=${scene}`);
     await o.page.waitForSelector('body[data-ready="true"]');
     return o;
   }
@@ -308,19 +299,10 @@ describe('the panel on a fixture host', () => {
 });
 
 describe('the panel on a fixture host with the real engine', () => {
-  let server;
-  let browser;
-  before(async () => {
-    server = await serveFixture(false);
-    browser = await launch();
-  });
-  after(async () => {
-    await browser?.close();
-    await server?.close();
-  });
+  const site = useServerAndBrowser(() => serveFixture(false));
 
   test('Figure 9 stepped to the end on the engine’s own trace: D14 from D12 at 37.43; D6, D12 reverse', async () => {
-    const { page, problems, context } = await openPage(browser, `${server.url}tests/browser/teach/fixture.html?scene=figure9`);
+    const { page, problems, context } = await openPage(site.browser, `${site.server.url}tests/browser/teach/fixture.html?scene=figure9`);
     await page.waitForSelector('body[data-ready="true"]');
     await page.locator('#teach-step > summary').click();
     await page.selectOption('.teach-method', 'dijkstra');
@@ -354,7 +336,7 @@ describe('the panel on a fixture host with the real engine', () => {
   });
 
   test('why forbidden and paper vs exact on the engine’s answers', async () => {
-    const { page, problems, context } = await openPage(browser, `${server.url}tests/browser/teach/fixture.html?scene=figure9`);
+    const { page, problems, context } = await openPage(site.browser, `${site.server.url}tests/browser/teach/fixture.html?scene=figure9`);
     await page.waitForSelector('body[data-ready="true"]');
     await page.locator('#teach-why > summary').click();
     await page.selectOption('.teach-forbidden-pick', '0,4');
@@ -378,7 +360,7 @@ describe('the panel on a fixture host with the real engine', () => {
   });
 
   test('the vision explain views render from a picture of the drawn Figure 9 map', async () => {
-    const { page, problems, context } = await openPage(browser, `${server.url}tests/browser/teach/fixture.html?scene=figure9`);
+    const { page, problems, context } = await openPage(site.browser, `${site.server.url}tests/browser/teach/fixture.html?scene=figure9`);
     await page.waitForSelector('body[data-ready="true"]');
     await page.locator('#teach-explain > summary').click();
     for (const id of ['gray', 'binary', 'edges', 'boundaries', 'curvature', 'turning']) {
@@ -407,19 +389,10 @@ describe('the panel on a fixture host with the real engine', () => {
 // ---- the panel inside the app, on the real engine ----------------------------------------
 
 describe('the panel in the app', () => {
-  let server;
-  let browser;
-  before(async () => {
-    server = await serveDist('/');
-    browser = await launch();
-  });
-  after(async () => {
-    await browser?.close();
-    await server?.close();
-  });
+  const site = useServerAndBrowser();
 
   async function openApp() {
-    const o = await openPage(browser, server.url);
+    const o = await openPage(site.browser, site.server.url);
     await o.page.waitForFunction(() => document.documentElement.dataset.ready === 'true' && !!document.querySelector('.teach'), null, { timeout: 20000 });
     await o.page.locator('#teach > summary').click();
     return o;
