@@ -77,7 +77,12 @@ try {
   const [x0, y0] = await screenOf(page, target);
   await page.mouse.move(x0, y0);
   await page.mouse.down();
-  await page.evaluate(() => { window.turnpath.frameTimes.length = 0; });
+  await page.evaluate(() => {
+    const app = window.turnpath;
+    app.frameTimes.length = 0;
+    app.buildKinds = [];
+    app.plannedHooks.push(() => app.buildKinds.push(app.plan.build));
+  });
   for (let i = 1; i <= FRAMES; i++) {
     const a = (2 * Math.PI * i) / FRAMES;
     await page.mouse.move(x0 + 40 * Math.sin(a), y0 + 25 * (1 - Math.cos(a)));
@@ -87,6 +92,12 @@ try {
   await frames(page, 2);
   const times = await page.evaluate(() => window.turnpath.frameTimes.slice());
   const planTimes = await page.evaluate(() => window.turnpath.lastTimings.plan);
+  const kinds = await page.evaluate(() => {
+    /** @type {Record<string, number>} */
+    const n = {};
+    for (const k of window.turnpath.buildKinds) n[k] = (n[k] ?? 0) + 1;
+    return n;
+  });
   await context.close();
 
   const engineNote = native && native.length
@@ -103,6 +114,7 @@ try {
   console.log(`| compute + draw per frame, p95 | ${f(quantile(times, 0.95))} ms |`);
   console.log(`| compute + draw per frame, max | ${f(Math.max(...times))} ms |`);
   console.log(`| draw only (all default layers), p50 / p95 | ${f(quantile(drawOnly, 0.5))} / ${f(quantile(drawOnly, 0.95))} ms |`);
+  console.log(`| visibility builds while dragging | ${Object.entries(kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
   console.log(`| last plan's stages (obstacles / visibility / search / total) | ${planTimes.map(f).join(' / ')} ms |`);
   console.log(`| engine | ${engineNote} |`);
   console.log('');

@@ -10,10 +10,13 @@ use std::time::Instant;
 
 use criterion::{black_box, Criterion};
 use turnpath::geom::{pt, Polygon};
-use turnpath::plan::plan;
+use turnpath::plan::{plan, plan_with_cache, PlanOptions};
 use turnpath::scene::{Scene, VisibilityMethod};
+use turnpath::stages::margin::Vehicle;
 use turnpath::stages::obstacles::build_obstacles;
-use turnpath::stages::visibility::{build_visibility, build_visibility_naive};
+use turnpath::stages::visibility::{
+    build_visibility, build_visibility_naive, CachedBuild, VisibilityCache,
+};
 
 /// MINSTD generator, as in benches/scene_gen.py.
 struct Minstd(u64);
@@ -54,6 +57,62 @@ fn disjoint_scene(n_vertices: usize) -> Scene {
     s.width = w;
     s.height = h;
     s
+}
+
+/// The browser benchmark's drag scene (benches/browser_bench.mjs): 100 decagons on a
+/// 10 × 10 grid with the vehicle's safety band, 2,002 nodes once banded.
+fn drag_scene() -> Scene {
+    let mut obstacles: Vec<Polygon> = Vec::new();
+    for i in 0..10 {
+        for j in 0..10 {
+            let cx = 60.0 + i as f64 * 100.0 + (j % 2) as f64 * 30.0;
+            let cy = 60.0 + j as f64 * 95.0;
+            obstacles.push(
+                (0..10)
+                    .map(|k| {
+                        let a = std::f64::consts::TAU * k as f64 / 10.0;
+                        let r2 = |x: f64| (x * 100.0).round() / 100.0;
+                        pt(r2(cx + 26.0 * a.cos()), r2(cy + 26.0 * a.sin()))
+                    })
+                    .collect(),
+            );
+        }
+    }
+    let mut s = Scene::new(pt(5.0, 5.0), pt(1095.0, 995.0), obstacles);
+    s.width = 1100.0;
+    s.height = 1000.0;
+    s.vehicle = Some(Vehicle {
+        wheelbase_m: 0.5,
+        tread_m: 0.3,
+        max_steer_deg: 35.0,
+        length_m: 0.6,
+        width_m: 0.4,
+        turn_angle_deg: 90.0,
+    });
+    s.scale_m_per_px = Some(0.05);
+    s
+}
+
+/// One frame per step of the browser benchmark's drag of obstacle 55's first vertex.
+fn drag_frames(s: &Scene, frames: usize) -> Vec<Scene> {
+    let p0 = s.obstacles[55][0];
+    (1..=frames)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / frames as f64;
+            let mut f = s.clone();
+            f.obstacles[55][0] = pt(
+                ((p0.x + 40.0 * a.sin()) * 100.0).round() / 100.0,
+                ((p0.y + 25.0 * (1.0 - a.cos())) * 100.0).round() / 100.0,
+            );
+            f
+        })
+        .collect()
+}
+
+fn quantile(v: &[f64], q: f64) -> f64 {
+    let mut v = v.to_vec();
+    v.sort_by(f64::total_cmp);
+    v[((v.len() - 1) as f64 * q).round() as usize]
 }
 
 fn median_ms(runs: usize, mut f: impl FnMut()) -> f64 {
@@ -97,6 +156,42 @@ fn main() {
         });
     }
     c.final_summary();
+
+    // Live editing: a drag re-plans every frame; the cached visibility build keeps the
+    // graph of everything but the dragged obstacle.
+    let drag = drag_scene();
+    let frames = drag_frames(&drag, 120);
+    let mut cache = VisibilityCache::default();
+    black_box(plan_with_cache(
+        &drag,
+        PlanOptions::default(),
+        None,
+        Some(&mut cache),
+    ));
+    let (mut cached_ms, mut full_ms, mut kinds) = (Vec::new(), Vec::new(), [0usize; 4]);
+    for f in &frames {
+        let t = Instant::now();
+        let p = plan_with_cache(f, PlanOptions::default(), None, Some(&mut cache));
+        cached_ms.push(t.elapsed().as_secs_f64() * 1000.0);
+        kinds[cache.last_build as usize] += 1;
+        let t = Instant::now();
+        let q = plan(f);
+        full_ms.push(t.elapsed().as_secs_f64() * 1000.0);
+        assert_eq!(p.length, q.length, "cached and full plans differ");
+    }
+    let n = plan(&drag).nodes.len();
+    println!("\n### Planner (native): dragging a vertex of a 1,000-vertex banded scene\n");
+    println!("The browser benchmark's drag ({n} nodes once banded), 120 frames; every frame re-plans. Cached builds per frame: {} full, {} unchanged, {} new base, {} reused.\n", kinds[CachedBuild::Full as usize], kinds[CachedBuild::Unchanged as usize], kinds[CachedBuild::NewBase as usize], kinds[CachedBuild::Reused as usize]);
+    println!("| plan per frame | p50 ms | p95 ms | max ms |");
+    println!("|---|---:|---:|---:|");
+    for (name, v) in [("cached (the app)", &cached_ms), ("full rebuild", &full_ms)] {
+        println!(
+            "| {name} | {:.2} | {:.2} | {:.2} |",
+            quantile(v, 0.5),
+            quantile(v, 0.95),
+            quantile(v, 1.0)
+        );
+    }
 
     println!("\n### Planner (native): whole plan on disjoint convex 10-gons\n");
     println!("| vertices | nodes | visible edges | plan ms wall (median) | plan ms CPU (mean) | visibility ms | naive O(n³) build ms | paper detection-point build ms | naive ÷ plan | paper ÷ plan |");

@@ -16,7 +16,10 @@ use crate::scene::{json_f64, json_point, Scene, SearchMethod, VisibilityMethod};
 use crate::stages::obstacles::build_obstacles;
 use crate::stages::path::{dijkstra, modified_dijkstra, Label, TraceEvent};
 use crate::stages::smooth::{smooth_path, SmoothPath};
-use crate::stages::visibility::{build_visibility, explain_exact, ObstacleIndex, VisibilityGraph};
+use crate::stages::visibility::{
+    build_visibility, build_visibility_cached, explain_exact, ObstacleIndex, VisibilityCache,
+    VisibilityGraph,
+};
 
 /// Planner stage timings in milliseconds (filled when a clock is given).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -93,18 +96,39 @@ pub fn plan_with_clock(scene: &Scene, clock: &dyn Fn() -> f64) -> Plan {
 
 /// Plan with options and an optional clock.
 pub fn plan_with(scene: &Scene, options: PlanOptions, clock: Option<&dyn Fn() -> f64>) -> Plan {
+    plan_with_cache(scene, options, clock, None)
+}
+
+/// [`plan_with`] reusing visibility work from the previous plan through `cache` (what a
+/// live editor wants while one thing is dragged); the plan is the same either way.
+pub fn plan_with_cache(
+    scene: &Scene,
+    options: PlanOptions,
+    clock: Option<&dyn Fn() -> f64>,
+    cache: Option<&mut VisibilityCache>,
+) -> Plan {
     let now = || clock.map_or(0.0, |c| c());
     let t0 = now();
     let margin = scene.effective_margin();
     let obs = build_obstacles(&scene.obstacles, scene.convexify, margin);
     let t1 = now();
-    let graph = build_visibility(
-        scene.start,
-        scene.goal,
-        &obs.inflated,
-        obs.convex,
-        scene.visibility,
-    );
+    let graph = match cache {
+        Some(cache) => build_visibility_cached(
+            scene.start,
+            scene.goal,
+            &obs.inflated,
+            obs.convex,
+            scene.visibility,
+            cache,
+        ),
+        None => build_visibility(
+            scene.start,
+            scene.goal,
+            &obs.inflated,
+            obs.convex,
+            scene.visibility,
+        ),
+    };
     let t2 = now();
     let k = graph.nodes.len();
     let result = match scene.search {

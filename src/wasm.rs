@@ -12,6 +12,7 @@ use wasm_bindgen::prelude::*;
 use crate::detect::{Detection, Detector};
 use crate::plan::Plan;
 use crate::scene::Scene;
+use crate::stages::visibility::{CachedBuild, VisibilityCache};
 
 /// Milliseconds from the host's monotonic clock (`performance.now()` in a page, a worker
 /// or Node); `std::time::Instant` is not available on wasm32-unknown-unknown.
@@ -39,6 +40,8 @@ pub struct Engine {
     detection: Option<Detection>,
     scene: Option<Scene>,
     plan: Option<Plan>,
+    /// Visibility work kept between plans while the user drags one thing.
+    visibility_cache: VisibilityCache,
 }
 
 #[wasm_bindgen]
@@ -50,6 +53,7 @@ impl Engine {
             detection: None,
             scene: None,
             plan: None,
+            visibility_cache: VisibilityCache::default(),
         }
     }
 }
@@ -398,8 +402,25 @@ impl Engine {
             trace: nodes <= TRACE_MAX_NODES,
         };
         let clock = || now_ms();
-        self.plan = Some(crate::plan::plan_with(scene, options, Some(&clock)));
+        self.plan = Some(crate::plan::plan_with_cache(
+            scene,
+            options,
+            Some(&clock),
+            Some(&mut self.visibility_cache),
+        ));
         Ok(())
+    }
+
+    /// How the last plan built its visibility graph: "full", "unchanged", "new base" or
+    /// "reused" (the cached build while one thing is dragged).
+    pub fn visibility_build(&self) -> String {
+        match self.visibility_cache.last_build {
+            CachedBuild::Full => "full",
+            CachedBuild::Unchanged => "unchanged",
+            CachedBuild::NewBase => "new base",
+            CachedBuild::Reused => "reused",
+        }
+        .to_string()
     }
 
     pub fn reachable(&self) -> bool {

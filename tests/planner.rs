@@ -6,7 +6,7 @@
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use turnpath::geom::{
-    dist_segment_segment, orient, pt, winding_number, Orientation, Point, Polygon,
+    dist_segment_segment, orient, pt, winding_number, Orientation, Point, Polygon, Vector,
 };
 use turnpath::plan::{plan, plan_with, Plan, PlanOptions};
 use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
@@ -525,6 +525,54 @@ fn smoothing_keeps_clear_and_names_corners() {
     assert!(p.to_json().contains(r#","smooth":{"length":"#));
 }
 
+#[test]
+fn drag_reuses_the_graph_through_a_merge() {
+    use turnpath::stages::obstacles::build_obstacles;
+    use turnpath::stages::visibility::{
+        build_visibility, build_visibility_cached, CachedBuild, VisibilityCache,
+    };
+    // A row of squares; the second is dragged right into the third (they merge) and back.
+    let row = |dx: f64| -> Vec<Polygon> {
+        (0..4)
+            .map(|i| {
+                let x = 30.0 * i as f64 + if i == 1 { dx } else { 0.0 };
+                rect(x, 0.0, x + 12.0, 12.0)
+            })
+            .collect()
+    };
+    let (s, g) = (pt(-20.0, 30.0), pt(120.0, -20.0));
+    let mut cache = VisibilityCache::default();
+    let mut kinds = Vec::new();
+    for dx in [0.0, 4.0, 8.0, 20.0, 22.0, 8.0, 4.0] {
+        let obs = build_obstacles(&row(dx), true, 2.0);
+        let cached = build_visibility_cached(
+            s,
+            g,
+            &obs.inflated,
+            true,
+            VisibilityMethod::Exact,
+            &mut cache,
+        );
+        let full = build_visibility(s, g, &obs.inflated, true, VisibilityMethod::Exact);
+        assert_eq!(cached.edges, full.edges, "dx = {dx}");
+        assert_eq!(cached.lengths, full.lengths, "dx = {dx}");
+        kinds.push((obs.inflated.len(), cache.last_build));
+    }
+    use CachedBuild::*;
+    assert_eq!(
+        kinds,
+        [
+            (4, Full),
+            (4, NewBase),
+            (4, Reused),
+            (3, Reused),
+            (3, Reused),
+            (4, Reused),
+            (4, Reused)
+        ]
+    );
+}
+
 // ---- properties over random scenes (native only) -----------------------------------------
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -590,6 +638,49 @@ mod props {
                 .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 6) as f64 + dx, 15.0 + 30.0 * (i / 6) as f64 + dy, r, n, a))
                 .collect();
             check_plan(&scene(pt(start.0, start.1), pt(goal.0, goal.1), polys));
+        }
+
+        #[test]
+        fn cached_builds_equal_full_builds(
+            jitter in prop::collection::vec((-6.0..6.0f64, -6.0..6.0f64, 5.0..12.0f64, 3usize..8, 0.0..6.3f64), 25),
+            start in (-10.0..160.0f64, -10.0..160.0f64),
+            goal in (-10.0..160.0f64, -10.0..160.0f64),
+            margin in prop_oneof![Just(0.0), 0.5..3.0f64],
+            moves in prop::collection::vec((0usize..27, -9.0..9.0f64, -9.0..9.0f64), 1..12),
+        ) {
+            use turnpath::stages::obstacles::build_obstacles;
+            use turnpath::stages::visibility::{build_visibility, build_visibility_cached, VisibilityCache};
+            // A drag: each move shifts the start (0), the goal (1) or one obstacle, and the
+            // cached build must give exactly the full build's graph.
+            let mut polys: Vec<Polygon> = jitter
+                .iter()
+                .enumerate()
+                .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 5) as f64 + dx, 15.0 + 30.0 * (i / 5) as f64 + dy, r, n, a))
+                .collect();
+            let (mut s, mut g) = (pt(start.0, start.1), pt(goal.0, goal.1));
+            let mut cache = VisibilityCache::default();
+            for step in 0..=moves.len() {
+                if step > 0 {
+                    let (what, dx, dy) = moves[step - 1];
+                    match what {
+                        0 => s += Vector::new(dx, dy),
+                        1 => g += Vector::new(dx, dy),
+                        i => {
+                            let i = (i - 2) % polys.len();
+                            for q in polys[i].iter_mut() {
+                                *q += Vector::new(dx.round(), dy.round());
+                            }
+                        }
+                    }
+                }
+                let obs = build_obstacles(&polys, true, margin);
+                let cached = build_visibility_cached(s, g, &obs.inflated, true, VisibilityMethod::Exact, &mut cache);
+                let full = build_visibility(s, g, &obs.inflated, true, VisibilityMethod::Exact);
+                prop_assert_eq!(&cached.edges, &full.edges, "step {} ({:?})", step, cache.last_build);
+                prop_assert_eq!(&cached.lengths, &full.lengths);
+                prop_assert_eq!(&cached.blocked, &full.blocked);
+                prop_assert_eq!(&cached.nodes, &full.nodes);
+            }
         }
 
         #[test]

@@ -84,3 +84,28 @@ fn vehicle_limits_formula_7_and_10() {
     assert!((v[1] - (v[0] * (1.0 - s) + (5f64).sqrt() / 2.0 * s)).abs() < 1e-12);
     assert!(vehicle_limits(1.5, 10.0, 25.0, 2.0, 1.0, 90.0)[0].is_nan());
 }
+
+#[test]
+fn engine_drag_reuses_the_graph_and_plans_the_same() {
+    // Move Figure 9's second obstacle step by step, as a drag does: the Engine keeps the
+    // graph of the rest, and every plan equals a fresh one.
+    let mut scene = Scene::from_json(FIGURE9).unwrap();
+    let mut e = Engine::new();
+    let mut builds = Vec::new();
+    for step in 0..4 {
+        for p in scene.obstacles[1].iter_mut() {
+            p.x += 0.5 * step as f64;
+        }
+        e.set_scene(&scene.to_json()).ok().unwrap();
+        e.plan().ok().unwrap();
+        builds.push(e.visibility_build());
+        let fresh = turnpath::plan::plan(&scene);
+        assert_eq!(e.length(), fresh.length, "step {step}");
+        assert_eq!(
+            e.visible_edges().len(),
+            2 * fresh.visible.len(),
+            "step {step}"
+        );
+    }
+    assert_eq!(builds, ["full", "new base", "reused", "reused"]);
+}

@@ -8,7 +8,8 @@ import init, * as wasm from '../pkg/turnpath.js';
  * @typedef {{xy: Float64Array, offsets: Uint32Array}} Polys
  * @typedef {{reachable:boolean, reason:string|undefined, length:number, margin:number,
  *   obstacles:Polys, inflated:Polys, nodes:Float64Array, visible:Uint32Array, forbidden:Uint32Array|null,
- *   path:Float64Array, pathNodes:Uint32Array, smoothed:Float64Array|null, timings:number[]}} PlanView
+ *   path:Float64Array, pathNodes:Uint32Array, smoothed:Float64Array|null, timings:number[],
+ *   build:string}} PlanView
  */
 
 /** @type {any} */
@@ -120,6 +121,8 @@ export class EngineApi {
       pathNodes: e.path_nodes(),
       smoothed: this.scene?.smooth && typeof e.smoothed_path_points === 'function' ? e.smoothed_path_points() : null,
       timings: Array.from(e.plan_timings()),
+      // How the visibility graph was made: 'full', 'unchanged', 'new base' or 'reused'.
+      build: e.visibility_build(),
     };
   }
 

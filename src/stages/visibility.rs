@@ -579,7 +579,326 @@ pub fn build_visibility(
         VisibilityMethod::Exact if convex => build_exact_convex(&mut g, &mut index, inflated),
         VisibilityMethod::Exact => build_exact_general(&mut g, &mut index, inflated),
     }
+    sort_edges(&mut g);
     g
+}
+
+/// Edges in (a, b) order, each once, lengths to match: every build, full or cached,
+/// hands the search the same list.
+fn sort_edges(g: &mut VisibilityGraph) {
+    g.edges.sort_unstable();
+    g.edges.dedup();
+    let nodes = &g.nodes;
+    g.lengths = g
+        .edges
+        .iter()
+        .map(|&[a, b]| (nodes[b as usize] - nodes[a as usize]).norm())
+        .collect();
+}
+
+/// A graph over some of the polygons (the *kept* ones), to be completed by the rest.
+#[derive(Debug, Clone)]
+struct BaseGraph {
+    start: Point,
+    goal: Point,
+    /// Whether `edges` hold the start's (the goal's) edges for `start` (`goal`).
+    has_start: bool,
+    has_goal: bool,
+    kept: Vec<Polygon>,
+    /// Edges among start, the kept polygons' vertices and goal, numbered in that order.
+    edges: Vec<[u32; 2]>,
+    candidates: usize,
+    forbidden: usize,
+}
+
+/// Reuse between visibility builds while something moves — the start, the goal or
+/// obstacles, as when a user drags one. The first build after a change of what moves
+/// builds the graph of everything else (the *base*); later builds keep the base's edges
+/// that the moving obstacles do not cut and add the moving items' own edges, found by
+/// the same per-node pass as a full build. An obstacle that merges into the moving one
+/// (a drag pushed it into a neighbour) is covered by it, so the base still holds. The
+/// result equals a full build's exactly (a property test checks it); `candidates` and
+/// `forbidden` count the work this build did. Only the exact test on convex obstacles is
+/// cached; anything else builds in full.
+#[derive(Debug, Clone, Default)]
+pub struct VisibilityCache {
+    last: Option<(Point, Point, Vec<Polygon>, VisibilityGraph)>,
+    base: Option<BaseGraph>,
+    /// How the last build was made (for tests and benchmarks).
+    pub last_build: CachedBuild,
+}
+
+/// How [`build_visibility_cached`] made its graph.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum CachedBuild {
+    #[default]
+    Full,
+    /// Same inputs as the last build.
+    Unchanged,
+    /// A new base without what just moved, then the moving items' edges.
+    NewBase,
+    /// The kept base plus the moving items' edges.
+    Reused,
+}
+
+/// [`build_visibility`] with reuse across calls (see [`VisibilityCache`]).
+pub fn build_visibility_cached(
+    start: Point,
+    goal: Point,
+    inflated: &[Polygon],
+    convex: bool,
+    method: VisibilityMethod,
+    cache: &mut VisibilityCache,
+) -> VisibilityGraph {
+    let cacheable = convex && method == VisibilityMethod::Exact;
+    let last = match cache.last.take() {
+        Some(l) if cacheable => l,
+        _ => {
+            let g = build_visibility(start, goal, inflated, convex, method);
+            cache.base = None;
+            cache.last_build = CachedBuild::Full;
+            cache.last = cacheable.then(|| (start, goal, inflated.to_vec(), g.clone()));
+            return g;
+        }
+    };
+    let (ls, lg, lp, lgraph) = &last;
+    let start_moved = *ls != start;
+    let goal_moved = *lg != goal;
+    let since_last = match_polygons(lp, inflated);
+    if !start_moved && !goal_moved && since_last.moving.is_empty() && since_last.vanished.is_empty()
+    {
+        cache.last_build = CachedBuild::Unchanged;
+        let g = lgraph.clone();
+        cache.last = Some(last);
+        return g;
+    }
+    // What changed since the last build, in nodes. Reusing the base rebuilds what moved
+    // since the base was made; a new base costs a full build. Rebuilding up to 1/16 of
+    // the nodes more than just changed stays far cheaper (a merged neighbour coming back,
+    // obstacles dragged one after another), so the base goes only past that.
+    let changed_nodes =
+        since_last.moving_nodes(inflated) + start_moved as usize + goal_moved as usize;
+    let slack = lgraph.nodes.len() / 16;
+    let reused = cache.base.as_ref().and_then(|base| {
+        let g = compose(base, start, goal, inflated)?;
+        (g.1 <= changed_nodes + slack).then_some(g.0)
+    });
+    let g = match reused {
+        Some(g) => {
+            cache.last_build = CachedBuild::Reused;
+            g
+        }
+        None => {
+            let base = if since_last.moving.is_empty() {
+                // Only points moved (or obstacles vanished into nothing): the last graph less
+                // the moved points' edges, which the points' own passes then rebuild.
+                let k = lgraph.nodes.len() as u32;
+                BaseGraph {
+                    start: *ls,
+                    goal: *lg,
+                    has_start: !start_moved,
+                    has_goal: !goal_moved,
+                    kept: lp.clone(),
+                    edges: lgraph
+                        .edges
+                        .iter()
+                        .copied()
+                        .filter(|e| {
+                            e.iter()
+                                .all(|&n| !(start_moved && n == 0 || goal_moved && n == k - 1))
+                        })
+                        .collect(),
+                    candidates: 0,
+                    forbidden: 0,
+                }
+            } else {
+                let kept: Vec<Polygon> = inflated
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, _)| !since_last.moving.contains(i))
+                    .map(|(_, p)| p.clone())
+                    .collect();
+                let b = build_visibility(start, goal, &kept, true, VisibilityMethod::Exact);
+                BaseGraph {
+                    start,
+                    goal,
+                    has_start: true,
+                    has_goal: true,
+                    kept,
+                    edges: b.edges,
+                    candidates: b.candidates,
+                    forbidden: b.forbidden,
+                }
+            };
+            let g = compose(&base, start, goal, inflated);
+            cache.base = Some(base);
+            cache.last_build = CachedBuild::NewBase;
+            match g {
+                Some((g, _)) => g,
+                None => {
+                    // Cannot happen (the base is made for these inputs); stay correct anyway.
+                    debug_assert!(false, "a fresh base must compose");
+                    cache.base = None;
+                    cache.last_build = CachedBuild::Full;
+                    build_visibility(start, goal, inflated, true, VisibilityMethod::Exact)
+                }
+            }
+        }
+    };
+    cache.last = Some((start, goal, inflated.to_vec(), g.clone()));
+    g
+}
+
+/// How the current polygons relate to a reference list: `matched[i]` is the reference
+/// index current polygon i equals (in order), `moving` the current polygons that equal
+/// none, `vanished` the reference polygons that no current one equals.
+struct Matching {
+    matched: Vec<Option<usize>>,
+    moving: Vec<usize>,
+    vanished: Vec<usize>,
+}
+
+impl Matching {
+    fn moving_nodes(&self, current: &[Polygon]) -> usize {
+        self.moving.iter().map(|&i| current[i].len()).sum()
+    }
+}
+
+fn match_polygons(reference: &[Polygon], current: &[Polygon]) -> Matching {
+    let mut m = Matching {
+        matched: vec![None; current.len()],
+        moving: Vec::new(),
+        vanished: Vec::new(),
+    };
+    let mut j = 0;
+    for (i, p) in current.iter().enumerate() {
+        // Order is kept between builds; a reference polygon may have vanished (merged).
+        match reference[j.min(reference.len())..]
+            .iter()
+            .position(|q| q == p)
+        {
+            Some(off) => {
+                m.vanished.extend(j..j + off);
+                m.matched[i] = Some(j + off);
+                j += off + 1;
+            }
+            None => m.moving.push(i),
+        }
+    }
+    m.vanished.extend(j..reference.len());
+    m
+}
+
+/// The base's edges that still hold, plus the moving items' own edges; `None` when the
+/// base does not fit (a kept polygon vanished without a moving one covering it). Also
+/// returns how many nodes had to be rebuilt.
+fn compose(
+    base: &BaseGraph,
+    start: Point,
+    goal: Point,
+    inflated: &[Polygon],
+) -> Option<(VisibilityGraph, usize)> {
+    let m = match_polygons(&base.kept, inflated);
+    // A vanished kept polygon's blocking is only still right if a moving polygon covers it.
+    for &j in &m.vanished {
+        let covered_by = |i: &usize| {
+            let q = &inflated[*i];
+            base.kept[j].iter().all(|&p| {
+                let n = q.len();
+                let s = crate::geom::signed_area2(q);
+                (0..n).all(|t| {
+                    let o = orient(q[t], q[(t + 1) % n], p);
+                    o == Orientation::Collinear || (o == Orientation::CounterClockwise) == (s > 0.0)
+                })
+            })
+        };
+        if !m.moving.iter().any(covered_by) {
+            return None;
+        }
+    }
+    let start_moving = !base.has_start || base.start != start;
+    let goal_moving = !base.has_goal || base.goal != goal;
+    let (nodes, owner) = network_nodes(start, goal, inflated);
+    let mut index = ObstacleIndex::new(inflated, true);
+    let k = nodes.len();
+    let mut blocked = vec![false; k];
+    for i in [0, k - 1] {
+        blocked[i] = index.containing(nodes[i]).is_some();
+    }
+    let mut g = VisibilityGraph {
+        nodes,
+        node_polygon: owner,
+        blocked,
+        candidates: base.candidates,
+        forbidden: base.forbidden,
+        ..Default::default()
+    };
+    // Base numbering → this layout.
+    let mut map: Vec<u32> = vec![u32::MAX; 2 + base.kept.iter().map(Vec::len).sum::<usize>()];
+    let base_goal = map.len() - 1;
+    if !start_moving {
+        map[0] = 0;
+    }
+    if !goal_moving {
+        map[base_goal] = (k - 1) as u32;
+    }
+    let mut base_first = Vec::with_capacity(base.kept.len());
+    let mut acc = 1usize;
+    for p in &base.kept {
+        base_first.push(acc);
+        acc += p.len();
+    }
+    let mut cur = 1usize;
+    for (i, p) in inflated.iter().enumerate() {
+        if let Some(j) = m.matched[i] {
+            for t in 0..p.len() {
+                map[base_first[j] + t] = (cur + t) as u32;
+            }
+        }
+        cur += p.len();
+    }
+    let cuts: Vec<(usize, Bbox)> = m
+        .moving
+        .iter()
+        .map(|&x| (x, Bbox::of(&index.polygons[x])))
+        .collect();
+    g.edges.reserve(base.edges.len() + 64);
+    for e in &base.edges {
+        let [a, b] = e.map(|n| map[n as usize]);
+        if a == u32::MAX || b == u32::MAX || g.blocked[a as usize] || g.blocked[b as usize] {
+            continue;
+        }
+        let (pa, pb) = (g.nodes[a as usize], g.nodes[b as usize]);
+        let sb = Bbox::of(&[pa, pb]);
+        let cut = cuts.iter().any(|(x, bx)| {
+            let (c, r) = index.circles[*x];
+            sb.overlaps(bx)
+                && crate::geom::dist_point_segment(c, pa, pb) <= r
+                && segment_enters_convex(pa, pb, &index.polygons[*x])
+        });
+        if cut {
+            g.forbidden += 1;
+        } else {
+            g.edges.push([a.min(b), a.max(b)]);
+        }
+    }
+    let mut s = NodeScratch::new(inflated);
+    let mut rebuilt = 0;
+    for &x in &m.moving {
+        let first = s.first_node[x];
+        for u in first..first + inflated[x].len() {
+            edges_from_node(&mut g, &mut index, inflated, u, Targets::All, &mut s);
+            rebuilt += 1;
+        }
+    }
+    for (moving, u) in [(start_moving, 0), (goal_moving, k - 1)] {
+        if moving {
+            edges_from_node(&mut g, &mut index, inflated, u, Targets::All, &mut s);
+            rebuilt += 1;
+        }
+    }
+    sort_edges(&mut g);
+    Some((g, rebuilt))
 }
 
 fn push_edge(g: &mut VisibilityGraph, a: usize, b: usize) {
@@ -607,151 +926,203 @@ fn neighbours_of(inflated: &[Polygon], pv: (u32, u32)) -> (Point, Point) {
     (poly[(i + n - 1) % n], poly[(i + 1) % n])
 }
 
+/// Which other nodes a node's pass looks at.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Targets {
+    /// Polygons after the node's own, and the goal (a full build takes each pair once).
+    Later,
+    /// Every other polygon, the start and the goal (a node whose edges are rebuilt alone).
+    All,
+}
+
+/// Scratch buffers for [`edges_from_node`], reused across nodes.
+#[derive(Default)]
+struct NodeScratch {
+    first_node: Vec<usize>,
+    signs: Vec<i8>,
+    cands: Vec<(usize, usize)>,
+    occluders: Vec<(f64, f64)>,
+    near: Vec<usize>,
+}
+
+impl NodeScratch {
+    fn new(inflated: &[Polygon]) -> NodeScratch {
+        let mut first_node = Vec::with_capacity(inflated.len() + 1);
+        let mut acc = 1usize;
+        for p in inflated {
+            first_node.push(acc);
+            acc += p.len();
+        }
+        first_node.push(acc);
+        NodeScratch {
+            first_node,
+            ..Default::default()
+        }
+    }
+}
+
 fn build_exact_convex(g: &mut VisibilityGraph, index: &mut ObstacleIndex, inflated: &[Polygon]) {
+    let goal = g.nodes.len() - 1;
+    let mut s = NodeScratch::new(inflated);
+    for u in 0..goal {
+        edges_from_node(g, index, inflated, u, Targets::Later, &mut s);
+    }
+}
+
+/// The exact convex test's pass from node `u`: its tangent candidates among `targets`,
+/// each tested, the visible ones pushed as edges.
+fn edges_from_node(
+    g: &mut VisibilityGraph,
+    index: &mut ObstacleIndex,
+    inflated: &[Polygon],
+    u: usize,
+    targets: Targets,
+    s: &mut NodeScratch,
+) {
     let k = g.nodes.len();
     let goal = k - 1;
-    let mut first_node = Vec::with_capacity(inflated.len() + 1);
-    let mut acc = 1usize;
-    for p in inflated {
-        first_node.push(acc);
-        acc += p.len();
+    if g.blocked[u] {
+        return;
     }
-    first_node.push(acc);
-    let mut signs: Vec<i8> = Vec::new();
-    let mut cands: Vec<(usize, usize)> = Vec::new();
-    let mut occluders: Vec<(f64, f64)> = Vec::new();
-    let mut near: Vec<usize> = Vec::new();
-    // Occlusion radius: a few typical polygon spacings.
+    let NodeScratch {
+        first_node,
+        signs,
+        cands,
+        occluders,
+        near,
+    } = s;
+    let pu = g.nodes[u];
+    let own = g.node_polygon[u];
+    let own_poly = own.map_or(usize::MAX, |o| o.0 as usize);
+    let nb = own.map(|pv| neighbours_of(inflated, pv));
+    cands.clear();
+    let first_poly = match own {
+        Some((pi, vi)) => {
+            // The polygon's own edges (edge lines support a convex polygon).
+            let n = inflated[pi as usize].len();
+            let f = first_node[pi as usize];
+            for nv in [f + (vi as usize + 1) % n, f + (vi as usize + n - 1) % n] {
+                if (nv > u || targets == Targets::All) && !cands.contains(&(nv, usize::MAX)) {
+                    cands.push((nv, usize::MAX));
+                }
+            }
+            match targets {
+                Targets::Later => pi as usize + 1,
+                Targets::All => 0,
+            }
+        }
+        None => 0,
+    };
+    // u's tangent double cone: directions d with prev and next on one side of d.
+    let cone = nb.map(|(prev, next)| (prev - pu, next - pu));
+    // Occluders: polygons wholly within r0 of u. A ray strictly inside one's angular
+    // interval enters it before reaching anything farther than r0, so such far
+    // candidates are forbidden without a walk (float angles with a guard; a ray near
+    // an interval's end is left to the exact test).
     let r0 = 4.0
         * ((index.nx as f64 * index.ny as f64 * index.cell * index.cell)
             / inflated.len().max(1) as f64)
             .sqrt();
-    for u in 0..goal {
-        if g.blocked[u] {
+    occluders.clear();
+    near.clear();
+    index.polygons_within(pu, r0, near);
+    for &qi in near.iter() {
+        if qi == own_poly {
             continue;
         }
-        let pu = g.nodes[u];
-        let own = g.node_polygon[u];
-        let nb = own.map(|pv| neighbours_of(inflated, pv));
-        cands.clear();
-        // Polygons after u's own (pairs are taken once, u < v).
-        let first_poly = match own {
-            Some((pi, vi)) => {
-                // The polygon's own edge to its next vertex (edge lines support a convex polygon).
-                let n = inflated[pi as usize].len();
-                let f = first_node[pi as usize];
-                for nv in [f + (vi as usize + 1) % n, f + (vi as usize + n - 1) % n] {
-                    if nv > u && !cands.contains(&(nv, usize::MAX)) {
-                        cands.push((nv, usize::MAX));
-                    }
-                }
-                pi as usize + 1
-            }
-            None => 0,
-        };
-        // u's tangent double cone: directions d with prev and next on one side of d.
-        let cone = nb.map(|(prev, next)| (prev - pu, next - pu));
-        // Occluders: polygons wholly within r0 of u. A ray strictly inside one's angular
-        // interval enters it before reaching anything farther than r0, so such far
-        // candidates are forbidden without a walk (float angles with a guard; a ray near
-        // an interval's end is left to the exact test).
-        occluders.clear();
-        near.clear();
-        index.polygons_within(pu, r0, &mut near);
-        for &qi in &near {
-            if own.map(|o| o.0 as usize) == Some(qi) {
+        let (c, r) = index.circles[qi];
+        let dc = c - pu;
+        let d = dc.norm();
+        if d <= r || d + r >= r0 {
+            continue;
+        }
+        // The inscribed disk's angular interval: rays inside it hit the interior.
+        let rin = index.inner_radius[qi];
+        if rin <= 0.0 {
+            continue;
+        }
+        let th = dc.y.atan2(dc.x);
+        let half = (rin / d).asin();
+        push_interval(occluders, th - half, th + half);
+    }
+    merge_intervals(occluders);
+    for (qi, q) in index.polygons.iter().enumerate().skip(first_poly) {
+        if qi == own_poly {
+            continue;
+        }
+        let m = q.len();
+        let rev = index.reversed[qi];
+        if let Some((a, b)) = cone {
+            // Skip polygons whose bounding circle lies wholly outside the cone.
+            let (c, r) = index.circles[qi];
+            let d = c - pu;
+            let (ca, cb) = (d.x * a.y - d.y * a.x, d.x * b.y - d.y * b.x);
+            let guard = 1.0 + 1e-9;
+            if ca * cb < 0.0 && ca.abs() > r * a.norm() * guard && cb.abs() > r * b.norm() * guard {
                 continue;
             }
+        }
+        if !occluders.is_empty() {
+            // A far polygon wholly hidden behind the occluders has no visible tangent.
             let (c, r) = index.circles[qi];
             let dc = c - pu;
             let d = dc.norm();
-            if d <= r || d + r >= r0 {
-                continue;
-            }
-            // The inscribed disk's angular interval: rays inside it hit the interior.
-            let rin = index.inner_radius[qi];
-            if rin <= 0.0 {
-                continue;
-            }
-            let th = dc.y.atan2(dc.x);
-            let half = (rin / d).asin();
-            push_interval(&mut occluders, th - half, th + half);
-        }
-        merge_intervals(&mut occluders);
-        for (qi, q) in index.polygons.iter().enumerate().skip(first_poly) {
-            let m = q.len();
-            let rev = index.reversed[qi];
-            if let Some((a, b)) = cone {
-                // Skip polygons whose bounding circle lies wholly outside the cone.
-                let (c, r) = index.circles[qi];
-                let d = c - pu;
-                let (ca, cb) = (d.x * a.y - d.y * a.x, d.x * b.y - d.y * b.x);
-                let guard = 1.0 + 1e-9;
-                if ca * cb < 0.0
-                    && ca.abs() > r * a.norm() * guard
-                    && cb.abs() > r * b.norm() * guard
-                {
+            if d - r >= r0 {
+                let th = dc.y.atan2(dc.x);
+                let half = (r / d).asin();
+                if covered(occluders, th - half, th + half) {
                     continue;
                 }
             }
-            if !occluders.is_empty() {
-                // A far polygon wholly hidden behind the occluders has no visible tangent.
-                let (c, r) = index.circles[qi];
-                let dc = c - pu;
-                let d = dc.norm();
-                if d - r >= r0 {
-                    let th = dc.y.atan2(dc.x);
-                    let half = (r / d).asin();
-                    if covered(&occluders, th - half, th + half) {
-                        continue;
-                    }
-                }
-            }
-            signs.clear();
-            for j in 0..m {
-                signs.push(match orient(pu, q[j], q[(j + 1) % m]) {
-                    Orientation::CounterClockwise => 1,
-                    Orientation::Clockwise => -1,
-                    Orientation::Collinear => 0,
-                });
-            }
-            for j in 0..m {
-                let before = signs[(j + m - 1) % m];
-                if before * signs[j] <= 0 {
-                    cands.push((first_node[qi] + if rev { m - 1 - j } else { j }, qi));
-                }
+        }
+        signs.clear();
+        for j in 0..m {
+            signs.push(match orient(pu, q[j], q[(j + 1) % m]) {
+                Orientation::CounterClockwise => 1,
+                Orientation::Clockwise => -1,
+                Orientation::Collinear => 0,
+            });
+        }
+        for j in 0..m {
+            let before = signs[(j + m - 1) % m];
+            if before * signs[j] <= 0 {
+                cands.push((first_node[qi] + if rev { m - 1 - j } else { j }, qi));
             }
         }
+    }
+    if u != goal {
         cands.push((goal, usize::MAX));
-        for ci in 0..cands.len() {
-            let (v, _) = cands[ci];
-            if g.blocked[v] {
+    }
+    if targets == Targets::All && u != 0 {
+        cands.push((0, usize::MAX));
+    }
+    for &(v, _) in cands.iter() {
+        if g.blocked[v] {
+            continue;
+        }
+        let pv = g.nodes[v];
+        if let Some((prev, next)) = nb {
+            if !tangent_at(pu, pv, prev, next) {
                 continue;
             }
-            let pv = g.nodes[v];
-            if let Some((prev, next)) = nb {
-                if !tangent_at(pu, pv, prev, next) {
+        }
+        let skip_u = own.map_or(u32::MAX, |o| o.0);
+        let skip_v = g.node_polygon[v].map_or(u32::MAX, |o| o.0);
+        g.candidates += 1;
+        if !occluders.is_empty() {
+            let w = pv - pu;
+            if w.norm() >= r0 {
+                let th = w.y.atan2(w.x);
+                if covered(occluders, th, th) {
+                    g.forbidden += 1;
                     continue;
                 }
             }
-            let skip_u = own.map_or(u32::MAX, |o| o.0);
-            let skip_v = g.node_polygon[v].map_or(u32::MAX, |o| o.0);
-            g.candidates += 1;
-            if !occluders.is_empty() {
-                let w = pv - pu;
-                if w.norm() >= r0 {
-                    let th = w.y.atan2(w.x);
-                    if covered(&occluders, th, th) {
-                        g.forbidden += 1;
-                        continue;
-                    }
-                }
-            }
-            if pu == pv || !index.segment_blocked(pu, pv, [skip_u, skip_v]) {
-                push_edge(g, u, v);
-            } else {
-                g.forbidden += 1;
-            }
+        }
+        if pu == pv || !index.segment_blocked(pu, pv, [skip_u, skip_v]) {
+            push_edge(g, u, v);
+        } else {
+            g.forbidden += 1;
         }
     }
 }
