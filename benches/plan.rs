@@ -15,7 +15,7 @@ use turnpath::scene::{Scene, VisibilityMethod};
 use turnpath::stages::margin::Vehicle;
 use turnpath::stages::obstacles::build_obstacles;
 use turnpath::stages::visibility::{
-    build_visibility, build_visibility_naive, CachedBuild, VisibilityCache,
+    build_visibility, build_visibility_naive, build_visibility_sweep, CachedBuild, VisibilityCache,
 };
 
 /// MINSTD generator, as in benches/scene_gen.py.
@@ -194,8 +194,8 @@ fn main() {
     }
 
     println!("\n### Planner (native): whole plan on disjoint convex 10-gons\n");
-    println!("| vertices | nodes | visible edges | plan ms wall (median) | plan ms CPU (mean) | visibility ms | naive O(n³) build ms | paper detection-point build ms | naive ÷ plan | paper ÷ plan |");
-    println!("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    println!("| vertices | nodes | visible edges | plan ms wall (median) | plan ms CPU (mean) | visibility ms | grid work ÷ n² log₂ n | rotational sweep alone ms | naive O(n³) build ms | paper detection-point build ms | naive ÷ plan | paper ÷ plan |");
+    println!("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     for (n, s) in sizes.iter().zip(&scenes) {
         let p = plan(s);
         let cpu0 = cpu_ms();
@@ -215,6 +215,17 @@ fn main() {
                 true,
                 VisibilityMethod::Exact,
             ));
+        });
+        let work = build_visibility(
+            s.start,
+            s.goal,
+            &obs.inflated,
+            true,
+            VisibilityMethod::Exact,
+        )
+        .grid_work;
+        let sweep = median_ms(5, || {
+            black_box(build_visibility_sweep(s.start, s.goal, &obs.inflated));
         });
         // The slow builds run once, and only on the small scene (minutes otherwise).
         let (naive, paper) = if *n <= 1000 && !quick {
@@ -237,7 +248,7 @@ fn main() {
         let cell = |x: Option<f64>| x.map_or("not run".to_string(), |v| format!("{v:.1}"));
         let ratio = |x: Option<f64>| x.map_or("—".to_string(), |v| format!("{:.0}×", v / total));
         println!(
-            "| {n} | {} | {} | {total:.2} | {cpu} | {vis:.2} | {} | {} | {} | {} |",
+            "| {n} | {} | {} | {total:.2} | {cpu} | {vis:.2} | {work:.3} | {sweep:.2} | {} | {} | {} | {} |",
             p.nodes.len(),
             p.visible.len(),
             cell(naive),

@@ -684,6 +684,39 @@ mod props {
         }
 
         #[test]
+        fn rotational_sweep_equals_the_grid_build(
+            jitter in prop::collection::vec((-8.0..8.0f64, -8.0..8.0f64, 3.0..14.0f64, 3usize..9, 0.0..6.3f64), 1..30),
+            start in (-20.0..200.0f64, -20.0..200.0f64),
+            goal in (-20.0..200.0f64, -20.0..200.0f64),
+            margin in prop_oneof![Just(0.0), 0.5..3.0f64],
+            on_boundary in 0usize..3,
+        ) {
+            use turnpath::stages::obstacles::build_obstacles;
+            use turnpath::stages::visibility::{build_visibility, build_visibility_sweep, build_visibility_with_budget};
+            let polys: Vec<Polygon> = jitter
+                .iter()
+                .enumerate()
+                .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 6) as f64 + dx, 15.0 + 30.0 * (i / 6) as f64 + dy, r, n, a))
+                .collect();
+            let obs = build_obstacles(&polys, true, margin);
+            let mut s = pt(start.0, start.1);
+            let g = pt(goal.0, goal.1);
+            if on_boundary > 0 {
+                // The start on a banded obstacle's vertex or edge midpoint.
+                let q = &obs.inflated[0];
+                s = if on_boundary == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
+            }
+            let grid = build_visibility(s, g, &obs.inflated, true, VisibilityMethod::Exact);
+            let sweep = build_visibility_sweep(s, g, &obs.inflated);
+            prop_assert_eq!(&sweep.edges, &grid.edges);
+            // A spent budget hands over to the sweep mid-build: same graph.
+            let handed = build_visibility_with_budget(s, g, &obs.inflated, true, VisibilityMethod::Exact, 0.0);
+            prop_assert!(handed.swept);
+            prop_assert_eq!(&handed.edges, &grid.edges);
+            prop_assert_eq!(&handed.lengths, &grid.lengths);
+        }
+
+        #[test]
         fn concave_scenes_match_the_oracle(
             obs in prop::collection::vec(obstacle(), 0..5),
             start in (0.0..100.0f64, 0.0..100.0f64),

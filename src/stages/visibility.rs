@@ -25,6 +25,15 @@
 //! walk (an occlusion shortcut; rays near an interval's end get the exact test). The
 //! paper's build tests every pair, as the paper does.
 //!
+//! Worst case: the grid build counts its work, and past [`GRID_WORK_PER_N2_LOG_N`] ·
+//! n² ⌈log₂ n⌉ it hands over to a rotational sweep (Lee's algorithm, specialised to
+//! disjoint convex polygons: around each node the polygons the ray crosses are kept in a
+//! treap, nearest first), so the exact convex build is O(n² log n) on every input and
+//! O(n + edges) in memory. [`build_visibility_sweep`] runs the sweep alone.
+//!
+//! Live editing: [`build_visibility_cached`] keeps the graph of everything but what is
+//! being dragged and rebuilds only the moving items' nodes (see [`VisibilityCache`]).
+//!
 //! Counts: `candidates` is the number of segments the test examined (tangent pairs for the
 //! exact build, all pairs for the paper's), `forbidden` how many of them it rejected;
 //! visible pairs that cannot be on a shortest path are not counted at all.
@@ -62,6 +71,11 @@ pub struct VisibilityGraph {
     pub candidates: usize,
     /// Examined segments the test rejected.
     pub forbidden: usize,
+    /// Whether the exact convex build handed over to the rotational sweep (its grid
+    /// build ran past the O(n² log n) budget).
+    pub swept: bool,
+    /// The grid build's work as a fraction of n² ⌈log₂ n⌉ (0 for the other builds).
+    pub grid_work: f64,
 }
 
 /// The nodes joined to `node` by `edges` (pairs of node indices), sorted, each once.
@@ -101,6 +115,9 @@ pub struct ObstacleIndex {
     cell_items: Vec<u32>,
     stamp: Vec<u32>,
     epoch: u32,
+    /// Work done by the grid build so far (cells visited, polygons scanned, vertices), for
+    /// its O(n² log n) budget.
+    work: u64,
 }
 
 impl ObstacleIndex {
@@ -198,6 +215,7 @@ impl ObstacleIndex {
             cell_items: Vec::new(),
             stamp: vec![0; count],
             epoch: 0,
+            work: 0,
         };
         if nx > 0 {
             let mut counts = vec![0u32; nx * ny];
@@ -342,10 +360,12 @@ impl ObstacleIndex {
             // Visit this cell and, near cell corners, tolerate rounding by the guard in boxes.
             let c = cy * self.nx + cx;
             let (s, e) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
+            self.work += 1 + (e - s) as u64;
             for k in s..e {
                 let pi = self.cell_items[k] as usize;
                 if self.stamp[pi] != self.epoch {
                     self.stamp[pi] = self.epoch;
+                    self.work += self.polygons[pi].len() as u64;
                     if f(self, pi) {
                         return true;
                     }
@@ -557,6 +577,27 @@ pub fn build_visibility(
     convex: bool,
     method: VisibilityMethod,
 ) -> VisibilityGraph {
+    build_visibility_with_budget(
+        start,
+        goal,
+        inflated,
+        convex,
+        method,
+        GRID_WORK_PER_N2_LOG_N,
+    )
+}
+
+/// [`build_visibility`] with the grid build's work budget in units of n² ⌈log₂ n⌉
+/// ([`GRID_WORK_PER_N2_LOG_N`] by default; 0 sends the exact convex build straight to
+/// the rotational sweep). The graph is the same whatever the budget.
+pub fn build_visibility_with_budget(
+    start: Point,
+    goal: Point,
+    inflated: &[Polygon],
+    convex: bool,
+    method: VisibilityMethod,
+    budget_factor: f64,
+) -> VisibilityGraph {
     let (nodes, owner) = network_nodes(start, goal, inflated);
     let mut index = ObstacleIndex::new(inflated, convex);
     let k = nodes.len();
@@ -576,9 +617,32 @@ pub fn build_visibility(
     };
     match method {
         VisibilityMethod::Paper => build_paper(&mut g, &index),
-        VisibilityMethod::Exact if convex => build_exact_convex(&mut g, &mut index, inflated),
+        VisibilityMethod::Exact if convex => {
+            build_exact_convex(&mut g, &mut index, inflated, budget_factor)
+        }
         VisibilityMethod::Exact => build_exact_general(&mut g, &mut index, inflated),
     }
+    sort_edges(&mut g);
+    g
+}
+
+/// The exact graph over convex, counter-clockwise, pairwise disjoint banded obstacles by
+/// the rotational sweep alone (O(n² log n) on every input; see [`build_exact_sweep`]).
+pub fn build_visibility_sweep(start: Point, goal: Point, inflated: &[Polygon]) -> VisibilityGraph {
+    let (nodes, owner) = network_nodes(start, goal, inflated);
+    let index = ObstacleIndex::new(inflated, true);
+    let k = nodes.len();
+    let mut blocked = vec![false; k];
+    for i in [0, k - 1] {
+        blocked[i] = index.containing(nodes[i]).is_some();
+    }
+    let mut g = VisibilityGraph {
+        nodes,
+        node_polygon: owner,
+        blocked,
+        ..Default::default()
+    };
+    build_exact_sweep(&mut g, &index, inflated);
     sort_edges(&mut g);
     g
 }
@@ -961,11 +1025,41 @@ impl NodeScratch {
     }
 }
 
-fn build_exact_convex(g: &mut VisibilityGraph, index: &mut ObstacleIndex, inflated: &[Polygon]) {
-    let goal = g.nodes.len() - 1;
+/// Work units (cells visited, polygons and vertices looked at) the grid build may spend
+/// per n² ⌈log₂ n⌉ before it hands over to the rotational sweep. The benchmarks' scenes
+/// use 0.07 (1,000 vertices) and 0.03 (5,000) of n² ⌈log₂ n⌉, so the fallback is for
+/// inputs that defeat the grid (long slivers crowding every cell), where it bounds the
+/// whole build by O(n² log n).
+pub const GRID_WORK_PER_N2_LOG_N: f64 = 0.5;
+
+/// The exact convex build: the grid build while its work stays within
+/// `budget_factor` · (n² ⌈log₂ n⌉ + 2¹⁶), else the rotational sweep, so O(n² log n) on
+/// every input.
+fn build_exact_convex(
+    g: &mut VisibilityGraph,
+    index: &mut ObstacleIndex,
+    inflated: &[Polygon],
+    budget_factor: f64,
+) {
+    let k = g.nodes.len();
+    let goal = k - 1;
+    let n = k as f64;
+    // Plus a constant, so small maps (where either build is instant) keep the grid build.
+    let budget = (budget_factor * (n * n * n.log2().ceil().max(1.0) + 65536.0)) as u64;
     let mut s = NodeScratch::new(inflated);
+    index.work = 0;
     for u in 0..goal {
         edges_from_node(g, index, inflated, u, Targets::Later, &mut s);
+        g.grid_work = index.work as f64 / (n * n * n.log2().ceil().max(1.0));
+        if index.work > budget {
+            g.edges.clear();
+            g.lengths.clear();
+            g.candidates = 0;
+            g.forbidden = 0;
+            g.swept = true;
+            build_exact_sweep(g, index, inflated);
+            return;
+        }
     }
 }
 
@@ -1046,6 +1140,8 @@ fn edges_from_node(
         push_interval(occluders, th - half, th + half);
     }
     merge_intervals(occluders);
+    index.work += (index.polygons.len() + near.len()) as u64;
+    let mut scanned = 0usize;
     for (qi, q) in index.polygons.iter().enumerate().skip(first_poly) {
         if qi == own_poly {
             continue;
@@ -1076,6 +1172,7 @@ fn edges_from_node(
             }
         }
         signs.clear();
+        scanned += m;
         for j in 0..m {
             signs.push(match orient(pu, q[j], q[(j + 1) % m]) {
                 Orientation::CounterClockwise => 1,
@@ -1090,6 +1187,7 @@ fn edges_from_node(
             }
         }
     }
+    index.work += scanned as u64;
     if u != goal {
         cands.push((goal, usize::MAX));
     }
@@ -1123,6 +1221,402 @@ fn edges_from_node(
             push_edge(g, u, v);
         } else {
             g.forbidden += 1;
+        }
+    }
+}
+
+// ---- the rotational sweep (Lee): the exact convex build in O(n² log n) -----------------
+
+/// How a polygon looks from the sweep's centre u: its vertex at the least angle (`lo`)
+/// and at the greatest (`hi`, counter-clockwise), the near chain running from `hi` to `lo`.
+#[derive(Debug, Clone, Copy, Default)]
+struct SeenFrom {
+    lo: u32,
+    hi: u32,
+}
+
+/// A sweep event: at the angle of `p`, a polygon ends (0), a candidate is asked (1) or a
+/// polygon starts (2); ties are taken in that order.
+#[derive(Debug, Clone, Copy)]
+struct SweepEvent {
+    p: Point,
+    kind: u8,
+    poly: u32,
+    node: u32,
+}
+
+/// A treap of the polygons the sweep ray crosses, nearest first. Its order is set by
+/// comparisons at the ray of each insertion or removal; disjoint convex polygons keep
+/// their order along every ray that meets both, so it stays right as the ray turns.
+#[derive(Debug, Default)]
+struct RayTreap {
+    poly: Vec<u32>,
+    left: Vec<u32>,
+    right: Vec<u32>,
+    prio: Vec<u32>,
+    root: u32,
+    seed: u32,
+}
+
+const NIL: u32 = u32::MAX;
+
+impl RayTreap {
+    fn clear(&mut self) {
+        self.poly.clear();
+        self.left.clear();
+        self.right.clear();
+        self.prio.clear();
+        self.root = NIL;
+        if self.seed == 0 {
+            self.seed = 0x9E37_79B9;
+        }
+    }
+
+    /// `before(y)`: whether the key goes before the polygon y.
+    fn split(&mut self, t: u32, before: &mut impl FnMut(u32) -> bool) -> (u32, u32) {
+        if t == NIL {
+            return (NIL, NIL);
+        }
+        let i = t as usize;
+        if before(self.poly[i]) {
+            let (l, r) = self.split(self.left[i], before);
+            self.left[i] = r;
+            (l, t)
+        } else {
+            let (l, r) = self.split(self.right[i], before);
+            self.right[i] = l;
+            (t, r)
+        }
+    }
+
+    fn merge(&mut self, a: u32, b: u32) -> u32 {
+        if a == NIL {
+            return b;
+        }
+        if b == NIL {
+            return a;
+        }
+        if self.prio[a as usize] > self.prio[b as usize] {
+            let r = self.merge(self.right[a as usize], b);
+            self.right[a as usize] = r;
+            a
+        } else {
+            let l = self.merge(a, self.left[b as usize]);
+            self.left[b as usize] = l;
+            b
+        }
+    }
+
+    fn insert(&mut self, poly: u32, mut before: impl FnMut(u32) -> bool) {
+        // xorshift32 priorities: expected O(log n) depth whatever the insertion order.
+        self.seed ^= self.seed << 13;
+        self.seed ^= self.seed >> 17;
+        self.seed ^= self.seed << 5;
+        let node = self.poly.len() as u32;
+        self.poly.push(poly);
+        self.left.push(NIL);
+        self.right.push(NIL);
+        self.prio.push(self.seed);
+        let (l, r) = self.split(self.root, &mut before);
+        let m = self.merge(l, node);
+        self.root = self.merge(m, r);
+    }
+
+    fn remove(&mut self, poly: u32, mut before: impl FnMut(u32) -> bool) {
+        self.root = self.remove_from(self.root, poly, &mut before);
+    }
+
+    fn remove_from(&mut self, t: u32, poly: u32, before: &mut impl FnMut(u32) -> bool) -> u32 {
+        if t == NIL {
+            debug_assert!(false, "removing a polygon the sweep does not hold");
+            return NIL;
+        }
+        let i = t as usize;
+        if self.poly[i] == poly {
+            return self.merge(self.left[i], self.right[i]);
+        }
+        if before(self.poly[i]) {
+            let l = self.remove_from(self.left[i], poly, before);
+            self.left[i] = l;
+        } else {
+            let r = self.remove_from(self.right[i], poly, before);
+            self.right[i] = r;
+        }
+        t
+    }
+
+    fn first(&self) -> Option<u32> {
+        let mut t = self.root;
+        if t == NIL {
+            return None;
+        }
+        while self.left[t as usize] != NIL {
+            t = self.left[t as usize];
+        }
+        Some(self.poly[t as usize])
+    }
+}
+
+/// Angle order around u, exact: the half-plane (from +x counter-clockwise in maths axes),
+/// then orientation.
+fn angle_order(u: Point, a: Point, b: Point) -> std::cmp::Ordering {
+    let half = |p: Point| u8::from(!(p.y > u.y || (p.y == u.y && p.x > u.x)));
+    half(a).cmp(&half(b)).then_with(|| match orient(u, a, b) {
+        Orientation::CounterClockwise => std::cmp::Ordering::Less,
+        Orientation::Clockwise => std::cmp::Ordering::Greater,
+        Orientation::Collinear => std::cmp::Ordering::Equal,
+    })
+}
+
+/// For p, q on one ray from u: whether p is nearer (exact: one coordinate moves along it).
+fn nearer_on_ray(u: Point, p: Point, q: Point) -> bool {
+    if p.x != u.x {
+        if p.x > u.x {
+            p.x < q.x
+        } else {
+            p.x > q.x
+        }
+    } else if p.y > u.y {
+        p.y < q.y
+    } else {
+        p.y > q.y
+    }
+}
+
+/// The near-chain edge of polygon `q` (seen from u as `sf`) that the ray u → e crosses,
+/// e's direction strictly inside the polygon's angular interval (binary search).
+fn crossed_edge(u: Point, e: Point, q: &[Point], sf: SeenFrom) -> (Point, Point) {
+    let m = q.len();
+    let len = (sf.lo as usize + m - sf.hi as usize) % m;
+    let at = |t: usize| q[(sf.hi as usize + t) % m];
+    // Largest t with chain vertex t strictly counter-clockwise of the ray.
+    let (mut lo, mut hi) = (0usize, len);
+    while hi - lo > 1 {
+        let mid = (lo + hi) / 2;
+        if orient(u, e, at(mid)) == Orientation::CounterClockwise {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    (at(lo), at(lo + 1))
+}
+
+/// Whether point e (on no polygon's interior) lies before polygon q along the ray u → e,
+/// where the ray meets q (crossing it, or touching it at an end of its interval).
+fn before_polygon(u: Point, e: Point, q: &[Point], sf: SeenFrom) -> bool {
+    let (lo, hi) = (q[sf.lo as usize], q[sf.hi as usize]);
+    if orient(u, lo, e) == Orientation::Collinear {
+        return nearer_on_ray(u, e, lo);
+    }
+    if orient(u, e, hi) == Orientation::Collinear {
+        return nearer_on_ray(u, e, hi);
+    }
+    let (a, b) = crossed_edge(u, e, q, sf);
+    // The near chain has u on its clockwise side; on the edge line counts as before.
+    orient(a, b, e) != Orientation::CounterClockwise
+}
+
+/// Scratch for [`edges_from_node_sweep`].
+#[derive(Default)]
+struct SweepScratch {
+    first_node: Vec<usize>,
+    seen: Vec<SeenFrom>,
+    in_tree: Vec<bool>,
+    signs: Vec<i8>,
+    events: Vec<SweepEvent>,
+    touching: Vec<usize>,
+    tree: RayTreap,
+}
+
+/// The exact convex build by a rotational sweep around every node: O(n log n) per node
+/// (the tangent scan is linear; events sort in O(P log P) for P polygons, and each treap
+/// step compares in O(log m)), so O(n² log n) in all, whatever the scene. Same graph as
+/// [`build_exact_convex`]; the grid build is faster on typical maps, and falls back to
+/// this one when its work passes the bound (see [`build_visibility`]).
+fn build_exact_sweep(g: &mut VisibilityGraph, index: &ObstacleIndex, inflated: &[Polygon]) {
+    let goal = g.nodes.len() - 1;
+    let mut s = SweepScratch {
+        first_node: NodeScratch::new(inflated).first_node,
+        seen: vec![SeenFrom::default(); inflated.len()],
+        in_tree: vec![false; inflated.len()],
+        ..Default::default()
+    };
+    for u in 0..goal {
+        edges_from_node_sweep(g, index, inflated, u, &mut s);
+    }
+}
+
+/// The sweep's pass from node u: edges to later polygons' vertices and the goal.
+fn edges_from_node_sweep(
+    g: &mut VisibilityGraph,
+    index: &ObstacleIndex,
+    inflated: &[Polygon],
+    u: usize,
+    s: &mut SweepScratch,
+) {
+    let goal = g.nodes.len() - 1;
+    if g.blocked[u] {
+        return;
+    }
+    let SweepScratch {
+        first_node,
+        seen,
+        in_tree,
+        signs,
+        events,
+        touching,
+        tree,
+    } = s;
+    let pu = g.nodes[u];
+    let own = g.node_polygon[u];
+    let own_poly = own.map_or(usize::MAX, |o| o.0 as usize);
+    let nb = own.map(|pv| neighbours_of(inflated, pv));
+    let first_poly = own.map_or(0, |o| o.0 as usize + 1);
+    if let Some((pi, vi)) = own {
+        let n = inflated[pi as usize].len();
+        let f = first_node[pi as usize];
+        let (a, b) = (f + (vi as usize + 1) % n, f + (vi as usize + n - 1) % n);
+        for nv in [a, b] {
+            if nv > u && (nv != b || a != b) {
+                g.candidates += 1;
+                push_edge(g, u, nv);
+            }
+        }
+    }
+    let cone = nb.map(|(prev, next)| (prev - pu, next - pu));
+    events.clear();
+    touching.clear();
+    for (qi, q) in index.polygons.iter().enumerate() {
+        if qi == own_poly {
+            continue;
+        }
+        if let Some((a, b)) = cone {
+            // Rays in u's cone never meet a polygon whose circle lies outside it, and
+            // leaving such polygons out keeps the others' order.
+            let (c, r) = index.circles[qi];
+            let d = c - pu;
+            let (ca, cb) = (d.x * a.y - d.y * a.x, d.x * b.y - d.y * b.x);
+            let guard = 1.0 + 1e-9;
+            if ca * cb < 0.0 && ca.abs() > r * a.norm() * guard && cb.abs() > r * b.norm() * guard {
+                continue;
+            }
+        }
+        let m = q.len();
+        signs.clear();
+        for j in 0..m {
+            signs.push(match orient(pu, q[j], q[(j + 1) % m]) {
+                Orientation::CounterClockwise => 1,
+                Orientation::Clockwise => -1,
+                Orientation::Collinear => 0,
+            });
+        }
+        let hi = (0..m).find(|&j| signs[(j + m - 1) % m] >= 0 && signs[j] < 0);
+        let lo = (0..m).find(|&j| signs[(j + m - 1) % m] < 0 && signs[j] >= 0);
+        match (lo, hi) {
+            (Some(lo), Some(hi)) => {
+                seen[qi] = SeenFrom {
+                    lo: lo as u32,
+                    hi: hi as u32,
+                };
+                events.push(SweepEvent {
+                    p: q[lo],
+                    kind: 2,
+                    poly: qi as u32,
+                    node: 0,
+                });
+                events.push(SweepEvent {
+                    p: q[hi],
+                    kind: 0,
+                    poly: qi as u32,
+                    node: 0,
+                });
+            }
+            // No near chain: u is on the boundary (a start or goal on an obstacle), and
+            // segments from u are tested against this polygon directly.
+            _ => touching.push(qi),
+        }
+        if qi < first_poly {
+            continue;
+        }
+        let rev = index.reversed[qi];
+        for j in 0..m {
+            if signs[(j + m - 1) % m] * signs[j] > 0 {
+                continue;
+            }
+            let v = first_node[qi] + if rev { m - 1 - j } else { j };
+            if g.blocked[v] || nb.is_some_and(|(p, n)| !tangent_at(pu, q[j], p, n)) {
+                continue;
+            }
+            if q[j] == pu {
+                // A start or goal on this vertex: no direction to sort by, nothing between.
+                g.candidates += 1;
+                push_edge(g, u, v);
+                continue;
+            }
+            events.push(SweepEvent {
+                p: q[j],
+                kind: 1,
+                poly: qi as u32,
+                node: v as u32,
+            });
+        }
+    }
+    if !g.blocked[goal] && u != goal {
+        let pv = g.nodes[goal];
+        if pv == pu {
+            g.candidates += 1;
+            push_edge(g, u, goal);
+        } else if nb.is_none() || nb.is_some_and(|(p, n)| tangent_at(pu, pv, p, n)) {
+            events.push(SweepEvent {
+                p: pv,
+                kind: 1,
+                poly: u32::MAX,
+                node: goal as u32,
+            });
+        }
+    }
+    events.sort_unstable_by(|a, b| angle_order(pu, a.p, b.p).then(a.kind.cmp(&b.kind)));
+    tree.clear();
+    for &qi in events.iter().filter(|e| e.kind != 1).map(|e| &e.poly) {
+        in_tree[qi as usize] = false;
+    }
+    let polys = &index.polygons;
+    // Two laps: the first only sets up the polygons that cross the starting ray.
+    for lap in 0..2 {
+        for e in events.iter() {
+            match e.kind {
+                0 if in_tree[e.poly as usize] => {
+                    tree.remove(e.poly, |y| {
+                        before_polygon(pu, e.p, &polys[y as usize], seen[y as usize])
+                    });
+                    in_tree[e.poly as usize] = false;
+                }
+                2 => {
+                    debug_assert!(!in_tree[e.poly as usize]);
+                    tree.insert(e.poly, |y| {
+                        before_polygon(pu, e.p, &polys[y as usize], seen[y as usize])
+                    });
+                    in_tree[e.poly as usize] = true;
+                }
+                1 if lap == 1 => {
+                    let v = e.node as usize;
+                    g.candidates += 1;
+                    let pv = e.p;
+                    let hidden = tree.first().is_some_and(|y| {
+                        let (a, b) = crossed_edge(pu, pv, &polys[y as usize], seen[y as usize]);
+                        orient(a, b, pv) == Orientation::CounterClockwise
+                    }) || touching
+                        .iter()
+                        .any(|&t| segment_enters_convex(pu, pv, &polys[t]));
+                    if hidden {
+                        g.forbidden += 1;
+                    } else {
+                        push_edge(g, u, v);
+                    }
+                }
+                _ => {}
+            }
         }
     }
 }
