@@ -37,10 +37,14 @@ pub struct PlanOptions {
 /// Everything the planner worked out.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Plan {
-    /// Cleaned, merged (and, with `convexify`, convex) obstacles before the band.
+    /// Cleaned obstacles before the band: with `convexify` merged and convex, without it
+    /// one per scene obstacle (their bands merge instead: see `obstacle_band`).
     pub obstacles: Vec<Polygon>,
-    /// For each obstacle, the scene's obstacle indices merged into it.
+    /// For each banded obstacle, the scene's obstacle indices merged into it.
     pub obstacle_sources: Vec<Vec<usize>>,
+    /// For each obstacle, the index of the banded obstacle that holds it (without
+    /// `convexify`, obstacles whose bands touch or overlap share one).
+    pub obstacle_band: Vec<usize>,
     /// The same obstacles offset by the margin: what the path must avoid.
     pub inflated: Vec<Polygon>,
     /// Whether the obstacles are convex (the scene's `convexify`).
@@ -139,6 +143,7 @@ pub fn plan_with(scene: &Scene, options: PlanOptions, clock: Option<&dyn Fn() ->
         sweeps: result.sweeps,
         obstacles: obs.polygons,
         obstacle_sources: obs.sources,
+        obstacle_band: obs.band_of,
         inflated: obs.inflated,
         convex: obs.convex,
         candidates: graph.candidates,
@@ -460,7 +465,10 @@ fn unreachable_reason(p: &Plan, g: &VisibilityGraph) -> String {
             let pt = g.nodes[node];
             if let Some(pi) = index.containing(pt) {
                 let core = ObstacleIndex::new(&p.obstacles, p.convex);
-                let in_core = core.containing(pt) == Some(pi);
+                let in_core = core
+                    .containing(pt)
+                    .and_then(|c| p.obstacle_band.get(c).copied())
+                    == Some(pi);
                 let band = if in_core || p.margin == 0.0 {
                     ""
                 } else {

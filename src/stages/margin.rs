@@ -193,6 +193,53 @@ fn inflate_simple_ccw(poly: &[Point], margin: f64) -> Vec<Point> {
     out
 }
 
+/// The band of a simple polygon of any shape as convex pieces whose union is it: the
+/// polygon, each edge's outward strip of width `margin`, and at each convex corner the
+/// same circumscribed steps as [`inflate_simple`]. A point within `margin` of the polygon
+/// is in the polygon, or its nearest boundary point is inside an edge (in that edge's
+/// strip) or a convex corner (in that corner's steps): the union is never inside the round
+/// offset, and where the raw offset does not overlap itself it is exactly that offset.
+/// Two points (a wall without area) give its stadium.
+pub fn band_pieces(poly: &[Point], margin: f64) -> Vec<Vec<Point>> {
+    if poly.len() < 3 {
+        return if margin > 0.0 && poly.len() == 2 {
+            vec![inflate_convex(poly, margin)]
+        } else {
+            Vec::new()
+        };
+    }
+    let p: Vec<Point> = if crate::geom::signed_area2(poly) < 0.0 {
+        poly.iter().rev().copied().collect()
+    } else {
+        poly.to_vec()
+    };
+    let mut out = vec![p.clone()];
+    if margin <= 0.0 {
+        return out;
+    }
+    let n = p.len();
+    for i in 0..n {
+        let (a, b) = (p[i], p[(i + 1) % n]);
+        let nb = outward_normal(a, b);
+        if nb.norm() == 0.0 {
+            continue;
+        }
+        // Strip, counter-clockwise: a, outward a, outward b, b.
+        out.push(vec![a, a + nb * margin, b + nb * margin, b]);
+        let prev = p[(i + n - 1) % n];
+        let na = outward_normal(prev, a);
+        let cross = na.x * nb.y - na.y * nb.x;
+        if cross > 0.0 {
+            let alpha = cross.atan2(na.dot(&nb));
+            let mut fan = vec![a, a + na * margin];
+            push_corner_steps(&mut fan, a, na.y.atan2(na.x), alpha, margin, MITER_STEP);
+            fan.push(a + nb * margin);
+            out.push(fan);
+        }
+    }
+    out
+}
+
 /// Unit outward normal of edge a → b of a counter-clockwise polygon (interior on the left).
 fn outward_normal(a: Point, b: Point) -> Vector {
     let e = b - a;

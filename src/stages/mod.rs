@@ -8,6 +8,7 @@ pub mod boundaries;
 pub mod corners;
 pub mod obstacles;
 pub mod margin;
+pub mod union;
 pub mod visibility;
 pub mod path;
 pub mod smooth;

@@ -20,9 +20,11 @@
 //! ```
 
 use crate::geom::{
-    convex_hull, convex_polygons_touch, orient, signed_area2, Bbox, Orientation, Point, Polygon,
+    convex_hull, convex_polygons_touch, on_boundary, orient, segments_intersect, signed_area2,
+    winding_number, Bbox, Orientation, Point, Polygon,
 };
-use crate::stages::margin::{inflate_convex, inflate_simple};
+use crate::stages::margin::{band_pieces, inflate_convex, inflate_simple};
+use crate::stages::union::union_polygons;
 
 /// The planner's obstacles: before and after the safety band.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -34,6 +36,9 @@ pub struct Obstacles {
     pub inflated: Vec<Polygon>,
     /// For each polygon, the input obstacle indices it came from (sorted).
     pub sources: Vec<Vec<usize>>,
+    /// For each polygon, the index of the banded polygon holding it (several obstacles
+    /// share one when their bands touch or overlap without `convexify`).
+    pub band_of: Vec<usize>,
     /// Whether every polygon is convex (true with `convexify`).
     pub convex: bool,
     /// The band width used (pixels).
@@ -107,20 +112,14 @@ pub fn build_obstacles(input: &[Polygon], convexify: bool, margin: f64) -> Obsta
         }
     }
     if !convexify {
-        let inflated = polygons.iter().map(|p| inflate_simple(p, margin)).collect();
-        return Obstacles {
-            polygons,
-            inflated,
-            sources,
-            convex: false,
-            margin,
-        };
+        return concave_obstacles(polygons, sources, margin);
     }
     loop {
         let inflated: Vec<Polygon> = polygons.iter().map(|p| inflate_convex(p, margin)).collect();
         let groups = touching_groups(&inflated);
         if groups.iter().all(|g| g.len() == 1) {
             return Obstacles {
+                band_of: (0..polygons.len()).collect(),
                 polygons,
                 inflated,
                 sources,
@@ -151,10 +150,130 @@ pub fn build_obstacles(input: &[Polygon], convexify: bool, margin: f64) -> Obsta
     }
 }
 
+/// The concave model: each obstacle's band is its raw offset when that is a simple
+/// polygon touching no other band; bands that overlap themselves, and groups of bands
+/// that touch or overlap, are replaced by the union of their pieces
+/// ([`band_pieces`], [`union_polygons`]), so they act as one.
+fn concave_obstacles(
+    polygons: Vec<Polygon>,
+    input_sources: Vec<Vec<usize>>,
+    margin: f64,
+) -> Obstacles {
+    let raw: Vec<Polygon> = polygons
+        .iter()
+        .map(|p| {
+            if p.len() == 2 {
+                inflate_convex(p, margin)
+            } else {
+                inflate_simple(p, margin)
+            }
+        })
+        .collect();
+    let mut inflated = Vec::new();
+    let mut sources = Vec::new();
+    let mut band_of = vec![0; polygons.len()];
+    for g in touching_groups_by(&raw, polygons_touch) {
+        if let [i] = g[..] {
+            if is_simple(&raw[i]) && (raw[i].len() == polygons[i].len() || is_simple(&polygons[i]))
+            {
+                band_of[i] = inflated.len();
+                inflated.push(raw[i].clone());
+                sources.push(input_sources[i].clone());
+                continue;
+            }
+        }
+        let pieces: Vec<Polygon> = g
+            .iter()
+            .flat_map(|&i| band_pieces(&polygons[i], margin))
+            .collect();
+        let first = inflated.len();
+        let merged = union_polygons(&pieces);
+        let mut src: Vec<Vec<usize>> = vec![Vec::new(); merged.len()];
+        for &i in &g {
+            // The band holding this obstacle: the smallest one around its first vertex.
+            let v = polygons[i][0];
+            let k = (0..merged.len())
+                .filter(|&k| on_boundary(v, &merged[k]) || winding_number(v, &merged[k]) != 0)
+                .min_by(|&a, &b| signed_area2(&merged[a]).total_cmp(&signed_area2(&merged[b])))
+                .unwrap_or(0);
+            band_of[i] = first + k;
+            src[k].extend_from_slice(&input_sources[i]);
+        }
+        for (poly, mut s) in merged.into_iter().zip(src) {
+            s.sort_unstable();
+            inflated.push(poly);
+            sources.push(s);
+        }
+    }
+    Obstacles {
+        polygons,
+        inflated,
+        sources,
+        band_of,
+        convex: false,
+        margin,
+    }
+}
+
+/// Whether a polygon is simple: no two edges meet except neighbours at their shared
+/// vertex (exact; sweep over x, so only nearby edge pairs are tested).
+pub fn is_simple(poly: &[Point]) -> bool {
+    let n = poly.len();
+    if n < 3 {
+        return false;
+    }
+    let boxes: Vec<Bbox> = (0..n)
+        .map(|i| Bbox::of(&[poly[i], poly[(i + 1) % n]]))
+        .collect();
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&a, &b| boxes[a].min_x.total_cmp(&boxes[b].min_x));
+    let mut active: Vec<usize> = Vec::new();
+    for &i in &order {
+        active.retain(|&j| boxes[j].max_x >= boxes[i].min_x);
+        for &j in &active {
+            if !boxes[i].overlaps(&boxes[j]) {
+                continue;
+            }
+            let (a, b) = (poly[i], poly[(i + 1) % n]);
+            let (c, d) = (poly[j], poly[(j + 1) % n]);
+            let adjacent = (i + 1) % n == j || (j + 1) % n == i;
+            if !adjacent {
+                if segments_intersect(a, b, c, d) {
+                    return false;
+                }
+            } else {
+                // Neighbours share one vertex; they must not fold back along each other.
+                let (shared, x, y) = if (i + 1) % n == j {
+                    (b, a, d)
+                } else {
+                    (a, b, c)
+                };
+                if orient(x, shared, y) == Orientation::Collinear
+                    && (x - shared).dot(&(y - shared)) > 0.0
+                {
+                    return false;
+                }
+            }
+        }
+        active.push(i);
+    }
+    true
+}
+
+/// Whether the closed regions of two simple polygons share a point (exact).
+fn polygons_touch(a: &[Point], b: &[Point]) -> bool {
+    convex_polygons_touch(a, b)
+}
+
 /// Groups of convex polygons connected by touching (closed intersection), each group in
 /// increasing index order, groups ordered by their first index. Sweep over x on bounding
 /// boxes, so only nearby pairs are tested exactly.
 pub fn touching_groups(polys: &[Polygon]) -> Vec<Vec<usize>> {
+    touching_groups_by(polys, convex_polygons_touch)
+}
+
+/// [`touching_groups`] with the exact contact test given.
+fn touching_groups_by(polys: &[Polygon], touch: fn(&[Point], &[Point]) -> bool) -> Vec<Vec<usize>> {
     let n = polys.len();
     let boxes: Vec<Bbox> = polys.iter().map(|p| Bbox::of(p)).collect();
     let mut order: Vec<usize> = (0..n).collect();
@@ -171,7 +290,7 @@ pub fn touching_groups(polys: &[Polygon]) -> Vec<Vec<usize>> {
     for &i in &order {
         active.retain(|&j| boxes[j].max_x >= boxes[i].min_x);
         for &j in &active {
-            if boxes[i].overlaps(&boxes[j]) && convex_polygons_touch(&polys[i], &polys[j]) {
+            if boxes[i].overlaps(&boxes[j]) && touch(&polys[i], &polys[j]) {
                 let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
                 if ri != rj {
                     parent[ri.max(rj)] = ri.min(rj);

@@ -1,0 +1,495 @@
+//! The union of overlapping or touching polygons as simple polygons the visibility stage
+//! can plan around (used for concave obstacles and their safety bands, `convexify: false`).
+//!
+//! The pieces' edges are split where they meet (crossing points computed once per pair,
+//! so both edges share them; touching and collinear contacts are exact), and each piece of
+//! edge is kept when exactly its left side is covered: the union's boundary, region on
+//! the left. The pieces are chained into loops, turning at each vertex into the same free
+//! sector, so two obstacles touching at a point give one loop through that point twice.
+//!
+//! Two things the visibility stage cannot read from such loops are then made explicit:
+//!
+//! * **Pinch points.** Where the union touches itself at a point (two obstacles corner to
+//!   corner, a band closing a gap exactly), a path could pass through the point. Every
+//!   free sector at such a point but the widest is closed by a tiny triangle at its apex
+//!   (the sector is narrower than 180°, so no shortest path bends in it): the union then
+//!   meets the point once and no path squeezes through.
+//! * **Holes.** A free region enclosed by the union (a room walled in by obstacles) is
+//!   kept free: it is joined to the outer boundary by a bridge of two edges that *cross*
+//!   each other, so a segment running along either bridge edge crosses the other one and
+//!   is forbidden. The bridge leaves a free notch thinner than a millionth of the edge it
+//!   starts on; nothing can reach it but a start or goal placed inside it.
+//!
+//! ```
+//! use turnpath::geom::pt;
+//! use turnpath::stages::union::union_polygons;
+//! // Two squares sharing an edge: one rectangle.
+//! let a = vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(1.0, 1.0), pt(0.0, 1.0)];
+//! let b = vec![pt(1.0, 0.0), pt(2.0, 0.0), pt(2.0, 1.0), pt(1.0, 1.0)];
+//! let u = union_polygons(&[a, b]);
+//! assert_eq!(u.len(), 1);
+//! assert_eq!(u[0].len(), 4);
+//! ```
+
+use crate::geom::{
+    line_intersection, on_boundary, on_segment, orient, segments_cross_properly, signed_area2,
+    winding_number, Bbox, Orientation, Point, Polygon,
+};
+use std::collections::HashMap;
+
+/// Fraction of an edge that a pinch cut or a bridge's near end takes.
+const CUT: f64 = 1e-6;
+/// Fraction of the hole's edge that a bridge's far end takes.
+const BRIDGE_FAR: f64 = 1e-3;
+
+struct Edge {
+    a: Point,
+    b: Point,
+    piece: usize,
+}
+
+/// Boundary piece of the union: `a → b`, region on the left, from input edge `parent`.
+#[derive(Clone, Copy)]
+struct Seg {
+    a: Point,
+    b: Point,
+    parent: usize,
+}
+
+fn key(p: Point) -> (u64, u64) {
+    // +0.0 and −0.0 are one point.
+    ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits())
+}
+
+fn ccw(p: &[Point]) -> Polygon {
+    if signed_area2(p) < 0.0 {
+        p.iter().rev().copied().collect()
+    } else {
+        p.to_vec()
+    }
+}
+
+/// Angle of `v` in [0, 2π).
+fn angle(v: crate::geom::Vector) -> f64 {
+    let a = v.y.atan2(v.x);
+    if a < 0.0 {
+        a + std::f64::consts::TAU
+    } else {
+        a
+    }
+}
+
+/// Counter-clockwise turn from direction angle `from` to `to`, in (0, 2π].
+fn ccw_turn(from: f64, to: f64) -> f64 {
+    let mut d = to - from;
+    while d <= 0.0 {
+        d += std::f64::consts::TAU;
+    }
+    while d > std::f64::consts::TAU {
+        d -= std::f64::consts::TAU;
+    }
+    d
+}
+
+/// The union of the closed regions of `pieces` (each a simple polygon of either
+/// orientation, read by nonzero winding) as simple polygons, counter-clockwise (maths
+/// axes), one per connected part, holes bridged in (see the module doc). Touching
+/// pieces come out as one polygon.
+pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
+    let pieces: Vec<Polygon> = pieces
+        .iter()
+        .filter(|p| p.len() >= 3 && signed_area2(p) != 0.0)
+        .map(|p| ccw(p))
+        .collect();
+    let boxes: Vec<Bbox> = pieces.iter().map(|p| Bbox::of(p)).collect();
+    let mut edges: Vec<Edge> = Vec::new();
+    for (k, p) in pieces.iter().enumerate() {
+        let n = p.len();
+        for i in 0..n {
+            let (a, b) = (p[i], p[(i + 1) % n]);
+            if a != b {
+                edges.push(Edge { a, b, piece: k });
+            }
+        }
+    }
+    let m = edges.len();
+    // Split points along each edge, and each edge's collinear overlapping partners.
+    let mut splits: Vec<Vec<Point>> = vec![Vec::new(); m];
+    let mut collinear: Vec<Vec<usize>> = vec![Vec::new(); m];
+    let eb: Vec<Bbox> = edges.iter().map(|e| Bbox::of(&[e.a, e.b])).collect();
+    let mut order: Vec<usize> = (0..m).collect();
+    order.sort_by(|&i, &j| eb[i].min_x.total_cmp(&eb[j].min_x));
+    let mut active: Vec<usize> = Vec::new();
+    for &i in &order {
+        active.retain(|&j| eb[j].max_x >= eb[i].min_x);
+        for &j in &active {
+            if !eb[i].overlaps(&eb[j]) {
+                continue;
+            }
+            let (a, b, c, d) = (edges[i].a, edges[i].b, edges[j].a, edges[j].b);
+            if segments_cross_properly(a, b, c, d) {
+                if let Some(x) = line_intersection(a, b, c, d) {
+                    splits[i].push(x);
+                    splits[j].push(x);
+                }
+                continue;
+            }
+            let col = orient(a, b, c) == Orientation::Collinear
+                && orient(a, b, d) == Orientation::Collinear;
+            let mut touch = false;
+            for (p, e) in [(c, i), (d, i), (a, j), (b, j)] {
+                if on_segment(p, edges[e].a, edges[e].b) {
+                    splits[e].push(p);
+                    touch = true;
+                }
+            }
+            if col && touch {
+                collinear[i].push(j);
+                collinear[j].push(i);
+            }
+        }
+        active.push(i);
+    }
+    // Cut every edge at its split points and keep the union's boundary.
+    let mut segs: Vec<Seg> = Vec::new();
+    for (i, e) in edges.iter().enumerate() {
+        let d = e.b - e.a;
+        let len2 = d.norm_squared();
+        let mut pts = std::mem::take(&mut splits[i]);
+        pts.push(e.a);
+        pts.push(e.b);
+        pts.sort_by(|p, q| (p - e.a).dot(&d).total_cmp(&((q - e.a).dot(&d))));
+        pts.dedup();
+        for w in pts.windows(2) {
+            let (p, q) = (w[0], w[1]);
+            if p == q {
+                continue;
+            }
+            let mid = p + (q - p) * 0.5;
+            let mut right = false;
+            let mut duplicate = false;
+            for &j in &collinear[i] {
+                let f = &edges[j];
+                let t = (mid - e.a).dot(&d) / len2;
+                let (ta, tb) = ((f.a - e.a).dot(&d) / len2, (f.b - e.a).dot(&d) / len2);
+                if t <= ta.min(tb) || t >= ta.max(tb) {
+                    continue;
+                }
+                if (f.b - f.a).dot(&d) < 0.0 {
+                    right = true;
+                } else if f.piece < e.piece || (f.piece == e.piece && j < i) {
+                    duplicate = true;
+                }
+            }
+            if right || duplicate {
+                continue;
+            }
+            let covered = pieces.iter().enumerate().any(|(k, poly)| {
+                let bx = &boxes[k];
+                k != e.piece
+                    && mid.x >= bx.min_x
+                    && mid.x <= bx.max_x
+                    && mid.y >= bx.min_y
+                    && mid.y <= bx.max_y
+                    && !on_boundary(mid, poly)
+                    && winding_number(mid, poly) != 0
+            });
+            if !covered {
+                segs.push(Seg {
+                    a: p,
+                    b: q,
+                    parent: i,
+                });
+            }
+        }
+    }
+    let loops = chain(&segs);
+    let loops = cut_pinches(loops);
+    assemble(loops)
+}
+
+/// Chain boundary pieces into loops: at each vertex, leave by the first outgoing piece
+/// counter-clockwise from the way in (so the free sector on the right stays the same).
+fn chain(segs: &[Seg]) -> Vec<Vec<Seg>> {
+    let mut out_of: HashMap<(u64, u64), Vec<usize>> = HashMap::new();
+    for (i, s) in segs.iter().enumerate() {
+        out_of.entry(key(s.a)).or_default().push(i);
+    }
+    let mut used = vec![false; segs.len()];
+    let mut loops = Vec::new();
+    for first in 0..segs.len() {
+        if used[first] {
+            continue;
+        }
+        let mut lp = Vec::new();
+        let mut cur = first;
+        loop {
+            used[cur] = true;
+            lp.push(segs[cur]);
+            let s = segs[cur];
+            let back = angle(s.a - s.b);
+            let next = out_of.get(&key(s.b)).and_then(|c| {
+                c.iter()
+                    .copied()
+                    .filter(|&j| !used[j] || j == first)
+                    .min_by(|&x, &y| {
+                        ccw_turn(back, angle(segs[x].b - segs[x].a))
+                            .total_cmp(&ccw_turn(back, angle(segs[y].b - segs[y].a)))
+                    })
+            });
+            match next {
+                Some(j) if j == first => break,
+                Some(j) => cur = j,
+                None => break, // open chain (rounding): dropped below
+            }
+        }
+        if lp.len() >= 3 && lp.last().map(|s| s.b) == Some(lp[0].a) {
+            loops.push(lp);
+        }
+    }
+    loops
+}
+
+/// Loops as vertex lists, straight runs of one input edge joined, pinch points cut.
+fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Polygon> {
+    // Vertices: a piece's start, unless it continues the same input edge as the one before.
+    let mut polys: Vec<Vec<Point>> = Vec::new();
+    let mut visits: HashMap<(u64, u64), usize> = HashMap::new();
+    for lp in &loops {
+        for s in lp {
+            *visits.entry(key(s.a)).or_default() += 1;
+        }
+    }
+    for lp in &loops {
+        let n = lp.len();
+        let mut poly = Vec::with_capacity(n);
+        for i in 0..n {
+            let prev = lp[(i + n - 1) % n];
+            let s = lp[i];
+            if prev.parent == s.parent && visits[&key(s.a)] == 1 {
+                continue;
+            }
+            poly.push(s.a);
+        }
+        if poly.len() >= 3 {
+            polys.push(poly);
+        }
+    }
+    // For each pinch point, every visit but the one with the widest free sector is cut.
+    let mut at: HashMap<(u64, u64), Vec<(usize, usize, f64)>> = HashMap::new();
+    for (li, p) in polys.iter().enumerate() {
+        let n = p.len();
+        for i in 0..n {
+            if visits.get(&key(p[i])).copied().unwrap_or(0) < 2 {
+                continue;
+            }
+            let (pin, x, pout) = (p[(i + n - 1) % n], p[i], p[(i + 1) % n]);
+            let sector = ccw_turn(angle(pin - x), angle(pout - x));
+            at.entry(key(x)).or_default().push((li, i, sector));
+        }
+    }
+    let mut cuts: Vec<Vec<usize>> = vec![Vec::new(); polys.len()];
+    for (_, mut v) in at {
+        if v.len() < 2 {
+            continue;
+        }
+        v.sort_by(|a, b| b.2.total_cmp(&a.2));
+        for &(li, i, _) in &v[1..] {
+            cuts[li].push(i);
+        }
+    }
+    polys
+        .into_iter()
+        .zip(cuts)
+        .map(|(p, c)| {
+            if c.is_empty() {
+                return p;
+            }
+            let n = p.len();
+            let mut out = Vec::with_capacity(n + c.len());
+            for i in 0..n {
+                if !c.contains(&i) {
+                    out.push(p[i]);
+                    continue;
+                }
+                let (pin, x, pout) = (p[(i + n - 1) % n], p[i], p[(i + 1) % n]);
+                let e = CUT * (pin - x).norm().min((pout - x).norm());
+                out.push(x + (pin - x).normalize() * e);
+                out.push(x + (pout - x).normalize() * e);
+            }
+            out
+        })
+        .collect()
+}
+
+/// Outer loops (counter-clockwise) with the holes inside each bridged in.
+fn assemble(polys: Vec<Polygon>) -> Vec<Polygon> {
+    let (mut outers, holes): (Vec<Polygon>, Vec<Polygon>) =
+        polys.into_iter().partition(|p| signed_area2(p) > 0.0);
+    outers.sort_by(|a, b| signed_area2(a).total_cmp(&signed_area2(b)));
+    let mut mine: Vec<Vec<Polygon>> = vec![Vec::new(); outers.len()];
+    for h in holes {
+        // A hole vertex not on the outer boundary decides which outer holds it.
+        let owner = outers.iter().position(|o| {
+            h.iter()
+                .find(|&&q| !on_boundary(q, o))
+                .is_some_and(|&q| winding_number(q, o) != 0)
+        });
+        if let Some(o) = owner {
+            mine[o].push(h);
+        }
+    }
+    outers
+        .into_iter()
+        .zip(mine)
+        .map(|(o, mut hs)| {
+            let right = |h: &Polygon| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
+            hs.sort_by(|a, b| right(b).total_cmp(&right(a)));
+            hs.into_iter().fold(o, |o, h| bridge(o, &h))
+        })
+        .collect()
+}
+
+/// Join hole `h` (clockwise) into outer polygon `o` by a crossed bridge from the hole's
+/// rightmost vertex, along the middle of the band's angle there, to the first boundary
+/// that ray meets.
+fn bridge(o: Polygon, h: &Polygon) -> Polygon {
+    let hn = h.len();
+    let b = (0..hn)
+        .max_by(|&i, &j| h[i].x.total_cmp(&h[j].x).then(h[i].y.total_cmp(&h[j].y)))
+        .unwrap_or(0);
+    let (e, h0, h1) = (h[b], h[(b + hn - 1) % hn], h[(b + 1) % hn]);
+    // The band's angle at e runs counter-clockwise from the way out to the way in.
+    let (t_out, t_in) = (angle(h1 - e), angle(h0 - e));
+    let sector = ccw_turn(t_out, t_in);
+    let n = o.len();
+    // Rays through the middle of the band's angle first; one that lands inside an edge
+    // (not on a vertex, whose neighbours the bridge would hide) is taken.
+    let mut hit = None;
+    for k in [0.0, 0.125, -0.125, 0.25, -0.25, 0.375, -0.375] {
+        let th = t_out + sector * (0.5 + k);
+        let r = crate::geom::Vector::new(th.cos(), th.sin());
+        if r.x <= 0.0 {
+            continue; // e is the rightmost vertex: rays to the right leave the hole
+        }
+        let h = ray_hit(&o, e, r);
+        let inside = h.is_some_and(|(_, _, mu)| mu > 1e-6 && mu < 1.0 - 1e-6);
+        if hit.is_none() || inside {
+            hit = h.map(|(lam, i, _)| (e + r * lam, i));
+        }
+        if inside {
+            break;
+        }
+    }
+    let Some((a, i)) = hit else {
+        return o; // nothing around the hole (cannot happen for a hole inside o)
+    };
+    let (a, i) = if a == o[(i + 1) % n] {
+        (a, (i + 1) % n)
+    } else {
+        (a, i)
+    };
+    let q = o[(i + 1) % n];
+    let a2 = a + (q - a) * CUT;
+    let f = e + (h1 - e) * BRIDGE_FAR;
+    let mut out = Vec::with_capacity(n + hn + 4);
+    debug_assert!(a2 != a);
+    out.extend_from_slice(&o[..=i]);
+    if a != o[i] {
+        out.push(a);
+    }
+    for k in 0..=hn {
+        out.push(h[(b + k) % hn]);
+    }
+    out.push(f);
+    out.push(a2);
+    out.extend_from_slice(&o[i + 1..]);
+    out
+}
+
+/// Nearest hit `e + λ r` (λ > 0) of the ray on the closed polygon: (λ, edge, μ along it).
+fn ray_hit(o: &[Point], e: Point, r: crate::geom::Vector) -> Option<(f64, usize, f64)> {
+    let n = o.len();
+    let mut best: Option<(f64, usize, f64)> = None;
+    for i in 0..n {
+        let (p, q) = (o[i], o[(i + 1) % n]);
+        let s = q - p;
+        let den = r.x * s.y - r.y * s.x;
+        if den == 0.0 {
+            continue;
+        }
+        let w = p - e;
+        let lam = (w.x * s.y - w.y * s.x) / den;
+        let mu = (w.x * r.y - w.y * r.x) / den;
+        if lam > 0.0 && (0.0..=1.0).contains(&mu) && best.map_or(true, |(l, _, _)| lam < l) {
+            best = Some((lam, i, mu.clamp(0.0, 1.0)));
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::pt;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Polygon {
+        vec![pt(x0, y0), pt(x1, y0), pt(x1, y1), pt(x0, y1)]
+    }
+
+    fn area(ps: &[Polygon]) -> f64 {
+        ps.iter().map(|p| signed_area2(p) / 2.0).sum()
+    }
+
+    #[test]
+    fn overlapping_squares_make_one_polygon_of_their_area() {
+        let u = union_polygons(&[rect(0.0, 0.0, 2.0, 2.0), rect(1.0, 1.0, 3.0, 3.0)]);
+        assert_eq!(u.len(), 1);
+        assert_eq!(u[0].len(), 8);
+        assert!((area(&u) - 7.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn corner_touch_is_closed_on_the_narrow_side() {
+        let u = union_polygons(&[rect(0.0, 0.0, 1.0, 1.0), rect(1.0, 1.0, 2.0, 2.0)]);
+        assert_eq!(u.len(), 1);
+        // The touching point is visited once; one 90° sector got a tiny triangle.
+        let x = pt(1.0, 1.0);
+        assert_eq!(u[0].iter().filter(|&&q| q == x).count(), 1);
+        assert_eq!(u[0].len(), 9);
+        assert!((area(&u) - 2.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn enclosed_room_stays_free() {
+        // Four walls around a room: one polygon, the room's centre outside it.
+        let walls = [
+            rect(0.0, 0.0, 10.0, 1.0),
+            rect(9.0, 0.0, 10.0, 10.0),
+            rect(0.0, 9.0, 10.0, 10.0),
+            rect(0.0, 0.0, 1.0, 10.0),
+        ];
+        let u = union_polygons(&walls);
+        assert_eq!(u.len(), 1);
+        // The bridge's crossed edges count a sliver twice: the area is a little over 36.
+        let a = area(&u);
+        assert!(a > 36.0 - 1e-9 && a < 36.01, "{a}");
+        // No two edges cross except the bridge's pair.
+        let p = &u[0];
+        let n = p.len();
+        let mut crossings = 0;
+        for i in 0..n {
+            for j in i + 1..n {
+                if segments_cross_properly(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n]) {
+                    crossings += 1;
+                }
+            }
+        }
+        assert_eq!(crossings, 1);
+        assert_eq!(winding_number(pt(5.0, 5.0), &u[0]), 0);
+        assert_ne!(winding_number(pt(0.5, 5.0), &u[0]), 0);
+        assert_eq!(winding_number(pt(-1.0, 5.0), &u[0]), 0);
+    }
+}
