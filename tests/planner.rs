@@ -474,6 +474,217 @@ fn concave_obstacle_planned_exactly() {
     assert_eq!(p.reason.as_deref(), Some("goal is inside obstacle 0"));
 }
 
+/// Every pair of non-neighbouring edges of `poly` is disjoint, and neighbours share only
+/// their vertex: a simple polygon.
+fn assert_simple(poly: &[Point]) {
+    use turnpath::geom::segments_intersect;
+    let n = poly.len();
+    for i in 0..n {
+        for j in i + 1..n {
+            let (a, b) = (poly[i], poly[(i + 1) % n]);
+            let (c, d) = (poly[j], poly[(j + 1) % n]);
+            if j == i + 1 || (i == 0 && j == n - 1) {
+                let (x, y) = if j == i + 1 { (a, d) } else { (b, c) };
+                let shared = if j == i + 1 { b } else { a };
+                assert!(
+                    !(orient(x, shared, y) == Orientation::Collinear
+                        && (x - shared).dot(&(y - shared)) > 0.0),
+                    "edges {i} and {j} fold back"
+                );
+            } else {
+                assert!(!segments_intersect(a, b, c, d), "edges {i} and {j} meet");
+            }
+        }
+    }
+}
+
+/// The band holds the obstacle and its boundary keeps at least `margin` from it.
+fn assert_band_clear(band: &[Point], obstacle: &[Point], margin: f64) {
+    let (nb, no) = (band.len(), obstacle.len());
+    for &v in obstacle {
+        assert!(inside(v, band), "obstacle vertex {v:?} outside the band");
+    }
+    for i in 0..nb {
+        for j in 0..no {
+            let d = dist_segment_segment(
+                band[i],
+                band[(i + 1) % nb],
+                obstacle[j],
+                obstacle[(j + 1) % no],
+            );
+            assert!(
+                d >= margin - 1e-9,
+                "band edge {i} is {d} from obstacle edge {j}"
+            );
+        }
+    }
+}
+
+#[test]
+fn narrow_u_band_fills_its_gap_without_overlapping_itself() {
+    // Gap 6 between the prongs, margin 4: the raw offset's inner walls cross.
+    let u = vec![
+        pt(0.0, 0.0),
+        pt(10.0, 0.0),
+        pt(10.0, 10.0),
+        pt(8.0, 10.0),
+        pt(8.0, 2.0),
+        pt(2.0, 2.0),
+        pt(2.0, 10.0),
+        pt(0.0, 10.0),
+    ];
+    let mut s = scene(pt(5.0, -10.0), pt(5.0, 25.0), vec![u.clone()]);
+    s.convexify = false;
+    s.margin = Some(4.0);
+    let p = check_plan(&s);
+    assert!(p.reachable);
+    assert_eq!(p.inflated.len(), 1);
+    assert_simple(&p.inflated[0]);
+    assert_band_clear(&p.inflated[0], &u, 4.0);
+    // The pocket (every point of it within 3 of a wall) is filled in.
+    assert!(inside(pt(5.0, 9.0), &p.inflated[0]));
+    // A deep notch narrower than twice the margin fills in too.
+    let notch = vec![
+        pt(0.0, 0.0),
+        pt(10.0, 0.0),
+        pt(10.0, 10.0),
+        pt(5.5, 10.0),
+        pt(5.0, 1.0),
+        pt(4.5, 10.0),
+        pt(0.0, 10.0),
+    ];
+    let mut s = scene(pt(5.0, 20.0), pt(5.0, -10.0), vec![notch.clone()]);
+    s.convexify = false;
+    s.margin = Some(2.0);
+    let p = check_plan(&s);
+    assert_simple(&p.inflated[0]);
+    assert_band_clear(&p.inflated[0], &notch, 2.0);
+    assert!(inside(pt(5.0, 5.0), &p.inflated[0]));
+}
+
+fn l_shape(x: f64, y: f64) -> Polygon {
+    vec![
+        pt(x, y),
+        pt(x + 4.0, y),
+        pt(x + 4.0, y + 1.0),
+        pt(x + 1.0, y + 1.0),
+        pt(x + 1.0, y + 4.0),
+        pt(x, y + 4.0),
+    ]
+}
+
+#[test]
+fn concave_shapes_touching_at_a_point_act_as_one() {
+    // Two L shapes corner to corner at (4, 1); the straight line from (2, 2) to (6, 0)
+    // runs through that point with free space on both sides of it.
+    let x = pt(4.0, 1.0);
+    let mut s = scene(
+        pt(2.0, 2.0),
+        pt(6.0, 0.0),
+        vec![l_shape(0.0, 0.0), l_shape(4.0, 1.0)],
+    );
+    s.convexify = false;
+    let p = check_plan(&s);
+    assert!(p.reachable);
+    assert_eq!(p.obstacle_sources, vec![vec![0, 1]]);
+    assert!(p.length > 20f64.sqrt() + 1e-6, "{}", p.length);
+    for w in p.path.windows(2) {
+        assert!(
+            dist_segment_segment(w[0], w[1], x, x) > 1e-3,
+            "path {:?} touches {x:?}",
+            p.path
+        );
+    }
+    // Two squares touching at a vertex, in both obstacle models.
+    for convexify in [true, false] {
+        let mut s = scene(
+            pt(0.0, 10.0),
+            pt(10.0, 0.0),
+            vec![rect(0.0, 0.0, 5.0, 5.0), rect(5.0, 5.0, 10.0, 10.0)],
+        );
+        s.convexify = convexify;
+        let p = check_plan(&s);
+        assert_eq!(
+            p.obstacle_sources,
+            vec![vec![0, 1]],
+            "convexify {convexify}"
+        );
+        assert!(
+            p.length > 10.0 * 2f64.sqrt() + 1e-6,
+            "convexify {convexify}"
+        );
+        assert!(!p.path.contains(&pt(5.0, 5.0)));
+    }
+}
+
+#[test]
+fn concave_bands_that_touch_or_overlap_act_as_one() {
+    // Two L shapes 2 apart (facing edges x = 4 and x = 6): margin 1 makes their bands
+    // touch along x = 5, margin 1.5 makes them overlap; either way the gap is closed.
+    for margin in [1.0, 1.5] {
+        let mut s = scene(
+            pt(5.0, -10.0),
+            pt(5.0, 20.0),
+            vec![
+                l_shape(0.0, 0.0),
+                vec![
+                    pt(6.0, 0.0),
+                    pt(10.0, 0.0),
+                    pt(10.0, 4.0),
+                    pt(9.0, 4.0),
+                    pt(9.0, 1.0),
+                    pt(6.0, 1.0),
+                ],
+            ],
+        );
+        s.convexify = false;
+        s.margin = Some(margin);
+        let p = check_plan(&s);
+        assert!(p.reachable);
+        assert_eq!(p.obstacle_sources, vec![vec![0, 1]], "margin {margin}");
+        assert_simple(&p.inflated[0]);
+        // Around the outside, not up the gap at x = 5.
+        assert!(p.length > 30.0 + 1.0, "margin {margin}: {}", p.length);
+        assert!(p
+            .path
+            .iter()
+            .all(|q| (q.x - 5.0).abs() > 1.0 || q.y < -5.0 || q.y > 15.0));
+    }
+    // Below touching they stay apart and the path goes up the gap.
+    let mut s = scene(
+        pt(5.0, -10.0),
+        pt(5.0, 20.0),
+        vec![l_shape(0.0, 0.0), rect(6.0, 0.0, 10.0, 1.0)],
+    );
+    s.convexify = false;
+    s.margin = Some(0.9);
+    let p = check_plan(&s);
+    assert_eq!(p.inflated.len(), 2);
+    assert!((p.length - 30.0).abs() < 1e-9);
+}
+
+#[test]
+fn enclosed_room_stays_reachable_from_inside() {
+    // Four overlapping walls around a room: start and goal both inside it can meet;
+    // from outside the room is walled in.
+    let walls = vec![
+        rect(0.0, 0.0, 20.0, 2.0),
+        rect(18.0, 0.0, 20.0, 20.0),
+        rect(0.0, 18.0, 20.0, 20.0),
+        rect(0.0, 0.0, 2.0, 20.0),
+    ];
+    let mut s = scene(pt(5.0, 5.0), pt(15.0, 15.0), walls);
+    s.convexify = false;
+    s.margin = Some(1.0);
+    let p = check_plan(&s);
+    assert_eq!(p.inflated.len(), 1);
+    assert!((p.length - 200f64.sqrt()).abs() < 1e-9);
+    s.start = pt(-5.0, 10.0);
+    let p = check_plan(&s);
+    assert!(!p.reachable);
+    assert_eq!(p.reason.as_deref(), Some("goal is walled in by obstacles"));
+}
+
 #[test]
 fn json_output_shape() {
     let p = plan(&Scene::from_json(FIGURE9).unwrap());
@@ -601,6 +812,76 @@ mod props {
             let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
             let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys);
             s.convexify = false;
+            check_plan(&s);
+        }
+
+        #[test]
+        fn concave_scenes_with_bands_match_the_oracle(
+            obs in prop::collection::vec(obstacle(), 1..5),
+            start in (0.0..100.0f64, 0.0..100.0f64),
+            goal in (0.0..100.0f64, 0.0..100.0f64),
+            margin in 0.5..6.0f64,
+        ) {
+            // Stars' notches are often narrower than the band: the bands overlap
+            // themselves and each other.
+            let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
+            let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys.clone());
+            s.convexify = false;
+            s.margin = Some(margin);
+            let p = check_plan(&s);
+            // Every band edge keeps the margin from every obstacle, except the two
+            // crossed edges that bridge an enclosed free room into its band (they run
+            // through the band's inside).
+            for band in &p.inflated {
+                let nb = band.len();
+                let edge = |j: usize| (band[j], band[(j + 1) % nb]);
+                for j in 0..nb {
+                    let (a, b) = edge(j);
+                    let bridge = (0..nb).any(|k| {
+                        let (c, d) = edge(k);
+                        turnpath::geom::segments_cross_properly(a, b, c, d)
+                    });
+                    if bridge {
+                        continue;
+                    }
+                    for (i, o) in polys.iter().enumerate() {
+                        let d = dist_segment_polygon(a, b, o);
+                        prop_assert!(d >= margin - 1e-9, "band edge {j} is {d} from obstacle {i}");
+                    }
+                }
+            }
+        }
+
+        #[test]
+        fn touching_concave_shapes_match_the_oracle(
+            cells in prop::collection::vec((0usize..4, 0usize..4, 0usize..4), 2..7),
+            start in (-5.0..45.0f64, -5.0..45.0f64),
+            goal in (-5.0..45.0f64, -5.0..45.0f64),
+            margin in prop_oneof![Just(0.0), 0.0..3.0f64],
+        ) {
+            // L shapes on a 10-unit grid in four turns: they touch at corners and along
+            // edges, and overlap.
+            let polys: Vec<Polygon> = cells
+                .iter()
+                .map(|&(cx, cy, turn)| {
+                    let (x, y) = (10.0 * cx as f64, 10.0 * cy as f64);
+                    let l = [(0.0, 0.0), (10.0, 0.0), (10.0, 5.0), (5.0, 5.0), (5.0, 10.0), (0.0, 10.0)];
+                    l.iter()
+                        .map(|&(u, v)| {
+                            let (u, v) = match turn {
+                                0 => (u, v),
+                                1 => (10.0 - v, u),
+                                2 => (10.0 - u, 10.0 - v),
+                                _ => (v, 10.0 - u),
+                            };
+                            pt(x + u, y + v)
+                        })
+                        .collect()
+                })
+                .collect();
+            let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys);
+            s.convexify = false;
+            s.margin = Some(margin);
             check_plan(&s);
         }
 

@@ -187,7 +187,12 @@ fn concave_obstacles(
             .flat_map(|&i| band_pieces(&polygons[i], margin))
             .collect();
         let first = inflated.len();
-        let merged = union_polygons(&pieces);
+        let mut merged = union_polygons(&pieces);
+        if merged.is_empty() {
+            // Nothing came out (rounding broke every loop): keep the raw bands, which the
+            // visibility stage reads by nonzero winding.
+            merged = g.iter().map(|&i| raw[i].clone()).collect();
+        }
         let mut src: Vec<Vec<usize>> = vec![Vec::new(); merged.len()];
         for &i in &g {
             // The band holding this obstacle: the smallest one around its first vertex.

@@ -96,10 +96,28 @@ fn ccw_turn(from: f64, to: f64) -> f64 {
 /// axes), one per connected part, holes bridged in (see the module doc). Touching
 /// pieces come out as one polygon.
 pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
+    // Snap to a grid about 2⁻⁴² of the scene's size: the bands' corner steps land a few
+    // ulps off the strips they meet, and snapping makes such near-contacts exact (it moves
+    // nothing by more than a 10¹²th of the scene).
+    let big = pieces
+        .iter()
+        .flatten()
+        .map(|q| q.x.abs().max(q.y.abs()))
+        .fold(1.0, f64::max);
+    let cell = 2f64.powi(big.log2().ceil() as i32 - 42);
+    let snap = |q: Point| Point::new((q.x / cell).round() * cell, (q.y / cell).round() * cell);
     let pieces: Vec<Polygon> = pieces
         .iter()
+        .map(|p| {
+            let mut v: Polygon = p.iter().map(|&q| snap(q)).collect();
+            v.dedup();
+            while v.len() > 1 && v.first() == v.last() {
+                v.pop();
+            }
+            v
+        })
         .filter(|p| p.len() >= 3 && signed_area2(p) != 0.0)
-        .map(|p| ccw(p))
+        .map(|p| ccw(&p))
         .collect();
     let boxes: Vec<Bbox> = pieces.iter().map(|p| Bbox::of(p)).collect();
     let mut edges: Vec<Edge> = Vec::new();
@@ -129,6 +147,7 @@ pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
             let (a, b, c, d) = (edges[i].a, edges[i].b, edges[j].a, edges[j].b);
             if segments_cross_properly(a, b, c, d) {
                 if let Some(x) = line_intersection(a, b, c, d) {
+                    let x = snap(x);
                     splits[i].push(x);
                     splits[j].push(x);
                 }
@@ -168,6 +187,9 @@ pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
             let mid = p + (q - p) * 0.5;
             let mut right = false;
             let mut duplicate = false;
+            // Pieces with an edge along this piece of edge: their sides are known exactly
+            // (a rounded midpoint may fall either side of them).
+            let mut along: Vec<usize> = Vec::new();
             for &j in &collinear[i] {
                 let f = &edges[j];
                 let t = (mid - e.a).dot(&d) / len2;
@@ -175,6 +197,7 @@ pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
                 if t <= ta.min(tb) || t >= ta.max(tb) {
                     continue;
                 }
+                along.push(f.piece);
                 if (f.b - f.a).dot(&d) < 0.0 {
                     right = true;
                 } else if f.piece < e.piece || (f.piece == e.piece && j < i) {
@@ -187,6 +210,7 @@ pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
             let covered = pieces.iter().enumerate().any(|(k, poly)| {
                 let bx = &boxes[k];
                 k != e.piece
+                    && !along.contains(&k)
                     && mid.x >= bx.min_x
                     && mid.x <= bx.max_x
                     && mid.y >= bx.min_y
@@ -271,12 +295,25 @@ fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Polygon> {
             }
             poly.push(s.a);
         }
+        // Vertices where the boundary runs straight on (two inputs' collinear edges).
+        let k = poly.len();
+        let straight: Vec<bool> = (0..k)
+            .map(|i| {
+                let (p, v, q) = (poly[(i + k - 1) % k], poly[i], poly[(i + 1) % k]);
+                visits[&key(v)] == 1
+                    && orient(p, v, q) == Orientation::Collinear
+                    && (v - p).dot(&(q - v)) > 0.0
+            })
+            .collect();
+        let poly: Polygon = (0..k).filter(|&i| !straight[i]).map(|i| poly[i]).collect();
         if poly.len() >= 3 {
             polys.push(poly);
         }
     }
     // For each pinch point, every visit but the one with the widest free sector is cut.
-    let mut at: HashMap<(u64, u64), Vec<(usize, usize, f64)>> = HashMap::new();
+    // Per point: (loop, vertex, free sector's angle) of each visit.
+    type Visits = Vec<(usize, usize, f64)>;
+    let mut at: HashMap<(u64, u64), Visits> = HashMap::new();
     for (li, p) in polys.iter().enumerate() {
         let n = p.len();
         for i in 0..n {
