@@ -7,6 +7,8 @@ import { EXAMPLES, DEFAULT_VEHICLE, DEFAULT_SCALE, PAPER_VEHICLE } from './examp
 /** @param {string} id */
 const $ = (id) => /** @type {HTMLInputElement} */ (document.getElementById(id));
 
+const DETECT_FIELDS = ['p-k', 'p-c', 'p-radius', 'p-tb', 'p-threshold-mode', 'p-threshold', 'p-polarity'];
+
 const VEHICLE_FIELDS = /** @type {const} */ ([
   ['v-wheelbase', 'wheelbase_m'], ['v-tread', 'tread_m'], ['v-steer', 'max_steer_deg'],
   ['v-length', 'length_m'], ['v-width', 'width_m'], ['v-turn', 'turn_angle_deg'],
@@ -51,16 +53,19 @@ export function setupControls(app) {
     });
   }
 
-  // Detection parameters re-run detection on the image the map came from.
-  const detectInputs = ['p-k', 'p-c', 'p-radius', 'p-tb', 'p-threshold-mode', 'p-threshold', 'p-polarity'];
-  for (const id of detectInputs) {
-    $(id).addEventListener('change', () => {
+  // Detection parameters re-run detection on the image the map came from, live while
+  // typing or spinning ("input"); "change" catches browsers that only send that. The app
+  // keeps one job in the worker and skips settings the map already shows.
+  for (const id of DETECT_FIELDS) {
+    const changed = () => {
       const d = readDetect();
-      if (!d) return;
+      if (!d) return; // a half-typed or out-of-range value: wait for a usable one
       $('p-threshold').disabled = d.threshold === 'otsu';
       app.ui.detect = d;
       app.redetect();
-    });
+    };
+    $(id).addEventListener('input', changed);
+    $(id).addEventListener('change', changed);
   }
 
   // Vehicle fields and the band.
@@ -143,14 +148,19 @@ export function syncControls(app) {
     label.title = l.image && !app.detection ? 'Open an image to see this stage' : '';
   }
   const d = ui.detect;
-  $('p-k').value = String(d.k);
-  $('p-c').value = String(d.c);
-  $('p-radius').value = String(d.radius);
-  $('p-tb').value = d.tb == null ? '' : String(d.tb);
-  $('p-threshold-mode').value = d.threshold === 'otsu' ? 'auto' : 'manual';
+  // A detection result can land while the user is still typing in one of these fields
+  // (say "2." on the way to "2.5"): never rewrite the field that has the focus.
+  const put = (/** @type {string} */ id, /** @type {string} */ v) => {
+    if (document.activeElement !== $(id)) $(id).value = v;
+  };
+  put('p-k', String(d.k));
+  put('p-c', String(d.c));
+  put('p-radius', String(d.radius));
+  put('p-tb', d.tb == null ? '' : String(d.tb));
+  put('p-threshold-mode', d.threshold === 'otsu' ? 'auto' : 'manual');
   $('p-threshold').disabled = d.threshold === 'otsu';
-  if (d.threshold !== 'otsu') $('p-threshold').value = String(d.threshold);
-  $('p-polarity').value = d.obstacles;
+  if (d.threshold !== 'otsu') put('p-threshold', String(d.threshold));
+  put('p-polarity', d.obstacles);
   const v = s.vehicle ?? DEFAULT_VEHICLE;
   for (const [id, key] of VEHICLE_FIELDS) $(id).value = String(v[key]);
   $('v-scale').value = String(s.scale_m_per_px ?? DEFAULT_SCALE);

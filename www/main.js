@@ -86,6 +86,16 @@ class App {
     /** @type {Map<number, {resolve:(v:any)=>void, reject:(e:any)=>void, onProgress?:(t:string, f:number)=>void}>} */
     this.pending = new Map();
     this.worker = null;
+    /** Detection jobs in the worker; a settings change while one runs waits for it. */
+    this.jobs = 0;
+    this.redetectWanted = false;
+    /** Images get a source id; the worker keeps the pixels of the last one it read. */
+    this.sourceSeq = 0;
+    this.workerSource = 0;
+    /** Settings that already failed on a source: not sent again. */
+    this.failed = { source: 0, key: '' };
+    /** The editor's snapshot right after the last re-detection (consecutive ones share one undo step). */
+    this.lastRedetect = '';
     this.input = new Input(this);
     setupControls(this);
     this.observeSize();
@@ -318,6 +328,7 @@ class App {
     const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
     w.addEventListener('message', (ev) => {
       const m = ev.data;
+      if (typeof m.source === 'number') this.workerSource = m.source;
       const p = this.pending.get(m.id);
       if (!p) return;
       if (m.type === 'progress') p.onProgress?.(m.text, m.fraction);
@@ -336,12 +347,17 @@ class App {
   }
 
   /**
-   * Run detection in the worker and turn the result into the map.
+   * Run detection in the worker and turn the result into the map. On failure the map stays
+   * and an alert says why.
    * @param {any} msg {type:'file', file} | {type:'rgba', rgba, width, height} | {type:'redetect'}
    * @param {{start:number[], goal:number[]}} [endpoints]
+   * @param {{source:number}} [again] re-detection in this source's pixels with the current settings
    */
-  async detectImage(msg, endpoints) {
+  async detectImage(msg, endpoints, again) {
     const id = ++this.requestSeq;
+    const source = again ? again.source : ++this.sourceSeq;
+    const options = detectOptions(this.ui.detect);
+    const key = JSON.stringify(options);
     const worker = this.getWorker();
     const big = (msg.file && msg.file.size > 500_000) || (msg.width * msg.height > 2_000_000);
     const bar = el('progress');
@@ -355,25 +371,35 @@ class App {
     if (big) onProgress('Reading the image…', 0.02);
     const result = new Promise((resolve, reject) => this.pending.set(id, { resolve, reject, onProgress }));
     const transfer = msg.rgba ? [msg.rgba.buffer] : [];
-    worker.postMessage({ ...msg, id, options: detectOptions(this.ui.detect) }, transfer);
+    this.jobs++;
+    worker.postMessage({ ...msg, id, source, options }, transfer);
     try {
       const r = await result;
       if (id !== this.requestSeq) return; // a newer request superseded this one
-      this.useDetection(r, endpoints, msg.type === 'redetect');
+      this.useDetection(r, endpoints, !!again, { source, key });
     } catch (e) {
+      if (again) this.failed = { source, key };
       if (id === this.requestSeq) this.alert(messageOf(e));
     } finally {
       if (id === this.requestSeq) bar.hidden = true;
+      this.jobs--;
+      // Settings changed while the worker was busy: detect once more with the latest ones.
+      if (this.jobs === 0 && this.redetectWanted) this.redetect();
     }
   }
 
-  /** @param {any} r worker result @param {{start:number[], goal:number[]}|undefined} endpoints @param {boolean} keepEnds */
-  useDetection(r, endpoints, keepEnds) {
+  /**
+   * @param {any} r worker result @param {{start:number[], goal:number[]}|undefined} endpoints
+   * @param {boolean} keepEnds a re-detection of the current image
+   * @param {{source:number, key:string}} from the image's source id and the settings used
+   */
+  useDetection(r, endpoints, keepEnds, from) {
     /** @type {DetectionView} */
     const det = {
       width: r.width, height: r.height, image: r.image, binary: r.binary, edges: r.edges,
       boundaryPoints: r.boundaryPoints, boundaryOffsets: r.boundaryOffsets,
       turningPoints: r.turningPoints, turningOffsets: r.turningOffsets, threshold: r.threshold, timings: r.timings,
+      source: from.source, optionsKey: from.key,
     };
     const polys = [];
     for (let i = 0; i + 1 < r.turningOffsets.length; i++) {
@@ -388,7 +414,12 @@ class App {
     const ends = endpoints ?? (same && (keepEnds || this.editor.imageId)
       ? { start: old.start, goal: old.goal }
       : { start: [Math.round(r.width * 0.03), Math.round(r.height * 0.03)], goal: [Math.round(r.width * 0.97), Math.round(r.height * 0.97)] });
+    // Re-detections in a row (say, while typing a value) share one undo step: the map
+    // before the first of them. Any edit in between starts a new step.
+    const collapse = keepEnds && !this.editor.canRedo() && this.lastRedetect === this.editor.snapshot();
+    const replaced = this.editor.imageId;
     const imageId = ++this.imageSeq;
+    if (collapse) this.detections.delete(replaced);
     this.detections.set(imageId, det);
     if (this.detections.size > 4) this.detections.delete(/** @type {number} */ (this.detections.keys().next().value));
     const settings = old ? { vehicle: old.vehicle, scale_m_per_px: old.scale_m_per_px, visibility: old.visibility, search: old.search } : {};
@@ -397,12 +428,36 @@ class App {
     const tc = Number.isFinite(r.tc) ? `, Tc = ${r.tc.toFixed(3)}` : '';
     el('detect-info').textContent = `Threshold ${r.threshold}${this.ui.detect.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} objects, ${r.turningPoints.length / 2} turning points.`;
     if (r.downscaledFrom) this.notice(`The image was ${r.downscaledFrom[0]}×${r.downscaledFrom[1]} pixels; it was scaled down to ${r.width}×${r.height} to fit 4096×4096.`);
-    this.editor.load(scene, true, true, imageId);
+    this.editor.load(scene, true, !collapse, imageId);
+    this.lastRedetect = keepEnds ? this.editor.snapshot() : '';
   }
 
+  /**
+   * Detect again in the current map's image with the panel's settings. At most one job is
+   * in the worker: a change while one runs is remembered, and when it ends one more job
+   * runs with the settings of that moment, so the latest settings win and no older result
+   * lands after a newer one.
+   */
   redetect() {
-    if (!this.detection) return;
-    this.detectImage({ type: 'redetect' });
+    const det = this.detection;
+    if (!det) return;
+    if (this.jobs > 0) {
+      this.redetectWanted = true;
+      return;
+    }
+    this.redetectWanted = false;
+    const key = JSON.stringify(detectOptions(this.ui.detect));
+    if (key === det.optionsKey) return; // the map already shows these settings
+    if (this.failed.source === det.source && this.failed.key === key) return; // already refused
+    const source = det.source ?? 0;
+    // After undo across images the worker may hold another image's pixels: send these.
+    if (source && source === this.workerSource) this.detectImage({ type: 'redetect' }, undefined, { source });
+    else {
+      const px = this.imageData();
+      if (!px) return;
+      const rgba = new Uint8Array(px.data.buffer);
+      this.detectImage({ type: 'rgba', rgba, width: px.width, height: px.height }, undefined, { source });
+    }
   }
 
   /** @param {File|Blob} file */

@@ -7,7 +7,9 @@
  * @typedef {import('./engine.js').PlanView} PlanView
  * @typedef {{width:number, height:number, image:ImageBitmap|null, binary:Uint8Array, edges:Uint8Array,
  *   boundaryPoints:Uint32Array, boundaryOffsets:Uint32Array, turningPoints:Float64Array, turningOffsets:Uint32Array,
- *   threshold:number, timings:number[], binaryCanvas?:OffscreenCanvas, edgesCanvas?:OffscreenCanvas}} DetectionView
+ *   threshold:number, timings:number[], binaryCanvas?:OffscreenCanvas, edgesCanvas?:OffscreenCanvas,
+ *   source?:number, optionsKey?:string}} DetectionView
+ *   (source: which image the pixels came from; optionsKey: the detection settings used, as JSON)
  * @typedef {(ctx: CanvasRenderingContext2D, view: View) => void} Overlay
  * @typedef {{scene:any, plan:PlanView|null, detection:DetectionView|null, layers:Record<string, boolean>,
  *   selected:number, hover:{kind:string, index:number, vertex?:number}|null, draft:number[][]|null, draftCursor:number[]|null,

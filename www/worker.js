@@ -9,7 +9,7 @@ const BIG = 2_000_000; // pixels over which the page shows progress
 
 /** @type {Promise<import('./engine.js').EngineApi>} */
 const enginePromise = loadEngine();
-/** @type {{rgba:Uint8Array, width:number, height:number}|null} */
+/** The pixels of the last image read, for re-detection; `source` is the page's id for it. @type {{rgba:Uint8Array, width:number, height:number, source:number}|null} */
 let last = null;
 
 /** @param {number} id @param {string} text @param {number} fraction */
@@ -57,7 +57,7 @@ async function detect(id, rgba, width, height, options, downscaledFrom, bigSourc
   const ms = performance.now() - t0;
   if (big) progress(id, 'Drawing…', 0.9);
   const image = await createImageBitmap(new ImageData(new Uint8ClampedArray(rgba), width, height));
-  const msg = { id, type: 'result', ...r, image, downscaledFrom, workerMs: ms };
+  const msg = { id, type: 'result', ...r, image, downscaledFrom, workerMs: ms, source: last?.source ?? 0 };
   const transfer = [image, r.histogram.buffer, r.gray.buffer, r.binary.buffer, r.edges.buffer,
     r.boundaryPoints.buffer, r.boundaryOffsets.buffer, r.cornerIndices.buffer, r.cornerOffsets.buffer,
     r.turningPoints.buffer, r.turningOffsets.buffer];
@@ -70,17 +70,18 @@ self.addEventListener('message', async (ev) => {
     if (m.type === 'file') {
       if (m.file.size > 0 && m.file.size > 8_000_000) progress(m.id, 'Decoding the image…', 0.05);
       const d = await decode(m.file, m.id);
-      last = { rgba: d.rgba, width: d.width, height: d.height };
+      last = { rgba: d.rgba, width: d.width, height: d.height, source: m.source ?? 0 };
       await detect(m.id, d.rgba, d.width, d.height, m.options, d.downscaledFrom, d.big);
     } else if (m.type === 'rgba') {
-      last = { rgba: m.rgba, width: m.width, height: m.height };
+      last = { rgba: m.rgba, width: m.width, height: m.height, source: m.source ?? 0 };
       await detect(m.id, m.rgba, m.width, m.height, m.options, null);
     } else if (m.type === 'redetect') {
       if (!last) throw new Error('There is no image to detect in.');
       await detect(m.id, last.rgba, last.width, last.height, m.options, null);
     }
   } catch (e) {
-    self.postMessage({ id: m.id, type: 'error', message: messageOf(e) });
+    // `source` tells the page whose pixels the worker holds now (a file may have failed).
+    self.postMessage({ id: m.id, type: 'error', message: messageOf(e), source: last?.source ?? 0 });
   }
 });
 self.postMessage({ type: 'ready' });
