@@ -1,0 +1,276 @@
+// Detection settings are live: every "input" event on k, C, r, Tb, the threshold and the
+// polarity re-detects, with at most one job in the worker and the latest settings winning.
+// Also a GIF (made here by tests/browser/gif.mjs) opened through "Open image…".
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { useServerAndBrowser, openPage, waitReady, frames, summaryText } from './harness.mjs';
+import { encodeGif, rasterize } from './gif.mjs';
+
+const site = useServerAndBrowser();
+
+const SUMMARY_RE = /^(\d+) obstacles? · (\d+) turning points · /;
+
+/** A page showing the Table 1 example (detected from its rendered image). */
+async function openTable1() {
+  const o = await openPage(site.browser, site.server.url);
+  await waitReady(o.page);
+  await o.page.getByLabel('Example').selectOption({ label: 'Table 1 polygons' });
+  await o.page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+  await o.page.getByText('Detection', { exact: true }).click();
+  // Count "change" events on the panel, to prove the tests below never send one, and
+  // watch what the page sends to the worker.
+  await o.page.evaluate(() => {
+    const w = /** @type {any} */ (window);
+    w.__changes = 0;
+    document.getElementById('detect-params').addEventListener('change', () => { w.__changes++; }, true);
+    const app = w.turnpath;
+    const worker = app.getWorker();
+    const post = worker.postMessage.bind(worker);
+    w.__posts = 0;
+    w.__maxInFlight = 0;
+    worker.postMessage = (/** @type {any[]} */ ...args) => {
+      w.__posts++;
+      w.__maxInFlight = Math.max(w.__maxInFlight, app.pending.size);
+      return post(...args);
+    };
+  });
+  return o;
+}
+
+/** Set a field's value and send only an "input" event, as typing or a spinner does. */
+async function inputOnly(page, id, value) {
+  await page.evaluate(([id, value]) => {
+    const el = /** @type {HTMLInputElement} */ (document.getElementById(id));
+    el.value = value;
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+  }, [id, value]);
+}
+
+/** Wait until no detection job is in the worker or waiting, then let the frame draw. */
+async function settled(page) {
+  await page.waitForFunction(() => window.turnpath.jobs === 0 && !window.turnpath.redetectWanted, null, { timeout: 15000 });
+  await frames(page, 2);
+}
+
+/** What the engine itself finds (on the main thread) in the current map's image with these options. */
+async function engineCounts(page, options) {
+  return page.evaluate((options) => {
+    const app = window.turnpath;
+    const px = app.imageData();
+    const d = app.engine.detect(new Uint8Array(px.data.buffer), px.width, px.height, options);
+    // The map keeps the objects with 3 or more turning points.
+    let obstacles = 0, turningPoints = 0;
+    for (let i = 0; i + 1 < d.turningOffsets.length; i++) {
+      const n = d.turningOffsets[i + 1] - d.turningOffsets[i];
+      if (n >= 3) { obstacles++; turningPoints += n; }
+    }
+    return { obstacles, turningPoints };
+  }, options);
+}
+
+const DEFAULTS = { k: 4, c: 4, radius: 6, threshold: 'otsu', obstacles: 'dark' };
+
+async function counts(page) {
+  const m = SUMMARY_RE.exec(await summaryText(page));
+  assert.ok(m, `summary: ${await summaryText(page)}`);
+  return { obstacles: Number(m[1]), turningPoints: Number(m[2]) };
+}
+
+async function sceneJson(page) {
+  return page.evaluate(() => JSON.stringify(window.turnpath.editor.scene));
+}
+
+test('an input event alone (no change event) re-detects: Tb, r and the manual threshold', async () => {
+  const { page, problems, context } = await openTable1();
+  const start = await counts(page);
+  assert.deepEqual(start, await engineCounts(page, DEFAULTS));
+
+  // Tb drops objects with fewer edge points.
+  await inputOnly(page, 'p-tb', '200');
+  await settled(page);
+  const tb = await engineCounts(page, { ...DEFAULTS, tb: 200 });
+  assert.notDeepEqual(tb, { obstacles: start.obstacles, turningPoints: start.turningPoints }, 'Tb 200 should change the counts here');
+  assert.deepEqual(await counts(page), { obstacles: tb.obstacles, turningPoints: tb.turningPoints });
+
+  // r (suppression radius) changes the turning points.
+  await inputOnly(page, 'p-tb', '');
+  await inputOnly(page, 'p-radius', '40');
+  await settled(page);
+  const r40 = await engineCounts(page, { ...DEFAULTS, radius: 40 });
+  assert.notEqual(r40.turningPoints, start.turningPoints, 'r 40 should change the turning points here');
+  assert.deepEqual(await counts(page), { obstacles: r40.obstacles, turningPoints: r40.turningPoints });
+
+  // The manual threshold shows in the detection status.
+  await inputOnly(page, 'p-radius', '6');
+  await inputOnly(page, 'p-threshold-mode', 'manual');
+  await inputOnly(page, 'p-threshold', '77');
+  await settled(page);
+  assert.equal(await page.locator('#detect-info').getAttribute('role'), 'status');
+  assert.match((await page.locator('#detect-info').textContent()) ?? '', /^Threshold 77[;,]/);
+  assert.equal(await page.evaluate(() => window.turnpath.detection.threshold), 77);
+
+  assert.equal(await page.evaluate(() => window.__changes), 0, 'no change event was sent');
+  assert.equal(await page.evaluate(() => window.__maxInFlight), 1, 'one job at a time in the worker');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a burst of 20 input events ends in the state of the last value, with one job in flight', async () => {
+  // The reference: the last value on its own.
+  const ref = await openTable1();
+  await inputOnly(ref.page, 'p-tb', '280');
+  await settled(ref.page);
+  const want = { scene: await sceneJson(ref.page), summary: await summaryText(ref.page), info: await ref.page.locator('#detect-info').textContent() };
+  await ref.context.close();
+
+  const { page, problems, context } = await openTable1();
+  // Values whose maps differ from the last one's, so a stale result landing last would show.
+  const values = [];
+  for (let i = 0; i < 19; i++) values.push(['330', '200', '0', ''][i % 4]);
+  values.push('280');
+  /** Send the 20 values to Tb as input events; `gaps` waits between them. */
+  const burst = (gaps) => page.evaluate(async ({ values, gaps }) => {
+    window.__posts = 0;
+    for (const [i, v] of values.entries()) {
+      const el = /** @type {HTMLInputElement} */ (document.getElementById('p-tb'));
+      el.value = v;
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+      // Irregular gaps: some events land while a job runs, some between jobs.
+      if (gaps) await new Promise((ok) => setTimeout(ok, (i * 7) % 11));
+    }
+  }, { values, gaps });
+
+  // All in one go: the first value starts a job, the other 19 wait, and when it ends one
+  // job runs with the last value. Nothing else is sent.
+  await burst(false);
+  await settled(page);
+  assert.equal(await page.evaluate(() => window.__posts), 2, 'jobs for 20 events sent at once');
+  assert.equal(await sceneJson(page), want.scene);
+  assert.equal(await summaryText(page), want.summary);
+  assert.equal(await page.locator('#detect-info').textContent(), want.info);
+
+  // Spread out, from another starting value.
+  await inputOnly(page, 'p-tb', '');
+  await settled(page);
+  assert.notEqual(await sceneJson(page), want.scene);
+  await burst(true);
+  await settled(page);
+  assert.equal(await sceneJson(page), want.scene);
+  assert.equal(await summaryText(page), want.summary);
+  assert.equal(await page.locator('#detect-info').textContent(), want.info);
+  assert.equal(await page.evaluate(() => window.__maxInFlight), 1, 'one job at a time in the worker');
+  assert.equal(await page.evaluate(() => window.__changes), 0);
+  // The whole burst is one undo step: back to the map before it.
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await frames(page, 3);
+  assert.deepEqual(await counts(page), await engineCounts(page, DEFAULTS));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('typing a value key by key is not overwritten by the results that arrive meanwhile', async () => {
+  const { page, problems, context } = await openTable1();
+  await page.getByLabel('C (Tc = cos 2·atan C)').click();
+  await page.keyboard.press('Control+a');
+  // "1" and "1." arrive first (each may start a detection); the field must end as typed.
+  await page.keyboard.type('1.5', { delay: 80 });
+  await settled(page);
+  assert.equal(await page.locator('#p-c').inputValue(), '1.5');
+  const want = await engineCounts(page, { ...DEFAULTS, c: 1.5 });
+  assert.deepEqual(await counts(page), { obstacles: want.obstacles, turningPoints: want.turningPoints });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('settings the engine refuses raise an alert and keep the map; a good value then works', async () => {
+  const { page, problems, context } = await openTable1();
+  const before = await sceneJson(page);
+  await inputOnly(page, 'p-c', '500'); // C must be at most 100
+  await page.waitForFunction(() => (document.querySelector('#alert').textContent ?? '').length > 0, null, { timeout: 15000 });
+  await settled(page);
+  assert.match((await page.getByRole('alert').textContent()) ?? '', /\bc\b.*100/i);
+  assert.equal(await sceneJson(page), before);
+  await inputOnly(page, 'p-c', '1.5');
+  await settled(page);
+  const want = await engineCounts(page, { ...DEFAULTS, c: 1.5 });
+  assert.deepEqual(await counts(page), { obstacles: want.obstacles, turningPoints: want.turningPoints });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('after undo back to an earlier image, new settings detect in that image', async () => {
+  const { page, problems, context } = await openTable1();
+  const table1 = await counts(page);
+  // Another image, through the file input.
+  const w = 200, h = 150;
+  const gif = encodeGif(w, h, rasterize(w, h, [[[20, 20], [90, 20], [90, 70], [20, 70]]], 2), [[255, 255, 255], [30, 30, 30]]);
+  await page.locator('#open-image').setInputFiles({ name: 'one.gif', mimeType: 'image/gif', buffer: gif });
+  await page.waitForFunction(() => /^1 obstacle · 4 turning points · /.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await frames(page, 3);
+  assert.deepEqual(await counts(page), table1);
+  await inputOnly(page, 'p-tb', '200');
+  await settled(page);
+  const want = await engineCounts(page, { ...DEFAULTS, tb: 200 });
+  assert.deepEqual(await page.evaluate(() => [window.turnpath.editor.scene.width, window.turnpath.editor.scene.height]), [320, 240]);
+  assert.deepEqual(await counts(page), { obstacles: want.obstacles, turningPoints: want.turningPoints });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a GIF opened with “Open image…” gives its polygons as obstacles', async () => {
+  const o = await openPage(site.browser, site.server.url);
+  const { page, problems, context } = o;
+  await waitReady(page);
+  const w = 360, h = 270;
+  const polygons = [
+    [[30, 30], [130, 30], [130, 90], [30, 90]],
+    [[200, 40], [320, 60], [290, 130], [190, 110]],
+    [[60, 150], [150, 240], [30, 230]],
+    [[220, 170], [330, 170], [330, 250], [220, 250]],
+  ];
+  // White and three dark colours: a 4-entry global colour table.
+  const palette = [[255, 255, 255], [25, 25, 25], [30, 30, 90], [80, 30, 20]];
+  const indices = rasterize(w, h, polygons, palette.length);
+  const gif = encodeGif(w, h, indices, palette);
+  assert.equal(gif.subarray(0, 6).toString('ascii'), 'GIF89a');
+
+  // The browser decodes our GIF to exactly the pixels we drew.
+  const decoded = await page.evaluate(async ({ bytes, w, h }) => {
+    const bmp = await createImageBitmap(new Blob([new Uint8Array(bytes)], { type: 'image/gif' }));
+    const c = new OffscreenCanvas(w, h);
+    const g = c.getContext('2d');
+    g.drawImage(bmp, 0, 0);
+    return Array.from(g.getImageData(0, 0, w, h).data);
+  }, { bytes: Array.from(gif), w, h });
+  let wrong = 0;
+  for (let i = 0; i < w * h; i++) {
+    const [r, g, b] = palette[indices[i]];
+    if (decoded[4 * i] !== r || decoded[4 * i + 1] !== g || decoded[4 * i + 2] !== b || decoded[4 * i + 3] !== 255) wrong++;
+  }
+  assert.equal(wrong, 0, 'pixels that decode to another colour');
+
+  await page.locator('#open-image').setInputFiles({ name: 'polygons.gif', mimeType: 'image/gif', buffer: gif });
+  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+  const got = await counts(page);
+  assert.equal(got.obstacles, polygons.length);
+  assert.equal(await page.evaluate(() => window.turnpath.editor.scene.width), w);
+  const fromGif = await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene.obstacles));
+  assert.match((await page.locator('#example-note').textContent()) ?? '', /polygons\.gif/);
+
+  // The same pixels as a PNG give the same map.
+  const png = await page.evaluate(async ({ rgba, w, h }) => {
+    const c = new OffscreenCanvas(w, h);
+    c.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(rgba), w, h), 0, 0);
+    const blob = await c.convertToBlob({ type: 'image/png' });
+    return Array.from(new Uint8Array(await blob.arrayBuffer()));
+  }, { rgba: decoded, w, h });
+  await page.getByLabel('Example').selectOption({ label: 'Case 2' });
+  await frames(page, 2);
+  await page.locator('#open-image').setInputFiles({ name: 'polygons.png', mimeType: 'image/png', buffer: Buffer.from(png) });
+  await page.waitForFunction(() => /polygons\.png/.test(document.querySelector('#example-note').textContent), null, { timeout: 15000 });
+  assert.deepEqual(await counts(page), got);
+  assert.equal(await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene.obstacles)), fromGif);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
