@@ -66,6 +66,8 @@ export function setupControls(app) {
     };
     $(id).addEventListener('input', changed);
     $(id).addEventListener('change', changed);
+    // Leaving a field with an unusable value shows the setting in use again.
+    $(id).addEventListener('blur', () => { if (!readDetect()) syncControls(app); });
   }
 
   // Vehicle fields and the band.

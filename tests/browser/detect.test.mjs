@@ -178,6 +178,28 @@ test('typing a value key by key is not overwritten by the results that arrive me
   assert.equal(await page.locator('#p-c').inputValue(), '1.5');
   const want = await engineCounts(page, { ...DEFAULTS, c: 1.5 });
   assert.deepEqual(await counts(page), { obstacles: want.obstacles, turningPoints: want.turningPoints });
+
+  // The field emptied while a job for its previous value runs: the result must not put
+  // that value back under the cursor (the next key would append to it).
+  await page.evaluate(() => {
+    const el = /** @type {HTMLInputElement} */ (document.getElementById('p-c'));
+    el.focus();
+    el.value = '2';
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+    el.value = '';
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await settled(page);
+  assert.equal(await page.locator('#p-c').inputValue(), '');
+  await page.keyboard.type('7');
+  await settled(page);
+  assert.equal(await page.locator('#p-c').inputValue(), '7');
+  const seven = await engineCounts(page, { ...DEFAULTS, c: 7 });
+  assert.deepEqual(await counts(page), { obstacles: seven.obstacles, turningPoints: seven.turningPoints });
+  // Leaving the field empty shows the value in use again.
+  await page.keyboard.press('Backspace');
+  await page.keyboard.press('Tab');
+  assert.equal(await page.locator('#p-c').inputValue(), '7');
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -218,6 +240,27 @@ test('after undo back to an earlier image, new settings detect in that image', a
   await context.close();
 });
 
+/** Chromium's decoding of an image file, as RGBA. */
+async function decodeInPage(page, bytes, w, h) {
+  return page.evaluate(async ({ bytes, w, h }) => {
+    const bmp = await createImageBitmap(new Blob([new Uint8Array(bytes)], { type: 'image/gif' }));
+    const c = new OffscreenCanvas(w, h);
+    const g = c.getContext('2d');
+    g.drawImage(bmp, 0, 0);
+    return Array.from(g.getImageData(0, 0, w, h).data);
+  }, { bytes: Array.from(bytes), w, h });
+}
+
+/** How many pixels of `rgba` are not their index's palette colour. */
+function wrongPixels(rgba, indices, palette) {
+  let wrong = 0;
+  for (let i = 0; i < indices.length; i++) {
+    const [r, g, b] = palette[indices[i]];
+    if (rgba[4 * i] !== r || rgba[4 * i + 1] !== g || rgba[4 * i + 2] !== b || rgba[4 * i + 3] !== 255) wrong++;
+  }
+  return wrong;
+}
+
 test('a GIF opened with “Open image…” gives its polygons as obstacles', async () => {
   const o = await openPage(site.browser, site.server.url);
   const { page, problems, context } = o;
@@ -236,19 +279,12 @@ test('a GIF opened with “Open image…” gives its polygons as obstacles', as
   assert.equal(gif.subarray(0, 6).toString('ascii'), 'GIF89a');
 
   // The browser decodes our GIF to exactly the pixels we drew.
-  const decoded = await page.evaluate(async ({ bytes, w, h }) => {
-    const bmp = await createImageBitmap(new Blob([new Uint8Array(bytes)], { type: 'image/gif' }));
-    const c = new OffscreenCanvas(w, h);
-    const g = c.getContext('2d');
-    g.drawImage(bmp, 0, 0);
-    return Array.from(g.getImageData(0, 0, w, h).data);
-  }, { bytes: Array.from(gif), w, h });
-  let wrong = 0;
-  for (let i = 0; i < w * h; i++) {
-    const [r, g, b] = palette[indices[i]];
-    if (decoded[4 * i] !== r || decoded[4 * i + 1] !== g || decoded[4 * i + 2] !== b || decoded[4 * i + 3] !== 255) wrong++;
-  }
-  assert.equal(wrong, 0, 'pixels that decode to another colour');
+  const decoded = await decodeInPage(page, gif, w, h);
+  assert.equal(wrongPixels(decoded, indices, palette), 0, 'pixels that decode to another colour');
+  // Also when the LZW dictionary fills and restarts (noise does that; the map above does not).
+  let seed = 7;
+  const noise = Uint8Array.from({ length: 200 * 150 }, () => ((seed = (seed * 1103515245 + 12345) >>> 0) >>> 16) % palette.length);
+  assert.equal(wrongPixels(await decodeInPage(page, encodeGif(200, 150, noise, palette), 200, 150), noise, palette), 0);
 
   await page.locator('#open-image').setInputFiles({ name: 'polygons.gif', mimeType: 'image/gif', buffer: gif });
   await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
