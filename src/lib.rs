@@ -17,6 +17,11 @@
 //! | 8 | forbidden paths, graph        | [`stages::visibility`]         | [`stages::visibility::VisibilityGraph`] | formulas 11–15 |
 //! | 9 | Dijkstra, modified Dijkstra   | [`stages::path`]               | [`stages::path::SearchResult`] | Fig. 9          |
 //!
+//! Beside them: [`stages::union`] (exact union of concave bands that touch or overlap,
+//! used by stage 6 without `convexify`), [`stages::smooth`] (car-like arcs on the path,
+//! after stage 9) and [`stages::visibility::VisibilityCache`] (stage 8 reused while the
+//! user drags one thing).
+//!
 //! Around the stages: [`geom`] is the one predicates kernel; [`detect`] runs stages 1–5
 //! with reusable buffers; [`plan`] runs stages 6–9 on a [`scene::Scene`]; [`scene`] holds
 //! the scene model, its JSON form and the share-link codec; `wasm` (wasm32 only) is the

@@ -627,7 +627,7 @@ pub fn build_visibility_with_budget(
 }
 
 /// The exact graph over convex, counter-clockwise, pairwise disjoint banded obstacles by
-/// the rotational sweep alone (O(n² log n) on every input; see [`build_exact_sweep`]).
+/// the rotational sweep alone (O(n² log n) on every input; see the module doc).
 pub fn build_visibility_sweep(start: Point, goal: Point, inflated: &[Polygon]) -> VisibilityGraph {
     let (nodes, owner) = network_nodes(start, goal, inflated);
     let index = ObstacleIndex::new(inflated, true);
