@@ -450,10 +450,9 @@ fn unreachable_reasons() {
     assert_eq!(p.reason.as_deref(), Some("goal is walled in by obstacles"));
 }
 
-#[test]
-fn concave_obstacle_planned_exactly() {
-    // A U-shaped obstacle opening upward; the goal sits in its pocket.
-    let u = vec![
+/// A U opening upward: prongs 2 wide, a pocket 6 wide and 8 deep.
+fn u_shape() -> Polygon {
+    vec![
         pt(0.0, 0.0),
         pt(10.0, 0.0),
         pt(10.0, 10.0),
@@ -462,7 +461,13 @@ fn concave_obstacle_planned_exactly() {
         pt(2.0, 2.0),
         pt(2.0, 10.0),
         pt(0.0, 10.0),
-    ];
+    ]
+}
+
+#[test]
+fn concave_obstacle_planned_exactly() {
+    // A U-shaped obstacle opening upward; the goal sits in its pocket.
+    let u = u_shape();
     let mut s = scene(pt(5.0, -5.0), pt(5.0, 5.0), vec![u]);
     s.convexify = false;
     let p = check_plan(&s);
@@ -523,16 +528,7 @@ fn assert_band_clear(band: &[Point], obstacle: &[Point], margin: f64) {
 #[test]
 fn narrow_u_band_fills_its_gap_without_overlapping_itself() {
     // Gap 6 between the prongs, margin 4: the raw offset's inner walls cross.
-    let u = vec![
-        pt(0.0, 0.0),
-        pt(10.0, 0.0),
-        pt(10.0, 10.0),
-        pt(8.0, 10.0),
-        pt(8.0, 2.0),
-        pt(2.0, 2.0),
-        pt(2.0, 10.0),
-        pt(0.0, 10.0),
-    ];
+    let u = u_shape();
     let mut s = scene(pt(5.0, -10.0), pt(5.0, 25.0), vec![u.clone()]);
     s.convexify = false;
     s.margin = Some(4.0);

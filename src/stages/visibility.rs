@@ -51,7 +51,7 @@
 
 use crate::geom::{
     orient, orient_value, point_strictly_inside_nonzero, segment_enters_convex,
-    segment_enters_polygon, segments_cross_properly, Bbox, Orientation, Point, Polygon,
+    segment_enters_polygon, segments_cross_properly, Bbox, Orientation, Point, Polygon, Vector,
 };
 use crate::scene::VisibilityMethod;
 
@@ -415,6 +415,17 @@ impl ObstacleIndex {
         })
     }
 
+    /// Whether polygon `qi`'s bounding circle lies wholly outside the double cone of
+    /// lines through `p` that keep `a` and `b` on one side (`None`: no cone).
+    fn outside_cone(&self, qi: usize, p: Point, cone: Option<(Vector, Vector)>) -> bool {
+        let Some((a, b)) = cone else { return false };
+        let (c, r) = self.circles[qi];
+        let d = c - p;
+        let (ca, cb) = (d.x * a.y - d.y * a.x, d.x * b.y - d.y * b.x);
+        let guard = 1.0 + 1e-9;
+        ca * cb < 0.0 && ca.abs() > r * a.norm() * guard && cb.abs() > r * b.norm() * guard
+    }
+
     /// Polygons whose boxes meet the square of half-side `r` around `p` (each once).
     pub fn polygons_within(&mut self, p: Point, r: f64, out: &mut Vec<usize>) {
         if self.nx == 0 {
@@ -598,23 +609,8 @@ pub fn build_visibility_with_budget(
     method: VisibilityMethod,
     budget_factor: f64,
 ) -> VisibilityGraph {
-    let (nodes, owner) = network_nodes(start, goal, inflated);
     let mut index = ObstacleIndex::new(inflated, convex);
-    let k = nodes.len();
-    let mut blocked = vec![false; k];
-    // A node strictly inside an obstacle (start, goal, or a vertex of an overlapping
-    // concave band) connects to nothing.
-    for i in 0..k {
-        if owner[i].is_none() || !convex {
-            blocked[i] = index.containing(nodes[i]).is_some();
-        }
-    }
-    let mut g = VisibilityGraph {
-        nodes,
-        node_polygon: owner,
-        blocked,
-        ..Default::default()
-    };
+    let mut g = edgeless_graph(start, goal, inflated, &index);
     match method {
         VisibilityMethod::Paper => build_paper(&mut g, &index),
         VisibilityMethod::Exact if convex => {
@@ -629,22 +625,34 @@ pub fn build_visibility_with_budget(
 /// The exact graph over convex, counter-clockwise, pairwise disjoint banded obstacles by
 /// the rotational sweep alone (O(n² log n) on every input; see the module doc).
 pub fn build_visibility_sweep(start: Point, goal: Point, inflated: &[Polygon]) -> VisibilityGraph {
-    let (nodes, owner) = network_nodes(start, goal, inflated);
     let index = ObstacleIndex::new(inflated, true);
-    let k = nodes.len();
-    let mut blocked = vec![false; k];
-    for i in [0, k - 1] {
-        blocked[i] = index.containing(nodes[i]).is_some();
-    }
-    let mut g = VisibilityGraph {
+    let mut g = edgeless_graph(start, goal, inflated, &index);
+    build_exact_sweep(&mut g, &index, inflated);
+    sort_edges(&mut g);
+    g
+}
+
+/// The nodes D1 … Dk, each node's polygon and which nodes are blocked, no edges yet.
+/// A node strictly inside an obstacle (start, goal, or a vertex of an overlapping
+/// concave band) connects to nothing; disjoint convex bands hold none of their vertices.
+fn edgeless_graph(
+    start: Point,
+    goal: Point,
+    inflated: &[Polygon],
+    index: &ObstacleIndex,
+) -> VisibilityGraph {
+    let (nodes, owner) = network_nodes(start, goal, inflated);
+    let blocked = nodes
+        .iter()
+        .zip(&owner)
+        .map(|(&p, o)| (o.is_none() || !index.convex) && index.containing(p).is_some())
+        .collect();
+    VisibilityGraph {
         nodes,
         node_polygon: owner,
         blocked,
         ..Default::default()
-    };
-    build_exact_sweep(&mut g, &index, inflated);
-    sort_edges(&mut g);
-    g
+    }
 }
 
 /// Edges in (a, b) order, each once, lengths to match: every build, full or cached,
@@ -882,21 +890,11 @@ fn compose(
     }
     let start_moving = !base.has_start || base.start != start;
     let goal_moving = !base.has_goal || base.goal != goal;
-    let (nodes, owner) = network_nodes(start, goal, inflated);
     let mut index = ObstacleIndex::new(inflated, true);
-    let k = nodes.len();
-    let mut blocked = vec![false; k];
-    for i in [0, k - 1] {
-        blocked[i] = index.containing(nodes[i]).is_some();
-    }
-    let mut g = VisibilityGraph {
-        nodes,
-        node_polygon: owner,
-        blocked,
-        candidates: base.candidates,
-        forbidden: base.forbidden,
-        ..Default::default()
-    };
+    let mut g = edgeless_graph(start, goal, inflated, &index);
+    let k = g.nodes.len();
+    g.candidates = base.candidates;
+    g.forbidden = base.forbidden;
     // Base numbering → this layout.
     let mut map: Vec<u32> = vec![u32::MAX; 2 + base.kept.iter().map(Vec::len).sum::<usize>()];
     let base_goal = map.len() - 1;
@@ -988,6 +986,17 @@ fn neighbours_of(inflated: &[Polygon], pv: (u32, u32)) -> (Point, Point) {
     let n = poly.len();
     let i = pv.1 as usize;
     (poly[(i + n - 1) % n], poly[(i + 1) % n])
+}
+
+/// The side of each edge q_j q_{j+1} that `p` is on: 1 left, −1 right, 0 on its line.
+fn edge_signs(p: Point, q: &[Point], signs: &mut Vec<i8>) {
+    let m = q.len();
+    signs.clear();
+    signs.extend((0..m).map(|j| match orient(p, q[j], q[(j + 1) % m]) {
+        Orientation::CounterClockwise => 1,
+        Orientation::Clockwise => -1,
+        Orientation::Collinear => 0,
+    }));
 }
 
 /// Which other nodes a node's pass looks at.
@@ -1148,15 +1157,9 @@ fn edges_from_node(
         }
         let m = q.len();
         let rev = index.reversed[qi];
-        if let Some((a, b)) = cone {
-            // Skip polygons whose bounding circle lies wholly outside the cone.
-            let (c, r) = index.circles[qi];
-            let d = c - pu;
-            let (ca, cb) = (d.x * a.y - d.y * a.x, d.x * b.y - d.y * b.x);
-            let guard = 1.0 + 1e-9;
-            if ca * cb < 0.0 && ca.abs() > r * a.norm() * guard && cb.abs() > r * b.norm() * guard {
-                continue;
-            }
+        // Rays in u's cone never meet a polygon whose circle lies outside it.
+        if index.outside_cone(qi, pu, cone) {
+            continue;
         }
         if !occluders.is_empty() {
             // A far polygon wholly hidden behind the occluders has no visible tangent.
@@ -1171,15 +1174,8 @@ fn edges_from_node(
                 }
             }
         }
-        signs.clear();
         scanned += m;
-        for j in 0..m {
-            signs.push(match orient(pu, q[j], q[(j + 1) % m]) {
-                Orientation::CounterClockwise => 1,
-                Orientation::Clockwise => -1,
-                Orientation::Collinear => 0,
-            });
-        }
+        edge_signs(pu, q, signs);
         for j in 0..m {
             let before = signs[(j + m - 1) % m];
             if before * signs[j] <= 0 {
@@ -1491,26 +1487,12 @@ fn edges_from_node_sweep(
         if qi == own_poly {
             continue;
         }
-        if let Some((a, b)) = cone {
-            // Rays in u's cone never meet a polygon whose circle lies outside it, and
-            // leaving such polygons out keeps the others' order.
-            let (c, r) = index.circles[qi];
-            let d = c - pu;
-            let (ca, cb) = (d.x * a.y - d.y * a.x, d.x * b.y - d.y * b.x);
-            let guard = 1.0 + 1e-9;
-            if ca * cb < 0.0 && ca.abs() > r * a.norm() * guard && cb.abs() > r * b.norm() * guard {
-                continue;
-            }
+        // Rays in u's cone never meet a polygon whose circle lies outside it.
+        if index.outside_cone(qi, pu, cone) {
+            continue;
         }
         let m = q.len();
-        signs.clear();
-        for j in 0..m {
-            signs.push(match orient(pu, q[j], q[(j + 1) % m]) {
-                Orientation::CounterClockwise => 1,
-                Orientation::Clockwise => -1,
-                Orientation::Collinear => 0,
-            });
-        }
+        edge_signs(pu, q, signs);
         let hi = (0..m).find(|&j| signs[(j + m - 1) % m] >= 0 && signs[j] < 0);
         let lo = (0..m).find(|&j| signs[(j + m - 1) % m] < 0 && signs[j] >= 0);
         match (lo, hi) {
