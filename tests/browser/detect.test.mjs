@@ -305,6 +305,7 @@ test('a GIF opened with “Open image…” gives its polygons as obstacles', as
   await frames(page, 2);
   await page.locator('#open-image').setInputFiles({ name: 'polygons.png', mimeType: 'image/png', buffer: Buffer.from(png) });
   await page.waitForFunction(() => /polygons\.png/.test(document.querySelector('#example-note').textContent), null, { timeout: 15000 });
+  await frames(page, 2); // the summary is written in the frame after the map changes
   assert.deepEqual(await counts(page), got);
   assert.equal(await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene.obstacles)), fromGif);
   assert.deepEqual(problems, []);
