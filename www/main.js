@@ -402,12 +402,14 @@ class App {
       source: from.source, optionsKey: from.key,
     };
     const polys = [];
+    let used = 0, left = 0;
     for (let i = 0; i + 1 < r.turningOffsets.length; i++) {
       const p = [];
       for (let j = r.turningOffsets[i]; j < r.turningOffsets[i + 1]; j++) {
         p.push([Math.round(r.turningPoints[2 * j] * 100) / 100, Math.round(r.turningPoints[2 * j + 1] * 100) / 100]);
       }
-      if (p.length >= 3) polys.push(p);
+      // Fewer than 3 turning points make no polygon: the map leaves that object out.
+      if (p.length >= 3) { polys.push(p); used += p.length; } else left++;
     }
     const old = this.editor.scene;
     const same = old && old.width === r.width && old.height === r.height;
@@ -426,7 +428,9 @@ class App {
     const scene = makeScene({ ...settings, width: r.width, height: r.height, start: ends.start.slice(), goal: ends.goal.slice(), obstacles: polys });
     this.lastTimings.detect = r.timings;
     const tc = Number.isFinite(r.tc) ? `, Tc = ${r.tc.toFixed(3)}` : '';
-    el('detect-info').textContent = `Threshold ${r.threshold}${this.ui.detect.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} objects, ${r.turningPoints.length / 2} turning points.`;
+    // The counts of what the map uses, as the summary counts them.
+    const out = left ? ` (left out: ${left} object${left === 1 ? '' : 's'} with fewer than 3 turning points)` : '';
+    el('detect-info').textContent = `Threshold ${r.threshold}${this.ui.detect.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} object${polys.length === 1 ? '' : 's'}, ${used} turning points${out}.`;
     if (r.downscaledFrom) this.notice(`The image was ${r.downscaledFrom[0]}×${r.downscaledFrom[1]} pixels; it was scaled down to ${r.width}×${r.height} to fit 4096×4096.`);
     this.editor.load(scene, true, !collapse, imageId);
     this.lastRedetect = keepEnds ? this.editor.snapshot() : '';

@@ -311,3 +311,31 @@ test('a GIF opened with “Open image…” gives its polygons as obstacles', as
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the detection line counts the objects and turning points the map uses, as the summary does', async () => {
+  const { page, problems, context } = await openTable1();
+  const INFO_RE = /(\d+) objects?, (\d+) turning points/;
+  for (const [id, value] of [['p-radius', '40'], ['p-radius', '6'], ['p-tb', '200'], ['p-c', '1.5']]) {
+    await inputOnly(page, id, value);
+    await settled(page);
+    const info = (await page.locator('#detect-info').textContent()) ?? '';
+    const m = INFO_RE.exec(info);
+    assert.ok(m, info);
+    assert.deepEqual({ obstacles: Number(m[1]), turningPoints: Number(m[2]) }, await counts(page), `${id} = ${value}: ${info}`);
+  }
+  // r = 40 leaves objects with fewer than 3 turning points here; the line says so.
+  await inputOnly(page, 'p-tb', '');
+  await inputOnly(page, 'p-c', '4');
+  await inputOnly(page, 'p-radius', '40');
+  await settled(page);
+  const dropped = await page.evaluate(() => {
+    const d = window.turnpath.detection;
+    let n = 0;
+    for (let i = 0; i + 1 < d.turningOffsets.length; i++) if (d.turningOffsets[i + 1] - d.turningOffsets[i] < 3) n++;
+    return n;
+  });
+  assert.ok(dropped > 0, 'r = 40 should leave out an object here');
+  assert.match((await page.locator('#detect-info').textContent()) ?? '', new RegExp(`${dropped} (smaller )?objects? with fewer than 3`));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
