@@ -4,7 +4,8 @@
 
 /**
  * @typedef {{kind:'start'|'goal'|'vertex'|'obstacle', index:number, vertex?:number}} Hit
- * @typedef {{scene:any, fromImage:boolean, imageId:number}} Snapshot
+ * @typedef {{k:number, c:number, radius:number, tb:number|null, threshold:'otsu'|number, obstacles:string}} DetectSettings
+ * @typedef {{scene:any, fromImage:boolean, imageId:number, detect:DetectSettings|null}} Snapshot
  */
 
 const MAX_HISTORY = 200;
@@ -26,6 +27,8 @@ export class Editor {
     this.fromImage = false;
     /** Which detected image the map's image layers come from (0: none). */
     this.imageId = 0;
+    /** The detection settings that made the map (null: not detected from an image). @type {DetectSettings|null} */
+    this.detect = null;
     /** @type {string[]} */ this.undoStack = [];
     /** @type {string[]} */ this.redoStack = [];
     this.selected = -1;
@@ -33,7 +36,7 @@ export class Editor {
   }
 
   snapshot() {
-    return JSON.stringify({ scene: this.scene, fromImage: this.fromImage, imageId: this.imageId });
+    return JSON.stringify({ scene: this.scene, fromImage: this.fromImage, imageId: this.imageId, detect: this.detect });
   }
 
   /** Remember the current map before an edit. */
@@ -46,12 +49,14 @@ export class Editor {
   /**
    * Replace the whole map (an example, an image, a file) — undoable.
    * @param {any} scene @param {boolean} fromImage @param {boolean} [undoable] @param {number} [imageId]
+   * @param {DetectSettings|null} [detect] the detection settings that made it
    */
-  load(scene, fromImage, undoable = true, imageId = 0) {
+  load(scene, fromImage, undoable = true, imageId = 0, detect = null) {
     if (undoable && this.scene) this.push();
     this.scene = scene;
     this.fromImage = fromImage;
     this.imageId = imageId;
+    this.detect = detect ? { ...detect } : null;
     this.selected = -1;
     this.onChange('load');
   }
@@ -83,6 +88,7 @@ export class Editor {
     this.scene = snap.scene;
     this.fromImage = snap.fromImage;
     this.imageId = snap.imageId ?? 0;
+    this.detect = snap.detect ?? null;
     if (this.selected >= this.scene.obstacles.length) this.selected = -1;
   }
 

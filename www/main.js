@@ -201,6 +201,9 @@ class App {
   edited(why) {
     this.ui.fromImage = this.editor.fromImage;
     if (why === 'load' || why === 'undo' || why === 'redo') this.attachDetection();
+    // The panel shows the settings the restored map was detected with (no new detection:
+    // they are the ones its image layers show).
+    if ((why === 'undo' || why === 'redo') && this.editor.detect) this.ui.detect = { ...this.editor.detect };
     const s = this.editor.scene;
     const dims = `${s.width}x${s.height}`;
     if (why === 'load' || dims !== this.dims) this.fit(); // a new map, or undo back to one of another size
@@ -356,7 +359,8 @@ class App {
   async detectImage(msg, endpoints, again) {
     const id = ++this.requestSeq;
     const source = again ? again.source : ++this.sourceSeq;
-    const options = detectOptions(this.ui.detect);
+    const settings = { ...this.ui.detect };
+    const options = detectOptions(settings);
     const key = JSON.stringify(options);
     const worker = this.getWorker();
     const big = (msg.file && msg.file.size > 500_000) || (msg.width * msg.height > 2_000_000);
@@ -376,7 +380,7 @@ class App {
     try {
       const r = await result;
       if (id !== this.requestSeq) return; // a newer request superseded this one
-      this.useDetection(r, endpoints, !!again, { source, key });
+      this.useDetection(r, endpoints, !!again, { source, key, settings });
     } catch (e) {
       if (again) this.failed = { source, key };
       if (id === this.requestSeq) this.alert(messageOf(e));
@@ -391,7 +395,8 @@ class App {
   /**
    * @param {any} r worker result @param {{start:number[], goal:number[]}|undefined} endpoints
    * @param {boolean} keepEnds a re-detection of the current image
-   * @param {{source:number, key:string}} from the image's source id and the settings used
+   * @param {{source:number, key:string, settings:import('./editor.js').DetectSettings}} from the image's source
+   *   id, and the settings used (as the engine's options and as the panel's)
    */
   useDetection(r, endpoints, keepEnds, from) {
     /** @type {DetectionView} */
@@ -430,9 +435,9 @@ class App {
     const tc = Number.isFinite(r.tc) ? `, Tc = ${r.tc.toFixed(3)}` : '';
     // The counts of what the map uses, as the summary counts them.
     const out = left ? ` (left out: ${left} object${left === 1 ? '' : 's'} with fewer than 3 turning points)` : '';
-    el('detect-info').textContent = `Threshold ${r.threshold}${this.ui.detect.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} object${polys.length === 1 ? '' : 's'}, ${used} turning points${out}.`;
+    el('detect-info').textContent = `Threshold ${r.threshold}${from.settings.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} object${polys.length === 1 ? '' : 's'}, ${used} turning points${out}.`;
     if (r.downscaledFrom) this.notice(`The image was ${r.downscaledFrom[0]}×${r.downscaledFrom[1]} pixels; it was scaled down to ${r.width}×${r.height} to fit 4096×4096.`);
-    this.editor.load(scene, true, !collapse, imageId);
+    this.editor.load(scene, true, !collapse, imageId, from.settings);
     this.lastRedetect = keepEnds ? this.editor.snapshot() : '';
   }
 
@@ -595,7 +600,7 @@ async function boot() {
     app.ui.detect.tb = typeof d.tb === 'number' ? d.tb : null;
     if (d.threshold === 'otsu' || typeof d.threshold === 'number') app.ui.detect.threshold = d.threshold;
     if (d.obstacles === 'dark' || d.obstacles === 'light') app.ui.detect.obstacles = d.obstacles;
-    app.editor.load(restored.scene, !!ui.fromImage, false);
+    app.editor.load(restored.scene, !!ui.fromImage, false, 0, ui.fromImage ? app.ui.detect : null);
     /** @type {HTMLSelectElement} */ (el('example')).value = 'custom';
     el('example-note').textContent = 'A shared map. Drag anything to edit it.';
   } else {

@@ -3,7 +3,7 @@
 // Also a GIF (made here by tests/browser/gif.mjs) opened through "Open image…".
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useServerAndBrowser, openPage, waitReady, frames, summaryText } from './harness.mjs';
+import { useServerAndBrowser, openPage, waitReady, frames, summaryText, screenOf } from './harness.mjs';
 import { encodeGif, rasterize } from './gif.mjs';
 
 const site = useServerAndBrowser();
@@ -28,10 +28,19 @@ async function openTable1() {
     const post = worker.postMessage.bind(worker);
     w.__posts = 0;
     w.__maxInFlight = 0;
+    // While `__holding`, jobs wait here (the app counts them as running) until `__release()`.
+    w.__holding = false;
+    /** @type {any[][]} */ const held = [];
+    w.__held = () => held.length;
+    w.__release = () => {
+      w.__holding = false;
+      for (const args of held.splice(0)) post(...args);
+    };
     worker.postMessage = (/** @type {any[]} */ ...args) => {
       w.__posts++;
       w.__maxInFlight = Math.max(w.__maxInFlight, app.pending.size);
-      return post(...args);
+      if (w.__holding) held.push(args);
+      else post(...args);
     };
   });
   return o;
@@ -312,6 +321,48 @@ test('a GIF opened with “Open image…” gives its polygons as obstacles', as
   await context.close();
 });
 
+/** The detection fields as the panel shows them (the manual threshold only when it is in use). */
+async function fields(page) {
+  return page.evaluate(() => Object.fromEntries(['p-k', 'p-c', 'p-radius', 'p-tb', 'p-threshold-mode', 'p-threshold', 'p-polarity']
+    .map((id) => /** @type {HTMLInputElement} */ (document.getElementById(id)))
+    .map((el) => [el.id, el.disabled ? 'disabled' : el.value])));
+}
+
+/** Drag with the mouse from one world point to another. */
+async function dragWorld(page, from, to) {
+  const [ax, ay] = await screenOf(page, from);
+  const [bx, by] = await screenOf(page, to);
+  await page.mouse.move(ax, ay);
+  await page.mouse.down();
+  await page.mouse.move(bx, by, { steps: 6 });
+  await page.mouse.up();
+  await frames(page, 2);
+}
+
+/** Edits of the map the user can make while a re-detection runs. */
+const EDITS = {
+  'drag a corner': async (page) => {
+    const v = await page.evaluate(() => window.turnpath.editor.scene.obstacles[0][0]);
+    await dragWorld(page, v, [v[0] + 12, v[1] + 9]);
+  },
+  'move the start': async (page) => {
+    const s = await page.evaluate(() => window.turnpath.editor.scene.start);
+    await dragWorld(page, s, [s[0] + 15, s[1] + 20]);
+  },
+  'delete an obstacle': async (page) => {
+    await page.evaluate(() => window.turnpath.select(1));
+    await page.getByRole('button', { name: 'Delete' }).click();
+    await frames(page, 2);
+  },
+  'add an obstacle': async (page) => {
+    await page.getByRole('button', { name: 'Add regular' }).click();
+    const [x, y] = await screenOf(page, [180, 20]);
+    await page.mouse.click(x, y);
+    await frames(page, 2);
+    await page.getByRole('button', { name: 'Move', exact: true }).click();
+  },
+};
+
 test('the detection line counts the objects and turning points the map uses, as the summary does', async () => {
   const { page, problems, context } = await openTable1();
   const INFO_RE = /(\d+) objects?, (\d+) turning points/;
@@ -336,6 +387,55 @@ test('the detection line counts the objects and turning points the map uses, as 
   });
   assert.ok(dropped > 0, 'r = 40 should leave out an object here');
   assert.match((await page.locator('#detect-info').textContent()) ?? '', new RegExp(`${dropped} (smaller )?objects? with fewer than 3`));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('undo and redo put back the detection settings of the map they restore, without detecting', async () => {
+  const { page, problems, context } = await openTable1();
+  const s0 = { scene: await sceneJson(page), fields: await fields(page), ui: await page.evaluate(() => JSON.stringify(window.turnpath.ui.detect)) };
+  await inputOnly(page, 'p-radius', '40');
+  await inputOnly(page, 'p-threshold-mode', 'manual');
+  await inputOnly(page, 'p-threshold', '90');
+  await settled(page);
+  const s1 = { scene: await sceneJson(page), fields: await fields(page), ui: await page.evaluate(() => JSON.stringify(window.turnpath.ui.detect)) };
+  assert.notEqual(s1.scene, s0.scene);
+  // An edit, then another re-detection: three undo steps.
+  await EDITS['drag a corner'](page);
+  const s2 = { scene: await sceneJson(page), fields: await fields(page) };
+  await inputOnly(page, 'p-tb', '200');
+  await settled(page);
+  const s3 = { scene: await sceneJson(page), fields: await fields(page) };
+  assert.equal(s3.fields['p-tb'], '200');
+
+  await page.evaluate(() => { window.__posts = 0; });
+  const undo = page.getByRole('button', { name: 'Undo' }), redo = page.getByRole('button', { name: 'Redo' });
+  const expectState = async (want, label) => {
+    await frames(page, 2);
+    assert.equal(await sceneJson(page), want.scene, `${label}: map`);
+    assert.deepEqual(await fields(page), want.fields, `${label}: fields`);
+    assert.equal(await page.evaluate(() => window.turnpath.jobs), 0, `${label}: no job`);
+  };
+  await undo.click(); await expectState(s2, 'undo 1');
+  await undo.click(); await expectState(s1, 'undo 2');
+  assert.equal(await page.evaluate(() => JSON.stringify(window.turnpath.ui.detect)), s1.ui);
+  await undo.click(); await expectState(s0, 'undo 3');
+  assert.equal(await page.evaluate(() => JSON.stringify(window.turnpath.ui.detect)), s0.ui);
+  assert.equal(await page.locator('#p-threshold').isDisabled(), true, 'Otsu again');
+  await redo.click(); await expectState(s1, 'redo 1');
+  await redo.click(); await expectState(s2, 'redo 2');
+  await redo.click(); await expectState(s3, 'redo 3');
+  await frames(page, 3);
+  assert.equal(await page.evaluate(() => window.__posts), 0, 'undo and redo sent no detection job');
+
+  // After undo, a change detects from the restored settings.
+  await undo.click();
+  await undo.click();
+  await undo.click();
+  await frames(page, 2);
+  await inputOnly(page, 'p-c', '1.5');
+  await settled(page);
+  assert.deepEqual(await counts(page), await engineCounts(page, { ...DEFAULTS, c: 1.5 }));
   assert.deepEqual(problems, []);
   await context.close();
 });
