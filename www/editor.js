@@ -29,6 +29,8 @@ export class Editor {
     this.imageId = 0;
     /** The detection settings that made the map (null: not detected from an image). @type {DetectSettings|null} */
     this.detect = null;
+    /** Counts every change of the map (edits, loads, undo, redo), a drag's from its first move. */
+    this.version = 0;
     /** @type {string[]} */ this.undoStack = [];
     /** @type {string[]} */ this.redoStack = [];
     this.selected = -1;
@@ -41,6 +43,7 @@ export class Editor {
 
   /** Remember the current map before an edit. */
   push() {
+    this.version++;
     this.undoStack.push(this.snapshot());
     if (this.undoStack.length > MAX_HISTORY) this.undoStack.shift();
     this.redoStack = [];
@@ -53,6 +56,7 @@ export class Editor {
    */
   load(scene, fromImage, undoable = true, imageId = 0, detect = null) {
     if (undoable && this.scene) this.push();
+    this.version++;
     this.scene = scene;
     this.fromImage = fromImage;
     this.imageId = imageId;
@@ -85,6 +89,7 @@ export class Editor {
   /** @param {string} s */
   restore(s) {
     const snap = /** @type {Snapshot} */ (JSON.parse(s));
+    this.version++;
     this.scene = snap.scene;
     this.fromImage = snap.fromImage;
     this.imageId = snap.imageId ?? 0;

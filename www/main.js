@@ -89,6 +89,8 @@ class App {
     /** Detection jobs in the worker; a settings change while one runs waits for it. */
     this.jobs = 0;
     this.redetectWanted = false;
+    /** The editor's version when the waiting change was made: an edit after it cancels it. */
+    this.wantedAt = 0;
     /** Images get a source id; the worker keeps the pixels of the last one it read. */
     this.sourceSeq = 0;
     this.workerSource = 0;
@@ -362,6 +364,8 @@ class App {
     const settings = { ...this.ui.detect };
     const options = detectOptions(settings);
     const key = JSON.stringify(options);
+    // A re-detection replaces the map; an edit made meanwhile must not be lost.
+    const version = this.editor.version;
     const worker = this.getWorker();
     const big = (msg.file && msg.file.size > 500_000) || (msg.width * msg.height > 2_000_000);
     const bar = el('progress');
@@ -380,16 +384,40 @@ class App {
     try {
       const r = await result;
       if (id !== this.requestSeq) return; // a newer request superseded this one
+      if (again && (this.editor.version !== version || this.input.drag)) {
+        this.dropDetection();
+        return;
+      }
+      // A change that waits for this job was made on the map this result replaces: it
+      // still applies to the new map.
+      const wanted = this.redetectWanted && this.wantedAt === this.editor.version;
       this.useDetection(r, endpoints, !!again, { source, key, settings });
+      if (wanted) this.wantedAt = this.editor.version;
     } catch (e) {
       if (again) this.failed = { source, key };
       if (id === this.requestSeq) this.alert(messageOf(e));
     } finally {
       if (id === this.requestSeq) bar.hidden = true;
       this.jobs--;
-      // Settings changed while the worker was busy: detect once more with the latest ones.
-      if (this.jobs === 0 && this.redetectWanted) this.redetect();
+      // Settings changed while the worker was busy: detect once more with the latest ones,
+      // unless the map was edited after that change (it was meant for the map before).
+      if (this.jobs === 0 && this.redetectWanted) {
+        if (this.wantedAt === this.editor.version) this.redetect();
+        else this.redetectWanted = false;
+      }
     }
+  }
+
+  /**
+   * The map was edited while a re-detection ran: keep the user's map, drop the result and
+   * show the settings the map was made with again, unless a setting changed after the edit
+   * (that detection runs next).
+   */
+  dropDetection() {
+    if (this.redetectWanted && this.wantedAt === this.editor.version) return;
+    if (this.editor.detect) this.ui.detect = { ...this.editor.detect };
+    syncControls(this);
+    this.notice('Detection not applied: the map was edited while it ran, so your map stays. Change a setting to detect again.');
   }
 
   /**
@@ -452,6 +480,7 @@ class App {
     if (!det) return;
     if (this.jobs > 0) {
       this.redetectWanted = true;
+      this.wantedAt = this.editor.version;
       return;
     }
     this.redetectWanted = false;

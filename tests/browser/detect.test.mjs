@@ -363,6 +363,68 @@ const EDITS = {
   },
 };
 
+test('an edit made while a re-detection runs stays: the result is dropped, with a notice', async () => {
+  const { page, problems, context } = await openTable1();
+  const original = await sceneJson(page);
+  const startFields = await fields(page);
+  for (const [name, edit] of Object.entries(EDITS)) {
+    const before = await sceneJson(page);
+    await page.evaluate(() => { window.__holding = true; });
+    await inputOnly(page, 'p-radius', '40');
+    assert.equal(await page.evaluate(() => [window.turnpath.jobs, window.__held()].join()), '1,1', `${name}: a job waits`);
+    await edit(page);
+    const edited = await sceneJson(page);
+    assert.notEqual(edited, before, `${name}: the edit changed the map`);
+    await page.evaluate(() => window.__release());
+    await settled(page);
+    assert.equal(await sceneJson(page), edited, `${name}: the edited map stays`);
+    assert.match((await page.locator('#notice').textContent()) ?? '', /not applied/i, name);
+    assert.equal(await page.locator('#alert').textContent(), '', `${name}: no alert`);
+    // The fields show the settings the map was made with again.
+    assert.deepEqual(await fields(page), startFields, name);
+    // The edit is one undo step, as usual.
+    await page.getByRole('button', { name: 'Undo' }).click();
+    await frames(page, 2);
+    assert.equal(await sceneJson(page), before, `${name}: undo`);
+    await page.getByRole('button', { name: 'Redo' }).click();
+    await frames(page, 2);
+    assert.equal(await sceneJson(page), edited, `${name}: redo`);
+  }
+  assert.notEqual(await sceneJson(page), original);
+
+  // Two changes in the job's time (the second waits for it), then an edit: neither lands.
+  const edited = await sceneJson(page);
+  await page.evaluate(() => { window.__holding = true; window.__posts = 0; });
+  await inputOnly(page, 'p-radius', '40');
+  await inputOnly(page, 'p-radius', '30');
+  await EDITS['drag a corner'](page);
+  const edited2 = await sceneJson(page);
+  assert.notEqual(edited2, edited);
+  await page.evaluate(() => window.__release());
+  await settled(page);
+  assert.equal(await sceneJson(page), edited2);
+  assert.equal(await page.evaluate(() => window.__posts), 1, 'the waiting change was for the map before the edit');
+
+  // A setting changed after the edit re-detects as usual.
+  await page.evaluate(() => { window.__holding = true; });
+  await inputOnly(page, 'p-radius', '40');
+  await EDITS['drag a corner'](page);
+  await inputOnly(page, 'p-radius', '30');
+  await page.evaluate(() => window.__release());
+  await settled(page);
+  const r30 = await engineCounts(page, { ...DEFAULTS, radius: 30 });
+  assert.deepEqual(await counts(page), r30);
+  assert.equal(await page.locator('#p-radius').inputValue(), '30');
+
+  // And so does a later change on its own.
+  await inputOnly(page, 'p-radius', '40');
+  await settled(page);
+  assert.deepEqual(await counts(page), await engineCounts(page, { ...DEFAULTS, radius: 40 }));
+  assert.equal(await page.evaluate(() => window.__maxInFlight), 1, 'one job at a time in the worker');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('the detection line counts the objects and turning points the map uses, as the summary does', async () => {
   const { page, problems, context } = await openTable1();
   const INFO_RE = /(\d+) objects?, (\d+) turning points/;
