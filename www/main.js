@@ -89,6 +89,8 @@ class App {
     /** Detection jobs in the worker; a settings change while one runs waits for it. */
     this.jobs = 0;
     this.redetectWanted = false;
+    /** The editor's version when the waiting change was made: an edit after it cancels it. */
+    this.wantedAt = 0;
     /** Images get a source id; the worker keeps the pixels of the last one it read. */
     this.sourceSeq = 0;
     this.workerSource = 0;
@@ -201,6 +203,9 @@ class App {
   edited(why) {
     this.ui.fromImage = this.editor.fromImage;
     if (why === 'load' || why === 'undo' || why === 'redo') this.attachDetection();
+    // The panel shows the settings the restored map was detected with (no new detection:
+    // they are the ones its image layers show).
+    if ((why === 'undo' || why === 'redo') && this.editor.detect) this.ui.detect = { ...this.editor.detect };
     const s = this.editor.scene;
     const dims = `${s.width}x${s.height}`;
     if (why === 'load' || dims !== this.dims) this.fit(); // a new map, or undo back to one of another size
@@ -356,8 +361,11 @@ class App {
   async detectImage(msg, endpoints, again) {
     const id = ++this.requestSeq;
     const source = again ? again.source : ++this.sourceSeq;
-    const options = detectOptions(this.ui.detect);
+    const settings = { ...this.ui.detect };
+    const options = detectOptions(settings);
     const key = JSON.stringify(options);
+    // A re-detection replaces the map; an edit made meanwhile must not be lost.
+    const version = this.editor.version;
     const worker = this.getWorker();
     const big = (msg.file && msg.file.size > 500_000) || (msg.width * msg.height > 2_000_000);
     const bar = el('progress');
@@ -376,22 +384,47 @@ class App {
     try {
       const r = await result;
       if (id !== this.requestSeq) return; // a newer request superseded this one
-      this.useDetection(r, endpoints, !!again, { source, key });
+      if (again && (this.editor.version !== version || this.input.drag)) {
+        this.dropDetection();
+        return;
+      }
+      // A change that waits for this job was made on the map this result replaces: it
+      // still applies to the new map.
+      const wanted = this.redetectWanted && this.wantedAt === this.editor.version;
+      this.useDetection(r, endpoints, !!again, { source, key, settings });
+      if (wanted) this.wantedAt = this.editor.version;
     } catch (e) {
       if (again) this.failed = { source, key };
       if (id === this.requestSeq) this.alert(messageOf(e));
     } finally {
       if (id === this.requestSeq) bar.hidden = true;
       this.jobs--;
-      // Settings changed while the worker was busy: detect once more with the latest ones.
-      if (this.jobs === 0 && this.redetectWanted) this.redetect();
+      // Settings changed while the worker was busy: detect once more with the latest ones,
+      // unless the map was edited after that change (it was meant for the map before).
+      if (this.jobs === 0 && this.redetectWanted) {
+        if (this.wantedAt === this.editor.version) this.redetect();
+        else this.redetectWanted = false;
+      }
     }
+  }
+
+  /**
+   * The map was edited while a re-detection ran: keep the user's map, drop the result and
+   * show the settings the map was made with again, unless a setting changed after the edit
+   * (that detection runs next).
+   */
+  dropDetection() {
+    if (this.redetectWanted && this.wantedAt === this.editor.version) return;
+    if (this.editor.detect) this.ui.detect = { ...this.editor.detect };
+    syncControls(this);
+    this.notice('Detection not applied: the map was edited while it ran, so your map stays. Change a setting to detect again.');
   }
 
   /**
    * @param {any} r worker result @param {{start:number[], goal:number[]}|undefined} endpoints
    * @param {boolean} keepEnds a re-detection of the current image
-   * @param {{source:number, key:string}} from the image's source id and the settings used
+   * @param {{source:number, key:string, settings:import('./editor.js').DetectSettings}} from the image's source
+   *   id, and the settings used (as the engine's options and as the panel's)
    */
   useDetection(r, endpoints, keepEnds, from) {
     /** @type {DetectionView} */
@@ -402,12 +435,14 @@ class App {
       source: from.source, optionsKey: from.key,
     };
     const polys = [];
+    let used = 0, left = 0;
     for (let i = 0; i + 1 < r.turningOffsets.length; i++) {
       const p = [];
       for (let j = r.turningOffsets[i]; j < r.turningOffsets[i + 1]; j++) {
         p.push([Math.round(r.turningPoints[2 * j] * 100) / 100, Math.round(r.turningPoints[2 * j + 1] * 100) / 100]);
       }
-      if (p.length >= 3) polys.push(p);
+      // Fewer than 3 turning points make no polygon: the map leaves that object out.
+      if (p.length >= 3) { polys.push(p); used += p.length; } else left++;
     }
     const old = this.editor.scene;
     const same = old && old.width === r.width && old.height === r.height;
@@ -426,9 +461,11 @@ class App {
     const scene = makeScene({ ...settings, width: r.width, height: r.height, start: ends.start.slice(), goal: ends.goal.slice(), obstacles: polys });
     this.lastTimings.detect = r.timings;
     const tc = Number.isFinite(r.tc) ? `, Tc = ${r.tc.toFixed(3)}` : '';
-    el('detect-info').textContent = `Threshold ${r.threshold}${this.ui.detect.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} objects, ${r.turningPoints.length / 2} turning points.`;
+    // The counts of what the map uses, as the summary counts them.
+    const out = left ? ` (left out: ${left} object${left === 1 ? '' : 's'} with fewer than 3 turning points)` : '';
+    el('detect-info').textContent = `Threshold ${r.threshold}${from.settings.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} object${polys.length === 1 ? '' : 's'}, ${used} turning points${out}.`;
     if (r.downscaledFrom) this.notice(`The image was ${r.downscaledFrom[0]}×${r.downscaledFrom[1]} pixels; it was scaled down to ${r.width}×${r.height} to fit 4096×4096.`);
-    this.editor.load(scene, true, !collapse, imageId);
+    this.editor.load(scene, true, !collapse, imageId, from.settings);
     this.lastRedetect = keepEnds ? this.editor.snapshot() : '';
   }
 
@@ -443,6 +480,7 @@ class App {
     if (!det) return;
     if (this.jobs > 0) {
       this.redetectWanted = true;
+      this.wantedAt = this.editor.version;
       return;
     }
     this.redetectWanted = false;
@@ -591,7 +629,7 @@ async function boot() {
     app.ui.detect.tb = typeof d.tb === 'number' ? d.tb : null;
     if (d.threshold === 'otsu' || typeof d.threshold === 'number') app.ui.detect.threshold = d.threshold;
     if (d.obstacles === 'dark' || d.obstacles === 'light') app.ui.detect.obstacles = d.obstacles;
-    app.editor.load(restored.scene, !!ui.fromImage, false);
+    app.editor.load(restored.scene, !!ui.fromImage, false, 0, ui.fromImage ? app.ui.detect : null);
     /** @type {HTMLSelectElement} */ (el('example')).value = 'custom';
     el('example-note').textContent = 'A shared map. Drag anything to edit it.';
   } else {

@@ -3,7 +3,7 @@
 // Also a GIF (made here by tests/browser/gif.mjs) opened through "Open image…".
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useServerAndBrowser, openPage, waitReady, frames, summaryText } from './harness.mjs';
+import { useServerAndBrowser, openPage, waitReady, frames, summaryText, screenOf } from './harness.mjs';
 import { encodeGif, rasterize } from './gif.mjs';
 
 const site = useServerAndBrowser();
@@ -28,10 +28,19 @@ async function openTable1() {
     const post = worker.postMessage.bind(worker);
     w.__posts = 0;
     w.__maxInFlight = 0;
+    // While `__holding`, jobs wait here (the app counts them as running) until `__release()`.
+    w.__holding = false;
+    /** @type {any[][]} */ const held = [];
+    w.__held = () => held.length;
+    w.__release = () => {
+      w.__holding = false;
+      for (const args of held.splice(0)) post(...args);
+    };
     worker.postMessage = (/** @type {any[]} */ ...args) => {
       w.__posts++;
       w.__maxInFlight = Math.max(w.__maxInFlight, app.pending.size);
-      return post(...args);
+      if (w.__holding) held.push(args);
+      else post(...args);
     };
   });
   return o;
@@ -305,8 +314,190 @@ test('a GIF opened with “Open image…” gives its polygons as obstacles', as
   await frames(page, 2);
   await page.locator('#open-image').setInputFiles({ name: 'polygons.png', mimeType: 'image/png', buffer: Buffer.from(png) });
   await page.waitForFunction(() => /polygons\.png/.test(document.querySelector('#example-note').textContent), null, { timeout: 15000 });
+  await frames(page, 2); // the summary is written in the frame after the map changes
   assert.deepEqual(await counts(page), got);
   assert.equal(await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene.obstacles)), fromGif);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+/** The detection fields as the panel shows them (the manual threshold only when it is in use). */
+async function fields(page) {
+  return page.evaluate(() => Object.fromEntries(['p-k', 'p-c', 'p-radius', 'p-tb', 'p-threshold-mode', 'p-threshold', 'p-polarity']
+    .map((id) => /** @type {HTMLInputElement} */ (document.getElementById(id)))
+    .map((el) => [el.id, el.disabled ? 'disabled' : el.value])));
+}
+
+/** Drag with the mouse from one world point to another. */
+async function dragWorld(page, from, to) {
+  const [ax, ay] = await screenOf(page, from);
+  const [bx, by] = await screenOf(page, to);
+  await page.mouse.move(ax, ay);
+  await page.mouse.down();
+  await page.mouse.move(bx, by, { steps: 6 });
+  await page.mouse.up();
+  await frames(page, 2);
+}
+
+/** Edits of the map the user can make while a re-detection runs. */
+const EDITS = {
+  'drag a corner': async (page) => {
+    const v = await page.evaluate(() => window.turnpath.editor.scene.obstacles[0][0]);
+    await dragWorld(page, v, [v[0] + 12, v[1] + 9]);
+  },
+  'move the start': async (page) => {
+    const s = await page.evaluate(() => window.turnpath.editor.scene.start);
+    await dragWorld(page, s, [s[0] + 15, s[1] + 20]);
+  },
+  'delete an obstacle': async (page) => {
+    await page.evaluate(() => window.turnpath.select(1));
+    await page.getByRole('button', { name: 'Delete' }).click();
+    await frames(page, 2);
+  },
+  'add an obstacle': async (page) => {
+    await page.getByRole('button', { name: 'Add regular' }).click();
+    const [x, y] = await screenOf(page, [180, 20]);
+    await page.mouse.click(x, y);
+    await frames(page, 2);
+    await page.getByRole('button', { name: 'Move', exact: true }).click();
+  },
+};
+
+test('an edit made while a re-detection runs stays: the result is dropped, with a notice', async () => {
+  const { page, problems, context } = await openTable1();
+  const original = await sceneJson(page);
+  const startFields = await fields(page);
+  for (const [name, edit] of Object.entries(EDITS)) {
+    const before = await sceneJson(page);
+    await page.evaluate(() => { window.__holding = true; });
+    await inputOnly(page, 'p-radius', '40');
+    assert.equal(await page.evaluate(() => [window.turnpath.jobs, window.__held()].join()), '1,1', `${name}: a job waits`);
+    await edit(page);
+    const edited = await sceneJson(page);
+    assert.notEqual(edited, before, `${name}: the edit changed the map`);
+    await page.evaluate(() => window.__release());
+    await settled(page);
+    assert.equal(await sceneJson(page), edited, `${name}: the edited map stays`);
+    assert.match((await page.locator('#notice').textContent()) ?? '', /not applied/i, name);
+    assert.equal(await page.locator('#alert').textContent(), '', `${name}: no alert`);
+    // The fields show the settings the map was made with again.
+    assert.deepEqual(await fields(page), startFields, name);
+    // The edit is one undo step, as usual.
+    await page.getByRole('button', { name: 'Undo' }).click();
+    await frames(page, 2);
+    assert.equal(await sceneJson(page), before, `${name}: undo`);
+    await page.getByRole('button', { name: 'Redo' }).click();
+    await frames(page, 2);
+    assert.equal(await sceneJson(page), edited, `${name}: redo`);
+  }
+  assert.notEqual(await sceneJson(page), original);
+
+  // Two changes in the job's time (the second waits for it), then an edit: neither lands.
+  const edited = await sceneJson(page);
+  await page.evaluate(() => { window.__holding = true; window.__posts = 0; });
+  await inputOnly(page, 'p-radius', '40');
+  await inputOnly(page, 'p-radius', '30');
+  await EDITS['drag a corner'](page);
+  const edited2 = await sceneJson(page);
+  assert.notEqual(edited2, edited);
+  await page.evaluate(() => window.__release());
+  await settled(page);
+  assert.equal(await sceneJson(page), edited2);
+  assert.equal(await page.evaluate(() => window.__posts), 1, 'the waiting change was for the map before the edit');
+
+  // A setting changed after the edit re-detects as usual.
+  await page.evaluate(() => { window.__holding = true; });
+  await inputOnly(page, 'p-radius', '40');
+  await EDITS['drag a corner'](page);
+  await inputOnly(page, 'p-radius', '30');
+  await page.evaluate(() => window.__release());
+  await settled(page);
+  const r30 = await engineCounts(page, { ...DEFAULTS, radius: 30 });
+  assert.deepEqual(await counts(page), r30);
+  assert.equal(await page.locator('#p-radius').inputValue(), '30');
+
+  // And so does a later change on its own.
+  await inputOnly(page, 'p-radius', '40');
+  await settled(page);
+  assert.deepEqual(await counts(page), await engineCounts(page, { ...DEFAULTS, radius: 40 }));
+  assert.equal(await page.evaluate(() => window.__maxInFlight), 1, 'one job at a time in the worker');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the detection line counts the objects and turning points the map uses, as the summary does', async () => {
+  const { page, problems, context } = await openTable1();
+  const INFO_RE = /(\d+) objects?, (\d+) turning points/;
+  for (const [id, value] of [['p-radius', '40'], ['p-radius', '6'], ['p-tb', '200'], ['p-c', '1.5']]) {
+    await inputOnly(page, id, value);
+    await settled(page);
+    const info = (await page.locator('#detect-info').textContent()) ?? '';
+    const m = INFO_RE.exec(info);
+    assert.ok(m, info);
+    assert.deepEqual({ obstacles: Number(m[1]), turningPoints: Number(m[2]) }, await counts(page), `${id} = ${value}: ${info}`);
+  }
+  // r = 40 leaves objects with fewer than 3 turning points here; the line says so.
+  await inputOnly(page, 'p-tb', '');
+  await inputOnly(page, 'p-c', '4');
+  await inputOnly(page, 'p-radius', '40');
+  await settled(page);
+  const dropped = await page.evaluate(() => {
+    const d = window.turnpath.detection;
+    let n = 0;
+    for (let i = 0; i + 1 < d.turningOffsets.length; i++) if (d.turningOffsets[i + 1] - d.turningOffsets[i] < 3) n++;
+    return n;
+  });
+  assert.ok(dropped > 0, 'r = 40 should leave out an object here');
+  assert.match((await page.locator('#detect-info').textContent()) ?? '', new RegExp(`${dropped} (smaller )?objects? with fewer than 3`));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('undo and redo put back the detection settings of the map they restore, without detecting', async () => {
+  const { page, problems, context } = await openTable1();
+  const s0 = { scene: await sceneJson(page), fields: await fields(page), ui: await page.evaluate(() => JSON.stringify(window.turnpath.ui.detect)) };
+  await inputOnly(page, 'p-radius', '40');
+  await inputOnly(page, 'p-threshold-mode', 'manual');
+  await inputOnly(page, 'p-threshold', '90');
+  await settled(page);
+  const s1 = { scene: await sceneJson(page), fields: await fields(page), ui: await page.evaluate(() => JSON.stringify(window.turnpath.ui.detect)) };
+  assert.notEqual(s1.scene, s0.scene);
+  // An edit, then another re-detection: three undo steps.
+  await EDITS['drag a corner'](page);
+  const s2 = { scene: await sceneJson(page), fields: await fields(page) };
+  await inputOnly(page, 'p-tb', '200');
+  await settled(page);
+  const s3 = { scene: await sceneJson(page), fields: await fields(page) };
+  assert.equal(s3.fields['p-tb'], '200');
+
+  await page.evaluate(() => { window.__posts = 0; });
+  const undo = page.getByRole('button', { name: 'Undo' }), redo = page.getByRole('button', { name: 'Redo' });
+  const expectState = async (want, label) => {
+    await frames(page, 2);
+    assert.equal(await sceneJson(page), want.scene, `${label}: map`);
+    assert.deepEqual(await fields(page), want.fields, `${label}: fields`);
+    assert.equal(await page.evaluate(() => window.turnpath.jobs), 0, `${label}: no job`);
+  };
+  await undo.click(); await expectState(s2, 'undo 1');
+  await undo.click(); await expectState(s1, 'undo 2');
+  assert.equal(await page.evaluate(() => JSON.stringify(window.turnpath.ui.detect)), s1.ui);
+  await undo.click(); await expectState(s0, 'undo 3');
+  assert.equal(await page.evaluate(() => JSON.stringify(window.turnpath.ui.detect)), s0.ui);
+  assert.equal(await page.locator('#p-threshold').isDisabled(), true, 'Otsu again');
+  await redo.click(); await expectState(s1, 'redo 1');
+  await redo.click(); await expectState(s2, 'redo 2');
+  await redo.click(); await expectState(s3, 'redo 3');
+  await frames(page, 3);
+  assert.equal(await page.evaluate(() => window.__posts), 0, 'undo and redo sent no detection job');
+
+  // After undo, a change detects from the restored settings.
+  await undo.click();
+  await undo.click();
+  await undo.click();
+  await frames(page, 2);
+  await inputOnly(page, 'p-c', '1.5');
+  await settled(page);
+  assert.deepEqual(await counts(page), await engineCounts(page, { ...DEFAULTS, c: 1.5 }));
   assert.deepEqual(problems, []);
   await context.close();
 });
