@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# `make fuzz`: fuzz the share-link decoder for a bounded time (FUZZ_SECONDS, default 60).
+# `make fuzz`: fuzz the share-link decoder and the planner, each for a bounded time
+# (FUZZ_SECONDS, default 60).
 # Installs cargo-fuzz (and nightly) if missing; exits non-zero when the fuzzer finds a crash.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -13,8 +14,11 @@ if ! rustup toolchain list | grep -q '^nightly'; then
   echo "installing the nightly toolchain (libFuzzer needs it)"
   rustup toolchain install nightly --profile minimal
 fi
-# The corpus persists between runs (git-ignored); the target itself wraps inputs into valid
-# zlib streams, so the fuzzer reaches the body parser without seeds.
-mkdir -p corpus/decode_link
-cargo +nightly fuzz run decode_link corpus/decode_link -- \
-  -max_total_time="$SECONDS_TO_RUN" -max_len=4096 -print_final_stats=1
+# The corpus persists between runs (git-ignored); decode_link wraps inputs into valid
+# zlib streams, so the fuzzer reaches the body parser without seeds; plan_scene turns
+# bytes into small scenes on a half-pixel grid (repeated vertices, touching obstacles).
+for target in decode_link plan_scene; do
+  mkdir -p "corpus/$target"
+  cargo +nightly fuzz run "$target" "corpus/$target" -- \
+    -max_total_time="$SECONDS_TO_RUN" -max_len=4096 -print_final_stats=1
+done

@@ -1,0 +1,59 @@
+//! Fuzz the planner: any scene that validates must plan without panicking, in every mode
+//! (convex or concave bands, exact or paper test, Dijkstra or modified), and a plan that
+//! reuses the previous one's visibility work (a drag) must equal a fresh plan.
+//!
+//! Bytes → scene: byte 0 picks the modes and the margin; then each obstacle is a count
+//! byte and that many (x, y) byte pairs on a 0.5 px grid (so vertices repeat, edges run
+//! collinear and obstacles touch often); the last two pairs are the start and the goal.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+use turnpath::geom::{pt, Polygon};
+use turnpath::plan::{plan, plan_with_cache, PlanOptions};
+use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
+use turnpath::stages::visibility::VisibilityCache;
+
+fn scene_of(data: &[u8]) -> Option<Scene> {
+    let (&flags, mut rest) = data.split_first()?;
+    let at = |b: &[u8]| pt(b[0] as f64 * 0.5, b[1] as f64 * 0.5);
+    let mut obstacles: Vec<Polygon> = Vec::new();
+    while rest.len() > 4 && obstacles.len() < 12 {
+        let n = 3 + (rest[0] % 6) as usize;
+        if rest.len() < 1 + 2 * n + 4 {
+            break;
+        }
+        obstacles.push(rest[1..1 + 2 * n].chunks(2).map(at).collect());
+        rest = &rest[1 + 2 * n..];
+    }
+    if rest.len() < 4 {
+        return None;
+    }
+    let mut s = Scene::new(at(&rest[0..2]), at(&rest[2..4]), obstacles);
+    s.convexify = flags & 1 == 0;
+    s.visibility = if flags & 2 == 0 { VisibilityMethod::Exact } else { VisibilityMethod::Paper };
+    s.search = if flags & 4 == 0 { SearchMethod::Dijkstra } else { SearchMethod::Modified };
+    s.margin = Some(((flags >> 3) % 8) as f64 * 0.75);
+    s.validate().ok()?;
+    Some(s)
+}
+
+fuzz_target!(|data: &[u8]| {
+    let Some(scene) = scene_of(data) else { return };
+    let fresh = plan(&scene);
+    assert_eq!(fresh.reachable, fresh.length.is_finite());
+    // A drag: the same scene with its first obstacle (or the goal) moved half a pixel.
+    let mut cache = VisibilityCache::default();
+    let _ = plan_with_cache(&scene, PlanOptions::default(), None, Some(&mut cache));
+    let mut moved = scene.clone();
+    match moved.obstacles.first_mut() {
+        Some(o) => o.iter_mut().for_each(|p| p.x += 0.5),
+        None => moved.goal.x += 0.5,
+    }
+    if moved.validate().is_err() {
+        return;
+    }
+    let cached = plan_with_cache(&moved, PlanOptions::default(), None, Some(&mut cache));
+    let again = plan(&moved);
+    assert_eq!(cached.length.to_bits(), again.length.to_bits());
+    assert_eq!(cached.visible, again.visible);
+});
