@@ -28,7 +28,42 @@ pub fn histogram_into(gray: &[u8], hist: &mut [u32; 256]) {
 
 /// Add each level of `gray` to four interleaved sub-histograms, so runs of equal pixels do
 /// not stall on one counter; [`sum_counts`] folds them into one.
+///
+/// Blocks of 32 equal pixels (the uniform ground and insides of most scenes) are found
+/// with four word compares and counted in a register, not pixel by pixel.
 pub fn count_levels(gray: &[u8], h: &mut [[u32; 256]; 4]) {
+    const ONES: u64 = 0x0101_0101_0101_0101;
+    let word = |b: &[u8], i: usize| {
+        let mut bytes = [0u8; 8];
+        bytes.copy_from_slice(&b[i..i + 8]);
+        u64::from_le_bytes(bytes)
+    };
+    // The current run of uniform blocks: its level and pixel count, not yet in `h`.
+    let (mut run_level, mut run_count) = (0usize, 0u32);
+    let mut blocks = gray.chunks_exact(32);
+    for b in &mut blocks {
+        let splat = b[0] as u64 * ONES;
+        let differ = (word(b, 0) ^ splat)
+            | (word(b, 8) ^ splat)
+            | (word(b, 16) ^ splat)
+            | (word(b, 24) ^ splat);
+        if differ == 0 {
+            if b[0] as usize == run_level {
+                run_count += 32;
+            } else {
+                h[0][run_level] += run_count;
+                (run_level, run_count) = (b[0] as usize, 32);
+            }
+        } else {
+            count_quads(b, h);
+        }
+    }
+    h[0][run_level] += run_count;
+    count_quads(blocks.remainder(), h);
+}
+
+/// Pixel-by-pixel counting, four pixels a step into the four sub-histograms.
+fn count_quads(gray: &[u8], h: &mut [[u32; 256]; 4]) {
     let mut quads = gray.chunks_exact(4);
     for q in &mut quads {
         h[0][q[0] as usize] += 1;
@@ -131,6 +166,29 @@ mod tests {
         let h = histogram(&gray);
         assert_eq!((h[0], h[7], h[255]), (2, 4, 1));
         assert_eq!(h.iter().sum::<u32>(), 7);
+    }
+
+    #[test]
+    fn uniform_blocks_count_like_single_pixels() {
+        // Runs of uniform 32-pixel blocks (one level, then another, then the first again),
+        // blocks differing only in their last pixel, and a ragged tail.
+        let mut gray = vec![255u8; 32 * 5];
+        gray.extend(vec![0u8; 64]);
+        gray.extend(vec![255u8; 32]);
+        let mut mixed = vec![9u8; 32];
+        mixed[31] = 10;
+        gray.extend(&mixed);
+        gray.extend((0..77).map(|i| (i * 31 % 256) as u8));
+        let mut naive = [0u32; 256];
+        for &v in &gray {
+            naive[v as usize] += 1;
+        }
+        assert_eq!(histogram(&gray), naive);
+        assert_eq!(histogram(&gray[3..]), {
+            let mut n = naive;
+            n[255] -= 3;
+            n
+        });
     }
 
     #[test]
