@@ -295,6 +295,16 @@ pub fn check_image(rgba_len: usize, width: u32, height: u32) -> Result<(), Error
     Ok(())
 }
 
+/// Zero `map` (`width` wide) inside the inclusive box `[x0, y0, x1, y1]`.
+fn clear_box(map: &mut [u8], width: usize, b: &[u32; 4]) {
+    let (x0, x1) = (b[0] as usize, (b[2] as usize).min(width - 1));
+    for y in b[1] as usize..=b[3] as usize {
+        if x0 <= x1 && (y + 1) * width <= map.len() {
+            map[y * width + x0..=y * width + x1].fill(0);
+        }
+    }
+}
+
 /// Reusable pipeline state: every per-pixel buffer lives here between frames.
 #[derive(Debug)]
 pub struct Detector {
@@ -306,6 +316,10 @@ pub struct Detector {
     histogram: [u32; 256],
     tracer: boundaries::Tracer,
     traced: Vec<boundaries::Boundary>,
+    /// `binary` and `edges` are 0 outside these boxes (the last image's objects) when
+    /// they are `maps_size` (width, height), so a new image clears only the boxes.
+    dirty: Vec<[u32; 4]>,
+    maps_size: (usize, usize),
 }
 
 impl Default for Detector {
@@ -319,6 +333,8 @@ impl Default for Detector {
             histogram: [0; 256],
             tracer: boundaries::Tracer::new(),
             traced: Vec::new(),
+            dirty: Vec::new(),
+            maps_size: (0, 0),
         }
     }
 }
@@ -383,28 +399,51 @@ impl Detector {
             ThresholdMode::Otsu => otsu.unwrap_or(self.gray[0]),
             ThresholdMode::Manual(t) => t,
         };
-        self.binary.resize(n, 0);
-        if otsu.is_none() {
-            // One grey level: nothing stands out from the ground.
-            self.binary.fill(0);
+        // The binary and edge maps are kept 0 outside the objects' boxes: clear the last
+        // image's boxes (or everything, for a new size).
+        if self.maps_size != (w, h) {
+            for map in [&mut self.binary, &mut self.edges] {
+                map.clear();
+                map.resize(n, 0);
+            }
+            self.maps_size = (w, h);
         } else {
-            threshold::binarize_into(&self.gray, t, opts.polarity, &mut self.binary);
+            for b in &self.dirty {
+                clear_box(&mut self.binary, w, b);
+                clear_box(&mut self.edges, w, b);
+            }
         }
+        self.dirty.clear();
         let t2 = now();
-        timings.threshold = t2 - t1;
 
-        // Tracing reads the binary image; the Sobel map is then computed only inside
-        // the traced objects' boxes, which hold every obstacle (hence edge) pixel.
+        // Tracing reads the grey levels against the threshold (the binary image it
+        // stands for is made afterwards, only inside the objects' boxes, which hold
+        // every obstacle pixel). One grey level: nothing stands out from the ground.
         let tb = opts.tb.unwrap_or_else(|| default_tb(width, height)).max(1);
-        self.tracer
-            .trace_into(&self.binary, w, h, tb, &mut self.traced);
+        if otsu.is_some() {
+            self.tracer
+                .trace_gray_into(&self.gray, w, h, t, opts.polarity, tb, &mut self.traced);
+            self.dirty.extend_from_slice(self.tracer.boxes());
+        } else {
+            self.traced.clear();
+        }
         let t3 = now();
         timings.boundaries = t3 - t2;
 
-        self.edges.resize(n, 0);
-        edges::sobel_edges_in_boxes_into(&self.binary, w, h, self.tracer.boxes(), &mut self.edges);
+        threshold::binarize_boxes_into(
+            &self.gray,
+            w,
+            t,
+            opts.polarity,
+            &self.dirty,
+            &mut self.binary,
+        );
         let t4 = now();
-        timings.edges = t4 - t3;
+        timings.threshold = (t2 - t1) + (t4 - t3);
+
+        edges::sobel_edges_in_boxes_only(&self.binary, w, h, &self.dirty, &mut self.edges);
+        let t5 = now();
+        timings.edges = t5 - t4;
 
         let tc = corners::curvature_threshold(opts.c);
         let img = corners::Subpixel {
@@ -431,9 +470,9 @@ impl Detector {
             o.boundary = boundary;
             objects.push(o);
         }
-        let t5 = now();
-        timings.corners = t5 - t4;
-        timings.total = t5 - t0;
+        let t6 = now();
+        timings.corners = t6 - t5;
+        timings.total = t6 - t0;
 
         Ok(Detection {
             width,
@@ -583,5 +622,154 @@ mod tests {
         assert_eq!(parsed["objects"][0]["edge_points"], 44);
         assert_eq!(d.histogram()[0], 144);
         assert_eq!(d.edges().iter().filter(|&&e| e == 1).count(), 44);
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    struct Staged {
+        gray: Vec<u8>,
+        hist: [u32; 256],
+        binary: Vec<u8>,
+        edges: Vec<u8>,
+        t: u8,
+        objects: Vec<DetectedObject>,
+    }
+
+    /// The pipeline stage by stage through the stages' public functions, each on whole
+    /// images: gray, binary, edges and objects, for checking the Detector's fused path.
+    fn staged(rgba: &[u8], w: usize, h: usize, opts: &DetectOptions) -> Staged {
+        let gray = gray::gray_from_rgba(rgba);
+        let hist = threshold::histogram(&gray);
+        let otsu = threshold::otsu_threshold(&hist);
+        let t = match opts.threshold {
+            ThresholdMode::Otsu => otsu.unwrap_or(gray[0]),
+            ThresholdMode::Manual(t) => t,
+        };
+        let binary = match otsu {
+            Some(_) => threshold::binarize(&gray, t, opts.polarity),
+            None => vec![0; w * h],
+        };
+        let tb = opts
+            .tb
+            .unwrap_or_else(|| default_tb(w as u32, h as u32))
+            .max(1);
+        let traced = boundaries::trace_boundaries(&binary, w, h, tb);
+        let edges = edges::sobel_edges(&binary, w, h);
+        let img = corners::Subpixel {
+            gray: &gray,
+            binary: &binary,
+            width: w,
+            height: h,
+            level: t as f64 + 0.5,
+        };
+        let tc = corners::curvature_threshold(opts.c);
+        let objects = traced
+            .into_iter()
+            .map(|boundary| {
+                let g = corners::k_cosine(&boundary, opts.k);
+                let mut candidates = Vec::new();
+                corners::candidates_into(&g, tc, &mut candidates);
+                let mut corners_ = Vec::new();
+                corners::suppress_non_maxima(
+                    &g,
+                    &candidates,
+                    opts.radius,
+                    boundary.len(),
+                    &mut corners_,
+                );
+                let turning_points =
+                    corners::refine_corners(&boundary, &mut corners_, opts.k, opts.raw, &img);
+                DetectedObject {
+                    boundary,
+                    g,
+                    candidates,
+                    corners: corners_,
+                    turning_points,
+                }
+            })
+            .collect();
+        Staged {
+            gray,
+            hist,
+            binary,
+            edges,
+            t,
+            objects,
+        }
+    }
+
+    /// A few dark and light rectangles, some with holes, on a ground, plus sparse specks.
+    fn scene(w: usize, h: usize, seed: u64) -> Vec<u8> {
+        let mut s = seed | 1;
+        let mut next = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            s
+        };
+        let ground = [250u8, 30, 128][(next() % 3) as usize];
+        let mut gray = vec![ground; w * h];
+        for _ in 0..next() % 6 {
+            let (x0, y0) = ((next() as usize) % w, (next() as usize) % h);
+            let (x1, y1) = (
+                (x0 + 1 + (next() as usize) % w).min(w),
+                (y0 + 1 + (next() as usize) % h).min(h),
+            );
+            let level = (next() % 256) as u8;
+            let hole = next() % 3 == 0;
+            for y in y0..y1 {
+                for x in x0..x1 {
+                    let inner = x > x0 + 1 && x + 2 < x1 && y > y0 + 1 && y + 2 < y1;
+                    if !(hole && inner) {
+                        gray[y * w + x] = level;
+                    }
+                }
+            }
+        }
+        for _ in 0..next() % 20 {
+            let i = (next() as usize) % (w * h);
+            gray[i] = (next() % 256) as u8;
+        }
+        gray.iter()
+            .flat_map(|&g| [g, g, g, (next() % 256) as u8])
+            .collect()
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(150))]
+        /// The Detector's fused path (tracing grey levels, maps only inside the boxes, the
+        /// last image's boxes cleared) gives exactly the stage-by-stage results, for a
+        /// sequence of images through one Detector (same and different sizes).
+        #[test]
+        fn fused_path_equals_stage_by_stage(
+            frames in proptest::collection::vec(
+                (prop_oneof![Just((70usize, 30usize)), Just((130, 9)), (1usize..90, 1usize..40)],
+                    any::<u64>(), any::<bool>(), proptest::option::of(0u8..=255), 1usize..12),
+                1..5,
+            )
+        ) {
+            let mut d = Detector::new();
+            for ((w, h), seed, light, manual, tb) in frames {
+                let rgba = scene(w, h, seed);
+                let opts = DetectOptions {
+                    polarity: if light { Polarity::Light } else { Polarity::Dark },
+                    threshold: manual.map_or(ThresholdMode::Otsu, ThresholdMode::Manual),
+                    tb: Some(tb),
+                    ..DetectOptions::default()
+                };
+                let r = d.detect(&rgba, w as u32, h as u32, &opts).unwrap();
+                let s = staged(&rgba, w, h, &opts);
+                prop_assert_eq!(d.gray(), &s.gray[..]);
+                prop_assert_eq!(d.histogram(), &s.hist);
+                prop_assert_eq!(d.binary(), &s.binary[..]);
+                prop_assert_eq!(d.edges(), &s.edges[..]);
+                prop_assert_eq!(r.threshold, s.t);
+                prop_assert_eq!(r.objects, s.objects);
+            }
+        }
     }
 }

@@ -37,11 +37,89 @@ pub const DIRECTIONS: [(i32, i32); 8] = [
 ];
 
 /// Reusable tracing state (the visited marks), owned by the caller across frames.
+///
+/// Between calls every visited mark is clear again: a trace clears the marks it set
+/// (listed in `marked`) instead of clearing the whole image next time.
 #[derive(Debug, Default, Clone)]
 pub struct Tracer {
     visited: Vec<u8>,
+    marked: Vec<usize>,
     boxes: Vec<[u32; 4]>,
     scratch: Vec<[u32; 2]>,
+}
+
+/// Which pixels are obstacle: `(px[i] <= t) != above`. A binary image is `t = 0`,
+/// `above = true` (obstacle where not 0); grey levels are `gray ≤ t` for dark obstacles
+/// and `gray > t` for light ones.
+#[derive(Debug, Clone, Copy)]
+struct Obstacles<'a> {
+    px: &'a [u8],
+    t: u8,
+    above: bool,
+}
+
+impl Obstacles<'_> {
+    #[inline(always)]
+    fn at(&self, i: usize) -> bool {
+        (self.px[i] <= self.t) != self.above
+    }
+
+    /// Bit k set when pixel `i + k` is obstacle, for the 64 pixels from `i`.
+    #[inline(always)]
+    fn mask64(&self, i: usize) -> u64 {
+        let m = le_mask64(&self.px[i..i + 64], self.t);
+        if self.above {
+            !m
+        } else {
+            m
+        }
+    }
+}
+
+/// Bit k set when `c[k] ≤ t`, for the 64 bytes of `c` (SSE2 on x86-64, SIMD128 on wasm
+/// when enabled, else byte by byte).
+#[inline(always)]
+fn le_mask64(c: &[u8], t: u8) -> u64 {
+    assert!(c.len() >= 64);
+    #[cfg(target_arch = "x86_64")]
+    {
+        use core::arch::x86_64::*;
+        // SAFETY: SSE2 is part of the x86-64 baseline; the four 16-byte loads lie
+        // inside `c`, which holds at least 64 bytes (asserted), and need no alignment.
+        unsafe {
+            let tv = _mm_set1_epi8(t as i8);
+            let mut m = 0u64;
+            for k in 0..4 {
+                let v = _mm_loadu_si128(c.as_ptr().add(16 * k) as *const __m128i);
+                let le = _mm_cmpeq_epi8(_mm_min_epu8(v, tv), v);
+                m |= (_mm_movemask_epi8(le) as u32 as u64 & 0xffff) << (16 * k);
+            }
+            m
+        }
+    }
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    {
+        use core::arch::wasm32::*;
+        let tv = u8x16_splat(t);
+        let mut m = 0u64;
+        for k in 0..4 {
+            // SAFETY: the 16-byte load lies inside `c` (at least 64 bytes, asserted);
+            // wasm loads need no alignment.
+            let v = unsafe { v128_load(c.as_ptr().add(16 * k) as *const v128) };
+            m |= (u8x16_bitmask(u8x16_le(v, tv)) as u64) << (16 * k);
+        }
+        m
+    }
+    #[cfg(not(any(
+        target_arch = "x86_64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    )))]
+    {
+        c[..64]
+            .iter()
+            .enumerate()
+            .fold(0u64, |m, (k, &b)| m | ((b <= t) as u64) << k)
+    }
 }
 
 impl Tracer {
@@ -65,44 +143,99 @@ impl Tracer {
         min_points: usize,
         out: &mut Vec<Boundary>,
     ) {
+        let px = Obstacles {
+            px: binary,
+            t: 0,
+            above: true,
+        };
+        self.trace(px, width, height, min_points, out)
+    }
+
+    /// [`Tracer::trace_into`] on the binary image that [`binarize`] would make from
+    /// `gray` with threshold `t` and `polarity`, without making it: the same boundaries
+    /// and boxes, read straight from the grey levels.
+    ///
+    /// [`binarize`]: crate::stages::threshold::binarize
+    ///
+    /// ```
+    /// use turnpath::detect::Polarity;
+    /// use turnpath::stages::boundaries::{trace_boundaries, Tracer};
+    /// use turnpath::stages::threshold::binarize;
+    /// let gray = [250, 250, 250, 250,
+    ///             250,  30,  40, 250,
+    ///             250,  35, 200, 250];
+    /// let mut out = Vec::new();
+    /// Tracer::new().trace_gray_into(&gray, 4, 3, 100, Polarity::Dark, 1, &mut out);
+    /// assert_eq!(out, vec![vec![[1, 1], [1, 2], [2, 1]]]);
+    /// assert_eq!(out, trace_boundaries(&binarize(&gray, 100, Polarity::Dark), 4, 3, 1));
+    /// ```
+    #[allow(clippy::too_many_arguments)]
+    pub fn trace_gray_into(
+        &mut self,
+        gray: &[u8],
+        width: usize,
+        height: usize,
+        t: u8,
+        polarity: crate::detect::Polarity,
+        min_points: usize,
+        out: &mut Vec<Boundary>,
+    ) {
+        let px = Obstacles {
+            px: gray,
+            t,
+            above: polarity == crate::detect::Polarity::Light,
+        };
+        self.trace(px, width, height, min_points, out)
+    }
+
+    fn trace(
+        &mut self,
+        px: Obstacles,
+        width: usize,
+        height: usize,
+        min_points: usize,
+        out: &mut Vec<Boundary>,
+    ) {
         out.clear();
-        debug_assert_eq!(binary.len(), width * height);
-        if width == 0 || height == 0 || binary.len() != width * height {
+        self.boxes.clear();
+        debug_assert_eq!(px.px.len(), width * height);
+        if width == 0 || height == 0 || px.px.len() != width * height {
             return;
         }
-        self.visited.clear();
+        // Every mark is clear between calls, so resizing keeps them clear.
         self.visited.resize(width * height, 0);
         // Kept outer objects, for the "inside a hole of another object" test.
         let mut kept_outer: Vec<(Boundary, [u32; 4])> = Vec::new();
         for y in 0..height {
-            let row = &binary[y * width..(y + 1) * width];
-            // Eight pixels at a time: a start is an obstacle byte whose left byte is
-            // ground, i.e. a set low bit in `w & !(w << 8 | previous byte)`.
-            let mut prev = 0u64;
-            let mut chunks = row.chunks_exact(8);
-            let mut base = 0;
-            for chunk in &mut chunks {
-                let mut bytes = [0u8; 8];
-                bytes.copy_from_slice(chunk);
-                let w = u64::from_le_bytes(bytes);
-                let mut starts = w & !((w << 8) | prev) & 0x0101_0101_0101_0101;
-                prev = w >> 56;
+            let row = y * width;
+            // 64 pixels at a time: a start is an obstacle pixel whose left pixel is
+            // ground, i.e. a set bit in `m & !(m << 1 | the previous chunk's last bit)`.
+            let mut carry = 0u64;
+            let mut x = 0;
+            while x + 64 <= width {
+                let m = px.mask64(row + x);
+                let mut starts = m & !((m << 1) | carry);
+                carry = m >> 63;
                 while starts != 0 {
-                    let x = base + (starts.trailing_zeros() / 8) as usize;
+                    let sx = x + starts.trailing_zeros() as usize;
                     starts &= starts - 1;
-                    self.start_at(binary, width, height, x, y, &mut kept_outer);
+                    self.start_at(px, width, height, sx, y, &mut kept_outer);
                 }
-                base += 8;
+                x += 64;
             }
-            for (i, &b) in chunks.remainder().iter().enumerate() {
-                let x = base + i;
-                let left = if x == 0 { 0 } else { row[x - 1] };
-                if b != 0 && left == 0 {
-                    self.start_at(binary, width, height, x, y, &mut kept_outer);
+            let mut left = carry != 0;
+            for sx in x..width {
+                let here = px.at(row + sx);
+                if here && !left {
+                    self.start_at(px, width, height, sx, y, &mut kept_outer);
                 }
+                left = here;
             }
         }
-        self.boxes.clear();
+        for &i in &self.marked {
+            self.visited[i] = 0;
+        }
+        self.marked.clear();
         self.boxes.extend(kept_outer.iter().map(|(_, bb)| *bb));
         out.extend(
             kept_outer
@@ -118,7 +251,7 @@ impl Tracer {
     /// boundaries that are not inside another kept object.
     fn start_at(
         &mut self,
-        binary: &[u8],
+        px: Obstacles,
         width: usize,
         height: usize,
         x: usize,
@@ -129,13 +262,18 @@ impl Tracer {
             return;
         }
         trace_one(
-            binary,
+            px,
             width,
             height,
             x,
             y,
             &mut self.visited,
             &mut self.scratch,
+        );
+        self.marked.extend(
+            self.scratch
+                .iter()
+                .map(|p| p[1] as usize * width + p[0] as usize),
         );
         if shoelace2(&self.scratch) > 0 {
             return; // the rim of a hole
@@ -166,7 +304,7 @@ pub fn trace_boundaries(
 
 /// Moore-neighbour trace from `(sx, sy)`, whose left neighbour is ground, into `points`.
 fn trace_one(
-    binary: &[u8],
+    px: Obstacles,
     width: usize,
     height: usize,
     sx: usize,
@@ -180,7 +318,7 @@ fn trace_one(
             && y >= 0
             && (x as usize) < width
             && (y as usize) < height
-            && binary[y as usize * width + x as usize] != 0
+            && px.at(y as usize * width + x as usize)
     };
     // From p, search counter-clockwise starting after direction `from` (a ground pixel).
     let find = |px: i32, py: i32, from: usize| -> Option<(usize, i32, i32)> {
@@ -358,6 +496,43 @@ mod properties {
 
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(200))]
+        /// Tracing the grey levels equals tracing their binary image, also with a tracer
+        /// reused across images of other sizes; rows are long enough for whole 64-pixel
+        /// chunks and a ragged end.
+        #[test]
+        fn tracing_grey_levels_equals_tracing_their_binary_image(
+            images in proptest::collection::vec(
+                (1usize..150, 1usize..9, any::<u64>(), 1u8..255, any::<bool>()),
+                1..4,
+            )
+        ) {
+            use crate::detect::Polarity;
+            use crate::stages::threshold::binarize;
+            let mut tracer = Tracer::new();
+            let mut from_gray = Vec::new();
+            for (w, h, seed, t, light) in images {
+                // Blobs of a few levels around t, so objects, holes and thin lines occur.
+                let mut s = seed | 1;
+                let gray: Vec<u8> = (0..w * h)
+                    .map(|_| {
+                        s ^= s << 13;
+                        s ^= s >> 7;
+                        s ^= s << 17;
+                        [0, t - 1, t, t.saturating_add(1), 255][(s % 5) as usize]
+                    })
+                    .collect();
+                let polarity = if light { Polarity::Light } else { Polarity::Dark };
+                let binary = binarize(&gray, t, polarity);
+                let mut fresh = Tracer::new();
+                let mut from_binary = Vec::new();
+                fresh.trace_into(&binary, w, h, 2, &mut from_binary);
+                tracer.trace_gray_into(&gray, w, h, t, polarity, 2, &mut from_gray);
+                prop_assert_eq!(&from_gray, &from_binary);
+                prop_assert_eq!(tracer.boxes(), fresh.boxes());
+                prop_assert!(tracer.visited.iter().all(|&v| v == 0));
+            }
+        }
+
         #[test]
         fn traces_are_closed_foreground_chains(
             (w, h, bits) in (1usize..12, 1usize..12).prop_flat_map(|(w, h)| {

@@ -41,8 +41,32 @@ pub fn sobel_edges_in_boxes_into(
     boxes: &[[u32; 4]],
     out: &mut [u8],
 ) {
-    debug_assert_eq!(binary.len(), width * height);
     out.fill(0);
+    sobel_edges_in_boxes_only(binary, width, height, boxes, out);
+}
+
+/// [`sobel_edges_in_boxes_into`] without clearing `out` first: only the pixels inside
+/// `boxes` are written. Gives the whole edge map when `out` is 0 outside the boxes (a
+/// caller reusing its map clears just the last image's boxes).
+///
+/// ```
+/// use turnpath::stages::edges::{sobel_edges, sobel_edges_in_boxes_only};
+/// let binary = [0, 0, 0, 0,
+///               0, 1, 1, 0,
+///               0, 1, 1, 0];
+/// let mut out = vec![0; 12];
+/// sobel_edges_in_boxes_only(&binary, 4, 3, &[[1, 1, 2, 2]], &mut out);
+/// assert_eq!(out, sobel_edges(&binary, 4, 3));
+/// ```
+pub fn sobel_edges_in_boxes_only(
+    binary: &[u8],
+    width: usize,
+    height: usize,
+    boxes: &[[u32; 4]],
+    out: &mut [u8],
+) {
+    debug_assert_eq!(binary.len(), width * height);
+    debug_assert_eq!(out.len(), width * height);
     for b in boxes {
         let (x0, y0) = (b[0] as usize, b[1] as usize);
         let (x1, y1) = (

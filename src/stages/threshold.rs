@@ -146,6 +146,51 @@ pub fn binarize_into(gray: &[u8], t: u8, polarity: Polarity, out: &mut [u8]) {
     }
 }
 
+/// [`binarize_into`] only inside `boxes` (`[x0, y0, x1, y1]`, inclusive, clipped to the
+/// image) of a `width`-wide image; `out` is left as it is elsewhere. Gives the whole
+/// binary image when `out` is 0 outside the boxes and they hold every obstacle pixel
+/// (the tracer's boxes: [`Tracer::boxes`]).
+///
+/// [`Tracer::boxes`]: crate::stages::boundaries::Tracer::boxes
+///
+/// ```
+/// use turnpath::detect::Polarity;
+/// use turnpath::stages::threshold::binarize_boxes_into;
+/// let gray = [9, 9, 200,
+///             9, 9, 200];
+/// let mut out = [7; 6];
+/// binarize_boxes_into(&gray, 3, 100, Polarity::Dark, &[[1, 0, 2, 1]], &mut out);
+/// assert_eq!(out, [7, 1, 0, 7, 1, 0]);
+/// ```
+pub fn binarize_boxes_into(
+    gray: &[u8],
+    width: usize,
+    t: u8,
+    polarity: Polarity,
+    boxes: &[[u32; 4]],
+    out: &mut [u8],
+) {
+    debug_assert_eq!(gray.len(), out.len());
+    if width == 0 {
+        return;
+    }
+    let height = gray.len() / width;
+    for b in boxes {
+        let (x0, y0) = (b[0] as usize, b[1] as usize);
+        let (x1, y1) = (
+            (b[2] as usize).min(width - 1),
+            (b[3] as usize).min(height.saturating_sub(1)),
+        );
+        if x0 > x1 || y0 > y1 || height == 0 {
+            continue;
+        }
+        for y in y0..=y1 {
+            let r = y * width + x0..y * width + x1 + 1;
+            binarize_into(&gray[r.clone()], t, polarity, &mut out[r]);
+        }
+    }
+}
+
 /// Binarize as a new buffer.
 pub fn binarize(gray: &[u8], t: u8, polarity: Polarity) -> Binary {
     let mut out = vec![0; gray.len()];
