@@ -399,8 +399,25 @@ impl Detector {
             ThresholdMode::Otsu => otsu.unwrap_or(self.gray[0]),
             ThresholdMode::Manual(t) => t,
         };
+        // Tracing reads the grey levels against the threshold (the binary image it
+        // stands for is made afterwards, only inside the objects' boxes, which hold
+        // every obstacle pixel). One grey level: nothing stands out from the ground.
+        let t2 = now();
+        let tb = opts.tb.unwrap_or_else(|| default_tb(width, height)).max(1);
+        let boxes: &[[u32; 4]] = if otsu.is_some() {
+            self.tracer
+                .trace_gray_into(&self.gray, w, h, t, opts.polarity, tb, &mut self.traced);
+            self.tracer.boxes()
+        } else {
+            self.traced.clear();
+            &[]
+        };
+        let t3 = now();
+        timings.boundaries = t3 - t2;
+
         // The binary and edge maps are kept 0 outside the objects' boxes: clear the last
-        // image's boxes (or everything, for a new size).
+        // image's boxes (or everything, for a new size), except those inside a new box,
+        // which is written whole below.
         if self.maps_size != (w, h) {
             for map in [&mut self.binary, &mut self.edges] {
                 map.clear();
@@ -408,28 +425,18 @@ impl Detector {
             }
             self.maps_size = (w, h);
         } else {
+            let inside = |b: &[u32; 4], o: &[u32; 4]| {
+                o[0] <= b[0] && o[1] <= b[1] && b[2] <= o[2] && b[3] <= o[3]
+            };
             for b in &self.dirty {
-                clear_box(&mut self.binary, w, b);
-                clear_box(&mut self.edges, w, b);
+                if !boxes.iter().any(|o| inside(b, o)) {
+                    clear_box(&mut self.binary, w, b);
+                    clear_box(&mut self.edges, w, b);
+                }
             }
         }
         self.dirty.clear();
-        let t2 = now();
-
-        // Tracing reads the grey levels against the threshold (the binary image it
-        // stands for is made afterwards, only inside the objects' boxes, which hold
-        // every obstacle pixel). One grey level: nothing stands out from the ground.
-        let tb = opts.tb.unwrap_or_else(|| default_tb(width, height)).max(1);
-        if otsu.is_some() {
-            self.tracer
-                .trace_gray_into(&self.gray, w, h, t, opts.polarity, tb, &mut self.traced);
-            self.dirty.extend_from_slice(self.tracer.boxes());
-        } else {
-            self.traced.clear();
-        }
-        let t3 = now();
-        timings.boundaries = t3 - t2;
-
+        self.dirty.extend_from_slice(boxes);
         threshold::binarize_boxes_into(
             &self.gray,
             w,
@@ -761,6 +768,8 @@ mod properties {
                     tb: Some(tb),
                     ..DetectOptions::default()
                 };
+                // Twice: the second run finds its boxes already written.
+                d.detect(&rgba, w as u32, h as u32, &opts).unwrap();
                 let r = d.detect(&rgba, w as u32, h as u32, &opts).unwrap();
                 let s = staged(&rgba, w, h, &opts);
                 prop_assert_eq!(d.gray(), &s.gray[..]);
