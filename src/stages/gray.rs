@@ -101,10 +101,45 @@ fn gray_into_simd128(rgba: &[u8], out: &mut [u8]) {
     gray_kernel_body(&rgba[whole * 4..n * 4], &mut out[whole..n]);
 }
 
+/// The kernel in AVX2, 32 pixels a step. Each pixel's word splits into 16-bit lanes
+/// (r, b) and (g, a); `vpmaddwd` gives WR·r + WB·b and (WG/2)·g (WG itself does not fit a
+/// signed 16-bit lane, but it is even), so no 32-bit multiply is needed. Same results
+/// as [`gray_into`] to the bit.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn gray_into_avx2(rgba: &[u8], out: &mut [u8]) {
-    gray_kernel_body(rgba, out)
+    use core::arch::x86_64::*;
+    let n = out.len().min(rgba.len() / 4);
+    let whole = n / 32 * 32;
+    let low = _mm256_set1_epi16(0xff);
+    let w_rb = _mm256_set1_epi32(((WB as i32) << 16) | WR as i32);
+    let w_g = _mm256_set1_epi32((WG / 2) as i32);
+    let half = _mm256_set1_epi32(32768);
+    let order = _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7);
+    let luma = |p: __m256i| {
+        let rb = _mm256_and_si256(p, low);
+        let ga = _mm256_srli_epi16(p, 8);
+        let sum = _mm256_add_epi32(
+            _mm256_madd_epi16(rb, w_rb),
+            _mm256_add_epi32(_mm256_slli_epi32(_mm256_madd_epi16(ga, w_g), 1), half),
+        );
+        _mm256_srli_epi32(sum, 16)
+    };
+    let (src, dst) = (rgba.as_ptr(), out.as_mut_ptr());
+    let mut i = 0;
+    while i < whole {
+        // SAFETY: pixels i..i+32 exist (i + 32 ≤ whole ≤ n): 128 bytes of `rgba` from
+        // 4i and 32 bytes of `out` from i; unaligned loads and stores.
+        let at = |k: usize| luma(_mm256_loadu_si256(src.add(4 * i + 32 * k) as *const __m256i));
+        let (y0, y1, y2, y3) = (at(0), at(1), at(2), at(3));
+        // Packing works within 128-bit halves: groups of four pixels come out in the
+        // order 0 2 4 6 1 3 5 7, which the permute puts right.
+        let bytes = _mm256_packus_epi16(_mm256_packs_epi32(y0, y1), _mm256_packs_epi32(y2, y3));
+        let bytes = _mm256_permutevar8x32_epi32(bytes, order);
+        _mm256_storeu_si256(dst.add(i) as *mut __m256i, bytes);
+        i += 32;
+    }
+    gray_kernel_body(&rgba[whole * 4..n * 4], &mut out[whole..n])
 }
 
 #[inline(always)]
@@ -174,6 +209,29 @@ mod tests {
         assert_eq!(y, gray_from_rgba(&rgba));
         assert_eq!(h, crate::stages::threshold::histogram(&y));
         assert_eq!(h.iter().sum::<u32>() as usize, n);
+    }
+
+    #[test]
+    fn fast_kernel_matches_portable_on_every_channel_value() {
+        // Each channel through all 256 values against the others at 0, 127, 128 and 255
+        // (the fixed point's carries and the 16-bit lanes' signs), alpha varying too.
+        let mut rgba = Vec::new();
+        for v in 0..=255u8 {
+            for o in [0u8, 127, 128, 255] {
+                for (r, g, b) in [(v, o, o), (o, v, o), (o, o, v), (v, v, v), (v, 255 - v, o)] {
+                    rgba.extend([r, g, b, v ^ o]);
+                }
+            }
+        }
+        let n = rgba.len() / 4;
+        let mut y = vec![0; n];
+        let mut h = [0u32; 256];
+        gray_histogram_into(&rgba, &mut y, &mut h);
+        assert_eq!(y, gray_from_rgba(&rgba));
+        for (i, px) in rgba.chunks_exact(4).enumerate() {
+            let exact = 0.299 * px[0] as f64 + 0.587 * px[1] as f64 + 0.114 * px[2] as f64;
+            assert!((y[i] as f64 - exact).abs() <= 0.5 + 1e-9, "pixel {i}");
+        }
     }
 
     #[test]
