@@ -118,17 +118,19 @@ fn sobel_row(a: &[u8], c: &[u8], b: &[u8], out: &mut [u8]) {
         u64::from_le_bytes(bytes)
     };
     const ONES: u64 = 0x0101_0101_0101_0101;
+    #[cfg(target_arch = "x86_64")]
+    let mut i = sobel_row_sse2(a, c, b, out);
+    #[cfg(not(target_arch = "x86_64"))]
+    let mut i = 0;
     // Eight pixels at a time, most of them settled without arithmetic: ground in the
     // centre row gives 0, a 3×3 block of obstacle on all eight gives 0 (zero gradient).
-    let mut i = 0;
     while i + 8 <= w {
         let centre = word(c, i + 1);
-        if centre == 0 {
-            out[i..i + 8].fill(0);
-        } else if (word(a, i) & word(a, i + 1) & word(a, i + 2))
-            & (word(c, i) & centre & word(c, i + 2))
-            & (word(b, i) & word(b, i + 1) & word(b, i + 2))
-            == ONES
+        if centre == 0
+            || (word(a, i) & word(a, i + 1) & word(a, i + 2))
+                & (word(c, i) & centre & word(c, i + 2))
+                & (word(b, i) & word(b, i + 1) & word(b, i + 2))
+                == ONES
         {
             out[i..i + 8].fill(0);
         } else {
@@ -137,6 +139,44 @@ fn sobel_row(a: &[u8], c: &[u8], b: &[u8], out: &mut [u8]) {
         i += 8;
     }
     sobel_pixels(a, c, b, &mut out[i..w], i);
+}
+
+/// [`sobel_pixels`] sixteen pixels a step in SSE2 byte lanes (the sums of 0/1 values
+/// stay within −4..4), for the whole sixteens of `out`; returns how many it wrote.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+fn sobel_row_sse2(a: &[u8], c: &[u8], b: &[u8], out: &mut [u8]) -> usize {
+    use core::arch::x86_64::*;
+    let w = out.len();
+    assert!(a.len() >= w + 2 && c.len() >= w + 2 && b.len() >= w + 2);
+    let mut i = 0;
+    // SAFETY: SSE2 is part of the x86-64 baseline. For i + 16 ≤ w every load reads
+    // bytes i..i + 18 of rows holding at least w + 2 (asserted), and the store writes
+    // bytes i..i + 16 of `out`; unaligned loads and stores.
+    unsafe {
+        let zero = _mm_setzero_si128();
+        let ld = |s: &[u8], k: usize| _mm_loadu_si128(s.as_ptr().add(k) as *const __m128i);
+        while i + 16 <= w {
+            let c1 = ld(c, i + 1);
+            let e = if _mm_movemask_epi8(_mm_cmpeq_epi8(c1, zero)) == 0xffff {
+                zero
+            } else {
+                let (a0, a1, a2) = (ld(a, i), ld(a, i + 1), ld(a, i + 2));
+                let (c0, c2) = (ld(c, i), ld(c, i + 2));
+                let (b0, b1, b2) = (ld(b, i), ld(b, i + 1), ld(b, i + 2));
+                let right = _mm_add_epi8(_mm_add_epi8(a2, b2), _mm_add_epi8(c2, c2));
+                let left = _mm_add_epi8(_mm_add_epi8(a0, b0), _mm_add_epi8(c0, c0));
+                let below = _mm_add_epi8(_mm_add_epi8(b0, b2), _mm_add_epi8(b1, b1));
+                let above = _mm_add_epi8(_mm_add_epi8(a0, a2), _mm_add_epi8(a1, a1));
+                let g = _mm_or_si128(_mm_sub_epi8(right, left), _mm_sub_epi8(below, above));
+                // The centre where the gradient is not zero.
+                _mm_andnot_si128(_mm_cmpeq_epi8(g, zero), c1)
+            };
+            _mm_storeu_si128(out.as_mut_ptr().add(i) as *mut __m128i, e);
+            i += 16;
+        }
+    }
+    i
 }
 
 /// Sobel on `out.len()` pixels starting at column `start` of the padded rows.
@@ -193,7 +233,7 @@ mod tests {
     }
 
     /// Formula-by-formula Sobel, for checking the eight-at-a-time shortcuts.
-    fn naive(binary: &[u8], w: usize, h: usize) -> Vec<u8> {
+    pub(super) fn naive(binary: &[u8], w: usize, h: usize) -> Vec<u8> {
         let at = |x: i64, y: i64| -> i32 {
             if x < 0 || y < 0 || x >= w as i64 || y >= h as i64 {
                 0
@@ -268,6 +308,37 @@ mod tests {
                     assert_eq!(e[i], 0);
                 }
             }
+        }
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(200))]
+        /// Whole image and boxes against the formula, rows long enough for the sixteen-
+        /// and eight-pixel steps and their tails.
+        #[test]
+        fn sobel_matches_the_formula(
+            (w, h, bits, blocky) in (1usize..80, 1usize..8).prop_flat_map(|(w, h)| {
+                (Just(w), Just(h), proptest::collection::vec(0u8..2, w * h), any::<bool>())
+            })
+        ) {
+            // Blocky images (runs of eight equal pixels) reach the shortcuts too.
+            let binary: Vec<u8> = if blocky {
+                (0..w * h).map(|i| bits[i / 8 * 8 % bits.len()]).collect()
+            } else {
+                bits
+            };
+            let want = tests::naive(&binary, w, h);
+            prop_assert_eq!(&sobel_edges(&binary, w, h), &want);
+            let mut boxed = vec![0u8; w * h];
+            let (x1, y1) = ((w - 1) as u32, (h - 1) as u32);
+            sobel_edges_in_boxes_only(&binary, w, h, &[[0, 0, x1 / 2, y1], [x1 / 3, 0, x1, y1]], &mut boxed);
+            prop_assert_eq!(&boxed, &want);
         }
     }
 }
