@@ -273,19 +273,21 @@ pub fn refine_corners(
         -1.0
     };
     let min_turn = MIN_TURN_DEG.to_radians().cos();
-    let mut sides: Vec<Option<(Point, [f64; 2])>> = Vec::new();
-    loop {
+    // Side j runs from corner j to corner j + 1. Dropping corner j merges sides j − 1 and
+    // j into one; every other side keeps its two corners, so only that one is refitted.
+    let side = |corners: &[u32], j: usize| {
         let m = corners.len();
-        if m < 3 {
-            break;
-        }
-        sides.clear();
-        for j in 0..m {
-            let (a, b) = (corners[j] as usize, corners[(j + 1) % m] as usize);
-            let len = (b + n - a) % n;
-            let trim = k.max(2).min(len / 4);
-            sides.push(fit_side(points, a, b, trim, sign, img));
-        }
+        let (a, b) = (corners[j] as usize, corners[(j + 1) % m] as usize);
+        let len = (b + n - a) % n;
+        let trim = k.max(2).min(len / 4);
+        fit_side(points, a, b, trim, sign, img)
+    };
+    let mut sides: Vec<Option<(Point, [f64; 2])>> = Vec::new();
+    if corners.len() >= 3 {
+        sides.extend((0..corners.len()).map(|j| side(corners, j)));
+    }
+    while corners.len() > 3 {
+        let m = corners.len();
         // The corner j sits between side j−1 and side j; the straightest one goes first.
         let mut straightest: Option<(usize, f64)> = None;
         for j in 0..m {
@@ -297,12 +299,13 @@ pub fn refine_corners(
                 straightest = Some((j, cos_turn));
             }
         }
-        match straightest {
-            Some((j, _)) if m > 3 => {
-                corners.remove(j);
-            }
-            _ => break,
-        }
+        let Some((j, _)) = straightest else {
+            break;
+        };
+        corners.remove(j);
+        sides.remove(j);
+        let merged = (j + m - 2) % (m - 1);
+        sides[merged] = side(corners, merged);
     }
     let m = corners.len();
     let far = (3 * k).max(6) as f64;
