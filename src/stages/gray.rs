@@ -130,6 +130,9 @@ unsafe fn gray_into_avx2(rgba: &[u8], out: &mut [u8]) {
     while i < whole {
         // SAFETY: pixels i..i+32 exist (i + 32 ≤ whole ≤ n): 128 bytes of `rgba` from
         // 4i and 32 bytes of `out` from i; unaligned loads and stores.
+        // Ask for the pixels 1 KiB ahead (a hint: it never faults, even past the end).
+        _mm_prefetch::<_MM_HINT_T0>(src.wrapping_add(4 * i + 1024) as *const i8);
+        _mm_prefetch::<_MM_HINT_T0>(src.wrapping_add(4 * i + 1088) as *const i8);
         let at = |k: usize| luma(_mm256_loadu_si256(src.add(4 * i + 32 * k) as *const __m256i));
         let (y0, y1, y2, y3) = (at(0), at(1), at(2), at(3));
         // Packing works within 128-bit halves: groups of four pixels come out in the
