@@ -28,7 +28,42 @@ pub fn histogram_into(gray: &[u8], hist: &mut [u32; 256]) {
 
 /// Add each level of `gray` to four interleaved sub-histograms, so runs of equal pixels do
 /// not stall on one counter; [`sum_counts`] folds them into one.
+///
+/// Blocks of 32 equal pixels (the uniform ground and insides of most scenes) are found
+/// with four word compares and counted in a register, not pixel by pixel.
 pub fn count_levels(gray: &[u8], h: &mut [[u32; 256]; 4]) {
+    const ONES: u64 = 0x0101_0101_0101_0101;
+    let word = |b: &[u8], i: usize| {
+        let mut bytes = [0u8; 8];
+        bytes.copy_from_slice(&b[i..i + 8]);
+        u64::from_le_bytes(bytes)
+    };
+    // The current run of uniform blocks: its level and pixel count, not yet in `h`.
+    let (mut run_level, mut run_count) = (0usize, 0u32);
+    let mut blocks = gray.chunks_exact(32);
+    for b in &mut blocks {
+        let splat = b[0] as u64 * ONES;
+        let differ = (word(b, 0) ^ splat)
+            | (word(b, 8) ^ splat)
+            | (word(b, 16) ^ splat)
+            | (word(b, 24) ^ splat);
+        if differ == 0 {
+            if b[0] as usize == run_level {
+                run_count += 32;
+            } else {
+                h[0][run_level] += run_count;
+                (run_level, run_count) = (b[0] as usize, 32);
+            }
+        } else {
+            count_quads(b, h);
+        }
+    }
+    h[0][run_level] += run_count;
+    count_quads(blocks.remainder(), h);
+}
+
+/// Pixel-by-pixel counting, four pixels a step into the four sub-histograms.
+fn count_quads(gray: &[u8], h: &mut [[u32; 256]; 4]) {
     let mut quads = gray.chunks_exact(4);
     for q in &mut quads {
         h[0][q[0] as usize] += 1;
@@ -111,6 +146,51 @@ pub fn binarize_into(gray: &[u8], t: u8, polarity: Polarity, out: &mut [u8]) {
     }
 }
 
+/// [`binarize_into`] only inside `boxes` (`[x0, y0, x1, y1]`, inclusive, clipped to the
+/// image) of a `width`-wide image; `out` is left as it is elsewhere. Gives the whole
+/// binary image when `out` is 0 outside the boxes and they hold every obstacle pixel
+/// (the tracer's boxes: [`Tracer::boxes`]).
+///
+/// [`Tracer::boxes`]: crate::stages::boundaries::Tracer::boxes
+///
+/// ```
+/// use turnpath::detect::Polarity;
+/// use turnpath::stages::threshold::binarize_boxes_into;
+/// let gray = [9, 9, 200,
+///             9, 9, 200];
+/// let mut out = [7; 6];
+/// binarize_boxes_into(&gray, 3, 100, Polarity::Dark, &[[1, 0, 2, 1]], &mut out);
+/// assert_eq!(out, [7, 1, 0, 7, 1, 0]);
+/// ```
+pub fn binarize_boxes_into(
+    gray: &[u8],
+    width: usize,
+    t: u8,
+    polarity: Polarity,
+    boxes: &[[u32; 4]],
+    out: &mut [u8],
+) {
+    debug_assert_eq!(gray.len(), out.len());
+    if width == 0 {
+        return;
+    }
+    let height = gray.len() / width;
+    for b in boxes {
+        let (x0, y0) = (b[0] as usize, b[1] as usize);
+        let (x1, y1) = (
+            (b[2] as usize).min(width - 1),
+            (b[3] as usize).min(height.saturating_sub(1)),
+        );
+        if x0 > x1 || y0 > y1 || height == 0 {
+            continue;
+        }
+        for y in y0..=y1 {
+            let r = y * width + x0..y * width + x1 + 1;
+            binarize_into(&gray[r.clone()], t, polarity, &mut out[r]);
+        }
+    }
+}
+
 /// Binarize as a new buffer.
 pub fn binarize(gray: &[u8], t: u8, polarity: Polarity) -> Binary {
     let mut out = vec![0; gray.len()];
@@ -131,6 +211,29 @@ mod tests {
         let h = histogram(&gray);
         assert_eq!((h[0], h[7], h[255]), (2, 4, 1));
         assert_eq!(h.iter().sum::<u32>(), 7);
+    }
+
+    #[test]
+    fn uniform_blocks_count_like_single_pixels() {
+        // Runs of uniform 32-pixel blocks (one level, then another, then the first again),
+        // blocks differing only in their last pixel, and a ragged tail.
+        let mut gray = vec![255u8; 32 * 5];
+        gray.extend(vec![0u8; 64]);
+        gray.extend(vec![255u8; 32]);
+        let mut mixed = vec![9u8; 32];
+        mixed[31] = 10;
+        gray.extend(&mixed);
+        gray.extend((0..77).map(|i| (i * 31 % 256) as u8));
+        let mut naive = [0u32; 256];
+        for &v in &gray {
+            naive[v as usize] += 1;
+        }
+        assert_eq!(histogram(&gray), naive);
+        assert_eq!(histogram(&gray[3..]), {
+            let mut n = naive;
+            n[255] -= 3;
+            n
+        });
     }
 
     #[test]
