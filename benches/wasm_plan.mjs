@@ -1,5 +1,5 @@
 // Planner in wasm under Node: loads target/pkg-node/turnpath.js (`make pkg-node`), plans the
-// benchmark scenes with Engine (set_scene once, then plan() per frame) and prints a Markdown
+// benchmark scenes with a fresh Engine per plan (full builds) and prints a Markdown
 // section. Scenes come from target/bench-scenes/ (written by benches/scene_gen.py or
 // benches/plan.rs); missing ones are generated here with the same generator.
 import { readFileSync, existsSync, mkdirSync, writeFileSync } from "node:fs";
@@ -52,23 +52,30 @@ console.log("\n### Planner in wasm (Node, Engine.plan)\n");
 console.log("| vertices | nodes | plan ms wall (median) | plan ms CPU (mean) | visibility ms | search ms | frames ≤ 16 ms wall |");
 console.log("|---:|---:|---:|---:|---:|---:|---:|");
 for (const n of [1000, 5000]) {
-  const engine = new tp.Engine();
-  engine.set_scene(sceneText(n));
+  const text = sceneText(n);
   const runs = n <= 1000 ? 51 : 11;
-  for (let i = 0; i < 3; i++) engine.plan();
+  // A fresh Engine per plan: an Engine re-planning an unchanged scene reuses its graph
+  // (the live-drag cache), and this measures the whole build.
+  const fresh = () => { const e = new tp.Engine(); e.set_scene(text); return e; };
+  for (let i = 0; i < 3; i++) { const e = fresh(); e.plan(); e.free(); }
   const totals = [], vis = [], search = [];
-  const cpu0 = process.cpuUsage();
+  let cpuUs = 0, nodes = 0;
   for (let i = 0; i < runs; i++) {
+    const engine = fresh();
+    const cpu0 = process.cpuUsage();
     const t0 = performance.now();
     engine.plan();
     totals.push(performance.now() - t0);
+    const cpu = process.cpuUsage(cpu0);
+    cpuUs += cpu.user + cpu.system;
+    if (engine.visibility_build() !== 'full') throw new Error('expected a full build');
     const t = engine.plan_timings();
     vis.push(t[1]);
     search.push(t[2]);
+    nodes = engine.nodes().length / 2;
+    engine.free();
   }
-  const cpu = process.cpuUsage(cpu0);
-  const cpuMs = (cpu.user + cpu.system) / 1000 / runs;
+  const cpuMs = cpuUs / 1000 / runs;
   const within = totals.filter((t) => t <= 16).length;
-  console.log(`| ${n} | ${engine.nodes().length / 2} | ${median(totals).toFixed(2)} | ${cpuMs.toFixed(2)} | ${median(vis).toFixed(2)} | ${median(search).toFixed(2)} | ${within}/${runs} |`);
-  engine.free();
+  console.log(`| ${n} | ${nodes} | ${median(totals).toFixed(2)} | ${cpuMs.toFixed(2)} | ${median(vis).toFixed(2)} | ${median(search).toFixed(2)} | ${within}/${runs} |`);
 }
