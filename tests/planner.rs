@@ -924,6 +924,32 @@ mod props {
         }
 
         #[test]
+        fn concave_sweep_equals_the_grid_build(
+            obs in prop::collection::vec(obstacle(), 1..7),
+            start in (0.0..100.0f64, 0.0..100.0f64),
+            goal in (0.0..100.0f64, 0.0..100.0f64),
+            margin in prop_oneof![Just(0.0), 0.5..3.0f64],
+            on_vertex in any::<bool>(),
+        ) {
+            use turnpath::stages::obstacles::build_obstacles;
+            use turnpath::stages::visibility::{build_visibility, build_visibility_with_budget};
+            let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
+            let bands = build_obstacles(&polys, false, margin);
+            prop_assume!(bands.inflated.iter().all(|p| turnpath::stages::obstacles::is_simple(p)));
+            let mut s = pt(start.0, start.1);
+            let g = pt(goal.0, goal.1);
+            // The start on a band's vertex (an edge's rounded midpoint is not exactly on it,
+            // and the grid build's midpoint classification then decides by rounding).
+            if on_vertex {
+                s = bands.inflated[0][0];
+            }
+            let grid = build_visibility(s, g, &bands.inflated, false, VisibilityMethod::Exact);
+            let sweep = build_visibility_with_budget(s, g, &bands.inflated, false, VisibilityMethod::Exact, 0.0);
+            prop_assert!(sweep.swept);
+            prop_assert_eq!(&sweep.edges, &grid.edges);
+        }
+
+        #[test]
         fn concave_scenes_match_the_oracle(
             obs in prop::collection::vec(obstacle(), 0..5),
             start in (0.0..100.0f64, 0.0..100.0f64),
@@ -1002,7 +1028,14 @@ mod props {
             let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys);
             s.convexify = false;
             s.margin = Some(margin);
-            check_plan(&s);
+            let p = check_plan(&s);
+            // The rotational sweep (forced) gives the grid build's graph on these unions too.
+            use turnpath::stages::visibility::{build_visibility, build_visibility_with_budget};
+            let grid = build_visibility(s.start, s.goal, &p.inflated, false, VisibilityMethod::Exact);
+            let sweep = build_visibility_with_budget(s.start, s.goal, &p.inflated, false, VisibilityMethod::Exact, 0.0);
+            let simple = p.inflated.iter().all(|q| turnpath::stages::obstacles::is_simple(q));
+            prop_assert_eq!(sweep.swept, simple);
+            prop_assert_eq!(&sweep.edges, &grid.edges);
         }
 
         #[test]
