@@ -301,34 +301,106 @@ pub fn segment_enters_polygon(u: Point, v: Point, poly: &[Point]) -> bool {
     if u == v || n < 3 {
         return false;
     }
-    let mut ts: Vec<f64> = vec![0.0, 1.0];
-    // Pieces of u v that run along an edge: boundary, whatever a rounded midpoint says.
+    // Contacts along u v: its ends and the polygon's vertices on it (with their index).
+    let mut contacts: Vec<(f64, Option<usize>)> = vec![(0.0, None), (1.0, None)];
+    // Pieces of u v that run along an edge: boundary.
     let mut along: Vec<(f64, f64)> = Vec::new();
     let d = v - u;
     let len2 = d.norm_squared();
-    let param = |p: Point| (p - u).dot(&d) / len2;
+    let param = |p: Point| {
+        if p == u {
+            0.0
+        } else if p == v {
+            1.0
+        } else {
+            (p - u).dot(&d) / len2
+        }
+    };
     for i in 0..n {
         let (a, b) = (poly[i], poly[(i + 1) % n]);
         if segments_cross_properly(u, v, a, b) {
             return true;
         }
         if on_segment(a, u, v) {
-            ts.push(param(a));
+            contacts.push((param(a), Some(i)));
         }
         if orient(u, v, a) == Orientation::Collinear && orient(u, v, b) == Orientation::Collinear {
             let (ta, tb) = (param(a), param(b));
             along.push((ta.min(tb), ta.max(tb)));
         }
     }
-    ts.sort_by(f64::total_cmp);
-    ts.dedup();
-    ts.windows(2).any(|w| {
-        if along.iter().any(|&(lo, hi)| lo <= w[0] && w[1] <= hi) {
+    // By position; at one position a vertex contact before the bare end.
+    contacts.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.is_none().cmp(&y.1.is_none())));
+    contacts.dedup_by(|later, first| later.0 == first.0);
+    let ccw = signed_area2(poly) > 0.0;
+    let point_at = |c: (f64, Option<usize>)| match c.1 {
+        Some(i) => poly[i],
+        None if c.0 == 0.0 => u,
+        None => v,
+    };
+    contacts.windows(2).any(|w| {
+        if along.iter().any(|&(lo, hi)| lo <= w[0].0 && w[1].0 <= hi) {
             return false;
         }
-        let m = u + d * ((w[0] + w[1]) * 0.5);
+        // No crossing and no contact inside the piece: it is wholly inside or outside,
+        // decided exactly at one of its ends.
+        let (p0, p1) = (point_at(w[0]), point_at(w[1]));
+        for (end, towards) in [(w[0], p1), (w[1], p0)] {
+            let here = point_at(end);
+            match end.1 {
+                Some(i) if poly.iter().filter(|&&q| q == here).count() == 1 => {
+                    let (mut prev, mut next) = (poly[(i + n - 1) % n], poly[(i + 1) % n]);
+                    if !ccw {
+                        std::mem::swap(&mut prev, &mut next);
+                    }
+                    return runs_into_interior(here, prev, next, towards);
+                }
+                None if !(0..n).any(|j| on_segment(here, poly[j], poly[(j + 1) % n])) => {
+                    return point_strictly_inside_nonzero(here, poly);
+                }
+                _ => {}
+            }
+        }
+        for (end, towards) in [(w[0], p1), (w[1], p0)] {
+            let here = point_at(end);
+            if end.1.is_none() {
+                if let Some(j) = (0..n).find(|&j| on_segment(here, poly[j], poly[(j + 1) % n])) {
+                    let side = orient(poly[j], poly[(j + 1) % n], towards);
+                    let inward = if ccw {
+                        Orientation::CounterClockwise
+                    } else {
+                        Orientation::Clockwise
+                    };
+                    return side == inward;
+                }
+            }
+        }
+        // A piece between repeated vertices (a band's room bridge): its midpoint decides.
+        let m = u + d * ((w[0].0 + w[1].0) * 0.5);
         point_strictly_inside_nonzero(m, poly)
     })
+}
+
+/// Whether the direction from vertex w of a counter-clockwise polygon (neighbours prev
+/// and next) towards x runs strictly into the interior at w (exact).
+pub fn runs_into_interior(w: Point, prev: Point, next: Point, x: Point) -> bool {
+    into_interior(
+        orient(prev, w, next),
+        orient(w, next, x),
+        orient(w, x, prev),
+    )
+}
+
+/// [`runs_into_interior`] from its orientations: the turn prev → w → next,
+/// a = orient(w, next, x) and b = orient(w, x, prev). (The opposite direction, w − (x − w),
+/// has the orientations a and b reversed.)
+pub fn into_interior(turn: Orientation, a: Orientation, b: Orientation) -> bool {
+    use Orientation::CounterClockwise as Ccw;
+    match turn {
+        Ccw => a == Ccw && b == Ccw,
+        Orientation::Clockwise => a == Ccw || b == Ccw,
+        Orientation::Collinear => a == Ccw,
+    }
 }
 
 /// Whether two closed convex polygons share a point (exact).
@@ -359,6 +431,32 @@ pub fn dist_segment_segment(a: Point, b: Point, c: Point, d: Point) -> f64 {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn concave_test_is_exact_next_to_an_edge() {
+        // A start an ulp outside a star's edge (its rounded midpoint), to the edge's end:
+        // the piece runs just outside; its own midpoint would round inside.
+        let q = vec![
+            pt(51.682854784790464, 96.98924826128996),
+            pt(48.23773907764127, 94.13041648826632),
+            pt(43.76099078633128, 94.15200533604862),
+            pt(46.61982255935491, 90.70688962889942),
+            pt(46.59823371157262, 86.23014133758943),
+            pt(50.04334941872181, 89.08897311061307),
+            pt(54.520097710031806, 89.06738426283077),
+            pt(51.661265937008174, 92.51249996997996),
+        ];
+        let s = pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0);
+        assert_eq!(orient(q[0], q[1], s), Orientation::Clockwise); // outside, barely
+        assert!(!segment_enters_polygon(s, q[0], &q));
+        assert!(!segment_enters_polygon(s, q[1], &q));
+        // From the tip straight through the star's middle: inside.
+        assert!(segment_enters_polygon(q[0], q[4], &q));
+        // Either orientation gives the same answers.
+        let r: Vec<Point> = q.iter().rev().copied().collect();
+        assert!(!segment_enters_polygon(s, q[0], &r));
+        assert!(segment_enters_polygon(q[0], q[4], &r));
+    }
+
     use super::*;
     // The same tests run natively and, through wasm-bindgen-test, in the wasm build.
     #[cfg(target_arch = "wasm32")]

@@ -929,7 +929,7 @@ mod props {
             start in (0.0..100.0f64, 0.0..100.0f64),
             goal in (0.0..100.0f64, 0.0..100.0f64),
             margin in prop_oneof![Just(0.0), 0.5..3.0f64],
-            on_vertex in any::<bool>(),
+            on_boundary in 0usize..3,
         ) {
             use turnpath::stages::obstacles::build_obstacles;
             use turnpath::stages::visibility::{build_visibility, build_visibility_with_budget};
@@ -938,10 +938,11 @@ mod props {
             prop_assume!(bands.inflated.iter().all(|p| turnpath::stages::obstacles::is_simple(p)));
             let mut s = pt(start.0, start.1);
             let g = pt(goal.0, goal.1);
-            // The start on a band's vertex (an edge's rounded midpoint is not exactly on it,
-            // and the grid build's midpoint classification then decides by rounding).
-            if on_vertex {
-                s = bands.inflated[0][0];
+            // The start on a band's vertex, or an edge's rounded midpoint (on it or an ulp
+            // off it: both builds decide exactly).
+            if on_boundary > 0 {
+                let q = &bands.inflated[0];
+                s = if on_boundary == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
             }
             let grid = build_visibility(s, g, &bands.inflated, false, VisibilityMethod::Exact);
             let sweep = build_visibility_with_budget(s, g, &bands.inflated, false, VisibilityMethod::Exact, 0.0);
@@ -975,19 +976,18 @@ mod props {
             s.convexify = false;
             s.margin = Some(margin);
             let p = check_plan(&s);
-            // Every band edge keeps the margin from every obstacle, except the two
-            // crossed edges that bridge an enclosed free room into its band (they run
-            // through the band's inside).
+            // Every band edge with free space on one side keeps the margin from every
+            // obstacle. The edges that bridge an enclosed free room into its band run
+            // through the band's inside (band on both sides) and are not boundary.
             for band in &p.inflated {
                 let nb = band.len();
                 let edge = |j: usize| (band[j], band[(j + 1) % nb]);
                 for j in 0..nb {
                     let (a, b) = edge(j);
-                    let bridge = (0..nb).any(|k| {
-                        let (c, d) = edge(k);
-                        turnpath::geom::segments_cross_properly(a, b, c, d)
-                    });
-                    if bridge {
+                    let (m, t) = (a + (b - a) * 0.5, b - a);
+                    let n = Vector::new(-t.y, t.x) * (1e-6 / t.norm().max(1e-300));
+                    let inside = |q: Point| p.inflated.iter().any(|o| winding_number(q, o) != 0);
+                    if inside(m + n) && inside(m - n) {
                         continue;
                     }
                     for (i, o) in polys.iter().enumerate() {

@@ -53,7 +53,7 @@
 //! ```
 
 use crate::geom::{
-    orient, orient_value, point_strictly_inside_nonzero, segment_enters_convex,
+    into_interior, orient, orient_value, point_strictly_inside_nonzero, segment_enters_convex,
     segment_enters_polygon, segments_cross_properly, Bbox, Orientation, Point, Polygon, Vector,
 };
 use crate::scene::VisibilityMethod;
@@ -1665,18 +1665,6 @@ fn build_exact_general(
             build_general_sweep(g, index, inflated);
             return;
         }
-    }
-}
-
-/// Whether the direction from vertex w towards a point x runs strictly into the interior
-/// of a counter-clockwise polygon at w, given a = orient(w, next, x), b = orient(w, x, prev)
-/// and the turn prev → w → next.
-fn into_interior(turn: Orientation, a: Orientation, b: Orientation) -> bool {
-    use Orientation::CounterClockwise as Ccw;
-    match turn {
-        Ccw => a == Ccw && b == Ccw,
-        Orientation::Clockwise => a == Ccw || b == Ccw,
-        Orientation::Collinear => a == Ccw,
     }
 }
 
