@@ -189,7 +189,7 @@ fn a_full_vehicle_and_settings_cost_little() {
         "Table 2 star map with margin, vehicle and scale: {} characters of hash",
         full + 1
     );
-    assert!(full + 1 <= 500 && full - plain <= 40, "{plain} → {full}");
+    assert!(full < 500 && full - plain <= 40, "{plain} → {full}");
 }
 
 #[test]

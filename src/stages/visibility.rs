@@ -2055,9 +2055,9 @@ pub fn explain_exact(
                 // Enters through a vertex contact: report the first contact at or after u.
                 let d = v - u;
                 let mut contact: Option<(f64, usize)> = None;
-                for j in 0..n {
-                    if crate::geom::on_segment(poly[j], u, v) {
-                        let t = (poly[j] - u).dot(&d) / d.norm_squared();
+                for (j, &q) in poly.iter().enumerate() {
+                    if crate::geom::on_segment(q, u, v) {
+                        let t = (q - u).dot(&d) / d.norm_squared();
                         if contact.map_or(true, |(bt, _)| t < bt) {
                             contact = Some((t, j));
                         }
