@@ -36,7 +36,8 @@ node-deps: node_modules/.package-lock.json
 # --- builds -------------------------------------------------------------------
 pkg: wasm-target wasm-bindgen-cli
 	$(CARGO) build --release --lib --target $(WASM_TARGET)
-	wasm-bindgen --target web --out-dir pkg $(WASM_OUT)
+	@# No name section: 55 KB of function names a visitor does not need (panics still say why).
+	wasm-bindgen --target web --remove-name-section --out-dir pkg $(WASM_OUT)
 
 # The same wasm for Node (benchmarks).
 pkg-node: wasm-target wasm-bindgen-cli
