@@ -1053,26 +1053,51 @@ fn build_exact_convex(
     inflated: &[Polygon],
     budget_factor: f64,
 ) {
-    let k = g.nodes.len();
-    let goal = k - 1;
-    let n = k as f64;
-    // Plus a constant, so small maps (where either build is instant) keep the grid build.
-    let budget = (budget_factor * (n * n * n.log2().ceil().max(1.0) + 65536.0)) as u64;
+    let goal = g.nodes.len() - 1;
+    let budget = WorkBudget::new(g.nodes.len(), budget_factor);
     let mut s = NodeScratch::new(inflated);
     index.work = 0;
     for u in 0..goal {
         edges_from_node(g, index, inflated, u, Targets::Later, &mut s);
-        g.grid_work = index.work as f64 / (n * n * n.log2().ceil().max(1.0));
-        if index.work > budget {
-            g.edges.clear();
-            g.lengths.clear();
-            g.candidates = 0;
-            g.forbidden = 0;
-            g.swept = true;
+        g.grid_work = budget.fraction(index.work);
+        if index.work > budget.limit {
+            clear_for_sweep(g);
             build_exact_sweep(g, index, inflated);
             return;
         }
     }
+}
+
+/// The grid builds' work budget for k nodes: `factor` · (k² ⌈log₂ k⌉ + 2¹⁶) units.
+struct WorkBudget {
+    /// k² ⌈log₂ k⌉.
+    scale: f64,
+    limit: u64,
+}
+
+impl WorkBudget {
+    fn new(k: usize, factor: f64) -> WorkBudget {
+        let n = k as f64;
+        let scale = n * n * n.log2().ceil().max(1.0);
+        // Plus a constant, so small maps (where either build is instant) keep the grid build.
+        WorkBudget {
+            scale,
+            limit: (factor * (scale + 65536.0)) as u64,
+        }
+    }
+
+    fn fraction(&self, work: u64) -> f64 {
+        work as f64 / self.scale
+    }
+}
+
+/// Drop what a grid build found so far: the sweep builds the whole graph again.
+fn clear_for_sweep(g: &mut VisibilityGraph) {
+    g.edges.clear();
+    g.lengths.clear();
+    g.candidates = 0;
+    g.forbidden = 0;
+    g.swept = true;
 }
 
 /// The exact convex test's pass from node `u`: its tangent candidates among `targets`,
@@ -1617,8 +1642,9 @@ fn build_exact_general(
     budget_factor: f64,
 ) {
     let k = g.nodes.len();
-    let n = k as f64;
-    let budget = (budget_factor * (n * n * n.log2().ceil().max(1.0) + 65536.0)) as u64;
+    let budget = WorkBudget::new(k, budget_factor);
+    // Whether the sweep can take over (asked once, the first time the budget runs out).
+    let mut sweepable: Option<bool> = None;
     index.work = 0;
     for u in 0..k {
         if g.blocked[u] {
@@ -1650,18 +1676,16 @@ fn build_exact_general(
                 g.forbidden += 1;
             }
         }
-        g.grid_work = index.work as f64 / (n * n * n.log2().ceil().max(1.0));
-        if index.work > budget
-            && index
-                .polygons
-                .iter()
-                .all(|p| crate::stages::obstacles::is_simple(p))
+        g.grid_work = budget.fraction(index.work);
+        if index.work > budget.limit
+            && *sweepable.get_or_insert_with(|| {
+                index
+                    .polygons
+                    .iter()
+                    .all(|p| crate::stages::obstacles::is_simple(p))
+            })
         {
-            g.edges.clear();
-            g.lengths.clear();
-            g.candidates = 0;
-            g.forbidden = 0;
-            g.swept = true;
+            clear_for_sweep(g);
             build_general_sweep(g, index, inflated);
             return;
         }
@@ -1715,14 +1739,7 @@ fn build_general_sweep(g: &mut VisibilityGraph, index: &mut ObstacleIndex, infla
     let on_boundary = |p: Point| {
         polys.iter().any(|q| {
             let m = q.len();
-            (0..m).any(|j| {
-                let (a, b) = (q[j], q[(j + 1) % m]);
-                orient(a, b, p) == Orientation::Collinear
-                    && p.x >= a.x.min(b.x)
-                    && p.x <= a.x.max(b.x)
-                    && p.y >= a.y.min(b.y)
-                    && p.y <= a.y.max(b.y)
-            })
+            (0..m).any(|j| crate::geom::on_segment(p, q[j], q[(j + 1) % m]))
         })
     };
     let goal_on_boundary = on_boundary(g.nodes[goal]);
