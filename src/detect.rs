@@ -21,17 +21,9 @@
 
 use crate::error::MAX_IMAGE_SIDE;
 use crate::geom::Point;
+pub use crate::stages::threshold::Polarity;
 use crate::stages::{boundaries, corners, edges, gray, threshold};
 use crate::Error;
-
-/// Which side of the threshold is obstacle.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Polarity {
-    /// Dark obstacles on a light ground (the paper's figures; default).
-    #[default]
-    Dark,
-    Light,
-}
 
 /// How the binarization threshold is chosen.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

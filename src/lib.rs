@@ -7,14 +7,14 @@
 //!
 //! | # | stage                         | module                         | main type                     | paper            |
 //! |---|-------------------------------|--------------------------------|-------------------------------|------------------|
-//! | 1 | grayscale                     | [`stages::gray`]               | [`image::GrayImage`]          | formula 1        |
-//! | 2 | binarize (Otsu)               | [`stages::threshold`]          | [`stages::threshold::Binary`] | formula 2        |
+//! | 1 | grayscale                     | [`stages::gray`]               | `Vec<u8>` (one byte a pixel)  | formula 1        |
+//! | 2 | binarize (Otsu), polarity     | [`stages::threshold`]          | [`stages::threshold::Binary`] | formula 2        |
 //! | 3 | Sobel edges                   | [`stages::edges`]              | [`stages::edges::EdgeMap`]    | "Edge detection" |
 //! | 4 | boundary sequence tracing     | [`stages::boundaries`]         | [`stages::boundaries::Boundary`] | formula 3, Fig. 1–2 |
 //! | 5 | k-cosine turning points       | [`stages::corners`]            | [`stages::corners::TurningPoints`] | formulas 4–5 |
 //! | 6 | polygons, convexify, merge    | [`stages::obstacles`]          | [`stages::obstacles::Obstacles`] | "Convex model" |
 //! | 7 | vehicle geometry, safety band | [`stages::margin`]             | [`stages::margin::Vehicle`]   | formulas 6–10    |
-//! | 8 | forbidden paths, graph        | [`stages::visibility`]         | [`stages::visibility::VisibilityGraph`] | formulas 11–15 |
+//! | 8 | forbidden paths, graph        | [`stages::visibility`] (folder: grid, sweep, concave, cache, reference, explain) | [`stages::visibility::VisibilityGraph`] | formulas 11–15 |
 //! | 9 | Dijkstra, modified Dijkstra   | [`stages::path`]               | [`stages::path::SearchResult`] | Fig. 9          |
 //!
 //! Beside them: [`stages::union`] (exact union of concave bands that touch or overlap,

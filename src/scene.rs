@@ -26,25 +26,8 @@ use serde_json::Value;
 
 pub mod link;
 
-/// Which forbidden-path test builds the visibility graph.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum VisibilityMethod {
-    /// Exact segment test on robust predicates (default).
-    #[default]
-    Exact,
-    /// The paper's sampled detection points (formula 15), kept for teaching.
-    Paper,
-}
-
-/// Which search runs on the graph.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum SearchMethod {
-    /// Dijkstra with a binary heap (default).
-    #[default]
-    Dijkstra,
-    /// The paper's forward/reverse modified Dijkstra, iterated until stable.
-    Modified,
-}
+pub use crate::stages::path::SearchMethod;
+pub use crate::stages::visibility::VisibilityMethod;
 
 /// A planning problem.
 #[derive(Debug, Clone, PartialEq)]
@@ -65,42 +48,6 @@ pub struct Scene {
     pub search: SearchMethod,
     /// Round corners with arcs of radius ≥ R_min (car-like smoothing, beyond the paper).
     pub smooth: bool,
-}
-
-impl VisibilityMethod {
-    pub fn name(self) -> &'static str {
-        match self {
-            VisibilityMethod::Exact => "exact",
-            VisibilityMethod::Paper => "paper",
-        }
-    }
-
-    /// Read `"exact"` or `"paper"`.
-    pub fn parse(s: &str) -> Option<VisibilityMethod> {
-        match s {
-            "exact" => Some(VisibilityMethod::Exact),
-            "paper" => Some(VisibilityMethod::Paper),
-            _ => None,
-        }
-    }
-}
-
-impl SearchMethod {
-    pub fn name(self) -> &'static str {
-        match self {
-            SearchMethod::Dijkstra => "dijkstra",
-            SearchMethod::Modified => "modified",
-        }
-    }
-
-    /// Read `"dijkstra"` or `"modified"`.
-    pub fn parse(s: &str) -> Option<SearchMethod> {
-        match s {
-            "dijkstra" => Some(SearchMethod::Dijkstra),
-            "modified" => Some(SearchMethod::Modified),
-            _ => None,
-        }
-    }
 }
 
 /// Largest number of obstacle vertices a scene may have (keeps every input plannable).

@@ -158,7 +158,7 @@ impl Tracer {
     /// [`binarize`]: crate::stages::threshold::binarize
     ///
     /// ```
-    /// use turnpath::detect::Polarity;
+    /// use turnpath::stages::threshold::Polarity;
     /// use turnpath::stages::boundaries::{trace_boundaries, Tracer};
     /// use turnpath::stages::threshold::binarize;
     /// let gray = [250, 250, 250, 250,
@@ -176,14 +176,14 @@ impl Tracer {
         width: usize,
         height: usize,
         t: u8,
-        polarity: crate::detect::Polarity,
+        polarity: crate::stages::threshold::Polarity,
         min_points: usize,
         out: &mut Vec<Boundary>,
     ) {
         let px = Obstacles {
             px: gray,
             t,
-            above: polarity == crate::detect::Polarity::Light,
+            above: polarity == crate::stages::threshold::Polarity::Light,
         };
         self.trace(px, width, height, min_points, out)
     }
@@ -506,7 +506,7 @@ mod properties {
                 1..4,
             )
         ) {
-            use crate::detect::Polarity;
+            use crate::stages::threshold::Polarity;
             use crate::stages::threshold::binarize;
             let mut tracer = Tracer::new();
             let mut from_gray = Vec::new();

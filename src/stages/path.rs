@@ -27,6 +27,34 @@ use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 /// Which rule set a label.
+/// Which search runs on the graph.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SearchMethod {
+    /// Dijkstra with a binary heap (default).
+    #[default]
+    Dijkstra,
+    /// The paper's forward/reverse modified Dijkstra, iterated until stable.
+    Modified,
+}
+
+impl SearchMethod {
+    pub fn name(self) -> &'static str {
+        match self {
+            SearchMethod::Dijkstra => "dijkstra",
+            SearchMethod::Modified => "modified",
+        }
+    }
+
+    /// Read `"dijkstra"` or `"modified"`.
+    pub fn parse(s: &str) -> Option<SearchMethod> {
+        match s {
+            "dijkstra" => Some(SearchMethod::Dijkstra),
+            "modified" => Some(SearchMethod::Modified),
+            _ => None,
+        }
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LabelMode {
     /// D1 itself (c1 = 0).

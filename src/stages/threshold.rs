@@ -5,15 +5,21 @@
 //! level) has no obstacles: Otsu returns `None` and the caller clears the binary image.
 //!
 //! ```
-//! use turnpath::detect::Polarity;
-//! use turnpath::stages::threshold::{binarize, histogram, otsu_threshold};
+//! use turnpath::stages::threshold::{binarize, Polarity, histogram, otsu_threshold};
 //! let gray = [10, 12, 200, 210, 11, 205];
 //! let t = otsu_threshold(&histogram(&gray)).unwrap();
 //! assert!((12..200).contains(&t));
 //! assert_eq!(binarize(&gray, t, Polarity::Dark), vec![1, 1, 0, 0, 1, 0]);
 //! ```
 
-use crate::detect::Polarity;
+/// Which side of the threshold is obstacle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Polarity {
+    /// Dark obstacles on a light ground (the paper's figures; default).
+    #[default]
+    Dark,
+    Light,
+}
 
 /// A binary image: one byte per pixel, 1 = obstacle.
 pub type Binary = Vec<u8>;
@@ -154,7 +160,7 @@ pub fn binarize_into(gray: &[u8], t: u8, polarity: Polarity, out: &mut [u8]) {
 /// [`Tracer::boxes`]: crate::stages::boundaries::Tracer::boxes
 ///
 /// ```
-/// use turnpath::detect::Polarity;
+/// use turnpath::stages::threshold::Polarity;
 /// use turnpath::stages::threshold::binarize_boxes_into;
 /// let gray = [9, 9, 200,
 ///             9, 9, 200];

@@ -1,0 +1,465 @@
+//! The share-link codec: a scene and its view settings in a compact, versioned URL hash
+//! (`#v1.` + base64url of a zlib-deflated binary form). The decoder never panics on any input.
+//!
+//! The binary form (format v1) is a bit stream, most significant bit first:
+//!
+//! * flags: convexify, smooth, visibility = paper, search = modified, has margin, has vehicle,
+//!   has scale, from image (1 bit each);
+//! * the layer bitmask ([`Layers`], [`LAYER_COUNT`] bits, bit 0 first);
+//! * detection parameters: k, C, r, Tb (presence bit + value), threshold (manual bit + 8 bits),
+//!   polarity bit, raw bit;
+//! * margin, the vehicle's six numbers, the scale: each as an exact decimal (exponent + integer
+//!   mantissa, or the raw `f64` bits when no short decimal is exact), so 1.5 m stays 1.5 m;
+//! * coordinates, quantised to [`QUANTUM_PX`] (0.01 px): first the coordinate unit (the greatest
+//!   common divisor of all quantised values, so a map of whole pixels costs no hundredths), then
+//!   width, height, start, goal, and the obstacles: count, then per obstacle its vertex count, two
+//!   Exp-Golomb orders (x, y; chosen per obstacle to minimise its size) and the zigzag deltas of
+//!   its vertices from the previous vertex in the stream.
+//!
+//! Exp-Golomb codes (rather than byte varints) make every delta cost about twice its bit length
+//! only in the worst case and its bit length plus a few bits typically; with deflate on top this
+//! keeps 1,000 random vertices at 0.01 px under 6,000 characters.
+//!
+//! ```
+//! use turnpath::geom::pt;
+//! use turnpath::scene::link::{decode_link, encode_link, ViewSettings};
+//! use turnpath::scene::Scene;
+//!
+//! let scene = Scene {
+//!     width: 320.0, height: 240.0, start: pt(10.0, 10.0), goal: pt(300.0, 220.0),
+//!     obstacles: vec![vec![pt(100.0, 100.0), pt(150.0, 100.25), pt(125.0, 160.0)]],
+//!     convexify: true, margin: Some(4.5), vehicle: None, scale_m_per_px: None,
+//!     visibility: Default::default(), search: Default::default(), smooth: false,
+//! };
+//! let link = encode_link(&scene, &ViewSettings::default());
+//! assert!(link.starts_with("v1."));
+//! let (back, view) = decode_link(&format!("#{link}")).unwrap();
+//! assert_eq!(back, scene);
+//! assert_eq!(view, ViewSettings::default());
+//! assert!(decode_link("#v1.garbage").is_err());
+//! ```
+
+use serde::{Deserialize, Serialize};
+
+use crate::detect::{DetectOptions, Polarity, ThresholdMode};
+use crate::geom::{pt, Point};
+use crate::scene::{Scene, SearchMethod, VisibilityMethod};
+use crate::stages::margin::Vehicle;
+use crate::Error;
+
+mod bits;
+mod text;
+mod view;
+#[cfg(test)]
+mod tests;
+
+use bits::*;
+use text::*;
+use view::*;
+pub use view::{Layers, ViewSettings, LAYER_COUNT};
+
+/// The text every format-v1 link starts with (after an optional `#`).
+pub const LINK_PREFIX: &str = "v1.";
+/// The format version this build writes and reads.
+pub const LINK_VERSION: u32 = 1;
+/// Longest link text accepted (bytes, before percent-decoding).
+pub const MAX_LINK_BYTES: usize = 100_000;
+/// Largest inflated binary form accepted: caps deflate bombs. A map at every limit below
+/// needs well under this.
+pub const MAX_INFLATED_BYTES: usize = 1 << 20;
+/// Most obstacles a shared map may have.
+pub const MAX_OBSTACLES: usize = 2_000;
+/// Most vertices a shared map may have, over all obstacles.
+pub const MAX_VERTICES: usize = 10_000;
+/// Most vertices one obstacle may have.
+pub const MAX_VERTICES_PER_OBSTACLE: usize = 10_000;
+/// Largest coordinate magnitude a link may carry (pixels).
+pub const MAX_COORDINATE_PX: f64 = 1_000_000.0;
+/// Largest k-cosine step k and suppression radius r a link may carry.
+pub const MAX_DETECT_STEP: usize = 1_000;
+/// Coordinates are quantised to this many pixels.
+pub const QUANTUM_PX: f64 = 0.01;
+/// 1 / [`QUANTUM_PX`]: dividing by an exact 100 makes 12345 quanta read back as the `f64`
+/// nearest 123.45.
+const QUANTA_PER_PX: f64 = 100.0;
+/// Number of layer bits in the format.
+// ---- limits -----------------------------------------------------------------------------
+
+/// Whether `scene` fits the limits every decoded link is held to (counts and coordinate
+/// range); the wasm encoder checks this so that no one shares a link that will not open.
+pub fn check_limits(scene: &Scene) -> Result<(), Error> {
+    if scene.obstacles.len() > MAX_OBSTACLES {
+        return Err(too_many_obstacles(scene.obstacles.len()));
+    }
+    let mut total = 0usize;
+    for poly in &scene.obstacles {
+        if poly.len() > MAX_VERTICES_PER_OBSTACLE {
+            return Err(too_many_in_one(poly.len()));
+        }
+        total += poly.len();
+    }
+    if total > MAX_VERTICES {
+        return Err(too_many_vertices(total));
+    }
+    let coords = [
+        scene.width,
+        scene.height,
+        scene.start.x,
+        scene.start.y,
+        scene.goal.x,
+        scene.goal.y,
+    ];
+    let all = coords
+        .into_iter()
+        .chain(scene.obstacles.iter().flatten().flat_map(|p| [p.x, p.y]));
+    for v in all {
+        if !v.is_finite() || v.abs() > MAX_COORDINATE_PX {
+            return Err(coordinate_out_of_range());
+        }
+    }
+    Ok(())
+}
+
+fn too_many_obstacles(n: usize) -> Error {
+    Error::BadLink(format!(
+        "the map has {n} obstacles; a shared map may have at most {MAX_OBSTACLES}"
+    ))
+}
+
+fn too_many_in_one(n: usize) -> Error {
+    Error::BadLink(format!(
+        "one obstacle has {n} vertices; a shared map allows at most {MAX_VERTICES_PER_OBSTACLE} per obstacle"
+    ))
+}
+
+fn too_many_vertices(n: usize) -> Error {
+    Error::BadLink(format!(
+        "the map has {n} vertices or more; a shared map may have at most {MAX_VERTICES} in all"
+    ))
+}
+
+fn coordinate_out_of_range() -> Error {
+    Error::BadLink(format!(
+        "a coordinate is not a number or beyond ±{MAX_COORDINATE_PX} px"
+    ))
+}
+
+fn damaged() -> Error {
+    Error::BadLink("the link is damaged or incomplete (was it cut off when it was copied?)".into())
+}
+
+// ---- encode -------------------------------------------------------------------------------
+
+fn quantise(x: f64) -> i64 {
+    // Saturating cast (NaN → 0); scenes over the limits are refused by check_limits.
+    (x * QUANTA_PER_PX).round() as i64
+}
+
+fn gcd(mut a: u64, mut b: u64) -> u64 {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}
+
+/// The scene as a share link (`v1.…`, without the `#`), carrying `view` too. Coordinates
+/// are quantised to [`QUANTUM_PX`]; every other number is kept exactly. A scene beyond
+/// [`check_limits`] still encodes, but [`decode_link`] will refuse the link.
+pub fn encode_link(scene: &Scene, view: &ViewSettings) -> String {
+    let mut w = BitWriter::default();
+    let flags = [
+        scene.convexify,
+        scene.smooth,
+        scene.visibility == VisibilityMethod::Paper,
+        scene.search == SearchMethod::Modified,
+        scene.margin.is_some(),
+        scene.vehicle.is_some(),
+        scene.scale_m_per_px.is_some(),
+        view.from_image,
+    ];
+    for f in flags {
+        w.bit(f);
+    }
+    w.bits((view.layers.0 & Layers::ALL) as u128, LAYER_COUNT);
+
+    let d = &view.detect;
+    w.exp_golomb(d.k as u64, 2);
+    w.decimal(d.c);
+    w.exp_golomb(d.radius as u64, 2);
+    w.bit(d.tb.is_some());
+    if let Some(tb) = d.tb {
+        w.exp_golomb(tb as u64, 6);
+    }
+    match d.threshold {
+        ThresholdMode::Otsu => w.bit(false),
+        ThresholdMode::Manual(t) => {
+            w.bit(true);
+            w.bits(t as u128, 8);
+        }
+    }
+    w.bit(d.polarity == Polarity::Light);
+    w.bit(d.raw);
+
+    if let Some(m) = scene.margin {
+        w.decimal(m);
+    }
+    if let Some(v) = &scene.vehicle {
+        for x in [
+            v.wheelbase_m,
+            v.tread_m,
+            v.max_steer_deg,
+            v.length_m,
+            v.width_m,
+            v.turn_angle_deg,
+        ] {
+            w.decimal(x);
+        }
+    }
+    if let Some(s) = scene.scale_m_per_px {
+        w.decimal(s);
+    }
+
+    let head = [
+        scene.width,
+        scene.height,
+        scene.start.x,
+        scene.start.y,
+        scene.goal.x,
+        scene.goal.y,
+    ];
+    let head: Vec<i64> = head.iter().map(|&x| quantise(x)).collect();
+    let polys: Vec<Vec<[i64; 2]>> = scene
+        .obstacles
+        .iter()
+        .map(|p| p.iter().map(|v| [quantise(v.x), quantise(v.y)]).collect())
+        .collect();
+    let unit = head
+        .iter()
+        .chain(polys.iter().flatten().flatten())
+        .fold(0u64, |g, &v| gcd(g, v.unsigned_abs()))
+        .max(1);
+    let unit_i = i64::try_from(unit).unwrap_or(1);
+    w.exp_golomb(unit - 1, 0);
+    for &v in &head {
+        w.signed(v / unit_i, 10);
+    }
+
+    w.exp_golomb(polys.len() as u64, 2);
+    let mut prev = [0i64; 2];
+    for poly in &polys {
+        w.exp_golomb(poly.len() as u64, 2);
+        let mut deltas = Vec::with_capacity(poly.len());
+        for v in poly {
+            let here = [v[0] / unit_i, v[1] / unit_i];
+            deltas.push([
+                zigzag(here[0].wrapping_sub(prev[0])),
+                zigzag(here[1].wrapping_sub(prev[1])),
+            ]);
+            prev = here;
+        }
+        let kx = best_order(deltas.iter().map(|d| d[0]));
+        let ky = best_order(deltas.iter().map(|d| d[1]));
+        w.bits(kx as u128, 6);
+        w.bits(ky as u128, 6);
+        for d in &deltas {
+            w.exp_golomb(d[0], kx);
+            w.exp_golomb(d[1], ky);
+        }
+    }
+
+    let packed = miniz_oxide::deflate::compress_to_vec_zlib(&w.bytes, 10);
+    format!("{LINK_PREFIX}{}", base64url_encode(&packed))
+}
+
+// ---- decode -------------------------------------------------------------------------------
+
+/// Read a share link: `v1.…`, with or without a leading `#`, percent-encoded or not.
+/// Anything else — a wrong or future version, truncation, garbage, more than
+/// [`MAX_LINK_BYTES`], bad percent-encoding or UTF-8, an inflate bomb, counts over the
+/// limits, a map that [`Scene::validate`] refuses — is an [`Error::BadLink`] whose message
+/// says what is wrong.
+pub fn decode_link(text: &str) -> Result<(Scene, ViewSettings), Error> {
+    if text.len() > MAX_LINK_BYTES {
+        return Err(Error::BadLink(format!(
+            "it is {} KB long; links longer than {} KB are refused",
+            text.len().div_ceil(1000),
+            MAX_LINK_BYTES / 1000
+        )));
+    }
+    let text = text.trim();
+    let text = text.strip_prefix('#').unwrap_or(text);
+    let decoded;
+    let text = if text.contains('%') {
+        decoded = percent_decode(text)?;
+        decoded.as_str()
+    } else {
+        text
+    };
+    if text.is_empty() {
+        return Err(Error::BadLink(
+            "the link has no map in it (nothing after #)".into(),
+        ));
+    }
+    let payload = strip_version(text)?;
+    let packed = base64url_decode(payload)?;
+    let body = miniz_oxide::inflate::decompress_to_vec_zlib_with_limit(&packed, MAX_INFLATED_BYTES)
+        .map_err(|e| match e.status {
+            miniz_oxide::inflate::TINFLStatus::HasMoreOutput => Error::BadLink(format!(
+                "it expands to more than {} KB, more than any map turnpath makes",
+                MAX_INFLATED_BYTES / 1024
+            )),
+            _ => damaged(),
+        })?;
+    let (scene, view) = read_body(&body)?;
+    // The same checks as a scene read from JSON (finite, ≥ 3 distinct vertices, vehicle).
+    scene
+        .validate()
+        .map_err(|e| Error::BadLink(format!("the map in it is not valid ({e})")))?;
+    Ok((scene, view))
+}
+
+fn read_body(body: &[u8]) -> Result<(Scene, ViewSettings), Error> {
+    let mut r = BitReader {
+        bytes: body,
+        pos: 0,
+    };
+    let convexify = r.flag()?;
+    let smooth = r.flag()?;
+    let visibility = if r.flag()? {
+        VisibilityMethod::Paper
+    } else {
+        VisibilityMethod::Exact
+    };
+    let search = if r.flag()? {
+        SearchMethod::Modified
+    } else {
+        SearchMethod::Dijkstra
+    };
+    let has_margin = r.flag()?;
+    let has_vehicle = r.flag()?;
+    let has_scale = r.flag()?;
+    let from_image = r.flag()?;
+    let layers = Layers(r.bits(LAYER_COUNT)? as u16);
+
+    let k = r.usize(2, MAX_DETECT_STEP, "the k-cosine step k")?;
+    let c = r.decimal()?;
+    let radius = r.usize(2, MAX_DETECT_STEP, "the suppression radius")?;
+    let tb = if r.flag()? {
+        Some(r.usize(6, u32::MAX as usize, "the noise threshold Tb")?)
+    } else {
+        None
+    };
+    let threshold = if r.flag()? {
+        ThresholdMode::Manual(r.bits(8)? as u8)
+    } else {
+        ThresholdMode::Otsu
+    };
+    let polarity = if r.flag()? {
+        Polarity::Light
+    } else {
+        Polarity::Dark
+    };
+    let raw = r.flag()?;
+    let detect = DetectOptions {
+        k,
+        c,
+        radius,
+        tb,
+        threshold,
+        polarity,
+        raw,
+    };
+    check_detect(&detect).map_err(|(_, m)| Error::BadLink(m))?;
+
+    let margin = if has_margin { Some(r.decimal()?) } else { None };
+    let vehicle = if has_vehicle {
+        Some(Vehicle {
+            wheelbase_m: r.decimal()?,
+            tread_m: r.decimal()?,
+            max_steer_deg: r.decimal()?,
+            length_m: r.decimal()?,
+            width_m: r.decimal()?,
+            turn_angle_deg: r.decimal()?,
+        })
+    } else {
+        None
+    };
+    let scale_m_per_px = if has_scale { Some(r.decimal()?) } else { None };
+
+    let max_q = (MAX_COORDINATE_PX * QUANTA_PER_PX) as i64;
+    let unit = r.exp_golomb(0)?;
+    let unit = i64::try_from(unit)
+        .ok()
+        .and_then(|u| u.checked_add(1))
+        .filter(|&u| u <= max_q);
+    let unit = unit.ok_or_else(coordinate_out_of_range)?;
+    // A quantised coordinate in units → pixels, refusing anything beyond the range.
+    let coord = |units: i64| -> Result<f64, Error> {
+        match units.checked_mul(unit) {
+            Some(q) if q.unsigned_abs() <= max_q as u64 => Ok(q as f64 / QUANTA_PER_PX),
+            _ => Err(coordinate_out_of_range()),
+        }
+    };
+    let mut head = [0.0; 6];
+    for h in &mut head {
+        *h = coord(r.signed(10)?)?;
+    }
+    let [width, height, sx, sy, gx, gy] = head;
+
+    let count = r.exp_golomb(2)?;
+    if count > MAX_OBSTACLES as u64 {
+        return Err(too_many_obstacles(count.try_into().unwrap_or(usize::MAX)));
+    }
+    let mut obstacles = Vec::with_capacity(count as usize);
+    let mut total = 0usize;
+    let mut prev = [0i64; 2];
+    for _ in 0..count {
+        let n = r.exp_golomb(2)?;
+        if n > MAX_VERTICES_PER_OBSTACLE as u64 {
+            return Err(too_many_in_one(n.try_into().unwrap_or(usize::MAX)));
+        }
+        let n = n as usize;
+        total += n;
+        if total > MAX_VERTICES {
+            return Err(too_many_vertices(total));
+        }
+        let kx = r.bits(6)? as u32;
+        let ky = r.bits(6)? as u32;
+        if kx > 63 || ky > 63 {
+            return Err(damaged());
+        }
+        let mut poly: Vec<Point> = Vec::with_capacity(n);
+        for _ in 0..n {
+            let dx = unzigzag(r.exp_golomb(kx)?);
+            let dy = unzigzag(r.exp_golomb(ky)?);
+            // Wrapping, as the encoder: out-of-range results are refused by `coord`.
+            prev = [prev[0].wrapping_add(dx), prev[1].wrapping_add(dy)];
+            poly.push(pt(coord(prev[0])?, coord(prev[1])?));
+        }
+        obstacles.push(poly);
+    }
+    r.finish()?;
+
+    let scene = Scene {
+        width,
+        height,
+        start: pt(sx, sy),
+        goal: pt(gx, gy),
+        obstacles,
+        convexify,
+        margin,
+        vehicle,
+        scale_m_per_px,
+        visibility,
+        search,
+        smooth,
+    };
+    Ok((
+        scene,
+        ViewSettings {
+            layers,
+            detect,
+            from_image,
+        },
+    ))
+}

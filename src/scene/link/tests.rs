@@ -1,0 +1,189 @@
+use super::*;
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+#[test]
+fn zigzag_round_trips_extremes() {
+    for v in [0, 1, -1, 63, -64, i64::MAX, i64::MIN] {
+        assert_eq!(unzigzag(zigzag(v)), v);
+    }
+    assert_eq!(zigzag(-1), 1);
+    assert_eq!(zigzag(1), 2);
+}
+
+#[test]
+fn exp_golomb_round_trips_and_has_the_predicted_length() {
+    let values = [
+        0u64,
+        1,
+        2,
+        3,
+        7,
+        8,
+        1000,
+        u32::MAX as u64,
+        u64::MAX - 1,
+        u64::MAX,
+    ];
+    for k in [0u32, 1, 4, 10, 40, 63] {
+        let mut w = BitWriter::default();
+        let mut bits = 0;
+        for &v in &values {
+            w.exp_golomb(v, k);
+            bits += exp_golomb_len(v, k);
+        }
+        assert_eq!(w.bytes.len() as u64, bits.div_ceil(8));
+        let mut r = BitReader {
+            bytes: &w.bytes,
+            pos: 0,
+        };
+        for &v in &values {
+            assert_eq!(r.exp_golomb(k).unwrap(), v, "k = {k}");
+        }
+        r.finish().unwrap();
+    }
+}
+
+#[test]
+fn decimals_are_exact() {
+    for x in [
+        0.0,
+        1.5,
+        0.75,
+        2.47,
+        25.0,
+        -3.25,
+        1e-9,
+        std::f64::consts::PI,
+        123456.789,
+    ] {
+        let mut w = BitWriter::default();
+        w.decimal(x);
+        let mut r = BitReader {
+            bytes: &w.bytes,
+            pos: 0,
+        };
+        assert_eq!(r.decimal().unwrap().to_bits(), x.to_bits(), "{x}");
+    }
+    assert_eq!(short_decimal(1.5), Some((1, 15)));
+    assert_eq!(short_decimal(std::f64::consts::PI), None);
+}
+
+#[test]
+fn base64url_round_trips_every_length() {
+    let data: Vec<u8> = (0..=255u8).collect();
+    for len in 0..20 {
+        let text = base64url_encode(&data[..len]);
+        assert!(!text.contains('='));
+        assert_eq!(base64url_decode(&text).unwrap(), &data[..len]);
+    }
+    assert_eq!(base64url_encode(b"\xfb\xff"), "-_8");
+}
+
+#[test]
+fn percent_decoding() {
+    assert_eq!(percent_decode("v1.a%2Db").unwrap(), "v1.a-b");
+    assert!(percent_decode("v1.%zz").is_err());
+    assert!(percent_decode("v1.%2").is_err());
+    assert!(percent_decode("v1.%+1").is_err());
+    assert!(percent_decode("%ff%fe").is_err());
+    assert_eq!(percent_decode("%C3%A9").unwrap(), "é");
+}
+
+/// The body of an empty 320×240 scene with default settings, up to the obstacle count.
+fn header() -> BitWriter {
+    let mut w = BitWriter::default();
+    for _ in 0..8 {
+        w.bit(false);
+    }
+    w.bits(Layers::default().0 as u128, LAYER_COUNT);
+    w.exp_golomb(4, 2);
+    w.decimal(1.0);
+    w.exp_golomb(6, 2);
+    for _ in 0..4 {
+        w.bit(false);
+    }
+    w.exp_golomb(99, 0); // unit 1 px
+    for v in [320, 240, 1, 1, 300, 200] {
+        w.signed(v, 10);
+    }
+    w
+}
+
+fn read(w: &BitWriter) -> Result<(Scene, ViewSettings), Error> {
+    read_body(&w.bytes)
+}
+
+#[test]
+fn declared_counts_are_checked_before_allocating() {
+    let mut w = header();
+    w.exp_golomb(0, 2);
+    let (scene, _) = read(&w).unwrap();
+    assert_eq!(
+        (scene.width, scene.height, scene.goal),
+        (320.0, 240.0, pt(300.0, 200.0))
+    );
+
+    let mut w = header();
+    w.exp_golomb(1 << 60, 2);
+    let e = read(&w).unwrap_err().to_string();
+    assert!(e.contains("at most 2000"), "{e}");
+
+    let mut w = header();
+    w.exp_golomb(1, 2);
+    w.exp_golomb(u64::MAX, 2);
+    let e = read(&w).unwrap_err().to_string();
+    assert!(e.contains("per obstacle"), "{e}");
+
+    // Many obstacles each declaring many vertices: the running total is checked.
+    let mut w = header();
+    w.exp_golomb(3, 2);
+    w.exp_golomb(6000, 2);
+    let e = read(&w).unwrap_err().to_string();
+    assert!(e.contains("damaged"), "{e}"); // runs out of bits long before the total
+    let mut w = header();
+    w.exp_golomb(2, 2);
+    w.exp_golomb(6000, 2);
+    w.bits(0, 12);
+    for _ in 0..6000 {
+        w.exp_golomb(0, 0);
+        w.exp_golomb(0, 0);
+    }
+    w.exp_golomb(6000, 2);
+    let e = read(&w).unwrap_err().to_string();
+    assert!(e.contains("at most 10000 in all"), "{e}");
+}
+
+#[test]
+fn coordinates_beyond_the_range_and_trailing_data_are_refused() {
+    let mut w = header();
+    w.exp_golomb(1, 2);
+    w.exp_golomb(1, 2);
+    w.bits(0, 12);
+    w.exp_golomb(zigzag(i64::MAX), 0);
+    w.exp_golomb(0, 0);
+    assert!(read(&w).unwrap_err().to_string().contains("beyond"));
+
+    let mut w = header();
+    w.exp_golomb(0, 2);
+    w.bits(0xff, 8);
+    assert!(read(&w).unwrap_err().to_string().contains("extra data"));
+}
+
+#[test]
+fn layer_json_keys_follow_the_bit_order() {
+    for (i, (key, bit)) in LAYER_KEYS.iter().enumerate() {
+        assert_eq!(*bit, 1 << i);
+        let only = ViewSettings {
+            layers: Layers(*bit),
+            ..Default::default()
+        };
+        let json: serde_json::Value = serde_json::from_str(&only.to_json()).unwrap();
+        let on: Vec<&str> = LAYER_KEYS
+            .iter()
+            .filter(|(k, _)| json["layers"][k] == serde_json::Value::Bool(true))
+            .map(|(k, _)| *k)
+            .collect();
+        assert_eq!(on, [*key]);
+    }
+}

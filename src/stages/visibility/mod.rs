@@ -1,0 +1,758 @@
+//! Stage 8: network nodes, forbidden paths and the visibility graph (paper formulas 11–15).
+//!
+//! Nodes (formulas 11–12): D1 = start, then every vertex of every banded obstacle in
+//! order, Dk = goal. A segment Da Db is a *forbidden path* (M(a, b) = ∞, formula 13) when it
+//! passes through an obstacle's interior. Two tests:
+//!
+//! * [`VisibilityMethod::Exact`] (default): exact, on the kernel's robust predicates. A
+//!   segment may run along an edge or through a vertex, never through an interior —
+//!   right for vertical segments, slivers thinner than a pixel, collinear vertices and
+//!   end points on a boundary.
+//! * [`VisibilityMethod::Paper`]: the paper's detection points: x stepped from x_a + 1 to
+//!   x_b − 1, the point on the line tested for *strict* inclusion in all half-planes
+//!   a_jᵀD ≤ b_j of an obstacle (formula 15). Faithful, so it misses vertical segments
+//!   and crossings thinner than a pixel step.
+//!
+//! The exact graph keeps only the segments a shortest path can use: a shortest path bends
+//! only at obstacle vertices and leaves each bend along a line that supports the obstacle
+//! there, so a candidate must be tangent at each end that is a vertex (between convex
+//! obstacles: the bitangents and the obstacles' own edges). Candidates come from a linear
+//! scan of each other polygon's edge signs, and each is tested only against the polygons
+//! in the grid cells it crosses (a uniform grid over the banded obstacles, with
+//! bounding-circle rejections), never against every edge: no O(n³) step. Polygons outside
+//! a vertex's tangent cone are skipped, and far candidates whose ray lies strictly inside
+//! the inscribed-disk angle of a polygon wholly nearer than them are forbidden without a
+//! walk (an occlusion shortcut; rays near an interval's end get the exact test). The
+//! paper's build tests every pair, as the paper does.
+//!
+//! Worst case: the grid build counts its work, and past [`GRID_WORK_PER_N2_LOG_N`] ·
+//! n² ⌈log₂ n⌉ it hands over to a rotational sweep (Lee's algorithm, specialised to
+//! disjoint convex polygons: around each node the polygons the ray crosses are kept in a
+//! treap, nearest first), so the exact convex build is O(n² log n) on every input and
+//! O(n + edges) in memory. [`build_visibility_sweep`] runs the sweep alone. The concave
+//! build (`convexify: false`) does the same over the obstacles' edges (Lee's sweep with
+//! the vertices on the ray taken nearest first), for simple polygons; a band holding an
+//! enclosed room is joined to it by crossing bridge edges, and stays on the grid build.
+//!
+//! Files: `mod.rs` (nodes, the obstacle index, the entry points), `grid.rs` (the exact
+//! convex grid build), `sweep.rs` (Lee's sweep for convex obstacles), `concave.rs` (the
+//! concave builds), `cache.rs` (live-drag reuse), `reference.rs` (the paper's build and the
+//! naive O(n³) oracle), `explain.rs` (why a segment is forbidden, for teaching).
+//!
+//! Live editing: [`build_visibility_cached`] keeps the graph of everything but what is
+//! being dragged and rebuilds only the moving items' nodes (see [`VisibilityCache`]).
+//!
+//! Counts: `candidates` is the number of segments the test examined (tangent pairs for the
+//! exact build, all pairs for the paper's), `forbidden` how many of them it rejected;
+//! visible pairs that cannot be on a shortest path are not counted at all.
+//!
+//! ```
+//! use turnpath::geom::pt;
+//! use turnpath::stages::visibility::VisibilityMethod;
+//! use turnpath::stages::visibility::build_visibility;
+//! let sq = vec![pt(4.0, -1.0), pt(6.0, -1.0), pt(6.0, 1.0), pt(4.0, 1.0)];
+//! let g = build_visibility(pt(0.0, 0.0), pt(10.0, 0.0), &[sq], true, VisibilityMethod::Exact);
+//! assert_eq!(g.nodes.len(), 6);
+//! assert!(!g.edges.contains(&[0, 5])); // start–goal goes through the square
+//! assert!(g.edges.contains(&[0, 1])); // start → (4,−1)
+//! ```
+
+use crate::geom::{
+    into_interior, orient, orient_value, point_strictly_inside_nonzero, segment_enters_convex,
+    segment_enters_polygon, segments_cross_properly, Bbox, Orientation, Point, Polygon, Vector,
+};
+
+/// Which forbidden-path test builds the visibility graph.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum VisibilityMethod {
+    /// Exact segment test on robust predicates (default).
+    #[default]
+    Exact,
+    /// The paper's sampled detection points (formula 15), kept for teaching.
+    Paper,
+}
+
+impl VisibilityMethod {
+    pub fn name(self) -> &'static str {
+        match self {
+            VisibilityMethod::Exact => "exact",
+            VisibilityMethod::Paper => "paper",
+        }
+    }
+
+    /// Read `"exact"` or `"paper"`.
+    pub fn parse(s: &str) -> Option<VisibilityMethod> {
+        match s {
+            "exact" => Some(VisibilityMethod::Exact),
+            "paper" => Some(VisibilityMethod::Paper),
+            _ => None,
+        }
+    }
+}
+
+mod cache;
+mod concave;
+mod explain;
+mod grid;
+mod reference;
+mod sweep;
+#[cfg(test)]
+mod tests;
+
+pub use cache::{build_visibility_cached, CachedBuild, VisibilityCache};
+use concave::*;
+pub use explain::{explain_exact, ExactReason};
+pub use grid::GRID_WORK_PER_N2_LOG_N;
+use grid::*;
+pub use reference::build_visibility_naive;
+use reference::*;
+use sweep::*;
+
+/// The network and its visible segments.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct VisibilityGraph {
+    /// D1 = start, the banded obstacles' vertices in order, Dk = goal.
+    pub nodes: Vec<Point>,
+    /// For each node the (polygon, vertex) it is, `None` for start and goal.
+    pub node_polygon: Vec<Option<(u32, u32)>>,
+    /// Nodes strictly inside some banded obstacle: they connect to nothing.
+    pub blocked: Vec<bool>,
+    /// Visible segments as node pairs `[a, b]` with a < b, and their lengths.
+    pub edges: Vec<[u32; 2]>,
+    pub lengths: Vec<f64>,
+    /// Segments examined by the forbidden-path test (see the module doc).
+    pub candidates: usize,
+    /// Examined segments the test rejected.
+    pub forbidden: usize,
+    /// Whether the exact convex build handed over to the rotational sweep (its grid
+    /// build ran past the O(n² log n) budget).
+    pub swept: bool,
+    /// The grid build's work as a fraction of n² ⌈log₂ n⌉ (0 for the other builds).
+    pub grid_work: f64,
+}
+
+/// The nodes joined to `node` by `edges` (pairs of node indices), sorted, each once.
+pub fn neighbours(edges: &[[u32; 2]], node: u32) -> Vec<u32> {
+    let mut out: Vec<u32> = edges
+        .iter()
+        .filter_map(|&[a, b]| match (a == node, b == node) {
+            (true, _) => Some(b),
+            (_, true) => Some(a),
+            _ => None,
+        })
+        .collect();
+    out.sort_unstable();
+    out.dedup();
+    out
+}
+
+/// The banded obstacles with a uniform grid for fast segment rejection.
+#[derive(Debug, Clone)]
+pub struct ObstacleIndex {
+    /// The polygons, counter-clockwise (maths axes) copies of the input.
+    pub polygons: Vec<Polygon>,
+    /// Whether each copy reverses its input polygon (node numbers follow the input).
+    pub reversed: Vec<bool>,
+    /// Polygons are convex and counter-clockwise (enables the fast exact test).
+    pub convex: bool,
+    boxes: Vec<Bbox>,
+    /// A bounding circle per polygon (centre, radius) for cheap float rejections.
+    circles: Vec<(Point, f64)>,
+    /// Radius of a disk around the circle's centre inside each convex polygon (0 if none).
+    inner_radius: Vec<f64>,
+    origin: Point,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    cell_start: Vec<u32>,
+    cell_items: Vec<u32>,
+    stamp: Vec<u32>,
+    epoch: u32,
+    /// Work done by the grid build so far (cells visited, polygons scanned, vertices), for
+    /// its O(n² log n) budget.
+    work: u64,
+}
+
+impl ObstacleIndex {
+    /// Index banded polygons of either orientation (convex when `convex`).
+    pub fn new(input: &[Polygon], convex: bool) -> ObstacleIndex {
+        let reversed: Vec<bool> = input
+            .iter()
+            .map(|p| crate::geom::signed_area2(p) < 0.0)
+            .collect();
+        let polygons: Vec<Polygon> = input
+            .iter()
+            .zip(&reversed)
+            .map(|(p, &r)| {
+                if r {
+                    p.iter().rev().copied().collect()
+                } else {
+                    p.clone()
+                }
+            })
+            .collect();
+        let boxes: Vec<Bbox> = polygons.iter().map(|p| Bbox::of(p)).collect();
+        let mut all = Bbox {
+            min_x: f64::INFINITY,
+            min_y: f64::INFINITY,
+            max_x: f64::NEG_INFINITY,
+            max_y: f64::NEG_INFINITY,
+        };
+        for b in &boxes {
+            all.min_x = all.min_x.min(b.min_x);
+            all.min_y = all.min_y.min(b.min_y);
+            all.max_x = all.max_x.max(b.max_x);
+            all.max_y = all.max_y.max(b.max_y);
+        }
+        let (nx, ny, cell, origin);
+        if input.is_empty() || !all.min_x.is_finite() {
+            (nx, ny, cell, origin) = (0, 0, 1.0, Point::new(0.0, 0.0));
+        } else {
+            let w = (all.max_x - all.min_x).max(1e-9);
+            let h = (all.max_y - all.min_y).max(1e-9);
+            // About two cells per polygon: cells rarely hold more than one polygon.
+            let target = (2 * input.len()).clamp(1, 1 << 16) as f64;
+            cell = ((w * h) / target).sqrt().max(w.max(h) / 4096.0);
+            nx = ((w / cell).ceil() as usize).max(1);
+            ny = ((h / cell).ceil() as usize).max(1);
+            origin = Point::new(all.min_x, all.min_y);
+        }
+        let count = polygons.len();
+        let circles: Vec<(Point, f64)> = polygons
+            .iter()
+            .zip(&boxes)
+            .map(|(p, b)| {
+                let c = Point::new((b.min_x + b.max_x) / 2.0, (b.min_y + b.max_y) / 2.0);
+                let r = p.iter().map(|q| (q - c).norm()).fold(0.0, f64::max);
+                (c, r * (1.0 + 1e-9) + 1e-9)
+            })
+            .collect();
+        let inner_radius: Vec<f64> = polygons
+            .iter()
+            .zip(&circles)
+            .map(|(p, &(c, _))| {
+                let n = p.len();
+                if !convex || n < 3 {
+                    return 0.0;
+                }
+                // Distance from the centre to every edge line (negative if outside one).
+                let mut m = f64::INFINITY;
+                for j in 0..n {
+                    let (a, b) = (p[j], p[(j + 1) % n]);
+                    let e = b - a;
+                    let len = e.norm();
+                    if len == 0.0 {
+                        continue;
+                    }
+                    m = m.min((e.x * (c - a).y - e.y * (c - a).x) / len);
+                }
+                if m.is_finite() && m > 0.0 {
+                    m * (1.0 - 1e-9)
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let mut index = ObstacleIndex {
+            polygons,
+            reversed,
+            convex,
+            boxes,
+            inner_radius,
+            circles,
+            origin,
+            cell,
+            nx,
+            ny,
+            cell_start: vec![0; nx * ny + 1],
+            cell_items: Vec::new(),
+            stamp: vec![0; count],
+            epoch: 0,
+            work: 0,
+        };
+        if nx > 0 {
+            let mut counts = vec![0u32; nx * ny];
+            for b in &index.boxes {
+                let (x0, y0, x1, y1) = index.cell_range(b);
+                for cy in y0..=y1 {
+                    for cx in x0..=x1 {
+                        counts[cy * nx + cx] += 1;
+                    }
+                }
+            }
+            let mut acc = 0u32;
+            for (i, c) in counts.iter().enumerate() {
+                index.cell_start[i] = acc;
+                acc += c;
+            }
+            index.cell_start[nx * ny] = acc;
+            index.cell_items = vec![0; acc as usize];
+            let mut fill = index.cell_start.clone();
+            for (pi, b) in index.boxes.iter().enumerate() {
+                let (x0, y0, x1, y1) = index.cell_range(b);
+                for cy in y0..=y1 {
+                    for cx in x0..=x1 {
+                        let c = cy * nx + cx;
+                        index.cell_items[fill[c] as usize] = pi as u32;
+                        fill[c] += 1;
+                    }
+                }
+            }
+        }
+        index
+    }
+
+    fn cell_of(&self, x: f64, y: f64) -> (usize, usize) {
+        let cx = ((x - self.origin.x) / self.cell).floor();
+        let cy = ((y - self.origin.y) / self.cell).floor();
+        (
+            cx.clamp(0.0, (self.nx - 1) as f64) as usize,
+            cy.clamp(0.0, (self.ny - 1) as f64) as usize,
+        )
+    }
+
+    /// Cells a box covers, widened by a rounding guard.
+    fn cell_range(&self, b: &Bbox) -> (usize, usize, usize, usize) {
+        let eps = self.cell * 1e-6;
+        let (x0, y0) = self.cell_of(b.min_x - eps, b.min_y - eps);
+        let (x1, y1) = self.cell_of(b.max_x + eps, b.max_y + eps);
+        (x0, y0, x1, y1)
+    }
+
+    fn next_epoch(&mut self) {
+        self.epoch = self.epoch.wrapping_add(1);
+        if self.epoch == 0 {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.epoch = 1;
+        }
+    }
+
+    /// Visit each polygon whose grid cells the segment crosses, once; stop when `f` says so.
+    fn for_each_polygon_near(
+        &mut self,
+        a: Point,
+        b: Point,
+        mut f: impl FnMut(&Self, usize) -> bool,
+    ) -> bool {
+        if self.nx == 0 {
+            return false;
+        }
+        self.next_epoch();
+        // Grid coordinates.
+        let ga = (
+            (a.x - self.origin.x) / self.cell,
+            (a.y - self.origin.y) / self.cell,
+        );
+        let gb = (
+            (b.x - self.origin.x) / self.cell,
+            (b.y - self.origin.y) / self.cell,
+        );
+        let (dx, dy) = (gb.0 - ga.0, gb.1 - ga.1);
+        // Clip to the grid (Liang–Barsky) with a small guard band.
+        let (nxf, nyf) = (self.nx as f64, self.ny as f64);
+        let g = 1e-7;
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        for (p, q) in [
+            (-dx, ga.0 + g),
+            (dx, nxf + g - ga.0),
+            (-dy, ga.1 + g),
+            (dy, nyf + g - ga.1),
+        ] {
+            if p == 0.0 {
+                if q < 0.0 {
+                    return false;
+                }
+            } else {
+                let r = q / p;
+                if p < 0.0 {
+                    t0 = t0.max(r);
+                } else {
+                    t1 = t1.min(r);
+                }
+            }
+        }
+        if t0 > t1 {
+            return false;
+        }
+        let sx = ga.0 + dx * t0;
+        let sy = ga.1 + dy * t0;
+        let clampi = |v: f64, n: usize| (v.floor().max(0.0) as usize).min(n - 1);
+        let (mut cx, mut cy) = (clampi(sx, self.nx), clampi(sy, self.ny));
+        let (ex, ey) = (
+            clampi(ga.0 + dx * t1, self.nx),
+            clampi(ga.1 + dy * t1, self.ny),
+        );
+        let step_x: i64 = if dx > 0.0 { 1 } else { -1 };
+        let step_y: i64 = if dy > 0.0 { 1 } else { -1 };
+        let inv_x = if dx != 0.0 {
+            1.0 / dx.abs()
+        } else {
+            f64::INFINITY
+        };
+        let inv_y = if dy != 0.0 {
+            1.0 / dy.abs()
+        } else {
+            f64::INFINITY
+        };
+        let mut tmax_x = if dx > 0.0 {
+            ((cx + 1) as f64 - ga.0) * inv_x
+        } else if dx < 0.0 {
+            (ga.0 - cx as f64) * inv_x
+        } else {
+            f64::INFINITY
+        };
+        let mut tmax_y = if dy > 0.0 {
+            ((cy + 1) as f64 - ga.1) * inv_y
+        } else if dy < 0.0 {
+            (ga.1 - cy as f64) * inv_y
+        } else {
+            f64::INFINITY
+        };
+        let max_steps = self.nx + self.ny + 4;
+        for _ in 0..max_steps {
+            // Visit this cell and, near cell corners, tolerate rounding by the guard in boxes.
+            let c = cy * self.nx + cx;
+            let (s, e) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
+            self.work += 1 + (e - s) as u64;
+            for k in s..e {
+                let pi = self.cell_items[k] as usize;
+                if self.stamp[pi] != self.epoch {
+                    self.stamp[pi] = self.epoch;
+                    self.work += self.polygons[pi].len() as u64;
+                    if f(self, pi) {
+                        return true;
+                    }
+                }
+            }
+            if cx == ex && cy == ey {
+                break;
+            }
+            if tmax_x < tmax_y {
+                let nx = cx as i64 + step_x;
+                if nx < 0 || nx >= self.nx as i64 {
+                    break;
+                }
+                cx = nx as usize;
+                tmax_x += inv_x;
+            } else {
+                let ny = cy as i64 + step_y;
+                if ny < 0 || ny >= self.ny as i64 {
+                    break;
+                }
+                cy = ny as usize;
+                tmax_y += inv_y;
+            }
+        }
+        false
+    }
+
+    /// Exact: does the open segment `u v` pass through the interior of some obstacle?
+    /// Polygons in `skip` are not tested (the caller knows the segment supports them).
+    pub fn segment_blocked(&mut self, u: Point, v: Point, skip: [u32; 2]) -> bool {
+        let sb = Bbox::of(&[u, v]);
+        let convex = self.convex;
+        self.for_each_polygon_near(u, v, |me, pi| {
+            if pi as u32 == skip[0] || pi as u32 == skip[1] || !me.boxes[pi].overlaps(&sb) {
+                return false;
+            }
+            let (c, r) = me.circles[pi];
+            if crate::geom::dist_point_segment(c, u, v) > r {
+                return false;
+            }
+            let poly = &me.polygons[pi];
+            if convex {
+                segment_enters_convex(u, v, poly)
+            } else {
+                segment_enters_polygon(u, v, poly)
+            }
+        })
+    }
+
+    /// Whether polygon `qi`'s bounding circle lies wholly outside the double cone of
+    /// lines through `p` that keep `a` and `b` on one side (`None`: no cone).
+    fn outside_cone(&self, qi: usize, p: Point, cone: Option<(Vector, Vector)>) -> bool {
+        let Some((a, b)) = cone else { return false };
+        let (c, r) = self.circles[qi];
+        let d = c - p;
+        let (ca, cb) = (d.x * a.y - d.y * a.x, d.x * b.y - d.y * b.x);
+        let guard = 1.0 + 1e-9;
+        ca * cb < 0.0 && ca.abs() > r * a.norm() * guard && cb.abs() > r * b.norm() * guard
+    }
+
+    /// Polygons whose boxes meet the square of half-side `r` around `p` (each once).
+    pub fn polygons_within(&mut self, p: Point, r: f64, out: &mut Vec<usize>) {
+        if self.nx == 0 {
+            return;
+        }
+        self.next_epoch();
+        let b = Bbox {
+            min_x: p.x - r,
+            min_y: p.y - r,
+            max_x: p.x + r,
+            max_y: p.y + r,
+        };
+        let (x0, y0, x1, y1) = self.cell_range(&b);
+        for cy in y0..=y1 {
+            for cx in x0..=x1 {
+                let c = cy * self.nx + cx;
+                for k in self.cell_start[c] as usize..self.cell_start[c + 1] as usize {
+                    let pi = self.cell_items[k] as usize;
+                    if self.stamp[pi] != self.epoch {
+                        self.stamp[pi] = self.epoch;
+                        out.push(pi);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Index of an obstacle whose interior strictly contains `p`, if any.
+    pub fn containing(&self, p: Point) -> Option<usize> {
+        if self.nx == 0 {
+            return None;
+        }
+        let (cx, cy) = self.cell_of(p.x, p.y);
+        let c = cy * self.nx + cx;
+        (self.cell_start[c] as usize..self.cell_start[c + 1] as usize)
+            .map(|k| self.cell_items[k] as usize)
+            .find(|&pi| {
+                let b = &self.boxes[pi];
+                p.x > b.min_x
+                    && p.x < b.max_x
+                    && p.y > b.min_y
+                    && p.y < b.max_y
+                    && self.strictly_inside(p, pi)
+            })
+    }
+
+    fn strictly_inside(&self, p: Point, pi: usize) -> bool {
+        let poly = &self.polygons[pi];
+        if self.convex {
+            let n = poly.len();
+            n >= 3
+                && (0..n)
+                    .all(|j| orient(poly[j], poly[(j + 1) % n], p) == Orientation::CounterClockwise)
+        } else {
+            point_strictly_inside_nonzero(p, poly)
+        }
+    }
+
+    /// The paper's test (formula 15 with detection points): the first detection point
+    /// strictly inside an obstacle, and that obstacle. `None`: the pair is connected.
+    pub fn paper_detection(&self, a: Point, b: Point) -> Option<(Point, usize)> {
+        let (p, q) = if a.x <= b.x { (a, b) } else { (b, a) };
+        if q.x == p.x {
+            return None; // no x steps: the paper never looks (its blind spot)
+        }
+        let slope = (q.y - p.y) / (q.x - p.x);
+        // At most MAX_DETECTION_POINTS steps (and never a step that rounds to nothing),
+        // so absurd coordinates cannot hang the test.
+        let steps = (q.x - p.x - 1.0)
+            .floor()
+            .clamp(0.0, MAX_DETECTION_POINTS as f64) as usize;
+        for s in 1..=steps {
+            let x = p.x + s as f64;
+            let d = Point::new(x, p.y + slope * (x - p.x));
+            if let Some(pi) = self.containing(d) {
+                return Some((d, pi));
+            }
+        }
+        None
+    }
+}
+
+/// Most detection points the paper's test samples on one segment (a 10⁶-pixel-wide scene).
+pub const MAX_DETECTION_POINTS: usize = 1_000_000;
+
+/// The internal (counter-clockwise) edge index whose given-numbering index is `g`.
+fn given_edge_inverse(g: usize, rev: bool, n: usize) -> usize {
+    if rev {
+        (2 * n - 2 - g) % n
+    } else {
+        g
+    }
+}
+
+/// Angle guard (radians) for the float occlusion shortcut.
+const ANGLE_GUARD: f64 = 1e-9;
+
+/// Add the angular interval [a, b] (b − a < π), split at ±π.
+fn push_interval(out: &mut Vec<(f64, f64)>, a: f64, b: f64) {
+    use std::f64::consts::PI;
+    if a < -PI {
+        out.push((a + 2.0 * PI, PI));
+        out.push((-PI, b));
+    } else if b > PI {
+        out.push((a, PI));
+        out.push((-PI, b - 2.0 * PI));
+    } else {
+        out.push((a, b));
+    }
+}
+
+/// Sort and merge intervals that overlap by more than the guard.
+fn merge_intervals(v: &mut Vec<(f64, f64)>) {
+    v.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(v.len());
+    for &(a, b) in v.iter() {
+        match out.last_mut() {
+            Some(last) if a < last.1 - ANGLE_GUARD => last.1 = last.1.max(b),
+            _ => out.push((a, b)),
+        }
+    }
+    *v = out;
+}
+
+/// Whether [a, b] lies strictly inside one merged interval, with the guard to spare.
+fn covered(v: &[(f64, f64)], a: f64, b: f64) -> bool {
+    let i = v.partition_point(|iv| iv.0 <= a - ANGLE_GUARD);
+    (i >= 1 && b + ANGLE_GUARD <= v[i - 1].1) || (i >= 2 && b + ANGLE_GUARD <= v[i - 2].1)
+}
+
+/// Node list D1 … Dk (formulas 11–12) and each node's polygon.
+pub fn network_nodes(
+    start: Point,
+    goal: Point,
+    inflated: &[Polygon],
+) -> (Vec<Point>, Vec<Option<(u32, u32)>>) {
+    let k = inflated.iter().map(|p| p.len()).sum::<usize>() + 2;
+    let mut nodes = Vec::with_capacity(k);
+    let mut owner = Vec::with_capacity(k);
+    nodes.push(start);
+    owner.push(None);
+    for (pi, poly) in inflated.iter().enumerate() {
+        for (vi, &p) in poly.iter().enumerate() {
+            nodes.push(p);
+            owner.push(Some((pi as u32, vi as u32)));
+        }
+    }
+    nodes.push(goal);
+    owner.push(None);
+    (nodes, owner)
+}
+
+/// Build the visibility graph over start, goal and the banded obstacles. `convex` says
+/// the polygons are convex, counter-clockwise and pairwise disjoint (the obstacles stage
+/// guarantees it with `convexify`).
+pub fn build_visibility(
+    start: Point,
+    goal: Point,
+    inflated: &[Polygon],
+    convex: bool,
+    method: VisibilityMethod,
+) -> VisibilityGraph {
+    build_visibility_with_budget(
+        start,
+        goal,
+        inflated,
+        convex,
+        method,
+        GRID_WORK_PER_N2_LOG_N,
+    )
+}
+
+/// [`build_visibility`] with the grid build's work budget in units of n² ⌈log₂ n⌉
+/// ([`GRID_WORK_PER_N2_LOG_N`] by default; 0 sends the exact convex build straight to
+/// the rotational sweep). The graph is the same whatever the budget.
+pub fn build_visibility_with_budget(
+    start: Point,
+    goal: Point,
+    inflated: &[Polygon],
+    convex: bool,
+    method: VisibilityMethod,
+    budget_factor: f64,
+) -> VisibilityGraph {
+    let mut index = ObstacleIndex::new(inflated, convex);
+    let mut g = edgeless_graph(start, goal, inflated, &index);
+    match method {
+        VisibilityMethod::Paper => build_paper(&mut g, &index),
+        VisibilityMethod::Exact if convex => {
+            build_exact_convex(&mut g, &mut index, inflated, budget_factor)
+        }
+        VisibilityMethod::Exact => build_exact_general(&mut g, &mut index, inflated, budget_factor),
+    }
+    sort_edges(&mut g);
+    g
+}
+
+/// The exact graph over convex, counter-clockwise, pairwise disjoint banded obstacles by
+/// the rotational sweep alone (O(n² log n) on every input; see the module doc).
+pub fn build_visibility_sweep(start: Point, goal: Point, inflated: &[Polygon]) -> VisibilityGraph {
+    let index = ObstacleIndex::new(inflated, true);
+    let mut g = edgeless_graph(start, goal, inflated, &index);
+    build_exact_sweep(&mut g, &index, inflated);
+    sort_edges(&mut g);
+    g
+}
+
+/// The nodes D1 … Dk, each node's polygon and which nodes are blocked, no edges yet.
+/// A node strictly inside an obstacle (start, goal, or a vertex of an overlapping
+/// concave band) connects to nothing; disjoint convex bands hold none of their vertices.
+fn edgeless_graph(
+    start: Point,
+    goal: Point,
+    inflated: &[Polygon],
+    index: &ObstacleIndex,
+) -> VisibilityGraph {
+    let (nodes, owner) = network_nodes(start, goal, inflated);
+    let blocked = nodes
+        .iter()
+        .zip(&owner)
+        .map(|(&p, o)| (o.is_none() || !index.convex) && index.containing(p).is_some())
+        .collect();
+    VisibilityGraph {
+        nodes,
+        node_polygon: owner,
+        blocked,
+        ..Default::default()
+    }
+}
+
+/// Edges in (a, b) order, each once, lengths to match: every build, full or cached,
+/// hands the search the same list.
+fn sort_edges(g: &mut VisibilityGraph) {
+    g.edges.sort_unstable();
+    g.edges.dedup();
+    let nodes = &g.nodes;
+    g.lengths = g
+        .edges
+        .iter()
+        .map(|&[a, b]| (nodes[b as usize] - nodes[a as usize]).norm())
+        .collect();
+}
+
+fn push_edge(g: &mut VisibilityGraph, a: usize, b: usize) {
+    let (a, b) = if a < b { (a, b) } else { (b, a) };
+    g.edges.push([a as u32, b as u32]);
+    g.lengths.push((g.nodes[b] - g.nodes[a]).norm());
+}
+
+/// Whether the line u → w supports u's own polygon at u (both neighbours on one closed side).
+#[inline]
+fn tangent_at(u: Point, w: Point, prev: Point, next: Point) -> bool {
+    let a = orient(u, w, prev);
+    let b = orient(u, w, next);
+    !matches!(
+        (a, b),
+        (Orientation::CounterClockwise, Orientation::Clockwise)
+            | (Orientation::Clockwise, Orientation::CounterClockwise)
+    )
+}
+
+fn neighbours_of(inflated: &[Polygon], pv: (u32, u32)) -> (Point, Point) {
+    let poly = &inflated[pv.0 as usize];
+    let n = poly.len();
+    let i = pv.1 as usize;
+    (poly[(i + n - 1) % n], poly[(i + 1) % n])
+}
+
+/// The side of each edge q_j q_{j+1} that `p` is on: 1 left, −1 right, 0 on its line.
+fn edge_signs(p: Point, q: &[Point], signs: &mut Vec<i8>) {
+    let m = q.len();
+    signs.clear();
+    signs.extend((0..m).map(|j| match orient(p, q[j], q[(j + 1) % m]) {
+        Orientation::CounterClockwise => 1,
+        Orientation::Clockwise => -1,
+        Orientation::Collinear => 0,
+    }));
+}

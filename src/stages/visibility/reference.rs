@@ -1,0 +1,49 @@
+//! Stage 8, reference builds: the paper's detection-point test (formula 15) and the naive
+//! O(n³) exact build that the tests compare against.
+
+use super::*;
+
+pub(super) fn build_paper(g: &mut VisibilityGraph, index: &ObstacleIndex) {
+    let k = g.nodes.len();
+    for u in 0..k {
+        if g.blocked[u] {
+            continue;
+        }
+        for v in u + 1..k {
+            if g.blocked[v] {
+                continue;
+            }
+            g.candidates += 1;
+            if index.paper_detection(g.nodes[u], g.nodes[v]).is_none() {
+                push_edge(g, u, v);
+            } else {
+                g.forbidden += 1;
+            }
+        }
+    }
+}
+
+/// The naive exact build for comparison: every pair against every edge of every
+/// obstacle, O(n³). Benchmarks only; same edges as the full (unpruned) visibility graph.
+pub fn build_visibility_naive(start: Point, goal: Point, inflated: &[Polygon]) -> VisibilityGraph {
+    let (nodes, owner) = network_nodes(start, goal, inflated);
+    let k = nodes.len();
+    let mut g = VisibilityGraph {
+        nodes,
+        node_polygon: owner,
+        blocked: vec![false; k],
+        ..Default::default()
+    };
+    for u in 0..k {
+        for v in u + 1..k {
+            g.candidates += 1;
+            let (a, b) = (g.nodes[u], g.nodes[v]);
+            if inflated.iter().any(|p| segment_enters_polygon(a, b, p)) {
+                g.forbidden += 1;
+            } else {
+                push_edge(&mut g, u, v);
+            }
+        }
+    }
+    g
+}
