@@ -10,7 +10,7 @@ use std::time::Instant;
 
 use criterion::{black_box, Criterion};
 use turnpath::geom::{pt, Polygon};
-use turnpath::plan::{plan, plan_with_cache, PlanOptions};
+use turnpath::plan::{plan, plan_with, GraphMode, PlanOptions, Planner};
 use turnpath::scene::{Scene, VisibilityMethod};
 use turnpath::stages::margin::Vehicle;
 use turnpath::stages::obstacles::build_obstacles;
@@ -161,21 +161,20 @@ fn main() {
     // graph of everything but the dragged obstacle.
     let drag = drag_scene();
     let frames = drag_frames(&drag, 120);
-    let mut cache = VisibilityCache::default();
-    black_box(plan_with_cache(
-        &drag,
-        PlanOptions::default(),
-        None,
-        Some(&mut cache),
-    ));
+    let full = PlanOptions {
+        graph: GraphMode::Full,
+        ..Default::default()
+    };
+    let mut planner = Planner::default();
+    black_box(planner.plan(&drag, &full));
     let (mut cached_ms, mut full_ms, mut kinds) = (Vec::new(), Vec::new(), [0usize; 4]);
     for f in &frames {
         let t = Instant::now();
-        let p = plan_with_cache(f, PlanOptions::default(), None, Some(&mut cache));
+        let p = planner.plan(f, &full);
         cached_ms.push(t.elapsed().as_secs_f64() * 1000.0);
-        kinds[cache.last_build as usize] += 1;
+        kinds[planner.visibility.last_build as usize] += 1;
         let t = Instant::now();
-        let q = plan(f);
+        let q = plan_with(f, &full);
         full_ms.push(t.elapsed().as_secs_f64() * 1000.0);
         assert_eq!(p.length, q.length, "cached and full plans differ");
     }

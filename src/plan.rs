@@ -14,10 +14,10 @@
 use crate::geom::{Point, Polygon};
 use crate::scene::{json_f64, json_point, Scene, SearchMethod, VisibilityMethod};
 use crate::stages::obstacles::build_obstacles;
-use crate::stages::path::{dijkstra, modified_dijkstra, Label, TraceEvent};
+use crate::stages::path::{astar, dijkstra, modified_dijkstra, Label, SearchResult, TraceEvent};
 use crate::stages::smooth::{smooth_path, SmoothPath};
 use crate::stages::visibility::{
-    build_visibility, build_visibility_cached, explain_exact, ObstacleIndex, VisibilityCache,
+    build_visibility_cached, explain_exact, LazyGraph, ObstacleIndex, VisibilityCache,
     VisibilityGraph,
 };
 
@@ -30,11 +30,29 @@ pub struct PlanTimings {
     pub total: f64,
 }
 
-/// Options that change what is recorded, not the result.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct PlanOptions {
-    /// Record the search's step trace (for teaching; costs time on big scenes).
+/// Which graph the planner builds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum GraphMode {
+    /// Only what the query needs: A* over the visibility graph expanded on demand
+    /// ([`LazyGraph`]); the plan's `visible` edges are those of the expanded nodes.
+    /// Used when the scene asks for the exact test and Dijkstra and nothing needs the
+    /// whole graph; otherwise the planner builds the full graph.
+    #[default]
+    Query,
+    /// The whole visibility graph (what the graph layers, the teaching panel and
+    /// `--svg` show), searched by the scene's method.
+    Full,
+}
+
+/// Options that change what is built and recorded, not the path's length.
+#[derive(Clone, Copy, Default)]
+pub struct PlanOptions<'a> {
+    /// Record the search's step trace (for teaching; implies the full graph).
     pub trace: bool,
+    /// Build the whole graph or only what the query needs.
+    pub graph: GraphMode,
+    /// Clock for the stage timings, in milliseconds (timings are 0 without one).
+    pub clock: Option<&'a dyn Fn() -> f64>,
 }
 
 /// Everything the planner worked out.
@@ -83,62 +101,154 @@ pub struct Plan {
     /// The search's steps (only with [`PlanOptions::trace`]).
     pub trace: Vec<TraceEvent>,
     pub sweeps: u32,
+    /// Which graph `visible` is: the whole graph, or the edges of the nodes the query
+    /// expanded.
+    pub graph: GraphMode,
+    /// Per-node passes the query ran (0 for a full build).
+    pub expanded: usize,
     /// The car-like smoothed path (scene `smooth` with a vehicle).
     pub smoothed: Option<SmoothPath>,
     pub timings: PlanTimings,
 }
 
-/// Plan a scene.
+/// A planner that keeps work between plans: the full graph's [`VisibilityCache`] (while
+/// one thing is dragged) and the on-demand graph (while only the start or goal moves).
+/// Every plan equals a fresh one.
+#[derive(Debug, Default)]
+pub struct Planner {
+    /// The full build's cache (its `last_build` says how the last full graph was made).
+    pub visibility: VisibilityCache,
+    lazy: Option<LazyGraph>,
+    /// How the last plan's query graph was made.
+    pub last_query: QueryBuild,
+}
+
+/// How a plan's on-demand graph was made.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum QueryBuild {
+    /// No query graph: the plan built the full graph.
+    #[default]
+    None,
+    /// A new graph over new obstacles.
+    New,
+    /// The last plan's graph, the same obstacles with new start and goal.
+    Reused,
+}
+
+/// Plan a scene with the default options (the query graph, no trace, no clock).
 pub fn plan(scene: &Scene) -> Plan {
-    plan_with(scene, PlanOptions::default(), None)
+    Planner::default().plan(scene, &PlanOptions::default())
 }
 
-/// Plan a scene, timing the stages with `clock` (milliseconds).
-pub fn plan_with_clock(scene: &Scene, clock: &dyn Fn() -> f64) -> Plan {
-    plan_with(scene, PlanOptions::default(), Some(clock))
+/// Plan a scene with `options`.
+pub fn plan_with(scene: &Scene, options: &PlanOptions) -> Plan {
+    Planner::default().plan(scene, options)
 }
 
-/// Plan with options and an optional clock.
-pub fn plan_with(scene: &Scene, options: PlanOptions, clock: Option<&dyn Fn() -> f64>) -> Plan {
-    plan_with_cache(scene, options, clock, None)
+impl Planner {
+    /// Plan `scene`, reusing what this planner kept from its last plan where it still
+    /// holds.
+    pub fn plan(&mut self, scene: &Scene, options: &PlanOptions) -> Plan {
+        let now = || options.clock.map_or(0.0, |c| c());
+        let t0 = now();
+        let margin = scene.effective_margin();
+        let obs = build_obstacles(&scene.obstacles, scene.convexify, margin);
+        let t1 = now();
+        let full = options.graph == GraphMode::Full
+            || options.trace
+            || scene.visibility == VisibilityMethod::Paper
+            || scene.search == SearchMethod::Modified;
+        let queried = if full {
+            None
+        } else {
+            self.query(scene, &obs.inflated, obs.convex)
+        };
+        let mode = if queried.is_some() {
+            GraphMode::Query
+        } else {
+            GraphMode::Full
+        };
+        let expanded = self.lazy.as_ref().map_or(0, |l| l.passes());
+        let (graph, result, t2) = match queried {
+            Some((g, r)) => (g, r, now()),
+            None => {
+                self.last_query = QueryBuild::None;
+                let graph = build_visibility_cached(
+                    scene.start,
+                    scene.goal,
+                    &obs.inflated,
+                    obs.convex,
+                    scene.visibility,
+                    &mut self.visibility,
+                );
+                let t2 = now();
+                let k = graph.nodes.len();
+                let result = match scene.search {
+                    SearchMethod::Dijkstra => {
+                        dijkstra(k, &graph.edges, &graph.lengths, options.trace)
+                    }
+                    SearchMethod::Modified => {
+                        modified_dijkstra(k, &graph.edges, &graph.lengths, options.trace)
+                    }
+                };
+                (graph, result, t2)
+            }
+        };
+        let mut p = finish_plan(scene, obs, graph, result, margin, [t0, t1, t2], now);
+        p.graph = mode;
+        p.expanded = if mode == GraphMode::Query {
+            expanded
+        } else {
+            0
+        };
+        p
+    }
+
+    /// A* over the on-demand graph (kept when only the ends moved); `None` when its work
+    /// ran past the full build's budget (the full build then bounds the worst case).
+    fn query(
+        &mut self,
+        scene: &Scene,
+        inflated: &[Polygon],
+        convex: bool,
+    ) -> Option<(VisibilityGraph, SearchResult)> {
+        let lazy = match self.lazy.as_mut() {
+            Some(l) if l.same_obstacles(inflated, convex) => {
+                l.set_ends(scene.start, scene.goal);
+                self.last_query = QueryBuild::Reused;
+                l
+            }
+            _ => {
+                self.last_query = QueryBuild::New;
+                self.lazy
+                    .insert(LazyGraph::new(scene.start, scene.goal, inflated, convex))
+            }
+        };
+        let nodes = lazy.nodes().to_vec();
+        let result = astar(&nodes, |u, out| {
+            lazy.neighbours(u, out);
+            !lazy.over_budget()
+        });
+        match result {
+            Some(r) => Some((lazy.graph(), r)),
+            None => {
+                self.lazy = None;
+                None
+            }
+        }
+    }
 }
 
-/// [`plan_with`] reusing visibility work from the previous plan through `cache` (what a
-/// live editor wants while one thing is dragged); the plan is the same either way.
-pub fn plan_with_cache(
+/// The plan from the obstacles, the graph and the search's result.
+fn finish_plan(
     scene: &Scene,
-    options: PlanOptions,
-    clock: Option<&dyn Fn() -> f64>,
-    cache: Option<&mut VisibilityCache>,
+    obs: crate::stages::obstacles::Obstacles,
+    graph: VisibilityGraph,
+    result: SearchResult,
+    margin: f64,
+    [t0, t1, t2]: [f64; 3],
+    now: impl Fn() -> f64,
 ) -> Plan {
-    let now = || clock.map_or(0.0, |c| c());
-    let t0 = now();
-    let margin = scene.effective_margin();
-    let obs = build_obstacles(&scene.obstacles, scene.convexify, margin);
-    let t1 = now();
-    let graph = match cache {
-        Some(cache) => build_visibility_cached(
-            scene.start,
-            scene.goal,
-            &obs.inflated,
-            obs.convex,
-            scene.visibility,
-            cache,
-        ),
-        None => build_visibility(
-            scene.start,
-            scene.goal,
-            &obs.inflated,
-            obs.convex,
-            scene.visibility,
-        ),
-    };
-    let t2 = now();
-    let k = graph.nodes.len();
-    let result = match scene.search {
-        SearchMethod::Dijkstra => dijkstra(k, &graph.edges, &graph.lengths, options.trace),
-        SearchMethod::Modified => modified_dijkstra(k, &graph.edges, &graph.lengths, options.trace),
-    };
     let reachable = result.reachable();
     let path: Vec<Point> = result
         .path_nodes
@@ -183,6 +293,8 @@ pub fn plan_with_cache(
             search: t3 - t2,
             total: t3 - t0,
         },
+        graph: GraphMode::Full,
+        expanded: 0,
         nodes: Vec::new(),
         visible: Vec::new(),
         lengths: Vec::new(),

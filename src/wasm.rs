@@ -11,8 +11,9 @@ use wasm_bindgen::prelude::*;
 
 use crate::detect::{Detection, Detector};
 use crate::plan::Plan;
+use crate::plan::{GraphMode, PlanOptions, Planner, QueryBuild};
 use crate::scene::Scene;
-use crate::stages::visibility::{CachedBuild, VisibilityCache};
+use crate::stages::visibility::CachedBuild;
 
 /// Milliseconds from the host's monotonic clock (`performance.now()` in a page, a worker
 /// or Node); `std::time::Instant` is not available on wasm32-unknown-unknown.
@@ -40,8 +41,12 @@ pub struct Engine {
     detection: Option<Detection>,
     scene: Option<Scene>,
     plan: Option<Plan>,
-    /// Visibility work kept between plans while the user drags one thing.
-    visibility_cache: VisibilityCache,
+    /// Work kept between plans: the full graph while one thing is dragged, the query
+    /// graph while only the start or goal moves.
+    planner: Planner,
+    /// Whether plans build the whole visibility graph (for the layers and the teaching
+    /// panel that show it) or only what the query needs.
+    full_graph: bool,
 }
 
 #[wasm_bindgen]
@@ -53,7 +58,8 @@ impl Engine {
             detection: None,
             scene: None,
             plan: None,
-            visibility_cache: VisibilityCache::default(),
+            planner: Planner::default(),
+            full_graph: true,
         }
     }
 }
@@ -398,23 +404,42 @@ impl Engine {
             .as_ref()
             .ok_or_else(|| JsError::new("no scene: call set_scene first"))?;
         let nodes = scene.obstacles.iter().map(Vec::len).sum::<usize>() + 2;
-        let options = crate::plan::PlanOptions {
-            trace: nodes <= TRACE_MAX_NODES,
-        };
         let clock = || now_ms();
-        self.plan = Some(crate::plan::plan_with_cache(
-            scene,
-            options,
-            Some(&clock),
-            Some(&mut self.visibility_cache),
-        ));
+        let options = PlanOptions {
+            trace: self.full_graph && nodes <= TRACE_MAX_NODES,
+            graph: if self.full_graph {
+                GraphMode::Full
+            } else {
+                GraphMode::Query
+            },
+            clock: Some(&clock),
+        };
+        self.plan = Some(self.planner.plan(scene, &options));
         Ok(())
+    }
+
+    /// Build the whole visibility graph in later plans (`true`, the default: the graph
+    /// layers and the teaching panel show it) or only what the query needs (`false`:
+    /// A* over the graph expanded on demand, kept while only the start or goal moves).
+    pub fn set_full_graph(&mut self, on: bool) {
+        self.full_graph = on;
+    }
+
+    /// How the last plan's query graph was made: "none" (the plan built the full graph),
+    /// "new" or "reused" (same obstacles, new start or goal).
+    pub fn query_build(&self) -> String {
+        match self.planner.last_query {
+            QueryBuild::None => "none",
+            QueryBuild::New => "new",
+            QueryBuild::Reused => "reused",
+        }
+        .to_string()
     }
 
     /// How the last plan built its visibility graph: "full", "unchanged", "new base" or
     /// "reused" (the cached build while one thing is dragged).
     pub fn visibility_build(&self) -> String {
-        match self.visibility_cache.last_build {
+        match self.planner.visibility.last_build {
             CachedBuild::Full => "full",
             CachedBuild::Unchanged => "unchanged",
             CachedBuild::NewBase => "new base",

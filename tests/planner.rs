@@ -8,7 +8,7 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 use turnpath::geom::{
     dist_segment_segment, orient, pt, winding_number, Orientation, Point, Polygon, Vector,
 };
-use turnpath::plan::{plan, plan_with, Plan, PlanOptions};
+use turnpath::plan::{plan, plan_with, GraphMode, Plan, PlanOptions, Planner, QueryBuild};
 use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
 use turnpath::stages::margin::Vehicle;
 use turnpath::stages::path::LabelMode;
@@ -169,6 +169,26 @@ fn check_plan(scene: &Scene) -> Plan {
         );
         assert!(p.reason.is_some());
     }
+    // The query (A* over the graph on demand) and Dijkstra over the full graph agree.
+    let full = plan_with(
+        scene,
+        &PlanOptions {
+            graph: GraphMode::Full,
+            ..Default::default()
+        },
+    );
+    if scene.visibility == VisibilityMethod::Exact && scene.search == SearchMethod::Dijkstra {
+        assert_eq!(p.graph, GraphMode::Query, "the default plan is the query");
+    }
+    assert_eq!(full.reachable, p.reachable);
+    if p.reachable {
+        assert!(
+            (full.length - p.length).abs() <= 1e-9 * p.length.max(1.0),
+            "query {} vs full graph {}",
+            p.length,
+            full.length
+        );
+    }
     let mut m = scene.clone();
     m.search = SearchMethod::Modified;
     let pm = plan(&m);
@@ -204,7 +224,13 @@ fn figure9_shortest_path() {
 #[test]
 fn figure9_reverse_mode_labels() {
     let scene = Scene::from_json(FIGURE9).unwrap();
-    let p = plan_with(&scene, PlanOptions { trace: true }, None);
+    let p = plan_with(
+        &scene,
+        &PlanOptions {
+            trace: true,
+            ..Default::default()
+        },
+    );
     // "Worth noting are nodes D6 and D12. A reverse search found that when source nodes
     // were D7 and D13, it obtained the cost function with the shortest path."
     let d6 = p.labels[5];
@@ -887,6 +913,47 @@ mod props {
                 prop_assert_eq!(&cached.lengths, &full.lengths);
                 prop_assert_eq!(&cached.blocked, &full.blocked);
                 prop_assert_eq!(&cached.nodes, &full.nodes);
+            }
+        }
+
+        #[test]
+        fn query_reuse_on_a_static_map_equals_fresh_plans(
+            jitter in prop::collection::vec((-6.0..6.0f64, -6.0..6.0f64, 5.0..12.0f64, 3usize..8, 0.0..6.3f64), 25),
+            convexify in any::<bool>(),
+            margin in prop_oneof![Just(0.0), 0.5..3.0f64],
+            ends in prop::collection::vec(((-10.0..160.0f64, -10.0..160.0f64), (-10.0..160.0f64, -10.0..160.0f64), 0usize..3), 1..8),
+        ) {
+            // The start and goal move over a static map (onto vertices and edge midpoints
+            // too): the kept query graph plans what a fresh planner plans.
+            let polys: Vec<Polygon> = jitter
+                .iter()
+                .enumerate()
+                .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 5) as f64 + dx, 15.0 + 30.0 * (i / 5) as f64 + dy, r, n, a))
+                .collect();
+            let mut s = scene(pt(0.0, 0.0), pt(1.0, 1.0), polys);
+            s.convexify = convexify;
+            s.margin = Some(margin);
+            let mut planner = Planner::default();
+            let bands = plan(&s).inflated;
+            let mut queried = false;
+            for (step, &(a, b, on)) in ends.iter().enumerate() {
+                s.start = pt(a.0, a.1);
+                s.goal = pt(b.0, b.1);
+                if on > 0 && !bands.is_empty() {
+                    let q = &bands[step % bands.len()];
+                    s.start = if on == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
+                }
+                let kept = planner.plan(&s, &PlanOptions::default());
+                if queried {
+                    // (A query past its work budget falls back to the full build.)
+                    prop_assert_eq!(planner.last_query, QueryBuild::Reused);
+                }
+                queried = kept.graph == GraphMode::Query;
+                let fresh = plan_with(&s, &PlanOptions { graph: GraphMode::Full, ..Default::default() });
+                prop_assert_eq!(kept.reachable, fresh.reachable, "step {}", step);
+                if fresh.reachable {
+                    prop_assert!((kept.length - fresh.length).abs() <= 1e-9 * fresh.length.max(1.0), "step {}: {} vs {}", step, kept.length, fresh.length);
+                }
             }
         }
 

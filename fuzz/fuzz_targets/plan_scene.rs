@@ -9,9 +9,8 @@
 
 use libfuzzer_sys::fuzz_target;
 use turnpath::geom::{pt, Polygon};
-use turnpath::plan::{plan, plan_with_cache, PlanOptions};
+use turnpath::plan::{plan, plan_with, GraphMode, PlanOptions, Planner};
 use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
-use turnpath::stages::visibility::VisibilityCache;
 
 fn scene_of(data: &[u8]) -> Option<Scene> {
     let (&flags, mut rest) = data.split_first()?;
@@ -39,11 +38,21 @@ fn scene_of(data: &[u8]) -> Option<Scene> {
 
 fuzz_target!(|data: &[u8]| {
     let Some(scene) = scene_of(data) else { return };
-    let fresh = plan(&scene);
+    let full = PlanOptions {
+        graph: GraphMode::Full,
+        ..Default::default()
+    };
+    let fresh = plan_with(&scene, &full);
     assert_eq!(fresh.reachable, fresh.length.is_finite());
+    // The query graph (A* on demand) finds the full graph's length.
+    let query = plan(&scene);
+    assert_eq!(query.reachable, fresh.reachable);
+    if fresh.reachable {
+        assert!((query.length - fresh.length).abs() <= 1e-9 * fresh.length.max(1.0));
+    }
     // A drag: the same scene with its first obstacle (or the goal) moved half a pixel.
-    let mut cache = VisibilityCache::default();
-    let _ = plan_with_cache(&scene, PlanOptions::default(), None, Some(&mut cache));
+    let mut planner = Planner::default();
+    let _ = planner.plan(&scene, &full);
     let mut moved = scene.clone();
     match moved.obstacles.first_mut() {
         Some(o) => o.iter_mut().for_each(|p| p.x += 0.5),
@@ -52,8 +61,8 @@ fuzz_target!(|data: &[u8]| {
     if moved.validate().is_err() {
         return;
     }
-    let cached = plan_with_cache(&moved, PlanOptions::default(), None, Some(&mut cache));
-    let again = plan(&moved);
+    let cached = planner.plan(&moved, &full);
+    let again = plan_with(&moved, &full);
     assert_eq!(cached.length.to_bits(), again.length.to_bits());
     assert_eq!(cached.visible, again.visible);
 });

@@ -339,7 +339,7 @@ fn scene_json(found: &Detection, start: [f64; 2], goal: [f64; 2]) -> String {
 /// [--bench N] [--svg OUT.svg]`: the plan as JSON (`Plan::to_json`); `--bench N` plans N
 /// times after parsing and adds the median stage timings; `--svg` draws the plan.
 fn cmd_plan(args: &[String]) -> Result<String, String> {
-    use turnpath::plan::{plan, plan_with_clock, PlanTimings};
+    use turnpath::plan::{plan_with, GraphMode, PlanOptions, PlanTimings};
     use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
     let mut input: Option<&str> = None;
     let mut visibility = None;
@@ -405,7 +405,19 @@ fn cmd_plan(args: &[String]) -> Result<String, String> {
     if let Some(s) = search {
         scene.search = s;
     }
-    let p = plan(&scene);
+    // The SVG draws the whole graph; the JSON needs only the query's.
+    let graph = if svg.is_some() {
+        GraphMode::Full
+    } else {
+        GraphMode::Query
+    };
+    let p = plan_with(
+        &scene,
+        &PlanOptions {
+            graph,
+            ..Default::default()
+        },
+    );
     if let Some(path) = svg {
         std::fs::write(path, plan_svg(&scene, &p))
             .map_err(|e| format!("cannot write {path}: {e}"))?;
@@ -416,7 +428,14 @@ fn cmd_plan(args: &[String]) -> Result<String, String> {
             let origin = std::time::Instant::now();
             let clock = move || origin.elapsed().as_secs_f64() * 1000.0;
             let runs: Vec<PlanTimings> = (0..n)
-                .map(|_| plan_with_clock(&scene, &clock).timings)
+                .map(|_| {
+                    let options = PlanOptions {
+                        graph,
+                        clock: Some(&clock),
+                        ..Default::default()
+                    };
+                    plan_with(&scene, &options).timings
+                })
                 .collect();
             let median = |f: &dyn Fn(&PlanTimings) -> f64| {
                 let mut v: Vec<f64> = runs.iter().map(f).collect();

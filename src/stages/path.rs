@@ -223,6 +223,73 @@ fn finish(labels: Vec<Label>, sweeps: u32, trace: Vec<TraceEvent>) -> SearchResu
     }
 }
 
+/// A* from node 0 to node k − 1 (k = `nodes.len()`) with the straight-line heuristic,
+/// asking `neighbours(u, out)` for a node's neighbours only when it is expanded (the
+/// on-demand visibility graph of [`crate::stages::visibility::LazyGraph`]). `neighbours`
+/// returns false to give up (the caller's work budget ran out): then `None`.
+///
+/// The heuristic is consistent, so the length equals Dijkstra's on the same graph; a
+/// node whose cost still drops after it was expanded (float rounding in the heuristic)
+/// is expanded again, so rounding never costs optimality. Labels are Dijkstra's (mode
+/// `Dijkstra`); nodes never reached keep cost ∞.
+///
+/// ```
+/// use turnpath::geom::pt;
+/// use turnpath::stages::path::astar;
+/// // A square's corners: 0 → 3 the long way round, the diagonal 0–2 is missing.
+/// let nodes = [pt(0.0, 0.0), pt(1.0, 0.0), pt(1.0, 1.0), pt(0.0, 1.0)];
+/// let adj: [&[u32]; 4] = [&[1, 3], &[0, 2], &[1, 3], &[0, 2]];
+/// let r = astar(&nodes, |u, out| { out.extend_from_slice(adj[u]); true }).unwrap();
+/// assert_eq!(r.path_nodes, vec![0, 3]);
+/// assert_eq!(r.length, 1.0);
+/// ```
+pub fn astar(
+    nodes: &[crate::geom::Point],
+    mut neighbours: impl FnMut(usize, &mut Vec<u32>) -> bool,
+) -> Option<SearchResult> {
+    let k = nodes.len();
+    let mut labels = initial_labels(k);
+    if k == 0 {
+        return Some(finish(labels, 1, Vec::new()));
+    }
+    for l in labels.iter_mut().skip(1) {
+        l.mode = LabelMode::Dijkstra;
+    }
+    let goal = nodes[k - 1];
+    let h = |v: usize| (nodes[v] - goal).norm();
+    let mut expanded_at = vec![f64::INFINITY; k];
+    let mut heap = BinaryHeap::new();
+    let mut out = Vec::new();
+    heap.push(HeapItem(h(0), 0));
+    while let Some(HeapItem(_, u)) = heap.pop() {
+        let u = u as usize;
+        let c = labels[u].cost;
+        if c >= expanded_at[u] {
+            continue;
+        }
+        expanded_at[u] = c;
+        if u == k - 1 {
+            break;
+        }
+        if !neighbours(u, &mut out) {
+            return None;
+        }
+        for &v in &out {
+            let v = v as usize;
+            let new = c + (nodes[v] - nodes[u]).norm();
+            if new < labels[v].cost {
+                labels[v] = Label {
+                    source: Some(u as u32),
+                    cost: new,
+                    mode: LabelMode::Dijkstra,
+                };
+                heap.push(HeapItem(new + h(v), v as u32));
+            }
+        }
+    }
+    Some(finish(labels, 1, Vec::new()))
+}
+
 fn initial_labels(k: usize) -> Vec<Label> {
     let mut labels = vec![
         Label {

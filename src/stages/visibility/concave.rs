@@ -19,35 +19,7 @@ pub(super) fn build_exact_general(
     let mut sweepable: Option<bool> = None;
     index.work = 0;
     for u in 0..k {
-        if g.blocked[u] {
-            continue;
-        }
-        let pu = g.nodes[u];
-        let nbu = g.node_polygon[u].map(|pv| neighbours_of(inflated, pv));
-        index.work += (k - u) as u64;
-        for v in u + 1..k {
-            if g.blocked[v] {
-                continue;
-            }
-            let pv = g.nodes[v];
-            if let Some((a, b)) = nbu {
-                if !tangent_at(pu, pv, a, b) {
-                    continue;
-                }
-            }
-            if let Some(pvv) = g.node_polygon[v] {
-                let (a, b) = neighbours_of(inflated, pvv);
-                if !tangent_at(pv, pu, a, b) {
-                    continue;
-                }
-            }
-            g.candidates += 1;
-            if pu == pv || !index.segment_blocked(pu, pv, [u32::MAX, u32::MAX]) {
-                push_edge(g, u, v);
-            } else {
-                g.forbidden += 1;
-            }
-        }
+        general_edges_from_node(g, index, inflated, u, u + 1);
         g.grid_work = budget.fraction(index.work);
         if index.work > budget.limit
             && *sweepable.get_or_insert_with(|| {
@@ -60,6 +32,48 @@ pub(super) fn build_exact_general(
             clear_for_sweep(g);
             build_general_sweep(g, index, inflated);
             return;
+        }
+    }
+}
+
+/// The concave build's pass from node `u`: every node from `first` on (but `u`) that is
+/// tangent at both ends and not blocked, tested on the grid; the visible ones pushed as
+/// edges. A full build passes `u + 1` (each pair once), an on-demand one 0.
+pub(super) fn general_edges_from_node(
+    g: &mut VisibilityGraph,
+    index: &mut ObstacleIndex,
+    inflated: &[Polygon],
+    u: usize,
+    first: usize,
+) {
+    let k = g.nodes.len();
+    if g.blocked[u] {
+        return;
+    }
+    let pu = g.nodes[u];
+    let nbu = g.node_polygon[u].map(|pv| neighbours_of(inflated, pv));
+    index.work += (k - first) as u64;
+    for v in first..k {
+        if v == u || g.blocked[v] {
+            continue;
+        }
+        let pv = g.nodes[v];
+        if let Some((a, b)) = nbu {
+            if !tangent_at(pu, pv, a, b) {
+                continue;
+            }
+        }
+        if let Some(pvv) = g.node_polygon[v] {
+            let (a, b) = neighbours_of(inflated, pvv);
+            if !tangent_at(pv, pu, a, b) {
+                continue;
+            }
+        }
+        g.candidates += 1;
+        if pu == pv || !index.segment_blocked(pu, pv, [u32::MAX, u32::MAX]) {
+            push_edge(g, u, v);
+        } else {
+            g.forbidden += 1;
         }
     }
 }

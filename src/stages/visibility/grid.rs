@@ -70,6 +70,7 @@ pub(super) fn build_exact_convex(
 }
 
 /// The grid builds' work budget for k nodes: `factor` · (k² ⌈log₂ k⌉ + 2¹⁶) units.
+#[derive(Debug, Clone, Copy)]
 pub(super) struct WorkBudget {
     /// k² ⌈log₂ k⌉.
     pub(super) scale: f64,

@@ -94,6 +94,7 @@ mod cache;
 mod concave;
 mod explain;
 mod grid;
+mod lazy;
 mod reference;
 mod sweep;
 #[cfg(test)]
@@ -104,6 +105,7 @@ use concave::*;
 pub use explain::{explain_exact, ExactReason};
 pub use grid::GRID_WORK_PER_N2_LOG_N;
 use grid::*;
+pub use lazy::{LazyGraph, LAZY_WORK_PER_N2_LOG_N};
 pub use reference::build_visibility_naive;
 use reference::*;
 use sweep::*;

@@ -1,0 +1,171 @@
+//! Stage 8 on demand: the visibility graph one node at a time, for a search that
+//! expands only the nodes it needs (A*, [`crate::stages::path::astar`]).
+//!
+//! A node's edges come from the same per-node pass as the full exact build (the convex
+//! grid pass, or the concave one), with every other node as a target, so the edges the
+//! search sees at a node are exactly the full graph's edges there (a shortest path over
+//! them has the full graph's length). Corner-to-corner edges do not depend on the start
+//! or the goal, so a [`LazyGraph`] keeps them while only the ends move
+//! ([`LazyGraph::set_ends`]): a new query on a static map costs two passes (from the
+//! start and from the goal) plus the search over what is already known.
+//!
+//! Work is counted as in the full build; past an O(n² log n) budget
+//! ([`LAZY_WORK_PER_N2_LOG_N`], [`LazyGraph::over_budget`]) the caller falls back to the full build, whose
+//! rotational sweep bounds the worst case.
+
+use super::*;
+
+/// Work the on-demand passes may spend per n² ⌈log₂ n⌉ before the caller falls back to
+/// the full build: a pass looks at every node, not only later ones, so expanding every
+/// node costs about twice the full grid build; four times its budget leaves room for that.
+pub const LAZY_WORK_PER_N2_LOG_N: f64 = 4.0 * GRID_WORK_PER_N2_LOG_N;
+
+/// The visibility graph, built as the search asks.
+#[derive(Debug, Clone)]
+pub struct LazyGraph {
+    /// Nodes, their polygons and which are blocked; `edges` holds every edge found so far.
+    graph: VisibilityGraph,
+    index: ObstacleIndex,
+    inflated: Vec<Polygon>,
+    /// Each corner's neighbours among the corners (start and goal left out), once asked.
+    corners: Vec<Option<Vec<u32>>>,
+    /// The start's neighbours (the goal included) and whether each node sees the goal.
+    from_start: Vec<u32>,
+    sees_goal: Vec<bool>,
+    budget: WorkBudget,
+    passes: usize,
+}
+
+impl LazyGraph {
+    /// A graph over `inflated` (convex, counter-clockwise and disjoint when `convex`, as
+    /// for [`build_visibility`]) with no edges yet but the start's and the goal's.
+    pub fn new(start: Point, goal: Point, inflated: &[Polygon], convex: bool) -> LazyGraph {
+        let index = ObstacleIndex::new(inflated, convex);
+        let graph = edgeless_graph(start, goal, inflated, &index);
+        let k = graph.nodes.len();
+        let mut lazy = LazyGraph {
+            graph,
+            index,
+            inflated: inflated.to_vec(),
+            corners: vec![None; k],
+            from_start: Vec::new(),
+            sees_goal: vec![false; k],
+            budget: WorkBudget::new(k, LAZY_WORK_PER_N2_LOG_N),
+            passes: 0,
+        };
+        lazy.ends_passes();
+        lazy
+    }
+
+    /// Whether this graph was made over these banded obstacles (then [`Self::set_ends`]
+    /// may reuse it).
+    pub fn same_obstacles(&self, inflated: &[Polygon], convex: bool) -> bool {
+        self.index.convex == convex && self.inflated == inflated
+    }
+
+    /// Move the start and the goal, keeping every corner-to-corner edge found so far.
+    pub fn set_ends(&mut self, start: Point, goal: Point) {
+        let g = &mut self.graph;
+        let k = g.nodes.len();
+        g.nodes[0] = start;
+        g.nodes[k - 1] = goal;
+        for i in [0, k - 1] {
+            g.blocked[i] = self.index.containing(g.nodes[i]).is_some();
+        }
+        g.edges.retain(|&[a, b]| a != 0 && b as usize != k - 1);
+        self.index.work = 0;
+        self.passes = 0;
+        self.ends_passes();
+    }
+
+    /// The passes from the start and from the goal (edges to them from corners are found
+    /// here, not in the corners' own passes, so corners need no update when the ends move).
+    fn ends_passes(&mut self) {
+        let k = self.graph.nodes.len();
+        self.from_start = self.pass(0);
+        self.from_start.retain(|&v| v != 0);
+        self.sees_goal.iter_mut().for_each(|s| *s = false);
+        for v in self.pass(k - 1) {
+            self.sees_goal[v as usize] = true;
+        }
+    }
+
+    /// The nodes joined to `u` by an edge, found by u's own pass.
+    fn pass(&mut self, u: usize) -> Vec<u32> {
+        let before = self.graph.edges.len();
+        if self.index.convex {
+            let mut s = NodeScratch::new(&self.inflated);
+            edges_from_node(
+                &mut self.graph,
+                &mut self.index,
+                &self.inflated,
+                u,
+                Targets::All,
+                &mut s,
+            );
+        } else {
+            general_edges_from_node(&mut self.graph, &mut self.index, &self.inflated, u, 0);
+        }
+        self.passes += 1;
+        let u = u as u32;
+        self.graph.edges[before..]
+            .iter()
+            .map(|&[a, b]| if a == u { b } else { a })
+            .collect()
+    }
+
+    /// Number of nodes: D1 = start, the corners, Dk = goal.
+    pub fn len(&self) -> usize {
+        self.graph.nodes.len()
+    }
+
+    /// Whether there are no nodes (never: start and goal are always there).
+    pub fn is_empty(&self) -> bool {
+        self.graph.nodes.is_empty()
+    }
+
+    pub fn nodes(&self) -> &[Point] {
+        &self.graph.nodes
+    }
+
+    /// The neighbours of node `u`, into `out` (cleared first); a corner's are found by
+    /// its pass the first time it is asked.
+    pub fn neighbours(&mut self, u: usize, out: &mut Vec<u32>) {
+        out.clear();
+        let k = self.len();
+        if u == 0 {
+            out.extend_from_slice(&self.from_start);
+            return;
+        }
+        if u == k - 1 {
+            out.extend((0..k as u32).filter(|&v| self.sees_goal[v as usize]));
+            return;
+        }
+        if self.corners[u].is_none() {
+            let mut found = self.pass(u);
+            found.retain(|&v| v != 0 && v as usize != k - 1);
+            self.corners[u] = Some(found);
+        }
+        out.extend_from_slice(self.corners[u].as_deref().unwrap_or_default());
+        if self.sees_goal[u] {
+            out.push(k as u32 - 1);
+        }
+    }
+
+    /// Whether the passes so far spent more than the full build's O(n² log n) budget.
+    pub fn over_budget(&self) -> bool {
+        self.index.work > self.budget.limit
+    }
+
+    /// Per-node passes run since the graph was made or its ends last moved.
+    pub fn passes(&self) -> usize {
+        self.passes
+    }
+
+    /// The graph found so far: every node, the edges of the nodes that were expanded.
+    pub fn graph(&self) -> VisibilityGraph {
+        let mut g = self.graph.clone();
+        sort_edges(&mut g);
+        g
+    }
+}
