@@ -9,7 +9,7 @@ CARGO ?= cargo
 export PATH := $(HOME)/.cargo/bin:$(PATH)
 
 .PHONY: all tools wasm-target wasm-bindgen-cli node-deps pkg pkg-node dist serve test \
-        test-native test-wasm test-browser typecheck bench fuzz fmt clean
+        test-native test-wasm test-browser typecheck lint bench fuzz fmt clean
 
 all: dist
 
@@ -60,7 +60,15 @@ serve: dist
 	python3 -m http.server $(PORT) --bind 127.0.0.1 --directory dist
 
 # --- tests --------------------------------------------------------------------
-test: test-native test-wasm typecheck test-browser
+test: lint test-native test-wasm typecheck test-browser
+
+# Habits the code keeps: formatted, clippy-clean natively and in wasm32, docs that build
+# without warnings (the public API documented).
+lint: wasm-target
+	$(CARGO) fmt --all -- --check
+	$(CARGO) clippy --all-targets -- -D warnings
+	$(CARGO) clippy --lib --target $(WASM_TARGET) -- -D warnings
+	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --no-deps --lib
 
 test-native:
 	$(CARGO) test

@@ -15,7 +15,7 @@ use turnpath::scene::{Scene, VisibilityMethod};
 use turnpath::stages::margin::Vehicle;
 use turnpath::stages::obstacles::build_obstacles;
 use turnpath::stages::visibility::{
-    build_visibility, build_visibility_naive, build_visibility_sweep, CachedBuild, VisibilityCache,
+    build_visibility, build_visibility_naive, build_visibility_sweep, CachedBuild,
 };
 
 /// MINSTD generator, as in benches/scene_gen.py.

@@ -3,6 +3,7 @@
 
 use super::*;
 
+/// Number of layer bits in the format.
 pub const LAYER_COUNT: u32 = 11;
 
 /// Which layers are drawn: a bitmask, bit order as the constants (bit 0 = image).
