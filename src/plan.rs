@@ -44,6 +44,16 @@ pub enum GraphMode {
     Full,
 }
 
+impl GraphMode {
+    /// `"query"` or `"full"` (the plan JSON's `graph`).
+    pub fn name(self) -> &'static str {
+        match self {
+            GraphMode::Query => "query",
+            GraphMode::Full => "full",
+        }
+    }
+}
+
 /// Options that change what is built and recorded, not the path's length.
 #[derive(Clone, Copy, Default)]
 pub struct PlanOptions<'a> {
@@ -524,8 +534,9 @@ impl Plan {
 
     /// The CLI's JSON:
     /// `{"reachable":…,"reason":…,"length":L|null,"path":[[x,y],…],"nodes":k,
-    /// "visible_edges":e,"forbidden_edges":f,"sweeps":s}` where `visible_edges` counts the
-    /// graph's edges and `forbidden_edges` the examined segments the forbidden-path test
+    /// "visible_edges":e,"forbidden_edges":f,"sweeps":s,"graph":"query"|"full","expanded":x}`
+    /// where `visible_edges` counts the graph's edges (the query's: those of the `expanded`
+    /// nodes' passes) and `forbidden_edges` the examined segments the forbidden-path test
     /// rejected (the exact build examines only segments tangent at both ends, the paper's
     /// every pair). With smoothing a `"smooth":{"length":…,"arcs":n,"infeasible":[…]}`
     /// member follows.
@@ -555,11 +566,13 @@ impl Plan {
             json_point(&mut o, p);
         }
         o.push_str(&format!(
-            "],\"nodes\":{},\"visible_edges\":{},\"forbidden_edges\":{},\"sweeps\":{}",
+            "],\"nodes\":{},\"visible_edges\":{},\"forbidden_edges\":{},\"sweeps\":{},\"graph\":\"{}\",\"expanded\":{}",
             self.nodes.len(),
             self.visible.len(),
             self.forbidden,
-            self.sweeps
+            self.sweeps,
+            self.graph.name(),
+            self.expanded
         ));
         if let Some(s) = &self.smoothed {
             let inf: Vec<String> = s
