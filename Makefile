@@ -9,7 +9,7 @@ CARGO ?= cargo
 export PATH := $(HOME)/.cargo/bin:$(PATH)
 
 .PHONY: all tools wasm-target wasm-bindgen-cli node-deps pkg pkg-node dist serve test \
-        test-native test-wasm test-browser typecheck lint bench fuzz fmt clean
+        test-native test-wasm test-browser typecheck lint lint-js bench fuzz fmt clean
 
 all: dist
 
@@ -49,9 +49,14 @@ pkg-node: wasm-target wasm-bindgen-cli
 # A self-contained static site; every URL in it is relative, so it works under a sub-path.
 dist: pkg
 	rm -rf dist && mkdir -p dist/pkg
-	cp index.html dist/
+	cp index.html manifest.webmanifest dist/
 	cp -r www dist/www
 	cp pkg/turnpath.js pkg/turnpath_bg.wasm dist/pkg/
+	@# The service worker precaches every file of this build; its cache is named by their hash.
+	@cd dist && files=$$(find index.html manifest.webmanifest www pkg -type f | LC_ALL=C sort) && \
+	  version=$$(cat $$files | sha256sum | cut -c1-16) && \
+	  list=$$(printf '"%s",' $$files) && \
+	  sed -e "s|/\* SHELL \*/|$$list|" -e "s|^const VERSION = 'dev';|const VERSION = '$$version';|" ../sw.js > sw.js
 	@printf 'dist/pkg/turnpath_bg.wasm: %s bytes, %s gzipped\n' \
 	  "$$(wc -c < dist/pkg/turnpath_bg.wasm)" "$$(gzip -9c dist/pkg/turnpath_bg.wasm | wc -c)"
 
@@ -78,6 +83,10 @@ test-wasm: wasm-target wasm-bindgen-cli
 
 typecheck: node-deps pkg
 	npx tsc --noEmit -p tsconfig.json
+
+# The JS formatter's check (prettier, .prettierrc): the app, its worker and the browser tests.
+lint-js: node-deps
+	npx prettier --check www tests/browser sw.js
 
 test-browser: node-deps dist
 	node --test --test-concurrency=1 tests/browser/

@@ -59,9 +59,9 @@ pub struct DetectOptions {
 impl Default for DetectOptions {
     fn default() -> Self {
         DetectOptions {
-            k: 4,
-            c: 6.0,
-            radius: 6,
+            k: DetectOptions::DEFAULT_K,
+            c: DetectOptions::DEFAULT_C,
+            radius: DetectOptions::DEFAULT_RADIUS,
             tb: None,
             threshold: ThresholdMode::Otsu,
             polarity: Polarity::Dark,
@@ -84,9 +84,76 @@ fn bad(name: &str, message: impl Into<String>) -> Error {
 }
 
 impl DetectOptions {
-    /// Parse `{"k":4,"c":4,"radius":6,"tb":null,"threshold":"otsu"|N,
+    /// Default k (the paper's 4). The CLI's `--k` and the app's field start here.
+    pub const DEFAULT_K: usize = 4;
+    /// Default C (see [`DetectOptions::c`] for why 6 and not the paper's 1). The CLI's
+    /// `--c` and the app's field start here, so both find the same corners by default.
+    pub const DEFAULT_C: f64 = 6.0;
+    /// Default suppression radius r (the paper's 6).
+    pub const DEFAULT_RADIUS: usize = 6;
+    /// Smallest and largest k.
+    pub const K_MIN: usize = 1;
+    pub const K_MAX: usize = 64;
+    /// C must be above 0 (it is a tangent) and at most this.
+    pub const C_MAX: f64 = 100.0;
+    /// Smallest and largest suppression radius (0: no suppression).
+    pub const RADIUS_MIN: usize = 0;
+    pub const RADIUS_MAX: usize = 1000;
+    /// Largest explicit Tb (edge points).
+    pub const TB_MAX: usize = 100_000_000;
+
+    /// The one range check of every field, used by [`DetectOptions::from_json`], the
+    /// share-link decoder and the CLI (through `from_json`). The error names the field.
+    pub fn validate(&self) -> Result<(), Error> {
+        if !(Self::K_MIN..=Self::K_MAX).contains(&self.k) {
+            return Err(bad(
+                "k",
+                format!(
+                    "is {}; it must be a whole number from {} to {}",
+                    self.k,
+                    Self::K_MIN,
+                    Self::K_MAX
+                ),
+            ));
+        }
+        if !(self.c.is_finite() && self.c > 0.0 && self.c <= Self::C_MAX) {
+            return Err(bad(
+                "c",
+                format!(
+                    "is {}; it must be a number above 0 and at most {}",
+                    self.c,
+                    Self::C_MAX
+                ),
+            ));
+        }
+        if !(Self::RADIUS_MIN..=Self::RADIUS_MAX).contains(&self.radius) {
+            return Err(bad(
+                "radius",
+                format!(
+                    "is {}; it must be a whole number from {} to {}",
+                    self.radius,
+                    Self::RADIUS_MIN,
+                    Self::RADIUS_MAX
+                ),
+            ));
+        }
+        if let Some(tb) = self.tb {
+            if tb > Self::TB_MAX {
+                return Err(bad(
+                    "tb",
+                    format!(
+                        "is {tb}; it must be a whole number from 0 to {}",
+                        Self::TB_MAX
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Parse `{"k":4,"c":6,"radius":6,"tb":null,"threshold":"otsu"|N,
     /// "obstacles":"dark"|"light","raw":false}`; every field is optional, unknown fields
-    /// and out-of-range values are errors.
+    /// and out-of-range values are errors (ranges: [`DetectOptions::validate`]).
     pub fn from_json(text: &str) -> Result<DetectOptions, Error> {
         let mut o = DetectOptions::default();
         if text.trim().is_empty() {
@@ -98,36 +165,30 @@ impl DetectOptions {
             .as_object()
             .ok_or_else(|| bad("options", "must be a JSON object"))?;
         for (key, v) in map {
-            let int = |lo: u64, hi: u64| -> Result<u64, Error> {
+            // Whole numbers only; the range is validate()'s.
+            let whole = || -> Result<usize, Error> {
                 v.as_u64()
-                    .filter(|n| (lo..=hi).contains(n))
-                    .ok_or_else(|| bad(key, format!("must be a whole number from {lo} to {hi}")))
+                    .and_then(|n| usize::try_from(n).ok())
+                    .ok_or_else(|| bad(key, "must be a whole number"))
             };
             match key.as_str() {
-                "k" => o.k = int(1, 64)? as usize,
-                "radius" => o.radius = int(0, 1000)? as usize,
-                "c" => {
-                    o.c = v
-                        .as_f64()
-                        .filter(|c| c.is_finite() && *c > 0.0 && *c <= 100.0)
-                        .ok_or_else(|| bad("c", "must be a number above 0 and at most 100"))?
-                }
-                "tb" => {
-                    o.tb = if v.is_null() {
-                        None
-                    } else {
-                        Some(int(0, 100_000_000)? as usize)
-                    }
-                }
+                "k" => o.k = whole()?,
+                "radius" => o.radius = whole()?,
+                "c" => o.c = v.as_f64().ok_or_else(|| bad("c", "must be a number"))?,
+                "tb" => o.tb = if v.is_null() { None } else { Some(whole()?) },
                 "threshold" => {
                     o.threshold = match v {
                         serde_json::Value::String(s) if s == "otsu" => ThresholdMode::Otsu,
-                        _ => ThresholdMode::Manual(int(0, 255).map_err(|_| {
-                            bad(
-                                "threshold",
-                                "must be \"otsu\" or a grey level from 0 to 255",
-                            )
-                        })? as u8),
+                        _ => ThresholdMode::Manual(
+                            v.as_u64()
+                                .and_then(|n| u8::try_from(n).ok())
+                                .ok_or_else(|| {
+                                    bad(
+                                        "threshold",
+                                        "must be \"otsu\" or a grey level from 0 to 255",
+                                    )
+                                })?,
+                        ),
                     }
                 }
                 "obstacles" => {
@@ -150,7 +211,25 @@ impl DetectOptions {
                 }
             }
         }
+        o.validate()?;
         Ok(o)
+    }
+
+    /// Defaults and ranges of every field as JSON, for the app to build its fields from:
+    /// `{"k":{"min":1,"max":64,"default":4},"c":{"min":0,"minExclusive":true,"max":100,
+    /// "default":6},"radius":{…},"tb":{"min":0,"max":…,"default":null},
+    /// "threshold":{"min":0,"max":255,"default":"otsu"},"obstacles":{"default":"dark"}}`.
+    pub fn limits_json() -> String {
+        let d = DetectOptions::default();
+        serde_json::json!({
+            "k": {"min": Self::K_MIN, "max": Self::K_MAX, "default": d.k},
+            "c": {"min": 0, "minExclusive": true, "max": Self::C_MAX, "default": d.c},
+            "radius": {"min": Self::RADIUS_MIN, "max": Self::RADIUS_MAX, "default": d.radius},
+            "tb": {"min": 0, "max": Self::TB_MAX, "default": d.tb},
+            "threshold": {"min": 0, "max": 255, "default": "otsu"},
+            "obstacles": {"default": match d.polarity { Polarity::Dark => "dark", Polarity::Light => "light" }},
+        })
+        .to_string()
     }
 }
 
@@ -540,6 +619,10 @@ mod tests {
         );
         for (text, name) in [
             (r#"{"k":0}"#, "k"),
+            (r#"{"k":65}"#, "k"),
+            (r#"{"c":100.5}"#, "c"),
+            (r#"{"radius":1001}"#, "radius"),
+            (r#"{"tb":100000001}"#, "tb"),
             (r#"{"k":2.5}"#, "k"),
             (r#"{"c":-1}"#, "c"),
             (r#"{"threshold":256}"#, "threshold"),
@@ -555,6 +638,25 @@ mod tests {
                 other => panic!("{text}: {other:?}"),
             }
         }
+    }
+
+    #[test]
+    fn limits_are_the_validated_ranges() {
+        let l: serde_json::Value = serde_json::from_str(&DetectOptions::limits_json()).unwrap();
+        let d = DetectOptions::default();
+        assert_eq!(l["k"]["default"], d.k);
+        assert_eq!(l["c"]["default"], d.c);
+        assert_eq!(l["radius"]["default"], d.radius);
+        // Each bound is accepted and one step past it is refused.
+        for (field, lo, hi) in [("k", 1, 64), ("radius", 0, 1000)] {
+            assert_eq!(l[field]["min"], lo);
+            assert_eq!(l[field]["max"], hi);
+            for (v, ok) in [(lo, true), (hi, true), (hi + 1, false)] {
+                let r = DetectOptions::from_json(&format!("{{\"{field}\":{v}}}"));
+                assert_eq!(r.is_ok(), ok, "{field} = {v}");
+            }
+        }
+        assert!(DetectOptions::from_json(r#"{"c":100}"#).is_ok());
     }
 
     #[test]

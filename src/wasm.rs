@@ -623,3 +623,23 @@ pub fn decode_link(hash: &str) -> Result<String, JsError> {
         view.to_json()
     ))
 }
+
+// ---- defaults the app builds its controls from -----------------------------------------
+
+/// Detection defaults and ranges as JSON ([`DetectOptions::limits_json`](crate::detect::DetectOptions::limits_json)):
+/// the app's detection fields take their min, max and starting value from here, so the app
+/// and the CLI start from the same settings.
+#[wasm_bindgen(js_name = detectLimits)]
+pub fn detect_limits() -> String {
+    crate::detect::DetectOptions::limits_json()
+}
+
+/// The layers a new map shows (`Layers::default`), as the share link's layer JSON
+/// (`{"image":true,…,"labels":false}`).
+#[wasm_bindgen(js_name = defaultLayers)]
+pub fn default_layers() -> String {
+    let ui: serde_json::Value =
+        serde_json::from_str(&crate::scene::link::ViewSettings::default().to_json())
+            .unwrap_or_default();
+    ui["layers"].to_string()
+}

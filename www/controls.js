@@ -14,8 +14,19 @@ const VEHICLE_FIELDS = /** @type {const} */ ([
   ['v-length', 'length_m'], ['v-width', 'width_m'], ['v-turn', 'turn_angle_deg'],
 ]);
 
-/** Build the panel's dynamic parts and wire every control. @param {any} app */
+/** @typedef {import('./main.js').App} App */
+
+/** Build the panel's dynamic parts and wire every control. @param {App} app */
 export function setupControls(app) {
+  // The detection fields' ranges are the engine's (DetectOptions), one definition for all.
+  const lim = app.limits;
+  for (const [id, r] of /** @type {const} */ ([['p-k', lim.k], ['p-c', lim.c], ['p-radius', lim.radius], ['p-tb', lim.tb]])) {
+    // C's lower bound is exclusive: the field's min is the smallest step above it.
+    $(id).min = String(id === 'p-c' ? 0.1 : r.min);
+    $(id).max = String(r.max);
+  }
+  $('p-threshold').min = String(lim.threshold.min);
+  $('p-threshold').max = String(lim.threshold.max);
   const select = /** @type {HTMLSelectElement} */ (document.getElementById('example'));
   for (const ex of EXAMPLES) {
     const o = document.createElement('option');
@@ -58,7 +69,7 @@ export function setupControls(app) {
   // keeps one job in the worker and skips settings the map already shows.
   for (const id of DETECT_FIELDS) {
     const changed = () => {
-      const d = readDetect();
+      const d = readDetect(app.limits);
       if (!d) return; // a half-typed or out-of-range value: wait for a usable one
       $('p-threshold').disabled = d.threshold === 'otsu';
       app.ui.detect = d;
@@ -67,7 +78,9 @@ export function setupControls(app) {
     $(id).addEventListener('input', changed);
     $(id).addEventListener('change', changed);
     // Leaving a field with an unusable value shows the setting in use again.
-    $(id).addEventListener('blur', () => { if (!readDetect()) syncControls(app); });
+    $(id).addEventListener('blur', () => {
+      if (!readDetect(app.limits)) syncControls(app);
+    });
   }
 
   // Vehicle fields and the band.
@@ -88,9 +101,15 @@ export function setupControls(app) {
   $('v-robot').addEventListener('click', () => app.editor.setFields({ vehicle: { ...DEFAULT_VEHICLE }, margin: undefined }));
 
   for (const b of document.querySelectorAll('[data-tool]')) {
-    b.addEventListener('click', () => app.input.setTool(/** @type {any} */ (b.getAttribute('data-tool'))));
+    const tool = b.getAttribute('data-tool');
+    if (tool === 'move' || tool === 'polygon' || tool === 'regular') b.addEventListener('click', () => app.input.setTool(tool));
   }
-  $('delete').addEventListener('click', () => app.editor.deleteSelected());
+  $('delete').addEventListener('click', () => app.input.deleteItem());
+  const items = /** @type {HTMLSelectElement} */ (document.getElementById('item-select'));
+  items.addEventListener('change', () => app.input.selectItem(items.value ? JSON.parse(items.value) : null));
+  $('cancel-plan').addEventListener('click', () => app.cancelPlan());
+  $('learn-open').addEventListener('click', () => openLearn());
+  $('keys-open').addEventListener('click', () => openKeys());
   $('undo').addEventListener('click', () => app.undo());
   $('redo').addEventListener('click', () => app.redo());
   $('fit').addEventListener('click', () => app.fit());
@@ -105,13 +124,35 @@ export function setupControls(app) {
   });
 }
 
-/** The detection fields, or null when one is out of range (the field says why). */
-export function readDetect() {
+/** Open the Learn section (from the top bar) and bring it into view. */
+export function openLearn() {
+  const panel = /** @type {HTMLElement} */ (document.getElementById('panel'));
+  if (panel.classList.contains('collapsed')) $('panel-toggle').click();
+  const teach = /** @type {HTMLDetailsElement} */ (document.getElementById('teach'));
+  teach.open = true;
+  teach.scrollIntoView({ block: 'start' });
+  /** @type {HTMLElement} */ (teach.querySelector('summary')).focus({ preventScroll: true });
+}
+
+/** Show the keyboard sheet. */
+export function openKeys() {
+  const d = /** @type {HTMLDialogElement} */ (document.getElementById('keys'));
+  if (!d.open) d.showModal();
+}
+
+/**
+ * The detection fields, or null when one is out of the engine's range (the field says why).
+ * @param {import('./types.js').DetectLimits} lim
+ * @returns {import('./types.js').DetectSettings|null}
+ */
+export function readDetect(lim) {
   const num = (/** @type {string} */ id) => $(id).valueAsNumber;
   const k = num('p-k'), c = num('p-c'), radius = num('p-radius');
   const tbRaw = $('p-tb').value.trim();
   const mode = $('p-threshold-mode').value;
-  if (!(k >= 1) || !(c > 0) || !(radius >= 1)) return null;
+  const within = (/** @type {number} */ v, /** @type {{min:number, max:number}} */ r) => v >= r.min && v <= r.max;
+  if (!within(k, lim.k) || !(c > lim.c.min && c <= lim.c.max) || !within(radius, lim.radius)) return null;
+  if (tbRaw !== '' && !within(Number(tbRaw), lim.tb)) return null;
   return {
     k: Math.round(k), c, radius: Math.round(radius),
     tb: tbRaw === '' ? null : Math.max(0, Math.round(Number(tbRaw))),
@@ -120,14 +161,15 @@ export function readDetect() {
   };
 }
 
-/** @param {any} app */
+/** @param {App} app */
 function vehicleChanged(app) {
-  /** @type {any} */ const v = {};
+  /** @type {Record<string, number>} */ const read = {};
   for (const [id, key] of VEHICLE_FIELDS) {
     const x = $(id).valueAsNumber;
     if (!Number.isFinite(x)) return;
-    v[key] = x;
+    read[key] = x;
   }
+  const v = /** @type {import('./types.js').Vehicle} */ (/** @type {unknown} */ (read));
   const scale = $('v-scale').valueAsNumber;
   if (!(scale > 0)) return;
   const auto = $('v-auto').checked;
@@ -138,7 +180,7 @@ function vehicleChanged(app) {
   });
 }
 
-/** Show the app's current state in the panel. @param {any} app */
+/** Show the app's current state in the panel. @param {App} app */
 export function syncControls(app) {
   const s = app.editor.scene, ui = app.ui;
   for (const l of LAYERS) {
@@ -184,7 +226,35 @@ export function syncControls(app) {
   $('limits').textContent = `R_min ${round(rMin, 2)} m (${round(rMin / scale, 1)} px) · L_min ${round(lMin, 2)} m (${round(lMin / scale, 1)} px)`;
   $('undo').disabled = !app.editor.canUndo();
   $('redo').disabled = !app.editor.canRedo();
-  $('delete').disabled = app.editor.selected < 0;
+  $('delete').disabled = !app.input.item;
+  syncItems(app);
+}
+
+/** At most this many obstacles are listed in the "Selected" list (the keys reach every one). */
+const MAX_LISTED = 500;
+
+/** The "Selected" list: start, goal and the obstacles, the keyboard's other way in. @param {App} app */
+export function syncItems(app) {
+  const select = /** @type {HTMLSelectElement} */ (document.getElementById('item-select'));
+  const s = app.editor.scene;
+  const n = Math.min(s.obstacles.length, MAX_LISTED);
+  const want = 3 + n;
+  if (select.options.length !== want) {
+    select.textContent = '';
+    const add = (/** @type {string} */ label, /** @type {object|null} */ hit) => {
+      const o = document.createElement('option');
+      o.textContent = label;
+      o.value = hit ? JSON.stringify(hit) : '';
+      select.append(o);
+    };
+    add('Nothing', null);
+    add('Start', { kind: 'start', index: -1 });
+    add('Goal', { kind: 'goal', index: -1 });
+    for (let i = 0; i < n; i++) add(`Obstacle ${i + 1}`, { kind: 'obstacle', index: i });
+  }
+  const it = app.input.item;
+  const key = !it ? '' : JSON.stringify(it.kind === 'vertex' ? { kind: 'obstacle', index: it.index } : { kind: it.kind, index: it.index });
+  if (select.value !== key && document.activeElement !== select) select.value = key;
 }
 
 /** @param {number} v @param {number} d */

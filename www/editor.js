@@ -4,8 +4,12 @@
 
 /**
  * @typedef {{kind:'start'|'goal'|'vertex'|'obstacle', index:number, vertex?:number}} Hit
- * @typedef {{k:number, c:number, radius:number, tb:number|null, threshold:'otsu'|number, obstacles:string}} DetectSettings
- * @typedef {{scene:any, fromImage:boolean, imageId:number, detect:DetectSettings|null}} Snapshot
+ *   (index: the obstacle, -1 for start and goal)
+ * @typedef {import('./types.js').DetectSettings} DetectSettings
+ * @typedef {import('./types.js').Scene} Scene
+ * @typedef {import('./types.js').Point} Point
+ * @typedef {Point | Point[]} Origin  a point (start, goal, corner) or a polygon (obstacle)
+ * @typedef {{scene:Scene, fromImage:boolean, imageId:number, detect:DetectSettings|null}} Snapshot
  */
 
 const MAX_HISTORY = 200;
@@ -23,7 +27,7 @@ export function pointInPolygon(pt, poly) {
 export class Editor {
   /** @param {(why: string) => void} onChange */
   constructor(onChange) {
-    /** @type {any} */ this.scene = null;
+    /** @type {Scene} */ this.scene = /** @type {Scene} */ (/** @type {unknown} */ (null));
     this.fromImage = false;
     /** Which detected image the map's image layers come from (0: none). */
     this.imageId = 0;
@@ -51,7 +55,7 @@ export class Editor {
 
   /**
    * Replace the whole map (an example, an image, a file) — undoable.
-   * @param {any} scene @param {boolean} fromImage @param {boolean} [undoable] @param {number} [imageId]
+   * @param {Scene} scene @param {boolean} fromImage @param {boolean} [undoable] @param {number} [imageId]
    * @param {DetectSettings|null} [detect] the detection settings that made it
    */
   load(scene, fromImage, undoable = true, imageId = 0, detect = null) {
@@ -140,7 +144,7 @@ export class Editor {
 
   /**
    * Move what `hit` names so that it sits at `origin + delta` (origin = its geometry at drag start).
-   * @param {Hit} hit @param {any} origin @param {number[]} delta
+   * @param {Hit} hit @param {Origin} origin @param {number[]} delta
    */
   moveTo(hit, origin, delta) {
     const s = this.scene;
@@ -149,12 +153,13 @@ export class Editor {
       const c = this.clamp([q[0] + delta[0], q[1] + delta[1]]);
       return [r2(c[0]), r2(c[1])];
     };
-    if (hit.kind === 'start') s.start = at(origin);
-    else if (hit.kind === 'goal') s.goal = at(origin);
-    else if (hit.kind === 'vertex' && hit.vertex !== undefined) s.obstacles[hit.index][hit.vertex] = at(origin);
+    const point = /** @type {Point} */ (origin);
+    if (hit.kind === 'start') s.start = at(point);
+    else if (hit.kind === 'goal') s.goal = at(point);
+    else if (hit.kind === 'vertex' && hit.vertex !== undefined) s.obstacles[hit.index][hit.vertex] = at(point);
     else if (hit.kind === 'obstacle') {
       // Keep the whole shape on the map: limit the delta by its bounding box.
-      const poly = /** @type {number[][]} */ (origin);
+      const poly = /** @type {Point[]} */ (origin);
       let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
       for (const [x, y] of poly) { x0 = Math.min(x0, x); y0 = Math.min(y0, y); x1 = Math.max(x1, x); y1 = Math.max(y1, y); }
       const dx = Math.min(s.width - x1, Math.max(-x0, delta[0]));
@@ -164,24 +169,22 @@ export class Editor {
     this.touched();
   }
 
-  /** The geometry a drag starts from. @param {Hit} hit */
+  /** The geometry a drag starts from. @param {Hit} hit @returns {Origin} */
   originOf(hit) {
     const s = this.scene;
     if (hit.kind === 'start') return s.start.slice();
     if (hit.kind === 'goal') return s.goal.slice();
     if (hit.kind === 'vertex' && hit.vertex !== undefined) return s.obstacles[hit.index][hit.vertex].slice();
-    return s.obstacles[hit.index].map((/** @type {number[]} */ q) => q.slice());
+    return s.obstacles[hit.index].map((q) => q.slice());
   }
 
   /** A map detected from an image keeps that origin (its polygons are ordinary, editable obstacles). */
   touched() {}
 
-  /** Nudge the selected obstacle (keyboard editing). @param {number} dx @param {number} dy */
-  nudgeSelected(dx, dy) {
-    const i = this.selected;
-    if (i < 0 || i >= this.scene.obstacles.length) return false;
+  /** Move an item by (dx, dy) pixels (keyboard editing), undoable. @param {Hit} hit @param {number} dx @param {number} dy */
+  nudge(hit, dx, dy) {
+    if (hit.index >= this.scene.obstacles.length) return false;
     this.push();
-    const hit = /** @type {Hit} */ ({ kind: 'obstacle', index: i });
     this.moveTo(hit, this.originOf(hit), [dx, dy]);
     this.onChange('nudge');
     return true;
@@ -243,12 +246,13 @@ export class Editor {
     return true;
   }
 
-  /** Change settings fields of the scene (undoable). @param {Record<string, any>} fields */
+  /** Change settings fields of the scene (undoable). @param {Partial<Scene>} fields */
   setFields(fields) {
     this.push();
+    const scene = /** @type {Record<string, unknown>} */ (/** @type {unknown} */ (this.scene));
     for (const [k, v] of Object.entries(fields)) {
-      if (v === undefined) delete this.scene[k];
-      else this.scene[k] = v;
+      if (v === undefined) delete scene[k];
+      else scene[k] = v;
     }
     this.onChange('settings');
   }

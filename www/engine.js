@@ -1,23 +1,32 @@
 // @ts-check
 // The only module that imports the wasm package. It wraps the Engine behind a small API
 // the page and the worker use: settings through set_scene, geometry through set_geometry
-// (flat typed arrays), and the plan's arrays read back for drawing.
-import init, * as wasm from '../pkg/turnpath.js';
+// (flat typed arrays), and the plan's arrays read back for drawing. The types are the
+// generated pkg/turnpath.d.ts's.
+import init, {
+  Engine,
+  decode_link,
+  defaultLayers,
+  detectLimits,
+  encode_link,
+  render_polygons_rgba,
+  vehicle_limits,
+} from '../pkg/turnpath.js';
 
 /**
- * @typedef {{xy: Float64Array, offsets: Uint32Array}} Polys
- * @typedef {{reachable:boolean, reason:string|undefined, length:number, margin:number,
- *   obstacles:Polys, inflated:Polys, nodes:Float64Array, visible:Uint32Array, forbidden:Uint32Array|null,
- *   path:Float64Array, pathNodes:Uint32Array, smoothed:Float64Array|null, timings:number[],
- *   build:string}} PlanView
+ * @typedef {import('./types.js').Scene} Scene
+ * @typedef {import('./types.js').Vehicle} Vehicle
+ * @typedef {import('./types.js').PlanView} PlanView
+ * @typedef {import('./types.js').DetectResult} DetectResult
+ * @typedef {import('./types.js').DetectLimits} DetectLimits
+ * @typedef {import('./types.js').Layers} Layers
+ * @typedef {{k:number, c:number, radius:number, tb?:number, threshold:'otsu'|number,
+ *   obstacles:'dark'|'light'}} DetectOptionsJson  the engine's detection options JSON
  */
 
-/** @type {any} */
-const W = wasm;
-
-/** Flat arrays of a scene's geometry. @param {any} scene */
+/** Flat arrays of a scene's geometry. @param {Scene} scene */
 export function flatGeometry(scene) {
-  const obstacles = /** @type {number[][][]} */ (scene.obstacles);
+  const obstacles = scene.obstacles;
   let n = 0;
   for (const p of obstacles) n += p.length;
   const xy = new Float64Array(2 * n);
@@ -35,7 +44,7 @@ export function flatGeometry(scene) {
   return { startGoal, xy, offsets };
 }
 
-/** The scene fields that are settings rather than geometry. @param {any} scene */
+/** The scene fields that are settings rather than geometry. @param {Scene} scene */
 function settingsKey(scene) {
   const { start, goal, obstacles, ...rest } = scene;
   return JSON.stringify(rest);
@@ -48,47 +57,39 @@ export function messageOf(/** @type {unknown} */ e) {
 }
 
 export class EngineApi {
-  /** @param {any} engine */
+  /** @param {Engine} engine */
   constructor(engine) {
     this.engine = engine;
-    const has = (/** @type {string} */ m) => typeof engine[m] === 'function';
-    this.native = {
-      planner: has('set_geometry') && has('plan') && has('set_scene') && has('path_points'),
-      detect: has('detect') && has('turning_points'),
-      render: typeof W.render_polygons_rgba === 'function',
-      limits: typeof W.vehicle_limits === 'function',
-      labels: has('labels_json'),
-      trace: has('search_trace_json'),
-      explain: has('explain_segment_json'),
-    };
-    /** Entry points this build lacks (reported at boot). @type {string[]} */
-    this.missing = Object.entries(this.native).filter(([, v]) => !v).map(([k]) => k);
     /** @type {string|null} */ this.key = null;
-    /** @type {any} */ this.scene = null;
+    /** @type {Scene|null} */ this.scene = null;
   }
 
-  /** R_min and L_min in metres for a vehicle. @param {any} v @returns {number[]} */
+  /** R_min and L_min in metres for a vehicle. @param {Vehicle} v @returns {number[]} */
   vehicleLimits(v) {
-    const args = [v.wheelbase_m, v.tread_m, v.max_steer_deg, v.length_m, v.width_m, v.turn_angle_deg];
-    return Array.from(W.vehicle_limits(...args));
+    return Array.from(
+      vehicle_limits(v.wheelbase_m, v.tread_m, v.max_steer_deg, v.length_m, v.width_m, v.turn_angle_deg),
+    );
   }
 
-  /** The margin the planner uses for a scene, in pixels. @param {any} scene */
+  /** The margin the planner uses for a scene, in pixels. @param {Scene} scene */
   marginOf(scene) {
     if (typeof scene.margin === 'number') return scene.margin;
-    if (scene.vehicle && scene.scale_m_per_px > 0) return this.vehicleLimits(scene.vehicle)[1] / scene.scale_m_per_px;
+    const scale = scene.scale_m_per_px ?? 0;
+    if (scene.vehicle && scale > 0) return this.vehicleLimits(scene.vehicle)[1] / scale;
     return 0;
   }
 
   /**
    * Hand the engine a scene: settings through set_scene only when they changed, geometry
    * through set_geometry (flat arrays) otherwise. Throws the engine's Error on bad input.
-   * @param {any} scene
+   * @param {Scene} scene
    */
   update(scene) {
     this.scene = scene;
     const key = settingsKey(scene);
     if (key !== this.key) {
+      // A refused scene leaves no key: the next update sends the settings again.
+      this.key = null;
       this.engine.set_scene(JSON.stringify(scene));
       this.key = key;
     } else {
@@ -106,7 +107,7 @@ export class EngineApi {
     const max = opts.maxForbiddenNodes ?? 400;
     const e = this.engine;
     e.plan();
-    const reachable = !!e.reachable();
+    const reachable = e.reachable();
     return {
       reachable,
       reason: reachable ? undefined : (e.reason() ?? 'no path'),
@@ -119,7 +120,7 @@ export class EngineApi {
       forbidden: opts.forbidden ? e.forbidden_edges(max) : null,
       path: e.path_points(),
       pathNodes: e.path_nodes(),
-      smoothed: this.scene?.smooth && typeof e.smoothed_path_points === 'function' ? e.smoothed_path_points() : null,
+      smoothed: this.scene?.smooth ? e.smoothed_path_points() : null,
       timings: Array.from(e.plan_timings()),
       // How the visibility graph was made: 'full', 'unchanged', 'new base' or 'reused'.
       build: e.visibility_build(),
@@ -128,39 +129,59 @@ export class EngineApi {
 
   /** Dark polygons on white as RGBA. @param {Float64Array} xy @param {Uint32Array} offsets @param {number} w @param {number} h */
   renderPolygons(xy, offsets, w, h, antialias = true) {
-    return W.render_polygons_rgba(xy, offsets, w, h, antialias);
+    return render_polygons_rgba(xy, offsets, w, h, antialias);
   }
 
   /**
    * Run the vision stages (in the worker) and copy out every stage's arrays.
-   * @param {Uint8Array} rgba @param {number} w @param {number} h @param {object} options
+   * @param {Uint8Array} rgba @param {number} w @param {number} h @param {DetectOptionsJson} options
+   * @returns {DetectResult}
    */
   detect(rgba, w, h, options) {
-    if (!this.native.detect) throw new Error('This build of the engine cannot detect obstacles in images.');
     const e = this.engine;
     e.detect(rgba, w, h, JSON.stringify(options));
     return {
-      width: e.image_width(), height: e.image_height(), threshold: e.threshold(),
-      histogram: e.histogram(), gray: e.gray(), binary: e.binary(), edges: e.edges(),
-      boundaryPoints: e.boundary_points(), boundaryOffsets: e.boundary_offsets(),
-      cornerIndices: e.corner_indices(), cornerOffsets: e.corner_offsets(),
-      turningPoints: e.turning_points(), turningOffsets: e.turning_point_offsets(),
+      width: e.image_width(),
+      height: e.image_height(),
+      threshold: e.threshold(),
+      histogram: e.histogram(),
+      gray: e.gray(),
+      binary: e.binary(),
+      edges: e.edges(),
+      boundaryPoints: e.boundary_points(),
+      boundaryOffsets: e.boundary_offsets(),
+      cornerIndices: e.corner_indices(),
+      cornerOffsets: e.corner_offsets(),
+      turningPoints: e.turning_points(),
+      turningOffsets: e.turning_point_offsets(),
       timings: Array.from(e.detect_timings()),
-      tc: typeof e.tc === 'function' ? e.tc() : NaN,
+      tc: e.tc(),
     };
   }
 
-  /** Share-link codec (used by share.js). */
+  /** The share code (`v1.…`) of a scene and UI JSON; throws the engine's message. */
   encodeLink(/** @type {string} */ sceneJson, /** @type {string} */ uiJson) {
-    return W.encode_link(sceneJson, uiJson);
+    return encode_link(sceneJson, uiJson);
   }
+
+  /** `{"scene":…,"ui":…}` JSON of a link hash; throws the engine's message. */
   decodeLink(/** @type {string} */ hash) {
-    return W.decode_link(hash);
+    return decode_link(hash);
   }
+}
+
+/** Detection defaults and ranges, from the engine (`DetectOptions`). @returns {DetectLimits} */
+export function detectionLimits() {
+  return JSON.parse(detectLimits());
+}
+
+/** The layers a new map shows, from the engine (`Layers::default`). @returns {Layers} */
+export function startingLayers() {
+  return JSON.parse(defaultLayers());
 }
 
 /** Load the wasm module and make an engine handle. */
 export async function loadEngine() {
   await init();
-  return new EngineApi(new W.Engine());
+  return new EngineApi(new Engine());
 }

@@ -1,19 +1,25 @@
 // @ts-check
 // Pointer (mouse, touch, pen), wheel and keyboard gestures on the map canvas. Pointer
 // moves are only recorded here; the app applies the latest one in its animation frame.
+// The keyboard reaches every item: N / Shift+N step through start, goal and obstacles,
+// C / Shift+C through the selected obstacle's corners, arrows move the item.
+import { openKeys, syncItems } from './controls.js';
 
 /**
  * @typedef {import('./editor.js').Hit} Hit
- * @typedef {{hit:Hit, origin:any, down:number[], pushed:boolean}} Drag
+ * @typedef {import('./editor.js').Origin} Origin
+ * @typedef {{hit:Hit, origin:Origin, down:number[], pushed:boolean}} Drag
  */
 
 const HANDLE_PX = 9;
 
 export class Input {
-  /** @param {any} app the App from main.js */
+  /** @param {import('./main.js').App} app */
   constructor(app) {
     this.app = app;
-    this.canvas = /** @type {HTMLCanvasElement} */ (app.canvas);
+    this.canvas = app.canvas;
+    /** The selected item (keyboard or last pressed): arrows move it, Delete removes it. @type {Hit|null} */
+    this.item = null;
     /** @type {'move'|'polygon'|'regular'} */ this.tool = 'move';
     /** @type {Map<number, number[]>} */ this.pointers = new Map();
     /** @type {Drag|null} */ this.drag = null;
@@ -122,7 +128,9 @@ export class Input {
       const hit = this.app.editor.hitTest(w, this.tolerance(e));
       if (hit) {
         this.drag = { hit, origin: this.app.editor.originOf(hit), down: w, pushed: false };
+        this.item = hit;
         if (hit.kind === 'vertex' || hit.kind === 'obstacle') this.app.select(hit.index);
+        else this.app.select(-1, hit);
         this.canvas.className = 'grabbing';
       } else {
         this.panFrom = p;
@@ -187,16 +195,16 @@ export class Input {
     const before = JSON.stringify(this.app.hover);
     this.app.hover = hit;
     this.canvas.className = hit ? (hit.kind === 'obstacle' ? 'grab' : 'pointer') : '';
-    if (JSON.stringify(hit) !== before) {
-      this.app.redraw();
-      this.app.hint(this.describe(hit));
-    }
+    if (JSON.stringify(hit) !== before) this.app.redraw();
+    // Compared as text: after a drag the same item has new coordinates.
+    this.app.hint(this.describe(hit));
   }
 
-  /** What the pointer is over, in words (shown in the hint bar). @param {import('./editor.js').Hit|null} hit */
+  /** What the pointer is over, in words (shown in the hint bar). @param {Hit|null} hit */
   describe(hit) {
     if (!hit) return '';
     const s = this.app.editor.scene;
+    if (hit.index >= s.obstacles.length) return '';
     const xy = (/** @type {number[]} */ p) => `(${p[0].toFixed(1)}, ${p[1].toFixed(1)})`;
     if (hit.kind === 'start') return `Start ${xy(s.start)}: drag to move`;
     if (hit.kind === 'goal') return `Goal ${xy(s.goal)}: drag to move`;
@@ -211,9 +219,71 @@ export class Input {
     const d = this.drag, w = this.pending;
     this.pending = null;
     if (!d || !w) return false;
-    if (!d.pushed) { this.app.editor.push(); d.pushed = true; }
+    if (!d.pushed) {
+      this.app.editor.push();
+      d.pushed = true;
+    }
     this.app.editor.moveTo(d.hit, d.origin, [w[0] - d.down[0], w[1] - d.down[1]]);
+    this.app.hint(this.describe(d.hit));
     return true;
+  }
+
+  /** Stop a drag without applying its last move (a cancelled plan undoes it). */
+  endDragQuietly() {
+    this.drag = null;
+    this.pending = null;
+    this.panFrom = null;
+    this.canvas.className = '';
+  }
+
+  /** Select an item (keyboard, the panel's list), or nothing. @param {Hit|null} hit */
+  selectItem(hit) {
+    const s = this.app.editor.scene;
+    if (hit && hit.index >= s.obstacles.length) hit = null;
+    this.item = hit;
+    this.app.select(hit && (hit.kind === 'obstacle' || hit.kind === 'vertex') ? hit.index : -1, hit);
+    this.app.hint(hit ? this.describe(hit).replace(/: drag.*$/, ': arrows move it, Shift for 10 px') : '');
+  }
+
+  /** Step the selection through start, goal and the obstacles. @param {number} dir +1 or -1 */
+  stepItem(dir) {
+    const s = this.app.editor.scene;
+    const n = 2 + s.obstacles.length;
+    const it = this.item;
+    const at = !it ? -1 : it.kind === 'start' ? 0 : it.kind === 'goal' ? 1 : 2 + it.index;
+    const next = at < 0 ? (dir > 0 ? 0 : n - 1) : (at + dir + n) % n;
+    this.selectItem(next === 0 ? { kind: 'start', index: -1 } : next === 1 ? { kind: 'goal', index: -1 } : { kind: 'obstacle', index: next - 2 });
+  }
+
+  /** Step through the corners of the selected obstacle. @param {number} dir */
+  stepCorner(dir) {
+    const it = this.item;
+    if (!it || it.index < 0) return false;
+    const m = this.app.editor.scene.obstacles[it.index].length;
+    const v = it.kind === 'vertex' && it.vertex !== undefined ? (it.vertex + dir + m) % m : dir > 0 ? 0 : m - 1;
+    this.selectItem({ kind: 'vertex', index: it.index, vertex: v });
+    return true;
+  }
+
+  /** Remove the selected corner or obstacle (start and goal stay). */
+  deleteItem() {
+    const it = this.item;
+    const ed = this.app.editor;
+    if (it && it.kind === 'vertex' && it.vertex !== undefined) {
+      if (!ed.deleteVertex(it.index, it.vertex)) {
+        this.app.notice('An obstacle keeps at least three corners: delete the obstacle instead.');
+        return true;
+      }
+      this.selectItem({ kind: 'obstacle', index: it.index });
+      return true;
+    }
+    if (it && (it.kind === 'start' || it.kind === 'goal')) {
+      this.app.notice(`The ${it.kind} cannot be removed; move it with the arrow keys.`);
+      return true;
+    }
+    const done = ed.deleteSelected();
+    if (done) this.selectItem(null);
+    return done;
   }
 
   endDrag() {
@@ -280,12 +350,28 @@ export class Input {
     if (typing || mod || e.altKey) return;
     const onCanvas = t === this.canvas;
     const v = this.app.view;
+    if (e.key === '?') {
+      openKeys();
+      e.preventDefault();
+      return;
+    }
     switch (e.key) {
-      case 'Escape': this.cancelDraft(); this.setTool('move'); break;
+      case 'Escape':
+        this.cancelDraft();
+        this.setTool('move');
+        this.selectItem(null);
+        break;
+      case 'n': case 'N':
+        if (!onCanvas) return;
+        this.stepItem(e.shiftKey ? -1 : 1);
+        break;
+      case 'c': case 'C':
+        if (!onCanvas || !this.stepCorner(e.shiftKey ? -1 : 1)) return;
+        break;
       case 'Enter': if (this.tool === 'polygon') this.finishDraft(); else return; break;
       case 'Delete': case 'Backspace':
         if (this.tool === 'polygon' && this.draft?.length) { this.draft.pop(); this.app.redraw(); }
-        else if (!this.app.editor.deleteSelected()) return;
+        else if (!this.deleteItem()) return;
         break;
       case 'm': case 'M': this.setTool('move'); break;
       case 'p': case 'P': this.setTool('polygon'); break;
@@ -298,7 +384,10 @@ export class Input {
         const step = e.shiftKey ? 10 : 1;
         const ndx = e.key === 'ArrowLeft' ? -step : e.key === 'ArrowRight' ? step : 0;
         const ndy = e.key === 'ArrowUp' ? -step : e.key === 'ArrowDown' ? step : 0;
-        if (this.app.editor.nudgeSelected(ndx, ndy)) break;
+        if (this.item && this.app.editor.nudge(this.item, ndx, ndy)) {
+          this.app.hint(this.describe(this.item).replace(/: drag.*$/, ''));
+          break;
+        }
         const s = 40;
         v.pan(e.key === 'ArrowLeft' ? s : e.key === 'ArrowRight' ? -s : 0, e.key === 'ArrowUp' ? s : e.key === 'ArrowDown' ? -s : 0);
         this.app.redraw();

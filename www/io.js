@@ -2,13 +2,16 @@
 // Getting maps in and out: file inputs, drag-and-drop, paste; PNG / SVG / scene JSON
 // downloads; scene JSON import; the share link button.
 import { sceneSVG } from './render.js';
+import * as share from './share.js';
 
 /** @param {string} id */
 const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
 
 const MAX_SCENE_BYTES = 20_000_000;
 
-/** @param {any} app */
+/** @typedef {import('./main.js').App} App */
+
+/** @param {App} app */
 export function setupIO(app) {
   const image = /** @type {HTMLInputElement} */ (el('open-image'));
   image.addEventListener('change', () => {
@@ -59,7 +62,7 @@ export function setupIO(app) {
   });
 
   el('export-png').addEventListener('click', () => {
-    app.canvas.toBlob((/** @type {Blob|null} */ b) => {
+    app.canvas.toBlob((b) => {
       if (b) download(b, 'turnpath-view.png');
       else app.alert('The view could not be saved as PNG.');
     }, 'image/png');
@@ -73,12 +76,8 @@ export function setupIO(app) {
   });
   el('copy-link').addEventListener('click', async () => {
     const note = el('share-note');
-    if (!app.share?.copyLink) {
-      note.textContent = 'Share links are not part of this build yet.';
-      return;
-    }
     try {
-      const r = await app.share.copyLink(app.shareState ?? { scene: app.editor.scene, ui: app.uiState() }, app.shareApi);
+      const r = await share.copyLink(app.shareState, app.shareApi);
       note.textContent = r.message;
       app.notice(r.message);
     } catch (e) {
@@ -101,7 +100,7 @@ function download(blob, name) {
 
 /**
  * Restore a scene JSON file. The engine validates it; on any problem the map stays.
- * @param {any} app @param {Blob} file
+ * @param {App} app @param {Blob} file
  */
 export async function openSceneFile(app, file) {
   if (file.size > MAX_SCENE_BYTES) {
@@ -121,9 +120,17 @@ export async function openSceneFile(app, file) {
     return;
   }
   if (typeof scene.width !== 'number' || typeof scene.height !== 'number') {
-    const all = [scene.start, scene.goal, ...scene.obstacles.flat()];
-    scene.width = Math.ceil(Math.max(...all.map((/** @type {number[]} */ p) => p[0])) * 1.05) || 100;
-    scene.height = Math.ceil(Math.max(...all.map((/** @type {number[]} */ p) => p[1])) * 1.05) || 100;
+    // A loop, not Math.max(...points): a spread of a large scene overflows the call stack.
+    let x = Math.max(scene.start[0], scene.goal[0]);
+    let y = Math.max(scene.start[1], scene.goal[1]);
+    for (const poly of scene.obstacles) {
+      for (const p of poly) {
+        if (p[0] > x) x = p[0];
+        if (p[1] > y) y = p[1];
+      }
+    }
+    scene.width = Math.ceil(x * 1.05) || 100;
+    scene.height = Math.ceil(y * 1.05) || 100;
   }
   scene.version = 1;
   try {
@@ -133,19 +140,20 @@ export async function openSceneFile(app, file) {
     app.engine.key = null;
     return;
   }
+  app.newMap = true;
   app.editor.load(scene, false);
 }
 
-/** A first shape check, so a wrong file gets a clear message. @param {any} s */
+/** A first shape check, so a wrong file gets a clear message. @param {Record<string, unknown>} s */
 function checkScene(s) {
-  const pt = (/** @type {any} */ p) => Array.isArray(p) && p.length === 2 && p.every((v) => typeof v === 'number' && Number.isFinite(v));
+  const pt = (/** @type {unknown} */ p) => Array.isArray(p) && p.length === 2 && p.every((v) => typeof v === 'number' && Number.isFinite(v));
   if (!s || typeof s !== 'object' || Array.isArray(s)) return 'it is not a JSON object';
   if (s.version !== undefined && s.version !== 1) return `its version ${String(s.version)} is not one this app reads`;
   if (!pt(s.start)) return '“start” must be [x, y]';
   if (!pt(s.goal)) return '“goal” must be [x, y]';
   if (!Array.isArray(s.obstacles)) return '“obstacles” must be a list of polygons';
   for (let i = 0; i < s.obstacles.length; i++) {
-    const p = s.obstacles[i];
+    const p = /** @type {unknown[]} */ (s.obstacles)[i];
     if (!Array.isArray(p) || !p.every(pt)) return `obstacles[${i}] must be a list of [x, y] points`;
   }
   return null;

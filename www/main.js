@@ -1,28 +1,34 @@
 // @ts-check
-// Boots the app: one App owns the engine handle, the editing model, the view and the
-// worker; every edit is planned and drawn in the same animation frame.
-import { loadEngine, messageOf } from './engine.js';
+// Boots the app: one App owns the engine handle, the editing model, the view, the
+// planning worker (planner.js) and the detection jobs (jobs.js); an edit is sent to the
+// planner in the next animation frame and drawn when its plan arrives.
+import { loadEngine, messageOf, detectionLimits, startingLayers } from './engine.js';
 import { Editor } from './editor.js';
 import { View } from './view.js';
-import { draw, DEFAULT_LAYERS } from './render.js';
+import { draw, setStageColour } from './render.js';
 import { Input } from './input.js';
-import { setupControls, syncControls } from './controls.js';
+import { setupControls, syncControls, syncItems } from './controls.js';
 import { EXAMPLES, IMAGE_ENDPOINTS, exampleById, cloneScene, regularPolygon, makeScene } from './examples.js';
 import * as io from './io.js';
+import { Planner } from './planner.js';
+import { DetectionJobs, detectOptions } from './jobs.js';
+import * as share from './share.js';
 
-/** @typedef {import('./render.js').DetectionView} DetectionView */
+/**
+ * @typedef {import('./render.js').DetectionView} DetectionView
+ * @typedef {import('./types.js').Scene} Scene
+ * @typedef {import('./types.js').DetectSettings} DetectSettings
+ * @typedef {import('./types.js').DetectReply} DetectReply
+ * @typedef {import('./types.js').PlanView} PlanView
+ * @typedef {import('./types.js').SharedMap} SharedMap
+ * @typedef {import('./jobs.js').Endpoints} Endpoints
+ */
 
 /** @param {string} id */
 const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
 
-/** The detection settings as the engine's options JSON. @param {any} d */
-export function detectOptions(d) {
-  /** @type {Record<string, any>} */
-  const o = { k: d.k, c: d.c, radius: d.radius, obstacles: d.obstacles === 'light' ? 'light' : 'dark' };
-  o.threshold = typeof d.threshold === 'number' ? d.threshold : 'otsu';
-  if (d.tb != null) o.tb = d.tb;
-  return o;
-}
+/** Above this many graph nodes the dense layers (visibility graph, forbidden paths) start off. */
+export const DENSE_NODES = 300;
 
 /** The panel's names for the scene fields the engine names in its messages. */
 const FIELD_LABELS = /** @type {Record<string, string>} */ ({
@@ -38,20 +44,50 @@ function humanize(m) {
   return label && r ? `${label} ${r[2]}` : m;
 }
 
-class App {
+/** The detection panel's starting values: the engine's defaults (the CLI's too). @returns {DetectSettings} */
+function defaultDetect() {
+  const l = detectionLimits();
+  return { k: l.k.default, c: l.c.default, radius: l.radius.default, tb: l.tb.default, threshold: l.threshold.default, obstacles: l.obstacles.default };
+}
+
+export class App {
   /** @param {import('./engine.js').EngineApi} engine */
   constructor(engine) {
     this.engine = engine;
+    this.limits = detectionLimits();
     this.canvas = /** @type {HTMLCanvasElement} */ (el('view'));
     this.ctx = /** @type {CanvasRenderingContext2D} */ (this.canvas.getContext('2d', { alpha: false }));
     this.view = new View();
     this.editor = new Editor((why) => this.edited(why));
     this.ui = {
-      layers: /** @type {Record<string, boolean>} */ ({ ...DEFAULT_LAYERS }),
-      detect: { k: 4, c: 4, radius: 6, tb: /** @type {number|null} */ (null), threshold: /** @type {'otsu'|number} */ ('otsu'), obstacles: 'dark' },
+      layers: startingLayers(),
+      detect: defaultDetect(),
       fromImage: false,
     };
-    /** @type {import('./engine.js').PlanView|null} */ this.plan = null;
+    /** Layers the user set by hand (a dense map does not turn those off). @type {Set<string>} */
+    this.layersTouched = new Set();
+    /** @type {PlanView|null} */ this.plan = null;
+    this.planner = new Planner({
+      planned: (plan, req, ms) => this.planned(plan, req, ms),
+      failed: (message) => this.planFailed(message),
+      slow: (since) => this.showPlanning(since),
+    });
+    /** Round-trip milliseconds of the plan that landed since the last frame (for frameTimes). @type {number|null} */
+    this.landed = null;
+    /** The editor version the main-thread engine last planned (the teaching panel reads it). */
+    this.mirrorVersion = -1;
+    /** The next 'load' is a new map that gets its own history entry (Back returns to the one before). */
+    this.newMap = false;
+    this.jobs = new DetectionJobs({
+      settings: () => this.ui.detect,
+      version: () => this.editor.version,
+      dragging: () => !!this.input.drag,
+      use: (r, endpoints, again, from) => this.useDetection(r, endpoints, again, from),
+      dropped: () => this.dropDetection(),
+      failed: (m) => this.alert(m),
+      progress: (t, f) => this.progress(t, f),
+    });
+    this.jobs.onIdle = () => this.redetect();
     /** @type {DetectionView|null} */ this.detection = null;
     /** Detections by image id, so undo across an image load brings its layers back. @type {Map<number, DetectionView>} */
     this.detections = new Map();
@@ -64,43 +100,35 @@ class App {
     /** compute + draw milliseconds of recent frames (read by the browser benchmark). @type {number[]} */
     this.frameTimes = [];
     this.lastTimings = { plan: /** @type {number[]|null} */ (null), detect: /** @type {number[]|null} */ (null), frame: 0 };
-    /** @type {any} */ this.share = null;
-    /** @type {{schedule: () => void}|null} */ this.follower = null;
-    /** @type {any} */ this.shareState = null;
-    /** What share.js needs from the engine and the page. */
-    this.shareApi = {
-      decode_link: (/** @type {string} */ h) => engine.decodeLink(h),
-      encode_link: (/** @type {string} */ s, /** @type {string} */ u) => engine.encodeLink(s, u),
-      alert: (/** @type {string} */ m) => this.alert(m),
+    /** @type {import('./share.js').Follower|null} */ this.follower = null;
+    /** Read again on every write: always the current map. @type {SharedMap} */
+    this.shareState = {
+      get scene() { return app.editor.scene; },
+      get ui() { return app.uiState(); },
     };
-    /** @type {any} */ this.teach = null;
+    const app = this;
+    /** What share.js needs from the engine and the page. @type {import('./share.js').ShareApi} */
+    this.shareApi = {
+      decodeLink: (h) => engine.decodeLink(h),
+      encodeLink: (s, u) => engine.encodeLink(s, u),
+      alert: (m) => this.alert(m),
+    };
+    /** @type {unknown} */ this.teach = null;
     /** Called after every plan (the teaching panel listens). @type {(() => void)[]} */
     this.plannedHooks = [];
     /** @type {string|null} */ this.planError = null;
-    /** @type {any} */ this.alertTimer = 0;
-    /** @type {any} */ this.noticeTimer = 0;
+    /** @type {ReturnType<typeof setTimeout>|undefined} */ this.alertTimer = undefined;
+    /** @type {ReturnType<typeof setTimeout>|undefined} */ this.noticeTimer = undefined;
+    /** @type {ReturnType<typeof setInterval>|undefined} */ this.planningTimer = undefined;
     this.fitted = false;
     this.dims = '';
     this.imageSeq = 0;
-    this.requestSeq = 0;
-    /** @type {Map<number, {resolve:(v:any)=>void, reject:(e:any)=>void, onProgress?:(t:string, f:number)=>void}>} */
-    this.pending = new Map();
-    this.worker = null;
-    /** Detection jobs in the worker; a settings change while one runs waits for it. */
-    this.jobs = 0;
-    this.redetectWanted = false;
-    /** The editor's version when the waiting change was made: an edit after it cancels it. */
-    this.wantedAt = 0;
-    /** Images get a source id; the worker keeps the pixels of the last one it read. */
-    this.sourceSeq = 0;
-    this.workerSource = 0;
-    /** Settings that already failed on a source: not sent again. */
-    this.failed = { source: 0, key: '' };
     /** The editor's snapshot right after the last re-detection (consecutive ones share one undo step). */
     this.lastRedetect = '';
     this.input = new Input(this);
     setupControls(this);
     this.observeSize();
+    this.followTheme();
     io.setupIO(this);
   }
 
@@ -125,46 +153,159 @@ class App {
 
   frame() {
     this.frameRequested = false;
-    const t0 = performance.now();
     const dragged = this.input.flush();
-    const computed = this.needCompute || dragged;
-    if (computed) this.compute();
+    if (this.needCompute || dragged) this.compute();
     this.needCompute = false;
     this.needDraw = false;
+    const t0 = performance.now();
     this.render();
     const dt = performance.now() - t0;
-    if (computed) {
-      this.frameTimes.push(dt);
+    if (this.landed !== null) {
+      // A plan landed: its round trip through the worker (compute + transfer) plus this draw.
+      const total = this.landed + dt;
+      this.frameTimes.push(total);
       if (this.frameTimes.length > 2000) this.frameTimes.splice(0, 1000);
-      this.lastTimings.frame = dt;
+      this.lastTimings.frame = total;
+      this.landed = null;
     }
     this.showStatus();
   }
 
-  /** Hand the scene to the engine and plan. On bad geometry the last good plan stays. */
+  /** Send the current map to the planning worker; the last good plan stays until it answers. */
   compute() {
-    const scene = this.editor.scene;
-    try {
-      this.engine.update(scene);
-      this.plan = this.engine.plan({ forbidden: this.ui.layers.forbidden });
-      this.lastTimings.plan = this.plan.timings;
-      this.planError = null;
-    } catch (e) {
-      // Bad geometry (the engine says why): keep the last good plan on screen.
-      this.planError = messageOf(e);
-      this.alert(`That shape cannot be planned: ${this.planError}`);
-    }
+    this.planner.request({ scene: this.editor.scene, forbidden: !!this.ui.layers.forbidden });
+  }
+
+  /** A plan arrived from the worker. @param {PlanView} plan @param {import('./planner.js').PlanRequest} req @param {number} ms */
+  planned(plan, req, ms) {
+    this.plan = plan;
+    this.lastTimings.plan = plan.timings;
+    this.landed = ms;
+    if (this.planError) this.alert('');
+    this.planError = null;
+    this.calmDenseLayers(plan);
+    this.afterPlan();
+  }
+
+  /** The worker refused the map (the engine says why): the last good plan stays. @param {string} message */
+  planFailed(message) {
+    this.planError = message;
+    this.alert(`That shape cannot be planned: ${message}`);
+    this.afterPlan();
+  }
+
+  afterPlan() {
     for (const cb of this.plannedHooks) {
-      try { cb(); } catch (e) { console.warn(e); }
+      try {
+        cb();
+      } catch (e) {
+        console.warn(e);
+      }
     }
+    this.redraw();
+  }
+
+  /** Resolves once the planner has answered for the latest map (tests and benchmarks). */
+  async settled() {
+    while (this.needCompute || this.frameRequested || this.planner.busy()) {
+      await this.planner.idle();
+      await new Promise((ok) => requestAnimationFrame(() => ok(undefined)));
+    }
+  }
+
+  /**
+   * Show or hide the "Planning…" line with its Cancel button.
+   * @param {number|null} since when the slow plan was sent (null: it ended)
+   */
+  showPlanning(since) {
+    const box = el('planning');
+    clearInterval(this.planningTimer);
+    box.hidden = since === null;
+    if (since === null) return;
+    const tick = () => {
+      el('planning-text').textContent = `Planning… ${((performance.now() - since) / 1000).toFixed(1)} s`;
+    };
+    tick();
+    this.planningTimer = setInterval(tick, 100);
+  }
+
+  /** Stop a slow plan: the worker restarts, and the edit that asked for it is undone. */
+  cancelPlan() {
+    if (!this.planner.cancel()) return;
+    this.input.endDragQuietly();
+    if (this.editor.canUndo()) {
+      this.editor.undo();
+      this.notice('Planning cancelled: the last change was undone, so the map is the one before it.');
+    } else {
+      this.notice('Planning cancelled: this map is too large to plan here. Open or draw a smaller one.');
+    }
+  }
+
+  /**
+   * On a dense map the visibility graph and forbidden paths hide everything else: above
+   * DENSE_NODES nodes they start off (unless the user set them), with a note saying so.
+   * @param {PlanView} plan
+   */
+  calmDenseLayers(plan) {
+    const nodes = plan.nodes.length / 2;
+    const note = el('dense-note');
+    if (nodes <= DENSE_NODES) {
+      note.textContent = '';
+      return;
+    }
+    const off = ['visibility', 'forbidden'].filter((id) => this.ui.layers[id] && !this.layersTouched.has(id));
+    if (!off.length) return;
+    for (const id of off) this.ui.layers[id] = false;
+    syncControls(this);
+    note.textContent = `${nodes} nodes: the visibility graph and forbidden paths start off on a map this dense (they would cover it). Turn them on under Layers.`;
+  }
+
+  /**
+   * The app's Engine as the teaching panel reads it: any call first brings the main-thread
+   * engine up to the current map (plans run in the worker; the panel reads labels, traces
+   * and explanations from a plan of its own, made only when it asks).
+   */
+  teachEngine() {
+    const raw = this.engine.engine;
+    const app = this;
+    const ensure = () => {
+      if (app.mirrorVersion === app.editor.version && app.engine.scene === app.editor.scene) return;
+      try {
+        app.engine.update(app.editor.scene);
+        raw.plan();
+        app.mirrorVersion = app.editor.version;
+      } catch {
+        // The worker's alert already says why; the panel shows nothing for this map.
+      }
+    };
+    return new Proxy(raw, {
+      get(target, prop) {
+        const v = Reflect.get(target, prop, target);
+        if (typeof v !== 'function' || prop === 'constructor') return v;
+        return (/** @type {unknown[]} */ ...args) => {
+          ensure();
+          return v.apply(target, args);
+        };
+      },
+    });
   }
 
   render() {
     draw(this.ctx, this.view, {
       scene: this.editor.scene, plan: this.plan, detection: this.detection, layers: this.ui.layers,
-      selected: this.editor.selected, hover: this.hover,
+      selected: this.editor.selected, hover: this.hover ?? this.input.item,
       draft: this.input.draft, draftCursor: this.input.draftCursor, overlays: this.overlays,
     });
+  }
+
+  /** The canvas's surroundings follow the page's light or dark theme. */
+  followTheme() {
+    const apply = () => {
+      setStageColour(getComputedStyle(document.documentElement).getPropertyValue('--stage').trim());
+      this.redraw();
+    };
+    matchMedia('(prefers-color-scheme: dark)').addEventListener('change', apply);
+    apply();
   }
 
   observeSize() {
@@ -199,9 +340,12 @@ class App {
 
   // ---- edits ---------------------------------------------------------------------------
 
-  /** Called by the editor after every change. @param {string} why */
+  /** Called by the editor after every change. @param {string} why @returns {void} */
   edited(why) {
     this.ui.fromImage = this.editor.fromImage;
+    this.mirrorVersion = -1;
+    if (why === 'load' && this.newMap) this.follower?.push();
+    this.newMap = false;
     if (why === 'load' || why === 'undo' || why === 'redo') this.attachDetection();
     // The panel shows the settings the restored map was detected with (no new detection:
     // they are the ones its image layers show).
@@ -210,16 +354,19 @@ class App {
     const dims = `${s.width}x${s.height}`;
     if (why === 'load' || dims !== this.dims) this.fit(); // a new map, or undo back to one of another size
     this.dims = dims;
-    if (this.planError) this.alert(''); // the edit may have fixed what the engine refused
-    this.compute();
-    if (this.planError && why === 'settings' && this.editor.revertLast()) {
-      // A setting the engine refuses (it says why): keep the map the user had.
-      const why2 = humanize(this.planError);
-      this.compute();
-      this.alert(`${why2}. The setting was not applied.`);
+    if (why === 'settings') {
+      // A setting the engine refuses (it says why, at once: set_scene checks the fields
+      // without planning): keep the map the user had.
+      try {
+        this.engine.update(this.editor.scene);
+      } catch (e) {
+        if (this.editor.revertLast()) {
+          this.alert(`${humanize(messageOf(e))}. The setting was not applied.`);
+          return this.edited('revert');
+        }
+      }
     }
-    this.needCompute = false;
-    this.redraw();
+    this.requestCompute();
     syncControls(this);
     this.updateExampleSelect();
     this.follower?.schedule();
@@ -230,10 +377,15 @@ class App {
     this.detection = this.detections.get(this.editor.imageId) ?? null;
   }
 
-  /** @param {number} i */
-  select(i) {
+  /**
+   * Select obstacle i (-1: none) and remember the item (a corner of it, start or goal).
+   * @param {number} i @param {import('./editor.js').Hit|null} [item] defaults to the obstacle
+   */
+  select(i, item) {
     this.editor.selected = i;
-    el('delete').toggleAttribute('disabled', i < 0);
+    this.input.item = item !== undefined ? item : i >= 0 ? { kind: 'obstacle', index: i } : null;
+    el('delete').toggleAttribute('disabled', !this.input.item);
+    syncItems(this);
     this.redraw();
   }
 
@@ -259,6 +411,7 @@ class App {
 
   /** @param {string} id */
   layersChanged(id) {
+    this.layersTouched.add(id);
     if (id === 'forbidden') this.requestCompute(); else this.redraw();
     this.follower?.schedule();
   }
@@ -279,17 +432,33 @@ class App {
     return { layers: { ...this.ui.layers }, detect: { ...this.ui.detect }, fromImage: this.ui.fromImage };
   }
 
-  /** Start following edits into the URL hash (share.js). */
+  /** Start following edits into the URL hash (share.js), and load a link pasted into it. */
   startSharing() {
-    const share = this.share;
-    if (!share?.followEdits) return;
-    const app = this;
-    /** Read again on every write: always the current map. */
-    this.shareState = {
-      get scene() { return app.editor.scene; },
-      get ui() { return app.uiState(); },
-    };
     this.follower = share.followEdits(this.shareState, this.shareApi);
+    share.watchHash(this.shareApi, (map) => this.openShared(map));
+  }
+
+  /**
+   * Load a shared map: its layers and detection settings, then the map itself.
+   * @param {{scene: Scene, ui: Partial<import('./types.js').UiState>}} restored
+   * @param {boolean} undoable false at boot
+   */
+  openShared(restored, undoable = true) {
+    const ui = restored.ui && typeof restored.ui === 'object' ? restored.ui : {};
+    for (const [k, v] of Object.entries(ui.layers ?? {})) if (k in this.ui.layers && typeof v === 'boolean') this.ui.layers[k] = v;
+    const d = ui.detect;
+    if (d) {
+      const l = this.limits;
+      if (d.k >= l.k.min && d.k <= l.k.max) this.ui.detect.k = d.k;
+      if (d.c > l.c.min && d.c <= l.c.max) this.ui.detect.c = d.c;
+      if (d.radius >= l.radius.min && d.radius <= l.radius.max) this.ui.detect.radius = d.radius;
+      this.ui.detect.tb = typeof d.tb === 'number' ? d.tb : null;
+      if (d.threshold === 'otsu' || typeof d.threshold === 'number') this.ui.detect.threshold = d.threshold;
+      if (d.obstacles === 'dark' || d.obstacles === 'light') this.ui.detect.obstacles = d.obstacles;
+    }
+    this.editor.load(restored.scene, !!ui.fromImage, undoable, 0, ui.fromImage ? this.ui.detect : null);
+    /** @type {HTMLSelectElement} */ (el('example')).value = 'custom';
+    el('example-note').textContent = 'A shared map. Drag anything to edit it.';
   }
 
   // ---- maps ----------------------------------------------------------------------------
@@ -299,6 +468,7 @@ class App {
     const ex = exampleById(id);
     if (!ex) return;
     el('example-note').textContent = ex.note;
+    this.newMap = true;
     if (ex.scene) {
       this.editor.load(cloneScene(ex.scene), false);
       return;
@@ -327,85 +497,22 @@ class App {
     if (ex && match) el('example-note').textContent = ex.note;
   }
 
-  /** @returns {Worker} */
-  getWorker() {
-    if (this.worker) return this.worker;
-    const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
-    w.addEventListener('message', (ev) => {
-      const m = ev.data;
-      if (typeof m.source === 'number') this.workerSource = m.source;
-      const p = this.pending.get(m.id);
-      if (!p) return;
-      if (m.type === 'progress') p.onProgress?.(m.text, m.fraction);
-      else {
-        this.pending.delete(m.id);
-        if (m.type === 'error') p.reject(new Error(m.message)); else p.resolve(m);
-      }
-    });
-    w.addEventListener('error', () => {
-      for (const p of this.pending.values()) p.reject(new Error('The image worker stopped unexpectedly.'));
-      this.pending.clear();
-      this.worker = null;
-    });
-    this.worker = w;
-    return w;
-  }
-
   /**
-   * Run detection in the worker and turn the result into the map. On failure the map stays
-   * and an alert says why.
-   * @param {any} msg {type:'file', file} | {type:'rgba', rgba, width, height} | {type:'redetect'}
-   * @param {{start:number[], goal:number[]}} [endpoints]
+   * Detect in the worker and turn the result into the map (jobs.js runs the job).
+   * @param {import('./jobs.js').JobMessage} msg @param {Endpoints} [endpoints]
    * @param {{source:number}} [again] re-detection in this source's pixels with the current settings
    */
-  async detectImage(msg, endpoints, again) {
-    const id = ++this.requestSeq;
-    const source = again ? again.source : ++this.sourceSeq;
-    const settings = { ...this.ui.detect };
-    const options = detectOptions(settings);
-    const key = JSON.stringify(options);
-    // A re-detection replaces the map; an edit made meanwhile must not be lost.
-    const version = this.editor.version;
-    const worker = this.getWorker();
-    const big = (msg.file && msg.file.size > 500_000) || (msg.width * msg.height > 2_000_000);
+  detectImage(msg, endpoints, again) {
+    return this.jobs.run(msg, endpoints, again);
+  }
+
+  /** The image progress box (null hides it). @param {string|null} text @param {number} [fraction] */
+  progress(text, fraction = 0) {
     const bar = el('progress');
-    const text = el('progress-text');
-    /** @param {string} t @param {number} f */
-    const onProgress = (t, f) => {
-      bar.hidden = false;
-      text.textContent = t;
-      /** @type {HTMLProgressElement} */ (bar.querySelector('progress')).value = f;
-    };
-    if (big) onProgress('Reading the image…', 0.02);
-    const result = new Promise((resolve, reject) => this.pending.set(id, { resolve, reject, onProgress }));
-    const transfer = msg.rgba ? [msg.rgba.buffer] : [];
-    this.jobs++;
-    worker.postMessage({ ...msg, id, source, options }, transfer);
-    try {
-      const r = await result;
-      if (id !== this.requestSeq) return; // a newer request superseded this one
-      if (again && (this.editor.version !== version || this.input.drag)) {
-        this.dropDetection();
-        return;
-      }
-      // A change that waits for this job was made on the map this result replaces: it
-      // still applies to the new map.
-      const wanted = this.redetectWanted && this.wantedAt === this.editor.version;
-      this.useDetection(r, endpoints, !!again, { source, key, settings });
-      if (wanted) this.wantedAt = this.editor.version;
-    } catch (e) {
-      if (again) this.failed = { source, key };
-      if (id === this.requestSeq) this.alert(messageOf(e));
-    } finally {
-      if (id === this.requestSeq) bar.hidden = true;
-      this.jobs--;
-      // Settings changed while the worker was busy: detect once more with the latest ones,
-      // unless the map was edited after that change (it was meant for the map before).
-      if (this.jobs === 0 && this.redetectWanted) {
-        if (this.wantedAt === this.editor.version) this.redetect();
-        else this.redetectWanted = false;
-      }
-    }
+    bar.hidden = text === null;
+    if (text === null) return;
+    el('progress-text').textContent = text;
+    /** @type {HTMLProgressElement} */ (bar.querySelector('progress')).value = fraction;
   }
 
   /**
@@ -414,17 +521,15 @@ class App {
    * (that detection runs next).
    */
   dropDetection() {
-    if (this.redetectWanted && this.wantedAt === this.editor.version) return;
     if (this.editor.detect) this.ui.detect = { ...this.editor.detect };
     syncControls(this);
     this.notice('Detection not applied: the map was edited while it ran, so your map stays. Change a setting to detect again.');
   }
 
   /**
-   * @param {any} r worker result @param {{start:number[], goal:number[]}|undefined} endpoints
+   * @param {DetectReply} r worker result @param {Endpoints|undefined} endpoints
    * @param {boolean} keepEnds a re-detection of the current image
-   * @param {{source:number, key:string, settings:import('./editor.js').DetectSettings}} from the image's source
-   *   id, and the settings used (as the engine's options and as the panel's)
+   * @param {import('./jobs.js').JobOrigin} from the image's source id and the settings used
    */
   useDetection(r, endpoints, keepEnds, from) {
     /** @type {DetectionView} */
@@ -465,6 +570,7 @@ class App {
     const out = left ? ` (left out: ${left} object${left === 1 ? '' : 's'} with fewer than 3 turning points)` : '';
     el('detect-info').textContent = `Threshold ${r.threshold}${from.settings.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} object${polys.length === 1 ? '' : 's'}, ${used} turning points${out}.`;
     if (r.downscaledFrom) this.notice(`The image was ${r.downscaledFrom[0]}×${r.downscaledFrom[1]} pixels; it was scaled down to ${r.width}×${r.height} to fit 4096×4096.`);
+    this.newMap = !keepEnds;
     this.editor.load(scene, true, !collapse, imageId, from.settings);
     this.lastRedetect = keepEnds ? this.editor.snapshot() : '';
   }
@@ -478,18 +584,13 @@ class App {
   redetect() {
     const det = this.detection;
     if (!det) return;
-    if (this.jobs > 0) {
-      this.redetectWanted = true;
-      this.wantedAt = this.editor.version;
-      return;
-    }
-    this.redetectWanted = false;
+    if (!this.jobs.mayStart()) return;
     const key = JSON.stringify(detectOptions(this.ui.detect));
     if (key === det.optionsKey) return; // the map already shows these settings
-    if (this.failed.source === det.source && this.failed.key === key) return; // already refused
+    if (this.jobs.failed.source === det.source && this.jobs.failed.key === key) return; // already refused
     const source = det.source ?? 0;
     // After undo across images the worker may hold another image's pixels: send these.
-    if (source && source === this.workerSource) this.detectImage({ type: 'redetect' }, undefined, { source });
+    if (source && source === this.jobs.workerSource) this.detectImage({ type: 'redetect' }, undefined, { source });
     else {
       const px = this.imageData();
       if (!px) return;
@@ -564,8 +665,8 @@ class App {
 }
 
 /**
- * Load an optional module (share links, the teaching panel) when this build has it; the
- * app works without either. @param {string} url relative to this file
+ * Load an optional module (the teaching panel) when this build has it; the app works
+ * without it. @param {string} url relative to this file
  */
 async function loadOptional(url) {
   try {
@@ -575,7 +676,7 @@ async function loadOptional(url) {
   }
 }
 
-/** Mount the teaching panel (issue 7) into the "Learn" section. @param {App} app @param {any} mod */
+/** Mount the teaching panel into the "Learn" section. @param {App} app @param {{mountTeaching?: Function}|null} mod */
 function mountTeach(app, mod) {
   if (!mod?.mountTeaching) return;
   const css = document.createElement('link');
@@ -584,12 +685,16 @@ function mountTeach(app, mod) {
   document.head.append(css);
   const body = el('teach-body');
   body.textContent = '';
+  const engine = app.teachEngine();
   app.teach = mod.mountTeaching(body, {
-    engine: app.engine,
+    engine: { engine, vehicleLimits: (/** @type {import('./types.js').Vehicle} */ v) => app.engine.vehicleLimits(v) },
     getScene: () => app.editor.scene,
     onPlanned: (/** @type {() => void} */ cb) => app.plannedHooks.push(cb),
     requestRedraw: () => app.redraw(),
-    setOverlay: (/** @type {import('./render.js').Overlay} */ fn) => { app.overlays = [fn]; app.redraw(); },
+    setOverlay: (/** @type {import('./render.js').Overlay} */ fn) => {
+      app.overlays = [fn];
+      app.redraw();
+    },
     canvasEl: app.canvas,
     toWorld: (/** @type {number} */ cx, /** @type {number} */ cy) => {
       const r = app.canvas.getBoundingClientRect();
@@ -600,10 +705,11 @@ function mountTeach(app, mod) {
   });
 }
 
+/** The shell's globals the tests and benchmarks read. @typedef {Window & {turnpath?: App, turnpathFirstPaint?: number, turnpathReadyAt?: number}} ShellWindow */
+
 async function boot() {
   const t0 = performance.now();
-  // A shared link decides the first map, so only then wait for the share module.
-  const sharePromise = location.hash.length > 1 ? loadOptional('./share.js') : null;
+  const win = /** @type {ShellWindow} */ (window);
   let engine;
   try {
     engine = await loadEngine();
@@ -613,46 +719,41 @@ async function boot() {
     return;
   }
   const app = new App(engine);
-  /** @type {any} */ (window).turnpath = app;
-  let restored = null;
-  if (sharePromise) {
-    app.share = await sharePromise;
-    if (app.share?.readHash) restored = app.share.readHash(app.shareApi);
-  }
+  win.turnpath = app;
+  const restored = location.hash.length > 1 ? share.readHash(app.shareApi) : null;
   if (restored && restored.scene) {
-    const ui = restored.ui && typeof restored.ui === 'object' ? restored.ui : {};
-    for (const [k, v] of Object.entries(ui.layers ?? {})) if (k in app.ui.layers && typeof v === 'boolean') app.ui.layers[k] = v;
-    const d = ui.detect ?? {};
-    if (d.k > 0) app.ui.detect.k = d.k;
-    if (d.c > 0) app.ui.detect.c = d.c;
-    if (d.radius > 0) app.ui.detect.radius = d.radius;
-    app.ui.detect.tb = typeof d.tb === 'number' ? d.tb : null;
-    if (d.threshold === 'otsu' || typeof d.threshold === 'number') app.ui.detect.threshold = d.threshold;
-    if (d.obstacles === 'dark' || d.obstacles === 'light') app.ui.detect.obstacles = d.obstacles;
-    app.editor.load(restored.scene, !!ui.fromImage, false, 0, ui.fromImage ? app.ui.detect : null);
-    /** @type {HTMLSelectElement} */ (el('example')).value = 'custom';
-    el('example-note').textContent = 'A shared map. Drag anything to edit it.';
+    app.openShared(restored, false);
   } else {
     const ex = EXAMPLES[0];
     el('example-note').textContent = ex.note;
-    app.editor.load(cloneScene(/** @type {any} */ (ex.scene)), false, false);
+    if (ex.scene) app.editor.load(cloneScene(ex.scene), false, false);
   }
   app.frame();
+  await app.settled();
   /** First useful paint: engine loaded, default map planned and drawn. */
-  /** @type {any} */ (window).turnpathFirstPaint = performance.now() - t0;
+  win.turnpathFirstPaint = performance.now() - t0;
   /** Since navigation start (the benchmark's "first useful paint"). */
-  /** @type {any} */ (window).turnpathReadyAt = performance.now();
-  if (engine.missing.length) console.warn(`turnpath: this engine build lacks ${engine.missing.join(', ')}.`);
-  // Optional modules after the first paint.
-  const [share, teach] = await Promise.all([app.share ? app.share : loadOptional('./share.js'), loadOptional('./teach/index.js')]);
-  app.share = share;
+  win.turnpathReadyAt = performance.now();
   app.startSharing();
+  registerServiceWorker();
   try {
-    mountTeach(app, teach);
+    mountTeach(app, await loadOptional('./teach/index.js'));
   } catch (e) {
     console.warn('turnpath: the teaching panel could not start:', e);
   }
   document.documentElement.dataset.ready = 'true';
+}
+
+/**
+ * The service worker (sw.js, next to index.html) caches the app shell and the engine, so
+ * the site opens offline after one visit and can be installed. Not on file:// or where
+ * the browser has none.
+ */
+function registerServiceWorker() {
+  if (!('serviceWorker' in navigator) || !window.isSecureContext) return;
+  navigator.serviceWorker.register(new URL('../sw.js', import.meta.url), { scope: './' }).catch((e) => {
+    console.warn('turnpath: offline support is off:', messageOf(e));
+  });
 }
 
 boot();

@@ -4,14 +4,15 @@
 
 /**
  * @typedef {import('./view.js').View} View
- * @typedef {import('./engine.js').PlanView} PlanView
+ * @typedef {import('./types.js').PlanView} PlanView
+ * @typedef {import('./types.js').Scene} Scene
  * @typedef {{width:number, height:number, image:ImageBitmap|null, binary:Uint8Array, edges:Uint8Array,
  *   boundaryPoints:Uint32Array, boundaryOffsets:Uint32Array, turningPoints:Float64Array, turningOffsets:Uint32Array,
  *   threshold:number, timings:number[], binaryCanvas?:OffscreenCanvas, edgesCanvas?:OffscreenCanvas,
  *   source?:number, optionsKey?:string}} DetectionView
  *   (source: which image the pixels came from; optionsKey: the detection settings used, as JSON)
  * @typedef {(ctx: CanvasRenderingContext2D, view: View) => void} Overlay
- * @typedef {{scene:any, plan:PlanView|null, detection:DetectionView|null, layers:Record<string, boolean>,
+ * @typedef {{scene:Scene, plan:PlanView|null, detection:DetectionView|null, layers:Record<string, boolean>,
  *   selected:number, hover:{kind:string, index:number, vertex?:number}|null, draft:number[][]|null, draftCursor:number[]|null,
  *   overlays:Overlay[]}} RenderState
  */
@@ -31,12 +32,10 @@ export const LAYERS = [
   { id: 'labels', label: 'Node labels D1…Dk', color: '#0f172a' },
 ];
 
-export const DEFAULT_LAYERS = {
-  image: true, binary: false, edges: false, boundaries: true, turningPoints: true,
-  obstacles: true, margin: true, visibility: true, forbidden: false, path: true, labels: false,
-};
+// Which layers a new map shows is the engine's (`Layers::default`, engine.js startingLayers).
 
 const C = {
+  // Around the workspace: the page's --stage colour (light or dark), read by setStageColour.
   outside: '#e8edf3',
   map: '#ffffff',
   grid: 'rgba(15, 23, 42, 0.05)',
@@ -56,6 +55,11 @@ const C = {
   select: '#7c3aed',
   handle: '#ffffff',
 };
+
+/** The colour around the workspace follows the page's theme. @param {string} colour */
+export function setStageColour(colour) {
+  if (colour) C.outside = colour;
+}
 
 /** Make a tinted overlay image of a 0/1 mask. @param {Uint8Array} mask @param {number} w @param {number} h @param {number[]} rgba */
 function maskCanvas(mask, w, h, rgba) {

@@ -7,17 +7,16 @@
 /**
  * @typedef {{ scene: unknown, ui: unknown }} SharedMap
  *   The scene (Scene::from_json form) and the UI state (ViewSettings::from_json form), as
- *   objects or as JSON text. The app's own spellings are accepted too (see toLinkUi).
+ *   objects or as JSON text.
  * @typedef {{
- *   decode_link?: (hash: string) => string, decodeLink?: (hash: string) => string,
- *   encode_link?: (sceneJson: string, uiJson: string) => string,
- *   encodeLink?: (sceneJson: string, uiJson: string) => string,
+ *   decodeLink: (hash: string) => string,
+ *   encodeLink: (sceneJson: string, uiJson: string) => string,
  *   alert?: (message: string) => void,
  * }} ShareApi
- *   The codec: the wasm module's free functions (snake_case) or the app's engine wrapper
- *   (camelCase). Where none is given, the last one seen is used, else the wasm package
- *   (../pkg/turnpath.js, which the app has initialised) is imported.
- * @typedef {{ schedule: () => void, flush: () => void, stop: () => void }} Follower
+ *   The codec: engine.js's EngineApi methods (the Rust codec through wasm), and where
+ *   messages go. Where none is given, the last one handed over is used.
+ * @typedef {{ schedule: () => void, flush: () => void, push: () => void, stop: () => void }} Follower
+ * @typedef {{ scene: import('./types.js').Scene, ui: Partial<import('./types.js').UiState> }} DecodedMap
  */
 
 /** Wait this long after the last edit before rewriting the URL (one write per drag). */
@@ -29,35 +28,12 @@ const LINK_ERROR_PREFIX = 'this share link cannot be opened: ';
 
 /** @type {ShareApi | null} */
 let rememberedApi = null;
-/** @type {any} */
-let wasmModule = null;
-
-/** Import the wasm package's JS glue (already initialised by the app's engine.js). */
-async function loadWasm() {
-  if (wasmModule) return;
-  try {
-    wasmModule = await import(new URL('../pkg/turnpath.js', import.meta.url).href);
-  } catch {
-    wasmModule = null;
-  }
-}
 
 /** @param {ShareApi | null | undefined} api */
-function decoderOf(api) {
+function codecOf(api) {
   const a = api ?? rememberedApi;
-  if (a && typeof a.decode_link === 'function') return a.decode_link.bind(a);
-  if (a && typeof a.decodeLink === 'function') return a.decodeLink.bind(a);
-  if (wasmModule && typeof wasmModule.decode_link === 'function') return wasmModule.decode_link;
-  return null;
-}
-
-/** @param {ShareApi | null | undefined} api */
-function encoderOf(api) {
-  const a = api ?? rememberedApi;
-  if (a && typeof a.encode_link === 'function') return a.encode_link.bind(a);
-  if (a && typeof a.encodeLink === 'function') return a.encodeLink.bind(a);
-  if (wasmModule && typeof wasmModule.encode_link === 'function') return wasmModule.encode_link;
-  return null;
+  if (a) rememberedApi = a;
+  return a;
 }
 
 /** @param {unknown} e */
@@ -81,46 +57,17 @@ function asJson(value) {
 }
 
 /**
- * The UI state in the link's JSON form. The app's spellings are mapped: `layers.turning` →
- * `layers.turningPoints`, a top-level `labels` → `layers.labels`, threshold `"auto"` → `"otsu"`.
- * @param {unknown} value
- */
-function toLinkUi(value) {
-  /** @type {any} */
-  const ui = typeof value === 'string' ? safeParse(value) : value;
-  if (!ui || typeof ui !== 'object') return {};
-  const layers = { ...(ui.layers ?? {}) };
-  if (layers.turningPoints === undefined && typeof layers.turning === 'boolean') layers.turningPoints = layers.turning;
-  if (layers.labels === undefined && typeof ui.labels === 'boolean') layers.labels = ui.labels;
-  delete layers.turning;
-  const detect = { ...(ui.detect ?? {}) };
-  if (detect.threshold === 'auto') detect.threshold = 'otsu';
-  return { layers, detect, fromImage: !!ui.fromImage };
-}
-
-/**
- * The decoded UI state with the app's spellings added beside the link's: `layers.turning`
- * and a top-level `labels`.
- * @param {any} ui
- */
-function fromLinkUi(ui) {
-  if (!ui || typeof ui !== 'object') return ui;
-  const layers = { ...(ui.layers ?? {}) };
-  if (typeof layers.turningPoints === 'boolean') layers.turning = layers.turningPoints;
-  return { ...ui, layers, labels: !!layers.labels };
-}
-
-/**
  * The map in the current URL's hash, or null when there is none or it cannot be read; then
  * the alert gets a message a person understands, and the app loads its default map. The
  * message is delivered in a microtask, after the caller has synchronously loaded its default
  * map (which may clear older messages). Never throws.
  * @param {ShareApi} api the codec; its `alert`, else `alertFn`, shows the message
  * @param {(message: string) => void} [alertFn]
- * @returns {{ scene: any, ui: any } | null}
+ * @param {string} [instead] what happens to the map when the link is bad
+ * @returns {DecodedMap | null}
  */
-export function readHash(api, alertFn) {
-  if (api && encoderOf(api)) rememberedApi = api;
+export function readHash(api, alertFn, instead = 'The default map is loaded instead.') {
+  const codec = codecOf(api);
   let hash = '';
   try {
     hash = location.hash;
@@ -132,20 +79,19 @@ export function readHash(api, alertFn) {
     if (hash.length > MAX_HASH_CHARS) {
       throw new Error(`${LINK_ERROR_PREFIX}it is ${Math.ceil(hash.length / 1000)} KB long; links longer than 100 KB are refused`);
     }
-    const decode = decoderOf(api);
-    if (!decode) throw new Error(`${LINK_ERROR_PREFIX}this build has no link decoder`);
-    const parsed = safeParse(decode(hash));
+    if (!codec) throw new Error(`${LINK_ERROR_PREFIX}this build has no link decoder`);
+    const parsed = safeParse(codec.decodeLink(hash));
     if (!parsed || typeof parsed !== 'object' || !('scene' in parsed) || !('ui' in parsed)) {
       throw new Error(`${LINK_ERROR_PREFIX}it decoded to something that is not a map`);
     }
-    return { scene: parsed.scene, ui: fromLinkUi(parsed.ui) };
+    return { scene: parsed.scene, ui: parsed.ui ?? {} };
   } catch (e) {
     let message = messageOf(e);
     if (!message.startsWith(LINK_ERROR_PREFIX)) message = `${LINK_ERROR_PREFIX}${message}`;
     const show = api && typeof api.alert === 'function' ? api.alert.bind(api) : alertFn;
     queueMicrotask(() => {
       try {
-        show?.(`${message}. The default map is loaded instead.`);
+        show?.(`${message}. ${instead}`);
       } catch {
         // The app's alert failing must not stop it from loading the default map.
       }
@@ -162,9 +108,9 @@ export function readHash(api, alertFn) {
  */
 function codeFor(state, api) {
   try {
-    const encode = encoderOf(api);
-    if (!encode) throw new Error('this build has no link encoder');
-    return encode(asJson(state.scene), JSON.stringify(toLinkUi(state.ui)));
+    const codec = codecOf(api);
+    if (!codec) throw new Error('this build has no link encoder');
+    return codec.encodeLink(asJson(state.scene), asJson(state.ui ?? {}));
   } catch (e) {
     return e instanceof Error ? e : new Error(messageOf(e));
   }
@@ -184,7 +130,8 @@ let followedApi = /** @type {ShareApi | null} */ (null);
  * Keep the URL hash equal to the current map. Call it after every edit (drag, parameter,
  * layer toggle) with the current state, or once and then `schedule()` on the returned
  * follower: the hash is rewritten with `history.replaceState` once the edits pause for
- * {@link HASH_DEBOUNCE_MS}, so a drag adds no history entries. If `state` is an EventTarget,
+ * {@link HASH_DEBOUNCE_MS}, so a drag adds no history entries; `push()` writes the map at
+ * once as a new history entry (a whole new map: Back returns to the one before). If `state` is an EventTarget,
  * its `change` events schedule too. A map the link cannot carry (over the limits) clears the
  * hash rather than leave a stale one. A hash present at the first call (a good link, or a
  * bad one the default map replaced) is rewritten at once.
@@ -203,20 +150,15 @@ export function followEdits(state, api) {
   let timer;
   let stopped = false;
 
-  const write = () => {
+  const write = (push = false) => {
     timer = undefined;
     if (stopped || !followedState) return;
-    if (!encoderOf(followedApi) && !wasmModule) {
-      loadWasm().then(() => {
-        if (encoderOf(followedApi)) write();
-      });
-      return;
-    }
     const code = codeFor(followedState, followedApi);
     const next = typeof code === 'string' ? `${baseUrl()}#${code}` : baseUrl();
     if (next !== location.href) {
       try {
-        history.replaceState(history.state, '', next);
+        if (push) history.pushState(null, '', next);
+        else history.replaceState(history.state, '', next);
       } catch {
         // Some hosts (file://, sandboxed frames) refuse; the copy button still works.
       }
@@ -231,6 +173,16 @@ export function followEdits(state, api) {
     if (timer !== undefined) clearTimeout(timer);
     write();
   };
+  const push = () => {
+    if (stopped) return;
+    // A drag's write still waiting belongs to the map before: it goes into that entry first.
+    if (timer !== undefined) {
+      clearTimeout(timer);
+      timer = undefined;
+    }
+    // Written after the caller's load has finished (the app loads, then calls push).
+    queueMicrotask(() => write(true));
+  };
   const onHidden = () => {
     if (document.visibilityState === 'hidden' && timer !== undefined) flush();
   };
@@ -238,7 +190,7 @@ export function followEdits(state, api) {
     if (timer !== undefined) flush();
   };
   const target = /** @type {EventTarget | null} */ (
-    state && typeof (/** @type {any} */ (state).addEventListener) === 'function' ? state : null
+    state && typeof (/** @type {Partial<EventTarget>} */ (state).addEventListener) === 'function' ? /** @type {EventTarget} */ (/** @type {unknown} */ (state)) : null
   );
   target?.addEventListener('change', schedule);
   document.addEventListener('visibilitychange', onHidden);
@@ -253,7 +205,7 @@ export function followEdits(state, api) {
     followedState = null;
     followedApi = null;
   };
-  follower = { schedule, flush, stop };
+  follower = { schedule, flush, push, stop };
   if (location.hash !== '' && location.hash !== '#') flush();
   else schedule();
   return follower;
@@ -271,7 +223,6 @@ export function followEdits(state, api) {
  * @returns {Promise<{ url: string | null, message: string, copied: boolean }>}
  */
 export async function copyLink(state, api, field) {
-  if (!encoderOf(api ?? followedApi)) await loadWasm();
   const code = codeFor(state, api ?? followedApi);
   if (typeof code !== 'string') {
     return { url: null, message: `This map cannot be shared as a link: ${code.message}`, copied: false };
@@ -282,7 +233,8 @@ export async function copyLink(state, api, field) {
   } catch {
     // Ignored: the copied text is what matters.
   }
-  const note = toLinkUi(state.ui).fromImage
+  const ui = typeof state.ui === 'string' ? safeParse(state.ui) : state.ui;
+  const note = ui && typeof ui === 'object' && /** @type {{fromImage?: boolean}} */ (ui).fromImage
     ? ' It carries the detected polygons, not the image: whoever opens it sees the obstacles without the picture.'
     : '';
   let copied = false;
@@ -334,17 +286,21 @@ function selectInField(url, field) {
 }
 
 /**
- * Call `onMap` when the user edits or pastes a different link into the address bar (our own
- * replaceState writes fire no hashchange). A bad link alerts as in {@link readHash}.
+ * Call `onMap` when the user edits or pastes a different link into the address bar, or
+ * goes Back or Forward to another map (our own pushState / replaceState writes fire no
+ * hashchange). A bad link alerts as in {@link readHash}, the map stays, and the address bar
+ * shows the map again.
  * @param {ShareApi} api
- * @param {(map: { scene: any, ui: any }) => void} onMap
+ * @param {(map: DecodedMap) => void} onMap
  * @param {(message: string) => void} [alertFn]
  * @returns {() => void} stops watching
  */
 export function watchHash(api, onMap, alertFn) {
   const onChange = () => {
-    const map = readHash(api, alertFn);
+    if (location.hash === '' || location.hash === '#') return;
+    const map = readHash(api, alertFn, 'Your map stays.');
     if (map) onMap(map);
+    else follower?.flush();
   };
   window.addEventListener('hashchange', onChange);
   return () => window.removeEventListener('hashchange', onChange);

@@ -1,7 +1,10 @@
 // @ts-check
-// The vision worker: decodes images (createImageBitmap → OffscreenCanvas → getImageData),
+// The app's worker, in two roles (one instance each, so a plan never waits for a
+// detection): vision decodes images (createImageBitmap → OffscreenCanvas → getImageData),
 // downscales anything over 4096×4096, runs the engine's detection stages and posts every
-// stage's arrays back with their buffers transferred.
+// stage's arrays back with their buffers transferred; planning holds an Engine whose
+// visibility cache the live drag reuses, plans each map it is sent and posts the plan's
+// arrays back (planner.js on the page's side).
 import { loadEngine, messageOf } from './engine.js';
 
 const MAX_SIDE = 4096;
@@ -47,7 +50,7 @@ async function decode(blob, id) {
   return { rgba, width: w, height: h, downscaledFrom, big };
 }
 
-/** @param {number} id @param {Uint8Array} rgba @param {number} width @param {number} height @param {any} options @param {number[]|null} downscaledFrom @param {boolean} [bigSource] */
+/** @param {number} id @param {Uint8Array} rgba @param {number} width @param {number} height @param {import('./engine.js').DetectOptionsJson} options @param {number[]|null} downscaledFrom @param {boolean} [bigSource] */
 async function detect(id, rgba, width, height, options, downscaledFrom, bigSource = false) {
   const engine = await enginePromise;
   const big = bigSource || width * height > BIG;
@@ -61,13 +64,30 @@ async function detect(id, rgba, width, height, options, downscaledFrom, bigSourc
   const transfer = [image, r.histogram.buffer, r.gray.buffer, r.binary.buffer, r.edges.buffer,
     r.boundaryPoints.buffer, r.boundaryOffsets.buffer, r.cornerIndices.buffer, r.cornerOffsets.buffer,
     r.turningPoints.buffer, r.turningOffsets.buffer];
-  self.postMessage(msg, /** @type {any} */ (transfer));
+  self.postMessage(msg, { transfer });
+}
+
+/** @param {number} id @param {import('./types.js').Scene} scene @param {boolean} forbidden */
+async function plan(id, scene, forbidden) {
+  const engine = await enginePromise;
+  try {
+    engine.update(scene);
+    const p = engine.plan({ forbidden });
+    const arrays = [p.obstacles.xy, p.obstacles.offsets, p.inflated.xy, p.inflated.offsets, p.nodes, p.visible,
+      p.forbidden, p.path, p.pathNodes, p.smoothed];
+    const transfer = arrays.flatMap((a) => (a ? [a.buffer] : []));
+    self.postMessage({ id, type: 'planned', plan: p }, { transfer });
+  } catch (e) {
+    self.postMessage({ id, type: 'plan-error', message: messageOf(e) });
+  }
 }
 
 self.addEventListener('message', async (ev) => {
   const m = ev.data;
   try {
-    if (m.type === 'file') {
+    if (m.type === 'plan') {
+      await plan(m.id, m.scene, m.forbidden);
+    } else if (m.type === 'file') {
       if (m.file.size > 0 && m.file.size > 8_000_000) progress(m.id, 'Decoding the image…', 0.05);
       const d = await decode(m.file, m.id);
       last = { rgba: d.rgba, width: d.width, height: d.height, source: m.source ?? 0 };

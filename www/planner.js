@@ -1,0 +1,118 @@
+// @ts-check
+// Planning off the main thread: a worker of its own holds an Engine (with the visibility
+// cache the live drag reuses). At most one plan is in flight; edits made meanwhile are
+// coalesced into one more plan of the latest map, so the page never queues stale work and
+// the last good path stays on screen until the new one arrives. A plan slower than
+// SLOW_MS reports itself (the page shows progress and a Cancel button); cancelling
+// terminates the worker and starts a fresh one.
+
+/**
+ * @typedef {import('./types.js').Scene} Scene
+ * @typedef {import('./types.js').PlanView} PlanView
+ * @typedef {{scene:Scene, forbidden:boolean}} PlanRequest
+ * @typedef {{
+ *   planned: (plan: PlanView, request: PlanRequest, ms: number) => void,
+ *   failed: (message: string, request: PlanRequest) => void,
+ *   slow: (since: number | null) => void,
+ * }} PlannerHooks  `slow(t0)` when a plan passes SLOW_MS, `slow(null)` when it ends
+ */
+
+/** A plan slower than this (one or two frames) shows progress. */
+export const SLOW_MS = 50;
+
+export class Planner {
+  /** @param {PlannerHooks} hooks */
+  constructor(hooks) {
+    this.hooks = hooks;
+    /** @type {Worker|null} */ this.worker = null;
+    /** @type {PlanRequest|null} the plan the worker is computing */ this.inFlight = null;
+    /** @type {PlanRequest|null} the latest request made while one was in flight */ this.next = null;
+    this.seq = 0;
+    /** @type {ReturnType<typeof setTimeout>|undefined} */ this.slowTimer = undefined;
+    this.sentAt = 0;
+    /** Resolvers of `idle()`. @type {(() => void)[]} */ this.waiters = [];
+  }
+
+  /** @returns {Worker} */
+  getWorker() {
+    if (this.worker) return this.worker;
+    const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    w.addEventListener('message', (ev) => this.onMessage(ev.data));
+    w.addEventListener('error', () => {
+      const req = this.inFlight;
+      this.reset();
+      if (req) this.hooks.failed('the planning worker stopped unexpectedly', req);
+    });
+    this.worker = w;
+    return w;
+  }
+
+  /**
+   * Plan `scene` (a snapshot: the caller must not mutate it afterwards).
+   * @param {PlanRequest} request
+   */
+  request(request) {
+    if (this.inFlight) {
+      this.next = request;
+      return;
+    }
+    this.send(request);
+  }
+
+  /** @param {PlanRequest} request */
+  send(request) {
+    this.inFlight = request;
+    this.sentAt = performance.now();
+    const id = ++this.seq;
+    this.getWorker().postMessage({ type: 'plan', id, scene: request.scene, forbidden: request.forbidden });
+    clearTimeout(this.slowTimer);
+    this.slowTimer = setTimeout(() => this.hooks.slow(this.sentAt), SLOW_MS);
+  }
+
+  /** @param {{type:string, id:number, plan?:PlanView, message?:string, ms?:number}} m */
+  onMessage(m) {
+    if (m.type !== 'planned' && m.type !== 'plan-error') return;
+    if (m.id !== this.seq || !this.inFlight) return; // from a cancelled worker's queue
+    const req = this.inFlight;
+    this.inFlight = null;
+    clearTimeout(this.slowTimer);
+    this.hooks.slow(null);
+    const ms = performance.now() - this.sentAt;
+    // Send the waiting map first, so the worker starts on it while this one is drawn.
+    const next = this.next;
+    this.next = null;
+    if (next) this.send(next);
+    if (m.type === 'planned' && m.plan) this.hooks.planned(m.plan, req, ms);
+    else this.hooks.failed(m.message ?? 'the plan failed', req);
+    if (!this.inFlight) for (const ok of this.waiters.splice(0)) ok();
+  }
+
+  /** Whether a plan is being computed. */
+  busy() {
+    return !!this.inFlight;
+  }
+
+  /** Resolves when no plan is in flight (tests and benchmarks wait on it). */
+  idle() {
+    if (!this.inFlight) return Promise.resolve();
+    return new Promise((ok) => this.waiters.push(() => ok(undefined)));
+  }
+
+  /** Stop the plan in flight: the worker (and its cache) is replaced by a fresh one. */
+  cancel() {
+    const was = this.inFlight;
+    this.reset();
+    return was;
+  }
+
+  reset() {
+    this.worker?.terminate();
+    this.worker = null;
+    this.inFlight = null;
+    this.next = null;
+    this.seq++;
+    clearTimeout(this.slowTimer);
+    this.hooks.slow(null);
+    for (const ok of this.waiters.splice(0)) ok();
+  }
+}
