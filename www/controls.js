@@ -226,7 +226,7 @@ export function syncControls(app) {
   $('limits').textContent = `R_min ${round(rMin, 2)} m (${round(rMin / scale, 1)} px) · L_min ${round(lMin, 2)} m (${round(lMin / scale, 1)} px)`;
   $('undo').disabled = !app.editor.canUndo();
   $('redo').disabled = !app.editor.canRedo();
-  $('delete').disabled = !app.input.item;
+  $('delete').disabled = !app.input.item && app.editor.selected < 0;
   syncItems(app);
 }
 

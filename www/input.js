@@ -205,6 +205,7 @@ export class Input {
     if (!hit) return '';
     const s = this.app.editor.scene;
     if (hit.index >= s.obstacles.length) return '';
+    if (hit.kind === 'vertex' && !s.obstacles[hit.index][hit.vertex ?? -1]) return '';
     const xy = (/** @type {number[]} */ p) => `(${p[0].toFixed(1)}, ${p[1].toFixed(1)})`;
     if (hit.kind === 'start') return `Start ${xy(s.start)}: drag to move`;
     if (hit.kind === 'goal') return `Goal ${xy(s.goal)}: drag to move`;

@@ -344,6 +344,10 @@ export class App {
   edited(why) {
     this.ui.fromImage = this.editor.fromImage;
     this.mirrorVersion = -1;
+    // The selected item follows the editor's selection (an added obstacle, a delete, undo).
+    const sel = this.editor.selected, it = this.input.item;
+    if (sel < 0 && it && it.index >= 0) this.input.item = null;
+    else if (sel >= 0 && (!it || it.index !== sel)) this.input.item = { kind: 'obstacle', index: sel };
     if (why === 'load' && this.newMap) this.follower?.push();
     this.newMap = false;
     if (why === 'load' || why === 'undo' || why === 'redo') this.attachDetection();
@@ -384,7 +388,7 @@ export class App {
   select(i, item) {
     this.editor.selected = i;
     this.input.item = item !== undefined ? item : i >= 0 ? { kind: 'obstacle', index: i } : null;
-    el('delete').toggleAttribute('disabled', !this.input.item);
+    el('delete').toggleAttribute('disabled', !this.input.item && i < 0);
     syncItems(this);
     this.redraw();
   }
