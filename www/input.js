@@ -339,6 +339,8 @@ export class Input {
   /** @param {KeyboardEvent} e */
   onKey(e) {
     const t = /** @type {HTMLElement} */ (e.target);
+    // The key sheet (a modal dialog) has its own keys: Esc closes it.
+    if (t?.closest?.('dialog')) return;
     const typing = t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA');
     const mod = e.ctrlKey || e.metaKey;
     const key = e.key.toLowerCase();

@@ -1,0 +1,328 @@
+// The app shell in headless Chromium: defaults from the engine (and the CLI's corners),
+// keyboard editing, history and pasted links, offline, planning in the worker, the phone
+// layout, calm defaults, and an axe-core accessibility check.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import { useServerAndBrowser, openPage, screenshot, waitReady, frames, summaryText, screenOf } from './harness.mjs';
+
+const site = useServerAndBrowser();
+
+async function open(viewport, options) {
+  if (options) {
+    const context = await site.browser.newContext({ viewport, ...options });
+    const page = await context.newPage();
+    const problems = [];
+    page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+    await page.goto(site.server.url);
+    await waitReady(page);
+    return { page, context, problems };
+  }
+  const o = await openPage(site.browser, site.server.url, viewport);
+  await waitReady(o.page);
+  return o;
+}
+
+/** Wait until the planner has answered for the latest map. */
+const settled = (page) => page.evaluate(() => window.turnpath.settled());
+
+test('detection fields and layers start from the engine; the app finds the CLI’s corners by default', async () => {
+  const { page, problems, context } = await open();
+  const golden = JSON.parse(await readFile(new URL('../data/expected/table1.detect.json', import.meta.url), 'utf8'));
+  const table1 = JSON.parse(await readFile(new URL('../data/table1.json', import.meta.url), 'utf8'));
+  const r = await page.evaluate(async (objects) => {
+    const wasm = await import('./pkg/turnpath.js');
+    const limits = JSON.parse(wasm.detectLimits());
+    const layers = JSON.parse(wasm.defaultLayers());
+    const field = (id) => document.getElementById(id);
+    const fields = Object.fromEntries(['p-k', 'p-c', 'p-radius'].map((id) => [id, [field(id).value, field(id).max]]));
+    const boxes = Object.fromEntries([...document.querySelectorAll('[data-layer]')].map((b) => [b.dataset.layer, b.checked]));
+    const app = window.turnpath;
+    const xy = new Float64Array(objects.flat(2));
+    const offsets = new Uint32Array(objects.length + 1);
+    let n = 0;
+    objects.forEach((p, i) => { n += p.length; offsets[i + 1] = n; });
+    const rgba = app.engine.renderPolygons(xy, offsets, 320, 240, true);
+    await app.detectImage({ type: 'rgba', rgba, width: 320, height: 240 });
+    return { limits, layers, fields, boxes, obstacles: app.editor.scene.obstacles, ui: app.ui.detect };
+  }, table1.objects);
+  const { limits } = r;
+  assert.deepEqual(r.fields, {
+    'p-k': [String(limits.k.default), String(limits.k.max)],
+    'p-c': [String(limits.c.default), String(limits.c.max)],
+    'p-radius': [String(limits.radius.default), String(limits.radius.max)],
+  });
+  assert.equal(limits.c.default, 6, 'the one default C (the CLI’s)');
+  assert.deepEqual(r.boxes, r.layers, 'the layer boxes start as Layers::default');
+  // The golden file is the CLI's `turnpath detect` output on this picture (tests/wasm_api.rs checks it).
+  const cli = golden.objects.map((o) => o.turning_points);
+  assert.equal(r.obstacles.length, cli.length);
+  r.obstacles.forEach((poly, i) => {
+    assert.equal(poly.length, cli[i].length, `object ${i}: corner count`);
+    poly.forEach((p, j) => assert.ok(Math.hypot(p[0] - cli[i][j][0], p[1] - cli[i][j][1]) < 0.011, `object ${i} corner ${j}: ${p} vs ${cli[i][j]}`));
+  });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('keyboard: select start, goal, an obstacle and a corner; arrows move them; Delete and undo; ? lists the keys', async () => {
+  const { page, problems, context } = await open();
+  const scene = () => page.evaluate(() => structuredClone(window.turnpath.editor.scene));
+  const s0 = await scene();
+  await page.locator('#view').focus();
+  await page.keyboard.press('n');
+  assert.match(await page.locator('#hint').textContent(), /^Start/);
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('Shift+ArrowDown');
+  let s = await scene();
+  assert.deepEqual(s.start, [s0.start[0] + 1, s0.start[1] + 10]);
+  assert.equal(await page.locator('#item-select').inputValue(), JSON.stringify({ kind: 'start', index: -1 }));
+  await page.keyboard.press('n');
+  await page.keyboard.press('ArrowLeft');
+  s = await scene();
+  assert.deepEqual(s.goal, [s0.goal[0] - 1, s0.goal[1]]);
+  await page.keyboard.press('n'); // obstacle 1
+  await page.keyboard.press('Shift+ArrowRight');
+  s = await scene();
+  const r2 = (v) => Math.round(v * 100) / 100;
+  s.obstacles[0].forEach((p, j) => assert.deepEqual(p, [r2(s0.obstacles[0][j][0] + 10), s0.obstacles[0][j][1]]));
+  await page.keyboard.press('c'); // its first corner
+  assert.match(await page.locator('#hint').textContent(), /corner 1/);
+  await page.keyboard.press('ArrowUp');
+  const s2 = await scene();
+  assert.deepEqual(s2.obstacles[0][0], [s.obstacles[0][0][0], r2(s.obstacles[0][0][1] - 1)]);
+  assert.deepEqual(s2.obstacles[0][1], s.obstacles[0][1], 'the other corners stay');
+  await settled(page);
+  assert.match(await summaryText(page), /path \d+\.\d\d px/);
+  // Delete the obstacle (select it again with N after Shift+N), then undo.
+  await page.keyboard.press('Escape');
+  await page.keyboard.press('n');
+  await page.keyboard.press('n');
+  await page.keyboard.press('n');
+  await page.keyboard.press('Delete');
+  assert.equal((await scene()).obstacles.length, s0.obstacles.length - 1);
+  await page.keyboard.press('Control+z');
+  assert.equal((await scene()).obstacles.length, s0.obstacles.length);
+  // The list in the panel selects too.
+  await page.locator('#item-select').selectOption({ label: 'Goal' });
+  assert.match(await page.locator('#hint').textContent(), /^Goal/);
+  // The key sheet.
+  await page.locator('#view').focus();
+  await page.keyboard.press('?');
+  assert.equal(await page.locator('#keys').evaluate((d) => d.open), true);
+  assert.match(await page.locator('#keys').textContent(), /Arrows.*Shift/s);
+  await page.keyboard.press('Escape');
+  assert.equal(await page.locator('#keys').evaluate((d) => d.open), false);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('history: a new map is a history entry (Back and Forward restore it), a drag is not', async () => {
+  const { page, problems, context } = await open();
+  await page.waitForFunction(() => location.hash.length > 4);
+  const length0 = await page.evaluate(() => history.length);
+  await page.getByLabel('Example').selectOption('figure9');
+  await page.waitForFunction(() => window.turnpath.editor.scene.obstacles.length !== 3);
+  const fig9 = await page.evaluate(() => window.turnpath.editor.scene.obstacles.length);
+  assert.equal(await page.evaluate(() => history.length), length0 + 1);
+  // A drag replaces the entry.
+  const goal = await page.evaluate(() => window.turnpath.editor.scene.goal);
+  const [gx, gy] = await screenOf(page, goal);
+  await page.mouse.move(gx, gy);
+  await page.mouse.down();
+  await page.mouse.move(gx - 30, gy - 20, { steps: 5 });
+  await page.mouse.up();
+  await page.waitForTimeout(400);
+  assert.equal(await page.evaluate(() => history.length), length0 + 1, 'a drag adds no entry');
+  await page.goBack();
+  await page.waitForFunction(() => window.turnpath.editor.scene.obstacles.length === 3);
+  await page.goForward();
+  await page.waitForFunction((n) => window.turnpath.editor.scene.obstacles.length === n, fig9);
+  const moved = await page.evaluate(() => window.turnpath.editor.scene.goal);
+  assert.notDeepEqual(moved, goal, 'Forward brings back the dragged map');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a link pasted into the address bar opens; a bad one alerts and keeps the map', async () => {
+  const { page, problems, context } = await open();
+  const code = await page.evaluate(() => {
+    const app = window.turnpath;
+    const scene = { ...app.editor.scene, obstacles: [[[100, 100], [200, 100], [150, 200]]] };
+    return app.engine.encodeLink(JSON.stringify(scene), JSON.stringify(app.uiState()));
+  });
+  await page.evaluate((c) => { location.hash = c; }, code);
+  await page.waitForFunction(() => window.turnpath.editor.scene.obstacles.length === 1);
+  await page.evaluate(() => { location.hash = 'v1.not-a-link'; });
+  await page.waitForFunction(() => document.getElementById('alert').textContent.length > 0);
+  assert.match(await page.locator('#alert').textContent(), /cannot be opened.*Your map stays/);
+  assert.equal(await page.evaluate(() => window.turnpath.editor.scene.obstacles.length), 1);
+  await page.waitForFunction((c) => location.hash === `#${c}`, code);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('offline: after one visit the site loads with the network cut', async () => {
+  const { page, problems, context } = await open();
+  await page.evaluate(() => navigator.serviceWorker.ready);
+  await page.waitForFunction(() => !!navigator.serviceWorker.controller);
+  const manifest = await page.evaluate(async () => (await fetch(document.querySelector('link[rel=manifest]').href)).json());
+  assert.equal(manifest.start_url, './');
+  await context.setOffline(true);
+  await page.reload();
+  await waitReady(page);
+  assert.match(await summaryText(page), /path \d+\.\d\d px/);
+  // The CSP still stands in the page it serves.
+  const csp = await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute('content');
+  assert.match(csp, /default-src 'self'; script-src 'self' 'wasm-unsafe-eval'/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+/** n random small triangles on a w×h map (a plan that takes a while). */
+function triangles(n, w = 4000, h = 4000) {
+  let seed = 7;
+  const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+  const obstacles = [];
+  for (let i = 0; i < n; i++) {
+    const x = 20 + rnd() * (w - 40), y = 20 + rnd() * (h - 40);
+    obstacles.push([[x, y], [x + 8, y + 2], [x + 3, y + 9]].map(([a, b]) => [Math.round(a * 100) / 100, Math.round(b * 100) / 100]));
+  }
+  return { version: 1, width: w, height: h, start: [2, 2], goal: [w - 2, h - 2], obstacles, margin: 1 };
+}
+
+test('planning runs in the worker: a slow plan shows progress, the page keeps running, Cancel restores the map', async () => {
+  const { page, problems, context } = await open();
+  await settled(page);
+  const before = await page.evaluate(() => window.turnpath.plan.length);
+  await page.evaluate((s) => window.turnpath.editor.load(s, false), triangles(1500));
+  await page.locator('#planning').waitFor({ state: 'visible', timeout: 5000 });
+  // The main thread is free: animation frames keep coming while the worker plans.
+  const ticks = await page.evaluate(() => new Promise((ok) => {
+    let n = 0;
+    const t0 = performance.now();
+    const step = () => (performance.now() - t0 > 300 ? ok(n) : (n++, requestAnimationFrame(step)));
+    requestAnimationFrame(step);
+  }));
+  assert.ok(ticks >= 8, `frames while planning: ${ticks}`);
+  assert.equal(await page.evaluate(() => window.turnpath.plan.length), before, 'the last good plan stays meanwhile');
+  await page.getByRole('button', { name: 'Cancel' }).click();
+  await page.locator('#planning').waitFor({ state: 'hidden' });
+  assert.match(await page.locator('#notice').textContent(), /Planning cancelled/);
+  await settled(page);
+  assert.equal(await page.evaluate(() => window.turnpath.editor.scene.obstacles.length), 3);
+  assert.match(await summaryText(page), /^3 obstacles · path/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a large scene file without width and height opens (no spread of its points)', async () => {
+  const { page, problems, context } = await open();
+  const s = triangles(40_000, 50_000, 50_000);
+  delete s.width;
+  delete s.height;
+  await page.evaluate(async (text) => {
+    const app = window.turnpath;
+    await app.openFile(new File([text], 'big.json', { type: 'application/json' }));
+    app.cancelPlan();
+  }, JSON.stringify(s));
+  const w = await page.evaluate(() => window.turnpath.editor.scene.width);
+  // Loaded, with the extent of its points, or refused with the engine's one-line message.
+  const alert = await page.locator('#alert').textContent();
+  assert.ok(w > 45_000 || /cannot be planned/.test(alert), `width ${w}, alert ${alert}`);
+  assert.doesNotMatch(alert, /call stack/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('phone: the header keeps one line and the canvas never moves during a drag; touch tips; readable Controls', async () => {
+  const { page, problems, context } = await open({ width: 390, height: 844 }, { hasTouch: true, isMobile: true });
+  const barH = await page.locator('.bar').evaluate((b) => b.getBoundingClientRect().height);
+  assert.ok(barH < 60, `header ${barH} px`);
+  assert.equal(await page.locator('.tip-touch').isVisible(), true);
+  assert.equal(await page.locator('.tip-desktop').isVisible(), false);
+  const top0 = await page.locator('#view').evaluate((c) => c.getBoundingClientRect().top);
+  const goal = await page.evaluate(() => window.turnpath.editor.scene.goal);
+  const [gx, gy] = await screenOf(page, goal);
+  const tops = [];
+  await page.mouse.move(gx, gy);
+  await page.mouse.down();
+  for (let i = 1; i <= 8; i++) {
+    await page.mouse.move(gx - 6 * i, gy - 9 * i);
+    await frames(page, 2);
+    tops.push(await page.locator('#view').evaluate((c) => c.getBoundingClientRect().top));
+  }
+  await page.mouse.up();
+  assert.deepEqual([...new Set(tops)], [top0], 'the canvas stays put');
+  assert.equal(await page.locator('.bar').evaluate((b) => b.getBoundingClientRect().height), barH);
+  const toggle = page.locator('#panel-toggle');
+  await toggle.click();
+  await toggle.hover();
+  const [fg, bg] = await toggle.evaluate((b) => [getComputedStyle(b).color, getComputedStyle(b).backgroundColor]);
+  assert.notEqual(fg, bg);
+  assert.notEqual(bg, 'rgb(255, 255, 255)');
+  await screenshot(page, 'shell-phone');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('calm defaults: summary first, timings behind a toggle, dark mode, dense layers off with a note, Learn in the top bar, live hover hint', async () => {
+  const { page, problems, context } = await open();
+  assert.equal(await page.locator('#timings').isVisible(), false);
+  await page.locator('#timings-box summary').click();
+  await page.waitForFunction(() => /plan \d/.test(document.getElementById('timings').textContent));
+  assert.equal(await page.evaluate(() => getComputedStyle(document.documentElement).colorScheme), 'light dark');
+  // Learn from the top bar.
+  await page.getByRole('button', { name: 'Learn' }).click();
+  assert.equal(await page.locator('#teach').evaluate((d) => d.open), true);
+  assert.equal(await page.locator('#teach > summary').isVisible(), true);
+  const inView = await page.locator('#teach > summary').evaluate((e) => e.getBoundingClientRect().bottom <= innerHeight);
+  assert.ok(inView);
+  // The hover hint after a drag shows the new coordinates.
+  const goal = await page.evaluate(() => window.turnpath.editor.scene.goal);
+  const [gx, gy] = await screenOf(page, goal);
+  await page.mouse.move(gx, gy);
+  await page.mouse.down();
+  await page.mouse.move(gx - 40, gy - 30, { steps: 4 });
+  await page.mouse.up();
+  await frames(page, 2);
+  const g = await page.evaluate(() => window.turnpath.editor.scene.goal);
+  assert.equal(await page.locator('#hint').textContent(), `Goal (${g[0].toFixed(1)}, ${g[1].toFixed(1)}): drag to move`);
+  // A dense map: 80 hexagons, 480 corners.
+  const dense = { version: 1, width: 1000, height: 1000, start: [2, 2], goal: [998, 998], margin: 1, obstacles: [] };
+  for (let i = 0; i < 80; i++) {
+    const cx = 60 + (i % 9) * 105, cy = 60 + Math.floor(i / 9) * 105;
+    dense.obstacles.push([0, 1, 2, 3, 4, 5].map((k) => [Math.round(cx + 20 * Math.cos(k * Math.PI / 3)), Math.round(cy + 20 * Math.sin(k * Math.PI / 3))]));
+  }
+  await page.evaluate((s) => window.turnpath.editor.load(s, false), dense);
+  await settled(page);
+  assert.equal(await page.locator('#layer-visibility').isChecked(), false);
+  assert.match(await page.locator('#dense-note').textContent(), /nodes: the visibility graph and forbidden paths start off/);
+  await page.locator('#layer-visibility').check();
+  await settled(page);
+  assert.equal(await page.locator('#layer-visibility').isChecked(), true, 'a layer the user turned on stays on');
+  assert.deepEqual(problems, []);
+  await context.close();
+  // Dark mode uses the same variables, darker.
+  const dark = await open({ width: 1280, height: 800 }, { colorScheme: 'dark' });
+  const bg = await dark.page.evaluate(() => getComputedStyle(document.querySelector('.panel')).backgroundColor);
+  assert.equal(bg, 'rgb(17, 24, 39)');
+  await screenshot(dark.page, 'shell-dark');
+  await dark.context.close();
+});
+
+test('accessibility: axe-core finds no serious or critical violations (desktop and phone)', async () => {
+  const source = await readFile(new URL('../../node_modules/axe-core/axe.min.js', import.meta.url), 'utf8');
+  for (const [viewport, options] of [[{ width: 1280, height: 800 }, undefined], [{ width: 390, height: 844 }, { hasTouch: true, isMobile: true }]]) {
+    const { page, context } = await open(viewport, options);
+    // Evaluated through the debugger protocol, so the page's CSP (no inline scripts) stands.
+    await page.evaluate(source);
+    const found = await page.evaluate(async () => {
+      const r = await window.axe.run(document, { resultTypes: ['violations'] });
+      return r.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical')
+        .map((v) => `${v.id}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')}`);
+    });
+    assert.deepEqual(found, [], `${viewport.width} px`);
+    await context.close();
+  }
+});
