@@ -63,6 +63,7 @@ try {
     const app = window.turnpath;
     app.editor.load(s, false);
     await new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
+    await app.settled?.(); // plans run in a worker: wait for this map's
     return document.querySelector('#summary').textContent;
   }, scene);
   const drawOnly = await page.evaluate(() => {
@@ -90,6 +91,7 @@ try {
   }
   await page.mouse.up();
   await frames(page, 2);
+  await page.evaluate(() => window.turnpath.settled?.());
   const times = await page.evaluate(() => window.turnpath.frameTimes.slice());
   const planTimes = await page.evaluate(() => window.turnpath.lastTimings.plan);
   const kinds = await page.evaluate(() => {

@@ -10,8 +10,12 @@ const $ = (id) => /** @type {HTMLInputElement} */ (document.getElementById(id));
 const DETECT_FIELDS = ['p-k', 'p-c', 'p-radius', 'p-tb', 'p-threshold-mode', 'p-threshold', 'p-polarity'];
 
 const VEHICLE_FIELDS = /** @type {const} */ ([
-  ['v-wheelbase', 'wheelbase_m'], ['v-tread', 'tread_m'], ['v-steer', 'max_steer_deg'],
-  ['v-length', 'length_m'], ['v-width', 'width_m'], ['v-turn', 'turn_angle_deg'],
+  ['v-wheelbase', 'wheelbase_m'],
+  ['v-tread', 'tread_m'],
+  ['v-steer', 'max_steer_deg'],
+  ['v-length', 'length_m'],
+  ['v-width', 'width_m'],
+  ['v-turn', 'turn_angle_deg'],
 ]);
 
 /** @typedef {import('./main.js').App} App */
@@ -20,7 +24,12 @@ const VEHICLE_FIELDS = /** @type {const} */ ([
 export function setupControls(app) {
   // The detection fields' ranges are the engine's (DetectOptions), one definition for all.
   const lim = app.limits;
-  for (const [id, r] of /** @type {const} */ ([['p-k', lim.k], ['p-c', lim.c], ['p-radius', lim.radius], ['p-tb', lim.tb]])) {
+  for (const [id, r] of /** @type {const} */ ([
+    ['p-k', lim.k],
+    ['p-c', lim.c],
+    ['p-radius', lim.radius],
+    ['p-tb', lim.tb],
+  ])) {
     // C's lower bound is exclusive: the field's min is the smallest step above it.
     $(id).min = String(id === 'p-c' ? 0.1 : r.min);
     $(id).max = String(r.max);
@@ -97,12 +106,17 @@ export function setupControls(app) {
   }
   $('m-convexify').addEventListener('change', () => app.editor.setFields({ convexify: $('m-convexify').checked }));
   $('m-smooth').addEventListener('change', () => app.editor.setFields({ smooth: $('m-smooth').checked }));
-  $('v-paper').addEventListener('click', () => app.editor.setFields({ vehicle: { ...PAPER_VEHICLE }, margin: undefined }));
-  $('v-robot').addEventListener('click', () => app.editor.setFields({ vehicle: { ...DEFAULT_VEHICLE }, margin: undefined }));
+  $('v-paper').addEventListener('click', () =>
+    app.editor.setFields({ vehicle: { ...PAPER_VEHICLE }, margin: undefined }),
+  );
+  $('v-robot').addEventListener('click', () =>
+    app.editor.setFields({ vehicle: { ...DEFAULT_VEHICLE }, margin: undefined }),
+  );
 
   for (const b of document.querySelectorAll('[data-tool]')) {
     const tool = b.getAttribute('data-tool');
-    if (tool === 'move' || tool === 'polygon' || tool === 'regular') b.addEventListener('click', () => app.input.setTool(tool));
+    if (tool === 'move' || tool === 'polygon' || tool === 'regular')
+      b.addEventListener('click', () => app.input.setTool(tool));
   }
   $('delete').addEventListener('click', () => app.input.deleteItem());
   const items = /** @type {HTMLSelectElement} */ (document.getElementById('item-select'));
@@ -113,8 +127,14 @@ export function setupControls(app) {
   $('undo').addEventListener('click', () => app.undo());
   $('redo').addEventListener('click', () => app.redo());
   $('fit').addEventListener('click', () => app.fit());
-  $('zoom-in').addEventListener('click', () => { app.view.zoomAt(app.view.width / 2, app.view.height / 2, 1.25); app.redraw(); });
-  $('zoom-out').addEventListener('click', () => { app.view.zoomAt(app.view.width / 2, app.view.height / 2, 0.8); app.redraw(); });
+  $('zoom-in').addEventListener('click', () => {
+    app.view.zoomAt(app.view.width / 2, app.view.height / 2, 1.25);
+    app.redraw();
+  });
+  $('zoom-out').addEventListener('click', () => {
+    app.view.zoomAt(app.view.width / 2, app.view.height / 2, 0.8);
+    app.redraw();
+  });
 
   const toggle = $('panel-toggle');
   toggle.addEventListener('click', () => {
@@ -141,20 +161,25 @@ export function openKeys() {
 }
 
 /**
- * The detection fields, or null when one is out of the engine's range (the field says why).
+ * The detection fields, or null while one is below the engine's lower bound.
  * @param {import('./types.js').DetectLimits} lim
  * @returns {import('./types.js').DetectSettings|null}
  */
 export function readDetect(lim) {
   const num = (/** @type {string} */ id) => $(id).valueAsNumber;
-  const k = num('p-k'), c = num('p-c'), radius = num('p-radius');
+  const k = num('p-k'),
+    c = num('p-c'),
+    radius = num('p-radius');
   const tbRaw = $('p-tb').value.trim();
   const mode = $('p-threshold-mode').value;
-  const within = (/** @type {number} */ v, /** @type {{min:number, max:number}} */ r) => v >= r.min && v <= r.max;
-  if (!within(k, lim.k) || !(c > lim.c.min && c <= lim.c.max) || !within(radius, lim.radius)) return null;
-  if (tbRaw !== '' && !within(Number(tbRaw), lim.tb)) return null;
+  // Below a lower bound is a value still being typed ("0" on the way to "0.5"): wait. Above
+  // an upper bound goes to the engine, whose refusal names the field and its range.
+  if (!(k >= lim.k.min) || !(c > lim.c.min) || !(radius >= lim.radius.min)) return null;
+  if (tbRaw !== '' && !(Number(tbRaw) >= lim.tb.min)) return null;
   return {
-    k: Math.round(k), c, radius: Math.round(radius),
+    k: Math.round(k),
+    c,
+    radius: Math.round(radius),
     tb: tbRaw === '' ? null : Math.max(0, Math.round(Number(tbRaw))),
     threshold: mode === 'auto' ? 'otsu' : Math.min(255, Math.max(0, Math.round(num('p-threshold') || 0))),
     obstacles: $('p-polarity').value === 'light' ? 'light' : 'dark',
@@ -175,14 +200,16 @@ function vehicleChanged(app) {
   const auto = $('v-auto').checked;
   const margin = $('v-margin').valueAsNumber;
   app.editor.setFields({
-    vehicle: v, scale_m_per_px: scale,
-    margin: auto ? undefined : (Number.isFinite(margin) && margin >= 0 ? margin : 0),
+    vehicle: v,
+    scale_m_per_px: scale,
+    margin: auto ? undefined : Number.isFinite(margin) && margin >= 0 ? margin : 0,
   });
 }
 
 /** Show the app's current state in the panel. @param {App} app */
 export function syncControls(app) {
-  const s = app.editor.scene, ui = app.ui;
+  const s = app.editor.scene,
+    ui = app.ui;
   for (const l of LAYERS) {
     const box = $(`layer-${l.id}`);
     box.checked = !!ui.layers[l.id];
@@ -223,7 +250,8 @@ export function syncControls(app) {
   $('m-smooth').checked = !!s.smooth;
   const [rMin, lMin] = app.engine.vehicleLimits(v);
   const scale = s.scale_m_per_px ?? DEFAULT_SCALE;
-  $('limits').textContent = `R_min ${round(rMin, 2)} m (${round(rMin / scale, 1)} px) · L_min ${round(lMin, 2)} m (${round(lMin / scale, 1)} px)`;
+  $('limits').textContent =
+    `R_min ${round(rMin, 2)} m (${round(rMin / scale, 1)} px) · L_min ${round(lMin, 2)} m (${round(lMin / scale, 1)} px)`;
   $('undo').disabled = !app.editor.canUndo();
   $('redo').disabled = !app.editor.canRedo();
   $('delete').disabled = !app.input.item && app.editor.selected < 0;
@@ -253,7 +281,9 @@ export function syncItems(app) {
     for (let i = 0; i < n; i++) add(`Obstacle ${i + 1}`, { kind: 'obstacle', index: i });
   }
   const it = app.input.item;
-  const key = !it ? '' : JSON.stringify(it.kind === 'vertex' ? { kind: 'obstacle', index: it.index } : { kind: it.kind, index: it.index });
+  const key = !it
+    ? ''
+    : JSON.stringify(it.kind === 'vertex' ? { kind: 'obstacle', index: it.index } : { kind: it.kind, index: it.index });
   if (select.value !== key && document.activeElement !== select) select.value = key;
 }
 

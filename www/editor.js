@@ -18,8 +18,9 @@ const MAX_HISTORY = 200;
 export function pointInPolygon(pt, poly) {
   let c = false;
   for (let i = 0, j = poly.length - 1; i < poly.length; j = i++) {
-    const a = poly[i], b = poly[j];
-    if ((a[1] > pt[1]) !== (b[1] > pt[1]) && pt[0] < ((b[0] - a[0]) * (pt[1] - a[1])) / (b[1] - a[1]) + a[0]) c = !c;
+    const a = poly[i],
+      b = poly[j];
+    if (a[1] > pt[1] !== b[1] > pt[1] && pt[0] < ((b[0] - a[0]) * (pt[1] - a[1])) / (b[1] - a[1]) + a[0]) c = !c;
   }
   return c;
 }
@@ -69,8 +70,12 @@ export class Editor {
     this.onChange('load');
   }
 
-  canUndo() { return this.undoStack.length > 0; }
-  canRedo() { return this.redoStack.length > 0; }
+  canUndo() {
+    return this.undoStack.length > 0;
+  }
+  canRedo() {
+    return this.redoStack.length > 0;
+  }
 
   undo() {
     const s = this.undoStack.pop();
@@ -119,12 +124,16 @@ export class Editor {
     const t2 = tol * tol;
     if (d2(s.goal) <= t2 * 1.6) return { kind: 'goal', index: -1 };
     if (d2(s.start) <= t2 * 1.6) return { kind: 'start', index: -1 };
-    let best = null, bestD = t2;
+    let best = null,
+      bestD = t2;
     for (let i = 0; i < s.obstacles.length; i++) {
       const poly = s.obstacles[i];
       for (let j = 0; j < poly.length; j++) {
         const d = d2(poly[j]);
-        if (d <= bestD) { bestD = d; best = { kind: /** @type {'vertex'} */ ('vertex'), index: i, vertex: j }; }
+        if (d <= bestD) {
+          bestD = d;
+          best = { kind: /** @type {'vertex'} */ ('vertex'), index: i, vertex: j };
+        }
       }
     }
     if (best) return best;
@@ -136,10 +145,7 @@ export class Editor {
 
   /** Keep a point on the workspace. @param {number[]} p */
   clamp(p) {
-    return [
-      Math.min(this.scene.width, Math.max(0, p[0])),
-      Math.min(this.scene.height, Math.max(0, p[1])),
-    ];
+    return [Math.min(this.scene.width, Math.max(0, p[0])), Math.min(this.scene.height, Math.max(0, p[1]))];
   }
 
   /**
@@ -160,8 +166,16 @@ export class Editor {
     else if (hit.kind === 'obstacle') {
       // Keep the whole shape on the map: limit the delta by its bounding box.
       const poly = /** @type {Point[]} */ (origin);
-      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-      for (const [x, y] of poly) { x0 = Math.min(x0, x); y0 = Math.min(y0, y); x1 = Math.max(x1, x); y1 = Math.max(y1, y); }
+      let x0 = Infinity,
+        y0 = Infinity,
+        x1 = -Infinity,
+        y1 = -Infinity;
+      for (const [x, y] of poly) {
+        x0 = Math.min(x0, x);
+        y0 = Math.min(y0, y);
+        x1 = Math.max(x1, x);
+        y1 = Math.max(y1, y);
+      }
       const dx = Math.min(s.width - x1, Math.max(-x0, delta[0]));
       const dy = Math.min(s.height - y1, Math.max(-y0, delta[1]));
       s.obstacles[hit.index] = poly.map(([x, y]) => [r2(x + dx), r2(y + dy)]);
@@ -214,23 +228,33 @@ export class Editor {
    * @param {number[]} p @param {number} tol
    */
   insertVertexNear(p, tol) {
-    let best = null, bestD = tol;
+    let best = null,
+      bestD = tol;
     const obs = this.scene.obstacles;
     for (let i = 0; i < obs.length; i++) {
       const poly = obs[i];
       for (let j = 0; j < poly.length; j++) {
-        const a = poly[j], b = poly[(j + 1) % poly.length];
-        const dx = b[0] - a[0], dy = b[1] - a[1];
+        const a = poly[j],
+          b = poly[(j + 1) % poly.length];
+        const dx = b[0] - a[0],
+          dy = b[1] - a[1];
         const len2 = dx * dx + dy * dy || 1;
         const t = Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2));
         const q = [a[0] + t * dx, a[1] + t * dy];
         const d = Math.hypot(q[0] - p[0], q[1] - p[1]);
-        if (d <= bestD) { bestD = d; best = { i, j, q }; }
+        if (d <= bestD) {
+          bestD = d;
+          best = { i, j, q };
+        }
       }
     }
     if (!best) return false;
     this.push();
-    obs[best.i].splice(best.j + 1, 0, best.q.map((v) => Math.round(v * 100) / 100));
+    obs[best.i].splice(
+      best.j + 1,
+      0,
+      best.q.map((v) => Math.round(v * 100) / 100),
+    );
     this.selected = best.i;
     this.onChange('vertex');
     return true;

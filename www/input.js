@@ -48,8 +48,13 @@ export class Input {
     for (const b of document.querySelectorAll('[data-tool]')) {
       b.setAttribute('aria-pressed', String(b.getAttribute('data-tool') === tool));
     }
-    this.app.hint(tool === 'polygon' ? 'Click the corners; click the first corner or press Enter to finish, Esc to cancel.'
-      : tool === 'regular' ? 'Press at the centre and drag out the radius (or just click for the set radius).' : '');
+    this.app.hint(
+      tool === 'polygon'
+        ? 'Click the corners; click the first corner or press Enter to finish, Esc to cancel.'
+        : tool === 'regular'
+          ? 'Press at the centre and drag out the radius (or just click for the set radius).'
+          : '',
+    );
     this.app.redraw();
   }
 
@@ -82,7 +87,11 @@ export class Input {
       }
     });
     c.addEventListener('dblclick', (e) => {
-      if (this.tool === 'polygon') { e.preventDefault(); this.finishDraft(); return; }
+      if (this.tool === 'polygon') {
+        e.preventDefault();
+        this.finishDraft();
+        return;
+      }
       if (this.tool !== 'move') return;
       // Double-click a corner to remove it, an edge to add one.
       const [x, y] = this.local(e);
@@ -92,13 +101,17 @@ export class Input {
       if (hit && hit.kind === 'vertex' && hit.vertex !== undefined) this.app.editor.deleteVertex(hit.index, hit.vertex);
       else this.app.editor.insertVertexNear(w, tol);
     });
-    c.addEventListener('wheel', (e) => {
-      e.preventDefault();
-      const [x, y] = this.local(e);
-      const dy = e.deltaMode === 1 ? e.deltaY * 16 : e.deltaY;
-      this.app.view.zoomAt(x, y, Math.exp(-dy * 0.0015));
-      this.app.redraw();
-    }, { passive: false });
+    c.addEventListener(
+      'wheel',
+      (e) => {
+        e.preventDefault();
+        const [x, y] = this.local(e);
+        const dy = e.deltaMode === 1 ? e.deltaY * 16 : e.deltaY;
+        this.app.view.zoomAt(x, y, Math.exp(-dy * 0.0015));
+        this.app.redraw();
+      },
+      { passive: false },
+    );
     c.addEventListener('contextmenu', (e) => e.preventDefault());
     window.addEventListener('keydown', (e) => this.onKey(e));
   }
@@ -107,7 +120,11 @@ export class Input {
   onDown(e) {
     if (e.button !== 0 && e.pointerType === 'mouse' && e.button !== 1) return;
     this.canvas.focus({ preventScroll: true });
-    try { this.canvas.setPointerCapture(e.pointerId); } catch { /* synthetic or already released pointer */ }
+    try {
+      this.canvas.setPointerCapture(e.pointerId);
+    } catch {
+      /* synthetic or already released pointer */
+    }
     const p = this.local(e);
     this.pointers.set(e.pointerId, p);
     if (this.pointers.size === 2) {
@@ -123,7 +140,10 @@ export class Input {
     this.downAt = p;
     this.moved = false;
     const w = this.app.view.toWorld(p[0], p[1]);
-    if (e.button === 1) { this.panFrom = p; return; }
+    if (e.button === 1) {
+      this.panFrom = p;
+      return;
+    }
     if (this.tool === 'move') {
       const hit = this.app.editor.hitTest(w, this.tolerance(e));
       if (hit) {
@@ -217,7 +237,8 @@ export class Input {
 
   /** Apply the latest drag position (called by the app at the start of its frame). */
   flush() {
-    const d = this.drag, w = this.pending;
+    const d = this.drag,
+      w = this.pending;
     this.pending = null;
     if (!d || !w) return false;
     if (!d.pushed) {
@@ -253,7 +274,13 @@ export class Input {
     const it = this.item;
     const at = !it ? -1 : it.kind === 'start' ? 0 : it.kind === 'goal' ? 1 : 2 + it.index;
     const next = at < 0 ? (dir > 0 ? 0 : n - 1) : (at + dir + n) % n;
-    this.selectItem(next === 0 ? { kind: 'start', index: -1 } : next === 1 ? { kind: 'goal', index: -1 } : { kind: 'obstacle', index: next - 2 });
+    this.selectItem(
+      next === 0
+        ? { kind: 'start', index: -1 }
+        : next === 1
+          ? { kind: 'goal', index: -1 }
+          : { kind: 'obstacle', index: next - 2 },
+    );
   }
 
   /** Step through the corners of the selected obstacle. @param {number} dir */
@@ -309,7 +336,8 @@ export class Input {
       const wasDrag = this.drag;
       this.endDrag();
       if (this.panFrom && !this.moved) this.app.select(-1);
-      if (wasDrag && !this.moved && wasDrag.hit.kind !== 'start' && wasDrag.hit.kind !== 'goal') this.app.select(wasDrag.hit.index);
+      if (wasDrag && !this.moved && wasDrag.hit.kind !== 'start' && wasDrag.hit.kind !== 'goal')
+        this.app.select(wasDrag.hit.index);
       this.panFrom = null;
       this.canvas.className = '';
       this.hover(e, p);
@@ -323,7 +351,8 @@ export class Input {
         return;
       }
       const last = this.draft[this.draft.length - 1];
-      if (!last || Math.hypot(last[0] - q[0], last[1] - q[1]) * this.app.view.scale > 2) this.draft.push(q.map((/** @type {number} */ v) => Math.round(v * 100) / 100));
+      if (!last || Math.hypot(last[0] - q[0], last[1] - q[1]) * this.app.view.scale > 2)
+        this.draft.push(q.map((/** @type {number} */ v) => Math.round(v * 100) / 100));
       this.app.redraw();
     } else if (this.tool === 'regular' && this.regularCentre) {
       const c = this.regularCentre;
@@ -346,10 +375,15 @@ export class Input {
     const key = e.key.toLowerCase();
     if (mod && key === 'z' && !typing) {
       e.preventDefault();
-      if (e.shiftKey) this.app.redo(); else this.app.undo();
+      if (e.shiftKey) this.app.redo();
+      else this.app.undo();
       return;
     }
-    if (mod && key === 'y' && !typing) { e.preventDefault(); this.app.redo(); return; }
+    if (mod && key === 'y' && !typing) {
+      e.preventDefault();
+      this.app.redo();
+      return;
+    }
     if (typing || mod || e.altKey) return;
     const onCanvas = t === this.canvas;
     const v = this.app.view;
@@ -364,25 +398,55 @@ export class Input {
         this.setTool('move');
         this.selectItem(null);
         break;
-      case 'n': case 'N':
+      case 'n':
+      case 'N':
         if (!onCanvas) return;
         this.stepItem(e.shiftKey ? -1 : 1);
         break;
-      case 'c': case 'C':
+      case 'c':
+      case 'C':
         if (!onCanvas || !this.stepCorner(e.shiftKey ? -1 : 1)) return;
         break;
-      case 'Enter': if (this.tool === 'polygon') this.finishDraft(); else return; break;
-      case 'Delete': case 'Backspace':
-        if (this.tool === 'polygon' && this.draft?.length) { this.draft.pop(); this.app.redraw(); }
-        else if (!this.deleteItem()) return;
+      case 'Enter':
+        if (this.tool === 'polygon') this.finishDraft();
+        else return;
         break;
-      case 'm': case 'M': this.setTool('move'); break;
-      case 'p': case 'P': this.setTool('polygon'); break;
-      case 'r': case 'R': this.setTool('regular'); break;
-      case '+': case '=': v.zoomAt(v.width / 2, v.height / 2, 1.25); this.app.redraw(); break;
-      case '-': case '_': v.zoomAt(v.width / 2, v.height / 2, 0.8); this.app.redraw(); break;
-      case '0': this.app.fit(); break;
-      case 'ArrowLeft': case 'ArrowRight': case 'ArrowUp': case 'ArrowDown': {
+      case 'Delete':
+      case 'Backspace':
+        if (this.tool === 'polygon' && this.draft?.length) {
+          this.draft.pop();
+          this.app.redraw();
+        } else if (!this.deleteItem()) return;
+        break;
+      case 'm':
+      case 'M':
+        this.setTool('move');
+        break;
+      case 'p':
+      case 'P':
+        this.setTool('polygon');
+        break;
+      case 'r':
+      case 'R':
+        this.setTool('regular');
+        break;
+      case '+':
+      case '=':
+        v.zoomAt(v.width / 2, v.height / 2, 1.25);
+        this.app.redraw();
+        break;
+      case '-':
+      case '_':
+        v.zoomAt(v.width / 2, v.height / 2, 0.8);
+        this.app.redraw();
+        break;
+      case '0':
+        this.app.fit();
+        break;
+      case 'ArrowLeft':
+      case 'ArrowRight':
+      case 'ArrowUp':
+      case 'ArrowDown': {
         if (!onCanvas) return;
         const step = e.shiftKey ? 10 : 1;
         const ndx = e.key === 'ArrowLeft' ? -step : e.key === 'ArrowRight' ? step : 0;
@@ -392,11 +456,15 @@ export class Input {
           break;
         }
         const s = 40;
-        v.pan(e.key === 'ArrowLeft' ? s : e.key === 'ArrowRight' ? -s : 0, e.key === 'ArrowUp' ? s : e.key === 'ArrowDown' ? -s : 0);
+        v.pan(
+          e.key === 'ArrowLeft' ? s : e.key === 'ArrowRight' ? -s : 0,
+          e.key === 'ArrowUp' ? s : e.key === 'ArrowDown' ? -s : 0,
+        );
         this.app.redraw();
         break;
       }
-      default: return;
+      default:
+        return;
     }
     e.preventDefault();
   }

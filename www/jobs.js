@@ -100,7 +100,8 @@ export class DetectionJobs {
     // A re-detection replaces the map; an edit made meanwhile must not be lost.
     const version = this.host.version();
     const worker = this.getWorker();
-    const big = (msg.type === 'file' && msg.file.size > 500_000) || (msg.type === 'rgba' && msg.width * msg.height > 2_000_000);
+    const big =
+      (msg.type === 'file' && msg.file.size > 500_000) || (msg.type === 'rgba' && msg.width * msg.height > 2_000_000);
     if (big) this.host.progress('Reading the image…', 0.02);
     /** @type {Promise<DetectReply>} */
     const result = new Promise((resolve, reject) => this.pending.set(id, { resolve, reject }));

@@ -13,6 +13,7 @@ import * as io from './io.js';
 import { Planner } from './planner.js';
 import { DetectionJobs, detectOptions } from './jobs.js';
 import * as share from './share.js';
+import { loadOptional, mountTeach, registerServiceWorker } from './mount.js';
 
 /**
  * @typedef {import('./render.js').DetectionView} DetectionView
@@ -32,9 +33,14 @@ export const DENSE_NODES = 300;
 
 /** The panel's names for the scene fields the engine names in its messages. */
 const FIELD_LABELS = /** @type {Record<string, string>} */ ({
-  'vehicle.wheelbase_m': 'The wheelbase', 'vehicle.tread_m': 'The tread', 'vehicle.max_steer_deg': 'The maximum steering angle',
-  'vehicle.length_m': 'The body length', 'vehicle.width_m': 'The body width', 'vehicle.turn_angle_deg': 'The turning angle',
-  scale_m_per_px: 'Metres per pixel', margin: 'The band',
+  'vehicle.wheelbase_m': 'The wheelbase',
+  'vehicle.tread_m': 'The tread',
+  'vehicle.max_steer_deg': 'The maximum steering angle',
+  'vehicle.length_m': 'The body length',
+  'vehicle.width_m': 'The body width',
+  'vehicle.turn_angle_deg': 'The turning angle',
+  scale_m_per_px: 'Metres per pixel',
+  margin: 'The band',
 });
 
 /** "scene: vehicle.max_steer_deg: must be positive" → "The maximum steering angle must be positive". @param {string} m */
@@ -47,7 +53,14 @@ function humanize(m) {
 /** The detection panel's starting values: the engine's defaults (the CLI's too). @returns {DetectSettings} */
 function defaultDetect() {
   const l = detectionLimits();
-  return { k: l.k.default, c: l.c.default, radius: l.radius.default, tb: l.tb.default, threshold: l.threshold.default, obstacles: l.obstacles.default };
+  return {
+    k: l.k.default,
+    c: l.c.default,
+    radius: l.radius.default,
+    tb: l.tb.default,
+    threshold: l.threshold.default,
+    obstacles: l.obstacles.default,
+  };
 }
 
 export class App {
@@ -99,12 +112,20 @@ export class App {
     this.frameRequested = false;
     /** compute + draw milliseconds of recent frames (read by the browser benchmark). @type {number[]} */
     this.frameTimes = [];
-    this.lastTimings = { plan: /** @type {number[]|null} */ (null), detect: /** @type {number[]|null} */ (null), frame: 0 };
+    this.lastTimings = {
+      plan: /** @type {number[]|null} */ (null),
+      detect: /** @type {number[]|null} */ (null),
+      frame: 0,
+    };
     /** @type {import('./share.js').Follower|null} */ this.follower = null;
     /** Read again on every write: always the current map. @type {SharedMap} */
     this.shareState = {
-      get scene() { return app.editor.scene; },
-      get ui() { return app.uiState(); },
+      get scene() {
+        return app.editor.scene;
+      },
+      get ui() {
+        return app.uiState();
+      },
     };
     const app = this;
     /** What share.js needs from the engine and the page. @type {import('./share.js').ShareApi} */
@@ -292,9 +313,15 @@ export class App {
 
   render() {
     draw(this.ctx, this.view, {
-      scene: this.editor.scene, plan: this.plan, detection: this.detection, layers: this.ui.layers,
-      selected: this.editor.selected, hover: this.hover ?? this.input.item,
-      draft: this.input.draft, draftCursor: this.input.draftCursor, overlays: this.overlays,
+      scene: this.editor.scene,
+      plan: this.plan,
+      detection: this.detection,
+      layers: this.ui.layers,
+      selected: this.editor.selected,
+      hover: this.hover ?? this.input.item,
+      draft: this.input.draft,
+      draftCursor: this.input.draftCursor,
+      overlays: this.overlays,
     });
   }
 
@@ -317,7 +344,8 @@ export class App {
   resize() {
     const r = this.canvas.getBoundingClientRect();
     const dpr = Math.min(window.devicePixelRatio || 1, 3);
-    const w = Math.max(1, Math.round(r.width)), h = Math.max(1, Math.round(r.height));
+    const w = Math.max(1, Math.round(r.width)),
+      h = Math.max(1, Math.round(r.height));
     const first = this.view.width <= 1;
     if (w === this.view.width && h === this.view.height && dpr === this.view.dpr) return;
     this.canvas.width = Math.round(w * dpr);
@@ -325,7 +353,8 @@ export class App {
     this.view.width = w;
     this.view.height = h;
     this.view.dpr = dpr;
-    if (first || this.fitted) this.fit(); else this.redraw();
+    if (first || this.fitted) this.fit();
+    else this.redraw();
   }
 
   fit() {
@@ -345,7 +374,8 @@ export class App {
     this.ui.fromImage = this.editor.fromImage;
     this.mirrorVersion = -1;
     // The selected item follows the editor's selection (an added obstacle, a delete, undo).
-    const sel = this.editor.selected, it = this.input.item;
+    const sel = this.editor.selected,
+      it = this.input.item;
     if (sel < 0 && it && it.index >= 0) this.input.item = null;
     else if (sel >= 0 && (!it || it.index !== sel)) this.input.item = { kind: 'obstacle', index: sel };
     if (why === 'load' && this.newMap) this.follower?.push();
@@ -416,7 +446,8 @@ export class App {
   /** @param {string} id */
   layersChanged(id) {
     this.layersTouched.add(id);
-    if (id === 'forbidden') this.requestCompute(); else this.redraw();
+    if (id === 'forbidden') this.requestCompute();
+    else this.redraw();
     this.follower?.schedule();
   }
 
@@ -427,7 +458,10 @@ export class App {
 
   /** @param {number[]} c @param {number} r */
   regularAt(c, r) {
-    const n = Math.min(24, Math.max(3, Math.round(/** @type {HTMLInputElement} */ (el('reg-sides')).valueAsNumber || 6)));
+    const n = Math.min(
+      24,
+      Math.max(3, Math.round(/** @type {HTMLInputElement} */ (el('reg-sides')).valueAsNumber || 6)),
+    );
     return regularPolygon(c[0], c[1], r, n).map((q) => this.editor.clamp(q));
   }
 
@@ -449,7 +483,8 @@ export class App {
    */
   openShared(restored, undoable = true) {
     const ui = restored.ui && typeof restored.ui === 'object' ? restored.ui : {};
-    for (const [k, v] of Object.entries(ui.layers ?? {})) if (k in this.ui.layers && typeof v === 'boolean') this.ui.layers[k] = v;
+    for (const [k, v] of Object.entries(ui.layers ?? {}))
+      if (k in this.ui.layers && typeof v === 'boolean') this.ui.layers[k] = v;
     const d = ui.detect;
     if (d) {
       const l = this.limits;
@@ -482,7 +517,10 @@ export class App {
       const xy = new Float64Array(polygons.flat(2));
       const offsets = new Uint32Array(polygons.length + 1);
       let n = 0;
-      polygons.forEach((p, i) => { n += p.length; offsets[i + 1] = n; });
+      polygons.forEach((p, i) => {
+        n += p.length;
+        offsets[i + 1] = n;
+      });
       const rgba = this.engine.renderPolygons(xy, offsets, width, height, true);
       await this.detectImage({ type: 'rgba', rgba, width, height }, IMAGE_ENDPOINTS[id]);
     }
@@ -494,7 +532,8 @@ export class App {
     const match = EXAMPLES.find((e) => e.scene && JSON.stringify(e.scene) === JSON.stringify(s));
     if (match) select.value = match.id;
     else if (!this.editor.imageId || this.editor.fromImage === false) {
-      if (select.value !== 'custom') el('example-note').textContent = 'Your map: drag the start, the goal, any corner or a whole obstacle.';
+      if (select.value !== 'custom')
+        el('example-note').textContent = 'Your map: drag the start, the goal, any corner or a whole obstacle.';
       select.value = 'custom';
     }
     const ex = exampleById(select.value);
@@ -527,7 +566,9 @@ export class App {
   dropDetection() {
     if (this.editor.detect) this.ui.detect = { ...this.editor.detect };
     syncControls(this);
-    this.notice('Detection not applied: the map was edited while it ran, so your map stays. Change a setting to detect again.');
+    this.notice(
+      'Detection not applied: the map was edited while it ran, so your map stays. Change a setting to detect again.',
+    );
   }
 
   /**
@@ -538,26 +579,44 @@ export class App {
   useDetection(r, endpoints, keepEnds, from) {
     /** @type {DetectionView} */
     const det = {
-      width: r.width, height: r.height, image: r.image, binary: r.binary, edges: r.edges,
-      boundaryPoints: r.boundaryPoints, boundaryOffsets: r.boundaryOffsets,
-      turningPoints: r.turningPoints, turningOffsets: r.turningOffsets, threshold: r.threshold, timings: r.timings,
-      source: from.source, optionsKey: from.key,
+      width: r.width,
+      height: r.height,
+      image: r.image,
+      binary: r.binary,
+      edges: r.edges,
+      boundaryPoints: r.boundaryPoints,
+      boundaryOffsets: r.boundaryOffsets,
+      turningPoints: r.turningPoints,
+      turningOffsets: r.turningOffsets,
+      threshold: r.threshold,
+      timings: r.timings,
+      source: from.source,
+      optionsKey: from.key,
     };
     const polys = [];
-    let used = 0, left = 0;
+    let used = 0,
+      left = 0;
     for (let i = 0; i + 1 < r.turningOffsets.length; i++) {
       const p = [];
       for (let j = r.turningOffsets[i]; j < r.turningOffsets[i + 1]; j++) {
         p.push([Math.round(r.turningPoints[2 * j] * 100) / 100, Math.round(r.turningPoints[2 * j + 1] * 100) / 100]);
       }
       // Fewer than 3 turning points make no polygon: the map leaves that object out.
-      if (p.length >= 3) { polys.push(p); used += p.length; } else left++;
+      if (p.length >= 3) {
+        polys.push(p);
+        used += p.length;
+      } else left++;
     }
     const old = this.editor.scene;
     const same = old && old.width === r.width && old.height === r.height;
-    const ends = endpoints ?? (same && (keepEnds || this.editor.imageId)
-      ? { start: old.start, goal: old.goal }
-      : { start: [Math.round(r.width * 0.03), Math.round(r.height * 0.03)], goal: [Math.round(r.width * 0.97), Math.round(r.height * 0.97)] });
+    const ends =
+      endpoints ??
+      (same && (keepEnds || this.editor.imageId)
+        ? { start: old.start, goal: old.goal }
+        : {
+            start: [Math.round(r.width * 0.03), Math.round(r.height * 0.03)],
+            goal: [Math.round(r.width * 0.97), Math.round(r.height * 0.97)],
+          });
     // Re-detections in a row (say, while typing a value) share one undo step: the map
     // before the first of them. Any edit in between starts a new step.
     const collapse = keepEnds && !this.editor.canRedo() && this.lastRedetect === this.editor.snapshot();
@@ -566,14 +625,27 @@ export class App {
     if (collapse) this.detections.delete(replaced);
     this.detections.set(imageId, det);
     if (this.detections.size > 4) this.detections.delete(/** @type {number} */ (this.detections.keys().next().value));
-    const settings = old ? { vehicle: old.vehicle, scale_m_per_px: old.scale_m_per_px, visibility: old.visibility, search: old.search } : {};
-    const scene = makeScene({ ...settings, width: r.width, height: r.height, start: ends.start.slice(), goal: ends.goal.slice(), obstacles: polys });
+    const settings = old
+      ? { vehicle: old.vehicle, scale_m_per_px: old.scale_m_per_px, visibility: old.visibility, search: old.search }
+      : {};
+    const scene = makeScene({
+      ...settings,
+      width: r.width,
+      height: r.height,
+      start: ends.start.slice(),
+      goal: ends.goal.slice(),
+      obstacles: polys,
+    });
     this.lastTimings.detect = r.timings;
     const tc = Number.isFinite(r.tc) ? `, Tc = ${r.tc.toFixed(3)}` : '';
     // The counts of what the map uses, as the summary counts them.
     const out = left ? ` (left out: ${left} object${left === 1 ? '' : 's'} with fewer than 3 turning points)` : '';
-    el('detect-info').textContent = `Threshold ${r.threshold}${from.settings.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} object${polys.length === 1 ? '' : 's'}, ${used} turning points${out}.`;
-    if (r.downscaledFrom) this.notice(`The image was ${r.downscaledFrom[0]}×${r.downscaledFrom[1]} pixels; it was scaled down to ${r.width}×${r.height} to fit 4096×4096.`);
+    el('detect-info').textContent =
+      `Threshold ${r.threshold}${from.settings.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} object${polys.length === 1 ? '' : 's'}, ${used} turning points${out}.`;
+    if (r.downscaledFrom)
+      this.notice(
+        `The image was ${r.downscaledFrom[0]}×${r.downscaledFrom[1]} pixels; it was scaled down to ${r.width}×${r.height} to fit 4096×4096.`,
+      );
     this.newMap = !keepEnds;
     this.editor.load(scene, true, !collapse, imageId, from.settings);
     this.lastRedetect = keepEnds ? this.editor.snapshot() : '';
@@ -626,14 +698,20 @@ export class App {
   alert(text) {
     el('alert').textContent = text ? text[0].toUpperCase() + text.slice(1) : '';
     clearTimeout(this.alertTimer);
-    if (text) this.alertTimer = setTimeout(() => { el('alert').textContent = ''; }, 9000);
+    if (text)
+      this.alertTimer = setTimeout(() => {
+        el('alert').textContent = '';
+      }, 9000);
   }
 
   /** @param {string} text */
   notice(text) {
     el('notice').textContent = text;
     clearTimeout(this.noticeTimer);
-    if (text) this.noticeTimer = setTimeout(() => { el('notice').textContent = ''; }, 8000);
+    if (text)
+      this.noticeTimer = setTimeout(() => {
+        el('notice').textContent = '';
+      }, 8000);
   }
 
   /** @param {string} text */
@@ -642,7 +720,8 @@ export class App {
   }
 
   showStatus() {
-    const s = this.editor.scene, p = this.plan;
+    const s = this.editor.scene,
+      p = this.plan;
     if (!s) return;
     const n = s.obstacles.length;
     const parts = [`${n} obstacle${n === 1 ? '' : 's'}`];
@@ -659,54 +738,22 @@ export class App {
     const t = this.lastTimings;
     const ms = (/** @type {number} */ v) => (v < 10 ? v.toFixed(2) : v.toFixed(1));
     const bits = [];
-    if (this.detection && t.detect) bits.push(`detect ${ms(t.detect[5])} ms (gray ${ms(t.detect[0])}, threshold ${ms(t.detect[1])}, edges ${ms(t.detect[2])}, boundaries ${ms(t.detect[3])}, corners ${ms(t.detect[4])})`);
-    if (t.plan) bits.push(`plan ${ms(t.plan[3])} ms (obstacles ${ms(t.plan[0])}, visibility ${ms(t.plan[1])}, search ${ms(t.plan[2])})`);
+    if (this.detection && t.detect)
+      bits.push(
+        `detect ${ms(t.detect[5])} ms (gray ${ms(t.detect[0])}, threshold ${ms(t.detect[1])}, edges ${ms(t.detect[2])}, boundaries ${ms(t.detect[3])}, corners ${ms(t.detect[4])})`,
+      );
+    if (t.plan)
+      bits.push(
+        `plan ${ms(t.plan[3])} ms (obstacles ${ms(t.plan[0])}, visibility ${ms(t.plan[1])}, search ${ms(t.plan[2])})`,
+      );
     if (t.frame) bits.push(`frame ${ms(t.frame)} ms`);
     const tt = bits.join(' · ');
     const te = el('timings');
-    if (te.textContent !== tt) { te.textContent = tt; te.title = tt; }
+    if (te.textContent !== tt) {
+      te.textContent = tt;
+      te.title = tt;
+    }
   }
-}
-
-/**
- * Load an optional module (the teaching panel) when this build has it; the app works
- * without it. @param {string} url relative to this file
- */
-async function loadOptional(url) {
-  try {
-    return await import(url);
-  } catch {
-    return null;
-  }
-}
-
-/** Mount the teaching panel into the "Learn" section. @param {App} app @param {{mountTeaching?: Function}|null} mod */
-function mountTeach(app, mod) {
-  if (!mod?.mountTeaching) return;
-  const css = document.createElement('link');
-  css.rel = 'stylesheet';
-  css.href = new URL('./teach.css', import.meta.url).href;
-  document.head.append(css);
-  const body = el('teach-body');
-  body.textContent = '';
-  const engine = app.teachEngine();
-  app.teach = mod.mountTeaching(body, {
-    engine: { engine, vehicleLimits: (/** @type {import('./types.js').Vehicle} */ v) => app.engine.vehicleLimits(v) },
-    getScene: () => app.editor.scene,
-    onPlanned: (/** @type {() => void} */ cb) => app.plannedHooks.push(cb),
-    requestRedraw: () => app.redraw(),
-    setOverlay: (/** @type {import('./render.js').Overlay} */ fn) => {
-      app.overlays = [fn];
-      app.redraw();
-    },
-    canvasEl: app.canvas,
-    toWorld: (/** @type {number} */ cx, /** @type {number} */ cy) => {
-      const r = app.canvas.getBoundingClientRect();
-      return app.view.toWorld(cx - r.left, cy - r.top);
-    },
-    getImageData: () => app.imageData(),
-    detectParams: () => ({ k: app.ui.detect.k, c: app.ui.detect.c, r: app.ui.detect.radius }),
-  });
 }
 
 /** The shell's globals the tests and benchmarks read. @typedef {Window & {turnpath?: App, turnpathFirstPaint?: number, turnpathReadyAt?: number}} ShellWindow */
@@ -719,7 +766,8 @@ async function boot() {
     engine = await loadEngine();
   } catch (e) {
     el('summary').textContent = 'The engine could not start.';
-    el('alert').textContent = `This browser could not start turnpath’s engine (${messageOf(e)}). Try a current Chrome, Firefox or Safari.`;
+    el('alert').textContent =
+      `This browser could not start turnpath’s engine (${messageOf(e)}). Try a current Chrome, Firefox or Safari.`;
     return;
   }
   const app = new App(engine);
@@ -746,18 +794,6 @@ async function boot() {
     console.warn('turnpath: the teaching panel could not start:', e);
   }
   document.documentElement.dataset.ready = 'true';
-}
-
-/**
- * The service worker (sw.js, next to index.html) caches the app shell and the engine, so
- * the site opens offline after one visit and can be installed. Not on file:// or where
- * the browser has none.
- */
-function registerServiceWorker() {
-  if (!('serviceWorker' in navigator) || !window.isSecureContext) return;
-  navigator.serviceWorker.register(new URL('../sw.js', import.meta.url), { scope: './' }).catch((e) => {
-    console.warn('turnpath: offline support is off:', messageOf(e));
-  });
 }
 
 boot();

@@ -77,7 +77,9 @@ export function readHash(api, alertFn, instead = 'The default map is loaded inst
   if (hash === '' || hash === '#') return null;
   try {
     if (hash.length > MAX_HASH_CHARS) {
-      throw new Error(`${LINK_ERROR_PREFIX}it is ${Math.ceil(hash.length / 1000)} KB long; links longer than 100 KB are refused`);
+      throw new Error(
+        `${LINK_ERROR_PREFIX}it is ${Math.ceil(hash.length / 1000)} KB long; links longer than 100 KB are refused`,
+      );
     }
     if (!codec) throw new Error(`${LINK_ERROR_PREFIX}this build has no link decoder`);
     const parsed = safeParse(codec.decodeLink(hash));
@@ -190,7 +192,9 @@ export function followEdits(state, api) {
     if (timer !== undefined) flush();
   };
   const target = /** @type {EventTarget | null} */ (
-    state && typeof (/** @type {Partial<EventTarget>} */ (state).addEventListener) === 'function' ? /** @type {EventTarget} */ (/** @type {unknown} */ (state)) : null
+    state && typeof (/** @type {Partial<EventTarget>} */ (state).addEventListener) === 'function'
+      ? /** @type {EventTarget} */ (/** @type {unknown} */ (state))
+      : null
   );
   target?.addEventListener('change', schedule);
   document.addEventListener('visibilitychange', onHidden);
@@ -234,9 +238,10 @@ export async function copyLink(state, api, field) {
     // Ignored: the copied text is what matters.
   }
   const ui = typeof state.ui === 'string' ? safeParse(state.ui) : state.ui;
-  const note = ui && typeof ui === 'object' && /** @type {{fromImage?: boolean}} */ (ui).fromImage
-    ? ' It carries the detected polygons, not the image: whoever opens it sees the obstacles without the picture.'
-    : '';
+  const note =
+    ui && typeof ui === 'object' && /** @type {{fromImage?: boolean}} */ (ui).fromImage
+      ? ' It carries the detected polygons, not the image: whoever opens it sees the obstacles without the picture.'
+      : '';
   let copied = false;
   try {
     if (navigator.clipboard && window.isSecureContext) {

@@ -28,7 +28,8 @@ async function decode(blob, id) {
   } catch {
     throw new Error('That file is not an image this browser can read (try PNG, JPEG, WebP, GIF or BMP).');
   }
-  let w = bitmap.width, h = bitmap.height;
+  let w = bitmap.width,
+    h = bitmap.height;
   if (!w || !h) throw new Error('That image is empty.');
   const big = w * h > BIG;
   if (big) progress(id, `Decoding ${w}×${h} pixels…`, 0.1);
@@ -61,9 +62,19 @@ async function detect(id, rgba, width, height, options, downscaledFrom, bigSourc
   if (big) progress(id, 'Drawing…', 0.9);
   const image = await createImageBitmap(new ImageData(new Uint8ClampedArray(rgba), width, height));
   const msg = { id, type: 'result', ...r, image, downscaledFrom, workerMs: ms, source: last?.source ?? 0 };
-  const transfer = [image, r.histogram.buffer, r.gray.buffer, r.binary.buffer, r.edges.buffer,
-    r.boundaryPoints.buffer, r.boundaryOffsets.buffer, r.cornerIndices.buffer, r.cornerOffsets.buffer,
-    r.turningPoints.buffer, r.turningOffsets.buffer];
+  const transfer = [
+    image,
+    r.histogram.buffer,
+    r.gray.buffer,
+    r.binary.buffer,
+    r.edges.buffer,
+    r.boundaryPoints.buffer,
+    r.boundaryOffsets.buffer,
+    r.cornerIndices.buffer,
+    r.cornerOffsets.buffer,
+    r.turningPoints.buffer,
+    r.turningOffsets.buffer,
+  ];
   self.postMessage(msg, { transfer });
 }
 
@@ -73,8 +84,18 @@ async function plan(id, scene, forbidden) {
   try {
     engine.update(scene);
     const p = engine.plan({ forbidden });
-    const arrays = [p.obstacles.xy, p.obstacles.offsets, p.inflated.xy, p.inflated.offsets, p.nodes, p.visible,
-      p.forbidden, p.path, p.pathNodes, p.smoothed];
+    const arrays = [
+      p.obstacles.xy,
+      p.obstacles.offsets,
+      p.inflated.xy,
+      p.inflated.offsets,
+      p.nodes,
+      p.visible,
+      p.forbidden,
+      p.path,
+      p.pathNodes,
+      p.smoothed,
+    ];
     const transfer = arrays.flatMap((a) => (a ? [a.buffer] : []));
     self.postMessage({ id, type: 'planned', plan: p }, { transfer });
   } catch (e) {

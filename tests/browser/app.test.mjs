@@ -4,7 +4,15 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  serveDist, useServerAndBrowser, openPage, screenshot, waitReady, frames, canvasHash, summaryText, screenOf,
+  serveDist,
+  useServerAndBrowser,
+  openPage,
+  screenshot,
+  waitReady,
+  frames,
+  canvasHash,
+  summaryText,
+  screenOf,
 } from './harness.mjs';
 
 const site = useServerAndBrowser();
@@ -32,11 +40,37 @@ async function chooseExample(page, label) {
 async function table1Png(page) {
   const bytes = await page.evaluate(async () => {
     const polys = [
-      [[31, 23], [31, 75], [131, 75], [131, 23]],
-      [[215, 59], [215, 113], [299, 113], [299, 59]],
-      [[153, 84], [112, 125], [153, 166], [194, 125]],
-      [[254, 135], [205, 170], [224, 227], [283, 226], [302, 170]],
-      [[41, 158], [41, 226], [110, 226], [110, 157]],
+      [
+        [31, 23],
+        [31, 75],
+        [131, 75],
+        [131, 23],
+      ],
+      [
+        [215, 59],
+        [215, 113],
+        [299, 113],
+        [299, 59],
+      ],
+      [
+        [153, 84],
+        [112, 125],
+        [153, 166],
+        [194, 125],
+      ],
+      [
+        [254, 135],
+        [205, 170],
+        [224, 227],
+        [283, 226],
+        [302, 170],
+      ],
+      [
+        [41, 158],
+        [41, 226],
+        [110, 226],
+        [110, 157],
+      ],
     ];
     const c = new OffscreenCanvas(320, 240);
     const g = c.getContext('2d');
@@ -54,7 +88,6 @@ async function table1Png(page) {
   });
   return Buffer.from(bytes);
 }
-
 
 test('the default map (Case 2) shows a path, fast, without errors', async () => {
   const { page, problems, context } = await open();
@@ -77,10 +110,19 @@ test('Figure 9 reproduces the paper’s path length (37.4346 × 20 px)', async (
   assert.equal(await summaryText(page), '2 obstacles · path 748.69 px');
   // D1 → D7 → D13 → D12 → D14 in the paper's coordinates (y up), here × 20 with y down.
   const path = await page.evaluate(() => Array.from(window.turnpath.plan.path, (v) => Math.round(v * 100) / 100));
-  const paper = [[0, 0], [10, 5], [22, 15], [23, 16], [25, 25]].flatMap(([x, y]) => [x * 20, (25 - y) * 20]);
+  const paper = [
+    [0, 0],
+    [10, 5],
+    [22, 15],
+    [23, 16],
+    [25, 25],
+  ].flatMap(([x, y]) => [x * 20, (25 - y) * 20]);
   assert.deepEqual(path, paper);
   // The engine keeps the paper's node numbering.
-  assert.deepEqual(await page.evaluate(() => Array.from(window.turnpath.plan.pathNodes, (i) => i + 1)), [1, 7, 13, 12, 14]);
+  assert.deepEqual(
+    await page.evaluate(() => Array.from(window.turnpath.plan.pathNodes, (i) => i + 1)),
+    [1, 7, 13, 12, 14],
+  );
   await page.getByRole('checkbox', { name: 'Node labels D1…Dk' }).check();
   await frames(page);
   await screenshot(page, 'app-figure9');
@@ -179,7 +221,12 @@ test('add an obstacle by its corners and a regular polygon; delete; undo', async
   const count = () => page.evaluate(() => window.turnpath.editor.scene.obstacles.length);
   assert.equal(await count(), 3);
   await page.getByRole('button', { name: 'Add polygon' }).click();
-  for (const p of [[400, 60], [470, 60], [470, 140], [400, 60]]) {
+  for (const p of [
+    [400, 60],
+    [470, 60],
+    [470, 140],
+    [400, 60],
+  ]) {
     const [x, y] = await screenOf(page, p);
     await page.mouse.click(x, y);
   }
@@ -238,8 +285,12 @@ test('each layer toggle changes the canvas', async () => {
 
 test('uploading a rendered image gives the expected obstacles and turning points', async () => {
   const { page, problems, context } = await open();
-  await page.locator('#open-image').setInputFiles({ name: 'table1.png', mimeType: 'image/png', buffer: await table1Png(page) });
-  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+  await page
+    .locator('#open-image')
+    .setInputFiles({ name: 'table1.png', mimeType: 'image/png', buffer: await table1Png(page) });
+  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, {
+    timeout: 15000,
+  });
   const m = PATH_RE.exec(await summaryText(page));
   assert.ok(m, await summaryText(page));
   assert.equal(m[1], '5');
@@ -254,7 +305,9 @@ test('uploading a rendered image gives the expected obstacles and turning points
 test('the Table 2 stars example detects 5 stars with 60 turning points', async () => {
   const { page, problems, context } = await open();
   await chooseExample(page, 'Table 2 stars');
-  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, {
+    timeout: 15000,
+  });
   const text = await summaryText(page);
   await screenshot(page, 'app-table2');
   assert.match(text, /^5 obstacles · 60 turning points · (path \d+\.\d\d px|no path: .+)$/);
@@ -266,15 +319,21 @@ test('a bad file raises an alert and keeps the map', async () => {
   const { page, problems, context } = await open();
   const before = await summaryText(page);
   const scene = await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene));
-  await page.locator('#open-image').setInputFiles({ name: 'broken.png', mimeType: 'image/png', buffer: Buffer.from('this is not a PNG at all') });
+  await page
+    .locator('#open-image')
+    .setInputFiles({ name: 'broken.png', mimeType: 'image/png', buffer: Buffer.from('this is not a PNG at all') });
   const alert = page.getByRole('alert');
-  await page.waitForFunction(() => (document.querySelector('#alert').textContent ?? '').length > 0, null, { timeout: 10000 });
+  await page.waitForFunction(() => (document.querySelector('#alert').textContent ?? '').length > 0, null, {
+    timeout: 10000,
+  });
   assert.match((await alert.textContent()) ?? '', /not an image/i);
   assert.equal(await summaryText(page), before);
   assert.equal(await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene)), scene);
   await screenshot(page, 'app-bad-file');
 
-  await page.locator('#open-scene').setInputFiles({ name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from('{"start": [1, 2]') });
+  await page
+    .locator('#open-scene')
+    .setInputFiles({ name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from('{"start": [1, 2]') });
   await page.waitForFunction(() => /JSON/.test(document.querySelector('#alert').textContent ?? ''));
   assert.equal(await summaryText(page), before);
   assert.deepEqual(problems, []);
@@ -287,7 +346,9 @@ test('a scene JSON file restores its map', async () => {
   const json = await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene));
   await chooseExample(page, 'Case 2');
   assert.notEqual(await summaryText(page), '2 obstacles · path 748.69 px');
-  await page.locator('#open-scene').setInputFiles({ name: 'fig9.json', mimeType: 'application/json', buffer: Buffer.from(json) });
+  await page
+    .locator('#open-scene')
+    .setInputFiles({ name: 'fig9.json', mimeType: 'application/json', buffer: Buffer.from(json) });
   await page.waitForFunction(() => document.querySelector('#summary').textContent === '2 obstacles · path 748.69 px');
   assert.deepEqual(problems, []);
   await context.close();
@@ -296,7 +357,11 @@ test('a scene JSON file restores its map', async () => {
 test('exports: PNG, SVG and scene JSON downloads', async () => {
   const { page, problems, context } = await open();
   await page.getByText('Export & share').click();
-  for (const [name, ext] of [['PNG of view', '.png'], ['SVG of scene', '.svg'], ['Scene JSON', '.json']]) {
+  for (const [name, ext] of [
+    ['PNG of view', '.png'],
+    ['SVG of scene', '.svg'],
+    ['Scene JSON', '.json'],
+  ]) {
     const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name }).click()]);
     assert.ok(dl.suggestedFilename().endsWith(ext));
     const path = await dl.path();
@@ -346,28 +411,48 @@ test('wheel zooms about the pointer and the Fit button restores the view', async
 
 /** Make a PNG File in the page (dark rectangles on white) and stash it on window.__file. */
 async function makeFile(page, w, h, rects, name = 'map.png') {
-  await page.evaluate(async ({ w, h, rects, name }) => {
-    const c = new OffscreenCanvas(w, h);
-    const g = c.getContext('2d');
-    g.fillStyle = '#fff';
-    g.fillRect(0, 0, w, h);
-    g.fillStyle = '#111';
-    for (const [x, y, rw, rh] of rects) g.fillRect(x, y, rw, rh);
-    const blob = await c.convertToBlob({ type: 'image/png' });
-    window.__file = new File([blob], name, { type: 'image/png' });
-  }, { w, h, rects, name });
+  await page.evaluate(
+    async ({ w, h, rects, name }) => {
+      const c = new OffscreenCanvas(w, h);
+      const g = c.getContext('2d');
+      g.fillStyle = '#fff';
+      g.fillRect(0, 0, w, h);
+      g.fillStyle = '#111';
+      for (const [x, y, rw, rh] of rects) g.fillRect(x, y, rw, rh);
+      const blob = await c.convertToBlob({ type: 'image/png' });
+      window.__file = new File([blob], name, { type: 'image/png' });
+    },
+    { w, h, rects, name },
+  );
 }
 
 test('paste and drag-and-drop of an image both detect its obstacles', async () => {
   const { page, problems, context } = await open();
-  await makeFile(page, 400, 300, [[60, 60, 80, 60], [240, 150, 90, 70]]);
+  await makeFile(page, 400, 300, [
+    [60, 60, 80, 60],
+    [240, 150, 90, 70],
+  ]);
   await page.evaluate(() => {
     const dt = new DataTransfer();
     dt.items.add(window.__file);
     window.dispatchEvent(new ClipboardEvent('paste', { clipboardData: dt }));
   });
-  await page.waitForFunction(() => /^2 obstacles · 8 turning points · /.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
-  await makeFile(page, 400, 300, [[40, 40, 60, 60], [160, 40, 60, 60], [280, 180, 60, 60]], 'three.png');
+  await page.waitForFunction(
+    () => /^2 obstacles · 8 turning points · /.test(document.querySelector('#summary').textContent),
+    null,
+    { timeout: 15000 },
+  );
+  await makeFile(
+    page,
+    400,
+    300,
+    [
+      [40, 40, 60, 60],
+      [160, 40, 60, 60],
+      [280, 180, 60, 60],
+    ],
+    'three.png',
+  );
   await page.evaluate(() => {
     const dt = new DataTransfer();
     dt.items.add(window.__file);
@@ -375,7 +460,11 @@ test('paste and drag-and-drop of an image both detect its obstacles', async () =
     stage.dispatchEvent(new DragEvent('dragenter', { dataTransfer: dt, bubbles: true }));
     stage.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
   });
-  await page.waitForFunction(() => /^3 obstacles · 12 turning points · /.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+  await page.waitForFunction(
+    () => /^3 obstacles · 12 turning points · /.test(document.querySelector('#summary').textContent),
+    null,
+    { timeout: 15000 },
+  );
   assert.equal(await page.locator('#drop').isHidden(), true);
   // Undo goes back to the pasted map, with its image layers.
   await page.getByRole('button', { name: 'Undo' }).click();
@@ -393,13 +482,27 @@ test('a huge image is scaled down to 4096 px with a notice; big images show prog
       if (!document.getElementById('progress').hidden) window.__progressShown = true;
     }).observe(document.getElementById('progress'), { attributes: true });
   });
-  await makeFile(page, 5000, 600, [[400, 100, 600, 300], [3000, 100, 800, 300]], 'wide.png');
+  await makeFile(
+    page,
+    5000,
+    600,
+    [
+      [400, 100, 600, 300],
+      [3000, 100, 800, 300],
+    ],
+    'wide.png',
+  );
   await page.evaluate(() => window.turnpath.openFile(window.__file));
-  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, { timeout: 30000 });
+  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, {
+    timeout: 30000,
+  });
   const notice = (await page.locator('#notice').textContent()) ?? '';
   assert.match(notice, /5000×600/);
   assert.match(notice, /4096×492/);
-  assert.deepEqual(await page.evaluate(() => [window.turnpath.editor.scene.width, window.turnpath.editor.scene.height]), [4096, 492]);
+  assert.deepEqual(
+    await page.evaluate(() => [window.turnpath.editor.scene.width, window.turnpath.editor.scene.height]),
+    [4096, 492],
+  );
   assert.match(await summaryText(page), /^2 obstacles · 8 turning points · /);
   assert.equal(await page.evaluate(() => window.__progressShown), true, 'a 2-megapixel image shows progress');
   assert.equal(await page.locator('#progress').isHidden(), true);
@@ -415,7 +518,10 @@ test('keyboard: Tab reaches the controls with a visible focus ring; arrows nudge
     const info = await page.evaluate(() => {
       const e = document.activeElement;
       const cs = getComputedStyle(e);
-      return { id: e.id || e.textContent?.trim().slice(0, 20), outline: cs.outlineStyle !== 'none' && parseFloat(cs.outlineWidth) > 0 };
+      return {
+        id: e.id || e.textContent?.trim().slice(0, 20),
+        outline: cs.outlineStyle !== 'none' && parseFloat(cs.outlineWidth) > 0,
+      };
     });
     assert.ok(info.outline, `focus ring on ${info.id}`);
     seen.add(info.id);
@@ -431,7 +537,10 @@ test('keyboard: Tab reaches the controls with a visible focus ring; arrows nudge
   await page.keyboard.press('ArrowDown');
   await frames(page, 3);
   const after = await page.evaluate(() => window.turnpath.editor.scene.obstacles[1][0]);
-  assert.ok(Math.abs(after[0] - before[0] - 10) < 0.01 && Math.abs(after[1] - before[1] - 1) < 0.01, `${before} → ${after}`);
+  assert.ok(
+    Math.abs(after[0] - before[0] - 10) < 0.01 && Math.abs(after[1] - before[1] - 1) < 0.01,
+    `${before} → ${after}`,
+  );
   await page.keyboard.press('Delete');
   await frames(page, 2);
   assert.match(await summaryText(page), /^2 obstacles · /);
@@ -446,13 +555,27 @@ test('two-finger pinch zooms the view', async () => {
   await page.evaluate(() => {
     const c = document.getElementById('view');
     const r = c.getBoundingClientRect();
-    const cx = r.left + r.width / 2, cy = r.top + r.height / 2;
-    const ev = (type, id, x, y) => c.dispatchEvent(new PointerEvent(type, {
-      pointerId: id, pointerType: 'touch', clientX: x, clientY: y, isPrimary: id === 1, bubbles: true, button: 0, buttons: type === 'pointerup' ? 0 : 1,
-    }));
+    const cx = r.left + r.width / 2,
+      cy = r.top + r.height / 2;
+    const ev = (type, id, x, y) =>
+      c.dispatchEvent(
+        new PointerEvent(type, {
+          pointerId: id,
+          pointerType: 'touch',
+          clientX: x,
+          clientY: y,
+          isPrimary: id === 1,
+          bubbles: true,
+          button: 0,
+          buttons: type === 'pointerup' ? 0 : 1,
+        }),
+      );
     ev('pointerdown', 1, cx - 20, cy);
     ev('pointerdown', 2, cx + 20, cy);
-    for (let i = 1; i <= 10; i++) { ev('pointermove', 1, cx - 20 - 6 * i, cy); ev('pointermove', 2, cx + 20 + 6 * i, cy); }
+    for (let i = 1; i <= 10; i++) {
+      ev('pointermove', 1, cx - 20 - 6 * i, cy);
+      ev('pointermove', 2, cx + 20 + 6 * i, cy);
+    }
     ev('pointerup', 1, cx - 80, cy);
     ev('pointerup', 2, cx + 80, cy);
   });
@@ -549,25 +672,43 @@ function bmp(w, h, rects) {
 
 test('JPEG, WebP and BMP images are read too', async () => {
   const { page, problems, context } = await open();
-  const rects = [[50, 50, 100, 70], [220, 140, 110, 90]];
+  const rects = [
+    [50, 50, 100, 70],
+    [220, 140, 110, 90],
+  ];
   for (const type of ['image/jpeg', 'image/webp']) {
-    const bytes = await page.evaluate(async ({ rects, type }) => {
-      const c = new OffscreenCanvas(400, 300);
-      const g = c.getContext('2d');
-      g.fillStyle = '#fff';
-      g.fillRect(0, 0, 400, 300);
-      g.fillStyle = '#111';
-      for (const [x, y, w, h] of rects) g.fillRect(x, y, w, h);
-      const blob = await c.convertToBlob({ type, quality: 0.92 });
-      return Array.from(new Uint8Array(await blob.arrayBuffer()));
-    }, { rects, type });
-    await page.locator('#open-image').setInputFiles({ name: `map.${type.split('/')[1]}`, mimeType: type, buffer: Buffer.from(bytes) });
-    await page.waitForFunction(() => /^2 obstacles · 8 turning points · /.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+    const bytes = await page.evaluate(
+      async ({ rects, type }) => {
+        const c = new OffscreenCanvas(400, 300);
+        const g = c.getContext('2d');
+        g.fillStyle = '#fff';
+        g.fillRect(0, 0, 400, 300);
+        g.fillStyle = '#111';
+        for (const [x, y, w, h] of rects) g.fillRect(x, y, w, h);
+        const blob = await c.convertToBlob({ type, quality: 0.92 });
+        return Array.from(new Uint8Array(await blob.arrayBuffer()));
+      },
+      { rects, type },
+    );
+    await page
+      .locator('#open-image')
+      .setInputFiles({ name: `map.${type.split('/')[1]}`, mimeType: type, buffer: Buffer.from(bytes) });
+    await page.waitForFunction(
+      () => /^2 obstacles · 8 turning points · /.test(document.querySelector('#summary').textContent),
+      null,
+      { timeout: 15000 },
+    );
     await page.getByLabel('Example').selectOption({ label: 'Case 2' });
     await frames(page, 2);
   }
-  await page.locator('#open-image').setInputFiles({ name: 'map.bmp', mimeType: 'image/bmp', buffer: bmp(400, 300, rects) });
-  await page.waitForFunction(() => /^2 obstacles · 8 turning points · /.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+  await page
+    .locator('#open-image')
+    .setInputFiles({ name: 'map.bmp', mimeType: 'image/bmp', buffer: bmp(400, 300, rects) });
+  await page.waitForFunction(
+    () => /^2 obstacles · 8 turning points · /.test(document.querySelector('#summary').textContent),
+    null,
+    { timeout: 15000 },
+  );
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -579,7 +720,11 @@ test('under a sub-path the page, its worker and the wasm all load', async () => 
     await waitReady(page);
     await pathLength(page);
     await chooseExample(page, 'Table 1 polygons');
-    await page.waitForFunction(() => /^5 obstacles · 21 turning points · /.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+    await page.waitForFunction(
+      () => /^5 obstacles · 21 turning points · /.test(document.querySelector('#summary').textContent),
+      null,
+      { timeout: 15000 },
+    );
     assert.deepEqual(problems, []);
     await context.close();
   } finally {

@@ -15,16 +15,24 @@ async function openTable1() {
   const o = await openPage(site.browser, site.server.url);
   await waitReady(o.page);
   await o.page.getByLabel('Example').selectOption({ label: 'Table 1 polygons' });
-  await o.page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+  await o.page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, {
+    timeout: 15000,
+  });
   await o.page.getByText('Detection', { exact: true }).click();
   // Count "change" events on the panel, to prove the tests below never send one, and
   // watch what the page sends to the worker.
   await o.page.evaluate(() => {
     const w = /** @type {any} */ (window);
     w.__changes = 0;
-    document.getElementById('detect-params').addEventListener('change', () => { w.__changes++; }, true);
+    document.getElementById('detect-params').addEventListener(
+      'change',
+      () => {
+        w.__changes++;
+      },
+      true,
+    );
     const app = w.turnpath;
-    const worker = app.getWorker();
+    const worker = app.jobs.getWorker();
     const post = worker.postMessage.bind(worker);
     w.__posts = 0;
     w.__maxInFlight = 0;
@@ -38,7 +46,7 @@ async function openTable1() {
     };
     worker.postMessage = (/** @type {any[]} */ ...args) => {
       w.__posts++;
-      w.__maxInFlight = Math.max(w.__maxInFlight, app.pending.size);
+      w.__maxInFlight = Math.max(w.__maxInFlight, app.jobs.pending.size);
       if (w.__holding) held.push(args);
       else post(...args);
     };
@@ -48,16 +56,21 @@ async function openTable1() {
 
 /** Set a field's value and send only an "input" event, as typing or a spinner does. */
 async function inputOnly(page, id, value) {
-  await page.evaluate(([id, value]) => {
-    const el = /** @type {HTMLInputElement} */ (document.getElementById(id));
-    el.value = value;
-    el.dispatchEvent(new Event('input', { bubbles: true }));
-  }, [id, value]);
+  await page.evaluate(
+    ([id, value]) => {
+      const el = /** @type {HTMLInputElement} */ (document.getElementById(id));
+      el.value = value;
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+    },
+    [id, value],
+  );
 }
 
 /** Wait until no detection job is in the worker or waiting, then let the frame draw. */
 async function settled(page) {
-  await page.waitForFunction(() => window.turnpath.jobs === 0 && !window.turnpath.redetectWanted, null, { timeout: 15000 });
+  await page.waitForFunction(() => window.turnpath.jobs.running === 0 && !window.turnpath.jobs.wanted, null, {
+    timeout: 15000,
+  });
   await frames(page, 2);
 }
 
@@ -68,16 +81,21 @@ async function engineCounts(page, options) {
     const px = app.imageData();
     const d = app.engine.detect(new Uint8Array(px.data.buffer), px.width, px.height, options);
     // The map keeps the objects with 3 or more turning points.
-    let obstacles = 0, turningPoints = 0;
+    let obstacles = 0,
+      turningPoints = 0;
     for (let i = 0; i + 1 < d.turningOffsets.length; i++) {
       const n = d.turningOffsets[i + 1] - d.turningOffsets[i];
-      if (n >= 3) { obstacles++; turningPoints += n; }
+      if (n >= 3) {
+        obstacles++;
+        turningPoints += n;
+      }
     }
     return { obstacles, turningPoints };
   }, options);
 }
 
-const DEFAULTS = { k: 4, c: 4, radius: 6, threshold: 'otsu', obstacles: 'dark' };
+// The engine's defaults (DetectOptions; the CLI's too).
+const DEFAULTS = { k: 4, c: 6, radius: 6, threshold: 'otsu', obstacles: 'dark' };
 
 async function counts(page) {
   const m = SUMMARY_RE.exec(await summaryText(page));
@@ -98,7 +116,11 @@ test('an input event alone (no change event) re-detects: Tb, r and the manual th
   await inputOnly(page, 'p-tb', '200');
   await settled(page);
   const tb = await engineCounts(page, { ...DEFAULTS, tb: 200 });
-  assert.notDeepEqual(tb, { obstacles: start.obstacles, turningPoints: start.turningPoints }, 'Tb 200 should change the counts here');
+  assert.notDeepEqual(
+    tb,
+    { obstacles: start.obstacles, turningPoints: start.turningPoints },
+    'Tb 200 should change the counts here',
+  );
   assert.deepEqual(await counts(page), { obstacles: tb.obstacles, turningPoints: tb.turningPoints });
 
   // r (suppression radius) changes the turning points.
@@ -129,7 +151,11 @@ test('a burst of 20 input events ends in the state of the last value, with one j
   const ref = await openTable1();
   await inputOnly(ref.page, 'p-tb', '280');
   await settled(ref.page);
-  const want = { scene: await sceneJson(ref.page), summary: await summaryText(ref.page), info: await ref.page.locator('#detect-info').textContent() };
+  const want = {
+    scene: await sceneJson(ref.page),
+    summary: await summaryText(ref.page),
+    info: await ref.page.locator('#detect-info').textContent(),
+  };
   await ref.context.close();
 
   const { page, problems, context } = await openTable1();
@@ -138,16 +164,20 @@ test('a burst of 20 input events ends in the state of the last value, with one j
   for (let i = 0; i < 19; i++) values.push(['330', '200', '0', ''][i % 4]);
   values.push('280');
   /** Send the 20 values to Tb as input events; `gaps` waits between them. */
-  const burst = (gaps) => page.evaluate(async ({ values, gaps }) => {
-    window.__posts = 0;
-    for (const [i, v] of values.entries()) {
-      const el = /** @type {HTMLInputElement} */ (document.getElementById('p-tb'));
-      el.value = v;
-      el.dispatchEvent(new Event('input', { bubbles: true }));
-      // Irregular gaps: some events land while a job runs, some between jobs.
-      if (gaps) await new Promise((ok) => setTimeout(ok, (i * 7) % 11));
-    }
-  }, { values, gaps });
+  const burst = (gaps) =>
+    page.evaluate(
+      async ({ values, gaps }) => {
+        window.__posts = 0;
+        for (const [i, v] of values.entries()) {
+          const el = /** @type {HTMLInputElement} */ (document.getElementById('p-tb'));
+          el.value = v;
+          el.dispatchEvent(new Event('input', { bubbles: true }));
+          // Irregular gaps: some events land while a job runs, some between jobs.
+          if (gaps) await new Promise((ok) => setTimeout(ok, (i * 7) % 11));
+        }
+      },
+      { values, gaps },
+    );
 
   // All in one go: the first value starts a job, the other 19 wait, and when it ends one
   // job runs with the last value. Nothing else is sent.
@@ -217,7 +247,9 @@ test('settings the engine refuses raise an alert and keep the map; a good value 
   const { page, problems, context } = await openTable1();
   const before = await sceneJson(page);
   await inputOnly(page, 'p-c', '500'); // C must be at most 100
-  await page.waitForFunction(() => (document.querySelector('#alert').textContent ?? '').length > 0, null, { timeout: 15000 });
+  await page.waitForFunction(() => (document.querySelector('#alert').textContent ?? '').length > 0, null, {
+    timeout: 15000,
+  });
   await settled(page);
   assert.match((await page.getByRole('alert').textContent()) ?? '', /\bc\b.*100/i);
   assert.equal(await sceneJson(page), before);
@@ -233,17 +265,45 @@ test('after undo back to an earlier image, new settings detect in that image', a
   const { page, problems, context } = await openTable1();
   const table1 = await counts(page);
   // Another image, through the file input.
-  const w = 200, h = 150;
-  const gif = encodeGif(w, h, rasterize(w, h, [[[20, 20], [90, 20], [90, 70], [20, 70]]], 2), [[255, 255, 255], [30, 30, 30]]);
+  const w = 200,
+    h = 150;
+  const gif = encodeGif(
+    w,
+    h,
+    rasterize(
+      w,
+      h,
+      [
+        [
+          [20, 20],
+          [90, 20],
+          [90, 70],
+          [20, 70],
+        ],
+      ],
+      2,
+    ),
+    [
+      [255, 255, 255],
+      [30, 30, 30],
+    ],
+  );
   await page.locator('#open-image').setInputFiles({ name: 'one.gif', mimeType: 'image/gif', buffer: gif });
-  await page.waitForFunction(() => /^1 obstacle · 4 turning points · /.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+  await page.waitForFunction(
+    () => /^1 obstacle · 4 turning points · /.test(document.querySelector('#summary').textContent),
+    null,
+    { timeout: 15000 },
+  );
   await page.getByRole('button', { name: 'Undo' }).click();
   await frames(page, 3);
   assert.deepEqual(await counts(page), table1);
   await inputOnly(page, 'p-tb', '200');
   await settled(page);
   const want = await engineCounts(page, { ...DEFAULTS, tb: 200 });
-  assert.deepEqual(await page.evaluate(() => [window.turnpath.editor.scene.width, window.turnpath.editor.scene.height]), [320, 240]);
+  assert.deepEqual(
+    await page.evaluate(() => [window.turnpath.editor.scene.width, window.turnpath.editor.scene.height]),
+    [320, 240],
+  );
   assert.deepEqual(await counts(page), { obstacles: want.obstacles, turningPoints: want.turningPoints });
   assert.deepEqual(problems, []);
   await context.close();
@@ -251,13 +311,16 @@ test('after undo back to an earlier image, new settings detect in that image', a
 
 /** Chromium's decoding of an image file, as RGBA. */
 async function decodeInPage(page, bytes, w, h) {
-  return page.evaluate(async ({ bytes, w, h }) => {
-    const bmp = await createImageBitmap(new Blob([new Uint8Array(bytes)], { type: 'image/gif' }));
-    const c = new OffscreenCanvas(w, h);
-    const g = c.getContext('2d');
-    g.drawImage(bmp, 0, 0);
-    return Array.from(g.getImageData(0, 0, w, h).data);
-  }, { bytes: Array.from(bytes), w, h });
+  return page.evaluate(
+    async ({ bytes, w, h }) => {
+      const bmp = await createImageBitmap(new Blob([new Uint8Array(bytes)], { type: 'image/gif' }));
+      const c = new OffscreenCanvas(w, h);
+      const g = c.getContext('2d');
+      g.drawImage(bmp, 0, 0);
+      return Array.from(g.getImageData(0, 0, w, h).data);
+    },
+    { bytes: Array.from(bytes), w, h },
+  );
 }
 
 /** How many pixels of `rgba` are not their index's palette colour. */
@@ -274,15 +337,40 @@ test('a GIF opened with “Open image…” gives its polygons as obstacles', as
   const o = await openPage(site.browser, site.server.url);
   const { page, problems, context } = o;
   await waitReady(page);
-  const w = 360, h = 270;
+  const w = 360,
+    h = 270;
   const polygons = [
-    [[30, 30], [130, 30], [130, 90], [30, 90]],
-    [[200, 40], [320, 60], [290, 130], [190, 110]],
-    [[60, 150], [150, 240], [30, 230]],
-    [[220, 170], [330, 170], [330, 250], [220, 250]],
+    [
+      [30, 30],
+      [130, 30],
+      [130, 90],
+      [30, 90],
+    ],
+    [
+      [200, 40],
+      [320, 60],
+      [290, 130],
+      [190, 110],
+    ],
+    [
+      [60, 150],
+      [150, 240],
+      [30, 230],
+    ],
+    [
+      [220, 170],
+      [330, 170],
+      [330, 250],
+      [220, 250],
+    ],
   ];
   // White and three dark colours: a 4-entry global colour table.
-  const palette = [[255, 255, 255], [25, 25, 25], [30, 30, 90], [80, 30, 20]];
+  const palette = [
+    [255, 255, 255],
+    [25, 25, 25],
+    [30, 30, 90],
+    [80, 30, 20],
+  ];
   const indices = rasterize(w, h, polygons, palette.length);
   const gif = encodeGif(w, h, indices, palette);
   assert.equal(gif.subarray(0, 6).toString('ascii'), 'GIF89a');
@@ -292,11 +380,16 @@ test('a GIF opened with “Open image…” gives its polygons as obstacles', as
   assert.equal(wrongPixels(decoded, indices, palette), 0, 'pixels that decode to another colour');
   // Also when the LZW dictionary fills and restarts (noise does that; the map above does not).
   let seed = 7;
-  const noise = Uint8Array.from({ length: 200 * 150 }, () => ((seed = (seed * 1103515245 + 12345) >>> 0) >>> 16) % palette.length);
+  const noise = Uint8Array.from(
+    { length: 200 * 150 },
+    () => ((seed = (seed * 1103515245 + 12345) >>> 0) >>> 16) % palette.length,
+  );
   assert.equal(wrongPixels(await decodeInPage(page, encodeGif(200, 150, noise, palette), 200, 150), noise, palette), 0);
 
   await page.locator('#open-image').setInputFiles({ name: 'polygons.gif', mimeType: 'image/gif', buffer: gif });
-  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, { timeout: 15000 });
+  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, {
+    timeout: 15000,
+  });
   const got = await counts(page);
   assert.equal(got.obstacles, polygons.length);
   assert.equal(await page.evaluate(() => window.turnpath.editor.scene.width), w);
@@ -304,16 +397,23 @@ test('a GIF opened with “Open image…” gives its polygons as obstacles', as
   assert.match((await page.locator('#example-note').textContent()) ?? '', /polygons\.gif/);
 
   // The same pixels as a PNG give the same map.
-  const png = await page.evaluate(async ({ rgba, w, h }) => {
-    const c = new OffscreenCanvas(w, h);
-    c.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(rgba), w, h), 0, 0);
-    const blob = await c.convertToBlob({ type: 'image/png' });
-    return Array.from(new Uint8Array(await blob.arrayBuffer()));
-  }, { rgba: decoded, w, h });
+  const png = await page.evaluate(
+    async ({ rgba, w, h }) => {
+      const c = new OffscreenCanvas(w, h);
+      c.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(rgba), w, h), 0, 0);
+      const blob = await c.convertToBlob({ type: 'image/png' });
+      return Array.from(new Uint8Array(await blob.arrayBuffer()));
+    },
+    { rgba: decoded, w, h },
+  );
   await page.getByLabel('Example').selectOption({ label: 'Case 2' });
   await frames(page, 2);
-  await page.locator('#open-image').setInputFiles({ name: 'polygons.png', mimeType: 'image/png', buffer: Buffer.from(png) });
-  await page.waitForFunction(() => /polygons\.png/.test(document.querySelector('#example-note').textContent), null, { timeout: 15000 });
+  await page
+    .locator('#open-image')
+    .setInputFiles({ name: 'polygons.png', mimeType: 'image/png', buffer: Buffer.from(png) });
+  await page.waitForFunction(() => /polygons\.png/.test(document.querySelector('#example-note').textContent), null, {
+    timeout: 15000,
+  });
   await frames(page, 2); // the summary is written in the frame after the map changes
   assert.deepEqual(await counts(page), got);
   assert.equal(await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene.obstacles)), fromGif);
@@ -323,9 +423,13 @@ test('a GIF opened with “Open image…” gives its polygons as obstacles', as
 
 /** The detection fields as the panel shows them (the manual threshold only when it is in use). */
 async function fields(page) {
-  return page.evaluate(() => Object.fromEntries(['p-k', 'p-c', 'p-radius', 'p-tb', 'p-threshold-mode', 'p-threshold', 'p-polarity']
-    .map((id) => /** @type {HTMLInputElement} */ (document.getElementById(id)))
-    .map((el) => [el.id, el.disabled ? 'disabled' : el.value])));
+  return page.evaluate(() =>
+    Object.fromEntries(
+      ['p-k', 'p-c', 'p-radius', 'p-tb', 'p-threshold-mode', 'p-threshold', 'p-polarity']
+        .map((id) => /** @type {HTMLInputElement} */ (document.getElementById(id)))
+        .map((el) => [el.id, el.disabled ? 'disabled' : el.value]),
+    ),
+  );
 }
 
 /** Drag with the mouse from one world point to another. */
@@ -369,9 +473,15 @@ test('an edit made while a re-detection runs stays: the result is dropped, with 
   const startFields = await fields(page);
   for (const [name, edit] of Object.entries(EDITS)) {
     const before = await sceneJson(page);
-    await page.evaluate(() => { window.__holding = true; });
+    await page.evaluate(() => {
+      window.__holding = true;
+    });
     await inputOnly(page, 'p-radius', '40');
-    assert.equal(await page.evaluate(() => [window.turnpath.jobs, window.__held()].join()), '1,1', `${name}: a job waits`);
+    assert.equal(
+      await page.evaluate(() => [window.turnpath.jobs.running, window.__held()].join()),
+      '1,1',
+      `${name}: a job waits`,
+    );
     await edit(page);
     const edited = await sceneJson(page);
     assert.notEqual(edited, before, `${name}: the edit changed the map`);
@@ -394,7 +504,10 @@ test('an edit made while a re-detection runs stays: the result is dropped, with 
 
   // Two changes in the job's time (the second waits for it), then an edit: neither lands.
   const edited = await sceneJson(page);
-  await page.evaluate(() => { window.__holding = true; window.__posts = 0; });
+  await page.evaluate(() => {
+    window.__holding = true;
+    window.__posts = 0;
+  });
   await inputOnly(page, 'p-radius', '40');
   await inputOnly(page, 'p-radius', '30');
   await EDITS['drag a corner'](page);
@@ -406,7 +519,9 @@ test('an edit made while a re-detection runs stays: the result is dropped, with 
   assert.equal(await page.evaluate(() => window.__posts), 1, 'the waiting change was for the map before the edit');
 
   // A setting changed after the edit re-detects as usual.
-  await page.evaluate(() => { window.__holding = true; });
+  await page.evaluate(() => {
+    window.__holding = true;
+  });
   await inputOnly(page, 'p-radius', '40');
   await EDITS['drag a corner'](page);
   await inputOnly(page, 'p-radius', '30');
@@ -428,13 +543,22 @@ test('an edit made while a re-detection runs stays: the result is dropped, with 
 test('the detection line counts the objects and turning points the map uses, as the summary does', async () => {
   const { page, problems, context } = await openTable1();
   const INFO_RE = /(\d+) objects?, (\d+) turning points/;
-  for (const [id, value] of [['p-radius', '40'], ['p-radius', '6'], ['p-tb', '200'], ['p-c', '1.5']]) {
+  for (const [id, value] of [
+    ['p-radius', '40'],
+    ['p-radius', '6'],
+    ['p-tb', '200'],
+    ['p-c', '1.5'],
+  ]) {
     await inputOnly(page, id, value);
     await settled(page);
     const info = (await page.locator('#detect-info').textContent()) ?? '';
     const m = INFO_RE.exec(info);
     assert.ok(m, info);
-    assert.deepEqual({ obstacles: Number(m[1]), turningPoints: Number(m[2]) }, await counts(page), `${id} = ${value}: ${info}`);
+    assert.deepEqual(
+      { obstacles: Number(m[1]), turningPoints: Number(m[2]) },
+      await counts(page),
+      `${id} = ${value}: ${info}`,
+    );
   }
   // r = 40 leaves objects with fewer than 3 turning points here; the line says so.
   await inputOnly(page, 'p-tb', '');
@@ -448,19 +572,30 @@ test('the detection line counts the objects and turning points the map uses, as 
     return n;
   });
   assert.ok(dropped > 0, 'r = 40 should leave out an object here');
-  assert.match((await page.locator('#detect-info').textContent()) ?? '', new RegExp(`${dropped} (smaller )?objects? with fewer than 3`));
+  assert.match(
+    (await page.locator('#detect-info').textContent()) ?? '',
+    new RegExp(`${dropped} (smaller )?objects? with fewer than 3`),
+  );
   assert.deepEqual(problems, []);
   await context.close();
 });
 
 test('undo and redo put back the detection settings of the map they restore, without detecting', async () => {
   const { page, problems, context } = await openTable1();
-  const s0 = { scene: await sceneJson(page), fields: await fields(page), ui: await page.evaluate(() => JSON.stringify(window.turnpath.ui.detect)) };
+  const s0 = {
+    scene: await sceneJson(page),
+    fields: await fields(page),
+    ui: await page.evaluate(() => JSON.stringify(window.turnpath.ui.detect)),
+  };
   await inputOnly(page, 'p-radius', '40');
   await inputOnly(page, 'p-threshold-mode', 'manual');
   await inputOnly(page, 'p-threshold', '90');
   await settled(page);
-  const s1 = { scene: await sceneJson(page), fields: await fields(page), ui: await page.evaluate(() => JSON.stringify(window.turnpath.ui.detect)) };
+  const s1 = {
+    scene: await sceneJson(page),
+    fields: await fields(page),
+    ui: await page.evaluate(() => JSON.stringify(window.turnpath.ui.detect)),
+  };
   assert.notEqual(s1.scene, s0.scene);
   // An edit, then another re-detection: three undo steps.
   await EDITS['drag a corner'](page);
@@ -470,23 +605,32 @@ test('undo and redo put back the detection settings of the map they restore, wit
   const s3 = { scene: await sceneJson(page), fields: await fields(page) };
   assert.equal(s3.fields['p-tb'], '200');
 
-  await page.evaluate(() => { window.__posts = 0; });
-  const undo = page.getByRole('button', { name: 'Undo' }), redo = page.getByRole('button', { name: 'Redo' });
+  await page.evaluate(() => {
+    window.__posts = 0;
+  });
+  const undo = page.getByRole('button', { name: 'Undo' }),
+    redo = page.getByRole('button', { name: 'Redo' });
   const expectState = async (want, label) => {
     await frames(page, 2);
     assert.equal(await sceneJson(page), want.scene, `${label}: map`);
     assert.deepEqual(await fields(page), want.fields, `${label}: fields`);
-    assert.equal(await page.evaluate(() => window.turnpath.jobs), 0, `${label}: no job`);
+    assert.equal(await page.evaluate(() => window.turnpath.jobs.running), 0, `${label}: no job`);
   };
-  await undo.click(); await expectState(s2, 'undo 1');
-  await undo.click(); await expectState(s1, 'undo 2');
+  await undo.click();
+  await expectState(s2, 'undo 1');
+  await undo.click();
+  await expectState(s1, 'undo 2');
   assert.equal(await page.evaluate(() => JSON.stringify(window.turnpath.ui.detect)), s1.ui);
-  await undo.click(); await expectState(s0, 'undo 3');
+  await undo.click();
+  await expectState(s0, 'undo 3');
   assert.equal(await page.evaluate(() => JSON.stringify(window.turnpath.ui.detect)), s0.ui);
   assert.equal(await page.locator('#p-threshold').isDisabled(), true, 'Otsu again');
-  await redo.click(); await expectState(s1, 'redo 1');
-  await redo.click(); await expectState(s2, 'redo 2');
-  await redo.click(); await expectState(s3, 'redo 3');
+  await redo.click();
+  await expectState(s1, 'redo 1');
+  await redo.click();
+  await expectState(s2, 'redo 2');
+  await redo.click();
+  await expectState(s3, 'redo 3');
   await frames(page, 3);
   assert.equal(await page.evaluate(() => window.__posts), 0, 'undo and redo sent no detection job');
 

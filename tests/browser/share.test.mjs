@@ -14,9 +14,15 @@ import { serveDist, launch, openPage } from './harness.mjs';
 const STARS = [
   [733, 41, 698, 149, 583, 150, 676, 218, 641, 328, 734, 260, 827, 327, 791, 218, 884, 150, 769, 150],
   [149, 54, 132, 84, 96, 85, 113, 114, 96, 146, 132, 146, 149, 176, 166, 146, 202, 146, 185, 117, 202, 85, 166, 84],
-  [404, 158, 382, 196, 337, 197, 359, 235, 337, 274, 382, 275, 404, 314, 426, 276, 471, 275, 451, 239, 471, 199, 427, 197],
+  [
+    404, 158, 382, 196, 337, 197, 359, 235, 337, 274, 382, 275, 404, 314, 426, 276, 471, 275, 451, 239, 471, 199, 427,
+    197,
+  ],
   [245, 361, 203, 488, 65, 491, 176, 572, 134, 700, 244, 622, 355, 702, 315, 570, 424, 491, 287, 491],
-  [758, 381, 706, 432, 631, 433, 631, 507, 579, 559, 631, 611, 631, 685, 706, 686, 757, 737, 809, 686, 884, 685, 884, 611, 936, 559, 885, 508, 884, 433, 810, 433],
+  [
+    758, 381, 706, 432, 631, 433, 631, 507, 579, 559, 631, 611, 631, 685, 706, 686, 757, 737, 809, 686, 884, 685, 884,
+    611, 936, 559, 885, 508, 884, 433, 810, 433,
+  ],
 ];
 const STAR_SCENE = {
   version: 1,
@@ -46,6 +52,8 @@ after(async () => {
 
 /** Wait for the app to show a map and return its #summary text. */
 async function summaryOf(page) {
+  // Ready once the first map's plan (made in the worker) is drawn.
+  await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
   await page.waitForFunction(() => /\d+ obstacles/.test(document.querySelector('#summary')?.textContent ?? ''));
   return (await page.locator('#summary').textContent())?.trim() ?? '';
 }
@@ -58,11 +66,14 @@ async function alertText(page) {
 
 /** A share link (`v1.…`) made by the page's own wasm module. */
 async function makeLink(page, scene, ui) {
-  return page.evaluate(async ([sceneJson, uiJson]) => {
-    const wasm = await import(new URL('pkg/turnpath.js', document.baseURI).href);
-    await wasm.default();
-    return wasm.encode_link(sceneJson, uiJson);
-  }, [JSON.stringify(scene), JSON.stringify(ui)]);
+  return page.evaluate(
+    async ([sceneJson, uiJson]) => {
+      const wasm = await import(new URL('pkg/turnpath.js', document.baseURI).href);
+      await wasm.default();
+      return wasm.encode_link(sceneJson, uiJson);
+    },
+    [JSON.stringify(scene), JSON.stringify(ui)],
+  );
 }
 
 /** Open `url` in a fresh context that may use the clipboard. */
@@ -173,7 +184,8 @@ test('every kind of bad link gives an alert, the default map and a usable page',
     const summary = await summaryOf(page);
     assert.equal(summary, defaultSummary, `${kind}: the default map is loaded`);
     await page.waitForFunction(() =>
-      [...document.querySelectorAll('[role="alert"]')].some((e) => (e.textContent ?? '').trim() !== ''));
+      [...document.querySelectorAll('[role="alert"]')].some((e) => (e.textContent ?? '').trim() !== ''),
+    );
     const message = await alertText(page);
     assert.match(message, /share link cannot be opened/, `${kind}: ${message}`);
     // Nothing from the hash became markup.
@@ -191,7 +203,8 @@ test('markup in the hash is never inserted as HTML', async () => {
   const { page, context, problems } = await fresh(`${server.url}${hash}`);
   await summaryOf(page);
   await page.waitForFunction(() =>
-    [...document.querySelectorAll('[role="alert"]')].some((e) => (e.textContent ?? '').trim() !== ''));
+    [...document.querySelectorAll('[role="alert"]')].some((e) => (e.textContent ?? '').trim() !== ''),
+  );
   assert.equal(await page.evaluate(() => /** @type {any} */ (window).__pwned), undefined);
   assert.equal(await page.locator('b').count(), 0);
   assert.equal(await page.locator('img[src="x"]').count(), 0);
@@ -209,12 +222,12 @@ window.share = share;
 window.alerts = [];
 window.encodes = 0;
 window.api = {
-  decode_link(hash) {
+  decodeLink(hash) {
     if (hash.startsWith('#v1.')) return JSON.stringify({ scene: JSON.parse(atob(hash.slice(4))), ui: {} });
     if (hash === '#notjson') return 'oops';
     throw new Error('this share link cannot be opened: stub says no');
   },
-  encode_link(sceneJson, uiJson) {
+  encodeLink(sceneJson, uiJson) {
     window.encodes += 1;
     if (JSON.parse(sceneJson).tooBig) throw new Error('too many obstacles');
     return 'v1.' + btoa(sceneJson).replace(/=+$/, '');
@@ -245,10 +258,12 @@ async function stubPage(hash = '') {
 }
 
 test('share.js: readHash reads a good hash and alerts (never throws) on a bad one', async () => {
-  const good = `#v1.${Buffer.from(JSON.stringify({ width: 5 })).toString('base64').replace(/=+$/, '')}`;
+  const good = `#v1.${Buffer.from(JSON.stringify({ width: 5 }))
+    .toString('base64')
+    .replace(/=+$/, '')}`;
   const cases = [
     ['', null, 0],
-    [good, { scene: { width: 5 }, ui: { layers: {}, labels: false } }, 0],
+    [good, { scene: { width: 5 }, ui: {} }, 0],
     ['#garbage', null, 1],
     ['#notjson', null, 1],
   ];
@@ -268,7 +283,15 @@ test('share.js: readHash reads a good hash and alerts (never throws) on a bad on
     // An alert that throws is survived too.
     const survived = await page.evaluate(() => {
       const w = /** @type {any} */ (window);
-      return w.share.readHash({ decode_link: () => { throw 42; }, alert: () => { throw new Error('x'); } });
+      return w.share.readHash({
+        decodeLink: () => {
+          throw 42;
+        },
+        encodeLink: () => '',
+        alert: () => {
+          throw new Error('x');
+        },
+      });
     });
     assert.equal(survived, null);
     assert.deepEqual(problems, []);
@@ -299,7 +322,12 @@ test('share.js: followEdits debounces into one replaceState and clears an unshar
     return { before, length: history.length, during, after, encodes, cleared };
   });
   assert.equal(result.during, '', 'nothing written while dragging');
-  assert.equal(result.after, `#v1.${Buffer.from(JSON.stringify({ width: 30 })).toString('base64').replace(/=+$/, '')}`);
+  assert.equal(
+    result.after,
+    `#v1.${Buffer.from(JSON.stringify({ width: 30 }))
+      .toString('base64')
+      .replace(/=+$/, '')}`,
+  );
   assert.equal(result.encodes, 1, 'one encode per pause');
   assert.equal(result.length, result.before, 'no history entries added');
   assert.equal(result.cleared, `${STUB_ORIGIN}/app/`);
@@ -347,18 +375,25 @@ test('share.js: copyLink copies the URL, says when the image is not included, fa
   await denied.context.close();
 });
 
-test('share.js: the app\'s calling style (engine wrapper, followEdits(state) per edit, its UI spellings)', async () => {
+test("share.js: the app's calling style (engine wrapper, followEdits(state) per edit; the UI goes to the codec as is)", async () => {
   const { page, context, problems } = await stubPage('#garbage');
   const result = await page.evaluate(async () => {
     const w = /** @type {any} */ (window);
     const seen = [];
     const engine = {
-      decodeLink: (/** @type {string} */ h) => w.api.decode_link(h),
-      encodeLink: (/** @type {string} */ s, /** @type {string} */ u) => { seen.push(JSON.parse(u)); return w.api.encode_link(s, u); },
+      decodeLink: (/** @type {string} */ h) => w.api.decodeLink(h),
+      encodeLink: (/** @type {string} */ s, /** @type {string} */ u) => {
+        seen.push(JSON.parse(u));
+        return w.api.encodeLink(s, u);
+      },
     };
     const messages = [];
     const restored = w.share.readHash(engine, (/** @type {string} */ m) => messages.push(m));
-    const ui = { layers: { turning: false, path: true }, labels: true, detect: { k: 5, threshold: 'auto' }, fromImage: true };
+    const ui = {
+      layers: { turningPoints: false, path: true, labels: true },
+      detect: { k: 5, threshold: 'otsu' },
+      fromImage: true,
+    };
     // The default map loads and is edited: the app calls followEdits(state) each time.
     for (let i = 0; i < 5; i++) w.share.followEdits({ scene: { width: i }, ui });
     const first = location.hash;
@@ -369,9 +404,19 @@ test('share.js: the app\'s calling style (engine wrapper, followEdits(state) per
   assert.equal(result.restored, null);
   assert.equal(result.messages.length, 1);
   assert.match(result.messages[0], /^this share link cannot be opened: .*default map is loaded instead\.$/);
-  assert.equal(result.first, `#v1.${Buffer.from(JSON.stringify({ width: 0 })).toString('base64').replace(/=+$/, '')}`,
-    'the bad hash is replaced at once by the default map');
-  assert.equal(result.last, `#v1.${Buffer.from(JSON.stringify({ width: 4 })).toString('base64').replace(/=+$/, '')}`);
+  assert.equal(
+    result.first,
+    `#v1.${Buffer.from(JSON.stringify({ width: 0 }))
+      .toString('base64')
+      .replace(/=+$/, '')}`,
+    'the bad hash is replaced at once by the default map',
+  );
+  assert.equal(
+    result.last,
+    `#v1.${Buffer.from(JSON.stringify({ width: 4 }))
+      .toString('base64')
+      .replace(/=+$/, '')}`,
+  );
   assert.deepEqual(result.seen.at(-1), {
     layers: { turningPoints: false, path: true, labels: true },
     detect: { k: 5, threshold: 'otsu' },

@@ -36,12 +36,17 @@ test('detection fields and layers start from the engine; the app finds the CLIâ€
     const layers = JSON.parse(wasm.defaultLayers());
     const field = (id) => document.getElementById(id);
     const fields = Object.fromEntries(['p-k', 'p-c', 'p-radius'].map((id) => [id, [field(id).value, field(id).max]]));
-    const boxes = Object.fromEntries([...document.querySelectorAll('[data-layer]')].map((b) => [b.dataset.layer, b.checked]));
+    const boxes = Object.fromEntries(
+      [...document.querySelectorAll('[data-layer]')].map((b) => [b.dataset.layer, b.checked]),
+    );
     const app = window.turnpath;
     const xy = new Float64Array(objects.flat(2));
     const offsets = new Uint32Array(objects.length + 1);
     let n = 0;
-    objects.forEach((p, i) => { n += p.length; offsets[i + 1] = n; });
+    objects.forEach((p, i) => {
+      n += p.length;
+      offsets[i + 1] = n;
+    });
     const rgba = app.engine.renderPolygons(xy, offsets, 320, 240, true);
     await app.detectImage({ type: 'rgba', rgba, width: 320, height: 240 });
     return { limits, layers, fields, boxes, obstacles: app.editor.scene.obstacles, ui: app.ui.detect };
@@ -59,7 +64,12 @@ test('detection fields and layers start from the engine; the app finds the CLIâ€
   assert.equal(r.obstacles.length, cli.length);
   r.obstacles.forEach((poly, i) => {
     assert.equal(poly.length, cli[i].length, `object ${i}: corner count`);
-    poly.forEach((p, j) => assert.ok(Math.hypot(p[0] - cli[i][j][0], p[1] - cli[i][j][1]) < 0.011, `object ${i} corner ${j}: ${p} vs ${cli[i][j]}`));
+    poly.forEach((p, j) =>
+      assert.ok(
+        Math.hypot(p[0] - cli[i][j][0], p[1] - cli[i][j][1]) < 0.011,
+        `object ${i} corner ${j}: ${p} vs ${cli[i][j]}`,
+      ),
+    );
   });
   assert.deepEqual(problems, []);
   await context.close();
@@ -148,12 +158,25 @@ test('a link pasted into the address bar opens; a bad one alerts and keeps the m
   const { page, problems, context } = await open();
   const code = await page.evaluate(() => {
     const app = window.turnpath;
-    const scene = { ...app.editor.scene, obstacles: [[[100, 100], [200, 100], [150, 200]]] };
+    const scene = {
+      ...app.editor.scene,
+      obstacles: [
+        [
+          [100, 100],
+          [200, 100],
+          [150, 200],
+        ],
+      ],
+    };
     return app.engine.encodeLink(JSON.stringify(scene), JSON.stringify(app.uiState()));
   });
-  await page.evaluate((c) => { location.hash = c; }, code);
+  await page.evaluate((c) => {
+    location.hash = c;
+  }, code);
   await page.waitForFunction(() => window.turnpath.editor.scene.obstacles.length === 1);
-  await page.evaluate(() => { location.hash = 'v1.not-a-link'; });
+  await page.evaluate(() => {
+    location.hash = 'v1.not-a-link';
+  });
   await page.waitForFunction(() => document.getElementById('alert').textContent.length > 0);
   assert.match(await page.locator('#alert').textContent(), /cannot be opened.*Your map stays/);
   assert.equal(await page.evaluate(() => window.turnpath.editor.scene.obstacles.length), 1);
@@ -166,7 +189,9 @@ test('offline: after one visit the site loads with the network cut', async () =>
   const { page, problems, context } = await open();
   await page.evaluate(() => navigator.serviceWorker.ready);
   await page.waitForFunction(() => !!navigator.serviceWorker.controller);
-  const manifest = await page.evaluate(async () => (await fetch(document.querySelector('link[rel=manifest]').href)).json());
+  const manifest = await page.evaluate(async () =>
+    (await fetch(document.querySelector('link[rel=manifest]').href)).json(),
+  );
   assert.equal(manifest.start_url, './');
   await context.setOffline(true);
   await page.reload();
@@ -182,11 +207,18 @@ test('offline: after one visit the site loads with the network cut', async () =>
 /** n random small triangles on a wÃ—h map (a plan that takes a while). */
 function triangles(n, w = 4000, h = 4000) {
   let seed = 7;
-  const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+  const rnd = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
   const obstacles = [];
   for (let i = 0; i < n; i++) {
-    const x = 20 + rnd() * (w - 40), y = 20 + rnd() * (h - 40);
-    obstacles.push([[x, y], [x + 8, y + 2], [x + 3, y + 9]].map(([a, b]) => [Math.round(a * 100) / 100, Math.round(b * 100) / 100]));
+    const x = 20 + rnd() * (w - 40),
+      y = 20 + rnd() * (h - 40);
+    obstacles.push(
+      [
+        [x, y],
+        [x + 8, y + 2],
+        [x + 3, y + 9],
+      ].map(([a, b]) => [Math.round(a * 100) / 100, Math.round(b * 100) / 100]),
+    );
   }
   return { version: 1, width: w, height: h, start: [2, 2], goal: [w - 2, h - 2], obstacles, margin: 1 };
 }
@@ -198,12 +230,15 @@ test('planning runs in the worker: a slow plan shows progress, the page keeps ru
   await page.evaluate((s) => window.turnpath.editor.load(s, false), triangles(1500));
   await page.locator('#planning').waitFor({ state: 'visible', timeout: 5000 });
   // The main thread is free: animation frames keep coming while the worker plans.
-  const ticks = await page.evaluate(() => new Promise((ok) => {
-    let n = 0;
-    const t0 = performance.now();
-    const step = () => (performance.now() - t0 > 300 ? ok(n) : (n++, requestAnimationFrame(step)));
-    requestAnimationFrame(step);
-  }));
+  const ticks = await page.evaluate(
+    () =>
+      new Promise((ok) => {
+        let n = 0;
+        const t0 = performance.now();
+        const step = () => (performance.now() - t0 > 300 ? ok(n) : (n++, requestAnimationFrame(step)));
+        requestAnimationFrame(step);
+      }),
+  );
   assert.ok(ticks >= 8, `frames while planning: ${ticks}`);
   assert.equal(await page.evaluate(() => window.turnpath.plan.length), before, 'the last good plan stays meanwhile');
   await page.getByRole('button', { name: 'Cancel' }).click();
@@ -276,7 +311,9 @@ test('calm defaults: summary first, timings behind a toggle, dark mode, dense la
   await page.getByRole('button', { name: 'Learn' }).click();
   assert.equal(await page.locator('#teach').evaluate((d) => d.open), true);
   assert.equal(await page.locator('#teach > summary').isVisible(), true);
-  const inView = await page.locator('#teach > summary').evaluate((e) => e.getBoundingClientRect().bottom <= innerHeight);
+  const inView = await page
+    .locator('#teach > summary')
+    .evaluate((e) => e.getBoundingClientRect().bottom <= innerHeight);
   assert.ok(inView);
   // The hover hint after a drag shows the new coordinates.
   const goal = await page.evaluate(() => window.turnpath.editor.scene.goal);
@@ -287,17 +324,29 @@ test('calm defaults: summary first, timings behind a toggle, dark mode, dense la
   await page.mouse.up();
   await frames(page, 2);
   const g = await page.evaluate(() => window.turnpath.editor.scene.goal);
-  assert.equal(await page.locator('#hint').textContent(), `Goal (${g[0].toFixed(1)}, ${g[1].toFixed(1)}): drag to move`);
+  assert.equal(
+    await page.locator('#hint').textContent(),
+    `Goal (${g[0].toFixed(1)}, ${g[1].toFixed(1)}): drag to move`,
+  );
   // A dense map: 80 hexagons, 480 corners.
   const dense = { version: 1, width: 1000, height: 1000, start: [2, 2], goal: [998, 998], margin: 1, obstacles: [] };
   for (let i = 0; i < 80; i++) {
-    const cx = 60 + (i % 9) * 105, cy = 60 + Math.floor(i / 9) * 105;
-    dense.obstacles.push([0, 1, 2, 3, 4, 5].map((k) => [Math.round(cx + 20 * Math.cos(k * Math.PI / 3)), Math.round(cy + 20 * Math.sin(k * Math.PI / 3))]));
+    const cx = 60 + (i % 9) * 105,
+      cy = 60 + Math.floor(i / 9) * 105;
+    dense.obstacles.push(
+      [0, 1, 2, 3, 4, 5].map((k) => [
+        Math.round(cx + 20 * Math.cos((k * Math.PI) / 3)),
+        Math.round(cy + 20 * Math.sin((k * Math.PI) / 3)),
+      ]),
+    );
   }
   await page.evaluate((s) => window.turnpath.editor.load(s, false), dense);
   await settled(page);
   assert.equal(await page.locator('#layer-visibility').isChecked(), false);
-  assert.match(await page.locator('#dense-note').textContent(), /nodes: the visibility graph and forbidden paths start off/);
+  assert.match(
+    await page.locator('#dense-note').textContent(),
+    /nodes: the visibility graph and forbidden paths start off/,
+  );
   await page.locator('#layer-visibility').check();
   await settled(page);
   assert.equal(await page.locator('#layer-visibility').isChecked(), true, 'a layer the user turned on stays on');
@@ -313,14 +362,27 @@ test('calm defaults: summary first, timings behind a toggle, dark mode, dense la
 
 test('accessibility: axe-core finds no serious or critical violations (desktop and phone)', async () => {
   const source = await readFile(new URL('../../node_modules/axe-core/axe.min.js', import.meta.url), 'utf8');
-  for (const [viewport, options] of [[{ width: 1280, height: 800 }, undefined], [{ width: 390, height: 844 }, { hasTouch: true, isMobile: true }]]) {
+  for (const [viewport, options] of [
+    [{ width: 1280, height: 800 }, undefined],
+    [
+      { width: 390, height: 844 },
+      { hasTouch: true, isMobile: true },
+    ],
+  ]) {
     const { page, context } = await open(viewport, options);
     // Evaluated through the debugger protocol, so the page's CSP (no inline scripts) stands.
     await page.evaluate(source);
     const found = await page.evaluate(async () => {
       const r = await window.axe.run(document, { resultTypes: ['violations'] });
-      return r.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical')
-        .map((v) => `${v.id}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')}`);
+      return r.violations
+        .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+        .map(
+          (v) =>
+            `${v.id}: ${v.nodes
+              .slice(0, 3)
+              .map((n) => n.target.join(' '))
+              .join(', ')}`,
+        );
     });
     assert.deepEqual(found, [], `${viewport.width} px`);
     await context.close();

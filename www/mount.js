@@ -1,0 +1,62 @@
+// @ts-check
+// What the app mounts after its first paint: the teaching panel (optional: the app works
+// without it) and the service worker (offline and install).
+import { messageOf } from './engine.js';
+
+/** @typedef {import('./main.js').App} App */
+
+/** @param {string} id */
+const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
+
+/**
+ * Load an optional module (the teaching panel) when this build has it; the app works
+ * without it. @param {string} url relative to this file
+ */
+export async function loadOptional(url) {
+  try {
+    return await import(url);
+  } catch {
+    return null;
+  }
+}
+
+/** Mount the teaching panel into the "Learn" section. @param {App} app @param {{mountTeaching?: Function}|null} mod */
+export function mountTeach(app, mod) {
+  if (!mod?.mountTeaching) return;
+  const css = document.createElement('link');
+  css.rel = 'stylesheet';
+  css.href = new URL('./teach.css', import.meta.url).href;
+  document.head.append(css);
+  const body = el('teach-body');
+  body.textContent = '';
+  const engine = app.teachEngine();
+  app.teach = mod.mountTeaching(body, {
+    engine: { engine, vehicleLimits: (/** @type {import('./types.js').Vehicle} */ v) => app.engine.vehicleLimits(v) },
+    getScene: () => app.editor.scene,
+    onPlanned: (/** @type {() => void} */ cb) => app.plannedHooks.push(cb),
+    requestRedraw: () => app.redraw(),
+    setOverlay: (/** @type {import('./render.js').Overlay} */ fn) => {
+      app.overlays = [fn];
+      app.redraw();
+    },
+    canvasEl: app.canvas,
+    toWorld: (/** @type {number} */ cx, /** @type {number} */ cy) => {
+      const r = app.canvas.getBoundingClientRect();
+      return app.view.toWorld(cx - r.left, cy - r.top);
+    },
+    getImageData: () => app.imageData(),
+    detectParams: () => ({ k: app.ui.detect.k, c: app.ui.detect.c, r: app.ui.detect.radius }),
+  });
+}
+
+/**
+ * The service worker (sw.js, next to index.html) caches the app shell and the engine, so
+ * the site opens offline after one visit and can be installed. Not on file:// or where
+ * the browser has none.
+ */
+export function registerServiceWorker() {
+  if (!('serviceWorker' in navigator) || !window.isSecureContext) return;
+  navigator.serviceWorker.register(new URL('../sw.js', import.meta.url), { scope: './' }).catch((e) => {
+    console.warn('turnpath: offline support is off:', messageOf(e));
+  });
+}
