@@ -81,6 +81,7 @@ try {
   await page.evaluate(() => {
     const app = window.turnpath;
     app.frameTimes.length = 0;
+    if (app.mainTimes) app.mainTimes.length = app.workerTimes.length = 0;
     app.buildKinds = [];
     app.plannedHooks.push(() => app.buildKinds.push(app.plan.build));
   });
@@ -93,6 +94,9 @@ try {
   await frames(page, 2);
   await page.evaluate(() => window.turnpath.settled?.());
   const times = await page.evaluate(() => window.turnpath.frameTimes.slice());
+  // Plans run in a worker: the main thread's own share of a drag frame, and the plan's time there.
+  const mainTimes = await page.evaluate(() => window.turnpath.mainTimes?.slice() ?? []);
+  const workerTimes = await page.evaluate(() => window.turnpath.workerTimes?.slice() ?? []);
   const planTimes = await page.evaluate(() => window.turnpath.lastTimings.plan);
   const kinds = await page.evaluate(() => {
     /** @type {Record<string, number>} */
@@ -114,6 +118,10 @@ try {
   console.log(`| frames measured while dragging | ${times.length} |`);
   console.log(`| compute + draw per frame, p50 | ${f(quantile(times, 0.5))} ms |`);
   console.log(`| compute + draw per frame, p95 | ${f(quantile(times, 0.95))} ms |`);
+  if (mainTimes.length) {
+    console.log(`| main thread per drag frame (move, post, draw), p50 / p95 | ${f(quantile(mainTimes, 0.5))} / ${f(quantile(mainTimes, 0.95))} ms |`);
+    console.log(`| plan inside the worker (update + plan + arrays), p50 / p95 | ${f(quantile(workerTimes, 0.5))} / ${f(quantile(workerTimes, 0.95))} ms |`);
+  }
   console.log(`| compute + draw per frame, max | ${f(Math.max(...times))} ms |`);
   console.log(`| draw only (all default layers), p50 / p95 | ${f(quantile(drawOnly, 0.5))} / ${f(quantile(drawOnly, 0.95))} ms |`);
   console.log(`| visibility builds while dragging | ${Object.entries(kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);

@@ -112,6 +112,10 @@ export class App {
     this.frameRequested = false;
     /** compute + draw milliseconds of recent frames (read by the browser benchmark). @type {number[]} */
     this.frameTimes = [];
+    /** Main-thread milliseconds of each drag frame (apply the move, post it, draw). @type {number[]} */
+    this.mainTimes = [];
+    /** Time inside the worker of each plan that landed (ms). @type {number[]} */
+    this.workerTimes = [];
     this.lastTimings = {
       plan: /** @type {number[]|null} */ (null),
       detect: /** @type {number[]|null} */ (null),
@@ -174,6 +178,7 @@ export class App {
 
   frame() {
     this.frameRequested = false;
+    const t00 = performance.now();
     const dragged = this.input.flush();
     if (this.needCompute || dragged) this.compute();
     this.needCompute = false;
@@ -181,6 +186,7 @@ export class App {
     const t0 = performance.now();
     this.render();
     const dt = performance.now() - t0;
+    if (dragged) this.mainTimes.push(performance.now() - t00);
     if (this.landed !== null) {
       // A plan landed: its round trip through the worker (compute + transfer) plus this draw.
       const total = this.landed + dt;
@@ -202,6 +208,9 @@ export class App {
     this.plan = plan;
     this.lastTimings.plan = plan.timings;
     this.landed = ms;
+    this.workerTimes.push(this.planner.workerMs);
+    if (this.workerTimes.length > 2000) this.workerTimes.splice(0, 1000);
+    if (this.mainTimes.length > 2000) this.mainTimes.splice(0, 1000);
     if (this.planError) this.alert('');
     this.planError = null;
     this.calmDenseLayers(plan);

@@ -30,6 +30,7 @@ export class Planner {
     this.seq = 0;
     /** @type {ReturnType<typeof setTimeout>|undefined} */ this.slowTimer = undefined;
     this.sentAt = 0;
+    this.workerMs = NaN;
     /** Resolvers of `idle()`. @type {(() => void)[]} */ this.waiters = [];
   }
 
@@ -69,7 +70,7 @@ export class Planner {
     this.slowTimer = setTimeout(() => this.hooks.slow(this.sentAt), SLOW_MS);
   }
 
-  /** @param {{type:string, id:number, plan?:PlanView, message?:string, ms?:number}} m */
+  /** @param {{type:string, id:number, plan?:PlanView, message?:string, workerMs?:number}} m */
   onMessage(m) {
     if (m.type !== 'planned' && m.type !== 'plan-error') return;
     if (m.id !== this.seq || !this.inFlight) return; // from a cancelled worker's queue
@@ -78,6 +79,8 @@ export class Planner {
     clearTimeout(this.slowTimer);
     this.hooks.slow(null);
     const ms = performance.now() - this.sentAt;
+    /** The last plan's time inside the worker (update + plan + reading the arrays), ms. */
+    this.workerMs = m.workerMs ?? NaN;
     // Send the waiting map first, so the worker starts on it while this one is drawn.
     const next = this.next;
     this.next = null;

@@ -82,8 +82,10 @@ async function detect(id, rgba, width, height, options, downscaledFrom, bigSourc
 async function plan(id, scene, forbidden) {
   const engine = await enginePromise;
   try {
+    const t0 = performance.now();
     engine.update(scene);
     const p = engine.plan({ forbidden });
+    const workerMs = performance.now() - t0;
     const arrays = [
       p.obstacles.xy,
       p.obstacles.offsets,
@@ -97,7 +99,7 @@ async function plan(id, scene, forbidden) {
       p.smoothed,
     ];
     const transfer = arrays.flatMap((a) => (a ? [a.buffer] : []));
-    self.postMessage({ id, type: 'planned', plan: p }, { transfer });
+    self.postMessage({ id, type: 'planned', plan: p, workerMs }, { transfer });
   } catch (e) {
     self.postMessage({ id, type: 'plan-error', message: messageOf(e) });
   }
