@@ -296,6 +296,8 @@ test('phone: the header keeps one line and the canvas never moves during a drag;
   const [fg, bg] = await toggle.evaluate((b) => [getComputedStyle(b).color, getComputedStyle(b).backgroundColor]);
   assert.notEqual(fg, bg);
   assert.notEqual(bg, 'rgb(255, 255, 255)');
+  // With the panel hidden the header keeps its height (it used to balloon).
+  assert.equal(await page.locator('.bar').evaluate((b) => b.getBoundingClientRect().height), barH);
   await screenshot(page, 'shell-phone');
   assert.deepEqual(problems, []);
   await context.close();
