@@ -91,13 +91,15 @@ impl DetectOptions {
     pub const DEFAULT_C: f64 = 6.0;
     /// Default suppression radius r (the paper's 6).
     pub const DEFAULT_RADIUS: usize = 6;
-    /// Smallest and largest k.
+    /// Smallest k.
     pub const K_MIN: usize = 1;
+    /// Largest k.
     pub const K_MAX: usize = 64;
     /// C must be above 0 (it is a tangent) and at most this.
     pub const C_MAX: f64 = 100.0;
-    /// Smallest and largest suppression radius (0: no suppression).
+    /// Smallest suppression radius (0: no suppression).
     pub const RADIUS_MIN: usize = 0;
+    /// Largest suppression radius.
     pub const RADIUS_MAX: usize = 1000;
     /// Largest explicit Tb (edge points).
     pub const TB_MAX: usize = 100_000_000;
