@@ -4,8 +4,12 @@
 
 /**
  * @typedef {{kind:'start'|'goal'|'vertex'|'obstacle', index:number, vertex?:number}} Hit
- * @typedef {{k:number, c:number, radius:number, tb:number|null, threshold:'otsu'|number, obstacles:string}} DetectSettings
- * @typedef {{scene:any, fromImage:boolean, imageId:number, detect:DetectSettings|null}} Snapshot
+ *   (index: the obstacle, -1 for start and goal)
+ * @typedef {import('./types.js').DetectSettings} DetectSettings
+ * @typedef {import('./types.js').Scene} Scene
+ * @typedef {import('./types.js').Point} Point
+ * @typedef {Point | Point[]} Origin  a point (start, goal, corner) or a polygon (obstacle)
+ * @typedef {{scene:Scene, fromImage:boolean, imageId:number, detect:DetectSettings|null}} Snapshot
  */
 
 const MAX_HISTORY = 200;
@@ -14,8 +18,9 @@ const MAX_HISTORY = 200;
 export function pointInPolygon(pt, poly) {
   let c = false;
   for (let i = 0, j = poly.length - 1; i < poly.length; j = i++) {
-    const a = poly[i], b = poly[j];
-    if ((a[1] > pt[1]) !== (b[1] > pt[1]) && pt[0] < ((b[0] - a[0]) * (pt[1] - a[1])) / (b[1] - a[1]) + a[0]) c = !c;
+    const a = poly[i],
+      b = poly[j];
+    if (a[1] > pt[1] !== b[1] > pt[1] && pt[0] < ((b[0] - a[0]) * (pt[1] - a[1])) / (b[1] - a[1]) + a[0]) c = !c;
   }
   return c;
 }
@@ -23,7 +28,7 @@ export function pointInPolygon(pt, poly) {
 export class Editor {
   /** @param {(why: string) => void} onChange */
   constructor(onChange) {
-    /** @type {any} */ this.scene = null;
+    /** @type {Scene} */ this.scene = /** @type {Scene} */ (/** @type {unknown} */ (null));
     this.fromImage = false;
     /** Which detected image the map's image layers come from (0: none). */
     this.imageId = 0;
@@ -51,7 +56,7 @@ export class Editor {
 
   /**
    * Replace the whole map (an example, an image, a file) — undoable.
-   * @param {any} scene @param {boolean} fromImage @param {boolean} [undoable] @param {number} [imageId]
+   * @param {Scene} scene @param {boolean} fromImage @param {boolean} [undoable] @param {number} [imageId]
    * @param {DetectSettings|null} [detect] the detection settings that made it
    */
   load(scene, fromImage, undoable = true, imageId = 0, detect = null) {
@@ -65,8 +70,12 @@ export class Editor {
     this.onChange('load');
   }
 
-  canUndo() { return this.undoStack.length > 0; }
-  canRedo() { return this.redoStack.length > 0; }
+  canUndo() {
+    return this.undoStack.length > 0;
+  }
+  canRedo() {
+    return this.redoStack.length > 0;
+  }
 
   undo() {
     const s = this.undoStack.pop();
@@ -115,12 +124,16 @@ export class Editor {
     const t2 = tol * tol;
     if (d2(s.goal) <= t2 * 1.6) return { kind: 'goal', index: -1 };
     if (d2(s.start) <= t2 * 1.6) return { kind: 'start', index: -1 };
-    let best = null, bestD = t2;
+    let best = null,
+      bestD = t2;
     for (let i = 0; i < s.obstacles.length; i++) {
       const poly = s.obstacles[i];
       for (let j = 0; j < poly.length; j++) {
         const d = d2(poly[j]);
-        if (d <= bestD) { bestD = d; best = { kind: /** @type {'vertex'} */ ('vertex'), index: i, vertex: j }; }
+        if (d <= bestD) {
+          bestD = d;
+          best = { kind: /** @type {'vertex'} */ ('vertex'), index: i, vertex: j };
+        }
       }
     }
     if (best) return best;
@@ -132,15 +145,12 @@ export class Editor {
 
   /** Keep a point on the workspace. @param {number[]} p */
   clamp(p) {
-    return [
-      Math.min(this.scene.width, Math.max(0, p[0])),
-      Math.min(this.scene.height, Math.max(0, p[1])),
-    ];
+    return [Math.min(this.scene.width, Math.max(0, p[0])), Math.min(this.scene.height, Math.max(0, p[1]))];
   }
 
   /**
    * Move what `hit` names so that it sits at `origin + delta` (origin = its geometry at drag start).
-   * @param {Hit} hit @param {any} origin @param {number[]} delta
+   * @param {Hit} hit @param {Origin} origin @param {number[]} delta
    */
   moveTo(hit, origin, delta) {
     const s = this.scene;
@@ -149,14 +159,23 @@ export class Editor {
       const c = this.clamp([q[0] + delta[0], q[1] + delta[1]]);
       return [r2(c[0]), r2(c[1])];
     };
-    if (hit.kind === 'start') s.start = at(origin);
-    else if (hit.kind === 'goal') s.goal = at(origin);
-    else if (hit.kind === 'vertex' && hit.vertex !== undefined) s.obstacles[hit.index][hit.vertex] = at(origin);
+    const point = /** @type {Point} */ (origin);
+    if (hit.kind === 'start') s.start = at(point);
+    else if (hit.kind === 'goal') s.goal = at(point);
+    else if (hit.kind === 'vertex' && hit.vertex !== undefined) s.obstacles[hit.index][hit.vertex] = at(point);
     else if (hit.kind === 'obstacle') {
       // Keep the whole shape on the map: limit the delta by its bounding box.
-      const poly = /** @type {number[][]} */ (origin);
-      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-      for (const [x, y] of poly) { x0 = Math.min(x0, x); y0 = Math.min(y0, y); x1 = Math.max(x1, x); y1 = Math.max(y1, y); }
+      const poly = /** @type {Point[]} */ (origin);
+      let x0 = Infinity,
+        y0 = Infinity,
+        x1 = -Infinity,
+        y1 = -Infinity;
+      for (const [x, y] of poly) {
+        x0 = Math.min(x0, x);
+        y0 = Math.min(y0, y);
+        x1 = Math.max(x1, x);
+        y1 = Math.max(y1, y);
+      }
       const dx = Math.min(s.width - x1, Math.max(-x0, delta[0]));
       const dy = Math.min(s.height - y1, Math.max(-y0, delta[1]));
       s.obstacles[hit.index] = poly.map(([x, y]) => [r2(x + dx), r2(y + dy)]);
@@ -164,24 +183,22 @@ export class Editor {
     this.touched();
   }
 
-  /** The geometry a drag starts from. @param {Hit} hit */
+  /** The geometry a drag starts from. @param {Hit} hit @returns {Origin} */
   originOf(hit) {
     const s = this.scene;
     if (hit.kind === 'start') return s.start.slice();
     if (hit.kind === 'goal') return s.goal.slice();
     if (hit.kind === 'vertex' && hit.vertex !== undefined) return s.obstacles[hit.index][hit.vertex].slice();
-    return s.obstacles[hit.index].map((/** @type {number[]} */ q) => q.slice());
+    return s.obstacles[hit.index].map((q) => q.slice());
   }
 
   /** A map detected from an image keeps that origin (its polygons are ordinary, editable obstacles). */
   touched() {}
 
-  /** Nudge the selected obstacle (keyboard editing). @param {number} dx @param {number} dy */
-  nudgeSelected(dx, dy) {
-    const i = this.selected;
-    if (i < 0 || i >= this.scene.obstacles.length) return false;
+  /** Move an item by (dx, dy) pixels (keyboard editing), undoable. @param {Hit} hit @param {number} dx @param {number} dy */
+  nudge(hit, dx, dy) {
+    if (hit.index >= this.scene.obstacles.length) return false;
     this.push();
-    const hit = /** @type {Hit} */ ({ kind: 'obstacle', index: i });
     this.moveTo(hit, this.originOf(hit), [dx, dy]);
     this.onChange('nudge');
     return true;
@@ -211,23 +228,33 @@ export class Editor {
    * @param {number[]} p @param {number} tol
    */
   insertVertexNear(p, tol) {
-    let best = null, bestD = tol;
+    let best = null,
+      bestD = tol;
     const obs = this.scene.obstacles;
     for (let i = 0; i < obs.length; i++) {
       const poly = obs[i];
       for (let j = 0; j < poly.length; j++) {
-        const a = poly[j], b = poly[(j + 1) % poly.length];
-        const dx = b[0] - a[0], dy = b[1] - a[1];
+        const a = poly[j],
+          b = poly[(j + 1) % poly.length];
+        const dx = b[0] - a[0],
+          dy = b[1] - a[1];
         const len2 = dx * dx + dy * dy || 1;
         const t = Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2));
         const q = [a[0] + t * dx, a[1] + t * dy];
         const d = Math.hypot(q[0] - p[0], q[1] - p[1]);
-        if (d <= bestD) { bestD = d; best = { i, j, q }; }
+        if (d <= bestD) {
+          bestD = d;
+          best = { i, j, q };
+        }
       }
     }
     if (!best) return false;
     this.push();
-    obs[best.i].splice(best.j + 1, 0, best.q.map((v) => Math.round(v * 100) / 100));
+    obs[best.i].splice(
+      best.j + 1,
+      0,
+      best.q.map((v) => Math.round(v * 100) / 100),
+    );
     this.selected = best.i;
     this.onChange('vertex');
     return true;
@@ -243,12 +270,13 @@ export class Editor {
     return true;
   }
 
-  /** Change settings fields of the scene (undoable). @param {Record<string, any>} fields */
+  /** Change settings fields of the scene (undoable). @param {Partial<Scene>} fields */
   setFields(fields) {
     this.push();
+    const scene = /** @type {Record<string, unknown>} */ (/** @type {unknown} */ (this.scene));
     for (const [k, v] of Object.entries(fields)) {
-      if (v === undefined) delete this.scene[k];
-      else this.scene[k] = v;
+      if (v === undefined) delete scene[k];
+      else scene[k] = v;
     }
     this.onChange('settings');
   }

@@ -1,19 +1,25 @@
 // @ts-check
 // Pointer (mouse, touch, pen), wheel and keyboard gestures on the map canvas. Pointer
 // moves are only recorded here; the app applies the latest one in its animation frame.
+// The keyboard reaches every item: N / Shift+N step through start, goal and obstacles,
+// C / Shift+C through the selected obstacle's corners, arrows move the item.
+import { openKeys, syncItems } from './controls.js';
 
 /**
  * @typedef {import('./editor.js').Hit} Hit
- * @typedef {{hit:Hit, origin:any, down:number[], pushed:boolean}} Drag
+ * @typedef {import('./editor.js').Origin} Origin
+ * @typedef {{hit:Hit, origin:Origin, down:number[], pushed:boolean}} Drag
  */
 
 const HANDLE_PX = 9;
 
 export class Input {
-  /** @param {any} app the App from main.js */
+  /** @param {import('./main.js').App} app */
   constructor(app) {
     this.app = app;
-    this.canvas = /** @type {HTMLCanvasElement} */ (app.canvas);
+    this.canvas = app.canvas;
+    /** The selected item (keyboard or last pressed): arrows move it, Delete removes it. @type {Hit|null} */
+    this.item = null;
     /** @type {'move'|'polygon'|'regular'} */ this.tool = 'move';
     /** @type {Map<number, number[]>} */ this.pointers = new Map();
     /** @type {Drag|null} */ this.drag = null;
@@ -42,8 +48,13 @@ export class Input {
     for (const b of document.querySelectorAll('[data-tool]')) {
       b.setAttribute('aria-pressed', String(b.getAttribute('data-tool') === tool));
     }
-    this.app.hint(tool === 'polygon' ? 'Click the corners; click the first corner or press Enter to finish, Esc to cancel.'
-      : tool === 'regular' ? 'Press at the centre and drag out the radius (or just click for the set radius).' : '');
+    this.app.hint(
+      tool === 'polygon'
+        ? 'Click the corners; click the first corner or press Enter to finish, Esc to cancel.'
+        : tool === 'regular'
+          ? 'Press at the centre and drag out the radius (or just click for the set radius).'
+          : '',
+    );
     this.app.redraw();
   }
 
@@ -76,7 +87,11 @@ export class Input {
       }
     });
     c.addEventListener('dblclick', (e) => {
-      if (this.tool === 'polygon') { e.preventDefault(); this.finishDraft(); return; }
+      if (this.tool === 'polygon') {
+        e.preventDefault();
+        this.finishDraft();
+        return;
+      }
       if (this.tool !== 'move') return;
       // Double-click a corner to remove it, an edge to add one.
       const [x, y] = this.local(e);
@@ -86,13 +101,17 @@ export class Input {
       if (hit && hit.kind === 'vertex' && hit.vertex !== undefined) this.app.editor.deleteVertex(hit.index, hit.vertex);
       else this.app.editor.insertVertexNear(w, tol);
     });
-    c.addEventListener('wheel', (e) => {
-      e.preventDefault();
-      const [x, y] = this.local(e);
-      const dy = e.deltaMode === 1 ? e.deltaY * 16 : e.deltaY;
-      this.app.view.zoomAt(x, y, Math.exp(-dy * 0.0015));
-      this.app.redraw();
-    }, { passive: false });
+    c.addEventListener(
+      'wheel',
+      (e) => {
+        e.preventDefault();
+        const [x, y] = this.local(e);
+        const dy = e.deltaMode === 1 ? e.deltaY * 16 : e.deltaY;
+        this.app.view.zoomAt(x, y, Math.exp(-dy * 0.0015));
+        this.app.redraw();
+      },
+      { passive: false },
+    );
     c.addEventListener('contextmenu', (e) => e.preventDefault());
     window.addEventListener('keydown', (e) => this.onKey(e));
   }
@@ -101,7 +120,11 @@ export class Input {
   onDown(e) {
     if (e.button !== 0 && e.pointerType === 'mouse' && e.button !== 1) return;
     this.canvas.focus({ preventScroll: true });
-    try { this.canvas.setPointerCapture(e.pointerId); } catch { /* synthetic or already released pointer */ }
+    try {
+      this.canvas.setPointerCapture(e.pointerId);
+    } catch {
+      /* synthetic or already released pointer */
+    }
     const p = this.local(e);
     this.pointers.set(e.pointerId, p);
     if (this.pointers.size === 2) {
@@ -117,12 +140,17 @@ export class Input {
     this.downAt = p;
     this.moved = false;
     const w = this.app.view.toWorld(p[0], p[1]);
-    if (e.button === 1) { this.panFrom = p; return; }
+    if (e.button === 1) {
+      this.panFrom = p;
+      return;
+    }
     if (this.tool === 'move') {
       const hit = this.app.editor.hitTest(w, this.tolerance(e));
       if (hit) {
         this.drag = { hit, origin: this.app.editor.originOf(hit), down: w, pushed: false };
+        this.item = hit;
         if (hit.kind === 'vertex' || hit.kind === 'obstacle') this.app.select(hit.index);
+        else this.app.select(-1, hit);
         this.canvas.className = 'grabbing';
       } else {
         this.panFrom = p;
@@ -187,16 +215,17 @@ export class Input {
     const before = JSON.stringify(this.app.hover);
     this.app.hover = hit;
     this.canvas.className = hit ? (hit.kind === 'obstacle' ? 'grab' : 'pointer') : '';
-    if (JSON.stringify(hit) !== before) {
-      this.app.redraw();
-      this.app.hint(this.describe(hit));
-    }
+    if (JSON.stringify(hit) !== before) this.app.redraw();
+    // Compared as text: after a drag the same item has new coordinates.
+    this.app.hint(this.describe(hit));
   }
 
-  /** What the pointer is over, in words (shown in the hint bar). @param {import('./editor.js').Hit|null} hit */
+  /** What the pointer is over, in words (shown in the hint bar). @param {Hit|null} hit */
   describe(hit) {
     if (!hit) return '';
     const s = this.app.editor.scene;
+    if (hit.index >= s.obstacles.length) return '';
+    if (hit.kind === 'vertex' && !s.obstacles[hit.index][hit.vertex ?? -1]) return '';
     const xy = (/** @type {number[]} */ p) => `(${p[0].toFixed(1)}, ${p[1].toFixed(1)})`;
     if (hit.kind === 'start') return `Start ${xy(s.start)}: drag to move`;
     if (hit.kind === 'goal') return `Goal ${xy(s.goal)}: drag to move`;
@@ -208,12 +237,81 @@ export class Input {
 
   /** Apply the latest drag position (called by the app at the start of its frame). */
   flush() {
-    const d = this.drag, w = this.pending;
+    const d = this.drag,
+      w = this.pending;
     this.pending = null;
     if (!d || !w) return false;
-    if (!d.pushed) { this.app.editor.push(); d.pushed = true; }
+    if (!d.pushed) {
+      this.app.editor.push();
+      d.pushed = true;
+    }
     this.app.editor.moveTo(d.hit, d.origin, [w[0] - d.down[0], w[1] - d.down[1]]);
+    this.app.hint(this.describe(d.hit));
     return true;
+  }
+
+  /** Stop a drag without applying its last move (a cancelled plan undoes it). */
+  endDragQuietly() {
+    this.drag = null;
+    this.pending = null;
+    this.panFrom = null;
+    this.canvas.className = '';
+  }
+
+  /** Select an item (keyboard, the panel's list), or nothing. @param {Hit|null} hit */
+  selectItem(hit) {
+    const s = this.app.editor.scene;
+    if (hit && hit.index >= s.obstacles.length) hit = null;
+    this.item = hit;
+    this.app.select(hit && (hit.kind === 'obstacle' || hit.kind === 'vertex') ? hit.index : -1, hit);
+    this.app.hint(hit ? this.describe(hit).replace(/: drag.*$/, ': arrows move it, Shift for 10 px') : '');
+  }
+
+  /** Step the selection through start, goal and the obstacles. @param {number} dir +1 or -1 */
+  stepItem(dir) {
+    const s = this.app.editor.scene;
+    const n = 2 + s.obstacles.length;
+    const it = this.item;
+    const at = !it ? -1 : it.kind === 'start' ? 0 : it.kind === 'goal' ? 1 : 2 + it.index;
+    const next = at < 0 ? (dir > 0 ? 0 : n - 1) : (at + dir + n) % n;
+    this.selectItem(
+      next === 0
+        ? { kind: 'start', index: -1 }
+        : next === 1
+          ? { kind: 'goal', index: -1 }
+          : { kind: 'obstacle', index: next - 2 },
+    );
+  }
+
+  /** Step through the corners of the selected obstacle. @param {number} dir */
+  stepCorner(dir) {
+    const it = this.item;
+    if (!it || it.index < 0) return false;
+    const m = this.app.editor.scene.obstacles[it.index].length;
+    const v = it.kind === 'vertex' && it.vertex !== undefined ? (it.vertex + dir + m) % m : dir > 0 ? 0 : m - 1;
+    this.selectItem({ kind: 'vertex', index: it.index, vertex: v });
+    return true;
+  }
+
+  /** Remove the selected corner or obstacle (start and goal stay). */
+  deleteItem() {
+    const it = this.item;
+    const ed = this.app.editor;
+    if (it && it.kind === 'vertex' && it.vertex !== undefined) {
+      if (!ed.deleteVertex(it.index, it.vertex)) {
+        this.app.notice('An obstacle keeps at least three corners: delete the obstacle instead.');
+        return true;
+      }
+      this.selectItem({ kind: 'obstacle', index: it.index });
+      return true;
+    }
+    if (it && (it.kind === 'start' || it.kind === 'goal')) {
+      this.app.notice(`The ${it.kind} cannot be removed; move it with the arrow keys.`);
+      return true;
+    }
+    const done = ed.deleteSelected();
+    if (done) this.selectItem(null);
+    return done;
   }
 
   endDrag() {
@@ -238,7 +336,8 @@ export class Input {
       const wasDrag = this.drag;
       this.endDrag();
       if (this.panFrom && !this.moved) this.app.select(-1);
-      if (wasDrag && !this.moved && wasDrag.hit.kind !== 'start' && wasDrag.hit.kind !== 'goal') this.app.select(wasDrag.hit.index);
+      if (wasDrag && !this.moved && wasDrag.hit.kind !== 'start' && wasDrag.hit.kind !== 'goal')
+        this.app.select(wasDrag.hit.index);
       this.panFrom = null;
       this.canvas.className = '';
       this.hover(e, p);
@@ -252,7 +351,8 @@ export class Input {
         return;
       }
       const last = this.draft[this.draft.length - 1];
-      if (!last || Math.hypot(last[0] - q[0], last[1] - q[1]) * this.app.view.scale > 2) this.draft.push(q.map((/** @type {number} */ v) => Math.round(v * 100) / 100));
+      if (!last || Math.hypot(last[0] - q[0], last[1] - q[1]) * this.app.view.scale > 2)
+        this.draft.push(q.map((/** @type {number} */ v) => Math.round(v * 100) / 100));
       this.app.redraw();
     } else if (this.tool === 'regular' && this.regularCentre) {
       const c = this.regularCentre;
@@ -268,43 +368,103 @@ export class Input {
   /** @param {KeyboardEvent} e */
   onKey(e) {
     const t = /** @type {HTMLElement} */ (e.target);
+    // The key sheet (a modal dialog) has its own keys: Esc closes it.
+    if (t?.closest?.('dialog')) return;
     const typing = t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA');
     const mod = e.ctrlKey || e.metaKey;
     const key = e.key.toLowerCase();
     if (mod && key === 'z' && !typing) {
       e.preventDefault();
-      if (e.shiftKey) this.app.redo(); else this.app.undo();
+      if (e.shiftKey) this.app.redo();
+      else this.app.undo();
       return;
     }
-    if (mod && key === 'y' && !typing) { e.preventDefault(); this.app.redo(); return; }
+    if (mod && key === 'y' && !typing) {
+      e.preventDefault();
+      this.app.redo();
+      return;
+    }
     if (typing || mod || e.altKey) return;
     const onCanvas = t === this.canvas;
     const v = this.app.view;
+    if (e.key === '?') {
+      openKeys();
+      e.preventDefault();
+      return;
+    }
     switch (e.key) {
-      case 'Escape': this.cancelDraft(); this.setTool('move'); break;
-      case 'Enter': if (this.tool === 'polygon') this.finishDraft(); else return; break;
-      case 'Delete': case 'Backspace':
-        if (this.tool === 'polygon' && this.draft?.length) { this.draft.pop(); this.app.redraw(); }
-        else if (!this.app.editor.deleteSelected()) return;
+      case 'Escape':
+        this.cancelDraft();
+        this.setTool('move');
+        this.selectItem(null);
         break;
-      case 'm': case 'M': this.setTool('move'); break;
-      case 'p': case 'P': this.setTool('polygon'); break;
-      case 'r': case 'R': this.setTool('regular'); break;
-      case '+': case '=': v.zoomAt(v.width / 2, v.height / 2, 1.25); this.app.redraw(); break;
-      case '-': case '_': v.zoomAt(v.width / 2, v.height / 2, 0.8); this.app.redraw(); break;
-      case '0': this.app.fit(); break;
-      case 'ArrowLeft': case 'ArrowRight': case 'ArrowUp': case 'ArrowDown': {
+      case 'n':
+      case 'N':
+        if (!onCanvas) return;
+        this.stepItem(e.shiftKey ? -1 : 1);
+        break;
+      case 'c':
+      case 'C':
+        if (!onCanvas || !this.stepCorner(e.shiftKey ? -1 : 1)) return;
+        break;
+      case 'Enter':
+        if (this.tool === 'polygon') this.finishDraft();
+        else return;
+        break;
+      case 'Delete':
+      case 'Backspace':
+        if (this.tool === 'polygon' && this.draft?.length) {
+          this.draft.pop();
+          this.app.redraw();
+        } else if (!this.deleteItem()) return;
+        break;
+      case 'm':
+      case 'M':
+        this.setTool('move');
+        break;
+      case 'p':
+      case 'P':
+        this.setTool('polygon');
+        break;
+      case 'r':
+      case 'R':
+        this.setTool('regular');
+        break;
+      case '+':
+      case '=':
+        v.zoomAt(v.width / 2, v.height / 2, 1.25);
+        this.app.redraw();
+        break;
+      case '-':
+      case '_':
+        v.zoomAt(v.width / 2, v.height / 2, 0.8);
+        this.app.redraw();
+        break;
+      case '0':
+        this.app.fit();
+        break;
+      case 'ArrowLeft':
+      case 'ArrowRight':
+      case 'ArrowUp':
+      case 'ArrowDown': {
         if (!onCanvas) return;
         const step = e.shiftKey ? 10 : 1;
         const ndx = e.key === 'ArrowLeft' ? -step : e.key === 'ArrowRight' ? step : 0;
         const ndy = e.key === 'ArrowUp' ? -step : e.key === 'ArrowDown' ? step : 0;
-        if (this.app.editor.nudgeSelected(ndx, ndy)) break;
+        if (this.item && this.app.editor.nudge(this.item, ndx, ndy)) {
+          this.app.hint(this.describe(this.item).replace(/: drag.*$/, ''));
+          break;
+        }
         const s = 40;
-        v.pan(e.key === 'ArrowLeft' ? s : e.key === 'ArrowRight' ? -s : 0, e.key === 'ArrowUp' ? s : e.key === 'ArrowDown' ? -s : 0);
+        v.pan(
+          e.key === 'ArrowLeft' ? s : e.key === 'ArrowRight' ? -s : 0,
+          e.key === 'ArrowUp' ? s : e.key === 'ArrowDown' ? -s : 0,
+        );
         this.app.redraw();
         break;
       }
-      default: return;
+      default:
+        return;
     }
     e.preventDefault();
   }
