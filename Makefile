@@ -65,7 +65,7 @@ serve: dist
 	python3 -m http.server $(PORT) --bind 127.0.0.1 --directory dist
 
 # --- tests --------------------------------------------------------------------
-test: lint test-native test-wasm typecheck test-browser
+test: lint lint-js test-native test-wasm typecheck test-browser
 
 # Habits the code keeps: formatted, clippy-clean natively and in wasm32, docs that build
 # without warnings (the public API documented).
