@@ -425,6 +425,12 @@ impl Engine {
         self.full_graph = on;
     }
 
+    /// Which graph the last plan's `visible_edges` are: "full", or "query" (the edges of
+    /// the nodes the search expanded).
+    pub fn graph_mode(&self) -> String {
+        self.plan.as_ref().map_or("full", |p| p.graph.name()).to_string()
+    }
+
     /// How the last plan's query graph was made: "none" (the plan built the full graph),
     /// "new" or "reused" (same obstacles, new start or goal).
     pub fn query_build(&self) -> String {

@@ -100,12 +100,15 @@ export class EngineApi {
 
   /**
    * Plan the last scene given to update() and read what the view draws.
-   * @param {{forbidden?:boolean, maxForbiddenNodes?:number}} [opts]
+   * `graph: false` answers the query alone (A* over the graph expanded on demand; `visible`
+   * then holds the expanded nodes' edges); the default builds the whole graph.
+   * @param {{forbidden?:boolean, maxForbiddenNodes?:number, graph?:boolean}} [opts]
    * @returns {PlanView}
    */
   plan(opts = {}) {
     const max = opts.maxForbiddenNodes ?? 400;
     const e = this.engine;
+    e.set_full_graph(opts.graph ?? true);
     e.plan();
     const reachable = e.reachable();
     return {
@@ -124,6 +127,8 @@ export class EngineApi {
       timings: Array.from(e.plan_timings()),
       // How the visibility graph was made: 'full', 'unchanged', 'new base' or 'reused'.
       build: e.visibility_build(),
+      // Which graph `visible` is: 'full', or 'query' (the edges of the nodes the search expanded).
+      graph: e.graph_mode(),
     };
   }
 

@@ -200,7 +200,9 @@ export class App {
 
   /** Send the current map to the planning worker; the last good plan stays until it answers. */
   compute() {
-    this.planner.request({ scene: this.editor.scene, forbidden: !!this.ui.layers.forbidden });
+    const L = this.ui.layers;
+    // The whole visibility graph only when a layer shows it; else the engine answers the query alone.
+    this.planner.request({ scene: this.editor.scene, forbidden: !!L.forbidden, graph: !!(L.visibility || L.forbidden) });
   }
 
   /** A plan arrived from the worker. @param {PlanView} plan @param {import('./planner.js').PlanRequest} req @param {number} ms */
@@ -455,7 +457,7 @@ export class App {
   /** @param {string} id */
   layersChanged(id) {
     this.layersTouched.add(id);
-    if (id === 'forbidden') this.requestCompute();
+    if (id === 'forbidden' || id === 'visibility') this.requestCompute();
     else this.redraw();
     this.follower?.schedule();
   }

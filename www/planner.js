@@ -9,7 +9,7 @@
 /**
  * @typedef {import('./types.js').Scene} Scene
  * @typedef {import('./types.js').PlanView} PlanView
- * @typedef {{scene:Scene, forbidden:boolean}} PlanRequest
+ * @typedef {{scene:Scene, forbidden:boolean, graph:boolean}} PlanRequest  `graph`: build the whole visibility graph (a layer shows it)
  * @typedef {{
  *   planned: (plan: PlanView, request: PlanRequest, ms: number) => void,
  *   failed: (message: string, request: PlanRequest) => void,
@@ -65,7 +65,7 @@ export class Planner {
     this.inFlight = request;
     this.sentAt = performance.now();
     const id = ++this.seq;
-    this.getWorker().postMessage({ type: 'plan', id, scene: request.scene, forbidden: request.forbidden });
+    this.getWorker().postMessage({ type: 'plan', id, scene: request.scene, forbidden: request.forbidden, graph: request.graph });
     clearTimeout(this.slowTimer);
     this.slowTimer = setTimeout(() => this.hooks.slow(this.sentAt), SLOW_MS);
   }

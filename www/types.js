@@ -32,7 +32,7 @@
  * @typedef {{reachable:boolean, reason:string|undefined, length:number, margin:number,
  *   obstacles:Polys, inflated:Polys, nodes:Float64Array, visible:Uint32Array, forbidden:Uint32Array|null,
  *   path:Float64Array, pathNodes:Uint32Array, smoothed:Float64Array|null, timings:number[],
- *   build:string}} PlanView  one plan's arrays (Rust `Plan` through `Engine`)
+ *   build:string, graph:string}} PlanView  one plan's arrays (Rust `Plan` through `Engine`)
  * @typedef {{width:number, height:number, threshold:number, histogram:Uint32Array, gray:Uint8Array,
  *   binary:Uint8Array, edges:Uint8Array, boundaryPoints:Uint32Array, boundaryOffsets:Uint32Array,
  *   cornerIndices:Uint32Array, cornerOffsets:Uint32Array, turningPoints:Float64Array,

@@ -78,13 +78,13 @@ async function detect(id, rgba, width, height, options, downscaledFrom, bigSourc
   self.postMessage(msg, { transfer });
 }
 
-/** @param {number} id @param {import('./types.js').Scene} scene @param {boolean} forbidden */
-async function plan(id, scene, forbidden) {
+/** @param {number} id @param {import('./types.js').Scene} scene @param {boolean} forbidden @param {boolean} graph */
+async function plan(id, scene, forbidden, graph) {
   const engine = await enginePromise;
   try {
     const t0 = performance.now();
     engine.update(scene);
-    const p = engine.plan({ forbidden });
+    const p = engine.plan({ forbidden, graph });
     const workerMs = performance.now() - t0;
     const arrays = [
       p.obstacles.xy,
@@ -109,7 +109,7 @@ self.addEventListener('message', async (ev) => {
   const m = ev.data;
   try {
     if (m.type === 'plan') {
-      await plan(m.id, m.scene, m.forbidden);
+      await plan(m.id, m.scene, m.forbidden, m.graph ?? true);
     } else if (m.type === 'file') {
       if (m.file.size > 0 && m.file.size > 8_000_000) progress(m.id, 'Decoding the image…', 0.05);
       const d = await decode(m.file, m.id);
