@@ -23,6 +23,8 @@ pub enum Error {
     BadScene { field: String, message: String },
     /// A share link cannot be read.
     BadLink(String),
+    /// An SVG drawing cannot be a map; `element` names it, e.g. `path#wall (line 12)`.
+    BadSvg { element: String, message: String },
 }
 
 impl fmt::Display for Error {
@@ -50,6 +52,13 @@ impl fmt::Display for Error {
                 }
             }
             Error::BadLink(why) => write!(f, "this share link cannot be opened: {why}"),
+            Error::BadSvg { element, message } => {
+                if element.is_empty() {
+                    write!(f, "svg: {message}")
+                } else {
+                    write!(f, "svg: {element}: {message}")
+                }
+            }
         }
     }
 }

@@ -167,8 +167,9 @@ pub fn draw_disc(rgba: &mut [u8], width: u32, height: u32, cx: f64, cy: f64, r: 
     }
 }
 
-/// Encode as JPEG at `quality` and decode again (native only: the decoders are).
-#[cfg(not(target_arch = "wasm32"))]
+/// Encode as JPEG at `quality` and decode again (with the `cli` feature, natively: the
+/// decoders are the CLI's).
+#[cfg(all(feature = "cli", not(target_arch = "wasm32")))]
 pub fn jpeg_roundtrip(rgba: &[u8], width: u32, height: u32, quality: u8) -> Option<Vec<u8>> {
     use image::codecs::jpeg::JpegEncoder;
     let rgb: Vec<u8> = rgba

@@ -25,6 +25,7 @@ use crate::Error;
 use serde_json::Value;
 
 pub mod link;
+pub mod svg;
 
 pub use crate::stages::path::SearchMethod;
 pub use crate::stages::visibility::VisibilityMethod;

@@ -1,168 +1,419 @@
 //! `turnpath`: the command-line interface over the same core the browser uses.
 //!
 //! ```text
-//! turnpath detect IMAGE [options]      turning points as JSON
-//! turnpath scene IMAGE --start x,y --goal x,y [detect options]   a scene JSON
-//! turnpath plan SCENE.json|- [options] the shortest path as JSON
+//! turnpath detect IMAGE|- [options]                        turning points as JSON
+//! turnpath scene IMAGE|SVG|- --start x,y --goal x,y        a scene JSON
+//! turnpath plan SCENE|SVG|- [options]                      the shortest path as JSON
+//! turnpath completions bash|zsh|fish                       a shell completion script
 //! ```
-//! Errors: one line on stderr, exit status 2.
+//! Exit status: 0 an answer (a plan with no path included), 1 a failure while running
+//! (writing the output), 2 bad usage or bad input. Every error is one line on stderr.
 
+use std::io::{Read, Write};
 use std::process::ExitCode;
 
-use turnpath::detect::{DetectOptions, Detection, Detector, Polarity, ThresholdMode};
+use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
+use turnpath::detect::{DetectOptions, DetectTimings, Detection, Detector};
+use turnpath::plan::{plan_with, GraphMode, PlanOptions, PlanTimings};
+use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
 
-fn usage() -> &'static str {
-    "usage: turnpath detect IMAGE [options] | turnpath scene IMAGE --start x,y --goal x,y | turnpath plan SCENE.json|- [options]"
+#[path = "turnpath/draw.rs"]
+mod draw;
+#[path = "turnpath/picture.rs"]
+mod picture;
+
+use draw::Stage;
+
+const EXIT_STATUS: &str = "\
+Exit status: 0 an answer (\"no path\" is an answer: reachable is false), 1 a failure while
+running (e.g. the output cannot be written), 2 bad usage or bad input (the one-line message
+on stderr names what is wrong). Wherever a file goes, - means standard input or output.";
+
+/// Largest `--bench` count: enough for a stable median, small enough to finish.
+const MAX_BENCH: u64 = 100_000;
+
+#[derive(Parser)]
+#[command(
+    name = "turnpath",
+    version,
+    about = "Obstacles from a picture, a safety band, the visibility graph and the exact shortest path (Wu et al. 2017)",
+    after_help = EXIT_STATUS,
+    arg_required_else_help = true,
+    propagate_version = true
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Turning points of the obstacles in a picture (PNG, JPEG, BMP, GIF, WebP), as JSON.
+    #[command(after_help = concat!("\
+Examples:
+  turnpath detect workspace.png
+  turnpath detect workspace.png --k=6 --threshold 120 --obstacles light
+  turnpath detect - < workspace.jpg
+  turnpath detect workspace.png --stage edges --out edges.png
+  turnpath detect workspace.png --bench 50        # adds median stage timings (ms)
+
+Pixel-area frame: pixel i covers [i, i+1], y down. A transparent pixel counts as white.
+", "\n", "\
+Exit status: 0 an answer, 1 a failure while running, 2 bad usage or bad input."))]
+    Detect(DetectCmd),
+    /// A scene (the planner's input) from a picture or an SVG drawing, as JSON.
+    #[command(after_help = "\
+Examples:
+  turnpath scene workspace.png --start 10,10 --goal 300,220 > scene.json
+  turnpath scene drawing.svg > scene.json      # start/goal from the elements with id start/goal
+  turnpath scene - --start 0,0 --goal 60,40 < workspace.png
+
+An SVG's polygons, closed polylines, rects and straight-segment paths become obstacles, with
+their transforms applied; curves are refused, naming the element. --start/--goal override
+the drawing's.
+
+Exit status: 0 an answer, 1 a failure while running, 2 bad usage or bad input.")]
+    Scene(SceneCmd),
+    /// The shortest path through a scene (JSON or SVG), as JSON.
+    #[command(after_help = "\
+Examples:
+  turnpath plan tests/data/figure9.json
+  turnpath plan scene.json --visibility paper --search modified
+  turnpath plan - < scene.json
+  turnpath plan scene.json --svg plan.svg      # also draw the plan
+  turnpath plan scene.json --svg - > plan.svg  # the drawing instead of the JSON
+  turnpath plan drawing.svg
+
+\"No path\" is an answer: {\"reachable\":false,\"reason\":\"…\"} with exit status 0.
+
+Exit status: 0 an answer, 1 a failure while running, 2 bad usage or bad input.")]
+    Plan(PlanCmd),
+    /// A shell completion script (bash, zsh, fish, elvish, powershell) on standard output.
+    #[command(after_help = "\
+Examples:
+  turnpath completions bash > ~/.local/share/bash-completion/completions/turnpath
+  turnpath completions zsh > ~/.zfunc/_turnpath
+  turnpath completions fish > ~/.config/fish/completions/turnpath.fish")]
+    Completions {
+        /// The shell to complete in.
+        shell: clap_complete::Shell,
+    },
+}
+
+/// Dark or light obstacles on the other background.
+#[derive(Clone, Copy, ValueEnum)]
+enum Obstacles {
+    Dark,
+    Light,
+}
+
+/// Detection settings shared by `detect` and `scene` (ranges are checked by the engine's
+/// one definition, `DetectOptions::from_json`).
+#[derive(Args)]
+struct DetectSettings {
+    /// k-cosine step (1–64; the paper's 4).
+    #[arg(long, value_name = "N")]
+    k: Option<u64>,
+    /// C of the turning-point threshold Tc = cos(2·atan C) (above 0, at most 100; default 6).
+    #[arg(long, value_name = "X")]
+    c: Option<f64>,
+    /// Non-maximum-suppression radius along the boundary (0–1000; default 6).
+    #[arg(long, value_name = "N")]
+    radius: Option<u64>,
+    /// Noise threshold Tb: objects with fewer edge points are dropped (default scales with the image).
+    #[arg(long, value_name = "N")]
+    tb: Option<u64>,
+    /// Binarisation threshold: otsu (default) or a grey level 0–255.
+    #[arg(long, value_name = "otsu|N")]
+    threshold: Option<String>,
+    /// Which side is obstacle.
+    #[arg(long, value_enum, value_name = "dark|light")]
+    obstacles: Option<Obstacles>,
+    /// The paper's pixel corners (pixel centres) instead of sub-pixel vertices.
+    #[arg(long)]
+    raw: bool,
+}
+
+#[derive(Args)]
+struct DetectCmd {
+    /// The picture, or - for standard input.
+    image: String,
+    #[command(flatten)]
+    settings: DetectSettings,
+    /// Detect N more times and add the median stage timings (1–100000).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=MAX_BENCH))]
+    bench: Option<u64>,
+    /// Draw one stage's picture (with --out).
+    #[arg(long, value_enum, requires = "out")]
+    stage: Option<Stage>,
+    /// Where the stage's PNG goes; - writes it to standard output instead of the JSON.
+    #[arg(long, value_name = "FILE", requires = "stage")]
+    out: Option<String>,
+}
+
+#[derive(Args)]
+struct SceneCmd {
+    /// The picture or SVG drawing, or - for standard input.
+    input: String,
+    /// Start point x,y (pixels; required for a picture).
+    #[arg(long, value_name = "x,y", allow_hyphen_values = true, value_parser = parse_point)]
+    start: Option<[f64; 2]>,
+    /// Goal point x,y (pixels; required for a picture).
+    #[arg(long, value_name = "x,y", allow_hyphen_values = true, value_parser = parse_point)]
+    goal: Option<[f64; 2]>,
+    #[command(flatten)]
+    settings: DetectSettings,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Visibility {
+    /// The exact segment test (default).
+    Exact,
+    /// The paper's sampled detection points.
+    Paper,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Search {
+    /// Dijkstra with a binary heap (default).
+    Dijkstra,
+    /// The paper's modified Dijkstra, repeated until stable.
+    Modified,
+}
+
+#[derive(Args)]
+struct PlanCmd {
+    /// The scene (JSON, or an SVG drawing), or - for standard input.
+    scene: String,
+    /// Override the scene's forbidden-path test.
+    #[arg(long, value_enum)]
+    visibility: Option<Visibility>,
+    /// Override the scene's search.
+    #[arg(long, value_enum)]
+    search: Option<Search>,
+    /// Plan N more times and add the median stage timings (1–100000).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=MAX_BENCH))]
+    bench: Option<u64>,
+    /// Also draw the plan as SVG; - writes it to standard output instead of the JSON.
+    #[arg(long, value_name = "FILE")]
+    svg: Option<String>,
+}
+
+/// Why a command did not answer; the variant decides the exit status.
+enum Failure {
+    /// Bad usage or bad input (exit 2).
+    Input(String),
+    /// A failure while running, e.g. writing the output (exit 1).
+    Run(String),
+}
+
+fn input(message: impl Into<String>) -> Failure {
+    Failure::Input(message.into())
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let result: Result<String, String> = match args.first().map(String::as_str) {
-        Some("--help") | Some("-h") | None => Ok(usage().to_string()),
-        Some("detect") => cmd_detect(&args[1..]),
-        Some("scene") => cmd_scene(&args[1..]),
-        Some("plan") => cmd_plan(&args[1..]),
-        Some(other) => Err(format!("unknown command {other:?}; {}", usage())),
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return clap_failure(e),
     };
-    match result {
-        Ok(out) => {
-            println!("{out}");
-            ExitCode::SUCCESS
+    let result = match cli.command {
+        Cmd::Detect(c) => cmd_detect(c),
+        Cmd::Scene(c) => cmd_scene(c),
+        Cmd::Plan(c) => cmd_plan(c),
+        Cmd::Completions { shell } => {
+            let mut script = Vec::new();
+            clap_complete::generate(shell, &mut Cli::command(), "turnpath", &mut script);
+            Ok(Output::Bytes(script))
         }
-        Err(message) => {
-            eprintln!("turnpath: {message}");
+    };
+    match result.and_then(|out| out.write()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Input(m)) => {
+            eprintln!("turnpath: {m}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Run(m)) => {
+            eprintln!("turnpath: {m}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+/// Help and version go to stdout with status 0; a usage error becomes one line, status 2.
+fn clap_failure(e: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    match e.kind() {
+        ErrorKind::DisplayHelp
+        | ErrorKind::DisplayVersion
+        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            let _ = e.print();
+            // Help asked for by name is an answer; bare `turnpath` is a usage error.
+            if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                ExitCode::from(2)
+            } else {
+                ExitCode::SUCCESS
+            }
+        }
+        _ => {
+            // clap's first paragraph, on one line: "error: …" up to the blank line.
+            let text = e.render().to_string();
+            let para: Vec<&str> = text
+                .lines()
+                .take_while(|l| !l.trim().is_empty())
+                .map(str::trim)
+                .collect();
+            let line = para.join(" ");
+            let line = line.strip_prefix("error: ").unwrap_or(&line);
+            let sub = std::env::args()
+                .nth(1)
+                .filter(|a| Cli::command().find_subcommand(a).is_some());
+            let help = match sub {
+                Some(s) => format!("turnpath {s} --help"),
+                None => "turnpath --help".into(),
+            };
+            eprintln!("turnpath: {line} (see {help})");
             ExitCode::from(2)
         }
     }
 }
 
+/// What a command prints on standard output.
+enum Output {
+    /// A line of text (JSON), newline added.
+    Line(String),
+    Bytes(Vec<u8>),
+}
+
+impl Output {
+    fn write(self) -> Result<(), Failure> {
+        let mut out = std::io::stdout().lock();
+        let r = match self {
+            Output::Line(s) => writeln!(out, "{s}"),
+            Output::Bytes(b) => out.write_all(&b),
+        };
+        r.and_then(|_| out.flush())
+            .map_err(|e| Failure::Run(format!("cannot write standard output: {e}")))
+    }
+}
+
+/// The bytes of a file, or of standard input for `-`.
+fn read_bytes(path: &str) -> Result<Vec<u8>, Failure> {
+    if path == "-" {
+        let mut b = Vec::new();
+        std::io::stdin()
+            .read_to_end(&mut b)
+            .map_err(|e| input(format!("cannot read standard input: {e}")))?;
+        Ok(b)
+    } else {
+        std::fs::read(path).map_err(|e| input(format!("cannot read {path}: {e}")))
+    }
+}
+
+/// Write `bytes` to a file; `-` is handled by the caller (it replaces the JSON).
+fn write_file(path: &str, bytes: &[u8]) -> Result<(), Failure> {
+    std::fs::write(path, bytes).map_err(|e| Failure::Run(format!("cannot write {path}: {e}")))
+}
+
+fn text_of(bytes: Vec<u8>, name: &str) -> Result<String, Failure> {
+    String::from_utf8(bytes).map_err(|_| input(format!("{name} is not UTF-8 text")))
+}
+
+fn display_name(path: &str) -> &str {
+    if path == "-" {
+        "standard input"
+    } else {
+        path
+    }
+}
+
+/// An SVG drawing rather than JSON or a picture: it starts with `<` (after a BOM and
+/// white space); pictures start with binary magic numbers, JSON with `{`.
+fn looks_like_svg(bytes: &[u8]) -> bool {
+    let b = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
+    b.iter().find(|c| !c.is_ascii_whitespace()) == Some(&b'<')
+}
+
 // ---- vision: detect and scene ---------------------------------------------------------
 
-/// Decoded image: RGBA bytes and size. The size is checked before decoding, so an
-/// oversized file is refused without allocating its pixels.
-fn load_rgba(path: &str) -> Result<(Vec<u8>, u32, u32), String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("cannot read {path}: {e}"))?;
-    let decode_err = |e: image::ImageError| turnpath::Error::ImageDecode(e.to_string()).to_string();
-    let reader = || {
-        image::ImageReader::new(std::io::Cursor::new(&bytes))
-            .with_guessed_format()
-            .map_err(|e| turnpath::Error::ImageDecode(e.to_string()).to_string())
-    };
-    let (w, h) = reader()?.into_dimensions().map_err(decode_err)?;
-    turnpath::detect::check_image(w as usize * h as usize * 4, w, h).map_err(|e| e.to_string())?;
-    let img = reader()?.decode().map_err(decode_err)?;
-    Ok((img.to_rgba8().into_raw(), w, h))
+impl DetectSettings {
+    /// The options through the engine's own reader, so the ranges are defined once.
+    fn options(&self) -> Result<DetectOptions, Failure> {
+        let mut o = serde_json::Map::new();
+        let mut put = |k: &str, v: serde_json::Value| {
+            o.insert(k.to_string(), v);
+        };
+        if let Some(k) = self.k {
+            put("k", k.into());
+        }
+        if let Some(c) = self.c {
+            if !c.is_finite() {
+                return Err(input("option c: must be a number above 0 and at most 100"));
+            }
+            put("c", c.into());
+        }
+        if let Some(r) = self.radius {
+            put("radius", r.into());
+        }
+        if let Some(tb) = self.tb {
+            put("tb", tb.into());
+        }
+        if let Some(t) = &self.threshold {
+            let v = if t == "otsu" {
+                t.as_str().into()
+            } else {
+                let n: u64 = t.parse().map_err(|_| {
+                    input(format!(
+                        "option threshold: must be otsu or a grey level from 0 to 255, not {t:?}"
+                    ))
+                })?;
+                n.into()
+            };
+            put("threshold", v);
+        }
+        if let Some(p) = self.obstacles {
+            let name = match p {
+                Obstacles::Dark => "dark",
+                Obstacles::Light => "light",
+            };
+            put("obstacles", name.into());
+        }
+        if self.raw {
+            put("raw", true.into());
+        }
+        DetectOptions::from_json(&serde_json::Value::Object(o).to_string())
+            .map_err(|e| input(e.to_string()))
+    }
 }
 
-/// Detection options from `--k N --c X --radius N --tb N --threshold otsu|N
-/// --obstacles dark|light --raw`; other arguments are returned in order.
-fn parse_detect_options(args: &[String]) -> Result<(DetectOptions, Vec<String>), String> {
-    let mut o = DetectOptions::default();
-    let mut rest = Vec::new();
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        let mut value = |name: &str| {
-            it.next()
-                .cloned()
-                .ok_or_else(|| format!("{name} needs a value"))
-        };
-        let num = |name: &str, v: String| -> Result<u64, String> {
-            v.parse::<u64>()
-                .map_err(|_| format!("{name} must be a whole number, not {v:?}"))
-        };
-        match a.as_str() {
-            "--k" => o.k = num("--k", value("--k")?)? as usize,
-            "--radius" => o.radius = num("--radius", value("--radius")?)? as usize,
-            "--tb" => o.tb = Some(num("--tb", value("--tb")?)? as usize),
-            "--c" => {
-                let v = value("--c")?;
-                o.c = v
-                    .parse()
-                    .map_err(|_| format!("--c must be a number, not {v:?}"))?;
-            }
-            "--threshold" => {
-                let v = value("--threshold")?;
-                o.threshold =
-                    if v == "otsu" {
-                        ThresholdMode::Otsu
-                    } else {
-                        ThresholdMode::Manual(v.parse().map_err(|_| {
-                            format!("--threshold must be otsu or 0..255, not {v:?}")
-                        })?)
-                    };
-            }
-            "--obstacles" => {
-                o.polarity = match value("--obstacles")?.as_str() {
-                    "dark" => Polarity::Dark,
-                    "light" => Polarity::Light,
-                    v => return Err(format!("--obstacles must be dark or light, not {v:?}")),
-                }
-            }
-            "--raw" => o.raw = true,
-            _ => rest.push(a.clone()),
-        }
-    }
-    // The same range checks as the JSON options.
-    let json = serde_json::json!({
-        "k": o.k, "c": o.c, "radius": o.radius, "tb": o.tb, "raw": o.raw,
-    });
-    DetectOptions::from_json(&json.to_string()).map_err(|e| e.to_string())?;
-    Ok((o, rest))
-}
-
-fn cmd_detect(args: &[String]) -> Result<String, String> {
-    let (opts, rest) = parse_detect_options(args)?;
-    let (mut image, mut bench, mut stage, mut out) = (None, None, None, None);
-    let mut it = rest.into_iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--bench" => {
-                let v = it.next().ok_or("--bench needs a count")?;
-                let n: usize = v
-                    .parse()
-                    .map_err(|_| format!("--bench must be a count, not {v:?}"))?;
-                if n == 0 || n > 100_000 {
-                    return Err("--bench must be from 1 to 100000".into());
-                }
-                bench = Some(n);
-            }
-            "--stage" => stage = Some(it.next().ok_or("--stage needs a name")?),
-            "--out" => out = Some(it.next().ok_or("--out needs a file name")?),
-            s if s.starts_with("--") => return Err(format!("unknown option {s}")),
-            _ if image.is_none() => image = Some(a),
-            _ => return Err(format!("unexpected argument {a:?}")),
-        }
-    }
-    let image = image.ok_or("detect needs an IMAGE file")?;
-    if stage.is_some() != out.is_some() {
-        return Err("--stage and --out go together".into());
-    }
-    let (rgba, w, h) = load_rgba(&image)?;
+fn cmd_detect(c: DetectCmd) -> Result<Output, Failure> {
+    let opts = c.settings.options()?;
+    let bytes = read_bytes(&c.image)?;
+    let (rgba, w, h) = picture::decode_rgba(&bytes).map_err(input)?;
     let mut detector = Detector::new();
     let origin = std::time::Instant::now();
     let clock = move || origin.elapsed().as_secs_f64() * 1000.0;
     let found = detector
         .detect_with_clock(&rgba, w, h, &opts, &clock)
-        .map_err(|e| e.to_string())?;
-    if let (Some(stage), Some(out)) = (stage, out) {
-        write_stage_png(&detector, &found, &rgba, &stage, &out)?;
+        .map_err(|e| input(e.to_string()))?;
+    if let (Some(stage), Some(out)) = (c.stage, &c.out) {
+        let png = draw::stage_png(&detector, &found, &rgba, stage).map_err(Failure::Run)?;
+        if out == "-" {
+            return Ok(Output::Bytes(png));
+        }
+        write_file(out, &png)?;
     }
-    let Some(n) = bench else {
-        return Ok(found.to_json());
+    let Some(n) = c.bench else {
+        return Ok(Output::Line(found.to_json()));
     };
-    let mut runs = Vec::with_capacity(n);
+    let mut runs = Vec::with_capacity(n as usize);
     for _ in 0..n {
         let r = detector
             .detect_with_clock(&rgba, w, h, &opts, &clock)
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| input(e.to_string()))?;
         runs.push(r.timings);
     }
-    let median = |f: &dyn Fn(&turnpath::detect::DetectTimings) -> f64| {
-        let mut v: Vec<f64> = runs.iter().map(f).collect();
-        v.sort_by(|a, b| a.total_cmp(b));
-        v[v.len() / 2]
-    };
-    let t = turnpath::detect::DetectTimings {
+    let median = |f: &dyn Fn(&DetectTimings) -> f64| median(runs.iter().map(f).collect());
+    let t = DetectTimings {
         gray: median(&|t| t.gray),
         threshold: median(&|t| t.threshold),
         edges: median(&|t| t.edges),
@@ -170,87 +421,16 @@ fn cmd_detect(args: &[String]) -> Result<String, String> {
         corners: median(&|t| t.corners),
         total: median(&|t| t.total),
     };
-    Ok(found.to_json_with_timings(&t))
+    Ok(Output::Line(found.to_json_with_timings(&t)))
 }
 
-/// Write one stage's picture: gray, binary (obstacles black), edges (white on black),
-/// boundaries (each object's trace in a colour on white) or corners (the image with
-/// traces, candidates and turning points).
-fn write_stage_png(
-    d: &Detector,
-    found: &Detection,
-    rgba: &[u8],
-    stage: &str,
-    path: &str,
-) -> Result<(), String> {
-    let (w, h) = d.size();
-    let luma = |v: &[u8], f: &dyn Fn(u8) -> u8| -> Vec<u8> {
-        v.iter().flat_map(|&g| [f(g), f(g), f(g), 255]).collect()
-    };
-    let palette: [[u8; 3]; 6] = [
-        [220, 40, 40],
-        [30, 120, 220],
-        [30, 160, 60],
-        [200, 120, 0],
-        [150, 50, 180],
-        [0, 150, 150],
-    ];
-    let mut px = match stage {
-        "gray" => luma(d.gray(), &|g| g),
-        "binary" => luma(d.binary(), &|b| if b == 1 { 0 } else { 255 }),
-        "edges" => luma(d.edges(), &|e| if e == 1 { 255 } else { 0 }),
-        "boundaries" => vec![255u8; w as usize * h as usize * 4],
-        "corners" => rgba
-            .iter()
-            .enumerate()
-            .map(|(i, &v)| if i % 4 == 3 { 255 } else { 128 + v / 2 })
-            .collect(),
-        other => {
-            return Err(format!(
-                "--stage must be gray, binary, edges, boundaries or corners, not {other:?}"
-            ))
-        }
-    };
-    let mut put = |x: i64, y: i64, c: [u8; 3]| {
-        if x >= 0 && y >= 0 && x < w as i64 && y < h as i64 {
-            let i = (y as usize * w as usize + x as usize) * 4;
-            px[i..i + 3].copy_from_slice(&c);
-        }
-    };
-    if stage == "boundaries" || stage == "corners" {
-        for (j, o) in found.objects.iter().enumerate() {
-            let c = palette[j % palette.len()];
-            for p in &o.boundary {
-                put(p[0] as i64, p[1] as i64, c);
-            }
-            if stage == "corners" {
-                for &i in &o.candidates {
-                    let p = o.boundary[i as usize];
-                    put(p[0] as i64, p[1] as i64, [250, 200, 0]);
-                }
-                for v in &o.turning_points {
-                    let (x, y) = (v.x.floor() as i64, v.y.floor() as i64);
-                    for d in -3..=3 {
-                        put(x + d, y, [0, 0, 0]);
-                        put(x, y + d, [0, 0, 0]);
-                    }
-                }
-            }
-        }
-    }
-    image::save_buffer_with_format(
-        path,
-        &px,
-        w,
-        h,
-        image::ExtendedColorType::Rgba8,
-        image::ImageFormat::Png,
-    )
-    .map_err(|e| format!("cannot write {path}: {e}"))
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
 }
 
 /// `x,y` as two finite numbers.
-fn parse_point(name: &str, v: &str) -> Result<[f64; 2], String> {
+fn parse_point(v: &str) -> Result<[f64; 2], String> {
     let parts: Vec<&str> = v.split(',').collect();
     let nums: Vec<f64> = parts
         .iter()
@@ -259,49 +439,39 @@ fn parse_point(name: &str, v: &str) -> Result<[f64; 2], String> {
         .collect();
     match nums[..] {
         [x, y] if parts.len() == 2 => Ok([x, y]),
-        _ => Err(format!("{name} must be x,y (two numbers), not {v:?}")),
+        _ => Err("must be x,y (two numbers)".into()),
     }
 }
 
-fn cmd_scene(args: &[String]) -> Result<String, String> {
-    let (opts, rest) = parse_detect_options(args)?;
-    let (mut image, mut start, mut goal) = (None, None, None);
-    let mut it = rest.into_iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--start" => {
-                start = Some(parse_point(
-                    "--start",
-                    &it.next().ok_or("--start needs x,y")?,
-                )?)
-            }
-            "--goal" => {
-                goal = Some(parse_point(
-                    "--goal",
-                    &it.next().ok_or("--goal needs x,y")?,
-                )?)
-            }
-            s if s.starts_with("--") => return Err(format!("unknown option {s}")),
-            _ if image.is_none() => image = Some(a),
-            _ => return Err(format!("unexpected argument {a:?}")),
+fn cmd_scene(c: SceneCmd) -> Result<Output, Failure> {
+    let opts = c.settings.options()?;
+    let bytes = read_bytes(&c.input)?;
+    if looks_like_svg(&bytes) {
+        let mut scene = turnpath::scene::svg::import_svg(&text_of(bytes, display_name(&c.input))?)
+            .map_err(|e| input(e.to_string()))?;
+        if let Some([x, y]) = c.start {
+            scene.start = turnpath::geom::pt(x, y);
         }
+        if let Some([x, y]) = c.goal {
+            scene.goal = turnpath::geom::pt(x, y);
+        }
+        return Ok(Output::Line(scene.to_json()));
     }
-    let image = image.ok_or("scene needs an IMAGE file")?;
-    let start = start.ok_or("scene needs --start x,y")?;
-    let goal = goal.ok_or("scene needs --goal x,y")?;
-    let (rgba, w, h) = load_rgba(&image)?;
+    let start = c.start.ok_or_else(|| input("scene needs --start x,y"))?;
+    let goal = c.goal.ok_or_else(|| input("scene needs --goal x,y"))?;
+    let (rgba, w, h) = picture::decode_rgba(&bytes).map_err(input)?;
     for (name, p) in [("--start", start), ("--goal", goal)] {
         if p[0] < 0.0 || p[1] < 0.0 || p[0] > w as f64 || p[1] > h as f64 {
-            return Err(format!(
+            return Err(input(format!(
                 "{name} {},{} is outside the {w}×{h} image",
                 p[0], p[1]
-            ));
+            )));
         }
     }
     let found = Detector::new()
         .detect(&rgba, w, h, &opts)
-        .map_err(|e| e.to_string())?;
-    Ok(scene_json(&found, start, goal))
+        .map_err(|e| input(e.to_string()))?;
+    Ok(Output::Line(scene_json(&found, start, goal)))
 }
 
 /// The planner's scene JSON (version 1), fields in the documented order.
@@ -335,78 +505,33 @@ fn scene_json(found: &Detection, start: [f64; 2], goal: [f64; 2]) -> String {
 
 // ---- planner: plan ------------------------------------------------------------------
 
-/// `turnpath plan SCENE.json|- [--visibility exact|paper] [--search dijkstra|modified]
-/// [--bench N] [--svg OUT.svg]`: the plan as JSON (`Plan::to_json`); `--bench N` plans N
-/// times after parsing and adds the median stage timings; `--svg` draws the plan.
-fn cmd_plan(args: &[String]) -> Result<String, String> {
-    use turnpath::plan::{plan_with, GraphMode, PlanOptions, PlanTimings};
-    use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
-    let mut input: Option<&str> = None;
-    let mut visibility = None;
-    let mut search = None;
-    let mut bench: Option<usize> = None;
-    let mut svg: Option<&str> = None;
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        let mut value = |name: &str| {
-            it.next()
-                .map(String::as_str)
-                .ok_or_else(|| format!("{name} needs a value"))
-        };
-        match a.as_str() {
-            "--visibility" => {
-                let v = value("--visibility")?;
-                visibility =
-                    Some(VisibilityMethod::parse(v).ok_or_else(|| {
-                        format!("--visibility must be exact or paper, not {v:?}")
-                    })?);
-            }
-            "--search" => {
-                let v = value("--search")?;
-                search =
-                    Some(SearchMethod::parse(v).ok_or_else(|| {
-                        format!("--search must be dijkstra or modified, not {v:?}")
-                    })?);
-            }
-            "--bench" => {
-                let v = value("--bench")?;
-                bench = Some(
-                    v.parse::<usize>()
-                        .ok()
-                        .filter(|&n| n > 0)
-                        .ok_or_else(|| format!("--bench needs a positive count, not {v:?}"))?,
-                );
-            }
-            "--svg" => svg = Some(value("--svg")?),
-            other if other.starts_with("--") => {
-                return Err(format!("plan: unknown option {other}"))
-            }
-            other => {
-                if input.is_some() {
-                    return Err(format!("plan: one scene only (got {other:?} too)"));
-                }
-                input = Some(other);
-            }
-        }
-    }
-    let input = input.ok_or("plan needs a scene file (or - for standard input)")?;
-    let text = if input == "-" {
-        let mut t = String::new();
-        std::io::Read::read_to_string(&mut std::io::stdin(), &mut t)
-            .map_err(|e| format!("cannot read standard input: {e}"))?;
-        t
+/// The plan as JSON (`Plan::to_json`); `--bench N` plans N more times and adds the median
+/// stage timings; `--svg` draws the plan.
+fn cmd_plan(c: PlanCmd) -> Result<Output, Failure> {
+    let name = display_name(&c.scene).to_string();
+    let bytes = read_bytes(&c.scene)?;
+    let svg_input = looks_like_svg(&bytes);
+    let text = text_of(bytes, &name)?;
+    let mut scene = if svg_input {
+        turnpath::scene::svg::import_svg(&text)
     } else {
-        std::fs::read_to_string(input).map_err(|e| format!("cannot read {input}: {e}"))?
-    };
-    let mut scene = Scene::from_json(&text).map_err(|e| e.to_string())?;
-    if let Some(v) = visibility {
-        scene.visibility = v;
+        Scene::from_json(&text)
     }
-    if let Some(s) = search {
-        scene.search = s;
+    .map_err(|e| input(e.to_string()))?;
+    if let Some(v) = c.visibility {
+        scene.visibility = match v {
+            Visibility::Exact => VisibilityMethod::Exact,
+            Visibility::Paper => VisibilityMethod::Paper,
+        };
+    }
+    if let Some(s) = c.search {
+        scene.search = match s {
+            Search::Dijkstra => SearchMethod::Dijkstra,
+            Search::Modified => SearchMethod::Modified,
+        };
     }
     // The SVG draws the whole graph; the JSON needs only the query's.
-    let graph = if svg.is_some() {
+    let graph = if c.svg.is_some() {
         GraphMode::Full
     } else {
         GraphMode::Query
@@ -418,141 +543,34 @@ fn cmd_plan(args: &[String]) -> Result<String, String> {
             ..Default::default()
         },
     );
-    if let Some(path) = svg {
-        std::fs::write(path, plan_svg(&scene, &p))
-            .map_err(|e| format!("cannot write {path}: {e}"))?;
-    }
-    match bench {
-        None => Ok(p.to_json()),
-        Some(n) => {
-            let origin = std::time::Instant::now();
-            let clock = move || origin.elapsed().as_secs_f64() * 1000.0;
-            let runs: Vec<PlanTimings> = (0..n)
-                .map(|_| {
-                    let options = PlanOptions {
-                        graph,
-                        clock: Some(&clock),
-                        ..Default::default()
-                    };
-                    plan_with(&scene, &options).timings
-                })
-                .collect();
-            let median = |f: &dyn Fn(&PlanTimings) -> f64| {
-                let mut v: Vec<f64> = runs.iter().map(f).collect();
-                v.sort_by(f64::total_cmp);
-                v[v.len() / 2]
-            };
-            let t = PlanTimings {
-                obstacles: median(&|t| t.obstacles),
-                visibility: median(&|t| t.visibility),
-                search: median(&|t| t.search),
-                total: median(&|t| t.total),
-            };
-            Ok(p.to_json_with_timings(&t))
+    if let Some(path) = &c.svg {
+        let svg = draw::plan_svg(&scene, &p);
+        if path == "-" {
+            return Ok(Output::Bytes(svg.into_bytes()));
         }
+        write_file(path, svg.as_bytes())?;
     }
-}
-
-/// An SVG of the plan: obstacles, safety bands, the visibility graph, forbidden
-/// segments (small scenes), the path and the smoothed path.
-fn plan_svg(scene: &turnpath::scene::Scene, p: &turnpath::plan::Plan) -> String {
-    use std::fmt::Write;
-    let mut b = turnpath::geom::Bbox::of(&[
-        scene.start,
-        scene.goal,
-        turnpath::geom::pt(0.0, 0.0),
-        turnpath::geom::pt(scene.width, scene.height),
-    ]);
-    for q in p.inflated.iter().flatten() {
-        b.min_x = b.min_x.min(q.x);
-        b.min_y = b.min_y.min(q.y);
-        b.max_x = b.max_x.max(q.x);
-        b.max_y = b.max_y.max(q.y);
-    }
-    let pad = ((b.max_x - b.min_x).max(b.max_y - b.min_y) * 0.03).max(1.0);
-    let stroke = ((b.max_x - b.min_x).max(b.max_y - b.min_y) / 600.0).max(0.02);
-    let mut o = String::new();
-    let _ = write!(
-        o,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"{} {} {} {}\">\n<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"white\"/>\n",
-        b.min_x - pad,
-        b.min_y - pad,
-        b.max_x - b.min_x + 2.0 * pad,
-        b.max_y - b.min_y + 2.0 * pad,
-        b.min_x - pad,
-        b.min_y - pad,
-        b.max_x - b.min_x + 2.0 * pad,
-        b.max_y - b.min_y + 2.0 * pad
-    );
-    let poly = |o: &mut String, pts: &[turnpath::geom::Point], style: &str| {
-        let d: Vec<String> = pts.iter().map(|q| format!("{},{}", q.x, q.y)).collect();
-        let _ = writeln!(o, "<polygon points=\"{}\" {style}/>", d.join(" "));
+    let Some(n) = c.bench else {
+        return Ok(Output::Line(p.to_json()));
     };
-    for q in &p.inflated {
-        poly(
-            &mut o,
-            q,
-            &format!("fill=\"#fde7c8\" stroke=\"#e0a050\" stroke-width=\"{stroke}\""),
-        );
-    }
-    for q in &p.obstacles {
-        poly(&mut o, q, "fill=\"#555\"");
-    }
-    let line = |o: &mut String, a: turnpath::geom::Point, c: turnpath::geom::Point, style: &str| {
-        let _ = writeln!(
-            o,
-            "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" {style}/>",
-            a.x, a.y, c.x, c.y
-        );
+    let origin = std::time::Instant::now();
+    let clock = move || origin.elapsed().as_secs_f64() * 1000.0;
+    let runs: Vec<PlanTimings> = (0..n)
+        .map(|_| {
+            let options = PlanOptions {
+                graph,
+                clock: Some(&clock),
+                ..Default::default()
+            };
+            plan_with(&scene, &options).timings
+        })
+        .collect();
+    let median = |f: &dyn Fn(&PlanTimings) -> f64| median(runs.iter().map(f).collect());
+    let t = PlanTimings {
+        obstacles: median(&|t| t.obstacles),
+        visibility: median(&|t| t.visibility),
+        search: median(&|t| t.search),
+        total: median(&|t| t.total),
     };
-    for [a, c] in p.forbidden_pairs(300) {
-        line(
-            &mut o,
-            p.nodes[a as usize],
-            p.nodes[c as usize],
-            &format!(
-                "stroke=\"#e33\" stroke-opacity=\"0.25\" stroke-width=\"{}\"",
-                stroke * 0.5
-            ),
-        );
-    }
-    for [a, c] in &p.visible {
-        line(
-            &mut o,
-            p.nodes[*a as usize],
-            p.nodes[*c as usize],
-            &format!("stroke=\"#7a7\" stroke-width=\"{}\"", stroke * 0.7),
-        );
-    }
-    let polyline = |o: &mut String, pts: &[turnpath::geom::Point], style: &str| {
-        let d: Vec<String> = pts.iter().map(|q| format!("{},{}", q.x, q.y)).collect();
-        let _ = writeln!(
-            o,
-            "<polyline points=\"{}\" fill=\"none\" {style}/>",
-            d.join(" ")
-        );
-    };
-    polyline(
-        &mut o,
-        &p.path,
-        &format!("stroke=\"#1560d0\" stroke-width=\"{}\"", stroke * 3.0),
-    );
-    if let Some(sm) = &p.smoothed {
-        polyline(
-            &mut o,
-            &sm.points,
-            &format!("stroke=\"#a020c0\" stroke-width=\"{}\"", stroke * 2.0),
-        );
-    }
-    for (q, c) in [(scene.start, "#1a1"), (scene.goal, "#d11")] {
-        let _ = writeln!(
-            o,
-            "<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{c}\"/>",
-            q.x,
-            q.y,
-            stroke * 5.0
-        );
-    }
-    o.push_str("</svg>\n");
-    o
+    Ok(Output::Line(p.to_json_with_timings(&t)))
 }

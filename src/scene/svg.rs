@@ -1,0 +1,778 @@
+//! SVG drawings as scenes: what a teacher draws in Inkscape or draw.io becomes the map.
+//!
+//! Obstacles: `polygon`, `polyline`, `rect` and `path` with straight segments (absolute and
+//! relative `M L H V Z`), each with the `transform`s of the element and of its groups
+//! (`matrix`, `translate`, `scale`, `rotate`, `skewX`, `skewY`) applied. Each subpath of a
+//! path is one obstacle. A shape that is not closed (no `Z`, last point ≠ first) is an
+//! obstacle when it is filled, as SVG fills it closed, and a line, which is skipped, when its
+//! fill is `none`; `line` and `text` are skipped too. Curves (`C S Q T A`, `circle`,
+//! `ellipse`, rounded `rect`s) and clones (`use`) are refused with a message naming the
+//! element, so nothing is silently lost. Hidden elements (`display:none`) and everything in
+//! `defs`, `clipPath`, `mask`, `marker`, `pattern`, `symbol`, `metadata` and editor
+//! namespaces are ignored.
+//!
+//! Start and goal: the centre of the elements with `id="start"` and `id="goal"` (any
+//! shape; they are not obstacles), else the map's top-left and bottom-right corners.
+//!
+//! Frame: the root's user coordinates, shifted so the `viewBox` begins at (0, 0); the map is
+//! the `viewBox`'s size (else `width`/`height` in px, else the content's extent). SVG's y
+//! points down, as the scene's pixel-area frame does.
+//!
+//! ```
+//! let svg = r#"<svg viewBox="0 0 100 80"><g transform="translate(10,0)">
+//!   <rect x="20" y="20" width="30" height="10"/></g>
+//!   <circle id="start" cx="5" cy="5" r="2"/><circle id="goal" cx="95" cy="75" r="2"/></svg>"#;
+//! let s = turnpath::scene::svg::import_svg(svg).unwrap();
+//! assert_eq!((s.width, s.height), (100.0, 80.0));
+//! assert_eq!(s.obstacles[0][0], turnpath::geom::pt(30.0, 20.0));
+//! assert_eq!(s.start, turnpath::geom::pt(5.0, 5.0));
+//! ```
+
+use crate::geom::{pt, Point, Polygon};
+use crate::scene::{validate_obstacle, Scene, MAX_SCENE_VERTICES};
+use crate::Error;
+
+/// Largest SVG text read (the same as a scene file).
+pub const MAX_SVG_BYTES: usize = 20_000_000;
+
+fn bad(element: impl Into<String>, message: impl Into<String>) -> Error {
+    Error::BadSvg {
+        element: element.into(),
+        message: message.into(),
+    }
+}
+
+/// An affine map `(x, y) → (a·x + c·y + e, b·x + d·y + f)`, SVG's `matrix(a b c d e f)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Affine([f64; 6]);
+
+impl Affine {
+    const ID: Affine = Affine([1.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
+
+    fn apply(&self, x: f64, y: f64) -> Point {
+        let [a, b, c, d, e, f] = self.0;
+        pt(a * x + c * y + e, b * x + d * y + f)
+    }
+
+    /// `self` after `then`: first `then`, then `self` (parent · child).
+    fn times(&self, o: &Affine) -> Affine {
+        let [a, b, c, d, e, f] = self.0;
+        let [a2, b2, c2, d2, e2, f2] = o.0;
+        Affine([
+            a * a2 + c * b2,
+            b * a2 + d * b2,
+            a * c2 + c * d2,
+            b * c2 + d * d2,
+            a * e2 + c * f2 + e,
+            b * e2 + d * f2 + f,
+        ])
+    }
+}
+
+/// Numbers in SVG's compact syntax (`10-5`, `.5.5`, `1e-3`), separated by spaces or commas.
+fn numbers(s: &str, what: &str, el: &str) -> Result<Vec<f64>, Error> {
+    let mut out = Vec::new();
+    let mut rest = s;
+    loop {
+        rest = rest.trim_start_matches(|c: char| c.is_ascii_whitespace() || c == ',');
+        if rest.is_empty() {
+            return Ok(out);
+        }
+        let (v, n) = number_prefix(rest)
+            .ok_or_else(|| bad(el, format!("{what}: {:?} is not a number", clip(rest))))?;
+        out.push(v);
+        rest = &rest[n..];
+    }
+}
+
+fn clip(s: &str) -> String {
+    s.chars().take(20).collect()
+}
+
+/// The number at the start of `s` and its length in bytes.
+fn number_prefix(s: &str) -> Option<(f64, usize)> {
+    let b = s.as_bytes();
+    let mut i = 0;
+    if i < b.len() && (b[i] == b'+' || b[i] == b'-') {
+        i += 1;
+    }
+    let digits = |i: &mut usize| {
+        let s = *i;
+        while *i < b.len() && b[*i].is_ascii_digit() {
+            *i += 1;
+        }
+        *i > s
+    };
+    let int = digits(&mut i);
+    let mut frac = false;
+    if i < b.len() && b[i] == b'.' {
+        i += 1;
+        frac = digits(&mut i);
+    }
+    if !int && !frac {
+        return None;
+    }
+    if i < b.len() && (b[i] == b'e' || b[i] == b'E') {
+        let mut j = i + 1;
+        if j < b.len() && (b[j] == b'+' || b[j] == b'-') {
+            j += 1;
+        }
+        if digits(&mut j) {
+            i = j;
+        }
+    }
+    let v: f64 = s[..i].parse().ok()?;
+    v.is_finite().then_some((v, i))
+}
+
+/// `transform="…"`: a list of `name(args)` applied right to left, as SVG does.
+fn parse_transform(s: &str, el: &str) -> Result<Affine, Error> {
+    let mut m = Affine::ID;
+    let mut rest = s.trim();
+    while !rest.is_empty() {
+        let open = rest
+            .find('(')
+            .ok_or_else(|| bad(el, format!("transform {:?}: expected name(…)", clip(rest))))?;
+        let close = rest[open..]
+            .find(')')
+            .map(|k| open + k)
+            .ok_or_else(|| bad(el, "transform: a ( without its )"))?;
+        let name = rest[..open].trim();
+        let a = numbers(&rest[open + 1..close], "transform", el)?;
+        let arity = |ok: &[usize]| -> Result<(), Error> {
+            if ok.contains(&a.len()) {
+                Ok(())
+            } else {
+                Err(bad(
+                    el,
+                    format!("transform {name}() takes {ok:?} numbers, not {}", a.len()),
+                ))
+            }
+        };
+        let t = match name {
+            "matrix" => {
+                arity(&[6])?;
+                Affine([a[0], a[1], a[2], a[3], a[4], a[5]])
+            }
+            "translate" => {
+                arity(&[1, 2])?;
+                Affine([1.0, 0.0, 0.0, 1.0, a[0], *a.get(1).unwrap_or(&0.0)])
+            }
+            "scale" => {
+                arity(&[1, 2])?;
+                Affine([a[0], 0.0, 0.0, *a.get(1).unwrap_or(&a[0]), 0.0, 0.0])
+            }
+            "rotate" => {
+                arity(&[1, 3])?;
+                let (s, c) = a[0].to_radians().sin_cos();
+                let r = Affine([c, s, -s, c, 0.0, 0.0]);
+                if a.len() == 3 {
+                    let to = Affine([1.0, 0.0, 0.0, 1.0, a[1], a[2]]);
+                    let back = Affine([1.0, 0.0, 0.0, 1.0, -a[1], -a[2]]);
+                    to.times(&r).times(&back)
+                } else {
+                    r
+                }
+            }
+            "skewX" => {
+                arity(&[1])?;
+                Affine([1.0, 0.0, a[0].to_radians().tan(), 1.0, 0.0, 0.0])
+            }
+            "skewY" => {
+                arity(&[1])?;
+                Affine([1.0, a[0].to_radians().tan(), 0.0, 1.0, 0.0, 0.0])
+            }
+            other => {
+                return Err(bad(
+                    el,
+                    format!("transform {other:?} is not one SVG defines"),
+                ))
+            }
+        };
+        m = m.times(&t);
+        rest = rest[close + 1..].trim_start_matches(|c: char| c.is_ascii_whitespace() || c == ',');
+    }
+    Ok(m)
+}
+
+/// One element's open tag.
+struct Tag<'a> {
+    name: &'a str,
+    attrs: Vec<(&'a str, String)>,
+    self_closing: bool,
+    line: usize,
+}
+
+impl Tag<'_> {
+    fn get(&self, k: &str) -> Option<&str> {
+        self.attrs
+            .iter()
+            .find(|(n, _)| *n == k)
+            .map(|(_, v)| v.as_str())
+    }
+
+    /// A presentation property from the attribute or the `style` declaration.
+    fn property(&self, k: &str) -> Option<String> {
+        let from_style = self.get("style").and_then(|s| {
+            s.split(';').find_map(|d| {
+                let (n, v) = d.split_once(':')?;
+                (n.trim() == k).then(|| v.trim().to_string())
+            })
+        });
+        from_style.or_else(|| self.get(k).map(|v| v.trim().to_string()))
+    }
+
+    /// `path#wall (line 12)`: how messages name the element.
+    fn label(&self) -> String {
+        match self.get("id") {
+            Some(id) => format!("{}#{id} (line {})", self.name, self.line),
+            None => format!("{} (line {})", self.name, self.line),
+        }
+    }
+}
+
+fn decode_entities(s: &str) -> String {
+    if !s.contains('&') {
+        return s.to_string();
+    }
+    let mut out = String::with_capacity(s.len());
+    let mut rest = s;
+    while let Some(k) = rest.find('&') {
+        out.push_str(&rest[..k]);
+        rest = &rest[k..];
+        let end = rest.find(';').filter(|&e| e <= 10);
+        let ent = end.map(|e| &rest[1..e]);
+        let ch = match ent {
+            Some("amp") => Some('&'),
+            Some("lt") => Some('<'),
+            Some("gt") => Some('>'),
+            Some("quot") => Some('"'),
+            Some("apos") => Some('\''),
+            Some(e) if e.starts_with("#x") => u32::from_str_radix(&e[2..], 16)
+                .ok()
+                .and_then(char::from_u32),
+            Some(e) if e.starts_with('#') => e[1..].parse().ok().and_then(char::from_u32),
+            _ => None,
+        };
+        match (ch, end) {
+            (Some(c), Some(e)) => {
+                out.push(c);
+                rest = &rest[e + 1..];
+            }
+            _ => {
+                out.push('&');
+                rest = &rest[1..];
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The tags of an XML document in order (`None` for a close tag), skipping comments,
+/// processing instructions, CDATA, the doctype and text.
+fn tags(text: &str) -> Result<Vec<Option<Tag<'_>>>, Error> {
+    let mut out = Vec::new();
+    let b = text.as_bytes();
+    let mut i = 0;
+    let line_at = |i: usize| 1 + b[..i].iter().filter(|&&c| c == b'\n').count();
+    let skip_to = |i: usize, end: &str, what: &str| -> Result<usize, Error> {
+        text[i..]
+            .find(end)
+            .map(|k| i + k + end.len())
+            .ok_or_else(|| bad("", format!("{what} at line {} is not closed", line_at(i))))
+    };
+    while let Some(k) = text[i..].find('<') {
+        i += k;
+        let rest = &text[i..];
+        if rest.starts_with("<!--") {
+            i = skip_to(i, "-->", "a comment")?;
+        } else if rest.starts_with("<![CDATA[") {
+            i = skip_to(i, "]]>", "a CDATA section")?;
+        } else if rest.starts_with("<?") {
+            i = skip_to(i, "?>", "a processing instruction")?;
+        } else if rest.starts_with("<!") {
+            // A doctype, with an internal subset in brackets perhaps.
+            let mut depth = 0i32;
+            let mut j = i + 2;
+            while j < b.len() && !(b[j] == b'>' && depth == 0) {
+                depth += (b[j] == b'[') as i32 - (b[j] == b']') as i32;
+                j += 1;
+            }
+            i = j + 1;
+        } else if rest.starts_with("</") {
+            i = skip_to(i, ">", "a closing tag")?;
+            out.push(None);
+        } else {
+            let (tag, next) = open_tag(text, i, line_at(i))?;
+            i = next;
+            out.push(Some(tag));
+        }
+    }
+    Ok(out)
+}
+
+/// Parse `<name a="v" …>` at byte `i`; returns the tag and the index after it.
+fn open_tag(text: &str, i: usize, line: usize) -> Result<(Tag<'_>, usize), Error> {
+    let b = text.as_bytes();
+    let unclosed = || bad("", format!("the tag at line {line} is not closed"));
+    let name_end = |mut j: usize| {
+        while j < b.len() && !b[j].is_ascii_whitespace() && !matches!(b[j], b'/' | b'>' | b'=') {
+            j += 1;
+        }
+        j
+    };
+    let mut j = name_end(i + 1);
+    let name = &text[i + 1..j];
+    if name.is_empty() {
+        return Err(bad("", format!("a '<' without a tag name at line {line}")));
+    }
+    let mut attrs = Vec::new();
+    loop {
+        while j < b.len() && b[j].is_ascii_whitespace() {
+            j += 1;
+        }
+        match b.get(j) {
+            None => return Err(unclosed()),
+            Some(b'>') => {
+                return Ok((
+                    Tag {
+                        name,
+                        attrs,
+                        self_closing: false,
+                        line,
+                    },
+                    j + 1,
+                ))
+            }
+            Some(b'/') if b.get(j + 1) == Some(&b'>') => {
+                return Ok((
+                    Tag {
+                        name,
+                        attrs,
+                        self_closing: true,
+                        line,
+                    },
+                    j + 2,
+                ))
+            }
+            _ => {}
+        }
+        let k = name_end(j);
+        if k == j {
+            return Err(bad(
+                "",
+                format!("{name} at line {line}: a malformed attribute"),
+            ));
+        }
+        let attr = &text[j..k];
+        j = k;
+        while j < b.len() && b[j].is_ascii_whitespace() {
+            j += 1;
+        }
+        if b.get(j) != Some(&b'=') {
+            return Err(bad(
+                "",
+                format!("{name} at line {line}: attribute {attr} has no value"),
+            ));
+        }
+        j += 1;
+        while j < b.len() && b[j].is_ascii_whitespace() {
+            j += 1;
+        }
+        let q = *b.get(j).ok_or_else(unclosed)?;
+        if q != b'"' && q != b'\'' {
+            return Err(bad(
+                "",
+                format!("{name} at line {line}: attribute {attr} is not quoted"),
+            ));
+        }
+        let end = text[j + 1..].find(q as char).ok_or_else(unclosed)? + j + 1;
+        attrs.push((attr, decode_entities(&text[j + 1..end])));
+        j = end + 1;
+    }
+}
+
+/// Subpaths of a path's `d`: points and whether `Z` closed them.
+fn path_subpaths(d: &str, el: &str) -> Result<Vec<(Vec<Point>, bool)>, Error> {
+    let mut subs: Vec<(Vec<Point>, bool)> = Vec::new();
+    let (mut cur, mut start) = (pt(0.0, 0.0), pt(0.0, 0.0));
+    let mut rest = d;
+    let mut cmd: Option<char> = None;
+    loop {
+        rest = rest.trim_start_matches(|c: char| c.is_ascii_whitespace() || c == ',');
+        let Some(c) = rest.chars().next() else { break };
+        if c.is_ascii_alphabetic() {
+            rest = &rest[1..];
+            match c {
+                'Z' | 'z' => {
+                    if let Some(s) = subs.last_mut() {
+                        s.1 = true;
+                    }
+                    cur = start;
+                    cmd = None;
+                    continue;
+                }
+                'M' | 'm' | 'L' | 'l' | 'H' | 'h' | 'V' | 'v' => cmd = Some(c),
+                'C' | 'c' | 'S' | 's' | 'Q' | 'q' | 'T' | 't' | 'A' | 'a' => {
+                    return Err(bad(
+                        el,
+                        format!(
+                            "curves ({c}) are not supported; use straight segments \
+                             (in Inkscape: Extensions → Modify Path → Flatten Beziers)"
+                        ),
+                    ))
+                }
+                other => {
+                    return Err(bad(
+                        el,
+                        format!("path command {other:?} is not one SVG defines"),
+                    ))
+                }
+            }
+        }
+        let Some(k) = cmd else {
+            return Err(bad(
+                el,
+                format!("path data {:?} does not start with M", clip(rest)),
+            ));
+        };
+        let take = |rest: &mut &str| -> Result<f64, Error> {
+            let s = rest.trim_start_matches(|c: char| c.is_ascii_whitespace() || c == ',');
+            let (v, n) = number_prefix(s)
+                .ok_or_else(|| bad(el, format!("path {k}: {:?} is not a number", clip(s))))?;
+            *rest = &s[n..];
+            Ok(v)
+        };
+        let rel = k.is_ascii_lowercase();
+        let base = if rel { cur } else { pt(0.0, 0.0) };
+        cur = match k.to_ascii_uppercase() {
+            'H' => pt(take(&mut rest)? + if rel { cur.x } else { 0.0 }, cur.y),
+            'V' => pt(cur.x, take(&mut rest)? + if rel { cur.y } else { 0.0 }),
+            _ => {
+                let x = take(&mut rest)?;
+                let y = take(&mut rest)?;
+                pt(base.x + x, base.y + y)
+            }
+        };
+        if k.eq_ignore_ascii_case(&'M') {
+            start = cur;
+            subs.push((vec![cur], false));
+            // Further pairs after M are line segments.
+            cmd = Some(if rel { 'l' } else { 'L' });
+        } else {
+            match subs.last_mut() {
+                Some((pts, false)) => pts.push(cur),
+                // A segment right after Z starts a new subpath at the old start.
+                _ => subs.push((vec![start, cur], false)),
+            }
+        }
+    }
+    Ok(subs)
+}
+
+/// A length attribute: a number, perhaps in px, mm, cm, in, pt or pc (as px at 96 dpi).
+fn length(v: &str) -> Option<f64> {
+    let v = v.trim();
+    let (num, unit) = v.split_at(
+        v.find(|c: char| c.is_ascii_alphabetic() || c == '%')
+            .unwrap_or(v.len()),
+    );
+    let f = match unit.trim() {
+        "" | "px" => 1.0,
+        "mm" => 96.0 / 25.4,
+        "cm" => 96.0 / 2.54,
+        "in" => 96.0,
+        "pt" => 96.0 / 72.0,
+        "pc" => 16.0,
+        _ => return None,
+    };
+    let n: f64 = num.trim().parse().ok()?;
+    (n.is_finite() && n >= 0.0).then_some(n * f)
+}
+
+/// What the walk carries down the element tree.
+#[derive(Clone, Copy)]
+struct Frame {
+    m: Affine,
+    fill_none: bool,
+    /// Inside `defs`, a hidden group or an editor's own element: nothing here is drawn.
+    ignored: bool,
+}
+
+const IGNORED: [&str; 13] = [
+    "defs",
+    "clipPath",
+    "mask",
+    "marker",
+    "pattern",
+    "symbol",
+    "metadata",
+    "title",
+    "desc",
+    "style",
+    "script",
+    "text",
+    "foreignObject",
+];
+
+/// Read an SVG drawing as a scene (see the module documentation).
+pub fn import_svg(text: &str) -> Result<Scene, Error> {
+    if text.len() > MAX_SVG_BYTES {
+        return Err(bad(
+            "",
+            format!("larger than {} MB", MAX_SVG_BYTES / 1_000_000),
+        ));
+    }
+    let tags = tags(text)?;
+    let mut stack: Vec<Frame> = Vec::new();
+    let mut obstacles: Vec<Polygon> = Vec::new();
+    let (mut start, mut goal) = (None, None);
+    let mut size: Option<(f64, f64)> = None;
+    let mut total = 0usize;
+    for tag in tags {
+        let Some(tag) = tag else {
+            stack.pop();
+            continue;
+        };
+        let parent = stack.last().copied();
+        let el = tag.label();
+        let local = tag.name.rsplit(':').next().unwrap_or(tag.name);
+        let mut f = parent.unwrap_or(Frame {
+            m: Affine::ID,
+            fill_none: false,
+            ignored: false,
+        });
+        if parent.is_none() {
+            if local != "svg" {
+                return Err(bad(
+                    "",
+                    format!("the document's root is <{}>, not <svg>", tag.name),
+                ));
+            }
+            let vb = match tag.get("viewBox") {
+                Some(v) => {
+                    let n = numbers(v, "viewBox", &el)?;
+                    if n.len() != 4 || n[2] <= 0.0 || n[3] <= 0.0 {
+                        return Err(bad(
+                            &el,
+                            "viewBox must be min-x min-y width height (positive size)",
+                        ));
+                    }
+                    Some(n)
+                }
+                None => None,
+            };
+            if let Some(n) = &vb {
+                f.m = Affine([1.0, 0.0, 0.0, 1.0, -n[0], -n[1]]);
+                size = Some((n[2], n[3]));
+            } else if let (Some(w), Some(h)) = (
+                tag.get("width").and_then(length),
+                tag.get("height").and_then(length),
+            ) {
+                size = Some((w, h));
+            }
+        }
+        let is_svg_element = tag.name == local || tag.name.starts_with("svg:");
+        if !is_svg_element || IGNORED.contains(&local) {
+            f.ignored = true;
+        }
+        let display = tag.property("display");
+        if display.as_deref() == Some("none")
+            || tag.property("visibility").as_deref() == Some("hidden")
+        {
+            f.ignored = true;
+        }
+        if let Some(fill) = tag.property("fill") {
+            f.fill_none = fill == "none";
+        }
+        if parent.is_some() {
+            if let Some(t) = tag.get("transform") {
+                f.m = f.m.times(&parse_transform(t, &el)?);
+            }
+            if local == "svg" {
+                // A nested viewport: its x, y place it (its own viewBox is not applied).
+                let x = tag.get("x").and_then(length).unwrap_or(0.0);
+                let y = tag.get("y").and_then(length).unwrap_or(0.0);
+                f.m = f.m.times(&Affine([1.0, 0.0, 0.0, 1.0, x, y]));
+            }
+        }
+        if !tag.self_closing {
+            stack.push(f);
+        }
+        if f.ignored {
+            continue;
+        }
+        let id = tag.get("id");
+        let shapes = shape(&tag, local, &el, id)?;
+        let Some(shapes) = shapes else { continue };
+        if let Some(which) = id.filter(|i| *i == "start" || *i == "goal") {
+            let p = centre(&shapes, &f.m).ok_or_else(|| bad(&el, "has no points"))?;
+            *(if which == "start" {
+                &mut start
+            } else {
+                &mut goal
+            }) = Some(p);
+            continue;
+        }
+        for (pts, closed) in shapes {
+            if !closed && f.fill_none {
+                continue; // an unfilled open shape is a line, not an obstacle
+            }
+            let poly: Polygon = pts.iter().map(|p| f.m.apply(p.x, p.y)).collect();
+            validate_obstacle(&poly, obstacles.len()).map_err(|e| match e {
+                Error::BadScene { message, .. } => bad(&el, message),
+                other => other,
+            })?;
+            total += poly.len();
+            if total > MAX_SCENE_VERTICES {
+                return Err(bad(
+                    "",
+                    format!("more than {MAX_SCENE_VERTICES} vertices in all"),
+                ));
+            }
+            obstacles.push(poly);
+        }
+    }
+    if size.is_none() && obstacles.is_empty() && (start.is_none() || goal.is_none()) {
+        return Err(bad(
+            "",
+            "no obstacles and no size (viewBox or width/height)",
+        ));
+    }
+    let provisional = Scene::new(
+        start.unwrap_or(pt(0.0, 0.0)),
+        goal.unwrap_or(pt(0.0, 0.0)),
+        obstacles,
+    );
+    let (w, h) = size.unwrap_or_else(|| provisional.content_extent());
+    let mut scene = provisional;
+    scene.start = start.unwrap_or(pt(0.0, 0.0));
+    scene.goal = goal.unwrap_or(pt(w, h));
+    scene.width = w;
+    scene.height = h;
+    scene.validate()?;
+    Ok(scene)
+}
+
+/// An element's outlines in its own coordinates (`None`: not a shape), `closed` each.
+fn shape(
+    tag: &Tag,
+    local: &str,
+    el: &str,
+    id: Option<&str>,
+) -> Result<Option<Vec<(Vec<Point>, bool)>>, Error> {
+    let num = |k: &str| -> Result<f64, Error> {
+        match tag.get(k) {
+            None => Ok(0.0),
+            Some(v) => length(v)
+                .or_else(|| v.trim().parse().ok().filter(|x: &f64| x.is_finite()))
+                .ok_or_else(|| bad(el, format!("{k}={v:?} is not a length"))),
+        }
+    };
+    let endpoint = matches!(id, Some("start") | Some("goal"));
+    Ok(Some(match local {
+        "rect" => {
+            let (x, y, w, h) = (num("x")?, num("y")?, num("width")?, num("height")?);
+            if (num("rx")? > 0.0 || num("ry")? > 0.0) && !endpoint {
+                return Err(bad(el, "has rounded corners (rx/ry), which are curves; set them to 0"));
+            }
+            if w <= 0.0 || h <= 0.0 {
+                return Ok(None); // SVG draws nothing
+            }
+            vec![(vec![pt(x, y), pt(x + w, y), pt(x + w, y + h), pt(x, y + h)], true)]
+        }
+        "polygon" | "polyline" => {
+            let n = numbers(tag.get("points").unwrap_or(""), "points", el)?;
+            if n.len() % 2 == 1 {
+                return Err(bad(el, "points must be x,y pairs (an odd count of numbers)"));
+            }
+            let pts: Vec<Point> = n.chunks_exact(2).map(|c| pt(c[0], c[1])).collect();
+            let closed = local == "polygon" || (pts.len() > 2 && pts.first() == pts.last());
+            vec![(pts, closed)]
+        }
+        "path" => path_subpaths(tag.get("d").unwrap_or(""), el)?
+            .into_iter()
+            .map(|(pts, z)| {
+                let closed = z || (pts.len() > 2 && pts.first() == pts.last());
+                (pts, closed)
+            })
+            .collect(),
+        "circle" | "ellipse" if endpoint => {
+            vec![(vec![pt(num("cx")?, num("cy")?)], true)]
+        }
+        "circle" | "ellipse" => {
+            return Err(bad(el, format!("a {local} is a curve; draw the obstacle as a polygon")))
+        }
+        "use" => {
+            return Err(bad(el, "clones (use) are not imported; unlink the clone first (Inkscape: Edit → Clone → Unlink Clone)"))
+        }
+        "line" if endpoint => {
+            let (x1, y1, x2, y2) = (num("x1")?, num("y1")?, num("x2")?, num("y2")?);
+            vec![(vec![pt(x1, y1), pt(x2, y2)], false)]
+        }
+        _ => return Ok(None), // groups, lines, images and the like
+    }))
+}
+
+/// Centre of the transformed points' bounding box.
+fn centre(shapes: &[(Vec<Point>, bool)], m: &Affine) -> Option<Point> {
+    let pts: Vec<Point> = shapes
+        .iter()
+        .flat_map(|(p, _)| p.iter().map(|q| m.apply(q.x, q.y)))
+        .collect();
+    let first = pts.first()?;
+    let (mut lo, mut hi) = (*first, *first);
+    for p in &pts {
+        lo = pt(lo.x.min(p.x), lo.y.min(p.y));
+        hi = pt(hi.x.max(p.x), hi.y.max(p.y));
+    }
+    Some(pt((lo.x + hi.x) / 2.0, (lo.y + hi.y) / 2.0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn compact_numbers() {
+        assert_eq!(
+            numbers("10-5.5.5,1e2", "t", "x").unwrap(),
+            vec![10.0, -5.5, 0.5, 100.0]
+        );
+        assert!(numbers("1 x", "t", "x").is_err());
+    }
+
+    #[test]
+    fn transforms_compose_right_to_left() {
+        let m = parse_transform("translate(10 0) scale(2)", "x").unwrap();
+        assert_eq!(m.apply(1.0, 1.0), pt(12.0, 2.0));
+        let r = parse_transform("rotate(90 5 5)", "x").unwrap();
+        let p = r.apply(10.0, 5.0);
+        assert!(
+            (p.x - 5.0).abs() < 1e-12 && (p.y - 10.0).abs() < 1e-12,
+            "{p:?}"
+        );
+    }
+
+    #[test]
+    fn relative_path_commands() {
+        let s = path_subpaths("m 10,10 h 5 v 5 l -5,0 z M 0 0 L 1 0 1 1", "p").unwrap();
+        assert_eq!(
+            s[0],
+            (
+                vec![
+                    pt(10.0, 10.0),
+                    pt(15.0, 10.0),
+                    pt(15.0, 15.0),
+                    pt(10.0, 15.0)
+                ],
+                true
+            )
+        );
+        assert_eq!(
+            s[1],
+            (vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(1.0, 1.0)], false)
+        );
+    }
+}
