@@ -38,8 +38,7 @@ const MAX_BENCH: u64 = 100_000;
     version,
     about = "Obstacles from a picture, a safety band, the visibility graph and the exact shortest path (Wu et al. 2017)",
     after_help = EXIT_STATUS,
-    arg_required_else_help = true,
-    propagate_version = true
+    arg_required_else_help = true
 )]
 struct Cli {
     #[command(subcommand)]
@@ -141,7 +140,7 @@ struct DetectCmd {
     #[command(flatten)]
     settings: DetectSettings,
     /// Detect N more times and add the median stage timings (1–100000).
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=MAX_BENCH))]
+    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = clap::value_parser!(u64).range(1..=MAX_BENCH))]
     bench: Option<u64>,
     /// Draw one stage's picture (with --out).
     #[arg(long, value_enum, requires = "out")]
@@ -192,7 +191,7 @@ struct PlanCmd {
     #[arg(long, value_enum)]
     search: Option<Search>,
     /// Plan N more times and add the median stage timings (1–100000).
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=MAX_BENCH))]
+    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = clap::value_parser!(u64).range(1..=MAX_BENCH))]
     bench: Option<u64>,
     /// Also draw the plan as SVG; - writes it to standard output instead of the JSON.
     #[arg(long, value_name = "FILE")]

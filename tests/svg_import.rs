@@ -1,0 +1,199 @@
+//! SVG drawings as maps (issue 15, item 7): an Inkscape file and a draw.io export open as
+//! scenes, transforms applied, curves refused naming the element; the CLI reads them too.
+
+use turnpath::geom::{pt, Point};
+use turnpath::plan::plan;
+use turnpath::scene::svg::import_svg;
+use turnpath::scene::Scene;
+use turnpath::Error;
+
+const INKSCAPE: &str = include_str!("data/inkscape_map.svg");
+
+fn close(a: &[Point], b: &[Point]) -> bool {
+    a.len() == b.len()
+        && a.iter()
+            .zip(b)
+            .all(|(p, q)| (p.x - q.x).abs() < 1e-9 && (p.y - q.y).abs() < 1e-9)
+}
+
+fn poly(v: &[(f64, f64)]) -> Vec<Point> {
+    v.iter().map(|&(x, y)| pt(x, y)).collect()
+}
+
+#[test]
+fn an_inkscape_drawing_opens_as_a_map() {
+    let s = import_svg(INKSCAPE).expect("imports");
+    // viewBox 10 20 200 120 and the layer's translate(10,20) cancel out.
+    assert_eq!((s.width, s.height), (200.0, 120.0));
+    assert_eq!((s.start, s.goal), (pt(5.0, 60.0), pt(195.0, 60.0)));
+    let want = [
+        poly(&[(30.0, 40.0), (70.0, 40.0), (70.0, 60.0), (30.0, 60.0)]), // rect
+        poly(&[(100.0, 10.0), (130.0, 10.0), (130.0, 40.0), (100.0, 40.0)]), // relative path
+        poly(&[(160.0, 80.0), (160.0, 100.0), (140.0, 100.0)]),          // rotate(90 150 90)
+        poly(&[(20.0, 95.0), (60.0, 95.0), (60.0, 105.0)]),              // matrix(), subpath 1
+        poly(&[(70.0, 95.0), (80.0, 95.0), (80.0, 105.0)]),              // subpath 2
+        poly(&[(170.0, 10.0), (190.0, 10.0), (190.0, 30.0), (170.0, 10.0)]), // closed polyline
+    ];
+    assert_eq!(s.obstacles.len(), want.len(), "{:?}", s.obstacles);
+    for (i, w) in want.iter().enumerate() {
+        assert!(
+            close(&s.obstacles[i], w),
+            "obstacle {i}: {:?}",
+            s.obstacles[i]
+        );
+    }
+    // Defs, the hidden rect, the unfilled floor line and the text are not obstacles.
+    let p = plan(&s);
+    assert!(p.reachable, "{:?}", p.reason);
+    // The straight line y = 60 runs along the desk's lower edge, which a path may use.
+    assert!((p.length - 190.0).abs() < 1e-9, "{}", p.length);
+    // The scene survives its own JSON form.
+    assert_eq!(Scene::from_json(&s.to_json()).unwrap(), s);
+}
+
+#[test]
+fn a_draw_io_export_opens_as_a_map() {
+    let svg = r##"<?xml version="1.0" encoding="UTF-8"?>
+<!DOCTYPE svg PUBLIC "-//W3C//DTD SVG 1.1//EN" "http://www.w3.org/Graphics/SVG/1.1/DTD/svg11.dtd">
+<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" version="1.1" width="321px" height="201px" viewBox="-0.5 -0.5 321 201" content="&lt;mxfile&gt;&lt;/mxfile&gt;"><defs/><g><rect x="0" y="0" width="120" height="60" fill="#dae8fc" stroke="#6c8ebf" pointer-events="all"/><g transform="translate(-0.5 -0.5)"><switch><foreignObject pointer-events="none" width="100%" height="100%"><div xmlns="http://www.w3.org/1999/xhtml"><div>Table</div></div></foreignObject><text x="60" y="34">Table</text></switch></g><path d="M 120 30 L 193.63 30" fill="none" stroke="#6c8ebf" stroke-miterlimit="10" pointer-events="stroke"/><path d="M 198.88 30 L 191.88 33.5 L 193.63 30 L 191.88 26.5 Z" fill="#6c8ebf" stroke="#6c8ebf"/></g></svg>"##;
+    let s = import_svg(svg).expect("imports");
+    assert_eq!((s.width, s.height), (321.0, 201.0));
+    assert_eq!(
+        s.obstacles.len(),
+        2,
+        "the box and the arrow head; the connector line is skipped"
+    );
+    assert!(close(
+        &s.obstacles[0],
+        &poly(&[(0.5, 0.5), (120.5, 0.5), (120.5, 60.5), (0.5, 60.5)])
+    ));
+    // No start/goal elements: the map's corners.
+    assert_eq!((s.start, s.goal), (pt(0.0, 0.0), pt(321.0, 201.0)));
+}
+
+#[test]
+fn transforms_nest_and_compose() {
+    let svg = r#"<svg viewBox="0 0 100 100">
+      <g transform="translate(50,0)"><g transform="scale(2, 3)">
+        <polygon points="0,0 10,0 0,10" transform="skewX(45)"/>
+      </g></g>
+      <polygon points="0,0 1,0 0,1" transform="matrix(0,1,-1,0,20,20) translate(1)"/>
+    </svg>"#;
+    let s = import_svg(svg).unwrap();
+    // skewX(45): (0,10) → (10,10); scale: (20,30); translate: (70,30).
+    assert!(close(
+        &s.obstacles[0],
+        &poly(&[(50.0, 0.0), (70.0, 0.0), (70.0, 30.0)])
+    ));
+    // translate(1) first, then the quarter turn (x,y) → (20 − y, 20 + x).
+    assert!(close(
+        &s.obstacles[1],
+        &poly(&[(20.0, 21.0), (20.0, 22.0), (19.0, 21.0)])
+    ));
+}
+
+fn svg_error(svg: &str) -> String {
+    match import_svg(svg) {
+        Err(e @ Error::BadSvg { .. }) => e.to_string(),
+        other => panic!("expected an SVG error, got {other:?}"),
+    }
+}
+
+#[test]
+fn curves_and_clones_are_refused_naming_the_element() {
+    let wrap = |body: &str| format!("<svg viewBox=\"0 0 100 100\">\n{body}\n</svg>");
+    let e = svg_error(&wrap(r#"<path id="blob" d="M 0 0 C 10 0 10 10 0 10 Z"/>"#));
+    assert_eq!(
+        e,
+        "svg: path#blob (line 2): curves (C) are not supported; use straight segments \
+         (in Inkscape: Extensions → Modify Path → Flatten Beziers)"
+    );
+    assert!(svg_error(&wrap(r#"<path d="m 0 0 a 5 5 0 0 1 10 0 z"/>"#))
+        .contains("path (line 2): curves (a)"));
+    assert!(
+        svg_error(&wrap(r#"<circle id="pillar" cx="5" cy="5" r="2"/>"#))
+            .contains("circle#pillar (line 2): a circle is a curve")
+    );
+    assert!(svg_error(&wrap(r#"<ellipse cx="5" cy="5" rx="2" ry="1"/>"#)).contains("ellipse"));
+    assert!(
+        svg_error(&wrap(r#"<rect id="r" width="5" height="5" rx="1"/>"#))
+            .contains("rect#r (line 2): has rounded corners")
+    );
+    assert!(svg_error(&wrap(r##"<use href="#a"/>"##)).contains("use (line 2): clones"));
+    assert!(
+        svg_error(&wrap(r#"<polygon id="flat" points="0,0 5,5 0,0"/>"#))
+            .contains("polygon#flat (line 2): fewer than 3 distinct vertices")
+    );
+    assert!(svg_error(&wrap(r#"<polygon points="0,0 5"/>"#)).contains("x,y pairs"));
+    assert!(svg_error(&wrap(
+        r#"<rect width="5" height="5" transform="wobble(3)"/>"#
+    ))
+    .contains("transform \"wobble\""));
+    assert!(svg_error("<html><body/></html>").contains("root is <html>"));
+    assert!(
+        svg_error("<svg viewBox=\"0 0 10 10\"><rect width=\"1\" height=\"2\"")
+            .contains("not closed")
+    );
+}
+
+#[test]
+fn open_shapes_are_obstacles_when_filled_and_lines_when_not() {
+    let svg = r#"<svg viewBox="0 0 50 50">
+      <polyline points="0,0 10,0 10,10"/>
+      <g fill="none"><polyline points="20,0 30,0 30,10"/><path d="M 0 40 H 50"/></g>
+      <line x1="0" y1="0" x2="50" y2="50"/>
+    </svg>"#;
+    let s = import_svg(svg).unwrap();
+    assert_eq!(
+        s.obstacles,
+        vec![poly(&[(0.0, 0.0), (10.0, 0.0), (10.0, 10.0)])]
+    );
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+mod cli {
+    use std::process::Command;
+
+    fn run(args: &[&str]) -> (i32, String, String) {
+        let out = Command::new(env!("CARGO_BIN_EXE_turnpath"))
+            .args(args)
+            .output()
+            .unwrap();
+        (
+            out.status.code().unwrap_or(-1),
+            String::from_utf8_lossy(&out.stdout).into_owned(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    }
+
+    const MAP: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/inkscape_map.svg");
+
+    #[test]
+    fn the_cli_plans_and_converts_an_svg() {
+        let (code, out, err) = run(&["plan", MAP]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["length"].as_f64(), Some(190.0));
+        let (code, out, _) = run(&["scene", MAP, "--goal", "195,110"]);
+        assert_eq!(code, 0);
+        let s = turnpath::scene::Scene::from_json(&out).unwrap();
+        assert_eq!(s.obstacles.len(), 6);
+        assert_eq!(s.goal, turnpath::geom::pt(195.0, 110.0));
+        let dir = std::env::temp_dir().join(format!("turnpath-svg-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let curve = dir.join("curve.svg");
+        std::fs::write(
+            &curve,
+            "<svg viewBox=\"0 0 9 9\"><path id=\"c\" d=\"M0 0Q5 5 9 0z\"/></svg>",
+        )
+        .unwrap();
+        let (code, out, err) = run(&["plan", curve.to_str().unwrap()]);
+        assert_eq!((code, out.as_str()), (2, ""));
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(
+            err.starts_with("turnpath: svg: path#c (line 1): curves (Q)"),
+            "{err}"
+        );
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
