@@ -1,20 +1,29 @@
 # turnpath: `make serve` builds everything and serves the app; `make test` runs every test.
 # Each target installs what it lacks on a fresh machine.
 
-WASM_BINDGEN_VERSION := 0.2.130
+# The wasm-bindgen CLI must match the library version in Cargo.lock (Cargo.toml asks for
+# ^0.2.130 so that crates depending on turnpath are not pinned; the lock file pins it here).
+WASM_BINDGEN_VERSION := $(shell sed -n '/^name = "wasm-bindgen"$$/{n;s/^version = "\(.*\)"/\1/p;}' Cargo.lock)
+# Binaryen's wasm-opt from npm (a wasm build; Debian's binaryen 108 is too old: it breaks the
+# externref table wasm-bindgen sets up), told every feature rustc's wasm32 target emits plus
+# the SIMD that .cargo/config.toml turns on.
+BINARYEN_VERSION := 132.0.0
+WASM_OPT := target/binaryen/node_modules/.bin/wasm-opt
+WASM_OPT_FLAGS := -Oz --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int \
+                  --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue
 WASM_TARGET := wasm32-unknown-unknown
 WASM_OUT := target/$(WASM_TARGET)/release/turnpath.wasm
 PORT ?= 8000
 CARGO ?= cargo
 export PATH := $(HOME)/.cargo/bin:$(PATH)
 
-.PHONY: all tools wasm-target wasm-bindgen-cli node-deps pkg pkg-node dist serve test \
-        test-native test-wasm test-browser typecheck lint bench fuzz fmt clean
+.PHONY: all tools wasm-target wasm-bindgen-cli wasm-opt-tool node-deps pkg pkg-node dist serve test \
+        test-native test-wasm test-browser test-npm package-check typecheck lint bench fuzz fmt clean
 
 all: dist
 
 # --- tools --------------------------------------------------------------------
-tools: wasm-target wasm-bindgen-cli node-deps
+tools: wasm-target wasm-bindgen-cli wasm-opt-tool node-deps
 
 wasm-target:
 	@rustup target list --installed | grep -qx $(WASM_TARGET) || rustup target add $(WASM_TARGET)
@@ -27,6 +36,11 @@ wasm-bindgen-cli:
 	  $(CARGO) install wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION); \
 	fi
 
+# Kept out of package.json: only `make pkg` needs it.
+wasm-opt-tool:
+	@[ "$$($(WASM_OPT) --version 2>/dev/null)" = "wasm-opt version $(basename $(basename $(BINARYEN_VERSION))) (version_$(basename $(basename $(BINARYEN_VERSION))))" ] || \
+	  npm install --prefix target/binaryen --no-save --no-audit --no-fund binaryen@$(BINARYEN_VERSION)
+
 node_modules/.package-lock.json: package.json package-lock.json
 	npm ci --no-audit --no-fund
 	@touch $@
@@ -34,14 +48,32 @@ node_modules/.package-lock.json: package.json package-lock.json
 node-deps: node_modules/.package-lock.json
 
 # --- builds -------------------------------------------------------------------
-pkg: wasm-target wasm-bindgen-cli
-	$(CARGO) build --release --lib --target $(WASM_TARGET)
+# The engine alone (--no-default-features: no decoders, no clap in the wasm), then the npm
+# package around it: pkg/package.json, index.js/index.d.ts (npm/), wasm-opt -Oz when it
+# makes the file smaller (its output is cached by input, so an unchanged wasm costs nothing).
+pkg: wasm-target wasm-bindgen-cli wasm-opt-tool
+	$(CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features
 	@# No name section: 55 KB of function names a visitor does not need (panics still say why).
 	wasm-bindgen --target web --remove-name-section --out-dir pkg $(WASM_OUT)
+	@mkdir -p target/wasm-opt
+	@if cmp -s pkg/turnpath_bg.wasm target/wasm-opt/in.wasm && [ -f target/wasm-opt/out.wasm ]; then \
+	  echo "wasm-opt: unchanged input, cached output"; \
+	else \
+	  cp pkg/turnpath_bg.wasm target/wasm-opt/in.wasm; \
+	  $(WASM_OPT) $(WASM_OPT_FLAGS) target/wasm-opt/in.wasm -o target/wasm-opt/opt.wasm; \
+	  if [ "$$(wc -c < target/wasm-opt/opt.wasm)" -lt "$$(wc -c < target/wasm-opt/in.wasm)" ]; then \
+	    mv target/wasm-opt/opt.wasm target/wasm-opt/out.wasm; \
+	  else cp target/wasm-opt/in.wasm target/wasm-opt/out.wasm; fi; \
+	fi
+	@printf 'wasm-opt -Oz: %s → %s bytes (%s → %s gzipped)\n' \
+	  "$$(wc -c < target/wasm-opt/in.wasm)" "$$(wc -c < target/wasm-opt/out.wasm)" \
+	  "$$(gzip -9c target/wasm-opt/in.wasm | wc -c)" "$$(gzip -9c target/wasm-opt/out.wasm | wc -c)"
+	cp target/wasm-opt/out.wasm pkg/turnpath_bg.wasm
+	node npm/package.mjs
 
 # The same wasm for Node (benchmarks).
 pkg-node: wasm-target wasm-bindgen-cli
-	$(CARGO) build --release --lib --target $(WASM_TARGET)
+	$(CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features
 	wasm-bindgen --target nodejs --out-dir target/pkg-node $(WASM_OUT)
 	@# wasm-bindgen's Node output is CommonJS, but this folder's package.json says "module".
 	@echo '{"type":"commonjs"}' > target/pkg-node/package.json
@@ -60,21 +92,31 @@ serve: dist
 	python3 -m http.server $(PORT) --bind 127.0.0.1 --directory dist
 
 # --- tests --------------------------------------------------------------------
-test: lint test-native test-wasm typecheck test-browser
+test: lint test-native test-wasm typecheck package-check test-npm test-browser
 
 # Habits the code keeps: formatted, clippy-clean natively and in wasm32, docs that build
-# without warnings (the public API documented).
+# without warnings (the public API documented). The wasm32 lint is of the engine alone, as
+# the wasm is built (--no-default-features: no decoders, no clap).
 lint: wasm-target
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --all-targets -- -D warnings
-	$(CARGO) clippy --lib --target $(WASM_TARGET) -- -D warnings
+	$(CARGO) clippy --lib --target $(WASM_TARGET) --no-default-features -- -D warnings
 	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --no-deps --lib
 
 test-native:
 	$(CARGO) test
 
 test-wasm: wasm-target wasm-bindgen-cli
-	$(CARGO) test --target $(WASM_TARGET) --lib --test '*'
+	$(CARGO) test --target $(WASM_TARGET) --no-default-features --lib --test '*'
+
+# The crate: the engine builds without image or clap, and `cargo package` lists no
+# pictures, web files or build output.
+package-check:
+	bash tests/package_check.sh
+
+# The npm package: npm pack, install the tarball in a temporary project, plan Figure 9.
+test-npm: pkg
+	node --test tests/npm/
 
 typecheck: node-deps pkg
 	npx tsc --noEmit -p tsconfig.json

@@ -15,6 +15,49 @@ use crate::plan::{GraphMode, PlanOptions, Planner, QueryBuild};
 use crate::scene::Scene;
 use crate::stages::visibility::CachedBuild;
 
+// ---- panics: the message, not just "RuntimeError: unreachable" -------------------------
+
+/// The last panic's message, for the page to show (a panic aborts the call that made it).
+static LAST_PANIC: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
+
+/// Runs when the module is instantiated: a panic writes its message and place to the
+/// console (through web-sys) and keeps it for [`last_panic`].
+#[wasm_bindgen(start)]
+pub fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        let what = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "a panic without a message".into());
+        let at = info
+            .location()
+            .map(|l| format!(" (at {}:{})", l.file(), l.line()))
+            .unwrap_or_default();
+        let message = format!("{what}{at}");
+        web_sys::console::error_1(&JsValue::from_str(&format!(
+            "turnpath engine panicked: {message}"
+        )));
+        if let Ok(mut last) = LAST_PANIC.lock() {
+            *last = Some(message);
+        }
+    }));
+}
+
+/// The message of the last panic, if there was one (the page shows it in its alert).
+#[wasm_bindgen]
+pub fn last_panic() -> Option<String> {
+    LAST_PANIC.lock().ok().and_then(|l| l.clone())
+}
+
+/// Panic with `message`: exists so the tests can check, end to end, that a panic reaches
+/// the console and the page's alert with its message.
+#[wasm_bindgen]
+pub fn debug_panic(message: &str) {
+    panic!("{message}");
+}
+
 /// Milliseconds from the host's monotonic clock (`performance.now()` in a page, a worker
 /// or Node); `std::time::Instant` is not available on wasm32-unknown-unknown.
 pub(crate) fn now_ms() -> f64 {
@@ -622,4 +665,17 @@ pub fn decode_link(hash: &str) -> Result<String, JsError> {
         scene.to_json(),
         view.to_json()
     ))
+}
+
+// ---- SVG drawings -----------------------------------------------------------------------
+
+#[wasm_bindgen]
+impl Engine {
+    /// An SVG drawing as scene JSON ([`crate::scene::svg::import_svg`]); the engine's state
+    /// is unchanged, so a refused drawing leaves the map as it was.
+    pub fn import_svg(&self, svg: &str) -> Result<String, JsError> {
+        crate::scene::svg::import_svg(svg)
+            .map(|s| s.to_json())
+            .map_err(js_error)
+    }
 }

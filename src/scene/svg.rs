@@ -79,14 +79,46 @@ fn numbers(s: &str, what: &str, el: &str) -> Result<Vec<f64>, Error> {
             return Ok(out);
         }
         let (v, n) = number_prefix(rest)
-            .ok_or_else(|| bad(el, format!("{what}: {:?} is not a number", clip(rest))))?;
+            .ok_or_else(|| bad(el, format!("{what}: \"{}\" is not a number", clip(rest))))?;
         out.push(v);
         rest = &rest[n..];
     }
 }
 
+/// "1 or 2": the counts a transform takes (no Debug formatting: it costs the wasm 10 KB).
+fn counts(ok: &[usize]) -> String {
+    ok.iter()
+        .map(|n| n.to_string())
+        .collect::<Vec<_>>()
+        .join(" or ")
+}
+
 fn clip(s: &str) -> String {
     s.chars().take(20).collect()
+}
+
+/// An SVG number (already checked by [`number_prefix`]) read by serde_json's float parser,
+/// which the wasm carries anyway: core's `str::parse::<f64>` would add about 50 KB. JSON
+/// wants a digit before and after the point and no `+`.
+fn json_f64(s: &str) -> Option<f64> {
+    let s = s.strip_prefix('+').unwrap_or(s);
+    let mut j = String::with_capacity(s.len() + 2);
+    let mut prev = ' ';
+    for c in s.chars() {
+        if c == '.' && !prev.is_ascii_digit() {
+            j.push('0');
+        }
+        if prev == '.' && !c.is_ascii_digit() {
+            j.push('0');
+        }
+        j.push(c);
+        prev = c;
+    }
+    if prev == '.' {
+        j.push('0');
+    }
+    // Through `Value`, the monomorphisation the scene reader already has.
+    serde_json::from_str::<serde_json::Value>(&j).ok()?.as_f64()
 }
 
 /// The number at the start of `s` and its length in bytes.
@@ -121,7 +153,7 @@ fn number_prefix(s: &str) -> Option<(f64, usize)> {
             i = j;
         }
     }
-    let v: f64 = s[..i].parse().ok()?;
+    let v = json_f64(&s[..i])?;
     v.is_finite().then_some((v, i))
 }
 
@@ -130,9 +162,12 @@ fn parse_transform(s: &str, el: &str) -> Result<Affine, Error> {
     let mut m = Affine::ID;
     let mut rest = s.trim();
     while !rest.is_empty() {
-        let open = rest
-            .find('(')
-            .ok_or_else(|| bad(el, format!("transform {:?}: expected name(…)", clip(rest))))?;
+        let open = rest.find('(').ok_or_else(|| {
+            bad(
+                el,
+                format!("transform \"{}\": expected name(…)", clip(rest)),
+            )
+        })?;
         let close = rest[open..]
             .find(')')
             .map(|k| open + k)
@@ -145,7 +180,11 @@ fn parse_transform(s: &str, el: &str) -> Result<Affine, Error> {
             } else {
                 Err(bad(
                     el,
-                    format!("transform {name}() takes {ok:?} numbers, not {}", a.len()),
+                    format!(
+                        "transform {name}() takes {} numbers, not {}",
+                        counts(ok),
+                        a.len()
+                    ),
                 ))
             }
         };
@@ -185,7 +224,7 @@ fn parse_transform(s: &str, el: &str) -> Result<Affine, Error> {
             other => {
                 return Err(bad(
                     el,
-                    format!("transform {other:?} is not one SVG defines"),
+                    format!("transform \"{other}\" is not one SVG defines"),
                 ))
             }
         };
@@ -426,7 +465,7 @@ fn path_subpaths(d: &str, el: &str) -> Result<Vec<(Vec<Point>, bool)>, Error> {
                 other => {
                     return Err(bad(
                         el,
-                        format!("path command {other:?} is not one SVG defines"),
+                        format!("path command \"{other}\" is not one SVG defines"),
                     ))
                 }
             }
@@ -434,13 +473,13 @@ fn path_subpaths(d: &str, el: &str) -> Result<Vec<(Vec<Point>, bool)>, Error> {
         let Some(k) = cmd else {
             return Err(bad(
                 el,
-                format!("path data {:?} does not start with M", clip(rest)),
+                format!("path data \"{}\" does not start with M", clip(rest)),
             ));
         };
         let take = |rest: &mut &str| -> Result<f64, Error> {
             let s = rest.trim_start_matches(|c: char| c.is_ascii_whitespace() || c == ',');
             let (v, n) = number_prefix(s)
-                .ok_or_else(|| bad(el, format!("path {k}: {:?} is not a number", clip(s))))?;
+                .ok_or_else(|| bad(el, format!("path {k}: \"{}\" is not a number", clip(s))))?;
             *rest = &s[n..];
             Ok(v)
         };
@@ -487,8 +526,12 @@ fn length(v: &str) -> Option<f64> {
         "pc" => 16.0,
         _ => return None,
     };
-    let n: f64 = num.trim().parse().ok()?;
-    (n.is_finite() && n >= 0.0).then_some(n * f)
+    let num = num.trim();
+    let n = match number_prefix(num) {
+        Some((n, k)) if k == num.len() => n,
+        _ => return None,
+    };
+    Some(n * f)
 }
 
 /// What the walk carries down the element tree.
@@ -665,9 +708,7 @@ fn shape(
     let num = |k: &str| -> Result<f64, Error> {
         match tag.get(k) {
             None => Ok(0.0),
-            Some(v) => length(v)
-                .or_else(|| v.trim().parse().ok().filter(|x: &f64| x.is_finite()))
-                .ok_or_else(|| bad(el, format!("{k}={v:?} is not a length"))),
+            Some(v) => length(v).ok_or_else(|| bad(el, format!("{k}=\"{v}\" is not a length"))),
         }
     };
     let endpoint = matches!(id, Some("start") | Some("goal"));
