@@ -43,6 +43,11 @@ function settingsKey(scene) {
 
 /** Plain-words message of anything thrown (wasm throws Error objects with the engine's text). */
 export function messageOf(/** @type {unknown} */ e) {
+  // A Rust panic reaches JS as "unreachable"; the panic hook kept its message.
+  if (e instanceof WebAssembly.RuntimeError && typeof W.last_panic === 'function') {
+    const panic = W.last_panic();
+    if (panic) return `the engine stopped on an internal error: ${panic}. Reload the page to go on.`;
+  }
   if (e instanceof Error) return e.message;
   return String(e);
 }
@@ -148,6 +153,11 @@ export class EngineApi {
       timings: Array.from(e.detect_timings()),
       tc: typeof e.tc === 'function' ? e.tc() : NaN,
     };
+  }
+
+  /** An SVG drawing as a scene object (obstacles, start, goal); throws naming the element. @param {string} svg */
+  importSvg(svg) {
+    return JSON.parse(this.engine.import_svg(svg));
   }
 
   /** Share-link codec (used by share.js). */

@@ -125,15 +125,40 @@ export async function openSceneFile(app, file) {
     scene.width = Math.ceil(Math.max(...all.map((/** @type {number[]} */ p) => p[0])) * 1.05) || 100;
     scene.height = Math.ceil(Math.max(...all.map((/** @type {number[]} */ p) => p[1])) * 1.05) || 100;
   }
+  loadScene(app, scene, 'That scene');
+}
+
+/** Hand a scene to the engine and, if it takes it, to the editor; else the map stays. @param {any} app @param {any} scene @param {string} what */
+function loadScene(app, scene, what) {
   scene.version = 1;
   try {
     app.engine.update(scene); // the engine's own validation, with its message
   } catch (e) {
-    app.alert(`That scene cannot be planned: ${e instanceof Error ? e.message : String(e)}. The map is unchanged.`);
+    app.alert(`${what} cannot be planned: ${e instanceof Error ? e.message : String(e)}. The map is unchanged.`);
     app.engine.key = null;
     return;
   }
   app.editor.load(scene, false);
+}
+
+/**
+ * Open an SVG drawing (Inkscape, draw.io) as a map: the engine turns its polygons, rects and
+ * straight paths into obstacles, or names the element it cannot read; the map stays then.
+ * @param {any} app @param {Blob} file
+ */
+export async function openSvgFile(app, file) {
+  if (file.size > MAX_SCENE_BYTES) {
+    app.alert('That drawing is too large (over 20 MB); the map is unchanged.');
+    return;
+  }
+  let scene;
+  try {
+    scene = app.engine.importSvg(await file.text());
+  } catch (e) {
+    app.alert(`That drawing cannot be a map: ${e instanceof Error ? e.message : String(e)}. The map is unchanged.`);
+    return;
+  }
+  loadScene(app, scene, 'That drawing');
 }
 
 /** A first shape check, so a wrong file gets a clear message. @param {any} s */

@@ -502,6 +502,7 @@ class App {
   async openFile(file) {
     const name = /** @type {File} */ (file).name ?? '';
     if (/\.json$/i.test(name) || file.type === 'application/json') return io.openSceneFile(this, file);
+    if (/\.svg$/i.test(name) || file.type === 'image/svg+xml') return io.openSvgFile(this, file);
     if (file.type && !file.type.startsWith('image/')) {
       this.alert(`“${name || 'That file'}” is not an image or a scene file; the map is unchanged.`);
       return;
@@ -614,6 +615,13 @@ async function boot() {
   }
   const app = new App(engine);
   /** @type {any} */ (window).turnpath = app;
+  // An engine panic nobody caught still shows its message (messageOf reads it).
+  window.addEventListener('error', (ev) => {
+    if (ev.error instanceof WebAssembly.RuntimeError) app.alert(messageOf(ev.error));
+  });
+  window.addEventListener('unhandledrejection', (ev) => {
+    if (ev.reason instanceof WebAssembly.RuntimeError) app.alert(messageOf(ev.reason));
+  });
   let restored = null;
   if (sharePromise) {
     app.share = await sharePromise;

@@ -21,7 +21,8 @@ function progress(id, text, fraction) {
 async function decode(blob, id) {
   let bitmap;
   try {
-    bitmap = await createImageBitmap(blob);
+    // As the CLI reads pictures: no colour-profile conversion, EXIF orientation applied.
+    bitmap = await createImageBitmap(blob, { colorSpaceConversion: 'none', imageOrientation: 'from-image' });
   } catch {
     throw new Error('That file is not an image this browser can read (try PNG, JPEG, WebP, GIF or BMP).');
   }
@@ -39,7 +40,7 @@ async function decode(blob, id) {
   if (big) progress(id, 'Reading pixels…', 0.2);
   const canvas = new OffscreenCanvas(w, h);
   const g = /** @type {OffscreenCanvasRenderingContext2D} */ (canvas.getContext('2d', { willReadFrequently: true }));
-  g.fillStyle = '#fff'; // transparent pixels read as background
+  g.fillStyle = '#fff'; // transparency composited on white, as the CLI does
   g.fillRect(0, 0, w, h);
   g.drawImage(bitmap, 0, 0, w, h);
   bitmap.close();
