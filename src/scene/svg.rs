@@ -32,6 +32,9 @@ use crate::geom::{pt, Point, Polygon};
 use crate::scene::{validate_obstacle, Scene, MAX_SCENE_VERTICES};
 use crate::Error;
 
+/// A shape's points and whether it is closed.
+type Outline = (Vec<Point>, bool);
+
 /// Largest SVG text read (the same as a scene file).
 pub const MAX_SVG_BYTES: usize = 20_000_000;
 
@@ -433,8 +436,8 @@ fn open_tag(text: &str, i: usize, line: usize) -> Result<(Tag<'_>, usize), Error
 }
 
 /// Subpaths of a path's `d`: points and whether `Z` closed them.
-fn path_subpaths(d: &str, el: &str) -> Result<Vec<(Vec<Point>, bool)>, Error> {
-    let mut subs: Vec<(Vec<Point>, bool)> = Vec::new();
+fn path_subpaths(d: &str, el: &str) -> Result<Vec<Outline>, Error> {
+    let mut subs: Vec<Outline> = Vec::new();
     let (mut cur, mut start) = (pt(0.0, 0.0), pt(0.0, 0.0));
     let mut rest = d;
     let mut cmd: Option<char> = None;
@@ -704,7 +707,7 @@ fn shape(
     local: &str,
     el: &str,
     id: Option<&str>,
-) -> Result<Option<Vec<(Vec<Point>, bool)>>, Error> {
+) -> Result<Option<Vec<Outline>>, Error> {
     let num = |k: &str| -> Result<f64, Error> {
         match tag.get(k) {
             None => Ok(0.0),
@@ -757,7 +760,7 @@ fn shape(
 }
 
 /// Centre of the transformed points' bounding box.
-fn centre(shapes: &[(Vec<Point>, bool)], m: &Affine) -> Option<Point> {
+fn centre(shapes: &[Outline], m: &Affine) -> Option<Point> {
     let pts: Vec<Point> = shapes
         .iter()
         .flat_map(|(p, _)| p.iter().map(|q| m.apply(q.x, q.y)))

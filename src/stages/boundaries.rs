@@ -329,7 +329,13 @@ fn trace_one(
     };
     // After stepping in direction d, the pixel checked just before it (ground) seen
     // from the new pixel: two steps back for straight moves, three for diagonal ones.
-    let back = |d: usize| if d % 2 == 0 { (d + 6) % 8 } else { (d + 5) % 8 };
+    let back = |d: usize| {
+        if d.is_multiple_of(2) {
+            (d + 6) % 8
+        } else {
+            (d + 5) % 8
+        }
+    };
     let (s, start) = ((sx as i32, sy as i32), [sx as u32, sy as u32]);
     points.push(start);
     visited[sy * width + sx] = 1;

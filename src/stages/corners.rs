@@ -295,7 +295,7 @@ pub fn refine_corners(
                 continue;
             };
             let cos_turn = s0.1[0] * s1.1[0] + s0.1[1] * s1.1[1];
-            if cos_turn > min_turn && straightest.map_or(true, |(_, c)| cos_turn > c) {
+            if cos_turn > min_turn && straightest.is_none_or(|(_, c)| cos_turn > c) {
                 straightest = Some((j, cos_turn));
             }
         }

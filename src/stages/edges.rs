@@ -266,7 +266,7 @@ mod tests {
             .map(|i| {
                 let (x, y) = (i % w, i / w);
                 let block = (5..40).contains(&x) && (3..17).contains(&y);
-                let noise = ((i as u64).wrapping_mul(2654435761) >> 7) % 9 == 0;
+                let noise = ((i as u64).wrapping_mul(2654435761) >> 7).is_multiple_of(9);
                 (block ^ noise) as u8
             })
             .collect();

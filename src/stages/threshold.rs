@@ -261,7 +261,7 @@ mod tests {
         // Three clusters: the best split is found by exhaustive search.
         let mut gray = Vec::new();
         for (level, n) in [(20u8, 30), (25, 10), (120, 25), (130, 5), (240, 40)] {
-            gray.extend(std::iter::repeat(level).take(n));
+            gray.extend(std::iter::repeat_n(level, n));
         }
         let h = histogram(&gray);
         let t = otsu_threshold(&h).unwrap() as usize;

@@ -458,7 +458,7 @@ fn ray_hit(o: &[Point], e: Point, r: crate::geom::Vector) -> Option<(f64, usize,
         let w = p - e;
         let lam = (w.x * s.y - w.y * s.x) / den;
         let mu = (w.x * r.y - w.y * r.x) / den;
-        if lam > 0.0 && (0.0..=1.0).contains(&mu) && best.map_or(true, |(l, _, _)| lam < l) {
+        if lam > 0.0 && (0.0..=1.0).contains(&mu) && best.is_none_or(|(l, _, _)| lam < l) {
             best = Some((lam, i, mu.clamp(0.0, 1.0)));
         }
     }

@@ -170,8 +170,8 @@ pub(super) fn build_general_sweep(
             .map(|v| {
                 v > u
                     && !g.blocked[v]
-                    && nbu.map_or(true, |(a, b)| tangent_at(pu, g.nodes[v], a, b))
-                    && g.node_polygon[v].map_or(true, |pvv| {
+                    && nbu.is_none_or(|(a, b)| tangent_at(pu, g.nodes[v], a, b))
+                    && g.node_polygon[v].is_none_or(|pvv| {
                         let (a, b) = neighbours_of(inflated, pvv);
                         tangent_at(g.nodes[v], pu, a, b)
                     })
@@ -271,7 +271,7 @@ pub(super) fn build_general_sweep(
                         in_tree[ev.poly as usize] = true;
                     }
                     1 if lap == 1 => {
-                        if last_ray.map_or(true, |r| !angle_order(pu, r, ev.p).is_eq()) {
+                        if last_ray.is_none_or(|r| !angle_order(pu, r, ev.p).is_eq()) {
                             ray_closed = false;
                         }
                         last_ray = Some(ev.p);

@@ -87,7 +87,7 @@ pub fn explain_exact(
                 for (j, &q) in poly.iter().enumerate() {
                     if crate::geom::on_segment(q, u, v) {
                         let t = (q - u).dot(&d) / d.norm_squared();
-                        if contact.map_or(true, |(bt, _)| t < bt) {
+                        if contact.is_none_or(|(bt, _)| t < bt) {
                             contact = Some((t, j));
                         }
                     }
@@ -112,7 +112,7 @@ pub fn explain_exact(
             edge_to: edge.map(|j| given[(j + 1) % n]),
             point: u + (v - u) * t,
         };
-        if best.as_ref().map_or(true, |(bt, _)| t < *bt) {
+        if best.as_ref().is_none_or(|(bt, _)| t < *bt) {
             best = Some((t, r));
         }
     }
