@@ -52,6 +52,11 @@ function settingsKey(scene) {
 
 /** Plain-words message of anything thrown (wasm throws Error objects with the engine's text). */
 export function messageOf(/** @type {unknown} */ e) {
+  // A Rust panic reaches JS as "unreachable"; the panic hook kept its message.
+  if (e instanceof WebAssembly.RuntimeError && typeof W.last_panic === 'function') {
+    const panic = W.last_panic();
+    if (panic) return `the engine stopped on an internal error: ${panic}. Reload the page to go on.`;
+  }
   if (e instanceof Error) return e.message;
   return String(e);
 }
@@ -162,6 +167,11 @@ export class EngineApi {
       timings: Array.from(e.detect_timings()),
       tc: e.tc(),
     };
+  }
+
+  /** An SVG drawing as a scene object (obstacles, start, goal); throws naming the element. @param {string} svg */
+  importSvg(svg) {
+    return JSON.parse(this.engine.import_svg(svg));
   }
 
   /** The share code (`v1.…`) of a scene and UI JSON; throws the engine's message. */

@@ -690,6 +690,7 @@ export class App {
   async openFile(file) {
     const name = /** @type {File} */ (file).name ?? '';
     if (/\.json$/i.test(name) || file.type === 'application/json') return io.openSceneFile(this, file);
+    if (/\.svg$/i.test(name) || file.type === 'image/svg+xml') return io.openSvgFile(this, file);
     if (file.type && !file.type.startsWith('image/')) {
       this.alert(`“${name || 'That file'}” is not an image or a scene file; the map is unchanged.`);
       return;
@@ -783,6 +784,13 @@ async function boot() {
   }
   const app = new App(engine);
   win.turnpath = app;
+  // An engine panic nobody caught still shows its message (messageOf reads it).
+  window.addEventListener('error', (ev) => {
+    if (ev.error instanceof WebAssembly.RuntimeError) app.alert(messageOf(ev.error));
+  });
+  window.addEventListener('unhandledrejection', (ev) => {
+    if (ev.reason instanceof WebAssembly.RuntimeError) app.alert(messageOf(ev.reason));
+  });
   const restored = location.hash.length > 1 ? share.readHash(app.shareApi) : null;
   if (restored && restored.scene) {
     app.openShared(restored, false);
