@@ -24,7 +24,8 @@
 //!
 //! Around the stages: [`geom`] is the one predicates kernel; [`detect`] runs stages 1–5
 //! with reusable buffers; [`plan`] runs stages 6–9 on a [`scene::Scene`]; [`scene`] holds
-//! the scene model, its JSON form and the share-link codec; `wasm` (wasm32 only) is the
+//! the scene model, its JSON form and the share-link codec; [`teach`] explains a plan for
+//! the app's teaching panel (why a segment is forbidden, the trace); `wasm` (wasm32 only) is the
 //! browser boundary; `src/bin/turnpath.rs` is the CLI. Nothing here does I/O.
 
 pub mod detect;
@@ -34,6 +35,7 @@ pub mod plan;
 pub mod raster;
 pub mod scene;
 pub mod stages;
+pub mod teach;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

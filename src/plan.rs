@@ -323,7 +323,8 @@ impl Plan {
         }
     }
 
-    /// Why the exact test forbids segment a–b (node indices), or `None` if it does not.
+    /// Why the exact test forbids segment a–b (node indices), or `None` if it does not
+    /// (the teaching panel's fuller answers are in [`crate::teach`]).
     pub fn explain_exact(
         &self,
         a: usize,
@@ -338,63 +339,6 @@ impl Plan {
     pub fn explain_paper(&self, a: usize, b: usize) -> Option<(Point, usize)> {
         let (pa, pb) = (*self.nodes.get(a)?, *self.nodes.get(b)?);
         ObstacleIndex::new(&self.inflated, self.convex).paper_detection(pa, pb)
-    }
-
-    /// `explain_segment` as JSON (0-based node indices; see the wasm API):
-    /// `{"visible":bool,"exact":{"obstacle":i,"name":…,"edge":j|null,"edge_from":[x,y]|null,
-    /// "edge_to":[x,y]|null,"point":[x,y]}|null,"paper":{"forbidden":bool,
-    /// "detection_point":[x,y]|null,"obstacle":i|null}}` — `visible` is the answer of the
-    /// scene's own test.
-    pub fn explain_segment_json(&self, a: usize, b: usize) -> String {
-        if a >= self.nodes.len() || b >= self.nodes.len() {
-            return "{\"visible\":false,\"exact\":null,\"paper\":null,\"error\":\"no such node\"}"
-                .into();
-        }
-        let exact = self.explain_exact(a, b);
-        let paper = self.explain_paper(a, b);
-        let blocked_end = self.blocked.get(a) == Some(&true) || self.blocked.get(b) == Some(&true);
-        let visible = !blocked_end
-            && match self.visibility {
-                VisibilityMethod::Exact => exact.is_none(),
-                VisibilityMethod::Paper => paper.is_none(),
-            };
-        let mut o = format!("{{\"visible\":{visible},\"exact\":");
-        match exact {
-            None => o.push_str("null"),
-            Some(r) => {
-                o.push_str(&format!(
-                    "{{\"obstacle\":{},\"name\":{},\"edge\":",
-                    r.obstacle,
-                    json_string(&self.obstacle_name(r.obstacle))
-                ));
-                o.push_str(&r.edge.map_or("null".into(), |e| e.to_string()));
-                for (key, p) in [
-                    ("edge_from", r.edge_from),
-                    ("edge_to", r.edge_to),
-                    ("point", Some(r.point)),
-                ] {
-                    o.push_str(&format!(",\"{key}\":"));
-                    match p {
-                        Some(p) => json_point(&mut o, p),
-                        None => o.push_str("null"),
-                    }
-                }
-                o.push('}');
-            }
-        }
-        o.push_str(&format!(
-            ",\"paper\":{{\"forbidden\":{},\"detection_point\":",
-            paper.is_some()
-        ));
-        match paper {
-            Some((d, pi)) => {
-                json_point(&mut o, d);
-                o.push_str(&format!(",\"obstacle\":{pi}}}"));
-            }
-            None => o.push_str("null,\"obstacle\":null}"),
-        }
-        o.push('}');
-        o
     }
 
     /// Node pairs (a < b) on which the paper's test and the exact one disagree, for
@@ -445,81 +389,6 @@ impl Plan {
     /// Nodes visible from `node` in the graph the search used.
     pub fn visible_from(&self, node: u32) -> Vec<u32> {
         crate::stages::visibility::neighbours(&self.visible, node)
-    }
-
-    /// The label table as JSON, 1-based like the paper's D1 … Dk:
-    /// `[{"node":1,"source":null|i,"cost":c|null,"mode":"start"|"forward"|"reverse"|"dijkstra"},…]`.
-    pub fn labels_json(&self) -> String {
-        let mut o = String::from("[");
-        for (i, l) in self.labels.iter().enumerate() {
-            if i > 0 {
-                o.push(',');
-            }
-            let mode = if l.cost.is_finite() {
-                l.mode.name()
-            } else {
-                "none"
-            };
-            o.push_str(&format!(
-                "{{\"node\":{},\"source\":{},\"cost\":{},\"mode\":\"{}\"}}",
-                i + 1,
-                l.source.map_or("null".into(), |s| (s + 1).to_string()),
-                json_f64(l.cost),
-                mode
-            ));
-        }
-        o.push(']');
-        o
-    }
-
-    /// The search's step trace as JSON, nodes 1-based. Each event is one object:
-    /// `{"event":"sweep","sweep":s}` (modified search: a new forward pass),
-    /// `{"event":"reverse","at":i}` (reverse re-evaluation from node i),
-    /// `{"event":"settle","node":i,"cost":c}` (Dijkstra: label final),
-    /// `{"event":"relax","from":i,"to":j,"old":c|null,"new":c}` (edge examined),
-    /// `{"event":"label","node":j,"source":i,"cost":c,"mode":"forward"|"reverse"|"dijkstra"}`
-    /// (label changed). Empty when the plan was made without a trace.
-    pub fn search_trace_json(&self) -> String {
-        let mut o = String::from("[");
-        for (i, e) in self.trace.iter().enumerate() {
-            if i > 0 {
-                o.push(',');
-            }
-            match *e {
-                TraceEvent::Sweep { sweep } => {
-                    o.push_str(&format!("{{\"event\":\"sweep\",\"sweep\":{sweep}}}"))
-                }
-                TraceEvent::Reverse { at } => {
-                    o.push_str(&format!("{{\"event\":\"reverse\",\"at\":{}}}", at + 1))
-                }
-                TraceEvent::Settle { node, cost } => o.push_str(&format!(
-                    "{{\"event\":\"settle\",\"node\":{},\"cost\":{}}}",
-                    node + 1,
-                    json_f64(cost)
-                )),
-                TraceEvent::Relax { from, to, old, new } => o.push_str(&format!(
-                    "{{\"event\":\"relax\",\"from\":{},\"to\":{},\"old\":{},\"new\":{}}}",
-                    from + 1,
-                    to + 1,
-                    json_f64(old),
-                    json_f64(new)
-                )),
-                TraceEvent::Label {
-                    node,
-                    source,
-                    cost,
-                    mode,
-                } => o.push_str(&format!(
-                    "{{\"event\":\"label\",\"node\":{},\"source\":{},\"cost\":{},\"mode\":\"{}\"}}",
-                    node + 1,
-                    source + 1,
-                    json_f64(cost),
-                    mode.name()
-                )),
-            }
-        }
-        o.push(']');
-        o
     }
 
     /// The CLI's JSON:

@@ -566,19 +566,32 @@ impl Engine {
             .map_or_else(|| "[]".into(), |p| p.labels_json())
     }
 
-    /// The search's steps (see `Plan::search_trace_json`; empty above 500 nodes).
+    /// The search's steps, 0-based, each with its kind in `"event"` (see
+    /// `Plan::search_trace_json`; empty above 500 nodes).
     pub fn search_trace_json(&self) -> String {
         self.plan
             .as_ref()
             .map_or_else(|| "[]".into(), |p| p.search_trace_json())
     }
 
-    /// Why segment a–b (0-based nodes) is or is not forbidden (see `Plan::explain_segment_json`).
+    /// Why segment a–b (0-based nodes) is or is not forbidden: both tests, the exact one's
+    /// entry and exit, the paper's detection points (see `teach::SegmentExplanation`).
     pub fn explain_segment_json(&self, a: u32, b: u32) -> String {
         self.plan.as_ref().map_or_else(
             || "null".into(),
             |p| p.explain_segment_json(a as usize, b as usize),
         )
+    }
+
+    /// Each node's banded obstacle and vertex, flat `[obstacle, vertex, …]` per node D1 … Dk
+    /// (`-1, -1` for the start and the goal): what the teaching panel names edges by.
+    pub fn node_obstacles(&self) -> Vec<i32> {
+        self.plan.as_ref().map_or_else(Vec::new, |p| {
+            p.node_owners()
+                .iter()
+                .flat_map(|o| o.map_or([-1, -1], |(pi, vi)| [pi as i32, vi as i32]))
+                .collect()
+        })
     }
 
     /// Pairs where the paper's test and the exact one disagree (empty above 300 nodes).

@@ -246,9 +246,19 @@ fn figure9_reverse_mode_labels() {
         labels.contains(r#"{"node":6,"source":7,"#) && labels.contains(r#""mode":"reverse"}"#),
         "{labels}"
     );
+    // The trace is 0-based: D7 is node 6. Reverse mode starts at D7 and at D13 after a
+    // drop (c7 < c6, c13 < c12), and D6 takes D7 as its source there.
     let trace = p.search_trace_json();
-    assert!(trace.contains(r#"{"event":"reverse","at":7}"#), "{trace}");
-    assert!(trace.contains(r#"{"event":"label","node":6,"source":7,"#));
+    assert!(
+        trace.contains(r#"{"event":"reverse","at":6,"closing":false}"#),
+        "{trace}"
+    );
+    assert!(trace.contains(r#"{"event":"reverse","at":12,"closing":false}"#));
+    assert!(trace.contains(r#"{"event":"label","node":5,"source":6,"#));
+    assert!(
+        trace.ends_with(r#"{"event":"path","nodes":[0,6,12,11,13],"length":37.43459725897824}]"#),
+        "{trace}"
+    );
 }
 
 #[test]
@@ -264,10 +274,17 @@ fn figure9_with_the_papers_test() {
     assert!(p.length < 37.4346);
     assert!(p.disagreements(300).contains(&[12, 13]));
     let why = p.explain_segment_json(12, 13);
-    assert!(
-        why.starts_with(r#"{"visible":true,"exact":{"obstacle":1,"#),
-        "{why}"
+    assert!(why.contains(r#""visible":true,"#), "{why}");
+    assert!(why.contains(r#""exact":{"obstacle":1,"#), "{why}");
+    // The exact test's reason: from D13, O2's corner, straight into O2, out across D11–D12.
+    let e = p.explain_exact_why(12, 13).unwrap();
+    assert_eq!(e.entry.point, [22.0, 15.0]);
+    assert_eq!(
+        e.entry.edge, None,
+        "it leaves D13, O2's corner, into the interior"
     );
+    assert_eq!(e.exit.edge, Some(3));
+    assert_eq!(e.exit.edge_nodes, Some([10, 11]));
     let exact = p.explain_exact(12, 13).unwrap();
     // It enters at D13 itself, across the line of edge D12 → D13 (edge 4 of O2).
     assert_eq!(exact.point, pt(22.0, 15.0));
@@ -354,12 +371,10 @@ fn vertical_segment_through_an_obstacle() {
     assert_eq!(p.length, 20.0);
     assert!(p.disagreements(300).contains(&[0, 5]));
     let why = p.explain_segment_json(0, 5);
+    assert!(why.contains(r#""visible":true,"#), "{why}");
+    assert!(why.contains(r#""exact":{"obstacle":0,"#), "{why}");
     assert!(
-        why.starts_with(r#"{"visible":true,"exact":{"obstacle":0,"#),
-        "{why}"
-    );
-    assert!(
-        why.ends_with(r#""paper":{"forbidden":false,"detection_point":null,"obstacle":null}}"#),
+        why.ends_with(r#""paper":{"forbidden":false,"detection_point":null,"obstacle":null,"samples":[],"unsampled":true}}"#),
         "{why}"
     );
 }

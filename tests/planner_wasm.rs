@@ -36,6 +36,12 @@ fn engine_figure9() {
     let labels = e.labels_json();
     assert!(labels.contains(r#"{"node":6,"source":7,"#), "{labels}");
     assert!(e.search_trace_json().contains(r#""event":"reverse""#));
+    let owners = e.node_obstacles();
+    assert_eq!(owners.len(), 28);
+    assert_eq!(
+        (&owners[..4], &owners[24..]),
+        (&[-1, -1, 0, 0][..], &[1, 5, -1, -1][..])
+    );
     assert_eq!(e.plan_timings().len(), 4);
     // The paper's test disagrees with the exact one on D13–D14.
     let d = e.disagreements();

@@ -11,7 +11,9 @@
 //! repeat until no label changes, so the labels satisfy every edge in both directions
 //! and equal Dijkstra's distances on every graph (positive lengths).
 //!
-//! Both can record a step trace for teaching ([`TraceEvent`]).
+//! Both can record a step trace for teaching ([`TraceEvent`]): every label the search
+//! sets, every edge it tries, the modified search's mode switches and, at the end, the
+//! path read back from Dk through the sources. The app narrates exactly these events.
 //!
 //! ```
 //! use turnpath::stages::path::{dijkstra, modified_dijkstra};
@@ -23,10 +25,10 @@
 //! assert_eq!(modified_dijkstra(3, &edges, &lengths, false).length, 2.0);
 //! ```
 
+use serde::Serialize;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-/// Which rule set a label.
 /// Which search runs on the graph.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum SearchMethod {
@@ -55,7 +57,9 @@ impl SearchMethod {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Which rule set a label.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum LabelMode {
     /// D1 itself (c1 = 0).
     Start,
@@ -87,30 +91,48 @@ pub struct Label {
     pub mode: LabelMode,
 }
 
-/// One step of a search, for stepping through it in the app (0-based node indices).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// One step of a search, for stepping through it in the app. Node indices are 0-based;
+/// costs are path lengths in map units (∞, which JSON cannot spell, serialises as `null`).
+/// Serialised with its kind in `"event"`, e.g. `{"event":"relax","from":0,"to":2,…}`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "event", rename_all = "lowercase")]
 pub enum TraceEvent {
-    /// The modified search starts sweep `sweep` (1-based).
+    /// The modified search starts sweep `sweep` (1-based): forward mode from D2.
     Sweep { sweep: u32 },
-    /// The modified search switches to reverse mode at node `at` (after c_at < c_at−1),
-    /// or runs its closing complete reverse pass (`at` = last node).
-    Reverse { at: u32 },
+    /// The modified search switches to reverse mode at node `at`: after c_at < c_at−1
+    /// (`closing` false), or for the complete reverse pass that closes a sweep (`closing`
+    /// true, `at` = last node).
+    Reverse { at: u32, closing: bool },
+    /// The modified search returns to forward mode at `at` after a reverse pass.
+    Forward { at: u32 },
+    /// The modified search evaluates `node` in `mode`: it tries every way into it from
+    /// the earlier nodes (forward) or from the later ones up to the switch (reverse).
+    Evaluate { node: u32, mode: LabelMode },
     /// Dijkstra settles `node` at `cost` (its label is final).
     Settle { node: u32, cost: f64 },
-    /// Edge `from → to` examined: `old` cost of `to` (∞ if none), candidate `new` cost.
+    /// Edge `from → to` tried in `mode`: `old` cost of `to` (∞ if none), candidate `new`
+    /// cost; `better` when `new < old` (the label changes next).
     Relax {
         from: u32,
         to: u32,
         old: f64,
         new: f64,
-    },
-    /// `node`'s label changed to [source, cost], set by `mode`.
-    Label {
-        node: u32,
-        source: u32,
-        cost: f64,
+        better: bool,
         mode: LabelMode,
     },
+    /// `node`'s label changed from cost `old` to [source, cost], set by `mode` (D1's
+    /// start label has no source).
+    Label {
+        node: u32,
+        source: Option<u32>,
+        cost: f64,
+        old: f64,
+        mode: LabelMode,
+    },
+    /// Reading the path back: L(node) names `source`, reached at `cost`.
+    Back { node: u32, source: u32, cost: f64 },
+    /// The search is over: the path D1 … Dk (empty when the goal has no label) and its length.
+    Path { nodes: Vec<u32>, length: f64 },
 }
 
 /// What a search found.
@@ -189,7 +211,13 @@ impl Ord for HeapItem {
     }
 }
 
-fn finish(labels: Vec<Label>, sweeps: u32, trace: Vec<TraceEvent>) -> SearchResult {
+/// The result from the final labels; with `tracing`, the read-back steps close the trace.
+fn finish(
+    labels: Vec<Label>,
+    sweeps: u32,
+    mut trace: Vec<TraceEvent>,
+    tracing: bool,
+) -> SearchResult {
     let k = labels.len();
     let mut path = Vec::new();
     let length = labels.last().map_or(f64::INFINITY, |l| l.cost);
@@ -209,6 +237,23 @@ fn finish(labels: Vec<Label>, sweeps: u32, trace: Vec<TraceEvent>) -> SearchResu
         if path.first() != Some(&0) {
             path.clear();
         }
+    }
+    if tracing {
+        for w in path.windows(2).rev() {
+            trace.push(TraceEvent::Back {
+                node: w[1],
+                source: w[0],
+                cost: labels[w[1] as usize].cost,
+            });
+        }
+        trace.push(TraceEvent::Path {
+            nodes: path.clone(),
+            length: if path.is_empty() {
+                f64::INFINITY
+            } else {
+                length
+            },
+        });
     }
     SearchResult {
         labels,
@@ -309,13 +354,27 @@ fn initial_labels(k: usize) -> Vec<Label> {
     labels
 }
 
+/// D1's label c1 = 0, the first event of every trace.
+fn start_event() -> TraceEvent {
+    TraceEvent::Label {
+        node: 0,
+        source: None,
+        cost: 0.0,
+        old: f64::INFINITY,
+        mode: LabelMode::Start,
+    }
+}
+
 /// Dijkstra from node 0 to node k − 1 with a binary heap; `trace` records the steps.
 pub fn dijkstra(k: usize, edges: &[[u32; 2]], lengths: &[f64], trace: bool) -> SearchResult {
     let adj = Adjacency::new(k, edges, lengths);
     let mut labels = initial_labels(k);
     let mut events = Vec::new();
     if k == 0 {
-        return finish(labels, 1, events);
+        return finish(labels, 1, events, trace);
+    }
+    if trace {
+        events.push(start_event());
     }
     let mut done = vec![false; k];
     let mut heap = BinaryHeap::new();
@@ -347,6 +406,8 @@ pub fn dijkstra(k: usize, edges: &[[u32; 2]], lengths: &[f64], trace: bool) -> S
                     to: v as u32,
                     old,
                     new,
+                    better: new < old,
+                    mode: LabelMode::Dijkstra,
                 });
             }
             if new < old {
@@ -358,8 +419,9 @@ pub fn dijkstra(k: usize, edges: &[[u32; 2]], lengths: &[f64], trace: bool) -> S
                 if trace {
                     events.push(TraceEvent::Label {
                         node: v as u32,
-                        source: u as u32,
+                        source: Some(u as u32),
                         cost: new,
+                        old,
                         mode: LabelMode::Dijkstra,
                     });
                 }
@@ -367,7 +429,7 @@ pub fn dijkstra(k: usize, edges: &[[u32; 2]], lengths: &[f64], trace: bool) -> S
             }
         }
     }
-    finish(labels, 1, events)
+    finish(labels, 1, events, trace)
 }
 
 /// The paper's modified Dijkstra (see the module doc), iterated until no label changes.
@@ -382,7 +444,7 @@ pub fn modified_dijkstra(
     let mut events = Vec::new();
     let mut sweeps = 0u32;
     if k == 0 {
-        return finish(labels, 0, events);
+        return finish(labels, 0, events, trace);
     }
     let relax = |labels: &mut Vec<Label>,
                  events: &mut Vec<TraceEvent>,
@@ -402,6 +464,8 @@ pub fn modified_dijkstra(
                 to: to as u32,
                 old,
                 new,
+                better: new < old,
+                mode,
             });
         }
         if new < old {
@@ -413,8 +477,9 @@ pub fn modified_dijkstra(
             if trace {
                 events.push(TraceEvent::Label {
                     node: to as u32,
-                    source: from as u32,
+                    source: Some(from as u32),
                     cost: new,
+                    old,
                     mode,
                 });
             }
@@ -424,20 +489,33 @@ pub fn modified_dijkstra(
         }
     };
     // Reverse mode at node i: p = i−1 … 1 from q in p+1 ..= i.
-    let reverse = |labels: &mut Vec<Label>, events: &mut Vec<TraceEvent>, i: usize| -> bool {
-        if trace {
-            events.push(TraceEvent::Reverse { at: i as u32 });
-        }
-        let mut changed = false;
-        for p in (1..i).rev() {
-            for (q, l) in adj.of(p) {
-                if q > p && q <= i {
-                    changed |= relax(labels, events, q, p, l, LabelMode::Reverse);
+    let reverse =
+        |labels: &mut Vec<Label>, events: &mut Vec<TraceEvent>, i: usize, closing: bool| -> bool {
+            if trace {
+                events.push(TraceEvent::Reverse {
+                    at: i as u32,
+                    closing,
+                });
+            }
+            let mut changed = false;
+            for p in (1..i).rev() {
+                if trace {
+                    events.push(TraceEvent::Evaluate {
+                        node: p as u32,
+                        mode: LabelMode::Reverse,
+                    });
+                }
+                for (q, l) in adj.of(p) {
+                    if q > p && q <= i {
+                        changed |= relax(labels, events, q, p, l, LabelMode::Reverse);
+                    }
                 }
             }
-        }
-        changed
-    };
+            changed
+        };
+    if trace {
+        events.push(start_event());
+    }
     loop {
         sweeps += 1;
         if trace {
@@ -445,22 +523,31 @@ pub fn modified_dijkstra(
         }
         let mut changed = false;
         for i in 1..k {
+            if trace {
+                events.push(TraceEvent::Evaluate {
+                    node: i as u32,
+                    mode: LabelMode::Forward,
+                });
+            }
             for (j, l) in adj.of(i) {
                 if j < i {
                     changed |= relax(&mut labels, &mut events, j, i, l, LabelMode::Forward);
                 }
             }
             if i >= 2 && labels[i].cost < labels[i - 1].cost {
-                changed |= reverse(&mut labels, &mut events, i);
+                changed |= reverse(&mut labels, &mut events, i, false);
+                if trace && i + 1 < k {
+                    events.push(TraceEvent::Forward { at: i as u32 + 1 });
+                }
             }
         }
-        changed |= reverse(&mut labels, &mut events, k - 1);
+        changed |= reverse(&mut labels, &mut events, k - 1, true);
         // k sweeps always suffice (Bellman–Ford bound); the guard only protects against NaN.
         if !changed || sweeps as usize > k + 1 {
             break;
         }
     }
-    finish(labels, sweeps, events)
+    finish(labels, sweeps, events, trace)
 }
 
 #[cfg(test)]
@@ -494,10 +581,48 @@ mod tests {
             }
         );
         assert_eq!(m.length, 2.0);
-        assert!(m.trace.contains(&TraceEvent::Reverse { at: 2 }));
+        assert!(m.trace.contains(&TraceEvent::Reverse {
+            at: 2,
+            closing: false
+        }));
+        assert_eq!(
+            m.trace.last(),
+            Some(&TraceEvent::Path {
+                nodes: vec![0, 2, 3],
+                length: 2.0
+            })
+        );
         assert_eq!(m.sweeps, 2); // the second sweep confirms nothing changes
         let d = dijkstra(4, &edges, &lengths, true);
         assert_eq!(d.length, 2.0);
-        assert!(matches!(d.trace[0], TraceEvent::Settle { node: 0, .. }));
+        assert!(matches!(
+            d.trace[0],
+            TraceEvent::Label {
+                node: 0,
+                source: None,
+                ..
+            }
+        ));
+        assert!(matches!(d.trace[1], TraceEvent::Settle { node: 0, .. }));
+        // The path is read back from the goal, one hop per event.
+        let back: Vec<_> = d
+            .trace
+            .iter()
+            .filter_map(|e| match e {
+                TraceEvent::Back { node, source, .. } => Some((*node, *source)),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(back, vec![(3, 2), (2, 0)]);
+    }
+
+    #[test]
+    fn trace_serialises_with_its_kind_in_event() {
+        let d = dijkstra(2, &[[0, 1]], &[1.5], true);
+        let json = serde_json::to_string(&d.trace).unwrap();
+        assert_eq!(
+            json,
+            r#"[{"event":"label","node":0,"source":null,"cost":0.0,"old":null,"mode":"start"},{"event":"settle","node":0,"cost":0.0},{"event":"relax","from":0,"to":1,"old":null,"new":1.5,"better":true,"mode":"dijkstra"},{"event":"label","node":1,"source":0,"cost":1.5,"old":null,"mode":"dijkstra"},{"event":"settle","node":1,"cost":1.5},{"event":"back","node":1,"source":0,"cost":1.5},{"event":"path","nodes":[0,1],"length":1.5}]"#
+        );
     }
 }

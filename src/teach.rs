@@ -1,0 +1,416 @@
+//! What the app's "Learn" panel shows, computed here so that the page only draws and
+//! narrates: why a segment is forbidden (the obstacle, where the segment enters and
+//! leaves its interior, the half-planes of formula 15 it crosses), the paper's detection
+//! points on it, each node's polygon, the label table and the search trace as JSON.
+//!
+//! Coordinates are in the scene's frame (the pixel-area frame, y down, unless the scene
+//! says y up); node indices are 0-based (D1 = 0) except in [`Plan::labels_json`], which
+//! numbers nodes like the paper.
+
+use serde::Serialize;
+
+use crate::geom::{point_strictly_inside_nonzero, Point, Polygon};
+use crate::plan::Plan;
+use crate::scene::VisibilityMethod;
+use crate::stages::visibility::{network_nodes, MAX_DETECTION_POINTS};
+
+/// Most detection points [`Plan::explain_segment`] lists for drawing (the test itself
+/// samples up to [`MAX_DETECTION_POINTS`]).
+pub const MAX_LISTED_DETECTION_POINTS: usize = 2000;
+
+/// Where a forbidden segment crosses an obstacle's boundary.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Crossing {
+    /// The crossing point.
+    pub point: [f64; 2],
+    /// The edge crossed (edge j runs from vertex j to vertex j + 1 of the banded
+    /// obstacle); `None` when the crossing is at the segment's own end node, a corner of
+    /// the obstacle.
+    pub edge: Option<usize>,
+    /// The edge's end nodes (0-based node indices).
+    pub edge_nodes: Option<[u32; 2]>,
+    /// The edge's half-plane aᵀD ≤ b (formula 15): `normal` a is the unit outward normal,
+    /// `offset` b. Only for convex obstacles, where the obstacle is the intersection of
+    /// its edges' half-planes.
+    pub normal: Option<[f64; 2]>,
+    pub offset: Option<f64>,
+}
+
+/// Why the exact test forbids a segment.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ExactWhy {
+    /// The banded obstacle the segment runs through first (index into `inflated`).
+    pub obstacle: usize,
+    /// Its name in the scene's numbering, e.g. "obstacle 2 (merged with 3)".
+    pub name: String,
+    /// Whether several scene obstacles were merged into it.
+    pub merged: bool,
+    /// Whether it is convex (the scene's `convexify`).
+    pub convex: bool,
+    /// Its vertex count (the number of half-planes when convex).
+    pub vertices: usize,
+    /// Where the segment enters the interior, and where it leaves it again.
+    pub entry: Crossing,
+    pub exit: Crossing,
+    /// A point of the segment strictly inside the obstacle (between entry and exit).
+    pub inside: [f64; 2],
+}
+
+/// The paper's detection-point test on a segment.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PaperWhy {
+    /// Whether a detection point falls strictly inside an obstacle.
+    pub forbidden: bool,
+    /// The first such point, and its obstacle.
+    pub detection_point: Option<[f64; 2]>,
+    pub obstacle: Option<usize>,
+    /// The detection points the test looks at (x stepped by 1 from the end with the
+    /// smaller x), up to and including the one inside; at most
+    /// [`MAX_LISTED_DETECTION_POINTS`].
+    pub samples: Vec<[f64; 2]>,
+    /// The segment spans less than one x step: the paper never samples it.
+    pub unsampled: bool,
+}
+
+/// Why segment a–b is or is not forbidden, by both tests.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SegmentExplanation {
+    pub a: usize,
+    pub b: usize,
+    pub length: f64,
+    /// The answer of the scene's own test (an end inside an obstacle forbids it too).
+    pub visible: bool,
+    /// Whether the segment is an edge of the graph the search used.
+    pub in_graph: bool,
+    /// An end node strictly inside a banded obstacle (connects to nothing).
+    pub blocked_end: Option<usize>,
+    pub exact: Option<ExactWhy>,
+    pub paper: PaperWhy,
+}
+
+/// The part of segment u→v inside polygon `poly`: the first maximal run of the segment
+/// in the interior, as parameters (t_in, t_out) with the edges crossed there. Floating
+/// point, for explaining only: the exact predicates have already decided that the
+/// segment enters the interior.
+fn chord(u: Point, v: Point, poly: &[Point]) -> Option<(f64, f64, Option<usize>, Option<usize>)> {
+    let n = poly.len();
+    let d = v - u;
+    let len2 = d.norm_squared();
+    if n < 3 || len2 == 0.0 {
+        return None;
+    }
+    // Every parameter where the segment meets the boundary, plus its ends.
+    let mut ts = vec![0.0, 1.0];
+    for j in 0..n {
+        let (p, q) = (poly[j], poly[(j + 1) % n]);
+        let e = q - p;
+        let den = d.x * e.y - d.y * e.x;
+        if den.abs() > 1e-300 {
+            let w = p - u;
+            let t = (w.x * e.y - w.y * e.x) / den;
+            let s = (w.x * d.y - w.y * d.x) / den;
+            if (-1e-12..=1.0 + 1e-12).contains(&s) && (0.0..=1.0).contains(&t) {
+                ts.push(t);
+            }
+        } else {
+            // Parallel: the edge's ends, where they lie on the segment.
+            for r in [p, q] {
+                let t = (r - u).dot(&d) / len2;
+                if (0.0..=1.0).contains(&t) {
+                    ts.push(t);
+                }
+            }
+        }
+    }
+    ts.sort_by(f64::total_cmp);
+    ts.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
+    let at = |t: f64| u + d * t;
+    let mut run: Option<(f64, f64)> = None;
+    for w in ts.windows(2) {
+        let inside = point_strictly_inside_nonzero(at((w[0] + w[1]) / 2.0), poly);
+        match (inside, run) {
+            (true, None) => run = Some((w[0], w[1])),
+            (true, Some((a, _))) => run = Some((a, w[1])),
+            (false, Some(_)) => break,
+            (false, None) => {}
+        }
+    }
+    let (t_in, t_out) = run?;
+    // The edge through a crossing point; none at the segment's own ends.
+    let edge_at = |t: f64| -> Option<usize> {
+        if t <= 1e-12 || t >= 1.0 - 1e-12 {
+            return None;
+        }
+        let x = at(t);
+        (0..n).min_by(|&i, &j| {
+            let di = crate::geom::dist_point_segment(x, poly[i], poly[(i + 1) % n]);
+            let dj = crate::geom::dist_point_segment(x, poly[j], poly[(j + 1) % n]);
+            di.total_cmp(&dj)
+        })
+    };
+    Some((t_in, t_out, edge_at(t_in), edge_at(t_out)))
+}
+
+/// Edge j's half-plane aᵀD ≤ b of a convex polygon, a the unit outward normal.
+fn half_plane(poly: &[Point], j: usize) -> Option<([f64; 2], f64)> {
+    let n = poly.len();
+    let (p, q) = (poly[j], poly[(j + 1) % n]);
+    let len = (q - p).norm();
+    if len == 0.0 {
+        return None;
+    }
+    // Outward is the side away from the interior: flip for clockwise polygons.
+    let ccw = crate::geom::signed_area2(poly) > 0.0;
+    let s = if ccw { 1.0 } else { -1.0 };
+    let a = [s * (q.y - p.y) / len, s * (p.x - q.x) / len];
+    Some((a, a[0] * p.x + a[1] * p.y))
+}
+
+/// The paper's detection points on a–b: x = x_p + 1, x_p + 2, … < x_q on the line through
+/// them, from the end p with the smaller x (formula 15's sampling), at most `max`.
+pub fn detection_points(a: Point, b: Point, max: usize) -> impl Iterator<Item = Point> {
+    let (p, q) = if a.x <= b.x { (a, b) } else { (b, a) };
+    let slope = if q.x > p.x {
+        (q.y - p.y) / (q.x - p.x)
+    } else {
+        0.0
+    };
+    let steps = if q.x > p.x {
+        (q.x - p.x - 1.0)
+            .floor()
+            .clamp(0.0, MAX_DETECTION_POINTS as f64) as usize
+    } else {
+        0
+    };
+    (1..=steps.min(max)).map(move |s| {
+        let x = p.x + s as f64;
+        Point::new(x, p.y + slope * (x - p.x))
+    })
+}
+
+fn xy(p: Point) -> [f64; 2] {
+    [p.x, p.y]
+}
+
+impl Plan {
+    /// For each node D1 … Dk, its banded obstacle and vertex index (`None` for the start
+    /// and the goal): the numbering the visibility stage gives the nodes.
+    pub fn node_owners(&self) -> Vec<Option<(u32, u32)>> {
+        match (self.nodes.first(), self.nodes.last()) {
+            (Some(&s), Some(&g)) => network_nodes(s, g, &self.inflated).1,
+            _ => Vec::new(),
+        }
+    }
+
+    /// The node index of vertex `j` of banded obstacle `pi`.
+    fn node_of(&self, pi: usize, j: usize) -> u32 {
+        (1 + self.inflated[..pi].iter().map(Vec::len).sum::<usize>() + j) as u32
+    }
+
+    fn crossing(&self, pi: usize, poly: &Polygon, point: Point, edge: Option<usize>) -> Crossing {
+        let n = poly.len();
+        let hp = edge
+            .filter(|_| self.convex)
+            .and_then(|j| half_plane(poly, j));
+        Crossing {
+            point: xy(point),
+            edge,
+            edge_nodes: edge.map(|j| [self.node_of(pi, j), self.node_of(pi, (j + 1) % n)]),
+            normal: hp.map(|h| h.0),
+            offset: hp.map(|h| h.1),
+        }
+    }
+
+    /// Why the exact test forbids segment a–b (node indices), or `None` if it does not:
+    /// the obstacle it runs through first, its entry and exit, and a point inside.
+    pub fn explain_exact_why(&self, a: usize, b: usize) -> Option<ExactWhy> {
+        let r = self.explain_exact(a, b)?;
+        let (u, v) = (self.nodes[a], self.nodes[b]);
+        let poly = &self.inflated[r.obstacle];
+        let (entry, exit, inside) = match chord(u, v, poly) {
+            Some((t_in, t_out, e_in, e_out)) => {
+                let at = |t: f64| u + (v - u) * t;
+                (
+                    self.crossing(r.obstacle, poly, at(t_in), e_in),
+                    self.crossing(r.obstacle, poly, at(t_out), e_out),
+                    at((t_in + t_out) / 2.0),
+                )
+            }
+            // Too thin a sliver for floating point to find: the exact test's entry point.
+            None => {
+                let c = self.crossing(r.obstacle, poly, r.point, r.edge);
+                (c.clone(), c, r.point)
+            }
+        };
+        Some(ExactWhy {
+            obstacle: r.obstacle,
+            name: self.obstacle_name(r.obstacle),
+            merged: self.obstacle_sources.get(r.obstacle).map_or(0, Vec::len) > 1,
+            convex: self.convex,
+            vertices: poly.len(),
+            entry,
+            exit,
+            inside: xy(inside),
+        })
+    }
+
+    /// The paper's test on segment a–b with the detection points it looks at.
+    pub fn explain_paper_why(&self, a: usize, b: usize) -> PaperWhy {
+        let (u, v) = (self.nodes[a], self.nodes[b]);
+        let hit = self.explain_paper(a, b);
+        let mut samples = Vec::new();
+        for d in detection_points(u, v, MAX_LISTED_DETECTION_POINTS) {
+            samples.push(xy(d));
+            if hit.is_some_and(|(h, _)| h == d) {
+                break;
+            }
+        }
+        PaperWhy {
+            forbidden: hit.is_some(),
+            detection_point: hit.map(|h| xy(h.0)),
+            obstacle: hit.map(|h| h.1),
+            samples,
+            unsampled: (u.x - v.x).abs() <= 1.0,
+        }
+    }
+
+    /// Both tests on segment a–b (0-based node indices), or `None` for a bad index.
+    pub fn explain_segment(&self, a: usize, b: usize) -> Option<SegmentExplanation> {
+        let (pa, pb) = (*self.nodes.get(a)?, *self.nodes.get(b)?);
+        let exact = self.explain_exact_why(a, b);
+        let paper = self.explain_paper_why(a, b);
+        let blocked_end = [a, b]
+            .into_iter()
+            .find(|&n| self.blocked.get(n) == Some(&true));
+        let visible = blocked_end.is_none()
+            && match self.visibility {
+                VisibilityMethod::Exact => exact.is_none(),
+                VisibilityMethod::Paper => !paper.forbidden,
+            };
+        let key = [a.min(b) as u32, a.max(b) as u32];
+        Some(SegmentExplanation {
+            a,
+            b,
+            length: (pb - pa).norm(),
+            visible,
+            in_graph: self.visible.contains(&key),
+            blocked_end,
+            exact,
+            paper,
+        })
+    }
+
+    /// [`Plan::explain_segment`] as JSON (`null` for a bad node index).
+    pub fn explain_segment_json(&self, a: usize, b: usize) -> String {
+        serde_json::to_string(&self.explain_segment(a, b)).unwrap_or_else(|_| "null".into())
+    }
+
+    /// The label table as JSON, 1-based like the paper's D1 … Dk:
+    /// `[{"node":1,"source":null|i,"cost":c|null,"mode":"start"|"forward"|"reverse"|"dijkstra"|"none"},…]`
+    /// (`"none"` and a `null` cost for a node never reached).
+    pub fn labels_json(&self) -> String {
+        #[derive(Serialize)]
+        struct Row {
+            node: usize,
+            source: Option<u32>,
+            cost: f64,
+            mode: &'static str,
+        }
+        let rows: Vec<Row> = self
+            .labels
+            .iter()
+            .enumerate()
+            .map(|(i, l)| Row {
+                node: i + 1,
+                source: l.source.map(|s| s + 1),
+                cost: l.cost,
+                mode: if l.cost.is_finite() {
+                    l.mode.name()
+                } else {
+                    "none"
+                },
+            })
+            .collect();
+        serde_json::to_string(&rows).unwrap_or_else(|_| "[]".into())
+    }
+
+    /// The search's step trace as JSON: the [`TraceEvent`](crate::stages::path::TraceEvent)s,
+    /// 0-based, each with its kind in `"event"`. Empty when planned without a trace.
+    pub fn search_trace_json(&self) -> String {
+        serde_json::to_string(&self.trace).unwrap_or_else(|_| "[]".into())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::pt;
+    use crate::scene::Scene;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    const FIGURE9: &str = r#"{"start":[0,0],"goal":[25,25],"obstacles":[[[5,5],[3,9],[5,13],[10,13],[12,9],[10,5]],[[14,15],[13,16],[17,23],[19,23],[23,16],[22,15]]],"search":"modified"}"#;
+
+    #[test]
+    fn d1_d5_enters_and_leaves_o1() {
+        let p = crate::plan::plan(&Scene::from_json(FIGURE9).unwrap());
+        let e = p.explain_segment(0, 4).unwrap();
+        assert!(!e.visible && !e.in_graph);
+        let x = e.exact.unwrap();
+        assert_eq!(x.obstacle, 0);
+        assert_eq!(x.vertices, 6);
+        // D1 (0,0) → D5 (10,13) enters across edge D2–D3 and ends at D5, O1's corner.
+        assert_eq!(x.entry.edge, Some(0));
+        assert_eq!(x.entry.edge_nodes, Some([1, 2]));
+        assert!((x.entry.point[0] - 4.5454545).abs() < 1e-6, "{:?}", x.entry);
+        assert_eq!(x.exit.edge, None);
+        assert_eq!(x.exit.point, [10.0, 13.0]);
+        // The entry half-plane: D2 (5,5), D3 (3,9) → outward normal points away from O1.
+        let [ax, ay] = x.entry.normal.unwrap();
+        let b = x.entry.offset.unwrap();
+        assert!(ax * 7.5 + ay * 9.0 < b, "O1's centre is inside");
+        assert!(ax * x.inside[0] + ay * x.inside[1] < b);
+        assert!(point_strictly_inside_nonzero(
+            pt(x.inside[0], x.inside[1]),
+            &p.inflated[0]
+        ));
+        // The paper's detection points hit O1 at x = 5.
+        assert!(e.paper.forbidden);
+        assert_eq!(e.paper.detection_point, Some([5.0, 6.5]));
+        assert_eq!(e.paper.samples.last(), Some(&[5.0, 6.5]));
+        assert_eq!(e.paper.samples.len(), 5);
+    }
+
+    #[test]
+    fn concave_obstacle_exit_is_where_the_segment_leaves() {
+        // A U open to the right; the segment crosses its left wall only.
+        let s = Scene::from_json(r#"{"start":[-5,5],"goal":[5,5],"convexify":false,"obstacles":[[[0,0],[10,0],[10,2],[2,2],[2,8],[10,8],[10,10],[0,10]]]}"#).unwrap();
+        let p = crate::plan::plan(&s);
+        let x = p.explain_exact_why(0, p.nodes.len() - 1).unwrap();
+        assert_eq!(x.entry.point, [0.0, 5.0]);
+        assert_eq!(x.exit.point, [2.0, 5.0]);
+        assert!(
+            x.entry.normal.is_none(),
+            "no half-planes for a concave obstacle"
+        );
+        assert_eq!(x.inside, [1.0, 5.0]);
+    }
+
+    #[test]
+    fn node_owners_follow_the_node_numbering() {
+        let p = crate::plan::plan(&Scene::from_json(FIGURE9).unwrap());
+        let o = p.node_owners();
+        assert_eq!(o.len(), 14);
+        assert_eq!((o[0], o[13]), (None, None));
+        assert_eq!(o[1], Some((0, 0)));
+        assert_eq!(o[12], Some((1, 5)));
+    }
+
+    #[test]
+    fn vertical_segment_is_never_sampled() {
+        let pts: Vec<_> = detection_points(pt(3.0, 0.0), pt(3.0, 9.0), 10).collect();
+        assert!(pts.is_empty());
+        let pts: Vec<_> = detection_points(pt(4.0, 0.0), pt(0.0, 8.0), 10).collect();
+        assert_eq!(pts, vec![pt(1.0, 6.0), pt(2.0, 4.0), pt(3.0, 2.0)]);
+    }
+}
