@@ -3,7 +3,7 @@
 // worker; every edit is planned and drawn in the same animation frame.
 import { loadEngine, messageOf } from './engine.js';
 import { Editor } from './editor.js';
-import { View } from './view.js';
+import { View, unitOf } from './view.js';
 import { draw, DEFAULT_LAYERS } from './render.js';
 import { Input } from './input.js';
 import { setupControls, syncControls } from './controls.js';
@@ -192,6 +192,7 @@ class App {
     if (!s) return;
     const bar = document.querySelector('.toolbar');
     const top = bar ? bar.getBoundingClientRect().bottom - this.canvas.getBoundingClientRect().top + 10 : 60;
+    this.view.yUp = s.y_up === true; // the scene's orientation (the paper's figures: y up)
     this.view.fit(s.width, s.height, Math.max(20, top));
     this.fitted = true;
     this.redraw();
@@ -547,7 +548,7 @@ class App {
       for (const poly of s.obstacles) m += poly.length;
       parts.push(`${m} turning points`);
     }
-    if (p && p.reachable) parts.push(`path ${p.length.toFixed(2)} px`);
+    if (p && p.reachable) parts.push(`path ${p.length.toFixed(2)}${unitOf(s) ? ` ${unitOf(s)}` : ''}`);
     else if (p) parts.push(`no path: ${p.reason ?? 'the goal cannot be reached'}`);
     const summary = parts.join(' · ');
     if (el('summary').textContent !== summary) el('summary').textContent = summary;

@@ -10,7 +10,8 @@
  *   threshold:number, timings:number[], binaryCanvas?:OffscreenCanvas, edgesCanvas?:OffscreenCanvas,
  *   source?:number, optionsKey?:string}} DetectionView
  *   (source: which image the pixels came from; optionsKey: the detection settings used, as JSON)
- * @typedef {(ctx: CanvasRenderingContext2D, view: View) => void} Overlay
+ * @typedef {((ctx: CanvasRenderingContext2D, view: View) => void) & {hidesPath?: () => boolean}} Overlay
+ *   (hidesPath: the overlay asks for the path layer to wait, e.g. until a step-through reaches the goal)
  * @typedef {{scene:any, plan:PlanView|null, detection:DetectionView|null, layers:Record<string, boolean>,
  *   selected:number, hover:{kind:string, index:number, vertex?:number}|null, draft:number[][]|null, draftCursor:number[]|null,
  *   overlays:Overlay[]}} RenderState
@@ -118,7 +119,9 @@ export function draw(ctx, view, s) {
   ctx.fillRect(0, 0, view.width, view.height);
 
   const px = 1 / view.scale; // one CSS pixel in world units
-  ctx.setTransform(k * view.scale, 0, 0, k * view.scale, k * view.tx, k * view.ty);
+  ctx.setTransform(...view.matrix(k));
+  // A teaching overlay may hold the path back (the step-through has not reached the goal).
+  const showPath = L.path && !s.overlays.some((o) => o.hidesPath?.());
   ctx.lineJoin = 'round';
   ctx.lineCap = 'round';
 
@@ -219,7 +222,7 @@ export function draw(ctx, view, s) {
     ctx.lineCap = 'round';
   }
 
-  if (plan && L.path && plan.reachable && plan.path.length >= 4) {
+  if (plan && showPath && plan.reachable && plan.path.length >= 4) {
     ctx.beginPath();
     ctx.moveTo(plan.path[0], plan.path[1]);
     for (let i = 2; i + 1 < plan.path.length; i += 2) ctx.lineTo(plan.path[i], plan.path[i + 1]);
@@ -266,7 +269,7 @@ export function draw(ctx, view, s) {
 
   drawHandles(ctx, view, s);
 
-  if (plan && L.path && plan.reachable) {
+  if (plan && showPath && plan.reachable) {
     ctx.fillStyle = C.path;
     for (let i = 2; i + 3 < plan.path.length; i += 2) {
       const [x, y] = view.toScreen(plan.path[i], plan.path[i + 1]);

@@ -1,11 +1,15 @@
 // @ts-check
-// The view transform: screen = world · scale + (tx, ty), in CSS pixels.
+// The view transform, in CSS pixels: screen x = x · scale + tx; screen y = y · scale + ty
+// for maps with y down (the pixel-area frame), ty − y · scale for maps whose scene says
+// `"y_up": true` (the paper's own figures).
 
 export class View {
   constructor() {
     this.scale = 1;
     this.tx = 0;
     this.ty = 0;
+    /** World y points up the screen (the scene's `y_up`). */
+    this.yUp = false;
     this.width = 1; // CSS pixels of the canvas
     this.height = 1;
     this.dpr = 1;
@@ -13,12 +17,24 @@ export class View {
 
   /** @param {number} x @param {number} y */
   toScreen(x, y) {
-    return [x * this.scale + this.tx, y * this.scale + this.ty];
+    return [x * this.scale + this.tx, (this.yUp ? -y : y) * this.scale + this.ty];
   }
 
   /** @param {number} sx @param {number} sy */
   toWorld(sx, sy) {
-    return [(sx - this.tx) / this.scale, (sy - this.ty) / this.scale];
+    const y = (sy - this.ty) / this.scale;
+    return [(sx - this.tx) / this.scale, this.yUp ? -y : y];
+  }
+
+  /**
+   * The world → device-pixel matrix [a, b, c, d, e, f] for `setTransform`, at `dpr`
+   * device pixels per CSS pixel.
+   * @param {number} [dpr]
+   * @returns {[number, number, number, number, number, number]}
+   */
+  matrix(dpr = this.dpr) {
+    const s = dpr * this.scale;
+    return [s, 0, 0, this.yUp ? -s : s, dpr * this.tx, dpr * this.ty];
   }
 
   /**
@@ -30,7 +46,8 @@ export class View {
     const aw = Math.max(40, this.width - 2 * pad), ah = Math.max(40, this.height - top - bottom);
     this.scale = Math.min(aw / Math.max(w, 1), ah / Math.max(h, 1));
     this.tx = (this.width - w * this.scale) / 2;
-    this.ty = top + (ah - h * this.scale) / 2;
+    // y up: world y = 0 is the bottom edge of the fitted box.
+    this.ty = top + (ah - h * this.scale) / 2 + (this.yUp ? h * this.scale : 0);
   }
 
   /** Zoom by `factor` keeping screen point (sx, sy) still. @param {number} sx @param {number} sy @param {number} factor */
@@ -47,4 +64,15 @@ export class View {
     this.tx += dx;
     this.ty += dy;
   }
+}
+
+/**
+ * The unit a scene's lengths are in, for the page's words: the scene's `units` ("px" when
+ * it has none), '' for the paper's unnamed units (`"units":"paper"`).
+ * @param {{units?: string}} scene
+ */
+export function unitOf(scene) {
+  const u = scene?.units;
+  if (u === 'paper') return '';
+  return typeof u === 'string' && u ? u : 'px';
 }

@@ -1,7 +1,8 @@
 // @ts-check
-// Paper vs exact (issue 7 item 3): the same map planned twice, once with the exact segment
+// Paper vs exact: the same map planned twice by the engine, once with the exact segment
 // test and once with the paper's sampled detection points, the segments where the two
-// tests disagree highlighted, and both resulting paths with their lengths.
+// tests disagree (the engine's `disagreements`) highlighted, and both paths with their
+// lengths.
 import { el, checkbox, clear, fmt, dname } from './dom.js';
 import { call, nums, pairs } from './wasm.js';
 import { planWith, pairKey } from './model.js';
@@ -14,7 +15,7 @@ const MAX_LIST = 12;
 const MAX_NODES = 400; // the forbidden sets are O(k²) tests
 
 /**
- * @param {{exactEngine: () => any, paperEngine: () => any, scene: () => any, redraw: () => void}} shared
+ * @param {{exactEngine: () => any, paperEngine: () => any, scene: () => any, redraw: () => void, unit: () => string, focus?: () => void}} shared
  */
 export function createCompare(shared) {
   const root = el('div', { class: 'teach-compare' });
@@ -54,6 +55,7 @@ export function createCompare(shared) {
 
   function update() {
     dirty = false;
+    shared.focus?.();
     clear(out);
     const scene = shared.scene();
     exact = scene ? planWith(shared.exactEngine(), scene, { visibility: 'exact' }) : null;
@@ -69,19 +71,19 @@ export function createCompare(shared) {
     const forbiddenOf = (/** @type {PlanView} */ p) => new Set(pairs(nums(call(p.engine, 'forbidden_edges', MAX_NODES))).map(([a, b]) => pairKey(a, b)));
     const exactForbidden = forbiddenOf(exact);
     const paperForbidden = forbiddenOf(paper);
-    let list = pairs(nums(call(exact.engine, 'disagreements')));
-    if (list.length === 0) {
-      for (const k of paperForbidden) if (!exactForbidden.has(k)) list.push(/** @type {[number, number]} */ (k.split(',').map(Number)));
-      for (const k of exactForbidden) if (!paperForbidden.has(k)) list.push(/** @type {[number, number]} */ (k.split(',').map(Number)));
-    }
+    const list = pairs(nums(call(exact.engine, 'disagreements')));
     disagree = list.map(([a, b]) => ({ a, b, paperAllows: exactForbidden.has(pairKey(a, b)) }));
     const allowBad = disagree.filter((d) => d.paperAllows).length;
     const missGood = disagree.length - allowBad;
     const paperCuts = paper.path.some((n, i) => i > 0 && exactForbidden.has(pairKey(paper?.path[i - 1] ?? n, n)));
+    const unit = shared.unit();
+    const u = unit ? ` ${unit}` : '';
+    /** @param {PlanView} p */
+    const route = (p) => (p.length === null ? 'no path' : `path ${fmt(p.length)}${u} through ${p.path.length} nodes (${p.path.map(dname).join(' → ')})`);
     out.append(
       legend,
-      el('p', { class: 'teach-exact-len', text: `Exact test: ${exact.length === null ? 'no path' : `path ${fmt(exact.length)} px through ${exact.path.length} nodes`}.` }),
-      el('p', { class: 'teach-paper-len', text: `Paper’s test: ${paper.length === null ? 'no path' : `path ${fmt(paper.length)} px through ${paper.path.length} nodes`}${paperCuts ? ' — it cuts through an obstacle' : ''}.` }),
+      el('p', { class: 'teach-exact-len', text: `Exact test: ${route(exact)}.` }),
+      el('p', { class: 'teach-paper-len', text: `Paper’s test: ${route(paper)}${paperCuts ? ' — it cuts through an obstacle' : ''}.` }),
       el('p', {
         class: 'teach-disagree-count',
         text:
@@ -113,10 +115,11 @@ export function createCompare(shared) {
     }
     polyline(g, v, exact.nodes, exact.path, COLORS.exact, 5);
     polyline(g, v, paper.nodes, paper.path, COLORS.paper, 3, [10, 6]);
+    // Both lengths beside the goal; the label placer keeps them apart.
     const ge = exact.nodes[exact.nodes.length - 1];
     if (ge && exact.length !== null) tag(g, v, ge, `exact ${fmt(exact.length)}`, COLORS.exact);
     const gp = paper.nodes[paper.nodes.length - 1];
-    if (gp && paper.length !== null && gp) tag(g, v, [gp[0], gp[1] + 16 / Math.max(v.scale, 1e-9)], `paper ${fmt(paper.length)}`, COLORS.paper);
+    if (gp && paper.length !== null) tag(g, v, gp, `paper ${fmt(paper.length)}`, COLORS.paper);
   }
 
   return {

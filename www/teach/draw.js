@@ -1,6 +1,7 @@
 // @ts-check
 // Canvas helpers for the teaching overlay. Everything is drawn in screen space through the
-// app's view transform, with a dark halo under each stroke so it reads on photos and white.
+// app's view transform, with a light halo under each stroke so it reads on photos and
+// white. Text tags go through one placer per frame, so no two labels ever overlap.
 
 /** @typedef {[number, number]} Pt */
 /** @typedef {{toScreen: (x: number, y: number) => [number, number], scale: number}} View */
@@ -117,21 +118,99 @@ export function cross(g, v, p, color, r) {
   g.restore();
 }
 
+/** Boxes taken by labels this frame: [x0, y0, x1, y1] in screen pixels. @type {number[][]} */
+let taken = [];
+
 /**
- * A text tag beside a point.
+ * Start a frame's labels: forget the last frame's, and keep `reserved` boxes free (the
+ * app's own node labels, the S and G markers).
+ * @param {number[][]} [reserved]
+ */
+export function beginLabels(reserved = []) {
+  taken = reserved.slice();
+}
+
+/** @param {number[]} a @param {number[]} b */
+function overlaps(a, b) {
+  return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+}
+
+/**
+ * A text tag beside a point, at the first spot around it that no other label of this
+ * frame holds (right-above, right-below, left-above, left-below, then further out); a
+ * tag with no free spot is left out rather than drawn over another.
  * @param {CanvasRenderingContext2D} g @param {View} v @param {Pt} p @param {string} text @param {string} color
+ * @returns {boolean} whether it was drawn
  */
 export function tag(g, v, p, text, color) {
   const [x, y] = v.toScreen(p[0], p[1]);
   g.save();
   g.font = '600 12px system-ui, sans-serif';
+  const w = g.measureText(text).width + 4;
+  const h = 15;
+  /** @type {number[]|null} */
+  let box = null;
+  for (const r of [0, 18, 36]) {
+    for (const [dx, dy] of [[7 + r, -5 - h - r], [7 + r, 6 + r], [-7 - w - r, -5 - h - r], [-7 - w - r, 6 + r]]) {
+      const b = [x + dx, y + dy, x + dx + w, y + dy + h];
+      if (!taken.some((t) => overlaps(t, b))) {
+        box = b;
+        break;
+      }
+    }
+    if (box) break;
+  }
+  if (!box) {
+    g.restore();
+    return false;
+  }
+  taken.push(box);
   g.textBaseline = 'bottom';
   g.lineWidth = 4;
   g.strokeStyle = COLORS.halo;
-  g.strokeText(text, x + 7, y - 5);
+  g.strokeText(text, box[0] + 2, box[3] - 1);
   g.fillStyle = color;
-  g.fillText(text, x + 7, y - 5);
+  g.fillText(text, box[0] + 2, box[3] - 1);
   g.restore();
+  return true;
+}
+
+/**
+ * Pointer hit testing (screen pixels): the index of the point nearest `at` within `max`, or -1.
+ * @param {Pt} at @param {Pt[]} pts @param {number} max
+ */
+export function nearPoint(at, pts, max) {
+  let best = -1;
+  let bd = max;
+  pts.forEach((p, i) => {
+    const d = Math.hypot(p[0] - at[0], p[1] - at[1]);
+    if (d < bd) {
+      bd = d;
+      best = i;
+    }
+  });
+  return best;
+}
+
+/**
+ * Pointer hit testing (screen pixels): the index of the segment nearest `at` within `max`, or -1.
+ * @param {Pt} at @param {[Pt, Pt][]} segs @param {number} max
+ */
+export function nearSegment(at, segs, max) {
+  let best = -1;
+  let bd = max;
+  segs.forEach(([a, b], i) => {
+    const dx = b[0] - a[0];
+    const dy = b[1] - a[1];
+    const l2 = dx * dx + dy * dy;
+    const t = l2 > 0 ? Math.max(0, Math.min(1, ((at[0] - a[0]) * dx + (at[1] - a[1]) * dy) / l2)) : 0;
+    const d = Math.hypot(at[0] - (a[0] + t * dx), at[1] - (a[1] + t * dy));
+    if (d < bd) {
+      bd = d;
+      best = i;
+    }
+  });
+  return best;
 }
 
 /**

@@ -1,16 +1,17 @@
 // @ts-check
-// "Why is this path forbidden?" (issue 7 item 2). Point at (hover, or tap on a touch
-// screen) a candidate segment between two nodes and the panel says what blocks it: which
-// obstacle, the edge and half-plane aᵀD ≤ b of formula 15 it crosses into, and what the
-// paper's detection-point test finds on it. Point at a node to see the nodes it sees.
-// A select lists the forbidden segments too, so the same explanations work by keyboard.
+// "Why is this path forbidden?". Point at (hover, or tap on a touch screen) a candidate
+// segment between two nodes and the panel says what blocks it, all in the engine's words
+// (`explain_segment_json`): which obstacle, the edge and half-plane aᵀD ≤ b of formula 15
+// it crosses into, where it leaves, and what the paper's detection-point test finds on
+// it. Point at a node to see the nodes it sees. A select lists the forbidden segments
+// too, so the same explanations work by keyboard.
 import { el, select, clear, fmt, fmtPoint, dname } from './dom.js';
 import { call, nums, parseJSON } from './wasm.js';
-import { explainExact, paperTest, segmentDistance, dist, halfPlanes, detectionPoints } from './geometry.js';
-import { COLORS, line, dot, ring, cross, tag, polygon, extendedLine } from './draw.js';
+import { COLORS, line, dot, ring, cross, tag, polygon, extendedLine, nearPoint, nearSegment } from './draw.js';
 
 /** @typedef {[number, number]} Pt */
 /** @typedef {import('./model.js').PlanView} PlanView */
+/** @typedef {import('./model.js').Explanation} Explanation */
 /** @typedef {import('./draw.js').View} View */
 
 const MAX_NODES = 400; // forbidden_edges is O(k²): beyond this only the node hover works
@@ -18,7 +19,7 @@ const NODE_PX = 9;
 const SEGMENT_PX = 10;
 
 /**
- * @param {{plan: () => PlanView|null, redraw: () => void, scale: () => number}} shared
+ * @param {{plan: () => PlanView|null, redraw: () => void, view: () => View|null, unit: () => string, focus?: () => void}} shared
  */
 export function createForbidden(shared) {
   const root = el('div', { class: 'teach-forbidden' });
@@ -55,7 +56,7 @@ export function createForbidden(shared) {
   let forbidden = [];
   /** @type {PlanView|null} */
   let lastPlan = null;
-  /** @type {any} */
+  /** @type {{kind: 'node', n: number, sees: number[], clearOnly: number[]} | {kind: 'segment', a: number, b: number, why: Explanation} | null} */
   let detail = null;
 
   /**
@@ -99,32 +100,19 @@ export function createForbidden(shared) {
    */
   function pointAt(w) {
     const plan = lastPlan;
-    if (!plan) return;
-    const px = 1 / Math.max(shared.scale(), 1e-9);
-    let best = -1;
-    let bestD = NODE_PX * px;
-    plan.nodes.forEach((p, i) => {
-      const d = dist(p, w);
-      if (d < bestD) {
-        bestD = d;
-        best = i;
-      }
-    });
+    const v = shared.view();
+    if (!plan || !v) return;
+    // Hit testing on screen, where the pointer is: the nearest node, else the nearest
+    // forbidden segment, within a few pixels.
+    const at = v.toScreen(w[0], w[1]);
+    const best = nearPoint(at, plan.nodes.map((p) => v.toScreen(p[0], p[1])), NODE_PX);
     /** @type {typeof hover} */
     let next = null;
     if (best >= 0) next = { kind: 'node', n: best };
     else {
-      let bd = SEGMENT_PX * px;
-      for (const [a, b] of forbidden) {
-        const pa = plan.nodes[a];
-        const pb = plan.nodes[b];
-        if (!pa || !pb) continue;
-        const d = segmentDistance(w, pa, pb);
-        if (d < bd) {
-          bd = d;
-          next = { kind: 'segment', a, b };
-        }
-      }
+      const segs = forbidden.map(([a, b]) => [v.toScreen(...plan.nodes[a]), v.toScreen(...plan.nodes[b])]);
+      const i = nearSegment(at, /** @type {[Pt, Pt][]} */ (segs), SEGMENT_PX);
+      if (i >= 0) next = { kind: 'segment', a: forbidden[i][0], b: forbidden[i][1] };
     }
     const same =
       (next === null && hover === null) ||
@@ -140,12 +128,14 @@ export function createForbidden(shared) {
   function explain() {
     clear(out);
     detail = null;
+    if (hover) shared.focus?.();
     const plan = lastPlan;
     if (!plan || !hover) return;
+    const unit = shared.unit();
+    const u = unit ? ` ${unit}` : '';
     if (hover.kind === 'node') {
       const n = hover.n;
-      const sees = nums(call(plan.engine, 'visible_from', n));
-      const seen = sees.length ? sees : plan.visible.filter(([a, b]) => a === n || b === n).map(([a, b]) => (a === n ? b : a));
+      const seen = nums(call(plan.engine, 'visible_from', n));
       // Clear segments the graph leaves out: neither forbidden nor kept (the engine keeps
       // only segments a shortest path can use).
       const blocked = new Set(forbidden.filter(([a, b]) => a === n || b === n).map(([a, b]) => (a === n ? b : a)));
@@ -175,85 +165,61 @@ export function createForbidden(shared) {
     const { a, b } = hover;
     const A = plan.nodes[a];
     const B = plan.nodes[b];
-    if (!A || !B) return;
-    const eng = parseJSON(call(plan.engine, 'explain_segment_json', a, b));
-    const js = explainExact(A, B, plan.obstacles);
-    const paper = eng?.paper && typeof eng.paper === 'object' ? normalisePaper(eng.paper) : paperTest(A, B, plan.obstacles);
-    const visible = typeof eng?.visible === 'boolean' ? eng.visible : js === null;
-    const engObstacle = typeof eng?.exact?.obstacle === 'number' ? eng.exact.obstacle : null;
-    const obstacle = engObstacle ?? js?.obstacle ?? null;
-    let chord = js && (obstacle === null || js.obstacle === obstacle) ? js : null;
-    // The engine names the edge it enters by and where: use those over the page's own clip.
-    const ex = eng?.exact && typeof eng.exact === 'object' ? eng.exact : null;
-    if (chord && obstacle !== null && ex && typeof ex.edge === 'number') {
-      const poly = plan.obstacles[obstacle];
-      const h = poly ? halfPlaneOf(poly, ex.edge) : null;
-      const p = Array.isArray(ex.point) && ex.point.length === 2 ? /** @type {Pt} */ ([Number(ex.point[0]), Number(ex.point[1])]) : chord.pIn;
-      if (h) chord = { ...chord, enter: h, pIn: p };
+    /** @type {Explanation|null} */
+    const why = parseJSON(call(plan.engine, 'explain_segment_json', a, b)) ?? null;
+    if (!A || !B || !why) return;
+    detail = { kind: 'segment', a, b, why };
+    out.append(el('p', { class: 'teach-explain-head', text: `${dname(a)} ${fmtPoint(...A)} – ${dname(b)} ${fmtPoint(...B)}, length ${fmt(why.length)}${u}` }));
+    const ex = why.exact;
+    if (why.blocked_end !== null) {
+      out.append(el('p', { class: 'teach-verdict-forbidden', text: `Forbidden: ${dname(why.blocked_end)} lies inside an obstacle, so it connects to nothing.` }));
     }
-    // The detection points the paper's test looks at, up to the one that fell inside.
-    let samples = detectionPoints(A, B, 2000);
-    if (paper.detection_point) {
-      const [hx, hy] = paper.detection_point;
-      const hit = samples.findIndex((q) => Math.abs(q[0] - hx) < 1e-6 && Math.abs(q[1] - hy) < 1e-6);
-      if (hit >= 0) samples = samples.slice(0, hit);
-    }
-    detail = { kind: 'segment', a, b, visible, obstacle, chord, paper, samples, engine: eng ?? null };
-
-    const head = `${dname(a)} ${fmtPoint(...A)} – ${dname(b)} ${fmtPoint(...B)}, length ${fmt(dist(A, B))}`;
-    out.append(el('p', { class: 'teach-explain-head', text: head }));
-    if (visible) {
+    if (!ex) {
       out.append(el('p', { text: 'The exact test finds this segment free: it may touch an obstacle’s corner or run along an edge, but never enters an interior.' }));
     } else {
-      const oName = obstacle === null ? 'an obstacle' : `obstacle O${obstacle + 1}`;
+      const o = `O${ex.obstacle + 1}`;
       // The engine names merged obstacles by their parts; a plain one needs no second name.
-      const sceneName = typeof ex?.name === 'string' && /merged/.test(ex.name) ? ` (the map’s ${ex.name})` : '';
-      out.append(el('p', { class: 'teach-verdict-forbidden', text: `Forbidden: it runs through ${oName}${sceneName}, so M(${a + 1}, ${b + 1}) = ∞.` }));
-      if (chord && obstacle !== null) {
-        const ids = plan.obstacleNodes[obstacle] ?? [];
-        /** @param {number} j */
-        const vname = (j) => (ids[j] >= 0 ? dname(ids[j]) : `vertex ${j + 1}`);
-        const hs = plan.obstacles[obstacle].length;
-        const words = [];
-        if (chord.enter) {
-          const h = chord.enter;
-          words.push(
-            `It crosses the line of edge ${vname(h.from)}–${vname(h.to)} at ${fmtPoint(...chord.pIn)} into that edge’s half-plane ` +
-              `aᵀD ≤ b, with a = ${fmtPoint(...h.a)} (the edge’s outward normal, the arrow) and b = ${fmt(h.b)}. ` +
-              `It is the last of O${obstacle + 1}’s half-planes the segment enters: the others already hold there.`,
-          );
-        } else {
-          words.push(`It leaves ${dname(a)}, a corner of O${obstacle + 1}, straight into its interior.`);
-        }
-        if (chord.leave) {
-          const h = chord.leave;
-          words.push(`It leaves across edge ${vname(h.from)}–${vname(h.to)} at ${fmtPoint(...chord.pOut)}.`);
-        } else {
-          words.push(`It reaches ${dname(b)} from inside.`);
-        }
+      const sceneName = ex.merged ? ` (the map’s ${ex.name})` : '';
+      out.append(el('p', { class: 'teach-verdict-forbidden', text: `Forbidden: it runs through obstacle ${o}${sceneName}, so M(${a + 1}, ${b + 1}) = ∞.` }));
+      /** @param {import('./model.js').Crossing} c */
+      const edgeName = (c) => (c.edge_nodes ? `${dname(c.edge_nodes[0])}–${dname(c.edge_nodes[1])}` : '');
+      const words = [];
+      const en = ex.entry;
+      if (en.edge === null) words.push(`It leaves ${dname(a)}, a corner of ${o}, straight into its interior.`);
+      else if (en.normal && en.offset !== null) {
         words.push(
-          `In between, a point such as ${fmtPoint(...chord.mid)} satisfies all ${hs} inequalities aⱼᵀD ≤ bⱼ of formula 15 strictly: it lies inside O${obstacle + 1}.`,
+          `It crosses the line of edge ${edgeName(en)} at ${fmtPoint(...en.point)} into that edge’s half-plane ` +
+            `aᵀD ≤ b, with a = ${fmtPoint(...en.normal)} (the edge’s outward normal, the arrow) and b = ${fmt(en.offset)}. ` +
+            `It is the last of ${o}’s half-planes the segment enters: the others already hold there.`,
         );
-        for (const w of words) out.append(el('p', { text: w }));
-      } else if (ex && Array.isArray(ex.point)) {
-        out.append(el('p', { text: `It enters the obstacle at ${fmtPoint(Number(ex.point[0]), Number(ex.point[1]))}.` }));
-      }
+      } else words.push(`It enters ${o} across edge ${edgeName(en)} at ${fmtPoint(...en.point)}.`);
+      const xt = ex.exit;
+      if (xt.edge === null) words.push(`It reaches ${dname(b)} from inside.`);
+      else words.push(`It leaves across edge ${edgeName(xt)} at ${fmtPoint(...xt.point)}.`);
+      words.push(
+        ex.convex
+          ? `In between, a point such as ${fmtPoint(...ex.inside)} satisfies all ${ex.vertices} inequalities aⱼᵀD ≤ bⱼ of formula 15 strictly: it lies inside ${o}.`
+          : `In between, a point such as ${fmtPoint(...ex.inside)} lies inside ${o}: this obstacle is not convex, so it is not an intersection of half-planes, and the test follows its edges instead.`,
+      );
+      for (const w of words) out.append(el('p', { text: w }));
     }
     // The paper's sampled test on the same segment.
-    if (paper.forbidden && paper.detection_point) {
+    const pp = why.paper;
+    if (pp.forbidden && pp.detection_point) {
       out.append(
         el('p', {
           text:
-            `The paper’s test steps x by 1 from ${dname(a)} towards ${dname(b)} and checks each detection point Dt; ` +
-            `Dt = ${fmtPoint(...paper.detection_point)} falls inside${paper.obstacle === null ? ' an obstacle' : ` O${paper.obstacle + 1}`}, so it also calls the segment forbidden.`,
+            `The paper’s test steps x by 1 along the segment and checks each detection point Dt; ` +
+            `Dt = ${fmtPoint(...pp.detection_point)} falls inside${pp.obstacle === null ? ' an obstacle' : ` O${pp.obstacle + 1}`}, so it also calls the segment forbidden.`,
         }),
       );
     } else {
-      const why = Math.abs(A[0] - B[0]) < 1 ? 'the segment is (nearly) vertical, so there is no x between the ends to sample' : 'no detection point lands inside an obstacle';
+      const reason = pp.unsampled ? 'the segment is (nearly) vertical, so there is no x between the ends to sample' : 'no detection point lands inside an obstacle';
+      const wrong = ex !== null;
       out.append(
         el('p', {
-          class: visible ? '' : 'teach-verdict-disagree',
-          text: `The paper’s test calls it free: ${why}.${visible ? '' : ' Here the paper’s method is wrong, which is why the exact test exists.'}`,
+          class: wrong ? 'teach-verdict-disagree' : '',
+          text: `The paper’s test calls it free: ${reason}.${wrong ? ' Here the paper’s method is wrong, which is why the exact test exists.' : ''}`,
         }),
       );
     }
@@ -276,28 +242,33 @@ export function createForbidden(shared) {
     const A = plan.nodes[detail.a];
     const B = plan.nodes[detail.b];
     if (!A || !B) return;
-    if (detail.obstacle !== null && plan.obstacles[detail.obstacle]) {
-      polygon(g, v, plan.obstacles[detail.obstacle], 'rgba(220,38,38,0.18)', COLORS.forbidden);
+    const ex = detail.why.exact;
+    const poly = ex ? plan.obstacles[ex.obstacle] : null;
+    if (ex && poly) {
+      polygon(g, v, poly, 'rgba(220,38,38,0.18)', COLORS.forbidden);
+      // The crossed half-planes' boundary lines (convex), or the crossed edges.
+      for (const c of [ex.entry, ex.exit]) {
+        if (c.edge === null) continue;
+        const p = poly[c.edge];
+        const q = poly[(c.edge + 1) % poly.length];
+        if (c.normal) extendedLine(g, v, p, q, COLORS.ink);
+        else line(g, v, p, q, COLORS.ink, 3);
+      }
     }
-    const c = detail.chord;
-    if (c && !detail.visible && detail.obstacle !== null) {
-      const poly = plan.obstacles[detail.obstacle];
-      for (const h of [c.enter, c.leave]) if (h) extendedLine(g, v, poly[h.from], poly[h.to], COLORS.ink);
-    }
-    line(g, v, A, B, detail.visible ? COLORS.sees : COLORS.forbidden, 3, [8, 5]);
-    if (c && !detail.visible) {
-      line(g, v, c.pIn, c.pOut, COLORS.forbidden, 6);
-      dot(g, v, c.pIn, COLORS.forbidden, 4);
-      dot(g, v, c.pOut, COLORS.forbidden, 4);
+    line(g, v, A, B, ex ? COLORS.forbidden : COLORS.sees, 3, [8, 5]);
+    if (ex) {
+      line(g, v, ex.entry.point, ex.exit.point, COLORS.forbidden, 6);
+      dot(g, v, ex.entry.point, COLORS.forbidden, 4);
+      dot(g, v, ex.exit.point, COLORS.forbidden, 4);
     }
     // Detection points (thinned to about one per 4 screen pixels).
+    const pp = detail.why.paper;
     const every = Math.max(1, Math.ceil(4 / Math.max(v.scale, 1e-9)));
-    detail.samples.forEach((/** @type {Pt} */ q, /** @type {number} */ i) => {
+    pp.samples.forEach((q, i) => {
       if (i % every === 0) dot(g, v, q, COLORS.paper, 1.6);
     });
-    const pp = detail.paper;
     if (pp.detection_point) cross(g, v, pp.detection_point, COLORS.paper, 6);
-    if (c && !detail.visible && c.enter) normalArrow(g, v, c.enter, plan.obstacles[detail.obstacle]);
+    if (ex && poly && ex.entry.edge !== null && ex.entry.normal) normalArrow(g, v, ex.entry.normal, poly[ex.entry.edge], poly[(ex.entry.edge + 1) % poly.length]);
     tag(g, v, A, dname(detail.a), COLORS.ink);
     tag(g, v, B, dname(detail.b), COLORS.ink);
   }
@@ -320,17 +291,14 @@ export function createForbidden(shared) {
 
 /**
  * The outward normal a of a half-plane, drawn at its edge's midpoint, labelled "a".
- * @param {CanvasRenderingContext2D} g @param {View} v
- * @param {import('./geometry.js').HalfPlane} h @param {Pt[]} poly
+ * @param {CanvasRenderingContext2D} g @param {View} v @param {Pt} a the unit normal (world)
+ * @param {Pt} p @param {Pt} q the edge's ends
  */
-function normalArrow(g, v, h, poly) {
-  const p = poly[h.from];
-  const q = poly[h.to];
-  if (!p || !q) return;
+function normalArrow(g, v, a, p, q) {
   const [mx, my] = v.toScreen((p[0] + q[0]) / 2, (p[1] + q[1]) / 2);
-  // Screen direction of a (the view has no rotation, only scale and shift).
+  // Screen direction of a (the view only scales, shifts and may flip y).
   const [ox, oy] = v.toScreen(0, 0);
-  const [ax, ay] = v.toScreen(h.a[0], h.a[1]);
+  const [ax, ay] = v.toScreen(a[0], a[1]);
   const len = Math.hypot(ax - ox, ay - oy) || 1;
   const ux = (ax - ox) / len;
   const uy = (ay - oy) / len;
@@ -352,26 +320,4 @@ function normalArrow(g, v, h, poly) {
   g.font = 'italic 600 12px system-ui, sans-serif';
   g.fillText('a', mx + ux * (L + 10) + 2, my + uy * (L + 10) + 4);
   g.restore();
-}
-
-/**
- * The engine's paper verdict in this module's shape.
- * @param {any} p
- * @returns {{forbidden: boolean, detection_point: Pt|null, obstacle: number|null}}
- */
-function normalisePaper(p) {
-  const dp = Array.isArray(p.detection_point) && p.detection_point.length === 2 ? /** @type {Pt} */ ([Number(p.detection_point[0]), Number(p.detection_point[1])]) : null;
-  return { forbidden: !!p.forbidden, detection_point: dp, obstacle: typeof p.obstacle === 'number' ? p.obstacle : null };
-}
-
-/**
- * The half-plane of edge j (vertex j → j+1) of a convex polygon, outward normal.
- * @param {Pt[]} poly
- * @param {number} j
- * @returns {import('./geometry.js').HalfPlane|null}
- */
-function halfPlaneOf(poly, j) {
-  const n = poly.length;
-  if (!Number.isInteger(j) || j < 0 || j >= n) return null;
-  return halfPlanes(poly).find((h) => h.from === j) ?? null;
 }

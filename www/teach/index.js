@@ -1,16 +1,19 @@
 // @ts-check
-// The teaching panel (issue 7): step through the search, ask why a segment is forbidden,
-// compare the paper's forbidden-path test with the exact one, and walk through every
-// stage. The app wires it with one call:
+// The teaching panel: step through the search, ask why a segment is forbidden, compare
+// the paper's forbidden-path test with the exact one, walk through every stage, and
+// present it all full screen. Every answer is the engine's; this only draws and narrates.
+// The app wires it with one call:
 //
 //   mountTeaching(container, { engine, getScene, onPlanned, requestRedraw, setOverlay, canvasEl, toWorld })
 //
 // It plans on engines of its own (so choosing a search or a test here never changes the
 // app's map or plan) and reads the app's engine for what the user sees: the graph under the
 // pointer and the detection of an uploaded picture.
-import { el } from './dom.js';
+import { el, button } from './dom.js';
 import { newEngine, rawEngine, call, has, nums } from './wasm.js';
-import { readPlan, sceneObject } from './model.js';
+import { readPlan, sceneObject, unitOf } from './model.js';
+import { beginLabels } from './draw.js';
+import { createPresenter } from './present.js';
 import { createStepper } from './stepper.js';
 import { createForbidden } from './forbidden.js';
 import { createCompare } from './compare.js';
@@ -56,9 +59,21 @@ export function mountTeaching(container, ctx) {
     return appPlan;
   };
 
-  const stepper = createStepper({ engine: () => engines.step, scene, redraw: ctx.requestRedraw });
-  const forbidden = createForbidden({ plan: planOfApp, redraw: ctx.requestRedraw, scale: () => currentScale() });
-  const compare = createCompare({ exactEngine: () => engines.exact, paperEngine: () => engines.paper, scene, redraw: ctx.requestRedraw });
+  const unit = () => unitOf(scene());
+  // The section used last owns the map's overlay (see `active`).
+  /** @type {{details: HTMLDetailsElement}[]} */
+  let opened = [];
+  /** @param {() => {details: HTMLDetailsElement}} sec */
+  const bring = (sec) => () => {
+    const s = sec();
+    if (opened[opened.length - 1] === s) return;
+    opened = [...opened.filter((o) => o !== s), s];
+  };
+  const stepper = createStepper({ engine: () => engines.step, scene, redraw: ctx.requestRedraw, unit, focus: bring(() => stepSec) });
+  const forbidden = createForbidden({ plan: planOfApp, redraw: ctx.requestRedraw, view: () => lastView, unit, focus: bring(() => whySec) });
+  const compare = createCompare({
+    exactEngine: () => engines.exact, paperEngine: () => engines.paper, scene, redraw: ctx.requestRedraw, unit, focus: bring(() => compareSec),
+  });
   const stages = createStages({
     vision: () => visionEngine(),
     visionNote: () => (visionNote === 'none' ? null : visionNote),
@@ -105,15 +120,6 @@ export function mountTeaching(container, ctx) {
     ready = true;
     refreshOpen();
   });
-
-  function currentScale() {
-    if (lastView) return lastView.scale;
-    const r = ctx.canvasEl.getBoundingClientRect();
-    const a = ctx.toWorld(r.left, r.top);
-    const b = ctx.toWorld(r.left + 100, r.top);
-    const d = Math.hypot(b[0] - a[0], b[1] - a[1]);
-    return d > 0 ? 100 / d : 1;
-  }
 
   /** Which plan the vision engine last detected for (re-detect at most once per re-plan). */
   let visionFor = -1;
@@ -166,7 +172,7 @@ export function mountTeaching(container, ctx) {
   function refreshOpen() {
     timer = null;
     if (!ready) return;
-    if (live(stepSec)) stepper.refresh();
+    if (stepLive()) stepper.refresh();
     if (live(whySec)) forbidden.update(true);
     if (live(compareSec)) compare.refresh();
     if (live(explainSec)) stages.refresh();
@@ -182,8 +188,12 @@ export function mountTeaching(container, ctx) {
     timer = window.setTimeout(refreshOpen, REFRESH_MS);
   });
 
+  // One overlay at a time, so the sections' drawings never collide: the section opened or
+  // used last draws (the step-through while presenting).
   for (const s of sections) {
     s.details.addEventListener('toggle', () => {
+      opened = opened.filter((o) => o !== s);
+      if (s.details.open) opened.push(s);
       if (s === whySec) {
         if (s.details.open) forbidden.update();
         else forbidden.clear();
@@ -213,13 +223,59 @@ export function mountTeaching(container, ctx) {
   ctx.canvasEl.addEventListener('pointermove', onPointer);
   ctx.canvasEl.addEventListener('pointerdown', onPointer);
 
-  ctx.setOverlay((g, view) => {
+  /** The section whose overlay is on the map, or null. */
+  const active = () => {
+    if (presenter.on()) return stepSec;
+    if (!shown()) return null;
+    const open = opened.filter((o) => o.details.open && o !== explainSec);
+    return open.length ? open[open.length - 1] : null;
+  };
+  const stepLive = () => presenter.on() || live(stepSec);
+
+  /** @param {CanvasRenderingContext2D} g @param {View} view */
+  const overlay = (g, view) => {
     lastView = view;
-    if (!shown()) return;
-    if (compareSec.details.open) compare.draw(g, view);
-    if (stepSec.details.open) stepper.draw(g, view);
-    if (whySec.details.open) forbidden.draw(g, view);
+    beginLabels(reservedLabels(view));
+    const a = active();
+    if (a === compareSec) compare.draw(g, view);
+    else if (a === stepSec) stepper.draw(g, view);
+    else if (a === whySec) forbidden.draw(g, view);
+  };
+  // The app leaves its path out while the step-through hides it (render.js asks).
+  overlay.hidesPath = () => stepLive() && stepper.hidesPath();
+  ctx.setOverlay(overlay);
+
+  /**
+   * Label boxes the teaching tags keep clear of: the S and G markers and the app's own
+   * node labels (drawn right-above each node). @param {View} view
+   */
+  function reservedLabels(view) {
+    const p = planOfApp();
+    /** @type {number[][]} */
+    const out = [];
+    if (!p) return out;
+    const k = p.nodes.length;
+    p.nodes.forEach((q, i) => {
+      const [x, y] = view.toScreen(q[0], q[1]);
+      if (i === 0 || i === k - 1) out.push([x - 13, y - 13, x + 13, y + 13]);
+      if (k <= 600) out.push([x + 4, y - 15, x + 8 + 7 * String(i + 1).length + 7, y - 2]);
+    });
+    return out;
+  }
+
+  const presenter = createPresenter({
+    stepper,
+    stepSection: stepSec.details,
+    redraw: ctx.requestRedraw,
+    refresh: () => refreshOpen(),
   });
+  // Presenting starts from the top bar (index.html's #present) or from the step-through.
+  const presentBtn = document.getElementById('present');
+  if (presentBtn) {
+    presentBtn.hidden = false;
+    presentBtn.addEventListener('click', () => presenter.toggle());
+  }
+  stepper.element.prepend(button('Present full screen', () => presenter.start(), 'teach-present-start'));
 
   return {
     root,
@@ -228,7 +284,9 @@ export function mountTeaching(container, ctx) {
     forbidden,
     compare,
     stages,
+    presenter,
     destroy() {
+      presenter.stop();
       ctx.canvasEl.removeEventListener('pointermove', onPointer);
       ctx.canvasEl.removeEventListener('pointerdown', onPointer);
       host?.removeEventListener('toggle', onHostToggle);

@@ -1,10 +1,19 @@
 // @ts-check
 // A snapshot of one plan read from an engine: nodes, the graph, the obstacles the path must
-// avoid, the path. Every teaching view reads plans through this, so the engine is asked
-// once per re-plan and a missing accessor degrades to "nothing to show" instead of an error.
+// avoid, which obstacle vertex each node is (the engine's numbering), the path. Every
+// teaching view reads plans through this, so the engine is asked once per re-plan.
 import { call, has, nums, points, pairs, polygons, parseJSON } from './wasm.js';
 
 /** @typedef {[number, number]} Pt */
+/**
+ * The engine's answers (src/teach.rs, serialised as is; 0-based nodes, scene coordinates).
+ * @typedef {{point: Pt, edge: number|null, edge_nodes: [number, number]|null, normal: Pt|null, offset: number|null}} Crossing
+ * @typedef {{obstacle: number, name: string, merged: boolean, convex: boolean, vertices: number,
+ *   entry: Crossing, exit: Crossing, inside: Pt}} ExactWhy
+ * @typedef {{forbidden: boolean, detection_point: Pt|null, obstacle: number|null, samples: Pt[], unsampled: boolean}} PaperWhy
+ * @typedef {{a: number, b: number, length: number, visible: boolean, in_graph: boolean, blocked_end: number|null,
+ *   exact: ExactWhy|null, paper: PaperWhy}} Explanation
+ */
 /**
  * @typedef {{
  *   nodes: Pt[], visible: [number, number][], obstacles: Pt[][], obstacleNodes: number[][],
@@ -21,6 +30,11 @@ export function readPlan(engine) {
   const nodes = points(nums(call(engine, 'nodes')));
   const visible = pairs(nums(call(engine, 'visible_edges')));
   const obstacles = polygons(nums(call(engine, 'inflated_points')), nums(call(engine, 'inflated_offsets')));
+  /** @type {number[][]} */
+  const obstacleNodes = obstacles.map(() => []);
+  pairs(nums(call(engine, 'node_obstacles'))).forEach(([pi, vi], node) => {
+    if (pi >= 0 && obstacleNodes[pi]) obstacleNodes[pi][vi] = node;
+  });
   const path = nums(call(engine, 'path_nodes'));
   const len = call(engine, 'length');
   const labels = parseJSON(call(engine, 'labels_json'));
@@ -28,7 +42,7 @@ export function readPlan(engine) {
     nodes,
     visible,
     obstacles,
-    obstacleNodes: obstacles.map((poly) => poly.map((p) => nodeAt(nodes, p))),
+    obstacleNodes,
     path,
     length: typeof len === 'number' && Number.isFinite(len) && path.length > 0 ? len : null,
     labels: Array.isArray(labels) ? labels : null,
@@ -36,31 +50,19 @@ export function readPlan(engine) {
   };
 }
 
-/** The node index at point p (within 1e-6), or -1. @param {Pt[]} nodes @param {Pt} p */
-function nodeAt(nodes, p) {
-  for (let i = 1; i + 1 < nodes.length; i++) {
-    if (Math.abs(nodes[i][0] - p[0]) < 1e-6 && Math.abs(nodes[i][1] - p[1]) < 1e-6) return i;
-  }
-  return -1;
-}
-
 /**
- * Plan a scene JSON on a teaching engine with some fields overridden; with `trace` the
- * engine records its search's steps (when it can).
+ * Plan a scene JSON on a teaching engine with some fields overridden.
  * @param {any} engine
  * @param {any} scene parsed scene object
  * @param {Record<string, any>} overrides
- * @param {boolean} [trace]
  * @returns {PlanView|null}
  */
-export function planWith(engine, scene, overrides, trace = false) {
+export function planWith(engine, scene, overrides) {
   if (!engine || !scene || !has(engine, 'set_scene')) return null;
   const text = JSON.stringify({ ...scene, ...overrides });
   try {
     engine.set_scene(text);
-    if (trace && has(engine, 'set_trace')) engine.set_trace(true);
-    if (trace && has(engine, 'plan_traced')) engine.plan_traced();
-    else if (has(engine, 'plan')) engine.plan();
+    engine.plan(); // the engine records its trace on maps small enough to step through
   } catch {
     return null;
   }
@@ -87,3 +89,5 @@ export function sceneObject(getScene) {
   if (typeof s === 'string') return parseJSON(s) ?? null;
   return s && typeof s === 'object' ? s : null;
 }
+
+export { unitOf } from '../view.js';

@@ -1,27 +1,26 @@
 // @ts-check
-// Step-through of the search (issue 7 item 1): Step / Back / Run / Reset over a trace of
+// Step-through of the search: Step / Back / Run / Reset over the engine's trace of
 // Dijkstra or the paper's modified Dijkstra, the node-label table of Figure 9 updating at
 // each step, the node being evaluated and the edge being tried highlighted on the canvas,
 // and at the end the path traced back from Dk through the sources.
-import { el, button, select, clear, fmt, fmtPoint, dname } from './dom.js';
+import { el, button, select, checkbox, clear, fmt, fmtPoint, dname } from './dom.js';
 import { call, parseJSON } from './wasm.js';
 import { planWith } from './model.js';
-import { dijkstraTrace, modifiedTrace, stateAt, applyEvent, describe, fromEngineTrace } from './search.js';
+import { readTrace, stateAt, applyEvent, describe, focusNode, goalStep } from './narrate.js';
 import { COLORS, line, dot, ring, polyline, tag } from './draw.js';
 
-/** @typedef {import('./search.js').TraceEvent} TraceEvent */
+/** @typedef {import('./narrate.js').TraceEvent} TraceEvent */
 /** @typedef {import('./model.js').PlanView} PlanView */
 /** @typedef {import('./draw.js').View} View */
 
 const MAX_ROWS = 400;
 const RUN_MS = 90;
 const RUN_TOTAL_MS = 8000; // Run speeds up on long traces so it ends within about this
-const MAX_REPLAY_NODES = 300; // the page's own replay of the modified search is O(k²) per pass
 
 const MODE_WORDS = { start: 'start', forward: 'forward', reverse: 'reverse', dijkstra: 'Dijkstra' };
 
 /**
- * @param {{engine: () => any, scene: () => any, redraw: () => void}} shared
+ * @param {{engine: () => any, scene: () => any, redraw: () => void, unit: () => string, focus?: () => void}} shared
  */
 export function createStepper(shared) {
   const root = el('div', { class: 'teach-stepper' });
@@ -54,7 +53,7 @@ export function createStepper(shared) {
   // Skip the edge-by-edge detail to the next label change (long traces are tedious to click).
   const labelBtn = button('Next label', () => {
     let n = step + 1;
-    while (n < trace.length && !['label', 'back', 'path'].includes(trace[n - 1].kind)) n++;
+    while (n < trace.length && !['label', 'back', 'path'].includes(trace[n - 1].event)) n++;
     go(n);
   });
   const runBtn = button('Run', () => toggleRun());
@@ -69,19 +68,31 @@ export function createStepper(shared) {
     resetBtn,
     labelBtn,
   ]);
+  // A lecture should not show the answer first: the app's path waits for the read-back.
+  let hidePath = false;
+  const hideSwitch = checkbox('Hide the path until the search reaches the goal', (v) => {
+    hidePath = v;
+    shared.redraw();
+  });
+  hideSwitch.input.classList.add('teach-hide-path');
   const counter = el('p', { class: 'teach-counter', attrs: { 'aria-live': 'off' } });
   const narration = el('p', { class: 'teach-narration', attrs: { 'aria-live': 'polite' } });
   const modeBadge = el('span', { class: 'teach-mode' });
   const source = el('p', { class: 'teach-small' });
   const table = el('table', { class: 'teach-labels' });
-  const caption = el('caption', { text: 'Node labels, as in the paper’s Figure 9 hand count' });
+  const caption = el('caption', { text: 'Node labels L(i) = [source, cost], as in the paper’s Figure 9 hand count' });
+  const costHead = el('th', { attrs: { scope: 'col' }, text: 'Cost' });
   const thead = el('thead', {}, [
-    el('tr', {}, ['Node', '(x, y)', 'Source', 'Cost', 'Mode'].map((h) => el('th', { attrs: { scope: 'col' }, text: h }))),
+    el('tr', {}, [
+      ...['Node', '(x, y)', 'Source'].map((h) => el('th', { attrs: { scope: 'col' }, text: h })),
+      costHead,
+      el('th', { attrs: { scope: 'col' }, text: 'Mode' }),
+    ]),
   ]);
   const tbody = el('tbody');
   table.append(caption, thead, tbody);
   const tableWrap = el('div', { class: 'teach-table-wrap' }, [table]);
-  root.append(intro, methodSel.wrap, bar, el('div', { class: 'teach-status' }, [modeBadge, counter]), narration, tableWrap, source);
+  root.append(intro, methodSel.wrap, hideSwitch.wrap, bar, el('div', { class: 'teach-status' }, [modeBadge, counter]), narration, tableWrap, source);
 
   /** @type {PlanView|null} */
   let plan = null;
@@ -104,20 +115,13 @@ export function createStepper(shared) {
       method = scene.search;
       methodSel.select.value = method;
     }
-    plan = scene ? planWith(shared.engine(), scene, { search: method }, true) : null;
+    plan = scene ? planWith(shared.engine(), scene, { search: method }) : null;
     trace = [];
     if (plan && plan.nodes.length >= 2) {
-      const k = plan.nodes.length;
-      const fromEngine = fromEngineTrace(parseJSON(call(plan.engine, 'search_trace_json')), k);
-      if (fromEngine) {
-        trace = fromEngine;
-        source.textContent = 'Steps from the engine’s own search.';
-      } else if (method === 'modified' && k > MAX_REPLAY_NODES) {
-        source.textContent = `This map has ${k} nodes: too many to step through the modified search by hand. Try Dijkstra, or a smaller map.`;
-      } else {
-        trace = method === 'dijkstra' ? dijkstraTrace(plan.nodes, plan.visible) : modifiedTrace(plan.nodes, plan.visible);
-        source.textContent = 'Steps replayed in the page on the engine’s visibility graph.';
-      }
+      trace = readTrace(parseJSON(call(plan.engine, 'search_trace_json')));
+      source.textContent = trace.length
+        ? 'Steps from the engine’s own search.'
+        : `This map has ${plan.nodes.length} nodes: too many for the engine to record its search step by step. Try a smaller map.`;
     } else {
       source.textContent = 'Nothing to search yet: the map has no start and goal.';
     }
@@ -151,6 +155,7 @@ export function createStepper(shared) {
   /** @param {number} n */
   function go(n) {
     if (dirty) rebuild(true);
+    shared.focus?.();
     const next = Math.max(0, Math.min(n, trace.length));
     const k = plan ? plan.nodes.length : 0;
     if (next < st.step || st.labels.length !== k || st.step > trace.length) st = stateAt(trace, next, k);
@@ -161,12 +166,15 @@ export function createStepper(shared) {
   }
 
   function render() {
+    const unit = shared.unit();
+    costHead.textContent = unit ? `Cost (${unit})` : 'Cost';
     counter.textContent = trace.length ? `Step ${step} of ${trace.length}` : '';
     narration.textContent = st.current ? describe(st.current, dname, fmt) : trace.length ? 'Press Step to begin at D1.' : '';
     modeBadge.textContent = st.mode ? `${MODE_WORDS[st.mode]} mode` : '';
     modeBadge.className = `teach-mode${st.mode ? ' teach-mode-' + st.mode : ''}`;
     const onPath = new Set(st.path ?? st.back);
     const cur = st.current;
+    const focus = focusNode(cur);
     rows.forEach((tr, i) => {
       const l = st.labels[i];
       const cells = tr.children;
@@ -178,16 +186,30 @@ export function createStepper(shared) {
         st.settled.has(i) ? 'teach-settled' : '',
         onPath.has(i) ? 'teach-on-path' : '',
         st.changed === i ? 'teach-changed' : '',
-        cur && ((cur.kind === 'settle' && cur.node === i) || (cur.kind === 'relax' && cur.to === i)) ? 'teach-current' : '',
+        focus === i ? 'teach-current' : '',
       ]
         .filter(Boolean)
         .join(' ');
     });
+    scrollToRow(focus ?? (step >= trace.length && trace.length ? rows.length - 1 : null));
     stepBtn.disabled = step >= trace.length;
     labelBtn.disabled = step >= trace.length;
     backBtn.disabled = step <= 0;
     runBtn.disabled = trace.length === 0;
     resetBtn.disabled = step === 0 && timer === null;
+  }
+
+  /**
+   * Keep row `i` in view inside the table's own scroll box (not the page's: a lecture's
+   * screen must not jump). @param {number|null} i
+   */
+  function scrollToRow(i) {
+    const tr = i === null ? null : rows[i];
+    if (!tr || tableWrap.clientHeight === 0) return;
+    const top = tr.offsetTop - (thead.offsetHeight || 0);
+    const bottom = tr.offsetTop + tr.offsetHeight;
+    if (top < tableWrap.scrollTop) tableWrap.scrollTop = Math.max(0, top);
+    else if (bottom > tableWrap.scrollTop + tableWrap.clientHeight) tableWrap.scrollTop = bottom - tableWrap.clientHeight;
   }
 
   function toggleRun() {
@@ -225,18 +247,18 @@ export function createStepper(shared) {
     });
     for (const i of st.settled) if (nodes[i]) dot(g, v, nodes[i], COLORS[st.labels[i].mode ?? 'start'], 4);
     const cur = st.current;
-    if (cur?.kind === 'relax' && nodes[cur.from] && nodes[cur.to]) {
+    if (cur?.event === 'relax' && nodes[cur.from] && nodes[cur.to]) {
       line(g, v, nodes[cur.from], nodes[cur.to], cur.better ? COLORS[cur.mode] : COLORS.start, 4);
       ring(g, v, nodes[cur.to], COLORS[cur.mode], 9);
-      tag(g, v, nodes[cur.to], `${dname(cur.to)}: ${fmt(cur.cost)}`, COLORS.ink);
-    } else if (cur?.kind === 'settle' && nodes[cur.node]) {
-      ring(g, v, nodes[cur.node], COLORS[cur.mode], 10);
+      tag(g, v, nodes[cur.to], `${dname(cur.to)}: ${fmt(cur.new)}`, COLORS.ink);
+    } else if ((cur?.event === 'settle' || cur?.event === 'evaluate') && nodes[cur.node]) {
+      ring(g, v, nodes[cur.node], COLORS[cur.event === 'settle' ? 'dijkstra' : cur.mode], 10);
       tag(g, v, nodes[cur.node], dname(cur.node), COLORS.ink);
-    } else if (cur?.kind === 'back' && nodes[cur.node] && nodes[cur.source]) {
+    } else if (cur?.event === 'back' && nodes[cur.node] && nodes[cur.source]) {
       polyline(g, v, nodes, st.back, COLORS.path, 6);
       ring(g, v, nodes[cur.source], COLORS.path, 10);
       tag(g, v, nodes[cur.node], `L(${cur.node + 1}) = [${dname(cur.source)}, ${fmt(cur.cost)}]`, COLORS.ink);
-    } else if (cur?.kind === 'label' && nodes[cur.node]) {
+    } else if (cur?.event === 'label' && nodes[cur.node]) {
       if (cur.source !== null && nodes[cur.source]) line(g, v, nodes[cur.source], nodes[cur.node], COLORS[cur.mode], 4);
       ring(g, v, nodes[cur.node], COLORS[cur.mode], 10);
       tag(g, v, nodes[cur.node], `L(${cur.node + 1}) = [${cur.source === null ? '–' : dname(cur.source)}, ${fmt(cur.cost)}]`, COLORS.ink);
@@ -262,5 +284,23 @@ export function createStepper(shared) {
     },
     draw,
     stop: stopRun,
+    /** Whether the app's path layer waits: the switch is on and the search has not reached the goal. */
+    hidesPath: () => hidePath && (!plan || trace.length === 0 || step < goalStep(trace)),
+    hidesPathSwitch: () => hidePath,
+    setHidePath(/** @type {boolean} */ on) {
+      hidePath = on;
+      hideSwitch.input.checked = on;
+      shared.redraw();
+    },
+    // The keyboard's steps in presentation mode (→/Space, ←, Home, End).
+    step: () => go(step + 1),
+    back: () => go(step - 1),
+    reset() {
+      stopRun();
+      go(0);
+    },
+    run: () => toggleRun(),
+    /** The table's scroll box (its current row stays in view). */
+    tableWrap,
   };
 }

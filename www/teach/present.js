@@ -1,0 +1,87 @@
+// @ts-check
+// Presentation mode: the map full screen with the step-through beside it in large type, the
+// side panel hidden, and the keyboard stepping the search (→ or Space step, ← back, Home
+// reset, End run, Esc leave). While presenting, the path waits until the search reaches the
+// goal (the step-through's switch, on by default here).
+import { el, button } from './dom.js';
+
+/** Keys and what they do; anything else goes to the page as usual. */
+const KEYS = /** @type {const} */ ({ ArrowRight: 'step', ' ': 'step', ArrowLeft: 'back', Home: 'reset', End: 'run', Escape: 'stop' });
+
+/**
+ * @param {{
+ *   stepper: ReturnType<typeof import('./stepper.js').createStepper>,
+ *   stepSection: HTMLDetailsElement,
+ *   redraw: () => void,
+ *   refresh: () => void,
+ * }} shared
+ */
+export function createPresenter(shared) {
+  const dock = el('aside', { class: 'teach-dock teach', attrs: { 'aria-label': 'Presentation: step through the search' } });
+  const exit = button('Leave presentation (Esc)', () => stop(), 'teach-present-exit');
+  const keys = el('p', { class: 'teach-keys', text: '→ or Space: step · ←: back · Home: reset · End: run · Esc: leave' });
+  dock.append(el('div', { class: 'teach-dock-head' }, [el('h2', { text: 'Step through the search' }), exit]), keys);
+  let on = false;
+  let wentFull = false;
+  /** Where the step-through lives in the panel, to put it back. @type {Comment|null} */
+  let home = null;
+  let hadHidePath = false;
+
+  /** @param {KeyboardEvent} e */
+  function onKey(e) {
+    if (!on || e.ctrlKey || e.metaKey || e.altKey) return;
+    const what = KEYS[/** @type {keyof typeof KEYS} */ (e.key)];
+    if (!what) return;
+    // Before the page's own keys (the canvas pans with the arrows): a lecture steps.
+    e.preventDefault();
+    e.stopImmediatePropagation();
+    if (what === 'stop') stop();
+    else shared.stepper[what]();
+  }
+
+  function onFullscreen() {
+    if (on && wentFull && !document.fullscreenElement) stop();
+  }
+
+  function start() {
+    if (on) return;
+    on = true;
+    home = document.createComment('step-through');
+    shared.stepper.element.before(home);
+    dock.append(shared.stepper.element);
+    (document.querySelector('.app') ?? document.body).append(dock);
+    document.body.classList.add('tp-present');
+    hadHidePath = shared.stepper.hidesPathSwitch();
+    shared.stepper.setHidePath(true);
+    window.addEventListener('keydown', onKey, true);
+    document.addEventListener('fullscreenchange', onFullscreen);
+    wentFull = false;
+    const root = document.documentElement;
+    if (typeof root.requestFullscreen === 'function' && !document.fullscreenElement) {
+      root.requestFullscreen().then(() => { wentFull = true; }, () => {}); // refused (no gesture, an iframe): presenting in the window
+    }
+    shared.refresh();
+    shared.redraw();
+    exit.focus();
+  }
+
+  function stop() {
+    if (!on) return;
+    on = false;
+    window.removeEventListener('keydown', onKey, true);
+    document.removeEventListener('fullscreenchange', onFullscreen);
+    shared.stepper.stop();
+    if (home) {
+      home.replaceWith(shared.stepper.element);
+      home = null;
+    }
+    dock.remove();
+    document.body.classList.remove('tp-present');
+    shared.stepper.setHidePath(hadHidePath);
+    if (wentFull && document.fullscreenElement) document.exitFullscreen().catch(() => {});
+    wentFull = false;
+    shared.redraw();
+  }
+
+  return { start, stop, on: () => on, toggle: () => (on ? stop() : start()), dock };
+}
