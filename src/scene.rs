@@ -1,10 +1,16 @@
 //! The scene model: what the planner plans on, its JSON form (version 1) and the
 //! share-link codec ([`link`]).
 //!
-//! JSON (pixel coordinates, y down); only `start`, `goal` and `obstacles` are required:
+//! JSON (pixel-area coordinates, y down unless `y_up`); only `start`, `goal` and
+//! `obstacles` are required:
 //! `{"version":1,"width":W,"height":H,"start":[x,y],"goal":[x,y],"obstacles":[[[x,y],…],…],
 //!   "convexify":true,"margin":px,"vehicle":{…},"scale_m_per_px":s,
-//!   "visibility":"exact"|"paper","search":"dijkstra"|"modified","smooth":false}`
+//!   "visibility":"exact"|"paper","search":"dijkstra"|"modified","smooth":false,
+//!   "units":"px"|"m"|"paper"|label,"y_up":false}`
+//!
+//! `units` and `y_up` are for people and the view only (what a coordinate unit is, which
+//! way y points; the paper's figures use `"units":"paper","y_up":true`); both are
+//! optional and written back only when set, so older scenes read and write unchanged.
 //!
 //! Strict: unknown fields, wrong types, NaN/∞ (which JSON cannot even spell) and polygons
 //! with fewer than 3 distinct vertices are errors naming the field, e.g.
@@ -48,6 +54,42 @@ pub struct Scene {
     pub search: SearchMethod,
     /// Round corners with arcs of radius ≥ R_min (car-like smoothing, beyond the paper).
     pub smooth: bool,
+    // -- presentation: words and orientation only; the planner reads neither ------------
+    /// What one coordinate unit is, for people: `"px"` (the meaning when absent), `"m"`,
+    /// `"paper"` (the paper's own unnamed units) or another short label.
+    pub units: Option<String>,
+    /// Whether y points up (the paper's figures) rather than down (pictures).
+    pub y_up: bool,
+}
+
+/// Longest `units` label a scene may carry.
+pub const MAX_UNITS_LABEL: usize = 16;
+
+/// Check a `units` label: 1–[`MAX_UNITS_LABEL`] characters, none of them a control (the
+/// JSON reader and the share-link decoder both ask this).
+pub fn validate_units(s: &str) -> Result<(), Error> {
+    let n = s.chars().count();
+    if n == 0 || n > MAX_UNITS_LABEL || s.chars().any(char::is_control) {
+        return Err(bad(
+            "units",
+            format!("must be 1 to {MAX_UNITS_LABEL} printable characters, not {s:?}"),
+        ));
+    }
+    Ok(())
+}
+
+fn units_label(v: &Value) -> Result<String, Error> {
+    let s = v.as_str().ok_or_else(|| {
+        bad(
+            "units",
+            format!(
+                "must be a string such as \"px\", \"m\" or \"paper\", not {}",
+                type_name(v)
+            ),
+        )
+    })?;
+    validate_units(s)?;
+    Ok(s.to_string())
 }
 
 /// Largest number of obstacle vertices a scene may have (keeps every input plannable).
@@ -175,6 +217,8 @@ impl Scene {
             visibility: VisibilityMethod::Exact,
             search: SearchMethod::Dijkstra,
             smooth: false,
+            units: None,
+            y_up: false,
         };
         (s.width, s.height) = s.content_extent();
         s
@@ -201,7 +245,7 @@ impl Scene {
                 format!("must be a JSON object, not {}", type_name(&root)),
             )
         })?;
-        const KNOWN: [&str; 13] = [
+        const KNOWN: [&str; 15] = [
             "version",
             "width",
             "height",
@@ -215,9 +259,11 @@ impl Scene {
             "visibility",
             "search",
             "smooth",
+            "units",
+            "y_up",
         ];
         if let Some(k) = obj.keys().find(|k| !KNOWN.contains(&k.as_str())) {
-            return Err(bad(k.as_str(), "unknown field (known: version, width, height, start, goal, obstacles, convexify, margin, vehicle, scale_m_per_px, visibility, search, smooth)"));
+            return Err(bad(k.as_str(), "unknown field (known: version, width, height, start, goal, obstacles, convexify, margin, vehicle, scale_m_per_px, visibility, search, smooth, units, y_up)"));
         }
         if let Some(v) = obj.get("version") {
             if v.as_u64() != Some(1) {
@@ -291,6 +337,12 @@ impl Scene {
         }
         if let Some(v) = obj.get("smooth") {
             scene.smooth = boolean(v, "smooth")?;
+        }
+        if let Some(v) = obj.get("units") {
+            scene.units = Some(units_label(v)?);
+        }
+        if let Some(v) = obj.get("y_up") {
+            scene.y_up = boolean(v, "y_up")?;
         }
         if let Some(v) = obj.get("margin") {
             let m = number(v, "margin")?;
@@ -380,6 +432,9 @@ impl Scene {
         if let Some(v) = &self.vehicle {
             v.validate()?;
         }
+        if let Some(u) = &self.units {
+            validate_units(u)?;
+        }
         Ok(())
     }
 
@@ -431,11 +486,20 @@ impl Scene {
             o.push_str(&json_num(s));
         }
         o.push_str(&format!(
-            ",\"visibility\":\"{}\",\"search\":\"{}\",\"smooth\":{}}}",
+            ",\"visibility\":\"{}\",\"search\":\"{}\",\"smooth\":{}",
             self.visibility.name(),
             self.search.name(),
             self.smooth
         ));
+        // Written only when set, so a version-1 scene without them reads and writes as before.
+        if let Some(u) = &self.units {
+            o.push_str(",\"units\":");
+            o.push_str(&serde_json::to_string(u).unwrap_or_else(|_| "\"px\"".into()));
+        }
+        if self.y_up {
+            o.push_str(",\"y_up\":true");
+        }
+        o.push('}');
         o
     }
 
@@ -526,5 +590,36 @@ mod tests {
         let v = s.vehicle.unwrap();
         assert!((s.effective_margin() - v.l_min_m() / 0.1).abs() < 1e-12);
         assert!((s.r_min_px() - v.r_min_m() / 0.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn units_and_y_up_read_validate_and_write_back() {
+        let s = Scene::from_json(
+            r#"{"start":[0,0],"goal":[25,25],"obstacles":[],"units":"paper","y_up":true}"#,
+        )
+        .unwrap();
+        assert_eq!((s.units.as_deref(), s.y_up), (Some("paper"), true));
+        assert!(
+            s.to_json().ends_with(r#","units":"paper","y_up":true}"#),
+            "{}",
+            s.to_json()
+        );
+        assert_eq!(Scene::from_json(&s.to_json()).unwrap(), s);
+        // Absent: read as before, and not written.
+        let old = Scene::from_json(r#"{"start":[0,0],"goal":[9,9],"obstacles":[]}"#).unwrap();
+        assert_eq!((old.units.as_deref(), old.y_up), (None, false));
+        assert!(!old.to_json().contains("units") && !old.to_json().contains("y_up"));
+        for (bad_json, want) in [
+            (
+                r#""units":"""#,
+                "scene: units: must be 1 to 16 printable characters",
+            ),
+            (r#""units":3"#, "scene: units: must be a string"),
+            (r#""y_up":"yes""#, "scene: y_up: must be true or false"),
+        ] {
+            let text = format!(r#"{{"start":[0,0],"goal":[9,9],"obstacles":[],{bad_json}}}"#);
+            let e = Scene::from_json(&text).unwrap_err().to_string();
+            assert!(e.starts_with(want), "{e}");
+        }
     }
 }

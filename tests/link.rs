@@ -567,7 +567,7 @@ mod properties {
                 visibility: if flags[2] { VisibilityMethod::Paper } else { VisibilityMethod::Exact },
                 search: if flags[3] { SearchMethod::Modified } else { SearchMethod::Dijkstra },
                 margin: if flags[4] { margin.map(|m| (m * 4.0).round() / 4.0) } else { margin },
-                vehicle, scale_m_per_px: scale,
+                vehicle, scale_m_per_px: scale, units: None, y_up: false,
             }
         }
     }
@@ -645,4 +645,27 @@ mod properties {
             let _ = decode_link(&text);
         }
     }
+}
+
+#[test]
+fn y_up_and_units_ride_in_the_link() {
+    let base = Scene::from_json(include_str!("data/figure9.json")).unwrap();
+    let plain = encode_link(&base, &ViewSettings::default());
+    for (units, y_up) in [
+        (Some("paper"), true),
+        (Some("m"), false),
+        (None, true),
+        (Some("ft²"), true),
+    ] {
+        let mut s = base.clone();
+        s.units = units.map(String::from);
+        s.y_up = y_up;
+        let link = encode_link(&s, &ViewSettings::default());
+        assert_ne!(link, plain);
+        let (back, _) = decode_link(&format!("#{link}")).unwrap();
+        assert_eq!(back, s, "{units:?} {y_up}");
+    }
+    // A map without them encodes as before and decodes without them.
+    let (back, _) = decode_link(&format!("#{plain}")).unwrap();
+    assert_eq!((back.units, back.y_up), (None, false));
 }

@@ -14,7 +14,10 @@
 //!   common divisor of all quantised values, so a map of whole pixels costs no hundredths), then
 //!   width, height, start, goal, and the obstacles: count, then per obstacle its vertex count, two
 //!   Exp-Golomb orders (x, y; chosen per obstacle to minimise its size) and the zigzag deltas of
-//!   its vertices from the previous vertex in the stream.
+//!   its vertices from the previous vertex in the stream;
+//! * only when the scene has `y_up` or `units`: a 1 bit, y_up, has-units, and the units as a
+//!   2-bit code (px, m, paper) or 0 and a UTF-8 label (Exp-Golomb length − 1, bytes). Links
+//!   without it end in zero padding, which reads as neither.
 //!
 //! Exp-Golomb codes (rather than byte varints) make every delta cost about twice its bit length
 //! only in the worst case and its bit length plus a few bits typically; with deflate on top this
@@ -30,6 +33,7 @@
 //!     obstacles: vec![vec![pt(100.0, 100.0), pt(150.0, 100.25), pt(125.0, 160.0)]],
 //!     convexify: true, margin: Some(4.5), vehicle: None, scale_m_per_px: None,
 //!     visibility: Default::default(), search: Default::default(), smooth: false,
+//!     units: None, y_up: false,
 //! };
 //! let link = encode_link(&scene, &ViewSettings::default());
 //! assert!(link.starts_with("v1."));
@@ -267,8 +271,59 @@ pub fn encode_link(scene: &Scene, view: &ViewSettings) -> String {
         }
     }
 
+    // Presentation extension: written only when set, so links of other maps stay as they
+    // were; old links end in zero padding, which reads as "none".
+    if scene.y_up || scene.units.is_some() {
+        w.bit(true);
+        w.bit(scene.y_up);
+        w.bit(scene.units.is_some());
+        if let Some(u) = &scene.units {
+            match UNIT_CODES.iter().position(|c| *c == u.as_str()) {
+                Some(i) => w.bits(i as u128 + 1, 2),
+                None => {
+                    w.bits(0, 2);
+                    w.exp_golomb(u.len() as u64 - 1, 2);
+                    for &b in u.as_bytes() {
+                        w.bits(b as u128, 8);
+                    }
+                }
+            }
+        }
+    }
+
     let packed = miniz_oxide::deflate::compress_to_vec_zlib(&w.bytes, 10);
     format!("{LINK_PREFIX}{}", base64url_encode(&packed))
+}
+
+/// Units with a 2-bit code in links (code = index + 1; 0 = a label follows).
+const UNIT_CODES: [&str; 3] = ["px", "m", "paper"];
+
+/// The optional presentation extension after the obstacles: `units` and `y_up`.
+fn read_presentation(r: &mut BitReader) -> Result<(Option<String>, bool), Error> {
+    if r.pos >= r.bytes.len() * 8 || !r.bit()? {
+        return Ok((None, false));
+    }
+    let y_up = r.bit()?;
+    if !r.bit()? {
+        return Ok((None, y_up));
+    }
+    let code = r.bits(2)? as usize;
+    let units = match code.checked_sub(1) {
+        Some(i) => UNIT_CODES[i.min(UNIT_CODES.len() - 1)].to_string(),
+        None => {
+            let n = r.exp_golomb(2)? + 1;
+            if n > 4 * crate::scene::MAX_UNITS_LABEL as u64 {
+                return Err(damaged());
+            }
+            let bytes = (0..n)
+                .map(|_| r.bits(8).map(|b| b as u8))
+                .collect::<Result<Vec<u8>, Error>>()?;
+            let s = String::from_utf8(bytes).map_err(|_| damaged())?;
+            crate::scene::validate_units(&s).map_err(|_| damaged())?;
+            s
+        }
+    };
+    Ok((Some(units), y_up))
 }
 
 // ---- decode -------------------------------------------------------------------------------
@@ -438,6 +493,7 @@ fn read_body(body: &[u8]) -> Result<(Scene, ViewSettings), Error> {
         }
         obstacles.push(poly);
     }
+    let (units, y_up) = read_presentation(&mut r)?;
     r.finish()?;
 
     let scene = Scene {
@@ -453,6 +509,8 @@ fn read_body(body: &[u8]) -> Result<(Scene, ViewSettings), Error> {
         visibility,
         search,
         smooth,
+        units,
+        y_up,
     };
     Ok((
         scene,

@@ -102,7 +102,7 @@ mod tests;
 
 pub use cache::{build_visibility_cached, CachedBuild, VisibilityCache};
 use concave::*;
-pub use explain::{explain_exact, ExactReason};
+pub use explain::{chord, detection_points, explain_exact, half_plane, ExactReason};
 pub use grid::GRID_WORK_PER_N2_LOG_N;
 use grid::*;
 pub use lazy::{LazyGraph, LAZY_WORK_PER_N2_LOG_N};
@@ -542,24 +542,9 @@ impl ObstacleIndex {
     /// The paper's test (formula 15 with detection points): the first detection point
     /// strictly inside an obstacle, and that obstacle. `None`: the pair is connected.
     pub fn paper_detection(&self, a: Point, b: Point) -> Option<(Point, usize)> {
-        let (p, q) = if a.x <= b.x { (a, b) } else { (b, a) };
-        if q.x == p.x {
-            return None; // no x steps: the paper never looks (its blind spot)
-        }
-        let slope = (q.y - p.y) / (q.x - p.x);
-        // At most MAX_DETECTION_POINTS steps (and never a step that rounds to nothing),
-        // so absurd coordinates cannot hang the test.
-        let steps = (q.x - p.x - 1.0)
-            .floor()
-            .clamp(0.0, MAX_DETECTION_POINTS as f64) as usize;
-        for s in 1..=steps {
-            let x = p.x + s as f64;
-            let d = Point::new(x, p.y + slope * (x - p.x));
-            if let Some(pi) = self.containing(d) {
-                return Some((d, pi));
-            }
-        }
-        None
+        // A vertical segment has no x steps: the paper never looks (its blind spot).
+        detection_points(a, b, MAX_DETECTION_POINTS)
+            .find_map(|d| self.containing(d).map(|pi| (d, pi)))
     }
 }
 
