@@ -1,12 +1,14 @@
 // @ts-check
-// The example maps. Coordinates are pixels, y down. The paper's figures are copied here
-// (not read from anywhere at run time) so the site stands alone.
+// The example maps. Coordinates are in the pixel-area frame, y down, except the paper's
+// own figures (Figure 9, Case 2), which keep the paper's units and orientation (y up, the
+// scene's "units":"paper","y_up":true). They are copied here (not read from anywhere at
+// run time) so the site stands alone.
 
 /**
  * @typedef {{wheelbase_m:number, tread_m:number, max_steer_deg:number, length_m:number, width_m:number, turn_angle_deg:number}} Vehicle
  * @typedef {{version:1, width:number, height:number, start:number[], goal:number[], obstacles:number[][][],
  *   convexify?:boolean, margin?:number, vehicle?:Vehicle, scale_m_per_px?:number,
- *   visibility?:'exact'|'paper', search?:'dijkstra'|'modified', smooth?:boolean}} Scene
+ *   visibility?:'exact'|'paper', search?:'dijkstra'|'modified', smooth?:boolean, units?:string, y_up?:boolean}} Scene
  * @typedef {{id:string, label:string, scene?:Scene, image?:{width:number, height:number, polygons:number[][][]}, note:string}} Example
  */
 
@@ -23,14 +25,14 @@ export const PAPER_VEHICLE = Object.freeze({
 
 /**
  * A regular polygon as the paper's GUI places it: centre, radius (circumradius), sides;
- * the first vertex points up.
- * @param {number} cx @param {number} cy @param {number} r @param {number} sides
+ * the first vertex points up the screen (towards −y, or +y on a map with y up).
+ * @param {number} cx @param {number} cy @param {number} r @param {number} sides @param {boolean} [yUp]
  * @returns {number[][]}
  */
-export function regularPolygon(cx, cy, r, sides) {
+export function regularPolygon(cx, cy, r, sides, yUp = false) {
   const out = [];
   for (let i = 0; i < sides; i++) {
-    const a = -Math.PI / 2 + (2 * Math.PI * i) / sides;
+    const a = (yUp ? Math.PI / 2 : -Math.PI / 2) + (2 * Math.PI * i) / sides;
     out.push([round2(cx + r * Math.cos(a)), round2(cy + r * Math.sin(a))]);
   }
   return out;
@@ -58,34 +60,46 @@ export function makeScene(s) {
   };
 }
 
-// Case 2 of the paper's GUI, workspace (0,0)–(25,25) × 20 px.
-const U = 20;
-/** @returns {Scene} */
+/** The paper's figures: its own units, y up, no pixels. */
+const PAPER = /** @type {const} */ ({ units: 'paper', y_up: true });
+
+/**
+ * Case 2 of the paper's GUI: the workspace (0, 0)–(25, 25) in the paper's units, y up,
+ * triangle, pentagon and hexagon by centre and radius. The small robot's band at 1 m per
+ * unit (the map as drawn before at 20 px per unit and 5 cm per pixel).
+ * @returns {Scene}
+ */
 export function case2() {
   return makeScene({
-    width: 25 * U, height: 25 * U,
-    start: [0, 0], goal: [25 * U, 25 * U],
+    width: 25, height: 25,
+    start: [0, 0], goal: [25, 25],
     obstacles: [
-      regularPolygon(10 * U, 5 * U, 3 * U, 3),
-      regularPolygon(15 * U, 15 * U, 3 * U, 5),
-      regularPolygon(20 * U, 20 * U, 2 * U, 6),
+      regularPolygon(10, 5, 3, 3, true),
+      regularPolygon(15, 15, 3, 5, true),
+      regularPolygon(20, 20, 2, 6, true),
     ],
+    scale_m_per_px: 1,
+    ...PAPER,
   });
 }
 
-/** Figure 9 (maths coordinates, y up) flipped to y down and scaled × 20. */
+/**
+ * Figure 9, the paper's worked example, exactly as the paper draws it (tests/data/figure9.json):
+ * D2 = (5, 5), no safety band, path D1 → D7 → D13 → D12 → D14 of length 37.43. At this scale the
+ * paper's unit x steps are its own, so its test cuts O2's corner (37.24).
+ * @returns {Scene}
+ */
 function figure9() {
-  /** @param {number[][]} pts */
-  const flip = (pts) => pts.map(([x, y]) => [x * U, (25 - y) * U]);
   return makeScene({
-    width: 25 * U, height: 25 * U,
-    start: [0, 25 * U], goal: [25 * U, 0],
+    width: 25, height: 25,
+    start: [0, 0], goal: [25, 25],
     obstacles: [
-      flip([[5, 5], [3, 9], [5, 13], [10, 13], [12, 9], [10, 5]]),
-      flip([[14, 15], [13, 16], [17, 23], [19, 23], [23, 16], [22, 15]]),
+      [[5, 5], [3, 9], [5, 13], [10, 13], [12, 9], [10, 5]],
+      [[14, 15], [13, 16], [17, 23], [19, 23], [23, 16], [22, 15]],
     ],
-    // The worked example has no safety band: its path is 37.4346 units = 748.69 px.
     margin: 0,
+    search: 'modified',
+    ...PAPER,
   });
 }
 
@@ -130,8 +144,8 @@ function concaveU() {
 
 /** @type {Example[]} */
 export const EXAMPLES = [
-  { id: 'case2', label: 'Case 2', scene: case2(), note: 'The paper’s GUI case: triangle, pentagon and hexagon by centre and radius.' },
-  { id: 'figure9', label: 'Figure 9', scene: figure9(), note: 'The paper’s worked example, no safety band: path D1 → D7 → D13 → D12 → D14.' },
+  { id: 'case2', label: 'Case 2', scene: case2(), note: 'The paper’s GUI case in its own units (y up): triangle, pentagon and hexagon by centre and radius.' },
+  { id: 'figure9', label: 'Figure 9', scene: figure9(), note: 'The paper’s worked example in its own units (y up), no safety band: path D1 → D7 → D13 → D12 → D14, length 37.43.' },
   {
     id: 'table1', label: 'Table 1 polygons', note: 'An image rendered from Table 1’s true vertices, then detected.',
     image: { width: 320, height: 240, polygons: TABLE1 },

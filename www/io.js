@@ -1,7 +1,7 @@
 // @ts-check
 // Getting maps in and out: file inputs, drag-and-drop, paste; PNG / SVG / scene JSON
 // downloads; scene JSON import; the share link button.
-import { sceneSVG } from './render.js';
+import { scenePNG, sceneSVG } from './render.js';
 
 /** @param {string} id */
 const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
@@ -58,15 +58,34 @@ export function setupIO(app) {
     }
   });
 
-  el('export-png').addEventListener('click', () => {
-    app.canvas.toBlob((/** @type {Blob|null} */ b) => {
-      if (b) download(b, 'turnpath-view.png');
-      else app.alert('The view could not be saved as PNG.');
-    }, 'image/png');
+  // Exports for slides: the map as drawn, every visible layer and teaching overlay, framed
+  // without the page around it; the PNG at 1×, 2× or 4× its size on screen.
+  const pngButton = el('export-png');
+  pngButton.textContent = 'PNG of map';
+  const factor = document.createElement('select');
+  factor.id = 'export-scale';
+  factor.setAttribute('aria-label', 'PNG size');
+  for (const f of [1, 2, 4]) factor.append(new Option(`${f}×`, String(f), f === 2, f === 2));
+  pngButton.after(factor);
+  /** What the canvas shows, for an export. */
+  const state = () => ({
+    scene: app.editor.scene, plan: app.plan, detection: app.detection, layers: app.ui.layers,
+    selected: -1, hover: null, draft: null, draftCursor: null, overlays: app.overlays,
+  });
+  pngButton.addEventListener('click', async () => {
+    const f = Number(factor.value) || 1;
+    try {
+      const blob = await scenePNG(app.view, state(), f);
+      download(blob, `turnpath-map@${f}x.png`);
+    } catch (e) {
+      app.alert(`The map could not be saved as PNG: ${e instanceof Error ? e.message : String(e)}`);
+    }
+    app.redraw(); // the overlays drew into the export's frame
   });
   el('export-svg').addEventListener('click', () => {
-    const svg = sceneSVG(app.editor.scene, app.plan, app.ui.layers);
-    download(new Blob([svg], { type: 'image/svg+xml' }), 'turnpath-scene.svg');
+    const svg = sceneSVG(app.view, state());
+    download(new Blob([svg], { type: 'image/svg+xml' }), 'turnpath-map.svg');
+    app.redraw();
   });
   el('export-json').addEventListener('click', () => {
     download(new Blob([JSON.stringify(app.editor.scene, null, 1)], { type: 'application/json' }), 'turnpath-scene.json');

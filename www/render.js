@@ -14,7 +14,8 @@
  *   (hidesPath: the overlay asks for the path layer to wait, e.g. until a step-through reaches the goal)
  * @typedef {{scene:any, plan:PlanView|null, detection:DetectionView|null, layers:Record<string, boolean>,
  *   selected:number, hover:{kind:string, index:number, vertex?:number}|null, draft:number[][]|null, draftCursor:number[]|null,
- *   overlays:Overlay[]}} RenderState
+ *   overlays:Overlay[], exporting?:boolean}} RenderState
+ *   (exporting: a picture for slides: white around the map, no grid, shadow or editing handles)
  */
 
 /** Layer ids (the share link's layer keys), their labels (exactly as the issue names them) and colours. */
@@ -115,7 +116,7 @@ export function draw(ctx, view, s) {
   const { scene, plan, detection: det, layers: L } = s;
   const k = view.dpr;
   ctx.setTransform(k, 0, 0, k, 0, 0);
-  ctx.fillStyle = C.outside;
+  ctx.fillStyle = s.exporting ? C.map : C.outside;
   ctx.fillRect(0, 0, view.width, view.height);
 
   const px = 1 / view.scale; // one CSS pixel in world units
@@ -128,13 +129,13 @@ export function draw(ctx, view, s) {
   // The workspace.
   const W = scene.width, H = scene.height;
   ctx.shadowColor = 'rgba(15, 23, 42, 0.18)';
-  ctx.shadowBlur = 12;
+  ctx.shadowBlur = s.exporting ? 0 : 12;
   ctx.fillStyle = C.map;
   ctx.fillRect(0, 0, W, H);
   ctx.shadowBlur = 0;
   ctx.shadowColor = 'transparent';
   const step = gridStep(view.scale);
-  if (step * view.scale > 12) {
+  if (step * view.scale > 12 && !s.exporting) {
     ctx.beginPath();
     for (let x = step; x < W; x += step) { ctx.moveTo(x, 0); ctx.lineTo(x, H); }
     for (let y = step; y < H; y += step) { ctx.moveTo(0, y); ctx.lineTo(W, y); }
@@ -267,7 +268,7 @@ export function draw(ctx, view, s) {
     ctx.stroke();
   }
 
-  drawHandles(ctx, view, s);
+  if (!s.exporting) drawHandles(ctx, view, s);
 
   if (plan && showPath && plan.reachable) {
     ctx.fillStyle = C.path;
@@ -394,47 +395,165 @@ function marker(ctx, view, p, color, letter, hot) {
   ctx.textAlign = 'start';
 }
 
+// ---- exports for slides ----------------------------------------------------------------
+
+/** CSS pixels kept around the map in exports: room for the S/G markers and labels. */
+const EXPORT_MARGIN = 28;
+
 /**
- * The scene (and its plan) as a standalone SVG document string. Text content only.
- * @param {any} scene @param {PlanView|null} plan @param {Record<string, boolean>} L
+ * A view framing the whole map, the band and the start and goal at `like`'s zoom and
+ * orientation, `EXPORT_MARGIN` around, nothing of the page around it.
+ * @param {View} like @param {any} scene @param {PlanView|null} plan @param {number} dpr device pixels per CSS pixel
+ * @returns {View}
  */
-export function sceneSVG(scene, plan, L) {
-  const f = (/** @type {number} */ v) => (Math.round(v * 100) / 100).toString();
-  const pts = (/** @type {number[][]} */ p) => p.map(([x, y]) => `${f(x)},${f(y)}`).join(' ');
-  const flatPolys = (/** @type {Float64Array} */ xy, /** @type {Uint32Array} */ off) => {
-    const out = [];
-    for (let i = 0; i + 1 < off.length; i++) {
-      const p = [];
-      for (let j = off[i]; j < off[i + 1]; j++) p.push([xy[2 * j], xy[2 * j + 1]]);
-      out.push(p);
-    }
-    return out;
-  };
-  const parts = [
-    `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${f(scene.width)} ${f(scene.height)}" width="${f(scene.width)}" height="${f(scene.height)}">`,
-    `<rect width="100%" height="100%" fill="#fff"/>`,
-  ];
-  if (plan && L.margin && plan.margin > 0) {
-    for (const p of flatPolys(plan.inflated.xy, plan.inflated.offsets)) {
-      parts.push(`<polygon points="${pts(p)}" fill="rgba(251,191,36,0.22)" stroke="#d97706" stroke-dasharray="5 4"/>`);
-    }
+export function exportView(like, scene, plan, dpr = 1) {
+  const xs = [0, scene.width, scene.start[0], scene.goal[0]];
+  const ys = [0, scene.height, scene.start[1], scene.goal[1]];
+  if (plan) for (let i = 0; i + 1 < plan.inflated.xy.length; i += 2) { xs.push(plan.inflated.xy[i]); ys.push(plan.inflated.xy[i + 1]); }
+  const [x0, x1, y0, y1] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
+  const v = Object.create(Object.getPrototypeOf(like));
+  Object.assign(v, like);
+  v.dpr = dpr;
+  v.width = Math.ceil((x1 - x0) * v.scale + 2 * EXPORT_MARGIN);
+  v.height = Math.ceil((y1 - y0) * v.scale + 2 * EXPORT_MARGIN);
+  v.tx = EXPORT_MARGIN - x0 * v.scale;
+  v.ty = v.yUp ? EXPORT_MARGIN + y1 * v.scale : EXPORT_MARGIN - y0 * v.scale;
+  return v;
+}
+
+/**
+ * The map as drawn on screen (every visible layer and overlay) as a PNG at `factor` ×
+ * its on-screen size, without the page's margins, toolbar or selection.
+ * @param {View} like @param {RenderState} state @param {number} factor 1, 2 or 4
+ * @returns {Promise<Blob>}
+ */
+export function scenePNG(like, state, factor) {
+  const v = exportView(like, state.scene, state.plan, factor);
+  const c = new OffscreenCanvas(Math.round(v.width * factor), Math.round(v.height * factor));
+  const g = /** @type {OffscreenCanvasRenderingContext2D} */ (c.getContext('2d', { alpha: false }));
+  draw(/** @type {any} */ (g), v, { ...state, selected: -1, hover: null, draft: null, draftCursor: null, exporting: true });
+  return c.convertToBlob({ type: 'image/png' });
+}
+
+/**
+ * The map as an SVG document: the same drawing as the canvas (every visible layer,
+ * forbidden paths, labels, S and G, teaching overlays), recorded as SVG elements, framed
+ * like {@link scenePNG} so nothing is clipped. Text content only.
+ * @param {View} like @param {RenderState} state
+ * @returns {string}
+ */
+export function sceneSVG(like, state) {
+  const v = exportView(like, state.scene, state.plan, 1);
+  const rec = new SvgRecorder();
+  draw(/** @type {any} */ (rec), v, { ...state, selected: -1, hover: null, draft: null, draftCursor: null, exporting: true });
+  return rec.document(v.width, v.height);
+}
+
+/** @param {string} t */
+const esc = (t) => t.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+/** @param {number} v */
+const num = (v) => (Math.round(v * 100) / 100).toString();
+
+/**
+ * The part of CanvasRenderingContext2D that `draw` and the teaching overlays use, writing
+ * SVG elements instead of pixels (paths in output coordinates, so any transform works).
+ */
+class SvgRecorder {
+  constructor() {
+    /** @type {string[]} */ this.out = [];
+    /** @type {any[]} */ this.stack = [];
+    this.m = [1, 0, 0, 1, 0, 0];
+    this.d = '';
+    this.fillStyle = '#000'; this.strokeStyle = '#000'; this.lineWidth = 1; this.lineCap = 'butt'; this.lineJoin = 'miter';
+    this.font = '10px sans-serif'; this.textAlign = 'start'; this.textBaseline = 'alphabetic';
+    this.shadowColor = 'transparent'; this.shadowBlur = 0; this.imageSmoothingEnabled = true; this.globalAlpha = 1;
+    /** @type {number[]} */ this.dash = [];
   }
-  for (const p of scene.obstacles) parts.push(`<polygon points="${pts(p)}" fill="#64748b" stroke="#1e293b" stroke-width="1.5"/>`);
-  if (plan && L.visibility) {
-    const d = [];
-    for (let i = 0; i + 1 < plan.visible.length; i += 2) {
-      const a = plan.visible[i], b = plan.visible[i + 1];
-      d.push(`M${f(plan.nodes[2 * a])} ${f(plan.nodes[2 * a + 1])}L${f(plan.nodes[2 * b])} ${f(plan.nodes[2 * b + 1])}`);
+  /** @param {number} x @param {number} y */
+  T(x, y) {
+    const m = this.m;
+    return `${num(m[0] * x + m[2] * y + m[4])} ${num(m[1] * x + m[3] * y + m[5])}`;
+  }
+  get k() { return Math.sqrt(Math.abs(this.m[0] * this.m[3] - this.m[1] * this.m[2])); }
+  setTransform(/** @type {number[]} */ ...m) { this.m = m; }
+  save() {
+    const { out, stack, d, ...rest } = this;
+    this.stack.push({ ...rest, m: this.m.slice(), dash: this.dash.slice() });
+  }
+  restore() { const st = this.stack.pop(); if (st) Object.assign(this, st); }
+  setLineDash(/** @type {number[]} */ a) { this.dash = a.slice(); }
+  getLineDash() { return this.dash.slice(); }
+  beginPath() { this.d = ''; }
+  moveTo(/** @type {number} */ x, /** @type {number} */ y) { this.d += `M${this.T(x, y)}`; }
+  lineTo(/** @type {number} */ x, /** @type {number} */ y) { this.d += `${this.d ? 'L' : 'M'}${this.T(x, y)}`; }
+  closePath() { this.d += 'Z'; }
+  rect(/** @type {number} */ x, /** @type {number} */ y, /** @type {number} */ w, /** @type {number} */ h) {
+    this.d += `M${this.T(x, y)}L${this.T(x + w, y)}L${this.T(x + w, y + h)}L${this.T(x, y + h)}Z`;
+  }
+  /** @param {number} x @param {number} y @param {number} r @param {number} a0 @param {number} a1 @param {boolean} [ccw] */
+  arc(x, y, r, a0, a1, ccw = false) {
+    const at = (/** @type {number} */ a) => this.T(x + r * Math.cos(a), y + r * Math.sin(a));
+    const R = num(r * this.k);
+    const flip = this.m[0] * this.m[3] - this.m[1] * this.m[2] < 0;
+    let span = ccw ? a0 - a1 : a1 - a0;
+    if (span >= 2 * Math.PI - 1e-9) {
+      // A full circle: two half arcs.
+      this.d += `${this.d ? 'L' : 'M'}${at(a0)}A${R} ${R} 0 1 ${flip ? 0 : 1} ${at(a0 + Math.PI)}A${R} ${R} 0 1 ${flip ? 0 : 1} ${at(a0)}`;
+      return;
     }
-    parts.push(`<path d="${d.join('')}" stroke="#0ea5e9" stroke-opacity="0.5" stroke-width="1" fill="none"/>`);
+    span = ((span % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI);
+    const sweep = (ccw ? 0 : 1) ^ (flip ? 1 : 0);
+    this.d += `${this.d ? 'L' : 'M'}${at(a0)}A${R} ${R} 0 ${span > Math.PI ? 1 : 0} ${sweep} ${at(a1)}`;
   }
-  if (plan && plan.reachable) {
-    const p = [];
-    for (let i = 0; i + 1 < plan.path.length; i += 2) p.push([plan.path[i], plan.path[i + 1]]);
-    parts.push(`<polyline points="${pts(p)}" fill="none" stroke="#7c3aed" stroke-width="4" stroke-linejoin="round" stroke-linecap="round"/>`);
+  paint() { return this.globalAlpha < 1 ? ` opacity="${num(this.globalAlpha)}"` : ''; }
+  fill(/** @type {string} */ rule) {
+    if (this.d) this.out.push(`<path d="${this.d}" fill="${esc(String(this.fillStyle))}"${rule === 'evenodd' ? ' fill-rule="evenodd"' : ''}${this.paint()}/>`);
   }
-  parts.push(`<circle cx="${f(scene.start[0])}" cy="${f(scene.start[1])}" r="8" fill="#16a34a"/>`);
-  parts.push(`<circle cx="${f(scene.goal[0])}" cy="${f(scene.goal[1])}" r="8" fill="#dc2626"/>`);
-  parts.push('</svg>');
-  return parts.join('\n');
+  stroke() {
+    if (!this.d) return;
+    const k = this.k;
+    const dash = this.dash.length ? ` stroke-dasharray="${this.dash.map((x) => num(x * k)).join(' ')}"` : '';
+    this.out.push(`<path d="${this.d}" fill="none" stroke="${esc(String(this.strokeStyle))}" stroke-width="${num(this.lineWidth * k)}" stroke-linecap="${this.lineCap}" stroke-linejoin="${this.lineJoin}"${dash}${this.paint()}/>`);
+  }
+  fillRect(/** @type {number} */ x, /** @type {number} */ y, /** @type {number} */ w, /** @type {number} */ h) {
+    const d = this.d;
+    this.d = '';
+    this.rect(x, y, w, h);
+    this.fill('nonzero');
+    this.d = d;
+  }
+  /** Text is measured roughly (the label placer only needs its extent). @param {string} t */
+  measureText(t) {
+    const size = Number(/(\d+(?:\.\d+)?)px/.exec(this.font)?.[1] ?? 10);
+    return { width: t.length * size * 0.6 };
+  }
+  /** @param {string} t @param {number} x @param {number} y @param {boolean} halo */
+  text(t, x, y, halo) {
+    const anchor = this.textAlign === 'center' ? 'middle' : this.textAlign === 'end' || this.textAlign === 'right' ? 'end' : 'start';
+    const base = { middle: 'central', bottom: 'text-after-edge', top: 'text-before-edge' }[this.textBaseline] ?? 'auto';
+    const [px, py] = this.T(x, y).split(' ');
+    const paint = halo
+      ? `fill="none" stroke="${esc(String(this.strokeStyle))}" stroke-width="${num(this.lineWidth * this.k)}" stroke-linejoin="round"`
+      : `fill="${esc(String(this.fillStyle))}"`;
+    this.out.push(`<text x="${px}" y="${py}" style="font: ${esc(this.font)}" text-anchor="${anchor}" dominant-baseline="${base}" ${paint}>${esc(t)}</text>`);
+  }
+  fillText(/** @type {string} */ t, /** @type {number} */ x, /** @type {number} */ y) { this.text(t, x, y, false); }
+  strokeText(/** @type {string} */ t, /** @type {number} */ x, /** @type {number} */ y) { this.text(t, x, y, true); }
+  /** A picture layer (the photo, binary, edges) embedded as a PNG. @param {CanvasImageSource} img @param {number} x @param {number} y @param {number} [w] @param {number} [h] */
+  drawImage(img, x, y, w, h) {
+    const iw = /** @type {any} */ (img).width, ih = /** @type {any} */ (img).height;
+    const c = document.createElement('canvas');
+    c.width = iw; c.height = ih;
+    c.getContext('2d')?.drawImage(img, 0, 0);
+    const m = this.m;
+    this.out.push(`<image href="${c.toDataURL('image/png')}" x="${num(x)}" y="${num(y)}" width="${num(w ?? iw)}" height="${num(h ?? ih)}" transform="matrix(${m.map(num).join(' ')})" preserveAspectRatio="none"/>`);
+  }
+  /** @param {number} w @param {number} h */
+  document(w, h) {
+    return [
+      `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${w} ${h}" width="${w}" height="${h}">`,
+      ...this.out,
+      '</svg>',
+    ].join('\n');
+  }
 }

@@ -71,14 +71,13 @@ test('the default map (Case 2) shows a path, fast, without errors', async () => 
   await context.close();
 });
 
-test('Figure 9 reproduces the paper’s path length (37.4346 × 20 px)', async () => {
+test('Figure 9 reproduces the paper’s path length (37.4346, in the paper’s units)', async () => {
   const { page, problems, context } = await open();
   await chooseExample(page, 'Figure 9');
-  assert.equal(await summaryText(page), '2 obstacles · path 748.69 px');
-  // D1 → D7 → D13 → D12 → D14 in the paper's coordinates (y up), here × 20 with y down.
+  assert.equal(await summaryText(page), '2 obstacles · path 37.43');
+  // D1 → D7 → D13 → D12 → D14 in the paper's own coordinates (the map says y up).
   const path = await page.evaluate(() => Array.from(window.turnpath.plan.path, (v) => Math.round(v * 100) / 100));
-  const paper = [[0, 0], [10, 5], [22, 15], [23, 16], [25, 25]].flatMap(([x, y]) => [x * 20, (25 - y) * 20]);
-  assert.deepEqual(path, paper);
+  assert.deepEqual(path, [[0, 0], [10, 5], [22, 15], [23, 16], [25, 25]].flat());
   // The engine keeps the paper's node numbering.
   assert.deepEqual(await page.evaluate(() => Array.from(window.turnpath.plan.pathNodes, (i) => i + 1)), [1, 7, 13, 12, 14]);
   await page.getByRole('checkbox', { name: 'Node labels D1…Dk' }).check();

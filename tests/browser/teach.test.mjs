@@ -1,21 +1,16 @@
-// The teaching panel (issue 7). Three layers:
-//  1. the search and geometry modules alone, in Node, on the paper's Figure 9;
-//  2. the panel in headless Chromium on a fixture host with a test double of the engine
-//     (tests/browser/teach/fake-pkg.js), so its DOM and canvas behaviour is tested apart
-//     from the engine;
-//  3. the panel inside the app on the real engine (dist/), as a user would use it.
+// The teaching panel, always on the real engine (the wasm in dist/): every trace, reason
+// and detection point it shows comes from Rust, so these tests check the engine's answers
+// as a learner reads them.
+//  1. the panel on a fixture host (a bare canvas standing in for the app, paper coordinates);
+//  2. the panel inside the app, as a user would use it, with the paper's own units (y up),
+//     presentation mode and overlays that never collide.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join, normalize } from 'node:path';
-import { ROOT, useServerAndBrowser, openPage, screenshot, screenOf, canvasHash, frames } from './harness.mjs';
-import { visiblePairs, paperTest, explainExact, halfPlanes } from '../../www/teach/geometry.js';
-import { dijkstraTrace, modifiedTrace, stateAt, traceBack, fromEngineTrace } from '../../www/teach/search.js';
+import { ROOT, DIST, useServerAndBrowser, openPage, screenshot, screenOf, canvasHash, frames } from './harness.mjs';
 
-const O1 = [[5, 5], [3, 9], [5, 13], [10, 13], [12, 9], [10, 5]];
-const O2 = [[14, 15], [13, 16], [17, 23], [19, 23], [23, 16], [22, 15]];
-const FIG9 = [[0, 0], ...O1, ...O2, [25, 25]];
 // A vertical segment from start to goal through a square: the paper's sampling cannot see it.
 const VERTICAL = {
   version: 1, width: 200, height: 200, start: [100, 10], goal: [100, 190],
@@ -23,110 +18,17 @@ const VERTICAL = {
   margin: 0, convexify: true, visibility: 'exact', search: 'dijkstra',
 };
 
-describe('search and geometry (Node)', () => {
-  const vis = visiblePairs(FIG9, [O1, O2]);
-
-  test('Figure 9: D1–D5 is forbidden by O1, as the paper says (M(1,5) = ∞)', () => {
-    const why = explainExact(FIG9[0], FIG9[4], [O1, O2]);
-    assert.ok(why);
-    assert.equal(why.obstacle, 0);
-    assert.ok(!vis.some(([a, b]) => a === 0 && b === 4));
-    // Obstacle edges are visible (a path may run along them).
-    assert.ok(vis.some(([a, b]) => a === 5 && b === 6));
-  });
-
-  test('Figure 9 with Dijkstra: D14 from D12 at 37.43, path D1 D7 D13 D12 D14', () => {
-    const ev = dijkstraTrace(FIG9, vis);
-    const st = stateAt(ev, ev.length, FIG9.length);
-    assert.equal(st.labels[13].source, 11);
-    assert.equal(st.labels[13].cost.toFixed(2), '37.43');
-    assert.deepEqual(traceBack(st.labels), [0, 6, 12, 11, 13]);
-    assert.deepEqual(st.path, [0, 6, 12, 11, 13]);
-  });
-
-  test('Figure 9 with the modified search: D6 and D12 take D7 and D13 in reverse mode', () => {
-    const ev = modifiedTrace(FIG9, vis);
-    const st = stateAt(ev, ev.length, FIG9.length);
-    assert.deepEqual(st.labels[5], { source: 6, cost: st.labels[5].cost, mode: 'reverse' });
-    assert.deepEqual(st.labels[11], { source: 12, cost: st.labels[11].cost, mode: 'reverse' });
-    assert.equal(st.labels[13].source, 11);
-    assert.equal(st.labels[13].cost.toFixed(2), '37.43');
-    assert.equal(st.labels[13].mode, 'forward');
-    // Reverse mode is entered exactly where the paper says: at D7 (c7 < c6) and D13 (c13 < c12).
-    const reverseAt = ev.filter((e) => e.kind === 'mode' && e.mode === 'reverse' && e.pass === 1).map((e) => e.node);
-    assert.deepEqual(reverseAt, [6, 12]);
-  });
-
-  test('stepping back replays to the same table', () => {
-    const ev = modifiedTrace(FIG9, vis);
-    const mid = ev.findIndex((e) => e.kind === 'mode' && e.mode === 'reverse');
-    const a = stateAt(ev, mid, FIG9.length);
-    const b = stateAt(ev, mid, FIG9.length);
-    assert.deepEqual(a.labels, b.labels);
-    assert.notDeepEqual(a.labels, stateAt(ev, ev.length, FIG9.length).labels);
-    assert.equal(a.labels[5].mode, 'forward', 'before the first reverse pass D6 still has its forward label');
-  });
-
-  test('the paper’s test misses a vertical segment through an obstacle; the exact one does not', () => {
-    const square = [[80, 80], [120, 80], [120, 120], [80, 120]];
-    assert.equal(paperTest([100, 10], [100, 190], [square]).forbidden, false);
-    assert.ok(explainExact([100, 10], [100, 190], [square]));
-    const slanted = paperTest([90, 10], [110, 190], [square]);
-    assert.equal(slanted.forbidden, true);
-    assert.ok(slanted.detection_point);
-  });
-
-  test('half-planes point outward for either vertex order', () => {
-    for (const poly of [O1, [...O1].reverse()]) {
-      for (const h of halfPlanes(poly)) assert.ok(h.a[0] * 7 + h.a[1] * 9 < h.b, 'centre inside');
-    }
-  });
-
-  test('an engine trace in an unknown shape is refused, a known one read', () => {
-    assert.equal(fromEngineTrace([{ what: 1 }], 3), null);
-    const ev = fromEngineTrace(
-      [
-        { kind: 'label', node: 0, source: null, cost: 0, mode: 'start' },
-        { kind: 'label', node: 2, source: 0, cost: 5, mode: 'forward' },
-      ],
-      3,
-    );
-    assert.ok(ev);
-    assert.deepEqual(ev.at(-1), { kind: 'path', nodes: [0, 2], cost: 5 });
-  });
-
-  test('an engine trace shaped like the planner’s (sweeps, reverse, relax old/new) keeps its modes', () => {
-    // 0 —1— 2 —1— 1: node 1 is reached only through the later node 2, in reverse mode.
-    const raw = [
-      { kind: 'sweep', sweep: 1 },
-      { kind: 'relax', from: 0, to: 2, old: null, new: 1 },
-      { kind: 'label', node: 2, source: 0, cost: 1, mode: 'forward' },
-      { kind: 'reverse', at: 2 },
-      { Relax: { from: 2, to: 1, old: null, new: 2 } },
-      { Label: { node: 1, source: 2, cost: 2, mode: 'reverse' } },
-    ];
-    const ev = fromEngineTrace(raw, 3);
-    assert.ok(ev);
-    const st = stateAt(ev, ev.length, 3);
-    assert.deepEqual(st.labels[0], { source: null, cost: 0, mode: 'start' });
-    assert.deepEqual(st.labels[1], { source: 2, cost: 2, mode: 'reverse' });
-    assert.equal(ev.find((e) => e.kind === 'relax' && e.to === 1).mode, 'reverse');
-    assert.equal(ev.find((e) => e.kind === 'relax' && e.to === 2).better, true);
-    assert.deepEqual(st.path, [0, 2]);
-  });
-});
-
-// ---- the panel on a fixture host with the engine double ----------------------------------
+// ---- the panel on a fixture host ----------------------------------------------------------
 
 const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css', '.wasm': 'application/wasm' };
 
-/** Serve the repository root; with `fake`, pkg/turnpath.js is replaced by the engine double. */
-async function serveFixture(fake = true) {
+/** Serve the built site (dist/: the page's modules and the real wasm) and the fixture host under /tests/. */
+async function serveFixture() {
   const server = createServer(async (req, res) => {
     const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
-    const rel = fake && path === '/pkg/turnpath.js' ? 'tests/browser/teach/fake-pkg.js' : path.slice(1);
-    const file = normalize(join(ROOT, rel));
-    if (!file.startsWith(ROOT)) return void res.writeHead(403).end();
+    const base = path.startsWith('/tests/') ? ROOT : DIST;
+    const file = normalize(join(base, path.slice(1)));
+    if (!file.startsWith(base)) return void res.writeHead(403).end();
     try {
       const body = await readFile(file);
       res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' }).end(body);
@@ -179,7 +81,7 @@ async function waitInked(page, selector, min) {
   return true;
 }
 
-describe('the panel on a fixture host', () => {
+describe('the panel on a fixture host, on the engine', () => {
   const site = useServerAndBrowser(() => serveFixture());
 
   /** @param {string} scene */
@@ -224,7 +126,9 @@ describe('the panel on a fixture host', () => {
     assert.deepEqual((await row(page, 14)).slice(2, 4), ['–', '∞']);
     await page.getByRole('button', { name: 'Next label' }).click();
     await page.getByRole('button', { name: 'Next label' }).click();
-    assert.match(await page.locator('.teach-narration').textContent(), /^D2 gets the label L = \[D1, 7\.07\] in forward mode\.$/);
+    // The engine's graph keeps only segments a shortest path can use: D1–D2 is not one, so
+    // the first label after D1's is D3's.
+    assert.match(await page.locator('.teach-narration').textContent(), /^D3 gets the label L = \[D1, 9\.49\] in forward mode\.$/);
     assert.match(await page.locator('.teach-mode').textContent(), /forward mode/);
     await page.getByRole('button', { name: 'Reset' }).click();
     // Run animates to the end by itself.
@@ -298,8 +202,8 @@ describe('the panel on a fixture host', () => {
   });
 });
 
-describe('the panel on a fixture host with the real engine', () => {
-  const site = useServerAndBrowser(() => serveFixture(false));
+describe('the panel on a fixture host: the engine’s own trace and reasons', () => {
+  const site = useServerAndBrowser(() => serveFixture());
 
   test('Figure 9 stepped to the end on the engine’s own trace: D14 from D12 at 37.43; D6, D12 reverse', async () => {
     const { page, problems, context } = await openPage(site.browser, `${site.server.url}tests/browser/teach/fixture.html?scene=figure9`);
@@ -410,14 +314,14 @@ describe('the panel in the app', () => {
     await page.locator('#teach-step > summary').click();
     await page.selectOption('.teach-method', 'dijkstra');
     await stepToEnd(page);
-    // The app's Figure 9 is the paper's ×20 px: 37.4346 units = 748.69 px.
-    assert.deepEqual((await row(page, 14)).slice(2, 4), ['D12', '748.69']);
+    // The app's Figure 9 is the paper's own map, in its units: D14 = 37.43.
+    assert.deepEqual((await row(page, 14)).slice(2, 4), ['D12', '37.43']);
     await page.selectOption('.teach-method', 'modified');
     await stepToEnd(page);
     assert.deepEqual([(await row(page, 6))[2], (await row(page, 6))[4]], ['D7', 'reverse']);
     assert.deepEqual([(await row(page, 12))[2], (await row(page, 12))[4]], ['D13', 'reverse']);
-    assert.deepEqual((await row(page, 14)).slice(2, 4), ['D12', '748.69']);
-    assert.match(await page.locator('.teach-narration').textContent(), /D1 → D7 → D13 → D12 → D14/);
+    assert.deepEqual((await row(page, 14)).slice(2, 4), ['D12', '37.43']);
+    assert.match(await page.locator('.teach-narration').textContent(), /D1 → D7 → D13 → D12 → D14, length 37\.43\./);
     await screenshot(page, 'teach-app-step');
     assert.deepEqual(problems, []);
     await context.close();
@@ -499,16 +403,16 @@ describe('the panel in the app', () => {
     await page.selectOption('#example', 'figure9');
     await page.locator('#teach-why > summary').click();
     await new Promise((ok) => setTimeout(ok, 300));
-    // Midway along D1 (0, 500) – D5 (200, 240): the paper's own forbidden example.
-    const [x, y] = await screenOf(page, [100, 370]);
+    // On D1 (0, 0) – D5 (10, 13), the paper's own forbidden example, away from the nodes.
+    const [x, y] = await screenOf(page, [6, 7.8]);
     await page.mouse.move(x, y);
     await page.waitForFunction(() => /Forbidden/.test(document.querySelector('.teach-explain')?.textContent ?? ''));
     const text = await page.locator('.teach-explain').textContent();
-    assert.match(text, /D1 \(0, 500\) – D5 \(200, 240\)/);
+    assert.match(text, /D1 \(0, 0\) – D5 \(10, 13\)/);
     assert.match(text, /runs through obstacle O1, so M\(1, 5\) = ∞/);
-    const [nx, ny] = await screenOf(page, [200, 400]);
+    const [nx, ny] = await screenOf(page, [10, 5]);
     await page.mouse.move(nx, ny);
-    await page.waitForFunction(() => /D7 \(200, 400\) sees \d+ node/.test(document.querySelector('.teach-explain')?.textContent ?? ''));
+    await page.waitForFunction(() => /D7 \(10, 5\) sees \d+ node/.test(document.querySelector('.teach-explain')?.textContent ?? ''));
     await screenshot(page, 'teach-app-why');
     // Folding the Learn card takes the overlay off the map; unfolding brings it back.
     // (The pointer goes back to the node each time: the app highlights what is under it.)
@@ -524,7 +428,7 @@ describe('the panel in the app', () => {
     assert.equal(await canvasHash(page), withOverlay);
     // The goal can still be dragged with the section open.
     const before = await page.locator('#summary').textContent();
-    const [gx, gy] = await screenOf(page, [500, 0]);
+    const [gx, gy] = await screenOf(page, [25, 25]);
     await page.mouse.move(gx, gy);
     await page.mouse.down();
     await page.mouse.move(gx - 60, gy + 40, { steps: 5 });
@@ -554,6 +458,151 @@ describe('the panel in the app', () => {
     await page.selectOption('.teach-stage-pick', 'band');
     assert.match(await page.locator('figure.teach-stage').textContent(), /This vehicle: R_min = \d+\.\d\d m, L_min = \d+\.\d\d m\./);
     await screenshot(page, 'teach-app-explain');
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
+  test('Figure 9 in the paper’s units, y up: D2 = (5, 5), D14 = 37.43, and the paper’s test takes D13 → D14 at 37.24', async () => {
+    const { page, problems, context } = await openApp();
+    await page.selectOption('#example', 'figure9');
+    await page.waitForFunction(() => (document.querySelector('#summary')?.textContent ?? '') === '2 obstacles · path 37.43');
+    // y points up: the start (0, 0) is drawn below (25, 25) and left of it, and the map fits the view.
+    const [sx, sy] = await screenOf(page, [0, 0]);
+    const [tx, ty] = await screenOf(page, [25, 25]);
+    assert.ok(sy > ty + 100 && tx > sx + 100, `${sx},${sy} ${tx},${ty}`);
+    const box = await page.locator('#view').boundingBox();
+    assert.ok(sy <= box.y + box.height && ty >= box.y && sx >= box.x && tx <= box.x + box.width, 'zoomed to fit');
+    await page.locator('#teach-step > summary').click();
+    assert.deepEqual((await row(page, 2)).slice(0, 2), ['D2', '(5, 5)']);
+    await stepToEnd(page);
+    assert.deepEqual((await row(page, 14)).slice(2, 4), ['D12', '37.43']);
+    assert.match(await page.locator('.teach-narration').textContent(), /length 37\.43\./);
+    await page.locator('#teach-compare > summary').click();
+    await page.locator('.teach-compare-toggle').check();
+    await page.waitForSelector('.teach-paper-len');
+    assert.match(await page.locator('.teach-exact-len').textContent(), /Exact test: path 37\.43 through 5 nodes \(D1 → D7 → D13 → D12 → D14\)/);
+    assert.match(await page.locator('.teach-paper-len').textContent(), /Paper’s test: path 37\.24 through 4 nodes \(D1 → D7 → D13 → D14\) — it cuts through an obstacle/);
+    assert.match(await page.locator('.teach-disagree-list').textContent(), /D13 – D14: the paper allows it, but it crosses an obstacle/);
+    // Why D13 → D14 is forbidden: straight from D13, O2's corner, into O2, out across D11–D12.
+    await page.locator('#teach-why > summary').click();
+    await page.selectOption('.teach-forbidden-pick', '12,13');
+    const why = await page.locator('.teach-explain').textContent();
+    assert.match(why, /It leaves D13, a corner of O2, straight into its interior\.It leaves across edge D11–D12 at \(22\.54, 16\.80\)/);
+    assert.match(why, /The paper’s test calls it free: no detection point lands inside an obstacle\. Here the paper’s method is wrong/);
+    await screenshot(page, 'teach-app-figure9-paper');
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
+  test('Case 2 opens in the paper’s coordinates (y up, triangle at (10, 5) pointing up)', async () => {
+    const { page, problems, context } = await openApp();
+    await page.selectOption('#example', 'case2');
+    await frames(page, 2);
+    const s = await page.evaluate(() => window.turnpath.editor.scene);
+    assert.equal(s.y_up, true);
+    assert.equal(s.units, 'paper');
+    assert.deepEqual([s.width, s.height, s.start, s.goal], [25, 25, [0, 0], [25, 25]]);
+    assert.deepEqual(s.obstacles[0][0], [10, 8], 'the apex is up: (10, 5 + 3)');
+    const [, apex] = await screenOf(page, [10, 8]);
+    const [, base] = await screenOf(page, [10, 5]);
+    assert.ok(apex < base, 'drawn above its centre');
+    assert.match(await page.locator('#summary').textContent(), /^3 obstacles · path \d+\.\d\d$/);
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
+  test('presentation mode: full window, big type, keys step, the path waits for the goal, the row follows', async () => {
+    const { page, problems, context } = await openApp();
+    await page.selectOption('#example', 'figure9');
+    await page.waitForFunction(() => /37\.43/.test(document.querySelector('#summary')?.textContent ?? ''));
+    await page.locator('#present').click();
+    await page.waitForSelector('body.tp-present .teach-dock .teach-stepper');
+    assert.equal(await page.locator('#panel').isVisible(), false, 'the side panel is hidden');
+    assert.equal(await page.locator('.bar').isVisible(), false);
+    const size = await page.locator('.teach-dock .teach-narration').evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
+    assert.ok(size >= 20, `narration ${size}px`);
+    const cell = await page.locator('.teach-dock .teach-labels td').first().evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
+    assert.ok(cell >= 16, `table ${cell}px`);
+    // The map takes the room the panel had.
+    const canvas = await page.locator('#view').boundingBox();
+    assert.ok(canvas.width > 700 && canvas.height > 700, JSON.stringify(canvas));
+    const counter = page.locator('.teach-counter');
+    const hides = () => page.evaluate(() => window.turnpath.overlays.some((o) => o.hidesPath?.()));
+    assert.equal(await hides(), true, 'no path before the search reaches the goal');
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press(' ');
+    assert.match(await counter.textContent(), /^Step 2 of \d+$/);
+    await page.keyboard.press('ArrowLeft');
+    assert.match(await counter.textContent(), /^Step 1 of \d+$/);
+    // The rows follow the search: the evaluated node's row is in the table's view.
+    for (let i = 0; i < 60; i++) await page.keyboard.press('ArrowRight');
+    const inView = () => page.evaluate(() => {
+      const wrap = document.querySelector('.teach-dock .teach-table-wrap');
+      const cur = wrap.querySelector('tr.teach-current');
+      if (!cur) return null;
+      const a = wrap.getBoundingClientRect();
+      const b = cur.getBoundingClientRect();
+      return b.top >= a.top - 1 && b.bottom <= a.bottom + 1;
+    });
+    assert.equal(await inView(), true);
+    assert.equal(await hides(), true);
+    const before = await canvasHash(page);
+    await page.keyboard.press('End'); // runs to the end
+    await page.waitForFunction(() => {
+      const m = /^Step (\d+) of (\d+)$/.exec(document.querySelector('.teach-dock .teach-counter')?.textContent ?? '');
+      return m && m[1] === m[2];
+    }, null, { timeout: 30000 });
+    assert.equal(await page.locator('.teach-dock tr.teach-on-path').count(), 5);
+    assert.equal(await hides(), false, 'the path shows once the search has reached the goal');
+    assert.match(await page.locator('.teach-dock .teach-narration').textContent(), /D1 → D7 → D13 → D12 → D14, length 37\.43\./);
+    await frames(page, 2);
+    assert.notEqual(await canvasHash(page), before);
+    await screenshot(page, 'teach-present');
+    await page.keyboard.press('Home');
+    assert.equal(await counter.textContent(), `Step 0 of ${(await counter.textContent()).split(' of ')[1]}`);
+    await page.keyboard.press('Escape');
+    await page.waitForFunction(() => !document.body.classList.contains('tp-present'));
+    assert.equal(await page.locator('#panel').isVisible(), true);
+    assert.equal(await page.locator('#teach-step .teach-stepper').count(), 1, 'the step-through is back in the panel');
+    assert.equal(await hides(), false, 'the switch is as it was before presenting');
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
+  test('overlays never collide: one section draws at a time, and labels keep apart', async () => {
+    const { page, problems, context } = await openApp();
+    await page.selectOption('#example', 'figure9');
+    await page.locator('#teach-compare > summary').click();
+    await page.locator('.teach-compare-toggle').check();
+    await page.waitForSelector('.teach-paper-len');
+    await frames(page, 2);
+    const compareOnly = await canvasHash(page);
+    await page.locator('#teach-why > summary').click();
+    await page.selectOption('.teach-forbidden-pick', '0,4');
+    await frames(page, 2);
+    const whyOnly = await canvasHash(page);
+    assert.notEqual(whyOnly, compareOnly);
+    // Closing the why section brings the comparison back exactly: they never drew together.
+    await page.locator('#teach-why > summary').click();
+    await frames(page, 2);
+    assert.equal(await canvasHash(page), compareOnly);
+    // Tags at one spot go to different, non-overlapping places.
+    const boxes = await page.evaluate(async () => {
+      const d = await import('./www/teach/draw.js');
+      const c = document.createElement('canvas');
+      c.width = 400; c.height = 400;
+      const g = c.getContext('2d');
+      const v = { toScreen: (x, y) => [x, y], scale: 1 };
+      d.beginLabels([[200, 200, 260, 215]]);
+      const drawn = ['D14: 37.43', 'exact 37.43', 'paper 37.24', 'L(14) = [D12, 37.43]'].map((t) => d.tag(g, v, [200, 220], t, '#000'));
+      return { drawn, taken: d.placedLabels() };
+    });
+    assert.deepEqual(boxes.drawn, [true, true, true, true]);
+    const t = boxes.taken;
+    for (let i = 0; i < t.length; i++) for (let j = i + 1; j < t.length; j++) {
+      const [a, b] = [t[i], t[j]];
+      assert.ok(!(a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3]), `labels ${i} and ${j} overlap`);
+    }
     assert.deepEqual(problems, []);
     await context.close();
   });

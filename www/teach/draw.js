@@ -130,6 +130,11 @@ export function beginLabels(reserved = []) {
   taken = reserved.slice();
 }
 
+/** The label boxes placed so far this frame (for tests). */
+export function placedLabels() {
+  return taken.map((b) => b.slice());
+}
+
 /** @param {number[]} a @param {number[]} b */
 function overlaps(a, b) {
   return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];

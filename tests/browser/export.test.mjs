@@ -1,0 +1,150 @@
+// Exports for slides, checked by opening the files: the PNG is downloaded and decoded here
+// (size and pixels), the SVG parsed and its elements checked.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import { inflateSync } from 'node:zlib';
+import { useServerAndBrowser, openPage, waitReady, frames } from './harness.mjs';
+
+const site = useServerAndBrowser();
+
+/** Decode an 8-bit RGB or RGBA PNG (what Chromium writes): width, height, RGBA pixels. */
+function decodePNG(buf) {
+  assert.equal(buf.subarray(1, 4).toString('latin1'), 'PNG');
+  let pos = 8;
+  let width = 0, height = 0, type = 0;
+  const idat = [];
+  while (pos < buf.length) {
+    const len = buf.readUInt32BE(pos);
+    const kind = buf.subarray(pos + 4, pos + 8).toString('latin1');
+    const data = buf.subarray(pos + 8, pos + 8 + len);
+    if (kind === 'IHDR') {
+      width = data.readUInt32BE(0);
+      height = data.readUInt32BE(4);
+      assert.equal(data[8], 8, 'bit depth');
+      type = data[9];
+      assert.ok(type === 2 || type === 6, `colour type ${type}`);
+    } else if (kind === 'IDAT') idat.push(data);
+    pos += 12 + len;
+  }
+  const bpp = type === 6 ? 4 : 3;
+  const raw = inflateSync(Buffer.concat(idat));
+  const stride = width * bpp;
+  const out = Buffer.alloc(width * height * 4);
+  let prev = Buffer.alloc(stride);
+  for (let y = 0; y < height; y++) {
+    const f = raw[y * (stride + 1)];
+    const line = Buffer.from(raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1)));
+    for (let i = 0; i < stride; i++) {
+      const a = i >= bpp ? line[i - bpp] : 0, b = prev[i], c = i >= bpp ? prev[i - bpp] : 0;
+      const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+      const pred = f === 1 ? a : f === 2 ? b : f === 3 ? (a + b) >> 1 : f === 4 ? (pa <= pb && pa <= pc ? a : pb <= pc ? b : c) : 0;
+      line[i] = (line[i] + pred) & 255;
+    }
+    for (let x = 0; x < width; x++) {
+      for (let k = 0; k < 3; k++) out[4 * (y * width + x) + k] = line[x * bpp + k];
+      out[4 * (y * width + x) + 3] = bpp === 4 ? line[x * bpp + 3] : 255;
+    }
+    prev = line;
+  }
+  return { width, height, px: out };
+}
+
+/** Pixels near an RGB colour. */
+function count(img, [r, g, b], tol = 40) {
+  let n = 0;
+  for (let i = 0; i < img.px.length; i += 4) {
+    if (Math.abs(img.px[i] - r) + Math.abs(img.px[i + 1] - g) + Math.abs(img.px[i + 2] - b) < tol) n++;
+  }
+  return n;
+}
+
+async function download(page, click) {
+  const [d] = await Promise.all([page.waitForEvent('download'), click()]);
+  return { name: d.suggestedFilename(), bytes: await readFile(await d.path()) };
+}
+
+async function openFigure9(page) {
+  await waitReady(page);
+  await page.selectOption('#example', 'figure9');
+  await page.waitForFunction(() => /37\.43/.test(document.querySelector('#summary')?.textContent ?? ''));
+  await page.locator('#export > summary').click();
+}
+
+test('PNG at 1×, 2× and 4×: the map alone, no page margins or selection, S, G and the path drawn', async () => {
+  const { page, problems, context } = await openPage(site.browser, site.server.url);
+  await openFigure9(page);
+  // Select an obstacle: its highlight must not reach the export.
+  await page.evaluate(() => window.turnpath.select(0));
+  const sizes = [];
+  for (const f of ['1', '2', '4']) {
+    await page.selectOption('#export-scale', f);
+    const { name, bytes } = await download(page, () => page.locator('#export-png').click());
+    assert.equal(name, `turnpath-map@${f}x.png`);
+    const img = decodePNG(bytes);
+    sizes.push([img.width, img.height]);
+    if (f === '2') {
+      // White all round (no grey page margin #e8edf3), the purple path, green S, red G.
+      for (const [x, y] of [[0, 0], [img.width - 1, 0], [0, img.height - 1], [img.width - 1, img.height - 1]]) {
+        const i = 4 * (y * img.width + x);
+        assert.deepEqual([...img.px.subarray(i, i + 3)], [255, 255, 255], `corner ${x},${y}`);
+      }
+      assert.equal(count(img, [0xe8, 0xed, 0xf3], 6), 0, 'no page margin');
+      assert.ok(count(img, [0x7c, 0x3a, 0xed]) > 500, 'the path');
+      assert.ok(count(img, [0x16, 0xa3, 0x4a]) > 200, 'the S marker');
+      assert.ok(count(img, [0xdc, 0x26, 0x26]) > 200, 'the G marker');
+    }
+  }
+  const [one, two, four] = sizes;
+  assert.ok(Math.abs(two[0] - 2 * one[0]) <= 2 && Math.abs(four[1] - 4 * one[1]) <= 4, JSON.stringify(sizes));
+  // The frame is the map and its markers, not the window.
+  const vw = await page.evaluate(() => window.turnpath.view.width);
+  assert.ok(one[0] < vw, `${one[0]} < ${vw}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('SVG: every visible layer and overlay, S and G whole, labels and forbidden paths included', async () => {
+  const { page, problems, context } = await openPage(site.browser, site.server.url);
+  await openFigure9(page);
+  for (const name of ['Forbidden paths', 'Node labels D1…Dk']) await page.getByRole('checkbox', { name }).check();
+  // A teaching highlight: the step-through a few steps in.
+  await page.locator('#teach > summary').click();
+  await page.locator('#teach-step > summary').click();
+  for (let i = 0; i < 4; i++) await page.getByRole('button', { name: 'Step', exact: true }).click();
+  await frames(page, 2);
+  const { name, bytes } = await download(page, () => page.locator('#export-svg').click());
+  assert.equal(name, 'turnpath-map.svg');
+  const facts = await page.evaluate((text) => {
+    const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
+    const svg = doc.documentElement;
+    const [, , w, h] = svg.getAttribute('viewBox').split(' ').map(Number);
+    const texts = [...doc.querySelectorAll('text')].map((t) => t.textContent);
+    const strokes = [...doc.querySelectorAll('path')].map((p) => p.getAttribute('stroke'));
+    // Every path's points inside the frame.
+    let outside = 0;
+    for (const p of doc.querySelectorAll('path')) {
+      const nums = (p.getAttribute('d').match(/-?\d+(\.\d+)?/g) ?? []).map(Number);
+      for (let i = 0; i + 1 < nums.length; i += 2) if (nums[i] < -0.5 || nums[i] > w + 0.5) outside++;
+    }
+    const parseError = doc.querySelector('parsererror') !== null;
+    return { w, h, texts, strokes, outside, parseError, root: svg.nodeName };
+  }, bytes.toString('utf8'));
+  assert.equal(facts.parseError, false);
+  assert.equal(facts.root, 'svg');
+  assert.ok(facts.texts.includes('S') && facts.texts.includes('G'), 'the S and G letters');
+  assert.ok(facts.texts.includes('D14') && facts.texts.includes('D2'), 'node labels');
+  assert.ok(facts.strokes.includes('rgba(239, 68, 68, 0.75)'), 'forbidden paths');
+  assert.ok(facts.strokes.includes('#7c3aed'), 'the path');
+  assert.ok(facts.strokes.includes('#1f6feb'), 'the step-through’s forward-mode highlight');
+  assert.ok(facts.texts.some((t) => /^D\d+: /.test(t) || /^L\(\d+\)/.test(t) || /^D\d+$/.test(t)), 'a teaching tag');
+  assert.equal(facts.outside, 0, 'nothing outside the frame');
+  // S at (0, 0) and G at (25, 25) sit in the corners: their circles are whole.
+  const circles = await page.evaluate((text) => {
+    const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
+    return [...doc.querySelectorAll('path')].filter((p) => ['#16a34a', '#dc2626'].includes(p.getAttribute('fill'))).map((p) => p.getAttribute('d'));
+  }, bytes.toString('utf8'));
+  assert.ok(circles.length >= 2, 'S and G discs');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
