@@ -535,7 +535,12 @@ class SvgRecorder {
     const paint = halo
       ? `fill="none" stroke="${esc(String(this.strokeStyle))}" stroke-width="${num(this.lineWidth * this.k)}" stroke-linejoin="round"`
       : `fill="${esc(String(this.fillStyle))}"`;
-    this.out.push(`<text x="${px}" y="${py}" style="font: ${esc(this.font)}" text-anchor="${anchor}" dominant-baseline="${base}" ${paint}>${esc(t)}</text>`);
+    // The canvas font as presentation attributes (a style attribute is inline CSS).
+    const f = /^(italic\s+)?(?:(\d{3}|bold)\s+)?([\d.]+)px\s+(.+)$/.exec(this.font);
+    const font = f
+      ? `font-size="${f[3]}"${f[2] ? ` font-weight="${f[2]}"` : ''}${f[1] ? ' font-style="italic"' : ''} font-family="${esc(f[4])}"`
+      : 'font-size="10"';
+    this.out.push(`<text x="${px}" y="${py}" ${font} text-anchor="${anchor}" dominant-baseline="${base}" ${paint}>${esc(t)}</text>`);
   }
   fillText(/** @type {string} */ t, /** @type {number} */ x, /** @type {number} */ y) { this.text(t, x, y, false); }
   strokeText(/** @type {string} */ t, /** @type {number} */ x, /** @type {number} */ y) { this.text(t, x, y, true); }

@@ -89,7 +89,11 @@ test('PNG at 1×, 2× and 4×: the map alone, no page margins or selection, S, G
         const i = 4 * (y * img.width + x);
         assert.deepEqual([...img.px.subarray(i, i + 3)], [255, 255, 255], `corner ${x},${y}`);
       }
-      assert.equal(count(img, [0xe8, 0xed, 0xf3], 6), 0, 'no page margin');
+      // The whole border is white: no grey page margin, toolbar or other chrome.
+      let grey = 0;
+      for (let x = 0; x < img.width; x++) for (const y of [0, 1, img.height - 2, img.height - 1]) if (img.px[4 * (y * img.width + x)] !== 255) grey++;
+      for (let y = 0; y < img.height; y++) for (const x of [0, 1, img.width - 2, img.width - 1]) if (img.px[4 * (y * img.width + x)] !== 255) grey++;
+      assert.equal(grey, 0, 'no page margin');
       assert.ok(count(img, [0x7c, 0x3a, 0xed]) > 500, 'the path');
       assert.ok(count(img, [0x16, 0xa3, 0x4a]) > 200, 'the S marker');
       assert.ok(count(img, [0xdc, 0x26, 0x26]) > 200, 'the G marker');
