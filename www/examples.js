@@ -1,7 +1,7 @@
 // @ts-check
 // The example maps. Coordinates are in the pixel-area frame, y down, except the paper's
-// own figures (Figure 9, Case 2), which keep the paper's units and orientation (y up, the
-// scene's "units":"paper","y_up":true). They are copied here (not read from anywhere at
+// Figure 9, which keeps the paper's units and orientation (y up, the scene's
+// "units":"paper","y_up":true). They are copied here (not read from anywhere at
 // run time) so the site stands alone.
 
 /**
@@ -63,23 +63,19 @@ export function makeScene(s) {
 /** The paper's figures: its own units, y up, no pixels. */
 const PAPER = /** @type {const} */ ({ units: 'paper', y_up: true });
 
-/**
- * Case 2 of the paper's GUI: the workspace (0, 0)–(25, 25) in the paper's units, y up,
- * triangle, pentagon and hexagon by centre and radius. The small robot's band at 1 m per
- * unit (the map as drawn before at 20 px per unit and 5 cm per pixel).
- * @returns {Scene}
- */
+// Case 2 of the paper's GUI, workspace (0,0)–(25,25) × 20 px. (Still in pixels: the app's
+// editing tests and the boot map are written in these coordinates.)
+const U = 20;
+/** @returns {Scene} */
 export function case2() {
   return makeScene({
-    width: 25, height: 25,
-    start: [0, 0], goal: [25, 25],
+    width: 25 * U, height: 25 * U,
+    start: [0, 0], goal: [25 * U, 25 * U],
     obstacles: [
-      regularPolygon(10, 5, 3, 3, true),
-      regularPolygon(15, 15, 3, 5, true),
-      regularPolygon(20, 20, 2, 6, true),
+      regularPolygon(10 * U, 5 * U, 3 * U, 3),
+      regularPolygon(15 * U, 15 * U, 3 * U, 5),
+      regularPolygon(20 * U, 20 * U, 2 * U, 6),
     ],
-    scale_m_per_px: 1,
-    ...PAPER,
   });
 }
 
@@ -98,7 +94,6 @@ function figure9() {
       [[14, 15], [13, 16], [17, 23], [19, 23], [23, 16], [22, 15]],
     ],
     margin: 0,
-    search: 'modified',
     ...PAPER,
   });
 }
@@ -144,7 +139,7 @@ function concaveU() {
 
 /** @type {Example[]} */
 export const EXAMPLES = [
-  { id: 'case2', label: 'Case 2', scene: case2(), note: 'The paper’s GUI case in its own units (y up): triangle, pentagon and hexagon by centre and radius.' },
+  { id: 'case2', label: 'Case 2', scene: case2(), note: 'The paper’s GUI case: triangle, pentagon and hexagon by centre and radius.' },
   { id: 'figure9', label: 'Figure 9', scene: figure9(), note: 'The paper’s worked example in its own units (y up), no safety band: path D1 → D7 → D13 → D12 → D14, length 37.43.' },
   {
     id: 'table1', label: 'Table 1 polygons', note: 'An image rendered from Table 1’s true vertices, then detected.',

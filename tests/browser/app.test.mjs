@@ -285,9 +285,12 @@ test('a scene JSON file restores its map', async () => {
   await chooseExample(page, 'Figure 9');
   const json = await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene));
   await chooseExample(page, 'Case 2');
-  assert.notEqual(await summaryText(page), '2 obstacles · path 748.69 px');
+  assert.notEqual(await summaryText(page), '2 obstacles · path 37.43');
+  assert.equal(await page.evaluate(() => window.turnpath.view.yUp), false);
   await page.locator('#open-scene').setInputFiles({ name: 'fig9.json', mimeType: 'application/json', buffer: Buffer.from(json) });
-  await page.waitForFunction(() => document.querySelector('#summary').textContent === '2 obstacles · path 748.69 px');
+  await page.waitForFunction(() => document.querySelector('#summary').textContent === '2 obstacles · path 37.43');
+  // The file says y points up (the paper's figure), and the view follows it.
+  assert.equal(await page.evaluate(() => window.turnpath.view.yUp), true);
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -295,7 +298,7 @@ test('a scene JSON file restores its map', async () => {
 test('exports: PNG, SVG and scene JSON downloads', async () => {
   const { page, problems, context } = await open();
   await page.getByText('Export & share').click();
-  for (const [name, ext] of [['PNG of view', '.png'], ['SVG of scene', '.svg'], ['Scene JSON', '.json']]) {
+  for (const [name, ext] of [['PNG of map', '.png'], ['SVG of map', '.svg'], ['Scene JSON', '.json']]) {
     const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name }).click()]);
     assert.ok(dl.suggestedFilename().endsWith(ext));
     const path = await dl.path();
@@ -488,10 +491,11 @@ test('the paper’s methods (sampled forbidden-path test, modified Dijkstra) fin
   await page.getByText('Methods', { exact: true }).click();
   await page.getByLabel('Paper’s detection points').check();
   await frames(page, 3);
-  assert.equal(await summaryText(page), '2 obstacles · path 748.69 px');
+  // In the paper's units its unit x steps miss O2's corner: D13 → D14 cuts it (37.24).
+  assert.equal(await summaryText(page), '2 obstacles · path 37.24');
   await page.getByLabel('Paper’s modified Dijkstra').check();
   await frames(page, 3);
-  assert.equal(await summaryText(page), '2 obstacles · path 748.69 px');
+  assert.equal(await summaryText(page), '2 obstacles · path 37.24');
   assert.equal(await page.evaluate(() => window.turnpath.editor.scene.search), 'modified');
   assert.equal(await page.evaluate(() => window.turnpath.editor.scene.visibility), 'paper');
   // Settings are edits too: undo goes back to Dijkstra.

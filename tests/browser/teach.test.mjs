@@ -494,23 +494,6 @@ describe('the panel in the app', () => {
     await context.close();
   });
 
-  test('Case 2 opens in the paper’s coordinates (y up, triangle at (10, 5) pointing up)', async () => {
-    const { page, problems, context } = await openApp();
-    await page.selectOption('#example', 'case2');
-    await frames(page, 2);
-    const s = await page.evaluate(() => window.turnpath.editor.scene);
-    assert.equal(s.y_up, true);
-    assert.equal(s.units, 'paper');
-    assert.deepEqual([s.width, s.height, s.start, s.goal], [25, 25, [0, 0], [25, 25]]);
-    assert.deepEqual(s.obstacles[0][0], [10, 8], 'the apex is up: (10, 5 + 3)');
-    const [, apex] = await screenOf(page, [10, 8]);
-    const [, base] = await screenOf(page, [10, 5]);
-    assert.ok(apex < base, 'drawn above its centre');
-    assert.match(await page.locator('#summary').textContent(), /^3 obstacles · path \d+\.\d\d$/);
-    assert.deepEqual(problems, []);
-    await context.close();
-  });
-
   test('presentation mode: full window, big type, keys step, the path waits for the goal, the row follows', async () => {
     const { page, problems, context } = await openApp();
     await page.selectOption('#example', 'figure9');
