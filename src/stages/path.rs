@@ -295,7 +295,7 @@ pub fn astar(
     let k = nodes.len();
     let mut labels = initial_labels(k);
     if k == 0 {
-        return Some(finish(labels, 1, Vec::new()));
+        return Some(finish(labels, 1, Vec::new(), false));
     }
     for l in labels.iter_mut().skip(1) {
         l.mode = LabelMode::Dijkstra;
@@ -332,7 +332,7 @@ pub fn astar(
             }
         }
     }
-    Some(finish(labels, 1, Vec::new()))
+    Some(finish(labels, 1, Vec::new(), false))
 }
 
 fn initial_labels(k: usize) -> Vec<Label> {
