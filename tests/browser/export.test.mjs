@@ -140,7 +140,7 @@ test('SVG: every visible layer and overlay, S and G whole, labels and forbidden 
   assert.ok(facts.texts.includes('D14') && facts.texts.includes('D2'), 'node labels');
   assert.ok(facts.strokes.includes('rgba(239, 68, 68, 0.75)'), 'forbidden paths');
   assert.ok(facts.strokes.includes('#7c3aed'), 'the path');
-  assert.ok(facts.strokes.includes('#1f6feb'), 'the step-through’s forward-mode highlight');
+  assert.ok(facts.strokes.includes('#0f9d8a'), 'the step-through’s Dijkstra-mode highlight');
   assert.ok(facts.texts.some((t) => /^D\d+: /.test(t) || /^L\(\d+\)/.test(t) || /^D\d+$/.test(t)), 'a teaching tag');
   assert.equal(facts.outside, 0, 'nothing outside the frame');
   // S at (0, 0) and G at (25, 25) sit in the corners: their circles are whole.

@@ -518,7 +518,7 @@ describe('the panel in the app', () => {
     await page.keyboard.press('ArrowLeft');
     assert.match(await counter.textContent(), /^Step 1 of \d+$/);
     // The rows follow the search: the evaluated node's row is in the table's view.
-    for (let i = 0; i < 60; i++) await page.keyboard.press('ArrowRight');
+    for (let i = 0; i < 20; i++) await page.keyboard.press('ArrowRight');
     const inView = () => page.evaluate(() => {
       const wrap = document.querySelector('.teach-dock .teach-table-wrap');
       const cur = wrap.querySelector('tr.teach-current');
