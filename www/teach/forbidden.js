@@ -99,6 +99,8 @@ export function createForbidden(shared) {
    * @param {Pt} w
    */
   function pointAt(w) {
+    // The pointer may arrive before the section's toggle handler has read the plan.
+    if (!lastPlan) update(true);
     const plan = lastPlan;
     const v = shared.view();
     if (!plan || !v) return;

@@ -15,7 +15,7 @@
 //!   width, height, start, goal, and the obstacles: count, then per obstacle its vertex count, two
 //!   Exp-Golomb orders (x, y; chosen per obstacle to minimise its size) and the zigzag deltas of
 //!   its vertices from the previous vertex in the stream;
-//! * only when the scene has `y_up` or `units`: a 1 bit, y_up, has-units, and the units as a
+//! * only when the scene has `y_up` or `units`: a 1 bit, the tag 010, y_up, has-units, and the units as a
 //!   2-bit code (px, m, paper) or 0 and a UTF-8 label (Exp-Golomb length − 1, bytes). Links
 //!   without it end in zero padding, which reads as neither.
 //!
@@ -274,6 +274,7 @@ pub fn encode_link(scene: &Scene, view: &ViewSettings) -> String {
     // were; old links end in zero padding, which reads as "none".
     if scene.y_up || scene.units.is_some() {
         w.bit(true);
+        w.bits(PRESENTATION_TAG as u128, 3);
         w.bit(scene.y_up);
         w.bit(scene.units.is_some());
         if let Some(u) = &scene.units {
@@ -294,6 +295,9 @@ pub fn encode_link(scene: &Scene, view: &ViewSettings) -> String {
     format!("{LINK_PREFIX}{}", base64url_encode(&packed))
 }
 
+/// The 3 bits after the extension's 1 bit: anything else after the map is extra data.
+const PRESENTATION_TAG: u8 = 0b010;
+
 /// Units with a 2-bit code in links (code = index + 1; 0 = a label follows).
 const UNIT_CODES: [&str; 3] = ["px", "m", "paper"];
 
@@ -301,6 +305,11 @@ const UNIT_CODES: [&str; 3] = ["px", "m", "paper"];
 fn read_presentation(r: &mut BitReader) -> Result<(Option<String>, bool), Error> {
     if r.pos >= r.bytes.len() * 8 || !r.bit()? {
         return Ok((None, false));
+    }
+    if r.bits(3).ok() != Some(PRESENTATION_TAG as u128) {
+        return Err(Error::BadLink(
+            "the link has extra data after the map".into(),
+        ));
     }
     let y_up = r.bit()?;
     if !r.bit()? {
