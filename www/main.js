@@ -4,7 +4,7 @@
 // planner in the next animation frame and drawn when its plan arrives.
 import { loadEngine, messageOf, detectionLimits, startingLayers } from './engine.js';
 import { Editor } from './editor.js';
-import { View } from './view.js';
+import { View, unitOf } from './view.js';
 import { draw, setStageColour } from './render.js';
 import { Input } from './input.js';
 import { setupControls, syncControls, syncItems } from './controls.js';
@@ -373,6 +373,7 @@ export class App {
     if (!s) return;
     const bar = document.querySelector('.toolbar');
     const top = bar ? bar.getBoundingClientRect().bottom - this.canvas.getBoundingClientRect().top + 10 : 60;
+    this.view.yUp = s.y_up === true; // the scene's orientation (the paper's figures: y up)
     this.view.fit(s.width, s.height, Math.max(20, top));
     this.fitted = true;
     this.redraw();
@@ -743,7 +744,7 @@ export class App {
       for (const poly of s.obstacles) m += poly.length;
       parts.push(`${m} turning points`);
     }
-    if (p && p.reachable) parts.push(`path ${p.length.toFixed(2)} px`);
+    if (p && p.reachable) parts.push(`path ${p.length.toFixed(2)}${unitOf(s) ? ` ${unitOf(s)}` : ''}`);
     else if (p) parts.push(`no path: ${p.reason ?? 'the goal cannot be reached'}`);
     const summary = parts.join(' · ');
     if (el('summary').textContent !== summary) el('summary').textContent = summary;
