@@ -22,7 +22,8 @@
 //! after stage 9) and [`stages::visibility::VisibilityCache`] (stage 8 reused while the
 //! user drags one thing).
 //!
-//! Around the stages: [`geom`] is the one predicates kernel; [`detect`] runs stages 1–5
+//! Around the stages: [`geom`] is the one predicates kernel; [`limits`] the numeric
+//! contract (the ranges every number must lie in); [`detect`] runs stages 1–5
 //! with reusable buffers; [`plan`] runs stages 6–9 on a [`scene::Scene`]; [`scene`] holds
 //! the scene model, its JSON form and the share-link codec; `wasm` (wasm32 only) is the
 //! browser boundary; `src/bin/turnpath.rs` is the CLI. Nothing here does I/O.
@@ -30,6 +31,7 @@
 pub mod detect;
 pub mod error;
 pub mod geom;
+pub mod limits;
 pub mod plan;
 pub mod raster;
 pub mod scene;

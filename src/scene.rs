@@ -6,12 +6,14 @@
 //!   "convexify":true,"margin":px,"vehicle":{…},"scale_m_per_px":s,
 //!   "visibility":"exact"|"paper","search":"dijkstra"|"modified","smooth":false}`
 //!
-//! Strict: unknown fields, wrong types, NaN/∞ (which JSON cannot even spell) and polygons
-//! with fewer than 3 distinct vertices are errors naming the field, e.g.
-//! `scene: obstacles[3]: fewer than 3 distinct vertices`. `width`/`height` default to the
+//! Strict: unknown fields, repeated keys, wrong types, NaN/∞ (which JSON cannot even
+//! spell), polygons with fewer than 3 distinct vertices or with no area (all vertices on
+//! one line) and numbers outside the ranges of [`crate::limits`] are errors naming the
+//! field, e.g. `scene: obstacles[3]: fewer than 3 distinct vertices`; a leading UTF-8
+//! byte-order mark is skipped. `width`/`height` default to the
 //! content's extent, `margin` to L_min/scale when `vehicle` and `scale_m_per_px` are given,
-//! else 0. [`Scene::to_json`] writes every field, and [`Scene::from_json`] reads it back
-//! equal.
+//! else 0. [`Scene::to_json`] writes every field (numbers as the shortest text that reads
+//! back equal), and [`Scene::from_json`] reads it back equal.
 //!
 //! ```
 //! use turnpath::scene::Scene;
@@ -25,6 +27,7 @@ use crate::Error;
 use serde_json::Value;
 
 pub mod link;
+mod strict;
 
 pub use crate::stages::path::SearchMethod;
 pub use crate::stages::visibility::VisibilityMethod;
@@ -134,13 +137,39 @@ pub fn validate_obstacle(poly: &[Point], index: usize) -> Result<(), Error> {
     if distinct_vertices(poly) < 3 {
         return Err(bad(field, "fewer than 3 distinct vertices"));
     }
+    if all_on_one_line(poly) {
+        return Err(bad(
+            field,
+            "has no area (every vertex is on one line): draw a wall as a thin polygon",
+        ));
+    }
     Ok(())
 }
 
-fn json_num(x: f64) -> String {
-    // Rust's Display is the shortest text that reads back to the same f64.
+/// Whether every vertex lies on one line (exact): such an obstacle has no interior, so
+/// nothing could block a path crossing it; it is refused rather than silently ignored.
+fn all_on_one_line(poly: &[Point]) -> bool {
+    use crate::geom::{orient, Orientation};
+    let Some(&a) = poly.first() else { return true };
+    let Some(&b) = poly.iter().find(|&&q| q != a) else {
+        return true;
+    };
+    poly.iter()
+        .all(|&q| orient(a, b, q) == Orientation::Collinear)
+}
+
+/// The shortest JSON text that reads back to the same `f64`: Rust's `Display` and
+/// `LowerExp` both print the shortest round-trip digits, the first as plain decimals
+/// (301 digits for 1e300), the second as `1e300`; the shorter one is written.
+pub(crate) fn json_num(x: f64) -> String {
     let x = if x == 0.0 { 0.0 } else { x };
-    format!("{x}")
+    let plain = format!("{x}");
+    let exp = format!("{x:e}");
+    if exp.len() < plain.len() {
+        exp
+    } else {
+        plain
+    }
 }
 
 pub(crate) fn json_point(out: &mut String, p: Point) {
@@ -194,7 +223,7 @@ impl Scene {
     /// Parse and validate the JSON form. Errors name the field, e.g. `obstacles[3]`.
     pub fn from_json(text: &str) -> Result<Scene, Error> {
         let root: Value =
-            serde_json::from_str(text).map_err(|e| bad("", format!("not valid JSON: {e}")))?;
+            strict::parse(text).map_err(|e| bad("", format!("not valid JSON: {e}")))?;
         let obj = root.as_object().ok_or_else(|| {
             bad(
                 "",
@@ -358,6 +387,7 @@ impl Scene {
                 }
             }
         }
+        scene.check_ranges()?;
         Ok(scene)
     }
 
@@ -379,6 +409,41 @@ impl Scene {
         }
         if let Some(v) = &self.vehicle {
             v.validate()?;
+        }
+        self.check_ranges()
+    }
+
+    /// The numeric contract ([`crate::limits`]): every coordinate, the margin (given or
+    /// derived from the vehicle and scale) and the scale in range; errors name the field.
+    pub fn check_ranges(&self) -> Result<(), Error> {
+        use crate::limits::{check_coordinate, check_margin, check_scale};
+        for (name, p) in [("start", self.start), ("goal", self.goal)] {
+            check_coordinate(p.x, &format!("{name}[0]"))?;
+            check_coordinate(p.y, &format!("{name}[1]"))?;
+        }
+        check_coordinate(self.width, "width")?;
+        check_coordinate(self.height, "height")?;
+        for (i, poly) in self.obstacles.iter().enumerate() {
+            for (j, p) in poly.iter().enumerate() {
+                check_coordinate(p.x, &format!("obstacles[{i}][{j}][0]"))?;
+                check_coordinate(p.y, &format!("obstacles[{i}][{j}][1]"))?;
+            }
+        }
+        if let Some(m) = self.margin {
+            check_margin(m, "margin")?;
+        }
+        if let Some(s) = self.scale_m_per_px {
+            check_scale(s, "scale_m_per_px")?;
+        }
+        if self.margin.is_none() && self.vehicle.is_some() && self.scale_m_per_px.is_some() {
+            // The band L_min / scale that the planner would use.
+            check_margin(self.effective_margin(), "scale_m_per_px").map_err(|e| match e {
+                Error::BadScene { field, message } => Error::BadScene {
+                    field,
+                    message: format!("with this vehicle the safety band L_min / scale: {message}"),
+                },
+                e => e,
+            })?;
         }
         Ok(())
     }
@@ -526,5 +591,77 @@ mod tests {
         let v = s.vehicle.unwrap();
         assert!((s.effective_margin() - v.l_min_m() / 0.1).abs() < 1e-12);
         assert!((s.r_min_px() - v.r_min_m() / 0.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn extreme_numbers_are_refused_naming_the_field() {
+        let e = |t: &str| Scene::from_json(t).unwrap_err().to_string();
+        let tri = r#""obstacles":[[[40,40],[60,40],[50,60]]]"#;
+        let base = format!(r#""start":[0,0],"goal":[100,100],{tri}"#);
+        // The issue's examples: each made an obstacle vanish or walled everything in.
+        assert!(e(&format!(r#"{{{base},"margin":5e154}}"#)).starts_with("scene: margin: 5e154 px"));
+        let veh = r#""vehicle":{"wheelbase_m":1.5,"tread_m":0.75,"max_steer_deg":1e-300,"length_m":2,"width_m":1,"turn_angle_deg":90}"#;
+        assert!(e(&format!(r#"{{{base},{veh},"scale_m_per_px":0.05}}"#))
+            .starts_with("scene: vehicle.max_steer_deg: 1e-300 °"));
+        let veh = veh.replace("1e-300", "25");
+        assert!(e(&format!(r#"{{{base},{veh},"scale_m_per_px":1e-300}}"#))
+            .starts_with("scene: scale_m_per_px: 1e-300 m/px"));
+        // A scale that makes the derived band too wide is named too.
+        assert!(e(&format!(r#"{{{base},{veh},"scale_m_per_px":1e-6}}"#))
+            .starts_with("scene: scale_m_per_px: with this vehicle"));
+        assert!(e(r#"{"start":[0,0],"goal":[1e154,1e154],"obstacles":[]}"#)
+            .starts_with("scene: goal[0]: 1e154 is beyond ±1000000 px"));
+        assert!(e(
+            r#"{"start":[0,0],"goal":[1,1],"obstacles":[[[1e-163,0],[2e-163,0],[1e-163,1e-163]]]}"#
+        )
+        .starts_with("scene: obstacles[0][0][0]: 1e-163 is nearer zero"));
+        // At the edges of the ranges a scene is accepted.
+        let ok = r#"{"start":[-1e6,0],"goal":[1e6,1e-6],"obstacles":[[[0,0],[1,0],[0,1]]],"margin":1e6}"#;
+        assert!(Scene::from_json(ok).is_ok());
+        // A scene built in code is held to the same contract.
+        let mut s = Scene::from_json(ok).unwrap();
+        s.margin = Some(1e-300);
+        assert!(s
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .starts_with("scene: margin:"));
+    }
+
+    #[test]
+    fn zero_area_obstacles_are_refused() {
+        let e = Scene::from_json(
+            r#"{"start":[0,0],"goal":[9,9],"obstacles":[[[0,5],[5,5],[9,5],[2,5]]]}"#,
+        )
+        .unwrap_err()
+        .to_string();
+        assert_eq!(
+            e,
+            "scene: obstacles[0]: has no area (every vertex is on one line): draw a wall as a thin polygon"
+        );
+    }
+
+    #[test]
+    fn repeated_keys_refused_bom_skipped_numbers_short() {
+        let e = Scene::from_json(
+            r#"{"start":[0,0],"goal":[1,1],"obstacles":[],"margin":1,"margin":9}"#,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.starts_with("scene: not valid JSON: the key \"margin\" appears twice"),
+            "{e}"
+        );
+        let s =
+            Scene::from_json("\u{feff}{\"start\":[0,0],\"goal\":[1,1],\"obstacles\":[]}").unwrap();
+        assert_eq!(s.goal, crate::geom::pt(1.0, 1.0));
+        assert_eq!(json_num(1e300), "1e300");
+        assert_eq!(json_num(-1.5e-300), "-1.5e-300");
+        assert_eq!(json_num(123.45), "123.45");
+        assert_eq!(json_num(1e6), "1000000");
+        assert_eq!(json_num(-0.0), "0");
+        for x in [0.1, 1.0 / 3.0, 1e21, 5e-324, f64::MAX, 1e-7, 123456789.125] {
+            assert_eq!(json_num(x).parse::<f64>().unwrap(), x);
+        }
     }
 }

@@ -60,6 +60,7 @@ impl Vehicle {
                 message: message.into(),
             })
         };
+        use crate::limits::*;
         for (name, v) in [
             ("wheelbase_m", self.wheelbase_m),
             ("tread_m", self.tread_m),
@@ -74,12 +75,15 @@ impl Vehicle {
             if v < 0.0 || (v == 0.0 && name != "tread_m") {
                 return bad(name, "must be positive");
             }
-        }
-        if self.max_steer_deg >= 90.0 {
-            return bad("max_steer_deg", "must be below 90 degrees");
-        }
-        if self.turn_angle_deg > 180.0 {
-            return bad("turn_angle_deg", "must be at most 180 degrees");
+            let field = format!("vehicle.{name}");
+            match name {
+                "max_steer_deg" => in_range(v, MIN_STEER_DEG, MAX_STEER_DEG, "°", &field)?,
+                "turn_angle_deg" => {
+                    in_range(v, MIN_TURN_ANGLE_DEG, MAX_TURN_ANGLE_DEG, "°", &field)?
+                }
+                "tread_m" if v == 0.0 => {}
+                _ => in_range(v, MIN_VEHICLE_M, MAX_VEHICLE_M, "m", &field)?,
+            }
         }
         if self.r_min_m() <= 0.0 {
             return bad(

@@ -24,7 +24,7 @@ use crate::geom::{
     winding_number, Bbox, Orientation, Point, Polygon,
 };
 use crate::stages::margin::{band_pieces, inflate_convex, inflate_simple};
-use crate::stages::union::union_polygons;
+use crate::stages::union::union_polygons_with;
 
 /// The planner's obstacles: before and after the safety band.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -153,7 +153,7 @@ pub fn build_obstacles(input: &[Polygon], convexify: bool, margin: f64) -> Obsta
 /// The concave model: each obstacle's band is its raw offset when that is a simple
 /// polygon touching no other band; bands that overlap themselves, and groups of bands
 /// that touch or overlap, are replaced by the union of their pieces
-/// ([`band_pieces`], [`union_polygons`]), so they act as one.
+/// ([`band_pieces`], [`crate::stages::union::union_polygons`]), so they act as one.
 fn concave_obstacles(
     polygons: Vec<Polygon>,
     input_sources: Vec<Vec<usize>>,
@@ -187,7 +187,8 @@ fn concave_obstacles(
             .flat_map(|&i| band_pieces(&polygons[i], margin))
             .collect();
         let first = inflated.len();
-        let mut merged = union_polygons(&pieces);
+        // Without a band the pieces are the user's polygons: their vertices stay exact.
+        let mut merged = union_polygons_with(&pieces, margin > 0.0);
         if merged.is_empty() {
             // Nothing came out (rounding broke every loop): keep the raw bands, which the
             // visibility stage reads by nonzero winding.

@@ -7,6 +7,12 @@
 //! the left. The pieces are chained into loops, turning at each vertex into the same free
 //! sector, so two obstacles touching at a point give one loop through that point twice.
 //!
+//! Crossings of two outlines are reflex vertices of the union and cannot be represented
+//! exactly; each is rounded to a grid point inside *both* pieces (see `inward`), never
+//! out of the union, so every point of the pieces' outer edges (a start placed on the
+//! merged outline) stays outside the union polygon. Without a band the pieces' own
+//! vertices are kept exactly ([`union_polygons_with`]).
+//!
 //! Two things the visibility stage cannot read from such loops are then made explicit:
 //!
 //! * **Pinch points.** Where the union touches itself at a point (two obstacles corner to
@@ -96,6 +102,13 @@ fn ccw_turn(from: f64, to: f64) -> f64 {
 /// axes), one per connected part, holes bridged in (see the module doc). Touching
 /// pieces come out as one polygon.
 pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
+    union_polygons_with(pieces, true)
+}
+
+/// [`union_polygons`]; with `snap_vertices` false the pieces' own vertices are kept
+/// exactly (right for polygons given by the user: a start on one of their vertices or
+/// edges must stay on the union's outline), and only computed crossings are rounded.
+pub fn union_polygons_with(pieces: &[Polygon], snap_vertices: bool) -> Vec<Polygon> {
     // Snap to a grid about 2⁻⁴² of the scene's size: the bands' corner steps land a few
     // ulps off the strips they meet, and snapping makes such near-contacts exact (it moves
     // nothing by more than a 10¹²th of the scene).
@@ -109,7 +122,11 @@ pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
     let pieces: Vec<Polygon> = pieces
         .iter()
         .map(|p| {
-            let mut v: Polygon = p.iter().map(|&q| snap(q)).collect();
+            let mut v: Polygon = if snap_vertices {
+                p.iter().map(|&q| snap(q)).collect()
+            } else {
+                p.clone()
+            };
             v.dedup();
             while v.len() > 1 && v.first() == v.last() {
                 v.pop();
@@ -147,7 +164,7 @@ pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
             let (a, b, c, d) = (edges[i].a, edges[i].b, edges[j].a, edges[j].b);
             if segments_cross_properly(a, b, c, d) {
                 if let Some(x) = line_intersection(a, b, c, d) {
-                    let x = snap(x);
+                    let x = inward(snap(x), cell, (a, b), (c, d));
                     splits[i].push(x);
                     splits[j].push(x);
                 }
@@ -230,6 +247,44 @@ pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
     let loops = chain(&segs);
     let loops = cut_pinches(loops);
     assemble(loops)
+}
+
+/// A grid point near the crossing `x` of edges `e` and `f` (both with their piece on the
+/// left) that lies in the closed quadrant inside *both* pieces, when one is within a few
+/// cells. The crossing is a reflex vertex of the union; rounding it into the union (never
+/// out of it) keeps every point of the two edges' outer parts outside the union polygon,
+/// so a start or goal placed on the merged outline stays plannable. `x` itself when no
+/// such point is near (edges so nearly parallel that the quadrant is thinner than a cell).
+fn inward(x: Point, cell: f64, e: (Point, Point), f: (Point, Point)) -> Point {
+    let ok = |q: Point| {
+        orient(e.0, e.1, q) != Orientation::Clockwise
+            && orient(f.0, f.1, q) != Orientation::Clockwise
+    };
+    if ok(x) {
+        return x;
+    }
+    // Step into the quadrant along the sum of the two inward normals, then look around.
+    let n = |(a, b): (Point, Point)| {
+        let d = b - a;
+        crate::geom::Vector::new(-d.y, d.x) / d.norm()
+    };
+    let dir = n(e) + n(f);
+    let dir = if dir.norm() > 0.0 {
+        dir / dir.norm()
+    } else {
+        n(e)
+    };
+    for k in 1..=16 {
+        let c = x + dir * (cell * k as f64);
+        let c = Point::new((c.x / cell).round() * cell, (c.y / cell).round() * cell);
+        for (dx, dy) in [(0.0, 0.0), (1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
+            let q = Point::new(c.x + dx * cell, c.y + dy * cell);
+            if ok(q) {
+                return q;
+            }
+        }
+    }
+    x
 }
 
 /// Chain boundary pieces into loops: at each vertex, leave by the first outgoing piece
@@ -427,8 +482,11 @@ fn bridge(o: Polygon, h: &Polygon) -> Polygon {
         (a, i)
     };
     let q = o[(i + 1) % n];
-    let a2 = a + (q - a) * CUT;
-    let f = e + (h1 - e) * BRIDGE_FAR;
+    // The bridge's ends are rounded onto the union side of the edges they split, so the
+    // rest of those edges (where a start may sit) stays on the outline.
+    let a = not_outside(a, o[i], q);
+    let a2 = not_outside(a + (q - a) * CUT, o[i], q);
+    let f = not_outside(e + (h1 - e) * BRIDGE_FAR, e, h1);
     let mut out = Vec::with_capacity(n + hn + 4);
     debug_assert!(a2 != a);
     out.extend_from_slice(&o[..=i]);
@@ -442,6 +500,26 @@ fn bridge(o: Polygon, h: &Polygon) -> Polygon {
     out.push(a2);
     out.extend_from_slice(&o[i + 1..]);
     out
+}
+
+/// `p` (a rounded point on edge `u → v`, region on the left), moved by a few ulps to
+/// the left if rounding put it on the right (free) side of the edge's line.
+fn not_outside(p: Point, u: Point, v: Point) -> Point {
+    if orient(u, v, p) != Orientation::Clockwise {
+        return p;
+    }
+    let d = v - u;
+    let left = crate::geom::Vector::new(-d.y, d.x) / d.norm();
+    let ulp = p.x.abs().max(p.y.abs()).max(f64::MIN_POSITIVE) * f64::EPSILON;
+    let mut step = ulp;
+    for _ in 0..60 {
+        let q = p + left * step;
+        if orient(u, v, q) != Orientation::Clockwise {
+            return q;
+        }
+        step *= 2.0;
+    }
+    p
 }
 
 /// Nearest hit `e + λ r` (λ > 0) of the ray on the closed polygon: (λ, edge, μ along it).

@@ -73,8 +73,8 @@ pub const MAX_OBSTACLES: usize = 2_000;
 pub const MAX_VERTICES: usize = 10_000;
 /// Most vertices one obstacle may have.
 pub const MAX_VERTICES_PER_OBSTACLE: usize = 10_000;
-/// Largest coordinate magnitude a link may carry (pixels).
-pub const MAX_COORDINATE_PX: f64 = 1_000_000.0;
+/// Largest coordinate magnitude a link may carry (pixels): the planner's own range.
+pub use crate::limits::MAX_COORDINATE_PX;
 /// Largest k-cosine step k and suppression radius r a link may carry.
 pub const MAX_DETECT_STEP: usize = 1_000;
 /// Coordinates are quantised to this many pixels.

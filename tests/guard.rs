@@ -1,0 +1,211 @@
+//! The standing guard: random small scenes (convex and star polygons, integer and float
+//! coordinates, overlapping, starts and goals on the obstacles' vertices and edges)
+//! planned without `convexify` and compared with an O(n³) oracle written here over the
+//! *original* polygons, not the planner's merged outlines: a point is blocked iff it is
+//! strictly inside some obstacle, a segment iff it passes through some obstacle's
+//! interior. (For overlapping polygons in general position that is exactly "the interior
+//! of their union"; polygons that only touch are the planner tests' concern.)
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use turnpath::geom::{orient, pt, winding_number, Orientation, Point, Polygon};
+use turnpath::plan::plan;
+use turnpath::scene::Scene;
+
+fn on_seg(p: Point, a: Point, b: Point) -> bool {
+    orient(a, b, p) == Orientation::Collinear
+        && p.x >= a.x.min(b.x)
+        && p.x <= a.x.max(b.x)
+        && p.y >= a.y.min(b.y)
+        && p.y <= a.y.max(b.y)
+}
+
+fn strictly_inside(p: Point, poly: &[Point]) -> bool {
+    let n = poly.len();
+    !(0..n).any(|i| on_seg(p, poly[i], poly[(i + 1) % n])) && winding_number(p, poly) != 0
+}
+
+/// The open segment a–b meets the interior of `poly` (exact predicates; the midpoints of
+/// the pieces between the vertices on the segment are rounded, as in the planner tests).
+fn enters(a: Point, b: Point, poly: &[Point]) -> bool {
+    let n = poly.len();
+    let t_of = |c: Point| (c - a).dot(&(b - a)) / (b - a).norm_squared();
+    let mut ts = vec![0.0, 1.0];
+    let mut along = Vec::new();
+    for i in 0..n {
+        let (c, d) = (poly[i], poly[(i + 1) % n]);
+        let (o1, o2) = (orient(a, b, c), orient(a, b, d));
+        let (o3, o4) = (orient(c, d, a), orient(c, d, b));
+        let none_zero = [o1, o2, o3, o4]
+            .iter()
+            .all(|&o| o != Orientation::Collinear);
+        if none_zero && o1 != o2 && o3 != o4 {
+            return true;
+        }
+        if on_seg(c, a, b) {
+            ts.push(t_of(c));
+        }
+        if o1 == Orientation::Collinear && o2 == Orientation::Collinear {
+            along.push((t_of(c).min(t_of(d)), t_of(c).max(t_of(d))));
+        }
+    }
+    ts.sort_by(f64::total_cmp);
+    ts.windows(2).any(|w| {
+        let on_edge = along.iter().any(|&(lo, hi)| lo <= w[0] && w[1] <= hi);
+        w[1] > w[0] && !on_edge && strictly_inside(a + (b - a) * ((w[0] + w[1]) / 2.0), poly)
+    })
+}
+
+/// Shortest start → goal length over the original polygons (∞: no path), by dense
+/// Dijkstra over start, goal and every vertex not strictly inside an obstacle.
+fn oracle(start: Point, goal: Point, polys: &[Polygon]) -> f64 {
+    let blocked = |p: Point| polys.iter().any(|q| strictly_inside(p, q));
+    if blocked(start) || blocked(goal) {
+        return f64::INFINITY;
+    }
+    let mut nodes = vec![start];
+    nodes.extend(polys.iter().flatten().copied().filter(|&p| !blocked(p)));
+    nodes.push(goal);
+    let k = nodes.len();
+    let mut dist = vec![f64::INFINITY; k];
+    let mut done = vec![false; k];
+    dist[0] = 0.0;
+    while let Some(u) = (0..k)
+        .filter(|&i| !done[i] && dist[i].is_finite())
+        .min_by(|&a, &b| dist[a].total_cmp(&dist[b]))
+    {
+        done[u] = true;
+        for v in 0..k {
+            let (a, b) = (nodes[u], nodes[v]);
+            if done[v] || (a != b && polys.iter().any(|q| enters(a, b, q))) {
+                continue;
+            }
+            dist[v] = dist[v].min(dist[u] + (b - a).norm());
+        }
+    }
+    dist[k - 1]
+}
+
+fn concave_scene(start: Point, goal: Point, polys: Vec<Polygon>) -> Scene {
+    let mut s = Scene::new(start, goal, polys);
+    s.convexify = false;
+    s.margin = Some(0.0);
+    s
+}
+
+/// Plan and compare with the oracle: same reachability, same length.
+fn agree(s: &Scene) -> Result<(), String> {
+    let p = plan(s);
+    let want = oracle(s.start, s.goal, &s.obstacles);
+    let ok = if want.is_finite() {
+        p.reachable && (p.length - want).abs() <= 1e-9 * want.max(1.0)
+    } else {
+        !p.reachable
+    };
+    if ok {
+        Ok(())
+    } else {
+        Err(format!(
+            "oracle {want}, planner {} ({:?}) for {}",
+            p.length,
+            p.reason,
+            s.to_json()
+        ))
+    }
+}
+
+#[test]
+fn start_on_the_outline_of_two_overlapping_triangles() {
+    // The issue's example: start (10, 17) on the edge (13, 15)–(7, 19) of one triangle,
+    // on the merged outline of two overlapping ones; it was "inside obstacle 0 (merged
+    // with 1)" because the crossing of the two outlines rounded outward.
+    let a = vec![pt(13.0, 15.0), pt(7.0, 19.0), pt(6.0, 11.0)];
+    for b in [
+        vec![pt(9.0, 21.0), pt(5.0, 14.0), pt(11.0, 13.0)],
+        // Before the fix this one gave "start is inside obstacle 0 (merged with 1)".
+        vec![pt(8.0, 20.0), pt(3.0, 17.0), pt(7.0, 12.0)],
+        vec![pt(8.0, 16.0), pt(9.0, 21.0), pt(3.0, 20.0)],
+    ] {
+        for goal in [pt(20.0, 30.0), pt(0.0, 0.0), pt(2.0, 25.0)] {
+            let s = concave_scene(pt(10.0, 17.0), goal, vec![a.clone(), b.clone()]);
+            assert_eq!(agree(&s), Ok(()));
+            let p = plan(&s);
+            assert!(p.reachable, "{:?} {:?}: {:?}", b, goal, p.reason);
+        }
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+mod props {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// A convex n-gon or an n-pointed star around (cx, cy), coordinates rounded to
+    /// integers or kept as floats.
+    fn polygon(cx: f64, cy: f64, r: f64, n: usize, rot: f64, star: bool, int: bool) -> Polygon {
+        let m = if star { 2 * n } else { n };
+        (0..m)
+            .map(|j| {
+                let a = rot + std::f64::consts::TAU * j as f64 / m as f64;
+                let rr = if star && j % 2 == 1 { r * 0.45 } else { r };
+                let (x, y) = (cx + rr * a.cos(), cy + rr * a.sin());
+                if int {
+                    pt(x.round(), y.round())
+                } else {
+                    pt(x, y)
+                }
+            })
+            .collect()
+    }
+
+    /// A point on polygon `poly`: vertex `k`, or the midpoint of edge `k` when that is
+    /// exact (integer vertices; a rounded float midpoint may be an ulp off the edge, where
+    /// this oracle's rounded piece midpoints cannot decide).
+    fn on_outline(poly: &[Point], k: usize, vertex: bool) -> Point {
+        let (a, b) = (poly[k % poly.len()], poly[(k + 1) % poly.len()]);
+        let m = pt((a.x + b.x) / 2.0, (a.y + b.y) / 2.0);
+        if vertex || orient(a, b, m) != Orientation::Collinear {
+            a
+        } else {
+            m
+        }
+    }
+
+    fn shape() -> impl Strategy<Value = (f64, f64, f64, usize, f64, bool)> {
+        (
+            10.0..50.0f64,
+            10.0..50.0f64,
+            6.0..16.0f64,
+            3usize..7,
+            0.0..6.3f64,
+            any::<bool>(),
+        )
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(160))]
+
+        #[test]
+        fn outlines_of_overlapping_polygons_match_the_oracle(
+            shapes in prop::collection::vec(shape(), 2..5),
+            int in any::<bool>(),
+            ends in ((0usize..5, 0usize..12, any::<bool>()), (0usize..5, 0usize..12, any::<bool>())),
+            free_goal in prop_oneof![Just(None), (0.0..60.0f64, 0.0..60.0f64).prop_map(Some)],
+        ) {
+            let polys: Vec<Polygon> = shapes
+                .iter()
+                .map(|&(x, y, r, n, a, star)| polygon(x, y, r, n, a, star, int))
+                .collect();
+            prop_assume!(polys.iter().all(|p| turnpath::stages::obstacles::is_simple(p)));
+            let ((i, k, v), (j, l, w)) = ends;
+            let start = on_outline(&polys[i % polys.len()], k, v);
+            let goal = match free_goal {
+                Some((x, y)) => pt(x, y),
+                None => on_outline(&polys[j % polys.len()], l, w),
+            };
+            let s = concave_scene(start, goal, polys);
+            prop_assert_eq!(agree(&s), Ok(()));
+        }
+    }
+}
