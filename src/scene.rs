@@ -134,6 +134,11 @@ pub fn validate_obstacle(poly: &[Point], index: usize) -> Result<(), Error> {
     {
         return Err(bad(format!("{field}[{k}]"), "must be finite numbers"));
     }
+    // Ranges first: the area test below is only exact inside them.
+    for (j, p) in poly.iter().enumerate() {
+        crate::limits::check_coordinate(p.x, &format!("{field}[{j}][0]"))?;
+        crate::limits::check_coordinate(p.y, &format!("{field}[{j}][1]"))?;
+    }
     if distinct_vertices(poly) < 3 {
         return Err(bad(field, "fewer than 3 distinct vertices"));
     }
@@ -160,15 +165,14 @@ fn all_on_one_line(poly: &[Point]) -> bool {
 
 /// The shortest JSON text that reads back to the same `f64`: Rust's `Display` and
 /// `LowerExp` both print the shortest round-trip digits, the first as plain decimals
-/// (301 digits for 1e300), the second as `1e300`; the shorter one is written.
+/// (301 digits for 1e300), the second as `1e300`. Like JavaScript's `JSON.stringify`,
+/// the exponent form is used from 10²¹ up and below 10⁻⁶, plain decimals in between.
 pub(crate) fn json_num(x: f64) -> String {
     let x = if x == 0.0 { 0.0 } else { x };
-    let plain = format!("{x}");
-    let exp = format!("{x:e}");
-    if exp.len() < plain.len() {
-        exp
+    if x != 0.0 && (x.abs() >= 1e21 || x.abs() < 1e-6) {
+        format!("{x:e}")
     } else {
-        plain
+        format!("{x}")
     }
 }
 
