@@ -13,7 +13,7 @@
 
 use crate::geom::{Point, Polygon};
 use crate::scene::{json_f64, json_point, Scene, SearchMethod, VisibilityMethod};
-use crate::stages::obstacles::build_obstacles;
+use crate::stages::obstacles::build_obstacles_with_holes;
 use crate::stages::path::{astar, dijkstra, modified_dijkstra, Label, SearchResult, TraceEvent};
 use crate::stages::smooth::{smooth_path, SmoothPath};
 use crate::stages::visibility::{
@@ -152,7 +152,8 @@ impl Planner {
         let now = || options.clock.map_or(0.0, |c| c());
         let t0 = now();
         let margin = scene.effective_margin();
-        let obs = build_obstacles(&scene.obstacles, scene.convexify, margin);
+        let obs =
+            build_obstacles_with_holes(&scene.obstacles, &scene.holes, scene.convexify, margin);
         let t1 = now();
         let full = options.graph == GraphMode::Full
             || options.trace

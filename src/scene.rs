@@ -1,17 +1,35 @@
-//! The scene model: what the planner plans on, its JSON form (version 1) and the
+//! The scene model: what the planner plans on, its JSON form (versions 1 and 2) and the
 //! share-link codec ([`link`]).
 //!
-//! JSON (pixel coordinates, y down); only `start`, `goal` and `obstacles` are required:
-//! `{"version":1,"width":W,"height":H,"start":[x,y],"goal":[x,y],"obstacles":[[[x,y],…],…],
-//!   "convexify":true,"margin":px,"vehicle":{…},"scale_m_per_px":s,
+//! JSON (pixel-area frame: pixel i covers [i, i+1], y down); only `start`, `goal` and
+//! `obstacles` are required:
+//! `{"version":2,"width":W,"height":H,"start":[x,y],"goal":[x,y],
+//!   "obstacles":[[[x,y],…], {"outer":[[x,y],…],"holes":[[[x,y],…],…]}, …],
+//!   "bounded":true,"convexify":true,"margin":px,"vehicle":{…},"scale_m_per_px":s,
 //!   "visibility":"exact"|"paper","search":"dijkstra"|"modified","smooth":false}`
 //!
-//! Strict: unknown fields, wrong types, NaN/∞ (which JSON cannot even spell) and polygons
+//! **Version 2** adds two things to version 1, which is read unchanged:
+//!
+//! * **Obstacles with holes.** An entry of `obstacles` is either a simple polygon
+//!   `[[x,y],…]` (as in v1) or `{"outer":[[x,y],…],"holes":[ring,…]}`: a wall whose holes
+//!   are free rooms. A hole ring lies strictly inside its outer ring (no contact, not even
+//!   at a point), the holes of one obstacle do not touch or overlap each other, and an
+//!   obstacle standing inside a room is a separate entry of `obstacles` (rooms in walls in
+//!   rooms nest to any depth this way). Rings may have either orientation. The object form
+//!   needs `"version":2`.
+//! * **`bounded`**: whether the world box [0, width] × [0, height] is a wall (no path
+//!   leaves it). Default `true` in version 2, `false` in version 1 (old scenes keep their
+//!   old answers).
+//!
+//! Strict: unknown fields, wrong types, NaN/∞ (which JSON cannot even spell) and rings
 //! with fewer than 3 distinct vertices are errors naming the field, e.g.
-//! `scene: obstacles[3]: fewer than 3 distinct vertices`. `width`/`height` default to the
-//! content's extent, `margin` to L_min/scale when `vehicle` and `scale_m_per_px` are given,
-//! else 0. [`Scene::to_json`] writes every field, and [`Scene::from_json`] reads it back
-//! equal.
+//! `scene: obstacles[3]: fewer than 3 distinct vertices` or
+//! `scene: obstacles[2].holes[0]: not strictly inside the outer ring`. `width`/`height`
+//! default to the content's extent, `margin` to L_min/scale when `vehicle` and
+//! `scale_m_per_px` are given, else 0. [`Scene::to_json`] writes version 1 exactly as
+//! before when no obstacle has holes and the scene is not bounded (so older readers and
+//! saved files stay as they were), else version 2 with `bounded` spelled out; either way
+//! [`Scene::from_json`] reads it back equal.
 //!
 //! ```
 //! use turnpath::scene::Scene;
@@ -36,8 +54,19 @@ pub struct Scene {
     pub height: f64,
     pub start: Point,
     pub goal: Point,
-    /// Obstacles as given (either orientation; cleaned by the obstacles stage).
+    /// Obstacles as given (either orientation; cleaned by the obstacles stage): each one's
+    /// outer ring.
     pub obstacles: Vec<Polygon>,
+    /// Free rooms inside obstacles: `holes[i]` are the hole rings of `obstacles[i]`.
+    /// Either empty (no obstacle has holes) or exactly one entry per obstacle (most of
+    /// them empty); [`Scene::with_holes`] keeps it that way. Each ring lies strictly
+    /// inside its obstacle's outer ring, and the rings of one obstacle do not touch (see
+    /// the module doc); an obstacle inside a room is a separate obstacle.
+    pub holes: Vec<Vec<Polygon>>,
+    /// The world box [0, width] × [0, height] is a wall: no path leaves it, and a start or
+    /// goal outside it is refused (`true` by default for version-2 scenes and scenes made
+    /// from pictures; `false` for version 1 and [`Scene::new`]).
+    pub bounded: bool,
     /// Replace each merged obstacle by its convex hull (the paper's model).
     pub convexify: bool,
     /// Safety band width in pixels, when given explicitly.
@@ -95,6 +124,20 @@ fn point(v: &Value, field: &str) -> Result<Point, Error> {
     }
 }
 
+/// A list of points (a ring); `field` names it in errors.
+fn ring(v: &Value, field: &str) -> Result<Polygon, Error> {
+    let pa = v.as_array().ok_or_else(|| {
+        bad(
+            field,
+            format!("must be a list of points, not {}", type_name(v)),
+        )
+    })?;
+    pa.iter()
+        .enumerate()
+        .map(|(j, qv)| point(qv, &format!("{field}[{j}]")))
+        .collect()
+}
+
 fn describe(v: &Value) -> String {
     match v.as_array() {
         Some(a) => format!("an array of {} items", a.len()),
@@ -124,7 +167,11 @@ fn distinct_vertices(poly: &[Point]) -> usize {
 
 /// Check one obstacle polygon given as points; `index` names it in errors.
 pub fn validate_obstacle(poly: &[Point], index: usize) -> Result<(), Error> {
-    let field = format!("obstacles[{index}]");
+    validate_ring(poly, &format!("obstacles[{index}]"))
+}
+
+/// Check one ring given as points; `field` names it in errors.
+fn validate_ring(poly: &[Point], field: &str) -> Result<(), Error> {
     if let Some(k) = poly
         .iter()
         .position(|p| !p.x.is_finite() || !p.y.is_finite())
@@ -133,6 +180,73 @@ pub fn validate_obstacle(poly: &[Point], index: usize) -> Result<(), Error> {
     }
     if distinct_vertices(poly) < 3 {
         return Err(bad(field, "fewer than 3 distinct vertices"));
+    }
+    Ok(())
+}
+
+/// Check the holes of obstacle `index` (its outer ring already checked): each ring valid,
+/// strictly inside the outer ring, and no two rings touching (exact predicates; a sweep
+/// over the edges' boxes, so only nearby edge pairs are tested).
+pub fn validate_holes(outer: &[Point], holes: &[Polygon], index: usize) -> Result<(), Error> {
+    use crate::geom::{on_boundary, segments_intersect, winding_number, Bbox};
+    let field = |j: usize| format!("obstacles[{index}].holes[{j}]");
+    for (j, h) in holes.iter().enumerate() {
+        validate_ring(h, &field(j))?;
+    }
+    // Every edge of every ring, tagged with its ring (0 = outer, j + 1 = hole j).
+    let rings: Vec<&[Point]> = std::iter::once(outer)
+        .chain(holes.iter().map(|h| h.as_slice()))
+        .collect();
+    let mut edges: Vec<(usize, Point, Point, Bbox)> = Vec::new();
+    for (r, ring) in rings.iter().enumerate() {
+        let n = ring.len();
+        for i in 0..n {
+            let (a, b) = (ring[i], ring[(i + 1) % n]);
+            edges.push((r, a, b, Bbox::of(&[a, b])));
+        }
+    }
+    edges.sort_by(|x, y| x.3.min_x.total_cmp(&y.3.min_x));
+    let mut active: Vec<usize> = Vec::new();
+    for i in 0..edges.len() {
+        let (ri, a, b, bi) = edges[i];
+        active.retain(|&j| edges[j].3.max_x >= bi.min_x);
+        for &j in &active {
+            let (rj, c, d, bj) = edges[j];
+            if ri != rj && bi.overlaps(&bj) && segments_intersect(a, b, c, d) {
+                let (lo, hi) = (ri.min(rj), ri.max(rj));
+                return Err(if lo == 0 {
+                    bad(
+                        field(hi - 1),
+                        "touches or crosses the outer ring (a hole lies strictly inside it)",
+                    )
+                } else {
+                    bad(
+                        field(hi - 1),
+                        format!(
+                            "touches or crosses holes[{}] (holes of one obstacle do not meet)",
+                            lo - 1
+                        ),
+                    )
+                });
+            }
+        }
+        active.push(i);
+    }
+    // No contacts: each ring is wholly inside or outside each other ring.
+    let boxes: Vec<Bbox> = holes.iter().map(|h| Bbox::of(h)).collect();
+    for (j, h) in holes.iter().enumerate() {
+        let p = h[0];
+        if on_boundary(p, outer) || winding_number(p, outer) == 0 {
+            return Err(bad(field(j), "not strictly inside the outer ring"));
+        }
+        for (k, o) in holes.iter().enumerate() {
+            if k != j && boxes[k].overlaps(&boxes[j]) && winding_number(p, o) != 0 {
+                return Err(bad(
+                    field(j),
+                    format!("lies inside holes[{k}] (an island in a room is a separate obstacle)"),
+                ));
+            }
+        }
     }
     Ok(())
 }
@@ -148,6 +262,17 @@ pub(crate) fn json_point(out: &mut String, p: Point) {
     out.push_str(&json_num(p.x));
     out.push(',');
     out.push_str(&json_num(p.y));
+    out.push(']');
+}
+
+fn json_ring(out: &mut String, ring: &[Point]) {
+    out.push('[');
+    for (j, &p) in ring.iter().enumerate() {
+        if j > 0 {
+            out.push(',');
+        }
+        json_point(out, p);
+    }
     out.push(']');
 }
 
@@ -168,6 +293,8 @@ impl Scene {
             start,
             goal,
             obstacles,
+            holes: Vec::new(),
+            bounded: false,
             convexify: true,
             margin: None,
             vehicle: None,
@@ -178,6 +305,28 @@ impl Scene {
         };
         (s.width, s.height) = s.content_extent();
         s
+    }
+
+    /// The same scene with `holes[i]` the hole rings of `obstacles[i]` (missing entries
+    /// are no holes, extra ones are dropped); stored empty when no obstacle has holes, so
+    /// equal scenes compare equal.
+    pub fn with_holes(mut self, mut holes: Vec<Vec<Polygon>>) -> Scene {
+        holes.resize(self.obstacles.len(), Vec::new());
+        if holes.iter().all(|h| h.is_empty()) {
+            holes.clear();
+        }
+        self.holes = holes;
+        self
+    }
+
+    /// The hole rings of obstacle `i` (none when the scene has no holes).
+    pub fn holes_of(&self, i: usize) -> &[Polygon] {
+        self.holes.get(i).map_or(&[], |h| h.as_slice())
+    }
+
+    /// Whether some obstacle has a hole.
+    pub fn has_holes(&self) -> bool {
+        self.holes.iter().any(|h| !h.is_empty())
     }
 
     /// Width and height that hold the start, the goal and every obstacle.
@@ -201,13 +350,14 @@ impl Scene {
                 format!("must be a JSON object, not {}", type_name(&root)),
             )
         })?;
-        const KNOWN: [&str; 13] = [
+        const KNOWN: [&str; 14] = [
             "version",
             "width",
             "height",
             "start",
             "goal",
             "obstacles",
+            "bounded",
             "convexify",
             "margin",
             "vehicle",
@@ -217,16 +367,20 @@ impl Scene {
             "smooth",
         ];
         if let Some(k) = obj.keys().find(|k| !KNOWN.contains(&k.as_str())) {
-            return Err(bad(k.as_str(), "unknown field (known: version, width, height, start, goal, obstacles, convexify, margin, vehicle, scale_m_per_px, visibility, search, smooth)"));
+            return Err(bad(k.as_str(), "unknown field (known: version, width, height, start, goal, obstacles, bounded, convexify, margin, vehicle, scale_m_per_px, visibility, search, smooth)"));
         }
-        if let Some(v) = obj.get("version") {
-            if v.as_u64() != Some(1) {
-                return Err(bad(
-                    "version",
-                    format!("this turnpath reads version 1, not {v}"),
-                ));
-            }
-        }
+        let version = match obj.get("version") {
+            None => 1,
+            Some(v) => match v.as_u64() {
+                Some(n @ (1 | 2)) => n,
+                _ => {
+                    return Err(bad(
+                        "version",
+                        format!("this turnpath reads versions 1 and 2, not {v}"),
+                    ))
+                }
+            },
+        };
         let start = point(
             obj.get("start")
                 .ok_or_else(|| bad("start", "missing (the start point [x, y])"))?,
@@ -247,30 +401,64 @@ impl Scene {
             )
         })?;
         let mut obstacles = Vec::with_capacity(obs_a.len());
+        let mut holes: Vec<Vec<Polygon>> = Vec::with_capacity(obs_a.len());
         let mut total = 0usize;
         for (i, pv) in obs_a.iter().enumerate() {
             let field = format!("obstacles[{i}]");
-            let pa = pv.as_array().ok_or_else(|| {
-                bad(
-                    &field,
-                    format!("must be a list of points, not {}", type_name(pv)),
-                )
-            })?;
-            let mut poly = Vec::with_capacity(pa.len());
-            for (j, qv) in pa.iter().enumerate() {
-                poly.push(point(qv, &format!("{field}[{j}]"))?);
-            }
-            total += poly.len();
+            let (outer, rings) = match pv.as_object() {
+                Some(o) => {
+                    if version < 2 {
+                        return Err(bad(&field, "an obstacle with holes ({\"outer\":…,\"holes\":…}) needs \"version\":2"));
+                    }
+                    if let Some(k) = o.keys().find(|k| *k != "outer" && *k != "holes") {
+                        return Err(bad(
+                            format!("{field}.{k}"),
+                            "unknown field (known: outer, holes)",
+                        ));
+                    }
+                    let outer = ring(
+                        o.get("outer").ok_or_else(|| {
+                            bad(
+                                format!("{field}.outer"),
+                                "missing (the outer ring [[x, y], …])",
+                            )
+                        })?,
+                        &format!("{field}.outer"),
+                    )?;
+                    let mut rings = Vec::new();
+                    if let Some(hv) = o.get("holes") {
+                        let hf = format!("{field}.holes");
+                        let ha = hv.as_array().ok_or_else(|| {
+                            bad(
+                                &hf,
+                                format!("must be a list of rings, not {}", type_name(hv)),
+                            )
+                        })?;
+                        for (j, rv) in ha.iter().enumerate() {
+                            rings.push(ring(rv, &format!("{hf}[{j}]"))?);
+                        }
+                    }
+                    (outer, rings)
+                }
+                None => (ring(pv, &field)?, Vec::new()),
+            };
+            total += outer.len() + rings.iter().map(Vec::len).sum::<usize>();
             if total > MAX_SCENE_VERTICES {
                 return Err(bad(
                     "obstacles",
                     format!("more than {MAX_SCENE_VERTICES} vertices in all"),
                 ));
             }
-            validate_obstacle(&poly, i)?;
-            obstacles.push(poly);
+            validate_obstacle(&outer, i)?;
+            validate_holes(&outer, &rings, i)?;
+            obstacles.push(outer);
+            holes.push(rings);
         }
-        let mut scene = Scene::new(start, goal, obstacles);
+        let mut scene = Scene::new(start, goal, obstacles).with_holes(holes);
+        scene.bounded = match obj.get("bounded") {
+            Some(v) => boolean(v, "bounded")?,
+            None => version >= 2,
+        };
         let (w, h) = scene.content_extent();
         scene.width = match obj.get("width") {
             Some(v) => number(v, "width")?,
@@ -372,6 +560,21 @@ impl Scene {
         for (i, poly) in self.obstacles.iter().enumerate() {
             validate_obstacle(poly, i)?;
         }
+        if !self.holes.is_empty() {
+            if self.holes.len() != self.obstacles.len() {
+                return Err(bad(
+                    "holes",
+                    format!(
+                        "{} lists of holes for {} obstacles (one per obstacle, or none)",
+                        self.holes.len(),
+                        self.obstacles.len()
+                    ),
+                ));
+            }
+            for (i, (poly, hs)) in self.obstacles.iter().zip(&self.holes).enumerate() {
+                validate_holes(poly, hs, i)?;
+            }
+        }
         if let Some(m) = self.margin {
             if !m.is_finite() || m < 0.0 {
                 return Err(bad("margin", "must be a finite number ≥ 0"));
@@ -383,11 +586,17 @@ impl Scene {
         Ok(())
     }
 
-    /// The JSON form (version 1), which [`Scene::from_json`] reads back equal.
+    /// The JSON form, which [`Scene::from_json`] reads back equal: version 1 when no
+    /// obstacle has holes and the scene is not bounded, else version 2 (module doc).
     pub fn to_json(&self) -> String {
         let mut o =
             String::with_capacity(64 + self.obstacles.iter().map(|p| p.len() * 24).sum::<usize>());
-        o.push_str("{\"version\":1,\"width\":");
+        let v2 = self.has_holes() || self.bounded;
+        o.push_str(if v2 {
+            "{\"version\":2,\"width\":"
+        } else {
+            "{\"version\":1,\"width\":"
+        });
         o.push_str(&json_num(self.width));
         o.push_str(",\"height\":");
         o.push_str(&json_num(self.height));
@@ -400,16 +609,31 @@ impl Scene {
             if i > 0 {
                 o.push(',');
             }
-            o.push('[');
-            for (j, &p) in poly.iter().enumerate() {
+            let hs = self.holes_of(i);
+            if hs.is_empty() {
+                json_ring(&mut o, poly);
+                continue;
+            }
+            o.push_str("{\"outer\":");
+            json_ring(&mut o, poly);
+            o.push_str(",\"holes\":[");
+            for (j, h) in hs.iter().enumerate() {
                 if j > 0 {
                     o.push(',');
                 }
-                json_point(&mut o, p);
+                json_ring(&mut o, h);
             }
-            o.push(']');
+            o.push_str("]}");
         }
-        o.push_str("],\"convexify\":");
+        o.push(']');
+        if v2 {
+            o.push_str(if self.bounded {
+                ",\"bounded\":true"
+            } else {
+                ",\"bounded\":false"
+            });
+        }
+        o.push_str(",\"convexify\":");
         o.push_str(if self.convexify { "true" } else { "false" });
         if let Some(m) = self.margin {
             o.push_str(",\"margin\":");
@@ -513,7 +737,7 @@ mod tests {
         assert!(e(&format!(r#"{{{base},"obstacles":[],"search":"astar"}}"#))
             .starts_with("scene: search:"));
         assert!(
-            e(&format!(r#"{{{base},"obstacles":[],"version":2}}"#)).starts_with("scene: version:")
+            e(&format!(r#"{{{base},"obstacles":[],"version":3}}"#)).starts_with("scene: version:")
         );
         assert!(e("[1,2]").starts_with("scene: must be a JSON object"));
     }
@@ -526,5 +750,98 @@ mod tests {
         let v = s.vehicle.unwrap();
         assert!((s.effective_margin() - v.l_min_m() / 0.1).abs() < 1e-12);
         assert!((s.r_min_px() - v.r_min_m() / 0.1).abs() < 1e-12);
+    }
+
+    const ROOMS: &str = r#"{"version":2,"start":[2,2],"goal":[15,15],"obstacles":[
+      {"outer":[[0,0],[20,0],[20,20],[0,20]],"holes":[[[1,1],[9,1],[9,9],[1,9]],[[11,11],[19,11],[19,19],[11,19]]]},
+      [[4,4],[6,4],[6,6]]]}"#;
+
+    #[test]
+    fn version_2_reads_holes_and_bounded() {
+        let s = Scene::from_json(ROOMS).unwrap();
+        assert_eq!(s.holes.len(), 2);
+        assert_eq!(s.holes_of(0).len(), 2);
+        assert!(s.holes_of(1).is_empty() && s.holes_of(7).is_empty());
+        assert!(s.bounded && s.has_holes());
+        let text = s.to_json();
+        assert!(text.starts_with("{\"version\":2,") && text.contains("\"bounded\":true"));
+        assert_eq!(Scene::from_json(&text).unwrap(), s);
+        // Unbounded with holes stays v2; bounded without holes is v2 too.
+        let mut t = s.clone();
+        t.bounded = false;
+        assert_eq!(Scene::from_json(&t.to_json()).unwrap(), t);
+        let mut u = Scene::from_json(FULL).unwrap();
+        assert!(!u.bounded && u.holes.is_empty());
+        assert!(u.to_json().starts_with("{\"version\":1,"));
+        assert!(!u.to_json().contains("bounded"));
+        u.bounded = true;
+        assert!(u.to_json().starts_with("{\"version\":2,"));
+        assert_eq!(Scene::from_json(&u.to_json()).unwrap(), u);
+        // A v2 scene may spell its obstacles the v1 way and still be bounded by default.
+        let v =
+            Scene::from_json(r#"{"version":2,"start":[0,0],"goal":[1,1],"obstacles":[]}"#).unwrap();
+        assert!(v.bounded && v.holes.is_empty());
+        // with_holes normalises: all-empty is stored as none.
+        let w = Scene::new(pt(0.0, 0.0), pt(1.0, 1.0), vec![vec![pt(0.0, 0.0)]])
+            .with_holes(vec![vec![]]);
+        assert!(w.holes.is_empty());
+    }
+
+    #[test]
+    fn bad_holes_name_the_field() {
+        let e = |obs: &str| {
+            Scene::from_json(&format!(
+                r#"{{"version":2,"start":[0,0],"goal":[1,1],"obstacles":[[[30,30],[31,30],[31,31]],{obs}]}}"#
+            ))
+            .unwrap_err()
+            .to_string()
+        };
+        let sq = r#"[[0,0],[20,0],[20,20],[0,20]]"#;
+        assert_eq!(
+            e(&format!(
+                r#"{{"outer":{sq},"holes":[[[1,1],[2,2],[1,1]]]}}"#
+            )),
+            "scene: obstacles[1].holes[0]: fewer than 3 distinct vertices"
+        );
+        assert!(e(&format!(
+            r#"{{"outer":{sq},"holes":[[[30,1],[32,1],[32,3]]]}}"#
+        ))
+        .starts_with("scene: obstacles[1].holes[0]: not strictly inside"));
+        assert!(e(&format!(
+            r#"{{"outer":{sq},"holes":[[[0,1],[5,1],[5,5]]]}}"#
+        ))
+        .starts_with("scene: obstacles[1].holes[0]: touches or crosses the outer ring"));
+        assert!(e(&format!(
+            r#"{{"outer":{sq},"holes":[[[1,1],[9,1],[9,9]],[[5,2],[12,2],[12,8]]]}}"#
+        ))
+        .starts_with("scene: obstacles[1].holes[1]: touches or crosses holes[0]"));
+        assert!(e(&format!(
+            r#"{{"outer":{sq},"holes":[[[1,1],[9,1],[9,9],[1,9]],[[3,4],[4,4],[4,5]]]}}"#
+        ))
+        .starts_with("scene: obstacles[1].holes[1]: lies inside holes[0]"));
+        assert!(e(&format!(
+            r#"{{"outer":{sq},"holes":[[[1,1],[2,"x"],[1,2]]]}}"#
+        ))
+        .starts_with("scene: obstacles[1].holes[0][1][1]: must be a number"));
+        assert!(e(r#"{"holes":[]}"#).starts_with("scene: obstacles[1].outer: missing"));
+        assert!(e(&format!(r#"{{"outer":{sq},"rooms":[]}}"#))
+            .starts_with("scene: obstacles[1].rooms: unknown field"));
+        let v1 = Scene::from_json(&format!(
+            r#"{{"start":[0,0],"goal":[1,1],"obstacles":[{{"outer":{sq}}}]}}"#
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(
+            v1.starts_with("scene: obstacles[0]: an obstacle with holes"),
+            "{v1}"
+        );
+        // Scenes built in code are held to the same rules.
+        let mut s = Scene::from_json(ROOMS).unwrap();
+        s.holes.pop();
+        assert!(s
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .starts_with("scene: holes:"));
     }
 }

@@ -391,6 +391,11 @@ impl Engine {
         };
         scene.start = start;
         scene.goal = goal;
+        // Holes travel only in the scene JSON: an edit that changes the obstacle count
+        // (added or deleted obstacle) drops them rather than pairing rooms with the wrong wall.
+        if scene.holes.len() != obstacles.len() {
+            scene.holes.clear();
+        }
         scene.obstacles = obstacles;
         scene.validate().map_err(js_error)?;
         self.scene = Some(scene);

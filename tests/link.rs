@@ -381,14 +381,86 @@ fn garbage_is_refused() {
 fn wrong_and_future_versions_are_refused_with_their_number() {
     let link = encode_link(&table2_stars(), &ViewSettings::default());
     let payload = &link[3..];
-    let future = bad_link_message(&format!("#v2.{payload}"));
+    let future = bad_link_message(&format!("#v3.{payload}"));
     assert!(
-        future.contains("newer turnpath") && future.contains("v2"),
+        future.contains("newer turnpath") && future.contains("v3"),
         "{future}"
     );
     let old = bad_link_message(&format!("#v0.{payload}"));
     assert!(old.contains("v0"), "{old}");
     assert!(bad_link_message(&format!("#v99999999999.{payload}")).contains("not a turnpath"));
+}
+
+/// A walled floor with two rooms (one holding a pillar's room, i.e. holes at depth 2 via
+/// a separate obstacle) and sub-pixel hole vertices.
+fn rooms() -> Scene {
+    let outer = vec![
+        pt(0.0, 0.0),
+        pt(200.0, 0.0),
+        pt(200.0, 100.0),
+        pt(0.0, 100.0),
+    ];
+    let rooms = vec![
+        vec![pt(5.0, 5.0), pt(95.0, 5.0), pt(95.0, 95.0), pt(5.0, 95.0)],
+        vec![
+            pt(105.25, 5.0),
+            pt(195.0, 5.0),
+            pt(195.0, 95.5),
+            pt(105.25, 95.5),
+        ],
+    ];
+    let island = vec![
+        pt(30.0, 30.0),
+        pt(70.0, 30.0),
+        pt(70.0, 70.0),
+        pt(30.0, 70.0),
+    ];
+    let yard = vec![vec![pt(40.0, 40.0), pt(60.0, 40.0), pt(50.0, 60.0)]];
+    let mut s = scene_with(200.0, 100.0, vec![outer, island]).with_holes(vec![rooms, yard]);
+    s.bounded = true;
+    s.start = pt(10.0, 10.0);
+    s.goal = pt(150.0, 50.0);
+    s
+}
+
+#[test]
+fn holes_and_bounded_travel_in_a_v2_link() {
+    let scene = rooms();
+    let link = encode_link(&scene, &ViewSettings::default());
+    assert!(link.starts_with("v2."), "{link}");
+    let (back, _) = decode_link(&format!("#{link}")).unwrap();
+    assert_eq!(back, scene);
+    assert_eq!(back.holes_of(0).len(), 2);
+    // Unbounded with holes and bounded without holes are v2 too, and survive.
+    for (bounded, holes) in [(false, true), (true, false)] {
+        let mut s = scene.clone();
+        s.bounded = bounded;
+        if !holes {
+            s = s.with_holes(Vec::new());
+        }
+        let link = encode_link(&s, &ViewSettings::default());
+        assert!(link.starts_with("v2."));
+        assert_eq!(decode_link(&link).unwrap().0, s);
+    }
+    // A v2 link whose hole was moved onto the outer ring is refused like the JSON.
+    let mut bad = scene.clone();
+    bad.holes[0][0][0] = pt(0.0, 5.0);
+    let msg = bad_link_message(&encode_link(&bad, &ViewSettings::default()));
+    assert!(msg.contains("obstacles[0].holes[0]"), "{msg}");
+}
+
+#[test]
+fn v1_links_still_open() {
+    // A scene v1 can carry is still written as v1 (links already shared stay the same),
+    // and a v1 body read by this build gives the scene back unbounded and without holes.
+    let s = table2_stars();
+    let link = encode_link(&s, &ViewSettings::default());
+    assert!(link.starts_with("v1."));
+    let (back, _) = decode_link(&link).unwrap();
+    assert!(!back.bounded && back.holes.is_empty());
+    assert_eq!(back, s);
+    // The same body under a v2 prefix lacks the v2 tail: refused as incomplete, not misread.
+    assert!(bad_link_message(&format!("#v2.{}", &link[3..])).contains("damaged"));
 }
 
 #[test]
@@ -556,14 +628,14 @@ mod properties {
             size in (1.0f64..4000.0, 1.0f64..4000.0),
             start in point(), goal in point(),
             obstacles in prop::collection::vec(prop::collection::vec(point(), 3..30), 0..12),
-            flags in any::<[bool; 5]>(),
+            flags in any::<[bool; 6]>(),
             margin in prop::option::of(0.0f64..100.0),
             vehicle in prop::option::of(vehicle()),
             scale in prop::option::of(1e-4f64..1.0),
         ) -> Scene {
             Scene {
                 width: size.0, height: size.1, start, goal, obstacles,
-                convexify: flags[0], smooth: flags[1],
+                holes: Vec::new(), bounded: flags[5], convexify: flags[0], smooth: flags[1],
                 visibility: if flags[2] { VisibilityMethod::Paper } else { VisibilityMethod::Exact },
                 search: if flags[3] { SearchMethod::Modified } else { SearchMethod::Dijkstra },
                 margin: if flags[4] { margin.map(|m| (m * 4.0).round() / 4.0) } else { margin },

@@ -214,8 +214,32 @@ pub fn band_pieces(poly: &[Point], margin: f64) -> Vec<Vec<Point>> {
         poly.to_vec()
     };
     let mut out = vec![p.clone()];
-    if margin <= 0.0 {
+    ring_band(&p, margin, &mut out);
+    out
+}
+
+/// The band a wall grows into a free room from the room's hole ring (either orientation):
+/// the same strips and corner steps as [`band_pieces`], on the room's side of the ring, so
+/// the corners that stick into the room get the circumscribed steps. Not the room itself.
+pub fn hole_band_pieces(hole: &[Point], margin: f64) -> Vec<Vec<Point>> {
+    let mut out = Vec::new();
+    if hole.len() < 3 {
         return out;
+    }
+    // Clockwise in maths axes: the wall is on the left of every edge, the room on the right.
+    let h: Vec<Point> = if crate::geom::signed_area2(hole) > 0.0 {
+        hole.iter().rev().copied().collect()
+    } else {
+        hole.to_vec()
+    };
+    ring_band(&h, margin, &mut out);
+    out
+}
+
+/// Strips and corner steps on the right of a ring whose region is on its left.
+fn ring_band(p: &[Point], margin: f64, out: &mut Vec<Vec<Point>>) {
+    if margin <= 0.0 {
+        return;
     }
     let n = p.len();
     for i in 0..n {
@@ -237,7 +261,6 @@ pub fn band_pieces(poly: &[Point], margin: f64) -> Vec<Vec<Point>> {
             out.push(fan);
         }
     }
-    out
 }
 
 /// Unit outward normal of edge a → b of a counter-clockwise polygon (interior on the left).

@@ -23,8 +23,8 @@ use crate::geom::{
     convex_hull, convex_polygons_touch, on_boundary, orient, segments_intersect, signed_area2,
     winding_number, Bbox, Orientation, Point, Polygon,
 };
-use crate::stages::margin::{band_pieces, inflate_convex, inflate_simple};
-use crate::stages::union::union_polygons;
+use crate::stages::margin::{band_pieces, hole_band_pieces, inflate_convex, inflate_simple};
+use crate::stages::union::{bridge_holes, union_polygons, union_with_holes};
 
 /// The planner's obstacles: before and after the safety band.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -94,9 +94,73 @@ pub fn convexify_polygon(poly: &[Point]) -> Polygon {
 
 /// Build the obstacle model: clean, (convexify and merge until stable), band.
 pub fn build_obstacles(input: &[Polygon], convexify: bool, margin: f64) -> Obstacles {
+    let (polygons, sources) = cleaned(input, 0..input.len(), convexify, margin);
+    if !convexify {
+        return concave_obstacles(polygons, sources, &[], margin);
+    }
+    merge_convex(polygons, sources, margin)
+}
+
+/// [`build_obstacles`] where `holes[i]` are free rooms inside `input[i]` (a scene's
+/// `holes`: empty, or one list per obstacle). An obstacle with holes is never
+/// convexified (an enclosing wall is not its hull); the others are, with `convexify`,
+/// and are merged among themselves as usual. Then every obstacle goes through the concave
+/// model: a holed one's band is the union of its region (outer ring minus rooms), the
+/// outward band of its outer ring and the inward band of each room's ring, so walls grow
+/// into rooms, a door narrower than twice the margin closes and what is left of each room
+/// is bridged in (see [`crate::stages::union`]). With margin 0 the band is the outer ring
+/// with the rooms bridged in. `polygons[i]` of a holed obstacle is likewise its outer
+/// ring with its rooms bridged in (read by nonzero winding), counter-clockwise.
+pub fn build_obstacles_with_holes(
+    input: &[Polygon],
+    holes: &[Vec<Polygon>],
+    convexify: bool,
+    margin: f64,
+) -> Obstacles {
+    let rooms: Vec<Vec<Polygon>> = (0..input.len())
+        .map(|i| {
+            holes
+                .get(i)
+                .map_or(&[][..], |h| h.as_slice())
+                .iter()
+                .map(|h| clean_polygon(h))
+                .filter(|h| h.len() >= 3)
+                .collect()
+        })
+        .collect();
+    let holed: Vec<usize> = (0..input.len())
+        .filter(|&i| !rooms[i].is_empty() && clean_polygon(&input[i]).len() >= 3)
+        .collect();
+    if holed.is_empty() {
+        return build_obstacles(input, convexify, margin);
+    }
+    let plain = (0..input.len()).filter(|i| !holed.contains(i));
+    let (mut polygons, mut sources) = cleaned(input, plain, convexify, margin);
+    if convexify {
+        let merged = merge_convex(polygons, sources, margin);
+        (polygons, sources) = (merged.polygons, merged.sources);
+    }
+    let mut polygon_rooms = vec![Vec::new(); polygons.len()];
+    for i in holed {
+        polygons.push(clean_polygon(&input[i]));
+        sources.push(vec![i]);
+        polygon_rooms.push(rooms[i].clone());
+    }
+    concave_obstacles(polygons, sources, &polygon_rooms, margin)
+}
+
+/// The cleaned (with `convexify`: convex) polygons of the obstacles `which`, each with
+/// its input index; walls without area are kept when a band will give them one.
+fn cleaned(
+    input: &[Polygon],
+    which: impl Iterator<Item = usize>,
+    convexify: bool,
+    margin: f64,
+) -> (Vec<Polygon>, Vec<Vec<usize>>) {
     let mut polygons: Vec<Polygon> = Vec::new();
     let mut sources: Vec<Vec<usize>> = Vec::new();
-    for (i, p) in input.iter().enumerate() {
+    for i in which {
+        let p = &input[i];
         let mut c = if convexify {
             convexify_polygon(p)
         } else {
@@ -111,9 +175,16 @@ pub fn build_obstacles(input: &[Polygon], convexify: bool, margin: f64) -> Obsta
             sources.push(vec![i]);
         }
     }
-    if !convexify {
-        return concave_obstacles(polygons, sources, margin);
-    }
+    (polygons, sources)
+}
+
+/// The convex model: band the convex polygons, merge those whose bands touch into the hull
+/// of their union, until stable.
+fn merge_convex(
+    mut polygons: Vec<Polygon>,
+    mut sources: Vec<Vec<usize>>,
+    margin: f64,
+) -> Obstacles {
     loop {
         let inflated: Vec<Polygon> = polygons.iter().map(|p| inflate_convex(p, margin)).collect();
         let groups = touching_groups(&inflated);
@@ -153,12 +224,16 @@ pub fn build_obstacles(input: &[Polygon], convexify: bool, margin: f64) -> Obsta
 /// The concave model: each obstacle's band is its raw offset when that is a simple
 /// polygon touching no other band; bands that overlap themselves, and groups of bands
 /// that touch or overlap, are replaced by the union of their pieces
-/// ([`band_pieces`], [`union_polygons`]), so they act as one.
+/// ([`band_pieces`], [`union_polygons`]), so they act as one. `rooms[i]` (empty, or one
+/// list per polygon) are the hole rings of polygon i: such a polygon always takes the
+/// union (see [`build_obstacles_with_holes`]).
 fn concave_obstacles(
-    polygons: Vec<Polygon>,
+    mut polygons: Vec<Polygon>,
     input_sources: Vec<Vec<usize>>,
+    rooms: &[Vec<Polygon>],
     margin: f64,
 ) -> Obstacles {
+    let rooms_of = |i: usize| rooms.get(i).map_or(&[][..], |r| r.as_slice());
     let raw: Vec<Polygon> = polygons
         .iter()
         .map(|p| {
@@ -174,7 +249,9 @@ fn concave_obstacles(
     let mut band_of = vec![0; polygons.len()];
     for g in touching_groups_by(&raw, polygons_touch) {
         if let [i] = g[..] {
-            if is_simple(&raw[i]) && (raw[i].len() == polygons[i].len() || is_simple(&polygons[i]))
+            if rooms_of(i).is_empty()
+                && is_simple(&raw[i])
+                && (raw[i].len() == polygons[i].len() || is_simple(&polygons[i]))
             {
                 band_of[i] = inflated.len();
                 inflated.push(raw[i].clone());
@@ -182,12 +259,28 @@ fn concave_obstacles(
                 continue;
             }
         }
-        let pieces: Vec<Polygon> = g
-            .iter()
-            .flat_map(|&i| band_pieces(&polygons[i], margin))
-            .collect();
+        let mut pieces: Vec<Polygon> = Vec::new();
+        let mut holed: Vec<(Polygon, Vec<Polygon>)> = Vec::new();
+        for &i in &g {
+            let mut band = band_pieces(&polygons[i], margin);
+            if rooms_of(i).is_empty() {
+                pieces.append(&mut band);
+                continue;
+            }
+            // The region itself is one holed piece; its outer ring's strips and each
+            // room's inward strips are ordinary pieces.
+            holed.push((band.swap_remove(0), rooms_of(i).to_vec()));
+            pieces.append(&mut band);
+            for r in rooms_of(i) {
+                pieces.extend(hole_band_pieces(r, margin));
+            }
+        }
         let first = inflated.len();
-        let mut merged = union_polygons(&pieces);
+        let mut merged = if holed.is_empty() {
+            union_polygons(&pieces)
+        } else {
+            union_with_holes(&pieces, &holed)
+        };
         if merged.is_empty() {
             // Nothing came out (rounding broke every loop): keep the raw bands, which the
             // visibility stage reads by nonzero winding.
@@ -208,6 +301,13 @@ fn concave_obstacles(
             s.sort_unstable();
             inflated.push(poly);
             sources.push(s);
+        }
+    }
+    // A holed core is its outer ring with its rooms bridged in (what smoothing, drawing
+    // and "start is inside obstacle i" read).
+    for (i, r) in rooms.iter().enumerate() {
+        if !r.is_empty() {
+            polygons[i] = bridge_holes(&polygons[i], r);
         }
     }
     Obstacles {

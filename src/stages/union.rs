@@ -96,37 +96,65 @@ fn ccw_turn(from: f64, to: f64) -> f64 {
 /// axes), one per connected part, holes bridged in (see the module doc). Touching
 /// pieces come out as one polygon.
 pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
+    union_with_holes(pieces, &[])
+}
+
+/// [`union_polygons`] of `pieces` and of `holed` regions: each an outer ring with hole
+/// rings strictly inside it (a wall around free rooms; rings of either orientation, not
+/// touching one another). A holed region covers what its outer ring covers but its holes,
+/// so its rooms stay free unless other pieces cover them (then they are bridged in as the
+/// module doc says).
+pub fn union_with_holes(pieces: &[Polygon], holed: &[(Polygon, Vec<Polygon>)]) -> Vec<Polygon> {
     // Snap to a grid about 2⁻⁴² of the scene's size: the bands' corner steps land a few
     // ulps off the strips they meet, and snapping makes such near-contacts exact (it moves
     // nothing by more than a 10¹²th of the scene).
     let big = pieces
         .iter()
         .flatten()
+        .chain(
+            holed
+                .iter()
+                .flat_map(|(o, hs)| o.iter().chain(hs.iter().flatten())),
+        )
         .map(|q| q.x.abs().max(q.y.abs()))
         .fold(1.0, f64::max);
     let cell = 2f64.powi(big.log2().ceil() as i32 - 42);
     let snap = |q: Point| Point::new((q.x / cell).round() * cell, (q.y / cell).round() * cell);
-    let pieces: Vec<Polygon> = pieces
+    let snapped = |p: &Polygon| -> Option<Polygon> {
+        let mut v: Polygon = p.iter().map(|&q| snap(q)).collect();
+        v.dedup();
+        while v.len() > 1 && v.first() == v.last() {
+            v.pop();
+        }
+        (v.len() >= 3 && signed_area2(&v) != 0.0).then_some(v)
+    };
+    // Each piece as its rings: the outer one counter-clockwise, holes clockwise, so the
+    // region is on the left of every edge.
+    let mut rings_of: Vec<Vec<Polygon>> = pieces
         .iter()
-        .map(|p| {
-            let mut v: Polygon = p.iter().map(|&q| snap(q)).collect();
-            v.dedup();
-            while v.len() > 1 && v.first() == v.last() {
-                v.pop();
-            }
-            v
-        })
-        .filter(|p| p.len() >= 3 && signed_area2(p) != 0.0)
-        .map(|p| ccw(&p))
+        .filter_map(|p| snapped(p).map(|p| vec![ccw(&p)]))
         .collect();
-    let boxes: Vec<Bbox> = pieces.iter().map(|p| Bbox::of(p)).collect();
+    for (o, hs) in holed {
+        if let Some(o) = snapped(o) {
+            let mut rings = vec![ccw(&o)];
+            for h in hs.iter().filter_map(|h| snapped(h)) {
+                let mut h = ccw(&h);
+                h.reverse();
+                rings.push(h);
+            }
+            rings_of.push(rings);
+        }
+    }
+    let boxes: Vec<Bbox> = rings_of.iter().map(|r| Bbox::of(&r[0])).collect();
     let mut edges: Vec<Edge> = Vec::new();
-    for (k, p) in pieces.iter().enumerate() {
-        let n = p.len();
-        for i in 0..n {
-            let (a, b) = (p[i], p[(i + 1) % n]);
-            if a != b {
-                edges.push(Edge { a, b, piece: k });
+    for (k, rings) in rings_of.iter().enumerate() {
+        for p in rings {
+            let n = p.len();
+            for i in 0..n {
+                let (a, b) = (p[i], p[(i + 1) % n]);
+                if a != b {
+                    edges.push(Edge { a, b, piece: k });
+                }
             }
         }
     }
@@ -207,7 +235,7 @@ pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
             if right || duplicate {
                 continue;
             }
-            let covered = pieces.iter().enumerate().any(|(k, poly)| {
+            let covered = rings_of.iter().enumerate().any(|(k, rings)| {
                 let bx = &boxes[k];
                 k != e.piece
                     && !along.contains(&k)
@@ -215,8 +243,8 @@ pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
                     && mid.x <= bx.max_x
                     && mid.y >= bx.min_y
                     && mid.y <= bx.max_y
-                    && !on_boundary(mid, poly)
-                    && winding_number(mid, poly) != 0
+                    && !rings.iter().any(|r| on_boundary(mid, r))
+                    && rings.iter().map(|r| winding_number(mid, r)).sum::<i32>() != 0
             });
             if !covered {
                 segs.push(Seg {
@@ -385,6 +413,23 @@ fn assemble(polys: Vec<Polygon>) -> Vec<Polygon> {
             hs.into_iter().fold(o, |o, h| bridge(o, &h))
         })
         .collect()
+}
+
+/// A region given as an outer ring and hole rings strictly inside it (either orientation,
+/// not touching) as one polygon: the outer ring counter-clockwise with each hole bridged
+/// in as [`union_polygons`] does, read by nonzero winding.
+pub fn bridge_holes(outer: &[Point], holes: &[Polygon]) -> Polygon {
+    let mut hs: Vec<Polygon> = holes
+        .iter()
+        .map(|h| {
+            let mut h = ccw(h);
+            h.reverse();
+            h
+        })
+        .collect();
+    let right = |h: &Polygon| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
+    hs.sort_by(|a, b| right(b).total_cmp(&right(a)));
+    hs.iter().fold(ccw(outer), |o, h| bridge(o, h))
 }
 
 /// Join hole `h` (clockwise) into outer polygon `o` by a crossed bridge from the hole's

@@ -16,6 +16,13 @@
 //!   Exp-Golomb orders (x, y; chosen per obstacle to minimise its size) and the zigzag deltas of
 //!   its vertices from the previous vertex in the stream.
 //!
+//! Format v2 (`#v2.`) is v1 followed by: a `bounded` bit, a has-holes bit and, when set, per
+//! obstacle its hole count (Exp-Golomb order 0) and each hole ring coded as an obstacle is
+//! (vertex count, orders, deltas continuing the same stream). The coordinate unit counts
+//! the holes' coordinates too. The encoder writes v1 exactly as before when no obstacle has
+//! holes and the scene is not bounded (so such links stay as they were), else v2; both
+//! decode.
+//!
 //! Exp-Golomb codes (rather than byte varints) make every delta cost about twice its bit length
 //! only in the worst case and its bit length plus a few bits typically; with deflate on top this
 //! keeps 1,000 random vertices at 0.01 px under 6,000 characters.
@@ -28,7 +35,7 @@
 //! let scene = Scene {
 //!     width: 320.0, height: 240.0, start: pt(10.0, 10.0), goal: pt(300.0, 220.0),
 //!     obstacles: vec![vec![pt(100.0, 100.0), pt(150.0, 100.25), pt(125.0, 160.0)]],
-//!     convexify: true, margin: Some(4.5), vehicle: None, scale_m_per_px: None,
+//!     holes: vec![], bounded: false, convexify: true, margin: Some(4.5), vehicle: None, scale_m_per_px: None,
 //!     visibility: Default::default(), search: Default::default(), smooth: false,
 //! };
 //! let link = encode_link(&scene, &ViewSettings::default());
@@ -60,8 +67,10 @@ pub use view::{Layers, ViewSettings, LAYER_COUNT};
 
 /// The text every format-v1 link starts with (after an optional `#`).
 pub const LINK_PREFIX: &str = "v1.";
-/// The format version this build writes and reads.
-pub const LINK_VERSION: u32 = 1;
+/// The text a format-v2 link (one that carries holes or `bounded`) starts with.
+pub const LINK_PREFIX_V2: &str = "v2.";
+/// The newest format version this build writes and reads (it reads every older one).
+pub const LINK_VERSION: u32 = 2;
 /// Longest link text accepted (bytes, before percent-decoding).
 pub const MAX_LINK_BYTES: usize = 100_000;
 /// Largest inflated binary form accepted: caps deflate bombs. A map at every limit below
@@ -92,11 +101,12 @@ pub fn check_limits(scene: &Scene) -> Result<(), Error> {
         return Err(too_many_obstacles(scene.obstacles.len()));
     }
     let mut total = 0usize;
-    for poly in &scene.obstacles {
-        if poly.len() > MAX_VERTICES_PER_OBSTACLE {
-            return Err(too_many_in_one(poly.len()));
+    for (i, poly) in scene.obstacles.iter().enumerate() {
+        let rings = poly.len() + scene.holes_of(i).iter().map(Vec::len).sum::<usize>();
+        if rings > MAX_VERTICES_PER_OBSTACLE {
+            return Err(too_many_in_one(rings));
         }
-        total += poly.len();
+        total += rings;
     }
     if total > MAX_VERTICES {
         return Err(too_many_vertices(total));
@@ -111,7 +121,15 @@ pub fn check_limits(scene: &Scene) -> Result<(), Error> {
     ];
     let all = coords
         .into_iter()
-        .chain(scene.obstacles.iter().flatten().flat_map(|p| [p.x, p.y]));
+        .chain(scene.obstacles.iter().flatten().flat_map(|p| [p.x, p.y]))
+        .chain(
+            scene
+                .holes
+                .iter()
+                .flatten()
+                .flatten()
+                .flat_map(|p| [p.x, p.y]),
+        );
     for v in all {
         if !v.is_finite() || v.abs() > MAX_COORDINATE_PX {
             return Err(coordinate_out_of_range());
@@ -228,14 +246,20 @@ pub fn encode_link(scene: &Scene, view: &ViewSettings) -> String {
         scene.goal.y,
     ];
     let head: Vec<i64> = head.iter().map(|&x| quantise(x)).collect();
-    let polys: Vec<Vec<[i64; 2]>> = scene
-        .obstacles
+    let q = |p: &Vec<Point>| -> Vec<[i64; 2]> {
+        p.iter().map(|v| [quantise(v.x), quantise(v.y)]).collect()
+    };
+    let polys: Vec<Vec<[i64; 2]>> = scene.obstacles.iter().map(q).collect();
+    let holes: Vec<Vec<Vec<[i64; 2]>>> = scene
+        .holes
         .iter()
-        .map(|p| p.iter().map(|v| [quantise(v.x), quantise(v.y)]).collect())
+        .map(|hs| hs.iter().map(q).collect())
         .collect();
+    let v2 = scene.has_holes() || scene.bounded;
     let unit = head
         .iter()
         .chain(polys.iter().flatten().flatten())
+        .chain(holes.iter().flatten().flatten().flatten())
         .fold(0u64, |g, &v| gcd(g, v.unsigned_abs()))
         .max(1);
     let unit_i = i64::try_from(unit).unwrap_or(1);
@@ -247,33 +271,51 @@ pub fn encode_link(scene: &Scene, view: &ViewSettings) -> String {
     w.exp_golomb(polys.len() as u64, 2);
     let mut prev = [0i64; 2];
     for poly in &polys {
-        w.exp_golomb(poly.len() as u64, 2);
-        let mut deltas = Vec::with_capacity(poly.len());
-        for v in poly {
-            let here = [v[0] / unit_i, v[1] / unit_i];
-            deltas.push([
-                zigzag(here[0].wrapping_sub(prev[0])),
-                zigzag(here[1].wrapping_sub(prev[1])),
-            ]);
-            prev = here;
-        }
-        let kx = best_order(deltas.iter().map(|d| d[0]));
-        let ky = best_order(deltas.iter().map(|d| d[1]));
-        w.bits(kx as u128, 6);
-        w.bits(ky as u128, 6);
-        for d in &deltas {
-            w.exp_golomb(d[0], kx);
-            w.exp_golomb(d[1], ky);
+        write_ring(&mut w, poly, unit_i, &mut prev);
+    }
+    if v2 {
+        w.bit(scene.bounded);
+        w.bit(scene.has_holes());
+        if scene.has_holes() {
+            for hs in &holes {
+                w.exp_golomb(hs.len() as u64, 0);
+                for h in hs {
+                    write_ring(&mut w, h, unit_i, &mut prev);
+                }
+            }
         }
     }
 
     let packed = miniz_oxide::deflate::compress_to_vec_zlib(&w.bytes, 10);
-    format!("{LINK_PREFIX}{}", base64url_encode(&packed))
+    let prefix = if v2 { LINK_PREFIX_V2 } else { LINK_PREFIX };
+    format!("{prefix}{}", base64url_encode(&packed))
+}
+
+/// One ring: vertex count, the two Exp-Golomb orders, the zigzag deltas from `prev`.
+fn write_ring(w: &mut BitWriter, poly: &[[i64; 2]], unit_i: i64, prev: &mut [i64; 2]) {
+    w.exp_golomb(poly.len() as u64, 2);
+    let mut deltas = Vec::with_capacity(poly.len());
+    for v in poly {
+        let here = [v[0] / unit_i, v[1] / unit_i];
+        deltas.push([
+            zigzag(here[0].wrapping_sub(prev[0])),
+            zigzag(here[1].wrapping_sub(prev[1])),
+        ]);
+        *prev = here;
+    }
+    let kx = best_order(deltas.iter().map(|d| d[0]));
+    let ky = best_order(deltas.iter().map(|d| d[1]));
+    w.bits(kx as u128, 6);
+    w.bits(ky as u128, 6);
+    for d in &deltas {
+        w.exp_golomb(d[0], kx);
+        w.exp_golomb(d[1], ky);
+    }
 }
 
 // ---- decode -------------------------------------------------------------------------------
 
-/// Read a share link: `v1.…`, with or without a leading `#`, percent-encoded or not.
+/// Read a share link: `v1.…` or `v2.…`, with or without a leading `#`, percent-encoded or not.
 /// Anything else — a wrong or future version, truncation, garbage, more than
 /// [`MAX_LINK_BYTES`], bad percent-encoding or UTF-8, an inflate bomb, counts over the
 /// limits, a map that [`Scene::validate`] refuses — is an [`Error::BadLink`] whose message
@@ -300,7 +342,7 @@ pub fn decode_link(text: &str) -> Result<(Scene, ViewSettings), Error> {
             "the link has no map in it (nothing after #)".into(),
         ));
     }
-    let payload = strip_version(text)?;
+    let (version, payload) = strip_version(text)?;
     let packed = base64url_decode(payload)?;
     let body = miniz_oxide::inflate::decompress_to_vec_zlib_with_limit(&packed, MAX_INFLATED_BYTES)
         .map_err(|e| match e.status {
@@ -310,7 +352,7 @@ pub fn decode_link(text: &str) -> Result<(Scene, ViewSettings), Error> {
             )),
             _ => damaged(),
         })?;
-    let (scene, view) = read_body(&body)?;
+    let (scene, view) = read_body(&body, version)?;
     // The same checks as a scene read from JSON (finite, ≥ 3 distinct vertices, vehicle).
     scene
         .validate()
@@ -318,7 +360,7 @@ pub fn decode_link(text: &str) -> Result<(Scene, ViewSettings), Error> {
     Ok((scene, view))
 }
 
-fn read_body(body: &[u8]) -> Result<(Scene, ViewSettings), Error> {
+fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> {
     let mut r = BitReader {
         bytes: body,
         pos: 0,
@@ -414,29 +456,23 @@ fn read_body(body: &[u8]) -> Result<(Scene, ViewSettings), Error> {
     let mut total = 0usize;
     let mut prev = [0i64; 2];
     for _ in 0..count {
-        let n = r.exp_golomb(2)?;
-        if n > MAX_VERTICES_PER_OBSTACLE as u64 {
-            return Err(too_many_in_one(n.try_into().unwrap_or(usize::MAX)));
+        obstacles.push(read_ring(&mut r, &coord, &mut total, &mut prev)?);
+    }
+    let mut bounded = false;
+    let mut holes: Vec<Vec<Vec<Point>>> = Vec::new();
+    if version >= 2 {
+        bounded = r.flag()?;
+        if r.flag()? {
+            for _ in 0..count {
+                // Each hole has ≥ 3 vertices, so the vertex limit bounds the count.
+                let h = r.usize(0, MAX_VERTICES / 3, "the holes of one obstacle")?;
+                let mut hs = Vec::with_capacity(h);
+                for _ in 0..h {
+                    hs.push(read_ring(&mut r, &coord, &mut total, &mut prev)?);
+                }
+                holes.push(hs);
+            }
         }
-        let n = n as usize;
-        total += n;
-        if total > MAX_VERTICES {
-            return Err(too_many_vertices(total));
-        }
-        let kx = r.bits(6)? as u32;
-        let ky = r.bits(6)? as u32;
-        if kx > 63 || ky > 63 {
-            return Err(damaged());
-        }
-        let mut poly: Vec<Point> = Vec::with_capacity(n);
-        for _ in 0..n {
-            let dx = unzigzag(r.exp_golomb(kx)?);
-            let dy = unzigzag(r.exp_golomb(ky)?);
-            // Wrapping, as the encoder: out-of-range results are refused by `coord`.
-            prev = [prev[0].wrapping_add(dx), prev[1].wrapping_add(dy)];
-            poly.push(pt(coord(prev[0])?, coord(prev[1])?));
-        }
-        obstacles.push(poly);
     }
     r.finish()?;
 
@@ -446,6 +482,8 @@ fn read_body(body: &[u8]) -> Result<(Scene, ViewSettings), Error> {
         start: pt(sx, sy),
         goal: pt(gx, gy),
         obstacles,
+        holes: Vec::new(),
+        bounded,
         convexify,
         margin,
         vehicle,
@@ -454,6 +492,7 @@ fn read_body(body: &[u8]) -> Result<(Scene, ViewSettings), Error> {
         search,
         smooth,
     };
+    let scene = scene.with_holes(holes);
     Ok((
         scene,
         ViewSettings {
@@ -462,4 +501,36 @@ fn read_body(body: &[u8]) -> Result<(Scene, ViewSettings), Error> {
             from_image,
         },
     ))
+}
+
+/// One ring as [`write_ring`] wrote it, counting its vertices into `total`.
+fn read_ring(
+    r: &mut BitReader,
+    coord: &dyn Fn(i64) -> Result<f64, Error>,
+    total: &mut usize,
+    prev: &mut [i64; 2],
+) -> Result<Vec<Point>, Error> {
+    let n = r.exp_golomb(2)?;
+    if n > MAX_VERTICES_PER_OBSTACLE as u64 {
+        return Err(too_many_in_one(n.try_into().unwrap_or(usize::MAX)));
+    }
+    let n = n as usize;
+    *total += n;
+    if *total > MAX_VERTICES {
+        return Err(too_many_vertices(*total));
+    }
+    let kx = r.bits(6)? as u32;
+    let ky = r.bits(6)? as u32;
+    if kx > 63 || ky > 63 {
+        return Err(damaged());
+    }
+    let mut poly: Vec<Point> = Vec::with_capacity(n);
+    for _ in 0..n {
+        let dx = unzigzag(r.exp_golomb(kx)?);
+        let dy = unzigzag(r.exp_golomb(ky)?);
+        // Wrapping, as the encoder: out-of-range results are refused by `coord`.
+        *prev = [prev[0].wrapping_add(dx), prev[1].wrapping_add(dy)];
+        poly.push(pt(coord(prev[0])?, coord(prev[1])?));
+    }
+    Ok(poly)
 }

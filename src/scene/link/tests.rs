@@ -111,7 +111,7 @@ fn header() -> BitWriter {
 }
 
 fn read(w: &BitWriter) -> Result<(Scene, ViewSettings), Error> {
-    read_body(&w.bytes)
+    read_body(&w.bytes, 1)
 }
 
 #[test]

@@ -2,7 +2,8 @@
 
 use super::*;
 
-pub(super) fn strip_version(text: &str) -> Result<&str, Error> {
+/// The link's format version (1 ..= [`LINK_VERSION`]) and its payload.
+pub(super) fn strip_version(text: &str) -> Result<(u32, &str), Error> {
     let not_ours = || {
         Error::BadLink(format!(
             "it is not a turnpath map link (those start with #{LINK_PREFIX})"
@@ -14,16 +15,16 @@ pub(super) fn strip_version(text: &str) -> Result<&str, Error> {
         return Err(not_ours());
     }
     let version: u32 = digits.parse().map_err(|_| not_ours())?;
-    if version == LINK_VERSION {
-        Ok(payload)
+    if (1..=LINK_VERSION).contains(&version) {
+        Ok((version, payload))
     } else if version > LINK_VERSION {
         Err(Error::BadLink(format!(
-            "it was made by a newer turnpath (link format v{version}); this page reads format \
-             v{LINK_VERSION} — reload the page to get the latest version"
+            "it was made by a newer turnpath (link format v{version}); this page reads formats \
+             v1 to v{LINK_VERSION} — reload the page to get the latest version"
         )))
     } else {
         Err(Error::BadLink(format!(
-            "link format v{version} is unknown; this page reads format v{LINK_VERSION}"
+            "link format v{version} is unknown; this page reads formats v1 to v{LINK_VERSION}"
         )))
     }
 }
