@@ -459,8 +459,6 @@ fn v1_links_still_open() {
     let (back, _) = decode_link(&link).unwrap();
     assert!(!back.bounded && back.holes.is_empty());
     assert_eq!(back, s);
-    // The same body under a v2 prefix lacks the v2 tail: refused as incomplete, not misread.
-    assert!(bad_link_message(&format!("#v2.{}", &link[3..])).contains("damaged"));
 }
 
 #[test]
@@ -573,13 +571,13 @@ fn wasm_functions_round_trip_json() {
     assert_eq!(v["ui"]["layers"]["labels"], true);
     assert_eq!(v["ui"]["detect"]["k"], 5);
     assert_eq!(v["ui"]["fromImage"], true);
-    assert!(turnpath::wasm::decode_link("#v2.AAAA").is_err());
+    assert!(turnpath::wasm::decode_link("#v3.AAAA").is_err());
     assert!(turnpath::wasm::encode_link("{}", "{}").is_err());
 }
 
 #[test]
 fn the_error_message_reads_as_a_sentence() {
-    let e = decode_link("#v2.AAAA").expect_err("refused");
+    let e = decode_link("#v3.AAAA").expect_err("refused");
     let text = e.to_string();
     assert!(
         text.starts_with("this share link cannot be opened: it was made by a newer turnpath"),

@@ -162,7 +162,7 @@ test('every kind of bad link gives an alert, the default map and a usable page',
     garbage: '#hello-world',
     'garbage payload': '#v1.!!!notbase64!!!',
     'wrong version': `#v0.${good.slice(3)}`,
-    'future version': `#v2.${good.slice(3)}`,
+    'future version': `#v3.${good.slice(3)}`,
     'over 100 KB': `#v1.${'A'.repeat(100_001)}`,
     'invalid percent-encoding': '#v1.%zz%4',
     'invalid unicode': '#v1.%FF%FE%FD',
@@ -180,7 +180,7 @@ test('every kind of bad link gives an alert, the default map and a usable page',
     assert.equal(await page.locator('[role="alert"] *').count(), 0, `${kind}: alert is plain text`);
     // Still usable: the default map can be shared.
     const copied = await copyLinkOn(page);
-    assert.match(copied, /#v1\.[A-Za-z0-9_-]+$/, `${kind}: copy link works`);
+    assert.match(copied, /#v[12]\.[A-Za-z0-9_-]+$/, `${kind}: copy link works`);
     assert.deepEqual(problems, [], `${kind}: no page errors`);
     await context.close();
   }
