@@ -451,8 +451,11 @@ fn bridge(o: Polygon, h: &Polygon) -> Polygon {
     for k in [0.0, 0.125, -0.125, 0.25, -0.25, 0.375, -0.375] {
         let th = t_out + sector * (0.5 + k);
         let r = crate::geom::Vector::new(th.cos(), th.sin());
-        if r.x <= 0.0 {
-            continue; // e is the rightmost vertex: rays to the right leave the hole
+        // e is the rightmost vertex: rays to the right leave the hole. And the way out of
+        // e must stay on the ray's right (turned by under π from it), or the bridge's far
+        // end lands on the same side as its near end and the two edges do not cross.
+        if r.x <= 0.0 || sector * (0.5 + k) >= std::f64::consts::PI {
+            continue;
         }
         let h = ray_hit(&o, e, r);
         let inside = h.is_some_and(|(_, _, mu)| mu > 1e-6 && mu < 1.0 - 1e-6);
