@@ -128,6 +128,31 @@ function concaveU() {
   });
 }
 
+// ---- floor plan (helper `holes`) -------------------------------------------------------
+
+/**
+ * A floor plan: four rooms behind 8-px walls, 40-px doors, furniture and a 12-px pillar.
+ * Drawn as wall rectangles (the editor edits simple polygons); where they meet they act
+ * as one wall around free rooms, exactly as a scene-v2 obstacle with holes does.
+ * @returns {Scene}
+ */
+function floorPlan() {
+  /** @param {number} x0 @param {number} y0 @param {number} x1 @param {number} y1 */
+  const r = (x0, y0, x1, y1) => [[x0, y0], [x1, y0], [x1, y1], [x0, y1]];
+  return makeScene({
+    width: 600, height: 400, start: [60, 330], goal: [540, 60],
+    obstacles: [
+      r(20, 20, 580, 28), r(20, 372, 580, 380), r(20, 20, 28, 380), r(572, 20, 580, 380),
+      r(220, 28, 228, 160), r(220, 200, 228, 372),
+      r(400, 28, 408, 280), r(400, 320, 408, 372),
+      r(408, 190, 480, 198), r(520, 190, 572, 198),
+      r(80, 100, 160, 150), r(260, 250, 360, 290), r(440, 300, 540, 330),
+      r(305, 120, 317, 132),
+    ],
+    convexify: false,
+  });
+}
+
 /** @type {Example[]} */
 export const EXAMPLES = [
   { id: 'case2', label: 'Case 2', scene: case2(), note: 'The paper’s GUI case: triangle, pentagon and hexagon by centre and radius.' },
@@ -142,6 +167,8 @@ export const EXAMPLES = [
   },
   { id: 'maze', label: 'Maze of staggered walls', scene: maze(), note: 'Five staggered walls: the path weaves between them.' },
   { id: 'concave-u', label: 'Concave U', scene: concaveU(), note: 'Exact concave planning: the start sits inside the U’s cup.' },
+  // Helper `holes`: a floor plan (issue 11, item 7).
+  { id: 'floor-plan', label: 'Floor plan', scene: floorPlan(), note: 'Rooms behind walls, doors wider than the band, furniture and a pillar: the path goes room to room.' },
 ];
 
 /**

@@ -85,11 +85,34 @@ function polysPath(ctx, xy, offsets) {
   }
 }
 
+/**
+ * Fill scene-v2 obstacles with holes (`{outer, holes}` entries) with their rooms cut out:
+ * every ring one sub-path, filled even-odd, so either ring orientation works.
+ * @param {CanvasRenderingContext2D} ctx @param {any[]} obstacles @param {string} fill
+ */
+export function fillHoled(ctx, obstacles, fill) {
+  ctx.beginPath();
+  let any = false;
+  for (const o of obstacles) {
+    if (Array.isArray(o) || !o || !Array.isArray(o.outer)) continue;
+    for (const ring of [o.outer, ...(o.holes ?? [])]) {
+      if (ring.length < 2) continue;
+      ctx.moveTo(ring[0][0], ring[0][1]);
+      for (let j = 1; j < ring.length; j++) ctx.lineTo(ring[j][0], ring[j][1]);
+      ctx.closePath();
+      any = true;
+    }
+  }
+  if (!any) return;
+  ctx.fillStyle = fill;
+  ctx.fill('evenodd');
+}
+
 /** @param {CanvasRenderingContext2D} ctx @param {number[][][]} polys */
 function scenePolysPath(ctx, polys) {
   ctx.beginPath();
   for (const p of polys) {
-    if (p.length < 2) continue;
+    if (!Array.isArray(p) || p.length < 2) continue; // holed entries: fillHoled
     ctx.moveTo(p[0][0], p[0][1]);
     for (let j = 1; j < p.length; j++) ctx.lineTo(p[j][0], p[j][1]);
     ctx.closePath();
@@ -185,6 +208,7 @@ export function draw(ctx, view, s) {
     // Over a picture, let its pixels and the stage layers show through.
     ctx.fillStyle = det && (L.image || L.binary || L.edges) ? C.obstacleOverImage : C.obstacleFill;
     ctx.fill();
+    fillHoled(ctx, scene.obstacles, ctx.fillStyle);
     ctx.strokeStyle = C.obstacleLine;
     ctx.lineWidth = 1.5 * px;
     ctx.stroke();

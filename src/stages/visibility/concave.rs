@@ -6,7 +6,13 @@ use super::*;
 /// The exact build for concave obstacles: every pair tangent at both ends, each tested
 /// on the grid. Past the same work budget as the convex build it hands over to a
 /// rotational sweep over the obstacles' edges (Lee's algorithm), O(n² log n), when the
-/// obstacles are simple polygons (a band with a room bridge is not: it stays on the grid).
+/// obstacles are simple polygons. A band with a room bridge (an obstacle with holes, or
+/// bands enclosing a room) is not, and stays on the grid build: its two bridge edges
+/// cross each other, so along rays through the crossing their order flips, and the
+/// sweep's treap, ordered by comparisons made at each insertion's ray, would then hold a
+/// wrong nearest edge. Taking them needs the bridge as a zero-width slit whose two visits
+/// of each end act as one vertex (a segment along the slit runs through the wall on both
+/// sides), which the sweep's per-vertex wedge tests do not model yet.
 pub(super) fn build_exact_general(
     g: &mut VisibilityGraph,
     index: &mut ObstacleIndex,
