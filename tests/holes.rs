@@ -214,7 +214,7 @@ fn rooms_joined_by_doors_match_the_oracle() {
     let (wall, xs) = room_row(&[40.0, 30.0, 40.0], &[Some((10.0, 6.0)), Some((44.0, 8.0))]);
     let start = pt(10.0, 50.0);
     let goal = pt(xs[2].0 + 30.0, 8.0);
-    let p = check(start, goal, &[wall.clone()]);
+    let p = check(start, goal, std::slice::from_ref(&wall));
     assert!(p.reachable);
     // The path bends at door corners: hole corners that stick into rooms are nodes.
     assert!(p.path.len() >= 4, "{:?}", p.path);
@@ -237,7 +237,7 @@ fn a_door_narrower_than_the_band_closes() {
     for (door, open) in [(5.9, false), (8.0, true)] {
         let (wall, xs) = room_row(&[30.0, 30.0], &[Some((27.0, door))]);
         let (start, goal) = (pt(10.0, 30.0), pt(xs[1].0 + 20.0, 50.0));
-        let p = plan(&scene_of(start, goal, &[wall.clone()], margin));
+        let p = plan(&scene_of(start, goal, std::slice::from_ref(&wall), margin));
         assert_eq!(
             p.reachable, open,
             "door {door}: {:?} {:?}",

@@ -137,7 +137,7 @@ pub fn union_with_holes(pieces: &[Polygon], holed: &[(Polygon, Vec<Polygon>)]) -
     for (o, hs) in holed {
         if let Some(o) = snapped(o) {
             let mut rings = vec![ccw(&o)];
-            for h in hs.iter().filter_map(|h| snapped(h)) {
+            for h in hs.iter().filter_map(&snapped) {
                 let mut h = ccw(&h);
                 h.reverse();
                 rings.push(h);
@@ -429,7 +429,7 @@ pub fn bridge_holes(outer: &[Point], holes: &[Polygon]) -> Polygon {
         .collect();
     let right = |h: &Polygon| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
     hs.sort_by(|a, b| right(b).total_cmp(&right(a)));
-    hs.iter().fold(ccw(outer), |o, h| bridge(o, h))
+    hs.iter().fold(ccw(outer), bridge)
 }
 
 /// Join hole `h` (clockwise) into outer polygon `o` by a crossed bridge from the hole's

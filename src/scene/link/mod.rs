@@ -91,7 +91,6 @@ pub const QUANTUM_PX: f64 = 0.01;
 /// 1 / [`QUANTUM_PX`]: dividing by an exact 100 makes 12345 quanta read back as the `f64`
 /// nearest 123.45.
 const QUANTA_PER_PX: f64 = 100.0;
-/// Number of layer bits in the format.
 // ---- limits -----------------------------------------------------------------------------
 
 /// Whether `scene` fits the limits every decoded link is held to (counts and coordinate
