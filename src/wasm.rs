@@ -434,6 +434,11 @@ impl Engine {
         };
         scene.start = start;
         scene.goal = goal;
+        // Holes travel only in the scene JSON: an edit that changes the obstacle count
+        // (added or deleted obstacle) drops them rather than pairing rooms with the wrong wall.
+        if scene.holes.len() != obstacles.len() {
+            scene.holes.clear();
+        }
         scene.obstacles = obstacles;
         scene.validate().map_err(js_error)?;
         self.scene = Some(scene);
@@ -471,7 +476,10 @@ impl Engine {
     /// Which graph the last plan's `visible_edges` are: "full", or "query" (the edges of
     /// the nodes the search expanded).
     pub fn graph_mode(&self) -> String {
-        self.plan.as_ref().map_or("full", |p| p.graph.name()).to_string()
+        self.plan
+            .as_ref()
+            .map_or("full", |p| p.graph.name())
+            .to_string()
     }
 
     /// How the last plan's query graph was made: "none" (the plan built the full graph),
