@@ -224,7 +224,7 @@ fn merge_convex(
 /// The concave model: each obstacle's band is its raw offset when that is a simple
 /// polygon touching no other band; bands that overlap themselves, and groups of bands
 /// that touch or overlap, are replaced by the union of their pieces
-/// ([`band_pieces`], [`union_polygons`]), so they act as one. `rooms[i]` (empty, or one
+/// ([`band_pieces`], [`crate::stages::union::union_polygons`]), so they act as one. `rooms[i]` (empty, or one
 /// list per polygon) are the hole rings of polygon i: such a polygon always takes the
 /// union (see [`build_obstacles_with_holes`]).
 fn concave_obstacles(

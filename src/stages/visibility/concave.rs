@@ -76,7 +76,11 @@ pub(super) fn general_edges_from_node(
             }
         }
         g.candidates += 1;
-        if pu == pv || !index.segment_blocked(pu, pv, [u32::MAX, u32::MAX]) {
+        // Tested from the lower-numbered end, as the full build does, so an on-demand
+        // pass finds exactly the full graph's edges (the test must not depend on which
+        // end asks: near a bridge's crossing the two directions could round apart).
+        let (a, b) = if u < v { (pu, pv) } else { (pv, pu) };
+        if pu == pv || !index.segment_blocked(a, b, [u32::MAX, u32::MAX]) {
             push_edge(g, u, v);
         } else {
             g.forbidden += 1;
