@@ -2,9 +2,9 @@
 //! deterministic scenes of disjoint convex 10-gons (1,000 and 5,000 vertices), beside the
 //! naive O(n³) exact build and the paper's detection-point build. Criterion measures the
 //! fast cases; the Markdown summary on stdout takes medians of its own runs (the slow
-//! builds run once). The scenes are also written to target/bench-scenes/ for
-//! benches/pyvisgraph_plan.py and benches/wasm_plan.mjs (same generator as
-//! benches/scene_gen.py).
+//! builds run once). The scenes (and the random ones, benches/common/scene_gen.rs) are also
+//! written to target/bench-scenes/ for benches/pyvisgraph_plan.py, benches/wasm_plan.mjs
+//! and benches/polyanya_plan.mjs (same generators as benches/scene_gen.py and .mjs).
 
 use std::time::Instant;
 
@@ -18,46 +18,9 @@ use turnpath::stages::visibility::{
     build_visibility, build_visibility_naive, build_visibility_sweep, CachedBuild,
 };
 
-/// MINSTD generator, as in benches/scene_gen.py.
-struct Minstd(u64);
-impl Minstd {
-    fn next(&mut self) -> f64 {
-        self.0 = (self.0 * 48271) % 2147483647;
-        self.0 as f64 / 2147483647.0
-    }
-}
-
-fn round3(x: f64) -> f64 {
-    (x * 1000.0).round() / 1000.0
-}
-
-/// n/10 disjoint convex 10-gons on a jittered 100 px grid, start and goal at opposite corners.
-fn disjoint_scene(n_vertices: usize) -> Scene {
-    let mut r = Minstd(12345);
-    let polys = n_vertices / 10;
-    let cols = (polys as f64).sqrt().ceil() as usize;
-    let rows = polys.div_ceil(cols);
-    let mut obstacles: Vec<Polygon> = Vec::with_capacity(polys);
-    for i in 0..polys {
-        let cx = 100.0 * ((i % cols) as f64 + 0.5) + (r.next() - 0.5) * 20.0;
-        let cy = 100.0 * ((i / cols) as f64 + 0.5) + (r.next() - 0.5) * 20.0;
-        let rad = 25.0 + r.next() * 15.0;
-        let rot = r.next() * 2.0 * std::f64::consts::PI;
-        obstacles.push(
-            (0..10)
-                .map(|j| {
-                    let a = rot + 2.0 * std::f64::consts::PI * j as f64 / 10.0;
-                    pt(round3(cx + rad * a.cos()), round3(cy + rad * a.sin()))
-                })
-                .collect(),
-        );
-    }
-    let (w, h) = (cols as f64 * 100.0, rows as f64 * 100.0);
-    let mut s = Scene::new(pt(0.0, 0.0), pt(w, h), obstacles);
-    s.width = w;
-    s.height = h;
-    s
-}
+#[path = "common/scene_gen.rs"]
+mod scene_gen;
+use scene_gen::{disjoint_scene, random_scene};
 
 /// The browser benchmark's drag scene (benches/browser_bench.mjs): 100 decagons on a
 /// 10 × 10 grid with the vehicle's safety band, 2,002 nodes once banded.
@@ -141,12 +104,13 @@ fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
     let sizes = [1000usize, 5000];
     let scenes: Vec<Scene> = sizes.iter().map(|&n| disjoint_scene(n)).collect();
+    // Every bench scene, for the other pieces (benches/polyanya_plan.mjs compares both
+    // kinds at three sizes).
     let _ = std::fs::create_dir_all("target/bench-scenes");
-    for (n, s) in sizes.iter().zip(&scenes) {
-        let _ = std::fs::write(
-            format!("target/bench-scenes/disjoint_{n}.json"),
-            s.to_json(),
-        );
+    for n in [1000usize, 5000, 20000] {
+        for (kind, s) in [("disjoint", disjoint_scene(n)), ("random", random_scene(n))] {
+            let _ = std::fs::write(format!("target/bench-scenes/{kind}_{n}.json"), s.to_json());
+        }
     }
 
     let mut c = Criterion::default().sample_size(20).configure_from_args();
