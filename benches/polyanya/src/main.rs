@@ -1,0 +1,216 @@
+//! Polyanya (vleue/polyanya 0.18; Cui, Harabor & Grastien, IJCAI 2017) on turnpath's bench
+//! scenes, for `make bench` (benches/polyanya_plan.mjs runs it natively and as
+//! wasm32-wasip1 under Node's `node:wasi`).
+//!
+//! Usage: polyanya-bench SCENE.json… — one JSON line per scene on stdout: the navmesh bake
+//! (triangulation, merge, bake) plus one query, the query alone, a query with the goal
+//! moved, and the path lengths. Scenes are turnpath scene JSON (pixel-area frame, y down);
+//! the free space is the scene's box enlarged by `PAD` with the obstacles as holes, which
+//! does not change a shortest path between points in the box (it stays in their hull).
+
+use std::collections::HashMap;
+use std::time::Instant;
+
+use polyanya::{Mesh, Triangulation};
+use serde_json::Value;
+
+/// How far the outer rectangle reaches past the scene's box, so start and goal on its
+/// corners are inside the mesh.
+const PAD: f64 = 1.0;
+
+type P = (f64, f64);
+
+struct Scene {
+    width: f64,
+    height: f64,
+    start: P,
+    goal: P,
+    obstacles: Vec<Vec<P>>,
+}
+
+fn point(v: &Value, what: &str) -> P {
+    let a = v.as_array().unwrap_or_else(|| panic!("{what}: not a point"));
+    let c = |i: usize| a[i].as_f64().unwrap_or_else(|| panic!("{what}: not a number"));
+    (c(0), c(1))
+}
+
+fn read_scene(path: &str) -> Scene {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let v: Value = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"));
+    Scene {
+        width: v["width"].as_f64().expect("width"),
+        height: v["height"].as_f64().expect("height"),
+        start: point(&v["start"], "start"),
+        goal: point(&v["goal"], "goal"),
+        obstacles: v["obstacles"]
+            .as_array()
+            .expect("obstacles")
+            .iter()
+            .map(|o| {
+                o.as_array()
+                    .expect("obstacle")
+                    .iter()
+                    .map(|p| point(p, "obstacle vertex"))
+                    .collect()
+            })
+            .collect(),
+    }
+}
+
+fn v2(p: P) -> glam::Vec2 {
+    glam::Vec2::new(p.0 as f32, p.1 as f32)
+}
+
+/// Triangulate the free space, merge triangles into convex polygons and bake: what an
+/// application does once per map.
+fn bake(s: &Scene) -> Mesh {
+    let (x0, y0, x1, y1) = (-PAD, -PAD, s.width + PAD, s.height + PAD);
+    let mut t = Triangulation::from_outer_edges(&[
+        v2((x0, y0)),
+        v2((x1, y0)),
+        v2((x1, y1)),
+        v2((x0, y1)),
+    ]);
+    t.add_obstacles(s.obstacles.iter().map(|o| o.iter().map(|&p| v2(p))));
+    let mut mesh = t.as_navmesh();
+    mesh.merge_polygons();
+    mesh.bake();
+    mesh
+}
+
+/// Polyanya works in f32; its corners are the scene's vertices cast to f32, so map them
+/// back to the scene's f64 numbers to measure the path as turnpath does.
+fn length_f64(s: &Scene, from: P, path: &[glam::Vec2]) -> f64 {
+    let mut exact: HashMap<(u32, u32), P> = HashMap::new();
+    for &p in s.obstacles.iter().flatten().chain([&s.start, &s.goal]) {
+        exact.insert(((p.0 as f32).to_bits(), (p.1 as f32).to_bits()), p);
+    }
+    let mut prev = from;
+    let mut len = 0.0;
+    for q in path {
+        let q = exact
+            .get(&(q.x.to_bits(), q.y.to_bits()))
+            .copied()
+            .unwrap_or((q.x as f64, q.y as f64));
+        len += (q.0 - prev.0).hypot(q.1 - prev.1);
+        prev = q;
+    }
+    len
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn ms(t: Instant) -> f64 {
+    t.elapsed().as_secs_f64() * 1000.0
+}
+
+/// This thread's CPU time in ms, from Linux's /proc/thread-self/schedstat (ns). On a
+/// shared, loaded machine wall time includes waiting for a core; CPU time does not.
+/// Under node:wasi the host's /proc is preopened, so the wasm build reads the same clock
+/// (the Node thread running it). None where there is no such file.
+fn cpu_ms() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    Some(s.split_whitespace().next()?.parse::<f64>().ok()? / 1e6)
+}
+
+/// Median wall ms and median CPU ms of `runs` calls of `f`.
+fn measure(runs: usize, mut f: impl FnMut()) -> (f64, Option<f64>) {
+    let (mut wall, mut cpu) = (Vec::new(), Vec::new());
+    for _ in 0..runs {
+        let c = cpu_ms();
+        let t = Instant::now();
+        f();
+        wall.push(ms(t));
+        if let (Some(a), Some(b)) = (c, cpu_ms()) {
+            cpu.push(b - a);
+        }
+    }
+    (median(wall), (!cpu.is_empty()).then(|| median(cpu)))
+}
+
+/// Median wall ms per call, and mean CPU ms per call over the batch (a query is too
+/// short to read the CPU clock around each one).
+fn measure_batch(runs: usize, mut f: impl FnMut()) -> (f64, Option<f64>) {
+    let c = cpu_ms();
+    let wall = measure_wall(runs, &mut f);
+    let cpu = match (c, cpu_ms()) {
+        (Some(a), Some(b)) => Some((b - a) / runs as f64),
+        _ => None,
+    };
+    (wall, cpu)
+}
+
+fn measure_wall(runs: usize, f: &mut impl FnMut()) -> f64 {
+    let wall: Vec<f64> = (0..runs)
+        .map(|_| {
+            let t = Instant::now();
+            f();
+            ms(t)
+        })
+        .collect();
+    median(wall)
+}
+
+/// The goal moved for the re-plan row (the same point benches/polyanya_plan.mjs gives
+/// turnpath): along the far edge, off the corner.
+fn moved_goal(s: &Scene) -> P {
+    (s.goal.0 - 0.05 * s.width, s.goal.1)
+}
+
+fn main() {
+    let files: Vec<String> = std::env::args().skip(1).collect();
+    if files.is_empty() {
+        eprintln!("usage: polyanya-bench SCENE.json…");
+        std::process::exit(2);
+    }
+    for file in &files {
+        let s = read_scene(file);
+        let vertices: usize = s.obstacles.iter().map(Vec::len).sum();
+        let runs = match vertices {
+            0..=2000 => 21,
+            2001..=8000 => 9,
+            _ => 5,
+        };
+        // Warm-up, then the bake and one query together, and the bake alone.
+        let mesh = bake(&s);
+        let (bake_query, bake_query_cpu) = measure(runs, || {
+            let m = bake(&s);
+            std::hint::black_box(m.path(v2(s.start), v2(s.goal)));
+        });
+        let (baked, baked_cpu) = measure(runs, || {
+            std::hint::black_box(bake(&s));
+        });
+        let goal2 = moved_goal(&s);
+        let queries = 20 * runs;
+        let query = |to: P| {
+            measure_batch(queries, || {
+                std::hint::black_box(mesh.path(v2(s.start), v2(to)));
+            })
+        };
+        let (q, q_cpu) = query(s.goal);
+        let (mq, mq_cpu) = query(goal2);
+        let path = mesh.path(v2(s.start), v2(s.goal));
+        let moved = mesh.path(v2(s.start), v2(goal2));
+        let out = serde_json::json!({
+            "file": file,
+            "vertices": vertices,
+            "polygons": mesh.layers[0].polygons.len(),
+            "bake_query_ms": bake_query,
+            "bake_query_cpu_ms": bake_query_cpu,
+            "bake_ms": baked,
+            "bake_cpu_ms": baked_cpu,
+            "query_ms": q,
+            "query_cpu_ms": q_cpu,
+            "moved_query_ms": mq,
+            "moved_query_cpu_ms": mq_cpu,
+            "length": path.as_ref().map(|p| length_f64(&s, s.start, &p.path)),
+            "length_f32": path.as_ref().map(|p| p.length),
+            "moved_length": moved.as_ref().map(|p| length_f64(&s, s.start, &p.path)),
+            "runs": runs,
+        });
+        println!("{out}");
+    }
+}
