@@ -29,8 +29,13 @@ struct Scene {
 }
 
 fn point(v: &Value, what: &str) -> P {
-    let a = v.as_array().unwrap_or_else(|| panic!("{what}: not a point"));
-    let c = |i: usize| a[i].as_f64().unwrap_or_else(|| panic!("{what}: not a number"));
+    let a = v
+        .as_array()
+        .unwrap_or_else(|| panic!("{what}: not a point"));
+    let c = |i: usize| {
+        a[i].as_f64()
+            .unwrap_or_else(|| panic!("{what}: not a number"))
+    };
     (c(0), c(1))
 }
 
@@ -65,12 +70,8 @@ fn v2(p: P) -> glam::Vec2 {
 /// application does once per map.
 fn bake(s: &Scene) -> Mesh {
     let (x0, y0, x1, y1) = (-PAD, -PAD, s.width + PAD, s.height + PAD);
-    let mut t = Triangulation::from_outer_edges(&[
-        v2((x0, y0)),
-        v2((x1, y0)),
-        v2((x1, y1)),
-        v2((x0, y1)),
-    ]);
+    let mut t =
+        Triangulation::from_outer_edges(&[v2((x0, y0)), v2((x1, y0)), v2((x1, y1)), v2((x0, y1))]);
     t.add_obstacles(s.obstacles.iter().map(|o| o.iter().map(|&p| v2(p))));
     let mut mesh = t.as_navmesh();
     mesh.merge_polygons();
