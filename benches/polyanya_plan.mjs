@@ -1,0 +1,150 @@
+// turnpath vs Polyanya (vleue/polyanya 0.18; Cui, Harabor & Grastien, IJCAI 2017) on the
+// same scenes in the same run, natively and in wasm under Node. Scenes: the disjoint
+// decagon grid and random convex polygons (disjoint by rejection, so both engines see the
+// same free space), 1,000, 5,000 and 20,000 vertices, start and goal at opposite corners,
+// margin 0, as turnpath scene JSON in target/bench-scenes/ (benches/scene_gen.mjs).
+//
+// turnpath native: `cargo bench --bench vs_polyanya` (benches/vs_polyanya.rs). turnpath
+// wasm: target/pkg-node (`make pkg-node`), the Engine in query mode (set_full_graph(false)).
+// Polyanya: the bench-only crate benches/polyanya/ (its own workspace), built natively and
+// for wasm32-wasip1 and run here under node:wasi. Prints a Markdown section.
+import { execFileSync } from "node:child_process";
+import { closeSync, openSync, readFileSync } from "node:fs";
+import { createRequire } from "node:module";
+import { performance } from "node:perf_hooks";
+import { WASI } from "node:wasi";
+import { sceneFile } from "./scene_gen.mjs";
+
+const require = createRequire(import.meta.url);
+const root = new URL("..", import.meta.url).pathname;
+const tp = require(root + "target/pkg-node/turnpath.js");
+const peer = root + "benches/polyanya/";
+const sizes = [1000, 5000, 20000];
+const kinds = ["disjoint", "random"];
+const TOL = 1e-6; // relative length agreement asked of the two engines (Polyanya is f32)
+
+const scenes = [];
+for (const kind of kinds) {
+  for (const n of sizes) {
+    const s = sceneFile(root, kind, n);
+    if (s.mismatch) console.error(`${s.file} differs from benches/scene_gen.mjs`);
+    scenes.push({ kind, n, ...s });
+  }
+}
+const files = scenes.map((s) => s.file);
+// Each engine's raw figures (wall and CPU) go to stderr, which run.sh keeps in target/bench.log.
+const jsonLines = (out) => out.split("\n").filter((l) => l.startsWith("{")).map((l) => { console.error(l); return JSON.parse(l); });
+const run = (cmd, args) => execFileSync(cmd, args, { cwd: root, encoding: "utf8", stdio: ["ignore", "pipe", "inherit"], maxBuffer: 1 << 26 });
+
+// --- native --------------------------------------------------------------------------
+const ours = jsonLines(run("cargo", ["bench", "--bench", "vs_polyanya", "--", ...files]));
+run("cargo", ["build", "--release", "--manifest-path", peer + "Cargo.toml"]);
+const theirs = jsonLines(run(peer + "target/release/polyanya-bench", files));
+
+// --- wasm ----------------------------------------------------------------------------
+run("cargo", ["build", "--release", "--target", "wasm32-wasip1", "--manifest-path", peer + "Cargo.toml"]);
+function polyanyaWasi() {
+  const outFile = root + "target/polyanya-wasi.out";
+  const fd = openSync(outFile, "w");
+  const wasi = new WASI({
+    version: "preview1",
+    args: ["polyanya-bench", ...scenes.map((s) => `/scenes/${s.kind}_${s.n}.json`)],
+    // /proc: the CPU clock (benches/polyanya/src/main.rs reads /proc/thread-self/schedstat).
+    preopens: { "/scenes": root + "target/bench-scenes", "/proc": "/proc" },
+    stdout: fd,
+    returnOnExit: true,
+  });
+  const module = new WebAssembly.Module(readFileSync(peer + "target/wasm32-wasip1/release/polyanya-bench.wasm"));
+  const instance = new WebAssembly.Instance(module, wasi.getImportObject());
+  const code = wasi.start(instance);
+  closeSync(fd);
+  if (code !== 0) throw new Error(`polyanya-bench.wasm exited with ${code}`);
+  return jsonLines(readFileSync(outFile, "utf8"));
+}
+const theirsWasm = polyanyaWasi();
+
+// This thread's CPU ms (Linux /proc/thread-self/schedstat, ns): the clock every part of this
+// piece reads, since on a loaded machine wall time includes waiting for a core.
+const cpuMs = () => Number(readFileSync("/proc/thread-self/schedstat", "utf8").split(" ")[0]) / 1e6;
+const median = (v) => { const s = [...v].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
+const runsFor = (n) => (n <= 2000 ? 21 : n <= 8000 ? 9 : 5);
+function turnpathWasm(text, n) {
+  const runs = runsFor(n);
+  const engine = () => { const e = new tp.Engine(); e.set_full_graph(false); e.set_scene(text); return e; };
+  // A fresh Engine per whole plan (an Engine keeps its query graph between plans).
+  const whole = [], wholeCpu = [];
+  let length = NaN, query = true;
+  for (let i = 0; i <= runs; i++) {
+    const e = engine();
+    const c0 = cpuMs(), t0 = performance.now();
+    e.plan();
+    if (i > 0) { // the first is a warm-up
+      whole.push(performance.now() - t0);
+      wholeCpu.push(cpuMs() - c0);
+    }
+    length = e.length();
+    query &&= e.query_build() === "new";
+    e.free();
+  }
+  // Static map, moving goal: the same Engine, the goal moved as in benches/vs_polyanya.rs.
+  const s = JSON.parse(text);
+  const movedText = JSON.stringify({ ...s, goal: [s.goal[0] - 0.05 * s.width, s.goal[1]] });
+  const e = engine();
+  e.plan();
+  const replans = [];
+  let reused = true, movedLength = NaN, replanCpu = 0;
+  const replanRuns = 10 * runs;
+  for (let i = 0; i < replanRuns; i++) {
+    e.set_scene(movedText); // parsing is not part of the re-plan
+    const c0 = cpuMs(), t0 = performance.now();
+    e.plan();
+    replans.push(performance.now() - t0);
+    replanCpu += cpuMs() - c0;
+    reused &&= e.query_build() === "reused";
+    movedLength = e.length();
+    e.set_scene(text);
+    e.plan();
+    reused &&= e.query_build() === "reused";
+  }
+  e.free();
+  return { plan_ms: median(whole), plan_cpu_ms: median(wholeCpu), replan_ms: median(replans), replan_cpu_ms: replanCpu / replanRuns, length, moved_length: movedLength, query_graph: query, replan_reused: reused };
+}
+const oursWasm = scenes.map((s) => turnpathWasm(s.text, s.n));
+
+// --- report --------------------------------------------------------------------------
+const f = (x, d = 2) => (x === null || x === undefined || Number.isNaN(x) ? "—" : x.toFixed(d));
+const ratio = (a, b) => `${(a / b).toFixed(1)}×`;
+// CPU ms where the clock was read (it always is on Linux), wall ms otherwise.
+const ms = (o, key) => o[`${key.replace(/_ms$/, "")}_cpu_ms`] ?? o[key];
+const agree = (a, b) => a !== null && b !== null && Math.abs(a - b) <= TOL * Math.max(Math.abs(a), Math.abs(b));
+const flags = [];
+console.log("\n### Planner vs Polyanya (same scenes, same run)\n");
+console.log("turnpath: whole `plan` (obstacles, on-demand visibility graph, A*), a fresh planner each time; re-plan: the goal moved on the same obstacles (the query graph reused). Polyanya 0.18 (`default-features = false`): triangulate, merge and bake the navmesh, then one query; query alone; the same moved-goal query. Times are CPU ms of the measuring thread (medians of whole runs; means over batches for queries and re-plans; wall-clock medians are in target/bench.log), since the machine may be shared; native = release build, wasm = Node " + process.version + " (turnpath's wasm-bindgen Engine; Polyanya as wasm32-wasip1 under `node:wasi`). Scenes: `disjoint` = the grid of decagons, `random` = random convex polygons kept disjoint by rejection; start and goal at opposite corners, margin 0. Polyanya works in f32; its length here is its corner sequence measured in the scene's f64 coordinates.\n");
+console.log("| scene | vertices | turnpath plan ms | Polyanya bake + query ms (query alone) | turnpath ÷ Polyanya | turnpath re-plan ms vs Polyanya query ms (moved goal) | wasm: turnpath plan ms | wasm: Polyanya bake + query ms (query alone) | wasm: turnpath ÷ Polyanya | wasm: re-plan ms vs query ms | turnpath length | Polyanya length |");
+console.log("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+scenes.forEach((s, i) => {
+  const [a, b, aw, bw] = [ours[i], theirs[i], oursWasm[i], theirsWasm[i]];
+  const name = `${s.kind} ${s.n}`;
+  const lengths = [["turnpath native", a.length], ["turnpath wasm", aw.length], ["Polyanya wasm", bw.length]];
+  for (const [who, l] of lengths) if (!agree(l, b.length)) flags.push(`${name}: ${who} length ${l} vs Polyanya native ${b.length}`);
+  for (const [who, l] of [["turnpath native", a.moved_length], ["turnpath wasm", aw.moved_length], ["Polyanya wasm", bw.moved_length]]) {
+    if (!agree(l, b.moved_length)) flags.push(`${name} (moved goal): ${who} length ${l} vs Polyanya native ${b.moved_length}`);
+  }
+  if (a.generator_agrees === false) flags.push(`${name}: the scene file differs from benches/common/scene_gen.rs`);
+  if (s.mismatch) flags.push(`${name}: the scene file differs from benches/scene_gen.mjs`);
+  if (!a.convex) flags.push(`${name}: a non-convex obstacle (turnpath's hull would differ from Polyanya's hole)`);
+  if (!a.query_graph || !aw.query_graph) flags.push(`${name}: turnpath fell back to the full graph`);
+  if (!a.replan_reused || !aw.replan_reused) flags.push(`${name}: a re-plan did not reuse the query graph`);
+  const mark = flags.some((x) => x.startsWith(name)) ? " ⚠" : "";
+  const row = (x, y) => `${f(ms(x, "plan_ms"))} | ${f(ms(y, "bake_query_ms"))} (${f(ms(y, "query_ms"), 3)}) | ${ratio(ms(x, "plan_ms"), ms(y, "bake_query_ms"))} | ${f(ms(x, "replan_ms"), 3)} vs ${f(ms(y, "moved_query_ms"), 3)}`;
+  console.log(`| ${s.kind} | ${a.vertices} | ${row(a, b)} | ${row(aw, bw)} | ${f(a.length, 4)}${mark} | ${f(b.length, 4)}${mark} |`);
+});
+console.log(flags.length ? `\nDisagreements (relative tolerance ${TOL}):\n\n${flags.map((x) => `- ${x}`).join("\n")}` : `\nAll lengths agree to ${TOL} relative (corner and moved goal, native and wasm, both engines).`);
+
+console.log("\nWhere turnpath's native time goes (one plan with the stage clock, wall ms; passes = per-node visibility passes the A* query ran, of the nodes):\n");
+console.log("| scene | vertices | obstacles ms | visibility + A* ms | finish ms | passes / nodes | re-plan passes | Polyanya bake ms | Polyanya polygons |");
+console.log("|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+scenes.forEach((s, i) => {
+  const [a, b] = [ours[i], theirs[i]];
+  console.log(`| ${s.kind} | ${a.vertices} | ${f(a.obstacles_ms)} | ${f(a.visibility_ms)} | ${f(a.search_ms)} | ${a.expanded} / ${a.nodes} | ${a.replan_expanded} | ${f(ms(b, "bake_ms"))} | ${b.polygons} |`);
+});
