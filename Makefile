@@ -17,7 +17,7 @@ PORT ?= 8000
 CARGO ?= cargo
 export PATH := $(HOME)/.cargo/bin:$(PATH)
 
-.PHONY: all tools wasm-target wasm-bindgen-cli wasm-opt-tool node-deps pkg pkg-node dist serve test \
+.PHONY: all tools wasm-target wasi-target wasm-bindgen-cli wasm-opt-tool node-deps pkg pkg-node dist serve test \
         test-native test-wasm test-browser test-npm package-check typecheck lint lint-js bench fuzz fmt clean
 
 all: dist
@@ -27,6 +27,10 @@ tools: wasm-target wasm-bindgen-cli wasm-opt-tool node-deps
 
 wasm-target:
 	@rustup target list --installed | grep -qx $(WASM_TARGET) || rustup target add $(WASM_TARGET)
+
+# The Polyanya peer's wasm build (benches/polyanya/, bench only) runs under Node's node:wasi.
+wasi-target:
+	@rustup target list --installed | grep -qx wasm32-wasip1 || rustup target add wasm32-wasip1
 
 # The CLI must match the crate's exact wasm-bindgen pin. No --locked: the registry here
 # lacks one version the CLI's lock file pins.
@@ -134,7 +138,7 @@ test-browser: node-deps dist
 	node --test --test-concurrency=1 tests/browser/
 
 # --- benchmarks ---------------------------------------------------------------
-bench: pkg-node node-deps dist
+bench: pkg-node node-deps dist wasi-target
 	bash benches/run.sh
 
 fuzz:

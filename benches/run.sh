@@ -36,6 +36,8 @@ piece plan-native cargo bench --bench plan
 # Peers measured in the same run.
 [ -f benches/opencv_detect.py ] && piece opencv python3 benches/opencv_detect.py
 [ -f benches/pyvisgraph_plan.py ] && piece pyvisgraph python3 benches/pyvisgraph_plan.py
+# Polyanya (bench-only crate benches/polyanya/), native and wasm32-wasip1, same scenes.
+[ -f benches/polyanya_plan.mjs ] && piece polyanya node benches/polyanya_plan.mjs
 # The app in headless Chromium.
 [ -f benches/browser_bench.mjs ] && piece browser node benches/browser_bench.mjs
 echo "report: $out (full log: $log)"
