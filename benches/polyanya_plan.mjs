@@ -72,20 +72,21 @@ function turnpathWasm(text, n) {
   const runs = runsFor(n);
   const engine = () => { const e = new tp.Engine(); e.set_full_graph(false); e.set_scene(text); return e; };
   // A fresh Engine per whole plan (an Engine keeps its query graph between plans).
-  const whole = [], wholeCpu = [];
-  let length = NaN, query = true;
+  // Median wall ms; mean CPU ms over the runs (schedstat grows at ticks and switches,
+  // too coarsely for one plan).
+  const whole = [];
+  let length = NaN, query = true, c0 = 0;
   for (let i = 0; i <= runs; i++) {
     const e = engine();
-    const c0 = cpuMs(), t0 = performance.now();
+    if (i === 1) c0 = cpuMs(); // the first is a warm-up
+    const t0 = performance.now();
     e.plan();
-    if (i > 0) { // the first is a warm-up
-      whole.push(performance.now() - t0);
-      wholeCpu.push(cpuMs() - c0);
-    }
+    if (i > 0) whole.push(performance.now() - t0);
     length = e.length();
     query &&= e.query_build() === "new";
     e.free();
   }
+  const planCpu = (cpuMs() - c0) / runs; // includes the engines' set_scene (JSON parse)
   // Static map, moving goal: the same Engine, the goal moved as in benches/vs_polyanya.rs.
   const s = JSON.parse(text);
   const movedText = JSON.stringify({ ...s, goal: [s.goal[0] - 0.05 * s.width, s.goal[1]] });
@@ -107,7 +108,7 @@ function turnpathWasm(text, n) {
     reused &&= e.query_build() === "reused";
   }
   e.free();
-  return { plan_ms: median(whole), plan_cpu_ms: median(wholeCpu), replan_ms: median(replans), replan_cpu_ms: replanCpu / replanRuns, length, moved_length: movedLength, query_graph: query, replan_reused: reused };
+  return { plan_ms: median(whole), plan_cpu_ms: planCpu, replan_ms: median(replans), replan_cpu_ms: replanCpu / replanRuns, length, moved_length: movedLength, query_graph: query, replan_reused: reused };
 }
 const oursWasm = scenes.map((s) => turnpathWasm(s.text, s.n));
 
@@ -119,7 +120,7 @@ const ms = (o, key) => o[`${key.replace(/_ms$/, "")}_cpu_ms`] ?? o[key];
 const agree = (a, b) => a !== null && b !== null && Math.abs(a - b) <= TOL * Math.max(Math.abs(a), Math.abs(b));
 const flags = [];
 console.log("\n### Planner vs Polyanya (same scenes, same run)\n");
-console.log("turnpath: whole `plan` (obstacles, on-demand visibility graph, A*), a fresh planner each time; re-plan: the goal moved on the same obstacles (the query graph reused). Polyanya 0.18 (`default-features = false`): triangulate, merge and bake the navmesh, then one query; query alone; the same moved-goal query. Times are CPU ms of the measuring thread (medians of whole runs; means over batches for queries and re-plans; wall-clock medians are in target/bench.log), since the machine may be shared; native = release build, wasm = Node " + process.version + " (turnpath's wasm-bindgen Engine; Polyanya as wasm32-wasip1 under `node:wasi`). Scenes: `disjoint` = the grid of decagons, `random` = random convex polygons kept disjoint by rejection; start and goal at opposite corners, margin 0. Polyanya works in f32; its length here is its corner sequence measured in the scene's f64 coordinates.\n");
+console.log("turnpath: whole `plan` (obstacles, on-demand visibility graph, A*), a fresh planner each time; re-plan: the goal moved on the same obstacles (the query graph reused). Polyanya 0.18 (`default-features = false`): triangulate, merge and bake the navmesh, then one query; query alone; the same moved-goal query. Times are CPU ms of the measuring thread (means over batches of runs; wall-clock medians are in target/bench.log; turnpath's wasm plan includes the Engine's set_scene), since the machine may be shared; native = release build, wasm = Node " + process.version + " (turnpath's wasm-bindgen Engine; Polyanya as wasm32-wasip1 under `node:wasi`). Scenes: `disjoint` = the grid of decagons, `random` = random convex polygons kept disjoint by rejection; start and goal at opposite corners, margin 0. Polyanya works in f32; its length here is its corner sequence measured in the scene's f64 coordinates.\n");
 console.log("| scene | vertices | turnpath plan ms | Polyanya bake + query ms (query alone) | turnpath ÷ Polyanya | turnpath re-plan ms vs Polyanya query ms (moved goal) | wasm: turnpath plan ms | wasm: Polyanya bake + query ms (query alone) | wasm: turnpath ÷ Polyanya | wasm: re-plan ms vs query ms | turnpath length | Polyanya length |");
 console.log("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
 scenes.forEach((s, i) => {

@@ -33,46 +33,6 @@ fn cpu_ms() -> Option<f64> {
     Some(s.split_whitespace().next()?.parse::<f64>().ok()? / 1e6)
 }
 
-/// `f`'s wall ms, and its CPU ms when the clock is there.
-fn time_cpu<T>(f: impl FnOnce() -> T) -> (T, f64, Option<f64>) {
-    let c = cpu_ms();
-    let (out, wall) = time_ms(f);
-    let cpu = c.zip(cpu_ms()).map(|(a, b)| b - a);
-    (out, wall, cpu)
-}
-
-fn median_opt(v: Vec<Option<f64>>) -> Option<f64> {
-    v.into_iter().collect::<Option<Vec<f64>>>().map(median)
-}
-
-/// Whether `file` (target/bench-scenes/KIND_N.json) holds what the generator makes.
-fn generator_agrees(file: &str, s: &Scene) -> Option<bool> {
-    let stem = std::path::Path::new(file).file_stem()?.to_str()?;
-    let (kind, n) = stem.split_once('_')?;
-    let n: usize = n.parse().ok()?;
-    let g = match kind {
-        "disjoint" => scene_gen::disjoint_scene(n),
-        "random" => scene_gen::random_scene(n),
-        _ => return None,
-    };
-    Some(g.obstacles == s.obstacles && g.width == s.width && g.height == s.height)
-}
-
-/// Every obstacle strictly convex (one turn sign): a hull would change the free space
-/// Polyanya sees otherwise.
-fn all_convex(s: &Scene) -> bool {
-    s.obstacles.iter().all(|o| {
-        let k = o.len();
-        let turns: Vec<f64> = (0..k)
-            .map(|i| {
-                let (a, b, c) = (o[i], o[(i + 1) % k], o[(i + 2) % k]);
-                (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x)
-            })
-            .collect();
-        turns.iter().all(|&t| t > 0.0) || turns.iter().all(|&t| t < 0.0)
-    })
-}
-
 fn main() {
     let files: Vec<String> = std::env::args()
         .skip(1)
@@ -88,13 +48,11 @@ fn main() {
             _ => 5,
         };
         let first = plan(&s);
-        let (walls, cpus): (Vec<f64>, Vec<Option<f64>>) = (0..runs)
-            .map(|_| {
-                let (_, w, c) = time_cpu(|| plan(&s));
-                (w, c)
-            })
-            .unzip();
-        let (whole, whole_cpu) = (median(walls), median_opt(cpus));
+        // Median wall ms; mean CPU ms over the batch (the kernel adds to schedstat at ticks
+        // and switches, so it cannot time one short plan).
+        let c0 = cpu_ms();
+        let whole = median((0..runs).map(|_| time_ms(|| plan(&s)).1).collect());
+        let whole_cpu = c0.zip(cpu_ms()).map(|(a, b)| (b - a) / runs as f64);
 
         // One plan with the stage clock: where the time goes.
         let t0 = Instant::now();

@@ -117,24 +117,9 @@ fn cpu_ms() -> Option<f64> {
     Some(s.split_whitespace().next()?.parse::<f64>().ok()? / 1e6)
 }
 
-/// Median wall ms and median CPU ms of `runs` calls of `f`.
+/// Median wall ms per call, and mean CPU ms per call over the batch: the kernel adds to
+/// schedstat at ticks and switches, so it cannot time one short call.
 fn measure(runs: usize, mut f: impl FnMut()) -> (f64, Option<f64>) {
-    let (mut wall, mut cpu) = (Vec::new(), Vec::new());
-    for _ in 0..runs {
-        let c = cpu_ms();
-        let t = Instant::now();
-        f();
-        wall.push(ms(t));
-        if let (Some(a), Some(b)) = (c, cpu_ms()) {
-            cpu.push(b - a);
-        }
-    }
-    (median(wall), (!cpu.is_empty()).then(|| median(cpu)))
-}
-
-/// Median wall ms per call, and mean CPU ms per call over the batch (a query is too
-/// short to read the CPU clock around each one).
-fn measure_batch(runs: usize, mut f: impl FnMut()) -> (f64, Option<f64>) {
     let c = cpu_ms();
     let wall = measure_wall(runs, &mut f);
     let cpu = match (c, cpu_ms()) {
@@ -187,7 +172,7 @@ fn main() {
         let goal2 = moved_goal(&s);
         let queries = 20 * runs;
         let query = |to: P| {
-            measure_batch(queries, || {
+            measure(queries, || {
                 std::hint::black_box(mesh.path(v2(s.start), v2(to)));
             })
         };
