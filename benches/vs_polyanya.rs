@@ -33,6 +33,34 @@ fn cpu_ms() -> Option<f64> {
     Some(s.split_whitespace().next()?.parse::<f64>().ok()? / 1e6)
 }
 
+/// Whether `file` (target/bench-scenes/KIND_N.json) holds what the generator makes.
+fn generator_agrees(file: &str, s: &Scene) -> Option<bool> {
+    let stem = std::path::Path::new(file).file_stem()?.to_str()?;
+    let (kind, n) = stem.split_once('_')?;
+    let n: usize = n.parse().ok()?;
+    let g = match kind {
+        "disjoint" => scene_gen::disjoint_scene(n),
+        "random" => scene_gen::random_scene(n),
+        _ => return None,
+    };
+    Some(g.obstacles == s.obstacles && g.width == s.width && g.height == s.height)
+}
+
+/// Every obstacle strictly convex (one turn sign): a hull would change the free space
+/// Polyanya sees otherwise.
+fn all_convex(s: &Scene) -> bool {
+    s.obstacles.iter().all(|o| {
+        let k = o.len();
+        let turns: Vec<f64> = (0..k)
+            .map(|i| {
+                let (a, b, c) = (o[i], o[(i + 1) % k], o[(i + 2) % k]);
+                (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x)
+            })
+            .collect();
+        turns.iter().all(|&t| t > 0.0) || turns.iter().all(|&t| t < 0.0)
+    })
+}
+
 fn main() {
     let files: Vec<String> = std::env::args()
         .skip(1)
