@@ -405,7 +405,7 @@ impl Engine {
         if start_goal.len() != 4 {
             return Err(bad("start_goal must be [sx, sy, gx, gy]"));
         }
-        if xy.len() % 2 != 0 {
+        if !xy.len().is_multiple_of(2) {
             return Err(bad("obstacle points must be x, y pairs"));
         }
         let npts = (xy.len() / 2) as u32;
