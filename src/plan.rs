@@ -11,14 +11,14 @@
 //! assert!((p.length - 2.0 * (17f64).sqrt() - 2.0).abs() < 1e-12);
 //! ```
 
-use crate::geom::{Point, Polygon};
+use crate::geom::{Bbox, Point, Polygon};
 use crate::scene::{json_f64, json_point, Scene, SearchMethod, VisibilityMethod};
 use crate::stages::obstacles::build_obstacles_with_holes;
 use crate::stages::path::{astar, dijkstra, modified_dijkstra, Label, SearchResult, TraceEvent};
 use crate::stages::smooth::{smooth_path, SmoothPath};
 use crate::stages::visibility::{
-    build_visibility_cached, explain_exact, LazyGraph, ObstacleIndex, VisibilityCache,
-    VisibilityGraph,
+    block_outside, build_visibility_cached, explain_exact, outside_world, LazyGraph, ObstacleIndex,
+    VisibilityCache, VisibilityGraph,
 };
 
 /// Planner stage timings in milliseconds (filled when a clock is given).
@@ -116,6 +116,9 @@ pub struct Plan {
     pub graph: GraphMode,
     /// Per-node passes the query ran (0 for a full build).
     pub expanded: usize,
+    /// A bounded scene's free box (the world box shrunk by the band); nodes outside it
+    /// are blocked.
+    pub world: Option<Bbox>,
     /// The car-like smoothed path (scene `smooth` with a vehicle).
     pub smoothed: Option<SmoothPath>,
     pub timings: PlanTimings,
@@ -165,6 +168,7 @@ impl Planner {
         let obs =
             build_obstacles_with_holes(&scene.obstacles, &scene.holes, scene.convexify, margin);
         let t1 = now();
+        let world = world_box(scene, margin);
         let full = options.graph == GraphMode::Full
             || options.trace
             || scene.visibility == VisibilityMethod::Paper
@@ -172,7 +176,7 @@ impl Planner {
         let queried = if full {
             None
         } else {
-            self.query(scene, &obs.inflated, obs.convex)
+            self.query(scene, &obs.inflated, obs.convex, world)
         };
         let mode = if queried.is_some() {
             GraphMode::Query
@@ -184,7 +188,7 @@ impl Planner {
             Some((g, r)) => (g, r, now()),
             None => {
                 self.last_query = QueryBuild::None;
-                let graph = build_visibility_cached(
+                let mut graph = build_visibility_cached(
                     scene.start,
                     scene.goal,
                     &obs.inflated,
@@ -192,6 +196,7 @@ impl Planner {
                     scene.visibility,
                     &mut self.visibility,
                 );
+                block_outside(&mut graph, &world);
                 let t2 = now();
                 let k = graph.nodes.len();
                 let result = match scene.search {
@@ -205,7 +210,15 @@ impl Planner {
                 (graph, result, t2)
             }
         };
-        let mut p = finish_plan(scene, obs, graph, result, margin, [t0, t1, t2], now);
+        let mut p = finish_plan(
+            scene,
+            obs,
+            graph,
+            result,
+            (margin, world),
+            [t0, t1, t2],
+            now,
+        );
         p.graph = mode;
         p.expanded = if mode == GraphMode::Query {
             expanded
@@ -222,17 +235,23 @@ impl Planner {
         scene: &Scene,
         inflated: &[Polygon],
         convex: bool,
+        world: Option<Bbox>,
     ) -> Option<(VisibilityGraph, SearchResult)> {
         let lazy = match self.lazy.as_mut() {
-            Some(l) if l.same_obstacles(inflated, convex) => {
+            Some(l) if l.same_obstacles(inflated, convex, world) => {
                 l.set_ends(scene.start, scene.goal);
                 self.last_query = QueryBuild::Reused;
                 l
             }
             _ => {
                 self.last_query = QueryBuild::New;
-                self.lazy
-                    .insert(LazyGraph::new(scene.start, scene.goal, inflated, convex))
+                self.lazy.insert(LazyGraph::new(
+                    scene.start,
+                    scene.goal,
+                    inflated,
+                    convex,
+                    world,
+                ))
             }
         };
         let nodes = lazy.nodes().to_vec();
@@ -250,13 +269,24 @@ impl Planner {
     }
 }
 
+/// A `bounded` scene's free box: [0, width] × [0, height] shrunk by the band (the map's
+/// edge is a wall and grows inward like any other); `None` for an open world.
+fn world_box(scene: &Scene, margin: f64) -> Option<Bbox> {
+    scene.bounded.then_some(Bbox {
+        min_x: margin,
+        min_y: margin,
+        max_x: scene.width - margin,
+        max_y: scene.height - margin,
+    })
+}
+
 /// The plan from the obstacles, the graph and the search's result.
 fn finish_plan(
     scene: &Scene,
     obs: crate::stages::obstacles::Obstacles,
     graph: VisibilityGraph,
     result: SearchResult,
-    margin: f64,
+    (margin, world): (f64, Option<Bbox>),
     [t0, t1, t2]: [f64; 3],
     now: impl Fn() -> f64,
 ) -> Plan {
@@ -306,6 +336,7 @@ fn finish_plan(
         },
         graph: GraphMode::Full,
         expanded: 0,
+        world,
         nodes: Vec::new(),
         visible: Vec::new(),
         lengths: Vec::new(),
@@ -482,6 +513,14 @@ fn unreachable_reason(p: &Plan, g: &VisibilityGraph) -> String {
     for (what, node) in [("start", 0usize), ("goal", k.saturating_sub(1))] {
         if g.blocked.get(node) == Some(&true) {
             let pt = g.nodes[node];
+            if outside_world(&p.world, pt) {
+                let band = if p.margin > 0.0 {
+                    " or within the safety margin of it"
+                } else {
+                    ""
+                };
+                return format!("{what} is off the map{band} (the map's edge is a wall)");
+            }
             if let Some(pi) = index.containing(pt) {
                 let core = ObstacleIndex::new(&p.obstacles, p.convex);
                 let in_core = core

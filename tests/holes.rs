@@ -388,3 +388,54 @@ proptest! {
         check(start, goal, &obs);
     }
 }
+
+#[test]
+fn a_bounded_world_keeps_the_path_on_the_map() {
+    // Over the wall's top the path would leave the map (y < 0); bounded, it goes round
+    // the bottom, inside the box.
+    let text = |bounded: bool| {
+        format!(
+            r#"{{"version":2,"width":100,"height":50,"bounded":{bounded},"start":[10,10],"goal":[90,10],
+            "obstacles":[[[50,-5],[60,-5],[60,48],[50,48]]]}}"#
+        )
+    };
+    let over = 40f64.hypot(15.0) + 10.0 + 30f64.hypot(15.0);
+    let under = 40f64.hypot(38.0) + 10.0 + 30f64.hypot(38.0);
+    for graph in [
+        turnpath::plan::GraphMode::Query,
+        turnpath::plan::GraphMode::Full,
+    ] {
+        let options = turnpath::plan::PlanOptions {
+            graph,
+            ..Default::default()
+        };
+        let open = turnpath::plan::plan_with(&Scene::from_json(&text(false)).unwrap(), &options);
+        assert!((open.length - over).abs() < 1e-9, "{}", open.length);
+        let walled = turnpath::plan::plan_with(&Scene::from_json(&text(true)).unwrap(), &options);
+        assert!((walled.length - under).abs() < 1e-9, "{:?}", walled.reason);
+        assert!(walled
+            .path
+            .iter()
+            .all(|p| (0.0..=100.0).contains(&p.x) && (0.0..=50.0).contains(&p.y)));
+        // A start off the map is refused, and the reason says so.
+        let mut s = Scene::from_json(&text(true)).unwrap();
+        s.start = pt(-3.0, 10.0);
+        let p = turnpath::plan::plan_with(&s, &options);
+        assert!(!p.reachable);
+        assert_eq!(
+            p.reason.as_deref(),
+            Some("start is off the map (the map's edge is a wall)")
+        );
+        // With a band the edge grows inward: a goal 2 px from the edge is within it.
+        let mut s = Scene::from_json(&text(true)).unwrap();
+        s.margin = Some(3.0);
+        s.goal = pt(98.0, 10.0);
+        let p = turnpath::plan::plan_with(&s, &options);
+        assert!(!p.reachable);
+        assert!(p
+            .reason
+            .as_deref()
+            .unwrap_or("")
+            .contains("off the map or within"));
+    }
+}

@@ -56,7 +56,11 @@ export function setupIO(app) {
     for (const it of items) {
       if (it.kind === 'file' && it.type.startsWith('image/')) {
         const f = it.getAsFile();
-        if (f) { e.preventDefault(); app.openFile(f); return; }
+        if (f) {
+          e.preventDefault();
+          app.openFile(f);
+          return;
+        }
       }
     }
   });
@@ -72,8 +76,15 @@ export function setupIO(app) {
   pngButton.after(factor);
   /** What the canvas shows, for an export. */
   const state = () => ({
-    scene: app.editor.scene, plan: app.plan, detection: app.detection, layers: app.ui.layers,
-    selected: -1, hover: null, draft: null, draftCursor: null, overlays: app.overlays,
+    scene: app.editor.scene,
+    plan: app.plan,
+    detection: app.detection,
+    layers: app.ui.layers,
+    selected: -1,
+    hover: null,
+    draft: null,
+    draftCursor: null,
+    overlays: app.overlays,
   });
   pngButton.addEventListener('click', async () => {
     const f = Number(factor.value) || 1;
@@ -91,7 +102,10 @@ export function setupIO(app) {
     app.redraw();
   });
   el('export-json').addEventListener('click', () => {
-    download(new Blob([JSON.stringify(app.editor.scene, null, 1)], { type: 'application/json' }), 'turnpath-scene.json');
+    download(
+      new Blob([JSON.stringify(app.editor.scene, null, 1)], { type: 'application/json' }),
+      'turnpath-scene.json',
+    );
   });
   el('copy-link').addEventListener('click', async () => {
     const note = el('share-note');
@@ -190,7 +204,8 @@ export async function openSvgFile(app, file) {
 
 /** A first shape check, so a wrong file gets a clear message. @param {Record<string, unknown>} s */
 function checkScene(s) {
-  const pt = (/** @type {unknown} */ p) => Array.isArray(p) && p.length === 2 && p.every((v) => typeof v === 'number' && Number.isFinite(v));
+  const pt = (/** @type {unknown} */ p) =>
+    Array.isArray(p) && p.length === 2 && p.every((v) => typeof v === 'number' && Number.isFinite(v));
   if (!s || typeof s !== 'object' || Array.isArray(s)) return 'it is not a JSON object';
   if (s.version !== undefined && s.version !== 1) return `its version ${String(s.version)} is not one this app reads`;
   if (!pt(s.start)) return '“start” must be [x, y]';

@@ -202,7 +202,11 @@ export class App {
   compute() {
     const L = this.ui.layers;
     // The whole visibility graph only when a layer shows it; else the engine answers the query alone.
-    this.planner.request({ scene: this.editor.scene, forbidden: !!L.forbidden, graph: !!(L.visibility || L.forbidden) });
+    this.planner.request({
+      scene: this.editor.scene,
+      forbidden: !!L.forbidden,
+      graph: !!(L.visibility || L.forbidden),
+    });
   }
 
   /** A plan arrived from the worker. @param {PlanView} plan @param {import('./planner.js').PlanRequest} req @param {number} ms */

@@ -65,7 +65,13 @@ export class Planner {
     this.inFlight = request;
     this.sentAt = performance.now();
     const id = ++this.seq;
-    this.getWorker().postMessage({ type: 'plan', id, scene: request.scene, forbidden: request.forbidden, graph: request.graph });
+    this.getWorker().postMessage({
+      type: 'plan',
+      id,
+      scene: request.scene,
+      forbidden: request.forbidden,
+      graph: request.graph,
+    });
     clearTimeout(this.slowTimer);
     this.slowTimer = setTimeout(() => this.hooks.slow(this.sentAt), SLOW_MS);
   }

@@ -72,7 +72,10 @@ function maskCanvas(mask, w, h, rgba) {
   const n = Math.min(mask.length, w * h);
   for (let i = 0; i < n; i++) {
     if (mask[i]) {
-      d[4 * i] = rgba[0]; d[4 * i + 1] = rgba[1]; d[4 * i + 2] = rgba[2]; d[4 * i + 3] = rgba[3];
+      d[4 * i] = rgba[0];
+      d[4 * i + 1] = rgba[1];
+      d[4 * i + 2] = rgba[2];
+      d[4 * i + 3] = rgba[3];
     }
   }
   g.putImageData(img, 0, 0);
@@ -83,7 +86,8 @@ function maskCanvas(mask, w, h, rgba) {
 function polysPath(ctx, xy, offsets) {
   ctx.beginPath();
   for (let i = 0; i + 1 < offsets.length; i++) {
-    const a = offsets[i], b = offsets[i + 1];
+    const a = offsets[i],
+      b = offsets[i + 1];
     if (b - a < 2) continue;
     ctx.moveTo(xy[2 * a], xy[2 * a + 1]);
     for (let j = a + 1; j < b; j++) ctx.lineTo(xy[2 * j], xy[2 * j + 1]);
@@ -129,7 +133,8 @@ function scenePolysPath(ctx, polys) {
 function pairsPath(ctx, nodes, pairs) {
   ctx.beginPath();
   for (let i = 0; i + 1 < pairs.length; i += 2) {
-    const a = pairs[i], b = pairs[i + 1];
+    const a = pairs[i],
+      b = pairs[i + 1];
     ctx.moveTo(nodes[2 * a], nodes[2 * a + 1]);
     ctx.lineTo(nodes[2 * b], nodes[2 * b + 1]);
   }
@@ -154,7 +159,8 @@ export function draw(ctx, view, s) {
   ctx.lineCap = 'round';
 
   // The workspace.
-  const W = scene.width, H = scene.height;
+  const W = scene.width,
+    H = scene.height;
   ctx.shadowColor = 'rgba(15, 23, 42, 0.18)';
   ctx.shadowBlur = s.exporting ? 0 : 12;
   ctx.fillStyle = C.map;
@@ -164,8 +170,14 @@ export function draw(ctx, view, s) {
   const step = gridStep(view.scale);
   if (step * view.scale > 12 && !s.exporting) {
     ctx.beginPath();
-    for (let x = step; x < W; x += step) { ctx.moveTo(x, 0); ctx.lineTo(x, H); }
-    for (let y = step; y < H; y += step) { ctx.moveTo(0, y); ctx.lineTo(W, y); }
+    for (let x = step; x < W; x += step) {
+      ctx.moveTo(x, 0);
+      ctx.lineTo(x, H);
+    }
+    for (let y = step; y < H; y += step) {
+      ctx.moveTo(0, y);
+      ctx.lineTo(W, y);
+    }
     ctx.strokeStyle = C.grid;
     ctx.lineWidth = px;
     ctx.stroke();
@@ -185,10 +197,12 @@ export function draw(ctx, view, s) {
       ctx.drawImage(det.edgesCanvas, 0, 0);
     }
     if (L.boundaries) {
-      const bp = det.boundaryPoints, bo = det.boundaryOffsets;
+      const bp = det.boundaryPoints,
+        bo = det.boundaryOffsets;
       ctx.beginPath();
       for (let i = 0; i + 1 < bo.length; i++) {
-        const a = bo[i], b = bo[i + 1];
+        const a = bo[i],
+          b = bo[i + 1];
         if (b <= a) continue;
         ctx.moveTo(bp[2 * a] + 0.5, bp[2 * a + 1] + 0.5);
         for (let j = a + 1; j < b; j++) ctx.lineTo(bp[2 * j] + 0.5, bp[2 * j + 1] + 0.5);
@@ -437,7 +451,11 @@ const EXPORT_MARGIN = 28;
 export function exportView(like, scene, plan, dpr = 1) {
   const xs = [0, scene.width, scene.start[0], scene.goal[0]];
   const ys = [0, scene.height, scene.start[1], scene.goal[1]];
-  if (plan) for (let i = 0; i + 1 < plan.inflated.xy.length; i += 2) { xs.push(plan.inflated.xy[i]); ys.push(plan.inflated.xy[i + 1]); }
+  if (plan)
+    for (let i = 0; i + 1 < plan.inflated.xy.length; i += 2) {
+      xs.push(plan.inflated.xy[i]);
+      ys.push(plan.inflated.xy[i + 1]);
+    }
   const [x0, x1, y0, y1] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
   const v = Object.create(Object.getPrototypeOf(like));
   Object.assign(v, like);
@@ -459,7 +477,14 @@ export function scenePNG(like, state, factor) {
   const v = exportView(like, state.scene, state.plan, factor);
   const c = new OffscreenCanvas(Math.round(v.width * factor), Math.round(v.height * factor));
   const g = /** @type {OffscreenCanvasRenderingContext2D} */ (c.getContext('2d', { alpha: false }));
-  draw(/** @type {any} */ (g), v, { ...state, selected: -1, hover: null, draft: null, draftCursor: null, exporting: true });
+  draw(/** @type {any} */ (g), v, {
+    ...state,
+    selected: -1,
+    hover: null,
+    draft: null,
+    draftCursor: null,
+    exporting: true,
+  });
   return c.convertToBlob({ type: 'image/png' });
 }
 
@@ -473,7 +498,14 @@ export function scenePNG(like, state, factor) {
 export function sceneSVG(like, state) {
   const v = exportView(like, state.scene, state.plan, 1);
   const rec = new SvgRecorder();
-  draw(/** @type {any} */ (rec), v, { ...state, selected: -1, hover: null, draft: null, draftCursor: null, exporting: true });
+  draw(/** @type {any} */ (rec), v, {
+    ...state,
+    selected: -1,
+    hover: null,
+    draft: null,
+    draftCursor: null,
+    exporting: true,
+  });
   return rec.document(v.width, v.height);
 }
 
@@ -492,9 +524,18 @@ class SvgRecorder {
     /** @type {any[]} */ this.stack = [];
     this.m = [1, 0, 0, 1, 0, 0];
     this.d = '';
-    this.fillStyle = '#000'; this.strokeStyle = '#000'; this.lineWidth = 1; this.lineCap = 'butt'; this.lineJoin = 'miter';
-    this.font = '10px sans-serif'; this.textAlign = 'start'; this.textBaseline = 'alphabetic';
-    this.shadowColor = 'transparent'; this.shadowBlur = 0; this.imageSmoothingEnabled = true; this.globalAlpha = 1;
+    this.fillStyle = '#000';
+    this.strokeStyle = '#000';
+    this.lineWidth = 1;
+    this.lineCap = 'butt';
+    this.lineJoin = 'miter';
+    this.font = '10px sans-serif';
+    this.textAlign = 'start';
+    this.textBaseline = 'alphabetic';
+    this.shadowColor = 'transparent';
+    this.shadowBlur = 0;
+    this.imageSmoothingEnabled = true;
+    this.globalAlpha = 1;
     /** @type {number[]} */ this.dash = [];
   }
   /** @param {number} x @param {number} y */
@@ -502,19 +543,38 @@ class SvgRecorder {
     const m = this.m;
     return `${num(m[0] * x + m[2] * y + m[4])} ${num(m[1] * x + m[3] * y + m[5])}`;
   }
-  get k() { return Math.sqrt(Math.abs(this.m[0] * this.m[3] - this.m[1] * this.m[2])); }
-  setTransform(/** @type {number[]} */ ...m) { this.m = m; }
+  get k() {
+    return Math.sqrt(Math.abs(this.m[0] * this.m[3] - this.m[1] * this.m[2]));
+  }
+  setTransform(/** @type {number[]} */ ...m) {
+    this.m = m;
+  }
   save() {
     const { out, stack, d, ...rest } = this;
     this.stack.push({ ...rest, m: this.m.slice(), dash: this.dash.slice() });
   }
-  restore() { const st = this.stack.pop(); if (st) Object.assign(this, st); }
-  setLineDash(/** @type {number[]} */ a) { this.dash = a.slice(); }
-  getLineDash() { return this.dash.slice(); }
-  beginPath() { this.d = ''; }
-  moveTo(/** @type {number} */ x, /** @type {number} */ y) { this.d += `M${this.T(x, y)}`; }
-  lineTo(/** @type {number} */ x, /** @type {number} */ y) { this.d += `${this.d ? 'L' : 'M'}${this.T(x, y)}`; }
-  closePath() { this.d += 'Z'; }
+  restore() {
+    const st = this.stack.pop();
+    if (st) Object.assign(this, st);
+  }
+  setLineDash(/** @type {number[]} */ a) {
+    this.dash = a.slice();
+  }
+  getLineDash() {
+    return this.dash.slice();
+  }
+  beginPath() {
+    this.d = '';
+  }
+  moveTo(/** @type {number} */ x, /** @type {number} */ y) {
+    this.d += `M${this.T(x, y)}`;
+  }
+  lineTo(/** @type {number} */ x, /** @type {number} */ y) {
+    this.d += `${this.d ? 'L' : 'M'}${this.T(x, y)}`;
+  }
+  closePath() {
+    this.d += 'Z';
+  }
   rect(/** @type {number} */ x, /** @type {number} */ y, /** @type {number} */ w, /** @type {number} */ h) {
     this.d += `M${this.T(x, y)}L${this.T(x + w, y)}L${this.T(x + w, y + h)}L${this.T(x, y + h)}Z`;
   }
@@ -533,15 +593,22 @@ class SvgRecorder {
     const sweep = (ccw ? 0 : 1) ^ (flip ? 1 : 0);
     this.d += `${this.d ? 'L' : 'M'}${at(a0)}A${R} ${R} 0 ${span > Math.PI ? 1 : 0} ${sweep} ${at(a1)}`;
   }
-  paint() { return this.globalAlpha < 1 ? ` opacity="${num(this.globalAlpha)}"` : ''; }
+  paint() {
+    return this.globalAlpha < 1 ? ` opacity="${num(this.globalAlpha)}"` : '';
+  }
   fill(/** @type {string} */ rule) {
-    if (this.d) this.out.push(`<path d="${this.d}" fill="${esc(String(this.fillStyle))}"${rule === 'evenodd' ? ' fill-rule="evenodd"' : ''}${this.paint()}/>`);
+    if (this.d)
+      this.out.push(
+        `<path d="${this.d}" fill="${esc(String(this.fillStyle))}"${rule === 'evenodd' ? ' fill-rule="evenodd"' : ''}${this.paint()}/>`,
+      );
   }
   stroke() {
     if (!this.d) return;
     const k = this.k;
     const dash = this.dash.length ? ` stroke-dasharray="${this.dash.map((x) => num(x * k)).join(' ')}"` : '';
-    this.out.push(`<path d="${this.d}" fill="none" stroke="${esc(String(this.strokeStyle))}" stroke-width="${num(this.lineWidth * k)}" stroke-linecap="${this.lineCap}" stroke-linejoin="${this.lineJoin}"${dash}${this.paint()}/>`);
+    this.out.push(
+      `<path d="${this.d}" fill="none" stroke="${esc(String(this.strokeStyle))}" stroke-width="${num(this.lineWidth * k)}" stroke-linecap="${this.lineCap}" stroke-linejoin="${this.lineJoin}"${dash}${this.paint()}/>`,
+    );
   }
   fillRect(/** @type {number} */ x, /** @type {number} */ y, /** @type {number} */ w, /** @type {number} */ h) {
     const d = this.d;
@@ -557,7 +624,8 @@ class SvgRecorder {
   }
   /** @param {string} t @param {number} x @param {number} y @param {boolean} halo */
   text(t, x, y, halo) {
-    const anchor = this.textAlign === 'center' ? 'middle' : this.textAlign === 'end' || this.textAlign === 'right' ? 'end' : 'start';
+    const anchor =
+      this.textAlign === 'center' ? 'middle' : this.textAlign === 'end' || this.textAlign === 'right' ? 'end' : 'start';
     const base = { middle: 'central', bottom: 'text-after-edge', top: 'text-before-edge' }[this.textBaseline] ?? 'auto';
     const [px, py] = this.T(x, y).split(' ');
     const paint = halo
@@ -568,18 +636,28 @@ class SvgRecorder {
     const font = f
       ? `font-size="${f[3]}"${f[2] ? ` font-weight="${f[2]}"` : ''}${f[1] ? ' font-style="italic"' : ''} font-family="${esc(f[4])}"`
       : 'font-size="10"';
-    this.out.push(`<text x="${px}" y="${py}" ${font} text-anchor="${anchor}" dominant-baseline="${base}" ${paint}>${esc(t)}</text>`);
+    this.out.push(
+      `<text x="${px}" y="${py}" ${font} text-anchor="${anchor}" dominant-baseline="${base}" ${paint}>${esc(t)}</text>`,
+    );
   }
-  fillText(/** @type {string} */ t, /** @type {number} */ x, /** @type {number} */ y) { this.text(t, x, y, false); }
-  strokeText(/** @type {string} */ t, /** @type {number} */ x, /** @type {number} */ y) { this.text(t, x, y, true); }
+  fillText(/** @type {string} */ t, /** @type {number} */ x, /** @type {number} */ y) {
+    this.text(t, x, y, false);
+  }
+  strokeText(/** @type {string} */ t, /** @type {number} */ x, /** @type {number} */ y) {
+    this.text(t, x, y, true);
+  }
   /** A picture layer (the photo, binary, edges) embedded as a PNG. @param {CanvasImageSource} img @param {number} x @param {number} y @param {number} [w] @param {number} [h] */
   drawImage(img, x, y, w, h) {
-    const iw = /** @type {any} */ (img).width, ih = /** @type {any} */ (img).height;
+    const iw = /** @type {any} */ (img).width,
+      ih = /** @type {any} */ (img).height;
     const c = document.createElement('canvas');
-    c.width = iw; c.height = ih;
+    c.width = iw;
+    c.height = ih;
     c.getContext('2d')?.drawImage(img, 0, 0);
     const m = this.m;
-    this.out.push(`<image href="${c.toDataURL('image/png')}" x="${num(x)}" y="${num(y)}" width="${num(w ?? iw)}" height="${num(h ?? ih)}" transform="matrix(${m.map(num).join(' ')})" preserveAspectRatio="none"/>`);
+    this.out.push(
+      `<image href="${c.toDataURL('image/png')}" x="${num(x)}" y="${num(y)}" width="${num(w ?? iw)}" height="${num(h ?? ih)}" transform="matrix(${m.map(num).join(' ')})" preserveAspectRatio="none"/>`,
+    );
   }
   /** @param {number} w @param {number} h */
   document(w, h) {

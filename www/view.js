@@ -42,8 +42,10 @@ export class View {
    * @param {number} w @param {number} h @param {number} [top] CSS pixels kept free at the top (the toolbar)
    */
   fit(w, h, top = 60) {
-    const pad = 18, bottom = 48;
-    const aw = Math.max(40, this.width - 2 * pad), ah = Math.max(40, this.height - top - bottom);
+    const pad = 18,
+      bottom = 48;
+    const aw = Math.max(40, this.width - 2 * pad),
+      ah = Math.max(40, this.height - top - bottom);
     this.scale = Math.min(aw / Math.max(w, 1), ah / Math.max(h, 1));
     this.tx = (this.width - w * this.scale) / 2;
     // y up: world y = 0 is the bottom edge of the fitted box.

@@ -110,7 +110,16 @@ test('Figure 9 reproduces the paper’s path length (37.4346, in the paper’s u
   assert.equal(await summaryText(page), '2 obstacles · path 37.43');
   // D1 → D7 → D13 → D12 → D14 in the paper's own coordinates (the map says y up).
   const path = await page.evaluate(() => Array.from(window.turnpath.plan.path, (v) => Math.round(v * 100) / 100));
-  assert.deepEqual(path, [[0, 0], [10, 5], [22, 15], [23, 16], [25, 25]].flat());
+  assert.deepEqual(
+    path,
+    [
+      [0, 0],
+      [10, 5],
+      [22, 15],
+      [23, 16],
+      [25, 25],
+    ].flat(),
+  );
   // The engine keeps the paper's node numbering.
   assert.deepEqual(
     await page.evaluate(() => Array.from(window.turnpath.plan.pathNodes, (i) => i + 1)),
@@ -340,7 +349,9 @@ test('a scene JSON file restores its map', async () => {
   await chooseExample(page, 'Case 2');
   assert.notEqual(await summaryText(page), '2 obstacles · path 37.43');
   assert.equal(await page.evaluate(() => window.turnpath.view.yUp), false);
-  await page.locator('#open-scene').setInputFiles({ name: 'fig9.json', mimeType: 'application/json', buffer: Buffer.from(json) });
+  await page
+    .locator('#open-scene')
+    .setInputFiles({ name: 'fig9.json', mimeType: 'application/json', buffer: Buffer.from(json) });
   await page.waitForFunction(() => document.querySelector('#summary').textContent === '2 obstacles · path 37.43');
   // The file says y points up (the paper's figure), and the view follows it.
   assert.equal(await page.evaluate(() => window.turnpath.view.yUp), true);
@@ -351,7 +362,11 @@ test('a scene JSON file restores its map', async () => {
 test('exports: PNG, SVG and scene JSON downloads', async () => {
   const { page, problems, context } = await open();
   await page.getByText('Export & share').click();
-  for (const [name, ext] of [['PNG of map', '.png'], ['SVG of map', '.svg'], ['Scene JSON', '.json']]) {
+  for (const [name, ext] of [
+    ['PNG of map', '.png'],
+    ['SVG of map', '.svg'],
+    ['Scene JSON', '.json'],
+  ]) {
     const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name }).click()]);
     assert.ok(dl.suggestedFilename().endsWith(ext));
     const path = await dl.path();

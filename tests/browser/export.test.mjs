@@ -12,7 +12,9 @@ const site = useServerAndBrowser();
 function decodePNG(buf) {
   assert.equal(buf.subarray(1, 4).toString('latin1'), 'PNG');
   let pos = 8;
-  let width = 0, height = 0, type = 0;
+  let width = 0,
+    height = 0,
+    type = 0;
   const idat = [];
   while (pos < buf.length) {
     const len = buf.readUInt32BE(pos);
@@ -36,9 +38,27 @@ function decodePNG(buf) {
     const f = raw[y * (stride + 1)];
     const line = Buffer.from(raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1)));
     for (let i = 0; i < stride; i++) {
-      const a = i >= bpp ? line[i - bpp] : 0, b = prev[i], c = i >= bpp ? prev[i - bpp] : 0;
-      const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
-      const pred = f === 1 ? a : f === 2 ? b : f === 3 ? (a + b) >> 1 : f === 4 ? (pa <= pb && pa <= pc ? a : pb <= pc ? b : c) : 0;
+      const a = i >= bpp ? line[i - bpp] : 0,
+        b = prev[i],
+        c = i >= bpp ? prev[i - bpp] : 0;
+      const p = a + b - c,
+        pa = Math.abs(p - a),
+        pb = Math.abs(p - b),
+        pc = Math.abs(p - c);
+      const pred =
+        f === 1
+          ? a
+          : f === 2
+            ? b
+            : f === 3
+              ? (a + b) >> 1
+              : f === 4
+                ? pa <= pb && pa <= pc
+                  ? a
+                  : pb <= pc
+                    ? b
+                    : c
+                : 0;
       line[i] = (line[i] + pred) & 255;
     }
     for (let x = 0; x < width; x++) {
@@ -85,14 +105,21 @@ test('PNG at 1×, 2× and 4×: the map alone, no page margins or selection, S, G
     sizes.push([img.width, img.height]);
     if (f === '2') {
       // White all round (no grey page margin #e8edf3), the purple path, green S, red G.
-      for (const [x, y] of [[0, 0], [img.width - 1, 0], [0, img.height - 1], [img.width - 1, img.height - 1]]) {
+      for (const [x, y] of [
+        [0, 0],
+        [img.width - 1, 0],
+        [0, img.height - 1],
+        [img.width - 1, img.height - 1],
+      ]) {
         const i = 4 * (y * img.width + x);
         assert.deepEqual([...img.px.subarray(i, i + 3)], [255, 255, 255], `corner ${x},${y}`);
       }
       // The whole border is white: no grey page margin, toolbar or other chrome.
       let grey = 0;
-      for (let x = 0; x < img.width; x++) for (const y of [0, 1, img.height - 2, img.height - 1]) if (img.px[4 * (y * img.width + x)] !== 255) grey++;
-      for (let y = 0; y < img.height; y++) for (const x of [0, 1, img.width - 2, img.width - 1]) if (img.px[4 * (y * img.width + x)] !== 255) grey++;
+      for (let x = 0; x < img.width; x++)
+        for (const y of [0, 1, img.height - 2, img.height - 1]) if (img.px[4 * (y * img.width + x)] !== 255) grey++;
+      for (let y = 0; y < img.height; y++)
+        for (const x of [0, 1, img.width - 2, img.width - 1]) if (img.px[4 * (y * img.width + x)] !== 255) grey++;
       assert.equal(grey, 0, 'no page margin');
       assert.ok(count(img, [0x7c, 0x3a, 0xed]) > 500, 'the path');
       assert.ok(count(img, [0x16, 0xa3, 0x4a]) > 200, 'the S marker');
@@ -141,12 +168,17 @@ test('SVG: every visible layer and overlay, S and G whole, labels and forbidden 
   assert.ok(facts.strokes.includes('rgba(239, 68, 68, 0.75)'), 'forbidden paths');
   assert.ok(facts.strokes.includes('#7c3aed'), 'the path');
   assert.ok(facts.strokes.includes('#0f9d8a'), 'the step-through’s Dijkstra-mode highlight');
-  assert.ok(facts.texts.some((t) => /^D\d+: /.test(t) || /^L\(\d+\)/.test(t) || /^D\d+$/.test(t)), 'a teaching tag');
+  assert.ok(
+    facts.texts.some((t) => /^D\d+: /.test(t) || /^L\(\d+\)/.test(t) || /^D\d+$/.test(t)),
+    'a teaching tag',
+  );
   assert.equal(facts.outside, 0, 'nothing outside the frame');
   // S at (0, 0) and G at (25, 25) sit in the corners: their circles are whole.
   const circles = await page.evaluate((text) => {
     const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
-    return [...doc.querySelectorAll('path')].filter((p) => ['#16a34a', '#dc2626'].includes(p.getAttribute('fill'))).map((p) => p.getAttribute('d'));
+    return [...doc.querySelectorAll('path')]
+      .filter((p) => ['#16a34a', '#dc2626'].includes(p.getAttribute('fill')))
+      .map((p) => p.getAttribute('d'));
   }, bytes.toString('utf8'));
   assert.ok(circles.length >= 2, 'S and G discs');
   assert.deepEqual(problems, []);

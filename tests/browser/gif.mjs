@@ -29,11 +29,22 @@ export function encodeGif(width, height, indices, palette) {
   return Buffer.from([
     ...Buffer.from('GIF89a', 'ascii'),
     // Logical screen: size, a global table of 2^bits colours, background 0, square pixels.
-    ...u16(width), ...u16(height), 0x80 | ((bits - 1) << 4) | (bits - 1), 0, 0,
+    ...u16(width),
+    ...u16(height),
+    0x80 | ((bits - 1) << 4) | (bits - 1),
+    0,
+    0,
     ...table,
     // One image covering the screen, not interlaced, no local table.
-    0x2c, ...u16(0), ...u16(0), ...u16(width), ...u16(height), 0,
-    minCodeSize, ...blocks, 0,
+    0x2c,
+    ...u16(0),
+    ...u16(0),
+    ...u16(width),
+    ...u16(height),
+    0,
+    minCodeSize,
+    ...blocks,
+    0,
     0x3b,
   ]);
 }
@@ -46,7 +57,8 @@ export function lzw(minCodeSize, indices) {
   const clear = 1 << minCodeSize;
   const end = clear + 1;
   /** @type {number[]} */ const out = [];
-  let acc = 0, nbits = 0;
+  let acc = 0,
+    nbits = 0;
   let size = minCodeSize + 1;
   let next = end + 1;
   /** (prefix code, next index) → code @type {Map<number, number>} */
@@ -117,8 +129,9 @@ export function rasterize(width, height, polygons, colours) {
 function inside(poly, x, y) {
   let r = false;
   for (let i = 0, j = poly.length - 1; i < poly.length; j = i++) {
-    const [xi, yi] = poly[i], [xj, yj] = poly[j];
-    if ((yi > y) !== (yj > y) && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) r = !r;
+    const [xi, yi] = poly[i],
+      [xj, yj] = poly[j];
+    if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) r = !r;
   }
   return r;
 }

@@ -59,8 +59,14 @@ export async function launch() {
   return chromium.launch({
     executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
     args: [
-      '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync',
+      '--headless',
+      '--no-sandbox',
+      '--disable-gpu',
+      '--disable-quic',
+      '--no-first-run',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
     ],
   });
 }
@@ -91,8 +97,10 @@ const OPTIONAL = ['www/share.js', 'www/teach/index.js', 'www/teach.css'];
 
 function missingOptional(m) {
   const url = m.location()?.url ?? '';
-  return /Failed to load resource/.test(m.text()) &&
-    OPTIONAL.some((p) => url.endsWith(`/${p}`) && !existsSync(join(DIST, p)));
+  return (
+    /Failed to load resource/.test(m.text()) &&
+    OPTIONAL.some((p) => url.endsWith(`/${p}`) && !existsSync(join(DIST, p)))
+  );
 }
 
 /** Wait until the app has booted and drawn its first map. */
@@ -102,10 +110,14 @@ export async function waitReady(page) {
 
 /** Let `n` animation frames pass (edits are planned and drawn in the next frame). */
 export async function frames(page, n = 2) {
-  await page.evaluate((k) => new Promise((ok) => {
-    const step = (i) => (i <= 0 ? ok(undefined) : requestAnimationFrame(() => step(i - 1)));
-    step(k);
-  }), n);
+  await page.evaluate(
+    (k) =>
+      new Promise((ok) => {
+        const step = (i) => (i <= 0 ? ok(undefined) : requestAnimationFrame(() => step(i - 1)));
+        step(k);
+      }),
+    n,
+  );
 }
 
 /** A cheap fingerprint of the map canvas's pixels. */
@@ -114,8 +126,12 @@ export async function canvasHash(page, selector = '#view') {
     const c = document.querySelector(sel);
     const g = c.getContext('2d');
     const d = g.getImageData(0, 0, c.width, c.height).data;
-    let h1 = 0x811c9dc5, h2 = 0;
-    for (let i = 0; i < d.length; i += 1) { h1 = Math.imul(h1 ^ d[i], 16777619); h2 = (h2 + d[i] * (i % 251)) >>> 0; }
+    let h1 = 0x811c9dc5,
+      h2 = 0;
+    for (let i = 0; i < d.length; i += 1) {
+      h1 = Math.imul(h1 ^ d[i], 16777619);
+      h2 = (h2 + d[i] * (i % 251)) >>> 0;
+    }
     return `${(h1 >>> 0).toString(16)}-${h2.toString(16)}`;
   }, selector);
 }

@@ -13,14 +13,34 @@ import { ROOT, DIST, useServerAndBrowser, openPage, screenshot, screenOf, canvas
 
 // A vertical segment from start to goal through a square: the paper's sampling cannot see it.
 const VERTICAL = {
-  version: 1, width: 200, height: 200, start: [100, 10], goal: [100, 190],
-  obstacles: [[[80, 80], [120, 80], [120, 120], [80, 120]]],
-  margin: 0, convexify: true, visibility: 'exact', search: 'dijkstra',
+  version: 1,
+  width: 200,
+  height: 200,
+  start: [100, 10],
+  goal: [100, 190],
+  obstacles: [
+    [
+      [80, 80],
+      [120, 80],
+      [120, 120],
+      [80, 120],
+    ],
+  ],
+  margin: 0,
+  convexify: true,
+  visibility: 'exact',
+  search: 'dijkstra',
 };
 
 // ---- the panel on a fixture host ----------------------------------------------------------
 
-const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css', '.wasm': 'application/wasm' };
+const TYPES = {
+  '.html': 'text/html',
+  '.js': 'text/javascript',
+  '.mjs': 'text/javascript',
+  '.css': 'text/css',
+  '.wasm': 'application/wasm',
+};
 
 /** Serve the built site (dist/: the page's modules and the real wasm) and the fixture host under /tests/. */
 async function serveFixture() {
@@ -38,12 +58,17 @@ async function serveFixture() {
   });
   await new Promise((ok) => server.listen(0, '127.0.0.1', () => ok(undefined)));
   const a = server.address();
-  return { url: `http://127.0.0.1:${typeof a === 'object' && a ? a.port : 0}/`, close: () => new Promise((ok) => server.close(ok)) };
+  return {
+    url: `http://127.0.0.1:${typeof a === 'object' && a ? a.port : 0}/`,
+    close: () => new Promise((ok) => server.close(ok)),
+  };
 }
 
 /** Text of a label-table row: [node, (x, y), source, cost, mode]. */
 async function row(page, n) {
-  return page.locator(`.teach-labels tr[data-node="${n}"]`).evaluate((tr) => [...tr.children].map((c) => c.textContent));
+  return page
+    .locator(`.teach-labels tr[data-node="${n}"]`)
+    .evaluate((tr) => [...tr.children].map((c) => c.textContent));
 }
 
 /** Press Step until it is disabled (the trace's end); returns the number of steps. */
@@ -71,13 +96,17 @@ async function inked(page, selector) {
 
 /** Wait until a canvas has more than `min` non-white pixels (animations draw over frames). */
 async function waitInked(page, selector, min) {
-  await page.waitForFunction(([sel, m]) => {
-    const c = document.querySelector(sel);
-    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-    let n = 0;
-    for (let i = 0; i < d.length; i += 4) if (d[i] < 250 || d[i + 1] < 250 || d[i + 2] < 250) n++;
-    return n > m;
-  }, [selector, min], { timeout: 5000 });
+  await page.waitForFunction(
+    ([sel, m]) => {
+      const c = document.querySelector(sel);
+      const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (d[i] < 250 || d[i + 1] < 250 || d[i + 2] < 250) n++;
+      return n > m;
+    },
+    [selector, min],
+    { timeout: 5000 },
+  );
   return true;
 }
 
@@ -108,9 +137,15 @@ describe('the panel on a fixture host, on the engine', () => {
     // Before the whole path: the hops read back from D14, one step each.
     const back = page.getByRole('button', { name: 'Back' });
     await back.click();
-    assert.match(await page.locator('.teach-narration').textContent(), /^Reading back: L\(7\) names D1 as the source of D7/);
+    assert.match(
+      await page.locator('.teach-narration').textContent(),
+      /^Reading back: L\(7\) names D1 as the source of D7/,
+    );
     for (let i = 0; i < 3; i++) await back.click();
-    assert.match(await page.locator('.teach-narration').textContent(), /^Reading back: L\(14\) names D12 as the source of D14/);
+    assert.match(
+      await page.locator('.teach-narration').textContent(),
+      /^Reading back: L\(14\) names D12 as the source of D14/,
+    );
     assert.equal(await page.locator('tr.teach-on-path').count(), 2);
     await back.click();
     assert.equal(await page.locator('tr.teach-on-path').count(), 0, 'before the read-back no node is on the path');
@@ -128,12 +163,17 @@ describe('the panel on a fixture host, on the engine', () => {
     await page.getByRole('button', { name: 'Next label' }).click();
     // The engine's graph keeps only segments a shortest path can use: D1–D2 is not one, so
     // the first label after D1's is D3's.
-    assert.match(await page.locator('.teach-narration').textContent(), /^D3 gets the label L = \[D1, 9\.49\] in forward mode\.$/);
+    assert.match(
+      await page.locator('.teach-narration').textContent(),
+      /^D3 gets the label L = \[D1, 9\.49\] in forward mode\.$/,
+    );
     assert.match(await page.locator('.teach-mode').textContent(), /forward mode/);
     await page.getByRole('button', { name: 'Reset' }).click();
     // Run animates to the end by itself.
     await page.getByRole('button', { name: 'Run' }).click();
-    await page.waitForFunction(() => document.querySelectorAll('tr.teach-on-path').length === 5, null, { timeout: 60000 });
+    await page.waitForFunction(() => document.querySelectorAll('tr.teach-on-path').length === 5, null, {
+      timeout: 60000,
+    });
     assert.deepEqual(problems, []);
     await context.close();
   });
@@ -155,7 +195,9 @@ describe('the panel on a fixture host, on the engine', () => {
     // Hovering a node lists what it sees.
     const [nx, ny] = await page.evaluate(() => window.worldToClient(10, 5));
     await page.mouse.move(nx, ny);
-    await page.waitForFunction(() => /D7 \(10, 5\) sees \d+ nodes/.test(document.querySelector('.teach-explain')?.textContent ?? ''));
+    await page.waitForFunction(() =>
+      /D7 \(10, 5\) sees \d+ nodes/.test(document.querySelector('.teach-explain')?.textContent ?? ''),
+    );
     assert.match(await out.textContent(), /D1/);
     // The keyboard routes: a select of nodes and one of forbidden segments.
     await page.selectOption('.teach-node-pick', '6');
@@ -176,7 +218,10 @@ describe('the panel on a fixture host, on the engine', () => {
     await page.locator('.teach-compare-toggle').check();
     await page.waitForSelector('.teach-disagree-count');
     assert.match(await page.locator('.teach-disagree-count').textContent(), /disagree on \d+ segment/);
-    assert.match(await page.locator('.teach-disagree-list').textContent(), /D1 – D6: the paper allows it, but it crosses an obstacle/);
+    assert.match(
+      await page.locator('.teach-disagree-list').textContent(),
+      /D1 – D6: the paper allows it, but it crosses an obstacle/,
+    );
     assert.match(await page.locator('.teach-paper-len').textContent(), /path 180\.00 px.*cuts through an obstacle/);
     assert.match(await page.locator('.teach-exact-len').textContent(), /path \d+\.\d\d px/);
     await page.waitForTimeout(50);
@@ -206,7 +251,10 @@ describe('the panel on a fixture host: the engine’s own trace and reasons', ()
   const site = useServerAndBrowser(() => serveFixture());
 
   test('Figure 9 stepped to the end on the engine’s own trace: D14 from D12 at 37.43; D6, D12 reverse', async () => {
-    const { page, problems, context } = await openPage(site.browser, `${site.server.url}tests/browser/teach/fixture.html?scene=figure9`);
+    const { page, problems, context } = await openPage(
+      site.browser,
+      `${site.server.url}tests/browser/teach/fixture.html?scene=figure9`,
+    );
     await page.waitForSelector('body[data-ready="true"]');
     await page.locator('#teach-step > summary').click();
     await page.selectOption('.teach-method', 'dijkstra');
@@ -232,15 +280,26 @@ describe('the panel on a fixture host: the engine’s own trace and reasons', ()
       }
       return out;
     });
-    assert.ok(narrations.includes('c7 came out smaller than c6: switch to reverse mode and re-evaluate the earlier nodes from the later ones.'));
-    assert.ok(narrations.includes('c13 came out smaller than c12: switch to reverse mode and re-evaluate the earlier nodes from the later ones.'));
+    assert.ok(
+      narrations.includes(
+        'c7 came out smaller than c6: switch to reverse mode and re-evaluate the earlier nodes from the later ones.',
+      ),
+    );
+    assert.ok(
+      narrations.includes(
+        'c13 came out smaller than c12: switch to reverse mode and re-evaluate the earlier nodes from the later ones.',
+      ),
+    );
     await screenshot(page, 'teach-fixture-real-step');
     assert.deepEqual(problems, []);
     await context.close();
   });
 
   test('why forbidden and paper vs exact on the engine’s answers', async () => {
-    const { page, problems, context } = await openPage(site.browser, `${site.server.url}tests/browser/teach/fixture.html?scene=figure9`);
+    const { page, problems, context } = await openPage(
+      site.browser,
+      `${site.server.url}tests/browser/teach/fixture.html?scene=figure9`,
+    );
     await page.waitForSelector('body[data-ready="true"]');
     await page.locator('#teach-why > summary').click();
     await page.selectOption('.teach-forbidden-pick', '0,4');
@@ -264,7 +323,10 @@ describe('the panel on a fixture host: the engine’s own trace and reasons', ()
   });
 
   test('the vision explain views render from a picture of the drawn Figure 9 map', async () => {
-    const { page, problems, context } = await openPage(site.browser, `${site.server.url}tests/browser/teach/fixture.html?scene=figure9`);
+    const { page, problems, context } = await openPage(
+      site.browser,
+      `${site.server.url}tests/browser/teach/fixture.html?scene=figure9`,
+    );
     await page.waitForSelector('body[data-ready="true"]');
     await page.locator('#teach-explain > summary').click();
     for (const id of ['gray', 'binary', 'edges', 'boundaries', 'curvature', 'turning']) {
@@ -279,9 +341,15 @@ describe('the panel on a fixture host: the engine’s own trace and reasons', ()
     assert.match(await page.locator('figure.teach-stage').textContent(), /Threshold t = \d+/);
     await page.selectOption('.teach-stage-pick', 'curvature');
     // O1 is a hexagon with no short side: six turning points on its boundary.
-    assert.match(await page.locator('figure.teach-stage').textContent(), /Boundary 1: \d+ candidates above Tc, 6 turning points kept/);
+    assert.match(
+      await page.locator('figure.teach-stage').textContent(),
+      /Boundary 1: \d+ candidates above Tc, 6 turning points kept/,
+    );
     await page.selectOption('.teach-boundary-pick', '1');
-    assert.match(await page.locator('figure.teach-stage').textContent(), /Boundary 2: \d+ candidates above Tc, \d turning points kept/);
+    assert.match(
+      await page.locator('figure.teach-stage').textContent(),
+      /Boundary 2: \d+ candidates above Tc, \d turning points kept/,
+    );
     await page.selectOption('.teach-stage-pick', 'boundaries');
     assert.match(await page.locator('figure.teach-stage').textContent(), /2 objects, \d+ boundary points/);
     await screenshot(page, 'teach-fixture-vision');
@@ -297,15 +365,26 @@ describe('the panel in the app', () => {
 
   async function openApp() {
     const o = await openPage(site.browser, site.server.url);
-    await o.page.waitForFunction(() => document.documentElement.dataset.ready === 'true' && !!document.querySelector('.teach'), null, { timeout: 20000 });
+    await o.page.waitForFunction(
+      () => document.documentElement.dataset.ready === 'true' && !!document.querySelector('.teach'),
+      null,
+      { timeout: 20000 },
+    );
     await o.page.locator('#teach > summary').click();
     return o;
   }
 
   /** Load a scene through the app's "Open scene…" input, as a user would. */
   async function openScene(page, scene) {
-    await page.setInputFiles('#open-scene', { name: 'map.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scene)) });
-    await page.waitForFunction((n) => (document.querySelector('#summary')?.textContent ?? '').startsWith(`${n} obstacle`), scene.obstacles.length);
+    await page.setInputFiles('#open-scene', {
+      name: 'map.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(JSON.stringify(scene)),
+    });
+    await page.waitForFunction(
+      (n) => (document.querySelector('#summary')?.textContent ?? '').startsWith(`${n} obstacle`),
+      scene.obstacles.length,
+    );
   }
 
   test('Figure 9 stepped to the end: D14 from D12; the modified search marks D6 and D12 reverse', async () => {
@@ -334,7 +413,10 @@ describe('the panel in the app', () => {
     const before = await inked(page, '#view');
     await page.locator('.teach-compare-toggle').check();
     await page.waitForSelector('.teach-disagree-count');
-    assert.match(await page.locator('.teach-disagree-list').textContent(), /D1 – D6: the paper allows it, but it crosses an obstacle/);
+    assert.match(
+      await page.locator('.teach-disagree-list').textContent(),
+      /D1 – D6: the paper allows it, but it crosses an obstacle/,
+    );
     assert.match(await page.locator('.teach-paper-len').textContent(), /path 180\.00 px/);
     assert.doesNotMatch(await page.locator('.teach-exact-len').textContent(), /180\.00/);
     await new Promise((ok) => setTimeout(ok, 100));
@@ -359,13 +441,18 @@ describe('the panel in the app', () => {
 
   test('every example map: all four sections work without an error', async () => {
     const { page, problems, context } = await openApp();
-    const examples = await page.locator('#example option').evaluateAll((os) => os.map((o) => o.value).filter((v) => v && v !== 'custom'));
+    const examples = await page
+      .locator('#example option')
+      .evaluateAll((os) => os.map((o) => o.value).filter((v) => v && v !== 'custom'));
     assert.ok(examples.length >= 4);
-    for (const s of ['#teach-step', '#teach-why', '#teach-compare', '#teach-explain']) await page.locator(`${s} > summary`).click();
+    for (const s of ['#teach-step', '#teach-why', '#teach-compare', '#teach-explain'])
+      await page.locator(`${s} > summary`).click();
     await page.locator('.teach-compare-toggle').check();
     for (const id of examples) {
       await page.selectOption('#example', id);
-      await page.waitForFunction(() => /obstacle/.test(document.querySelector('#summary')?.textContent ?? ''), null, { timeout: 20000 });
+      await page.waitForFunction(() => /obstacle/.test(document.querySelector('#summary')?.textContent ?? ''), null, {
+        timeout: 20000,
+      });
       await new Promise((ok) => setTimeout(ok, 300)); // the panel re-plans after the edit settles
       await page.getByRole('button', { name: 'Run' }).click();
       await page.getByRole('button', { name: 'Run' }).click(); // pause again
@@ -385,7 +472,11 @@ describe('the panel in the app', () => {
   test('explain views of an image map use the picture itself', async () => {
     const { page, problems, context } = await openApp();
     await page.selectOption('#example', 'table1');
-    await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary')?.textContent ?? ''), null, { timeout: 20000 });
+    await page.waitForFunction(
+      () => /turning points/.test(document.querySelector('#summary')?.textContent ?? ''),
+      null,
+      { timeout: 20000 },
+    );
     await page.locator('#teach-explain > summary').click();
     await page.selectOption('.teach-stage-pick', 'gray');
     const fig = page.locator('figure.teach-stage[data-stage="gray"]');
@@ -412,7 +503,9 @@ describe('the panel in the app', () => {
     assert.match(text, /runs through obstacle O1, so M\(1, 5\) = ∞/);
     const [nx, ny] = await screenOf(page, [10, 5]);
     await page.mouse.move(nx, ny);
-    await page.waitForFunction(() => /D7 \(10, 5\) sees \d+ node/.test(document.querySelector('.teach-explain')?.textContent ?? ''));
+    await page.waitForFunction(() =>
+      /D7 \(10, 5\) sees \d+ node/.test(document.querySelector('.teach-explain')?.textContent ?? ''),
+    );
     await screenshot(page, 'teach-app-why');
     // Folding the Learn card takes the overlay off the map; unfolding brings it back.
     // (The pointer goes back to the node each time: the app highlights what is under it.)
@@ -456,7 +549,10 @@ describe('the panel in the app', () => {
     assert.match(await page.locator('figure.teach-stage').textContent(), /Tc|candidates above Tc/);
     // The default map's vehicle: R_min and L_min from the engine (formulas 7 and 10).
     await page.selectOption('.teach-stage-pick', 'band');
-    assert.match(await page.locator('figure.teach-stage').textContent(), /This vehicle: R_min = \d+\.\d\d m, L_min = \d+\.\d\d m\./);
+    assert.match(
+      await page.locator('figure.teach-stage').textContent(),
+      /This vehicle: R_min = \d+\.\d\d m, L_min = \d+\.\d\d m\./,
+    );
     await screenshot(page, 'teach-app-explain');
     assert.deepEqual(problems, []);
     await context.close();
@@ -465,7 +561,9 @@ describe('the panel in the app', () => {
   test('Figure 9 in the paper’s units, y up: D2 = (5, 5), D14 = 37.43, and the paper’s test takes D13 → D14 at 37.24', async () => {
     const { page, problems, context } = await openApp();
     await page.selectOption('#example', 'figure9');
-    await page.waitForFunction(() => (document.querySelector('#summary')?.textContent ?? '') === '2 obstacles · path 37.43');
+    await page.waitForFunction(
+      () => (document.querySelector('#summary')?.textContent ?? '') === '2 obstacles · path 37.43',
+    );
     // y points up: the start (0, 0) is drawn below (25, 25) and left of it, and the map fits the view.
     const [sx, sy] = await screenOf(page, [0, 0]);
     const [tx, ty] = await screenOf(page, [25, 25]);
@@ -480,15 +578,30 @@ describe('the panel in the app', () => {
     await page.locator('#teach-compare > summary').click();
     await page.locator('.teach-compare-toggle').check();
     await page.waitForSelector('.teach-paper-len');
-    assert.match(await page.locator('.teach-exact-len').textContent(), /Exact test: path 37\.43 through 5 nodes \(D1 → D7 → D13 → D12 → D14\)/);
-    assert.match(await page.locator('.teach-paper-len').textContent(), /Paper’s test: path 37\.24 through 4 nodes \(D1 → D7 → D13 → D14\) — it cuts through an obstacle/);
-    assert.match(await page.locator('.teach-disagree-list').textContent(), /D13 – D14: the paper allows it, but it crosses an obstacle/);
+    assert.match(
+      await page.locator('.teach-exact-len').textContent(),
+      /Exact test: path 37\.43 through 5 nodes \(D1 → D7 → D13 → D12 → D14\)/,
+    );
+    assert.match(
+      await page.locator('.teach-paper-len').textContent(),
+      /Paper’s test: path 37\.24 through 4 nodes \(D1 → D7 → D13 → D14\) — it cuts through an obstacle/,
+    );
+    assert.match(
+      await page.locator('.teach-disagree-list').textContent(),
+      /D13 – D14: the paper allows it, but it crosses an obstacle/,
+    );
     // Why D13 → D14 is forbidden: straight from D13, O2's corner, into O2, out across D11–D12.
     await page.locator('#teach-why > summary').click();
     await page.selectOption('.teach-forbidden-pick', '12,13');
     const why = await page.locator('.teach-explain').textContent();
-    assert.match(why, /It leaves D13, a corner of O2, straight into its interior\.It leaves across edge D11–D12 at \(22\.54, 16\.80\)/);
-    assert.match(why, /The paper’s test calls it free: no detection point lands inside an obstacle\. Here the paper’s method is wrong/);
+    assert.match(
+      why,
+      /It leaves D13, a corner of O2, straight into its interior\.It leaves across edge D11–D12 at \(22\.54, 16\.80\)/,
+    );
+    assert.match(
+      why,
+      /The paper’s test calls it free: no detection point lands inside an obstacle\. Here the paper’s method is wrong/,
+    );
     await screenshot(page, 'teach-app-figure9-paper');
     assert.deepEqual(problems, []);
     await context.close();
@@ -502,9 +615,14 @@ describe('the panel in the app', () => {
     await page.waitForSelector('body.tp-present .teach-dock .teach-stepper');
     assert.equal(await page.locator('#panel').isVisible(), false, 'the side panel is hidden');
     assert.equal(await page.locator('.bar').isVisible(), false);
-    const size = await page.locator('.teach-dock .teach-narration').evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
+    const size = await page
+      .locator('.teach-dock .teach-narration')
+      .evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
     assert.ok(size >= 20, `narration ${size}px`);
-    const cell = await page.locator('.teach-dock .teach-labels td').first().evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
+    const cell = await page
+      .locator('.teach-dock .teach-labels td')
+      .first()
+      .evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
     assert.ok(cell >= 16, `table ${cell}px`);
     // The map takes the room the panel had.
     const canvas = await page.locator('#view').boundingBox();
@@ -519,25 +637,33 @@ describe('the panel in the app', () => {
     assert.match(await counter.textContent(), /^Step 1 of \d+$/);
     // The rows follow the search: the evaluated node's row is in the table's view.
     for (let i = 0; i < 20; i++) await page.keyboard.press('ArrowRight');
-    const inView = () => page.evaluate(() => {
-      const wrap = document.querySelector('.teach-dock .teach-table-wrap');
-      const cur = wrap.querySelector('tr.teach-current');
-      if (!cur) return null;
-      const a = wrap.getBoundingClientRect();
-      const b = cur.getBoundingClientRect();
-      return b.top >= a.top - 1 && b.bottom <= a.bottom + 1;
-    });
+    const inView = () =>
+      page.evaluate(() => {
+        const wrap = document.querySelector('.teach-dock .teach-table-wrap');
+        const cur = wrap.querySelector('tr.teach-current');
+        if (!cur) return null;
+        const a = wrap.getBoundingClientRect();
+        const b = cur.getBoundingClientRect();
+        return b.top >= a.top - 1 && b.bottom <= a.bottom + 1;
+      });
     assert.equal(await inView(), true);
     assert.equal(await hides(), true);
     const before = await canvasHash(page);
     await page.keyboard.press('End'); // runs to the end
-    await page.waitForFunction(() => {
-      const m = /^Step (\d+) of (\d+)$/.exec(document.querySelector('.teach-dock .teach-counter')?.textContent ?? '');
-      return m && m[1] === m[2];
-    }, null, { timeout: 30000 });
+    await page.waitForFunction(
+      () => {
+        const m = /^Step (\d+) of (\d+)$/.exec(document.querySelector('.teach-dock .teach-counter')?.textContent ?? '');
+        return m && m[1] === m[2];
+      },
+      null,
+      { timeout: 30000 },
+    );
     assert.equal(await page.locator('.teach-dock tr.teach-on-path').count(), 5);
     assert.equal(await hides(), false, 'the path shows once the search has reached the goal');
-    assert.match(await page.locator('.teach-dock .teach-narration').textContent(), /D1 → D7 → D13 → D12 → D14, length 37\.43\./);
+    assert.match(
+      await page.locator('.teach-dock .teach-narration').textContent(),
+      /D1 → D7 → D13 → D12 → D14, length 37\.43\./,
+    );
     await frames(page, 2);
     assert.notEqual(await canvasHash(page), before);
     await screenshot(page, 'teach-present');
@@ -573,19 +699,23 @@ describe('the panel in the app', () => {
     const boxes = await page.evaluate(async () => {
       const d = await import('./www/teach/draw.js');
       const c = document.createElement('canvas');
-      c.width = 400; c.height = 400;
+      c.width = 400;
+      c.height = 400;
       const g = c.getContext('2d');
       const v = { toScreen: (x, y) => [x, y], scale: 1 };
       d.beginLabels([[200, 200, 260, 215]]);
-      const drawn = ['D14: 37.43', 'exact 37.43', 'paper 37.24', 'L(14) = [D12, 37.43]'].map((t) => d.tag(g, v, [200, 220], t, '#000'));
+      const drawn = ['D14: 37.43', 'exact 37.43', 'paper 37.24', 'L(14) = [D12, 37.43]'].map((t) =>
+        d.tag(g, v, [200, 220], t, '#000'),
+      );
       return { drawn, taken: d.placedLabels() };
     });
     assert.deepEqual(boxes.drawn, [true, true, true, true]);
     const t = boxes.taken;
-    for (let i = 0; i < t.length; i++) for (let j = i + 1; j < t.length; j++) {
-      const [a, b] = [t[i], t[j]];
-      assert.ok(!(a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3]), `labels ${i} and ${j} overlap`);
-    }
+    for (let i = 0; i < t.length; i++)
+      for (let j = i + 1; j < t.length; j++) {
+        const [a, b] = [t[i], t[j]];
+        assert.ok(!(a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3]), `labels ${i} and ${j} overlap`);
+      }
     assert.deepEqual(problems, []);
     await context.close();
   });

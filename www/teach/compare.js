@@ -68,7 +68,8 @@ export function createCompare(shared) {
     }
     // Compare the two tests' verdicts (forbidden sets), not the two graphs: the engine keeps
     // only segments a shortest path can use, so a clear segment may be in neither graph.
-    const forbiddenOf = (/** @type {PlanView} */ p) => new Set(pairs(nums(call(p.engine, 'forbidden_edges', MAX_NODES))).map(([a, b]) => pairKey(a, b)));
+    const forbiddenOf = (/** @type {PlanView} */ p) =>
+      new Set(pairs(nums(call(p.engine, 'forbidden_edges', MAX_NODES))).map(([a, b]) => pairKey(a, b)));
     const exactForbidden = forbiddenOf(exact);
     const paperForbidden = forbiddenOf(paper);
     const list = pairs(nums(call(exact.engine, 'disagreements')));
@@ -79,24 +80,35 @@ export function createCompare(shared) {
     const unit = shared.unit();
     const u = unit ? ` ${unit}` : '';
     /** @param {PlanView} p */
-    const route = (p) => (p.length === null ? 'no path' : `path ${fmt(p.length)}${u} through ${p.path.length} nodes (${p.path.map(dname).join(' → ')})`);
+    const route = (p) =>
+      p.length === null
+        ? 'no path'
+        : `path ${fmt(p.length)}${u} through ${p.path.length} nodes (${p.path.map(dname).join(' → ')})`;
     out.append(
       legend,
       el('p', { class: 'teach-exact-len', text: `Exact test: ${route(exact)}.` }),
-      el('p', { class: 'teach-paper-len', text: `Paper’s test: ${route(paper)}${paperCuts ? ' — it cuts through an obstacle' : ''}.` }),
+      el('p', {
+        class: 'teach-paper-len',
+        text: `Paper’s test: ${route(paper)}${paperCuts ? ' — it cuts through an obstacle' : ''}.`,
+      }),
       el('p', {
         class: 'teach-disagree-count',
         text:
           disagree.length === 0
             ? 'The two tests agree on every segment of this map.'
             : `They disagree on ${disagree.length} segment${disagree.length === 1 ? '' : 's'}: the paper’s test lets ${allowBad} through that cross an obstacle` +
-              (missGood ? ` and forbids ${missGood} that are free` : '') + '.',
+              (missGood ? ` and forbids ${missGood} that are free` : '') +
+              '.',
       }),
     );
     if (disagree.length) {
       const ul = el('ul', { class: 'teach-disagree-list' });
       for (const d of disagree.slice(0, MAX_LIST)) {
-        ul.append(el('li', { text: `${dname(d.a)} – ${dname(d.b)}: ${d.paperAllows ? 'the paper allows it, but it crosses an obstacle' : 'the paper forbids it, but it is free'}` }));
+        ul.append(
+          el('li', {
+            text: `${dname(d.a)} – ${dname(d.b)}: ${d.paperAllows ? 'the paper allows it, but it crosses an obstacle' : 'the paper forbids it, but it is free'}`,
+          }),
+        );
       }
       if (disagree.length > MAX_LIST) ul.append(el('li', { text: `… and ${disagree.length - MAX_LIST} more` }));
       out.append(ul);
@@ -111,7 +123,16 @@ export function createCompare(shared) {
       const A = exact.nodes[d.a];
       const B = exact.nodes[d.b];
       // A wide glow under the paths, so a disagreement that is also a path segment shows.
-      if (A && B) line(g, v, A, B, d.paperAllows ? COLORS.disagreeGlow : COLORS.disagree, d.paperAllows ? 9 : 2, d.paperAllows ? [] : [3, 4]);
+      if (A && B)
+        line(
+          g,
+          v,
+          A,
+          B,
+          d.paperAllows ? COLORS.disagreeGlow : COLORS.disagree,
+          d.paperAllows ? 9 : 2,
+          d.paperAllows ? [] : [3, 4],
+        );
     }
     polyline(g, v, exact.nodes, exact.path, COLORS.exact, 5);
     polyline(g, v, paper.nodes, paper.path, COLORS.paper, 3, [10, 6]);

@@ -105,7 +105,10 @@ export function ring(g, v, p, color, r) {
 export function cross(g, v, p, color, r) {
   const [x, y] = v.toScreen(p[0], p[1]);
   g.save();
-  for (const [c, w] of [[COLORS.halo, 5], [color, 2.5]]) {
+  for (const [c, w] of [
+    [COLORS.halo, 5],
+    [color, 2.5],
+  ]) {
     g.strokeStyle = /** @type {string} */ (c);
     g.lineWidth = /** @type {number} */ (w);
     g.beginPath();
@@ -156,7 +159,12 @@ export function tag(g, v, p, text, color) {
   /** @type {number[]|null} */
   let box = null;
   for (const r of [0, 18, 36]) {
-    for (const [dx, dy] of [[7 + r, -5 - h - r], [7 + r, 6 + r], [-7 - w - r, -5 - h - r], [-7 - w - r, 6 + r]]) {
+    for (const [dx, dy] of [
+      [7 + r, -5 - h - r],
+      [7 + r, 6 + r],
+      [-7 - w - r, -5 - h - r],
+      [-7 - w - r, 6 + r],
+    ]) {
       const b = [x + dx, y + dy, x + dx + w, y + dy + h];
       if (!taken.some((t) => overlaps(t, b))) {
         box = b;

@@ -80,7 +80,12 @@ export function createForbidden(shared) {
     const sel = pick.select;
     const keep = sel.value;
     clear(sel);
-    sel.append(el('option', { attrs: { value: '' }, text: forbidden.length ? `— ${forbidden.length} forbidden segments —` : '—' }));
+    sel.append(
+      el('option', {
+        attrs: { value: '' },
+        text: forbidden.length ? `— ${forbidden.length} forbidden segments —` : '—',
+      }),
+    );
     for (const [a, b] of forbidden.slice(0, 500)) {
       sel.append(el('option', { attrs: { value: `${a},${b}` }, text: `${dname(a)} – ${dname(b)}` }));
     }
@@ -89,7 +94,9 @@ export function createForbidden(shared) {
     const keepNode = ns.value;
     clear(ns);
     ns.append(el('option', { attrs: { value: '' }, text: '— what does a node see? —' }));
-    (plan?.nodes ?? []).slice(0, 1000).forEach((_, i) => ns.append(el('option', { attrs: { value: String(i) }, text: dname(i) })));
+    (plan?.nodes ?? [])
+      .slice(0, 1000)
+      .forEach((_, i) => ns.append(el('option', { attrs: { value: String(i) }, text: dname(i) })));
     ns.value = keepNode && Number(keepNode) < (plan?.nodes.length ?? 0) ? keepNode : '';
     if (hover) explain();
   }
@@ -107,7 +114,11 @@ export function createForbidden(shared) {
     // Hit testing on screen, where the pointer is: the nearest node, else the nearest
     // forbidden segment, within a few pixels.
     const at = v.toScreen(w[0], w[1]);
-    const best = nearPoint(at, plan.nodes.map((p) => v.toScreen(p[0], p[1])), NODE_PX);
+    const best = nearPoint(
+      at,
+      plan.nodes.map((p) => v.toScreen(p[0], p[1])),
+      NODE_PX,
+    );
     /** @type {typeof hover} */
     let next = null;
     if (best >= 0) next = { kind: 'node', n: best };
@@ -118,8 +129,12 @@ export function createForbidden(shared) {
     }
     const same =
       (next === null && hover === null) ||
-      (next && hover && next.kind === hover.kind &&
-        (next.kind === 'node' ? hover.kind === 'node' && hover.n === next.n : hover.kind === 'segment' && hover.a === next.a && hover.b === next.b));
+      (next &&
+        hover &&
+        next.kind === hover.kind &&
+        (next.kind === 'node'
+          ? hover.kind === 'node' && hover.n === next.n
+          : hover.kind === 'segment' && hover.a === next.a && hover.b === next.b));
     if (same) return;
     if (next === null && (pick.select.value || nodePick.select.value)) return; // keep a picked one
     hover = next;
@@ -145,12 +160,18 @@ export function createForbidden(shared) {
       /** @type {number[]} */
       const clearOnly = [];
       if (forbidden.length > 0 || plan.nodes.length <= MAX_NODES) {
-        for (let j = 0; j < plan.nodes.length; j++) if (j !== n && !seenSet.has(j) && !blocked.has(j)) clearOnly.push(j);
+        for (let j = 0; j < plan.nodes.length; j++)
+          if (j !== n && !seenSet.has(j) && !blocked.has(j)) clearOnly.push(j);
       }
       detail = { kind: 'node', n, sees: seen, clearOnly };
       out.append(
-        el('p', { text: `${dname(n)} ${fmtPoint(...plan.nodes[n])} sees ${seen.length} node${seen.length === 1 ? '' : 's'} in the graph: ${seen.map(dname).join(', ') || 'none'}.` }),
-        el('p', { class: 'teach-small', text: 'A node sees another when the straight segment between them stays out of every obstacle’s interior; only those segments can be part of a path.' }),
+        el('p', {
+          text: `${dname(n)} ${fmtPoint(...plan.nodes[n])} sees ${seen.length} node${seen.length === 1 ? '' : 's'} in the graph: ${seen.map(dname).join(', ') || 'none'}.`,
+        }),
+        el('p', {
+          class: 'teach-small',
+          text: 'A node sees another when the straight segment between them stays out of every obstacle’s interior; only those segments can be part of a path.',
+        }),
       );
       if (clearOnly.length) {
         out.append(
@@ -171,18 +192,37 @@ export function createForbidden(shared) {
     const why = parseJSON(call(plan.engine, 'explain_segment_json', a, b)) ?? null;
     if (!A || !B || !why) return;
     detail = { kind: 'segment', a, b, why };
-    out.append(el('p', { class: 'teach-explain-head', text: `${dname(a)} ${fmtPoint(...A)} – ${dname(b)} ${fmtPoint(...B)}, length ${fmt(why.length)}${u}` }));
+    out.append(
+      el('p', {
+        class: 'teach-explain-head',
+        text: `${dname(a)} ${fmtPoint(...A)} – ${dname(b)} ${fmtPoint(...B)}, length ${fmt(why.length)}${u}`,
+      }),
+    );
     const ex = why.exact;
     if (why.blocked_end !== null) {
-      out.append(el('p', { class: 'teach-verdict-forbidden', text: `Forbidden: ${dname(why.blocked_end)} lies inside an obstacle, so it connects to nothing.` }));
+      out.append(
+        el('p', {
+          class: 'teach-verdict-forbidden',
+          text: `Forbidden: ${dname(why.blocked_end)} lies inside an obstacle, so it connects to nothing.`,
+        }),
+      );
     }
     if (!ex) {
-      out.append(el('p', { text: 'The exact test finds this segment free: it may touch an obstacle’s corner or run along an edge, but never enters an interior.' }));
+      out.append(
+        el('p', {
+          text: 'The exact test finds this segment free: it may touch an obstacle’s corner or run along an edge, but never enters an interior.',
+        }),
+      );
     } else {
       const o = `O${ex.obstacle + 1}`;
       // The engine names merged obstacles by their parts; a plain one needs no second name.
       const sceneName = ex.merged ? ` (the map’s ${ex.name})` : '';
-      out.append(el('p', { class: 'teach-verdict-forbidden', text: `Forbidden: it runs through obstacle ${o}${sceneName}, so M(${a + 1}, ${b + 1}) = ∞.` }));
+      out.append(
+        el('p', {
+          class: 'teach-verdict-forbidden',
+          text: `Forbidden: it runs through obstacle ${o}${sceneName}, so M(${a + 1}, ${b + 1}) = ∞.`,
+        }),
+      );
       /** @param {import('./model.js').Crossing} c */
       const edgeName = (c) => (c.edge_nodes ? `${dname(c.edge_nodes[0])}–${dname(c.edge_nodes[1])}` : '');
       const words = [];
@@ -216,7 +256,9 @@ export function createForbidden(shared) {
         }),
       );
     } else {
-      const reason = pp.unsampled ? 'the segment is (nearly) vertical, so there is no x between the ends to sample' : 'no detection point lands inside an obstacle';
+      const reason = pp.unsampled
+        ? 'the segment is (nearly) vertical, so there is no x between the ends to sample'
+        : 'no detection point lands inside an obstacle';
       const wrong = ex !== null;
       out.append(
         el('p', {
@@ -270,7 +312,8 @@ export function createForbidden(shared) {
       if (i % every === 0) dot(g, v, q, COLORS.paper, 1.6);
     });
     if (pp.detection_point) cross(g, v, pp.detection_point, COLORS.paper, 6);
-    if (ex && poly && ex.entry.edge !== null && ex.entry.normal) normalArrow(g, v, ex.entry.normal, poly[ex.entry.edge], poly[(ex.entry.edge + 1) % poly.length]);
+    if (ex && poly && ex.entry.edge !== null && ex.entry.normal)
+      normalArrow(g, v, ex.entry.normal, poly[ex.entry.edge], poly[(ex.entry.edge + 1) % poly.length]);
     tag(g, v, A, dname(detail.a), COLORS.ink);
     tag(g, v, B, dname(detail.b), COLORS.ink);
   }

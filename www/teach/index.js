@@ -69,10 +69,27 @@ export function mountTeaching(container, ctx) {
     if (opened[opened.length - 1] === s) return;
     opened = [...opened.filter((o) => o !== s), s];
   };
-  const stepper = createStepper({ engine: () => engines.step, scene, redraw: ctx.requestRedraw, unit, focus: bring(() => stepSec) });
-  const forbidden = createForbidden({ plan: planOfApp, redraw: ctx.requestRedraw, view: () => lastView, unit, focus: bring(() => whySec) });
+  const stepper = createStepper({
+    engine: () => engines.step,
+    scene,
+    redraw: ctx.requestRedraw,
+    unit,
+    focus: bring(() => stepSec),
+  });
+  const forbidden = createForbidden({
+    plan: planOfApp,
+    redraw: ctx.requestRedraw,
+    view: () => lastView,
+    unit,
+    focus: bring(() => whySec),
+  });
   const compare = createCompare({
-    exactEngine: () => engines.exact, paperEngine: () => engines.paper, scene, redraw: ctx.requestRedraw, unit, focus: bring(() => compareSec),
+    exactEngine: () => engines.exact,
+    paperEngine: () => engines.paper,
+    scene,
+    redraw: ctx.requestRedraw,
+    unit,
+    focus: bring(() => compareSec),
   });
   const stages = createStages({
     vision: () => visionEngine(),
@@ -333,7 +350,9 @@ function renderScene(scene) {
   for (const o of scene.obstacles) {
     if (!Array.isArray(o) || o.length < 3) continue;
     g.beginPath();
-    o.forEach((/** @type {any[]} */ q, /** @type {number} */ i) => (i === 0 ? g.moveTo(q[0] * s + 4, q[1] * s + 4) : g.lineTo(q[0] * s + 4, q[1] * s + 4)));
+    o.forEach((/** @type {any[]} */ q, /** @type {number} */ i) =>
+      i === 0 ? g.moveTo(q[0] * s + 4, q[1] * s + 4) : g.lineTo(q[0] * s + 4, q[1] * s + 4),
+    );
     g.closePath();
     g.fill();
   }

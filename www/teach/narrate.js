@@ -129,15 +129,20 @@ export function describe(e, name, num) {
   switch (e.event) {
     case 'label':
       if (e.mode === 'start') return `${name(e.node)} is the start: c1 = 0.`;
-      return `${name(e.node)} gets the label L = [${e.source === null ? '–' : name(e.source)}, ${num(e.cost)}]` +
-        (e.old === null ? '' : ` (was ${num(e.old)})`) + ` in ${e.mode} mode.`;
+      return (
+        `${name(e.node)} gets the label L = [${e.source === null ? '–' : name(e.source)}, ${num(e.cost)}]` +
+        (e.old === null ? '' : ` (was ${num(e.old)})`) +
+        ` in ${e.mode} mode.`
+      );
     case 'settle':
       return `${name(e.node)} has the smallest cost of the open nodes: it is settled, and its edges are tried next.`;
     case 'evaluate':
       return `Evaluating ${name(e.node)} in ${e.mode} mode: every way into it from ${e.mode === 'forward' ? 'an earlier' : 'a later'} node is tried.`;
     case 'relax':
-      return `Try ${name(e.from)} → ${name(e.to)}: c = ${num(e.new)}` +
-        (e.better ? ` is better than ${num(e.old)}.` : ` is not better than ${num(e.old)}.`);
+      return (
+        `Try ${name(e.from)} → ${name(e.to)}: c = ${num(e.new)}` +
+        (e.better ? ` is better than ${num(e.old)}.` : ` is not better than ${num(e.old)}.`)
+      );
     case 'sweep':
       return `Forward mode, sweep ${e.sweep}: each node in turn takes its best label from the nodes before it.`;
     case 'reverse':

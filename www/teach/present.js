@@ -6,7 +6,14 @@
 import { el, button } from './dom.js';
 
 /** Keys and what they do; anything else goes to the page as usual. */
-const KEYS = /** @type {const} */ ({ ArrowRight: 'step', ' ': 'step', ArrowLeft: 'back', Home: 'reset', End: 'run', Escape: 'stop' });
+const KEYS = /** @type {const} */ ({
+  ArrowRight: 'step',
+  ' ': 'step',
+  ArrowLeft: 'back',
+  Home: 'reset',
+  End: 'run',
+  Escape: 'stop',
+});
 
 /**
  * @param {{
@@ -17,9 +24,15 @@ const KEYS = /** @type {const} */ ({ ArrowRight: 'step', ' ': 'step', ArrowLeft:
  * }} shared
  */
 export function createPresenter(shared) {
-  const dock = el('aside', { class: 'teach-dock teach', attrs: { 'aria-label': 'Presentation: step through the search' } });
+  const dock = el('aside', {
+    class: 'teach-dock teach',
+    attrs: { 'aria-label': 'Presentation: step through the search' },
+  });
   const exit = button('Leave presentation (Esc)', () => stop(), 'teach-present-exit');
-  const keys = el('p', { class: 'teach-keys', text: '→ or Space: step · ←: back · Home: reset · End: run · Esc: leave' });
+  const keys = el('p', {
+    class: 'teach-keys',
+    text: '→ or Space: step · ←: back · Home: reset · End: run · Esc: leave',
+  });
   dock.append(el('div', { class: 'teach-dock-head' }, [el('h2', { text: 'Step through the search' }), exit]), keys);
   let on = false;
   let wentFull = false;
@@ -58,7 +71,12 @@ export function createPresenter(shared) {
     wentFull = false;
     const root = document.documentElement;
     if (typeof root.requestFullscreen === 'function' && !document.fullscreenElement) {
-      root.requestFullscreen().then(() => { wentFull = true; }, () => {}); // refused (no gesture, an iframe): presenting in the window
+      root.requestFullscreen().then(
+        () => {
+          wentFull = true;
+        },
+        () => {},
+      ); // refused (no gesture, an iframe): presenting in the window
     }
     shared.refresh();
     shared.redraw();

@@ -83,7 +83,8 @@ export function createStages(shared) {
       needs: 'vision',
       words:
         'For each boundary point, take the vectors a and b to the points k steps ahead and k steps behind. Their cosine g is −1 on a straight line, 0 at a right angle and near 1 at a sharp spike. Points with g above the threshold Tc are candidates (orange); within each run of candidates no more than r apart only the largest g is kept (circles): those are the turning points.',
-      formula: 'g_i = (a·b) / (|a| |b|),  a = P_{i+k} − P_i,  b = P_{i−k} − P_i;  candidate if g_i > Tc = cos(2·atan C)   (formulas 4–5)',
+      formula:
+        'g_i = (a·b) / (|a| |b|),  a = P_{i+k} − P_i,  b = P_{i−k} − P_i;  candidate if g_i > Tc = cos(2·atan C)   (formulas 4–5)',
       render: (c, extra, e) => curvature(c, extra, e, shared.detectParams()),
     },
     {
@@ -101,7 +102,8 @@ export function createStages(shared) {
       needs: 'plan',
       words:
         'A car cannot turn on the spot: with wheelbase r, tread 2b and maximum steering angle φmax its tightest turn has radius R_min. To round a corner of turning angle 2θ without touching the obstacle, the body (half-diagonal l) needs a band of width L_min around every obstacle. Obstacles are then made convex, as the paper’s search needs.',
-      formula: 'R_min = r·cot φmax − 2b   (formulas 6–8);   L_min = R_min (1 − sin θ) + l·sin θ,  l = √(ℓ² + w²) / 2   (formula 10)',
+      formula:
+        'R_min = r·cot φmax − 2b   (formulas 6–8);   L_min = R_min (1 − sin θ) + l·sin θ,  l = √(ℓ² + w²) / 2   (formula 10)',
       render: (c, extra, p) => band(c, extra, p, shared),
     },
     {
@@ -110,7 +112,8 @@ export function createStages(shared) {
       needs: 'plan',
       words:
         'The nodes are the start D1, every corner of every banded obstacle and the goal Dk. Two nodes are joined when the straight segment between them does not enter any obstacle (thin lines); otherwise it is a forbidden path (red dashed) and its distance is ∞. An obstacle is the set of points inside all of its edges’ half-planes.',
-      formula: 'M(i, j) = |D_i D_j|, or ∞ if D_i D_j is forbidden   (formula 13);  O = {D : a₁ᵀD ≤ b₁ ∩ … ∩ a_rᵀD ≤ b_r}   (formula 15)',
+      formula:
+        'M(i, j) = |D_i D_j|, or ∞ if D_i D_j is forbidden   (formula 13);  O = {D : a₁ᵀD ≤ b₁ ∩ … ∩ a_rᵀD ≤ b_r}   (formula 15)',
       render: (c, extra, p) => graph(c, extra, p),
     },
     {
@@ -156,7 +159,10 @@ export function createStages(shared) {
     anim = null;
     clear(fig);
     fig.setAttribute('data-stage', view.id);
-    const canvas = el('canvas', { class: 'teach-stage-canvas', attrs: { width: String(W), height: String(H), role: 'img', 'aria-label': `${view.title} of this map` } });
+    const canvas = el('canvas', {
+      class: 'teach-stage-canvas',
+      attrs: { width: String(W), height: String(H), role: 'img', 'aria-label': `${view.title} of this map` },
+    });
     const extra = el('div', { class: 'teach-stage-extra' });
     const caption = el('figcaption', {}, [
       el('h4', { text: view.title }),
@@ -175,7 +181,12 @@ export function createStages(shared) {
       if (ok && note) extra.prepend(el('p', { class: 'teach-small', text: note }));
     }
     if (!ok) {
-      extra.append(el('p', { class: 'teach-small', text: view.needs === 'vision' ? 'No picture has been detected for this map yet.' : 'Nothing planned yet.' }));
+      extra.append(
+        el('p', {
+          class: 'teach-small',
+          text: view.needs === 'vision' ? 'No picture has been detected for this map yet.' : 'Nothing planned yet.',
+        }),
+      );
     }
     fig.setAttribute('data-rendered', ok ? 'true' : 'false');
   }
@@ -225,7 +236,10 @@ export function createStages(shared) {
     };
     frame();
     extra.append(
-      el('p', { class: 'teach-small', text: `${polys.length} object${polys.length === 1 ? '' : 's'}, ${total} boundary points, numbered in the order the scan found them.` }),
+      el('p', {
+        class: 'teach-small',
+        text: `${polys.length} object${polys.length === 1 ? '' : 's'}, ${total} boundary points, numbered in the order the scan found them.`,
+      }),
       button('Replay tracing', () => {
         if (anim !== null) cancelAnimationFrame(anim);
         shown = 0;
@@ -255,7 +269,8 @@ function fitBox(w, h, x0 = 0, y0 = 0) {
   const s = Math.min((W - 8) / Math.max(w, 1e-9), (H - 8) / Math.max(h, 1e-9));
   const ox = (W - w * s) / 2;
   const oy = (H - h * s) / 2;
-  return (/** @type {number} */ x, /** @type {number} */ y) => /** @type {Pt} */ ([ox + (x - x0) * s, oy + (y - y0) * s]);
+  return (/** @type {number} */ x, /** @type {number} */ y) =>
+    /** @type {Pt} */ ([ox + (x - x0) * s, oy + (y - y0) * s]);
 }
 
 /**
@@ -292,7 +307,10 @@ function histogram(extra, e) {
   const hist = nums(call(e, 'histogram'));
   const t = Number(call(e, 'threshold') ?? NaN);
   if (hist.length === 0) return;
-  const cv = el('canvas', { class: 'teach-histogram', attrs: { width: String(W), height: '120', role: 'img', 'aria-label': `Brightness histogram, threshold ${t}` } });
+  const cv = el('canvas', {
+    class: 'teach-histogram',
+    attrs: { width: String(W), height: '120', role: 'img', 'aria-label': `Brightness histogram, threshold ${t}` },
+  });
   const g = cv.getContext('2d');
   if (!g) return;
   g.fillStyle = '#fff';
@@ -316,7 +334,13 @@ function histogram(extra, e) {
     g.font = '12px system-ui, sans-serif';
     g.fillText(`t = ${t}`, Math.min((t + 0.5) * bw + 4, W - 40), 12);
   }
-  extra.append(cv, el('p', { class: 'teach-small', text: `Threshold t = ${Number.isFinite(t) ? t : '?'} (log-scaled counts; dark bars fall on the obstacle side for dark obstacles).` }));
+  extra.append(
+    cv,
+    el('p', {
+      class: 'teach-small',
+      text: `Threshold t = ${Number.isFinite(t) ? t : '?'} (log-scaled counts; dark bars fall on the obstacle side for dark obstacles).`,
+    }),
+  );
 }
 
 /**
@@ -332,7 +356,9 @@ function curvature(c, extra, e, params) {
   const tc = Number(call(e, 'tc') ?? Math.cos(2 * Math.atan(params.c)));
   let which = 0;
   const sel = el('select', { class: 'teach-boundary-pick' });
-  gs.forEach((g, j) => sel.append(el('option', { attrs: { value: String(j) }, text: `Boundary ${j + 1} (${g.length} points)` })));
+  gs.forEach((g, j) =>
+    sel.append(el('option', { attrs: { value: String(j) }, text: `Boundary ${j + 1} (${g.length} points)` })),
+  );
   sel.addEventListener('change', () => {
     which = Number(sel.value) || 0;
     plot();
@@ -401,10 +427,11 @@ function turningPoints(c, e) {
   if (!w || !h || tps.length === 0) return false;
   const fit = fitBox(w, h);
   c.fillStyle = '#9ca3af';
-  for (const poly of polys) for (const p of poly) {
-    const [x, y] = fit(p[0], p[1]);
-    c.fillRect(x - 0.5, y - 0.5, 1, 1);
-  }
+  for (const poly of polys)
+    for (const p of poly) {
+      const [x, y] = fit(p[0], p[1]);
+      c.fillRect(x - 0.5, y - 0.5, 1, 1);
+    }
   tps.forEach((poly, j) => {
     c.strokeStyle = hue(j);
     c.lineWidth = 1.5;
@@ -466,7 +493,11 @@ function fillPoly(c, fit, poly, fill, stroke) {
 /** Scene obstacles as point lists. @param {any} scene @returns {Pt[][]} */
 function sceneObstacles(scene) {
   if (!Array.isArray(scene?.obstacles)) return [];
-  return scene.obstacles.filter(Array.isArray).map((/** @type {any[]} */ o) => o.filter((q) => Array.isArray(q) && q.length >= 2).map((q) => /** @type {Pt} */ ([Number(q[0]), Number(q[1])])));
+  return scene.obstacles
+    .filter(Array.isArray)
+    .map((/** @type {any[]} */ o) =>
+      o.filter((q) => Array.isArray(q) && q.length >= 2).map((q) => /** @type {Pt} */ ([Number(q[0]), Number(q[1])])),
+    );
 }
 
 /**
@@ -484,8 +515,14 @@ function band(c, extra, p, shared) {
   const lim = v ? shared.limits(v) : null;
   const lines = [];
   if (lim) lines.push(`This vehicle: R_min = ${fmt(lim[0])} m, L_min = ${fmt(lim[1])} m.`);
-  else lines.push('No vehicle is set for this map; the paper’s example car (r = 1.5 m, 2b = 0.75 m, φmax = 25°) has R_min = 1.5·cot 25° − 0.75 ≈ 2.47 m.');
-  if (typeof margin === 'number') lines.push(`Band width used here: ${fmt(margin)} px${typeof rmin === 'number' && rmin > 0 ? `, R_min = ${fmt(rmin)} px` : ''}.`);
+  else
+    lines.push(
+      'No vehicle is set for this map; the paper’s example car (r = 1.5 m, 2b = 0.75 m, φmax = 25°) has R_min = 1.5·cot 25° − 0.75 ≈ 2.47 m.',
+    );
+  if (typeof margin === 'number')
+    lines.push(
+      `Band width used here: ${fmt(margin)} px${typeof rmin === 'number' && rmin > 0 ? `, R_min = ${fmt(rmin)} px` : ''}.`,
+    );
   for (const t of lines) extra.append(el('p', { class: 'teach-small', text: t }));
   vehicleFigure(extra, v ?? { wheelbase_m: 1.5, tread_m: 0.75, max_steer_deg: 25, length_m: 2, width_m: 1 }, lim);
   return p.obstacles.length > 0 || sceneObstacles(scene).length > 0;
@@ -507,7 +544,15 @@ function vehicleFigure(extra, v, lim) {
   const rmin = lim ? lim[0] : icr - tread;
   const cw = W;
   const ch = 170;
-  const cv = el('canvas', { class: 'teach-histogram', attrs: { width: String(cw), height: String(ch), role: 'img', 'aria-label': 'The vehicle turning at full lock, with its turning centre and R_min' } });
+  const cv = el('canvas', {
+    class: 'teach-histogram',
+    attrs: {
+      width: String(cw),
+      height: String(ch),
+      role: 'img',
+      'aria-label': 'The vehicle turning at full lock, with its turning centre and R_min',
+    },
+  });
   const g = cv.getContext('2d');
   if (!g) return;
   const x0 = -len / 2 + r / 2 - 0.2;
@@ -544,7 +589,11 @@ function vehicleFigure(extra, v, lim) {
   g.setLineDash([4, 4]);
   g.lineWidth = 1;
   g.strokeStyle = '#6b7280';
-  for (const [wx, wy] of [[0, -b], [r, b], [r, -b]]) {
+  for (const [wx, wy] of [
+    [0, -b],
+    [r, b],
+    [r, -b],
+  ]) {
     g.beginPath();
     g.moveTo(X(wx), Y(wy));
     g.lineTo(X(0), Y(icr));
@@ -597,7 +646,10 @@ function graph(c, extra, p) {
   if (k <= 200) {
     lines.push(`${nForb} forbidden (red dashed)`);
     const unused = pairsAll - p.visible.length - nForb;
-    if (unused > 0) lines.push(`${unused} clear but left out, because a path along them would have to turn back into an obstacle at a corner, so no shortest path uses them`);
+    if (unused > 0)
+      lines.push(
+        `${unused} clear but left out, because a path along them would have to turn back into an obstacle at a corner, so no shortest path uses them`,
+      );
   }
   extra.append(el('p', { class: 'teach-small', text: lines.join('; ') + '.' }));
   return true;
@@ -623,7 +675,9 @@ function pathView(c, extra, p) {
   extra.append(
     el('p', {
       class: 'teach-small',
-      text: p.path.length ? `Path ${p.path.map((i) => `D${i + 1}`).join(' → ')}, length ${fmt(p.length)} px.` : 'There is no path on this map.',
+      text: p.path.length
+        ? `Path ${p.path.map((i) => `D${i + 1}`).join(' → ')}, length ${fmt(p.length)} px.`
+        : 'There is no path on this map.',
     }),
   );
   return true;
@@ -639,4 +693,3 @@ function seg(c, fit, a, b) {
   c.lineTo(x1, y1);
   c.stroke();
 }
-

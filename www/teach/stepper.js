@@ -92,7 +92,16 @@ export function createStepper(shared) {
   const tbody = el('tbody');
   table.append(caption, thead, tbody);
   const tableWrap = el('div', { class: 'teach-table-wrap' }, [table]);
-  root.append(intro, methodSel.wrap, hideSwitch.wrap, bar, el('div', { class: 'teach-status' }, [modeBadge, counter]), narration, tableWrap, source);
+  root.append(
+    intro,
+    methodSel.wrap,
+    hideSwitch.wrap,
+    bar,
+    el('div', { class: 'teach-status' }, [modeBadge, counter]),
+    narration,
+    tableWrap,
+    source,
+  );
 
   /** @type {PlanView|null} */
   let plan = null;
@@ -148,7 +157,9 @@ export function createStepper(shared) {
       tbody.append(tr);
     }
     if (plan.nodes.length > MAX_ROWS) {
-      tbody.append(el('tr', {}, [el('td', { attrs: { colspan: '5' }, text: `… and ${plan.nodes.length - MAX_ROWS} more nodes` })]));
+      tbody.append(
+        el('tr', {}, [el('td', { attrs: { colspan: '5' }, text: `… and ${plan.nodes.length - MAX_ROWS} more nodes` })]),
+      );
     }
   }
 
@@ -169,7 +180,11 @@ export function createStepper(shared) {
     const unit = shared.unit();
     costHead.textContent = unit ? `Cost (${unit})` : 'Cost';
     counter.textContent = trace.length ? `Step ${step} of ${trace.length}` : '';
-    narration.textContent = st.current ? describe(st.current, dname, fmt) : trace.length ? 'Press Step to begin at D1.' : '';
+    narration.textContent = st.current
+      ? describe(st.current, dname, fmt)
+      : trace.length
+        ? 'Press Step to begin at D1.'
+        : '';
     modeBadge.textContent = st.mode ? `${MODE_WORDS[st.mode]} mode` : '';
     modeBadge.className = `teach-mode${st.mode ? ' teach-mode-' + st.mode : ''}`;
     const onPath = new Set(st.path ?? st.back);
@@ -209,7 +224,8 @@ export function createStepper(shared) {
     const top = tr.offsetTop - (thead.offsetHeight || 0);
     const bottom = tr.offsetTop + tr.offsetHeight;
     if (top < tableWrap.scrollTop) tableWrap.scrollTop = Math.max(0, top);
-    else if (bottom > tableWrap.scrollTop + tableWrap.clientHeight) tableWrap.scrollTop = bottom - tableWrap.clientHeight;
+    else if (bottom > tableWrap.scrollTop + tableWrap.clientHeight)
+      tableWrap.scrollTop = bottom - tableWrap.clientHeight;
   }
 
   function toggleRun() {
@@ -243,7 +259,8 @@ export function createStepper(shared) {
     const nodes = plan.nodes;
     // The label tree so far: each labelled node joined to its source, in its mode's colour.
     st.labels.forEach((l, i) => {
-      if (l.source !== null && nodes[l.source] && l.mode) line(g, v, nodes[l.source], nodes[i], COLORS[l.mode], 2, [5, 4]);
+      if (l.source !== null && nodes[l.source] && l.mode)
+        line(g, v, nodes[l.source], nodes[i], COLORS[l.mode], 2, [5, 4]);
     });
     for (const i of st.settled) if (nodes[i]) dot(g, v, nodes[i], COLORS[st.labels[i].mode ?? 'start'], 4);
     const cur = st.current;
@@ -261,7 +278,13 @@ export function createStepper(shared) {
     } else if (cur?.event === 'label' && nodes[cur.node]) {
       if (cur.source !== null && nodes[cur.source]) line(g, v, nodes[cur.source], nodes[cur.node], COLORS[cur.mode], 4);
       ring(g, v, nodes[cur.node], COLORS[cur.mode], 10);
-      tag(g, v, nodes[cur.node], `L(${cur.node + 1}) = [${cur.source === null ? '–' : dname(cur.source)}, ${fmt(cur.cost)}]`, COLORS.ink);
+      tag(
+        g,
+        v,
+        nodes[cur.node],
+        `L(${cur.node + 1}) = [${cur.source === null ? '–' : dname(cur.source)}, ${fmt(cur.cost)}]`,
+        COLORS.ink,
+      );
     }
     if (st.path && st.path.length) {
       polyline(g, v, nodes, st.path, COLORS.path, 6);

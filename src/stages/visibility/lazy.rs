@@ -34,14 +34,33 @@ pub struct LazyGraph {
     sees_goal: Vec<bool>,
     budget: WorkBudget,
     passes: usize,
+    /// The world box of a bounded scene: nodes outside it are blocked (see [`Self::new`]).
+    world: Option<Bbox>,
+}
+
+/// Whether `p` lies outside the closed box `w` (exact comparisons).
+pub fn outside_world(w: &Option<Bbox>, p: Point) -> bool {
+    w.is_some_and(|w| p.x < w.min_x || p.x > w.max_x || p.y < w.min_y || p.y > w.max_y)
 }
 
 impl LazyGraph {
     /// A graph over `inflated` (convex, counter-clockwise and disjoint when `convex`, as
     /// for [`build_visibility`]) with no edges yet but the start's and the goal's.
-    pub fn new(start: Point, goal: Point, inflated: &[Polygon], convex: bool) -> LazyGraph {
+    ///
+    /// With a `world` box (a bounded scene, shrunk by the band) every node outside it is
+    /// blocked: the box is convex, so a segment between nodes inside it stays inside, and
+    /// where an obstacle crosses the box's edge the free space has a convex corner, at
+    /// which no shortest path bends.
+    pub fn new(
+        start: Point,
+        goal: Point,
+        inflated: &[Polygon],
+        convex: bool,
+        world: Option<Bbox>,
+    ) -> LazyGraph {
         let index = ObstacleIndex::new(inflated, convex);
-        let graph = edgeless_graph(start, goal, inflated, &index);
+        let mut graph = edgeless_graph(start, goal, inflated, &index);
+        block_outside(&mut graph, &world);
         let k = graph.nodes.len();
         let mut lazy = LazyGraph {
             graph,
@@ -52,6 +71,7 @@ impl LazyGraph {
             sees_goal: vec![false; k],
             budget: WorkBudget::new(k, LAZY_WORK_PER_N2_LOG_N),
             passes: 0,
+            world,
         };
         lazy.ends_passes();
         lazy
@@ -59,8 +79,8 @@ impl LazyGraph {
 
     /// Whether this graph was made over these banded obstacles (then [`Self::set_ends`]
     /// may reuse it).
-    pub fn same_obstacles(&self, inflated: &[Polygon], convex: bool) -> bool {
-        self.index.convex == convex && self.inflated == inflated
+    pub fn same_obstacles(&self, inflated: &[Polygon], convex: bool, world: Option<Bbox>) -> bool {
+        self.index.convex == convex && self.world == world && self.inflated == inflated
     }
 
     /// Move the start and the goal, keeping every corner-to-corner edge found so far.
@@ -70,7 +90,8 @@ impl LazyGraph {
         g.nodes[0] = start;
         g.nodes[k - 1] = goal;
         for i in [0, k - 1] {
-            g.blocked[i] = self.index.containing(g.nodes[i]).is_some();
+            g.blocked[i] = self.index.containing(g.nodes[i]).is_some()
+                || outside_world(&self.world, g.nodes[i]);
         }
         g.edges.retain(|&[a, b]| a != 0 && b as usize != k - 1);
         self.index.work = 0;
@@ -168,4 +189,30 @@ impl LazyGraph {
         sort_edges(&mut g);
         g
     }
+}
+
+/// Block the nodes of `g` outside `world` and drop their edges (a bounded scene's box).
+pub fn block_outside(g: &mut VisibilityGraph, world: &Option<Bbox>) {
+    if world.is_none() {
+        return;
+    }
+    for (b, &p) in g.blocked.iter_mut().zip(&g.nodes) {
+        *b |= outside_world(world, p);
+    }
+    let blocked = &g.blocked;
+    let keep: Vec<bool> = g
+        .edges
+        .iter()
+        .map(|&[a, b]| !blocked[a as usize] && !blocked[b as usize])
+        .collect();
+    let mut i = 0;
+    g.edges.retain(|_| {
+        i += 1;
+        keep[i - 1]
+    });
+    let mut i = 0;
+    g.lengths.retain(|_| {
+        i += 1;
+        keep[i - 1]
+    });
 }

@@ -105,7 +105,7 @@ use concave::*;
 pub use explain::{chord, detection_points, explain_exact, half_plane, ExactReason};
 pub use grid::GRID_WORK_PER_N2_LOG_N;
 use grid::*;
-pub use lazy::{LazyGraph, LAZY_WORK_PER_N2_LOG_N};
+pub use lazy::{block_outside, outside_world, LazyGraph, LAZY_WORK_PER_N2_LOG_N};
 pub use reference::build_visibility_naive;
 use reference::*;
 use sweep::*;

@@ -7,18 +7,49 @@ const params = new URLSearchParams(location.search);
 const SCENES = {
   // The paper's Figure 9 (its maths coordinates; the y flip does not change any distance).
   figure9: {
-    version: 1, width: 25, height: 25, start: [0, 0], goal: [25, 25],
+    version: 1,
+    width: 25,
+    height: 25,
+    start: [0, 0],
+    goal: [25, 25],
     obstacles: [
-      [[5, 5], [3, 9], [5, 13], [10, 13], [12, 9], [10, 5]],
-      [[14, 15], [13, 16], [17, 23], [19, 23], [23, 16], [22, 15]],
+      [
+        [5, 5],
+        [3, 9],
+        [5, 13],
+        [10, 13],
+        [12, 9],
+        [10, 5],
+      ],
+      [
+        [14, 15],
+        [13, 16],
+        [17, 23],
+        [19, 23],
+        [23, 16],
+        [22, 15],
+      ],
     ],
-    margin: 0, convexify: true,
+    margin: 0,
+    convexify: true,
   },
   // A vertical segment from start to goal through a square: the paper's test misses it.
   vertical: {
-    version: 1, width: 200, height: 200, start: [100, 10], goal: [100, 190],
-    obstacles: [[[80, 80], [120, 80], [120, 120], [80, 120]]],
-    margin: 0, convexify: true,
+    version: 1,
+    width: 200,
+    height: 200,
+    start: [100, 10],
+    goal: [100, 190],
+    obstacles: [
+      [
+        [80, 80],
+        [120, 80],
+        [120, 120],
+        [80, 120],
+      ],
+    ],
+    margin: 0,
+    convexify: true,
   },
 };
 const scene = SCENES[params.get('scene') ?? 'figure9'];
