@@ -22,7 +22,7 @@
 use crate::error::MAX_IMAGE_SIDE;
 use crate::geom::Point;
 pub use crate::stages::threshold::Polarity;
-use crate::stages::{boundaries, corners, edges, gray, threshold};
+use crate::stages::{boundaries, corners, edges, gray, outline, threshold};
 use crate::Error;
 
 /// How the binarization threshold is chosen.
@@ -32,6 +32,25 @@ pub enum ThresholdMode {
     Otsu,
     Manual(u8),
 }
+
+/// Whether an image is a photo (the paper's pipeline: threshold, trace, k-cosine corners,
+/// noise rule Tb) or a map (exact pixel outlines, nothing dropped; see
+/// [`crate::stages::outline`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ImageKind {
+    /// A map when the image has at most [`MAP_MAX_GREY_LEVELS`] grey levels, else a photo.
+    #[default]
+    Auto,
+    Map,
+    Photo,
+}
+
+/// Images with at most this many grey levels are maps (binary, or free/unknown/occupied).
+pub const MAP_MAX_GREY_LEVELS: usize = 3;
+/// Default corner simplification tolerance for maps, in px.
+pub const SIMPLIFY_PX_DEFAULT: f64 = 1.0;
+/// Largest corner simplification tolerance for maps, in px.
+pub const SIMPLIFY_PX_MAX: f64 = 2.0;
 
 /// Detection parameters (the paper's k, C, r, Tb and ours).
 #[derive(Debug, Clone, PartialEq)]
@@ -54,6 +73,14 @@ pub struct DetectOptions {
     pub polarity: Polarity,
     /// Report the paper's raw pixel corners (pixel centres) instead of sub-pixel vertices.
     pub raw: bool,
+    /// Photo or map (JSON `"kind":"auto"|"map"|"photo"`).
+    pub kind: ImageKind,
+    /// Maps: corner simplification tolerance in px, 0 to [`SIMPLIFY_PX_MAX`] (JSON
+    /// `"simplify"`); it only ever grows the blocked region.
+    pub simplify: f64,
+    /// Maps with three grey levels: the middle level (unknown) is free instead of blocked
+    /// (JSON `"unknown_free"`).
+    pub unknown_free: bool,
 }
 
 impl Default for DetectOptions {
@@ -66,6 +93,9 @@ impl Default for DetectOptions {
             threshold: ThresholdMode::Otsu,
             polarity: Polarity::Dark,
             raw: false,
+            kind: ImageKind::Auto,
+            simplify: SIMPLIFY_PX_DEFAULT,
+            unknown_free: false,
         }
     }
 }
@@ -142,10 +172,35 @@ impl DetectOptions {
                         .as_bool()
                         .ok_or_else(|| bad("raw", "must be true or false"))?
                 }
+                "kind" => {
+                    o.kind = match v.as_str() {
+                        Some("auto") => ImageKind::Auto,
+                        Some("map") => ImageKind::Map,
+                        Some("photo") => ImageKind::Photo,
+                        _ => return Err(bad("kind", "must be \"auto\", \"map\" or \"photo\"")),
+                    }
+                }
+                "simplify" => {
+                    o.simplify = v
+                        .as_f64()
+                        .filter(|t| (0.0..=SIMPLIFY_PX_MAX).contains(t))
+                        .ok_or_else(|| {
+                            bad(
+                                "simplify",
+                                format!("must be a number of px from 0 to {SIMPLIFY_PX_MAX}"),
+                            )
+                        })?
+                }
+                "unknown_free" => {
+                    o.unknown_free = v
+                        .as_bool()
+                        .ok_or_else(|| bad("unknown_free", "must be true or false"))?
+                }
                 other => {
                     return Err(bad(
                         other,
-                        "unknown option (known: k, c, radius, tb, threshold, obstacles, raw)",
+                        "unknown option (known: k, c, radius, tb, threshold, obstacles, raw, \
+                         kind, simplify, unknown_free)",
                     ))
                 }
             }
@@ -166,7 +221,11 @@ pub struct DetectedObject {
     /// Indices into `boundary` of the turning points kept after suppression and refinement.
     pub corners: Vec<u32>,
     /// The polygon's vertices: sub-pixel refined, or the raw corner pixels with `raw`.
+    /// For a map: the simplified outline's corners (pixel corners), and `boundary` holds
+    /// the exact outline's corners, `corners` the indices of those kept.
     pub turning_points: Vec<Point>,
+    /// The turning points of each free room inside the object (rings in the same frame).
+    pub holes: Vec<Vec<Point>>,
 }
 
 /// Stage timings in milliseconds (filled when a clock is given).
@@ -191,6 +250,8 @@ pub struct Detection {
     pub tc: f64,
     pub objects: Vec<DetectedObject>,
     pub timings: DetectTimings,
+    /// The image was read as a map (exact outlines) rather than a photo.
+    pub map: bool,
 }
 
 /// Rounded to 1/100 px for printing.
@@ -228,9 +289,21 @@ impl Detection {
                 }
                 let _ = write!(s, "[{},{}]", json_num(round2(p.x)), json_num(round2(p.y)));
             }
+            s.push_str(r#"],"holes":["#);
+            for (k, ring) in o.holes.iter().enumerate() {
+                s.push_str(if k > 0 { ",[" } else { "[" });
+                for (j, p) in ring.iter().enumerate() {
+                    if j > 0 {
+                        s.push(',');
+                    }
+                    let _ = write!(s, "[{},{}]", json_num(round2(p.x)), json_num(round2(p.y)));
+                }
+                s.push(']');
+            }
             s.push_str("]}");
         }
         s.push(']');
+        let _ = write!(s, r#","kind":"{}""#, if self.map { "map" } else { "photo" });
         if let Some(t) = timings {
             let r = |v: f64| json_num((v * 1000.0).round() / 1000.0);
             let _ = write!(
@@ -248,7 +321,10 @@ impl Detection {
         s
     }
 
-    /// `{"width":W,"height":H,"threshold":T,"objects":[{"edge_points":n,"turning_points":[[x,y],…]},…]}`
+    /// `{"width":W,"height":H,"threshold":T,"objects":[{"edge_points":n,
+    /// "turning_points":[[x,y],…],"holes":[[[x,y],…],…]},…],"kind":"photo"|"map"}`:
+    /// pixel-area frame (pixel (x, y) covers [x, x+1]×[y, y+1], y down); `holes` are the
+    /// rings of the free rooms inside each object.
     pub fn to_json(&self) -> String {
         self.write_json(None)
     }
@@ -266,6 +342,18 @@ impl Detection {
             .filter(|o| o.turning_points.len() >= 3)
             .map(|o| o.turning_points.clone())
             .collect()
+    }
+
+    /// [`Detection::polygons`] with each polygon's holes of at least three points
+    /// (`holes[i]` belongs to `polygons()[i]`), for a scene.
+    pub fn obstacles_with_holes(&self) -> crate::scene::occupancy::MapObstacles {
+        let kept = self.objects.iter().filter(|o| o.turning_points.len() >= 3);
+        crate::scene::occupancy::MapObstacles {
+            obstacles: kept.clone().map(|o| o.turning_points.clone()).collect(),
+            holes: kept
+                .map(|o| o.holes.iter().filter(|h| h.len() >= 3).cloned().collect())
+                .collect(),
+        }
     }
 }
 
@@ -295,6 +383,28 @@ fn clear_box(map: &mut [u8], width: usize, b: &[u32; 4]) {
             map[y * width + x0..=y * width + x1].fill(0);
         }
     }
+}
+
+/// Stage 5 on one traced boundary (an object's outline or a hole's rim).
+fn object_corners(
+    boundary: boundaries::Boundary,
+    opts: &DetectOptions,
+    tc: f64,
+    img: &corners::Subpixel,
+) -> DetectedObject {
+    let mut o = DetectedObject::default();
+    corners::k_cosine_into(&boundary, opts.k, &mut o.g);
+    corners::candidates_into(&o.g, tc, &mut o.candidates);
+    corners::suppress_non_maxima(
+        &o.g,
+        &o.candidates,
+        opts.radius,
+        boundary.len(),
+        &mut o.corners,
+    );
+    o.turning_points = corners::refine_corners(&boundary, &mut o.corners, opts.k, opts.raw, img);
+    o.boundary = boundary;
+    o
 }
 
 /// Reusable pipeline state: every per-pixel buffer lives here between frames.
@@ -387,6 +497,9 @@ impl Detector {
         timings.gray = t1 - t0;
 
         let otsu = threshold::otsu_threshold(&self.histogram);
+        if let Some(t) = self.map_threshold(opts, otsu) {
+            return self.run_map(t, opts, timings, &now, t0);
+        }
         let t = match opts.threshold {
             ThresholdMode::Otsu => otsu.unwrap_or(self.gray[0]),
             ThresholdMode::Manual(t) => t,
@@ -453,20 +566,20 @@ impl Detector {
             level: t as f64 + 0.5,
         };
         let mut objects = Vec::with_capacity(self.traced.len());
-        for boundary in self.traced.drain(..) {
-            let mut o = DetectedObject::default();
-            corners::k_cosine_into(&boundary, opts.k, &mut o.g);
-            corners::candidates_into(&o.g, tc, &mut o.candidates);
-            corners::suppress_non_maxima(
-                &o.g,
-                &o.candidates,
-                opts.radius,
-                boundary.len(),
-                &mut o.corners,
-            );
-            o.turning_points =
-                corners::refine_corners(&boundary, &mut o.corners, opts.k, opts.raw, &img);
-            o.boundary = boundary;
+        let holes = if otsu.is_some() {
+            self.tracer.holes()
+        } else {
+            &[]
+        };
+        for (i, boundary) in self.traced.drain(..).enumerate() {
+            let mut o = object_corners(boundary, opts, tc, &img);
+            // A room's rim has turning points of its own, found the same way.
+            o.holes = holes.get(i).map_or(Vec::new(), |hs| {
+                hs.iter()
+                    .map(|h| object_corners(h.clone(), opts, tc, &img).turning_points)
+                    .filter(|tp| tp.len() >= 3)
+                    .collect()
+            });
             objects.push(o);
         }
         let t6 = now();
@@ -480,6 +593,105 @@ impl Detector {
             tc,
             objects,
             timings,
+            map: false,
+        })
+    }
+
+    /// The threshold that makes this image a map's blocked mask (`gray ≤ t` dark, `> t`
+    /// light), or `None` for a photo.
+    fn map_threshold(&self, opts: &DetectOptions, otsu: Option<u8>) -> Option<u8> {
+        let levels: Vec<u8> = (0..=255u8)
+            .filter(|&v| self.histogram[v as usize] > 0)
+            .collect();
+        let few = (2..=MAP_MAX_GREY_LEVELS).contains(&levels.len());
+        match opts.kind {
+            ImageKind::Photo => return None,
+            ImageKind::Auto if !few => return None,
+            _ => {}
+        }
+        if !few {
+            return Some(match opts.threshold {
+                ThresholdMode::Otsu => otsu.unwrap_or(self.gray[0]),
+                ThresholdMode::Manual(t) => t,
+            });
+        }
+        // Two levels: blocked | free. Three: blocked | unknown | free, unknown blocked
+        // unless asked otherwise.
+        let unknown_blocked = levels.len() == 3 && !opts.unknown_free;
+        Some(match (opts.polarity, unknown_blocked) {
+            (Polarity::Dark, true) => levels[1],
+            (Polarity::Dark, false) => levels[0],
+            (Polarity::Light, true) => levels[0],
+            (Polarity::Light, false) => levels[levels.len() - 2],
+        })
+    }
+
+    /// Stages 4–5 for a map: the exact pixel outlines of the blocked pixels, their holes,
+    /// corner simplification; nothing is dropped as noise.
+    fn run_map(
+        &mut self,
+        t: u8,
+        opts: &DetectOptions,
+        mut timings: DetectTimings,
+        now: &dyn Fn() -> f64,
+        t0: f64,
+    ) -> Result<Detection, Error> {
+        let (w, h) = (self.width as usize, self.height as usize);
+        let t1 = now();
+        self.binary.resize(w * h, 0);
+        threshold::binarize_into(&self.gray, t, opts.polarity, &mut self.binary);
+        self.edges.resize(w * h, 0);
+        edges::sobel_edges_into(&self.binary, w, h, &mut self.edges);
+        // The maps are written whole: the next image clears them whole.
+        self.maps_size = (w, h);
+        self.dirty.clear();
+        self.dirty.push([0, 0, w as u32 - 1, h as u32 - 1]);
+        let t2 = now();
+        timings.threshold = t2 - t1;
+        let mut outlines = outline::trace_outlines(&self.binary, w, h);
+        let t3 = now();
+        timings.boundaries = t3 - t2;
+        let exact: Vec<Vec<outline::Lattice>> = outlines.iter().map(|o| o.outer.clone()).collect();
+        outline::simplify_outlines(&mut outlines, &self.binary, w, h, opts.simplify);
+        let point = |p: &outline::Lattice| Point::new(p[0] as f64, p[1] as f64);
+        let objects = outlines
+            .iter()
+            .zip(exact)
+            .map(|(o, ring)| {
+                // The simplified ring keeps a subsequence of the exact ring's corners.
+                let mut corners = Vec::with_capacity(o.outer.len());
+                let mut k = 0;
+                for v in &o.outer {
+                    while k < ring.len() && ring[k] != *v {
+                        k += 1;
+                    }
+                    corners.push(k as u32);
+                }
+                DetectedObject {
+                    boundary: ring.iter().map(|p| [p[0] as u32, p[1] as u32]).collect(),
+                    g: vec![0.0; ring.len()],
+                    candidates: Vec::new(),
+                    corners,
+                    turning_points: o.outer.iter().map(point).collect(),
+                    holes: o
+                        .holes
+                        .iter()
+                        .map(|r| r.iter().map(point).collect())
+                        .collect(),
+                }
+            })
+            .collect();
+        let t4 = now();
+        timings.corners = t4 - t3;
+        timings.total = t4 - t0;
+        Ok(Detection {
+            width: self.width,
+            height: self.height,
+            threshold: t,
+            tc: corners::curvature_threshold(opts.c),
+            objects,
+            timings,
+            map: true,
         })
     }
 
@@ -590,7 +802,9 @@ mod tests {
             assert!(d.binary().iter().all(|&b| b == 0));
             assert_eq!(
                 r.to_json(),
-                format!(r#"{{"width":40,"height":30,"threshold":{level},"objects":[]}}"#)
+                format!(
+                    r#"{{"width":40,"height":30,"threshold":{level},"objects":[],"kind":"photo"}}"#
+                )
             );
         }
     }
@@ -604,18 +818,28 @@ mod tests {
             }
         }
         let mut d = Detector::new();
-        let r = d.detect(&rgba, 20, 20, &DetectOptions::default()).unwrap();
+        let photo = DetectOptions {
+            kind: ImageKind::Photo,
+            ..DetectOptions::default()
+        };
+        let r = d.detect(&rgba, 20, 20, &photo).unwrap();
         assert_eq!(
             r.to_json(),
-            r#"{"width":20,"height":20,"threshold":127,"objects":[{"edge_points":44,"turning_points":[[4.0,4.0],[4.0,16.0],[16.0,16.0],[16.0,4.0]]}]}"#
+            r#"{"width":20,"height":20,"threshold":127,"objects":[{"edge_points":44,"turning_points":[[4.0,4.0],[4.0,16.0],[16.0,16.0],[16.0,4.0]],"holes":[]}],"kind":"photo"}"#
         );
+        // Two grey levels make it a map: the same square, exact, from its pixel outline.
+        let m = Detector::new()
+            .detect(&rgba, 20, 20, &DetectOptions::default())
+            .unwrap();
+        assert!(m.map);
+        assert_eq!(m.objects[0].turning_points, r.objects[0].turning_points);
         let t = DetectTimings {
             total: 1.5,
             gray: 0.25,
             ..Default::default()
         };
         assert!(r.to_json_with_timings(&t).ends_with(
-            r#"]}],"timing_ms":{"total":1.5,"gray":0.25,"threshold":0.0,"edges":0.0,"boundaries":0.0,"corners":0.0}}"#
+            r#"]}],"kind":"photo","timing_ms":{"total":1.5,"gray":0.25,"threshold":0.0,"edges":0.0,"boundaries":0.0,"corners":0.0}}"#
         ));
         let parsed: serde_json::Value = serde_json::from_str(&r.to_json_with_timings(&t)).unwrap();
         assert_eq!(parsed["objects"][0]["edge_points"], 44);
@@ -656,7 +880,9 @@ mod properties {
             .tb
             .unwrap_or_else(|| default_tb(w as u32, h as u32))
             .max(1);
-        let traced = boundaries::trace_boundaries(&binary, w, h, tb);
+        let mut tracer = boundaries::Tracer::new();
+        let mut traced = Vec::new();
+        tracer.trace_into(&binary, w, h, tb, &mut traced);
         let edges = edges::sobel_edges(&binary, w, h);
         let img = corners::Subpixel {
             gray: &gray,
@@ -666,29 +892,39 @@ mod properties {
             level: t as f64 + 0.5,
         };
         let tc = corners::curvature_threshold(opts.c);
+        let corners_of = |boundary: Vec<[u32; 2]>| {
+            let g = corners::k_cosine(&boundary, opts.k);
+            let mut candidates = Vec::new();
+            corners::candidates_into(&g, tc, &mut candidates);
+            let mut corners_ = Vec::new();
+            corners::suppress_non_maxima(
+                &g,
+                &candidates,
+                opts.radius,
+                boundary.len(),
+                &mut corners_,
+            );
+            let turning_points =
+                corners::refine_corners(&boundary, &mut corners_, opts.k, opts.raw, &img);
+            DetectedObject {
+                boundary,
+                g,
+                candidates,
+                corners: corners_,
+                turning_points,
+                holes: Vec::new(),
+            }
+        };
         let objects = traced
             .into_iter()
-            .map(|boundary| {
-                let g = corners::k_cosine(&boundary, opts.k);
-                let mut candidates = Vec::new();
-                corners::candidates_into(&g, tc, &mut candidates);
-                let mut corners_ = Vec::new();
-                corners::suppress_non_maxima(
-                    &g,
-                    &candidates,
-                    opts.radius,
-                    boundary.len(),
-                    &mut corners_,
-                );
-                let turning_points =
-                    corners::refine_corners(&boundary, &mut corners_, opts.k, opts.raw, &img);
-                DetectedObject {
-                    boundary,
-                    g,
-                    candidates,
-                    corners: corners_,
-                    turning_points,
-                }
+            .zip(tracer.holes())
+            .map(|(boundary, holes)| DetectedObject {
+                holes: holes
+                    .iter()
+                    .map(|h| corners_of(h.clone()).turning_points)
+                    .filter(|tp| tp.len() >= 3)
+                    .collect(),
+                ..corners_of(boundary)
             })
             .collect();
         Staged {
@@ -758,6 +994,7 @@ mod properties {
                     polarity: if light { Polarity::Light } else { Polarity::Dark },
                     threshold: manual.map_or(ThresholdMode::Otsu, ThresholdMode::Manual),
                     tb: Some(tb),
+                    kind: ImageKind::Photo,
                     ..DetectOptions::default()
                 };
                 // Twice: the second run finds its boxes already written.

@@ -23,6 +23,9 @@ pub enum Error {
     BadScene { field: String, message: String },
     /// A share link cannot be read.
     BadLink(String),
+    /// A map file (PGM, map_server YAML, Moving AI `.map`) is malformed; `what` names the
+    /// file part or field, e.g. `map.yaml: resolution` or `row 3`.
+    BadMap { what: String, message: String },
 }
 
 impl fmt::Display for Error {
@@ -50,6 +53,7 @@ impl fmt::Display for Error {
                 }
             }
             Error::BadLink(why) => write!(f, "this share link cannot be opened: {why}"),
+            Error::BadMap { what, message } => write!(f, "map: {what}: {message}"),
         }
     }
 }

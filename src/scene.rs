@@ -25,6 +25,9 @@ use crate::Error;
 use serde_json::Value;
 
 pub mod link;
+pub mod movingai;
+pub mod occupancy;
+pub mod ros;
 
 pub use crate::stages::path::SearchMethod;
 pub use crate::stages::visibility::VisibilityMethod;
@@ -48,6 +51,9 @@ pub struct Scene {
     pub search: SearchMethod,
     /// Round corners with arcs of radius ≥ R_min (car-like smoothing, beyond the paper).
     pub smooth: bool,
+    /// The map frame of a ROS map (JSON `"frame":{"origin":[x,y,θ],"resolution":r,
+    /// "height_px":H}`): pixel ↔ metres with y up, for waypoints and the cursor.
+    pub frame: Option<occupancy::MapFrame>,
 }
 
 /// Largest number of obstacle vertices a scene may have (keeps every input plannable).
@@ -175,6 +181,7 @@ impl Scene {
             visibility: VisibilityMethod::Exact,
             search: SearchMethod::Dijkstra,
             smooth: false,
+            frame: None,
         };
         (s.width, s.height) = s.content_extent();
         s
@@ -216,7 +223,11 @@ impl Scene {
             "search",
             "smooth",
         ];
-        if let Some(k) = obj.keys().find(|k| !KNOWN.contains(&k.as_str())) {
+        // "frame" (a map's frame) is read by its own block below.
+        if let Some(k) = obj
+            .keys()
+            .find(|k| !KNOWN.contains(&k.as_str()) && k.as_str() != "frame")
+        {
             return Err(bad(k.as_str(), "unknown field (known: version, width, height, start, goal, obstacles, convexify, margin, vehicle, scale_m_per_px, visibility, search, smooth)"));
         }
         if let Some(v) = obj.get("version") {
@@ -358,6 +369,9 @@ impl Scene {
                 }
             }
         }
+        if let Some(v) = obj.get("frame") {
+            scene.frame = Some(occupancy::MapFrame::from_json(v)?);
+        }
         Ok(scene)
     }
 
@@ -429,6 +443,10 @@ impl Scene {
         if let Some(s) = self.scale_m_per_px {
             o.push_str(",\"scale_m_per_px\":");
             o.push_str(&json_num(s));
+        }
+        if let Some(f) = &self.frame {
+            o.push_str(",\"frame\":");
+            o.push_str(&f.to_json());
         }
         o.push_str(&format!(
             ",\"visibility\":\"{}\",\"search\":\"{}\",\"smooth\":{}}}",

@@ -222,6 +222,7 @@ fn every_field_and_setting_survives() {
             threshold: ThresholdMode::Manual(131),
             polarity: Polarity::Light,
             raw: true,
+            ..DetectOptions::default()
         },
         from_image: true,
     };
@@ -568,6 +569,7 @@ mod properties {
                 search: if flags[3] { SearchMethod::Modified } else { SearchMethod::Dijkstra },
                 margin: if flags[4] { margin.map(|m| (m * 4.0).round() / 4.0) } else { margin },
                 vehicle, scale_m_per_px: scale,
+                frame: None,
             }
         }
     }
@@ -585,6 +587,7 @@ mod properties {
                     threshold: manual.map_or(ThresholdMode::Otsu, ThresholdMode::Manual),
                     polarity: if light { Polarity::Light } else { Polarity::Dark },
                     raw,
+                    ..DetectOptions::default()
                 },
                 from_image,
             }

@@ -5,9 +5,12 @@
 //! back at the start about to repeat its first step. Objects with fewer than `Tb`
 //! edge points are noise and dropped.
 //!
-//! Beyond the paper: only *outer* boundaries make objects. A trace that starts on the
-//! rim of a hole runs the other way round (positive shoelace area) and is dropped, and
-//! an object lying inside another object's hole is dropped too, so holes are filled.
+//! Beyond the paper: *outer* boundaries make objects, and a trace that starts on the rim
+//! of a hole (it runs the other way round: positive shoelace area) becomes a hole of the
+//! innermost object around it ([`Tracer::holes`]), so a free room inside an object stays
+//! free; objects inside holes (islands, at any depth) are objects too. Holes with fewer
+//! than `Tb` points are noise. A hole whose rim pixels were all traced already (a wall one
+//! pixel thick) is not found here: maps take the exact path ([`super::outline`]).
 //! Traced points are pixel indices (x, y); the pixel's centre is at (x + ½, y + ½).
 //!
 //! ```
@@ -43,6 +46,8 @@ pub const DIRECTIONS: [(i32, i32); 8] = [
 #[derive(Debug, Default, Clone)]
 pub struct Tracer {
     visited: Vec<u8>,
+    /// Hole rims of each object of the last trace (parallel to its output).
+    holes: Vec<Vec<Boundary>>,
     marked: Vec<usize>,
     boxes: Vec<[u32; 4]>,
     scratch: Vec<[u32; 2]>,
@@ -133,6 +138,12 @@ impl Tracer {
         &self.boxes
     }
 
+    /// The hole rims of each object of the last trace (`holes()[i]` belongs to the i-th
+    /// boundary written to `out`), each with at least `min_points` points.
+    pub fn holes(&self) -> &[Vec<Boundary>] {
+        &self.holes
+    }
+
     /// Trace every outer boundary of `binary` (`width × height`, 1 = obstacle), keeping
     /// objects with at least `min_points` boundary points. `out` is cleared first.
     pub fn trace_into(
@@ -204,8 +215,8 @@ impl Tracer {
         }
         // Every mark is clear between calls, so resizing keeps them clear.
         self.visited.resize(width * height, 0);
-        // Kept outer objects, for the "inside a hole of another object" test.
-        let mut kept_outer: Vec<(Boundary, [u32; 4])> = Vec::new();
+        // Outer objects and their hole rims.
+        let mut kept_outer: Vec<Traced> = Vec::new();
         for y in 0..height {
             let row = y * width;
             // 64 pixels at a time: a start is an obstacle pixel whose left pixel is
@@ -236,19 +247,33 @@ impl Tracer {
             self.visited[i] = 0;
         }
         self.marked.clear();
-        self.boxes.extend(kept_outer.iter().map(|(_, bb)| *bb));
-        out.extend(
-            kept_outer
-                .into_iter()
-                .map(|(b, _)| b)
-                .filter(|b| b.len() >= min_points),
-        );
+        self.boxes.extend(kept_outer.iter().map(|t| t.bbox));
+        self.holes.clear();
+        for t in kept_outer {
+            if t.boundary.len() >= min_points {
+                out.push(t.boundary);
+                self.holes.push(
+                    t.holes
+                        .into_iter()
+                        .filter(|h| h.len() >= min_points)
+                        .collect(),
+                );
+            }
+        }
     }
 }
 
+/// One outer object while tracing.
+#[derive(Debug)]
+struct Traced {
+    boundary: Boundary,
+    bbox: [u32; 4],
+    holes: Vec<Boundary>,
+}
+
 impl Tracer {
-    /// Trace from a ground→obstacle step at (x, y) unless already traced; keep outer
-    /// boundaries that are not inside another kept object.
+    /// Trace from a ground→obstacle step at (x, y) unless already traced: an outer
+    /// boundary is a new object, a hole's rim goes to the innermost object around it.
     fn start_at(
         &mut self,
         px: Obstacles,
@@ -256,7 +281,7 @@ impl Tracer {
         height: usize,
         x: usize,
         y: usize,
-        kept_outer: &mut Vec<(Boundary, [u32; 4])>,
+        kept_outer: &mut Vec<Traced>,
     ) {
         if self.visited[y * width + x] != 0 {
             return;
@@ -276,17 +301,28 @@ impl Tracer {
                 .map(|p| p[1] as usize * width + p[0] as usize),
         );
         if shoelace2(&self.scratch) > 0 {
-            return; // the rim of a hole
+            // The rim of a hole: its pixels belong to the innermost object around it (the
+            // one with the smallest box holding the start).
+            let start = [x as u32, y as u32];
+            let owner = kept_outer
+                .iter_mut()
+                .filter(|t| {
+                    in_bbox(start, &t.bbox)
+                        && (t.boundary.contains(&start) || point_in_boundary(start, &t.boundary))
+                })
+                .min_by_key(|t| (t.bbox[2] - t.bbox[0]) as u64 * (t.bbox[3] - t.bbox[1]) as u64);
+            if let Some(t) = owner {
+                t.holes.push(self.scratch.clone());
+            }
+            return;
         }
-        let start = [x as u32, y as u32];
-        let inside_another = kept_outer
-            .iter()
-            .any(|(b, bbox)| in_bbox(start, bbox) && point_in_boundary(start, b));
-        if !inside_another {
-            let b = self.scratch.clone();
-            let bbox = bounding_box(&b);
-            kept_outer.push((b, bbox));
-        }
+        let b = self.scratch.clone();
+        let bbox = bounding_box(&b);
+        kept_outer.push(Traced {
+            boundary: b,
+            bbox,
+            holes: Vec::new(),
+        });
     }
 }
 
@@ -452,21 +488,30 @@ mod tests {
     }
 
     #[test]
-    fn holes_are_filled_and_islands_in_holes_dropped() {
+    fn holes_are_kept_and_islands_in_holes_are_objects() {
         let (b, w, h) = grid(&[
-            "#########", //
-            "#.......#",
-            "#.##....#",
-            "#.##..#.#",
-            "#.......#",
-            "#########",
+            "###########", //
+            "###########",
+            "##.......##",
+            "##.##....##",
+            "##.##..#.##",
+            "##.......##",
+            "###########",
+            "###########",
         ]);
-        let t = trace_boundaries(&b, w, h, 1);
-        assert_eq!(t.len(), 1, "{t:?}");
-        assert_eq!(t[0].len(), 2 * 9 + 2 * 4);
+        let mut tracer = Tracer::new();
+        let mut t = Vec::new();
+        tracer.trace_into(&b, w, h, 1, &mut t);
+        assert_eq!(t.len(), 3, "the frame and two islands: {t:?}");
+        assert_eq!(t[0].len(), 2 * 11 + 2 * 6);
         assert!(t[0]
             .iter()
-            .all(|p| p[0] == 0 || p[0] == 8 || p[1] == 0 || p[1] == 5));
+            .all(|p| p[0] == 0 || p[0] == 10 || p[1] == 0 || p[1] == 7));
+        // The frame's room is its hole (traced on the frame's pixels, the other way round).
+        assert_eq!(tracer.holes().len(), 3);
+        assert_eq!(tracer.holes()[0].len(), 1);
+        assert!(shoelace2(&tracer.holes()[0][0]) > 0);
+        assert!(tracer.holes()[1].is_empty() && tracer.holes()[2].is_empty());
     }
 
     #[test]

@@ -5,6 +5,7 @@ pub mod gray;
 pub mod threshold;
 pub mod edges;
 pub mod boundaries;
+pub mod outline;
 pub mod corners;
 pub mod obstacles;
 pub mod margin;

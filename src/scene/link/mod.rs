@@ -30,6 +30,7 @@
 //!     obstacles: vec![vec![pt(100.0, 100.0), pt(150.0, 100.25), pt(125.0, 160.0)]],
 //!     convexify: true, margin: Some(4.5), vehicle: None, scale_m_per_px: None,
 //!     visibility: Default::default(), search: Default::default(), smooth: false,
+//!     frame: None,
 //! };
 //! let link = encode_link(&scene, &ViewSettings::default());
 //! assert!(link.starts_with("v1."));
@@ -367,6 +368,7 @@ fn read_body(body: &[u8]) -> Result<(Scene, ViewSettings), Error> {
         threshold,
         polarity,
         raw,
+        ..DetectOptions::default()
     };
     check_detect(&detect).map_err(|(_, m)| Error::BadLink(m))?;
 
@@ -452,6 +454,7 @@ fn read_body(body: &[u8]) -> Result<(Scene, ViewSettings), Error> {
         visibility,
         search,
         smooth,
+        frame: None,
     };
     Ok((
         scene,

@@ -240,6 +240,7 @@ impl ViewSettings {
                 PolarityJson::Light => Polarity::Light,
             },
             raw: j.detect.raw,
+            ..DetectOptions::default()
         };
         check_detect(&detect).map_err(|(name, message)| bad_option(name, message))?;
         Ok(ViewSettings {

@@ -1,0 +1,162 @@
+//! Moving AI Lab grid maps (`.map`, Sturtevant's benchmark format): four header lines
+//! `type octile`, `height H`, `width W`, `map`, then H rows of W characters. `.` `G` (ground)
+//! and `S` (swamp) are free; `@` `O` (out of bounds), `T` (trees) and `W` (water) are
+//! blocked. Each cell becomes `n × n` pixels ([`CELL_PX_DEFAULT`]); row 0 is at the top.
+//!
+//! ```
+//! use turnpath::scene::movingai::parse_movingai;
+//! let map = parse_movingai("type octile\nheight 2\nwidth 3\nmap\n.@.\n..T\n", 2).unwrap();
+//! assert_eq!((map.width, map.height), (6, 4));
+//! assert_eq!(map.blocked(false).iter().filter(|&&b| b == 1).count(), 8);
+//! ```
+
+use crate::scene::occupancy::{Cell, OccupancyMap};
+use crate::Error;
+
+/// Pixels per cell side when a `.map` opens (a 1-cell corridor is 2 px wide).
+pub const CELL_PX_DEFAULT: usize = 2;
+/// Largest pixels per cell side.
+pub const CELL_PX_MAX: usize = 16;
+
+fn bad(what: impl Into<String>, message: impl Into<String>) -> Error {
+    Error::BadMap {
+        what: what.into(),
+        message: message.into(),
+    }
+}
+
+fn header<'a>(
+    lines: &mut impl Iterator<Item = (usize, &'a str)>,
+    key: &str,
+) -> Result<&'a str, Error> {
+    let (n, line) = lines.next().ok_or_else(|| {
+        bad(
+            format!("map: {key}"),
+            "missing (the file ends in its header)",
+        )
+    })?;
+    let mut parts = line.split_whitespace();
+    if parts.next() != Some(key) {
+        return Err(bad(
+            format!("map: line {}", n + 1),
+            format!("expected `{key}`, not {line:?}"),
+        ));
+    }
+    Ok(parts.next().unwrap_or(""))
+}
+
+/// Parse a `.map` with each cell as `cell_px × cell_px` pixels.
+pub fn parse_movingai(text: &str, cell_px: usize) -> Result<OccupancyMap, Error> {
+    if !(1..=CELL_PX_MAX).contains(&cell_px) {
+        return Err(Error::BadOption {
+            name: "cell_px".into(),
+            message: format!("must be a whole number from 1 to {CELL_PX_MAX}"),
+        });
+    }
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
+    let kind = header(&mut lines, "type")?;
+    if kind != "octile" {
+        return Err(bad("map: type", format!("must be octile, not {kind:?}")));
+    }
+    let size = |v: &str, key: &str| {
+        v.parse::<usize>().ok().filter(|&n| n > 0).ok_or_else(|| {
+            bad(
+                format!("map: {key}"),
+                format!("must be a whole number above 0, not {v:?}"),
+            )
+        })
+    };
+    let height = size(header(&mut lines, "height")?, "height")?;
+    let width = size(header(&mut lines, "width")?, "width")?;
+    header(&mut lines, "map")?;
+    crate::scene::occupancy::check_size(width * cell_px, height * cell_px)?;
+    let mut cells = Vec::with_capacity(width * height);
+    for row in 0..height {
+        let (_, line) = lines.next().ok_or_else(|| {
+            bad(
+                "map: rows",
+                format!("{row} rows, the header says height {height}"),
+            )
+        })?;
+        let line = line.trim_end();
+        if line.chars().count() != width {
+            return Err(bad(
+                format!("map: row {row}"),
+                format!(
+                    "{} cells, the header says width {width}",
+                    line.chars().count()
+                ),
+            ));
+        }
+        for (col, c) in line.chars().enumerate() {
+            cells.push(match c {
+                '.' | 'G' | 'S' => Cell::Free,
+                '@' | 'O' | 'T' | 'W' => Cell::Occupied,
+                other => {
+                    return Err(bad(
+                        format!("map: row {row}, column {col}"),
+                        format!("{other:?} is not a terrain (. G S free; @ O T W blocked)"),
+                    ))
+                }
+            });
+        }
+    }
+    if let Some((n, _)) = lines.next() {
+        return Err(bad(
+            format!("map: line {}", n + 1),
+            format!("more rows than the header's height {height}"),
+        ));
+    }
+    OccupancyMap::new(width, height, cells)?.upscaled(cell_px)
+}
+
+#[cfg(test)]
+mod tests {
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    use super::*;
+
+    #[test]
+    fn broken_maps_name_the_problem() {
+        let good = "type octile\nheight 2\nwidth 2\nmap\n..\n@T\n";
+        assert_eq!(parse_movingai(good, 1).unwrap().cells[2], Cell::Occupied);
+        for (text, what) in [
+            ("", "map: type"),
+            ("type grid\nheight 2\nwidth 2\nmap\n..\n..\n", "map: type"),
+            (
+                "type octile\nwidth 2\nheight 2\nmap\n..\n..\n",
+                "map: line 2",
+            ),
+            (
+                "type octile\nheight x\nwidth 2\nmap\n..\n..\n",
+                "map: height",
+            ),
+            ("type octile\nheight 2\nwidth 2\nmap\n..\n", "map: rows"),
+            (
+                "type octile\nheight 2\nwidth 2\nmap\n..\n...\n",
+                "map: row 1",
+            ),
+            (
+                "type octile\nheight 2\nwidth 2\nmap\n..\n.x\n",
+                "map: row 1, column 1",
+            ),
+            (
+                "type octile\nheight 1\nwidth 2\nmap\n..\n..\n",
+                "map: line 6",
+            ),
+        ] {
+            match parse_movingai(text, 2) {
+                Err(Error::BadMap { what: w, .. }) => assert_eq!(w, what, "{text:?}"),
+                other => panic!("{text:?}: {other:?}"),
+            }
+        }
+        assert!(matches!(
+            parse_movingai(good, 0),
+            Err(Error::BadOption { .. })
+        ));
+    }
+}

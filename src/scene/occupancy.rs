@@ -1,0 +1,389 @@
+//! Occupancy grids (ROS map_server maps, Moving AI grids, map pictures) → exact obstacles,
+//! and the map frame: pixel (pixel-area frame, y down, pixel (i, j) covers [i, i+1]×[j, j+1])
+//! ↔ map (metres, y up), with nalgebra's `Isometry2` for the map origin's pose.
+//!
+//! ```
+//! use turnpath::scene::occupancy::{Cell, OccupancyMap};
+//! // A 4×3 room: walls all round, one free row inside.
+//! let cells = "####\
+//!              #..#\
+//!              ####".bytes().map(|c| if c == b'#' { Cell::Occupied } else { Cell::Free }).collect();
+//! let map = OccupancyMap::new(4, 3, cells).unwrap();
+//! let found = map.obstacles(false, 1.0);
+//! assert_eq!(found.obstacles.len(), 1);
+//! assert_eq!(found.holes[0].len(), 1, "the room is a hole in the wall");
+//! ```
+
+use crate::geom::{Point, Polygon};
+use crate::stages::outline::{simplify_outlines, trace_outlines, Lattice};
+use crate::Error;
+use nalgebra::{Isometry2, Point2, Vector2};
+
+/// One map cell's class.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(u8)]
+pub enum Cell {
+    Free = 0,
+    Occupied = 1,
+    Unknown = 2,
+}
+
+/// The map frame: `origin` = [x, y, θ] (metres, radians) of the map's bottom-left corner,
+/// `resolution` metres per pixel, `height_px` the image height (rows are flipped: y up).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MapFrame {
+    pub origin: [f64; 3],
+    pub resolution: f64,
+    pub height_px: f64,
+}
+
+impl MapFrame {
+    /// A frame with its origin at the image's bottom-left corner (a picture with a scale).
+    pub fn from_scale(resolution: f64, height_px: f64) -> MapFrame {
+        MapFrame {
+            origin: [0.0, 0.0, 0.0],
+            resolution,
+            height_px,
+        }
+    }
+
+    /// The origin's pose in the map.
+    pub fn isometry(&self) -> Isometry2<f64> {
+        Isometry2::new(Vector2::new(self.origin[0], self.origin[1]), self.origin[2])
+    }
+
+    /// Pixel-area point (y down) → map point (metres, y up).
+    pub fn to_map(&self, p: Point) -> Point2<f64> {
+        let local = Point2::new(
+            p.x * self.resolution,
+            (self.height_px - p.y) * self.resolution,
+        );
+        self.isometry() * local
+    }
+
+    /// Map point (metres, y up) → pixel-area point (y down).
+    pub fn to_pixel(&self, m: Point2<f64>) -> Point {
+        let local = self.isometry().inverse() * m;
+        Point::new(
+            local.x / self.resolution,
+            self.height_px - local.y / self.resolution,
+        )
+    }
+
+    /// `{"origin":[x,y,θ],"resolution":r,"height_px":H}`.
+    pub fn to_json(&self) -> String {
+        let n = |v: f64| serde_json::to_string(&v).unwrap_or_else(|_| "0".into());
+        format!(
+            r#"{{"origin":[{},{},{}],"resolution":{},"height_px":{}}}"#,
+            n(self.origin[0]),
+            n(self.origin[1]),
+            n(self.origin[2]),
+            n(self.resolution),
+            n(self.height_px)
+        )
+    }
+
+    /// Read [`MapFrame::to_json`]'s form (the scene's `frame` field).
+    pub fn from_json(v: &serde_json::Value) -> Result<MapFrame, Error> {
+        let bad = |f: &str, m: &str| Error::BadScene {
+            field: format!("frame{f}"),
+            message: m.into(),
+        };
+        let o = v
+            .as_object()
+            .ok_or_else(|| bad("", "must be an object {origin, resolution, height_px}"))?;
+        if let Some(k) = o
+            .keys()
+            .find(|k| !["origin", "resolution", "height_px"].contains(&k.as_str()))
+        {
+            return Err(bad(
+                &format!(".{k}"),
+                "unknown field (known: origin, resolution, height_px)",
+            ));
+        }
+        let num = |k: &str| -> Result<f64, Error> {
+            o.get(k)
+                .ok_or_else(|| bad(&format!(".{k}"), "missing"))?
+                .as_f64()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| bad(&format!(".{k}"), "must be a finite number"))
+        };
+        let origin = o
+            .get("origin")
+            .and_then(|a| a.as_array())
+            .filter(|a| a.len() == 3)
+            .ok_or_else(|| bad(".origin", "must be [x, y, yaw]"))?;
+        let mut xyz = [0.0; 3];
+        for (k, a) in origin.iter().enumerate() {
+            xyz[k] = a
+                .as_f64()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| bad(&format!(".origin[{k}]"), "must be a finite number"))?;
+        }
+        let resolution = num("resolution")?;
+        if resolution <= 0.0 {
+            return Err(bad(".resolution", "must be above 0 (metres per pixel)"));
+        }
+        let height_px = num("height_px")?;
+        if height_px < 0.0 {
+            return Err(bad(".height_px", "must not be negative"));
+        }
+        Ok(MapFrame {
+            origin: xyz,
+            resolution,
+            height_px,
+        })
+    }
+
+    /// The map yaw (radians, counter-clockwise from the map's x axis) of a pixel direction.
+    pub fn yaw(&self, dx_px: f64, dy_px: f64) -> f64 {
+        let yaw = (-dy_px).atan2(dx_px) + self.origin[2];
+        (yaw + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
+    }
+}
+
+/// One pose on a path in the map frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Waypoint {
+    pub x: f64,
+    pub y: f64,
+    pub yaw: f64,
+}
+
+/// Path (pixel-area frame) → poses in metres: each point heads to the next, the last keeps
+/// the heading it arrived with. Repeated points are dropped.
+pub fn waypoints(path_px: &[Point], frame: &MapFrame) -> Vec<Waypoint> {
+    let mut pts: Vec<Point> = Vec::with_capacity(path_px.len());
+    for &p in path_px {
+        if pts.last() != Some(&p) {
+            pts.push(p);
+        }
+    }
+    let n = pts.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = if i + 1 < n {
+                (pts[i], pts[i + 1])
+            } else if n >= 2 {
+                (pts[n - 2], pts[n - 1])
+            } else {
+                (pts[i], pts[i] + Vector2::new(1.0, 0.0))
+            };
+            let m = frame.to_map(pts[i]);
+            Waypoint {
+                x: m.x,
+                y: m.y,
+                yaw: frame.yaw(b.x - a.x, b.y - a.y),
+            }
+        })
+        .collect()
+}
+
+/// `x,y,yaw` (metres, metres, radians), one pose a line after a header.
+pub fn waypoints_csv(poses: &[Waypoint]) -> String {
+    let mut s = String::from("x,y,yaw\n");
+    for p in poses {
+        s.push_str(&format!("{:.4},{:.4},{:.5}\n", p.x, p.y, p.yaw));
+    }
+    s
+}
+
+/// A YAML list of `geometry_msgs/PoseStamped`-shaped poses in `frame_id: map`, as a nav2
+/// waypoint follower or `NavigateThroughPoses` client reads them.
+pub fn waypoints_yaml(poses: &[Waypoint]) -> String {
+    let mut s = String::from("frame_id: map\nposes:\n");
+    for p in poses {
+        let (qz, qw) = ((p.yaw / 2.0).sin(), (p.yaw / 2.0).cos());
+        s.push_str(&format!(
+            "  - header: {{frame_id: map}}\n    pose:\n      position: {{x: {:.4}, y: {:.4}, z: 0.0}}\n      orientation: {{x: 0.0, y: 0.0, z: {:.6}, w: {:.6}}}\n",
+            p.x, p.y, qz, qw
+        ));
+    }
+    s
+}
+
+/// A classified grid, row 0 at the top (as in the image).
+#[derive(Debug, Clone, PartialEq)]
+pub struct OccupancyMap {
+    pub width: usize,
+    pub height: usize,
+    pub cells: Vec<Cell>,
+    /// Metres per pixel, when the map says.
+    pub resolution: Option<f64>,
+    /// The map frame, when the map has one.
+    pub frame: Option<MapFrame>,
+}
+
+/// A map's obstacles: exact pixel outlines, simplified; `holes[i]` are the free rooms
+/// inside `obstacles[i]` (pixel-area frame, y down).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct MapObstacles {
+    pub obstacles: Vec<Polygon>,
+    pub holes: Vec<Vec<Polygon>>,
+}
+
+impl MapObstacles {
+    /// Number of vertices over every ring.
+    pub fn vertex_count(&self) -> usize {
+        self.obstacles.iter().map(Vec::len).sum::<usize>()
+            + self.holes.iter().flatten().map(Vec::len).sum::<usize>()
+    }
+}
+
+fn ring_points(ring: &[Lattice]) -> Polygon {
+    ring.iter()
+        .map(|p| Point::new(p[0] as f64, p[1] as f64))
+        .collect()
+}
+
+/// Exact obstacles of a blocked mask (`width × height`, non-zero = blocked), simplified
+/// with `tolerance` px (see [`crate::stages::outline`]).
+pub fn mask_obstacles(blocked: &[u8], width: usize, height: usize, tolerance: f64) -> MapObstacles {
+    let mut outlines = trace_outlines(blocked, width, height);
+    simplify_outlines(&mut outlines, blocked, width, height, tolerance);
+    MapObstacles {
+        obstacles: outlines.iter().map(|o| ring_points(&o.outer)).collect(),
+        holes: outlines
+            .iter()
+            .map(|o| o.holes.iter().map(|h| ring_points(h)).collect())
+            .collect(),
+    }
+}
+
+impl OccupancyMap {
+    pub fn new(width: usize, height: usize, cells: Vec<Cell>) -> Result<OccupancyMap, Error> {
+        check_size(width, height)?;
+        if cells.len() != width * height {
+            return Err(Error::BadMap {
+                what: "cells".into(),
+                message: format!("{} cells for a {width}×{height} map", cells.len()),
+            });
+        }
+        Ok(OccupancyMap {
+            width,
+            height,
+            cells,
+            resolution: None,
+            frame: None,
+        })
+    }
+
+    /// 1 where a path may not go: occupied cells, and unknown ones unless `unknown_free`.
+    pub fn blocked(&self, unknown_free: bool) -> Vec<u8> {
+        self.cells
+            .iter()
+            .map(|&c| (c == Cell::Occupied || (c == Cell::Unknown && !unknown_free)) as u8)
+            .collect()
+    }
+
+    /// The map's exact obstacles (nothing blocked is dropped).
+    pub fn obstacles(&self, unknown_free: bool, tolerance: f64) -> MapObstacles {
+        mask_obstacles(
+            &self.blocked(unknown_free),
+            self.width,
+            self.height,
+            tolerance,
+        )
+    }
+
+    /// Each cell as `n × n` pixels (a Moving AI cell is 2 px by default); the resolution
+    /// and frame, if any, are divided accordingly.
+    pub fn upscaled(&self, n: usize) -> Result<OccupancyMap, Error> {
+        check_size(self.width * n, self.height * n)?;
+        let (w, h) = (self.width * n, self.height * n);
+        let mut cells = Vec::with_capacity(w * h);
+        for y in 0..h {
+            for x in 0..w {
+                cells.push(self.cells[(y / n) * self.width + x / n]);
+            }
+        }
+        Ok(OccupancyMap {
+            width: w,
+            height: h,
+            cells,
+            resolution: self.resolution.map(|r| r / n as f64),
+            frame: self.frame.map(|f| MapFrame {
+                resolution: f.resolution / n as f64,
+                height_px: f.height_px * n as f64,
+                ..f
+            }),
+        })
+    }
+}
+
+/// Maps must fit the vision stages' size limit.
+pub fn check_size(width: usize, height: usize) -> Result<(), Error> {
+    let max = crate::error::MAX_IMAGE_SIDE as usize;
+    if width == 0 || height == 0 {
+        return Err(Error::EmptyImage);
+    }
+    if width > max || height > max {
+        return Err(Error::ImageTooLarge {
+            width: width as u32,
+            height: height as u32,
+        });
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    use super::*;
+    use crate::geom::pt;
+
+    #[test]
+    fn frame_round_trips_and_matches_map_server() {
+        let f = MapFrame {
+            origin: [-10.0, -10.0, 0.0],
+            resolution: 0.05,
+            height_px: 384.0,
+        };
+        // map_server: pixel (col,row) centre at x = ox + (col+½)r, y = oy + (H−row−½)r.
+        let m = f.to_map(pt(10.5, 20.5));
+        assert!((m.x - (-10.0 + 10.5 * 0.05)).abs() < 1e-12);
+        assert!((m.y - (-10.0 + (384.0 - 20.5) * 0.05)).abs() < 1e-12);
+        let turned = MapFrame {
+            origin: [1.0, 2.0, 0.7],
+            ..f
+        };
+        let p = pt(33.25, 101.5);
+        let back = turned.to_pixel(turned.to_map(p));
+        assert!((back - p).norm() < 1e-9);
+        // Right on screen is yaw 0, up on screen is +90°, plus the origin's θ.
+        assert!(f.yaw(1.0, 0.0).abs() < 1e-12);
+        assert!((f.yaw(0.0, -1.0) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        assert!((turned.yaw(1.0, 0.0) - 0.7).abs() < 1e-12);
+    }
+
+    #[test]
+    fn waypoints_head_to_the_next_point() {
+        let f = MapFrame::from_scale(0.5, 10.0);
+        let w = waypoints(
+            &[pt(0.0, 10.0), pt(4.0, 10.0), pt(4.0, 10.0), pt(4.0, 6.0)],
+            &f,
+        );
+        assert_eq!(w.len(), 3);
+        assert_eq!((w[0].x, w[0].y), (0.0, 0.0));
+        assert!(w[0].yaw.abs() < 1e-12);
+        assert!((w[1].yaw - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        assert!((w[2].y - 2.0).abs() < 1e-12 && (w[2].yaw - w[1].yaw).abs() < 1e-12);
+        let csv = waypoints_csv(&w);
+        assert_eq!(csv.lines().next(), Some("x,y,yaw"));
+        assert_eq!(csv.lines().nth(2), Some("2.0000,0.0000,1.57080"));
+        let yaml = waypoints_yaml(&w);
+        assert_eq!(yaml.matches("position:").count(), 3);
+        assert!(yaml.contains("z: 0.707107, w: 0.707107"), "{yaml}");
+    }
+
+    #[test]
+    fn bad_cell_counts_are_refused() {
+        assert!(matches!(
+            OccupancyMap::new(3, 3, vec![Cell::Free; 8]),
+            Err(Error::BadMap { .. })
+        ));
+        assert_eq!(OccupancyMap::new(0, 3, vec![]), Err(Error::EmptyImage));
+    }
+}

@@ -1,0 +1,449 @@
+//! Exact outlines of a map (beside stages 4–5, for maps instead of photos): the pixel-square
+//! outlines of the blocked pixels, found by crack following, with their holes, then a corner
+//! simplification that may only grow the blocked region.
+//!
+//! Coordinates are lattice points of the pixel-area frame: pixel (x, y) covers
+//! [x, x+1] × [y, y+1], y down. Blocked pixels are 4-connected (two blocked pixels that
+//! touch only at a corner are separate objects), so free space is 8-connected: a path may
+//! pass through a pixel corner between two blocked pixels, never through a blocked pixel.
+//! Every ring has the blocked region on its left as seen on screen: outer rings have a
+//! negative shoelace area (y down), hole rings a positive one, as in [`super::boundaries`].
+//!
+//! Simplification ([`simplify_outlines`]) replaces a run of corners by a chord when every
+//! skipped corner lies on the blocked side of the chord (or on it) within `tolerance` px,
+//! and the sliver between the chord and the pixel outline (the free area given up) holds
+//! no blocked pixel and no pixel another chord gave up. So every blocked pixel stays
+//! covered, walls never open, and simplified rings neither cross nor overlap.
+//!
+//! ```
+//! use turnpath::stages::outline::trace_outlines;
+//! // A 3×3 wall ring around one free pixel, and a one-pixel speck beside it.
+//! let blocked = [1, 1, 1, 0, 0,
+//!                1, 0, 1, 0, 1,
+//!                1, 1, 1, 0, 0];
+//! let o = trace_outlines(&blocked, 5, 3);
+//! assert_eq!(o.len(), 2);
+//! assert_eq!(o[0].outer.len(), 4);
+//! assert_eq!(o[0].holes, vec![vec![[1, 2], [2, 2], [2, 1], [1, 1]]]);
+//! assert_eq!(o[1].outer, vec![[4, 1], [4, 2], [5, 2], [5, 1]]);
+//! ```
+
+/// A lattice point (pixel corner) `[x, y]`.
+pub type Lattice = [i32; 2];
+
+/// One 4-connected blocked region: its outer ring and the rings of the free rooms inside it.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Outline {
+    /// Corners of the outer ring, blocked on the left (negative shoelace area, y down).
+    pub outer: Vec<Lattice>,
+    /// Corners of each hole's ring, blocked on the left (positive shoelace area).
+    pub holes: Vec<Vec<Lattice>>,
+}
+
+/// Most corners one chord may replace: bounds the work per chord.
+const MAX_SKIP: usize = 64;
+
+/// Twice the signed shoelace area of a lattice ring (y down: negative for outer rings).
+pub fn area2(ring: &[Lattice]) -> i64 {
+    let n = ring.len();
+    (0..n)
+        .map(|i| {
+            let (p, q) = (ring[i], ring[(i + 1) % n]);
+            p[0] as i64 * q[1] as i64 - q[0] as i64 * p[1] as i64
+        })
+        .sum()
+}
+
+/// Every blocked region of `blocked` (`width × height`, non-zero = blocked), in scan order
+/// of its first pixel, with its holes in scan order of their lowest rows.
+pub fn trace_outlines(blocked: &[u8], width: usize, height: usize) -> Vec<Outline> {
+    assert_eq!(blocked.len(), width * height, "blocked map size");
+    let (w, h) = (width as i32, height as i32);
+    let at =
+        |x: i32, y: i32| x >= 0 && y >= 0 && x < w && y < h && blocked[(y * w + x) as usize] != 0;
+    // The top edge of pixel i was traced (every ring has a westward top edge).
+    let mut top_done = vec![false; width * height];
+    let mut label = vec![u32::MAX; width * height];
+    let mut out: Vec<Outline> = Vec::new();
+    let mut stack = Vec::new();
+    for y in 0..h {
+        for x in 0..w {
+            let i = (y * w + x) as usize;
+            if !at(x, y) || at(x, y - 1) || top_done[i] {
+                continue;
+            }
+            let ring = follow(&at, width, [x + 1, y], &mut top_done);
+            if area2(&ring) < 0 {
+                flood(&at, width, x, y, out.len() as u32, &mut label, &mut stack);
+                out.push(Outline {
+                    outer: ring,
+                    holes: Vec::new(),
+                });
+            } else {
+                // A hole's rim: its region was met earlier in the scan (it lies above).
+                out[label[i] as usize].holes.push(ring);
+            }
+        }
+    }
+    out
+}
+
+/// Follow the crack ring through the westward top edge that starts at `start`.
+fn follow(
+    at: &dyn Fn(i32, i32) -> bool,
+    width: usize,
+    start: Lattice,
+    top_done: &mut [bool],
+) -> Vec<Lattice> {
+    let d0 = [-1, 0];
+    let (mut v, mut d) = (start, d0);
+    let mut ring = Vec::new();
+    loop {
+        if d == d0 {
+            top_done[v[1] as usize * width + v[0] as usize - 1] = true;
+        }
+        v = [v[0] + d[0], v[1] + d[1]];
+        // Left and right of d as seen on screen (y down).
+        let (l, r) = ([d[1], -d[0]], [-d[1], d[0]]);
+        // The pixel ahead on the given side of v: centre v + (d + side)/2.
+        let ahead = |s: Lattice| {
+            let px = v[0] + if d[0] + s[0] > 0 { 0 } else { -1 };
+            let py = v[1] + if d[1] + s[1] > 0 { 0 } else { -1 };
+            at(px, py)
+        };
+        // Blocked on the left: turn left when the pixel ahead-left is free (at a saddle
+        // too, which keeps diagonal blocked pixels apart), straight on when only the
+        // pixel ahead-right is free, else right.
+        let nd = if !ahead(l) {
+            l
+        } else if !ahead(r) {
+            d
+        } else {
+            r
+        };
+        if nd != d {
+            ring.push(v);
+        }
+        d = nd;
+        if v == start && d == d0 {
+            return ring;
+        }
+    }
+}
+
+/// Label the 4-connected blocked region of (x, y).
+fn flood(
+    at: &dyn Fn(i32, i32) -> bool,
+    width: usize,
+    x: i32,
+    y: i32,
+    id: u32,
+    label: &mut [u32],
+    stack: &mut Vec<(i32, i32)>,
+) {
+    stack.clear();
+    stack.push((x, y));
+    label[y as usize * width + x as usize] = id;
+    while let Some((x, y)) = stack.pop() {
+        for (nx, ny) in [(x - 1, y), (x + 1, y), (x, y - 1), (x, y + 1)] {
+            if at(nx, ny) && label[ny as usize * width + nx as usize] == u32::MAX {
+                label[ny as usize * width + nx as usize] = id;
+                stack.push((nx, ny));
+            }
+        }
+    }
+}
+
+/// Simplify every ring in place (see the module docs); `tolerance` ≤ 0 keeps every corner.
+pub fn simplify_outlines(
+    outlines: &mut [Outline],
+    blocked: &[u8],
+    width: usize,
+    height: usize,
+    tolerance: f64,
+) {
+    if tolerance <= 0.0 || !tolerance.is_finite() {
+        return;
+    }
+    let mut s = Simplifier {
+        blocked,
+        width,
+        height,
+        tolerance,
+        claimed: vec![false; width * height],
+        sliver: Vec::new(),
+        passing: Vec::new(),
+    };
+    for o in outlines.iter_mut() {
+        o.outer = s.ring(&o.outer);
+        for hole in &mut o.holes {
+            *hole = s.ring(hole);
+        }
+    }
+}
+
+struct Simplifier<'a> {
+    blocked: &'a [u8],
+    width: usize,
+    height: usize,
+    tolerance: f64,
+    /// Free pixels some chord has given up (in part).
+    claimed: Vec<bool>,
+    sliver: Vec<usize>,
+    passing: Vec<usize>,
+}
+
+/// Cross product (b − a) × (p − a): negative when p is left of a→b on screen (y down).
+fn cross(a: Lattice, b: Lattice, p: Lattice) -> i64 {
+    (b[0] - a[0]) as i64 * (p[1] - a[1]) as i64 - (b[1] - a[1]) as i64 * (p[0] - a[0]) as i64
+}
+
+fn dist_to_segment(p: Lattice, a: Lattice, b: Lattice) -> f64 {
+    let (dx, dy) = ((b[0] - a[0]) as f64, (b[1] - a[1]) as f64);
+    let (px, py) = ((p[0] - a[0]) as f64, (p[1] - a[1]) as f64);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 {
+        ((px * dx + py * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    ((px - t * dx).powi(2) + (py - t * dy).powi(2)).sqrt()
+}
+
+/// Even-odd test of the point (x + ½, y + ½) against a lattice polygon (never on it).
+fn centre_inside(x: i32, y: i32, poly: &[Lattice]) -> bool {
+    let (px, py) = (2 * x as i64 + 1, 2 * y as i64 + 1);
+    let n = poly.len();
+    let mut inside = false;
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        let (ax, ay, bx, by) = (
+            2 * a[0] as i64,
+            2 * a[1] as i64,
+            2 * b[0] as i64,
+            2 * b[1] as i64,
+        );
+        if (ay > py) != (by > py) {
+            // x of the edge at py, compared without division: px < ax + (py−ay)(bx−ax)/(by−ay).
+            let lhs = (px - ax) * (by - ay);
+            let rhs = (py - ay) * (bx - ax);
+            if (by > ay && lhs < rhs) || (by < ay && lhs > rhs) {
+                inside = !inside;
+            }
+        }
+    }
+    inside
+}
+
+impl Simplifier<'_> {
+    fn ring(&mut self, ring: &[Lattice]) -> Vec<Lattice> {
+        let n = ring.len();
+        if n <= 3 {
+            return ring.to_vec();
+        }
+        let at = |k: usize| ring[k % n];
+        let mut out = Vec::with_capacity(n);
+        let mut i = 0;
+        while i < n {
+            out.push(ring[i]);
+            // Corners whose chord passes the cheap tests for every skipped corner (not a
+            // monotone property: on a staircase only every other corner passes).
+            self.passing.clear();
+            for j in i + 2..=(i + MAX_SKIP).min(n) {
+                let (a, b) = (ring[i], at(j));
+                let ok = (i + 1..j).all(|k| {
+                    cross(a, b, ring[k]) <= 0 && dist_to_segment(ring[k], a, b) <= self.tolerance
+                });
+                if ok {
+                    self.passing.push(j);
+                }
+            }
+            // The farthest whose sliver is free of blocked and already given-up pixels.
+            let mut next = i + 1;
+            while let Some(j) = self.passing.pop() {
+                if self.take_sliver(&ring[i..j], at(j)) {
+                    next = j;
+                    break;
+                }
+            }
+            i = next;
+        }
+        if out.len() < 3 || area2(&out).signum() != area2(ring).signum() {
+            return ring.to_vec();
+        }
+        out
+    }
+
+    /// The pixels the sliver between `chain` (from its first corner) and the chord back from
+    /// `end` touches; claims them and says true when all are free and unclaimed.
+    fn take_sliver(&mut self, chain: &[Lattice], end: Lattice) -> bool {
+        let a = chain[0];
+        let mut poly: Vec<Lattice> = chain.to_vec();
+        poly.push(end);
+        self.sliver.clear();
+        // Pixels whose interior the chord crosses: they lie partly in the sliver.
+        let mut crossed = Vec::new();
+        chord_pixels(a, end, &mut crossed);
+        // Pixels the chord does not cross lie wholly inside or outside the sliver (the chain
+        // runs on pixel edges): test the centres of those that could be inside.
+        let (w, h) = (self.width as i32, self.height as i32);
+        let mut candidates = Vec::new();
+        if self.tolerance <= 1.0 {
+            // A sliver at most 1 px wide holds only pixels touching the chain.
+            for k in 0..chain.len() {
+                let (p, q) = (
+                    chain[k],
+                    if k + 1 < chain.len() {
+                        chain[k + 1]
+                    } else {
+                        end
+                    },
+                );
+                let steps = (q[0] - p[0]).abs().max((q[1] - p[1]).abs());
+                let d = [(q[0] - p[0]).signum(), (q[1] - p[1]).signum()];
+                for s in 0..=steps {
+                    let v = [p[0] + s * d[0], p[1] + s * d[1]];
+                    for (dx, dy) in [(-1, -1), (0, -1), (-1, 0), (0, 0)] {
+                        candidates.push((v[0] + dx, v[1] + dy));
+                    }
+                }
+            }
+        } else {
+            let (x0, x1) = (
+                poly.iter().map(|p| p[0]).min().unwrap(),
+                poly.iter().map(|p| p[0]).max().unwrap(),
+            );
+            let (y0, y1) = (
+                poly.iter().map(|p| p[1]).min().unwrap(),
+                poly.iter().map(|p| p[1]).max().unwrap(),
+            );
+            for y in y0..y1 {
+                for x in x0..x1 {
+                    candidates.push((x, y));
+                }
+            }
+        }
+        let inside = |x: i32, y: i32| x >= 0 && y >= 0 && x < w && y < h;
+        for &(x, y) in &crossed {
+            if !inside(x, y) {
+                return false; // the sliver would leave the map
+            }
+            self.sliver.push((y * w + x) as usize);
+        }
+        for (x, y) in candidates {
+            if inside(x, y) && centre_inside(x, y, &poly) {
+                self.sliver.push((y * w + x) as usize);
+            }
+        }
+        if self
+            .sliver
+            .iter()
+            .any(|&p| self.blocked[p] != 0 || self.claimed[p])
+        {
+            return false;
+        }
+        for &p in &self.sliver {
+            self.claimed[p] = true;
+        }
+        true
+    }
+}
+
+/// Pixels (x, y) whose open square the segment a→b crosses (exact, integer arithmetic).
+fn chord_pixels(a: Lattice, b: Lattice, out: &mut Vec<(i32, i32)>) {
+    let (a, b) = if a[0] <= b[0] { (a, b) } else { (b, a) };
+    let dx = (b[0] - a[0]) as i64;
+    let dy = (b[1] - a[1]) as i64;
+    if dx == 0 || dy == 0 {
+        return; // along a lattice line: no open square is crossed
+    }
+    for cx in a[0]..b[0] {
+        // y·dx at the column's two sides, relative to a.
+        let ya = a[1] as i64 * dx + (cx - a[0]) as i64 * dy;
+        let yb = ya + dy;
+        let (lo, hi) = (ya.min(yb), ya.max(yb));
+        // Rows r with r·dx < hi and (r + 1)·dx > lo.
+        let first = lo.div_euclid(dx);
+        let mut r = first;
+        while r * dx < hi {
+            if (r + 1) * dx > lo {
+                out.push((cx, r as i32));
+            }
+            r += 1;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    use super::*;
+
+    fn grid(rows: &[&str]) -> (Vec<u8>, usize, usize) {
+        let w = rows[0].len();
+        let b = rows
+            .iter()
+            .flat_map(|r| r.bytes().map(|c| (c == b'#') as u8))
+            .collect();
+        (b, w, rows.len())
+    }
+
+    #[test]
+    fn diagonal_pixels_are_separate_and_touch_at_a_corner() {
+        let (b, w, h) = grid(&["#.", ".#"]);
+        let o = trace_outlines(&b, w, h);
+        assert_eq!(o.len(), 2);
+        assert!(o.iter().all(|o| o.outer.len() == 4 && o.holes.is_empty()));
+        assert!(o[0].outer.contains(&[1, 1]) && o[1].outer.contains(&[1, 1]));
+    }
+
+    #[test]
+    fn rings_islands_and_saddles() {
+        let (b, w, h) = grid(&[
+            "#######", //
+            "#.....#", "#.###.#", "#.#.#.#", "#.###.#", "#.....#", "#######",
+        ]);
+        let o = trace_outlines(&b, w, h);
+        assert_eq!(o.len(), 2, "{o:?}");
+        assert_eq!(o[0].holes.len(), 1);
+        assert_eq!(o[1].holes.len(), 1, "the island has its own room");
+        assert!(area2(&o[0].outer) < 0 && area2(&o[0].holes[0]) > 0);
+        assert_eq!(area2(&o[1].holes[0]), 2);
+        // A room joined to the outside through a diagonal step only is still a hole of
+        // nothing: free space is 8-connected, so the wall's outer ring runs through it.
+        let (b, w, h) = grid(&["###", "#.#", "##."]);
+        let o = trace_outlines(&b, w, h);
+        assert_eq!(o.len(), 1);
+        assert!(o[0].holes.is_empty(), "{o:?}");
+    }
+
+    #[test]
+    fn staircase_becomes_one_chord_without_losing_a_pixel() {
+        let n = 40;
+        let mut b = vec![0u8; n * n];
+        for y in 0..n {
+            for x in 0..=y {
+                b[y * n + x] = 1;
+            }
+        }
+        let mut o = trace_outlines(&b, n, n);
+        assert!(o[0].outer.len() >= 2 * n);
+        simplify_outlines(&mut o, &b, n, n, 1.0);
+        assert!(o[0].outer.len() <= 6, "{:?}", o[0].outer);
+    }
+
+    #[test]
+    fn chord_pixels_are_the_crossed_squares() {
+        let mut v = Vec::new();
+        chord_pixels([0, 0], [2, 2], &mut v);
+        assert_eq!(v, vec![(0, 0), (1, 1)]);
+        v.clear();
+        chord_pixels([0, 0], [2, 1], &mut v);
+        assert_eq!(v, vec![(0, 0), (1, 0)]);
+        v.clear();
+        chord_pixels([0, 2], [3, 0], &mut v);
+        assert_eq!(v, vec![(0, 1), (1, 0), (1, 1), (2, 0)]);
+    }
+}
