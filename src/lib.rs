@@ -17,6 +17,9 @@
 //! | 8 | forbidden paths, graph        | [`stages::visibility`] (folder: grid, sweep, concave, cache, reference, explain) | [`stages::visibility::VisibilityGraph`] | formulas 11–15 |
 //! | 9 | Dijkstra, modified Dijkstra   | [`stages::path`]               | [`stages::path::SearchResult`] | Fig. 9          |
 //!
+//! Maps (≤ 3 grey levels, ROS and Moving AI grids) take [`stages::outline`] instead of
+//! stages 4–5: exact pixel outlines with holes, simplified only outward.
+//!
 //! Beside them: [`stages::union`] (exact union of concave bands that touch or overlap,
 //! used by stage 6 without `convexify`), [`stages::smooth`] (car-like arcs on the path,
 //! after stage 9) and [`stages::visibility::VisibilityCache`] (stage 8 reused while the

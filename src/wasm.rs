@@ -47,6 +47,8 @@ pub struct Engine {
     /// Whether plans build the whole visibility graph (for the layers and the teaching
     /// panel that show it) or only what the query needs.
     full_graph: bool,
+    /// The last map opened (PGM with or without YAML, or Moving AI grid).
+    map: Option<crate::scene::occupancy::OccupancyMap>,
 }
 
 #[wasm_bindgen]
@@ -60,6 +62,7 @@ impl Engine {
             plan: None,
             planner: Planner::default(),
             full_graph: true,
+            map: None,
         }
     }
 }
@@ -622,4 +625,121 @@ pub fn decode_link(hash: &str) -> Result<String, JsError> {
         scene.to_json(),
         view.to_json()
     ))
+}
+
+// ---- maps: ROS map_server PGM (+ YAML), Moving AI grids, waypoints -------------------
+
+#[wasm_bindgen]
+impl Engine {
+    /// Open a ROS map: the PGM's bytes and, when the user gave it, the YAML's text ("" for
+    /// none: map_server's default thresholds, no scale, no frame). `options_json` is the
+    /// detection options (`simplify`, `unknown_free` apply). Returns the scene JSON
+    /// (version 2: rooms as holes, `bounded`, `scale_m_per_px` and `frame` from the YAML);
+    /// on error the map opened before stays.
+    pub fn open_pgm(
+        &mut self,
+        pgm: &[u8],
+        yaml: &str,
+        options_json: &str,
+    ) -> Result<String, JsError> {
+        use crate::scene::ros;
+        let opts = crate::detect::DetectOptions::from_json(options_json).map_err(js_error)?;
+        let yaml = if yaml.trim().is_empty() {
+            None
+        } else {
+            Some(ros::parse_yaml(yaml).map_err(js_error)?)
+        };
+        let map = ros::ros_map(&ros::parse_pgm(pgm).map_err(js_error)?, yaml.as_ref())
+            .map_err(js_error)?;
+        let json = map.scene_json(opts.unknown_free, opts.simplify);
+        self.map = Some(map);
+        Ok(json)
+    }
+
+    /// Open a Moving AI `.map` text with each cell `cell_px` pixels (0: the default, 2).
+    /// Returns the scene JSON as [`Engine::open_pgm`] does; on error the map stays.
+    pub fn open_movingai(
+        &mut self,
+        text: &str,
+        cell_px: u32,
+        options_json: &str,
+    ) -> Result<String, JsError> {
+        use crate::scene::movingai;
+        let opts = crate::detect::DetectOptions::from_json(options_json).map_err(js_error)?;
+        let n = if cell_px == 0 {
+            movingai::CELL_PX_DEFAULT
+        } else {
+            cell_px as usize
+        };
+        let map = movingai::parse_movingai(text, n).map_err(js_error)?;
+        let json = map.scene_json(opts.unknown_free, opts.simplify);
+        self.map = Some(map);
+        Ok(json)
+    }
+
+    /// The "image" field of the YAML text (the PGM it names), to find the file that goes
+    /// with a dropped YAML.
+    pub fn yaml_image(yaml: &str) -> Result<String, JsError> {
+        Ok(crate::scene::ros::parse_yaml(yaml).map_err(js_error)?.image)
+    }
+
+    /// The opened map as RGBA (free 254, unknown 205, occupied 0); empty when none.
+    pub fn map_rgba(&self) -> Vec<u8> {
+        self.map.as_ref().map_or(Vec::new(), |m| m.rgba())
+    }
+
+    pub fn map_width(&self) -> u32 {
+        self.map.as_ref().map_or(0, |m| m.width as u32)
+    }
+
+    pub fn map_height(&self) -> u32 {
+        self.map.as_ref().map_or(0, |m| m.height as u32)
+    }
+
+    /// The stored scene's map frame as `[origin_x, origin_y, yaw, resolution, height_px]`
+    /// (a picture with only a scale gets its bottom-left corner as origin); empty when the
+    /// scene has neither.
+    pub fn map_frame(&self) -> Vec<f64> {
+        self.frame().map_or(Vec::new(), |f| {
+            vec![
+                f.origin[0],
+                f.origin[1],
+                f.origin[2],
+                f.resolution,
+                f.height_px,
+            ]
+        })
+    }
+
+    /// Pixel point → map point in metres `[x, y]` (empty without a frame), for the cursor.
+    pub fn to_map(&self, x: f64, y: f64) -> Vec<f64> {
+        self.frame().map_or(Vec::new(), |f| {
+            let m = f.to_map(crate::geom::pt(x, y));
+            vec![m.x, m.y]
+        })
+    }
+
+    /// The last plan's path as waypoints in metres with headings: CSV (`x,y,yaw`) when
+    /// `yaml` is false, a YAML list of poses when true; "" without a frame or a path.
+    pub fn waypoints(&self, yaml: bool) -> String {
+        use crate::scene::occupancy::{waypoints, waypoints_csv, waypoints_yaml};
+        let (Some(f), Some(plan)) = (self.frame(), self.plan.as_ref()) else {
+            return String::new();
+        };
+        if !plan.reachable {
+            return String::new();
+        }
+        let poses = waypoints(&plan.path, &f);
+        if yaml {
+            waypoints_yaml(&poses)
+        } else {
+            waypoints_csv(&poses)
+        }
+    }
+}
+
+impl Engine {
+    fn frame(&self) -> Option<crate::scene::occupancy::MapFrame> {
+        crate::scene::occupancy::scene_frame(self.scene.as_ref()?)
+    }
 }

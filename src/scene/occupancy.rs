@@ -142,6 +142,16 @@ impl MapFrame {
     }
 }
 
+/// The frame waypoints use for a scene: its map frame, else (a picture with a scale) one
+/// with the origin at the picture's bottom-left corner; `None` without either.
+pub fn scene_frame(scene: &crate::scene::Scene) -> Option<MapFrame> {
+    scene.frame.or_else(|| {
+        scene
+            .scale_m_per_px
+            .map(|r| MapFrame::from_scale(r, scene.height))
+    })
+}
+
 /// One pose on a path in the map frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Waypoint {
@@ -230,6 +240,72 @@ impl MapObstacles {
     }
 }
 
+impl MapObstacles {
+    /// The scene for these obstacles in the agreed scene JSON version 2: an obstacle with
+    /// rooms is `{"outer":[[x,y],…],"holes":[[[x,y],…],…]}`, one without is `[[x,y],…]`;
+    /// `"bounded":true` (the map's edge is a wall), `scale_m_per_px` and `frame` when
+    /// known. Pixel-area frame, y down.
+    pub fn scene_json(
+        &self,
+        width: usize,
+        height: usize,
+        start: Point,
+        goal: Point,
+        scale_m_per_px: Option<f64>,
+        frame: Option<&MapFrame>,
+    ) -> String {
+        use std::fmt::Write;
+        let n = |v: f64| serde_json::to_string(&v).unwrap_or_else(|_| "0".into());
+        let ring = |s: &mut String, r: &[Point]| {
+            s.push('[');
+            for (j, p) in r.iter().enumerate() {
+                if j > 0 {
+                    s.push(',');
+                }
+                let _ = write!(s, "[{},{}]", n(p.x), n(p.y));
+            }
+            s.push(']');
+        };
+        let mut s = format!(
+            r#"{{"version":2,"width":{width},"height":{height},"bounded":true,"start":[{},{}],"goal":[{},{}],"obstacles":["#,
+            n(start.x),
+            n(start.y),
+            n(goal.x),
+            n(goal.y)
+        );
+        for (i, o) in self.obstacles.iter().enumerate() {
+            if i > 0 {
+                s.push(',');
+            }
+            let holes = self.holes.get(i).map_or(&[][..], Vec::as_slice);
+            if holes.is_empty() {
+                ring(&mut s, o);
+                continue;
+            }
+            s.push_str(r#"{"outer":"#);
+            ring(&mut s, o);
+            s.push_str(r#","holes":["#);
+            for (k, h) in holes.iter().enumerate() {
+                if k > 0 {
+                    s.push(',');
+                }
+                ring(&mut s, h);
+            }
+            s.push_str("]}");
+        }
+        // Maps keep their concave walls: a wall around a room is never its hull.
+        s.push_str(r#"],"convexify":false"#);
+        if let Some(m) = scale_m_per_px {
+            let _ = write!(s, r#","scale_m_per_px":{}"#, n(m));
+        }
+        if let Some(f) = frame {
+            let _ = write!(s, r#","frame":{}"#, f.to_json());
+        }
+        s.push('}');
+        s
+    }
+}
+
 fn ring_points(ring: &[Lattice]) -> Polygon {
     ring.iter()
         .map(|p| Point::new(p[0] as f64, p[1] as f64))
@@ -284,6 +360,54 @@ impl OccupancyMap {
             self.height,
             tolerance,
         )
+    }
+
+    /// Centres of the first and the last free pixel in scan order (a start and a goal in
+    /// the free space for a map just opened), or the image's corners when none is free.
+    pub fn free_ends(&self, unknown_free: bool) -> (Point, Point) {
+        let blocked = self.blocked(unknown_free);
+        let centre =
+            |i: usize| Point::new((i % self.width) as f64 + 0.5, (i / self.width) as f64 + 0.5);
+        match (
+            blocked.iter().position(|&b| b == 0),
+            blocked.iter().rposition(|&b| b == 0),
+        ) {
+            (Some(a), Some(b)) => (centre(a), centre(b)),
+            _ => (
+                Point::new(0.0, 0.0),
+                Point::new(self.width as f64, self.height as f64),
+            ),
+        }
+    }
+
+    /// The scene JSON (version 2, see [`MapObstacles::scene_json`]) of this map: exact
+    /// obstacles simplified by `tolerance` px, start and goal from [`Self::free_ends`].
+    pub fn scene_json(&self, unknown_free: bool, tolerance: f64) -> String {
+        let (start, goal) = self.free_ends(unknown_free);
+        self.obstacles(unknown_free, tolerance).scene_json(
+            self.width,
+            self.height,
+            start,
+            goal,
+            self.resolution,
+            self.frame.as_ref(),
+        )
+    }
+
+    /// The map as an RGBA picture in map_server's grey levels (free 254, unknown 205,
+    /// occupied 0), for showing it under the scene.
+    pub fn rgba(&self) -> Vec<u8> {
+        self.cells
+            .iter()
+            .flat_map(|c| {
+                let g = match c {
+                    Cell::Free => 254,
+                    Cell::Unknown => 205,
+                    Cell::Occupied => 0,
+                };
+                [g, g, g, 255]
+            })
+            .collect()
     }
 
     /// Each cell as `n × n` pixels (a Moving AI cell is 2 px by default); the resolution
@@ -376,6 +500,37 @@ mod tests {
         let yaml = waypoints_yaml(&w);
         assert_eq!(yaml.matches("position:").count(), 3);
         assert!(yaml.contains("z: 0.707107, w: 0.707107"), "{yaml}");
+    }
+
+    #[test]
+    fn scene_json_has_rooms_as_holes() {
+        use crate::scene::ros::{parse_pgm, ros_map};
+        // A walled room with a pillar, 8-bit P5, no YAML: no scale, no frame.
+        let mut px = vec![254u8; 6 * 5];
+        for (i, v) in px.iter_mut().enumerate() {
+            let (x, y) = (i % 6, i / 6);
+            if x == 0 || y == 0 || x == 5 || y == 4 || (x, y) == (2, 2) {
+                *v = 0;
+            }
+        }
+        let mut bytes = b"P5 6 5 255\n".to_vec();
+        bytes.extend_from_slice(&px);
+        let map = ros_map(&parse_pgm(&bytes).unwrap(), None).unwrap();
+        let v: serde_json::Value = serde_json::from_str(&map.scene_json(false, 1.0)).unwrap();
+        assert_eq!(v["version"], 2);
+        assert_eq!(v["bounded"], true);
+        assert_eq!(v["start"], serde_json::json!([1.5, 1.5]));
+        assert_eq!(v["goal"], serde_json::json!([4.5, 3.5]));
+        let obs = v["obstacles"].as_array().unwrap();
+        assert_eq!(obs.len(), 2);
+        assert_eq!(obs[0]["holes"].as_array().unwrap().len(), 1);
+        assert_eq!(
+            obs[1].as_array().unwrap().len(),
+            4,
+            "the pillar is a plain ring"
+        );
+        assert!(v.get("frame").is_none() && v.get("scale_m_per_px").is_none());
+        assert_eq!(map.rgba().len(), 6 * 5 * 4);
     }
 
     #[test]
