@@ -47,8 +47,9 @@ pub enum ImageKind {
 
 /// Images with at most this many grey levels are maps (binary, or free/unknown/occupied).
 pub const MAP_MAX_GREY_LEVELS: usize = 3;
-/// Default corner simplification tolerance for maps, in px.
-pub const SIMPLIFY_PX_DEFAULT: f64 = 1.0;
+/// Default corner simplification tolerance for maps, in px: a digital straight line's
+/// steps lie up to about 1.4 px from the line through its outer corners.
+pub const SIMPLIFY_PX_DEFAULT: f64 = 1.5;
 /// Largest corner simplification tolerance for maps, in px.
 pub const SIMPLIFY_PX_MAX: f64 = 2.0;
 

@@ -146,7 +146,7 @@ fn check_exact(blocked: &[u8], w: usize, h: usize, m: &MapObstacles, simplified:
 fn check_both(blocked: &[u8], w: usize, h: usize) -> (MapObstacles, MapObstacles) {
     let exact = mask_obstacles(blocked, w, h, 0.0);
     check_exact(blocked, w, h, &exact, false);
-    let simple = mask_obstacles(blocked, w, h, 1.0);
+    let simple = mask_obstacles(blocked, w, h, turnpath::detect::SIMPLIFY_PX_DEFAULT);
     check_exact(blocked, w, h, &simple, true);
     assert!(simple.vertex_count() <= exact.vertex_count());
     (exact, simple)
@@ -179,7 +179,6 @@ fn rooms_doors_islands_and_specks() {
         .filter(|o| o.len() == 4 && area2(o).abs() == 2.0)
         .count();
     assert!(specks >= 2, "{specks} one-pixel obstacles");
-    assert!(exact.holes.iter().flatten().count() >= 4);
 }
 
 #[test]

@@ -206,15 +206,13 @@ macro_rules! table_cases {
             fn clean_hard() {
                 let (w, h, t) = data();
                 let rgba = render(&t, w, h, DARK, WHITE, false);
-                check(
-                    "clean hard",
-                    &t,
-                    &rgba,
-                    w,
-                    h,
-                    &DetectOptions::default(),
-                    0.5,
-                );
+                // Two grey levels make a map by default (exact pixel outlines); this
+                // checks the paper's photo pipeline on a hard-edged picture.
+                let photo = DetectOptions {
+                    kind: turnpath::detect::ImageKind::Photo,
+                    ..DetectOptions::default()
+                };
+                check("clean hard", &t, &rgba, w, h, &photo, 0.5);
             }
 
             #[test]

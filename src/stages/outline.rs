@@ -317,9 +317,16 @@ impl Simplifier<'_> {
                 poly.iter().map(|p| p[1]).min().unwrap(),
                 poly.iter().map(|p| p[1]).max().unwrap(),
             );
+            // Wider slivers: every pixel of the box whose centre is near the chord's line.
+            let (dx, dy) = ((end[0] - a[0]) as f64, (end[1] - a[1]) as f64);
+            let len = (dx * dx + dy * dy).sqrt().max(1e-9);
+            let reach = self.tolerance + 0.75;
             for y in y0..y1 {
                 for x in x0..x1 {
-                    candidates.push((x, y));
+                    let (px, py) = (x as f64 + 0.5 - a[0] as f64, y as f64 + 0.5 - a[1] as f64);
+                    if (dx * py - dy * px).abs() / len <= reach {
+                        candidates.push((x, y));
+                    }
                 }
             }
         }
