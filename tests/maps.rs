@@ -246,7 +246,10 @@ fn spikes_unknown_band_and_free_space_at_the_edge() {
         b[y * w + x] = 1;
     }
     let (_, simple) = check_both(&b, w, h);
-    assert!(simple.obstacles.len() >= 4 + 1);
+    assert!(
+        simple.obstacles.len() >= 5,
+        "the walls, the band and three specks"
+    );
 }
 
 #[test]
