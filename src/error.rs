@@ -26,6 +26,8 @@ pub enum Error {
     /// A map file (PGM, map_server YAML, Moving AI `.map`) is malformed; `what` names the
     /// file part or field, e.g. `map.yaml: resolution` or `row 3`.
     BadMap { what: String, message: String },
+    /// An SVG drawing cannot be a map; `element` names it, e.g. `path#wall (line 12)`.
+    BadSvg { element: String, message: String },
 }
 
 impl fmt::Display for Error {
@@ -54,6 +56,13 @@ impl fmt::Display for Error {
             }
             Error::BadLink(why) => write!(f, "this share link cannot be opened: {why}"),
             Error::BadMap { what, message } => write!(f, "map: {what}: {message}"),
+            Error::BadSvg { element, message } => {
+                if element.is_empty() {
+                    write!(f, "svg: {message}")
+                } else {
+                    write!(f, "svg: {element}: {message}")
+                }
+            }
         }
     }
 }

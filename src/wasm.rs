@@ -15,6 +15,49 @@ use crate::plan::{GraphMode, PlanOptions, Planner, QueryBuild};
 use crate::scene::Scene;
 use crate::stages::visibility::CachedBuild;
 
+// ---- panics: the message, not just "RuntimeError: unreachable" -------------------------
+
+/// The last panic's message, for the page to show (a panic aborts the call that made it).
+static LAST_PANIC: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
+
+/// Runs when the module is instantiated: a panic writes its message and place to the
+/// console (through web-sys) and keeps it for [`last_panic`].
+#[wasm_bindgen(start)]
+pub fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        let what = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "a panic without a message".into());
+        let at = info
+            .location()
+            .map(|l| format!(" (at {}:{})", l.file(), l.line()))
+            .unwrap_or_default();
+        let message = format!("{what}{at}");
+        web_sys::console::error_1(&JsValue::from_str(&format!(
+            "turnpath engine panicked: {message}"
+        )));
+        if let Ok(mut last) = LAST_PANIC.lock() {
+            *last = Some(message);
+        }
+    }));
+}
+
+/// The message of the last panic, if there was one (the page shows it in its alert).
+#[wasm_bindgen]
+pub fn last_panic() -> Option<String> {
+    LAST_PANIC.lock().ok().and_then(|l| l.clone())
+}
+
+/// Panic with `message`: exists so the tests can check, end to end, that a panic reaches
+/// the console and the page's alert with its message.
+#[wasm_bindgen]
+pub fn debug_panic(message: &str) {
+    panic!("{message}");
+}
+
 /// Milliseconds from the host's monotonic clock (`performance.now()` in a page, a worker
 /// or Node); `std::time::Instant` is not available on wasm32-unknown-unknown.
 pub(crate) fn now_ms() -> f64 {
@@ -394,6 +437,11 @@ impl Engine {
         };
         scene.start = start;
         scene.goal = goal;
+        // Holes travel only in the scene JSON: an edit that changes the obstacle count
+        // (added or deleted obstacle) drops them rather than pairing rooms with the wrong wall.
+        if scene.holes.len() != obstacles.len() {
+            scene.holes.clear();
+        }
         scene.obstacles = obstacles;
         scene.validate().map_err(js_error)?;
         self.scene = Some(scene);
@@ -426,6 +474,15 @@ impl Engine {
     /// A* over the graph expanded on demand, kept while only the start or goal moves).
     pub fn set_full_graph(&mut self, on: bool) {
         self.full_graph = on;
+    }
+
+    /// Which graph the last plan's `visible_edges` are: "full", or "query" (the edges of
+    /// the nodes the search expanded).
+    pub fn graph_mode(&self) -> String {
+        self.plan
+            .as_ref()
+            .map_or("full", |p| p.graph.name())
+            .to_string()
     }
 
     /// How the last plan's query graph was made: "none" (the plan built the full graph),
@@ -569,19 +626,32 @@ impl Engine {
             .map_or_else(|| "[]".into(), |p| p.labels_json())
     }
 
-    /// The search's steps (see `Plan::search_trace_json`; empty above 500 nodes).
+    /// The search's steps, 0-based, each with its kind in `"event"` (see
+    /// `Plan::search_trace_json`; empty above 500 nodes).
     pub fn search_trace_json(&self) -> String {
         self.plan
             .as_ref()
             .map_or_else(|| "[]".into(), |p| p.search_trace_json())
     }
 
-    /// Why segment a–b (0-based nodes) is or is not forbidden (see `Plan::explain_segment_json`).
+    /// Why segment a–b (0-based nodes) is or is not forbidden: both tests, the exact one's
+    /// entry and exit, the paper's detection points (see `teach::SegmentExplanation`).
     pub fn explain_segment_json(&self, a: u32, b: u32) -> String {
         self.plan.as_ref().map_or_else(
             || "null".into(),
             |p| p.explain_segment_json(a as usize, b as usize),
         )
+    }
+
+    /// Each node's banded obstacle and vertex, flat `[obstacle, vertex, …]` per node D1 … Dk
+    /// (`-1, -1` for the start and the goal): what the teaching panel names edges by.
+    pub fn node_obstacles(&self) -> Vec<i32> {
+        self.plan.as_ref().map_or_else(Vec::new, |p| {
+            p.node_owners()
+                .iter()
+                .flat_map(|o| o.map_or([-1, -1], |(pi, vi)| [pi as i32, vi as i32]))
+                .collect()
+        })
     }
 
     /// Pairs where the paper's test and the exact one disagree (empty above 300 nodes).
@@ -741,5 +811,38 @@ impl Engine {
 impl Engine {
     fn frame(&self) -> Option<crate::scene::occupancy::MapFrame> {
         crate::scene::occupancy::scene_frame(self.scene.as_ref()?)
+    }
+}
+
+// ---- defaults the app builds its controls from -----------------------------------------
+
+/// Detection defaults and ranges as JSON ([`DetectOptions::limits_json`](crate::detect::DetectOptions::limits_json)):
+/// the app's detection fields take their min, max and starting value from here, so the app
+/// and the CLI start from the same settings.
+#[wasm_bindgen(js_name = detectLimits)]
+pub fn detect_limits() -> String {
+    crate::detect::DetectOptions::limits_json()
+}
+
+/// The layers a new map shows (`Layers::default`), as the share link's layer JSON
+/// (`{"image":true,…,"labels":false}`).
+#[wasm_bindgen(js_name = defaultLayers)]
+pub fn default_layers() -> String {
+    let ui: serde_json::Value =
+        serde_json::from_str(&crate::scene::link::ViewSettings::default().to_json())
+            .unwrap_or_default();
+    ui["layers"].to_string()
+}
+
+// ---- SVG drawings -----------------------------------------------------------------------
+
+#[wasm_bindgen]
+impl Engine {
+    /// An SVG drawing as scene JSON ([`crate::scene::svg::import_svg`]); the engine's state
+    /// is unchanged, so a refused drawing leaves the map as it was.
+    pub fn import_svg(&self, svg: &str) -> Result<String, JsError> {
+        crate::scene::svg::import_svg(svg)
+            .map(|s| s.to_json())
+            .map_err(js_error)
     }
 }

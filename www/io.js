@@ -1,14 +1,17 @@
 // @ts-check
 // Getting maps in and out: file inputs, drag-and-drop, paste; PNG / SVG / scene JSON
 // downloads; scene JSON import; the share link button.
-import { sceneSVG } from './render.js';
+import { scenePNG, sceneSVG } from './render.js';
+import * as share from './share.js';
 
 /** @param {string} id */
 const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
 
 const MAX_SCENE_BYTES = 20_000_000;
 
-/** @param {any} app */
+/** @typedef {import('./main.js').App} App */
+
+/** @param {App} app */
 export function setupIO(app) {
   const image = /** @type {HTMLInputElement} */ (el('open-image'));
   image.addEventListener('change', () => {
@@ -58,27 +61,42 @@ export function setupIO(app) {
     }
   });
 
-  el('export-png').addEventListener('click', () => {
-    app.canvas.toBlob((/** @type {Blob|null} */ b) => {
-      if (b) download(b, 'turnpath-view.png');
-      else app.alert('The view could not be saved as PNG.');
-    }, 'image/png');
+  // Exports for slides: the map as drawn, every visible layer and teaching overlay, framed
+  // without the page around it; the PNG at 1×, 2× or 4× its size on screen.
+  const pngButton = el('export-png');
+  pngButton.textContent = 'PNG of map';
+  const factor = document.createElement('select');
+  factor.id = 'export-scale';
+  factor.setAttribute('aria-label', 'PNG size');
+  for (const f of [1, 2, 4]) factor.append(new Option(`${f}×`, String(f), f === 2, f === 2));
+  pngButton.after(factor);
+  /** What the canvas shows, for an export. */
+  const state = () => ({
+    scene: app.editor.scene, plan: app.plan, detection: app.detection, layers: app.ui.layers,
+    selected: -1, hover: null, draft: null, draftCursor: null, overlays: app.overlays,
+  });
+  pngButton.addEventListener('click', async () => {
+    const f = Number(factor.value) || 1;
+    try {
+      const blob = await scenePNG(app.view, state(), f);
+      download(blob, `turnpath-map@${f}x.png`);
+    } catch (e) {
+      app.alert(`The map could not be saved as PNG: ${e instanceof Error ? e.message : String(e)}`);
+    }
+    app.redraw(); // the overlays drew into the export's frame
   });
   el('export-svg').addEventListener('click', () => {
-    const svg = sceneSVG(app.editor.scene, app.plan, app.ui.layers);
-    download(new Blob([svg], { type: 'image/svg+xml' }), 'turnpath-scene.svg');
+    const svg = sceneSVG(app.view, state());
+    download(new Blob([svg], { type: 'image/svg+xml' }), 'turnpath-map.svg');
+    app.redraw();
   });
   el('export-json').addEventListener('click', () => {
     download(new Blob([JSON.stringify(app.editor.scene, null, 1)], { type: 'application/json' }), 'turnpath-scene.json');
   });
   el('copy-link').addEventListener('click', async () => {
     const note = el('share-note');
-    if (!app.share?.copyLink) {
-      note.textContent = 'Share links are not part of this build yet.';
-      return;
-    }
     try {
-      const r = await app.share.copyLink(app.shareState ?? { scene: app.editor.scene, ui: app.uiState() }, app.shareApi);
+      const r = await share.copyLink(app.shareState, app.shareApi);
       note.textContent = r.message;
       app.notice(r.message);
     } catch (e) {
@@ -101,7 +119,7 @@ function download(blob, name) {
 
 /**
  * Restore a scene JSON file. The engine validates it; on any problem the map stays.
- * @param {any} app @param {Blob} file
+ * @param {App} app @param {Blob} file
  */
 export async function openSceneFile(app, file) {
   if (file.size > MAX_SCENE_BYTES) {
@@ -121,31 +139,65 @@ export async function openSceneFile(app, file) {
     return;
   }
   if (typeof scene.width !== 'number' || typeof scene.height !== 'number') {
-    const all = [scene.start, scene.goal, ...scene.obstacles.flat()];
-    scene.width = Math.ceil(Math.max(...all.map((/** @type {number[]} */ p) => p[0])) * 1.05) || 100;
-    scene.height = Math.ceil(Math.max(...all.map((/** @type {number[]} */ p) => p[1])) * 1.05) || 100;
+    // A loop, not Math.max(...points): a spread of a large scene overflows the call stack.
+    let x = Math.max(scene.start[0], scene.goal[0]);
+    let y = Math.max(scene.start[1], scene.goal[1]);
+    for (const poly of scene.obstacles) {
+      for (const p of poly) {
+        if (p[0] > x) x = p[0];
+        if (p[1] > y) y = p[1];
+      }
+    }
+    scene.width = Math.ceil(x * 1.05) || 100;
+    scene.height = Math.ceil(y * 1.05) || 100;
   }
+  loadScene(app, scene, 'That scene');
+}
+
+/** Hand a scene to the engine and, if it takes it, to the editor; else the map stays. @param {any} app @param {any} scene @param {string} what */
+function loadScene(app, scene, what) {
   scene.version = 1;
   try {
     app.engine.update(scene); // the engine's own validation, with its message
   } catch (e) {
-    app.alert(`That scene cannot be planned: ${e instanceof Error ? e.message : String(e)}. The map is unchanged.`);
+    app.alert(`${what} cannot be planned: ${e instanceof Error ? e.message : String(e)}. The map is unchanged.`);
     app.engine.key = null;
     return;
   }
+  app.newMap = true;
   app.editor.load(scene, false);
 }
 
-/** A first shape check, so a wrong file gets a clear message. @param {any} s */
+/**
+ * Open an SVG drawing (Inkscape, draw.io) as a map: the engine turns its polygons, rects and
+ * straight paths into obstacles, or names the element it cannot read; the map stays then.
+ * @param {import('./main.js').App} app @param {Blob} file
+ */
+export async function openSvgFile(app, file) {
+  if (file.size > MAX_SCENE_BYTES) {
+    app.alert('That drawing is too large (over 20 MB); the map is unchanged.');
+    return;
+  }
+  let scene;
+  try {
+    scene = app.engine.importSvg(await file.text());
+  } catch (e) {
+    app.alert(`That drawing cannot be a map: ${e instanceof Error ? e.message : String(e)}. The map is unchanged.`);
+    return;
+  }
+  loadScene(app, scene, 'That drawing');
+}
+
+/** A first shape check, so a wrong file gets a clear message. @param {Record<string, unknown>} s */
 function checkScene(s) {
-  const pt = (/** @type {any} */ p) => Array.isArray(p) && p.length === 2 && p.every((v) => typeof v === 'number' && Number.isFinite(v));
+  const pt = (/** @type {unknown} */ p) => Array.isArray(p) && p.length === 2 && p.every((v) => typeof v === 'number' && Number.isFinite(v));
   if (!s || typeof s !== 'object' || Array.isArray(s)) return 'it is not a JSON object';
   if (s.version !== undefined && s.version !== 1) return `its version ${String(s.version)} is not one this app reads`;
   if (!pt(s.start)) return '“start” must be [x, y]';
   if (!pt(s.goal)) return '“goal” must be [x, y]';
   if (!Array.isArray(s.obstacles)) return '“obstacles” must be a list of polygons';
   for (let i = 0; i < s.obstacles.length; i++) {
-    const p = s.obstacles[i];
+    const p = /** @type {unknown[]} */ (s.obstacles)[i];
     if (!Array.isArray(p) || !p.every(pt)) return `obstacles[${i}] must be a list of [x, y] points`;
   }
   return null;

@@ -60,6 +60,7 @@ impl Vehicle {
                 message: message.into(),
             })
         };
+        use crate::limits::*;
         for (name, v) in [
             ("wheelbase_m", self.wheelbase_m),
             ("tread_m", self.tread_m),
@@ -74,12 +75,15 @@ impl Vehicle {
             if v < 0.0 || (v == 0.0 && name != "tread_m") {
                 return bad(name, "must be positive");
             }
-        }
-        if self.max_steer_deg >= 90.0 {
-            return bad("max_steer_deg", "must be below 90 degrees");
-        }
-        if self.turn_angle_deg > 180.0 {
-            return bad("turn_angle_deg", "must be at most 180 degrees");
+            let field = format!("vehicle.{name}");
+            match name {
+                "max_steer_deg" => in_range(v, MIN_STEER_DEG, MAX_STEER_DEG, "°", &field)?,
+                "turn_angle_deg" => {
+                    in_range(v, MIN_TURN_ANGLE_DEG, MAX_TURN_ANGLE_DEG, "°", &field)?
+                }
+                "tread_m" if v == 0.0 => {}
+                _ => in_range(v, MIN_VEHICLE_M, MAX_VEHICLE_M, "m", &field)?,
+            }
         }
         if self.r_min_m() <= 0.0 {
             return bad(
@@ -214,8 +218,32 @@ pub fn band_pieces(poly: &[Point], margin: f64) -> Vec<Vec<Point>> {
         poly.to_vec()
     };
     let mut out = vec![p.clone()];
-    if margin <= 0.0 {
+    ring_band(&p, margin, &mut out);
+    out
+}
+
+/// The band a wall grows into a free room from the room's hole ring (either orientation):
+/// the same strips and corner steps as [`band_pieces`], on the room's side of the ring, so
+/// the corners that stick into the room get the circumscribed steps. Not the room itself.
+pub fn hole_band_pieces(hole: &[Point], margin: f64) -> Vec<Vec<Point>> {
+    let mut out = Vec::new();
+    if hole.len() < 3 {
         return out;
+    }
+    // Clockwise in maths axes: the wall is on the left of every edge, the room on the right.
+    let h: Vec<Point> = if crate::geom::signed_area2(hole) > 0.0 {
+        hole.iter().rev().copied().collect()
+    } else {
+        hole.to_vec()
+    };
+    ring_band(&h, margin, &mut out);
+    out
+}
+
+/// Strips and corner steps on the right of a ring whose region is on its left.
+fn ring_band(p: &[Point], margin: f64, out: &mut Vec<Vec<Point>>) {
+    if margin <= 0.0 {
+        return;
     }
     let n = p.len();
     for i in 0..n {
@@ -237,7 +265,6 @@ pub fn band_pieces(poly: &[Point], margin: f64) -> Vec<Vec<Point>> {
             out.push(fan);
         }
     }
-    out
 }
 
 /// Unit outward normal of edge a → b of a counter-clockwise polygon (interior on the left).

@@ -7,6 +7,12 @@
 //! the left. The pieces are chained into loops, turning at each vertex into the same free
 //! sector, so two obstacles touching at a point give one loop through that point twice.
 //!
+//! Crossings of two outlines are reflex vertices of the union and cannot be represented
+//! exactly; each is rounded to a grid point inside *both* pieces (see `inward`), never
+//! out of the union, so every point of the pieces' outer edges (a start placed on the
+//! merged outline) stays outside the union polygon. Without a band the pieces' own
+//! vertices are kept exactly ([`union_polygons_with`]).
+//!
 //! Two things the visibility stage cannot read from such loops are then made explicit:
 //!
 //! * **Pinch points.** Where the union touches itself at a point (two obstacles corner to
@@ -96,37 +102,80 @@ fn ccw_turn(from: f64, to: f64) -> f64 {
 /// axes), one per connected part, holes bridged in (see the module doc). Touching
 /// pieces come out as one polygon.
 pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
+    union_with_holes(pieces, &[], true)
+}
+
+/// [`union_polygons`]; with `snap_vertices` false the pieces' own vertices are kept
+/// exactly (right for polygons given by the user: a start on one of their vertices or
+/// edges must stay on the union's outline), and only computed crossings are rounded.
+pub fn union_polygons_with(pieces: &[Polygon], snap_vertices: bool) -> Vec<Polygon> {
+    union_with_holes(pieces, &[], snap_vertices)
+}
+
+/// [`union_polygons_with`] of `pieces` and of `holed` regions: each an outer ring with hole
+/// rings strictly inside it (a wall around free rooms; rings of either orientation, not
+/// touching one another). A holed region covers what its outer ring covers but its holes,
+/// so its rooms stay free unless other pieces cover them (then they are bridged in as the
+/// module doc says).
+pub fn union_with_holes(
+    pieces: &[Polygon],
+    holed: &[(Polygon, Vec<Polygon>)],
+    snap_vertices: bool,
+) -> Vec<Polygon> {
     // Snap to a grid about 2⁻⁴² of the scene's size: the bands' corner steps land a few
     // ulps off the strips they meet, and snapping makes such near-contacts exact (it moves
     // nothing by more than a 10¹²th of the scene).
     let big = pieces
         .iter()
         .flatten()
+        .chain(
+            holed
+                .iter()
+                .flat_map(|(o, hs)| o.iter().chain(hs.iter().flatten())),
+        )
         .map(|q| q.x.abs().max(q.y.abs()))
         .fold(1.0, f64::max);
     let cell = 2f64.powi(big.log2().ceil() as i32 - 42);
     let snap = |q: Point| Point::new((q.x / cell).round() * cell, (q.y / cell).round() * cell);
-    let pieces: Vec<Polygon> = pieces
+    let snapped = |p: &Polygon| -> Option<Polygon> {
+        let mut v: Polygon = if snap_vertices {
+            p.iter().map(|&q| snap(q)).collect()
+        } else {
+            p.clone()
+        };
+        v.dedup();
+        while v.len() > 1 && v.first() == v.last() {
+            v.pop();
+        }
+        (v.len() >= 3 && signed_area2(&v) != 0.0).then_some(v)
+    };
+    // Each piece as its rings: the outer one counter-clockwise, holes clockwise, so the
+    // region is on the left of every edge.
+    let mut rings_of: Vec<Vec<Polygon>> = pieces
         .iter()
-        .map(|p| {
-            let mut v: Polygon = p.iter().map(|&q| snap(q)).collect();
-            v.dedup();
-            while v.len() > 1 && v.first() == v.last() {
-                v.pop();
-            }
-            v
-        })
-        .filter(|p| p.len() >= 3 && signed_area2(p) != 0.0)
-        .map(|p| ccw(&p))
+        .filter_map(|p| snapped(p).map(|p| vec![ccw(&p)]))
         .collect();
-    let boxes: Vec<Bbox> = pieces.iter().map(|p| Bbox::of(p)).collect();
+    for (o, hs) in holed {
+        if let Some(o) = snapped(o) {
+            let mut rings = vec![ccw(&o)];
+            for h in hs.iter().filter_map(&snapped) {
+                let mut h = ccw(&h);
+                h.reverse();
+                rings.push(h);
+            }
+            rings_of.push(rings);
+        }
+    }
+    let boxes: Vec<Bbox> = rings_of.iter().map(|r| Bbox::of(&r[0])).collect();
     let mut edges: Vec<Edge> = Vec::new();
-    for (k, p) in pieces.iter().enumerate() {
-        let n = p.len();
-        for i in 0..n {
-            let (a, b) = (p[i], p[(i + 1) % n]);
-            if a != b {
-                edges.push(Edge { a, b, piece: k });
+    for (k, rings) in rings_of.iter().enumerate() {
+        for p in rings {
+            let n = p.len();
+            for i in 0..n {
+                let (a, b) = (p[i], p[(i + 1) % n]);
+                if a != b {
+                    edges.push(Edge { a, b, piece: k });
+                }
             }
         }
     }
@@ -147,7 +196,7 @@ pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
             let (a, b, c, d) = (edges[i].a, edges[i].b, edges[j].a, edges[j].b);
             if segments_cross_properly(a, b, c, d) {
                 if let Some(x) = line_intersection(a, b, c, d) {
-                    let x = snap(x);
+                    let x = inward(snap(x), cell, (a, b), (c, d));
                     splits[i].push(x);
                     splits[j].push(x);
                 }
@@ -207,7 +256,7 @@ pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
             if right || duplicate {
                 continue;
             }
-            let covered = pieces.iter().enumerate().any(|(k, poly)| {
+            let covered = rings_of.iter().enumerate().any(|(k, rings)| {
                 let bx = &boxes[k];
                 k != e.piece
                     && !along.contains(&k)
@@ -215,8 +264,8 @@ pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
                     && mid.x <= bx.max_x
                     && mid.y >= bx.min_y
                     && mid.y <= bx.max_y
-                    && !on_boundary(mid, poly)
-                    && winding_number(mid, poly) != 0
+                    && !rings.iter().any(|r| on_boundary(mid, r))
+                    && rings.iter().map(|r| winding_number(mid, r)).sum::<i32>() != 0
             });
             if !covered {
                 segs.push(Seg {
@@ -230,6 +279,44 @@ pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
     let loops = chain(&segs);
     let loops = cut_pinches(loops);
     assemble(loops)
+}
+
+/// A grid point near the crossing `x` of edges `e` and `f` (both with their piece on the
+/// left) that lies in the closed quadrant inside *both* pieces, when one is within a few
+/// cells. The crossing is a reflex vertex of the union; rounding it into the union (never
+/// out of it) keeps every point of the two edges' outer parts outside the union polygon,
+/// so a start or goal placed on the merged outline stays plannable. `x` itself when no
+/// such point is near (edges so nearly parallel that the quadrant is thinner than a cell).
+fn inward(x: Point, cell: f64, e: (Point, Point), f: (Point, Point)) -> Point {
+    let ok = |q: Point| {
+        orient(e.0, e.1, q) != Orientation::Clockwise
+            && orient(f.0, f.1, q) != Orientation::Clockwise
+    };
+    if ok(x) {
+        return x;
+    }
+    // Step into the quadrant along the sum of the two inward normals, then look around.
+    let n = |(a, b): (Point, Point)| {
+        let d = b - a;
+        crate::geom::Vector::new(-d.y, d.x) / d.norm()
+    };
+    let dir = n(e) + n(f);
+    let dir = if dir.norm() > 0.0 {
+        dir / dir.norm()
+    } else {
+        n(e)
+    };
+    for k in 1..=16 {
+        let c = x + dir * (cell * k as f64);
+        let c = Point::new((c.x / cell).round() * cell, (c.y / cell).round() * cell);
+        for (dx, dy) in [(0.0, 0.0), (1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
+            let q = Point::new(c.x + dx * cell, c.y + dy * cell);
+            if ok(q) {
+                return q;
+            }
+        }
+    }
+    x
 }
 
 /// Chain boundary pieces into loops: at each vertex, leave by the first outgoing piece
@@ -387,6 +474,23 @@ fn assemble(polys: Vec<Polygon>) -> Vec<Polygon> {
         .collect()
 }
 
+/// A region given as an outer ring and hole rings strictly inside it (either orientation,
+/// not touching) as one polygon: the outer ring counter-clockwise with each hole bridged
+/// in as [`union_polygons`] does, read by nonzero winding.
+pub fn bridge_holes(outer: &[Point], holes: &[Polygon]) -> Polygon {
+    let mut hs: Vec<Polygon> = holes
+        .iter()
+        .map(|h| {
+            let mut h = ccw(h);
+            h.reverse();
+            h
+        })
+        .collect();
+    let right = |h: &Polygon| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
+    hs.sort_by(|a, b| right(b).total_cmp(&right(a)));
+    hs.iter().fold(ccw(outer), bridge)
+}
+
 /// Join hole `h` (clockwise) into outer polygon `o` by a crossed bridge from the hole's
 /// rightmost vertex, along the middle of the band's angle there, to the first boundary
 /// that ray meets.
@@ -406,8 +510,11 @@ fn bridge(o: Polygon, h: &Polygon) -> Polygon {
     for k in [0.0, 0.125, -0.125, 0.25, -0.25, 0.375, -0.375] {
         let th = t_out + sector * (0.5 + k);
         let r = crate::geom::Vector::new(th.cos(), th.sin());
-        if r.x <= 0.0 {
-            continue; // e is the rightmost vertex: rays to the right leave the hole
+        // e is the rightmost vertex: rays to the right leave the hole. And the way out of
+        // e must stay on the ray's right (turned by under π from it), or the bridge's far
+        // end lands on the same side as its near end and the two edges do not cross.
+        if r.x <= 0.0 || sector * (0.5 + k) >= std::f64::consts::PI {
+            continue;
         }
         let h = ray_hit(&o, e, r);
         let inside = h.is_some_and(|(_, _, mu)| mu > 1e-6 && mu < 1.0 - 1e-6);
@@ -427,8 +534,11 @@ fn bridge(o: Polygon, h: &Polygon) -> Polygon {
         (a, i)
     };
     let q = o[(i + 1) % n];
-    let a2 = a + (q - a) * CUT;
-    let f = e + (h1 - e) * BRIDGE_FAR;
+    // The bridge's ends are rounded onto the union side of the edges they split, so the
+    // rest of those edges (where a start may sit) stays on the outline.
+    let a = not_outside(a, o[i], q);
+    let a2 = not_outside(a + (q - a) * CUT, o[i], q);
+    let f = not_outside(e + (h1 - e) * BRIDGE_FAR, e, h1);
     let mut out = Vec::with_capacity(n + hn + 4);
     debug_assert!(a2 != a);
     out.extend_from_slice(&o[..=i]);
@@ -442,6 +552,26 @@ fn bridge(o: Polygon, h: &Polygon) -> Polygon {
     out.push(a2);
     out.extend_from_slice(&o[i + 1..]);
     out
+}
+
+/// `p` (a rounded point on edge `u → v`, region on the left), moved by a few ulps to
+/// the left if rounding put it on the right (free) side of the edge's line.
+fn not_outside(p: Point, u: Point, v: Point) -> Point {
+    if orient(u, v, p) != Orientation::Clockwise {
+        return p;
+    }
+    let d = v - u;
+    let left = crate::geom::Vector::new(-d.y, d.x) / d.norm();
+    let ulp = p.x.abs().max(p.y.abs()).max(f64::MIN_POSITIVE) * f64::EPSILON;
+    let mut step = ulp;
+    for _ in 0..60 {
+        let q = p + left * step;
+        if orient(u, v, q) != Orientation::Clockwise {
+            return q;
+        }
+        step *= 2.0;
+    }
+    p
 }
 
 /// Nearest hit `e + λ r` (λ > 0) of the ray on the closed polygon: (λ, edge, μ along it).
@@ -458,7 +588,7 @@ fn ray_hit(o: &[Point], e: Point, r: crate::geom::Vector) -> Option<(f64, usize,
         let w = p - e;
         let lam = (w.x * s.y - w.y * s.x) / den;
         let mu = (w.x * r.y - w.y * r.x) / den;
-        if lam > 0.0 && (0.0..=1.0).contains(&mu) && best.map_or(true, |(l, _, _)| lam < l) {
+        if lam > 0.0 && (0.0..=1.0).contains(&mu) && best.is_none_or(|(l, _, _)| lam < l) {
             best = Some((lam, i, mu.clamp(0.0, 1.0)));
         }
     }

@@ -6,7 +6,13 @@ use super::*;
 /// The exact build for concave obstacles: every pair tangent at both ends, each tested
 /// on the grid. Past the same work budget as the convex build it hands over to a
 /// rotational sweep over the obstacles' edges (Lee's algorithm), O(n² log n), when the
-/// obstacles are simple polygons (a band with a room bridge is not: it stays on the grid).
+/// obstacles are simple polygons. A band with a room bridge (an obstacle with holes, or
+/// bands enclosing a room) is not, and stays on the grid build: its two bridge edges
+/// cross each other, so along rays through the crossing their order flips, and the
+/// sweep's treap, ordered by comparisons made at each insertion's ray, would then hold a
+/// wrong nearest edge. Taking them needs the bridge as a zero-width slit whose two visits
+/// of each end act as one vertex (a segment along the slit runs through the wall on both
+/// sides), which the sweep's per-vertex wedge tests do not model yet.
 pub(super) fn build_exact_general(
     g: &mut VisibilityGraph,
     index: &mut ObstacleIndex,
@@ -70,7 +76,11 @@ pub(super) fn general_edges_from_node(
             }
         }
         g.candidates += 1;
-        if pu == pv || !index.segment_blocked(pu, pv, [u32::MAX, u32::MAX]) {
+        // Tested from the lower-numbered end, as the full build does, so an on-demand
+        // pass finds exactly the full graph's edges (the test must not depend on which
+        // end asks: near a bridge's crossing the two directions could round apart).
+        let (a, b) = if u < v { (pu, pv) } else { (pv, pu) };
+        if pu == pv || !index.segment_blocked(a, b, [u32::MAX, u32::MAX]) {
             push_edge(g, u, v);
         } else {
             g.forbidden += 1;
@@ -170,8 +180,8 @@ pub(super) fn build_general_sweep(
             .map(|v| {
                 v > u
                     && !g.blocked[v]
-                    && nbu.map_or(true, |(a, b)| tangent_at(pu, g.nodes[v], a, b))
-                    && g.node_polygon[v].map_or(true, |pvv| {
+                    && nbu.is_none_or(|(a, b)| tangent_at(pu, g.nodes[v], a, b))
+                    && g.node_polygon[v].is_none_or(|pvv| {
                         let (a, b) = neighbours_of(inflated, pvv);
                         tangent_at(g.nodes[v], pu, a, b)
                     })
@@ -271,7 +281,7 @@ pub(super) fn build_general_sweep(
                         in_tree[ev.poly as usize] = true;
                     }
                     1 if lap == 1 => {
-                        if last_ray.map_or(true, |r| !angle_order(pu, r, ev.p).is_eq()) {
+                        if last_ray.is_none_or(|r| !angle_order(pu, r, ev.p).is_eq()) {
                             ray_closed = false;
                         }
                         last_ray = Some(ev.p);
