@@ -50,6 +50,9 @@ use crate::Error;
 use serde_json::Value;
 
 pub mod link;
+pub mod movingai;
+pub mod occupancy;
+pub mod ros;
 pub mod svg;
 mod strict;
 
@@ -86,6 +89,9 @@ pub struct Scene {
     pub search: SearchMethod,
     /// Round corners with arcs of radius ≥ R_min (car-like smoothing, beyond the paper).
     pub smooth: bool,
+    /// The map frame of a ROS map (JSON `"frame":{"origin":[x,y,θ],"resolution":r,
+    /// "height_px":H}`): pixel ↔ metres with y up, for waypoints and the cursor.
+    pub frame: Option<occupancy::MapFrame>,
     // -- presentation: words and orientation only; the planner reads neither ------------
     /// What one coordinate unit is, for people: `"px"` (the meaning when absent), `"m"`,
     /// `"paper"` (the paper's own unnamed units) or another short label.
@@ -377,6 +383,7 @@ impl Scene {
             visibility: VisibilityMethod::Exact,
             search: SearchMethod::Dijkstra,
             smooth: false,
+            frame: None,
             units: None,
             y_up: false,
         };
@@ -445,8 +452,12 @@ impl Scene {
             "units",
             "y_up",
         ];
-        if let Some(k) = obj.keys().find(|k| !KNOWN.contains(&k.as_str())) {
-            return Err(bad(k.as_str(), "unknown field (known: version, width, height, start, goal, obstacles, bounded, convexify, margin, vehicle, scale_m_per_px, visibility, search, smooth, units, y_up)"));
+        // "frame" (a map's frame) is read by its own block below.
+        if let Some(k) = obj
+            .keys()
+            .find(|k| !KNOWN.contains(&k.as_str()) && k.as_str() != "frame")
+        {
+            return Err(bad(k.as_str(), "unknown field (known: version, width, height, start, goal, obstacles, bounded, convexify, margin, vehicle, scale_m_per_px, visibility, search, smooth, units, y_up, frame)"));
         }
         let version = match obj.get("version") {
             None => 1,
@@ -631,6 +642,9 @@ impl Scene {
                 }
             }
         }
+        if let Some(v) = obj.get("frame") {
+            scene.frame = Some(occupancy::MapFrame::from_json(v)?);
+        }
         scene.check_ranges()?;
         Ok(scene)
     }
@@ -777,6 +791,10 @@ impl Scene {
         if let Some(s) = self.scale_m_per_px {
             o.push_str(",\"scale_m_per_px\":");
             o.push_str(&json_num(s));
+        }
+        if let Some(f) = &self.frame {
+            o.push_str(",\"frame\":");
+            o.push_str(&f.to_json());
         }
         o.push_str(&format!(
             ",\"visibility\":\"{}\",\"search\":\"{}\",\"smooth\":{}",

@@ -222,6 +222,7 @@ fn every_field_and_setting_survives() {
             threshold: ThresholdMode::Manual(131),
             polarity: Polarity::Light,
             raw: true,
+            ..DetectOptions::default()
         },
         from_image: true,
     };
@@ -638,6 +639,7 @@ mod properties {
                 search: if flags[3] { SearchMethod::Modified } else { SearchMethod::Dijkstra },
                 margin: if flags[4] { margin.map(|m| (m * 4.0).round() / 4.0) } else { margin },
                 vehicle, scale_m_per_px: scale, units: None, y_up: false,
+                frame: None,
             }
         }
     }
@@ -655,6 +657,7 @@ mod properties {
                     threshold: manual.map_or(ThresholdMode::Otsu, ThresholdMode::Manual),
                     polarity: if light { Polarity::Light } else { Polarity::Dark },
                     raw,
+                    ..DetectOptions::default()
                 },
                 from_image,
             }

@@ -40,7 +40,7 @@
 //!     obstacles: vec![vec![pt(100.0, 100.0), pt(150.0, 100.25), pt(125.0, 160.0)]],
 //!     holes: vec![], bounded: false, convexify: true, margin: Some(4.5), vehicle: None, scale_m_per_px: None,
 //!     visibility: Default::default(), search: Default::default(), smooth: false,
-//!     units: None, y_up: false,
+//!     frame: None, units: None, y_up: false,
 //! };
 //! let link = encode_link(&scene, &ViewSettings::default());
 //! assert!(link.starts_with("v1."));
@@ -473,6 +473,7 @@ fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> 
         threshold,
         polarity,
         raw,
+        ..DetectOptions::default()
     };
     check_detect(&detect).map_err(|(_, m)| Error::BadLink(m))?;
 
@@ -555,6 +556,7 @@ fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> 
         visibility,
         search,
         smooth,
+        frame: None,
         units,
         y_up,
     };
