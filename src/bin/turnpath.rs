@@ -162,6 +162,15 @@ struct SceneCmd {
     goal: Option<[f64; 2]>,
     #[command(flatten)]
     settings: DetectSettings,
+    /// For maps: corner simplification tolerance in px (it only grows the blocked region).
+    #[arg(long, value_name = "PX")]
+    simplify: Option<f64>,
+    /// For maps: unknown (grey) cells are free (default: blocked).
+    #[arg(long)]
+    unknown_free: bool,
+    /// For Moving AI `.map` grids: pixels per cell.
+    #[arg(long, value_name = "N", default_value_t = turnpath::scene::movingai::CELL_PX_DEFAULT)]
+    cell: usize,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -196,6 +205,10 @@ struct PlanCmd {
     /// Also draw the plan as SVG; - writes it to standard output instead of the JSON.
     #[arg(long, value_name = "FILE")]
     svg: Option<String>,
+    /// Write the path as waypoints in metres with headings (a map scene with a frame or a
+    /// scale): a YAML list of poses when FILE ends in .yaml or .yml, else CSV (x,y,yaw).
+    #[arg(long, value_name = "FILE")]
+    waypoints: Option<String>,
 }
 
 /// Why a command did not answer; the variant decides the exit status.
@@ -442,8 +455,48 @@ fn parse_point(v: &str) -> Result<[f64; 2], String> {
     }
 }
 
+/// A ROS map (`.yaml` naming its PGM, or a `.pgm` alone) or a Moving AI `.map` grid as
+/// scene JSON, or `None` when `path` is neither.
+fn map_scene(
+    c: &SceneCmd,
+    opts: &turnpath::detect::DetectOptions,
+) -> Result<Option<String>, Failure> {
+    use turnpath::scene::{movingai, ros};
+    let lower = c.input.to_ascii_lowercase();
+    let bad = |e: turnpath::Error| input(e.to_string());
+    let map = if lower.ends_with(".yaml") || lower.ends_with(".yml") {
+        let yaml = ros::parse_yaml(&text_of(read_bytes(&c.input)?, &c.input)?).map_err(bad)?;
+        let dir = std::path::Path::new(&c.input)
+            .parent()
+            .unwrap_or(std::path::Path::new(""));
+        let pgm = dir.join(&yaml.image);
+        let pgm = read_bytes(&pgm.to_string_lossy())?;
+        ros::ros_map(&ros::parse_pgm(&pgm).map_err(bad)?, Some(&yaml)).map_err(bad)?
+    } else if lower.ends_with(".pgm") {
+        ros::ros_map(&ros::parse_pgm(&read_bytes(&c.input)?).map_err(bad)?, None).map_err(bad)?
+    } else if lower.ends_with(".map") {
+        let text = text_of(read_bytes(&c.input)?, &c.input)?;
+        movingai::parse_movingai(&text, c.cell.max(1)).map_err(bad)?
+    } else {
+        return Ok(None);
+    };
+    let tolerance = c.simplify.unwrap_or(opts.simplify);
+    let json = map.scene_json(c.unknown_free || opts.unknown_free, tolerance);
+    let mut scene = Scene::from_json(&json).map_err(bad)?;
+    if let Some([x, y]) = c.start {
+        scene.start = turnpath::geom::pt(x, y);
+    }
+    if let Some([x, y]) = c.goal {
+        scene.goal = turnpath::geom::pt(x, y);
+    }
+    Ok(Some(scene.to_json()))
+}
+
 fn cmd_scene(c: SceneCmd) -> Result<Output, Failure> {
     let opts = c.settings.options()?;
+    if let Some(json) = map_scene(&c, &opts)? {
+        return Ok(Output::Line(json));
+    }
     let bytes = read_bytes(&c.input)?;
     if looks_like_svg(&bytes) {
         let mut scene = turnpath::scene::svg::import_svg(&text_of(bytes, display_name(&c.input))?)
@@ -542,6 +595,20 @@ fn cmd_plan(c: PlanCmd) -> Result<Output, Failure> {
             ..Default::default()
         },
     );
+    if let Some(path) = &c.waypoints {
+        use turnpath::scene::occupancy::{scene_frame, waypoints, waypoints_csv, waypoints_yaml};
+        let frame = scene_frame(&scene).ok_or_else(|| {
+            input("--waypoints needs a scene in metres (a map's frame or scale_m_per_px)")
+        })?;
+        let poses = waypoints(&p.path, &frame);
+        let lower = path.to_ascii_lowercase();
+        let text = if lower.ends_with(".yaml") || lower.ends_with(".yml") {
+            waypoints_yaml(&poses)
+        } else {
+            waypoints_csv(&poses)
+        };
+        write_file(path, text.as_bytes())?;
+    }
     if let Some(path) = &c.svg {
         let svg = draw::plan_svg(&scene, &p);
         if path == "-" {

@@ -362,21 +362,39 @@ impl OccupancyMap {
         )
     }
 
-    /// Centres of the first and the last free pixel in scan order (a start and a goal in
-    /// the free space for a map just opened), or the image's corners when none is free.
+    /// Centres of the first and the last free pixel in scan order whose neighbours within
+    /// 3 px are free too (the corner simplification gives up free pixels only beside
+    /// walls, by at most [`crate::detect::SIMPLIFY_PX_MAX`], so these stay free), else of
+    /// the first and last free pixel: a start and a goal for a map just opened; the
+    /// image's corners when nothing is free.
     pub fn free_ends(&self, unknown_free: bool) -> (Point, Point) {
         let blocked = self.blocked(unknown_free);
-        let centre =
-            |i: usize| Point::new((i % self.width) as f64 + 0.5, (i / self.width) as f64 + 0.5);
-        match (
-            blocked.iter().position(|&b| b == 0),
-            blocked.iter().rposition(|&b| b == 0),
-        ) {
+        let (w, h) = (self.width, self.height);
+        let centre = |i: usize| Point::new((i % w) as f64 + 0.5, (i / w) as f64 + 0.5);
+        const R: usize = 3;
+        let clear = |i: usize| {
+            let (x, y) = (i % w, i / w);
+            x >= R
+                && y >= R
+                && x + R < w
+                && y + R < h
+                && (y - R..=y + R).all(|yy| {
+                    blocked[yy * w + x - R..=yy * w + x + R]
+                        .iter()
+                        .all(|&b| b == 0)
+                })
+        };
+        let free = |i: &usize| blocked[*i] == 0;
+        let first = (0..blocked.len())
+            .find(|&i| free(&i) && clear(i))
+            .or_else(|| (0..blocked.len()).find(free));
+        let last = (0..blocked.len())
+            .rev()
+            .find(|&i| free(&i) && clear(i))
+            .or_else(|| (0..blocked.len()).rev().find(free));
+        match (first, last) {
             (Some(a), Some(b)) => (centre(a), centre(b)),
-            _ => (
-                Point::new(0.0, 0.0),
-                Point::new(self.width as f64, self.height as f64),
-            ),
+            _ => (Point::new(0.0, 0.0), Point::new(w as f64, h as f64)),
         }
     }
 
