@@ -122,7 +122,11 @@ fn version_is_the_crates() {
 
 #[test]
 fn equals_form_and_double_dash() {
-    let png = write("eq.png", &png_bytes(&square_rgba(), 64, 48));
+    // A photo-like picture (anti-aliased edges: more than three grey levels), so the
+    // threshold applies; a two-level picture is a map, which needs none.
+    let sq = vec![pt(10.3, 8.6), pt(10.7, 30.2), pt(40.4, 29.7), pt(39.8, 8.2)];
+    let rgba = render_polygons(&[sq], 64, 48, DARK, WHITE, true);
+    let png = write("eq.png", &png_bytes(&rgba, 64, 48));
     let (c1, a, _) = run(&["detect", &png, "--k", "6", "--threshold", "100"]);
     let (c2, b, _) = run(&["detect", "--k=6", "--threshold=100", "--", &png]);
     assert_eq!((c1, c2), (0, 0));

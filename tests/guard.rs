@@ -198,6 +198,15 @@ mod props {
                 .map(|&(x, y, r, n, a, star)| polygon(x, y, r, n, a, star, int))
                 .collect();
             prop_assume!(polys.iter().all(|p| turnpath::stages::obstacles::is_simple(p)));
+            // Overlapping polygons only: where one's vertex lies on another's outline they
+            // touch, and touching obstacles act as one (no path through the contact), which
+            // this oracle does not model.
+            let touch = polys.iter().enumerate().any(|(a, p)| {
+                polys.iter().enumerate().any(|(b, q)| {
+                    a != b && p.iter().any(|&v| (0..q.len()).any(|e| on_seg(v, q[e], q[(e + 1) % q.len()])))
+                })
+            });
+            prop_assume!(!touch);
             let ((i, k, v), (j, l, w)) = ends;
             let start = on_outline(&polys[i % polys.len()], k, v);
             let goal = match free_goal {

@@ -40,14 +40,26 @@ fn detect_prints_the_json() {
     assert_eq!(code, 0);
     assert_eq!(
         out.trim(),
-        r#"{"width":64,"height":48,"threshold":143,"objects":[{"edge_points":100,"turning_points":[[10.0,8.0],[10.0,30.0],[40.0,30.0],[40.0,8.0]]}]}"#
+        // Two grey levels: a map, its obstacle the exact pixel outline (no noise rule).
+        r#"{"width":64,"height":48,"threshold":32,"objects":[{"edge_points":4,"turning_points":[[10.0,8.0],[10.0,30.0],[40.0,30.0],[40.0,8.0]],"holes":[]}],"kind":"map"}"#
     );
-    let (code, out, _) = run(&["detect", png.to_str().unwrap(), "--raw", "--bench", "3"]);
+    // A photo (anti-aliased: many grey levels) keeps the paper's pixel corners with --raw.
+    let sq = vec![pt(10.2, 8.3), pt(10.0, 30.0), pt(40.0, 30.0), pt(40.0, 8.0)];
+    let rgba = render_polygons(&[sq], 64, 48, DARK, WHITE, true);
+    let photo = dir().join("photo.png");
+    image::save_buffer(&photo, &rgba, 64, 48, image::ExtendedColorType::Rgba8).unwrap();
+    let (code, out, _) = run(&["detect", photo.to_str().unwrap(), "--raw", "--bench", "3"]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(v["kind"], serde_json::json!("photo"));
+    let first = &v["objects"][0]["turning_points"][0];
     assert_eq!(
-        v["objects"][0]["turning_points"][0],
-        serde_json::json!([10.5, 8.5])
+        (
+            first[0].as_f64().unwrap().fract(),
+            first[1].as_f64().unwrap().fract()
+        ),
+        (0.5, 0.5),
+        "{first}"
     );
     for key in [
         "total",

@@ -66,7 +66,10 @@ proptest! {
         prop_assume!(min_turn >= 40.0);
         let rgba = render_polygons(std::slice::from_ref(&poly), W, H, DARK, WHITE, antialias);
         let mut d = Detector::new();
-        let found = d.detect(&rgba, W, H, &DetectOptions::default()).unwrap();
+        // The paper's photo pipeline (a picture without anti-aliasing has two grey levels and
+        // would open as a map, whose corners are the exact pixel staircase).
+        let photo = DetectOptions { kind: turnpath::detect::ImageKind::Photo, ..DetectOptions::default() };
+        let found = d.detect(&rgba, W, H, &photo).unwrap();
         prop_assert_eq!(found.objects.len(), 1);
         let o = &found.objects[0];
         for v in &poly {
