@@ -5,9 +5,11 @@
 //! ```
 //! use turnpath::scene::occupancy::{Cell, OccupancyMap};
 //! // A 4×3 room: walls all round, one free row inside.
-//! let cells = "####\
-//!              #..#\
-//!              ####".bytes().map(|c| if c == b'#' { Cell::Occupied } else { Cell::Free }).collect();
+//! let cells = ["####", "#..#", "####"]
+//!     .concat()
+//!     .bytes()
+//!     .map(|c| if c == b'#' { Cell::Occupied } else { Cell::Free })
+//!     .collect();
 //! let map = OccupancyMap::new(4, 3, cells).unwrap();
 //! let found = map.obstacles(false, 1.0);
 //! assert_eq!(found.obstacles.len(), 1);

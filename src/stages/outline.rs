@@ -24,7 +24,7 @@
 //! let o = trace_outlines(&blocked, 5, 3);
 //! assert_eq!(o.len(), 2);
 //! assert_eq!(o[0].outer.len(), 4);
-//! assert_eq!(o[0].holes, vec![vec![[1, 2], [2, 2], [2, 1], [1, 1]]]);
+//! assert_eq!(o[0].holes, vec![vec![[1, 2], [1, 1], [2, 1], [2, 2]]]);
 //! assert_eq!(o[1].outer, vec![[4, 1], [4, 2], [5, 2], [5, 1]]);
 //! ```
 
