@@ -8,6 +8,10 @@
 //! outer ring, outside every hole, more than 1e-9 px from every ring); O(n³) in all,
 //! then Dijkstra by scanning.
 
+// Native only: proptest does not run under the wasm test runner (the planner and map
+// code these exercise is covered in wasm by the planner and link suites).
+#![cfg(not(target_arch = "wasm32"))]
+
 use proptest::prelude::*;
 use turnpath::geom::{pt, Point, Polygon};
 use turnpath::plan::plan;

@@ -4,6 +4,10 @@
 //! blocked pixel covered by some obstacle minus its holes, no ring edge through a blocked
 //! pixel, rings that never cross, and (unsimplified) the blocked area exactly.
 
+// Native only: proptest does not run under the wasm test runner (the planner and map
+// code these exercise is covered in wasm by the planner and link suites).
+#![cfg(not(target_arch = "wasm32"))]
+
 use turnpath::detect::{DetectOptions, Detector, ImageKind};
 use turnpath::geom::Point;
 use turnpath::scene::movingai::parse_movingai;
