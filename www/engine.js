@@ -9,6 +9,7 @@ import init, {
   defaultLayers,
   detectLimits,
   encode_link,
+  last_panic,
   render_polygons_rgba,
   vehicle_limits,
 } from '../pkg/turnpath.js';
@@ -53,8 +54,8 @@ function settingsKey(scene) {
 /** Plain-words message of anything thrown (wasm throws Error objects with the engine's text). */
 export function messageOf(/** @type {unknown} */ e) {
   // A Rust panic reaches JS as "unreachable"; the panic hook kept its message.
-  if (e instanceof WebAssembly.RuntimeError && typeof W.last_panic === 'function') {
-    const panic = W.last_panic();
+  if (e instanceof WebAssembly.RuntimeError) {
+    const panic = last_panic();
     if (panic) return `the engine stopped on an internal error: ${panic}. Reload the page to go on.`;
   }
   if (e instanceof Error) return e.message;
