@@ -38,7 +38,7 @@ function cliDetect(/** @type {Uint8Array} */ bytes, /** @type {string} */ name) 
 async function openThroughInput(page, name, mimeType, buffer) {
   const before = await page.evaluate(() => window.turnpath.imageSeq);
   await page.setInputFiles('#open-image', { name, mimeType, buffer: Buffer.from(buffer) });
-  await page.waitForFunction((b) => window.turnpath.imageSeq > b && window.turnpath.jobs === 0, before, {
+  await page.waitForFunction((b) => window.turnpath.imageSeq > b && window.turnpath.jobs.running === 0, before, {
     timeout: 15000,
   });
   return page.evaluate(() => {
