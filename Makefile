@@ -55,9 +55,14 @@ node-deps: node_modules/.package-lock.json
 # The engine alone (--no-default-features: no decoders, no clap in the wasm), then the npm
 # package around it: pkg/package.json, index.js/index.d.ts (npm/), wasm-opt -Oz when it
 # makes the file smaller (its output is cached by input, so an unchanged wasm costs nothing).
+# The wasm is built for size (opt-level s: 274 KB gzipped against 308 KB at opt-level 3,
+# measured when the map importers, SVG import and the explainers had made it pass 300 KB).
+WASM_CARGO := CARGO_PROFILE_RELEASE_OPT_LEVEL=s $(CARGO)
+
 pkg: wasm-target wasm-bindgen-cli wasm-opt-tool
-	$(CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features
+	$(WASM_CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features
 	@# No name section: 55 KB of function names a visitor does not need (panics still say why).
+	@# wasm-opt's output is kept only when it is smaller gzipped, as it is served.
 	wasm-bindgen --target web --remove-name-section --out-dir pkg $(WASM_OUT)
 	@mkdir -p target/wasm-opt
 	@if cmp -s pkg/turnpath_bg.wasm target/wasm-opt/in.wasm && [ -f target/wasm-opt/out.wasm ]; then \
@@ -65,7 +70,7 @@ pkg: wasm-target wasm-bindgen-cli wasm-opt-tool
 	else \
 	  cp pkg/turnpath_bg.wasm target/wasm-opt/in.wasm; \
 	  $(WASM_OPT) $(WASM_OPT_FLAGS) target/wasm-opt/in.wasm -o target/wasm-opt/opt.wasm; \
-	  if [ "$$(wc -c < target/wasm-opt/opt.wasm)" -lt "$$(wc -c < target/wasm-opt/in.wasm)" ]; then \
+	  if [ "$$(gzip -9c target/wasm-opt/opt.wasm | wc -c)" -lt "$$(gzip -9c target/wasm-opt/in.wasm | wc -c)" ]; then \
 	    mv target/wasm-opt/opt.wasm target/wasm-opt/out.wasm; \
 	  else cp target/wasm-opt/in.wasm target/wasm-opt/out.wasm; fi; \
 	fi
@@ -77,7 +82,7 @@ pkg: wasm-target wasm-bindgen-cli wasm-opt-tool
 
 # The same wasm for Node (benchmarks).
 pkg-node: wasm-target wasm-bindgen-cli
-	$(CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features
+	$(WASM_CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features
 	wasm-bindgen --target nodejs --out-dir target/pkg-node $(WASM_OUT)
 	@# wasm-bindgen's Node output is CommonJS, but this folder's package.json says "module".
 	@echo '{"type":"commonjs"}' > target/pkg-node/package.json
