@@ -13,7 +13,7 @@ pub(super) enum Targets {
 }
 
 /// Scratch buffers for [`edges_from_node`], reused across nodes.
-#[derive(Default)]
+#[derive(Debug, Clone, Default)]
 pub(super) struct NodeScratch {
     pub(super) first_node: Vec<usize>,
     pub(super) signs: Vec<i8>,

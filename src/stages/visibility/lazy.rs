@@ -34,6 +34,8 @@ pub struct LazyGraph {
     sees_goal: Vec<bool>,
     budget: WorkBudget,
     passes: usize,
+    /// The convex pass's buffers, made once per graph (not once per expanded node).
+    scratch: NodeScratch,
     /// The world box of a bounded scene: nodes outside it are blocked (see [`Self::new`]).
     world: Option<Bbox>,
 }
@@ -71,6 +73,7 @@ impl LazyGraph {
             sees_goal: vec![false; k],
             budget: WorkBudget::new(k, LAZY_WORK_PER_N2_LOG_N),
             passes: 0,
+            scratch: NodeScratch::new(inflated),
             world,
         };
         lazy.ends_passes();
@@ -115,14 +118,13 @@ impl LazyGraph {
     fn pass(&mut self, u: usize) -> Vec<u32> {
         let before = self.graph.edges.len();
         if self.index.convex {
-            let mut s = NodeScratch::new(&self.inflated);
             edges_from_node(
                 &mut self.graph,
                 &mut self.index,
                 &self.inflated,
                 u,
                 Targets::All,
-                &mut s,
+                &mut self.scratch,
             );
         } else {
             general_edges_from_node(&mut self.graph, &mut self.index, &self.inflated, u, 0);
