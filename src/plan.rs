@@ -176,7 +176,7 @@ impl Planner {
         let queried = if full {
             None
         } else {
-            self.query(scene, &obs.inflated, obs.convex, world)
+            self.query(scene, &obs, world)
         };
         let mode = if queried.is_some() {
             GraphMode::Query
@@ -197,6 +197,8 @@ impl Planner {
                     &mut self.visibility,
                 );
                 block_outside(&mut graph, &world);
+                let faces = obs.faces(&graph.nodes, &graph.node_polygon);
+                keep_within_faces(&mut graph, &faces);
                 let t2 = now();
                 let k = graph.nodes.len();
                 let result = match scene.search {
@@ -233,10 +235,10 @@ impl Planner {
     fn query(
         &mut self,
         scene: &Scene,
-        inflated: &[Polygon],
-        convex: bool,
+        obs: &crate::stages::obstacles::Obstacles,
         world: Option<Bbox>,
     ) -> Option<(VisibilityGraph, SearchResult)> {
+        let (inflated, convex) = (&obs.inflated[..], obs.convex);
         let lazy = match self.lazy.as_mut() {
             Some(l) if l.same_obstacles(inflated, convex, world) => {
                 l.set_ends(scene.start, scene.goal);
@@ -255,18 +257,42 @@ impl Planner {
             }
         };
         let nodes = lazy.nodes().to_vec();
+        let faces = obs.faces(&nodes, lazy.owners());
         let result = astar(&nodes, |u, out| {
             lazy.neighbours(u, out);
+            if !faces.is_empty() {
+                out.retain(|&v| faces[v as usize] == faces[u]);
+            }
             !lazy.over_budget()
         });
         match result {
-            Some(r) => Some((lazy.graph(), r)),
+            Some(r) => {
+                let mut g = lazy.graph();
+                keep_within_faces(&mut g, &faces);
+                Some((g, r))
+            }
             None => {
                 self.lazy = None;
                 None
             }
         }
     }
+}
+
+/// Drop the edges between different free regions (`faces` from
+/// [`crate::stages::obstacles::Obstacles::faces`]; empty: one region).
+fn keep_within_faces(g: &mut VisibilityGraph, faces: &[u32]) {
+    if faces.is_empty() {
+        return;
+    }
+    let (edges, lengths): (Vec<[u32; 2]>, Vec<f64>) = g
+        .edges
+        .iter()
+        .zip(&g.lengths)
+        .filter(|(&[a, b], _)| faces[a as usize] == faces[b as usize])
+        .map(|(&e, &l)| (e, l))
+        .unzip();
+    (g.edges, g.lengths) = (edges, lengths);
 }
 
 /// A `bounded` scene's free box: [0, width] × [0, height] shrunk by the band (the map's

@@ -186,15 +186,10 @@ mod props {
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(160))]
 
-        // Ignored: it finds a wrong answer not yet fixed (run with --ignored). Where a
-        // star's notch is closed off by an overlapping triangle, the union keeps the free
-        // pocket as a bridged room, and a start on the pocket's rim escapes along the
-        // bridge: start (42, 46) on star [[26,36],[35,42],[44,36],[42,46],[51,53],[40,54],
-        // [36,65],[31,55],[20,54],[29,47]] with triangle [[43,48],[42,31],[58,39]] plans
-        // 67.39 to (0, 0) where the oracle says no path. Float crossings also round a
-        // path ~1e-12 into an original polygon near a rounded union crossing.
+        // It found a start on the rim of a free pocket (a star's notch closed off by an
+        // overlapping triangle) escaping along the pocket's bridge or a rounded crossing:
+        // the planner now keeps paths within one free region (`Obstacles::faces`).
         #[test]
-        #[ignore]
         fn outlines_of_overlapping_polygons_match_the_oracle(
             shapes in prop::collection::vec(shape(), 2..5),
             int in any::<bool>(),
@@ -225,4 +220,28 @@ mod props {
             prop_assert_eq!(agree(&s), Ok(()));
         }
     }
+}
+
+#[test]
+fn a_pocket_closed_by_an_overlapping_star_is_not_entered_along_its_bridge() {
+    // Found by the proptest below. Star 3's arm closes a pocket in star 0's notch; the goal
+    // sits on the pocket's rim. The path used to slip in along star 0's edge through a
+    // rounded crossing (12.50); the pocket is closed.
+    let j = r#"{"version":1,"width":42,"height":50,"start":[40.45105194156372,40.13016256928776],"goal":[33.072268214390974,41.51621407268286],"obstacles":[[[40.45105194156372,40.13016256928776],[38.62995409954076,43.839805683123785],[41.098851987860165,47.1537749948863],[37.00802154971234,46.568150790660646],[34.619180845825554,49.940285051585825],[33.91200643486053,45.868706274903744],[29.966723797829868,44.638830551021],[33.62049641402713,42.7080806833844],[33.57101835300414,38.57584142316131],[36.536348427942706,41.45415115786961]],[[16,10],[7.000000000000002,15.196152422706632],[6.999999999999997,4.80384757729337]],[[8.16003197210909,15.710912156244328],[5.9741890078565,5.551084867573155],[15.865779020034406,8.738002976182512]],[[25.810191034526564,34.859813536954704],[28.846756763058295,37.6869767738934],[32.17889867297186,35.21505167709361],[31.24878635340337,39.25837635673264],[35.055607238441084,40.908133351332694],[31.088929190340863,42.12429479403302],[31.563608165465002,46.24597688543287],[28.527042436933275,43.41881364849417],[25.1949005270197,45.890738745293966],[26.125012846588195,41.84741406565493],[22.318191961550482,40.19765707105488],[26.284870009650703,38.98149562835455]]],"convexify":false,"margin":0}"#;
+    let s = Scene::from_json(j).unwrap();
+    assert_eq!(agree(&s), Ok(()));
+    let p = plan(&s);
+    assert!(!p.reachable);
+    assert_eq!(p.reason.as_deref(), Some("goal is walled in by obstacles"));
+}
+
+#[test]
+fn a_path_does_not_cut_through_an_obstacle_via_a_bridge_end() {
+    // Found by the proptest below: a pocket between a quadrilateral and a star is bridged
+    // in, and the bridge's far end (on the pocket's rim, just inside the quadrilateral)
+    // served as a turning point for a path through the quadrilateral (18.83 against 24.35).
+    let j = r#"{"version":1,"width":51,"height":57,"start":[32,32],"goal":[21,36],"obstacles":[[[19,30],[30,26],[34,38],[23,42]],[[31,57],[32,47],[23,41],[33,39],[36,29],[41,38],[51,38],[44,45],[48,55],[39,51]]],"convexify":false,"margin":0}"#;
+    let s = Scene::from_json(j).unwrap();
+    assert_eq!(agree(&s), Ok(()));
+    assert!((plan(&s).length - 24.353810551393146).abs() < 1e-9);
 }

@@ -24,7 +24,7 @@ use crate::geom::{
     winding_number, Bbox, Orientation, Point, Polygon,
 };
 use crate::stages::margin::{band_pieces, hole_band_pieces, inflate_convex, inflate_simple};
-use crate::stages::union::{bridge_holes, union_with_holes};
+use crate::stages::union::{bridge_holes, union_and_rooms};
 
 /// The planner's obstacles: before and after the safety band.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -43,6 +43,62 @@ pub struct Obstacles {
     pub convex: bool,
     /// The band width used (pixels).
     pub margin: f64,
+    /// The free rooms bridged into `inflated` (walled-in free space: a scene's holes, or
+    /// pockets that overlapping bands close), clockwise in maths axes. See [`Self::faces`].
+    pub rooms: Vec<Polygon>,
+}
+
+impl Obstacles {
+    /// Which free region each node lies in: 0 for the open floor, `r + 1` for room `r`
+    /// (the smallest room around it, rim included). `owner` is each node's (inflated
+    /// polygon, vertex), `None` for the start and the goal.
+    ///
+    /// A room's bridge is a zero-width slit and its rim holds rounded crossings, so the
+    /// visibility stage alone could let a segment slip in or out along them; a segment
+    /// between nodes of different regions is never a path (walls lie between them).
+    /// Empty when there are no rooms.
+    pub fn faces(&self, nodes: &[Point], owner: &[Option<(u32, u32)>]) -> Vec<u32> {
+        if self.rooms.is_empty() {
+            return Vec::new();
+        }
+        let boxes: Vec<Bbox> = self.rooms.iter().map(|r| Bbox::of(r)).collect();
+        let area: Vec<f64> = self.rooms.iter().map(|r| signed_area2(r).abs()).collect();
+        let face_of = |p: Point| -> u32 {
+            (0..self.rooms.len())
+                .filter(|&r| {
+                    let b = &boxes[r];
+                    p.x >= b.min_x && p.x <= b.max_x && p.y >= b.min_y && p.y <= b.max_y
+                })
+                .filter(|&r| {
+                    on_boundary(p, &self.rooms[r]) || winding_number(p, &self.rooms[r]) != 0
+                })
+                .min_by(|&a, &b| area[a].total_cmp(&area[b]))
+                .map_or(0, |r| r as u32 + 1)
+        };
+        let mut on_rim: std::collections::HashMap<(u64, u64), u32> = Default::default();
+        for (r, room) in self.rooms.iter().enumerate() {
+            for q in room {
+                on_rim.insert((q.x.to_bits(), q.y.to_bits()), r as u32 + 1);
+            }
+        }
+        // A polygon's outer ring lies in one region: its first vertex (bridging keeps the
+        // outer ring's first) decides for every vertex not on a room's rim.
+        let mut ring: Vec<Option<u32>> = vec![None; self.inflated.len()];
+        nodes
+            .iter()
+            .zip(owner)
+            .map(|(&p, o)| {
+                if let Some(&f) = on_rim.get(&(p.x.to_bits(), p.y.to_bits())) {
+                    return f;
+                }
+                match *o {
+                    Some((pi, _)) => *ring[pi as usize]
+                        .get_or_insert_with(|| face_of(self.inflated[pi as usize][0])),
+                    None => face_of(p),
+                }
+            })
+            .collect()
+    }
 }
 
 /// Drop repeated and collinear vertices (exact), keeping the input's orientation and
@@ -196,6 +252,7 @@ fn merge_convex(
                 sources,
                 convex: true,
                 margin,
+                rooms: Vec::new(),
             };
         }
         let mut next_polys = Vec::with_capacity(groups.len());
@@ -246,6 +303,7 @@ fn concave_obstacles(
         .collect();
     let mut inflated = Vec::new();
     let mut sources = Vec::new();
+    let mut all_rooms = Vec::new();
     let mut band_of = vec![0; polygons.len()];
     for g in touching_groups_by(&raw, polygons_touch) {
         if let [i] = g[..] {
@@ -277,11 +335,14 @@ fn concave_obstacles(
         }
         let first = inflated.len();
         // Without a band the pieces are the user's polygons: their vertices stay exact.
-        let mut merged = union_with_holes(&pieces, &holed, margin > 0.0);
+        let u = union_and_rooms(&pieces, &holed, margin > 0.0);
+        let mut merged = u.polygons;
         if merged.is_empty() {
             // Nothing came out (rounding broke every loop): keep the raw bands, which the
             // visibility stage reads by nonzero winding.
             merged = g.iter().map(|&i| raw[i].clone()).collect();
+        } else {
+            all_rooms.extend(u.rooms);
         }
         let mut src: Vec<Vec<usize>> = vec![Vec::new(); merged.len()];
         for &i in &g {
@@ -314,6 +375,7 @@ fn concave_obstacles(
         band_of,
         convex: false,
         margin,
+        rooms: all_rooms,
     }
 }
 

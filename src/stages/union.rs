@@ -122,6 +122,27 @@ pub fn union_with_holes(
     holed: &[(Polygon, Vec<Polygon>)],
     snap_vertices: bool,
 ) -> Vec<Polygon> {
+    union_and_rooms(pieces, holed, snap_vertices).polygons
+}
+
+/// A union's polygons (holes bridged in) and the holes themselves.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Union {
+    /// As [`union_with_holes`] gives them.
+    pub polygons: Vec<Polygon>,
+    /// The free rooms the union encloses (clockwise in maths axes), each bridged into one
+    /// of `polygons`. The planner keeps paths from leaving or entering a room (see
+    /// [`crate::stages::obstacles::Obstacles::faces`]): its bridge is a zero-width slit,
+    /// and a rounded crossing on a room's rim must not open a way in.
+    pub rooms: Vec<Polygon>,
+}
+
+/// [`union_with_holes`] with the rooms it bridged in.
+pub fn union_and_rooms(
+    pieces: &[Polygon],
+    holed: &[(Polygon, Vec<Polygon>)],
+    snap_vertices: bool,
+) -> Union {
     // Snap to a grid about 2⁻⁴² of the scene's size: the bands' corner steps land a few
     // ulps off the strips they meet, and snapping makes such near-contacts exact (it moves
     // nothing by more than a 10¹²th of the scene).
@@ -446,8 +467,8 @@ fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Polygon> {
         .collect()
 }
 
-/// Outer loops (counter-clockwise) with the holes inside each bridged in.
-fn assemble(polys: Vec<Polygon>) -> Vec<Polygon> {
+/// Outer loops (counter-clockwise) with the holes inside each bridged in, and the holes.
+fn assemble(polys: Vec<Polygon>) -> Union {
     let (mut outers, holes): (Vec<Polygon>, Vec<Polygon>) =
         polys.into_iter().partition(|p| signed_area2(p) > 0.0);
     outers.sort_by(|a, b| signed_area2(a).total_cmp(&signed_area2(b)));
@@ -463,15 +484,21 @@ fn assemble(polys: Vec<Polygon>) -> Vec<Polygon> {
             mine[o].push(h);
         }
     }
-    outers
+    let mut rooms = Vec::new();
+    let polygons = outers
         .into_iter()
         .zip(mine)
         .map(|(o, mut hs)| {
             let right = |h: &Polygon| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
             hs.sort_by(|a, b| right(b).total_cmp(&right(a)));
-            hs.into_iter().fold(o, |o, h| bridge(o, &h))
+            hs.into_iter().fold(o, |o, h| {
+                let (o, rim) = bridge(o, &h);
+                rooms.push(rim);
+                o
+            })
         })
-        .collect()
+        .collect();
+    Union { polygons, rooms }
 }
 
 /// A region given as an outer ring and hole rings strictly inside it (either orientation,
@@ -488,13 +515,14 @@ pub fn bridge_holes(outer: &[Point], holes: &[Polygon]) -> Polygon {
         .collect();
     let right = |h: &Polygon| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
     hs.sort_by(|a, b| right(b).total_cmp(&right(a)));
-    hs.iter().fold(ccw(outer), bridge)
+    hs.iter().fold(ccw(outer), |o, h| bridge(o, h).0)
 }
 
 /// Join hole `h` (clockwise) into outer polygon `o` by a crossed bridge from the hole's
 /// rightmost vertex, along the middle of the band's angle there, to the first boundary
-/// that ray meets.
-fn bridge(o: Polygon, h: &Polygon) -> Polygon {
+/// that ray meets. Also the hole's ring with the bridge's far end on it (that end lies on
+/// the room's rim, and belongs to the room).
+fn bridge(o: Polygon, h: &Polygon) -> (Polygon, Polygon) {
     let hn = h.len();
     let b = (0..hn)
         .max_by(|&i, &j| h[i].x.total_cmp(&h[j].x).then(h[i].y.total_cmp(&h[j].y)))
@@ -526,7 +554,7 @@ fn bridge(o: Polygon, h: &Polygon) -> Polygon {
         }
     }
     let Some((a, i)) = hit else {
-        return o; // nothing around the hole (cannot happen for a hole inside o)
+        return (o, h.clone()); // nothing around the hole (cannot happen for a hole inside o)
     };
     let (a, i) = if a == o[(i + 1) % n] {
         (a, (i + 1) % n)
@@ -551,7 +579,9 @@ fn bridge(o: Polygon, h: &Polygon) -> Polygon {
     out.push(f);
     out.push(a2);
     out.extend_from_slice(&o[i + 1..]);
-    out
+    let mut rim = h.clone();
+    rim.insert(b + 1, f);
+    (out, rim)
 }
 
 /// `p` (a rounded point on edge `u → v`, region on the left), moved by a few ulps to

@@ -147,8 +147,14 @@ impl LazyGraph {
         self.graph.nodes.is_empty()
     }
 
+    /// The nodes' positions (pixel-area frame).
     pub fn nodes(&self) -> &[Point] {
         &self.graph.nodes
+    }
+
+    /// Each node's (polygon, vertex), `None` for the start and the goal.
+    pub fn owners(&self) -> &[Option<(u32, u32)>] {
+        &self.graph.node_polygon
     }
 
     /// The neighbours of node `u`, into `out` (cleared first); a corner's are found by
