@@ -78,11 +78,15 @@ fn proper_cross(a: Point, b: Point, c: Point, d: Point) -> bool {
 /// The exactness checks; returns how many free pixels the simplification gave up.
 fn check_exact(blocked: &[u8], w: usize, h: usize, m: &MapObstacles, simplified: bool) -> usize {
     assert_eq!(m.obstacles.len(), m.holes.len());
+    // Walls that touch the image edge join a frame one pixel outside it (the edge is a
+    // wall); nothing else lies off the map.
+    let framed = rings(m).iter().flat_map(|r| r.iter()).any(|p| p.x < 0.0);
+    let pad = framed as u8 as f64;
     for r in rings(m) {
         assert!(r.len() >= 3);
         for p in r {
             assert!(
-                p.x >= 0.0 && p.y >= 0.0 && p.x <= w as f64 && p.y <= h as f64,
+                p.x >= -pad && p.y >= -pad && p.x <= w as f64 + pad && p.y <= h as f64 + pad,
                 "{p:?} off the map"
             );
         }
@@ -139,9 +143,10 @@ fn check_exact(blocked: &[u8], w: usize, h: usize, m: &MapObstacles, simplified:
     if !simplified {
         let area: f64 = m.obstacles.iter().map(|o| -area2(o)).sum::<f64>()
             - m.holes.iter().flatten().map(|h| area2(h)).sum::<f64>();
+        let frame = pad * (2.0 * (w + h) as f64 + 4.0);
         assert_eq!(
             area / 2.0,
-            blocked.iter().filter(|&&b| b != 0).count() as f64
+            blocked.iter().filter(|&&b| b != 0).count() as f64 + frame
         );
     }
     given_up
