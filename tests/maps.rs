@@ -78,10 +78,18 @@ fn proper_cross(a: Point, b: Point, c: Point, d: Point) -> bool {
 /// The exactness checks; returns how many free pixels the simplification gave up.
 fn check_exact(blocked: &[u8], w: usize, h: usize, m: &MapObstacles, simplified: bool) -> usize {
     assert_eq!(m.obstacles.len(), m.holes.len());
-    // Walls that touch the image edge join a frame one pixel outside it (the edge is a
-    // wall); nothing else lies off the map.
-    let framed = rings(m).iter().flat_map(|r| r.iter()).any(|p| p.x < 0.0);
-    let pad = framed as u8 as f64;
+    // Blocked edge pixels reach one pixel out of the image (the edge is a wall); nothing
+    // else lies off the map.
+    let pad = 1.0;
+    let at = |x: usize, y: usize| blocked[y * w + x] != 0;
+    let edge_blocked = (0..w).filter(|&x| at(x, 0)).count()
+        + (0..w).filter(|&x| at(x, h - 1)).count()
+        + (0..h).filter(|&y| at(0, y)).count()
+        + (0..h).filter(|&y| at(w - 1, y)).count()
+        + [(0, 0), (w - 1, 0), (0, h - 1), (w - 1, h - 1)]
+            .iter()
+            .filter(|&&(x, y)| at(x, y))
+            .count();
     for r in rings(m) {
         assert!(r.len() >= 3);
         for p in r {
@@ -143,7 +151,7 @@ fn check_exact(blocked: &[u8], w: usize, h: usize, m: &MapObstacles, simplified:
     if !simplified {
         let area: f64 = m.obstacles.iter().map(|o| -area2(o)).sum::<f64>()
             - m.holes.iter().flatten().map(|h| area2(h)).sum::<f64>();
-        let frame = pad * (2.0 * (w + h) as f64 + 4.0);
+        let frame = edge_blocked as f64;
         assert_eq!(
             area / 2.0,
             blocked.iter().filter(|&&b| b != 0).count() as f64 + frame

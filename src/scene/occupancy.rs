@@ -311,33 +311,30 @@ impl MapObstacles {
 /// Exact obstacles of a blocked mask (`width × height`, non-zero = blocked), simplified
 /// with `tolerance` px (see [`crate::stages::outline`]).
 ///
-/// The map's edge is a wall: when a blocked pixel touches the edge, the mask is traced
-/// inside a one-pixel blocked frame, so that walls reaching the edge join one frame
-/// obstacle whose outer ring lies one pixel outside the image and whose holes are the free
-/// space. Without it a path could slide along the image edge past blocked edge pixels (the
-/// scene's world box is closed, so its boundary line is free and, with no band, a wall
-/// touching the edge leaves a zero-width corridor outside it).
+/// The map's edge is a wall: every blocked pixel on the image edge is extended one pixel
+/// out of the image (the mask is traced with a one-pixel margin copying the nearest edge
+/// pixel). Without it a path could slide along the image edge past blocked edge pixels:
+/// the scene's world box is closed, so with no band its boundary line is free, and a wall
+/// touching the edge left a zero-width corridor outside it. The extensions lie outside
+/// the world box, where the planner blocks every node. (A whole blocked frame would do
+/// too, but it makes every room a hole of one obstacle, which the planner's hole bridges
+/// handle worse.)
 pub fn mask_obstacles(blocked: &[u8], width: usize, height: usize, tolerance: f64) -> MapObstacles {
     assert_eq!(blocked.len(), width * height, "blocked map size");
-    let edge = |x: usize, y: usize| blocked[y * width + x] != 0;
-    let touches = (0..width).any(|x| edge(x, 0) || edge(x, height - 1))
-        || (0..height).any(|y| edge(0, y) || edge(width - 1, y));
-    let (mask, w, h, shift) = if touches {
-        let (w, h) = (width + 2, height + 2);
-        let mut padded = vec![1u8; w * h];
-        for y in 0..height {
-            padded[(y + 1) * w + 1..(y + 1) * w + 1 + width]
-                .copy_from_slice(&blocked[y * width..(y + 1) * width]);
+    let (w, h) = (width + 2, height + 2);
+    let mut padded = vec![0u8; w * h];
+    for y in 0..h {
+        let sy = y.saturating_sub(1).min(height - 1);
+        for x in 0..w {
+            let sx = x.saturating_sub(1).min(width - 1);
+            padded[y * w + x] = blocked[sy * width + sx];
         }
-        (std::borrow::Cow::Owned(padded), w, h, 1.0)
-    } else {
-        (std::borrow::Cow::Borrowed(blocked), width, height, 0.0)
-    };
-    let mut outlines = trace_outlines(&mask, w, h);
-    simplify_outlines(&mut outlines, &mask, w, h, tolerance);
+    }
+    let mut outlines = trace_outlines(&padded, w, h);
+    simplify_outlines(&mut outlines, &padded, w, h, tolerance);
     let ring = |r: &[Lattice]| -> Polygon {
         r.iter()
-            .map(|p| Point::new(p[0] as f64 - shift, p[1] as f64 - shift))
+            .map(|p| Point::new(p[0] as f64 - 1.0, p[1] as f64 - 1.0))
             .collect()
     };
     MapObstacles {

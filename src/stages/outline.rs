@@ -4,8 +4,11 @@
 //!
 //! Coordinates are lattice points of the pixel-area frame: pixel (x, y) covers
 //! [x, x+1] × [y, y+1], y down. Blocked pixels are 4-connected (two blocked pixels that
-//! touch only at a corner are separate objects), so free space is 8-connected: a path may
-//! pass through a pixel corner between two blocked pixels, never through a blocked pixel.
+//! touch only at a corner are separate objects whose rings share that corner). The planner
+//! merges obstacles that touch, so a diagonal pinch (two blocked pixels touching only at a
+//! corner) is closed: no path squeezes between them (no corner cutting, as in grid
+//! planners; tests/realmap_oracle.rs checks it against an oracle). A path may touch pixel
+//! corners, never cross a blocked pixel.
 //! Every ring has the blocked region on its left as seen on screen: outer rings have a
 //! negative shoelace area (y down), hole rings a positive one, as in [`super::boundaries`].
 //!

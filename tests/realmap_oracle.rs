@@ -1,0 +1,461 @@
+//! The planner on real-map features against the independent oracle of `oracle/mod.rs`
+//! (exact free region = the union of the free pixel squares; pixel-area frame, y down):
+//! same reachability, the optimum exactly without corner simplification and within 2% with
+//! the default one, and no blocked pixel interior crossed. Maps are made here with the
+//! features of real maps (rooms and doors, 1-px and dotted walls, staircases, an unknown
+//! band, spikes, specks, free space at the image edge, islands in rooms in walls, diagonal
+//! pinches); no real map is read.
+
+// Native only: proptest does not run under the wasm test runner.
+#![cfg(not(target_arch = "wasm32"))]
+
+mod oracle;
+
+use oracle::{Oracle, Pinch};
+use turnpath::detect::SIMPLIFY_PX_DEFAULT;
+use turnpath::geom::pt;
+use turnpath::plan::{plan, Plan};
+use turnpath::scene::occupancy::mask_obstacles;
+use turnpath::scene::Scene;
+
+/// `#` blocked, `?` unknown (blocked by default, as map_server's trinary mode), else free.
+fn grid(rows: &[&str]) -> (Vec<u8>, usize, usize) {
+    let w = rows[0].len();
+    assert!(rows.iter().all(|r| r.len() == w), "ragged map");
+    let b = rows
+        .iter()
+        .flat_map(|r| r.bytes().map(|c| (c == b'#' || c == b'?') as u8))
+        .collect();
+    (b, w, rows.len())
+}
+
+/// The planner on the mask, the way `turnpath scene` builds a map's scene.
+fn planner(b: &[u8], w: usize, h: usize, s: [f64; 2], g: [f64; 2], tolerance: f64) -> Plan {
+    let m = mask_obstacles(b, w, h, tolerance);
+    let json = m.scene_json(w, h, pt(s[0], s[1]), pt(g[0], g[1]), None, None);
+    plan(&Scene::from_json(&json).expect("a map's scene reads back"))
+}
+
+fn centre(i: usize, w: usize) -> [f64; 2] {
+    [(i % w) as f64 + 0.5, (i / w) as f64 + 0.5]
+}
+
+/// Free pixels whose neighbours within 2 px are free too: the simplification (≤ 2 px,
+/// beside walls only) never gives them up, so a start there is free with either setting.
+fn open_pixels(b: &[u8], w: usize, h: usize) -> Vec<usize> {
+    (0..b.len())
+        .filter(|&i| {
+            let (x, y) = ((i % w) as i64, (i / w) as i64);
+            (-2..=2).all(|dy| {
+                (-2..=2).all(|dx| {
+                    let (xx, yy) = (x + dx, y + dy);
+                    xx >= 0
+                        && yy >= 0
+                        && xx < w as i64
+                        && yy < h as i64
+                        && b[(yy * w as i64 + xx) as usize] == 0
+                })
+            })
+        })
+        .collect()
+}
+
+/// What one comparison found.
+#[derive(Debug, Default, Clone, Copy)]
+struct Tally {
+    pairs: usize,
+    reachable: usize,
+    /// Worst (planner − oracle) / oracle with the default simplification.
+    max_excess: f64,
+}
+
+/// Check one start–goal pair: exact with simplification 0, within 2% with the default
+/// (and never below the optimum: the simplified region is a subset of the free one).
+fn check_pair(o: &Oracle, b: &[u8], w: usize, h: usize, s: [f64; 2], g: [f64; 2], t: &mut Tally) {
+    check_pair_with(o, b, w, h, s, g, &[0.0, SIMPLIFY_PX_DEFAULT], t);
+}
+
+#[allow(clippy::too_many_arguments)]
+fn check_pair_with(
+    o: &Oracle,
+    b: &[u8],
+    w: usize,
+    h: usize,
+    s: [f64; 2],
+    g: [f64; 2],
+    tolerances: &[f64],
+    t: &mut Tally,
+) {
+    let want = o.shortest(s, g);
+    t.pairs += 1;
+    for &tol in tolerances {
+        let p = planner(b, w, h, s, g, tol);
+        let path: Vec<[f64; 2]> = p.path.iter().map(|q| [q.x, q.y]).collect();
+        match want {
+            None => assert!(
+                !p.reachable,
+                "{s:?}→{g:?} (simplify {tol}): the oracle finds no path, the planner {:.6} via {path:?}",
+                p.length
+            ),
+            Some(d) => {
+                assert!(
+                    p.reachable,
+                    "{s:?}→{g:?} (simplify {tol}): the oracle finds {d:.6}, the planner says {:?}",
+                    p.reason
+                );
+                assert!(
+                    o.path_free(&path),
+                    "{s:?}→{g:?} (simplify {tol}): the path {path:?} crosses a blocked pixel"
+                );
+                assert!(
+                    p.length >= d - 1e-9,
+                    "{s:?}→{g:?} (simplify {tol}): {:.9} is shorter than the optimum {d:.9}",
+                    p.length
+                );
+                if tol == 0.0 {
+                    assert!(
+                        (p.length - d).abs() <= 1e-9 * d.max(1.0),
+                        "{s:?}→{g:?}: exact outlines give {:.9}, the optimum is {d:.9} ({path:?})",
+                        p.length
+                    );
+                } else {
+                    let excess = (p.length - d) / d.max(1e-12);
+                    assert!(
+                        excess <= 0.02,
+                        "{s:?}→{g:?}: simplified {:.6} is {:.2}% above the optimum {d:.6}",
+                        p.length,
+                        100.0 * excess
+                    );
+                    t.max_excess = t.max_excess.max(excess);
+                }
+            }
+        }
+    }
+    t.reachable += want.is_some() as usize;
+}
+
+/// Every pair of a spread of open pixels (at most `k` of them).
+fn check_map(b: &[u8], w: usize, h: usize, k: usize) -> Tally {
+    let o = Oracle::new(b, w, h, Pinch::Closed);
+    let open = open_pixels(b, w, h);
+    assert!(!open.is_empty(), "no open pixel");
+    let step = open.len().div_ceil(k).max(1);
+    let picks: Vec<usize> = open.iter().step_by(step).copied().collect();
+    let mut t = Tally::default();
+    for (i, &a) in picks.iter().enumerate() {
+        for &c in &picks[i + 1..] {
+            check_pair(&o, b, w, h, centre(a, w), centre(c, w), &mut t);
+        }
+    }
+    t
+}
+
+#[test]
+fn a_diagonal_pinch_is_closed() {
+    // Two rooms whose only contact is the corner point (3, 3): pixels (2, 2) and (3, 3)
+    // are free, (3, 2) and (2, 3) blocked. The union of closed free squares holds that
+    // point, but no path squeezes between two diagonally-touching blocked pixels (no
+    // corner cutting, as grid planners have it, and a gap of width 0 for any robot): the
+    // rooms are apart.
+    let (b, w, h) = grid(&[
+        "#######", //
+        "#..####", "#..####", "###...#", "###...#", "###...#", "#######",
+    ]);
+    let open = Oracle::new(&b, w, h, Pinch::Open);
+    let closed = Oracle::new(&b, w, h, Pinch::Closed);
+    let (s, g) = ([1.5, 1.5], [5.5, 5.5]);
+    let d = open
+        .shortest(s, g)
+        .expect("the literal union passes the pinch");
+    assert!((d - 4.0 * 2f64.sqrt()).abs() < 1e-12);
+    assert_eq!(closed.shortest(s, g), None);
+    let mut t = Tally::default();
+    check_pair_with(&closed, &b, w, h, s, g, &[0.0], &mut t);
+    check_pair_with(&closed, &b, w, h, [1.5, 2.5], [5.5, 3.5], &[0.0], &mut t);
+    // Touching the pinch point from one room is fine: a path may touch pixel corners.
+    let (b2, w2, h2) = grid(&["#####", "#...#", "#.#.#", "##..#", "#####"]);
+    let o2 = Oracle::new(&b2, w2, h2, Pinch::Closed);
+    let d2 = o2.shortest([1.5, 2.5], [3.5, 3.5]).unwrap();
+    assert!(
+        d2 > 3.0,
+        "{d2}: around the pillar, not through the pinch at (2, 3)"
+    );
+    check_pair_with(&o2, &b2, w2, h2, [1.5, 2.5], [3.5, 3.5], &[0.0], &mut t);
+}
+
+#[test]
+fn rooms_doors_islands_in_rooms_in_walls_and_specks() {
+    let (b, w, h) = grid(&[
+        "##############################",
+        "#.........#..................#",
+        "#..##.....#.......#..........#",
+        "#..##.....#...........#......#",
+        "#..........................#.#",
+        "#.........#......#######.....#",
+        "#....#....#......#.....#.....#",
+        "#.........#......#.###.#.....#",
+        "#.........#......#.#.#.#.....#",
+        "#.........#......#.###.#.....#",
+        "#####..####......#.....#.....#",
+        "#.........#......###.###.....#",
+        "#.........#..................#",
+        "#...#.....#....#.............#",
+        "#.........#####.#####..#######",
+        "#..#..#..............#.......#",
+        "#...............#....#.......#",
+        "#......#.............#...#...#",
+        "#..........#.........#.......#",
+        "##############################",
+    ]);
+    let t = check_map(&b, w, h, 14);
+    assert!(
+        t.reachable > 0 && t.reachable == t.pairs,
+        "{t:?}: one connected floor"
+    );
+}
+
+#[test]
+fn a_closed_room_is_unreachable_with_either_setting() {
+    let (b, w, h) = grid(&[
+        "################",
+        "#......#.......#",
+        "#......#.......#",
+        "#......#.......#",
+        "#......#.......#",
+        "#......#.......#",
+        "################",
+    ]);
+    let o = Oracle::new(&b, w, h, Pinch::Closed);
+    let mut t = Tally::default();
+    check_pair(&o, &b, w, h, [3.5, 3.5], [11.5, 3.5], &mut t);
+    assert_eq!(t.reachable, 0);
+}
+
+#[test]
+fn one_pixel_dotted_and_staircase_walls() {
+    let mut rows: Vec<String> = Vec::new();
+    let (w, h) = (40usize, 30usize);
+    for y in 0..h {
+        let mut r = String::new();
+        for x in 0..w {
+            let c = if x == 12 && y != 20 {
+                '#' // a 1-px wall with a 1-px door
+            } else if y == 8 && x > 12 && x % 2 == 0 {
+                '#' // a dotted wall: 1-px gaps a path may use (margin 0)
+            } else if x > 14 && y > 10 && (x == 14 + (y - 10) * 3 / 2 || x == 15 + (y - 10) * 3 / 2)
+            {
+                '#' // a 2-px staircase diagonal
+            } else if x > 14 && y > 12 && x == 20 + (y - 12) / 2 {
+                '#' // a 1-px staircase: its steps meet at corners (pinches)
+            } else {
+                '.'
+            };
+            r.push(c);
+        }
+        rows.push(r);
+    }
+    let refs: Vec<&str> = rows.iter().map(String::as_str).collect();
+    let (b, w, h) = grid(&refs);
+    let t = check_map(&b, w, h, 14);
+    assert!(t.reachable > 0, "{t:?}");
+}
+
+#[test]
+fn unknown_band_spikes_and_free_space_at_the_edge() {
+    // Free space runs off the top and left edges (the edge is a wall); unknown (blocked)
+    // fills the right with free laser rays into it; blocked spikes stick into the room.
+    let (w, h) = (48usize, 32usize);
+    let mut b = vec![0u8; w * h];
+    for y in 0..h {
+        for x in 34..w {
+            if !(y % 6 == 1 && x < 44) && !(y % 6 == 4 && x < 40 && x % 3 != 0) {
+                b[y * w + x] = 1;
+            }
+        }
+    }
+    for y in (3..h).step_by(8) {
+        for x in 22..34 {
+            b[y * w + x] = 1;
+        }
+        b[(y + 1) * w + 26] = 1;
+    }
+    for (x, y) in [(4, 4), (9, 20), (10, 21), (15, 9), (16, 9), (15, 10)] {
+        b[y * w + x] = 1; // specks, one a diagonal pair
+    }
+    let t = check_map(&b, w, h, 16);
+    assert!(t.reachable > 0, "{t:?}");
+}
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// Rooms on a grid with 1–2 px walls, doors 1–3 px, furniture, specks, a 1-px
+    /// staircase, an unknown band with spikes down one side.
+    fn room_map(w: usize, h: usize, seed: u64) -> Vec<u8> {
+        let mut s = seed | 1;
+        let mut next = move |n: u64| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            s % n.max(1)
+        };
+        let mut b = vec![0u8; w * h];
+        let set = |b: &mut Vec<u8>, x: usize, y: usize, v: u8| {
+            if x < w && y < h {
+                b[y * w + x] = v;
+            }
+        };
+        let cell = 7 + next(8) as usize;
+        let thick = 1 + next(2) as usize;
+        for y in 0..h {
+            for x in 0..w {
+                if x % cell < thick || y % cell < thick {
+                    set(&mut b, x, y, 1);
+                }
+            }
+        }
+        for _ in 0..4 + next(12) {
+            let (x, y) = (next(w as u64) as usize, next(h as u64) as usize);
+            let len = 1 + next(3) as usize;
+            let vertical = next(2) == 0;
+            for k in 0..len {
+                for t in 0..thick {
+                    if vertical {
+                        set(&mut b, x - x % cell + t, y + k, 0);
+                    } else {
+                        set(&mut b, x + k, y - y % cell + t, 0);
+                    }
+                }
+            }
+        }
+        for _ in 0..next(10) {
+            let (x, y) = (next(w as u64) as usize, next(h as u64) as usize);
+            let (bw, bh) = (1 + next(4) as usize, 1 + next(4) as usize);
+            for yy in y..y + bh {
+                for xx in x..x + bw {
+                    set(&mut b, xx, yy, (next(6) != 0) as u8);
+                }
+            }
+        }
+        let x0 = next(w as u64) as usize;
+        for k in 0..h.min(w) / 2 {
+            set(&mut b, x0 + k, k * 2 / 3, 1);
+        }
+        if next(2) == 0 {
+            let band = w - w / 6;
+            for y in 0..h {
+                for x in band..w {
+                    set(&mut b, x, y, (y % 5 != 2 || x > band + 3) as u8);
+                }
+            }
+        }
+        b
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(40))]
+        // Ignored: it finds the planner leaving closed rooms along hole bridges (see
+        // `a_closed_room_stays_closed_when_simplified`); run with --ignored.
+        #[test]
+        #[ignore = "finds the closed-room bridge escape (src/stages/union.rs, visibility)"]
+        fn random_room_maps_match_the_oracle(
+            (w, h, seed) in (10usize..44, 10usize..36, any::<u64>())
+        ) {
+            let b = room_map(w, h, seed);
+            if !open_pixels(&b, w, h).is_empty() {
+                check_map(&b, w, h, 6);
+            }
+        }
+    }
+}
+
+/// Found by `random_room_maps_match_the_oracle` (27 × 28, seed 11439929085714762768) when
+/// walls at the edge joined one blocked frame: the room x 18..24, y 2..8 is closed, but the
+/// planner left it along the bridges that join holes to their outer rings (path vertices
+/// at y 7.994, 4.997, 9.998, 15.994…) for 37.81 px to [3.5, 12.5].
+#[test]
+fn a_closed_room_inside_walls_stays_closed() {
+    let (b, w, h) = grid(&[
+        "...########################",
+        "...########################",
+        "##......####....##......##.",
+        "##....###...#...##......##.",
+        "##......##...##.##......##.",
+        "##......##.....###......##.",
+        "##......##......##......##.",
+        "##......##......###.....##.",
+        "########.##################",
+        "..######.#######..#########",
+        "........##......##...#####.",
+        "........##...........#.###.",
+        "........##......##.#.#####.",
+        "........##......##......##.",
+        "........##......##......##.",
+        "##......##......##......##.",
+        "###########################",
+        "###########################",
+        "##......##......##......##.",
+        "##......##..............##.",
+        "##......##..............##.",
+        "##......##..............##.",
+        "###.....##......##......##.",
+        "###.....##......##......##.",
+        "..#..######...#############",
+        "###..######...#############",
+        "##......##......##......##.",
+        "........##......##......##.",
+    ]);
+    let o = Oracle::new(&b, w, h, Pinch::Closed);
+    let mut t = Tally::default();
+    check_pair(&o, &b, w, h, [20.5, 4.5], [3.5, 12.5], &mut t);
+}
+
+/// Found by `random_room_maps_match_the_oracle` (18 × 34, seed 11392636883471101096): the
+/// room x 1..7, y 1..7 is closed, but with the default simplification the planner leaves
+/// it along hole bridges ([3.5, 3.5] → [7.0, 6.994] → … → [15.738…, 15.738…] → [14.0,
+/// 13.994] → [10.5, 11.5], 27.61 px). With simplification 0 it stays closed. A planner bug
+/// (src/stages/union.rs bridges / the visibility test on them), not map code.
+#[test]
+#[ignore = "planner bug in the hole bridges (src/stages/union.rs / visibility)"]
+fn a_closed_room_stays_closed_when_simplified() {
+    let (b, w, h) = grid(&[
+        "##################",
+        "#......#...#..####",
+        "#......#....###...",
+        "#......#......####",
+        "#......#......####",
+        "#......#......####",
+        "#......#......####",
+        "###############...",
+        "#......#......####",
+        ".......#......####",
+        ".......#......####",
+        ".......#......####",
+        ".......#......#...",
+        "#......#......####",
+        "##############.###",
+        "#......#......####",
+        "#......#......####",
+        "#......#......#...",
+        "#......#......####",
+        "#......#......####",
+        "#......#......####",
+        "##################",
+        "#..#...###....#...",
+        "#......#.#....####",
+        "#......###....####",
+        "#......#......####",
+        "#......#......####",
+        "#......#......#...",
+        "##################",
+        "#......#......####",
+        "#......#......####",
+        "#......#......####",
+        ".......#......#...",
+        ".......#......####",
+    ]);
+    let o = Oracle::new(&b, w, h, Pinch::Closed);
+    let mut t = Tally::default();
+    check_pair(&o, &b, w, h, [3.5, 3.5], [10.5, 11.5], &mut t);
+}
