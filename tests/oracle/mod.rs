@@ -52,7 +52,10 @@ pub struct Oracle {
 pub fn doubled(p: [f64; 2]) -> [i64; 2] {
     let d = |v: f64| {
         let r = (2.0 * v).round();
-        assert!((2.0 * v - r).abs() < 1e-9, "{v} is not on the half-pixel lattice");
+        assert!(
+            (2.0 * v - r).abs() < 1e-9,
+            "{v} is not on the half-pixel lattice"
+        );
         r as i64
     };
     [d(p[0]), d(p[1])]
@@ -153,7 +156,10 @@ impl Oracle {
     /// is not meeting).
     fn crosses(a: [i64; 2], b: [i64; 2], x: i64, y: i64) -> bool {
         let (x0, y0, x1, y1) = (2 * x, 2 * y, 2 * x + 2, 2 * y + 2);
-        if a[0].max(b[0]) <= x0 || a[0].min(b[0]) >= x1 || a[1].max(b[1]) <= y0 || a[1].min(b[1]) >= y1
+        if a[0].max(b[0]) <= x0
+            || a[0].min(b[0]) >= x1
+            || a[1].max(b[1]) <= y0
+            || a[1].min(b[1]) >= y1
         {
             return false;
         }
@@ -180,7 +186,10 @@ impl Oracle {
             let (num, den) = if den < 0 { (-num, -den) } else { (num, den) };
             (num.div_euclid(den), (num + den - 1).div_euclid(den))
         };
-        let (c0, c1) = (lo_x.div_euclid(2), (hi_x - 1).div_euclid(2).max(lo_x.div_euclid(2)));
+        let (c0, c1) = (
+            lo_x.div_euclid(2),
+            (hi_x - 1).div_euclid(2).max(lo_x.div_euclid(2)),
+        );
         for cx in c0..=c1 {
             let (xa, xb) = ((2 * cx).max(lo_x), (2 * cx + 2).min(hi_x));
             let (f1, e1) = y_at(xa);
