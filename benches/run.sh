@@ -30,9 +30,12 @@ piece() { # name, command…
 # Native (criterion); each bench's main prints its Markdown summary after criterion runs.
 piece detect-native cargo bench --bench detect
 piece plan-native cargo bench --bench plan
+# Picture → path on a 600×500 SLAM-like map (writes the map wasm_map.mjs reads).
+piece map-native cargo bench --bench map
 # The same workloads in the wasm build under Node.
 [ -f benches/wasm_detect.mjs ] && piece detect-wasm node benches/wasm_detect.mjs
 [ -f benches/wasm_plan.mjs ] && piece plan-wasm node benches/wasm_plan.mjs
+[ -f benches/wasm_map.mjs ] && piece map-wasm node benches/wasm_map.mjs
 # Peers measured in the same run.
 [ -f benches/opencv_detect.py ] && piece opencv python3 benches/opencv_detect.py
 [ -f benches/pyvisgraph_plan.py ] && piece pyvisgraph python3 benches/pyvisgraph_plan.py
