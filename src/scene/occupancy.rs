@@ -308,22 +308,40 @@ impl MapObstacles {
     }
 }
 
-fn ring_points(ring: &[Lattice]) -> Polygon {
-    ring.iter()
-        .map(|p| Point::new(p[0] as f64, p[1] as f64))
-        .collect()
-}
-
 /// Exact obstacles of a blocked mask (`width × height`, non-zero = blocked), simplified
 /// with `tolerance` px (see [`crate::stages::outline`]).
+///
+/// The map's edge is a wall: every blocked pixel on the image edge is extended one pixel
+/// out of the image (the mask is traced with a one-pixel margin copying the nearest edge
+/// pixel). Without it a path could slide along the image edge past blocked edge pixels:
+/// the scene's world box is closed, so with no band its boundary line is free, and a wall
+/// touching the edge left a zero-width corridor outside it. The extensions lie outside
+/// the world box, where the planner blocks every node. (A whole blocked frame would do
+/// too, but it makes every room a hole of one obstacle, which the planner's hole bridges
+/// handle worse.)
 pub fn mask_obstacles(blocked: &[u8], width: usize, height: usize, tolerance: f64) -> MapObstacles {
-    let mut outlines = trace_outlines(blocked, width, height);
-    simplify_outlines(&mut outlines, blocked, width, height, tolerance);
+    assert_eq!(blocked.len(), width * height, "blocked map size");
+    let (w, h) = (width + 2, height + 2);
+    let mut padded = vec![0u8; w * h];
+    for y in 0..h {
+        let sy = y.saturating_sub(1).min(height - 1);
+        for x in 0..w {
+            let sx = x.saturating_sub(1).min(width - 1);
+            padded[y * w + x] = blocked[sy * width + sx];
+        }
+    }
+    let mut outlines = trace_outlines(&padded, w, h);
+    simplify_outlines(&mut outlines, &padded, w, h, tolerance);
+    let ring = |r: &[Lattice]| -> Polygon {
+        r.iter()
+            .map(|p| Point::new(p[0] as f64 - 1.0, p[1] as f64 - 1.0))
+            .collect()
+    };
     MapObstacles {
-        obstacles: outlines.iter().map(|o| ring_points(&o.outer)).collect(),
+        obstacles: outlines.iter().map(|o| ring(&o.outer)).collect(),
         holes: outlines
             .iter()
-            .map(|o| o.holes.iter().map(|h| ring_points(h)).collect())
+            .map(|o| o.holes.iter().map(|h| ring(h)).collect())
             .collect(),
     }
 }
