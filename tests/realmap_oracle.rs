@@ -355,10 +355,7 @@ mod properties {
 
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(40))]
-        // Ignored: it finds the planner leaving closed rooms along hole bridges (see
-        // `a_closed_room_stays_closed_when_simplified`); run with --ignored.
         #[test]
-        #[ignore = "finds the closed-room bridge escape (src/stages/union.rs, visibility)"]
         fn random_room_maps_match_the_oracle(
             (w, h, seed) in (10usize..44, 10usize..36, any::<u64>())
         ) {
@@ -414,10 +411,9 @@ fn a_closed_room_inside_walls_stays_closed() {
 /// Found by `random_room_maps_match_the_oracle` (18 × 34, seed 11392636883471101096): the
 /// room x 1..7, y 1..7 is closed, but with the default simplification the planner leaves
 /// it along hole bridges ([3.5, 3.5] → [7.0, 6.994] → … → [15.738…, 15.738…] → [14.0,
-/// 13.994] → [10.5, 11.5], 27.61 px). With simplification 0 it stays closed. A planner bug
-/// (src/stages/union.rs bridges / the visibility test on them), not map code.
+/// 13.994] → [10.5, 11.5], 27.61 px). With simplification 0 it stayed closed. Fixed in the
+/// planner: no edge joins nodes of different free regions (`Obstacles::faces`).
 #[test]
-#[ignore = "planner bug in the hole bridges (src/stages/union.rs / visibility)"]
 fn a_closed_room_stays_closed_when_simplified() {
     let (b, w, h) = grid(&[
         "##################",
