@@ -534,6 +534,49 @@ fn counts_over_the_limits_are_refused_with_the_limit() {
 }
 
 #[test]
+fn detection_options_past_the_shared_limits_are_refused_naming_the_field() {
+    // The link decoder checks with DetectOptions::validate, as scene JSON and the CLI do,
+    // so a link cannot carry a k that every later re-detection would refuse.
+    let over = DetectOptions::K_MAX + 1;
+    let view = ViewSettings {
+        detect: DetectOptions {
+            k: over,
+            ..DetectOptions::default()
+        },
+        ..ViewSettings::default()
+    };
+    let m = bad_link_message(&encode_link(&table2_stars(), &view));
+    assert!(
+        m.starts_with("k is ") && m.contains(&over.to_string()),
+        "{m}"
+    );
+    assert!(m.contains(&DetectOptions::K_MAX.to_string()), "{m}");
+    let wide = ViewSettings {
+        detect: DetectOptions {
+            radius: DetectOptions::RADIUS_MAX + 1,
+            ..DetectOptions::default()
+        },
+        ..ViewSettings::default()
+    };
+    let m = bad_link_message(&encode_link(&table2_stars(), &wide));
+    assert!(m.starts_with("radius is "), "{m}");
+    // At the limit the link opens.
+    let at = ViewSettings {
+        detect: DetectOptions {
+            k: DetectOptions::K_MAX,
+            ..DetectOptions::default()
+        },
+        ..ViewSettings::default()
+    };
+    let (_, back) = decode_link(&encode_link(&table2_stars(), &at)).expect("k at the limit");
+    assert_eq!(back.detect.k, DetectOptions::K_MAX);
+    // The view JSON names it the same way.
+    let e = ViewSettings::from_json(&format!(r#"{{"detect":{{"k":{over}}}}}"#))
+        .expect_err("k over the limit");
+    assert!(e.to_string().contains("detect.k"), "{e}");
+}
+
+#[test]
 fn decoded_maps_are_validated_like_scene_json() {
     // A two-vertex obstacle encodes, but the link is refused when opened.
     let bad = scene_with(320.0, 240.0, vec![vec![pt(1.0, 1.0), pt(5.0, 5.0)]]);

@@ -88,8 +88,6 @@ pub const MAX_VERTICES: usize = 10_000;
 pub const MAX_VERTICES_PER_OBSTACLE: usize = 10_000;
 /// Largest coordinate magnitude a link may carry (pixels): the planner's own range.
 pub use crate::limits::MAX_COORDINATE_PX;
-/// Largest k-cosine step k and suppression radius r a link may carry.
-pub const MAX_DETECT_STEP: usize = 1_000;
 /// Coordinates are quantised to this many pixels.
 pub const QUANTUM_PX: f64 = 0.01;
 /// 1 / [`QUANTUM_PX`]: dividing by an exact 100 makes 12345 quanta read back as the `f64`
@@ -446,9 +444,9 @@ fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> 
     let from_image = r.flag()?;
     let layers = Layers(r.bits(LAYER_COUNT)? as u16);
 
-    let k = r.usize(2, MAX_DETECT_STEP, "the k-cosine step k")?;
+    let k = r.usize(2, usize::MAX, "the k-cosine step k")?;
     let c = r.decimal()?;
-    let radius = r.usize(2, MAX_DETECT_STEP, "the suppression radius")?;
+    let radius = r.usize(2, usize::MAX, "the suppression radius")?;
     let tb = if r.flag()? {
         Some(r.usize(6, u32::MAX as usize, "the noise threshold Tb")?)
     } else {
@@ -475,7 +473,8 @@ fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> 
         raw,
         ..DetectOptions::default()
     };
-    check_detect(&detect).map_err(|(_, m)| Error::BadLink(m))?;
+    // The ranges are DetectOptions::validate's, as for scene JSON and the CLI.
+    check_detect(&detect).map_err(|(name, m)| Error::BadLink(format!("{name} {m}")))?;
 
     let margin = if has_margin { Some(r.decimal()?) } else { None };
     let vehicle = if has_vehicle {

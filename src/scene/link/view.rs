@@ -242,7 +242,8 @@ impl ViewSettings {
             raw: j.detect.raw,
             ..DetectOptions::default()
         };
-        check_detect(&detect).map_err(|(name, message)| bad_option(name, message))?;
+        check_detect(&detect)
+            .map_err(|(name, message)| bad_option(&format!("detect.{name}"), message))?;
         Ok(ViewSettings {
             layers: j.layers.into(),
             detect,
@@ -263,36 +264,11 @@ impl ViewSettings {
     }
 }
 
-/// Range checks shared by the JSON reader and the link decoder: (field, message).
-pub(super) fn check_detect(d: &DetectOptions) -> Result<(), (&'static str, String)> {
-    if d.k == 0 || d.k > MAX_DETECT_STEP {
-        return Err((
-            "detect.k",
-            format!("k is {}; it must be 1–{MAX_DETECT_STEP}", d.k),
-        ));
-    }
-    if d.radius > MAX_DETECT_STEP {
-        return Err((
-            "detect.radius",
-            format!(
-                "the radius is {}; it must be at most {MAX_DETECT_STEP}",
-                d.radius
-            ),
-        ));
-    }
-    if !d.c.is_finite() || d.c <= 0.0 {
-        return Err((
-            "detect.c",
-            format!("C is {}; it must be a positive number", d.c),
-        ));
-    }
-    if let Some(tb) = d.tb {
-        if tb > u32::MAX as usize {
-            return Err((
-                "detect.tb",
-                format!("Tb is {tb}; it must be at most {}", u32::MAX),
-            ));
-        }
-    }
-    Ok(())
+/// The view's detection options checked by [`DetectOptions::validate`], the one set of
+/// limits that scene JSON, links and the CLI share: (field, message).
+pub(super) fn check_detect(d: &DetectOptions) -> Result<(), (String, String)> {
+    d.validate().map_err(|e| match e {
+        Error::BadOption { name, message } => (name, message),
+        other => ("detect".to_string(), other.to_string()),
+    })
 }
