@@ -24,6 +24,7 @@ use crate::geom::Point;
 pub use crate::stages::threshold::Polarity;
 use crate::stages::{boundaries, corners, edges, gray, outline, threshold};
 use crate::Error;
+use serde::Serialize;
 
 /// How the binarization threshold is chosen.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -341,66 +342,74 @@ fn round2(v: f64) -> f64 {
     (v * 100.0).round() / 100.0
 }
 
-/// A number as JSON (`4.0`, `12.35`).
-fn json_num(v: f64) -> String {
-    serde_json::to_string(&v).unwrap_or_else(|_| "null".into())
+/// A point rounded to 1/100 px, as the JSON prints it.
+fn json_point(p: &Point) -> [f64; 2] {
+    [round2(p.x), round2(p.y)]
+}
+
+/// The CLI's detection JSON (see [`Detection::to_json`]); fields serialise in this order,
+/// numbers as serde_json prints them (`4.0`, `12.35`; null when not finite).
+#[derive(Serialize)]
+struct DetectionJson {
+    width: u32,
+    height: u32,
+    threshold: u8,
+    objects: Vec<ObjectJson>,
+    kind: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    timing_ms: Option<DetectTimingJson>,
+}
+
+#[derive(Serialize)]
+struct ObjectJson {
+    edge_points: usize,
+    turning_points: Vec<[f64; 2]>,
+    holes: Vec<Vec<[f64; 2]>>,
+}
+
+/// Stage timings in ms, rounded to microseconds.
+#[derive(Serialize)]
+struct DetectTimingJson {
+    total: f64,
+    gray: f64,
+    threshold: f64,
+    edges: f64,
+    boundaries: f64,
+    corners: f64,
 }
 
 impl Detection {
-    /// The CLI's JSON, fields in the documented order (serde_json's map would sort them).
     fn write_json(&self, timings: Option<&DetectTimings>) -> String {
-        use std::fmt::Write;
-        let mut s = String::new();
-        let _ = write!(
-            s,
-            r#"{{"width":{},"height":{},"threshold":{},"objects":["#,
-            self.width, self.height, self.threshold
-        );
-        for (i, o) in self.objects.iter().enumerate() {
-            if i > 0 {
-                s.push(',');
-            }
-            let _ = write!(
-                s,
-                r#"{{"edge_points":{},"turning_points":["#,
-                o.boundary.len()
-            );
-            for (j, p) in o.turning_points.iter().enumerate() {
-                if j > 0 {
-                    s.push(',');
-                }
-                let _ = write!(s, "[{},{}]", json_num(round2(p.x)), json_num(round2(p.y)));
-            }
-            s.push_str(r#"],"holes":["#);
-            for (k, ring) in o.holes.iter().enumerate() {
-                s.push_str(if k > 0 { ",[" } else { "[" });
-                for (j, p) in ring.iter().enumerate() {
-                    if j > 0 {
-                        s.push(',');
-                    }
-                    let _ = write!(s, "[{},{}]", json_num(round2(p.x)), json_num(round2(p.y)));
-                }
-                s.push(']');
-            }
-            s.push_str("]}");
-        }
-        s.push(']');
-        let _ = write!(s, r#","kind":"{}""#, if self.map { "map" } else { "photo" });
-        if let Some(t) = timings {
-            let r = |v: f64| json_num((v * 1000.0).round() / 1000.0);
-            let _ = write!(
-                s,
-                r#","timing_ms":{{"total":{},"gray":{},"threshold":{},"edges":{},"boundaries":{},"corners":{}}}"#,
-                r(t.total),
-                r(t.gray),
-                r(t.threshold),
-                r(t.edges),
-                r(t.boundaries),
-                r(t.corners)
-            );
-        }
-        s.push('}');
-        s
+        let ms = |v: f64| (v * 1000.0).round() / 1000.0;
+        let view = DetectionJson {
+            width: self.width,
+            height: self.height,
+            threshold: self.threshold,
+            objects: self
+                .objects
+                .iter()
+                .map(|o| ObjectJson {
+                    edge_points: o.boundary.len(),
+                    turning_points: o.turning_points.iter().map(json_point).collect(),
+                    holes: o
+                        .holes
+                        .iter()
+                        .map(|ring| ring.iter().map(json_point).collect())
+                        .collect(),
+                })
+                .collect(),
+            kind: if self.map { "map" } else { "photo" },
+            timing_ms: timings.map(|t| DetectTimingJson {
+                total: ms(t.total),
+                gray: ms(t.gray),
+                threshold: ms(t.threshold),
+                edges: ms(t.edges),
+                boundaries: ms(t.boundaries),
+                corners: ms(t.corners),
+            }),
+        };
+        // Plain structs of numbers and strings: serialising cannot fail.
+        serde_json::to_string(&view).unwrap_or_default()
     }
 
     /// `{"width":W,"height":H,"threshold":T,"objects":[{"edge_points":n,

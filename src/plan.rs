@@ -12,7 +12,7 @@
 //! ```
 
 use crate::geom::{Bbox, Point, Polygon};
-use crate::scene::{json_f64, json_point, Scene, SearchMethod, VisibilityMethod};
+use crate::scene::{json_num, Scene, SearchMethod, VisibilityMethod};
 use crate::stages::obstacles::build_obstacles_with_holes;
 use crate::stages::path::{astar, dijkstra, modified_dijkstra, Label, SearchResult, TraceEvent};
 use crate::stages::smooth::{smooth_path, SmoothPath};
@@ -20,6 +20,7 @@ use crate::stages::visibility::{
     block_outside, build_visibility_cached, explain_exact, outside_world, LazyGraph, ObstacleIndex,
     VisibilityCache, VisibilityGraph,
 };
+use serde::Serialize;
 
 /// Planner stage timings in milliseconds (filled when a clock is given).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -451,59 +452,82 @@ impl Plan {
     }
 
     fn json(&self, t: Option<&PlanTimings>) -> String {
-        let mut o = String::with_capacity(128 + self.path.len() * 24);
-        o.push_str(&format!("{{\"reachable\":{},\"reason\":", self.reachable));
-        match &self.reason {
-            Some(r) => o.push_str(&json_string(r)),
-            None => o.push_str("null"),
-        }
-        o.push_str(",\"length\":");
-        o.push_str(&json_f64(self.length));
-        o.push_str(",\"path\":[");
-        for (i, &p) in self.path.iter().enumerate() {
-            if i > 0 {
-                o.push(',');
-            }
-            json_point(&mut o, p);
-        }
-        o.push_str(&format!(
-            "],\"nodes\":{},\"visible_edges\":{},\"forbidden_edges\":{},\"sweeps\":{},\"graph\":\"{}\",\"expanded\":{}",
-            self.nodes.len(),
-            self.visible.len(),
-            self.forbidden,
-            self.sweeps,
-            self.graph.name(),
-            self.expanded
-        ));
-        if let Some(s) = &self.smoothed {
-            let inf: Vec<String> = s
-                .infeasible
-                .iter()
-                .map(|c| json_string(&c.reason))
-                .collect();
-            o.push_str(&format!(
-                ",\"smooth\":{{\"length\":{},\"arcs\":{},\"infeasible\":[{}]}}",
-                json_f64(s.length),
-                s.arcs.len(),
-                inf.join(",")
-            ));
-        }
-        if let Some(t) = t {
-            o.push_str(&format!(
-                ",\"timing_ms\":{{\"total\":{},\"obstacles\":{},\"visibility\":{},\"search\":{}}}",
-                json_f64(t.total),
-                json_f64(t.obstacles),
-                json_f64(t.visibility),
-                json_f64(t.search)
-            ));
-        }
-        o.push('}');
-        o
+        let view = PlanJson {
+            reachable: self.reachable,
+            reason: self.reason.as_deref(),
+            length: Num(self.length),
+            path: self.path.iter().map(|p| [Num(p.x), Num(p.y)]).collect(),
+            nodes: self.nodes.len(),
+            visible_edges: self.visible.len(),
+            forbidden_edges: self.forbidden,
+            sweeps: self.sweeps,
+            graph: self.graph.name(),
+            expanded: self.expanded,
+            smooth: self.smoothed.as_ref().map(|s| SmoothJson {
+                length: Num(s.length),
+                arcs: s.arcs.len(),
+                infeasible: s.infeasible.iter().map(|c| c.reason.as_str()).collect(),
+            }),
+            timing_ms: t.map(|t| TimingJson {
+                total: Num(t.total),
+                obstacles: Num(t.obstacles),
+                visibility: Num(t.visibility),
+                search: Num(t.search),
+            }),
+        };
+        // Plain structs of bools, numbers and strings: serialising cannot fail.
+        serde_json::to_string(&view).unwrap_or_default()
     }
 }
 
-fn json_string(s: &str) -> String {
-    serde_json::to_string(s).unwrap_or_else(|_| "\"\"".into())
+/// The CLI's plan JSON (see [`Plan::to_json`]); fields serialise in this order.
+#[derive(Serialize)]
+struct PlanJson<'a> {
+    reachable: bool,
+    reason: Option<&'a str>,
+    length: Num,
+    path: Vec<[Num; 2]>,
+    nodes: usize,
+    visible_edges: usize,
+    forbidden_edges: usize,
+    sweeps: u32,
+    graph: &'static str,
+    expanded: usize,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    smooth: Option<SmoothJson<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    timing_ms: Option<TimingJson>,
+}
+
+#[derive(Serialize)]
+struct SmoothJson<'a> {
+    length: Num,
+    arcs: usize,
+    infeasible: Vec<&'a str>,
+}
+
+#[derive(Serialize)]
+struct TimingJson {
+    total: Num,
+    obstacles: Num,
+    visibility: Num,
+    search: Num,
+}
+
+/// A number printed as the scene JSON prints it ([`json_num`]: shortest round trip,
+/// JavaScript's exponent thresholds, `1000000` rather than serde_json's `1000000.0`);
+/// null when not finite (an unreachable plan's length).
+struct Num(f64);
+
+impl Serialize for Num {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        if !self.0.is_finite() {
+            return s.serialize_none();
+        }
+        serde_json::value::RawValue::from_string(json_num(self.0))
+            .map_err(serde::ser::Error::custom)?
+            .serialize(s)
+    }
 }
 
 /// Words for why the goal cannot be reached.

@@ -357,14 +357,6 @@ fn json_ring(out: &mut String, ring: &[Point]) {
     out.push(']');
 }
 
-pub(crate) fn json_f64(x: f64) -> String {
-    if x.is_finite() {
-        json_num(x)
-    } else {
-        "null".into()
-    }
-}
-
 impl Scene {
     /// A scene with defaults for everything but the geometry.
     pub fn new(start: Point, goal: Point, obstacles: Vec<Polygon>) -> Scene {
