@@ -14,9 +14,7 @@ use turnpath::plan::{plan, plan_with, GraphMode, PlanOptions, Planner};
 use turnpath::scene::{Scene, VisibilityMethod};
 use turnpath::stages::margin::Vehicle;
 use turnpath::stages::obstacles::build_obstacles;
-use turnpath::stages::visibility::{
-    build_visibility, build_visibility_naive, build_visibility_sweep, CachedBuild,
-};
+use turnpath::stages::visibility::{build_visibility, CachedBuild, ExactBuild, VisibilityOptions};
 
 #[path = "common/scene_gen.rs"]
 mod scene_gen;
@@ -175,33 +173,46 @@ fn main() {
                 s.start,
                 s.goal,
                 &obs.inflated,
-                true,
-                VisibilityMethod::Exact,
+                &VisibilityOptions::new(VisibilityMethod::Exact, true),
             ));
         });
         let work = build_visibility(
             s.start,
             s.goal,
             &obs.inflated,
-            true,
-            VisibilityMethod::Exact,
+            &VisibilityOptions::new(VisibilityMethod::Exact, true),
         )
         .grid_work;
         let sweep = median_ms(5, || {
-            black_box(build_visibility_sweep(s.start, s.goal, &obs.inflated));
+            black_box(build_visibility(
+                s.start,
+                s.goal,
+                &obs.inflated,
+                &VisibilityOptions {
+                    build: ExactBuild::Sweep,
+                    ..VisibilityOptions::default()
+                },
+            ));
         });
         // The slow builds run once, and only on the small scene (minutes otherwise).
         let (naive, paper) = if *n <= 1000 && !quick {
             let naive = median_ms(1, || {
-                black_box(build_visibility_naive(s.start, s.goal, &obs.inflated));
+                black_box(build_visibility(
+                    s.start,
+                    s.goal,
+                    &obs.inflated,
+                    &VisibilityOptions {
+                        build: ExactBuild::Naive,
+                        ..VisibilityOptions::default()
+                    },
+                ));
             });
             let paper = median_ms(1, || {
                 black_box(build_visibility(
                     s.start,
                     s.goal,
                     &obs.inflated,
-                    true,
-                    VisibilityMethod::Paper,
+                    &VisibilityOptions::new(VisibilityMethod::Paper, true),
                 ));
             });
             (Some(naive), Some(paper))

@@ -17,8 +17,8 @@ use crate::stages::obstacles::build_obstacles_with_holes;
 use crate::stages::path::{astar, dijkstra, modified_dijkstra, Label, SearchResult, TraceEvent};
 use crate::stages::smooth::{smooth_path, SmoothPath};
 use crate::stages::visibility::{
-    block_outside, build_visibility_cached, explain_exact, outside_world, LazyGraph, ObstacleIndex,
-    VisibilityCache, VisibilityGraph,
+    block_outside, explain_exact, outside_world, LazyGraph, ObstacleIndex, VisibilityCache,
+    VisibilityGraph, VisibilityOptions,
 };
 use serde::Serialize;
 
@@ -189,13 +189,11 @@ impl Planner {
             Some((g, r)) => (g, r, now()),
             None => {
                 self.last_query = QueryBuild::None;
-                let mut graph = build_visibility_cached(
+                let mut graph = self.visibility.build(
                     scene.start,
                     scene.goal,
                     &obs.inflated,
-                    obs.convex,
-                    scene.visibility,
-                    &mut self.visibility,
+                    &VisibilityOptions::new(scene.visibility, obs.convex),
                 );
                 block_outside(&mut graph, &world);
                 let t2 = now();

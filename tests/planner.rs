@@ -777,7 +777,7 @@ fn smoothing_keeps_clear_and_names_corners() {
 fn drag_reuses_the_graph_through_a_merge() {
     use turnpath::stages::obstacles::build_obstacles;
     use turnpath::stages::visibility::{
-        build_visibility, build_visibility_cached, CachedBuild, VisibilityCache,
+        build_visibility, CachedBuild, VisibilityCache, VisibilityOptions,
     };
     // A row of squares; the second is dragged right into the third (they merge) and back.
     let row = |dx: f64| -> Vec<Polygon> {
@@ -793,15 +793,18 @@ fn drag_reuses_the_graph_through_a_merge() {
     let mut kinds = Vec::new();
     for dx in [0.0, 4.0, 8.0, 20.0, 22.0, 8.0, 4.0] {
         let obs = build_obstacles(&row(dx), true, 2.0);
-        let cached = build_visibility_cached(
+        let cached = cache.build(
             s,
             g,
             &obs.inflated,
-            true,
-            VisibilityMethod::Exact,
-            &mut cache,
+            &VisibilityOptions::new(VisibilityMethod::Exact, true),
         );
-        let full = build_visibility(s, g, &obs.inflated, true, VisibilityMethod::Exact);
+        let full = build_visibility(
+            s,
+            g,
+            &obs.inflated,
+            &VisibilityOptions::new(VisibilityMethod::Exact, true),
+        );
         assert_eq!(cached.edges, full.edges, "dx = {dx}");
         assert_eq!(cached.lengths, full.lengths, "dx = {dx}");
         kinds.push((obs.inflated.len(), cache.last_build));
@@ -897,7 +900,7 @@ mod props {
             moves in prop::collection::vec((0usize..27, -9.0..9.0f64, -9.0..9.0f64), 1..12),
         ) {
             use turnpath::stages::obstacles::build_obstacles;
-            use turnpath::stages::visibility::{build_visibility, build_visibility_cached, VisibilityCache};
+            use turnpath::stages::visibility::{build_visibility, VisibilityCache, VisibilityOptions};
             // A drag: each move shifts the start (0), the goal (1) or one obstacle, and the
             // cached build must give exactly the full build's graph.
             let mut polys: Vec<Polygon> = jitter
@@ -922,8 +925,8 @@ mod props {
                     }
                 }
                 let obs = build_obstacles(&polys, true, margin);
-                let cached = build_visibility_cached(s, g, &obs.inflated, true, VisibilityMethod::Exact, &mut cache);
-                let full = build_visibility(s, g, &obs.inflated, true, VisibilityMethod::Exact);
+                let cached = cache.build(s, g, &obs.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, true));
+                let full = build_visibility(s, g, &obs.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, true));
                 prop_assert_eq!(&cached.edges, &full.edges, "step {} ({:?})", step, cache.last_build);
                 prop_assert_eq!(&cached.lengths, &full.lengths);
                 prop_assert_eq!(&cached.blocked, &full.blocked);
@@ -981,7 +984,7 @@ mod props {
             on_boundary in 0usize..3,
         ) {
             use turnpath::stages::obstacles::build_obstacles;
-            use turnpath::stages::visibility::{build_visibility, build_visibility_sweep, build_visibility_with_budget};
+            use turnpath::stages::visibility::{build_visibility, ExactBuild, VisibilityOptions};
             let polys: Vec<Polygon> = jitter
                 .iter()
                 .enumerate()
@@ -995,11 +998,11 @@ mod props {
                 let q = &obs.inflated[0];
                 s = if on_boundary == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
             }
-            let grid = build_visibility(s, g, &obs.inflated, true, VisibilityMethod::Exact);
-            let sweep = build_visibility_sweep(s, g, &obs.inflated);
+            let grid = build_visibility(s, g, &obs.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, true));
+            let sweep = build_visibility(s, g, &obs.inflated, &VisibilityOptions { build: ExactBuild::Sweep, ..VisibilityOptions::default() });
             prop_assert_eq!(&sweep.edges, &grid.edges);
             // A spent budget hands over to the sweep mid-build: same graph.
-            let handed = build_visibility_with_budget(s, g, &obs.inflated, true, VisibilityMethod::Exact, 0.0);
+            let handed = build_visibility(s, g, &obs.inflated, &VisibilityOptions { build: ExactBuild::Grid { budget: 0.0 }, ..VisibilityOptions::new(VisibilityMethod::Exact, true) });
             prop_assert!(handed.swept);
             prop_assert_eq!(&handed.edges, &grid.edges);
             prop_assert_eq!(&handed.lengths, &grid.lengths);
@@ -1014,7 +1017,7 @@ mod props {
             on_boundary in 0usize..3,
         ) {
             use turnpath::stages::obstacles::build_obstacles;
-            use turnpath::stages::visibility::{build_visibility, build_visibility_with_budget};
+            use turnpath::stages::visibility::{build_visibility, ExactBuild, VisibilityOptions};
             let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
             let bands = build_obstacles(&polys, false, margin);
             prop_assume!(bands.inflated.iter().all(|p| turnpath::stages::obstacles::is_simple(p)));
@@ -1026,8 +1029,8 @@ mod props {
                 let q = &bands.inflated[0];
                 s = if on_boundary == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
             }
-            let grid = build_visibility(s, g, &bands.inflated, false, VisibilityMethod::Exact);
-            let sweep = build_visibility_with_budget(s, g, &bands.inflated, false, VisibilityMethod::Exact, 0.0);
+            let grid = build_visibility(s, g, &bands.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, false));
+            let sweep = build_visibility(s, g, &bands.inflated, &VisibilityOptions { build: ExactBuild::Grid { budget: 0.0 }, ..VisibilityOptions::new(VisibilityMethod::Exact, false) });
             prop_assert!(sweep.swept);
             prop_assert_eq!(&sweep.edges, &grid.edges);
         }
@@ -1112,9 +1115,9 @@ mod props {
             s.margin = Some(margin);
             let p = check_plan(&s);
             // The rotational sweep (forced) gives the grid build's graph on these unions too.
-            use turnpath::stages::visibility::{build_visibility, build_visibility_with_budget};
-            let grid = build_visibility(s.start, s.goal, &p.inflated, false, VisibilityMethod::Exact);
-            let sweep = build_visibility_with_budget(s.start, s.goal, &p.inflated, false, VisibilityMethod::Exact, 0.0);
+            use turnpath::stages::visibility::{build_visibility, ExactBuild, VisibilityOptions};
+            let grid = build_visibility(s.start, s.goal, &p.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, false));
+            let sweep = build_visibility(s.start, s.goal, &p.inflated, &VisibilityOptions { build: ExactBuild::Grid { budget: 0.0 }, ..VisibilityOptions::new(VisibilityMethod::Exact, false) });
             let simple = p.inflated.iter().all(|q| turnpath::stages::obstacles::is_simple(q));
             prop_assert_eq!(sweep.swept, simple);
             prop_assert_eq!(&sweep.edges, &grid.edges);
@@ -1133,7 +1136,7 @@ mod props {
             prop_assume!(p.reachable);
             // Near-round offset of the same obstacles (1° steps) as the reference optimum.
             let fine: Vec<Polygon> = p.obstacles.iter().map(|o| inflate_convex_with_step(o, margin, 1f64.to_radians())).collect();
-            let g = turnpath::stages::visibility::build_visibility(s.start, s.goal, &fine, true, VisibilityMethod::Exact);
+            let g = turnpath::stages::visibility::build_visibility(s.start, s.goal, &fine, &turnpath::stages::visibility::VisibilityOptions::new(VisibilityMethod::Exact, true));
             let opt = turnpath::stages::path::dijkstra(g.nodes.len(), &g.edges, &g.lengths, false).length;
             prop_assume!(opt.is_finite());
             prop_assert!(p.length <= opt * 1.03, "{} vs {}", p.length, opt);

@@ -34,7 +34,7 @@ pub struct VisibilityCache {
     pub last_build: CachedBuild,
 }
 
-/// How [`build_visibility_cached`] made its graph.
+/// How [`VisibilityCache::build`] made its graph.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum CachedBuild {
     #[default]
@@ -47,20 +47,35 @@ pub enum CachedBuild {
     Reused,
 }
 
-/// [`build_visibility`] with reuse across calls (see [`VisibilityCache`]).
-pub fn build_visibility_cached(
+impl VisibilityCache {
+    /// [`build_visibility`] with reuse across calls (see [`VisibilityCache`]): the same
+    /// graph as `build_visibility(start, goal, inflated, options)`.
+    pub fn build(
+        &mut self,
+        start: Point,
+        goal: Point,
+        inflated: &[Polygon],
+        options: &VisibilityOptions,
+    ) -> VisibilityGraph {
+        build_cached(start, goal, inflated, options, self)
+    }
+}
+
+fn build_cached(
     start: Point,
     goal: Point,
     inflated: &[Polygon],
-    convex: bool,
-    method: VisibilityMethod,
+    options: &VisibilityOptions,
     cache: &mut VisibilityCache,
 ) -> VisibilityGraph {
-    let cacheable = convex && method == VisibilityMethod::Exact;
+    // The cache's base builds use the same options, so any grid budget is cacheable.
+    let cacheable = options.convex
+        && options.method == VisibilityMethod::Exact
+        && matches!(options.build, ExactBuild::Grid { .. });
     let last = match cache.last.take() {
         Some(l) if cacheable => l,
         _ => {
-            let g = build_visibility(start, goal, inflated, convex, method);
+            let g = build_visibility(start, goal, inflated, options);
             cache.base = None;
             cache.last_build = CachedBuild::Full;
             cache.last = cacheable.then(|| (start, goal, inflated.to_vec(), g.clone()));
@@ -124,7 +139,7 @@ pub fn build_visibility_cached(
                     .filter(|(i, _)| !since_last.moving.contains(i))
                     .map(|(_, p)| p.clone())
                     .collect();
-                let b = build_visibility(start, goal, &kept, true, VisibilityMethod::Exact);
+                let b = build_visibility(start, goal, &kept, options);
                 BaseGraph {
                     start,
                     goal,
@@ -146,7 +161,7 @@ pub fn build_visibility_cached(
                     debug_assert!(false, "a fresh base must compose");
                     cache.base = None;
                     cache.last_build = CachedBuild::Full;
-                    build_visibility(start, goal, inflated, true, VisibilityMethod::Exact)
+                    build_visibility(start, goal, inflated, options)
                 }
             }
         }

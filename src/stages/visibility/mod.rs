@@ -29,7 +29,7 @@
 //! n² ⌈log₂ n⌉ it hands over to a rotational sweep (Lee's algorithm, specialised to
 //! disjoint convex polygons: around each node the polygons the ray crosses are kept in a
 //! treap, nearest first), so the exact convex build is O(n² log n) on every input and
-//! O(n + edges) in memory. [`build_visibility_sweep`] runs the sweep alone. The concave
+//! O(n + edges) in memory. [`ExactBuild::Sweep`] runs the sweep alone. The concave
 //! build (`convexify: false`) does the same over the obstacles' edges (Lee's sweep with
 //! the vertices on the ray taken nearest first), for simple polygons; a band holding an
 //! enclosed room is joined to it by crossing bridge edges, and stays on the grid build.
@@ -39,7 +39,7 @@
 //! concave builds), `cache.rs` (live-drag reuse), `reference.rs` (the paper's build and the
 //! naive O(n³) oracle), `explain.rs` (why a segment is forbidden, for teaching).
 //!
-//! Live editing: [`build_visibility_cached`] keeps the graph of everything but what is
+//! Live editing: [`VisibilityCache::build`] keeps the graph of everything but what is
 //! being dragged and rebuilds only the moving items' nodes (see [`VisibilityCache`]).
 //!
 //! Counts: `candidates` is the number of segments the test examined (tangent pairs for the
@@ -100,13 +100,12 @@ mod sweep;
 #[cfg(test)]
 mod tests;
 
-pub use cache::{build_visibility_cached, CachedBuild, VisibilityCache};
+pub use cache::{CachedBuild, VisibilityCache};
 use concave::*;
 pub use explain::{chord, detection_points, explain_exact, half_plane, ExactReason};
 pub use grid::GRID_WORK_PER_N2_LOG_N;
 use grid::*;
 pub use lazy::{block_outside, outside_world, LazyGraph, LAZY_WORK_PER_N2_LOG_N};
-pub use reference::build_visibility_naive;
 use reference::*;
 use sweep::*;
 
@@ -618,56 +617,95 @@ pub fn network_nodes(
     (nodes, owner)
 }
 
-/// Build the visibility graph over start, goal and the banded obstacles. `convex` says
-/// the polygons are convex, counter-clockwise and pairwise disjoint (the obstacles stage
-/// guarantees it with `convexify`).
+/// How to build a visibility graph: the forbidden-path test, what the obstacles are, and
+/// (for the exact test) which build. One struct instead of one function per variant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VisibilityOptions {
+    /// The paper's detection-point test or the exact one.
+    pub method: VisibilityMethod,
+    /// The polygons are convex, counter-clockwise and pairwise disjoint (the obstacles
+    /// stage guarantees it with `convexify`).
+    pub convex: bool,
+    /// Which exact build runs (ignored by the paper's test).
+    pub build: ExactBuild,
+}
+
+impl Default for VisibilityOptions {
+    /// The exact test on convex obstacles, built as the planner builds it.
+    fn default() -> Self {
+        VisibilityOptions {
+            method: VisibilityMethod::Exact,
+            convex: true,
+            build: ExactBuild::default(),
+        }
+    }
+}
+
+impl VisibilityOptions {
+    /// `method` on obstacles that are `convex` or not, with the planner's build.
+    pub fn new(method: VisibilityMethod, convex: bool) -> VisibilityOptions {
+        VisibilityOptions {
+            method,
+            convex,
+            build: ExactBuild::default(),
+        }
+    }
+}
+
+/// Which exact build makes the graph. `Grid` and `Sweep` give the same edges; `Naive`
+/// gives the unpruned graph.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ExactBuild {
+    /// The grid build while its work stays within `budget` units of n² ⌈log₂ n⌉, then the
+    /// rotational sweep ([`GRID_WORK_PER_N2_LOG_N`] by default; 0 sweeps at once).
+    Grid {
+        /// Work budget in units of n² ⌈log₂ n⌉.
+        budget: f64,
+    },
+    /// The rotational sweep alone, O(n² log n) on every input (see the module doc); on
+    /// concave obstacles, `Grid { budget: 0.0 }` (bands that are not simple polygons stay
+    /// on the grid).
+    Sweep,
+    /// Every pair against every edge of every obstacle, O(n³), no tangency pruning: the
+    /// benchmarks' reference (same edges as the full unpruned visibility graph).
+    Naive,
+}
+
+impl Default for ExactBuild {
+    fn default() -> Self {
+        ExactBuild::Grid {
+            budget: GRID_WORK_PER_N2_LOG_N,
+        }
+    }
+}
+
+/// Build the visibility graph over start, goal and the banded obstacles (pixel-area
+/// frame) as `options` say.
 pub fn build_visibility(
     start: Point,
     goal: Point,
     inflated: &[Polygon],
-    convex: bool,
-    method: VisibilityMethod,
+    options: &VisibilityOptions,
 ) -> VisibilityGraph {
-    build_visibility_with_budget(
-        start,
-        goal,
-        inflated,
-        convex,
-        method,
-        GRID_WORK_PER_N2_LOG_N,
-    )
-}
-
-/// [`build_visibility`] with the grid build's work budget in units of n² ⌈log₂ n⌉
-/// ([`GRID_WORK_PER_N2_LOG_N`] by default; 0 sends the exact convex build straight to
-/// the rotational sweep). The graph is the same whatever the budget.
-pub fn build_visibility_with_budget(
-    start: Point,
-    goal: Point,
-    inflated: &[Polygon],
-    convex: bool,
-    method: VisibilityMethod,
-    budget_factor: f64,
-) -> VisibilityGraph {
+    let exact = options.method == VisibilityMethod::Exact;
+    if exact && options.build == ExactBuild::Naive {
+        return build_visibility_naive(start, goal, inflated);
+    }
+    let convex = options.convex;
     let mut index = ObstacleIndex::new(inflated, convex);
     let mut g = edgeless_graph(start, goal, inflated, &index);
-    match method {
-        VisibilityMethod::Paper => build_paper(&mut g, &index),
-        VisibilityMethod::Exact if convex => {
-            build_exact_convex(&mut g, &mut index, inflated, budget_factor)
+    match (options.method, options.build) {
+        (VisibilityMethod::Paper, _) => build_paper(&mut g, &index),
+        (_, ExactBuild::Sweep) if convex => build_exact_sweep(&mut g, &index, inflated),
+        (_, ExactBuild::Sweep) => build_exact_general(&mut g, &mut index, inflated, 0.0),
+        (_, ExactBuild::Grid { budget }) if convex => {
+            build_exact_convex(&mut g, &mut index, inflated, budget)
         }
-        VisibilityMethod::Exact => build_exact_general(&mut g, &mut index, inflated, budget_factor),
+        (_, ExactBuild::Grid { budget }) => {
+            build_exact_general(&mut g, &mut index, inflated, budget)
+        }
+        (_, ExactBuild::Naive) => unreachable!("handled above"),
     }
-    sort_edges(&mut g);
-    g
-}
-
-/// The exact graph over convex, counter-clockwise, pairwise disjoint banded obstacles by
-/// the rotational sweep alone (O(n² log n) on every input; see the module doc).
-pub fn build_visibility_sweep(start: Point, goal: Point, inflated: &[Polygon]) -> VisibilityGraph {
-    let index = ObstacleIndex::new(inflated, true);
-    let mut g = edgeless_graph(start, goal, inflated, &index);
-    build_exact_sweep(&mut g, &index, inflated);
     sort_edges(&mut g);
     g
 }

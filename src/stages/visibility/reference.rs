@@ -25,7 +25,12 @@ pub(super) fn build_paper(g: &mut VisibilityGraph, index: &ObstacleIndex) {
 
 /// The naive exact build for comparison: every pair against every edge of every
 /// obstacle, O(n³). Benchmarks only; same edges as the full (unpruned) visibility graph.
-pub fn build_visibility_naive(start: Point, goal: Point, inflated: &[Polygon]) -> VisibilityGraph {
+/// Reached through [`build_visibility`] with [`ExactBuild::Naive`].
+pub(super) fn build_visibility_naive(
+    start: Point,
+    goal: Point,
+    inflated: &[Polygon],
+) -> VisibilityGraph {
     let (nodes, owner) = network_nodes(start, goal, inflated);
     let k = nodes.len();
     let mut g = VisibilityGraph {

@@ -45,10 +45,17 @@ fn exact_graph_matches_naive_on_a_small_scene() {
         pt(0.0, 0.0),
         pt(10.0, 8.0),
         &obs,
-        true,
-        VisibilityMethod::Exact,
+        &VisibilityOptions::new(VisibilityMethod::Exact, true),
     );
-    let naive = build_visibility_naive(pt(0.0, 0.0), pt(10.0, 8.0), &obs);
+    let naive = build_visibility(
+        pt(0.0, 0.0),
+        pt(10.0, 8.0),
+        &obs,
+        &VisibilityOptions {
+            build: ExactBuild::Naive,
+            ..VisibilityOptions::default()
+        },
+    );
     // Every pruned edge is visible in the full graph.
     for e in &g.edges {
         assert!(naive.edges.contains(e), "{e:?}");
@@ -57,8 +64,7 @@ fn exact_graph_matches_naive_on_a_small_scene() {
         pt(0.0, 0.0),
         pt(10.0, 8.0),
         &obs,
-        false,
-        VisibilityMethod::Exact,
+        &VisibilityOptions::new(VisibilityMethod::Exact, false),
     );
     for e in &general.edges {
         assert!(naive.edges.contains(e), "{e:?}");
