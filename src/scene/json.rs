@@ -1,0 +1,457 @@
+//! Scene JSON: the strict reader and the writer (the form is in the [`crate::scene`]
+//! module doc; coordinates in the pixel-area frame).
+
+use super::*;
+use serde_json::Value;
+
+impl Scene {
+    /// Parse and validate the JSON form. Errors name the field, e.g. `obstacles[3]`.
+    pub fn from_json(text: &str) -> Result<Scene, Error> {
+        let root: Value =
+            strict::parse(text).map_err(|e| bad("", format!("not valid JSON: {e}")))?;
+        let obj = root.as_object().ok_or_else(|| {
+            bad(
+                "",
+                format!("must be a JSON object, not {}", type_name(&root)),
+            )
+        })?;
+        const KNOWN: [&str; 16] = [
+            "version",
+            "width",
+            "height",
+            "start",
+            "goal",
+            "obstacles",
+            "bounded",
+            "convexify",
+            "margin",
+            "vehicle",
+            "scale_m_per_px",
+            "visibility",
+            "search",
+            "smooth",
+            "units",
+            "y_up",
+        ];
+        // "frame" (a map's frame) is read by its own block below.
+        if let Some(k) = obj
+            .keys()
+            .find(|k| !KNOWN.contains(&k.as_str()) && k.as_str() != "frame")
+        {
+            return Err(bad(k.as_str(), "unknown field (known: version, width, height, start, goal, obstacles, bounded, convexify, margin, vehicle, scale_m_per_px, visibility, search, smooth, units, y_up, frame)"));
+        }
+        let version = match obj.get("version") {
+            None => 1,
+            Some(v) => match v.as_u64() {
+                Some(n @ (1 | 2)) => n,
+                _ => {
+                    return Err(bad(
+                        "version",
+                        format!("this turnpath reads versions 1 and 2, not {v}"),
+                    ))
+                }
+            },
+        };
+        let start = point(
+            obj.get("start")
+                .ok_or_else(|| bad("start", "missing (the start point [x, y])"))?,
+            "start",
+        )?;
+        let goal = point(
+            obj.get("goal")
+                .ok_or_else(|| bad("goal", "missing (the goal point [x, y])"))?,
+            "goal",
+        )?;
+        let obs_v = obj
+            .get("obstacles")
+            .ok_or_else(|| bad("obstacles", "missing (a list of polygons; [] for none)"))?;
+        let (obstacles, holes) = read_obstacles(obs_v, version)?;
+        let mut scene = Scene::new(start, goal, obstacles).with_holes(holes);
+        scene.bounded = match obj.get("bounded") {
+            Some(v) => boolean(v, "bounded")?,
+            None => version >= 2,
+        };
+        let (w, h) = scene.content_extent();
+        scene.width = match obj.get("width") {
+            Some(v) => number(v, "width")?,
+            None => w,
+        };
+        scene.height = match obj.get("height") {
+            Some(v) => number(v, "height")?,
+            None => h,
+        };
+        if scene.width < 0.0 {
+            return Err(bad("width", "must not be negative"));
+        }
+        if scene.height < 0.0 {
+            return Err(bad("height", "must not be negative"));
+        }
+        if let Some(v) = obj.get("convexify") {
+            scene.convexify = boolean(v, "convexify")?;
+        }
+        if let Some(v) = obj.get("smooth") {
+            scene.smooth = boolean(v, "smooth")?;
+        }
+        if let Some(v) = obj.get("units") {
+            scene.units = Some(units_label(v)?);
+        }
+        if let Some(v) = obj.get("y_up") {
+            scene.y_up = boolean(v, "y_up")?;
+        }
+        if let Some(v) = obj.get("margin") {
+            let m = number(v, "margin")?;
+            if m < 0.0 {
+                return Err(bad("margin", "must not be negative"));
+            }
+            scene.margin = Some(m);
+        }
+        if let Some(v) = obj.get("scale_m_per_px") {
+            let s = number(v, "scale_m_per_px")?;
+            if s <= 0.0 {
+                return Err(bad("scale_m_per_px", "must be positive (metres per pixel)"));
+            }
+            scene.scale_m_per_px = Some(s);
+        }
+        if let Some(v) = obj.get("vehicle") {
+            scene.vehicle = Some(read_vehicle(v)?);
+        }
+        for (key, dst) in [("visibility", 0), ("search", 1)] {
+            if let Some(v) = obj.get(key) {
+                let s = v
+                    .as_str()
+                    .ok_or_else(|| bad(key, format!("must be a string, not {}", type_name(v))))?;
+                if dst == 0 {
+                    scene.visibility = VisibilityMethod::parse(s).ok_or_else(|| {
+                        bad(key, format!("must be \"exact\" or \"paper\", not {s:?}"))
+                    })?;
+                } else {
+                    scene.search = SearchMethod::parse(s).ok_or_else(|| {
+                        bad(
+                            key,
+                            format!("must be \"dijkstra\" or \"modified\", not {s:?}"),
+                        )
+                    })?;
+                }
+            }
+        }
+        if let Some(v) = obj.get("frame") {
+            scene.frame = Some(occupancy::MapFrame::from_json(v)?);
+        }
+        scene.check_ranges()?;
+        Ok(scene)
+    }
+
+    /// The JSON form, which [`Scene::from_json`] reads back equal: version 1 when no
+    /// obstacle has holes and the scene is not bounded, else version 2 (module doc).
+    pub fn to_json(&self) -> String {
+        let mut o =
+            String::with_capacity(64 + self.obstacles.iter().map(|p| p.len() * 24).sum::<usize>());
+        let v2 = self.has_holes() || self.bounded;
+        o.push_str(if v2 {
+            "{\"version\":2,\"width\":"
+        } else {
+            "{\"version\":1,\"width\":"
+        });
+        o.push_str(&json_num(self.width));
+        o.push_str(",\"height\":");
+        o.push_str(&json_num(self.height));
+        o.push_str(",\"start\":");
+        json_point(&mut o, self.start);
+        o.push_str(",\"goal\":");
+        json_point(&mut o, self.goal);
+        o.push_str(",\"obstacles\":[");
+        for (i, poly) in self.obstacles.iter().enumerate() {
+            if i > 0 {
+                o.push(',');
+            }
+            let hs = self.holes_of(i);
+            if hs.is_empty() {
+                json_ring(&mut o, poly);
+                continue;
+            }
+            o.push_str("{\"outer\":");
+            json_ring(&mut o, poly);
+            o.push_str(",\"holes\":[");
+            for (j, h) in hs.iter().enumerate() {
+                if j > 0 {
+                    o.push(',');
+                }
+                json_ring(&mut o, h);
+            }
+            o.push_str("]}");
+        }
+        o.push(']');
+        if v2 {
+            o.push_str(if self.bounded {
+                ",\"bounded\":true"
+            } else {
+                ",\"bounded\":false"
+            });
+        }
+        o.push_str(",\"convexify\":");
+        o.push_str(if self.convexify { "true" } else { "false" });
+        if let Some(m) = self.margin {
+            o.push_str(",\"margin\":");
+            o.push_str(&json_num(m));
+        }
+        if let Some(v) = &self.vehicle {
+            o.push_str(&format!(
+                ",\"vehicle\":{{\"wheelbase_m\":{},\"tread_m\":{},\"max_steer_deg\":{},\"length_m\":{},\"width_m\":{},\"turn_angle_deg\":{}}}",
+                json_num(v.wheelbase_m),
+                json_num(v.tread_m),
+                json_num(v.max_steer_deg),
+                json_num(v.length_m),
+                json_num(v.width_m),
+                json_num(v.turn_angle_deg)
+            ));
+        }
+        if let Some(s) = self.scale_m_per_px {
+            o.push_str(",\"scale_m_per_px\":");
+            o.push_str(&json_num(s));
+        }
+        if let Some(f) = &self.frame {
+            o.push_str(",\"frame\":");
+            o.push_str(&f.to_json());
+        }
+        o.push_str(&format!(
+            ",\"visibility\":\"{}\",\"search\":\"{}\",\"smooth\":{}",
+            self.visibility.name(),
+            self.search.name(),
+            self.smooth
+        ));
+        // Written only when set, so a version-1 scene without them reads and writes as before.
+        if let Some(u) = &self.units {
+            o.push_str(",\"units\":");
+            o.push_str(&serde_json::to_string(u).unwrap_or_else(|_| "\"px\"".into()));
+        }
+        if self.y_up {
+            o.push_str(",\"y_up\":true");
+        }
+        o.push('}');
+        o
+    }
+}
+
+/// The `obstacles` list: outer rings and each one's holes, every ring checked.
+pub(super) fn read_obstacles(
+    obs_v: &Value,
+    version: u64,
+) -> Result<(Vec<Polygon>, Vec<Vec<Polygon>>), Error> {
+    let obs_a = obs_v.as_array().ok_or_else(|| {
+        bad(
+            "obstacles",
+            format!("must be a list of polygons, not {}", type_name(obs_v)),
+        )
+    })?;
+    let mut obstacles = Vec::with_capacity(obs_a.len());
+    let mut holes: Vec<Vec<Polygon>> = Vec::with_capacity(obs_a.len());
+    let mut total = 0usize;
+    for (i, pv) in obs_a.iter().enumerate() {
+        let field = format!("obstacles[{i}]");
+        let (outer, rings) = match pv.as_object() {
+            Some(o) => {
+                if version < 2 {
+                    return Err(bad(
+                        &field,
+                        "an obstacle with holes ({\"outer\":…,\"holes\":…}) needs \"version\":2",
+                    ));
+                }
+                if let Some(k) = o.keys().find(|k| *k != "outer" && *k != "holes") {
+                    return Err(bad(
+                        format!("{field}.{k}"),
+                        "unknown field (known: outer, holes)",
+                    ));
+                }
+                let outer = ring(
+                    o.get("outer").ok_or_else(|| {
+                        bad(
+                            format!("{field}.outer"),
+                            "missing (the outer ring [[x, y], …])",
+                        )
+                    })?,
+                    &format!("{field}.outer"),
+                )?;
+                let mut rings = Vec::new();
+                if let Some(hv) = o.get("holes") {
+                    let hf = format!("{field}.holes");
+                    let ha = hv.as_array().ok_or_else(|| {
+                        bad(
+                            &hf,
+                            format!("must be a list of rings, not {}", type_name(hv)),
+                        )
+                    })?;
+                    for (j, rv) in ha.iter().enumerate() {
+                        rings.push(ring(rv, &format!("{hf}[{j}]"))?);
+                    }
+                }
+                (outer, rings)
+            }
+            None => (ring(pv, &field)?, Vec::new()),
+        };
+        total += outer.len() + rings.iter().map(Vec::len).sum::<usize>();
+        if total > MAX_SCENE_VERTICES {
+            return Err(bad(
+                "obstacles",
+                format!("more than {MAX_SCENE_VERTICES} vertices in all"),
+            ));
+        }
+        validate_obstacle(&outer, i)?;
+        validate_holes(&outer, &rings, i)?;
+        obstacles.push(outer);
+        holes.push(rings);
+    }
+    Ok((obstacles, holes))
+}
+
+/// The `vehicle` object: every field required, the vehicle checked.
+pub(super) fn read_vehicle(v: &Value) -> Result<Vehicle, Error> {
+    let o = v.as_object().ok_or_else(|| {
+        bad(
+            "vehicle",
+            format!("must be an object, not {}", type_name(v)),
+        )
+    })?;
+    const VK: [&str; 6] = [
+        "wheelbase_m",
+        "tread_m",
+        "max_steer_deg",
+        "length_m",
+        "width_m",
+        "turn_angle_deg",
+    ];
+    if let Some(k) = o.keys().find(|k| !VK.contains(&k.as_str())) {
+        return Err(bad(format!("vehicle.{k}"), "unknown field (known: wheelbase_m, tread_m, max_steer_deg, length_m, width_m, turn_angle_deg)"));
+    }
+    let get = |k: &str| -> Result<f64, Error> {
+        let f = format!("vehicle.{k}");
+        number(o.get(k).ok_or_else(|| bad(&f, "missing"))?, &f)
+    };
+    let veh = Vehicle {
+        wheelbase_m: get("wheelbase_m")?,
+        tread_m: get("tread_m")?,
+        max_steer_deg: get("max_steer_deg")?,
+        length_m: get("length_m")?,
+        width_m: get("width_m")?,
+        turn_angle_deg: get("turn_angle_deg")?,
+    };
+    veh.validate()?;
+    Ok(veh)
+}
+
+pub(super) fn bad(field: impl Into<String>, message: impl Into<String>) -> Error {
+    Error::BadScene {
+        field: field.into(),
+        message: message.into(),
+    }
+}
+
+pub(super) fn units_label(v: &Value) -> Result<String, Error> {
+    let s = v.as_str().ok_or_else(|| {
+        bad(
+            "units",
+            format!(
+                "must be a string such as \"px\", \"m\" or \"paper\", not {}",
+                type_name(v)
+            ),
+        )
+    })?;
+    validate_units(s)?;
+    Ok(s.to_string())
+}
+
+pub(super) fn type_name(v: &Value) -> &'static str {
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    }
+}
+
+pub(super) fn number(v: &Value, field: &str) -> Result<f64, Error> {
+    match v.as_f64() {
+        Some(x) if x.is_finite() => Ok(x),
+        Some(_) => Err(bad(field, "must be a finite number")),
+        None => Err(bad(
+            field,
+            format!("must be a number, not {}", type_name(v)),
+        )),
+    }
+}
+
+pub(super) fn point(v: &Value, field: &str) -> Result<Point, Error> {
+    match v.as_array() {
+        Some(a) if a.len() == 2 => Ok(Point::new(
+            number(&a[0], &format!("{field}[0]"))?,
+            number(&a[1], &format!("{field}[1]"))?,
+        )),
+        _ => Err(bad(
+            field,
+            format!("must be a point [x, y], not {}", describe(v)),
+        )),
+    }
+}
+
+/// A list of points (a ring); `field` names it in errors.
+pub(super) fn ring(v: &Value, field: &str) -> Result<Polygon, Error> {
+    let pa = v.as_array().ok_or_else(|| {
+        bad(
+            field,
+            format!("must be a list of points, not {}", type_name(v)),
+        )
+    })?;
+    pa.iter()
+        .enumerate()
+        .map(|(j, qv)| point(qv, &format!("{field}[{j}]")))
+        .collect()
+}
+
+pub(super) fn describe(v: &Value) -> String {
+    match v.as_array() {
+        Some(a) => format!("an array of {} items", a.len()),
+        None => type_name(v).to_string(),
+    }
+}
+
+pub(super) fn boolean(v: &Value, field: &str) -> Result<bool, Error> {
+    v.as_bool().ok_or_else(|| {
+        bad(
+            field,
+            format!("must be true or false, not {}", type_name(v)),
+        )
+    })
+}
+
+/// The shortest JSON text that reads back to the same `f64`: Rust's `Display` and
+/// `LowerExp` both print the shortest round-trip digits, the first as plain decimals
+/// (301 digits for 1e300), the second as `1e300`. Like JavaScript's `JSON.stringify`,
+/// the exponent form is used from 10²¹ up and below 10⁻⁶, plain decimals in between.
+pub(crate) fn json_num(x: f64) -> String {
+    let x = if x == 0.0 { 0.0 } else { x };
+    if x != 0.0 && (x.abs() >= 1e21 || x.abs() < 1e-6) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
+pub(crate) fn json_point(out: &mut String, p: Point) {
+    out.push('[');
+    out.push_str(&json_num(p.x));
+    out.push(',');
+    out.push_str(&json_num(p.y));
+    out.push(']');
+}
+
+pub(super) fn json_ring(out: &mut String, ring: &[Point]) {
+    out.push('[');
+    for (j, &p) in ring.iter().enumerate() {
+        if j > 0 {
+            out.push(',');
+        }
+        json_point(out, p);
+    }
+    out.push(']');
+}

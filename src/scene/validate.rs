@@ -1,0 +1,215 @@
+//! Scene checks: rings, holes, units and the numeric ranges, shared by the JSON reader,
+//! the share-link decoder and scenes built in code. Coordinates are in the pixel-area
+//! frame (pixel i covers [i, i+1]).
+
+use super::*;
+
+impl Scene {
+    /// Check a scene built in code (e.g. from the front end's drag frames) as
+    /// [`Scene::from_json`] would.
+    pub fn validate(&self) -> Result<(), Error> {
+        for (name, p) in [("start", self.start), ("goal", self.goal)] {
+            if !p.x.is_finite() || !p.y.is_finite() {
+                return Err(bad(name, "must be finite numbers"));
+            }
+        }
+        for (i, poly) in self.obstacles.iter().enumerate() {
+            validate_obstacle(poly, i)?;
+        }
+        if !self.holes.is_empty() {
+            if self.holes.len() != self.obstacles.len() {
+                return Err(bad(
+                    "holes",
+                    format!(
+                        "{} lists of holes for {} obstacles (one per obstacle, or none)",
+                        self.holes.len(),
+                        self.obstacles.len()
+                    ),
+                ));
+            }
+            for (i, (poly, hs)) in self.obstacles.iter().zip(&self.holes).enumerate() {
+                validate_holes(poly, hs, i)?;
+            }
+        }
+        if let Some(m) = self.margin {
+            if !m.is_finite() || m < 0.0 {
+                return Err(bad("margin", "must be a finite number ≥ 0"));
+            }
+        }
+        if let Some(v) = &self.vehicle {
+            v.validate()?;
+        }
+        if let Some(u) = &self.units {
+            validate_units(u)?;
+        }
+        self.check_ranges()
+    }
+
+    /// The numeric contract ([`crate::limits`]): every coordinate, the margin (given or
+    /// derived from the vehicle and scale) and the scale in range; errors name the field.
+    pub fn check_ranges(&self) -> Result<(), Error> {
+        use crate::limits::{check_coordinate, check_margin, check_scale};
+        for (name, p) in [("start", self.start), ("goal", self.goal)] {
+            check_coordinate(p.x, &format!("{name}[0]"))?;
+            check_coordinate(p.y, &format!("{name}[1]"))?;
+        }
+        check_coordinate(self.width, "width")?;
+        check_coordinate(self.height, "height")?;
+        for (i, poly) in self.obstacles.iter().enumerate() {
+            for (j, p) in poly.iter().enumerate() {
+                check_coordinate(p.x, &format!("obstacles[{i}][{j}][0]"))?;
+                check_coordinate(p.y, &format!("obstacles[{i}][{j}][1]"))?;
+            }
+        }
+        if let Some(m) = self.margin {
+            check_margin(m, "margin")?;
+        }
+        if let Some(s) = self.scale_m_per_px {
+            check_scale(s, "scale_m_per_px")?;
+        }
+        if self.margin.is_none() && self.vehicle.is_some() && self.scale_m_per_px.is_some() {
+            // The band L_min / scale that the planner would use.
+            check_margin(self.effective_margin(), "scale_m_per_px").map_err(|e| match e {
+                Error::BadScene { field, message } => Error::BadScene {
+                    field,
+                    message: format!("with this vehicle the safety band L_min / scale: {message}"),
+                },
+                e => e,
+            })?;
+        }
+        Ok(())
+    }
+}
+
+/// Check a `units` label: 1–[`MAX_UNITS_LABEL`] characters, none of them a control (the
+/// JSON reader and the share-link decoder both ask this).
+pub fn validate_units(s: &str) -> Result<(), Error> {
+    let n = s.chars().count();
+    if n == 0 || n > MAX_UNITS_LABEL || s.chars().any(char::is_control) {
+        return Err(bad(
+            "units",
+            format!("must be 1 to {MAX_UNITS_LABEL} printable characters, not {s:?}"),
+        ));
+    }
+    Ok(())
+}
+
+/// Distinct vertices of a polygon (consecutive repeats and a closing repeat do not count).
+pub(super) fn distinct_vertices(poly: &[Point]) -> usize {
+    let mut pts: Vec<(u64, u64)> = poly
+        .iter()
+        .map(|p| ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits()))
+        .collect();
+    pts.sort_unstable();
+    pts.dedup();
+    pts.len()
+}
+
+/// Check one obstacle polygon given as points; `index` names it in errors.
+pub fn validate_obstacle(poly: &[Point], index: usize) -> Result<(), Error> {
+    validate_ring(poly, &format!("obstacles[{index}]"))
+}
+
+/// Check one ring given as points; `field` names it in errors.
+pub(super) fn validate_ring(poly: &[Point], field: &str) -> Result<(), Error> {
+    if let Some(k) = poly
+        .iter()
+        .position(|p| !p.x.is_finite() || !p.y.is_finite())
+    {
+        return Err(bad(format!("{field}[{k}]"), "must be finite numbers"));
+    }
+    // Ranges first: the area test below is only exact inside them.
+    for (j, p) in poly.iter().enumerate() {
+        crate::limits::check_coordinate(p.x, &format!("{field}[{j}][0]"))?;
+        crate::limits::check_coordinate(p.y, &format!("{field}[{j}][1]"))?;
+    }
+    if distinct_vertices(poly) < 3 {
+        return Err(bad(field, "fewer than 3 distinct vertices"));
+    }
+    if all_on_one_line(poly) {
+        return Err(bad(
+            field,
+            "has no area (every vertex is on one line): draw a wall as a thin polygon",
+        ));
+    }
+    Ok(())
+}
+
+/// Check the holes of obstacle `index` (its outer ring already checked): each ring valid,
+/// strictly inside the outer ring, and no two rings touching (exact predicates; a sweep
+/// over the edges' boxes, so only nearby edge pairs are tested).
+pub fn validate_holes(outer: &[Point], holes: &[Polygon], index: usize) -> Result<(), Error> {
+    use crate::geom::{on_boundary, segments_intersect, winding_number, Bbox};
+    let field = |j: usize| format!("obstacles[{index}].holes[{j}]");
+    for (j, h) in holes.iter().enumerate() {
+        validate_ring(h, &field(j))?;
+    }
+    // Every edge of every ring, tagged with its ring (0 = outer, j + 1 = hole j).
+    let rings: Vec<&[Point]> = std::iter::once(outer)
+        .chain(holes.iter().map(|h| h.as_slice()))
+        .collect();
+    let mut edges: Vec<(usize, Point, Point, Bbox)> = Vec::new();
+    for (r, ring) in rings.iter().enumerate() {
+        let n = ring.len();
+        for i in 0..n {
+            let (a, b) = (ring[i], ring[(i + 1) % n]);
+            edges.push((r, a, b, Bbox::of(&[a, b])));
+        }
+    }
+    edges.sort_by(|x, y| x.3.min_x.total_cmp(&y.3.min_x));
+    let mut active: Vec<usize> = Vec::new();
+    for i in 0..edges.len() {
+        let (ri, a, b, bi) = edges[i];
+        active.retain(|&j| edges[j].3.max_x >= bi.min_x);
+        for &j in &active {
+            let (rj, c, d, bj) = edges[j];
+            if ri != rj && bi.overlaps(&bj) && segments_intersect(a, b, c, d) {
+                let (lo, hi) = (ri.min(rj), ri.max(rj));
+                return Err(if lo == 0 {
+                    bad(
+                        field(hi - 1),
+                        "touches or crosses the outer ring (a hole lies strictly inside it)",
+                    )
+                } else {
+                    bad(
+                        field(hi - 1),
+                        format!(
+                            "touches or crosses holes[{}] (holes of one obstacle do not meet)",
+                            lo - 1
+                        ),
+                    )
+                });
+            }
+        }
+        active.push(i);
+    }
+    // No contacts: each ring is wholly inside or outside each other ring.
+    let boxes: Vec<Bbox> = holes.iter().map(|h| Bbox::of(h)).collect();
+    for (j, h) in holes.iter().enumerate() {
+        let p = h[0];
+        if on_boundary(p, outer) || winding_number(p, outer) == 0 {
+            return Err(bad(field(j), "not strictly inside the outer ring"));
+        }
+        for (k, o) in holes.iter().enumerate() {
+            if k != j && boxes[k].overlaps(&boxes[j]) && winding_number(p, o) != 0 {
+                return Err(bad(
+                    field(j),
+                    format!("lies inside holes[{k}] (an island in a room is a separate obstacle)"),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Whether every vertex lies on one line (exact): such an obstacle has no interior, so
+/// nothing could block a path crossing it; it is refused rather than silently ignored.
+pub(super) fn all_on_one_line(poly: &[Point]) -> bool {
+    use crate::geom::{orient, Orientation};
+    let Some(&a) = poly.first() else { return true };
+    let Some(&b) = poly.iter().find(|&&q| q != a) else {
+        return true;
+    };
+    poly.iter()
+        .all(|&q| orient(a, b, q) == Orientation::Collinear)
+}
