@@ -44,5 +44,6 @@ pub mod teach;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
+mod wasm_convert;
 
 pub use error::Error;

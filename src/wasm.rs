@@ -14,6 +14,8 @@ use crate::plan::Plan;
 use crate::plan::{GraphMode, PlanOptions, Planner, QueryBuild};
 use crate::scene::Scene;
 use crate::stages::visibility::CachedBuild;
+use crate::wasm_convert as flat;
+use crate::wasm_convert::{flat_pairs, flat_points, flat_polygon_offsets};
 
 // ---- panics: the message, not just "RuntimeError: unreachable" -------------------------
 
@@ -146,18 +148,8 @@ pub fn render_polygons_rgba(
 ) -> Vec<u8> {
     let side = crate::error::MAX_IMAGE_SIDE;
     let (w, h) = (width.min(side), height.min(side));
-    let npts = xy.len() / 2;
-    let polys: Vec<Vec<crate::geom::Point>> = offsets
-        .windows(2)
-        .map(|o| {
-            let (a, b) = ((o[0] as usize).min(npts), (o[1] as usize).min(npts));
-            (a..b.max(a))
-                .map(|i| crate::geom::pt(xy[2 * i], xy[2 * i + 1]))
-                .collect()
-        })
-        .collect();
     crate::raster::render_polygons(
-        &polys,
+        &flat::polygons_clamped(xy, offsets),
         w,
         h,
         crate::raster::DARK,
@@ -175,13 +167,7 @@ impl Engine {
 
     /// Concatenate one per-object list with its offsets (in items).
     fn offsets_of(&self, len: impl Fn(&crate::detect::DetectedObject) -> usize) -> Vec<u32> {
-        let mut out = vec![0u32];
-        let mut total = 0usize;
-        for o in self.objects() {
-            total += len(o);
-            out.push(total as u32);
-        }
-        out
+        flat::offsets(self.objects().iter().map(len))
     }
 }
 
@@ -306,19 +292,13 @@ impl Engine {
 
     /// `[gray, threshold, edges, boundaries, corners, total]` in ms for the last detect.
     pub fn detect_timings(&self) -> Vec<f64> {
-        let t = self
-            .detection
-            .as_ref()
-            .map(|d| d.timings)
-            .unwrap_or_default();
-        vec![
-            t.gray,
-            t.threshold,
-            t.edges,
-            t.boundaries,
-            t.corners,
-            t.total,
-        ]
+        flat::detect_timings(
+            &self
+                .detection
+                .as_ref()
+                .map(|d| d.timings)
+                .unwrap_or_default(),
+        )
     }
 }
 
@@ -349,34 +329,7 @@ pub fn vehicle_limits(
         width_m,
         turn_angle_deg,
     };
-    if v.validate().is_err() {
-        return vec![f64::NAN, f64::NAN];
-    }
-    vec![v.r_min_m(), v.l_min_m()]
-}
-
-fn flat_points(points: &[crate::geom::Point]) -> Vec<f64> {
-    let mut out = Vec::with_capacity(points.len() * 2);
-    for p in points {
-        out.push(p.x);
-        out.push(p.y);
-    }
-    out
-}
-
-fn flat_polygon_offsets(polys: &[crate::geom::Polygon]) -> Vec<u32> {
-    let mut out = Vec::with_capacity(polys.len() + 1);
-    let mut acc = 0u32;
-    out.push(0);
-    for p in polys {
-        acc += p.len() as u32;
-        out.push(acc);
-    }
-    out
-}
-
-fn flat_pairs(pairs: &[[u32; 2]]) -> Vec<u32> {
-    pairs.iter().flat_map(|p| p.iter().copied()).collect()
+    flat::vehicle_limits(&v).to_vec()
 }
 
 /// Scenes up to this many nodes get a search trace (teaching); larger ones skip it.
@@ -404,33 +357,8 @@ impl Engine {
         xy: &[f64],
         offsets: &[u32],
     ) -> Result<(), JsError> {
-        let bad = |m: &str| JsError::new(&format!("scene: {m}"));
-        if start_goal.len() != 4 {
-            return Err(bad("start_goal must be [sx, sy, gx, gy]"));
-        }
-        if !xy.len().is_multiple_of(2) {
-            return Err(bad("obstacle points must be x, y pairs"));
-        }
-        let npts = (xy.len() / 2) as u32;
-        if offsets.is_empty()
-            || offsets[0] != 0
-            || offsets.windows(2).any(|w| w[1] < w[0])
-            || offsets.last() != Some(&npts)
-        {
-            return Err(bad(
-                "obstacle offsets must start at 0, never decrease and end at the number of points",
-            ));
-        }
-        let pts: Vec<crate::geom::Point> = xy
-            .chunks_exact(2)
-            .map(|c| crate::geom::pt(c[0], c[1]))
-            .collect();
-        let obstacles: Vec<crate::geom::Polygon> = offsets
-            .windows(2)
-            .map(|w| pts[w[0] as usize..w[1] as usize].to_vec())
-            .collect();
-        let start = crate::geom::pt(start_goal[0], start_goal[1]);
-        let goal = crate::geom::pt(start_goal[2], start_goal[3]);
+        let (start, goal, obstacles) = flat::geometry(start_goal, xy, offsets)
+            .map_err(|m| JsError::new(&format!("scene: {m}")))?;
         let mut scene = match &self.scene {
             Some(s) => s.clone(),
             None => Scene::new(start, goal, Vec::new()),
@@ -610,13 +538,7 @@ impl Engine {
 
     /// [obstacles, visibility, search, total] in ms.
     pub fn plan_timings(&self) -> Vec<f64> {
-        self.plan.as_ref().map_or_else(
-            || vec![0.0; 4],
-            |p| {
-                let t = p.timings;
-                vec![t.obstacles, t.visibility, t.search, t.total]
-            },
-        )
+        flat::plan_timings(&self.plan.as_ref().map(|p| p.timings).unwrap_or_default()).to_vec()
     }
 
     /// The label table, 1-based (see `Plan::labels_json`).
@@ -690,11 +612,7 @@ pub fn encode_link(scene_json: &str, ui_json: &str) -> Result<String, JsError> {
 #[wasm_bindgen]
 pub fn decode_link(hash: &str) -> Result<String, JsError> {
     let (scene, view) = crate::scene::link::decode_link(hash).map_err(js_error)?;
-    Ok(format!(
-        "{{\"scene\":{},\"ui\":{}}}",
-        scene.to_json(),
-        view.to_json()
-    ))
+    Ok(flat::link_json(&scene, &view))
 }
 
 // ---- maps: ROS map_server PGM (+ YAML), Moving AI grids, waypoints -------------------
@@ -770,15 +688,8 @@ impl Engine {
     /// (a picture with only a scale gets its bottom-left corner as origin); empty when the
     /// scene has neither.
     pub fn map_frame(&self) -> Vec<f64> {
-        self.frame().map_or(Vec::new(), |f| {
-            vec![
-                f.origin[0],
-                f.origin[1],
-                f.origin[2],
-                f.resolution,
-                f.height_px,
-            ]
-        })
+        self.frame()
+            .map_or(Vec::new(), |f| flat::map_frame(&f).to_vec())
     }
 
     /// Pixel point → map point in metres `[x, y]` (empty without a frame), for the cursor.
@@ -792,18 +703,9 @@ impl Engine {
     /// The last plan's path as waypoints in metres with headings: CSV (`x,y,yaw`) when
     /// `yaml` is false, a YAML list of poses when true; "" without a frame or a path.
     pub fn waypoints(&self, yaml: bool) -> String {
-        use crate::scene::occupancy::{waypoints, waypoints_csv, waypoints_yaml};
-        let (Some(f), Some(plan)) = (self.frame(), self.plan.as_ref()) else {
-            return String::new();
-        };
-        if !plan.reachable {
-            return String::new();
-        }
-        let poses = waypoints(&plan.path, &f);
-        if yaml {
-            waypoints_yaml(&poses)
-        } else {
-            waypoints_csv(&poses)
+        match (self.frame(), self.plan.as_ref()) {
+            (Some(f), Some(plan)) => flat::waypoints_text(plan, &f, yaml),
+            _ => String::new(),
         }
     }
 }
@@ -828,10 +730,7 @@ pub fn detect_limits() -> String {
 /// (`{"image":true,…,"labels":false}`).
 #[wasm_bindgen(js_name = defaultLayers)]
 pub fn default_layers() -> String {
-    let ui: serde_json::Value =
-        serde_json::from_str(&crate::scene::link::ViewSettings::default().to_json())
-            .unwrap_or_default();
-    ui["layers"].to_string()
+    flat::default_layers_json()
 }
 
 // ---- SVG drawings -----------------------------------------------------------------------
