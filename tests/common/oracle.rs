@@ -1,0 +1,200 @@
+//! The planner tests' brute-force oracle: O(n³) segment-against-every-edge tests and a
+//! Dijkstra over them, written independently of the planner (pixel-area frame), and
+//! `check_plan`, which compares a plan with it. Shared by tests/planner.rs and
+//! tests/planner_props.rs.
+
+// Each test file uses part of it.
+#![allow(dead_code)]
+
+use turnpath::geom::{dist_segment_segment, orient, winding_number, Orientation, Point, Polygon};
+use turnpath::plan::{plan, plan_with, GraphMode, Plan, PlanOptions};
+use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
+
+pub fn proper_cross(a: Point, b: Point, c: Point, d: Point) -> bool {
+    let o = |p, q, r| orient(p, q, r);
+    let (o1, o2, o3, o4) = (o(a, b, c), o(a, b, d), o(c, d, a), o(c, d, b));
+    [o1, o2, o3, o4]
+        .iter()
+        .all(|&x| x != Orientation::Collinear)
+        && o1 != o2
+        && o3 != o4
+}
+
+pub fn on_seg(p: Point, a: Point, b: Point) -> bool {
+    orient(a, b, p) == Orientation::Collinear
+        && p.x >= a.x.min(b.x)
+        && p.x <= a.x.max(b.x)
+        && p.y >= a.y.min(b.y)
+        && p.y <= a.y.max(b.y)
+}
+
+pub fn inside(p: Point, poly: &[Point]) -> bool {
+    let n = poly.len();
+    !(0..n).any(|i| on_seg(p, poly[i], poly[(i + 1) % n])) && winding_number(p, poly) != 0
+}
+
+/// Brute force: the open segment meets some polygon's interior. Every edge of every
+/// polygon is examined (O(n) per segment, O(n³) for the graph).
+pub fn oracle_blocked(a: Point, b: Point, polys: &[Polygon]) -> bool {
+    if a == b {
+        return false;
+    }
+    for poly in polys {
+        let n = poly.len();
+        if n < 3 {
+            continue;
+        }
+        let t_of = |c: Point| (c - a).dot(&(b - a)) / (b - a).norm_squared();
+        let mut ts = vec![0.0, 1.0];
+        let mut along = Vec::new();
+        for i in 0..n {
+            let (c, d) = (poly[i], poly[(i + 1) % n]);
+            if proper_cross(a, b, c, d) {
+                return true;
+            }
+            if on_seg(c, a, b) {
+                ts.push(t_of(c));
+            }
+            if orient(a, b, c) == Orientation::Collinear
+                && orient(a, b, d) == Orientation::Collinear
+            {
+                along.push((t_of(c).min(t_of(d)), t_of(c).max(t_of(d))));
+            }
+        }
+        ts.sort_by(f64::total_cmp);
+        for w in ts.windows(2) {
+            let on_edge = along.iter().any(|&(lo, hi)| lo <= w[0] && w[1] <= hi);
+            if w[1] > w[0] && !on_edge && inside(a + (b - a) * ((w[0] + w[1]) / 2.0), poly) {
+                return true;
+            }
+        }
+    }
+    false
+}
+
+/// Shortest path length over the full visibility graph of the plan's nodes and banded
+/// obstacles, by O(n²) Dijkstra on a dense matrix.
+pub fn oracle_length(p: &Plan) -> f64 {
+    let k = p.nodes.len();
+    let ok: Vec<bool> = p
+        .nodes
+        .iter()
+        .map(|&v| !p.inflated.iter().any(|poly| inside(v, poly)))
+        .collect();
+    let mut dist = vec![f64::INFINITY; k];
+    let mut done = vec![false; k];
+    if !ok[0] || !ok[k - 1] {
+        return f64::INFINITY;
+    }
+    dist[0] = 0.0;
+    for _ in 0..k {
+        let u = match (0..k)
+            .filter(|&i| !done[i] && dist[i].is_finite())
+            .min_by(|&a, &b| dist[a].total_cmp(&dist[b]))
+        {
+            Some(u) => u,
+            None => break,
+        };
+        done[u] = true;
+        for v in 0..k {
+            if !done[v] && ok[v] && !oracle_blocked(p.nodes[u], p.nodes[v], &p.inflated) {
+                let d = dist[u] + (p.nodes[v] - p.nodes[u]).norm();
+                if d < dist[v] {
+                    dist[v] = d;
+                }
+            }
+        }
+    }
+    dist[k - 1]
+}
+
+pub fn dist_segment_polygon(a: Point, b: Point, poly: &[Point]) -> f64 {
+    let n = poly.len();
+    if oracle_blocked(a, b, &[poly.to_vec()]) || inside(a, poly) {
+        return 0.0;
+    }
+    (0..n)
+        .map(|i| dist_segment_segment(a, b, poly[i], poly[(i + 1) % n]))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Everything a plan must satisfy, checked against the oracle.
+pub fn check_plan(scene: &Scene) -> Plan {
+    let p = plan(scene);
+    let want = oracle_length(&p);
+    if want.is_finite() {
+        assert!(
+            p.reachable,
+            "oracle finds {want}, planner says {:?}",
+            p.reason
+        );
+        assert!(
+            (p.length - want).abs() <= 1e-9 * want.max(1.0),
+            "length {} vs oracle {want}",
+            p.length
+        );
+        let measured: f64 = p.path.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        assert!((measured - p.length).abs() <= 1e-9 * want.max(1.0));
+        assert_eq!(p.path.first(), Some(&scene.start));
+        assert_eq!(p.path.last(), Some(&scene.goal));
+        for w in p.path.windows(2) {
+            assert!(
+                !oracle_blocked(w[0], w[1], &p.inflated),
+                "segment {:?} enters an obstacle",
+                w
+            );
+            for (oi, o) in p.obstacles.iter().enumerate() {
+                let d = dist_segment_polygon(w[0], w[1], o);
+                assert!(
+                    d >= p.margin - 1e-9 * p.margin.max(1.0),
+                    "clearance {d} < margin {} at obstacle {oi}",
+                    p.margin
+                );
+            }
+        }
+    } else {
+        assert!(
+            !p.reachable,
+            "planner found {} where the oracle finds none",
+            p.length
+        );
+        assert!(p.reason.is_some());
+    }
+    // The query (A* over the graph on demand) and Dijkstra over the full graph agree.
+    let full = plan_with(
+        scene,
+        &PlanOptions {
+            graph: GraphMode::Full,
+            ..Default::default()
+        },
+    );
+    if scene.visibility == VisibilityMethod::Exact && scene.search == SearchMethod::Dijkstra {
+        assert_eq!(p.graph, GraphMode::Query, "the default plan is the query");
+    }
+    assert_eq!(full.reachable, p.reachable);
+    if p.reachable {
+        assert!(
+            (full.length - p.length).abs() <= 1e-9 * p.length.max(1.0),
+            "query {} vs full graph {}",
+            p.length,
+            full.length
+        );
+    }
+    let mut m = scene.clone();
+    m.search = SearchMethod::Modified;
+    let pm = plan(&m);
+    assert_eq!(pm.reachable, p.reachable);
+    if p.reachable {
+        assert!(
+            (pm.length - p.length).abs() <= 1e-9 * p.length.max(1.0),
+            "modified {} vs dijkstra {}",
+            pm.length,
+            p.length
+        );
+    }
+    p
+}
+
+pub fn scene(start: Point, goal: Point, obstacles: Vec<Polygon>) -> Scene {
+    Scene::new(start, goal, obstacles)
+}

@@ -1,0 +1,327 @@
+//! Planner properties over random scenes (native only: proptest does not run under the
+//! wasm test runner): plans match the brute-force oracle of tests/common/oracle.rs, the
+//! cached, swept and on-demand builds equal the full grid build, and the band stays within
+//! 3 % of the round offset.
+
+#![cfg(not(target_arch = "wasm32"))]
+
+#[path = "common/oracle.rs"]
+mod oracle;
+use oracle::*;
+
+use proptest::prelude::*;
+use turnpath::geom::{pt, winding_number, Point, Polygon, Vector};
+use turnpath::plan::{plan, plan_with, GraphMode, PlanOptions, Planner, QueryBuild};
+use turnpath::scene::VisibilityMethod;
+
+fn regular(cx: f64, cy: f64, r: f64, n: usize, rot: f64) -> Polygon {
+    (0..n)
+        .map(|j| {
+            let a = rot + std::f64::consts::TAU * j as f64 / n as f64;
+            pt((cx + r * a.cos()).round(), (cy + r * a.sin()).round())
+        })
+        .collect()
+}
+
+fn star(cx: f64, cy: f64, r: f64, n: usize, rot: f64) -> Polygon {
+    (0..2 * n)
+        .map(|j| {
+            let a = rot + std::f64::consts::PI * j as f64 / n as f64;
+            let rr = if j % 2 == 0 { r } else { r * 0.45 };
+            pt(cx + rr * a.cos(), cy + rr * a.sin())
+        })
+        .collect()
+}
+
+fn obstacle() -> impl Strategy<Value = (f64, f64, f64, usize, f64)> {
+    (
+        0.0..100.0f64,
+        0.0..100.0f64,
+        3.0..18.0f64,
+        3usize..9,
+        0.0..6.3f64,
+    )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(96))]
+
+    #[test]
+    fn convex_scenes_match_the_oracle(
+        obs in prop::collection::vec(obstacle(), 0..7),
+        start in (0.0..100.0f64, 0.0..100.0f64),
+        goal in (0.0..100.0f64, 0.0..100.0f64),
+        margin in prop_oneof![Just(0.0), 0.0..4.0f64],
+    ) {
+        let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| regular(x, y, r, n, a)).collect();
+        let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys);
+        s.margin = Some(margin);
+        check_plan(&s);
+    }
+
+    #[test]
+    fn dense_grids_match_the_oracle(
+        jitter in prop::collection::vec((-8.0..8.0f64, -8.0..8.0f64, 5.0..14.0f64, 3usize..7, 0.0..6.3f64), 36),
+        start in (-20.0..200.0f64, -20.0..200.0f64),
+        goal in (-20.0..200.0f64, -20.0..200.0f64),
+    ) {
+        // Many polygons on a 6×6 grid: exercises the occlusion shortcut of the exact build.
+        let polys: Vec<Polygon> = jitter
+            .iter()
+            .enumerate()
+            .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 6) as f64 + dx, 15.0 + 30.0 * (i / 6) as f64 + dy, r, n, a))
+            .collect();
+        check_plan(&scene(pt(start.0, start.1), pt(goal.0, goal.1), polys));
+    }
+
+    #[test]
+    fn cached_builds_equal_full_builds(
+        jitter in prop::collection::vec((-6.0..6.0f64, -6.0..6.0f64, 5.0..12.0f64, 3usize..8, 0.0..6.3f64), 25),
+        start in (-10.0..160.0f64, -10.0..160.0f64),
+        goal in (-10.0..160.0f64, -10.0..160.0f64),
+        margin in prop_oneof![Just(0.0), 0.5..3.0f64],
+        moves in prop::collection::vec((0usize..27, -9.0..9.0f64, -9.0..9.0f64), 1..12),
+    ) {
+        use turnpath::stages::obstacles::build_obstacles;
+        use turnpath::stages::visibility::{build_visibility, VisibilityCache, VisibilityOptions};
+        // A drag: each move shifts the start (0), the goal (1) or one obstacle, and the
+        // cached build must give exactly the full build's graph.
+        let mut polys: Vec<Polygon> = jitter
+            .iter()
+            .enumerate()
+            .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 5) as f64 + dx, 15.0 + 30.0 * (i / 5) as f64 + dy, r, n, a))
+            .collect();
+        let (mut s, mut g) = (pt(start.0, start.1), pt(goal.0, goal.1));
+        let mut cache = VisibilityCache::default();
+        for step in 0..=moves.len() {
+            if step > 0 {
+                let (what, dx, dy) = moves[step - 1];
+                match what {
+                    0 => s += Vector::new(dx, dy),
+                    1 => g += Vector::new(dx, dy),
+                    i => {
+                        let i = (i - 2) % polys.len();
+                        for q in polys[i].iter_mut() {
+                            *q += Vector::new(dx.round(), dy.round());
+                        }
+                    }
+                }
+            }
+            let obs = build_obstacles(&polys, true, margin);
+            let cached = cache.build(s, g, &obs.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, true));
+            let full = build_visibility(s, g, &obs.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, true));
+            prop_assert_eq!(&cached.edges, &full.edges, "step {} ({:?})", step, cache.last_build);
+            prop_assert_eq!(&cached.lengths, &full.lengths);
+            prop_assert_eq!(&cached.blocked, &full.blocked);
+            prop_assert_eq!(&cached.nodes, &full.nodes);
+        }
+    }
+
+    #[test]
+    fn query_reuse_on_a_static_map_equals_fresh_plans(
+        jitter in prop::collection::vec((-6.0..6.0f64, -6.0..6.0f64, 5.0..12.0f64, 3usize..8, 0.0..6.3f64), 25),
+        convexify in any::<bool>(),
+        margin in prop_oneof![Just(0.0), 0.5..3.0f64],
+        ends in prop::collection::vec(((-10.0..160.0f64, -10.0..160.0f64), (-10.0..160.0f64, -10.0..160.0f64), 0usize..3), 1..8),
+    ) {
+        // The start and goal move over a static map (onto vertices and edge midpoints
+        // too): the kept query graph plans what a fresh planner plans.
+        let polys: Vec<Polygon> = jitter
+            .iter()
+            .enumerate()
+            .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 5) as f64 + dx, 15.0 + 30.0 * (i / 5) as f64 + dy, r, n, a))
+            .collect();
+        let mut s = scene(pt(0.0, 0.0), pt(1.0, 1.0), polys);
+        s.convexify = convexify;
+        s.margin = Some(margin);
+        let mut planner = Planner::default();
+        let bands = plan(&s).inflated;
+        let mut queried = false;
+        for (step, &(a, b, on)) in ends.iter().enumerate() {
+            s.start = pt(a.0, a.1);
+            s.goal = pt(b.0, b.1);
+            if on > 0 && !bands.is_empty() {
+                let q = &bands[step % bands.len()];
+                s.start = if on == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
+            }
+            let kept = planner.plan(&s, &PlanOptions::default());
+            if queried {
+                // (A query past its work budget falls back to the full build.)
+                prop_assert_eq!(planner.last_query, QueryBuild::Reused);
+            }
+            queried = kept.graph == GraphMode::Query;
+            let fresh = plan_with(&s, &PlanOptions { graph: GraphMode::Full, ..Default::default() });
+            prop_assert_eq!(kept.reachable, fresh.reachable, "step {}", step);
+            if fresh.reachable {
+                prop_assert!((kept.length - fresh.length).abs() <= 1e-9 * fresh.length.max(1.0), "step {}: {} vs {}", step, kept.length, fresh.length);
+            }
+        }
+    }
+
+    #[test]
+    fn rotational_sweep_equals_the_grid_build(
+        jitter in prop::collection::vec((-8.0..8.0f64, -8.0..8.0f64, 3.0..14.0f64, 3usize..9, 0.0..6.3f64), 1..30),
+        start in (-20.0..200.0f64, -20.0..200.0f64),
+        goal in (-20.0..200.0f64, -20.0..200.0f64),
+        margin in prop_oneof![Just(0.0), 0.5..3.0f64],
+        on_boundary in 0usize..3,
+    ) {
+        use turnpath::stages::obstacles::build_obstacles;
+        use turnpath::stages::visibility::{build_visibility, ExactBuild, VisibilityOptions};
+        let polys: Vec<Polygon> = jitter
+            .iter()
+            .enumerate()
+            .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 6) as f64 + dx, 15.0 + 30.0 * (i / 6) as f64 + dy, r, n, a))
+            .collect();
+        let obs = build_obstacles(&polys, true, margin);
+        let mut s = pt(start.0, start.1);
+        let g = pt(goal.0, goal.1);
+        if on_boundary > 0 {
+            // The start on a banded obstacle's vertex or edge midpoint.
+            let q = &obs.inflated[0];
+            s = if on_boundary == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
+        }
+        let grid = build_visibility(s, g, &obs.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, true));
+        let sweep = build_visibility(s, g, &obs.inflated, &VisibilityOptions { build: ExactBuild::Sweep, ..VisibilityOptions::default() });
+        prop_assert_eq!(&sweep.edges, &grid.edges);
+        // A spent budget hands over to the sweep mid-build: same graph.
+        let handed = build_visibility(s, g, &obs.inflated, &VisibilityOptions { build: ExactBuild::Grid { budget: 0.0 }, ..VisibilityOptions::new(VisibilityMethod::Exact, true) });
+        prop_assert!(handed.swept);
+        prop_assert_eq!(&handed.edges, &grid.edges);
+        prop_assert_eq!(&handed.lengths, &grid.lengths);
+    }
+
+    #[test]
+    fn concave_sweep_equals_the_grid_build(
+        obs in prop::collection::vec(obstacle(), 1..7),
+        start in (0.0..100.0f64, 0.0..100.0f64),
+        goal in (0.0..100.0f64, 0.0..100.0f64),
+        margin in prop_oneof![Just(0.0), 0.5..3.0f64],
+        on_boundary in 0usize..3,
+    ) {
+        use turnpath::stages::obstacles::build_obstacles;
+        use turnpath::stages::visibility::{build_visibility, ExactBuild, VisibilityOptions};
+        let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
+        let bands = build_obstacles(&polys, false, margin);
+        prop_assume!(bands.inflated.iter().all(|p| turnpath::stages::obstacles::is_simple(p)));
+        let mut s = pt(start.0, start.1);
+        let g = pt(goal.0, goal.1);
+        // The start on a band's vertex, or an edge's rounded midpoint (on it or an ulp
+        // off it: both builds decide exactly).
+        if on_boundary > 0 {
+            let q = &bands.inflated[0];
+            s = if on_boundary == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
+        }
+        let grid = build_visibility(s, g, &bands.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, false));
+        let sweep = build_visibility(s, g, &bands.inflated, &VisibilityOptions { build: ExactBuild::Grid { budget: 0.0 }, ..VisibilityOptions::new(VisibilityMethod::Exact, false) });
+        prop_assert!(sweep.swept);
+        prop_assert_eq!(&sweep.edges, &grid.edges);
+    }
+
+    #[test]
+    fn concave_scenes_match_the_oracle(
+        obs in prop::collection::vec(obstacle(), 0..5),
+        start in (0.0..100.0f64, 0.0..100.0f64),
+        goal in (0.0..100.0f64, 0.0..100.0f64),
+    ) {
+        let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
+        let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys);
+        s.convexify = false;
+        check_plan(&s);
+    }
+
+    #[test]
+    fn concave_scenes_with_bands_match_the_oracle(
+        obs in prop::collection::vec(obstacle(), 1..5),
+        start in (0.0..100.0f64, 0.0..100.0f64),
+        goal in (0.0..100.0f64, 0.0..100.0f64),
+        margin in 0.5..6.0f64,
+    ) {
+        // Stars' notches are often narrower than the band: the bands overlap
+        // themselves and each other.
+        let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
+        let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys.clone());
+        s.convexify = false;
+        s.margin = Some(margin);
+        let p = check_plan(&s);
+        // Every band edge with free space on one side keeps the margin from every
+        // obstacle. The edges that bridge an enclosed free room into its band run
+        // through the band's inside (band on both sides) and are not boundary.
+        for band in &p.inflated {
+            let nb = band.len();
+            let edge = |j: usize| (band[j], band[(j + 1) % nb]);
+            for j in 0..nb {
+                let (a, b) = edge(j);
+                let (m, t) = (a + (b - a) * 0.5, b - a);
+                let n = Vector::new(-t.y, t.x) * (1e-6 / t.norm().max(1e-300));
+                let inside = |q: Point| p.inflated.iter().any(|o| winding_number(q, o) != 0);
+                if inside(m + n) && inside(m - n) {
+                    continue;
+                }
+                for (i, o) in polys.iter().enumerate() {
+                    let d = dist_segment_polygon(a, b, o);
+                    prop_assert!(d >= margin - 1e-9, "band edge {j} is {d} from obstacle {i}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn touching_concave_shapes_match_the_oracle(
+        cells in prop::collection::vec((0usize..4, 0usize..4, 0usize..4), 2..7),
+        start in (-5.0..45.0f64, -5.0..45.0f64),
+        goal in (-5.0..45.0f64, -5.0..45.0f64),
+        margin in prop_oneof![Just(0.0), 0.0..3.0f64],
+    ) {
+        // L shapes on a 10-unit grid in four turns: they touch at corners and along
+        // edges, and overlap.
+        let polys: Vec<Polygon> = cells
+            .iter()
+            .map(|&(cx, cy, turn)| {
+                let (x, y) = (10.0 * cx as f64, 10.0 * cy as f64);
+                let l = [(0.0, 0.0), (10.0, 0.0), (10.0, 5.0), (5.0, 5.0), (5.0, 10.0), (0.0, 10.0)];
+                l.iter()
+                    .map(|&(u, v)| {
+                        let (u, v) = match turn {
+                            0 => (u, v),
+                            1 => (10.0 - v, u),
+                            2 => (10.0 - u, 10.0 - v),
+                            _ => (v, 10.0 - u),
+                        };
+                        pt(x + u, y + v)
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys);
+        s.convexify = false;
+        s.margin = Some(margin);
+        let p = check_plan(&s);
+        // The rotational sweep (forced) gives the grid build's graph on these unions too.
+        use turnpath::stages::visibility::{build_visibility, ExactBuild, VisibilityOptions};
+        let grid = build_visibility(s.start, s.goal, &p.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, false));
+        let sweep = build_visibility(s.start, s.goal, &p.inflated, &VisibilityOptions { build: ExactBuild::Grid { budget: 0.0 }, ..VisibilityOptions::new(VisibilityMethod::Exact, false) });
+        let simple = p.inflated.iter().all(|q| turnpath::stages::obstacles::is_simple(q));
+        prop_assert_eq!(sweep.swept, simple);
+        prop_assert_eq!(&sweep.edges, &grid.edges);
+    }
+
+    #[test]
+    fn band_is_within_three_percent_of_the_round_offset(
+        obs in prop::collection::vec(obstacle(), 1..5),
+        margin in 0.5..5.0f64,
+    ) {
+        use turnpath::stages::margin::inflate_convex_with_step;
+        let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| regular(x, y, r, n, a)).collect();
+        let mut s = scene(pt(-30.0, -30.0), pt(130.0, 130.0), polys);
+        s.margin = Some(margin);
+        let p = plan(&s);
+        prop_assume!(p.reachable);
+        // Near-round offset of the same obstacles (1° steps) as the reference optimum.
+        let fine: Vec<Polygon> = p.obstacles.iter().map(|o| inflate_convex_with_step(o, margin, 1f64.to_radians())).collect();
+        let g = turnpath::stages::visibility::build_visibility(s.start, s.goal, &fine, &turnpath::stages::visibility::VisibilityOptions::new(VisibilityMethod::Exact, true));
+        let opt = turnpath::stages::path::dijkstra(g.nodes.len(), &g.edges, &g.lengths, false).length;
+        prop_assume!(opt.is_finite());
+        prop_assert!(p.length <= opt * 1.03, "{} vs {}", p.length, opt);
+    }
+}
