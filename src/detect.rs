@@ -51,24 +51,34 @@ pub struct DetectedObject {
 /// Stage timings in milliseconds (filled when a clock is given).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct DetectTimings {
+    /// Stage 1, grayscale.
     pub gray: f64,
+    /// Stage 2, Otsu threshold and binarization.
     pub threshold: f64,
+    /// Stage 3, Sobel edges.
     pub edges: f64,
+    /// Stage 4, boundary tracing.
     pub boundaries: f64,
+    /// Stage 5, k-cosine corners and refinement.
     pub corners: f64,
+    /// The whole detection.
     pub total: f64,
 }
 
 /// What detection found.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Detection {
+    /// Image width in pixels.
     pub width: u32,
+    /// Image height in pixels.
     pub height: u32,
     /// The threshold used (Otsu's or the manual one).
     pub threshold: u8,
     /// The curvature threshold Tc used (formula 5).
     pub tc: f64,
+    /// Every object kept (noise dropped), in tracing order.
     pub objects: Vec<DetectedObject>,
+    /// Stage timings (zero without a clock).
     pub timings: DetectTimings,
     /// The image was read as a map (exact outlines) rather than a photo.
     pub map: bool,
@@ -270,6 +280,7 @@ impl Default for Detector {
 }
 
 impl Detector {
+    /// A detector with empty buffers (they grow to the first image).
     pub fn new() -> Self {
         Detector::default()
     }

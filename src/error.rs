@@ -8,26 +8,57 @@ use std::fmt;
 pub const MAX_IMAGE_SIDE: u32 = 4096;
 
 #[derive(Debug, Clone, PartialEq)]
+/// Every error the engine reports; `Display` gives the one-line message the CLI and the app show.
 pub enum Error {
     /// The bytes are not an image we can decode (truncated, wrong format, ...).
     ImageDecode(String),
     /// Width or height is zero.
     EmptyImage,
     /// Larger than [`MAX_IMAGE_SIDE`] on a side.
-    ImageTooLarge { width: u32, height: u32 },
+    ImageTooLarge {
+        /// Image width in pixels.
+        width: u32,
+        /// Image height in pixels.
+        height: u32,
+    },
     /// RGBA buffer length does not match width × height × 4.
-    RgbaLength { expected: u64, actual: u64 },
+    RgbaLength {
+        /// width × height × 4.
+        expected: u64,
+        /// The buffer's length.
+        actual: u64,
+    },
     /// A detection or planning option is out of range or malformed.
-    BadOption { name: String, message: String },
+    BadOption {
+        /// The option, e.g. `k`.
+        name: String,
+        /// What is wrong, e.g. `is 0; it must be …`.
+        message: String,
+    },
     /// The scene is malformed; `field` is a path such as `obstacles[3][1]`.
-    BadScene { field: String, message: String },
+    BadScene {
+        /// The field's path.
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
     /// A share link cannot be read.
     BadLink(String),
     /// A map file (PGM, map_server YAML, Moving AI `.map`) is malformed; `what` names the
     /// file part or field, e.g. `map.yaml: resolution` or `row 3`.
-    BadMap { what: String, message: String },
+    BadMap {
+        /// The file part or field.
+        what: String,
+        /// What is wrong.
+        message: String,
+    },
     /// An SVG drawing cannot be a map; `element` names it, e.g. `path#wall (line 12)`.
-    BadSvg { element: String, message: String },
+    BadSvg {
+        /// The element.
+        element: String,
+        /// What is wrong.
+        message: String,
+    },
 }
 
 impl fmt::Display for Error {

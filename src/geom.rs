@@ -33,7 +33,9 @@ pub fn pt(x: f64, y: f64) -> Point {
 pub enum Orientation {
     /// Positive signed area in maths axes (x right, y up).
     CounterClockwise,
+    /// Negative signed area in maths axes.
     Clockwise,
+    /// The three points are on one line.
     Collinear,
 }
 
@@ -138,9 +140,13 @@ pub fn point_strictly_inside(p: Point, poly: &[Point]) -> bool {
 /// Axis-aligned bounding box.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bbox {
+    /// Smallest x (pixel-area frame).
     pub min_x: f64,
+    /// Smallest y.
     pub min_y: f64,
+    /// Largest x.
     pub max_x: f64,
+    /// Largest y.
     pub max_y: f64,
 }
 

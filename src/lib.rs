@@ -14,7 +14,7 @@
 //! | 5 | k-cosine turning points       | [`stages::corners`]            | [`stages::corners::TurningPoints`] | formulas 4–5 |
 //! | 6 | polygons, convexify, merge    | [`stages::obstacles`]          | [`stages::obstacles::Obstacles`] | "Convex model" |
 //! | 7 | vehicle geometry, safety band | [`stages::margin`]             | [`stages::margin::Vehicle`]   | formulas 6–10    |
-//! | 8 | forbidden paths, graph        | [`stages::visibility`] (folder: grid, sweep, concave, cache, reference, explain) | [`stages::visibility::VisibilityGraph`] | formulas 11–15 |
+//! | 8 | forbidden paths, graph        | [`stages::visibility`] (folder: grid, sweep, concave, cache, lazy, reference, explain) | [`stages::visibility::VisibilityGraph`] | formulas 11–15 |
 //! | 9 | Dijkstra, modified Dijkstra   | [`stages::path`]               | [`stages::path::SearchResult`] | Fig. 9          |
 //!
 //! Maps (≤ 3 grey levels, ROS and Moving AI grids) take [`stages::outline`] instead of
@@ -31,6 +31,8 @@
 //! the scene model, its JSON form and the share-link codec; [`teach`] explains a plan for
 //! the app's teaching panel (why a segment is forbidden, the trace); `wasm` (wasm32 only) is the
 //! browser boundary; `src/bin/turnpath.rs` is the CLI. Nothing here does I/O.
+
+#![warn(missing_docs)]
 
 pub mod detect;
 pub mod error;

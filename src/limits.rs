@@ -30,15 +30,19 @@ pub const MAX_MARGIN_PX: f64 = 1_000_000.0;
 pub const MIN_MARGIN_PX: f64 = 1e-6;
 /// Vehicle lengths (wheelbase, length, width; the tread may also be 0), metres.
 pub const MIN_VEHICLE_M: f64 = 1e-3;
+/// Largest vehicle length, metres.
 pub const MAX_VEHICLE_M: f64 = 1_000.0;
 /// Maximum steering angle φmax, degrees (closed range).
 pub const MIN_STEER_DEG: f64 = 0.1;
+/// Largest maximum steering angle, degrees.
 pub const MAX_STEER_DEG: f64 = 89.0;
 /// The corner turning angle 2θ the band is sized for, degrees (closed range).
 pub const MIN_TURN_ANGLE_DEG: f64 = 0.1;
+/// Largest corner turning angle, degrees.
 pub const MAX_TURN_ANGLE_DEG: f64 = 180.0;
 /// Scale, metres per pixel (closed range).
 pub const MIN_SCALE_M_PER_PX: f64 = 1e-6;
+/// Largest scale, metres per pixel.
 pub const MAX_SCALE_M_PER_PX: f64 = 1_000.0;
 
 /// Numbers in messages as in JSON: `1e300`, not 301 digits.

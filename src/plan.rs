@@ -25,9 +25,13 @@ use serde::Serialize;
 /// Planner stage timings in milliseconds (filled when a clock is given).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PlanTimings {
+    /// Stage 6–7: obstacles and their safety band.
     pub obstacles: f64,
+    /// Stage 8: the visibility graph.
     pub visibility: f64,
+    /// Stage 9: the search.
     pub search: f64,
+    /// The whole plan.
     pub total: f64,
 }
 
@@ -91,19 +95,25 @@ pub struct Plan {
     /// Segments the forbidden-path test examined, and how many it rejected
     /// (see [`crate::stages::visibility`]).
     pub candidates: usize,
+    /// Examined segments the test rejected.
     pub forbidden: usize,
     /// Nodes strictly inside a banded obstacle (connect to nothing).
     pub blocked: Vec<bool>,
+    /// The forbidden-path test used (the scene's).
     pub visibility: VisibilityMethod,
+    /// The search used (the scene's).
     pub search: SearchMethod,
+    /// Whether the goal can be reached.
     pub reachable: bool,
     /// Why there is no path, in words (None when reachable).
     pub reason: Option<String>,
     /// Node indices of the shortest path, D1 … Dk.
     pub path_nodes: Vec<u32>,
+    /// The shortest path as points, start to goal (pixel-area frame).
     pub path: Vec<Point>,
     /// Path length (∞ when unreachable).
     pub length: f64,
+    /// The safety band width used (pixels).
     pub margin: f64,
     /// R_min in pixels (0 without a vehicle and scale).
     pub r_min_px: f64,
@@ -111,6 +121,7 @@ pub struct Plan {
     pub labels: Vec<Label>,
     /// The search's steps (only with [`PlanOptions::trace`]).
     pub trace: Vec<TraceEvent>,
+    /// Sweeps of the modified search (Dijkstra: 1).
     pub sweeps: u32,
     /// Which graph `visible` is: the whole graph, or the edges of the nodes the query
     /// expanded.
@@ -122,6 +133,7 @@ pub struct Plan {
     pub world: Option<Bbox>,
     /// The car-like smoothed path (scene `smooth` with a vehicle).
     pub smoothed: Option<SmoothPath>,
+    /// Stage timings in milliseconds (zero without a clock).
     pub timings: PlanTimings,
 }
 

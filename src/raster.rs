@@ -21,6 +21,7 @@ use crate::geom::Point;
 pub type Rgba = [u8; 4];
 /// The app's obstacle colour, #202020.
 pub const DARK: Rgba = [0x20, 0x20, 0x20, 255];
+/// The background colour, white.
 pub const WHITE: Rgba = [255, 255, 255, 255];
 
 /// Samples per pixel side when antialiasing.
@@ -111,10 +112,12 @@ pub fn rotate(points: &[Point], cx: f64, cy: f64, angle: f64) -> Vec<Point> {
 pub struct Rng(u64);
 
 impl Rng {
+    /// A generator from `seed` (any value, 0 included).
     pub fn new(seed: u64) -> Rng {
         Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
     }
 
+    /// The next pseudo-random 64 bits.
     pub fn next_u64(&mut self) -> u64 {
         self.0 ^= self.0 >> 12;
         self.0 ^= self.0 << 25;

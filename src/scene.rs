@@ -67,9 +67,13 @@ pub use crate::stages::visibility::VisibilityMethod;
 /// A planning problem.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scene {
+    /// Map width in pixels (pixel-area frame).
     pub width: f64,
+    /// Map height in pixels.
     pub height: f64,
+    /// Start point D1 (pixel-area frame).
     pub start: Point,
+    /// Goal point Dk (pixel-area frame).
     pub goal: Point,
     /// Obstacles as given (either orientation; cleaned by the obstacles stage): each one's
     /// outer ring.
@@ -88,9 +92,13 @@ pub struct Scene {
     pub convexify: bool,
     /// Safety band width in pixels, when given explicitly.
     pub margin: Option<f64>,
+    /// The vehicle, for the band width and smoothing.
     pub vehicle: Option<Vehicle>,
+    /// Metres per pixel, to turn the vehicle's metres into pixels.
     pub scale_m_per_px: Option<f64>,
+    /// The forbidden-path test: exact, or the paper's detection points.
     pub visibility: VisibilityMethod,
+    /// The search: Dijkstra, or the paper's modified Dijkstra.
     pub search: SearchMethod,
     /// Round corners with arcs of radius ≥ R_min (car-like smoothing, beyond the paper).
     pub smooth: bool,

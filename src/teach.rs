@@ -33,6 +33,7 @@ pub struct Crossing {
     /// `offset` b. Only for convex obstacles, where the obstacle is the intersection of
     /// its edges' half-planes.
     pub normal: Option<[f64; 2]>,
+    /// The half-plane's offset b.
     pub offset: Option<f64>,
 }
 
@@ -51,6 +52,7 @@ pub struct ExactWhy {
     pub vertices: usize,
     /// Where the segment enters the interior, and where it leaves it again.
     pub entry: Crossing,
+    /// Where it leaves the interior again.
     pub exit: Crossing,
     /// A point of the segment strictly inside the obstacle (between entry and exit).
     pub inside: [f64; 2],
@@ -63,6 +65,7 @@ pub struct PaperWhy {
     pub forbidden: bool,
     /// The first such point, and its obstacle.
     pub detection_point: Option<[f64; 2]>,
+    /// Its obstacle (index into `inflated`).
     pub obstacle: Option<usize>,
     /// The detection points the test looks at (x stepped by 1 from the end with the
     /// smaller x), up to and including the one inside; at most
@@ -75,8 +78,11 @@ pub struct PaperWhy {
 /// Why segment a–b is or is not forbidden, by both tests.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SegmentExplanation {
+    /// First end node (0-based).
     pub a: usize,
+    /// Second end node (0-based).
     pub b: usize,
+    /// The segment's length (pixels).
     pub length: f64,
     /// The answer of the scene's own test (an end inside an obstacle forbids it too).
     pub visible: bool,
@@ -84,7 +90,9 @@ pub struct SegmentExplanation {
     pub in_graph: bool,
     /// An end node strictly inside a banded obstacle (connects to nothing).
     pub blocked_end: Option<usize>,
+    /// The exact test's reason, when it forbids the segment.
     pub exact: Option<ExactWhy>,
+    /// The paper's test on the segment.
     pub paper: PaperWhy,
 }
 

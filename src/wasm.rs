@@ -99,6 +99,7 @@ pub struct Engine {
 #[wasm_bindgen]
 impl Engine {
     #[wasm_bindgen(constructor)]
+    /// A new engine: no image, scene or plan yet; full graphs.
     pub fn new() -> Engine {
         Engine {
             detector: Detector::new(),
@@ -191,10 +192,12 @@ impl Engine {
         Ok(())
     }
 
+    /// The last detected image's width in pixels (0 before detection).
     pub fn image_width(&self) -> u32 {
         self.detection.as_ref().map_or(0, |d| d.width)
     }
 
+    /// The last detected image's height in pixels (0 before detection).
     pub fn image_height(&self) -> u32 {
         self.detection.as_ref().map_or(0, |d| d.height)
     }
@@ -229,6 +232,7 @@ impl Engine {
         self.detector.edges().to_vec()
     }
 
+    /// How many objects the last detection kept.
     pub fn object_count(&self) -> u32 {
         self.objects().len() as u32
     }
@@ -262,6 +266,7 @@ impl Engine {
             .collect()
     }
 
+    /// Offsets into [`Engine::candidate_indices`], one per object plus one.
     pub fn candidate_offsets(&self) -> Vec<u32> {
         self.offsets_of(|o| o.candidates.len())
     }
@@ -274,6 +279,7 @@ impl Engine {
             .collect()
     }
 
+    /// Offsets into [`Engine::corner_indices`], one per object plus one.
     pub fn corner_offsets(&self) -> Vec<u32> {
         self.offsets_of(|o| o.corners.len())
     }
@@ -286,6 +292,7 @@ impl Engine {
             .collect()
     }
 
+    /// Offsets into [`Engine::turning_points`] in points, one per object plus one.
     pub fn turning_point_offsets(&self) -> Vec<u32> {
         self.offsets_of(|o| o.turning_points.len())
     }
@@ -299,6 +306,7 @@ impl Engine {
                 .map(|d| d.timings)
                 .unwrap_or_default(),
         )
+        .to_vec()
     }
 }
 
@@ -436,10 +444,12 @@ impl Engine {
         .to_string()
     }
 
+    /// Whether the last plan reached the goal (false before planning).
     pub fn reachable(&self) -> bool {
         self.plan.as_ref().is_some_and(|p| p.reachable)
     }
 
+    /// Why the last plan has no path, in words.
     pub fn reason(&self) -> Option<String> {
         self.plan.as_ref().and_then(|p| p.reason.clone())
     }
@@ -465,16 +475,19 @@ impl Engine {
         )
     }
 
+    /// Sweeps of the last plan's search (Dijkstra: 1).
     pub fn sweeps(&self) -> u32 {
         self.plan.as_ref().map_or(0, |p| p.sweeps)
     }
 
+    /// The shortest path, flat `[x, y, …]` (pixel-area frame).
     pub fn path_points(&self) -> Vec<f64> {
         self.plan
             .as_ref()
             .map_or_else(Vec::new, |p| flat_points(&p.path))
     }
 
+    /// The shortest path as node indices D1 … Dk (0-based).
     pub fn path_nodes(&self) -> Vec<u32> {
         self.plan
             .as_ref()
@@ -503,6 +516,7 @@ impl Engine {
         })
     }
 
+    /// Offsets into [`Engine::obstacle_points`] in points.
     pub fn obstacle_offsets(&self) -> Vec<u32> {
         self.plan
             .as_ref()
@@ -516,6 +530,7 @@ impl Engine {
         })
     }
 
+    /// Offsets into [`Engine::inflated_points`] in points.
     pub fn inflated_offsets(&self) -> Vec<u32> {
         self.plan
             .as_ref()
@@ -676,10 +691,12 @@ impl Engine {
         self.map.as_ref().map_or(Vec::new(), |m| m.rgba())
     }
 
+    /// The opened map's width in cells (0 when none).
     pub fn map_width(&self) -> u32 {
         self.map.as_ref().map_or(0, |m| m.width as u32)
     }
 
+    /// The opened map's height in cells (0 when none).
     pub fn map_height(&self) -> u32 {
         self.map.as_ref().map_or(0, |m| m.height as u32)
     }

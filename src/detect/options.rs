@@ -7,7 +7,9 @@ use super::*;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ThresholdMode {
     #[default]
+    /// Otsu's threshold from the histogram (formula 2).
     Otsu,
+    /// A fixed grey level: pixels at or below it are dark.
     Manual(u8),
 }
 
@@ -19,7 +21,9 @@ pub enum ImageKind {
     /// A map when the image has at most [`MAP_MAX_GREY_LEVELS`] grey levels, else a photo.
     #[default]
     Auto,
+    /// A map: exact pixel outlines.
     Map,
+    /// A photo: the paper's pipeline.
     Photo,
 }
 
@@ -48,7 +52,9 @@ pub struct DetectOptions {
     /// Noise threshold Tb on edge points; `None` scales a default with image size
     /// ([`default_tb`]).
     pub tb: Option<usize>,
+    /// How the binarization threshold is chosen.
     pub threshold: ThresholdMode,
+    /// Which side of the threshold is obstacle.
     pub polarity: Polarity,
     /// Report the paper's raw pixel corners (pixel centres) instead of sub-pixel vertices.
     pub raw: bool,

@@ -25,8 +25,11 @@ use nalgebra::{Isometry2, Point2, Vector2};
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[repr(u8)]
 pub enum Cell {
+    /// Free space.
     Free = 0,
+    /// Blocked.
     Occupied = 1,
+    /// Not mapped (blocked unless `unknown_free`).
     Unknown = 2,
 }
 
@@ -34,8 +37,11 @@ pub enum Cell {
 /// `resolution` metres per pixel, `height_px` the image height (rows are flipped: y up).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MapFrame {
+    /// [x, y, θ] of the bottom-left corner (metres, radians).
     pub origin: [f64; 3],
+    /// Metres per pixel.
     pub resolution: f64,
+    /// Image height in pixels (to flip rows: y up).
     pub height_px: f64,
 }
 
@@ -157,8 +163,11 @@ pub fn scene_frame(scene: &crate::scene::Scene) -> Option<MapFrame> {
 /// One pose on a path in the map frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Waypoint {
+    /// x in metres (map frame).
     pub x: f64,
+    /// y in metres (map frame, y up).
     pub y: f64,
+    /// Heading in radians, counter-clockwise from +x.
     pub yaw: f64,
 }
 
@@ -217,8 +226,11 @@ pub fn waypoints_yaml(poses: &[Waypoint]) -> String {
 /// A classified grid, row 0 at the top (as in the image).
 #[derive(Debug, Clone, PartialEq)]
 pub struct OccupancyMap {
+    /// Width in cells.
     pub width: usize,
+    /// Height in cells.
     pub height: usize,
+    /// The cells row by row from the top.
     pub cells: Vec<Cell>,
     /// Metres per pixel, when the map says.
     pub resolution: Option<f64>,
@@ -230,7 +242,9 @@ pub struct OccupancyMap {
 /// inside `obstacles[i]` (pixel-area frame, y down).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct MapObstacles {
+    /// Outer rings of the blocked regions.
     pub obstacles: Vec<Polygon>,
+    /// The free rooms inside each obstacle.
     pub holes: Vec<Vec<Polygon>>,
 }
 
@@ -329,6 +343,7 @@ pub fn mask_obstacles(blocked: &[u8], width: usize, height: usize, tolerance: f6
 }
 
 impl OccupancyMap {
+    /// A map of `width` × `height` cells, row 0 at the top; the cell count and size are checked.
     pub fn new(width: usize, height: usize, cells: Vec<Cell>) -> Result<OccupancyMap, Error> {
         check_size(width, height)?;
         if cells.len() != width * height {

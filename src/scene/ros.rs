@@ -35,9 +35,13 @@ fn bad(what: impl Into<String>, message: impl Into<String>) -> Error {
 /// A decoded grey image: values row by row from the top, and their maxval.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Pgm {
+    /// Width in pixels.
     pub width: usize,
+    /// Height in pixels.
     pub height: usize,
+    /// Largest value (255 or up to 65535).
     pub maxval: u16,
+    /// The values row by row from the top.
     pub values: Vec<u16>,
 }
 
@@ -165,25 +169,36 @@ pub fn parse_pgm(bytes: &[u8]) -> Result<Pgm, Error> {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum MapMode {
     #[default]
+    /// Free, occupied or unknown by the thresholds (the default).
     Trinary,
+    /// Occupancy scaled from the grey level; read like trinary here.
     Scale,
+    /// Raw values; read like trinary here.
     Raw,
 }
 
 /// The fields of a map_server YAML file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MapYaml {
+    /// The PGM file the YAML names.
     pub image: String,
+    /// Metres per pixel.
     pub resolution: f64,
+    /// [x, y, θ] of the bottom-left pixel (metres, radians).
     pub origin: [f64; 3],
+    /// Whether white means occupied.
     pub negate: bool,
+    /// Occupancy above this is occupied.
     pub occupied_thresh: f64,
+    /// Occupancy below this is free.
     pub free_thresh: f64,
+    /// How grey levels map to cells.
     pub mode: MapMode,
 }
 
 /// Defaults for a PGM opened without its YAML (map_server's usual thresholds).
 pub const OCCUPIED_THRESH_DEFAULT: f64 = 0.65;
+/// Free threshold for a PGM opened without its YAML.
 pub const FREE_THRESH_DEFAULT: f64 = 0.196;
 
 fn yaml_number(key: &str, v: &str) -> Result<f64, Error> {

@@ -128,6 +128,7 @@ fn le_mask64(c: &[u8], t: u8) -> u64 {
 }
 
 impl Tracer {
+    /// A tracer with empty buffers.
     pub fn new() -> Self {
         Tracer::default()
     }

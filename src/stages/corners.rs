@@ -135,9 +135,13 @@ pub fn suppress_non_maxima(
 /// The image around the boundaries, for sub-pixel crossings.
 #[derive(Debug, Clone, Copy)]
 pub struct Subpixel<'a> {
+    /// Grey levels, width × height.
     pub gray: &'a [u8],
+    /// Binary image, width × height, 1 = obstacle.
     pub binary: &'a [u8],
+    /// Image width in pixels.
     pub width: usize,
+    /// Image height in pixels.
     pub height: usize,
     /// The grey level half-way between obstacle and ground at the threshold (t + ½).
     pub level: f64,

@@ -26,10 +26,15 @@ pub const MITER_STEP: f64 = std::f64::consts::PI / 6.0;
 /// A car-like vehicle (Ackermann steering), metres and degrees.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Vehicle {
+    /// Wheelbase L, metres.
     pub wheelbase_m: f64,
+    /// Tread (track width) W, metres.
     pub tread_m: f64,
+    /// Maximum steering angle φmax, degrees.
     pub max_steer_deg: f64,
+    /// Vehicle length, metres.
     pub length_m: f64,
+    /// Vehicle width, metres.
     pub width_m: f64,
     /// The turning angle 2θ at a corner that the band is sized for (formula 10).
     pub turn_angle_deg: f64,

@@ -40,6 +40,7 @@ pub enum SearchMethod {
 }
 
 impl SearchMethod {
+    /// The JSON name: `"dijkstra"` or `"modified"`.
     pub fn name(self) -> &'static str {
         match self {
             SearchMethod::Dijkstra => "dijkstra",
@@ -72,6 +73,7 @@ pub enum LabelMode {
 }
 
 impl LabelMode {
+    /// The JSON name, lower case.
     pub fn name(self) -> &'static str {
         match self {
             LabelMode::Start => "start",
@@ -85,9 +87,11 @@ impl LabelMode {
 /// A node label L(i) = [source, cost] and the mode that set it (0-based indices here).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Label {
+    /// The node the cost comes through (none for D1 or an unreached node).
     pub source: Option<u32>,
     /// `f64::INFINITY` when the node was never reached.
     pub cost: f64,
+    /// The rule that set the label.
     pub mode: LabelMode,
 }
 
@@ -98,46 +102,91 @@ pub struct Label {
 #[serde(tag = "event", rename_all = "lowercase")]
 pub enum TraceEvent {
     /// The modified search starts sweep `sweep` (1-based): forward mode from D2.
-    Sweep { sweep: u32 },
+    Sweep {
+        /// The sweep's number, from 1.
+        sweep: u32,
+    },
     /// The modified search switches to reverse mode at node `at`: after c_at < c_at−1
     /// (`closing` false), or for the complete reverse pass that closes a sweep (`closing`
     /// true, `at` = last node).
-    Reverse { at: u32, closing: bool },
+    Reverse {
+        /// The node where reverse mode starts.
+        at: u32,
+        /// Whether this is the reverse pass that closes the sweep.
+        closing: bool,
+    },
     /// The modified search returns to forward mode at `at` after a reverse pass.
-    Forward { at: u32 },
+    Forward {
+        /// The node where forward mode resumes.
+        at: u32,
+    },
     /// The modified search evaluates `node` in `mode`: it tries every way into it from
     /// the earlier nodes (forward) or from the later ones up to the switch (reverse).
-    Evaluate { node: u32, mode: LabelMode },
+    Evaluate {
+        /// The node evaluated.
+        node: u32,
+        /// Forward or reverse.
+        mode: LabelMode,
+    },
     /// Dijkstra settles `node` at `cost` (its label is final).
-    Settle { node: u32, cost: f64 },
+    Settle {
+        /// The node settled.
+        node: u32,
+        /// Its final cost.
+        cost: f64,
+    },
     /// Edge `from → to` tried in `mode`: `old` cost of `to` (∞ if none), candidate `new`
     /// cost; `better` when `new < old` (the label changes next).
     Relax {
+        /// The node the edge leaves.
         from: u32,
+        /// The node the edge reaches.
         to: u32,
+        /// `to`'s cost before (∞ if none).
         old: f64,
+        /// The candidate cost through `from`.
         new: f64,
+        /// Whether `new < old`.
         better: bool,
+        /// The rule tried.
         mode: LabelMode,
     },
     /// `node`'s label changed from cost `old` to [source, cost], set by `mode` (D1's
     /// start label has no source).
     Label {
+        /// The relabelled node.
         node: u32,
+        /// The node it is reached from (none for D1).
         source: Option<u32>,
+        /// The new cost.
         cost: f64,
+        /// The cost before.
         old: f64,
+        /// The rule that set it.
         mode: LabelMode,
     },
     /// Reading the path back: L(node) names `source`, reached at `cost`.
-    Back { node: u32, source: u32, cost: f64 },
+    Back {
+        /// The node read.
+        node: u32,
+        /// The node its label names.
+        source: u32,
+        /// Its cost.
+        cost: f64,
+    },
     /// The search is over: the path D1 … Dk (empty when the goal has no label) and its length.
-    Path { nodes: Vec<u32>, length: f64 },
+    Path {
+        /// D1 … Dk as node indices (empty when unreachable).
+        nodes: Vec<u32>,
+        /// The path length (∞ when unreachable).
+        length: f64,
+    },
 }
 
 /// What a search found.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct SearchResult {
+    /// Each node's label L(i) after the search.
     pub labels: Vec<Label>,
     /// D1 … Dk as node indices; empty when the goal is unreachable.
     pub path_nodes: Vec<u32>,
@@ -145,10 +194,12 @@ pub struct SearchResult {
     pub length: f64,
     /// Sweeps of the modified search (Dijkstra: 1).
     pub sweeps: u32,
+    /// The steps, when tracing was asked for.
     pub trace: Vec<TraceEvent>,
 }
 
 impl SearchResult {
+    /// Whether a path was found.
     pub fn reachable(&self) -> bool {
         !self.path_nodes.is_empty()
     }

@@ -23,10 +23,13 @@ use crate::stages::visibility::{explain_exact, ObstacleIndex};
 pub struct CornerArc {
     /// Index of the corner in the path (1 … len − 2).
     pub corner: usize,
+    /// Arc centre (pixel-area frame).
     pub center: Point,
+    /// Arc radius (pixels).
     pub radius: f64,
     /// Tangent points on the incoming and outgoing legs.
     pub from: Point,
+    /// Tangent point on the outgoing leg.
     pub to: Point,
     /// Turning angle (radians, 0 … π).
     pub turn: f64,
@@ -35,19 +38,24 @@ pub struct CornerArc {
 /// A corner left sharp, and why.
 #[derive(Debug, Clone, PartialEq)]
 pub struct InfeasibleCorner {
+    /// Index of the corner in the path.
     pub corner: usize,
     /// The network node at the corner (0-based; D(node + 1) in the paper's numbering).
     pub node: u32,
+    /// Why, in words.
     pub reason: String,
 }
 
 /// The smoothed path.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct SmoothPath {
+    /// The corners rounded.
     pub arcs: Vec<CornerArc>,
+    /// The corners left sharp.
     pub infeasible: Vec<InfeasibleCorner>,
     /// The path with arcs sampled (at most 2° or 1 px apart).
     pub points: Vec<Point>,
+    /// Length with the arcs.
     pub length: f64,
 }
 

@@ -18,6 +18,7 @@ pub enum Polarity {
     /// Dark obstacles on a light ground (the paper's figures; default).
     #[default]
     Dark,
+    /// Light obstacles on a dark ground.
     Light,
 }
 

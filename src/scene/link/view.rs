@@ -11,16 +11,27 @@ pub const LAYER_COUNT: u32 = 11;
 pub struct Layers(pub u16);
 
 impl Layers {
+    /// The uploaded image.
     pub const IMAGE: u16 = 1 << 0;
+    /// The binary image (stage 2).
     pub const BINARY: u16 = 1 << 1;
+    /// The Sobel edges (stage 3).
     pub const EDGES: u16 = 1 << 2;
+    /// The traced boundaries (stage 4).
     pub const BOUNDARIES: u16 = 1 << 3;
+    /// The turning points (stage 5).
     pub const TURNING_POINTS: u16 = 1 << 4;
+    /// The obstacles (stage 6).
     pub const OBSTACLES: u16 = 1 << 5;
+    /// The safety band (stage 7).
     pub const MARGIN: u16 = 1 << 6;
+    /// The visibility graph (stage 8).
     pub const VISIBILITY: u16 = 1 << 7;
+    /// The forbidden segments.
     pub const FORBIDDEN: u16 = 1 << 8;
+    /// The shortest path (stage 9).
     pub const PATH: u16 = 1 << 9;
+    /// The node labels.
     pub const LABELS: u16 = 1 << 10;
     /// Every defined bit.
     pub const ALL: u16 = (1 << LAYER_COUNT) - 1;
@@ -57,6 +68,7 @@ impl Default for Layers {
 /// The UI state a link carries beside the scene.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct ViewSettings {
+    /// Which layers are drawn.
     pub layers: Layers,
     /// Detection parameters (used again when the user re-detects from an image).
     pub detect: DetectOptions,

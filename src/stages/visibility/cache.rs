@@ -38,6 +38,7 @@ pub struct VisibilityCache {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum CachedBuild {
     #[default]
+    /// A full build (first use, or inputs the cache does not reuse).
     Full,
     /// Same inputs as the last build.
     Unchanged,

@@ -9,10 +9,13 @@ use crate::geom::{dist_point_segment, point_strictly_inside_nonzero, signed_area
 /// (formula 15) the segment enters through, and where.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExactReason {
+    /// The banded obstacle (index into `inflated`).
     pub obstacle: usize,
     /// Edge j runs from vertex j to vertex j + 1 of the banded obstacle.
     pub edge: Option<usize>,
+    /// The edge's first vertex.
     pub edge_from: Option<Point>,
+    /// The edge's second vertex.
     pub edge_to: Option<Point>,
     /// Where the segment enters the obstacle's interior (rounded).
     pub point: Point,

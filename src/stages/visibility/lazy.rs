@@ -147,6 +147,7 @@ impl LazyGraph {
         self.graph.nodes.is_empty()
     }
 
+    /// The nodes D1 … Dk (pixel-area frame).
     pub fn nodes(&self) -> &[Point] {
         &self.graph.nodes
     }

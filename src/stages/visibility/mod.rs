@@ -73,6 +73,7 @@ pub enum VisibilityMethod {
 }
 
 impl VisibilityMethod {
+    /// The JSON name: `"exact"` or `"paper"`.
     pub fn name(self) -> &'static str {
         match self {
             VisibilityMethod::Exact => "exact",
@@ -120,6 +121,7 @@ pub struct VisibilityGraph {
     pub blocked: Vec<bool>,
     /// Visible segments as node pairs `[a, b]` with a < b, and their lengths.
     pub edges: Vec<[u32; 2]>,
+    /// Length of each edge.
     pub lengths: Vec<f64>,
     /// Segments examined by the forbidden-path test (see the module doc).
     pub candidates: usize,
