@@ -24,272 +24,10 @@ use crate::geom::Point;
 pub use crate::stages::threshold::Polarity;
 use crate::stages::{boundaries, corners, edges, gray, outline, threshold};
 use crate::Error;
+use serde::Serialize;
 
-/// How the binarization threshold is chosen.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum ThresholdMode {
-    #[default]
-    Otsu,
-    Manual(u8),
-}
-
-/// Whether an image is a photo (the paper's pipeline: threshold, trace, k-cosine corners,
-/// noise rule Tb) or a map (exact pixel outlines, nothing dropped; see
-/// [`crate::stages::outline`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum ImageKind {
-    /// A map when the image has at most [`MAP_MAX_GREY_LEVELS`] grey levels, else a photo.
-    #[default]
-    Auto,
-    Map,
-    Photo,
-}
-
-/// Images with at most this many grey levels are maps (binary, or free/unknown/occupied).
-pub const MAP_MAX_GREY_LEVELS: usize = 3;
-/// Default corner simplification tolerance for maps, in px: a digital straight line's
-/// steps lie up to about 1.4 px from the line through its outer corners.
-pub const SIMPLIFY_PX_DEFAULT: f64 = 1.5;
-/// Largest corner simplification tolerance for maps, in px.
-pub const SIMPLIFY_PX_MAX: f64 = 2.0;
-
-/// Detection parameters (the paper's k, C, r, Tb and ours).
-#[derive(Debug, Clone, PartialEq)]
-pub struct DetectOptions {
-    /// k-cosine step (paper: 4; 4–6 recommended).
-    pub k: usize,
-    /// C in Tc = cos(2·atan C) (formula 5). Default 6 (Tc ≈ −0.95, corners up to about
-    /// 160°): the paper's C = 1 gives Tc = 0, which admits only corners of 90° or sharper
-    /// and would miss the pentagon of its own Table 1 (its garbled text reads "1 … k").
-    /// On a digitised boundary k = 4 also blunts corners (a 136° corner can read
-    /// g ≈ −0.92), hence the margin. Staircase and noise candidates that the loose
-    /// threshold lets through are removed by the refinement step.
-    pub c: f64,
-    /// Non-maximum-suppression radius r along the boundary (paper: 6).
-    pub radius: usize,
-    /// Noise threshold Tb on edge points; `None` scales a default with image size
-    /// ([`default_tb`]).
-    pub tb: Option<usize>,
-    pub threshold: ThresholdMode,
-    pub polarity: Polarity,
-    /// Report the paper's raw pixel corners (pixel centres) instead of sub-pixel vertices.
-    pub raw: bool,
-    /// Photo or map (JSON `"kind":"auto"|"map"|"photo"`).
-    pub kind: ImageKind,
-    /// Maps: corner simplification tolerance in px, 0 to [`SIMPLIFY_PX_MAX`] (JSON
-    /// `"simplify"`); it only ever grows the blocked region.
-    pub simplify: f64,
-    /// Maps with three grey levels: the middle level (unknown) is free instead of blocked
-    /// (JSON `"unknown_free"`).
-    pub unknown_free: bool,
-}
-
-impl Default for DetectOptions {
-    fn default() -> Self {
-        DetectOptions {
-            k: DetectOptions::DEFAULT_K,
-            c: DetectOptions::DEFAULT_C,
-            radius: DetectOptions::DEFAULT_RADIUS,
-            tb: None,
-            threshold: ThresholdMode::Otsu,
-            polarity: Polarity::Dark,
-            raw: false,
-            kind: ImageKind::Auto,
-            simplify: SIMPLIFY_PX_DEFAULT,
-            unknown_free: false,
-        }
-    }
-}
-
-/// Default Tb: objects with fewer boundary points are noise. 35 on 1024×768 (drops
-/// specks up to about 8 px across), 11 on 320×240, never below 10.
-pub fn default_tb(width: u32, height: u32) -> usize {
-    ((width as usize + height as usize) / 50).max(10)
-}
-
-fn bad(name: &str, message: impl Into<String>) -> Error {
-    Error::BadOption {
-        name: name.to_string(),
-        message: message.into(),
-    }
-}
-
-impl DetectOptions {
-    /// Default k (the paper's 4). The CLI's `--k` and the app's field start here.
-    pub const DEFAULT_K: usize = 4;
-    /// Default C (see [`DetectOptions::c`] for why 6 and not the paper's 1). The CLI's
-    /// `--c` and the app's field start here, so both find the same corners by default.
-    pub const DEFAULT_C: f64 = 6.0;
-    /// Default suppression radius r (the paper's 6).
-    pub const DEFAULT_RADIUS: usize = 6;
-    /// Smallest k.
-    pub const K_MIN: usize = 1;
-    /// Largest k.
-    pub const K_MAX: usize = 64;
-    /// C must be above 0 (it is a tangent) and at most this.
-    pub const C_MAX: f64 = 100.0;
-    /// Smallest suppression radius (0: no suppression).
-    pub const RADIUS_MIN: usize = 0;
-    /// Largest suppression radius.
-    pub const RADIUS_MAX: usize = 1000;
-    /// Largest explicit Tb (edge points).
-    pub const TB_MAX: usize = 100_000_000;
-
-    /// The one range check of every field, used by [`DetectOptions::from_json`], the
-    /// share-link decoder and the CLI (through `from_json`). The error names the field.
-    pub fn validate(&self) -> Result<(), Error> {
-        if !(Self::K_MIN..=Self::K_MAX).contains(&self.k) {
-            return Err(bad(
-                "k",
-                format!(
-                    "is {}; it must be a whole number from {} to {}",
-                    self.k,
-                    Self::K_MIN,
-                    Self::K_MAX
-                ),
-            ));
-        }
-        if !(self.c.is_finite() && self.c > 0.0 && self.c <= Self::C_MAX) {
-            return Err(bad(
-                "c",
-                format!(
-                    "is {}; it must be a number above 0 and at most {}",
-                    self.c,
-                    Self::C_MAX
-                ),
-            ));
-        }
-        if !(Self::RADIUS_MIN..=Self::RADIUS_MAX).contains(&self.radius) {
-            return Err(bad(
-                "radius",
-                format!(
-                    "is {}; it must be a whole number from {} to {}",
-                    self.radius,
-                    Self::RADIUS_MIN,
-                    Self::RADIUS_MAX
-                ),
-            ));
-        }
-        if let Some(tb) = self.tb {
-            if tb > Self::TB_MAX {
-                return Err(bad(
-                    "tb",
-                    format!(
-                        "is {tb}; it must be a whole number from 0 to {}",
-                        Self::TB_MAX
-                    ),
-                ));
-            }
-        }
-        Ok(())
-    }
-
-    /// Parse `{"k":4,"c":6,"radius":6,"tb":null,"threshold":"otsu"|N,
-    /// "obstacles":"dark"|"light","raw":false}`; every field is optional, unknown fields
-    /// and out-of-range values are errors (ranges: [`DetectOptions::validate`]).
-    pub fn from_json(text: &str) -> Result<DetectOptions, Error> {
-        let mut o = DetectOptions::default();
-        if text.trim().is_empty() {
-            return Ok(o);
-        }
-        let value: serde_json::Value = serde_json::from_str(text)
-            .map_err(|e| bad("options", format!("not valid JSON: {e}")))?;
-        let map = value
-            .as_object()
-            .ok_or_else(|| bad("options", "must be a JSON object"))?;
-        for (key, v) in map {
-            // Whole numbers only; the range is validate()'s.
-            let whole = || -> Result<usize, Error> {
-                v.as_u64()
-                    .and_then(|n| usize::try_from(n).ok())
-                    .ok_or_else(|| bad(key, "must be a whole number"))
-            };
-            match key.as_str() {
-                "k" => o.k = whole()?,
-                "radius" => o.radius = whole()?,
-                "c" => o.c = v.as_f64().ok_or_else(|| bad("c", "must be a number"))?,
-                "tb" => o.tb = if v.is_null() { None } else { Some(whole()?) },
-                "threshold" => {
-                    o.threshold = match v {
-                        serde_json::Value::String(s) if s == "otsu" => ThresholdMode::Otsu,
-                        _ => ThresholdMode::Manual(
-                            v.as_u64()
-                                .and_then(|n| u8::try_from(n).ok())
-                                .ok_or_else(|| {
-                                    bad(
-                                        "threshold",
-                                        "must be \"otsu\" or a grey level from 0 to 255",
-                                    )
-                                })?,
-                        ),
-                    }
-                }
-                "obstacles" => {
-                    o.polarity = match v.as_str() {
-                        Some("dark") => Polarity::Dark,
-                        Some("light") => Polarity::Light,
-                        _ => return Err(bad("obstacles", "must be \"dark\" or \"light\"")),
-                    }
-                }
-                "raw" => {
-                    o.raw = v
-                        .as_bool()
-                        .ok_or_else(|| bad("raw", "must be true or false"))?
-                }
-                "kind" => {
-                    o.kind = match v.as_str() {
-                        Some("auto") => ImageKind::Auto,
-                        Some("map") => ImageKind::Map,
-                        Some("photo") => ImageKind::Photo,
-                        _ => return Err(bad("kind", "must be \"auto\", \"map\" or \"photo\"")),
-                    }
-                }
-                "simplify" => {
-                    o.simplify = v
-                        .as_f64()
-                        .filter(|t| (0.0..=SIMPLIFY_PX_MAX).contains(t))
-                        .ok_or_else(|| {
-                            bad(
-                                "simplify",
-                                format!("must be a number of px from 0 to {SIMPLIFY_PX_MAX}"),
-                            )
-                        })?
-                }
-                "unknown_free" => {
-                    o.unknown_free = v
-                        .as_bool()
-                        .ok_or_else(|| bad("unknown_free", "must be true or false"))?
-                }
-                other => {
-                    return Err(bad(
-                        other,
-                        "unknown option (known: k, c, radius, tb, threshold, obstacles, raw, \
-                         kind, simplify, unknown_free)",
-                    ))
-                }
-            }
-        }
-        o.validate()?;
-        Ok(o)
-    }
-
-    /// Defaults and ranges of every field as JSON, for the app to build its fields from:
-    /// `{"k":{"min":1,"max":64,"default":4},"c":{"min":0,"minExclusive":true,"max":100,
-    /// "default":6},"radius":{…},"tb":{"min":0,"max":…,"default":null},
-    /// "threshold":{"min":0,"max":255,"default":"otsu"},"obstacles":{"default":"dark"}}`.
-    pub fn limits_json() -> String {
-        let d = DetectOptions::default();
-        serde_json::json!({
-            "k": {"min": Self::K_MIN, "max": Self::K_MAX, "default": d.k},
-            "c": {"min": 0, "minExclusive": true, "max": Self::C_MAX, "default": d.c},
-            "radius": {"min": Self::RADIUS_MIN, "max": Self::RADIUS_MAX, "default": d.radius},
-            "tb": {"min": 0, "max": Self::TB_MAX, "default": d.tb},
-            "threshold": {"min": 0, "max": 255, "default": "otsu"},
-            "obstacles": {"default": match d.polarity { Polarity::Dark => "dark", Polarity::Light => "light" }},
-        })
-        .to_string()
-    }
-}
+mod options;
+pub use options::*;
 
 /// One traced object.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -313,24 +51,34 @@ pub struct DetectedObject {
 /// Stage timings in milliseconds (filled when a clock is given).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct DetectTimings {
+    /// Stage 1, grayscale.
     pub gray: f64,
+    /// Stage 2, Otsu threshold and binarization.
     pub threshold: f64,
+    /// Stage 3, Sobel edges.
     pub edges: f64,
+    /// Stage 4, boundary tracing.
     pub boundaries: f64,
+    /// Stage 5, k-cosine corners and refinement.
     pub corners: f64,
+    /// The whole detection.
     pub total: f64,
 }
 
 /// What detection found.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Detection {
+    /// Image width in pixels.
     pub width: u32,
+    /// Image height in pixels.
     pub height: u32,
     /// The threshold used (Otsu's or the manual one).
     pub threshold: u8,
     /// The curvature threshold Tc used (formula 5).
     pub tc: f64,
+    /// Every object kept (noise dropped), in tracing order.
     pub objects: Vec<DetectedObject>,
+    /// Stage timings (zero without a clock).
     pub timings: DetectTimings,
     /// The image was read as a map (exact outlines) rather than a photo.
     pub map: bool,
@@ -341,66 +89,74 @@ fn round2(v: f64) -> f64 {
     (v * 100.0).round() / 100.0
 }
 
-/// A number as JSON (`4.0`, `12.35`).
-fn json_num(v: f64) -> String {
-    serde_json::to_string(&v).unwrap_or_else(|_| "null".into())
+/// A point rounded to 1/100 px, as the JSON prints it.
+fn json_point(p: &Point) -> [f64; 2] {
+    [round2(p.x), round2(p.y)]
+}
+
+/// The CLI's detection JSON (see [`Detection::to_json`]); fields serialise in this order,
+/// numbers as serde_json prints them (`4.0`, `12.35`; null when not finite).
+#[derive(Serialize)]
+struct DetectionJson {
+    width: u32,
+    height: u32,
+    threshold: u8,
+    objects: Vec<ObjectJson>,
+    kind: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    timing_ms: Option<DetectTimingJson>,
+}
+
+#[derive(Serialize)]
+struct ObjectJson {
+    edge_points: usize,
+    turning_points: Vec<[f64; 2]>,
+    holes: Vec<Vec<[f64; 2]>>,
+}
+
+/// Stage timings in ms, rounded to microseconds.
+#[derive(Serialize)]
+struct DetectTimingJson {
+    total: f64,
+    gray: f64,
+    threshold: f64,
+    edges: f64,
+    boundaries: f64,
+    corners: f64,
 }
 
 impl Detection {
-    /// The CLI's JSON, fields in the documented order (serde_json's map would sort them).
     fn write_json(&self, timings: Option<&DetectTimings>) -> String {
-        use std::fmt::Write;
-        let mut s = String::new();
-        let _ = write!(
-            s,
-            r#"{{"width":{},"height":{},"threshold":{},"objects":["#,
-            self.width, self.height, self.threshold
-        );
-        for (i, o) in self.objects.iter().enumerate() {
-            if i > 0 {
-                s.push(',');
-            }
-            let _ = write!(
-                s,
-                r#"{{"edge_points":{},"turning_points":["#,
-                o.boundary.len()
-            );
-            for (j, p) in o.turning_points.iter().enumerate() {
-                if j > 0 {
-                    s.push(',');
-                }
-                let _ = write!(s, "[{},{}]", json_num(round2(p.x)), json_num(round2(p.y)));
-            }
-            s.push_str(r#"],"holes":["#);
-            for (k, ring) in o.holes.iter().enumerate() {
-                s.push_str(if k > 0 { ",[" } else { "[" });
-                for (j, p) in ring.iter().enumerate() {
-                    if j > 0 {
-                        s.push(',');
-                    }
-                    let _ = write!(s, "[{},{}]", json_num(round2(p.x)), json_num(round2(p.y)));
-                }
-                s.push(']');
-            }
-            s.push_str("]}");
-        }
-        s.push(']');
-        let _ = write!(s, r#","kind":"{}""#, if self.map { "map" } else { "photo" });
-        if let Some(t) = timings {
-            let r = |v: f64| json_num((v * 1000.0).round() / 1000.0);
-            let _ = write!(
-                s,
-                r#","timing_ms":{{"total":{},"gray":{},"threshold":{},"edges":{},"boundaries":{},"corners":{}}}"#,
-                r(t.total),
-                r(t.gray),
-                r(t.threshold),
-                r(t.edges),
-                r(t.boundaries),
-                r(t.corners)
-            );
-        }
-        s.push('}');
-        s
+        let ms = |v: f64| (v * 1000.0).round() / 1000.0;
+        let view = DetectionJson {
+            width: self.width,
+            height: self.height,
+            threshold: self.threshold,
+            objects: self
+                .objects
+                .iter()
+                .map(|o| ObjectJson {
+                    edge_points: o.boundary.len(),
+                    turning_points: o.turning_points.iter().map(json_point).collect(),
+                    holes: o
+                        .holes
+                        .iter()
+                        .map(|ring| ring.iter().map(json_point).collect())
+                        .collect(),
+                })
+                .collect(),
+            kind: if self.map { "map" } else { "photo" },
+            timing_ms: timings.map(|t| DetectTimingJson {
+                total: ms(t.total),
+                gray: ms(t.gray),
+                threshold: ms(t.threshold),
+                edges: ms(t.edges),
+                boundaries: ms(t.boundaries),
+                corners: ms(t.corners),
+            }),
+        };
+        // Plain structs of numbers and strings: serialising cannot fail.
+        serde_json::to_string(&view).unwrap_or_default()
     }
 
     /// `{"width":W,"height":H,"threshold":T,"objects":[{"edge_points":n,
@@ -524,6 +280,7 @@ impl Default for Detector {
 }
 
 impl Detector {
+    /// A detector with empty buffers (they grow to the first image).
     pub fn new() -> Self {
         Detector::default()
     }
@@ -804,154 +561,7 @@ impl Detector {
 }
 
 #[cfg(test)]
-mod tests {
-    #[cfg(target_arch = "wasm32")]
-    use wasm_bindgen_test::wasm_bindgen_test as test;
-
-    use super::*;
-
-    #[test]
-    fn options_parse_and_reject() {
-        let o = DetectOptions::from_json(
-            r#"{"k":5,"c":1.5,"radius":4,"tb":20,"threshold":100,"obstacles":"light","raw":true}"#,
-        )
-        .unwrap();
-        assert_eq!(
-            (o.k, o.c, o.radius, o.tb, o.raw),
-            (5, 1.5, 4, Some(20), true)
-        );
-        assert_eq!(
-            (o.threshold, o.polarity),
-            (ThresholdMode::Manual(100), Polarity::Light)
-        );
-        assert_eq!(
-            DetectOptions::from_json("{}").unwrap(),
-            DetectOptions::default()
-        );
-        assert_eq!(
-            DetectOptions::from_json(r#"{"tb":null,"threshold":"otsu"}"#).unwrap(),
-            DetectOptions::default()
-        );
-        for (text, name) in [
-            (r#"{"k":0}"#, "k"),
-            (r#"{"k":65}"#, "k"),
-            (r#"{"c":100.5}"#, "c"),
-            (r#"{"radius":1001}"#, "radius"),
-            (r#"{"tb":100000001}"#, "tb"),
-            (r#"{"k":2.5}"#, "k"),
-            (r#"{"c":-1}"#, "c"),
-            (r#"{"threshold":256}"#, "threshold"),
-            (r#"{"threshold":"mean"}"#, "threshold"),
-            (r#"{"obstacles":"grey"}"#, "obstacles"),
-            (r#"{"raw":1}"#, "raw"),
-            (r#"{"kk":4}"#, "kk"),
-            ("[1]", "options"),
-            ("{", "options"),
-        ] {
-            match DetectOptions::from_json(text) {
-                Err(Error::BadOption { name: n, .. }) => assert_eq!(n, name, "{text}"),
-                other => panic!("{text}: {other:?}"),
-            }
-        }
-    }
-
-    #[test]
-    fn limits_are_the_validated_ranges() {
-        let l: serde_json::Value = serde_json::from_str(&DetectOptions::limits_json()).unwrap();
-        let d = DetectOptions::default();
-        assert_eq!(l["k"]["default"], d.k);
-        assert_eq!(l["c"]["default"], d.c);
-        assert_eq!(l["radius"]["default"], d.radius);
-        // Each bound is accepted and one step past it is refused.
-        for (field, lo, hi) in [("k", 1, 64), ("radius", 0, 1000)] {
-            assert_eq!(l[field]["min"], lo);
-            assert_eq!(l[field]["max"], hi);
-            for (v, ok) in [(lo, true), (hi, true), (hi + 1, false)] {
-                let r = DetectOptions::from_json(&format!("{{\"{field}\":{v}}}"));
-                assert_eq!(r.is_ok(), ok, "{field} = {v}");
-            }
-        }
-        assert!(DetectOptions::from_json(r#"{"c":100}"#).is_ok());
-    }
-
-    #[test]
-    fn bad_images_are_errors() {
-        let mut d = Detector::new();
-        let o = DetectOptions::default();
-        assert_eq!(d.detect(&[], 0, 5, &o), Err(Error::EmptyImage));
-        assert_eq!(
-            d.detect(&[0; 4], 4097, 1, &o),
-            Err(Error::ImageTooLarge {
-                width: 4097,
-                height: 1
-            })
-        );
-        assert_eq!(
-            d.detect(&[0; 7], 1, 2, &o),
-            Err(Error::RgbaLength {
-                expected: 8,
-                actual: 7
-            })
-        );
-    }
-
-    #[test]
-    fn uniform_images_are_empty() {
-        let mut d = Detector::new();
-        for level in [0u8, 255, 90] {
-            let rgba: Vec<u8> = (0..40 * 30)
-                .flat_map(|_| [level, level, level, 255])
-                .collect();
-            let r = d.detect(&rgba, 40, 30, &DetectOptions::default()).unwrap();
-            assert!(r.objects.is_empty());
-            assert!(d.binary().iter().all(|&b| b == 0));
-            assert_eq!(
-                r.to_json(),
-                format!(
-                    r#"{{"width":40,"height":30,"threshold":{level},"objects":[],"kind":"photo"}}"#
-                )
-            );
-        }
-    }
-
-    #[test]
-    fn json_has_the_cli_shape() {
-        let mut rgba = vec![255u8; 20 * 20 * 4];
-        for y in 4..16 {
-            for x in 4..16 {
-                rgba[(y * 20 + x) * 4..(y * 20 + x) * 4 + 3].fill(0);
-            }
-        }
-        let mut d = Detector::new();
-        let photo = DetectOptions {
-            kind: ImageKind::Photo,
-            ..DetectOptions::default()
-        };
-        let r = d.detect(&rgba, 20, 20, &photo).unwrap();
-        assert_eq!(
-            r.to_json(),
-            r#"{"width":20,"height":20,"threshold":127,"objects":[{"edge_points":44,"turning_points":[[4.0,4.0],[4.0,16.0],[16.0,16.0],[16.0,4.0]],"holes":[]}],"kind":"photo"}"#
-        );
-        // Two grey levels make it a map: the same square, exact, from its pixel outline.
-        let m = Detector::new()
-            .detect(&rgba, 20, 20, &DetectOptions::default())
-            .unwrap();
-        assert!(m.map);
-        assert_eq!(m.objects[0].turning_points, r.objects[0].turning_points);
-        let t = DetectTimings {
-            total: 1.5,
-            gray: 0.25,
-            ..Default::default()
-        };
-        assert!(r.to_json_with_timings(&t).ends_with(
-            r#"]}],"kind":"photo","timing_ms":{"total":1.5,"gray":0.25,"threshold":0.0,"edges":0.0,"boundaries":0.0,"corners":0.0}}"#
-        ));
-        let parsed: serde_json::Value = serde_json::from_str(&r.to_json_with_timings(&t)).unwrap();
-        assert_eq!(parsed["objects"][0]["edge_points"], 44);
-        assert_eq!(d.histogram()[0], 144);
-        assert_eq!(d.edges().iter().filter(|&&e| e == 1).count(), 44);
-    }
-}
+mod tests;
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod properties {

@@ -1,208 +1,23 @@
-//! Planner reference cases (paper Figure 9, Case 2, formula 7), degenerate geometry,
-//! the paper's sampled test's blind spots, and (natively) property tests against a
-//! brute-force O(n³) oracle written here independently of the planner.
+//! Planner reference cases (paper Figure 9, Case 2, formula 7), degenerate geometry and
+//! the paper's sampled test's blind spots, checked against the brute-force oracle of
+//! tests/common/oracle.rs. The property tests over random scenes are in planner_props.rs.
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use turnpath::geom::{
-    dist_segment_segment, orient, pt, winding_number, Orientation, Point, Polygon, Vector,
-};
-use turnpath::plan::{plan, plan_with, GraphMode, Plan, PlanOptions, Planner, QueryBuild};
+use turnpath::geom::{dist_segment_segment, orient, pt, Orientation, Point, Polygon};
+use turnpath::plan::{plan, plan_with, Plan, PlanOptions};
 use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
 use turnpath::stages::margin::Vehicle;
 use turnpath::stages::path::LabelMode;
 
+#[path = "common/oracle.rs"]
+mod oracle;
+use oracle::*;
+
 const FIGURE9: &str = include_str!("data/figure9.json");
 const CASE2A: &str = include_str!("data/case2a.json");
 const CASE2B: &str = include_str!("data/case2b.json");
-
-// ---- the oracle -------------------------------------------------------------------
-
-fn proper_cross(a: Point, b: Point, c: Point, d: Point) -> bool {
-    let o = |p, q, r| orient(p, q, r);
-    let (o1, o2, o3, o4) = (o(a, b, c), o(a, b, d), o(c, d, a), o(c, d, b));
-    [o1, o2, o3, o4]
-        .iter()
-        .all(|&x| x != Orientation::Collinear)
-        && o1 != o2
-        && o3 != o4
-}
-
-fn on_seg(p: Point, a: Point, b: Point) -> bool {
-    orient(a, b, p) == Orientation::Collinear
-        && p.x >= a.x.min(b.x)
-        && p.x <= a.x.max(b.x)
-        && p.y >= a.y.min(b.y)
-        && p.y <= a.y.max(b.y)
-}
-
-fn inside(p: Point, poly: &[Point]) -> bool {
-    let n = poly.len();
-    !(0..n).any(|i| on_seg(p, poly[i], poly[(i + 1) % n])) && winding_number(p, poly) != 0
-}
-
-/// Brute force: the open segment meets some polygon's interior. Every edge of every
-/// polygon is examined (O(n) per segment, O(n³) for the graph).
-fn oracle_blocked(a: Point, b: Point, polys: &[Polygon]) -> bool {
-    if a == b {
-        return false;
-    }
-    for poly in polys {
-        let n = poly.len();
-        if n < 3 {
-            continue;
-        }
-        let t_of = |c: Point| (c - a).dot(&(b - a)) / (b - a).norm_squared();
-        let mut ts = vec![0.0, 1.0];
-        let mut along = Vec::new();
-        for i in 0..n {
-            let (c, d) = (poly[i], poly[(i + 1) % n]);
-            if proper_cross(a, b, c, d) {
-                return true;
-            }
-            if on_seg(c, a, b) {
-                ts.push(t_of(c));
-            }
-            if orient(a, b, c) == Orientation::Collinear
-                && orient(a, b, d) == Orientation::Collinear
-            {
-                along.push((t_of(c).min(t_of(d)), t_of(c).max(t_of(d))));
-            }
-        }
-        ts.sort_by(f64::total_cmp);
-        for w in ts.windows(2) {
-            let on_edge = along.iter().any(|&(lo, hi)| lo <= w[0] && w[1] <= hi);
-            if w[1] > w[0] && !on_edge && inside(a + (b - a) * ((w[0] + w[1]) / 2.0), poly) {
-                return true;
-            }
-        }
-    }
-    false
-}
-
-/// Shortest path length over the full visibility graph of the plan's nodes and banded
-/// obstacles, by O(n²) Dijkstra on a dense matrix.
-fn oracle_length(p: &Plan) -> f64 {
-    let k = p.nodes.len();
-    let ok: Vec<bool> = p
-        .nodes
-        .iter()
-        .map(|&v| !p.inflated.iter().any(|poly| inside(v, poly)))
-        .collect();
-    let mut dist = vec![f64::INFINITY; k];
-    let mut done = vec![false; k];
-    if !ok[0] || !ok[k - 1] {
-        return f64::INFINITY;
-    }
-    dist[0] = 0.0;
-    for _ in 0..k {
-        let u = match (0..k)
-            .filter(|&i| !done[i] && dist[i].is_finite())
-            .min_by(|&a, &b| dist[a].total_cmp(&dist[b]))
-        {
-            Some(u) => u,
-            None => break,
-        };
-        done[u] = true;
-        for v in 0..k {
-            if !done[v] && ok[v] && !oracle_blocked(p.nodes[u], p.nodes[v], &p.inflated) {
-                let d = dist[u] + (p.nodes[v] - p.nodes[u]).norm();
-                if d < dist[v] {
-                    dist[v] = d;
-                }
-            }
-        }
-    }
-    dist[k - 1]
-}
-
-fn dist_segment_polygon(a: Point, b: Point, poly: &[Point]) -> f64 {
-    let n = poly.len();
-    if oracle_blocked(a, b, &[poly.to_vec()]) || inside(a, poly) {
-        return 0.0;
-    }
-    (0..n)
-        .map(|i| dist_segment_segment(a, b, poly[i], poly[(i + 1) % n]))
-        .fold(f64::INFINITY, f64::min)
-}
-
-/// Everything a plan must satisfy, checked against the oracle.
-fn check_plan(scene: &Scene) -> Plan {
-    let p = plan(scene);
-    let want = oracle_length(&p);
-    if want.is_finite() {
-        assert!(
-            p.reachable,
-            "oracle finds {want}, planner says {:?}",
-            p.reason
-        );
-        assert!(
-            (p.length - want).abs() <= 1e-9 * want.max(1.0),
-            "length {} vs oracle {want}",
-            p.length
-        );
-        let measured: f64 = p.path.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
-        assert!((measured - p.length).abs() <= 1e-9 * want.max(1.0));
-        assert_eq!(p.path.first(), Some(&scene.start));
-        assert_eq!(p.path.last(), Some(&scene.goal));
-        for w in p.path.windows(2) {
-            assert!(
-                !oracle_blocked(w[0], w[1], &p.inflated),
-                "segment {:?} enters an obstacle",
-                w
-            );
-            for (oi, o) in p.obstacles.iter().enumerate() {
-                let d = dist_segment_polygon(w[0], w[1], o);
-                assert!(
-                    d >= p.margin - 1e-9 * p.margin.max(1.0),
-                    "clearance {d} < margin {} at obstacle {oi}",
-                    p.margin
-                );
-            }
-        }
-    } else {
-        assert!(
-            !p.reachable,
-            "planner found {} where the oracle finds none",
-            p.length
-        );
-        assert!(p.reason.is_some());
-    }
-    // The query (A* over the graph on demand) and Dijkstra over the full graph agree.
-    let full = plan_with(
-        scene,
-        &PlanOptions {
-            graph: GraphMode::Full,
-            ..Default::default()
-        },
-    );
-    if scene.visibility == VisibilityMethod::Exact && scene.search == SearchMethod::Dijkstra {
-        assert_eq!(p.graph, GraphMode::Query, "the default plan is the query");
-    }
-    assert_eq!(full.reachable, p.reachable);
-    if p.reachable {
-        assert!(
-            (full.length - p.length).abs() <= 1e-9 * p.length.max(1.0),
-            "query {} vs full graph {}",
-            p.length,
-            full.length
-        );
-    }
-    let mut m = scene.clone();
-    m.search = SearchMethod::Modified;
-    let pm = plan(&m);
-    assert_eq!(pm.reachable, p.reachable);
-    if p.reachable {
-        assert!(
-            (pm.length - p.length).abs() <= 1e-9 * p.length.max(1.0),
-            "modified {} vs dijkstra {}",
-            pm.length,
-            p.length
-        );
-    }
-    p
-}
 
 // ---- paper reference cases -----------------------------------------------------------
 
@@ -345,10 +160,6 @@ fn formula7_example() {
 }
 
 // ---- degenerate geometry ---------------------------------------------------------------
-
-fn scene(start: Point, goal: Point, obstacles: Vec<Polygon>) -> Scene {
-    Scene::new(start, goal, obstacles)
-}
 
 fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Polygon {
     vec![pt(x0, y0), pt(x1, y0), pt(x1, y1), pt(x0, y1)]
@@ -777,7 +588,7 @@ fn smoothing_keeps_clear_and_names_corners() {
 fn drag_reuses_the_graph_through_a_merge() {
     use turnpath::stages::obstacles::build_obstacles;
     use turnpath::stages::visibility::{
-        build_visibility, build_visibility_cached, CachedBuild, VisibilityCache,
+        build_visibility, CachedBuild, VisibilityCache, VisibilityOptions,
     };
     // A row of squares; the second is dragged right into the third (they merge) and back.
     let row = |dx: f64| -> Vec<Polygon> {
@@ -793,15 +604,18 @@ fn drag_reuses_the_graph_through_a_merge() {
     let mut kinds = Vec::new();
     for dx in [0.0, 4.0, 8.0, 20.0, 22.0, 8.0, 4.0] {
         let obs = build_obstacles(&row(dx), true, 2.0);
-        let cached = build_visibility_cached(
+        let cached = cache.build(
             s,
             g,
             &obs.inflated,
-            true,
-            VisibilityMethod::Exact,
-            &mut cache,
+            &VisibilityOptions::new(VisibilityMethod::Exact, true),
         );
-        let full = build_visibility(s, g, &obs.inflated, true, VisibilityMethod::Exact);
+        let full = build_visibility(
+            s,
+            g,
+            &obs.inflated,
+            &VisibilityOptions::new(VisibilityMethod::Exact, true),
+        );
         assert_eq!(cached.edges, full.edges, "dx = {dx}");
         assert_eq!(cached.lengths, full.lengths, "dx = {dx}");
         kinds.push((obs.inflated.len(), cache.last_build));
@@ -819,324 +633,4 @@ fn drag_reuses_the_graph_through_a_merge() {
             (4, Reused)
         ]
     );
-}
-
-// ---- properties over random scenes (native only) -----------------------------------------
-
-#[cfg(not(target_arch = "wasm32"))]
-mod props {
-    use super::*;
-    use proptest::prelude::*;
-
-    fn regular(cx: f64, cy: f64, r: f64, n: usize, rot: f64) -> Polygon {
-        (0..n)
-            .map(|j| {
-                let a = rot + std::f64::consts::TAU * j as f64 / n as f64;
-                pt((cx + r * a.cos()).round(), (cy + r * a.sin()).round())
-            })
-            .collect()
-    }
-
-    fn star(cx: f64, cy: f64, r: f64, n: usize, rot: f64) -> Polygon {
-        (0..2 * n)
-            .map(|j| {
-                let a = rot + std::f64::consts::PI * j as f64 / n as f64;
-                let rr = if j % 2 == 0 { r } else { r * 0.45 };
-                pt(cx + rr * a.cos(), cy + rr * a.sin())
-            })
-            .collect()
-    }
-
-    fn obstacle() -> impl Strategy<Value = (f64, f64, f64, usize, f64)> {
-        (
-            0.0..100.0f64,
-            0.0..100.0f64,
-            3.0..18.0f64,
-            3usize..9,
-            0.0..6.3f64,
-        )
-    }
-
-    proptest! {
-        #![proptest_config(ProptestConfig::with_cases(96))]
-
-        #[test]
-        fn convex_scenes_match_the_oracle(
-            obs in prop::collection::vec(obstacle(), 0..7),
-            start in (0.0..100.0f64, 0.0..100.0f64),
-            goal in (0.0..100.0f64, 0.0..100.0f64),
-            margin in prop_oneof![Just(0.0), 0.0..4.0f64],
-        ) {
-            let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| regular(x, y, r, n, a)).collect();
-            let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys);
-            s.margin = Some(margin);
-            check_plan(&s);
-        }
-
-        #[test]
-        fn dense_grids_match_the_oracle(
-            jitter in prop::collection::vec((-8.0..8.0f64, -8.0..8.0f64, 5.0..14.0f64, 3usize..7, 0.0..6.3f64), 36),
-            start in (-20.0..200.0f64, -20.0..200.0f64),
-            goal in (-20.0..200.0f64, -20.0..200.0f64),
-        ) {
-            // Many polygons on a 6×6 grid: exercises the occlusion shortcut of the exact build.
-            let polys: Vec<Polygon> = jitter
-                .iter()
-                .enumerate()
-                .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 6) as f64 + dx, 15.0 + 30.0 * (i / 6) as f64 + dy, r, n, a))
-                .collect();
-            check_plan(&scene(pt(start.0, start.1), pt(goal.0, goal.1), polys));
-        }
-
-        #[test]
-        fn cached_builds_equal_full_builds(
-            jitter in prop::collection::vec((-6.0..6.0f64, -6.0..6.0f64, 5.0..12.0f64, 3usize..8, 0.0..6.3f64), 25),
-            start in (-10.0..160.0f64, -10.0..160.0f64),
-            goal in (-10.0..160.0f64, -10.0..160.0f64),
-            margin in prop_oneof![Just(0.0), 0.5..3.0f64],
-            moves in prop::collection::vec((0usize..27, -9.0..9.0f64, -9.0..9.0f64), 1..12),
-        ) {
-            use turnpath::stages::obstacles::build_obstacles;
-            use turnpath::stages::visibility::{build_visibility, build_visibility_cached, VisibilityCache};
-            // A drag: each move shifts the start (0), the goal (1) or one obstacle, and the
-            // cached build must give exactly the full build's graph.
-            let mut polys: Vec<Polygon> = jitter
-                .iter()
-                .enumerate()
-                .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 5) as f64 + dx, 15.0 + 30.0 * (i / 5) as f64 + dy, r, n, a))
-                .collect();
-            let (mut s, mut g) = (pt(start.0, start.1), pt(goal.0, goal.1));
-            let mut cache = VisibilityCache::default();
-            for step in 0..=moves.len() {
-                if step > 0 {
-                    let (what, dx, dy) = moves[step - 1];
-                    match what {
-                        0 => s += Vector::new(dx, dy),
-                        1 => g += Vector::new(dx, dy),
-                        i => {
-                            let i = (i - 2) % polys.len();
-                            for q in polys[i].iter_mut() {
-                                *q += Vector::new(dx.round(), dy.round());
-                            }
-                        }
-                    }
-                }
-                let obs = build_obstacles(&polys, true, margin);
-                let cached = build_visibility_cached(s, g, &obs.inflated, true, VisibilityMethod::Exact, &mut cache);
-                let full = build_visibility(s, g, &obs.inflated, true, VisibilityMethod::Exact);
-                prop_assert_eq!(&cached.edges, &full.edges, "step {} ({:?})", step, cache.last_build);
-                prop_assert_eq!(&cached.lengths, &full.lengths);
-                prop_assert_eq!(&cached.blocked, &full.blocked);
-                prop_assert_eq!(&cached.nodes, &full.nodes);
-            }
-        }
-
-        #[test]
-        fn query_reuse_on_a_static_map_equals_fresh_plans(
-            jitter in prop::collection::vec((-6.0..6.0f64, -6.0..6.0f64, 5.0..12.0f64, 3usize..8, 0.0..6.3f64), 25),
-            convexify in any::<bool>(),
-            margin in prop_oneof![Just(0.0), 0.5..3.0f64],
-            ends in prop::collection::vec(((-10.0..160.0f64, -10.0..160.0f64), (-10.0..160.0f64, -10.0..160.0f64), 0usize..3), 1..8),
-        ) {
-            // The start and goal move over a static map (onto vertices and edge midpoints
-            // too): the kept query graph plans what a fresh planner plans.
-            let polys: Vec<Polygon> = jitter
-                .iter()
-                .enumerate()
-                .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 5) as f64 + dx, 15.0 + 30.0 * (i / 5) as f64 + dy, r, n, a))
-                .collect();
-            let mut s = scene(pt(0.0, 0.0), pt(1.0, 1.0), polys);
-            s.convexify = convexify;
-            s.margin = Some(margin);
-            let mut planner = Planner::default();
-            let bands = plan(&s).inflated;
-            let mut queried = false;
-            for (step, &(a, b, on)) in ends.iter().enumerate() {
-                s.start = pt(a.0, a.1);
-                s.goal = pt(b.0, b.1);
-                if on > 0 && !bands.is_empty() {
-                    let q = &bands[step % bands.len()];
-                    s.start = if on == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
-                }
-                let kept = planner.plan(&s, &PlanOptions::default());
-                if queried {
-                    // (A query past its work budget falls back to the full build.)
-                    prop_assert_eq!(planner.last_query, QueryBuild::Reused);
-                }
-                queried = kept.graph == GraphMode::Query;
-                let fresh = plan_with(&s, &PlanOptions { graph: GraphMode::Full, ..Default::default() });
-                prop_assert_eq!(kept.reachable, fresh.reachable, "step {}", step);
-                if fresh.reachable {
-                    prop_assert!((kept.length - fresh.length).abs() <= 1e-9 * fresh.length.max(1.0), "step {}: {} vs {}", step, kept.length, fresh.length);
-                }
-            }
-        }
-
-        #[test]
-        fn rotational_sweep_equals_the_grid_build(
-            jitter in prop::collection::vec((-8.0..8.0f64, -8.0..8.0f64, 3.0..14.0f64, 3usize..9, 0.0..6.3f64), 1..30),
-            start in (-20.0..200.0f64, -20.0..200.0f64),
-            goal in (-20.0..200.0f64, -20.0..200.0f64),
-            margin in prop_oneof![Just(0.0), 0.5..3.0f64],
-            on_boundary in 0usize..3,
-        ) {
-            use turnpath::stages::obstacles::build_obstacles;
-            use turnpath::stages::visibility::{build_visibility, build_visibility_sweep, build_visibility_with_budget};
-            let polys: Vec<Polygon> = jitter
-                .iter()
-                .enumerate()
-                .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 6) as f64 + dx, 15.0 + 30.0 * (i / 6) as f64 + dy, r, n, a))
-                .collect();
-            let obs = build_obstacles(&polys, true, margin);
-            let mut s = pt(start.0, start.1);
-            let g = pt(goal.0, goal.1);
-            if on_boundary > 0 {
-                // The start on a banded obstacle's vertex or edge midpoint.
-                let q = &obs.inflated[0];
-                s = if on_boundary == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
-            }
-            let grid = build_visibility(s, g, &obs.inflated, true, VisibilityMethod::Exact);
-            let sweep = build_visibility_sweep(s, g, &obs.inflated);
-            prop_assert_eq!(&sweep.edges, &grid.edges);
-            // A spent budget hands over to the sweep mid-build: same graph.
-            let handed = build_visibility_with_budget(s, g, &obs.inflated, true, VisibilityMethod::Exact, 0.0);
-            prop_assert!(handed.swept);
-            prop_assert_eq!(&handed.edges, &grid.edges);
-            prop_assert_eq!(&handed.lengths, &grid.lengths);
-        }
-
-        #[test]
-        fn concave_sweep_equals_the_grid_build(
-            obs in prop::collection::vec(obstacle(), 1..7),
-            start in (0.0..100.0f64, 0.0..100.0f64),
-            goal in (0.0..100.0f64, 0.0..100.0f64),
-            margin in prop_oneof![Just(0.0), 0.5..3.0f64],
-            on_boundary in 0usize..3,
-        ) {
-            use turnpath::stages::obstacles::build_obstacles;
-            use turnpath::stages::visibility::{build_visibility, build_visibility_with_budget};
-            let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
-            let bands = build_obstacles(&polys, false, margin);
-            prop_assume!(bands.inflated.iter().all(|p| turnpath::stages::obstacles::is_simple(p)));
-            let mut s = pt(start.0, start.1);
-            let g = pt(goal.0, goal.1);
-            // The start on a band's vertex, or an edge's rounded midpoint (on it or an ulp
-            // off it: both builds decide exactly).
-            if on_boundary > 0 {
-                let q = &bands.inflated[0];
-                s = if on_boundary == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
-            }
-            let grid = build_visibility(s, g, &bands.inflated, false, VisibilityMethod::Exact);
-            let sweep = build_visibility_with_budget(s, g, &bands.inflated, false, VisibilityMethod::Exact, 0.0);
-            prop_assert!(sweep.swept);
-            prop_assert_eq!(&sweep.edges, &grid.edges);
-        }
-
-        #[test]
-        fn concave_scenes_match_the_oracle(
-            obs in prop::collection::vec(obstacle(), 0..5),
-            start in (0.0..100.0f64, 0.0..100.0f64),
-            goal in (0.0..100.0f64, 0.0..100.0f64),
-        ) {
-            let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
-            let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys);
-            s.convexify = false;
-            check_plan(&s);
-        }
-
-        #[test]
-        fn concave_scenes_with_bands_match_the_oracle(
-            obs in prop::collection::vec(obstacle(), 1..5),
-            start in (0.0..100.0f64, 0.0..100.0f64),
-            goal in (0.0..100.0f64, 0.0..100.0f64),
-            margin in 0.5..6.0f64,
-        ) {
-            // Stars' notches are often narrower than the band: the bands overlap
-            // themselves and each other.
-            let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
-            let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys.clone());
-            s.convexify = false;
-            s.margin = Some(margin);
-            let p = check_plan(&s);
-            // Every band edge with free space on one side keeps the margin from every
-            // obstacle. The edges that bridge an enclosed free room into its band run
-            // through the band's inside (band on both sides) and are not boundary.
-            for band in &p.inflated {
-                let nb = band.len();
-                let edge = |j: usize| (band[j], band[(j + 1) % nb]);
-                for j in 0..nb {
-                    let (a, b) = edge(j);
-                    let (m, t) = (a + (b - a) * 0.5, b - a);
-                    let n = Vector::new(-t.y, t.x) * (1e-6 / t.norm().max(1e-300));
-                    let inside = |q: Point| p.inflated.iter().any(|o| winding_number(q, o) != 0);
-                    if inside(m + n) && inside(m - n) {
-                        continue;
-                    }
-                    for (i, o) in polys.iter().enumerate() {
-                        let d = dist_segment_polygon(a, b, o);
-                        prop_assert!(d >= margin - 1e-9, "band edge {j} is {d} from obstacle {i}");
-                    }
-                }
-            }
-        }
-
-        #[test]
-        fn touching_concave_shapes_match_the_oracle(
-            cells in prop::collection::vec((0usize..4, 0usize..4, 0usize..4), 2..7),
-            start in (-5.0..45.0f64, -5.0..45.0f64),
-            goal in (-5.0..45.0f64, -5.0..45.0f64),
-            margin in prop_oneof![Just(0.0), 0.0..3.0f64],
-        ) {
-            // L shapes on a 10-unit grid in four turns: they touch at corners and along
-            // edges, and overlap.
-            let polys: Vec<Polygon> = cells
-                .iter()
-                .map(|&(cx, cy, turn)| {
-                    let (x, y) = (10.0 * cx as f64, 10.0 * cy as f64);
-                    let l = [(0.0, 0.0), (10.0, 0.0), (10.0, 5.0), (5.0, 5.0), (5.0, 10.0), (0.0, 10.0)];
-                    l.iter()
-                        .map(|&(u, v)| {
-                            let (u, v) = match turn {
-                                0 => (u, v),
-                                1 => (10.0 - v, u),
-                                2 => (10.0 - u, 10.0 - v),
-                                _ => (v, 10.0 - u),
-                            };
-                            pt(x + u, y + v)
-                        })
-                        .collect()
-                })
-                .collect();
-            let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys);
-            s.convexify = false;
-            s.margin = Some(margin);
-            let p = check_plan(&s);
-            // The rotational sweep (forced) gives the grid build's graph on these unions too.
-            use turnpath::stages::visibility::{build_visibility, build_visibility_with_budget};
-            let grid = build_visibility(s.start, s.goal, &p.inflated, false, VisibilityMethod::Exact);
-            let sweep = build_visibility_with_budget(s.start, s.goal, &p.inflated, false, VisibilityMethod::Exact, 0.0);
-            let simple = p.inflated.iter().all(|q| turnpath::stages::obstacles::is_simple(q));
-            prop_assert_eq!(sweep.swept, simple);
-            prop_assert_eq!(&sweep.edges, &grid.edges);
-        }
-
-        #[test]
-        fn band_is_within_three_percent_of_the_round_offset(
-            obs in prop::collection::vec(obstacle(), 1..5),
-            margin in 0.5..5.0f64,
-        ) {
-            use turnpath::stages::margin::inflate_convex_with_step;
-            let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| regular(x, y, r, n, a)).collect();
-            let mut s = scene(pt(-30.0, -30.0), pt(130.0, 130.0), polys);
-            s.margin = Some(margin);
-            let p = plan(&s);
-            prop_assume!(p.reachable);
-            // Near-round offset of the same obstacles (1° steps) as the reference optimum.
-            let fine: Vec<Polygon> = p.obstacles.iter().map(|o| inflate_convex_with_step(o, margin, 1f64.to_radians())).collect();
-            let g = turnpath::stages::visibility::build_visibility(s.start, s.goal, &fine, true, VisibilityMethod::Exact);
-            let opt = turnpath::stages::path::dijkstra(g.nodes.len(), &g.edges, &g.lengths, false).length;
-            prop_assume!(opt.is_finite());
-            prop_assert!(p.length <= opt * 1.03, "{} vs {}", p.length, opt);
-        }
-    }
 }
