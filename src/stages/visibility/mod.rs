@@ -48,10 +48,9 @@
 //!
 //! ```
 //! use turnpath::geom::pt;
-//! use turnpath::stages::visibility::VisibilityMethod;
-//! use turnpath::stages::visibility::build_visibility;
+//! use turnpath::stages::visibility::{build_visibility, VisibilityOptions};
 //! let sq = vec![pt(4.0, -1.0), pt(6.0, -1.0), pt(6.0, 1.0), pt(4.0, 1.0)];
-//! let g = build_visibility(pt(0.0, 0.0), pt(10.0, 0.0), &[sq], true, VisibilityMethod::Exact);
+//! let g = build_visibility(pt(0.0, 0.0), pt(10.0, 0.0), &[sq], &VisibilityOptions::default());
 //! assert_eq!(g.nodes.len(), 6);
 //! assert!(!g.edges.contains(&[0, 5])); // start–goal goes through the square
 //! assert!(g.edges.contains(&[0, 1])); // start → (4,−1)
