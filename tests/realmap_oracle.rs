@@ -238,18 +238,14 @@ fn one_pixel_dotted_and_staircase_walls() {
     for y in 0..h {
         let mut r = String::new();
         for x in 0..w {
-            let c = if x == 12 && y != 20 {
-                '#' // a 1-px wall with a 1-px door
-            } else if y == 8 && x > 12 && x % 2 == 0 {
-                '#' // a dotted wall: 1-px gaps a path may use (margin 0)
-            } else if x > 14 && y > 10 && (x == 14 + (y - 10) * 3 / 2 || x == 15 + (y - 10) * 3 / 2)
-            {
-                '#' // a 2-px staircase diagonal
-            } else if x > 14 && y > 12 && x == 20 + (y - 12) / 2 {
-                '#' // a 1-px staircase: its steps meet at corners (pinches)
-            } else {
-                '.'
-            };
+            // A 1-px wall with a 1-px door; a dotted wall (1-px gaps a path may use with
+            // margin 0); a 2-px staircase diagonal; a 1-px staircase whose steps meet at
+            // corners (pinches).
+            let wall = (x == 12 && y != 20)
+                || (y == 8 && x > 12 && x % 2 == 0)
+                || (x > 14 && y > 10 && (x == 14 + (y - 10) * 3 / 2 || x == 15 + (y - 10) * 3 / 2))
+                || (x > 14 && y > 12 && x == 20 + (y - 12) / 2);
+            let c = if wall { '#' } else { '.' };
             r.push(c);
         }
         rows.push(r);
@@ -268,7 +264,7 @@ fn unknown_band_spikes_and_free_space_at_the_edge() {
     let mut b = vec![0u8; w * h];
     for y in 0..h {
         for x in 34..w {
-            if !(y % 6 == 1 && x < 44) && !(y % 6 == 4 && x < 40 && x % 3 != 0) {
+            if !((y % 6 == 1 && x < 44) || (y % 6 == 4 && x < 40 && x % 3 != 0)) {
                 b[y * w + x] = 1;
             }
         }

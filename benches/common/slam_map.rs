@@ -21,7 +21,7 @@ pub fn slam_map() -> Vec<u8> {
         s % n.max(1)
     };
     let mut m = vec![205u8; w * h];
-    let mut fill = |m: &mut Vec<u8>, x0: usize, y0: usize, x1: usize, y1: usize, v: u8| {
+    let fill = |m: &mut Vec<u8>, x0: usize, y0: usize, x1: usize, y1: usize, v: u8| {
         for y in y0.min(h)..y1.min(h) {
             for x in x0.min(w)..x1.min(w) {
                 m[y * w + x] = v;
