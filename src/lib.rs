@@ -41,6 +41,7 @@ pub mod raster;
 pub mod scene;
 pub mod stages;
 pub mod teach;
+pub mod why;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

@@ -98,6 +98,9 @@ pub struct Plan {
     pub reachable: bool,
     /// Why there is no path, in words (None when reachable).
     pub reason: Option<String>,
+    /// Why there is no path, as data: the blocking obstacle or closed door, a point to
+    /// mark and a suggestion (see [`crate::why`]; None when reachable).
+    pub why: Option<crate::why::Why>,
     /// Node indices of the shortest path, D1 … Dk.
     pub path_nodes: Vec<u32>,
     pub path: Vec<Point>,
@@ -309,6 +312,7 @@ fn finish_plan(
     let t3 = now();
     let mut p = Plan {
         reason: None,
+        why: None,
         reachable,
         path_nodes: result.path_nodes,
         path,
@@ -349,6 +353,7 @@ fn finish_plan(
     p.visible = graph.edges;
     p.lengths = graph.lengths;
     p.blocked = graph.blocked;
+    p.why = crate::why::diagnose(scene, &p);
     p
 }
 
@@ -440,7 +445,7 @@ impl Plan {
     /// nodes' passes) and `forbidden_edges` the examined segments the forbidden-path test
     /// rejected (the exact build examines only segments tangent at both ends, the paper's
     /// every pair). With smoothing a `"smooth":{"length":…,"arcs":n,"infeasible":[…]}`
-    /// member follows.
+    /// member follows; with no path a `"why":{…}` member (see [`crate::why::Why::to_json`]).
     pub fn to_json(&self) -> String {
         self.json(None)
     }
@@ -487,6 +492,10 @@ impl Plan {
                 s.arcs.len(),
                 inf.join(",")
             ));
+        }
+        if let Some(w) = &self.why {
+            o.push_str(",\"why\":");
+            o.push_str(&w.to_json());
         }
         if let Some(t) = t {
             o.push_str(&format!(

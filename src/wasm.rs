@@ -846,3 +846,17 @@ impl Engine {
             .map_err(js_error)
     }
 }
+
+// ---- why there is no path ---------------------------------------------------------------
+
+#[wasm_bindgen]
+impl Engine {
+    /// The last plan's diagnosis when it found no path, as the plan JSON's `why`
+    /// ([`crate::why::Why::to_json`]); "null" when it found one or before planning.
+    pub fn why_json(&self) -> String {
+        self.plan
+            .as_ref()
+            .and_then(|p| p.why.as_ref())
+            .map_or_else(|| "null".into(), |w| w.to_json())
+    }
+}

@@ -1,0 +1,519 @@
+//! Why there is no path, as data the app can draw and act on: which obstacle (or which
+//! closed door) blocks the way, a point to mark on the map, and the setting that would
+//! change the answer. [`crate::plan::Plan::reason`] stays the plain sentence; this is its
+//! structured form (the plan JSON's `why`, present only when there is no path).
+//!
+//! Coordinates are the scene's (pixel-area frame: pixel i covers [i, i+1], y down unless
+//! the scene says `y_up`); obstacle numbers are scene indices (0-based), as the app and
+//! the reason text name them.
+//!
+//! ```
+//! use turnpath::scene::Scene;
+//! // Two walls 6 px apart with a 4-px band on each: the band closes the door.
+//! let scene = Scene::from_json(r#"{"start":[5,20],"goal":[35,20],"margin":4,
+//!     "obstacles":[[[18,0],[22,0],[22,17],[18,17]],[[18,23],[22,23],[22,40],[18,40]]],
+//!     "width":40,"height":40,"version":2,"bounded":true}"#).unwrap();
+//! let p = turnpath::plan::plan(&scene);
+//! let why = p.why.expect("no path, so a diagnosis");
+//! assert_eq!(why.kind, turnpath::why::WhyKind::DoorClosed);
+//! assert_eq!(why.obstacles, vec![0, 1]);
+//! assert!((why.gap.unwrap() - 6.0).abs() < 1e-9);
+//! ```
+
+use crate::geom::{dist, point_strictly_inside_nonzero, pt, Bbox, Point};
+use crate::plan::Plan;
+use crate::scene::Scene;
+use crate::stages::visibility::outside_world;
+
+/// What blocks the way.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WhyKind {
+    /// The start or the goal lies inside an obstacle or inside its safety band.
+    Inside,
+    /// The start or the goal lies off the map, or within the band of the map's edge.
+    OffMap,
+    /// Start and goal would connect without the band: the band closes a gap (a door).
+    DoorClosed,
+    /// Start and goal are in separate areas even without the band.
+    WalledIn,
+}
+
+impl WhyKind {
+    /// The JSON name: `"inside"`, `"off_map"`, `"door_closed"` or `"walled_in"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            WhyKind::Inside => "inside",
+            WhyKind::OffMap => "off_map",
+            WhyKind::DoorClosed => "door_closed",
+            WhyKind::WalledIn => "walled_in",
+        }
+    }
+}
+
+/// The diagnosis of a plan with no path.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Why {
+    pub kind: WhyKind,
+    /// The end the diagnosis is about (`"start"` or `"goal"`); `None` for a closed door.
+    pub end: Option<&'static str>,
+    /// Scene obstacles to highlight: the one an end is in (or nearest to, in its band),
+    /// the ones either side of a closed door, the wall around an end's room.
+    pub obstacles: Vec<usize>,
+    /// Whether the map's edge is one side of the closed door (or the wall an end is near).
+    pub map_edge: bool,
+    /// The point to mark: the end, or the middle of the closed door.
+    pub point: Point,
+    /// The closed door's width in pixels (door_closed only).
+    pub gap: Option<f64>,
+    /// The end lies in the band only, not in the obstacle itself (inside, off_map).
+    pub in_band: bool,
+    /// One line naming what blocks the way.
+    pub message: String,
+    /// The change that would make a path, in words.
+    pub suggestion: String,
+}
+
+impl Why {
+    /// `{"kind":…,"end":…,"obstacles":[…],"map_edge":…,"point":[x,y],"gap":w|null,
+    /// "in_band":…,"message":…,"suggestion":…}`.
+    pub fn to_json(&self) -> String {
+        serde_json::json!({
+            "kind": self.kind.name(),
+            "end": self.end,
+            "obstacles": self.obstacles,
+            "map_edge": self.map_edge,
+            "point": [self.point.x, self.point.y],
+            "gap": self.gap,
+            "in_band": self.in_band,
+            "message": self.message,
+            "suggestion": self.suggestion,
+        })
+        .to_string()
+    }
+}
+
+/// Path samples the door search looks at, at most (the path is sampled evenly).
+const MAX_SAMPLES: usize = 2000;
+
+/// One edge of the scene's geometry and its obstacle (`None`: the map's edge).
+type Edge = (Point, Point, Option<usize>);
+
+/// Diagnose a plan of `scene` that found no path (`None` when it found one). A closed
+/// door costs one more plan, without the band; everything else is tests on the scene.
+pub fn diagnose(scene: &Scene, plan: &Plan) -> Option<Why> {
+    if plan.reachable {
+        return None;
+    }
+    let edges = scene_edges(scene);
+    let last = plan.nodes.len().saturating_sub(1);
+    for (end, node, p) in [("start", 0, scene.start), ("goal", last, scene.goal)] {
+        if plan.blocked.get(node) == Some(&true) {
+            return Some(blocked_end(scene, plan, &edges, end, p));
+        }
+    }
+    if plan.margin > 0.0 {
+        let mut open = scene.clone();
+        open.margin = Some(0.0);
+        let wide = crate::plan::plan(&open);
+        if wide.reachable {
+            return Some(door(scene, plan.margin, &edges, &wide.path));
+        }
+    }
+    Some(walled_in(scene))
+}
+
+/// Every ring edge of the scene's obstacles (outer rings and holes), and the map's edge
+/// when the scene is bounded.
+fn scene_edges(scene: &Scene) -> Vec<Edge> {
+    let mut out = Vec::new();
+    for (i, outer) in scene.obstacles.iter().enumerate() {
+        for ring in std::iter::once(outer).chain(scene.holes_of(i)) {
+            let n = ring.len();
+            out.extend((0..n).map(|j| (ring[j], ring[(j + 1) % n], Some(i))));
+        }
+    }
+    if scene.bounded {
+        let c = [
+            pt(0.0, 0.0),
+            pt(scene.width, 0.0),
+            pt(scene.width, scene.height),
+            pt(0.0, scene.height),
+        ];
+        out.extend((0..4).map(|j| (c[j], c[(j + 1) % 4], None)));
+    }
+    out
+}
+
+/// The nearest point to `p` on segment a–b.
+fn nearest_on(p: Point, a: Point, b: Point) -> Point {
+    let ab = b - a;
+    let len2 = ab.norm_squared();
+    if len2 == 0.0 {
+        return a;
+    }
+    a + ab * ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
+}
+
+/// The scene obstacle whose solid part (outer ring minus its holes) contains `p`.
+fn solid_at(scene: &Scene, p: Point) -> Option<usize> {
+    (0..scene.obstacles.len()).find(|&i| {
+        point_strictly_inside_nonzero(p, &scene.obstacles[i])
+            && !scene
+                .holes_of(i)
+                .iter()
+                .any(|h| point_strictly_inside_nonzero(p, h))
+    })
+}
+
+/// The setting that brings the band below `target` px: the band field, or the vehicle
+/// (its L_min sets the band when the scene gives none).
+fn band_setting(scene: &Scene, margin: f64, target: f64) -> String {
+    if scene.margin.is_some() {
+        format!("lower the band from {margin:.1} px to below {target:.1} px")
+    } else {
+        format!(
+            "choose a smaller vehicle or a larger steering angle (its band, L_min, is {margin:.1} px; below {target:.1} px opens the way)"
+        )
+    }
+}
+
+fn name(o: Option<usize>) -> String {
+    o.map_or_else(|| "the map's edge".into(), |i| format!("obstacle {i}"))
+}
+
+/// The start or goal is a blocked node: off the map, inside an obstacle, or in a band.
+fn blocked_end(scene: &Scene, plan: &Plan, edges: &[Edge], end: &'static str, p: Point) -> Why {
+    let margin = plan.margin;
+    let on_map = p.x >= 0.0 && p.y >= 0.0 && p.x <= scene.width && p.y <= scene.height;
+    let mut why = Why {
+        kind: WhyKind::Inside,
+        end: Some(end),
+        obstacles: Vec::new(),
+        map_edge: false,
+        point: p,
+        gap: None,
+        in_band: false,
+        message: String::new(),
+        suggestion: String::new(),
+    };
+    if outside_world(&plan.world, p) && !(on_map && solid_at(scene, p).is_some()) {
+        why.kind = WhyKind::OffMap;
+        why.map_edge = true;
+        why.in_band = on_map;
+        if on_map {
+            why.message = format!("the {end} is within the band of the map's edge");
+            let d = p.x.min(p.y).min(scene.width - p.x).min(scene.height - p.y);
+            why.suggestion = format!(
+                "move the {end} at least {margin:.1} px from the edge, or {}",
+                band_setting(scene, margin, d)
+            );
+        } else {
+            why.message = format!("the {end} is off the map");
+            why.suggestion = format!("move the {end} onto the map");
+        }
+        return why;
+    }
+    if let Some(i) = solid_at(scene, p) {
+        why.obstacles = vec![i];
+        why.message = format!("the {end} is inside obstacle {i}");
+        why.suggestion = format!("move the {end} off obstacle {i}");
+        return why;
+    }
+    // In a band only: the obstacles within the band of the end, nearest first.
+    why.in_band = true;
+    let mut near: Vec<(f64, Option<usize>)> = Vec::new();
+    for &(a, b, o) in edges {
+        let d = dist(p, nearest_on(p, a, b));
+        if d <= margin {
+            match near.iter_mut().find(|(_, q)| *q == o) {
+                Some(e) => e.0 = e.0.min(d),
+                None => near.push((d, o)),
+            }
+        }
+    }
+    near.sort_by(|x, y| x.0.total_cmp(&y.0));
+    why.map_edge = near.iter().any(|(_, o)| o.is_none());
+    why.obstacles = near.iter().filter_map(|(_, o)| *o).collect();
+    let closest = near.first().map_or(0.0, |n| n.0);
+    let what = near
+        .first()
+        .map_or_else(|| "an obstacle".into(), |n| name(n.1));
+    why.message = format!("the {end} is within the safety band of {what}");
+    why.suggestion = format!(
+        "move the {end} at least {margin:.1} px from {what}, or {}",
+        band_setting(scene, margin, closest)
+    );
+    why
+}
+
+/// The narrowest gap the band-less path `path` passes that the band closes: sampled
+/// along the path, the nearest geometry on one side and the nearest on the other.
+fn door(scene: &Scene, margin: f64, edges: &[Edge], path: &[Point]) -> Why {
+    let total: f64 = path.windows(2).map(|w| dist(w[0], w[1])).sum();
+    let step = (total / MAX_SAMPLES as f64).max(0.25);
+    // (width, middle, sides) of the narrowest closed gap so far.
+    let mut best: Option<(f64, Point, [Option<usize>; 2])> = None;
+    let reach = 2.0 * margin;
+    for w in path.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let mut bb = Bbox::of(&[a, b]);
+        bb.min_x -= reach;
+        bb.min_y -= reach;
+        bb.max_x += reach;
+        bb.max_y += reach;
+        let local: Vec<&Edge> = edges
+            .iter()
+            .filter(|(p, q, _)| bb.overlaps(&Bbox::of(&[*p, *q])))
+            .collect();
+        let n = (dist(a, b) / step).ceil().max(1.0) as usize;
+        for s in 0..=n {
+            let p = a + (b - a) * (s as f64 / n as f64);
+            let Some((q1, o1)) = local
+                .iter()
+                .map(|&&(u, v, o)| (nearest_on(p, u, v), o))
+                .min_by(|x, y| dist(p, x.0).total_cmp(&dist(p, y.0)))
+            else {
+                continue;
+            };
+            if dist(p, q1) >= margin {
+                continue; // outside the band here: not in a closed gap
+            }
+            let toward = q1 - p;
+            let opposite = local
+                .iter()
+                .map(|&&(u, v, o)| (nearest_on(p, u, v), o))
+                .filter(|(q, _)| (q - p).dot(&toward) < 0.0)
+                .min_by(|x, y| dist(p, x.0).total_cmp(&dist(p, y.0)));
+            if let Some((q2, o2)) = opposite {
+                let width = dist(q1, q2);
+                if width <= reach && best.as_ref().is_none_or(|b| width < b.0) {
+                    best = Some((
+                        width,
+                        pt((q1.x + q2.x) / 2.0, (q1.y + q2.y) / 2.0),
+                        [o1, o2],
+                    ));
+                }
+            }
+        }
+    }
+    let mut why = Why {
+        kind: WhyKind::DoorClosed,
+        end: None,
+        obstacles: Vec::new(),
+        map_edge: false,
+        point: path.first().copied().unwrap_or(scene.start),
+        gap: None,
+        in_band: false,
+        message: "the safety band closes a gap the path needs".into(),
+        suggestion: format!("a narrower band (now {margin:.1} px) opens it"),
+    };
+    if let Some((width, mid, sides)) = best {
+        why.point = mid;
+        why.gap = Some(width);
+        why.map_edge = sides.contains(&None);
+        for o in sides.into_iter().flatten() {
+            if !why.obstacles.contains(&o) {
+                why.obstacles.push(o);
+            }
+        }
+        let between = if sides[0] == sides[1] {
+            format!("in {}", name(sides[0]))
+        } else {
+            let mut n = [name(sides[0]), name(sides[1])];
+            n.sort(); // obstacle numbers first, the map's edge last
+            format!("between {} and {}", n[0], n[1])
+        };
+        why.message = format!("the safety band closes the {width:.1} px gap {between}");
+        why.suggestion = format!(
+            "{} (half the gap)",
+            band_setting(scene, margin, width / 2.0)
+        );
+    }
+    why
+}
+
+/// No path even without the band: name the obstacle whose room holds an end, if any.
+fn walled_in(scene: &Scene) -> Why {
+    let room_of = |p: Point| {
+        (0..scene.obstacles.len()).find(|&i| point_strictly_inside_nonzero(p, &scene.obstacles[i]))
+    };
+    let (end, p, other, wall) = match (room_of(scene.start), room_of(scene.goal)) {
+        (Some(i), g) if g != Some(i) => ("start", scene.start, "goal", Some(i)),
+        (_, Some(i)) => ("goal", scene.goal, "start", Some(i)),
+        _ => ("start", scene.start, "goal", None),
+    };
+    let (message, suggestion) = match wall {
+        Some(i) => (
+            format!("the {end} is in a closed room of obstacle {i}"),
+            format!("move the {end} into the {other}'s area, or open a door in obstacle {i}"),
+        ),
+        None => (
+            "the start and the goal are in separate areas: obstacles wall one of them in".into(),
+            "move the start or the goal so both are in the same area, or open a gap between the obstacles".into(),
+        ),
+    };
+    Why {
+        kind: WhyKind::WalledIn,
+        end: wall.map(|_| end),
+        obstacles: wall.into_iter().collect(),
+        map_edge: false,
+        point: p,
+        gap: None,
+        in_band: false,
+        message,
+        suggestion,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plan::plan;
+
+    fn scene(json: &str) -> Scene {
+        Scene::from_json(json).expect("test scene")
+    }
+
+    /// Two walls with a door between them at y in [17, 23] (6 px), a band of `m` px.
+    fn door_scene(m: f64) -> Scene {
+        scene(&format!(
+            r#"{{"start":[5,20],"goal":[35,20],"margin":{m},"width":40,"height":40,
+            "version":2,"bounded":true,"convexify":false,
+            "obstacles":[[[18,0],[22,0],[22,17],[18,17]],[[18,23],[22,23],[22,40],[18,40]]]}}"#
+        ))
+    }
+
+    #[test]
+    fn a_reachable_plan_has_no_diagnosis() {
+        let p = plan(&door_scene(2.0));
+        assert!(p.reachable);
+        assert_eq!(p.why, None);
+        assert!(!p.to_json().contains("\"why\""));
+    }
+
+    #[test]
+    fn a_band_wider_than_a_door_names_both_sides_and_the_band() {
+        let p = plan(&door_scene(4.0));
+        assert!(!p.reachable);
+        let why = p.why.expect("diagnosis");
+        assert_eq!(why.kind, WhyKind::DoorClosed);
+        assert_eq!(why.obstacles, vec![0, 1]);
+        assert!(!why.map_edge);
+        assert!((why.gap.unwrap() - 6.0).abs() < 1e-9, "{:?}", why.gap);
+        // The door's middle: between x 18 and 22, y 20.
+        assert!((why.point.y - 20.0).abs() < 1e-9 && (18.0..=22.0).contains(&why.point.x));
+        assert!(
+            why.message.contains("between obstacle 0 and obstacle 1"),
+            "{}",
+            why.message
+        );
+        assert_eq!(
+            why.suggestion,
+            "lower the band from 4.0 px to below 3.0 px (half the gap)"
+        );
+        // The plan JSON carries it.
+        let v: serde_json::Value = serde_json::from_str(&p.to_json()).unwrap();
+        assert_eq!(v["why"]["kind"], "door_closed");
+        assert_eq!(v["why"]["obstacles"], serde_json::json!([0, 1]));
+        assert_eq!(v["why"]["gap"], 6.0);
+    }
+
+    #[test]
+    fn a_vehicle_band_suggests_the_vehicle() {
+        let mut s = door_scene(4.0);
+        s.margin = None;
+        s.vehicle = Some(crate::stages::margin::Vehicle {
+            wheelbase_m: 1.5,
+            tread_m: 0.75,
+            max_steer_deg: 25.0,
+            length_m: 2.0,
+            width_m: 1.0,
+            turn_angle_deg: 90.0,
+        });
+        s.scale_m_per_px = Some(0.1);
+        let p = plan(&s);
+        assert!(!p.reachable, "band {}", p.margin);
+        let why = p.why.unwrap();
+        assert_eq!(why.kind, WhyKind::DoorClosed);
+        assert!(
+            why.suggestion.contains("smaller vehicle"),
+            "{}",
+            why.suggestion
+        );
+    }
+
+    #[test]
+    fn a_start_inside_an_obstacle_is_named() {
+        let mut s = door_scene(1.0);
+        s.start = pt(20.0, 5.0);
+        let why = plan(&s).why.unwrap();
+        assert_eq!(why.kind, WhyKind::Inside);
+        assert_eq!(why.end, Some("start"));
+        assert_eq!(why.obstacles, vec![0]);
+        assert!(!why.in_band);
+        assert!(why.suggestion.contains("move the start off obstacle 0"));
+    }
+
+    #[test]
+    fn a_goal_in_the_band_suggests_moving_it_or_a_lower_band() {
+        let mut s = door_scene(2.0);
+        s.goal = pt(23.0, 10.0); // 1 px right of obstacle 0
+        let why = plan(&s).why.unwrap();
+        assert_eq!(why.kind, WhyKind::Inside);
+        assert_eq!(why.end, Some("goal"));
+        assert!(why.in_band);
+        assert_eq!(why.obstacles, vec![0]);
+        assert_eq!(
+            why.suggestion,
+            "move the goal at least 2.0 px from obstacle 0, or lower the band from 2.0 px to below 1.0 px"
+        );
+    }
+
+    #[test]
+    fn an_end_near_the_map_edge_is_off_the_band() {
+        let mut s = door_scene(2.0);
+        s.start = pt(1.0, 20.0);
+        let why = plan(&s).why.unwrap();
+        assert_eq!(why.kind, WhyKind::OffMap);
+        assert!(why.in_band && why.map_edge);
+        s.start = pt(-5.0, 20.0);
+        let why = plan(&s).why.unwrap();
+        assert_eq!(why.kind, WhyKind::OffMap);
+        assert!(!why.in_band);
+        assert_eq!(why.suggestion, "move the start onto the map");
+    }
+
+    #[test]
+    fn a_closed_room_names_its_wall() {
+        // A wall with one room; the start in the room, the goal outside.
+        let s = scene(
+            r#"{"version":2,"start":[20,20],"goal":[50,50],"width":60,"height":60,
+            "obstacles":[{"outer":[[10,10],[30,10],[30,30],[10,30]],
+                          "holes":[[[12,12],[28,12],[28,28],[12,28]]]}]}"#,
+        );
+        let why = plan(&s).why.unwrap();
+        assert_eq!(why.kind, WhyKind::WalledIn);
+        assert_eq!(why.end, Some("start"));
+        assert_eq!(why.obstacles, vec![0]);
+        assert!(why.message.contains("closed room of obstacle 0"));
+    }
+
+    #[test]
+    fn a_door_against_the_map_edge_names_the_edge() {
+        // A wall from the top down to 5 px above the bottom edge; a 3-px band closes it.
+        let s = scene(
+            r#"{"version":2,"start":[5,20],"goal":[35,20],"margin":3,"width":40,"height":40,
+            "obstacles":[[[18,0],[22,0],[22,35],[18,35]]]}"#,
+        );
+        let why = plan(&s).why.unwrap();
+        assert_eq!(why.kind, WhyKind::DoorClosed);
+        assert!(why.map_edge);
+        assert_eq!(why.obstacles, vec![0]);
+        assert!((why.gap.unwrap() - 5.0).abs() < 1e-9);
+        assert!(
+            why.message.contains("obstacle 0 and the map's edge"),
+            "{}",
+            why.message
+        );
+    }
+}
