@@ -25,9 +25,18 @@ import init, {
  *   obstacles:'dark'|'light'}} DetectOptionsJson  the engine's detection options JSON
  */
 
-/** Flat arrays of a scene's geometry. @param {Scene} scene */
+/**
+ * The ring an obstacle entry's corners are in: a simple polygon as is, a scene-v2 wall
+ * with holes (`{outer, holes}`) its outer ring (the engine keeps the holes it was given).
+ * @param {any} o @returns {number[][]}
+ */
+export function outerRing(o) {
+  return Array.isArray(o) ? o : Array.isArray(o?.outer) ? o.outer : [];
+}
+
+/** Flat arrays of a scene's geometry (outer rings; holes travel in the scene JSON). @param {Scene} scene */
 export function flatGeometry(scene) {
-  const obstacles = scene.obstacles;
+  const obstacles = scene.obstacles.map(outerRing);
   let n = 0;
   for (const p of obstacles) n += p.length;
   const xy = new Float64Array(2 * n);
@@ -45,10 +54,22 @@ export function flatGeometry(scene) {
   return { startGoal, xy, offsets };
 }
 
-/** The scene fields that are settings rather than geometry. @param {Scene} scene */
+/**
+ * The scene fields that are settings rather than geometry. Walls with holes count as
+ * settings too (with the obstacle count): set_geometry carries outer rings only and keeps
+ * the engine's holes while the obstacles line up with them.
+ * @param {Scene} scene
+ */
 function settingsKey(scene) {
   const { start, goal, obstacles, ...rest } = scene;
-  return JSON.stringify(rest);
+  const holed = obstacles.flatMap((o, i) => (Array.isArray(o) ? [] : [[i, o]]));
+  return JSON.stringify(holed.length ? { ...rest, holed, count: obstacles.length } : rest);
+}
+
+/** What the engine's map frame depends on (its pixel ↔ metre transform). @param {Scene} scene */
+function frameKeyOf(scene) {
+  const s = /** @type {any} */ (scene);
+  return JSON.stringify([s.frame ?? null, s.scale_m_per_px ?? null, s.height]);
 }
 
 /** Plain-words message of anything thrown (wasm throws Error objects with the engine's text). */
@@ -68,6 +89,8 @@ export class EngineApi {
     this.engine = engine;
     /** @type {string|null} */ this.key = null;
     /** @type {Scene|null} */ this.scene = null;
+    /** frameKeyOf the scene the engine holds (to_map needs only its frame). @type {string|null} */
+    this.frameKey = null;
   }
 
   /** R_min and L_min in metres for a vehicle. @param {Vehicle} v @returns {number[]} */
@@ -102,6 +125,7 @@ export class EngineApi {
       const g = flatGeometry(scene);
       this.engine.set_geometry(g.startGoal, g.xy, g.offsets);
     }
+    this.frameKey = frameKeyOf(scene);
   }
 
   /**
@@ -135,6 +159,8 @@ export class EngineApi {
       build: e.visibility_build(),
       // Which graph `visible` is: 'full', or 'query' (the edges of the nodes the search expanded).
       graph: e.graph_mode(),
+      // Why there is no path, as data (the blocking obstacle or closed door): src/why.rs.
+      why: reachable ? null : JSON.parse(e.why_json()),
     };
   }
 
@@ -173,6 +199,58 @@ export class EngineApi {
   /** An SVG drawing as a scene object (obstacles, start, goal); throws naming the element. @param {string} svg */
   importSvg(svg) {
     return JSON.parse(this.engine.import_svg(svg));
+  }
+
+  /**
+   * Open a ROS map: a PGM's bytes with its YAML's text ('' for none). Returns the scene
+   * (version 2, rooms as holes, the YAML's scale and frame); throws the engine's message.
+   * @param {Uint8Array} pgm @param {string} yaml @param {DetectOptionsJson} options @returns {Scene}
+   */
+  openPgm(pgm, yaml, options) {
+    return JSON.parse(this.engine.open_pgm(pgm, yaml, JSON.stringify(options)));
+  }
+
+  /** Open a Moving AI `.map` (cells of the engine's default size). @param {string} text @param {DetectOptionsJson} options @returns {Scene} */
+  openMovingAi(text, options) {
+    return JSON.parse(this.engine.open_movingai(text, 0, JSON.stringify(options)));
+  }
+
+  /** The PGM a map YAML names (its `image`); throws the engine's message. @param {string} yaml */
+  yamlImage(yaml) {
+    return Engine.yaml_image(yaml);
+  }
+
+  /**
+   * Pixel point → map point in metres through the scene's map frame (a ROS map's: origin,
+   * yaw, resolution), or null when the scene has none (a picture with only a scale keeps
+   * its read-outs in pixels). Only the settings need to be current (the frame is one).
+   * @param {Scene} scene @param {number} x @param {number} y @returns {number[]|null}
+   */
+  toMap(scene, x, y) {
+    if (!scene.frame) return null; // metres for maps with a frame, not every scaled picture
+    if (frameKeyOf(scene) !== this.frameKey) this.update(scene);
+    const m = this.engine.to_map(x, y);
+    return m.length === 2 ? [m[0], m[1]] : null;
+  }
+
+  /** Metres per pixel of the scene's map frame, or null without one. @param {Scene} scene */
+  metresPerPixel(scene) {
+    if (!scene.frame) return null;
+    if (frameKeyOf(scene) !== this.frameKey) this.update(scene);
+    const f = this.engine.map_frame();
+    return f.length === 5 ? f[3] : null;
+  }
+
+  /**
+   * The scene's path as waypoints in metres with headings (CSV, or YAML poses), planned
+   * here on the current map; '' without a frame or a path.
+   * @param {Scene} scene @param {boolean} yaml
+   */
+  waypoints(scene, yaml) {
+    this.update(scene);
+    this.engine.set_full_graph(false);
+    this.engine.plan();
+    return this.engine.waypoints(yaml);
   }
 
   /** The share code (`v1.…`) of a scene and UI JSON; throws the engine's message. */

@@ -4,6 +4,7 @@
 // The keyboard reaches every item: N / Shift+N step through start, goal and obstacles,
 // C / Shift+C through the selected obstacle's corners, arrows move the item.
 import { openKeys, syncItems } from './controls.js';
+import { cursorText } from './maps.js';
 
 /**
  * @typedef {import('./editor.js').Hit} Hit
@@ -216,8 +217,9 @@ export class Input {
     this.app.hover = hit;
     this.canvas.className = hit ? (hit.kind === 'obstacle' ? 'grab' : 'pointer') : '';
     if (JSON.stringify(hit) !== before) this.app.redraw();
-    // Compared as text: after a drag the same item has new coordinates.
-    this.app.hint(this.describe(hit));
+    // Compared as text: after a drag the same item has new coordinates. Over nothing on a
+    // map with a frame: where the cursor is, in metres.
+    this.app.hint(this.describe(hit) || cursorText(this.app, w));
   }
 
   /** What the pointer is over, in words (shown in the hint bar). @param {Hit|null} hit */
@@ -227,8 +229,12 @@ export class Input {
     if (hit.index >= s.obstacles.length) return '';
     if (hit.kind === 'vertex' && !s.obstacles[hit.index][hit.vertex ?? -1]) return '';
     const xy = (/** @type {number[]} */ p) => `(${p[0].toFixed(1)}, ${p[1].toFixed(1)})`;
-    if (hit.kind === 'start') return `Start ${xy(s.start)}: drag to move`;
-    if (hit.kind === 'goal') return `Goal ${xy(s.goal)}: drag to move`;
+    const m = (/** @type {number[]} */ p) => {
+      const t = cursorText(this.app, p);
+      return t ? ` ${t}` : ` ${xy(p)}`;
+    };
+    if (hit.kind === 'start') return `Start${m(s.start)}: drag to move`;
+    if (hit.kind === 'goal') return `Goal${m(s.goal)}: drag to move`;
     if (hit.kind === 'vertex' && hit.vertex !== undefined) {
       return `Obstacle ${hit.index + 1}, corner ${hit.vertex + 1} ${xy(s.obstacles[hit.index][hit.vertex])}: drag to move, double-click to remove`;
     }

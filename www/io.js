@@ -3,6 +3,7 @@
 // downloads; scene JSON import; the share link button.
 import { scenePNG, sceneSVG } from './render.js';
 import * as share from './share.js';
+import { outerRing } from './engine.js';
 
 /** @param {string} id */
 const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
@@ -15,9 +16,15 @@ const MAX_SCENE_BYTES = 20_000_000;
 export function setupIO(app) {
   const image = /** @type {HTMLInputElement} */ (el('open-image'));
   image.addEventListener('change', () => {
-    const f = image.files?.[0];
+    const files = [...(image.files ?? [])];
     image.value = '';
-    if (f) app.openFile(f);
+    app.openFiles(files);
+  });
+  const mapInput = /** @type {HTMLInputElement} */ (el('open-map'));
+  mapInput.addEventListener('change', () => {
+    const files = [...(mapInput.files ?? [])];
+    mapInput.value = '';
+    app.openFiles(files);
   });
   const sceneInput = /** @type {HTMLInputElement} */ (el('open-scene'));
   sceneInput.addEventListener('change', () => {
@@ -48,8 +55,7 @@ export function setupIO(app) {
     e.preventDefault();
     depth = 0;
     drop.hidden = true;
-    const f = e.dataTransfer?.files?.[0];
-    if (f) app.openFile(f);
+    app.openFiles([...(e.dataTransfer?.files ?? [])]);
   });
   window.addEventListener('paste', (e) => {
     const items = e.clipboardData?.items ?? [];
@@ -157,7 +163,7 @@ export async function openSceneFile(app, file) {
     let x = Math.max(scene.start[0], scene.goal[0]);
     let y = Math.max(scene.start[1], scene.goal[1]);
     for (const poly of scene.obstacles) {
-      for (const p of poly) {
+      for (const p of outerRing(poly)) {
         if (p[0] > x) x = p[0];
         if (p[1] > y) y = p[1];
       }
@@ -170,7 +176,7 @@ export async function openSceneFile(app, file) {
 
 /** Hand a scene to the engine and, if it takes it, to the editor; else the map stays. @param {any} app @param {any} scene @param {string} what */
 function loadScene(app, scene, what) {
-  scene.version = 1;
+  if (scene.version !== 2) scene.version = 1; // version 2: walls with holes, a bounded world
   try {
     app.engine.update(scene); // the engine's own validation, with its message
   } catch (e) {
@@ -207,13 +213,15 @@ function checkScene(s) {
   const pt = (/** @type {unknown} */ p) =>
     Array.isArray(p) && p.length === 2 && p.every((v) => typeof v === 'number' && Number.isFinite(v));
   if (!s || typeof s !== 'object' || Array.isArray(s)) return 'it is not a JSON object';
-  if (s.version !== undefined && s.version !== 1) return `its version ${String(s.version)} is not one this app reads`;
+  if (s.version !== undefined && s.version !== 1 && s.version !== 2)
+    return `its version ${String(s.version)} is not one this app reads`;
   if (!pt(s.start)) return '“start” must be [x, y]';
   if (!pt(s.goal)) return '“goal” must be [x, y]';
   if (!Array.isArray(s.obstacles)) return '“obstacles” must be a list of polygons';
   for (let i = 0; i < s.obstacles.length; i++) {
     const p = /** @type {unknown[]} */ (s.obstacles)[i];
-    if (!Array.isArray(p) || !p.every(pt)) return `obstacles[${i}] must be a list of [x, y] points`;
+    const ring = s.version === 2 && p && typeof p === 'object' && !Array.isArray(p) ? /** @type {any} */ (p).outer : p;
+    if (!Array.isArray(ring) || !ring.every(pt)) return `obstacles[${i}] must be a list of [x, y] points`;
   }
   return null;
 }

@@ -4,16 +4,19 @@
 // planner in the next animation frame and drawn when its plan arrives.
 import { loadEngine, messageOf, detectionLimits, startingLayers } from './engine.js';
 import { Editor } from './editor.js';
-import { View, unitOf } from './view.js';
+import { View } from './view.js';
 import { draw, setStageColour } from './render.js';
 import { Input } from './input.js';
 import { setupControls, syncControls, syncItems } from './controls.js';
-import { EXAMPLES, IMAGE_ENDPOINTS, exampleById, cloneScene, regularPolygon, makeScene } from './examples.js';
+import { EXAMPLES, IMAGE_ENDPOINTS, exampleById, cloneScene, regularPolygon } from './examples.js';
 import * as io from './io.js';
 import { Planner } from './planner.js';
-import { DetectionJobs, detectOptions } from './jobs.js';
+import { DetectionJobs } from './jobs.js';
 import * as share from './share.js';
 import { loadOptional, mountTeach, registerServiceWorker } from './mount.js';
+import { dropDetection, useDetection, redetect } from './detection.js';
+import { showStatus } from './status.js';
+import { isMapFile, openMapFiles, setupMaps } from './maps.js';
 
 /**
  * @typedef {import('./render.js').DetectionView} DetectionView
@@ -107,6 +110,8 @@ export class App {
     /** @type {import('./editor.js').Hit|null} */ this.hover = null;
     /** Drawing hooks for teaching overlays (issue 7). @type {import('./render.js').Overlay[]} */
     this.overlays = [];
+    /** The app's own overlays, drawn under the teaching one (maps.js: what blocks the way). @type {import('./render.js').Overlay[]} */
+    this.baseOverlays = [];
     this.needCompute = false;
     this.needDraw = false;
     this.frameRequested = false;
@@ -155,6 +160,7 @@ export class App {
     this.observeSize();
     this.followTheme();
     io.setupIO(this);
+    setupMaps(this);
   }
 
   // ---- frame loop ----------------------------------------------------------------------
@@ -574,126 +580,35 @@ export class App {
     /** @type {HTMLProgressElement} */ (bar.querySelector('progress')).value = fraction;
   }
 
-  /**
-   * The map was edited while a re-detection ran: keep the user's map, drop the result and
-   * show the settings the map was made with again, unless a setting changed after the edit
-   * (that detection runs next).
-   */
+  /** The map was edited while a re-detection ran (detection.js). */
   dropDetection() {
-    if (this.editor.detect) this.ui.detect = { ...this.editor.detect };
-    syncControls(this);
-    this.notice(
-      'Detection not applied: the map was edited while it ran, so your map stays. Change a setting to detect again.',
-    );
+    dropDetection(this);
   }
 
-  /**
-   * @param {DetectReply} r worker result @param {Endpoints|undefined} endpoints
-   * @param {boolean} keepEnds a re-detection of the current image
-   * @param {import('./jobs.js').JobOrigin} from the image's source id and the settings used
-   */
+  /** A detection arrived: it becomes the map (detection.js). @param {DetectReply} r @param {Endpoints|undefined} endpoints @param {boolean} keepEnds @param {import('./jobs.js').JobOrigin} from */
   useDetection(r, endpoints, keepEnds, from) {
-    /** @type {DetectionView} */
-    const det = {
-      width: r.width,
-      height: r.height,
-      image: r.image,
-      binary: r.binary,
-      edges: r.edges,
-      boundaryPoints: r.boundaryPoints,
-      boundaryOffsets: r.boundaryOffsets,
-      turningPoints: r.turningPoints,
-      turningOffsets: r.turningOffsets,
-      threshold: r.threshold,
-      timings: r.timings,
-      source: from.source,
-      optionsKey: from.key,
-    };
-    const polys = [];
-    let used = 0,
-      left = 0;
-    for (let i = 0; i + 1 < r.turningOffsets.length; i++) {
-      const p = [];
-      for (let j = r.turningOffsets[i]; j < r.turningOffsets[i + 1]; j++) {
-        p.push([Math.round(r.turningPoints[2 * j] * 100) / 100, Math.round(r.turningPoints[2 * j + 1] * 100) / 100]);
-      }
-      // Fewer than 3 turning points make no polygon: the map leaves that object out.
-      if (p.length >= 3) {
-        polys.push(p);
-        used += p.length;
-      } else left++;
-    }
-    const old = this.editor.scene;
-    const same = old && old.width === r.width && old.height === r.height;
-    const ends =
-      endpoints ??
-      (same && (keepEnds || this.editor.imageId)
-        ? { start: old.start, goal: old.goal }
-        : {
-            start: [Math.round(r.width * 0.03), Math.round(r.height * 0.03)],
-            goal: [Math.round(r.width * 0.97), Math.round(r.height * 0.97)],
-          });
-    // Re-detections in a row (say, while typing a value) share one undo step: the map
-    // before the first of them. Any edit in between starts a new step.
-    const collapse = keepEnds && !this.editor.canRedo() && this.lastRedetect === this.editor.snapshot();
-    const replaced = this.editor.imageId;
-    const imageId = ++this.imageSeq;
-    if (collapse) this.detections.delete(replaced);
-    this.detections.set(imageId, det);
-    if (this.detections.size > 4) this.detections.delete(/** @type {number} */ (this.detections.keys().next().value));
-    const settings = old
-      ? { vehicle: old.vehicle, scale_m_per_px: old.scale_m_per_px, visibility: old.visibility, search: old.search }
-      : {};
-    const scene = makeScene({
-      ...settings,
-      width: r.width,
-      height: r.height,
-      start: ends.start.slice(),
-      goal: ends.goal.slice(),
-      obstacles: polys,
-    });
-    this.lastTimings.detect = r.timings;
-    const tc = Number.isFinite(r.tc) ? `, Tc = ${r.tc.toFixed(3)}` : '';
-    // The counts of what the map uses, as the summary counts them.
-    const out = left ? ` (left out: ${left} object${left === 1 ? '' : 's'} with fewer than 3 turning points)` : '';
-    el('detect-info').textContent =
-      `Threshold ${r.threshold}${from.settings.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} object${polys.length === 1 ? '' : 's'}, ${used} turning points${out}.`;
-    if (r.downscaledFrom)
-      this.notice(
-        `The image was ${r.downscaledFrom[0]}×${r.downscaledFrom[1]} pixels; it was scaled down to ${r.width}×${r.height} to fit 4096×4096.`,
-      );
-    this.newMap = !keepEnds;
-    this.editor.load(scene, true, !collapse, imageId, from.settings);
-    this.lastRedetect = keepEnds ? this.editor.snapshot() : '';
+    useDetection(this, r, endpoints, keepEnds, from);
+  }
+
+  /** Detect again with the panel's settings (detection.js). */
+  redetect() {
+    redetect(this);
   }
 
   /**
-   * Detect again in the current map's image with the panel's settings. At most one job is
-   * in the worker: a change while one runs is remembered, and when it ends one more job
-   * runs with the settings of that moment, so the latest settings win and no older result
-   * lands after a newer one.
+   * Files chosen or dropped together: map files (a PGM with its YAML) open as one map,
+   * anything else one file at a time (the first).
+   * @param {File[]} files
    */
-  redetect() {
-    const det = this.detection;
-    if (!det) return;
-    if (!this.jobs.mayStart()) return;
-    const key = JSON.stringify(detectOptions(this.ui.detect));
-    if (key === det.optionsKey) return; // the map already shows these settings
-    if (this.jobs.failed.source === det.source && this.jobs.failed.key === key) return; // already refused
-    const source = det.source ?? 0;
-    // After undo across images the worker may hold another image's pixels: send these.
-    if (source && source === this.jobs.workerSource) this.detectImage({ type: 'redetect' }, undefined, { source });
-    else {
-      const px = this.imageData();
-      if (!px) return;
-      const rgba = new Uint8Array(px.data.buffer);
-      this.detectImage({ type: 'rgba', rgba, width: px.width, height: px.height }, undefined, { source });
-    }
+  async openFiles(files) {
+    if (files.some(isMapFile)) return openMapFiles(this, files.filter(isMapFile));
+    if (files[0]) return this.openFile(files[0]);
   }
 
   /** @param {File|Blob} file */
   async openFile(file) {
     const name = /** @type {File} */ (file).name ?? '';
+    if (isMapFile(/** @type {File} */ (file))) return openMapFiles(this, [/** @type {File} */ (file)]);
     if (/\.json$/i.test(name) || file.type === 'application/json') return io.openSceneFile(this, file);
     if (/\.svg$/i.test(name) || file.type === 'image/svg+xml') return io.openSvgFile(this, file);
     if (file.type && !file.type.startsWith('image/')) {
@@ -737,39 +652,7 @@ export class App {
   }
 
   showStatus() {
-    const s = this.editor.scene,
-      p = this.plan;
-    if (!s) return;
-    const n = s.obstacles.length;
-    const parts = [`${n} obstacle${n === 1 ? '' : 's'}`];
-    if (this.ui.fromImage) {
-      // The detected polygons' corners are the turning points (also for a shared map, which has no image).
-      let m = 0;
-      for (const poly of s.obstacles) m += poly.length;
-      parts.push(`${m} turning points`);
-    }
-    if (p && p.reachable) parts.push(`path ${p.length.toFixed(2)}${unitOf(s) ? ` ${unitOf(s)}` : ''}`);
-    else if (p) parts.push(`no path: ${p.reason ?? 'the goal cannot be reached'}`);
-    const summary = parts.join(' · ');
-    if (el('summary').textContent !== summary) el('summary').textContent = summary;
-    const t = this.lastTimings;
-    const ms = (/** @type {number} */ v) => (v < 10 ? v.toFixed(2) : v.toFixed(1));
-    const bits = [];
-    if (this.detection && t.detect)
-      bits.push(
-        `detect ${ms(t.detect[5])} ms (gray ${ms(t.detect[0])}, threshold ${ms(t.detect[1])}, edges ${ms(t.detect[2])}, boundaries ${ms(t.detect[3])}, corners ${ms(t.detect[4])})`,
-      );
-    if (t.plan)
-      bits.push(
-        `plan ${ms(t.plan[3])} ms (obstacles ${ms(t.plan[0])}, visibility ${ms(t.plan[1])}, search ${ms(t.plan[2])})`,
-      );
-    if (t.frame) bits.push(`frame ${ms(t.frame)} ms`);
-    const tt = bits.join(' · ');
-    const te = el('timings');
-    if (te.textContent !== tt) {
-      te.textContent = tt;
-      te.title = tt;
-    }
+    showStatus(this);
   }
 }
 

@@ -36,7 +36,7 @@ export function mountTeach(app, mod) {
     onPlanned: (/** @type {() => void} */ cb) => app.plannedHooks.push(cb),
     requestRedraw: () => app.redraw(),
     setOverlay: (/** @type {import('./render.js').Overlay} */ fn) => {
-      app.overlays = [fn];
+      app.overlays = [...app.baseOverlays, fn]; // the app's own (the no-path marks) stay under it
       app.redraw();
     },
     canvasEl: app.canvas,

@@ -12,7 +12,9 @@
  * @typedef {{version?:number, width:number, height:number, start:Point, goal:Point,
  *   obstacles:Polygon[], margin?:number, vehicle?:Vehicle, scale_m_per_px?:number,
  *   visibility?:'exact'|'paper', search?:'dijkstra'|'modified', convexify?:boolean,
- *   smooth?:boolean, units?:string, y_up?:boolean}} Scene  (Rust `Scene`, its JSON form)
+ *   smooth?:boolean, units?:string, y_up?:boolean, bounded?:boolean,
+ *   frame?:{origin:number[], resolution:number, height_px:number}}} Scene  (Rust `Scene`, its JSON
+ *   form; `frame` is a ROS map's: origin [x, y, yaw] in metres, metres a pixel, height in pixels)
  */
 
 /**
@@ -32,7 +34,8 @@
  * @typedef {{reachable:boolean, reason:string|undefined, length:number, margin:number,
  *   obstacles:Polys, inflated:Polys, nodes:Float64Array, visible:Uint32Array, forbidden:Uint32Array|null,
  *   path:Float64Array, pathNodes:Uint32Array, smoothed:Float64Array|null, timings:number[],
- *   build:string, graph:string}} PlanView  one plan's arrays (Rust `Plan` through `Engine`)
+ *   build:string, graph:string, why:object|null}} PlanView  one plan's arrays (Rust `Plan` through
+ *   `Engine`); `why` is the diagnosis when there is no path (Rust `why::Why`, maps.js's `Why`)
  * @typedef {{width:number, height:number, threshold:number, histogram:Uint32Array, gray:Uint8Array,
  *   binary:Uint8Array, edges:Uint8Array, boundaryPoints:Uint32Array, boundaryOffsets:Uint32Array,
  *   cornerIndices:Uint32Array, cornerOffsets:Uint32Array, turningPoints:Float64Array,

@@ -1,0 +1,280 @@
+// Real maps in the app (issue 11, items 4–6): a ROS map's PGM alone, or with its YAML
+// chosen or dropped together, and a Moving AI grid open through the file picker and the
+// drop zone; broken files alert and keep the map; with a map frame the start, goal, path
+// and cursor read in metres and the path downloads as waypoints; no path names and marks
+// what blocks the way, with the setting that would change it, on one header line.
+// The maps are made here (a room with a wall and a door), not copied from anywhere.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { useServerAndBrowser, openPage, screenshot, waitReady, frames, summaryText, screenOf } from './harness.mjs';
+
+const site = useServerAndBrowser();
+
+const W = 60,
+  H = 40,
+  RES = 0.05,
+  ORIGIN = [-1.5, -2.0];
+
+/**
+ * A binary P5 PGM: a 60 × 40 room, 2-px walls all round, and an inner wall at x 28–31 with
+ * a door at y 30–35 (6 px), off the straight line between the default ends; free 254, occupied 0.
+ */
+function roomPgm(door = true) {
+  const px = new Uint8Array(W * H).fill(254);
+  for (let y = 0; y < H; y++)
+    for (let x = 0; x < W; x++) {
+      const edge = x < 2 || y < 2 || x >= W - 2 || y >= H - 2;
+      const wall = x >= 28 && x < 32 && !(door && y >= 30 && y < 36);
+      if (edge || wall) px[y * W + x] = 0;
+    }
+  return Buffer.concat([Buffer.from(`P5\n${W} ${H}\n255\n`), Buffer.from(px)]);
+}
+
+const YAML = `image: room.pgm\nresolution: ${RES}\norigin: [${ORIGIN[0]}, ${ORIGIN[1]}, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n`;
+
+/** The ROS map_server convention, written out here: pixel-area (x, y down) → metres (y up). */
+const toMetres = (p) => [ORIGIN[0] + p[0] * RES, ORIGIN[1] + (H - p[1]) * RES];
+
+async function open(viewport) {
+  const o = await openPage(site.browser, site.server.url, viewport);
+  await waitReady(o.page);
+  return o;
+}
+
+async function settled(page) {
+  await page.evaluate(() => window.turnpath.settled());
+  await frames(page, 2);
+}
+
+async function chooseMap(page, files) {
+  await page.locator('#open-map').setInputFiles(files);
+  await page.waitForFunction(() => document.querySelector('#example-note')?.textContent?.startsWith('Map from'));
+  await settled(page);
+}
+
+const pgmFile = (door = true) => ({ name: 'room.pgm', mimeType: 'image/x-portable-graymap', buffer: roomPgm(door) });
+const yamlFile = { name: 'room.yaml', mimeType: 'application/yaml', buffer: Buffer.from(YAML) };
+
+test('a PGM with its YAML opens as a map in metres: start, goal, path and cursor', async () => {
+  const { page, problems, context } = await open();
+  await chooseMap(page, [pgmFile(), yamlFile]);
+  const scene = await page.evaluate(() => window.turnpath.editor.scene);
+  assert.equal(scene.version, 2);
+  assert.equal(scene.width, W);
+  assert.equal(scene.scale_m_per_px, RES);
+  const summary = await summaryText(page);
+  const m = /path (\d+\.\d\d) m \((\d+\.\d) px\)$/.exec(summary);
+  assert.ok(m, summary);
+  assert.ok(Math.abs(Number(m[1]) - Number(m[2]) * RES) < 0.01, summary);
+  // Through the door: longer than the straight line, and no wall crossed (the planner's own
+  // tests check exactness; here the app must show what it planned).
+  const frame = await page.locator('#map-frame-text').textContent();
+  const [s, g] = [toMetres(scene.start), toMetres(scene.goal)];
+  const f = (v) => `(${v[0].toFixed(2)}, ${v[1].toFixed(2)}) m`;
+  assert.ok(frame.includes(`start ${f(s)}`), `${frame} vs ${f(s)}`);
+  assert.ok(frame.includes(`goal ${f(g)}`), `${frame} vs ${f(g)}`);
+  assert.ok(frame.includes(`path ${m[1]} m`), frame);
+  // The cursor over free floor reads in metres, pixels beside.
+  const [cx, cy] = await screenOf(page, [10.5, 30.5]);
+  await page.mouse.move(cx, cy);
+  const hint = await page.locator('#hint').textContent();
+  assert.equal(hint, `${f(toMetres([10.5, 30.5]))} · (10.5, 30.5) px`);
+  await screenshot(page, 'maps-ros-1280');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the path downloads as CSV and YAML waypoints in metres from start to goal', async () => {
+  const { page, problems, context } = await open();
+  await chooseMap(page, [pgmFile(), yamlFile]);
+  const scene = await page.evaluate(() => window.turnpath.editor.scene);
+  const save = async (format) => {
+    await page.locator('#waypoints-format').selectOption(format);
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.locator('#export-waypoints').click()]);
+    const stream = await dl.createReadStream();
+    let text = '';
+    for await (const chunk of stream) text += chunk;
+    return { name: dl.suggestedFilename(), text };
+  };
+  const csv = await save('csv');
+  assert.equal(csv.name, 'turnpath-waypoints.csv');
+  const rows = csv.text.trim().split('\n');
+  assert.equal(rows[0], 'x,y,yaw');
+  const pts = rows.slice(1).map((r) => r.split(',').map(Number));
+  assert.ok(pts.length >= 3, 'the door makes the path turn');
+  const near = (a, b) => Math.abs(a[0] - b[0]) < 1e-3 && Math.abs(a[1] - b[1]) < 1e-3;
+  assert.ok(near(pts[0], toMetres(scene.start)), `${pts[0]} vs start`);
+  assert.ok(near(pts.at(-1), toMetres(scene.goal)), `${pts.at(-1)} vs goal`);
+  // Each heading points to the next waypoint (map frame, y up).
+  for (let i = 0; i + 1 < pts.length; i++) {
+    const yaw = Math.atan2(pts[i + 1][1] - pts[i][1], pts[i + 1][0] - pts[i][0]);
+    assert.ok(Math.abs(yaw - pts[i][2]) < 1e-3, `yaw ${i}: ${pts[i][2]} vs ${yaw}`);
+  }
+  const yaml = await save('yaml');
+  assert.equal(yaml.name, 'turnpath-waypoints.yaml');
+  assert.match(yaml.text, /^frame_id: map\nposes:\n/);
+  assert.equal((yaml.text.match(/position: \{x: /g) ?? []).length, pts.length);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a PGM alone, a dropped PGM + YAML pair and a Moving AI grid open; broken files keep the map', async () => {
+  const { page, problems, context } = await open();
+  // The PGM alone: a map in pixels (no scale, so no metres).
+  await chooseMap(page, [pgmFile()]);
+  assert.equal(await page.locator('#map-frame').isVisible(), false);
+  assert.match(await summaryText(page), /path \d+\.\d\d px$/);
+  // Both dropped at once on the map.
+  await page.evaluate(
+    async ([pgm, yaml]) => {
+      const dt = new DataTransfer();
+      dt.items.add(new File([new Uint8Array(pgm)], 'room.pgm'));
+      dt.items.add(new File([yaml], 'room.yaml'));
+      const stage = document.getElementById('stage');
+      stage.dispatchEvent(new DragEvent('dragenter', { dataTransfer: dt, bubbles: true }));
+      stage.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    },
+    [[...roomPgm()], YAML],
+  );
+  await page.waitForFunction(() => /m \(\d+\.\d px\)$/.test(document.querySelector('#summary')?.textContent ?? ''));
+  assert.equal(await page.locator('#map-frame').isVisible(), true);
+  // A Moving AI grid: 20 × 12 cells of 2 px, a wall with a gap.
+  const rows = [];
+  for (let y = 0; y < 12; y++) {
+    let r = '';
+    for (let x = 0; x < 20; x++) r += x === 10 && y > 3 ? '@' : '.';
+    rows.push(r);
+  }
+  const grid = `type octile\nheight 12\nwidth 20\nmap\n${rows.join('\n')}\n`;
+  await chooseMap(page, [{ name: 'gap.map', mimeType: 'text/plain', buffer: Buffer.from(grid) }]);
+  const s = await page.evaluate(() => window.turnpath.editor.scene);
+  assert.deepEqual([s.width, s.height], [40, 24]);
+  assert.match(await summaryText(page), /path \d+\.\d\d px$/);
+  const good = await summaryText(page);
+  // Broken files: an alert naming the file, the map kept.
+  const alert = page.locator('#alert');
+  const bad = async (files, re) => {
+    await page.locator('#open-map').setInputFiles(files);
+    await page.waitForFunction(() => (document.querySelector('#alert')?.textContent ?? '').length > 0);
+    assert.match((await alert.textContent()) ?? '', re);
+    await settled(page);
+    assert.equal(await summaryText(page), good, 'the map stays');
+    await page.evaluate(() => window.turnpath.alert(''));
+  };
+  await bad(
+    [{ name: 'cut.pgm', mimeType: 'image/x-portable-graymap', buffer: roomPgm().subarray(0, 500) }],
+    /“cut\.pgm” cannot be opened as a map: .+\. The map is unchanged\./,
+  );
+  await bad(
+    [{ name: 'junk.map', mimeType: 'text/plain', buffer: Buffer.from('type octile\nheight x\n') }],
+    /“junk\.map” cannot be opened as a map/,
+  );
+  await bad(
+    [{ name: 'room.yaml', mimeType: 'application/yaml', buffer: Buffer.from('image: [unclosed\n') }],
+    /“room\.yaml” cannot be opened as a map/,
+  );
+  await bad([yamlFile], /“room\.yaml” names the image “room\.pgm”: choose or drop both files together/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+/** A v2 scene: two walls with a 6-px door and a band of `margin` px. */
+function doorScene(margin, start = [5, 20]) {
+  return {
+    version: 2,
+    width: 40,
+    height: 40,
+    bounded: true,
+    convexify: false,
+    margin,
+    start,
+    goal: [35, 20],
+    obstacles: [
+      [
+        [18, 0],
+        [22, 0],
+        [22, 17],
+        [18, 17],
+      ],
+      [
+        [18, 23],
+        [22, 23],
+        [22, 40],
+        [18, 40],
+      ],
+    ],
+  };
+}
+
+async function openScene(page, scene) {
+  await page
+    .locator('#open-scene')
+    .setInputFiles({ name: 'door.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scene)) });
+  await page.waitForFunction(
+    ([m, st]) => {
+      const s = window.turnpath.editor.scene;
+      return s?.margin === m && s.start[0] === st[0] && s.start[1] === st[1];
+    },
+    [scene.margin, scene.start],
+  );
+  await settled(page);
+}
+
+/** Pixels of the diagnosis's red (#dc2626, stroked) on the canvas. */
+async function redPixels(page) {
+  return page.evaluate(() => {
+    const c = document.getElementById('view');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] > 200 && d[i + 1] < 60 && d[i + 2] < 60) n++;
+    return n;
+  });
+}
+
+for (const viewport of [
+  { width: 1280, height: 800 },
+  { width: 390, height: 844 },
+]) {
+  test(`no path names the closed door and the start in a wall, marks them, on one line (${viewport.width} px)`, async () => {
+    const { page, problems, context } = await open(viewport);
+    const barHeight = async () => (await page.locator('.bar').boundingBox()).height;
+    const before = await barHeight();
+    await openScene(page, doorScene(2));
+    assert.match(await summaryText(page), /path \d+\.\d\d px$/);
+    const redOk = await redPixels(page);
+    assert.equal(await page.locator('#why-note').isVisible(), false);
+    // A 4-px band on each side closes the 6-px door.
+    await openScene(page, doorScene(4));
+    const summary = page.locator('#summary');
+    assert.match(
+      await summaryText(page),
+      /no path: the safety band closes the 6\.0 px gap between obstacle 0 and obstacle 1$/,
+    );
+    const title = await summary.getAttribute('title');
+    assert.match(title, /Try: lower the band from 4\.0 px to below 3\.0 px \(half the gap\)/);
+    // One line whatever it says: the header keeps its height and the text ends in an ellipsis.
+    assert.equal(await barHeight(), before);
+    const lines = await summary.evaluate((e) =>
+      Math.round(e.getBoundingClientRect().height / parseFloat(getComputedStyle(e).lineHeight || '20')),
+    );
+    assert.ok(lines <= 1, `summary lines ${lines}`);
+    assert.equal(await summary.evaluate((e) => getComputedStyle(e).textOverflow), 'ellipsis');
+    // The panel says it in full; the map marks both walls and the door.
+    assert.equal(await page.locator('#why-note').isVisible(), true);
+    assert.match(await page.locator('#why-note').textContent(), /^No path: .*Try: .*lower the band/);
+    const why = await page.evaluate(() => window.turnpath.plan.why);
+    await screenshot(page, `maps-why-door-${viewport.width}`);
+    assert.equal(why.kind, 'door_closed');
+    assert.deepEqual(why.obstacles, [0, 1]);
+    const red = await redPixels(page);
+    assert.ok(red > redOk + 200, `the blocking walls are highlighted (${redOk} → ${red} red pixels)`);
+    // The start inside a wall: named, with the move that fixes it.
+    await openScene(page, doorScene(1, [20, 5]));
+    assert.match(await summaryText(page), /no path: the start is inside obstacle 0$/);
+    assert.match(await page.locator('#why-note').textContent(), /Try: move the start off obstacle 0\./);
+    assert.equal(await barHeight(), before);
+    await screenshot(page, `maps-why-inside-${viewport.width}`);
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+}

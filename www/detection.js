@@ -1,0 +1,137 @@
+// @ts-check
+// Detection results into maps: a detection from the worker becomes the editor's map (its
+// polygons, ends kept or placed, one undo step for re-detections in a row), re-detection
+// with the panel's settings, and the note when an edit made a running one stale.
+// Coordinates are the pixel-area frame of the image (pixel i covers [i, i+1], y down).
+import { makeScene } from './examples.js';
+import { detectOptions } from './jobs.js';
+import { syncControls } from './controls.js';
+
+/**
+ * @typedef {import('./main.js').App} App
+ * @typedef {import('./render.js').DetectionView} DetectionView
+ * @typedef {import('./types.js').DetectReply} DetectReply
+ * @typedef {import('./jobs.js').Endpoints} Endpoints
+ */
+
+/** @param {string} id */
+const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
+
+/**
+ * The map was edited while a re-detection ran: keep the user's map, drop the result and
+ * show the settings the map was made with again, unless a setting changed after the edit
+ * (that detection runs next).
+ * @param {App} app
+ */
+export function dropDetection(app) {
+  if (app.editor.detect) app.ui.detect = { ...app.editor.detect };
+  syncControls(app);
+  app.notice(
+    'Detection not applied: the map was edited while it ran, so your map stays. Change a setting to detect again.',
+  );
+}
+
+/**
+ * @param {App} app @param {DetectReply} r worker result @param {Endpoints|undefined} endpoints
+ * @param {boolean} keepEnds a re-detection of the current image
+ * @param {import('./jobs.js').JobOrigin} from the image's source id and the settings used
+ */
+export function useDetection(app, r, endpoints, keepEnds, from) {
+  /** @type {DetectionView} */
+  const det = {
+    width: r.width,
+    height: r.height,
+    image: r.image,
+    binary: r.binary,
+    edges: r.edges,
+    boundaryPoints: r.boundaryPoints,
+    boundaryOffsets: r.boundaryOffsets,
+    turningPoints: r.turningPoints,
+    turningOffsets: r.turningOffsets,
+    threshold: r.threshold,
+    timings: r.timings,
+    source: from.source,
+    optionsKey: from.key,
+  };
+  const polys = [];
+  let used = 0,
+    left = 0;
+  for (let i = 0; i + 1 < r.turningOffsets.length; i++) {
+    const p = [];
+    for (let j = r.turningOffsets[i]; j < r.turningOffsets[i + 1]; j++) {
+      p.push([Math.round(r.turningPoints[2 * j] * 100) / 100, Math.round(r.turningPoints[2 * j + 1] * 100) / 100]);
+    }
+    // Fewer than 3 turning points make no polygon: the map leaves that object out.
+    if (p.length >= 3) {
+      polys.push(p);
+      used += p.length;
+    } else left++;
+  }
+  const old = app.editor.scene;
+  const same = old && old.width === r.width && old.height === r.height;
+  const ends =
+    endpoints ??
+    (same && (keepEnds || app.editor.imageId)
+      ? { start: old.start, goal: old.goal }
+      : {
+          start: [Math.round(r.width * 0.03), Math.round(r.height * 0.03)],
+          goal: [Math.round(r.width * 0.97), Math.round(r.height * 0.97)],
+        });
+  // Re-detections in a row (say, while typing a value) share one undo step: the map
+  // before the first of them. Any edit in between starts a new step.
+  const collapse = keepEnds && !app.editor.canRedo() && app.lastRedetect === app.editor.snapshot();
+  const replaced = app.editor.imageId;
+  const imageId = ++app.imageSeq;
+  if (collapse) app.detections.delete(replaced);
+  app.detections.set(imageId, det);
+  if (app.detections.size > 4) app.detections.delete(/** @type {number} */ (app.detections.keys().next().value));
+  const settings = old
+    ? { vehicle: old.vehicle, scale_m_per_px: old.scale_m_per_px, visibility: old.visibility, search: old.search }
+    : {};
+  const scene = makeScene({
+    ...settings,
+    width: r.width,
+    height: r.height,
+    start: ends.start.slice(),
+    goal: ends.goal.slice(),
+    obstacles: polys,
+  });
+  app.lastTimings.detect = r.timings;
+  const tc = Number.isFinite(r.tc) ? `, Tc = ${r.tc.toFixed(3)}` : '';
+  // The counts of what the map uses, as the summary counts them.
+  const out = left ? ` (left out: ${left} object${left === 1 ? '' : 's'} with fewer than 3 turning points)` : '';
+  el('detect-info').textContent =
+    `Threshold ${r.threshold}${from.settings.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} object${polys.length === 1 ? '' : 's'}, ${used} turning points${out}.`;
+  if (r.downscaledFrom)
+    app.notice(
+      `The image was ${r.downscaledFrom[0]}×${r.downscaledFrom[1]} pixels; it was scaled down to ${r.width}×${r.height} to fit 4096×4096.`,
+    );
+  app.newMap = !keepEnds;
+  app.editor.load(scene, true, !collapse, imageId, from.settings);
+  app.lastRedetect = keepEnds ? app.editor.snapshot() : '';
+}
+
+/**
+ * Detect again in the current map's image with the panel's settings. At most one job is
+ * in the worker: a change while one runs is remembered, and when it ends one more job
+ * runs with the settings of that moment, so the latest settings win and no older result
+ * lands after a newer one.
+ * @param {App} app
+ */
+export function redetect(app) {
+  const det = app.detection;
+  if (!det) return;
+  if (!app.jobs.mayStart()) return;
+  const key = JSON.stringify(detectOptions(app.ui.detect));
+  if (key === det.optionsKey) return; // the map already shows these settings
+  if (app.jobs.failed.source === det.source && app.jobs.failed.key === key) return; // already refused
+  const source = det.source ?? 0;
+  // After undo across images the worker may hold another image's pixels: send these.
+  if (source && source === app.jobs.workerSource) app.detectImage({ type: 'redetect' }, undefined, { source });
+  else {
+    const px = app.imageData();
+    if (!px) return;
+    const rgba = new Uint8Array(px.data.buffer);
+    app.detectImage({ type: 'rgba', rgba, width: px.width, height: px.height }, undefined, { source });
+  }
+}

@@ -1,0 +1,222 @@
+// @ts-check
+// Real maps in the app: opening ROS map_server maps (a PGM alone or with its YAML, both
+// chosen or dropped at once) and Moving AI grids through the engine's importers; the map
+// frame's read-outs in metres (cursor, start, goal, path) and the waypoint downloads; and
+// "no path" made useful: the blocking obstacle or closed door highlighted on the map with
+// the setting that would change it (the engine's diagnosis, src/why.rs).
+// Coordinates on the map are the pixel-area frame (pixel i covers [i, i+1], y down); the
+// engine turns them into map metres through the scene's frame (nalgebra Isometry2).
+import { messageOf } from './engine.js';
+import { detectOptions } from './jobs.js';
+
+/** @param {string} id */
+const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
+
+/** @typedef {import('./main.js').App} App */
+/**
+ * @typedef {{kind:'inside'|'off_map'|'door_closed'|'walled_in', end:'start'|'goal'|null,
+ *   obstacles:number[], map_edge:boolean, point:number[], gap:number|null, in_band:boolean,
+ *   message:string, suggestion:string}} Why  the plan JSON's `why` (Rust `why::Why`)
+ */
+
+const MAX_MAP_BYTES = 50_000_000;
+
+/** Whether a file is one the map importers read (by its name). @param {{name?:string}} f */
+export function isMapFile(f) {
+  return /\.(pgm|ya?ml|map)$/i.test(f.name ?? '');
+}
+
+/**
+ * Open map files chosen or dropped together: a Moving AI `.map`, or a PGM with or without
+ * the YAML that names it. A broken file gets an alert naming it and the map stays.
+ * @param {App} app @param {File[]} files
+ */
+export async function openMapFiles(app, files) {
+  const of = (/** @type {RegExp} */ re) => files.filter((f) => re.test(f.name));
+  const [yamls, pgms, grids] = [of(/\.ya?ml$/i), of(/\.pgm$/i), of(/\.map$/i)];
+  const big = files.find((f) => f.size > MAX_MAP_BYTES);
+  if (big) {
+    app.alert(`“${big.name}” is too large for a map (over 50 MB); the map is unchanged.`);
+    return;
+  }
+  const options = detectOptions(app.ui.detect);
+  let what = files[0]?.name ?? 'That file';
+  /** @type {import('./types.js').Scene} */ let scene;
+  try {
+    if (grids.length) {
+      what = grids[0].name;
+      scene = app.engine.openMovingAi(await grids[0].text(), options);
+    } else {
+      let yaml = '';
+      /** @type {File|undefined} */ let pgm = pgms[0];
+      if (yamls.length) {
+        what = yamls[0].name;
+        yaml = await yamls[0].text();
+        const image = app.engine.yamlImage(yaml).split(/[\\/]/).pop() ?? '';
+        pgm = pgms.find((f) => f.name === image) ?? (pgms.length === 1 ? pgms[0] : undefined);
+        if (!pgm) {
+          app.alert(`“${what}” names the image “${image}”: choose or drop both files together. The map is unchanged.`);
+          return;
+        }
+      }
+      if (!pgm) return;
+      what = pgm.name;
+      scene = app.engine.openPgm(new Uint8Array(await pgm.arrayBuffer()), yaml, options);
+    }
+    app.engine.update(scene); // the engine's own validation, with its message
+  } catch (e) {
+    app.engine.key = null;
+    app.alert(`“${what}” cannot be opened as a map: ${messageOf(e)}. The map is unchanged.`);
+    return;
+  }
+  app.newMap = true;
+  app.editor.load(scene, false);
+  /** @type {HTMLSelectElement} */ (el('example')).value = 'custom';
+  const scale = scene.scale_m_per_px ? `, ${scene.scale_m_per_px} m a pixel` : '';
+  el('example-note').textContent =
+    `Map from ${what}: ${scene.width}×${scene.height} px${scale}. Drag the start or the goal.`;
+}
+
+/** "(1.23, -4.50) m" @param {number[]} m */
+const metres = (m) => `(${m[0].toFixed(2)}, ${m[1].toFixed(2)}) m`;
+
+/**
+ * The map frame's read-out in the panel: start, goal and path length in metres (pixels
+ * beside them); hidden when the scene has no frame or scale.
+ * @param {App} app
+ */
+export function showFrame(app) {
+  const s = app.editor.scene,
+    p = app.plan;
+  const box = el('map-frame');
+  const res = s ? app.engine.metresPerPixel(s) : null;
+  box.hidden = res === null;
+  el('export-waypoints').toggleAttribute('disabled', res === null || !p?.reachable);
+  if (res === null) return;
+  const at = (/** @type {number[]} */ q) => app.engine.toMap(s, q[0], q[1]);
+  const start = at(s.start),
+    goal = at(s.goal);
+  const path = p && p.reachable ? ` · path ${(p.length * res).toFixed(2)} m (${p.length.toFixed(1)} px)` : '';
+  const text = `Map frame, ${res} m a pixel: start ${start ? metres(start) : '?'} · goal ${goal ? metres(goal) : '?'}${path}`;
+  if (el('map-frame-text').textContent !== text) el('map-frame-text').textContent = text;
+}
+
+/** The cursor's place for the hint line, in metres when the map has a frame. @param {App} app @param {number[]} w */
+export function cursorText(app, w) {
+  const s = app.editor.scene;
+  const m = s && app.engine.toMap(s, w[0], w[1]);
+  return m ? `${metres(m)} · (${w[0].toFixed(1)}, ${w[1].toFixed(1)}) px` : '';
+}
+
+/** Save the path as waypoints in metres with headings. @param {App} app @param {boolean} yaml */
+function exportWaypoints(app, yaml) {
+  let text = '';
+  try {
+    text = app.engine.waypoints(app.editor.scene, yaml);
+  } catch (e) {
+    app.alert(`The waypoints could not be made: ${messageOf(e)}`);
+  }
+  app.engine.engine.set_full_graph(true); // the teaching panel's plans build the whole graph
+  app.mirrorVersion = -1;
+  if (!text) {
+    if (!app.alertTimer) app.alert('There are no waypoints: the map has no frame in metres or no path.');
+    return;
+  }
+  const blob = new Blob([text], { type: yaml ? 'application/yaml' : 'text/csv' });
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = yaml ? 'turnpath-waypoints.yaml' : 'turnpath-waypoints.csv';
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+/** The waypoint buttons and the diagnosis overlay. @param {App} app */
+export function setupMaps(app) {
+  el('export-waypoints').addEventListener('click', () => {
+    const yaml = /** @type {HTMLSelectElement} */ (el('waypoints-format')).value === 'yaml';
+    exportWaypoints(app, yaml);
+  });
+  /** @type {import('./render.js').Overlay} */
+  const why = (ctx, view) => drawWhy(ctx, view, app);
+  app.baseOverlays.push(why);
+  app.overlays.push(why);
+}
+
+/** The diagnosis of the current plan, if it found no path. @param {App} app @returns {Why|null} */
+export function whyOf(app) {
+  const p = /** @type {any} */ (app.plan);
+  return p && !p.reachable && p.why ? /** @type {Why} */ (p.why) : null;
+}
+
+/** The header's words for no path, and the panel's fuller note with the suggestion. @param {App} app */
+export function whyText(app) {
+  const p = app.plan;
+  const why = whyOf(app);
+  const short = why ? why.message : (p?.reason ?? 'the goal cannot be reached');
+  const note = el('why-note');
+  const full = why ? `No path: ${why.message}. Try: ${why.suggestion}.` : '';
+  note.hidden = !full;
+  if (note.textContent !== full) note.textContent = full;
+  return { short, full: full || `No path: ${short}` };
+}
+
+/**
+ * Highlight what blocks the way: the named obstacles outlined in the alert colour, the
+ * map's edge when it is one side, and a ring at the end or the closed door. Drawn in
+ * screen pixels (overlays run after the markers, as the SVG export records them too).
+ * @param {CanvasRenderingContext2D} ctx @param {import('./view.js').View} view @param {App} app
+ */
+function drawWhy(ctx, view, app) {
+  const why = whyOf(app);
+  const s = app.editor.scene;
+  if (!why || !s) return;
+  /** @param {number[][]} ring */
+  const path = (ring) => {
+    ring.forEach((q, j) => {
+      const [x, y] = view.toScreen(q[0], q[1]);
+      if (j) ctx.lineTo(x, y);
+      else ctx.moveTo(x, y);
+    });
+    ctx.closePath();
+  };
+  ctx.save();
+  ctx.strokeStyle = '#dc2626';
+  ctx.fillStyle = 'rgba(220, 38, 38, 0.22)';
+  ctx.lineWidth = 3;
+  ctx.setLineDash([]);
+  for (const i of why.obstacles) {
+    const o = /** @type {any} */ (s.obstacles[i]);
+    const ring = Array.isArray(o) ? o : o?.outer;
+    if (!ring || ring.length < 2) continue;
+    ctx.beginPath();
+    path(ring);
+    ctx.fill();
+    ctx.stroke();
+  }
+  if (why.map_edge) {
+    ctx.setLineDash([8, 6]);
+    ctx.beginPath();
+    path([
+      [0, 0],
+      [s.width, 0],
+      [s.width, s.height],
+      [0, s.height],
+    ]);
+    ctx.stroke();
+    ctx.setLineDash([]);
+  }
+  const [x, y] = view.toScreen(why.point[0], why.point[1]);
+  const r = Math.max(12, ((why.gap ?? 0) / 2) * view.scale);
+  ctx.lineWidth = 2.5;
+  ctx.beginPath();
+  ctx.arc(x, y, r, 0, 2 * Math.PI);
+  ctx.stroke();
+  ctx.setLineDash([4, 4]);
+  ctx.beginPath();
+  ctx.arc(x, y, r + 6, 0, 2 * Math.PI);
+  ctx.stroke();
+  ctx.restore();
+}

@@ -1,0 +1,64 @@
+// @ts-check
+// The header's summary line (obstacles, turning points, the path or why there is none) and
+// the timings behind their details toggle. The summary stays one line (the CSS ellipsis);
+// its full text, with the suggestion when there is no path, is its tooltip.
+import { unitOf } from './view.js';
+import { outerRing } from './engine.js';
+import { showFrame, whyText } from './maps.js';
+
+/** @typedef {import('./main.js').App} App */
+
+/** @param {string} id */
+const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
+
+/** @param {App} app */
+export function showStatus(app) {
+  const s = app.editor.scene,
+    p = app.plan;
+  if (!s) return;
+  const n = s.obstacles.length;
+  const parts = [`${n} obstacle${n === 1 ? '' : 's'}`];
+  if (app.ui.fromImage) {
+    // The detected polygons' corners are the turning points (also for a shared map, which has no image).
+    let m = 0;
+    for (const poly of s.obstacles) m += outerRing(poly).length;
+    parts.push(`${m} turning points`);
+  }
+  let title = '';
+  if (p && p.reachable) {
+    const res = app.engine.metresPerPixel(s);
+    const u = unitOf(s);
+    parts.push(
+      res === null
+        ? `path ${p.length.toFixed(2)}${u ? ` ${u}` : ''}`
+        : `path ${(p.length * res).toFixed(2)} m (${p.length.toFixed(1)} px)`,
+    );
+  } else if (p) {
+    const why = whyText(app);
+    parts.push(`no path: ${why.short}`);
+    title = why.full;
+  } else whyText(app);
+  const summary = parts.join(' · ');
+  const se = el('summary');
+  if (se.textContent !== summary) se.textContent = summary;
+  if (se.title !== title) se.title = title;
+  showFrame(app);
+  const t = app.lastTimings;
+  const ms = (/** @type {number} */ v) => (v < 10 ? v.toFixed(2) : v.toFixed(1));
+  const bits = [];
+  if (app.detection && t.detect)
+    bits.push(
+      `detect ${ms(t.detect[5])} ms (gray ${ms(t.detect[0])}, threshold ${ms(t.detect[1])}, edges ${ms(t.detect[2])}, boundaries ${ms(t.detect[3])}, corners ${ms(t.detect[4])})`,
+    );
+  if (t.plan)
+    bits.push(
+      `plan ${ms(t.plan[3])} ms (obstacles ${ms(t.plan[0])}, visibility ${ms(t.plan[1])}, search ${ms(t.plan[2])})`,
+    );
+  if (t.frame) bits.push(`frame ${ms(t.frame)} ms`);
+  const tt = bits.join(' · ');
+  const te = el('timings');
+  if (te.textContent !== tt) {
+    te.textContent = tt;
+    te.title = tt;
+  }
+}
