@@ -73,8 +73,30 @@ export function makeScene(s) {
 /** The paper's figures: its own units, y up, no pixels. */
 const PAPER = /** @type {const} */ ({ units: 'paper', y_up: true });
 
-// Case 2 of the paper's GUI, workspace (0,0)–(25,25) × 20 px. (Still in pixels: the app's
-// editing tests and the boot map are written in these coordinates.)
+/**
+ * Case 2 of the paper's GUI in its own units and orientation (tests/data/case2a.json): a
+ * 25 × 25 workspace, y up, the triangle, pentagon and hexagon by centre and radius with a
+ * corner pointing up, start (0, 0), goal (25, 25), no band.
+ * @returns {Scene}
+ */
+export function case2Paper() {
+  return makeScene({
+    width: 25,
+    height: 25,
+    start: [0, 0],
+    goal: [25, 25],
+    obstacles: [
+      regularPolygon(10, 5, 3, 3, true),
+      regularPolygon(15, 15, 3, 5, true),
+      regularPolygon(20, 20, 2, 6, true),
+    ],
+    margin: 0,
+    ...PAPER,
+  });
+}
+
+// Case 2 drawn at 20 px a unit, y down: the boot map, to edit in pixels with the default
+// vehicle's band (the app's editing tests are written in these coordinates).
 const U = 20;
 /** @returns {Scene} */
 export function case2() {
@@ -327,9 +349,15 @@ function floorPlan() {
 export const EXAMPLES = [
   {
     id: 'case2',
-    label: 'Case 2',
+    label: 'Case 2 in pixels',
     scene: case2(),
-    note: 'The paper’s GUI case: triangle, pentagon and hexagon by centre and radius.',
+    note: 'The paper’s GUI case at 20 px a unit (y down), with a small robot’s safety band: triangle, pentagon and hexagon by centre and radius.',
+  },
+  {
+    id: 'case2-paper',
+    label: 'Case 2 (paper)',
+    scene: case2Paper(),
+    note: 'The paper’s GUI case in its own units (y up), no safety band: triangle, pentagon and hexagon by centre and radius.',
   },
   {
     id: 'figure9',

@@ -365,7 +365,8 @@ export class Input {
       const r = this.moved ? Math.hypot(w[0] - c[0], w[1] - c[1]) : this.app.regularRadius();
       this.regularCentre = null;
       this.draft = null;
-      if (r > 1) this.app.editor.addObstacle(this.app.regularAt(c, r));
+      // At least 3 screen pixels across, in the scene's units (the paper's are ~20 px each).
+      if (r * this.app.view.scale > 3) this.app.editor.addObstacle(this.app.regularAt(c, r));
       this.app.redraw();
     }
     this.downAt = null;

@@ -473,18 +473,26 @@ export class App {
     this.follower?.schedule();
   }
 
+  /**
+   * The radius a click (no drag) gives, in the scene's units: the panel's value, but at
+   * most a tenth of the map's smaller side (40 is a fine size in pixels, not on the paper's
+   * 25 × 25 units).
+   */
   regularRadius() {
     const v = /** @type {HTMLInputElement} */ (el('reg-radius')).valueAsNumber;
-    return v > 0 ? v : 40;
+    const s = this.editor.scene;
+    const cap = s ? Math.min(s.width, s.height) / 10 : 40;
+    return Math.min(v > 0 ? v : 40, cap);
   }
 
-  /** @param {number[]} c @param {number} r */
+  /** A regular polygon about c, its first corner at the top of the screen (y up or down). @param {number[]} c @param {number} r */
   regularAt(c, r) {
     const n = Math.min(
       24,
       Math.max(3, Math.round(/** @type {HTMLInputElement} */ (el('reg-sides')).valueAsNumber || 6)),
     );
-    return regularPolygon(c[0], c[1], r, n).map((q) => this.editor.clamp(q));
+    const yUp = this.editor.scene?.y_up === true;
+    return regularPolygon(c[0], c[1], r, n, yUp).map((q) => this.editor.clamp(q));
   }
 
   /** The view settings a share link carries (the codec's UI JSON). */

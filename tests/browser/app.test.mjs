@@ -134,7 +134,7 @@ test('Figure 9 reproduces the paper’s path length (37.4346, in the paper’s u
 
 test('every drawn example plans; the concave U needs exact (non-convex) planning', async () => {
   const { page, problems, context } = await open();
-  for (const label of ['Maze of staggered walls', 'Concave U', 'Case 2']) {
+  for (const label of ['Maze of staggered walls', 'Concave U', 'Case 2 in pixels']) {
     await chooseExample(page, label);
     await pathLength(page);
   }
@@ -346,7 +346,7 @@ test('a scene JSON file restores its map', async () => {
   const { page, problems, context } = await open();
   await chooseExample(page, 'Figure 9');
   const json = await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene));
-  await chooseExample(page, 'Case 2');
+  await chooseExample(page, 'Case 2 in pixels');
   assert.notEqual(await summaryText(page), '2 obstacles · path 37.43');
   assert.equal(await page.evaluate(() => window.turnpath.view.yUp), false);
   await page
@@ -704,7 +704,7 @@ test('JPEG, WebP and BMP images are read too', async () => {
       null,
       { timeout: 15000 },
     );
-    await page.getByLabel('Example').selectOption({ label: 'Case 2' });
+    await page.getByLabel('Example').selectOption({ label: 'Case 2 in pixels' });
     await frames(page, 2);
   }
   await page

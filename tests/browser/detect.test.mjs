@@ -406,7 +406,7 @@ test('a GIF opened with “Open image…” gives its polygons as obstacles', as
     },
     { rgba: decoded, w, h },
   );
-  await page.getByLabel('Example').selectOption({ label: 'Case 2' });
+  await page.getByLabel('Example').selectOption({ label: 'Case 2 in pixels' });
   await frames(page, 2);
   await page
     .locator('#open-image')

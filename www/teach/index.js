@@ -283,6 +283,7 @@ export function mountTeaching(container, ctx) {
   const presenter = createPresenter({
     stepper,
     stepSection: stepSec.details,
+    stages,
     redraw: ctx.requestRedraw,
     refresh: () => refreshOpen(),
   });

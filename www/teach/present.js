@@ -2,7 +2,8 @@
 // Presentation mode: the map full screen with the step-through beside it in large type, the
 // side panel hidden, and the keyboard stepping the search (→ or Space step, ← back, Home
 // reset, End run, Esc leave). While presenting, the path waits until the search reaches the
-// goal (the step-through's switch, on by default here).
+// goal (the step-through's switch, on by default here). The stage views come along in a
+// section of their own, drawn as wide as the dock (in the panel they are thumbnails).
 import { el, button } from './dom.js';
 
 /** Keys and what they do; anything else goes to the page as usual. */
@@ -19,6 +20,7 @@ const KEYS = /** @type {const} */ ({
  * @param {{
  *   stepper: ReturnType<typeof import('./stepper.js').createStepper>,
  *   stepSection: HTMLDetailsElement,
+ *   stages?: {element: HTMLElement, refresh: () => void},
  *   redraw: () => void,
  *   refresh: () => void,
  * }} shared
@@ -34,6 +36,14 @@ export function createPresenter(shared) {
     text: '→ or Space: step · ←: back · Home: reset · End: run · Esc: leave',
   });
   dock.append(el('div', { class: 'teach-dock-head' }, [el('h2', { text: 'Step through the search' }), exit]), keys);
+  const stageBox = /** @type {HTMLDetailsElement} */ (
+    el('details', { class: 'teach-dock-stages' }, [el('summary', { text: 'Stage views (enlarged)' })])
+  );
+  stageBox.addEventListener('toggle', () => {
+    if (stageBox.open) shared.stages?.refresh();
+  });
+  /** Where the stage views live in the panel. @type {Comment|null} */
+  let stagesHome = null;
   let on = false;
   let wentFull = false;
   /** Where the step-through lives in the panel, to put it back. @type {Comment|null} */
@@ -62,6 +72,12 @@ export function createPresenter(shared) {
     home = document.createComment('step-through');
     shared.stepper.element.before(home);
     dock.append(shared.stepper.element);
+    if (shared.stages) {
+      stagesHome = document.createComment('stage-views');
+      shared.stages.element.before(stagesHome);
+      stageBox.append(shared.stages.element);
+      dock.append(stageBox);
+    }
     (document.querySelector('.app') ?? document.body).append(dock);
     document.body.classList.add('tp-present');
     hadHidePath = shared.stepper.hidesPathSwitch();
@@ -92,6 +108,11 @@ export function createPresenter(shared) {
     if (home) {
       home.replaceWith(shared.stepper.element);
       home = null;
+    }
+    if (stagesHome && shared.stages) {
+      stagesHome.replaceWith(shared.stages.element);
+      stagesHome = null;
+      stageBox.open = false;
     }
     dock.remove();
     document.body.classList.remove('tp-present');
