@@ -95,6 +95,10 @@ impl Why {
 /// Path samples the door search looks at, at most (the path is sampled evenly).
 const MAX_SAMPLES: usize = 2000;
 
+/// The band (px) of the path the door search walks: thin enough to pass every gap a
+/// pixel map has, thick enough to keep the path off the geometry.
+const THIN_BAND: f64 = 1e-3;
+
 /// One edge of the scene's geometry and its obstacle (`None`: the map's edge).
 type Edge = (Point, Point, Option<usize>);
 
@@ -116,7 +120,13 @@ pub fn diagnose(scene: &Scene, plan: &Plan) -> Option<Why> {
         open.margin = Some(0.0);
         let wide = crate::plan::plan(&open);
         if wide.reachable {
-            return Some(door(scene, plan.margin, &edges, &wide.path));
+            // The band-less path touches corners and runs along edges, where "the other
+            // side" of a gap is not defined; a hair-thin band keeps it off them (a gap
+            // that only a zero band passes, a diagonal pixel step, keeps the first path).
+            open.margin = Some(THIN_BAND.min(plan.margin / 2.0));
+            let thin = crate::plan::plan(&open);
+            let path = if thin.reachable { &thin.path } else { &wide.path };
+            return Some(door(scene, plan.margin, &edges, path));
         }
     }
     Some(walled_in(scene))
@@ -395,7 +405,7 @@ mod tests {
     fn a_band_wider_than_a_door_names_both_sides_and_the_band() {
         let p = plan(&door_scene(4.0));
         assert!(!p.reachable);
-        let why = p.why.expect("diagnosis");
+        let why = p.why.clone().expect("diagnosis");
         assert_eq!(why.kind, WhyKind::DoorClosed);
         assert_eq!(why.obstacles, vec![0, 1]);
         assert!(!why.map_edge);
@@ -430,7 +440,8 @@ mod tests {
             width_m: 1.0,
             turn_angle_deg: 90.0,
         });
-        s.scale_m_per_px = Some(0.1);
+        // A band of 4 px: wider than half the 6-px door, narrower than the ends' clearance.
+        s.scale_m_per_px = Some(s.vehicle.unwrap().l_min_m() / 4.0);
         let p = plan(&s);
         assert!(!p.reachable, "band {}", p.margin);
         let why = p.why.unwrap();
