@@ -95,9 +95,10 @@ impl Why {
 /// Path samples the door search looks at, at most (the path is sampled evenly).
 const MAX_SAMPLES: usize = 2000;
 
-/// The band (px) of the path the door search walks: thin enough to pass every gap a
-/// pixel map has, thick enough to keep the path off the geometry.
-const THIN_BAND: f64 = 1e-3;
+/// How far (px) a path sample on the geometry is moved off it, to its free side: the
+/// band-less path touches corners and runs along edges, where "the other side" of a gap
+/// is not defined. Far below any gap a pixel map has.
+const OFF_GEOMETRY: f64 = 1e-4;
 
 /// One edge of the scene's geometry and its obstacle (`None`: the map's edge).
 type Edge = (Point, Point, Option<usize>);
@@ -120,13 +121,7 @@ pub fn diagnose(scene: &Scene, plan: &Plan) -> Option<Why> {
         open.margin = Some(0.0);
         let wide = crate::plan::plan(&open);
         if wide.reachable {
-            // The band-less path touches corners and runs along edges, where "the other
-            // side" of a gap is not defined; a hair-thin band keeps it off them (a gap
-            // that only a zero band passes, a diagonal pixel step, keeps the first path).
-            open.margin = Some(THIN_BAND.min(plan.margin / 2.0));
-            let thin = crate::plan::plan(&open);
-            let path = if thin.reachable { &thin.path } else { &wide.path };
-            return Some(door(scene, plan.margin, &edges, path));
+            return Some(door(scene, plan.margin, &edges, &wide.path));
         }
     }
     Some(walled_in(scene))
@@ -162,6 +157,12 @@ fn nearest_on(p: Point, a: Point, b: Point) -> Point {
         return a;
     }
     a + ab * ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
+}
+
+/// Whether `p` is blocked: in an obstacle's solid part or, in a bounded scene, off the map.
+fn blocked_at(scene: &Scene, p: Point) -> bool {
+    let off = p.x < 0.0 || p.y < 0.0 || p.x > scene.width || p.y > scene.height;
+    (scene.bounded && off) || solid_at(scene, p).is_some()
 }
 
 /// The scene obstacle whose solid part (outer ring minus its holes) contains `p`.
@@ -276,15 +277,38 @@ fn door(scene: &Scene, margin: f64, edges: &[Edge], path: &[Point]) -> Why {
             .filter(|(p, q, _)| bb.overlaps(&Bbox::of(&[*p, *q])))
             .collect();
         let n = (dist(a, b) / step).ceil().max(1.0) as usize;
-        for s in 0..=n {
-            let p = a + (b - a) * (s as f64 / n as f64);
-            let Some((q1, o1)) = local
+        let normal = {
+            let d = b - a;
+            let len = d.norm();
+            if len > 0.0 {
+                crate::geom::Vector::new(-d.y / len, d.x / len)
+            } else {
+                crate::geom::Vector::new(0.0, 1.0)
+            }
+        };
+        let nearest = |p: Point| {
+            local
                 .iter()
                 .map(|&&(u, v, o)| (nearest_on(p, u, v), o))
                 .min_by(|x, y| dist(p, x.0).total_cmp(&dist(p, y.0)))
-            else {
+        };
+        for s in 0..=n {
+            let mut p = a + (b - a) * (s as f64 / n as f64);
+            let Some((mut q1, mut o1)) = nearest(p) else {
                 continue;
             };
+            if dist(p, q1) < OFF_GEOMETRY / 2.0 {
+                // On the geometry: step off it, across the path, to the free side.
+                let Some(off) = [1.0, -1.0]
+                    .iter()
+                    .map(|k| p + normal * (k * OFF_GEOMETRY))
+                    .find(|&q| !blocked_at(scene, q))
+                else {
+                    continue;
+                };
+                p = off;
+                (q1, o1) = nearest(p).unwrap_or((q1, o1));
+            }
             if dist(p, q1) >= margin {
                 continue; // outside the band here: not in a closed gap
             }
