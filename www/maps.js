@@ -189,11 +189,11 @@ function drawWhy(ctx, view, app) {
   ctx.setLineDash([]);
   for (const i of why.obstacles) {
     const o = /** @type {any} */ (s.obstacles[i]);
-    const ring = Array.isArray(o) ? o : o?.outer;
-    if (!ring || ring.length < 2) continue;
+    // A wall with rooms: its solid part only (the rooms cut out, even-odd), not its outline.
+    const rings = Array.isArray(o) ? [o] : o?.outer ? [o.outer, ...(o.holes ?? [])] : [];
     ctx.beginPath();
-    path(ring);
-    ctx.fill();
+    for (const ring of rings) if (ring.length >= 2) path(ring);
+    ctx.fill('evenodd');
     ctx.stroke();
   }
   if (why.map_edge) {

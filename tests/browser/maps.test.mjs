@@ -278,3 +278,28 @@ for (const viewport of [
     await context.close();
   });
 }
+
+test('a map whose rooms have no door says which end is walled in and marks the wall, not the whole map', async () => {
+  const { page, problems, context } = await open();
+  await chooseMap(page, [pgmFile(false), yamlFile]);
+  assert.match(await summaryText(page), /no path: the (start|goal) is in a closed room of obstacle 0$/);
+  const why = await page.evaluate(() => window.turnpath.plan.why);
+  assert.equal(why.kind, 'walled_in');
+  assert.deepEqual(why.obstacles, [0]);
+  assert.match(
+    await page.locator('#why-note').textContent(),
+    /Try: move the (start|goal) into the (start|goal)’?'?s area, or open a door in obstacle 0\./,
+  );
+  // The wall is marked: red on its solid part, the rooms (most of the map) left clear.
+  const red = await redPixels(page);
+  const box = await page.evaluate(() => {
+    const a = window.turnpath;
+    const [x0, y0] = a.view.toScreen(0, 0);
+    const [x1, y1] = a.view.toScreen(a.editor.scene.width, a.editor.scene.height);
+    return Math.abs((x1 - x0) * (y1 - y0)) * a.view.dpr ** 2;
+  });
+  assert.ok(red > 500 && red < box * 0.5, `${red} red pixels of ${box}`);
+  await screenshot(page, 'maps-why-walled-1280');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
