@@ -4,7 +4,7 @@
 // planner in the next animation frame and drawn when its plan arrives.
 import { loadEngine, messageOf, detectionLimits, startingLayers } from './engine.js';
 import { Editor } from './editor.js';
-import { View } from './view.js';
+import { View, unitOf } from './view.js';
 import { draw, setStageColour } from './render.js';
 import { Input } from './input.js';
 import { setupControls, syncControls, syncItems } from './controls.js';
@@ -409,6 +409,7 @@ export class App {
     const s = this.editor.scene;
     const dims = `${s.width}x${s.height}`;
     if (why === 'load' || dims !== this.dims) this.fit(); // a new map, or undo back to one of another size
+    el('reg-unit').textContent = unitOf(s) || 'units'; // the radius is in the map's units (the paper's have no name)
     this.dims = dims;
     if (why === 'settings') {
       // A setting the engine refuses (it says why, at once: set_scene checks the fields
