@@ -150,3 +150,48 @@ test('presentation mode shows the stage views enlarged, and puts them back', asy
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the stage views draw a y-up map the way up the map is drawn', async () => {
+  const { page, problems, context } = await open();
+  /** Correlation of the dark pixels' x and y in the first stage view (Gray). */
+  const slope = () =>
+    page.evaluate(() => {
+      const c = document.querySelector('#teach-explain .teach-stage-canvas');
+      const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      let n = 0,
+        sx = 0,
+        sy = 0,
+        sxy = 0,
+        sxx = 0;
+      for (let y = 0; y < c.height; y++)
+        for (let x = 0; x < c.width; x++) {
+          if (d[4 * (y * c.width + x)] > 100) continue;
+          n++;
+          sx += x;
+          sy += y;
+          sxy += x * y;
+          sxx += x * x;
+        }
+      return n > 50 ? (sxy / n - (sx / n) * (sy / n)) / (sxx / n - (sx / n) ** 2) : null;
+    });
+  await page.locator('#learn-open').click();
+  await page.locator('#teach-explain > summary').click();
+  // Case 2 in pixels (y down): the obstacles run from top left to bottom right on screen.
+  await page.waitForSelector('#teach-explain .teach-stage-canvas');
+  await frames(page, 3);
+  const down = await slope();
+  assert.ok(down > 0, `y down: slope ${down}`);
+  // The paper's Case 2 (y up): bottom left to top right, as the main canvas draws it.
+  await page.selectOption('#example', 'case2-paper');
+  await settled(page);
+  // The view redraws after the new map's plan lands (the teaching panel's hook).
+  let up = await slope();
+  for (let i = 0; i < 40 && !(up < 0); i++) {
+    await frames(page, 3);
+    up = await slope();
+  }
+  assert.ok(up < 0, `y up: slope ${up}`);
+  await screenshot(page, 'paper-stage-yup-1280');
+  assert.deepEqual(problems, []);
+  await context.close();
+});

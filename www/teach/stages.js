@@ -154,6 +154,7 @@ export function createStages(shared) {
   /** @param {string} id */
   function show(id) {
     const view = views.find((v) => v.id === id) ?? views[0];
+    yUp = shared.scene()?.y_up === true;
     current = view.id;
     if (anim !== null) cancelAnimationFrame(anim);
     anim = null;
@@ -264,13 +265,21 @@ function hue(j) {
   return `hsl(${(j * 67) % 360} 70% 40%)`;
 }
 
-/** World → canvas for a w×h box. @param {number} w @param {number} h @param {number} [x0] @param {number} [y0] */
+/**
+ * Whether the map being shown has y up (the paper's figures): every map view is drawn
+ * upside down from its pixel rows then, as the main canvas draws it (labels stay upright:
+ * only positions flip). Set by `show` for the view it draws.
+ */
+let yUp = false;
+
+/** World → canvas for a w×h box (y flipped on y-up maps). @param {number} w @param {number} h @param {number} [x0] @param {number} [y0] */
 function fitBox(w, h, x0 = 0, y0 = 0) {
   const s = Math.min((W - 8) / Math.max(w, 1e-9), (H - 8) / Math.max(h, 1e-9));
   const ox = (W - w * s) / 2;
   const oy = (H - h * s) / 2;
+  const flip = yUp;
   return (/** @type {number} */ x, /** @type {number} */ y) =>
-    /** @type {Pt} */ ([ox + (x - x0) * s, oy + (y - y0) * s]);
+    /** @type {Pt} */ ([ox + (x - x0) * s, oy + (flip ? h - (y - y0) : y - y0) * s]);
 }
 
 /**
@@ -298,7 +307,10 @@ function raster(c, e, method, shade) {
   og.putImageData(img, 0, 0);
   const s = Math.min(W / w, H / h);
   c.imageSmoothingEnabled = false;
+  c.save();
+  if (yUp) c.setTransform(1, 0, 0, -1, 0, H); // rows bottom-up, as fitBox flips positions
   c.drawImage(off, (W - w * s) / 2, (H - h * s) / 2, w * s, h * s);
+  c.restore();
   return true;
 }
 
