@@ -107,6 +107,9 @@ pub struct Plan {
     pub reachable: bool,
     /// Why there is no path, in words (None when reachable).
     pub reason: Option<String>,
+    /// Why there is no path, as data: the blocking obstacle or closed door, a point to
+    /// mark and a suggestion (see [`crate::why`]; None when reachable).
+    pub why: Option<crate::why::Why>,
     /// Node indices of the shortest path, D1 … Dk.
     pub path_nodes: Vec<u32>,
     /// The shortest path as points, start to goal (pixel-area frame).
@@ -346,6 +349,7 @@ fn finish_plan(
     let t3 = now();
     let mut p = Plan {
         reason: None,
+        why: None,
         reachable,
         path_nodes: result.path_nodes,
         path,
@@ -386,6 +390,7 @@ fn finish_plan(
     p.visible = graph.edges;
     p.lengths = graph.lengths;
     p.blocked = graph.blocked;
+    p.why = crate::why::diagnose(scene, &p);
     p
 }
 
@@ -477,7 +482,7 @@ impl Plan {
     /// nodes' passes) and `forbidden_edges` the examined segments the forbidden-path test
     /// rejected (the exact build examines only segments tangent at both ends, the paper's
     /// every pair). With smoothing a `"smooth":{"length":…,"arcs":n,"infeasible":[…]}`
-    /// member follows.
+    /// member follows; with no path a `"why":{…}` member (see [`crate::why::Why::to_json`]).
     pub fn to_json(&self) -> String {
         self.json(None)
     }
@@ -504,6 +509,7 @@ impl Plan {
                 arcs: s.arcs.len(),
                 infeasible: s.infeasible.iter().map(|c| c.reason.as_str()).collect(),
             }),
+            why: self.why.as_ref().map(|w| w.to_value()),
             timing_ms: t.map(|t| TimingJson {
                 total: Num(t.total),
                 obstacles: Num(t.obstacles),
@@ -531,6 +537,8 @@ struct PlanJson<'a> {
     expanded: usize,
     #[serde(skip_serializing_if = "Option::is_none")]
     smooth: Option<SmoothJson<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    why: Option<serde_json::Value>,
     #[serde(skip_serializing_if = "Option::is_none")]
     timing_ms: Option<TimingJson>,
 }
