@@ -642,7 +642,8 @@ mod properties {
     }
 
     fn vehicle() -> impl Strategy<Value = Vehicle> {
-        // Valid vehicles only (decode validates): tread below r·cot(φmax).
+        // Valid vehicles only (decode validates): tread below r·cot(φmax), and 0 or at
+        // least the 1 mm the numeric contract allows.
         (
             0.1f64..5.0,
             0.0f64..0.9,
@@ -655,7 +656,12 @@ mod properties {
                 |(wheelbase_m, tread_share, max_steer_deg, length_m, width_m, turn_angle_deg)| {
                     Vehicle {
                         wheelbase_m,
-                        tread_m: tread_share * wheelbase_m / max_steer_deg.to_radians().tan(),
+                        tread_m: if tread_share < 0.01 {
+                            0.0
+                        } else {
+                            (tread_share * wheelbase_m / max_steer_deg.to_radians().tan())
+                                .max(0.001)
+                        },
                         max_steer_deg,
                         length_m,
                         width_m,
