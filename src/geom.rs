@@ -303,6 +303,30 @@ pub fn segment_enters_convex(u: Point, v: Point, poly: &[Point]) -> bool {
 /// nonzero-winding) polygon of any shape (exact crossings; the pieces between boundary
 /// contacts are classified at their midpoints).
 pub fn segment_enters_polygon(u: Point, v: Point, poly: &[Point]) -> bool {
+    segment_enters_polygon_among(
+        u,
+        v,
+        poly,
+        0..poly.len(),
+        |i| poly.iter().filter(|&&q| q == poly[i]).count() > 1,
+        |p| point_strictly_inside_nonzero(p, poly),
+    )
+}
+
+/// [`segment_enters_polygon`] looking only at the edges `edges` (edge i runs from vertex i
+/// to i + 1), which must include every edge that meets the closed segment `u v`: an
+/// index over a big polygon passes the edges near the segment. `repeated(i)` says whether
+/// vertex i occurs more than once in the polygon (a room bridge's ends), and
+/// `strictly_inside(p)` whether a point of the segment lies strictly inside the polygon
+/// (asked only where no listed edge decides).
+pub fn segment_enters_polygon_among<E: Iterator<Item = usize> + Clone>(
+    u: Point,
+    v: Point,
+    poly: &[Point],
+    edges: E,
+    repeated: impl Fn(usize) -> bool,
+    strictly_inside: impl Fn(Point) -> bool,
+) -> bool {
     let n = poly.len();
     if u == v || n < 3 {
         return false;
@@ -322,7 +346,7 @@ pub fn segment_enters_polygon(u: Point, v: Point, poly: &[Point]) -> bool {
             (p - u).dot(&d) / len2
         }
     };
-    for i in 0..n {
+    for i in edges.clone() {
         let (a, b) = (poly[i], poly[(i + 1) % n]);
         if segments_cross_properly(u, v, a, b) {
             return true;
@@ -354,15 +378,18 @@ pub fn segment_enters_polygon(u: Point, v: Point, poly: &[Point]) -> bool {
         for (end, towards) in [(w[0], p1), (w[1], p0)] {
             let here = point_at(end);
             match end.1 {
-                Some(i) if poly.iter().filter(|&&q| q == here).count() == 1 => {
+                Some(i) if !repeated(i) => {
                     let (mut prev, mut next) = (poly[(i + n - 1) % n], poly[(i + 1) % n]);
                     if !ccw {
                         std::mem::swap(&mut prev, &mut next);
                     }
                     return runs_into_interior(here, prev, next, towards);
                 }
-                None if !(0..n).any(|j| on_segment(here, poly[j], poly[(j + 1) % n])) => {
-                    return point_strictly_inside_nonzero(here, poly);
+                None if !edges
+                    .clone()
+                    .any(|j| on_segment(here, poly[j], poly[(j + 1) % n])) =>
+                {
+                    return strictly_inside(here);
                 }
                 _ => {}
             }
@@ -370,7 +397,10 @@ pub fn segment_enters_polygon(u: Point, v: Point, poly: &[Point]) -> bool {
         for (end, towards) in [(w[0], p1), (w[1], p0)] {
             let here = point_at(end);
             if end.1.is_none() {
-                if let Some(j) = (0..n).find(|&j| on_segment(here, poly[j], poly[(j + 1) % n])) {
+                if let Some(j) = edges
+                    .clone()
+                    .find(|&j| on_segment(here, poly[j], poly[(j + 1) % n]))
+                {
                     let side = orient(poly[j], poly[(j + 1) % n], towards);
                     let inward = if ccw {
                         Orientation::CounterClockwise
@@ -383,7 +413,7 @@ pub fn segment_enters_polygon(u: Point, v: Point, poly: &[Point]) -> bool {
         }
         // A piece between repeated vertices (a band's room bridge): its midpoint decides.
         let m = u + d * ((w[0].0 + w[1].0) * 0.5);
-        point_strictly_inside_nonzero(m, poly)
+        strictly_inside(m)
     })
 }
 

@@ -57,10 +57,26 @@ pub(super) fn general_edges_from_node(
         return;
     }
     let pu = g.nodes[u];
+    // On demand, only corners a path can turn at (the full build keeps the edges along
+    // the outline to the other corners, which the teaching layers draw).
+    let on_demand = first == 0;
+    let skip = |pv: Option<(u32, u32)>| {
+        on_demand && pv.is_some_and(|pv| !turns(inflated, &index.reversed, pv))
+    };
+    if skip(g.node_polygon[u]) {
+        return;
+    }
     let nbu = g.node_polygon[u].map(|pv| neighbours_of(inflated, pv));
     index.work += (k - first) as u64;
+    let mut targets: Vec<usize> = Vec::new();
+    // An on-demand pass from a corner leaves out the start and the goal: their own passes
+    // find those edges (and their long segments are the costly ones).
+    let corner_on_demand = on_demand && u != 0 && u != k - 1;
     for v in first..k {
-        if v == u || g.blocked[v] {
+        if v == u || g.blocked[v] || (corner_on_demand && (v == 0 || v == k - 1)) {
+            continue;
+        }
+        if skip(g.node_polygon[v]) {
             continue;
         }
         let pv = g.nodes[v];
@@ -75,16 +91,74 @@ pub(super) fn general_edges_from_node(
                 continue;
             }
         }
+        targets.push(v);
+    }
+    if on_demand {
+        nearest_along_axes(pu, &g.nodes, &mut targets);
+    }
+    for v in targets {
+        let pv = g.nodes[v];
         g.candidates += 1;
         // Tested from the lower-numbered end, as the full build does, so an on-demand
-        // pass finds exactly the full graph's edges (the test must not depend on which
-        // end asks: near a bridge's crossing the two directions could round apart).
+        // pass finds the full graph's edges (the test must not depend on which end asks:
+        // near a bridge's crossing the two directions could round apart).
         let (a, b) = if u < v { (pu, pv) } else { (pv, pu) };
         if pu == pv || !index.segment_blocked(a, b, [u32::MAX, u32::MAX]) {
             push_edge(g, u, v);
         } else {
             g.forbidden += 1;
         }
+    }
+}
+
+/// Whether a shortest path can turn at vertex `pv`: the obstacle's corner there is
+/// convex (its interior angle under 180°). At a reflex or straight corner the free space
+/// is a wedge of at most 180°, where a path gains nothing by bending, and no segment
+/// tangent at both ends reaches it from the free side, so its pass and the tests towards
+/// it can only fail (a comb's tooth gaps made half of all tests).
+fn turns(inflated: &[Polygon], reversed: &[bool], pv: (u32, u32)) -> bool {
+    let (prev, next) = neighbours_of(inflated, pv);
+    let w = inflated[pv.0 as usize][pv.1 as usize];
+    let convex = if reversed[pv.0 as usize] {
+        Orientation::Clockwise
+    } else {
+        Orientation::CounterClockwise
+    };
+    orient(prev, w, next) == convex
+}
+
+/// The targets of an on-demand pass from `p` that are worth a segment test: of those
+/// straight along an axis from `p` only the nearest in each of the four directions (all
+/// of them at that distance). A farther one's segment runs through the nearest, which the
+/// search reaches for the same length and whose own pass goes on along the line. Maps
+/// and combs line their corners up along axes: a tooth's tip otherwise tested a segment
+/// to every other tip, each running past all the tips between (O(n) passes of O(n)
+/// segments of O(n)). Other directions are rarely shared and kept as they are.
+fn nearest_along_axes(p: Point, nodes: &[Point], targets: &mut Vec<usize>) {
+    // Per direction (+x, −x, +y, −y): the nearest distance and the targets at it.
+    let mut best: [(f64, Vec<usize>); 4] = Default::default();
+    for b in best.iter_mut() {
+        b.0 = f64::INFINITY;
+    }
+    targets.retain(|&v| {
+        let d = nodes[v] - p;
+        let (slot, dist) = match (d.x, d.y) {
+            (x, y) if y == 0.0 && x > 0.0 => (0, x),
+            (x, y) if y == 0.0 && x < 0.0 => (1, -x),
+            (x, y) if x == 0.0 && y > 0.0 => (2, y),
+            (x, y) if x == 0.0 && y < 0.0 => (3, -y),
+            _ => return true,
+        };
+        let b = &mut best[slot];
+        if dist < b.0 {
+            *b = (dist, vec![v]);
+        } else if dist == b.0 {
+            b.1.push(v);
+        }
+        false
+    });
+    for (_, vs) in best {
+        targets.extend(vs);
     }
 }
 

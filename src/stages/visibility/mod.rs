@@ -58,7 +58,8 @@
 
 use crate::geom::{
     into_interior, orient, orient_value, point_strictly_inside_nonzero, segment_enters_convex,
-    segment_enters_polygon, segments_cross_properly, Bbox, Orientation, Point, Polygon, Vector,
+    segment_enters_polygon, segment_enters_polygon_among, segments_cross_properly, Bbox,
+    Orientation, Point, Polygon, Vector,
 };
 
 /// Which forbidden-path test builds the visibility graph.
@@ -92,6 +93,7 @@ impl VisibilityMethod {
 
 mod cache;
 mod concave;
+mod edges;
 mod explain;
 mod grid;
 mod lazy;
@@ -173,6 +175,10 @@ pub struct ObstacleIndex {
     /// Work done by the grid build so far (cells visited, polygons scanned, vertices), for
     /// its O(n² log n) budget.
     work: u64,
+    /// The big concave polygons' edges by cell (empty for convex obstacles).
+    edge_grid: edges::EdgeGrid,
+    /// Scratch for the edges near one segment.
+    near: Vec<u32>,
 }
 
 impl ObstacleIndex {
@@ -271,7 +277,12 @@ impl ObstacleIndex {
             stamp: vec![0; count],
             epoch: 0,
             work: 0,
+            edge_grid: edges::EdgeGrid::default(),
+            near: Vec::new(),
         };
+        if !convex {
+            index.edge_grid = edges::EdgeGrid::new(&index.polygons);
+        }
         if nx > 0 {
             let mut counts = vec![0u32; nx * ny];
             for b in &index.boxes {
@@ -420,7 +431,11 @@ impl ObstacleIndex {
                 let pi = self.cell_items[k] as usize;
                 if self.stamp[pi] != self.epoch {
                     self.stamp[pi] = self.epoch;
-                    self.work += self.polygons[pi].len() as u64;
+                    self.work += if self.edge_grid.covers(pi) {
+                        edges::BIG_POLYGON as u64
+                    } else {
+                        self.polygons[pi].len() as u64
+                    };
                     if f(self, pi) {
                         return true;
                     }
@@ -453,7 +468,10 @@ impl ObstacleIndex {
     pub fn segment_blocked(&mut self, u: Point, v: Point, skip: [u32; 2]) -> bool {
         let sb = Bbox::of(&[u, v]);
         let convex = self.convex;
-        self.for_each_polygon_near(u, v, |me, pi| {
+        let mut near = std::mem::take(&mut self.near);
+        self.edge_grid.edges_near(u, v, &mut near);
+        self.work += near.len() as u64;
+        let blocked = self.for_each_polygon_near(u, v, |me, pi| {
             if pi as u32 == skip[0] || pi as u32 == skip[1] || !me.boxes[pi].overlaps(&sb) {
                 return false;
             }
@@ -464,10 +482,22 @@ impl ObstacleIndex {
             let poly = &me.polygons[pi];
             if convex {
                 segment_enters_convex(u, v, poly)
+            } else if me.edge_grid.covers(pi) {
+                let g = &me.edge_grid;
+                segment_enters_polygon_among(
+                    u,
+                    v,
+                    poly,
+                    g.of_polygon(&near, pi),
+                    |i| g.repeated(pi, i),
+                    |p| g.strictly_inside(p, poly, pi),
+                )
             } else {
                 segment_enters_polygon(u, v, poly)
             }
-        })
+        });
+        self.near = near;
+        blocked
     }
 
     /// Whether polygon `qi`'s bounding circle lies wholly outside the double cone of

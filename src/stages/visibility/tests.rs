@@ -70,3 +70,90 @@ fn exact_graph_matches_naive_on_a_small_scene() {
         assert!(naive.edges.contains(e), "{e:?}");
     }
 }
+
+/// A comb of `teeth` teeth on a bar (4 vertices a tooth, corners lined up along axes).
+fn comb(teeth: usize) -> Polygon {
+    let mut p = vec![pt(0.0, 30.0)];
+    for t in 0..teeth {
+        let x = 4.0 * t as f64;
+        p.extend([pt(x, 2.0), pt(x + 2.0, 2.0), pt(x + 2.0, 20.0)]);
+        if t + 1 < teeth {
+            p.push(pt(x + 4.0, 20.0));
+        }
+    }
+    p.push(pt(4.0 * teeth as f64 - 2.0, 30.0));
+    p
+}
+
+#[test]
+fn the_edge_grid_answers_as_the_whole_polygon_test() {
+    // Random segments between lattice points (many collinear with the teeth's edges and
+    // through their corners) on a comb big enough for the edge grid, in both orientations.
+    for reverse in [false, true] {
+        let mut poly = comb(30);
+        if reverse {
+            poly.reverse();
+        }
+        assert!(poly.len() > edges::BIG_POLYGON);
+        let mut idx = ObstacleIndex::new(std::slice::from_ref(&poly), false);
+        assert!(idx.edge_grid.covers(0));
+        let mut seed = 12345u64;
+        let mut next = |m: u64| {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 33) % m
+        };
+        for _ in 0..4000 {
+            let mut p = || pt(next(125) as f64 - 2.0, next(36) as f64 - 2.0);
+            let (u, v) = (p(), p());
+            assert_eq!(
+                idx.segment_blocked(u, v, [u32::MAX; 2]),
+                segment_enters_polygon(u, v, &idx.polygons[0].clone()),
+                "{u:?} {v:?} reverse {reverse}"
+            );
+            assert_eq!(
+                idx.edge_grid.strictly_inside(u, &idx.polygons[0], 0),
+                crate::geom::point_strictly_inside_nonzero(u, &idx.polygons[0]),
+                "{u:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_comb_is_answered_on_demand_with_the_full_graphs_length() {
+    // The teeth's tips line up: before the on-demand pass kept only the nearest corner
+    // along each axis and skipped reflex corners, the query ran past its budget and the
+    // full build took minutes at 10,000 vertices.
+    let poly = comb(150);
+    let (s, goal) = (pt(1.0, 0.5), pt(4.0 * 150.0 - 1.0, 40.0));
+    let full = build_visibility(
+        s,
+        goal,
+        std::slice::from_ref(&poly),
+        &VisibilityOptions {
+            convex: false,
+            ..Default::default()
+        },
+    );
+    let k = full.nodes.len();
+    let want = crate::stages::path::dijkstra(k, &full.edges, &full.lengths, false).length;
+    let mut lazy = LazyGraph::new(s, goal, std::slice::from_ref(&poly), false, None);
+    let nodes = lazy.nodes().to_vec();
+    let got = crate::stages::path::astar(&nodes, |u, out| {
+        lazy.neighbours(u, out);
+        !lazy.over_budget()
+    })
+    .expect("within the on-demand budget");
+    assert!(
+        (got.length - want).abs() <= 1e-9 * want,
+        "{} vs {want}",
+        got.length
+    );
+    assert!(
+        lazy.passes() < k / 2,
+        "{} passes over {k} nodes",
+        lazy.passes()
+    );
+}
