@@ -330,6 +330,17 @@ fn finish_plan(
     [t0, t1, t2]: [f64; 3],
     now: impl Fn() -> f64,
 ) -> Plan {
+    // An incomplete graph may hide the shortest path: no path is given rather than a
+    // possibly longer one.
+    let result = if graph.truncated {
+        SearchResult {
+            path_nodes: Vec::new(),
+            length: f64::INFINITY,
+            ..result
+        }
+    } else {
+        result
+    };
     let reachable = result.reachable();
     let path: Vec<Point> = result
         .path_nodes
@@ -383,14 +394,24 @@ fn finish_plan(
         lengths: Vec::new(),
         blocked: Vec::new(),
     };
-    if !reachable {
+    let truncated = graph.truncated;
+    if truncated {
+        p.reason = Some(format!(
+            "the map is too large to plan exactly: its {} corners and walls around rooms need \
+             more work than the planner allows; simplify the map (a larger corner tolerance) \
+             or plan a smaller part",
+            graph.nodes.len().saturating_sub(2)
+        ));
+    } else if !reachable {
         p.reason = Some(unreachable_reason(&p, &graph));
     }
     p.nodes = graph.nodes;
     p.visible = graph.edges;
     p.lengths = graph.lengths;
     p.blocked = graph.blocked;
-    p.why = crate::why::diagnose(scene, &p);
+    if !truncated {
+        p.why = crate::why::diagnose(scene, &p);
+    }
     p
 }
 

@@ -24,9 +24,14 @@ pub(super) fn build_exact_general(
     // Whether the sweep can take over (asked once, the first time the budget runs out).
     let mut sweepable: Option<bool> = None;
     index.work = 0;
+    let cap = WorkBudget::new(k, MAX_GRID_WORK_PER_N2_LOG_N);
     for u in 0..k {
         general_edges_from_node(g, index, inflated, u, u + 1);
         g.grid_work = budget.fraction(index.work);
+        if index.work > cap.limit {
+            g.truncated = true;
+            return;
+        }
         if index.work > budget.limit
             && *sweepable.get_or_insert_with(|| {
                 index
@@ -93,7 +98,7 @@ pub(super) fn general_edges_from_node(
         }
         targets.push(v);
     }
-    if on_demand {
+    if on_demand && !index.bridged {
         nearest_along_axes(pu, &g.nodes, &mut targets);
     }
     for v in targets {
@@ -133,7 +138,10 @@ fn turns(inflated: &[Polygon], reversed: &[bool], pv: (u32, u32)) -> bool {
 /// search reaches for the same length and whose own pass goes on along the line. Maps
 /// and combs line their corners up along axes: a tooth's tip otherwise tested a segment
 /// to every other tip, each running past all the tips between (O(n) passes of O(n)
-/// segments of O(n)). Other directions are rarely shared and kept as they are.
+/// segments of O(n)). Other directions are rarely shared and kept as they are. Not used
+/// where a polygon has a room bridged in: a bridge's ends are rounded a few ulps into
+/// the wall and a room's rim belongs to another region, so such a corner on the line
+/// need not carry the line on (a random room map found a longer path).
 fn nearest_along_axes(p: Point, nodes: &[Point], targets: &mut Vec<usize>) {
     // Per direction (+x, −x, +y, −y): the nearest distance and the targets at it.
     let mut best: [(f64, Vec<usize>); 4] = Default::default();

@@ -133,7 +133,15 @@ pub struct VisibilityGraph {
     pub swept: bool,
     /// The grid build's work as a fraction of n² ⌈log₂ n⌉ (0 for the other builds).
     pub grid_work: f64,
+    /// The build stopped at its work cap ([`MAX_GRID_WORK_PER_N2_LOG_N`]) before testing
+    /// every pair: the graph is incomplete, and the planner says the map is too large
+    /// instead of giving a path that may not be the shortest.
+    pub truncated: bool,
 }
+
+/// The most work (per n² ⌈log₂ n⌉) the concave grid build may spend where the rotational
+/// sweep cannot take over (walls around rooms: their bridges are not simple polygons).
+pub const MAX_GRID_WORK_PER_N2_LOG_N: f64 = 16.0 * GRID_WORK_PER_N2_LOG_N;
 
 /// The nodes joined to `node` by `edges` (pairs of node indices), sorted, each once.
 pub fn neighbours(edges: &[[u32; 2]], node: u32) -> Vec<u32> {
@@ -179,6 +187,8 @@ pub struct ObstacleIndex {
     edge_grid: edges::EdgeGrid,
     /// Scratch for the edges near one segment.
     near: Vec<u32>,
+    /// Some polygon visits a point twice (a room's bridge): see `nearest_along_axes`.
+    bridged: bool,
 }
 
 impl ObstacleIndex {
@@ -279,7 +289,15 @@ impl ObstacleIndex {
             work: 0,
             edge_grid: edges::EdgeGrid::default(),
             near: Vec::new(),
+            bridged: false,
         };
+        if !convex {
+            index.bridged = index.polygons.iter().any(|p| {
+                let mut seen = std::collections::HashSet::with_capacity(p.len());
+                !p.iter()
+                    .all(|q| seen.insert((q.x.to_bits(), q.y.to_bits())))
+            });
+        }
         if !convex {
             index.edge_grid = edges::EdgeGrid::new(&index.polygons);
         }
