@@ -32,7 +32,7 @@ for (const kind of kinds) {
   }
 }
 const files = scenes.map((s) => s.file);
-// Each engine's raw figures (wall and CPU) go to stderr, which run.sh keeps in target/bench.log.
+// Each engine's raw figures (wall and CPU) go to stderr, which run.sh keeps in target/bench/bench.log.
 const jsonLines = (out) => out.split("\n").filter((l) => l.startsWith("{")).map((l) => { console.error(l); return JSON.parse(l); });
 const run = (cmd, args) => execFileSync(cmd, args, { cwd: root, encoding: "utf8", stdio: ["ignore", "pipe", "inherit"], maxBuffer: 1 << 26 });
 
@@ -120,7 +120,7 @@ const ms = (o, key) => o[`${key.replace(/_ms$/, "")}_cpu_ms`] ?? o[key];
 const agree = (a, b) => a !== null && b !== null && Math.abs(a - b) <= TOL * Math.max(Math.abs(a), Math.abs(b));
 const flags = [];
 console.log("\n### Planner vs Polyanya (same scenes, same run)\n");
-console.log("turnpath: whole `plan` (obstacles, on-demand visibility graph, A*), a fresh planner each time; re-plan: the goal moved on the same obstacles (the query graph reused). Polyanya 0.18 (`default-features = false`): triangulate, merge and bake the navmesh, then one query; query alone; the same moved-goal query. Times are CPU ms of the measuring thread (means over batches of runs; wall-clock medians are in target/bench.log; turnpath's wasm plan includes the Engine's set_scene), since the machine may be shared; native = release build, wasm = Node " + process.version + " (turnpath's wasm-bindgen Engine; Polyanya as wasm32-wasip1 under `node:wasi`). Scenes: `disjoint` = the grid of decagons, `random` = random convex polygons kept disjoint by rejection; start and goal at opposite corners, margin 0. Polyanya works in f32; its length here is its corner sequence measured in the scene's f64 coordinates.\n");
+console.log("turnpath: whole `plan` (obstacles, on-demand visibility graph, A*), a fresh planner each time; re-plan: the goal moved on the same obstacles (the query graph reused). Polyanya 0.18 (`default-features = false`): triangulate, merge and bake the navmesh, then one query; query alone; the same moved-goal query. Times are CPU ms of the measuring thread (means over batches of runs; wall-clock medians are in target/bench/bench.log; turnpath's wasm plan includes the Engine's set_scene), since the machine may be shared; native = release build, wasm = Node " + process.version + " (turnpath's wasm-bindgen Engine; Polyanya as wasm32-wasip1 under `node:wasi`). Scenes: `disjoint` = the grid of decagons, `random` = random convex polygons kept disjoint by rejection; start and goal at opposite corners, margin 0. Polyanya works in f32; its length here is its corner sequence measured in the scene's f64 coordinates.\n");
 console.log("| scene | vertices | turnpath plan ms | Polyanya bake + query ms (query alone) | turnpath ÷ Polyanya | turnpath re-plan ms vs Polyanya query ms (moved goal) | wasm: turnpath plan ms | wasm: Polyanya bake + query ms (query alone) | wasm: turnpath ÷ Polyanya | wasm: re-plan ms vs query ms | turnpath length | Polyanya length |");
 console.log("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
 scenes.forEach((s, i) => {

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # `make bench`: every benchmark piece in one run, on this machine, as one Markdown report.
 # Each piece prints a Markdown section (### title + table) on stdout; their chatter goes to
-# target/bench.log. The report is also written to target/bench.md.
+# target/bench/bench.log. The report is also written to target/bench/bench.md.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-mkdir -p target
-log=target/bench.log
-out=target/bench.md
+mkdir -p target/bench
+log=target/bench/bench.log
+out=target/bench/bench.md
 : > "$log"
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
 {
@@ -41,6 +41,24 @@ piece map-native cargo bench --bench map
 [ -f benches/pyvisgraph_plan.py ] && piece pyvisgraph python3 benches/pyvisgraph_plan.py
 # Polyanya (bench-only crate benches/polyanya/), native and wasm32-wasip1, same scenes.
 [ -f benches/polyanya_plan.mjs ] && piece polyanya node benches/polyanya_plan.mjs
+# The shipped wasm's size (`make dist` built it above): what a visitor downloads, gzipped
+# as served (-n: no name or time in the header), beside wasm-opt -Oz's output, which
+# `make pkg` keeps only when it is smaller gzipped.
+wasm_size() {
+  local shipped=dist/pkg/turnpath_bg.wasm bindgen=target/wasm-opt/in.wasm opt=target/wasm-opt/opt.wasm
+  row() { [ -f "$2" ] && printf '| %s | %s | %s |\n' "$1" "$(wc -c < "$2")" "$(gzip -9n < "$2" | wc -c)"; }
+  [ -f "$shipped" ] || { echo "no $shipped" >&2; return 1; }
+  echo "### wasm size"
+  echo
+  echo "Bytes of the engine's wasm (\`make dist\`, opt-level s, name section removed); the budget is 300 KB (307,200 bytes) gzipped."
+  echo
+  echo "| file | bytes | gzip -9 bytes |"
+  echo "|---|---:|---:|"
+  row "wasm-bindgen output" "$bindgen"
+  row "wasm-opt -Oz output" "$opt"
+  row "shipped (dist/pkg/turnpath_bg.wasm)" "$shipped"
+}
+piece wasm-size wasm_size
 # The app in headless Chromium.
 [ -f benches/browser_bench.mjs ] && piece browser node benches/browser_bench.mjs
 echo "report: $out (full log: $log)"
