@@ -191,11 +191,23 @@ impl LazyGraph {
         self.passes
     }
 
-    /// The graph found so far: every node, the edges of the nodes that were expanded.
-    pub fn graph(&self) -> VisibilityGraph {
-        let mut g = self.graph.clone();
-        sort_edges(&mut g);
-        g
+    /// The graph found so far: every node, the edges of the nodes that were expanded
+    /// (sorted and each once, as [`build_visibility`] gives them).
+    pub fn graph(&mut self) -> VisibilityGraph {
+        // Sorted in place, not in a copy: the next call (after a re-plan moved the ends
+        // and ran a few passes) finds this sorted run followed by a short new tail, which
+        // the stable sort merges in linear time instead of sorting every edge again.
+        let g = &mut self.graph;
+        g.edges.sort();
+        g.edges.dedup();
+        let nodes = &g.nodes;
+        g.lengths.clear();
+        g.lengths.extend(
+            g.edges
+                .iter()
+                .map(|&[a, b]| (nodes[b as usize] - nodes[a as usize]).norm()),
+        );
+        g.clone()
     }
 }
 
