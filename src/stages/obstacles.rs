@@ -138,7 +138,13 @@ pub fn clean_polygon(poly: &[Point]) -> Polygon {
 /// already convex (keeping its vertex order), else its convex hull.
 pub fn convexify_polygon(poly: &[Point]) -> Polygon {
     let cleaned = clean_polygon(poly);
-    let hull = convex_hull(poly);
+    let hull = if cleaned.len() == poly.len() {
+        // Most inputs are convex already: their hull is then the polygon itself, so it
+        // is read off (what the hull would give, in the same order) instead of sorted.
+        hull_of_strictly_convex(&cleaned).unwrap_or_else(|| convex_hull(poly))
+    } else {
+        convex_hull(poly)
+    };
     if cleaned.len() == hull.len() && hull.len() >= 3 {
         let (a, h) = (signed_area2(&cleaned).abs(), signed_area2(&hull));
         if (a - h).abs() <= 1e-12 * h.abs() {
@@ -146,6 +152,45 @@ pub fn convexify_polygon(poly: &[Point]) -> Polygon {
         }
     }
     hull
+}
+
+/// When `p` (no repeated points) is strictly convex (every turn the same way, exactly,
+/// and its edges turn once around), its convex hull exactly as [`convex_hull`] gives it:
+/// counter-clockwise from the least point by (x, y). `None` otherwise.
+fn hull_of_strictly_convex(p: &[Point]) -> Option<Polygon> {
+    let n = p.len();
+    if n < 3 {
+        return None;
+    }
+    let turn = orient(p[n - 1], p[0], p[1]);
+    if turn == Orientation::Collinear
+        || (1..n).any(|i| orient(p[i - 1], p[i], p[(i + 1) % n]) != turn)
+    {
+        return None;
+    }
+    // Every turn is under a half-turn, so the edge direction sweeps round monotonically
+    // and its x component changes sign twice per full turn: twice means a simple polygon
+    // (a star's edges turn round more than once). Float differences keep their sign.
+    let dx: Vec<f64> = (0..n)
+        .map(|i| p[(i + 1) % n].x - p[i].x)
+        .filter(|&d| d != 0.0)
+        .collect();
+    let changes = (0..dx.len())
+        .filter(|&i| (dx[i] > 0.0) != (dx[(i + 1) % dx.len()] > 0.0))
+        .count();
+    if changes != 2 {
+        return None;
+    }
+    let mut h: Polygon = if turn == Orientation::CounterClockwise {
+        p.to_vec()
+    } else {
+        p.iter().rev().copied().collect()
+    };
+    let least = (0..n)
+        .min_by(|&a, &b| h[a].x.total_cmp(&h[b].x).then(h[a].y.total_cmp(&h[b].y)))
+        .unwrap_or(0);
+    h.rotate_left(least);
+    Some(h)
 }
 
 /// Build the obstacle model: clean, (convexify and merge until stable), band.
@@ -439,9 +484,12 @@ pub fn touching_groups(polys: &[Polygon]) -> Vec<Vec<usize>> {
 /// [`touching_groups`] with the exact contact test given.
 fn touching_groups_by(polys: &[Polygon], touch: fn(&[Point], &[Point]) -> bool) -> Vec<Vec<usize>> {
     let n = polys.len();
-    let boxes: Vec<Bbox> = polys.iter().map(|p| Bbox::of(p)).collect();
-    let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&a, &b| boxes[a].min_x.total_cmp(&boxes[b].min_x));
+    // The boxes in order of min_x, packed together: each box is compared with the later
+    // ones until their min_x passes its max_x (the pairs that overlap in x), reading
+    // consecutive memory. Groups are the connected components, so the order in which
+    // pairs are found does not change them.
+    let mut sorted: Vec<(Bbox, usize)> = polys.iter().map(|p| Bbox::of(p)).zip(0..n).collect();
+    sorted.sort_unstable_by(|a, b| a.0.min_x.total_cmp(&b.0.min_x).then(a.1.cmp(&b.1)));
     let mut parent: Vec<usize> = (0..n).collect();
     fn find(parent: &mut [usize], mut i: usize) -> usize {
         while parent[i] != i {
@@ -450,18 +498,18 @@ fn touching_groups_by(polys: &[Polygon], touch: fn(&[Point], &[Point]) -> bool) 
         }
         i
     }
-    let mut active: Vec<usize> = Vec::new();
-    for &i in &order {
-        active.retain(|&j| boxes[j].max_x >= boxes[i].min_x);
-        for &j in &active {
-            if boxes[i].overlaps(&boxes[j]) && touch(&polys[i], &polys[j]) {
-                let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
+    for (s, (bi, i)) in sorted.iter().enumerate() {
+        for (bj, j) in &sorted[s + 1..] {
+            if bj.min_x > bi.max_x {
+                break;
+            }
+            if bi.overlaps(bj) && touch(&polys[*i], &polys[*j]) {
+                let (ri, rj) = (find(&mut parent, *i), find(&mut parent, *j));
                 if ri != rj {
                     parent[ri.max(rj)] = ri.min(rj);
                 }
             }
         }
-        active.push(i);
     }
     let mut groups: Vec<Vec<usize>> = Vec::new();
     let mut slot = vec![usize::MAX; n];
@@ -503,6 +551,43 @@ mod tests {
         assert!(signed_area2(&c) < 0.0); // orientation kept
         assert_eq!(convexify_polygon(&p), c);
         assert!(clean_polygon(&[pt(0.0, 0.0), pt(1.0, 1.0), pt(2.0, 2.0)]).len() < 3);
+    }
+
+    #[test]
+    fn convex_inputs_take_the_hull_the_hull_routine_gives() {
+        // Both orientations, every starting vertex, a star (all turns one way, not
+        // convex), a concave dart and a polygon with two points on one vertical.
+        let ccw = vec![
+            pt(0.0, 0.0),
+            pt(4.0, -1.0),
+            pt(6.0, 2.0),
+            pt(3.0, 5.0),
+            pt(0.0, 3.0),
+        ];
+        let star: Vec<Point> = (0..5)
+            .map(|k| {
+                let a = std::f64::consts::TAU * (2 * k) as f64 / 5.0;
+                pt(10.0 * a.cos(), 10.0 * a.sin())
+            })
+            .collect();
+        let dart = vec![pt(0.0, 0.0), pt(4.0, 2.0), pt(0.0, 4.0), pt(1.0, 2.0)];
+        let upright = vec![pt(0.0, 0.0), pt(2.0, 0.0), pt(2.0, 2.0), pt(0.0, 2.0)];
+        for base in [ccw, upright] {
+            for rev in [false, true] {
+                for r in 0..base.len() {
+                    let mut p = base.clone();
+                    if rev {
+                        p.reverse();
+                    }
+                    p.rotate_left(r);
+                    assert_eq!(hull_of_strictly_convex(&p), Some(convex_hull(&p)), "{p:?}");
+                }
+            }
+        }
+        assert_eq!(hull_of_strictly_convex(&star), None);
+        assert_eq!(convexify_polygon(&star), convex_hull(&star));
+        assert_eq!(hull_of_strictly_convex(&dart), None);
+        assert_eq!(convexify_polygon(&dart), convex_hull(&dart));
     }
 
     #[test]
