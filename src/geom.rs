@@ -322,15 +322,37 @@ pub fn segment_enters_polygon(u: Point, v: Point, poly: &[Point]) -> bool {
             (p - u).dot(&d) / len2
         }
     };
+    // Each vertex's side of the line u v, found once (every test below that reads the
+    // line's side of a vertex asks this same exact predicate): an edge with both ends
+    // strictly on one side can neither cross u v nor touch it, and is passed over, which
+    // on a wall of a thousand edges skips nearly all of them.
+    let side0 = orient(u, v, poly[0]);
+    let mut side_a = side0;
     for i in 0..n {
         let (a, b) = (poly[i], poly[(i + 1) % n]);
-        if segments_cross_properly(u, v, a, b) {
-            return true;
+        let side_b = if i + 1 == n { side0 } else { orient(u, v, b) };
+        let (oa, ob) = (side_a, side_b);
+        side_a = side_b;
+        if oa == ob && oa != Orientation::Collinear {
+            continue;
         }
-        if on_segment(a, u, v) {
+        // segments_cross_properly(u, v, a, b), its first two orientations reused.
+        if oa != Orientation::Collinear && ob != Orientation::Collinear && oa != ob {
+            let (oc, od) = (orient(a, b, u), orient(a, b, v));
+            if oc != Orientation::Collinear && od != Orientation::Collinear && oc != od {
+                return true;
+            }
+        }
+        // on_segment(a, u, v): its orientation is oa.
+        if oa == Orientation::Collinear
+            && a.x >= u.x.min(v.x)
+            && a.x <= u.x.max(v.x)
+            && a.y >= u.y.min(v.y)
+            && a.y <= u.y.max(v.y)
+        {
             contacts.push((param(a), Some(i)));
         }
-        if orient(u, v, a) == Orientation::Collinear && orient(u, v, b) == Orientation::Collinear {
+        if oa == Orientation::Collinear && ob == Orientation::Collinear {
             let (ta, tb) = (param(a), param(b));
             along.push((ta.min(tb), ta.max(tb)));
         }
