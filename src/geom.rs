@@ -92,11 +92,12 @@ pub fn dist_point_segment(p: Point, a: Point, b: Point) -> f64 {
 
 /// Whether `p` lies on the closed segment `a b` (exact).
 pub fn on_segment(p: Point, a: Point, b: Point) -> bool {
-    orient(a, b, p) == Orientation::Collinear
-        && p.x >= a.x.min(b.x)
+    // The box first: it rejects most edges of a polygon without the exact predicate.
+    p.x >= a.x.min(b.x)
         && p.x <= a.x.max(b.x)
         && p.y >= a.y.min(b.y)
         && p.y <= a.y.max(b.y)
+        && orient(a, b, p) == Orientation::Collinear
 }
 
 /// Whether the open segments `a b` and `c d` cross at a single point interior to both
