@@ -20,7 +20,16 @@ pub(super) struct NodeScratch {
     pub(super) cands: Vec<(usize, usize)>,
     pub(super) occluders: Vec<(f64, f64)>,
     pub(super) near: Vec<usize>,
+    /// The scanned polygons' inscribed disks as (distance the polygon lies within,
+    /// angular interval), and the merged rings of occluders built from them.
+    pub(super) far: Vec<(f64, f64, f64)>,
+    pub(super) rings: Vec<(f64, Vec<(f64, f64)>)>,
 }
+
+/// Each ring of occluders reaches this many times farther than the one before it.
+const RING_STEP: f64 = 3.0;
+/// Most rings of occluders beyond the first.
+const MAX_RINGS: usize = 6;
 
 impl NodeScratch {
     pub(super) fn new(inflated: &[Polygon]) -> NodeScratch {
@@ -102,6 +111,20 @@ pub(super) fn clear_for_sweep(g: &mut VisibilityGraph) {
     g.swept = true;
 }
 
+/// The near occluders' reach r0 around a node: four times the grid's area per polygon
+/// as a length.
+pub(super) fn near_radius(index: &ObstacleIndex, polygons: usize) -> f64 {
+    4.0 * ((index.nx as f64 * index.ny as f64 * index.cell * index.cell) / polygons.max(1) as f64)
+        .sqrt()
+}
+
+/// Whether rings of far occluders pay: only where candidates can lie several rings out,
+/// on scenes at least RING_STEP² · r0 across (on small ones they cost more than they save).
+pub(super) fn rings_pay(index: &ObstacleIndex, r0: f64) -> bool {
+    let (wx, wy) = (index.nx as f64 * index.cell, index.ny as f64 * index.cell);
+    wx.hypot(wy) >= RING_STEP * RING_STEP * r0
+}
+
 /// The exact convex test's pass from node `u`: its tangent candidates among `targets`,
 /// each tested, the visible ones pushed as edges.
 pub(super) fn edges_from_node(
@@ -123,6 +146,8 @@ pub(super) fn edges_from_node(
         cands,
         occluders,
         near,
+        far,
+        rings,
     } = s;
     let pu = g.nodes[u];
     let own = g.node_polygon[u];
@@ -152,10 +177,7 @@ pub(super) fn edges_from_node(
     // interval enters it before reaching anything farther than r0, so such far
     // candidates are forbidden without a walk (float angles with a guard; a ray near
     // an interval's end is left to the exact test).
-    let r0 = 4.0
-        * ((index.nx as f64 * index.ny as f64 * index.cell * index.cell)
-            / inflated.len().max(1) as f64)
-            .sqrt();
+    let r0 = near_radius(index, inflated.len());
     occluders.clear();
     near.clear();
     index.polygons_within(pu, r0, near);
@@ -180,6 +202,7 @@ pub(super) fn edges_from_node(
     }
     merge_intervals(occluders);
     index.work += (index.polygons.len() + near.len()) as u64;
+    let use_rings = rings_pay(index, r0);
     let mut scanned = 0usize;
     for (qi, q) in index.polygons.iter().enumerate().skip(first_poly) {
         if qi == own_poly {
@@ -205,6 +228,21 @@ pub(super) fn edges_from_node(
             }
         }
         scanned += m;
+        // This polygon occludes what lies beyond it (see the rings below).
+        let rin = index.inner_radius[qi];
+        if use_rings && rin > 0.0 {
+            let (c, r) = index.circles[qi];
+            let dc = c - pu;
+            let d = dc.norm();
+            // Those wholly within r0 are near occluders already.
+            if d > rin && d + r >= r0 {
+                let th = dc.y.atan2(dc.x);
+                let half = (rin / d).asin();
+                let (before, key) = (occluders.len(), d + r);
+                push_interval(occluders, th - half, th + half);
+                far.extend(occluders.drain(before..).map(|(a, b)| (key, a, b)));
+            }
+        }
         edge_signs(pu, q, signs);
         for j in 0..m {
             let before = signs[(j + m - 1) % m];
@@ -214,6 +252,38 @@ pub(super) fn edges_from_node(
         }
     }
     index.work += scanned as u64;
+    // Rings of occluders beyond r0: ring i holds the near occluders and every scanned
+    // polygon's inscribed disk lying wholly within r0 · 3^(i+1) of u. A candidate at
+    // least that far whose direction is strictly inside one of them passes through that
+    // polygon's interior before reaching it, so it is forbidden without a walk (the
+    // polygon cannot hold the candidate: it lies nearer). This only skips segments the
+    // exact test would reject; float angles carry the same guard as the near occluders.
+    let mut used = 0;
+    if !far.is_empty() {
+        far.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        let mut taken = 0;
+        let mut reach = r0;
+        while used < MAX_RINGS && taken < far.len() {
+            reach *= RING_STEP;
+            if used == rings.len() {
+                rings.push((0.0, Vec::new()));
+            }
+            let (prev, rest) = rings.split_at_mut(used);
+            let ring = &mut rest[0];
+            ring.0 = reach;
+            ring.1.clear();
+            ring.1
+                .extend_from_slice(prev.last().map_or(&occluders[..], |p| &p.1[..]));
+            while taken < far.len() && far[taken].0 < reach {
+                ring.1.push((far[taken].1, far[taken].2));
+                taken += 1;
+            }
+            merge_intervals(&mut ring.1);
+            used += 1;
+        }
+        far.clear();
+    }
+    let rings = &rings[..used];
     if u != goal {
         cands.push((goal, usize::MAX));
     }
@@ -233,11 +303,18 @@ pub(super) fn edges_from_node(
         let skip_u = own.map_or(u32::MAX, |o| o.0);
         let skip_v = g.node_polygon[v].map_or(u32::MAX, |o| o.0);
         g.candidates += 1;
-        if !occluders.is_empty() {
+        if !occluders.is_empty() || !rings.is_empty() {
             let w = pv - pu;
-            if w.norm() >= r0 {
+            let dist = w.norm();
+            if dist >= r0 {
                 let th = w.y.atan2(w.x);
-                if covered(occluders, th, th) {
+                // The farthest ring the candidate lies beyond (each holds the ones before).
+                let ring = rings
+                    .iter()
+                    .rev()
+                    .find(|r| dist >= r.0)
+                    .map_or(&occluders[..], |r| &r.1[..]);
+                if covered(ring, th, th) {
                     g.forbidden += 1;
                     continue;
                 }

@@ -70,3 +70,65 @@ fn exact_graph_matches_naive_on_a_small_scene() {
         assert!(naive.edges.contains(e), "{e:?}");
     }
 }
+
+/// A scene big enough for the far occluder rings of the convex pass (about 1,200 convex
+/// polygons of 3 to 9 corners on a jittered grid, with gaps to see through): the grid
+/// build with them equals the rotational sweep, and a lazy graph expanded at every node
+/// finds the same edges. Native only: the sweep takes seconds in the wasm test runner.
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn far_occluder_rings_keep_every_edge() {
+    let mut seed = 777u64;
+    let mut next = || {
+        seed = (seed * 48271) % 2147483647;
+        seed as f64 / 2147483647.0
+    };
+    let mut obs: Vec<Polygon> = Vec::new();
+    for i in 0..35 {
+        for j in 0..35 {
+            let (cx, cy) = (
+                30.0 * i as f64 + 8.0 * next(),
+                30.0 * j as f64 + 8.0 * next(),
+            );
+            let (r, k, rot) = (
+                3.0 + 7.0 * next(),
+                3 + (next() * 7.0) as usize,
+                next() * 6.3,
+            );
+            obs.push(
+                (0..k)
+                    .map(|t| {
+                        let a = rot + std::f64::consts::TAU * t as f64 / k as f64;
+                        pt(cx + r * a.cos(), cy + r * a.sin())
+                    })
+                    .collect(),
+            );
+        }
+    }
+    let (s, g) = (pt(-5.0, -5.0), pt(1060.0, 1055.0));
+    let index = ObstacleIndex::new(&obs, true);
+    assert!(rings_pay(&index, near_radius(&index, obs.len())));
+    let grid = build_visibility(
+        s,
+        g,
+        &obs,
+        &VisibilityOptions::new(VisibilityMethod::Exact, true),
+    );
+    assert!(!grid.swept);
+    let sweep = build_visibility(
+        s,
+        g,
+        &obs,
+        &VisibilityOptions {
+            build: ExactBuild::Sweep,
+            ..VisibilityOptions::default()
+        },
+    );
+    assert_eq!(grid.edges, sweep.edges);
+    let mut lazy = LazyGraph::new(s, g, &obs, true, None);
+    let mut out = Vec::new();
+    for u in 0..lazy.len() {
+        lazy.neighbours(u, &mut out);
+    }
+    assert_eq!(lazy.graph().edges, grid.edges);
+}
