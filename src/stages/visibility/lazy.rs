@@ -38,6 +38,9 @@ pub struct LazyGraph {
     scratch: NodeScratch,
     /// The world box of a bounded scene: nodes outside it are blocked (see [`Self::new`]).
     world: Option<Bbox>,
+    /// How many of `graph.edges`, from the first, are sorted and each once (see
+    /// [`Self::graph`]).
+    sorted: usize,
 }
 
 /// Whether `p` lies outside the closed box `w` (exact comparisons).
@@ -75,6 +78,7 @@ impl LazyGraph {
             passes: 0,
             scratch: NodeScratch::new(inflated),
             world,
+            sorted: 0,
         };
         lazy.ends_passes();
         lazy
@@ -96,7 +100,15 @@ impl LazyGraph {
             g.blocked[i] = self.index.containing(g.nodes[i]).is_some()
                 || outside_world(&self.world, g.nodes[i]);
         }
-        g.edges.retain(|&[a, b]| a != 0 && b as usize != k - 1);
+        // Dropping edges keeps the order, so the sorted run shrinks by what it lost.
+        let (mut i, mut kept, sorted) = (0, 0, self.sorted);
+        g.edges.retain(|&[a, b]| {
+            let keep = a != 0 && b as usize != k - 1;
+            kept += usize::from(keep && i < sorted);
+            i += 1;
+            keep
+        });
+        self.sorted = kept;
         self.index.work = 0;
         self.passes = 0;
         self.ends_passes();
@@ -195,11 +207,30 @@ impl LazyGraph {
     /// (sorted and each once, as [`build_visibility`] gives them).
     pub fn graph(&mut self) -> VisibilityGraph {
         // Sorted in place, not in a copy: the next call (after a re-plan moved the ends
-        // and ran a few passes) finds this sorted run followed by a short new tail, which
-        // the stable sort merges in linear time instead of sorting every edge again.
+        // and ran a few passes) sorts only the new tail and merges it with the sorted run
+        // in linear time instead of sorting every edge again.
         let g = &mut self.graph;
-        g.edges.sort();
-        g.edges.dedup();
+        let sorted = self.sorted.min(g.edges.len());
+        if sorted < g.edges.len() {
+            g.edges[sorted..].sort_unstable();
+            let mut merged = Vec::with_capacity(g.edges.len());
+            let (old, new) = g.edges.split_at(sorted);
+            let (mut i, mut j) = (0, 0);
+            while i < old.len() || j < new.len() {
+                let e = if j == new.len() || (i < old.len() && old[i] <= new[j]) {
+                    i += 1;
+                    old[i - 1]
+                } else {
+                    j += 1;
+                    new[j - 1]
+                };
+                if merged.last() != Some(&e) {
+                    merged.push(e);
+                }
+            }
+            g.edges = merged;
+        }
+        self.sorted = g.edges.len();
         let nodes = &g.nodes;
         g.lengths.clear();
         g.lengths.extend(
