@@ -92,11 +92,12 @@ pub fn dist_point_segment(p: Point, a: Point, b: Point) -> f64 {
 
 /// Whether `p` lies on the closed segment `a b` (exact).
 pub fn on_segment(p: Point, a: Point, b: Point) -> bool {
-    orient(a, b, p) == Orientation::Collinear
-        && p.x >= a.x.min(b.x)
+    // The box first: it rejects most edges of a polygon without the exact predicate.
+    p.x >= a.x.min(b.x)
         && p.x <= a.x.max(b.x)
         && p.y >= a.y.min(b.y)
         && p.y <= a.y.max(b.y)
+        && orient(a, b, p) == Orientation::Collinear
 }
 
 /// Whether the open segments `a b` and `c d` cross at a single point interior to both
@@ -346,15 +347,31 @@ pub fn segment_enters_polygon_among<E: Iterator<Item = usize> + Clone>(
             (p - u).dot(&d) / len2
         }
     };
+    // An edge with both ends strictly on one side of the line u v can neither cross u v
+    // nor touch it, and is passed over (on a wall of a thousand edges, nearly all).
     for i in edges.clone() {
         let (a, b) = (poly[i], poly[(i + 1) % n]);
-        if segments_cross_properly(u, v, a, b) {
-            return true;
+        let (oa, ob) = (orient(u, v, a), orient(u, v, b));
+        if oa == ob && oa != Orientation::Collinear {
+            continue;
         }
-        if on_segment(a, u, v) {
+        // segments_cross_properly(u, v, a, b), its first two orientations reused.
+        if oa != Orientation::Collinear && ob != Orientation::Collinear && oa != ob {
+            let (oc, od) = (orient(a, b, u), orient(a, b, v));
+            if oc != Orientation::Collinear && od != Orientation::Collinear && oc != od {
+                return true;
+            }
+        }
+        // on_segment(a, u, v): its orientation is oa.
+        if oa == Orientation::Collinear
+            && a.x >= u.x.min(v.x)
+            && a.x <= u.x.max(v.x)
+            && a.y >= u.y.min(v.y)
+            && a.y <= u.y.max(v.y)
+        {
             contacts.push((param(a), Some(i)));
         }
-        if orient(u, v, a) == Orientation::Collinear && orient(u, v, b) == Orientation::Collinear {
+        if oa == Orientation::Collinear && ob == Orientation::Collinear {
             let (ta, tb) = (param(a), param(b));
             along.push((ta.min(tb), ta.max(tb)));
         }
