@@ -327,3 +327,39 @@ pub(super) fn edges_from_node(
         }
     }
 }
+
+/// Angle guard (radians) for the float occlusion shortcut.
+const ANGLE_GUARD: f64 = 1e-9;
+
+/// Add the angular interval [a, b] (b − a < π), split at ±π.
+fn push_interval(out: &mut Vec<(f64, f64)>, a: f64, b: f64) {
+    use std::f64::consts::PI;
+    if a < -PI {
+        out.push((a + 2.0 * PI, PI));
+        out.push((-PI, b));
+    } else if b > PI {
+        out.push((a, PI));
+        out.push((-PI, b - 2.0 * PI));
+    } else {
+        out.push((a, b));
+    }
+}
+
+/// Sort and merge intervals that overlap by more than the guard.
+fn merge_intervals(v: &mut Vec<(f64, f64)>) {
+    v.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(v.len());
+    for &(a, b) in v.iter() {
+        match out.last_mut() {
+            Some(last) if a < last.1 - ANGLE_GUARD => last.1 = last.1.max(b),
+            _ => out.push((a, b)),
+        }
+    }
+    *v = out;
+}
+
+/// Whether [a, b] lies strictly inside one merged interval, with the guard to spare.
+fn covered(v: &[(f64, f64)], a: f64, b: f64) -> bool {
+    let i = v.partition_point(|iv| iv.0 <= a - ANGLE_GUARD);
+    (i >= 1 && b + ANGLE_GUARD <= v[i - 1].1) || (i >= 2 && b + ANGLE_GUARD <= v[i - 2].1)
+}
