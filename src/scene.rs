@@ -53,7 +53,7 @@ pub mod movingai;
 pub mod occupancy;
 pub mod ros;
 pub mod svg;
-mod json;
+pub(crate) mod json; // crate-visible: [`json::Num`] prints numbers for every JSON writer
 mod strict;
 mod validate;
 

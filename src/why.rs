@@ -24,6 +24,7 @@ use crate::geom::{dist, point_strictly_inside_nonzero, pt, Bbox, Point};
 use crate::plan::Plan;
 use crate::scene::Scene;
 use crate::stages::visibility::outside_world;
+use serde::{Serialize, Serializer};
 
 /// What blocks the way.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -50,8 +51,15 @@ impl WhyKind {
     }
 }
 
-/// The diagnosis of a plan with no path.
-#[derive(Debug, Clone, PartialEq)]
+impl Serialize for WhyKind {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+/// The diagnosis of a plan with no path; its JSON form is the derived one (see
+/// [`Why::to_json`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Why {
     /// What blocks the way.
     pub kind: WhyKind,
@@ -62,7 +70,8 @@ pub struct Why {
     pub obstacles: Vec<usize>,
     /// Whether the map's edge is one side of the closed door (or the wall an end is near).
     pub map_edge: bool,
-    /// The point to mark: the end, or the middle of the closed door.
+    /// The point to mark: the end, or the middle of the closed door (`[x, y]` in JSON).
+    #[serde(serialize_with = "xy")]
     pub point: Point,
     /// The closed door's width in pixels (door_closed only).
     pub gap: Option<f64>,
@@ -75,26 +84,23 @@ pub struct Why {
 }
 
 impl Why {
-    /// `{"kind":…,"end":…,"obstacles":[…],"map_edge":…,"point":[x,y],"gap":w|null,
-    /// "in_band":…,"message":…,"suggestion":…}`.
+    /// `{"end":…,"gap":w|null,"in_band":…,"kind":…,"map_edge":…,"message":…,
+    /// "obstacles":[…],"point":[x,y],"suggestion":…}`: the fields above, keys sorted.
     pub fn to_json(&self) -> String {
+        // Through the JSON value, whose keys are sorted, so this text is the same as the
+        // plan JSON's embedded `why`.
         self.to_value().to_string()
     }
 
     /// [`Why::to_json`] as a JSON value (the plan's JSON embeds it).
     pub fn to_value(&self) -> serde_json::Value {
-        serde_json::json!({
-            "kind": self.kind.name(),
-            "end": self.end,
-            "obstacles": self.obstacles,
-            "map_edge": self.map_edge,
-            "point": [self.point.x, self.point.y],
-            "gap": self.gap,
-            "in_band": self.in_band,
-            "message": self.message,
-            "suggestion": self.suggestion,
-        })
+        // Numbers, strings and lists: serialising cannot fail (a non-finite gap is null).
+        serde_json::to_value(self).unwrap_or_default()
     }
+}
+
+fn xy<S: Serializer>(p: &Point, s: S) -> Result<S::Ok, S::Error> {
+    [p.x, p.y].serialize(s)
 }
 
 /// Path samples the door search looks at, at most (the path is sampled evenly).

@@ -109,7 +109,7 @@ fn scene_holds_the_polygons() {
     assert_eq!(code, 0);
     assert_eq!(
         out.trim(),
-        r#"{"version":1,"width":64,"height":48,"start":[1.0,1.0],"goal":[60.0,40.0],"obstacles":[[[10.0,8.0],[10.0,30.0],[40.0,30.0],[40.0,8.0]]]}"#
+        r#"{"version":1,"width":64,"height":48,"start":[1,1],"goal":[60,40],"obstacles":[[[10,8],[10,30],[40,30],[40,8]]],"convexify":true,"visibility":"exact","search":"dijkstra","smooth":false}"#
     );
 }
 

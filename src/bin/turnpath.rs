@@ -526,33 +526,20 @@ fn cmd_scene(c: SceneCmd) -> Result<Output, Failure> {
     Ok(Output::Line(scene_json(&found, start, goal)))
 }
 
-/// The planner's scene JSON (version 1), fields in the documented order.
+/// The planner's scene of a detection (written by `Scene::to_json`, version 1): the
+/// turning points rounded to 0.01 px, which is below the detector's accuracy.
 fn scene_json(found: &Detection, start: [f64; 2], goal: [f64; 2]) -> String {
-    let num = |v: f64| {
-        serde_json::to_string(&((v * 100.0).round() / 100.0)).unwrap_or_else(|_| "0".into())
-    };
-    let pair = |p: [f64; 2]| format!("[{},{}]", num(p[0]), num(p[1]));
-    let obstacles: Vec<String> = found
+    let round = |v: f64| (v * 100.0).round() / 100.0;
+    let at = |x: f64, y: f64| turnpath::geom::pt(round(x), round(y));
+    let obstacles = found
         .polygons()
         .iter()
-        .map(|poly| {
-            format!(
-                "[{}]",
-                poly.iter()
-                    .map(|p| pair([p.x, p.y]))
-                    .collect::<Vec<_>>()
-                    .join(",")
-            )
-        })
+        .map(|poly| poly.iter().map(|p| at(p.x, p.y)).collect())
         .collect();
-    format!(
-        r#"{{"version":1,"width":{},"height":{},"start":{},"goal":{},"obstacles":[{}]}}"#,
-        found.width,
-        found.height,
-        pair(start),
-        pair(goal),
-        obstacles.join(",")
-    )
+    let mut scene = Scene::new(at(start[0], start[1]), at(goal[0], goal[1]), obstacles);
+    scene.width = found.width as f64;
+    scene.height = found.height as f64;
+    scene.to_json()
 }
 
 // ---- planner: plan ------------------------------------------------------------------

@@ -2,6 +2,7 @@
 //! module doc; coordinates in the pixel-area frame).
 
 use super::*;
+use serde::Serialize;
 use serde_json::Value;
 
 impl Scene {
@@ -143,92 +144,112 @@ impl Scene {
 
     /// The JSON form, which [`Scene::from_json`] reads back equal: version 1 when no
     /// obstacle has holes and the scene is not bounded, else version 2 (module doc).
+    /// Numbers as [`json_num`] prints them; a non-finite one (which no reader accepts, so
+    /// only a scene built by hand can hold it) as `null`.
     pub fn to_json(&self) -> String {
-        let mut o =
-            String::with_capacity(64 + self.obstacles.iter().map(|p| p.len() * 24).sum::<usize>());
         let v2 = self.has_holes() || self.bounded;
-        o.push_str(if v2 {
-            "{\"version\":2,\"width\":"
+        let view = SceneJson {
+            version: if v2 { 2 } else { 1 },
+            width: Num(self.width),
+            height: Num(self.height),
+            start: Xy(self.start),
+            goal: Xy(self.goal),
+            obstacles: (0..self.obstacles.len())
+                .map(|i| ObstacleJson::new(&self.obstacles[i], self.holes_of(i)))
+                .collect(),
+            // Version 1 has no `bounded` (always false there).
+            bounded: v2.then_some(self.bounded),
+            convexify: self.convexify,
+            margin: self.margin.map(Num),
+            vehicle: self.vehicle.as_ref().map(VehicleJson::from),
+            scale_m_per_px: self.scale_m_per_px.map(Num),
+            frame: self.frame.as_ref(),
+            visibility: self.visibility.name(),
+            search: self.search.name(),
+            smooth: self.smooth,
+            units: self.units.as_deref(),
+            y_up: self.y_up,
+        };
+        // Plain structs of numbers, strings and bools: serialising cannot fail.
+        serde_json::to_string(&view).unwrap_or_default()
+    }
+}
+
+/// [`Scene::to_json`]'s form, field by field in the order written. `units` and `y_up` are
+/// written only when set, so a version-1 scene without them reads and writes as before.
+#[derive(Serialize)]
+struct SceneJson<'a> {
+    version: u8,
+    width: Num,
+    height: Num,
+    start: Xy,
+    goal: Xy,
+    obstacles: Vec<ObstacleJson<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    bounded: Option<bool>,
+    convexify: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    margin: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    vehicle: Option<VehicleJson>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    scale_m_per_px: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    frame: Option<&'a occupancy::MapFrame>,
+    visibility: &'static str,
+    search: &'static str,
+    smooth: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    units: Option<&'a str>,
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    y_up: bool,
+}
+
+/// An entry of `obstacles`: a ring `[[x,y],…]`, or `{"outer":…,"holes":[…]}` with holes.
+#[derive(Serialize)]
+#[serde(untagged)]
+enum ObstacleJson<'a> {
+    Ring(Ring<'a>),
+    Holed {
+        outer: Ring<'a>,
+        holes: Vec<Ring<'a>>,
+    },
+}
+
+impl<'a> ObstacleJson<'a> {
+    fn new(outer: &'a [Point], holes: &'a [Polygon]) -> Self {
+        if holes.is_empty() {
+            ObstacleJson::Ring(Ring(outer))
         } else {
-            "{\"version\":1,\"width\":"
-        });
-        o.push_str(&json_num(self.width));
-        o.push_str(",\"height\":");
-        o.push_str(&json_num(self.height));
-        o.push_str(",\"start\":");
-        json_point(&mut o, self.start);
-        o.push_str(",\"goal\":");
-        json_point(&mut o, self.goal);
-        o.push_str(",\"obstacles\":[");
-        for (i, poly) in self.obstacles.iter().enumerate() {
-            if i > 0 {
-                o.push(',');
+            ObstacleJson::Holed {
+                outer: Ring(outer),
+                holes: holes.iter().map(|h| Ring(h)).collect(),
             }
-            let hs = self.holes_of(i);
-            if hs.is_empty() {
-                json_ring(&mut o, poly);
-                continue;
-            }
-            o.push_str("{\"outer\":");
-            json_ring(&mut o, poly);
-            o.push_str(",\"holes\":[");
-            for (j, h) in hs.iter().enumerate() {
-                if j > 0 {
-                    o.push(',');
-                }
-                json_ring(&mut o, h);
-            }
-            o.push_str("]}");
         }
-        o.push(']');
-        if v2 {
-            o.push_str(if self.bounded {
-                ",\"bounded\":true"
-            } else {
-                ",\"bounded\":false"
-            });
+    }
+}
+
+/// The `vehicle` object, every field as [`read_vehicle`] reads it.
+#[derive(Serialize)]
+struct VehicleJson {
+    wheelbase_m: Num,
+    tread_m: Num,
+    max_steer_deg: Num,
+    length_m: Num,
+    width_m: Num,
+    turn_angle_deg: Num,
+}
+
+impl From<&Vehicle> for VehicleJson {
+    fn from(v: &Vehicle) -> Self {
+        VehicleJson {
+            wheelbase_m: Num(v.wheelbase_m),
+            tread_m: Num(v.tread_m),
+            max_steer_deg: Num(v.max_steer_deg),
+            length_m: Num(v.length_m),
+            width_m: Num(v.width_m),
+            turn_angle_deg: Num(v.turn_angle_deg),
         }
-        o.push_str(",\"convexify\":");
-        o.push_str(if self.convexify { "true" } else { "false" });
-        if let Some(m) = self.margin {
-            o.push_str(",\"margin\":");
-            o.push_str(&json_num(m));
-        }
-        if let Some(v) = &self.vehicle {
-            o.push_str(&format!(
-                ",\"vehicle\":{{\"wheelbase_m\":{},\"tread_m\":{},\"max_steer_deg\":{},\"length_m\":{},\"width_m\":{},\"turn_angle_deg\":{}}}",
-                json_num(v.wheelbase_m),
-                json_num(v.tread_m),
-                json_num(v.max_steer_deg),
-                json_num(v.length_m),
-                json_num(v.width_m),
-                json_num(v.turn_angle_deg)
-            ));
-        }
-        if let Some(s) = self.scale_m_per_px {
-            o.push_str(",\"scale_m_per_px\":");
-            o.push_str(&json_num(s));
-        }
-        if let Some(f) = &self.frame {
-            o.push_str(",\"frame\":");
-            o.push_str(&f.to_json());
-        }
-        o.push_str(&format!(
-            ",\"visibility\":\"{}\",\"search\":\"{}\",\"smooth\":{}",
-            self.visibility.name(),
-            self.search.name(),
-            self.smooth
-        ));
-        // Written only when set, so a version-1 scene without them reads and writes as before.
-        if let Some(u) = &self.units {
-            o.push_str(",\"units\":");
-            o.push_str(&serde_json::to_string(u).unwrap_or_else(|_| "\"px\"".into()));
-        }
-        if self.y_up {
-            o.push_str(",\"y_up\":true");
-        }
-        o.push('}');
-        o
     }
 }
 
@@ -437,21 +458,35 @@ pub(crate) fn json_num(x: f64) -> String {
     }
 }
 
-pub(crate) fn json_point(out: &mut String, p: Point) {
-    out.push('[');
-    out.push_str(&json_num(p.x));
-    out.push(',');
-    out.push_str(&json_num(p.y));
-    out.push(']');
+/// A number printed by [`json_num`] (shortest round trip, JavaScript's exponent
+/// thresholds, `1000000` rather than serde_json's `1000000.0`); `null` when not finite.
+pub(crate) struct Num(pub(crate) f64);
+
+impl Serialize for Num {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        if !self.0.is_finite() {
+            return s.serialize_none();
+        }
+        serde_json::value::RawValue::from_string(json_num(self.0))
+            .map_err(serde::ser::Error::custom)?
+            .serialize(s)
+    }
 }
 
-pub(super) fn json_ring(out: &mut String, ring: &[Point]) {
-    out.push('[');
-    for (j, &p) in ring.iter().enumerate() {
-        if j > 0 {
-            out.push(',');
-        }
-        json_point(out, p);
+/// A point as `[x, y]`, numbers as [`Num`].
+struct Xy(Point);
+
+impl Serialize for Xy {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        [Num(self.0.x), Num(self.0.y)].serialize(s)
     }
-    out.push(']');
+}
+
+/// A ring as `[[x, y], …]`.
+struct Ring<'a>(&'a [Point]);
+
+impl Serialize for Ring<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(self.0.iter().map(|&p| Xy(p)))
+    }
 }

@@ -20,6 +20,7 @@ use crate::geom::{Point, Polygon};
 use crate::stages::outline::{simplify_outlines, trace_outlines, Lattice};
 use crate::Error;
 use nalgebra::{Isometry2, Point2, Vector2};
+use serde::Serialize;
 
 /// One map cell's class.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -35,7 +36,9 @@ pub enum Cell {
 
 /// The map frame: `origin` = [x, y, θ] (metres, radians) of the map's bottom-left corner,
 /// `resolution` metres per pixel, `height_px` the image height (rows are flipped: y up).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Its JSON form (the scene's `frame`) is the derived one, numbers as serde_json prints
+/// them: `{"origin":[x,y,θ],"resolution":r,"height_px":H}`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct MapFrame {
     /// [x, y, θ] of the bottom-left corner (metres, radians).
     pub origin: [f64; 3],
@@ -78,17 +81,10 @@ impl MapFrame {
         )
     }
 
-    /// `{"origin":[x,y,θ],"resolution":r,"height_px":H}`.
+    /// `{"origin":[x,y,θ],"resolution":r,"height_px":H}` (a non-finite number as null).
     pub fn to_json(&self) -> String {
-        let n = |v: f64| serde_json::to_string(&v).unwrap_or_else(|_| "0".into());
-        format!(
-            r#"{{"origin":[{},{},{}],"resolution":{},"height_px":{}}}"#,
-            n(self.origin[0]),
-            n(self.origin[1]),
-            n(self.origin[2]),
-            n(self.resolution),
-            n(self.height_px)
-        )
+        // Numbers and a fixed array: serialising cannot fail.
+        serde_json::to_string(self).unwrap_or_default()
     }
 
     /// Read [`MapFrame::to_json`]'s form (the scene's `frame` field).
@@ -270,55 +266,17 @@ impl MapObstacles {
         scale_m_per_px: Option<f64>,
         frame: Option<&MapFrame>,
     ) -> String {
-        use std::fmt::Write;
-        let n = |v: f64| serde_json::to_string(&v).unwrap_or_else(|_| "0".into());
-        let ring = |s: &mut String, r: &[Point]| {
-            s.push('[');
-            for (j, p) in r.iter().enumerate() {
-                if j > 0 {
-                    s.push(',');
-                }
-                let _ = write!(s, "[{},{}]", n(p.x), n(p.y));
-            }
-            s.push(']');
-        };
-        let mut s = format!(
-            r#"{{"version":2,"width":{width},"height":{height},"bounded":true,"start":[{},{}],"goal":[{},{}],"obstacles":["#,
-            n(start.x),
-            n(start.y),
-            n(goal.x),
-            n(goal.y)
-        );
-        for (i, o) in self.obstacles.iter().enumerate() {
-            if i > 0 {
-                s.push(',');
-            }
-            let holes = self.holes.get(i).map_or(&[][..], Vec::as_slice);
-            if holes.is_empty() {
-                ring(&mut s, o);
-                continue;
-            }
-            s.push_str(r#"{"outer":"#);
-            ring(&mut s, o);
-            s.push_str(r#","holes":["#);
-            for (k, h) in holes.iter().enumerate() {
-                if k > 0 {
-                    s.push(',');
-                }
-                ring(&mut s, h);
-            }
-            s.push_str("]}");
-        }
+        // One writer for every scene: the map's scene is a `Scene` like any other.
+        let mut scene = crate::scene::Scene::new(start, goal, self.obstacles.clone())
+            .with_holes(self.holes.clone());
+        scene.width = width as f64;
+        scene.height = height as f64;
+        scene.bounded = true;
         // Maps keep their concave walls: a wall around a room is never its hull.
-        s.push_str(r#"],"convexify":false"#);
-        if let Some(m) = scale_m_per_px {
-            let _ = write!(s, r#","scale_m_per_px":{}"#, n(m));
-        }
-        if let Some(f) = frame {
-            let _ = write!(s, r#","frame":{}"#, f.to_json());
-        }
-        s.push('}');
-        s
+        scene.convexify = false;
+        scene.scale_m_per_px = scale_m_per_px;
+        scene.frame = frame.copied();
+        scene.to_json()
     }
 }
 
