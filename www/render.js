@@ -158,62 +158,8 @@ export function draw(ctx, view, s) {
   ctx.lineJoin = 'round';
   ctx.lineCap = 'round';
 
-  // The workspace.
-  const W = scene.width,
-    H = scene.height;
-  ctx.shadowColor = 'rgba(15, 23, 42, 0.18)';
-  ctx.shadowBlur = s.exporting ? 0 : 12;
-  ctx.fillStyle = C.map;
-  ctx.fillRect(0, 0, W, H);
-  ctx.shadowBlur = 0;
-  ctx.shadowColor = 'transparent';
-  const step = gridStep(view.scale);
-  if (step * view.scale > 12 && !s.exporting) {
-    ctx.beginPath();
-    for (let x = step; x < W; x += step) {
-      ctx.moveTo(x, 0);
-      ctx.lineTo(x, H);
-    }
-    for (let y = step; y < H; y += step) {
-      ctx.moveTo(0, y);
-      ctx.lineTo(W, y);
-    }
-    ctx.strokeStyle = C.grid;
-    ctx.lineWidth = px;
-    ctx.stroke();
-  }
-
-  // Image stages.
-  if (det) {
-    ctx.imageSmoothingEnabled = view.scale < 2;
-    if (L.image && det.image) ctx.drawImage(det.image, 0, 0, det.width, det.height);
-    ctx.imageSmoothingEnabled = false;
-    if (L.binary) {
-      det.binaryCanvas ??= maskCanvas(det.binary, det.width, det.height, [30, 58, 138, 150]);
-      ctx.drawImage(det.binaryCanvas, 0, 0);
-    }
-    if (L.edges) {
-      det.edgesCanvas ??= maskCanvas(det.edges, det.width, det.height, [8, 145, 178, 255]);
-      ctx.drawImage(det.edgesCanvas, 0, 0);
-    }
-    if (L.boundaries) {
-      const bp = det.boundaryPoints,
-        bo = det.boundaryOffsets;
-      ctx.beginPath();
-      for (let i = 0; i + 1 < bo.length; i++) {
-        const a = bo[i],
-          b = bo[i + 1];
-        if (b <= a) continue;
-        ctx.moveTo(bp[2 * a] + 0.5, bp[2 * a + 1] + 0.5);
-        for (let j = a + 1; j < b; j++) ctx.lineTo(bp[2 * j] + 0.5, bp[2 * j + 1] + 0.5);
-        ctx.closePath();
-      }
-      ctx.strokeStyle = C.boundary;
-      ctx.lineWidth = 1.6 * px;
-      ctx.stroke();
-    }
-  }
-
+  drawWorkspace(ctx, view, scene, s.exporting, px);
+  if (det) drawImageStages(ctx, view, det, L, px);
   if (plan && L.margin && plan.margin > 0) {
     polysPath(ctx, plan.inflated.xy, plan.inflated.offsets);
     ctx.fillStyle = C.marginFill;
@@ -224,91 +170,13 @@ export function draw(ctx, view, s) {
     ctx.stroke();
     ctx.setLineDash([]);
   }
-
-  if (L.obstacles) {
-    scenePolysPath(ctx, scene.obstacles);
-    // Over a picture, let its pixels and the stage layers show through.
-    ctx.fillStyle = det && (L.image || L.binary || L.edges) ? C.obstacleOverImage : C.obstacleFill;
-    ctx.fill();
-    fillHoled(ctx, scene.obstacles, ctx.fillStyle);
-    ctx.strokeStyle = C.obstacleLine;
-    ctx.lineWidth = 1.5 * px;
-    ctx.stroke();
-    // The convex hulls the planner used, where they differ from what was drawn.
-    if (plan && scene.convexify !== false) {
-      polysPath(ctx, plan.obstacles.xy, plan.obstacles.offsets);
-      ctx.strokeStyle = 'rgba(30, 41, 59, 0.55)';
-      ctx.setLineDash([3 * px, 3 * px]);
-      ctx.lineWidth = px;
-      ctx.stroke();
-      ctx.setLineDash([]);
-    }
-  }
-
-  if (plan && L.forbidden && plan.forbidden && plan.forbidden.length) {
-    pairsPath(ctx, plan.nodes, plan.forbidden);
-    ctx.strokeStyle = C.forbidden;
-    ctx.lineWidth = px;
-    ctx.lineCap = 'butt';
-    ctx.setLineDash([4 * px, 4 * px]);
-    ctx.stroke();
-    ctx.setLineDash([]);
-    ctx.lineCap = 'round';
-  }
-
-  if (plan && L.visibility && plan.visible.length) {
-    pairsPath(ctx, plan.nodes, plan.visible);
-    ctx.strokeStyle = C.visible;
-    ctx.lineWidth = px;
-    ctx.lineCap = 'butt'; // thousands of thin segments: square ends are cheaper and look the same
-    ctx.stroke();
-    ctx.lineCap = 'round';
-  }
-
-  if (plan && showPath && plan.reachable && plan.path.length >= 4) {
-    ctx.beginPath();
-    ctx.moveTo(plan.path[0], plan.path[1]);
-    for (let i = 2; i + 1 < plan.path.length; i += 2) ctx.lineTo(plan.path[i], plan.path[i + 1]);
-    ctx.strokeStyle = C.halo;
-    ctx.lineWidth = 8 * px;
-    ctx.stroke();
-    const smooth = plan.smoothed && plan.smoothed.length >= 4 ? plan.smoothed : null;
-    ctx.strokeStyle = C.path;
-    ctx.lineWidth = (smooth ? 2 : 4.5) * px;
-    if (smooth) ctx.setLineDash([6 * px, 5 * px]);
-    ctx.stroke();
-    ctx.setLineDash([]);
-    if (smooth) {
-      // The car-like path: straight runs joined by arcs no tighter than R_min.
-      ctx.beginPath();
-      ctx.moveTo(smooth[0], smooth[1]);
-      for (let i = 2; i + 1 < smooth.length; i += 2) ctx.lineTo(smooth[i], smooth[i + 1]);
-      ctx.strokeStyle = C.halo;
-      ctx.lineWidth = 8 * px;
-      ctx.stroke();
-      ctx.strokeStyle = C.path;
-      ctx.lineWidth = 4.5 * px;
-      ctx.stroke();
-    }
-  }
+  if (L.obstacles) drawObstacles(ctx, scene, plan, det && (L.image || L.binary || L.edges), px);
+  if (plan) drawGraph(ctx, plan, L, px);
+  if (plan && showPath && plan.reachable && plan.path.length >= 4) drawPath(ctx, plan, px);
 
   // Screen-space marks.
   ctx.setTransform(k, 0, 0, k, 0, 0);
-  if (det && L.turningPoints) {
-    const tp = det.turningPoints;
-    ctx.beginPath();
-    for (let i = 0; i + 1 < tp.length; i += 2) {
-      const [x, y] = view.toScreen(tp[i] + 0.5, tp[i + 1] + 0.5);
-      ctx.moveTo(x + 5.5, y);
-      ctx.arc(x, y, 5.5, 0, 2 * Math.PI);
-    }
-    ctx.strokeStyle = C.halo;
-    ctx.lineWidth = 4;
-    ctx.stroke();
-    ctx.strokeStyle = C.turning;
-    ctx.lineWidth = 2;
-    ctx.stroke();
-  }
+  if (det && L.turningPoints) drawTurningPoints(ctx, view, det.turningPoints);
 
   if (!s.exporting) drawHandles(ctx, view, s);
 
@@ -328,6 +196,173 @@ export function draw(ctx, view, s) {
   marker(ctx, view, scene.goal, C.goal, 'G', s.hover?.kind === 'goal');
 
   for (const o of s.overlays) o(ctx, view);
+}
+
+/**
+ * The map's rectangle and, when zoomed in enough to read, its grid.
+ * @param {CanvasRenderingContext2D} ctx @param {View} view @param {Scene} scene
+ * @param {boolean|undefined} exporting @param {number} px one CSS pixel in world units
+ */
+function drawWorkspace(ctx, view, scene, exporting, px) {
+  const W = scene.width,
+    H = scene.height;
+  ctx.shadowColor = 'rgba(15, 23, 42, 0.18)';
+  ctx.shadowBlur = exporting ? 0 : 12;
+  ctx.fillStyle = C.map;
+  ctx.fillRect(0, 0, W, H);
+  ctx.shadowBlur = 0;
+  ctx.shadowColor = 'transparent';
+  const step = gridStep(view.scale);
+  if (step * view.scale > 12 && !exporting) {
+    ctx.beginPath();
+    for (let x = step; x < W; x += step) {
+      ctx.moveTo(x, 0);
+      ctx.lineTo(x, H);
+    }
+    for (let y = step; y < H; y += step) {
+      ctx.moveTo(0, y);
+      ctx.lineTo(W, y);
+    }
+    ctx.strokeStyle = C.grid;
+    ctx.lineWidth = px;
+    ctx.stroke();
+  }
+}
+
+/**
+ * The detection's picture and its stage layers (binary, edges, boundaries).
+ * @param {CanvasRenderingContext2D} ctx @param {View} view
+ * @param {DetectionView} det @param {Record<string, boolean>} L @param {number} px
+ */
+function drawImageStages(ctx, view, det, L, px) {
+  ctx.imageSmoothingEnabled = view.scale < 2;
+  if (L.image && det.image) ctx.drawImage(det.image, 0, 0, det.width, det.height);
+  ctx.imageSmoothingEnabled = false;
+  if (L.binary) {
+    det.binaryCanvas ??= maskCanvas(det.binary, det.width, det.height, [30, 58, 138, 150]);
+    ctx.drawImage(det.binaryCanvas, 0, 0);
+  }
+  if (L.edges) {
+    det.edgesCanvas ??= maskCanvas(det.edges, det.width, det.height, [8, 145, 178, 255]);
+    ctx.drawImage(det.edgesCanvas, 0, 0);
+  }
+  if (L.boundaries) {
+    const bp = det.boundaryPoints,
+      bo = det.boundaryOffsets;
+    ctx.beginPath();
+    for (let i = 0; i + 1 < bo.length; i++) {
+      const a = bo[i],
+        b = bo[i + 1];
+      if (b <= a) continue;
+      ctx.moveTo(bp[2 * a] + 0.5, bp[2 * a + 1] + 0.5);
+      for (let j = a + 1; j < b; j++) ctx.lineTo(bp[2 * j] + 0.5, bp[2 * j + 1] + 0.5);
+      ctx.closePath();
+    }
+    ctx.strokeStyle = C.boundary;
+    ctx.lineWidth = 1.6 * px;
+    ctx.stroke();
+  }
+}
+
+/**
+ * The scene's obstacles as drawn, and the convex hulls the planner used where they differ.
+ * @param {CanvasRenderingContext2D} ctx @param {Scene} scene
+ * @param {PlanView|null} plan @param {unknown} overImage a picture layer shows beneath
+ * @param {number} px
+ */
+function drawObstacles(ctx, scene, plan, overImage, px) {
+  scenePolysPath(ctx, scene.obstacles);
+  // Over a picture, let its pixels and the stage layers show through.
+  ctx.fillStyle = overImage ? C.obstacleOverImage : C.obstacleFill;
+  ctx.fill();
+  fillHoled(ctx, scene.obstacles, ctx.fillStyle);
+  ctx.strokeStyle = C.obstacleLine;
+  ctx.lineWidth = 1.5 * px;
+  ctx.stroke();
+  if (plan && scene.convexify !== false) {
+    polysPath(ctx, plan.obstacles.xy, plan.obstacles.offsets);
+    ctx.strokeStyle = 'rgba(30, 41, 59, 0.55)';
+    ctx.setLineDash([3 * px, 3 * px]);
+    ctx.lineWidth = px;
+    ctx.stroke();
+    ctx.setLineDash([]);
+  }
+}
+
+/**
+ * The forbidden segments (dashed) and the visibility graph's edges.
+ * @param {CanvasRenderingContext2D} ctx @param {PlanView} plan
+ * @param {Record<string, boolean>} L @param {number} px
+ */
+function drawGraph(ctx, plan, L, px) {
+  if (L.forbidden && plan.forbidden && plan.forbidden.length) {
+    pairsPath(ctx, plan.nodes, plan.forbidden);
+    ctx.strokeStyle = C.forbidden;
+    ctx.lineWidth = px;
+    ctx.lineCap = 'butt';
+    ctx.setLineDash([4 * px, 4 * px]);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.lineCap = 'round';
+  }
+  if (L.visibility && plan.visible.length) {
+    pairsPath(ctx, plan.nodes, plan.visible);
+    ctx.strokeStyle = C.visible;
+    ctx.lineWidth = px;
+    ctx.lineCap = 'butt'; // thousands of thin segments: square ends are cheaper and look the same
+    ctx.stroke();
+    ctx.lineCap = 'round';
+  }
+}
+
+/**
+ * The shortest path over a halo, and the car-like smoothed path when there is one.
+ * @param {CanvasRenderingContext2D} ctx @param {PlanView} plan @param {number} px
+ */
+function drawPath(ctx, plan, px) {
+  ctx.beginPath();
+  ctx.moveTo(plan.path[0], plan.path[1]);
+  for (let i = 2; i + 1 < plan.path.length; i += 2) ctx.lineTo(plan.path[i], plan.path[i + 1]);
+  ctx.strokeStyle = C.halo;
+  ctx.lineWidth = 8 * px;
+  ctx.stroke();
+  const smooth = plan.smoothed && plan.smoothed.length >= 4 ? plan.smoothed : null;
+  ctx.strokeStyle = C.path;
+  ctx.lineWidth = (smooth ? 2 : 4.5) * px;
+  if (smooth) ctx.setLineDash([6 * px, 5 * px]);
+  ctx.stroke();
+  ctx.setLineDash([]);
+  if (smooth) {
+    // The car-like path: straight runs joined by arcs no tighter than R_min.
+    ctx.beginPath();
+    ctx.moveTo(smooth[0], smooth[1]);
+    for (let i = 2; i + 1 < smooth.length; i += 2) ctx.lineTo(smooth[i], smooth[i + 1]);
+    ctx.strokeStyle = C.halo;
+    ctx.lineWidth = 8 * px;
+    ctx.stroke();
+    ctx.strokeStyle = C.path;
+    ctx.lineWidth = 4.5 * px;
+    ctx.stroke();
+  }
+}
+
+/**
+ * The detected turning points, circled in screen space (centres of their pixels).
+ * @param {CanvasRenderingContext2D} ctx @param {View} view @param {ArrayLike<number>} tp
+ */
+function drawTurningPoints(ctx, view, tp) {
+  ctx.beginPath();
+  for (let i = 0; i + 1 < tp.length; i += 2) {
+    const [x, y] = view.toScreen(tp[i] + 0.5, tp[i + 1] + 0.5);
+    ctx.moveTo(x + 5.5, y);
+    ctx.arc(x, y, 5.5, 0, 2 * Math.PI);
+  }
+  ctx.strokeStyle = C.halo;
+  ctx.lineWidth = 4;
+  ctx.stroke();
+  ctx.strokeStyle = C.turning;
+  ctx.lineWidth = 2;
+  ctx.stroke();
 }
 
 /** @param {number} scale */

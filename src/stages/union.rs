@@ -143,9 +143,31 @@ pub fn union_and_rooms(
     holed: &[(Polygon, Vec<Polygon>)],
     snap_vertices: bool,
 ) -> Union {
-    // Snap to a grid about 2⁻⁴² of the scene's size: the bands' corner steps land a few
-    // ulps off the strips they meet, and snapping makes such near-contacts exact (it moves
-    // nothing by more than a 10¹²th of the scene).
+    let cell = snap_cell(pieces, holed);
+    let rings_of = piece_rings(pieces, holed, snap_vertices, cell);
+    let mut edges: Vec<Edge> = Vec::new();
+    for (k, rings) in rings_of.iter().enumerate() {
+        for p in rings {
+            let n = p.len();
+            for i in 0..n {
+                let (a, b) = (p[i], p[(i + 1) % n]);
+                if a != b {
+                    edges.push(Edge { a, b, piece: k });
+                }
+            }
+        }
+    }
+    let (splits, collinear) = split_points(&edges, cell);
+    let segs = boundary_segments(&edges, splits, &collinear, &rings_of);
+    let loops = chain(&segs);
+    let loops = cut_pinches(loops);
+    assemble(loops)
+}
+
+/// The snapping grid: about 2⁻⁴² of the scene's size. The bands' corner steps land a few
+/// ulps off the strips they meet, and snapping makes such near-contacts exact (it moves
+/// nothing by more than a 10¹²th of the scene).
+fn snap_cell(pieces: &[Polygon], holed: &[(Polygon, Vec<Polygon>)]) -> f64 {
     let big = pieces
         .iter()
         .flatten()
@@ -156,11 +178,26 @@ pub fn union_and_rooms(
         )
         .map(|q| q.x.abs().max(q.y.abs()))
         .fold(1.0, f64::max);
-    let cell = 2f64.powi(big.log2().ceil() as i32 - 42);
-    let snap = |q: Point| Point::new((q.x / cell).round() * cell, (q.y / cell).round() * cell);
+    2f64.powi(big.log2().ceil() as i32 - 42)
+}
+
+/// `q` on the snapping grid of `cell`.
+fn snap(q: Point, cell: f64) -> Point {
+    Point::new((q.x / cell).round() * cell, (q.y / cell).round() * cell)
+}
+
+/// Each piece as its rings: the outer one counter-clockwise, holes clockwise, so the
+/// region is on the left of every edge. Rings are snapped (when `snap_vertices`), and
+/// ones left with fewer than 3 vertices or no area are dropped.
+fn piece_rings(
+    pieces: &[Polygon],
+    holed: &[(Polygon, Vec<Polygon>)],
+    snap_vertices: bool,
+    cell: f64,
+) -> Vec<Vec<Polygon>> {
     let snapped = |p: &Polygon| -> Option<Polygon> {
         let mut v: Polygon = if snap_vertices {
-            p.iter().map(|&q| snap(q)).collect()
+            p.iter().map(|&q| snap(q, cell)).collect()
         } else {
             p.clone()
         };
@@ -170,8 +207,6 @@ pub fn union_and_rooms(
         }
         (v.len() >= 3 && signed_area2(&v) != 0.0).then_some(v)
     };
-    // Each piece as its rings: the outer one counter-clockwise, holes clockwise, so the
-    // region is on the left of every edge.
     let mut rings_of: Vec<Vec<Polygon>> = pieces
         .iter()
         .filter_map(|p| snapped(p).map(|p| vec![ccw(&p)]))
@@ -187,21 +222,13 @@ pub fn union_and_rooms(
             rings_of.push(rings);
         }
     }
-    let boxes: Vec<Bbox> = rings_of.iter().map(|r| Bbox::of(&r[0])).collect();
-    let mut edges: Vec<Edge> = Vec::new();
-    for (k, rings) in rings_of.iter().enumerate() {
-        for p in rings {
-            let n = p.len();
-            for i in 0..n {
-                let (a, b) = (p[i], p[(i + 1) % n]);
-                if a != b {
-                    edges.push(Edge { a, b, piece: k });
-                }
-            }
-        }
-    }
+    rings_of
+}
+
+/// Split points along each edge (crossings, snapped inward, and touching ends), and each
+/// edge's collinear overlapping partners: a sweep over the edges' boxes by x.
+fn split_points(edges: &[Edge], cell: f64) -> (Vec<Vec<Point>>, Vec<Vec<usize>>) {
     let m = edges.len();
-    // Split points along each edge, and each edge's collinear overlapping partners.
     let mut splits: Vec<Vec<Point>> = vec![Vec::new(); m];
     let mut collinear: Vec<Vec<usize>> = vec![Vec::new(); m];
     let eb: Vec<Bbox> = edges.iter().map(|e| Bbox::of(&[e.a, e.b])).collect();
@@ -217,7 +244,7 @@ pub fn union_and_rooms(
             let (a, b, c, d) = (edges[i].a, edges[i].b, edges[j].a, edges[j].b);
             if segments_cross_properly(a, b, c, d) {
                 if let Some(x) = line_intersection(a, b, c, d) {
-                    let x = inward(snap(x), cell, (a, b), (c, d));
+                    let x = inward(snap(x, cell), cell, (a, b), (c, d));
                     splits[i].push(x);
                     splits[j].push(x);
                 }
@@ -239,7 +266,18 @@ pub fn union_and_rooms(
         }
         active.push(i);
     }
-    // Cut every edge at its split points and keep the union's boundary.
+    (splits, collinear)
+}
+
+/// Cut every edge at its split points and keep the pieces on the union's boundary: those
+/// whose midpoint no other piece covers (and, along a shared edge, one copy only).
+fn boundary_segments(
+    edges: &[Edge],
+    mut splits: Vec<Vec<Point>>,
+    collinear: &[Vec<usize>],
+    rings_of: &[Vec<Polygon>],
+) -> Vec<Seg> {
+    let boxes: Vec<Bbox> = rings_of.iter().map(|r| Bbox::of(&r[0])).collect();
     let mut segs: Vec<Seg> = Vec::new();
     for (i, e) in edges.iter().enumerate() {
         let d = e.b - e.a;
@@ -297,9 +335,7 @@ pub fn union_and_rooms(
             }
         }
     }
-    let loops = chain(&segs);
-    let loops = cut_pinches(loops);
-    assemble(loops)
+    segs
 }
 
 /// A grid point near the crossing `x` of edges `e` and `f` (both with their piece on the

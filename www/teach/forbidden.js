@@ -13,6 +13,8 @@ import { COLORS, line, dot, ring, cross, tag, polygon, extendedLine, nearPoint, 
 /** @typedef {import('./model.js').PlanView} PlanView */
 /** @typedef {import('./model.js').Explanation} Explanation */
 /** @typedef {import('./draw.js').View} View */
+/** @typedef {{kind: 'segment', a: number, b: number} | {kind: 'node', n: number}} Target what the pointer or a select picks */
+/** @typedef {{kind: 'node', n: number, sees: number[], clearOnly: number[]} | {kind: 'segment', a: number, b: number, why: Explanation}} Detail what the panel explains */
 
 const MAX_NODES = 400; // forbidden_edges is O(k²): beyond this only the node hover works
 const NODE_PX = 9;
@@ -50,13 +52,13 @@ export function createForbidden(shared) {
   const out = el('div', { class: 'teach-explain', attrs: { 'aria-live': 'polite' } });
   root.append(pick.wrap, nodePick.wrap, out);
 
-  /** @type {{kind: 'segment', a: number, b: number} | {kind: 'node', n: number} | null} */
+  /** @type {Target | null} */
   let hover = null;
   /** @type {[number, number][]} */
   let forbidden = [];
   /** @type {PlanView|null} */
   let lastPlan = null;
-  /** @type {{kind: 'node', n: number, sees: number[], clearOnly: number[]} | {kind: 'segment', a: number, b: number, why: Explanation} | null} */
+  /** @type {Detail | null} */
   let detail = null;
 
   /**
@@ -77,27 +79,7 @@ export function createForbidden(shared) {
       const flat = nums(call(plan.engine, 'forbidden_edges', MAX_NODES));
       for (let i = 0; i + 1 < flat.length; i += 2) forbidden.push([flat[i], flat[i + 1]]);
     }
-    const sel = pick.select;
-    const keep = sel.value;
-    clear(sel);
-    sel.append(
-      el('option', {
-        attrs: { value: '' },
-        text: forbidden.length ? `— ${forbidden.length} forbidden segments —` : '—',
-      }),
-    );
-    for (const [a, b] of forbidden.slice(0, 500)) {
-      sel.append(el('option', { attrs: { value: `${a},${b}` }, text: `${dname(a)} – ${dname(b)}` }));
-    }
-    sel.value = keep && forbidden.some(([a, b]) => `${a},${b}` === keep) ? keep : '';
-    const ns = nodePick.select;
-    const keepNode = ns.value;
-    clear(ns);
-    ns.append(el('option', { attrs: { value: '' }, text: '— what does a node see? —' }));
-    (plan?.nodes ?? [])
-      .slice(0, 1000)
-      .forEach((_, i) => ns.append(el('option', { attrs: { value: String(i) }, text: dname(i) })));
-    ns.value = keepNode && Number(keepNode) < (plan?.nodes.length ?? 0) ? keepNode : '';
+    fillPicks(pick.select, nodePick.select, plan, forbidden);
     if (hover) explain();
   }
 
@@ -111,31 +93,8 @@ export function createForbidden(shared) {
     const plan = lastPlan;
     const v = shared.view();
     if (!plan || !v) return;
-    // Hit testing on screen, where the pointer is: the nearest node, else the nearest
-    // forbidden segment, within a few pixels.
-    const at = v.toScreen(w[0], w[1]);
-    const best = nearPoint(
-      at,
-      plan.nodes.map((p) => v.toScreen(p[0], p[1])),
-      NODE_PX,
-    );
-    /** @type {typeof hover} */
-    let next = null;
-    if (best >= 0) next = { kind: 'node', n: best };
-    else {
-      const segs = forbidden.map(([a, b]) => [v.toScreen(...plan.nodes[a]), v.toScreen(...plan.nodes[b])]);
-      const i = nearSegment(at, /** @type {[Pt, Pt][]} */ (segs), SEGMENT_PX);
-      if (i >= 0) next = { kind: 'segment', a: forbidden[i][0], b: forbidden[i][1] };
-    }
-    const same =
-      (next === null && hover === null) ||
-      (next &&
-        hover &&
-        next.kind === hover.kind &&
-        (next.kind === 'node'
-          ? hover.kind === 'node' && hover.n === next.n
-          : hover.kind === 'segment' && hover.a === next.a && hover.b === next.b));
-    if (same) return;
+    const next = hitTest(w, plan, v, forbidden);
+    if (sameTarget(next, hover)) return;
     if (next === null && (pick.select.value || nodePick.select.value)) return; // keep a picked one
     hover = next;
     explain();
@@ -150,172 +109,15 @@ export function createForbidden(shared) {
     if (!plan || !hover) return;
     const unit = shared.unit();
     const u = unit ? ` ${unit}` : '';
-    if (hover.kind === 'node') {
-      const n = hover.n;
-      const seen = nums(call(plan.engine, 'visible_from', n));
-      // Clear segments the graph leaves out: neither forbidden nor kept (the engine keeps
-      // only segments a shortest path can use).
-      const blocked = new Set(forbidden.filter(([a, b]) => a === n || b === n).map(([a, b]) => (a === n ? b : a)));
-      const seenSet = new Set(seen);
-      /** @type {number[]} */
-      const clearOnly = [];
-      if (forbidden.length > 0 || plan.nodes.length <= MAX_NODES) {
-        for (let j = 0; j < plan.nodes.length; j++)
-          if (j !== n && !seenSet.has(j) && !blocked.has(j)) clearOnly.push(j);
-      }
-      detail = { kind: 'node', n, sees: seen, clearOnly };
-      out.append(
-        el('p', {
-          text: `${dname(n)} ${fmtPoint(...plan.nodes[n])} sees ${seen.length} node${seen.length === 1 ? '' : 's'} in the graph: ${seen.map(dname).join(', ') || 'none'}.`,
-        }),
-        el('p', {
-          class: 'teach-small',
-          text: 'A node sees another when the straight segment between them stays out of every obstacle’s interior; only those segments can be part of a path.',
-        }),
-      );
-      if (clearOnly.length) {
-        out.append(
-          el('p', {
-            class: 'teach-small',
-            text:
-              `It also has a clear line to ${clearOnly.map(dname).join(', ')} (grey), but those segments are left out of the graph: ` +
-              'at one end the path would have to turn back into the obstacle whose corner it touches, so no shortest path can use them.',
-          }),
-        );
-      }
-      return;
-    }
-    const { a, b } = hover;
-    const A = plan.nodes[a];
-    const B = plan.nodes[b];
-    /** @type {Explanation|null} */
-    const why = parseJSON(call(plan.engine, 'explain_segment_json', a, b)) ?? null;
-    if (!A || !B || !why) return;
-    detail = { kind: 'segment', a, b, why };
-    out.append(
-      el('p', {
-        class: 'teach-explain-head',
-        text: `${dname(a)} ${fmtPoint(...A)} – ${dname(b)} ${fmtPoint(...B)}, length ${fmt(why.length)}${u}`,
-      }),
-    );
-    const ex = why.exact;
-    if (why.blocked_end !== null) {
-      out.append(
-        el('p', {
-          class: 'teach-verdict-forbidden',
-          text: `Forbidden: ${dname(why.blocked_end)} lies inside an obstacle, so it connects to nothing.`,
-        }),
-      );
-    }
-    if (!ex) {
-      out.append(
-        el('p', {
-          text: 'The exact test finds this segment free: it may touch an obstacle’s corner or run along an edge, but never enters an interior.',
-        }),
-      );
-    } else {
-      const o = `O${ex.obstacle + 1}`;
-      // The engine names merged obstacles by their parts; a plain one needs no second name.
-      const sceneName = ex.merged ? ` (the map’s ${ex.name})` : '';
-      out.append(
-        el('p', {
-          class: 'teach-verdict-forbidden',
-          text: `Forbidden: it runs through obstacle ${o}${sceneName}, so M(${a + 1}, ${b + 1}) = ∞.`,
-        }),
-      );
-      /** @param {import('./model.js').Crossing} c */
-      const edgeName = (c) => (c.edge_nodes ? `${dname(c.edge_nodes[0])}–${dname(c.edge_nodes[1])}` : '');
-      const words = [];
-      const en = ex.entry;
-      if (en.edge === null) words.push(`It leaves ${dname(a)}, a corner of ${o}, straight into its interior.`);
-      else if (en.normal && en.offset !== null) {
-        words.push(
-          `It crosses the line of edge ${edgeName(en)} at ${fmtPoint(...en.point)} into that edge’s half-plane ` +
-            `aᵀD ≤ b, with a = ${fmtPoint(...en.normal)} (the edge’s outward normal, the arrow) and b = ${fmt(en.offset)}. ` +
-            `It is the last of ${o}’s half-planes the segment enters: the others already hold there.`,
-        );
-      } else words.push(`It enters ${o} across edge ${edgeName(en)} at ${fmtPoint(...en.point)}.`);
-      const xt = ex.exit;
-      if (xt.edge === null) words.push(`It reaches ${dname(b)} from inside.`);
-      else words.push(`It leaves across edge ${edgeName(xt)} at ${fmtPoint(...xt.point)}.`);
-      words.push(
-        ex.convex
-          ? `In between, a point such as ${fmtPoint(...ex.inside)} satisfies all ${ex.vertices} inequalities aⱼᵀD ≤ bⱼ of formula 15 strictly: it lies inside ${o}.`
-          : `In between, a point such as ${fmtPoint(...ex.inside)} lies inside ${o}: this obstacle is not convex, so it is not an intersection of half-planes, and the test follows its edges instead.`,
-      );
-      for (const w of words) out.append(el('p', { text: w }));
-    }
-    // The paper's sampled test on the same segment.
-    const pp = why.paper;
-    if (pp.forbidden && pp.detection_point) {
-      out.append(
-        el('p', {
-          text:
-            `The paper’s test steps x by 1 along the segment and checks each detection point Dt; ` +
-            `Dt = ${fmtPoint(...pp.detection_point)} falls inside${pp.obstacle === null ? ' an obstacle' : ` O${pp.obstacle + 1}`}, so it also calls the segment forbidden.`,
-        }),
-      );
-    } else {
-      const reason = pp.unsampled
-        ? 'the segment is (nearly) vertical, so there is no x between the ends to sample'
-        : 'no detection point lands inside an obstacle';
-      const wrong = ex !== null;
-      out.append(
-        el('p', {
-          class: wrong ? 'teach-verdict-disagree' : '',
-          text: `The paper’s test calls it free: ${reason}.${wrong ? ' Here the paper’s method is wrong, which is why the exact test exists.' : ''}`,
-        }),
-      );
-    }
+    detail =
+      hover.kind === 'node'
+        ? explainNode(out, plan, hover.n, forbidden)
+        : explainSegment(out, plan, hover.a, hover.b, u);
   }
 
   /** @param {CanvasRenderingContext2D} g @param {View} v */
   function draw(g, v) {
-    const plan = lastPlan;
-    if (!plan || !detail) return;
-    if (detail.kind === 'node') {
-      const p = plan.nodes[detail.n];
-      if (!p) return;
-      for (const j of detail.clearOnly) if (plan.nodes[j]) line(g, v, p, plan.nodes[j], COLORS.start, 1, [4, 4]);
-      for (const j of detail.sees) if (plan.nodes[j]) line(g, v, p, plan.nodes[j], COLORS.sees, 2);
-      for (const j of detail.sees) if (plan.nodes[j]) dot(g, v, plan.nodes[j], COLORS.sees, 4);
-      ring(g, v, p, COLORS.sees, 10);
-      tag(g, v, p, `${dname(detail.n)} sees ${detail.sees.length}`, COLORS.ink);
-      return;
-    }
-    const A = plan.nodes[detail.a];
-    const B = plan.nodes[detail.b];
-    if (!A || !B) return;
-    const ex = detail.why.exact;
-    const poly = ex ? plan.obstacles[ex.obstacle] : null;
-    if (ex && poly) {
-      polygon(g, v, poly, 'rgba(220,38,38,0.18)', COLORS.forbidden);
-      // The crossed half-planes' boundary lines (convex), or the crossed edges.
-      for (const c of [ex.entry, ex.exit]) {
-        if (c.edge === null) continue;
-        const p = poly[c.edge];
-        const q = poly[(c.edge + 1) % poly.length];
-        if (c.normal) extendedLine(g, v, p, q, COLORS.ink);
-        else line(g, v, p, q, COLORS.ink, 3);
-      }
-    }
-    line(g, v, A, B, ex ? COLORS.forbidden : COLORS.sees, 3, [8, 5]);
-    if (ex) {
-      line(g, v, ex.entry.point, ex.exit.point, COLORS.forbidden, 6);
-      dot(g, v, ex.entry.point, COLORS.forbidden, 4);
-      dot(g, v, ex.exit.point, COLORS.forbidden, 4);
-    }
-    // Detection points (thinned to about one per 4 screen pixels).
-    const pp = detail.why.paper;
-    const every = Math.max(1, Math.ceil(4 / Math.max(v.scale, 1e-9)));
-    pp.samples.forEach((q, i) => {
-      if (i % every === 0) dot(g, v, q, COLORS.paper, 1.6);
-    });
-    if (pp.detection_point) cross(g, v, pp.detection_point, COLORS.paper, 6);
-    if (ex && poly && ex.entry.edge !== null && ex.entry.normal)
-      normalArrow(g, v, ex.entry.normal, poly[ex.entry.edge], poly[(ex.entry.edge + 1) % poly.length]);
-    tag(g, v, A, dname(detail.a), COLORS.ink);
-    tag(g, v, B, dname(detail.b), COLORS.ink);
+    if (lastPlan && detail) drawDetail(g, v, lastPlan, detail);
   }
 
   return {
@@ -332,6 +134,244 @@ export function createForbidden(shared) {
       clear(out);
     },
   };
+}
+
+/**
+ * Refill the two selects after a re-plan, keeping a pick that still exists.
+ * @param {HTMLSelectElement} sel @param {HTMLSelectElement} ns @param {PlanView|null} plan
+ * @param {[number, number][]} forbidden
+ */
+function fillPicks(sel, ns, plan, forbidden) {
+  const keep = sel.value;
+  clear(sel);
+  sel.append(
+    el('option', {
+      attrs: { value: '' },
+      text: forbidden.length ? `— ${forbidden.length} forbidden segments —` : '—',
+    }),
+  );
+  for (const [a, b] of forbidden.slice(0, 500)) {
+    sel.append(el('option', { attrs: { value: `${a},${b}` }, text: `${dname(a)} – ${dname(b)}` }));
+  }
+  sel.value = keep && forbidden.some(([a, b]) => `${a},${b}` === keep) ? keep : '';
+  const keepNode = ns.value;
+  clear(ns);
+  ns.append(el('option', { attrs: { value: '' }, text: '— what does a node see? —' }));
+  (plan?.nodes ?? [])
+    .slice(0, 1000)
+    .forEach((_, i) => ns.append(el('option', { attrs: { value: String(i) }, text: dname(i) })));
+  ns.value = keepNode && Number(keepNode) < (plan?.nodes.length ?? 0) ? keepNode : '';
+}
+
+/**
+ * What the pointer at world point w is on, tested on screen: the nearest node, else the
+ * nearest forbidden segment, within a few pixels.
+ * @param {Pt} w @param {PlanView} plan @param {View} v @param {[number, number][]} forbidden
+ * @returns {Target|null}
+ */
+function hitTest(w, plan, v, forbidden) {
+  const at = v.toScreen(w[0], w[1]);
+  const best = nearPoint(
+    at,
+    plan.nodes.map((p) => v.toScreen(p[0], p[1])),
+    NODE_PX,
+  );
+  if (best >= 0) return { kind: 'node', n: best };
+  const segs = forbidden.map(([a, b]) => [v.toScreen(...plan.nodes[a]), v.toScreen(...plan.nodes[b])]);
+  const i = nearSegment(at, /** @type {[Pt, Pt][]} */ (segs), SEGMENT_PX);
+  return i >= 0 ? { kind: 'segment', a: forbidden[i][0], b: forbidden[i][1] } : null;
+}
+
+/** @param {Target|null} next @param {Target|null} hover */
+function sameTarget(next, hover) {
+  return (
+    (next === null && hover === null) ||
+    (next !== null &&
+      hover !== null &&
+      next.kind === hover.kind &&
+      (next.kind === 'node'
+        ? hover.kind === 'node' && hover.n === next.n
+        : hover.kind === 'segment' && hover.a === next.a && hover.b === next.b))
+  );
+}
+
+/**
+ * Explain node n in `out`: the nodes it sees, and those with a clear line the graph leaves out.
+ * @param {HTMLElement} out @param {PlanView} plan @param {number} n @param {[number, number][]} forbidden
+ * @returns {Detail}
+ */
+function explainNode(out, plan, n, forbidden) {
+  const seen = nums(call(plan.engine, 'visible_from', n));
+  // Clear segments the graph leaves out: neither forbidden nor kept (the engine keeps
+  // only segments a shortest path can use).
+  const blocked = new Set(forbidden.filter(([a, b]) => a === n || b === n).map(([a, b]) => (a === n ? b : a)));
+  const seenSet = new Set(seen);
+  /** @type {number[]} */
+  const clearOnly = [];
+  if (forbidden.length > 0 || plan.nodes.length <= MAX_NODES) {
+    for (let j = 0; j < plan.nodes.length; j++) if (j !== n && !seenSet.has(j) && !blocked.has(j)) clearOnly.push(j);
+  }
+  out.append(
+    el('p', {
+      text: `${dname(n)} ${fmtPoint(...plan.nodes[n])} sees ${seen.length} node${seen.length === 1 ? '' : 's'} in the graph: ${seen.map(dname).join(', ') || 'none'}.`,
+    }),
+    el('p', {
+      class: 'teach-small',
+      text: 'A node sees another when the straight segment between them stays out of every obstacle’s interior; only those segments can be part of a path.',
+    }),
+  );
+  if (clearOnly.length) {
+    out.append(
+      el('p', {
+        class: 'teach-small',
+        text:
+          `It also has a clear line to ${clearOnly.map(dname).join(', ')} (grey), but those segments are left out of the graph: ` +
+          'at one end the path would have to turn back into the obstacle whose corner it touches, so no shortest path can use them.',
+      }),
+    );
+  }
+  return { kind: 'node', n, sees: seen, clearOnly };
+}
+
+/**
+ * Explain segment a–b in `out` in the engine's words: the exact test's reason, then the
+ * paper's sampled test on the same segment. `u` is the unit suffix (" px", or "").
+ * @param {HTMLElement} out @param {PlanView} plan @param {number} a @param {number} b @param {string} u
+ * @returns {Detail|null}
+ */
+function explainSegment(out, plan, a, b, u) {
+  const A = plan.nodes[a];
+  const B = plan.nodes[b];
+  /** @type {Explanation|null} */
+  const why = parseJSON(call(plan.engine, 'explain_segment_json', a, b)) ?? null;
+  if (!A || !B || !why) return null;
+  out.append(
+    el('p', {
+      class: 'teach-explain-head',
+      text: `${dname(a)} ${fmtPoint(...A)} – ${dname(b)} ${fmtPoint(...B)}, length ${fmt(why.length)}${u}`,
+    }),
+  );
+  const ex = why.exact;
+  if (why.blocked_end !== null) {
+    out.append(
+      el('p', {
+        class: 'teach-verdict-forbidden',
+        text: `Forbidden: ${dname(why.blocked_end)} lies inside an obstacle, so it connects to nothing.`,
+      }),
+    );
+  }
+  if (!ex) {
+    out.append(
+      el('p', {
+        text: 'The exact test finds this segment free: it may touch an obstacle’s corner or run along an edge, but never enters an interior.',
+      }),
+    );
+  } else {
+    const o = `O${ex.obstacle + 1}`;
+    // The engine names merged obstacles by their parts; a plain one needs no second name.
+    const sceneName = ex.merged ? ` (the map’s ${ex.name})` : '';
+    out.append(
+      el('p', {
+        class: 'teach-verdict-forbidden',
+        text: `Forbidden: it runs through obstacle ${o}${sceneName}, so M(${a + 1}, ${b + 1}) = ∞.`,
+      }),
+    );
+    /** @param {import('./model.js').Crossing} c */
+    const edgeName = (c) => (c.edge_nodes ? `${dname(c.edge_nodes[0])}–${dname(c.edge_nodes[1])}` : '');
+    const words = [];
+    const en = ex.entry;
+    if (en.edge === null) words.push(`It leaves ${dname(a)}, a corner of ${o}, straight into its interior.`);
+    else if (en.normal && en.offset !== null) {
+      words.push(
+        `It crosses the line of edge ${edgeName(en)} at ${fmtPoint(...en.point)} into that edge’s half-plane ` +
+          `aᵀD ≤ b, with a = ${fmtPoint(...en.normal)} (the edge’s outward normal, the arrow) and b = ${fmt(en.offset)}. ` +
+          `It is the last of ${o}’s half-planes the segment enters: the others already hold there.`,
+      );
+    } else words.push(`It enters ${o} across edge ${edgeName(en)} at ${fmtPoint(...en.point)}.`);
+    const xt = ex.exit;
+    if (xt.edge === null) words.push(`It reaches ${dname(b)} from inside.`);
+    else words.push(`It leaves across edge ${edgeName(xt)} at ${fmtPoint(...xt.point)}.`);
+    words.push(
+      ex.convex
+        ? `In between, a point such as ${fmtPoint(...ex.inside)} satisfies all ${ex.vertices} inequalities aⱼᵀD ≤ bⱼ of formula 15 strictly: it lies inside ${o}.`
+        : `In between, a point such as ${fmtPoint(...ex.inside)} lies inside ${o}: this obstacle is not convex, so it is not an intersection of half-planes, and the test follows its edges instead.`,
+    );
+    for (const w of words) out.append(el('p', { text: w }));
+  }
+  // The paper's sampled test on the same segment.
+  const pp = why.paper;
+  if (pp.forbidden && pp.detection_point) {
+    out.append(
+      el('p', {
+        text:
+          `The paper’s test steps x by 1 along the segment and checks each detection point Dt; ` +
+          `Dt = ${fmtPoint(...pp.detection_point)} falls inside${pp.obstacle === null ? ' an obstacle' : ` O${pp.obstacle + 1}`}, so it also calls the segment forbidden.`,
+      }),
+    );
+  } else {
+    const reason = pp.unsampled
+      ? 'the segment is (nearly) vertical, so there is no x between the ends to sample'
+      : 'no detection point lands inside an obstacle';
+    const wrong = ex !== null;
+    out.append(
+      el('p', {
+        class: wrong ? 'teach-verdict-disagree' : '',
+        text: `The paper’s test calls it free: ${reason}.${wrong ? ' Here the paper’s method is wrong, which is why the exact test exists.' : ''}`,
+      }),
+    );
+  }
+  return { kind: 'segment', a, b, why };
+}
+
+/**
+ * Draw what is explained: a node's sight lines, or the segment with its crossing, the
+ * crossed half-planes' lines and the paper's detection points.
+ * @param {CanvasRenderingContext2D} g @param {View} v @param {PlanView} plan @param {Detail} detail
+ */
+function drawDetail(g, v, plan, detail) {
+  if (detail.kind === 'node') {
+    const p = plan.nodes[detail.n];
+    if (!p) return;
+    for (const j of detail.clearOnly) if (plan.nodes[j]) line(g, v, p, plan.nodes[j], COLORS.start, 1, [4, 4]);
+    for (const j of detail.sees) if (plan.nodes[j]) line(g, v, p, plan.nodes[j], COLORS.sees, 2);
+    for (const j of detail.sees) if (plan.nodes[j]) dot(g, v, plan.nodes[j], COLORS.sees, 4);
+    ring(g, v, p, COLORS.sees, 10);
+    tag(g, v, p, `${dname(detail.n)} sees ${detail.sees.length}`, COLORS.ink);
+    return;
+  }
+  const A = plan.nodes[detail.a];
+  const B = plan.nodes[detail.b];
+  if (!A || !B) return;
+  const ex = detail.why.exact;
+  const poly = ex ? plan.obstacles[ex.obstacle] : null;
+  if (ex && poly) {
+    polygon(g, v, poly, 'rgba(220,38,38,0.18)', COLORS.forbidden);
+    // The crossed half-planes' boundary lines (convex), or the crossed edges.
+    for (const c of [ex.entry, ex.exit]) {
+      if (c.edge === null) continue;
+      const p = poly[c.edge];
+      const q = poly[(c.edge + 1) % poly.length];
+      if (c.normal) extendedLine(g, v, p, q, COLORS.ink);
+      else line(g, v, p, q, COLORS.ink, 3);
+    }
+  }
+  line(g, v, A, B, ex ? COLORS.forbidden : COLORS.sees, 3, [8, 5]);
+  if (ex) {
+    line(g, v, ex.entry.point, ex.exit.point, COLORS.forbidden, 6);
+    dot(g, v, ex.entry.point, COLORS.forbidden, 4);
+    dot(g, v, ex.exit.point, COLORS.forbidden, 4);
+  }
+  // Detection points (thinned to about one per 4 screen pixels).
+  const pp = detail.why.paper;
+  const every = Math.max(1, Math.ceil(4 / Math.max(v.scale, 1e-9)));
+  pp.samples.forEach((q, i) => {
+    if (i % every === 0) dot(g, v, q, COLORS.paper, 1.6);
+  });
+  if (pp.detection_point) cross(g, v, pp.detection_point, COLORS.paper, 6);
+  if (ex && poly && ex.entry.edge !== null && ex.entry.normal)
+    normalArrow(g, v, ex.entry.normal, poly[ex.entry.edge], poly[(ex.entry.edge + 1) % poly.length]);
+  tag(g, v, A, dname(detail.a), COLORS.ink);
+  tag(g, v, B, dname(detail.b), COLORS.ink);
 }
 
 /**

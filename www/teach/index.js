@@ -18,6 +18,7 @@ import { createStepper } from './stepper.js';
 import { createForbidden } from './forbidden.js';
 import { createCompare } from './compare.js';
 import { createStages } from './stages.js';
+import { detectionLimits } from '../engine.js';
 
 /** @typedef {import('./draw.js').View} View */
 /**
@@ -36,6 +37,15 @@ import { createStages } from './stages.js';
 
 const REFRESH_MS = 120; // re-plan the teaching engines this long after the last edit
 
+const INTRO =
+  'How turnpath finds the path, in four ideas. (1) The obstacles are found in the picture and each one ' +
+  'is reduced to a polygon through its corners, the turning points. (2) Every polygon gets a safety band ' +
+  'as wide as the vehicle needs to turn around it. (3) The shortest way around convex obstacles only ever ' +
+  'bends at their corners, so the corners, the start D1 and the goal Dk are the nodes of a network; two ' +
+  'nodes are joined when the straight line between them stays clear (otherwise it is a forbidden path). ' +
+  '(4) A shortest-path search over that network labels each node with its best cost and where it came ' +
+  'from; reading those labels back from the goal gives the path. Open a section below to see each idea on this map.';
+
 /**
  * Build the panel into `container` and hook it to the app.
  * @param {HTMLElement} container
@@ -50,6 +60,7 @@ export function mountTeaching(container, ctx) {
   const engines = { step: null, exact: null, paper: null, vision: null };
   let ready = false;
   const scene = () => sceneObject(ctx.getScene);
+  const vision = visionSource(ctx, appEngine, engines, scene, () => ready);
   /** @type {View|null} */
   let lastView = null;
   /** The app's plan, re-read after each re-plan. @type {import('./model.js').PlanView|null} */
@@ -59,68 +70,24 @@ export function mountTeaching(container, ctx) {
     return appPlan;
   };
 
-  const unit = () => unitOf(scene());
   // The section used last owns the map's overlay (see `active`).
-  /** @type {{details: HTMLDetailsElement}[]} */
-  let opened = [];
+  const used = usageOrder();
   /** @param {() => {details: HTMLDetailsElement}} sec */
-  const bring = (sec) => () => {
-    const s = sec();
-    if (opened[opened.length - 1] === s) return;
-    opened = [...opened.filter((o) => o !== s), s];
-  };
-  const stepper = createStepper({
-    engine: () => engines.step,
+  const bring = (sec) => () => used.use(sec());
+  const { stepper, forbidden, compare, stages } = createParts(ctx, {
+    engines,
     scene,
-    redraw: ctx.requestRedraw,
-    unit,
-    focus: bring(() => stepSec),
-  });
-  const forbidden = createForbidden({
-    plan: planOfApp,
-    redraw: ctx.requestRedraw,
+    planOfApp,
     view: () => lastView,
-    unit,
-    focus: bring(() => whySec),
-  });
-  const compare = createCompare({
-    exactEngine: () => engines.exact,
-    paperEngine: () => engines.paper,
-    scene,
-    redraw: ctx.requestRedraw,
-    unit,
-    focus: bring(() => compareSec),
-  });
-  const stages = createStages({
-    vision: () => visionEngine(),
-    visionNote: () => (visionNote === 'none' ? null : visionNote),
-    plan: planOfApp,
-    scene,
-    limits: (v) => vehicleLimits(v),
-    detectParams: () => ({ k: 4, c: 4, r: 6, ...(ctx.detectParams?.() ?? {}) }),
+    vision,
+    focus: {
+      step: bring(() => stepSec),
+      why: bring(() => whySec),
+      compare: bring(() => compareSec),
+    },
   });
 
-  const sections = [
-    section('teach-step', 'Step through the search', stepper.element),
-    section('teach-why', 'Why is this path forbidden?', forbidden.element),
-    section('teach-compare', 'Paper vs exact', compare.element),
-    section('teach-explain', 'Explain each stage', stages.element),
-  ];
-  const root = el('section', { class: 'teach', attrs: { 'aria-label': 'Learn the method' } }, [
-    el('h2', { class: 'teach-title', text: 'Learn the method' }),
-    el('p', {
-      class: 'teach-note',
-      text:
-        'How turnpath finds the path, in four ideas. (1) The obstacles are found in the picture and each one ' +
-        'is reduced to a polygon through its corners, the turning points. (2) Every polygon gets a safety band ' +
-        'as wide as the vehicle needs to turn around it. (3) The shortest way around convex obstacles only ever ' +
-        'bends at their corners, so the corners, the start D1 and the goal Dk are the nodes of a network; two ' +
-        'nodes are joined when the straight line between them stays clear (otherwise it is a forbidden path). ' +
-        '(4) A shortest-path search over that network labels each node with its best cost and where it came ' +
-        'from; reading those labels back from the goal gives the path. Open a section below to see each idea on this map.',
-    }),
-    ...sections.map((s) => s.details),
-  ]);
+  const { sections, root } = panel(stepper, forbidden, compare, stages);
   container.append(root);
   const [stepSec, whySec, compareSec, explainSec] = sections;
   // The host may fold the whole panel (the app's "Learn" card is a <details>).
@@ -138,18 +105,169 @@ export function mountTeaching(container, ctx) {
     refreshOpen();
   });
 
-  /** Which plan the vision engine last detected for (re-detect at most once per re-plan). */
+  /** @type {number|null} */
+  let timer = null;
+  function refreshOpen() {
+    timer = null;
+    if (!ready) return;
+    if (stepLive()) stepper.refresh();
+    if (live(whySec)) forbidden.update(true);
+    if (live(compareSec)) compare.refresh();
+    if (live(explainSec)) stages.refresh();
+  }
+
+  ctx.onPlanned(() => {
+    appPlan = null;
+    vision.replanned();
+    stepper.invalidate();
+    compare.invalidate();
+    if (live(whySec)) forbidden.update(false);
+    if (timer !== null) clearTimeout(timer);
+    timer = window.setTimeout(refreshOpen, REFRESH_MS);
+  });
+
+  // One overlay at a time, so the sections' drawings never collide: the section opened or
+  // used last draws (the step-through while presenting).
+  for (const s of sections) {
+    s.details.addEventListener('toggle', () => {
+      used.toggled(s);
+      if (s === whySec) {
+        if (s.details.open) forbidden.update();
+        else forbidden.clear();
+      }
+      if (s === stepSec && !s.details.open) stepper.stop();
+      if (s.details.open) refreshOpen();
+      ctx.requestRedraw();
+    });
+  }
+
+  // When the host panel opens, catch up; either way redraw so the overlay follows it.
+  const onHostToggle = () => {
+    if (host?.open) refreshOpen();
+    ctx.requestRedraw();
+  };
+  host?.addEventListener('toggle', onHostToggle);
+
+  // Hover / tap explanations only while that section is open, and never capture the
+  // pointer: the app's dragging works as before.
+  const unwatch = watchPointer(ctx, () => live(whySec), forbidden);
+
+  /** The section whose overlay is on the map, or null. */
+  const active = () => {
+    if (presenter.on()) return stepSec;
+    if (!shown()) return null;
+    return used.last(explainSec);
+  };
+  const stepLive = () => presenter.on() || live(stepSec);
+
+  /** @param {CanvasRenderingContext2D} g @param {View} view */
+  const overlay = (g, view) => {
+    lastView = view;
+    beginLabels(reservedLabels(planOfApp(), view));
+    const a = active();
+    if (a === compareSec) compare.draw(g, view);
+    else if (a === stepSec) stepper.draw(g, view);
+    else if (a === whySec) forbidden.draw(g, view);
+  };
+  // The app leaves its path out while the step-through hides it (render.js asks).
+  overlay.hidesPath = () => stepLive() && stepper.hidesPath();
+  ctx.setOverlay(overlay);
+
+  const presenter = createPresenter({
+    stepper,
+    stepSection: stepSec.details,
+    stages,
+    redraw: ctx.requestRedraw,
+    refresh: () => refreshOpen(),
+  });
+  presentButtons(presenter, stepper.element);
+
+  return {
+    root,
+    ready: boot,
+    stepper,
+    forbidden,
+    compare,
+    stages,
+    presenter,
+    destroy() {
+      presenter.stop();
+      unwatch();
+      host?.removeEventListener('toggle', onHostToggle);
+      stepper.stop();
+      root.remove();
+      for (const e of Object.values(engines)) if (e && has(e, 'free')) e.free();
+    },
+  };
+}
+
+/**
+ * The four sections' parts, each reading the app and the teaching engines through `on`.
+ * @param {TeachContext} ctx
+ * @param {{engines: {step: any, exact: any, paper: any}, scene: () => any,
+ *   planOfApp: () => import('./model.js').PlanView|null, view: () => View|null,
+ *   vision: ReturnType<typeof visionSource>,
+ *   focus: {step: () => void, why: () => void, compare: () => void}}} on
+ */
+function createParts(ctx, on) {
+  const { engines, scene, planOfApp, vision, focus } = on;
+  const unit = () => unitOf(scene());
+  const stepper = createStepper({
+    engine: () => engines.step,
+    scene,
+    redraw: ctx.requestRedraw,
+    unit,
+    focus: focus.step,
+  });
+  const forbidden = createForbidden({
+    plan: planOfApp,
+    redraw: ctx.requestRedraw,
+    view: on.view,
+    unit,
+    focus: focus.why,
+  });
+  const compare = createCompare({
+    exactEngine: () => engines.exact,
+    paperEngine: () => engines.paper,
+    scene,
+    redraw: ctx.requestRedraw,
+    unit,
+    focus: focus.compare,
+  });
+  const stages = createStages({
+    vision: () => vision.engine(),
+    visionNote: () => vision.note(),
+    plan: planOfApp,
+    scene,
+    limits: (v) => vehicleLimits(ctx.engine, v),
+    // The app's detection settings; the engine's defaults where it sets none.
+    detectParams: () => {
+      const d = detectionLimits();
+      return { k: d.k.default, c: d.c.default, r: d.radius.default, ...(ctx.detectParams?.() ?? {}) };
+    },
+  });
+  return { stepper, forbidden, compare, stages };
+}
+
+/**
+ * The engine holding a detection for the vision stage views: the app's if it has one,
+ * else a teaching engine that detects a picture of the map (re-detected at most once per
+ * re-plan). `note()` says where the views' picture came from (null: the user's own).
+ * @param {TeachContext} ctx @param {any} appEngine @param {{vision: any}} engines
+ * @param {() => any} scene @param {() => boolean} ready whether the teaching engines exist
+ */
+function visionSource(ctx, appEngine, engines, scene, ready) {
+  /** Which plan the vision engine last detected for. */
   let visionFor = -1;
   let planGen = 0;
   /** @type {string|null} */
   let visionNote = null;
-  /** The engine holding a detection: the app's if it has one, else a picture of the map. */
-  function visionEngine() {
+  function engine() {
     if (Number(call(appEngine, 'image_width') ?? 0) > 0 && nums(call(appEngine, 'gray')).length > 0) {
       visionNote = null;
       return appEngine;
     }
-    if (!ready) return null;
+    if (!ready()) return null;
     if (!engines.vision) engines.vision = newEngine(appEngine);
     if (visionFor === planGen) return visionNote === 'none' ? null : engines.vision;
     visionFor = planGen;
@@ -171,147 +289,124 @@ export function mountTeaching(container, ctx) {
       : 'This map was drawn, not photographed: these views show what the vision stages make of a picture of it.';
     return engines.vision;
   }
+  return {
+    engine,
+    note: () => (visionNote === 'none' ? null : visionNote),
+    /** The app re-planned: the next view re-detects. */
+    replanned: () => {
+      planGen++;
+    },
+  };
+}
 
-  /** R_min and L_min in metres, from the app's engine wrapper. @param {any} v @returns {[number, number] | null} */
-  function vehicleLimits(v) {
-    const w = ctx.engine;
-    if (!v || !w || typeof w.vehicleLimits !== 'function') return null;
-    try {
-      const r = nums(w.vehicleLimits(v));
-      return r.length >= 2 && r.every(Number.isFinite) ? [r[0], r[1]] : null;
-    } catch {
-      return null;
-    }
+/**
+ * R_min and L_min in metres, from the app's engine wrapper.
+ * @param {any} w the app's engine wrapper @param {any} v a vehicle @returns {[number, number] | null}
+ */
+function vehicleLimits(w, v) {
+  if (!v || !w || typeof w.vehicleLimits !== 'function') return null;
+  try {
+    const r = nums(w.vehicleLimits(v));
+    return r.length >= 2 && r.every(Number.isFinite) ? [r[0], r[1]] : null;
+  } catch {
+    return null;
   }
+}
 
-  /** @type {number|null} */
-  let timer = null;
-  function refreshOpen() {
-    timer = null;
-    if (!ready) return;
-    if (stepLive()) stepper.refresh();
-    if (live(whySec)) forbidden.update(true);
-    if (live(compareSec)) compare.refresh();
-    if (live(explainSec)) stages.refresh();
-  }
-
-  ctx.onPlanned(() => {
-    appPlan = null;
-    planGen++;
-    stepper.invalidate();
-    compare.invalidate();
-    if (live(whySec)) forbidden.update(false);
-    if (timer !== null) clearTimeout(timer);
-    timer = window.setTimeout(refreshOpen, REFRESH_MS);
+/**
+ * Label boxes the teaching tags keep clear of: the S and G markers and the app's own node
+ * labels (drawn right-above each node).
+ * @param {import('./model.js').PlanView|null} p the app's plan @param {View} view
+ */
+function reservedLabels(p, view) {
+  /** @type {number[][]} */
+  const out = [];
+  if (!p) return out;
+  const k = p.nodes.length;
+  p.nodes.forEach((q, i) => {
+    const [x, y] = view.toScreen(q[0], q[1]);
+    if (i === 0 || i === k - 1) out.push([x - 13, y - 13, x + 13, y + 13]);
+    if (k <= 600) out.push([x + 4, y - 15, x + 8 + 7 * String(i + 1).length + 7, y - 2]);
   });
+  return out;
+}
 
-  // One overlay at a time, so the sections' drawings never collide: the section opened or
-  // used last draws (the step-through while presenting).
-  for (const s of sections) {
-    s.details.addEventListener('toggle', () => {
-      opened = opened.filter((o) => o !== s);
-      if (s.details.open) opened.push(s);
-      if (s === whySec) {
-        if (s.details.open) forbidden.update();
-        else forbidden.clear();
-      }
-      if (s === stepSec && !s.details.open) stepper.stop();
-      if (s.details.open) refreshOpen();
-      ctx.requestRedraw();
-    });
-  }
-
-  // When the host panel opens, catch up; either way redraw so the overlay follows it.
-  const onHostToggle = () => {
-    if (host?.open) refreshOpen();
-    ctx.requestRedraw();
+/** The sections in the order they were last opened or used. */
+function usageOrder() {
+  /** @typedef {{details: HTMLDetailsElement}} Section */
+  /** @type {Section[]} */
+  let order = [];
+  return {
+    /** Section `s` was used: it goes last. @param {Section} s */
+    use(s) {
+      if (order[order.length - 1] !== s) order = [...order.filter((o) => o !== s), s];
+    },
+    /** Section `s` opened (it goes last) or closed (it leaves). @param {Section} s */
+    toggled(s) {
+      order = order.filter((o) => o !== s);
+      if (s.details.open) order.push(s);
+    },
+    /** The open section used last, other than `skip`, or null. @param {Section} skip */
+    last(skip) {
+      const open = order.filter((o) => o.details.open && o !== skip);
+      return open.length ? open[open.length - 1] : null;
+    },
   };
-  host?.addEventListener('toggle', onHostToggle);
+}
 
-  // Hover / tap explanations only while that section is open, and never capture the
-  // pointer: the app's dragging works as before.
-  /** @param {PointerEvent} e */
-  const onPointer = (e) => {
-    if (!live(whySec)) return;
-    if (e.type === 'pointermove' && e.pointerType === 'touch') return;
-    if (e.buttons && e.type === 'pointermove') return; // dragging: the app is editing
-    forbidden.pointAt(ctx.toWorld(e.clientX, e.clientY));
-  };
-  ctx.canvasEl.addEventListener('pointermove', onPointer);
-  ctx.canvasEl.addEventListener('pointerdown', onPointer);
+/**
+ * The panel: its title, the four ideas in a paragraph, and a collapsible section for each part.
+ * @param {{element: HTMLElement}} stepper @param {{element: HTMLElement}} forbidden
+ * @param {{element: HTMLElement}} compare @param {{element: HTMLElement}} stages
+ */
+function panel(stepper, forbidden, compare, stages) {
+  const sections = [
+    section('teach-step', 'Step through the search', stepper.element),
+    section('teach-why', 'Why is this path forbidden?', forbidden.element),
+    section('teach-compare', 'Paper vs exact', compare.element),
+    section('teach-explain', 'Explain each stage', stages.element),
+  ];
+  const root = el('section', { class: 'teach', attrs: { 'aria-label': 'Learn the method' } }, [
+    el('h2', { class: 'teach-title', text: 'Learn the method' }),
+    el('p', { class: 'teach-note', text: INTRO }),
+    ...sections.map((s) => s.details),
+  ]);
+  return { sections, root };
+}
 
-  /** The section whose overlay is on the map, or null. */
-  const active = () => {
-    if (presenter.on()) return stepSec;
-    if (!shown()) return null;
-    const open = opened.filter((o) => o.details.open && o !== explainSec);
-    return open.length ? open[open.length - 1] : null;
-  };
-  const stepLive = () => presenter.on() || live(stepSec);
-
-  /** @param {CanvasRenderingContext2D} g @param {View} view */
-  const overlay = (g, view) => {
-    lastView = view;
-    beginLabels(reservedLabels(view));
-    const a = active();
-    if (a === compareSec) compare.draw(g, view);
-    else if (a === stepSec) stepper.draw(g, view);
-    else if (a === whySec) forbidden.draw(g, view);
-  };
-  // The app leaves its path out while the step-through hides it (render.js asks).
-  overlay.hidesPath = () => stepLive() && stepper.hidesPath();
-  ctx.setOverlay(overlay);
-
-  /**
-   * Label boxes the teaching tags keep clear of: the S and G markers and the app's own
-   * node labels (drawn right-above each node). @param {View} view
-   */
-  function reservedLabels(view) {
-    const p = planOfApp();
-    /** @type {number[][]} */
-    const out = [];
-    if (!p) return out;
-    const k = p.nodes.length;
-    p.nodes.forEach((q, i) => {
-      const [x, y] = view.toScreen(q[0], q[1]);
-      if (i === 0 || i === k - 1) out.push([x - 13, y - 13, x + 13, y + 13]);
-      if (k <= 600) out.push([x + 4, y - 15, x + 8 + 7 * String(i + 1).length + 7, y - 2]);
-    });
-    return out;
-  }
-
-  const presenter = createPresenter({
-    stepper,
-    stepSection: stepSec.details,
-    stages,
-    redraw: ctx.requestRedraw,
-    refresh: () => refreshOpen(),
-  });
-  // Presenting starts from the top bar (index.html's #present) or from the step-through.
+/**
+ * Presenting starts from the top bar (index.html's #present) or from the step-through.
+ * @param {{toggle: () => void, start: () => void}} presenter @param {HTMLElement} stepperElement
+ */
+function presentButtons(presenter, stepperElement) {
   const presentBtn = document.getElementById('present');
   if (presentBtn) {
     presentBtn.hidden = false;
     presentBtn.addEventListener('click', () => presenter.toggle());
   }
-  stepper.element.prepend(button('Present full screen', () => presenter.start(), 'teach-present-start'));
+  stepperElement.prepend(button('Present full screen', () => presenter.start(), 'teach-present-start'));
+}
 
-  return {
-    root,
-    ready: boot,
-    stepper,
-    forbidden,
-    compare,
-    stages,
-    presenter,
-    destroy() {
-      presenter.stop();
-      ctx.canvasEl.removeEventListener('pointermove', onPointer);
-      ctx.canvasEl.removeEventListener('pointerdown', onPointer);
-      host?.removeEventListener('toggle', onHostToggle);
-      stepper.stop();
-      root.remove();
-      for (const e of Object.values(engines)) if (e && has(e, 'free')) e.free();
-    },
+/**
+ * Explain what the pointer is on while `live()`: hover with a mouse, tap on a touch
+ * screen; never while dragging (the app is editing) and never capturing the pointer.
+ * Returns the function that stops watching.
+ * @param {TeachContext} ctx @param {() => boolean} live
+ * @param {{pointAt: (w: [number, number]) => void}} forbidden
+ */
+function watchPointer(ctx, live, forbidden) {
+  /** @param {PointerEvent} e */
+  const onPointer = (e) => {
+    if (!live()) return;
+    if (e.type === 'pointermove' && e.pointerType === 'touch') return;
+    if (e.buttons && e.type === 'pointermove') return;
+    forbidden.pointAt(ctx.toWorld(e.clientX, e.clientY));
+  };
+  ctx.canvasEl.addEventListener('pointermove', onPointer);
+  ctx.canvasEl.addEventListener('pointerdown', onPointer);
+  return () => {
+    ctx.canvasEl.removeEventListener('pointermove', onPointer);
+    ctx.canvasEl.removeEventListener('pointerdown', onPointer);
   };
 }
 

@@ -1,5 +1,5 @@
 // @ts-check
-// Stage walkthrough (issue 7 item 4): an "Explain" view per pipeline stage with a small
+// Stage walkthrough: an "Explain" view per pipeline stage with a small
 // picture drawn from that stage's own output, a few sentences in plain words and the
 // formula. Vision views read an engine that holds a detection: the app's, or, for a map
 // drawn by hand, a teaching engine that detects a picture of the map rendered here (so a
@@ -22,11 +22,14 @@ const H = 220;
  */
 
 /**
- * @param {{
+ * What the stage views read from the app.
+ * @typedef {{
  *   vision: () => any, visionNote: () => string|null, plan: () => PlanView|null, scene: () => any,
  *   limits: (vehicle: any) => [number, number] | null, detectParams: () => {k: number, c: number, r: number}
- * }} shared
+ * }} StagesShared
  */
+
+/** @param {StagesShared} shared */
 export function createStages(shared) {
   const root = el('div', { class: 'teach-stages' });
   root.append(
@@ -35,8 +38,90 @@ export function createStages(shared) {
       text: 'The method is a pipeline: each stage takes the previous one’s result. Pick a stage to see its output on this map, what it does and its formula.',
     }),
   );
-  /** @type {StageView[]} */
-  const views = [
+  const views = stageViews(shared, (c, extra, e) => boundaries(c, extra, e, anim));
+  const pick = select(
+    'Stage',
+    views.map((v) => [v.id, v.title]),
+    (v) => show(v),
+  );
+  pick.select.classList.add('teach-stage-pick');
+  const nav = el('div', { class: 'teach-buttons' }, [
+    button('Previous stage', () => move(-1)),
+    button('Next stage', () => move(1)),
+  ]);
+  const fig = el('figure', { class: 'teach-stage' });
+  root.append(pick.wrap, nav, fig);
+  let current = views[0].id;
+  /** The boundary view's animation frame (cancelled when another view is shown). */
+  const anim = { frame: /** @type {number|null} */ (null) };
+
+  /** @param {number} d */
+  function move(d) {
+    const i = views.findIndex((v) => v.id === current);
+    const next = views[(i + d + views.length) % views.length];
+    pick.select.value = next.id;
+    show(next.id);
+  }
+
+  /** @param {string} id */
+  function show(id) {
+    const view = views.find((v) => v.id === id) ?? views[0];
+    yUp = shared.scene()?.y_up === true;
+    current = view.id;
+    if (anim.frame !== null) cancelAnimationFrame(anim.frame);
+    anim.frame = null;
+    clear(fig);
+    fig.setAttribute('data-stage', view.id);
+    const canvas = el('canvas', {
+      class: 'teach-stage-canvas',
+      attrs: { width: String(W), height: String(H), role: 'img', 'aria-label': `${view.title} of this map` },
+    });
+    const extra = el('div', { class: 'teach-stage-extra' });
+    const caption = el('figcaption', {}, [
+      el('h4', { text: view.title }),
+      el('p', { text: view.words }),
+      el('p', { class: 'teach-formula', text: view.formula }),
+    ]);
+    fig.append(canvas, extra, caption);
+    const g = canvas.getContext('2d');
+    const src = view.needs === 'vision' ? shared.vision() : shared.plan();
+    let ok = false;
+    if (g && src) {
+      g.fillStyle = '#fff';
+      g.fillRect(0, 0, W, H);
+      ok = view.render(g, extra, src);
+      const note = view.needs === 'vision' ? shared.visionNote() : null;
+      if (ok && note) extra.prepend(el('p', { class: 'teach-small', text: note }));
+    }
+    if (!ok) {
+      extra.append(
+        el('p', {
+          class: 'teach-small',
+          text: view.needs === 'vision' ? 'No picture has been detected for this map yet.' : 'Nothing planned yet.',
+        }),
+      );
+    }
+    fig.setAttribute('data-rendered', ok ? 'true' : 'false');
+  }
+
+  show(current);
+  return {
+    element: root,
+    /** Redraw the current view (after a re-plan or a new detection). */
+    refresh: () => show(current),
+    show,
+    ids: () => views.map((v) => v.id),
+  };
+}
+
+/**
+ * The stage views in pipeline order. `boundaryView` draws the Boundaries stage (its
+ * animation belongs to the panel that shows it).
+ * @param {StagesShared} shared @param {StageView['render']} boundaryView
+ * @returns {StageView[]}
+ */
+function stageViews(shared, boundaryView) {
+  return [
     {
       id: 'gray',
       title: 'Gray',
@@ -75,7 +160,7 @@ export function createStages(shared) {
       words:
         'The image is scanned left to right, top to bottom. The first edge pixel not yet visited starts a new object; from it the boundary is followed pixel by pixel, always looking at the 8 neighbours in counter-clockwise order, until it comes back to the start. The animation draws each boundary in the order it was traced. Objects with fewer than Tb points are noise and dropped.',
       formula: 'P_ij, i = 1…n_j: the ordered edge points of object j; keep j if n_j ≥ Tb',
-      render: (c, extra, e) => boundaries(c, extra, e),
+      render: boundaryView,
     },
     {
       id: 'curvature',
@@ -126,138 +211,65 @@ export function createStages(shared) {
       render: (c, extra, p) => pathView(c, extra, p),
     },
   ];
+}
 
-  const pick = select(
-    'Stage',
-    views.map((v) => [v.id, v.title]),
-    (v) => show(v),
-  );
-  pick.select.classList.add('teach-stage-pick');
-  const nav = el('div', { class: 'teach-buttons' }, [
-    button('Previous stage', () => move(-1)),
-    button('Next stage', () => move(1)),
-  ]);
-  const fig = el('figure', { class: 'teach-stage' });
-  root.append(pick.wrap, nav, fig);
-  let current = views[0].id;
-  /** @type {number|null} */
-  let anim = null;
-
-  /** @param {number} d */
-  function move(d) {
-    const i = views.findIndex((v) => v.id === current);
-    const next = views[(i + d + views.length) % views.length];
-    pick.select.value = next.id;
-    show(next.id);
-  }
-
-  /** @param {string} id */
-  function show(id) {
-    const view = views.find((v) => v.id === id) ?? views[0];
-    yUp = shared.scene()?.y_up === true;
-    current = view.id;
-    if (anim !== null) cancelAnimationFrame(anim);
-    anim = null;
-    clear(fig);
-    fig.setAttribute('data-stage', view.id);
-    const canvas = el('canvas', {
-      class: 'teach-stage-canvas',
-      attrs: { width: String(W), height: String(H), role: 'img', 'aria-label': `${view.title} of this map` },
+/**
+ * Animate the boundary tracing: points appear in traced order.
+ * @param {CanvasRenderingContext2D} c @param {HTMLElement} extra @param {any} e
+ * @param {{frame: number|null}} anim the pending animation frame
+ */
+function boundaries(c, extra, e, anim) {
+  const w = Number(call(e, 'image_width') ?? 0);
+  const h = Number(call(e, 'image_height') ?? 0);
+  const polys = polygons(nums(call(e, 'boundary_points')), nums(call(e, 'boundary_offsets')));
+  if (!w || !h || polys.length === 0) return false;
+  const fit = fitBox(w, h);
+  const total = polys.reduce((s, p) => s + p.length, 0);
+  const perFrame = Math.max(1, Math.ceil(total / 120));
+  let shown = 0;
+  const frame = () => {
+    c.fillStyle = '#fff';
+    c.fillRect(0, 0, W, H);
+    let left = shown;
+    polys.forEach((poly, j) => {
+      c.fillStyle = hue(j);
+      const n = Math.min(poly.length, left);
+      for (let i = 0; i < n; i++) {
+        const [x, y] = fit(poly[i][0], poly[i][1]);
+        c.fillRect(x - 0.75, y - 0.75, 1.5, 1.5);
+      }
+      if (n > 0 && n < poly.length) {
+        const [x, y] = fit(poly[n - 1][0], poly[n - 1][1]);
+        c.strokeStyle = '#111827';
+        c.beginPath();
+        c.arc(x, y, 4, 0, Math.PI * 2);
+        c.stroke();
+      }
+      if (n > 0) {
+        const [x, y] = fit(poly[0][0], poly[0][1]);
+        c.fillStyle = '#111827';
+        c.fillText(`${j + 1}`, x + 3, y - 3);
+      }
+      left -= n;
     });
-    const extra = el('div', { class: 'teach-stage-extra' });
-    const caption = el('figcaption', {}, [
-      el('h4', { text: view.title }),
-      el('p', { text: view.words }),
-      el('p', { class: 'teach-formula', text: view.formula }),
-    ]);
-    fig.append(canvas, extra, caption);
-    const g = canvas.getContext('2d');
-    const src = view.needs === 'vision' ? shared.vision() : shared.plan();
-    let ok = false;
-    if (g && src) {
-      g.fillStyle = '#fff';
-      g.fillRect(0, 0, W, H);
-      ok = view.render(g, extra, src);
-      const note = view.needs === 'vision' ? shared.visionNote() : null;
-      if (ok && note) extra.prepend(el('p', { class: 'teach-small', text: note }));
-    }
-    if (!ok) {
-      extra.append(
-        el('p', {
-          class: 'teach-small',
-          text: view.needs === 'vision' ? 'No picture has been detected for this map yet.' : 'Nothing planned yet.',
-        }),
-      );
-    }
-    fig.setAttribute('data-rendered', ok ? 'true' : 'false');
-  }
-
-  /**
-   * Animate the boundary tracing: points appear in traced order.
-   * @param {CanvasRenderingContext2D} c @param {HTMLElement} extra @param {any} e
-   */
-  function boundaries(c, extra, e) {
-    const w = Number(call(e, 'image_width') ?? 0);
-    const h = Number(call(e, 'image_height') ?? 0);
-    const polys = polygons(nums(call(e, 'boundary_points')), nums(call(e, 'boundary_offsets')));
-    if (!w || !h || polys.length === 0) return false;
-    const fit = fitBox(w, h);
-    const total = polys.reduce((s, p) => s + p.length, 0);
-    const perFrame = Math.max(1, Math.ceil(total / 120));
-    let shown = 0;
-    const frame = () => {
-      c.fillStyle = '#fff';
-      c.fillRect(0, 0, W, H);
-      let left = shown;
-      polys.forEach((poly, j) => {
-        c.fillStyle = hue(j);
-        const n = Math.min(poly.length, left);
-        for (let i = 0; i < n; i++) {
-          const [x, y] = fit(poly[i][0], poly[i][1]);
-          c.fillRect(x - 0.75, y - 0.75, 1.5, 1.5);
-        }
-        if (n > 0 && n < poly.length) {
-          const [x, y] = fit(poly[n - 1][0], poly[n - 1][1]);
-          c.strokeStyle = '#111827';
-          c.beginPath();
-          c.arc(x, y, 4, 0, Math.PI * 2);
-          c.stroke();
-        }
-        if (n > 0) {
-          const [x, y] = fit(poly[0][0], poly[0][1]);
-          c.fillStyle = '#111827';
-          c.fillText(`${j + 1}`, x + 3, y - 3);
-        }
-        left -= n;
-      });
-      if (shown < total) {
-        shown += perFrame;
-        anim = requestAnimationFrame(frame);
-      } else anim = null;
-    };
-    frame();
-    extra.append(
-      el('p', {
-        class: 'teach-small',
-        text: `${polys.length} object${polys.length === 1 ? '' : 's'}, ${total} boundary points, numbered in the order the scan found them.`,
-      }),
-      button('Replay tracing', () => {
-        if (anim !== null) cancelAnimationFrame(anim);
-        shown = 0;
-        frame();
-      }),
-    );
-    return true;
-  }
-
-  show(current);
-  return {
-    element: root,
-    /** Redraw the current view (after a re-plan or a new detection). */
-    refresh: () => show(current),
-    show,
-    ids: () => views.map((v) => v.id),
+    if (shown < total) {
+      shown += perFrame;
+      anim.frame = requestAnimationFrame(frame);
+    } else anim.frame = null;
   };
+  frame();
+  extra.append(
+    el('p', {
+      class: 'teach-small',
+      text: `${polys.length} object${polys.length === 1 ? '' : 's'}, ${total} boundary points, numbered in the order the scan found them.`,
+    }),
+    button('Replay tracing', () => {
+      if (anim.frame !== null) cancelAnimationFrame(anim.frame);
+      shown = 0;
+      frame();
+    }),
+  );
+  return true;
 }
 
 /** A distinct colour per object. @param {number} j */

@@ -10,6 +10,8 @@ import { readTrace, stateAt, applyEvent, describe, focusNode, goalStep } from '.
 import { COLORS, line, dot, ring, polyline, tag } from './draw.js';
 
 /** @typedef {import('./narrate.js').TraceEvent} TraceEvent */
+/** @typedef {import('./narrate.js').SearchState} SearchState */
+/** @typedef {[number, number]} Pt */
 /** @typedef {import('./model.js').PlanView} PlanView */
 /** @typedef {import('./draw.js').View} View */
 
@@ -17,91 +19,43 @@ const MAX_ROWS = 400;
 const RUN_MS = 90;
 const RUN_TOTAL_MS = 8000; // Run speeds up on long traces so it ends within about this
 
+const INTRO =
+  'Every node Di carries a label L(i) = [source, cost]: the node it is best reached from and the length of ' +
+  'that best route from D1. Step through the search and watch the labels fill in; the path is read ' +
+  'backwards from the goal Dk through the sources.';
+
 const MODE_WORDS = { start: 'start', forward: 'forward', reverse: 'reverse', dijkstra: 'Dijkstra' };
 
 /**
  * @param {{engine: () => any, scene: () => any, redraw: () => void, unit: () => string, focus?: () => void}} shared
  */
 export function createStepper(shared) {
-  const root = el('div', { class: 'teach-stepper' });
-  const intro = el('p', {
-    class: 'teach-note',
-    text:
-      'Every node Di carries a label L(i) = [source, cost]: the node it is best reached from and the length of ' +
-      'that best route from D1. Step through the search and watch the labels fill in; the path is read ' +
-      'backwards from the goal Dk through the sources.',
-  });
   /** @type {'modified'|'dijkstra'} */
   let method = 'modified';
-  const methodSel = select(
-    'Search',
-    [
-      ['modified', 'Modified Dijkstra (the paper’s)'],
-      ['dijkstra', 'Dijkstra'],
-    ],
-    (v) => {
+  let methodChosen = false;
+  // A lecture should not show the answer first: the app's path waits for the read-back.
+  let hidePath = false;
+  const ui = stepperPanel({
+    method: (v) => {
       method = v === 'dijkstra' ? 'dijkstra' : 'modified';
       methodChosen = true;
       rebuild(true);
     },
-  );
-  methodSel.select.classList.add('teach-method');
-  let methodChosen = false;
-
-  const stepBtn = button('Step', () => go(step + 1));
-  const backBtn = button('Back', () => go(step - 1));
-  // Skip the edge-by-edge detail to the next label change (long traces are tedious to click).
-  const labelBtn = button('Next label', () => {
-    let n = step + 1;
-    while (n < trace.length && !['label', 'back', 'path'].includes(trace[n - 1].event)) n++;
-    go(n);
+    step: () => go(step + 1),
+    back: () => go(step - 1),
+    nextLabel: () => go(nextLabelStep(trace, step)),
+    run: () => toggleRun(),
+    reset: () => {
+      stopRun();
+      go(0);
+    },
+    hidePath: (v) => {
+      hidePath = v;
+      shared.redraw();
+    },
   });
-  const runBtn = button('Run', () => toggleRun());
-  const resetBtn = button('Reset', () => {
-    stopRun();
-    go(0);
-  });
-  const bar = el('div', { class: 'teach-buttons', attrs: { role: 'group', 'aria-label': 'Search steps' } }, [
-    stepBtn,
-    backBtn,
-    runBtn,
-    resetBtn,
-    labelBtn,
-  ]);
-  // A lecture should not show the answer first: the app's path waits for the read-back.
-  let hidePath = false;
-  const hideSwitch = checkbox('Hide the path until the search reaches the goal', (v) => {
-    hidePath = v;
-    shared.redraw();
-  });
-  hideSwitch.input.classList.add('teach-hide-path');
-  const counter = el('p', { class: 'teach-counter', attrs: { 'aria-live': 'off' } });
-  const narration = el('p', { class: 'teach-narration', attrs: { 'aria-live': 'polite' } });
-  const modeBadge = el('span', { class: 'teach-mode' });
-  const source = el('p', { class: 'teach-small' });
-  const table = el('table', { class: 'teach-labels' });
-  const caption = el('caption', { text: 'Node labels L(i) = [source, cost], as in the paper’s Figure 9 hand count' });
-  const costHead = el('th', { attrs: { scope: 'col' }, text: 'Cost' });
-  const thead = el('thead', {}, [
-    el('tr', {}, [
-      ...['Node', '(x, y)', 'Source'].map((h) => el('th', { attrs: { scope: 'col' }, text: h })),
-      costHead,
-      el('th', { attrs: { scope: 'col' }, text: 'Mode' }),
-    ]),
-  ]);
-  const tbody = el('tbody');
-  table.append(caption, thead, tbody);
-  const tableWrap = el('div', { class: 'teach-table-wrap' }, [table]);
-  root.append(
-    intro,
-    methodSel.wrap,
-    hideSwitch.wrap,
-    bar,
-    el('div', { class: 'teach-status' }, [modeBadge, counter]),
-    narration,
-    tableWrap,
-    source,
-  );
+  const { methodSel, stepBtn, backBtn, labelBtn, runBtn, resetBtn, hideSwitch, status, source } = ui;
+  const { costHead, thead, tbody, tableWrap } = ui.table;
 
   /** @type {PlanView|null} */
   let plan = null;
@@ -125,42 +79,10 @@ export function createStepper(shared) {
       methodSel.select.value = method;
     }
     plan = scene ? planWith(shared.engine(), scene, { search: method }) : null;
-    trace = [];
-    if (plan && plan.nodes.length >= 2) {
-      trace = readTrace(parseJSON(call(plan.engine, 'search_trace_json')));
-      source.textContent = trace.length
-        ? 'Steps from the engine’s own search.'
-        : `This map has ${plan.nodes.length} nodes: too many for the engine to record its search step by step. Try a smaller map.`;
-    } else {
-      source.textContent = 'Nothing to search yet: the map has no start and goal.';
-    }
+    ({ trace, note: source.textContent } = searchTrace(plan));
     st = stateAt([], 0, plan ? plan.nodes.length : 0);
-    buildRows();
+    rows = labelRows(tbody, plan);
     go(keepStep ? step : 0);
-  }
-
-  function buildRows() {
-    clear(tbody);
-    rows = [];
-    if (!plan) return;
-    const n = Math.min(plan.nodes.length, MAX_ROWS);
-    for (let i = 0; i < n; i++) {
-      const [x, y] = plan.nodes[i];
-      const tr = el('tr', { attrs: { 'data-node': String(i + 1) } }, [
-        el('th', { attrs: { scope: 'row' }, text: dname(i) }),
-        el('td', { text: fmtPoint(x, y) }),
-        el('td', { text: '–' }),
-        el('td', { text: '∞' }),
-        el('td', { text: '' }),
-      ]);
-      rows.push(tr);
-      tbody.append(tr);
-    }
-    if (plan.nodes.length > MAX_ROWS) {
-      tbody.append(
-        el('tr', {}, [el('td', { attrs: { colspan: '5' }, text: `… and ${plan.nodes.length - MAX_ROWS} more nodes` })]),
-      );
-    }
   }
 
   /** @param {number} n */
@@ -179,53 +101,16 @@ export function createStepper(shared) {
   function render() {
     const unit = shared.unit();
     costHead.textContent = unit ? `Cost (${unit})` : 'Cost';
-    counter.textContent = trace.length ? `Step ${step} of ${trace.length}` : '';
-    narration.textContent = st.current
-      ? describe(st.current, dname, fmt)
-      : trace.length
-        ? 'Press Step to begin at D1.'
-        : '';
-    modeBadge.textContent = st.mode ? `${MODE_WORDS[st.mode]} mode` : '';
-    modeBadge.className = `teach-mode${st.mode ? ' teach-mode-' + st.mode : ''}`;
-    const onPath = new Set(st.path ?? st.back);
-    const cur = st.current;
-    const focus = focusNode(cur);
-    rows.forEach((tr, i) => {
-      const l = st.labels[i];
-      const cells = tr.children;
-      cells[2].textContent = l.source === null ? '–' : dname(l.source);
-      cells[3].textContent = l.cost === null ? '∞' : fmt(l.cost);
-      cells[4].textContent = l.mode ? MODE_WORDS[l.mode] : '';
-      tr.className = [
-        l.mode ? `teach-row-${l.mode}` : '',
-        st.settled.has(i) ? 'teach-settled' : '',
-        onPath.has(i) ? 'teach-on-path' : '',
-        st.changed === i ? 'teach-changed' : '',
-        focus === i ? 'teach-current' : '',
-      ]
-        .filter(Boolean)
-        .join(' ');
-    });
-    scrollToRow(focus ?? (step >= trace.length && trace.length ? rows.length - 1 : null));
+    renderStatus(status, st, step, trace.length);
+    const focus = focusNode(st.current);
+    paintRows(rows, st, focus);
+    const row = focus ?? (step >= trace.length && trace.length ? rows.length - 1 : null);
+    scrollToRow(tableWrap, thead, row === null ? null : rows[row]);
     stepBtn.disabled = step >= trace.length;
     labelBtn.disabled = step >= trace.length;
     backBtn.disabled = step <= 0;
     runBtn.disabled = trace.length === 0;
     resetBtn.disabled = step === 0 && timer === null;
-  }
-
-  /**
-   * Keep row `i` in view inside the table's own scroll box (not the page's: a lecture's
-   * screen must not jump). @param {number|null} i
-   */
-  function scrollToRow(i) {
-    const tr = i === null ? null : rows[i];
-    if (!tr || tableWrap.clientHeight === 0) return;
-    const top = tr.offsetTop - (thead.offsetHeight || 0);
-    const bottom = tr.offsetTop + tr.offsetHeight;
-    if (top < tableWrap.scrollTop) tableWrap.scrollTop = Math.max(0, top);
-    else if (bottom > tableWrap.scrollTop + tableWrap.clientHeight)
-      tableWrap.scrollTop = bottom - tableWrap.clientHeight;
   }
 
   function toggleRun() {
@@ -255,45 +140,11 @@ export function createStepper(shared) {
 
   /** @param {CanvasRenderingContext2D} g @param {View} v */
   function draw(g, v) {
-    if (!plan || step === 0) return;
-    const nodes = plan.nodes;
-    // The label tree so far: each labelled node joined to its source, in its mode's colour.
-    st.labels.forEach((l, i) => {
-      if (l.source !== null && nodes[l.source] && l.mode)
-        line(g, v, nodes[l.source], nodes[i], COLORS[l.mode], 2, [5, 4]);
-    });
-    for (const i of st.settled) if (nodes[i]) dot(g, v, nodes[i], COLORS[st.labels[i].mode ?? 'start'], 4);
-    const cur = st.current;
-    if (cur?.event === 'relax' && nodes[cur.from] && nodes[cur.to]) {
-      line(g, v, nodes[cur.from], nodes[cur.to], cur.better ? COLORS[cur.mode] : COLORS.start, 4);
-      ring(g, v, nodes[cur.to], COLORS[cur.mode], 9);
-      tag(g, v, nodes[cur.to], `${dname(cur.to)}: ${fmt(cur.new)}`, COLORS.ink);
-    } else if ((cur?.event === 'settle' || cur?.event === 'evaluate') && nodes[cur.node]) {
-      ring(g, v, nodes[cur.node], COLORS[cur.event === 'settle' ? 'dijkstra' : cur.mode], 10);
-      tag(g, v, nodes[cur.node], dname(cur.node), COLORS.ink);
-    } else if (cur?.event === 'back' && nodes[cur.node] && nodes[cur.source]) {
-      polyline(g, v, nodes, st.back, COLORS.path, 6);
-      ring(g, v, nodes[cur.source], COLORS.path, 10);
-      tag(g, v, nodes[cur.node], `L(${cur.node + 1}) = [${dname(cur.source)}, ${fmt(cur.cost)}]`, COLORS.ink);
-    } else if (cur?.event === 'label' && nodes[cur.node]) {
-      if (cur.source !== null && nodes[cur.source]) line(g, v, nodes[cur.source], nodes[cur.node], COLORS[cur.mode], 4);
-      ring(g, v, nodes[cur.node], COLORS[cur.mode], 10);
-      tag(
-        g,
-        v,
-        nodes[cur.node],
-        `L(${cur.node + 1}) = [${cur.source === null ? '–' : dname(cur.source)}, ${fmt(cur.cost)}]`,
-        COLORS.ink,
-      );
-    }
-    if (st.path && st.path.length) {
-      polyline(g, v, nodes, st.path, COLORS.path, 6);
-      st.path.forEach((i) => tag(g, v, nodes[i], dname(i), COLORS.path));
-    }
+    if (plan && step > 0) drawSearch(g, v, plan.nodes, st);
   }
 
   return {
-    element: root,
+    element: ui.root,
     /** The map changed: the trace is rebuilt the next time it is shown. */
     invalidate() {
       dirty = true;
@@ -326,4 +177,225 @@ export function createStepper(shared) {
     /** The table's scroll box (its current row stays in view). */
     tableWrap,
   };
+}
+
+/**
+ * The stepper's panel: search choice, step buttons, the hide-path switch, status line,
+ * narration and the label table; `on` holds what each control does.
+ * @param {{method: (v: string) => void, step: () => void, back: () => void, nextLabel: () => void,
+ *   run: () => void, reset: () => void, hidePath: (on: boolean) => void}} on
+ */
+function stepperPanel(on) {
+  const methodSel = select(
+    'Search',
+    [
+      ['modified', 'Modified Dijkstra (the paper’s)'],
+      ['dijkstra', 'Dijkstra'],
+    ],
+    on.method,
+  );
+  methodSel.select.classList.add('teach-method');
+  const stepBtn = button('Step', on.step);
+  const backBtn = button('Back', on.back);
+  const labelBtn = button('Next label', on.nextLabel);
+  const runBtn = button('Run', on.run);
+  const resetBtn = button('Reset', on.reset);
+  const bar = el('div', { class: 'teach-buttons', attrs: { role: 'group', 'aria-label': 'Search steps' } }, [
+    stepBtn,
+    backBtn,
+    runBtn,
+    resetBtn,
+    labelBtn,
+  ]);
+  const hideSwitch = checkbox('Hide the path until the search reaches the goal', on.hidePath);
+  hideSwitch.input.classList.add('teach-hide-path');
+  const status = {
+    counter: el('p', { class: 'teach-counter', attrs: { 'aria-live': 'off' } }),
+    narration: el('p', { class: 'teach-narration', attrs: { 'aria-live': 'polite' } }),
+    modeBadge: el('span', { class: 'teach-mode' }),
+  };
+  const source = el('p', { class: 'teach-small' });
+  const table = labelTable();
+  const root = el('div', { class: 'teach-stepper' }, [
+    el('p', { class: 'teach-note', text: INTRO }),
+    methodSel.wrap,
+    hideSwitch.wrap,
+    bar,
+    el('div', { class: 'teach-status' }, [status.modeBadge, status.counter]),
+    status.narration,
+    table.tableWrap,
+    source,
+  ]);
+  return { root, methodSel, stepBtn, backBtn, labelBtn, runBtn, resetBtn, hideSwitch, status, source, table };
+}
+
+/**
+ * The engine's trace of the plan's search, and a line saying where the steps come from.
+ * @param {PlanView|null} plan
+ * @returns {{trace: TraceEvent[], note: string}}
+ */
+function searchTrace(plan) {
+  if (!plan || plan.nodes.length < 2)
+    return { trace: [], note: 'Nothing to search yet: the map has no start and goal.' };
+  const trace = readTrace(parseJSON(call(plan.engine, 'search_trace_json')));
+  const note = trace.length
+    ? 'Steps from the engine’s own search.'
+    : `This map has ${plan.nodes.length} nodes: too many for the engine to record its search step by step. Try a smaller map.`;
+  return { trace, note };
+}
+
+/**
+ * The step after the next label change, skipping the edge-by-edge detail (long traces are
+ * tedious to click). @param {TraceEvent[]} trace @param {number} step
+ */
+function nextLabelStep(trace, step) {
+  let n = step + 1;
+  while (n < trace.length && !['label', 'back', 'path'].includes(trace[n - 1].event)) n++;
+  return n;
+}
+
+/**
+ * The step counter, the narration of the current event and the mode badge.
+ * @param {{counter: HTMLElement, narration: HTMLElement, modeBadge: HTMLElement}} status
+ * @param {SearchState} st @param {number} step @param {number} steps the trace's length
+ */
+function renderStatus(status, st, step, steps) {
+  status.counter.textContent = steps ? `Step ${step} of ${steps}` : '';
+  status.narration.textContent = st.current
+    ? describe(st.current, dname, fmt)
+    : steps
+      ? 'Press Step to begin at D1.'
+      : '';
+  status.modeBadge.textContent = st.mode ? `${MODE_WORDS[st.mode]} mode` : '';
+  status.modeBadge.className = `teach-mode${st.mode ? ' teach-mode-' + st.mode : ''}`;
+}
+
+/**
+ * The node-label table of Figure 9: its head (the cost column names the unit) and body.
+ */
+function labelTable() {
+  const table = el('table', { class: 'teach-labels' });
+  const caption = el('caption', { text: 'Node labels L(i) = [source, cost], as in the paper’s Figure 9 hand count' });
+  const costHead = el('th', { attrs: { scope: 'col' }, text: 'Cost' });
+  const thead = el('thead', {}, [
+    el('tr', {}, [
+      ...['Node', '(x, y)', 'Source'].map((h) => el('th', { attrs: { scope: 'col' }, text: h })),
+      costHead,
+      el('th', { attrs: { scope: 'col' }, text: 'Mode' }),
+    ]),
+  ]);
+  const tbody = el('tbody');
+  table.append(caption, thead, tbody);
+  const tableWrap = el('div', { class: 'teach-table-wrap' }, [table]);
+  return { costHead, thead, tbody, tableWrap };
+}
+
+/**
+ * One unlabelled row per node (at most MAX_ROWS, then a row saying how many more).
+ * @param {HTMLElement} tbody @param {PlanView|null} plan
+ * @returns {HTMLTableRowElement[]}
+ */
+function labelRows(tbody, plan) {
+  clear(tbody);
+  /** @type {HTMLTableRowElement[]} */
+  const rows = [];
+  if (!plan) return rows;
+  const n = Math.min(plan.nodes.length, MAX_ROWS);
+  for (let i = 0; i < n; i++) {
+    const [x, y] = plan.nodes[i];
+    const tr = el('tr', { attrs: { 'data-node': String(i + 1) } }, [
+      el('th', { attrs: { scope: 'row' }, text: dname(i) }),
+      el('td', { text: fmtPoint(x, y) }),
+      el('td', { text: '–' }),
+      el('td', { text: '∞' }),
+      el('td', { text: '' }),
+    ]);
+    rows.push(tr);
+    tbody.append(tr);
+  }
+  if (plan.nodes.length > MAX_ROWS) {
+    tbody.append(
+      el('tr', {}, [el('td', { attrs: { colspan: '5' }, text: `… and ${plan.nodes.length - MAX_ROWS} more nodes` })]),
+    );
+  }
+  return rows;
+}
+
+/**
+ * Write the search state's labels into the rows and mark settled, on-path, changed and
+ * current nodes.
+ * @param {HTMLTableRowElement[]} rows @param {SearchState} st @param {number|null} focus
+ */
+function paintRows(rows, st, focus) {
+  const onPath = new Set(st.path ?? st.back);
+  rows.forEach((tr, i) => {
+    const l = st.labels[i];
+    const cells = tr.children;
+    cells[2].textContent = l.source === null ? '–' : dname(l.source);
+    cells[3].textContent = l.cost === null ? '∞' : fmt(l.cost);
+    cells[4].textContent = l.mode ? MODE_WORDS[l.mode] : '';
+    tr.className = [
+      l.mode ? `teach-row-${l.mode}` : '',
+      st.settled.has(i) ? 'teach-settled' : '',
+      onPath.has(i) ? 'teach-on-path' : '',
+      st.changed === i ? 'teach-changed' : '',
+      focus === i ? 'teach-current' : '',
+    ]
+      .filter(Boolean)
+      .join(' ');
+  });
+}
+
+/**
+ * Keep row `tr` in view inside the table's own scroll box (not the page's: a lecture's
+ * screen must not jump).
+ * @param {HTMLElement} tableWrap @param {HTMLElement} thead @param {HTMLTableRowElement|null|undefined} tr
+ */
+function scrollToRow(tableWrap, thead, tr) {
+  if (!tr || tableWrap.clientHeight === 0) return;
+  const top = tr.offsetTop - (thead.offsetHeight || 0);
+  const bottom = tr.offsetTop + tr.offsetHeight;
+  if (top < tableWrap.scrollTop) tableWrap.scrollTop = Math.max(0, top);
+  else if (bottom > tableWrap.scrollTop + tableWrap.clientHeight) tableWrap.scrollTop = bottom - tableWrap.clientHeight;
+}
+
+/**
+ * The search so far on the map: the label tree, settled nodes, the current event's node or
+ * edge, the read-back and the path.
+ * @param {CanvasRenderingContext2D} g @param {View} v @param {Pt[]} nodes @param {SearchState} st
+ */
+function drawSearch(g, v, nodes, st) {
+  // The label tree so far: each labelled node joined to its source, in its mode's colour.
+  st.labels.forEach((l, i) => {
+    if (l.source !== null && nodes[l.source] && l.mode)
+      line(g, v, nodes[l.source], nodes[i], COLORS[l.mode], 2, [5, 4]);
+  });
+  for (const i of st.settled) if (nodes[i]) dot(g, v, nodes[i], COLORS[st.labels[i].mode ?? 'start'], 4);
+  const cur = st.current;
+  if (cur?.event === 'relax' && nodes[cur.from] && nodes[cur.to]) {
+    line(g, v, nodes[cur.from], nodes[cur.to], cur.better ? COLORS[cur.mode] : COLORS.start, 4);
+    ring(g, v, nodes[cur.to], COLORS[cur.mode], 9);
+    tag(g, v, nodes[cur.to], `${dname(cur.to)}: ${fmt(cur.new)}`, COLORS.ink);
+  } else if ((cur?.event === 'settle' || cur?.event === 'evaluate') && nodes[cur.node]) {
+    ring(g, v, nodes[cur.node], COLORS[cur.event === 'settle' ? 'dijkstra' : cur.mode], 10);
+    tag(g, v, nodes[cur.node], dname(cur.node), COLORS.ink);
+  } else if (cur?.event === 'back' && nodes[cur.node] && nodes[cur.source]) {
+    polyline(g, v, nodes, st.back, COLORS.path, 6);
+    ring(g, v, nodes[cur.source], COLORS.path, 10);
+    tag(g, v, nodes[cur.node], `L(${cur.node + 1}) = [${dname(cur.source)}, ${fmt(cur.cost)}]`, COLORS.ink);
+  } else if (cur?.event === 'label' && nodes[cur.node]) {
+    if (cur.source !== null && nodes[cur.source]) line(g, v, nodes[cur.source], nodes[cur.node], COLORS[cur.mode], 4);
+    ring(g, v, nodes[cur.node], COLORS[cur.mode], 10);
+    tag(
+      g,
+      v,
+      nodes[cur.node],
+      `L(${cur.node + 1}) = [${cur.source === null ? '–' : dname(cur.source)}, ${fmt(cur.cost)}]`,
+      COLORS.ink,
+    );
+  }
+  if (st.path && st.path.length) {
+    polyline(g, v, nodes, st.path, COLORS.path, 6);
+    st.path.forEach((i) => tag(g, v, nodes[i], dname(i), COLORS.path));
+  }
 }

@@ -245,23 +245,20 @@ pub(super) fn edges_from_node_sweep(
     if g.blocked[u] {
         return;
     }
-    let SweepScratch {
-        first_node,
-        seen,
-        in_tree,
-        signs,
-        events,
-        touching,
-        tree,
-    } = s;
     let pu = g.nodes[u];
     let own = g.node_polygon[u];
-    let own_poly = own.map_or(usize::MAX, |o| o.0 as usize);
     let nb = own.map(|pv| neighbours_of(inflated, pv));
-    let first_poly = own.map_or(0, |o| o.0 as usize + 1);
+    let pass = Pass {
+        u,
+        pu,
+        own_poly: own.map_or(usize::MAX, |o| o.0 as usize),
+        first_poly: own.map_or(0, |o| o.0 as usize + 1),
+        nb,
+        cone: nb.map(|(prev, next)| (prev - pu, next - pu)),
+    };
     if let Some((pi, vi)) = own {
         let n = inflated[pi as usize].len();
-        let f = first_node[pi as usize];
+        let f = s.first_node[pi as usize];
         let (a, b) = (f + (vi as usize + 1) % n, f + (vi as usize + n - 1) % n);
         for nv in [a, b] {
             if nv > u && (nv != b || a != b) {
@@ -270,68 +267,12 @@ pub(super) fn edges_from_node_sweep(
             }
         }
     }
-    let cone = nb.map(|(prev, next)| (prev - pu, next - pu));
-    events.clear();
-    touching.clear();
-    for (qi, q) in index.polygons.iter().enumerate() {
-        if qi == own_poly {
-            continue;
-        }
+    s.events.clear();
+    s.touching.clear();
+    for qi in 0..index.polygons.len() {
         // Rays in u's cone never meet a polygon whose circle lies outside it.
-        if index.outside_cone(qi, pu, cone) {
-            continue;
-        }
-        let m = q.len();
-        edge_signs(pu, q, signs);
-        let hi = (0..m).find(|&j| signs[(j + m - 1) % m] >= 0 && signs[j] < 0);
-        let lo = (0..m).find(|&j| signs[(j + m - 1) % m] < 0 && signs[j] >= 0);
-        match (lo, hi) {
-            (Some(lo), Some(hi)) => {
-                seen[qi] = SeenFrom {
-                    lo: lo as u32,
-                    hi: hi as u32,
-                };
-                events.push(SweepEvent {
-                    p: q[lo],
-                    kind: 2,
-                    poly: qi as u32,
-                    node: 0,
-                });
-                events.push(SweepEvent {
-                    p: q[hi],
-                    kind: 0,
-                    poly: qi as u32,
-                    node: 0,
-                });
-            }
-            // No near chain: u is on the boundary (a start or goal on an obstacle), and
-            // segments from u are tested against this polygon directly.
-            _ => touching.push(qi),
-        }
-        if qi < first_poly {
-            continue;
-        }
-        let rev = index.reversed[qi];
-        for j in 0..m {
-            if signs[(j + m - 1) % m] * signs[j] > 0 {
-                continue;
-            }
-            let v = first_node[qi] + if rev { m - 1 - j } else { j };
-            if g.blocked[v] || nb.is_some_and(|(p, n)| !tangent_at(pu, q[j], p, n)) {
-                continue;
-            }
-            if q[j] == pu {
-                // A start or goal on this vertex: no direction to sort by, nothing between.
-                g.candidates += 1;
-                push_edge(g, u, v);
-                continue;
-            }
-            events.push(SweepEvent {
-                p: q[j],
-                kind: 1,
-                poly: qi as u32,
-                node: v as u32,
-            });
+        if qi != pass.own_poly && !index.outside_cone(qi, pu, pass.cone) {
+            polygon_events(g, index, s, &pass, qi);
         }
     }
     if !g.blocked[goal] && u != goal {
@@ -340,7 +281,7 @@ pub(super) fn edges_from_node_sweep(
             g.candidates += 1;
             push_edge(g, u, goal);
         } else if nb.is_none() || nb.is_some_and(|(p, n)| tangent_at(pu, pv, p, n)) {
-            events.push(SweepEvent {
+            s.events.push(SweepEvent {
                 p: pv,
                 kind: 1,
                 poly: u32::MAX,
@@ -348,7 +289,102 @@ pub(super) fn edges_from_node_sweep(
             });
         }
     }
-    events.sort_unstable_by(|a, b| angle_order(pu, a.p, b.p).then(a.kind.cmp(&b.kind)));
+    s.events
+        .sort_unstable_by(|a, b| angle_order(pu, a.p, b.p).then(a.kind.cmp(&b.kind)));
+    sweep_events(g, index, s, &pass);
+}
+
+/// What one node's sweep pass knows of its node: index, position, polygon and the
+/// cone between its polygon neighbours (none for the start, the goal or a free node).
+struct Pass {
+    u: usize,
+    pu: Point,
+    /// u's polygon (`usize::MAX`: none), and the first polygon whose vertices it joins.
+    own_poly: usize,
+    first_poly: usize,
+    nb: Option<(Point, Point)>,
+    cone: Option<(Vector, Vector)>,
+}
+
+/// Polygon qi's events for the pass: its near chain's ends (the chain enters the tree
+/// between them), and its tangent vertices as candidate targets (later polygons only).
+/// A polygon with no near chain has u on its boundary and goes to `touching`.
+fn polygon_events(
+    g: &mut VisibilityGraph,
+    index: &ObstacleIndex,
+    s: &mut SweepScratch,
+    pass: &Pass,
+    qi: usize,
+) {
+    let (pu, nb) = (pass.pu, pass.nb);
+    let q = &index.polygons[qi];
+    let m = q.len();
+    let signs = &mut s.signs;
+    edge_signs(pu, q, signs);
+    let hi = (0..m).find(|&j| signs[(j + m - 1) % m] >= 0 && signs[j] < 0);
+    let lo = (0..m).find(|&j| signs[(j + m - 1) % m] < 0 && signs[j] >= 0);
+    match (lo, hi) {
+        (Some(lo), Some(hi)) => {
+            s.seen[qi] = SeenFrom {
+                lo: lo as u32,
+                hi: hi as u32,
+            };
+            s.events.push(SweepEvent {
+                p: q[lo],
+                kind: 2,
+                poly: qi as u32,
+                node: 0,
+            });
+            s.events.push(SweepEvent {
+                p: q[hi],
+                kind: 0,
+                poly: qi as u32,
+                node: 0,
+            });
+        }
+        // No near chain: u is on the boundary (a start or goal on an obstacle), and
+        // segments from u are tested against this polygon directly.
+        _ => s.touching.push(qi),
+    }
+    if qi < pass.first_poly {
+        return;
+    }
+    let rev = index.reversed[qi];
+    for j in 0..m {
+        if s.signs[(j + m - 1) % m] * s.signs[j] > 0 {
+            continue;
+        }
+        let v = s.first_node[qi] + if rev { m - 1 - j } else { j };
+        if g.blocked[v] || nb.is_some_and(|(p, n)| !tangent_at(pu, q[j], p, n)) {
+            continue;
+        }
+        if q[j] == pu {
+            // A start or goal on this vertex: no direction to sort by, nothing between.
+            g.candidates += 1;
+            push_edge(g, pass.u, v);
+            continue;
+        }
+        s.events.push(SweepEvent {
+            p: q[j],
+            kind: 1,
+            poly: qi as u32,
+            node: v as u32,
+        });
+    }
+}
+
+/// The rotational sweep over the sorted events: near chains enter and leave the treap,
+/// and each candidate is kept unless the nearest chain (or a touching polygon) hides it.
+fn sweep_events(g: &mut VisibilityGraph, index: &ObstacleIndex, s: &mut SweepScratch, pass: &Pass) {
+    let SweepScratch {
+        seen,
+        in_tree,
+        events,
+        touching,
+        tree,
+        ..
+    } = s;
+    let pu = pass.pu;
     tree.clear();
     for &qi in events.iter().filter(|e| e.kind != 1).map(|e| &e.poly) {
         in_tree[qi as usize] = false;
@@ -384,7 +420,7 @@ pub(super) fn edges_from_node_sweep(
                     if hidden {
                         g.forbidden += 1;
                     } else {
-                        push_edge(g, u, v);
+                        push_edge(g, pass.u, v);
                     }
                 }
                 _ => {}
