@@ -108,10 +108,13 @@ serve: dist
 # --- tests --------------------------------------------------------------------
 test: lint lint-js test-native test-wasm typecheck package-check test-npm test-browser
 
-# Habits the code keeps: formatted, clippy-clean natively and in wasm32, docs that build
-# without warnings (the public API documented). The wasm32 lint is of the engine alone, as
-# the wasm is built (--no-default-features: no decoders, no clap).
+# Habits the code keeps: no file over 800 lines or function over 150 (.ci/check-size.mjs,
+# its scanner checked first), formatted, clippy-clean natively and in wasm32, docs that
+# build without warnings (the public API documented). The wasm32 lint is of the engine
+# alone, as the wasm is built (--no-default-features: no decoders, no clap).
 lint: wasm-target
+	node .ci/check-size.mjs --self-test
+	node .ci/check-size.mjs
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --all-targets -- -D warnings
 	$(CARGO) clippy --lib --target $(WASM_TARGET) --no-default-features -- -D warnings
@@ -135,9 +138,9 @@ test-npm: pkg
 typecheck: node-deps pkg
 	npx tsc --noEmit -p tsconfig.json
 
-# The JS formatter's check (prettier, .prettierrc): the app, its worker and the browser tests.
+# The JS formatter's check (prettier, .prettierrc): the app, its worker, the browser tests and .ci/.
 lint-js: node-deps
-	npx prettier --check www tests/browser sw.js
+	npx prettier --check www tests/browser sw.js .ci
 
 test-browser: node-deps dist
 	node --test --test-concurrency=1 tests/browser/
