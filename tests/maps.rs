@@ -14,15 +14,9 @@ use turnpath::scene::movingai::parse_movingai;
 use turnpath::scene::occupancy::{mask_obstacles, MapObstacles};
 use turnpath::scene::ros::{parse_pgm, parse_yaml, ros_map};
 
-/// `#` blocked, `?` unknown, anything else free.
-fn grid(rows: &[&str]) -> (Vec<u8>, usize, usize) {
-    let w = rows[0].len();
-    let b = rows
-        .iter()
-        .flat_map(|r| r.bytes().map(|c| (c == b'#' || c == b'?') as u8))
-        .collect();
-    (b, w, rows.len())
-}
+#[path = "common/maps.rs"]
+mod common_maps;
+use common_maps::{grid, room_map, OUTLINE_ROOMS};
 
 fn area2(p: &[Point]) -> f64 {
     (0..p.len())
@@ -368,65 +362,11 @@ mod properties {
     use super::*;
     use proptest::prelude::*;
 
-    /// Rooms on a grid: walls 1–2 px thick, doors, furniture, specks, a staircase wall.
-    fn room_map(w: usize, h: usize, seed: u64) -> Vec<u8> {
-        let mut s = seed | 1;
-        let mut next = move |n: u64| {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            s % n.max(1)
-        };
-        let mut b = vec![0u8; w * h];
-        let set = |b: &mut Vec<u8>, x: usize, y: usize, v: u8| {
-            if x < w && y < h {
-                b[y * w + x] = v;
-            }
-        };
-        let cell = 6 + next(8) as usize;
-        let thick = 1 + next(2) as usize;
-        for y in 0..h {
-            for x in 0..w {
-                if x % cell < thick || y % cell < thick {
-                    set(&mut b, x, y, 1);
-                }
-            }
-        }
-        for _ in 0..next(12) {
-            // Doors: 1–3 px openings.
-            let (x, y) = (next(w as u64) as usize, next(h as u64) as usize);
-            let len = 1 + next(3) as usize;
-            for k in 0..len {
-                for t in 0..thick {
-                    if next(2) == 0 {
-                        set(&mut b, x + k, y - y % cell + t, 0);
-                    } else {
-                        set(&mut b, x - x % cell + t, y + k, 0);
-                    }
-                }
-            }
-        }
-        for _ in 0..next(10) {
-            let (x, y) = (next(w as u64) as usize, next(h as u64) as usize);
-            let (bw, bh) = (1 + next(3) as usize, 1 + next(3) as usize);
-            for yy in y..y + bh {
-                for xx in x..x + bw {
-                    set(&mut b, xx, yy, (next(5) != 0) as u8);
-                }
-            }
-        }
-        let x0 = next(w as u64) as usize;
-        for k in 0..h.min(w) / 2 {
-            set(&mut b, x0 + k, k * 2 / 3, 1);
-        }
-        b
-    }
-
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(120))]
         #[test]
         fn random_room_maps_are_exact((w, h, seed) in (4usize..48, 4usize..40, any::<u64>())) {
-            let b = room_map(w, h, seed);
+            let b = room_map(w, h, seed, OUTLINE_ROOMS);
             check_both(&b, w, h);
         }
 

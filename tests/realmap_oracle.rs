@@ -10,24 +10,16 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 mod oracle;
+#[path = "common/maps.rs"]
+mod common_maps;
 
+use common_maps::{grid, room_map, ORACLE_ROOMS};
 use oracle::{Oracle, Pinch};
 use turnpath::detect::SIMPLIFY_PX_DEFAULT;
 use turnpath::geom::pt;
 use turnpath::plan::{plan, Plan};
 use turnpath::scene::occupancy::mask_obstacles;
 use turnpath::scene::Scene;
-
-/// `#` blocked, `?` unknown (blocked by default, as map_server's trinary mode), else free.
-fn grid(rows: &[&str]) -> (Vec<u8>, usize, usize) {
-    let w = rows[0].len();
-    assert!(rows.iter().all(|r| r.len() == w), "ragged map");
-    let b = rows
-        .iter()
-        .flat_map(|r| r.bytes().map(|c| (c == b'#' || c == b'?') as u8))
-        .collect();
-    (b, w, rows.len())
-}
 
 /// The planner on the mask, the way `turnpath scene` builds a map's scene.
 fn planner(b: &[u8], w: usize, h: usize, s: [f64; 2], g: [f64; 2], tolerance: f64) -> Plan {
@@ -286,76 +278,13 @@ mod properties {
     use super::*;
     use proptest::prelude::*;
 
-    /// Rooms on a grid with 1–2 px walls, doors 1–3 px, furniture, specks, a 1-px
-    /// staircase, an unknown band with spikes down one side.
-    fn room_map(w: usize, h: usize, seed: u64) -> Vec<u8> {
-        let mut s = seed | 1;
-        let mut next = move |n: u64| {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            s % n.max(1)
-        };
-        let mut b = vec![0u8; w * h];
-        let set = |b: &mut Vec<u8>, x: usize, y: usize, v: u8| {
-            if x < w && y < h {
-                b[y * w + x] = v;
-            }
-        };
-        let cell = 7 + next(8) as usize;
-        let thick = 1 + next(2) as usize;
-        for y in 0..h {
-            for x in 0..w {
-                if x % cell < thick || y % cell < thick {
-                    set(&mut b, x, y, 1);
-                }
-            }
-        }
-        for _ in 0..4 + next(12) {
-            let (x, y) = (next(w as u64) as usize, next(h as u64) as usize);
-            let len = 1 + next(3) as usize;
-            let vertical = next(2) == 0;
-            for k in 0..len {
-                for t in 0..thick {
-                    if vertical {
-                        set(&mut b, x - x % cell + t, y + k, 0);
-                    } else {
-                        set(&mut b, x + k, y - y % cell + t, 0);
-                    }
-                }
-            }
-        }
-        for _ in 0..next(10) {
-            let (x, y) = (next(w as u64) as usize, next(h as u64) as usize);
-            let (bw, bh) = (1 + next(4) as usize, 1 + next(4) as usize);
-            for yy in y..y + bh {
-                for xx in x..x + bw {
-                    set(&mut b, xx, yy, (next(6) != 0) as u8);
-                }
-            }
-        }
-        let x0 = next(w as u64) as usize;
-        for k in 0..h.min(w) / 2 {
-            set(&mut b, x0 + k, k * 2 / 3, 1);
-        }
-        if next(2) == 0 {
-            let band = w - w / 6;
-            for y in 0..h {
-                for x in band..w {
-                    set(&mut b, x, y, (y % 5 != 2 || x > band + 3) as u8);
-                }
-            }
-        }
-        b
-    }
-
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(40))]
         #[test]
         fn random_room_maps_match_the_oracle(
             (w, h, seed) in (10usize..44, 10usize..36, any::<u64>())
         ) {
-            let b = room_map(w, h, seed);
+            let b = room_map(w, h, seed, ORACLE_ROOMS);
             if !open_pixels(&b, w, h).is_empty() {
                 check_map(&b, w, h, 6);
             }

@@ -10,27 +10,7 @@ import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join, normalize } from 'node:path';
 import { ROOT, DIST, useServerAndBrowser, openPage, screenshot, screenOf, canvasHash, frames } from './harness.mjs';
-
-// A vertical segment from start to goal through a square: the paper's sampling cannot see it.
-const VERTICAL = {
-  version: 1,
-  width: 200,
-  height: 200,
-  start: [100, 10],
-  goal: [100, 190],
-  obstacles: [
-    [
-      [80, 80],
-      [120, 80],
-      [120, 120],
-      [80, 120],
-    ],
-  ],
-  margin: 0,
-  convexify: true,
-  visibility: 'exact',
-  search: 'dijkstra',
-};
+import { VERTICAL } from './teach/scenes.js';
 
 // ---- the panel on a fixture host ----------------------------------------------------------
 

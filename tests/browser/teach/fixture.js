@@ -2,57 +2,16 @@
 // the panel can be tested through exactly the ctx the app passes (mountTeaching's contract).
 import { Engine } from '/pkg/turnpath.js';
 import { mountTeaching } from '/www/teach/index.js';
+import { exampleById } from '/www/examples.js';
+import { VERTICAL } from './scenes.js';
 
 const params = new URLSearchParams(location.search);
-const SCENES = {
-  // The paper's Figure 9 (its maths coordinates; the y flip does not change any distance).
-  figure9: {
-    version: 1,
-    width: 25,
-    height: 25,
-    start: [0, 0],
-    goal: [25, 25],
-    obstacles: [
-      [
-        [5, 5],
-        [3, 9],
-        [5, 13],
-        [10, 13],
-        [12, 9],
-        [10, 5],
-      ],
-      [
-        [14, 15],
-        [13, 16],
-        [17, 23],
-        [19, 23],
-        [23, 16],
-        [22, 15],
-      ],
-    ],
-    margin: 0,
-    convexify: true,
-  },
-  // A vertical segment from start to goal through a square: the paper's test misses it.
-  vertical: {
-    version: 1,
-    width: 200,
-    height: 200,
-    start: [100, 10],
-    goal: [100, 190],
-    obstacles: [
-      [
-        [80, 80],
-        [120, 80],
-        [120, 120],
-        [80, 120],
-      ],
-    ],
-    margin: 0,
-    convexify: true,
-  },
-};
-const scene = SCENES[params.get('scene') ?? 'figure9'];
+// The paper's Figure 9 from the app's examples, drawn here in its maths coordinates without
+// the y flip (which changes no distance) and without the app's vehicle, scale or units.
+const { units, y_up, vehicle, scale_m_per_px, ...figure9 } = exampleById('figure9').scene;
+const SCENES = { figure9, vertical: VERTICAL };
+// A private copy: the tests move the goal.
+const scene = structuredClone(SCENES[params.get('scene') ?? 'figure9']);
 const canvas = document.querySelector('canvas');
 const g = canvas.getContext('2d');
 const pad = 20;
