@@ -144,8 +144,8 @@ impl Scene {
 
     /// The JSON form, which [`Scene::from_json`] reads back equal: version 1 when no
     /// obstacle has holes and the scene is not bounded, else version 2 (module doc).
-    /// Numbers as [`json_num`] prints them; a non-finite one (which no reader accepts, so
-    /// only a scene built by hand can hold it) as `null`.
+    /// Numbers as the shortest text that reads back equal; a non-finite one (which no
+    /// reader accepts, so only a scene built by hand can hold it) as `null`.
     pub fn to_json(&self) -> String {
         let v2 = self.has_holes() || self.bounded;
         let view = SceneJson {

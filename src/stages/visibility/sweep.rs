@@ -350,22 +350,22 @@ fn polygon_events(
         return;
     }
     let rev = index.reversed[qi];
-    for j in 0..m {
+    for (j, &w) in q.iter().enumerate() {
         if s.signs[(j + m - 1) % m] * s.signs[j] > 0 {
             continue;
         }
         let v = s.first_node[qi] + if rev { m - 1 - j } else { j };
-        if g.blocked[v] || nb.is_some_and(|(p, n)| !tangent_at(pu, q[j], p, n)) {
+        if g.blocked[v] || nb.is_some_and(|(p, n)| !tangent_at(pu, w, p, n)) {
             continue;
         }
-        if q[j] == pu {
+        if w == pu {
             // A start or goal on this vertex: no direction to sort by, nothing between.
             g.candidates += 1;
             push_edge(g, pass.u, v);
             continue;
         }
         s.events.push(SweepEvent {
-            p: q[j],
+            p: w,
             kind: 1,
             poly: qi as u32,
             node: v as u32,
