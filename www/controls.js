@@ -181,7 +181,10 @@ export function readDetect(lim) {
     c,
     radius: Math.round(radius),
     tb: tbRaw === '' ? null : Math.max(0, Math.round(Number(tbRaw))),
-    threshold: mode === 'auto' ? 'otsu' : Math.min(255, Math.max(0, Math.round(num('p-threshold') || 0))),
+    threshold:
+      mode === 'auto'
+        ? 'otsu'
+        : Math.min(lim.threshold.max, Math.max(lim.threshold.min, Math.round(num('p-threshold') || 0))),
     obstacles: $('p-polarity').value === 'light' ? 'light' : 'dark',
   };
 }

@@ -28,10 +28,12 @@ import init, {
 /**
  * The ring an obstacle entry's corners are in: a simple polygon as is, a scene-v2 wall
  * with holes (`{outer, holes}`) its outer ring (the engine keeps the holes it was given).
- * @param {any} o @returns {number[][]}
+ * @param {unknown} o @returns {number[][]}
  */
 export function outerRing(o) {
-  return Array.isArray(o) ? o : Array.isArray(o?.outer) ? o.outer : [];
+  if (Array.isArray(o)) return o;
+  const outer = o && typeof o === 'object' && 'outer' in o ? o.outer : null;
+  return Array.isArray(outer) ? outer : [];
 }
 
 /** Flat arrays of a scene's geometry (outer rings; holes travel in the scene JSON). @param {Scene} scene */

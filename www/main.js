@@ -108,7 +108,7 @@ export class App {
     /** Detections by image id, so undo across an image load brings its layers back. @type {Map<number, DetectionView>} */
     this.detections = new Map();
     /** @type {import('./editor.js').Hit|null} */ this.hover = null;
-    /** Drawing hooks for teaching overlays (issue 7). @type {import('./render.js').Overlay[]} */
+    /** Drawing hooks for teaching overlays (the Learn panel). @type {import('./render.js').Overlay[]} */
     this.overlays = [];
     /** The app's own overlays, drawn under the teaching one (maps.js: what blocks the way). @type {import('./render.js').Overlay[]} */
     this.baseOverlays = [];

@@ -480,7 +480,7 @@ const EXPORT_MARGIN = 28;
 /**
  * A view framing the whole map, the band and the start and goal at `like`'s zoom and
  * orientation, `EXPORT_MARGIN` around, nothing of the page around it.
- * @param {View} like @param {any} scene @param {PlanView|null} plan @param {number} dpr device pixels per CSS pixel
+ * @param {View} like @param {Scene} scene @param {PlanView|null} plan @param {number} dpr device pixels per CSS pixel
  * @returns {View}
  */
 export function exportView(like, scene, plan, dpr = 1) {

@@ -71,7 +71,7 @@ export class View {
 /**
  * The unit a scene's lengths are in, for the page's words: the scene's `units` ("px" when
  * it has none), '' for the paper's unnamed units (`"units":"paper"`).
- * @param {{units?: string}} scene
+ * @param {{units?: string} | null | undefined} scene
  */
 export function unitOf(scene) {
   const u = scene?.units;

@@ -9,13 +9,15 @@ import { planWith, pairKey } from './model.js';
 import { COLORS, line, polyline, tag } from './draw.js';
 
 /** @typedef {import('./model.js').PlanView} PlanView */
+/** @typedef {import('./wasm.js').Engine} Engine */
+/** @typedef {import('../types.js').Scene} Scene */
 /** @typedef {import('./draw.js').View} View */
 
 const MAX_LIST = 12;
 const MAX_NODES = 400; // the forbidden sets are O(k²) tests
 
 /**
- * @param {{exactEngine: () => any, paperEngine: () => any, scene: () => any, redraw: () => void, unit: () => string, focus?: () => void}} shared
+ * @param {{exactEngine: () => Engine|null, paperEngine: () => Engine|null, scene: () => Scene|null, redraw: () => void, unit: () => string, focus?: () => void}} shared
  */
 export function createCompare(shared) {
   const root = el('div', { class: 'teach-compare' });

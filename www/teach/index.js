@@ -21,10 +21,12 @@ import { createStages } from './stages.js';
 import { detectionLimits } from '../engine.js';
 
 /** @typedef {import('./draw.js').View} View */
+/** @typedef {import('./wasm.js').Engine} Engine */
+/** @typedef {import('../types.js').Scene} Scene */
 /**
  * @typedef {{
- *   engine: any,
- *   getScene: () => any,
+ *   engine: import('../engine.js').EngineApi | Engine,
+ *   getScene: () => string | Scene | null,
  *   onPlanned: (cb: () => void) => void,
  *   requestRedraw: () => void,
  *   setOverlay: (draw: (g: CanvasRenderingContext2D, view: View) => void) => void,
@@ -56,7 +58,7 @@ export function mountTeaching(container, ctx) {
   // One engine per use, so each keeps its own plan: the step-through's search, and the
   // exact and paper plans of the comparison; made from the app's engine class (the app has
   // initialised the wasm module before mounting the panel).
-  /** @type {{step: any, exact: any, paper: any, vision: any}} */
+  /** @type {{step: Engine|null, exact: Engine|null, paper: Engine|null, vision: Engine|null}} */
   const engines = { step: null, exact: null, paper: null, vision: null };
   let ready = false;
   const scene = () => sceneObject(ctx.getScene);
@@ -204,7 +206,7 @@ export function mountTeaching(container, ctx) {
 /**
  * The four sections' parts, each reading the app and the teaching engines through `on`.
  * @param {TeachContext} ctx
- * @param {{engines: {step: any, exact: any, paper: any}, scene: () => any,
+ * @param {{engines: {step: Engine|null, exact: Engine|null, paper: Engine|null}, scene: () => Scene|null,
  *   planOfApp: () => import('./model.js').PlanView|null, view: () => View|null,
  *   vision: ReturnType<typeof visionSource>,
  *   focus: {step: () => void, why: () => void, compare: () => void}}} on
@@ -253,8 +255,8 @@ function createParts(ctx, on) {
  * The engine holding a detection for the vision stage views: the app's if it has one,
  * else a teaching engine that detects a picture of the map (re-detected at most once per
  * re-plan). `note()` says where the views' picture came from (null: the user's own).
- * @param {TeachContext} ctx @param {any} appEngine @param {{vision: any}} engines
- * @param {() => any} scene @param {() => boolean} ready whether the teaching engines exist
+ * @param {TeachContext} ctx @param {Engine|null} appEngine @param {{vision: Engine|null}} engines
+ * @param {() => Scene|null} scene @param {() => boolean} ready whether the teaching engines exist
  */
 function visionSource(ctx, appEngine, engines, scene, ready) {
   /** Which plan the vision engine last detected for. */
@@ -280,7 +282,7 @@ function visionSource(ctx, appEngine, engines, scene, ready) {
     if (typeof p.k === 'number') options.k = p.k;
     if (typeof p.c === 'number') options.c = p.c;
     if (typeof p.r === 'number') options.radius = p.r;
-    if (!img || !detectInto(engines.vision, img, options)) {
+    if (!img || !engines.vision || !detectInto(engines.vision, img, options)) {
       visionNote = 'none';
       return null;
     }
@@ -301,10 +303,11 @@ function visionSource(ctx, appEngine, engines, scene, ready) {
 
 /**
  * R_min and L_min in metres, from the app's engine wrapper.
- * @param {any} w the app's engine wrapper @param {any} v a vehicle @returns {[number, number] | null}
+ * @param {TeachContext['engine']} w the app's engine wrapper
+ * @param {import('../types.js').Vehicle} v @returns {[number, number] | null}
  */
 function vehicleLimits(w, v) {
-  if (!v || !w || typeof w.vehicleLimits !== 'function') return null;
+  if (!v || !w || !('vehicleLimits' in w)) return null;
   try {
     const r = nums(w.vehicleLimits(v));
     return r.length >= 2 && r.every(Number.isFinite) ? [r[0], r[1]] : null;
@@ -423,7 +426,7 @@ function section(id, title, body) {
 
 /**
  * A picture of a hand-drawn map (dark obstacles on white), for the vision walkthrough.
- * @param {any} scene
+ * @param {Scene|null} scene
  * @returns {ImageData|null}
  */
 function renderScene(scene) {
@@ -457,20 +460,16 @@ function renderScene(scene) {
 
 /**
  * Run the engine's detection on RGBA pixels; true when it holds a detection afterwards.
- * @param {any} engine
+ * @param {Engine} engine
  * @param {ImageData} img
  * @param {Record<string, number>} options
  */
 function detectInto(engine, img, options) {
   const bytes = new Uint8Array(img.data.buffer, img.data.byteOffset, img.data.byteLength);
-  for (const name of ['detect', 'detect_rgba', 'set_image']) {
-    if (!has(engine, name)) continue;
-    try {
-      engine[name](bytes, img.width, img.height, JSON.stringify(options));
-      return Number(call(engine, 'image_width') ?? 0) > 0;
-    } catch {
-      return false;
-    }
+  try {
+    engine.detect(bytes, img.width, img.height, JSON.stringify(options));
+    return Number(call(engine, 'image_width') ?? 0) > 0;
+  } catch {
+    return false;
   }
-  return false;
 }

@@ -4,6 +4,8 @@
 // teaching view reads plans through this, so the engine is asked once per re-plan.
 import { call, has, nums, points, pairs, polygons, parseJSON } from './wasm.js';
 
+/** @typedef {import('./wasm.js').Engine} Engine */
+/** @typedef {import('../types.js').Scene} Scene */
 /** @typedef {[number, number]} Pt */
 /**
  * The engine's answers (src/teach.rs, serialised as is; 0-based nodes, scene coordinates).
@@ -17,13 +19,13 @@ import { call, has, nums, points, pairs, polygons, parseJSON } from './wasm.js';
 /**
  * @typedef {{
  *   nodes: Pt[], visible: [number, number][], obstacles: Pt[][], obstacleNodes: number[][],
- *   path: number[], length: number|null, labels: any[]|null, engine: any
+ *   path: number[], length: number|null, labels: unknown[]|null, engine: Engine
  * }} PlanView
  */
 
 /**
  * Read the engine's current plan.
- * @param {any} engine
+ * @param {Engine} engine
  * @returns {PlanView}
  */
 export function readPlan(engine) {
@@ -52,9 +54,9 @@ export function readPlan(engine) {
 
 /**
  * Plan a scene JSON on a teaching engine with some fields overridden.
- * @param {any} engine
- * @param {any} scene parsed scene object
- * @param {Record<string, any>} overrides
+ * @param {Engine|null} engine
+ * @param {Scene|null} scene parsed scene object
+ * @param {Partial<Scene>} overrides
  * @returns {PlanView|null}
  */
 export function planWith(engine, scene, overrides) {
@@ -76,8 +78,8 @@ export function pairKey(a, b) {
 
 /**
  * The scene as a parsed object, from a getter returning JSON text or an object.
- * @param {() => any} getScene
- * @returns {any}
+ * @param {() => unknown} getScene
+ * @returns {Scene|null}
  */
 export function sceneObject(getScene) {
   let s;
@@ -87,7 +89,7 @@ export function sceneObject(getScene) {
     return null;
   }
   if (typeof s === 'string') return parseJSON(s) ?? null;
-  return s && typeof s === 'object' ? s : null;
+  return s && typeof s === 'object' ? /** @type {Scene} */ (s) : null;
 }
 
 export { unitOf } from '../view.js';

@@ -9,6 +9,9 @@ import { call, nums, polygons, split } from './wasm.js';
 
 /** @typedef {[number, number]} Pt */
 /** @typedef {import('./model.js').PlanView} PlanView */
+/** @typedef {import('./wasm.js').Engine} Engine */
+/** @typedef {import('../types.js').Scene} Scene */
+/** @typedef {import('../types.js').Vehicle} Vehicle */
 
 const W = 320;
 const H = 220;
@@ -24,8 +27,8 @@ const H = 220;
 /**
  * What the stage views read from the app.
  * @typedef {{
- *   vision: () => any, visionNote: () => string|null, plan: () => PlanView|null, scene: () => any,
- *   limits: (vehicle: any) => [number, number] | null, detectParams: () => {k: number, c: number, r: number}
+ *   vision: () => Engine|null, visionNote: () => string|null, plan: () => PlanView|null, scene: () => Scene|null,
+ *   limits: (vehicle: Vehicle) => [number, number] | null, detectParams: () => {k: number, c: number, r: number}
  * }} StagesShared
  */
 
@@ -215,7 +218,7 @@ function stageViews(shared, boundaryView) {
 
 /**
  * Animate the boundary tracing: points appear in traced order.
- * @param {CanvasRenderingContext2D} c @param {HTMLElement} extra @param {any} e
+ * @param {CanvasRenderingContext2D} c @param {HTMLElement} extra @param {Engine} e
  * @param {{frame: number|null}} anim the pending animation frame
  */
 function boundaries(c, extra, e, anim) {
@@ -296,7 +299,8 @@ function fitBox(w, h, x0 = 0, y0 = 0) {
 
 /**
  * Draw a per-pixel stage (gray/binary/edges) scaled into the canvas.
- * @param {CanvasRenderingContext2D} c @param {any} e @param {string} method @param {(v: number) => number} shade
+ * @param {CanvasRenderingContext2D} c @param {Engine} e @param {'gray'|'binary'|'edges'} method
+ * @param {(v: number) => number} shade
  */
 function raster(c, e, method, shade) {
   const w = Number(call(e, 'image_width') ?? 0);
@@ -326,7 +330,7 @@ function raster(c, e, method, shade) {
   return true;
 }
 
-/** The Otsu histogram with the threshold line. @param {HTMLElement} extra @param {any} e */
+/** The Otsu histogram with the threshold line. @param {HTMLElement} extra @param {Engine} e */
 function histogram(extra, e) {
   const hist = nums(call(e, 'histogram'));
   const t = Number(call(e, 'threshold') ?? NaN);
@@ -369,7 +373,7 @@ function histogram(extra, e) {
 
 /**
  * The k-cosine curve along one boundary, with Tc and the suppression radius.
- * @param {CanvasRenderingContext2D} c @param {HTMLElement} extra @param {any} e @param {{k: number, c: number, r: number}} params
+ * @param {CanvasRenderingContext2D} c @param {HTMLElement} extra @param {Engine} e @param {{k: number, c: number, r: number}} params
  */
 function curvature(c, extra, e, params) {
   const offs = nums(call(e, 'boundary_offsets'));
@@ -442,7 +446,7 @@ function curvature(c, extra, e, params) {
   return true;
 }
 
-/** Boundaries with the kept turning points as circles. @param {CanvasRenderingContext2D} c @param {any} e */
+/** Boundaries with the kept turning points as circles. @param {CanvasRenderingContext2D} c @param {Engine} e */
 function turningPoints(c, e) {
   const w = Number(call(e, 'image_width') ?? 0);
   const h = Number(call(e, 'image_height') ?? 0);
@@ -477,7 +481,7 @@ function turningPoints(c, e) {
   return true;
 }
 
-/** The map's bounding box for plan views. @param {PlanView} p @param {any} scene */
+/** The map's bounding box for plan views. @param {PlanView} p @param {Scene|null} scene */
 function planFit(p, scene) {
   let w = Number(scene?.width) || 0;
   let h = Number(scene?.height) || 0;
@@ -514,7 +518,7 @@ function fillPoly(c, fit, poly, fill, stroke) {
   c.stroke();
 }
 
-/** Scene obstacles as point lists. @param {any} scene @returns {Pt[][]} */
+/** Scene obstacles as point lists. @param {Scene|null} scene @returns {Pt[][]} */
 function sceneObstacles(scene) {
   if (!Array.isArray(scene?.obstacles)) return [];
   return scene.obstacles
@@ -555,7 +559,7 @@ function band(c, extra, p, shared) {
 /**
  * The vehicle seen from above turning at full lock: the front wheels' axes meet the rear
  * axle's at the instantaneous centre of rotation (ICR); R_min is drawn from it.
- * @param {HTMLElement} extra @param {any} v @param {[number, number] | null} lim
+ * @param {HTMLElement} extra @param {Vehicle} v @param {[number, number] | null} lim
  */
 function vehicleFigure(extra, v, lim) {
   const r = Number(v.wheelbase_m) || 1.5;

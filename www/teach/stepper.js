@@ -13,6 +13,8 @@ import { COLORS, line, dot, ring, polyline, tag } from './draw.js';
 /** @typedef {import('./narrate.js').SearchState} SearchState */
 /** @typedef {[number, number]} Pt */
 /** @typedef {import('./model.js').PlanView} PlanView */
+/** @typedef {import('./wasm.js').Engine} Engine */
+/** @typedef {import('../types.js').Scene} Scene */
 /** @typedef {import('./draw.js').View} View */
 
 const MAX_ROWS = 400;
@@ -27,7 +29,7 @@ const INTRO =
 const MODE_WORDS = { start: 'start', forward: 'forward', reverse: 'reverse', dijkstra: 'Dijkstra' };
 
 /**
- * @param {{engine: () => any, scene: () => any, redraw: () => void, unit: () => string, focus?: () => void}} shared
+ * @param {{engine: () => Engine|null, scene: () => Scene|null, redraw: () => void, unit: () => string, focus?: () => void}} shared
  */
 export function createStepper(shared) {
   /** @type {'modified'|'dijkstra'} */

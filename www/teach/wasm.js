@@ -2,17 +2,19 @@
 // Loose access to the wasm engine for the teaching panel. The panel runs Engines of its own
 // (so choosing a search here never disturbs the app's plan), made from the class of the
 // engine the app hands over: the app's engine.js stays the only module that imports the
-// wasm package. Every method is checked for first: one the build lacks gives `undefined`
-// and the panel falls back to computing the same thing in JS (see geometry.js, search.js).
+// wasm package. A call that fails (nothing planned yet, or a method the build lacks) gives
+// `undefined` and the panel shows nothing for it: it computes no geometry or search itself.
+
+/** @typedef {import('../../pkg/turnpath.js').Engine} Engine the wasm engine (its generated .d.ts) */
 
 /**
  * A fresh Engine of the same class as `like`, or null.
- * @param {any} like
- * @returns {any}
+ * @param {Engine|null} like
+ * @returns {Engine|null}
  */
 export function newEngine(like) {
-  const C = like?.constructor;
-  if (typeof C !== 'function' || C === Object) return null;
+  const C = /** @type {(new () => Engine) | undefined} */ (like?.constructor);
+  if (typeof C !== 'function' || /** @type {unknown} */ (C) === Object) return null;
   try {
     return new C();
   } catch {
@@ -21,44 +23,42 @@ export function newEngine(like) {
 }
 
 /**
- * The raw Engine behind an app wrapper (or the object itself).
- * @param {any} e
- * @returns {any}
+ * The raw Engine behind the app's engine wrapper (engine.js's `EngineApi`, which holds it
+ * as `engine`), or an Engine handed over as it is.
+ * @param {{engine: Engine} | Engine | null} e
+ * @returns {Engine|null}
  */
 export function rawEngine(e) {
   if (!e) return null;
-  if (typeof e.nodes === 'function' || typeof e.set_scene === 'function') return e;
-  for (const k of ['engine', 'raw', 'inner', 'wasm']) {
-    const inner = e[k];
-    if (inner && (typeof inner.nodes === 'function' || typeof inner.set_scene === 'function')) return inner;
-  }
-  return e;
+  return 'set_scene' in e ? e : e.engine;
 }
 
 /**
- * Call `name` on `engine` if it exists; errors (e.g. nothing planned yet) give undefined.
- * @param {any} engine
- * @param {string} name
- * @param {...any} args
- * @returns {any}
+ * Call method `name` on `engine`; errors (e.g. nothing planned yet) give undefined.
+ * @template {keyof Engine} K
+ * @param {Engine|null|undefined} engine
+ * @param {K} name
+ * @param {Engine[K] extends (...a: infer A) => unknown ? A : never} args
+ * @returns {(Engine[K] extends (...a: never[]) => infer R ? R : never) | undefined}
  */
 export function call(engine, name, ...args) {
-  if (!engine || typeof engine[name] !== 'function') return undefined;
+  const f = engine?.[name];
+  if (!engine || typeof f !== 'function') return undefined;
   try {
-    return engine[name](...args);
+    return /** @type {Function} */ (f).apply(engine, args);
   } catch {
     return undefined;
   }
 }
 
-/** @param {any} engine @param {string} name */
+/** @param {Engine|null|undefined} engine @param {keyof Engine} name */
 export function has(engine, name) {
   return !!engine && typeof engine[name] === 'function';
 }
 
-/** A typed array or array as a plain number array. @param {any} v @returns {number[]} */
+/** A typed array or array as a plain number array. @param {unknown} v @returns {number[]} */
 export function nums(v) {
-  if (!v || typeof v.length !== 'number') return [];
+  if (!v || typeof (/** @type {{length?: unknown}} */ (v).length) !== 'number') return [];
   return Array.from(/** @type {ArrayLike<number>} */ (v), Number);
 }
 
@@ -100,7 +100,7 @@ export function split(flat, offsets) {
   return out;
 }
 
-/** JSON.parse that gives undefined on bad input. @param {any} s @returns {any} */
+/** JSON.parse that gives undefined on bad input (JSON's own value: any). @param {unknown} s @returns {any} */
 export function parseJSON(s) {
   if (typeof s !== 'string') return s ?? undefined;
   try {
