@@ -371,6 +371,39 @@ mod tests {
         }
     }
 
+    #[test]
+    fn the_writer_gives_valid_json_for_every_number() {
+        // A scene built by hand may hold what no reader accepts: it is written as null (not
+        // the invalid text `NaN`), and reading it back names the field.
+        let mut s = Scene::from_json(r#"{"start":[0,0],"goal":[9,9],"obstacles":[]}"#).unwrap();
+        s.width = f64::NAN;
+        s.margin = Some(f64::INFINITY);
+        let text = s.to_json();
+        let v: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
+        assert!(v["width"].is_null() && v["margin"].is_null(), "{text}");
+        let e = Scene::from_json(&text).unwrap_err().to_string();
+        assert!(e.contains("width"), "{e}");
+        // Finite numbers print as json_num does: the exponent form at the extremes…
+        s.width = 1e21;
+        s.margin = Some(1e-7);
+        let text = s.to_json();
+        assert!(
+            text.contains(r#""width":1e21"#) && text.contains(r#""margin":1e-7"#),
+            "{text}"
+        );
+        // …plain decimals between, and a scene in range reads back equal.
+        s.width = 1e6;
+        s.margin = Some(0.5);
+        s.start = crate::geom::pt(0.1 + 0.2, -0.0);
+        let text = s.to_json();
+        assert!(
+            text.contains(r#""width":1000000,"#)
+                && text.contains(r#""start":[0.30000000000000004,0]"#),
+            "{text}"
+        );
+        assert_eq!(Scene::from_json(&text).unwrap(), s);
+    }
+
     const ROOMS: &str = r#"{"version":2,"start":[2,2],"goal":[15,15],"obstacles":[
       {"outer":[[0,0],[20,0],[20,20],[0,20]],"holes":[[[1,1],[9,1],[9,9],[1,9]],[[11,11],[19,11],[19,19],[11,19]]]},
       [[4,4],[6,4],[6,6]]]}"#;
