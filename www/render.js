@@ -98,14 +98,18 @@ function polysPath(ctx, xy, offsets) {
 /**
  * Fill scene-v2 obstacles with holes (`{outer, holes}` entries) with their rooms cut out:
  * every ring one sub-path, filled even-odd, so either ring orientation works.
- * @param {CanvasRenderingContext2D} ctx @param {any[]} obstacles @param {string} fill
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {ReadonlyArray<unknown>} obstacles scene entries: rings, or (version 2) `{outer, holes}`
+ * @param {string} fill
  */
 export function fillHoled(ctx, obstacles, fill) {
   ctx.beginPath();
   let any = false;
-  for (const o of obstacles) {
-    if (Array.isArray(o) || !o || !Array.isArray(o.outer)) continue;
-    for (const ring of [o.outer, ...(o.holes ?? [])]) {
+  for (const entry of obstacles) {
+    if (Array.isArray(entry) || !entry || typeof entry !== 'object') continue;
+    const o = /** @type {{outer?: unknown, holes?: number[][][]}} */ (entry);
+    if (!Array.isArray(o.outer)) continue;
+    for (const ring of [/** @type {number[][]} */ (o.outer), ...(o.holes ?? [])]) {
       if (ring.length < 2) continue;
       ctx.moveTo(ring[0][0], ring[0][1]);
       for (let j = 1; j < ring.length; j++) ctx.lineTo(ring[j][0], ring[j][1]);
