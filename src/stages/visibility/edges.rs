@@ -8,6 +8,10 @@ use super::*;
 /// whole (scanning a few edges costs less than walking cells).
 pub(super) const BIG_POLYGON: usize = 48;
 
+/// The guard, in cells, around what a segment meets: far above the rounding of grid
+/// coordinates (about 1e-12 cells), far below a cell.
+const CELL_GUARD: f64 = 1e-6;
+
 /// An exact rotation by a multiple of 90°.
 type QuarterTurn = fn(Point) -> Point;
 
@@ -114,32 +118,44 @@ impl EdgeGrid {
         self.first.get(pi).is_some_and(|&f| f != u32::MAX)
     }
 
-    /// Every cell the closed segment a–b passes through or next to (one cell of guard on
-    /// every side, so rounding never leaves out a cell the segment touches).
+    /// Every cell whose closed square the closed segment a–b meets, and a few next to it
+    /// where rounding could decide (a guard of [`CELL_GUARD`] cells, wider along x where
+    /// the segment is nearly flat and its x at a row's edge is ill-conditioned). Two
+    /// segments that meet share the cell of their common point, so an edge that can touch
+    /// a segment is among the edges of that segment's cells.
     fn cells_near(&self, a: Point, b: Point, mut f: impl FnMut(usize)) {
         let gx = |x: f64| (x - self.origin.x) / self.cell;
         let gy = |y: f64| (y - self.origin.y) / self.cell;
         let (ax, ay, bx, by) = (gx(a.x), gy(a.y), gx(b.x), gy(b.y));
         let clamp = |v: f64, n: usize| v.floor().clamp(0.0, (n - 1) as f64) as usize;
         let (ylo, yhi) = (ay.min(by), ay.max(by));
-        if yhi < -1.0 || ylo > self.ny as f64 + 1.0 {
+        let (sxlo, sxhi) = (ax.min(bx), ax.max(bx));
+        let e = CELL_GUARD;
+        if yhi < -e || ylo > self.ny as f64 + e || sxhi < -e || sxlo > self.nx as f64 + e {
             return;
         }
-        let (r0, r1) = (clamp(ylo - 1.0, self.ny), clamp(yhi + 1.0, self.ny));
+        // x along the segment is exact to about 1e-12 cells times its slope dx/dy.
+        let slope = if ay == by {
+            f64::INFINITY
+        } else {
+            ((bx - ax) / (by - ay)).abs()
+        };
+        let ex = e + slope * 1e-9;
+        let (r0, r1) = (clamp(ylo - e, self.ny), clamp(yhi + e, self.ny));
         for r in r0..=r1 {
-            // The segment's x-range over the row's band (widened by a cell each way).
-            let (band_lo, band_hi) = (r as f64 - 1.0, r as f64 + 2.0);
-            let (xlo, xhi) = if ay == by {
-                (ax.min(bx), ax.max(bx))
+            // The segment's x-range over the row's band (and the guard).
+            let (band_lo, band_hi) = (r as f64 - e, r as f64 + 1.0 + e);
+            let (xlo, xhi) = if !ex.is_finite() {
+                (sxlo, sxhi)
             } else {
                 let t = |y: f64| ((y - ay) / (by - ay)).clamp(0.0, 1.0);
                 let (x0, x1) = (ax + (bx - ax) * t(band_lo), ax + (bx - ax) * t(band_hi));
-                (x0.min(x1), x0.max(x1))
+                ((x0.min(x1) - ex).max(sxlo), (x0.max(x1) + ex).min(sxhi))
             };
-            if xhi < -1.0 || xlo > self.nx as f64 + 1.0 {
+            if xhi < -e || xlo > self.nx as f64 + e {
                 continue;
             }
-            let (c0, c1) = (clamp(xlo - 1.0, self.nx), clamp(xhi + 1.0, self.nx));
+            let (c0, c1) = (clamp(xlo - e, self.nx), clamp(xhi + e, self.nx));
             for c in c0..=c1 {
                 f(r * self.nx + c);
             }

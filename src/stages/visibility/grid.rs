@@ -20,10 +20,13 @@ pub(super) struct NodeScratch {
     pub(super) cands: Vec<(usize, usize)>,
     pub(super) occluders: Vec<(f64, f64)>,
     pub(super) near: Vec<usize>,
-    /// The scanned polygons' inscribed disks as (distance the polygon lies within,
+    /// The scanned polygons' shadows as (distance the polygon lies within,
     /// angular interval), and the merged rings of occluders built from them.
     pub(super) far: Vec<(f64, f64, f64)>,
     pub(super) rings: Vec<(f64, Vec<(f64, f64)>)>,
+    /// The outward visit's covered directions and its occluders not yet near enough.
+    pub(super) covered: Vec<(f64, f64)>,
+    pub(super) pending: Vec<(f64, f64, f64)>,
 }
 
 /// Each ring of occluders reaches this many times farther than the one before it.
@@ -148,6 +151,8 @@ pub(super) fn edges_from_node(
         near,
         far,
         rings,
+        covered: dirs,
+        pending,
     } = s;
     let pu = g.nodes[u];
     let own = g.node_polygon[u];
@@ -178,111 +183,50 @@ pub(super) fn edges_from_node(
     // candidates are forbidden without a walk (float angles with a guard; a ray near
     // an interval's end is left to the exact test).
     let r0 = near_radius(index, inflated.len());
-    occluders.clear();
-    near.clear();
-    index.polygons_within(pu, r0, near);
-    for &qi in near.iter() {
-        if qi == own_poly {
-            continue;
-        }
-        let (c, r) = index.circles[qi];
-        let dc = c - pu;
-        let d = dc.norm();
-        if d <= r || d + r >= r0 {
-            continue;
-        }
-        // The inscribed disk's angular interval: rays inside it hit the interior.
-        let rin = index.inner_radius[qi];
-        if rin <= 0.0 {
-            continue;
-        }
-        let th = dc.y.atan2(dc.x);
-        let half = (rin / d).asin();
-        push_interval(occluders, th - half, th + half);
-    }
-    merge_intervals(occluders);
-    index.work += (index.polygons.len() + near.len()) as u64;
+    near_occluders(index, pu, own_poly, r0, near, occluders);
     let use_rings = rings_pay(index, r0);
+    let view = PassView {
+        pu,
+        own_poly,
+        cone,
+        r0,
+        use_rings,
+    };
     let mut scanned = 0usize;
-    for (qi, q) in index.polygons.iter().enumerate().skip(first_poly) {
-        if qi == own_poly {
-            continue;
-        }
-        let m = q.len();
-        let rev = index.reversed[qi];
-        // Rays in u's cone never meet a polygon whose circle lies outside it.
-        if index.outside_cone(qi, pu, cone) {
-            continue;
-        }
-        if !occluders.is_empty() {
-            // A far polygon wholly hidden behind the occluders has no visible tangent.
-            let (c, r) = index.circles[qi];
-            let dc = c - pu;
-            let d = dc.norm();
-            if d - r >= r0 {
-                let th = dc.y.atan2(dc.x);
-                let half = (r / d).asin();
-                if covered(occluders, th - half, th + half) {
-                    continue;
-                }
+    let mut scan = |index: &ObstacleIndex, qi: usize| {
+        scan_polygon(
+            index,
+            qi,
+            &view,
+            occluders,
+            first_node,
+            signs,
+            cands,
+            far,
+            &mut scanned,
+        )
+    };
+    match targets {
+        Targets::Later => {
+            index.work += (index.polygons.len() + near.len()) as u64;
+            for qi in first_poly..index.polygons.len() {
+                scan(index, qi);
             }
         }
-        scanned += m;
-        // This polygon occludes what lies beyond it (see the rings below).
-        let rin = index.inner_radius[qi];
-        if use_rings && rin > 0.0 {
-            let (c, r) = index.circles[qi];
-            let dc = c - pu;
-            let d = dc.norm();
-            // Those wholly within r0 are near occluders already.
-            if d > rin && d + r >= r0 {
-                let th = dc.y.atan2(dc.x);
-                let half = (rin / d).asin();
-                let (before, key) = (occluders.len(), d + r);
-                push_interval(occluders, th - half, th + half);
-                far.extend(occluders.drain(before..).map(|(a, b)| (key, a, b)));
-            }
-        }
-        edge_signs(pu, q, signs);
-        for j in 0..m {
-            let before = signs[(j + m - 1) % m];
-            if before * signs[j] <= 0 {
-                cands.push((first_node[qi] + if rev { m - 1 - j } else { j }, qi));
-            }
+        Targets::All => {
+            index.work += near.len() as u64;
+            own_wedges(pu, nb, dirs);
+            visit_outward(index, pu, own_poly, dirs, pending, scan);
         }
     }
     index.work += scanned as u64;
     // Rings of occluders beyond r0: ring i holds the near occluders and every scanned
-    // polygon's inscribed disk lying wholly within r0 · 3^(i+1) of u. A candidate at
+    // polygon's shadow lying wholly within r0 · 3^(i+1) of u. A candidate at
     // least that far whose direction is strictly inside one of them passes through that
     // polygon's interior before reaching it, so it is forbidden without a walk (the
     // polygon cannot hold the candidate: it lies nearer). This only skips segments the
     // exact test would reject; float angles carry the same guard as the near occluders.
-    let mut used = 0;
-    if !far.is_empty() {
-        far.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
-        let mut taken = 0;
-        let mut reach = r0;
-        while used < MAX_RINGS && taken < far.len() {
-            reach *= RING_STEP;
-            if used == rings.len() {
-                rings.push((0.0, Vec::new()));
-            }
-            let (prev, rest) = rings.split_at_mut(used);
-            let ring = &mut rest[0];
-            ring.0 = reach;
-            ring.1.clear();
-            ring.1
-                .extend_from_slice(prev.last().map_or(&occluders[..], |p| &p.1[..]));
-            while taken < far.len() && far[taken].0 < reach {
-                ring.1.push((far[taken].1, far[taken].2));
-                taken += 1;
-            }
-            merge_intervals(&mut ring.1);
-            used += 1;
-        }
-        far.clear();
-    }
+    let used = build_rings(far, occluders, rings, r0);
     let rings = &rings[..used];
     if u != goal {
         cands.push((goal, usize::MAX));
@@ -328,20 +272,342 @@ pub(super) fn edges_from_node(
     }
 }
 
+/// The near occluders of a pass from `pu`: the inscribed disks' angular intervals of
+/// the polygons wholly within `r0` (merged, into `occluders`; `near` is scratch).
+fn near_occluders(
+    index: &mut ObstacleIndex,
+    pu: Point,
+    own_poly: usize,
+    r0: f64,
+    near: &mut Vec<usize>,
+    occluders: &mut Vec<(f64, f64)>,
+) {
+    occluders.clear();
+    near.clear();
+    index.polygons_within(pu, r0, near);
+    for &qi in near.iter() {
+        if qi == own_poly {
+            continue;
+        }
+        let (c, r) = index.circles[qi];
+        let dc = c - pu;
+        let d = dc.norm();
+        if d <= r || d + r >= r0 {
+            continue;
+        }
+        // The inscribed disk's angular interval: rays inside it hit the interior.
+        let rin = index.inner_radius[qi];
+        if rin <= 0.0 {
+            continue;
+        }
+        let th = dc.y.atan2(dc.x);
+        let half = (rin / d).asin();
+        push_interval(occluders, th - half, th + half);
+    }
+    merge_intervals(occluders);
+}
+
+/// Sort the scanned polygons' shadows `far` into rings of occluders (see the candidate
+/// test in [`edges_from_node`]), each holding the one before; returns how many rings.
+fn build_rings(
+    far: &mut Vec<(f64, f64, f64)>,
+    occluders: &[(f64, f64)],
+    rings: &mut Vec<(f64, Vec<(f64, f64)>)>,
+    r0: f64,
+) -> usize {
+    let mut used = 0;
+    if !far.is_empty() {
+        far.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        let mut taken = 0;
+        let mut reach = r0;
+        while used < MAX_RINGS && taken < far.len() {
+            reach *= RING_STEP;
+            if used == rings.len() {
+                rings.push((0.0, Vec::new()));
+            }
+            let (prev, rest) = rings.split_at_mut(used);
+            let ring = &mut rest[0];
+            ring.0 = reach;
+            ring.1.clear();
+            ring.1
+                .extend_from_slice(prev.last().map_or(occluders, |p| &p.1[..]));
+            while taken < far.len() && far[taken].0 < reach {
+                ring.1.push((far[taken].1, far[taken].2));
+                taken += 1;
+            }
+            merge_intervals(&mut ring.1);
+            used += 1;
+        }
+        far.clear();
+    }
+    used
+}
+
+/// What a pass's polygon scan needs from its setup.
+struct PassView {
+    pu: Point,
+    own_poly: usize,
+    cone: Option<(Vector, Vector)>,
+    r0: f64,
+    use_rings: bool,
+}
+
+/// Scan polygon `qi` from the pass's node: nothing when it cannot hold a visible tangent
+/// vertex (outside the node's cone, or hidden behind the near occluders), else its
+/// tangent vertices pushed as candidates and its shadow (see [`shadow`]) pushed to `far`
+/// for the candidate test's rings and returned. Counts the vertices scanned.
+#[allow(clippy::too_many_arguments)]
+fn scan_polygon(
+    index: &ObstacleIndex,
+    qi: usize,
+    view: &PassView,
+    occluders: &[(f64, f64)],
+    first_node: &[usize],
+    signs: &mut Vec<i8>,
+    cands: &mut Vec<(usize, usize)>,
+    far: &mut Vec<(f64, f64, f64)>,
+    scanned: &mut usize,
+) -> Option<(f64, f64, f64)> {
+    let pu = view.pu;
+    if qi == view.own_poly || index.outside_cone(qi, pu, view.cone) {
+        return None;
+    }
+    let (c, r) = index.circles[qi];
+    let dc = c - pu;
+    let d = dc.norm();
+    // A far polygon wholly hidden behind the near occluders has no visible tangent.
+    if !occluders.is_empty() && d - r >= view.r0 {
+        let th = dc.y.atan2(dc.x);
+        let half = (r / d).asin();
+        if covered(occluders, th - half, th + half) {
+            return None;
+        }
+    }
+    let q = &index.polygons[qi];
+    let m = q.len();
+    *scanned += m;
+    let rev = index.reversed[qi];
+    edge_signs(pu, q, signs);
+    for j in 0..m {
+        let before = signs[(j + m - 1) % m];
+        if before * signs[j] <= 0 {
+            cands.push((first_node[qi] + if rev { m - 1 - j } else { j }, qi));
+        }
+    }
+    // This polygon occludes what lies beyond it.
+    let sh = (d > r && index.inner_radius[qi] > 0.0).then(|| shadow(pu, q));
+    if let (true, Some((key, a, b))) = (view.use_rings, sh) {
+        let (pieces, n) = interval_pieces(a, b);
+        far.extend(pieces[..n].iter().map(|&(a, b)| (key, a, b)));
+    }
+    sh
+}
+
+/// The shadow of a convex polygon `q` with an interior, seen from a point `pu` outside
+/// its bounding circle: (a distance every point of `q` lies within, the angular interval
+/// [a, b] of the rays from `pu` through its extreme vertices). A ray strictly inside
+/// the interval crosses q's interior, all of it nearer than that distance, so it is
+/// blocked before anything farther. The vertices lie within 90° of the circle's
+/// direction, where cross products order them.
+fn shadow(pu: Point, q: &[Point]) -> (f64, f64, f64) {
+    let cross = |a: Vector, b: Vector| a.x * b.y - a.y * b.x;
+    let (mut lo, mut hi) = (q[0] - pu, q[0] - pu);
+    let mut far2: f64 = 0.0;
+    for &v in q {
+        let w = v - pu;
+        far2 = far2.max(w.norm_squared());
+        if cross(lo, w) < 0.0 {
+            lo = w;
+        }
+        if cross(hi, w) > 0.0 {
+            hi = w;
+        }
+    }
+    let a = lo.y.atan2(lo.x);
+    let span = cross(lo, hi).atan2(lo.dot(&hi)).max(0.0);
+    (far2.sqrt() * (1.0 + 1e-9), a, a + span)
+}
+
+/// The directions from a corner `pu` (its polygon's neighbours `nb`) in which no
+/// tangent leaves it, into `out` as merged intervals: into its own polygon (the open
+/// wedge between its edges) and the opposite wedge (the same lines). Empty for the
+/// start and the goal.
+fn own_wedges(pu: Point, nb: Option<(Point, Point)>, out: &mut Vec<(f64, f64)>) {
+    use std::f64::consts::PI;
+    out.clear();
+    let Some((prev, next)) = nb else { return };
+    let (a, b) = (prev - pu, next - pu);
+    let (ta, tb) = (a.y.atan2(a.x), b.y.atan2(b.x));
+    let mut diff = ta - tb;
+    if diff <= -PI {
+        diff += 2.0 * PI;
+    } else if diff > PI {
+        diff -= 2.0 * PI;
+    }
+    if diff.abs() >= PI - 1e-6 {
+        return;
+    }
+    let lo = if diff > 0.0 { tb } else { ta };
+    let w = diff.abs();
+    let opposite = if lo > 0.0 { lo - PI } else { lo + PI };
+    for s in [lo, opposite] {
+        push_interval(out, s, s + w);
+    }
+    merge_intervals(out);
+}
+
+/// Visit the polygons around `pu` by rings of grid cells, nearest first, and stop once
+/// every direction is covered: by `covered_dirs` (its own wedges on entry), by the
+/// shadows of visited polygons lying wholly nearer than anything not yet visited, or by
+/// leaving the box of all polygons. A polygon wholly behind the covered directions
+/// is passed over; the rest go to `visit`. In a dense scene a node sees only its
+/// neighbourhood, so its pass costs that, not every polygon of the map.
+///
+/// Distances: a polygon first met in ring i (cells at Chebyshev distance i from u's)
+/// lies at least (i − 1) cells from u (from u's nearest point of the grid when u is
+/// outside it, which is nearer to every cell).
+fn visit_outward(
+    index: &mut ObstacleIndex,
+    pu: Point,
+    own_poly: usize,
+    covered_dirs: &mut Vec<(f64, f64)>,
+    pending: &mut Vec<(f64, f64, f64)>,
+    mut visit: impl FnMut(&ObstacleIndex, usize) -> Option<(f64, f64, f64)>,
+) {
+    if index.nx == 0 {
+        return;
+    }
+    index.next_epoch();
+    pending.clear();
+    let (nx, ny, cell) = (index.nx, index.ny, index.cell);
+    let (cx, cy) = index.cell_of(pu.x, pu.y);
+    let last = cx.max(nx - 1 - cx).max(cy).max(ny - 1 - cy);
+    let o = index.origin;
+    let bounds = [
+        o.x.min(pu.x),
+        (o.x + nx as f64 * cell).max(pu.x),
+        o.y.min(pu.y),
+        (o.y + ny as f64 * cell).max(pu.y),
+    ];
+    let mut probe: Vec<(f64, f64)> = Vec::new();
+    for ring in 0..=last {
+        let reach = (ring as f64 - 1.0 - 1e-6).max(0.0) * cell;
+        if ring >= 2 {
+            let before = covered_dirs.len();
+            let mut i = 0;
+            while i < pending.len() {
+                if pending[i].0 <= reach {
+                    let (_, a, b) = pending.swap_remove(i);
+                    covered_dirs.push((a, b));
+                } else {
+                    i += 1;
+                }
+            }
+            if covered_dirs.len() > before {
+                merge_intervals(covered_dirs);
+            }
+            probe.clear();
+            probe.extend_from_slice(covered_dirs);
+            exit_directions(pu, bounds, reach, &mut probe);
+            merge_intervals(&mut probe);
+            if full_circle(&probe) {
+                return;
+            }
+        }
+        let (x0, x1) = (cx.saturating_sub(ring), (cx + ring).min(nx - 1));
+        let (y0, y1) = (cy.saturating_sub(ring), (cy + ring).min(ny - 1));
+        for y in y0..=y1 {
+            // The ring's top and bottom rows whole; between them its two side cells.
+            let whole = y + ring == cy || y == cy + ring;
+            let side = |x: Option<usize>| x.map(|x| (x, x));
+            let cols = if whole {
+                [Some((x0, x1)), None]
+            } else {
+                [
+                    side(cx.checked_sub(ring)),
+                    side(Some(cx + ring).filter(|&x| x < nx)),
+                ]
+            };
+            for x in cols.into_iter().flatten().flat_map(|(a, b)| a..=b) {
+                let c = y * nx + x;
+                let (s, e) = (
+                    index.cell_start[c] as usize,
+                    index.cell_start[c + 1] as usize,
+                );
+                index.work += 1 + (e - s) as u64;
+                for k in s..e {
+                    let qi = index.cell_items[k] as usize;
+                    if index.stamp[qi] == index.epoch || qi == own_poly {
+                        continue;
+                    }
+                    index.stamp[qi] = index.epoch;
+                    let (c, r) = index.circles[qi];
+                    let dc = c - pu;
+                    let d = dc.norm();
+                    if d > r {
+                        let th = dc.y.atan2(dc.x);
+                        if covered(covered_dirs, th - (r / d).asin(), th + (r / d).asin()) {
+                            continue;
+                        }
+                    }
+                    if let Some((key, a, b)) = visit(index, qi) {
+                        let (pieces, n) = interval_pieces(a, b);
+                        pending.extend(pieces[..n].iter().map(|&(a, b)| (key, a, b)));
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Add to `out` the directions from `pu` whose ray leaves the box `[x0, x1, y0, y1]`
+/// (holding `pu`) within distance `reach`, shrunk by a guard: beyond the box lies no
+/// polygon.
+fn exit_directions(pu: Point, [x0, x1, y0, y1]: [f64; 4], reach: f64, out: &mut Vec<(f64, f64)>) {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    if reach <= 0.0 {
+        return;
+    }
+    for (gap, towards) in [
+        (x1 - pu.x, 0.0),
+        (pu.x - x0, PI),
+        (y1 - pu.y, FRAC_PI_2),
+        (pu.y - y0, -FRAC_PI_2),
+    ] {
+        if gap < reach {
+            let half = (gap.max(0.0) / reach).acos() - 1e-6;
+            if half > 0.0 {
+                push_interval(out, towards - half, towards + half);
+            }
+        }
+    }
+}
+
+/// Whether merged intervals cover every direction.
+fn full_circle(v: &[(f64, f64)]) -> bool {
+    use std::f64::consts::PI;
+    v.len() == 1 && v[0].0 <= -PI && v[0].1 >= PI
+}
+
 /// Angle guard (radians) for the float occlusion shortcut.
 const ANGLE_GUARD: f64 = 1e-9;
 
 /// Add the angular interval [a, b] (b − a < π), split at ±π.
 fn push_interval(out: &mut Vec<(f64, f64)>, a: f64, b: f64) {
+    let (pieces, n) = interval_pieces(a, b);
+    out.extend_from_slice(&pieces[..n]);
+}
+
+/// The angular interval [a, b] (b − a < π, a ≥ −2π, b ≤ 2π) as one or two pieces
+/// within [−π, π].
+fn interval_pieces(a: f64, b: f64) -> ([(f64, f64); 2], usize) {
     use std::f64::consts::PI;
     if a < -PI {
-        out.push((a + 2.0 * PI, PI));
-        out.push((-PI, b));
+        ([(a + 2.0 * PI, PI), (-PI, b)], 2)
     } else if b > PI {
-        out.push((a, PI));
-        out.push((-PI, b - 2.0 * PI));
+        ([(a, PI), (-PI, b - 2.0 * PI)], 2)
     } else {
-        out.push((a, b));
+        ([(a, b), (0.0, 0.0)], 1)
     }
 }
 

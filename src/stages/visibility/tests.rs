@@ -219,3 +219,58 @@ fn far_occluder_rings_keep_every_edge() {
     }
     assert_eq!(lazy.graph().edges, grid.edges);
 }
+
+/// Random convex polygons of 3 to 10 corners on tilted ellipses of random size, kept
+/// disjoint by their bounding circles (as the benchmark's random scenes): the outward
+/// visit of the on-demand pass stops early there, and every node's edges must still be
+/// the full build's, with the start on a polygon's edge and the goal on a vertex.
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn the_outward_pass_finds_the_full_graphs_edges() {
+    let mut seed = 4242u64;
+    let mut next = || {
+        seed = (seed * 48271) % 2147483647;
+        seed as f64 / 2147483647.0
+    };
+    let side = 1400.0;
+    let (mut obs, mut circles): (Vec<Polygon>, Vec<(f64, f64, f64)>) = (vec![], vec![]);
+    while obs.len() < 450 {
+        let rad = 6.0 + 30.0 * next();
+        let (cx, cy) = (rad + side * next(), rad + side * next());
+        if circles
+            .iter()
+            .any(|&(x, y, q)| (cx - x).hypot(cy - y) < rad + q + 1.0)
+        {
+            continue;
+        }
+        circles.push((cx, cy, rad));
+        let (k, rot, aspect) = (
+            3 + (next() * 8.0) as usize,
+            next() * 6.3,
+            0.3 + 0.7 * next(),
+        );
+        obs.push(
+            (0..k)
+                .map(|t| {
+                    let a = std::f64::consts::TAU * t as f64 / k as f64;
+                    let (x, y) = (rad * a.cos(), rad * aspect * a.sin());
+                    pt(
+                        cx + x * rot.cos() - y * rot.sin(),
+                        cy + x * rot.sin() + y * rot.cos(),
+                    )
+                })
+                .collect(),
+        );
+    }
+    let e = (obs[7][0] + obs[7][1].coords) / 2.0;
+    for (s, g) in [(pt(0.0, 0.0), pt(side, side)), (e, obs[300][2])] {
+        let full = build_visibility(s, g, &obs, &VisibilityOptions::default());
+        assert!(!full.swept);
+        let mut lazy = LazyGraph::new(s, g, &obs, true, None);
+        let mut out = Vec::new();
+        for u in 0..lazy.len() {
+            lazy.neighbours(u, &mut out);
+        }
+        assert_eq!(lazy.graph().edges, full.edges);
+    }
+}
