@@ -13,7 +13,7 @@
 
 use crate::geom::{Bbox, Point, Polygon};
 use crate::scene::{json_num, Scene, SearchMethod, VisibilityMethod};
-use crate::stages::obstacles::build_obstacles_with_holes;
+use crate::stages::obstacles::{build_obstacles_with_holes, Obstacles};
 use crate::stages::path::{astar, dijkstra, modified_dijkstra, Label, SearchResult, TraceEvent};
 use crate::stages::smooth::{smooth_path, SmoothPath};
 use crate::stages::visibility::{
@@ -148,8 +148,19 @@ pub struct Planner {
     /// The full build's cache (its `last_build` says how the last full graph was made).
     pub visibility: VisibilityCache,
     lazy: Option<LazyGraph>,
+    /// The last plan's obstacle stage and what it was made from (see [`Planner::obstacles`]).
+    obstacles: Option<(ObstacleKey, Obstacles)>,
     /// How the last plan's query graph was made.
     pub last_query: QueryBuild,
+}
+
+/// What the obstacle stage reads from a scene: equal keys give equal stages.
+#[derive(Debug, Clone, PartialEq)]
+struct ObstacleKey {
+    obstacles: Vec<Polygon>,
+    holes: Vec<Vec<Polygon>>,
+    convexify: bool,
+    margin: f64,
 }
 
 /// How a plan's on-demand graph was made.
@@ -181,8 +192,7 @@ impl Planner {
         let now = || options.clock.map_or(0.0, |c| c());
         let t0 = now();
         let margin = scene.effective_margin();
-        let obs =
-            build_obstacles_with_holes(&scene.obstacles, &scene.holes, scene.convexify, margin);
+        let obs = self.obstacles(scene, margin);
         let t1 = now();
         let world = world_box(scene, margin);
         let full = options.graph == GraphMode::Full
@@ -244,12 +254,43 @@ impl Planner {
         p
     }
 
+    /// The obstacle stage of `scene`, the last plan's when the scene's obstacles, holes,
+    /// convexify and margin are the same (a moved start or goal, a changed search or
+    /// layer): copying it costs a fraction of building it again.
+    fn obstacles(&mut self, scene: &Scene, margin: f64) -> Obstacles {
+        let same = |k: &ObstacleKey| {
+            k.convexify == scene.convexify
+                && k.margin.to_bits() == margin.to_bits()
+                && k.obstacles == scene.obstacles
+                && k.holes == scene.holes
+        };
+        match &self.obstacles {
+            Some((k, obs)) if same(k) => obs.clone(),
+            _ => {
+                let obs = build_obstacles_with_holes(
+                    &scene.obstacles,
+                    &scene.holes,
+                    scene.convexify,
+                    margin,
+                );
+                let key = ObstacleKey {
+                    obstacles: scene.obstacles.clone(),
+                    holes: scene.holes.clone(),
+                    convexify: scene.convexify,
+                    margin,
+                };
+                self.obstacles = Some((key, obs.clone()));
+                obs
+            }
+        }
+    }
+
     /// A* over the on-demand graph (kept when only the ends moved); `None` when its work
     /// ran past the full build's budget (the full build then bounds the worst case).
     fn query(
         &mut self,
         scene: &Scene,
-        obs: &crate::stages::obstacles::Obstacles,
+        obs: &Obstacles,
         world: Option<Bbox>,
     ) -> Option<(VisibilityGraph, SearchResult)> {
         let (inflated, convex) = (&obs.inflated[..], obs.convex);
@@ -323,7 +364,7 @@ fn world_box(scene: &Scene, margin: f64) -> Option<Bbox> {
 /// The plan from the obstacles, the graph and the search's result.
 fn finish_plan(
     scene: &Scene,
-    obs: crate::stages::obstacles::Obstacles,
+    obs: Obstacles,
     graph: VisibilityGraph,
     result: SearchResult,
     (margin, world): (f64, Option<Bbox>),

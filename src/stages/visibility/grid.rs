@@ -1,6 +1,7 @@
 //! Stage 8, exact convex build on the uniform grid: tangent candidates per node, each
 //! tested against the polygons in the cells it crosses (paper formulas 13–15, exact).
 
+use super::angles::{self, covered, merge as merge_intervals};
 use super::*;
 
 /// Which other nodes a node's pass looks at.
@@ -183,8 +184,14 @@ pub(super) fn edges_from_node(
     // candidates are forbidden without a walk (float angles with a guard; a ray near
     // an interval's end is left to the exact test).
     let r0 = near_radius(index, inflated.len());
-    near_occluders(index, pu, own_poly, r0, near, occluders);
-    let use_rings = rings_pay(index, r0);
+    // The outward visit filters candidates by the shadows nearer than them, finer than
+    // the near occluders and rings the full build's linear scan uses.
+    let outward = targets == Targets::All;
+    occluders.clear();
+    if !outward {
+        near_occluders(index, pu, own_poly, r0, near, occluders);
+    }
+    let use_rings = !outward && rings_pay(index, r0);
     let view = PassView {
         pu,
         own_poly,
@@ -193,12 +200,12 @@ pub(super) fn edges_from_node(
         use_rings,
     };
     let mut scanned = 0usize;
-    let mut scan = |index: &ObstacleIndex, qi: usize| {
+    let mut scan = |index: &ObstacleIndex, qi: usize, shadowed: &[(f64, f64)]| {
         scan_polygon(
             index,
             qi,
             &view,
-            occluders,
+            (occluders, shadowed),
             first_node,
             signs,
             cands,
@@ -210,7 +217,7 @@ pub(super) fn edges_from_node(
         Targets::Later => {
             index.work += (index.polygons.len() + near.len()) as u64;
             for qi in first_poly..index.polygons.len() {
-                scan(index, qi);
+                scan(index, qi, &[]);
             }
         }
         Targets::All => {
@@ -251,7 +258,7 @@ pub(super) fn edges_from_node(
             let w = pv - pu;
             let dist = w.norm();
             if dist >= r0 {
-                let th = w.y.atan2(w.x);
+                let th = angles::pseudo(w);
                 // The farthest ring the candidate lies beyond (each holds the ones before).
                 let ring = rings
                     .iter()
@@ -300,9 +307,8 @@ fn near_occluders(
         if rin <= 0.0 {
             continue;
         }
-        let th = dc.y.atan2(dc.x);
-        let half = (rin / d).asin();
-        push_interval(occluders, th - half, th + half);
+        let (lo, hi) = angles::disk_span(dc, d, rin);
+        angles::push(occluders, lo, hi);
     }
     merge_intervals(occluders);
 }
@@ -354,14 +360,16 @@ struct PassView {
 
 /// Scan polygon `qi` from the pass's node: nothing when it cannot hold a visible tangent
 /// vertex (outside the node's cone, or hidden behind the near occluders), else its
-/// tangent vertices pushed as candidates and its shadow (see [`shadow`]) pushed to `far`
-/// for the candidate test's rings and returned. Counts the vertices scanned.
+/// tangent vertices pushed as candidates (but those strictly inside `shadowed`,
+/// directions blocked nearer than anything of this polygon) and its shadow (see
+/// [`shadow`]) pushed to `far` for the candidate test's rings and returned. Counts the
+/// vertices scanned.
 #[allow(clippy::too_many_arguments)]
 fn scan_polygon(
     index: &ObstacleIndex,
     qi: usize,
     view: &PassView,
-    occluders: &[(f64, f64)],
+    (occluders, shadowed): (&[(f64, f64)], &[(f64, f64)]),
     first_node: &[usize],
     signs: &mut Vec<i8>,
     cands: &mut Vec<(usize, usize)>,
@@ -377,9 +385,8 @@ fn scan_polygon(
     let d = dc.norm();
     // A far polygon wholly hidden behind the near occluders has no visible tangent.
     if !occluders.is_empty() && d - r >= view.r0 {
-        let th = dc.y.atan2(dc.x);
-        let half = (r / d).asin();
-        if covered(occluders, th - half, th + half) {
+        let (lo, hi) = angles::disk_span(dc, d, r);
+        if covered(occluders, lo, hi) {
             return None;
         }
     }
@@ -390,22 +397,29 @@ fn scan_polygon(
     edge_signs(pu, q, signs);
     for j in 0..m {
         let before = signs[(j + m - 1) % m];
-        if before * signs[j] <= 0 {
-            cands.push((first_node[qi] + if rev { m - 1 - j } else { j }, qi));
+        if before * signs[j] > 0 {
+            continue;
         }
+        if !shadowed.is_empty() {
+            let th = angles::pseudo(q[j] - pu);
+            if covered(shadowed, th, th) {
+                continue;
+            }
+        }
+        cands.push((first_node[qi] + if rev { m - 1 - j } else { j }, qi));
     }
     // This polygon occludes what lies beyond it.
     let sh = (d > r && index.inner_radius[qi] > 0.0).then(|| shadow(pu, q));
     if let (true, Some((key, a, b))) = (view.use_rings, sh) {
-        let (pieces, n) = interval_pieces(a, b);
+        let (pieces, n) = angles::pieces(a, b);
         far.extend(pieces[..n].iter().map(|&(a, b)| (key, a, b)));
     }
     sh
 }
 
 /// The shadow of a convex polygon `q` with an interior, seen from a point `pu` outside
-/// its bounding circle: (a distance every point of `q` lies within, the angular interval
-/// [a, b] of the rays from `pu` through its extreme vertices). A ray strictly inside
+/// its bounding circle: (a distance every point of `q` lies within, the directions
+/// (pseudo-angles) of the rays from `pu` through its extreme vertices, counter-clockwise). A ray strictly inside
 /// the interval crosses q's interior, all of it nearer than that distance, so it is
 /// blocked before anything farther. The vertices lie within 90° of the circle's
 /// direction, where cross products order them.
@@ -423,9 +437,11 @@ fn shadow(pu: Point, q: &[Point]) -> (f64, f64, f64) {
             hi = w;
         }
     }
-    let a = lo.y.atan2(lo.x);
-    let span = cross(lo, hi).atan2(lo.dot(&hi)).max(0.0);
-    (far2.sqrt() * (1.0 + 1e-9), a, a + span)
+    (
+        far2.sqrt() * (1.0 + 1e-9),
+        angles::pseudo(lo),
+        angles::pseudo(hi),
+    )
 }
 
 /// The directions from a corner `pu` (its polygon's neighbours `nb`) in which no
@@ -433,26 +449,18 @@ fn shadow(pu: Point, q: &[Point]) -> (f64, f64, f64) {
 /// wedge between its edges) and the opposite wedge (the same lines). Empty for the
 /// start and the goal.
 fn own_wedges(pu: Point, nb: Option<(Point, Point)>, out: &mut Vec<(f64, f64)>) {
-    use std::f64::consts::PI;
     out.clear();
     let Some((prev, next)) = nb else { return };
     let (a, b) = (prev - pu, next - pu);
-    let (ta, tb) = (a.y.atan2(a.x), b.y.atan2(b.x));
-    let mut diff = ta - tb;
-    if diff <= -PI {
-        diff += 2.0 * PI;
-    } else if diff > PI {
-        diff -= 2.0 * PI;
-    }
-    if diff.abs() >= PI - 1e-6 {
-        return;
-    }
-    let lo = if diff > 0.0 { tb } else { ta };
-    let w = diff.abs();
-    let opposite = if lo > 0.0 { lo - PI } else { lo + PI };
-    for s in [lo, opposite] {
-        push_interval(out, s, s + w);
-    }
+    // Counter-clockwise from `from` to `to`, the arc under half a turn.
+    let turn = b.x * a.y - b.y * a.x;
+    let (from, to) = match turn.partial_cmp(&0.0) {
+        Some(std::cmp::Ordering::Greater) => (b, a),
+        Some(std::cmp::Ordering::Less) => (a, b),
+        _ => return,
+    };
+    angles::push(out, angles::pseudo(from), angles::pseudo(to));
+    angles::push(out, angles::pseudo(-from), angles::pseudo(-to));
     merge_intervals(out);
 }
 
@@ -472,7 +480,7 @@ fn visit_outward(
     own_poly: usize,
     covered_dirs: &mut Vec<(f64, f64)>,
     pending: &mut Vec<(f64, f64, f64)>,
-    mut visit: impl FnMut(&ObstacleIndex, usize) -> Option<(f64, f64, f64)>,
+    mut visit: impl FnMut(&ObstacleIndex, usize, &[(f64, f64)]) -> Option<(f64, f64, f64)>,
 ) {
     if index.nx == 0 {
         return;
@@ -510,7 +518,7 @@ fn visit_outward(
             probe.extend_from_slice(covered_dirs);
             exit_directions(pu, bounds, reach, &mut probe);
             merge_intervals(&mut probe);
-            if full_circle(&probe) {
+            if angles::full_circle(&probe) {
                 return;
             }
         }
@@ -545,13 +553,13 @@ fn visit_outward(
                     let dc = c - pu;
                     let d = dc.norm();
                     if d > r {
-                        let th = dc.y.atan2(dc.x);
-                        if covered(covered_dirs, th - (r / d).asin(), th + (r / d).asin()) {
+                        let (lo, hi) = angles::disk_span(dc, d, r);
+                        if covered(covered_dirs, lo, hi) {
                             continue;
                         }
                     }
-                    if let Some((key, a, b)) = visit(index, qi) {
-                        let (pieces, n) = interval_pieces(a, b);
+                    if let Some((key, a, b)) = visit(index, qi, covered_dirs) {
+                        let (pieces, n) = angles::pieces(a, b);
                         pending.extend(pieces[..n].iter().map(|&(a, b)| (key, a, b)));
                     }
                 }
@@ -564,68 +572,39 @@ fn visit_outward(
 /// (holding `pu`) within distance `reach`, shrunk by a guard: beyond the box lies no
 /// polygon.
 fn exit_directions(pu: Point, [x0, x1, y0, y1]: [f64; 4], reach: f64, out: &mut Vec<(f64, f64)>) {
-    use std::f64::consts::{FRAC_PI_2, PI};
     if reach <= 0.0 {
         return;
     }
-    for (gap, towards) in [
-        (x1 - pu.x, 0.0),
-        (pu.x - x0, PI),
-        (y1 - pu.y, FRAC_PI_2),
-        (pu.y - y0, -FRAC_PI_2),
-    ] {
+    // Per side: its distance and the rotation taking +x to its outward normal.
+    let sides: [(f64, fn(f64, f64) -> Vector); 4] = [
+        (x1 - pu.x, |x, y| Vector::new(x, y)),
+        (pu.x - x0, |x, y| Vector::new(-x, -y)),
+        (y1 - pu.y, |x, y| Vector::new(-y, x)),
+        (pu.y - y0, |x, y| Vector::new(y, -x)),
+    ];
+    for (gap, turn) in sides {
         if gap < reach {
-            let half = (gap.max(0.0) / reach).acos() - 1e-6;
-            if half > 0.0 {
-                push_interval(out, towards - half, towards + half);
+            let g = gap.max(0.0);
+            let h = (reach * reach - g * g).sqrt();
+            let (lo, hi) = (angles::pseudo(turn(g, -h)), angles::pseudo(turn(g, h)));
+            let shrink = 1e-6;
+            let width = if lo <= hi {
+                hi - lo
+            } else {
+                hi - lo + 2.0 * angles::HALF_TURN
+            };
+            if width > 2.0 * shrink {
+                let wrap = |x: f64| {
+                    if x > angles::HALF_TURN {
+                        x - 2.0 * angles::HALF_TURN
+                    } else if x <= -angles::HALF_TURN {
+                        x + 2.0 * angles::HALF_TURN
+                    } else {
+                        x
+                    }
+                };
+                angles::push(out, wrap(lo + shrink), wrap(hi - shrink));
             }
         }
     }
-}
-
-/// Whether merged intervals cover every direction.
-fn full_circle(v: &[(f64, f64)]) -> bool {
-    use std::f64::consts::PI;
-    v.len() == 1 && v[0].0 <= -PI && v[0].1 >= PI
-}
-
-/// Angle guard (radians) for the float occlusion shortcut.
-const ANGLE_GUARD: f64 = 1e-9;
-
-/// Add the angular interval [a, b] (b − a < π), split at ±π.
-fn push_interval(out: &mut Vec<(f64, f64)>, a: f64, b: f64) {
-    let (pieces, n) = interval_pieces(a, b);
-    out.extend_from_slice(&pieces[..n]);
-}
-
-/// The angular interval [a, b] (b − a < π, a ≥ −2π, b ≤ 2π) as one or two pieces
-/// within [−π, π].
-fn interval_pieces(a: f64, b: f64) -> ([(f64, f64); 2], usize) {
-    use std::f64::consts::PI;
-    if a < -PI {
-        ([(a + 2.0 * PI, PI), (-PI, b)], 2)
-    } else if b > PI {
-        ([(a, PI), (-PI, b - 2.0 * PI)], 2)
-    } else {
-        ([(a, b), (0.0, 0.0)], 1)
-    }
-}
-
-/// Sort and merge intervals that overlap by more than the guard.
-fn merge_intervals(v: &mut Vec<(f64, f64)>) {
-    v.sort_by(|x, y| x.0.total_cmp(&y.0));
-    let mut out: Vec<(f64, f64)> = Vec::with_capacity(v.len());
-    for &(a, b) in v.iter() {
-        match out.last_mut() {
-            Some(last) if a < last.1 - ANGLE_GUARD => last.1 = last.1.max(b),
-            _ => out.push((a, b)),
-        }
-    }
-    *v = out;
-}
-
-/// Whether [a, b] lies strictly inside one merged interval, with the guard to spare.
-fn covered(v: &[(f64, f64)], a: f64, b: f64) -> bool {
-    let i = v.partition_point(|iv| iv.0 <= a - ANGLE_GUARD);
-    (i >= 1 && b + ANGLE_GUARD <= v[i - 1].1) || (i >= 2 && b + ANGLE_GUARD <= v[i - 2].1)
 }

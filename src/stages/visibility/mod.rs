@@ -91,6 +91,7 @@ impl VisibilityMethod {
     }
 }
 
+mod angles;
 mod cache;
 mod concave;
 mod edges;

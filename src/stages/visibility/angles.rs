@@ -1,0 +1,136 @@
+//! Directions around a node and sets of them, for the convex pass's occlusion shortcuts
+//! (`grid.rs`): which rays from the node are surely blocked before some distance.
+//!
+//! A direction is kept as a *pseudo-angle* in (−2, 2]: y / (|x| + |y|), moved onto the
+//! left half-plane's branches, a map that increases with the angle (half a turn is 2)
+//! and needs no trigonometry. A set of directions is a sorted list of merged intervals
+//! that do not cross ±2 (one that does is split there). Float: the pseudo-angles of
+//! nearby directions round by ~1e-16; every "inside" test keeps [`GUARD`] to spare, so
+//! a direction is called covered only when it truly is.
+
+use super::Vector;
+
+/// Half a turn in pseudo-angle units.
+pub(super) const HALF_TURN: f64 = 2.0;
+
+/// How far inside an interval (pseudo-angle units) a direction must lie to count as
+/// covered: far above the rounding of the computation, far below any gap that matters.
+const GUARD: f64 = 1e-9;
+
+/// The pseudo-angle of a non-zero vector (NaN for the zero vector, which no interval
+/// covers).
+pub(super) fn pseudo(v: Vector) -> f64 {
+    let p = v.y / (v.x.abs() + v.y.abs());
+    if v.x >= 0.0 {
+        p
+    } else if v.y >= 0.0 {
+        2.0 - p
+    } else {
+        -2.0 - p
+    }
+}
+
+/// The directions from a point at offset −`dc` from a circle's centre (distance `d` > r)
+/// that meet the open disk of radius `r`: (first, last) tangent, counter-clockwise.
+pub(super) fn disk_span(dc: Vector, d: f64, r: f64) -> (f64, f64) {
+    let s = r / d;
+    let c = (1.0 - s * s).max(0.0).sqrt();
+    let cw = Vector::new(dc.x * c + dc.y * s, dc.y * c - dc.x * s);
+    let ccw = Vector::new(dc.x * c - dc.y * s, dc.y * c + dc.x * s);
+    (pseudo(cw), pseudo(ccw))
+}
+
+/// The interval from `lo` counter-clockwise to `hi` as one or two pieces within
+/// (−2, 2] (two when it crosses ±2, i.e. `lo` > `hi`).
+pub(super) fn pieces(lo: f64, hi: f64) -> ([(f64, f64); 2], usize) {
+    if lo <= hi {
+        ([(lo, hi), (0.0, 0.0)], 1)
+    } else {
+        ([(lo, HALF_TURN), (-HALF_TURN, hi)], 2)
+    }
+}
+
+/// Add the interval from `lo` counter-clockwise to `hi` (see [`pieces`]).
+pub(super) fn push(out: &mut Vec<(f64, f64)>, lo: f64, hi: f64) {
+    let (p, n) = pieces(lo, hi);
+    out.extend_from_slice(&p[..n]);
+}
+
+/// Sort and merge intervals that overlap by more than the guard.
+pub(super) fn merge(v: &mut Vec<(f64, f64)>) {
+    v.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
+    let mut w = 0;
+    for i in 0..v.len() {
+        let (a, b) = v[i];
+        if w > 0 && a < v[w - 1].1 - GUARD {
+            v[w - 1].1 = v[w - 1].1.max(b);
+        } else {
+            v[w] = (a, b);
+            w += 1;
+        }
+    }
+    v.truncate(w);
+}
+
+/// Whether the interval [lo, hi] (not crossing ±2: `lo` ≤ `hi`) lies strictly inside
+/// one merged interval of `v`, with the guard to spare.
+pub(super) fn covered(v: &[(f64, f64)], lo: f64, hi: f64) -> bool {
+    if !(lo <= hi) {
+        return false;
+    }
+    let i = v.partition_point(|iv| iv.0 <= lo - GUARD);
+    (i >= 1 && hi + GUARD <= v[i - 1].1) || (i >= 2 && hi + GUARD <= v[i - 2].1)
+}
+
+/// Whether merged intervals cover every direction.
+pub(super) fn full_circle(v: &[(f64, f64)]) -> bool {
+    v.len() == 1 && v[0].0 <= -HALF_TURN && v[0].1 >= HALF_TURN
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pseudo_angles_increase_with_the_angle() {
+        let mut last = f64::NEG_INFINITY;
+        for k in 1..2000 {
+            let a = -std::f64::consts::PI + std::f64::consts::TAU * k as f64 / 2000.0;
+            let p = pseudo(Vector::new(a.cos(), a.sin()));
+            assert!(p > last && p > -HALF_TURN && p <= HALF_TURN, "{a}: {p}");
+            last = p;
+        }
+    }
+
+    #[test]
+    fn a_disk_span_holds_the_disk_and_no_more() {
+        let (dc, r) = (Vector::new(3.0, 4.0), 1.5);
+        let (lo, hi) = disk_span(dc, dc.norm(), r);
+        for k in 0..720 {
+            let a = std::f64::consts::TAU * k as f64 / 720.0;
+            let dir = Vector::new(a.cos(), a.sin());
+            // The ray's distance from the centre at its closest.
+            let t = dir.dot(&dc);
+            let miss = (dc - dir * t).norm();
+            let inside = t > 0.0 && miss < r;
+            let p = pseudo(dir);
+            assert_eq!(inside, p > lo && p < hi, "{a}");
+        }
+    }
+
+    #[test]
+    fn intervals_merge_and_cover() {
+        let mut v = Vec::new();
+        push(&mut v, 1.5, -1.5); // across ±2
+        push(&mut v, -1.6, 0.0);
+        push(&mut v, 0.5, 1.0);
+        merge(&mut v);
+        assert_eq!(v, vec![(-2.0, 0.0), (0.5, 1.0), (1.5, 2.0)]);
+        assert!(covered(&v, -1.0, -0.5) && !covered(&v, -0.5, 0.6));
+        assert!(!covered(&v, 1.0, 1.0)); // on an end: not strictly inside
+        assert!(!full_circle(&v));
+        push(&mut v, -0.1, 1.6);
+        merge(&mut v);
+        assert!(full_circle(&v));
+    }
+}
