@@ -10,6 +10,9 @@
 
 use super::Vector;
 
+/// A set of directions: sorted, merged intervals of pseudo-angles within (−2, 2].
+pub(super) type Dirs = [(f64, f64)];
+
 /// Half a turn in pseudo-angle units.
 pub(super) const HALF_TURN: f64 = 2.0;
 
@@ -75,7 +78,7 @@ pub(super) fn merge(v: &mut Vec<(f64, f64)>) {
 /// Whether the interval [lo, hi] (not crossing ±2: `lo` ≤ `hi`) lies strictly inside
 /// one merged interval of `v`, with the guard to spare.
 pub(super) fn covered(v: &[(f64, f64)], lo: f64, hi: f64) -> bool {
-    if !(lo <= hi) {
+    if lo.is_nan() || hi.is_nan() || lo > hi {
         return false;
     }
     let i = v.partition_point(|iv| iv.0 <= lo - GUARD);

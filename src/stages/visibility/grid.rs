@@ -1,7 +1,7 @@
 //! Stage 8, exact convex build on the uniform grid: tangent candidates per node, each
 //! tested against the polygons in the cells it crosses (paper formulas 13–15, exact).
 
-use super::angles::{self, covered, merge as merge_intervals};
+use super::angles::{self, covered, merge as merge_intervals, Dirs};
 use super::*;
 
 /// Which other nodes a node's pass looks at.
@@ -369,7 +369,7 @@ fn scan_polygon(
     index: &ObstacleIndex,
     qi: usize,
     view: &PassView,
-    (occluders, shadowed): (&[(f64, f64)], &[(f64, f64)]),
+    (occluders, shadowed): (&Dirs, &Dirs),
     first_node: &[usize],
     signs: &mut Vec<i8>,
     cands: &mut Vec<(usize, usize)>,
@@ -538,6 +538,12 @@ fn visit_outward(
             };
             for x in cols.into_iter().flatten().flat_map(|(a, b)| a..=b) {
                 let c = y * nx + x;
+                // A cell wholly in covered directions holds nothing visible: a polygon
+                // in it is visited from another of its cells, or lies wholly behind.
+                if ring >= 2 && cell_hidden(covered_dirs, pu, o, cell, x, y) {
+                    index.work += 1;
+                    continue;
+                }
                 let (s, e) = (
                     index.cell_start[c] as usize,
                     index.cell_start[c + 1] as usize,
@@ -568,6 +574,29 @@ fn visit_outward(
     }
 }
 
+/// Whether grid cell (x, y) (origin `o`, side `cell`), which does not hold `pu`, lies
+/// in directions from `pu` strictly inside `covered`.
+fn cell_hidden(dirs: &[(f64, f64)], pu: Point, o: Point, cell: f64, x: usize, y: usize) -> bool {
+    let cross = |a: Vector, b: Vector| a.x * b.y - a.y * b.x;
+    let (x0, y0) = (o.x + x as f64 * cell - pu.x, o.y + y as f64 * cell - pu.y);
+    let corners = [
+        Vector::new(x0, y0),
+        Vector::new(x0 + cell, y0),
+        Vector::new(x0, y0 + cell),
+        Vector::new(x0 + cell, y0 + cell),
+    ];
+    let (mut lo, mut hi) = (corners[0], corners[0]);
+    for &w in &corners[1..] {
+        if cross(lo, w) < 0.0 {
+            lo = w;
+        }
+        if cross(hi, w) > 0.0 {
+            hi = w;
+        }
+    }
+    covered(dirs, angles::pseudo(lo), angles::pseudo(hi))
+}
+
 /// Add to `out` the directions from `pu` whose ray leaves the box `[x0, x1, y0, y1]`
 /// (holding `pu`) within distance `reach`, shrunk by a guard: beyond the box lies no
 /// polygon.
@@ -576,7 +605,8 @@ fn exit_directions(pu: Point, [x0, x1, y0, y1]: [f64; 4], reach: f64, out: &mut 
         return;
     }
     // Per side: its distance and the rotation taking +x to its outward normal.
-    let sides: [(f64, fn(f64, f64) -> Vector); 4] = [
+    type Turn = fn(f64, f64) -> Vector;
+    let sides: [(f64, Turn); 4] = [
         (x1 - pu.x, |x, y| Vector::new(x, y)),
         (pu.x - x0, |x, y| Vector::new(-x, -y)),
         (y1 - pu.y, |x, y| Vector::new(-y, x)),
