@@ -74,19 +74,27 @@ function turnpathWasm(text, n) {
   // A fresh Engine per whole plan (an Engine keeps its query graph between plans).
   // Median wall ms; mean CPU ms over the runs (schedstat grows at ticks and switches,
   // too coarsely for one plan).
+  // Plan alone: the scene is parsed before (set_scene), as Polyanya's scene is read
+  // before its clock starts. The CPU clock ticks too coarsely for one call, so the CPU
+  // of the same loop without plan() (engine, set_scene, free) is taken off.
   const whole = [];
-  let length = NaN, query = true, c0 = 0;
+  let length = NaN, query = true;
+  engine().free(); // warm-up
+  let c0 = cpuMs();
+  for (let i = 0; i < runs; i++) engine().free();
+  const setup = cpuMs() - c0;
+  c0 = cpuMs();
   for (let i = 0; i <= runs; i++) {
     const e = engine();
-    if (i === 1) c0 = cpuMs(); // the first is a warm-up
     const t0 = performance.now();
     e.plan();
     if (i > 0) whole.push(performance.now() - t0);
+    if (i === 0) c0 = cpuMs(); // the first is a warm-up
     length = e.length();
     query &&= e.query_build() === "new";
     e.free();
   }
-  const planCpu = (cpuMs() - c0) / runs; // includes the engines' set_scene (JSON parse)
+  const planCpu = Math.max(0, cpuMs() - c0 - setup) / runs;
   // Static map, moving goal: the same Engine, the goal moved as in benches/vs_polyanya.rs.
   const s = JSON.parse(text);
   const movedText = JSON.stringify({ ...s, goal: [s.goal[0] - 0.05 * s.width, s.goal[1]] });
@@ -120,7 +128,7 @@ const ms = (o, key) => o[`${key.replace(/_ms$/, "")}_cpu_ms`] ?? o[key];
 const agree = (a, b) => a !== null && b !== null && Math.abs(a - b) <= TOL * Math.max(Math.abs(a), Math.abs(b));
 const flags = [];
 console.log("\n### Planner vs Polyanya (same scenes, same run)\n");
-console.log("turnpath: whole `plan` (obstacles, on-demand visibility graph, A*), a fresh planner each time; re-plan: the goal moved on the same obstacles (the query graph reused). Polyanya 0.18 (`default-features = false`): triangulate, merge and bake the navmesh, then one query; query alone; the same moved-goal query. Times are CPU ms of the measuring thread (means over batches of runs; wall-clock medians are in target/bench/bench.log; turnpath's wasm plan includes the Engine's set_scene), since the machine may be shared; native = release build, wasm = Node " + process.version + " (turnpath's wasm-bindgen Engine; Polyanya as wasm32-wasip1 under `node:wasi`). Scenes: `disjoint` = the grid of decagons, `random` = random convex polygons kept disjoint by rejection; start and goal at opposite corners, margin 0. Polyanya works in f32; its length here is its corner sequence measured in the scene's f64 coordinates.\n");
+console.log("turnpath: whole `plan` (obstacles, on-demand visibility graph, A*), a fresh planner each time; re-plan: the goal moved on the same obstacles (the query graph reused). Polyanya 0.18 (`default-features = false`): triangulate, merge and bake the navmesh, then one query; query alone; the same moved-goal query. Times are CPU ms of the measuring thread (means over batches of runs; wall-clock medians are in target/bench/bench.log; in wasm both exclude reading the scene), since the machine may be shared; native = release build, wasm = Node " + process.version + " (turnpath's wasm-bindgen Engine; Polyanya as wasm32-wasip1 under `node:wasi`). Scenes: `disjoint` = the grid of decagons, `random` = random convex polygons kept disjoint by rejection; start and goal at opposite corners, margin 0. Polyanya works in f32; its length here is its corner sequence measured in the scene's f64 coordinates.\n");
 console.log("| scene | vertices | turnpath plan ms | Polyanya bake + query ms (query alone) | turnpath ÷ Polyanya | turnpath re-plan ms vs Polyanya query ms (moved goal) | wasm: turnpath plan ms | wasm: Polyanya bake + query ms (query alone) | wasm: turnpath ÷ Polyanya | wasm: re-plan ms vs query ms | turnpath length | Polyanya length |");
 console.log("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
 scenes.forEach((s, i) => {

@@ -21,6 +21,7 @@ use crate::stages::visibility::{
     VisibilityGraph, VisibilityOptions,
 };
 use serde::Serialize;
+use std::sync::Arc;
 
 /// Planner stage timings in milliseconds (filled when a clock is given).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -75,14 +76,14 @@ pub struct PlanOptions<'a> {
 pub struct Plan {
     /// Cleaned obstacles before the band: with `convexify` merged and convex, without it
     /// one per scene obstacle (their bands merge instead: see `obstacle_band`).
-    pub obstacles: Vec<Polygon>,
+    pub obstacles: Arc<Vec<Polygon>>,
     /// For each banded obstacle, the scene's obstacle indices merged into it.
-    pub obstacle_sources: Vec<Vec<usize>>,
+    pub obstacle_sources: Arc<Vec<Vec<usize>>>,
     /// For each obstacle, the index of the banded obstacle that holds it (without
     /// `convexify`, obstacles whose bands touch or overlap share one).
     pub obstacle_band: Vec<usize>,
     /// The same obstacles offset by the margin: what the path must avoid.
-    pub inflated: Vec<Polygon>,
+    pub inflated: Arc<Vec<Polygon>>,
     /// Whether the obstacles are convex (the scene's `convexify`).
     pub convex: bool,
     /// Network nodes: D1 = start, the inflated obstacles' vertices in order, Dk = goal.
@@ -149,9 +150,39 @@ pub struct Planner {
     pub visibility: VisibilityCache,
     lazy: Option<LazyGraph>,
     /// The last plan's obstacle stage and what it was made from (see [`Planner::obstacles`]).
-    obstacles: Option<(ObstacleKey, Obstacles)>,
+    obstacles: Option<(ObstacleKey, Stage)>,
     /// How the last plan's query graph was made.
     pub last_query: QueryBuild,
+}
+
+/// The obstacle stage as a plan keeps it: its big parts shared (a re-plan on the same
+/// obstacles hands the same ones to its [`Plan`] without copying them).
+#[derive(Debug, Clone)]
+struct Stage {
+    polygons: Arc<Vec<Polygon>>,
+    sources: Arc<Vec<Vec<usize>>>,
+    inflated: Arc<Vec<Polygon>>,
+    band_of: Vec<usize>,
+    rooms: Vec<Polygon>,
+    convex: bool,
+}
+
+impl Stage {
+    fn new(o: Obstacles) -> Stage {
+        Stage {
+            polygons: Arc::new(o.polygons),
+            sources: Arc::new(o.sources),
+            inflated: Arc::new(o.inflated),
+            band_of: o.band_of,
+            rooms: o.rooms,
+            convex: o.convex,
+        }
+    }
+
+    /// [`Obstacles::faces`] of this stage.
+    fn faces(&self, nodes: &[Point], owner: &[Option<(u32, u32)>]) -> Vec<u32> {
+        crate::stages::obstacles::faces(&self.rooms, &self.inflated, nodes, owner)
+    }
 }
 
 /// What the obstacle stage reads from a scene: equal keys give equal stages.
@@ -257,7 +288,7 @@ impl Planner {
     /// The obstacle stage of `scene`, the last plan's when the scene's obstacles, holes,
     /// convexify and margin are the same (a moved start or goal, a changed search or
     /// layer): copying it costs a fraction of building it again.
-    fn obstacles(&mut self, scene: &Scene, margin: f64) -> Obstacles {
+    fn obstacles(&mut self, scene: &Scene, margin: f64) -> Stage {
         let same = |k: &ObstacleKey| {
             k.convexify == scene.convexify
                 && k.margin.to_bits() == margin.to_bits()
@@ -267,12 +298,12 @@ impl Planner {
         match &self.obstacles {
             Some((k, obs)) if same(k) => obs.clone(),
             _ => {
-                let obs = build_obstacles_with_holes(
+                let obs = Stage::new(build_obstacles_with_holes(
                     &scene.obstacles,
                     &scene.holes,
                     scene.convexify,
                     margin,
-                );
+                ));
                 let key = ObstacleKey {
                     obstacles: scene.obstacles.clone(),
                     holes: scene.holes.clone(),
@@ -290,7 +321,7 @@ impl Planner {
     fn query(
         &mut self,
         scene: &Scene,
-        obs: &Obstacles,
+        obs: &Stage,
         world: Option<Bbox>,
     ) -> Option<(VisibilityGraph, SearchResult)> {
         let (inflated, convex) = (&obs.inflated[..], obs.convex);
@@ -364,7 +395,7 @@ fn world_box(scene: &Scene, margin: f64) -> Option<Bbox> {
 /// The plan from the obstacles, the graph and the search's result.
 fn finish_plan(
     scene: &Scene,
-    obs: Obstacles,
+    obs: Stage,
     graph: VisibilityGraph,
     result: SearchResult,
     (margin, world): (f64, Option<Bbox>),

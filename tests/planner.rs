@@ -434,7 +434,7 @@ fn concave_shapes_touching_at_a_point_act_as_one() {
     s.convexify = false;
     let p = check_plan(&s);
     assert!(p.reachable);
-    assert_eq!(p.obstacle_sources, vec![vec![0, 1]]);
+    assert_eq!(*p.obstacle_sources, vec![vec![0, 1]]);
     assert!(p.length > 20f64.sqrt() + 1e-6, "{}", p.length);
     for w in p.path.windows(2) {
         assert!(
@@ -453,7 +453,7 @@ fn concave_shapes_touching_at_a_point_act_as_one() {
         s.convexify = convexify;
         let p = check_plan(&s);
         assert_eq!(
-            p.obstacle_sources,
+            *p.obstacle_sources,
             vec![vec![0, 1]],
             "convexify {convexify}"
         );
@@ -489,7 +489,7 @@ fn concave_bands_that_touch_or_overlap_act_as_one() {
         s.margin = Some(margin);
         let p = check_plan(&s);
         assert!(p.reachable);
-        assert_eq!(p.obstacle_sources, vec![vec![0, 1]], "margin {margin}");
+        assert_eq!(*p.obstacle_sources, vec![vec![0, 1]], "margin {margin}");
         assert_simple(&p.inflated[0]);
         // Around the outside, not up the gap at x = 5.
         assert!(p.length > 30.0 + 1.0, "margin {margin}: {}", p.length);

@@ -247,7 +247,7 @@ proptest! {
         // Every band edge with free space on one side keeps the margin from every
         // obstacle. The edges that bridge an enclosed free room into its band run
         // through the band's inside (band on both sides) and are not boundary.
-        for band in &p.inflated {
+        for band in p.inflated.iter() {
             let nb = band.len();
             let edge = |j: usize| (band[j], band[(j + 1) % nb]);
             for j in 0..nb {

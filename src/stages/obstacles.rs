@@ -58,47 +58,56 @@ impl Obstacles {
     /// between nodes of different regions is never a path (walls lie between them).
     /// Empty when there are no rooms.
     pub fn faces(&self, nodes: &[Point], owner: &[Option<(u32, u32)>]) -> Vec<u32> {
-        if self.rooms.is_empty() {
-            return Vec::new();
-        }
-        let boxes: Vec<Bbox> = self.rooms.iter().map(|r| Bbox::of(r)).collect();
-        let area: Vec<f64> = self.rooms.iter().map(|r| signed_area2(r).abs()).collect();
-        let face_of = |p: Point| -> u32 {
-            (0..self.rooms.len())
-                .filter(|&r| {
-                    let b = &boxes[r];
-                    p.x >= b.min_x && p.x <= b.max_x && p.y >= b.min_y && p.y <= b.max_y
-                })
-                .filter(|&r| {
-                    on_boundary(p, &self.rooms[r]) || winding_number(p, &self.rooms[r]) != 0
-                })
-                .min_by(|&a, &b| area[a].total_cmp(&area[b]))
-                .map_or(0, |r| r as u32 + 1)
-        };
-        let mut on_rim: std::collections::HashMap<(u64, u64), u32> = Default::default();
-        for (r, room) in self.rooms.iter().enumerate() {
-            for q in room {
-                on_rim.insert((q.x.to_bits(), q.y.to_bits()), r as u32 + 1);
-            }
-        }
-        // A polygon's outer ring lies in one region: its first vertex (bridging keeps the
-        // outer ring's first) decides for every vertex not on a room's rim.
-        let mut ring: Vec<Option<u32>> = vec![None; self.inflated.len()];
-        nodes
-            .iter()
-            .zip(owner)
-            .map(|(&p, o)| {
-                if let Some(&f) = on_rim.get(&(p.x.to_bits(), p.y.to_bits())) {
-                    return f;
-                }
-                match *o {
-                    Some((pi, _)) => *ring[pi as usize]
-                        .get_or_insert_with(|| face_of(self.inflated[pi as usize][0])),
-                    None => face_of(p),
-                }
-            })
-            .collect()
+        faces(&self.rooms, &self.inflated, nodes, owner)
     }
+}
+
+/// [`Obstacles::faces`] from a stage's rooms and banded polygons.
+pub fn faces(
+    rooms: &[Polygon],
+    inflated: &[Polygon],
+    nodes: &[Point],
+    owner: &[Option<(u32, u32)>],
+) -> Vec<u32> {
+    if rooms.is_empty() {
+        return Vec::new();
+    }
+    let boxes: Vec<Bbox> = rooms.iter().map(|r| Bbox::of(r)).collect();
+    let area: Vec<f64> = rooms.iter().map(|r| signed_area2(r).abs()).collect();
+    let face_of = |p: Point| -> u32 {
+        (0..rooms.len())
+            .filter(|&r| {
+                let b = &boxes[r];
+                p.x >= b.min_x && p.x <= b.max_x && p.y >= b.min_y && p.y <= b.max_y
+            })
+            .filter(|&r| on_boundary(p, &rooms[r]) || winding_number(p, &rooms[r]) != 0)
+            .min_by(|&a, &b| area[a].total_cmp(&area[b]))
+            .map_or(0, |r| r as u32 + 1)
+    };
+    let mut on_rim: std::collections::HashMap<(u64, u64), u32> = Default::default();
+    for (r, room) in rooms.iter().enumerate() {
+        for q in room {
+            on_rim.insert((q.x.to_bits(), q.y.to_bits()), r as u32 + 1);
+        }
+    }
+    // A polygon's outer ring lies in one region: its first vertex (bridging keeps the
+    // outer ring's first) decides for every vertex not on a room's rim.
+    let mut ring: Vec<Option<u32>> = vec![None; inflated.len()];
+    nodes
+        .iter()
+        .zip(owner)
+        .map(|(&p, o)| {
+            if let Some(&f) = on_rim.get(&(p.x.to_bits(), p.y.to_bits())) {
+                return f;
+            }
+            match *o {
+                Some((pi, _)) => {
+                    *ring[pi as usize].get_or_insert_with(|| face_of(inflated[pi as usize][0]))
+                }
+                None => face_of(p),
+            }
+        })
+        .collect()
 }
 
 /// Drop repeated and collinear vertices (exact), keeping the input's orientation and

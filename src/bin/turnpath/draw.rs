@@ -118,14 +118,14 @@ pub fn plan_svg(scene: &turnpath::scene::Scene, p: &turnpath::plan::Plan) -> Str
         let d: Vec<String> = pts.iter().map(|q| format!("{},{}", q.x, q.y)).collect();
         let _ = writeln!(o, "<polygon points=\"{}\" {style}/>", d.join(" "));
     };
-    for q in &p.inflated {
+    for q in p.inflated.iter() {
         poly(
             &mut o,
             q,
             &format!("fill=\"#fde7c8\" stroke=\"#e0a050\" stroke-width=\"{stroke}\""),
         );
     }
-    for q in &p.obstacles {
+    for q in p.obstacles.iter() {
         poly(&mut o, q, "fill=\"#555\"");
     }
     let line = |o: &mut String, a: turnpath::geom::Point, c: turnpath::geom::Point, style: &str| {
