@@ -1,6 +1,7 @@
 //! Stage 8, exact convex build on the uniform grid: tangent candidates per node, each
 //! tested against the polygons in the cells it crosses (paper formulas 13–15, exact).
 
+use super::angles::{self, covered, merge as merge_intervals, Dirs};
 use super::*;
 
 /// Which other nodes a node's pass looks at.
@@ -20,10 +21,13 @@ pub(super) struct NodeScratch {
     pub(super) cands: Vec<(usize, usize)>,
     pub(super) occluders: Vec<(f64, f64)>,
     pub(super) near: Vec<usize>,
-    /// The scanned polygons' inscribed disks as (distance the polygon lies within,
+    /// The scanned polygons' shadows as (distance the polygon lies within,
     /// angular interval), and the merged rings of occluders built from them.
     pub(super) far: Vec<(f64, f64, f64)>,
     pub(super) rings: Vec<(f64, Vec<(f64, f64)>)>,
+    /// The outward visit's covered directions and its occluders not yet near enough.
+    pub(super) covered: Vec<(f64, f64)>,
+    pub(super) pending: Vec<(f64, f64, f64)>,
 }
 
 /// Each ring of occluders reaches this many times farther than the one before it.
@@ -148,6 +152,8 @@ pub(super) fn edges_from_node(
         near,
         far,
         rings,
+        covered: dirs,
+        pending,
     } = s;
     let pu = g.nodes[u];
     let own = g.node_polygon[u];
@@ -178,111 +184,56 @@ pub(super) fn edges_from_node(
     // candidates are forbidden without a walk (float angles with a guard; a ray near
     // an interval's end is left to the exact test).
     let r0 = near_radius(index, inflated.len());
+    // The outward visit filters candidates by the shadows nearer than them, finer than
+    // the near occluders and rings the full build's linear scan uses.
+    let outward = targets == Targets::All;
     occluders.clear();
-    near.clear();
-    index.polygons_within(pu, r0, near);
-    for &qi in near.iter() {
-        if qi == own_poly {
-            continue;
-        }
-        let (c, r) = index.circles[qi];
-        let dc = c - pu;
-        let d = dc.norm();
-        if d <= r || d + r >= r0 {
-            continue;
-        }
-        // The inscribed disk's angular interval: rays inside it hit the interior.
-        let rin = index.inner_radius[qi];
-        if rin <= 0.0 {
-            continue;
-        }
-        let th = dc.y.atan2(dc.x);
-        let half = (rin / d).asin();
-        push_interval(occluders, th - half, th + half);
+    if !outward {
+        near_occluders(index, pu, own_poly, r0, near, occluders);
     }
-    merge_intervals(occluders);
-    index.work += (index.polygons.len() + near.len()) as u64;
-    let use_rings = rings_pay(index, r0);
+    let use_rings = !outward && rings_pay(index, r0);
+    let view = PassView {
+        pu,
+        own_poly,
+        cone,
+        r0,
+        use_rings,
+    };
     let mut scanned = 0usize;
-    for (qi, q) in index.polygons.iter().enumerate().skip(first_poly) {
-        if qi == own_poly {
-            continue;
-        }
-        let m = q.len();
-        let rev = index.reversed[qi];
-        // Rays in u's cone never meet a polygon whose circle lies outside it.
-        if index.outside_cone(qi, pu, cone) {
-            continue;
-        }
-        if !occluders.is_empty() {
-            // A far polygon wholly hidden behind the occluders has no visible tangent.
-            let (c, r) = index.circles[qi];
-            let dc = c - pu;
-            let d = dc.norm();
-            if d - r >= r0 {
-                let th = dc.y.atan2(dc.x);
-                let half = (r / d).asin();
-                if covered(occluders, th - half, th + half) {
-                    continue;
-                }
+    let mut scan = |index: &ObstacleIndex, qi: usize, shadowed: &[(f64, f64)]| {
+        scan_polygon(
+            index,
+            qi,
+            &view,
+            (occluders, shadowed),
+            first_node,
+            signs,
+            cands,
+            far,
+            &mut scanned,
+        )
+    };
+    match targets {
+        Targets::Later => {
+            index.work += (index.polygons.len() + near.len()) as u64;
+            for qi in first_poly..index.polygons.len() {
+                scan(index, qi, &[]);
             }
         }
-        scanned += m;
-        // This polygon occludes what lies beyond it (see the rings below).
-        let rin = index.inner_radius[qi];
-        if use_rings && rin > 0.0 {
-            let (c, r) = index.circles[qi];
-            let dc = c - pu;
-            let d = dc.norm();
-            // Those wholly within r0 are near occluders already.
-            if d > rin && d + r >= r0 {
-                let th = dc.y.atan2(dc.x);
-                let half = (rin / d).asin();
-                let (before, key) = (occluders.len(), d + r);
-                push_interval(occluders, th - half, th + half);
-                far.extend(occluders.drain(before..).map(|(a, b)| (key, a, b)));
-            }
-        }
-        edge_signs(pu, q, signs);
-        for j in 0..m {
-            let before = signs[(j + m - 1) % m];
-            if before * signs[j] <= 0 {
-                cands.push((first_node[qi] + if rev { m - 1 - j } else { j }, qi));
-            }
+        Targets::All => {
+            index.work += near.len() as u64;
+            own_wedges(pu, nb, dirs);
+            visit_outward(index, pu, own_poly, dirs, pending, scan);
         }
     }
     index.work += scanned as u64;
     // Rings of occluders beyond r0: ring i holds the near occluders and every scanned
-    // polygon's inscribed disk lying wholly within r0 · 3^(i+1) of u. A candidate at
+    // polygon's shadow lying wholly within r0 · 3^(i+1) of u. A candidate at
     // least that far whose direction is strictly inside one of them passes through that
     // polygon's interior before reaching it, so it is forbidden without a walk (the
     // polygon cannot hold the candidate: it lies nearer). This only skips segments the
     // exact test would reject; float angles carry the same guard as the near occluders.
-    let mut used = 0;
-    if !far.is_empty() {
-        far.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
-        let mut taken = 0;
-        let mut reach = r0;
-        while used < MAX_RINGS && taken < far.len() {
-            reach *= RING_STEP;
-            if used == rings.len() {
-                rings.push((0.0, Vec::new()));
-            }
-            let (prev, rest) = rings.split_at_mut(used);
-            let ring = &mut rest[0];
-            ring.0 = reach;
-            ring.1.clear();
-            ring.1
-                .extend_from_slice(prev.last().map_or(&occluders[..], |p| &p.1[..]));
-            while taken < far.len() && far[taken].0 < reach {
-                ring.1.push((far[taken].1, far[taken].2));
-                taken += 1;
-            }
-            merge_intervals(&mut ring.1);
-            used += 1;
-        }
-        far.clear();
-    }
+    let used = build_rings(far, occluders, rings, r0);
     let rings = &rings[..used];
     if u != goal {
         cands.push((goal, usize::MAX));
@@ -307,7 +258,7 @@ pub(super) fn edges_from_node(
             let w = pv - pu;
             let dist = w.norm();
             if dist >= r0 {
-                let th = w.y.atan2(w.x);
+                let th = angles::pseudo(w);
                 // The farthest ring the candidate lies beyond (each holds the ones before).
                 let ring = rings
                     .iter()
@@ -328,38 +279,362 @@ pub(super) fn edges_from_node(
     }
 }
 
-/// Angle guard (radians) for the float occlusion shortcut.
-const ANGLE_GUARD: f64 = 1e-9;
-
-/// Add the angular interval [a, b] (b − a < π), split at ±π.
-fn push_interval(out: &mut Vec<(f64, f64)>, a: f64, b: f64) {
-    use std::f64::consts::PI;
-    if a < -PI {
-        out.push((a + 2.0 * PI, PI));
-        out.push((-PI, b));
-    } else if b > PI {
-        out.push((a, PI));
-        out.push((-PI, b - 2.0 * PI));
-    } else {
-        out.push((a, b));
+/// The near occluders of a pass from `pu`: the inscribed disks' angular intervals of
+/// the polygons wholly within `r0` (merged, into `occluders`; `near` is scratch).
+fn near_occluders(
+    index: &mut ObstacleIndex,
+    pu: Point,
+    own_poly: usize,
+    r0: f64,
+    near: &mut Vec<usize>,
+    occluders: &mut Vec<(f64, f64)>,
+) {
+    occluders.clear();
+    near.clear();
+    index.polygons_within(pu, r0, near);
+    for &qi in near.iter() {
+        if qi == own_poly {
+            continue;
+        }
+        let (c, r) = index.circles[qi];
+        let dc = c - pu;
+        let d = dc.norm();
+        if d <= r || d + r >= r0 {
+            continue;
+        }
+        // The inscribed disk's angular interval: rays inside it hit the interior.
+        let rin = index.inner_radius[qi];
+        if rin <= 0.0 {
+            continue;
+        }
+        let (lo, hi) = angles::disk_span(dc, d, rin);
+        angles::push(occluders, lo, hi);
     }
+    merge_intervals(occluders);
 }
 
-/// Sort and merge intervals that overlap by more than the guard.
-fn merge_intervals(v: &mut Vec<(f64, f64)>) {
-    v.sort_by(|x, y| x.0.total_cmp(&y.0));
-    let mut out: Vec<(f64, f64)> = Vec::with_capacity(v.len());
-    for &(a, b) in v.iter() {
-        match out.last_mut() {
-            Some(last) if a < last.1 - ANGLE_GUARD => last.1 = last.1.max(b),
-            _ => out.push((a, b)),
+/// Sort the scanned polygons' shadows `far` into rings of occluders (see the candidate
+/// test in [`edges_from_node`]), each holding the one before; returns how many rings.
+fn build_rings(
+    far: &mut Vec<(f64, f64, f64)>,
+    occluders: &[(f64, f64)],
+    rings: &mut Vec<(f64, Vec<(f64, f64)>)>,
+    r0: f64,
+) -> usize {
+    let mut used = 0;
+    if !far.is_empty() {
+        far.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        let mut taken = 0;
+        let mut reach = r0;
+        while used < MAX_RINGS && taken < far.len() {
+            reach *= RING_STEP;
+            if used == rings.len() {
+                rings.push((0.0, Vec::new()));
+            }
+            let (prev, rest) = rings.split_at_mut(used);
+            let ring = &mut rest[0];
+            ring.0 = reach;
+            ring.1.clear();
+            ring.1
+                .extend_from_slice(prev.last().map_or(occluders, |p| &p.1[..]));
+            while taken < far.len() && far[taken].0 < reach {
+                ring.1.push((far[taken].1, far[taken].2));
+                taken += 1;
+            }
+            merge_intervals(&mut ring.1);
+            used += 1;
+        }
+        far.clear();
+    }
+    used
+}
+
+/// What a pass's polygon scan needs from its setup.
+struct PassView {
+    pu: Point,
+    own_poly: usize,
+    cone: Option<(Vector, Vector)>,
+    r0: f64,
+    use_rings: bool,
+}
+
+/// Scan polygon `qi` from the pass's node: nothing when it cannot hold a visible tangent
+/// vertex (outside the node's cone, or hidden behind the near occluders), else its
+/// tangent vertices pushed as candidates (but those strictly inside `shadowed`,
+/// directions blocked nearer than anything of this polygon) and its shadow (see
+/// [`shadow`]) pushed to `far` for the candidate test's rings and returned. Counts the
+/// vertices scanned.
+#[allow(clippy::too_many_arguments)]
+fn scan_polygon(
+    index: &ObstacleIndex,
+    qi: usize,
+    view: &PassView,
+    (occluders, shadowed): (&Dirs, &Dirs),
+    first_node: &[usize],
+    signs: &mut Vec<i8>,
+    cands: &mut Vec<(usize, usize)>,
+    far: &mut Vec<(f64, f64, f64)>,
+    scanned: &mut usize,
+) -> Option<(f64, f64, f64)> {
+    let pu = view.pu;
+    if qi == view.own_poly || index.outside_cone(qi, pu, view.cone) {
+        return None;
+    }
+    let (c, r) = index.circles[qi];
+    let dc = c - pu;
+    let d = dc.norm();
+    // A far polygon wholly hidden behind the near occluders has no visible tangent.
+    if !occluders.is_empty() && d - r >= view.r0 {
+        let (lo, hi) = angles::disk_span(dc, d, r);
+        if covered(occluders, lo, hi) {
+            return None;
         }
     }
-    *v = out;
+    let q = &index.polygons[qi];
+    let m = q.len();
+    *scanned += m;
+    let rev = index.reversed[qi];
+    edge_signs(pu, q, signs);
+    for j in 0..m {
+        let before = signs[(j + m - 1) % m];
+        if before * signs[j] > 0 {
+            continue;
+        }
+        if !shadowed.is_empty() {
+            let th = angles::pseudo(q[j] - pu);
+            if covered(shadowed, th, th) {
+                continue;
+            }
+        }
+        cands.push((first_node[qi] + if rev { m - 1 - j } else { j }, qi));
+    }
+    // This polygon occludes what lies beyond it.
+    let sh = (d > r && index.inner_radius[qi] > 0.0).then(|| shadow(pu, q));
+    if let (true, Some((key, a, b))) = (view.use_rings, sh) {
+        let (pieces, n) = angles::pieces(a, b);
+        far.extend(pieces[..n].iter().map(|&(a, b)| (key, a, b)));
+    }
+    sh
 }
 
-/// Whether [a, b] lies strictly inside one merged interval, with the guard to spare.
-fn covered(v: &[(f64, f64)], a: f64, b: f64) -> bool {
-    let i = v.partition_point(|iv| iv.0 <= a - ANGLE_GUARD);
-    (i >= 1 && b + ANGLE_GUARD <= v[i - 1].1) || (i >= 2 && b + ANGLE_GUARD <= v[i - 2].1)
+/// The shadow of a convex polygon `q` with an interior, seen from a point `pu` outside
+/// its bounding circle: (a distance every point of `q` lies within, the directions
+/// (pseudo-angles) of the rays from `pu` through its extreme vertices, counter-clockwise). A ray strictly inside
+/// the interval crosses q's interior, all of it nearer than that distance, so it is
+/// blocked before anything farther. The vertices lie within 90° of the circle's
+/// direction, where cross products order them.
+fn shadow(pu: Point, q: &[Point]) -> (f64, f64, f64) {
+    let cross = |a: Vector, b: Vector| a.x * b.y - a.y * b.x;
+    let (mut lo, mut hi) = (q[0] - pu, q[0] - pu);
+    let mut far2: f64 = 0.0;
+    for &v in q {
+        let w = v - pu;
+        far2 = far2.max(w.norm_squared());
+        if cross(lo, w) < 0.0 {
+            lo = w;
+        }
+        if cross(hi, w) > 0.0 {
+            hi = w;
+        }
+    }
+    (
+        far2.sqrt() * (1.0 + 1e-9),
+        angles::pseudo(lo),
+        angles::pseudo(hi),
+    )
+}
+
+/// The directions from a corner `pu` (its polygon's neighbours `nb`) in which no
+/// tangent leaves it, into `out` as merged intervals: into its own polygon (the open
+/// wedge between its edges) and the opposite wedge (the same lines). Empty for the
+/// start and the goal.
+fn own_wedges(pu: Point, nb: Option<(Point, Point)>, out: &mut Vec<(f64, f64)>) {
+    out.clear();
+    let Some((prev, next)) = nb else { return };
+    let (a, b) = (prev - pu, next - pu);
+    // Counter-clockwise from `from` to `to`, the arc under half a turn.
+    let turn = b.x * a.y - b.y * a.x;
+    let (from, to) = match turn.partial_cmp(&0.0) {
+        Some(std::cmp::Ordering::Greater) => (b, a),
+        Some(std::cmp::Ordering::Less) => (a, b),
+        _ => return,
+    };
+    angles::push(out, angles::pseudo(from), angles::pseudo(to));
+    angles::push(out, angles::pseudo(-from), angles::pseudo(-to));
+    merge_intervals(out);
+}
+
+/// Visit the polygons around `pu` by rings of grid cells, nearest first, and stop once
+/// every direction is covered: by `covered_dirs` (its own wedges on entry), by the
+/// shadows of visited polygons lying wholly nearer than anything not yet visited, or by
+/// leaving the box of all polygons. A polygon wholly behind the covered directions
+/// is passed over; the rest go to `visit`. In a dense scene a node sees only its
+/// neighbourhood, so its pass costs that, not every polygon of the map.
+///
+/// Distances: a polygon first met in ring i (cells at Chebyshev distance i from u's)
+/// lies at least (i − 1) cells from u (from u's nearest point of the grid when u is
+/// outside it, which is nearer to every cell).
+fn visit_outward(
+    index: &mut ObstacleIndex,
+    pu: Point,
+    own_poly: usize,
+    covered_dirs: &mut Vec<(f64, f64)>,
+    pending: &mut Vec<(f64, f64, f64)>,
+    mut visit: impl FnMut(&ObstacleIndex, usize, &[(f64, f64)]) -> Option<(f64, f64, f64)>,
+) {
+    if index.nx == 0 {
+        return;
+    }
+    index.next_epoch();
+    pending.clear();
+    let (nx, ny, cell) = (index.nx, index.ny, index.cell);
+    let (cx, cy) = index.cell_of(pu.x, pu.y);
+    let last = cx.max(nx - 1 - cx).max(cy).max(ny - 1 - cy);
+    let o = index.origin;
+    let bounds = [
+        o.x.min(pu.x),
+        (o.x + nx as f64 * cell).max(pu.x),
+        o.y.min(pu.y),
+        (o.y + ny as f64 * cell).max(pu.y),
+    ];
+    let mut probe: Vec<(f64, f64)> = Vec::new();
+    for ring in 0..=last {
+        let reach = (ring as f64 - 1.0 - 1e-6).max(0.0) * cell;
+        if ring >= 2 {
+            let before = covered_dirs.len();
+            let mut i = 0;
+            while i < pending.len() {
+                if pending[i].0 <= reach {
+                    let (_, a, b) = pending.swap_remove(i);
+                    covered_dirs.push((a, b));
+                } else {
+                    i += 1;
+                }
+            }
+            if covered_dirs.len() > before {
+                merge_intervals(covered_dirs);
+            }
+            probe.clear();
+            probe.extend_from_slice(covered_dirs);
+            exit_directions(pu, bounds, reach, &mut probe);
+            merge_intervals(&mut probe);
+            if angles::full_circle(&probe) {
+                return;
+            }
+        }
+        let (x0, x1) = (cx.saturating_sub(ring), (cx + ring).min(nx - 1));
+        let (y0, y1) = (cy.saturating_sub(ring), (cy + ring).min(ny - 1));
+        for y in y0..=y1 {
+            // The ring's top and bottom rows whole; between them its two side cells.
+            let whole = y + ring == cy || y == cy + ring;
+            let side = |x: Option<usize>| x.map(|x| (x, x));
+            let cols = if whole {
+                [Some((x0, x1)), None]
+            } else {
+                [
+                    side(cx.checked_sub(ring)),
+                    side(Some(cx + ring).filter(|&x| x < nx)),
+                ]
+            };
+            for x in cols.into_iter().flatten().flat_map(|(a, b)| a..=b) {
+                let c = y * nx + x;
+                // A cell wholly in covered directions holds nothing visible: a polygon
+                // in it is visited from another of its cells, or lies wholly behind.
+                if ring >= 2 && cell_hidden(covered_dirs, pu, o, cell, x, y) {
+                    index.work += 1;
+                    continue;
+                }
+                let (s, e) = (
+                    index.cell_start[c] as usize,
+                    index.cell_start[c + 1] as usize,
+                );
+                index.work += 1 + (e - s) as u64;
+                for k in s..e {
+                    let qi = index.cell_items[k] as usize;
+                    if index.stamp[qi] == index.epoch || qi == own_poly {
+                        continue;
+                    }
+                    index.stamp[qi] = index.epoch;
+                    let (c, r) = index.circles[qi];
+                    let dc = c - pu;
+                    let d = dc.norm();
+                    if d > r {
+                        let (lo, hi) = angles::disk_span(dc, d, r);
+                        if covered(covered_dirs, lo, hi) {
+                            continue;
+                        }
+                    }
+                    if let Some((key, a, b)) = visit(index, qi, covered_dirs) {
+                        let (pieces, n) = angles::pieces(a, b);
+                        pending.extend(pieces[..n].iter().map(|&(a, b)| (key, a, b)));
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Whether grid cell (x, y) (origin `o`, side `cell`), which does not hold `pu`, lies
+/// in directions from `pu` strictly inside `covered`.
+fn cell_hidden(dirs: &[(f64, f64)], pu: Point, o: Point, cell: f64, x: usize, y: usize) -> bool {
+    let cross = |a: Vector, b: Vector| a.x * b.y - a.y * b.x;
+    let (x0, y0) = (o.x + x as f64 * cell - pu.x, o.y + y as f64 * cell - pu.y);
+    let corners = [
+        Vector::new(x0, y0),
+        Vector::new(x0 + cell, y0),
+        Vector::new(x0, y0 + cell),
+        Vector::new(x0 + cell, y0 + cell),
+    ];
+    let (mut lo, mut hi) = (corners[0], corners[0]);
+    for &w in &corners[1..] {
+        if cross(lo, w) < 0.0 {
+            lo = w;
+        }
+        if cross(hi, w) > 0.0 {
+            hi = w;
+        }
+    }
+    covered(dirs, angles::pseudo(lo), angles::pseudo(hi))
+}
+
+/// Add to `out` the directions from `pu` whose ray leaves the box `[x0, x1, y0, y1]`
+/// (holding `pu`) within distance `reach`, shrunk by a guard: beyond the box lies no
+/// polygon.
+fn exit_directions(pu: Point, [x0, x1, y0, y1]: [f64; 4], reach: f64, out: &mut Vec<(f64, f64)>) {
+    if reach <= 0.0 {
+        return;
+    }
+    // Per side: its distance and the rotation taking +x to its outward normal.
+    type Turn = fn(f64, f64) -> Vector;
+    let sides: [(f64, Turn); 4] = [
+        (x1 - pu.x, |x, y| Vector::new(x, y)),
+        (pu.x - x0, |x, y| Vector::new(-x, -y)),
+        (y1 - pu.y, |x, y| Vector::new(-y, x)),
+        (pu.y - y0, |x, y| Vector::new(y, -x)),
+    ];
+    for (gap, turn) in sides {
+        if gap < reach {
+            let g = gap.max(0.0);
+            let h = (reach * reach - g * g).sqrt();
+            let (lo, hi) = (angles::pseudo(turn(g, -h)), angles::pseudo(turn(g, h)));
+            let shrink = 1e-6;
+            let width = if lo <= hi {
+                hi - lo
+            } else {
+                hi - lo + 2.0 * angles::HALF_TURN
+            };
+            if width > 2.0 * shrink {
+                let wrap = |x: f64| {
+                    if x > angles::HALF_TURN {
+                        x - 2.0 * angles::HALF_TURN
+                    } else if x <= -angles::HALF_TURN {
+                        x + 2.0 * angles::HALF_TURN
+                    } else {
+                        x
+                    }
+                };
+                angles::push(out, wrap(lo + shrink), wrap(hi - shrink));
+            }
+        }
+    }
 }
