@@ -12,7 +12,8 @@
 //! ```
 
 use crate::geom::{Bbox, Point, Polygon};
-use crate::scene::{json_num, Scene, SearchMethod, VisibilityMethod};
+use crate::scene::json::Num;
+use crate::scene::{Scene, SearchMethod, VisibilityMethod};
 use crate::stages::obstacles::{build_obstacles_with_holes, Obstacles};
 use crate::stages::path::{astar, dijkstra, modified_dijkstra, Label, SearchResult, TraceEvent};
 use crate::stages::smooth::{smooth_path, SmoothPath};
@@ -649,22 +650,6 @@ struct TimingJson {
     obstacles: Num,
     visibility: Num,
     search: Num,
-}
-
-/// A number printed as the scene JSON prints it ([`json_num`]: shortest round trip,
-/// JavaScript's exponent thresholds, `1000000` rather than serde_json's `1000000.0`);
-/// null when not finite (an unreachable plan's length).
-struct Num(f64);
-
-impl Serialize for Num {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        if !self.0.is_finite() {
-            return s.serialize_none();
-        }
-        serde_json::value::RawValue::from_string(json_num(self.0))
-            .map_err(serde::ser::Error::custom)?
-            .serialize(s)
-    }
 }
 
 /// Words for why the goal cannot be reached.
