@@ -200,7 +200,7 @@ pub(super) fn edges_from_node(
         use_rings,
     };
     let mut scanned = 0usize;
-    let mut scan = |index: &ObstacleIndex, qi: usize, shadowed: &[(f64, f64)]| {
+    let mut scan = |index: &ObstacleIndex, qi: usize, shadowed: Shadows| {
         scan_polygon(
             index,
             qi,
@@ -217,7 +217,7 @@ pub(super) fn edges_from_node(
         Targets::Later => {
             index.work += (index.polygons.len() + near.len()) as u64;
             for qi in first_poly..index.polygons.len() {
-                scan(index, qi, &[]);
+                scan(index, qi, Shadows::default());
             }
         }
         Targets::All => {
@@ -349,6 +349,15 @@ fn build_rings(
     used
 }
 
+/// The shadows an outward pass knows when it scans a polygon: those in force (merged,
+/// wholly nearer than anything of the polygon) and those not yet, each with the distance
+/// it lies within.
+#[derive(Clone, Copy, Default)]
+struct Shadows<'a> {
+    dirs: &'a Dirs,
+    pending: &'a [(f64, f64, f64)],
+}
+
 /// What a pass's polygon scan needs from its setup.
 struct PassView {
     pu: Point,
@@ -369,7 +378,7 @@ fn scan_polygon(
     index: &ObstacleIndex,
     qi: usize,
     view: &PassView,
-    (occluders, shadowed): (&Dirs, &Dirs),
+    (occluders, shadowed): (&Dirs, Shadows),
     first_node: &[usize],
     signs: &mut Vec<i8>,
     cands: &mut Vec<(usize, usize)>,
@@ -400,9 +409,16 @@ fn scan_polygon(
         if before * signs[j] > 0 {
             continue;
         }
-        if !shadowed.is_empty() {
-            let th = angles::pseudo(q[j] - pu);
-            if covered(shadowed, th, th) {
+        if !shadowed.dirs.is_empty() || !shadowed.pending.is_empty() {
+            let w = q[j] - pu;
+            let th = angles::pseudo(w);
+            let d2 = w.norm_squared();
+            if covered(shadowed.dirs, th, th)
+                || shadowed
+                    .pending
+                    .iter()
+                    .any(|&(key, a, b)| key * key <= d2 && covered(&[(a, b)], th, th))
+            {
                 continue;
             }
         }
@@ -480,7 +496,7 @@ fn visit_outward(
     own_poly: usize,
     covered_dirs: &mut Vec<(f64, f64)>,
     pending: &mut Vec<(f64, f64, f64)>,
-    mut visit: impl FnMut(&ObstacleIndex, usize, &[(f64, f64)]) -> Option<(f64, f64, f64)>,
+    mut visit: impl FnMut(&ObstacleIndex, usize, Shadows) -> Option<(f64, f64, f64)>,
 ) {
     if index.nx == 0 {
         return;
@@ -560,11 +576,21 @@ fn visit_outward(
                     let d = dc.norm();
                     if d > r {
                         let (lo, hi) = angles::disk_span(dc, d, r);
-                        if covered(covered_dirs, lo, hi) {
+                        // Behind the shadows in force, or behind one not yet in force
+                        // but wholly nearer than this polygon.
+                        if covered(covered_dirs, lo, hi)
+                            || pending
+                                .iter()
+                                .any(|&(key, a, b)| key <= d - r && covered(&[(a, b)], lo, hi))
+                        {
                             continue;
                         }
                     }
-                    if let Some((key, a, b)) = visit(index, qi, covered_dirs) {
+                    let known = Shadows {
+                        dirs: covered_dirs,
+                        pending,
+                    };
+                    if let Some((key, a, b)) = visit(index, qi, known) {
                         let (pieces, n) = angles::pieces(a, b);
                         pending.extend(pieces[..n].iter().map(|&(a, b)| (key, a, b)));
                     }
