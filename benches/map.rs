@@ -2,7 +2,9 @@
 //! map (benches/common/slam_map.rs): PGM bytes → occupancy → exact outlines with the
 //! default corner simplification → scene → plan (query graph), and goal drags re-planned
 //! by one Planner. Prints a Markdown section (medians of its own runs) and writes the map
-//! to target/bench-scenes/slam_600x500.pgm for benches/wasm_map.mjs.
+//! to target/bench-scenes/slam_600x500.pgm for benches/wasm_map.mjs, and its scene (default
+//! simplification, the bench's start and goal) to target/bench-scenes/slam_600x500.json
+//! for the Polyanya comparison (benches/polyanya_plan.mjs).
 
 use std::time::Instant;
 
@@ -24,6 +26,13 @@ fn ms(t: Instant) -> f64 {
     t.elapsed().as_secs_f64() * 1e3
 }
 
+/// This thread's CPU ms (Linux /proc/thread-self/schedstat, ns), the clock the Polyanya
+/// comparison reads: on a shared machine wall time includes waiting for a core.
+fn cpu_ms() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    Some(s.split_whitespace().next()?.parse::<f64>().ok()? / 1e6)
+}
+
 fn main() {
     let pgm = slam_pgm();
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench-scenes");
@@ -33,6 +42,7 @@ fn main() {
     let runs = 21;
     let (mut open, mut read, mut planned, mut total) = (vec![], vec![], vec![], vec![]);
     let (mut vertices, mut length, mut nodes) = (0, 0.0, 0);
+    let c0 = cpu_ms();
     for _ in 0..runs {
         let t0 = Instant::now();
         let map = ros_map(&parse_pgm(&pgm).expect("pgm"), None).expect("map");
@@ -53,11 +63,18 @@ fn main() {
         (length, nodes) = (p.length, p.nodes.len());
         json.clear();
     }
+    // Mean CPU ms of a whole run (the kernel adds to schedstat at ticks and switches, too
+    // coarsely for one run).
+    let total_cpu = c0
+        .zip(cpu_ms())
+        .map_or("—".to_string(), |(a, b)| format!("{:.2}", (b - a) / runs as f64));
     // Drags: the goal moves 1 px a frame along a row of its room; one Planner keeps the
     // query graph between frames, as the app's Engine does.
     let map = ros_map(&parse_pgm(&pgm).unwrap(), None).unwrap();
     let mut scene = Scene::from_json(&map.scene_json(false, tolerance)).unwrap();
     scene.start = pt(SLAM_START[0], SLAM_START[1]);
+    scene.goal = pt(SLAM_GOAL[0], SLAM_GOAL[1]);
+    std::fs::write(format!("{dir}/slam_600x500.json"), scene.to_json()).expect("write the scene");
     let mut planner = Planner::default();
     let mut frames = Vec::new();
     for k in 0..60 {
@@ -69,11 +86,11 @@ fn main() {
     }
     let within = frames.iter().filter(|&&f| f <= 16.0).count();
     println!("\n### Map: picture → path on a {SLAM_W}×{SLAM_H} SLAM-like map (native)\n");
-    println!("Default corner simplification ({tolerance} px), margin 0; {vertices} ring vertices, {nodes} nodes, path {length:.2} px. Medians of {runs} runs.\n");
-    println!("| PGM → scene ms | scene read ms | plan ms | picture → path ms | drag frame ms (median) | frames ≤ 16 ms |");
-    println!("|---:|---:|---:|---:|---:|---:|");
+    println!("Default corner simplification ({tolerance} px), margin 0; {vertices} ring vertices, {nodes} nodes, path {length:.2} px. Wall-clock medians of {runs} runs; picture → path also as the mean CPU ms of this thread (the machine may be shared).\n");
+    println!("| PGM → scene ms | scene read ms | plan ms | picture → path ms | picture → path CPU ms | drag frame ms (median) | frames ≤ 16 ms |");
+    println!("|---:|---:|---:|---:|---:|---:|---:|");
     println!(
-        "| {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {within}/{} |",
+        "| {:.2} | {:.2} | {:.2} | {:.2} | {total_cpu} | {:.2} | {within}/{} |",
         median(open),
         median(read),
         median(planned),

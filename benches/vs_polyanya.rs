@@ -46,19 +46,21 @@ fn generator_agrees(file: &str, s: &Scene) -> Option<bool> {
     Some(g.obstacles == s.obstacles && g.width == s.width && g.height == s.height)
 }
 
-/// Every obstacle strictly convex (one turn sign): a hull would change the free space
-/// Polyanya sees otherwise.
-fn all_convex(s: &Scene) -> bool {
-    s.obstacles.iter().all(|o| {
-        let k = o.len();
-        let turns: Vec<f64> = (0..k)
-            .map(|i| {
-                let (a, b, c) = (o[i], o[(i + 1) % k], o[(i + 2) % k]);
-                (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x)
-            })
-            .collect();
-        turns.iter().all(|&t| t > 0.0) || turns.iter().all(|&t| t < 0.0)
-    })
+/// Whether turnpath plans around the obstacles as given, as Polyanya does: the scene keeps
+/// concave obstacles (`convexify: false`, as maps do), or every obstacle is strictly convex
+/// (one turn sign), so its hull is itself.
+fn obstacles_as_given(s: &Scene) -> bool {
+    !s.convexify
+        || s.obstacles.iter().all(|o| {
+            let k = o.len();
+            let turns: Vec<f64> = (0..k)
+                .map(|i| {
+                    let (a, b, c) = (o[i], o[(i + 1) % k], o[(i + 2) % k]);
+                    (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x)
+                })
+                .collect();
+            turns.iter().all(|&t| t > 0.0) || turns.iter().all(|&t| t < 0.0)
+        })
 }
 
 fn main() {
@@ -69,7 +71,12 @@ fn main() {
     for file in &files {
         let text = std::fs::read_to_string(file).unwrap_or_else(|e| panic!("{file}: {e}"));
         let s = Scene::from_json(&text).unwrap_or_else(|e| panic!("{file}: {e}"));
-        let vertices: usize = s.obstacles.iter().map(Vec::len).sum();
+        let vertices: usize = s
+            .obstacles
+            .iter()
+            .chain(s.holes.iter().flatten())
+            .map(Vec::len)
+            .sum();
         let runs = match vertices {
             0..=2000 => 21,
             2001..=8000 => 9,
@@ -118,7 +125,7 @@ fn main() {
             "file": file,
             "vertices": vertices,
             "generator_agrees": generator_agrees(file, &s),
-            "convex": all_convex(&s),
+            "as_given": obstacles_as_given(&s),
             "query_graph": first.graph == GraphMode::Query,
             "plan_ms": whole,
             "plan_cpu_ms": whole_cpu,

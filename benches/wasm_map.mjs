@@ -16,12 +16,18 @@ const pgm = readFileSync(root + "target/bench-scenes/slam_600x500.pgm");
 const START = [60.5, 60.5];
 const GOAL = [530.5, 430.5];
 
+// This thread's CPU ms (Linux /proc/thread-self/schedstat, ns): on a shared machine wall
+// time includes waiting for a core. NaN elsewhere.
+const cpuMs = () => {
+  try { return Number(readFileSync("/proc/thread-self/schedstat", "utf8").split(" ")[0]) / 1e6; } catch { return NaN; }
+};
 const median = (v) => { const s = [...v].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
 
 const runs = 21;
 const open = [], planned = [], total = [];
-let length = 0, nodes = 0;
+let length = 0, nodes = 0, c0 = 0;
 for (let i = 0; i < runs + 2; i++) {
+  if (i === 2) c0 = cpuMs();
   const e = new tp.Engine();
   e.set_full_graph(false);
   const t0 = performance.now();
@@ -42,6 +48,7 @@ for (let i = 0; i < runs + 2; i++) {
   nodes = e.nodes().length / 2;
   e.free();
 }
+const totalCpu = (cpuMs() - c0) / runs; // includes the Engine's creation and freeing
 const e = new tp.Engine();
 e.set_full_graph(false);
 const scene = JSON.parse(e.open_pgm(pgm, "", "{}"));
@@ -58,7 +65,7 @@ for (let k = 0; k < 60; k++) {
 e.free();
 const within = frames.filter((f) => f <= 16).length;
 console.log("\n### Map: picture → path on a 600×500 SLAM-like map (wasm, Node)\n");
-console.log(`Engine.open_pgm with the default simplification, query graph, margin 0; ${nodes} nodes, path ${length.toFixed(2)} px. Medians of ${runs} runs.\n`);
-console.log("| PGM → scene ms | plan ms | picture → path ms | drag frame ms (median, set_scene + plan) | frames ≤ 16 ms |");
-console.log("|---:|---:|---:|---:|---:|");
-console.log(`| ${median(open).toFixed(2)} | ${median(planned).toFixed(2)} | ${median(total).toFixed(2)} | ${median(frames).toFixed(2)} | ${within}/${frames.length} |`);
+console.log(`Engine.open_pgm with the default simplification, query graph, margin 0; ${nodes} nodes, path ${length.toFixed(2)} px. Wall-clock medians of ${runs} runs; picture → path also as the mean CPU ms of this thread (the machine may be shared).\n`);
+console.log("| PGM → scene ms | plan ms | picture → path ms | picture → path CPU ms | drag frame ms (median, set_scene + plan) | frames ≤ 16 ms |");
+console.log("|---:|---:|---:|---:|---:|---:|");
+console.log(`| ${median(open).toFixed(2)} | ${median(planned).toFixed(2)} | ${median(total).toFixed(2)} | ${totalCpu.toFixed(2)} | ${median(frames).toFixed(2)} | ${within}/${frames.length} |`);

@@ -4,9 +4,13 @@
 //!
 //! Usage: polyanya-bench SCENE.json… — one JSON line per scene on stdout: the navmesh bake
 //! (triangulation, merge, bake) plus one query, the query alone, a query with the goal
-//! moved, and the path lengths. Scenes are turnpath scene JSON (pixel-area frame, y down);
-//! the free space is the scene's box enlarged by `PAD` with the obstacles as holes, which
-//! does not change a shortest path between points in the box (it stays in their hull).
+//! moved, and the path lengths. Scenes are turnpath scene JSON, version 1 or 2 (an obstacle
+//! is a ring or `{"outer": ring, "holes": [ring, …]}`; pixel-area frame, y down).
+//! The mesh is the free region that holds the start: where the start is in no obstacle,
+//! the scene's box enlarged by `PAD` with every obstacle as a hole, which does not change
+//! a shortest path between points in the box (it stays in their hull); where the start is
+//! in a room (a hole of an obstacle, as on a map whose walls enclose the free space), that
+//! room's ring with the obstacles inside it as holes.
 
 use std::collections::HashMap;
 use std::time::Instant;
@@ -25,7 +29,10 @@ struct Scene {
     height: f64,
     start: P,
     goal: P,
+    /// Outer rings.
     obstacles: Vec<Vec<P>>,
+    /// The rooms of each obstacle (empty for a plain ring).
+    holes: Vec<Vec<Vec<P>>>,
 }
 
 fn point(v: &Value, what: &str) -> P {
@@ -39,27 +46,104 @@ fn point(v: &Value, what: &str) -> P {
     (c(0), c(1))
 }
 
+fn ring(v: &Value) -> Vec<P> {
+    v.as_array()
+        .expect("ring")
+        .iter()
+        .map(|p| point(p, "obstacle vertex"))
+        .collect()
+}
+
 fn read_scene(path: &str) -> Scene {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let v: Value = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let (mut obstacles, mut holes) = (Vec::new(), Vec::new());
+    for o in v["obstacles"].as_array().expect("obstacles") {
+        if o.is_object() {
+            obstacles.push(ring(&o["outer"]));
+            holes.push(
+                o["holes"]
+                    .as_array()
+                    .map_or(Vec::new(), |h| h.iter().map(ring).collect()),
+            );
+        } else {
+            obstacles.push(ring(o));
+            holes.push(Vec::new());
+        }
+    }
     Scene {
         width: v["width"].as_f64().expect("width"),
         height: v["height"].as_f64().expect("height"),
         start: point(&v["start"], "start"),
         goal: point(&v["goal"], "goal"),
-        obstacles: v["obstacles"]
-            .as_array()
-            .expect("obstacles")
-            .iter()
-            .map(|o| {
-                o.as_array()
-                    .expect("obstacle")
-                    .iter()
-                    .map(|p| point(p, "obstacle vertex"))
-                    .collect()
-            })
-            .collect(),
+        obstacles,
+        holes,
     }
+}
+
+/// Whether `p` is strictly inside `ring` (even-odd; a point on the ring is not).
+fn inside(p: P, ring: &[P]) -> bool {
+    let mut odd = false;
+    for i in 0..ring.len() {
+        let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
+        let cross = (b.0 - a.0) * (p.1 - a.1) - (b.1 - a.1) * (p.0 - a.0);
+        let on = cross == 0.0
+            && p.0 >= a.0.min(b.0)
+            && p.0 <= a.0.max(b.0)
+            && p.1 >= a.1.min(b.1)
+            && p.1 <= a.1.max(b.1);
+        if on {
+            return false;
+        }
+        if (a.1 > p.1) != (b.1 > p.1) && p.0 < a.0 + (p.1 - a.1) * (b.0 - a.0) / (b.1 - a.1) {
+            odd = !odd;
+        }
+    }
+    odd
+}
+
+/// Whether ring `r` lies inside `outer`: a vertex strictly inside it (rings of one map
+/// never cross, so one such vertex settles it; vertices may touch `outer`).
+fn ring_inside(r: &[P], outer: &[P]) -> bool {
+    r.iter().any(|&p| inside(p, outer))
+}
+
+/// The free region that holds the start: its outer ring and its obstacles (see the
+/// module doc). The room is the smallest hole ring around the start that lies in no
+/// obstacle nested inside it.
+fn free_region(s: &Scene) -> (Vec<P>, Vec<&Vec<P>>) {
+    let room = s
+        .holes
+        .iter()
+        .flatten()
+        .filter(|h| inside(s.start, h))
+        .min_by(|a, b| area(a).total_cmp(&area(b)));
+    match room {
+        None => {
+            let (x0, y0, x1, y1) = (-PAD, -PAD, s.width + PAD, s.height + PAD);
+            (
+                vec![(x0, y0), (x1, y0), (x1, y1), (x0, y1)],
+                s.obstacles.iter().collect(),
+            )
+        }
+        Some(room) => {
+            let inner = s
+                .obstacles
+                .iter()
+                .filter(|o| ring_inside(o, room))
+                .collect();
+            (room.clone(), inner)
+        }
+    }
+}
+
+fn area(r: &[P]) -> f64 {
+    let mut a = 0.0;
+    for i in 0..r.len() {
+        let (p, q) = (r[i], r[(i + 1) % r.len()]);
+        a += p.0 * q.1 - q.0 * p.1;
+    }
+    (a / 2.0).abs()
 }
 
 fn v2(p: P) -> glam::Vec2 {
@@ -69,10 +153,10 @@ fn v2(p: P) -> glam::Vec2 {
 /// Triangulate the free space, merge triangles into convex polygons and bake: what an
 /// application does once per map.
 fn bake(s: &Scene) -> Mesh {
-    let (x0, y0, x1, y1) = (-PAD, -PAD, s.width + PAD, s.height + PAD);
-    let mut t =
-        Triangulation::from_outer_edges(&[v2((x0, y0)), v2((x1, y0)), v2((x1, y1)), v2((x0, y1))]);
-    t.add_obstacles(s.obstacles.iter().map(|o| o.iter().map(|&p| v2(p))));
+    let (outer, obstacles) = free_region(s);
+    let outer: Vec<glam::Vec2> = outer.into_iter().map(v2).collect();
+    let mut t = Triangulation::from_outer_edges(&outer);
+    t.add_obstacles(obstacles.iter().map(|o| o.iter().map(|&p| v2(p))));
     let mut mesh = t.as_navmesh();
     mesh.merge_polygons();
     mesh.bake();
@@ -83,7 +167,8 @@ fn bake(s: &Scene) -> Mesh {
 /// back to the scene's f64 numbers to measure the path as turnpath does.
 fn length_f64(s: &Scene, from: P, path: &[glam::Vec2]) -> f64 {
     let mut exact: HashMap<(u32, u32), P> = HashMap::new();
-    for &p in s.obstacles.iter().flatten().chain([&s.start, &s.goal]) {
+    let rings = s.obstacles.iter().chain(s.holes.iter().flatten());
+    for &p in rings.flatten().chain([&s.start, &s.goal]) {
         exact.insert(((p.0 as f32).to_bits(), (p.1 as f32).to_bits()), p);
     }
     let mut prev = from;
@@ -154,7 +239,12 @@ fn main() {
     }
     for file in &files {
         let s = read_scene(file);
-        let vertices: usize = s.obstacles.iter().map(Vec::len).sum();
+        let vertices: usize = s
+            .obstacles
+            .iter()
+            .chain(s.holes.iter().flatten())
+            .map(Vec::len)
+            .sum();
         let runs = match vertices {
             0..=2000 => 21,
             2001..=8000 => 9,
