@@ -65,9 +65,9 @@ fn main() {
     }
     // Mean CPU ms of a whole run (the kernel adds to schedstat at ticks and switches, too
     // coarsely for one run).
-    let total_cpu = c0
-        .zip(cpu_ms())
-        .map_or("—".to_string(), |(a, b)| format!("{:.2}", (b - a) / runs as f64));
+    let total_cpu = c0.zip(cpu_ms()).map_or("—".to_string(), |(a, b)| {
+        format!("{:.2}", (b - a) / runs as f64)
+    });
     // Drags: the goal moves 1 px a frame along a row of its room; one Planner keeps the
     // query graph between frames, as the app's Engine does.
     let map = ros_map(&parse_pgm(&pgm).unwrap(), None).unwrap();
