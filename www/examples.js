@@ -8,7 +8,8 @@
  * @typedef {{wheelbase_m:number, tread_m:number, max_steer_deg:number, length_m:number, width_m:number, turn_angle_deg:number}} Vehicle
  * @typedef {{version:1, width:number, height:number, start:number[], goal:number[], obstacles:number[][][],
  *   convexify?:boolean, margin?:number, vehicle?:Vehicle, scale_m_per_px?:number,
- *   visibility?:'exact'|'paper', search?:'dijkstra'|'modified', smooth?:boolean, units?:string, y_up?:boolean}} Scene
+ *   visibility?:'exact'|'paper', search?:'dijkstra'|'modified', smooth?:boolean, units?:string, y_up?:boolean,
+ *   bounded?:boolean}} Scene
  * @typedef {{id:string, label:string, scene?:Scene, image?:{width:number, height:number, polygons:number[][][]}, note:string}} Example
  */
 
@@ -278,7 +279,9 @@ function maze() {
           ],
     );
   }
-  return makeScene({ width: 700, height: 400, start: [40, 200], goal: [660, 200], obstacles: walls });
+  // Bounded: the walls reach the map's top and bottom edges, and the path must weave
+  // through the gaps, not slip round the walls' ends outside the map (issue 11).
+  return makeScene({ width: 700, height: 400, start: [40, 200], goal: [660, 200], obstacles: walls, bounded: true });
 }
 
 /** A U whose cup holds the start: with convex hulls there is no way out, exactly there is. */

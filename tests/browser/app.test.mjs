@@ -139,6 +139,18 @@ test('every drawn example plans; the concave U needs exact (non-convex) planning
     await pathLength(page);
   }
   await chooseExample(page, 'Maze of staggered walls');
+  await page.evaluate(() => window.turnpath.settled());
+  // The walls touch the map's top and bottom: the path weaves between them on the map
+  // (it used to run round their ends below the map, at y = 407.5 of 400).
+  const maze = await page.evaluate(() => {
+    const { plan, editor } = window.turnpath;
+    return { path: Array.from(plan.path), width: editor.scene.width, height: editor.scene.height };
+  });
+  assert.ok(maze.path.length >= 14, `the path turns at the walls' ends: ${maze.path}`);
+  maze.path.forEach((v, i) => {
+    const side = i % 2 ? maze.height : maze.width;
+    assert.ok(v >= 0 && v <= side, `path coordinate ${i} = ${v} is off the ${maze.width}×${maze.height} map`);
+  });
   await screenshot(page, 'app-maze');
   await chooseExample(page, 'Concave U');
   await screenshot(page, 'app-concave-u');
