@@ -3,10 +3,14 @@
 //     planned and drawn (median of 5 fresh page loads);
 //  2. dragging one vertex of a 1,000-vertex scene for 120 frames: compute + draw time of
 //     each animation frame as the app measures it (engine.set_geometry + plan + read-back
-//     + canvas draw), p50 / p95 / max.
-// Prints one Markdown section on stdout. Run after `make dist`: node benches/browser_bench.mjs
-import { readFileSync } from 'node:fs';
-import { serveDist, launch, openPage, waitReady, frames, screenOf } from '../tests/browser/harness.mjs';
+//     + canvas draw), p50 / p95 / max;
+//  3. the 600 × 500 SLAM-like map (issue #11 item 9), opened as a user opens it (the PGM
+//     chosen in the map file input), then the goal dragged across its room and a corner of
+//     a piece of furniture beside the goal dragged round a small circle, per frame as in 2.
+// Prints one Markdown section on stdout. Run after `make dist` and `cargo bench --bench map`
+// (which writes target/bench-scenes/slam_600x500.pgm): node benches/browser_bench.mjs
+import { existsSync, readFileSync } from 'node:fs';
+import { serveDist, launch, openPage, waitReady, frames, screenOf, ROOT } from '../tests/browser/harness.mjs';
 
 const LOADS = 5;
 const FRAMES = Number(process.env.FRAMES ?? 120);
@@ -40,6 +44,105 @@ function quantile(xs, q) {
 }
 
 const f = (/** @type {number} */ v) => v.toFixed(1);
+
+/**
+ * Press at page point `at`, move the mouse to `at + step(i)` once a frame for i = 1..n, let
+ * go, and return the app's own per-frame figures for those frames: compute + draw (the
+ * worker's round trip plus the draw, as the app times it), the main thread's share, the
+ * plan inside the worker, and the visibility builds by kind.
+ * @param {import('playwright-core').Page} page @param {number[]} at
+ * @param {(i: number) => number[]} step @param {number} n
+ */
+async function drag(page, at, step, n) {
+  const [x0, y0] = at;
+  await page.mouse.move(x0, y0);
+  await page.mouse.down();
+  await page.evaluate(() => {
+    const app = window.turnpath;
+    app.frameTimes.length = 0;
+    if (app.mainTimes) app.mainTimes.length = app.workerTimes.length = 0;
+    app.buildKinds = [];
+    app.plannedHooks.push(() => app.buildKinds.push(`${app.plan.build} (${app.plan.graph} graph)`));
+  });
+  for (let i = 1; i <= n; i++) {
+    const [dx, dy] = step(i);
+    await page.mouse.move(x0 + dx, y0 + dy);
+    await frames(page, 1);
+  }
+  await page.mouse.up();
+  await frames(page, 2);
+  await page.evaluate(() => window.turnpath.settled?.());
+  return page.evaluate(() => {
+    const app = window.turnpath;
+    /** @type {Record<string, number>} */
+    const kinds = {};
+    for (const k of app.buildKinds) kinds[k] = (kinds[k] ?? 0) + 1;
+    return {
+      times: app.frameTimes.slice(),
+      mainTimes: app.mainTimes?.slice() ?? [],
+      workerTimes: app.workerTimes?.slice() ?? [],
+      planTimes: app.lastTimings.plan,
+      kinds,
+    };
+  });
+}
+
+/** "p50 / p95 / max" of per-frame ms. @param {number[]} t */
+const spread = (t) => `${f(quantile(t, 0.5))} / ${f(quantile(t, 0.95))} / ${f(Math.max(...t))}`;
+
+/**
+ * The SLAM map (benches/map.rs writes it) chosen in the app's map file input; the goal moved
+ * to the bench's goal row, then dragged 60 frames along it, then a corner of the nearest
+ * furniture (an obstacle without rooms, beside the goal) dragged 60 frames round a circle.
+ * @param {import('playwright-core').Browser} browser
+ */
+async function slamDrags(browser) {
+  const file = ROOT + 'target/bench-scenes/slam_600x500.pgm';
+  if (!existsSync(file)) return null;
+  // benches/common/slam_map.rs: the bench's ends; the goal's row is free ±33 px.
+  const START = [60.5, 60.5], GOAL = [530.5, 430.5];
+  const { page, context } = await openPage(browser, server.url);
+  await waitReady(page);
+  await page.locator('#open-map').setInputFiles([{ name: 'slam_600x500.pgm', mimeType: 'image/x-portable-graymap', buffer: readFileSync(file) }]);
+  await page.waitForFunction(() => document.querySelector('#example-note')?.textContent?.startsWith('Map from'));
+  await page.evaluate(() => window.turnpath.settled());
+  // The start and the goal dragged to the bench's start and goal row, as a user would.
+  const moveEnd = async (/** @type {'start'|'goal'} */ which, /** @type {number[]} */ p) => {
+    const scene0 = await page.evaluate(() => window.turnpath.editor.scene);
+    const at = await screenOf(page, scene0[which]);
+    const to = await screenOf(page, p);
+    await page.mouse.move(at[0], at[1]);
+    await page.mouse.down();
+    await page.mouse.move(to[0], to[1], { steps: 5 });
+    await page.mouse.up();
+    await page.evaluate(() => window.turnpath.settled());
+    return to;
+  };
+  await moveEnd('start', START);
+  const to = await moveEnd('goal', [GOAL[0] - 30, GOAL[1]]);
+  const px = await page.evaluate(() => window.turnpath.view.scale ?? 1);
+  const goal = await drag(page, to, (i) => [i * px, 0], 60);
+  const summary = await page.evaluate(() => document.querySelector('#summary')?.textContent ?? '');
+  const nodes = await page.evaluate(() => window.turnpath.plan.nodes.length / 2);
+  // The furniture nearest the goal: an obstacle with no rooms, its box under 40 px a side.
+  const scene = await page.evaluate(() => window.turnpath.editor.scene);
+  let best = null;
+  scene.obstacles.forEach((o, i) => {
+    if (!Array.isArray(o[0]) || (scene.holes?.[i]?.length ?? 0) > 0) return;
+    const xs = o.map((p) => p[0]), ys = o.map((p) => p[1]);
+    if (Math.max(...xs) - Math.min(...xs) > 40 || Math.max(...ys) - Math.min(...ys) > 40 || o.length < 4) return;
+    const d = Math.hypot(xs[0] - GOAL[0], ys[0] - GOAL[1]);
+    if (!best || d < best.d) best = { d, corner: o[0] };
+  });
+  const corner = best
+    ? await drag(page, await screenOf(page, best.corner), (i) => {
+        const a = (2 * Math.PI * i) / 60;
+        return [6 * px * Math.sin(a), 6 * px * (1 - Math.cos(a))];
+      }, 60)
+    : { times: [NaN], mainTimes: [], workerTimes: [], planTimes: [], kinds: {} };
+  await context.close();
+  return { summary, nodes, goal, corner };
+}
 
 const server = await serveDist('/');
 const browser = await launch();
@@ -75,36 +178,16 @@ try {
   const edges = await page.evaluate(() => window.turnpath.plan.visible.length / 2);
   // A vertex of the obstacle in the middle of the map.
   const target = scene.obstacles[55][0];
-  const [x0, y0] = await screenOf(page, target);
-  await page.mouse.move(x0, y0);
-  await page.mouse.down();
-  await page.evaluate(() => {
-    const app = window.turnpath;
-    app.frameTimes.length = 0;
-    if (app.mainTimes) app.mainTimes.length = app.workerTimes.length = 0;
-    app.buildKinds = [];
-    app.plannedHooks.push(() => app.buildKinds.push(app.plan.build));
-  });
-  for (let i = 1; i <= FRAMES; i++) {
+  const d = await drag(page, await screenOf(page, target), (i) => {
     const a = (2 * Math.PI * i) / FRAMES;
-    await page.mouse.move(x0 + 40 * Math.sin(a), y0 + 25 * (1 - Math.cos(a)));
-    await frames(page, 1);
-  }
-  await page.mouse.up();
-  await frames(page, 2);
-  await page.evaluate(() => window.turnpath.settled?.());
-  const times = await page.evaluate(() => window.turnpath.frameTimes.slice());
-  // Plans run in a worker: the main thread's own share of a drag frame, and the plan's time there.
-  const mainTimes = await page.evaluate(() => window.turnpath.mainTimes?.slice() ?? []);
-  const workerTimes = await page.evaluate(() => window.turnpath.workerTimes?.slice() ?? []);
-  const planTimes = await page.evaluate(() => window.turnpath.lastTimings.plan);
-  const kinds = await page.evaluate(() => {
-    /** @type {Record<string, number>} */
-    const n = {};
-    for (const k of window.turnpath.buildKinds) n[k] = (n[k] ?? 0) + 1;
-    return n;
-  });
+    return [40 * Math.sin(a), 25 * (1 - Math.cos(a))];
+  }, FRAMES);
+  const { times, mainTimes, workerTimes, planTimes } = d;
+  const kinds = d.kinds;
   await context.close();
+
+  // 3. The SLAM-like map, opened through the map file input as a user opens it.
+  const slam = await slamDrags(browser);
 
   const engineNote = native && native.length
     ? `engine build lacks: ${native.join(', ')}`
@@ -127,6 +210,16 @@ try {
   console.log(`| visibility builds while dragging | ${Object.entries(kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
   console.log(`| last plan's stages (obstacles / visibility / search / total) | ${planTimes.map(f).join(' / ')} ms |`);
   console.log(`| engine | ${engineNote} |`);
+  if (slam) {
+    console.log(`| SLAM map (600×500 PGM opened in the map file input; the bench's start, goal row) | ${slam.nodes} nodes; ${slam.summary} |`);
+    for (const [name, r] of [['goal dragged 1 px a frame across its room', slam.goal], ['a furniture corner beside the goal dragged round a 6-px circle', slam.corner]]) {
+      console.log(`| SLAM map, ${name}: compute + draw per frame, p50 / p95 / max (${r.times.length} frames, ${r.times.filter((t) => t <= 16).length} ≤ 16 ms) | ${spread(r.times)} ms |`);
+      if (r.mainTimes.length) console.log(`| SLAM map, ${name}: main thread, p50 / p95 / max; plan in the worker, p50 / p95 / max | ${spread(r.mainTimes)} ms; ${spread(r.workerTimes)} ms |`);
+      console.log(`| SLAM map, ${name}: visibility builds | ${Object.entries(r.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
+    }
+  } else {
+    console.log('| SLAM map | not measured: target/bench-scenes/slam_600x500.pgm is missing (run `cargo bench --bench map` first) |');
+  }
   console.log('');
   let load = '';
   try { load = readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' '); } catch { /* not Linux */ }
