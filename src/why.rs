@@ -181,6 +181,21 @@ fn solid_at(scene: &Scene, p: Point) -> Option<usize> {
     })
 }
 
+/// Whether the scene is a map's (as the map importers write it): bounded, walls kept as
+/// they are (`convexify: false`).
+fn is_map(scene: &Scene) -> bool {
+    scene.bounded && !scene.convexify
+}
+
+/// How far `p` lies from the nearest edge of obstacle `i` (its outer ring and rooms).
+fn depth_in(scene: &Scene, i: usize, p: Point) -> f64 {
+    std::iter::once(&scene.obstacles[i])
+        .chain(scene.holes_of(i))
+        .flat_map(|r| (0..r.len()).map(move |k| (r[k], r[(k + 1) % r.len()])))
+        .map(|(a, b)| dist(p, nearest_on(p, a, b)))
+        .fold(f64::INFINITY, f64::min)
+}
+
 /// The setting that brings the band below `target` px: the band field, or the vehicle
 /// (its L_min sets the band when the scene gives none).
 fn band_setting(scene: &Scene, margin: f64, target: f64) -> String {
@@ -233,6 +248,15 @@ fn blocked_end(scene: &Scene, plan: &Plan, edges: &[Edge], end: &'static str, p:
         why.obstacles = vec![i];
         why.message = format!("the {end} is inside obstacle {i}");
         why.suggestion = format!("move the {end} off obstacle {i}");
+        // On a map, free pixels beside a wall may have been given to it by the corner
+        // simplification (their centres lie less than SIMPLIFY_PX_MAX inside the chord that
+        // covers them): say which setting keeps them free.
+        let depth = depth_in(scene, i, p);
+        if is_map(scene) && depth < crate::detect::SIMPLIFY_PX_MAX {
+            why.suggestion.push_str(&format!(
+                " (it is {depth:.1} px inside the wall's edge: if the map shows free floor there, a corner simplification of 0 keeps it free)"
+            ));
+        }
         return why;
     }
     // In a band only: the obstacles within the band of the end, nearest first.
@@ -492,6 +516,62 @@ mod tests {
         assert_eq!(why.obstacles, vec![0]);
         assert!(!why.in_band);
         assert!(why.suggestion.contains("move the start off obstacle 0"));
+    }
+
+    #[test]
+    fn a_start_in_a_wall_by_a_simplified_corner_names_the_simplification() {
+        use crate::scene::occupancy::mask_obstacles;
+        // A 12 × 9 room with 2-px walls and a 1-px notch into the top wall: the default
+        // simplification straightens the wall over the notch, so its free pixel (5, 1)
+        // is inside the wall.
+        let (w, h) = (12, 9);
+        let mut blocked = vec![0u8; w * h];
+        for y in 0..h {
+            for x in 0..w {
+                let wall = x < 2 || y < 2 || x >= w - 2 || y >= h - 2;
+                blocked[y * w + x] = (wall && !(x == 5 && y == 1)) as u8;
+            }
+        }
+        let tol = crate::detect::SIMPLIFY_PX_DEFAULT;
+        let json = mask_obstacles(&blocked, w, h, tol).scene_json(
+            w,
+            h,
+            pt(5.5, 1.5),
+            pt(6.5, 4.5),
+            None,
+            None,
+        );
+        let s = Scene::from_json(&json).unwrap();
+        let p = plan(&s);
+        let why = p.why.expect("no path: the start is walled over");
+        assert_eq!(why.kind, WhyKind::Inside);
+        assert_eq!(why.end, Some("start"));
+        assert!(
+            why.suggestion.starts_with("move the start off obstacle")
+                && why
+                    .suggestion
+                    .contains("a corner simplification of 0 keeps it free"),
+            "{}",
+            why.suggestion
+        );
+        // And at 0 the pixel is free again, so the start is no longer refused.
+        let exact = mask_obstacles(&blocked, w, h, 0.0).scene_json(
+            w,
+            h,
+            pt(5.5, 1.5),
+            pt(6.5, 4.5),
+            None,
+            None,
+        );
+        assert!(plan(&Scene::from_json(&exact).unwrap())
+            .why
+            .is_none_or(|y| y.kind != WhyKind::Inside));
+        // A drawn scene whose obstacles become hulls (not a map) gets the plain suggestion.
+        let mut drawn = door_scene(1.0);
+        drawn.convexify = true;
+        drawn.start = pt(20.0, 5.0);
+        let why = plan(&drawn).why.unwrap();
+        assert_eq!(why.suggestion, "move the start off obstacle 0");
     }
 
     #[test]

@@ -21,6 +21,19 @@ const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
 
 const MAX_MAP_BYTES = 50_000_000;
 
+/**
+ * The map files opened last and the scene they made (the editor's object, edited in place
+ * while the start or goal moves), so a new corner simplification re-opens the map that is
+ * still shown, and no other. @type {{files: File[], scene: object}|null}
+ */
+let last = null;
+
+/** The corner simplification field's value (px), the engine's default until it is changed. @param {App} app */
+function simplifyPx(app) {
+  const v = Number(/** @type {HTMLInputElement} */ (el('map-simplify')).value);
+  return Number.isFinite(v) ? v : app.limits.simplify.default;
+}
+
 /** Whether a file is one the map importers read (by its name). @param {{name?:string}} f */
 export function isMapFile(f) {
   return /\.(pgm|ya?ml|map)$/i.test(f.name ?? '');
@@ -29,9 +42,11 @@ export function isMapFile(f) {
 /**
  * Open map files chosen or dropped together: a Moving AI `.map`, or a PGM with or without
  * the YAML that names it. A broken file gets an alert naming it and the map stays.
- * @param {App} app @param {File[]} files
+ * `ends`: keep this start and goal (a re-open with a new simplification) instead of the
+ * map's own.
+ * @param {App} app @param {File[]} files @param {{start:number[], goal:number[]}|null} [ends]
  */
-export async function openMapFiles(app, files) {
+export async function openMapFiles(app, files, ends = null) {
   const of = (/** @type {RegExp} */ re) => files.filter((f) => re.test(f.name));
   const [yamls, pgms, grids] = [of(/\.ya?ml$/i), of(/\.pgm$/i), of(/\.map$/i)];
   const big = files.find((f) => f.size > MAX_MAP_BYTES);
@@ -39,7 +54,7 @@ export async function openMapFiles(app, files) {
     app.alert(`“${big.name}” is too large for a map (over 50 MB); the map is unchanged.`);
     return;
   }
-  const options = detectOptions(app.ui.detect);
+  const options = { ...detectOptions(app.ui.detect), simplify: simplifyPx(app) };
   let what = files[0]?.name ?? 'That file';
   /** @type {import('./types.js').Scene} */ let scene;
   try {
@@ -63,14 +78,16 @@ export async function openMapFiles(app, files) {
       what = pgm.name;
       scene = app.engine.openPgm(new Uint8Array(await pgm.arrayBuffer()), yaml, options);
     }
+    if (ends) Object.assign(scene, ends);
     app.engine.update(scene); // the engine's own validation, with its message
   } catch (e) {
     app.engine.key = null;
     app.alert(`“${what}” cannot be opened as a map: ${messageOf(e)}. The map is unchanged.`);
     return;
   }
-  app.newMap = true;
+  app.newMap = !ends;
   app.editor.load(scene, false);
+  last = { files, scene };
   /** @type {HTMLSelectElement} */ (el('example')).value = 'custom';
   const scale = scene.scale_m_per_px ? `, ${scene.scale_m_per_px} m a pixel` : '';
   el('example-note').textContent =
@@ -133,8 +150,36 @@ function exportWaypoints(app, yaml) {
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
-/** The waypoint buttons and the diagnosis overlay. @param {App} app */
+/**
+ * The corner simplification field: its range and default from the engine; a change
+ * re-opens the last map with it (keeping the start and goal), a bad value is refused with
+ * a message naming the field and the map stays.
+ * @param {App} app
+ */
+function setupSimplify(app) {
+  const input = /** @type {HTMLInputElement} */ (el('map-simplify'));
+  const lim = app.limits.simplify;
+  input.min = String(lim.min);
+  input.max = String(lim.max);
+  input.value = String(lim.default);
+  let good = input.value;
+  input.addEventListener('change', async () => {
+    const v = input.value.trim() === '' ? NaN : Number(input.value);
+    if (!(v >= lim.min && v <= lim.max)) {
+      app.alert(`Corner simplification must be a number of px from ${lim.min} to ${lim.max}; it stays ${good}.`);
+      input.value = good;
+      return;
+    }
+    good = input.value;
+    const s = app.editor.scene;
+    if (last && s && last.scene === s)
+      await openMapFiles(app, last.files, { start: s.start.slice(), goal: s.goal.slice() });
+  });
+}
+
+/** The waypoint buttons, the simplification field and the diagnosis overlay. @param {App} app */
 export function setupMaps(app) {
+  setupSimplify(app);
   el('export-waypoints').addEventListener('click', () => {
     const yaml = /** @type {HTMLSelectElement} */ (el('waypoints-format')).value === 'yaml';
     exportWaypoints(app, yaml);

@@ -26,6 +26,7 @@ export function showStatus(app) {
   }
   let title = '';
   if (p && p.reachable) {
+    whyText(app); // hides the last "no path" note
     const res = app.engine.metresPerPixel(s);
     const u = unitOf(s);
     parts.push(

@@ -22,7 +22,8 @@
  *   obstacles:'dark'|'light'}} DetectSettings  the detection panel's values (Rust `DetectOptions`)
  * @typedef {{min:number, max:number, default:number, minExclusive?:boolean}} Range
  * @typedef {{k:Range, c:Range, radius:Range, tb:{min:number, max:number, default:number|null},
- *   threshold:{min:number, max:number, default:'otsu'|number}, obstacles:{default:'dark'|'light'}}} DetectLimits
+ *   threshold:{min:number, max:number, default:'otsu'|number}, obstacles:{default:'dark'|'light'},
+ *   simplify:Range}} DetectLimits
  *   what `detectLimits()` exports (`DetectOptions::limits_json`)
  * @typedef {Record<string, boolean>} Layers  layer id → shown (the link's layer keys, `Layers`)
  * @typedef {{layers:Layers, detect:DetectSettings, fromImage:boolean}} UiState  (Rust `ViewSettings`)

@@ -270,6 +270,7 @@ impl DetectOptions {
             "tb": {"min": 0, "max": Self::TB_MAX, "default": d.tb},
             "threshold": {"min": 0, "max": 255, "default": "otsu"},
             "obstacles": {"default": match d.polarity { Polarity::Dark => "dark", Polarity::Light => "light" }},
+            "simplify": {"min": 0, "max": SIMPLIFY_PX_MAX, "default": d.simplify},
         })
         .to_string()
     }

@@ -67,6 +67,17 @@ fn limits_are_the_validated_ranges() {
         }
     }
     assert!(DetectOptions::from_json(r#"{"c":100}"#).is_ok());
+    // The maps' corner simplification, which the app's map panel shows.
+    assert_eq!(l["simplify"]["default"], crate::detect::SIMPLIFY_PX_DEFAULT);
+    assert_eq!(l["simplify"]["max"], crate::detect::SIMPLIFY_PX_MAX);
+    for (v, ok) in [
+        (0.0, true),
+        (crate::detect::SIMPLIFY_PX_MAX, true),
+        (2.5, false),
+    ] {
+        let r = DetectOptions::from_json(&format!("{{\"simplify\":{v}}}"));
+        assert_eq!(r.is_ok(), ok, "simplify = {v}");
+    }
 }
 
 #[test]

@@ -178,6 +178,51 @@ test('a PGM alone, a dropped PGM + YAML pair and a Moving AI grid open; broken f
   await context.close();
 });
 
+test('the corner simplification field re-opens the map: a free pixel it gave to a wall is free at 0', async () => {
+  const { page, problems, context } = await open();
+  // The room with a 1-px notch into its top wall at pixel (10, 1): the default
+  // simplification straightens the wall over it.
+  const px = roomPgm();
+  px[px.length - W * H + 1 * W + 10] = 254;
+  await chooseMap(page, [{ name: 'notch.pgm', mimeType: 'image/x-portable-graymap', buffer: px }]);
+  const field = page.locator('#map-simplify');
+  const limits = await page.evaluate(() => window.turnpath.limits.simplify);
+  assert.equal(await field.inputValue(), String(limits.default));
+  assert.equal(await field.getAttribute('max'), String(limits.max));
+  const setStart = (p) =>
+    page.evaluate((p) => {
+      const e = window.turnpath.editor;
+      e.nudge({ kind: 'start' }, p[0] - e.scene.start[0], p[1] - e.scene.start[1]);
+    }, p);
+  await setStart([10.5, 1.5]);
+  await settled(page);
+  assert.match(await summaryText(page), /no path: the start is inside obstacle \d+$/);
+  assert.match((await page.locator('#why-note').textContent()) ?? '', /a corner simplification of 0 keeps it free/);
+  await screenshot(page, 'maps-simplify-inside-1280');
+  // At 0 the map re-opens from the same file, the start stays, and the way is open.
+  const goal = await page.evaluate(() => window.turnpath.editor.scene.goal.slice());
+  await field.fill('0');
+  await field.dispatchEvent('change');
+  await page.waitForFunction(() => /path \d+\.\d\d px$/.test(document.querySelector('#summary')?.textContent ?? ''));
+  await settled(page);
+  const s = await page.evaluate(() => window.turnpath.editor.scene);
+  assert.deepEqual([s.start, s.goal], [[10.5, 1.5], goal]);
+  assert.equal(await page.locator('#why-note').isVisible(), false);
+  // Out of range: refused with the field's name and range, the value and the map kept.
+  const before = await summaryText(page);
+  await field.fill('3');
+  await field.dispatchEvent('change');
+  await page.waitForFunction(() => (document.querySelector('#alert')?.textContent ?? '').length > 0);
+  assert.equal(
+    await page.locator('#alert').textContent(),
+    `Corner simplification must be a number of px from ${limits.min} to ${limits.max}; it stays 0.`,
+  );
+  assert.equal(await field.inputValue(), '0');
+  assert.equal(await summaryText(page), before);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 /** A v2 scene: two walls with a 6-px door and a band of `margin` px. */
 function doorScene(margin, start = [5, 20]) {
   return {
