@@ -166,7 +166,7 @@ function setupSimplify(app) {
   input.addEventListener('change', async () => {
     const v = input.value.trim() === '' ? NaN : Number(input.value);
     if (!(v >= lim.min && v <= lim.max)) {
-      app.alert(`Corner simplification must be a number of px from ${lim.min} to ${lim.max}; it stays ${good}.`);
+      app.alert(`Map corner simplification must be a number of px from ${lim.min} to ${lim.max}; it stays ${good}.`);
       input.value = good;
       return;
     }

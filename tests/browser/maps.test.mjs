@@ -215,7 +215,7 @@ test('the corner simplification field re-opens the map: a free pixel it gave to 
   await page.waitForFunction(() => (document.querySelector('#alert')?.textContent ?? '').length > 0);
   assert.equal(
     await page.locator('#alert').textContent(),
-    `Corner simplification must be a number of px from ${limits.min} to ${limits.max}; it stays 0.`,
+    `Map corner simplification must be a number of px from ${limits.min} to ${limits.max}; it stays 0.`,
   );
   assert.equal(await field.inputValue(), '0');
   assert.equal(await summaryText(page), before);
