@@ -41,7 +41,15 @@ export function showStatus(app) {
   } else whyText(app);
   const summary = parts.join(' · ');
   const se = el('summary');
-  if (se.textContent !== summary) se.textContent = summary;
+  if (se.textContent !== summary) {
+    // The path or why there is none last, the counts before it in a span that a phone's
+    // narrow header leaves out (the CSS), so what it shows is the answer.
+    const last = parts.pop() ?? '';
+    const detail = document.createElement('span');
+    detail.className = 'summary-detail';
+    detail.textContent = parts.length ? `${parts.join(' · ')} · ` : '';
+    se.replaceChildren(detail, last);
+  }
   if (se.title !== title) se.title = title;
   showFrame(app);
   const t = app.lastTimings;

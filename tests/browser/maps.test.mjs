@@ -304,6 +304,9 @@ for (const viewport of [
     );
     assert.ok(lines <= 1, `summary lines ${lines}`);
     assert.equal(await summary.evaluate((e) => getComputedStyle(e).textOverflow), 'ellipsis');
+    // A phone's header shows the answer first: the counts before it are left out there.
+    const shown = await summary.evaluate((e) => /** @type {HTMLElement} */ (e).innerText);
+    assert.match(shown, viewport.width < 760 ? /^no path: / : /^\d+ obstacles? · no path: /);
     // The panel says it in full; the map marks both walls and the door.
     assert.equal(await page.locator('#why-note').isVisible(), true);
     assert.match(await page.locator('#why-note').textContent(), /^No path: .*Try: .*lower the band/);
