@@ -81,8 +81,6 @@ function turnpathWasm(text, n) {
   const runs = runsFor(n);
   const engine = () => { const e = new tp.Engine(); e.set_full_graph(false); e.set_scene(text); return e; };
   // A fresh Engine per whole plan (an Engine keeps its query graph between plans).
-  // Median wall ms; mean CPU ms over the runs (schedstat grows at ticks and switches,
-  // too coarsely for one plan).
   // Plan alone: the scene is parsed before (set_scene), as Polyanya's scene is read
   // before its clock starts. The CPU clock ticks too coarsely for one call, so the CPU
   // of the same loop without plan() (engine, set_scene, free) is taken off.
