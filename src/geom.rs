@@ -103,16 +103,13 @@ pub fn on_segment(p: Point, a: Point, b: Point) -> bool {
 /// Whether the open segments `a b` and `c d` cross at a single point interior to both
 /// (a proper crossing; touching at an endpoint or overlapping collinearly is not one).
 pub fn segments_cross_properly(a: Point, b: Point, c: Point, d: Point) -> bool {
-    let o1 = orient(a, b, c);
-    let o2 = orient(a, b, d);
-    let o3 = orient(c, d, a);
-    let o4 = orient(c, d, b);
-    o1 != Orientation::Collinear
-        && o2 != Orientation::Collinear
-        && o3 != Orientation::Collinear
-        && o4 != Orientation::Collinear
-        && o1 != o2
-        && o3 != o4
+    // The second pair only when the first straddles (most pairs stop there).
+    let (o1, o2) = (orient(a, b, c), orient(a, b, d));
+    if o1 == o2 || o1 == Orientation::Collinear || o2 == Orientation::Collinear {
+        return false;
+    }
+    let (o3, o4) = (orient(c, d, a), orient(c, d, b));
+    o3 != o4 && o3 != Orientation::Collinear && o4 != Orientation::Collinear
 }
 
 /// Whether `p` is strictly inside the simple polygon `poly` (boundary excluded), exactly.
@@ -311,6 +308,7 @@ pub fn segment_enters_polygon(u: Point, v: Point, poly: &[Point]) -> bool {
         0..poly.len(),
         |i| poly.iter().filter(|&&q| q == poly[i]).count() > 1,
         |p| point_strictly_inside_nonzero(p, poly),
+        signed_area2(poly) > 0.0,
     )
 }
 
@@ -319,7 +317,8 @@ pub fn segment_enters_polygon(u: Point, v: Point, poly: &[Point]) -> bool {
 /// index over a big polygon passes the edges near the segment. `repeated(i)` says whether
 /// vertex i occurs more than once in the polygon (a room bridge's ends), and
 /// `strictly_inside(p)` whether a point of the segment lies strictly inside the polygon
-/// (asked only where no listed edge decides).
+/// (asked only where no listed edge decides); `ccw` whether the polygon's signed area is
+/// positive (given, so that a test near a few edges of a big polygon stays O(those edges)).
 pub fn segment_enters_polygon_among<E: Iterator<Item = usize> + Clone>(
     u: Point,
     v: Point,
@@ -327,6 +326,7 @@ pub fn segment_enters_polygon_among<E: Iterator<Item = usize> + Clone>(
     edges: E,
     repeated: impl Fn(usize) -> bool,
     strictly_inside: impl Fn(Point) -> bool,
+    ccw: bool,
 ) -> bool {
     let n = poly.len();
     if u == v || n < 3 {
@@ -379,7 +379,6 @@ pub fn segment_enters_polygon_among<E: Iterator<Item = usize> + Clone>(
     // By position; at one position a vertex contact before the bare end.
     contacts.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.is_none().cmp(&y.1.is_none())));
     contacts.dedup_by(|later, first| later.0 == first.0);
-    let ccw = signed_area2(poly) > 0.0;
     let point_at = |c: (f64, Option<usize>)| match c.1 {
         Some(i) => poly[i],
         None if c.0 == 0.0 => u,

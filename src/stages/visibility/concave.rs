@@ -49,11 +49,12 @@ pub(super) fn build_exact_general(
 
 /// The concave build's pass from node `u`: every node from `first` on (but `u`) that is
 /// tangent at both ends and not blocked, tested on the grid; the visible ones pushed as
-/// edges. A full build passes `u + 1` (each pair once), an on-demand one 0.
+/// edges. A full build passes `u + 1` (each pair once), an on-demand one 0. The
+/// corners' neighbours come from the index's table, built from the same banded polygons.
 pub(super) fn general_edges_from_node(
     g: &mut VisibilityGraph,
     index: &mut ObstacleIndex,
-    inflated: &[Polygon],
+    _inflated: &[Polygon],
     u: usize,
     first: usize,
 ) {
@@ -65,13 +66,13 @@ pub(super) fn general_edges_from_node(
     // On demand, only corners a path can turn at (the full build keeps the edges along
     // the outline to the other corners, which the teaching layers draw).
     let on_demand = first == 0;
-    let skip = |pv: Option<(u32, u32)>| {
-        on_demand && pv.is_some_and(|pv| !turns(inflated, &index.reversed, pv))
-    };
-    if skip(g.node_polygon[u]) {
+    // Node v > 0 is obstacle vertex v − 1 of the grid's corner table (v < k − 1).
+    let grid = &index.edge_grid;
+    let corner = |v: usize| (v != 0 && v != k - 1).then(|| grid.corner(v - 1));
+    let cu = corner(u);
+    if on_demand && cu.is_some_and(|c| !c.turns) {
         return;
     }
-    let nbu = g.node_polygon[u].map(|pv| neighbours_of(inflated, pv));
     index.work += (k - first) as u64;
     let mut targets: Vec<usize> = Vec::new();
     // An on-demand pass from a corner leaves out the start and the goal: their own passes
@@ -81,34 +82,41 @@ pub(super) fn general_edges_from_node(
         if v == u || g.blocked[v] || (corner_on_demand && (v == 0 || v == k - 1)) {
             continue;
         }
-        if skip(g.node_polygon[v]) {
+        let cv = corner(v);
+        if on_demand && cv.is_some_and(|c| !c.turns) {
             continue;
         }
         let pv = g.nodes[v];
-        if let Some((a, b)) = nbu {
-            if !tangent_at(pu, pv, a, b) {
-                continue;
-            }
-        }
-        if let Some(pvv) = g.node_polygon[v] {
-            let (a, b) = neighbours_of(inflated, pvv);
-            if !tangent_at(pv, pu, a, b) {
-                continue;
-            }
+        if cu.is_some_and(|c| !tangent_at(pu, pv, c.prev, c.next))
+            || cv.is_some_and(|c| !tangent_at(pv, pu, c.prev, c.next))
+        {
+            continue;
         }
         targets.push(v);
     }
     if on_demand && !index.bridged {
         nearest_along_axes(pu, &g.nodes, &mut targets);
     }
-    for v in targets {
-        let pv = g.nodes[v];
-        g.candidates += 1;
+    // Tested in angular order around u, so that the edge that blocked one segment (the
+    // index tries it first) blocks the next; pushed in the targets' order.
+    let mut order: Vec<(f64, usize)> = targets
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| (pseudo_angle(g.nodes[v] - pu), i))
+        .collect();
+    order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    let mut visible = vec![false; targets.len()];
+    for &(_, i) in &order {
+        let pv = g.nodes[targets[i]];
         // Tested from the lower-numbered end, as the full build does, so an on-demand
         // pass finds the full graph's edges (the test must not depend on which end asks:
         // near a bridge's crossing the two directions could round apart).
-        let (a, b) = if u < v { (pu, pv) } else { (pv, pu) };
-        if pu == pv || !index.segment_blocked(a, b, [u32::MAX, u32::MAX]) {
+        let (a, b) = if u < targets[i] { (pu, pv) } else { (pv, pu) };
+        visible[i] = pu == pv || !index.segment_blocked(a, b, [u32::MAX, u32::MAX]);
+    }
+    g.candidates += targets.len();
+    for (&v, seen) in targets.iter().zip(visible) {
+        if seen {
             push_edge(g, u, v);
         } else {
             g.forbidden += 1;
@@ -116,20 +124,19 @@ pub(super) fn general_edges_from_node(
     }
 }
 
-/// Whether a shortest path can turn at vertex `pv`: the obstacle's corner there is
-/// convex (its interior angle under 180°). At a reflex or straight corner the free space
-/// is a wedge of at most 180°, where a path gains nothing by bending, and no segment
-/// tangent at both ends reaches it from the free side, so its pass and the tests towards
-/// it can only fail (a comb's tooth gaps made half of all tests).
-fn turns(inflated: &[Polygon], reversed: &[bool], pv: (u32, u32)) -> bool {
-    let (prev, next) = neighbours_of(inflated, pv);
-    let w = inflated[pv.0 as usize][pv.1 as usize];
-    let convex = if reversed[pv.0 as usize] {
-        Orientation::Clockwise
+/// A number that grows with the direction's angle (in [0, 4), no trigonometry); only
+/// the order matters.
+fn pseudo_angle(d: Vector) -> f64 {
+    let s = d.x.abs() + d.y.abs();
+    if s == 0.0 {
+        return 0.0;
+    }
+    let p = d.x / s; // 1 at 0°, −1 at 180°
+    if d.y >= 0.0 {
+        1.0 - p
     } else {
-        Orientation::CounterClockwise
-    };
-    orient(prev, w, next) == convex
+        3.0 + p
+    }
 }
 
 /// The targets of an on-demand pass from `p` that are worth a segment test: of those

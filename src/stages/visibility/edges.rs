@@ -1,12 +1,38 @@
-//! The concave build's edge index: a uniform grid over the edges of the big polygons, so
-//! the exact segment test looks only at the edges near a segment (a map's walls are one
-//! polygon of thousands of edges, and testing them all made every segment O(n)).
+//! The concave build's edge index: a uniform grid over the obstacles' edges, so the exact
+//! segment test looks only at the edges near a segment (a map's walls are one polygon of
+//! thousands of edges, and testing them all made every segment O(n)), and a blocked
+//! segment is found at its first proper crossing, walking out from its start.
 
 use super::*;
 
 /// Polygons with more vertices than this are tested through the edge grid; smaller ones
 /// whole (scanning a few edges costs less than walking cells).
 pub(super) const BIG_POLYGON: usize = 48;
+
+/// An obstacle vertex as the concave passes see it.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Corner {
+    /// The vertex's neighbours in its given polygon.
+    pub(super) prev: Point,
+    pub(super) next: Point,
+    /// Whether a shortest path can turn there (see [`turns_at`]).
+    pub(super) turns: bool,
+}
+
+/// Whether a shortest path can turn at vertex `w` (neighbours `prev`, `next`, of a
+/// polygon given clockwise when `reversed`): the obstacle's corner there is convex (its
+/// interior angle under 180°). At a reflex or straight corner the free space is a wedge
+/// of at most 180°, where a path gains nothing by bending, and no segment tangent at
+/// both ends reaches it from the free side, so its pass and the tests towards it can
+/// only fail (a comb's tooth gaps made half of all tests).
+pub(super) fn turns_at(prev: Point, w: Point, next: Point, reversed: bool) -> bool {
+    let convex = if reversed {
+        Orientation::Clockwise
+    } else {
+        Orientation::CounterClockwise
+    };
+    orient(prev, w, next) == convex
+}
 
 /// An exact rotation by a multiple of 90°.
 type QuarterTurn = fn(Point) -> Point;
@@ -27,33 +53,76 @@ pub(super) struct EdgeGrid {
     first: Vec<u32>,
     /// Per polygon: its number of edges.
     lens: Vec<u32>,
+    /// Per polygon: whether it has more than [`BIG_POLYGON`] vertices.
+    big: Vec<bool>,
+    /// Per polygon: whether it runs counter-clockwise (signed area > 0), once, not per
+    /// segment test.
+    ccw: Vec<bool>,
+    /// Per obstacle vertex, in node order (node i + 1): its neighbours in the given
+    /// polygon and whether a path can turn there, read by every on-demand pass.
+    corners: Vec<Corner>,
     /// Per global edge id: whether its first vertex occurs more than once in the polygon.
     repeated: Vec<bool>,
+    /// Per global edge id: the scan that last saw it (each edge is in several cells).
+    seen: Vec<u32>,
+    scan: u32,
+    /// The edge the last blocked segment crossed: a pass tests its segments in angular
+    /// order, and an edge near the pass's node crosses many of them in a row.
+    hint: u32,
 }
 
 impl EdgeGrid {
-    /// The grid over the edges of the polygons with more than [`BIG_POLYGON`] vertices
-    /// (empty when there are none).
-    pub(super) fn new(polygons: &[Polygon]) -> EdgeGrid {
+    /// The grid over the edges of every polygon of three or more vertices of `polygons`
+    /// (the counter-clockwise copies of `input`, `reversed` saying which were turned),
+    /// empty when there are none; those with more than [`BIG_POLYGON`] are its
+    /// [`Self::covers`].
+    pub(super) fn new(polygons: &[Polygon], input: &[Polygon], reversed: &[bool]) -> EdgeGrid {
         let mut g = EdgeGrid {
+            corners: input
+                .iter()
+                .zip(reversed)
+                .flat_map(|(p, &r)| {
+                    let m = p.len();
+                    (0..m).map(move |i| {
+                        let (prev, next) = (p[(i + m - 1) % m], p[(i + 1) % m]);
+                        Corner {
+                            prev,
+                            next,
+                            turns: turns_at(prev, p[i], next, r),
+                        }
+                    })
+                })
+                .collect(),
             first: vec![u32::MAX; polygons.len()],
             lens: polygons.iter().map(|p| p.len() as u32).collect(),
+            big: polygons.iter().map(|p| p.len() > BIG_POLYGON).collect(),
+            ccw: polygons
+                .iter()
+                .map(|p| crate::geom::signed_area2(p) > 0.0)
+                .collect(),
             ..Default::default()
         };
         let mut bb: Option<Bbox> = None;
         for (pi, p) in polygons.iter().enumerate() {
-            if p.len() <= BIG_POLYGON {
+            if p.len() < 3 {
                 continue;
             }
             g.first[pi] = g.edge_poly.len() as u32;
+            let key = |q: &Point| (q.x.to_bits(), q.y.to_bits());
             let mut seen: std::collections::HashMap<(u64, u64), u32> = Default::default();
-            for q in p {
-                *seen.entry((q.x.to_bits(), q.y.to_bits())).or_default() += 1;
+            if g.big[pi] {
+                for q in p {
+                    *seen.entry(key(q)).or_default() += 1;
+                }
             }
             for (i, q) in p.iter().enumerate() {
                 g.edge_poly.push(pi as u32);
                 g.edge_index.push(i as u32);
-                g.repeated.push(seen[&(q.x.to_bits(), q.y.to_bits())] > 1);
+                g.repeated.push(if g.big[pi] {
+                    seen[&key(q)] > 1
+                } else {
+                    p.iter().filter(|&r| r == q).count() > 1
+                });
             }
             let b = Bbox::of(p);
             bb = Some(match bb {
@@ -86,7 +155,10 @@ impl EdgeGrid {
         let mut counts = vec![0u32; g.nx * g.ny];
         for e in 0..m {
             let (a, b) = ends(e);
-            g.cells_near(a, b, |c| counts[c] += 1);
+            g.cells_near(a, b, |c| {
+                counts[c] += 1;
+                false
+            });
         }
         g.start = Vec::with_capacity(counts.len() + 1);
         let mut acc = 0u32;
@@ -100,33 +172,42 @@ impl EdgeGrid {
         for e in 0..m {
             let (a, b) = ends(e);
             let mut cells = Vec::new();
-            g.cells_near(a, b, |c| cells.push(c));
+            g.cells_near(a, b, |c| {
+                cells.push(c);
+                false
+            });
             for c in cells {
                 g.items[fill[c] as usize] = e as u32;
                 fill[c] += 1;
             }
         }
+        g.seen = vec![0; m];
         g
     }
 
-    /// Whether polygon `pi` goes through the grid.
+    /// Whether polygon `pi` is tested through the grid (a big one; the small ones' edges
+    /// are there for [`Self::crossed_or_near`]).
     pub(super) fn covers(&self, pi: usize) -> bool {
-        self.first.get(pi).is_some_and(|&f| f != u32::MAX)
+        self.big.get(pi).is_some_and(|&b| b)
     }
 
     /// Every cell the closed segment a–b passes through or next to (one cell of guard on
-    /// every side, so rounding never leaves out a cell the segment touches).
-    fn cells_near(&self, a: Point, b: Point, mut f: impl FnMut(usize)) {
+    /// every side, so rounding never leaves out a cell the segment touches), rows and
+    /// columns taken from a's side, so a scan that stops at the first hit looks near a
+    /// first. Stops when `f` returns true, and says whether it did.
+    fn cells_near(&self, a: Point, b: Point, mut f: impl FnMut(usize) -> bool) -> bool {
         let gx = |x: f64| (x - self.origin.x) / self.cell;
         let gy = |y: f64| (y - self.origin.y) / self.cell;
         let (ax, ay, bx, by) = (gx(a.x), gy(a.y), gx(b.x), gy(b.y));
         let clamp = |v: f64, n: usize| v.floor().clamp(0.0, (n - 1) as f64) as usize;
         let (ylo, yhi) = (ay.min(by), ay.max(by));
         if yhi < -1.0 || ylo > self.ny as f64 + 1.0 {
-            return;
+            return false;
         }
         let (r0, r1) = (clamp(ylo - 1.0, self.ny), clamp(yhi + 1.0, self.ny));
-        for r in r0..=r1 {
+        let rows = r1 - r0 + 1;
+        for i in 0..rows {
+            let r = if ay <= by { r0 + i } else { r1 - i };
             // The segment's x-range over the row's band (widened by a cell each way).
             let (band_lo, band_hi) = (r as f64 - 1.0, r as f64 + 2.0);
             let (xlo, xhi) = if ay == by {
@@ -140,10 +221,14 @@ impl EdgeGrid {
                 continue;
             }
             let (c0, c1) = (clamp(xlo - 1.0, self.nx), clamp(xhi + 1.0, self.nx));
-            for c in c0..=c1 {
-                f(r * self.nx + c);
+            for j in 0..=c1 - c0 {
+                let c = if ax <= bx { c0 + j } else { c1 - j };
+                if f(r * self.nx + c) {
+                    return true;
+                }
             }
         }
+        false
     }
 
     /// The global ids of the edges near the closed segment a–b, sorted (so grouped by
@@ -154,10 +239,68 @@ impl EdgeGrid {
             return;
         }
         self.cells_near(a, b, |c| {
-            out.extend_from_slice(&self.items[self.start[c] as usize..self.start[c + 1] as usize])
+            out.extend_from_slice(&self.items[self.start[c] as usize..self.start[c + 1] as usize]);
+            false
         });
         out.sort_unstable();
         out.dedup();
+    }
+
+    /// The segment test's first step: whether the segment u–v crosses an edge of a
+    /// polygon (not in `skip`) properly, at a point inside both. It then passes into that
+    /// polygon's interior, as [`crate::geom::segment_enters_polygon_among`] would answer
+    /// on that edge, so the test can stop there. The cells are walked from u and each edge
+    /// is looked at once, so a blocked segment costs what lies before its first crossing
+    /// (collecting every edge along a long segment and sorting them was most of a concave
+    /// plan's time). Otherwise `out` gets [`Self::edges_near`]'s list.
+    pub(super) fn crossed_or_near(
+        &mut self,
+        polygons: &[Polygon],
+        (u, v): (Point, Point),
+        skip: [u32; 2],
+        out: &mut Vec<u32>,
+    ) -> bool {
+        out.clear();
+        if self.nx == 0 {
+            return false;
+        }
+        self.scan = self.scan.wrapping_add(1);
+        if self.scan == 0 {
+            self.seen.iter_mut().for_each(|s| *s = 0);
+            self.scan = 1;
+        }
+        let crosses = |e: u32| {
+            let pi = self.edge_poly[e as usize];
+            if pi == skip[0] || pi == skip[1] {
+                return false;
+            }
+            let p = &polygons[pi as usize];
+            let i = self.edge_index[e as usize] as usize;
+            crate::geom::segments_cross_properly(u, v, p[i], p[(i + 1) % p.len()])
+        };
+        if (self.hint as usize) < self.seen.len() && crosses(self.hint) {
+            return true;
+        }
+        let (scan, mut seen, mut hint) = (self.scan, std::mem::take(&mut self.seen), self.hint);
+        let crossed = self.cells_near(u, v, |c| {
+            for &e in &self.items[self.start[c] as usize..self.start[c + 1] as usize] {
+                if seen[e as usize] == scan {
+                    continue;
+                }
+                seen[e as usize] = scan;
+                out.push(e);
+                if crosses(e) {
+                    hint = e;
+                    return true;
+                }
+            }
+            false
+        });
+        (self.seen, self.hint) = (seen, hint);
+        if !crossed {
+            out.sort_unstable();
+        }
+        crossed
     }
 
     /// The part of sorted global ids `near` that belongs to polygon `pi`, as its edge
@@ -171,6 +314,16 @@ impl EdgeGrid {
         let lo = near.partition_point(|&e| e < f);
         let hi = near.partition_point(|&e| e < f + self.lens[pi]);
         near[lo..hi].iter().map(move |&e| (e - f) as usize)
+    }
+
+    /// Whether polygon `pi` runs counter-clockwise.
+    pub(super) fn ccw(&self, pi: usize) -> bool {
+        self.ccw[pi]
+    }
+
+    /// Obstacle vertex `i` (node i + 1).
+    pub(super) fn corner(&self, i: usize) -> &Corner {
+        &self.corners[i]
     }
 
     /// Whether vertex `i` of big polygon `pi` occurs more than once in it.

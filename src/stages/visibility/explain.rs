@@ -125,6 +125,15 @@ pub fn explain_exact(
     best.map(|(_, r)| r)
 }
 
+/// The internal (counter-clockwise) edge index whose given-numbering index is `g`.
+fn given_edge_inverse(g: usize, rev: bool, n: usize) -> usize {
+    if rev {
+        (2 * n - 2 - g) % n
+    } else {
+        g
+    }
+}
+
 /// The part of segment u→v inside polygon `poly`: the first maximal run of the segment
 /// in the interior, as parameters (t_in, t_out) with the edges crossed there. Floating
 /// point, for explaining only: the exact predicates have already decided that the

@@ -299,7 +299,7 @@ impl ObstacleIndex {
             });
         }
         if !convex {
-            index.edge_grid = edges::EdgeGrid::new(&index.polygons);
+            index.edge_grid = edges::EdgeGrid::new(&index.polygons, input, &index.reversed);
         }
         if nx > 0 {
             let mut counts = vec![0u32; nx * ny];
@@ -487,8 +487,14 @@ impl ObstacleIndex {
         let sb = Bbox::of(&[u, v]);
         let convex = self.convex;
         let mut near = std::mem::take(&mut self.near);
-        self.edge_grid.edges_near(u, v, &mut near);
+        let crossed = self
+            .edge_grid
+            .crossed_or_near(&self.polygons, (u, v), skip, &mut near);
         self.work += near.len() as u64;
+        if crossed {
+            self.near = near;
+            return true;
+        }
         let blocked = self.for_each_polygon_near(u, v, |me, pi| {
             if pi as u32 == skip[0] || pi as u32 == skip[1] || !me.boxes[pi].overlaps(&sb) {
                 return false;
@@ -509,6 +515,7 @@ impl ObstacleIndex {
                     g.of_polygon(&near, pi),
                     |i| g.repeated(pi, i),
                     |p| g.strictly_inside(p, poly, pi),
+                    g.ccw(pi),
                 )
             } else {
                 segment_enters_polygon(u, v, poly)
@@ -598,15 +605,6 @@ impl ObstacleIndex {
 
 /// Most detection points the paper's test samples on one segment (a 10⁶-pixel-wide scene).
 pub const MAX_DETECTION_POINTS: usize = 1_000_000;
-
-/// The internal (counter-clockwise) edge index whose given-numbering index is `g`.
-fn given_edge_inverse(g: usize, rev: bool, n: usize) -> usize {
-    if rev {
-        (2 * n - 2 - g) % n
-    } else {
-        g
-    }
-}
 
 /// Node list D1 … Dk (formulas 11–12) and each node's polygon.
 pub fn network_nodes(
