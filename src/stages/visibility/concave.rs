@@ -196,49 +196,122 @@ pub(super) fn build_general_sweep(
     inflated: &[Polygon],
 ) {
     let k = g.nodes.len();
-    let goal = k - 1;
-    // Copies, so the index stays free for the few segment tests done one by one.
-    let polys: Vec<Polygon> = index.polygons.clone();
-    let reversed: Vec<bool> = index.reversed.clone();
-    let polys = &polys;
-    let first_node = NodeScratch::new(inflated).first_node;
-    // Edges as (polygon, j): q_j → q_{j+1} of the counter-clockwise copy.
-    let mut edges: Vec<(u32, u32)> = Vec::new();
-    for (qi, q) in polys.iter().enumerate() {
-        edges.extend((0..q.len() as u32).map(|j| (qi as u32, j)));
-    }
-    let ends = |e: u32| {
-        let (qi, j) = edges[e as usize];
-        let q = &polys[qi as usize];
-        (q[j as usize], q[(j as usize + 1) % q.len()])
+    let sweep = GeneralSweep::new(g, index, inflated);
+    let mut state = SweepState {
+        events: Vec::new(),
+        tree: RayTreap::default(),
+        in_tree: vec![false; sweep.edges.len()],
     };
-    // Node of vertex j of the counter-clockwise copy of polygon qi.
-    let node_of = |qi: usize, j: usize| {
-        let m = polys[qi].len();
-        first_node[qi] + if reversed[qi] { m - 1 - j } else { j }
-    };
-    let ccw_index = |qi: usize, vi: usize| {
-        let m = polys[qi].len();
-        if reversed[qi] {
-            m - 1 - vi
-        } else {
-            vi
+    for u in 0..k - 1 {
+        if g.blocked[u] {
+            continue;
         }
-    };
-    let on_boundary = |p: Point| {
-        polys.iter().any(|q| {
+        let pu = g.nodes[u];
+        let candidate = tangent_candidates(g, inflated, u);
+        if g.node_polygon[u].is_none() && sweep.on_boundary(pu) {
+            // A start on an obstacle's boundary: its few segments are tested one by one.
+            for v in u + 1..k {
+                if candidate[v] {
+                    g.candidates += 1;
+                    if pu == g.nodes[v] || !index.segment_blocked(pu, g.nodes[v], [u32::MAX; 2]) {
+                        push_edge(g, u, v);
+                    } else {
+                        g.forbidden += 1;
+                    }
+                }
+            }
+            continue;
+        }
+        sweep.events_around(g, u, &candidate, &mut state.events);
+        sweep.sweep_around(g, index, u, &candidate, &mut state);
+    }
+}
+
+/// The nodes v > u that node u may join: not blocked, and tangent at both ends.
+fn tangent_candidates(g: &VisibilityGraph, inflated: &[Polygon], u: usize) -> Vec<bool> {
+    let pu = g.nodes[u];
+    let nbu = g.node_polygon[u].map(|pv| neighbours_of(inflated, pv));
+    (0..g.nodes.len())
+        .map(|v| {
+            v > u
+                && !g.blocked[v]
+                && nbu.is_none_or(|(a, b)| tangent_at(pu, g.nodes[v], a, b))
+                && g.node_polygon[v].is_none_or(|pvv| {
+                    let (a, b) = neighbours_of(inflated, pvv);
+                    tangent_at(g.nodes[v], pu, a, b)
+                })
+        })
+        .collect()
+}
+
+/// What the concave sweep reads: the index's counter-clockwise polygons (copies, so the
+/// index stays free for the few segment tests done one by one), their edges and nodes.
+struct GeneralSweep {
+    polys: Vec<Polygon>,
+    reversed: Vec<bool>,
+    first_node: Vec<usize>,
+    /// Edges as (polygon, j): q_j → q_{j+1} of the counter-clockwise copy.
+    edges: Vec<(u32, u32)>,
+    /// Whether the goal lies on an obstacle's boundary (its segments are then tested
+    /// one by one).
+    goal_on_boundary: bool,
+}
+
+/// The sweep's buffers, kept from node to node.
+struct SweepState {
+    events: Vec<SweepEvent>,
+    tree: RayTreap,
+    in_tree: Vec<bool>,
+}
+
+impl GeneralSweep {
+    fn new(g: &VisibilityGraph, index: &ObstacleIndex, inflated: &[Polygon]) -> GeneralSweep {
+        let polys: Vec<Polygon> = index.polygons.clone();
+        let mut edges: Vec<(u32, u32)> = Vec::new();
+        for (qi, q) in polys.iter().enumerate() {
+            edges.extend((0..q.len() as u32).map(|j| (qi as u32, j)));
+        }
+        let mut sweep = GeneralSweep {
+            polys,
+            reversed: index.reversed.clone(),
+            first_node: NodeScratch::new(inflated).first_node,
+            edges,
+            goal_on_boundary: false,
+        };
+        sweep.goal_on_boundary = sweep.on_boundary(g.nodes[g.nodes.len() - 1]);
+        sweep
+    }
+
+    fn ends(&self, e: u32) -> (Point, Point) {
+        let (qi, j) = self.edges[e as usize];
+        let q = &self.polys[qi as usize];
+        (q[j as usize], q[(j as usize + 1) % q.len()])
+    }
+
+    /// Node of vertex j of the counter-clockwise copy of polygon qi.
+    fn node_of(&self, qi: usize, j: usize) -> usize {
+        let m = self.polys[qi].len();
+        self.first_node[qi] + if self.reversed[qi] { m - 1 - j } else { j }
+    }
+
+    /// The neighbours of vertex j of the counter-clockwise copy of polygon qi.
+    fn around(&self, qi: usize, j: usize) -> (Point, Point) {
+        let q = &self.polys[qi];
+        let m = q.len();
+        (q[(j + m - 1) % m], q[(j + 1) % m])
+    }
+
+    fn on_boundary(&self, p: Point) -> bool {
+        self.polys.iter().any(|q| {
             let m = q.len();
             (0..m).any(|j| crate::geom::on_segment(p, q[j], q[(j + 1) % m]))
         })
-    };
-    let goal_on_boundary = on_boundary(g.nodes[goal]);
-    let mut events: Vec<SweepEvent> = Vec::new();
-    let mut tree = RayTreap::default();
-    let mut in_tree = vec![false; edges.len()];
-    // The edge e (from its start or end point p on the current ray) before edge f?
-    let before_edge = |pu: Point, e: u32, p: Point, f: u32| -> bool {
-        let (fa, fb) = ends(f);
-        let (ea, eb) = ends(e);
+    }
+
+    /// The edge e (from its start or end point p on the current ray from pu) before edge f?
+    fn before_edge(&self, pu: Point, e: u32, p: Point, f: u32) -> bool {
+        let (fa, fb) = self.ends(f);
+        let (ea, eb) = self.ends(e);
         let other = if ea == p { eb } else { ea };
         if fa == p || fb == p {
             // A shared vertex: the edge whose far end lies on u's side of the other is nearer.
@@ -256,63 +329,43 @@ pub(super) fn build_general_sweep(
             }
         }
         orient(fa, fb, p) != flip(orient(fa, fb, pu))
-    };
-    for u in 0..goal {
-        if g.blocked[u] {
-            continue;
-        }
+    }
+
+    /// The events around node u, in angular order: each edge's start (kind 2) and end
+    /// (kind 0), and every vertex and the goal (kind 1, nearest first on a ray). A goal
+    /// at u itself is joined here.
+    fn events_around(
+        &self,
+        g: &mut VisibilityGraph,
+        u: usize,
+        candidate: &[bool],
+        events: &mut Vec<SweepEvent>,
+    ) {
+        let goal = g.nodes.len() - 1;
         let pu = g.nodes[u];
-        let own = g.node_polygon[u];
-        let nbu = own.map(|pv| neighbours_of(inflated, pv));
-        // Pairs once (v > u), not blocked, tangent at both ends.
-        let is_candidate: Vec<bool> = (0..k)
-            .map(|v| {
-                v > u
-                    && !g.blocked[v]
-                    && nbu.is_none_or(|(a, b)| tangent_at(pu, g.nodes[v], a, b))
-                    && g.node_polygon[v].is_none_or(|pvv| {
-                        let (a, b) = neighbours_of(inflated, pvv);
-                        tangent_at(g.nodes[v], pu, a, b)
-                    })
-            })
-            .collect();
-        let candidate = |v: usize| is_candidate[v];
-        if own.is_none() && on_boundary(pu) {
-            // A start on an obstacle's boundary: its few segments are tested one by one.
-            for v in u + 1..k {
-                if candidate(v) {
-                    g.candidates += 1;
-                    if pu == g.nodes[v] || !index.segment_blocked(pu, g.nodes[v], [u32::MAX; 2]) {
-                        push_edge(g, u, v);
-                    } else {
-                        g.forbidden += 1;
-                    }
-                }
-            }
-            continue;
-        }
         events.clear();
-        for e in 0..edges.len() {
-            let (a, b) = ends(e as u32);
+        for e in 0..self.edges.len() {
+            let (a, b) = self.ends(e as u32);
             let (s, t) = match orient(pu, a, b) {
                 Orientation::Collinear => continue,
                 Orientation::CounterClockwise => (a, b),
                 Orientation::Clockwise => (b, a),
             };
+            let poly = e as u32;
             events.push(SweepEvent {
                 p: s,
                 kind: 2,
-                poly: e as u32,
+                poly,
                 node: 0,
             });
             events.push(SweepEvent {
                 p: t,
                 kind: 0,
-                poly: e as u32,
+                poly,
                 node: 0,
             });
         }
-        for (qi, q) in polys.iter().enumerate() {
+        for (qi, q) in self.polys.iter().enumerate() {
             for (j, &w) in q.iter().enumerate() {
                 if w != pu {
                     events.push(SweepEvent {
@@ -331,7 +384,7 @@ pub(super) fn build_general_sweep(
                 poly: u32::MAX,
                 node: 0,
             });
-        } else if candidate(goal) {
+        } else if candidate[goal] {
             g.candidates += 1;
             push_edge(g, u, goal);
         }
@@ -348,13 +401,37 @@ pub(super) fn build_general_sweep(
                     }
                 })
         });
+    }
+
+    /// Two laps of the ray around node u over `state.events`: the first fills the treap
+    /// with the edges the ray crosses at its start, the second joins u to each candidate
+    /// vertex it meets unblocked.
+    fn sweep_around(
+        &self,
+        g: &mut VisibilityGraph,
+        index: &mut ObstacleIndex,
+        u: usize,
+        candidate: &[bool],
+        state: &mut SweepState,
+    ) {
+        let goal = g.nodes.len() - 1;
+        let pu = g.nodes[u];
+        let SweepState {
+            events,
+            tree,
+            in_tree,
+        } = state;
         tree.clear();
         in_tree.iter_mut().for_each(|x| *x = false);
-        let own_wedge = own.map(|(pi, vi)| {
-            let q = &polys[pi as usize];
-            let m = q.len();
-            let j = ccw_index(pi as usize, vi as usize);
-            (q[(j + m - 1) % m], q[(j + 1) % m], pi as usize)
+        // u's own corner: the wedge of its polygon's interior at u.
+        let own_wedge = g.node_polygon[u].map(|(pi, vi)| {
+            let m = self.polys[pi as usize].len();
+            let j = if self.reversed[pi as usize] {
+                m - 1 - vi as usize
+            } else {
+                vi as usize
+            };
+            self.around(pi as usize, j)
         });
         for lap in 0..2 {
             let mut ray_closed = false;
@@ -362,11 +439,11 @@ pub(super) fn build_general_sweep(
             for ev in events.iter() {
                 match ev.kind {
                     0 if in_tree[ev.poly as usize] => {
-                        tree.remove(ev.poly, |f| before_edge(pu, ev.poly, ev.p, f));
+                        tree.remove(ev.poly, |f| self.before_edge(pu, ev.poly, ev.p, f));
                         in_tree[ev.poly as usize] = false;
                     }
                     2 => {
-                        tree.insert(ev.poly, |f| before_edge(pu, ev.poly, ev.p, f));
+                        tree.insert(ev.poly, |f| self.before_edge(pu, ev.poly, ev.p, f));
                         in_tree[ev.poly as usize] = true;
                     }
                     1 if lap == 1 => {
@@ -374,40 +451,17 @@ pub(super) fn build_general_sweep(
                             ray_closed = false;
                         }
                         last_ray = Some(ev.p);
-                        let pv = ev.p;
                         let v = if ev.poly == u32::MAX {
                             goal
                         } else {
-                            node_of(ev.poly as usize, ev.node as usize)
+                            self.node_of(ev.poly as usize, ev.node as usize)
                         };
-                        if candidate(v) {
+                        if candidate[v] {
                             g.candidates += 1;
-                            let blocked = if v == goal && goal_on_boundary {
-                                index.segment_blocked(pu, pv, [u32::MAX; 2])
+                            let blocked = if v == goal && self.goal_on_boundary {
+                                index.segment_blocked(pu, ev.p, [u32::MAX; 2])
                             } else {
-                                ray_closed
-                                    || tree.first().is_some_and(|f| {
-                                        let (fa, fb) = ends(f);
-                                        orient(fa, fb, pv) == flip(orient(fa, fb, pu))
-                                    })
-                                    || own_wedge.is_some_and(|(prev, next, _)| {
-                                        into_interior(
-                                            orient(prev, pu, next),
-                                            orient(pu, next, pv),
-                                            orient(pu, pv, prev),
-                                        )
-                                    })
-                                    || (ev.poly != u32::MAX && {
-                                        let q = &polys[ev.poly as usize];
-                                        let m = q.len();
-                                        let j = ev.node as usize;
-                                        let (prev, next) = (q[(j + m - 1) % m], q[(j + 1) % m]);
-                                        into_interior(
-                                            orient(prev, pv, next),
-                                            orient(pv, next, pu),
-                                            orient(pv, pu, prev),
-                                        )
-                                    })
+                                ray_closed || self.blocked_on_ray(pu, ev, tree.first(), own_wedge)
                             };
                             if blocked {
                                 g.forbidden += 1;
@@ -416,20 +470,52 @@ pub(super) fn build_general_sweep(
                             }
                         }
                         if ev.poly != u32::MAX && !ray_closed {
-                            // Passing through this vertex: into an interior on either side?
-                            let q = &polys[ev.poly as usize];
-                            let m = q.len();
-                            let j = ev.node as usize;
-                            let (prev, next) = (q[(j + m - 1) % m], q[(j + 1) % m]);
-                            let turn = orient(prev, pv, next);
-                            let (a, b) = (orient(pv, next, pu), orient(pv, pu, prev));
-                            ray_closed =
-                                into_interior(turn, a, b) || into_interior(turn, flip(a), flip(b));
+                            ray_closed = self.closes_ray(pu, ev);
                         }
                     }
                     _ => {}
                 }
             }
         }
+    }
+
+    /// Whether the segment from pu to the vertex event `ev` (the ray still open before
+    /// it) is blocked: by the nearest edge the ray crosses (`first`), or by running into
+    /// the interior at either end (`own_wedge`: pu's neighbours when pu is a corner).
+    fn blocked_on_ray(
+        &self,
+        pu: Point,
+        ev: &SweepEvent,
+        first: Option<u32>,
+        own_wedge: Option<(Point, Point)>,
+    ) -> bool {
+        let pv = ev.p;
+        first.is_some_and(|f| {
+            let (fa, fb) = self.ends(f);
+            orient(fa, fb, pv) == flip(orient(fa, fb, pu))
+        }) || own_wedge.is_some_and(|(prev, next)| {
+            into_interior(
+                orient(prev, pu, next),
+                orient(pu, next, pv),
+                orient(pu, pv, prev),
+            )
+        }) || (ev.poly != u32::MAX && {
+            let (prev, next) = self.around(ev.poly as usize, ev.node as usize);
+            into_interior(
+                orient(prev, pv, next),
+                orient(pv, next, pu),
+                orient(pv, pu, prev),
+            )
+        })
+    }
+
+    /// Whether the ray from pu, passing through the vertex event `ev`, goes into an
+    /// interior on either side there (then it is closed beyond).
+    fn closes_ray(&self, pu: Point, ev: &SweepEvent) -> bool {
+        let pv = ev.p;
+        let (prev, next) = self.around(ev.poly as usize, ev.node as usize);
+        let turn = orient(prev, pv, next);
+        let (a, b) = (orient(pv, next, pu), orient(pv, pu, prev));
+        into_interior(turn, a, b) || into_interior(turn, flip(a), flip(b))
     }
 }
