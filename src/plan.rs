@@ -68,6 +68,10 @@ pub struct PlanOptions<'a> {
     pub graph: GraphMode,
     /// Clock for the stage timings, in milliseconds (timings are 0 without one).
     pub clock: Option<&'a dyn Fn() -> f64>,
+    /// The full build's work cap on concave maps it cannot sweep
+    /// ([`VisibilityOptions::max_work`]; `None`: its default). Past it the plan has no
+    /// path and says the map is too large.
+    pub max_work: Option<f64>,
 }
 
 /// Everything the planner worked out.
@@ -107,6 +111,9 @@ pub struct Plan {
     pub reachable: bool,
     /// Why there is no path, in words (None when reachable).
     pub reason: Option<String>,
+    /// The visibility build stopped at its work cap, so no path is given (`reason` says
+    /// the map is too large to plan exactly): unknown, not unreachable.
+    pub truncated: bool,
     /// Why there is no path, as data: the blocking obstacle or closed door, a point to
     /// mark and a suggestion (see [`crate::why`]; None when reachable).
     pub why: Option<crate::why::Why>,
@@ -204,12 +211,11 @@ impl Planner {
             Some((g, r)) => (g, r, now()),
             None => {
                 self.last_query = QueryBuild::None;
-                let mut graph = self.visibility.build(
-                    scene.start,
-                    scene.goal,
-                    &obs.inflated,
-                    &VisibilityOptions::new(scene.visibility, obs.convex),
-                );
+                let mut vis = VisibilityOptions::new(scene.visibility, obs.convex);
+                vis.max_work = options.max_work.unwrap_or(vis.max_work);
+                let mut graph = self
+                    .visibility
+                    .build(scene.start, scene.goal, &obs.inflated, &vis);
                 block_outside(&mut graph, &world);
                 let faces = obs.faces(&graph.nodes, &graph.node_polygon);
                 keep_within_faces(&mut graph, &faces);
@@ -360,6 +366,7 @@ fn finish_plan(
     let t3 = now();
     let mut p = Plan {
         reason: None,
+        truncated: graph.truncated,
         why: None,
         reachable,
         path_nodes: result.path_nodes,

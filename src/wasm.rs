@@ -400,6 +400,7 @@ impl Engine {
                 GraphMode::Query
             },
             clock: Some(&clock),
+            max_work: None,
         };
         self.plan = Some(self.planner.plan(scene, &options));
         Ok(())

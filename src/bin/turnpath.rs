@@ -26,8 +26,9 @@ use draw::Stage;
 
 const EXIT_STATUS: &str = "\
 Exit status: 0 an answer (\"no path\" is an answer: reachable is false), 1 a failure while
-running (e.g. the output cannot be written), 2 bad usage or bad input (the one-line message
-on stderr names what is wrong). Wherever a file goes, - means standard input or output.";
+running (the output cannot be written, or the map is too large to plan exactly), 2 bad usage
+or bad input (the one-line message on stderr names what is wrong). Wherever a file goes, -
+means standard input or output.";
 
 /// Largest `--bench` count: enough for a stable median, small enough to finish.
 const MAX_BENCH: u64 = 100_000;
@@ -83,7 +84,9 @@ Examples:
   turnpath plan scene.json --svg - > plan.svg  # the drawing instead of the JSON
   turnpath plan drawing.svg
 
-\"No path\" is an answer: {\"reachable\":false,\"reason\":\"…\"} with exit status 0.
+\"No path\" is an answer: {\"reachable\":false,\"reason\":\"…\"} with exit status 0. A map too
+large to plan exactly (walls around rooms, past --max-work) is not: its one-line message goes
+to stderr, no JSON to stdout, exit status 1.
 
 Exit status: 0 an answer, 1 a failure while running, 2 bad usage or bad input.")]
     Plan(PlanCmd),
@@ -205,6 +208,13 @@ struct PlanCmd {
     /// Also draw the plan as SVG; - writes it to standard output instead of the JSON.
     #[arg(long, value_name = "FILE")]
     svg: Option<String>,
+    /// The most work the exact build may spend on a concave map it cannot sweep (walls
+    /// around rooms), per n² ⌈log₂ n⌉ for n corners, before it stops with "too large".
+    /// The on-demand graph has its own budget and hands over to that build past it;
+    /// --svg builds it at once.
+    #[arg(long, value_name = "W", allow_negative_numbers = true,
+          default_value_t = turnpath::stages::visibility::MAX_GRID_WORK_PER_N2_LOG_N)]
+    max_work: f64,
     /// Write the path as waypoints in metres with headings (a map scene with a frame or a
     /// scale): a YAML list of poses when FILE ends in .yaml or .yml, else CSV (x,y,yaw).
     #[arg(long, value_name = "FILE")]
@@ -588,13 +598,19 @@ fn cmd_plan(c: PlanCmd) -> Result<Output, Failure> {
     } else {
         GraphMode::Query
     };
-    let p = plan_with(
-        &scene,
-        &PlanOptions {
-            graph,
-            ..Default::default()
-        },
-    );
+    if !(c.max_work >= 0.0 && c.max_work.is_finite()) {
+        return Err(input("--max-work: must be a number ≥ 0"));
+    }
+    let options = PlanOptions {
+        graph,
+        max_work: Some(c.max_work),
+        ..Default::default()
+    };
+    let p = plan_with(&scene, &options);
+    if p.truncated {
+        // Not an answer: the planner stopped before it knew whether a path exists.
+        return Err(Failure::Run(p.reason.unwrap_or_default()));
+    }
     if let Some(path) = &c.waypoints {
         use turnpath::scene::occupancy::{scene_frame, waypoints, waypoints_csv, waypoints_yaml};
         let frame = scene_frame(&scene).ok_or_else(|| {
@@ -624,9 +640,8 @@ fn cmd_plan(c: PlanCmd) -> Result<Output, Failure> {
     let runs: Vec<PlanTimings> = (0..n)
         .map(|_| {
             let options = PlanOptions {
-                graph,
                 clock: Some(&clock),
-                ..Default::default()
+                ..options
             };
             plan_with(&scene, &options).timings
         })

@@ -4,9 +4,10 @@
 use super::*;
 
 /// The exact build for concave obstacles: every pair tangent at both ends, each tested
-/// on the grid. Past the same work budget as the convex build it hands over to a
-/// rotational sweep over the obstacles' edges (Lee's algorithm), O(n² log n), when the
-/// obstacles are simple polygons. A band with a room bridge (an obstacle with holes, or
+/// on the grid. Past the same work budget as the convex build (or past `max_work`, if
+/// lower) it hands over to a rotational sweep over the obstacles' edges (Lee's
+/// algorithm), O(n² log n), when the obstacles are simple polygons; otherwise it goes
+/// on up to `max_work` (per n² ⌈log₂ n⌉) and stops there, the graph `truncated`. A band with a room bridge (an obstacle with holes, or
 /// bands enclosing a room) is not, and stays on the grid build: its two bridge edges
 /// cross each other, so along rays through the crossing their order flips, and the
 /// sweep's treap, ordered by comparisons made at each insertion's ray, would then hold a
@@ -18,30 +19,33 @@ pub(super) fn build_exact_general(
     index: &mut ObstacleIndex,
     inflated: &[Polygon],
     budget_factor: f64,
+    max_work: f64,
 ) {
     let k = g.nodes.len();
     let budget = WorkBudget::new(k, budget_factor);
     // Whether the sweep can take over (asked once, the first time the budget runs out).
     let mut sweepable: Option<bool> = None;
     index.work = 0;
-    let cap = WorkBudget::new(k, MAX_GRID_WORK_PER_N2_LOG_N);
+    let cap = WorkBudget::new(k, max_work);
     for u in 0..k {
         general_edges_from_node(g, index, inflated, u, u + 1);
         g.grid_work = budget.fraction(index.work);
-        if index.work > cap.limit {
-            g.truncated = true;
-            return;
+        let over_cap = index.work > cap.limit;
+        if !over_cap && index.work <= budget.limit {
+            continue;
         }
-        if index.work > budget.limit
-            && *sweepable.get_or_insert_with(|| {
-                index
-                    .polygons
-                    .iter()
-                    .all(|p| crate::stages::obstacles::is_simple(p))
-            })
-        {
+        if *sweepable.get_or_insert_with(|| {
+            index
+                .polygons
+                .iter()
+                .all(|p| crate::stages::obstacles::is_simple(p))
+        }) {
             clear_for_sweep(g);
             build_general_sweep(g, index, inflated);
+            return;
+        }
+        if over_cap {
+            g.truncated = true;
             return;
         }
     }

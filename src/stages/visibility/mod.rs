@@ -133,7 +133,7 @@ pub struct VisibilityGraph {
     pub swept: bool,
     /// The grid build's work as a fraction of n² ⌈log₂ n⌉ (0 for the other builds).
     pub grid_work: f64,
-    /// The build stopped at its work cap ([`MAX_GRID_WORK_PER_N2_LOG_N`]) before testing
+    /// The build stopped at its work cap ([`VisibilityOptions::max_work`]) before testing
     /// every pair: the graph is incomplete, and the planner says the map is too large
     /// instead of giving a path that may not be the shortest.
     pub truncated: bool,
@@ -639,6 +639,9 @@ pub struct VisibilityOptions {
     pub convex: bool,
     /// Which exact build runs (ignored by the paper's test).
     pub build: ExactBuild,
+    /// The most work (per n² ⌈log₂ n⌉) the concave grid build may spend where the sweep
+    /// cannot take over, then [`VisibilityGraph::truncated`] ([`MAX_GRID_WORK_PER_N2_LOG_N`]).
+    pub max_work: f64,
 }
 
 impl Default for VisibilityOptions {
@@ -648,6 +651,7 @@ impl Default for VisibilityOptions {
             method: VisibilityMethod::Exact,
             convex: true,
             build: ExactBuild::default(),
+            max_work: MAX_GRID_WORK_PER_N2_LOG_N,
         }
     }
 }
@@ -658,7 +662,7 @@ impl VisibilityOptions {
         VisibilityOptions {
             method,
             convex,
-            build: ExactBuild::default(),
+            ..VisibilityOptions::default()
         }
     }
 }
@@ -702,18 +706,18 @@ pub fn build_visibility(
     if exact && options.build == ExactBuild::Naive {
         return build_visibility_naive(start, goal, inflated);
     }
-    let convex = options.convex;
+    let (convex, cap) = (options.convex, options.max_work);
     let mut index = ObstacleIndex::new(inflated, convex);
     let mut g = edgeless_graph(start, goal, inflated, &index);
     match (options.method, options.build) {
         (VisibilityMethod::Paper, _) => build_paper(&mut g, &index),
         (_, ExactBuild::Sweep) if convex => build_exact_sweep(&mut g, &index, inflated),
-        (_, ExactBuild::Sweep) => build_exact_general(&mut g, &mut index, inflated, 0.0),
+        (_, ExactBuild::Sweep) => build_exact_general(&mut g, &mut index, inflated, 0.0, cap),
         (_, ExactBuild::Grid { budget }) if convex => {
             build_exact_convex(&mut g, &mut index, inflated, budget)
         }
         (_, ExactBuild::Grid { budget }) => {
-            build_exact_general(&mut g, &mut index, inflated, budget)
+            build_exact_general(&mut g, &mut index, inflated, budget, cap)
         }
         (_, ExactBuild::Naive) => unreachable!("handled above"),
     }

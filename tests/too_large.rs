@@ -1,0 +1,125 @@
+//! The "too large" stop (issue #16, bounded work): where the rotational sweep cannot take
+//! over (walls around rooms), the concave grid build stops at its work cap and the plan
+//! says the map is too large instead of giving a path that may not be the shortest. The
+//! cap is a plan option (`PlanOptions::max_work`, the engine's constant by default), so a
+//! small room map reaches it at a cap of 0: the plan, its JSON (what `plan_json` returns
+//! to the app) and the CLI are tested on it.
+
+use turnpath::plan::{plan_with, GraphMode, PlanOptions};
+use turnpath::scene::Scene;
+
+/// A square wall 20..80 with a room 30..70 inside (a band with a bridge: not a simple
+/// polygon, so the concave build cannot hand over to the sweep); start and goal outside.
+const ROOM: &str = r#"{"version":2,"start":[0,0],"goal":[100,100],"width":100,"height":100,
+  "obstacles":[{"outer":[[20,20],[80,20],[80,80],[20,80]],"holes":[[[30,30],[70,30],[70,70],[30,70]]]}],
+  "convexify":false,"margin":0}"#;
+
+/// The same wall without its room: a simple polygon, which the sweep takes.
+const BLOCK: &str = r#"{"start":[0,0],"goal":[100,100],"width":100,"height":100,
+  "obstacles":[[[20,20],[80,20],[80,80],[20,80]]],"convexify":false,"margin":0}"#;
+
+const TOO_LARGE: &str = "the map is too large to plan exactly";
+
+fn full(max_work: Option<f64>) -> PlanOptions<'static> {
+    PlanOptions {
+        graph: GraphMode::Full,
+        max_work,
+        ..Default::default()
+    }
+}
+
+#[test]
+fn past_the_cap_a_room_map_has_no_path_and_says_too_large() {
+    let scene = Scene::from_json(ROOM).unwrap();
+    // Within the default cap the map plans (around the wall's corners).
+    let ok = plan_with(&scene, &full(None));
+    assert!(ok.reachable && !ok.truncated, "{:?}", ok.reason);
+    let want = 2.0 * (20f64.hypot(80.0)); // (0,0) → (80,20) → (100,100)
+    assert!((ok.length - want).abs() < 1e-9, "{}", ok.length);
+
+    let p = plan_with(&scene, &full(Some(0.0)));
+    assert!(p.truncated);
+    assert!(!p.reachable && p.path.is_empty() && p.length.is_infinite());
+    let reason = p.reason.clone().unwrap_or_default();
+    assert!(reason.starts_with(TOO_LARGE), "{reason}");
+    assert!(!reason.contains('\n'), "one line: {reason}");
+    assert!(
+        reason.contains(&format!("its {} corners", p.nodes.len() - 2)),
+        "{reason}"
+    );
+    // No diagnosis of a blocking obstacle: nothing is known to block.
+    assert!(p.why.is_none());
+
+    // The plan JSON (the CLI's and plan_json's) carries the reason.
+    let v: serde_json::Value = serde_json::from_str(&p.to_json()).unwrap();
+    assert_eq!(v["reachable"], false);
+    assert_eq!(v["reason"].as_str(), Some(reason.as_str()));
+    assert_eq!(v["path"], serde_json::json!([]));
+}
+
+#[test]
+fn a_simple_polygon_is_swept_past_the_cap_not_stopped() {
+    let scene = Scene::from_json(BLOCK).unwrap();
+    let want = plan_with(&scene, &full(None));
+    let p = plan_with(&scene, &full(Some(0.0)));
+    assert!(!p.truncated && p.reachable, "{:?}", p.reason);
+    assert!((p.length - want.length).abs() <= 1e-9 * want.length);
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+mod cli {
+    use super::*;
+    use std::process::Command;
+
+    fn run(args: &[&str]) -> (i32, String, String) {
+        let out = Command::new(env!("CARGO_BIN_EXE_turnpath"))
+            .args(args)
+            .output()
+            .unwrap();
+        (
+            out.status.code().unwrap_or(-1),
+            String::from_utf8_lossy(&out.stdout).into_owned(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    }
+
+    fn room_file() -> (std::path::PathBuf, String) {
+        let d = std::env::temp_dir().join(format!("turnpath-too-large-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        let f = d.join("room.json");
+        std::fs::write(&f, ROOM).unwrap();
+        let s = f.to_string_lossy().into_owned();
+        (d, s)
+    }
+
+    #[test]
+    fn the_cli_exits_1_with_one_line_and_no_json() {
+        let (d, f) = room_file();
+        let svg = d.join("room.svg").to_string_lossy().into_owned();
+        let (code, out, err) = run(&["plan", &f, "--max-work", "0", "--svg", &svg]);
+        assert_eq!(code, 1, "{err}");
+        assert!(out.is_empty(), "{out}");
+        assert!(err.starts_with(&format!("turnpath: {TOO_LARGE}")), "{err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+
+        // The default cap answers; so does the query graph, whose own budget this map
+        // stays within.
+        for args in [vec!["plan", &f], vec!["plan", &f, "--max-work", "0"]] {
+            let (code, out, err) = run(&args);
+            assert_eq!(code, 0, "{err}");
+            assert!(out.contains(r#""reachable":true"#), "{out}");
+        }
+    }
+
+    #[test]
+    fn a_bad_max_work_is_named() {
+        let (_, f) = room_file();
+        for bad in ["-1", "NaN", "inf", "x"] {
+            let (code, out, err) = run(&["plan", &f, "--max-work", bad]);
+            assert_eq!(code, 2, "{bad}: {err}");
+            assert!(out.is_empty());
+            assert!(err.contains("--max-work"), "{bad}: {err}");
+            assert_eq!(err.trim_end().lines().count(), 1, "{bad}: {err}");
+        }
+    }
+}
