@@ -451,12 +451,16 @@ const EXPORT_MARGIN = 28;
 export function exportView(like, scene, plan, dpr = 1) {
   const xs = [0, scene.width, scene.start[0], scene.goal[0]];
   const ys = [0, scene.height, scene.start[1], scene.goal[1]];
+  let [x0, x1, y0, y1] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
+  // A loop, not a spread: a large plan's corners overflow the call stack as arguments.
   if (plan)
     for (let i = 0; i + 1 < plan.inflated.xy.length; i += 2) {
-      xs.push(plan.inflated.xy[i]);
-      ys.push(plan.inflated.xy[i + 1]);
+      const [x, y] = [plan.inflated.xy[i], plan.inflated.xy[i + 1]];
+      if (x < x0) x0 = x;
+      if (x > x1) x1 = x;
+      if (y < y0) y0 = y;
+      if (y > y1) y1 = y;
     }
-  const [x0, x1, y0, y1] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
   const v = Object.create(Object.getPrototypeOf(like));
   Object.assign(v, like);
   v.dpr = dpr;

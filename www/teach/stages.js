@@ -472,13 +472,18 @@ function planFit(p, scene) {
   let x0 = 0;
   let y0 = 0;
   if (!(w > 0 && h > 0)) {
-    const all = [...p.nodes, ...p.obstacles.flat()];
-    const xs = all.map((q) => q[0]);
-    const ys = all.map((q) => q[1]);
-    x0 = Math.min(...xs);
-    y0 = Math.min(...ys);
-    w = Math.max(...xs) - x0 || 1;
-    h = Math.max(...ys) - y0 || 1;
+    // A loop, not Math.min(...xs): a large scene's points overflow the call stack.
+    let [x1, y1] = [-Infinity, -Infinity];
+    [x0, y0] = [Infinity, Infinity];
+    for (const list of [p.nodes, p.obstacles.flat()])
+      for (const q of list) {
+        x0 = Math.min(x0, q[0]);
+        y0 = Math.min(y0, q[1]);
+        x1 = Math.max(x1, q[0]);
+        y1 = Math.max(y1, q[1]);
+      }
+    w = x1 - x0 || 1;
+    h = y1 - y0 || 1;
   }
   return fitBox(w, h, x0, y0);
 }
