@@ -4,7 +4,10 @@
 //! fast cases; the Markdown summary on stdout takes medians of its own runs (the slow
 //! builds run once). The scenes (and the random ones, benches/common/scene_gen.rs) are also
 //! written to target/bench-scenes/ for benches/pyvisgraph_plan.py, benches/wasm_plan.mjs
-//! and benches/polyanya_plan.mjs (same generators as benches/scene_gen.py and .mjs).
+//! and benches/polyanya_plan.mjs (same generators as benches/scene_gen.py and .mjs). The
+//! concave table times issue #16's cases (benches/common/concave_gen.rs): a
+//! 10,001-vertex comb and 5,000 overlapping random triangles, with and without
+//! `convexify` (written to target/bench-scenes/ too, for `turnpath plan`).
 
 use std::time::Instant;
 
@@ -19,6 +22,9 @@ use turnpath::stages::visibility::{build_visibility, CachedBuild, ExactBuild, Vi
 #[path = "common/scene_gen.rs"]
 mod scene_gen;
 use scene_gen::{disjoint_scene, random_scene};
+#[path = "common/concave_gen.rs"]
+mod concave_gen;
+use concave_gen::{comb_scene, triangles_scene};
 
 /// The browser benchmark's drag scene (benches/browser_bench.mjs): 100 decagons on a
 /// 10 × 10 grid with the vehicle's safety band, 2,002 nodes once banded.
@@ -111,6 +117,23 @@ fn main() {
         }
     }
 
+    let concave = [
+        ("comb, 10,001 vertices", "comb_10001", comb_scene(2500)),
+        (
+            "5,000 random triangles, `convexify: false`",
+            "triangles_5000",
+            triangles_scene(5000, false),
+        ),
+        (
+            "5,000 random triangles, convexified",
+            "triangles_5000_convex",
+            triangles_scene(5000, true),
+        ),
+    ];
+    for (_, file, s) in &concave {
+        let _ = std::fs::write(format!("target/bench-scenes/{file}.json"), s.to_json());
+    }
+
     let mut c = Criterion::default().sample_size(20).configure_from_args();
     for (n, s) in sizes.iter().zip(&scenes) {
         c.bench_function(&format!("plan_exact_{n}"), |b| {
@@ -151,6 +174,30 @@ fn main() {
             quantile(v, 0.5),
             quantile(v, 0.95),
             quantile(v, 1.0)
+        );
+    }
+
+    println!("\n### Planner (native): concave maps (issue #16: under 2 s)\n");
+    println!("Whole plans as `turnpath plan` makes them (the query graph); margin 0.\n");
+    println!(
+        "| scene | nodes | passes | length | plan ms wall (median of 5) | plan ms CPU (mean) |"
+    );
+    println!("|---|---:|---:|---:|---:|---:|");
+    for (name, _, s) in &concave {
+        let p = plan(s);
+        let cpu0 = cpu_ms();
+        let total = median_ms(5, || {
+            black_box(plan(s));
+        });
+        let cpu = match (cpu0, cpu_ms()) {
+            (Some(a), Some(b)) => format!("{:.0}", (b - a) / 5.0),
+            _ => "—".to_string(),
+        };
+        println!(
+            "| {name} | {} | {} | {:.3} | {total:.0} | {cpu} |",
+            p.nodes.len(),
+            p.expanded,
+            p.length
         );
     }
 
