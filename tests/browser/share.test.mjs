@@ -1,6 +1,7 @@
 // Share links in the real page (dist/ in headless Chromium):
 // - a map opened from a link, copied with the "Copy link" button and opened in a fresh page
 //   gives the same #summary text (same obstacles, same path length);
+// - a link pasted into the hash of an open tab loads (hashchange); a bad one alerts;
 // - dist/ served under /some/sub/path/ loads and restores links;
 // - every kind of bad link shows a role="alert" message, loads the default map (its #summary)
 //   and leaves the page usable, with no page errors.
@@ -140,6 +141,30 @@ test('the hash follows edits without adding history entries', async () => {
   const copied = await copyLinkOn(page);
   assert.equal(await page.evaluate(() => location.href), copied);
   assert.equal(await page.evaluate(() => history.length), historyLength);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a link pasted into the address bar of an open tab loads it; a bad one alerts and keeps the map', async () => {
+  const { page, context, problems } = await fresh(server.url);
+  const defaultSummary = await summaryOf(page);
+  const code = await makeLink(page, STAR_SCENE, {});
+  // Editing the hash in place fires hashchange (no reload).
+  await page.evaluate((c) => {
+    location.hash = c;
+  }, code);
+  await page.waitForFunction(() => /\b5 obstacles\b/.test(document.querySelector('#summary')?.textContent ?? ''));
+  const summary = await summaryOf(page);
+  assert.notEqual(summary, defaultSummary);
+  assert.equal(await alertText(page), '');
+  await page.evaluate(() => {
+    location.hash = '#hello-world';
+  });
+  await page.waitForFunction(() =>
+    [...document.querySelectorAll('[role="alert"]')].some((e) => (e.textContent ?? '').trim() !== ''),
+  );
+  assert.match(await alertText(page), /share link cannot be opened/);
+  assert.equal(await summaryOf(page), summary, 'the star map stays');
   assert.deepEqual(problems, []);
   await context.close();
 });
