@@ -214,14 +214,12 @@ pub(super) fn build_general_sweep(
         let candidate = tangent_candidates(g, inflated, u);
         if g.node_polygon[u].is_none() && sweep.on_boundary(pu) {
             // A start on an obstacle's boundary: its few segments are tested one by one.
-            for v in u + 1..k {
-                if candidate[v] {
-                    g.candidates += 1;
-                    if pu == g.nodes[v] || !index.segment_blocked(pu, g.nodes[v], [u32::MAX; 2]) {
-                        push_edge(g, u, v);
-                    } else {
-                        g.forbidden += 1;
-                    }
+            for v in (u + 1..k).filter(|&v| candidate[v]) {
+                g.candidates += 1;
+                if pu == g.nodes[v] || !index.segment_blocked(pu, g.nodes[v], [u32::MAX; 2]) {
+                    push_edge(g, u, v);
+                } else {
+                    g.forbidden += 1;
                 }
             }
             continue;
