@@ -134,7 +134,7 @@ pub struct VisibilityGraph {
     pub swept: bool,
     /// The grid build's work as a fraction of n² ⌈log₂ n⌉ (0 for the other builds).
     pub grid_work: f64,
-    /// The build stopped at its work cap ([`MAX_GRID_WORK_PER_N2_LOG_N`]) before testing
+    /// The build stopped at its work cap ([`VisibilityOptions::max_work`]) before testing
     /// every pair: the graph is incomplete, and the planner says the map is too large
     /// instead of giving a path that may not be the shortest.
     pub truncated: bool,
@@ -300,7 +300,7 @@ impl ObstacleIndex {
             });
         }
         if !convex {
-            index.edge_grid = edges::EdgeGrid::new(&index.polygons);
+            index.edge_grid = edges::EdgeGrid::new(&index.polygons, input, &index.reversed);
         }
         if nx > 0 {
             let mut counts = vec![0u32; nx * ny];
@@ -488,8 +488,14 @@ impl ObstacleIndex {
         let sb = Bbox::of(&[u, v]);
         let convex = self.convex;
         let mut near = std::mem::take(&mut self.near);
-        self.edge_grid.edges_near(u, v, &mut near);
+        let crossed = self
+            .edge_grid
+            .crossed_or_near(&self.polygons, (u, v), skip, &mut near);
         self.work += near.len() as u64;
+        if crossed {
+            self.near = near;
+            return true;
+        }
         let blocked = self.for_each_polygon_near(u, v, |me, pi| {
             if pi as u32 == skip[0] || pi as u32 == skip[1] || !me.boxes[pi].overlaps(&sb) {
                 return false;
@@ -510,6 +516,7 @@ impl ObstacleIndex {
                     g.of_polygon(&near, pi),
                     |i| g.repeated(pi, i),
                     |p| g.strictly_inside(p, poly, pi),
+                    g.ccw(pi),
                 )
             } else {
                 segment_enters_polygon(u, v, poly)
@@ -600,15 +607,6 @@ impl ObstacleIndex {
 /// Most detection points the paper's test samples on one segment (a 10⁶-pixel-wide scene).
 pub const MAX_DETECTION_POINTS: usize = 1_000_000;
 
-/// The internal (counter-clockwise) edge index whose given-numbering index is `g`.
-fn given_edge_inverse(g: usize, rev: bool, n: usize) -> usize {
-    if rev {
-        (2 * n - 2 - g) % n
-    } else {
-        g
-    }
-}
-
 /// Node list D1 … Dk (formulas 11–12) and each node's polygon.
 pub fn network_nodes(
     start: Point,
@@ -642,6 +640,9 @@ pub struct VisibilityOptions {
     pub convex: bool,
     /// Which exact build runs (ignored by the paper's test).
     pub build: ExactBuild,
+    /// The most work (per n² ⌈log₂ n⌉) the concave grid build may spend where the sweep
+    /// cannot take over, then [`VisibilityGraph::truncated`] ([`MAX_GRID_WORK_PER_N2_LOG_N`]).
+    pub max_work: f64,
 }
 
 impl Default for VisibilityOptions {
@@ -651,6 +652,7 @@ impl Default for VisibilityOptions {
             method: VisibilityMethod::Exact,
             convex: true,
             build: ExactBuild::default(),
+            max_work: MAX_GRID_WORK_PER_N2_LOG_N,
         }
     }
 }
@@ -661,7 +663,7 @@ impl VisibilityOptions {
         VisibilityOptions {
             method,
             convex,
-            build: ExactBuild::default(),
+            ..VisibilityOptions::default()
         }
     }
 }
@@ -705,18 +707,18 @@ pub fn build_visibility(
     if exact && options.build == ExactBuild::Naive {
         return build_visibility_naive(start, goal, inflated);
     }
-    let convex = options.convex;
+    let (convex, cap) = (options.convex, options.max_work);
     let mut index = ObstacleIndex::new(inflated, convex);
     let mut g = edgeless_graph(start, goal, inflated, &index);
     match (options.method, options.build) {
         (VisibilityMethod::Paper, _) => build_paper(&mut g, &index),
         (_, ExactBuild::Sweep) if convex => build_exact_sweep(&mut g, &index, inflated),
-        (_, ExactBuild::Sweep) => build_exact_general(&mut g, &mut index, inflated, 0.0),
+        (_, ExactBuild::Sweep) => build_exact_general(&mut g, &mut index, inflated, 0.0, cap),
         (_, ExactBuild::Grid { budget }) if convex => {
             build_exact_convex(&mut g, &mut index, inflated, budget)
         }
         (_, ExactBuild::Grid { budget }) => {
-            build_exact_general(&mut g, &mut index, inflated, budget)
+            build_exact_general(&mut g, &mut index, inflated, budget, cap)
         }
         (_, ExactBuild::Naive) => unreachable!("handled above"),
     }
