@@ -30,7 +30,6 @@ const SKIP_DIRS = new Set(['pkg', 'node_modules', 'target']);
 // An entry that is no longer over its limit is an error too, so the list only shrinks.
 const ALLOW = new Map([
   // The lead's visibility work (issue #16) is rewriting these passes; they are split there.
-  ['src/stages/visibility/concave.rs:build_general_sweep', 'the lead is splitting it (visibility work in progress)'],
 ]);
 
 /**

@@ -104,6 +104,72 @@ fn cpu_ms() -> Option<f64> {
     Some(ticks * 10.0) // USER_HZ = 100 on Linux
 }
 
+/// The live-editing table: a drag re-plans every frame.
+fn drag_table() {
+    // Live editing: a drag re-plans every frame; the cached visibility build keeps the
+    // graph of everything but the dragged obstacle.
+    let drag = drag_scene();
+    let frames = drag_frames(&drag, 120);
+    let full = PlanOptions {
+        graph: GraphMode::Full,
+        ..Default::default()
+    };
+    let mut planner = Planner::default();
+    black_box(planner.plan(&drag, &full));
+    let (mut cached_ms, mut full_ms, mut kinds) = (Vec::new(), Vec::new(), [0usize; 4]);
+    for f in &frames {
+        let t = Instant::now();
+        let p = planner.plan(f, &full);
+        cached_ms.push(t.elapsed().as_secs_f64() * 1000.0);
+        kinds[planner.visibility.last_build as usize] += 1;
+        let t = Instant::now();
+        let q = plan_with(f, &full);
+        full_ms.push(t.elapsed().as_secs_f64() * 1000.0);
+        assert_eq!(p.length, q.length, "cached and full plans differ");
+    }
+    let n = plan(&drag).nodes.len();
+    println!("\n### Planner (native): dragging a vertex of a 1,000-vertex banded scene\n");
+    println!("The browser benchmark's drag ({n} nodes once banded), 120 frames; every frame re-plans. Cached builds per frame: {} full, {} unchanged, {} new base, {} reused.\n", kinds[CachedBuild::Full as usize], kinds[CachedBuild::Unchanged as usize], kinds[CachedBuild::NewBase as usize], kinds[CachedBuild::Reused as usize]);
+    println!("| plan per frame | p50 ms | p95 ms | max ms |");
+    println!("|---|---:|---:|---:|");
+    for (name, v) in [("cached (the app)", &cached_ms), ("full rebuild", &full_ms)] {
+        println!(
+            "| {name} | {:.2} | {:.2} | {:.2} |",
+            quantile(v, 0.5),
+            quantile(v, 0.95),
+            quantile(v, 1.0)
+        );
+    }
+}
+
+/// The concave maps' table (issue #16's figures): whole plans as `turnpath plan` makes
+/// them.
+fn concave_table(concave: &[(&str, &str, Scene)]) {
+    println!("\n### Planner (native): concave maps (issue #16: under 2 s)\n");
+    println!("Whole plans as `turnpath plan` makes them (the query graph); margin 0.\n");
+    println!(
+        "| scene | nodes | passes | length | plan ms wall (median of 5) | plan ms CPU (mean) |"
+    );
+    println!("|---|---:|---:|---:|---:|---:|");
+    for (name, _, s) in concave {
+        let p = plan(s);
+        let cpu0 = cpu_ms();
+        let total = median_ms(5, || {
+            black_box(plan(s));
+        });
+        let cpu = match (cpu0, cpu_ms()) {
+            (Some(a), Some(b)) => format!("{:.0}", (b - a) / 5.0),
+            _ => "—".to_string(),
+        };
+        println!(
+            "| {name} | {} | {} | {:.3} | {total:.0} | {cpu} |",
+            p.nodes.len(),
+            p.expanded,
+            p.length
+        );
+    }
+}
+
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
     let sizes = [1000usize, 5000];
@@ -142,64 +208,8 @@ fn main() {
     }
     c.final_summary();
 
-    // Live editing: a drag re-plans every frame; the cached visibility build keeps the
-    // graph of everything but the dragged obstacle.
-    let drag = drag_scene();
-    let frames = drag_frames(&drag, 120);
-    let full = PlanOptions {
-        graph: GraphMode::Full,
-        ..Default::default()
-    };
-    let mut planner = Planner::default();
-    black_box(planner.plan(&drag, &full));
-    let (mut cached_ms, mut full_ms, mut kinds) = (Vec::new(), Vec::new(), [0usize; 4]);
-    for f in &frames {
-        let t = Instant::now();
-        let p = planner.plan(f, &full);
-        cached_ms.push(t.elapsed().as_secs_f64() * 1000.0);
-        kinds[planner.visibility.last_build as usize] += 1;
-        let t = Instant::now();
-        let q = plan_with(f, &full);
-        full_ms.push(t.elapsed().as_secs_f64() * 1000.0);
-        assert_eq!(p.length, q.length, "cached and full plans differ");
-    }
-    let n = plan(&drag).nodes.len();
-    println!("\n### Planner (native): dragging a vertex of a 1,000-vertex banded scene\n");
-    println!("The browser benchmark's drag ({n} nodes once banded), 120 frames; every frame re-plans. Cached builds per frame: {} full, {} unchanged, {} new base, {} reused.\n", kinds[CachedBuild::Full as usize], kinds[CachedBuild::Unchanged as usize], kinds[CachedBuild::NewBase as usize], kinds[CachedBuild::Reused as usize]);
-    println!("| plan per frame | p50 ms | p95 ms | max ms |");
-    println!("|---|---:|---:|---:|");
-    for (name, v) in [("cached (the app)", &cached_ms), ("full rebuild", &full_ms)] {
-        println!(
-            "| {name} | {:.2} | {:.2} | {:.2} |",
-            quantile(v, 0.5),
-            quantile(v, 0.95),
-            quantile(v, 1.0)
-        );
-    }
-
-    println!("\n### Planner (native): concave maps (issue #16: under 2 s)\n");
-    println!("Whole plans as `turnpath plan` makes them (the query graph); margin 0.\n");
-    println!(
-        "| scene | nodes | passes | length | plan ms wall (median of 5) | plan ms CPU (mean) |"
-    );
-    println!("|---|---:|---:|---:|---:|---:|");
-    for (name, _, s) in &concave {
-        let p = plan(s);
-        let cpu0 = cpu_ms();
-        let total = median_ms(5, || {
-            black_box(plan(s));
-        });
-        let cpu = match (cpu0, cpu_ms()) {
-            (Some(a), Some(b)) => format!("{:.0}", (b - a) / 5.0),
-            _ => "—".to_string(),
-        };
-        println!(
-            "| {name} | {} | {} | {:.3} | {total:.0} | {cpu} |",
-            p.nodes.len(),
-            p.expanded,
-            p.length
-        );
-    }
+    drag_table();
+    concave_table(&concave);
 
     println!("\n### Planner (native): whole plan on disjoint convex 10-gons\n");
     println!("| vertices | nodes | visible edges | plan ms wall (median) | plan ms CPU (mean) | visibility ms | grid work ÷ n² log₂ n | rotational sweep alone ms | naive O(n³) build ms | paper detection-point build ms | naive ÷ plan | paper ÷ plan |");
