@@ -1,6 +1,10 @@
 //! SVG drawings as maps (issue 15, item 7): an Inkscape file and a draw.io export open as
 //! scenes, transforms applied, curves refused naming the element; the CLI reads them too.
 
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "common/cli.rs"]
+mod common_cli;
+
 use turnpath::geom::{pt, Point};
 use turnpath::plan::plan;
 use turnpath::scene::svg::import_svg;
@@ -152,19 +156,7 @@ fn open_shapes_are_obstacles_when_filled_and_lines_when_not() {
 
 #[cfg(not(target_arch = "wasm32"))]
 mod cli {
-    use std::process::Command;
-
-    fn run(args: &[&str]) -> (i32, String, String) {
-        let out = Command::new(env!("CARGO_BIN_EXE_turnpath"))
-            .args(args)
-            .output()
-            .unwrap();
-        (
-            out.status.code().unwrap_or(-1),
-            String::from_utf8_lossy(&out.stdout).into_owned(),
-            String::from_utf8_lossy(&out.stderr).into_owned(),
-        )
-    }
+    use super::common_cli::run;
 
     const MAP: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/inkscape_map.svg");
 

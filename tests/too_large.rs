@@ -5,6 +5,10 @@
 //! small room map reaches it at a cap of 0: the plan, its JSON (what `plan_json` returns
 //! to the app) and the CLI are tested on it.
 
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "common/cli.rs"]
+mod common_cli;
+
 use turnpath::plan::{plan_with, GraphMode, PlanOptions};
 use turnpath::scene::Scene;
 
@@ -69,19 +73,8 @@ fn a_simple_polygon_is_swept_past_the_cap_not_stopped() {
 #[cfg(not(target_arch = "wasm32"))]
 mod cli {
     use super::*;
-    use std::process::Command;
 
-    fn run(args: &[&str]) -> (i32, String, String) {
-        let out = Command::new(env!("CARGO_BIN_EXE_turnpath"))
-            .args(args)
-            .output()
-            .unwrap();
-        (
-            out.status.code().unwrap_or(-1),
-            String::from_utf8_lossy(&out.stdout).into_owned(),
-            String::from_utf8_lossy(&out.stderr).into_owned(),
-        )
-    }
+    use super::common_cli::run;
 
     fn room_file() -> (std::path::PathBuf, String) {
         let d = std::env::temp_dir().join(format!("turnpath-too-large-{}", std::process::id()));

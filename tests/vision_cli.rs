@@ -1,8 +1,10 @@
 //! The `detect` and `scene` subcommands end to end (native only: they read files).
 #![cfg(not(target_arch = "wasm32"))]
 
+#[path = "common/cli.rs"]
+mod common_cli;
+
 use std::path::PathBuf;
-use std::process::Command;
 
 use turnpath::geom::pt;
 use turnpath::raster::{render_polygons, DARK, WHITE};
@@ -21,17 +23,7 @@ fn square_png(name: &str) -> PathBuf {
     path
 }
 
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_turnpath"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use common_cli::run;
 
 #[test]
 fn detect_prints_the_json() {
