@@ -466,6 +466,35 @@ fn concave_shapes_touching_at_a_point_act_as_one() {
 }
 
 #[test]
+fn four_l_shapes_touching_at_corners_are_one_wall() {
+    // Found by touching_concave_shapes_match_the_oracle: four L shapes touching at (10, 30),
+    // (20, 25) and (30, 30) wall the start's pocket off from the goal, so the path goes round
+    // the left one's foot. The oracle had a shorter "path" (56.44 against 61.99) along
+    // (29.99999, 30)–(10, 20), straight through the lower right L: that segment passes
+    // within rounding distance of a pinch cut's vertex, and its one rounded midpoint landed
+    // on that vertex's edge, so the piece was taken as boundary.
+    let j = r#"{"version":1,"width":50,"height":50,"start":[18.36038772970849,29.495195127407857],"goal":[0,0],"obstacles":[[[0,30],[10,30],[10,35],[5,35],[5,40],[0,40]],[[30,30],[20,30],[20,25],[25,25],[25,20],[30,20]],[[10,20],[20,20],[20,25],[15,25],[15,30],[10,30]],[[30,40],[30,30],[35,30],[35,35],[40,35],[40,40]]],"convexify":false,"margin":0}"#;
+    let s = Scene::from_json(j).unwrap();
+    let p = check_plan(&s);
+    assert_eq!(*p.obstacle_sources, vec![vec![0, 1, 2, 3]]);
+    // Down out of the pocket, round (5, 40) and (0, 40), and up the left edge.
+    let want = (pt(5.0, 40.0) - s.start).norm() + 5.0 + 40.0;
+    assert!(
+        (oracle_length(&p) - want).abs() < 1e-9,
+        "{}",
+        oracle_length(&p)
+    );
+    assert!((p.length - want).abs() < 1e-9, "{}", p.length);
+    let near = *p
+        .nodes
+        .iter()
+        .find(|q| q.y == 30.0 && q.x > 29.9 && q.x < 30.0)
+        .expect("the pinch cut's vertex on the lower right L's edge y = 30");
+    assert!(inside(pt(25.0, 27.5), &p.inflated[0]));
+    assert!(oracle_blocked(near, pt(10.0, 20.0), &p.inflated));
+}
+
+#[test]
 fn concave_bands_that_touch_or_overlap_act_as_one() {
     // Two L shapes 2 apart (facing edges x = 4 and x = 6): margin 1 makes their bands
     // touch along x = 5, margin 1.5 makes them overlap; either way the gap is closed.

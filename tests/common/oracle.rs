@@ -6,7 +6,9 @@
 // Each test file uses part of it.
 #![allow(dead_code)]
 
-use turnpath::geom::{dist_segment_segment, orient, winding_number, Orientation, Point, Polygon};
+use turnpath::geom::{
+    dist_point_segment, dist_segment_segment, orient, winding_number, Orientation, Point, Polygon,
+};
 use turnpath::plan::{plan, plan_with, GraphMode, Plan, PlanOptions};
 use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
 
@@ -64,12 +66,33 @@ pub fn oracle_blocked(a: Point, b: Point, polys: &[Polygon]) -> bool {
         ts.sort_by(f64::total_cmp);
         for w in ts.windows(2) {
             let on_edge = along.iter().any(|&(lo, hi)| lo <= w[0] && w[1] <= hi);
-            if w[1] > w[0] && !on_edge && inside(a + (b - a) * ((w[0] + w[1]) / 2.0), poly) {
+            if w[1] > w[0] && !on_edge && inside(piece_sample(a, b, w[0], w[1], poly), poly) {
                 return true;
             }
         }
     }
     false
+}
+
+/// A point of the piece t0..t1 of a–b to decide it by: with no crossing and no vertex
+/// inside the piece, all of it is inside or all outside, but a rounded sample where the
+/// piece passes within rounding distance of a vertex (a pinch cut's 1e-6 triangle) can
+/// land on the boundary or across it. So of several samples, the one farthest from the
+/// boundary.
+pub fn piece_sample(a: Point, b: Point, t0: f64, t1: f64, poly: &[Point]) -> Point {
+    let n = poly.len();
+    let clearance = |p: Point| {
+        (0..n)
+            .map(|i| dist_point_segment(p, poly[i], poly[(i + 1) % n]))
+            .fold(f64::INFINITY, f64::min)
+    };
+    [0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875]
+        .iter()
+        .map(|f| a + (b - a) * (t0 + (t1 - t0) * f))
+        .map(|p| (clearance(p), p))
+        .max_by(|x, y| x.0.total_cmp(&y.0))
+        .map(|(_, p)| p)
+        .expect("samples")
 }
 
 /// Shortest path length over the full visibility graph of the plan's nodes and banded
