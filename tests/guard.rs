@@ -1,7 +1,8 @@
 //! The standing guard: random small scenes (convex and star polygons, integer and float
 //! coordinates, overlapping, starts and goals on the obstacles' vertices and edges)
-//! planned without `convexify` and compared with an O(n³) oracle written here over the
-//! *original* polygons, not the planner's merged outlines: a point is blocked iff it is
+//! planned without `convexify` and compared with an O(n³) oracle over the *original*
+//! polygons, not the planner's merged outlines (its Dijkstra here, its segment test that
+//! of tests/common/oracle.rs): a point is blocked iff it is
 //! strictly inside some obstacle, a segment iff it passes through some obstacle's
 //! interior. (For overlapping polygons in general position that is exactly "the interior
 //! of their union"; polygons that only touch are the planner tests' concern.)
@@ -9,53 +10,16 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use turnpath::geom::{orient, pt, winding_number, Orientation, Point, Polygon};
+use turnpath::geom::{pt, Point, Polygon};
 use turnpath::plan::plan;
 use turnpath::scene::Scene;
 
-fn on_seg(p: Point, a: Point, b: Point) -> bool {
-    orient(a, b, p) == Orientation::Collinear
-        && p.x >= a.x.min(b.x)
-        && p.x <= a.x.max(b.x)
-        && p.y >= a.y.min(b.y)
-        && p.y <= a.y.max(b.y)
-}
-
-fn strictly_inside(p: Point, poly: &[Point]) -> bool {
-    let n = poly.len();
-    !(0..n).any(|i| on_seg(p, poly[i], poly[(i + 1) % n])) && winding_number(p, poly) != 0
-}
-
-/// The open segment a–b meets the interior of `poly` (exact predicates; the midpoints of
-/// the pieces between the vertices on the segment are rounded, as in the planner tests).
-fn enters(a: Point, b: Point, poly: &[Point]) -> bool {
-    let n = poly.len();
-    let t_of = |c: Point| (c - a).dot(&(b - a)) / (b - a).norm_squared();
-    let mut ts = vec![0.0, 1.0];
-    let mut along = Vec::new();
-    for i in 0..n {
-        let (c, d) = (poly[i], poly[(i + 1) % n]);
-        let (o1, o2) = (orient(a, b, c), orient(a, b, d));
-        let (o3, o4) = (orient(c, d, a), orient(c, d, b));
-        let none_zero = [o1, o2, o3, o4]
-            .iter()
-            .all(|&o| o != Orientation::Collinear);
-        if none_zero && o1 != o2 && o3 != o4 {
-            return true;
-        }
-        if on_seg(c, a, b) {
-            ts.push(t_of(c));
-        }
-        if o1 == Orientation::Collinear && o2 == Orientation::Collinear {
-            along.push((t_of(c).min(t_of(d)), t_of(c).max(t_of(d))));
-        }
-    }
-    ts.sort_by(f64::total_cmp);
-    ts.windows(2).any(|w| {
-        let on_edge = along.iter().any(|&(lo, hi)| lo <= w[0] && w[1] <= hi);
-        w[1] > w[0] && !on_edge && strictly_inside(a + (b - a) * ((w[0] + w[1]) / 2.0), poly)
-    })
-}
+// The planner tests' segment and point tests (exact predicates; a piece of segment between
+// the vertices on it is decided at a rounded sample point), applied here to the original
+// polygons.
+#[path = "common/oracle.rs"]
+mod oracle;
+use oracle::{inside as strictly_inside, on_seg, oracle_blocked};
 
 /// Shortest start → goal length over the original polygons (∞: no path), by dense
 /// Dijkstra over start, goal and every vertex not strictly inside an obstacle.
@@ -78,7 +42,7 @@ fn oracle(start: Point, goal: Point, polys: &[Polygon]) -> f64 {
         done[u] = true;
         for v in 0..k {
             let (a, b) = (nodes[u], nodes[v]);
-            if done[v] || (a != b && polys.iter().any(|q| enters(a, b, q))) {
+            if done[v] || oracle_blocked(a, b, polys) {
                 continue;
             }
             dist[v] = dist[v].min(dist[u] + (b - a).norm());
@@ -140,6 +104,7 @@ fn start_on_the_outline_of_two_overlapping_triangles() {
 mod props {
     use super::*;
     use proptest::prelude::*;
+    use turnpath::geom::{orient, Orientation};
 
     /// A convex n-gon or an n-pointed star around (cx, cy), coordinates rounded to
     /// integers or kept as floats.
