@@ -9,9 +9,15 @@
 //! ([`LazyGraph::set_ends`]): a new query on a static map costs two passes (from the
 //! start and from the goal) plus the search over what is already known.
 //!
+//! On convex obstacles a node's pass is local: it visits the polygons outward, ring by
+//! ring of grid cells, and stops once every direction is shadowed by polygons wholly
+//! nearer than what is left (`grid.rs`, directions as pseudo-angles in `angles.rs`), so
+//! in a dense scene it costs the node's neighbourhood, not the whole map. The concave
+//! pass still looks at every node.
+//!
 //! Work is counted as in the full build; past an O(n² log n) budget
-//! ([`LAZY_WORK_PER_N2_LOG_N`], [`LazyGraph::over_budget`]) the caller falls back to the full build, whose
-//! rotational sweep bounds the worst case.
+//! ([`LAZY_WORK_PER_N2_LOG_N`], [`LazyGraph::over_budget`]) the caller falls back to the
+//! full build, whose rotational sweep bounds the worst case.
 
 use super::*;
 
