@@ -610,7 +610,7 @@ impl Plan {
                 arcs: s.arcs.len(),
                 infeasible: s.infeasible.iter().map(|c| c.reason.as_str()).collect(),
             }),
-            why: self.why.as_ref().map(|w| w.to_value()),
+            why: self.why.as_ref(),
             timing_ms: t.map(|t| TimingJson {
                 total: Num(t.total),
                 obstacles: Num(t.obstacles),
@@ -639,7 +639,7 @@ struct PlanJson<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     smooth: Option<SmoothJson<'a>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    why: Option<serde_json::Value>,
+    why: Option<&'a crate::why::Why>,
     #[serde(skip_serializing_if = "Option::is_none")]
     timing_ms: Option<TimingJson>,
 }

@@ -58,27 +58,27 @@ impl Serialize for WhyKind {
 }
 
 /// The diagnosis of a plan with no path; its JSON form is the derived one (see
-/// [`Why::to_json`]).
+/// [`Why::to_json`]), fields in name order.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Why {
-    /// What blocks the way.
-    pub kind: WhyKind,
     /// The end the diagnosis is about (`"start"` or `"goal"`); `None` for a closed door.
     pub end: Option<&'static str>,
-    /// Scene obstacles to highlight: the one an end is in (or nearest to, in its band),
-    /// the ones either side of a closed door, the wall around an end's room.
-    pub obstacles: Vec<usize>,
-    /// Whether the map's edge is one side of the closed door (or the wall an end is near).
-    pub map_edge: bool,
-    /// The point to mark: the end, or the middle of the closed door (`[x, y]` in JSON).
-    #[serde(serialize_with = "xy")]
-    pub point: Point,
     /// The closed door's width in pixels (door_closed only).
     pub gap: Option<f64>,
     /// The end lies in the band only, not in the obstacle itself (inside, off_map).
     pub in_band: bool,
+    /// What blocks the way.
+    pub kind: WhyKind,
+    /// Whether the map's edge is one side of the closed door (or the wall an end is near).
+    pub map_edge: bool,
     /// One line naming what blocks the way.
     pub message: String,
+    /// Scene obstacles to highlight: the one an end is in (or nearest to, in its band),
+    /// the ones either side of a closed door, the wall around an end's room.
+    pub obstacles: Vec<usize>,
+    /// The point to mark: the end, or the middle of the closed door (`[x, y]` in JSON).
+    #[serde(serialize_with = "xy")]
+    pub point: Point,
     /// The change that would make a path, in words.
     pub suggestion: String,
 }
@@ -87,15 +87,9 @@ impl Why {
     /// `{"end":…,"gap":w|null,"in_band":…,"kind":…,"map_edge":…,"message":…,
     /// "obstacles":[…],"point":[x,y],"suggestion":…}`: the fields above, keys sorted.
     pub fn to_json(&self) -> String {
-        // Through the JSON value, whose keys are sorted, so this text is the same as the
-        // plan JSON's embedded `why`.
-        self.to_value().to_string()
-    }
-
-    /// [`Why::to_json`] as a JSON value (the plan's JSON embeds it).
-    pub fn to_value(&self) -> serde_json::Value {
         // Numbers, strings and lists: serialising cannot fail (a non-finite gap is null).
-        serde_json::to_value(self).unwrap_or_default()
+        // The plan's JSON embeds the same derived form.
+        serde_json::to_string(self).unwrap_or_default()
     }
 }
 

@@ -263,15 +263,62 @@ impl DetectOptions {
     /// "threshold":{"min":0,"max":255,"default":"otsu"},"obstacles":{"default":"dark"}}`.
     pub fn limits_json() -> String {
         let d = DetectOptions::default();
-        serde_json::json!({
-            "k": {"min": Self::K_MIN, "max": Self::K_MAX, "default": d.k},
-            "c": {"min": 0, "minExclusive": true, "max": Self::C_MAX, "default": d.c},
-            "radius": {"min": Self::RADIUS_MIN, "max": Self::RADIUS_MAX, "default": d.radius},
-            "tb": {"min": 0, "max": Self::TB_MAX, "default": d.tb},
-            "threshold": {"min": 0, "max": 255, "default": "otsu"},
-            "obstacles": {"default": match d.polarity { Polarity::Dark => "dark", Polarity::Light => "light" }},
-            "simplify": {"min": 0, "max": SIMPLIFY_PX_MAX, "default": d.simplify},
-        })
-        .to_string()
+        let limits = Limits {
+            k: Limit::new(Self::K_MIN, Self::K_MAX, d.k),
+            c: Limit {
+                min_exclusive: true,
+                ..Limit::new(0.0, Self::C_MAX, d.c)
+            },
+            radius: Limit::new(Self::RADIUS_MIN, Self::RADIUS_MAX, d.radius),
+            tb: Limit::new(0, Self::TB_MAX, d.tb),
+            threshold: Limit::new(0, 255, "otsu"),
+            obstacles: Limit {
+                min: None,
+                min_exclusive: false,
+                max: None,
+                default: match d.polarity {
+                    Polarity::Dark => "dark",
+                    Polarity::Light => "light",
+                },
+            },
+            simplify: Limit::new(0.0, SIMPLIFY_PX_MAX, d.simplify),
+        };
+        // Plain structs of numbers and strings: serialising cannot fail.
+        serde_json::to_string(&limits).unwrap_or_default()
     }
+}
+
+/// One setting's range and default in [`DetectOptions::limits_json`].
+#[derive(serde::Serialize)]
+struct Limit<N, D> {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    min: Option<N>,
+    #[serde(rename = "minExclusive", skip_serializing_if = "std::ops::Not::not")]
+    min_exclusive: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    max: Option<N>,
+    default: D,
+}
+
+impl<N, D> Limit<N, D> {
+    fn new(min: N, max: N, default: D) -> Limit<N, D> {
+        Limit {
+            min: Some(min),
+            min_exclusive: false,
+            max: Some(max),
+            default,
+        }
+    }
+}
+
+/// [`DetectOptions::limits_json`]'s object, one [`Limit`] per setting.
+#[derive(serde::Serialize)]
+struct Limits {
+    k: Limit<usize, usize>,
+    c: Limit<f64, f64>,
+    radius: Limit<usize, usize>,
+    tb: Limit<usize, Option<usize>>,
+    threshold: Limit<u8, &'static str>,
+    obstacles: Limit<u8, &'static str>,
+    simplify: Limit<f64, f64>,
 }

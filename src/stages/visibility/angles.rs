@@ -61,7 +61,7 @@ pub(super) fn push(out: &mut Vec<(f64, f64)>, lo: f64, hi: f64) {
 
 /// Sort and merge intervals that overlap by more than the guard.
 pub(super) fn merge(v: &mut Vec<(f64, f64)>) {
-    v.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
+    v.sort_by(|x, y| x.0.total_cmp(&y.0));
     let mut w = 0;
     for i in 0..v.len() {
         let (a, b) = v[i];
