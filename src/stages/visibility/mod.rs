@@ -34,13 +34,7 @@
 //! the vertices on the ray taken nearest first), for simple polygons; a band holding an
 //! enclosed room is joined to it by crossing bridge edges, and stays on the grid build.
 //!
-//! Files: `mod.rs` (nodes, the obstacle index, the entry points), `grid.rs` (the exact
-//! convex grid build, and the on-demand pass that visits outward), `angles.rs` (directions
-//! as pseudo-angles for the occlusion shortcuts), `sweep.rs` (Lee's sweep for convex
-//! obstacles), `concave.rs` (the concave builds), `edges.rs` (the concave edge index),
-//! `lazy.rs` (the graph one node at a time), `cache.rs` (live-drag reuse), `reference.rs`
-//! (the paper's build and the naive O(n³) oracle), `explain.rs` (why a segment is
-//! forbidden, for teaching).
+//! Files: the README's layout table names each file of this folder and what it holds.
 //!
 //! Live editing: [`VisibilityCache::build`] keeps the graph of everything but what is
 //! being dragged and rebuilds only the moving items' nodes (see [`VisibilityCache`]).
