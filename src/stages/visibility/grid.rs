@@ -28,6 +28,8 @@ pub(super) struct NodeScratch {
     /// The outward visit's covered directions and its occluders not yet near enough.
     pub(super) covered: Vec<(f64, f64)>,
     pub(super) pending: Vec<(f64, f64, f64)>,
+    /// The outward visit's covered directions with the ones leaving the box added.
+    pub(super) probe: Vec<(f64, f64)>,
 }
 
 /// Each ring of occluders reaches this many times farther than the one before it.
@@ -154,6 +156,7 @@ pub(super) fn edges_from_node(
         rings,
         covered: dirs,
         pending,
+        probe,
     } = s;
     let pu = g.nodes[u];
     let own = g.node_polygon[u];
@@ -221,9 +224,8 @@ pub(super) fn edges_from_node(
             }
         }
         Targets::All => {
-            index.work += near.len() as u64;
             own_wedges(pu, nb, dirs);
-            visit_outward(index, pu, own_poly, dirs, pending, scan);
+            visit_outward(index, pu, own_poly, (dirs, pending, probe), scan);
         }
     }
     index.work += scanned as u64;
@@ -480,6 +482,14 @@ fn own_wedges(pu: Point, nb: Option<(Point, Point)>, out: &mut Vec<(f64, f64)>) 
     merge_intervals(out);
 }
 
+/// The outward visit's buffers: covered directions (the node's own wedges on entry),
+/// shadows not yet in force, and the covered directions with the box's exits added.
+type OutwardScratch<'a> = (
+    &'a mut Vec<(f64, f64)>,
+    &'a mut Vec<(f64, f64, f64)>,
+    &'a mut Vec<(f64, f64)>,
+);
+
 /// Visit the polygons around `pu` by rings of grid cells, nearest first, and stop once
 /// every direction is covered: by `covered_dirs` (its own wedges on entry), by the
 /// shadows of visited polygons lying wholly nearer than anything not yet visited, or by
@@ -494,8 +504,7 @@ fn visit_outward(
     index: &mut ObstacleIndex,
     pu: Point,
     own_poly: usize,
-    covered_dirs: &mut Vec<(f64, f64)>,
-    pending: &mut Vec<(f64, f64, f64)>,
+    (covered_dirs, pending, probe): OutwardScratch,
     mut visit: impl FnMut(&ObstacleIndex, usize, Shadows) -> Option<(f64, f64, f64)>,
 ) {
     if index.nx == 0 {
@@ -513,7 +522,6 @@ fn visit_outward(
         o.y.min(pu.y),
         (o.y + ny as f64 * cell).max(pu.y),
     ];
-    let mut probe: Vec<(f64, f64)> = Vec::new();
     for ring in 0..=last {
         let reach = (ring as f64 - 1.0 - 1e-6).max(0.0) * cell;
         if ring >= 2 {
@@ -532,9 +540,9 @@ fn visit_outward(
             }
             probe.clear();
             probe.extend_from_slice(covered_dirs);
-            exit_directions(pu, bounds, reach, &mut probe);
-            merge_intervals(&mut probe);
-            if angles::full_circle(&probe) {
+            exit_directions(pu, bounds, reach, probe);
+            merge_intervals(probe);
+            if angles::full_circle(probe) {
                 return;
             }
         }
