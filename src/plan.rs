@@ -11,7 +11,7 @@
 //! assert!((p.length - 2.0 * (17f64).sqrt() - 2.0).abs() < 1e-12);
 //! ```
 
-use crate::geom::{Bbox, Point, Polygon};
+use crate::geom::{orient, Bbox, Orientation, Point, Polygon};
 use crate::scene::json::Num;
 use crate::scene::{Scene, SearchMethod, VisibilityMethod};
 use crate::stages::obstacles::{build_obstacles_with_holes, Obstacles};
@@ -399,6 +399,26 @@ fn world_box(scene: &Scene, margin: f64) -> Option<Bbox> {
     })
 }
 
+/// The path's nodes without those it passes straight through (exactly collinear, between
+/// their neighbours): the same polyline. A search may tie between a straight edge and the
+/// same line through a node on it, such as a room bridge's end on a wall (not a corner).
+fn without_straight_bends(path: Vec<u32>, nodes: &[Point]) -> Vec<u32> {
+    if path.len() < 3 {
+        return path;
+    }
+    let mut out: Vec<u32> = Vec::with_capacity(path.len());
+    for (k, &i) in path.iter().enumerate() {
+        if let (Some(&u), Some(&w)) = (out.last(), path.get(k + 1)) {
+            let (a, v, b) = (nodes[u as usize], nodes[i as usize], nodes[w as usize]);
+            if orient(a, v, b) == Orientation::Collinear && (v - a).dot(&(b - v)) > 0.0 {
+                continue;
+            }
+        }
+        out.push(i);
+    }
+    out
+}
+
 /// The plan from the obstacles, the graph and the search's result.
 fn finish_plan(
     scene: &Scene,
@@ -421,6 +441,8 @@ fn finish_plan(
         result
     };
     let reachable = result.reachable();
+    let mut result = result;
+    result.path_nodes = without_straight_bends(result.path_nodes, &graph.nodes);
     let path: Vec<Point> = result
         .path_nodes
         .iter()

@@ -380,3 +380,35 @@ fn a_closed_room_stays_closed_when_simplified() {
     let mut t = Tally::default();
     check_pair(&o, &b, w, h, [3.5, 3.5], [10.5, 11.5], &mut t);
 }
+
+/// Found by `random_room_maps_match_the_oracle` (21 × 18, seed 17371167169311497566): the
+/// path ran along the wall under the room x 12..14, y 2..10 and through its bridge's two
+/// ends there ([12, 11] → [13.19891…, 11] → [14, 11]): the same line, but a turning point
+/// that is no pixel corner. A path passes straight through no node.
+#[test]
+fn a_path_along_a_room_bridge_has_pixel_corner_turns() {
+    let (b, w, h) = grid(&[
+        "#..#####...##########",
+        "#..#####...####.#####",
+        "##......##..##.#..#..",
+        "##........#.#.##..###",
+        "##.........###.......",
+        "##..........##.......",
+        "##........#..#.......",
+        "##........##.#.......",
+        "##........####.......",
+        "##..###...##.#.......",
+        "....##......##.......",
+        "....###..............",
+        "##########.#..#####..",
+        "..########.#..#####..",
+        ".....................",
+        ".....................",
+        "##.....##............",
+        "##.....##...##.......",
+    ]);
+    let o = Oracle::new(&b, w, h, Pinch::Closed);
+    let mut t = Tally::default();
+    check_pair(&o, &b, w, h, [6.5, 5.5], [18.5, 6.5], &mut t);
+    assert_eq!(t.reachable, 1);
+}
