@@ -351,8 +351,8 @@ impl Planner {
         };
         let nodes = lazy.nodes().to_vec();
         let faces = obs.faces(&nodes, lazy.owners());
-        let result = astar(&nodes, |u, out| {
-            lazy.neighbours(u, out);
+        let result = astar(&nodes, |u, from, out| {
+            lazy.neighbours(u, from, out);
             if !faces.is_empty() {
                 out.retain(|&v| faces[v as usize] == faces[u]);
             }

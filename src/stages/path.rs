@@ -320,9 +320,11 @@ fn finish(
 }
 
 /// A* from node 0 to node k − 1 (k = `nodes.len()`) with the straight-line heuristic,
-/// asking `neighbours(u, out)` for a node's neighbours only when it is expanded (the
-/// on-demand visibility graph of [`crate::stages::visibility::LazyGraph`]). `neighbours`
-/// returns false to give up (the caller's work budget ran out): then `None`.
+/// asking `neighbours(u, from, out)` for a node's neighbours only when it is expanded (the
+/// on-demand visibility graph of [`crate::stages::visibility::LazyGraph`]); `from` is the
+/// node u's cost comes through (`None` for the start), so the graph may leave out the
+/// successors no shortest path through u takes (the taut rule). `neighbours` returns
+/// false to give up (the caller's work budget ran out): then `None`.
 ///
 /// The heuristic is consistent, so the length equals Dijkstra's on the same graph; a
 /// node whose cost still drops after it was expanded (float rounding in the heuristic)
@@ -335,13 +337,13 @@ fn finish(
 /// // A square's corners: 0 → 3 the long way round, the diagonal 0–2 is missing.
 /// let nodes = [pt(0.0, 0.0), pt(1.0, 0.0), pt(1.0, 1.0), pt(0.0, 1.0)];
 /// let adj: [&[u32]; 4] = [&[1, 3], &[0, 2], &[1, 3], &[0, 2]];
-/// let r = astar(&nodes, |u, out| { out.extend_from_slice(adj[u]); true }).unwrap();
+/// let r = astar(&nodes, |u, _from, out| { out.extend_from_slice(adj[u]); true }).unwrap();
 /// assert_eq!(r.path_nodes, vec![0, 3]);
 /// assert_eq!(r.length, 1.0);
 /// ```
 pub fn astar(
     nodes: &[crate::geom::Point],
-    mut neighbours: impl FnMut(usize, &mut Vec<u32>) -> bool,
+    mut neighbours: impl FnMut(usize, Option<usize>, &mut Vec<u32>) -> bool,
 ) -> Option<SearchResult> {
     let k = nodes.len();
     let mut labels = initial_labels(k);
@@ -367,7 +369,7 @@ pub fn astar(
         if u == k - 1 {
             break;
         }
-        if !neighbours(u, &mut out) {
+        if !neighbours(u, labels[u].source.map(|s| s as usize), &mut out) {
             return None;
         }
         for &v in &out {

@@ -28,7 +28,7 @@ pub(super) fn build_exact_general(
     index.work = 0;
     let cap = WorkBudget::new(k, max_work);
     for u in 0..k {
-        general_edges_from_node(g, index, inflated, u, u + 1);
+        general_edges_from_node(g, index, u, u + 1, None);
         g.grid_work = budget.fraction(index.work);
         let over_cap = index.work > cap.limit;
         if !over_cap && index.work <= budget.limit {
@@ -58,9 +58,9 @@ pub(super) fn build_exact_general(
 pub(super) fn general_edges_from_node(
     g: &mut VisibilityGraph,
     index: &mut ObstacleIndex,
-    _inflated: &[Polygon],
     u: usize,
     first: usize,
+    from: Option<Point>,
 ) {
     let k = g.nodes.len();
     if g.blocked[u] {
@@ -82,6 +82,11 @@ pub(super) fn general_edges_from_node(
     // An on-demand pass from a corner leaves out the start and the goal: their own passes
     // find those edges (and their long segments are the costly ones).
     let corner_on_demand = on_demand && u != 0 && u != k - 1;
+    // The taut rule (a search reached u from `from`): successors on one side only.
+    let taut_rule = match (from, cu) {
+        (Some(f), Some(c)) if f != pu => taut_side(f, pu, c.prev, c.next).map(|s| (f, s)),
+        _ => None,
+    };
     for v in first..k {
         if v == u || g.blocked[v] || (corner_on_demand && (v == 0 || v == k - 1)) {
             continue;
@@ -93,6 +98,7 @@ pub(super) fn general_edges_from_node(
         let pv = g.nodes[v];
         if cu.is_some_and(|c| !tangent_at(pu, pv, c.prev, c.next))
             || cv.is_some_and(|c| !tangent_at(pv, pu, c.prev, c.next))
+            || taut_rule.is_some_and(|(f, side)| !taut(f, pu, pv, side))
         {
             continue;
         }

@@ -11,6 +11,9 @@ pub(super) enum Targets {
     Later,
     /// Every other polygon, the start and the goal (a node whose edges are rebuilt alone).
     All,
+    /// As `All`, for a node a search reached from the given point: only the edges a
+    /// shortest path through it can take (the taut rule, [`taut_side`]).
+    From(Point),
 }
 
 /// Scratch buffers for [`edges_from_node`], reused across nodes.
@@ -169,13 +172,13 @@ pub(super) fn edges_from_node(
             let n = inflated[pi as usize].len();
             let f = first_node[pi as usize];
             for nv in [f + (vi as usize + 1) % n, f + (vi as usize + n - 1) % n] {
-                if (nv > u || targets == Targets::All) && !cands.contains(&(nv, usize::MAX)) {
+                if (nv > u || targets != Targets::Later) && !cands.contains(&(nv, usize::MAX)) {
                     cands.push((nv, usize::MAX));
                 }
             }
             match targets {
                 Targets::Later => pi as usize + 1,
-                Targets::All => 0,
+                Targets::All | Targets::From(_) => 0,
             }
         }
         None => 0,
@@ -189,7 +192,14 @@ pub(super) fn edges_from_node(
     let r0 = near_radius(index, inflated.len());
     // The outward visit filters candidates by the shadows nearer than them, finer than
     // the near occluders and rings the full build's linear scan uses.
-    let outward = targets == Targets::All;
+    let outward = targets != Targets::Later;
+    // The taut rule: from a node reached from `from`, only one side of the line.
+    let taut_rule = match (targets, nb) {
+        (Targets::From(from), Some((prev, next))) if from != pu => {
+            taut_side(from, pu, prev, next).map(|side| (from, side))
+        }
+        _ => None,
+    };
     occluders.clear();
     if !outward {
         near_occluders(index, pu, own_poly, r0, near, occluders);
@@ -223,8 +233,17 @@ pub(super) fn edges_from_node(
                 scan(index, qi, Shadows::default());
             }
         }
-        Targets::All => {
+        Targets::All | Targets::From(_) => {
             own_wedges(pu, nb, dirs);
+            if let Some((from, side)) = taut_rule {
+                // The other side's open half-turn holds no successor.
+                let (e, back) = (angles::pseudo(pu - from), angles::pseudo(from - pu));
+                match side {
+                    Orientation::CounterClockwise => angles::push(dirs, back, e),
+                    _ => angles::push(dirs, e, back),
+                }
+                merge_intervals(dirs);
+            }
             visit_outward(index, pu, own_poly, (dirs, pending, probe), scan);
         }
     }
@@ -240,7 +259,7 @@ pub(super) fn edges_from_node(
     if u != goal {
         cands.push((goal, usize::MAX));
     }
-    if targets == Targets::All && u != 0 {
+    if targets != Targets::Later && u != 0 {
         cands.push((0, usize::MAX));
     }
     for &(v, _) in cands.iter() {
@@ -248,6 +267,9 @@ pub(super) fn edges_from_node(
             continue;
         }
         let pv = g.nodes[v];
+        if taut_rule.is_some_and(|(from, side)| !taut(from, pu, pv, side)) {
+            continue;
+        }
         if let Some((prev, next)) = nb {
             if !tangent_at(pu, pv, prev, next) {
                 continue;

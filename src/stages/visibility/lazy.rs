@@ -15,6 +15,13 @@
 //! in a dense scene it costs the node's neighbourhood, not the whole map. The concave
 //! pass still looks at every node.
 //!
+//! The search says which node it reached a corner from, and the first pass from a corner
+//! looks only where a shortest path through it can go on: a path bends at a corner
+//! towards its obstacle (the taut rule, [`taut_side`]), so the half-plane on the other
+//! side of the line it came along holds no successor. That skips about half the
+//! directions and lets the outward visit stop sooner. A corner asked again from another
+//! node (a moved start changes some predecessors) gets a pass in every direction, kept.
+//!
 //! Work is counted as in the full build; past an O(n² log n) budget
 //! ([`LAZY_WORK_PER_N2_LOG_N`], [`LazyGraph::over_budget`]) the caller falls back to the
 //! full build, whose rotational sweep bounds the worst case.
@@ -34,7 +41,7 @@ pub struct LazyGraph {
     index: ObstacleIndex,
     inflated: Vec<Polygon>,
     /// Each corner's neighbours among the corners (start and goal left out), once asked.
-    corners: Vec<Option<Vec<u32>>>,
+    corners: Vec<Option<Known>>,
     /// The start's neighbours (the goal included) and whether each node sees the goal.
     from_start: Vec<u32>,
     sees_goal: Vec<bool>,
@@ -47,6 +54,16 @@ pub struct LazyGraph {
     /// How many of `graph.edges`, from the first, are sorted and each once (see
     /// [`Self::graph`]).
     sorted: usize,
+}
+
+/// A corner's neighbours as found so far.
+#[derive(Debug, Clone)]
+enum Known {
+    /// Every neighbour (the pass looked in all directions).
+    All(Vec<u32>),
+    /// Those a shortest path reaching the corner from this node can go on to (the taut
+    /// rule): enough while the search reaches it from there again.
+    From(u32, Vec<u32>),
 }
 
 /// Whether `p` lies outside the closed box `w` (exact comparisons).
@@ -115,6 +132,14 @@ impl LazyGraph {
             keep
         });
         self.sorted = kept;
+        // A corner's one-way pass from the start looked away from where the start was; it
+        // is no longer one from the start (the next ask looks everywhere, kept for good).
+        for known in self.corners.iter_mut() {
+            if let Some(Known::From(f @ 0, found)) = known {
+                *f = u32::MAX;
+                found.clear();
+            }
+        }
         self.index.work = 0;
         self.passes = 0;
         self.ends_passes();
@@ -124,28 +149,30 @@ impl LazyGraph {
     /// here, not in the corners' own passes, so corners need no update when the ends move).
     fn ends_passes(&mut self) {
         let k = self.graph.nodes.len();
-        self.from_start = self.pass(0);
+        self.from_start = self.pass(0, None);
         self.from_start.retain(|&v| v != 0);
         self.sees_goal.iter_mut().for_each(|s| *s = false);
-        for v in self.pass(k - 1) {
+        for v in self.pass(k - 1, None) {
             self.sees_goal[v as usize] = true;
         }
     }
 
-    /// The nodes joined to `u` by an edge, found by u's own pass.
-    fn pass(&mut self, u: usize) -> Vec<u32> {
+    /// The nodes joined to `u` by an edge, found by u's own pass: all of them, or with
+    /// `from` only those the taut rule lets a path from there go on to.
+    fn pass(&mut self, u: usize, from: Option<Point>) -> Vec<u32> {
         let before = self.graph.edges.len();
         if self.index.convex {
+            let targets = from.map_or(Targets::All, Targets::From);
             edges_from_node(
                 &mut self.graph,
                 &mut self.index,
                 &self.inflated,
                 u,
-                Targets::All,
+                targets,
                 &mut self.scratch,
             );
         } else {
-            general_edges_from_node(&mut self.graph, &mut self.index, &self.inflated, u, 0);
+            general_edges_from_node(&mut self.graph, &mut self.index, u, 0, from);
         }
         self.passes += 1;
         let u = u as u32;
@@ -176,8 +203,11 @@ impl LazyGraph {
     }
 
     /// The neighbours of node `u`, into `out` (cleared first); a corner's are found by
-    /// its pass the first time it is asked.
-    pub fn neighbours(&mut self, u: usize, out: &mut Vec<u32>) {
+    /// its pass the first time it is asked. With `from` (the node a search reached `u`
+    /// from, for good: A* expands each node once) only those a shortest path through `u`
+    /// can go on to (the taut rule); a corner asked again from elsewhere gets a pass in
+    /// every direction, kept from then on (a dragged start changes a few predecessors).
+    pub fn neighbours(&mut self, u: usize, from: Option<usize>, out: &mut Vec<u32>) {
         out.clear();
         let k = self.len();
         if u == 0 {
@@ -188,15 +218,56 @@ impl LazyGraph {
             out.extend((0..k as u32).filter(|&v| self.sees_goal[v as usize]));
             return;
         }
-        if self.corners[u].is_none() {
-            let mut found = self.pass(u);
+        let from_here = |known: &Option<Known>| match (known, from) {
+            (Some(Known::All(_)), _) => true,
+            (Some(Known::From(f, _)), Some(p)) => *f as usize == p,
+            _ => false,
+        };
+        if !from_here(&self.corners[u]) {
+            // A first pass from a predecessor looks one way; a second looks everywhere.
+            let via = from.filter(|_| self.corners[u].is_none());
+            let mut found = self.pass(u, via.map(|p| self.graph.nodes[p]));
             found.retain(|&v| v != 0 && v as usize != k - 1);
-            self.corners[u] = Some(found);
+            self.corners[u] = Some(match via {
+                Some(p) => Known::From(p as u32, found),
+                None => Known::All(found),
+            });
         }
-        out.extend_from_slice(self.corners[u].as_deref().unwrap_or_default());
+        match &self.corners[u] {
+            Some(Known::From(_, found)) => out.extend_from_slice(found),
+            Some(Known::All(found)) => match self.taut_from(u, from) {
+                Some((f, side)) => {
+                    let (nodes, pu) = (&self.graph.nodes, self.graph.nodes[u]);
+                    out.extend(
+                        found
+                            .iter()
+                            .filter(|&&v| taut(f, pu, nodes[v as usize], side)),
+                    );
+                }
+                None => out.extend_from_slice(found),
+            },
+            None => {}
+        }
         if self.sees_goal[u] {
             out.push(k as u32 - 1);
         }
+    }
+
+    /// The taut rule at corner `u` reached from node `from` (see [`taut_side`]).
+    fn taut_from(&self, u: usize, from: Option<usize>) -> Option<(Point, Orientation)> {
+        let (f, (pi, vi)) = (self.graph.nodes[from?], self.graph.node_polygon[u]?);
+        // The neighbours the passes use: the polygon's, or the concave corner table's.
+        let (prev, next) = if self.index.convex {
+            neighbours_of(&self.inflated, (pi, vi))
+        } else {
+            let c = self.index.edge_grid.corner(u - 1);
+            (c.prev, c.next)
+        };
+        let pu = self.graph.nodes[u];
+        (f != pu)
+            .then(|| taut_side(f, pu, prev, next))
+            .flatten()
+            .map(|s| (f, s))
     }
 
     /// Whether the passes so far spent more than the full build's O(n² log n) budget.

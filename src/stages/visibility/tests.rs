@@ -141,8 +141,8 @@ fn a_comb_is_answered_on_demand_with_the_full_graphs_length() {
     let want = crate::stages::path::dijkstra(k, &full.edges, &full.lengths, false).length;
     let mut lazy = LazyGraph::new(s, goal, std::slice::from_ref(&poly), false, None);
     let nodes = lazy.nodes().to_vec();
-    let got = crate::stages::path::astar(&nodes, |u, out| {
-        lazy.neighbours(u, out);
+    let got = crate::stages::path::astar(&nodes, |u, from, out| {
+        lazy.neighbours(u, from, out);
         !lazy.over_budget()
     })
     .expect("within the on-demand budget");
@@ -215,7 +215,7 @@ fn far_occluder_rings_keep_every_edge() {
     let mut lazy = LazyGraph::new(s, g, &obs, true, None);
     let mut out = Vec::new();
     for u in 0..lazy.len() {
-        lazy.neighbours(u, &mut out);
+        lazy.neighbours(u, None, &mut out);
     }
     assert_eq!(lazy.graph().edges, grid.edges);
 }
@@ -269,8 +269,74 @@ fn the_outward_pass_finds_the_full_graphs_edges() {
         let mut lazy = LazyGraph::new(s, g, &obs, true, None);
         let mut out = Vec::new();
         for u in 0..lazy.len() {
-            lazy.neighbours(u, &mut out);
+            lazy.neighbours(u, None, &mut out);
         }
         assert_eq!(lazy.graph().edges, full.edges);
     }
+}
+
+#[test]
+fn the_taut_rule_keeps_the_side_a_path_bends_to() {
+    // Corner (2, 0) of the square [0, 2]², reached from (−2, −1) (maths axes): the square
+    // lies to the left of that line, so a path bending at the corner turns left (on to
+    // (2, 2), say) or goes straight on; turning right is never shortest.
+    let (from, u) = (pt(-2.0, -1.0), pt(2.0, 0.0));
+    let side = taut_side(from, u, pt(0.0, 0.0), pt(2.0, 2.0)).expect("not along an edge");
+    assert_eq!(side, Orientation::CounterClockwise);
+    assert!(taut(from, u, pt(2.0, 2.0), side));
+    assert!(taut(from, u, pt(6.0, 1.0), side), "straight on");
+    assert!(!taut(from, u, pt(-6.0, -2.0), side), "straight back");
+    assert!(!taut(from, u, pt(5.0, -3.0), side));
+    // Along the edge line both neighbours may be on it: no side, no pruning.
+    assert_eq!(
+        taut_side(pt(-1.0, 0.0), u, pt(0.0, 0.0), pt(4.0, 0.0)),
+        None
+    );
+}
+
+#[test]
+fn a_one_way_pass_finds_the_taut_edges_of_the_full_pass() {
+    // Every corner, reached from every other node: the one-way pass keeps exactly the
+    // full pass's edges on the taut side.
+    let polys: Vec<Polygon> = (0..12)
+        .map(|i| {
+            let (cx, cy) = (10.0 + 17.0 * (i % 4) as f64, 10.0 + 15.0 * (i / 4) as f64);
+            (0..5)
+                .map(|k| {
+                    let a = 1.3 * k as f64 + 0.4 * i as f64;
+                    pt(cx + 5.0 * a.cos(), cy + 5.0 * a.sin())
+                })
+                .collect::<Polygon>()
+        })
+        .map(|p| crate::stages::obstacles::convexify_polygon(&p))
+        .collect();
+    let mut lazy = LazyGraph::new(pt(0.0, 0.0), pt(80.0, 50.0), &polys, true, None);
+    let k = lazy.len();
+    let (mut full, mut one_way, mut pruned) = (Vec::new(), Vec::new(), 0);
+    for u in 1..k - 1 {
+        for from in (0..k - 1).filter(|&f| f != u).step_by(7) {
+            let mut fresh = LazyGraph::new(pt(0.0, 0.0), pt(80.0, 50.0), &polys, true, None);
+            fresh.neighbours(u, Some(from), &mut one_way);
+            lazy.neighbours(u, None, &mut full);
+            let (pf, pu) = (lazy.nodes()[from], lazy.nodes()[u]);
+            let owner = lazy.owners()[u].unwrap();
+            let (prev, next) = neighbours_of(&polys, owner);
+            let mut want: Vec<u32> = match taut_side(pf, pu, prev, next) {
+                Some(side) => full
+                    .iter()
+                    .copied()
+                    .filter(|&v| taut(pf, pu, lazy.nodes()[v as usize], side))
+                    .collect(),
+                None => full.clone(),
+            };
+            // (Whether the goal is seen comes from the goal's own pass, not from this one.)
+            want.retain(|&v| v as usize != k - 1);
+            one_way.retain(|&v| v as usize != k - 1);
+            want.sort_unstable();
+            one_way.sort_unstable();
+            assert_eq!(one_way, want, "corner {u} from {from}");
+            pruned += full.iter().filter(|&&v| v as usize != k - 1).count() - want.len();
+        }
+    }
+    assert!(pruned > 0, "the rule pruned nothing");
 }
