@@ -521,22 +521,22 @@ mod tests {
     #[test]
     fn a_start_in_a_wall_by_a_simplified_corner_names_the_simplification() {
         use crate::scene::occupancy::mask_obstacles;
-        // A 12 × 9 room with 2-px walls and a 1-px notch into the top wall: the default
-        // simplification straightens the wall over the notch, so its free pixel (5, 1)
-        // is inside the wall.
+        // A 12 × 9 room with 2-px walls and a 2 × 1 bump under the top wall: the default
+        // simplification takes chords past the bump's lower corners, which give up most of
+        // the free pixels (4, 2) and (7, 2) beside it, their centres included.
         let (w, h) = (12, 9);
         let mut blocked = vec![0u8; w * h];
         for y in 0..h {
             for x in 0..w {
                 let wall = x < 2 || y < 2 || x >= w - 2 || y >= h - 2;
-                blocked[y * w + x] = (wall && !(x == 5 && y == 1)) as u8;
+                blocked[y * w + x] = (wall || (y == 2 && (x == 5 || x == 6))) as u8;
             }
         }
         let tol = crate::detect::SIMPLIFY_PX_DEFAULT;
         let json = mask_obstacles(&blocked, w, h, tol).scene_json(
             w,
             h,
-            pt(5.5, 1.5),
+            pt(4.5, 2.5),
             pt(6.5, 4.5),
             None,
             None,
@@ -558,7 +558,7 @@ mod tests {
         let exact = mask_obstacles(&blocked, w, h, 0.0).scene_json(
             w,
             h,
-            pt(5.5, 1.5),
+            pt(4.5, 2.5),
             pt(6.5, 4.5),
             None,
             None,

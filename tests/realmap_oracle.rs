@@ -412,3 +412,17 @@ fn a_path_along_a_room_bridge_has_pixel_corner_turns() {
     check_pair(&o, &b, w, h, [6.5, 5.5], [18.5, 6.5], &mut t);
     assert_eq!(t.reachable, 1);
 }
+
+/// Found by `random_room_maps_match_the_oracle` (18 × 34, seed 18352257543401212416): the
+/// default simplification gave up the one-pixel door at (2, 10) whole, so the path took
+/// the far corridor, 2.15% above the optimum. A chord never gives up a free pixel whole.
+#[test]
+fn a_one_pixel_door_stays_open_when_simplified() {
+    let (w, h, seed) = (18usize, 34usize, 18352257543401212416u64);
+    let b = room_map(w, h, seed, ORACLE_ROOMS);
+    assert_eq!(b[10 * w + 2], 0, "the door pixel");
+    let o = Oracle::new(&b, w, h, Pinch::Closed);
+    let mut t = Tally::default();
+    check_pair(&o, &b, w, h, [4.5, 4.5], [7.5, 28.5], &mut t);
+    assert_eq!(t.reachable, 1);
+}

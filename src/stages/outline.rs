@@ -15,8 +15,10 @@
 //! Simplification ([`simplify_outlines`]) replaces a run of corners by a chord when every
 //! skipped corner lies on the blocked side of the chord (or on it) within `tolerance` px,
 //! and the sliver between the chord and the pixel outline (the free area given up) holds
-//! no blocked pixel and no pixel another chord gave up. So every blocked pixel stays
-//! covered, walls never open, and simplified rings neither cross nor overlap.
+//! no blocked pixel, no pixel another chord gave up and no free pixel whole (only parts of
+//! the free pixels the chord crosses). So every blocked pixel stays covered, walls never
+//! open, simplified rings neither cross nor overlap, and no door or notch one pixel wide
+//! closes.
 //!
 //! ```
 //! use turnpath::stages::outline::trace_outlines;
@@ -341,8 +343,10 @@ impl Simplifier<'_> {
             self.sliver.push((y * w + x) as usize);
         }
         for (x, y) in candidates {
-            if inside(x, y) && centre_inside(x, y, &poly) {
-                self.sliver.push((y * w + x) as usize);
+            if inside(x, y) && centre_inside(x, y, &poly) && !crossed.contains(&(x, y)) {
+                // A free pixel wholly given up: a door or a notch would close, and a
+                // start or goal on that free pixel would end up inside the wall.
+                return false;
             }
         }
         if self
@@ -442,6 +446,23 @@ mod tests {
         assert!(o[0].outer.len() >= 2 * n);
         simplify_outlines(&mut o, &b, n, n, 1.0);
         assert!(o[0].outer.len() <= 6, "{:?}", o[0].outer);
+    }
+
+    #[test]
+    fn a_one_pixel_notch_stays_open() {
+        // A wall with a one-pixel notch (a door into nothing, a laser ray): a chord
+        // across its mouth would give the notch's pixel up whole. The pixel stays free.
+        let (b, w, h) = grid(&["......", "......", "##.###", "######"]);
+        let mut o = trace_outlines(&b, w, h);
+        simplify_outlines(&mut o, &b, w, h, 1.5);
+        let ring = &o[0].outer;
+        // Area 12 would be the wall without the notch; a chord may cut off half of it.
+        assert!(area2(ring).abs() < 24, "{ring:?} swallowed the notch");
+        // Without the notch the top is one straight edge and stays so.
+        let (b2, _, _) = grid(&["......", "......", "######", "######"]);
+        let mut o2 = trace_outlines(&b2, w, h);
+        simplify_outlines(&mut o2, &b2, w, h, 1.5);
+        assert_eq!(o2[0].outer.len(), 4);
     }
 
     #[test]

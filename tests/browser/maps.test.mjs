@@ -180,11 +180,12 @@ test('a PGM alone, a dropped PGM + YAML pair and a Moving AI grid open; broken f
 
 test('the corner simplification field re-opens the map: a free pixel it gave to a wall is free at 0', async () => {
   const { page, problems, context } = await open();
-  // The room with a 1-px notch into its top wall at pixel (10, 1): the default
-  // simplification straightens the wall over it.
+  // The room with a 2 × 1 bump under its top wall at pixels (10, 2), (11, 2): the default
+  // simplification's chord past the bump gives up most of the free pixel (9, 2) beside it.
   const px = roomPgm();
-  px[px.length - W * H + 1 * W + 10] = 254;
-  await chooseMap(page, [{ name: 'notch.pgm', mimeType: 'image/x-portable-graymap', buffer: px }]);
+  px[px.length - W * H + 2 * W + 10] = 0;
+  px[px.length - W * H + 2 * W + 11] = 0;
+  await chooseMap(page, [{ name: 'bump.pgm', mimeType: 'image/x-portable-graymap', buffer: px }]);
   const field = page.locator('#map-simplify');
   const limits = await page.evaluate(() => window.turnpath.limits.simplify);
   assert.equal(await field.inputValue(), String(limits.default));
@@ -194,7 +195,7 @@ test('the corner simplification field re-opens the map: a free pixel it gave to 
       const e = window.turnpath.editor;
       e.nudge({ kind: 'start' }, p[0] - e.scene.start[0], p[1] - e.scene.start[1]);
     }, p);
-  await setStart([10.5, 1.5]);
+  await setStart([9.5, 2.5]);
   await settled(page);
   assert.match(await summaryText(page), /no path: the start is inside obstacle \d+$/);
   assert.match((await page.locator('#why-note').textContent()) ?? '', /a corner simplification of 0 keeps it free/);
@@ -206,7 +207,7 @@ test('the corner simplification field re-opens the map: a free pixel it gave to 
   await page.waitForFunction(() => /path \d+\.\d\d px$/.test(document.querySelector('#summary')?.textContent ?? ''));
   await settled(page);
   const s = await page.evaluate(() => window.turnpath.editor.scene);
-  assert.deepEqual([s.start, s.goal], [[10.5, 1.5], goal]);
+  assert.deepEqual([s.start, s.goal], [[9.5, 2.5], goal]);
   assert.equal(await page.locator('#why-note').isVisible(), false);
   // Out of range: refused with the field's name and range, the value and the map kept.
   const before = await summaryText(page);
