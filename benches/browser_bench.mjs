@@ -15,11 +15,11 @@ import { serveDist, launch, openPage, waitReady, frames, screenOf, ROOT } from '
 const LOADS = 5;
 const FRAMES = Number(process.env.FRAMES ?? 120);
 
-/** 100 decagons (10 vertices each) on a 10 × 10 grid: 1,000 vertices. */
-function bigScene() {
+/** Decagons (10 vertices each) on a `cols` × `rows` grid: 10 × 10 is 1,000 vertices. */
+function bigScene(cols = 10, rows = 10) {
   const obstacles = [];
-  for (let i = 0; i < 10; i++) {
-    for (let j = 0; j < 10; j++) {
+  for (let i = 0; i < cols; i++) {
+    for (let j = 0; j < rows; j++) {
       const cx = 60 + i * 100 + (j % 2) * 30, cy = 60 + j * 95;
       const p = [];
       for (let k = 0; k < 10; k++) {
@@ -30,7 +30,7 @@ function bigScene() {
     }
   }
   return {
-    version: 1, width: 1100, height: 1000, start: [5, 5], goal: [1095, 995], obstacles, convexify: true,
+    version: 1, width: 100 * cols + 100, height: 95 * rows + 50, start: [5, 5], goal: [100 * cols + 95, 95 * rows + 45], obstacles, convexify: true,
     vehicle: { wheelbase_m: 0.5, tread_m: 0.3, max_steer_deg: 35, length_m: 0.6, width_m: 0.4, turn_angle_deg: 90 },
     scale_m_per_px: 0.05, visibility: 'exact', search: 'dijkstra',
   };
@@ -144,24 +144,15 @@ async function slamDrags(browser) {
   return { summary, nodes, goal, corner };
 }
 
-const server = await serveDist('/');
-const browser = await launch();
-try {
-  // 1. First useful paint.
-  const paints = [];
-  let native = null;
-  for (let i = 0; i < LOADS; i++) {
-    const { page, context } = await openPage(browser, server.url);
-    await waitReady(page);
-    paints.push(await page.evaluate(() => window.turnpathReadyAt));
-    native = await page.evaluate(() => window.turnpath.engine.missing);
-    await context.close();
-  }
-
-  // 2. Drag a vertex in a 1,000-vertex scene.
+/**
+ * Open a `cols` × `rows` grid of decagons and drag a vertex of the obstacle nearest the
+ * middle round an ellipse for FRAMES frames (as in 2 of the header).
+ * @param {import('playwright-core').Browser} browser @param {number} cols @param {number} rows
+ */
+async function vertexDrag(browser, cols, rows) {
   const { page, context, problems } = await openPage(browser, server.url);
   await waitReady(page);
-  const scene = bigScene();
+  const scene = bigScene(cols, rows);
   const summary0 = await page.evaluate(async (s) => {
     const app = window.turnpath;
     app.editor.load(s, false);
@@ -177,14 +168,33 @@ try {
   const nodes = await page.evaluate(() => window.turnpath.plan.nodes.length / 2);
   const edges = await page.evaluate(() => window.turnpath.plan.visible.length / 2);
   // A vertex of the obstacle in the middle of the map.
-  const target = scene.obstacles[55][0];
+  const target = scene.obstacles[Math.floor(cols / 2) * rows + Math.floor(rows / 2)][0];
   const d = await drag(page, await screenOf(page, target), (i) => {
     const a = (2 * Math.PI * i) / FRAMES;
     return [40 * Math.sin(a), 25 * (1 - Math.cos(a))];
   }, FRAMES);
-  const { times, mainTimes, workerTimes, planTimes } = d;
-  const kinds = d.kinds;
   await context.close();
+  return { scene, summary0, drawOnly, nodes, edges, problems, ...d, vertices: 10 * cols * rows };
+}
+
+const server = await serveDist('/');
+const browser = await launch();
+try {
+  // 1. First useful paint.
+  const paints = [];
+  let native = null;
+  for (let i = 0; i < LOADS; i++) {
+    const { page, context } = await openPage(browser, server.url);
+    await waitReady(page);
+    paints.push(await page.evaluate(() => window.turnpathReadyAt));
+    native = await page.evaluate(() => window.turnpath.engine.missing);
+    await context.close();
+  }
+
+  // 2. Drag a vertex in a 1,000-vertex scene, then in a 5,000-vertex one.
+  const small = await vertexDrag(browser, 10, 10);
+  const large = await vertexDrag(browser, 25, 20);
+  const { scene, summary0, drawOnly, nodes, edges, times, mainTimes, workerTimes, planTimes, kinds, problems } = small;
 
   // 3. The SLAM-like map, opened through the map file input as a user opens it.
   const slam = await slamDrags(browser);
@@ -210,6 +220,10 @@ try {
   console.log(`| visibility builds while dragging | ${Object.entries(kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
   console.log(`| last plan's stages (obstacles / visibility / search / total) | ${planTimes.map(f).join(' / ')} ms |`);
   console.log(`| engine | ${engineNote} |`);
+  const ok = large.times.filter((t) => t <= 16).length;
+  console.log(`| ${large.vertices}-vertex scene (${large.scene.obstacles.length} decagons, ${large.nodes} nodes, ${large.edges} edges shown): a vertex dragged, compute + draw per frame, p50 / p95 / max (${large.times.length} frames, ${ok} ≤ 16 ms) | ${spread(large.times)} ms |`);
+  if (large.mainTimes.length) console.log(`| ${large.vertices}-vertex scene: main thread, p50 / p95 / max; plan in the worker, p50 / p95 / max | ${spread(large.mainTimes)} ms; ${spread(large.workerTimes)} ms |`);
+  console.log(`| ${large.vertices}-vertex scene: visibility builds while dragging | ${Object.entries(large.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
   if (slam) {
     console.log(`| SLAM map (600×500 PGM opened in the map file input; the bench's start, goal row) | ${slam.nodes} nodes; ${slam.summary} |`);
     for (const [name, r] of [['goal dragged 1 px a frame across its room', slam.goal], ['a furniture corner beside the goal dragged round a 6-px circle', slam.corner]]) {
