@@ -331,7 +331,7 @@ impl Planner {
         obs: &Stage,
         world: Option<Bbox>,
     ) -> Option<(VisibilityGraph, SearchResult)> {
-        let (inflated, convex) = (&obs.inflated[..], obs.convex);
+        let (inflated, convex) = (&obs.inflated, obs.convex);
         let lazy = match self.lazy.as_mut() {
             Some(l) if l.same_obstacles(inflated, convex, world) => {
                 l.set_ends(scene.start, scene.goal);
@@ -340,10 +340,10 @@ impl Planner {
             }
             _ => {
                 self.last_query = QueryBuild::New;
-                self.lazy.insert(LazyGraph::new(
+                self.lazy.insert(LazyGraph::shared(
                     scene.start,
                     scene.goal,
-                    inflated,
+                    Arc::clone(inflated),
                     convex,
                     world,
                 ))

@@ -122,10 +122,11 @@ proptest! {
         jitter in prop::collection::vec((-6.0..6.0f64, -6.0..6.0f64, 5.0..12.0f64, 3usize..8, 0.0..6.3f64), 25),
         convexify in any::<bool>(),
         margin in prop_oneof![Just(0.0), 0.5..3.0f64],
-        ends in prop::collection::vec(((-10.0..160.0f64, -10.0..160.0f64), (-10.0..160.0f64, -10.0..160.0f64), 0usize..3), 1..8),
+        ends in prop::collection::vec(((-10.0..160.0f64, -10.0..160.0f64), (-10.0..160.0f64, -10.0..160.0f64), 0usize..3, 0usize..3), 1..8),
     ) {
         // The start and goal move over a static map (onto vertices and edge midpoints
-        // too): the kept query graph plans what a fresh planner plans.
+        // too; one end at a time, as a drag moves them, or both): the kept query graph
+        // plans what a fresh planner plans.
         let polys: Vec<Polygon> = jitter
             .iter()
             .enumerate()
@@ -137,10 +138,14 @@ proptest! {
         let mut planner = Planner::default();
         let bands = plan(&s).inflated;
         let mut queried = false;
-        for (step, &(a, b, on)) in ends.iter().enumerate() {
-            s.start = pt(a.0, a.1);
-            s.goal = pt(b.0, b.1);
-            if on > 0 && !bands.is_empty() {
+        for (step, &(a, b, on, keep)) in ends.iter().enumerate() {
+            if keep != 1 || step == 0 {
+                s.start = pt(a.0, a.1);
+            }
+            if keep != 2 || step == 0 {
+                s.goal = pt(b.0, b.1);
+            }
+            if on > 0 && !bands.is_empty() && keep != 1 {
                 let q = &bands[step % bands.len()];
                 s.start = if on == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
             }

@@ -6,8 +6,9 @@
 //! search sees at a node are exactly the full graph's edges there (a shortest path over
 //! them has the full graph's length). Corner-to-corner edges do not depend on the start
 //! or the goal, so a [`LazyGraph`] keeps them while only the ends move
-//! ([`LazyGraph::set_ends`]): a new query on a static map costs two passes (from the
-//! start and from the goal) plus the search over what is already known.
+//! ([`LazyGraph::set_ends`]): a new query on a static map costs a pass from each end
+//! that moved (one, while the start or the goal is dragged) plus the search over what is
+//! already known.
 //!
 //! On convex obstacles a node's pass is local: it visits the polygons outward, ring by
 //! ring of grid cells, and stops once every direction is shadowed by polygons wholly
@@ -27,6 +28,7 @@
 //! full build, whose rotational sweep bounds the worst case.
 
 use super::*;
+use std::sync::Arc;
 
 /// Work the on-demand passes may spend per n² ⌈log₂ n⌉ before the caller falls back to
 /// the full build: a pass looks at every node, not only later ones, so expanding every
@@ -39,7 +41,7 @@ pub struct LazyGraph {
     /// Nodes, their polygons and which are blocked; `edges` holds every edge found so far.
     graph: VisibilityGraph,
     index: ObstacleIndex,
-    inflated: Vec<Polygon>,
+    inflated: Arc<Vec<Polygon>>,
     /// Each corner's neighbours among the corners (start and goal left out), once asked.
     corners: Vec<Option<Known>>,
     /// The start's neighbours (the goal included) and whether each node sees the goal.
@@ -86,37 +88,58 @@ impl LazyGraph {
         convex: bool,
         world: Option<Bbox>,
     ) -> LazyGraph {
-        let index = ObstacleIndex::new(inflated, convex);
-        let mut graph = edgeless_graph(start, goal, inflated, &index);
+        Self::shared(start, goal, Arc::new(inflated.to_vec()), convex, world)
+    }
+
+    /// [`Self::new`] over polygons the caller shares (no copy; a planner's obstacle stage).
+    pub fn shared(
+        start: Point,
+        goal: Point,
+        inflated: Arc<Vec<Polygon>>,
+        convex: bool,
+        world: Option<Bbox>,
+    ) -> LazyGraph {
+        let index = ObstacleIndex::new(&inflated, convex);
+        let mut graph = edgeless_graph(start, goal, &inflated, &index);
         block_outside(&mut graph, &world);
         let k = graph.nodes.len();
         let mut lazy = LazyGraph {
             graph,
             index,
-            inflated: inflated.to_vec(),
+            scratch: NodeScratch::new(&inflated),
+            inflated,
             corners: vec![None; k],
             from_start: Vec::new(),
             sees_goal: vec![false; k],
             budget: WorkBudget::new(k, LAZY_WORK_PER_N2_LOG_N),
             passes: 0,
-            scratch: NodeScratch::new(inflated),
             world,
             sorted: 0,
         };
-        lazy.ends_passes();
+        lazy.ends_passes([true, true]);
         lazy
     }
 
     /// Whether this graph was made over these banded obstacles (then [`Self::set_ends`]
     /// may reuse it).
-    pub fn same_obstacles(&self, inflated: &[Polygon], convex: bool, world: Option<Bbox>) -> bool {
-        self.index.convex == convex && self.world == world && self.inflated == inflated
+    /// (Shared polygons compare by address first: the planner's kept obstacle stage.)
+    pub fn same_obstacles(
+        &self,
+        inflated: &Arc<Vec<Polygon>>,
+        convex: bool,
+        world: Option<Bbox>,
+    ) -> bool {
+        self.index.convex == convex
+            && self.world == world
+            && (Arc::ptr_eq(&self.inflated, inflated) || self.inflated == *inflated)
     }
 
     /// Move the start and the goal, keeping every corner-to-corner edge found so far.
     pub fn set_ends(&mut self, start: Point, goal: Point) {
         let g = &mut self.graph;
         let k = g.nodes.len();
+        // Only a moved end needs its pass again (a drag moves one of them).
+        let moved = [g.nodes[0] != start, g.nodes[k - 1] != goal];
         g.nodes[0] = start;
         g.nodes[k - 1] = goal;
         for i in [0, k - 1] {
@@ -126,34 +149,49 @@ impl LazyGraph {
         // Dropping edges keeps the order, so the sorted run shrinks by what it lost.
         let (mut i, mut kept, sorted) = (0, 0, self.sorted);
         g.edges.retain(|&[a, b]| {
-            let keep = a != 0 && b as usize != k - 1;
+            let keep = !(a == 0 && moved[0]) && !(b as usize == k - 1 && moved[1]);
             kept += usize::from(keep && i < sorted);
             i += 1;
             keep
         });
         self.sorted = kept;
-        // A corner's one-way pass from the start looked away from where the start was; it
-        // is no longer one from the start (the next ask looks everywhere, kept for good).
-        for known in self.corners.iter_mut() {
-            if let Some(Known::From(f @ 0, found)) = known {
-                *f = u32::MAX;
-                found.clear();
+        if moved[0] {
+            // A corner's one-way pass from the start looked away from where the start
+            // was; it is no longer one from the start (the next ask looks everywhere, kept
+            // for good).
+            for known in self.corners.iter_mut() {
+                if let Some(Known::From(f @ 0, found)) = known {
+                    *f = u32::MAX;
+                    found.clear();
+                }
             }
         }
         self.index.work = 0;
         self.passes = 0;
-        self.ends_passes();
+        self.ends_passes(moved);
     }
 
-    /// The passes from the start and from the goal (edges to them from corners are found
-    /// here, not in the corners' own passes, so corners need no update when the ends move).
-    fn ends_passes(&mut self) {
+    /// The passes from the start and from the goal, those of `moved` ends (edges to them
+    /// from corners are found here, not in the corners' own passes, so corners need no
+    /// update when the ends move).
+    fn ends_passes(&mut self, [start, goal]: [bool; 2]) {
         let k = self.graph.nodes.len();
-        self.from_start = self.pass(0, None);
-        self.from_start.retain(|&v| v != 0);
-        self.sees_goal.iter_mut().for_each(|s| *s = false);
-        for v in self.pass(k - 1, None) {
-            self.sees_goal[v as usize] = true;
+        if start {
+            self.from_start = self.pass(0, None);
+            self.from_start.retain(|&v| v != 0);
+        }
+        if goal {
+            self.sees_goal.iter_mut().for_each(|s| *s = false);
+            for v in self.pass(k - 1, None) {
+                self.sees_goal[v as usize] = true;
+            }
+            if !start {
+                // The kept start pass saw the goal where it was: the goal's pass says now.
+                self.from_start.retain(|&v| v as usize != k - 1);
+                if self.sees_goal[0] {
+                    self.from_start.push(k as u32 - 1);
+                }
+            }
         }
     }
 
