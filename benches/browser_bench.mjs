@@ -145,14 +145,13 @@ async function slamDrags(browser) {
 }
 
 /**
- * Open a `cols` × `rows` grid of decagons and drag a vertex of the obstacle nearest the
- * middle round an ellipse for FRAMES frames (as in 2 of the header).
- * @param {import('playwright-core').Browser} browser @param {number} cols @param {number} rows
+ * Open `scene` and drag the first vertex of the obstacle nearest the middle round an
+ * ellipse for FRAMES frames (as in 2 of the header).
+ * @param {import('playwright-core').Browser} browser @param {any} scene
  */
-async function vertexDrag(browser, cols, rows) {
+async function vertexDrag(browser, scene) {
   const { page, context, problems } = await openPage(browser, server.url);
   await waitReady(page);
-  const scene = bigScene(cols, rows);
   const summary0 = await page.evaluate(async (s) => {
     const app = window.turnpath;
     app.editor.load(s, false);
@@ -167,14 +166,17 @@ async function vertexDrag(browser, cols, rows) {
   });
   const nodes = await page.evaluate(() => window.turnpath.plan.nodes.length / 2);
   const edges = await page.evaluate(() => window.turnpath.plan.visible.length / 2);
-  // A vertex of the obstacle in the middle of the map.
-  const target = scene.obstacles[Math.floor(cols / 2) * rows + Math.floor(rows / 2)][0];
+  // A vertex of the obstacle nearest the middle of the map.
+  const mid = [scene.width / 2, scene.height / 2];
+  const far = (/** @type {number[][]} */ o) => Math.hypot(o[0][0] - mid[0], o[0][1] - mid[1]);
+  const target = scene.obstacles.reduce((a, b) => (far(b) < far(a) ? b : a))[0];
   const d = await drag(page, await screenOf(page, target), (i) => {
     const a = (2 * Math.PI * i) / FRAMES;
     return [40 * Math.sin(a), 25 * (1 - Math.cos(a))];
   }, FRAMES);
   await context.close();
-  return { scene, summary0, drawOnly, nodes, edges, problems, ...d, vertices: 10 * cols * rows };
+  const vertices = scene.obstacles.reduce((n, o) => n + o.length, 0);
+  return { scene, summary0, drawOnly, nodes, edges, problems, ...d, vertices };
 }
 
 const server = await serveDist('/');
@@ -192,8 +194,12 @@ try {
   }
 
   // 2. Drag a vertex in a 1,000-vertex scene, then in a 5,000-vertex one.
-  const small = await vertexDrag(browser, 10, 10);
-  const large = await vertexDrag(browser, 25, 20);
+  // The 5,000-vertex scenes: the same decagons with the vehicle's band (10,002 nodes), and
+  // the Polyanya benchmark's disjoint decagons (no band; benches/plan.rs writes it).
+  const small = await vertexDrag(browser, bigScene());
+  const large = await vertexDrag(browser, bigScene(25, 20));
+  const benchFile = ROOT + 'target/bench-scenes/disjoint_5000.json';
+  const disjoint = existsSync(benchFile) ? await vertexDrag(browser, JSON.parse(readFileSync(benchFile, 'utf8'))) : null;
   const { scene, summary0, drawOnly, nodes, edges, times, mainTimes, workerTimes, planTimes, kinds, problems } = small;
 
   // 3. The SLAM-like map, opened through the map file input as a user opens it.
@@ -220,10 +226,14 @@ try {
   console.log(`| visibility builds while dragging | ${Object.entries(kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
   console.log(`| last plan's stages (obstacles / visibility / search / total) | ${planTimes.map(f).join(' / ')} ms |`);
   console.log(`| engine | ${engineNote} |`);
-  const ok = large.times.filter((t) => t <= 16).length;
-  console.log(`| ${large.vertices}-vertex scene (${large.scene.obstacles.length} decagons, ${large.nodes} nodes, ${large.edges} edges shown): a vertex dragged, compute + draw per frame, p50 / p95 / max (${large.times.length} frames, ${ok} ≤ 16 ms) | ${spread(large.times)} ms |`);
-  if (large.mainTimes.length) console.log(`| ${large.vertices}-vertex scene: main thread, p50 / p95 / max; plan in the worker, p50 / p95 / max | ${spread(large.mainTimes)} ms; ${spread(large.workerTimes)} ms |`);
-  console.log(`| ${large.vertices}-vertex scene: visibility builds while dragging | ${Object.entries(large.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
+  for (const [what, r] of [['decagons with the vehicle band', large], ['disjoint decagons of the Polyanya bench', disjoint]]) {
+    if (!r) continue;
+    const ok = r.times.filter((t) => t <= 16).length;
+    const name = `${r.vertices}-vertex scene, ${what}`;
+    console.log(`| ${name} (${r.scene.obstacles.length} obstacles, ${r.nodes} nodes, ${r.edges} query edges): a vertex dragged, compute + draw per frame, p50 / p95 / max (${r.times.length} frames, ${ok} ≤ 16 ms) | ${spread(r.times)} ms |`);
+    if (r.mainTimes.length) console.log(`| ${name}: main thread, p50 / p95 / max; plan in the worker, p50 / p95 / max | ${spread(r.mainTimes)} ms; ${spread(r.workerTimes)} ms |`);
+    console.log(`| ${name}: visibility builds while dragging | ${Object.entries(r.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
+  }
   if (slam) {
     console.log(`| SLAM map (600×500 PGM opened in the map file input; the bench's start, goal row) | ${slam.nodes} nodes; ${slam.summary} |`);
     for (const [name, r] of [['goal dragged 1 px a frame across its room', slam.goal], ['a furniture corner beside the goal dragged round a 6-px circle', slam.corner]]) {

@@ -102,26 +102,31 @@ function turnpathWasm(text, n) {
     e.free();
   }
   const planCpu = Math.max(0, cpuMs() - c0 - setup) / runs;
-  // Static map, moving goal: the same Engine, the goal moved as in benches/vs_polyanya.rs.
+  // Static map, moving goal: the same Engine, the goal moved as in benches/vs_polyanya.rs
+  // (Engine.set_ends: only the ends change, nothing is parsed). CPU over the whole batch,
+  // as benches/vs_polyanya.rs and the Polyanya peer take it: one schedstat read per call
+  // would count the read itself.
   const s = JSON.parse(text);
-  const movedText = JSON.stringify({ ...s, goal: [s.goal[0] - 0.05 * s.width, s.goal[1]] });
+  const ends = new Float64Array([...s.start, ...s.goal]);
+  const movedEnds = new Float64Array([...s.start, s.goal[0] - 0.05 * s.width, s.goal[1]]);
   const e = engine();
   e.plan();
   const replans = [];
-  let reused = true, movedLength = NaN, replanCpu = 0;
+  let reused = true, movedLength = NaN;
   const replanRuns = 10 * runs;
+  c0 = cpuMs();
   for (let i = 0; i < replanRuns; i++) {
-    e.set_scene(movedText); // parsing is not part of the re-plan
-    const c0 = cpuMs(), t0 = performance.now();
+    e.set_ends(movedEnds);
+    const t0 = performance.now();
     e.plan();
     replans.push(performance.now() - t0);
-    replanCpu += cpuMs() - c0;
     reused &&= e.query_build() === "reused";
     movedLength = e.length();
-    e.set_scene(text);
+    e.set_ends(ends);
     e.plan();
     reused &&= e.query_build() === "reused";
   }
+  const replanCpu = (cpuMs() - c0) / 2;
   e.free();
   return { plan_ms: median(whole), plan_cpu_ms: planCpu, replan_ms: median(replans), replan_cpu_ms: replanCpu / replanRuns, length, moved_length: movedLength, query_graph: query, replan_reused: reused };
 }

@@ -83,6 +83,25 @@ fn set_geometry_validates_and_keeps_the_scene() {
 }
 
 #[test]
+fn set_ends_moves_only_the_ends() {
+    let mut e = Engine::new();
+    assert!(e.set_ends(&[0.0, 0.0, 1.0, 1.0]).is_err(), "no scene yet");
+    e.set_scene(FIGURE9).ok().unwrap();
+    e.plan().ok().unwrap();
+    let before = e.scene_json();
+    assert!(e.set_ends(&[0.0, 0.0, f64::NAN, 1.0]).is_err());
+    assert!(e.set_ends(&[0.0, 0.0, 1e300, 1.0]).is_err());
+    assert!(e.set_ends(&[0.0, 0.0]).is_err());
+    assert_eq!(e.scene_json(), before);
+    e.set_ends(&[0.0, 0.0, 24.0, 25.0]).ok().unwrap();
+    e.plan().ok().unwrap();
+    let mut moved = Scene::from_json(FIGURE9).unwrap();
+    moved.goal = turnpath::geom::pt(24.0, 25.0);
+    let want = turnpath::plan::plan(&moved);
+    assert!((e.length() - want.length).abs() <= 1e-12 * want.length);
+}
+
+#[test]
 fn vehicle_limits_formula_7_and_10() {
     let v = vehicle_limits(1.5, 0.75, 25.0, 2.0, 1.0, 90.0);
     assert!((v[0] - 2.46676).abs() < 1e-4);

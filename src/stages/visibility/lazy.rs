@@ -149,7 +149,7 @@ impl LazyGraph {
         // Dropping edges keeps the order, so the sorted run shrinks by what it lost.
         let (mut i, mut kept, sorted) = (0, 0, self.sorted);
         g.edges.retain(|&[a, b]| {
-            let keep = !(a == 0 && moved[0]) && !(b as usize == k - 1 && moved[1]);
+            let keep = !((a == 0 && moved[0]) || (b as usize == k - 1 && moved[1]));
             kept += usize::from(keep && i < sorted);
             i += 1;
             keep
