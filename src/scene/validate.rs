@@ -57,8 +57,14 @@ impl Scene {
         check_coordinate(self.height, "height")?;
         for (i, poly) in self.obstacles.iter().enumerate() {
             for (j, p) in poly.iter().enumerate() {
-                check_coordinate(p.x, &format!("obstacles[{i}][{j}][0]"))?;
-                check_coordinate(p.y, &format!("obstacles[{i}][{j}][1]"))?;
+                // The field is named only when it is out of range (a drag frame checks
+                // every vertex: formatting each name cost more than the check).
+                if !crate::limits::coordinate_in_range(p.x) {
+                    check_coordinate(p.x, &format!("obstacles[{i}][{j}][0]"))?;
+                }
+                if !crate::limits::coordinate_in_range(p.y) {
+                    check_coordinate(p.y, &format!("obstacles[{i}][{j}][1]"))?;
+                }
             }
         }
         if let Some(m) = self.margin {
@@ -120,8 +126,12 @@ pub(super) fn validate_ring(poly: &[Point], field: &str) -> Result<(), Error> {
     }
     // Ranges first: the area test below is only exact inside them.
     for (j, p) in poly.iter().enumerate() {
-        crate::limits::check_coordinate(p.x, &format!("{field}[{j}][0]"))?;
-        crate::limits::check_coordinate(p.y, &format!("{field}[{j}][1]"))?;
+        if !crate::limits::coordinate_in_range(p.x) {
+            crate::limits::check_coordinate(p.x, &format!("{field}[{j}][0]"))?;
+        }
+        if !crate::limits::coordinate_in_range(p.y) {
+            crate::limits::check_coordinate(p.y, &format!("{field}[{j}][1]"))?;
+        }
     }
     if distinct_vertices(poly) < 3 {
         return Err(bad(field, "fewer than 3 distinct vertices"));

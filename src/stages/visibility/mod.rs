@@ -771,7 +771,6 @@ fn push_edge(g: &mut VisibilityGraph, a: usize, b: usize) {
 /// polygon there, so they do not lie on both sides). `None` when both lie on the line.
 /// A search that expands a node once, with its final predecessor (A*), may then skip
 /// every successor on the other side: each shortest path is taut at every corner.
-#[inline]
 pub(super) fn taut_side(from: Point, u: Point, prev: Point, next: Point) -> Option<Orientation> {
     match orient(from, u, prev) {
         Orientation::Collinear => match orient(from, u, next) {
@@ -783,7 +782,6 @@ pub(super) fn taut_side(from: Point, u: Point, prev: Point, next: Point) -> Opti
 }
 
 /// Whether `from → u → w` bends on `side` at `u`, or goes straight on (exact).
-#[inline]
 pub(super) fn taut(from: Point, u: Point, w: Point, side: Orientation) -> bool {
     match orient(from, u, w) {
         Orientation::Collinear => (u - from).dot(&(w - u)) > 0.0,
