@@ -57,6 +57,12 @@ fn bad(field: &str, message: String) -> Error {
     }
 }
 
+/// Whether [`check_coordinate`] accepts `x`, without naming a field (a scene checks every
+/// vertex; the field's name is formatted only for one that fails).
+pub fn coordinate_in_range(x: f64) -> bool {
+    x.is_finite() && x.abs() <= MAX_COORDINATE_PX && (x == 0.0 || x.abs() >= MIN_COORDINATE_PX)
+}
+
 /// A coordinate: finite, |x| ≤ [`MAX_COORDINATE_PX`], 0 or |x| ≥ [`MIN_COORDINATE_PX`].
 pub fn check_coordinate(x: f64, field: &str) -> Result<(), Error> {
     if !x.is_finite() {
@@ -139,6 +145,27 @@ mod tests {
     use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn the_quick_coordinate_test_is_the_checked_one() {
+        let edge = [MAX_COORDINATE_PX, MIN_COORDINATE_PX];
+        let mut xs = vec![0.0, -0.0, f64::NAN, f64::INFINITY, 1.5, 1e-300, 1e300];
+        for e in edge {
+            xs.extend([
+                e,
+                -e,
+                e * (1.0 + f64::EPSILON),
+                e * (1.0 - f64::EPSILON / 2.0),
+            ]);
+        }
+        for x in xs {
+            assert_eq!(
+                coordinate_in_range(x),
+                check_coordinate(x, "x").is_ok(),
+                "{x}"
+            );
+        }
+    }
 
     #[test]
     fn ranges_name_the_field() {
