@@ -481,6 +481,24 @@ pub fn dist_segment_segment(a: Point, b: Point, c: Point, d: Point) -> f64 {
         .min(dist_point_segment(d, a, b))
 }
 
+/// Sort `v` stably by `key` in f64's total order (equal keys keep their order). One sort
+/// serves every caller: each `sort_by` closure is a copy of the whole stable sort (~4 KB
+/// of wasm); the keys are computed once, not at every comparison.
+pub fn sort_by_f64_key<T>(v: &mut Vec<T>, key: impl Fn(&T) -> f64) {
+    let keys: Vec<f64> = v.iter().map(key).collect();
+    let order = order_by(&keys);
+    let mut old: Vec<Option<T>> = std::mem::take(v).into_iter().map(Some).collect();
+    v.extend(order.iter().filter_map(|&i| old[i as usize].take()));
+}
+
+/// The stable order of `keys` (indices), in f64's total order.
+#[inline(never)]
+fn order_by(keys: &[f64]) -> Vec<u32> {
+    let mut idx: Vec<u32> = (0..keys.len() as u32).collect();
+    idx.sort_by(|&a, &b| keys[a as usize].total_cmp(&keys[b as usize]));
+    idx
+}
+
 #[cfg(test)]
 mod tests {
     #[test]

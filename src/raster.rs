@@ -66,7 +66,7 @@ pub fn coverage(polygons: &[Vec<Point>], w: usize, h: usize, s: usize) -> Vec<f3
                     xs.push(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
                 }
             }
-            xs.sort_by(|p, q| p.total_cmp(q));
+            crate::geom::sort_by_f64_key(&mut xs, |&x| x);
             for pair in xs.chunks_exact(2) {
                 // Samples j with (j + ½)/s in [x0, x1).
                 let j0 = (pair[0] * s as f64 - 0.5).ceil().max(0.0) as usize;

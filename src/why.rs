@@ -271,7 +271,7 @@ fn blocked_end(scene: &Scene, plan: &Plan, edges: &[Edge], end: &'static str, p:
             }
         }
     }
-    near.sort_by(|x, y| x.0.total_cmp(&y.0));
+    crate::geom::sort_by_f64_key(&mut near, |x| x.0);
     why.map_edge = near.iter().any(|(_, o)| o.is_none());
     why.obstacles = near.iter().filter_map(|(_, o)| *o).collect();
     let closest = near.first().map_or(0.0, |n| n.0);

@@ -166,7 +166,7 @@ pub fn validate_holes(outer: &[Point], holes: &[Polygon], index: usize) -> Resul
             edges.push((r, a, b, Bbox::of(&[a, b])));
         }
     }
-    edges.sort_by(|x, y| x.3.min_x.total_cmp(&y.3.min_x));
+    crate::geom::sort_by_f64_key(&mut edges, |x| x.3.min_x);
     let mut active: Vec<usize> = Vec::new();
     for i in 0..edges.len() {
         let (ri, a, b, bi) = edges[i];

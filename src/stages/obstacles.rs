@@ -444,7 +444,7 @@ pub fn is_simple(poly: &[Point]) -> bool {
         .map(|i| Bbox::of(&[poly[i], poly[(i + 1) % n]]))
         .collect();
     let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&a, &b| boxes[a].min_x.total_cmp(&boxes[b].min_x));
+    crate::geom::sort_by_f64_key(&mut order, |&a| boxes[a].min_x);
     let mut active: Vec<usize> = Vec::new();
     for &i in &order {
         active.retain(|&j| boxes[j].max_x >= boxes[i].min_x);

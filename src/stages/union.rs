@@ -233,7 +233,7 @@ fn split_points(edges: &[Edge], cell: f64) -> (Vec<Vec<Point>>, Vec<Vec<usize>>)
     let mut collinear: Vec<Vec<usize>> = vec![Vec::new(); m];
     let eb: Vec<Bbox> = edges.iter().map(|e| Bbox::of(&[e.a, e.b])).collect();
     let mut order: Vec<usize> = (0..m).collect();
-    order.sort_by(|&i, &j| eb[i].min_x.total_cmp(&eb[j].min_x));
+    crate::geom::sort_by_f64_key(&mut order, |&i| eb[i].min_x);
     let mut active: Vec<usize> = Vec::new();
     for &i in &order {
         active.retain(|&j| eb[j].max_x >= eb[i].min_x);
@@ -285,7 +285,7 @@ fn boundary_segments(
         let mut pts = std::mem::take(&mut splits[i]);
         pts.push(e.a);
         pts.push(e.b);
-        pts.sort_by(|p, q| (p - e.a).dot(&d).total_cmp(&((q - e.a).dot(&d))));
+        crate::geom::sort_by_f64_key(&mut pts, |p| (p - e.a).dot(&d));
         pts.dedup();
         for w in pts.windows(2) {
             let (p, q) = (w[0], w[1]);
@@ -474,7 +474,7 @@ fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Polygon> {
         if v.len() < 2 {
             continue;
         }
-        v.sort_by(|a, b| b.2.total_cmp(&a.2));
+        crate::geom::sort_by_f64_key(&mut v, |a| -a.2);
         for &(li, i, _) in &v[1..] {
             cuts[li].push(i);
         }
@@ -507,7 +507,7 @@ fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Polygon> {
 fn assemble(polys: Vec<Polygon>) -> Union {
     let (mut outers, holes): (Vec<Polygon>, Vec<Polygon>) =
         polys.into_iter().partition(|p| signed_area2(p) > 0.0);
-    outers.sort_by(|a, b| signed_area2(a).total_cmp(&signed_area2(b)));
+    crate::geom::sort_by_f64_key(&mut outers, |a| signed_area2(a));
     let mut mine: Vec<Vec<Polygon>> = vec![Vec::new(); outers.len()];
     for h in holes {
         // A hole vertex not on the outer boundary decides which outer holds it.
@@ -526,7 +526,7 @@ fn assemble(polys: Vec<Polygon>) -> Union {
         .zip(mine)
         .map(|(o, mut hs)| {
             let right = |h: &Polygon| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
-            hs.sort_by(|a, b| right(b).total_cmp(&right(a)));
+            crate::geom::sort_by_f64_key(&mut hs, |h| -right(h));
             hs.into_iter().fold(o, |o, h| {
                 let (o, rim) = bridge(o, &h);
                 rooms.push(rim);
@@ -550,7 +550,7 @@ pub fn bridge_holes(outer: &[Point], holes: &[Polygon]) -> Polygon {
         })
         .collect();
     let right = |h: &Polygon| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
-    hs.sort_by(|a, b| right(b).total_cmp(&right(a)));
+    crate::geom::sort_by_f64_key(&mut hs, |h| -right(h));
     hs.iter().fold(ccw(outer), |o, h| bridge(o, h).0)
 }
 

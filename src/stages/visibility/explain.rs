@@ -172,7 +172,7 @@ pub fn chord(
             }
         }
     }
-    ts.sort_by(f64::total_cmp);
+    crate::geom::sort_by_f64_key(&mut ts, |&t| t);
     ts.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
     let at = |t: f64| u + d * t;
     let mut run: Option<(f64, f64)> = None;
