@@ -17,7 +17,7 @@ PORT ?= 8000
 CARGO ?= cargo
 export PATH := $(HOME)/.cargo/bin:$(PATH)
 
-.PHONY: all tools wasm-target wasi-target wasm-bindgen-cli wasm-opt-tool node-deps pkg pkg-node dist serve test \
+.PHONY: all wasm-size tools wasm-target wasi-target wasm-bindgen-cli wasm-opt-tool node-deps pkg pkg-node dist serve test \
         test-native test-wasm test-browser test-npm package-check typecheck lint lint-js bench fuzz fmt clean
 
 all: dist
@@ -132,8 +132,15 @@ package-check:
 	bash tests/package_check.sh
 
 # The npm package: npm pack, install the tarball in a temporary project, plan Figure 9.
-test-npm: pkg
+test-npm: pkg wasm-size
 	node --test tests/npm/
+
+# The shipped wasm's budget: 300 KB (307,200 bytes) gzipped as served (gzip -9n).
+WASM_BUDGET_GZ := 307200
+wasm-size: pkg
+	@gz=$$(gzip -9n < pkg/turnpath_bg.wasm | wc -c); \
+	echo "wasm: $$gz bytes gzipped (budget $(WASM_BUDGET_GZ))"; \
+	[ "$$gz" -le $(WASM_BUDGET_GZ) ] || { echo "the gzipped wasm is over its budget" >&2; exit 1; }
 
 typecheck: node-deps pkg
 	npx tsc --noEmit -p tsconfig.json

@@ -501,6 +501,18 @@ fn order_by(keys: &[f64]) -> Vec<u32> {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn one_sort_is_stable_and_negated_keys_reverse_it() {
+        let mut v = vec![(3.0, 'a'), (1.0, 'b'), (3.0, 'c'), (-0.0, 'd'), (0.0, 'e')];
+        sort_by_f64_key(&mut v, |x| x.0);
+        let names: String = v.iter().map(|x| x.1).collect();
+        assert_eq!(names, "debac"); // -0 before 0, equal keys in their order
+        sort_by_f64_key(&mut v, |x| -x.0);
+        let names: String = v.iter().map(|x| x.1).collect();
+        assert_eq!(names, "acbed");
+    }
+
     #[test]
     fn concave_test_is_exact_next_to_an_edge() {
         // A start an ulp outside a star's edge (its rounded midpoint), to the edge's end:
