@@ -388,22 +388,10 @@ impl Engine {
     /// nothing else: no obstacle is copied or checked again, so a dragged end costs only
     /// its re-plan. On error the scene is unchanged.
     pub fn set_ends(&mut self, start_goal: &[f64]) -> Result<(), JsError> {
-        let scene = self
-            .scene
-            .as_mut()
-            .ok_or_else(|| JsError::new("no scene: call set_scene first"))?;
-        let [sx, sy, gx, gy] = <[f64; 4]>::try_from(start_goal)
-            .map_err(|_| JsError::new("start_goal: must be [sx, sy, gx, gy]"))?;
-        for (v, field) in [
-            (sx, "start[0]"),
-            (sy, "start[1]"),
-            (gx, "goal[0]"),
-            (gy, "goal[1]"),
-        ] {
-            crate::limits::check_coordinate(v, field).map_err(js_error)?;
-        }
-        scene.start = crate::geom::pt(sx, sy);
-        scene.goal = crate::geom::pt(gx, gy);
+        let (start, goal) = flat::ends(start_goal).map_err(js_error)?;
+        let scene = self.scene.as_mut();
+        let scene = scene.ok_or_else(|| JsError::new("no scene: call set_scene first"))?;
+        (scene.start, scene.goal) = (start, goal);
         Ok(())
     }
 

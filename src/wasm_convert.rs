@@ -93,6 +93,21 @@ pub(crate) fn geometry(
     ))
 }
 
+/// Start and goal from `[sx, sy, gx, gy]`, each coordinate in the numeric contract.
+pub(crate) fn ends(start_goal: &[f64]) -> Result<(Point, Point), crate::Error> {
+    let Ok([sx, sy, gx, gy]) = <[f64; 4]>::try_from(start_goal) else {
+        return Err(crate::Error::BadScene {
+            field: "start_goal".into(),
+            message: "must be [sx, sy, gx, gy]".into(),
+        });
+    };
+    let fields = ["start[0]", "start[1]", "goal[0]", "goal[1]"];
+    for (v, field) in [sx, sy, gx, gy].into_iter().zip(fields) {
+        crate::limits::check_coordinate(v, field)?;
+    }
+    Ok((pt(sx, sy), pt(gx, gy)))
+}
+
 /// `[gray, threshold, edges, boundaries, corners, total]` in ms.
 pub(crate) fn detect_timings(t: &DetectTimings) -> [f64; 6] {
     [

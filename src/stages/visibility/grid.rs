@@ -194,12 +194,7 @@ pub(super) fn edges_from_node(
     // the near occluders and rings the full build's linear scan uses.
     let outward = targets != Targets::Later;
     // The taut rule: from a node reached from `from`, only one side of the line.
-    let taut_rule = match (targets, nb) {
-        (Targets::From(from), Some((prev, next))) if from != pu => {
-            taut_side(from, pu, prev, next).map(|side| (from, side))
-        }
-        _ => None,
-    };
+    let taut_rule = pass_rule(targets, pu, nb);
     occluders.clear();
     if !outward {
         near_occluders(index, pu, own_poly, r0, near, occluders);
@@ -235,14 +230,8 @@ pub(super) fn edges_from_node(
         }
         Targets::All | Targets::From(_) => {
             own_wedges(pu, nb, dirs);
-            if let Some((from, side)) = taut_rule {
-                // The other side's open half-turn holds no successor.
-                let (e, back) = (angles::pseudo(pu - from), angles::pseudo(from - pu));
-                match side {
-                    Orientation::CounterClockwise => angles::push(dirs, back, e),
-                    _ => angles::push(dirs, e, back),
-                }
-                merge_intervals(dirs);
+            if let Some(rule) = taut_rule {
+                cover_other_side(dirs, pu, rule);
             }
             visit_outward(index, pu, own_poly, (dirs, pending, probe), scan);
         }
@@ -267,33 +256,17 @@ pub(super) fn edges_from_node(
             continue;
         }
         let pv = g.nodes[v];
-        if taut_rule.is_some_and(|(from, side)| !taut(from, pu, pv, side)) {
+        if taut_rule.is_some_and(|(from, side)| !taut(from, pu, pv, side))
+            || nb.is_some_and(|(prev, next)| !tangent_at(pu, pv, prev, next))
+        {
             continue;
-        }
-        if let Some((prev, next)) = nb {
-            if !tangent_at(pu, pv, prev, next) {
-                continue;
-            }
         }
         let skip_u = own.map_or(u32::MAX, |o| o.0);
         let skip_v = g.node_polygon[v].map_or(u32::MAX, |o| o.0);
         g.candidates += 1;
-        if !occluders.is_empty() || !rings.is_empty() {
-            let w = pv - pu;
-            let dist = w.norm();
-            if dist >= r0 {
-                let th = angles::pseudo(w);
-                // The farthest ring the candidate lies beyond (each holds the ones before).
-                let ring = rings
-                    .iter()
-                    .rev()
-                    .find(|r| dist >= r.0)
-                    .map_or(&occluders[..], |r| &r.1[..]);
-                if covered(ring, th, th) {
-                    g.forbidden += 1;
-                    continue;
-                }
-            }
+        if ring_hides(occluders, rings, r0, pv - pu) {
+            g.forbidden += 1;
+            continue;
         }
         if pu == pv || !index.segment_blocked(pu, pv, [skip_u, skip_v]) {
             push_edge(g, u, v);
@@ -301,6 +274,25 @@ pub(super) fn edges_from_node(
             g.forbidden += 1;
         }
     }
+}
+
+/// Whether a candidate at offset `w` from the pass's node lies strictly behind the near
+/// occluders (beyond `r0`) or behind the farthest ring of occluders it lies beyond (each
+/// ring holds the ones before).
+fn ring_hides(occluders: &Dirs, rings: &[(f64, Vec<(f64, f64)>)], r0: f64, w: Vector) -> bool {
+    if occluders.is_empty() && rings.is_empty() {
+        return false;
+    }
+    let dist = w.norm();
+    if dist < r0 {
+        return false;
+    }
+    let ring = rings
+        .iter()
+        .rev()
+        .find(|r| dist >= r.0)
+        .map_or(occluders, |r| &r.1[..]);
+    covered(ring, angles::pseudo(w), angles::pseudo(w))
 }
 
 /// The near occluders of a pass from `pu`: the inscribed disks' angular intervals of

@@ -97,6 +97,7 @@ mod grid;
 mod lazy;
 mod reference;
 mod sweep;
+mod taut;
 #[cfg(test)]
 mod tests;
 
@@ -108,6 +109,7 @@ use grid::*;
 pub use lazy::{block_outside, outside_world, LazyGraph, LAZY_WORK_PER_N2_LOG_N};
 use reference::*;
 use sweep::*;
+use taut::*;
 
 /// The network and its visible segments.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -763,30 +765,6 @@ fn push_edge(g: &mut VisibilityGraph, a: usize, b: usize) {
     let (a, b) = if a < b { (a, b) } else { (b, a) };
     g.edges.push([a as u32, b as u32]);
     g.lengths.push((g.nodes[b] - g.nodes[a]).norm());
-}
-
-/// The taut rule's side at corner `u` reached from `from`: a shortest path bends at a
-/// corner only towards its obstacle, so it leaves `u` on the side of the line
-/// `from → u` where u's polygon neighbours `prev`, `next` lie (the line supports the
-/// polygon there, so they do not lie on both sides). `None` when both lie on the line.
-/// A search that expands a node once, with its final predecessor (A*), may then skip
-/// every successor on the other side: each shortest path is taut at every corner.
-pub(super) fn taut_side(from: Point, u: Point, prev: Point, next: Point) -> Option<Orientation> {
-    match orient(from, u, prev) {
-        Orientation::Collinear => match orient(from, u, next) {
-            Orientation::Collinear => None,
-            o => Some(o),
-        },
-        o => Some(o),
-    }
-}
-
-/// Whether `from → u → w` bends on `side` at `u`, or goes straight on (exact).
-pub(super) fn taut(from: Point, u: Point, w: Point, side: Orientation) -> bool {
-    match orient(from, u, w) {
-        Orientation::Collinear => (u - from).dot(&(w - u)) > 0.0,
-        o => o == side,
-    }
 }
 
 /// Whether the line u → w supports u's own polygon at u (both neighbours on one closed side).
