@@ -292,7 +292,8 @@ fn ring_hides(occluders: &Dirs, rings: &[(f64, Vec<(f64, f64)>)], r0: f64, w: Ve
         .rev()
         .find(|r| dist >= r.0)
         .map_or(occluders, |r| &r.1[..]);
-    covered(ring, angles::pseudo(w), angles::pseudo(w))
+    let th = angles::pseudo(w);
+    covered(ring, th, th)
 }
 
 /// The near occluders of a pass from `pu`: the inscribed disks' angular intervals of

@@ -66,6 +66,8 @@ enum Known {
     /// Those a shortest path reaching the corner from this node can go on to (the taut
     /// rule): enough while the search reaches it from there again.
     From(u32, Vec<u32>),
+    /// A one-way pass from a start that has moved: the next ask looks everywhere.
+    Stale,
 }
 
 /// Whether `p` lies outside the closed box `w` (exact comparisons).
@@ -160,9 +162,8 @@ impl LazyGraph {
             // was; it is no longer one from the start (the next ask looks everywhere, kept
             // for good).
             for known in self.corners.iter_mut() {
-                if let Some(Known::From(f @ 0, found)) = known {
-                    *f = u32::MAX;
-                    found.clear();
+                if let Some(Known::From(0, _)) = known {
+                    *known = Some(Known::Stale);
                 }
             }
         }
@@ -284,7 +285,7 @@ impl LazyGraph {
                 }
                 None => out.extend_from_slice(found),
             },
-            None => {}
+            Some(Known::Stale) | None => {}
         }
         if self.sees_goal[u] {
             out.push(k as u32 - 1);
