@@ -21,7 +21,8 @@
 //! stages 4–5: exact pixel outlines with holes, simplified only outward.
 //!
 //! Beside them: [`stages::union`] (exact union of concave bands that touch or overlap,
-//! used by stage 6 without `convexify`), [`stages::smooth`] (car-like arcs on the path,
+//! used by stage 6 without `convexify`), [`stages::nonzero`] (an outline that crosses
+//! itself read as the region it winds around, likewise), [`stages::smooth`] (car-like arcs on the path,
 //! after stage 9) and [`stages::visibility::VisibilityCache`] (stage 8 reused while the
 //! user drags one thing).
 //!

@@ -173,6 +173,7 @@ struct Stage {
     band_of: Vec<usize>,
     rooms: Vec<Polygon>,
     convex: bool,
+    tangled: Option<usize>,
 }
 
 impl Stage {
@@ -184,6 +185,7 @@ impl Stage {
             band_of: o.band_of,
             rooms: o.rooms,
             convex: o.convex,
+            tangled: o.tangled,
         }
     }
 
@@ -234,6 +236,9 @@ impl Planner {
         let obs = self.obstacles(scene, margin);
         let t1 = now();
         let world = world_box(scene, margin);
+        if let Some(i) = obs.tangled {
+            return tangled_plan(scene, obs, i, (margin, world), [t0, t1], now);
+        }
         let full = options.graph == GraphMode::Full
             || options.trace
             || scene.visibility == VisibilityMethod::Paper
@@ -417,6 +422,33 @@ fn without_straight_bends(path: Vec<u32>, nodes: &[Point]) -> Vec<u32> {
         out.push(i);
     }
     out
+}
+
+/// The plan of a map with an outline too tangled to read (obstacle `i`): no path, as for
+/// a map too large, with the reason.
+fn tangled_plan(
+    scene: &Scene,
+    obs: Stage,
+    i: usize,
+    ends: (f64, Option<Bbox>),
+    [t0, t1]: [f64; 2],
+    now: impl Fn() -> f64,
+) -> Plan {
+    let graph = VisibilityGraph {
+        nodes: vec![scene.start, scene.goal],
+        node_polygon: vec![None, None],
+        blocked: vec![false, false],
+        truncated: true,
+        ..Default::default()
+    };
+    let result = dijkstra(2, &[], &[], false);
+    let mut p = finish_plan(scene, obs, graph, result, ends, [t0, t1, t1], now);
+    p.reason = Some(format!(
+        "obstacles[{i}] crosses itself more than {} times: too tangled to plan exactly; \
+         draw it as several simpler polygons",
+        crate::stages::nonzero::MAX_SELF_CROSSINGS
+    ));
+    p
 }
 
 /// The plan from the obstacles, the graph and the search's result.

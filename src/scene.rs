@@ -463,6 +463,11 @@ mod tests {
             r#"{{"outer":{sq},"holes":[[[0,1],[5,1],[5,5]]]}}"#
         ))
         .starts_with("scene: obstacles[1].holes[0]: touches or crosses the outer ring"));
+        // A bow-tie outer ring with a hole in one lobe.
+        assert!(
+            e(r#"{"outer":[[0,0],[20,20],[20,0],[0,20]],"holes":[[[1,5],[2,5],[2,6]]]}"#)
+                .starts_with("scene: obstacles[1]: crosses itself")
+        );
         assert!(e(&format!(
             r#"{{"outer":{sq},"holes":[[[1,1],[9,1],[9,9]],[[5,2],[12,2],[12,8]]]}}"#
         ))

@@ -210,3 +210,102 @@ fn a_path_does_not_cut_through_an_obstacle_via_a_bridge_end() {
     assert_eq!(agree(&s), Ok(()));
     assert!((plan(&s).length - 24.353810551393146).abs() < 1e-9);
 }
+
+/// The fuzz target's find: a bow-tie outline (it crosses itself) whose lobe holds the
+/// start. By the nonzero rule the start is inside; the full graph used to find a path of
+/// 177.7 out of it (the union kept one lobe), the query a wrong reason.
+#[test]
+fn a_start_inside_a_lobe_of_a_bow_tie_is_inside() {
+    for margin in [0.0, 4.5] {
+        let j = format!(
+            r#"{{"version":1,"width":127.5,"height":127.5,"start":[20.5,20.5],"goal":[5,63],
+            "obstacles":[[[5,127.5],[127.5,127.5],[0,33],[33,5]]],"convexify":false,"margin":{margin}}}"#
+        );
+        let s = Scene::from_json(&j).unwrap();
+        for graph in [
+            turnpath::plan::GraphMode::Query,
+            turnpath::plan::GraphMode::Full,
+        ] {
+            let opts = turnpath::plan::PlanOptions {
+                graph,
+                ..Default::default()
+            };
+            let p = turnpath::plan::plan_with(&s, &opts);
+            assert!(!p.reachable, "margin {margin}, {graph:?}: {}", p.length);
+            assert_eq!(p.reason.as_deref(), Some("start is inside obstacle 0"));
+        }
+    }
+    // Both lobes block: a goal beyond the crossing is reached around them.
+    let j = r#"{"version":1,"start":[0,0],"goal":[40,20],"obstacles":[[[10,0],[30,20],[30,0],[10,20]]],"convexify":false,"margin":0}"#;
+    let s = Scene::from_json(j).unwrap();
+    assert_eq!(agree(&s), Ok(()));
+    let p = plan(&s);
+    assert!(p.reachable && p.length > 40.0, "{}", p.length);
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+mod self_crossing {
+    use super::*;
+    use oracle::dist_segment_polygon;
+    use proptest::prelude::*;
+    use turnpath::geom::on_boundary;
+
+    /// A random outline on a small integer grid (most cross themselves), with no vertex
+    /// on another edge and no repeated vertex: a touch is a pinch the planner closes and
+    /// this oracle does not model (as for touching obstacles above).
+    fn ring() -> impl Strategy<Value = Polygon> {
+        prop::collection::vec((0i32..24, 0i32..24), 4..9).prop_map(|v| {
+            v.into_iter()
+                .map(|(x, y)| pt(x as f64 + 4.0, y as f64 + 4.0))
+                .collect()
+        })
+    }
+
+    fn touches_itself(p: &[Point]) -> bool {
+        let n = p.len();
+        (0..n).any(|v| {
+            (0..n).any(|e| {
+                let (a, b) = (p[e], p[(e + 1) % n]);
+                v != e && v != (e + 1) % n && on_seg(p[v], a, b)
+            })
+        })
+    }
+
+    fn end() -> impl Strategy<Value = Point> {
+        (0i32..64, 0i32..64).prop_map(|(x, y)| pt(x as f64 * 0.5 + 0.25, y as f64 * 0.5 + 0.125))
+    }
+
+    proptest! {
+        // About a third of the random outlines are simple or touch themselves.
+        #![proptest_config(ProptestConfig { cases: 200, max_global_rejects: 1 << 20, ..ProptestConfig::default() })]
+
+        /// Without a band: the same reachability and length as the oracle over the
+        /// outline itself (nonzero winding, exact segment tests).
+        #[test]
+        fn self_crossing_outlines_match_the_oracle(ring in ring(), start in end(), goal in end()) {
+            prop_assume!(!turnpath::stages::obstacles::is_simple(&ring) && !touches_itself(&ring));
+            prop_assume!(!on_boundary(start, &ring) && !on_boundary(goal, &ring));
+            let s = concave_scene(start, goal, vec![ring]);
+            prop_assert_eq!(agree(&s), Ok(()));
+        }
+
+        /// With a band: a path never enters the outline's region and keeps the margin
+        /// from it; an end inside the region has no path.
+        #[test]
+        fn self_crossing_outlines_keep_their_band(ring in ring(), start in end(), goal in end(), margin in 0.25..2.0f64) {
+            prop_assume!(!turnpath::stages::obstacles::is_simple(&ring) && !touches_itself(&ring));
+            let mut s = concave_scene(start, goal, vec![ring.clone()]);
+            s.margin = Some(margin);
+            let p = plan(&s);
+            if strictly_inside(start, &ring) || strictly_inside(goal, &ring) {
+                prop_assert!(!p.reachable, "{}", s.to_json());
+            }
+            if p.reachable {
+                for w in p.path.windows(2) {
+                    let d = dist_segment_polygon(w[0], w[1], &ring);
+                    prop_assert!(d >= margin * (1.0 - 1e-9), "{} at {:?}: {}", d, w, s.to_json());
+                }
+            }
+        }
+    }
+}

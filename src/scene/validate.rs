@@ -173,6 +173,19 @@ pub fn validate_holes(outer: &[Point], holes: &[Polygon], index: usize) -> Resul
         active.retain(|&j| edges[j].3.max_x >= bi.min_x);
         for &j in &active {
             let (rj, c, d, bj) = edges[j];
+            // An outer ring that crosses itself: its rooms would be ambiguous (an
+            // obstacle without holes may cross itself; it is read by the nonzero rule).
+            if ri == 0
+                && rj == 0
+                && !holes.is_empty()
+                && bi.overlaps(&bj)
+                && crate::geom::segments_cross_properly(a, b, c, d)
+            {
+                return Err(bad(
+                    format!("obstacles[{index}]"),
+                    "crosses itself (the outer ring of an obstacle with holes is a simple polygon)",
+                ));
+            }
             if ri != rj && bi.overlaps(&bj) && segments_intersect(a, b, c, d) {
                 let (lo, hi) = (ri.min(rj), ri.max(rj));
                 return Err(if lo == 0 {

@@ -8,6 +8,7 @@ pub mod boundaries;
 pub mod outline;
 pub mod corners;
 pub mod obstacles;
+pub mod nonzero;
 pub mod margin;
 pub mod union;
 pub mod visibility;

@@ -24,6 +24,7 @@ use crate::geom::{
     winding_number, Bbox, Orientation, Point, Polygon,
 };
 use crate::stages::margin::{band_pieces, hole_band_pieces, inflate_convex, inflate_simple};
+use crate::stages::nonzero::{nonzero_regions, Outline};
 use crate::stages::union::{bridge_holes, union_and_rooms};
 
 /// The planner's obstacles: before and after the safety band.
@@ -46,6 +47,9 @@ pub struct Obstacles {
     /// The free rooms bridged into `inflated` (walled-in free space: a scene's holes, or
     /// pockets that overlapping bands close), clockwise in maths axes. See [`Self::faces`].
     pub rooms: Vec<Polygon>,
+    /// The first input obstacle whose outline crosses itself too often to be read
+    /// ([`crate::stages::nonzero::MAX_SELF_CROSSINGS`]): the planner refuses the map.
+    pub tangled: Option<usize>,
 }
 
 impl Obstacles {
@@ -204,11 +208,13 @@ fn hull_of_strictly_convex(p: &[Point]) -> Option<Polygon> {
 
 /// Build the obstacle model: clean, (convexify and merge until stable), band.
 pub fn build_obstacles(input: &[Polygon], convexify: bool, margin: f64) -> Obstacles {
-    let (polygons, sources) = cleaned(input, 0..input.len(), convexify, margin);
+    let c = cleaned(input, 0..input.len(), convexify, margin);
     if !convexify {
-        return concave_obstacles(polygons, sources, &[], margin);
+        let mut obs = concave_obstacles(c.polygons, c.sources, &c.rooms, margin);
+        obs.tangled = c.tangled;
+        return obs;
     }
-    merge_convex(polygons, sources, margin)
+    merge_convex(c.polygons, c.sources, margin)
 }
 
 /// [`build_obstacles`] where `holes[i]` are free rooms inside `input[i]` (a scene's
@@ -245,30 +251,49 @@ pub fn build_obstacles_with_holes(
         return build_obstacles(input, convexify, margin);
     }
     let plain = (0..input.len()).filter(|i| !holed.contains(i));
-    let (mut polygons, mut sources) = cleaned(input, plain, convexify, margin);
+    let c = cleaned(input, plain, convexify, margin);
+    let (mut polygons, mut sources, mut polygon_rooms) = (c.polygons, c.sources, c.rooms);
     if convexify {
         let merged = merge_convex(polygons, sources, margin);
         (polygons, sources) = (merged.polygons, merged.sources);
+        polygon_rooms = vec![Vec::new(); polygons.len()];
     }
-    let mut polygon_rooms = vec![Vec::new(); polygons.len()];
     for i in holed {
+        // The scene's checks keep a holed obstacle's outer ring simple.
         polygons.push(clean_polygon(&input[i]));
         sources.push(vec![i]);
         polygon_rooms.push(rooms[i].clone());
     }
-    concave_obstacles(polygons, sources, &polygon_rooms, margin)
+    let mut obs = concave_obstacles(polygons, sources, &polygon_rooms, margin);
+    obs.tangled = c.tangled;
+    obs
+}
+
+/// The obstacle polygons [`cleaned`] keeps, with the input each came from and the rooms
+/// inside it (from an outline that crosses itself).
+struct Cleaned {
+    polygons: Vec<Polygon>,
+    sources: Vec<Vec<usize>>,
+    rooms: Vec<Vec<Polygon>>,
+    tangled: Option<usize>,
 }
 
 /// The cleaned (with `convexify`: convex) polygons of the obstacles `which`, each with
-/// its input index; walls without area are kept when a band will give them one.
+/// its input index; walls without area are kept when a band will give them one. Without
+/// `convexify` an outline that crosses itself becomes the regions it winds around
+/// ([`crate::stages::nonzero`]), each with its rooms.
 fn cleaned(
     input: &[Polygon],
     which: impl Iterator<Item = usize>,
     convexify: bool,
     margin: f64,
-) -> (Vec<Polygon>, Vec<Vec<usize>>) {
-    let mut polygons: Vec<Polygon> = Vec::new();
-    let mut sources: Vec<Vec<usize>> = Vec::new();
+) -> Cleaned {
+    let mut out = Cleaned {
+        polygons: Vec::new(),
+        sources: Vec::new(),
+        rooms: Vec::new(),
+        tangled: None,
+    };
     for i in which {
         let p = &input[i];
         let mut c = if convexify {
@@ -280,12 +305,38 @@ fn cleaned(
             // A wall with no area: nothing to block without a band, a band around the segment with one.
             c = convex_hull(p);
         }
+        if !convexify && c.len() >= 3 && !is_simple(&c) {
+            match nonzero_regions(&c) {
+                Outline::Simple => {}
+                Outline::TooTangled => {
+                    out.tangled.get_or_insert(i);
+                }
+                Outline::Regions(regions) => {
+                    for r in regions {
+                        let outer = clean_polygon(&r.outer);
+                        if outer.len() >= 3 {
+                            out.polygons.push(outer);
+                            out.sources.push(vec![i]);
+                            out.rooms.push(
+                                r.holes
+                                    .iter()
+                                    .map(|h| clean_polygon(h))
+                                    .filter(|h| h.len() >= 3)
+                                    .collect(),
+                            );
+                        }
+                    }
+                    continue;
+                }
+            }
+        }
         if c.len() >= 3 || (c.len() == 2 && margin > 0.0) {
-            polygons.push(c);
-            sources.push(vec![i]);
+            out.polygons.push(c);
+            out.sources.push(vec![i]);
+            out.rooms.push(Vec::new());
         }
     }
-    (polygons, sources)
+    out
 }
 
 /// The convex model: band the convex polygons, merge those whose bands touch into the hull
@@ -307,6 +358,7 @@ fn merge_convex(
                 convex: true,
                 margin,
                 rooms: Vec::new(),
+                tangled: None,
             };
         }
         let mut next_polys = Vec::with_capacity(groups.len());
@@ -411,6 +463,8 @@ fn concave_obstacles(
         }
         for (poly, mut s) in merged.into_iter().zip(src) {
             s.sort_unstable();
+            // Pieces of one self-crossing outline share their input.
+            s.dedup();
             inflated.push(poly);
             sources.push(s);
         }
@@ -430,6 +484,7 @@ fn concave_obstacles(
         convex: false,
         margin,
         rooms: all_rooms,
+        tangled: None,
     }
 }
 
