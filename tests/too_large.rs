@@ -70,6 +70,51 @@ fn a_simple_polygon_is_swept_past_the_cap_not_stopped() {
     assert!((p.length - want.length).abs() <= 1e-9 * want.length);
 }
 
+#[test]
+fn an_outline_crossing_itself_too_often_is_refused_as_too_tangled() {
+    use turnpath::geom::pt;
+    use turnpath::stages::nonzero::MAX_SELF_CROSSINGS;
+    // A zigzag across a thin bar, crossing it twice per tooth.
+    let k = MAX_SELF_CROSSINGS / 2 + 2;
+    let mut ring = vec![pt(0.0, 10.0)];
+    for i in 0..k {
+        let x = 2.0 * i as f64 + 1.0;
+        ring.push(pt(x, 5.0));
+        ring.push(pt(x + 1.0, 15.0));
+    }
+    ring.extend([
+        pt(2.0 * k as f64 + 1.0, 10.0),
+        pt(2.0 * k as f64 + 1.0, 11.0),
+        pt(0.0, 11.0),
+    ]);
+    let mut scene = Scene::new(pt(-5.0, 0.0), pt(-5.0, 20.0), vec![ring.clone()]);
+    scene.convexify = false;
+    scene.margin = Some(0.0);
+    scene.validate().unwrap();
+    for graph in [GraphMode::Query, GraphMode::Full] {
+        let p = plan_with(
+            &scene,
+            &PlanOptions {
+                graph,
+                ..Default::default()
+            },
+        );
+        assert!(!p.reachable && p.truncated, "{graph:?}");
+        let reason = p.reason.unwrap_or_default();
+        assert!(
+            reason.starts_with("obstacles[0] crosses itself more than 1000 times"),
+            "{reason}"
+        );
+    }
+    // With a tenth of the teeth it plans (around the bar and the teeth).
+    ring.drain(2 * (k / 10)..2 * k + 1);
+    let mut few = Scene::new(pt(-5.0, 0.0), pt(-5.0, 20.0), vec![ring]);
+    few.convexify = false;
+    few.margin = Some(0.0);
+    let p = plan_with(&few, &PlanOptions::default());
+    assert!(p.reachable && !p.truncated, "{:?}", p.reason);
+}
+
 #[cfg(not(target_arch = "wasm32"))]
 mod cli {
     use super::*;
