@@ -26,7 +26,7 @@ use crate::geom::{
     line_intersection, on_boundary, on_segment, orient, segments_cross_properly, signed_area2,
     winding_number, Bbox, Orientation, Point, Polygon,
 };
-use std::collections::{HashMap, HashSet};
+use std::collections::HashMap;
 
 /// Most places one outline may cross or touch itself before it is refused as too tangled
 /// (bounded work: the regions cost about the square of this).
@@ -52,6 +52,10 @@ pub enum Outline {
     /// It crosses or touches itself more than [`MAX_SELF_CROSSINGS`] times.
     TooTangled,
 }
+
+/// The proper crossings' points (a map, not a set: the same map type as elsewhere in the
+/// engine, so the wasm holds one copy of its code).
+type Crossings = HashMap<(u64, u64), usize>;
 
 fn key(p: Point) -> (u64, u64) {
     ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits())
@@ -90,7 +94,7 @@ pub fn nonzero_regions(poly: &[Point]) -> Outline {
 /// lying on an edge. `None` past [`MAX_SELF_CROSSINGS`]. A sweep over the edges' boxes
 /// by x.
 #[allow(clippy::type_complexity)]
-fn split_points(poly: &[Point]) -> Option<(Vec<Vec<Point>>, HashSet<(u64, u64)>)> {
+fn split_points(poly: &[Point]) -> Option<(Vec<Vec<Point>>, Crossings)> {
     let n = poly.len();
     let edge = |i: usize| (poly[i], poly[(i + 1) % n]);
     let boxes: Vec<Bbox> = (0..n)
@@ -103,7 +107,7 @@ fn split_points(poly: &[Point]) -> Option<(Vec<Vec<Point>>, HashSet<(u64, u64)>)
     crate::geom::sort_by_f64_key(&mut order, |&i| boxes[i].min_x);
     let mut splits: Vec<Vec<Point>> = vec![Vec::new(); n];
     let mut contacts = 0usize;
-    let mut crossings = HashSet::new();
+    let mut crossings = Crossings::new();
     let mut active: Vec<usize> = Vec::new();
     for &i in &order {
         active.retain(|&j| boxes[j].max_x >= boxes[i].min_x);
@@ -116,7 +120,7 @@ fn split_points(poly: &[Point]) -> Option<(Vec<Vec<Point>>, HashSet<(u64, u64)>)
                 if let Some(x) = line_intersection(a, b, c, d) {
                     splits[i].push(x);
                     splits[j].push(x);
-                    crossings.insert(key(x));
+                    crossings.insert(key(x), 0);
                     contacts += 1;
                 }
             } else {
@@ -144,7 +148,7 @@ fn split_points(poly: &[Point]) -> Option<(Vec<Vec<Point>>, HashSet<(u64, u64)>)
 /// each pass's way in continues with the other's way out. The loops that result do not
 /// cross and keep the outline's directions. `None` when nothing is cut. Points passed
 /// more than twice are left as they are. Loops without area are dropped.
-fn cut_loops(seq: &[Point], crossings: &HashSet<(u64, u64)>) -> Option<Vec<Polygon>> {
+fn cut_loops(seq: &[Point], crossings: &Crossings) -> Option<Vec<Polygon>> {
     let l = seq.len();
     let mut passes: HashMap<(u64, u64), Vec<usize>> = HashMap::new();
     for (k, &p) in seq.iter().enumerate() {
@@ -154,7 +158,7 @@ fn cut_loops(seq: &[Point], crossings: &HashSet<(u64, u64)>) -> Option<Vec<Polyg
     let mut cut = false;
     for (kp, ks) in &passes {
         if let [k1, k2] = ks[..] {
-            if crossings.contains(kp) || interleaved(seq, k1, k2) {
+            if crossings.contains_key(kp) || interleaved(seq, k1, k2) {
                 (next[k1], next[k2]) = (next[k2], next[k1]);
                 cut = true;
             }
