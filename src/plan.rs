@@ -550,6 +550,21 @@ fn finish_plan(
 }
 
 impl Plan {
+    /// For each of [`Plan::obstacles`], whether the planner changed the scene's shape:
+    /// merged with others, replaced by its hull, cleaned, cut at its crossings, or a wall
+    /// with its rooms bridged in (the app outlines only these). `scene_obstacles` are the
+    /// scene's rings it was planned from.
+    pub fn reshaped(&self, scene_obstacles: &[Polygon]) -> Vec<bool> {
+        self.obstacles
+            .iter()
+            .zip(self.obstacle_sources.iter())
+            .map(|(p, s)| match s[..] {
+                [j] => scene_obstacles.get(j) != Some(p),
+                _ => true,
+            })
+            .collect()
+    }
+
     /// Name an obstacle for people: its scene index, and what it was merged with.
     pub fn obstacle_name(&self, i: usize) -> String {
         match self.obstacle_sources.get(i).map(Vec::as_slice) {

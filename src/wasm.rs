@@ -535,6 +535,16 @@ impl Engine {
             .map_or_else(|| vec![0], |p| flat_polygon_offsets(&p.obstacles))
     }
 
+    /// 1 for each of [`Engine::obstacle_offsets`]' polygons the planner reshaped (merged,
+    /// convexified, cleaned: [`crate::plan::Plan::reshaped`]), else 0.
+    pub fn reshaped_obstacles(&self) -> Vec<u8> {
+        match (&self.plan, &self.scene) {
+            (Some(p), Some(s)) => p.reshaped(&s.obstacles).into_iter().map(u8::from).collect(),
+            (Some(p), None) => vec![1; p.obstacles.len()],
+            _ => Vec::new(),
+        }
+    }
+
     /// Obstacles with the safety band.
     pub fn inflated_points(&self) -> Vec<f64> {
         self.plan.as_ref().map_or_else(Vec::new, |p| {

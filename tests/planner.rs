@@ -663,3 +663,51 @@ fn drag_reuses_the_graph_through_a_merge() {
         ]
     );
 }
+
+#[test]
+fn reshaped_says_which_obstacles_the_planner_changed() {
+    let square = |x: f64, y: f64| {
+        vec![
+            pt(x, y),
+            pt(x + 10.0, y),
+            pt(x + 10.0, y + 10.0),
+            pt(x, y + 10.0),
+        ]
+    };
+    let ell = vec![
+        pt(50.0, 0.0),
+        pt(70.0, 0.0),
+        pt(70.0, 5.0),
+        pt(55.0, 5.0),
+        pt(55.0, 20.0),
+        pt(50.0, 20.0),
+    ];
+    // A square alone, an L (convexified), two overlapping squares (merged).
+    let obstacles = vec![
+        square(0.0, 0.0),
+        ell,
+        square(100.0, 0.0),
+        square(105.0, 5.0),
+    ];
+    let s = scene(pt(-10.0, -10.0), pt(200.0, 50.0), obstacles.clone());
+    let p = plan(&s);
+    let by_source: Vec<(Vec<usize>, bool)> = p
+        .obstacle_sources
+        .iter()
+        .cloned()
+        .zip(p.reshaped(&obstacles))
+        .collect();
+    assert!(by_source.contains(&(vec![0], false)), "{by_source:?}");
+    assert!(by_source.contains(&(vec![1], true)), "{by_source:?}");
+    assert!(by_source.contains(&(vec![2, 3], true)), "{by_source:?}");
+    // Without convexify the L is planned as drawn.
+    let mut c = s.clone();
+    c.convexify = false;
+    let p = plan(&c);
+    let i = p
+        .obstacle_sources
+        .iter()
+        .position(|s| s == &vec![1])
+        .unwrap();
+    assert!(!p.reshaped(&obstacles)[i]);
+}

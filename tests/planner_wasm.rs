@@ -134,3 +134,18 @@ fn engine_drag_reuses_the_graph_and_plans_the_same() {
     }
     assert_eq!(builds, ["full", "new base", "reused", "reused"]);
 }
+
+#[test]
+fn reshaped_obstacles_marks_the_hull_not_the_square() {
+    // A square (kept as drawn) and an L (replaced by its hull with convexify).
+    let mut e = Engine::new();
+    e.set_scene(
+        r#"{"start":[-10,-10],"goal":[100,40],"obstacles":[[[0,0],[10,0],[10,10],[0,10]],
+        [[50,0],[70,0],[70,5],[55,5],[55,20],[50,20]]]}"#,
+    )
+    .ok()
+    .unwrap();
+    e.plan().ok().unwrap();
+    assert_eq!(e.reshaped_obstacles(), vec![0, 1]);
+    assert_eq!(e.obstacle_offsets().len(), 3);
+}

@@ -149,6 +149,7 @@ export class EngineApi {
       length: reachable ? e.length() : NaN,
       margin: e.margin(),
       obstacles: { xy: e.obstacle_points(), offsets: e.obstacle_offsets() },
+      reshaped: e.reshaped_obstacles(),
       inflated: { xy: e.inflated_points(), offsets: e.inflated_offsets() },
       nodes: e.nodes(),
       visible: e.visible_edges(),

@@ -10,7 +10,7 @@ import { Input } from './input.js';
 import { setupControls, syncControls, syncItems } from './controls.js';
 import { EXAMPLES, IMAGE_ENDPOINTS, exampleById, cloneScene, regularPolygon } from './examples.js';
 import * as io from './io.js';
-import { Planner } from './planner.js';
+import { Planner, QUICK_MS } from './planner.js';
 import { DetectionJobs } from './jobs.js';
 import * as share from './share.js';
 import { loadOptional, mountTeach, registerServiceWorker } from './mount.js';
@@ -88,6 +88,8 @@ export class App {
       failed: (message) => this.planFailed(message),
       slow: (since) => this.showPlanning(since),
     });
+    /** Round-trip milliseconds of the last plan (see `frame`). */
+    this.lastRoundTrip = Infinity;
     /** Round-trip milliseconds of the plan that landed since the last frame (for frameTimes). @type {number|null} */
     this.landed = null;
     /** The editor version the main-thread engine last planned (the teaching panel reads it). */
@@ -189,6 +191,14 @@ export class App {
     if (this.needCompute || dragged) this.compute();
     this.needCompute = false;
     this.needDraw = false;
+    // A drag whose plans come back quickly is drawn when its plan lands, edit and path
+    // together (drawing the edit now would show the old path across the moved shape, and
+    // the worker's answer would wait behind this draw); slow plans show the edit at once.
+    if (dragged && this.planner.busy() && this.lastRoundTrip <= QUICK_MS) {
+      this.mainTimes.push(performance.now() - t00);
+      this.showStatus();
+      return;
+    }
     const t0 = performance.now();
     this.render();
     const dt = performance.now() - t0;
@@ -220,6 +230,7 @@ export class App {
     this.plan = plan;
     this.lastTimings.plan = plan.timings;
     this.landed = ms;
+    this.lastRoundTrip = ms;
     this.workerTimes.push(this.planner.workerMs);
     if (this.workerTimes.length > 2000) this.workerTimes.splice(0, 1000);
     if (this.mainTimes.length > 2000) this.mainTimes.splice(0, 1000);

@@ -20,6 +20,9 @@
 /** A plan slower than this (one or two frames) shows progress. */
 export const SLOW_MS = 50;
 
+/** A drag whose plans come back within this (ms) waits for each to draw (main.js `frame`). */
+export const QUICK_MS = 12;
+
 export class Planner {
   /** @param {PlannerHooks} hooks */
   constructor(hooks) {

@@ -90,6 +90,7 @@ async function plan(id, scene, forbidden, graph) {
     const arrays = [
       p.obstacles.xy,
       p.obstacles.offsets,
+      p.reshaped,
       p.inflated.xy,
       p.inflated.offsets,
       p.nodes,

@@ -165,8 +165,11 @@ export function mountTeaching(container, ctx) {
   /** @param {CanvasRenderingContext2D} g @param {View} view */
   const overlay = (g, view) => {
     lastView = view;
-    beginLabels(reservedLabels(planOfApp(), view));
     const a = active();
+    // Only these sections draw on the map; otherwise the app's plan is not read (reading
+    // it plans the map again on the main thread, which a drag must not wait for).
+    if (a !== compareSec && a !== stepSec && a !== whySec) return;
+    beginLabels(reservedLabels(planOfApp(), view));
     if (a === compareSec) compare.draw(g, view);
     else if (a === stepSec) stepper.draw(g, view);
     else if (a === whySec) forbidden.draw(g, view);
