@@ -165,9 +165,7 @@ export function mountTeaching(container, ctx) {
   /** @param {CanvasRenderingContext2D} g @param {View} view */
   const overlay = (g, view) => {
     lastView = view;
-    const a = active();
-    // Only these sections draw on the map; otherwise the app's plan is not read (reading
-    // it plans the map again on the main thread, which a drag must not wait for).
+    const a = active(); // only these three draw: else the plan is not read (that re-plans on the main thread)
     if (a !== compareSec && a !== stepSec && a !== whySec) return;
     beginLabels(reservedLabels(planOfApp(), view));
     if (a === compareSec) compare.draw(g, view);
