@@ -36,7 +36,12 @@ export function outerRing(o) {
   return Array.isArray(outer) ? outer : [];
 }
 
-/** Flat arrays of a scene's geometry (outer rings; holes travel in the scene JSON). @param {Scene} scene */
+/**
+ * @typedef {{startGoal: Float64Array, xy: Float64Array, offsets: Uint32Array}} FlatGeometry
+ *   a scene's start, goal and outer rings as set_geometry takes them
+ */
+
+/** Flat arrays of a scene's geometry (outer rings; holes travel in the scene JSON). @param {Scene} scene @returns {FlatGeometry} */
 export function flatGeometry(scene) {
   const obstacles = scene.obstacles.map(outerRing);
   let n = 0;
@@ -62,7 +67,7 @@ export function flatGeometry(scene) {
  * the engine's holes while the obstacles line up with them.
  * @param {Scene} scene
  */
-function settingsKey(scene) {
+export function settingsKey(scene) {
   const { start, goal, obstacles, ...rest } = scene;
   const holed = obstacles.flatMap((o, i) => (Array.isArray(o) ? [] : [[i, o]]));
   return JSON.stringify(holed.length ? { ...rest, holed, count: obstacles.length } : rest);
@@ -112,10 +117,11 @@ export class EngineApi {
 
   /**
    * Hand the engine a scene: settings through set_scene only when they changed, geometry
-   * through set_geometry (flat arrays) otherwise. Throws the engine's Error on bad input.
-   * @param {Scene} scene
+   * through set_geometry (flat arrays, `flat` when the caller has them) otherwise. Throws
+   * the engine's Error on bad input.
+   * @param {Scene} scene @param {FlatGeometry} [flat]
    */
-  update(scene) {
+  update(scene, flat) {
     this.scene = scene;
     const key = settingsKey(scene);
     if (key !== this.key) {
@@ -124,10 +130,21 @@ export class EngineApi {
       this.engine.set_scene(JSON.stringify(scene));
       this.key = key;
     } else {
-      const g = flatGeometry(scene);
+      const g = flat ?? flatGeometry(scene);
       this.engine.set_geometry(g.startGoal, g.xy, g.offsets);
     }
     this.frameKey = frameKeyOf(scene);
+  }
+
+  /**
+   * update() as the planning worker receives a map: flat geometry, and the scene only
+   * when its settings (`key`, settingsKey) changed since the last one it was sent.
+   * @param {string} key @param {Scene|null} scene @param {FlatGeometry} flat
+   */
+  updateFlat(key, scene, flat) {
+    if (scene) return this.update(scene, flat);
+    if (key !== this.key) throw new Error('the planning worker lost the map; edit it again');
+    this.engine.set_geometry(flat.startGoal, flat.xy, flat.offsets);
   }
 
   /**

@@ -17,6 +17,15 @@
  * }} PlannerHooks  `slow(t0)` when a plan passes SLOW_MS, `slow(null)` when it ends
  */
 
+import { flatGeometry, settingsKey } from './engine.js';
+
+/**
+ * @typedef {{key: string, scene: Scene|null, geometry: import('./engine.js').FlatGeometry}} PlanMessage
+ *   a map as the worker receives it: flat geometry (transferred, not cloned: a drag at
+ *   5,000 vertices spent 1.5 ms a frame cloning the nested arrays), and the scene only
+ *   when its settings changed since the last map sent
+ */
+
 /** A plan slower than this (one or two frames) shows progress. */
 export const SLOW_MS = 50;
 
@@ -31,6 +40,8 @@ export class Planner {
     /** @type {PlanRequest|null} the plan the worker is computing */ this.inFlight = null;
     /** @type {PlanRequest|null} the latest request made while one was in flight */ this.next = null;
     this.seq = 0;
+    /** settingsKey of the last map sent to the worker (null: send the next one whole). @type {string|null} */
+    this.sentKey = null;
     /** @type {ReturnType<typeof setTimeout>|undefined} */ this.slowTimer = undefined;
     this.sentAt = 0;
     this.workerMs = NaN;
@@ -68,13 +79,15 @@ export class Planner {
     this.inFlight = request;
     this.sentAt = performance.now();
     const id = ++this.seq;
-    this.getWorker().postMessage({
-      type: 'plan',
-      id,
-      scene: request.scene,
-      forbidden: request.forbidden,
-      graph: request.graph,
-    });
+    const geometry = flatGeometry(request.scene);
+    const key = settingsKey(request.scene);
+    const scene = key === this.sentKey ? null : request.scene;
+    this.sentKey = key;
+    const transfer = [geometry.startGoal.buffer, geometry.xy.buffer, geometry.offsets.buffer];
+    this.getWorker().postMessage(
+      { type: 'plan', id, key, scene, geometry, forbidden: request.forbidden, graph: request.graph },
+      { transfer },
+    );
     clearTimeout(this.slowTimer);
     this.slowTimer = setTimeout(() => this.hooks.slow(this.sentAt), SLOW_MS);
   }
@@ -90,6 +103,8 @@ export class Planner {
     const ms = performance.now() - this.sentAt;
     /** The last plan's time inside the worker (update + plan + reading the arrays), ms. */
     this.workerMs = m.workerMs ?? NaN;
+    // A refused map leaves the worker without settings: the next map goes whole.
+    if (m.type !== 'planned') this.sentKey = null;
     // Send the waiting map first, so the worker starts on it while this one is drawn.
     const next = this.next;
     this.next = null;
@@ -120,6 +135,7 @@ export class Planner {
   reset() {
     this.worker?.terminate();
     this.worker = null;
+    this.sentKey = null;
     this.inFlight = null;
     this.next = null;
     this.seq++;

@@ -3,8 +3,9 @@
 // detection): vision decodes images (createImageBitmap → OffscreenCanvas → getImageData),
 // downscales anything over 4096×4096, runs the engine's detection stages and posts every
 // stage's arrays back with their buffers transferred; planning holds an Engine whose
-// visibility cache the live drag reuses, plans each map it is sent and posts the plan's
-// arrays back (planner.js on the page's side).
+// visibility cache the live drag reuses, plans each map it is sent (flat arrays, its
+// settings only when they change) and posts the plan's arrays back (planner.js on the
+// page's side).
 import { loadEngine, messageOf } from './engine.js';
 
 const MAX_SIDE = 4096;
@@ -79,12 +80,15 @@ async function detect(id, rgba, width, height, options, downscaledFrom, bigSourc
   self.postMessage(msg, { transfer });
 }
 
-/** @param {number} id @param {import('./types.js').Scene} scene @param {boolean} forbidden @param {boolean} graph */
-async function plan(id, scene, forbidden, graph) {
+/**
+ * @param {number} id @param {import('./planner.js').PlanMessage} m the map (its settings
+ * only when they changed) @param {boolean} forbidden @param {boolean} graph
+ */
+async function plan(id, m, forbidden, graph) {
   const engine = await enginePromise;
   try {
     const t0 = performance.now();
-    engine.update(scene);
+    engine.updateFlat(m.key, m.scene, m.geometry);
     const p = engine.plan({ forbidden, graph });
     const workerMs = performance.now() - t0;
     const arrays = [
@@ -111,7 +115,7 @@ self.addEventListener('message', async (ev) => {
   const m = ev.data;
   try {
     if (m.type === 'plan') {
-      await plan(m.id, m.scene, m.forbidden, m.graph ?? true);
+      await plan(m.id, m, m.forbidden, m.graph ?? true);
     } else if (m.type === 'file') {
       if (m.file.size > 0 && m.file.size > 8_000_000) progress(m.id, 'Decoding the image…', 0.05);
       const d = await decode(m.file, m.id);

@@ -251,6 +251,49 @@ test('planning runs in the worker: a slow plan shows progress, the page keeps ru
   await context.close();
 });
 
+test('the worker gets a map as flat arrays, its settings only when they change; a refused map is followed by a whole one', async () => {
+  const { page, problems, context } = await open();
+  const r = await page.evaluate(async () => {
+    const app = window.turnpath;
+    const planner = app.planner;
+    const base = structuredClone(app.editor.scene);
+    /** @type {{scene: boolean}[]} */
+    const sent = [];
+    const worker = planner.getWorker();
+    const post = worker.postMessage.bind(worker);
+    worker.postMessage = (m, o) => {
+      if (m.type === 'plan') sent.push({ scene: m.scene !== null });
+      return post(m, o);
+    };
+    const plan = async (scene) => {
+      planner.request({ scene, forbidden: false, graph: false });
+      await planner.idle();
+      return { error: app.planError, length: app.plan.length };
+    };
+    const moved = (dx) => ({ ...base, goal: [base.goal[0] + dx, base.goal[1]] });
+    const a = await plan({ ...base, margin: 3 }); // new settings: whole
+    const b = await plan({ ...moved(-5), margin: 3 }); // only the goal moved: geometry
+    const c = await plan({ ...base, margin: -1 }); // refused settings
+    const d = await plan({ ...moved(-5), margin: -1 }); // the same settings: whole again, the same message
+    const e = await plan({ ...moved(-10), margin: 3 });
+    worker.postMessage = post;
+    return { a, b, c, d, e, sent };
+  });
+  assert.deepEqual(
+    r.sent.map((x) => x.scene),
+    [true, false, true, true, true],
+  );
+  assert.equal(r.a.error, null);
+  assert.equal(r.b.error, null);
+  assert.match(r.c.error ?? '', /margin/);
+  assert.equal(r.d.error, r.c.error);
+  assert.equal(r.e.error, null);
+  assert.ok(Number.isFinite(r.e.length) && r.e.length !== r.a.length);
+  await settled(page);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('a large scene file without width and height opens (no spread of its points)', async () => {
   const { page, problems, context } = await open();
   const s = triangles(40_000, 50_000, 50_000);
