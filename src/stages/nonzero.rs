@@ -277,6 +277,8 @@ fn oriented(l: &[Point], ccw: bool) -> Polygon {
 mod tests {
     use super::*;
     use crate::geom::pt;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     fn regions_of(p: &[Point]) -> Vec<Region> {
         match nonzero_regions(p) {
@@ -333,6 +335,7 @@ mod tests {
 
     /// The regions agree with the winding number of the outline itself at points off it
     /// (an independent reading of the nonzero rule).
+    #[cfg(not(target_arch = "wasm32"))]
     #[test]
     fn random_outlines_match_their_winding_numbers() {
         use proptest::prelude::*;
