@@ -161,6 +161,8 @@ pub struct Planner {
     obstacles: Option<(ObstacleKey, Stage)>,
     /// How the last plan's query graph was made.
     pub last_query: QueryBuild,
+    /// The free region of each of the kept query graph's nodes ([`Obstacles::faces`]).
+    faces: Vec<u32>,
 }
 
 /// The obstacle stage as a plan keeps it: its big parts shared (a re-plan on the same
@@ -355,7 +357,17 @@ impl Planner {
             }
         };
         let nodes = lazy.nodes().to_vec();
-        let faces = obs.faces(&nodes, lazy.owners());
+        // The corners' regions hold while the graph is kept: only the ends' are new.
+        let k = nodes.len();
+        let faces = match std::mem::take(&mut self.faces) {
+            mut f if self.last_query == QueryBuild::Reused && f.len() == k && k > 0 => {
+                for i in [0, k - 1] {
+                    f[i] = crate::stages::obstacles::face_of_end(&obs.rooms, nodes[i]);
+                }
+                f
+            }
+            _ => obs.faces(&nodes, lazy.owners()),
+        };
         let result = astar(&nodes, |u, from, out| {
             lazy.neighbours(u, from, out);
             if !faces.is_empty() {
@@ -367,6 +379,7 @@ impl Planner {
             Some(r) => {
                 let mut g = lazy.graph();
                 keep_within_faces(&mut g, &faces);
+                self.faces = faces;
                 Some((g, r))
             }
             None => {

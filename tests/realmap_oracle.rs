@@ -426,3 +426,51 @@ fn a_one_pixel_door_stays_open_when_simplified() {
     check_pair(&o, &b, w, h, [4.5, 4.5], [7.5, 28.5], &mut t);
     assert_eq!(t.reachable, 1);
 }
+
+/// A kept query graph on a map with rooms: as the goal (then the start) moves from room to
+/// room, each re-plan (the ends' regions found again, the corners' kept) equals a fresh
+/// plan.
+#[test]
+fn re_plans_across_rooms_equal_fresh_plans() {
+    use turnpath::plan::{PlanOptions, Planner, QueryBuild};
+    let (w, h) = (40, 32);
+    let mut reused = 0;
+    for seed in [3u64, 17, 40] {
+        let b = room_map(w, h, seed, ORACLE_ROOMS);
+        let open = open_pixels(&b, w, h);
+        if open.len() < 8 {
+            continue;
+        }
+        let m = mask_obstacles(&b, w, h, SIMPLIFY_PX_DEFAULT);
+        let at = |i: usize| centre(open[i * open.len() / 8], w);
+        let mut s = Scene::from_json(&m.scene_json(
+            w,
+            h,
+            pt(at(0)[0], at(0)[1]),
+            pt(at(1)[0], at(1)[1]),
+            None,
+            None,
+        ))
+        .unwrap();
+        let mut planner = Planner::default();
+        for step in 0..14 {
+            let p = at(step % 8);
+            if step < 7 {
+                s.goal = pt(p[0], p[1]);
+            } else {
+                s.start = pt(p[0], p[1]);
+            }
+            let kept = planner.plan(&s, &PlanOptions::default());
+            reused += usize::from(planner.last_query == QueryBuild::Reused);
+            let fresh = plan(&s);
+            assert_eq!(kept.reachable, fresh.reachable, "seed {seed} step {step}");
+            if fresh.reachable {
+                assert!(
+                    (kept.length - fresh.length).abs() <= 1e-9 * fresh.length,
+                    "seed {seed} step {step}"
+                );
+            }
+        }
+    }
+    assert!(reused >= 20, "{reused} re-plans kept the graph");
+}

@@ -76,18 +76,7 @@ pub fn faces(
     if rooms.is_empty() {
         return Vec::new();
     }
-    let boxes: Vec<Bbox> = rooms.iter().map(|r| Bbox::of(r)).collect();
-    let area: Vec<f64> = rooms.iter().map(|r| signed_area2(r).abs()).collect();
-    let face_of = |p: Point| -> u32 {
-        (0..rooms.len())
-            .filter(|&r| {
-                let b = &boxes[r];
-                p.x >= b.min_x && p.x <= b.max_x && p.y >= b.min_y && p.y <= b.max_y
-            })
-            .filter(|&r| on_boundary(p, &rooms[r]) || winding_number(p, &rooms[r]) != 0)
-            .min_by(|&a, &b| area[a].total_cmp(&area[b]))
-            .map_or(0, |r| r as u32 + 1)
-    };
+    let around = RoomsAround::new(rooms);
     let mut on_rim: std::collections::HashMap<(u64, u64), u32> = Default::default();
     for (r, room) in rooms.iter().enumerate() {
         for q in room {
@@ -106,12 +95,55 @@ pub fn faces(
             }
             match *o {
                 Some((pi, _)) => {
-                    *ring[pi as usize].get_or_insert_with(|| face_of(inflated[pi as usize][0]))
+                    *ring[pi as usize].get_or_insert_with(|| around.face(inflated[pi as usize][0]))
                 }
-                None => face_of(p),
+                None => around.face(p),
             }
         })
         .collect()
+}
+
+/// The region of one point that is no obstacle's corner (a start or a goal), as
+/// [`faces`] gives it: a re-plan that moved only the ends updates just those two.
+pub fn face_of_end(rooms: &[Polygon], p: Point) -> u32 {
+    let key = (p.x.to_bits(), p.y.to_bits());
+    // On a rim: that room (the last one, as `faces`' map keeps it).
+    if let Some(r) = rooms
+        .iter()
+        .rposition(|room| room.iter().any(|q| (q.x.to_bits(), q.y.to_bits()) == key))
+    {
+        return r as u32 + 1;
+    }
+    RoomsAround::new(rooms).face(p)
+}
+
+/// The smallest room around a point (rim included), by box then winding.
+struct RoomsAround<'a> {
+    rooms: &'a [Polygon],
+    boxes: Vec<Bbox>,
+    area: Vec<f64>,
+}
+
+impl<'a> RoomsAround<'a> {
+    fn new(rooms: &'a [Polygon]) -> Self {
+        RoomsAround {
+            rooms,
+            boxes: rooms.iter().map(|r| Bbox::of(r)).collect(),
+            area: rooms.iter().map(|r| signed_area2(r).abs()).collect(),
+        }
+    }
+
+    /// 0 outside every room, `r + 1` in room `r`.
+    fn face(&self, p: Point) -> u32 {
+        (0..self.rooms.len())
+            .filter(|&r| {
+                let b = &self.boxes[r];
+                p.x >= b.min_x && p.x <= b.max_x && p.y >= b.min_y && p.y <= b.max_y
+            })
+            .filter(|&r| on_boundary(p, &self.rooms[r]) || winding_number(p, &self.rooms[r]) != 0)
+            .min_by(|&a, &b| self.area[a].total_cmp(&self.area[b]))
+            .map_or(0, |r| r as u32 + 1)
+    }
 }
 
 /// Drop repeated and collinear vertices (exact), keeping the input's orientation and
