@@ -163,6 +163,8 @@ pub struct Planner {
     pub last_query: QueryBuild,
     /// The free region of each of the kept query graph's nodes ([`Obstacles::faces`]).
     faces: Vec<u32>,
+    /// Set by [`Planner::same_obstacles_next`].
+    trust_obstacles: bool,
 }
 
 /// The obstacle stage as a plan keeps it: its big parts shared (a re-plan on the same
@@ -303,11 +305,13 @@ impl Planner {
     /// convexify and margin are the same (a moved start or goal, a changed search or
     /// layer): copying it costs a fraction of building it again.
     fn obstacles(&mut self, scene: &Scene, margin: f64) -> Stage {
+        let trusted = std::mem::take(&mut self.trust_obstacles);
         let same = |k: &ObstacleKey| {
-            k.convexify == scene.convexify
-                && k.margin.to_bits() == margin.to_bits()
-                && k.obstacles == scene.obstacles
-                && k.holes == scene.holes
+            trusted
+                || k.convexify == scene.convexify
+                    && k.margin.to_bits() == margin.to_bits()
+                    && k.obstacles == scene.obstacles
+                    && k.holes == scene.holes
         };
         match &self.obstacles {
             Some((k, obs)) if same(k) => obs.clone(),
@@ -328,6 +332,13 @@ impl Planner {
                 obs
             }
         }
+    }
+
+    /// The caller's word that the next plan's obstacles, holes, convexify and margin are
+    /// the last plan's (only the start or goal moved): that plan skips comparing them,
+    /// O(n) per re-plan. A word given wrongly plans the old obstacles.
+    pub fn same_obstacles_next(&mut self) {
+        self.trust_obstacles = true;
     }
 
     /// A* over the on-demand graph (kept when only the ends moved); `None` when its work

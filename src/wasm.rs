@@ -94,6 +94,9 @@ pub struct Engine {
     full_graph: bool,
     /// The last map opened (PGM with or without YAML, or Moving AI grid).
     map: Option<crate::scene::occupancy::OccupancyMap>,
+    /// Only the ends moved since the last plan ([`Engine::set_ends`]): the next plan
+    /// need not compare the obstacles with the kept ones.
+    only_ends: bool,
 }
 
 #[wasm_bindgen]
@@ -109,6 +112,7 @@ impl Engine {
             planner: Planner::default(),
             full_graph: true,
             map: None,
+            only_ends: false,
         }
     }
 }
@@ -348,6 +352,7 @@ impl Engine {
     /// Parse, validate and store a scene (obstacles and all settings).
     pub fn set_scene(&mut self, scene_json: &str) -> Result<(), JsError> {
         self.scene = Some(Scene::from_json(scene_json).map_err(js_error)?);
+        self.only_ends = false;
         Ok(())
     }
 
@@ -381,6 +386,7 @@ impl Engine {
         scene.obstacles = obstacles;
         scene.validate().map_err(js_error)?;
         self.scene = Some(scene);
+        self.only_ends = false;
         Ok(())
     }
 
@@ -413,7 +419,11 @@ impl Engine {
             clock: Some(&clock),
             max_work: None,
         };
+        if self.only_ends {
+            self.planner.same_obstacles_next();
+        }
         self.plan = Some(self.planner.plan(scene, &options));
+        self.only_ends = true;
         Ok(())
     }
 

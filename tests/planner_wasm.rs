@@ -149,3 +149,39 @@ fn reshaped_obstacles_marks_the_hull_not_the_square() {
     assert_eq!(e.reshaped_obstacles(), vec![0, 1]);
     assert_eq!(e.obstacle_offsets().len(), 3);
 }
+
+#[test]
+fn moved_ends_after_a_moved_obstacle_plan_the_moved_obstacle() {
+    // set_ends alone lets the next plan keep the obstacles without comparing them; a
+    // set_geometry before it must not: the wall moved onto the straight line.
+    let mut e = Engine::new();
+    e.set_scene(
+        r#"{"start":[0,0],"goal":[100,0],"obstacles":[[[40,10],[60,10],[60,30],[40,30]]]}"#,
+    )
+    .ok()
+    .unwrap();
+    e.plan().ok().unwrap();
+    assert_eq!(e.length(), 100.0);
+    e.set_ends(&[0.0, 0.0, 100.0, 1.0]).ok().unwrap();
+    e.plan().ok().unwrap();
+    let straight = (100.0f64 * 100.0 + 1.0).sqrt();
+    assert!((e.length() - straight).abs() < 1e-9);
+    let wall = [40.0, -10.0, 60.0, -10.0, 60.0, 30.0, 40.0, 30.0];
+    e.set_geometry(&[0.0, 0.0, 100.0, 1.0], &wall, &[0, 4])
+        .ok()
+        .unwrap();
+    e.set_ends(&[0.0, 0.0, 100.0, 0.0]).ok().unwrap();
+    e.plan().ok().unwrap();
+    let want = turnpath::plan::plan(
+        &Scene::from_json(
+            r#"{"start":[0,0],"goal":[100,0],"obstacles":[[[40,-10],[60,-10],[60,30],[40,30]]]}"#,
+        )
+        .unwrap(),
+    );
+    assert!(
+        (e.length() - want.length).abs() < 1e-9 && e.length() > 100.0,
+        "{} vs {}",
+        e.length(),
+        want.length
+    );
+}
