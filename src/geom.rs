@@ -491,6 +491,25 @@ pub fn sort_by_f64_key<T>(v: &mut Vec<T>, key: impl Fn(&T) -> f64) {
     v.extend(order.iter().filter_map(|&i| old[i as usize].take()));
 }
 
+/// Every pair of boxes that overlap, each once as `(i, j)` with `j` seen earlier in a
+/// sweep by `min_x` (only boxes still open at `i`'s left side are tested): how the
+/// polygon and union stages find the edge pairs that may meet. `pair` returns false to
+/// stop the sweep.
+pub fn overlapping_pairs(boxes: &[Bbox], mut pair: impl FnMut(usize, usize) -> bool) {
+    let mut order: Vec<usize> = (0..boxes.len()).collect();
+    sort_by_f64_key(&mut order, |&i| boxes[i].min_x);
+    let mut active: Vec<usize> = Vec::new();
+    for &i in &order {
+        active.retain(|&j| boxes[j].max_x >= boxes[i].min_x);
+        for &j in &active {
+            if boxes[i].overlaps(&boxes[j]) && !pair(i, j) {
+                return;
+            }
+        }
+        active.push(i);
+    }
+}
+
 /// The stable order of `keys` (indices), in f64's total order.
 #[inline(never)]
 fn order_by(keys: &[f64]) -> Vec<u32> {
@@ -511,6 +530,47 @@ mod tests {
         sort_by_f64_key(&mut v, |x| -x.0);
         let names: String = v.iter().map(|x| x.1).collect();
         assert_eq!(names, "acbed");
+    }
+
+    #[test]
+    fn overlapping_pairs_are_every_overlapping_pair_once() {
+        // Boxes on a small grid, so many touch exactly; brute force is the oracle.
+        let mut seed = 7u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 33) % 12) as f64
+        };
+        let boxes: Vec<Bbox> = (0..60)
+            .map(|_| {
+                let (x, y, w, h) = (next(), next(), next() / 3.0, next() / 3.0);
+                Bbox {
+                    min_x: x,
+                    min_y: y,
+                    max_x: x + w,
+                    max_y: y + h,
+                }
+            })
+            .collect();
+        let mut got = Vec::new();
+        overlapping_pairs(&boxes, |i, j| {
+            got.push((i.min(j), i.max(j)));
+            true
+        });
+        got.sort_unstable();
+        let want: Vec<(usize, usize)> = (0..boxes.len())
+            .flat_map(|i| (i + 1..boxes.len()).map(move |j| (i, j)))
+            .filter(|&(i, j)| boxes[i].overlaps(&boxes[j]))
+            .collect();
+        assert_eq!(got, want);
+        // Returning false stops at the first pair.
+        let mut n = 0;
+        overlapping_pairs(&boxes, |_, _| {
+            n += 1;
+            false
+        });
+        assert_eq!(n, 1);
     }
 
     #[test]

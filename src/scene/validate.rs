@@ -166,45 +166,42 @@ pub fn validate_holes(outer: &[Point], holes: &[Polygon], index: usize) -> Resul
             edges.push((r, a, b, Bbox::of(&[a, b])));
         }
     }
-    crate::geom::sort_by_f64_key(&mut edges, |x| x.3.min_x);
-    let mut active: Vec<usize> = Vec::new();
-    for i in 0..edges.len() {
-        let (ri, a, b, bi) = edges[i];
-        active.retain(|&j| edges[j].3.max_x >= bi.min_x);
-        for &j in &active {
-            let (rj, c, d, bj) = edges[j];
-            // An outer ring that crosses itself: its rooms would be ambiguous (an
-            // obstacle without holes may cross itself; it is read by the nonzero rule).
-            if ri == 0
-                && rj == 0
-                && !holes.is_empty()
-                && bi.overlaps(&bj)
-                && crate::geom::segments_cross_properly(a, b, c, d)
-            {
-                return Err(bad(
-                    format!("obstacles[{index}]"),
-                    "crosses itself (the outer ring of an obstacle with holes is a simple polygon)",
-                ));
-            }
-            if ri != rj && bi.overlaps(&bj) && segments_intersect(a, b, c, d) {
-                let (lo, hi) = (ri.min(rj), ri.max(rj));
-                return Err(if lo == 0 {
-                    bad(
-                        field(hi - 1),
-                        "touches or crosses the outer ring (a hole lies strictly inside it)",
-                    )
-                } else {
-                    bad(
-                        field(hi - 1),
-                        format!(
-                            "touches or crosses holes[{}] (holes of one obstacle do not meet)",
-                            lo - 1
-                        ),
-                    )
-                });
-            }
+    let boxes: Vec<Bbox> = edges.iter().map(|e| e.3).collect();
+    let mut found: Option<Error> = None;
+    crate::geom::overlapping_pairs(&boxes, |i, j| {
+        let ((ri, a, b, _), (rj, c, d, _)) = (edges[i], edges[j]);
+        // An outer ring that crosses itself: its rooms would be ambiguous (an obstacle
+        // without holes may cross itself; it is read by the nonzero rule).
+        if ri == 0
+            && rj == 0
+            && !holes.is_empty()
+            && crate::geom::segments_cross_properly(a, b, c, d)
+        {
+            found = Some(bad(
+                format!("obstacles[{index}]"),
+                "crosses itself (the outer ring of an obstacle with holes is a simple polygon)",
+            ));
+        } else if ri != rj && segments_intersect(a, b, c, d) {
+            let (lo, hi) = (ri.min(rj), ri.max(rj));
+            found = Some(if lo == 0 {
+                bad(
+                    field(hi - 1),
+                    "touches or crosses the outer ring (a hole lies strictly inside it)",
+                )
+            } else {
+                bad(
+                    field(hi - 1),
+                    format!(
+                        "touches or crosses holes[{}] (holes of one obstacle do not meet)",
+                        lo - 1
+                    ),
+                )
+            });
         }
-        active.push(i);
+        found.is_none()
+    });
+    if let Some(e) = found {
+        return Err(e);
     }
     // No contacts: each ring is wholly inside or outside each other ring.
     let boxes: Vec<Bbox> = holes.iter().map(|h| Bbox::of(h)).collect();

@@ -103,42 +103,33 @@ fn split_points(poly: &[Point]) -> Option<(Vec<Vec<Point>>, Crossings)> {
             Bbox::of(&[a, b])
         })
         .collect();
-    let mut order: Vec<usize> = (0..n).collect();
-    crate::geom::sort_by_f64_key(&mut order, |&i| boxes[i].min_x);
     let mut splits: Vec<Vec<Point>> = vec![Vec::new(); n];
     let mut contacts = 0usize;
     let mut crossings = Crossings::new();
-    let mut active: Vec<usize> = Vec::new();
-    for &i in &order {
-        active.retain(|&j| boxes[j].max_x >= boxes[i].min_x);
-        for &j in &active {
-            if !boxes[i].overlaps(&boxes[j]) {
-                continue;
+    crate::geom::overlapping_pairs(&boxes, |i, j| {
+        let ((a, b), (c, d)) = (edge(i), edge(j));
+        if segments_cross_properly(a, b, c, d) {
+            if let Some(x) = line_intersection(a, b, c, d) {
+                splits[i].push(x);
+                splits[j].push(x);
+                crossings.insert(key(x), 0);
+                contacts += 1;
             }
-            let ((a, b), (c, d)) = (edge(i), edge(j));
-            if segments_cross_properly(a, b, c, d) {
-                if let Some(x) = line_intersection(a, b, c, d) {
-                    splits[i].push(x);
-                    splits[j].push(x);
-                    crossings.insert(key(x), 0);
+        } else {
+            // A vertex inside the other edge (a touch, or an edge folding back along
+            // its neighbour); shared end vertices are not contacts.
+            for (p, e) in [(c, i), (d, i), (a, j), (b, j)] {
+                let (u, v) = edge(e);
+                if p != u && p != v && on_segment(p, u, v) {
+                    splits[e].push(p);
                     contacts += 1;
                 }
-            } else {
-                // A vertex inside the other edge (a touch, or an edge folding back along
-                // its neighbour); shared end vertices are not contacts.
-                for (p, e) in [(c, i), (d, i), (a, j), (b, j)] {
-                    let (u, v) = edge(e);
-                    if p != u && p != v && on_segment(p, u, v) {
-                        splits[e].push(p);
-                        contacts += 1;
-                    }
-                }
-            }
-            if contacts > MAX_SELF_CROSSINGS {
-                return None;
             }
         }
-        active.push(i);
+        contacts <= MAX_SELF_CROSSINGS
+    });
+    if contacts > MAX_SELF_CROSSINGS {
+        return None;
     }
     Some((splits, crossings))
 }

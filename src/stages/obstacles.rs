@@ -530,39 +530,25 @@ pub fn is_simple(poly: &[Point]) -> bool {
     let boxes: Vec<Bbox> = (0..n)
         .map(|i| Bbox::of(&[poly[i], poly[(i + 1) % n]]))
         .collect();
-    let mut order: Vec<usize> = (0..n).collect();
-    crate::geom::sort_by_f64_key(&mut order, |&a| boxes[a].min_x);
-    let mut active: Vec<usize> = Vec::new();
-    for &i in &order {
-        active.retain(|&j| boxes[j].max_x >= boxes[i].min_x);
-        for &j in &active {
-            if !boxes[i].overlaps(&boxes[j]) {
-                continue;
-            }
-            let (a, b) = (poly[i], poly[(i + 1) % n]);
-            let (c, d) = (poly[j], poly[(j + 1) % n]);
-            let adjacent = (i + 1) % n == j || (j + 1) % n == i;
-            if !adjacent {
-                if segments_intersect(a, b, c, d) {
-                    return false;
-                }
+    let mut simple = true;
+    crate::geom::overlapping_pairs(&boxes, |i, j| {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        let (c, d) = (poly[j], poly[(j + 1) % n]);
+        let adjacent = (i + 1) % n == j || (j + 1) % n == i;
+        simple = if !adjacent {
+            !segments_intersect(a, b, c, d)
+        } else {
+            // Neighbours share one vertex; they must not fold back along each other.
+            let (shared, x, y) = if (i + 1) % n == j {
+                (b, a, d)
             } else {
-                // Neighbours share one vertex; they must not fold back along each other.
-                let (shared, x, y) = if (i + 1) % n == j {
-                    (b, a, d)
-                } else {
-                    (a, b, c)
-                };
-                if orient(x, shared, y) == Orientation::Collinear
-                    && (x - shared).dot(&(y - shared)) > 0.0
-                {
-                    return false;
-                }
-            }
-        }
-        active.push(i);
-    }
-    true
+                (a, b, c)
+            };
+            orient(x, shared, y) != Orientation::Collinear || (x - shared).dot(&(y - shared)) <= 0.0
+        };
+        simple
+    });
+    simple
 }
 
 /// Whether the closed regions of two simple polygons share a point (exact).

@@ -232,40 +232,31 @@ fn split_points(edges: &[Edge], cell: f64) -> (Vec<Vec<Point>>, Vec<Vec<usize>>)
     let mut splits: Vec<Vec<Point>> = vec![Vec::new(); m];
     let mut collinear: Vec<Vec<usize>> = vec![Vec::new(); m];
     let eb: Vec<Bbox> = edges.iter().map(|e| Bbox::of(&[e.a, e.b])).collect();
-    let mut order: Vec<usize> = (0..m).collect();
-    crate::geom::sort_by_f64_key(&mut order, |&i| eb[i].min_x);
-    let mut active: Vec<usize> = Vec::new();
-    for &i in &order {
-        active.retain(|&j| eb[j].max_x >= eb[i].min_x);
-        for &j in &active {
-            if !eb[i].overlaps(&eb[j]) {
-                continue;
+    crate::geom::overlapping_pairs(&eb, |i, j| {
+        let (a, b, c, d) = (edges[i].a, edges[i].b, edges[j].a, edges[j].b);
+        if segments_cross_properly(a, b, c, d) {
+            if let Some(x) = line_intersection(a, b, c, d) {
+                let x = inward(snap(x, cell), cell, (a, b), (c, d));
+                splits[i].push(x);
+                splits[j].push(x);
             }
-            let (a, b, c, d) = (edges[i].a, edges[i].b, edges[j].a, edges[j].b);
-            if segments_cross_properly(a, b, c, d) {
-                if let Some(x) = line_intersection(a, b, c, d) {
-                    let x = inward(snap(x, cell), cell, (a, b), (c, d));
-                    splits[i].push(x);
-                    splits[j].push(x);
-                }
-                continue;
-            }
-            let col = orient(a, b, c) == Orientation::Collinear
-                && orient(a, b, d) == Orientation::Collinear;
-            let mut touch = false;
-            for (p, e) in [(c, i), (d, i), (a, j), (b, j)] {
-                if on_segment(p, edges[e].a, edges[e].b) {
-                    splits[e].push(p);
-                    touch = true;
-                }
-            }
-            if col && touch {
-                collinear[i].push(j);
-                collinear[j].push(i);
+            return true;
+        }
+        let col =
+            orient(a, b, c) == Orientation::Collinear && orient(a, b, d) == Orientation::Collinear;
+        let mut touch = false;
+        for (p, e) in [(c, i), (d, i), (a, j), (b, j)] {
+            if on_segment(p, edges[e].a, edges[e].b) {
+                splits[e].push(p);
+                touch = true;
             }
         }
-        active.push(i);
-    }
+        if col && touch {
+            collinear[i].push(j);
+            collinear[j].push(i);
+        }
+        true
+    });
     (splits, collinear)
 }
 
