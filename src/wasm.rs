@@ -10,8 +10,7 @@
 use wasm_bindgen::prelude::*;
 
 use crate::detect::{Detection, Detector};
-use crate::plan::Plan;
-use crate::plan::{GraphMode, PlanOptions, Planner, QueryBuild};
+use crate::plan::{GraphMode, Plan, PlanOptions, Planner, QueryBuild};
 use crate::scene::Scene;
 use crate::stages::visibility::CachedBuild;
 use crate::wasm_convert as flat;
@@ -737,13 +736,12 @@ impl Engine {
     /// (a picture with only a scale gets its bottom-left corner as origin); empty when the
     /// scene has neither.
     pub fn map_frame(&self) -> Vec<f64> {
-        self.frame()
-            .map_or(Vec::new(), |f| flat::map_frame(&f).to_vec())
+        flat::frame(self.scene.as_ref()).map_or(Vec::new(), |f| flat::map_frame(&f).to_vec())
     }
 
     /// Pixel point → map point in metres `[x, y]` (empty without a frame), for the cursor.
     pub fn to_map(&self, x: f64, y: f64) -> Vec<f64> {
-        self.frame().map_or(Vec::new(), |f| {
+        flat::frame(self.scene.as_ref()).map_or(Vec::new(), |f| {
             let m = f.to_map(crate::geom::pt(x, y));
             vec![m.x, m.y]
         })
@@ -752,16 +750,10 @@ impl Engine {
     /// The last plan's path as waypoints in metres with headings: CSV (`x,y,yaw`) when
     /// `yaml` is false, a YAML list of poses when true; "" without a frame or a path.
     pub fn waypoints(&self, yaml: bool) -> String {
-        match (self.frame(), self.plan.as_ref()) {
+        match (flat::frame(self.scene.as_ref()), self.plan.as_ref()) {
             (Some(f), Some(plan)) => flat::waypoints_text(plan, &f, yaml),
             _ => String::new(),
         }
-    }
-}
-
-impl Engine {
-    fn frame(&self) -> Option<crate::scene::occupancy::MapFrame> {
-        crate::scene::occupancy::scene_frame(self.scene.as_ref()?)
     }
 }
 
@@ -793,12 +785,9 @@ impl Engine {
             .map(|s| s.to_json())
             .map_err(js_error)
     }
-}
 
-// ---- why there is no path ---------------------------------------------------------------
+    // ---- why there is no path -----------------------------------------------------------
 
-#[wasm_bindgen]
-impl Engine {
     /// The last plan's diagnosis when it found no path, as the plan JSON's `why`
     /// ([`crate::why::Why::to_json`]); "null" when it found one or before planning.
     pub fn why_json(&self) -> String {

@@ -17,6 +17,11 @@ use crate::scene::occupancy::{waypoints, waypoints_csv, waypoints_yaml, MapFrame
 use crate::scene::Scene;
 use crate::stages::margin::Vehicle;
 
+/// The map frame of the engine's scene, if it has one.
+pub fn frame(scene: Option<&Scene>) -> Option<MapFrame> {
+    crate::scene::occupancy::scene_frame(scene?)
+}
+
 /// Points as `[x0, y0, x1, y1, …]`.
 pub(crate) fn flat_points(points: &[Point]) -> Vec<f64> {
     points.iter().flat_map(|p| [p.x, p.y]).collect()

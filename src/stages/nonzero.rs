@@ -243,7 +243,54 @@ fn regions(mut loops: Vec<Polygon>) -> Vec<Region> {
             }
         }
     }
+    for r in &mut out {
+        splice_touching_holes(r);
+    }
     out
+}
+
+/// Holes that touch their region's outer ring (or each other) at a crossing point are
+/// spliced into that ring there: one ring through the point twice (a pinch, which the
+/// union closes), not a hole whose bridge would start at the point it touches.
+fn splice_touching_holes(r: &mut Region) {
+    let mut k = 0;
+    while k < r.holes.len() {
+        if let Some(merged) = splice_at_shared_vertex(&r.outer, &r.holes[k]) {
+            r.outer = merged;
+            r.holes.swap_remove(k);
+            k = 0;
+            continue;
+        }
+        let other = (0..r.holes.len())
+            .filter(|&m| m != k)
+            .find_map(|m| splice_at_shared_vertex(&r.holes[m], &r.holes[k]).map(|h| (m, h)));
+        if let Some((m, h)) = other {
+            r.holes[m] = h;
+            r.holes.swap_remove(k);
+            k = 0;
+            continue;
+        }
+        k += 1;
+    }
+}
+
+/// `ring` with `other` inserted where they share a vertex (`ring` … x, `other` from x
+/// round to x, … `ring`): the same winding everywhere but at the point. `None` when they
+/// share no vertex.
+fn splice_at_shared_vertex(ring: &[Point], other: &[Point]) -> Option<Polygon> {
+    let (i, j) = ring.iter().enumerate().find_map(|(i, p)| {
+        other
+            .iter()
+            .position(|q| key(*q) == key(*p))
+            .map(|j| (i, j))
+    })?;
+    let mut out: Polygon = Vec::with_capacity(ring.len() + other.len() + 1);
+    out.extend_from_slice(&ring[..=i]);
+    let m = other.len();
+    out.extend((1..m).map(|t| other[(j + t) % m]));
+    out.push(other[j]);
+    out.extend_from_slice(&ring[i + 1..]);
+    Some(out)
 }
 
 /// Whether loop `inner` lies inside loop `outer` (they do not cross): an edge midpoint of
@@ -360,6 +407,39 @@ mod tests {
                 Ok(())
             })
             .unwrap();
+    }
+
+    #[test]
+    fn a_hole_touching_its_outer_ring_is_spliced_into_it() {
+        // Read as loops, this outline leaves a free triangle (5, 6), (5.13, 6.13), (0, 8)
+        // whose corners touch the outer loop: it becomes part of the outer ring (through
+        // the touching points twice), not a hole bridged from a point it touches.
+        let r: Polygon = [
+            (0, 4),
+            (0, 8),
+            (10, 9),
+            (11, 4),
+            (0, 8),
+            (5, 6),
+            (7, 8),
+            (10, 8),
+        ]
+        .iter()
+        .map(|&(x, y)| pt(x as f64, y as f64))
+        .collect();
+        let rs = regions_of(&r);
+        for g in &rs {
+            assert!(
+                g.holes
+                    .iter()
+                    .all(|h| h.iter().all(|p| !g.outer.contains(p))),
+                "{rs:?}"
+            );
+        }
+        let pocket = pt(3.4, 6.7);
+        assert_eq!(winding_number(pocket, &r), 0);
+        assert!(!in_regions(pocket, &rs));
+        assert!(in_regions(pt(8.0, 7.0), &rs) && winding_number(pt(8.0, 7.0), &r) != 0);
     }
 
     #[test]

@@ -593,6 +593,15 @@ fn bridge(o: Polygon, h: &Polygon) -> (Polygon, Polygon) {
     // rest of those edges (where a start may sit) stays on the outline.
     let a = not_outside(a, o[i], q);
     let a2 = not_outside(a + (q - a) * CUT, o[i], q);
+    // A hit so near the edge's end that its second point rounds onto it (every ray of a
+    // tiny room landed by a vertex): the bridge starts at that vertex instead.
+    let (a, i, a2) = if a2 == a {
+        let i = (i + 1) % n;
+        let q = o[(i + 1) % n];
+        (o[i], i, not_outside(o[i] + (q - o[i]) * CUT, o[i], q))
+    } else {
+        (a, i, a2)
+    };
     let f = not_outside(e + (h1 - e) * BRIDGE_FAR, e, h1);
     let mut out = Vec::with_capacity(n + hn + 4);
     debug_assert!(a2 != a);

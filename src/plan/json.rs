@@ -1,0 +1,90 @@
+//! The plan's JSON, as the CLI prints it and `plan_json` returns it (derived
+//! `Serialize` views; numbers as the shortest text that reads back equal).
+
+use super::{Plan, PlanTimings};
+use crate::scene::json::Num;
+use serde::Serialize;
+
+impl Plan {
+    /// The CLI's JSON:
+    /// `{"reachable":…,"reason":…,"length":L|null,"path":[[x,y],…],"nodes":k,
+    /// "visible_edges":e,"forbidden_edges":f,"sweeps":s,"graph":"query"|"full","expanded":x}`
+    /// where `visible_edges` counts the graph's edges (the query's: those of the `expanded`
+    /// nodes' passes) and `forbidden_edges` the examined segments the forbidden-path test
+    /// rejected (the exact build examines only segments tangent at both ends, the paper's
+    /// every pair). With smoothing a `"smooth":{"length":…,"arcs":n,"infeasible":[…]}`
+    /// member follows; with no path a `"why":{…}` member (see [`crate::why::Why::to_json`]).
+    pub fn to_json(&self) -> String {
+        self.json(None)
+    }
+
+    /// [`Plan::to_json`] plus `"timing_ms":{"total":…,"obstacles":…,"visibility":…,"search":…}`.
+    pub fn to_json_with_timings(&self, t: &PlanTimings) -> String {
+        self.json(Some(t))
+    }
+
+    fn json(&self, t: Option<&PlanTimings>) -> String {
+        let view = PlanJson {
+            reachable: self.reachable,
+            reason: self.reason.as_deref(),
+            length: Num(self.length),
+            path: self.path.iter().map(|p| [Num(p.x), Num(p.y)]).collect(),
+            nodes: self.nodes.len(),
+            visible_edges: self.visible.len(),
+            forbidden_edges: self.forbidden,
+            sweeps: self.sweeps,
+            graph: self.graph.name(),
+            expanded: self.expanded,
+            smooth: self.smoothed.as_ref().map(|s| SmoothJson {
+                length: Num(s.length),
+                arcs: s.arcs.len(),
+                infeasible: s.infeasible.iter().map(|c| c.reason.as_str()).collect(),
+            }),
+            why: self.why.as_ref(),
+            timing_ms: t.map(|t| TimingJson {
+                total: Num(t.total),
+                obstacles: Num(t.obstacles),
+                visibility: Num(t.visibility),
+                search: Num(t.search),
+            }),
+        };
+        // Plain structs of bools, numbers and strings: serialising cannot fail.
+        serde_json::to_string(&view).unwrap_or_default()
+    }
+}
+
+/// The CLI's plan JSON (see [`Plan::to_json`]); fields serialise in this order.
+#[derive(Serialize)]
+struct PlanJson<'a> {
+    reachable: bool,
+    reason: Option<&'a str>,
+    length: Num,
+    path: Vec<[Num; 2]>,
+    nodes: usize,
+    visible_edges: usize,
+    forbidden_edges: usize,
+    sweeps: u32,
+    graph: &'static str,
+    expanded: usize,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    smooth: Option<SmoothJson<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    why: Option<&'a crate::why::Why>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    timing_ms: Option<TimingJson>,
+}
+
+#[derive(Serialize)]
+struct SmoothJson<'a> {
+    length: Num,
+    arcs: usize,
+    infeasible: Vec<&'a str>,
+}
+
+#[derive(Serialize)]
+struct TimingJson {
+    total: Num,
+    obstacles: Num,
+    visibility: Num,
+    search: Num,
+}
