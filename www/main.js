@@ -193,8 +193,10 @@ export class App {
     this.needDraw = false;
     // A drag whose plans come back quickly is drawn when its plan lands, edit and path
     // together (drawing the edit now would show the old path across the moved shape, and
-    // the worker's answer would wait behind this draw); slow plans show the edit at once.
-    if (dragged && this.planner.busy() && this.lastRoundTrip <= QUICK_MS) {
+    // the worker's answer would wait behind this draw); slow plans show the edit at once,
+    // and a plan that landed since the last draw is drawn now (a hand moving every frame
+    // would otherwise never see one).
+    if (dragged && this.landed === null && this.planner.busy() && this.lastRoundTrip <= QUICK_MS) {
       this.mainTimes.push(performance.now() - t00);
       this.showStatus();
       return;

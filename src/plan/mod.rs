@@ -80,7 +80,8 @@ pub struct PlanOptions<'a> {
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Plan {
     /// Cleaned obstacles before the band: with `convexify` merged and convex, without it
-    /// one per scene obstacle (their bands merge instead: see `obstacle_band`).
+    /// one per scene obstacle, or per region of one whose outline crosses itself (their
+    /// bands merge instead: see `obstacle_band`).
     pub obstacles: Arc<Vec<Polygon>>,
     /// For each banded obstacle, the scene's obstacle indices merged into it.
     pub obstacle_sources: Arc<Vec<Vec<usize>>>,
