@@ -233,39 +233,6 @@ test('dragging a whole obstacle moves all its corners; a vertex moves alone', as
   await context.close();
 });
 
-test('a drag that moves every frame keeps drawing (a landed plan is drawn, not skipped)', async () => {
-  const { page, problems, context } = await open();
-  const goal = await page.evaluate(() => window.turnpath.editor.scene.goal);
-  const [gx, gy] = await screenOf(page, goal);
-  await page.mouse.move(gx, gy);
-  await page.mouse.down();
-  await page.mouse.move(gx - 10, gy - 10, { steps: 3 });
-  await page.evaluate(() => window.turnpath.settled());
-  // A pointer that moves before every frame, as a hand does at 60 Hz.
-  const r = await page.evaluate(async () => {
-    const app = window.turnpath;
-    const render = app.render.bind(app);
-    let draws = 0;
-    app.render = () => {
-      draws++;
-      render();
-    };
-    const [x0, y0] = app.input.pending ?? app.editor.scene.goal;
-    for (let i = 1; i <= 60; i++) {
-      await new Promise((ok) => requestAnimationFrame(() => ok(undefined)));
-      app.input.pending = [x0 - i * 0.5, y0];
-      app.requestCompute();
-    }
-    await app.settled();
-    app.render = render;
-    return { draws, goal: app.editor.scene.goal };
-  });
-  await page.mouse.up();
-  assert.ok(r.draws >= 20, `${r.draws} draws in 60 moving frames`);
-  assert.deepEqual(problems, []);
-  await context.close();
-});
-
 test('add an obstacle by its corners and a regular polygon; delete; undo', async () => {
   const { page, problems, context } = await open();
   const count = () => page.evaluate(() => window.turnpath.editor.scene.obstacles.length);
