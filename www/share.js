@@ -129,6 +129,13 @@ let followedState = /** @type {SharedMap | null} */ (null);
 let followedApi = /** @type {ShareApi | null} */ (null);
 
 /**
+ * The address this module last wrote or read: when the address bar holds another, it was
+ * changed from outside (a pasted link whose hashchange has not run yet) and a waiting
+ * write must not overwrite it. @type {string|null}
+ */
+let ownHref = null;
+
+/**
  * Keep the URL hash equal to the current map. Call it after every edit (drag, parameter,
  * layer toggle) with the current state, or once and then `schedule()` on the returned
  * follower: the hash is rewritten with `history.replaceState` once the edits pause for
@@ -152,9 +159,10 @@ export function followEdits(state, api) {
   let timer;
   let stopped = false;
 
-  const write = (push = false) => {
+  const write = (push = false, force = false) => {
     timer = undefined;
     if (stopped || !followedState) return;
+    if (!force && ownHref !== null && location.href !== ownHref) return; // see ownHref
     const code = codeFor(followedState, followedApi);
     const next = typeof code === 'string' ? `${baseUrl()}#${code}` : baseUrl();
     if (next !== location.href) {
@@ -165,6 +173,7 @@ export function followEdits(state, api) {
         // Some hosts (file://, sandboxed frames) refuse; the copy button still works.
       }
     }
+    ownHref = location.href;
   };
   const schedule = () => {
     if (stopped) return;
@@ -173,7 +182,7 @@ export function followEdits(state, api) {
   };
   const flush = () => {
     if (timer !== undefined) clearTimeout(timer);
-    write();
+    write(false, true);
   };
   const push = () => {
     if (stopped) return;
@@ -183,7 +192,7 @@ export function followEdits(state, api) {
       timer = undefined;
     }
     // Written after the caller's load has finished (the app loads, then calls push).
-    queueMicrotask(() => write(true));
+    queueMicrotask(() => write(true, true));
   };
   const onHidden = () => {
     if (document.visibilityState === 'hidden' && timer !== undefined) flush();
@@ -210,6 +219,7 @@ export function followEdits(state, api) {
     followedApi = null;
   };
   follower = { schedule, flush, push, stop };
+  ownHref = location.href;
   if (location.hash !== '' && location.hash !== '#') flush();
   else schedule();
   return follower;
@@ -234,6 +244,7 @@ export async function copyLink(state, api, field) {
   const url = `${baseUrl()}#${code}`;
   try {
     if (url !== location.href) history.replaceState(history.state, '', url);
+    ownHref = location.href;
   } catch {
     // Ignored: the copied text is what matters.
   }
@@ -302,6 +313,7 @@ function selectInField(url, field) {
  */
 export function watchHash(api, onMap, alertFn) {
   const onChange = () => {
+    ownHref = location.href; // the pasted address is read now: writes may follow it
     if (location.hash === '' || location.hash === '#') return;
     const map = readHash(api, alertFn, 'Your map stays.');
     if (map) onMap(map);
