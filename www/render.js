@@ -137,9 +137,7 @@ function fillRings(ctx, polys, fill) {
   for (const p of polys) {
     if (!Array.isArray(p) || p.length < 2) continue; // holed entries: fillHoled
     ctx.beginPath();
-    ctx.moveTo(p[0][0], p[0][1]);
-    for (let j = 1; j < p.length; j++) ctx.lineTo(p[j][0], p[j][1]);
-    ctx.closePath();
+    addRing(ctx, p);
     ctx.fill();
   }
 }
@@ -161,12 +159,17 @@ export function fillHoled(ctx, obstacles, fill) {
     ctx.beginPath();
     for (const ring of [/** @type {number[][]} */ (o.outer), ...(o.holes ?? [])]) {
       if (ring.length < 2) continue;
-      ctx.moveTo(ring[0][0], ring[0][1]);
-      for (let j = 1; j < ring.length; j++) ctx.lineTo(ring[j][0], ring[j][1]);
-      ctx.closePath();
+      addRing(ctx, ring);
     }
     ctx.fill('evenodd');
   }
+}
+
+/** Append one closed ring of `[x, y]` points to the current path. @param {CanvasRenderingContext2D} ctx @param {number[][]} ring */
+function addRing(ctx, ring) {
+  ctx.moveTo(ring[0][0], ring[0][1]);
+  for (let j = 1; j < ring.length; j++) ctx.lineTo(ring[j][0], ring[j][1]);
+  ctx.closePath();
 }
 
 /** @param {CanvasRenderingContext2D} ctx @param {number[][][]} polys */
@@ -174,9 +177,7 @@ function scenePolysPath(ctx, polys) {
   ctx.beginPath();
   for (const p of polys) {
     if (!Array.isArray(p) || p.length < 2) continue; // holed entries: fillHoled
-    ctx.moveTo(p[0][0], p[0][1]);
-    for (let j = 1; j < p.length; j++) ctx.lineTo(p[j][0], p[j][1]);
-    ctx.closePath();
+    addRing(ctx, p);
   }
 }
 
@@ -333,9 +334,7 @@ function drawObstacles(ctx, scene, plan, overImage, px) {
   for (const p of scene.obstacles) {
     if (!Array.isArray(p) || p.length < 2) continue;
     ctx.beginPath();
-    ctx.moveTo(p[0][0], p[0][1]);
-    for (let j = 1; j < p.length; j++) ctx.lineTo(p[j][0], p[j][1]);
-    ctx.closePath();
+    addRing(ctx, p);
     ctx.stroke();
   }
   if (plan && scene.convexify !== false && plan.reshaped.some((r) => r)) {
