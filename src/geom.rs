@@ -80,6 +80,7 @@ pub fn dist(a: Point, b: Point) -> f64 {
 }
 
 /// Distance from `p` to the closed segment `a b`.
+#[inline]
 pub fn dist_point_segment(p: Point, a: Point, b: Point) -> f64 {
     let ab = b - a;
     let len2 = ab.norm_squared();
@@ -91,12 +92,14 @@ pub fn dist_point_segment(p: Point, a: Point, b: Point) -> f64 {
 }
 
 /// Whether `p` lies on the closed segment `a b` (exact).
+#[inline]
 pub fn on_segment(p: Point, a: Point, b: Point) -> bool {
     // The box first: it rejects most edges of a polygon without the exact predicate.
-    p.x >= a.x.min(b.x)
-        && p.x <= a.x.max(b.x)
-        && p.y >= a.y.min(b.y)
-        && p.y <= a.y.max(b.y)
+    // (p ≥ min(a, b) written as p ≥ a ∨ p ≥ b: in the wasm, f64::min is a call.)
+    (p.x >= a.x || p.x >= b.x)
+        && (p.x <= a.x || p.x <= b.x)
+        && (p.y >= a.y || p.y >= b.y)
+        && (p.y <= a.y || p.y <= b.y)
         && orient(a, b, p) == Orientation::Collinear
 }
 
@@ -150,6 +153,7 @@ pub struct Bbox {
 
 impl Bbox {
     /// The box around some points (an empty slice gives an inverted, empty box).
+    #[inline]
     pub fn of(points: &[Point]) -> Bbox {
         let mut b = Bbox {
             min_x: f64::INFINITY,
@@ -157,11 +161,20 @@ impl Bbox {
             max_x: f64::NEG_INFINITY,
             max_y: f64::NEG_INFINITY,
         };
+        // Comparisons rather than f64::min/max (calls in the wasm); NaN is skipped alike.
         for p in points {
-            b.min_x = b.min_x.min(p.x);
-            b.min_y = b.min_y.min(p.y);
-            b.max_x = b.max_x.max(p.x);
-            b.max_y = b.max_y.max(p.y);
+            if p.x < b.min_x {
+                b.min_x = p.x;
+            }
+            if p.y < b.min_y {
+                b.min_y = p.y;
+            }
+            if p.x > b.max_x {
+                b.max_x = p.x;
+            }
+            if p.y > b.max_y {
+                b.max_y = p.y;
+            }
         }
         b
     }

@@ -22,6 +22,7 @@ const GUARD: f64 = 1e-9;
 
 /// The pseudo-angle of a non-zero vector (NaN for the zero vector, which no interval
 /// covers).
+#[inline]
 pub(super) fn pseudo(v: Vector) -> f64 {
     let p = v.y / (v.x.abs() + v.y.abs());
     if v.x >= 0.0 {
@@ -37,7 +38,8 @@ pub(super) fn pseudo(v: Vector) -> f64 {
 /// that meet the open disk of radius `r`: (first, last) tangent, counter-clockwise.
 pub(super) fn disk_span(dc: Vector, d: f64, r: f64) -> (f64, f64) {
     let s = r / d;
-    let c = (1.0 - s * s).max(0.0).sqrt();
+    let c2 = 1.0 - s * s;
+    let c = if c2 > 0.0 { c2.sqrt() } else { 0.0 };
     let cw = Vector::new(dc.x * c + dc.y * s, dc.y * c - dc.x * s);
     let ccw = Vector::new(dc.x * c - dc.y * s, dc.y * c + dc.x * s);
     (pseudo(cw), pseudo(ccw))
@@ -66,7 +68,9 @@ pub(super) fn merge(v: &mut Vec<(f64, f64)>) {
     for i in 0..v.len() {
         let (a, b) = v[i];
         if w > 0 && a < v[w - 1].1 - GUARD {
-            v[w - 1].1 = v[w - 1].1.max(b);
+            if b > v[w - 1].1 {
+                v[w - 1].1 = b;
+            }
         } else {
             v[w] = (a, b);
             w += 1;
@@ -77,12 +81,34 @@ pub(super) fn merge(v: &mut Vec<(f64, f64)>) {
 
 /// Whether the interval [lo, hi] (not crossing ±2: `lo` ≤ `hi`) lies strictly inside
 /// one merged interval of `v`, with the guard to spare.
+/// The hottest test of a pass: inlined, with the binary search written out (in the wasm,
+/// built for size, `partition_point` stays a call per test).
+#[inline]
 pub(super) fn covered(v: &[(f64, f64)], lo: f64, hi: f64) -> bool {
-    if lo.is_nan() || hi.is_nan() || lo > hi {
+    // NaN in either end, or lo > hi, fails this comparison.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    if !(lo <= hi) {
         return false;
     }
-    let i = v.partition_point(|iv| iv.0 <= lo - GUARD);
+    // i = the number of intervals starting at or before lo − GUARD.
+    let key = lo - GUARD;
+    let (mut i, mut end) = (0, v.len());
+    while i < end {
+        let mid = (i + end) / 2;
+        if v[mid].0 <= key {
+            i = mid + 1;
+        } else {
+            end = mid;
+        }
+    }
     (i >= 1 && hi + GUARD <= v[i - 1].1) || (i >= 2 && hi + GUARD <= v[i - 2].1)
+}
+
+/// Whether [lo, hi] lies strictly inside the one interval [a, b], with the guard to spare
+/// ([`covered`] on a single interval).
+#[inline]
+pub(super) fn covered_by(a: f64, b: f64, lo: f64, hi: f64) -> bool {
+    lo <= hi && a <= lo - GUARD && hi + GUARD <= b
 }
 
 /// Whether merged intervals cover every direction.

@@ -462,7 +462,10 @@ fn shadow(pu: Point, q: &[Point]) -> (f64, f64, f64) {
     let mut far2: f64 = 0.0;
     for &v in q {
         let w = v - pu;
-        far2 = far2.max(w.norm_squared());
+        let w2 = w.norm_squared();
+        if w2 > far2 {
+            far2 = w2;
+        }
         if cross(lo, w) < 0.0 {
             lo = w;
         }
@@ -564,18 +567,23 @@ fn visit_outward(
         let (x0, x1) = (cx.saturating_sub(ring), (cx + ring).min(nx - 1));
         let (y0, y1) = (cy.saturating_sub(ring), (cy + ring).min(ny - 1));
         for y in y0..=y1 {
-            // The ring's top and bottom rows whole; between them its two side cells.
+            // The ring's top and bottom rows whole; between them its two side cells (as
+            // first, stride, last: plain loops, which the wasm built for size runs faster
+            // than chained iterators).
             let whole = y + ring == cy || y == cy + ring;
-            let side = |x: Option<usize>| x.map(|x| (x, x));
-            let cols = if whole {
-                [Some((x0, x1)), None]
+            let (first, stride, last) = if whole {
+                (x0, 1, x1)
             } else {
-                [
-                    side(cx.checked_sub(ring)),
-                    side(Some(cx + ring).filter(|&x| x < nx)),
-                ]
+                match (cx.checked_sub(ring), Some(cx + ring).filter(|&x| x < nx)) {
+                    (Some(l), Some(r)) => (l, r - l, r),
+                    (Some(x), None) | (None, Some(x)) => (x, 1, x),
+                    (None, None) => continue,
+                }
             };
-            for x in cols.into_iter().flatten().flat_map(|(a, b)| a..=b) {
+            let mut next_x = first;
+            while next_x <= last {
+                let x = next_x;
+                next_x += stride;
                 let c = y * nx + x;
                 // A cell wholly in covered directions holds nothing visible: a polygon
                 // in it is visited from another of its cells, or lies wholly behind.
@@ -602,9 +610,9 @@ fn visit_outward(
                         // Behind the shadows in force, or behind one not yet in force
                         // but wholly nearer than this polygon.
                         if covered(covered_dirs, lo, hi)
-                            || pending
-                                .iter()
-                                .any(|&(key, a, b)| key <= d - r && covered(&[(a, b)], lo, hi))
+                            || pending.iter().any(|&(key, a, b)| {
+                                key <= d - r && angles::covered_by(a, b, lo, hi)
+                            })
                         {
                             continue;
                         }

@@ -395,10 +395,13 @@ impl ObstacleIndex {
                 }
             } else {
                 let r = q / p;
+                // (Comparisons, not f64::max/min: those are calls in the wasm.)
                 if p < 0.0 {
-                    t0 = t0.max(r);
-                } else {
-                    t1 = t1.min(r);
+                    if r > t0 {
+                        t0 = r;
+                    }
+                } else if r < t1 {
+                    t1 = r;
                 }
             }
         }
