@@ -634,24 +634,39 @@ fn visit_outward(
 /// Whether grid cell (x, y) (origin `o`, side `cell`), which does not hold `pu`, lies
 /// in directions from `pu` strictly inside `covered`.
 fn cell_hidden(dirs: &[(f64, f64)], pu: Point, o: Point, cell: f64, x: usize, y: usize) -> bool {
-    let cross = |a: Vector, b: Vector| a.x * b.y - a.y * b.x;
     let (x0, y0) = (o.x + x as f64 * cell - pu.x, o.y + y as f64 * cell - pu.y);
-    let corners = [
-        Vector::new(x0, y0),
-        Vector::new(x0 + cell, y0),
-        Vector::new(x0, y0 + cell),
-        Vector::new(x0 + cell, y0 + cell),
-    ];
-    let (mut lo, mut hi) = (corners[0], corners[0]);
-    for &w in &corners[1..] {
-        if cross(lo, w) < 0.0 {
-            lo = w;
+    let (x1, y1) = (x0 + cell, y0 + cell);
+    // The cell's clockwise-most and counter-clockwise-most corners, by which side of `pu`
+    // it lies (it is hot: this picks what comparing the four corners' cross products
+    // would). A cell straddling the −x axis spans ±2 and is never called covered.
+    let (lo, hi) = if x0 > 0.0 {
+        if y0 > 0.0 {
+            ((x1, y0), (x0, y1))
+        } else if y1 < 0.0 {
+            ((x0, y0), (x1, y1))
+        } else {
+            ((x0, y0), (x0, y1))
         }
-        if cross(hi, w) > 0.0 {
-            hi = w;
+    } else if x1 < 0.0 {
+        if y0 > 0.0 {
+            ((x1, y1), (x0, y0))
+        } else if y1 < 0.0 {
+            ((x0, y1), (x1, y0))
+        } else {
+            return false;
         }
-    }
-    covered(dirs, angles::pseudo(lo), angles::pseudo(hi))
+    } else if y0 > 0.0 {
+        ((x1, y0), (x0, y0))
+    } else if y1 < 0.0 {
+        ((x0, y1), (x1, y1))
+    } else {
+        return false; // holds pu
+    };
+    covered(
+        dirs,
+        angles::pseudo(Vector::new(lo.0, lo.1)),
+        angles::pseudo(Vector::new(hi.0, hi.1)),
+    )
 }
 
 /// Add to `out` the directions from `pu` whose ray leaves the box `[x0, x1, y0, y1]`
