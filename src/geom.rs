@@ -318,11 +318,32 @@ pub fn segment_enters_polygon(u: Point, v: Point, poly: &[Point]) -> bool {
         u,
         v,
         poly,
-        0..poly.len(),
-        |i| poly.iter().filter(|&&q| q == poly[i]).count() > 1,
-        |p| point_strictly_inside_nonzero(p, poly),
+        EdgeSet::All(poly.len()),
+        &|i| poly.iter().filter(|&&q| q == poly[i]).count() > 1,
+        &|p| point_strictly_inside_nonzero(p, poly),
         signed_area2(poly) > 0.0,
     )
+}
+
+/// The edges of a polygon a test looks at (edge i runs from vertex i to i + 1): all `n`,
+/// or those listed by global id, less the polygon's first id. One type for both keeps
+/// one copy of [`segment_enters_polygon_among`] in the wasm.
+#[derive(Debug, Clone, Copy)]
+pub enum EdgeSet<'a> {
+    /// Edges 0 … n − 1.
+    All(usize),
+    /// The listed ids less `first`.
+    Among(&'a [u32], u32),
+}
+
+impl<'a> EdgeSet<'a> {
+    fn iter(self) -> impl Iterator<Item = usize> + Clone + 'a {
+        let (n, ids, first) = match self {
+            EdgeSet::All(n) => (n, &[][..], 0),
+            EdgeSet::Among(ids, first) => (ids.len(), ids, first),
+        };
+        (0..n).map(move |k| ids.get(k).map_or(k, |&e| (e - first) as usize))
+    }
 }
 
 /// [`segment_enters_polygon`] looking only at the edges `edges` (edge i runs from vertex i
@@ -332,15 +353,16 @@ pub fn segment_enters_polygon(u: Point, v: Point, poly: &[Point]) -> bool {
 /// `strictly_inside(p)` whether a point of the segment lies strictly inside the polygon
 /// (asked only where no listed edge decides); `ccw` whether the polygon's signed area is
 /// positive (given, so that a test near a few edges of a big polygon stays O(those edges)).
-pub fn segment_enters_polygon_among<E: Iterator<Item = usize> + Clone>(
+pub fn segment_enters_polygon_among(
     u: Point,
     v: Point,
     poly: &[Point],
-    edges: E,
-    repeated: impl Fn(usize) -> bool,
-    strictly_inside: impl Fn(Point) -> bool,
+    edges: EdgeSet,
+    repeated: &dyn Fn(usize) -> bool,
+    strictly_inside: &dyn Fn(Point) -> bool,
     ccw: bool,
 ) -> bool {
+    let edges = edges.iter();
     let n = poly.len();
     if u == v || n < 3 {
         return false;
@@ -508,7 +530,8 @@ pub fn sort_by_f64_key<T>(v: &mut Vec<T>, key: impl Fn(&T) -> f64) {
 /// sweep by `min_x` (only boxes still open at `i`'s left side are tested): how the
 /// polygon and union stages find the edge pairs that may meet. `pair` returns false to
 /// stop the sweep.
-pub fn overlapping_pairs(boxes: &[Bbox], mut pair: impl FnMut(usize, usize) -> bool) {
+pub fn overlapping_pairs(boxes: &[Bbox], pair: &mut dyn FnMut(usize, usize) -> bool) {
+    // (A `dyn` callback: one copy of the sweep in the wasm for its four callers.)
     let mut order: Vec<usize> = (0..boxes.len()).collect();
     sort_by_f64_key(&mut order, |&i| boxes[i].min_x);
     let mut active: Vec<usize> = Vec::new();
@@ -567,7 +590,7 @@ mod tests {
             })
             .collect();
         let mut got = Vec::new();
-        overlapping_pairs(&boxes, |i, j| {
+        overlapping_pairs(&boxes, &mut |i, j| {
             got.push((i.min(j), i.max(j)));
             true
         });
@@ -579,7 +602,7 @@ mod tests {
         assert_eq!(got, want);
         // Returning false stops at the first pair.
         let mut n = 0;
-        overlapping_pairs(&boxes, |_, _| {
+        overlapping_pairs(&boxes, &mut |_, _| {
             n += 1;
             false
         });

@@ -168,7 +168,7 @@ pub fn validate_holes(outer: &[Point], holes: &[Polygon], index: usize) -> Resul
     }
     let boxes: Vec<Bbox> = edges.iter().map(|e| e.3).collect();
     let mut found: Option<Error> = None;
-    crate::geom::overlapping_pairs(&boxes, |i, j| {
+    crate::geom::overlapping_pairs(&boxes, &mut |i, j| {
         let ((ri, a, b, _), (rj, c, d, _)) = (edges[i], edges[j]);
         // An outer ring that crosses itself: its rooms would be ambiguous (an obstacle
         // without holes may cross itself; it is read by the nonzero rule).

@@ -106,7 +106,7 @@ fn split_points(poly: &[Point]) -> Option<(Vec<Vec<Point>>, Crossings)> {
     let mut splits: Vec<Vec<Point>> = vec![Vec::new(); n];
     let mut contacts = 0usize;
     let mut crossings = Crossings::new();
-    crate::geom::overlapping_pairs(&boxes, |i, j| {
+    crate::geom::overlapping_pairs(&boxes, &mut |i, j| {
         let ((a, b), (c, d)) = (edge(i), edge(j));
         if segments_cross_properly(a, b, c, d) {
             if let Some(x) = line_intersection(a, b, c, d) {

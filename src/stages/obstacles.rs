@@ -531,7 +531,7 @@ pub fn is_simple(poly: &[Point]) -> bool {
         .map(|i| Bbox::of(&[poly[i], poly[(i + 1) % n]]))
         .collect();
     let mut simple = true;
-    crate::geom::overlapping_pairs(&boxes, |i, j| {
+    crate::geom::overlapping_pairs(&boxes, &mut |i, j| {
         let (a, b) = (poly[i], poly[(i + 1) % n]);
         let (c, d) = (poly[j], poly[(j + 1) % n]);
         let adjacent = (i + 1) % n == j || (j + 1) % n == i;

@@ -232,7 +232,7 @@ fn split_points(edges: &[Edge], cell: f64) -> (Vec<Vec<Point>>, Vec<Vec<usize>>)
     let mut splits: Vec<Vec<Point>> = vec![Vec::new(); m];
     let mut collinear: Vec<Vec<usize>> = vec![Vec::new(); m];
     let eb: Vec<Bbox> = edges.iter().map(|e| Bbox::of(&[e.a, e.b])).collect();
-    crate::geom::overlapping_pairs(&eb, |i, j| {
+    crate::geom::overlapping_pairs(&eb, &mut |i, j| {
         let (a, b, c, d) = (edges[i].a, edges[i].b, edges[j].a, edges[j].b);
         if segments_cross_properly(a, b, c, d) {
             if let Some(x) = line_intersection(a, b, c, d) {

@@ -326,9 +326,22 @@ impl EdgeGrid {
         pi: usize,
     ) -> impl Iterator<Item = usize> + Clone + 'a {
         let f = self.first[pi];
+        self.near_ids(near, pi)
+            .iter()
+            .map(move |&e| (e - f) as usize)
+    }
+
+    /// [`Self::of_polygon`] as the exact segment test takes it.
+    pub(super) fn edge_set<'a>(&self, near: &'a [u32], pi: usize) -> crate::geom::EdgeSet<'a> {
+        crate::geom::EdgeSet::Among(self.near_ids(near, pi), self.first[pi])
+    }
+
+    /// The ids in `near` (sorted) of polygon `pi`'s edges.
+    fn near_ids<'a>(&self, near: &'a [u32], pi: usize) -> &'a [u32] {
+        let f = self.first[pi];
         let lo = near.partition_point(|&e| e < f);
         let hi = near.partition_point(|&e| e < f + self.lens[pi]);
-        near[lo..hi].iter().map(move |&e| (e - f) as usize)
+        &near[lo..hi]
     }
 
     /// Whether polygon `pi` runs counter-clockwise.

@@ -515,9 +515,9 @@ impl ObstacleIndex {
                     u,
                     v,
                     poly,
-                    g.of_polygon(&near, pi),
-                    |i| g.repeated(pi, i),
-                    |p| g.strictly_inside(p, poly, pi),
+                    g.edge_set(&near, pi),
+                    &|i| g.repeated(pi, i),
+                    &|p| g.strictly_inside(p, poly, pi),
                     g.ccw(pi),
                 )
             } else {
