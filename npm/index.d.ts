@@ -16,6 +16,8 @@ export interface PlanResult {
   visible_edges: number;
   forbidden_edges: number;
   sweeps: number;
+  /** On a map: where a start or goal that a simplified wall covered (its pixel free) was planned from. */
+  nudged?: { start?: [number, number]; goal?: [number, number] };
 }
 
 /** Plan a scene (an object or its JSON text); "no path" is `reachable: false`, bad input throws. */

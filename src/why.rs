@@ -171,7 +171,7 @@ fn blocked_at(scene: &Scene, p: Point) -> bool {
 }
 
 /// The scene obstacle whose solid part (outer ring minus its holes) contains `p`.
-fn solid_at(scene: &Scene, p: Point) -> Option<usize> {
+pub(crate) fn solid_at(scene: &Scene, p: Point) -> Option<usize> {
     (0..scene.obstacles.len()).find(|&i| {
         point_strictly_inside_nonzero(p, &scene.obstacles[i])
             && !scene
@@ -183,17 +183,8 @@ fn solid_at(scene: &Scene, p: Point) -> Option<usize> {
 
 /// Whether the scene is a map's (as the map importers write it): bounded, walls kept as
 /// they are (`convexify: false`).
-fn is_map(scene: &Scene) -> bool {
+pub(crate) fn is_map(scene: &Scene) -> bool {
     scene.bounded && !scene.convexify
-}
-
-/// How far `p` lies from the nearest edge of obstacle `i` (its outer ring and rooms).
-fn depth_in(scene: &Scene, i: usize, p: Point) -> f64 {
-    std::iter::once(&scene.obstacles[i])
-        .chain(scene.holes_of(i))
-        .flat_map(|r| (0..r.len()).map(move |k| (r[k], r[(k + 1) % r.len()])))
-        .map(|(a, b)| dist(p, nearest_on(p, a, b)))
-        .fold(f64::INFINITY, f64::min)
 }
 
 /// The setting that brings the band below `target` px: the band field, or the vehicle
@@ -248,15 +239,9 @@ fn blocked_end(scene: &Scene, plan: &Plan, edges: &[Edge], end: &'static str, p:
         why.obstacles = vec![i];
         why.message = format!("the {end} is inside obstacle {i}");
         why.suggestion = format!("move the {end} off obstacle {i}");
-        // On a map, free pixels beside a wall may have been given to it by the corner
-        // simplification (their centres lie less than SIMPLIFY_PX_MAX inside the chord that
-        // covers them): say which setting keeps them free.
-        let depth = depth_in(scene, i, p);
-        if is_map(scene) && depth < crate::detect::SIMPLIFY_PX_MAX {
-            why.suggestion.push_str(&format!(
-                " (it is {depth:.1} px inside the wall's edge: if the map shows free floor there, a corner simplification of 0 keeps it free)"
-            ));
-        }
+        // (On a map, an end on free floor that the corner simplification covered is
+        // planned from the wall's edge instead: `plan/nudge.rs`. Only blocked pixels and
+        // drawn obstacles get here.)
         return why;
     }
     // In a band only: the obstacles within the band of the end, nearest first.
@@ -519,11 +504,11 @@ mod tests {
     }
 
     #[test]
-    fn a_start_in_a_wall_by_a_simplified_corner_names_the_simplification() {
+    fn on_a_map_a_start_in_a_blocked_pixel_is_named_and_one_on_free_floor_plans() {
         use crate::scene::occupancy::mask_obstacles;
         // A 12 × 9 room with 2-px walls and a 2 × 1 bump under the top wall: the default
-        // simplification takes chords past the bump's lower corners, which give up most of
-        // the free pixels (4, 2) and (7, 2) beside it, their centres included.
+        // simplification takes chords past the bump's lower corners, which cut most of the
+        // free pixels (4, 2) and (7, 2) beside it off, their centres included.
         let (w, h) = (12, 9);
         let mut blocked = vec![0u8; w * h];
         for y in 0..h {
@@ -533,40 +518,37 @@ mod tests {
             }
         }
         let tol = crate::detect::SIMPLIFY_PX_DEFAULT;
-        let json = mask_obstacles(&blocked, w, h, tol).scene_json(
-            w,
-            h,
-            pt(4.5, 2.5),
-            pt(6.5, 4.5),
-            None,
-            None,
+        let map = |start: Point| {
+            let json = mask_obstacles(&blocked, w, h, tol).scene_json(
+                w,
+                h,
+                start,
+                pt(6.5, 4.5),
+                None,
+                None,
+            );
+            Scene::from_json(&json).unwrap()
+        };
+        // On free floor under the chord: planned from the wall's edge in its pixel.
+        let free = map(pt(4.5, 2.5));
+        assert!(solid_at(&free, free.start).is_some());
+        let p = plan(&free);
+        assert!(p.reachable && p.why.is_none(), "{:?}", p.reason);
+        let q = p.nudged[0].expect("moved to the wall's edge");
+        assert!(
+            (4.0..=5.0).contains(&q.x) && (2.0..=3.0).contains(&q.y),
+            "{q:?}"
         );
-        let s = Scene::from_json(&json).unwrap();
-        let p = plan(&s);
-        let why = p.why.expect("no path: the start is walled over");
+        // In the bump's blocked pixel: refused, and the bump is named.
+        let wall = map(pt(5.5, 2.5));
+        let why = plan(&wall).why.expect("no path: the start is in a wall");
         assert_eq!(why.kind, WhyKind::Inside);
         assert_eq!(why.end, Some("start"));
-        assert!(
-            why.suggestion.starts_with("move the start off obstacle")
-                && why
-                    .suggestion
-                    .contains("a corner simplification of 0 keeps it free"),
-            "{}",
-            why.suggestion
+        assert_eq!(
+            why.suggestion,
+            format!("move the start off obstacle {}", why.obstacles[0])
         );
-        // And at 0 the pixel is free again, so the start is no longer refused.
-        let exact = mask_obstacles(&blocked, w, h, 0.0).scene_json(
-            w,
-            h,
-            pt(4.5, 2.5),
-            pt(6.5, 4.5),
-            None,
-            None,
-        );
-        assert!(plan(&Scene::from_json(&exact).unwrap())
-            .why
-            .is_none_or(|y| y.kind != WhyKind::Inside));
-        // A drawn scene whose obstacles become hulls (not a map) gets the plain suggestion.
+        // A drawn scene whose obstacles become hulls (not a map) gets the same suggestion.
         let mut drawn = door_scene(1.0);
         drawn.convexify = true;
         drawn.start = pt(20.0, 5.0);

@@ -274,9 +274,118 @@ fn unknown_band_spikes_and_free_space_at_the_edge() {
     assert!(t.reachable > 0, "{t:?}");
 }
 
+/// Whether no point of segment a→c, sampled every 0.005 px, lies inside a blocked pixel
+/// (or off the map) by more than 1e-7.
+fn sampled_free(b: &[u8], w: usize, h: usize, a: [f64; 2], c: [f64; 2]) -> bool {
+    let n = ((c[0] - a[0]).hypot(c[1] - a[1]) / 0.005).ceil().max(1.0) as usize;
+    (0..=n).all(|k| {
+        let t = k as f64 / n as f64;
+        let (x, y) = (a[0] + (c[0] - a[0]) * t, a[1] + (c[1] - a[1]) * t);
+        let deep = |v: f64| v - v.floor() > 1e-7 && v.ceil() - v > 1e-7;
+        if !(deep(x) && deep(y)) {
+            return true; // on a pixel edge: touching is allowed
+        }
+        let (px, py) = (x.floor(), y.floor());
+        px >= 0.0
+            && py >= 0.0
+            && (px as usize) < w
+            && (py as usize) < h
+            && b[py as usize * w + px as usize] == 0
+    })
+}
+
+/// One pair anywhere on free floor (beside walls too) with the default simplification:
+/// an end a simplified wall covers is planned from the wall's edge in its own pixel
+/// (`Plan::nudged`), so the path from the end itself is the step to that point and then
+/// the plan's path. That whole path crosses no blocked pixel, is never shorter than the
+/// optimum, and is within 2% of it plus twice the steps to the moved ends.
+fn check_free_floor_pair(o: &Oracle, b: &[u8], w: usize, h: usize, s: [f64; 2], g: [f64; 2]) {
+    let want = o.shortest(s, g);
+    let p = planner(b, w, h, s, g, SIMPLIFY_PX_DEFAULT);
+    let Some(d) = want else {
+        assert!(
+            !p.reachable,
+            "{s:?}→{g:?}: the oracle finds no path, the planner does"
+        );
+        return;
+    };
+    assert!(
+        p.reachable,
+        "{s:?}→{g:?}: the oracle finds {d:.6}, the planner says {:?}",
+        p.reason
+    );
+    let mut whole: Vec<[f64; 2]> = Vec::new();
+    if p.nudged[0].is_some() {
+        whole.push(s);
+    }
+    whole.extend(p.path.iter().map(|q| [q.x, q.y]));
+    if p.nudged[1].is_some() {
+        whole.push(g);
+    }
+    // The oracle's exact test takes half-pixel lattice points (every corner of the path);
+    // a moved end is not one, so the legs at a moved end are sampled instead.
+    let moved = |q: [f64; 2]| (2.0 * q[0]).fract() != 0.0 || (2.0 * q[1]).fract() != 0.0;
+    for e in whole.windows(2) {
+        let free = if moved(e[0]) || moved(e[1]) {
+            sampled_free(b, w, h, e[0], e[1])
+        } else {
+            o.path_free(e)
+        };
+        assert!(
+            free,
+            "{s:?}→{g:?}: {whole:?} crosses a blocked pixel at {e:?}"
+        );
+    }
+    let len: f64 = whole
+        .windows(2)
+        .map(|e| (e[1][0] - e[0][0]).hypot(e[1][1] - e[0][1]))
+        .sum();
+    assert!(
+        len >= d - 1e-9,
+        "{s:?}→{g:?}: {len:.9} is shorter than the optimum {d:.9}"
+    );
+    // Within 2%, but for the step from a moved end to the wall's edge and back (on a short
+    // path that step alone can pass 2%).
+    let step: f64 = [(p.nudged[0], s), (p.nudged[1], g)]
+        .iter()
+        .filter_map(|&(q, e)| q.map(|q| (q.x - e[0]).hypot(q.y - e[1])))
+        .sum();
+    assert!(
+        len <= 1.02 * d + 2.0 * step,
+        "{s:?}→{g:?}: {len:.6} is over 2% above the optimum {d:.6} (moved ends: {step:.3} px)"
+    );
+}
+
 mod properties {
     use super::*;
     use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(40))]
+        #[test]
+        fn ends_anywhere_on_free_floor_plan_as_the_oracle(
+            (w, h, seed) in (10usize..44, 10usize..36, any::<u64>()),
+            ends in proptest::collection::vec((any::<prop::sample::Index>(), 0u8..3), 8)
+        ) {
+            let b = room_map(w, h, seed, ORACLE_ROOMS);
+            let free: Vec<usize> = (0..b.len()).filter(|&i| b[i] == 0).collect();
+            if free.len() >= 2 {
+                let o = Oracle::new(&b, w, h, Pinch::Closed);
+                // A free pixel's centre or the middle of its top or left side (the oracle
+                // is exact on the half-pixel lattice); sides beside a wall are where the
+                // simplification's chords pass. (Not its corners: at a diagonal pinch a
+                // corner touches two rooms, and the planner's merged walls call it walled in.)
+                let at = |(k, side): &(prop::sample::Index, u8)| {
+                    let i = free[k.index(free.len())];
+                    let (fx, fy) = [(0.5, 0.5), (0.5, 0.0), (0.0, 0.5)][*side as usize];
+                    [(i % w) as f64 + fx, (i / w) as f64 + fy]
+                };
+                for pair in ends.chunks(2) {
+                    check_free_floor_pair(&o, &b, w, h, at(&pair[0]), at(&pair[1]));
+                }
+            }
+        }
+    }
 
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(40))]

@@ -13,7 +13,9 @@ impl Plan {
     /// nodes' passes) and `forbidden_edges` the examined segments the forbidden-path test
     /// rejected (the exact build examines only segments tangent at both ends, the paper's
     /// every pair). With smoothing a `"smooth":{"length":…,"arcs":n,"infeasible":[…]}`
-    /// member follows; with no path a `"why":{…}` member (see [`crate::why::Why::to_json`]).
+    /// member follows; with no path a `"why":{…}` member (see [`crate::why::Why::to_json`]);
+    /// with an end a map's simplified wall covered, `"nudged":{"start":[x,y],"goal":[x,y]}`
+    /// (either key alone; see [`Plan::nudged`]; pixel-area frame, y down).
     pub fn to_json(&self) -> String {
         self.json(None)
     }
@@ -41,6 +43,10 @@ impl Plan {
                 infeasible: s.infeasible.iter().map(|c| c.reason.as_str()).collect(),
             }),
             why: self.why.as_ref(),
+            nudged: (self.nudged != [None, None]).then(|| NudgedJson {
+                start: self.nudged[0].map(|p| [Num(p.x), Num(p.y)]),
+                goal: self.nudged[1].map(|p| [Num(p.x), Num(p.y)]),
+            }),
             timing_ms: t.map(|t| TimingJson {
                 total: Num(t.total),
                 obstacles: Num(t.obstacles),
@@ -71,6 +77,8 @@ struct PlanJson<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     why: Option<&'a crate::why::Why>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    nudged: Option<NudgedJson>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     timing_ms: Option<TimingJson>,
 }
 
@@ -79,6 +87,15 @@ struct SmoothJson<'a> {
     length: Num,
     arcs: usize,
     infeasible: Vec<&'a str>,
+}
+
+/// Where a covered end was planned from (see `Plan::nudged`).
+#[derive(Serialize)]
+struct NudgedJson {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    start: Option<[Num; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    goal: Option<[Num; 2]>,
 }
 
 #[derive(Serialize)]

@@ -23,6 +23,7 @@ use crate::stages::visibility::{
 use std::sync::Arc;
 
 mod json;
+mod nudge;
 
 /// Planner stage timings in milliseconds (filled when a clock is given).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -146,6 +147,10 @@ pub struct Plan {
     pub world: Option<Bbox>,
     /// The car-like smoothed path (scene `smooth` with a vehicle).
     pub smoothed: Option<SmoothPath>,
+    /// Where the start and the goal were planned from when a map's corner simplification
+    /// covered them but not their free pixel: the nearest point of the wall's edge in
+    /// that pixel (`None`: planned from where they are). See `nudge.rs`.
+    pub nudged: [Option<Point>; 2],
     /// Stage timings in milliseconds (zero without a clock).
     pub timings: PlanTimings,
 }
@@ -241,6 +246,7 @@ impl Planner {
         let obs = self.obstacles(scene, margin);
         let t1 = now();
         let world = world_box(scene, margin);
+        let (ends, nudged) = nudge::ends(scene);
         if let Some(i) = obs.tangled {
             return tangled_plan(scene, obs, i, (margin, world), [t0, t1], now);
         }
@@ -251,7 +257,7 @@ impl Planner {
         let queried = if full {
             None
         } else {
-            self.query(scene, &obs, world)
+            self.query(ends, &obs, world)
         };
         let mode = if queried.is_some() {
             GraphMode::Query
@@ -265,9 +271,7 @@ impl Planner {
                 self.last_query = QueryBuild::None;
                 let mut vis = VisibilityOptions::new(scene.visibility, obs.convex);
                 vis.max_work = options.max_work.unwrap_or(vis.max_work);
-                let mut graph = self
-                    .visibility
-                    .build(scene.start, scene.goal, &obs.inflated, &vis);
+                let mut graph = self.visibility.build(ends[0], ends[1], &obs.inflated, &vis);
                 block_outside(&mut graph, &world);
                 let faces = obs.faces(&graph.nodes, &graph.node_polygon);
                 keep_within_faces(&mut graph, &faces);
@@ -294,6 +298,7 @@ impl Planner {
             now,
         );
         p.graph = mode;
+        p.nudged = nudged;
         p.expanded = if mode == GraphMode::Query {
             expanded
         } else {
@@ -346,22 +351,22 @@ impl Planner {
     /// ran past the full build's budget (the full build then bounds the worst case).
     fn query(
         &mut self,
-        scene: &Scene,
+        [start, goal]: [Point; 2],
         obs: &Stage,
         world: Option<Bbox>,
     ) -> Option<(VisibilityGraph, SearchResult)> {
         let (inflated, convex) = (&obs.inflated, obs.convex);
         let lazy = match self.lazy.as_mut() {
             Some(l) if l.same_obstacles(inflated, convex, world) => {
-                l.set_ends(scene.start, scene.goal);
+                l.set_ends(start, goal);
                 self.last_query = QueryBuild::Reused;
                 l
             }
             _ => {
                 self.last_query = QueryBuild::New;
                 self.lazy.insert(LazyGraph::shared(
-                    scene.start,
-                    scene.goal,
+                    start,
+                    goal,
                     Arc::clone(inflated),
                     convex,
                     world,
@@ -547,6 +552,7 @@ fn finish_plan(
         },
         graph: GraphMode::Full,
         expanded: 0,
+        nudged: [None, None],
         world,
         nodes: Vec::new(),
         visible: Vec::new(),

@@ -178,10 +178,10 @@ test('a PGM alone, a dropped PGM + YAML pair and a Moving AI grid open; broken f
   await context.close();
 });
 
-test('the corner simplification field re-opens the map: a free pixel it gave to a wall is free at 0', async () => {
+test('the corner simplification field re-opens the map; a start on free floor that a chord covers plans', async () => {
   const { page, problems, context } = await open();
   // The room with a 2 × 1 bump under its top wall at pixels (10, 2), (11, 2): the default
-  // simplification's chord past the bump gives up most of the free pixel (9, 2) beside it.
+  // simplification's chord past the bump covers most of the free pixel (9, 2) beside it.
   const px = roomPgm();
   px[px.length - W * H + 2 * W + 10] = 0;
   px[px.length - W * H + 2 * W + 11] = 0;
@@ -195,12 +195,20 @@ test('the corner simplification field re-opens the map: a free pixel it gave to 
       const e = window.turnpath.editor;
       e.nudge({ kind: 'start' }, p[0] - e.scene.start[0], p[1] - e.scene.start[1]);
     }, p);
+  const pathText = /path \d+\.\d\d px$/;
+  // Under the chord but on free floor: planned from the wall's edge in that pixel.
   await setStart([9.5, 2.5]);
   await settled(page);
+  assert.match(await summaryText(page), pathText);
+  assert.equal(await page.locator('#why-note').isVisible(), false);
+  await screenshot(page, 'maps-simplify-covered-start-1280');
+  // In the bump's blocked pixel: refused, the wall named.
+  await setStart([10.5, 2.5]);
+  await settled(page);
   assert.match(await summaryText(page), /no path: the start is inside obstacle \d+$/);
-  assert.match((await page.locator('#why-note').textContent()) ?? '', /a corner simplification of 0 keeps it free/);
-  await screenshot(page, 'maps-simplify-inside-1280');
-  // At 0 the map re-opens from the same file, the start stays, and the way is open.
+  // At 0 the map re-opens from the same file (every free pixel whole), and the start stays.
+  await setStart([9.5, 2.5]);
+  await settled(page);
   const goal = await page.evaluate(() => window.turnpath.editor.scene.goal.slice());
   await field.fill('0');
   await field.dispatchEvent('change');
