@@ -83,6 +83,7 @@ export class App {
     /** Layers the user set by hand (a dense map does not turn those off). @type {Set<string>} */
     this.layersTouched = new Set();
     /** @type {PlanView|null} */ this.plan = null;
+    /** @type {number[]} the start and goal `plan` was made for (x, y, x, y) */ this.planEnds = [];
     this.planner = new Planner({
       planned: (plan, req, ms) => this.planned(plan, req, ms),
       failed: (message) => this.planFailed(message),
@@ -220,16 +221,20 @@ export class App {
   compute() {
     const L = this.ui.layers;
     // The whole visibility graph only when a layer shows it; else the engine answers the query alone.
+    const s = this.editor.scene;
     this.planner.request({
-      scene: this.editor.scene,
+      scene: s,
       forbidden: !!L.forbidden,
       graph: !!(L.visibility || L.forbidden),
+      // Copied now: a drag moves the scene's ends before this plan lands.
+      ends: s ? [s.start[0], s.start[1], s.goal[0], s.goal[1]] : [],
     });
   }
 
   /** A plan arrived from the worker. @param {PlanView} plan @param {import('./planner.js').PlanRequest} req @param {number} ms */
   planned(plan, req, ms) {
     this.plan = plan;
+    this.planEnds = req.ends;
     this.lastTimings.plan = plan.timings;
     this.landed = ms;
     this.lastRoundTrip = ms;

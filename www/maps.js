@@ -203,9 +203,30 @@ export function whyText(app) {
   const short = why ? why.message : (p?.reason ?? 'the goal cannot be reached');
   const note = el('why-note');
   const full = why ? `No path: ${why.message}. Try: ${why.suggestion}.` : '';
-  note.hidden = !full;
-  if (note.textContent !== full) note.textContent = full;
+  const text = full || (p?.reachable ? movedEnds(app) : '');
+  note.hidden = !text;
+  if (note.textContent !== text) note.textContent = text;
   return { short, full: full || `No path: ${short}` };
+}
+
+/**
+ * When the engine planned from beside a start or goal (on a map, free floor that a
+ * simplified wall's chord covers: Rust `plan/nudge.rs`), the path begins or ends off it.
+ * @param {App} app
+ */
+function movedEnds(app) {
+  const e = app.planEnds,
+    path = app.plan?.path;
+  if (!path || path.length < 4 || e.length < 4) return '';
+  const k = path.length;
+  const ends = /** @type {const} */ ([
+    ['start', e[0], e[1], path[0], path[1]],
+    ['goal', e[2], e[3], path[k - 2], path[k - 1]],
+  ]);
+  const moved = ends.map(([name, ax, ay, x, y]) => ({ name, d: Math.hypot(x - ax, y - ay) })).filter((m) => m.d > 0);
+  if (!moved.length) return '';
+  const what = moved.map((m) => `the ${m.name} from ${m.d < 0.01 ? 'less than 0.01' : m.d.toFixed(2)} px away`);
+  return `Planned ${what.join(' and ')}, on the wall's edge: the map's corner simplification covers that spot of free floor (at 0 it stays whole).`;
 }
 
 /**

@@ -200,7 +200,10 @@ test('the corner simplification field re-opens the map; a start on free floor th
   await setStart([9.5, 2.5]);
   await settled(page);
   assert.match(await summaryText(page), pathText);
-  assert.equal(await page.locator('#why-note').isVisible(), false);
+  assert.match(
+    (await page.locator('#why-note').textContent()) ?? '',
+    /^Planned the start from 0\.\d\d px away, on the wall's edge: the map's corner simplification covers/,
+  );
   await screenshot(page, 'maps-simplify-covered-start-1280');
   // In the bump's blocked pixel: refused, the wall named.
   await setStart([10.5, 2.5]);

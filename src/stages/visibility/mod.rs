@@ -396,11 +396,9 @@ impl ObstacleIndex {
             } else {
                 let r = q / p;
                 // (Comparisons, not f64::max/min: those are calls in the wasm.)
-                if p < 0.0 {
-                    if r > t0 {
-                        t0 = r;
-                    }
-                } else if r < t1 {
+                if p < 0.0 && r > t0 {
+                    t0 = r;
+                } else if p > 0.0 && r < t1 {
                     t1 = r;
                 }
             }
