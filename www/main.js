@@ -234,7 +234,7 @@ export class App {
   /** A plan arrived from the worker. @param {PlanView} plan @param {import('./planner.js').PlanRequest} req @param {number} ms */
   planned(plan, req, ms) {
     this.plan = plan;
-    this.planEnds = req.ends;
+    this.planEnds = req.ends ?? [];
     this.lastTimings.plan = plan.timings;
     this.landed = ms;
     this.lastRoundTrip = ms;

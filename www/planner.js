@@ -9,7 +9,7 @@
 /**
  * @typedef {import('./types.js').Scene} Scene
  * @typedef {import('./types.js').PlanView} PlanView
- * @typedef {{scene:Scene, forbidden:boolean, graph:boolean, ends:number[]}} PlanRequest  `graph`: build the whole
+ * @typedef {{scene:Scene, forbidden:boolean, graph:boolean, ends?:number[]}} PlanRequest  `graph`: build the whole
  *   visibility graph (a layer shows it); `ends`: the start and goal as they were when asked (x, y, x, y)
  * @typedef {{
  *   planned: (plan: PlanView, request: PlanRequest, ms: number) => void,
