@@ -82,26 +82,25 @@ function turnpathWasm(text, n) {
   const engine = () => { const e = new tp.Engine(); e.set_full_graph(false); e.set_scene(text); return e; };
   // A fresh Engine per whole plan (an Engine keeps its query graph between plans).
   // Plan alone: the scene is parsed before (set_scene), as Polyanya's scene is read
-  // before its clock starts. The CPU clock ticks too coarsely for one call, so the CPU
-  // of the same loop without plan() (engine, set_scene, free) is taken off.
+  // before its clock starts. The CPU clock ticks too coarsely for one call, so the
+  // engines are all made first and one CPU reading spans the batch of plan() calls
+  // (subtracting a separately timed set-up loop, as before, carried its GC noise).
   const whole = [];
   let length = NaN, query = true;
-  engine().free(); // warm-up
+  const warm = engine(); warm.plan(); warm.free();
+  const batch = Array.from({ length: runs }, engine);
   let c0 = cpuMs();
-  for (let i = 0; i < runs; i++) engine().free();
-  const setup = cpuMs() - c0;
-  c0 = cpuMs();
-  for (let i = 0; i <= runs; i++) {
-    const e = engine();
+  for (const e of batch) {
     const t0 = performance.now();
     e.plan();
-    if (i > 0) whole.push(performance.now() - t0);
-    if (i === 0) c0 = cpuMs(); // the first is a warm-up
+    whole.push(performance.now() - t0);
+  }
+  const planCpu = (cpuMs() - c0) / runs;
+  for (const e of batch) {
     length = e.length();
     query &&= e.query_build() === "new";
     e.free();
   }
-  const planCpu = Math.max(0, cpuMs() - c0 - setup) / runs;
   // Static map, moving goal: the same Engine, the goal moved as in benches/vs_polyanya.rs
   // (Engine.set_ends: only the ends change, nothing is parsed). CPU over the whole batch,
   // as benches/vs_polyanya.rs and the Polyanya peer take it: one schedstat read per call

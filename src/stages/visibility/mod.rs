@@ -228,8 +228,9 @@ impl ObstacleIndex {
         } else {
             let w = (all.max_x - all.min_x).max(1e-9);
             let h = (all.max_y - all.min_y).max(1e-9);
-            // About two cells per polygon: cells rarely hold more than one polygon.
-            let target = (2 * input.len()).clamp(1, 1 << 16) as f64;
+            // About one cell per polygon: fewer cells for a pass's outward visit to test
+            // (measured: 5–17% off a wasm plan against two per polygon).
+            let target = input.len().clamp(1, 1 << 16) as f64;
             cell = ((w * h) / target).sqrt().max(w.max(h) / 4096.0);
             nx = ((w / cell).ceil() as usize).max(1);
             ny = ((h / cell).ceil() as usize).max(1);
