@@ -58,7 +58,7 @@ impl NodeScratch {
 
 /// Work units (cells visited, polygons and vertices looked at) the grid build may spend
 /// per n² ⌈log₂ n⌉ before it hands over to the rotational sweep. The benchmarks' scenes
-/// use 0.07 (1,000 vertices) and 0.03 (5,000) of n² ⌈log₂ n⌉, so the fallback is for
+/// use 0.055 (1,000 vertices) and 0.023 (5,000) of n² ⌈log₂ n⌉, so the fallback is for
 /// inputs that defeat the grid (long slivers crowding every cell), where it bounds the
 /// whole build by O(n² log n).
 pub const GRID_WORK_PER_N2_LOG_N: f64 = 0.5;
