@@ -155,7 +155,7 @@ fn scene_edges(scene: &Scene) -> Vec<Edge> {
 }
 
 /// The nearest point to `p` on segment a–b.
-fn nearest_on(p: Point, a: Point, b: Point) -> Point {
+pub(crate) fn nearest_on(p: Point, a: Point, b: Point) -> Point {
     let ab = b - a;
     let len2 = ab.norm_squared();
     if len2 == 0.0 {

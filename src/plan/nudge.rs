@@ -12,7 +12,7 @@
 
 use crate::geom::{on_boundary, segment_enters_convex, Point, Vector};
 use crate::scene::Scene;
-use crate::why::{is_map, solid_at};
+use crate::why::{is_map, nearest_on, solid_at};
 
 /// Where the plan starts and ends: `scene.start`/`scene.goal`, or the point each was
 /// moved to (see the module doc).
@@ -117,16 +117,6 @@ fn clip(a: Point, b: Point, x0: f64, y0: f64) -> Option<(Point, Point)> {
         }
     }
     (t0 <= t1).then(|| (a + d * t0, a + d * t1))
-}
-
-/// The nearest point to `p` on the closed segment `a b`.
-fn nearest_on(p: Point, a: Point, b: Point) -> Point {
-    let ab = b - a;
-    let len2 = ab.norm_squared();
-    if len2 == 0.0 {
-        return a;
-    }
-    a + ab * ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
 }
 
 #[cfg(test)]
