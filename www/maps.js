@@ -223,9 +223,12 @@ function movedEnds(app) {
     ['start', e[0], e[1], path[0], path[1]],
     ['goal', e[2], e[3], path[k - 2], path[k - 1]],
   ]);
-  const moved = ends.map(([name, ax, ay, x, y]) => ({ name, d: Math.hypot(x - ax, y - ay) })).filter((m) => m.d > 0);
+  // An end on a chord moves by a hair only (rounding): not worth a word.
+  const moved = ends
+    .map(([name, ax, ay, x, y]) => ({ name, d: Math.hypot(x - ax, y - ay) }))
+    .filter((m) => m.d >= 0.01);
   if (!moved.length) return '';
-  const what = moved.map((m) => `the ${m.name} from ${m.d < 0.01 ? 'less than 0.01' : m.d.toFixed(2)} px away`);
+  const what = moved.map((m) => `the ${m.name} from ${m.d.toFixed(2)} px away`);
   return `Planned ${what.join(' and ')}, on the wall's edge: the map's corner simplification covers that spot of free floor (at 0 it stays whole).`;
 }
 

@@ -44,15 +44,10 @@ fn nudged(scene: &Scene, p: Point) -> Option<Point> {
     // The pixel, counter-clockwise in maths axes (as `segment_enters_convex` asks).
     let square = [
         Point::new(x0, y0),
-        Point::new(x0, y0 + 1.0),
-        Point::new(x0 + 1.0, y0 + 1.0),
         Point::new(x0 + 1.0, y0),
+        Point::new(x0 + 1.0, y0 + 1.0),
+        Point::new(x0, y0 + 1.0),
     ];
-    let square = if crate::geom::signed_area2(&square) > 0.0 {
-        square
-    } else {
-        [square[0], square[3], square[2], square[1]]
-    };
     let mut best: Option<(f64, Point, Point, Point)> = None;
     for ring in std::iter::once(&scene.obstacles[i]).chain(scene.holes_of(i)) {
         for k in 0..ring.len() {
