@@ -205,6 +205,7 @@ export function whyText(app) {
   const full = why ? `No path: ${why.message}. Try: ${why.suggestion}.` : '';
   const text = full || (p?.reachable ? movedEnds(app) : '');
   note.hidden = !text;
+  note.classList.toggle('info', !full);
   if (note.textContent !== text) note.textContent = text;
   return { short, full: full || `No path: ${short}` };
 }

@@ -204,11 +204,13 @@ test('the corner simplification field re-opens the map; a start on free floor th
     (await page.locator('#why-note').textContent()) ?? '',
     /^Planned the start from 0\.\d\d px away, on the wall's edge: the map's corner simplification covers/,
   );
+  assert.equal(await page.locator('#why-note').getAttribute('class'), 'why-note info'); // not the alert colour
   await screenshot(page, 'maps-simplify-covered-start-1280');
   // In the bump's blocked pixel: refused, the wall named.
   await setStart([10.5, 2.5]);
   await settled(page);
   assert.match(await summaryText(page), /no path: the start is inside obstacle \d+$/);
+  assert.equal(await page.locator('#why-note').getAttribute('class'), 'why-note');
   // At 0 the map re-opens from the same file (every free pixel whole), and the start stays.
   await setStart([9.5, 2.5]);
   await settled(page);
