@@ -247,6 +247,16 @@ export class App {
     this.afterPlan();
   }
 
+  /**
+   * A whole new map: the last plan belongs to the one before, and its path would be drawn,
+   * and its length named, over the new map until the worker answers. (An edit or a
+   * re-detection of the same map keeps it: the path stays put while the hand moves.)
+   */
+  dropPlan() {
+    this.plan = null;
+    this.planEnds = [];
+  }
+
   /** The worker refused the map (the engine says why): the last good plan stays. @param {string} message */
   planFailed(message) {
     this.planError = message;
@@ -418,7 +428,10 @@ export class App {
       it = this.input.item;
     if (sel < 0 && it && it.index >= 0) this.input.item = null;
     else if (sel >= 0 && (!it || it.index !== sel)) this.input.item = { kind: 'obstacle', index: sel };
-    if (why === 'load' && this.newMap) this.follower?.push();
+    if (why === 'load' && this.newMap) {
+      this.dropPlan();
+      this.follower?.push();
+    }
     this.newMap = false;
     if (why === 'load' || why === 'undo' || why === 'redo') this.attachDetection();
     // The panel shows the settings the restored map was detected with (no new detection:
@@ -544,6 +557,7 @@ export class App {
       if (d.threshold === 'otsu' || typeof d.threshold === 'number') this.ui.detect.threshold = d.threshold;
       if (d.obstacles === 'dark' || d.obstacles === 'light') this.ui.detect.obstacles = d.obstacles;
     }
+    this.dropPlan();
     this.editor.load(restored.scene, !!ui.fromImage, undoable, 0, ui.fromImage ? this.ui.detect : null);
     /** @type {HTMLSelectElement} */ (el('example')).value = 'custom';
     el('example-note').textContent = 'A shared map. Drag anything to edit it.';

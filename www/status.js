@@ -38,7 +38,11 @@ export function showStatus(app) {
     const why = whyText(app);
     parts.push(`no path: ${why.short}`);
     title = why.full;
-  } else whyText(app);
+  } else {
+    whyText(app);
+    // A new map whose first plan has not landed (a refused map says so in the alert).
+    if (!app.planError) parts.push('planning…');
+  }
   const summary = parts.join(' · ');
   const se = el('summary');
   if (se.textContent !== summary) {

@@ -55,7 +55,10 @@ after(async () => {
 async function summaryOf(page) {
   // Ready once the first map's plan (made in the worker) is drawn.
   await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
-  await page.waitForFunction(() => /\d+ obstacles/.test(document.querySelector('#summary')?.textContent ?? ''));
+  // The new map's own plan: until it lands the summary says "planning…" (never the last map's path).
+  await page.waitForFunction(() =>
+    /\d+ obstacles.* · (path|no path)/.test(document.querySelector('#summary')?.textContent ?? ''),
+  );
   return (await page.locator('#summary').textContent())?.trim() ?? '';
 }
 
