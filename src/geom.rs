@@ -187,6 +187,23 @@ impl Bbox {
             && self.min_y <= o.max_y
             && o.min_y <= self.max_y
     }
+
+    /// Whether the closed segment a–b shares a point with this closed box (exact: the
+    /// boxes overlap and the box's corners are not all strictly on one side of the line).
+    pub fn meets_segment(&self, a: Point, b: Point) -> bool {
+        if !self.overlaps(&Bbox::of(&[a, b])) {
+            return false;
+        }
+        let corners = [
+            Point::new(self.min_x, self.min_y),
+            Point::new(self.max_x, self.min_y),
+            Point::new(self.max_x, self.max_y),
+            Point::new(self.min_x, self.max_y),
+        ];
+        let side = |c: &Point| orient(a, b, *c);
+        let first = side(&corners[0]);
+        first == Orientation::Collinear || corners[1..].iter().any(|c| side(c) != first)
+    }
 }
 
 /// Convex hull (Andrew's monotone chain) with exact turns, counter-clockwise in maths axes
@@ -566,6 +583,41 @@ mod tests {
         sort_by_f64_key(&mut v, |x| -x.0);
         let names: String = v.iter().map(|x| x.1).collect();
         assert_eq!(names, "acbed");
+    }
+
+    #[test]
+    fn a_segment_meets_a_box_as_it_meets_its_sides_or_lies_inside() {
+        // Small integer coordinates, so segments touch corners and run along sides;
+        // the oracle: an end inside the closed box, or a crossing with one of its sides.
+        let mut seed = 11u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 33) % 9) as f64
+        };
+        let bx = Bbox {
+            min_x: 3.0,
+            min_y: 2.0,
+            max_x: 5.0,
+            max_y: 6.0,
+        };
+        let c = [pt(3.0, 2.0), pt(5.0, 2.0), pt(5.0, 6.0), pt(3.0, 6.0)];
+        let inside = |p: Point| p.x >= 3.0 && p.x <= 5.0 && p.y >= 2.0 && p.y <= 6.0;
+        let mut met = 0;
+        for _ in 0..4000 {
+            let (a, b) = (pt(next(), next()), pt(next(), next()));
+            let oracle = inside(a)
+                || inside(b)
+                || (0..4).any(|i| segments_intersect(a, b, c[i], c[(i + 1) % 4]));
+            assert_eq!(bx.meets_segment(a, b), oracle, "{a:?} {b:?}");
+            met += oracle as usize;
+        }
+        assert!(met > 500 && met < 3500, "{met}");
+        // Through a corner, and a hair below it (the same diagonal shifted down): the
+        // boxes overlap both times, only the first meets.
+        assert!(bx.meets_segment(pt(4.0, 1.0), pt(6.0, 3.0)));
+        assert!(!bx.meets_segment(pt(4.0, 1.0 - 1e-9), pt(6.0, 3.0 - 1e-9)));
     }
 
     #[test]

@@ -10,7 +10,7 @@
 use wasm_bindgen::prelude::*;
 
 use crate::detect::{Detection, Detector};
-use crate::plan::{GraphMode, Plan, PlanOptions, Planner, QueryBuild};
+use crate::plan::{GraphMode, Plan, PlanOptions, Planner};
 use crate::scene::Scene;
 use crate::stages::visibility::CachedBuild;
 use crate::wasm_convert as flat;
@@ -442,15 +442,11 @@ impl Engine {
             .to_string()
     }
 
-    /// How the last plan's query graph was made: "none" (the plan built the full graph),
-    /// "new" or "reused" (same obstacles, new start or goal).
+    /// How the last plan's query graph was made ([`crate::plan::QueryBuild::name`]): "none" (the plan
+    /// built the full graph), "new", "reused" (same obstacles, new start or goal) or
+    /// "edited" (a few obstacles edited in place).
     pub fn query_build(&self) -> String {
-        match self.planner.last_query {
-            QueryBuild::None => "none",
-            QueryBuild::New => "new",
-            QueryBuild::Reused => "reused",
-        }
-        .to_string()
+        self.planner.last_query.name().to_string()
     }
 
     /// How the last plan built its visibility graph: "full", "unchanged", "new base" or

@@ -330,3 +330,75 @@ proptest! {
         prop_assert!(p.length <= opt * 1.03, "{} vs {}", p.length, opt);
     }
 }
+
+/// Two rooms joined by a door, as the one hole of a wall (120 × 100).
+fn two_rooms() -> (Polygon, Polygon) {
+    let wall = [0.0, 0.0, 120.0, 0.0, 120.0, 100.0, 0.0, 100.0];
+    let wall = wall.chunks(2).map(|c| pt(c[0], c[1])).collect();
+    let free = [
+        4.0, 4.0, 56.0, 4.0, 56.0, 44.0, 64.0, 44.0, 64.0, 4.0, 116.0, 4.0, 116.0, 96.0, 64.0,
+        96.0, 64.0, 56.0, 56.0, 56.0, 56.0, 96.0, 4.0, 96.0,
+    ];
+    (wall, free.chunks(2).map(|c| pt(c[0], c[1])).collect())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    #[test]
+    fn obstacle_edits_on_a_walled_map_plan_as_fresh_plans(
+        slots in prop::sample::subsequence((0..56).collect::<Vec<usize>>(), 3..12),
+        shapes in prop::collection::vec((2.5..4.0f64, 3usize..7, 0.0..6.3f64), 12),
+        edits in prop::collection::vec((0usize..12, -3.0..3.0f64, -3.0..3.0f64, 0usize..3, -2.0..2.0f64), 2..8),
+        margin in prop_oneof![Just(0.0), Just(0.0), 0.3..1.5f64],
+        ends in ((6.0..54.0f64, 6.0..94.0f64), (66.0..114.0f64, 6.0..94.0f64)),
+    ) {
+        // Furniture in both rooms of a walled map (on slots 12 px apart, clear of the
+        // walls) is moved, and one vertex at a time dragged (through its neighbours' line
+        // too, so outlines cross themselves and the count of polygons changes): the kept
+        // query graph, following each edit, plans what the full exact graph gives a fresh
+        // planner.
+        let furniture: Vec<Polygon> = slots
+            .iter()
+            .zip(&shapes)
+            .map(|(&k, &(r, n, a))| {
+                let (x, y) = (12.0 + 12.0 * (k % 4) as f64 + 60.0 * (k / 28) as f64, 12.0 + 12.0 * ((k % 28) / 4) as f64);
+                regular(x, y, r, n, a)
+            })
+            .collect();
+        let (wall, room) = two_rooms();
+        let mut polys = furniture;
+        polys.push(wall);
+        let mut s = scene(pt(ends.0 .0, ends.0 .1), pt(ends.1 .0, ends.1 .1), polys.clone());
+        let mut holes = vec![Vec::new(); polys.len()];
+        holes[polys.len() - 1] = vec![room];
+        s.holes = holes;
+        s.convexify = false;
+        s.bounded = true;
+        s.margin = Some(margin);
+        let mut planner = Planner::default();
+        planner.plan(&s, &PlanOptions::default());
+        for (step, &(which, dx, dy, how, t)) in edits.iter().enumerate() {
+            let i = which % (polys.len() - 1);
+            let o = &mut s.obstacles[i];
+            // The first edit moves a piece at most 3.5 px, never by nothing.
+            let (how, dx) = if step == 0 { (how % 2, dx + 0.5) } else { (how, dx) };
+            match how {
+                0 => o.iter_mut().for_each(|p| *p = pt(p.x + dx, p.y + dy)),
+                1 => o[0] = pt(o[0].x + dx, o[0].y + dy),
+                // Towards the next vertex and past it.
+                _ => o[0] = pt(o[0].x + t * (o[1].x - o[0].x), o[0].y + t * (o[1].y - o[0].y)),
+            }
+            let kept = planner.plan(&s, &PlanOptions::default());
+            if step == 0 && margin == 0.0 {
+                // Furniture clear of the walls and of each other is followed in place.
+                prop_assert_eq!(planner.last_query, QueryBuild::Edited);
+            }
+            let fresh = plan_with(&s, &PlanOptions { graph: GraphMode::Full, ..Default::default() });
+            prop_assert_eq!(kept.reachable, fresh.reachable, "step {}", step);
+            if fresh.reachable {
+                prop_assert!((kept.length - fresh.length).abs() <= 1e-9 * fresh.length.max(1.0), "step {}: {} vs {}", step, kept.length, fresh.length);
+            }
+        }
+    }
+}

@@ -224,6 +224,21 @@ pub enum QueryBuild {
     New,
     /// The last plan's graph, the same obstacles with new start and goal.
     Reused,
+    /// The last plan's graph following an edit of a few of its obstacles
+    /// ([`LazyGraph::edit_obstacles`]).
+    Edited,
+}
+
+impl QueryBuild {
+    /// Its name in the wasm API and the benchmarks.
+    pub fn name(self) -> &'static str {
+        match self {
+            QueryBuild::None => "none",
+            QueryBuild::New => "new",
+            QueryBuild::Reused => "reused",
+            QueryBuild::Edited => "edited",
+        }
+    }
 }
 
 /// Plan a scene with the default options (the query graph, no trace, no clock).
@@ -356,10 +371,17 @@ impl Planner {
         world: Option<Bbox>,
     ) -> Option<(VisibilityGraph, SearchResult)> {
         let (inflated, convex) = (&obs.inflated, obs.convex);
-        let lazy = match self.lazy.as_mut() {
-            Some(l) if l.same_obstacles(inflated, convex, world) => {
+        let kept = match self.lazy.as_mut() {
+            Some(l) if l.same_obstacles(inflated, convex, world) => Some(QueryBuild::Reused),
+            Some(l) => l
+                .edit_obstacles(inflated, convex, world)
+                .then_some(QueryBuild::Edited),
+            None => None,
+        };
+        let lazy = match (kept, self.lazy.as_mut()) {
+            (Some(how), Some(l)) => {
                 l.set_ends(start, goal);
-                self.last_query = QueryBuild::Reused;
+                self.last_query = how;
                 l
             }
             _ => {

@@ -443,7 +443,15 @@ fn concave_obstacles(
     let mut sources = Vec::new();
     let mut all_rooms = Vec::new();
     let mut band_of = vec![0; polygons.len()];
-    for g in touching_groups_by(&raw, polygons_touch) {
+    // A band clear inside a holed obstacle's room does not touch that obstacle's region
+    // (though it lies within its outer ring): furniture in a room stays its own obstacle,
+    // out of the walls' union (which an edit of it then leaves alone).
+    let touch = |i: usize, j: usize| {
+        polygons_touch(&raw[i], &raw[j])
+            && !clear_inside_a_room(&raw[j], rooms_of(i), margin)
+            && !clear_inside_a_room(&raw[i], rooms_of(j), margin)
+    };
+    for g in touching_groups_by(&raw, &touch) {
         if let [i] = g[..] {
             if rooms_of(i).is_empty()
                 && is_simple(&raw[i])
@@ -556,15 +564,54 @@ fn polygons_touch(a: &[Point], b: &[Point]) -> bool {
     convex_polygons_touch(a, b)
 }
 
+/// Whether `band` (an obstacle's band) lies inside one of `rooms` farther than `margin`
+/// from its ring, so that the room's own inward band (within `margin` of the ring) does
+/// not reach it. At margin 0 the test is exact (no shared point); with a band the
+/// distances carry a guard, so a near call counts as touching (the union then decides).
+fn clear_inside_a_room(band: &[Point], rooms: &[Polygon], margin: f64) -> bool {
+    let Some(&first) = band.first() else {
+        return false;
+    };
+    let fb = Bbox::of(band);
+    let reach = margin * (1.0 + 1e-9) + if margin > 0.0 { 1e-9 } else { 0.0 };
+    let near = Bbox {
+        min_x: fb.min_x - reach,
+        min_y: fb.min_y - reach,
+        max_x: fb.max_x + reach,
+        max_y: fb.max_y + reach,
+    };
+    let n = band.len();
+    rooms.iter().any(|r| {
+        let m = r.len();
+        let rb = Bbox::of(r);
+        let clear_of_ring = || {
+            (0..m).all(|e| {
+                let (a, b) = (r[e], r[(e + 1) % m]);
+                !near.overlaps(&Bbox::of(&[a, b]))
+                    || (0..n).all(|t| {
+                        let d = crate::geom::dist_segment_segment(a, b, band[t], band[(t + 1) % n]);
+                        d > reach || (margin == 0.0 && d > 0.0)
+                    })
+            })
+        };
+        rb.min_x < fb.min_x
+            && rb.min_y < fb.min_y
+            && rb.max_x > fb.max_x
+            && rb.max_y > fb.max_y
+            && winding_number(first, r) != 0
+            && clear_of_ring()
+    })
+}
+
 /// Groups of convex polygons connected by touching (closed intersection), each group in
 /// increasing index order, groups ordered by their first index. Sweep over x on bounding
 /// boxes, so only nearby pairs are tested exactly.
 pub fn touching_groups(polys: &[Polygon]) -> Vec<Vec<usize>> {
-    touching_groups_by(polys, convex_polygons_touch)
+    touching_groups_by(polys, &|i, j| convex_polygons_touch(&polys[i], &polys[j]))
 }
 
 /// [`touching_groups`] with the exact contact test given.
-fn touching_groups_by(polys: &[Polygon], touch: fn(&[Point], &[Point]) -> bool) -> Vec<Vec<usize>> {
+fn touching_groups_by(polys: &[Polygon], touch: &dyn Fn(usize, usize) -> bool) -> Vec<Vec<usize>> {
     let n = polys.len();
     // The boxes in order of min_x, packed together: each box is compared with the later
     // ones until their min_x passes its max_x (the pairs that overlap in x), reading
@@ -585,7 +632,7 @@ fn touching_groups_by(polys: &[Polygon], touch: fn(&[Point], &[Point]) -> bool) 
             if bj.min_x > bi.max_x {
                 break;
             }
-            if bi.overlaps(bj) && touch(&polys[*i], &polys[*j]) {
+            if bi.overlaps(bj) && touch(*i, *j) {
                 let (ri, rj) = (find(&mut parent, *i), find(&mut parent, *j));
                 if ri != rj {
                     parent[ri.max(rj)] = ri.min(rj);

@@ -1,6 +1,7 @@
 //! Stage 8, exact build for concave obstacles (`convexify: false`): the grid build and
 //! Lee's sweep over obstacle edges.
 
+use super::edges::Corner;
 use super::*;
 
 /// The exact build for concave obstacles: every pair tangent at both ends, each tested
@@ -51,6 +52,101 @@ pub(super) fn build_exact_general(
     }
 }
 
+/// What decides, in the concave build's pass from node `u`, whether a node is a
+/// candidate (tangent at both ends, allowed by the taut rule); the lazy graph's obstacle
+/// edits ask it again for the targets an edit touches ([`PassFrom::candidate`]).
+pub(super) struct PassFrom {
+    u: usize,
+    pu: Point,
+    cu: Option<Corner>,
+    /// Only corners a path can turn at, the start and goal left out from a corner.
+    on_demand: bool,
+    corner_on_demand: bool,
+    /// The taut rule (a search reached u from this point): successors on one side only.
+    taut_rule: Option<(Point, Orientation)>,
+}
+
+impl PassFrom {
+    /// The pass from `u` (`first`: 0 on demand, `u + 1` in a full build); `None` when
+    /// `u` has none (blocked, or on demand a corner no shortest path turns at).
+    pub(super) fn new(
+        g: &VisibilityGraph,
+        index: &ObstacleIndex,
+        u: usize,
+        first: usize,
+        from: Option<Point>,
+    ) -> Option<PassFrom> {
+        if g.blocked[u] {
+            return None;
+        }
+        let k = g.nodes.len();
+        let pu = g.nodes[u];
+        // On demand, only corners a path can turn at (the full build keeps the edges along
+        // the outline to the other corners, which the teaching layers draw).
+        let on_demand = first == 0;
+        let cu = corner_of(index, k, u);
+        if on_demand && cu.is_some_and(|c| !c.turns) {
+            return None;
+        }
+        let taut_rule = match (from, &cu) {
+            (Some(f), Some(c)) if f != pu => taut_side(f, pu, c.prev, c.next).map(|s| (f, s)),
+            _ => None,
+        };
+        Some(PassFrom {
+            u,
+            pu,
+            cu,
+            on_demand,
+            // An on-demand pass from a corner leaves out the start and the goal: their own
+            // passes find those edges (and their long segments are the costly ones).
+            corner_on_demand: on_demand && u != 0 && u != k - 1,
+            taut_rule,
+        })
+    }
+
+    /// Whether node `v` is one this pass tests for visibility (before the nearest-along-
+    /// axes filter of an on-demand pass without bridges).
+    pub(super) fn candidate(&self, g: &VisibilityGraph, index: &ObstacleIndex, v: usize) -> bool {
+        let k = g.nodes.len();
+        if v == self.u || g.blocked[v] || (self.corner_on_demand && (v == 0 || v == k - 1)) {
+            return false;
+        }
+        let cv = corner_of(index, k, v);
+        if self.on_demand && cv.as_ref().is_some_and(|c| !c.turns) {
+            return false;
+        }
+        let (pu, pv) = (self.pu, g.nodes[v]);
+        !(self
+            .cu
+            .as_ref()
+            .is_some_and(|c| !tangent_at(pu, pv, c.prev, c.next))
+            || cv.is_some_and(|c| !tangent_at(pv, pu, c.prev, c.next))
+            || self
+                .taut_rule
+                .is_some_and(|(f, side)| !taut(f, pu, pv, side)))
+    }
+}
+
+/// Node v's corner in the concave corner table (`None` for the start and the goal):
+/// node v > 0 is obstacle vertex v − 1 of the table (v < k − 1).
+fn corner_of(index: &ObstacleIndex, k: usize, v: usize) -> Option<Corner> {
+    (v != 0 && v != k - 1).then(|| *index.edge_grid.corner(v - 1))
+}
+
+/// Whether the segment between nodes `u` and `v` is free, as every concave pass tests it:
+/// from the lower-numbered end (the test must not depend on which end asks: near a
+/// bridge's crossing the two directions could round apart).
+pub(super) fn general_visible(
+    g: &VisibilityGraph,
+    index: &mut ObstacleIndex,
+    u: usize,
+    v: usize,
+) -> bool {
+    let (pu, pv) = (g.nodes[u], g.nodes[v]);
+    let (a, b) = if u < v { (pu, pv) } else { (pv, pu) };
+    pu == pv || !index.segment_blocked(a, b, [u32::MAX, u32::MAX])
+}
+
 /// The concave build's pass from node `u`: every node from `first` on (but `u`) that is
 /// tangent at both ends and not blocked, tested on the grid; the visible ones pushed as
 /// edges. A full build passes `u + 1` (each pair once), an on-demand one 0. The
@@ -63,48 +159,15 @@ pub(super) fn general_edges_from_node(
     from: Option<Point>,
 ) {
     let k = g.nodes.len();
-    if g.blocked[u] {
+    let Some(pass) = PassFrom::new(g, index, u, first, from) else {
         return;
-    }
-    let pu = g.nodes[u];
-    // On demand, only corners a path can turn at (the full build keeps the edges along
-    // the outline to the other corners, which the teaching layers draw).
-    let on_demand = first == 0;
-    // Node v > 0 is obstacle vertex v − 1 of the grid's corner table (v < k − 1).
-    let grid = &index.edge_grid;
-    let corner = |v: usize| (v != 0 && v != k - 1).then(|| grid.corner(v - 1));
-    let cu = corner(u);
-    if on_demand && cu.is_some_and(|c| !c.turns) {
-        return;
-    }
-    index.work += (k - first) as u64;
-    let mut targets: Vec<usize> = Vec::new();
-    // An on-demand pass from a corner leaves out the start and the goal: their own passes
-    // find those edges (and their long segments are the costly ones).
-    let corner_on_demand = on_demand && u != 0 && u != k - 1;
-    // The taut rule (a search reached u from `from`): successors on one side only.
-    let taut_rule = match (from, cu) {
-        (Some(f), Some(c)) if f != pu => taut_side(f, pu, c.prev, c.next).map(|s| (f, s)),
-        _ => None,
     };
-    for v in first..k {
-        if v == u || g.blocked[v] || (corner_on_demand && (v == 0 || v == k - 1)) {
-            continue;
-        }
-        let cv = corner(v);
-        if on_demand && cv.is_some_and(|c| !c.turns) {
-            continue;
-        }
-        let pv = g.nodes[v];
-        if cu.is_some_and(|c| !tangent_at(pu, pv, c.prev, c.next))
-            || cv.is_some_and(|c| !tangent_at(pv, pu, c.prev, c.next))
-            || taut_rule.is_some_and(|(f, side)| !taut(f, pu, pv, side))
-        {
-            continue;
-        }
-        targets.push(v);
-    }
-    if on_demand && !index.bridged {
+    index.work += (k - first) as u64;
+    let mut targets: Vec<usize> = (first..k)
+        .filter(|&v| pass.candidate(g, index, v))
+        .collect();
+    let pu = g.nodes[u];
+    if pass.on_demand && !index.bridged {
         nearest_along_axes(pu, &g.nodes, &mut targets);
     }
     // Tested in angular order around u, so that the edge that blocked one segment (the
@@ -117,12 +180,7 @@ pub(super) fn general_edges_from_node(
     order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
     let mut visible = vec![false; targets.len()];
     for &(_, i) in &order {
-        let pv = g.nodes[targets[i]];
-        // Tested from the lower-numbered end, as the full build does, so an on-demand
-        // pass finds the full graph's edges (the test must not depend on which end asks:
-        // near a bridge's crossing the two directions could round apart).
-        let (a, b) = if u < targets[i] { (pu, pv) } else { (pv, pu) };
-        visible[i] = pu == pv || !index.segment_blocked(a, b, [u32::MAX, u32::MAX]);
+        visible[i] = general_visible(g, index, u, targets[i]);
     }
     g.candidates += targets.len();
     for (&v, seen) in targets.iter().zip(visible) {

@@ -35,6 +35,10 @@ use std::sync::Arc;
 /// node costs about twice the full grid build; four times its budget leaves room for that.
 pub const LAZY_WORK_PER_N2_LOG_N: f64 = 4.0 * GRID_WORK_PER_N2_LOG_N;
 
+/// The share of the nodes an obstacle edit may change for [`LazyGraph::edit_obstacles`]
+/// to follow it (past that a new graph costs about as much).
+const EDIT_MAX_SHARE: f64 = 0.125;
+
 /// The visibility graph, built as the search asks.
 #[derive(Debug, Clone)]
 pub struct LazyGraph {
@@ -134,6 +138,165 @@ impl LazyGraph {
         self.index.convex == convex
             && self.world == world
             && (Arc::ptr_eq(&self.inflated, inflated) || self.inflated == *inflated)
+    }
+
+    /// Follow an edit of a few concave obstacles (a map's furniture dragged) instead of
+    /// starting over: `inflated` must be this graph's banded polygons, in the same order,
+    /// with a few of them changed, added or gone. A corner's neighbours can change only
+    /// towards a node that is new (or became blocked or free) and along a segment that
+    /// meets the box of a changed polygon, before or after the edit; every other segment
+    /// sees the same edges in the same exact test. So each known corner keeps the rest of
+    /// its list and asks its pass's questions (tangent, taut, free) again only for those;
+    /// new corners, and one-way passes from a node that is gone, are asked afresh; the
+    /// ends' passes run again. Returns `false`, the graph unchanged, when it does not
+    /// apply (convex obstacles, more than an eighth of the nodes and 16 changed, a room's
+    /// bridge appearing or going): then make a new graph.
+    pub fn edit_obstacles(
+        &mut self,
+        inflated: &Arc<Vec<Polygon>>,
+        convex: bool,
+        world: Option<Bbox>,
+    ) -> bool {
+        let old = Arc::clone(&self.inflated);
+        if convex || self.index.convex || world != self.world {
+            return false;
+        }
+        let m = super::cache::match_polygons(&old, inflated);
+        let changed_nodes =
+            m.moving_nodes(inflated) + m.vanished.iter().map(|&j| old[j].len()).sum::<usize>();
+        if changed_nodes as f64 > EDIT_MAX_SHARE * self.len() as f64 + 16.0 {
+            return false;
+        }
+        let mut index = ObstacleIndex::new(inflated, false);
+        if index.bridged != self.index.bridged {
+            return false;
+        }
+        let boxes: Vec<Bbox> = (m.moving.iter().map(|&i| Bbox::of(&inflated[i])))
+            .chain(m.vanished.iter().map(|&j| Bbox::of(&old[j])))
+            .collect();
+        // The nodes before and after: matched polygons keep their vertices in order.
+        let (k0, ends) = (
+            self.len(),
+            [self.graph.nodes[0], self.graph.nodes[self.len() - 1]],
+        );
+        let (nodes, owner) = network_nodes(ends[0], ends[1], inflated);
+        let k = nodes.len();
+        let scratch = NodeScratch::new(inflated);
+        let mut new_of = vec![u32::MAX; k0];
+        (new_of[0], new_of[k0 - 1]) = (0, k as u32 - 1);
+        for (i, j) in m.matched.iter().enumerate() {
+            if let Some(j) = *j {
+                let (a, b) = (self.scratch.first_node[j], scratch.first_node[i]);
+                for t in 0..inflated[i].len() {
+                    new_of[a + t] = (b + t) as u32;
+                }
+            }
+        }
+        let mut old_of = vec![usize::MAX; k];
+        for (o, &n) in new_of.iter().enumerate() {
+            if n != u32::MAX {
+                old_of[n as usize] = o;
+            }
+        }
+        // Blocked flags: the old one where nothing around the node changed.
+        let mut g = VisibilityGraph {
+            nodes,
+            node_polygon: owner,
+            blocked: vec![false; k],
+            ..Default::default()
+        };
+        let mut fresh = vec![false; k];
+        for v in 0..k {
+            let p = g.nodes[v];
+            let in_box =
+                |b: &Bbox| p.x >= b.min_x && p.x <= b.max_x && p.y >= b.min_y && p.y <= b.max_y;
+            let was = old_of[v];
+            g.blocked[v] = if was != usize::MAX && !boxes.iter().any(in_box) {
+                self.graph.blocked[was]
+            } else {
+                index.containing(p).is_some() || outside_world(&world, p)
+            };
+            fresh[v] = was == usize::MAX || g.blocked[v] != self.graph.blocked[was];
+        }
+        let old_corners = std::mem::take(&mut self.corners);
+        let mut corners: Vec<Option<Known>> = vec![None; k];
+        let mut was = vec![false; k];
+        let remap = |l: &[u32]| -> Vec<u32> {
+            l.iter()
+                .map(|&w| new_of[w as usize])
+                .filter(|&w| w != u32::MAX)
+                .collect()
+        };
+        for u in 0..k {
+            let Some(known) = old_of
+                .get(u)
+                .filter(|&&o| o != usize::MAX)
+                .and_then(|&o| old_corners[o].as_ref())
+            else {
+                continue;
+            };
+            let (from, list) = match known {
+                Known::All(l) => (None, remap(l)),
+                Known::From(f, l) => match new_of[*f as usize] {
+                    u32::MAX => continue,
+                    f => (Some(f as usize), remap(l)),
+                },
+                Known::Stale => {
+                    corners[u] = Some(Known::Stale);
+                    continue;
+                }
+            };
+            if fresh[u] || from.is_some_and(|f| fresh[f]) {
+                continue;
+            }
+            let Some(pass) = PassFrom::new(&g, &index, u, 0, from.map(|f| g.nodes[f])) else {
+                continue;
+            };
+            list.iter().for_each(|&v| was[v as usize] = true);
+            let pu = g.nodes[u];
+            let mut next = Vec::with_capacity(list.len() + 4);
+            let mut again = false;
+            for v in 0..k {
+                let pv = g.nodes[v];
+                if !fresh[v] && !boxes.iter().any(|b| b.meets_segment(pu, pv)) {
+                    if was[v] {
+                        next.push(v as u32);
+                    }
+                    continue;
+                }
+                // The nearest-along-axes filter (no bridges) looks at other nodes: a
+                // touched target on an axis through u gets u's whole pass again.
+                if !index.bridged && (pu.x == pv.x || pu.y == pv.y) {
+                    again = true;
+                    break;
+                }
+                if pass.candidate(&g, &index, v) && general_visible(&g, &mut index, u, v) {
+                    next.push(v as u32);
+                }
+            }
+            list.iter().for_each(|&v| was[v as usize] = false);
+            corners[u] = match (again, from) {
+                (true, _) => None,
+                (false, Some(f)) => Some(Known::From(f as u32, next)),
+                (false, None) => Some(Known::All(next)),
+            };
+        }
+        // The edges: the corners' lists as they stand, then the ends' passes.
+        for (u, known) in corners.iter().enumerate() {
+            if let Some(Known::All(l) | Known::From(_, l)) = known {
+                g.edges
+                    .extend(l.iter().map(|&v| [(u as u32).min(v), (u as u32).max(v)]));
+            }
+        }
+        (self.graph, self.corners, self.index, self.scratch) = (g, corners, index, scratch);
+        self.inflated = Arc::clone(inflated);
+        self.sees_goal = vec![false; k];
+        self.budget = WorkBudget::new(k, LAZY_WORK_PER_N2_LOG_N);
+        self.sorted = 0;
+        self.index.work = 0;
+        self.passes = 0;
+        self.ends_passes([true, true]);
+        true
     }
 
     /// Move the start and the goal, keeping every corner-to-corner edge found so far.

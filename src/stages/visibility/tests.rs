@@ -340,3 +340,95 @@ fn a_one_way_pass_finds_the_taut_edges_of_the_full_pass() {
     }
     assert!(pruned > 0, "the rule pruned nothing");
 }
+
+#[test]
+fn an_obstacle_edit_leaves_every_corner_the_neighbours_a_fresh_graph_finds() {
+    // A wall with two rooms joined by a door, furniture on slots in the rooms; corners
+    // asked in every direction and one way (from a random node), then one piece moved:
+    // the edited graph answers every question as a graph made afresh on the new map.
+    use crate::stages::obstacles::build_obstacles_with_holes;
+    use std::sync::Arc;
+    let wall = square(0.0, 0.0, 100.0);
+    let room = [
+        4.0, 4.0, 46.0, 4.0, 46.0, 44.0, 54.0, 44.0, 54.0, 4.0, 96.0, 4.0, 96.0, 96.0, 54.0, 96.0,
+        54.0, 56.0, 46.0, 56.0, 46.0, 96.0, 4.0, 96.0,
+    ];
+    let room: Polygon = room.chunks(2).map(|c| pt(c[0], c[1])).collect();
+    let mut seed = 5u64;
+    let mut next = move |n: u64| {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 33) % n
+    };
+    let mut followed = 0;
+    for trial in 0..60 {
+        let mut input: Vec<Polygon> = (0..6)
+            .map(|i| {
+                let (x, y) = (
+                    12.0 + 12.0 * (i % 3) as f64 + 50.0 * (i / 3) as f64,
+                    12.0 + 12.0 * next(7) as f64,
+                );
+                let n = 3 + next(4) as usize;
+                let r = 2.5 + next(3) as f64 * 0.5;
+                (0..n)
+                    .map(|j| {
+                        let a = 0.3 * trial as f64 + std::f64::consts::TAU * j as f64 / n as f64;
+                        pt((x + r * a.cos()).round(), (y + r * a.sin()).round())
+                    })
+                    .collect()
+            })
+            .collect();
+        input.push(wall.clone());
+        let mut holes = vec![Vec::new(); input.len()];
+        holes[6] = vec![room.clone()];
+        let margin = if trial % 3 == 0 { 0.3 } else { 0.0 };
+        let bands = |input: &[Polygon]| {
+            Arc::new(build_obstacles_with_holes(input, &holes, false, margin).inflated)
+        };
+        let (start, goal) = (pt(8.0, 90.0), pt(90.0, 8.0));
+        let before = bands(&input);
+        let mut g = LazyGraph::shared(start, goal, Arc::clone(&before), false, None);
+        let k = g.len();
+        let asks: Vec<(usize, Option<usize>)> = (0..k / 2)
+            .map(|_| {
+                (
+                    1 + next(k as u64 - 2) as usize,
+                    (next(2) == 0).then(|| next(k as u64) as usize),
+                )
+            })
+            .collect();
+        let mut out = Vec::new();
+        for &(u, from) in &asks {
+            g.neighbours(u, from, &mut out);
+        }
+        let piece = next(6) as usize;
+        let (dx, dy) = (next(7) as f64 - 3.0, next(7) as f64 - 3.0 + 0.5);
+        input[piece]
+            .iter_mut()
+            .for_each(|p| *p = pt(p.x + dx, p.y + dy));
+        let after = bands(&input);
+        assert_eq!(after.len(), before.len());
+        if !g.edit_obstacles(&after, false, None) {
+            continue;
+        }
+        followed += 1;
+        let mut fresh = LazyGraph::shared(start, goal, Arc::clone(&after), false, None);
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        for &(u, from) in &asks {
+            g.neighbours(u, from, &mut a);
+            fresh.neighbours(u, from, &mut b);
+            a.sort_unstable();
+            b.sort_unstable();
+            assert_eq!(a, b, "trial {trial}: node {u} from {from:?}");
+        }
+        for u in [0, k - 1] {
+            g.neighbours(u, None, &mut a);
+            fresh.neighbours(u, None, &mut b);
+            a.sort_unstable();
+            b.sort_unstable();
+            assert_eq!(a, b, "trial {trial}: end {u}");
+        }
+    }
+    assert!(followed >= 50, "{followed} of 60 edits followed");
+}
