@@ -211,7 +211,9 @@ impl Bbox {
 /// non-collinear points give the distinct extreme points only.
 pub fn convex_hull(points: &[Point]) -> Polygon {
     let mut pts: Vec<Point> = points.to_vec();
-    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    // By x, then y: two stable passes of the one shared sort (see `order_by`).
+    sort_by_f64_key(&mut pts, |p| p.y);
+    sort_by_f64_key(&mut pts, |p| p.x);
     pts.dedup();
     if pts.len() < 3 {
         return pts;
@@ -563,9 +565,10 @@ pub fn overlapping_pairs(boxes: &[Bbox], pair: &mut dyn FnMut(usize, usize) -> b
     }
 }
 
-/// The stable order of `keys` (indices), in f64's total order.
+/// The stable order of `keys` (indices), in f64's total order: the one sort of f64 keys
+/// in the wasm (each `sort_by` or `sort_unstable_by` closure is a whole copy of a sort).
 #[inline(never)]
-fn order_by(keys: &[f64]) -> Vec<u32> {
+pub fn order_by(keys: &[f64]) -> Vec<u32> {
     let mut idx: Vec<u32> = (0..keys.len() as u32).collect();
     idx.sort_by(|&a, &b| keys[a as usize].total_cmp(&keys[b as usize]));
     idx

@@ -368,7 +368,9 @@ fn door(scene: &Scene, margin: f64, edges: &[Edge], path: &[Point]) -> Why {
             format!("in {}", name(sides[0]))
         } else {
             let mut n = [name(sides[0]), name(sides[1])];
-            n.sort(); // obstacle numbers first, the map's edge last
+            if n[0] > n[1] {
+                n.swap(0, 1); // obstacle numbers first, the map's edge last
+            }
             format!("between {} and {}", n[0], n[1])
         };
         why.message = format!("the safety band closes the {width:.1} px gap {between}");

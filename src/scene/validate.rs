@@ -102,12 +102,15 @@ pub fn validate_units(s: &str) -> Result<(), Error> {
 
 /// Distinct vertices of a polygon (consecutive repeats and a closing repeat do not count).
 pub(super) fn distinct_vertices(poly: &[Point]) -> usize {
-    let mut pts: Vec<(u64, u64)> = poly
-        .iter()
-        .map(|p| ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits()))
-        .collect();
-    pts.sort_unstable();
-    pts.dedup();
+    // By x, then y (two stable passes of the one shared sort), then equal neighbours
+    // dropped: -0 and 0 are one coordinate, as the obstacle stage reads them.
+    let mut pts: Vec<Point> = poly.to_vec();
+    crate::geom::sort_by_f64_key(&mut pts, |p| p.y + 0.0);
+    crate::geom::sort_by_f64_key(&mut pts, |p| p.x + 0.0);
+    pts.dedup_by(|a, b| {
+        (a.x + 0.0).to_bits() == (b.x + 0.0).to_bits()
+            && (a.y + 0.0).to_bits() == (b.y + 0.0).to_bits()
+    });
     pts.len()
 }
 

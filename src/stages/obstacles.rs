@@ -406,7 +406,7 @@ fn merge_convex(
                     .collect();
                 let mut src: Vec<usize> =
                     g.iter().flat_map(|&i| sources[i].iter().copied()).collect();
-                src.sort_unstable();
+                crate::geom::sort_by_f64_key(&mut src, |&i| i as f64);
                 next_polys.push(convex_hull(&pts));
                 next_sources.push(src);
             }
@@ -502,7 +502,7 @@ fn concave_obstacles(
             src[k].extend_from_slice(&input_sources[i]);
         }
         for (poly, mut s) in merged.into_iter().zip(src) {
-            s.sort_unstable();
+            crate::geom::sort_by_f64_key(&mut s, |&i| i as f64);
             // Pieces of one self-crossing outline share their input.
             s.dedup();
             inflated.push(poly);
@@ -618,7 +618,8 @@ fn touching_groups_by(polys: &[Polygon], touch: &dyn Fn(usize, usize) -> bool) -
     // consecutive memory. Groups are the connected components, so the order in which
     // pairs are found does not change them.
     let mut sorted: Vec<(Bbox, usize)> = polys.iter().map(|p| Bbox::of(p)).zip(0..n).collect();
-    sorted.sort_unstable_by(|a, b| a.0.min_x.total_cmp(&b.0.min_x).then(a.1.cmp(&b.1)));
+    // (Stable by min_x: ties stay in index order.)
+    crate::geom::sort_by_f64_key(&mut sorted, |a| a.0.min_x);
     let mut parent: Vec<usize> = (0..n).collect();
     fn find(parent: &mut [usize], mut i: usize) -> usize {
         while parent[i] != i {

@@ -172,14 +172,13 @@ pub(super) fn general_edges_from_node(
     }
     // Tested in angular order around u, so that the edge that blocked one segment (the
     // index tries it first) blocks the next; pushed in the targets' order.
-    let mut order: Vec<(f64, usize)> = targets
+    let angles: Vec<f64> = targets
         .iter()
-        .enumerate()
-        .map(|(i, &v)| (pseudo_angle(g.nodes[v] - pu), i))
+        .map(|&v| pseudo_angle(g.nodes[v] - pu))
         .collect();
-    order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
     let mut visible = vec![false; targets.len()];
-    for &(_, i) in &order {
+    for i in crate::geom::order_by(&angles) {
+        let i = i as usize;
         visible[i] = general_visible(g, index, u, targets[i]);
     }
     g.candidates += targets.len();
