@@ -62,7 +62,10 @@ async function drag(page, at, step, n) {
     app.frameTimes.length = 0;
     if (app.mainTimes) app.mainTimes.length = app.workerTimes.length = 0;
     app.buildKinds = [];
-    app.plannedHooks.push(() => app.buildKinds.push(`${app.plan.build} (${app.plan.graph} graph)`));
+    // The query graph's own kind (new, reused, edited) when the plan used it.
+    app.plannedHooks.push(() =>
+      app.buildKinds.push(app.plan.graph === 'query' ? `${app.plan.query} (query graph)` : `${app.plan.build} (full graph)`),
+    );
   });
   for (let i = 1; i <= n; i++) {
     const [dx, dy] = step(i);

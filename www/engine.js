@@ -177,6 +177,8 @@ export class EngineApi {
       timings: Array.from(e.plan_timings()),
       // How the visibility graph was made: 'full', 'unchanged', 'new base' or 'reused'.
       build: e.visibility_build(),
+      // How the query graph was made: 'none' (full graph), 'new', 'reused' (ends moved) or 'edited'.
+      query: e.query_build(),
       // Which graph `visible` is: 'full', or 'query' (the edges of the nodes the search expanded).
       graph: e.graph_mode(),
       // Why there is no path, as data (the blocking obstacle or closed door): src/why.rs.

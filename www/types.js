@@ -35,7 +35,7 @@
  * @typedef {{reachable:boolean, reason:string|undefined, length:number, margin:number,
  *   obstacles:Polys, reshaped:Uint8Array, inflated:Polys, nodes:Float64Array, visible:Uint32Array, forbidden:Uint32Array|null,
  *   path:Float64Array, pathNodes:Uint32Array, smoothed:Float64Array|null, timings:number[],
- *   build:string, graph:string, why:object|null}} PlanView  one plan's arrays (Rust `Plan` through
+ *   build:string, query:string, graph:string, why:object|null}} PlanView  one plan's arrays (Rust `Plan` through
  *   `Engine`); `why` is the diagnosis when there is no path (Rust `why::Why`, maps.js's `Why`);
  *   `reshaped[i]` is 1 where the planner changed obstacle i's shape (Rust `Plan::reshaped`)
  * @typedef {{width:number, height:number, threshold:number, histogram:Uint32Array, gray:Uint8Array,

@@ -429,16 +429,7 @@ fn concave_obstacles(
     margin: f64,
 ) -> Obstacles {
     let rooms_of = |i: usize| rooms.get(i).map_or(&[][..], |r| r.as_slice());
-    let raw: Vec<Polygon> = polygons
-        .iter()
-        .map(|p| {
-            if p.len() == 2 {
-                inflate_convex(p, margin)
-            } else {
-                inflate_simple(p, margin)
-            }
-        })
-        .collect();
+    let raw: Vec<Polygon> = polygons.iter().map(|p| own_band(p, margin)).collect();
     let mut inflated = Vec::new();
     let mut sources = Vec::new();
     let mut all_rooms = Vec::new();
@@ -446,11 +437,8 @@ fn concave_obstacles(
     // A band clear inside a holed obstacle's room does not touch that obstacle's region
     // (though it lies within its outer ring): furniture in a room stays its own obstacle,
     // out of the walls' union (which an edit of it then leaves alone).
-    let touch = |i: usize, j: usize| {
-        polygons_touch(&raw[i], &raw[j])
-            && !clear_inside_a_room(&raw[j], rooms_of(i), margin)
-            && !clear_inside_a_room(&raw[i], rooms_of(j), margin)
-    };
+    let touch =
+        |i: usize, j: usize| bands_touch((&raw[i], rooms_of(i)), (&raw[j], rooms_of(j)), margin);
     for g in touching_groups_by(&raw, &touch) {
         if let [i] = g[..] {
             if rooms_of(i).is_empty()
@@ -562,6 +550,29 @@ pub fn is_simple(poly: &[Point]) -> bool {
 /// Whether the closed regions of two simple polygons share a point (exact).
 fn polygons_touch(a: &[Point], b: &[Point]) -> bool {
     convex_polygons_touch(a, b)
+}
+
+/// A cleaned polygon's own band, before any union (a wall without area: around the
+/// segment). Bands that touch ([`bands_touch`]) are merged.
+pub(crate) fn own_band(p: &[Point], margin: f64) -> Polygon {
+    if p.len() == 2 {
+        inflate_convex(p, margin)
+    } else {
+        inflate_simple(p, margin)
+    }
+}
+
+/// Whether two obstacles' own bands (each with the rooms of its obstacle) touch, so that
+/// the concave model merges them: their closed regions meet, unless one lies clear inside
+/// a room of the other.
+pub(crate) fn bands_touch(
+    a: (&[Point], &[Polygon]),
+    b: (&[Point], &[Polygon]),
+    margin: f64,
+) -> bool {
+    polygons_touch(a.0, b.0)
+        && !clear_inside_a_room(b.0, a.1, margin)
+        && !clear_inside_a_room(a.0, b.1, margin)
 }
 
 /// Whether `band` (an obstacle's band) lies inside one of `rooms` farther than `margin`

@@ -252,41 +252,11 @@ impl LazyGraph {
             let Some(pass) = PassFrom::new(&g, &index, u, 0, from.map(|f| g.nodes[f])) else {
                 continue;
             };
-            list.iter().for_each(|&v| was[v as usize] = true);
-            let pu = g.nodes[u];
-            let mut next = Vec::with_capacity(list.len() + 4);
-            let mut again = false;
-            for v in 0..k {
-                let pv = g.nodes[v];
-                // (The boxes' overlap first, inline: most segments miss it.)
-                let meets = |b: &Bbox| {
-                    (pu.x >= b.min_x || pv.x >= b.min_x)
-                        && (pu.x <= b.max_x || pv.x <= b.max_x)
-                        && (pu.y >= b.min_y || pv.y >= b.min_y)
-                        && (pu.y <= b.max_y || pv.y <= b.max_y)
-                        && b.meets_segment(pu, pv)
-                };
-                if !fresh[v] && !boxes.iter().any(meets) {
-                    if was[v] {
-                        next.push(v as u32);
-                    }
-                    continue;
-                }
-                // The nearest-along-axes filter (no bridges) looks at other nodes: a
-                // touched target on an axis through u gets u's whole pass again.
-                if !index.bridged && (pu.x == pv.x || pu.y == pv.y) {
-                    again = true;
-                    break;
-                }
-                if pass.candidate(&g, &index, v) && general_visible(&g, &mut index, u, v) {
-                    next.push(v as u32);
-                }
-            }
-            list.iter().for_each(|&v| was[v as usize] = false);
-            corners[u] = match (again, from) {
-                (true, _) => None,
-                (false, Some(f)) => Some(Known::From(f as u32, next)),
-                (false, None) => Some(Known::All(next)),
+            let next = relist(&g, &mut index, &pass, u, &list, &fresh, &boxes, &mut was);
+            corners[u] = match (next, from) {
+                (None, _) => None,
+                (Some(next), Some(f)) => Some(Known::From(f as u32, next)),
+                (Some(next), None) => Some(Known::All(next)),
             };
         }
         // The edges: the corners' lists as they stand, then the ends' passes.
@@ -527,6 +497,54 @@ impl LazyGraph {
         );
         g.clone()
     }
+}
+
+/// A known corner's list after an obstacle edit ([`LazyGraph::edit_obstacles`]): `list`
+/// (its neighbours before, renumbered) where nothing changed, its pass's questions asked
+/// again towards `fresh` nodes and along segments that meet one of `boxes`; `None` when
+/// its whole pass must run again. `was` is all false on entry and on return.
+#[allow(clippy::too_many_arguments)]
+fn relist(
+    g: &VisibilityGraph,
+    index: &mut ObstacleIndex,
+    pass: &PassFrom,
+    u: usize,
+    list: &[u32],
+    fresh: &[bool],
+    boxes: &[Bbox],
+    was: &mut [bool],
+) -> Option<Vec<u32>> {
+    list.iter().for_each(|&v| was[v as usize] = true);
+    let pu = g.nodes[u];
+    let mut next = Vec::with_capacity(list.len() + 4);
+    let mut again = false;
+    for (v, &pv) in g.nodes.iter().enumerate() {
+        // (The boxes' overlap first, inline: most segments miss it.)
+        let meets = |b: &Bbox| {
+            (pu.x >= b.min_x || pv.x >= b.min_x)
+                && (pu.x <= b.max_x || pv.x <= b.max_x)
+                && (pu.y >= b.min_y || pv.y >= b.min_y)
+                && (pu.y <= b.max_y || pv.y <= b.max_y)
+                && b.meets_segment(pu, pv)
+        };
+        if !fresh[v] && !boxes.iter().any(meets) {
+            if was[v] {
+                next.push(v as u32);
+            }
+            continue;
+        }
+        // The nearest-along-axes filter (no bridges) looks at other nodes: a touched
+        // target on an axis through u gets u's whole pass again.
+        if !index.bridged && (pu.x == pv.x || pu.y == pv.y) {
+            again = true;
+            break;
+        }
+        if pass.candidate(g, index, v) && general_visible(g, index, u, v) {
+            next.push(v as u32);
+        }
+    }
+    list.iter().for_each(|&v| was[v as usize] = false);
+    (!again).then_some(next)
 }
 
 /// Block the nodes of `g` outside `world` and drop their edges (a bounded scene's box).
