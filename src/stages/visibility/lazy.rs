@@ -16,6 +16,11 @@
 //! in a dense scene it costs the node's neighbourhood, not the whole map. The concave
 //! pass still looks at every node.
 //!
+//! An edit of a few concave obstacles (a map's furniture dragged) keeps the graph too
+//! ([`LazyGraph::edit_obstacles`]): a corner's neighbours can change only towards a
+//! node that moved and along a segment that meets an edited polygon's box, so only those
+//! questions are asked again.
+//!
 //! The search says which node it reached a corner from, and the first pass from a corner
 //! looks only where a shortest path through it can go on: a path bends at a corner
 //! towards its obstacle (the taut rule, [`taut_side`]), so the half-plane on the other
