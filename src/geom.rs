@@ -588,17 +588,21 @@ mod tests {
         assert_eq!(names, "acbed");
     }
 
+    /// Pseudo-random integers in [0, n) as f64 (an LCG: the same every run).
+    fn small_ints(mut seed: u64, n: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 33) % n) as f64
+        }
+    }
+
     #[test]
     fn a_segment_meets_a_box_as_it_meets_its_sides_or_lies_inside() {
         // Small integer coordinates, so segments touch corners and run along sides;
         // the oracle: an end inside the closed box, or a crossing with one of its sides.
-        let mut seed = 11u64;
-        let mut next = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 33) % 9) as f64
-        };
+        let mut next = small_ints(11, 9);
         let bx = Bbox {
             min_x: 3.0,
             min_y: 2.0,
@@ -626,13 +630,7 @@ mod tests {
     #[test]
     fn overlapping_pairs_are_every_overlapping_pair_once() {
         // Boxes on a small grid, so many touch exactly; brute force is the oracle.
-        let mut seed = 7u64;
-        let mut next = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 33) % 12) as f64
-        };
+        let mut next = small_ints(7, 12);
         let boxes: Vec<Bbox> = (0..60)
             .map(|_| {
                 let (x, y, w, h) = (next(), next(), next() / 3.0, next() / 3.0);
