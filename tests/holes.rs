@@ -443,3 +443,40 @@ fn a_bounded_world_keeps_the_path_on_the_map() {
             .contains("off the map or within"));
     }
 }
+
+#[test]
+fn furniture_clear_inside_a_room_is_its_own_obstacle_and_furniture_the_walls_band_reaches_is_not() {
+    // An L-shaped room in a wall: its corner at (50, 50) sticks into the room, and there the
+    // wall's band is circumscribed steps reaching margin / cos 15° along the diagonal. A
+    // 2-px square set diagonally off that corner, at a band-to-ring gap d: clear when d
+    // is past that reach (its own obstacle, out of the walls' union), merged with the wall
+    // when d is between the margin and the reach (the bands overlap there).
+    use turnpath::stages::obstacles::build_obstacles_with_holes;
+    let wall = rect(0.0, 0.0, 100.0, 100.0);
+    let room = [
+        10.0, 10.0, 90.0, 10.0, 90.0, 50.0, 50.0, 50.0, 50.0, 90.0, 10.0, 90.0,
+    ];
+    let room: Polygon = room.chunks(2).map(|c| pt(c[0], c[1])).collect();
+    let reach = |m: f64| m / (std::f64::consts::PI / 12.0).cos();
+    for (margin, gap, alone) in [
+        (0.0, 0.5, true),
+        (0.0, 0.0, false),
+        (2.0, 2.04, false),
+        (2.0, 2.2, true),
+    ] {
+        // The square's corner at (50 − t, 50 − t); its own band's step vertex on the
+        // diagonal lies reach(margin) nearer the wall's corner.
+        let t = (gap + reach(margin)) / 2f64.sqrt();
+        let c = 50.0 - t;
+        let input = vec![rect(c - 2.0, c - 2.0, c, c), wall.clone()];
+        let holes = vec![Vec::new(), vec![room.clone()]];
+        let obs = build_obstacles_with_holes(&input, &holes, false, margin);
+        let slot = obs.band_of[0];
+        assert_eq!(
+            obs.sources[slot] == [0],
+            alone,
+            "margin {margin}, gap {gap}: {:?}",
+            obs.sources
+        );
+    }
+}

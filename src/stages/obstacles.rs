@@ -575,16 +575,21 @@ pub(crate) fn bands_touch(
         && !clear_inside_a_room(a.0, b.1, margin)
 }
 
-/// Whether `band` (an obstacle's band) lies inside one of `rooms` farther than `margin`
-/// from its ring, so that the room's own inward band (within `margin` of the ring) does
-/// not reach it. At margin 0 the test is exact (no shared point); with a band the
-/// distances carry a guard, so a near call counts as touching (the union then decides).
+/// Whether `band` (an obstacle's band) lies inside one of `rooms` farther from its ring
+/// than the room's own inward band reaches: `margin`, and at the corners that stick into
+/// the room the circumscribed steps, up to margin / cos(MITER_STEP / 2). At margin 0 the
+/// test is exact (no shared point); with a band the reach carries a guard, so a near call
+/// counts as touching (the union then decides).
 fn clear_inside_a_room(band: &[Point], rooms: &[Polygon], margin: f64) -> bool {
     let Some(&first) = band.first() else {
         return false;
     };
     let fb = Bbox::of(band);
-    let reach = margin * (1.0 + 1e-9) + if margin > 0.0 { 1e-9 } else { 0.0 };
+    let reach = if margin > 0.0 {
+        margin / (crate::stages::margin::MITER_STEP / 2.0).cos() * (1.0 + 1e-9) + 1e-9
+    } else {
+        0.0
+    };
     let near = Bbox {
         min_x: fb.min_x - reach,
         min_y: fb.min_y - reach,
