@@ -190,10 +190,20 @@ impl Bbox {
 
     /// Whether the closed segment a–b shares a point with this closed box (exact: the
     /// boxes overlap and the box's corners are not all strictly on one side of the line).
+    /// The overlap is tested inline (most callers' segments miss the box), the line after.
+    #[inline]
     pub fn meets_segment(&self, a: Point, b: Point) -> bool {
-        if !self.overlaps(&Bbox::of(&[a, b])) {
-            return false;
-        }
+        (a.x >= self.min_x || b.x >= self.min_x)
+            && (a.x <= self.max_x || b.x <= self.max_x)
+            && (a.y >= self.min_y || b.y >= self.min_y)
+            && (a.y <= self.max_y || b.y <= self.max_y)
+            && self.straddled_by_line(a, b)
+    }
+
+    /// Whether the line through a and b leaves the box's corners on both sides (or runs
+    /// through one).
+    #[inline(never)]
+    fn straddled_by_line(&self, a: Point, b: Point) -> bool {
         let corners = [
             Point::new(self.min_x, self.min_y),
             Point::new(self.max_x, self.min_y),

@@ -524,15 +524,7 @@ fn relist(
     let mut next = Vec::with_capacity(list.len() + 4);
     let mut again = false;
     for (v, &pv) in g.nodes.iter().enumerate() {
-        // (The boxes' overlap first, inline: most segments miss it.)
-        let meets = |b: &Bbox| {
-            (pu.x >= b.min_x || pv.x >= b.min_x)
-                && (pu.x <= b.max_x || pv.x <= b.max_x)
-                && (pu.y >= b.min_y || pv.y >= b.min_y)
-                && (pu.y <= b.max_y || pv.y <= b.max_y)
-                && b.meets_segment(pu, pv)
-        };
-        if !fresh[v] && !boxes.iter().any(meets) {
+        if !fresh[v] && !boxes.iter().any(|b| b.meets_segment(pu, pv)) {
             if was[v] {
                 next.push(v as u32);
             }
