@@ -116,7 +116,20 @@ pub(super) fn distinct_vertices(poly: &[Point]) -> usize {
 
 /// Check one obstacle polygon given as points; `index` names it in errors.
 pub fn validate_obstacle(poly: &[Point], index: usize) -> Result<(), Error> {
+    // The field's name is written only for an error (a drag frame checks every obstacle).
+    if ring_is_fine(poly) {
+        return Ok(());
+    }
     validate_ring(poly, &format!("obstacles[{index}]"))
+}
+
+/// Whether [`validate_ring`] passes `poly`, found cheaply: finite coordinates in range
+/// and three vertices not on one line (then three are distinct), mostly its first three.
+fn ring_is_fine(poly: &[Point]) -> bool {
+    use crate::limits::coordinate_in_range;
+    poly.iter()
+        .all(|p| coordinate_in_range(p.x) && coordinate_in_range(p.y))
+        && !all_on_one_line(poly)
 }
 
 /// Check one ring given as points; `field` names it in errors.
@@ -136,16 +149,16 @@ pub(super) fn validate_ring(poly: &[Point], field: &str) -> Result<(), Error> {
             crate::limits::check_coordinate(p.y, &format!("{field}[{j}][1]"))?;
         }
     }
+    if !all_on_one_line(poly) {
+        return Ok(()); // three vertices off one line: three distinct, and an area
+    }
     if distinct_vertices(poly) < 3 {
         return Err(bad(field, "fewer than 3 distinct vertices"));
     }
-    if all_on_one_line(poly) {
-        return Err(bad(
-            field,
-            "has no area (every vertex is on one line): draw a wall as a thin polygon",
-        ));
-    }
-    Ok(())
+    Err(bad(
+        field,
+        "has no area (every vertex is on one line): draw a wall as a thin polygon",
+    ))
 }
 
 /// Check the holes of obstacle `index` (its outer ring already checked): each ring valid,
