@@ -179,6 +179,13 @@ impl Bbox {
         b
     }
 
+    /// The distance from `p` to the closed box (0 inside it); float.
+    pub fn distance_to(&self, p: Point) -> f64 {
+        let dx = (self.min_x - p.x).max(p.x - self.max_x).max(0.0);
+        let dy = (self.min_y - p.y).max(p.y - self.max_y).max(0.0);
+        dx.hypot(dy)
+    }
+
     /// Whether two closed boxes share a point.
     #[inline]
     pub fn overlaps(&self, o: &Bbox) -> bool {
@@ -440,8 +447,26 @@ pub fn segment_enters_polygon_among(
             along.push((ta.min(tb), ta.max(tb)));
         }
     }
-    // By position; at one position a vertex contact before the bare end.
-    contacts.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.is_none().cmp(&y.1.is_none())));
+    // By position; at one position a vertex contact before the bare end. A segment has
+    // few contacts: an insertion sort (not another copy of the library's sort in the
+    // wasm), two stable passes of the shared sort when there are many.
+    if contacts.len() <= 16 {
+        let before = |x: &(f64, Option<usize>), y: &(f64, Option<usize>)| {
+            x.0.total_cmp(&y.0)
+                .then(x.1.is_none().cmp(&y.1.is_none()))
+                .is_lt()
+        };
+        for i in 1..contacts.len() {
+            let mut j = i;
+            while j > 0 && before(&contacts[j], &contacts[j - 1]) {
+                contacts.swap(j, j - 1);
+                j -= 1;
+            }
+        }
+    } else {
+        sort_by_f64_key(&mut contacts, |c| f64::from(u8::from(c.1.is_none())));
+        sort_by_f64_key(&mut contacts, |c| c.0);
+    }
     contacts.dedup_by(|later, first| later.0 == first.0);
     let point_at = |c: (f64, Option<usize>)| match c.1 {
         Some(i) => poly[i],
@@ -584,6 +609,17 @@ pub fn order_by(keys: &[f64]) -> Vec<u32> {
     idx
 }
 
+/// Pseudo-random integers below the argument, for the tests (an LCG: the same every run).
+#[cfg(test)]
+pub(crate) fn lcg(mut seed: u64) -> impl FnMut(u64) -> u64 {
+    move |n| {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 33) % n
+    }
+}
+
 #[cfg(test)]
 mod tests {
 
@@ -598,14 +634,10 @@ mod tests {
         assert_eq!(names, "acbed");
     }
 
-    /// Pseudo-random integers in [0, n) as f64 (an LCG: the same every run).
-    fn small_ints(mut seed: u64, n: u64) -> impl FnMut() -> f64 {
-        move || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 33) % n) as f64
-        }
+    /// Pseudo-random integers in [0, n) as f64.
+    fn small_ints(seed: u64, n: u64) -> impl FnMut() -> f64 {
+        let mut next = lcg(seed);
+        move || next(n) as f64
     }
 
     #[test]

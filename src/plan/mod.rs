@@ -13,7 +13,7 @@
 
 use crate::geom::{orient, Bbox, Orientation, Point, Polygon};
 use crate::scene::{Scene, SearchMethod, VisibilityMethod};
-use crate::stages::obstacles::{build_obstacles_with_holes, Obstacles};
+use crate::stages::obstacles::{build_obstacles_kept, KeptPieces, Obstacles};
 use crate::stages::path::{astar, dijkstra, modified_dijkstra, Label, SearchResult, TraceEvent};
 use crate::stages::smooth::{smooth_path, SmoothPath};
 use crate::stages::visibility::{
@@ -165,6 +165,8 @@ pub struct Planner {
     lazy: Option<LazyGraph>,
     /// The last plan's obstacle stage and what it was made from (see [`Planner::obstacles`]).
     obstacles: Option<(ObstacleKey, Stage)>,
+    /// Each obstacle's convex polygon and band from the last build (a drag bands one).
+    pieces: KeptPieces,
     /// How the last plan's query graph was made.
     pub last_query: QueryBuild,
     /// The free region of each of the kept query graph's nodes ([`Obstacles::faces`]).
@@ -337,11 +339,12 @@ impl Planner {
         match &self.obstacles {
             Some((k, obs)) if same(k) => obs.clone(),
             _ => {
-                let obs = Stage::new(build_obstacles_with_holes(
+                let obs = Stage::new(build_obstacles_kept(
                     &scene.obstacles,
                     &scene.holes,
                     scene.convexify,
                     margin,
+                    &mut self.pieces,
                 ));
                 let key = ObstacleKey {
                     obstacles: scene.obstacles.clone(),

@@ -246,7 +246,7 @@ pub fn build_obstacles(input: &[Polygon], convexify: bool, margin: f64) -> Obsta
         obs.tangled = c.tangled;
         return obs;
     }
-    merge_convex(c.polygons, c.sources, margin)
+    merge_convex(c.polygons, c.sources, margin, None)
 }
 
 /// [`build_obstacles`] where `holes[i]` are free rooms inside `input[i]` (a scene's
@@ -286,7 +286,7 @@ pub fn build_obstacles_with_holes(
     let c = cleaned(input, plain, convexify, margin);
     let (mut polygons, mut sources, mut polygon_rooms) = (c.polygons, c.sources, c.rooms);
     if convexify {
-        let merged = merge_convex(polygons, sources, margin);
+        let merged = merge_convex(polygons, sources, margin, None);
         (polygons, sources) = (merged.polygons, merged.sources);
         polygon_rooms = vec![Vec::new(); polygons.len()];
     }
@@ -328,16 +328,20 @@ fn cleaned(
     };
     for i in which {
         let p = &input[i];
-        let mut c = if convexify {
-            convexify_polygon(p)
-        } else {
-            clean_polygon(p)
-        };
+        if convexify {
+            if let Some(c) = convex_piece(p, margin) {
+                out.polygons.push(c);
+                out.sources.push(vec![i]);
+                out.rooms.push(Vec::new());
+            }
+            continue;
+        }
+        let mut c = clean_polygon(p);
         if c.len() < 3 {
             // A wall with no area: nothing to block without a band, a band around the segment with one.
             c = convex_hull(p);
         }
-        if !convexify && c.len() >= 3 && !is_simple(&c) {
+        if c.len() >= 3 && !is_simple(&c) {
             match nonzero_regions(&c) {
                 Outline::Simple => {}
                 Outline::TooTangled => {
@@ -371,15 +375,80 @@ fn cleaned(
     out
 }
 
-/// The convex model: band the convex polygons, merge those whose bands touch into the hull
-/// of their union, until stable.
+/// The convex model's polygon for one input obstacle: its hull, cleaned (a wall with no
+/// area: the segment's hull), or none when it blocks nothing (no area and no band).
+fn convex_piece(p: &[Point], margin: f64) -> Option<Polygon> {
+    let mut c = convexify_polygon(p);
+    if c.len() < 3 {
+        c = convex_hull(p);
+    }
+    (c.len() >= 3 || (c.len() == 2 && margin > 0.0)).then_some(c)
+}
+
+/// Each input obstacle's convex polygon and band as the convex model first makes them,
+/// kept between builds ([`build_obstacles_kept`]) so that a drag bands only what it edited.
+#[derive(Debug, Clone, Default)]
+pub struct KeptPieces {
+    margin: f64,
+    input: Vec<Polygon>,
+    pieces: Vec<Option<(Polygon, Polygon)>>,
+}
+
+/// [`build_obstacles_with_holes`], the same obstacles, reusing `kept`'s polygon and band
+/// for each input obstacle equal to the last build's at its index (same margin), and
+/// keeping this build's for the next. Only the convex model without holes keeps pieces;
+/// other scenes build afresh.
+pub fn build_obstacles_kept(
+    input: &[Polygon],
+    holes: &[Vec<Polygon>],
+    convexify: bool,
+    margin: f64,
+    kept: &mut KeptPieces,
+) -> Obstacles {
+    if !convexify || holes.iter().any(|h| !h.is_empty()) {
+        *kept = KeptPieces::default();
+        return build_obstacles_with_holes(input, holes, convexify, margin);
+    }
+    let same_margin = kept.margin.to_bits() == margin.to_bits();
+    let pieces: Vec<Option<(Polygon, Polygon)>> = (input.iter().enumerate())
+        .map(|(i, p)| match kept.input.get(i) {
+            Some(q) if same_margin && q == p => kept.pieces[i].clone(),
+            _ => convex_piece(p, margin).map(|c| {
+                let band = inflate_convex(&c, margin);
+                (c, band)
+            }),
+        })
+        .collect();
+    let (mut polygons, mut bands, mut sources) = (Vec::new(), Vec::new(), Vec::new());
+    for (i, (c, band)) in pieces
+        .iter()
+        .enumerate()
+        .filter_map(|(i, p)| Some((i, p.as_ref()?)))
+    {
+        polygons.push(c.clone());
+        bands.push(band.clone());
+        sources.push(vec![i]);
+    }
+    *kept = KeptPieces {
+        margin,
+        input: input.to_vec(),
+        pieces,
+    };
+    merge_convex(polygons, sources, margin, Some(bands))
+}
+
+/// The convex model: band the convex polygons (the first bands may be given), merge those
+/// whose bands touch into the hull of their union, until stable.
 fn merge_convex(
     mut polygons: Vec<Polygon>,
     mut sources: Vec<Vec<usize>>,
     margin: f64,
+    mut bands: Option<Vec<Polygon>>,
 ) -> Obstacles {
     loop {
-        let inflated: Vec<Polygon> = polygons.iter().map(|p| inflate_convex(p, margin)).collect();
+        let inflated: Vec<Polygon> = bands
+            .take()
+            .unwrap_or_else(|| polygons.iter().map(|p| inflate_convex(p, margin)).collect());
         let groups = touching_groups(&inflated);
         if groups.iter().all(|g| g.len() == 1) {
             return Obstacles {
@@ -671,81 +740,4 @@ fn touching_groups_by(polys: &[Polygon], touch: &dyn Fn(usize, usize) -> bool) -
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::geom::pt;
-    #[cfg(target_arch = "wasm32")]
-    use wasm_bindgen_test::wasm_bindgen_test as test;
-
-    #[test]
-    fn cleaning_drops_repeats_and_collinear() {
-        let p = vec![
-            pt(0.0, 0.0),
-            pt(0.0, 2.0),
-            pt(0.0, 2.0),
-            pt(2.0, 2.0),
-            pt(2.0, 1.0),
-            pt(2.0, 0.0),
-            pt(1.0, 0.0),
-            pt(0.0, 0.0),
-        ];
-        let c = clean_polygon(&p);
-        assert_eq!(
-            c,
-            vec![pt(0.0, 0.0), pt(0.0, 2.0), pt(2.0, 2.0), pt(2.0, 0.0)]
-        );
-        assert!(signed_area2(&c) < 0.0); // orientation kept
-        assert_eq!(convexify_polygon(&p), c);
-        assert!(clean_polygon(&[pt(0.0, 0.0), pt(1.0, 1.0), pt(2.0, 2.0)]).len() < 3);
-    }
-
-    #[test]
-    fn convex_inputs_take_the_hull_the_hull_routine_gives() {
-        // Both orientations, every starting vertex, a star (all turns one way, not
-        // convex), a concave dart and a polygon with two points on one vertical.
-        let ccw = vec![
-            pt(0.0, 0.0),
-            pt(4.0, -1.0),
-            pt(6.0, 2.0),
-            pt(3.0, 5.0),
-            pt(0.0, 3.0),
-        ];
-        let star: Vec<Point> = (0..5)
-            .map(|k| {
-                let a = std::f64::consts::TAU * (2 * k) as f64 / 5.0;
-                pt(10.0 * a.cos(), 10.0 * a.sin())
-            })
-            .collect();
-        let dart = vec![pt(0.0, 0.0), pt(4.0, 2.0), pt(0.0, 4.0), pt(1.0, 2.0)];
-        let upright = vec![pt(0.0, 0.0), pt(2.0, 0.0), pt(2.0, 2.0), pt(0.0, 2.0)];
-        for base in [ccw, upright] {
-            for rev in [false, true] {
-                for r in 0..base.len() {
-                    let mut p = base.clone();
-                    if rev {
-                        p.reverse();
-                    }
-                    p.rotate_left(r);
-                    assert_eq!(hull_of_strictly_convex(&p), Some(convex_hull(&p)), "{p:?}");
-                }
-            }
-        }
-        assert_eq!(hull_of_strictly_convex(&star), None);
-        assert_eq!(convexify_polygon(&star), convex_hull(&star));
-        assert_eq!(hull_of_strictly_convex(&dart), None);
-        assert_eq!(convexify_polygon(&dart), convex_hull(&dart));
-    }
-
-    #[test]
-    fn bands_that_touch_merge_until_stable() {
-        let sq = |x: f64| vec![pt(x, 0.0), pt(x + 1.0, 0.0), pt(x + 1.0, 1.0), pt(x, 1.0)];
-        // Gaps of 2: margin 0.9 keeps them apart, margin 1 makes the bands touch.
-        let input = vec![sq(0.0), sq(3.0), sq(6.0), sq(20.0)];
-        assert_eq!(build_obstacles(&input, true, 0.9).polygons.len(), 4);
-        let o = build_obstacles(&input, true, 1.0);
-        assert_eq!(o.sources, vec![vec![0, 1, 2], vec![3]]);
-        assert_eq!(o.polygons[0].len(), 4);
-        // Concave mode keeps them apart (the union is avoided exactly).
-        assert_eq!(build_obstacles(&input, false, 1.0).polygons.len(), 4);
-    }
-}
+mod tests;
