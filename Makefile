@@ -56,8 +56,10 @@ node-deps: node_modules/.package-lock.json
 # package around it: pkg/package.json, index.js/index.d.ts (npm/), wasm-opt -Oz when it
 # makes the file smaller (its output is cached by input, so an unchanged wasm costs nothing).
 # The wasm is built for size (opt-level s: 274 KB gzipped against 308 KB at opt-level 3,
-# measured when the map importers, SVG import and the explainers had made it pass 300 KB).
-WASM_CARGO := CARGO_PROFILE_RELEASE_OPT_LEVEL=s $(CARGO)
+# measured when the map importers, SVG import and the explainers had made it pass 300 KB);
+# the dependencies (the allocator, JSON, deflate, the predicates' slow path) at z, 0.6 KB
+# smaller gzipped and as fast on the planner's benchmark scenes under Node.
+WASM_CARGO := CARGO_PROFILE_RELEASE_OPT_LEVEL=s $(CARGO) --config 'profile.release.package."*".opt-level="z"'
 
 pkg: wasm-target wasm-bindgen-cli wasm-opt-tool
 	$(WASM_CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features

@@ -401,4 +401,50 @@ proptest! {
             }
         }
     }
+
+    #[test]
+    fn obstacle_edits_on_convex_scenes_plan_as_fresh_plans(
+        slots in prop::sample::subsequence((0..42).collect::<Vec<usize>>(), 16..42),
+        shapes in prop::collection::vec((3.0..7.0f64, 3usize..9, 0.0..6.3f64, -3.0..3.0f64), 42),
+        edits in prop::collection::vec((0usize..42, -4.0..4.0f64, -4.0..4.0f64, 0usize..3, -2.0..2.0f64), 2..8),
+        margin in prop_oneof![Just(0.0), 0.3..3.0f64],
+        ends in ((2.0..20.0f64, 2.0..128.0f64), (120.0..150.0f64, 2.0..128.0f64)),
+    ) {
+        // Convex obstacles (convexified, banded: bands that touch merge) on slots of a grid
+        // are moved, and one vertex at a time dragged (through its neighbours' line too):
+        // the kept query graph, following each edit, plans what the full exact graph gives a
+        // fresh planner.
+        let polys: Vec<Polygon> = slots
+            .iter()
+            .zip(&shapes)
+            .map(|(&k, &(r, n, a, j))| regular(14.0 + 20.0 * (k % 7) as f64 + j, 10.0 + 20.0 * (k / 7) as f64 - j, r, n, a))
+            .collect();
+        let mut s = scene(pt(ends.0 .0, ends.0 .1), pt(ends.1 .0, ends.1 .1), polys.clone());
+        s.margin = Some(margin);
+        let mut planner = Planner::default();
+        planner.plan(&s, &PlanOptions::default());
+        let (mut followed, mut planned, mut kinds) = (0, 0, Vec::new());
+        for (step, &(which, dx, dy, how, t)) in edits.iter().enumerate() {
+            let o = &mut s.obstacles[which % polys.len()];
+            match how {
+                0 => o.iter_mut().for_each(|p| *p = pt(p.x + dx, p.y + dy)),
+                1 => o[0] = pt(o[0].x + dx, o[0].y + dy),
+                _ => o[0] = pt(o[0].x + t * (o[1].x - o[0].x), o[0].y + t * (o[1].y - o[0].y)),
+            }
+            let kept = planner.plan(&s, &PlanOptions::default());
+            if kept.reachable {
+                planned += 1;
+                followed += usize::from(matches!(planner.last_query, QueryBuild::Edited | QueryBuild::Reused));
+            }
+            kinds.push(planner.last_query.name());
+            let fresh = plan_with(&s, &PlanOptions { graph: GraphMode::Full, ..Default::default() });
+            prop_assert_eq!(kept.reachable, fresh.reachable, "step {}", step);
+            if fresh.reachable {
+                prop_assert!((kept.length - fresh.length).abs() <= 1e-9 * fresh.length.max(1.0), "step {}: {} vs {}", step, kept.length, fresh.length);
+            }
+        }
+        // Most edits are followed in place (or change nothing); a merge or split of bands,
+        // or a polygon with many band corners on a small map, may start afresh.
+        prop_assert!(followed * 2 >= planned, "{} of {} edits followed: {:?}", followed, planned, kinds);
+    }
 }

@@ -8,7 +8,7 @@
 //! nearby directions round by ~1e-16; every "inside" test keeps [`GUARD`] to spare, so
 //! a direction is called covered only when it truly is.
 
-use super::Vector;
+use super::{Point, Vector};
 
 /// A set of directions: sorted, merged intervals of pseudo-angles within (−2, 2].
 pub(super) type Dirs = [(f64, f64)];
@@ -63,7 +63,19 @@ pub(super) fn push(out: &mut Vec<(f64, f64)>, lo: f64, hi: f64) {
 
 /// Sort and merge intervals that overlap by more than the guard.
 pub(super) fn merge(v: &mut Vec<(f64, f64)>) {
-    v.sort_by(|x, y| x.0.total_cmp(&y.0));
+    // By start: a pass's sets are short, so an insertion sort; long ones (a full build's
+    // rings) through the shared sort. Not another copy of the library's sort in the wasm.
+    if v.len() <= 32 {
+        for i in 1..v.len() {
+            let mut j = i;
+            while j > 0 && v[j].0.total_cmp(&v[j - 1].0).is_lt() {
+                v.swap(j, j - 1);
+                j -= 1;
+            }
+        }
+    } else {
+        crate::geom::sort_by_f64_key(v, |x| x.0);
+    }
     let mut w = 0;
     for i in 0..v.len() {
         let (a, b) = v[i];
@@ -111,9 +123,68 @@ pub(super) fn covered_by(a: f64, b: f64, lo: f64, hi: f64) -> bool {
     lo <= hi && a <= lo - GUARD && hi + GUARD <= b
 }
 
-/// Whether merged intervals cover every direction.
+/// The directions from `p` to the points of box `b` (closed), from the clockwise-most to
+/// the counter-clockwise-most (unwrapped: either may lie past ±2); `None` when `p` lies in
+/// the box (every direction). Outside it the box spans under half a turn, so the corners'
+/// offsets from the centre's direction, wrapped, order them.
+pub(super) fn box_span(p: Point, b: &crate::geom::Bbox) -> Option<(f64, f64)> {
+    if b.distance_to(p) <= 0.0 {
+        return None;
+    }
+    let c = pseudo(Vector::new(
+        (b.min_x + b.max_x) / 2.0 - p.x,
+        (b.min_y + b.max_y) / 2.0 - p.y,
+    ));
+    let (mut lo, mut hi) = (0.0f64, 0.0f64);
+    for (x, y) in [
+        (b.min_x, b.min_y),
+        (b.max_x, b.min_y),
+        (b.min_x, b.max_y),
+        (b.max_x, b.max_y),
+    ] {
+        let d = wrap(pseudo(Vector::new(x - p.x, y - p.y)) - c);
+        lo = lo.min(d);
+        hi = hi.max(d);
+    }
+    Some((c + lo, c + hi))
+}
+
+/// A pseudo-angle moved into (−2, 2] by whole turns.
+pub(super) fn wrap(x: f64) -> f64 {
+    if x > HALF_TURN {
+        x - 2.0 * HALF_TURN
+    } else if x <= -HALF_TURN {
+        x + 2.0 * HALF_TURN
+    } else {
+        x
+    }
+}
+
+/// The directions outside merged intervals `v`, into `out` (cleared first).
+pub(super) fn complement(v: &Dirs, out: &mut Vec<(f64, f64)>) {
+    out.clear();
+    let mut at = -HALF_TURN;
+    for &(a, b) in v {
+        if a > at {
+            out.push((at, a));
+        }
+        at = at.max(b);
+    }
+    if at < HALF_TURN {
+        out.push((at, HALF_TURN));
+    }
+}
+
+/// Whether direction `th` lies in one of the intervals `v` (closed; any order).
+pub(super) fn within(v: &Dirs, th: f64) -> bool {
+    v.iter().any(|&(a, b)| a <= th && th <= b)
+}
+
+/// Whether merged intervals cover every direction (the first spans them all; a point
+/// piece at 2, from an interval starting exactly at −x, may follow it).
 pub(super) fn full_circle(v: &[(f64, f64)]) -> bool {
-    v.len() == 1 && v[0].0 <= -HALF_TURN && v[0].1 >= HALF_TURN
+    v.first()
+        .is_some_and(|f| f.0 <= -HALF_TURN && f.1 >= HALF_TURN)
 }
 
 #[cfg(test)]
@@ -161,5 +232,44 @@ mod tests {
         push(&mut v, -0.1, 1.6);
         merge(&mut v);
         assert!(full_circle(&v));
+        // A point piece at 2 (an interval starting exactly at −x) after the whole turn.
+        assert!(full_circle(&[(-2.0, 2.0), (2.0, 2.0)]));
+        let mut rest = Vec::new();
+        complement(&[(-1.0, 0.5), (1.0, 2.0)], &mut rest);
+        assert_eq!(rest, vec![(-2.0, -1.0), (0.5, 1.0)]);
+        assert!(within(&rest, -1.5) && !within(&rest, 0.0));
+    }
+
+    #[test]
+    fn a_box_span_holds_the_directions_to_the_box() {
+        let b = crate::geom::Bbox {
+            min_x: 2.0,
+            min_y: -1.0,
+            max_x: 4.0,
+            max_y: 3.0,
+        };
+        assert!(box_span(Point::new(3.0, 3.0), &b).is_none()); // on its edge
+        for k in 0..72 {
+            let a = std::f64::consts::TAU * k as f64 / 72.0;
+            let p = Point::new(3.0 + 5.0 * a.cos(), 1.0 + 5.0 * a.sin());
+            let (lo, hi) = box_span(p, &b).unwrap();
+            assert!(hi >= lo && hi - lo < HALF_TURN, "{p:?}");
+            let mut pieces = Vec::new();
+            push(&mut pieces, wrap(lo - 1e-12), wrap(hi + 1e-12));
+            for i in 0..=8 {
+                for j in 0..=8 {
+                    let q = Point::new(2.0 + i as f64 / 4.0, -1.0 + j as f64 / 2.0);
+                    assert!(within(&pieces, pseudo(q - p)), "{p:?} {q:?}");
+                }
+            }
+            // And no more: each end is a corner's direction.
+            let corners = [(2.0, -1.0), (4.0, -1.0), (2.0, 3.0), (4.0, 3.0)];
+            let at = |th: f64| {
+                corners
+                    .iter()
+                    .any(|&(x, y)| (pseudo(Point::new(x, y) - p) - wrap(th)).abs() < 1e-12)
+            };
+            assert!(at(lo) && at(hi), "{p:?}");
+        }
     }
 }

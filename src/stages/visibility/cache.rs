@@ -299,13 +299,13 @@ pub(super) fn compose(
     for &x in &m.moving {
         let first = s.first_node[x];
         for u in first..first + inflated[x].len() {
-            edges_from_node(&mut g, &mut index, inflated, u, Targets::All, &mut s);
+            edges_from_node(&mut g, &mut index, inflated, u, Targets::All, &mut s, &[]);
             rebuilt += 1;
         }
     }
     for (moving, u) in [(start_moving, 0), (goal_moving, k - 1)] {
         if moving {
-            edges_from_node(&mut g, &mut index, inflated, u, Targets::All, &mut s);
+            edges_from_node(&mut g, &mut index, inflated, u, Targets::All, &mut s, &[]);
             rebuilt += 1;
         }
     }

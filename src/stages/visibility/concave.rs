@@ -453,19 +453,7 @@ impl GeneralSweep {
             g.candidates += 1;
             push_edge(g, u, goal);
         }
-        events.sort_unstable_by(|a, b| {
-            angle_order(pu, a.p, b.p)
-                .then(a.kind.cmp(&b.kind))
-                .then_with(|| {
-                    if a.kind != 1 || a.p == b.p {
-                        std::cmp::Ordering::Equal
-                    } else if nearer_on_ray(pu, a.p, b.p) {
-                        std::cmp::Ordering::Less
-                    } else {
-                        std::cmp::Ordering::Greater
-                    }
-                })
-        });
+        sort_events(pu, events);
     }
 
     /// Two laps of the ray around node u over `state.events`: the first fills the treap

@@ -33,6 +33,25 @@ pub(super) struct NodeScratch {
     pub(super) pending: Vec<(f64, f64, f64)>,
     /// The outward visit's covered directions with the ones leaving the box added.
     pub(super) probe: Vec<(f64, f64)>,
+    /// The last outward pass's shadows, every visited polygon's (see [`window_hidden`]).
+    pub(super) seen: Vec<(f64, f64, f64)>,
+}
+
+/// How far an outward pass's edges depend on the polygons: no polygon lying farther than
+/// `far` from its node bears on them, nor any beyond the polygons' box it was run on when
+/// `exits` (its stop counted the directions leaving that box as blocked; or it never
+/// stopped: `far` infinite).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Reach {
+    pub(super) far: f64,
+    pub(super) exits: bool,
+}
+
+impl Reach {
+    pub(super) const UNBOUNDED: Reach = Reach {
+        far: f64::INFINITY,
+        exits: true,
+    };
 }
 
 /// Each ring of occluders reaches this many times farther than the one before it.
@@ -77,7 +96,7 @@ pub(super) fn build_exact_convex(
     let mut s = NodeScratch::new(inflated);
     index.work = 0;
     for u in 0..goal {
-        edges_from_node(g, index, inflated, u, Targets::Later, &mut s);
+        edges_from_node(g, index, inflated, u, Targets::Later, &mut s, &[]);
         g.grid_work = budget.fraction(index.work);
         if index.work > budget.limit {
             clear_for_sweep(g);
@@ -135,7 +154,12 @@ pub(super) fn rings_pay(index: &ObstacleIndex, r0: f64) -> bool {
 }
 
 /// The exact convex test's pass from node `u`: its tangent candidates among `targets`,
-/// each tested, the visible ones pushed as edges.
+/// each tested, the visible ones pushed as edges; an outward pass (`All`, `From`) does not
+/// look in the directions `skip` (merged intervals, as a set of blocked directions: a
+/// re-asked window, [`super::LazyGraph::edit_obstacles`]). Returns the pass's reach: an outward
+/// pass (`All`, `From`) stopped once every direction it looks in was blocked within a
+/// distance by polygons it visited (or left the polygons' box), see [`Reach`] (unbounded
+/// when it never stopped, or for `Later`).
 pub(super) fn edges_from_node(
     g: &mut VisibilityGraph,
     index: &mut ObstacleIndex,
@@ -143,11 +167,12 @@ pub(super) fn edges_from_node(
     u: usize,
     targets: Targets,
     s: &mut NodeScratch,
-) {
+    skip: &[(f64, f64)],
+) -> Reach {
     let k = g.nodes.len();
     let goal = k - 1;
     if g.blocked[u] {
-        return;
+        return Reach::UNBOUNDED;
     }
     let NodeScratch {
         first_node,
@@ -160,6 +185,7 @@ pub(super) fn edges_from_node(
         covered: dirs,
         pending,
         probe,
+        seen,
     } = s;
     let pu = g.nodes[u];
     let own = g.node_polygon[u];
@@ -208,6 +234,7 @@ pub(super) fn edges_from_node(
         use_rings,
     };
     let mut scanned = 0usize;
+    let mut reach = Reach::UNBOUNDED;
     let mut scan = |index: &ObstacleIndex, qi: usize, shadowed: Shadows| {
         scan_polygon(
             index,
@@ -233,7 +260,11 @@ pub(super) fn edges_from_node(
             if let Some(rule) = taut_rule {
                 cover_other_side(dirs, pu, rule);
             }
-            visit_outward(index, pu, own_poly, (dirs, pending, probe), scan);
+            if !skip.is_empty() {
+                dirs.extend_from_slice(skip);
+                merge_intervals(dirs);
+            }
+            reach = visit_outward(index, pu, own_poly, (dirs, pending, probe, seen), scan);
         }
     }
     index.work += scanned as u64;
@@ -274,6 +305,7 @@ pub(super) fn edges_from_node(
             g.forbidden += 1;
         }
     }
+    reach
 }
 
 /// Whether a candidate at offset `w` from the pass's node lies strictly behind the near
@@ -501,11 +533,13 @@ fn own_wedges(pu: Point, nb: Option<(Point, Point)>, out: &mut Vec<(f64, f64)>) 
 }
 
 /// The outward visit's buffers: covered directions (the node's own wedges on entry),
-/// shadows not yet in force, and the covered directions with the box's exits added.
+/// shadows not yet in force, the covered directions with the box's exits added, and every
+/// shadow met.
 type OutwardScratch<'a> = (
     &'a mut Vec<(f64, f64)>,
     &'a mut Vec<(f64, f64, f64)>,
     &'a mut Vec<(f64, f64)>,
+    &'a mut Vec<(f64, f64, f64)>,
 );
 
 /// Visit the polygons around `pu` by rings of grid cells, nearest first, and stop once
@@ -518,18 +552,27 @@ type OutwardScratch<'a> = (
 /// Distances: a polygon first met in ring i (cells at Chebyshev distance i from u's)
 /// lies at least (i − 1) cells from u (from u's nearest point of the grid when u is
 /// outside it, which is nearer to every cell).
+///
+/// Returns the reach it stopped at: every ray from `pu` not covered on entry enters the
+/// interior of a visited polygon lying wholly within it, or leaves the box, before that
+/// distance (the farthest such polygon's when none leaves; unbounded when the rings ran
+/// out first).
 fn visit_outward(
     index: &mut ObstacleIndex,
     pu: Point,
     own_poly: usize,
-    (covered_dirs, pending, probe): OutwardScratch,
+    (covered_dirs, pending, probe, seen): OutwardScratch,
     mut visit: impl FnMut(&ObstacleIndex, usize, Shadows) -> Option<(f64, f64, f64)>,
-) {
+) -> Reach {
     if index.nx == 0 {
-        return;
+        return Reach::UNBOUNDED;
     }
     index.next_epoch();
     pending.clear();
+    seen.clear();
+    // The farthest reach of a shadow put in force (the stop's distance when they alone
+    // cover every direction, no ray leaving the box needed).
+    let mut in_force = 0.0f64;
     let (nx, ny, cell) = (index.nx, index.ny, index.cell);
     let (cx, cy) = index.cell_of(pu.x, pu.y);
     let last = cx.max(nx - 1 - cx).max(cy).max(ny - 1 - cy);
@@ -547,7 +590,8 @@ fn visit_outward(
             let mut i = 0;
             while i < pending.len() {
                 if pending[i].0 <= reach {
-                    let (_, a, b) = pending.swap_remove(i);
+                    let (key, a, b) = pending.swap_remove(i);
+                    in_force = in_force.max(key);
                     covered_dirs.push((a, b));
                 } else {
                     i += 1;
@@ -561,7 +605,17 @@ fn visit_outward(
             exit_directions(pu, bounds, reach, probe);
             merge_intervals(probe);
             if angles::full_circle(probe) {
-                return;
+                return if angles::full_circle(covered_dirs) {
+                    Reach {
+                        far: in_force,
+                        exits: false,
+                    }
+                } else {
+                    Reach {
+                        far: reach,
+                        exits: true,
+                    }
+                };
             }
         }
         let (x0, x1) = (cx.saturating_sub(ring), (cx + ring).min(nx - 1));
@@ -624,11 +678,35 @@ fn visit_outward(
                     if let Some((key, a, b)) = visit(index, qi, known) {
                         let (pieces, n) = angles::pieces(a, b);
                         pending.extend(pieces[..n].iter().map(|&(a, b)| (key, a, b)));
+                        seen.extend(pieces[..n].iter().map(|&(a, b)| (key, a, b)));
                     }
                 }
             }
         }
     }
+    Reach::UNBOUNDED
+}
+
+/// Whether every segment from corner `pu` (its polygon's neighbours `nb`; reached from
+/// `from` for a one-way pass) in the directions `window` (pieces within (−2, 2]) is
+/// settled without a pass: not a tangent at `pu` (its own wedges), on the taut rule's
+/// other side, or strictly inside one of the `shadows` (a pass's, see
+/// [`NodeScratch::seen`]) lying within `near`, so it enters that polygon before going
+/// farther. `dirs` is scratch.
+pub(super) fn window_hidden(
+    (pu, nb, from): (Point, Option<(Point, Point)>, Option<Point>),
+    shadows: &[(f64, f64, f64)],
+    near: f64,
+    window: &[(f64, f64)],
+    dirs: &mut Vec<(f64, f64)>,
+) -> bool {
+    own_wedges(pu, nb, dirs);
+    if let Some(rule) = pass_rule(from.map_or(Targets::All, Targets::From), pu, nb) {
+        cover_other_side(dirs, pu, rule);
+    }
+    dirs.extend(shadows.iter().filter(|s| s.0 < near).map(|s| (s.1, s.2)));
+    merge_intervals(dirs);
+    window.iter().all(|&(lo, hi)| covered(dirs, lo, hi))
 }
 
 /// Whether grid cell (x, y) (origin `o`, side `cell`), which does not hold `pu`, lies
@@ -696,16 +774,7 @@ fn exit_directions(pu: Point, [x0, x1, y0, y1]: [f64; 4], reach: f64, out: &mut 
                 hi - lo + 2.0 * angles::HALF_TURN
             };
             if width > 2.0 * shrink {
-                let wrap = |x: f64| {
-                    if x > angles::HALF_TURN {
-                        x - 2.0 * angles::HALF_TURN
-                    } else if x <= -angles::HALF_TURN {
-                        x + 2.0 * angles::HALF_TURN
-                    } else {
-                        x
-                    }
-                };
-                angles::push(out, wrap(lo + shrink), wrap(hi - shrink));
+                angles::push(out, angles::wrap(lo + shrink), angles::wrap(hi - shrink));
             }
         }
     }

@@ -16,10 +16,12 @@
 //! in a dense scene it costs the node's neighbourhood, not the whole map. The concave
 //! pass still looks at every node.
 //!
-//! An edit of a few concave obstacles (a map's furniture dragged) keeps the graph too
+//! An edit of a few obstacles (one dragged) keeps the graph too
 //! ([`LazyGraph::edit_obstacles`]): a corner's neighbours can change only towards a
 //! node that moved and along a segment that meets an edited polygon's box, so only those
-//! questions are asked again.
+//! questions are asked again. On convex obstacles a corner whose pass stopped short of
+//! the edited boxes, or whose view of them is blocked by nearer polygons it saw, is not
+//! asked at all; the others look again only in the boxes' directions.
 //!
 //! The search says which node it reached a corner from, and the first pass from a corner
 //! looks only where a shortest path through it can go on: a path bends at a corner
@@ -51,8 +53,10 @@ pub struct LazyGraph {
     graph: VisibilityGraph,
     index: ObstacleIndex,
     inflated: Arc<Vec<Polygon>>,
-    /// Each corner's neighbours among the corners (start and goal left out), once asked.
+    /// Each corner's neighbours among the corners (start and goal left out), once asked,
+    /// and what its convex pass saw.
     corners: Vec<Option<Known>>,
+    seen: Vec<Seen>,
     /// The start's neighbours (the goal included) and whether each node sees the goal.
     from_start: Vec<u32>,
     sees_goal: Vec<bool>,
@@ -65,6 +69,24 @@ pub struct LazyGraph {
     /// How many of `graph.edges`, from the first, are sorted and each once (see
     /// [`Self::graph`]).
     sorted: usize,
+}
+
+/// What a corner's convex pass saw, for [`LazyGraph::edit_obstacles`]: its reach (see
+/// [`Reach`]: no polygon farther bears on its list) and the shadows of the polygons it
+/// visited ([`window_hidden`]). Unknown (unbounded) for the concave pass.
+#[derive(Debug, Clone)]
+struct Seen {
+    reach: Reach,
+    shadows: Vec<(f64, f64, f64)>,
+}
+
+impl Seen {
+    fn unknown() -> Seen {
+        Seen {
+            reach: Reach::UNBOUNDED,
+            shadows: Vec::new(),
+        }
+    }
 }
 
 /// A corner's neighbours as found so far.
@@ -120,6 +142,7 @@ impl LazyGraph {
             scratch: NodeScratch::new(&inflated),
             inflated,
             corners: vec![None; k],
+            seen: vec![Seen::unknown(); k],
             from_start: Vec::new(),
             sees_goal: vec![false; k],
             budget: WorkBudget::new(k, LAZY_WORK_PER_N2_LOG_N),
@@ -145,17 +168,25 @@ impl LazyGraph {
             && (Arc::ptr_eq(&self.inflated, inflated) || self.inflated == *inflated)
     }
 
-    /// Follow an edit of a few concave obstacles (a map's furniture dragged) instead of
-    /// starting over: `inflated` must be this graph's banded polygons, in the same order,
-    /// with a few of them changed, added or gone. A corner's neighbours can change only
-    /// towards a node that is new (or became blocked or free) and along a segment that
-    /// meets the box of a changed polygon, before or after the edit; every other segment
-    /// sees the same edges in the same exact test. So each known corner keeps the rest of
-    /// its list and asks its pass's questions (tangent, taut, free) again only for those;
-    /// new corners, and one-way passes from a node that is gone, are asked afresh; the
-    /// ends' passes run again. Returns `false`, the graph unchanged, when it does not
-    /// apply (convex obstacles, more than an eighth of the nodes and 16 changed, a room's
-    /// bridge appearing or going): then make a new graph.
+    /// Follow an edit of a few obstacles (one dragged) instead of starting over:
+    /// `inflated` must be this graph's banded polygons, in the same order, with a few of
+    /// them changed, added or gone. A corner's neighbours can change only towards a node
+    /// that is new (or became blocked or free) and along a segment that meets the box of a
+    /// changed polygon, before or after the edit; every other segment sees the same edges
+    /// in the same exact test. New corners, and one-way passes from a node that is gone,
+    /// are asked afresh; the ends' passes run again. A known corner:
+    ///
+    /// - on concave obstacles keeps the rest of its list and asks its pass's questions
+    ///   (tangent, taut, free) again only for those;
+    /// - on convex ones keeps its whole list when every changed box lies beyond its pass's
+    ///   reach (each direction it looked in was blocked nearer, by polygons that stayed)
+    ///   or its directions to them are blocked by nearer polygons it saw; else it looks
+    ///   again in those directions only.
+    ///
+    /// A convex pass that counted the directions leaving the polygons' box as blocked is
+    /// asked afresh when a polygon moves out of that box. Returns `false`, the graph
+    /// unchanged, when it does not apply (more than an eighth of the nodes and 16 changed,
+    /// a room's bridge appearing or going): then make a new graph.
     pub fn edit_obstacles(
         &mut self,
         inflated: &Arc<Vec<Polygon>>,
@@ -163,7 +194,7 @@ impl LazyGraph {
         world: Option<Bbox>,
     ) -> bool {
         let old = Arc::clone(&self.inflated);
-        if convex || self.index.convex || world != self.world {
+        if convex != self.index.convex || world != self.world {
             return false;
         }
         let m = super::cache::match_polygons(&old, inflated);
@@ -172,13 +203,18 @@ impl LazyGraph {
         if changed_nodes as f64 > EDIT_MAX_SHARE * self.len() as f64 + 16.0 {
             return false;
         }
-        let mut index = ObstacleIndex::new(inflated, false);
+        let mut index = ObstacleIndex::new(inflated, convex);
         if index.bridged != self.index.bridged {
             return false;
         }
         let boxes: Vec<Bbox> = (m.moving.iter().map(|&i| Bbox::of(&inflated[i])))
             .chain(m.vanished.iter().map(|&j| Bbox::of(&old[j])))
             .collect();
+        // A convex pass may have taken the directions leaving the polygons' box as free
+        // of polygons (`visit_outward`): a polygon moved out of it breaks that.
+        let grew = !boxes[..m.moving.len()]
+            .iter()
+            .all(|b| inside_grid(&self.index, b));
         // The nodes before and after: matched polygons keep their vertices in order.
         let (k0, ends) = (
             self.len(),
@@ -186,7 +222,7 @@ impl LazyGraph {
         );
         let (nodes, owner) = network_nodes(ends[0], ends[1], inflated);
         let k = nodes.len();
-        let scratch = NodeScratch::new(inflated);
+        let mut scratch = NodeScratch::new(inflated);
         let mut new_of = vec![u32::MAX; k0];
         (new_of[0], new_of[k0 - 1]) = (0, k as u32 - 1);
         for (i, j) in m.matched.iter().enumerate() {
@@ -223,28 +259,24 @@ impl LazyGraph {
             };
             fresh[v] = was == usize::MAX || g.blocked[v] != self.graph.blocked[was];
         }
-        let old_corners = std::mem::take(&mut self.corners);
+        let mut old_corners = std::mem::take(&mut self.corners);
+        let mut old_seen = std::mem::take(&mut self.seen);
         let mut corners: Vec<Option<Known>> = vec![None; k];
+        let mut seen = vec![Seen::unknown(); k];
         let mut was = vec![false; k];
-        let remap = |l: &[u32]| -> Vec<u32> {
-            l.iter()
-                .map(|&w| new_of[w as usize])
-                .filter(|&w| w != u32::MAX)
-                .collect()
-        };
-        for u in 0..k {
-            let Some(known) = old_of
-                .get(u)
-                .filter(|&&o| o != usize::MAX)
-                .and_then(|&o| old_corners[o].as_ref())
-            else {
+        for o in 0..k0 {
+            let (Some(known), u) = (old_corners[o].take(), new_of[o]) else {
                 continue;
             };
-            let (from, list) = match known {
-                Known::All(l) => (None, remap(l)),
-                Known::From(f, l) => match new_of[*f as usize] {
+            if u == u32::MAX {
+                continue;
+            }
+            let u = u as usize;
+            let (from, mut list) = match known {
+                Known::All(l) => (None, l),
+                Known::From(f, l) => match new_of[f as usize] {
                     u32::MAX => continue,
-                    f => (Some(f as usize), remap(l)),
+                    f => (Some(f as usize), l),
                 },
                 Known::Stale => {
                     corners[u] = Some(Known::Stale);
@@ -252,6 +284,31 @@ impl LazyGraph {
                 }
             };
             if fresh[u] || from.is_some_and(|f| fresh[f]) {
+                continue;
+            }
+            keep(&mut list, |w| {
+                *w = new_of[*w as usize];
+                *w != u32::MAX
+            });
+            if convex {
+                if grew && old_seen[o].reach.exits {
+                    continue;
+                }
+                let view = Window {
+                    boxes: &boxes,
+                    from,
+                    list,
+                    seen: std::mem::replace(&mut old_seen[o], Seen::unknown()),
+                };
+                if let Some((list, s)) =
+                    reask_convex(&mut g, &mut index, inflated, &mut scratch, u, view)
+                {
+                    seen[u] = s;
+                    corners[u] = Some(match from {
+                        Some(f) => Known::From(f as u32, list),
+                        None => Known::All(list),
+                    });
+                }
                 continue;
             }
             let Some(pass) = PassFrom::new(&g, &index, u, 0, from.map(|f| g.nodes[f])) else {
@@ -264,18 +321,14 @@ impl LazyGraph {
                 (Some(next), None) => Some(Known::All(next)),
             };
         }
-        // The edges: the corners' lists as they stand, then the ends' passes.
-        for (u, known) in corners.iter().enumerate() {
-            if let Some(Known::All(l) | Known::From(_, l)) = known {
-                g.edges
-                    .extend(l.iter().map(|&v| [(u as u32).min(v), (u as u32).max(v)]));
-            }
-        }
+        // The edges: the corners' lists as they stand (sorted), then the ends' passes.
+        g.edges = sorted_edges(&corners);
+        self.sorted = g.edges.len();
         (self.graph, self.corners, self.index, self.scratch) = (g, corners, index, scratch);
+        self.seen = seen;
         self.inflated = Arc::clone(inflated);
         self.sees_goal = vec![false; k];
         self.budget = WorkBudget::new(k, LAZY_WORK_PER_N2_LOG_N);
-        self.sorted = 0;
         self.index.work = 0;
         self.passes = 0;
         self.ends_passes([true, true]);
@@ -324,12 +377,12 @@ impl LazyGraph {
     fn ends_passes(&mut self, [start, goal]: [bool; 2]) {
         let k = self.graph.nodes.len();
         if start {
-            self.from_start = self.pass(0, None);
+            self.from_start = self.pass(0, None).0;
             self.from_start.retain(|&v| v != 0);
         }
         if goal {
             self.sees_goal.iter_mut().for_each(|s| *s = false);
-            for v in self.pass(k - 1, None) {
+            for v in self.pass(k - 1, None).0 {
                 self.sees_goal[v as usize] = true;
             }
             if !start {
@@ -343,28 +396,33 @@ impl LazyGraph {
     }
 
     /// The nodes joined to `u` by an edge, found by u's own pass: all of them, or with
-    /// `from` only those the taut rule lets a path from there go on to.
-    fn pass(&mut self, u: usize, from: Option<Point>) -> Vec<u32> {
+    /// `from` only those the taut rule lets a path from there go on to; and what the pass
+    /// saw.
+    fn pass(&mut self, u: usize, from: Option<Point>) -> (Vec<u32>, Seen) {
         let before = self.graph.edges.len();
+        let mut seen = Seen::unknown();
         if self.index.convex {
             let targets = from.map_or(Targets::All, Targets::From);
-            edges_from_node(
+            seen.reach = edges_from_node(
                 &mut self.graph,
                 &mut self.index,
                 &self.inflated,
                 u,
                 targets,
                 &mut self.scratch,
+                &[],
             );
+            seen.shadows.clone_from(&self.scratch.seen);
         } else {
             general_edges_from_node(&mut self.graph, &mut self.index, u, 0, from);
         }
         self.passes += 1;
         let u = u as u32;
-        self.graph.edges[before..]
+        let found = self.graph.edges[before..]
             .iter()
             .map(|&[a, b]| if a == u { b } else { a })
-            .collect()
+            .collect();
+        (found, seen)
     }
 
     /// Number of nodes: D1 = start, the corners, Dk = goal.
@@ -411,8 +469,9 @@ impl LazyGraph {
         if !from_here(&self.corners[u]) {
             // A first pass from a predecessor looks one way; a second looks everywhere.
             let via = from.filter(|_| self.corners[u].is_none());
-            let mut found = self.pass(u, via.map(|p| self.graph.nodes[p]));
+            let (mut found, seen) = self.pass(u, via.map(|p| self.graph.nodes[p]));
             found.retain(|&v| v != 0 && v as usize != k - 1);
+            self.seen[u] = seen;
             self.corners[u] = Some(match via {
                 Some(p) => Known::From(p as u32, found),
                 None => Known::All(found),
@@ -542,6 +601,141 @@ fn relist(
     }
     list.iter().for_each(|&v| was[v as usize] = false);
     (!again).then_some(next)
+}
+
+/// What [`reask_convex`] asks again: a known convex corner's list and what its pass saw,
+/// the node it was reached from (a one-way pass) and the changed polygons' boxes.
+struct Window<'a> {
+    boxes: &'a [Bbox],
+    from: Option<usize>,
+    list: Vec<u32>,
+    seen: Seen,
+}
+
+/// A known convex corner's list after an edit (see [`LazyGraph::edit_obstacles`]), or
+/// `None` when it lies in a changed box (its whole pass runs again). It stands as it was
+/// when every changed box lies beyond the pass's reach, or when its directions are settled
+/// by polygons nearer than every changed box (its own wedges, the taut rule, the shadows
+/// it saw: [`window_hidden`]); a segment meeting no changed box sees the same exact test.
+/// Else those directions are looked in again, by a pass that skips every other direction,
+/// and the rest of the list is kept. That pass runs 1e-6 wider than the boxes' directions
+/// (1e-9 wider decides which answer a direction takes), far over the angle sets' guard,
+/// so where its answer is taken it gives a whole pass's. The reach becomes the larger:
+/// outside the window the old pass's blocking polygons all stayed. Shadows that may be a
+/// changed polygon's (not surely nearer than every changed box) are dropped.
+fn reask_convex(
+    g: &mut VisibilityGraph,
+    index: &mut ObstacleIndex,
+    inflated: &[Polygon],
+    s: &mut NodeScratch,
+    u: usize,
+    w: Window,
+) -> Option<(Vec<u32>, Seen)> {
+    let pu = g.nodes[u];
+    let near = (w.boxes.iter()).fold(f64::INFINITY, |d, b| d.min(b.distance_to(pu)));
+    // Guards for the float distance and the float reach.
+    let nearer = near / (1.0 + 1e-9) - 1e-9;
+    let mut seen = w.seen;
+    keep(&mut seen.shadows, |s| s.0 < nearer);
+    if near > seen.reach.far * (1.0 + 1e-9) + 1e-9 {
+        return Some((w.list, seen));
+    }
+    let (mut asked, mut looked) = (Vec::new(), Vec::new());
+    for b in w.boxes {
+        let (lo, hi) = angles::box_span(pu, b)?;
+        let wider = |m: f64| (angles::wrap(lo - m), angles::wrap(hi + m));
+        let ((a, b), (c, d)) = (wider(1e-9), wider(1e-6));
+        angles::push(&mut asked, a, b);
+        angles::push(&mut looked, c, d);
+    }
+    let nb = g.node_polygon[u].map(|pv| neighbours_of(inflated, pv));
+    let from = w.from.map(|f| g.nodes[f]);
+    if window_hidden((pu, nb, from), &seen.shadows, nearer, &asked, &mut s.probe) {
+        return Some((w.list, seen));
+    }
+    angles::merge(&mut looked);
+    let mut skip = Vec::new();
+    angles::complement(&looked, &mut skip);
+    let direction = |v: u32| angles::pseudo(g.nodes[v as usize] - pu);
+    let mut list: Vec<u32> = w.list;
+    keep(&mut list, |v| !angles::within(&asked, direction(*v)));
+    let targets = from.map_or(Targets::All, Targets::From);
+    let before = g.edges.len();
+    let reach = edges_from_node(g, index, inflated, u, targets, s, &skip);
+    let k = g.nodes.len() as u32;
+    for i in before..g.edges.len() {
+        let [a, b] = g.edges[i];
+        let v = if a as usize == u { b } else { a };
+        if v != 0 && v != k - 1 && angles::within(&asked, angles::pseudo(g.nodes[v as usize] - pu))
+        {
+            list.push(v);
+        }
+    }
+    g.edges.truncate(before);
+    seen.reach = Reach {
+        far: seen.reach.far.max(reach.far),
+        exits: seen.reach.exits || reach.exits,
+    };
+    Some((list, seen))
+}
+
+/// The edges of the corners' lists, sorted and each once, as [`LazyGraph::graph`] keeps
+/// them: bucketed by their smaller end (a counting sort), each bucket sorted alone (a few
+/// dozen edges, where sorting every edge of a big map at once cost more than the edit).
+fn sorted_edges(corners: &[Option<Known>]) -> Vec<[u32; 2]> {
+    let lists = || {
+        corners.iter().enumerate().filter_map(|(u, c)| match c {
+            Some(Known::All(l) | Known::From(_, l)) => Some((u as u32, l)),
+            _ => None,
+        })
+    };
+    let mut at = vec![0usize; corners.len() + 1];
+    for (u, l) in lists() {
+        for &v in l.iter() {
+            at[u.min(v) as usize + 1] += 1;
+        }
+    }
+    for i in 1..at.len() {
+        at[i] += at[i - 1];
+    }
+    let starts = at.clone();
+    let mut edges = vec![[0u32; 2]; at[corners.len()]];
+    for (u, l) in lists() {
+        for &v in l.iter() {
+            let a = u.min(v) as usize;
+            edges[at[a]] = [u.min(v), u.max(v)];
+            at[a] += 1;
+        }
+    }
+    for w in starts.windows(2) {
+        edges[w[0]..w[1]].sort_unstable();
+    }
+    edges.dedup();
+    edges
+}
+
+/// Keep the entries of `v` that `keep` (which may change them) says, in order: a plain
+/// loop, where each `retain` closure is a bigger copy in the wasm.
+fn keep<T: Copy>(v: &mut Vec<T>, mut keep: impl FnMut(&mut T) -> bool) {
+    let mut n = 0;
+    for i in 0..v.len() {
+        let mut x = v[i];
+        if keep(&mut x) {
+            v[n] = x;
+            n += 1;
+        }
+    }
+    v.truncate(n);
+}
+
+/// Whether box `b` lies within the grid of `index` (closed).
+fn inside_grid(index: &ObstacleIndex, b: &Bbox) -> bool {
+    let (o, w, h) = (
+        index.origin,
+        index.nx as f64 * index.cell,
+        index.ny as f64 * index.cell,
+    );
+    b.min_x >= o.x && b.min_y >= o.y && b.max_x <= o.x + w && b.max_y <= o.y + h
 }
 
 /// Block the nodes of `g` outside `world` and drop their edges (a bounded scene's box).

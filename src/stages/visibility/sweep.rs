@@ -150,6 +150,25 @@ pub(super) fn angle_order(u: Point, a: Point, b: Point) -> std::cmp::Ordering {
     })
 }
 
+/// Sort sweep events around `u`: by angle, ties by kind, candidates on one ray nearest
+/// first. The one event sort of both sweeps (the convex one takes such ties in any
+/// order): each sort closure is a whole copy of a sort in the wasm.
+pub(super) fn sort_events(u: Point, events: &mut [SweepEvent]) {
+    events.sort_unstable_by(|a, b| {
+        angle_order(u, a.p, b.p)
+            .then(a.kind.cmp(&b.kind))
+            .then_with(|| {
+                if a.kind != 1 || a.p == b.p {
+                    std::cmp::Ordering::Equal
+                } else if nearer_on_ray(u, a.p, b.p) {
+                    std::cmp::Ordering::Less
+                } else {
+                    std::cmp::Ordering::Greater
+                }
+            })
+    });
+}
+
 /// For p, q on one ray from u: whether p is nearer (exact: one coordinate moves along it).
 pub(super) fn nearer_on_ray(u: Point, p: Point, q: Point) -> bool {
     if p.x != u.x {
@@ -289,8 +308,7 @@ pub(super) fn edges_from_node_sweep(
             });
         }
     }
-    s.events
-        .sort_unstable_by(|a, b| angle_order(pu, a.p, b.p).then(a.kind.cmp(&b.kind)));
+    sort_events(pu, &mut s.events);
     sweep_events(g, index, s, &pass);
 }
 

@@ -1,5 +1,5 @@
 use super::*;
-use crate::geom::pt;
+use crate::geom::{lcg, pt};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
@@ -97,13 +97,7 @@ fn the_edge_grid_answers_as_the_whole_polygon_test() {
         assert!(poly.len() > edges::BIG_POLYGON);
         let mut idx = ObstacleIndex::new(std::slice::from_ref(&poly), false);
         assert!(idx.edge_grid.covers(0));
-        let mut seed = 12345u64;
-        let mut next = |m: u64| {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 33) % m
-        };
+        let mut next = lcg(12345);
         for _ in 0..4000 {
             let mut p = || pt(next(125) as f64 - 2.0, next(36) as f64 - 2.0);
             let (u, v) = (p(), p());
@@ -354,13 +348,7 @@ fn an_obstacle_edit_leaves_every_corner_the_neighbours_a_fresh_graph_finds() {
         54.0, 56.0, 46.0, 56.0, 46.0, 96.0, 4.0, 96.0,
     ];
     let room: Polygon = room.chunks(2).map(|c| pt(c[0], c[1])).collect();
-    let mut seed = 5u64;
-    let mut next = move |n: u64| {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (seed >> 33) % n
-    };
+    let mut next = lcg(5);
     let mut followed = 0;
     for trial in 0..60 {
         let mut input: Vec<Polygon> = (0..6)
@@ -431,4 +419,94 @@ fn an_obstacle_edit_leaves_every_corner_the_neighbours_a_fresh_graph_finds() {
         }
     }
     assert!(followed >= 50, "{followed} of 60 edits followed");
+}
+
+#[test]
+fn convex_edits_leave_every_corner_the_neighbours_a_fresh_graph_finds() {
+    // Convex obstacles jittered on a grid (banded or not: bands that touch merge), corners
+    // asked in every direction and one way; then runs of edits (an obstacle moved, a
+    // vertex dragged, so hulls and vertex counts change), each followed in place: after
+    // every one the edited graph answers every question, again, as a fresh graph.
+    use crate::stages::obstacles::build_obstacles;
+    use std::sync::Arc;
+    let mut next = lcg(17);
+    let (mut followed, mut edits) = (0, 0);
+    for trial in 0..30 {
+        let mut input: Vec<Polygon> = (0..36)
+            .map(|i| {
+                let (x, y) = (
+                    12.0 + 20.0 * (i % 6) as f64 + next(5) as f64,
+                    12.0 + 20.0 * (i / 6) as f64 + next(5) as f64,
+                );
+                let (n, r) = (3 + next(5) as usize, 4.0 + next(4) as f64);
+                let a0 = next(10) as f64 * 0.6;
+                (0..n)
+                    .map(|j| {
+                        let a = a0 + std::f64::consts::TAU * j as f64 / n as f64;
+                        pt((x + r * a.cos()).round(), (y + r * a.sin()).round())
+                    })
+                    .collect()
+            })
+            .collect();
+        let margin = [0.0, 0.0, 1.5][trial % 3];
+        let bands = |input: &[Polygon]| Arc::new(build_obstacles(input, true, margin).inflated);
+        let (start, goal) = (pt(1.0, 1.0), pt(131.0, 129.0));
+        let mut g = LazyGraph::shared(start, goal, bands(&input), true, None);
+        let k = g.len();
+        let asks: Vec<(usize, Option<usize>)> = (0..k / 2)
+            .map(|_| {
+                let u = 1 + next(k as u64 - 2) as usize;
+                (u, (next(2) == 0).then(|| next(k as u64) as usize))
+            })
+            .collect();
+        let mut out = Vec::new();
+        for &(u, from) in &asks {
+            g.neighbours(u, from, &mut out);
+        }
+        for _ in 0..4 {
+            let piece = next(input.len() as u64) as usize;
+            let (dx, dy) = (next(9) as f64 - 4.0, next(9) as f64 - 4.0 + 0.5);
+            match next(4) {
+                0 | 1 => input[piece]
+                    .iter_mut()
+                    .for_each(|p| *p = pt(p.x + dx, p.y + dy)),
+                2 => input[piece][0] = pt(input[piece][0].x + 2.0 * dx, input[piece][0].y + dy),
+                // Out past the other obstacles' box (a pass may have taken that as empty).
+                _ => input[piece]
+                    .iter_mut()
+                    .for_each(|p| *p = pt(p.x - 30.0, p.y - 26.0)),
+            }
+            let after = bands(&input);
+            edits += 1;
+            if g.edit_obstacles(&after, true, None) {
+                followed += 1;
+            } else {
+                g = LazyGraph::shared(start, goal, Arc::clone(&after), true, None);
+            }
+            let mut fresh = LazyGraph::shared(start, goal, Arc::clone(&after), true, None);
+            let k = g.len();
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            for &(u, from) in asks
+                .iter()
+                .filter(|a| a.0 < k - 1 && a.1.is_none_or(|f| f < k))
+            {
+                g.neighbours(u, from, &mut a);
+                fresh.neighbours(u, from, &mut b);
+                a.sort_unstable();
+                b.sort_unstable();
+                assert_eq!(a, b, "trial {trial}: node {u} from {from:?}");
+            }
+            for u in [0, k - 1] {
+                g.neighbours(u, None, &mut a);
+                fresh.neighbours(u, None, &mut b);
+                a.sort_unstable();
+                b.sort_unstable();
+                assert_eq!(a, b, "trial {trial}: end {u}");
+            }
+        }
+    }
+    assert!(
+        followed * 10 >= edits * 9,
+        "{followed} of {edits} edits followed"
+    );
 }
