@@ -233,7 +233,8 @@ try {
     if (!r) continue;
     const ok = r.times.filter((t) => t <= 16).length;
     const name = `${r.vertices}-vertex scene, ${what}`;
-    console.log(`| ${name} (${r.scene.obstacles.length} obstacles, ${r.nodes} nodes, ${r.edges} query edges): a vertex dragged, compute + draw per frame, p50 / p95 / max (${r.times.length} frames, ${ok} ≤ 16 ms) | ${spread(r.times)} ms |`);
+    const edges = r.edges ? `, ${r.edges} query edges` : ', the graph layers off';
+    console.log(`| ${name} (${r.scene.obstacles.length} obstacles, ${r.nodes} nodes${edges}): a vertex dragged, compute + draw per frame, p50 / p95 / max (${r.times.length} frames, ${ok} ≤ 16 ms) | ${spread(r.times)} ms |`);
     if (r.mainTimes.length) console.log(`| ${name}: main thread, p50 / p95 / max; plan in the worker, p50 / p95 / max | ${spread(r.mainTimes)} ms; ${spread(r.workerTimes)} ms |`);
     console.log(`| ${name}: draw only (all default layers), p50 / p95 | ${f(quantile(r.drawOnly, 0.5))} / ${f(quantile(r.drawOnly, 0.95))} ms |`);
     console.log(`| ${name}: visibility builds while dragging | ${Object.entries(r.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);

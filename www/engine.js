@@ -150,8 +150,10 @@ export class EngineApi {
   /**
    * Plan the last scene given to update() and read what the view draws.
    * `graph: false` answers the query alone (A* over the graph expanded on demand; `visible`
-   * then holds the expanded nodes' edges); the default builds the whole graph.
-   * @param {{forbidden?:boolean, maxForbiddenNodes?:number, graph?:boolean}} [opts]
+   * then holds the expanded nodes' edges); the default builds the whole graph. `edges: false`
+   * leaves `visible` empty (no layer draws it: a big map's query edges are most of what a
+   * drag frame copies).
+   * @param {{forbidden?:boolean, maxForbiddenNodes?:number, graph?:boolean, edges?:boolean}} [opts]
    * @returns {PlanView}
    */
   plan(opts = {}) {
@@ -169,7 +171,7 @@ export class EngineApi {
       reshaped: e.reshaped_obstacles(),
       inflated: { xy: e.inflated_points(), offsets: e.inflated_offsets() },
       nodes: e.nodes(),
-      visible: e.visible_edges(),
+      visible: opts.edges === false ? new Uint32Array(0) : e.visible_edges(),
       forbidden: opts.forbidden ? e.forbidden_edges(max) : null,
       path: e.path_points(),
       pathNodes: e.path_nodes(),

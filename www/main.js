@@ -89,8 +89,8 @@ export class App {
       failed: (message) => this.planFailed(message),
       slow: (since) => this.showPlanning(since),
     });
-    /** Round-trip milliseconds of the last plan (see `frame`). */
-    this.lastRoundTrip = Infinity;
+    /** Round-trip milliseconds of the last plans, newest last (see `frame`). @type {number[]} */
+    this.roundTrips = [];
     /** Round-trip milliseconds of the plan that landed since the last frame (for frameTimes). @type {number|null} */
     this.landed = null;
     /** The editor version the main-thread engine last planned (the teaching panel reads it). */
@@ -197,7 +197,7 @@ export class App {
     // the worker's answer would wait behind this draw); slow plans show the edit at once,
     // and a plan that landed since the last draw is drawn now (a hand moving every frame
     // would otherwise never see one).
-    if (dragged && this.landed === null && this.planner.busy() && this.lastRoundTrip <= QUICK_MS) {
+    if (dragged && this.landed === null && this.planner.busy() && this.typicalRoundTrip() <= QUICK_MS) {
       this.mainTimes.push(performance.now() - t00);
       this.showStatus();
       return;
@@ -226,9 +226,19 @@ export class App {
       scene: s,
       forbidden: !!L.forbidden,
       graph: !!(L.visibility || L.forbidden),
+      edges: !!L.visibility,
       // Copied now: a drag moves the scene's ends before this plan lands.
       ends: s ? [s.start[0], s.start[1], s.goal[0], s.goal[1]] : [],
     });
+  }
+
+  /**
+   * The median of the last plans' round trips (Infinity before one): one slow plan does
+   * not switch a quick drag to drawing every frame, which would slow the next plans too.
+   */
+  typicalRoundTrip() {
+    const t = [...this.roundTrips].sort((a, b) => a - b);
+    return t.length ? t[t.length >> 1] : Infinity;
   }
 
   /** A plan arrived from the worker. @param {PlanView} plan @param {import('./planner.js').PlanRequest} req @param {number} ms */
@@ -237,7 +247,8 @@ export class App {
     this.planEnds = req.ends ?? [];
     this.lastTimings.plan = plan.timings;
     this.landed = ms;
-    this.lastRoundTrip = ms;
+    this.roundTrips.push(ms);
+    if (this.roundTrips.length > 8) this.roundTrips.shift();
     this.workerTimes.push(this.planner.workerMs);
     if (this.workerTimes.length > 2000) this.workerTimes.splice(0, 1000);
     if (this.mainTimes.length > 2000) this.mainTimes.splice(0, 1000);

@@ -9,8 +9,9 @@
 /**
  * @typedef {import('./types.js').Scene} Scene
  * @typedef {import('./types.js').PlanView} PlanView
- * @typedef {{scene:Scene, forbidden:boolean, graph:boolean, ends?:number[]}} PlanRequest  `graph`: build the whole
- *   visibility graph (a layer shows it); `ends`: the start and goal as they were when asked (x, y, x, y)
+ * @typedef {{scene:Scene, forbidden:boolean, graph:boolean, edges?:boolean, ends?:number[]}} PlanRequest  `graph`: build the whole
+ *   visibility graph (a layer shows it); `edges: false`: send back no edges (no layer draws them); `ends`: the start
+ *   and goal as they were when asked (x, y, x, y)
  * @typedef {{
  *   planned: (plan: PlanView, request: PlanRequest, ms: number) => void,
  *   failed: (message: string, request: PlanRequest) => void,
@@ -86,7 +87,16 @@ export class Planner {
     this.sentKey = key;
     const transfer = [geometry.startGoal.buffer, geometry.xy.buffer, geometry.offsets.buffer];
     this.getWorker().postMessage(
-      { type: 'plan', id, key, scene, geometry, forbidden: request.forbidden, graph: request.graph },
+      {
+        type: 'plan',
+        id,
+        key,
+        scene,
+        geometry,
+        forbidden: request.forbidden,
+        graph: request.graph,
+        edges: request.edges,
+      },
       { transfer },
     );
     clearTimeout(this.slowTimer);

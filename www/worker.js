@@ -84,12 +84,12 @@ async function detect(id, rgba, width, height, options, downscaledFrom, bigSourc
  * @param {number} id @param {import('./planner.js').PlanMessage} m the map (its settings
  * only when they changed) @param {boolean} forbidden @param {boolean} graph
  */
-async function plan(id, m, forbidden, graph) {
+async function plan(id, m, forbidden, graph, edges = true) {
   const engine = await enginePromise;
   try {
     const t0 = performance.now();
     engine.updateFlat(m.key, m.scene, m.geometry);
-    const p = engine.plan({ forbidden, graph });
+    const p = engine.plan({ forbidden, graph, edges });
     const workerMs = performance.now() - t0;
     const arrays = [
       p.obstacles.xy,
@@ -115,7 +115,7 @@ self.addEventListener('message', async (ev) => {
   const m = ev.data;
   try {
     if (m.type === 'plan') {
-      await plan(m.id, m, m.forbidden, m.graph ?? true);
+      await plan(m.id, m, m.forbidden, m.graph ?? true, m.edges ?? true);
     } else if (m.type === 'file') {
       if (m.file.size > 0 && m.file.size > 8_000_000) progress(m.id, 'Decoding the image…', 0.05);
       const d = await decode(m.file, m.id);
