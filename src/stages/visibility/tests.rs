@@ -335,6 +335,28 @@ fn a_one_way_pass_finds_the_taut_edges_of_the_full_pass() {
     assert!(pruned > 0, "the rule pruned nothing");
 }
 
+/// Assert that an edited graph `g` answers each of `asks` (a corner, maybe the node it was
+/// reached from; those past its nodes skipped) and each end as the graph made afresh does.
+fn same_answers(
+    g: &mut LazyGraph,
+    fresh: &mut LazyGraph,
+    asks: &[(usize, Option<usize>)],
+    trial: usize,
+) {
+    let k = g.len();
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    let asked = asks
+        .iter()
+        .filter(|a| a.0 < k - 1 && a.1.is_none_or(|f| f < k));
+    for (u, from) in asked.copied().chain([(0, None), (k - 1, None)]) {
+        g.neighbours(u, from, &mut a);
+        fresh.neighbours(u, from, &mut b);
+        a.sort_unstable();
+        b.sort_unstable();
+        assert_eq!(a, b, "trial {trial}: node {u} from {from:?}");
+    }
+}
+
 #[test]
 fn an_obstacle_edit_leaves_every_corner_the_neighbours_a_fresh_graph_finds() {
     // A wall with two rooms joined by a door, furniture on slots in the rooms; corners
@@ -402,21 +424,7 @@ fn an_obstacle_edit_leaves_every_corner_the_neighbours_a_fresh_graph_finds() {
         }
         followed += 1;
         let mut fresh = LazyGraph::shared(start, goal, Arc::clone(&after), false, None);
-        let (mut a, mut b) = (Vec::new(), Vec::new());
-        for &(u, from) in &asks {
-            g.neighbours(u, from, &mut a);
-            fresh.neighbours(u, from, &mut b);
-            a.sort_unstable();
-            b.sort_unstable();
-            assert_eq!(a, b, "trial {trial}: node {u} from {from:?}");
-        }
-        for u in [0, k - 1] {
-            g.neighbours(u, None, &mut a);
-            fresh.neighbours(u, None, &mut b);
-            a.sort_unstable();
-            b.sort_unstable();
-            assert_eq!(a, b, "trial {trial}: end {u}");
-        }
+        same_answers(&mut g, &mut fresh, &asks, trial);
     }
     assert!(followed >= 50, "{followed} of 60 edits followed");
 }
@@ -431,7 +439,7 @@ fn convex_edits_leave_every_corner_the_neighbours_a_fresh_graph_finds() {
     use std::sync::Arc;
     let mut next = lcg(17);
     let (mut followed, mut edits) = (0, 0);
-    for trial in 0..30 {
+    for trial in 0..40 {
         let mut input: Vec<Polygon> = (0..36)
             .map(|i| {
                 let (x, y) = (
@@ -463,7 +471,7 @@ fn convex_edits_leave_every_corner_the_neighbours_a_fresh_graph_finds() {
         for &(u, from) in &asks {
             g.neighbours(u, from, &mut out);
         }
-        for _ in 0..4 {
+        for _ in 0..6 {
             let piece = next(input.len() as u64) as usize;
             let (dx, dy) = (next(9) as f64 - 4.0, next(9) as f64 - 4.0 + 0.5);
             match next(4) {
@@ -484,25 +492,7 @@ fn convex_edits_leave_every_corner_the_neighbours_a_fresh_graph_finds() {
                 g = LazyGraph::shared(start, goal, Arc::clone(&after), true, None);
             }
             let mut fresh = LazyGraph::shared(start, goal, Arc::clone(&after), true, None);
-            let k = g.len();
-            let (mut a, mut b) = (Vec::new(), Vec::new());
-            for &(u, from) in asks
-                .iter()
-                .filter(|a| a.0 < k - 1 && a.1.is_none_or(|f| f < k))
-            {
-                g.neighbours(u, from, &mut a);
-                fresh.neighbours(u, from, &mut b);
-                a.sort_unstable();
-                b.sort_unstable();
-                assert_eq!(a, b, "trial {trial}: node {u} from {from:?}");
-            }
-            for u in [0, k - 1] {
-                g.neighbours(u, None, &mut a);
-                fresh.neighbours(u, None, &mut b);
-                a.sort_unstable();
-                b.sort_unstable();
-                assert_eq!(a, b, "trial {trial}: end {u}");
-            }
+            same_answers(&mut g, &mut fresh, &asks, trial);
         }
     }
     assert!(
