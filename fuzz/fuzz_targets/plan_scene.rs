@@ -65,4 +65,13 @@ fuzz_target!(|data: &[u8]| {
     let again = plan_with(&moved, &full);
     assert_eq!(cached.length.to_bits(), again.length.to_bits());
     assert_eq!(cached.visible, again.visible);
+    // The same drag on the query graph (kept, and edited in place when it can be) plans
+    // the full graph's length.
+    let mut kept = Planner::default();
+    let _ = kept.plan(&scene, &PlanOptions::default());
+    let edited = kept.plan(&moved, &PlanOptions::default());
+    assert_eq!(edited.reachable, again.reachable);
+    if again.reachable {
+        assert!((edited.length - again.length).abs() <= 1e-9 * again.length.max(1.0));
+    }
 });
