@@ -412,7 +412,8 @@ pub fn build_obstacles_kept(
     let same_margin = kept.margin.to_bits() == margin.to_bits();
     let pieces: Vec<Option<(Polygon, Polygon)>> = (input.iter().enumerate())
         .map(|(i, p)| match kept.input.get(i) {
-            Some(q) if same_margin && q == p => kept.pieces[i].clone(),
+            // Taken, not copied: `kept` is replaced below.
+            Some(q) if same_margin && q == p => kept.pieces[i].take(),
             _ => convex_piece(p, margin).map(|c| {
                 let band = inflate_convex(&c, margin);
                 (c, band)
