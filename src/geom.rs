@@ -179,6 +179,12 @@ impl Bbox {
         b
     }
 
+    /// Whether the closed box holds `p` (exact).
+    #[inline]
+    pub fn contains(&self, p: Point) -> bool {
+        p.x >= self.min_x && p.x <= self.max_x && p.y >= self.min_y && p.y <= self.max_y
+    }
+
     /// The distance from `p` to the closed box (0 inside it); float.
     pub fn distance_to(&self, p: Point) -> f64 {
         let dx = (self.min_x - p.x).max(p.x - self.max_x).max(0.0);

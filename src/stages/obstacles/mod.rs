@@ -136,10 +136,7 @@ impl<'a> RoomsAround<'a> {
     /// 0 outside every room, `r + 1` in room `r`.
     fn face(&self, p: Point) -> u32 {
         (0..self.rooms.len())
-            .filter(|&r| {
-                let b = &self.boxes[r];
-                p.x >= b.min_x && p.x <= b.max_x && p.y >= b.min_y && p.y <= b.max_y
-            })
+            .filter(|&r| self.boxes[r].contains(p))
             .filter(|&r| on_boundary(p, &self.rooms[r]) || winding_number(p, &self.rooms[r]) != 0)
             .min_by(|&a, &b| self.area[a].total_cmp(&self.area[b]))
             .map_or(0, |r| r as u32 + 1)

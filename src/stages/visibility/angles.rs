@@ -128,7 +128,7 @@ pub(super) fn covered_by(a: f64, b: f64, lo: f64, hi: f64) -> bool {
 /// the box (every direction). Outside it the box spans under half a turn, so the corners'
 /// offsets from the centre's direction, wrapped, order them.
 pub(super) fn box_span(p: Point, b: &crate::geom::Bbox) -> Option<(f64, f64)> {
-    if b.distance_to(p) <= 0.0 {
+    if b.contains(p) {
         return None;
     }
     let c = pseudo(Vector::new(

@@ -103,7 +103,7 @@ enum Known {
 
 /// Whether `p` lies outside the closed box `w` (exact comparisons).
 pub fn outside_world(w: &Option<Bbox>, p: Point) -> bool {
-    w.is_some_and(|w| p.x < w.min_x || p.x > w.max_x || p.y < w.min_y || p.y > w.max_y)
+    w.is_some_and(|w| !w.contains(p))
 }
 
 impl LazyGraph {
@@ -249,10 +249,8 @@ impl LazyGraph {
         let mut fresh = vec![false; k];
         for v in 0..k {
             let p = g.nodes[v];
-            let in_box =
-                |b: &Bbox| p.x >= b.min_x && p.x <= b.max_x && p.y >= b.min_y && p.y <= b.max_y;
             let was = old_of[v];
-            g.blocked[v] = if was != usize::MAX && !boxes.iter().any(in_box) {
+            g.blocked[v] = if was != usize::MAX && !boxes.iter().any(|b| b.contains(p)) {
                 self.graph.blocked[was]
             } else {
                 index.containing(p).is_some() || outside_world(&world, p)
