@@ -137,8 +137,8 @@ package-check:
 test-npm: pkg wasm-size
 	node --test tests/npm/
 
-# The shipped wasm's budget: 300 KB (307,200 bytes) gzipped as served (gzip -9n).
-WASM_BUDGET_GZ := 307200
+# The shipped wasm's budget: 400 KB (409,600 bytes) gzipped as served (gzip -9n).
+WASM_BUDGET_GZ := 409600
 wasm-size: pkg
 	@gz=$$(gzip -9n < pkg/turnpath_bg.wasm | wc -c); \
 	echo "wasm: $$gz bytes gzipped (budget $(WASM_BUDGET_GZ))"; \

@@ -44,7 +44,7 @@
 //! assert_eq!(Scene::from_json(&s.to_json()).unwrap(), s);
 //! ```
 
-use crate::geom::{Point, Polygon};
+use crate::geom::{point_strictly_inside_nonzero, Point, Polygon};
 use crate::stages::margin::Vehicle;
 use crate::Error;
 
@@ -160,6 +160,24 @@ impl Scene {
     /// The hole rings of obstacle `i` (none when the scene has no holes).
     pub fn holes_of(&self, i: usize) -> &[Polygon] {
         self.holes.get(i).map_or(&[], |h| h.as_slice())
+    }
+
+    /// The obstacle whose solid part holds `p` strictly inside (outside its holes), by the
+    /// nonzero rule; `None` on free floor or on an outline.
+    pub fn solid_at(&self, p: Point) -> Option<usize> {
+        (0..self.obstacles.len()).find(|&i| {
+            point_strictly_inside_nonzero(p, &self.obstacles[i])
+                && !self
+                    .holes_of(i)
+                    .iter()
+                    .any(|h| point_strictly_inside_nonzero(p, h))
+        })
+    }
+
+    /// Whether the scene is a map's (as the map importers write it): bounded, walls kept as
+    /// they are (`convexify: false`). The nudge and the why-rules ask this, nothing else.
+    pub fn is_map(&self) -> bool {
+        self.bounded && !self.convexify
     }
 
     /// Whether some obstacle has a hole.

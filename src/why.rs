@@ -167,24 +167,7 @@ pub(crate) fn nearest_on(p: Point, a: Point, b: Point) -> Point {
 /// Whether `p` is blocked: in an obstacle's solid part or, in a bounded scene, off the map.
 fn blocked_at(scene: &Scene, p: Point) -> bool {
     let off = p.x < 0.0 || p.y < 0.0 || p.x > scene.width || p.y > scene.height;
-    (scene.bounded && off) || solid_at(scene, p).is_some()
-}
-
-/// The scene obstacle whose solid part (outer ring minus its holes) contains `p`.
-pub(crate) fn solid_at(scene: &Scene, p: Point) -> Option<usize> {
-    (0..scene.obstacles.len()).find(|&i| {
-        point_strictly_inside_nonzero(p, &scene.obstacles[i])
-            && !scene
-                .holes_of(i)
-                .iter()
-                .any(|h| point_strictly_inside_nonzero(p, h))
-    })
-}
-
-/// Whether the scene is a map's (as the map importers write it): bounded, walls kept as
-/// they are (`convexify: false`).
-pub(crate) fn is_map(scene: &Scene) -> bool {
-    scene.bounded && !scene.convexify
+    (scene.bounded && off) || scene.solid_at(p).is_some()
 }
 
 /// The setting that brings the band below `target` px: the band field, or the vehicle
@@ -218,7 +201,7 @@ fn blocked_end(scene: &Scene, plan: &Plan, edges: &[Edge], end: &'static str, p:
         message: String::new(),
         suggestion: String::new(),
     };
-    if outside_world(&plan.world, p) && !(on_map && solid_at(scene, p).is_some()) {
+    if outside_world(&plan.world, p) && !(on_map && scene.solid_at(p).is_some()) {
         why.kind = WhyKind::OffMap;
         why.map_edge = true;
         why.in_band = on_map;
@@ -235,7 +218,7 @@ fn blocked_end(scene: &Scene, plan: &Plan, edges: &[Edge], end: &'static str, p:
         }
         return why;
     }
-    if let Some(i) = solid_at(scene, p) {
+    if let Some(i) = scene.solid_at(p) {
         why.obstacles = vec![i];
         why.message = format!("the {end} is inside obstacle {i}");
         why.suggestion = format!("move the {end} off obstacle {i}");
@@ -533,7 +516,7 @@ mod tests {
         };
         // On free floor under the chord: planned from the wall's edge in its pixel.
         let free = map(pt(4.5, 2.5));
-        assert!(solid_at(&free, free.start).is_some());
+        assert!(free.solid_at(free.start).is_some());
         let p = plan(&free);
         assert!(p.reachable && p.why.is_none(), "{:?}", p.reason);
         let q = p.nudged[0].expect("moved to the wall's edge");

@@ -12,12 +12,12 @@
 
 use crate::geom::{on_boundary, segment_enters_convex, Point, Vector};
 use crate::scene::Scene;
-use crate::why::{is_map, nearest_on, solid_at};
+use crate::why::nearest_on;
 
 /// Where the plan starts and ends: `scene.start`/`scene.goal`, or the point each was
 /// moved to (see the module doc).
 pub(super) fn ends(scene: &Scene) -> ([Point; 2], [Option<Point>; 2]) {
-    let moved = if is_map(scene) {
+    let moved = if scene.is_map() {
         [nudged(scene, scene.start), nudged(scene, scene.goal)]
     } else {
         [None, None]
@@ -36,7 +36,7 @@ pub(super) fn ends(scene: &Scene) -> ([Point; 2], [Option<Point>; 2]) {
 /// walls that touch are merged into one polygon, whose rounded cut points may leave such
 /// an end a rounding error inside.
 fn nudged(scene: &Scene, p: Point) -> Option<Point> {
-    let i = solid_at(scene, p).or_else(|| on_edge(scene, p))?;
+    let i = scene.solid_at(p).or_else(|| on_edge(scene, p))?;
     let (x0, y0) = (p.x.floor(), p.y.floor());
     if !(x0 >= 0.0 && y0 >= 0.0 && x0 < scene.width && y0 < scene.height) {
         return None; // off the map (or NaN): no pixel to stand on
@@ -76,7 +76,7 @@ fn nudged(scene: &Scene, p: Point) -> Option<Point> {
         .iter()
         .flat_map(|&eps| [q + n * eps, q - n * eps])
         .map(into_pixel)
-        .find(|&r| solid_at(scene, r).is_none())
+        .find(|&r| scene.solid_at(r).is_none())
 }
 
 /// The obstacle with `p` on one of its rings.
@@ -145,7 +145,7 @@ mod tests {
         // (4.1, 3.1) is in free pixel (4, 3), under the chord x + y = 8.
         let s = stair_room(pt(4.1, 3.1));
         assert!(
-            solid_at(&s, s.start).is_some(),
+            s.solid_at(s.start).is_some(),
             "the chord covers the start"
         );
         let ([a, b], moved) = ends(&s);
@@ -153,7 +153,7 @@ mod tests {
         assert_eq!(a, q);
         assert_eq!(b, s.goal);
         assert!(moved[1].is_none());
-        assert!(solid_at(&s, q).is_none());
+        assert!(s.solid_at(q).is_none());
         assert!(
             (4.0..=5.0).contains(&q.x) && (3.0..=4.0).contains(&q.y),
             "{q:?}"
