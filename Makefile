@@ -110,11 +110,14 @@ serve: dist
 # --- tests --------------------------------------------------------------------
 test: lint lint-js test-native test-wasm typecheck package-check test-npm test-browser
 
-# Habits the code keeps: no file over 800 lines or function over 150 (.ci/check-size.mjs,
-# its scanner checked first), formatted, clippy-clean natively and in wasm32, docs that
+# Habits the code keeps: dependencies one way with no import cycle (.ci/check-deps.mjs, on
+# its fixtures first), files over 800 lines or functions over 150 listed as warnings
+# (.ci/check-size.mjs, its scanner checked first), formatted, clippy-clean natively and in wasm32, docs that
 # build without warnings (the public API documented). The wasm32 lint is of the engine
 # alone, as the wasm is built (--no-default-features: no decoders, no clap).
 lint: wasm-target
+	node .ci/check-deps.mjs --self-test
+	node .ci/check-deps.mjs
 	node .ci/check-size.mjs --self-test
 	node .ci/check-size.mjs
 	$(CARGO) fmt --all -- --check

@@ -1,7 +1,8 @@
 #!/usr/bin/env node
-// Size gate (`make lint`): no source file over MAX_FILE_LINES lines and no function over
-// MAX_FN_LINES, in src/ tests/ benches/ www/ (*.rs, *.js, *.mjs). Long files and functions
-// hide the design; this keeps the habit enforced rather than remembered.
+// Size check (`make lint`, warnings only; `--strict` fails): source files over
+// MAX_FILE_LINES lines and functions over MAX_FN_LINES, in src/ tests/ benches/ www/ (*.rs,
+// *.js, *.mjs). Long files and functions can hide two ideas in one place; the warning
+// prompts a look, and the answer is a split at a seam, never squeezing to a count.
 //
 // A function's length runs from the line of its `fn` / `function` / method name / arrow
 // to the line of its closing brace; a nested function counts towards its parent as well
@@ -331,7 +332,9 @@ function check(root) {
     if (!used.has(key))
       problems.push(`${key}: allowed in .ci/check-size.mjs but within its limit now: remove the entry`);
   for (const a of allowed) console.log(`check-size: ${a}`);
-  for (const p of problems) console.error(`check-size: ${p}`);
+  // A prompt to look, not a gate (issue 26): long files and functions are listed as
+  // warnings; a file over the line count is split where it has two ideas, never squeezed.
+  for (const p of problems) console.error(`check-size: warning: ${p}`);
   console.log(
     `check-size: ${files} files, ${fns - suites} functions (and ${suites} describe suites, not limited); ` +
       `${problems.length} over the limits` +
@@ -392,6 +395,8 @@ function selfTest() {
 // Run when executed (not when imported, e.g. to reuse `functions`).
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-  const ok = process.argv.includes('--self-test') ? selfTest() : check(root);
-  process.exit(ok ? 0 : 1);
+  if (process.argv.includes('--self-test')) process.exit(selfTest() ? 0 : 1);
+  // Over-long files and functions warn (exit 0); --strict makes them fail, for a local look.
+  const ok = check(root);
+  process.exit(ok || !process.argv.includes('--strict') ? 0 : 1);
 }

@@ -39,6 +39,7 @@ pub mod detect;
 pub mod error;
 pub mod geom;
 pub mod limits;
+pub mod num;
 pub mod plan;
 pub mod raster;
 pub mod scene;

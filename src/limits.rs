@@ -47,7 +47,7 @@ pub const MAX_SCALE_M_PER_PX: f64 = 1_000.0;
 
 /// Numbers in messages as in JSON: `1e300`, not 301 digits.
 fn num(x: f64) -> String {
-    crate::scene::json_num(x)
+    crate::num::json_num(x)
 }
 
 fn bad(field: &str, message: String) -> Error {

@@ -57,7 +57,6 @@ pub(crate) mod json; // crate-visible: [`json::Num`] prints numbers for every JS
 mod strict;
 mod validate;
 
-pub(crate) use json::json_num;
 use json::*;
 pub use validate::{validate_holes, validate_obstacle, validate_units};
 
@@ -379,14 +378,6 @@ mod tests {
         let s =
             Scene::from_json("\u{feff}{\"start\":[0,0],\"goal\":[1,1],\"obstacles\":[]}").unwrap();
         assert_eq!(s.goal, crate::geom::pt(1.0, 1.0));
-        assert_eq!(json_num(1e300), "1e300");
-        assert_eq!(json_num(-1.5e-300), "-1.5e-300");
-        assert_eq!(json_num(123.45), "123.45");
-        assert_eq!(json_num(1e6), "1000000");
-        assert_eq!(json_num(-0.0), "0");
-        for x in [0.1, 1.0 / 3.0, 1e21, 5e-324, f64::MAX, 1e-7, 123456789.125] {
-            assert_eq!(json_num(x).parse::<f64>().unwrap(), x);
-        }
     }
 
     #[test]

@@ -20,7 +20,7 @@
 //! assert!((why.gap.unwrap() - 6.0).abs() < 1e-9);
 //! ```
 
-use crate::geom::{dist, point_strictly_inside_nonzero, pt, Bbox, Point};
+use crate::geom::{dist, nearest_on_segment, point_strictly_inside_nonzero, pt, Bbox, Point};
 use crate::plan::Plan;
 use crate::scene::Scene;
 use crate::stages::visibility::outside_world;
@@ -154,16 +154,6 @@ fn scene_edges(scene: &Scene) -> Vec<Edge> {
     out
 }
 
-/// The nearest point to `p` on segment a–b.
-pub(crate) fn nearest_on(p: Point, a: Point, b: Point) -> Point {
-    let ab = b - a;
-    let len2 = ab.norm_squared();
-    if len2 == 0.0 {
-        return a;
-    }
-    a + ab * ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
-}
-
 /// Whether `p` is blocked: in an obstacle's solid part or, in a bounded scene, off the map.
 fn blocked_at(scene: &Scene, p: Point) -> bool {
     let off = p.x < 0.0 || p.y < 0.0 || p.x > scene.width || p.y > scene.height;
@@ -231,7 +221,7 @@ fn blocked_end(scene: &Scene, plan: &Plan, edges: &[Edge], end: &'static str, p:
     why.in_band = true;
     let mut near: Vec<(f64, Option<usize>)> = Vec::new();
     for &(a, b, o) in edges {
-        let d = dist(p, nearest_on(p, a, b));
+        let d = dist(p, nearest_on_segment(p, a, b));
         if d <= margin {
             match near.iter_mut().find(|(_, q)| *q == o) {
                 Some(e) => e.0 = e.0.min(d),
@@ -286,7 +276,7 @@ fn door(scene: &Scene, margin: f64, edges: &[Edge], path: &[Point]) -> Why {
         let nearest = |p: Point| {
             local
                 .iter()
-                .map(|&&(u, v, o)| (nearest_on(p, u, v), o))
+                .map(|&&(u, v, o)| (nearest_on_segment(p, u, v), o))
                 .min_by(|x, y| dist(p, x.0).total_cmp(&dist(p, y.0)))
         };
         for s in 0..=n {
@@ -312,7 +302,7 @@ fn door(scene: &Scene, margin: f64, edges: &[Edge], path: &[Point]) -> Why {
             let toward = q1 - p;
             let opposite = local
                 .iter()
-                .map(|&&(u, v, o)| (nearest_on(p, u, v), o))
+                .map(|&&(u, v, o)| (nearest_on_segment(p, u, v), o))
                 .filter(|(q, _)| (q - p).dot(&toward) < 0.0)
                 .min_by(|x, y| dist(p, x.0).total_cmp(&dist(p, y.0)));
             if let Some((q2, o2)) = opposite {

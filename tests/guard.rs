@@ -165,7 +165,7 @@ mod props {
                 .iter()
                 .map(|&(x, y, r, n, a, star)| polygon(x, y, r, n, a, star, int))
                 .collect();
-            prop_assume!(polys.iter().all(|p| turnpath::stages::obstacles::is_simple(p)));
+            prop_assume!(polys.iter().all(|p| turnpath::geom::is_simple(p)));
             // Overlapping polygons only: where one's vertex lies on another's outline they
             // touch, and touching obstacles act as one (no path through the contact), which
             // this oracle does not model.
@@ -283,7 +283,7 @@ mod self_crossing {
         /// outline itself (nonzero winding, exact segment tests).
         #[test]
         fn self_crossing_outlines_match_the_oracle(ring in ring(), start in end(), goal in end()) {
-            prop_assume!(!turnpath::stages::obstacles::is_simple(&ring) && !touches_itself(&ring));
+            prop_assume!(!turnpath::geom::is_simple(&ring) && !touches_itself(&ring));
             prop_assume!(!on_boundary(start, &ring) && !on_boundary(goal, &ring));
             let s = concave_scene(start, goal, vec![ring]);
             prop_assert_eq!(agree(&s), Ok(()));
@@ -293,7 +293,7 @@ mod self_crossing {
         /// from it; an end inside the region has no path.
         #[test]
         fn self_crossing_outlines_keep_their_band(ring in ring(), start in end(), goal in end(), margin in 0.25..2.0f64) {
-            prop_assume!(!turnpath::stages::obstacles::is_simple(&ring) && !touches_itself(&ring));
+            prop_assume!(!turnpath::geom::is_simple(&ring) && !touches_itself(&ring));
             let mut s = concave_scene(start, goal, vec![ring.clone()]);
             s.margin = Some(margin);
             let p = plan(&s);

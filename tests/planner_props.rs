@@ -208,7 +208,7 @@ proptest! {
         use turnpath::stages::visibility::{build_visibility, ExactBuild, VisibilityOptions};
         let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
         let bands = build_obstacles(&polys, false, margin);
-        prop_assume!(bands.inflated.iter().all(|p| turnpath::stages::obstacles::is_simple(p)));
+        prop_assume!(bands.inflated.iter().all(|p| turnpath::geom::is_simple(p)));
         let mut s = pt(start.0, start.1);
         let g = pt(goal.0, goal.1);
         // The start on a band's vertex, or an edge's rounded midpoint (on it or an ulp
@@ -306,7 +306,7 @@ proptest! {
         use turnpath::stages::visibility::{build_visibility, ExactBuild, VisibilityOptions};
         let grid = build_visibility(s.start, s.goal, &p.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, false));
         let sweep = build_visibility(s.start, s.goal, &p.inflated, &VisibilityOptions { build: ExactBuild::Grid { budget: 0.0 }, ..VisibilityOptions::new(VisibilityMethod::Exact, false) });
-        let simple = p.inflated.iter().all(|q| turnpath::stages::obstacles::is_simple(q));
+        let simple = p.inflated.iter().all(|q| turnpath::geom::is_simple(q));
         prop_assert_eq!(sweep.swept, simple);
         prop_assert_eq!(&sweep.edges, &grid.edges);
     }

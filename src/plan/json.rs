@@ -2,7 +2,7 @@
 //! `Serialize` views; numbers as the shortest text that reads back equal).
 
 use super::{Plan, PlanTimings};
-use crate::scene::json::Num;
+use crate::num::Num;
 use serde::Serialize;
 
 impl Plan {

@@ -10,9 +10,9 @@
 //! pixel, so no blocked pixel is crossed. An end in a wholly covered pixel is in the wall
 //! and is refused as before.
 
+use crate::geom::nearest_on_segment;
 use crate::geom::{on_boundary, segment_enters_convex, Point, Vector};
 use crate::scene::Scene;
-use crate::why::nearest_on;
 
 /// Where the plan starts and ends: `scene.start`/`scene.goal`, or the point each was
 /// moved to (see the module doc).
@@ -58,7 +58,7 @@ fn nudged(scene: &Scene, p: Point) -> Option<Point> {
             let Some((c, d)) = clip(a, b, x0, y0) else {
                 continue;
             };
-            let q = nearest_on(p, c, d);
+            let q = nearest_on_segment(p, c, d);
             let d2 = (q - p).norm_squared();
             if best.is_none_or(|(b2, ..)| d2 < b2) {
                 best = Some((d2, q, a, b));
@@ -144,10 +144,7 @@ mod tests {
     fn an_end_on_a_cut_corner_of_a_free_pixel_moves_to_the_edge_in_its_pixel() {
         // (4.1, 3.1) is in free pixel (4, 3), under the chord x + y = 8.
         let s = stair_room(pt(4.1, 3.1));
-        assert!(
-            s.solid_at(s.start).is_some(),
-            "the chord covers the start"
-        );
+        assert!(s.solid_at(s.start).is_some(), "the chord covers the start");
         let ([a, b], moved) = ends(&s);
         let q = moved[0].expect("moved");
         assert_eq!(a, q);

@@ -2,6 +2,7 @@
 //! module doc; coordinates in the pixel-area frame).
 
 use super::*;
+use crate::num::Num;
 use serde::Serialize;
 use serde_json::Value;
 
@@ -443,34 +444,6 @@ pub(super) fn boolean(v: &Value, field: &str) -> Result<bool, Error> {
             format!("must be true or false, not {}", type_name(v)),
         )
     })
-}
-
-/// The shortest JSON text that reads back to the same `f64`: Rust's `Display` and
-/// `LowerExp` both print the shortest round-trip digits, the first as plain decimals
-/// (301 digits for 1e300), the second as `1e300`. Like JavaScript's `JSON.stringify`,
-/// the exponent form is used from 10²¹ up and below 10⁻⁶, plain decimals in between.
-pub(crate) fn json_num(x: f64) -> String {
-    let x = if x == 0.0 { 0.0 } else { x };
-    if x != 0.0 && (x.abs() >= 1e21 || x.abs() < 1e-6) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
-    }
-}
-
-/// A number printed by [`json_num`] (shortest round trip, JavaScript's exponent
-/// thresholds, `1000000` rather than serde_json's `1000000.0`); `null` when not finite.
-pub(crate) struct Num(pub(crate) f64);
-
-impl Serialize for Num {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        if !self.0.is_finite() {
-            return s.serialize_none();
-        }
-        serde_json::value::RawValue::from_string(json_num(self.0))
-            .map_err(serde::ser::Error::custom)?
-            .serialize(s)
-    }
 }
 
 /// A point as `[x, y]`, numbers as [`Num`].

@@ -20,7 +20,7 @@
 //! ```
 
 use crate::geom::{
-    convex_hull, convex_polygons_touch, on_boundary, orient, segments_intersect, signed_area2,
+    convex_hull, convex_polygons_touch, is_simple, on_boundary, orient, signed_area2,
     winding_number, Bbox, Orientation, Point, Polygon,
 };
 use crate::stages::margin::{band_pieces, hole_band_pieces, inflate_convex, inflate_simple};
@@ -581,37 +581,6 @@ fn concave_obstacles(
         rooms: all_rooms,
         tangled: None,
     }
-}
-
-/// Whether a polygon is simple: no two edges meet except neighbours at their shared
-/// vertex (exact; sweep over x, so only nearby edge pairs are tested).
-pub fn is_simple(poly: &[Point]) -> bool {
-    let n = poly.len();
-    if n < 3 {
-        return false;
-    }
-    let boxes: Vec<Bbox> = (0..n)
-        .map(|i| Bbox::of(&[poly[i], poly[(i + 1) % n]]))
-        .collect();
-    let mut simple = true;
-    crate::geom::overlapping_pairs(&boxes, &mut |i, j| {
-        let (a, b) = (poly[i], poly[(i + 1) % n]);
-        let (c, d) = (poly[j], poly[(j + 1) % n]);
-        let adjacent = (i + 1) % n == j || (j + 1) % n == i;
-        simple = if !adjacent {
-            !segments_intersect(a, b, c, d)
-        } else {
-            // Neighbours share one vertex; they must not fold back along each other.
-            let (shared, x, y) = if (i + 1) % n == j {
-                (b, a, d)
-            } else {
-                (a, b, c)
-            };
-            orient(x, shared, y) != Orientation::Collinear || (x - shared).dot(&(y - shared)) <= 0.0
-        };
-        simple
-    });
-    simple
 }
 
 /// Whether the closed regions of two simple polygons share a point (exact).

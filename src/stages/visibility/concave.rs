@@ -35,12 +35,9 @@ pub(super) fn build_exact_general(
         if !over_cap && index.work <= budget.limit {
             continue;
         }
-        if *sweepable.get_or_insert_with(|| {
-            index
-                .polygons
-                .iter()
-                .all(|p| crate::stages::obstacles::is_simple(p))
-        }) {
+        if *sweepable
+            .get_or_insert_with(|| index.polygons.iter().all(|p| crate::geom::is_simple(p)))
+        {
             clear_for_sweep(g);
             build_general_sweep(g, index, inflated);
             return;

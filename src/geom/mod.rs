@@ -14,6 +14,14 @@
 
 use nalgebra::{Point2, Vector2};
 
+mod sort;
+#[cfg(test)]
+mod testing;
+
+pub use sort::{order_by, overlapping_pairs, sort_by_f64_key};
+#[cfg(test)]
+pub(crate) use testing::lcg;
+
 /// A point in the plane (pixels, y down).
 pub type Point = Point2<f64>;
 /// A displacement in the plane.
@@ -79,16 +87,21 @@ pub fn dist(a: Point, b: Point) -> f64 {
     (b - a).norm()
 }
 
-/// Distance from `p` to the closed segment `a b`.
+/// The nearest point to `p` on the closed segment `a b` (its projection, clamped).
 #[inline]
-pub fn dist_point_segment(p: Point, a: Point, b: Point) -> f64 {
+pub fn nearest_on_segment(p: Point, a: Point, b: Point) -> Point {
     let ab = b - a;
     let len2 = ab.norm_squared();
     if len2 == 0.0 {
-        return dist(p, a);
+        return a;
     }
-    let t = ((p - a).dot(&ab) / len2).clamp(0.0, 1.0);
-    dist(p, a + ab * t)
+    a + ab * ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
+}
+
+/// Distance from `p` to the closed segment `a b`.
+#[inline]
+pub fn dist_point_segment(p: Point, a: Point, b: Point) -> f64 {
+    dist(p, nearest_on_segment(p, a, b))
 }
 
 /// Whether `p` lies on the closed segment `a b` (exact).
@@ -550,6 +563,37 @@ pub fn into_interior(turn: Orientation, a: Orientation, b: Orientation) -> bool 
     }
 }
 
+/// Whether a polygon is simple: no two edges meet except neighbours at their shared
+/// vertex (exact; sweep over x, so only nearby edge pairs are tested).
+pub fn is_simple(poly: &[Point]) -> bool {
+    let n = poly.len();
+    if n < 3 {
+        return false;
+    }
+    let boxes: Vec<Bbox> = (0..n)
+        .map(|i| Bbox::of(&[poly[i], poly[(i + 1) % n]]))
+        .collect();
+    let mut simple = true;
+    overlapping_pairs(&boxes, &mut |i, j| {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        let (c, d) = (poly[j], poly[(j + 1) % n]);
+        let adjacent = (i + 1) % n == j || (j + 1) % n == i;
+        simple = if !adjacent {
+            !segments_intersect(a, b, c, d)
+        } else {
+            // Neighbours share one vertex; they must not fold back along each other.
+            let (shared, x, y) = if (i + 1) % n == j {
+                (b, a, d)
+            } else {
+                (a, b, c)
+            };
+            orient(x, shared, y) != Orientation::Collinear || (x - shared).dot(&(y - shared)) <= 0.0
+        };
+        simple
+    });
+    simple
+}
+
 /// Whether two closed convex polygons share a point (exact).
 pub fn convex_polygons_touch(a: &[Point], b: &[Point]) -> bool {
     let (na, nb) = (a.len(), b.len());
@@ -574,56 +618,6 @@ pub fn dist_segment_segment(a: Point, b: Point, c: Point, d: Point) -> f64 {
         .min(dist_point_segment(b, c, d))
         .min(dist_point_segment(c, a, b))
         .min(dist_point_segment(d, a, b))
-}
-
-/// Sort `v` stably by `key` in f64's total order (equal keys keep their order). One sort
-/// serves every caller: each `sort_by` closure is a copy of the whole stable sort (~4 KB
-/// of wasm); the keys are computed once, not at every comparison.
-pub fn sort_by_f64_key<T>(v: &mut Vec<T>, key: impl Fn(&T) -> f64) {
-    let keys: Vec<f64> = v.iter().map(key).collect();
-    let order = order_by(&keys);
-    let mut old: Vec<Option<T>> = std::mem::take(v).into_iter().map(Some).collect();
-    v.extend(order.iter().filter_map(|&i| old[i as usize].take()));
-}
-
-/// Every pair of boxes that overlap, each once as `(i, j)` with `j` seen earlier in a
-/// sweep by `min_x` (only boxes still open at `i`'s left side are tested): how the
-/// polygon and union stages find the edge pairs that may meet. `pair` returns false to
-/// stop the sweep.
-pub fn overlapping_pairs(boxes: &[Bbox], pair: &mut dyn FnMut(usize, usize) -> bool) {
-    // (A `dyn` callback: one copy of the sweep in the wasm for its four callers.)
-    let mut order: Vec<usize> = (0..boxes.len()).collect();
-    sort_by_f64_key(&mut order, |&i| boxes[i].min_x);
-    let mut active: Vec<usize> = Vec::new();
-    for &i in &order {
-        active.retain(|&j| boxes[j].max_x >= boxes[i].min_x);
-        for &j in &active {
-            if boxes[i].overlaps(&boxes[j]) && !pair(i, j) {
-                return;
-            }
-        }
-        active.push(i);
-    }
-}
-
-/// The stable order of `keys` (indices), in f64's total order: the one sort of f64 keys
-/// in the wasm (each `sort_by` or `sort_unstable_by` closure is a whole copy of a sort).
-#[inline(never)]
-pub fn order_by(keys: &[f64]) -> Vec<u32> {
-    let mut idx: Vec<u32> = (0..keys.len() as u32).collect();
-    idx.sort_by(|&a, &b| keys[a as usize].total_cmp(&keys[b as usize]));
-    idx
-}
-
-/// Pseudo-random integers below the argument, for the tests (an LCG: the same every run).
-#[cfg(test)]
-pub(crate) fn lcg(mut seed: u64) -> impl FnMut(u64) -> u64 {
-    move |n| {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (seed >> 33) % n
-    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,3 @@
+pub mod geom;
+pub mod stages;
+pub mod plan;

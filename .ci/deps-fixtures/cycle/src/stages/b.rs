@@ -1,0 +1,1 @@
+pub fn b() { crate::stages::a::a(); }

@@ -1,0 +1,2 @@
+//! A leaf.
+pub fn f() {}

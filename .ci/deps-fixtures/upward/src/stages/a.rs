@@ -1,0 +1,2 @@
+use crate::geom::f;
+pub fn a() { f(); super::b::b(); }

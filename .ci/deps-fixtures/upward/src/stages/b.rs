@@ -1,0 +1,2 @@
+pub use crate::plan::Planner;
+pub fn b() {}

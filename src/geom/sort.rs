@@ -1,0 +1,44 @@
+//! Sorting and sweeping helpers beside the kernel: one f64-key sort for every caller (each
+//! `sort_by` closure would be a whole copy of a sort in the wasm) and the box sweep that
+//! finds overlapping pairs.
+
+use super::Bbox;
+
+/// Sort `v` stably by `key` in f64's total order (equal keys keep their order). One sort
+/// serves every caller: each `sort_by` closure is a copy of the whole stable sort (~4 KB
+/// of wasm); the keys are computed once, not at every comparison.
+pub fn sort_by_f64_key<T>(v: &mut Vec<T>, key: impl Fn(&T) -> f64) {
+    let keys: Vec<f64> = v.iter().map(key).collect();
+    let order = order_by(&keys);
+    let mut old: Vec<Option<T>> = std::mem::take(v).into_iter().map(Some).collect();
+    v.extend(order.iter().filter_map(|&i| old[i as usize].take()));
+}
+
+/// Every pair of boxes that overlap, each once as `(i, j)` with `j` seen earlier in a
+/// sweep by `min_x` (only boxes still open at `i`'s left side are tested): how the
+/// polygon and union stages find the edge pairs that may meet. `pair` returns false to
+/// stop the sweep.
+pub fn overlapping_pairs(boxes: &[Bbox], pair: &mut dyn FnMut(usize, usize) -> bool) {
+    // (A `dyn` callback: one copy of the sweep in the wasm for its four callers.)
+    let mut order: Vec<usize> = (0..boxes.len()).collect();
+    sort_by_f64_key(&mut order, |&i| boxes[i].min_x);
+    let mut active: Vec<usize> = Vec::new();
+    for &i in &order {
+        active.retain(|&j| boxes[j].max_x >= boxes[i].min_x);
+        for &j in &active {
+            if boxes[i].overlaps(&boxes[j]) && !pair(i, j) {
+                return;
+            }
+        }
+        active.push(i);
+    }
+}
+
+/// The stable order of `keys` (indices), in f64's total order: the one sort of f64 keys
+/// in the wasm (each `sort_by` or `sort_unstable_by` closure is a whole copy of a sort).
+#[inline(never)]
+pub fn order_by(keys: &[f64]) -> Vec<u32> {
+    let mut idx: Vec<u32> = (0..keys.len() as u32).collect();
+    idx.sort_by(|&a, &b| keys[a as usize].total_cmp(&keys[b as usize]));
+    idx
+}
