@@ -346,3 +346,67 @@ fn a_transparent_background_reads_as_white() {
     };
     assert_eq!(corners(&out), corners(&opaque));
 }
+
+/// The README's `console` examples run as written and print what they show (issue 26 item
+/// 8): each `$ turnpath ARGS` line (a `# comment` after it is dropped) is run from the
+/// repository root and its stdout compared with the lines that follow it, `…` standing for
+/// any text. Anything but plain arguments (pipes, redirection) fails here, so an example
+/// the test cannot run is never left untested.
+#[test]
+fn the_readmes_console_examples_print_what_they_show() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let readme = std::fs::read_to_string(format!("{root}/README.md")).unwrap();
+    let mut examples: Vec<(String, Vec<String>)> = Vec::new();
+    let mut in_block = false;
+    for line in readme.lines() {
+        if line.trim_start().starts_with("```") {
+            in_block = line.trim() == "```console";
+            continue;
+        }
+        if !in_block {
+            continue;
+        }
+        if let Some(cmd) = line.strip_prefix("$ ") {
+            let cmd = cmd.split("  #").next().unwrap().trim();
+            examples.push((cmd.to_string(), Vec::new()));
+        } else if let Some(last) = examples.last_mut() {
+            last.1.push(line.to_string());
+        } else {
+            panic!("a console block starts with output, not a `$` line: {line}");
+        }
+    }
+    assert!(examples.len() >= 2, "the README shows console examples");
+    for (cmd, expected) in &examples {
+        assert!(
+            !cmd.contains(['|', '<', '>', '$', '`']),
+            "README example `{cmd}`: only plain arguments can be run here"
+        );
+        let args: Vec<&str> = cmd.split_whitespace().collect();
+        assert_eq!(args[0], "turnpath", "README example `{cmd}`");
+        let out = Command::new(env!("CARGO_BIN_EXE_turnpath"))
+            .args(&args[1..])
+            .current_dir(root)
+            .output()
+            .unwrap();
+        let got = String::from_utf8_lossy(&out.stdout);
+        let want = expected.join("\n");
+        // `…` matches any text: the pieces between must appear in order, the first at the
+        // start and the last at the end.
+        let pieces: Vec<&str> = want.split('…').collect();
+        let got = got.trim_end();
+        let mut at = 0;
+        for (k, piece) in pieces.iter().enumerate() {
+            let found = if k == 0 {
+                got.starts_with(piece).then_some(0)
+            } else if k == pieces.len() - 1 {
+                (got.len() >= at + piece.len() && got.ends_with(piece))
+                    .then(|| got.len() - piece.len())
+            } else {
+                got[at..].find(piece).map(|i| at + i)
+            };
+            let i = found
+                .unwrap_or_else(|| panic!("README example `{cmd}` printed\n{got}\nnot\n{want}"));
+            at = i + piece.len();
+        }
+    }
+}
