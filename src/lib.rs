@@ -29,9 +29,22 @@
 //! Around the stages: [`geom`] is the one predicates kernel; [`limits`] the numeric
 //! contract (the ranges every number must lie in); [`detect`] runs stages 1–5
 //! with reusable buffers; [`plan`] runs stages 6–9 on a [`scene::Scene`]; [`scene`] holds
-//! the scene model, its JSON form and the share-link codec; [`teach`] explains a plan for
+//! the scene model, its JSON form and the share-link codec, and the map importers beside it;
+//! [`why`] says why there is no path; [`teach`] explains a plan for
 //! the app's teaching panel (why a segment is forbidden, the trace); `wasm` (wasm32 only) is the
 //! browser boundary; `src/bin/turnpath.rs` is the CLI. Nothing here does I/O.
+//!
+//! ## Dependency order
+//!
+//! Dependencies run one way, each layer using only the ones before it:
+//!
+//! ```text
+//! geom, error, num, raster → limits → stages → detect → scene → scene importers
+//!   (ros, movingai, occupancy, svg) → plan → why → teach → wasm, bin
+//! ```
+//!
+//! The modules of one layer (each stage, each importer) form no cycle. `make lint` checks
+//! both (`.ci/check-deps.mjs`, which lists the few known exceptions with their reasons).
 
 #![warn(missing_docs)]
 
