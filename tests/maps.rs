@@ -16,7 +16,7 @@ use turnpath::scene::ros::{parse_pgm, parse_yaml, ros_map};
 
 #[path = "common/maps.rs"]
 mod common_maps;
-use common_maps::{grid, room_map, OUTLINE_ROOMS};
+use common_maps::{convex_polygon, grid, polygon_mask, room_map, OUTLINE_ROOMS};
 
 fn area2(p: &[Point]) -> f64 {
     (0..p.len())
@@ -126,6 +126,11 @@ fn check_exact(blocked: &[u8], w: usize, h: usize, m: &MapObstacles, simplified:
                     (x.saturating_sub(1)..(x + 2).min(w)).any(|xx| blocked[yy * w + xx] != 0)
                 });
                 assert!(near, "free pixel ({x}, {y}) given up far from any wall");
+                // In part only: some edge crosses it (else it lies wholly inside).
+                let part = rings(m)
+                    .iter()
+                    .any(|r| (0..r.len()).any(|i| crosses_pixel(r[i], r[(i + 1) % r.len()], x, y)));
+                assert!(part, "free pixel ({x}, {y}) given up whole");
                 given_up += 1;
             }
         }
@@ -358,6 +363,41 @@ fn ros_map_from_pgm_and_yaml_and_moving_ai_grid() {
     assert_eq!(m.holes[0].len(), 1, "one room of four cells");
 }
 
+/// Corners of the convex hull of the blocked pixels' squares, collinear ones left out
+/// (Andrew's monotone chain): a ring holding every blocked pixel whose corners lie on it
+/// has at least these.
+fn hull_corners(blocked: &[u8], w: usize) -> usize {
+    let mut p: Vec<(i64, i64)> = Vec::new();
+    for (i, _) in blocked.iter().enumerate().filter(|(_, &b)| b != 0) {
+        let (x, y) = ((i % w) as i64, (i / w) as i64);
+        p.extend([(x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1)]);
+    }
+    p.sort_unstable();
+    p.dedup();
+    let turn = |o: (i64, i64), a: (i64, i64), b: (i64, i64)| {
+        (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0)
+    };
+    let mut hull: Vec<(i64, i64)> = Vec::new();
+    for pass in 0..2 {
+        let start = hull.len();
+        let chain = |q: (i64, i64), hull: &mut Vec<(i64, i64)>| {
+            while hull.len() >= start + 2
+                && turn(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 0
+            {
+                hull.pop();
+            }
+            hull.push(q);
+        };
+        if pass == 0 {
+            p.iter().for_each(|&q| chain(q, &mut hull));
+        } else {
+            p.iter().rev().for_each(|&q| chain(q, &mut hull));
+        }
+        hull.pop(); // the next chain's first point
+    }
+    hull.len()
+}
+
 mod properties {
     use super::*;
     use proptest::prelude::*;
@@ -368,6 +408,36 @@ mod properties {
         fn random_room_maps_are_exact((w, h, seed) in (4usize..48, 4usize..40, any::<u64>())) {
             let b = room_map(w, h, seed, OUTLINE_ROOMS);
             check_both(&b, w, h);
+        }
+
+        /// A convex polygon drawn on pixels (its sides digital straight segments of any
+        /// slope and length, a wall along any line), as an obstacle or as a room: exact and
+        /// simplified only outward (every blocked pixel covered, no free pixel given up
+        /// whole), and an obstacle's outline becomes its digital convex hull (the fewest
+        /// corners on its pixel outline that hold it), not a corner per step or per run of
+        /// steps. A room's outline keeps more near sharp corners, where its floor narrows to
+        /// a pixel staircase that no chord may give up; still a few a side.
+        #[test]
+        fn straight_sides_drawn_on_pixels_become_their_hull(
+            (w, h) in (40usize..220, 40usize..220),
+            jitter in proptest::collection::vec(0.0..0.7f64, 3..8),
+            (fx, fy, tilt) in (0.4..1.0f64, 0.4..1.0f64, 0.0..std::f64::consts::PI),
+            rooms in any::<bool>(),
+        ) {
+            let k = jitter.len();
+            let turns: Vec<f64> = jitter.iter().enumerate().map(|(i, j)| (i as f64 + j) / k as f64).collect();
+            let r = w.min(h) as f64 / 2.0 - 3.0;
+            let poly = convex_polygon((w as f64 / 2.0, h as f64 / 2.0), (fx * r, fy * r), tilt, &turns);
+            let b = polygon_mask(&[poly], w, h, rooms);
+            let (_, simple) = check_both(&b, w, h);
+            let holes: Vec<&Vec<Point>> = simple.holes.iter().flatten().collect();
+            // One piece only: a thin tip may break off (pixels touching at a corner).
+            if !rooms && simple.obstacles.len() == 1 && holes.is_empty() {
+                prop_assert_eq!(simple.obstacles[0].len(), hull_corners(&b, w));
+            } else if rooms && holes.len() == 1 {
+                let free: Vec<u8> = b.iter().map(|&v| 1 - v).collect();
+                prop_assert!(holes[0].len() <= hull_corners(&free, w) + 3 * k, "{:?}", holes[0]);
+            }
         }
 
         #[test]

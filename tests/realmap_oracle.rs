@@ -13,7 +13,7 @@ mod oracle;
 #[path = "common/maps.rs"]
 mod common_maps;
 
-use common_maps::{grid, room_map, ORACLE_ROOMS};
+use common_maps::{convex_polygon, grid, polygon_mask, room_map, ORACLE_ROOMS};
 use oracle::{Oracle, Pinch};
 use turnpath::detect::SIMPLIFY_PX_DEFAULT;
 use turnpath::geom::pt;
@@ -383,6 +383,33 @@ mod properties {
                 for pair in ends.chunks(2) {
                     check_free_floor_pair(&o, &b, w, h, at(&pair[0]), at(&pair[1]));
                 }
+            }
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(32))]
+        /// Walls along any line, drawn as pixel staircases: a convex room with a convex
+        /// pillar in it, whose simplified outlines are the steps' hulls (one chord a wall).
+        #[test]
+        fn staircase_walls_of_any_slope_match_the_oracle(
+            (w, h) in (24usize..60, 24usize..48),
+            room in proptest::collection::vec(0.0..0.7f64, 3..7),
+            pillar in proptest::collection::vec(0.0..0.7f64, 3..6),
+            (tilt, fx, fy) in (0.0..std::f64::consts::PI, 0.7..1.0f64, 0.7..1.0f64),
+        ) {
+            let turns = |j: &[f64]| -> Vec<f64> {
+                j.iter().enumerate().map(|(i, t)| (i as f64 + t) / j.len() as f64).collect()
+            };
+            let (c, r) = ((w as f64 / 2.0, h as f64 / 2.0), w.min(h) as f64 / 2.0 - 1.0);
+            let room = convex_polygon(c, (fx * r, fy * r), tilt, &turns(&room));
+            let pillar = convex_polygon(c, (0.3 * r, 0.15 * r), 2.0 * tilt, &turns(&pillar));
+            let mut b = polygon_mask(&[room], w, h, true);
+            for (v, p) in b.iter_mut().zip(polygon_mask(&[pillar], w, h, false)) {
+                *v |= p;
+            }
+            if !open_pixels(&b, w, h).is_empty() {
+                check_map(&b, w, h, 8);
             }
         }
     }

@@ -127,3 +127,38 @@ pub fn room_map(w: usize, h: usize, seed: u64, style: RoomStyle) -> Vec<u8> {
     }
     b
 }
+
+/// A convex polygon: `k` corners at the angles `turns` (fractions of a turn, any order) on
+/// the ellipse of radii `rx`, `ry` about (`cx`, `cy`), turned by `tilt` radians. Its sides
+/// drawn on pixels are digital straight segments of any slope.
+pub fn convex_polygon(
+    (cx, cy): (f64, f64),
+    (rx, ry): (f64, f64),
+    tilt: f64,
+    turns: &[f64],
+) -> Vec<turnpath::geom::Point> {
+    let mut t: Vec<f64> = turns.to_vec();
+    t.sort_by(f64::total_cmp);
+    let (c, s) = (tilt.cos(), tilt.sin());
+    t.iter()
+        .map(|u| {
+            let a = u * std::f64::consts::TAU;
+            let (x, y) = (rx * a.cos(), ry * a.sin());
+            turnpath::geom::pt(cx + c * x - s * y, cy + s * x + c * y)
+        })
+        .collect()
+}
+
+/// The mask of `polygons` drawn hard by `turnpath::raster` (a pixel whose centre is inside
+/// is blocked), or with `rooms` the polygons are the free floor and the rest is blocked.
+pub fn polygon_mask(
+    polygons: &[Vec<turnpath::geom::Point>],
+    w: usize,
+    h: usize,
+    rooms: bool,
+) -> Vec<u8> {
+    turnpath::raster::coverage(polygons, w, h, 1)
+        .iter()
+        .map(|&c| ((c > 0.5) != rooms) as u8)
+        .collect()
+}

@@ -1,9 +1,23 @@
-//! Corner simplification of exact outlines: see the docs of [`super`].
+//! Corner simplification of exact outlines (see the docs of [`super`]): a run of corners
+//! becomes one chord when the chord keeps every skipped corner on its blocked side within
+//! `tolerance` px and gives up only parts of the free pixels it crosses.
+//!
+//! A straight wall drawn as a pixel staircase (a digital straight segment) becomes the
+//! hull of its steps on the free side: the chord through its outer step corners (its
+//! leaning points, in the terms of Reveillès' arithmetic lines) covers the whole wall,
+//! with a few more corners only where the wall's ends break the period. Its inner step
+//! corners lie less than √2 px from that chord, within the default tolerance. The chord
+//! from a corner runs as far as the ring allows: the directions every skipped corner
+//! allows (an arc that only shrinks as the run grows) end the search when none is left,
+//! so a wall of any length costs its length, not a fixed number of steps.
 
 use super::{area2, Lattice, Outline};
+use std::f64::consts::{PI, TAU};
 
-/// Most corners one chord may replace: bounds the work per chord.
-const MAX_SKIP: usize = 64;
+/// Most chords tried from one corner, farthest first, with the exact tests: bounds the
+/// work where many chords pass the direction test but not the exact ones (a spike that
+/// folds back along the chord).
+const MAX_TRIES: usize = 64;
 
 /// Simplify every ring in place (see the module docs); `tolerance` ≤ 0 keeps every corner.
 pub fn simplify_outlines(
@@ -22,7 +36,8 @@ pub fn simplify_outlines(
         height,
         tolerance,
         claimed: vec![false; width * height],
-        sliver: Vec::new(),
+        crossed: Vec::new(),
+        rows: Vec::new(),
         passing: Vec::new(),
     };
     for o in outlines.iter_mut() {
@@ -40,7 +55,10 @@ struct Simplifier<'a> {
     tolerance: f64,
     /// Free pixels some chord has given up (in part).
     claimed: Vec<bool>,
-    sliver: Vec<usize>,
+    /// Scratch: the pixels a chord crosses (sorted), the sliver's row crossings, the
+    /// chords that pass the direction test.
+    crossed: Vec<(i32, i32)>,
+    rows: Vec<(i32, f64)>,
     passing: Vec<usize>,
 }
 
@@ -61,29 +79,70 @@ fn dist_to_segment(p: Lattice, a: Lattice, b: Lattice) -> f64 {
     ((px - t * dx).powi(2) + (py - t * dy).powi(2)).sqrt()
 }
 
-/// Even-odd test of the point (x + ½, y + ½) against a lattice polygon (never on it).
-fn centre_inside(x: i32, y: i32, poly: &[Lattice]) -> bool {
-    let (px, py) = (2 * x as i64 + 1, 2 * y as i64 + 1);
-    let n = poly.len();
-    let mut inside = false;
-    for i in 0..n {
-        let (a, b) = (poly[i], poly[(i + 1) % n]);
-        let (ax, ay, bx, by) = (
-            2 * a[0] as i64,
-            2 * a[1] as i64,
-            2 * b[0] as i64,
-            2 * b[1] as i64,
-        );
-        if (ay > py) != (by > py) {
-            // x of the edge at py, compared without division: px < ax + (py−ay)(bx−ax)/(by−ay).
-            let lhs = (px - ax) * (by - ay);
-            let rhs = (py - ay) * (bx - ax);
-            if (by > ay && lhs < rhs) || (by < ay && lhs > rhs) {
-                inside = !inside;
-            }
-        }
+/// The angle x − 2πk in [−π, π).
+fn wrap(x: f64) -> f64 {
+    x - TAU * ((x + PI) / TAU).floor()
+}
+
+/// Slack on the arc's ends: the arc only prunes, the exact tests decide, so it errs wide.
+const ARC_EPS: f64 = 1e-9;
+
+/// The chord directions from one corner that every corner skipped so far allows: the arc
+/// [lo, lo + len] of angles (all of them while `len` ≥ 2π).
+///
+/// A corner p at distance r from the chord's start a, skipped by the chord a→b, must lie on
+/// the chord's blocked side (cross ≤ 0: the direction of b within π after p's) and within
+/// `tolerance` of the segment (for r > tolerance: within asin(tolerance / r) of p's
+/// direction, and ahead). Both are needed by every longer chord too, so the arc only
+/// shrinks; each constraint spans at most π, so two arcs meet in one arc.
+struct Directions {
+    lo: f64,
+    len: f64,
+}
+
+impl Directions {
+    fn all() -> Directions {
+        Directions { lo: 0.0, len: TAU }
     }
-    inside
+
+    /// Keep the directions that skipping `p` allows; false when none is left.
+    fn skip(&mut self, a: Lattice, p: Lattice, tolerance: f64) -> bool {
+        let (dx, dy) = ((p[0] - a[0]) as f64, (p[1] - a[1]) as f64);
+        let r = dx.hypot(dy);
+        if r == 0.0 {
+            return true; // the ring passes its start again: no constraint
+        }
+        let width = if r > tolerance {
+            (tolerance / r).asin()
+        } else {
+            PI
+        };
+        let (s, w) = (dy.atan2(dx) - ARC_EPS, width + 2.0 * ARC_EPS);
+        if self.len >= TAU {
+            (self.lo, self.len) = (s, w);
+            return true;
+        }
+        let off = wrap(s - self.lo);
+        let (lo, hi) = (off.max(0.0), (off + w).min(self.len));
+        if hi < lo {
+            return false;
+        }
+        (self.lo, self.len) = (self.lo + lo, hi - lo);
+        true
+    }
+
+    /// Whether the chord a→b points in an allowed direction.
+    fn allows(&self, a: Lattice, b: Lattice) -> bool {
+        let (dx, dy) = ((b[0] - a[0]) as f64, (b[1] - a[1]) as f64);
+        if self.len >= TAU {
+            return true;
+        }
+        if dx == 0.0 && dy == 0.0 {
+            return false;
+        }
+        let off = wrap(dy.atan2(dx) - self.lo);
+        (-ARC_EPS..=self.len + ARC_EPS).contains(&off)
+    }
 }
 
 impl Simplifier<'_> {
@@ -94,118 +153,110 @@ impl Simplifier<'_> {
         }
         let at = |k: usize| ring[k % n];
         let mut out = Vec::with_capacity(n);
+        let mut passing = std::mem::take(&mut self.passing);
         let mut i = 0;
         while i < n {
             out.push(ring[i]);
-            // Corners whose chord passes the cheap tests for every skipped corner (not a
-            // monotone property: on a staircase only every other corner passes).
-            self.passing.clear();
-            for j in i + 2..=(i + MAX_SKIP).min(n) {
-                let (a, b) = (ring[i], at(j));
-                let ok = (i + 1..j).all(|k| {
-                    cross(a, b, ring[k]) <= 0 && dist_to_segment(ring[k], a, b) <= self.tolerance
-                });
-                if ok {
-                    self.passing.push(j);
+            // Chords in an allowed direction (not a monotone property: on a staircase only
+            // every other corner passes), until the skipped corners allow none.
+            passing.clear();
+            let mut dirs = Directions::all();
+            for j in i + 2..=n {
+                if !dirs.skip(ring[i], ring[j - 1], self.tolerance) {
+                    break;
+                }
+                if dirs.allows(ring[i], at(j)) {
+                    passing.push(j);
                 }
             }
-            // The farthest whose sliver is free of blocked and already given-up pixels.
+            // The farthest that passes the exact tests and whose sliver is free of blocked
+            // and already given-up pixels.
             let mut next = i + 1;
-            while let Some(j) = self.passing.pop() {
-                if self.take_sliver(&ring[i..j], at(j)) {
+            for &j in passing.iter().rev().take(MAX_TRIES) {
+                if self.chord_fits(&ring[i..j], at(j)) && self.take_sliver(&ring[i..j], at(j)) {
                     next = j;
                     break;
                 }
             }
             i = next;
         }
+        self.passing = passing;
         if out.len() < 3 || area2(&out).signum() != area2(ring).signum() {
             return ring.to_vec();
         }
         out
     }
 
-    /// The pixels the sliver between `chain` (from its first corner) and the chord back from
-    /// `end` touches; claims them and says true when all are free and unclaimed.
-    fn take_sliver(&mut self, chain: &[Lattice], end: Lattice) -> bool {
+    /// Every corner the chord from `chain[0]` to `end` skips lies on its blocked side (or on
+    /// it) within the tolerance.
+    fn chord_fits(&self, chain: &[Lattice], end: Lattice) -> bool {
         let a = chain[0];
-        let mut poly: Vec<Lattice> = chain.to_vec();
-        poly.push(end);
-        self.sliver.clear();
-        // Pixels whose interior the chord crosses: they lie partly in the sliver.
-        let mut crossed = Vec::new();
-        chord_pixels(a, end, &mut crossed);
-        // Pixels the chord does not cross lie wholly inside or outside the sliver (the chain
-        // runs on pixel edges): test the centres of those that could be inside.
-        let (w, h) = (self.width as i32, self.height as i32);
-        let mut candidates = Vec::new();
-        if self.tolerance <= 1.0 {
-            // A sliver at most 1 px wide holds only pixels touching the chain.
-            for k in 0..chain.len() {
-                let (p, q) = (
-                    chain[k],
-                    if k + 1 < chain.len() {
-                        chain[k + 1]
-                    } else {
-                        end
-                    },
-                );
-                let steps = (q[0] - p[0]).abs().max((q[1] - p[1]).abs());
-                let d = [(q[0] - p[0]).signum(), (q[1] - p[1]).signum()];
-                for s in 0..=steps {
-                    let v = [p[0] + s * d[0], p[1] + s * d[1]];
-                    for (dx, dy) in [(-1, -1), (0, -1), (-1, 0), (0, 0)] {
-                        candidates.push((v[0] + dx, v[1] + dy));
-                    }
-                }
-            }
-        } else {
-            let (x0, x1) = (
-                poly.iter().map(|p| p[0]).min().unwrap(),
-                poly.iter().map(|p| p[0]).max().unwrap(),
-            );
-            let (y0, y1) = (
-                poly.iter().map(|p| p[1]).min().unwrap(),
-                poly.iter().map(|p| p[1]).max().unwrap(),
-            );
-            // Wider slivers: every pixel of the box whose centre is near the chord's line.
-            let (dx, dy) = ((end[0] - a[0]) as f64, (end[1] - a[1]) as f64);
-            let len = (dx * dx + dy * dy).sqrt().max(1e-9);
-            let reach = self.tolerance + 0.75;
-            for y in y0..y1 {
-                for x in x0..x1 {
-                    let (px, py) = (x as f64 + 0.5 - a[0] as f64, y as f64 + 0.5 - a[1] as f64);
-                    if (dx * py - dy * px).abs() / len <= reach {
-                        candidates.push((x, y));
-                    }
-                }
-            }
-        }
-        let inside = |x: i32, y: i32| x >= 0 && y >= 0 && x < w && y < h;
-        for &(x, y) in &crossed {
-            if !inside(x, y) {
-                return false; // the sliver would leave the map
-            }
-            self.sliver.push((y * w + x) as usize);
-        }
-        for (x, y) in candidates {
-            if inside(x, y) && centre_inside(x, y, &poly) && !crossed.contains(&(x, y)) {
-                // A free pixel wholly given up: a door or a notch would close, and a
-                // start or goal on that free pixel would end up inside the wall.
-                return false;
-            }
-        }
-        if self
-            .sliver
+        chain[1..]
             .iter()
-            .any(|&p| self.blocked[p] != 0 || self.claimed[p])
-        {
-            return false;
+            .all(|&p| cross(a, end, p) <= 0 && dist_to_segment(p, a, end) <= self.tolerance)
+    }
+
+    /// The sliver between `chain` (from its first corner) and the chord back from `end`:
+    /// claims the pixels the chord crosses and says true when they are free and unclaimed
+    /// and the sliver holds no pixel whole.
+    fn take_sliver(&mut self, chain: &[Lattice], end: Lattice) -> bool {
+        let mut crossed = std::mem::take(&mut self.crossed);
+        crossed.clear();
+        chord_pixels(chain[0], end, &mut crossed);
+        crossed.sort_unstable();
+        let (w, h) = (self.width as i32, self.height as i32);
+        let ok = crossed.iter().all(|&(x, y)| {
+            let p = (y * w + x) as usize;
+            // Off the map the sliver would leave the map.
+            x >= 0 && y >= 0 && x < w && y < h && self.blocked[p] == 0 && !self.claimed[p]
+        }) && !self.holds_a_whole_pixel(chain, end, &crossed);
+        if ok {
+            for &(x, y) in &crossed {
+                self.claimed[(y * w + x) as usize] = true;
+            }
         }
-        for &p in &self.sliver {
-            self.claimed[p] = true;
+        self.crossed = crossed;
+        ok
+    }
+
+    /// Whether the polygon `chain` + `end` holds a pixel the chord does not cross (`crossed`,
+    /// sorted). Such a pixel lies wholly inside or outside (the chain runs on pixel edges),
+    /// so its centre decides: a free pixel wholly given up would close a door or a notch,
+    /// and an end on it would end up inside the wall. An even-odd scan of the pixel centres'
+    /// rows: the cost is the chain's length and the sliver's area, not its bounding box.
+    fn holds_a_whole_pixel(
+        &mut self,
+        chain: &[Lattice],
+        end: Lattice,
+        crossed: &[(i32, i32)],
+    ) -> bool {
+        self.rows.clear();
+        let n = chain.len() + 1;
+        let at = |k: usize| if k < chain.len() { chain[k] } else { end };
+        for k in 0..n {
+            let (p, q) = (at(k), at((k + 1) % n));
+            if p[1] == q[1] {
+                continue;
+            }
+            // Rows whose centre line y + ½ the edge crosses, and the crossing's x there.
+            let (lo, hi) = (p[1].min(q[1]), p[1].max(q[1]));
+            let slope = (q[0] - p[0]) as f64 / (q[1] - p[1]) as f64;
+            for r in lo..hi {
+                let x = p[0] as f64 + (r as f64 + 0.5 - p[1] as f64) * slope;
+                self.rows.push((r, x));
+            }
         }
-        true
+        self.rows
+            .sort_unstable_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        self.rows.chunks_exact(2).any(|pair| {
+            let (r, x0, x1) = (pair[0].0, pair[0].1, pair[1].1);
+            // Pixels c with x0 < c + ½ < x1 (a centre never lies on a chain edge; one on the
+            // chord belongs to a crossed pixel).
+            let first = (x0 - 0.5).floor() as i32 + 1;
+            (first..)
+                .take_while(|&c| (c as f64) + 0.5 < x1)
+                .any(|c| crossed.binary_search(&(c, r)).is_err())
+        })
     }
 }
 
@@ -255,7 +306,49 @@ mod tests {
         let mut o = trace_outlines(&b, n, n);
         assert!(o[0].outer.len() >= 2 * n);
         simplify_outlines(&mut o, &b, n, n, 1.0);
-        assert!(o[0].outer.len() <= 6, "{:?}", o[0].outer);
+        // Its hull: the map's corners, (40, 39), the chord back to (1, 0), and (0, 0).
+        assert_eq!(
+            o[0].outer,
+            vec![[0, 0], [0, 40], [40, 40], [40, 39], [1, 0]]
+        );
+    }
+
+    #[test]
+    fn a_long_wall_of_any_slope_is_one_chord() {
+        // The floor above a wall of slope p/q through the middle of a 360 × 160 map, drawn
+        // by pixel centres: hundreds of steps (far more than one chord used to replace).
+        for (p, q) in [(1, 3), (2, 5), (7, 19), (1, 1), (3, 4), (5, 2), (1, 7)] {
+            let (w, h) = (360usize, 160usize);
+            let (x0, y0) = (w as f64 / 2.0, h as f64 / 2.0);
+            let below = |x: usize, y: usize| {
+                let (fx, fy) = (x as f64 + 0.5 - x0, y as f64 + 0.5 - y0);
+                fy * q as f64 > fx * p as f64 + 0.3
+            };
+            let b: Vec<u8> = (0..w * h).map(|i| below(i % w, i / w) as u8).collect();
+            let mut o = trace_outlines(&b, w, h);
+            let steps = o[0].outer.len();
+            assert!(steps > 100, "{steps}");
+            simplify_outlines(&mut o, &b, w, h, 1.5);
+            let ring = &o[0].outer;
+            // The map's three edges, and the wall's hull: its leaning line and a few
+            // corners where the wall meets the map's edge.
+            assert!(
+                ring.len() <= 8,
+                "{p}/{q}: {} corners of {steps}: {ring:?}",
+                ring.len()
+            );
+            let longest = (0..ring.len())
+                .map(|i| {
+                    let (a, c) = (ring[i], ring[(i + 1) % ring.len()]);
+                    (a[0] != c[0] && a[1] != c[1]) as i32
+                        * (a[0] - c[0]).abs().max((a[1] - c[1]).abs())
+                })
+                .max();
+            // Most of the wall is one chord: its extent across the map, in the longer axis.
+            let dx = x0.min(y0 * q as f64 / p as f64);
+            let extent = 2.0 * dx * (p as f64 / q as f64).max(1.0);
+            assert!(longest >= Some((0.8 * extent) as i32), "{p}/{q}: {ring:?}");
+        }
     }
 
     #[test]
