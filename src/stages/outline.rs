@@ -18,7 +18,9 @@
 //! no blocked pixel, no pixel another chord gave up and no free pixel whole (only parts of
 //! the free pixels the chord crosses). So every blocked pixel stays covered, walls never
 //! open, simplified rings neither cross nor overlap, and no door or notch one pixel wide
-//! closes.
+//! closes. A chord runs as far as these allow, so a straight wall drawn as a pixel
+//! staircase becomes the hull of its steps (a few corners, not one a step), and a convex
+//! obstacle its digital convex hull.
 //!
 //! ```
 //! use turnpath::stages::outline::trace_outlines;

@@ -14,10 +14,13 @@
 use super::{area2, Lattice, Outline};
 use std::f64::consts::{PI, TAU};
 
-/// Most chords tried from one corner, farthest first, with the exact tests: bounds the
-/// work where many chords pass the direction test but not the exact ones (a spike that
-/// folds back along the chord).
-const MAX_TRIES: usize = 64;
+/// Most slivers tried from one corner (farthest chord first), as a chord used to replace
+/// at most this many corners.
+const MAX_SLIVERS: usize = 64;
+/// Most corners the exact tests may visit from one corner on chords that fail them: bounds
+/// the work where many chords pass the direction test but not the exact one (a spike that
+/// folds back along the chord), without giving up the nearer chords that pass.
+const MAX_VISITS: usize = 1 << 16;
 
 /// Simplify every ring in place (see the module docs); `tolerance` ≤ 0 keeps every corner.
 pub fn simplify_outlines(
@@ -171,10 +174,21 @@ impl Simplifier<'_> {
             }
             // The farthest that passes the exact tests and whose sliver is free of blocked
             // and already given-up pixels.
-            let mut next = i + 1;
-            for &j in passing.iter().rev().take(MAX_TRIES) {
-                if self.chord_fits(&ring[i..j], at(j)) && self.take_sliver(&ring[i..j], at(j)) {
+            let (mut next, mut slivers, mut visits) = (i + 1, 0, 0);
+            for &j in passing.iter().rev() {
+                if !self.chord_fits(&ring[i..j], at(j)) {
+                    visits += j - i;
+                    if visits > MAX_VISITS {
+                        break;
+                    }
+                    continue;
+                }
+                if self.take_sliver(&ring[i..j], at(j)) {
                     next = j;
+                    break;
+                }
+                slivers += 1;
+                if slivers == MAX_SLIVERS {
                     break;
                 }
             }
