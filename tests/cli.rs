@@ -346,3 +346,44 @@ fn a_transparent_background_reads_as_white() {
     };
     assert_eq!(corners(&out), corners(&opaque));
 }
+
+/// Headers that claim impossible sizes and SVGs that end inside a declaration are refused
+/// with one line naming the line or field (they panicked: exit 101, or 134 out of memory).
+#[test]
+fn hostile_headers_are_refused_in_one_line_not_a_panic() {
+    let svg_end = r#"<svg viewBox="0 0 10 10"><rect x="1" y="1" width="2" height="2"/>"#;
+    for (name, text, needle) in [
+        (
+            "mai_width_overflow.map",
+            "type octile\nheight 1\nwidth 9223372036854775858\nmap\n..\n".to_string(),
+            "turnpath: map: width (line 3): 9223372036854775858 cells; the largest",
+        ),
+        (
+            "mai_width_oom.map",
+            "type octile\nheight 1\nwidth 4611686018427387929\nmap\n..\n".to_string(),
+            "turnpath: map: width (line 3): 4611686018427387929 cells; the largest",
+        ),
+        (
+            "svg_bang_at_end.svg",
+            format!("{svg_end}<!"),
+            "turnpath: svg: a declaration (<!…) at line 1 is not closed",
+        ),
+        (
+            "svg_doctype_unclosed.svg",
+            format!("{svg_end}<!DOCTYPE x ["),
+            "turnpath: svg: a declaration (<!…) at line 1 is not closed",
+        ),
+        (
+            "huge.pgm",
+            "P5 99999999999999999999 2 255\n".to_string(),
+            "turnpath: map: pgm: width 99999999999999999999 is above the largest",
+        ),
+    ] {
+        let file = write(name, text.as_bytes());
+        let (code, out, err) = run(&["scene", &file]);
+        assert_eq!((code, out.as_str()), (2, ""), "{name}: {err}");
+        assert!(one_line_error(&err), "{name}: {err}");
+        assert!(err.starts_with(needle), "{name}: {err}");
+        assert!(!err.contains("map: map:"), "{err}");
+    }
+}

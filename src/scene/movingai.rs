@@ -25,24 +25,27 @@ fn bad(what: impl Into<String>, message: impl Into<String>) -> Error {
     }
 }
 
+/// A header line `key value`: its index and its value.
 fn header<'a>(
     lines: &mut impl Iterator<Item = (usize, &'a str)>,
     key: &str,
-) -> Result<&'a str, Error> {
-    let (n, line) = lines.next().ok_or_else(|| {
-        bad(
-            format!("map: {key}"),
-            "missing (the file ends in its header)",
-        )
-    })?;
+) -> Result<(usize, &'a str), Error> {
+    let (n, line) = lines
+        .next()
+        .ok_or_else(|| bad(key, "missing (the file ends in its header)"))?;
     let mut parts = line.split_whitespace();
     if parts.next() != Some(key) {
         return Err(bad(
-            format!("map: line {}", n + 1),
-            format!("expected `{key}`, not {line:?}"),
+            format!("line {}", n + 1),
+            format!("expected `{key}`, not {:?}", clip(line)),
         ));
     }
-    Ok(parts.next().unwrap_or(""))
+    Ok((n, parts.next().unwrap_or("")))
+}
+
+/// The first characters of a line, for a message that stays one short line.
+fn clip(line: &str) -> String {
+    line.chars().take(40).collect()
 }
 
 /// Parse a `.map` with each cell as `cell_px × cell_px` pixels.
@@ -57,34 +60,49 @@ pub fn parse_movingai(text: &str, cell_px: usize) -> Result<OccupancyMap, Error>
         .lines()
         .enumerate()
         .filter(|(_, l)| !l.trim().is_empty());
-    let kind = header(&mut lines, "type")?;
+    let (_, kind) = header(&mut lines, "type")?;
     if kind != "octile" {
-        return Err(bad("map: type", format!("must be octile, not {kind:?}")));
+        return Err(bad("type", format!("must be octile, not {:?}", clip(kind))));
     }
-    let size = |v: &str, key: &str| {
-        v.parse::<usize>().ok().filter(|&n| n > 0).ok_or_else(|| {
+    // The side in cells, checked against the largest map before anything is multiplied
+    // or allocated: a header may claim any number.
+    let max_cells = crate::error::MAX_IMAGE_SIDE as usize / cell_px;
+    let mut size = |key: &str| -> Result<usize, Error> {
+        let (n, v) = header(&mut lines, key)?;
+        let what = || format!("{key} (line {})", n + 1);
+        let cells = v.parse::<u64>().ok().filter(|&c| c > 0).ok_or_else(|| {
             bad(
-                format!("map: {key}"),
-                format!("must be a whole number above 0, not {v:?}"),
+                what(),
+                format!("must be a whole number above 0, not {:?}", clip(v)),
             )
-        })
+        })?;
+        if cells > max_cells as u64 {
+            return Err(bad(
+                what(),
+                format!(
+                    "{cells} cells; the largest map is {max_cells} cells a side at {cell_px} px \
+                     per cell ({} px)",
+                    crate::error::MAX_IMAGE_SIDE
+                ),
+            ));
+        }
+        Ok(cells as usize)
     };
-    let height = size(header(&mut lines, "height")?, "height")?;
-    let width = size(header(&mut lines, "width")?, "width")?;
+    let height = size("height")?;
+    let width = size("width")?;
     header(&mut lines, "map")?;
-    crate::scene::occupancy::check_size(width * cell_px, height * cell_px)?;
     let mut cells = Vec::with_capacity(width * height);
     for row in 0..height {
         let (_, line) = lines.next().ok_or_else(|| {
             bad(
-                "map: rows",
+                "rows",
                 format!("{row} rows, the header says height {height}"),
             )
         })?;
         let line = line.trim_end();
         if line.chars().count() != width {
             return Err(bad(
-                format!("map: row {row}"),
+                format!("row {row}"),
                 format!(
                     "{} cells, the header says width {width}",
                     line.chars().count()
@@ -97,7 +115,7 @@ pub fn parse_movingai(text: &str, cell_px: usize) -> Result<OccupancyMap, Error>
                 '@' | 'O' | 'T' | 'W' => Cell::Occupied,
                 other => {
                     return Err(bad(
-                        format!("map: row {row}, column {col}"),
+                        format!("row {row}, column {col}"),
                         format!("{other:?} is not a terrain (. G S free; @ O T W blocked)"),
                     ))
                 }
@@ -106,7 +124,7 @@ pub fn parse_movingai(text: &str, cell_px: usize) -> Result<OccupancyMap, Error>
     }
     if let Some((n, _)) = lines.next() {
         return Err(bad(
-            format!("map: line {}", n + 1),
+            format!("line {}", n + 1),
             format!("more rows than the header's height {height}"),
         ));
     }
@@ -125,35 +143,44 @@ mod tests {
         let good = "type octile\nheight 2\nwidth 2\nmap\n..\n@T\n";
         assert_eq!(parse_movingai(good, 1).unwrap().cells[2], Cell::Occupied);
         for (text, what) in [
-            ("", "map: type"),
-            ("type grid\nheight 2\nwidth 2\nmap\n..\n..\n", "map: type"),
-            (
-                "type octile\nwidth 2\nheight 2\nmap\n..\n..\n",
-                "map: line 2",
-            ),
+            ("", "type"),
+            ("type grid\nheight 2\nwidth 2\nmap\n..\n..\n", "type"),
+            ("type octile\nwidth 2\nheight 2\nmap\n..\n..\n", "line 2"),
             (
                 "type octile\nheight x\nwidth 2\nmap\n..\n..\n",
-                "map: height",
+                "height (line 2)",
             ),
-            ("type octile\nheight 2\nwidth 2\nmap\n..\n", "map: rows"),
-            (
-                "type octile\nheight 2\nwidth 2\nmap\n..\n...\n",
-                "map: row 1",
-            ),
+            ("type octile\nheight 2\nwidth 2\nmap\n..\n", "rows"),
+            ("type octile\nheight 2\nwidth 2\nmap\n..\n...\n", "row 1"),
             (
                 "type octile\nheight 2\nwidth 2\nmap\n..\n.x\n",
-                "map: row 1, column 1",
+                "row 1, column 1",
             ),
-            (
-                "type octile\nheight 1\nwidth 2\nmap\n..\n..\n",
-                "map: line 6",
-            ),
+            ("type octile\nheight 1\nwidth 2\nmap\n..\n..\n", "line 6"),
         ] {
             match parse_movingai(text, 2) {
                 Err(Error::BadMap { what: w, .. }) => assert_eq!(w, what, "{text:?}"),
                 other => panic!("{text:?}: {other:?}"),
             }
         }
+        // Sizes past the largest map are refused before anything is multiplied or allocated.
+        for (w, cell_px) in [
+            ("9223372036854775858", 2),
+            ("4611686018427387929", 2),
+            ("18446744073709551616", 1),
+            ("2049", 2),
+            ("257", 16),
+        ] {
+            let text = format!("type octile\nheight 1\nwidth {w}\nmap\n..\n");
+            let e = parse_movingai(&text, cell_px).unwrap_err();
+            assert!(
+                matches!(&e, Error::BadMap { what, .. } if what == "width (line 3)"),
+                "{e}"
+            );
+            assert!(!e.to_string().starts_with("map: map:"), "{e}");
+        }
+        let tall = parse_movingai("type octile\nheight 2048\nwidth 1\nmap\n.\n", 2);
+        assert!(matches!(tall, Err(Error::BadMap { what, .. }) if what == "rows"));
         assert!(matches!(
             parse_movingai(good, 0),
             Err(Error::BadOption { .. })

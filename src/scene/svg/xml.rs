@@ -49,7 +49,9 @@ pub(super) fn decode_entities(s: &str) -> String {
     while let Some(k) = rest.find('&') {
         out.push_str(&rest[..k]);
         rest = &rest[k..];
-        let end = rest.find(';').filter(|&e| e <= 10);
+        // An entity is short: look for its `;` in the next few bytes only, so a value
+        // full of bare `&`s stays linear.
+        let end = rest.bytes().take(11).position(|c| c == b';');
         let ent = end.map(|e| &rest[1..e]);
         let ch = match ent {
             Some("amp") => Some('&'),
@@ -81,25 +83,68 @@ pub(super) fn decode_entities(s: &str) -> String {
 /// The tags of an XML document in order (`None` for a close tag), skipping comments,
 /// processing instructions, CDATA, the doctype and text.
 pub(super) fn tags(text: &str) -> Result<Vec<Option<Tag<'_>>>, Error> {
+    Ok(tags_counted(text)?.0)
+}
+
+/// Where the reader is and how much it has looked at. Line numbers are asked for at
+/// increasing offsets and counted on from the last one, so every byte is counted once
+/// (counting from byte 0 for each tag made a 1 MB drawing take a minute).
+struct Cursor<'a> {
+    text: &'a str,
+    /// The line of byte `line_pos` (1-based).
+    line: usize,
+    line_pos: usize,
+    /// Bytes examined so far, by the line count and by the scans: the reader's work.
+    work: usize,
+}
+
+impl Cursor<'_> {
+    /// The line of byte `i`, which must not lie before the last one asked for.
+    fn line_at(&mut self, i: usize) -> usize {
+        let i = i.clamp(self.line_pos, self.text.len());
+        let b = &self.text.as_bytes()[self.line_pos..i];
+        self.line += b.iter().filter(|&&c| c == b'\n').count();
+        self.work += b.len();
+        self.line_pos = i;
+        self.line
+    }
+
+    /// The index just after the first `end` at or after `i`.
+    fn skip_to(&mut self, i: usize, end: &str, what: &str) -> Result<usize, Error> {
+        match self.text[i..].find(end) {
+            Some(k) => {
+                self.work += k + end.len();
+                Ok(i + k + end.len())
+            }
+            None => Err(bad(
+                "",
+                format!("{what} at line {} is not closed", self.line_at(i)),
+            )),
+        }
+    }
+}
+
+/// [`tags`] and the reader's work (bytes examined), which tests hold to a few per byte.
+fn tags_counted(text: &str) -> Result<(Vec<Option<Tag<'_>>>, usize), Error> {
     let mut out = Vec::new();
     let b = text.as_bytes();
-    let mut i = 0;
-    let line_at = |i: usize| 1 + b[..i].iter().filter(|&&c| c == b'\n').count();
-    let skip_to = |i: usize, end: &str, what: &str| -> Result<usize, Error> {
-        text[i..]
-            .find(end)
-            .map(|k| i + k + end.len())
-            .ok_or_else(|| bad("", format!("{what} at line {} is not closed", line_at(i))))
+    let mut c = Cursor {
+        text,
+        line: 1,
+        line_pos: 0,
+        work: 0,
     };
+    let mut i = 0;
     while let Some(k) = text[i..].find('<') {
+        c.work += k;
         i += k;
         let rest = &text[i..];
         if rest.starts_with("<!--") {
-            i = skip_to(i, "-->", "a comment")?;
+            i = c.skip_to(i, "-->", "a comment")?;
         } else if rest.starts_with("<![CDATA[") {
-            i = skip_to(i, "]]>", "a CDATA section")?;
+            i = c.skip_to(i, "]]>", "a CDATA section")?;
         } else if rest.starts_with("<?") {
-            i = skip_to(i, "?>", "a processing instruction")?;
+            i = c.skip_to(i, "?>", "a processing instruction")?;
         } else if rest.starts_with("<!") {
             // A doctype, with an internal subset in brackets perhaps.
             let mut depth = 0i32;
@@ -108,17 +153,26 @@ pub(super) fn tags(text: &str) -> Result<Vec<Option<Tag<'_>>>, Error> {
                 depth += (b[j] == b'[') as i32 - (b[j] == b']') as i32;
                 j += 1;
             }
+            if j == b.len() {
+                let line = c.line_at(i);
+                return Err(bad(
+                    "",
+                    format!("a declaration (<!…) at line {line} is not closed"),
+                ));
+            }
+            c.work += j + 1 - i;
             i = j + 1;
         } else if rest.starts_with("</") {
-            i = skip_to(i, ">", "a closing tag")?;
+            i = c.skip_to(i, ">", "a closing tag")?;
             out.push(None);
         } else {
-            let (tag, next) = open_tag(text, i, line_at(i))?;
+            let (tag, next) = open_tag(text, i, c.line_at(i))?;
+            c.work += next - i;
             i = next;
             out.push(Some(tag));
         }
     }
-    Ok(out)
+    Ok((out, c.work + text.len() - i))
 }
 
 /// Parse `<name a="v" …>` at byte `i`; returns the tag and the index after it.
@@ -199,5 +253,56 @@ pub(super) fn open_tag(text: &str, i: usize, line: usize) -> Result<(Tag<'_>, us
         let end = text[j + 1..].find(q as char).ok_or_else(unclosed)? + j + 1;
         attrs.push((attr, decode_entities(&text[j + 1..end])));
         j = end + 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    use super::*;
+
+    #[test]
+    fn the_work_is_linear_in_the_bytes() {
+        // 1 MB of empty groups, one per line, and the same with comments and a doctype.
+        for unit in ["<g></g>\n", "<g id=\"a&amp;b\"/><!-- c -->\n"] {
+            let mut text = String::from("<!DOCTYPE svg [<!ENTITY x \"y\">]>\n<svg>\n");
+            while text.len() < 1_000_000 {
+                text.push_str(unit);
+            }
+            text.push_str("</svg>\n");
+            let (tags, work) = tags_counted(&text).unwrap();
+            assert!(tags.len() > 30_000, "{}", tags.len());
+            assert!(work <= 2 * text.len(), "{work} for {} bytes", text.len());
+            // The last tag's line is the number of newlines before it, plus 1.
+            let last = tags.iter().rev().find_map(|t| t.as_ref()).unwrap();
+            let before = text.rfind("<g").unwrap();
+            assert_eq!(last.line, 1 + text[..before].matches('\n').count());
+        }
+        let amps = format!("<svg a=\"{}\"/>", "&".repeat(100_000));
+        let (tags, _) = tags_counted(&amps).unwrap();
+        assert_eq!(tags[0].as_ref().unwrap().get("a").unwrap().len(), 100_000);
+    }
+
+    #[test]
+    fn unclosed_declarations_are_refused_naming_the_line() {
+        for (text, needle) in [
+            (
+                "<svg viewBox=\"0 0 10 10\"><rect/><!",
+                "declaration (<!…) at line 1",
+            ),
+            ("<svg>\n<rect/><!DOCTYPE x [", "declaration (<!…) at line 2"),
+            ("<svg>\n\n<!-- no end", "comment at line 3"),
+            ("<svg><![CDATA[", "CDATA section at line 1"),
+            ("<svg></svg", "closing tag at line 1"),
+            ("<svg><?xml", "processing instruction at line 1"),
+            ("<svg", "tag at line 1 is not closed"),
+            ("<", "without a tag name"),
+        ] {
+            let e = tags(text).err().unwrap_or_else(|| panic!("{text:?} read"));
+            assert!(e.to_string().contains(needle), "{text:?}: {e}");
+            assert!(!e.to_string().contains('\n'));
+        }
     }
 }
