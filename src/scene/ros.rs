@@ -67,22 +67,28 @@ fn token(bytes: &[u8], mut i: usize) -> Option<(&[u8], usize)> {
     (i > start).then(|| (&bytes[start..i], i))
 }
 
-fn header_number(bytes: &[u8], i: usize, name: &str) -> Result<(usize, usize), Error> {
+/// A header number no larger than `max` (checked before anything is multiplied by it).
+fn header_number(bytes: &[u8], i: usize, name: &str, max: u64) -> Result<(usize, usize), Error> {
     let (t, next) =
         token(bytes, i).ok_or_else(|| bad("pgm", format!("the header ends before its {name}")))?;
+    let shown = || String::from_utf8_lossy(&t[..t.len().min(24)]).into_owned();
     let n = std::str::from_utf8(t)
         .ok()
-        .and_then(|s| s.parse::<usize>().ok())
+        .filter(|s| s.bytes().all(|c| c.is_ascii_digit()))
+        .and_then(|s| s.parse::<u64>().ok().or(Some(u64::MAX)))
         .ok_or_else(|| {
             bad(
                 "pgm",
-                format!(
-                    "{name} must be a whole number, not {:?}",
-                    String::from_utf8_lossy(t)
-                ),
+                format!("{name} must be a whole number, not {:?}", shown()),
             )
         })?;
-    Ok((n, next))
+    if n > max {
+        return Err(bad(
+            "pgm",
+            format!("{name} {} is above the largest, {max}", shown()),
+        ));
+    }
+    Ok((n as usize, next))
 }
 
 /// Read a P5 or P2 PGM (8- or 16-bit).
@@ -90,9 +96,15 @@ pub fn parse_pgm(bytes: &[u8]) -> Result<Pgm, Error> {
     let magic = bytes
         .get(..2)
         .ok_or_else(|| bad("pgm", "the file is empty"))?;
+    // The magic number is exactly two bytes: `P52` is not `P5` and a width of 2.
+    let ends_token = |i: usize| {
+        bytes
+            .get(i)
+            .is_none_or(|&c| c.is_ascii_whitespace() || c == b'#')
+    };
     let binary = match magic {
-        b"P5" => true,
-        b"P2" => false,
+        b"P5" if ends_token(2) => true,
+        b"P2" if ends_token(2) => false,
         _ => {
             return Err(bad(
                 "pgm",
@@ -100,20 +112,26 @@ pub fn parse_pgm(bytes: &[u8]) -> Result<Pgm, Error> {
             ))
         }
     };
-    let (width, i) = header_number(bytes, 2, "width")?;
-    let (height, i) = header_number(bytes, i, "height")?;
-    let (maxval, i) = header_number(bytes, i, "maxval")?;
-    if !(1..=65535).contains(&maxval) {
-        return Err(bad(
-            "pgm",
-            format!("maxval must be from 1 to 65535, not {maxval}"),
-        ));
+    // Sides beyond u32 cannot even be named in the size error; larger ones fail check_size.
+    let (width, i) = header_number(bytes, 2, "width", u32::MAX as u64)?;
+    let (height, i) = header_number(bytes, i, "height", u32::MAX as u64)?;
+    let (maxval, i) = header_number(bytes, i, "maxval", 65535)?;
+    if maxval == 0 {
+        return Err(bad("pgm", "maxval must be from 1 to 65535, not 0"));
     }
     check_size(width, height)?;
     let n = width * height;
     let mut values = Vec::with_capacity(n);
     if binary {
-        // Exactly one whitespace byte ends the header.
+        // Exactly one whitespace byte ends the header; a comment right after maxval ends
+        // with its newline, which is that byte (Netpbm: "#" through the next CR or LF,
+        // before the whitespace that delimits the raster, is a comment).
+        let mut i = i;
+        if bytes.get(i) == Some(&b'#') {
+            while i < bytes.len() && bytes[i] != b'\n' && bytes[i] != b'\r' {
+                i += 1;
+            }
+        }
         let data = bytes.get(i + 1..).unwrap_or(&[]);
         let size = if maxval > 255 { 2 } else { 1 };
         if data.len() < n * size {
@@ -213,25 +231,88 @@ fn yaml_number(key: &str, v: &str) -> Result<f64, Error> {
         })
 }
 
-/// Parse map_server's flat YAML (`key: value` lines, `origin` as `[x, y, θ]`).
-pub fn parse_yaml(text: &str) -> Result<MapYaml, Error> {
-    let (mut image, mut resolution, mut origin) = (None, None, None);
-    let (mut negate, mut occ, mut free, mut mode) = (false, None, None, MapMode::Trinary);
+/// A line without its comment: YAML's `#` starts one only at the line's start or after
+/// white space, outside quotes (`image: map#1.pgm` names `map#1.pgm`).
+fn strip_comment(line: &str) -> &str {
+    let mut quote = None;
+    let mut prev = ' ';
+    for (k, c) in line.char_indices() {
+        match quote {
+            Some(q) if c == q => quote = None,
+            Some(_) => {}
+            None if c == '"' || c == '\'' => quote = Some(c),
+            None if c == '#' && prev.is_whitespace() => return &line[..k],
+            None => {}
+        }
+        prev = c;
+    }
+    line
+}
+
+/// A scalar without its quotes (one matching pair, as YAML writes `"a b.pgm"`).
+fn unquote(v: &str) -> &str {
+    for q in ['"', '\''] {
+        if let Some(inner) = v.strip_prefix(q).and_then(|v| v.strip_suffix(q)) {
+            return inner;
+        }
+    }
+    v
+}
+
+/// map_server's YAML as `(key, value)` pairs: the byte-order mark, comments and quotes
+/// removed, and a block list (`origin:` then `- x` lines) given in its flow form
+/// `[x, y, yaw]`, as map_server's YAML reader takes either.
+fn yaml_entries(text: &str) -> Result<Vec<(&str, String)>, Error> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let mut out: Vec<(&str, String)> = Vec::new();
+    // The items of the block list under the last key, while its `- x` lines are read.
+    let mut block: Option<Vec<&str>> = None;
+    let end_block = |block: Option<Vec<&str>>, out: &mut Vec<(&str, String)>| {
+        if let (Some(items), Some(last)) = (block, out.last_mut()) {
+            if !items.is_empty() {
+                last.1 = format!("[{}]", items.join(", "));
+            }
+        }
+    };
     for (n, raw) in text.lines().enumerate() {
-        let line = raw.split('#').next().unwrap_or("").trim();
-        if line.is_empty() || line == "---" {
+        let line = strip_comment(raw).trim();
+        if line.is_empty() || line == "---" || line == "..." {
             continue;
         }
+        let item = line
+            .strip_prefix('-')
+            .filter(|r| r.is_empty() || r.starts_with(' '));
+        if let (Some(items), Some(item)) = (block.as_mut(), item) {
+            items.push(unquote(item.trim()));
+            continue;
+        }
+        end_block(block.take(), &mut out);
         let (key, value) = line.split_once(':').ok_or_else(|| {
             bad(
                 format!("yaml: line {}", n + 1),
-                format!("expected `key: value`, not {line:?}"),
+                format!("expected `key: value`, not {:?}", clip(line)),
             )
         })?;
-        let (key, value) = (
-            key.trim(),
-            value.trim().trim_matches(|c| c == '"' || c == '\''),
-        );
+        let value = value.trim();
+        if value.is_empty() {
+            block = Some(Vec::new());
+        }
+        out.push((unquote(key.trim()), unquote(value).to_string()));
+    }
+    end_block(block, &mut out);
+    Ok(out)
+}
+
+fn clip(s: &str) -> String {
+    s.chars().take(40).collect()
+}
+
+/// Parse map_server's YAML: `key: value` lines, `origin` as `[x, y, θ]` or as a block list.
+pub fn parse_yaml(text: &str) -> Result<MapYaml, Error> {
+    let (mut image, mut resolution, mut origin) = (None, None, None);
+    let (mut negate, mut occ, mut free, mut mode) = (false, None, None, MapMode::Trinary);
+    for (key, value) in yaml_entries(text)? {
+        let value = value.as_str();
         match key {
             "image" => image = Some(value.to_string()),
             "resolution" => {
@@ -408,6 +489,65 @@ mod tests {
             assert_eq!(what(e), "pgm");
         }
         assert_eq!(parse_pgm(b"P5 0 2 255\n"), Err(Error::EmptyImage));
+    }
+
+    #[test]
+    fn netpbm_comments_anywhere_and_exact_magic() {
+        // A comment right after maxval ends with the newline that ends the header.
+        let all_free = parse_pgm(b"P5 2 2 255#made by hand\n\xfe\xfe\xfe\xfe").unwrap();
+        assert_eq!(all_free.values, vec![254; 4]);
+        let crlf = parse_pgm(b"P5#a\r2#b\n2 # c\n255#d\r\xfe\xfe\xfe\x00").unwrap();
+        assert_eq!(crlf.values, vec![254, 254, 254, 0]);
+        // White space after maxval is the one delimiter: the raster begins at the `#`.
+        assert_eq!(
+            parse_pgm(b"P5 1 1 255 #").unwrap().values,
+            vec![b'#' as u16]
+        );
+        assert_eq!(parse_pgm(b"P2#x\n1 1 9 3").unwrap().values, vec![3]);
+        for bad_magic in [
+            &b"P52 2 255\n\x00\x00"[..],
+            b"P5x 1 1 255\n\x00",
+            b"P22 1 9 3",
+        ] {
+            let e = parse_pgm(bad_magic).unwrap_err();
+            assert!(e.to_string().contains("not a greyscale PGM"), "{e}");
+        }
+        // Header numbers past any image are refused naming the field, not multiplied.
+        for (bytes, needle) in [
+            (&b"P5 99999999999999999999999 2 255\n"[..], "width"),
+            (b"P5 2 4294967296 255\n", "height"),
+            (b"P5 2 2 65536\n", "maxval"),
+            (b"P5 2 +2 255\n", "height must be a whole number"),
+        ] {
+            let e = parse_pgm(bytes).unwrap_err();
+            assert!(e.to_string().contains(needle), "{e} should say {needle}");
+        }
+        assert!(matches!(
+            parse_pgm(b"P5 4097 4097 255\n"),
+            Err(Error::ImageTooLarge {
+                width: 4097,
+                height: 4097
+            })
+        ));
+    }
+
+    #[test]
+    fn yaml_as_map_server_reads_it() {
+        let bom = format!("\u{feff}{YAML}");
+        assert_eq!(parse_yaml(&bom).unwrap(), parse_yaml(YAML).unwrap());
+        let block = YAML.replace(
+            "origin: [-10.0, -10.0, 0.0]\n",
+            "origin:\n- -10.0\n  - -10.0 # y\n-   0.0\n",
+        );
+        assert_eq!(parse_yaml(&block).unwrap(), parse_yaml(YAML).unwrap());
+        let hash = YAML.replace("image: room.pgm", "image: map#1.pgm  # the map");
+        assert_eq!(parse_yaml(&hash).unwrap().image, "map#1.pgm");
+        let quoted = YAML.replace("image: room.pgm", "image: 'a # b.pgm' #c");
+        assert_eq!(parse_yaml(&quoted).unwrap().image, "a # b.pgm");
+        let short = YAML.replace("[-10.0, -10.0, 0.0]", "\n- 1\n- 2");
+        assert_eq!(what(parse_yaml(&short).unwrap_err()), "yaml: origin");
+        let empty = YAML.replace("origin: [-10.0, -10.0, 0.0]", "origin:");
+        assert_eq!(what(parse_yaml(&empty).unwrap_err()), "yaml: origin");
     }
 
     #[test]
