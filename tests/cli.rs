@@ -387,3 +387,75 @@ fn hostile_headers_are_refused_in_one_line_not_a_panic() {
         assert!(!err.contains("map: map:"), "{err}");
     }
 }
+
+/// Maps open by their content from standard input or a file without an extension, and
+/// their YAML as map_server reads it: a byte-order mark, a block-style `origin:` list, a
+/// `#` inside a file name (issue 28 item 5).
+#[test]
+fn maps_open_by_content_from_stdin_and_without_an_extension() {
+    // A 4×3 room: walls around one free row of two pixels.
+    let mut pgm = b"P5 4 3 255\n".to_vec();
+    pgm.extend([0, 0, 0, 0, 0, 254, 254, 0, 0, 0, 0, 0]);
+    let d = dir().join("maps-by-content");
+    std::fs::create_dir_all(&d).unwrap();
+    std::fs::write(d.join("map#1.pgm"), &pgm).unwrap();
+    let file = |name: &str, bytes: &[u8]| {
+        let p = d.join(name);
+        std::fs::write(&p, bytes).unwrap();
+        p.to_string_lossy().into_owned()
+    };
+    let yaml = "image: map#1.pgm # the room\nresolution: 0.05\norigin: [1.0, 2.0, 0.0]\n\
+                negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    let (code, by_name, err) = run(&["scene", &file("room.yaml", yaml.as_bytes())]);
+    assert_eq!(code, 0, "{err}");
+    assert!(by_name.contains("\"origin\":[1.0,2.0,0.0]"), "{by_name}");
+    let block = yaml.replace("[1.0, 2.0, 0.0]", "\n- 1.0\n- 2.0\n- 0.0");
+    let bom = format!("\u{feff}{block}");
+    for f in [
+        file("block.yaml", block.as_bytes()),
+        file("bom.yaml", bom.as_bytes()),
+        file("yaml-no-extension", bom.as_bytes()),
+    ] {
+        let (code, out, err) = run(&["scene", &f]);
+        assert_eq!((code, &out), (0, &by_name), "{f}: {err}");
+    }
+    let (code, out, err) = run(&["scene", &file("pgm-no-extension", &pgm)]);
+    assert_eq!(code, 0, "{err}");
+    let (code, stdin, _) = run_in(&["scene", "-"], &pgm);
+    assert_eq!((code, String::from_utf8(stdin).unwrap()), (0, out.clone()));
+    assert!(
+        out.contains("\"bounded\":true") && !out.contains("origin"),
+        "{out}"
+    );
+
+    let grid = b"type octile\nheight 2\nwidth 3\nmap\n...\n.@.\n";
+    let (code, by_name, _) = run(&["scene", &file("g.map", grid)]);
+    assert_eq!(code, 0);
+    let (code, stdin, err) = run_in(&["scene", "-"], grid);
+    assert_eq!(
+        (code, String::from_utf8(stdin).unwrap()),
+        (0, by_name.clone()),
+        "{err}"
+    );
+    let (code, _, err) = run(&["plan", &file("grid", grid)]);
+    assert_eq!(code, 2);
+    assert!(
+        one_line_error(&err) && err.contains("is a Moving AI map, not a scene"),
+        "{err}"
+    );
+
+    // A comment right after maxval (repro pgm_comment_after_maxval.pgm): all free.
+    let (code, out, err) = run_in(
+        &["scene", "-"],
+        b"P5 2 2 255#made by hand\n\xfe\xfe\xfe\xfe",
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(String::from_utf8(out).unwrap().contains("\"obstacles\":[]"));
+    let (code, _, err) = run_in(&["scene", "-"], b"P52 2 255\n\xfe\xfe\xfe\xfe");
+    assert_eq!(code, 2);
+    assert!(one_line_error(&err), "{err}");
+    // A scene JSON passes through `scene` with new ends.
+    let (code, out, err) = run(&["scene", FIGURE9, "--start", "1,1"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("\"start\":[1,1]"), "{out}");
+}

@@ -19,6 +19,8 @@ use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
 
 #[path = "turnpath/draw.rs"]
 mod draw;
+#[path = "turnpath/input.rs"]
+mod input;
 #[path = "turnpath/picture.rs"]
 mod picture;
 
@@ -70,7 +72,8 @@ Examples:
 
 An SVG's polygons, closed polylines, rects and straight-segment paths become obstacles, with
 their transforms applied; curves are refused, naming the element. --start/--goal override
-the drawing's.
+the drawing's. Maps (map_server YAML + PGM, a PGM alone, Moving AI .map) open by extension,
+or by content from - or a file without one (P5/P2, type octile, a YAML's image: line).
 
 Exit status: 0 an answer, 1 a failure while running, 2 bad usage or bad input.")]
     Scene(SceneCmd),
@@ -155,7 +158,8 @@ struct DetectCmd {
 
 #[derive(Args)]
 struct SceneCmd {
-    /// The picture or SVG drawing, or - for standard input.
+    /// The picture, SVG drawing, ROS map (YAML or PGM), Moving AI map or scene JSON, or -
+    /// for standard input; read by its extension, else by its first bytes.
     input: String,
     /// Start point x,y (pixels; required for a picture).
     #[arg(long, value_name = "x,y", allow_hyphen_values = true, value_parser = parse_point)]
@@ -336,8 +340,8 @@ fn write_file(path: &str, bytes: &[u8]) -> Result<(), Failure> {
     std::fs::write(path, bytes).map_err(|e| Failure::Run(format!("cannot write {path}: {e}")))
 }
 
-fn text_of(bytes: Vec<u8>, name: &str) -> Result<String, Failure> {
-    String::from_utf8(bytes).map_err(|_| input(format!("{name} is not UTF-8 text")))
+fn text_of<'a>(bytes: &'a [u8], name: &str) -> Result<&'a str, Failure> {
+    std::str::from_utf8(bytes).map_err(|_| input(format!("{name} is not UTF-8 text")))
 }
 
 fn display_name(path: &str) -> &str {
@@ -346,13 +350,6 @@ fn display_name(path: &str) -> &str {
     } else {
         path
     }
-}
-
-/// An SVG drawing rather than JSON or a picture: it starts with `<` (after a BOM and
-/// white space); pictures start with binary magic numbers, JSON with `{`.
-fn looks_like_svg(bytes: &[u8]) -> bool {
-    let b = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
-    b.iter().find(|c| !c.is_ascii_whitespace()) == Some(&b'<')
 }
 
 // ---- vision: detect and scene ---------------------------------------------------------
@@ -465,28 +462,31 @@ fn parse_point(v: &str) -> Result<[f64; 2], String> {
     }
 }
 
-/// A ROS map (`.yaml` naming its PGM, or a `.pgm` alone) or a Moving AI `.map` grid as
-/// scene JSON, or `None` when `path` is neither.
+/// A ROS map (a YAML naming its PGM, or a PGM alone) or a Moving AI grid (`bytes`, of
+/// `kind`) as scene JSON, or `None` when it is neither.
 fn map_scene(
     c: &SceneCmd,
     opts: &turnpath::detect::DetectOptions,
+    bytes: &[u8],
+    kind: input::Kind,
 ) -> Result<Option<String>, Failure> {
+    use input::Kind;
     use turnpath::scene::{movingai, ros};
-    let lower = c.input.to_ascii_lowercase();
     let bad = |e: turnpath::Error| input(e.to_string());
-    let map = if lower.ends_with(".yaml") || lower.ends_with(".yml") {
-        let yaml = ros::parse_yaml(&text_of(read_bytes(&c.input)?, &c.input)?).map_err(bad)?;
+    let name = display_name(&c.input);
+    let map = if kind == Kind::Yaml {
+        let yaml = ros::parse_yaml(text_of(bytes, name)?).map_err(bad)?;
         let dir = std::path::Path::new(&c.input)
             .parent()
             .unwrap_or(std::path::Path::new(""));
         let pgm = dir.join(&yaml.image);
         let pgm = read_bytes(&pgm.to_string_lossy())?;
         ros::ros_map(&ros::parse_pgm(&pgm).map_err(bad)?, Some(&yaml)).map_err(bad)?
-    } else if lower.ends_with(".pgm") {
-        ros::ros_map(&ros::parse_pgm(&read_bytes(&c.input)?).map_err(bad)?, None).map_err(bad)?
-    } else if lower.ends_with(".map") {
-        let text = text_of(read_bytes(&c.input)?, &c.input)?;
-        movingai::parse_movingai(&text, c.cell.max(1)).map_err(bad)?
+    } else if kind == Kind::Pgm {
+        ros::ros_map(&ros::parse_pgm(bytes).map_err(bad)?, None).map_err(bad)?
+    } else if kind == Kind::MovingAi {
+        let text = text_of(bytes, name)?;
+        movingai::parse_movingai(text, c.cell.max(1)).map_err(bad)?
     } else {
         return Ok(None);
     };
@@ -504,13 +504,19 @@ fn map_scene(
 
 fn cmd_scene(c: SceneCmd) -> Result<Output, Failure> {
     let opts = c.settings.options()?;
-    if let Some(json) = map_scene(&c, &opts)? {
+    let bytes = read_bytes(&c.input)?;
+    let kind = input::kind_of(&c.input, &bytes);
+    if let Some(json) = map_scene(&c, &opts, &bytes, kind)? {
         return Ok(Output::Line(json));
     }
-    let bytes = read_bytes(&c.input)?;
-    if looks_like_svg(&bytes) {
-        let mut scene = turnpath::scene::svg::import_svg(&text_of(bytes, display_name(&c.input))?)
-            .map_err(|e| input(e.to_string()))?;
+    if matches!(kind, input::Kind::Svg | input::Kind::Json) {
+        let text = text_of(&bytes, display_name(&c.input))?;
+        let mut scene = if kind == input::Kind::Svg {
+            turnpath::scene::svg::import_svg(text)
+        } else {
+            Scene::from_json(text)
+        }
+        .map_err(|e| input(e.to_string()))?;
         if let Some([x, y]) = c.start {
             scene.start = turnpath::geom::pt(x, y);
         }
@@ -559,12 +565,22 @@ fn scene_json(found: &Detection, start: [f64; 2], goal: [f64; 2]) -> String {
 fn cmd_plan(c: PlanCmd) -> Result<Output, Failure> {
     let name = display_name(&c.scene).to_string();
     let bytes = read_bytes(&c.scene)?;
-    let svg_input = looks_like_svg(&bytes);
-    let text = text_of(bytes, &name)?;
-    let mut scene = if svg_input {
-        turnpath::scene::svg::import_svg(&text)
+    let kind = input::kind_of(&c.scene, &bytes);
+    if !matches!(
+        kind,
+        input::Kind::Svg | input::Kind::Json | input::Kind::Unknown
+    ) {
+        return Err(input(format!(
+            "{name} is {}, not a scene: make one first (turnpath scene {} … | turnpath plan -)",
+            kind.name(),
+            c.scene
+        )));
+    }
+    let text = text_of(&bytes, &name)?;
+    let mut scene = if kind == input::Kind::Svg {
+        turnpath::scene::svg::import_svg(text)
     } else {
-        Scene::from_json(&text)
+        Scene::from_json(text)
     }
     .map_err(|e| input(e.to_string()))?;
     if let Some(v) = c.visibility {
