@@ -189,3 +189,28 @@ mod cli {
         std::fs::remove_dir_all(&dir).ok();
     }
 }
+
+/// SVG number syntax in lengths (repros svg_exponent_length.svg, svg_exponent_root_size.svg):
+/// `1.5e1` was refused and a root `width="2e1"` ignored.
+#[test]
+fn lengths_and_the_root_size_in_svg_number_syntax() {
+    let s = import_svg(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="2e1" height="2e1">
+  <rect x="1.5e1" y="5" width="2" height="2"/></svg>"#,
+    )
+    .unwrap();
+    assert_eq!((s.width, s.height), (20.0, 20.0));
+    assert!(close(
+        &s.obstacles[0],
+        &poly(&[(15.0, 5.0), (17.0, 5.0), (17.0, 7.0), (15.0, 7.0)])
+    ));
+    let s = import_svg(
+        r#"<svg width="2e1" height="2E+1px"><rect x="1" y="1" width="2" height="2"/></svg>"#,
+    )
+    .unwrap();
+    assert_eq!((s.width, s.height), (20.0, 20.0));
+    assert!(
+        svg_error(r#"<svg viewBox="0 0 9 9"><rect width="1em" height="2"/></svg>"#)
+            .contains("width=\"1em\" is not a length")
+    );
+}

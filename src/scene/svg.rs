@@ -318,25 +318,19 @@ fn path_subpaths(d: &str, el: &str) -> Result<Vec<Outline>, Error> {
     Ok(subs)
 }
 
-/// A length attribute: a number, perhaps in px, mm, cm, in, pt or pc (as px at 96 dpi).
+/// A length attribute: a number in SVG's syntax (`1.5e1`), perhaps in px, mm, cm, in, pt
+/// or pc (as px at 96 dpi).
 fn length(v: &str) -> Option<f64> {
     let v = v.trim();
-    let (num, unit) = v.split_at(
-        v.find(|c: char| c.is_ascii_alphabetic() || c == '%')
-            .unwrap_or(v.len()),
-    );
-    let f = match unit.trim() {
+    // The number first, so that an exponent's `e` is not taken for a unit's first letter.
+    let (n, k) = number_prefix(v)?;
+    let f = match v[k..].trim() {
         "" | "px" => 1.0,
         "mm" => 96.0 / 25.4,
         "cm" => 96.0 / 2.54,
         "in" => 96.0,
         "pt" => 96.0 / 72.0,
         "pc" => 16.0,
-        _ => return None,
-    };
-    let num = num.trim();
-    let n = match number_prefix(num) {
-        Some((n, k)) if k == num.len() => n,
         _ => return None,
     };
     Some(n * f)
@@ -590,6 +584,29 @@ mod tests {
             vec![10.0, -5.5, 0.5, 100.0]
         );
         assert!(numbers("1 x", "t", "x").is_err());
+    }
+
+    #[test]
+    fn lengths_in_svg_number_syntax() {
+        for (v, want) in [
+            ("1.5e1", Some(15.0)),
+            ("2e1", Some(20.0)),
+            (" 1E-1px ", Some(0.1)),
+            ("+.5e+1", Some(5.0)),
+            ("1in", Some(96.0)),
+            ("2.54cm", Some(96.0)),
+            ("1e", None),
+            ("1em", None),
+            ("10%", None),
+            ("e1", None),
+            ("1 2", None),
+        ] {
+            let got = length(v);
+            match (got, want) {
+                (Some(g), Some(w)) => assert!((g - w).abs() < 1e-12, "{v}: {g}"),
+                _ => assert_eq!(got, want, "{v}"),
+            }
+        }
     }
 
     #[test]
