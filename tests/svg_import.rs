@@ -31,12 +31,14 @@ fn an_inkscape_drawing_opens_as_a_map() {
     assert_eq!((s.width, s.height), (200.0, 120.0));
     assert_eq!((s.start, s.goal), (pt(5.0, 60.0), pt(195.0, 60.0)));
     let want = [
-        poly(&[(30.0, 40.0), (70.0, 40.0), (70.0, 60.0), (30.0, 60.0)]), // rect
+        poly(&[(30.0, 40.0), (70.0, 40.0), (70.0, 60.0), (30.0, 60.0)]), // rect, no stroke
         poly(&[(100.0, 10.0), (130.0, 10.0), (130.0, 40.0), (100.0, 40.0)]), // relative path
         poly(&[(160.0, 80.0), (160.0, 100.0), (140.0, 100.0)]),          // rotate(90 150 90)
         poly(&[(20.0, 95.0), (60.0, 95.0), (60.0, 105.0)]),              // matrix(), subpath 1
         poly(&[(70.0, 95.0), (80.0, 95.0), (80.0, 105.0)]),              // subpath 2
         poly(&[(170.0, 10.0), (190.0, 10.0), (190.0, 30.0), (170.0, 10.0)]), // closed polyline
+        // The unfilled floor line's stroke (black, SVG's initial width 1): a wall.
+        poly(&[(0.0, 115.5), (200.0, 115.5), (200.0, 114.5), (0.0, 114.5)]),
     ];
     assert_eq!(s.obstacles.len(), want.len(), "{:?}", s.obstacles);
     for (i, w) in want.iter().enumerate() {
@@ -46,7 +48,7 @@ fn an_inkscape_drawing_opens_as_a_map() {
             s.obstacles[i]
         );
     }
-    // Defs, the hidden rect, the unfilled floor line and the text are not obstacles.
+    // Defs, the hidden rect and the text are not obstacles.
     let p = plan(&s);
     assert!(p.reachable, "{:?}", p.reason);
     // The straight line y = 60 runs along the desk's lower edge, which a path may use.
@@ -64,13 +66,30 @@ fn a_draw_io_export_opens_as_a_map() {
     assert_eq!((s.width, s.height), (321.0, 201.0));
     assert_eq!(
         s.obstacles.len(),
-        2,
-        "the box and the arrow head; the connector line is skipped"
+        3,
+        "the box, the connector (a stroke 1 wide) and the arrow head: {:?}",
+        s.obstacles
     );
-    assert!(close(
-        &s.obstacles[0],
-        &poly(&[(0.5, 0.5), (120.5, 0.5), (120.5, 60.5), (0.5, 60.5)])
-    ));
+    // The box's fill with its stroke: grown by half the stroke's width (1).
+    assert!(
+        close(
+            &s.obstacles[0],
+            &poly(&[(0.0, 0.0), (121.0, 0.0), (121.0, 61.0), (0.0, 61.0)])
+        ),
+        "{:?}",
+        s.obstacles[0]
+    );
+    assert!(
+        close(
+            &s.obstacles[1],
+            &poly(&[(120.5, 30.0), (194.13, 30.0), (194.13, 31.0), (120.5, 31.0)])
+        ) || close(
+            &s.obstacles[1],
+            &poly(&[(120.5, 31.0), (194.13, 31.0), (194.13, 30.0), (120.5, 30.0)])
+        ),
+        "{:?}",
+        s.obstacles[1]
+    );
     // No start/goal elements: the map's corners.
     assert_eq!((s.start, s.goal), (pt(0.0, 0.0), pt(321.0, 201.0)));
 }
@@ -169,7 +188,11 @@ mod cli {
         let (code, out, _) = run(&["scene", MAP, "--goal", "195,110"]);
         assert_eq!(code, 0);
         let s = turnpath::scene::Scene::from_json(&out).unwrap();
-        assert_eq!(s.obstacles.len(), 6);
+        assert_eq!(
+            s.obstacles.len(),
+            7,
+            "six shapes and the floor line's stroke"
+        );
         assert_eq!(s.goal, turnpath::geom::pt(195.0, 110.0));
         let dir = std::env::temp_dir().join(format!("turnpath-svg-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
@@ -213,4 +236,90 @@ fn lengths_and_the_root_size_in_svg_number_syntax() {
         svg_error(r#"<svg viewBox="0 0 9 9"><rect width="1em" height="2"/></svg>"#)
             .contains("width=\"1em\" is not a length")
     );
+}
+
+/// One paint rule (issue 27 item 7): what SVG paints darker than the page blocks — fills by
+/// their fill rule, strokes as walls of their width, outlines as their stroke; a light first
+/// shape covering the map is the page. Repros svg_donut_path.svg, svg_stroke_walls.svg,
+/// svg_outline_rect.svg.
+#[test]
+fn what_svg_paints_darker_than_the_page_blocks() {
+    let ends =
+        r#"<circle id="start" cx="6" cy="6" r="0.5"/><circle id="goal" cx="14" cy="14" r="0.5"/>"#;
+    // A donut path: the inner subpath runs the other way, so SVG leaves it unfilled.
+    let donut = format!(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 20 20">
+  <path d="M2 2 H18 V18 H2 Z M4 4 V16 H16 V4 Z" fill="black"/>{ends}</svg>"#
+    );
+    let s = import_svg(&donut).unwrap();
+    assert_eq!((s.obstacles.len(), s.holes_of(0).len()), (1, 1));
+    let p = plan(&s);
+    assert!(p.reachable, "{:?}", p.reason);
+    assert!((p.length - 128f64.sqrt()).abs() < 1e-9, "{}", p.length);
+    // The same subpaths in one direction: nonzero fills the inside, evenodd does not.
+    let same = donut.replace("M4 4 V16 H16 V4 Z", "M4 4 H16 V16 H4 Z");
+    assert!(import_svg(&same).unwrap().holes.is_empty());
+    let evenodd = same.replace("fill=\"black\"", "fill=\"black\" fill-rule=\"evenodd\"");
+    assert_eq!(import_svg(&evenodd).unwrap().holes_of(0).len(), 1);
+
+    // Walls drawn as strokes: a line and an unfilled path, 2 wide.
+    let walls = r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 20 20">
+  <line x1="10" y1="0" x2="10" y2="20" stroke="black" stroke-width="2"/>
+  <path d="M 5 0 V 20" fill="none" stroke="black" stroke-width="2"/>
+  <circle id="start" cx="2" cy="10" r="0.5"/><circle id="goal" cx="18" cy="10" r="0.5"/></svg>"#;
+    let s = import_svg(walls).unwrap();
+    assert_eq!(s.obstacles.len(), 2, "{:?}", s.obstacles);
+    for (o, x) in s.obstacles.iter().zip([9.0, 4.0]) {
+        let xs: Vec<f64> = o.iter().map(|p| p.x).collect();
+        let ys: Vec<f64> = o.iter().map(|p| p.y).collect();
+        assert_eq!(xs.iter().cloned().fold(f64::MAX, f64::min), x, "{o:?}");
+        assert_eq!(
+            xs.iter().cloned().fold(f64::MIN, f64::max),
+            x + 2.0,
+            "{o:?}"
+        );
+        assert_eq!(ys.iter().cloned().fold(f64::MIN, f64::max), 20.0, "{o:?}");
+    }
+    let p = plan(&s);
+    assert!(!p.reachable || p.length > 16.0 + 1.0, "{}", p.length);
+    // An outline-only rect: its stroke is the wall, its inside free (and walled in).
+    let outline = r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 20 20">
+  <rect x="5" y="5" width="10" height="10" fill="none" stroke="black"/>
+  <circle id="start" cx="10" cy="10" r="0.5"/><circle id="goal" cx="18" cy="18" r="0.5"/></svg>"#;
+    let s = import_svg(outline).unwrap();
+    assert_eq!((s.obstacles.len(), s.holes_of(0).len()), (1, 1));
+    let bbox = |r: &[Point]| {
+        let xs = r.iter().map(|p| p.x);
+        (
+            xs.clone().fold(f64::MAX, f64::min),
+            xs.fold(f64::MIN, f64::max),
+        )
+    };
+    assert_eq!(bbox(&s.obstacles[0]), (4.5, 15.5));
+    assert_eq!(bbox(&s.holes_of(0)[0]), (5.5, 14.5));
+    let p = plan(&s);
+    assert!(!p.reachable, "walled in");
+    assert!(!p.reason.unwrap_or_default().contains("inside"));
+
+    // A white background first (Inkscape, draw.io) is the page; a light shape on it paints
+    // nothing darker; a dark full-size rect first is an obstacle.
+    for (first, n) in [
+        (r##"<rect width="100%" height="100%" fill="#ffffff"/>"##, 1),
+        (
+            r#"<rect x="-5" y="-5" width="30" height="30" style="fill:white;stroke:none"/>"#,
+            1,
+        ),
+        (r##"<rect width="20" height="20" fill="#333"/>"##, 2),
+    ] {
+        let svg = format!(
+            r#"<svg viewBox="0 0 20 20">{first}<rect x="1" y="1" width="2" height="2" fill="white"/>
+            <rect x="8" y="8" width="2" height="2" fill="grey"/></svg>"#
+        );
+        let s = import_svg(&svg).unwrap();
+        assert_eq!(s.obstacles.len(), n, "{first}: {:?}", s.obstacles);
+    }
+    // On a dark page, a darker shape blocks and a lighter one does not.
+    let dark = r##"<svg viewBox="0 0 20 20"><rect width="20" height="20" fill="#999"/>
+      <rect x="1" y="1" width="2" height="2" fill="#ccc"/><rect x="8" y="8" width="2" height="2"/></svg>"##;
+    assert_eq!(import_svg(dark).unwrap().obstacles.len(), 1);
 }

@@ -1,15 +1,27 @@
 //! SVG drawings as scenes: what a teacher draws in Inkscape or draw.io becomes the map.
 //!
-//! Obstacles: `polygon`, `polyline`, `rect` and `path` with straight segments (absolute and
-//! relative `M L H V Z`), each with the `transform`s of the element and of its groups
-//! (`matrix`, `translate`, `scale`, `rotate`, `skewX`, `skewY`) applied. Each subpath of a
-//! path is one obstacle. A shape that is not closed (no `Z`, last point ≠ first) is an
-//! obstacle when it is filled, as SVG fills it closed, and a line, which is skipped, when its
-//! fill is `none`; `line` and `text` are skipped too. Curves (`C S Q T A`, `circle`,
-//! `ellipse`, rounded `rect`s) and clones (`use`) are refused with a message naming the
-//! element, so nothing is silently lost. Hidden elements (`display:none`) and everything in
-//! `defs`, `clipPath`, `mask`, `marker`, `pattern`, `symbol`, `metadata` and editor
-//! namespaces are ignored.
+//! Shapes: `polygon`, `polyline`, `rect`, `line` and `path` with straight segments
+//! (absolute and relative `M L H V Z`), each with the `transform`s of the element and of
+//! its groups (`matrix`, `translate`, `scale`, `rotate`, `skewX`, `skewY`) applied. Curves
+//! (`C S Q T A`, `circle`, `ellipse`, rounded `rect`s) and clones (`use`) are refused with a
+//! message naming the element, so nothing is silently lost. Hidden elements
+//! (`display:none`, opacity 0) and everything in `defs`, `clipPath`, `mask`, `marker`,
+//! `pattern`, `symbol`, `metadata`, `text` and editor namespaces are ignored.
+//!
+//! **One paint rule**: what the drawing paints darker than the page blocks (paints by
+//! their grey level; gradients and unknown colours count as black).
+//! * A fill (SVG's initial fill is black; an open subpath is filled closed, a `line` never)
+//!   by its `fill-rule`: nested subpaths of one element give an obstacle with holes (a
+//!   donut's inner subpath is free) and islands; subpaths that touch or cross are filled
+//!   each whole.
+//! * A stroke (`stroke`, `stroke-width`, joins, miter limit and caps; dashes are read as
+//!   solid) is a wall of its width: an open line a polygon around it, a closed outline a
+//!   ring around its free inside (an obstacle with a hole), and a filled shape's stroke
+//!   grows its fill by half the width. A stroke that folds over itself comes as pieces.
+//! * The first shape painted, when it is a rectangle covering the map in a light paint
+//!   (grey level ≥ 0.5), is the page (Inkscape and draw.io put a white one first): not an
+//!   obstacle, and its grey level is the page's (white otherwise). Shapes as light as the
+//!   page or lighter paint nothing that blocks.
 //!
 //! Start and goal: the centre of the elements with `id="start"` and `id="goal"` (any
 //! shape; they are not obstacles), else the map's top-left and bottom-right corners.
@@ -32,7 +44,12 @@ use crate::geom::{pt, Point, Polygon};
 use crate::scene::{validate_obstacle, Scene, MAX_SCENE_VERTICES};
 use crate::Error;
 
+mod fill;
+mod paint;
+mod stroke;
 mod xml;
+use paint::{Paint, Style};
+use stroke::Region;
 use xml::*;
 
 /// A shape's points and whether it is closed.
@@ -340,7 +357,7 @@ fn length(v: &str) -> Option<f64> {
 #[derive(Clone, Copy)]
 struct Frame {
     m: Affine,
-    fill_none: bool,
+    style: Style,
     /// Inside `defs`, a hidden group or an editor's own element: nothing here is drawn.
     ignored: bool,
 }
@@ -371,10 +388,12 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
     }
     let tags = tags(text)?;
     let mut stack: Vec<Frame> = Vec::new();
-    let mut obstacles: Vec<Polygon> = Vec::new();
+    let mut obstacles = Painted::default();
     let (mut start, mut goal) = (None, None);
     let mut size: Option<(f64, f64)> = None;
-    let mut total = 0usize;
+    // The page's grey level, and whether a shape has been painted yet (the first, when
+    // it covers the map in a light paint, is the page).
+    let (mut page, mut painted_any) = (1.0, false);
     for tag in tags {
         let Some(tag) = tag else {
             stack.pop();
@@ -385,7 +404,7 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
         let local = tag.name.rsplit(':').next().unwrap_or(tag.name);
         let mut f = parent.unwrap_or(Frame {
             m: Affine::ID,
-            fill_none: false,
+            style: Style::INITIAL,
             ignored: false,
         });
         if parent.is_none() {
@@ -428,9 +447,7 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
         {
             f.ignored = true;
         }
-        if let Some(fill) = tag.property("fill") {
-            f.fill_none = fill == "none";
-        }
+        f.style = f.style.of(&tag, &el)?;
         if parent.is_some() {
             if let Some(t) = tag.get("transform") {
                 f.m = f.m.times(&parse_transform(t, &el)?);
@@ -449,7 +466,7 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
             continue;
         }
         let id = tag.get("id");
-        let shapes = shape(&tag, local, &el, id)?;
+        let shapes = shape(&tag, local, &el, id, size)?;
         let Some(shapes) = shapes else { continue };
         if let Some(which) = id.filter(|i| *i == "start" || *i == "goal") {
             let p = centre(&shapes, &f.m).ok_or_else(|| bad(&el, "has no points"))?;
@@ -460,26 +477,18 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
             }) = Some(p);
             continue;
         }
-        for (pts, closed) in shapes {
-            if !closed && f.fill_none {
-                continue; // an unfilled open shape is a line, not an obstacle
+        let paints = f.style.fill_blocks(2.0) || f.style.stroke_blocks(2.0);
+        if paints && !std::mem::replace(&mut painted_any, true) {
+            if let Some(grey) = page_paint(&shapes, local, &f, size) {
+                page = grey;
+                continue;
             }
-            let poly: Polygon = pts.iter().map(|p| f.m.apply(p.x, p.y)).collect();
-            validate_obstacle(&poly, obstacles.len()).map_err(|e| match e {
-                Error::BadScene { message, .. } => bad(&el, message),
-                other => other,
-            })?;
-            total += poly.len();
-            if total > MAX_SCENE_VERTICES {
-                return Err(bad(
-                    "",
-                    format!("more than {MAX_SCENE_VERTICES} vertices in all"),
-                ));
-            }
-            obstacles.push(poly);
+        }
+        for region in painted(&shapes, local == "line", &f.style, page, &el)? {
+            obstacles.push(region, &f.m, &el)?;
         }
     }
-    if size.is_none() && obstacles.is_empty() && (start.is_none() || goal.is_none()) {
+    if size.is_none() && obstacles.outer.is_empty() && (start.is_none() || goal.is_none()) {
         return Err(bad(
             "",
             "no obstacles and no size (viewBox or width/height)",
@@ -488,8 +497,9 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
     let provisional = Scene::new(
         start.unwrap_or(pt(0.0, 0.0)),
         goal.unwrap_or(pt(0.0, 0.0)),
-        obstacles,
-    );
+        obstacles.outer,
+    )
+    .with_holes(obstacles.holes);
     let (w, h) = size.unwrap_or_else(|| provisional.content_extent());
     let mut scene = provisional;
     scene.start = start.unwrap_or(pt(0.0, 0.0));
@@ -500,18 +510,134 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
     Ok(scene)
 }
 
+/// The obstacles so far: outer rings, their holes, and the vertex count.
+#[derive(Default)]
+struct Painted {
+    outer: Vec<Polygon>,
+    holes: Vec<Vec<Polygon>>,
+    total: usize,
+}
+
+impl Painted {
+    /// Add a region (in the element's coordinates) mapped by `m`, checked as the scene
+    /// checks it; errors name the element.
+    fn push(&mut self, (outer, holes): Region, m: &Affine, el: &str) -> Result<(), Error> {
+        let map = |r: &Polygon| -> Polygon { r.iter().map(|p| m.apply(p.x, p.y)).collect() };
+        let (outer, holes): (Polygon, Vec<Polygon>) =
+            (map(&outer), holes.iter().map(map).collect());
+        let named = |e: Error| match e {
+            Error::BadScene { message, .. } => bad(el, message),
+            other => other,
+        };
+        let i = self.outer.len();
+        validate_obstacle(&outer, i).map_err(named)?;
+        crate::scene::validate_holes(&outer, &holes, i).map_err(named)?;
+        self.total += outer.len() + holes.iter().map(Vec::len).sum::<usize>();
+        if self.total > MAX_SCENE_VERTICES {
+            return Err(bad(
+                "",
+                format!("more than {MAX_SCENE_VERTICES} vertices in all"),
+            ));
+        }
+        self.outer.push(outer);
+        self.holes.push(holes);
+        Ok(())
+    }
+}
+
+/// The paint rule: what an element paints darker than the page (grey level `page`), as
+/// regions in its own coordinates. The fill (of every outline, an open one closed as SVG
+/// fills it; never of a `line`) by the fill rule; the stroke as walls of its width; both
+/// together as the fill grown by half the stroke. An outline with no area is refused
+/// when only its fill would paint it (it would block nothing), as before.
+fn painted(
+    shapes: &[Outline],
+    is_line: bool,
+    s: &Style,
+    page: f64,
+    el: &str,
+) -> Result<Vec<Region>, Error> {
+    let (fills, strokes) = (s.fill_blocks(page) && !is_line, s.stroke_blocks(page));
+    let mut out = Vec::new();
+    if fills {
+        let rings: Vec<Polygon> = shapes
+            .iter()
+            .filter(|(pts, _)| !(strokes && crate::scene::validate::all_on_one_line(pts)))
+            .map(|(pts, _)| pts.clone())
+            .collect();
+        if let Some(r) = rings
+            .iter()
+            .find(|r| crate::scene::validate::all_on_one_line(r))
+        {
+            validate_obstacle(r, 0).map_err(|e| match e {
+                Error::BadScene { message, .. } => bad(el, message),
+                other => other,
+            })?;
+        }
+        let regions = fill::fill_regions(rings, s.evenodd);
+        if !strokes {
+            return Ok(regions);
+        }
+        // Fill and stroke as one region each: the fill's outline grown by half the width.
+        let grown: Option<Vec<Region>> = regions.iter().map(|r| stroke::grown(r, s)).collect();
+        if let Some(g) = grown {
+            return Ok(g);
+        }
+        out = regions;
+    }
+    if strokes {
+        for (pts, closed) in shapes {
+            out.extend(stroke::stroke_regions(pts, *closed, false, s));
+        }
+    }
+    Ok(out)
+}
+
+/// The grey level of the page when the first painted shape is it: a rectangle covering
+/// the map (`size`) filled in a light paint (Inkscape and draw.io put one first).
+fn page_paint(shapes: &[Outline], local: &str, f: &Frame, size: Option<(f64, f64)>) -> Option<f64> {
+    let (w, h) = size?;
+    let [_, b, c, ..] = f.m.0;
+    let Paint::Grey(grey) = f.style.fill else {
+        return None;
+    };
+    if local != "rect"
+        || b != 0.0
+        || c != 0.0
+        || grey < 0.5
+        || f.style.fill_opacity * f.style.opacity < 1.0
+    {
+        return None;
+    }
+    let pts: Vec<Point> = shapes[0].0.iter().map(|p| f.m.apply(p.x, p.y)).collect();
+    let bb = crate::geom::Bbox::of(&pts);
+    (bb.min_x <= 0.0 && bb.min_y <= 0.0 && bb.max_x >= w && bb.max_y >= h).then_some(grey)
+}
+
 /// An element's outlines in its own coordinates (`None`: not a shape), `closed` each.
 fn shape(
     tag: &Tag,
     local: &str,
     el: &str,
     id: Option<&str>,
+    size: Option<(f64, f64)>,
 ) -> Result<Option<Vec<Outline>>, Error> {
     let num = |k: &str| -> Result<f64, Error> {
-        match tag.get(k) {
-            None => Ok(0.0),
-            Some(v) => length(v).ok_or_else(|| bad(el, format!("{k}=\"{v}\" is not a length"))),
-        }
+        let Some(v) = tag.get(k) else { return Ok(0.0) };
+        // A percentage of the map's size (draw.io's background is 100% × 100%).
+        let percent = v.trim().strip_suffix('%').and_then(|p| {
+            let (n, len) = number_prefix(p.trim())?;
+            let (w, h) = size?;
+            let full = if k.starts_with('x') || k == "width" || k == "rx" {
+                w
+            } else {
+                h
+            };
+            (len == p.trim().len()).then_some(n / 100.0 * full)
+        });
+        percent
+            .or_else(|| length(v))
+            .ok_or_else(|| bad(el, format!("{k}=\"{v}\" is not a length")))
     };
     let endpoint = matches!(id, Some("start") | Some("goal"));
     Ok(Some(match local {
@@ -550,11 +676,11 @@ fn shape(
         "use" => {
             return Err(bad(el, "clones (use) are not imported; unlink the clone first (Inkscape: Edit → Clone → Unlink Clone)"))
         }
-        "line" if endpoint => {
+        "line" => {
             let (x1, y1, x2, y2) = (num("x1")?, num("y1")?, num("x2")?, num("y2")?);
             vec![(vec![pt(x1, y1), pt(x2, y2)], false)]
         }
-        _ => return Ok(None), // groups, lines, images and the like
+        _ => return Ok(None), // groups, images and the like
     }))
 }
 

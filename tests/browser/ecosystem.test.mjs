@@ -194,7 +194,7 @@ test('an Inkscape SVG opens and drops as a map; a curve is refused naming the el
     mimeType: 'image/svg+xml',
     buffer: Buffer.from(INKSCAPE),
   });
-  await page.waitForFunction(() => window.turnpath.editor.scene.obstacles.length === 6 && window.turnpath.plan, null, {
+  await page.waitForFunction(() => window.turnpath.editor.scene.obstacles.length === 7 && window.turnpath.plan, null, {
     timeout: 15000,
   });
   const opened = await page.evaluate(() => {
@@ -239,7 +239,8 @@ test('an Inkscape SVG opens and drops as a map; a curve is refused naming the el
   await page.waitForFunction(() => /pond/.test(document.getElementById('alert').textContent), null, { timeout: 15000 });
   const alert = await page.locator('#alert').textContent();
   assert.match(alert, /^That drawing cannot be a map: svg: path#pond \(line 2\): curves \(Q\) are not supported/);
-  assert.equal(await page.evaluate(() => window.turnpath.editor.scene.obstacles.length), 6);
+  // Six shapes and the floor line's stroke (a wall 1 px wide).
+  assert.equal(await page.evaluate(() => window.turnpath.editor.scene.obstacles.length), 7);
 
   // Dropping the drawing works as opening it does.
   await page.evaluate((svg) => {
