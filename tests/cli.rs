@@ -459,3 +459,38 @@ fn maps_open_by_content_from_stdin_and_without_an_extension() {
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("\"start\":[1,1]"), "{out}");
 }
+
+/// `-` is standard output for every output flag, `--waypoints -` included (it wrote a file
+/// named `-`); two flags cannot both have it (issue 28 item 6).
+#[test]
+fn every_output_flag_takes_dash_for_standard_output() {
+    let scene = r#"{"start":[0,0],"goal":[20,0],"scale_m_per_px":0.5,
+                    "obstacles":[[[5,-5],[15,-5],[10,5]]]}"#;
+    let (code, out, err) = run_in(&["plan", "-", "--waypoints", "-"], scene.as_bytes());
+    assert_eq!(code, 0, "{err}");
+    let csv = String::from_utf8(out).unwrap();
+    assert!(csv.starts_with("x,y,yaw\n0.0000,"), "{csv}");
+    assert_eq!(csv.lines().count(), 4, "{csv}");
+    assert!(
+        !std::path::Path::new("-").exists(),
+        "a file named - was written"
+    );
+    let svg = dir().join("waypoints-and.svg");
+    let svg = svg.to_str().unwrap();
+    let (code, out, _) = run_in(
+        &["plan", "-", "--waypoints", "-", "--svg", svg],
+        scene.as_bytes(),
+    );
+    assert_eq!(code, 0);
+    assert!(String::from_utf8(out).unwrap().starts_with("x,y,yaw"));
+    assert!(std::fs::read_to_string(svg).unwrap().starts_with("<svg "));
+    let (code, out, err) = run_in(
+        &["plan", "-", "--waypoints", "-", "--svg", "-"],
+        scene.as_bytes(),
+    );
+    assert_eq!((code, out.len()), (2, 0));
+    assert!(
+        one_line_error(&err) && err.contains("--svg - and --waypoints -"),
+        "{err}"
+    );
+}

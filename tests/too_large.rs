@@ -139,6 +139,11 @@ mod cli {
         assert!(out.is_empty(), "{out}");
         assert!(err.starts_with(&format!("turnpath: {TOO_LARGE}")), "{err}");
         assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        // The message names the flag that raises the cap (issue 28 item 6).
+        assert!(
+            err.trim_end().ends_with("or raise --max-work (now 0)"),
+            "{err}"
+        );
 
         // The default cap answers; so does the query graph, whose own budget this map
         // stays within.

@@ -220,7 +220,8 @@ struct PlanCmd {
           default_value_t = turnpath::stages::visibility::MAX_GRID_WORK_PER_N2_LOG_N)]
     max_work: f64,
     /// Write the path as waypoints in metres with headings (a map scene with a frame or a
-    /// scale): a YAML list of poses when FILE ends in .yaml or .yml, else CSV (x,y,yaw).
+    /// scale): a YAML list of poses when FILE ends in .yaml or .yml, else CSV (x,y,yaw);
+    /// - writes the CSV to standard output instead of the JSON.
     #[arg(long, value_name = "FILE")]
     waypoints: Option<String>,
 }
@@ -601,6 +602,11 @@ fn cmd_plan(c: PlanCmd) -> Result<Output, Failure> {
     } else {
         GraphMode::Query
     };
+    if c.svg.as_deref() == Some("-") && c.waypoints.as_deref() == Some("-") {
+        return Err(input(
+            "--svg - and --waypoints - both write standard output: give one of them a file",
+        ));
+    }
     if !(c.max_work >= 0.0 && c.max_work.is_finite()) {
         return Err(input("--max-work: must be a number ≥ 0"));
     }
@@ -612,8 +618,13 @@ fn cmd_plan(c: PlanCmd) -> Result<Output, Failure> {
     let p = plan_with(&scene, &options);
     if p.truncated {
         // Not an answer: the planner stopped before it knew whether a path exists.
-        return Err(Failure::Run(p.reason.unwrap_or_default()));
+        return Err(Failure::Run(format!(
+            "{}, or raise --max-work (now {})",
+            p.reason.unwrap_or_default(),
+            c.max_work
+        )));
     }
+    let mut to_stdout = None;
     if let Some(path) = &c.waypoints {
         use turnpath::scene::occupancy::{scene_frame, waypoints, waypoints_csv, waypoints_yaml};
         let frame = scene_frame(&scene).ok_or_else(|| {
@@ -626,14 +637,23 @@ fn cmd_plan(c: PlanCmd) -> Result<Output, Failure> {
         } else {
             waypoints_csv(&poses)
         };
-        write_file(path, text.as_bytes())?;
+        if path == "-" {
+            to_stdout = Some(text.into_bytes());
+        } else {
+            write_file(path, text.as_bytes())?;
+        }
     }
     if let Some(path) = &c.svg {
         let svg = draw::plan_svg(&scene, &p);
         if path == "-" {
-            return Ok(Output::Bytes(svg.into_bytes()));
+            to_stdout = Some(svg.into_bytes());
+        } else {
+            write_file(path, svg.as_bytes())?;
         }
-        write_file(path, svg.as_bytes())?;
+    }
+    // A drawing or the waypoints asked for on standard output replace the JSON.
+    if let Some(bytes) = to_stdout {
+        return Ok(Output::Bytes(bytes));
     }
     let Some(n) = c.bench else {
         return Ok(Output::Line(p.to_json()));
