@@ -1,10 +1,22 @@
 // Types of turnpath's JavaScript entry (index.js); the engine's own are in turnpath.d.ts.
-export * from './turnpath.js';
+// index.js wraps each engine entry point (arguments checked, panics recovered), with the
+// engine's signatures.
+export {
+  Engine,
+  plan_json,
+  detect_json,
+  render_polygons_rgba,
+  vehicle_limits,
+  encode_link,
+  decode_link,
+  detectLimits,
+  defaultLayers,
+  last_panic,
+  debug_panic,
+} from './turnpath.js';
 
 /** Load and instantiate the engine once (Node reads the wasm beside this file, a browser fetches it). */
-export function init(
-  source?: BufferSource | WebAssembly.Module | URL | Response | Promise<Response>,
-): Promise<unknown>;
+export function init(source?: BufferSource | WebAssembly.Module | URL | Response | Promise<Response>): Promise<unknown>;
 
 /** The result of planning: the CLI's plan JSON. Coordinates in the pixel-area frame (y down). */
 export interface PlanResult {
@@ -20,5 +32,8 @@ export interface PlanResult {
   nudged?: { start?: [number, number]; goal?: [number, number] };
 }
 
-/** Plan a scene (an object or its JSON text); "no path" is `reachable: false`, bad input throws. */
+/**
+ * Plan a scene (an object or its JSON text); "no path" is `reachable: false`, bad input
+ * throws (a `TypeError` naming the argument when it is not a scene object or text).
+ */
 export function plan(scene: object | string): Promise<PlanResult>;

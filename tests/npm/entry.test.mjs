@@ -1,0 +1,69 @@
+// The npm entry points check their arguments and survive an engine panic (issue 28 item 3):
+// `plan(undefined)` was a TypeError from deep inside, `plan_json({})` "memory access out of
+// bounds", a width of 2³²+2 silently 2, and after a panic every call failed with
+// "recursive use of an object detected". Imports pkg/ as built by `make pkg`.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+
+const INDEX = fileURLToPath(new URL('../../pkg/index.js', import.meta.url));
+const SCENE = { start: [0, 0], goal: [3, 4], obstacles: [] };
+
+test('arguments are checked with a message naming them', async () => {
+  assert.ok(existsSync(INDEX), 'run `make pkg` first: pkg/index.js is missing');
+  const t = await import(INDEX);
+  assert.throws(() => t.plan_json('{}'), /init\(\) first/);
+  await t.init();
+  for (const bad of [undefined, null, 5, [SCENE]]) {
+    await assert.rejects(
+      t.plan(bad),
+      (e) => e instanceof TypeError && /^turnpath: plan\(scene\): scene must be/.test(e.message),
+    );
+  }
+  assert.throws(() => t.plan_json({}), /^TypeError: turnpath: plan_json\(scene_json\): scene_json must be text/);
+  assert.throws(() => t.plan_json(), /scene_json must be text \(a string\), not undefined/);
+  const rgba = new Uint8Array(2 * 2 * 4).fill(255);
+  assert.throws(
+    () => t.detect_json(rgba, 2 ** 32 + 2, 2, '{}'),
+    /detect_json\(rgba, width, height, options_json\): width must be a whole number from 0 to 4294967295, not number 4294967298/,
+  );
+  assert.throws(() => t.detect_json(rgba, 2.5, 2, '{}'), /width must be a whole number/);
+  assert.throws(() => t.detect_json('pixels', 2, 2, '{}'), /rgba must be bytes/);
+  const e = new t.Engine();
+  assert.throws(() => e.set_scene({}), /Engine\.set_scene\(scene_json\): scene_json must be text/);
+  assert.throws(() => e.open_movingai('type octile', -1, '{}'), /cell_px must be a whole number/);
+  assert.throws(() => e.forbidden_edges(2 ** 32), /max_nodes must be a whole number/);
+  // Good calls still answer, and the engine's own refusals name the field.
+  assert.equal((await t.plan(SCENE)).length, 5);
+  assert.equal(JSON.parse(t.plan_json(JSON.stringify(SCENE))).length, 5);
+  assert.throws(() => t.plan_json('{"start":[0,0]}'), /^Error: scene: goal: missing/);
+  e.set_scene(JSON.stringify(SCENE));
+  e.plan();
+  assert.equal(e.length(), 5);
+  assert.equal(
+    t.Engine.yaml_image('image: map#1.pgm\nresolution: 1\norigin: [0,0,0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n'),
+    'map#1.pgm',
+  );
+});
+
+test('after a panic the engine is instantiated afresh and old engines are closed', async () => {
+  const t = await import(INDEX);
+  await t.init();
+  const old = new t.Engine();
+  old.set_scene(JSON.stringify(SCENE));
+  assert.throws(() => t.debug_panic('boom'), /^Error: turnpath engine panicked: boom .*it was restarted/);
+  // Nothing stale: the old engine refuses clearly (not "recursive use of an object").
+  assert.throws(() => old.plan(), /this engine was closed by an engine panic; make a new Engine/);
+  assert.equal((await t.plan(SCENE)).length, 5);
+  const fresh = new t.Engine();
+  fresh.set_scene(JSON.stringify(SCENE));
+  fresh.plan();
+  assert.equal(fresh.length(), 5);
+  assert.equal(t.last_panic(), undefined, 'the fresh instance has no panic of its own');
+  // A second panic is recovered from too.
+  await new Promise((r) => setTimeout(r, 20));
+  assert.throws(() => t.debug_panic('again'), /again/);
+  assert.throws(() => fresh.length(), /closed by an engine panic/);
+  assert.equal((await t.plan(SCENE)).length, 5);
+});
