@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# `make fuzz`: fuzz the share-link decoder, the scene JSON reader and the planner, each for a bounded time
+# `make fuzz`: fuzz the share-link decoder, the scene JSON reader, the planner, the SVG reader and the
+# map readers (PGM, map_server YAML, Moving AI .map), each for a bounded time
 # (FUZZ_SECONDS, default 60).
 # Installs cargo-fuzz (and nightly) if missing; exits non-zero when the fuzzer finds a crash.
 set -euo pipefail
@@ -17,8 +18,9 @@ fi
 # The corpus persists between runs (git-ignored); decode_link wraps inputs into valid
 # zlib streams, so the fuzzer reaches the body parser without seeds; plan_scene turns
 # bytes into small scenes on a half-pixel grid (repeated vertices, touching obstacles);
-# scene_json feeds raw text to Scene::from_json (refused with a field, or read back equal).
-for target in decode_link scene_json plan_scene; do
+# scene_json feeds raw text to Scene::from_json (refused with a field, or read back equal);
+# svg_import and map_readers feed raw bytes, and the same behind a valid root or header.
+for target in decode_link scene_json plan_scene svg_import map_readers; do
   mkdir -p "corpus/$target"
   cargo +nightly fuzz run "$target" "corpus/$target" -- \
     -max_total_time="$SECONDS_TO_RUN" -max_len=4096 -print_final_stats=1

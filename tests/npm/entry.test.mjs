@@ -47,6 +47,25 @@ test('arguments are checked with a message naming them', async () => {
   );
 });
 
+test('hostile map and SVG headers are refused in the wasm too, and the engine keeps working', async () => {
+  const t = await import(INDEX);
+  await t.init();
+  const e = new t.Engine();
+  for (const width of ['9223372036854775858', '4611686018427387929']) {
+    assert.throws(
+      () => e.open_movingai(`type octile\nheight 1\nwidth ${width}\nmap\n..\n`, 0, '{}'),
+      new RegExp(`^Error: map: width \\(line 3\\): ${width} cells; the largest`),
+    );
+  }
+  const svg = '<svg viewBox="0 0 10 10"><rect x="1" y="1" width="2" height="2"/>';
+  for (const end of ['<!', '<!DOCTYPE x [']) {
+    assert.throws(() => e.import_svg(svg + end), /^Error: svg: a declaration \(<!…\) at line 1 is not closed/);
+  }
+  assert.throws(() => e.open_pgm(new Uint8Array([0x50, 0x35, 0x32, 0x20, 0x32]), '', '{}'), /not a greyscale PGM/);
+  const opened = JSON.parse(e.open_movingai('type octile\nheight 1\nwidth 2\nmap\n..\n', 0, '{}'));
+  assert.equal(opened.width, 4);
+});
+
 test('after a panic the engine is instantiated afresh and old engines are closed', async () => {
   const t = await import(INDEX);
   await t.init();

@@ -237,7 +237,12 @@ fn pieces(pts: &[V], closed: bool, h: f64, s: &Style) -> Vec<Vec<V>> {
 }
 
 fn simple(r: &Region) -> bool {
-    use crate::stages::obstacles::is_simple;
+    // `is_simple` is moving from the obstacle stage to geom (issue 26's one way down):
+    // the two globs find it wherever it is, before and after that lands.
+    #[allow(unused_imports)]
+    use crate::geom::*;
+    #[allow(unused_imports)]
+    use crate::stages::obstacles::*;
     is_simple(&r.0) && r.1.iter().all(|h| is_simple(h))
 }
 
