@@ -323,3 +323,19 @@ fn what_svg_paints_darker_than_the_page_blocks() {
       <rect x="1" y="1" width="2" height="2" fill="#ccc"/><rect x="8" y="8" width="2" height="2"/></svg>"##;
     assert_eq!(import_svg(dark).unwrap().obstacles.len(), 1);
 }
+
+/// A scene imported from a drawing reads back equal from its own JSON: fuzz/svg_import found
+/// a rotated stroke whose corner 200.47029201384254 read back one ulp off (serde_json parsed
+/// numbers without float_roundtrip).
+#[test]
+fn an_imported_scene_reads_back_equal_from_its_json() {
+    let svg = r#"<svg viewBox="0 0 200 120"><path d="M 0,669 L 200,115" transform="rotate(0.1)"
+        style="fill:none;stroke:#000"/><rect x="3" y="3" width="2" height="2"
+        transform="rotate(33.3 4 4)"/></svg>"#;
+    let s = import_svg(svg).unwrap();
+    assert_eq!(Scene::from_json(&s.to_json()).unwrap(), s);
+    let exact =
+        r#"{"start":[0,0],"goal":[1,1],"obstacles":[[[0,0],[200.47029201384254,1],[0,2]]]}"#;
+    let read = Scene::from_json(exact).unwrap();
+    assert_eq!(read.obstacles[0][1].x, 200.47029201384254);
+}

@@ -713,6 +713,30 @@ mod tests {
     }
 
     #[test]
+    fn numbers_read_correctly_rounded() {
+        // Against core's parser (correctly rounded): shortest forms of many doubles, and
+        // the one fuzz/svg_import found read one ulp off (serde_json without
+        // float_roundtrip).
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut texts = vec![
+            "200.47029201384254".to_string(),
+            "1e-7".into(),
+            "0.1".into(),
+        ];
+        for _ in 0..2000 {
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let v = (x >> 11) as f64 / (1u64 << 53) as f64 * 1000.0;
+            texts.push(format!("{v}"));
+        }
+        for t in texts {
+            let want: f64 = t.parse().unwrap();
+            assert_eq!(number_prefix(&t), Some((want, t.len())), "{t}");
+        }
+    }
+
+    #[test]
     fn lengths_in_svg_number_syntax() {
         for (v, want) in [
             ("1.5e1", Some(15.0)),
