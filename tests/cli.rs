@@ -410,3 +410,151 @@ fn the_readmes_console_examples_print_what_they_show() {
         }
     }
 }
+
+/// Headers that claim impossible sizes and SVGs that end inside a declaration are refused
+/// with one line naming the line or field (they panicked: exit 101, or 134 out of memory).
+#[test]
+fn hostile_headers_are_refused_in_one_line_not_a_panic() {
+    let svg_end = r#"<svg viewBox="0 0 10 10"><rect x="1" y="1" width="2" height="2"/>"#;
+    for (name, text, needle) in [
+        (
+            "mai_width_overflow.map",
+            "type octile\nheight 1\nwidth 9223372036854775858\nmap\n..\n".to_string(),
+            "turnpath: map: width (line 3): 9223372036854775858 cells; the largest",
+        ),
+        (
+            "mai_width_oom.map",
+            "type octile\nheight 1\nwidth 4611686018427387929\nmap\n..\n".to_string(),
+            "turnpath: map: width (line 3): 4611686018427387929 cells; the largest",
+        ),
+        (
+            "svg_bang_at_end.svg",
+            format!("{svg_end}<!"),
+            "turnpath: svg: a declaration (<!…) at line 1 is not closed",
+        ),
+        (
+            "svg_doctype_unclosed.svg",
+            format!("{svg_end}<!DOCTYPE x ["),
+            "turnpath: svg: a declaration (<!…) at line 1 is not closed",
+        ),
+        (
+            "huge.pgm",
+            "P5 99999999999999999999 2 255\n".to_string(),
+            "turnpath: map: pgm: width 99999999999999999999 is above the largest",
+        ),
+    ] {
+        let file = write(name, text.as_bytes());
+        let (code, out, err) = run(&["scene", &file]);
+        assert_eq!((code, out.as_str()), (2, ""), "{name}: {err}");
+        assert!(one_line_error(&err), "{name}: {err}");
+        assert!(err.starts_with(needle), "{name}: {err}");
+        assert!(!err.contains("map: map:"), "{err}");
+    }
+}
+
+/// Maps open by their content from standard input or a file without an extension, and
+/// their YAML as map_server reads it: a byte-order mark, a block-style `origin:` list, a
+/// `#` inside a file name (issue 28 item 5).
+#[test]
+fn maps_open_by_content_from_stdin_and_without_an_extension() {
+    // A 4×3 room: walls around one free row of two pixels.
+    let mut pgm = b"P5 4 3 255\n".to_vec();
+    pgm.extend([0, 0, 0, 0, 0, 254, 254, 0, 0, 0, 0, 0]);
+    let d = dir().join("maps-by-content");
+    std::fs::create_dir_all(&d).unwrap();
+    std::fs::write(d.join("map#1.pgm"), &pgm).unwrap();
+    let file = |name: &str, bytes: &[u8]| {
+        let p = d.join(name);
+        std::fs::write(&p, bytes).unwrap();
+        p.to_string_lossy().into_owned()
+    };
+    let yaml = "image: map#1.pgm # the room\nresolution: 0.05\norigin: [1.0, 2.0, 0.0]\n\
+                negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    let (code, by_name, err) = run(&["scene", &file("room.yaml", yaml.as_bytes())]);
+    assert_eq!(code, 0, "{err}");
+    assert!(by_name.contains("\"origin\":[1.0,2.0,0.0]"), "{by_name}");
+    let block = yaml.replace("[1.0, 2.0, 0.0]", "\n- 1.0\n- 2.0\n- 0.0");
+    let bom = format!("\u{feff}{block}");
+    for f in [
+        file("block.yaml", block.as_bytes()),
+        file("bom.yaml", bom.as_bytes()),
+        file("yaml-no-extension", bom.as_bytes()),
+    ] {
+        let (code, out, err) = run(&["scene", &f]);
+        assert_eq!((code, &out), (0, &by_name), "{f}: {err}");
+    }
+    let (code, out, err) = run(&["scene", &file("pgm-no-extension", &pgm)]);
+    assert_eq!(code, 0, "{err}");
+    let (code, stdin, _) = run_in(&["scene", "-"], &pgm);
+    assert_eq!((code, String::from_utf8(stdin).unwrap()), (0, out.clone()));
+    assert!(
+        out.contains("\"bounded\":true") && !out.contains("origin"),
+        "{out}"
+    );
+
+    let grid = b"type octile\nheight 2\nwidth 3\nmap\n...\n.@.\n";
+    let (code, by_name, _) = run(&["scene", &file("g.map", grid)]);
+    assert_eq!(code, 0);
+    let (code, stdin, err) = run_in(&["scene", "-"], grid);
+    assert_eq!(
+        (code, String::from_utf8(stdin).unwrap()),
+        (0, by_name.clone()),
+        "{err}"
+    );
+    let (code, _, err) = run(&["plan", &file("grid", grid)]);
+    assert_eq!(code, 2);
+    assert!(
+        one_line_error(&err) && err.contains("is a Moving AI map, not a scene"),
+        "{err}"
+    );
+
+    // A comment right after maxval (repro pgm_comment_after_maxval.pgm): all free.
+    let (code, out, err) = run_in(
+        &["scene", "-"],
+        b"P5 2 2 255#made by hand\n\xfe\xfe\xfe\xfe",
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(String::from_utf8(out).unwrap().contains("\"obstacles\":[]"));
+    let (code, _, err) = run_in(&["scene", "-"], b"P52 2 255\n\xfe\xfe\xfe\xfe");
+    assert_eq!(code, 2);
+    assert!(one_line_error(&err), "{err}");
+    // A scene JSON passes through `scene` with new ends.
+    let (code, out, err) = run(&["scene", FIGURE9, "--start", "1,1"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("\"start\":[1,1]"), "{out}");
+}
+
+/// `-` is standard output for every output flag, `--waypoints -` included (it wrote a file
+/// named `-`); two flags cannot both have it (issue 28 item 6).
+#[test]
+fn every_output_flag_takes_dash_for_standard_output() {
+    let scene = r#"{"start":[0,0],"goal":[20,0],"scale_m_per_px":0.5,
+                    "obstacles":[[[5,-5],[15,-5],[10,5]]]}"#;
+    let (code, out, err) = run_in(&["plan", "-", "--waypoints", "-"], scene.as_bytes());
+    assert_eq!(code, 0, "{err}");
+    let csv = String::from_utf8(out).unwrap();
+    assert!(csv.starts_with("x,y,yaw\n0.0000,"), "{csv}");
+    assert_eq!(csv.lines().count(), 4, "{csv}");
+    assert!(
+        !std::path::Path::new("-").exists(),
+        "a file named - was written"
+    );
+    let svg = dir().join("waypoints-and.svg");
+    let svg = svg.to_str().unwrap();
+    let (code, out, _) = run_in(
+        &["plan", "-", "--waypoints", "-", "--svg", svg],
+        scene.as_bytes(),
+    );
+    assert_eq!(code, 0);
+    assert!(String::from_utf8(out).unwrap().starts_with("x,y,yaw"));
+    assert!(std::fs::read_to_string(svg).unwrap().starts_with("<svg "));
+    let (code, out, err) = run_in(
+        &["plan", "-", "--waypoints", "-", "--svg", "-"],
+        scene.as_bytes(),
+    );
+    assert_eq!((code, out.len()), (2, 0));
+    assert!(
+        one_line_error(&err) && err.contains("--svg - and --waypoints -"),
+        "{err}"
+    );
+}
