@@ -1,4 +1,4 @@
-//! The scene model: what the planner plans on, its JSON form (versions 1 and 2) and the
+//! The scene model: what the planner plans on, its JSON form (versions 1 to 3) and the
 //! share-link codec ([`link`]).
 //!
 //! JSON (pixel-area frame: pixel i covers [i, i+1], y down unless `y_up`); only `start`, `goal` and
@@ -7,7 +7,7 @@
 //!   "obstacles":[[[x,y],…], {"outer":[[x,y],…],"holes":[[[x,y],…],…]}, …],
 //!   "bounded":true,"convexify":true,"margin":px,"vehicle":{…},"scale_m_per_px":s,
 //!   "visibility":"exact"|"paper","search":"dijkstra"|"modified","smooth":false,
-//!   "units":"px"|"m"|"paper"|label,"y_up":false}`
+//!   "units":"px"|"m"|"paper"|"cell"|label,"y_up":false,"map":true,"px_per_unit":n}`
 //!
 //! `units` and `y_up` are for people and the view only (what a coordinate unit is, which
 //! way y points; the paper's figures use `"units":"paper","y_up":true`); both are
@@ -25,6 +25,21 @@
 //! * **`bounded`**: whether the world box [0, width] × [0, height] is a wall (no path
 //!   leaves it). Default `true` in version 2, `false` in version 1 (old scenes keep their
 //!   old answers).
+//!
+//! **Version 3** adds two fields to version 2 (which is read unchanged; both need
+//! `"version":3`):
+//!
+//! * **`"map":true`**: the scene is a map (an occupancy grid, a map picture, a Moving AI
+//!   grid), as every map importer writes it. The nudge (an end in a wall moves to the
+//!   nearest free floor) and the why-rules read this marker ([`Scene::is_map`]); a v1/v2
+//!   scene reads as `map: false`, whatever its `bounded` and `convexify`.
+//! * **`"px_per_unit":n`**: pixels per unit of `units`, so a page can show lengths in the
+//!   map's own unit: a Moving AI map at 2 px per cell is `"units":"cell","px_per_unit":2`,
+//!   a ROS map with a frame `"units":"m","px_per_unit":1/resolution`. Coordinates stay in
+//!   pixels.
+//!
+//! [`Scene::to_json`] writes version 3 only when one of them is set, so older scenes write
+//! as before; the share link carries both ([`link`], format v3).
 //!
 //! Strict: unknown fields, repeated keys, wrong types, NaN/∞ (which JSON cannot even
 //! spell), rings with fewer than 3 distinct vertices or with no area (all vertices on one
@@ -105,6 +120,14 @@ pub struct Scene {
     /// The map frame of a ROS map (JSON `"frame":{"origin":[x,y,θ],"resolution":r,
     /// "height_px":H}`): pixel ↔ metres with y up, for waypoints and the cursor.
     pub frame: Option<occupancy::MapFrame>,
+    /// The scene is a map (JSON `"map":true`, version 3): an occupancy grid, a map picture,
+    /// a Moving AI grid. The map importers set it; the nudge and the why-rules read it
+    /// ([`Scene::is_map`]) instead of guessing from `bounded` and `convexify`.
+    pub map: bool,
+    /// Pixels per unit of `units` (JSON `"px_per_unit"`, version 3): 2 for a Moving AI map
+    /// of 2 px per cell (`units: "cell"`), 1/resolution for a ROS map with a frame
+    /// (`units: "m"`), so the page can show the map's own unit.
+    pub px_per_unit: Option<f64>,
     // -- presentation: words and orientation only; the planner reads neither ------------
     /// What one coordinate unit is, for people: `"px"` (the meaning when absent), `"m"`,
     /// `"paper"` (the paper's own unnamed units) or another short label.
@@ -112,6 +135,11 @@ pub struct Scene {
     /// Whether y points up (the paper's figures) rather than down (pictures).
     pub y_up: bool,
 }
+
+/// Smallest `px_per_unit` (a unit of 1000 px: 1/the largest scale in m/px).
+pub const MIN_PX_PER_UNIT: f64 = 1e-3;
+/// Largest `px_per_unit` (1/the smallest scale in m/px).
+pub const MAX_PX_PER_UNIT: f64 = 1e6;
 
 /// Longest `units` label a scene may carry.
 pub const MAX_UNITS_LABEL: usize = 16;
@@ -138,6 +166,8 @@ impl Scene {
             search: SearchMethod::Dijkstra,
             smooth: false,
             frame: None,
+            map: false,
+            px_per_unit: None,
             units: None,
             y_up: false,
         };
@@ -174,10 +204,10 @@ impl Scene {
         })
     }
 
-    /// Whether the scene is a map's (as the map importers write it): bounded, walls kept as
-    /// they are (`convexify: false`). The nudge and the why-rules ask this, nothing else.
+    /// Whether the scene is a map's: the explicit marker `map` that every map importer
+    /// sets (a v1/v2 scene is never a map). The nudge and the why-rules ask this.
     pub fn is_map(&self) -> bool {
-        self.bounded && !self.convexify
+        self.map
     }
 
     /// Whether some obstacle has a hole.
@@ -270,7 +300,7 @@ mod tests {
         assert!(e(&format!(r#"{{{base},"obstacles":[],"search":"astar"}}"#))
             .starts_with("scene: search:"));
         assert!(
-            e(&format!(r#"{{{base},"obstacles":[],"version":3}}"#)).starts_with("scene: version:")
+            e(&format!(r#"{{{base},"obstacles":[],"version":4}}"#)).starts_with("scene: version:")
         );
         assert!(e("[1,2]").starts_with("scene: must be a JSON object"));
     }
@@ -455,6 +485,52 @@ mod tests {
         let w = Scene::new(pt(0.0, 0.0), pt(1.0, 1.0), vec![vec![pt(0.0, 0.0)]])
             .with_holes(vec![vec![]]);
         assert!(w.holes.is_empty());
+    }
+
+    #[test]
+    fn version_3_reads_the_map_marker_and_px_per_unit() {
+        let text = r#"{"version":3,"start":[1,1],"goal":[5,5],"obstacles":[],"map":true,
+          "units":"cell","px_per_unit":2}"#;
+        let s = Scene::from_json(text).unwrap();
+        assert!(s.map && s.is_map() && s.bounded);
+        assert_eq!(s.px_per_unit, Some(2.0));
+        let out = s.to_json();
+        assert!(out.starts_with("{\"version\":3,"), "{out}");
+        assert!(out.contains(r#""map":true"#) && out.contains(r#""px_per_unit":2"#));
+        assert_eq!(Scene::from_json(&out).unwrap(), s);
+        // Either field alone makes it v3.
+        let mut t = s.clone();
+        t.map = false;
+        assert!(t.to_json().starts_with("{\"version\":3,") && !t.to_json().contains("\"map\""));
+        assert_eq!(Scene::from_json(&t.to_json()).unwrap(), t);
+        // A v2 scene that looks like a map (bounded, not convexified) is not one.
+        let v2 = Scene::from_json(
+            r#"{"version":2,"start":[1,1],"goal":[5,5],"obstacles":[],"convexify":false}"#,
+        )
+        .unwrap();
+        assert!(v2.bounded && !v2.convexify && !v2.is_map());
+        assert!(v2.to_json().starts_with("{\"version\":2,"));
+        let e = |t: &str| Scene::from_json(t).unwrap_err().to_string();
+        assert!(
+            e(r#"{"version":2,"start":[0,0],"goal":[1,1],"obstacles":[],"map":true}"#)
+                .starts_with("scene: map: needs \"version\":3")
+        );
+        assert!(
+            e(r#"{"start":[0,0],"goal":[1,1],"obstacles":[],"px_per_unit":2}"#)
+                .starts_with("scene: px_per_unit: needs")
+        );
+        assert!(
+            e(r#"{"version":3,"start":[0,0],"goal":[1,1],"obstacles":[],"map":1}"#)
+                .starts_with("scene: map: must be true or false")
+        );
+        assert!(
+            e(r#"{"version":3,"start":[0,0],"goal":[1,1],"obstacles":[],"px_per_unit":0}"#)
+                .starts_with("scene: px_per_unit: 0 px per unit is outside")
+        );
+        assert!(
+            e(r#"{"version":4,"start":[0,0],"goal":[1,1],"obstacles":[]}"#)
+                .starts_with("scene: version: this turnpath reads versions 1 to 3")
+        );
     }
 
     #[test]

@@ -382,9 +382,9 @@ fn garbage_is_refused() {
 fn wrong_and_future_versions_are_refused_with_their_number() {
     let link = encode_link(&table2_stars(), &ViewSettings::default());
     let payload = &link[3..];
-    let future = bad_link_message(&format!("#v3.{payload}"));
+    let future = bad_link_message(&format!("#v4.{payload}"));
     assert!(
-        future.contains("newer turnpath") && future.contains("v3"),
+        future.contains("newer turnpath") && future.contains("v4"),
         "{future}"
     );
     let old = bad_link_message(&format!("#v0.{payload}"));
@@ -615,13 +615,13 @@ fn wasm_functions_round_trip_json() {
     assert_eq!(v["ui"]["layers"]["labels"], true);
     assert_eq!(v["ui"]["detect"]["k"], 5);
     assert_eq!(v["ui"]["fromImage"], true);
-    assert!(turnpath::wasm::decode_link("#v3.AAAA").is_err());
+    assert!(turnpath::wasm::decode_link("#v4.AAAA").is_err());
     assert!(turnpath::wasm::encode_link("{}", "{}").is_err());
 }
 
 #[test]
 fn the_error_message_reads_as_a_sentence() {
-    let e = decode_link("#v3.AAAA").expect_err("refused");
+    let e = decode_link("#v4.AAAA").expect_err("refused");
     let text = e.to_string();
     assert!(
         text.starts_with("this share link cannot be opened: it was made by a newer turnpath"),
@@ -687,7 +687,7 @@ mod properties {
                 visibility: if flags[2] { VisibilityMethod::Paper } else { VisibilityMethod::Exact },
                 search: if flags[3] { SearchMethod::Modified } else { SearchMethod::Dijkstra },
                 margin: if flags[4] { margin.map(|m| (m * 4.0).round() / 4.0) } else { margin },
-                vehicle, scale_m_per_px: scale, units: None, y_up: false,
+                vehicle, scale_m_per_px: scale, map: false, px_per_unit: None, units: None, y_up: false,
                 frame: None,
             }
         }

@@ -176,7 +176,7 @@ export async function openSceneFile(app, file) {
 
 /** Hand a scene to the engine and, if it takes it, to the editor; else the map stays. @param {any} app @param {any} scene @param {string} what */
 function loadScene(app, scene, what) {
-  if (scene.version !== 2) scene.version = 1; // version 2: walls with holes, a bounded world
+  if (scene.version !== 2 && scene.version !== 3) scene.version = 1; // 2: walls with holes, a bounded world; 3: a map
   try {
     app.engine.update(scene); // the engine's own validation, with its message
   } catch (e) {
@@ -213,14 +213,14 @@ function checkScene(s) {
   const pt = (/** @type {unknown} */ p) =>
     Array.isArray(p) && p.length === 2 && p.every((v) => typeof v === 'number' && Number.isFinite(v));
   if (!s || typeof s !== 'object' || Array.isArray(s)) return 'it is not a JSON object';
-  if (s.version !== undefined && s.version !== 1 && s.version !== 2)
+  if (s.version !== undefined && s.version !== 1 && s.version !== 2 && s.version !== 3)
     return `its version ${String(s.version)} is not one this app reads`;
   if (!pt(s.start)) return '“start” must be [x, y]';
   if (!pt(s.goal)) return '“goal” must be [x, y]';
   if (!Array.isArray(s.obstacles)) return '“obstacles” must be a list of polygons';
   for (let i = 0; i < s.obstacles.length; i++) {
     const p = /** @type {unknown[]} */ (s.obstacles)[i];
-    const ring = s.version === 2 && p && typeof p === 'object' && !Array.isArray(p) ? /** @type {any} */ (p).outer : p;
+    const ring = (s.version === 2 || s.version === 3) && p && typeof p === 'object' && !Array.isArray(p) ? /** @type {any} */ (p).outer : p;
     if (!Array.isArray(ring) || !ring.every(pt)) return `obstacles[${i}] must be a list of [x, y] points`;
   }
   return null;

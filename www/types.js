@@ -12,7 +12,7 @@
  * @typedef {{version?:number, width:number, height:number, start:Point, goal:Point,
  *   obstacles:Polygon[], margin?:number, vehicle?:Vehicle, scale_m_per_px?:number,
  *   visibility?:'exact'|'paper', search?:'dijkstra'|'modified', convexify?:boolean,
- *   smooth?:boolean, units?:string, y_up?:boolean, bounded?:boolean,
+ *   smooth?:boolean, units?:string, y_up?:boolean, bounded?:boolean, map?:boolean, px_per_unit?:number,
  *   frame?:{origin:number[], resolution:number, height_px:number}}} Scene  (Rust `Scene`, its JSON
  *   form; `frame` is a ROS map's: origin [x, y, yaw] in metres, metres a pixel, height in pixels)
  */

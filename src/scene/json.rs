@@ -16,7 +16,7 @@ impl Scene {
                 format!("must be a JSON object, not {}", type_name(&root)),
             )
         })?;
-        const KNOWN: [&str; 16] = [
+        const KNOWN: [&str; 18] = [
             "version",
             "width",
             "height",
@@ -33,22 +33,24 @@ impl Scene {
             "smooth",
             "units",
             "y_up",
+            "map",
+            "px_per_unit",
         ];
         // "frame" (a map's frame) is read by its own block below.
         if let Some(k) = obj
             .keys()
             .find(|k| !KNOWN.contains(&k.as_str()) && k.as_str() != "frame")
         {
-            return Err(bad(k.as_str(), "unknown field (known: version, width, height, start, goal, obstacles, bounded, convexify, margin, vehicle, scale_m_per_px, visibility, search, smooth, units, y_up, frame)"));
+            return Err(bad(k.as_str(), "unknown field (known: version, width, height, start, goal, obstacles, bounded, convexify, margin, vehicle, scale_m_per_px, visibility, search, smooth, units, y_up, frame, map, px_per_unit)"));
         }
         let version = match obj.get("version") {
             None => 1,
             Some(v) => match v.as_u64() {
-                Some(n @ (1 | 2)) => n,
+                Some(n @ (1..=3)) => n,
                 _ => {
                     return Err(bad(
                         "version",
-                        format!("this turnpath reads versions 1 and 2, not {v}"),
+                        format!("this turnpath reads versions 1 to 3, not {v}"),
                     ))
                 }
             },
@@ -138,18 +140,27 @@ impl Scene {
         if let Some(v) = obj.get("frame") {
             scene.frame = Some(occupancy::MapFrame::from_json(v)?);
         }
+        read_v3_fields(obj, version, &mut scene)?;
         scene.check_ranges()?;
         Ok(scene)
     }
 
-    /// The JSON form, which [`Scene::from_json`] reads back equal: version 1 when no
-    /// obstacle has holes and the scene is not bounded, else version 2 (module doc).
+    /// The JSON form, which [`Scene::from_json`] reads back equal: version 3 when `map` or
+    /// `px_per_unit` is set, else version 1 when no obstacle has holes and the scene is
+    /// not bounded, else version 2 (module doc).
     /// Numbers as the shortest text that reads back equal; a non-finite one (which no
     /// reader accepts, so only a scene built by hand can hold it) as `null`.
     pub fn to_json(&self) -> String {
-        let v2 = self.has_holes() || self.bounded;
+        let v3 = self.map || self.px_per_unit.is_some();
+        let v2 = v3 || self.has_holes() || self.bounded;
         let view = SceneJson {
-            version: if v2 { 2 } else { 1 },
+            version: if v3 {
+                3
+            } else if v2 {
+                2
+            } else {
+                1
+            },
             width: Num(self.width),
             height: Num(self.height),
             start: Xy(self.start),
@@ -169,6 +180,8 @@ impl Scene {
             smooth: self.smooth,
             units: self.units.as_deref(),
             y_up: self.y_up,
+            map: self.map,
+            px_per_unit: self.px_per_unit.map(Num),
         };
         // Plain structs of numbers, strings and bools: serialising cannot fail.
         serde_json::to_string(&view).unwrap_or_default()
@@ -203,6 +216,31 @@ struct SceneJson<'a> {
     units: Option<&'a str>,
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     y_up: bool,
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    map: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    px_per_unit: Option<Num>,
+}
+
+/// Version 3's fields, `map` and `px_per_unit`: refused in older versions (as holes are in
+/// version 1), so a file's version says what it holds.
+fn read_v3_fields(
+    obj: &serde_json::Map<String, Value>,
+    version: u64,
+    scene: &mut Scene,
+) -> Result<(), Error> {
+    for key in ["map", "px_per_unit"] {
+        if obj.contains_key(key) && version < 3 {
+            return Err(bad(key, "needs \"version\":3"));
+        }
+    }
+    if let Some(v) = obj.get("map") {
+        scene.map = boolean(v, "map")?;
+    }
+    if let Some(v) = obj.get("px_per_unit") {
+        scene.px_per_unit = Some(number(v, "px_per_unit")?);
+    }
+    Ok(())
 }
 
 /// An entry of `obstacles`: a ring `[[x,y],…]`, or `{"outer":…,"holes":[…]}` with holes.

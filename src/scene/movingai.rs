@@ -110,7 +110,9 @@ pub fn parse_movingai(text: &str, cell_px: usize) -> Result<OccupancyMap, Error>
             format!("more rows than the header's height {height}"),
         ));
     }
-    OccupancyMap::new(width, height, cells)?.upscaled(cell_px)
+    let mut map = OccupancyMap::new(width, height, cells)?;
+    map.units = Some(("cell".into(), 1.0));
+    map.upscaled(cell_px)
 }
 
 #[cfg(test)]

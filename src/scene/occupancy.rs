@@ -232,6 +232,9 @@ pub struct OccupancyMap {
     pub resolution: Option<f64>,
     /// The map frame, when the map has one.
     pub frame: Option<MapFrame>,
+    /// The map's own unit and pixels per unit, when it has one: `("m", 1/resolution)` for
+    /// a ROS map with its YAML, `("cell", n)` for a Moving AI grid of n px per cell.
+    pub units: Option<(String, f64)>,
 }
 
 /// A map's obstacles: exact pixel outlines, simplified; `holes[i]` are the free rooms
@@ -253,10 +256,32 @@ impl MapObstacles {
 }
 
 impl MapObstacles {
-    /// The scene for these obstacles in the agreed scene JSON version 2: an obstacle with
-    /// rooms is `{"outer":[[x,y],…],"holes":[[[x,y],…],…]}`, one without is `[[x,y],…]`;
-    /// `"bounded":true` (the map's edge is a wall), `scale_m_per_px` and `frame` when
-    /// known. Pixel-area frame, y down.
+    /// The scene of a map with these obstacles: an obstacle with rooms has them as its
+    /// holes, `bounded` (the map's edge is a wall), `convexify: false` (a wall around a
+    /// room is never its hull), `map: true`, `scale_m_per_px` and `frame` when known.
+    /// Pixel-area frame, y down. Its JSON is version 3.
+    pub fn scene(
+        &self,
+        width: usize,
+        height: usize,
+        start: Point,
+        goal: Point,
+        scale_m_per_px: Option<f64>,
+        frame: Option<&MapFrame>,
+    ) -> crate::scene::Scene {
+        let mut scene = crate::scene::Scene::new(start, goal, self.obstacles.clone())
+            .with_holes(self.holes.clone());
+        scene.width = width as f64;
+        scene.height = height as f64;
+        scene.bounded = true;
+        scene.convexify = false;
+        scene.map = true;
+        scene.scale_m_per_px = scale_m_per_px;
+        scene.frame = frame.copied();
+        scene
+    }
+
+    /// [`MapObstacles::scene`] as JSON (version 3).
     pub fn scene_json(
         &self,
         width: usize,
@@ -266,18 +291,85 @@ impl MapObstacles {
         scale_m_per_px: Option<f64>,
         frame: Option<&MapFrame>,
     ) -> String {
-        // One writer for every scene: the map's scene is a `Scene` like any other.
-        let mut scene = crate::scene::Scene::new(start, goal, self.obstacles.clone())
-            .with_holes(self.holes.clone());
-        scene.width = width as f64;
-        scene.height = height as f64;
-        scene.bounded = true;
-        // Maps keep their concave walls: a wall around a room is never its hull.
-        scene.convexify = false;
-        scene.scale_m_per_px = scale_m_per_px;
-        scene.frame = frame.copied();
-        scene.to_json()
+        self.scene(width, height, start, goal, scale_m_per_px, frame)
+            .to_json()
     }
+}
+
+/// The cells of the largest 4-connected free region (`blocked[i] == 0`), in scan order;
+/// `None` when nothing is free. Ties go to the region met first in scan order.
+fn largest_free_region(blocked: &[u8], w: usize, h: usize) -> Option<Vec<usize>> {
+    let mut seen = vec![false; blocked.len()];
+    let mut best: Option<Vec<usize>> = None;
+    let mut stack = Vec::new();
+    for s in 0..blocked.len() {
+        if blocked[s] != 0 || seen[s] {
+            continue;
+        }
+        let mut region = Vec::new();
+        seen[s] = true;
+        stack.push(s);
+        while let Some(i) = stack.pop() {
+            region.push(i);
+            for j in neighbours4(i, w, h) {
+                if blocked[j] == 0 && !seen[j] {
+                    seen[j] = true;
+                    stack.push(j);
+                }
+            }
+        }
+        if best.as_ref().is_none_or(|b| region.len() > b.len()) {
+            best = Some(region);
+        }
+    }
+    best.map(|mut r| {
+        r.sort_unstable();
+        r
+    })
+}
+
+/// The 4-neighbours of cell `i` inside a `w × h` grid.
+fn neighbours4(i: usize, w: usize, h: usize) -> impl Iterator<Item = usize> {
+    let (x, y) = (i % w, i / w);
+    [
+        (x > 0).then(|| i - 1),
+        (x + 1 < w).then(|| i + 1),
+        (y > 0).then(|| i - w),
+        (y + 1 < h).then(|| i + w),
+    ]
+    .into_iter()
+    .flatten()
+}
+
+/// The free cell farthest (breadth-first, 4-connected) from `from` among those `wanted`
+/// (the farthest of all when none is wanted); the first in scan order among equals.
+fn farthest(
+    blocked: &[u8],
+    w: usize,
+    h: usize,
+    from: usize,
+    wanted: &dyn Fn(usize) -> bool,
+) -> usize {
+    let mut dist = vec![u32::MAX; blocked.len()];
+    let mut queue = std::collections::VecDeque::from([from]);
+    dist[from] = 0;
+    let (mut best, mut best_any) = (None::<usize>, from);
+    while let Some(i) = queue.pop_front() {
+        let better = |b: usize| dist[i] > dist[b] || (dist[i] == dist[b] && i < b);
+        if wanted(i) && best.is_none_or(better) {
+            best = Some(i);
+        }
+        if better(best_any) {
+            best_any = i;
+        }
+        for j in neighbours4(i, w, h) {
+            if blocked[j] == 0 && dist[j] == u32::MAX {
+                dist[j] = dist[i] + 1;
+                queue.push_back(j);
+            }
+        }
+    }
+    best.unwrap_or(best_any)
 }
 
 /// Exact obstacles of a blocked mask (`width × height`, non-zero = blocked), simplified
@@ -334,6 +426,7 @@ impl OccupancyMap {
             cells,
             resolution: None,
             frame: None,
+            units: None,
         })
     }
 
@@ -355,15 +448,21 @@ impl OccupancyMap {
         )
     }
 
-    /// Centres of the first and the last free pixel in scan order whose neighbours within
-    /// 3 px are free too (the corner simplification gives up free pixels only beside
-    /// walls, by at most [`crate::detect::SIMPLIFY_PX_MAX`], so these stay free), else of
-    /// the first and last free pixel: a start and a goal for a map just opened; the
-    /// image's corners when nothing is free.
+    /// A start and a goal for a map just opened, chosen once for every importer: pixel
+    /// centres on free floor in the largest free region (4-connected: the planner closes
+    /// a diagonal pinch), far apart along the floor (each end is the farthest pixel of a
+    /// breadth-first sweep from the other, the second sweep started from the farthest
+    /// pixel of a first), preferring pixels whose neighbours within 3 px are free too (the
+    /// corner simplification gives up free pixels only beside walls, by at most
+    /// [`crate::detect::SIMPLIFY_PX_MAX`], so these stay free). The end earlier in scan
+    /// order is the start. The image's corners when nothing is free.
     pub fn free_ends(&self, unknown_free: bool) -> (Point, Point) {
         let blocked = self.blocked(unknown_free);
         let (w, h) = (self.width, self.height);
         let centre = |i: usize| Point::new((i % w) as f64 + 0.5, (i / w) as f64 + 0.5);
+        let Some(region) = largest_free_region(&blocked, w, h) else {
+            return (Point::new(0.0, 0.0), Point::new(w as f64, h as f64));
+        };
         const R: usize = 3;
         let clear = |i: usize| {
             let (x, y) = (i % w, i / w);
@@ -377,32 +476,37 @@ impl OccupancyMap {
                         .all(|&b| b == 0)
                 })
         };
-        let free = |i: &usize| blocked[*i] == 0;
-        let first = (0..blocked.len())
-            .find(|&i| free(&i) && clear(i))
-            .or_else(|| (0..blocked.len()).find(free));
-        let last = (0..blocked.len())
-            .rev()
-            .find(|&i| free(&i) && clear(i))
-            .or_else(|| (0..blocked.len()).rev().find(free));
-        match (first, last) {
-            (Some(a), Some(b)) => (centre(a), centre(b)),
-            _ => (Point::new(0.0, 0.0), Point::new(w as f64, h as f64)),
-        }
+        let any_clear = region.iter().any(|&i| clear(i));
+        let wanted = |i: usize| !any_clear || clear(i);
+        let first = region[0];
+        let a = farthest(&blocked, w, h, first, &wanted);
+        let b = farthest(&blocked, w, h, a, &wanted);
+        let (s, g) = if a <= b { (a, b) } else { (b, a) };
+        (centre(s), centre(g))
     }
 
-    /// The scene JSON (version 2, see [`MapObstacles::scene_json`]) of this map: exact
-    /// obstacles simplified by `tolerance` px, start and goal from [`Self::free_ends`].
-    pub fn scene_json(&self, unknown_free: bool, tolerance: f64) -> String {
+    /// This map's scene (see [`MapObstacles::scene`]): exact obstacles simplified by
+    /// `tolerance` px, start and goal from [`Self::free_ends`], the map's unit.
+    pub fn scene(&self, unknown_free: bool, tolerance: f64) -> crate::scene::Scene {
         let (start, goal) = self.free_ends(unknown_free);
-        self.obstacles(unknown_free, tolerance).scene_json(
+        let mut scene = self.obstacles(unknown_free, tolerance).scene(
             self.width,
             self.height,
             start,
             goal,
             self.resolution,
             self.frame.as_ref(),
-        )
+        );
+        if let Some((name, px)) = &self.units {
+            scene.units = Some(name.clone());
+            scene.px_per_unit = Some(*px);
+        }
+        scene
+    }
+
+    /// The scene JSON (version 3, see [`MapObstacles::scene`]) of [`Self::scene`].
+    pub fn scene_json(&self, unknown_free: bool, tolerance: f64) -> String {
+        self.scene(unknown_free, tolerance).to_json()
     }
 
     /// The map as an RGBA picture in map_server's grey levels (free 254, unknown 205,
@@ -442,6 +546,7 @@ impl OccupancyMap {
                 height_px: f.height_px * n as f64,
                 ..f
             }),
+            units: self.units.clone().map(|(u, px)| (u, px * n as f64)),
         })
     }
 }
@@ -528,8 +633,11 @@ mod tests {
         bytes.extend_from_slice(&px);
         let map = ros_map(&parse_pgm(&bytes).unwrap(), None).unwrap();
         let v: serde_json::Value = serde_json::from_str(&map.scene_json(false, 1.0)).unwrap();
-        assert_eq!(v["version"], 2);
-        assert_eq!(v["bounded"], true);
+        assert_eq!(v["version"], 3);
+        assert_eq!(
+            (&v["bounded"], &v["map"], &v["convexify"]),
+            (&true.into(), &true.into(), &false.into())
+        );
         assert_eq!(v["start"], serde_json::json!([1.5, 1.5]));
         assert_eq!(v["goal"], serde_json::json!([4.5, 3.5]));
         let obs = v["obstacles"].as_array().unwrap();
@@ -542,6 +650,51 @@ mod tests {
         );
         assert!(v.get("frame").is_none() && v.get("scale_m_per_px").is_none());
         assert_eq!(map.rgba().len(), 6 * 5 * 4);
+    }
+
+    #[test]
+    fn free_ends_lie_far_apart_in_the_largest_free_region() {
+        // A hall with a pillar on top, a smaller room below: both have pixels with 3 px of
+        // free floor all round, the room's last in scan order (the old rule's goal).
+        let rows = [
+            "##########################",
+            "#........................#",
+            "#........................#",
+            "#........##..............#",
+            "#........##..............#",
+            "#........................#",
+            "#........................#",
+            "#........................#",
+            "##########################",
+            "#.......##################",
+            "#.......##################",
+            "#.......##################",
+            "#.......##################",
+            "#.......##################",
+            "#.......##################",
+            "#.......##################",
+            "##########################",
+        ];
+        let (w, h) = (rows[0].len(), rows.len());
+        let cells = rows
+            .concat()
+            .bytes()
+            .map(|c| {
+                if c == b'#' {
+                    Cell::Occupied
+                } else {
+                    Cell::Free
+                }
+            })
+            .collect();
+        let map = OccupancyMap::new(w, h, cells).unwrap();
+        let (s, g) = map.free_ends(false);
+        // Both in the hall, on its one row of clear pixels (y = 4).
+        assert!(s.y == 4.5 && g.y == 4.5, "{s:?} {g:?}");
+        assert!((g.x - s.x).abs() >= 15.0, "far apart: {s:?} {g:?}");
+        // Nothing free: the image corners.
+        let full = OccupancyMap::new(3, 2, vec![Cell::Occupied; 6]).unwrap();
+        assert_eq!(full.free_ends(false), (pt(0.0, 0.0), pt(3.0, 2.0)));
     }
 
     #[test]

@@ -356,6 +356,7 @@ pub fn ros_map(pgm: &Pgm, yaml: Option<&MapYaml>) -> Result<OccupancyMap, Error>
             resolution: y.resolution,
             height_px: pgm.height as f64,
         });
+        map.units = Some(("m".into(), 1.0 / y.resolution));
     }
     Ok(map)
 }

@@ -73,6 +73,15 @@ impl Scene {
         if let Some(s) = self.scale_m_per_px {
             check_scale(s, "scale_m_per_px")?;
         }
+        if let Some(k) = self.px_per_unit {
+            crate::limits::in_range(
+                k,
+                MIN_PX_PER_UNIT,
+                MAX_PX_PER_UNIT,
+                "px per unit",
+                "px_per_unit",
+            )?;
+        }
         if self.margin.is_none() && self.vehicle.is_some() && self.scale_m_per_px.is_some() {
             // The band L_min / scale that the planner would use.
             check_margin(self.effective_margin(), "scale_m_per_px").map_err(|e| match e {

@@ -26,6 +26,11 @@
 //! holes and the scene is not bounded (so such links stay as they were), else v2; both
 //! decode.
 //!
+//! Format v3 (`#v3.`) is v2 followed, before the presentation extension, by: a `map` bit
+//! (the scene is a map, [`Scene::map`]), a has-`px_per_unit` bit and, when set, the number
+//! as an exact decimal. The encoder writes v3 only when one of them is set, so every other
+//! link stays v1 or v2 as before.
+//!
 //! Exp-Golomb codes (rather than byte varints) make every delta cost about twice its bit length
 //! only in the worst case and its bit length plus a few bits typically; with deflate on top this
 //! keeps 1,000 random vertices at 0.01 px under 6,000 characters.
@@ -40,7 +45,7 @@
 //!     obstacles: vec![vec![pt(100.0, 100.0), pt(150.0, 100.25), pt(125.0, 160.0)]],
 //!     holes: vec![], bounded: false, convexify: true, margin: Some(4.5), vehicle: None, scale_m_per_px: None,
 //!     visibility: Default::default(), search: Default::default(), smooth: false,
-//!     frame: None, units: None, y_up: false,
+//!     frame: None, map: false, px_per_unit: None, units: None, y_up: false,
 //! };
 //! let link = encode_link(&scene, &ViewSettings::default());
 //! assert!(link.starts_with("v1."));
@@ -73,8 +78,10 @@ pub use view::{Layers, ViewSettings, LAYER_COUNT};
 pub const LINK_PREFIX: &str = "v1.";
 /// The text a format-v2 link (one that carries holes or `bounded`) starts with.
 pub const LINK_PREFIX_V2: &str = "v2.";
+/// The text a format-v3 link (a map, or one with `px_per_unit`) starts with.
+pub const LINK_PREFIX_V3: &str = "v3.";
 /// The newest format version this build writes and reads (it reads every older one).
-pub const LINK_VERSION: u32 = 2;
+pub const LINK_VERSION: u32 = 3;
 /// Longest link text accepted (bytes, before percent-decoding).
 pub const MAX_LINK_BYTES: usize = 100_000;
 /// Largest inflated binary form accepted: caps deflate bombs. A map at every limit below
@@ -256,7 +263,8 @@ pub fn encode_link(scene: &Scene, view: &ViewSettings) -> String {
         .iter()
         .map(|hs| hs.iter().map(q).collect())
         .collect();
-    let v2 = scene.has_holes() || scene.bounded;
+    let v3 = scene.map || scene.px_per_unit.is_some();
+    let v2 = v3 || scene.has_holes() || scene.bounded;
     let unit = head
         .iter()
         .chain(polys.iter().flatten().flatten())
@@ -286,6 +294,13 @@ pub fn encode_link(scene: &Scene, view: &ViewSettings) -> String {
             }
         }
     }
+    if v3 {
+        w.bit(scene.map);
+        w.bit(scene.px_per_unit.is_some());
+        if let Some(k) = scene.px_per_unit {
+            w.decimal(k);
+        }
+    }
 
     // Presentation extension: written only when set, so links of other maps stay as they
     // were; old links end in zero padding, which reads as "none".
@@ -309,7 +324,13 @@ pub fn encode_link(scene: &Scene, view: &ViewSettings) -> String {
     }
 
     let packed = miniz_oxide::deflate::compress_to_vec_zlib(&w.bytes, 10);
-    let prefix = if v2 { LINK_PREFIX_V2 } else { LINK_PREFIX };
+    let prefix = if v3 {
+        LINK_PREFIX_V3
+    } else if v2 {
+        LINK_PREFIX_V2
+    } else {
+        LINK_PREFIX
+    };
     format!("{prefix}{}", base64url_encode(&packed))
 }
 
@@ -376,7 +397,7 @@ fn read_presentation(r: &mut BitReader) -> Result<(Option<String>, bool), Error>
 
 // ---- decode -------------------------------------------------------------------------------
 
-/// Read a share link: `v1.…` or `v2.…`, with or without a leading `#`, percent-encoded or not.
+/// Read a share link: `v1.…`, `v2.…` or `v3.…`, with or without a leading `#`, percent-encoded or not.
 /// Anything else — a wrong or future version, truncation, garbage, more than
 /// [`MAX_LINK_BYTES`], bad percent-encoding or UTF-8, an inflate bomb, counts over the
 /// limits, a map that [`Scene::validate`] refuses — is an [`Error::BadLink`] whose message
@@ -537,6 +558,13 @@ fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> 
             }
         }
     }
+    let (mut map, mut px_per_unit) = (false, None);
+    if version >= 3 {
+        map = r.flag()?;
+        if r.flag()? {
+            px_per_unit = Some(r.decimal()?);
+        }
+    }
     let (units, y_up) = read_presentation(&mut r)?;
     r.finish()?;
 
@@ -556,6 +584,8 @@ fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> 
         search,
         smooth,
         frame: None,
+        map,
+        px_per_unit,
         units,
         y_up,
     };

@@ -187,3 +187,32 @@ fn layer_json_keys_follow_the_bit_order() {
         assert_eq!(on, [*key]);
     }
 }
+
+#[test]
+fn the_map_marker_and_px_per_unit_survive_a_link_and_old_links_stay() {
+    let text = r#"{"version":3,"start":[1,1],"goal":[9,9],"obstacles":[[[3,3],[6,3],[6,6]]],
+      "map":true,"convexify":false,"units":"cell","px_per_unit":2}"#;
+    let scene = Scene::from_json(text).unwrap();
+    let link = encode_link(&scene, &ViewSettings::default());
+    assert!(link.starts_with(LINK_PREFIX_V3), "{link}");
+    let (back, _) = decode_link(&link).unwrap();
+    assert_eq!(back, scene);
+    assert!(back.is_map() && back.px_per_unit == Some(2.0));
+    // px_per_unit alone, with a label unit.
+    let mut t = scene.clone();
+    t.map = false;
+    t.px_per_unit = Some(20.0);
+    t.units = Some("m".into());
+    assert_eq!(
+        decode_link(&encode_link(&t, &ViewSettings::default()))
+            .unwrap()
+            .0,
+        t
+    );
+    // Without them the link is v2 (or v1) exactly as before, and reads as no map.
+    t.px_per_unit = None;
+    let old = encode_link(&t, &ViewSettings::default());
+    assert!(old.starts_with(LINK_PREFIX_V2), "{old}");
+    let (back, _) = decode_link(&old).unwrap();
+    assert!(!back.map && back.px_per_unit.is_none());
+}
