@@ -26,7 +26,9 @@ use crate::stages::{boundaries, corners, edges, gray, outline, threshold};
 use crate::Error;
 use serde::Serialize;
 
+mod kind;
 mod options;
+pub use kind::*;
 pub use options::*;
 
 /// One traced object.
@@ -82,6 +84,8 @@ pub struct Detection {
     pub timings: DetectTimings,
     /// The image was read as a map (exact outlines) rather than a photo.
     pub map: bool,
+    /// Why it was read so, in words for the user ([`Reading::reason`]).
+    pub reason: String,
 }
 
 /// Rounded to 1/100 px for printing.
@@ -97,12 +101,13 @@ fn json_point(p: &Point) -> [f64; 2] {
 /// The CLI's detection JSON (see [`Detection::to_json`]); fields serialise in this order,
 /// numbers as serde_json prints them (`4.0`, `12.35`; null when not finite).
 #[derive(Serialize)]
-struct DetectionJson {
+struct DetectionJson<'a> {
     width: u32,
     height: u32,
     threshold: u8,
     objects: Vec<ObjectJson>,
     kind: &'static str,
+    reason: &'a str,
     #[serde(skip_serializing_if = "Option::is_none")]
     timing_ms: Option<DetectTimingJson>,
 }
@@ -146,6 +151,7 @@ impl Detection {
                 })
                 .collect(),
             kind: if self.map { "map" } else { "photo" },
+            reason: &self.reason,
             timing_ms: timings.map(|t| DetectTimingJson {
                 total: ms(t.total),
                 gray: ms(t.gray),
@@ -160,8 +166,8 @@ impl Detection {
     }
 
     /// `{"width":W,"height":H,"threshold":T,"objects":[{"edge_points":n,
-    /// "turning_points":[[x,y],…],"holes":[[[x,y],…],…]},…],"kind":"photo"|"map"}`:
-    /// pixel-area frame (pixel (x, y) covers [x, x+1]×[y, y+1], y down); `holes` are the
+    /// "turning_points":[[x,y],…],"holes":[[[x,y],…],…]},…],"kind":"photo"|"map",
+    /// "reason":"…"}`: `reason` says why the picture was read as a map or a photo; pixel-area frame (pixel (x, y) covers [x, x+1]×[y, y+1], y down); `holes` are the
     /// rings of the free rooms inside each object.
     pub fn to_json(&self) -> String {
         self.write_json(None)
@@ -336,8 +342,9 @@ impl Detector {
         timings.gray = t1 - t0;
 
         let otsu = threshold::otsu_threshold(&self.histogram);
-        if let Some(t) = self.map_threshold(opts, otsu) {
-            return self.run_map(t, opts, timings, &now, t0);
+        let reading = choose_reading(&self.gray, w, h, opts);
+        if reading.map {
+            return self.run_map(rgba, reading.reason, opts, timings, &now, t0);
         }
         let t = match opts.threshold {
             ThresholdMode::Otsu => otsu.unwrap_or(self.gray[0]),
@@ -433,43 +440,17 @@ impl Detector {
             objects,
             timings,
             map: false,
+            reason: reading.reason,
         })
     }
 
-    /// The threshold that makes this image a map's blocked mask (`gray ≤ t` dark, `> t`
-    /// light), or `None` for a photo.
-    fn map_threshold(&self, opts: &DetectOptions, otsu: Option<u8>) -> Option<u8> {
-        let levels: Vec<u8> = (0..=255u8)
-            .filter(|&v| self.histogram[v as usize] > 0)
-            .collect();
-        let few = (2..=MAP_MAX_GREY_LEVELS).contains(&levels.len());
-        match opts.kind {
-            ImageKind::Photo => return None,
-            ImageKind::Auto if !few => return None,
-            _ => {}
-        }
-        if !few {
-            return Some(match opts.threshold {
-                ThresholdMode::Otsu => otsu.unwrap_or(self.gray[0]),
-                ThresholdMode::Manual(t) => t,
-            });
-        }
-        // Two levels: blocked | free. Three: blocked | unknown | free, unknown blocked
-        // unless asked otherwise.
-        let unknown_blocked = levels.len() == 3 && !opts.unknown_free;
-        Some(match (opts.polarity, unknown_blocked) {
-            (Polarity::Dark, true) => levels[1],
-            (Polarity::Dark, false) => levels[0],
-            (Polarity::Light, true) => levels[0],
-            (Polarity::Light, false) => levels[levels.len() - 2],
-        })
-    }
-
-    /// Stages 4–5 for a map: the exact pixel outlines of the blocked pixels, their holes,
-    /// corner simplification; nothing is dropped as noise.
+    /// Stages 4–5 for a map: the blocked pixels by map_server's rule ([`map_blocked_into`]),
+    /// their exact pixel outlines and holes, corner simplification; nothing is dropped as
+    /// noise.
     fn run_map(
         &mut self,
-        t: u8,
+        rgba: &[u8],
+        reason: String,
         opts: &DetectOptions,
         mut timings: DetectTimings,
         now: &dyn Fn() -> f64,
@@ -477,8 +458,7 @@ impl Detector {
     ) -> Result<Detection, Error> {
         let (w, h) = (self.width as usize, self.height as usize);
         let t1 = now();
-        self.binary.resize(w * h, 0);
-        threshold::binarize_into(&self.gray, t, opts.polarity, &mut self.binary);
+        map_blocked_into(rgba, opts.polarity, opts.unknown_free, &mut self.binary);
         self.edges.resize(w * h, 0);
         edges::sobel_edges_into(&self.binary, w, h, &mut self.edges);
         // The maps are written whole: the next image clears them whole.
@@ -526,11 +506,12 @@ impl Detector {
         Ok(Detection {
             width: self.width,
             height: self.height,
-            threshold: t,
+            threshold: map_grey_threshold(opts.polarity, opts.unknown_free),
             tc: corners::curvature_threshold(opts.c),
             objects,
             timings,
             map: true,
+            reason,
         })
     }
 

@@ -17,7 +17,7 @@
 //! | 8 | forbidden paths, graph        | [`stages::visibility`] (folder: grid, sweep, concave, cache, lazy, reference, explain) | [`stages::visibility::VisibilityGraph`] | formulas 11–15 |
 //! | 9 | Dijkstra, modified Dijkstra   | [`stages::path`]               | [`stages::path::SearchResult`] | Fig. 9          |
 //!
-//! Maps (≤ 3 grey levels, ROS and Moving AI grids) take [`stages::outline`] instead of
+//! Maps (pictures [`detect::classify_obstacles`] reads as maps, ROS and Moving AI grids) take [`stages::outline`] instead of
 //! stages 4–5: exact pixel outlines with holes, simplified only outward.
 //!
 //! Beside them: [`stages::union`] (exact union of concave bands that touch or overlap,

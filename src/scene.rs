@@ -66,6 +66,7 @@ use crate::Error;
 pub mod link;
 pub mod movingai;
 pub mod occupancy;
+pub mod picture;
 pub mod ros;
 pub mod svg;
 pub(crate) mod json; // crate-visible: [`json::Num`] prints numbers for every JSON writer

@@ -253,7 +253,7 @@ fn bad_usage_and_bad_input_are_status_two_and_one_line() {
         vec!["detect", &png, "--c=nan"],
         vec!["detect", &png, "--threshold", "256"],
         vec!["detect", &png, "--out", "x.png"],
-        vec!["scene", &png, "--start", "1,1"],
+        vec!["scene", &png, "--kind", "blurry"],
         vec!["scene", &png, "--start", "-5,1", "--goal", "2,2"],
         vec!["scene", &png, "--start", "1,1,1", "--goal", "2,2"],
         vec!["frobnicate"],

@@ -99,6 +99,8 @@ fn check(
     mean_limit: f64,
 ) -> (f64, f64) {
     let found = Detector::new().detect(rgba, w, h, opts).unwrap();
+    // The paper's pictures are photos by the rule itself (no test forces the reading).
+    assert!(!found.map, "{name}: read as a map ({})", found.reason);
     let errors = vertex_errors(truth, &found).unwrap_or_else(|e| panic!("{name}: {e}"));
     let mean = errors.iter().sum::<f64>() / errors.len() as f64;
     let max = errors.iter().cloned().fold(0.0, f64::max);
@@ -206,13 +208,17 @@ macro_rules! table_cases {
             fn clean_hard() {
                 let (w, h, t) = data();
                 let rgba = render(&t, w, h, DARK, WHITE, false);
-                // Two grey levels make a map by default (exact pixel outlines); this
-                // checks the paper's photo pipeline on a hard-edged picture.
-                let photo = DetectOptions {
-                    kind: turnpath::detect::ImageKind::Photo,
-                    ..DetectOptions::default()
-                };
-                check("clean hard", &t, &rgba, w, h, &photo, 0.5);
+                // Two grey levels, separate compact shapes: read as a photo by the rule
+                // (not forced), so the paper's pipeline finds the corners.
+                check(
+                    "clean hard",
+                    &t,
+                    &rgba,
+                    w,
+                    h,
+                    &DetectOptions::default(),
+                    0.5,
+                );
             }
 
             #[test]

@@ -32,8 +32,15 @@ fn detect_prints_the_json() {
     assert_eq!(code, 0);
     assert_eq!(
         out.trim(),
-        // Two grey levels: a map, its obstacle the exact pixel outline (no noise rule).
-        r#"{"width":64,"height":48,"threshold":32,"objects":[{"edge_points":4,"turning_points":[[10.0,8.0],[10.0,30.0],[40.0,30.0],[40.0,8.0]],"holes":[]}],"kind":"map"}"#
+        // Two grey levels, but one compact shape off the edge: a photo (the paper's picture).
+        r#"{"width":64,"height":48,"threshold":143,"objects":[{"edge_points":100,"turning_points":[[10.0,8.0],[10.0,30.0],[40.0,30.0],[40.0,8.0]],"holes":[]}],"kind":"photo","reason":"1 compact object on a plain ground, none at the image edge"}"#
+    );
+    // --kind map: the exact pixel outline (no noise rule), free only where grey ≥ 206.
+    let (code, out, _) = run(&["detect", png.to_str().unwrap(), "--kind", "map"]);
+    assert_eq!(code, 0);
+    assert_eq!(
+        out.trim(),
+        r#"{"width":64,"height":48,"threshold":205,"objects":[{"edge_points":4,"turning_points":[[10.0,8.0],[10.0,30.0],[40.0,30.0],[40.0,8.0]],"holes":[]}],"kind":"map","reason":"chosen: read as a map"}"#
     );
     // A photo (anti-aliased: many grey levels) keeps the paper's pixel corners with --raw.
     let sq = vec![pt(10.2, 8.3), pt(10.0, 30.0), pt(40.0, 30.0), pt(40.0, 8.0)];
@@ -120,7 +127,7 @@ fn errors_are_one_line_with_status_2() {
         vec!["detect", p, "--obstacles", "grey"],
         vec!["detect", p, "--stage", "gray"],
         vec!["detect", p, "--frobnicate"],
-        vec!["scene", p, "--start", "1,1"],
+        vec!["scene", p, "--kind", "grid"],
         vec!["scene", p, "--start", "1,1", "--goal", "100,1"],
         vec!["scene", p, "--start", "1;1", "--goal", "2,2"],
     ] {

@@ -13,7 +13,7 @@ use std::io::{Read, Write};
 use std::process::ExitCode;
 
 use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
-use turnpath::detect::{DetectOptions, DetectTimings, Detection, Detector};
+use turnpath::detect::{DetectOptions, DetectTimings, Detector};
 use turnpath::plan::{plan_with, GraphMode, PlanOptions, PlanTimings};
 use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
 
@@ -65,8 +65,15 @@ Exit status: 0 an answer, 1 a failure while running, 2 bad usage or bad input.")
     #[command(after_help = "\
 Examples:
   turnpath scene workspace.png --start 10,10 --goal 300,220 > scene.json
+  turnpath scene floorplan.png > scene.json    # a map: rooms kept, ends on free floor
+  turnpath scene map.png --kind photo          # override the map/photo rule
+  turnpath scene map.yaml                      # ROS map_server YAML naming a PGM, PNG, JPEG…
   turnpath scene drawing.svg > scene.json      # start/goal from the elements with id start/goal
   turnpath scene - --start 0,0 --goal 60,40 < workspace.png
+
+A picture is read as a map or a photo by a rule (the README says which; `turnpath detect`
+prints its reason); a map keeps its rooms as holes and blocks every pixel that is not
+clearly free (map_server's rule: grey >= 206 is free).
 
 An SVG's polygons, closed polylines, rects and straight-segment paths become obstacles, with
 their transforms applied; curves are refused, naming the element. --start/--goal override
@@ -134,6 +141,19 @@ struct DetectSettings {
     /// The paper's pixel corners (pixel centres) instead of sub-pixel vertices.
     #[arg(long)]
     raw: bool,
+    /// Read the picture as a map (exact pixel outlines, map_server's free rule) or a photo
+    /// (the paper's pipeline); default: the rule decides (see the README).
+    #[arg(long, value_enum, value_name = "map|photo")]
+    kind: Option<Kind>,
+}
+
+/// How a picture is read.
+#[derive(Clone, Copy, ValueEnum)]
+enum Kind {
+    /// A map: exact pixel outlines, free only where clearly free.
+    Map,
+    /// A photo: the paper's pipeline.
+    Photo,
 }
 
 #[derive(Args)]
@@ -157,10 +177,10 @@ struct DetectCmd {
 struct SceneCmd {
     /// The picture or SVG drawing, or - for standard input.
     input: String,
-    /// Start point x,y (pixels; required for a picture).
+    /// Start point x,y (pixels; default: a map's far-apart free ends, a photo's top-left corner).
     #[arg(long, value_name = "x,y", allow_hyphen_values = true, value_parser = parse_point)]
     start: Option<[f64; 2]>,
-    /// Goal point x,y (pixels; required for a picture).
+    /// Goal point x,y (pixels; default: as for --start, a photo's bottom-right corner).
     #[arg(long, value_name = "x,y", allow_hyphen_values = true, value_parser = parse_point)]
     goal: Option<[f64; 2]>,
     #[command(flatten)]
@@ -402,6 +422,13 @@ impl DetectSettings {
         if self.raw {
             put("raw", true.into());
         }
+        if let Some(k) = self.kind {
+            let name = match k {
+                Kind::Map => "map",
+                Kind::Photo => "photo",
+            };
+            put("kind", name.into());
+        }
         DetectOptions::from_json(&serde_json::Value::Object(o).to_string())
             .map_err(|e| input(e.to_string()))
     }
@@ -479,9 +506,16 @@ fn map_scene(
         let dir = std::path::Path::new(&c.input)
             .parent()
             .unwrap_or(std::path::Path::new(""));
-        let pgm = dir.join(&yaml.image);
-        let pgm = read_bytes(&pgm.to_string_lossy())?;
-        ros::ros_map(&ros::parse_pgm(&pgm).map_err(bad)?, Some(&yaml)).map_err(bad)?
+        let image = dir.join(&yaml.image);
+        let bytes = read_bytes(&image.to_string_lossy())?;
+        if bytes.starts_with(b"P5") || bytes.starts_with(b"P2") {
+            ros::ros_map(&ros::parse_pgm(&bytes).map_err(bad)?, Some(&yaml)).map_err(bad)?
+        } else {
+            // Any other picture (PNG, JPEG, BMP…): its grey values read as the PGM's are.
+            let (rgba, w, h) = picture::decode_rgba(&bytes).map_err(input)?;
+            turnpath::scene::picture::picture_map(&rgba, w, h, Some(&yaml), opts.polarity)
+                .map_err(bad)?
+        }
     } else if lower.ends_with(".pgm") {
         ros::ros_map(&ros::parse_pgm(&read_bytes(&c.input)?).map_err(bad)?, None).map_err(bad)?
     } else if lower.ends_with(".map") {
@@ -491,15 +525,20 @@ fn map_scene(
         return Ok(None);
     };
     let tolerance = c.simplify.unwrap_or(opts.simplify);
-    let json = map.scene_json(c.unknown_free || opts.unknown_free, tolerance);
-    let mut scene = Scene::from_json(&json).map_err(bad)?;
+    let mut scene = map.scene(c.unknown_free || opts.unknown_free, tolerance);
+    set_ends(&mut scene, c);
+    scene.validate().map_err(bad)?;
+    Ok(Some(scene.to_json()))
+}
+
+/// `--start` and `--goal`, when given, replace the scene's own ends.
+fn set_ends(scene: &mut Scene, c: &SceneCmd) {
     if let Some([x, y]) = c.start {
         scene.start = turnpath::geom::pt(x, y);
     }
     if let Some([x, y]) = c.goal {
         scene.goal = turnpath::geom::pt(x, y);
     }
-    Ok(Some(scene.to_json()))
 }
 
 fn cmd_scene(c: SceneCmd) -> Result<Output, Failure> {
@@ -511,18 +550,12 @@ fn cmd_scene(c: SceneCmd) -> Result<Output, Failure> {
     if looks_like_svg(&bytes) {
         let mut scene = turnpath::scene::svg::import_svg(&text_of(bytes, display_name(&c.input))?)
             .map_err(|e| input(e.to_string()))?;
-        if let Some([x, y]) = c.start {
-            scene.start = turnpath::geom::pt(x, y);
-        }
-        if let Some([x, y]) = c.goal {
-            scene.goal = turnpath::geom::pt(x, y);
-        }
+        set_ends(&mut scene, &c);
         return Ok(Output::Line(scene.to_json()));
     }
-    let start = c.start.ok_or_else(|| input("scene needs --start x,y"))?;
-    let goal = c.goal.ok_or_else(|| input("scene needs --goal x,y"))?;
     let (rgba, w, h) = picture::decode_rgba(&bytes).map_err(input)?;
-    for (name, p) in [("--start", start), ("--goal", goal)] {
+    for (name, p) in [("--start", c.start), ("--goal", c.goal)] {
+        let Some(p) = p else { continue };
         if p[0] < 0.0 || p[1] < 0.0 || p[0] > w as f64 || p[1] > h as f64 {
             return Err(input(format!(
                 "{name} {},{} is outside the {w}×{h} image",
@@ -530,26 +563,18 @@ fn cmd_scene(c: SceneCmd) -> Result<Output, Failure> {
             )));
         }
     }
-    let found = Detector::new()
-        .detect(&rgba, w, h, &opts)
+    let mut opts = opts;
+    if let Some(t) = c.simplify {
+        opts.simplify = t;
+    }
+    opts.unknown_free |= c.unknown_free;
+    // One path from a picture to a scene, the app's too: a map (rooms as holes, ends on
+    // free floor) or a photo (the paper's pipeline), as the rule or --kind says.
+    let read = turnpath::scene::picture::read_picture(&rgba, w, h, &opts, None)
         .map_err(|e| input(e.to_string()))?;
-    Ok(Output::Line(scene_json(&found, start, goal)))
-}
-
-/// The planner's scene of a detection (written by `Scene::to_json`, version 1): the
-/// turning points rounded to 0.01 px, which is below the detector's accuracy.
-fn scene_json(found: &Detection, start: [f64; 2], goal: [f64; 2]) -> String {
-    let round = |v: f64| (v * 100.0).round() / 100.0;
-    let at = |x: f64, y: f64| turnpath::geom::pt(round(x), round(y));
-    let obstacles = found
-        .polygons()
-        .iter()
-        .map(|poly| poly.iter().map(|p| at(p.x, p.y)).collect())
-        .collect();
-    let mut scene = Scene::new(at(start[0], start[1]), at(goal[0], goal[1]), obstacles);
-    scene.width = found.width as f64;
-    scene.height = found.height as f64;
-    scene.to_json()
+    let mut scene = read.scene;
+    set_ends(&mut scene, &c);
+    Ok(Output::Line(scene.to_json()))
 }
 
 // ---- planner: plan ------------------------------------------------------------------

@@ -18,7 +18,8 @@ pub enum ThresholdMode {
 /// [`crate::stages::outline`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ImageKind {
-    /// A map when the image has at most [`MAP_MAX_GREY_LEVELS`] grey levels, else a photo.
+    /// A map or a photo by the rule of [`classify_obstacles`] (the reason is kept in
+    /// [`Detection::reason`]).
     #[default]
     Auto,
     /// A map: exact pixel outlines.
@@ -27,8 +28,6 @@ pub enum ImageKind {
     Photo,
 }
 
-/// Images with at most this many grey levels are maps (binary, or free/unknown/occupied).
-pub const MAP_MAX_GREY_LEVELS: usize = 3;
 /// Default corner simplification tolerance for maps, in px: a digital straight line's
 /// steps lie up to about 1.4 px from the line through its outer corners.
 pub const SIMPLIFY_PX_DEFAULT: f64 = 1.5;
@@ -63,8 +62,8 @@ pub struct DetectOptions {
     /// Maps: corner simplification tolerance in px, 0 to [`SIMPLIFY_PX_MAX`] (JSON
     /// `"simplify"`); it only ever grows the blocked region.
     pub simplify: f64,
-    /// Maps with three grey levels: the middle level (unknown) is free instead of blocked
-    /// (JSON `"unknown_free"`).
+    /// Maps: unknown pixels (between map_server's thresholds, e.g. grey 205) are free
+    /// instead of blocked (JSON `"unknown_free"`).
     pub unknown_free: bool,
 }
 

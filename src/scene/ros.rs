@@ -196,10 +196,11 @@ pub struct MapYaml {
     pub mode: MapMode,
 }
 
-/// Defaults for a PGM opened without its YAML (map_server's usual thresholds).
-pub const OCCUPIED_THRESH_DEFAULT: f64 = 0.65;
+/// Defaults for a PGM opened without its YAML (map_server's usual thresholds; one
+/// definition with the map pictures' rule, [`crate::detect::MAP_OCCUPIED_THRESH`]).
+pub const OCCUPIED_THRESH_DEFAULT: f64 = crate::detect::MAP_OCCUPIED_THRESH;
 /// Free threshold for a PGM opened without its YAML.
-pub const FREE_THRESH_DEFAULT: f64 = 0.196;
+pub const FREE_THRESH_DEFAULT: f64 = crate::detect::MAP_FREE_THRESH;
 
 fn yaml_number(key: &str, v: &str) -> Result<f64, Error> {
     v.parse::<f64>()
