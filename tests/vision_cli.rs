@@ -150,3 +150,94 @@ fn oversized_images_are_refused_before_decoding() {
     assert_eq!(code, 2);
     assert!(err.contains("4096"), "{err}");
 }
+
+const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data");
+
+/// `turnpath scene ARGS | turnpath plan -`: the plan JSON.
+fn scene_then_plan(args: &[&str]) -> serde_json::Value {
+    let (code, scene, err) = run(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    static N: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = N.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let path = dir().join(format!("scene-{n}.json"));
+    std::fs::write(&path, &scene).unwrap();
+    let (code, out, err) = run(&["plan", path.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    serde_json::from_str(out.trim()).unwrap()
+}
+
+#[test]
+fn a_png_map_keeps_its_room_and_its_edge_is_a_wall() {
+    // The repros: a room in a PNG stays free; a wall across a PNG closes it at the edge.
+    let room = format!("{DATA}/room.png");
+    let p = scene_then_plan(&["scene", &room, "--start", "4.5,4.5", "--goal", "15.5,5.5"]);
+    assert_eq!(p["reachable"], true, "{p}");
+    let full = format!("{DATA}/fullwall.png");
+    let p = scene_then_plan(&["scene", &full, "--start", "2.5,5.5", "--goal", "8.5,5.5"]);
+    assert_eq!(p["reachable"], false, "{p}");
+    // A ROS YAML naming the PNG: read as map_server reads it, in metres.
+    let yaml = format!("{DATA}/room_png.yaml");
+    let (code, out, err) = run(&["scene", &yaml]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(
+        (&v["version"], &v["map"], &v["units"]),
+        (&3.into(), &true.into(), &"m".into())
+    );
+    assert_eq!(v["px_per_unit"], 20.0);
+    assert_eq!(v["frame"]["resolution"], 0.05);
+    let p = scene_then_plan(&["scene", &yaml]);
+    assert_eq!(p["reachable"], true, "the map's own ends plan: {p}");
+}
+
+#[test]
+fn the_same_grey_values_as_png_and_as_pgm_give_the_same_scene() {
+    // Walls, a room with a door, an unknown band, antialiased-looking greys near 206.
+    let (w, h) = (30usize, 20usize);
+    let grey: Vec<u8> = (0..w * h)
+        .map(|i| {
+            let (x, y) = (i % w, i / w);
+            if x == 0 || y == 0 || x == w - 1 || y == h - 1 || (x == 12 && y != 9) {
+                0
+            } else if x > 24 {
+                205
+            } else if x == 18 {
+                [206, 205, 230, 90][y % 4]
+            } else {
+                254
+            }
+        })
+        .collect();
+    let png = dir().join("same.png");
+    image::save_buffer(
+        &png,
+        &grey,
+        w as u32,
+        h as u32,
+        image::ExtendedColorType::L8,
+    )
+    .unwrap();
+    let pgm = dir().join("same.pgm");
+    let mut bytes = format!("P5 {w} {h} 255\n").into_bytes();
+    bytes.extend_from_slice(&grey);
+    std::fs::write(&pgm, bytes).unwrap();
+    let scene = |p: &PathBuf| {
+        let (code, out, err) = run(&["scene", p.to_str().unwrap()]);
+        assert_eq!(code, 0, "{err}");
+        out
+    };
+    let (a, b) = (scene(&png), scene(&pgm));
+    assert_eq!(a, b);
+    let v: serde_json::Value = serde_json::from_str(a.trim()).unwrap();
+    assert_eq!(
+        (&v["map"], &v["bounded"], &v["convexify"]),
+        (&true.into(), &true.into(), &false.into())
+    );
+    // --kind photo overrides the rule: the paper's pipeline, convexified.
+    let (code, out, _) = run(&["scene", png.to_str().unwrap(), "--kind", "photo"]);
+    assert_eq!(code, 0);
+    assert!(
+        out.starts_with(r#"{"version":1,"#) && out.contains(r#""convexify":true"#),
+        "{out}"
+    );
+}

@@ -9,11 +9,11 @@
 //!
 //! Diagonal pinch: two blocked pixels touching only at a corner leave the two free pixels
 //! of that 2×2 block meeting in one point. Taken literally, the union of closed squares
-//! holds that point, so a path may pass through it: [`Pinch::Open`], the engine's rule
-//! (blocked pixels are 4-connected objects, free space is 8-connected). Most grid planners
-//! forbid this "corner cutting" ([`Pinch::Closed`]: no squeezing between two
-//! diagonally-touching blocked cells); the oracle computes both so tests can say which
-//! one the planner follows.
+//! holds that point, so a path may pass through it: [`Pinch::Open`]. The engine closes
+//! pinches ([`Pinch::Closed`], as most grid planners forbid this "corner cutting": no
+//! squeezing between two diagonally-touching blocked cells; its union of touching
+//! obstacles has no zero-width gap), so tests compare it with the closed oracle; the open
+//! one is kept to show where the two rules differ.
 //!
 //! Shortest paths in a polygonal domain bend only at reflex corners of the free region,
 //! which here are lattice points with exactly one blocked pixel of the four around them,
