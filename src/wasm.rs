@@ -195,6 +195,20 @@ impl Engine {
         Ok(())
     }
 
+    /// The scene of the last detected picture, read as [`Engine::detect`] read it (a map:
+    /// rooms as holes, map_server's free rule, ends on free floor far apart; a photo: the
+    /// turning points), as `{"scene":<scene JSON>,"kind":"map"|"photo","reason":"…"}`
+    /// ([`crate::scene::picture::detected_scene`]); `options_json` is the detection's
+    /// options (`simplify` applies). Throws before any detection.
+    pub fn picture_scene(&self, options_json: &str) -> Result<String, JsError> {
+        let opts = crate::detect::DetectOptions::from_json(options_json).map_err(js_error)?;
+        let found = self
+            .detection
+            .as_ref()
+            .ok_or_else(|| JsError::new("there is no detected picture"))?;
+        Ok(crate::scene::picture::detected_scene(found, self.detector.binary(), &opts).to_json())
+    }
+
     /// The last detected image's width in pixels (0 before detection).
     pub fn image_width(&self) -> u32 {
         self.detection.as_ref().map_or(0, |d| d.width)

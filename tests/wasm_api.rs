@@ -26,6 +26,7 @@ const GOLDEN_PLAN: [&str; 3] = [
     include_str!("data/expected/case2b.plan.json"),
 ];
 const GOLDEN_DETECT: &str = include_str!("data/expected/table1.detect.json");
+const GOLDEN_MAP_SCENE: &str = include_str!("data/expected/rooms.scene.json");
 const GOLDEN_BAD_SCENE: &str = include_str!("data/expected/bad_scene.err.txt");
 const BAD_SCENE: &str = r#"{"start":[0,0],"goal":[9,9],"obstacles":[[[1,1],[2,2]]]}"#;
 
@@ -135,6 +136,20 @@ mod entry {
         }
     }
 
+    /// `turnpath scene` on the pixels saved as a PNG (the map picture's scene).
+    pub fn picture_scene(rgba: &[u8], width: u32, height: u32) -> String {
+        let dir =
+            std::env::temp_dir().join(format!("turnpath-wasm-api-map-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        let path = dir.join("rooms.png");
+        image::save_buffer(&path, rgba, width, height, image::ExtendedColorType::Rgba8)
+            .expect("write png");
+        let (ok, out, err) = run(&["scene", path.to_str().expect("path")], None);
+        std::fs::remove_dir_all(&dir).ok();
+        assert!(ok, "{err}");
+        out.trim_end().to_string()
+    }
+
     /// With TURNPATH_BLESS set, rewrite a golden file and say so.
     pub fn bless(name: &str, text: &str) -> bool {
         if std::env::var_os("TURNPATH_BLESS").is_none() {
@@ -166,9 +181,73 @@ mod entry {
         turnpath::wasm::detect_json(rgba, width, height, "{}").map_err(message)
     }
 
+    /// The app's path: `Engine::detect`, then `Engine::picture_scene`.
+    pub fn picture_scene(rgba: &[u8], width: u32, height: u32) -> String {
+        let mut e = turnpath::wasm::Engine::new();
+        e.detect(rgba, width, height, "{}")
+            .map_err(message)
+            .expect("detect");
+        let v: serde_json::Value =
+            serde_json::from_str(&e.picture_scene("{}").map_err(message).expect("scene"))
+                .expect("json");
+        assert_eq!(v["kind"], "map", "{v}");
+        v["scene"].to_string()
+    }
+
     pub fn bless(_: &str, _: &str) -> bool {
         false
     }
+}
+
+/// A map picture: a walled floor, a room with a door, a closed room, an antialiased grey
+/// fringe and a pillar, 40×30.
+fn rooms_rgba() -> (Vec<u8>, u32, u32) {
+    let (w, h) = (40u32, 30u32);
+    let rgba = (0..w * h)
+        .flat_map(|i| {
+            let (x, y) = (i % w, i / w);
+            let wall = x == 0
+                || y == 0
+                || x == w - 1
+                || y == h - 1
+                || (x == 14 && y != 8)
+                || ((26..=36).contains(&x) && (y == 5 || y == 15))
+                || ((x == 26 || x == 36) && (5..=15).contains(&y));
+            let g = if wall {
+                0
+            } else if (x == 15 && y % 3 == 0) || (x, y) == (7, 20) {
+                180
+            } else {
+                255
+            };
+            [g, g, g, 255]
+        })
+        .collect();
+    (rgba, w, h)
+}
+
+#[test]
+fn the_engine_and_the_cli_read_a_map_picture_as_one_scene() {
+    let (rgba, w, h) = rooms_rgba();
+    let out = entry::picture_scene(&rgba, w, h);
+    if !entry::bless("rooms.scene.json", &out) {
+        assert_same_json("rooms", &out, GOLDEN_MAP_SCENE);
+    }
+    let v: Value = serde_json::from_str(&out).expect("json");
+    assert_eq!(
+        (&v["version"], &v["map"]),
+        (&Value::from(3), &Value::Bool(true))
+    );
+    // The floor is the hole of the outer wall (the door joins both sides); the closed room
+    // is the hole of its own walls; the grey (180) fringe and pixel block, as map_server.
+    for i in [0, 1] {
+        assert_eq!(
+            v["obstacles"][i]["holes"].as_array().map(Vec::len),
+            Some(1),
+            "{v}"
+        );
+    }
+    assert_eq!(v["obstacles"].as_array().map(Vec::len), Some(3), "{v}");
 }
 
 #[test]

@@ -33,9 +33,9 @@
 //! assert!(read.scene.solid_at(read.scene.start).is_none());
 //! ```
 
-use crate::detect::{DetectOptions, Detector, ImageKind, Polarity, Reading};
+use crate::detect::{DetectOptions, Detection, Detector, Polarity, Reading};
 use crate::geom::pt;
-use crate::scene::occupancy::OccupancyMap;
+use crate::scene::occupancy::{Cell, OccupancyMap};
 use crate::scene::ros::{ros_map, MapMode, MapYaml, Pgm};
 use crate::scene::Scene;
 use crate::Error;
@@ -50,6 +50,18 @@ pub struct PictureScene {
     pub reading: Reading,
     /// The classified cells of a map reading (`None` for a photo).
     pub map: Option<OccupancyMap>,
+}
+
+impl PictureScene {
+    /// `{"scene":<scene JSON>,"kind":"map"|"photo","reason":"…"}`, for the app.
+    pub fn to_json(&self) -> String {
+        format!(
+            r#"{{"scene":{},"kind":"{}","reason":{}}}"#,
+            self.scene.to_json(),
+            if self.reading.map { "map" } else { "photo" },
+            serde_json::Value::from(self.reading.reason.as_str())
+        )
+    }
 }
 
 /// The grey values map_server reads from a picture, as a [`Pgm`] for
@@ -112,15 +124,10 @@ pub fn picture_map(
     ros_map(&pgm, yaml)
 }
 
-/// How `opts` has a picture read ([`crate::detect::choose_reading`] on its grey levels).
-pub fn reading_of(rgba: &[u8], width: u32, height: u32, opts: &DetectOptions) -> Reading {
-    let gray = crate::stages::gray::gray_from_rgba(rgba);
-    crate::detect::choose_reading(&gray, width as usize, height as usize, opts)
-}
-
 /// A picture as a scene (module doc): a map by map_server's rule (with `yaml`'s thresholds
 /// when given: a YAML makes the picture a map whatever the rule says), or a photo by the
-/// paper's pipeline. `opts.simplify` and `opts.unknown_free` apply to maps.
+/// paper's pipeline, as [`DetectOptions::kind`] or the rule chooses. `opts.simplify` and
+/// `opts.unknown_free` apply to maps.
 pub fn read_picture(
     rgba: &[u8],
     width: u32,
@@ -129,41 +136,55 @@ pub fn read_picture(
     yaml: Option<&MapYaml>,
 ) -> Result<PictureScene, Error> {
     opts.validate()?;
-    crate::detect::check_image(rgba.len(), width, height)?;
-    let reading = if yaml.is_some() {
-        Reading::new(true, "a map_server YAML names it")
-    } else {
-        reading_of(rgba, width, height, opts)
-    };
-    if reading.map {
+    if yaml.is_some() {
         let map = picture_map(rgba, width, height, yaml, opts.polarity)?;
-        let scene = map.scene(opts.unknown_free, opts.simplify);
         return Ok(PictureScene {
-            scene,
-            reading,
+            scene: map.scene(opts.unknown_free, opts.simplify),
+            reading: Reading::new(true, "a map_server YAML names it"),
             map: Some(map),
         });
     }
-    let photo = DetectOptions {
-        kind: ImageKind::Photo,
-        ..opts.clone()
-    };
-    let found = Detector::new().detect(rgba, width, height, &photo)?;
+    let mut detector = Detector::new();
+    let found = detector.detect(rgba, width, height, opts)?;
+    Ok(detected_scene(&found, detector.binary(), opts))
+}
+
+/// The scene of a picture already detected: `found` and `binary` from
+/// [`Detector::detect`] with `opts` (the app's engine keeps both). A map's blocked mask is
+/// the detector's binary image (map_server's rule, [`crate::detect::map_blocked_into`]),
+/// so this is [`read_picture`]'s scene without detecting again.
+pub fn detected_scene(found: &Detection, binary: &[u8], opts: &DetectOptions) -> PictureScene {
+    let reading = Reading::new(found.map, found.reason.clone());
+    let (w, h) = (found.width as usize, found.height as usize);
+    if found.map {
+        let cells = binary
+            .iter()
+            .map(|&b| if b != 0 { Cell::Occupied } else { Cell::Free })
+            .collect();
+        // The detector checked the size, and the binary image is w × h.
+        if let Ok(map) = OccupancyMap::new(w, h, cells) {
+            return PictureScene {
+                scene: map.scene(false, opts.simplify),
+                reading,
+                map: Some(map),
+            };
+        }
+    }
     let round = |v: f64| (v * 100.0).round() / 100.0;
     let obstacles = found
         .polygons()
         .iter()
         .map(|poly| poly.iter().map(|p| pt(round(p.x), round(p.y))).collect())
         .collect();
-    let (w, h) = (width as f64, height as f64);
+    let (w, h) = (w as f64, h as f64);
     let start = pt((w * 0.03).round(), (h * 0.03).round());
     let goal = pt((w * 0.97).round(), (h * 0.97).round());
     let mut scene = Scene::new(start, goal, obstacles);
     scene.width = w;
     scene.height = h;
-    Ok(PictureScene {
+    PictureScene {
         scene,
         reading,
         map: None,
-    })
+    }
 }
