@@ -7,7 +7,7 @@ import { EXAMPLES, DEFAULT_VEHICLE, DEFAULT_SCALE, PAPER_VEHICLE } from './examp
 /** @param {string} id */
 const $ = (id) => /** @type {HTMLInputElement} */ (document.getElementById(id));
 
-const DETECT_FIELDS = ['p-k', 'p-c', 'p-radius', 'p-tb', 'p-threshold-mode', 'p-threshold', 'p-polarity'];
+const DETECT_FIELDS = ['p-k', 'p-c', 'p-radius', 'p-tb', 'p-threshold-mode', 'p-threshold', 'p-polarity', 'p-kind'];
 
 const VEHICLE_FIELDS = /** @type {const} */ ([
   ['v-wheelbase', 'wheelbase_m'],
@@ -186,6 +186,9 @@ export function readDetect(lim) {
         ? 'otsu'
         : Math.min(lim.threshold.max, Math.max(lim.threshold.min, Math.round(num('p-threshold') || 0))),
     obstacles: $('p-polarity').value === 'light' ? 'light' : 'dark',
+    kind: /** @type {'auto'|'map'|'photo'} */ (
+      ['map', 'photo'].includes($('p-kind').value) ? $('p-kind').value : 'auto'
+    ),
   };
 }
 
@@ -235,6 +238,7 @@ export function syncControls(app) {
   $('p-threshold').disabled = d.threshold === 'otsu';
   if (d.threshold !== 'otsu') put('p-threshold', String(d.threshold));
   put('p-polarity', d.obstacles);
+  put('p-kind', d.kind ?? 'auto');
   const v = s.vehicle ?? DEFAULT_VEHICLE;
   for (const [id, key] of VEHICLE_FIELDS) $(id).value = String(v[key]);
   $('v-scale').value = String(s.scale_m_per_px ?? DEFAULT_SCALE);

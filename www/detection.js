@@ -53,30 +53,28 @@ export function useDetection(app, r, endpoints, keepEnds, from) {
     source: from.source,
     optionsKey: from.key,
   };
-  const polys = [];
-  let used = 0,
-    left = 0;
-  for (let i = 0; i + 1 < r.turningOffsets.length; i++) {
-    const p = [];
-    for (let j = r.turningOffsets[i]; j < r.turningOffsets[i + 1]; j++) {
-      p.push([Math.round(r.turningPoints[2 * j] * 100) / 100, Math.round(r.turningPoints[2 * j + 1] * 100) / 100]);
-    }
-    // Fewer than 3 turning points make no polygon: the map leaves that object out.
-    if (p.length >= 3) {
-      polys.push(p);
-      used += p.length;
-    } else left++;
-  }
+  // The scene and its ends come from the engine (Rust reads the picture as a map, with
+  // its rooms, or a photo); the page only counts what it shows.
+  const pic = r.picture;
+  let left = 0;
+  for (let i = 0; i + 1 < r.turningOffsets.length; i++) if (r.turningOffsets[i + 1] - r.turningOffsets[i] < 3) left++;
+  if (pic.kind === 'map') left = 0; // a map drops nothing
+  const used = pic.scene.obstacles.reduce(
+    (/** @type {number} */ n, /** @type {any} */ o) =>
+      n +
+      (Array.isArray(o)
+        ? o.length
+        : o.outer.length + o.holes.reduce((/** @type {number} */ m, /** @type {number[][]} */ h) => m + h.length, 0)),
+    0,
+  );
+  const polys = pic.scene.obstacles;
   const old = app.editor.scene;
   const same = old && old.width === r.width && old.height === r.height;
   const ends =
     endpoints ??
     (same && (keepEnds || app.editor.imageId)
       ? { start: old.start, goal: old.goal }
-      : {
-          start: [Math.round(r.width * 0.03), Math.round(r.height * 0.03)],
-          goal: [Math.round(r.width * 0.97), Math.round(r.height * 0.97)],
-        });
+      : { start: pic.scene.start, goal: pic.scene.goal });
   // Re-detections in a row (say, while typing a value) share one undo step: the map
   // before the first of them. Any edit in between starts a new step.
   const collapse = keepEnds && !app.editor.canRedo() && app.lastRedetect === app.editor.snapshot();
@@ -88,20 +86,22 @@ export function useDetection(app, r, endpoints, keepEnds, from) {
   const settings = old
     ? { vehicle: old.vehicle, scale_m_per_px: old.scale_m_per_px, visibility: old.visibility, search: old.search }
     : {};
-  const scene = makeScene({
-    ...settings,
-    width: r.width,
-    height: r.height,
-    start: ends.start.slice(),
-    goal: ends.goal.slice(),
-    obstacles: polys,
-  });
+  const placed = { start: ends.start.slice(), goal: ends.goal.slice() };
+  // A photo is the paper's model (version 1, convexified); a map keeps the engine's scene
+  // (version 3: rooms as holes, bounded, the map marker) and opens with the band the panel
+  // then shows: an explicit 0 (a map's doors are often narrower than a vehicle's band;
+  // "auto" turns L_min on).
+  const scene =
+    pic.kind === 'photo'
+      ? makeScene(/** @type {any} */ ({ ...settings, ...pic.scene, ...placed }))
+      : { ...settings, ...pic.scene, ...placed, margin: 0 };
   app.lastTimings.detect = r.timings;
   const tc = Number.isFinite(r.tc) ? `, Tc = ${r.tc.toFixed(3)}` : '';
   // The counts of what the map uses, as the summary counts them.
   const out = left ? ` (left out: ${left} object${left === 1 ? '' : 's'} with fewer than 3 turning points)` : '';
+  const reading = `Read as a ${pic.kind}: ${pic.reason}. `;
   el('detect-info').textContent =
-    `Threshold ${r.threshold}${from.settings.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} object${polys.length === 1 ? '' : 's'}, ${used} turning points${out}.`;
+    `${reading}Threshold ${r.threshold}${from.settings.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} object${polys.length === 1 ? '' : 's'}, ${used} turning points${out}.`;
   if (r.downscaledFrom)
     app.notice(
       `The image was ${r.downscaledFrom[0]}×${r.downscaledFrom[1]} pixels; it was scaled down to ${r.width}×${r.height} to fit 4096×4096.`,

@@ -12,7 +12,28 @@
  * @typedef {{scene:Scene, fromImage:boolean, imageId:number, detect:DetectSettings|null}} Snapshot
  */
 
+import { outerRing } from './engine.js';
+
 const MAX_HISTORY = 200;
+
+/**
+ * Whether p is on an obstacle entry's solid part: inside its outer ring and not inside one
+ * of its holes (a room in a wall is floor, not the wall). @param {number[]} p @param {any} o
+ */
+function onSolid(p, o) {
+  if (!pointInPolygon(p, outerRing(o))) return false;
+  const holes = Array.isArray(o) ? [] : (o?.holes ?? []);
+  return !holes.some((/** @type {number[][]} */ h) => pointInPolygon(p, h));
+}
+
+/**
+ * An obstacle entry (a ring, or a wall `{outer, holes}`) with every ring mapped by `f`.
+ * @param {any} o @param {(ring: number[][]) => number[][]} f
+ */
+function mapRings(o, f) {
+  if (Array.isArray(o)) return f(o);
+  return { ...o, outer: f(o.outer), holes: (o.holes ?? []).map(f) };
+}
 
 /** @param {number[]} pt @param {number[][]} poly */
 export function pointInPolygon(pt, poly) {
@@ -127,7 +148,7 @@ export class Editor {
     let best = null,
       bestD = t2;
     for (let i = 0; i < s.obstacles.length; i++) {
-      const poly = s.obstacles[i];
+      const poly = outerRing(s.obstacles[i]);
       for (let j = 0; j < poly.length; j++) {
         const d = d2(poly[j]);
         if (d <= bestD) {
@@ -138,7 +159,7 @@ export class Editor {
     }
     if (best) return best;
     for (let i = s.obstacles.length - 1; i >= 0; i--) {
-      if (pointInPolygon(p, s.obstacles[i])) return { kind: 'obstacle', index: i };
+      if (onSolid(p, s.obstacles[i])) return { kind: 'obstacle', index: i };
     }
     return null;
   }
@@ -162,10 +183,13 @@ export class Editor {
     const point = /** @type {Point} */ (origin);
     if (hit.kind === 'start') s.start = at(point);
     else if (hit.kind === 'goal') s.goal = at(point);
-    else if (hit.kind === 'vertex' && hit.vertex !== undefined) s.obstacles[hit.index][hit.vertex] = at(point);
+    else if (hit.kind === 'vertex' && hit.vertex !== undefined)
+      outerRing(s.obstacles[hit.index])[hit.vertex] = at(point);
     else if (hit.kind === 'obstacle') {
-      // Keep the whole shape on the map: limit the delta by its bounding box.
-      const poly = /** @type {Point[]} */ (origin);
+      // Keep the whole shape on the map: limit the delta by its bounding box. A wall with
+      // rooms moves with its rooms.
+      const entry = /** @type {any} */ (origin);
+      const poly = outerRing(entry);
       let x0 = Infinity,
         y0 = Infinity,
         x1 = -Infinity,
@@ -178,7 +202,7 @@ export class Editor {
       }
       const dx = Math.min(s.width - x1, Math.max(-x0, delta[0]));
       const dy = Math.min(s.height - y1, Math.max(-y0, delta[1]));
-      s.obstacles[hit.index] = poly.map(([x, y]) => [r2(x + dx), r2(y + dy)]);
+      s.obstacles[hit.index] = mapRings(entry, (ring) => ring.map(([x, y]) => [r2(x + dx), r2(y + dy)]));
     }
     this.touched();
   }
@@ -188,8 +212,8 @@ export class Editor {
     const s = this.scene;
     if (hit.kind === 'start') return s.start.slice();
     if (hit.kind === 'goal') return s.goal.slice();
-    if (hit.kind === 'vertex' && hit.vertex !== undefined) return s.obstacles[hit.index][hit.vertex].slice();
-    return s.obstacles[hit.index].map((q) => q.slice());
+    if (hit.kind === 'vertex' && hit.vertex !== undefined) return outerRing(s.obstacles[hit.index])[hit.vertex].slice();
+    return mapRings(s.obstacles[hit.index], (ring) => ring.map((q) => q.slice()));
   }
 
   /** A map detected from an image keeps that origin (its polygons are ordinary, editable obstacles). */
@@ -215,8 +239,8 @@ export class Editor {
 
   /** Remove one corner (a polygon keeps at least three). @param {number} i @param {number} j */
   deleteVertex(i, j) {
-    const poly = this.scene.obstacles[i];
-    if (!poly || poly.length <= 3) return false;
+    const poly = outerRing(this.scene.obstacles[i]);
+    if (poly.length <= 3) return false;
     this.push();
     poly.splice(j, 1);
     this.onChange('vertex');
@@ -232,7 +256,7 @@ export class Editor {
       bestD = tol;
     const obs = this.scene.obstacles;
     for (let i = 0; i < obs.length; i++) {
-      const poly = obs[i];
+      const poly = outerRing(obs[i]);
       for (let j = 0; j < poly.length; j++) {
         const a = poly[j],
           b = poly[(j + 1) % poly.length];
@@ -250,7 +274,7 @@ export class Editor {
     }
     if (!best) return false;
     this.push();
-    obs[best.i].splice(
+    outerRing(obs[best.i]).splice(
       best.j + 1,
       0,
       best.q.map((v) => Math.round(v * 100) / 100),

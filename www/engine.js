@@ -22,7 +22,7 @@ import init, {
  * @typedef {import('./types.js').DetectLimits} DetectLimits
  * @typedef {import('./types.js').Layers} Layers
  * @typedef {{k:number, c:number, radius:number, tb?:number, threshold:'otsu'|number,
- *   obstacles:'dark'|'light'}} DetectOptionsJson  the engine's detection options JSON
+ *   obstacles:'dark'|'light', kind?:'map'|'photo'}} DetectOptionsJson  the engine's detection options JSON
  */
 
 /**
@@ -218,6 +218,15 @@ export class EngineApi {
       timings: Array.from(e.detect_timings()),
       tc: e.tc(),
     };
+  }
+
+  /**
+   * The scene of the picture just detected, as the engine read it (a map: rooms as holes,
+   * ends on free floor; a photo: the turning points), and why it read it so.
+   * @param {DetectOptionsJson} options @returns {import('./types.js').PictureScene}
+   */
+  pictureScene(options) {
+    return JSON.parse(this.engine.picture_scene(JSON.stringify(options)));
   }
 
   /** An SVG drawing as a scene object (obstacles, start, goal); throws naming the element. @param {string} svg */

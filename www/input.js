@@ -5,6 +5,7 @@
 // C / Shift+C through the selected obstacle's corners, arrows move the item.
 import { openKeys, syncItems } from './controls.js';
 import { cursorText } from './maps.js';
+import { outerRing } from './engine.js';
 
 /**
  * @typedef {import('./editor.js').Hit} Hit
@@ -227,7 +228,7 @@ export class Input {
     if (!hit) return '';
     const s = this.app.editor.scene;
     if (hit.index >= s.obstacles.length) return '';
-    if (hit.kind === 'vertex' && !s.obstacles[hit.index][hit.vertex ?? -1]) return '';
+    if (hit.kind === 'vertex' && !outerRing(s.obstacles[hit.index])[hit.vertex ?? -1]) return '';
     const xy = (/** @type {number[]} */ p) => `(${p[0].toFixed(1)}, ${p[1].toFixed(1)})`;
     const m = (/** @type {number[]} */ p) => {
       const t = cursorText(this.app, p);
@@ -236,9 +237,9 @@ export class Input {
     if (hit.kind === 'start') return `Start${m(s.start)}: drag to move`;
     if (hit.kind === 'goal') return `Goal${m(s.goal)}: drag to move`;
     if (hit.kind === 'vertex' && hit.vertex !== undefined) {
-      return `Obstacle ${hit.index + 1}, corner ${hit.vertex + 1} ${xy(s.obstacles[hit.index][hit.vertex])}: drag to move, double-click to remove`;
+      return `Obstacle ${hit.index + 1}, corner ${hit.vertex + 1} ${xy(outerRing(s.obstacles[hit.index])[hit.vertex])}: drag to move, double-click to remove`;
     }
-    return `Obstacle ${hit.index + 1} (${s.obstacles[hit.index].length} corners): drag to move, Delete to remove`;
+    return `Obstacle ${hit.index + 1} (${outerRing(s.obstacles[hit.index]).length} corners): drag to move, Delete to remove`;
   }
 
   /** Apply the latest drag position (called by the app at the start of its frame). */
@@ -293,7 +294,7 @@ export class Input {
   stepCorner(dir) {
     const it = this.item;
     if (!it || it.index < 0) return false;
-    const m = this.app.editor.scene.obstacles[it.index].length;
+    const m = outerRing(this.app.editor.scene.obstacles[it.index]).length;
     const v = it.kind === 'vertex' && it.vertex !== undefined ? (it.vertex + dir + m) % m : dir > 0 ? 0 : m - 1;
     this.selectItem({ kind: 'vertex', index: it.index, vertex: v });
     return true;

@@ -220,7 +220,10 @@ function checkScene(s) {
   if (!Array.isArray(s.obstacles)) return '“obstacles” must be a list of polygons';
   for (let i = 0; i < s.obstacles.length; i++) {
     const p = /** @type {unknown[]} */ (s.obstacles)[i];
-    const ring = (s.version === 2 || s.version === 3) && p && typeof p === 'object' && !Array.isArray(p) ? /** @type {any} */ (p).outer : p;
+    const ring =
+      (s.version === 2 || s.version === 3) && p && typeof p === 'object' && !Array.isArray(p)
+        ? /** @type {any} */ (p).outer
+        : p;
     if (!Array.isArray(ring) || !ring.every(pt)) return `obstacles[${i}] must be a list of [x, y] points`;
   }
   return null;

@@ -36,6 +36,7 @@ export function detectOptions(d) {
     threshold: typeof d.threshold === 'number' ? d.threshold : 'otsu',
   };
   if (d.tb != null) o.tb = d.tb;
+  if (d.kind === 'map' || d.kind === 'photo') o.kind = d.kind; // else the engine's rule
   return o;
 }
 

@@ -79,6 +79,9 @@ export async function openMapFiles(app, files, ends = null) {
       scene = app.engine.openPgm(new Uint8Array(await pgm.arrayBuffer()), yaml, options);
     }
     if (ends) Object.assign(scene, ends);
+    // The band the panel shows: an explicit 0 unless the map has a vehicle (the panel would
+    // otherwise say "auto, L_min" over a band of 0).
+    if (scene.margin === undefined && !scene.vehicle) scene.margin = 0;
     app.engine.update(scene); // the engine's own validation, with its message
   } catch (e) {
     app.engine.key = null;

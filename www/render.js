@@ -1,6 +1,7 @@
 // @ts-check
 // Draws every layer of the map on the canvas. Geometry is drawn in world coordinates
 // (one transform), text and markers in screen coordinates so they stay legible at any zoom.
+import { outerRing } from './engine.js';
 
 /**
  * @typedef {import('./view.js').View} View
@@ -433,7 +434,8 @@ function gridStep(scale) {
 
 /** @param {CanvasRenderingContext2D} ctx @param {View} view @param {RenderState} s */
 function drawHandles(ctx, view, s) {
-  const obs = s.scene.obstacles;
+  // A wall with rooms ({outer, holes}) shows its outer ring's handles.
+  const obs = s.scene.obstacles.map(outerRing);
   let total = 0;
   for (const p of obs) total += p.length;
   const showAll = total <= 60 && !s.detection;

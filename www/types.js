@@ -19,7 +19,7 @@
 
 /**
  * @typedef {{k:number, c:number, radius:number, tb:number|null, threshold:'otsu'|number,
- *   obstacles:'dark'|'light'}} DetectSettings  the detection panel's values (Rust `DetectOptions`)
+ *   obstacles:'dark'|'light', kind?:'auto'|'map'|'photo'}} DetectSettings  the detection panel's values (Rust `DetectOptions`)
  * @typedef {{min:number, max:number, default:number, minExclusive?:boolean}} Range
  * @typedef {{k:Range, c:Range, radius:Range, tb:{min:number, max:number, default:number|null},
  *   threshold:{min:number, max:number, default:'otsu'|number}, obstacles:{default:'dark'|'light'},
@@ -42,8 +42,10 @@
  *   binary:Uint8Array, edges:Uint8Array, boundaryPoints:Uint32Array, boundaryOffsets:Uint32Array,
  *   cornerIndices:Uint32Array, cornerOffsets:Uint32Array, turningPoints:Float64Array,
  *   turningOffsets:Uint32Array, timings:number[], tc:number}} DetectResult  (Rust `Detection`)
+ * @typedef {{scene:Scene, kind:'map'|'photo', reason:string}} PictureScene  the engine's scene
+ *   of a detected picture and how it read it (Rust `picture::PictureScene`)
  * @typedef {DetectResult & {image:ImageBitmap, downscaledFrom:number[]|null, workerMs:number,
- *   source:number}} DetectReply  a detection as the worker posts it
+ *   source:number, picture:PictureScene}} DetectReply  a detection as the worker posts it
  */
 
 export {};

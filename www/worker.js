@@ -60,10 +60,11 @@ async function detect(id, rgba, width, height, options, downscaledFrom, bigSourc
   if (big) progress(id, 'Finding obstacles and turning points…', 0.5);
   const t0 = performance.now();
   const r = engine.detect(rgba, width, height, options);
+  const picture = engine.pictureScene(options); // the scene and its ends, from Rust
   const ms = performance.now() - t0;
   if (big) progress(id, 'Drawing…', 0.9);
   const image = await createImageBitmap(new ImageData(new Uint8ClampedArray(rgba), width, height));
-  const msg = { id, type: 'result', ...r, image, downscaledFrom, workerMs: ms, source: last?.source ?? 0 };
+  const msg = { id, type: 'result', ...r, picture, image, downscaledFrom, workerMs: ms, source: last?.source ?? 0 };
   const transfer = [
     image,
     r.histogram.buffer,

@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! turnpath detect IMAGE|- [options]                        turning points as JSON
-//! turnpath scene IMAGE|SVG|- --start x,y --goal x,y        a scene JSON
+//! turnpath scene IMAGE|YAML|SVG|- [--start x,y --goal x,y]   a scene JSON
 //! turnpath plan SCENE|SVG|- [options]                      the shortest path as JSON
 //! turnpath completions bash|zsh|fish                       a shell completion script
 //! ```

@@ -59,7 +59,8 @@ test('a PGM with its YAML opens as a map in metres: start, goal, path and cursor
   const { page, problems, context } = await open();
   await chooseMap(page, [pgmFile(), yamlFile]);
   const scene = await page.evaluate(() => window.turnpath.editor.scene);
-  assert.equal(scene.version, 2);
+  assert.equal(scene.version, 3);
+  assert.equal(scene.map, true);
   assert.equal(scene.width, W);
   assert.equal(scene.scale_m_per_px, RES);
   const summary = await summaryText(page);
@@ -344,6 +345,13 @@ for (const viewport of [
 test('a map whose rooms have no door says which end is walled in and marks the wall, not the whole map', async () => {
   const { page, problems, context } = await open();
   await chooseMap(page, [pgmFile(false), yamlFile]);
+  // The map's own ends lie in its largest room; one end goes to the other room.
+  await page.evaluate(() => {
+    const e = window.turnpath.editor;
+    e.nudge({ kind: 'start', index: -1 }, 10.5 - e.scene.start[0], 20.5 - e.scene.start[1]);
+    e.nudge({ kind: 'goal', index: -1 }, 45.5 - e.scene.goal[0], 20.5 - e.scene.goal[1]);
+  });
+  await settled(page);
   assert.match(await summaryText(page), /no path: the (start|goal) is in a closed room of obstacle 0$/);
   const why = await page.evaluate(() => window.turnpath.plan.why);
   assert.equal(why.kind, 'walled_in');
@@ -362,6 +370,98 @@ test('a map whose rooms have no door says which end is walled in and marks the w
   });
   assert.ok(red > 500 && red < box * 0.5, `${red} red pixels of ${box}`);
   await screenshot(page, 'maps-why-walled-1280');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+/**
+ * A map picture (RGBA) made here: 80 × 50, 2-px walls all round, an inner wall at x 38–41
+ * with a door at y 10–19, and in the right room a closed 11 × 7 block of 1-px walls (a
+ * wall with a room); black on white, with a grey (180) fringe beside the inner wall that
+ * map_server's rule blocks.
+ */
+const PW = 80,
+  PH = 50;
+function mapPictureRgba() {
+  const px = new Uint8Array(PW * PH * 4);
+  for (let y = 0; y < PH; y++)
+    for (let x = 0; x < PW; x++) {
+      const frame = x < 2 || y < 2 || x >= PW - 2 || y >= PH - 2;
+      const inner = x >= 38 && x < 42 && !(y >= 10 && y < 20);
+      const block = x >= 50 && x <= 60 && y >= 3 && y <= 9 && (x === 50 || x === 60 || y === 3 || y === 9);
+      const fringe = x === 37 && y >= 24;
+      const g = frame || inner || block ? 0 : fringe ? 180 : 255;
+      px.set([g, g, g, 255], 4 * (y * PW + x));
+    }
+  return px;
+}
+
+test('a dropped PNG map opens ready: rooms kept, ends from the engine, a wall with rooms selects and moves', async () => {
+  const { page, problems, context } = await open();
+  // The PNG made in the page from the pixels, then dropped on the map.
+  await page.evaluate(
+    async ({ rgba, w, h }) => {
+      const c = new OffscreenCanvas(w, h);
+      c.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(rgba), w, h), 0, 0);
+      const blob = await c.convertToBlob({ type: 'image/png' });
+      const dt = new DataTransfer();
+      dt.items.add(new File([blob], 'plan.png', { type: 'image/png' }));
+      const stage = document.getElementById('stage');
+      stage.dispatchEvent(new DragEvent('dragenter', { dataTransfer: dt, bubbles: true }));
+      stage.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    },
+    { rgba: [...mapPictureRgba()], w: PW, h: PH },
+  );
+  await page.waitForFunction(() => window.turnpath.editor.scene?.map === true, null, { timeout: 15000 });
+  await settled(page);
+  const scene = await page.evaluate(() => window.turnpath.editor.scene);
+  assert.equal(scene.version, 3);
+  assert.equal(scene.width, PW);
+  assert.equal(scene.convexify, false);
+  assert.equal(scene.margin, 0, 'the band the panel shows: 0, not "auto" over nothing');
+  assert.equal(await page.locator('#v-margin').inputValue(), '0');
+  assert.match((await page.locator('#detect-info').textContent()) ?? '', /^Read as a map: /);
+  assert.equal(await page.locator('#p-kind').inputValue(), 'auto');
+  // The ends the engine chose: on free floor, far apart, and a path between them.
+  const free = (p) => {
+    const [x, y] = [Math.floor(p[0]), Math.floor(p[1])];
+    return mapPictureRgba()[4 * (y * PW + x)] === 255;
+  };
+  assert.ok(free(scene.start) && free(scene.goal), `${scene.start} ${scene.goal}`);
+  assert.ok(Math.hypot(scene.goal[0] - scene.start[0], scene.goal[1] - scene.start[1]) > 40);
+  assert.match(await summaryText(page), /path \d+\.\d\d px$/);
+  // The wall with a room: choosing it in the Selected list draws it (this threw once).
+  // (Not the map's frame, whose outer ring runs outside the image.)
+  const holed = scene.obstacles.findIndex((o) => !Array.isArray(o) && o.outer.every((q) => q[0] > 0 && q[1] > 0));
+  assert.ok(holed >= 0, JSON.stringify(scene.obstacles.map((o) => (Array.isArray(o) ? 'ring' : 'holed'))));
+  await page.locator('#item-select').selectOption({ label: `Obstacle ${holed + 1}` });
+  await frames(page, 2);
+  await page.evaluate((i) => window.turnpath.editor.nudge({ kind: 'obstacle', index: i }, 3, 0), holed);
+  await settled(page);
+  const moved = await page.evaluate((i) => window.turnpath.editor.scene.obstacles[i], holed);
+  const shift = (o) => [o.outer[0][0], o.holes[0][0][0]];
+  assert.deepEqual(
+    shift(moved),
+    shift(scene.obstacles[holed]).map((v) => v + 3),
+    'its room moves with it',
+  );
+  // The ends into the two rooms: through the door, round its lower corners (38, 20) and
+  // (42, 20); the room's fringe and the moved block are off that path.
+  const setEnd = (kind, p) =>
+    page.evaluate(
+      ([kind, p]) => {
+        const e = window.turnpath.editor;
+        const at = e.scene[kind];
+        e.nudge({ kind, index: -1 }, p[0] - at[0], p[1] - at[1]);
+      },
+      [kind, p],
+    );
+  await setEnd('start', [10.5, 40.5]);
+  await setEnd('goal', [70.5, 40.5]);
+  await settled(page);
+  const want = Math.hypot(38 - 10.5, 40.5 - 20) + 4 + Math.hypot(70.5 - 42, 40.5 - 20);
+  assert.match(await summaryText(page), new RegExp(`path ${want.toFixed(2).replace('.', '\\.')} px$`));
+  await screenshot(page, 'maps-png-picture-1280');
   assert.deepEqual(problems, []);
   await context.close();
 });
