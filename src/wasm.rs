@@ -195,20 +195,6 @@ impl Engine {
         Ok(())
     }
 
-    /// The scene of the last detected picture, read as [`Engine::detect`] read it (a map:
-    /// rooms as holes, map_server's free rule, ends on free floor far apart; a photo: the
-    /// turning points), as `{"scene":<scene JSON>,"kind":"map"|"photo","reason":"…"}`
-    /// ([`crate::scene::picture::detected_scene`]); `options_json` is the detection's
-    /// options (`simplify` applies). Throws before any detection.
-    pub fn picture_scene(&self, options_json: &str) -> Result<String, JsError> {
-        let opts = crate::detect::DetectOptions::from_json(options_json).map_err(js_error)?;
-        let found = self
-            .detection
-            .as_ref()
-            .ok_or_else(|| JsError::new("there is no detected picture"))?;
-        Ok(crate::scene::picture::detected_scene(found, self.detector.binary(), &opts).to_json())
-    }
-
     /// The last detected image's width in pixels (0 before detection).
     pub fn image_width(&self) -> u32 {
         self.detection.as_ref().map_or(0, |d| d.width)
@@ -671,101 +657,9 @@ pub fn decode_link(hash: &str) -> Result<String, JsError> {
     Ok(flat::link_json(&scene, &view))
 }
 
-// ---- maps: ROS map_server PGM (+ YAML), Moving AI grids, waypoints -------------------
+// ---- maps: pictures read as maps, ROS map_server PGM (+ YAML), Moving AI grids, waypoints
 
-#[wasm_bindgen]
-impl Engine {
-    /// Open a ROS map: the PGM's bytes and, when the user gave it, the YAML's text ("" for
-    /// none: map_server's default thresholds, no scale, no frame). `options_json` is the
-    /// detection options (`simplify`, `unknown_free` apply). Returns the scene JSON
-    /// (version 2: rooms as holes, `bounded`, `scale_m_per_px` and `frame` from the YAML);
-    /// on error the map opened before stays.
-    pub fn open_pgm(
-        &mut self,
-        pgm: &[u8],
-        yaml: &str,
-        options_json: &str,
-    ) -> Result<String, JsError> {
-        use crate::scene::ros;
-        let opts = crate::detect::DetectOptions::from_json(options_json).map_err(js_error)?;
-        let yaml = if yaml.trim().is_empty() {
-            None
-        } else {
-            Some(ros::parse_yaml(yaml).map_err(js_error)?)
-        };
-        let map = ros::ros_map(&ros::parse_pgm(pgm).map_err(js_error)?, yaml.as_ref())
-            .map_err(js_error)?;
-        let json = map.scene_json(opts.unknown_free, opts.simplify);
-        self.map = Some(map);
-        Ok(json)
-    }
-
-    /// Open a Moving AI `.map` text with each cell `cell_px` pixels (0: the default, 2).
-    /// Returns the scene JSON as [`Engine::open_pgm`] does; on error the map stays.
-    pub fn open_movingai(
-        &mut self,
-        text: &str,
-        cell_px: u32,
-        options_json: &str,
-    ) -> Result<String, JsError> {
-        use crate::scene::movingai;
-        let opts = crate::detect::DetectOptions::from_json(options_json).map_err(js_error)?;
-        let n = if cell_px == 0 {
-            movingai::CELL_PX_DEFAULT
-        } else {
-            cell_px as usize
-        };
-        let map = movingai::parse_movingai(text, n).map_err(js_error)?;
-        let json = map.scene_json(opts.unknown_free, opts.simplify);
-        self.map = Some(map);
-        Ok(json)
-    }
-
-    /// The "image" field of the YAML text (the PGM it names), to find the file that goes
-    /// with a dropped YAML.
-    pub fn yaml_image(yaml: &str) -> Result<String, JsError> {
-        Ok(crate::scene::ros::parse_yaml(yaml).map_err(js_error)?.image)
-    }
-
-    /// The opened map as RGBA (free 254, unknown 205, occupied 0); empty when none.
-    pub fn map_rgba(&self) -> Vec<u8> {
-        self.map.as_ref().map_or(Vec::new(), |m| m.rgba())
-    }
-
-    /// The opened map's width in cells (0 when none).
-    pub fn map_width(&self) -> u32 {
-        self.map.as_ref().map_or(0, |m| m.width as u32)
-    }
-
-    /// The opened map's height in cells (0 when none).
-    pub fn map_height(&self) -> u32 {
-        self.map.as_ref().map_or(0, |m| m.height as u32)
-    }
-
-    /// The stored scene's map frame as `[origin_x, origin_y, yaw, resolution, height_px]`
-    /// (a picture with only a scale gets its bottom-left corner as origin); empty when the
-    /// scene has neither.
-    pub fn map_frame(&self) -> Vec<f64> {
-        flat::frame(self.scene.as_ref()).map_or(Vec::new(), |f| flat::map_frame(&f).to_vec())
-    }
-
-    /// Pixel point → map point in metres `[x, y]` (empty without a frame), for the cursor.
-    pub fn to_map(&self, x: f64, y: f64) -> Vec<f64> {
-        flat::frame(self.scene.as_ref()).map_or(Vec::new(), |f| {
-            let m = f.to_map(crate::geom::pt(x, y));
-            vec![m.x, m.y]
-        })
-    }
-
-    /// The last plan's path as waypoints in metres with headings: CSV (`x,y,yaw`) when
-    /// `yaml` is false, a YAML list of poses when true; "" without a frame or a path.
-    pub fn waypoints(&self, yaml: bool) -> String {
-        match (flat::frame(self.scene.as_ref()), self.plan.as_ref()) {
-            (Some(f), Some(plan)) => flat::waypoints_text(plan, &f, yaml),
-            _ => String::new(),
-        }
-    }
-}
+mod maps;
 
 // ---- defaults the app builds its controls from -----------------------------------------
 

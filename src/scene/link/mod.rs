@@ -542,22 +542,7 @@ fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> 
     for _ in 0..count {
         obstacles.push(read_ring(&mut r, &coord, &mut total, &mut prev)?);
     }
-    let mut bounded = false;
-    let mut holes: Vec<Vec<Vec<Point>>> = Vec::new();
-    if version >= 2 {
-        bounded = r.flag()?;
-        if r.flag()? {
-            for _ in 0..count {
-                // Each hole has ≥ 3 vertices, so the vertex limit bounds the count.
-                let h = r.usize(0, MAX_VERTICES / 3, "the holes of one obstacle")?;
-                let mut hs = Vec::with_capacity(h);
-                for _ in 0..h {
-                    hs.push(read_ring(&mut r, &coord, &mut total, &mut prev)?);
-                }
-                holes.push(hs);
-            }
-        }
-    }
+    let (bounded, holes) = read_v2_tail(&mut r, version, count, &coord, &mut total, &mut prev)?;
     let (mut map, mut px_per_unit) = (false, None);
     if version >= 3 {
         map = r.flag()?;
@@ -598,6 +583,35 @@ fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> 
             from_image,
         },
     ))
+}
+
+/// Format v2's part after the obstacles: the `bounded` bit and each obstacle's holes
+/// (none before v2).
+fn read_v2_tail(
+    r: &mut BitReader,
+    version: u32,
+    count: u64,
+    coord: &dyn Fn(i64) -> Result<f64, Error>,
+    total: &mut usize,
+    prev: &mut [i64; 2],
+) -> Result<(bool, Vec<Vec<Vec<Point>>>), Error> {
+    let mut holes: Vec<Vec<Vec<Point>>> = Vec::new();
+    if version < 2 {
+        return Ok((false, holes));
+    }
+    let bounded = r.flag()?;
+    if r.flag()? {
+        for _ in 0..count {
+            // Each hole has ≥ 3 vertices, so the vertex limit bounds the count.
+            let h = r.usize(0, MAX_VERTICES / 3, "the holes of one obstacle")?;
+            let mut hs = Vec::with_capacity(h);
+            for _ in 0..h {
+                hs.push(read_ring(r, coord, total, prev)?);
+            }
+            holes.push(hs);
+        }
+    }
+    Ok((bounded, holes))
 }
 
 /// One ring as [`write_ring`] wrote it, counting its vertices into `total`.
