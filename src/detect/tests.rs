@@ -114,7 +114,7 @@ fn uniform_images_are_empty() {
         assert_eq!(
             r.to_json(),
             format!(
-                r#"{{"width":40,"height":30,"threshold":{level},"objects":[],"kind":"photo"}}"#
+                r#"{{"width":40,"height":30,"threshold":{level},"objects":[],"kind":"photo","reason":"one grey level: nothing stands out from the ground"}}"#
             )
         );
     }
@@ -136,12 +136,14 @@ fn json_has_the_cli_shape() {
     let r = d.detect(&rgba, 20, 20, &photo).unwrap();
     assert_eq!(
         r.to_json(),
-        r#"{"width":20,"height":20,"threshold":127,"objects":[{"edge_points":44,"turning_points":[[4.0,4.0],[4.0,16.0],[16.0,16.0],[16.0,4.0]],"holes":[]}],"kind":"photo"}"#
+        r#"{"width":20,"height":20,"threshold":127,"objects":[{"edge_points":44,"turning_points":[[4.0,4.0],[4.0,16.0],[16.0,16.0],[16.0,4.0]],"holes":[]}],"kind":"photo","reason":"chosen: read as a photo"}"#
     );
-    // Two grey levels make it a map: the same square, exact, from its pixel outline.
-    let m = Detector::new()
-        .detect(&rgba, 20, 20, &DetectOptions::default())
-        .unwrap();
+    // Read as a map: the same square, exact, from its pixel outline.
+    let map = DetectOptions {
+        kind: ImageKind::Map,
+        ..DetectOptions::default()
+    };
+    let m = Detector::new().detect(&rgba, 20, 20, &map).unwrap();
     assert!(m.map);
     assert_eq!(m.objects[0].turning_points, r.objects[0].turning_points);
     let t = DetectTimings {
@@ -150,10 +152,98 @@ fn json_has_the_cli_shape() {
         ..Default::default()
     };
     assert!(r.to_json_with_timings(&t).ends_with(
-        r#"]}],"kind":"photo","timing_ms":{"total":1.5,"gray":0.25,"threshold":0.0,"edges":0.0,"boundaries":0.0,"corners":0.0}}"#
+        r#"]}],"kind":"photo","reason":"chosen: read as a photo","timing_ms":{"total":1.5,"gray":0.25,"threshold":0.0,"edges":0.0,"boundaries":0.0,"corners":0.0}}"#
     ));
     let parsed: serde_json::Value = serde_json::from_str(&r.to_json_with_timings(&t)).unwrap();
     assert_eq!(parsed["objects"][0]["edge_points"], 44);
     assert_eq!(d.histogram()[0], 144);
     assert_eq!(d.edges().iter().filter(|&&e| e == 1).count(), 44);
+}
+
+/// A `w × h` obstacle mask drawn by `blocked(x, y)`.
+fn mask(w: usize, h: usize, blocked: impl Fn(usize, usize) -> bool) -> Vec<u8> {
+    (0..w * h).map(|i| blocked(i % w, i / w) as u8).collect()
+}
+
+#[test]
+fn the_map_rule_reads_shapes_not_grey_levels() {
+    let (w, h) = (120, 90);
+    let read = |m: &[u8]| classify_obstacles(m, w, h);
+    // The paper's kind of picture: a few compact blobs (a disc, a square) off the edge.
+    let blobs = mask(w, h, |x, y| {
+        let (dx, dy) = (x as f64 - 30.0, y as f64 - 30.0);
+        dx * dx + dy * dy < 300.0 || ((70..95).contains(&x) && (50..75).contains(&y))
+    });
+    let r = read(&blobs);
+    assert!(!r.map, "{r:?}");
+    assert_eq!(
+        r.reason,
+        "2 compact objects on a plain ground, none at the image edge"
+    );
+    // The same square touching the edge: blocked space runs to the edge.
+    let edge = mask(w, h, |x, y| (70..120).contains(&x) && (50..75).contains(&y));
+    assert!(read(&edge)
+        .reason
+        .starts_with("blocked space runs to the image edge"));
+    // A wall network off the edge (a floor plan with a white margin), 2 px thick.
+    let walls = mask(w, h, |x, y| {
+        (5..115).contains(&x)
+            && (5..85).contains(&y)
+            && (x % 40 < 2 || y % 40 < 2 || x >= 113 || y >= 83)
+    });
+    let r = read(&walls);
+    assert!(r.map && r.reason.starts_with("thin walls"), "{r:?}");
+    // A dashed wall alone (dashes under the speck size) and many small blocks.
+    let dashes = mask(w, h, |x, y| y == 45 && (10..110).contains(&x) && x % 4 < 2);
+    assert!(
+        read(&dashes).reason.starts_with("most blocked pixels"),
+        "{:?}",
+        read(&dashes)
+    );
+    let many = mask(w, h, |x, y| {
+        (5..115).contains(&x) && (5..85).contains(&y) && x % 12 < 6 && y % 12 < 6
+    });
+    assert!(
+        read(&many).reason.contains("separate obstacles"),
+        "{:?}",
+        read(&many)
+    );
+    assert!(!read(&mask(w, h, |_, _| false)).map);
+}
+
+#[test]
+fn a_map_read_by_the_detector_blocks_what_the_picture_importer_blocks() {
+    // Colours and greys around map_server's thresholds, the same rule in both places.
+    let (w, h) = (37u32, 23u32);
+    let mut s = 0x9e37_79b9u32;
+    let rgba: Vec<u8> = (0..w * h)
+        .flat_map(|_| {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            let base = [0u8, 89, 90, 166, 204, 205, 206, 207, 255][(s % 9) as usize];
+            let tint = |k: u32| base.saturating_add(((s >> k) % 3) as u8);
+            [tint(4), tint(8), base, 255]
+        })
+        .collect();
+    for (polarity, unknown_free) in [
+        (Polarity::Dark, false),
+        (Polarity::Dark, true),
+        (Polarity::Light, false),
+    ] {
+        let opts = DetectOptions {
+            kind: ImageKind::Map,
+            polarity,
+            unknown_free,
+            ..DetectOptions::default()
+        };
+        let mut d = Detector::new();
+        d.detect(&rgba, w, h, &opts).unwrap();
+        let map = crate::scene::picture::picture_map(&rgba, w, h, None, polarity).unwrap();
+        assert_eq!(
+            d.binary(),
+            &map.blocked(unknown_free)[..],
+            "{polarity:?} {unknown_free}"
+        );
+    }
 }

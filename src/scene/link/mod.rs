@@ -585,6 +585,9 @@ fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> 
     ))
 }
 
+/// Each obstacle's hole rings.
+type Holes = Vec<Vec<Vec<Point>>>;
+
 /// Format v2's part after the obstacles: the `bounded` bit and each obstacle's holes
 /// (none before v2).
 fn read_v2_tail(
@@ -594,8 +597,8 @@ fn read_v2_tail(
     coord: &dyn Fn(i64) -> Result<f64, Error>,
     total: &mut usize,
     prev: &mut [i64; 2],
-) -> Result<(bool, Vec<Vec<Vec<Point>>>), Error> {
-    let mut holes: Vec<Vec<Vec<Point>>> = Vec::new();
+) -> Result<(bool, Holes), Error> {
+    let mut holes: Holes = Vec::new();
     if version < 2 {
         return Ok((false, holes));
     }
