@@ -43,24 +43,10 @@ fn pictures(root: &Path) -> Vec<PathBuf> {
     out
 }
 
-/// Open pixels (free with 2 px of free floor all round), spread over the map, and the 10
+/// Open pixels (free with 2 px of free floor all round, [`oracle::open_pixels`]), and the 10
 /// pairs among a sample of them that lie farthest apart (each pixel in at most two pairs).
 fn far_pairs(mask: &[u8], w: usize, h: usize) -> Vec<([f64; 2], [f64; 2])> {
-    let open: Vec<usize> = (0..mask.len())
-        .filter(|&i| {
-            let (x, y) = ((i % w) as i64, (i / w) as i64);
-            (-2..=2).all(|dy| {
-                (-2..=2).all(|dx| {
-                    let (xx, yy) = (x + dx, y + dy);
-                    xx >= 0
-                        && yy >= 0
-                        && (xx as usize) < w
-                        && (yy as usize) < h
-                        && mask[yy as usize * w + xx as usize] == 0
-                })
-            })
-        })
-        .collect();
+    let open = oracle::open_pixels(mask, w, h);
     if open.len() < 2 {
         return Vec::new();
     }

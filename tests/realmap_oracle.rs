@@ -14,7 +14,7 @@ mod oracle;
 mod common_maps;
 
 use common_maps::{grid, room_map, ORACLE_ROOMS};
-use oracle::{Oracle, Pinch};
+use oracle::{open_pixels, Oracle, Pinch};
 use turnpath::detect::SIMPLIFY_PX_DEFAULT;
 use turnpath::geom::pt;
 use turnpath::plan::{plan, Plan};
@@ -30,26 +30,6 @@ fn planner(b: &[u8], w: usize, h: usize, s: [f64; 2], g: [f64; 2], tolerance: f6
 
 fn centre(i: usize, w: usize) -> [f64; 2] {
     [(i % w) as f64 + 0.5, (i / w) as f64 + 0.5]
-}
-
-/// Free pixels whose neighbours within 2 px are free too: the simplification (≤ 2 px,
-/// beside walls only) never gives them up, so a start there is free with either setting.
-fn open_pixels(b: &[u8], w: usize, h: usize) -> Vec<usize> {
-    (0..b.len())
-        .filter(|&i| {
-            let (x, y) = ((i % w) as i64, (i / w) as i64);
-            (-2..=2).all(|dy| {
-                (-2..=2).all(|dx| {
-                    let (xx, yy) = (x + dx, y + dy);
-                    xx >= 0
-                        && yy >= 0
-                        && xx < w as i64
-                        && yy < h as i64
-                        && b[(yy * w as i64 + xx) as usize] == 0
-                })
-            })
-        })
-        .collect()
 }
 
 /// What one comparison found.

@@ -319,3 +319,23 @@ fn gcd(a: i64, b: i64) -> i64 {
         gcd(b, a % b)
     }
 }
+
+/// Free pixels whose neighbours within 2 px are free too: the simplification (≤ 2 px,
+/// beside walls only) never gives them up, so a start there is free with either setting.
+pub fn open_pixels(b: &[u8], w: usize, h: usize) -> Vec<usize> {
+    (0..b.len())
+        .filter(|&i| {
+            let (x, y) = ((i % w) as i64, (i / w) as i64);
+            (-2..=2).all(|dy| {
+                (-2..=2).all(|dx| {
+                    let (xx, yy) = (x + dx, y + dy);
+                    xx >= 0
+                        && yy >= 0
+                        && xx < w as i64
+                        && yy < h as i64
+                        && b[(yy * w as i64 + xx) as usize] == 0
+                })
+            })
+        })
+        .collect()
+}

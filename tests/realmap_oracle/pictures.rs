@@ -5,6 +5,14 @@
 
 use super::*;
 
+/// `scene` planned from `s` to `g`.
+fn plan_from(scene: &Scene, s: [f64; 2], g: [f64; 2]) -> Plan {
+    let mut scene = scene.clone();
+    scene.start = pt(s[0], s[1]);
+    scene.goal = pt(g[0], g[1]);
+    plan(&scene)
+}
+
 /// The oracle's mask of a picture, from map_server's rule written out here: occupancy
 /// p = (765 − (r + g + b))/765 (the channel average's (255 − grey)/255), free only when
 /// p < 0.196, i.e. r + g + b ≥ 616 (grey ≥ 206); unknown and occupied block.
@@ -55,12 +63,8 @@ fn check_picture(name: &str, rgba: &[u8], w: usize, h: usize, k: usize) -> Tally
     for (i, &a) in picks.iter().enumerate() {
         for &c in &picks[i + 1..] {
             let (s, g) = (centre(a, w), centre(c, w));
-            let plan_at = |tol: f64| {
-                let mut scene = scenes.iter().find(|x| x.0 == tol).unwrap().1.clone();
-                scene.start = pt(s[0], s[1]);
-                scene.goal = pt(g[0], g[1]);
-                plan(&scene)
-            };
+            let plan_at =
+                |tol: f64| plan_from(&scenes.iter().find(|x| x.0 == tol).unwrap().1, s, g);
             check_plans(&o, s, g, &[0.0, SIMPLIFY_PX_DEFAULT], &plan_at, &mut t);
         }
     }
@@ -165,12 +169,7 @@ fn antialiased_thin_and_dashed_walls_and_rooms_in_rooms_plan_as_the_oracle() {
     .unwrap();
     let mut t = Tally::default();
     for (s, g) in [([35.5, 12.5], [5.5, 5.5]), ([32.5, 16.5], [5.5, 5.5])] {
-        let plan_at = |_: f64| {
-            let mut scene = read.scene.clone();
-            scene.start = pt(s[0], s[1]);
-            scene.goal = pt(g[0], g[1]);
-            plan(&scene)
-        };
+        let plan_at = |_: f64| plan_from(&read.scene, s, g);
         check_plans(&o, s, g, &[SIMPLIFY_PX_DEFAULT], &plan_at, &mut t);
     }
     assert_eq!(t.reachable, 1, "{t:?}: only the outer room is reachable");
@@ -233,12 +232,7 @@ fn a_yaml_with_a_picture_reads_negate_and_its_thresholds() {
             .step_by(open.len().div_ceil(4).max(1))
         {
             let (s0, g0) = (centre(a, w), centre(c, w));
-            let plan_at = |_tol: f64| {
-                let mut scene = read.scene.clone();
-                scene.start = pt(s0[0], s0[1]);
-                scene.goal = pt(g0[0], g0[1]);
-                plan(&scene)
-            };
+            let plan_at = |_: f64| plan_from(&read.scene, s0, g0);
             check_plans(&o, s0, g0, &[SIMPLIFY_PX_DEFAULT], &plan_at, &mut t);
         }
     }
