@@ -243,6 +243,15 @@ export class EngineApi {
     return JSON.parse(this.engine.open_pgm(pgm, yaml, JSON.stringify(options)));
   }
 
+  /**
+   * Open a ROS map whose YAML names a picture: the picture's RGBA pixels and the YAML's
+   * text. Returns the scene as openPgm does; throws the engine's message.
+   * @param {Uint8Array} rgba @param {number} w @param {number} h @param {string} yaml @param {DetectOptionsJson} options @returns {Scene}
+   */
+  openPictureMap(rgba, w, h, yaml, options) {
+    return JSON.parse(this.engine.open_picture_map(rgba, w, h, yaml, JSON.stringify(options)));
+  }
+
   /** Open a Moving AI `.map` (cells of the engine's default size). @param {string} text @param {DetectOptionsJson} options @returns {Scene} */
   openMovingAi(text, options) {
     return JSON.parse(this.engine.open_movingai(text, 0, JSON.stringify(options)));

@@ -653,7 +653,9 @@ export class App {
    * @param {File[]} files
    */
   async openFiles(files) {
-    if (files.some(isMapFile)) return openMapFiles(this, files.filter(isMapFile));
+    // A YAML keeps every file: it may name a PNG or JPEG as its image.
+    const yaml = files.some((f) => /\.ya?ml$/i.test(f.name));
+    if (files.some(isMapFile)) return openMapFiles(this, yaml ? files : files.filter(isMapFile));
     if (files[0]) return this.openFile(files[0]);
   }
 

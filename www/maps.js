@@ -64,19 +64,28 @@ export async function openMapFiles(app, files, ends = null) {
     } else {
       let yaml = '';
       /** @type {File|undefined} */ let pgm = pgms[0];
+      /** @type {File|undefined} */ let picture;
       if (yamls.length) {
         what = yamls[0].name;
         yaml = await yamls[0].text();
         const image = app.engine.yamlImage(yaml).split(/[\\/]/).pop() ?? '';
+        // A YAML may name any picture (PNG, JPEG, BMP…): read as the PGM would be.
+        if (!/\.pgm$/i.test(image)) picture = files.find((f) => f.name === image);
         pgm = pgms.find((f) => f.name === image) ?? (pgms.length === 1 ? pgms[0] : undefined);
-        if (!pgm) {
+        if (!pgm && !picture) {
           app.alert(`“${what}” names the image “${image}”: choose or drop both files together. The map is unchanged.`);
           return;
         }
       }
-      if (!pgm) return;
-      what = pgm.name;
-      scene = app.engine.openPgm(new Uint8Array(await pgm.arrayBuffer()), yaml, options);
+      if (picture) {
+        what = picture.name;
+        const px = await pictureRgba(picture);
+        scene = app.engine.openPictureMap(px.rgba, px.width, px.height, yaml, options);
+      } else {
+        if (!pgm) return;
+        what = pgm.name;
+        scene = app.engine.openPgm(new Uint8Array(await pgm.arrayBuffer()), yaml, options);
+      }
     }
     if (ends) Object.assign(scene, ends);
     // The band the panel shows: an explicit 0 unless the map has a vehicle (the panel would
@@ -95,6 +104,23 @@ export async function openMapFiles(app, files, ends = null) {
   const scale = scene.scale_m_per_px ? `, ${scene.scale_m_per_px} m a pixel` : '';
   el('example-note').textContent =
     `Map from ${what}: ${scene.width}×${scene.height} px${scale}. Drag the start or the goal.`;
+}
+
+/**
+ * A picture's RGBA pixels as the worker reads them for detection (no colour-profile
+ * conversion, the EXIF orientation applied, transparency composited on white).
+ * @param {Blob} file
+ */
+async function pictureRgba(file) {
+  const bitmap = await createImageBitmap(file, { colorSpaceConversion: 'none', imageOrientation: 'from-image' });
+  const { width, height } = bitmap;
+  const canvas = new OffscreenCanvas(width, height);
+  const g = /** @type {OffscreenCanvasRenderingContext2D} */ (canvas.getContext('2d', { willReadFrequently: true }));
+  g.fillStyle = '#fff';
+  g.fillRect(0, 0, width, height);
+  g.drawImage(bitmap, 0, 0);
+  bitmap.close();
+  return { rgba: new Uint8Array(g.getImageData(0, 0, width, height).data.buffer), width, height };
 }
 
 /** "(1.23, -4.50) m" @param {number[]} m */

@@ -23,6 +23,29 @@ impl Engine {
         Ok(crate::scene::picture::detected_scene(found, self.detector.binary(), &opts).to_json())
     }
 
+    /// Open a ROS map whose YAML names a picture (PNG, JPEG, BMP…): its RGBA pixels as the
+    /// page decoded them (transparency on white) and the YAML's text, read as the PGM is
+    /// ([`crate::scene::picture::picture_map`]: map_server's grey, the YAML's `negate`,
+    /// `mode` and thresholds). Returns the scene JSON as [`Engine::open_pgm`] does; on
+    /// error the map opened before stays.
+    pub fn open_picture_map(
+        &mut self,
+        rgba: &[u8],
+        width: u32,
+        height: u32,
+        yaml: &str,
+        options_json: &str,
+    ) -> Result<String, JsError> {
+        let opts = crate::detect::DetectOptions::from_json(options_json).map_err(js_error)?;
+        let yaml = crate::scene::ros::parse_yaml(yaml).map_err(js_error)?;
+        let map =
+            crate::scene::picture::picture_map(rgba, width, height, Some(&yaml), opts.polarity)
+                .map_err(js_error)?;
+        let json = map.scene_json(opts.unknown_free, opts.simplify);
+        self.map = Some(map);
+        Ok(json)
+    }
+
     /// Open a ROS map: the PGM's bytes and, when the user gave it, the YAML's text ("" for
     /// none: map_server's default thresholds, no scale, no frame). `options_json` is the
     /// detection options (`simplify`, `unknown_free` apply). Returns the scene JSON

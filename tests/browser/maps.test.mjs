@@ -465,3 +465,34 @@ test('a dropped PNG map opens ready: rooms kept, ends from the engine, a wall wi
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('a ROS YAML naming a PNG opens with its picture, in metres', async () => {
+  const { page, problems, context } = await open();
+  // The room PGM's grey values as a PNG (made in the page), and a YAML naming it.
+  const png = await page.evaluate(
+    async ({ grey, w, h }) => {
+      const rgba = new Uint8ClampedArray(w * h * 4);
+      grey.forEach((g, i) => rgba.set([g, g, g, 255], 4 * i));
+      const c = new OffscreenCanvas(w, h);
+      c.getContext('2d').putImageData(new ImageData(rgba, w, h), 0, 0);
+      return [...new Uint8Array(await (await c.convertToBlob({ type: 'image/png' })).arrayBuffer())];
+    },
+    { grey: [...roomPgm().subarray(-W * H)], w: W, h: H },
+  );
+  const yaml = YAML.replace('room.pgm', 'room.png');
+  await chooseMap(page, [
+    { name: 'room.yaml', mimeType: 'application/yaml', buffer: Buffer.from(yaml) },
+    { name: 'room.png', mimeType: 'image/png', buffer: Buffer.from(png) },
+  ]);
+  const scene = await page.evaluate(() => window.turnpath.editor.scene);
+  assert.equal(scene.map, true);
+  assert.equal(scene.units, 'm');
+  assert.equal(scene.frame.resolution, RES);
+  assert.match(await summaryText(page), /path \d+\.\d\d m \(\d+\.\d px\)$/);
+  // The same map as the PGM with its YAML: the same obstacles.
+  const fromPng = JSON.stringify(scene.obstacles);
+  await chooseMap(page, [pgmFile(), yamlFile]);
+  assert.equal(await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene.obstacles)), fromPng);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
