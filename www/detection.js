@@ -99,9 +99,9 @@ export function useDetection(app, r, endpoints, keepEnds, from) {
   const tc = Number.isFinite(r.tc) ? `, Tc = ${r.tc.toFixed(3)}` : '';
   // The counts of what the map uses, as the summary counts them.
   const out = left ? ` (left out: ${left} object${left === 1 ? '' : 's'} with fewer than 3 turning points)` : '';
-  const reading = `Read as a ${pic.kind}: ${pic.reason}. `;
+  const reading = ` Read as a ${pic.kind}: ${pic.reason}.`;
   el('detect-info').textContent =
-    `${reading}Threshold ${r.threshold}${from.settings.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} object${polys.length === 1 ? '' : 's'}, ${used} turning points${out}.`;
+    `Threshold ${r.threshold}${from.settings.threshold === 'otsu' ? ' (Otsu)' : ''}${tc}; ${polys.length} object${polys.length === 1 ? '' : 's'}, ${used} turning points${out}.${reading}`;
   if (r.downscaledFrom)
     app.notice(
       `The image was ${r.downscaledFrom[0]}×${r.downscaledFrom[1]} pixels; it was scaled down to ${r.width}×${r.height} to fit 4096×4096.`,

@@ -420,7 +420,7 @@ test('a dropped PNG map opens ready: rooms kept, ends from the engine, a wall wi
   assert.equal(scene.convexify, false);
   assert.equal(scene.margin, 0, 'the band the panel shows: 0, not "auto" over nothing');
   assert.equal(await page.locator('#v-margin').inputValue(), '0');
-  assert.match((await page.locator('#detect-info').textContent()) ?? '', /^Read as a map: /);
+  assert.match((await page.locator('#detect-info').textContent()) ?? '', / Read as a map: [^.]+\.$/);
   assert.equal(await page.locator('#p-kind').inputValue(), 'auto');
   // The ends the engine chose: on free floor, far apart, and a path between them.
   const free = (p) => {
