@@ -178,9 +178,10 @@ struct Part {
 
 /// Each obstacle pixel's chessboard distance to the nearest ground pixel (outside the image
 /// is ground); 0 on the ground. Two passes over the 8-neighbourhood.
-fn chessboard_depth(obstacle: &[u8], w: usize, h: usize) -> Vec<u32> {
-    let mut d = vec![0u32; w * h];
-    let at = |d: &[u32], x: isize, y: isize| -> u32 {
+fn chessboard_depth(obstacle: &[u8], w: usize, h: usize) -> Vec<u16> {
+    // u16: half the memory of a 4096² picture's u32s; depths saturate past 65535.
+    let mut d = vec![0u16; w * h];
+    let at = |d: &[u16], x: isize, y: isize| -> u16 {
         if x < 0 || y < 0 || x >= w as isize || y >= h as isize {
             0
         } else {
@@ -196,7 +197,7 @@ fn chessboard_depth(obstacle: &[u8], w: usize, h: usize) -> Vec<u32> {
                     .map(|&(dx, dy)| at(&d, x + dx, y + dy))
                     .min()
                     .unwrap_or(0);
-                d[i] = m + 1;
+                d[i] = m.saturating_add(1);
             }
         }
     }
@@ -209,7 +210,7 @@ fn chessboard_depth(obstacle: &[u8], w: usize, h: usize) -> Vec<u32> {
                     .map(|&(dx, dy)| at(&d, x + dx, y + dy))
                     .min()
                     .unwrap_or(0);
-                d[i] = d[i].min(m + 1);
+                d[i] = d[i].min(m.saturating_add(1));
             }
         }
     }
@@ -217,7 +218,7 @@ fn chessboard_depth(obstacle: &[u8], w: usize, h: usize) -> Vec<u32> {
 }
 
 /// The 8-connected components of the obstacle pixels, with their area, edge contact and depth.
-fn components(obstacle: &[u8], depth: &[u32], w: usize, h: usize) -> Vec<Part> {
+fn components(obstacle: &[u8], depth: &[u16], w: usize, h: usize) -> Vec<Part> {
     let mut seen = vec![false; w * h];
     let mut parts = Vec::new();
     let mut stack = Vec::new();
@@ -236,7 +237,7 @@ fn components(obstacle: &[u8], depth: &[u32], w: usize, h: usize) -> Vec<Part> {
             let (x, y) = (i % w, i / w);
             part.area += 1;
             part.edge |= x == 0 || y == 0 || x + 1 == w || y + 1 == h;
-            part.depth = part.depth.max(depth[i]);
+            part.depth = part.depth.max(depth[i] as u32);
             for ny in y.saturating_sub(1)..=(y + 1).min(h - 1) {
                 for nx in x.saturating_sub(1)..=(x + 1).min(w - 1) {
                     let j = ny * w + nx;
