@@ -14,7 +14,7 @@ mod oracle;
 mod common_maps;
 
 use common_maps::{convex_polygon, grid, polygon_mask, room_map, ORACLE_ROOMS};
-use oracle::{Oracle, Pinch};
+use oracle::{open_pixels, Oracle, Pinch};
 use turnpath::detect::SIMPLIFY_PX_DEFAULT;
 use turnpath::geom::pt;
 use turnpath::plan::{plan, Plan};
@@ -30,26 +30,6 @@ fn planner(b: &[u8], w: usize, h: usize, s: [f64; 2], g: [f64; 2], tolerance: f6
 
 fn centre(i: usize, w: usize) -> [f64; 2] {
     [(i % w) as f64 + 0.5, (i / w) as f64 + 0.5]
-}
-
-/// Free pixels whose neighbours within 2 px are free too: the simplification (≤ 2 px,
-/// beside walls only) never gives them up, so a start there is free with either setting.
-fn open_pixels(b: &[u8], w: usize, h: usize) -> Vec<usize> {
-    (0..b.len())
-        .filter(|&i| {
-            let (x, y) = ((i % w) as i64, (i / w) as i64);
-            (-2..=2).all(|dy| {
-                (-2..=2).all(|dx| {
-                    let (xx, yy) = (x + dx, y + dy);
-                    xx >= 0
-                        && yy >= 0
-                        && xx < w as i64
-                        && yy < h as i64
-                        && b[(yy * w as i64 + xx) as usize] == 0
-                })
-            })
-        })
-        .collect()
 }
 
 /// What one comparison found.
@@ -78,10 +58,22 @@ fn check_pair_with(
     tolerances: &[f64],
     t: &mut Tally,
 ) {
+    check_plans(o, s, g, tolerances, &|tol| planner(b, w, h, s, g, tol), t);
+}
+
+/// [`check_pair_with`] on the plans `plan_at(tolerance)` gives (a mask's, or a picture's).
+fn check_plans(
+    o: &Oracle,
+    s: [f64; 2],
+    g: [f64; 2],
+    tolerances: &[f64],
+    plan_at: &dyn Fn(f64) -> Plan,
+    t: &mut Tally,
+) {
     let want = o.shortest(s, g);
     t.pairs += 1;
     for &tol in tolerances {
-        let p = planner(b, w, h, s, g, tol);
+        let p = plan_at(tol);
         let path: Vec<[f64; 2]> = p.path.iter().map(|q| [q.x, q.y]).collect();
         match want {
             None => assert!(
@@ -355,6 +347,10 @@ fn check_free_floor_pair(o: &Oracle, b: &[u8], w: usize, h: usize, s: [f64; 2], 
         "{s:?}→{g:?}: {len:.6} is over 2% above the optimum {d:.6} (moved ends: {step:.3} px)"
     );
 }
+
+// Map pictures read by scene::picture, against the same oracle.
+#[path = "realmap_oracle/pictures.rs"]
+mod pictures;
 
 mod properties {
     use super::*;

@@ -22,7 +22,7 @@ import init, {
  * @typedef {import('./types.js').DetectLimits} DetectLimits
  * @typedef {import('./types.js').Layers} Layers
  * @typedef {{k:number, c:number, radius:number, tb?:number, threshold:'otsu'|number,
- *   obstacles:'dark'|'light'}} DetectOptionsJson  the engine's detection options JSON
+ *   obstacles:'dark'|'light', kind?:'map'|'photo'}} DetectOptionsJson  the engine's detection options JSON
  */
 
 /**
@@ -220,6 +220,15 @@ export class EngineApi {
     };
   }
 
+  /**
+   * The scene of the picture just detected, as the engine read it (a map: rooms as holes,
+   * ends on free floor; a photo: the turning points), and why it read it so.
+   * @param {DetectOptionsJson} options @returns {import('./types.js').PictureScene}
+   */
+  pictureScene(options) {
+    return JSON.parse(this.engine.picture_scene(JSON.stringify(options)));
+  }
+
   /** An SVG drawing as a scene object (obstacles, start, goal); throws naming the element. @param {string} svg */
   importSvg(svg) {
     return JSON.parse(this.engine.import_svg(svg));
@@ -232,6 +241,15 @@ export class EngineApi {
    */
   openPgm(pgm, yaml, options) {
     return JSON.parse(this.engine.open_pgm(pgm, yaml, JSON.stringify(options)));
+  }
+
+  /**
+   * Open a ROS map whose YAML names a picture: the picture's RGBA pixels and the YAML's
+   * text. Returns the scene as openPgm does; throws the engine's message.
+   * @param {Uint8Array} rgba @param {number} w @param {number} h @param {string} yaml @param {DetectOptionsJson} options @returns {Scene}
+   */
+  openPictureMap(rgba, w, h, yaml, options) {
+    return JSON.parse(this.engine.open_picture_map(rgba, w, h, yaml, JSON.stringify(options)));
   }
 
   /** Open a Moving AI `.map` (cells of the engine's default size). @param {string} text @param {DetectOptionsJson} options @returns {Scene} */

@@ -174,7 +174,7 @@ mod tests {
         assert!(!crate::plan::plan(&s).reachable);
         // A drawn scene (not a map) is never moved.
         let mut drawn = stair_room(pt(4.1, 3.1));
-        drawn.bounded = false;
+        drawn.map = false;
         assert_eq!(ends(&drawn).1, [None, None]);
     }
 }
