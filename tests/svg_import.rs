@@ -339,3 +339,19 @@ fn an_imported_scene_reads_back_equal_from_its_json() {
     let read = Scene::from_json(exact).unwrap();
     assert_eq!(read.obstacles[0][1].x, 200.47029201384254);
 }
+
+/// Messages stay one line whatever the attributes hold (fuzz/svg_import: a viewBox with a
+/// line break in it gave a two-line message).
+#[test]
+fn messages_quoting_attributes_stay_one_line() {
+    for svg in [
+        "<svg viewBox=\"10 20 200 091\n\"/>",
+        "<svg viewBox=\"0 0 9 9\"><rect id=\"a\nb\" width=\"1\nx\" height=\"1\"/></svg>",
+        "<svg viewBox=\"0 0 9 9\"><rect transform=\"tr\nanslate(1)\" width=\"1\" height=\"1\"/></svg>",
+        "<svg viewBox=\"0 0 9 9\"><rect transform=\"scale\n(1 2 3)\" width=\"1\" height=\"1\"/></svg>",
+        "<svg viewBox=\"0 0 9 9\"><path id=\"p\r\n\" d=\"M 0 0 C\"/></svg>",
+    ] {
+        let e = svg_error(svg);
+        assert!(!e.contains('\n') && !e.contains('\r'), "{e:?}");
+    }
+}

@@ -116,8 +116,13 @@ fn counts(ok: &[usize]) -> String {
         .join(" or ")
 }
 
+/// The first characters of an attribute's text, for a message that stays one line
+/// (control characters such as line breaks shown as spaces).
 fn clip(s: &str) -> String {
-    s.chars().take(20).collect()
+    s.chars()
+        .take(20)
+        .map(|c| if c.is_control() { ' ' } else { c })
+        .collect()
 }
 
 /// An SVG number (already checked by [`number_prefix`]) read by serde_json's float parser,
@@ -204,7 +209,8 @@ fn parse_transform(s: &str, el: &str) -> Result<Affine, Error> {
                 Err(bad(
                     el,
                     format!(
-                        "transform {name}() takes {} numbers, not {}",
+                        "transform {}() takes {} numbers, not {}",
+                        clip(name),
                         counts(ok),
                         a.len()
                     ),
@@ -247,7 +253,7 @@ fn parse_transform(s: &str, el: &str) -> Result<Affine, Error> {
             other => {
                 return Err(bad(
                     el,
-                    format!("transform \"{other}\" is not one SVG defines"),
+                    format!("transform \"{}\" is not one SVG defines", clip(other)),
                 ))
             }
         };
@@ -637,7 +643,7 @@ fn shape(
         });
         percent
             .or_else(|| length(v))
-            .ok_or_else(|| bad(el, format!("{k}=\"{v}\" is not a length")))
+            .ok_or_else(|| bad(el, format!("{k}=\"{}\" is not a length", clip(v))))
     };
     let endpoint = matches!(id, Some("start") | Some("goal"));
     Ok(Some(match local {

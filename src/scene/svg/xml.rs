@@ -34,7 +34,15 @@ impl Tag<'_> {
     /// `path#wall (line 12)`: how messages name the element.
     pub(super) fn label(&self) -> String {
         match self.get("id") {
-            Some(id) => format!("{}#{id} (line {})", self.name, self.line),
+            Some(id) => {
+                // An id may hold anything, line breaks too: the label stays one line.
+                let id: String = id
+                    .chars()
+                    .take(40)
+                    .map(|c| if c.is_control() { ' ' } else { c })
+                    .collect();
+                format!("{}#{id} (line {})", self.name, self.line)
+            }
             None => format!("{} (line {})", self.name, self.line),
         }
     }
