@@ -337,8 +337,9 @@ mod tests {
         assert!(e(
             r#"{"start":[0,0],"goal":[1,1],"obstacles":[[[1e-163,0],[2e-163,0],[1e-163,1e-163]]]}"#
         )
-        // (serde_json reads 1e-163 as 1.0000000000000001e-163: only the field is checked.)
-        .starts_with("scene: obstacles[0][0][0]: 1.0000000000000001e-163 is nearer zero"));
+        // (Read correctly rounded since serde_json's float_roundtrip: 1e-163, not
+        // 1.0000000000000001e-163.)
+        .starts_with("scene: obstacles[0][0][0]: 1e-163 is nearer zero"));
         // At the edges of the ranges a scene is accepted.
         let ok = r#"{"start":[-1e6,0],"goal":[1e6,1e-6],"obstacles":[[[0,0],[1,0],[0,1]]],"margin":1e6}"#;
         assert!(Scene::from_json(ok).is_ok());
