@@ -193,7 +193,7 @@ macro_rules! table_cases {
             fn clean_antialiased() {
                 let (w, h, t) = data();
                 let rgba = render(&t, w, h, DARK, WHITE, true);
-                check(
+                let (_, max) = check(
                     "clean antialiased",
                     &t,
                     &rgba,
@@ -202,6 +202,7 @@ macro_rules! table_cases {
                     &DetectOptions::default(),
                     0.5,
                 );
+                assert!(max <= 0.5, "clean antialiased: a corner {max:.3} px off");
             }
 
             #[test]
