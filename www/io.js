@@ -1,7 +1,7 @@
 // @ts-check
 // Getting maps in and out: file inputs, drag-and-drop, paste; PNG / SVG / scene JSON
 // downloads; scene JSON import; the share link button.
-import { scenePNG, sceneSVG } from './render.js';
+import { scenePNG, sceneSVG } from './export.js';
 import * as share from './share.js';
 import { outerRing } from './engine.js';
 
@@ -71,15 +71,10 @@ export function setupIO(app) {
     }
   });
 
-  // Exports for slides: the map as drawn, every visible layer and teaching overlay, framed
-  // without the page around it; the PNG at 1×, 2× or 4× its size on screen.
-  const pngButton = el('export-png');
-  pngButton.textContent = 'PNG of map';
-  const factor = document.createElement('select');
-  factor.id = 'export-scale';
-  factor.setAttribute('aria-label', 'PNG size');
-  for (const f of [1, 2, 4]) factor.append(new Option(`${f}×`, String(f), f === 2, f === 2));
-  pngButton.after(factor);
+  // Exports for slides (export.js): the map as drawn, every visible layer and teaching
+  // overlay, labels inside the frame, an optional title and caption, a legend; at the
+  // screen's zoom or as a 16:9 slide; the PNG at any scale.
+  const factor = /** @type {HTMLInputElement} */ (el('export-scale'));
   /** What the canvas shows, for an export. */
   const state = () => ({
     scene: app.editor.scene,
@@ -92,19 +87,30 @@ export function setupIO(app) {
     draftCursor: null,
     overlays: app.overlays,
   });
-  pngButton.addEventListener('click', async () => {
-    const f = Number(factor.value) || 1;
+  const opts = () => ({
+    title: /** @type {HTMLInputElement} */ (el('export-title')).value,
+    caption: /** @type {HTMLInputElement} */ (el('export-caption')).value,
+    slide: /** @type {HTMLInputElement} */ (el('export-slide')).checked,
+  });
+  /** Say when labels were left out (the placer's rule: no free spot inside the frame). @param {number} n */
+  const culled = (n) => {
+    if (n) app.notice(`${n} label${n === 1 ? '' : 's'} left out of the export: no free spot beside the node.`);
+  };
+  el('export-png').addEventListener('click', async () => {
+    const f = Math.min(8, Math.max(0.25, Number(factor.value) || 2));
     try {
-      const blob = await scenePNG(app.view, state(), f);
+      const { blob, dropped } = await scenePNG(app.view, state(), f, opts());
       download(blob, `turnpath-map@${f}x.png`);
+      culled(dropped);
     } catch (e) {
       app.alert(`The map could not be saved as PNG: ${e instanceof Error ? e.message : String(e)}`);
     }
     app.redraw(); // the overlays drew into the export's frame
   });
   el('export-svg').addEventListener('click', () => {
-    const svg = sceneSVG(app.view, state());
+    const { svg, dropped } = sceneSVG(app.view, state(), opts());
     download(new Blob([svg], { type: 'image/svg+xml' }), 'turnpath-map.svg');
+    culled(dropped);
     app.redraw();
   });
   el('export-json').addEventListener('click', () => {

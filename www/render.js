@@ -1,6 +1,7 @@
 // @ts-check
 // Draws every layer of the map on the canvas. Geometry is drawn in world coordinates
 // (one transform), text and markers in screen coordinates so they stay legible at any zoom.
+import { startFrame } from './labels.js';
 
 /**
  * @typedef {import('./view.js').View} View
@@ -11,12 +12,17 @@
  *   threshold:number, timings:number[], binaryCanvas?:OffscreenCanvas, edgesCanvas?:OffscreenCanvas,
  *   source?:number, optionsKey?:string}} DetectionView
  *   (source: which image the pixels came from; optionsKey: the detection settings used, as JSON)
- * @typedef {((ctx: CanvasRenderingContext2D, view: View) => void) & {hidesPath?: () => boolean}} Overlay
- *   (hidesPath: the overlay asks for the path layer to wait, e.g. until a step-through reaches the goal)
+ * @typedef {{color: string, text: string, dash?: boolean}} LegendEntry
+ * @typedef {((ctx: CanvasRenderingContext2D, view: View) => void) & {hidesPath?: () => boolean,
+ *   legend?: () => LegendEntry[], keepClear?: (labels: import('./labels.js').Labels, view: View) => void}} Overlay
+ *   (hidesPath: the overlay asks for the path layer to wait, e.g. until a step-through reaches the goal;
+ *   legend: what its lines mean, with the numbers, for a slide's legend; keepClear: the lines it
+ *   draws that the node labels, placed before it draws, must not sit under)
  * @typedef {{scene:Scene, plan:PlanView|null, detection:DetectionView|null, layers:Record<string, boolean>,
  *   selected:number, hover:{kind:string, index:number, vertex?:number}|null, draft:number[][]|null, draftCursor:number[]|null,
- *   overlays:Overlay[], exporting?:boolean}} RenderState
- *   (exporting: a picture for slides: white around the map, no grid, shadow or editing handles)
+ *   overlays:Overlay[], exporting?:boolean, labelBounds?:number[]}} RenderState
+ *   (exporting: a picture for slides: white around the map, no grid, shadow or editing handles;
+ *   labelBounds: the screen box [x0, y0, x1, y1] labels stay inside, the whole view by default)
  */
 
 /** Layer ids (the share link's layer keys), their labels (exactly as the issue names them) and colours. */
@@ -244,12 +250,22 @@ export function draw(ctx, view, s) {
     }
   }
 
-  if (plan && L.labels) drawLabels(ctx, view, plan);
-
-  marker(ctx, view, scene.start, C.start, 'S', s.hover?.kind === 'start');
-  marker(ctx, view, scene.goal, C.goal, 'G', s.hover?.kind === 'goal');
+  // One label placer for the frame: S and G first, then the node labels, then the overlays' tags.
+  const labels = startFrame(s.labelBounds ?? [0, 0, view.width, view.height]);
+  for (const p of [scene.start, scene.goal]) {
+    const [x, y] = view.toScreen(p[0], p[1]);
+    labels.reserve([x - MARKER_R, y - MARKER_R, x + MARKER_R, y + MARKER_R]);
+  }
+  if (plan && (L.labels || s.overlays.length)) keepLabelsClear(labels, view, scene, plan, showPath && plan.reachable);
+  if (L.labels) for (const o of s.overlays) o.keepClear?.(labels, view);
+  if (plan && L.labels) drawLabels(ctx, view, plan, labels, showPath && plan.reachable);
 
   for (const o of s.overlays) o(ctx, view);
+
+  // S and G last: no overlay's line or halo covers their letters.
+  ctx.setTransform(k, 0, 0, k, 0, 0);
+  marker(ctx, view, scene.start, C.start, 'S', s.hover?.kind === 'start');
+  marker(ctx, view, scene.goal, C.goal, 'G', s.hover?.kind === 'goal');
 }
 
 /**
@@ -493,20 +509,76 @@ function drawHandles(ctx, view, s) {
   }
 }
 
-/** @param {CanvasRenderingContext2D} ctx @param {View} view @param {PlanView} plan */
-function drawLabels(ctx, view, plan) {
+/** Half the S/G marker's box (its disc and halo, 12.5 px). */
+const MARKER_R = 13;
+/** Above this many nodes only the path's nodes are labelled (the rest would be a blur). */
+export const LABEL_ALL_NODES = 600;
+/** Outlines of more segments than this are not kept clear of labels (a drag frame's budget). */
+const CLEAR_SEGMENTS = 4000;
+
+/**
+ * The lines labels must not hide: the path and, on maps small enough, the obstacles' and
+ * the band's outlines (screen px).
+ * @param {import('./labels.js').Labels} labels @param {View} view @param {Scene} scene
+ * @param {PlanView} plan @param {boolean} path whether the path is drawn
+ */
+function keepLabelsClear(labels, view, scene, plan, path) {
+  /** @param {ArrayLike<number>} xy @param {number} a @param {number} b @param {boolean} closed */
+  const run = (xy, a, b, closed) => {
+    for (let j = a; j + 1 < b; j++) {
+      const [x0, y0] = view.toScreen(xy[2 * j], xy[2 * j + 1]);
+      const [x1, y1] = view.toScreen(xy[2 * j + 2], xy[2 * j + 3]);
+      labels.avoid(x0, y0, x1, y1);
+    }
+    if (closed && b - a > 2) {
+      const [x0, y0] = view.toScreen(xy[2 * (b - 1)], xy[2 * (b - 1) + 1]);
+      const [x1, y1] = view.toScreen(xy[2 * a], xy[2 * a + 1]);
+      labels.avoid(x0, y0, x1, y1);
+    }
+  };
+  if (path && plan.path.length >= 4) run(plan.path, 0, plan.path.length / 2, false);
+  const o = plan.inflated;
+  if (o.xy.length / 2 > CLEAR_SEGMENTS) return;
+  for (let i = 0; i + 1 < o.offsets.length; i++) run(o.xy, o.offsets[i], o.offsets[i + 1], true);
+  for (const p of scene.obstacles) {
+    const ring = Array.isArray(p) ? p : /** @type {{outer?: number[][]}} */ (p).outer;
+    if (Array.isArray(ring) && ring.length > 1) run(ring.flat(), 0, ring.length, true);
+  }
+}
+
+/**
+ * The node labels D1…Dk, each at the first free spot around its node (labels.js): the
+ * path's nodes first, then the others in order; above LABEL_ALL_NODES nodes, the path's
+ * only. A label with no free spot is left out (the placer counts it).
+ * @param {CanvasRenderingContext2D} ctx @param {View} view @param {PlanView} plan
+ * @param {import('./labels.js').Labels} labels @param {boolean} pathShown
+ */
+function drawLabels(ctx, view, plan, labels, pathShown) {
   const n = plan.nodes.length / 2;
-  if (n > 600) return;
+  const at = (/** @type {number} */ i) => view.toScreen(plan.nodes[2 * i], plan.nodes[2 * i + 1]);
+  // Every node's dot stays visible.
+  for (let i = 0; i < n && n <= LABEL_ALL_NODES; i++) {
+    const [x, y] = at(i);
+    labels.reserve([x - 2.5, y - 2.5, x + 2.5, y + 2.5]);
+  }
+  const onPath = pathShown ? Array.from(plan.pathNodes ?? []) : [];
+  const order = [...new Set([...onPath, 0, n - 1])];
+  if (n <= LABEL_ALL_NODES) for (let i = 0; i < n; i++) order.push(i);
   ctx.font = '600 11px system-ui, sans-serif';
   ctx.textBaseline = 'bottom';
   ctx.lineWidth = 3;
   ctx.strokeStyle = C.halo;
   ctx.fillStyle = '#0f172a';
-  for (let i = 0; i < n; i++) {
-    const [x, y] = view.toScreen(plan.nodes[2 * i], plan.nodes[2 * i + 1]);
+  const done = new Set();
+  for (const i of order) {
+    if (done.has(i) || i < 0 || i >= n) continue;
+    done.add(i);
+    const [x, y] = at(i);
     const t = `D${i + 1}`;
-    ctx.strokeText(t, x + 5, y - 3);
-    ctx.fillText(t, x + 5, y - 3);
+    const box = labels.place(x, y, ctx.measureText(t).width + 4, 14, i === 0 || i === n - 1 ? MARKER_R + 1 : 5);
+    if (!box) continue;
+    ctx.strokeText(t, box[0] + 2, box[3] - 1);
+    ctx.fillText(t, box[0] + 2, box[3] - 1);
   }
 }
 
@@ -528,240 +600,4 @@ function marker(ctx, view, p, color, letter, hot) {
   ctx.textBaseline = 'middle';
   ctx.fillText(letter, x, y + 0.5);
   ctx.textAlign = 'start';
-}
-
-// ---- exports for slides ----------------------------------------------------------------
-
-/** CSS pixels kept around the map in exports: room for the S/G markers and labels. */
-const EXPORT_MARGIN = 28;
-
-/**
- * A view framing the whole map, the band and the start and goal at `like`'s zoom and
- * orientation, `EXPORT_MARGIN` around, nothing of the page around it.
- * @param {View} like @param {Scene} scene @param {PlanView|null} plan @param {number} dpr device pixels per CSS pixel
- * @returns {View}
- */
-export function exportView(like, scene, plan, dpr = 1) {
-  const xs = [0, scene.width, scene.start[0], scene.goal[0]];
-  const ys = [0, scene.height, scene.start[1], scene.goal[1]];
-  let [x0, x1, y0, y1] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
-  // A loop, not a spread: a large plan's corners overflow the call stack as arguments.
-  if (plan)
-    for (let i = 0; i + 1 < plan.inflated.xy.length; i += 2) {
-      const [x, y] = [plan.inflated.xy[i], plan.inflated.xy[i + 1]];
-      if (x < x0) x0 = x;
-      if (x > x1) x1 = x;
-      if (y < y0) y0 = y;
-      if (y > y1) y1 = y;
-    }
-  const v = Object.create(Object.getPrototypeOf(like));
-  Object.assign(v, like);
-  v.dpr = dpr;
-  v.width = Math.ceil((x1 - x0) * v.scale + 2 * EXPORT_MARGIN);
-  v.height = Math.ceil((y1 - y0) * v.scale + 2 * EXPORT_MARGIN);
-  v.tx = EXPORT_MARGIN - x0 * v.scale;
-  v.ty = v.yUp ? EXPORT_MARGIN + y1 * v.scale : EXPORT_MARGIN - y0 * v.scale;
-  return v;
-}
-
-/**
- * The map as drawn on screen (every visible layer and overlay) as a PNG at `factor` ×
- * its on-screen size, without the page's margins, toolbar or selection.
- * @param {View} like @param {RenderState} state @param {number} factor 1, 2 or 4
- * @returns {Promise<Blob>}
- */
-export function scenePNG(like, state, factor) {
-  const v = exportView(like, state.scene, state.plan, factor);
-  const c = new OffscreenCanvas(Math.round(v.width * factor), Math.round(v.height * factor));
-  const g = /** @type {OffscreenCanvasRenderingContext2D} */ (c.getContext('2d', { alpha: false }));
-  draw(/** @type {any} */ (g), v, {
-    ...state,
-    selected: -1,
-    hover: null,
-    draft: null,
-    draftCursor: null,
-    exporting: true,
-  });
-  return c.convertToBlob({ type: 'image/png' });
-}
-
-/**
- * The map as an SVG document: the same drawing as the canvas (every visible layer,
- * forbidden paths, labels, S and G, teaching overlays), recorded as SVG elements, framed
- * like {@link scenePNG} so nothing is clipped. Text content only.
- * @param {View} like @param {RenderState} state
- * @returns {string}
- */
-export function sceneSVG(like, state) {
-  const v = exportView(like, state.scene, state.plan, 1);
-  const rec = new SvgRecorder();
-  draw(/** @type {any} */ (rec), v, {
-    ...state,
-    selected: -1,
-    hover: null,
-    draft: null,
-    draftCursor: null,
-    exporting: true,
-  });
-  return rec.document(v.width, v.height);
-}
-
-/** @param {string} t */
-const esc = (t) => t.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
-/** @param {number} v */
-const num = (v) => (Math.round(v * 100) / 100).toString();
-
-/**
- * The part of CanvasRenderingContext2D that `draw` and the teaching overlays use, writing
- * SVG elements instead of pixels (paths in output coordinates, so any transform works).
- */
-class SvgRecorder {
-  constructor() {
-    /** @type {string[]} */ this.out = [];
-    /** @type {any[]} */ this.stack = [];
-    this.m = [1, 0, 0, 1, 0, 0];
-    this.d = '';
-    this.fillStyle = '#000';
-    this.strokeStyle = '#000';
-    this.lineWidth = 1;
-    this.lineCap = 'butt';
-    this.lineJoin = 'miter';
-    this.font = '10px sans-serif';
-    this.textAlign = 'start';
-    this.textBaseline = 'alphabetic';
-    this.shadowColor = 'transparent';
-    this.shadowBlur = 0;
-    this.imageSmoothingEnabled = true;
-    this.globalAlpha = 1;
-    /** @type {number[]} */ this.dash = [];
-  }
-  /** @param {number} x @param {number} y */
-  T(x, y) {
-    const m = this.m;
-    return `${num(m[0] * x + m[2] * y + m[4])} ${num(m[1] * x + m[3] * y + m[5])}`;
-  }
-  get k() {
-    return Math.sqrt(Math.abs(this.m[0] * this.m[3] - this.m[1] * this.m[2]));
-  }
-  setTransform(/** @type {number[]} */ ...m) {
-    this.m = m;
-  }
-  save() {
-    const { out, stack, d, ...rest } = this;
-    this.stack.push({ ...rest, m: this.m.slice(), dash: this.dash.slice() });
-  }
-  restore() {
-    const st = this.stack.pop();
-    if (st) Object.assign(this, st);
-  }
-  setLineDash(/** @type {number[]} */ a) {
-    this.dash = a.slice();
-  }
-  getLineDash() {
-    return this.dash.slice();
-  }
-  beginPath() {
-    this.d = '';
-  }
-  moveTo(/** @type {number} */ x, /** @type {number} */ y) {
-    this.d += `M${this.T(x, y)}`;
-  }
-  lineTo(/** @type {number} */ x, /** @type {number} */ y) {
-    this.d += `${this.d ? 'L' : 'M'}${this.T(x, y)}`;
-  }
-  closePath() {
-    this.d += 'Z';
-  }
-  rect(/** @type {number} */ x, /** @type {number} */ y, /** @type {number} */ w, /** @type {number} */ h) {
-    this.d += `M${this.T(x, y)}L${this.T(x + w, y)}L${this.T(x + w, y + h)}L${this.T(x, y + h)}Z`;
-  }
-  /** @param {number} x @param {number} y @param {number} r @param {number} a0 @param {number} a1 @param {boolean} [ccw] */
-  arc(x, y, r, a0, a1, ccw = false) {
-    const at = (/** @type {number} */ a) => this.T(x + r * Math.cos(a), y + r * Math.sin(a));
-    const R = num(r * this.k);
-    const flip = this.m[0] * this.m[3] - this.m[1] * this.m[2] < 0;
-    let span = ccw ? a0 - a1 : a1 - a0;
-    if (span >= 2 * Math.PI - 1e-9) {
-      // A full circle: two half arcs.
-      this.d += `${this.d ? 'L' : 'M'}${at(a0)}A${R} ${R} 0 1 ${flip ? 0 : 1} ${at(a0 + Math.PI)}A${R} ${R} 0 1 ${flip ? 0 : 1} ${at(a0)}`;
-      return;
-    }
-    span = ((span % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI);
-    const sweep = (ccw ? 0 : 1) ^ (flip ? 1 : 0);
-    this.d += `${this.d ? 'L' : 'M'}${at(a0)}A${R} ${R} 0 ${span > Math.PI ? 1 : 0} ${sweep} ${at(a1)}`;
-  }
-  paint() {
-    return this.globalAlpha < 1 ? ` opacity="${num(this.globalAlpha)}"` : '';
-  }
-  fill(/** @type {string} */ rule) {
-    if (this.d)
-      this.out.push(
-        `<path d="${this.d}" fill="${esc(String(this.fillStyle))}"${rule === 'evenodd' ? ' fill-rule="evenodd"' : ''}${this.paint()}/>`,
-      );
-  }
-  stroke() {
-    if (!this.d) return;
-    const k = this.k;
-    const dash = this.dash.length ? ` stroke-dasharray="${this.dash.map((x) => num(x * k)).join(' ')}"` : '';
-    this.out.push(
-      `<path d="${this.d}" fill="none" stroke="${esc(String(this.strokeStyle))}" stroke-width="${num(this.lineWidth * k)}" stroke-linecap="${this.lineCap}" stroke-linejoin="${this.lineJoin}"${dash}${this.paint()}/>`,
-    );
-  }
-  fillRect(/** @type {number} */ x, /** @type {number} */ y, /** @type {number} */ w, /** @type {number} */ h) {
-    const d = this.d;
-    this.d = '';
-    this.rect(x, y, w, h);
-    this.fill('nonzero');
-    this.d = d;
-  }
-  /** Text is measured roughly (the label placer only needs its extent). @param {string} t */
-  measureText(t) {
-    const size = Number(/(\d+(?:\.\d+)?)px/.exec(this.font)?.[1] ?? 10);
-    return { width: t.length * size * 0.6 };
-  }
-  /** @param {string} t @param {number} x @param {number} y @param {boolean} halo */
-  text(t, x, y, halo) {
-    const anchor =
-      this.textAlign === 'center' ? 'middle' : this.textAlign === 'end' || this.textAlign === 'right' ? 'end' : 'start';
-    const base = { middle: 'central', bottom: 'text-after-edge', top: 'text-before-edge' }[this.textBaseline] ?? 'auto';
-    const [px, py] = this.T(x, y).split(' ');
-    const paint = halo
-      ? `fill="none" stroke="${esc(String(this.strokeStyle))}" stroke-width="${num(this.lineWidth * this.k)}" stroke-linejoin="round"`
-      : `fill="${esc(String(this.fillStyle))}"`;
-    // The canvas font as presentation attributes (a style attribute is inline CSS).
-    const f = /^(italic\s+)?(?:(\d{3}|bold)\s+)?([\d.]+)px\s+(.+)$/.exec(this.font);
-    const font = f
-      ? `font-size="${f[3]}"${f[2] ? ` font-weight="${f[2]}"` : ''}${f[1] ? ' font-style="italic"' : ''} font-family="${esc(f[4])}"`
-      : 'font-size="10"';
-    this.out.push(
-      `<text x="${px}" y="${py}" ${font} text-anchor="${anchor}" dominant-baseline="${base}" ${paint}>${esc(t)}</text>`,
-    );
-  }
-  fillText(/** @type {string} */ t, /** @type {number} */ x, /** @type {number} */ y) {
-    this.text(t, x, y, false);
-  }
-  strokeText(/** @type {string} */ t, /** @type {number} */ x, /** @type {number} */ y) {
-    this.text(t, x, y, true);
-  }
-  /** A picture layer (the photo, binary, edges) embedded as a PNG. @param {CanvasImageSource} img @param {number} x @param {number} y @param {number} [w] @param {number} [h] */
-  drawImage(img, x, y, w, h) {
-    const iw = /** @type {any} */ (img).width,
-      ih = /** @type {any} */ (img).height;
-    const c = document.createElement('canvas');
-    c.width = iw;
-    c.height = ih;
-    c.getContext('2d')?.drawImage(img, 0, 0);
-    const m = this.m;
-    this.out.push(
-      `<image href="${c.toDataURL('image/png')}" x="${num(x)}" y="${num(y)}" width="${num(w ?? iw)}" height="${num(h ?? ih)}" transform="matrix(${m.map(num).join(' ')})" preserveAspectRatio="none"/>`,
-    );
-  }
-  /** @param {number} w @param {number} h */
-  document(w, h) {
-    return [
-      `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${w} ${h}" width="${w}" height="${h}">`,
-      ...this.out,
-      '</svg>',
-    ].join('\n');
-  }
 }

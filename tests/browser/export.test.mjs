@@ -4,7 +4,9 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { inflateSync } from 'node:zlib';
-import { useServerAndBrowser, openPage, waitReady, frames } from './harness.mjs';
+import { writeFile, mkdir } from 'node:fs/promises';
+import { join } from 'node:path';
+import { useServerAndBrowser, openPage, waitReady, frames, SHOTS } from './harness.mjs';
 
 const site = useServerAndBrowser();
 
@@ -98,7 +100,7 @@ test('PNG at 1×, 2× and 4×: the map alone, no page margins or selection, S, G
   await page.evaluate(() => window.turnpath.select(0));
   const sizes = [];
   for (const f of ['1', '2', '4']) {
-    await page.selectOption('#export-scale', f);
+    await page.fill('#export-scale', f);
     const { name, bytes } = await download(page, () => page.locator('#export-png').click());
     assert.equal(name, `turnpath-map@${f}x.png`);
     const img = decodePNG(bytes);
@@ -181,6 +183,131 @@ test('SVG: every visible layer and overlay, S and G whole, labels and forbidden 
       .map((p) => p.getAttribute('d'));
   }, bytes.toString('utf8'));
   assert.ok(circles.length >= 2, 'S and G discs');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+/** Figure 9 with its node labels and the paper-vs-exact overlay on (the issue's slide). */
+async function figure9Compared(page) {
+  await openFigure9(page);
+  await page.getByRole('checkbox', { name: 'Node labels D1…Dk' }).check();
+  await page.locator('#teach > summary').click();
+  await page.locator('#teach-compare > summary').click();
+  await page.locator('.teach-compare-toggle').check();
+  await page.waitForSelector('.teach-paper-len');
+  await frames(page, 2);
+}
+
+/**
+ * Open an exported SVG file itself in Chromium and measure it there: every text element's
+ * box (getBBox), the frame, and the polylines of the given strokes.
+ */
+async function measureSvg(browser, name, svg, strokes) {
+  await mkdir(SHOTS, { recursive: true });
+  const file = join(SHOTS, name);
+  await writeFile(file, svg);
+  const context = await browser.newContext({ viewport: { width: 1400, height: 900 } });
+  const page = await context.newPage();
+  await page.goto(`file://${file}`);
+  const facts = await page.evaluate((strokes) => {
+    const root = document.documentElement;
+    const [, , w, h] = root.getAttribute('viewBox').split(' ').map(Number);
+    const texts = [...document.querySelectorAll('text')].map((t) => {
+      const b = t.getBBox();
+      return { text: t.textContent, box: [b.x, b.y, b.x + b.width, b.y + b.height] };
+    });
+    const lines = [];
+    for (const p of document.querySelectorAll('path')) {
+      if (!strokes.includes(p.getAttribute('stroke'))) continue;
+      const pts = (p.getAttribute('d').match(/-?\d+(\.\d+)?/g) ?? []).map(Number);
+      if (/A/.test(p.getAttribute('d'))) continue; // arcs: markers, not lines
+      for (let i = 0; i + 3 < pts.length; i += 2) lines.push([pts[i], pts[i + 1], pts[i + 2], pts[i + 3]]);
+    }
+    // What is drawn after the S letter: only the G marker (S and G are on top of the map).
+    const all = [...root.children];
+    const s = all.findIndex((e) => e.nodeName === 'text' && e.textContent === 'S');
+    const g = all.findIndex((e) => e.nodeName === 'text' && e.textContent === 'G');
+    // (After G come the title, legend and caption, in their own bands.)
+    const afterS = all
+      .slice(s + 1, g)
+      .filter((e) => !(e.nodeName === 'path' && e.getAttribute('fill') !== 'none') && e.textContent !== 'G')
+      .map((e) => e.outerHTML.slice(0, 80));
+    return { w, h, texts, lines, afterS };
+  }, strokes);
+  await page.screenshot({ path: file.replace(/\.svg$/, '.png') });
+  await context.close();
+  return facts;
+}
+
+/** Whether segment [ax, ay, bx, by] meets box [x0, y0, x1, y1] (clipped, an independent check). */
+function crosses([ax, ay, bx, by], [x0, y0, x1, y1]) {
+  const n = Math.max(2, Math.ceil(Math.hypot(bx - ax, by - ay) / 0.25));
+  for (let i = 0; i <= n; i++) {
+    const x = ax + ((bx - ax) * i) / n,
+      y = ay + ((by - ay) * i) / n;
+    if (x > x0 && x < x1 && y > y0 && y < y1) return true;
+  }
+  return false;
+}
+
+/** The checks every slide export must pass, measured in the rendered file. */
+function assertLaidOut(facts, what) {
+  const { w, h, texts } = facts;
+  assert.deepEqual(facts.afterS, [], `${what}: nothing drawn over the S and G markers`);
+  for (const t of texts) {
+    const [x0, y0, x1, y1] = t.box;
+    assert.ok(
+      x0 >= 0 && y0 >= 0 && x1 <= w && y1 <= h,
+      `${what}: “${t.text}” ${t.box.map(Math.round)} inside ${w}×${h}`,
+    );
+  }
+  // Boxes may touch by a fraction of a pixel (font rounding), never overlap.
+  const shrink = ([x0, y0, x1, y1]) => [x0 + 0.5, y0 + 0.5, x1 - 0.5, y1 - 0.5];
+  for (let i = 0; i < texts.length; i++)
+    for (let j = i + 1; j < texts.length; j++) {
+      const [a, b] = [shrink(texts[i].box), shrink(texts[j].box)];
+      assert.ok(
+        !(a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3]),
+        `${what}: “${texts[i].text}” and “${texts[j].text}” overlap`,
+      );
+    }
+  // No node label under the path, the comparison's paths or an obstacle's or the band's outline.
+  for (const t of texts.filter((t) => /^D\d+$/.test(t.text)))
+    for (const l of facts.lines)
+      assert.ok(!crosses(l, shrink(shrink(t.box))), `${what}: ${t.text} under a line ${l.map(Math.round)}`);
+}
+
+const LINES = ['#7c3aed', '#1f6feb', '#d97706', '#1e293b', 'rgba(217, 119, 6, 0.9)'];
+
+test('slide export of Figure 9 (SVG rendered in Chromium): legend with both lengths, every label and S/G inside, none overlapping', async () => {
+  const { page, problems, context } = await openPage(site.browser, site.server.url);
+  await figure9Compared(page);
+  await page.fill('#export-title', 'Figure 9: the exact test against the paper’s detection points');
+  await page.fill(
+    '#export-caption',
+    'The paper’s sampled test lets D13 → D14 through O2, so its path is shorter than the exact one; the labels D1…D14 are the paper’s node names.',
+  );
+  for (const slide of [false, true]) {
+    await page.locator('#export-slide').setChecked(slide);
+    const { bytes } = await download(page, () => page.locator('#export-svg').click());
+    const name = slide ? 'export-figure9-slide.svg' : 'export-figure9.svg';
+    const facts = await measureSvg(site.browser, name, bytes.toString('utf8'), LINES);
+    const all = facts.texts.map((t) => t.text);
+    for (const t of ['S', 'G', 'D1', 'D7', 'D13', 'D14', 'exact test: path 37.43', 'paper’s test: path 37.24'])
+      assert.ok(all.includes(t), `${name}: “${t}” in ${JSON.stringify(all)}`);
+    assert.ok(all.some((t) => t.startsWith('Figure 9')) && all.some((t) => t.startsWith('The paper’s sampled')));
+    // Every node D1…D14 has its label on this small map (none culled).
+    for (let i = 1; i <= 14; i++) assert.ok(all.includes(`D${i}`), `${name}: D${i}`);
+    assertLaidOut(facts, name);
+    if (slide) assert.equal(facts.w / facts.h, 16 / 9, 'a 16:9 slide');
+  }
+  // The PNG of the slide at 2×: 2560 × 1440.
+  await page.fill('#export-scale', '2');
+  const png = decodePNG((await download(page, () => page.locator('#export-png').click())).bytes);
+  assert.deepEqual([png.width, png.height], [2560, 1440]);
+  await page.fill('#export-scale', '1.5');
+  const png15 = decodePNG((await download(page, () => page.locator('#export-png').click())).bytes);
+  assert.deepEqual([png15.width, png15.height], [1920, 1080], 'any scale');
   assert.deepEqual(problems, []);
   await context.close();
 });

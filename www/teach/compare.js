@@ -147,6 +147,15 @@ export function createCompare(shared) {
 
   return {
     element: root,
+    /** The slide legend's entries: both paths with their lengths, and the disagreements. */
+    legend: () => (on && exact && paper ? legendOf(exact, paper, disagree.length, shared.unit()) : []),
+    /**
+     * The lines the map's labels keep clear of (drawn later, over them): both paths.
+     * @param {import('../labels.js').Labels} labels @param {View} v
+     */
+    keepClear(labels, v) {
+      if (on && exact && paper) for (const p of [exact, paper]) keepPathClear(labels, v, p);
+    },
     invalidate() {
       dirty = true;
     },
@@ -157,4 +166,27 @@ export function createCompare(shared) {
     isOn: () => on,
     disagreements: () => disagree,
   };
+}
+
+/**
+ * A slide legend for the comparison. @param {PlanView} exact @param {PlanView} paper
+ * @param {number} disagree how many segments the tests disagree on @param {string} unit
+ */
+function legendOf(exact, paper, disagree, unit) {
+  const u = unit ? ` ${unit}` : '';
+  const len = (/** @type {PlanView} */ p) => (p.length === null ? 'no path' : `${fmt(p.length)}${u}`);
+  return [
+    { color: COLORS.exact, text: `exact test: path ${len(exact)}` },
+    { color: COLORS.paper, text: `paper’s test: path ${len(paper)}`, dash: true },
+    ...(disagree ? [{ color: COLORS.disagree, text: `${disagree} segments the tests disagree on` }] : []),
+  ];
+}
+
+/** Keep labels off a plan's path. @param {import('../labels.js').Labels} labels @param {View} v @param {PlanView} p */
+function keepPathClear(labels, v, p) {
+  for (let i = 0; i + 1 < p.path.length; i++) {
+    const a = p.nodes[p.path[i]],
+      b = p.nodes[p.path[i + 1]];
+    if (a && b) labels.avoid(...v.toScreen(a[0], a[1]), ...v.toScreen(b[0], b[1]));
+  }
 }

@@ -1,7 +1,11 @@
 // @ts-check
 // Canvas helpers for the teaching overlay. Everything is drawn in screen space through the
 // app's view transform, with a light halo under each stroke so it reads on photos and
-// white. Text tags go through one placer per frame, so no two labels ever overlap.
+// white. Text tags go through one placer per frame (../labels.js, shared with the app's
+// node labels), so no two labels ever overlap.
+import { overlayFrame } from '../labels.js';
+
+/** @typedef {import('../labels.js').Labels} Labels */
 
 /** @typedef {[number, number]} Pt */
 /** @typedef {{toScreen: (x: number, y: number) => [number, number], scale: number}} View */
@@ -121,69 +125,50 @@ export function cross(g, v, p, color, r) {
   g.restore();
 }
 
-/** Boxes taken by labels this frame: [x0, y0, x1, y1] in screen pixels. @type {number[][]} */
-let taken = [];
+/** The frame's label placer (shared with the app's renderer: ../labels.js). @type {Labels|null} */
+let frame = null;
 
 /**
- * Start a frame's labels: forget the last frame's, and keep `reserved` boxes free (the
- * app's own node labels, the S and G markers).
- * @param {number[][]} [reserved]
+ * Start an overlay's labels: in the frame the app's renderer began for this draw (its node
+ * labels and S/G markers already placed), else in a new one keeping `reserved` boxes free.
+ * @param {number[][]} [reserved] @param {number[]} [bounds] the frame labels stay inside
  */
-export function beginLabels(reserved = []) {
-  taken = reserved.slice();
+export function beginLabels(reserved = [], bounds = [-1e9, -1e9, 1e9, 1e9]) {
+  frame = overlayFrame(reserved, bounds);
 }
 
 /** The label boxes placed so far this frame (for tests). */
 export function placedLabels() {
-  return taken.map((b) => b.slice());
+  return (frame?.taken ?? []).map((b) => b.slice());
 }
 
-/** @param {number[]} a @param {number[]} b */
-function overlaps(a, b) {
-  return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
-}
+/** Tag text size: a line of 12 px text and its halo. */
+const TAG_H = 16;
 
 /**
- * A text tag beside a point, at the first spot around it that no other label of this
- * frame holds (right-above, right-below, left-above, left-below, then further out); a
- * tag with no free spot is left out rather than drawn over another.
+ * A text tag beside a point, at the first free spot around it (see ../labels.js: inside
+ * the frame, over no other label, marker or the path); a tag with no free spot is left
+ * out rather than drawn over another.
  * @param {CanvasRenderingContext2D} g @param {View} v @param {Pt} p @param {string} text @param {string} color
  * @returns {boolean} whether it was drawn
  */
 export function tag(g, v, p, text, color) {
   const [x, y] = v.toScreen(p[0], p[1]);
+  frame ??= overlayFrame([], [-1e9, -1e9, 1e9, 1e9]);
   g.save();
   g.font = '600 12px system-ui, sans-serif';
-  const w = g.measureText(text).width + 4;
-  const h = 15;
-  /** @type {number[]|null} */
-  let box = null;
-  for (const r of [0, 18, 36]) {
-    for (const [dx, dy] of [
-      [7 + r, -5 - h - r],
-      [7 + r, 6 + r],
-      [-7 - w - r, -5 - h - r],
-      [-7 - w - r, 6 + r],
-    ]) {
-      const b = [x + dx, y + dy, x + dx + w, y + dy + h];
-      if (!taken.some((t) => overlaps(t, b))) {
-        box = b;
-        break;
-      }
-    }
-    if (box) break;
-  }
+  const w = g.measureText(text).width + 6;
+  const box = frame.place(x, y, w, TAG_H, 7);
   if (!box) {
     g.restore();
     return false;
   }
-  taken.push(box);
   g.textBaseline = 'bottom';
   g.lineWidth = 4;
   g.strokeStyle = COLORS.halo;
-  g.strokeText(text, box[0] + 2, box[3] - 1);
+  g.strokeText(text, box[0] + 3, box[3] - 1);
   g.fillStyle = color;
-  g.fillText(text, box[0] + 2, box[3] - 1);
+  g.fillText(text, box[0] + 3, box[3] - 1);
   g.restore();
   return true;
 }
