@@ -154,9 +154,42 @@ export function openLearn() {
   /** @type {HTMLElement} */ (teach.querySelector('summary')).focus({ preventScroll: true });
 }
 
-/** Show the keyboard sheet. */
+/**
+ * The key sheet's rows by mode, registered by the parts that own the keys (input.js the
+ * map's, the teaching panel the step-through's and presentation's).
+ * @type {Map<string, {title: string, rows: {keys: string, what: string}[]}>}
+ */
+const SHEETS = new Map();
+
+/** Register the keys of a mode for the sheet. @param {string} mode @param {string} title @param {{keys: string, what: string}[]} rows */
+export function keySheet(mode, title, rows) {
+  SHEETS.set(mode, { title, rows });
+}
+
+/** Show the keyboard sheet: every key of the mode the page is in (presenting, or the map and Learn). */
 export function openKeys() {
   const d = /** @type {HTMLDialogElement} */ (document.getElementById('keys'));
+  const present = document.body.classList.contains('tp-present');
+  const list = /** @type {HTMLElement} */ (document.getElementById('keys-list'));
+  list.replaceChildren();
+  for (const mode of present ? ['present'] : ['map', 'learn']) {
+    const sheet = SHEETS.get(mode);
+    if (!sheet) continue;
+    const h = document.createElement('h3');
+    h.textContent = sheet.title;
+    const dl = document.createElement('dl');
+    for (const r of sheet.rows) {
+      const dt = document.createElement('dt');
+      dt.textContent = r.keys;
+      const dd = document.createElement('dd');
+      dd.textContent = r.what;
+      dl.append(dt, dd);
+    }
+    list.append(h, dl);
+  }
+  /** @type {HTMLElement} */ (document.getElementById('keys-title')).textContent = present
+    ? 'Keys while presenting'
+    : 'Keyboard';
   if (!d.open) d.showModal();
 }
 

@@ -3,7 +3,7 @@
 // moves are only recorded here; the app applies the latest one in its animation frame.
 // The keyboard reaches every item: N / Shift+N step through start, goal and obstacles,
 // C / Shift+C through the selected obstacle's corners, arrows move the item.
-import { openKeys, syncItems } from './controls.js';
+import { keySheet, openKeys } from './controls.js';
 import { cursorText } from './maps.js';
 
 /**
@@ -13,6 +13,20 @@ import { cursorText } from './maps.js';
  */
 
 const HANDLE_PX = 9;
+
+/** The map's keys as the key sheet lists them (onKey below does what they say). */
+const MAP_KEYS = [
+  { keys: 'Tab', what: 'Focus the map (or the “Selected” list in the panel)' },
+  { keys: 'N / Shift+N', what: 'Select the next / previous item: start, goal, obstacles' },
+  { keys: 'C / Shift+C', what: 'Select the next / previous corner of the selected obstacle' },
+  { keys: 'Arrows', what: 'Move the selected item 1 px (Shift: 10 px); with nothing selected, pan' },
+  { keys: 'Delete', what: 'Remove the selected obstacle or corner' },
+  { keys: 'Ctrl+Z / Ctrl+Shift+Z', what: 'Undo / redo' },
+  { keys: 'M, P, R', what: 'Move tool, add a polygon, add a regular polygon' },
+  { keys: 'Enter / Esc', what: 'Finish / cancel a polygon; Esc also clears the selection' },
+  { keys: '+ / − / 0', what: 'Zoom in / out / fit the map' },
+  { keys: '?', what: 'This sheet' },
+];
 
 export class Input {
   /** @param {import('./main.js').App} app */
@@ -32,6 +46,7 @@ export class Input {
     /** @type {number[]|null} */ this.regularCentre = null;
     /** @type {number[]|null} */ this.downAt = null;
     this.moved = false;
+    keySheet('map', 'On the map', MAP_KEYS);
     this.bind();
   }
 

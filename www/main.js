@@ -149,6 +149,8 @@ export class App {
     /** @type {unknown} */ this.teach = null;
     /** Called after every plan (the teaching panel listens). @type {(() => void)[]} */
     this.plannedHooks = [];
+    /** Called when a new map opens (the teaching panel starts afresh). @type {(() => void)[]} */
+    this.newMapHooks = [];
     /** @type {string|null} */ this.planError = null;
     /** @type {ReturnType<typeof setTimeout>|undefined} */ this.alertTimer = undefined;
     /** @type {ReturnType<typeof setTimeout>|undefined} */ this.noticeTimer = undefined;
@@ -442,6 +444,7 @@ export class App {
     if (why === 'load' && this.newMap) {
       this.dropPlan();
       this.follower?.push();
+      for (const cb of this.newMapHooks) cb();
     }
     this.newMap = false;
     if (why === 'load' || why === 'undo' || why === 'redo') this.attachDetection();

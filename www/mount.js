@@ -2,6 +2,7 @@
 // What the app mounts after its first paint: the teaching panel (optional: the app works
 // without it) and the service worker (offline and install).
 import { messageOf } from './engine.js';
+import { keySheet, openKeys } from './controls.js';
 
 /** @typedef {import('./main.js').App} App */
 
@@ -46,6 +47,9 @@ export function mountTeach(app, mod) {
     },
     getImageData: () => app.imageData(),
     detectParams: () => ({ k: app.ui.detect.k, c: app.ui.detect.c, r: app.ui.detect.radius }),
+    onNewMap: (/** @type {() => void} */ cb) => app.newMapHooks.push(cb),
+    keySheet,
+    showKeys: openKeys,
   });
 }
 

@@ -13,8 +13,8 @@ import { el, button } from './dom.js';
 import { newEngine, rawEngine, call, has, nums } from './wasm.js';
 import { readPlan, sceneObject, unitOf } from './model.js';
 import { beginLabels } from './draw.js';
-import { createPresenter } from './present.js';
-import { createStepper } from './stepper.js';
+import { createPresenter, presentKeyRows } from './present.js';
+import { createStepper, STEP_ACTIONS } from './stepper.js';
 import { createForbidden } from './forbidden.js';
 import { createCompare } from './compare.js';
 import { createStages } from './stages.js';
@@ -33,6 +33,9 @@ import { detectionLimits } from '../engine.js';
  *   canvasEl: HTMLCanvasElement,
  *   toWorld: (clientX: number, clientY: number) => [number, number],
  *   getImageData?: () => ImageData | null,
+ *   onNewMap?: (cb: () => void) => void,
+ *   keySheet?: (mode: string, title: string, rows: {keys: string, what: string}[]) => void,
+ *   showKeys?: () => void,
  *   detectParams?: () => {k?: number, c?: number, r?: number} | null,
  * }} TeachContext
  */
@@ -118,6 +121,15 @@ export function mountTeaching(container, ctx) {
     if (live(explainSec)) stages.refresh();
   }
 
+  // A new map (an example, a file, a picture) starts the teaching afresh: no step tag,
+  // explanation or search of the last map stays on it.
+  ctx.onNewMap?.(() => {
+    stepper.forget();
+    forbidden.clear();
+    compare.invalidate();
+    ctx.requestRedraw();
+  });
+
   ctx.onPlanned(() => {
     appPlan = null;
     vision.replanned();
@@ -162,18 +174,13 @@ export function mountTeaching(container, ctx) {
   };
   const stepLive = () => presenter.on() || live(stepSec);
 
-  /** @param {CanvasRenderingContext2D} g @param {View} view */
-  const overlay = (g, view) => {
-    lastView = view;
-    const a = active(); // only these three draw: else the plan is not read (that re-plans on the main thread)
-    if (a !== compareSec && a !== stepSec && a !== whySec) return;
-    beginLabels(reservedLabels(planOfApp(), view));
-    if (a === compareSec) compare.draw(g, view);
-    else if (a === stepSec) stepper.draw(g, view);
-    else if (a === whySec) forbidden.draw(g, view);
-  };
-  // The app leaves its path out while the step-through hides it (render.js asks).
-  overlay.hidesPath = () => stepLive() && stepper.hidesPath();
+  const overlay = mapOverlay(
+    () => {
+      const a = active();
+      return a === compareSec ? compare : a === stepSec ? stepper : a === whySec ? forbidden : null;
+    },
+    { hidesPath: () => stepLive() && stepper.hidesPath(), planOfApp, seen: (v) => (lastView = v) },
+  );
   ctx.setOverlay(overlay);
 
   const presenter = createPresenter({
@@ -182,7 +189,15 @@ export function mountTeaching(container, ctx) {
     stages,
     redraw: ctx.requestRedraw,
     refresh: () => refreshOpen(),
+    showKeys: ctx.showKeys,
   });
+  // The key sheet lists the step-through's keys in the panel and every key while presenting.
+  ctx.keySheet?.(
+    'learn',
+    'Learn: in the step-through',
+    STEP_ACTIONS.map((a) => ({ keys: a.label, what: a.what })),
+  );
+  ctx.keySheet?.('present', 'Presenting', presentKeyRows());
   presentButtons(presenter, stepper.element);
 
   return {
@@ -333,6 +348,42 @@ function reservedLabels(p, view) {
     if (k <= 600) out.push([x + 4, y - 15, x + 8 + 7 * String(i + 1).length + 7, y - 2]);
   });
   return out;
+}
+
+/**
+ * The map's teaching overlay: the section drawing now (`drawing`: the one used last, the
+ * step-through while presenting) draws; only those three draw, else the plan is not read
+ * (that re-plans on the main thread).
+ * @param {() => ({draw: (g: CanvasRenderingContext2D, v: View) => void, legend?: () => import('../render.js').LegendEntry[],
+ *   keepClear?: (l: import('../labels.js').Labels, v: View) => void} | null)} drawing
+ * @param {{hidesPath: () => boolean, planOfApp: () => import('./model.js').PlanView|null, seen: (v: View) => void}} on
+ */
+function mapOverlay(drawing, on) {
+  /** @param {CanvasRenderingContext2D} g @param {View} view */
+  const overlay = (g, view) => {
+    on.seen(view);
+    const part = drawing();
+    if (!part) return;
+    beginLabels(reservedLabels(on.planOfApp(), view), frameBounds(g, view));
+    part.draw(g, view);
+  };
+  // The app leaves its path out while the step-through hides it (render.js asks).
+  overlay.hidesPath = on.hidesPath;
+  // A slide's legend: what the drawn section's lines are, with their lengths.
+  overlay.legend = () => drawing()?.legend?.() ?? [];
+  /** @param {import('../labels.js').Labels} labels @param {View} view */
+  overlay.keepClear = (labels, view) => drawing()?.keepClear?.(labels, view);
+  return overlay;
+}
+
+/**
+ * The screen box tags stay inside: the host's view size (the app's View), else its canvas.
+ * @param {CanvasRenderingContext2D} g @param {View & {width?: number, height?: number}} view
+ */
+function frameBounds(g, view) {
+  const w = view.width ?? g.canvas?.width ?? 1e9;
+  const h = view.height ?? g.canvas?.height ?? 1e9;
+  return [0, 0, w, h];
 }
 
 /** The sections in the order they were last opened or used. */

@@ -1,20 +1,24 @@
 // @ts-check
 // Presentation mode: the map full screen with the step-through beside it in large type, the
-// side panel hidden, and the keyboard stepping the search (→ or Space step, ← back, Home
-// reset, End run, Esc leave). While presenting, the path waits until the search reaches the
-// goal (the step-through's switch, on by default here). The stage views come along in a
-// section of their own, drawn as wide as the dock (in the panel they are thumbnails).
+// side panel hidden, and the keyboard driving the step-through wherever the focus is (the
+// step-through's action table, STEP_ACTIONS: → or Space step, ← back, Home the start, End
+// the last step, R run; Esc leaves; ? lists these keys). While presenting, the path waits
+// until the search reaches the goal (the step-through's switch, on by default here). The
+// stage views come along in a section of their own, drawn as wide as the dock (in the
+// panel they are thumbnails).
 import { el, button } from './dom.js';
+import { STEP_ACTIONS, stepActionOf } from './stepper.js';
 
-/** Keys and what they do; anything else goes to the page as usual. */
-const KEYS = /** @type {const} */ ({
-  ArrowRight: 'step',
-  ' ': 'step',
-  ArrowLeft: 'back',
-  Home: 'reset',
-  End: 'run',
-  Escape: 'stop',
-});
+/** Presentation's own keys, after the step-through's. */
+const OWN_KEYS = [
+  { keys: ['Escape'], label: 'Esc', short: 'leave', what: 'leave the presentation' },
+  { keys: ['?'], label: '?', short: 'keys', what: 'this list of keys' },
+];
+
+/** The key sheet's rows while presenting: every key and what it does. */
+export function presentKeyRows() {
+  return [...STEP_ACTIONS, ...OWN_KEYS].map((a) => ({ keys: a.label, what: a.what }));
+}
 
 /**
  * @param {{
@@ -23,6 +27,7 @@ const KEYS = /** @type {const} */ ({
  *   stages?: {element: HTMLElement, refresh: () => void},
  *   redraw: () => void,
  *   refresh: () => void,
+ *   showKeys?: () => void,
  * }} shared
  */
 export function createPresenter(shared) {
@@ -30,10 +35,10 @@ export function createPresenter(shared) {
     class: 'teach-dock teach',
     attrs: { 'aria-label': 'Presentation: step through the search' },
   });
-  const exit = button('Leave presentation (Esc)', () => stop(), 'teach-present-exit');
+  const exit = button('Leave (Esc)', () => stop(), 'teach-present-exit');
   const keys = el('p', {
     class: 'teach-keys',
-    text: '→ or Space: step · ←: back · Home: reset · End: run · Esc: leave',
+    text: [...STEP_ACTIONS.slice(0, 5), OWN_KEYS[0]].map((a) => `${a.label} ${a.short}`).join(' · '),
   });
   dock.append(el('div', { class: 'teach-dock-head' }, [el('h2', { text: 'Step through the search' }), exit]), keys);
   const stageBox = /** @type {HTMLDetailsElement} */ (
@@ -53,13 +58,22 @@ export function createPresenter(shared) {
   /** @param {KeyboardEvent} e */
   function onKey(e) {
     if (!on || e.ctrlKey || e.metaKey || e.altKey) return;
-    const what = KEYS[/** @type {keyof typeof KEYS} */ (e.key)];
+    const t = /** @type {HTMLElement|null} */ (e.target);
+    // The key sheet (a modal dialog) has its own keys; a select keeps its arrows.
+    if (t?.closest?.('dialog') || t?.tagName === 'SELECT') return;
+    if (e.key === '?') {
+      e.preventDefault();
+      e.stopImmediatePropagation();
+      shared.showKeys?.();
+      return;
+    }
+    const what = e.key === 'Escape' ? 'stop' : stepActionOf(e.key);
     if (!what) return;
     // Before the page's own keys (the canvas pans with the arrows): a lecture steps.
     e.preventDefault();
     e.stopImmediatePropagation();
     if (what === 'stop') stop();
-    else shared.stepper[what]();
+    else shared.stepper.act(what);
   }
 
   function onFullscreen() {

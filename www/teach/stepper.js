@@ -29,6 +29,54 @@ const INTRO =
 const MODE_WORDS = { start: 'start', forward: 'forward', reverse: 'reverse', dijkstra: 'Dijkstra' };
 
 /**
+ * The step-through's actions, one table behind its buttons, its keys (while presenting
+ * anywhere on the page, in the panel while the focus is in the step-through) and the key
+ * sheet's rows. @typedef {'step'|'back'|'run'|'reset'|'end'|'nextLabel'} StepAction
+ * @type {{id: StepAction, button: string, keys: string[], label: string, short: string, what: string}[]}
+ */
+export const STEP_ACTIONS = [
+  {
+    id: 'step',
+    short: 'step',
+    button: 'Step',
+    keys: ['ArrowRight', ' '],
+    label: '→ or Space',
+    what: 'the next step of the search',
+  },
+  { id: 'back', short: 'back', button: 'Back', keys: ['ArrowLeft'], label: '←', what: 'one step back' },
+  {
+    id: 'run',
+    short: 'run',
+    button: 'Run',
+    keys: ['r', 'R'],
+    label: 'R',
+    what: 'play the search to its end (again: pause)',
+  },
+  { id: 'reset', short: 'start', button: 'Reset', keys: ['Home'], label: 'Home', what: 'back to the start, step 0' },
+  {
+    id: 'end',
+    short: 'end',
+    button: 'End',
+    keys: ['End'],
+    label: 'End',
+    what: 'jump to the last step: the path read back',
+  },
+  {
+    id: 'nextLabel',
+    short: 'next label',
+    button: 'Next label',
+    keys: ['l', 'L'],
+    label: 'L',
+    what: 'on to the next label that changes',
+  },
+];
+
+/** The action a key stands for, or null. @param {string} key */
+export function stepActionOf(key) {
+  return STEP_ACTIONS.find((a) => a.keys.includes(key))?.id ?? null;
+}
+
+/**
  * @param {{engine: () => Engine|null, scene: () => Scene|null, redraw: () => void, unit: () => string, focus?: () => void}} shared
  */
 export function createStepper(shared) {
@@ -37,12 +85,8 @@ export function createStepper(shared) {
   let methodChosen = false;
   // A lecture should not show the answer first: the app's path waits for the read-back.
   let hidePath = false;
-  const ui = stepperPanel({
-    method: (v) => {
-      method = v === 'dijkstra' ? 'dijkstra' : 'modified';
-      methodChosen = true;
-      rebuild(true);
-    },
+  /** @type {Record<StepAction, () => void>} */
+  const actions = {
     step: () => go(step + 1),
     back: () => go(step - 1),
     nextLabel: () => go(nextLabelStep(trace, step)),
@@ -51,12 +95,24 @@ export function createStepper(shared) {
       stopRun();
       go(0);
     },
+    end: () => {
+      stopRun();
+      go(trace.length);
+    },
+  };
+  const ui = stepperPanel(actions, {
+    method: (v) => {
+      method = v === 'dijkstra' ? 'dijkstra' : 'modified';
+      methodChosen = true;
+      rebuild(true);
+    },
     hidePath: (v) => {
       hidePath = v;
       shared.redraw();
     },
   });
-  const { methodSel, stepBtn, backBtn, labelBtn, runBtn, resetBtn, hideSwitch, status, source } = ui;
+  const { methodSel, hideSwitch, status, source } = ui;
+  const { step: stepBtn, back: backBtn, nextLabel: labelBtn, run: runBtn, reset: resetBtn, end: endBtn } = ui.buttons;
   const { costHead, thead, tbody, tableWrap } = ui.table;
 
   /** @type {PlanView|null} */
@@ -109,6 +165,7 @@ export function createStepper(shared) {
     const row = focus ?? (step >= trace.length && trace.length ? rows.length - 1 : null);
     scrollToRow(tableWrap, thead, row === null ? null : rows[row]);
     stepBtn.disabled = step >= trace.length;
+    endBtn.disabled = step >= trace.length;
     labelBtn.disabled = step >= trace.length;
     backBtn.disabled = step <= 0;
     runBtn.disabled = trace.length === 0;
@@ -160,6 +217,17 @@ export function createStepper(shared) {
     },
     draw,
     stop: stopRun,
+    /** A new map opened: back to step 0 with nothing on the map until it is stepped again. */
+    forget() {
+      stopRun();
+      plan = null;
+      trace = [];
+      step = 0;
+      st = stateAt([], 0, 0);
+      rows = labelRows(tbody, null);
+      dirty = true;
+      render();
+    },
     /** Whether the app's path layer waits: the switch is on and the search has not reached the goal. */
     hidesPath: () => hidePath && (!plan || trace.length === 0 || step < goalStep(trace)),
     hidesPathSwitch: () => hidePath,
@@ -168,26 +236,25 @@ export function createStepper(shared) {
       hideSwitch.input.checked = on;
       shared.redraw();
     },
-    // The keyboard's steps in presentation mode (→/Space, ←, Home, End).
-    step: () => go(step + 1),
-    back: () => go(step - 1),
-    reset() {
-      stopRun();
-      go(0);
-    },
-    run: () => toggleRun(),
+    // The keyboard's actions (STEP_ACTIONS), in presentation mode and in the panel.
+    ...actions,
+    /** @param {StepAction} id */
+    act: (id) => actions[id](),
+    /** The nodes the narration names now (the map labels them). */
+    named: () => (st.current ? namedNodes(st.current) : []),
     /** The table's scroll box (its current row stays in view). */
     tableWrap,
   };
 }
 
 /**
- * The stepper's panel: search choice, step buttons, the hide-path switch, status line,
- * narration and the label table; `on` holds what each control does.
- * @param {{method: (v: string) => void, step: () => void, back: () => void, nextLabel: () => void,
- *   run: () => void, reset: () => void, hidePath: (on: boolean) => void}} on
+ * The stepper's panel: search choice, the action buttons (STEP_ACTIONS), the hide-path
+ * switch, status line, narration and the label table. Keys pressed while the focus is in
+ * it (not in its select) do what they do while presenting.
+ * @param {Record<StepAction, () => void>} act
+ * @param {{method: (v: string) => void, hidePath: (on: boolean) => void}} on
  */
-function stepperPanel(on) {
+function stepperPanel(act, on) {
   const methodSel = select(
     'Search',
     [
@@ -197,18 +264,20 @@ function stepperPanel(on) {
     on.method,
   );
   methodSel.select.classList.add('teach-method');
-  const stepBtn = button('Step', on.step);
-  const backBtn = button('Back', on.back);
-  const labelBtn = button('Next label', on.nextLabel);
-  const runBtn = button('Run', on.run);
-  const resetBtn = button('Reset', on.reset);
-  const bar = el('div', { class: 'teach-buttons', attrs: { role: 'group', 'aria-label': 'Search steps' } }, [
-    stepBtn,
-    backBtn,
-    runBtn,
-    resetBtn,
-    labelBtn,
-  ]);
+  const buttons = /** @type {Record<StepAction, HTMLButtonElement>} */ (
+    Object.fromEntries(
+      STEP_ACTIONS.map((a) => {
+        const b = button(a.button, act[a.id]);
+        b.title = `${a.what} (${a.label})`;
+        return [a.id, b];
+      }),
+    )
+  );
+  const bar = el(
+    'div',
+    { class: 'teach-buttons', attrs: { role: 'group', 'aria-label': 'Search steps' } },
+    STEP_ACTIONS.map((a) => buttons[a.id]),
+  );
   const hideSwitch = checkbox('Hide the path until the search reaches the goal', on.hidePath);
   hideSwitch.input.classList.add('teach-hide-path');
   const status = {
@@ -228,7 +297,17 @@ function stepperPanel(on) {
     table.tableWrap,
     source,
   ]);
-  return { root, methodSel, stepBtn, backBtn, labelBtn, runBtn, resetBtn, hideSwitch, status, source, table };
+  root.addEventListener('keydown', (e) => {
+    const t = /** @type {HTMLElement} */ (e.target);
+    if (e.ctrlKey || e.metaKey || e.altKey || t.tagName === 'SELECT' || t.tagName === 'INPUT') return;
+    const id = stepActionOf(e.key);
+    // Space on a button presses it: that is the button's own action.
+    if (!id || (e.key === ' ' && t.tagName === 'BUTTON')) return;
+    e.preventDefault();
+    e.stopPropagation();
+    act[id]();
+  });
+  return { root, methodSel, buttons, hideSwitch, status, source, table };
 }
 
 /**
@@ -399,5 +478,30 @@ function drawSearch(g, v, nodes, st) {
   if (st.path && st.path.length) {
     polyline(g, v, nodes, st.path, COLORS.path, 6);
     st.path.forEach((i) => tag(g, v, nodes[i], dname(i), COLORS.path));
+  }
+  // Every other node the narration names carries its name, so "Try D6 → D5" reads on the map.
+  if (cur)
+    for (const i of namedNodes(cur))
+      if (nodes[i] && !(st.path ?? []).includes(i)) tag(g, v, nodes[i], dname(i), COLORS.ink);
+}
+
+/**
+ * The nodes an event's narration names, besides the one its tag already names.
+ * @param {TraceEvent} e @returns {number[]}
+ */
+export function namedNodes(e) {
+  switch (e.event) {
+    case 'relax':
+      return [e.from];
+    case 'back':
+      return [e.source];
+    case 'label':
+      return e.source === null ? [] : [e.source];
+    case 'forward':
+      return [e.at];
+    case 'reverse':
+      return e.closing ? [] : [e.at, e.at - 1].filter((i) => i >= 0);
+    default:
+      return [];
   }
 }
