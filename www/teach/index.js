@@ -121,14 +121,7 @@ export function mountTeaching(container, ctx) {
     if (live(explainSec)) stages.refresh();
   }
 
-  // A new map (an example, a file, a picture) starts the teaching afresh: no step tag,
-  // explanation or search of the last map stays on it.
-  ctx.onNewMap?.(() => {
-    stepper.forget();
-    forbidden.clear();
-    compare.invalidate();
-    ctx.requestRedraw();
-  });
+  hostHooks(ctx, { stepper, forbidden, compare });
 
   ctx.onPlanned(() => {
     appPlan = null;
@@ -191,13 +184,6 @@ export function mountTeaching(container, ctx) {
     refresh: () => refreshOpen(),
     showKeys: ctx.showKeys,
   });
-  // The key sheet lists the step-through's keys in the panel and every key while presenting.
-  ctx.keySheet?.(
-    'learn',
-    'Learn: in the step-through',
-    STEP_ACTIONS.map((a) => ({ keys: a.label, what: a.what })),
-  );
-  ctx.keySheet?.('present', 'Presenting', presentKeyRows());
   presentButtons(presenter, stepper.element);
 
   return {
@@ -217,6 +203,26 @@ export function mountTeaching(container, ctx) {
       for (const e of Object.values(engines)) if (e && has(e, 'free')) e.free();
     },
   };
+}
+
+/**
+ * What the host tells the panel and the panel tells the host: a new map (an example, a
+ * file, a picture) starts the teaching afresh, no step tag, explanation or search of the
+ * last map left on it; the key sheet lists the step-through's keys in the panel and every
+ * key while presenting.
+ * @param {TeachContext} ctx
+ * @param {{stepper: {forget: () => void}, forbidden: {clear: () => void}, compare: {invalidate: () => void}}} parts
+ */
+function hostHooks(ctx, parts) {
+  ctx.onNewMap?.(() => {
+    parts.stepper.forget();
+    parts.forbidden.clear();
+    parts.compare.invalidate();
+    ctx.requestRedraw();
+  });
+  const rows = STEP_ACTIONS.map((a) => ({ keys: a.label, what: a.what }));
+  ctx.keySheet?.('learn', 'Learn: in the step-through', rows);
+  ctx.keySheet?.('present', 'Presenting', presentKeyRows());
 }
 
 /**

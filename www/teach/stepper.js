@@ -92,11 +92,11 @@ export function createStepper(shared) {
     nextLabel: () => go(nextLabelStep(trace, step)),
     run: () => toggleRun(),
     reset: () => {
-      stopRun();
+      run.stop();
       go(0);
     },
     end: () => {
-      stopRun();
+      run.stop();
       go(trace.length);
     },
   };
@@ -121,8 +121,7 @@ export function createStepper(shared) {
   let trace = [];
   let step = 0;
   let dirty = true;
-  /** @type {number|null} */
-  let timer = null;
+  const run = runner(runBtn);
   /** @type {HTMLTableRowElement[]} */
   let rows = [];
   /** The state at `step`, advanced event by event (Back replays from the start). */
@@ -164,37 +163,25 @@ export function createStepper(shared) {
     paintRows(rows, st, focus);
     const row = focus ?? (step >= trace.length && trace.length ? rows.length - 1 : null);
     scrollToRow(tableWrap, thead, row === null ? null : rows[row]);
-    stepBtn.disabled = step >= trace.length;
-    endBtn.disabled = step >= trace.length;
-    labelBtn.disabled = step >= trace.length;
+    for (const b of [stepBtn, endBtn, labelBtn]) b.disabled = step >= trace.length;
     backBtn.disabled = step <= 0;
     runBtn.disabled = trace.length === 0;
-    resetBtn.disabled = step === 0 && timer === null;
+    resetBtn.disabled = step === 0 && !run.running();
   }
 
   function toggleRun() {
-    if (timer !== null) {
-      stopRun();
+    if (run.running()) {
+      run.stop();
       render();
       return;
     }
     if (step >= trace.length) go(0);
-    runBtn.textContent = 'Pause';
     const per = Math.max(1, Math.ceil((trace.length - step) / (RUN_TOTAL_MS / RUN_MS)));
-    timer = window.setInterval(() => {
-      if (step >= trace.length) {
-        stopRun();
-        render();
-        return;
-      }
-      go(step + per);
-    }, RUN_MS);
-  }
-
-  function stopRun() {
-    if (timer !== null) window.clearInterval(timer);
-    timer = null;
-    runBtn.textContent = 'Run';
+    run.start(() => {
+      if (step < trace.length) return go(step + per);
+      run.stop();
+      render();
+    });
   }
 
   /** @param {CanvasRenderingContext2D} g @param {View} v */
@@ -211,15 +198,15 @@ export function createStepper(shared) {
     /** Rebuild now if the map changed (called when the section is open). */
     refresh() {
       if (dirty) {
-        stopRun();
+        run.stop();
         rebuild(true);
       }
     },
     draw,
-    stop: stopRun,
+    stop: () => run.stop(),
     /** A new map opened: back to step 0 with nothing on the map until it is stepped again. */
     forget() {
-      stopRun();
+      run.stop();
       plan = null;
       trace = [];
       step = 0;
@@ -236,12 +223,8 @@ export function createStepper(shared) {
       hideSwitch.input.checked = on;
       shared.redraw();
     },
-    // The keyboard's actions (STEP_ACTIONS), in presentation mode and in the panel.
-    ...actions,
-    /** @param {StepAction} id */
+    /** The keyboard's actions (STEP_ACTIONS), in presentation mode and in the panel. @param {StepAction} id */
     act: (id) => actions[id](),
-    /** The nodes the narration names now (the map labels them). */
-    named: () => (st.current ? namedNodes(st.current) : []),
     /** The table's scroll box (its current row stays in view). */
     tableWrap,
   };
@@ -308,6 +291,28 @@ function stepperPanel(act, on) {
     act[id]();
   });
   return { root, methodSel, buttons, hideSwitch, status, source, table };
+}
+
+/**
+ * Run: a step every RUN_MS until stopped (Pause on the button meanwhile).
+ * @param {HTMLButtonElement} runBtn
+ */
+function runner(runBtn) {
+  /** @type {number|null} */
+  let timer = null;
+  return {
+    running: () => timer !== null,
+    /** @param {() => void} tick */
+    start(tick) {
+      runBtn.textContent = 'Pause';
+      timer = window.setInterval(tick, RUN_MS);
+    },
+    stop() {
+      if (timer !== null) window.clearInterval(timer);
+      timer = null;
+      runBtn.textContent = 'Run';
+    },
+  };
 }
 
 /**
