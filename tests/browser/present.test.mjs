@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useServerAndBrowser, screenshot, canvasHash, frames } from './harness.mjs';
-import { openTeachApp } from './teach/app.mjs';
+import { openTeachApp, mapTexts } from './teach/app.mjs';
 
 const site = useServerAndBrowser();
 const openApp = () => openTeachApp(site);
@@ -79,29 +79,6 @@ test('presentation mode: full window, big type, keys step, the path waits for th
   assert.deepEqual(problems, []);
   await context.close();
 });
-
-/** The texts of the map as exported (the app's own drawing, recorded as SVG). */
-async function mapTexts(page) {
-  return page.evaluate(async () => {
-    const { sceneSVG } = await import('./www/export.js');
-    const app = window.turnpath;
-    const { svg } = sceneSVG(app.view, {
-      scene: app.editor.scene,
-      plan: app.plan,
-      detection: app.detection,
-      layers: app.ui.layers,
-      selected: -1,
-      hover: null,
-      draft: null,
-      draftCursor: null,
-      overlays: app.overlays,
-    });
-    app.redraw();
-    return [...new DOMParser().parseFromString(svg, 'image/svg+xml').querySelectorAll('text')].map(
-      (t) => t.textContent,
-    );
-  });
-}
 
 test('presentation keys: End jumps, Home returns, arrows step wherever focus is, ? lists them; the narrated nodes are labelled; the table fits', async () => {
   const { page, problems, context } = await openApp();

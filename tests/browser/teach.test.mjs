@@ -11,7 +11,7 @@ import { readFile } from 'node:fs/promises';
 import { extname, join, normalize } from 'node:path';
 import { ROOT, DIST, useServerAndBrowser, openPage, screenshot, screenOf, canvasHash, frames } from './harness.mjs';
 import { VERTICAL } from './teach/scenes.js';
-import { openTeachApp } from './teach/app.mjs';
+import { openTeachApp, mapTexts } from './teach/app.mjs';
 
 // ---- the panel on a fixture host ----------------------------------------------------------
 
@@ -285,7 +285,8 @@ describe('the panel on a fixture host: the engine’s own trace and reasons', ()
     await page.locator('#teach-why > summary').click();
     await page.selectOption('.teach-forbidden-pick', '0,4');
     const text = await page.locator('.teach-explain').textContent();
-    assert.match(text, /Forbidden: it runs through obstacle O1, so M\(1, 5\) = ∞/);
+    assert.match(text, /Forbidden: the straight line from D1 to D5 passes through obstacle O1/);
+    assert.match(text, /runs through obstacle O1, so M\(1, 5\) = ∞/);
     // The engine's entering edge is O1's first, D2–D3, crossed at (4.55, 5.91).
     assert.match(text, /crosses the line of edge D2–D3 at \(4\.55, 5\.91\) into that edge’s half-plane/);
     assert.match(text, /Dt = \(5, 6\.50\) falls inside O1/);
@@ -404,7 +405,7 @@ describe('the panel in the app', () => {
     await page.locator('#teach-why > summary').click();
     await page.selectOption('.teach-forbidden-pick', '0,4');
     const text = await page.locator('.teach-explain').textContent();
-    assert.match(text, /Forbidden: it runs through obstacle O1/);
+    assert.match(text, /Forbidden: the straight line from D1 to D5 passes through obstacle O1/);
     assert.match(text, /line of edge D\d+–D\d+ at .* into that edge’s half-plane/);
     assert.match(text, /Dt = \(/);
     assert.deepEqual(problems, []);
@@ -556,7 +557,7 @@ describe('the panel in the app', () => {
     );
     assert.match(
       await page.locator('.teach-paper-len').textContent(),
-      /Paper’s test: path 37\.24 through 4 nodes \(D1 → D7 → D13 → D14\) — it cuts through an obstacle/,
+      /Paper’s test: path 37\.24 through 4 nodes \(D1 → D7 → D13 → D14\) — its step D13 → D14 cuts through obstacle O2/,
     );
     assert.match(
       await page.locator('.teach-disagree-list').textContent(),
@@ -575,6 +576,70 @@ describe('the panel in the app', () => {
       /The paper’s test calls it free: no detection point lands inside an obstacle\. Here the paper’s method is wrong/,
     );
     await screenshot(page, 'teach-app-figure9-paper');
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
+  test('each section opens with its answer; why forbidden beside the pointer, plain words first; O1… on the map', async () => {
+    const { page, problems, context } = await openApp();
+    await page.selectOption('#example', 'figure9');
+    await page.waitForFunction(() => /37\.43/.test(document.querySelector('#summary')?.textContent ?? ''));
+    await page.locator('#teach-step > summary').click();
+    const stepAnswer = page.locator('#teach-step .teach-stepper > .teach-answer');
+    assert.match(await stepAnswer.textContent(), /shortest path is 37\.43, through 5 nodes D1 → D7 → D13 → D12 → D14/);
+    assert.equal(
+      await page.locator('#teach-step .teach-stepper').evaluate((e) => e.firstElementChild.className),
+      'teach-answer',
+    );
+    // Paper vs exact: both lengths and node sequences before any box is ticked.
+    await page.locator('#teach-compare > summary').click();
+    const cmp = page.locator('.teach-compare-answer');
+    await page.waitForFunction(() => /37\.24/.test(document.querySelector('.teach-compare-answer')?.textContent ?? ''));
+    assert.equal(await cmp.isVisible(), true);
+    assert.match(await cmp.textContent(), /Exact test: path 37\.43 through 5 nodes \(D1 → D7 → D13 → D12 → D14\)/);
+    assert.match(await cmp.textContent(), /Paper’s test: path 37\.24 .* cuts through obstacle O2/);
+    assert.equal(
+      await page.locator('.teach-compare').evaluate((e) => e.firstElementChild.classList[0]),
+      'teach-answer',
+    );
+    await page.locator('.teach-compare-toggle').check();
+    await frames(page, 2);
+    assert.ok((await mapTexts(page)).includes('O2'), 'the obstacle the answer names is named on the map');
+    await page.locator('#teach-compare > summary').click();
+    // Why forbidden: the count first; pointing at D1–D5 puts the plain answer beside the pointer.
+    await page.locator('#teach-why > summary').click();
+    assert.match(
+      await page.locator('.teach-forbidden > .teach-answer').textContent(),
+      /^The answer: \d+ of the 91 segments between the 14 nodes are forbidden/,
+    );
+    await new Promise((ok) => setTimeout(ok, 300));
+    const [x, y] = await screenOf(page, [6, 7.8]);
+    await page.mouse.move(x, y);
+    const callout = page.locator('.teach-callout');
+    await callout.waitFor({ state: 'visible' });
+    const said = await callout.textContent();
+    assert.match(said, /^Forbidden: the straight line from D1 to D5 passes through obstacle O1/);
+    assert.doesNotMatch(said, /M\(|aᵀ|formula/, 'plain words, no notation');
+    const box = await callout.boundingBox();
+    const canvas = await page.locator('#view').boundingBox();
+    const near = Math.min(Math.abs(box.x - x), Math.abs(box.x + box.width - x)) < 60 && Math.abs(box.y - y) < 120;
+    assert.ok(near, `beside the pointer: ${JSON.stringify(box)} ${x},${y}`);
+    assert.ok(
+      box.x >= canvas.x &&
+        box.x + box.width <= canvas.x + canvas.width &&
+        box.y + box.height <= canvas.y + canvas.height,
+    );
+    // The panel's text: the same plain line first, the paper's notation after it.
+    const paras = await page.locator('.teach-explain p').allTextContents();
+    const plain = paras.findIndex((t) => t.startsWith('Forbidden: the straight line'));
+    const notation = paras.findIndex((t) => /M\(1, 5\) = ∞/.test(t));
+    assert.ok(plain >= 0 && notation > plain, JSON.stringify(paras));
+    await frames(page, 2);
+    assert.ok((await mapTexts(page)).includes('O1'), 'O1 named on the map');
+    await screenshot(page, 'teach-why-callout');
+    // Closing the section takes the callout away.
+    await page.locator('#teach-why > summary').click();
+    assert.equal(await callout.isVisible(), false);
     assert.deepEqual(problems, []);
     await context.close();
   });

@@ -4,9 +4,9 @@
 // tests disagree (the engine's `disagreements`) highlighted, and both paths with their
 // lengths.
 import { el, checkbox, clear, fmt, dname } from './dom.js';
-import { call, nums, pairs } from './wasm.js';
+import { call, nums, pairs, parseJSON } from './wasm.js';
 import { planWith, pairKey } from './model.js';
-import { COLORS, line, polyline, tag } from './draw.js';
+import { COLORS, line, polyline, tag, obstacleTag } from './draw.js';
 
 /** @typedef {import('./model.js').PlanView} PlanView */
 /** @typedef {import('./wasm.js').Engine} Engine */
@@ -21,7 +21,10 @@ const MAX_NODES = 400; // the forbidden sets are O(k²) tests
  */
 export function createCompare(shared) {
   const root = el('div', { class: 'teach-compare' });
+  // The answer first (both lengths, both node sequences), the explanation after it.
+  const answer = el('div', { class: 'teach-answer teach-compare-answer', attrs: { 'aria-live': 'polite' } });
   root.append(
+    answer,
     el('p', {
       class: 'teach-note',
       text:
@@ -33,7 +36,8 @@ export function createCompare(shared) {
   let on = false;
   const toggle = checkbox('Overlay the paper’s test on the exact one', (v) => {
     on = v;
-    if (on) update();
+    if (on) shared.focus?.(); // the overlay on the map is this section's now
+    if (on && dirty) update();
     else shared.redraw();
     out.hidden = !on;
   });
@@ -54,17 +58,20 @@ export function createCompare(shared) {
   /** @type {{a: number, b: number, paperAllows: boolean}[]} */
   let disagree = [];
   let dirty = true;
+  /** The obstacle the paper's path cuts through (the engine's numbering), or null. @type {number|null} */
+  let cut = null;
 
   function update() {
     dirty = false;
-    shared.focus?.();
     clear(out);
+    clear(answer);
+    cut = null;
     const scene = shared.scene();
     exact = scene ? planWith(shared.exactEngine(), scene, { visibility: 'exact' }) : null;
     paper = scene ? planWith(shared.paperEngine(), scene, { visibility: 'paper' }) : null;
     disagree = [];
     if (!exact || !paper) {
-      out.append(el('p', { text: 'Nothing to compare yet.' }));
+      answer.append(el('p', { text: 'Nothing to compare yet.' }));
       shared.redraw();
       return;
     }
@@ -76,33 +83,8 @@ export function createCompare(shared) {
     const paperForbidden = forbiddenOf(paper);
     const list = pairs(nums(call(exact.engine, 'disagreements')));
     disagree = list.map(([a, b]) => ({ a, b, paperAllows: exactForbidden.has(pairKey(a, b)) }));
-    const allowBad = disagree.filter((d) => d.paperAllows).length;
-    const missGood = disagree.length - allowBad;
-    const paperCuts = paper.path.some((n, i) => i > 0 && exactForbidden.has(pairKey(paper?.path[i - 1] ?? n, n)));
-    const unit = shared.unit();
-    const u = unit ? ` ${unit}` : '';
-    /** @param {PlanView} p */
-    const route = (p) =>
-      p.length === null
-        ? 'no path'
-        : `path ${fmt(p.length)}${u} through ${p.path.length} nodes (${p.path.map(dname).join(' → ')})`;
-    out.append(
-      legend,
-      el('p', { class: 'teach-exact-len', text: `Exact test: ${route(exact)}.` }),
-      el('p', {
-        class: 'teach-paper-len',
-        text: `Paper’s test: ${route(paper)}${paperCuts ? ' — it cuts through an obstacle' : ''}.`,
-      }),
-      el('p', {
-        class: 'teach-disagree-count',
-        text:
-          disagree.length === 0
-            ? 'The two tests agree on every segment of this map.'
-            : `They disagree on ${disagree.length} segment${disagree.length === 1 ? '' : 's'}: the paper’s test lets ${allowBad} through that cross an obstacle` +
-              (missGood ? ` and forbids ${missGood} that are free` : '') +
-              '.',
-      }),
-    );
+    cut = fillAnswer(answer, exact, paper, disagree, exactForbidden, shared.unit());
+    out.append(legend);
     if (disagree.length) {
       const ul = el('ul', { class: 'teach-disagree-list' });
       for (const d of disagree.slice(0, MAX_LIST)) {
@@ -143,6 +125,7 @@ export function createCompare(shared) {
     if (ge && exact.length !== null) tag(g, v, ge, `exact ${fmt(exact.length)}`, COLORS.exact);
     const gp = paper.nodes[paper.nodes.length - 1];
     if (gp && paper.length !== null) tag(g, v, gp, `paper ${fmt(paper.length)}`, COLORS.paper);
+    if (cut !== null) obstacleTag(g, v, exact, cut); // the answer names it
   }
 
   return {
@@ -159,8 +142,9 @@ export function createCompare(shared) {
     invalidate() {
       dirty = true;
     },
+    /** The section is open: its answer is computed (the overlay on the map waits for the box). */
     refresh() {
-      if (on && dirty) update();
+      if (dirty) update();
     },
     draw,
     isOn: () => on,
@@ -189,4 +173,51 @@ function keepPathClear(labels, v, p) {
       b = p.nodes[p.path[i + 1]];
     if (a && b) labels.avoid(...v.toScreen(a[0], a[1]), ...v.toScreen(b[0], b[1]));
   }
+}
+
+/**
+ * The section's answer: both paths with their lengths and nodes, the paper's step that
+ * cuts through an obstacle (named as the engine explains it), how often the tests disagree.
+ * Returns that obstacle (the engine's numbering), or null.
+ * @param {HTMLElement} answer @param {PlanView} exact @param {PlanView} paper
+ * @param {{paperAllows: boolean}[]} disagree @param {Set<string>} exactForbidden @param {string} unit
+ */
+function fillAnswer(answer, exact, paper, disagree, exactForbidden, unit) {
+  /** @type {number|null} */
+  let cut = null;
+  const allowBad = disagree.filter((d) => d.paperAllows).length;
+  const missGood = disagree.length - allowBad;
+  // The paper's step the exact test forbids, and the obstacle it crosses (the engine's reason).
+  const hop = paper.path.findIndex((n, i) => i > 0 && exactForbidden.has(pairKey(paper?.path[i - 1] ?? n, n)));
+  const paperCuts = hop > 0;
+  if (paperCuts) {
+    const why = parseJSON(call(exact.engine, 'explain_segment_json', paper.path[hop - 1], paper.path[hop]));
+    cut = typeof why?.exact?.obstacle === 'number' ? why.exact.obstacle : null;
+  }
+  const cutText = paperCuts
+    ? ` — its step ${dname(paper.path[hop - 1])} → ${dname(paper.path[hop])} cuts through ${cut === null ? 'an obstacle' : `obstacle O${cut + 1}`}`
+    : '';
+  const u = unit ? ` ${unit}` : '';
+  /** @param {PlanView} p */
+  const route = (p) =>
+    p.length === null
+      ? 'no path'
+      : `path ${fmt(p.length)}${u} through ${p.path.length} nodes (${p.path.map(dname).join(' → ')})`;
+  answer.append(
+    el('p', { class: 'teach-exact-len', text: `Exact test: ${route(exact)}.` }),
+    el('p', {
+      class: 'teach-paper-len',
+      text: `Paper’s test: ${route(paper)}${cutText}.`,
+    }),
+    el('p', {
+      class: 'teach-disagree-count',
+      text:
+        disagree.length === 0
+          ? 'The two tests agree on every segment of this map.'
+          : `They disagree on ${disagree.length} segment${disagree.length === 1 ? '' : 's'}: the paper’s test lets ${allowBad} through that cross an obstacle` +
+            (missGood ? ` and forbids ${missGood} that are free` : '') +
+            '.',
+    }),
+  );
+  return cut;
 }

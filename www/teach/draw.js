@@ -246,3 +246,14 @@ export function extendedLine(g, v, a, b, color) {
   const q = /** @type {Pt} */ ([a[0] + (dx / len) * span, a[1] + (dy / len) * span]);
   line(g, v, p, q, color, 1.2, [6, 5]);
 }
+
+/**
+ * "O1" at obstacle i of the plan (the engine's numbering, as the text names it).
+ * @param {CanvasRenderingContext2D} g @param {View} v @param {{obstacles: Pt[][]}} plan @param {number} i
+ */
+export function obstacleTag(g, v, plan, i) {
+  const poly = plan.obstacles[i];
+  if (!poly || !poly.length) return;
+  const c = /** @type {Pt} */ ([0, 1].map((k) => poly.reduce((t, p) => t + p[k], 0) / poly.length));
+  tag(g, v, c, `O${i + 1}`, COLORS.forbidden);
+}

@@ -7,7 +7,19 @@
 // too, so the same explanations work by keyboard.
 import { el, select, clear, fmt, fmtPoint, dname } from './dom.js';
 import { call, nums, parseJSON } from './wasm.js';
-import { COLORS, line, dot, ring, cross, tag, polygon, extendedLine, nearPoint, nearSegment } from './draw.js';
+import {
+  COLORS,
+  line,
+  dot,
+  ring,
+  cross,
+  tag,
+  polygon,
+  extendedLine,
+  nearPoint,
+  nearSegment,
+  obstacleTag,
+} from './draw.js';
 
 /** @typedef {[number, number]} Pt */
 /** @typedef {import('./model.js').PlanView} PlanView */
@@ -21,7 +33,8 @@ const NODE_PX = 9;
 const SEGMENT_PX = 10;
 
 /**
- * @param {{plan: () => PlanView|null, redraw: () => void, view: () => View|null, unit: () => string, focus?: () => void}} shared
+ * @param {{plan: () => PlanView|null, redraw: () => void, view: () => View|null, unit: () => string, focus?: () => void,
+ *   callout?: ReturnType<typeof createCallout>}} shared
  */
 export function createForbidden(shared) {
   const root = el('div', { class: 'teach-forbidden' });
@@ -37,6 +50,7 @@ export function createForbidden(shared) {
   const pick = select('Forbidden segment', [['', '—']], (v) => {
     const m = /^(\d+),(\d+)$/.exec(v);
     hover = m ? { kind: 'segment', a: Number(m[1]), b: Number(m[2]) } : null;
+    anchor = null;
     nodePick.select.value = '';
     explain();
     shared.redraw();
@@ -44,12 +58,15 @@ export function createForbidden(shared) {
   pick.select.classList.add('teach-forbidden-pick');
   const nodePick = select('Node', [['', '—']], (v) => {
     hover = v === '' ? null : { kind: 'node', n: Number(v) };
+    anchor = null;
     pick.select.value = '';
     explain();
     shared.redraw();
   });
   nodePick.select.classList.add('teach-node-pick');
   const out = el('div', { class: 'teach-explain', attrs: { 'aria-live': 'polite' } });
+  const answer = el('p', { class: 'teach-answer' });
+  root.prepend(answer);
   root.append(pick.wrap, nodePick.wrap, out);
 
   /** @type {Target | null} */
@@ -60,6 +77,8 @@ export function createForbidden(shared) {
   let lastPlan = null;
   /** @type {Detail | null} */
   let detail = null;
+  /** Where the pointer was (canvas px), for the callout beside it; null: beside what was picked. @type {Pt|null} */
+  let anchor = null;
 
   /**
    * Re-read the plan after a re-plan. The forbidden list is O(k²) tests, so during a drag
@@ -80,6 +99,7 @@ export function createForbidden(shared) {
       for (let i = 0; i + 1 < flat.length; i += 2) forbidden.push([flat[i], flat[i + 1]]);
     }
     fillPicks(pick.select, nodePick.select, plan, forbidden);
+    answer.textContent = forbiddenAnswer(plan, forbidden.length);
     if (hover) explain();
   }
 
@@ -97,6 +117,7 @@ export function createForbidden(shared) {
     if (sameTarget(next, hover)) return;
     if (next === null && (pick.select.value || nodePick.select.value)) return; // keep a picked one
     hover = next;
+    anchor = /** @type {Pt} */ (v.toScreen(w[0], w[1]));
     explain();
     shared.redraw();
   }
@@ -113,6 +134,21 @@ export function createForbidden(shared) {
       hover.kind === 'node'
         ? explainNode(out, plan, hover.n, forbidden)
         : explainSegment(out, plan, hover.a, hover.b, u);
+    showCallout();
+  }
+
+  /** The answer's first, plain line beside the pointer (or what was picked), where the eye is. */
+  function showCallout() {
+    const v = shared.view();
+    const first = out.querySelector('.teach-plain') ?? out.querySelector('p');
+    if (!shared.callout || !detail || !lastPlan || !v || !first?.textContent) return shared.callout?.hide();
+    const nodes = lastPlan.nodes;
+    const at =
+      anchor ??
+      (detail.kind === 'node'
+        ? v.toScreen(...nodes[detail.n])
+        : v.toScreen((nodes[detail.a][0] + nodes[detail.b][0]) / 2, (nodes[detail.a][1] + nodes[detail.b][1]) / 2));
+    shared.callout.show(first.textContent, at[0], at[1]);
   }
 
   /** @param {CanvasRenderingContext2D} g @param {View} v */
@@ -132,8 +168,26 @@ export function createForbidden(shared) {
       detail = null;
       pick.select.value = '';
       clear(out);
+      shared.callout?.hide();
     },
+    /** Hide the callout (the section or the panel closed); the answer stays in the panel. */
+    hideCallout: () => shared.callout?.hide(),
   };
+}
+
+/**
+ * The section's answer, first: how many of the segments between nodes are forbidden.
+ * @param {PlanView|null} plan @param {number} n forbidden segments
+ */
+function forbiddenAnswer(plan, n) {
+  const k = plan?.nodes.length ?? 0;
+  if (k < 2) return '';
+  if (k > MAX_NODES)
+    return `This map has ${k} nodes: too many to list its forbidden segments; point at a node to see what it sees.`;
+  return (
+    `The answer: ${n} of the ${(k * (k - 1)) / 2} segments between the ${k} nodes are forbidden paths (red dashed ` +
+    'when the Forbidden paths layer is on). Point at one, or pick it below, to see which obstacle blocks it.'
+  );
 }
 
 /**
@@ -252,10 +306,19 @@ function explainSegment(out, plan, a, b, u) {
     }),
   );
   const ex = why.exact;
+  // Plain words first (the callout beside the pointer shows this line), the paper's notation after.
+  if (ex && why.blocked_end === null) {
+    out.append(
+      el('p', {
+        class: 'teach-verdict-forbidden teach-plain',
+        text: `Forbidden: the straight line from ${dname(a)} to ${dname(b)} passes through obstacle O${ex.obstacle + 1}, so no path may use it.`,
+      }),
+    );
+  }
   if (why.blocked_end !== null) {
     out.append(
       el('p', {
-        class: 'teach-verdict-forbidden',
+        class: 'teach-verdict-forbidden teach-plain',
         text: `Forbidden: ${dname(why.blocked_end)} lies inside an obstacle, so it connects to nothing.`,
       }),
     );
@@ -263,7 +326,8 @@ function explainSegment(out, plan, a, b, u) {
   if (!ex) {
     out.append(
       el('p', {
-        text: 'The exact test finds this segment free: it may touch an obstacle’s corner or run along an edge, but never enters an interior.',
+        class: 'teach-plain',
+        text: 'Free: the exact test finds this segment free: it may touch an obstacle’s corner or run along an edge, but never enters an interior.',
       }),
     );
   } else {
@@ -272,8 +336,7 @@ function explainSegment(out, plan, a, b, u) {
     const sceneName = ex.merged ? ` (the map’s ${ex.name})` : '';
     out.append(
       el('p', {
-        class: 'teach-verdict-forbidden',
-        text: `Forbidden: it runs through obstacle ${o}${sceneName}, so M(${a + 1}, ${b + 1}) = ∞.`,
+        text: `In the paper’s terms: the segment runs through obstacle ${o}${sceneName}, so M(${a + 1}, ${b + 1}) = ∞ in its distance matrix.`,
       }),
     );
     /** @param {import('./model.js').Crossing} c */
@@ -372,6 +435,8 @@ function drawDetail(g, v, plan, detail) {
     normalArrow(g, v, ex.entry.normal, poly[ex.entry.edge], poly[(ex.entry.edge + 1) % poly.length]);
   tag(g, v, A, dname(detail.a), COLORS.ink);
   tag(g, v, B, dname(detail.b), COLORS.ink);
+  // The obstacles the text names, named on the map too.
+  for (const o of new Set([ex?.obstacle, pp.obstacle])) if (typeof o === 'number') obstacleTag(g, v, plan, o);
 }
 
 /**
@@ -405,4 +470,36 @@ function normalArrow(g, v, a, p, q) {
   g.font = 'italic 600 12px system-ui, sans-serif';
   g.fillText('a', mx + ux * (L + 10) + 2, my + uy * (L + 10) + 4);
   g.restore();
+}
+
+/**
+ * A callout over the map beside a point (canvas CSS px): the why-forbidden answer where the
+ * eye is, not below the panel's fold. It never takes the pointer (the map is still edited
+ * under it); the panel keeps the full text for screen readers, so this copy is hidden from them.
+ * @param {HTMLCanvasElement} canvas
+ */
+export function createCallout(canvas) {
+  const box = el('div', { class: 'teach-callout', attrs: { 'aria-hidden': 'true' } });
+  box.hidden = true;
+  (canvas.parentElement ?? document.body).append(box);
+  return {
+    /** @param {string} text @param {number} x @param {number} y */
+    show(text, x, y) {
+      box.textContent = text;
+      box.hidden = false;
+      const w = box.offsetWidth,
+        h = box.offsetHeight;
+      const cw = canvas.clientWidth,
+        ch = canvas.clientHeight;
+      // Below-right of the point, flipped to stay on the canvas.
+      const left = x + 18 + w > cw ? Math.max(4, x - 18 - w) : x + 18;
+      const top = y + 18 + h > ch ? Math.max(4, y - 18 - h) : y + 18;
+      box.style.left = `${canvas.offsetLeft + left}px`;
+      box.style.top = `${canvas.offsetTop + top}px`;
+    },
+    hide() {
+      box.hidden = true;
+    },
+    remove: () => box.remove(),
+  };
 }

@@ -15,7 +15,7 @@ import { readPlan, sceneObject, unitOf } from './model.js';
 import { beginLabels } from './draw.js';
 import { createPresenter, presentKeyRows } from './present.js';
 import { createStepper, STEP_ACTIONS } from './stepper.js';
-import { createForbidden } from './forbidden.js';
+import { createForbidden, createCallout } from './forbidden.js';
 import { createCompare } from './compare.js';
 import { createStages } from './stages.js';
 import { detectionLimits } from '../engine.js';
@@ -151,6 +151,7 @@ export function mountTeaching(container, ctx) {
   // When the host panel opens, catch up; either way redraw so the overlay follows it.
   const onHostToggle = () => {
     if (host?.open) refreshOpen();
+    else forbidden.hideCallout();
     ctx.requestRedraw();
   };
   host?.addEventListener('toggle', onHostToggle);
@@ -249,6 +250,7 @@ function createParts(ctx, on) {
     view: on.view,
     unit,
     focus: focus.why,
+    callout: createCallout(ctx.canvasEl),
   });
   const compare = createCompare({
     exactEngine: () => engines.exact,
@@ -445,7 +447,11 @@ function presentButtons(presenter, stepperElement) {
     presentBtn.hidden = false;
     presentBtn.addEventListener('click', () => presenter.toggle());
   }
-  stepperElement.prepend(button('Present full screen', () => presenter.start(), 'teach-present-start'));
+  const start = button('Present full screen', () => presenter.start(), 'teach-present-start');
+  // After the section's answer, which comes first.
+  const answer = stepperElement.querySelector('.teach-answer');
+  if (answer) answer.after(start);
+  else stepperElement.prepend(start);
 }
 
 /**

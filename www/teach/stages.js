@@ -4,7 +4,8 @@
 // formula. Vision views read an engine that holds a detection: the app's, or, for a map
 // drawn by hand, a teaching engine that detects a picture of the map rendered here (so a
 // learner always sees what the vision stages would do).
-import { el, button, select, clear, fmt } from './dom.js';
+import { el, button, select, clear, fmt, dname } from './dom.js';
+import { unitOf } from './model.js';
 import { call, nums, polygons, split } from './wasm.js';
 
 /** @typedef {[number, number]} Pt */
@@ -53,6 +54,9 @@ export function createStages(shared) {
     button('Next stage', () => move(1)),
   ]);
   const fig = el('figure', { class: 'teach-stage' });
+  // The pipeline's answer first: what the last stage made of this map.
+  const answer = el('p', { class: 'teach-answer' });
+  root.prepend(answer);
   root.append(pick.wrap, nav, fig);
   let current = views[0].id;
   /** The boundary view's animation frame (cancelled when another view is shown). */
@@ -69,6 +73,7 @@ export function createStages(shared) {
   /** @param {string} id */
   function show(id) {
     const view = views.find((v) => v.id === id) ?? views[0];
+    answer.textContent = pipelineAnswer(shared.plan(), shared.scene());
     yUp = shared.scene()?.y_up === true;
     current = view.id;
     if (anim.frame !== null) cancelAnimationFrame(anim.frame);
@@ -725,4 +730,18 @@ function seg(c, fit, a, b) {
   c.moveTo(x0, y0);
   c.lineTo(x1, y1);
   c.stroke();
+}
+
+/**
+ * The pipeline's answer on this map: obstacles, nodes, the path.
+ * @param {PlanView|null} plan @param {Scene|null} scene
+ */
+function pipelineAnswer(plan, scene) {
+  if (!plan || plan.nodes.length < 2) return '';
+  const u = unitOf(scene) ? ` ${unitOf(scene)}` : '';
+  const path =
+    plan.length === null
+      ? 'no path from the start to the goal'
+      : `the path ${plan.path.map(dname).join(' → ')}, ${fmt(plan.length)}${u}`;
+  return `The answer on this map: ${plan.obstacles.length} obstacles with their bands → ${plan.nodes.length} nodes → ${path}.`;
 }

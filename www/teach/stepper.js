@@ -137,6 +137,7 @@ export function createStepper(shared) {
     }
     plan = scene ? planWith(shared.engine(), scene, { search: method }) : null;
     ({ trace, note: source.textContent } = searchTrace(plan));
+    ui.answer.textContent = answerOf(plan, shared.unit());
     st = stateAt([], 0, plan ? plan.nodes.length : 0);
     rows = labelRows(tbody, plan);
     go(keepStep ? step : 0);
@@ -156,8 +157,7 @@ export function createStepper(shared) {
   }
 
   function render() {
-    const unit = shared.unit();
-    costHead.textContent = unit ? `Cost (${unit})` : 'Cost';
+    costHead.textContent = shared.unit() ? `Cost (${shared.unit()})` : 'Cost';
     renderStatus(status, st, step, trace.length);
     const focus = focusNode(st.current);
     paintRows(rows, st, focus);
@@ -270,7 +270,9 @@ function stepperPanel(act, on) {
   };
   const source = el('p', { class: 'teach-small' });
   const table = labelTable();
+  const answer = el('p', { class: 'teach-answer' });
   const root = el('div', { class: 'teach-stepper' }, [
+    answer,
     el('p', { class: 'teach-note', text: INTRO }),
     methodSel.wrap,
     hideSwitch.wrap,
@@ -290,7 +292,21 @@ function stepperPanel(act, on) {
     e.stopPropagation();
     act[id]();
   });
-  return { root, methodSel, buttons, hideSwitch, status, source, table };
+  return { root, answer, methodSel, buttons, hideSwitch, status, source, table };
+}
+
+/**
+ * The section's answer, first: the path's length and its nodes.
+ * @param {PlanView|null} plan @param {string} unit
+ */
+function answerOf(plan, unit) {
+  if (!plan || plan.nodes.length < 2) return '';
+  if (plan.length === null) return 'The answer: there is no path from D1 to the goal on this map.';
+  const u = unit ? ` ${unit}` : '';
+  return (
+    `The answer: the shortest path is ${fmt(plan.length)}${u}, through ${plan.path.length} nodes ` +
+    `${plan.path.map(dname).join(' → ')}. Step through to see how the search finds it.`
+  );
 }
 
 /**

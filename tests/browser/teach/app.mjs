@@ -12,3 +12,26 @@ export async function openTeachApp(site, viewport) {
   await o.page.locator('#teach > summary').click();
   return o;
 }
+
+/** The texts of the map as exported (the app's own drawing, recorded as SVG). */
+export async function mapTexts(page) {
+  return page.evaluate(async () => {
+    const { sceneSVG } = await import('./www/export.js');
+    const app = window.turnpath;
+    const { svg } = sceneSVG(app.view, {
+      scene: app.editor.scene,
+      plan: app.plan,
+      detection: app.detection,
+      layers: app.ui.layers,
+      selected: -1,
+      hover: null,
+      draft: null,
+      draftCursor: null,
+      overlays: app.overlays,
+    });
+    app.redraw();
+    return [...new DOMParser().parseFromString(svg, 'image/svg+xml').querySelectorAll('text')].map(
+      (t) => t.textContent,
+    );
+  });
+}
