@@ -150,6 +150,8 @@ export function openLearn() {
   if (panel.classList.contains('collapsed')) $('panel-toggle').click();
   const teach = /** @type {HTMLDetailsElement} */ (document.getElementById('teach'));
   teach.open = true;
+  // On a phone the page splits (style.css): the map stays on top, the panel scrolls to Learn.
+  window.scrollTo({ top: 0 });
   teach.scrollIntoView({ block: 'start' });
   /** @type {HTMLElement} */ (teach.querySelector('summary')).focus({ preventScroll: true });
 }

@@ -285,7 +285,11 @@ export class Input {
     if (hit && hit.index >= s.obstacles.length) hit = null;
     this.item = hit;
     this.app.select(hit && (hit.kind === 'obstacle' || hit.kind === 'vertex') ? hit.index : -1, hit);
-    this.app.hint(hit ? this.describe(hit).replace(/: drag.*$/, ': arrows move it, Shift for 10 px') : '');
+    // The tip for the device in hand: keys with a keyboard, a finger on a touch screen.
+    const how = matchMedia('(hover: none) and (pointer: coarse)').matches
+      ? ': drag it with one finger'
+      : ': arrows move it, Shift for 10 px';
+    this.app.hint(hit ? this.describe(hit).replace(/: drag.*$/, how) : '');
   }
 
   /** Step the selection through start, goal and the obstacles. @param {number} dir +1 or -1 */

@@ -1,7 +1,8 @@
 // @ts-check
 // The header's summary line (obstacles, turning points, the path or why there is none) and
-// the timings behind their details toggle. The summary stays one line (the CSS ellipsis);
-// its full text, with the suggestion when there is no path, is its tooltip.
+// the timings behind their details toggle. The summary stays one line: where the header
+// is narrow (a phone) it takes the longest of its shorter forms that fits whole, never
+// cut mid-number; its full text, with the suggestion when there is no path, is its tooltip.
 import { unitOf } from './view.js';
 import { outerRing } from './engine.js';
 import { showFrame, whyText } from './maps.js';
@@ -18,6 +19,8 @@ export function showStatus(app) {
   if (!s) return;
   const n = s.obstacles.length;
   const parts = [`${n} obstacle${n === 1 ? '' : 's'}`];
+  /** Shorter forms of the answer (the last part), longest first, for a narrow header. @type {string[]} */
+  let shorter = [];
   if (app.ui.fromImage) {
     // The detected polygons' corners are the turning points (also for a shared map, which has no image).
     let m = 0;
@@ -29,14 +32,13 @@ export function showStatus(app) {
     whyText(app); // hides the last "no path" note
     const res = app.engine.metresPerPixel(s);
     const u = unitOf(s);
-    parts.push(
-      res === null
-        ? `path ${p.length.toFixed(2)}${u ? ` ${u}` : ''}`
-        : `path ${(p.length * res).toFixed(2)} m (${p.length.toFixed(1)} px)`,
-    );
+    const len = res === null ? `${p.length.toFixed(2)}${u ? ` ${u}` : ''}` : `${(p.length * res).toFixed(2)} m`;
+    parts.push(res === null ? `path ${len}` : `path ${len} (${p.length.toFixed(1)} px)`);
+    shorter = [`path ${len}`, len];
   } else if (p) {
     const why = whyText(app);
     parts.push(`no path: ${why.short}`);
+    shorter = ['no path'];
     title = why.full;
   } else {
     whyText(app);
@@ -45,16 +47,21 @@ export function showStatus(app) {
   }
   const summary = parts.join(' · ');
   const se = el('summary');
-  if (se.textContent !== summary) {
+  const key = `${summary}|${se.clientWidth}`;
+  if (se.dataset.shown !== key) {
+    se.dataset.shown = key;
     // The path or why there is none last, the counts before it in a span that a phone's
     // narrow header leaves out (the CSS), so what it shows is the answer.
     const last = parts.pop() ?? '';
     const detail = document.createElement('span');
     detail.className = 'summary-detail';
     detail.textContent = parts.length ? `${parts.join(' · ')} · ` : '';
-    se.replaceChildren(detail, last);
+    const answer = document.createElement('span');
+    answer.textContent = last;
+    se.replaceChildren(detail, answer);
+    fitAnswer(se, answer, shorter);
   }
-  if (se.title !== title) se.title = title;
+  if (se.title !== (title || summary)) se.title = title || summary;
   showFrame(app);
   const t = app.lastTimings;
   const ms = (/** @type {number} */ v) => (v < 10 ? v.toFixed(2) : v.toFixed(1));
@@ -73,5 +80,17 @@ export function showStatus(app) {
   if (te.textContent !== tt) {
     te.textContent = tt;
     te.title = tt;
+  }
+}
+
+/**
+ * Shorten the answer until the summary fits its line: the next shorter form, never a
+ * number cut by the ellipsis (which stays only for a header too narrow for the shortest).
+ * @param {HTMLElement} se the summary @param {HTMLElement} answer its last part @param {string[]} forms
+ */
+function fitAnswer(se, answer, forms) {
+  for (const f of forms) {
+    if (se.scrollWidth <= se.clientWidth) return;
+    answer.textContent = f;
   }
 }

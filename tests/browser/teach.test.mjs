@@ -203,7 +203,10 @@ describe('the panel on a fixture host, on the engine', () => {
       await page.locator('.teach-disagree-list').textContent(),
       /D1 – D6: the paper allows it, but it crosses an obstacle/,
     );
-    assert.match(await page.locator('.teach-paper-len').textContent(), /path 180\.00 px.*cuts through an obstacle/);
+    assert.match(
+      await page.locator('.teach-paper-len').textContent(),
+      /path 180\.00 px.*its step D1 → D6 cuts through obstacle O1/,
+    );
     assert.match(await page.locator('.teach-exact-len').textContent(), /path \d+\.\d\d px/);
     await page.waitForTimeout(50);
     assert.ok((await inked(page, '#view')) > before);
@@ -586,6 +589,9 @@ describe('the panel in the app', () => {
     await page.waitForFunction(() => /37\.43/.test(document.querySelector('#summary')?.textContent ?? ''));
     await page.locator('#teach-step > summary').click();
     const stepAnswer = page.locator('#teach-step .teach-stepper > .teach-answer');
+    await page.waitForFunction(() =>
+      /37\.43/.test(document.querySelector('#teach-step .teach-answer')?.textContent ?? ''),
+    );
     assert.match(await stepAnswer.textContent(), /shortest path is 37\.43, through 5 nodes D1 → D7 → D13 → D12 → D14/);
     assert.equal(
       await page.locator('#teach-step .teach-stepper').evaluate((e) => e.firstElementChild.className),
