@@ -311,3 +311,46 @@ test('slide export of Figure 9 (SVG rendered in Chromium): legend with both leng
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the label culling rule on a big map: above 600 nodes only the path’s nodes are labelled, and left-out labels are counted', async () => {
+  const { page, problems, context } = await openPage(site.browser, site.server.url);
+  await waitReady(page);
+  // 110 hexagons: 662 nodes.
+  const scene = { version: 1, width: 1200, height: 1100, start: [2, 2], goal: [1198, 1098], margin: 1, obstacles: [] };
+  for (let i = 0; i < 110; i++) {
+    const cx = 60 + (i % 11) * 105,
+      cy = 60 + Math.floor(i / 11) * 105;
+    scene.obstacles.push(
+      [0, 1, 2, 3, 4, 5].map((k) => [
+        Math.round(cx + 20 * Math.cos((k * Math.PI) / 3)),
+        Math.round(cy + 20 * Math.sin((k * Math.PI) / 3)),
+      ]),
+    );
+  }
+  await page.evaluate((s) => window.turnpath.editor.load(s, false), scene);
+  await page.evaluate(() => window.turnpath.settled());
+  await page.getByRole('checkbox', { name: 'Node labels D1…Dk' }).check();
+  const facts = await page.evaluate(async () => {
+    const { sceneSVG } = await import('./www/export.js');
+    const app = window.turnpath;
+    const state = { scene: app.editor.scene, plan: app.plan, detection: null, layers: app.ui.layers, overlays: [] };
+    const { svg, dropped } = sceneSVG(app.view, {
+      ...state,
+      selected: -1,
+      hover: null,
+      draft: null,
+      draftCursor: null,
+    });
+    const labels = [...new DOMParser().parseFromString(svg, 'image/svg+xml').querySelectorAll('text')]
+      .map((t) => t.textContent)
+      .filter((t) => /^D\d+$/.test(t));
+    return { nodes: app.plan.nodes.length / 2, path: [...app.plan.pathNodes], labels, dropped };
+  });
+  assert.ok(facts.nodes > 600, `${facts.nodes} nodes`);
+  const onPath = new Set(facts.path.map((i) => `D${i + 1}`));
+  assert.ok(facts.labels.length > 0);
+  for (const l of facts.labels) assert.ok(onPath.has(l), `${l} is on the path`);
+  assert.equal(facts.labels.length + facts.dropped, onPath.size, 'each path node labelled or counted as left out');
+  assert.deepEqual(problems, []);
+  await context.close();
+});

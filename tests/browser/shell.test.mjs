@@ -350,8 +350,10 @@ test('phone: the header keeps one line and the canvas never moves during a drag;
   const { page, problems, context } = await open({ width: 390, height: 844 }, { hasTouch: true, isMobile: true });
   const barH = await page.locator('.bar').evaluate((b) => b.getBoundingClientRect().height);
   assert.ok(barH < 60, `header ${barH} px`);
-  assert.equal(await page.locator('.tip-touch').isVisible(), true);
-  assert.equal(await page.locator('.tip-desktop').isVisible(), false);
+  // Touch tips, and no tip about keys the phone does not have.
+  for (const t of await page.locator('.tip-touch').all()) assert.equal(await t.isVisible(), true);
+  for (const t of await page.locator('.tip-desktop').all()) assert.equal(await t.isVisible(), false);
+  assert.equal(await page.locator('#item-note').isVisible(), false, 'no arrow-key tip');
   const top0 = await page.locator('#view').evaluate((c) => c.getBoundingClientRect().top);
   const goal = await page.evaluate(() => window.turnpath.editor.scene.goal);
   const [gx, gy] = await screenOf(page, goal);
@@ -377,6 +379,66 @@ test('phone: the header keeps one line and the canvas never moves during a drag;
   await screenshot(page, 'shell-phone');
   assert.deepEqual(problems, []);
   await context.close();
+});
+
+test('phone: the header answer shortens to fit whole, the map grows when Controls hide, Learn keeps the map in view', async () => {
+  for (const colorScheme of ['light', 'dark']) {
+    const { page, problems, context } = await open(
+      { width: 390, height: 844 },
+      { hasTouch: true, isMobile: true, colorScheme },
+    );
+    // A long answer: a path of six digits before the point.
+    const big = { version: 1, width: 200000, height: 150000, start: [10, 10], goal: [199990, 149990], margin: 1 };
+    big.obstacles = [
+      [
+        [90000, 60000],
+        [110000, 60000],
+        [110000, 90000],
+        [90000, 90000],
+      ],
+    ];
+    await page.evaluate((sc) => window.turnpath.editor.load(sc, false), big);
+    await settled(page);
+    await frames(page, 2);
+    const fit = await page.locator('#summary').evaluate((e) => ({
+      text: e.innerText,
+      over: e.scrollWidth > e.clientWidth,
+      title: e.title,
+    }));
+    assert.equal(fit.over, false, `the summary fits: ${JSON.stringify(fit)}`);
+    assert.match(fit.text, /\d+\.\d\d( px)?$/, 'ends in a whole number');
+    assert.match(fit.title, /path \d+\.\d\d px/, 'the full text is its tooltip');
+    // Controls hidden: the map takes the screen below the header.
+    const before = (await page.locator('#view').boundingBox()).height;
+    await page.locator('#panel-toggle').click();
+    await frames(page, 2);
+    const grown = await page.locator('#view').boundingBox();
+    const bar = await page.locator('.bar').boundingBox();
+    assert.ok(grown.height > before + 150, `${before} → ${grown.height}`);
+    assert.ok(
+      Math.abs(grown.y + grown.height - 844) <= 1 && Math.abs(grown.y - (bar.y + bar.height)) <= 1,
+      JSON.stringify(grown),
+    );
+    await page.locator('#panel-toggle').click();
+    // Learn: the map stays on screen while the search is stepped below it.
+    await page.selectOption('#example', 'figure9');
+    await page.waitForFunction(() => /37\.43/.test(document.querySelector('#summary')?.textContent ?? ''));
+    await page.getByRole('button', { name: 'Learn' }).click();
+    await page.locator('#teach-step > summary').click();
+    const step = page.getByRole('button', { name: 'Step', exact: true });
+    for (let i = 0; i < 5; i++) await step.click();
+    const map = await page.locator('#view').boundingBox();
+    assert.ok(map.y >= 0 && map.y + map.height <= 844 && map.height >= 200, `map in view: ${JSON.stringify(map)}`);
+    const stepBox = await step.boundingBox();
+    assert.ok(
+      stepBox.y >= map.y + map.height && stepBox.y + stepBox.height <= 844,
+      `Step in view: ${JSON.stringify(stepBox)}`,
+    );
+    assert.match(await page.locator('#teach-step .teach-counter').textContent(), /^Step 5 of/);
+    await screenshot(page, `phone-learn-${colorScheme}`);
+    assert.deepEqual(problems, []);
+    await context.close();
+  }
 });
 
 test('calm defaults: summary first, timings behind a toggle, dark mode, dense layers off with a note, Learn in the top bar, live hover hint', async () => {
@@ -438,16 +500,23 @@ test('calm defaults: summary first, timings behind a toggle, dark mode, dense la
   await dark.context.close();
 });
 
-test('accessibility: axe-core finds no serious or critical violations (desktop and phone)', async () => {
+test('accessibility: axe-core finds no serious or critical violations (desktop and phone, light and dark, presenting)', async () => {
   const source = await readFile(new URL('../../node_modules/axe-core/axe.min.js', import.meta.url), 'utf8');
-  for (const [viewport, options] of [
-    [{ width: 1280, height: 800 }, undefined],
-    [
-      { width: 390, height: 844 },
-      { hasTouch: true, isMobile: true },
-    ],
-  ]) {
+  const desktop = { width: 1280, height: 800 };
+  const phone = { width: 390, height: 844 };
+  const cases = [];
+  for (const colorScheme of ['light', 'dark']) {
+    cases.push([desktop, { colorScheme }, false], [phone, { hasTouch: true, isMobile: true, colorScheme }, false]);
+    cases.push([desktop, { colorScheme }, true]);
+  }
+  for (const [viewport, options, present] of cases) {
     const { page, context } = await open(viewport, options);
+    if (present) {
+      await page.waitForFunction(() => !!document.querySelector('.teach'));
+      await page.locator('#present').click();
+      await page.waitForSelector('body.tp-present .teach-dock .teach-stepper');
+      for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
+    }
     // Evaluated through the debugger protocol, so the page's CSP (no inline scripts) stands.
     await page.evaluate(source);
     const found = await page.evaluate(async () => {
@@ -462,7 +531,7 @@ test('accessibility: axe-core finds no serious or critical violations (desktop a
               .join(', ')}`,
         );
     });
-    assert.deepEqual(found, [], `${viewport.width} px`);
+    assert.deepEqual(found, [], `${viewport.width} px, ${options.colorScheme}${present ? ', presenting' : ''}`);
     await context.close();
   }
 });

@@ -388,7 +388,15 @@ function labelTable() {
   ]);
   const tbody = el('tbody');
   table.append(caption, thead, tbody);
-  const tableWrap = el('div', { class: 'teach-table-wrap' }, [table]);
+  // Focusable, so the keyboard can scroll it (its arrows step the search, the row follows).
+  const tableWrap = el(
+    'div',
+    {
+      class: 'teach-table-wrap',
+      attrs: { tabindex: '0', role: 'region', 'aria-label': 'Node labels' },
+    },
+    [table],
+  );
   return { costHead, thead, tbody, tableWrap };
 }
 
