@@ -75,18 +75,7 @@ export function setupIO(app) {
   // overlay, labels inside the frame, an optional title and caption, a legend; at the
   // screen's zoom or as a 16:9 slide; the PNG at any scale.
   const factor = /** @type {HTMLInputElement} */ (el('export-scale'));
-  /** What the canvas shows, for an export. */
-  const state = () => ({
-    scene: app.editor.scene,
-    plan: app.plan,
-    detection: app.detection,
-    layers: app.ui.layers,
-    selected: -1,
-    hover: null,
-    draft: null,
-    draftCursor: null,
-    overlays: app.overlays,
-  });
+  const state = () => exportState(app);
   const opts = () => ({
     title: /** @type {HTMLInputElement} */ (el('export-title')).value,
     caption: /** @type {HTMLInputElement} */ (el('export-caption')).value,
@@ -129,6 +118,24 @@ export function setupIO(app) {
       note.textContent = `The link could not be copied: ${e instanceof Error ? e.message : String(e)}`;
     }
   });
+}
+
+/**
+ * What the canvas shows, for an export: no selection, hover or draft.
+ * @param {App} app @returns {import('./render.js').RenderState}
+ */
+export function exportState(app) {
+  return {
+    scene: app.editor.scene,
+    plan: app.plan,
+    detection: app.detection,
+    layers: app.ui.layers,
+    selected: -1,
+    hover: null,
+    draft: null,
+    draftCursor: null,
+    overlays: app.overlays,
+  };
 }
 
 /** @param {Blob} blob @param {string} name */

@@ -19,8 +19,8 @@ export function showStatus(app) {
   if (!s) return;
   const n = s.obstacles.length;
   const parts = [`${n} obstacle${n === 1 ? '' : 's'}`];
-  /** Shorter forms of the answer (the last part), longest first, for a narrow header. @type {string[]} */
-  let shorter = [];
+  /** The answer's words a narrow header may leave out, in that order (see `fitAnswer`). @type {string[]} */
+  let optional = [];
   if (app.ui.fromImage) {
     // The detected polygons' corners are the turning points (also for a shared map, which has no image).
     let m = 0;
@@ -34,11 +34,10 @@ export function showStatus(app) {
     const u = unitOf(s);
     const len = res === null ? `${p.length.toFixed(2)}${u ? ` ${u}` : ''}` : `${(p.length * res).toFixed(2)} m`;
     parts.push(res === null ? `path ${len}` : `path ${len} (${p.length.toFixed(1)} px)`);
-    shorter = [`path ${len}`, len];
+    optional = res === null ? ['path '] : [` (${p.length.toFixed(1)} px)`, 'path '];
   } else if (p) {
     const why = whyText(app);
     parts.push(`no path: ${why.short}`);
-    shorter = ['no path'];
     title = why.full;
   } else {
     whyText(app);
@@ -56,10 +55,8 @@ export function showStatus(app) {
     const detail = document.createElement('span');
     detail.className = 'summary-detail';
     detail.textContent = parts.length ? `${parts.join(' · ')} · ` : '';
-    const answer = document.createElement('span');
-    answer.textContent = last;
-    se.replaceChildren(detail, answer);
-    fitAnswer(se, answer, shorter);
+    se.replaceChildren(detail, ...answerSpans(last, optional));
+    fitAnswer(se);
   }
   if (se.title !== (title || summary)) se.title = title || summary;
   showFrame(app);
@@ -84,13 +81,39 @@ export function showStatus(app) {
 }
 
 /**
- * Shorten the answer until the summary fits its line: the next shorter form, never a
- * number cut by the ellipsis (which stays only for a header too narrow for the shortest).
- * @param {HTMLElement} se the summary @param {HTMLElement} answer its last part @param {string[]} forms
+ * The answer in spans: the words a narrow header may leave out each in its own span
+ * (`optional`, in the order they go), the rest plain text. Text stays whole: a hidden
+ * span is out of view, not out of the summary's text.
+ * @param {string} text @param {string[]} optional
  */
-function fitAnswer(se, answer, forms) {
-  for (const f of forms) {
+function answerSpans(text, optional) {
+  /** @type {(string|HTMLElement)[]} */
+  let out = [text];
+  optional.forEach((word, rank) => {
+    out = out.flatMap((piece) => {
+      if (typeof piece !== 'string' || !piece.includes(word)) return [piece];
+      const [before, ...after] = piece.split(word);
+      const span = document.createElement('span');
+      span.className = 'summary-optional';
+      span.dataset.rank = String(rank);
+      span.textContent = word;
+      return [before, span, after.join(word)].filter((x) => x !== '');
+    });
+  });
+  return out;
+}
+
+/**
+ * Leave out the answer's optional words, in their order, until the summary fits its line:
+ * never a number cut by the ellipsis (which stays only for a header too narrow for the rest).
+ * @param {HTMLElement} se the summary
+ */
+function fitAnswer(se) {
+  const spans = [...se.querySelectorAll('.summary-optional')].sort(
+    (a, b) => Number(/** @type {HTMLElement} */ (a).dataset.rank) - Number(/** @type {HTMLElement} */ (b).dataset.rank),
+  );
+  for (const span of spans) {
     if (se.scrollWidth <= se.clientWidth) return;
-    answer.textContent = f;
+    span.classList.add('summary-left-out');
   }
 }

@@ -7,6 +7,7 @@ import { inflateSync } from 'node:zlib';
 import { writeFile, mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 import { useServerAndBrowser, openPage, waitReady, frames, SHOTS } from './harness.mjs';
+import { hexagonField } from './teach/scenes.js';
 
 const site = useServerAndBrowser();
 
@@ -315,32 +316,15 @@ test('slide export of Figure 9 (SVG rendered in Chromium): legend with both leng
 test('the label culling rule on a big map: above 600 nodes only the path’s nodes are labelled, and left-out labels are counted', async () => {
   const { page, problems, context } = await openPage(site.browser, site.server.url);
   await waitReady(page);
-  // 110 hexagons: 662 nodes.
-  const scene = { version: 1, width: 1200, height: 1100, start: [2, 2], goal: [1198, 1098], margin: 1, obstacles: [] };
-  for (let i = 0; i < 110; i++) {
-    const cx = 60 + (i % 11) * 105,
-      cy = 60 + Math.floor(i / 11) * 105;
-    scene.obstacles.push(
-      [0, 1, 2, 3, 4, 5].map((k) => [
-        Math.round(cx + 20 * Math.cos((k * Math.PI) / 3)),
-        Math.round(cy + 20 * Math.sin((k * Math.PI) / 3)),
-      ]),
-    );
-  }
+  const scene = hexagonField(110, 11, 1200, 1100); // 662 nodes
   await page.evaluate((s) => window.turnpath.editor.load(s, false), scene);
   await page.evaluate(() => window.turnpath.settled());
   await page.getByRole('checkbox', { name: 'Node labels D1…Dk' }).check();
   const facts = await page.evaluate(async () => {
     const { sceneSVG } = await import('./www/export.js');
     const app = window.turnpath;
-    const state = { scene: app.editor.scene, plan: app.plan, detection: null, layers: app.ui.layers, overlays: [] };
-    const { svg, dropped } = sceneSVG(app.view, {
-      ...state,
-      selected: -1,
-      hover: null,
-      draft: null,
-      draftCursor: null,
-    });
+    const { exportState } = await import('./www/io.js');
+    const { svg, dropped } = sceneSVG(app.view, { ...exportState(app), overlays: [] });
     const labels = [...new DOMParser().parseFromString(svg, 'image/svg+xml').querySelectorAll('text')]
       .map((t) => t.textContent)
       .filter((t) => /^D\d+$/.test(t));

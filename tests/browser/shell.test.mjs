@@ -5,6 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { useServerAndBrowser, openPage, screenshot, waitReady, frames, summaryText, screenOf } from './harness.mjs';
+import { hexagonField } from './teach/scenes.js';
 
 const site = useServerAndBrowser();
 
@@ -469,17 +470,7 @@ test('calm defaults: summary first, timings behind a toggle, dark mode, dense la
     `Goal (${g[0].toFixed(1)}, ${g[1].toFixed(1)}): drag to move`,
   );
   // A dense map: 80 hexagons, 480 corners.
-  const dense = { version: 1, width: 1000, height: 1000, start: [2, 2], goal: [998, 998], margin: 1, obstacles: [] };
-  for (let i = 0; i < 80; i++) {
-    const cx = 60 + (i % 9) * 105,
-      cy = 60 + Math.floor(i / 9) * 105;
-    dense.obstacles.push(
-      [0, 1, 2, 3, 4, 5].map((k) => [
-        Math.round(cx + 20 * Math.cos((k * Math.PI) / 3)),
-        Math.round(cy + 20 * Math.sin((k * Math.PI) / 3)),
-      ]),
-    );
-  }
+  const dense = hexagonField(80, 9, 1000, 1000);
   await page.evaluate((s) => window.turnpath.editor.load(s, false), dense);
   await settled(page);
   assert.equal(await page.locator('#layer-visibility').isChecked(), false);

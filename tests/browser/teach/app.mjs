@@ -17,18 +17,9 @@ export async function openTeachApp(site, viewport) {
 export async function mapTexts(page) {
   return page.evaluate(async () => {
     const { sceneSVG } = await import('./www/export.js');
+    const { exportState } = await import('./www/io.js');
     const app = window.turnpath;
-    const { svg } = sceneSVG(app.view, {
-      scene: app.editor.scene,
-      plan: app.plan,
-      detection: app.detection,
-      layers: app.ui.layers,
-      selected: -1,
-      hover: null,
-      draft: null,
-      draftCursor: null,
-      overlays: app.overlays,
-    });
+    const { svg } = sceneSVG(app.view, exportState(app));
     app.redraw();
     return [...new DOMParser().parseFromString(svg, 'image/svg+xml').querySelectorAll('text')].map(
       (t) => t.textContent,
