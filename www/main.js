@@ -573,6 +573,7 @@ export class App {
     }
     this.dropPlan();
     this.editor.load(restored.scene, !!ui.fromImage, undoable, 0, ui.fromImage ? this.ui.detect : null);
+    for (const cb of this.newMapHooks) cb(); // a shared map (a link, Back or Forward) is a new map too
     /** @type {HTMLSelectElement} */ (el('example')).value = 'custom';
     el('example-note').textContent = 'A shared map. Drag anything to edit it.';
   }

@@ -86,6 +86,7 @@ test('presentation keys: End jumps, Home returns, arrows step wherever focus is,
   await page.waitForFunction(() => /37\.43/.test(document.querySelector('#summary')?.textContent ?? ''));
   await page.locator('#present').click();
   await page.waitForSelector('body.tp-present .teach-dock .teach-stepper');
+  await frames(page, 3); // the dock laid out, the canvas resized
   const counter = page.locator('.teach-dock .teach-counter');
   const stepNo = async () => Number(/^Step (\d+)/.exec(await counter.textContent())?.[1]);
   // The label table: every column inside the dock, a screenful of rows.
