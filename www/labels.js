@@ -20,20 +20,21 @@ export class Labels {
     /** Every box taken, in order (tests read them). @type {Box[]} */ this.taken = [];
     /** Labels left out for want of room. */
     this.dropped = 0;
+    // The frame in cells, one cell of slack: far outside it nothing is placed, so a long
+    // line costs the cells it crosses in the frame only.
+    this.c0 = [Math.floor(bounds[0] / CELL) - 1, Math.floor(bounds[1] / CELL) - 1];
+    this.c1 = [Math.floor(bounds[2] / CELL) + 1, Math.floor(bounds[3] / CELL) + 1];
   }
 
   /** @param {number} x0 @param {number} y0 @param {number} x1 @param {number} y1 @param {(k: number) => void} f */
   cells(x0, y0, x1, y1, f) {
-    const cx0 = Math.floor(x0 / CELL),
-      cx1 = Math.floor(x1 / CELL);
-    const cy0 = Math.floor(y0 / CELL),
-      cy1 = Math.floor(y1 / CELL);
-    // Far outside the frame nothing is placed: clamp so a long line costs a few cells.
-    const lim = (/** @type {number} */ v, /** @type {number} */ lo, /** @type {number} */ hi) =>
-      Math.max(lo, Math.min(hi, v));
-    const [bx0, by0, bx1, by1] = this.bounds.map((v) => Math.floor(v / CELL));
-    for (let cy = lim(cy0, by0 - 1, by1 + 1); cy <= lim(cy1, by0 - 1, by1 + 1); cy++)
-      for (let cx = lim(cx0, bx0 - 1, bx1 + 1); cx <= lim(cx1, bx0 - 1, bx1 + 1); cx++) f(cy * 65536 + cx);
+    const [lx, ly] = this.c0,
+      [hx, hy] = this.c1;
+    const cx0 = Math.max(lx, Math.floor(x0 / CELL)),
+      cx1 = Math.min(hx, Math.floor(x1 / CELL));
+    const cy0 = Math.max(ly, Math.floor(y0 / CELL)),
+      cy1 = Math.min(hy, Math.floor(y1 / CELL));
+    for (let cy = cy0; cy <= cy1; cy++) for (let cx = cx0; cx <= cx1; cx++) f(cy * 65536 + cx);
   }
 
   /** Keep a box free (a marker, a label drawn elsewhere). @param {Box} b */
@@ -60,13 +61,18 @@ export class Labels {
   free(b) {
     const f = this.bounds;
     if (b[0] < f[0] || b[1] < f[1] || b[2] > f[2] || b[3] > f[3]) return false;
-    let ok = true;
-    this.cells(b[0], b[1], b[2], b[3], (k) => {
-      if (!ok) return;
-      for (const t of this.boxes.get(k) ?? []) if (overlaps(t, b)) return void (ok = false);
-      for (const s of this.lines.get(k) ?? []) if (segmentHitsBox(s, b)) return void (ok = false);
-    });
-    return ok;
+    // Plain loops: this runs for every spot of every label of every frame.
+    const cx0 = Math.floor(b[0] / CELL),
+      cx1 = Math.floor(b[2] / CELL);
+    for (let cy = Math.floor(b[1] / CELL), cy1 = Math.floor(b[3] / CELL); cy <= cy1; cy++)
+      for (let cx = cx0; cx <= cx1; cx++) {
+        const k = cy * 65536 + cx;
+        const boxes = this.boxes.get(k);
+        if (boxes) for (let i = 0; i < boxes.length; i++) if (overlaps(boxes[i], b)) return false;
+        const lines = this.lines.get(k);
+        if (lines) for (let i = 0; i < lines.length; i++) if (segmentHitsBox(lines[i], b)) return false;
+      }
+    return true;
   }
 
   /**
@@ -77,8 +83,12 @@ export class Labels {
    */
   place(x, y, w, h, gap = 4) {
     for (const d of [gap, gap + 10, gap + 24]) {
-      for (const [ox, oy] of spots(w, h, d)) {
-        const b = [x + ox, y + oy, x + ox + w, y + oy + h];
+      const k = d * 0.7; // the diagonal spots' corner sits on the circle of radius d
+      // Right-above first (the paper's habit), then the other diagonals, then the sides.
+      const xs = [k, k, -k - w, -k - w, d, -d - w, -w / 2, -w / 2];
+      const ys = [-k - h, k, -k - h, k, -h / 2, -h / 2, -d - h, d];
+      for (let i = 0; i < 8; i++) {
+        const b = [x + xs[i], y + ys[i], x + xs[i] + w, y + ys[i] + h];
         if (this.free(b)) {
           this.reserve(b);
           return b;
@@ -88,21 +98,6 @@ export class Labels {
     this.dropped++;
     return null;
   }
-}
-
-/** The eight spots around a point at distance d, right-above first (the paper's habit). @param {number} w @param {number} h @param {number} d */
-function spots(w, h, d) {
-  const k = d * 0.7; // the diagonal spots' corner sits on the circle of radius d
-  return [
-    [k, -k - h],
-    [k, k],
-    [-k - w, -k - h],
-    [-k - w, k],
-    [d, -h / 2],
-    [-d - w, -h / 2],
-    [-w / 2, -d - h],
-    [-w / 2, d],
-  ];
 }
 
 /** @param {Box} a @param {Box} b */

@@ -511,8 +511,11 @@ function drawHandles(ctx, view, s) {
 
 /** Half the S/G marker's box (its disc and halo, 12.5 px). */
 const MARKER_R = 13;
-/** Above this many nodes only the path's nodes are labelled (the rest would be a blur). */
-export const LABEL_ALL_NODES = 600;
+/**
+ * Above this many nodes only the path's nodes are labelled: the rest would be a blur, and
+ * placing them costs a drag frame several milliseconds (the dense layers' threshold too).
+ */
+export const LABEL_ALL_NODES = 300;
 /** Outlines of more segments than this are not kept clear of labels (a drag frame's budget). */
 const CLEAR_SEGMENTS = 4000;
 
@@ -570,12 +573,16 @@ function drawLabels(ctx, view, plan, labels, pathShown) {
   ctx.strokeStyle = C.halo;
   ctx.fillStyle = '#0f172a';
   const done = new Set();
+  // "D" and digits: one width per length (digits are as wide as each other), measured once.
+  /** @type {number[]} */
+  const widths = [];
   for (const i of order) {
     if (done.has(i) || i < 0 || i >= n) continue;
     done.add(i);
     const [x, y] = at(i);
     const t = `D${i + 1}`;
-    const box = labels.place(x, y, ctx.measureText(t).width + 4, 14, i === 0 || i === n - 1 ? MARKER_R + 1 : 5);
+    widths[t.length] ??= Math.max(ctx.measureText(t).width, ctx.measureText(`D${'8'.repeat(t.length - 1)}`).width) + 4;
+    const box = labels.place(x, y, widths[t.length], 14, i === 0 || i === n - 1 ? MARKER_R + 1 : 5);
     if (!box) continue;
     ctx.strokeText(t, box[0] + 2, box[3] - 1);
     ctx.fillText(t, box[0] + 2, box[3] - 1);

@@ -313,7 +313,7 @@ test('slide export of Figure 9 (SVG rendered in Chromium): legend with both leng
   await context.close();
 });
 
-test('the label culling rule on a big map: above 600 nodes only the path’s nodes are labelled, and left-out labels are counted', async () => {
+test('the label culling rule on a big map: above 300 nodes only the path’s nodes are labelled, and left-out labels are counted', async () => {
   const { page, problems, context } = await openPage(site.browser, site.server.url);
   await waitReady(page);
   const scene = hexagonField(110, 11, 1200, 1100); // 662 nodes
@@ -330,7 +330,7 @@ test('the label culling rule on a big map: above 600 nodes only the path’s nod
       .filter((t) => /^D\d+$/.test(t));
     return { nodes: app.plan.nodes.length / 2, path: [...app.plan.pathNodes], labels, dropped };
   });
-  assert.ok(facts.nodes > 600, `${facts.nodes} nodes`);
+  assert.ok(facts.nodes > 300, `${facts.nodes} nodes`);
   const onPath = new Set(facts.path.map((i) => `D${i + 1}`));
   assert.ok(facts.labels.length > 0);
   for (const l of facts.labels) assert.ok(onPath.has(l), `${l} is on the path`);
