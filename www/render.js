@@ -256,7 +256,8 @@ export function draw(ctx, view, s) {
     const [x, y] = view.toScreen(p[0], p[1]);
     labels.reserve([x - MARKER_R, y - MARKER_R, x + MARKER_R, y + MARKER_R]);
   }
-  if (plan && (L.labels || s.overlays.length)) keepLabelsClear(labels, view, scene, plan, showPath && plan.reachable);
+  if (plan && (L.labels || s.overlays.length))
+    keepLabelsClear(labels, view, scene, plan, showPath && plan.reachable, !!L.labels);
   if (L.labels) for (const o of s.overlays) o.keepClear?.(labels, view);
   if (plan && L.labels) drawLabels(ctx, view, plan, labels, showPath && plan.reachable);
 
@@ -520,12 +521,13 @@ export const LABEL_ALL_NODES = 300;
 const CLEAR_SEGMENTS = 4000;
 
 /**
- * The lines labels must not hide: the path and, on maps small enough, the obstacles' and
- * the band's outlines (screen px).
+ * The lines labels must not hide: the path and, with the node labels on a map small enough,
+ * the obstacles' and the band's outlines (screen px; a frame without node labels, only the
+ * teaching tags, skips the outlines: a drag frame on a large map must not pay for them).
  * @param {import('./labels.js').Labels} labels @param {View} view @param {Scene} scene
- * @param {PlanView} plan @param {boolean} path whether the path is drawn
+ * @param {PlanView} plan @param {boolean} path whether the path is drawn @param {boolean} outlines
  */
-function keepLabelsClear(labels, view, scene, plan, path) {
+function keepLabelsClear(labels, view, scene, plan, path, outlines) {
   /** @param {ArrayLike<number>} xy @param {number} a @param {number} b @param {boolean} closed */
   const run = (xy, a, b, closed) => {
     for (let j = a; j + 1 < b; j++) {
@@ -541,7 +543,7 @@ function keepLabelsClear(labels, view, scene, plan, path) {
   };
   if (path && plan.path.length >= 4) run(plan.path, 0, plan.path.length / 2, false);
   const o = plan.inflated;
-  if (o.xy.length / 2 > CLEAR_SEGMENTS) return;
+  if (!outlines || o.xy.length / 2 > CLEAR_SEGMENTS) return;
   for (let i = 0; i + 1 < o.offsets.length; i++) run(o.xy, o.offsets[i], o.offsets[i + 1], true);
   for (const p of scene.obstacles) {
     const ring = Array.isArray(p) ? p : /** @type {{outer?: number[][]}} */ (p).outer;
