@@ -1,7 +1,6 @@
 // @ts-check
 // Draws every layer of the map on the canvas. Geometry is drawn in world coordinates
 // (one transform), text and markers in screen coordinates so they stay legible at any zoom.
-import { startFrame } from './labels.js';
 
 /**
  * @typedef {import('./view.js').View} View
@@ -24,6 +23,8 @@ import { startFrame } from './labels.js';
  *   (exporting: a picture for slides: white around the map, no grid, shadow or editing handles;
  *   labelBounds: the screen box [x0, y0, x1, y1] labels stay inside, the whole view by default)
  */
+
+import { startFrame } from './labels.js';
 
 /** Layer ids (the share link's layer keys), their labels (exactly as the issue names them) and colours. */
 export const LAYERS = [
