@@ -614,6 +614,10 @@ describe('the panel in the app', () => {
     await page.locator('#teach-compare > summary').click();
     // Why forbidden: the count first; pointing at D1–D5 puts the plain answer beside the pointer.
     await page.locator('#teach-why > summary').click();
+    // (The section's toggle event comes after the click: wait for its answer.)
+    await page.waitForFunction(() =>
+      /of the 91 segments/.test(document.querySelector('.teach-forbidden > .teach-answer')?.textContent ?? ''),
+    );
     assert.match(
       await page.locator('.teach-forbidden > .teach-answer').textContent(),
       /^The answer: \d+ of the 91 segments between the 14 nodes are forbidden/,
@@ -645,7 +649,7 @@ describe('the panel in the app', () => {
     await screenshot(page, 'teach-why-callout');
     // Closing the section takes the callout away.
     await page.locator('#teach-why > summary').click();
-    assert.equal(await callout.isVisible(), false);
+    await callout.waitFor({ state: 'hidden', timeout: 2000 });
     assert.deepEqual(problems, []);
     await context.close();
   });
