@@ -3,7 +3,7 @@
 // moves are only recorded here; the app applies the latest one in its animation frame.
 // The keyboard reaches every item: N / Shift+N step through start, goal and obstacles,
 // C / Shift+C through the selected obstacle's corners, arrows move the item.
-import { openKeys, syncItems } from './controls.js';
+import { keySheet, openKeys } from './controls.js';
 import { cursorText } from './maps.js';
 import { outerRing } from './engine.js';
 
@@ -14,6 +14,20 @@ import { outerRing } from './engine.js';
  */
 
 const HANDLE_PX = 9;
+
+/** The map's keys as the key sheet lists them (onKey below does what they say). */
+const MAP_KEYS = [
+  { keys: 'Tab', what: 'Focus the map (or the “Selected” list in the panel)' },
+  { keys: 'N / Shift+N', what: 'Select the next / previous item: start, goal, obstacles' },
+  { keys: 'C / Shift+C', what: 'Select the next / previous corner of the selected obstacle' },
+  { keys: 'Arrows', what: 'Move the selected item 1 px (Shift: 10 px); with nothing selected, pan' },
+  { keys: 'Delete', what: 'Remove the selected obstacle or corner' },
+  { keys: 'Ctrl+Z / Ctrl+Shift+Z', what: 'Undo / redo' },
+  { keys: 'M, P, R', what: 'Move tool, add a polygon, add a regular polygon' },
+  { keys: 'Enter / Esc', what: 'Finish / cancel a polygon; Esc also clears the selection' },
+  { keys: '+ / − / 0', what: 'Zoom in / out / fit the map' },
+  { keys: '?', what: 'This sheet' },
+];
 
 export class Input {
   /** @param {import('./main.js').App} app */
@@ -33,6 +47,7 @@ export class Input {
     /** @type {number[]|null} */ this.regularCentre = null;
     /** @type {number[]|null} */ this.downAt = null;
     this.moved = false;
+    keySheet('map', 'On the map', MAP_KEYS);
     this.bind();
   }
 
@@ -271,7 +286,11 @@ export class Input {
     if (hit && hit.index >= s.obstacles.length) hit = null;
     this.item = hit;
     this.app.select(hit && (hit.kind === 'obstacle' || hit.kind === 'vertex') ? hit.index : -1, hit);
-    this.app.hint(hit ? this.describe(hit).replace(/: drag.*$/, ': arrows move it, Shift for 10 px') : '');
+    // The tip for the device in hand: keys with a keyboard, a finger on a touch screen.
+    const how = matchMedia('(hover: none) and (pointer: coarse)').matches
+      ? ': drag it with one finger'
+      : ': arrows move it, Shift for 10 px';
+    this.app.hint(hit ? this.describe(hit).replace(/: drag.*$/, how) : '');
   }
 
   /** Step the selection through start, goal and the obstacles. @param {number} dir +1 or -1 */

@@ -1,7 +1,8 @@
 // @ts-check
 // The header's summary line (obstacles, turning points, the path or why there is none) and
-// the timings behind their details toggle. The summary stays one line (the CSS ellipsis);
-// its full text, with the suggestion when there is no path, is its tooltip.
+// the timings behind their details toggle. The summary stays one line: where the header
+// is narrow (a phone) it takes the longest of its shorter forms that fits whole, never
+// cut mid-number; its full text, with the suggestion when there is no path, is its tooltip.
 import { unitOf } from './view.js';
 import { outerRing } from './engine.js';
 import { showFrame, whyText } from './maps.js';
@@ -18,6 +19,8 @@ export function showStatus(app) {
   if (!s) return;
   const n = s.obstacles.length;
   const parts = [`${n} obstacle${n === 1 ? '' : 's'}`];
+  /** The answer's words a narrow header may leave out, in that order (see `fitAnswer`). @type {string[]} */
+  let optional = [];
   if (app.ui.fromImage) {
     // The detected polygons' corners are the turning points (also for a shared map, which has no image).
     let m = 0;
@@ -29,11 +32,9 @@ export function showStatus(app) {
     whyText(app); // hides the last "no path" note
     const res = app.engine.metresPerPixel(s);
     const u = unitOf(s);
-    parts.push(
-      res === null
-        ? `path ${p.length.toFixed(2)}${u ? ` ${u}` : ''}`
-        : `path ${(p.length * res).toFixed(2)} m (${p.length.toFixed(1)} px)`,
-    );
+    const len = res === null ? `${p.length.toFixed(2)}${u ? ` ${u}` : ''}` : `${(p.length * res).toFixed(2)} m`;
+    parts.push(res === null ? `path ${len}` : `path ${len} (${p.length.toFixed(1)} px)`);
+    optional = res === null ? ['path '] : [` (${p.length.toFixed(1)} px)`, 'path '];
   } else if (p) {
     const why = whyText(app);
     parts.push(`no path: ${why.short}`);
@@ -45,16 +46,19 @@ export function showStatus(app) {
   }
   const summary = parts.join(' · ');
   const se = el('summary');
-  if (se.textContent !== summary) {
+  const key = `${summary}|${se.clientWidth}`;
+  if (se.dataset.shown !== key) {
+    se.dataset.shown = key;
     // The path or why there is none last, the counts before it in a span that a phone's
     // narrow header leaves out (the CSS), so what it shows is the answer.
     const last = parts.pop() ?? '';
     const detail = document.createElement('span');
     detail.className = 'summary-detail';
     detail.textContent = parts.length ? `${parts.join(' · ')} · ` : '';
-    se.replaceChildren(detail, last);
+    se.replaceChildren(detail, ...answerSpans(last, optional));
+    fitAnswer(se);
   }
-  if (se.title !== title) se.title = title;
+  if (se.title !== (title || summary)) se.title = title || summary;
   showFrame(app);
   const t = app.lastTimings;
   const ms = (/** @type {number} */ v) => (v < 10 ? v.toFixed(2) : v.toFixed(1));
@@ -73,5 +77,43 @@ export function showStatus(app) {
   if (te.textContent !== tt) {
     te.textContent = tt;
     te.title = tt;
+  }
+}
+
+/**
+ * The answer in spans: the words a narrow header may leave out each in its own span
+ * (`optional`, in the order they go), the rest plain text. Text stays whole: a hidden
+ * span is out of view, not out of the summary's text.
+ * @param {string} text @param {string[]} optional
+ */
+function answerSpans(text, optional) {
+  /** @type {(string|HTMLElement)[]} */
+  let out = [text];
+  optional.forEach((word, rank) => {
+    out = out.flatMap((piece) => {
+      if (typeof piece !== 'string' || !piece.includes(word)) return [piece];
+      const [before, ...after] = piece.split(word);
+      const span = document.createElement('span');
+      span.className = 'summary-optional';
+      span.dataset.rank = String(rank);
+      span.textContent = word;
+      return [before, span, after.join(word)].filter((x) => x !== '');
+    });
+  });
+  return out;
+}
+
+/**
+ * Leave out the answer's optional words, in their order, until the summary fits its line:
+ * never a number cut by the ellipsis (which stays only for a header too narrow for the rest).
+ * @param {HTMLElement} se the summary
+ */
+function fitAnswer(se) {
+  const spans = [...se.querySelectorAll('.summary-optional')].sort(
+    (a, b) => Number(/** @type {HTMLElement} */ (a).dataset.rank) - Number(/** @type {HTMLElement} */ (b).dataset.rank),
+  );
+  for (const span of spans) {
+    if (se.scrollWidth <= se.clientWidth) return;
+    span.classList.add('summary-left-out');
   }
 }

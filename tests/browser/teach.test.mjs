@@ -11,6 +11,7 @@ import { readFile } from 'node:fs/promises';
 import { extname, join, normalize } from 'node:path';
 import { ROOT, DIST, useServerAndBrowser, openPage, screenshot, screenOf, canvasHash, frames } from './harness.mjs';
 import { VERTICAL } from './teach/scenes.js';
+import { openTeachApp, mapTexts } from './teach/app.mjs';
 
 // ---- the panel on a fixture host ----------------------------------------------------------
 
@@ -202,7 +203,10 @@ describe('the panel on a fixture host, on the engine', () => {
       await page.locator('.teach-disagree-list').textContent(),
       /D1 – D6: the paper allows it, but it crosses an obstacle/,
     );
-    assert.match(await page.locator('.teach-paper-len').textContent(), /path 180\.00 px.*cuts through an obstacle/);
+    assert.match(
+      await page.locator('.teach-paper-len').textContent(),
+      /path 180\.00 px.*its step D1 → D6 cuts through obstacle O1/,
+    );
     assert.match(await page.locator('.teach-exact-len').textContent(), /path \d+\.\d\d px/);
     await page.waitForTimeout(50);
     assert.ok((await inked(page, '#view')) > before);
@@ -284,7 +288,8 @@ describe('the panel on a fixture host: the engine’s own trace and reasons', ()
     await page.locator('#teach-why > summary').click();
     await page.selectOption('.teach-forbidden-pick', '0,4');
     const text = await page.locator('.teach-explain').textContent();
-    assert.match(text, /Forbidden: it runs through obstacle O1, so M\(1, 5\) = ∞/);
+    assert.match(text, /Forbidden: the straight line from D1 to D5 passes through obstacle O1/);
+    assert.match(text, /runs through obstacle O1, so M\(1, 5\) = ∞/);
     // The engine's entering edge is O1's first, D2–D3, crossed at (4.55, 5.91).
     assert.match(text, /crosses the line of edge D2–D3 at \(4\.55, 5\.91\) into that edge’s half-plane/);
     assert.match(text, /Dt = \(5, 6\.50\) falls inside O1/);
@@ -343,16 +348,7 @@ describe('the panel on a fixture host: the engine’s own trace and reasons', ()
 describe('the panel in the app', () => {
   const site = useServerAndBrowser();
 
-  async function openApp() {
-    const o = await openPage(site.browser, site.server.url);
-    await o.page.waitForFunction(
-      () => document.documentElement.dataset.ready === 'true' && !!document.querySelector('.teach'),
-      null,
-      { timeout: 20000 },
-    );
-    await o.page.locator('#teach > summary').click();
-    return o;
-  }
+  const openApp = () => openTeachApp(site);
 
   /** Load a scene through the app's "Open scene…" input, as a user would. */
   async function openScene(page, scene) {
@@ -412,7 +408,7 @@ describe('the panel in the app', () => {
     await page.locator('#teach-why > summary').click();
     await page.selectOption('.teach-forbidden-pick', '0,4');
     const text = await page.locator('.teach-explain').textContent();
-    assert.match(text, /Forbidden: it runs through obstacle O1/);
+    assert.match(text, /Forbidden: the straight line from D1 to D5 passes through obstacle O1/);
     assert.match(text, /line of edge D\d+–D\d+ at .* into that edge’s half-plane/);
     assert.match(text, /Dt = \(/);
     assert.deepEqual(problems, []);
@@ -564,7 +560,7 @@ describe('the panel in the app', () => {
     );
     assert.match(
       await page.locator('.teach-paper-len').textContent(),
-      /Paper’s test: path 37\.24 through 4 nodes \(D1 → D7 → D13 → D14\) — it cuts through an obstacle/,
+      /Paper’s test: path 37\.24 through 4 nodes \(D1 → D7 → D13 → D14\) — its step D13 → D14 cuts through obstacle O2/,
     );
     assert.match(
       await page.locator('.teach-disagree-list').textContent(),
@@ -587,73 +583,73 @@ describe('the panel in the app', () => {
     await context.close();
   });
 
-  test('presentation mode: full window, big type, keys step, the path waits for the goal, the row follows', async () => {
+  test('each section opens with its answer; why forbidden beside the pointer, plain words first; O1… on the map', async () => {
     const { page, problems, context } = await openApp();
     await page.selectOption('#example', 'figure9');
     await page.waitForFunction(() => /37\.43/.test(document.querySelector('#summary')?.textContent ?? ''));
-    await page.locator('#present').click();
-    await page.waitForSelector('body.tp-present .teach-dock .teach-stepper');
-    assert.equal(await page.locator('#panel').isVisible(), false, 'the side panel is hidden');
-    assert.equal(await page.locator('.bar').isVisible(), false);
-    const size = await page
-      .locator('.teach-dock .teach-narration')
-      .evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
-    assert.ok(size >= 20, `narration ${size}px`);
-    const cell = await page
-      .locator('.teach-dock .teach-labels td')
-      .first()
-      .evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
-    assert.ok(cell >= 16, `table ${cell}px`);
-    // The map takes the room the panel had.
-    const canvas = await page.locator('#view').boundingBox();
-    assert.ok(canvas.width > 700 && canvas.height > 700, JSON.stringify(canvas));
-    const counter = page.locator('.teach-counter');
-    const hides = () => page.evaluate(() => window.turnpath.overlays.some((o) => o.hidesPath?.()));
-    assert.equal(await hides(), true, 'no path before the search reaches the goal');
-    await page.keyboard.press('ArrowRight');
-    await page.keyboard.press(' ');
-    assert.match(await counter.textContent(), /^Step 2 of \d+$/);
-    await page.keyboard.press('ArrowLeft');
-    assert.match(await counter.textContent(), /^Step 1 of \d+$/);
-    // The rows follow the search: the evaluated node's row is in the table's view.
-    for (let i = 0; i < 20; i++) await page.keyboard.press('ArrowRight');
-    const inView = () =>
-      page.evaluate(() => {
-        const wrap = document.querySelector('.teach-dock .teach-table-wrap');
-        const cur = wrap.querySelector('tr.teach-current');
-        if (!cur) return null;
-        const a = wrap.getBoundingClientRect();
-        const b = cur.getBoundingClientRect();
-        return b.top >= a.top - 1 && b.bottom <= a.bottom + 1;
-      });
-    assert.equal(await inView(), true);
-    assert.equal(await hides(), true);
-    const before = await canvasHash(page);
-    await page.keyboard.press('End'); // runs to the end
-    await page.waitForFunction(
-      () => {
-        const m = /^Step (\d+) of (\d+)$/.exec(document.querySelector('.teach-dock .teach-counter')?.textContent ?? '');
-        return m && m[1] === m[2];
-      },
-      null,
-      { timeout: 30000 },
+    await page.locator('#teach-step > summary').click();
+    const stepAnswer = page.locator('#teach-step .teach-stepper > .teach-answer');
+    await page.waitForFunction(() =>
+      /37\.43/.test(document.querySelector('#teach-step .teach-answer')?.textContent ?? ''),
     );
-    assert.equal(await page.locator('.teach-dock tr.teach-on-path').count(), 5);
-    assert.equal(await hides(), false, 'the path shows once the search has reached the goal');
-    assert.match(
-      await page.locator('.teach-dock .teach-narration').textContent(),
-      /D1 → D7 → D13 → D12 → D14, length 37\.43\./,
+    assert.match(await stepAnswer.textContent(), /shortest path is 37\.43, through 5 nodes D1 → D7 → D13 → D12 → D14/);
+    assert.equal(
+      await page.locator('#teach-step .teach-stepper').evaluate((e) => e.firstElementChild.className),
+      'teach-answer',
     );
+    // Paper vs exact: both lengths and node sequences before any box is ticked.
+    await page.locator('#teach-compare > summary').click();
+    const cmp = page.locator('.teach-compare-answer');
+    await page.waitForFunction(() => /37\.24/.test(document.querySelector('.teach-compare-answer')?.textContent ?? ''));
+    assert.equal(await cmp.isVisible(), true);
+    assert.match(await cmp.textContent(), /Exact test: path 37\.43 through 5 nodes \(D1 → D7 → D13 → D12 → D14\)/);
+    assert.match(await cmp.textContent(), /Paper’s test: path 37\.24 .* cuts through obstacle O2/);
+    assert.equal(
+      await page.locator('.teach-compare').evaluate((e) => e.firstElementChild.classList[0]),
+      'teach-answer',
+    );
+    await page.locator('.teach-compare-toggle').check();
     await frames(page, 2);
-    assert.notEqual(await canvasHash(page), before);
-    await screenshot(page, 'teach-present');
-    await page.keyboard.press('Home');
-    assert.equal(await counter.textContent(), `Step 0 of ${(await counter.textContent()).split(' of ')[1]}`);
-    await page.keyboard.press('Escape');
-    await page.waitForFunction(() => !document.body.classList.contains('tp-present'));
-    assert.equal(await page.locator('#panel').isVisible(), true);
-    assert.equal(await page.locator('#teach-step .teach-stepper').count(), 1, 'the step-through is back in the panel');
-    assert.equal(await hides(), false, 'the switch is as it was before presenting');
+    assert.ok((await mapTexts(page)).includes('O2'), 'the obstacle the answer names is named on the map');
+    await page.locator('#teach-compare > summary').click();
+    // Why forbidden: the count first; pointing at D1–D5 puts the plain answer beside the pointer.
+    await page.locator('#teach-why > summary').click();
+    // (The section's toggle event comes after the click: wait for its answer.)
+    await page.waitForFunction(() =>
+      /of the 91 segments/.test(document.querySelector('.teach-forbidden > .teach-answer')?.textContent ?? ''),
+    );
+    assert.match(
+      await page.locator('.teach-forbidden > .teach-answer').textContent(),
+      /^The answer: \d+ of the 91 segments between the 14 nodes are forbidden/,
+    );
+    await new Promise((ok) => setTimeout(ok, 300));
+    const [x, y] = await screenOf(page, [6, 7.8]);
+    await page.mouse.move(x, y);
+    const callout = page.locator('.teach-callout');
+    await callout.waitFor({ state: 'visible' });
+    const said = await callout.textContent();
+    assert.match(said, /^Forbidden: the straight line from D1 to D5 passes through obstacle O1/);
+    assert.doesNotMatch(said, /M\(|aᵀ|formula/, 'plain words, no notation');
+    const box = await callout.boundingBox();
+    const canvas = await page.locator('#view').boundingBox();
+    const near = Math.min(Math.abs(box.x - x), Math.abs(box.x + box.width - x)) < 60 && Math.abs(box.y - y) < 120;
+    assert.ok(near, `beside the pointer: ${JSON.stringify(box)} ${x},${y}`);
+    assert.ok(
+      box.x >= canvas.x &&
+        box.x + box.width <= canvas.x + canvas.width &&
+        box.y + box.height <= canvas.y + canvas.height,
+    );
+    // The panel's text: the same plain line first, the paper's notation after it.
+    const paras = await page.locator('.teach-explain p').allTextContents();
+    const plain = paras.findIndex((t) => t.startsWith('Forbidden: the straight line'));
+    const notation = paras.findIndex((t) => /M\(1, 5\) = ∞/.test(t));
+    assert.ok(plain >= 0 && notation > plain, JSON.stringify(paras));
+    await frames(page, 2);
+    assert.ok((await mapTexts(page)).includes('O1'), 'O1 named on the map');
+    await screenshot(page, 'teach-why-callout');
+    // Closing the section takes the callout away.
+    await page.locator('#teach-why > summary').click();
+    await callout.waitFor({ state: 'hidden', timeout: 2000 });
     assert.deepEqual(problems, []);
     await context.close();
   });

@@ -13,9 +13,9 @@ import { el, button } from './dom.js';
 import { newEngine, rawEngine, call, has, nums } from './wasm.js';
 import { readPlan, sceneObject, unitOf } from './model.js';
 import { beginLabels } from './draw.js';
-import { createPresenter } from './present.js';
-import { createStepper } from './stepper.js';
-import { createForbidden } from './forbidden.js';
+import { createPresenter, presentKeyRows } from './present.js';
+import { createStepper, STEP_ACTIONS } from './stepper.js';
+import { createForbidden, createCallout } from './forbidden.js';
 import { createCompare } from './compare.js';
 import { createStages } from './stages.js';
 import { detectionLimits } from '../engine.js';
@@ -33,6 +33,9 @@ import { detectionLimits } from '../engine.js';
  *   canvasEl: HTMLCanvasElement,
  *   toWorld: (clientX: number, clientY: number) => [number, number],
  *   getImageData?: () => ImageData | null,
+ *   onNewMap?: (cb: () => void) => void,
+ *   keySheet?: (mode: string, title: string, rows: {keys: string, what: string}[]) => void,
+ *   showKeys?: () => void,
  *   detectParams?: () => {k?: number, c?: number, r?: number} | null,
  * }} TeachContext
  */
@@ -118,6 +121,8 @@ export function mountTeaching(container, ctx) {
     if (live(explainSec)) stages.refresh();
   }
 
+  hostHooks(ctx, { stepper, forbidden, compare });
+
   ctx.onPlanned(() => {
     appPlan = null;
     vision.replanned();
@@ -146,6 +151,7 @@ export function mountTeaching(container, ctx) {
   // When the host panel opens, catch up; either way redraw so the overlay follows it.
   const onHostToggle = () => {
     if (host?.open) refreshOpen();
+    else forbidden.hideCallout();
     ctx.requestRedraw();
   };
   host?.addEventListener('toggle', onHostToggle);
@@ -162,18 +168,13 @@ export function mountTeaching(container, ctx) {
   };
   const stepLive = () => presenter.on() || live(stepSec);
 
-  /** @param {CanvasRenderingContext2D} g @param {View} view */
-  const overlay = (g, view) => {
-    lastView = view;
-    const a = active(); // only these three draw: else the plan is not read (that re-plans on the main thread)
-    if (a !== compareSec && a !== stepSec && a !== whySec) return;
-    beginLabels(reservedLabels(planOfApp(), view));
-    if (a === compareSec) compare.draw(g, view);
-    else if (a === stepSec) stepper.draw(g, view);
-    else if (a === whySec) forbidden.draw(g, view);
-  };
-  // The app leaves its path out while the step-through hides it (render.js asks).
-  overlay.hidesPath = () => stepLive() && stepper.hidesPath();
+  const overlay = mapOverlay(
+    () => {
+      const a = active();
+      return a === compareSec ? compare : a === stepSec ? stepper : a === whySec ? forbidden : null;
+    },
+    { hidesPath: () => stepLive() && stepper.hidesPath(), planOfApp, seen: (v) => (lastView = v) },
+  );
   ctx.setOverlay(overlay);
 
   const presenter = createPresenter({
@@ -182,6 +183,7 @@ export function mountTeaching(container, ctx) {
     stages,
     redraw: ctx.requestRedraw,
     refresh: () => refreshOpen(),
+    showKeys: ctx.showKeys,
   });
   presentButtons(presenter, stepper.element);
 
@@ -202,6 +204,26 @@ export function mountTeaching(container, ctx) {
       for (const e of Object.values(engines)) if (e && has(e, 'free')) e.free();
     },
   };
+}
+
+/**
+ * What the host tells the panel and the panel tells the host: a new map (an example, a
+ * file, a picture) starts the teaching afresh, no step tag, explanation or search of the
+ * last map left on it; the key sheet lists the step-through's keys in the panel and every
+ * key while presenting.
+ * @param {TeachContext} ctx
+ * @param {{stepper: {forget: () => void}, forbidden: {clear: () => void}, compare: {invalidate: () => void}}} parts
+ */
+function hostHooks(ctx, parts) {
+  ctx.onNewMap?.(() => {
+    parts.stepper.forget();
+    parts.forbidden.clear();
+    parts.compare.invalidate();
+    ctx.requestRedraw();
+  });
+  const rows = STEP_ACTIONS.map((a) => ({ keys: a.label, what: a.what }));
+  ctx.keySheet?.('learn', 'Learn: in the step-through', rows);
+  ctx.keySheet?.('present', 'Presenting', presentKeyRows());
 }
 
 /**
@@ -228,6 +250,7 @@ function createParts(ctx, on) {
     view: on.view,
     unit,
     focus: focus.why,
+    callout: createCallout(ctx.canvasEl),
   });
   const compare = createCompare({
     exactEngine: () => engines.exact,
@@ -335,6 +358,42 @@ function reservedLabels(p, view) {
   return out;
 }
 
+/**
+ * The map's teaching overlay: the section drawing now (`drawing`: the one used last, the
+ * step-through while presenting) draws; only those three draw, else the plan is not read
+ * (that re-plans on the main thread).
+ * @param {() => ({draw: (g: CanvasRenderingContext2D, v: View) => void, legend?: () => import('../render.js').LegendEntry[],
+ *   keepClear?: (l: import('../labels.js').Labels, v: View) => void} | null)} drawing
+ * @param {{hidesPath: () => boolean, planOfApp: () => import('./model.js').PlanView|null, seen: (v: View) => void}} on
+ */
+function mapOverlay(drawing, on) {
+  /** @param {CanvasRenderingContext2D} g @param {View} view */
+  const overlay = (g, view) => {
+    on.seen(view);
+    const part = drawing();
+    if (!part) return;
+    beginLabels(reservedLabels(on.planOfApp(), view), frameBounds(g, view));
+    part.draw(g, view);
+  };
+  // The app leaves its path out while the step-through hides it (render.js asks).
+  overlay.hidesPath = on.hidesPath;
+  // A slide's legend: what the drawn section's lines are, with their lengths.
+  overlay.legend = () => drawing()?.legend?.() ?? [];
+  /** @param {import('../labels.js').Labels} labels @param {View} view */
+  overlay.keepClear = (labels, view) => drawing()?.keepClear?.(labels, view);
+  return overlay;
+}
+
+/**
+ * The screen box tags stay inside: the host's view size (the app's View), else its canvas.
+ * @param {CanvasRenderingContext2D} g @param {View & {width?: number, height?: number}} view
+ */
+function frameBounds(g, view) {
+  const w = view.width ?? g.canvas?.width ?? 1e9;
+  const h = view.height ?? g.canvas?.height ?? 1e9;
+  return [0, 0, w, h];
+}
+
 /** The sections in the order they were last opened or used. */
 function usageOrder() {
   /** @typedef {{details: HTMLDetailsElement}} Section */
@@ -388,7 +447,11 @@ function presentButtons(presenter, stepperElement) {
     presentBtn.hidden = false;
     presentBtn.addEventListener('click', () => presenter.toggle());
   }
-  stepperElement.prepend(button('Present full screen', () => presenter.start(), 'teach-present-start'));
+  const start = button('Present full screen', () => presenter.start(), 'teach-present-start');
+  // After the section's answer, which comes first.
+  const answer = stepperElement.querySelector('.teach-answer');
+  if (answer) answer.after(start);
+  else stepperElement.prepend(start);
 }
 
 /**

@@ -29,6 +29,54 @@ const INTRO =
 const MODE_WORDS = { start: 'start', forward: 'forward', reverse: 'reverse', dijkstra: 'Dijkstra' };
 
 /**
+ * The step-through's actions, one table behind its buttons, its keys (while presenting
+ * anywhere on the page, in the panel while the focus is in the step-through) and the key
+ * sheet's rows. @typedef {'step'|'back'|'run'|'reset'|'end'|'nextLabel'} StepAction
+ * @type {{id: StepAction, button: string, keys: string[], label: string, short: string, what: string}[]}
+ */
+export const STEP_ACTIONS = [
+  {
+    id: 'step',
+    short: 'step',
+    button: 'Step',
+    keys: ['ArrowRight', ' '],
+    label: '→ or Space',
+    what: 'the next step of the search',
+  },
+  { id: 'back', short: 'back', button: 'Back', keys: ['ArrowLeft'], label: '←', what: 'one step back' },
+  {
+    id: 'run',
+    short: 'run',
+    button: 'Run',
+    keys: ['r', 'R'],
+    label: 'R',
+    what: 'play the search to its end (again: pause)',
+  },
+  { id: 'reset', short: 'start', button: 'Reset', keys: ['Home'], label: 'Home', what: 'back to the start, step 0' },
+  {
+    id: 'end',
+    short: 'end',
+    button: 'End',
+    keys: ['End'],
+    label: 'End',
+    what: 'jump to the last step: the path read back',
+  },
+  {
+    id: 'nextLabel',
+    short: 'next label',
+    button: 'Next label',
+    keys: ['l', 'L'],
+    label: 'L',
+    what: 'on to the next label that changes',
+  },
+];
+
+/** The action a key stands for, or null. @param {string} key */
+export function stepActionOf(key) {
+  return STEP_ACTIONS.find((a) => a.keys.includes(key))?.id ?? null;
+}
+
+/**
  * @param {{engine: () => Engine|null, scene: () => Scene|null, redraw: () => void, unit: () => string, focus?: () => void}} shared
  */
 export function createStepper(shared) {
@@ -37,26 +85,34 @@ export function createStepper(shared) {
   let methodChosen = false;
   // A lecture should not show the answer first: the app's path waits for the read-back.
   let hidePath = false;
-  const ui = stepperPanel({
-    method: (v) => {
-      method = v === 'dijkstra' ? 'dijkstra' : 'modified';
-      methodChosen = true;
-      rebuild(true);
-    },
+  /** @type {Record<StepAction, () => void>} */
+  const actions = {
     step: () => go(step + 1),
     back: () => go(step - 1),
     nextLabel: () => go(nextLabelStep(trace, step)),
     run: () => toggleRun(),
     reset: () => {
-      stopRun();
+      run.stop();
       go(0);
+    },
+    end: () => {
+      run.stop();
+      go(trace.length);
+    },
+  };
+  const ui = stepperPanel(actions, {
+    method: (v) => {
+      method = v === 'dijkstra' ? 'dijkstra' : 'modified';
+      methodChosen = true;
+      rebuild(true);
     },
     hidePath: (v) => {
       hidePath = v;
       shared.redraw();
     },
   });
-  const { methodSel, stepBtn, backBtn, labelBtn, runBtn, resetBtn, hideSwitch, status, source } = ui;
+  const { methodSel, hideSwitch, status, source } = ui;
+  const { step: stepBtn, back: backBtn, nextLabel: labelBtn, run: runBtn, reset: resetBtn, end: endBtn } = ui.buttons;
   const { costHead, thead, tbody, tableWrap } = ui.table;
 
   /** @type {PlanView|null} */
@@ -65,8 +121,7 @@ export function createStepper(shared) {
   let trace = [];
   let step = 0;
   let dirty = true;
-  /** @type {number|null} */
-  let timer = null;
+  const run = runner(runBtn);
   /** @type {HTMLTableRowElement[]} */
   let rows = [];
   /** The state at `step`, advanced event by event (Back replays from the start). */
@@ -82,6 +137,7 @@ export function createStepper(shared) {
     }
     plan = scene ? planWith(shared.engine(), scene, { search: method }) : null;
     ({ trace, note: source.textContent } = searchTrace(plan));
+    ui.answer.textContent = answerOf(plan, shared.unit());
     st = stateAt([], 0, plan ? plan.nodes.length : 0);
     rows = labelRows(tbody, plan);
     go(keepStep ? step : 0);
@@ -101,43 +157,31 @@ export function createStepper(shared) {
   }
 
   function render() {
-    const unit = shared.unit();
-    costHead.textContent = unit ? `Cost (${unit})` : 'Cost';
+    costHead.textContent = shared.unit() ? `Cost (${shared.unit()})` : 'Cost';
     renderStatus(status, st, step, trace.length);
     const focus = focusNode(st.current);
     paintRows(rows, st, focus);
     const row = focus ?? (step >= trace.length && trace.length ? rows.length - 1 : null);
     scrollToRow(tableWrap, thead, row === null ? null : rows[row]);
-    stepBtn.disabled = step >= trace.length;
-    labelBtn.disabled = step >= trace.length;
+    for (const b of [stepBtn, endBtn, labelBtn]) b.disabled = step >= trace.length;
     backBtn.disabled = step <= 0;
     runBtn.disabled = trace.length === 0;
-    resetBtn.disabled = step === 0 && timer === null;
+    resetBtn.disabled = step === 0 && !run.running();
   }
 
   function toggleRun() {
-    if (timer !== null) {
-      stopRun();
+    if (run.running()) {
+      run.stop();
       render();
       return;
     }
     if (step >= trace.length) go(0);
-    runBtn.textContent = 'Pause';
     const per = Math.max(1, Math.ceil((trace.length - step) / (RUN_TOTAL_MS / RUN_MS)));
-    timer = window.setInterval(() => {
-      if (step >= trace.length) {
-        stopRun();
-        render();
-        return;
-      }
-      go(step + per);
-    }, RUN_MS);
-  }
-
-  function stopRun() {
-    if (timer !== null) window.clearInterval(timer);
-    timer = null;
-    runBtn.textContent = 'Run';
+    run.start(() => {
+      if (step < trace.length) return go(step + per);
+      run.stop();
+      render();
+    });
   }
 
   /** @param {CanvasRenderingContext2D} g @param {View} v */
@@ -154,12 +198,23 @@ export function createStepper(shared) {
     /** Rebuild now if the map changed (called when the section is open). */
     refresh() {
       if (dirty) {
-        stopRun();
+        run.stop();
         rebuild(true);
       }
     },
     draw,
-    stop: stopRun,
+    stop: () => run.stop(),
+    /** A new map opened: back to step 0 with nothing on the map until it is stepped again. */
+    forget() {
+      run.stop();
+      plan = null;
+      trace = [];
+      step = 0;
+      st = stateAt([], 0, 0);
+      rows = labelRows(tbody, null);
+      dirty = true;
+      render();
+    },
     /** Whether the app's path layer waits: the switch is on and the search has not reached the goal. */
     hidesPath: () => hidePath && (!plan || trace.length === 0 || step < goalStep(trace)),
     hidesPathSwitch: () => hidePath,
@@ -168,26 +223,21 @@ export function createStepper(shared) {
       hideSwitch.input.checked = on;
       shared.redraw();
     },
-    // The keyboard's steps in presentation mode (→/Space, ←, Home, End).
-    step: () => go(step + 1),
-    back: () => go(step - 1),
-    reset() {
-      stopRun();
-      go(0);
-    },
-    run: () => toggleRun(),
+    /** The keyboard's actions (STEP_ACTIONS), in presentation mode and in the panel. @param {StepAction} id */
+    act: (id) => actions[id](),
     /** The table's scroll box (its current row stays in view). */
     tableWrap,
   };
 }
 
 /**
- * The stepper's panel: search choice, step buttons, the hide-path switch, status line,
- * narration and the label table; `on` holds what each control does.
- * @param {{method: (v: string) => void, step: () => void, back: () => void, nextLabel: () => void,
- *   run: () => void, reset: () => void, hidePath: (on: boolean) => void}} on
+ * The stepper's panel: search choice, the action buttons (STEP_ACTIONS), the hide-path
+ * switch, status line, narration and the label table. Keys pressed while the focus is in
+ * it (not in its select) do what they do while presenting.
+ * @param {Record<StepAction, () => void>} act
+ * @param {{method: (v: string) => void, hidePath: (on: boolean) => void}} on
  */
-function stepperPanel(on) {
+function stepperPanel(act, on) {
   const methodSel = select(
     'Search',
     [
@@ -197,18 +247,20 @@ function stepperPanel(on) {
     on.method,
   );
   methodSel.select.classList.add('teach-method');
-  const stepBtn = button('Step', on.step);
-  const backBtn = button('Back', on.back);
-  const labelBtn = button('Next label', on.nextLabel);
-  const runBtn = button('Run', on.run);
-  const resetBtn = button('Reset', on.reset);
-  const bar = el('div', { class: 'teach-buttons', attrs: { role: 'group', 'aria-label': 'Search steps' } }, [
-    stepBtn,
-    backBtn,
-    runBtn,
-    resetBtn,
-    labelBtn,
-  ]);
+  const buttons = /** @type {Record<StepAction, HTMLButtonElement>} */ (
+    Object.fromEntries(
+      STEP_ACTIONS.map((a) => {
+        const b = button(a.button, act[a.id]);
+        b.title = `${a.what} (${a.label})`;
+        return [a.id, b];
+      }),
+    )
+  );
+  const bar = el(
+    'div',
+    { class: 'teach-buttons', attrs: { role: 'group', 'aria-label': 'Search steps' } },
+    STEP_ACTIONS.map((a) => buttons[a.id]),
+  );
   const hideSwitch = checkbox('Hide the path until the search reaches the goal', on.hidePath);
   hideSwitch.input.classList.add('teach-hide-path');
   const status = {
@@ -218,7 +270,9 @@ function stepperPanel(on) {
   };
   const source = el('p', { class: 'teach-small' });
   const table = labelTable();
+  const answer = el('p', { class: 'teach-answer' });
   const root = el('div', { class: 'teach-stepper' }, [
+    answer,
     el('p', { class: 'teach-note', text: INTRO }),
     methodSel.wrap,
     hideSwitch.wrap,
@@ -228,7 +282,53 @@ function stepperPanel(on) {
     table.tableWrap,
     source,
   ]);
-  return { root, methodSel, stepBtn, backBtn, labelBtn, runBtn, resetBtn, hideSwitch, status, source, table };
+  root.addEventListener('keydown', (e) => {
+    const t = /** @type {HTMLElement} */ (e.target);
+    if (e.ctrlKey || e.metaKey || e.altKey || t.tagName === 'SELECT' || t.tagName === 'INPUT') return;
+    const id = stepActionOf(e.key);
+    // Space on a button presses it: that is the button's own action.
+    if (!id || (e.key === ' ' && t.tagName === 'BUTTON')) return;
+    e.preventDefault();
+    e.stopPropagation();
+    act[id]();
+  });
+  return { root, answer, methodSel, buttons, hideSwitch, status, source, table };
+}
+
+/**
+ * The section's answer, first: the path's length and its nodes.
+ * @param {PlanView|null} plan @param {string} unit
+ */
+function answerOf(plan, unit) {
+  if (!plan || plan.nodes.length < 2) return '';
+  if (plan.length === null) return 'The answer: there is no path from D1 to the goal on this map.';
+  const u = unit ? ` ${unit}` : '';
+  return (
+    `The answer: the shortest path is ${fmt(plan.length)}${u}, through ${plan.path.length} nodes ` +
+    `${plan.path.map(dname).join(' → ')}. Step through to see how the search finds it.`
+  );
+}
+
+/**
+ * Run: a step every RUN_MS until stopped (Pause on the button meanwhile).
+ * @param {HTMLButtonElement} runBtn
+ */
+function runner(runBtn) {
+  /** @type {number|null} */
+  let timer = null;
+  return {
+    running: () => timer !== null,
+    /** @param {() => void} tick */
+    start(tick) {
+      runBtn.textContent = 'Pause';
+      timer = window.setInterval(tick, RUN_MS);
+    },
+    stop() {
+      if (timer !== null) window.clearInterval(timer);
+      timer = null;
+      runBtn.textContent = 'Run';
+    },
+  };
 }
 
 /**
@@ -288,7 +388,15 @@ function labelTable() {
   ]);
   const tbody = el('tbody');
   table.append(caption, thead, tbody);
-  const tableWrap = el('div', { class: 'teach-table-wrap' }, [table]);
+  // Focusable, so the keyboard can scroll it (its arrows step the search, the row follows).
+  const tableWrap = el(
+    'div',
+    {
+      class: 'teach-table-wrap',
+      attrs: { tabindex: '0', role: 'region', 'aria-label': 'Node labels' },
+    },
+    [table],
+  );
   return { costHead, thead, tbody, tableWrap };
 }
 
@@ -399,5 +507,30 @@ function drawSearch(g, v, nodes, st) {
   if (st.path && st.path.length) {
     polyline(g, v, nodes, st.path, COLORS.path, 6);
     st.path.forEach((i) => tag(g, v, nodes[i], dname(i), COLORS.path));
+  }
+  // Every other node the narration names carries its name, so "Try D6 → D5" reads on the map.
+  if (cur)
+    for (const i of namedNodes(cur))
+      if (nodes[i] && !(st.path ?? []).includes(i)) tag(g, v, nodes[i], dname(i), COLORS.ink);
+}
+
+/**
+ * The nodes an event's narration names, besides the one its tag already names.
+ * @param {TraceEvent} e @returns {number[]}
+ */
+export function namedNodes(e) {
+  switch (e.event) {
+    case 'relax':
+      return [e.from];
+    case 'back':
+      return [e.source];
+    case 'label':
+      return e.source === null ? [] : [e.source];
+    case 'forward':
+      return [e.at];
+    case 'reverse':
+      return e.closing ? [] : [e.at, e.at - 1].filter((i) => i >= 0);
+    default:
+      return [];
   }
 }
