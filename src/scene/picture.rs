@@ -188,3 +188,49 @@ pub fn detected_scene(found: &Detection, binary: &[u8], opts: &DetectOptions) ->
         map: None,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    use super::*;
+    use crate::detect::{DetectOptions, Detector, ImageKind, Polarity};
+
+    #[test]
+    fn a_map_read_by_the_detector_blocks_what_the_picture_importer_blocks() {
+        // Colours and greys around map_server's thresholds, the same rule in both places.
+        let (w, h) = (37u32, 23u32);
+        let mut s = 0x9e37_79b9u32;
+        let rgba: Vec<u8> = (0..w * h)
+            .flat_map(|_| {
+                s ^= s << 13;
+                s ^= s >> 17;
+                s ^= s << 5;
+                let base = [0u8, 89, 90, 166, 204, 205, 206, 207, 255][(s % 9) as usize];
+                let tint = |k: u32| base.saturating_add(((s >> k) % 3) as u8);
+                [tint(4), tint(8), base, 255]
+            })
+            .collect();
+        for (polarity, unknown_free) in [
+            (Polarity::Dark, false),
+            (Polarity::Dark, true),
+            (Polarity::Light, false),
+        ] {
+            let opts = DetectOptions {
+                kind: ImageKind::Map,
+                polarity,
+                unknown_free,
+                ..DetectOptions::default()
+            };
+            let mut d = Detector::new();
+            d.detect(&rgba, w, h, &opts).unwrap();
+            let map = picture_map(&rgba, w, h, None, polarity).unwrap();
+            assert_eq!(
+                d.binary(),
+                &map.blocked(unknown_free)[..],
+                "{polarity:?} {unknown_free}"
+            );
+        }
+    }
+}
