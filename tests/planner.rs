@@ -6,7 +6,7 @@
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use turnpath::geom::{dist_segment_segment, orient, pt, Orientation, Point, Polygon};
-use turnpath::plan::{plan, plan_with, Plan, PlanOptions};
+use turnpath::plan::{plan, plan_with, GraphMode, Plan, PlanOptions};
 use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
 use turnpath::stages::margin::Vehicle;
 use turnpath::stages::path::LabelMode;
@@ -710,4 +710,78 @@ fn reshaped_says_which_obstacles_the_planner_changed() {
         .position(|s| s == &vec![1])
         .unwrap();
     assert!(!p.reshaped(&obstacles)[i]);
+}
+
+// ---- touching is closed (issue 28) ---------------------------------------------------
+
+/// The repros of issue 28: obstacles that share an edge or a point, and obstacles touching
+/// a bounded scene's box, are one blocked region; an end on a shared edge is inside, one on
+/// the merged outline is on it; the map nudge is for maps only.
+#[test]
+fn touching_obstacles_and_the_box_close_the_way() {
+    // (file, Some(reason's start) for no path, None for a path)
+    let cases: [(&str, &str, Option<&str>); 7] = [
+        (
+            "path_through_shared_edge",
+            include_str!("data/repros/path_through_shared_edge.json"),
+            Some("goal is walled in"),
+        ),
+        (
+            "pinch_squeeze",
+            include_str!("data/repros/pinch_squeeze.json"),
+            Some("start is walled in"),
+        ),
+        (
+            "start_on_internal_edge",
+            include_str!("data/repros/start_on_internal_edge.json"),
+            Some("start is inside obstacle"),
+        ),
+        (
+            "pinch_pocket_goal_on_edge",
+            include_str!("data/repros/pinch_pocket_goal_on_edge.json"),
+            None,
+        ),
+        (
+            "v2_wall_spans_box",
+            include_str!("data/repros/v2_wall_spans_box.json"),
+            Some("goal is walled in"),
+        ),
+        (
+            "v2_diamond_touches_box",
+            include_str!("data/repros/v2_diamond_touches_box.json"),
+            Some("goal is walled in"),
+        ),
+        (
+            "v2_goal_inside_nudged",
+            include_str!("data/repros/v2_goal_inside_nudged.json"),
+            Some("goal is inside obstacle"),
+        ),
+    ];
+    for (name, json, want) in cases {
+        let s = Scene::from_json(json).unwrap();
+        for graph in [GraphMode::Query, GraphMode::Full] {
+            let p = plan_with(
+                &s,
+                &PlanOptions {
+                    graph,
+                    ..Default::default()
+                },
+            );
+            match want {
+                Some(reason) => {
+                    assert!(!p.reachable, "{name} {graph:?}: a path {:?}", p.path);
+                    let r = p.reason.clone().unwrap_or_default();
+                    assert!(r.starts_with(reason), "{name} {graph:?}: {r}");
+                    assert_eq!(p.nudged, [None, None], "{name}");
+                }
+                None => {
+                    assert!(p.reachable, "{name} {graph:?}: {:?}", p.reason);
+                    assert_eq!((p.path[0], *p.path.last().unwrap()), (s.start, s.goal));
+                }
+            }
+        }
+    }
+    // The goal on the merged outline next to the pinch: the length is the oracle's.
+    let s = Scene::from_json(include_str!("data/repros/pinch_pocket_goal_on_edge.json")).unwrap();
+    check_plan(&s);
 }

@@ -144,10 +144,7 @@ mod tests {
     fn an_end_on_a_cut_corner_of_a_free_pixel_moves_to_the_edge_in_its_pixel() {
         // (4.1, 3.1) is in free pixel (4, 3), under the chord x + y = 8.
         let s = stair_room(pt(4.1, 3.1));
-        assert!(
-            s.solid_at(s.start).is_some(),
-            "the chord covers the start"
-        );
+        assert!(s.solid_at(s.start).is_some(), "the chord covers the start");
         let ([a, b], moved) = ends(&s);
         let q = moved[0].expect("moved");
         assert_eq!(a, q);
@@ -162,7 +159,14 @@ mod tests {
         assert!((q - pt(4.5, 3.5)).norm() < 1e-6, "{q:?}");
         let p = crate::plan::plan(&s);
         assert!(p.reachable, "{:?}", p.reason);
-        assert_eq!(p.path[0], q);
+        // The path starts at the real start and steps to the nudged point first.
+        assert_eq!(p.path[..2], [s.start, q]);
+        let measured: f64 = p.path.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        assert!(
+            (measured - p.length).abs() < 1e-9,
+            "{measured} vs {}",
+            p.length
+        );
         assert_eq!(p.nudged, [Some(q), None]);
         let json = p.to_json();
         assert!(json.contains(r#""nudged":{"start":[4.5"#), "{json}");

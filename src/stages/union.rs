@@ -159,7 +159,20 @@ pub fn union_and_rooms(
     }
     let (splits, collinear) = split_points(&edges, cell);
     let segs = boundary_segments(&edges, splits, &collinear, &rings_of);
+    if std::env::var("TP_DBG").is_ok() {
+        for sg in &segs {
+            eprintln!(
+                "seg {:?} -> {:?} p{}",
+                (sg.a.x, sg.a.y),
+                (sg.b.x, sg.b.y),
+                sg.parent
+            );
+        }
+    }
     let loops = chain(&segs);
+    if std::env::var("TP_DBG").is_ok() {
+        eprintln!("loops {}", loops.len());
+    }
     let loops = cut_pinches(loops);
     assemble(loops)
 }
@@ -232,14 +245,11 @@ fn split_points(edges: &[Edge], cell: f64) -> (Vec<Vec<Point>>, Vec<Vec<usize>>)
     let mut splits: Vec<Vec<Point>> = vec![Vec::new(); m];
     let mut collinear: Vec<Vec<usize>> = vec![Vec::new(); m];
     let eb: Vec<Bbox> = edges.iter().map(|e| Bbox::of(&[e.a, e.b])).collect();
+    let mut crossing: Vec<(usize, usize)> = Vec::new();
     crate::geom::overlapping_pairs(&eb, &mut |i, j| {
         let (a, b, c, d) = (edges[i].a, edges[i].b, edges[j].a, edges[j].b);
         if segments_cross_properly(a, b, c, d) {
-            if let Some(x) = line_intersection(a, b, c, d) {
-                let x = inward(snap(x, cell), cell, (a, b), (c, d));
-                splits[i].push(x);
-                splits[j].push(x);
-            }
+            crossing.push((i, j));
             return true;
         }
         let col =
@@ -257,7 +267,48 @@ fn split_points(edges: &[Edge], cell: f64) -> (Vec<Vec<Point>>, Vec<Vec<usize>>)
         }
         true
     });
+    // Edges along one line (two obstacles' shared edge) cross a third edge at one point,
+    // rounded once: split at different roundings, the shared edge's copies would not
+    // cancel.
+    let line = lines(&collinear);
+    let mut at: HashMap<(usize, usize), Point> = HashMap::new();
+    for (i, j) in crossing {
+        let (a, b, c, d) = (edges[i].a, edges[i].b, edges[j].a, edges[j].b);
+        let k = (line[i].min(line[j]), line[i].max(line[j]));
+        let x = match at.get(&k) {
+            Some(&x) => Some(x),
+            None => line_intersection(a, b, c, d).map(|x| {
+                let x = inward(snap(x, cell), cell, (a, b), (c, d));
+                at.insert(k, x);
+                x
+            }),
+        };
+        if let Some(x) = x {
+            splits[i].push(x);
+            splits[j].push(x);
+        }
+    }
     (splits, collinear)
+}
+
+/// For each edge, the least edge along the same line through collinear contacts.
+fn lines(collinear: &[Vec<usize>]) -> Vec<usize> {
+    let mut line: Vec<usize> = (0..collinear.len()).collect();
+    for i in 0..collinear.len() {
+        if line[i] != i {
+            continue;
+        }
+        let mut stack = vec![i];
+        while let Some(u) = stack.pop() {
+            for &v in &collinear[u] {
+                if line[v] == v && v != i {
+                    line[v] = i;
+                    stack.push(v);
+                }
+            }
+        }
+    }
+    line
 }
 
 /// Cut every edge at its split points and keep the pieces on the union's boundary: those
@@ -269,6 +320,10 @@ fn boundary_segments(
     rings_of: &[Vec<Polygon>],
 ) -> Vec<Seg> {
     let boxes: Vec<Bbox> = rings_of.iter().map(|r| Bbox::of(&r[0])).collect();
+    let crossed: Vec<bool> = rings_of
+        .iter()
+        .map(|r| r.len() == 1 && !crate::stages::obstacles::is_simple(&r[0]))
+        .collect();
     let mut segs: Vec<Seg> = Vec::new();
     for (i, e) in edges.iter().enumerate() {
         let d = e.b - e.a;
@@ -284,11 +339,21 @@ fn boundary_segments(
                 continue;
             }
             let mid = p + (q - p) * 0.5;
-            let mut right = false;
-            let mut duplicate = false;
-            // Pieces with an edge along this piece of edge: their sides are known exactly
-            // (a rounded midpoint may fall either side of them).
-            let mut along: Vec<usize> = Vec::new();
+            // Which sides of p → q a piece with an edge along it covers: a simple one
+            // its edge's left, one whose outline crosses itself by its winding there.
+            let sides = |f: &Edge| {
+                if crossed[f.piece] {
+                    own_sides(p, q, &rings_of[f.piece])
+                } else {
+                    let same = (f.b - f.a).dot(&d) > 0.0;
+                    (same, !same)
+                }
+            };
+            let (own_left, own_right) = sides(e);
+            let (mut left, mut right) = (own_left, own_right);
+            // Edges along this piece of edge (another obstacle's shared edge): their
+            // sides are known exactly (a rounded midpoint may fall either side of them).
+            let mut along: Vec<(usize, bool, bool)> = Vec::new();
             for &j in &collinear[i] {
                 let f = &edges[j];
                 let t = (mid - e.a).dot(&d) / len2;
@@ -296,20 +361,25 @@ fn boundary_segments(
                 if t <= ta.min(tb) || t >= ta.max(tb) {
                     continue;
                 }
-                along.push(f.piece);
-                if (f.b - f.a).dot(&d) < 0.0 {
-                    right = true;
-                } else if f.piece < e.piece || (f.piece == e.piece && j < i) {
-                    duplicate = true;
-                }
+                let (l, r) = sides(f);
+                (left, right) = (left || l, right || r);
+                along.push((j, l, r));
             }
-            if right || duplicate {
+            // A boundary piece, kept once: by the least edge along it whose own piece
+            // covers the region's side.
+            if left == right
+                || own_left == own_right
+                || own_left != left
+                || along
+                    .iter()
+                    .any(|&(j, l, r)| j < i && if left { l } else { r })
+            {
                 continue;
             }
             let covered = rings_of.iter().enumerate().any(|(k, rings)| {
                 let bx = &boxes[k];
                 k != e.piece
-                    && !along.contains(&k)
+                    && !along.iter().any(|&(j, ..)| edges[j].piece == k)
                     && mid.x >= bx.min_x
                     && mid.x <= bx.max_x
                     && mid.y >= bx.min_y
@@ -318,15 +388,23 @@ fn boundary_segments(
                     && rings.iter().map(|r| winding_number(mid, r)).sum::<i32>() != 0
             });
             if !covered {
-                segs.push(Seg {
-                    a: p,
-                    b: q,
-                    parent: i,
-                });
+                let (a, b) = if left { (p, q) } else { (q, p) };
+                segs.push(Seg { a, b, parent: i });
             }
         }
     }
     segs
+}
+
+/// Whether the region of `rings` (nonzero winding) lies left and right of the piece
+/// `p → q` of one of its edges: tested a little way off the piece's midpoint (no other
+/// edge comes near it there: every crossing and contact is a split point).
+fn own_sides(p: Point, q: Point, rings: &[Polygon]) -> (bool, bool) {
+    let d = q - p;
+    let off = crate::geom::Vector::new(-d.y, d.x) * 1e-7;
+    let mid = p + d * 0.5;
+    let covers = |x: Point| rings.iter().map(|r| winding_number(x, r)).sum::<i32>() != 0;
+    (covers(mid + off), covers(mid - off))
 }
 
 /// A grid point near the crossing `x` of edges `e` and `f` (both with their piece on the
@@ -486,8 +564,10 @@ fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Polygon> {
                 }
                 let (pin, x, pout) = (p[(i + n - 1) % n], p[i], p[(i + 1) % n]);
                 let e = CUT * (pin - x).norm().min((pout - x).norm());
-                out.push(x + (pin - x).normalize() * e);
-                out.push(x + (pout - x).normalize() * e);
+                // Rounded onto the union's side of the edges they cut, so the rest of
+                // those edges (where an end may sit) stays on the outline.
+                out.push(not_outside(x + (pin - x).normalize() * e, pin, x));
+                out.push(not_outside(x + (pout - x).normalize() * e, x, pout));
             }
             out
         })

@@ -239,7 +239,7 @@ fn hull_of_strictly_convex(p: &[Point]) -> Option<Polygon> {
 pub fn build_obstacles(input: &[Polygon], convexify: bool, margin: f64) -> Obstacles {
     let c = cleaned(input, 0..input.len(), convexify, margin);
     if !convexify {
-        let mut obs = concave_obstacles(c.polygons, c.sources, &c.rooms, margin);
+        let mut obs = concave_obstacles(c.polygons, c.sources, &c.rooms, margin, &c.whole);
         obs.tangled = c.tangled;
         return obs;
     }
@@ -282,7 +282,9 @@ pub fn build_obstacles_with_holes(
     let plain = (0..input.len()).filter(|i| !holed.contains(i));
     let c = cleaned(input, plain, convexify, margin);
     let (mut polygons, mut sources, mut polygon_rooms) = (c.polygons, c.sources, c.rooms);
+    let mut whole = c.whole;
     if convexify {
+        whole = Whole::default();
         let merged = merge_convex(polygons, sources, margin, None);
         (polygons, sources) = (merged.polygons, merged.sources);
         polygon_rooms = vec![Vec::new(); polygons.len()];
@@ -293,7 +295,7 @@ pub fn build_obstacles_with_holes(
         sources.push(vec![i]);
         polygon_rooms.push(rooms[i].clone());
     }
-    let mut obs = concave_obstacles(polygons, sources, &polygon_rooms, margin);
+    let mut obs = concave_obstacles(polygons, sources, &polygon_rooms, margin, &whole);
     obs.tangled = c.tangled;
     obs
 }
@@ -305,6 +307,18 @@ struct Cleaned {
     sources: Vec<Vec<usize>>,
     rooms: Vec<Vec<Polygon>>,
     tangled: Option<usize>,
+    /// For each polygon cut from an outline that crosses itself, that whole outline.
+    whole: Whole,
+}
+
+/// For each polygon, the outline that crosses itself it was cut from (an index into
+/// `outlines`), if any. Without a band the union takes the whole outline instead of its
+/// regions: their cut points are rounded, and a rounded point is never exactly on another
+/// obstacle's edge through the true crossing (slivers the union cannot chain).
+#[derive(Default)]
+struct Whole {
+    of: Vec<Option<usize>>,
+    outlines: Vec<Polygon>,
 }
 
 /// The cleaned (with `convexify`: convex) polygons of the obstacles `which`, each with
@@ -322,11 +336,13 @@ fn cleaned(
         sources: Vec::new(),
         rooms: Vec::new(),
         tangled: None,
+        whole: Whole::default(),
     };
     for i in which {
         let p = &input[i];
         if convexify {
             if let Some(c) = convex_piece(p, margin) {
+                out.whole.of.push(None);
                 out.polygons.push(c);
                 out.sources.push(vec![i]);
                 out.rooms.push(Vec::new());
@@ -345,10 +361,13 @@ fn cleaned(
                     out.tangled.get_or_insert(i);
                 }
                 Outline::Regions(regions) => {
+                    let w = out.whole.outlines.len();
+                    out.whole.outlines.push(c.clone());
                     for r in regions {
                         let outer = clean_polygon(&r.outer);
                         if outer.len() >= 3 {
                             out.polygons.push(outer);
+                            out.whole.of.push(Some(w));
                             out.sources.push(vec![i]);
                             out.rooms.push(
                                 r.holes
@@ -364,6 +383,7 @@ fn cleaned(
             }
         }
         if c.len() >= 3 || (c.len() == 2 && margin > 0.0) {
+            out.whole.of.push(None);
             out.polygons.push(c);
             out.sources.push(vec![i]);
             out.rooms.push(Vec::new());
@@ -494,6 +514,7 @@ fn concave_obstacles(
     input_sources: Vec<Vec<usize>>,
     rooms: &[Vec<Polygon>],
     margin: f64,
+    whole: &Whole,
 ) -> Obstacles {
     let rooms_of = |i: usize| rooms.get(i).map_or(&[][..], |r| r.as_slice());
     let raw: Vec<Polygon> = polygons.iter().map(|p| own_band(p, margin)).collect();
@@ -520,7 +541,15 @@ fn concave_obstacles(
         }
         let mut pieces: Vec<Polygon> = Vec::new();
         let mut holed: Vec<(Polygon, Vec<Polygon>)> = Vec::new();
+        let mut taken: Vec<usize> = Vec::new();
         for &i in &g {
+            if let Some(&Some(w)) = whole.of.get(i).filter(|_| margin == 0.0) {
+                if !taken.contains(&w) {
+                    taken.push(w);
+                    pieces.push(whole.outlines[w].clone());
+                }
+                continue;
+            }
             let mut band = band_pieces(&polygons[i], margin);
             if rooms_of(i).is_empty() {
                 pieces.append(&mut band);

@@ -106,14 +106,23 @@ pub fn outside_world(w: &Option<Bbox>, p: Point) -> bool {
     w.is_some_and(|w| !w.contains(p))
 }
 
+/// Whether an obstacle's corner at `p` is blocked by the world box `w`: outside it or on
+/// its edge. The box is a wall, so a corner on its edge touches it (a pinch, or an edge
+/// shared with the wall): no path passes there, and no shortest path bends at a point of
+/// the box's edge anyway (every free direction there lies in one half-plane).
+pub fn corner_off_world(w: &Option<Bbox>, p: Point) -> bool {
+    w.is_some_and(|w| !(p.x > w.min_x && p.x < w.max_x && p.y > w.min_y && p.y < w.max_y))
+}
+
 impl LazyGraph {
     /// A graph over `inflated` (convex, counter-clockwise and disjoint when `convex`, as
     /// for [`build_visibility`]) with no edges yet but the start's and the goal's.
     ///
     /// With a `world` box (a bounded scene, shrunk by the band) every node outside it is
-    /// blocked: the box is convex, so a segment between nodes inside it stays inside, and
-    /// where an obstacle crosses the box's edge the free space has a convex corner, at
-    /// which no shortest path bends.
+    /// blocked, and every obstacle corner on its edge ([`corner_off_world`]): the box is
+    /// convex, so a segment between nodes inside it stays inside, and where an obstacle
+    /// crosses or touches the box's edge the free space has a convex corner, at which no
+    /// shortest path bends.
     pub fn new(
         start: Point,
         goal: Point,
@@ -253,7 +262,12 @@ impl LazyGraph {
             g.blocked[v] = if was != usize::MAX && !boxes.iter().any(|b| b.contains(p)) {
                 self.graph.blocked[was]
             } else {
-                index.containing(p).is_some() || outside_world(&world, p)
+                index.containing(p).is_some()
+                    || if g.node_polygon[v].is_some() {
+                        corner_off_world(&world, p)
+                    } else {
+                        outside_world(&world, p)
+                    }
             };
             fresh[v] = was == usize::MAX || g.blocked[v] != self.graph.blocked[was];
         }
@@ -736,13 +750,18 @@ fn inside_grid(index: &ObstacleIndex, b: &Bbox) -> bool {
     b.min_x >= o.x && b.min_y >= o.y && b.max_x <= o.x + w && b.max_y <= o.y + h
 }
 
-/// Block the nodes of `g` outside `world` and drop their edges (a bounded scene's box).
+/// Block the nodes of `g` outside `world` (corners: also on its edge, see
+/// [`corner_off_world`]) and drop their edges (a bounded scene's box).
 pub fn block_outside(g: &mut VisibilityGraph, world: &Option<Bbox>) {
     if world.is_none() {
         return;
     }
-    for (b, &p) in g.blocked.iter_mut().zip(&g.nodes) {
-        *b |= outside_world(world, p);
+    for ((b, &p), o) in g.blocked.iter_mut().zip(&g.nodes).zip(&g.node_polygon) {
+        *b |= if o.is_some() {
+            corner_off_world(world, p)
+        } else {
+            outside_world(world, p)
+        };
     }
     let blocked = &g.blocked;
     let keep: Vec<bool> = g

@@ -106,7 +106,7 @@ use concave::*;
 pub use explain::{chord, detection_points, explain_exact, half_plane, ExactReason};
 pub use grid::GRID_WORK_PER_N2_LOG_N;
 use grid::*;
-pub use lazy::{block_outside, outside_world, LazyGraph, LAZY_WORK_PER_N2_LOG_N};
+pub use lazy::{block_outside, corner_off_world, outside_world, LazyGraph, LAZY_WORK_PER_N2_LOG_N};
 use reference::*;
 use sweep::*;
 use taut::*;
