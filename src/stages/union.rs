@@ -159,20 +159,6 @@ pub fn union_and_rooms(
     }
     let (splits, collinear) = split_points(&edges, cell);
     let segs = boundary_segments(&edges, splits, &collinear, &rings_of);
-    if std::env::var("TP_DBG").is_ok() {
-        for sg in &segs {
-            eprintln!(
-                "seg {:?} -> {:?} p{}",
-                (sg.a.x, sg.a.y),
-                (sg.b.x, sg.b.y),
-                sg.parent
-            );
-        }
-    }
-    let loops = chain(&segs);
-    if std::env::var("TP_DBG").is_ok() {
-        eprintln!("loops {}", loops.len());
-    }
     let loops = cut_pinches(loops);
     assemble(loops)
 }
