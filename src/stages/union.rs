@@ -159,6 +159,7 @@ pub fn union_and_rooms(
     }
     let (splits, collinear) = split_points(&edges, cell);
     let segs = boundary_segments(&edges, splits, &collinear, &rings_of);
+    let loops = chain(&segs);
     let loops = cut_pinches(loops);
     assemble(loops)
 }
