@@ -242,6 +242,19 @@ fn blocked_end(scene: &Scene, plan: &Plan, edges: &[Edge], end: &'static str, p:
     crate::geom::sort_by_f64_key(&mut near, |x| x.0);
     why.map_edge = near.iter().any(|(_, o)| o.is_none());
     why.obstacles = near.iter().filter_map(|(_, o)| *o).collect();
+    if margin == 0.0 {
+        // No band: the end is on edges the obstacles around it share (they touch there,
+        // and touching obstacles are one blocked region).
+        why.in_band = false;
+        let names: Vec<String> = near.iter().map(|n| name(n.1)).collect();
+        let names = match names.len() {
+            0 => "an obstacle".to_string(),
+            _ => names.join(" and "),
+        };
+        why.message = format!("the {end} is inside {names}: it lies where they touch, and touching obstacles are one wall");
+        why.suggestion = format!("move the {end} off {names}");
+        return why;
+    }
     let closest = near.first().map_or(0.0, |n| n.0);
     let what = near
         .first()

@@ -781,6 +781,13 @@ fn touching_obstacles_and_the_box_close_the_way() {
             }
         }
     }
+    // Without a band the why names the obstacles the start is on, not a band.
+    let s = Scene::from_json(include_str!("data/repros/start_on_internal_edge.json")).unwrap();
+    let why = plan(&s).why.expect("why").message;
+    assert!(
+        why.contains("obstacle 0 and obstacle 1") && !why.contains("band"),
+        "{why}"
+    );
     // The goal on the merged outline next to the pinch: the length is the oracle's.
     let s = Scene::from_json(include_str!("data/repros/pinch_pocket_goal_on_edge.json")).unwrap();
     check_plan(&s);

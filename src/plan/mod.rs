@@ -22,8 +22,10 @@ use crate::stages::visibility::{
 };
 use std::sync::Arc;
 
+mod box_edge;
 mod json;
 mod nudge;
+use box_edge::{block_walled_ends, drop_end_to_end, ends_pass_the_box, on_box_wall};
 
 /// Planner stage timings in milliseconds (filled when a clock is given).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -295,6 +297,8 @@ impl Planner {
                 if ends_pass_the_box(world, ends, &obs.inflated) {
                     drop_end_to_end(&mut graph);
                 }
+                let walled = ends.map(|e| on_box_wall(world, e, &obs.inflated));
+                block_walled_ends(&mut graph, walled);
                 let t2 = now();
                 let k = graph.nodes.len();
                 let result = match scene.search {
@@ -425,14 +429,13 @@ impl Planner {
             _ => obs.faces(&nodes, lazy.owners()),
         };
         let cut = ends_pass_the_box(world, [start, goal], inflated);
+        let walled = [start, goal].map(|e| on_box_wall(world, e, inflated));
         let result = astar(&nodes, |u, from, out| {
             lazy.neighbours(u, from, out);
             if !faces.is_empty() {
                 out.retain(|&v| faces[v as usize] == faces[u]);
             }
-            if cut && (u == 0 || u == k - 1) {
-                out.retain(|&v| v as usize != k - 1 - u);
-            }
+            box_edge::keep_off_the_box(out, u, k, cut, walled);
             !lazy.over_budget()
         });
         match result {
@@ -442,6 +445,7 @@ impl Planner {
                 if cut {
                     drop_end_to_end(&mut g);
                 }
+                block_walled_ends(&mut g, walled);
                 self.faces = faces;
                 Some((g, r))
             }
@@ -464,45 +468,6 @@ fn keep_within_faces(g: &mut VisibilityGraph, faces: &[u32]) {
         .iter()
         .zip(&g.lengths)
         .filter(|(&[a, b], _)| faces[a as usize] == faces[b as usize])
-        .map(|(&e, &l)| (e, l))
-        .unzip();
-    (g.edges, g.lengths) = (edges, lengths);
-}
-
-/// Whether the start and the goal lie on one side of the free box `world` with an
-/// obstacle touching that side between them: the box is a wall, so the segment between
-/// them (along the side) passes where two walls touch. (Every other way along the box's
-/// edge runs through an obstacle corner on it, which `block_outside` blocks.)
-fn ends_pass_the_box(world: Option<Bbox>, [s, g]: [Point; 2], inflated: &[Polygon]) -> bool {
-    let Some(w) = world else {
-        return false;
-    };
-    let on_one_side = (s.x == g.x && (s.x == w.min_x || s.x == w.max_x))
-        || (s.y == g.y && (s.y == w.min_y || s.y == w.max_y));
-    if !on_one_side || s == g {
-        return false;
-    }
-    let inner = |p: Point| p != s && p != g && crate::geom::on_segment(p, s, g);
-    inflated.iter().any(|poly| {
-        let n = poly.len();
-        (0..n).any(|i| {
-            let (a, b) = (poly[i], poly[(i + 1) % n]);
-            crate::geom::segments_cross_properly(a, b, s, g)
-                || inner(a)
-                || inner(b)
-                || (crate::geom::on_segment(s, a, b) && crate::geom::on_segment(g, a, b))
-        })
-    })
-}
-
-/// Drop the start–goal edge of `g` (see [`ends_pass_the_box`]).
-fn drop_end_to_end(g: &mut VisibilityGraph) {
-    let last = g.nodes.len().saturating_sub(1) as u32;
-    let (edges, lengths): (Vec<[u32; 2]>, Vec<f64>) = g
-        .edges
-        .iter()
-        .zip(&g.lengths)
-        .filter(|(&e, _)| e != [0, last])
         .map(|(&e, &l)| (e, l))
         .unzip();
     (g.edges, g.lengths) = (edges, lengths);

@@ -43,6 +43,10 @@ use crate::geom::{
 };
 use std::collections::HashMap;
 
+mod holes;
+use holes::assemble;
+pub use holes::bridge_holes;
+
 /// Fraction of an edge that a pinch cut or a bridge's near end takes.
 const CUT: f64 = 1e-6;
 /// Fraction of the hole's edge that a bridge's far end takes.
@@ -158,7 +162,7 @@ pub fn union_and_rooms(
         }
     }
     let (splits, collinear) = split_points(&edges, cell);
-    let segs = boundary_segments(&edges, splits, &collinear, &rings_of);
+    let segs = boundary_segments(&edges, splits, &collinear, &rings_of, !snap_vertices);
     let loops = chain(&segs);
     let loops = cut_pinches(loops);
     assemble(loops)
@@ -205,7 +209,12 @@ fn piece_rings(
         while v.len() > 1 && v.first() == v.last() {
             v.pop();
         }
-        (v.len() >= 3 && signed_area2(&v) != 0.0).then_some(v)
+        // (An outline that crosses itself may have lobes whose areas cancel: it is kept
+        // when its vertices are not all on one line.)
+        let flat = v.len() < 3
+            || v.iter()
+                .all(|&q| orient(v[0], v[1], q) == Orientation::Collinear);
+        (!flat).then_some(v)
     };
     let mut rings_of: Vec<Vec<Polygon>> = pieces
         .iter()
@@ -305,6 +314,7 @@ fn boundary_segments(
     mut splits: Vec<Vec<Point>>,
     collinear: &[Vec<usize>],
     rings_of: &[Vec<Polygon>],
+    exact_edges: bool,
 ) -> Vec<Seg> {
     let boxes: Vec<Bbox> = rings_of.iter().map(|r| Bbox::of(&r[0])).collect();
     let crossed: Vec<bool> = rings_of
@@ -376,11 +386,56 @@ fn boundary_segments(
             });
             if !covered {
                 let (a, b) = if left { (p, q) } else { (q, p) };
-                segs.push(Seg { a, b, parent: i });
+                let line = if left { (e.a, e.b) } else { (e.b, e.a) };
+                push_piece(&mut segs, Seg { a, b, parent: i }, line, exact_edges);
             }
         }
     }
     segs
+}
+
+/// Push boundary piece `s` of the edge `line` (oriented as `s`, region on the left). With
+/// `exact_edges` (the user's polygons), an end of `s` that is a rounded crossing off the
+/// edge's line gets a stub to a point a millionth along the piece, rounded onto the
+/// union's side of the line: the piece then runs along the line or inside it, so an end
+/// placed on the edge stays on the outline (whichever side the rounding went).
+fn push_piece(segs: &mut Vec<Seg>, s: Seg, line: (Point, Point), exact_edges: bool) {
+    let off = |x: Point| exact_edges && orient(line.0, line.1, x) != Orientation::Collinear;
+    let stub = |from: Point, to: Point| not_outside(from + (to - from) * CUT, line.0, line.1);
+    let (mut a, b) = (s.a, s.b);
+    let unique = |segs: &Vec<Seg>| usize::MAX - segs.len();
+    if off(a) {
+        let m = stub(a, b);
+        if m != a && m != b {
+            segs.push(Seg {
+                a,
+                b: m,
+                parent: unique(segs),
+            });
+            a = m;
+        }
+    }
+    if off(b) {
+        let m = stub(b, a);
+        if m != a && m != b {
+            segs.push(Seg {
+                a,
+                b: m,
+                parent: s.parent,
+            });
+            segs.push(Seg {
+                a: m,
+                b,
+                parent: unique(segs),
+            });
+            return;
+        }
+    }
+    segs.push(Seg {
+        a,
+        b,
+        parent: s.parent,
+    });
 }
 
 /// Whether the region of `rings` (nonzero winding) lies left and right of the piece
@@ -561,132 +616,6 @@ fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Polygon> {
         .collect()
 }
 
-/// Outer loops (counter-clockwise) with the holes inside each bridged in, and the holes.
-fn assemble(polys: Vec<Polygon>) -> Union {
-    let (mut outers, holes): (Vec<Polygon>, Vec<Polygon>) =
-        polys.into_iter().partition(|p| signed_area2(p) > 0.0);
-    crate::geom::sort_by_f64_key(&mut outers, |a| signed_area2(a));
-    let mut mine: Vec<Vec<Polygon>> = vec![Vec::new(); outers.len()];
-    for h in holes {
-        // A hole vertex not on the outer boundary decides which outer holds it.
-        let owner = outers.iter().position(|o| {
-            h.iter()
-                .find(|&&q| !on_boundary(q, o))
-                .is_some_and(|&q| winding_number(q, o) != 0)
-        });
-        if let Some(o) = owner {
-            mine[o].push(h);
-        }
-    }
-    let mut rooms = Vec::new();
-    let polygons = outers
-        .into_iter()
-        .zip(mine)
-        .map(|(o, mut hs)| {
-            let right = |h: &Polygon| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
-            crate::geom::sort_by_f64_key(&mut hs, |h| -right(h));
-            hs.into_iter().fold(o, |o, h| {
-                let (o, rim) = bridge(o, &h);
-                rooms.push(rim);
-                o
-            })
-        })
-        .collect();
-    Union { polygons, rooms }
-}
-
-/// A region given as an outer ring and hole rings strictly inside it (either orientation,
-/// not touching) as one polygon: the outer ring counter-clockwise with each hole bridged
-/// in as [`union_polygons`] does, read by nonzero winding.
-pub fn bridge_holes(outer: &[Point], holes: &[Polygon]) -> Polygon {
-    let mut hs: Vec<Polygon> = holes
-        .iter()
-        .map(|h| {
-            let mut h = ccw(h);
-            h.reverse();
-            h
-        })
-        .collect();
-    let right = |h: &Polygon| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
-    crate::geom::sort_by_f64_key(&mut hs, |h| -right(h));
-    hs.iter().fold(ccw(outer), |o, h| bridge(o, h).0)
-}
-
-/// Join hole `h` (clockwise) into outer polygon `o` by a crossed bridge from the hole's
-/// rightmost vertex, along the middle of the band's angle there, to the first boundary
-/// that ray meets. Also the hole's ring with the bridge's far end on it (that end lies on
-/// the room's rim, and belongs to the room).
-fn bridge(o: Polygon, h: &Polygon) -> (Polygon, Polygon) {
-    let hn = h.len();
-    let b = (0..hn)
-        .max_by(|&i, &j| h[i].x.total_cmp(&h[j].x).then(h[i].y.total_cmp(&h[j].y)))
-        .unwrap_or(0);
-    let (e, h0, h1) = (h[b], h[(b + hn - 1) % hn], h[(b + 1) % hn]);
-    // The band's angle at e runs counter-clockwise from the way out to the way in.
-    let (t_out, t_in) = (angle(h1 - e), angle(h0 - e));
-    let sector = ccw_turn(t_out, t_in);
-    let n = o.len();
-    // Rays through the middle of the band's angle first; one that lands inside an edge
-    // (not on a vertex, whose neighbours the bridge would hide) is taken.
-    let mut hit = None;
-    for k in [0.0, 0.125, -0.125, 0.25, -0.25, 0.375, -0.375] {
-        let th = t_out + sector * (0.5 + k);
-        let r = crate::geom::Vector::new(th.cos(), th.sin());
-        // e is the rightmost vertex: rays to the right leave the hole. And the way out of
-        // e must stay on the ray's right (turned by under π from it), or the bridge's far
-        // end lands on the same side as its near end and the two edges do not cross.
-        if r.x <= 0.0 || sector * (0.5 + k) >= std::f64::consts::PI {
-            continue;
-        }
-        let h = ray_hit(&o, e, r);
-        let inside = h.is_some_and(|(_, _, mu)| mu > 1e-6 && mu < 1.0 - 1e-6);
-        if hit.is_none() || inside {
-            hit = h.map(|(lam, i, _)| (e + r * lam, i));
-        }
-        if inside {
-            break;
-        }
-    }
-    let Some((a, i)) = hit else {
-        return (o, h.clone()); // nothing around the hole (cannot happen for a hole inside o)
-    };
-    let (a, i) = if a == o[(i + 1) % n] {
-        (a, (i + 1) % n)
-    } else {
-        (a, i)
-    };
-    let q = o[(i + 1) % n];
-    // The bridge's ends are rounded onto the union side of the edges they split, so the
-    // rest of those edges (where a start may sit) stays on the outline.
-    let a = not_outside(a, o[i], q);
-    let a2 = not_outside(a + (q - a) * CUT, o[i], q);
-    // A hit so near the edge's end that its second point rounds onto it (every ray of a
-    // tiny room landed by a vertex): the bridge starts at that vertex instead.
-    let (a, i, a2) = if a2 == a {
-        let i = (i + 1) % n;
-        let q = o[(i + 1) % n];
-        (o[i], i, not_outside(o[i] + (q - o[i]) * CUT, o[i], q))
-    } else {
-        (a, i, a2)
-    };
-    let f = not_outside(e + (h1 - e) * BRIDGE_FAR, e, h1);
-    let mut out = Vec::with_capacity(n + hn + 4);
-    debug_assert!(a2 != a);
-    out.extend_from_slice(&o[..=i]);
-    if a != o[i] {
-        out.push(a);
-    }
-    for k in 0..=hn {
-        out.push(h[(b + k) % hn]);
-    }
-    out.push(f);
-    out.push(a2);
-    out.extend_from_slice(&o[i + 1..]);
-    let mut rim = h.clone();
-    rim.insert(b + 1, f);
-    (out, rim)
-}
-
 /// `p` (a rounded point on edge `u → v`, region on the left), moved by a few ulps to
 /// the left if rounding put it on the right (free) side of the edge's line.
 fn not_outside(p: Point, u: Point, v: Point) -> Point {
@@ -705,27 +634,6 @@ fn not_outside(p: Point, u: Point, v: Point) -> Point {
         step *= 2.0;
     }
     p
-}
-
-/// Nearest hit `e + λ r` (λ > 0) of the ray on the closed polygon: (λ, edge, μ along it).
-fn ray_hit(o: &[Point], e: Point, r: crate::geom::Vector) -> Option<(f64, usize, f64)> {
-    let n = o.len();
-    let mut best: Option<(f64, usize, f64)> = None;
-    for i in 0..n {
-        let (p, q) = (o[i], o[(i + 1) % n]);
-        let s = q - p;
-        let den = r.x * s.y - r.y * s.x;
-        if den == 0.0 {
-            continue;
-        }
-        let w = p - e;
-        let lam = (w.x * s.y - w.y * s.x) / den;
-        let mu = (w.x * r.y - w.y * r.x) / den;
-        if lam > 0.0 && (0.0..=1.0).contains(&mu) && best.is_none_or(|(l, _, _)| lam < l) {
-            best = Some((lam, i, mu.clamp(0.0, 1.0)));
-        }
-    }
-    best
 }
 
 #[cfg(test)]

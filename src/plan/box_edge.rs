@@ -1,0 +1,109 @@
+//! A bounded scene's box is a wall: the one way along its edge that the visibility
+//! stage does not close (corners on the edge are blocked there, see
+//! [`crate::stages::visibility::corner_off_world`]) is the segment between the two ends
+//! themselves, when both stand on one side of the box.
+
+use crate::geom::{Bbox, Point, Polygon};
+use crate::stages::visibility::VisibilityGraph;
+
+/// Whether the start and the goal lie on one side of the free box `world` with an
+/// obstacle touching that side between them: the box is a wall, so the segment between
+/// them (along the side) passes where two walls touch. (Every other way along the box's
+/// edge runs through an obstacle corner on it, which `block_outside` blocks.)
+pub(super) fn ends_pass_the_box(
+    world: Option<Bbox>,
+    [s, g]: [Point; 2],
+    inflated: &[Polygon],
+) -> bool {
+    let Some(w) = world else {
+        return false;
+    };
+    let on_one_side = (s.x == g.x && (s.x == w.min_x || s.x == w.max_x))
+        || (s.y == g.y && (s.y == w.min_y || s.y == w.max_y));
+    if !on_one_side || s == g {
+        return false;
+    }
+    let inner = |p: Point| p != s && p != g && crate::geom::on_segment(p, s, g);
+    inflated.iter().any(|poly| {
+        let n = poly.len();
+        (0..n).any(|i| {
+            let (a, b) = (poly[i], poly[(i + 1) % n]);
+            crate::geom::segments_cross_properly(a, b, s, g)
+                || inner(a)
+                || inner(b)
+                || (crate::geom::on_segment(s, a, b) && crate::geom::on_segment(g, a, b))
+        })
+    })
+}
+
+/// Drop the start–goal edge of `g` (see [`ends_pass_the_box`]).
+pub(super) fn drop_end_to_end(g: &mut VisibilityGraph) {
+    let last = g.nodes.len().saturating_sub(1) as u32;
+    let (edges, lengths): (Vec<[u32; 2]>, Vec<f64>) = g
+        .edges
+        .iter()
+        .zip(&g.lengths)
+        .filter(|(&e, _)| e != [0, last])
+        .map(|(&e, &l)| (e, l))
+        .unzip();
+    (g.edges, g.lengths) = (edges, lengths);
+}
+
+/// Whether an end at `p` lies on a side of the free box `world` along an obstacle's edge
+/// on that side: there the obstacle and the box's wall share an edge, which is inside the
+/// blocked region (as an edge two obstacles share is).
+pub(super) fn on_box_wall(world: Option<Bbox>, p: Point, inflated: &[Polygon]) -> bool {
+    let Some(w) = world else {
+        return false;
+    };
+    let side = |a: Point| {
+        (p.x == w.min_x && a.x == w.min_x)
+            || (p.x == w.max_x && a.x == w.max_x)
+            || (p.y == w.min_y && a.y == w.min_y)
+            || (p.y == w.max_y && a.y == w.max_y)
+    };
+    inflated.iter().any(|poly| {
+        let n = poly.len();
+        (0..n).any(|i| {
+            let (a, b) = (poly[i], poly[(i + 1) % n]);
+            p != a && p != b && side(a) && side(b) && crate::geom::on_segment(p, a, b)
+        })
+    })
+}
+
+/// Block the ends of `g` that [`on_box_wall`] finds in the wall (`walled`: start, goal)
+/// and drop their edges.
+pub(super) fn block_walled_ends(g: &mut VisibilityGraph, walled: [bool; 2]) {
+    let k = g.nodes.len();
+    if k == 0 || walled == [false, false] {
+        return;
+    }
+    let gone = |v: u32| (v == 0 && walled[0]) || (v as usize == k - 1 && walled[1]);
+    g.blocked[0] |= walled[0];
+    g.blocked[k - 1] |= walled[1];
+    let (edges, lengths): (Vec<[u32; 2]>, Vec<f64>) = g
+        .edges
+        .iter()
+        .zip(&g.lengths)
+        .filter(|(&[a, b], _)| !gone(a) && !gone(b))
+        .map(|(&e, &l)| (e, l))
+        .unzip();
+    (g.edges, g.lengths) = (edges, lengths);
+}
+
+/// The query's filter for the successors `out` of node `u` (of `k`): no start–goal step
+/// when `cut` ([`ends_pass_the_box`]), none from or to an end in the box's wall.
+pub(super) fn keep_off_the_box(
+    out: &mut Vec<u32>,
+    u: usize,
+    k: usize,
+    cut: bool,
+    walled: [bool; 2],
+) {
+    if (cut && (u == 0 || u == k - 1)) || (walled[0] && u == 0) {
+        out.retain(|&v| v as usize != k - 1 - u && !(walled[0] && u == 0));
+    }
+    if walled[1] {
+        out.retain(|&v| v as usize != k - 1);
+    }
+}
