@@ -6,15 +6,48 @@
 use crate::geom::{Bbox, Point, Polygon};
 use crate::stages::visibility::VisibilityGraph;
 
+/// What the box's wall takes from a plan's graph: the start–goal step (`cut`) and the ends
+/// that stand in the wall (`walled`: start, goal).
+pub(super) struct BoxRules {
+    cut: bool,
+    walled: [bool; 2],
+}
+
+impl BoxRules {
+    /// The rules for `ends` in the free box `world`, with obstacles `walls` (the scene's
+    /// rings without a band, the banded polygons with one).
+    pub(super) fn new(world: Option<Bbox>, ends: [Point; 2], walls: &[Polygon]) -> BoxRules {
+        BoxRules {
+            cut: ends_pass_the_box(world, ends, walls),
+            walled: ends.map(|e| on_box_wall(world, e, walls)),
+        }
+    }
+
+    /// Drop what the rules take from a built graph.
+    pub(super) fn apply(&self, g: &mut VisibilityGraph) {
+        if self.cut {
+            drop_end_to_end(g);
+        }
+        block_walled_ends(g, self.walled);
+    }
+
+    /// The query's filter for the successors `out` of node `u` (of `k`).
+    pub(super) fn keep(&self, out: &mut Vec<u32>, u: usize, k: usize) {
+        let (cut, walled) = (self.cut, self.walled);
+        if (cut && (u == 0 || u == k - 1)) || (walled[0] && u == 0) {
+            out.retain(|&v| v as usize != k - 1 - u && !(walled[0] && u == 0));
+        }
+        if walled[1] {
+            out.retain(|&v| v as usize != k - 1);
+        }
+    }
+}
+
 /// Whether the start and the goal lie on one side of the free box `world` with an
 /// obstacle touching that side between them: the box is a wall, so the segment between
 /// them (along the side) passes where two walls touch. (Every other way along the box's
 /// edge runs through an obstacle corner on it, which `block_outside` blocks.)
-pub(super) fn ends_pass_the_box(
-    world: Option<Bbox>,
-    [s, g]: [Point; 2],
-    inflated: &[Polygon],
-) -> bool {
+fn ends_pass_the_box(world: Option<Bbox>, [s, g]: [Point; 2], walls: &[Polygon]) -> bool {
     let Some(w) = world else {
         return false;
     };
@@ -24,7 +57,7 @@ pub(super) fn ends_pass_the_box(
         return false;
     }
     let inner = |p: Point| p != s && p != g && crate::geom::on_segment(p, s, g);
-    inflated.iter().any(|poly| {
+    walls.iter().any(|poly| {
         let n = poly.len();
         (0..n).any(|i| {
             let (a, b) = (poly[i], poly[(i + 1) % n]);
@@ -37,7 +70,7 @@ pub(super) fn ends_pass_the_box(
 }
 
 /// Drop the start–goal edge of `g` (see [`ends_pass_the_box`]).
-pub(super) fn drop_end_to_end(g: &mut VisibilityGraph) {
+fn drop_end_to_end(g: &mut VisibilityGraph) {
     let last = g.nodes.len().saturating_sub(1) as u32;
     let (edges, lengths): (Vec<[u32; 2]>, Vec<f64>) = g
         .edges
@@ -52,7 +85,7 @@ pub(super) fn drop_end_to_end(g: &mut VisibilityGraph) {
 /// Whether an end at `p` lies on a side of the free box `world` along an obstacle's edge
 /// on that side: there the obstacle and the box's wall share an edge, which is inside the
 /// blocked region (as an edge two obstacles share is).
-pub(super) fn on_box_wall(world: Option<Bbox>, p: Point, inflated: &[Polygon]) -> bool {
+fn on_box_wall(world: Option<Bbox>, p: Point, walls: &[Polygon]) -> bool {
     let Some(w) = world else {
         return false;
     };
@@ -62,18 +95,23 @@ pub(super) fn on_box_wall(world: Option<Bbox>, p: Point, inflated: &[Polygon]) -
             || (p.y == w.min_y && a.y == w.min_y)
             || (p.y == w.max_y && a.y == w.max_y)
     };
-    inflated.iter().any(|poly| {
+    walls.iter().any(|poly| {
         let n = poly.len();
         (0..n).any(|i| {
             let (a, b) = (poly[i], poly[(i + 1) % n]);
-            p != a && p != b && side(a) && side(b) && crate::geom::on_segment(p, a, b)
+            p != a
+                && p != b
+                && side(a)
+                && side(b)
+                && crate::geom::on_segment(p, a, b)
+                && covers_inside(poly, p, w)
         })
     })
 }
 
 /// Block the ends of `g` that [`on_box_wall`] finds in the wall (`walled`: start, goal)
 /// and drop their edges.
-pub(super) fn block_walled_ends(g: &mut VisibilityGraph, walled: [bool; 2]) {
+fn block_walled_ends(g: &mut VisibilityGraph, walled: [bool; 2]) {
     let k = g.nodes.len();
     if k == 0 || walled == [false, false] {
         return;
@@ -91,19 +129,25 @@ pub(super) fn block_walled_ends(g: &mut VisibilityGraph, walled: [bool; 2]) {
     (g.edges, g.lengths) = (edges, lengths);
 }
 
-/// The query's filter for the successors `out` of node `u` (of `k`): no start–goal step
-/// when `cut` ([`ends_pass_the_box`]), none from or to an end in the box's wall.
-pub(super) fn keep_off_the_box(
-    out: &mut Vec<u32>,
-    u: usize,
-    k: usize,
-    cut: bool,
-    walled: [bool; 2],
-) {
-    if (cut && (u == 0 || u == k - 1)) || (walled[0] && u == 0) {
-        out.retain(|&v| v as usize != k - 1 - u && !(walled[0] && u == 0));
-    }
-    if walled[1] {
-        out.retain(|&v| v as usize != k - 1);
-    }
+/// Whether `poly` (nonzero winding) covers the box's inside next to `p`, a point of the
+/// box's side: tested a hair inward (the obstacle might lie outside the box instead).
+fn covers_inside(poly: &[Point], p: Point, w: Bbox) -> bool {
+    let h = 1e-9 * p.x.abs().max(p.y.abs()).max(1.0);
+    let q = Point::new(
+        p.x + if p.x == w.min_x {
+            h
+        } else if p.x == w.max_x {
+            -h
+        } else {
+            0.0
+        },
+        p.y + if p.y == w.min_y {
+            h
+        } else if p.y == w.max_y {
+            -h
+        } else {
+            0.0
+        },
+    );
+    crate::geom::winding_number(q, poly) != 0
 }

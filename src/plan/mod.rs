@@ -25,7 +25,7 @@ use std::sync::Arc;
 mod box_edge;
 mod json;
 mod nudge;
-use box_edge::{block_walled_ends, drop_end_to_end, ends_pass_the_box, on_box_wall};
+use box_edge::BoxRules;
 
 /// Planner stage timings in milliseconds (filled when a clock is given).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -266,6 +266,13 @@ impl Planner {
         let t1 = now();
         let world = world_box(scene, margin);
         let (ends, nudged) = nudge::ends(scene);
+        // Without a band the box's rules read the scene's own rings (the union's are rounded).
+        let walls = if margin == 0.0 {
+            &scene.obstacles
+        } else {
+            &*obs.inflated
+        };
+        let rules = BoxRules::new(world, ends, walls);
         if let Some(i) = obs.tangled {
             return tangled_plan(scene, obs, i, (margin, world), [t0, t1], now);
         }
@@ -276,7 +283,7 @@ impl Planner {
         let queried = if full {
             None
         } else {
-            self.query(ends, &obs, world)
+            self.query(ends, &obs, world, &rules)
         };
         let mode = if queried.is_some() {
             GraphMode::Query
@@ -294,11 +301,7 @@ impl Planner {
                 block_outside(&mut graph, &world);
                 let faces = obs.faces(&graph.nodes, &graph.node_polygon);
                 keep_within_faces(&mut graph, &faces);
-                if ends_pass_the_box(world, ends, &obs.inflated) {
-                    drop_end_to_end(&mut graph);
-                }
-                let walled = ends.map(|e| on_box_wall(world, e, &obs.inflated));
-                block_walled_ends(&mut graph, walled);
+                rules.apply(&mut graph);
                 let t2 = now();
                 let k = graph.nodes.len();
                 let result = match scene.search {
@@ -390,6 +393,7 @@ impl Planner {
         [start, goal]: [Point; 2],
         obs: &Stage,
         world: Option<Bbox>,
+        rules: &BoxRules,
     ) -> Option<(VisibilityGraph, SearchResult)> {
         let (inflated, convex) = (&obs.inflated, obs.convex);
         let kept = match self.lazy.as_mut() {
@@ -428,24 +432,19 @@ impl Planner {
             }
             _ => obs.faces(&nodes, lazy.owners()),
         };
-        let cut = ends_pass_the_box(world, [start, goal], inflated);
-        let walled = [start, goal].map(|e| on_box_wall(world, e, inflated));
         let result = astar(&nodes, |u, from, out| {
             lazy.neighbours(u, from, out);
             if !faces.is_empty() {
                 out.retain(|&v| faces[v as usize] == faces[u]);
             }
-            box_edge::keep_off_the_box(out, u, k, cut, walled);
+            rules.keep(out, u, k);
             !lazy.over_budget()
         });
         match result {
             Some(r) => {
                 let mut g = lazy.graph();
                 keep_within_faces(&mut g, &faces);
-                if cut {
-                    drop_end_to_end(&mut g);
-                }
-                block_walled_ends(&mut g, walled);
+                rules.apply(&mut g);
                 self.faces = faces;
                 Some((g, r))
             }

@@ -1,25 +1,36 @@
 //! The union of overlapping or touching polygons as simple polygons the visibility stage
 //! can plan around (used for concave obstacles and their safety bands, `convexify: false`).
 //!
-//! The pieces' edges are split where they meet (crossing points computed once per pair,
-//! so both edges share them; touching and collinear contacts are exact), and each piece of
-//! edge is kept when exactly its left side is covered: the union's boundary, region on
-//! the left. The pieces are chained into loops, turning at each vertex into the same free
+//! This is where the planner's one rule for touching lives (README, "Touching is closed"):
+//! obstacles that share an edge or a point are one blocked region; an edge they share is
+//! inside it, and no path passes a pinch point from one free sector into another.
+//!
+//! The pieces' edges are split where they meet (crossing points computed once per pair of
+//! lines, so every edge along one line shares them; touching and collinear contacts are
+//! exact), and each piece of edge is kept when exactly one of its sides is covered: the
+//! union's boundary, turned so the region is on its left. A piece may be an outline that
+//! crosses itself (read by nonzero winding: its own winding decides the sides of its
+//! edges). The pieces are chained into loops, turning at each vertex into the same free
 //! sector, so two obstacles touching at a point give one loop through that point twice.
 //!
 //! Crossings of two outlines are reflex vertices of the union and cannot be represented
 //! exactly; each is rounded to a grid point inside *both* pieces (see `inward`), never
 //! out of the union, so every point of the pieces' outer edges (a start placed on the
 //! merged outline) stays outside the union polygon. Without a band the pieces' own
-//! vertices are kept exactly ([`union_polygons_with`]).
+//! vertices are kept exactly ([`union_polygons_with`]), and a boundary piece that ends at
+//! a rounded crossing gets a stub a millionth long onto the union's side of its edge
+//! (`push_piece`), so an end on the edge stays on the outline whichever way the crossing
+//! was rounded (a bow-tie's crossing cannot lie inside both its lobes).
 //!
 //! Two things the visibility stage cannot read from such loops are then made explicit:
 //!
 //! * **Pinch points.** Where the union touches itself at a point (two obstacles corner to
 //!   corner, a band closing a gap exactly), a path could pass through the point. Every
 //!   free sector at such a point but the widest is closed by a tiny triangle at its apex
-//!   (the sector is narrower than 180°, so no shortest path bends in it): the union then
-//!   meets the point once and no path squeezes through.
+//!   (the sector is narrower than 180°, so no shortest path bends in it; the cut points are
+//!   rounded onto the union's side, so the rest of the cut edges stays on the outline): the
+//!   union then meets the point once and no path passes through it. A path may still bend
+//!   at the point inside the widest sector, and an end placed at it stands in that sector.
 //! * **Holes.** A free region enclosed by the union (a room walled in by obstacles) is
 //!   kept free: it is joined to the outer boundary by a bridge of two edges that *cross*
 //!   each other, so a segment running along either bridge edge crosses the other one and
@@ -668,6 +679,21 @@ mod tests {
         assert_eq!(u[0].iter().filter(|&&q| q == x).count(), 1);
         assert_eq!(u[0].len(), 9);
         assert!((area(&u) - 2.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn an_outline_crossing_itself_is_one_piece_even_when_its_lobes_cancel() {
+        // A bow-tie whose two lobes have equal areas (signed area 0) and a square sharing
+        // an edge with one lobe: one polygon; the shared edge is inside it.
+        let bowtie = vec![pt(0.0, 0.0), pt(2.0, 2.0), pt(2.0, 0.0), pt(0.0, 2.0)];
+        let sq = rect(2.0, 0.0, 3.0, 2.0);
+        let u = union_polygons_with(&[bowtie, sq], false);
+        assert_eq!(u.len(), 1, "{u:?}");
+        assert!((area(&u) - 4.0).abs() < 1e-9, "{}", area(&u));
+        let p = &u[0];
+        assert!(!on_boundary(pt(2.0, 1.0), p) && winding_number(pt(2.0, 1.0), p) != 0);
+        // The lobes meet at (1, 1) once (a pinch, closed on its narrow side).
+        assert_eq!(p.iter().filter(|&&q| q == pt(1.0, 1.0)).count(), 1);
     }
 
     #[test]

@@ -6,7 +6,9 @@
 //! by its convex hull; obstacles whose *banded* shapes touch or overlap are merged into
 //! the hull of their union, repeated until no two bands touch, so no path squeezes
 //! between them. Without `convexify`, simple concave polygons are kept as they are and
-//! the planner avoids the union of their bands exactly.
+//! the planner avoids the union of their bands exactly: obstacles whose bands share an
+//! edge or a point become one polygon ([`crate::stages::union`]), so an edge they share is
+//! inside and no path passes where they touch (the README's rule, "Touching is closed").
 //!
 //! ```
 //! use turnpath::geom::pt;

@@ -121,6 +121,12 @@ fn bridge(o: Polygon, h: &Polygon) -> (Polygon, Polygon) {
     }
     for k in 0..=hn {
         out.push(h[(b + k) % hn]);
+        if k == 0 {
+            // The far end is a vertex of the rim's edge too, so it is visited twice and
+            // the segment tests read it as a bridge's end (by the pieces around it), not
+            // by its corner between the two bridge edges, which the rim's edge passes.
+            out.push(f);
+        }
     }
     out.push(f);
     out.push(a2);
