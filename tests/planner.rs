@@ -6,7 +6,7 @@
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use turnpath::geom::{dist_segment_segment, orient, pt, Orientation, Point, Polygon};
-use turnpath::plan::{plan, plan_with, GraphMode, Plan, PlanOptions};
+use turnpath::plan::{plan, plan_with, Plan, PlanOptions};
 use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
 use turnpath::stages::margin::Vehicle;
 use turnpath::stages::path::LabelMode;
@@ -759,14 +759,7 @@ fn touching_obstacles_and_the_box_close_the_way() {
     ];
     for (name, json, want) in cases {
         let s = Scene::from_json(json).unwrap();
-        for graph in [GraphMode::Query, GraphMode::Full] {
-            let p = plan_with(
-                &s,
-                &PlanOptions {
-                    graph,
-                    ..Default::default()
-                },
-            );
+        for (graph, p) in plans_on_both_graphs(&s) {
             match want {
                 Some(reason) => {
                     assert!(!p.reachable, "{name} {graph:?}: a path {:?}", p.path);

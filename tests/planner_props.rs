@@ -592,14 +592,7 @@ fn check_touching(case: Option<(World, String, Q, Q)>) -> Result<(), TestCaseErr
     }
     let scene = turnpath::scene::Scene::from_json(&json)
         .map_err(|e| TestCaseError::fail(format!("{json}: {e}")))?;
-    for graph in [GraphMode::Query, GraphMode::Full] {
-        let p = plan_with(
-            &scene,
-            &PlanOptions {
-                graph,
-                ..Default::default()
-            },
-        );
+    for (graph, p) in plans_on_both_graphs(&scene) {
         match want {
             None => prop_assert!(
                 !p.reachable,

@@ -221,3 +221,14 @@ pub fn check_plan(scene: &Scene) -> Plan {
 pub fn scene(start: Point, goal: Point, obstacles: Vec<Polygon>) -> Scene {
     Scene::new(start, goal, obstacles)
 }
+
+/// The plans of `scene` on the query graph and on the full graph, with their mode.
+pub fn plans_on_both_graphs(scene: &Scene) -> [(GraphMode, Plan); 2] {
+    [GraphMode::Query, GraphMode::Full].map(|graph| {
+        let options = PlanOptions {
+            graph,
+            ..Default::default()
+        };
+        (graph, plan_with(scene, &options))
+    })
+}
