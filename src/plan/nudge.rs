@@ -7,8 +7,10 @@
 //! map (pixel-area frame, y down) an end strictly inside a wall whose pixel square the
 //! wall does not wholly cover stands on free floor: it is planned from the nearest point
 //! of the wall's edge inside that pixel. The step between the two stays in the free
-//! pixel, so no blocked pixel is crossed. An end in a wholly covered pixel is in the wall
-//! and is refused as before.
+//! pixel, so no blocked pixel is crossed, and it is part of the plan's path and length (the
+//! path starts and ends at the real ends). An end in a wholly covered pixel is in the wall
+//! and is refused as before. Only scenes marked as maps ([`Scene::is_map`]) are nudged: a
+//! drawn obstacle has no pixels, and an end inside it is inside.
 
 use crate::geom::{on_boundary, segment_enters_convex, Point, Vector};
 use crate::scene::Scene;
