@@ -579,11 +579,6 @@ fn check_touching(case: Option<(World, String, Q, Q)>) -> Result<(), TestCaseErr
     let Some((world, json, s, g)) = case else {
         return Ok(());
     };
-    // (Ends at one point are left out: the planner calls them joined, even at a corner
-    // of the box an obstacle fills, where the oracle refuses them.)
-    if s == g {
-        return Ok(());
-    }
     let Ok(want) = world.shortest(s, g) else {
         return Ok(());
     };

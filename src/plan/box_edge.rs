@@ -82,30 +82,59 @@ fn drop_end_to_end(g: &mut VisibilityGraph) {
     (g.edges, g.lengths) = (edges, lengths);
 }
 
-/// Whether an end at `p` lies on a side of the free box `world` along an obstacle's edge
-/// on that side: there the obstacle and the box's wall share an edge, which is inside the
-/// blocked region (as an edge two obstacles share is).
+/// Whether an end at `p`, on the edge of the free box `world`, has no free direction into
+/// the box: obstacles cover every one (an obstacle's edge along the box's side, or its
+/// corner filling the box's corner). There the obstacles and the box's wall meet all round,
+/// which is inside the blocked region (as an edge two obstacles share is).
 fn on_box_wall(world: Option<Bbox>, p: Point, walls: &[Polygon]) -> bool {
+    use std::f64::consts::{FRAC_PI_2, PI, TAU};
     let Some(w) = world else {
         return false;
     };
-    let side = |a: Point| {
-        (p.x == w.min_x && a.x == w.min_x)
-            || (p.x == w.max_x && a.x == w.max_x)
-            || (p.y == w.min_y && a.y == w.min_y)
-            || (p.y == w.max_y && a.y == w.max_y)
+    let (left, right) = (p.x == w.min_x, p.x == w.max_x);
+    let (top, bottom) = (p.y == w.min_y, p.y == w.max_y);
+    if !(left || right || top || bottom) || !w.contains(p) {
+        return false;
+    }
+    // The box's directions from p, as an angle range [from, from + span] (maths angles).
+    let (from, span) = match (left, right, top, bottom) {
+        (true, _, true, _) => (0.0, FRAC_PI_2),
+        (_, true, true, _) => (FRAC_PI_2, FRAC_PI_2),
+        (_, true, _, true) => (PI, FRAC_PI_2),
+        (true, _, _, true) => (1.5 * PI, FRAC_PI_2),
+        (true, ..) => (1.5 * PI, PI),
+        (_, true, ..) => (FRAC_PI_2, PI),
+        (_, _, true, _) => (0.0, PI),
+        _ => (PI, PI),
     };
-    walls.iter().any(|poly| {
+    // The obstacles' edges leaving p split that range into sectors: each is tested a hair
+    // from p along its middle.
+    let mut cuts = vec![0.0, span];
+    for poly in walls {
         let n = poly.len();
-        (0..n).any(|i| {
+        for i in 0..n {
             let (a, b) = (poly[i], poly[(i + 1) % n]);
-            p != a
-                && p != b
-                && side(a)
-                && side(b)
-                && crate::geom::on_segment(p, a, b)
-                && covers_inside(poly, p, w)
-        })
+            if crate::geom::on_segment(p, a, b) {
+                for q in [a, b].into_iter().filter(|&q| q != p) {
+                    let t = ((q.y - p.y).atan2(q.x - p.x) - from).rem_euclid(TAU);
+                    if t < span {
+                        cuts.push(t);
+                    }
+                }
+            }
+        }
+    }
+    if cuts.len() == 2 && !walls.iter().any(|poly| crate::geom::on_boundary(p, poly)) {
+        return false;
+    }
+    crate::geom::sort_by_f64_key(&mut cuts, |&t| t);
+    let h = 1e-9 * p.x.abs().max(p.y.abs()).max(1.0);
+    cuts.windows(2).filter(|c| c[1] > c[0]).all(|c| {
+        let t = from + (c[0] + c[1]) / 2.0;
+        let q = Point::new(p.x + h * t.cos(), p.y + h * t.sin());
+        walls
+            .iter()
+            .any(|poly| crate::geom::winding_number(q, poly) != 0)
     })
 }
 
@@ -127,27 +156,4 @@ fn block_walled_ends(g: &mut VisibilityGraph, walled: [bool; 2]) {
         .map(|(&e, &l)| (e, l))
         .unzip();
     (g.edges, g.lengths) = (edges, lengths);
-}
-
-/// Whether `poly` (nonzero winding) covers the box's inside next to `p`, a point of the
-/// box's side: tested a hair inward (the obstacle might lie outside the box instead).
-fn covers_inside(poly: &[Point], p: Point, w: Bbox) -> bool {
-    let h = 1e-9 * p.x.abs().max(p.y.abs()).max(1.0);
-    let q = Point::new(
-        p.x + if p.x == w.min_x {
-            h
-        } else if p.x == w.max_x {
-            -h
-        } else {
-            0.0
-        },
-        p.y + if p.y == w.min_y {
-            h
-        } else if p.y == w.max_y {
-            -h
-        } else {
-            0.0
-        },
-    );
-    crate::geom::winding_number(q, poly) != 0
 }
