@@ -277,15 +277,35 @@ fn split_points(edges: &[Edge], cell: f64) -> (Vec<Vec<Point>>, Vec<Vec<usize>>)
     // Edges along one line (two obstacles' shared edge) cross a third edge at one point,
     // rounded once: split at different roundings, the shared edge's copies would not
     // cancel.
+    // Three lines through one point cross pairwise at roundings a cell or two apart: the
+    // crossings within a few cells of one another are one point, or the loops through
+    // them would not close.
     let line = lines(&collinear);
     let mut at: HashMap<(usize, usize), Point> = HashMap::new();
+    let near = 8.0 * cell;
+    let mut placed: HashMap<(i64, i64), Vec<Point>> = HashMap::new();
+    let mut one_of = |x: Point| {
+        let c = ((x.x / near).floor() as i64, (x.y / near).floor() as i64);
+        for (dx, dy) in (-1..=1).flat_map(|dx| (-1..=1).map(move |dy| (dx, dy))) {
+            if let Some(ps) = placed.get(&(c.0 + dx, c.1 + dy)) {
+                if let Some(&p) = ps
+                    .iter()
+                    .find(|p| (p.x - x.x).abs() <= near && (p.y - x.y).abs() <= near)
+                {
+                    return p;
+                }
+            }
+        }
+        placed.entry(c).or_default().push(x);
+        x
+    };
     for (i, j) in crossing {
         let (a, b, c, d) = (edges[i].a, edges[i].b, edges[j].a, edges[j].b);
         let k = (line[i].min(line[j]), line[i].max(line[j]));
         let x = match at.get(&k) {
             Some(&x) => Some(x),
             None => line_intersection(a, b, c, d).map(|x| {
-                let x = inward(snap(x, cell), cell, (a, b), (c, d));
+                let x = one_of(inward(snap(x, cell), cell, (a, b), (c, d)));
                 at.insert(k, x);
                 x
             }),
@@ -694,6 +714,20 @@ mod tests {
         assert!(!on_boundary(pt(2.0, 1.0), p) && winding_number(pt(2.0, 1.0), p) != 0);
         // The lobes meet at (1, 1) once (a pinch, closed on its narrow side).
         assert_eq!(p.iter().filter(|&&q| q == pt(1.0, 1.0)).count(), 1);
+    }
+
+    #[test]
+    fn three_edges_through_one_crossing_meet_at_one_point() {
+        // Two bow-ties whose crossings lie on a third edge (through (13/3, 13/3)): the
+        // three pairwise roundings are one point, so the loop closes.
+        let q = |v: &[(f64, f64)]| v.iter().map(|&(x, y)| pt(x, y)).collect::<Polygon>();
+        let a = q(&[(4.0, 4.0), (8.0, 8.0), (4.0, 6.0), (7.0, 5.0)]);
+        let b = q(&[(3.0, 4.0), (5.0, 1.0), (4.0, 6.0), (7.0, 5.0)]);
+        let u = union_polygons_with(&[a, b], false);
+        assert_eq!(u.len(), 1, "{u:?}");
+        // (4.75, 5.75) is on the edge the two share: inside the union.
+        let p = pt(4.75, 5.75);
+        assert!(!on_boundary(p, &u[0]) && winding_number(p, &u[0]) != 0);
     }
 
     #[test]
