@@ -665,3 +665,22 @@ proptest! {
         check_touching(touching_case(Kind::Room, &pool, &rings, ends))?;
     }
 }
+
+/// Known and not fixed (issue 28 follow-up): a pocket walled in by bow-ties and pinched to
+/// the outline at a rounded crossing that is also its rightmost corner. The pinch cut and
+/// the pocket's bridge then meet within 10⁻¹² px of the crossing, and the full graph's
+/// segment test reads a corner made of such tiny edges: a path enters an obstacle there
+/// (the query graph plans it right). Found by the lattice property at 10,000 cases.
+#[test]
+#[ignore = "known: a pocket pinched to the outline at its rightmost corner (issue 28 follow-up)"]
+fn a_pocket_pinched_at_its_rightmost_corner_matches_the_lattice_oracle() {
+    let pool = [(3, 2), (4, 2), (0, 0), (1, 7), (4, 0), (6, 5)];
+    let rings = [
+        (true, vec![0, 1, 3, 4]),
+        (true, vec![0, 3, 2, 5]),
+        (false, vec![3, 5, 0]),
+        (false, vec![0, 2, 3]),
+    ];
+    let ends = [(2, 0, 1, (9, 26)), (2, 0, 1, (16, 8))];
+    check_touching(touching_case(Kind::Touching, &pool, &rings, ends)).unwrap();
+}
