@@ -22,8 +22,10 @@ use crate::stages::visibility::{
 };
 use std::sync::Arc;
 
+mod box_edge;
 mod json;
 mod nudge;
+use box_edge::BoxRules;
 
 /// Planner stage timings in milliseconds (filled when a clock is given).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -264,6 +266,13 @@ impl Planner {
         let t1 = now();
         let world = world_box(scene, margin);
         let (ends, nudged) = nudge::ends(scene);
+        // Without a band the box's rules read the scene's own rings (the union's are rounded).
+        let walls = if margin == 0.0 {
+            &scene.obstacles
+        } else {
+            &*obs.inflated
+        };
+        let rules = BoxRules::new(world, ends, walls);
         if let Some(i) = obs.tangled {
             return tangled_plan(scene, obs, i, (margin, world), [t0, t1], now);
         }
@@ -274,7 +283,7 @@ impl Planner {
         let queried = if full {
             None
         } else {
-            self.query(ends, &obs, world)
+            self.query(ends, &obs, world, &rules)
         };
         let mode = if queried.is_some() {
             GraphMode::Query
@@ -292,6 +301,7 @@ impl Planner {
                 block_outside(&mut graph, &world);
                 let faces = obs.faces(&graph.nodes, &graph.node_polygon);
                 keep_within_faces(&mut graph, &faces);
+                rules.apply(&mut graph);
                 let t2 = now();
                 let k = graph.nodes.len();
                 let result = match scene.search {
@@ -316,6 +326,17 @@ impl Planner {
         );
         p.graph = mode;
         p.nudged = nudged;
+        if p.reachable {
+            // The step from the real end to the point planned from is part of the path.
+            if let Some(q) = nudged[0] {
+                p.path.insert(0, scene.start);
+                p.length += (q - scene.start).norm();
+            }
+            if let Some(q) = nudged[1] {
+                p.path.push(scene.goal);
+                p.length += (scene.goal - q).norm();
+            }
+        }
         p.expanded = if mode == GraphMode::Query {
             expanded
         } else {
@@ -372,6 +393,7 @@ impl Planner {
         [start, goal]: [Point; 2],
         obs: &Stage,
         world: Option<Bbox>,
+        rules: &BoxRules,
     ) -> Option<(VisibilityGraph, SearchResult)> {
         let (inflated, convex) = (&obs.inflated, obs.convex);
         let kept = match self.lazy.as_mut() {
@@ -415,12 +437,14 @@ impl Planner {
             if !faces.is_empty() {
                 out.retain(|&v| faces[v as usize] == faces[u]);
             }
+            rules.keep(out, u, k);
             !lazy.over_budget()
         });
         match result {
             Some(r) => {
                 let mut g = lazy.graph();
                 keep_within_faces(&mut g, &faces);
+                rules.apply(&mut g);
                 self.faces = faces;
                 Some((g, r))
             }

@@ -7,8 +7,10 @@
 //! map (pixel-area frame, y down) an end strictly inside a wall whose pixel square the
 //! wall does not wholly cover stands on free floor: it is planned from the nearest point
 //! of the wall's edge inside that pixel. The step between the two stays in the free
-//! pixel, so no blocked pixel is crossed. An end in a wholly covered pixel is in the wall
-//! and is refused as before.
+//! pixel, so no blocked pixel is crossed, and it is part of the plan's path and length (the
+//! path starts and ends at the real ends). An end in a wholly covered pixel is in the wall
+//! and is refused as before. Only scenes marked as maps ([`Scene::is_map`]) are nudged: a
+//! drawn obstacle has no pixels, and an end inside it is inside.
 
 use crate::geom::nearest_on_segment;
 use crate::geom::{on_boundary, segment_enters_convex, Point, Vector};
@@ -159,7 +161,14 @@ mod tests {
         assert!((q - pt(4.5, 3.5)).norm() < 1e-6, "{q:?}");
         let p = crate::plan::plan(&s);
         assert!(p.reachable, "{:?}", p.reason);
-        assert_eq!(p.path[0], q);
+        // The path starts at the real start and steps to the nudged point first.
+        assert_eq!(p.path[..2], [s.start, q]);
+        let measured: f64 = p.path.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        assert!(
+            (measured - p.length).abs() < 1e-9,
+            "{measured} vs {}",
+            p.length
+        );
         assert_eq!(p.nudged, [Some(q), None]);
         let json = p.to_json();
         assert!(json.contains(r#""nudged":{"start":[4.5"#), "{json}");

@@ -1,25 +1,36 @@
 //! The union of overlapping or touching polygons as simple polygons the visibility stage
 //! can plan around (used for concave obstacles and their safety bands, `convexify: false`).
 //!
-//! The pieces' edges are split where they meet (crossing points computed once per pair,
-//! so both edges share them; touching and collinear contacts are exact), and each piece of
-//! edge is kept when exactly its left side is covered: the union's boundary, region on
-//! the left. The pieces are chained into loops, turning at each vertex into the same free
+//! This is where the planner's one rule for touching lives (README, "Touching is closed"):
+//! obstacles that share an edge or a point are one blocked region; an edge they share is
+//! inside it, and no path passes a pinch point from one free sector into another.
+//!
+//! The pieces' edges are split where they meet (crossing points computed once per pair of
+//! lines, so every edge along one line shares them; touching and collinear contacts are
+//! exact), and each piece of edge is kept when exactly one of its sides is covered: the
+//! union's boundary, turned so the region is on its left. A piece may be an outline that
+//! crosses itself (read by nonzero winding: its own winding decides the sides of its
+//! edges). The pieces are chained into loops, turning at each vertex into the same free
 //! sector, so two obstacles touching at a point give one loop through that point twice.
 //!
 //! Crossings of two outlines are reflex vertices of the union and cannot be represented
 //! exactly; each is rounded to a grid point inside *both* pieces (see `inward`), never
 //! out of the union, so every point of the pieces' outer edges (a start placed on the
 //! merged outline) stays outside the union polygon. Without a band the pieces' own
-//! vertices are kept exactly ([`union_polygons_with`]).
+//! vertices are kept exactly ([`union_polygons_with`]), and a boundary piece that ends at
+//! a rounded crossing gets a stub a millionth long onto the union's side of its edge
+//! (`push_piece`), so an end on the edge stays on the outline whichever way the crossing
+//! was rounded (a bow-tie's crossing cannot lie inside both its lobes).
 //!
 //! Two things the visibility stage cannot read from such loops are then made explicit:
 //!
 //! * **Pinch points.** Where the union touches itself at a point (two obstacles corner to
 //!   corner, a band closing a gap exactly), a path could pass through the point. Every
 //!   free sector at such a point but the widest is closed by a tiny triangle at its apex
-//!   (the sector is narrower than 180°, so no shortest path bends in it): the union then
-//!   meets the point once and no path squeezes through.
+//!   (the sector is narrower than 180°, so no shortest path bends in it; the cut points are
+//!   rounded onto the union's side, so the rest of the cut edges stays on the outline): the
+//!   union then meets the point once and no path passes through it. A path may still bend
+//!   at the point inside the widest sector, and an end placed at it stands in that sector.
 //! * **Holes.** A free region enclosed by the union (a room walled in by obstacles) is
 //!   kept free: it is joined to the outer boundary by a bridge of two edges that *cross*
 //!   each other, so a segment running along either bridge edge crosses the other one and
@@ -42,6 +53,10 @@ use crate::geom::{
     winding_number, Bbox, Orientation, Point, Polygon,
 };
 use std::collections::HashMap;
+
+mod holes;
+use holes::assemble;
+pub use holes::bridge_holes;
 
 /// Fraction of an edge that a pinch cut or a bridge's near end takes.
 const CUT: f64 = 1e-6;
@@ -158,7 +173,7 @@ pub fn union_and_rooms(
         }
     }
     let (splits, collinear) = split_points(&edges, cell);
-    let segs = boundary_segments(&edges, splits, &collinear, &rings_of);
+    let segs = boundary_segments(&edges, splits, &collinear, &rings_of, !snap_vertices);
     let loops = chain(&segs);
     let loops = cut_pinches(loops);
     assemble(loops)
@@ -205,7 +220,12 @@ fn piece_rings(
         while v.len() > 1 && v.first() == v.last() {
             v.pop();
         }
-        (v.len() >= 3 && signed_area2(&v) != 0.0).then_some(v)
+        // (An outline that crosses itself may have lobes whose areas cancel: it is kept
+        // when its vertices are not all on one line.)
+        let flat = v.len() < 3
+            || v.iter()
+                .all(|&q| orient(v[0], v[1], q) == Orientation::Collinear);
+        (!flat).then_some(v)
     };
     let mut rings_of: Vec<Vec<Polygon>> = pieces
         .iter()
@@ -232,14 +252,11 @@ fn split_points(edges: &[Edge], cell: f64) -> (Vec<Vec<Point>>, Vec<Vec<usize>>)
     let mut splits: Vec<Vec<Point>> = vec![Vec::new(); m];
     let mut collinear: Vec<Vec<usize>> = vec![Vec::new(); m];
     let eb: Vec<Bbox> = edges.iter().map(|e| Bbox::of(&[e.a, e.b])).collect();
+    let mut crossing: Vec<(usize, usize)> = Vec::new();
     crate::geom::overlapping_pairs(&eb, &mut |i, j| {
         let (a, b, c, d) = (edges[i].a, edges[i].b, edges[j].a, edges[j].b);
         if segments_cross_properly(a, b, c, d) {
-            if let Some(x) = line_intersection(a, b, c, d) {
-                let x = inward(snap(x, cell), cell, (a, b), (c, d));
-                splits[i].push(x);
-                splits[j].push(x);
-            }
+            crossing.push((i, j));
             return true;
         }
         let col =
@@ -257,7 +274,68 @@ fn split_points(edges: &[Edge], cell: f64) -> (Vec<Vec<Point>>, Vec<Vec<usize>>)
         }
         true
     });
+    // Edges along one line (two obstacles' shared edge) cross a third edge at one point,
+    // rounded once: split at different roundings, the shared edge's copies would not
+    // cancel.
+    // Three lines through one point cross pairwise at roundings a cell or two apart: the
+    // crossings within a few cells of one another are one point, or the loops through
+    // them would not close.
+    let line = lines(&collinear);
+    let mut at: HashMap<(usize, usize), Point> = HashMap::new();
+    let near = 8.0 * cell;
+    let mut placed: HashMap<(i64, i64), Vec<Point>> = HashMap::new();
+    let mut one_of = |x: Point| {
+        let c = ((x.x / near).floor() as i64, (x.y / near).floor() as i64);
+        for (dx, dy) in (-1..=1).flat_map(|dx| (-1..=1).map(move |dy| (dx, dy))) {
+            if let Some(ps) = placed.get(&(c.0 + dx, c.1 + dy)) {
+                if let Some(&p) = ps
+                    .iter()
+                    .find(|p| (p.x - x.x).abs() <= near && (p.y - x.y).abs() <= near)
+                {
+                    return p;
+                }
+            }
+        }
+        placed.entry(c).or_default().push(x);
+        x
+    };
+    for (i, j) in crossing {
+        let (a, b, c, d) = (edges[i].a, edges[i].b, edges[j].a, edges[j].b);
+        let k = (line[i].min(line[j]), line[i].max(line[j]));
+        let x = match at.get(&k) {
+            Some(&x) => Some(x),
+            None => line_intersection(a, b, c, d).map(|x| {
+                let x = one_of(inward(snap(x, cell), cell, (a, b), (c, d)));
+                at.insert(k, x);
+                x
+            }),
+        };
+        if let Some(x) = x {
+            splits[i].push(x);
+            splits[j].push(x);
+        }
+    }
     (splits, collinear)
+}
+
+/// For each edge, the least edge along the same line through collinear contacts.
+fn lines(collinear: &[Vec<usize>]) -> Vec<usize> {
+    let mut line: Vec<usize> = (0..collinear.len()).collect();
+    for i in 0..collinear.len() {
+        if line[i] != i {
+            continue;
+        }
+        let mut stack = vec![i];
+        while let Some(u) = stack.pop() {
+            for &v in &collinear[u] {
+                if line[v] == v && v != i {
+                    line[v] = i;
+                    stack.push(v);
+                }
+            }
+        }
+    }
+    line
 }
 
 /// Cut every edge at its split points and keep the pieces on the union's boundary: those
@@ -267,8 +345,13 @@ fn boundary_segments(
     mut splits: Vec<Vec<Point>>,
     collinear: &[Vec<usize>],
     rings_of: &[Vec<Polygon>],
+    exact_edges: bool,
 ) -> Vec<Seg> {
     let boxes: Vec<Bbox> = rings_of.iter().map(|r| Bbox::of(&r[0])).collect();
+    let crossed: Vec<bool> = rings_of
+        .iter()
+        .map(|r| r.len() == 1 && !crate::stages::obstacles::is_simple(&r[0]))
+        .collect();
     let mut segs: Vec<Seg> = Vec::new();
     for (i, e) in edges.iter().enumerate() {
         let d = e.b - e.a;
@@ -284,11 +367,21 @@ fn boundary_segments(
                 continue;
             }
             let mid = p + (q - p) * 0.5;
-            let mut right = false;
-            let mut duplicate = false;
-            // Pieces with an edge along this piece of edge: their sides are known exactly
-            // (a rounded midpoint may fall either side of them).
-            let mut along: Vec<usize> = Vec::new();
+            // Which sides of p → q a piece with an edge along it covers: a simple one
+            // its edge's left, one whose outline crosses itself by its winding there.
+            let sides = |f: &Edge| {
+                if crossed[f.piece] {
+                    own_sides(p, q, &rings_of[f.piece])
+                } else {
+                    let same = (f.b - f.a).dot(&d) > 0.0;
+                    (same, !same)
+                }
+            };
+            let (own_left, own_right) = sides(e);
+            let (mut left, mut right) = (own_left, own_right);
+            // Edges along this piece of edge (another obstacle's shared edge): their
+            // sides are known exactly (a rounded midpoint may fall either side of them).
+            let mut along: Vec<(usize, bool, bool)> = Vec::new();
             for &j in &collinear[i] {
                 let f = &edges[j];
                 let t = (mid - e.a).dot(&d) / len2;
@@ -296,20 +389,25 @@ fn boundary_segments(
                 if t <= ta.min(tb) || t >= ta.max(tb) {
                     continue;
                 }
-                along.push(f.piece);
-                if (f.b - f.a).dot(&d) < 0.0 {
-                    right = true;
-                } else if f.piece < e.piece || (f.piece == e.piece && j < i) {
-                    duplicate = true;
-                }
+                let (l, r) = sides(f);
+                (left, right) = (left || l, right || r);
+                along.push((j, l, r));
             }
-            if right || duplicate {
+            // A boundary piece, kept once: by the least edge along it whose own piece
+            // covers the region's side.
+            if left == right
+                || own_left == own_right
+                || own_left != left
+                || along
+                    .iter()
+                    .any(|&(j, l, r)| j < i && if left { l } else { r })
+            {
                 continue;
             }
             let covered = rings_of.iter().enumerate().any(|(k, rings)| {
                 let bx = &boxes[k];
                 k != e.piece
-                    && !along.contains(&k)
+                    && !along.iter().any(|&(j, ..)| edges[j].piece == k)
                     && mid.x >= bx.min_x
                     && mid.x <= bx.max_x
                     && mid.y >= bx.min_y
@@ -318,15 +416,68 @@ fn boundary_segments(
                     && rings.iter().map(|r| winding_number(mid, r)).sum::<i32>() != 0
             });
             if !covered {
-                segs.push(Seg {
-                    a: p,
-                    b: q,
-                    parent: i,
-                });
+                let (a, b) = if left { (p, q) } else { (q, p) };
+                let line = if left { (e.a, e.b) } else { (e.b, e.a) };
+                push_piece(&mut segs, Seg { a, b, parent: i }, line, exact_edges);
             }
         }
     }
     segs
+}
+
+/// Push boundary piece `s` of the edge `line` (oriented as `s`, region on the left). With
+/// `exact_edges` (the user's polygons), an end of `s` that is a rounded crossing off the
+/// edge's line gets a stub to a point a millionth along the piece, rounded onto the
+/// union's side of the line: the piece then runs along the line or inside it, so an end
+/// placed on the edge stays on the outline (whichever side the rounding went).
+fn push_piece(segs: &mut Vec<Seg>, s: Seg, line: (Point, Point), exact_edges: bool) {
+    let off = |x: Point| exact_edges && orient(line.0, line.1, x) != Orientation::Collinear;
+    let stub = |from: Point, to: Point| not_outside(from + (to - from) * CUT, line.0, line.1);
+    let (mut a, b) = (s.a, s.b);
+    let unique = |segs: &Vec<Seg>| usize::MAX - segs.len();
+    if off(a) {
+        let m = stub(a, b);
+        if m != a && m != b {
+            segs.push(Seg {
+                a,
+                b: m,
+                parent: unique(segs),
+            });
+            a = m;
+        }
+    }
+    if off(b) {
+        let m = stub(b, a);
+        if m != a && m != b {
+            segs.push(Seg {
+                a,
+                b: m,
+                parent: s.parent,
+            });
+            segs.push(Seg {
+                a: m,
+                b,
+                parent: unique(segs),
+            });
+            return;
+        }
+    }
+    segs.push(Seg {
+        a,
+        b,
+        parent: s.parent,
+    });
+}
+
+/// Whether the region of `rings` (nonzero winding) lies left and right of the piece
+/// `p → q` of one of its edges: tested a little way off the piece's midpoint (no other
+/// edge comes near it there: every crossing and contact is a split point).
+fn own_sides(p: Point, q: Point, rings: &[Polygon]) -> (bool, bool) {
+    let d = q - p;
+    let off = crate::geom::Vector::new(-d.y, d.x) * 1e-7;
+    let mid = p + d * 0.5;
+    let covers = |x: Point| rings.iter().map(|r| winding_number(x, r)).sum::<i32>() != 0;
+    (covers(mid + off), covers(mid - off))
 }
 
 /// A grid point near the crossing `x` of edges `e` and `f` (both with their piece on the
@@ -486,138 +637,14 @@ fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Polygon> {
                 }
                 let (pin, x, pout) = (p[(i + n - 1) % n], p[i], p[(i + 1) % n]);
                 let e = CUT * (pin - x).norm().min((pout - x).norm());
-                out.push(x + (pin - x).normalize() * e);
-                out.push(x + (pout - x).normalize() * e);
+                // Rounded onto the union's side of the edges they cut, so the rest of
+                // those edges (where an end may sit) stays on the outline.
+                out.push(not_outside(x + (pin - x).normalize() * e, pin, x));
+                out.push(not_outside(x + (pout - x).normalize() * e, x, pout));
             }
             out
         })
         .collect()
-}
-
-/// Outer loops (counter-clockwise) with the holes inside each bridged in, and the holes.
-fn assemble(polys: Vec<Polygon>) -> Union {
-    let (mut outers, holes): (Vec<Polygon>, Vec<Polygon>) =
-        polys.into_iter().partition(|p| signed_area2(p) > 0.0);
-    crate::geom::sort_by_f64_key(&mut outers, |a| signed_area2(a));
-    let mut mine: Vec<Vec<Polygon>> = vec![Vec::new(); outers.len()];
-    for h in holes {
-        // A hole vertex not on the outer boundary decides which outer holds it.
-        let owner = outers.iter().position(|o| {
-            h.iter()
-                .find(|&&q| !on_boundary(q, o))
-                .is_some_and(|&q| winding_number(q, o) != 0)
-        });
-        if let Some(o) = owner {
-            mine[o].push(h);
-        }
-    }
-    let mut rooms = Vec::new();
-    let polygons = outers
-        .into_iter()
-        .zip(mine)
-        .map(|(o, mut hs)| {
-            let right = |h: &Polygon| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
-            crate::geom::sort_by_f64_key(&mut hs, |h| -right(h));
-            hs.into_iter().fold(o, |o, h| {
-                let (o, rim) = bridge(o, &h);
-                rooms.push(rim);
-                o
-            })
-        })
-        .collect();
-    Union { polygons, rooms }
-}
-
-/// A region given as an outer ring and hole rings strictly inside it (either orientation,
-/// not touching) as one polygon: the outer ring counter-clockwise with each hole bridged
-/// in as [`union_polygons`] does, read by nonzero winding.
-pub fn bridge_holes(outer: &[Point], holes: &[Polygon]) -> Polygon {
-    let mut hs: Vec<Polygon> = holes
-        .iter()
-        .map(|h| {
-            let mut h = ccw(h);
-            h.reverse();
-            h
-        })
-        .collect();
-    let right = |h: &Polygon| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
-    crate::geom::sort_by_f64_key(&mut hs, |h| -right(h));
-    hs.iter().fold(ccw(outer), |o, h| bridge(o, h).0)
-}
-
-/// Join hole `h` (clockwise) into outer polygon `o` by a crossed bridge from the hole's
-/// rightmost vertex, along the middle of the band's angle there, to the first boundary
-/// that ray meets. Also the hole's ring with the bridge's far end on it (that end lies on
-/// the room's rim, and belongs to the room).
-fn bridge(o: Polygon, h: &Polygon) -> (Polygon, Polygon) {
-    let hn = h.len();
-    let b = (0..hn)
-        .max_by(|&i, &j| h[i].x.total_cmp(&h[j].x).then(h[i].y.total_cmp(&h[j].y)))
-        .unwrap_or(0);
-    let (e, h0, h1) = (h[b], h[(b + hn - 1) % hn], h[(b + 1) % hn]);
-    // The band's angle at e runs counter-clockwise from the way out to the way in.
-    let (t_out, t_in) = (angle(h1 - e), angle(h0 - e));
-    let sector = ccw_turn(t_out, t_in);
-    let n = o.len();
-    // Rays through the middle of the band's angle first; one that lands inside an edge
-    // (not on a vertex, whose neighbours the bridge would hide) is taken.
-    let mut hit = None;
-    for k in [0.0, 0.125, -0.125, 0.25, -0.25, 0.375, -0.375] {
-        let th = t_out + sector * (0.5 + k);
-        let r = crate::geom::Vector::new(th.cos(), th.sin());
-        // e is the rightmost vertex: rays to the right leave the hole. And the way out of
-        // e must stay on the ray's right (turned by under π from it), or the bridge's far
-        // end lands on the same side as its near end and the two edges do not cross.
-        if r.x <= 0.0 || sector * (0.5 + k) >= std::f64::consts::PI {
-            continue;
-        }
-        let h = ray_hit(&o, e, r);
-        let inside = h.is_some_and(|(_, _, mu)| mu > 1e-6 && mu < 1.0 - 1e-6);
-        if hit.is_none() || inside {
-            hit = h.map(|(lam, i, _)| (e + r * lam, i));
-        }
-        if inside {
-            break;
-        }
-    }
-    let Some((a, i)) = hit else {
-        return (o, h.clone()); // nothing around the hole (cannot happen for a hole inside o)
-    };
-    let (a, i) = if a == o[(i + 1) % n] {
-        (a, (i + 1) % n)
-    } else {
-        (a, i)
-    };
-    let q = o[(i + 1) % n];
-    // The bridge's ends are rounded onto the union side of the edges they split, so the
-    // rest of those edges (where a start may sit) stays on the outline.
-    let a = not_outside(a, o[i], q);
-    let a2 = not_outside(a + (q - a) * CUT, o[i], q);
-    // A hit so near the edge's end that its second point rounds onto it (every ray of a
-    // tiny room landed by a vertex): the bridge starts at that vertex instead.
-    let (a, i, a2) = if a2 == a {
-        let i = (i + 1) % n;
-        let q = o[(i + 1) % n];
-        (o[i], i, not_outside(o[i] + (q - o[i]) * CUT, o[i], q))
-    } else {
-        (a, i, a2)
-    };
-    let f = not_outside(e + (h1 - e) * BRIDGE_FAR, e, h1);
-    let mut out = Vec::with_capacity(n + hn + 4);
-    debug_assert!(a2 != a);
-    out.extend_from_slice(&o[..=i]);
-    if a != o[i] {
-        out.push(a);
-    }
-    for k in 0..=hn {
-        out.push(h[(b + k) % hn]);
-    }
-    out.push(f);
-    out.push(a2);
-    out.extend_from_slice(&o[i + 1..]);
-    let mut rim = h.clone();
-    rim.insert(b + 1, f);
-    (out, rim)
 }
 
 /// `p` (a rounded point on edge `u → v`, region on the left), moved by a few ulps to
@@ -638,27 +665,6 @@ fn not_outside(p: Point, u: Point, v: Point) -> Point {
         step *= 2.0;
     }
     p
-}
-
-/// Nearest hit `e + λ r` (λ > 0) of the ray on the closed polygon: (λ, edge, μ along it).
-fn ray_hit(o: &[Point], e: Point, r: crate::geom::Vector) -> Option<(f64, usize, f64)> {
-    let n = o.len();
-    let mut best: Option<(f64, usize, f64)> = None;
-    for i in 0..n {
-        let (p, q) = (o[i], o[(i + 1) % n]);
-        let s = q - p;
-        let den = r.x * s.y - r.y * s.x;
-        if den == 0.0 {
-            continue;
-        }
-        let w = p - e;
-        let lam = (w.x * s.y - w.y * s.x) / den;
-        let mu = (w.x * r.y - w.y * r.x) / den;
-        if lam > 0.0 && (0.0..=1.0).contains(&mu) && best.is_none_or(|(l, _, _)| lam < l) {
-            best = Some((lam, i, mu.clamp(0.0, 1.0)));
-        }
-    }
-    best
 }
 
 #[cfg(test)]
@@ -693,6 +699,35 @@ mod tests {
         assert_eq!(u[0].iter().filter(|&&q| q == x).count(), 1);
         assert_eq!(u[0].len(), 9);
         assert!((area(&u) - 2.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn an_outline_crossing_itself_is_one_piece_even_when_its_lobes_cancel() {
+        // A bow-tie whose two lobes have equal areas (signed area 0) and a square sharing
+        // an edge with one lobe: one polygon; the shared edge is inside it.
+        let bowtie = vec![pt(0.0, 0.0), pt(2.0, 2.0), pt(2.0, 0.0), pt(0.0, 2.0)];
+        let sq = rect(2.0, 0.0, 3.0, 2.0);
+        let u = union_polygons_with(&[bowtie, sq], false);
+        assert_eq!(u.len(), 1, "{u:?}");
+        assert!((area(&u) - 4.0).abs() < 1e-9, "{}", area(&u));
+        let p = &u[0];
+        assert!(!on_boundary(pt(2.0, 1.0), p) && winding_number(pt(2.0, 1.0), p) != 0);
+        // The lobes meet at (1, 1) once (a pinch, closed on its narrow side).
+        assert_eq!(p.iter().filter(|&&q| q == pt(1.0, 1.0)).count(), 1);
+    }
+
+    #[test]
+    fn three_edges_through_one_crossing_meet_at_one_point() {
+        // Two bow-ties whose crossings lie on a third edge (through (13/3, 13/3)): the
+        // three pairwise roundings are one point, so the loop closes.
+        let q = |v: &[(f64, f64)]| v.iter().map(|&(x, y)| pt(x, y)).collect::<Polygon>();
+        let a = q(&[(4.0, 4.0), (8.0, 8.0), (4.0, 6.0), (7.0, 5.0)]);
+        let b = q(&[(3.0, 4.0), (5.0, 1.0), (4.0, 6.0), (7.0, 5.0)]);
+        let u = union_polygons_with(&[a, b], false);
+        assert_eq!(u.len(), 1, "{u:?}");
+        // (4.75, 5.75) is on the edge the two share: inside the union.
+        let p = pt(4.75, 5.75);
+        assert!(!on_boundary(p, &u[0]) && winding_number(p, &u[0]) != 0);
     }
 
     #[test]
