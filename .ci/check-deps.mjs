@@ -44,10 +44,10 @@ const SPLIT = new Set(['stages', 'scene']);
 export const ALLOW = new Map([
   // Detection hands a map's outlines over as the occupancy importer's obstacles: goes with
   // the one polygon-with-holes type in geom (issue 26 item 1).
-  ['detect -> scene::occupancy', 'MapObstacles is the importers\' type until geom has the polygon with holes'],
+  ['detect -> scene::occupancy', "MapObstacles is the importers' type until geom has the polygon with holes"],
   // Planning attaches the why-diagnosis to the plan it returns; callers are to run
   // why::diagnose themselves (issue 26 item 2, the second half).
-  ['plan -> why', 'Plan::why and the plan JSON\'s why member'],
+  ['plan -> why', "Plan::why and the plan JSON's why member"],
   // A unit test of the occupancy grid reads a PGM to build it (the test belongs in ros.rs).
   ['scene::occupancy -> scene::ros', 'a test in occupancy.rs reads a PGM'],
 ]);
@@ -95,13 +95,17 @@ export function codeOnly(text) {
       while (i < n && depth > 0) {
         if (text[i] === '/' && text[i + 1] === '*') (depth++, (i += 2));
         else if (text[i] === '*' && text[i + 1] === '/') (depth--, (i += 2));
-        else (out += text[i] === '\n' ? '\n' : '', i++);
+        else ((out += text[i] === '\n' ? '\n' : ''), i++);
       }
-    } else if (c === 'r' && (d === '"' || (d === '#' && /^r#+"/.test(text.slice(i, i + 10)))) && !/\w/.test(text[i - 1] ?? '')) {
+    } else if (
+      c === 'r' &&
+      (d === '"' || (d === '#' && /^r#+"/.test(text.slice(i, i + 10)))) &&
+      !/\w/.test(text[i - 1] ?? '')
+    ) {
       const hashes = /^r(#*)"/.exec(text.slice(i))[1];
       const close = '"' + hashes;
       i += 2 + hashes.length;
-      while (i < n && text.slice(i, i + close.length) !== close) (out += text[i] === '\n' ? '\n' : '', i++);
+      while (i < n && text.slice(i, i + close.length) !== close) ((out += text[i] === '\n' ? '\n' : ''), i++);
       i += close.length;
       out += '""';
     } else if (c === '"') {
@@ -175,8 +179,8 @@ export function expandTree(tree) {
 function resolve(segs, self) {
   let base;
   let i = 0;
-  if (segs[0] === 'crate') (base = []), (i = 1);
-  else if (segs[0] === 'self') (base = [...self]), (i = 1);
+  if (segs[0] === 'crate') ((base = []), (i = 1));
+  else if (segs[0] === 'self') ((base = [...self]), (i = 1));
   else if (segs[0] === 'super') {
     base = [...self];
     while (segs[i] === 'super') (base.pop(), i++);
@@ -223,7 +227,9 @@ export function check(srcDir, allow = ALLOW) {
         seen.add(key);
         if (!allow.has(key) && !reported.has(`${file} ${key}`)) {
           reported.add(`${file} ${key}`);
-          problems.push(`${file}: ${fromUnit} (layer ${fromLayer}) uses ${target.join('::')} (layer ${toLayer}): dependencies run one way`);
+          problems.push(
+            `${file}: ${fromUnit} (layer ${fromLayer}) uses ${target.join('::')} (layer ${toLayer}): dependencies run one way`,
+          );
         }
         continue;
       }
@@ -275,7 +281,9 @@ function selfTest() {
   for (const [name, count, needle] of cases) {
     const got = check(join(fx, name, 'src'), new Map());
     if (got.length !== count || (needle && !got.some((p) => p.includes(needle)))) {
-      console.error(`self-test ${name}: expected ${count} problem(s) mentioning "${needle}", got:\n  ${got.join('\n  ')}`);
+      console.error(
+        `self-test ${name}: expected ${count} problem(s) mentioning "${needle}", got:\n  ${got.join('\n  ')}`,
+      );
       failed++;
     }
   }

@@ -350,7 +350,7 @@ fn boundary_segments(
     let boxes: Vec<Bbox> = rings_of.iter().map(|r| Bbox::of(&r[0])).collect();
     let crossed: Vec<bool> = rings_of
         .iter()
-        .map(|r| r.len() == 1 && !crate::stages::obstacles::is_simple(&r[0]))
+        .map(|r| r.len() == 1 && !crate::geom::is_simple(&r[0]))
         .collect();
     let mut segs: Vec<Seg> = Vec::new();
     for (i, e) in edges.iter().enumerate() {
