@@ -288,3 +288,8 @@ fn errors_carry_the_cli_message() {
     }
     assert!(err.contains("obstacles[0]"), "{err}");
 }
+
+/// `www/types.gen.d.ts` (tests/types_gen/), generated from the JSON the engine writes (natively; the wasm
+/// build writes the same bytes, which the tests above compare).
+#[cfg(not(target_arch = "wasm32"))]
+mod types_gen;

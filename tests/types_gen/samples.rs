@@ -1,0 +1,178 @@
+//! The sample values each generated type is the union of: what the engine writes for
+//! scenes, plans, detections, pictures, links and defaults, made here with the library's
+//! own functions (the wasm entry points are thin wrappers of them: src/wasm*.rs).
+
+use super::{Export, Rules};
+use serde_json::Value;
+use turnpath::detect::{DetectOptions, Detector};
+use turnpath::scene::link::{decode_link, encode_link, ViewSettings};
+use turnpath::scene::Scene;
+
+fn json(text: &str) -> Value {
+    serde_json::from_str(text).expect("the engine writes JSON")
+}
+
+/// Scenes that between them set every field the scene JSON has (v1, v2 with holes and a
+/// bounded map, v3 maps with a vehicle, frame and units) and every visibility and search.
+const SCENES: [&str; 7] = [
+    include_str!("../data/figure9.json"),
+    r#"{"start":[1,1],"goal":[9,9],"obstacles":[]}"#,
+    r#"{"version":2,"width":40,"height":30,"bounded":true,"start":[2,2],"goal":[38,28],
+        "obstacles":[{"outer":[[10,10],[30,10],[30,20],[10,20]],"holes":[[[12,12],[12,18],[28,18],[28,12]]]},
+                     [[32,2],[36,2],[34,6]]],
+        "visibility":"paper","search":"modified","convexify":true,"margin":1.5}"#,
+    r#"{"version":3,"width":30,"height":30,"map":true,"px_per_unit":20,"units":"m","y_up":true,
+        "start":[5.2,4.6],"goal":[20,20],"obstacles":[[[0,0],[10,0],[0,10]]],
+        "scale_m_per_px":0.05,"smooth":true,"search":"dijkstra","visibility":"exact",
+        "vehicle":{"wheelbase_m":0.3,"tread_m":0.2,"max_steer_deg":30,"length_m":0.4,
+                   "width_m":0.3,"turn_angle_deg":90},
+        "frame":{"origin":[-1,-2,0.5],"resolution":0.05,"height_px":30}}"#,
+    r#"{"version":3,"width":30,"height":30,"map":true,"start":[20,20],"goal":[5.2,4.6],
+        "obstacles":[[[0,0],[10,0],[0,10]]]}"#,
+    include_str!("../data/case2a.json"),
+    include_str!("../data/case2b.json"),
+];
+
+/// Scenes whose plans have no path, one for each kind of diagnosis: the goal in a wall,
+/// the start off a bounded map, a closed door (the band shuts a 2 px gap) and a closed room.
+const NO_PATH: [&str; 4] = [
+    r#"{"start":[30,30],"goal":[5,5],"obstacles":[[[2,2],[8,2],[8,8],[2,8]]]}"#,
+    r#"{"version":2,"bounded":true,"width":40,"height":40,"start":[-5,5],"goal":[30,30],"obstacles":[]}"#,
+    r#"{"version":2,"bounded":true,"width":40,"height":40,"margin":2,"start":[5,20],"goal":[35,20],
+        "obstacles":[[[19,0],[21,0],[21,19],[19,19]],[[19,21],[21,21],[21,40],[19,40]]]}"#,
+    r#"{"version":2,"width":40,"height":40,"start":[20,20],"goal":[2,2],
+        "obstacles":[{"outer":[[10,10],[30,10],[30,30],[10,30]],"holes":[[[12,12],[12,28],[28,28],[28,12]]]}]}"#,
+];
+
+fn scenes() -> Vec<Scene> {
+    SCENES
+        .iter()
+        .map(|t| Scene::from_json(t).expect("sample scene"))
+        .collect()
+}
+
+/// A key is optional in a scene when the reader accepts some sample without it.
+fn optional_scene_keys(rules: &mut Rules, samples: &[Value]) {
+    for s in samples {
+        for key in s.as_object().expect("scene").keys() {
+            let mut less = s.clone();
+            less.as_object_mut().expect("scene").remove(key);
+            if Scene::from_json(&less.to_string()).is_ok() {
+                rules.optional.insert(format!("Scene.{key}"));
+            }
+        }
+    }
+}
+
+fn plans() -> Vec<Value> {
+    let mut out: Vec<Value> = scenes()
+        .iter()
+        .map(|s| json(&turnpath::plan::plan(s).to_json()))
+        .collect();
+    let mut kinds = std::collections::BTreeSet::new();
+    for t in NO_PATH {
+        let p = json(&turnpath::plan::plan(&Scene::from_json(t).expect("scene")).to_json());
+        assert_eq!(p["reachable"], false, "{t}: {p}");
+        kinds.insert(p["why"]["kind"].as_str().expect("why.kind").to_string());
+        out.push(p);
+    }
+    assert_eq!(kinds.len(), NO_PATH.len(), "one of each kind: {kinds:?}");
+    assert!(
+        out.iter().any(|p| p.get("nudged").is_some()),
+        "the map sample's start is nudged"
+    );
+    out
+}
+
+/// The map picture (tests/wasm_api.rs's rooms) and the paper's Table 1 photo.
+fn pictures() -> (Vec<Value>, Vec<Value>) {
+    let (mut detections, mut pictures) = (Vec::new(), Vec::new());
+    for (rgba, w, h) in [super::super::rooms_rgba(), super::super::table1_rgba()] {
+        let opts = DetectOptions::default();
+        let mut detector = Detector::new();
+        let found = detector.detect(&rgba, w, h, &opts).expect("detect");
+        detections.push(json(&found.to_json()));
+        let scene = turnpath::scene::picture::detected_scene(&found, detector.binary(), &opts);
+        pictures.push(json(&scene.to_json()));
+    }
+    (detections, pictures)
+}
+
+/// What `decode_link` returns (src/wasm_convert.rs's `link_json`: the scene and the UI).
+fn shared_maps() -> Vec<Value> {
+    let uis = [
+        "{}",
+        r#"{"detect":{"threshold":120,"obstacles":"light","tb":9},"fromImage":true}"#,
+    ];
+    scenes()
+        .iter()
+        .zip(uis.iter().cycle())
+        .map(|(scene, ui)| {
+            let view = ViewSettings::from_json(ui).expect("ui");
+            let (scene, view) = decode_link(&encode_link(scene, &view)).expect("link");
+            serde_json::json!({"scene": json(&scene.to_json()), "ui": json(&view.to_json())})
+        })
+        .collect()
+}
+
+pub(super) fn all() -> (Vec<Export>, Rules) {
+    let mut rules = Rules::default();
+    let scene_samples: Vec<Value> = scenes().iter().map(|s| json(&s.to_json())).collect();
+    optional_scene_keys(&mut rules, &scene_samples);
+    // Strings whose every value a sample holds (the plans assert all four kinds).
+    for closed in [
+        "Scene.visibility",
+        "Scene.search",
+        "Plan.why.kind",
+        "Plan.why.end",
+        "Detection.kind",
+        "PictureScene.kind",
+        "SharedMap.ui.detect.obstacles",
+        "SharedMap.ui.detect.threshold",
+    ] {
+        rules.closed.insert(closed.into());
+    }
+    let (detections, pictures) = pictures();
+    let links = shared_maps();
+    // The scenes inside are Scenes: their samples join the Scene type's.
+    let mut scene_samples = scene_samples;
+    for outer in pictures.iter().chain(&links) {
+        scene_samples.push(outer["scene"].clone());
+    }
+    for at in ["PictureScene.scene", "SharedMap.scene"] {
+        rules.refs.insert(at.into(), "Scene".into());
+    }
+    let exports = vec![
+        Export {
+            name: "Scene",
+            doc: "A scene as `Scene::to_json` writes it and `Scene::from_json` reads it (optional: what the reader does without).",
+            samples: scene_samples,
+        },
+        Export {
+            name: "Plan",
+            doc: "The plan JSON (`Plan::to_json`, the CLI's and `plan_json`'s): `why` when there is no path, `nudged` when a map's wall covered an end.",
+            samples: plans(),
+        },
+        Export {
+            name: "Detection",
+            doc: "The detection JSON (`Detection::to_json`, the CLI's and `detect_json`'s).",
+            samples: detections,
+        },
+        Export {
+            name: "PictureScene",
+            doc: "A detected picture's scene and how it was read (`PictureScene::to_json`, `Engine.picture_scene`).",
+            samples: pictures,
+        },
+        Export {
+            name: "SharedMap",
+            doc: "What a share link decodes to (`decode_link`): the scene and the UI state (`ViewSettings::to_json`).",
+            samples: links,
+        },
+        Export {
+            name: "DetectLimits",
+            doc: "The detection fields' ranges and defaults (`DetectOptions::limits_json`, `detectLimits`).",
+            samples: vec![json(&DetectOptions::limits_json())],
+        },
+    ];
+    (exports, rules)
+}
