@@ -147,8 +147,13 @@ wasm-size: pkg
 	echo "wasm: $$gz bytes gzipped (budget $(WASM_BUDGET_GZ))"; \
 	[ "$$gz" -le $(WASM_BUDGET_GZ) ] || { echo "the gzipped wasm is over its budget" >&2; exit 1; }
 
+# The page's and the npm package's JSON types are generated from the engine's
+# (www/types.gen.d.ts, tests/types_gen/): stale fails the first step, and a field renamed
+# there that the page still uses fails tsc (.ci/check-types-follow.mjs shows it on a copy).
 typecheck: node-deps pkg
+	cargo test --test wasm_api types_gen
 	npx tsc --noEmit -p tsconfig.json
+	node .ci/check-types-follow.mjs
 
 # The JS formatter's check (prettier, .prettierrc): the app, its worker, the browser tests and .ci/.
 lint-js: node-deps

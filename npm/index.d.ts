@@ -18,22 +18,18 @@ export {
 /** Load and instantiate the engine once (Node reads the wasm beside this file, a browser fetches it). */
 export function init(source?: BufferSource | WebAssembly.Module | URL | Response | Promise<Response>): Promise<unknown>;
 
-/** The result of planning: the CLI's plan JSON. Coordinates in the pixel-area frame (y down). */
-export interface PlanResult {
-  reachable: boolean;
-  reason: string | null;
-  length: number | null;
-  path: [number, number][];
-  nodes: number;
-  visible_edges: number;
-  forbidden_edges: number;
-  sweeps: number;
-  /** On a map: where a start or goal that a simplified wall covered (its pixel free) was planned from. */
-  nudged?: { start?: [number, number]; goal?: [number, number] };
-}
+/**
+ * The JSON types (generated from the engine's: `Plan` is the CLI's plan JSON, with `why`,
+ * `graph`, `expanded` and `nudged`). Coordinates in the pixel-area frame (y down).
+ */
+export type { Scene, Plan, Why, Detection, PictureScene, SharedMap, DetectLimits, Vehicle, Obstacle, Point } from './types.gen.js';
+import type { Plan, Scene } from './types.gen.js';
+
+/** The result of planning: the CLI's plan JSON. */
+export type PlanResult = Plan;
 
 /**
  * Plan a scene (an object or its JSON text); "no path" is `reachable: false`, bad input
  * throws (a `TypeError` naming the argument when it is not a scene object or text).
  */
-export function plan(scene: object | string): Promise<PlanResult>;
+export function plan(scene: Scene | string): Promise<PlanResult>;

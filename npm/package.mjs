@@ -14,6 +14,8 @@ const field = (/** @type {string} */ k) => {
   return m[1];
 };
 for (const f of ['index.js', 'index.d.ts', 'README.md']) copyFileSync(join(root, 'npm', f), join(pkg, f));
+// The JSON types, generated from the engine's (tests/types_gen/), as the page has them.
+copyFileSync(join(root, 'www', 'types.gen.d.ts'), join(pkg, 'types.gen.d.ts'));
 const json = {
   name: field('name'),
   version: field('version'),
@@ -27,7 +29,7 @@ const json = {
     './turnpath_bg.wasm': './turnpath_bg.wasm',
     './package.json': './package.json',
   },
-  files: ['index.js', 'index.d.ts', 'turnpath.js', 'turnpath.d.ts', 'turnpath_bg.wasm', 'turnpath_bg.wasm.d.ts', 'README.md'],
+  files: ['index.js', 'index.d.ts', 'types.gen.d.ts', 'turnpath.js', 'turnpath.d.ts', 'turnpath_bg.wasm', 'turnpath_bg.wasm.d.ts', 'README.md'],
   sideEffects: false,
   engines: { node: '>=18' },
   keywords: ['path-planning', 'visibility-graph', 'shortest-path', 'wasm', 'computer-vision'],

@@ -5,11 +5,8 @@
 // run time) so the site stands alone.
 
 /**
- * @typedef {{wheelbase_m:number, tread_m:number, max_steer_deg:number, length_m:number, width_m:number, turn_angle_deg:number}} Vehicle
- * @typedef {{version:1, width:number, height:number, start:number[], goal:number[], obstacles:number[][][],
- *   convexify?:boolean, margin?:number, vehicle?:Vehicle, scale_m_per_px?:number,
- *   visibility?:'exact'|'paper', search?:'dijkstra'|'modified', smooth?:boolean, units?:string, y_up?:boolean,
- *   bounded?:boolean}} Scene
+ * @typedef {import('./types.js').Vehicle} Vehicle
+ * @typedef {import('./types.js').Scene} Scene
  * @typedef {{id:string, label:string, scene?:Scene, image?:{width:number, height:number, polygons:number[][][]}, note:string}} Example
  */
 

@@ -13,11 +13,7 @@ import { detectOptions } from './jobs.js';
 const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
 
 /** @typedef {import('./main.js').App} App */
-/**
- * @typedef {{kind:'inside'|'off_map'|'door_closed'|'walled_in', end:'start'|'goal'|null,
- *   obstacles:number[], map_edge:boolean, point:number[], gap:number|null, in_band:boolean,
- *   message:string, suggestion:string}} Why  the plan JSON's `why` (Rust `why::Why`)
- */
+/** @typedef {import('./types.js').Why} Why  the plan JSON's `why` (Rust `why::Why`) */
 
 const MAX_MAP_BYTES = 50_000_000;
 
@@ -222,7 +218,7 @@ export function setupMaps(app) {
 /** The diagnosis of the current plan, if it found no path. @param {App} app @returns {Why|null} */
 export function whyOf(app) {
   const p = /** @type {any} */ (app.plan);
-  return p && !p.reachable && p.why ? /** @type {Why} */ (p.why) : null;
+  return p && !p.reachable && p.why ? p.why : null;
 }
 
 /** The header's words for no path, and the panel's fuller note with the suggestion. @param {App} app */

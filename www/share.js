@@ -5,7 +5,7 @@
 // to the app, which shows them as text.
 
 /**
- * @typedef {{ scene: unknown, ui: unknown }} SharedMap
+ * @typedef {import('./types.js').SharedMap} SharedMap
  *   The scene (Scene::from_json form) and the UI state (ViewSettings::from_json form), as
  *   objects or as JSON text.
  * @typedef {{
@@ -16,7 +16,7 @@
  *   The codec: engine.js's EngineApi methods (the Rust codec through wasm), and where
  *   messages go. Where none is given, the last one handed over is used.
  * @typedef {{ schedule: () => void, flush: () => void, push: () => void, stop: () => void }} Follower
- * @typedef {{ scene: import('./types.js').Scene, ui: Partial<import('./types.js').UiState> }} DecodedMap
+ * @typedef {import('./types.gen.js').SharedMap} DecodedMap
  */
 
 /** Wait this long after the last edit before rewriting the URL (one write per drag). */

@@ -11,19 +11,19 @@ export type Scene = {
     origin: number[];
     resolution: number;
   };
-  goal: [number, number];
-  height?: number;
+  goal: Point;
+  height: number;
   map?: boolean;
   margin?: number;
   obstacles: Array<{
-    holes: [number, number][][];
-    outer: [number, number][];
-  } | [number, number][]>;
+    holes: Point[][];
+    outer: Point[];
+  } | Point[]>;
   px_per_unit?: number;
   scale_m_per_px?: number;
   search?: "dijkstra" | "modified";
   smooth?: boolean;
-  start: [number, number];
+  start: Point;
   units?: string;
   vehicle?: {
     length_m: number;
@@ -35,7 +35,7 @@ export type Scene = {
   };
   version?: number;
   visibility?: "exact" | "paper";
-  width?: number;
+  width: number;
   y_up?: boolean;
 };
 
@@ -47,10 +47,10 @@ export type Plan = {
   length: number | null;
   nodes: number;
   nudged?: {
-    goal?: [number, number];
-    start?: [number, number];
+    goal?: Point;
+    start?: Point;
   };
-  path: [number, number][];
+  path: Point[];
   reachable: boolean;
   reason: string | null;
   sweeps: number;
@@ -63,7 +63,7 @@ export type Plan = {
     map_edge: boolean;
     message: string;
     obstacles: number[];
-    point: [number, number];
+    point: Point;
     suggestion: string;
   };
 };
@@ -74,8 +74,8 @@ export type Detection = {
   kind: "map" | "photo";
   objects: {
     edge_points: number;
-    holes: [number, number][][];
-    turning_points: [number, number][];
+    holes: Point[][];
+    turning_points: Point[];
   }[];
   reason: string;
   threshold: number;
@@ -133,7 +133,7 @@ export type DetectLimits = {
     min: number;
   };
   obstacles: {
-    default: string;
+    default: "dark";
   };
   radius: {
     default: number;
@@ -151,7 +151,7 @@ export type DetectLimits = {
     min: number;
   };
   threshold: {
-    default: string;
+    default: "otsu";
     max: number;
     min: number;
   };
@@ -163,13 +163,13 @@ export type Why = NonNullable<Plan['why']>;
 export type Vehicle = NonNullable<Scene['vehicle']>;
 /** An obstacle entry: a ring, or `{outer, holes}` with holes (scene version 2 on). */
 export type Obstacle = Scene['obstacles'][number];
-/** A corner `[x, y]`. */
-export type Point = Scene['start'];
+/** A point `[x, y]` (the engine writes two numbers; the page builds them as arrays too). */
+export type Point = [number, number] | number[];
 /** A ROS map's frame: origin `[x, y, yaw]` in metres, metres a pixel, height in pixels. */
 export type MapFrame = NonNullable<Scene['frame']>;
 /** The link's UI state (`ViewSettings`). */
 export type UiState = SharedMap['ui'];
-/** The detection panel's values as the link keeps them. */
-export type DetectSettings = UiState['detect'];
+/** The detection values the link keeps (the panel's, less its picture kind). */
+export type LinkDetect = UiState['detect'];
 /** Layer id → shown (`Layers`). */
 export type Layers = UiState['layers'];

@@ -1,33 +1,33 @@
 // @ts-check
-// Typedefs shared by the app's modules, mirroring the Rust types they carry (the scene of
-// `Scene::from_json`, the detection options of `DetectOptions`, the link's UI JSON of
-// `ViewSettings`). Coordinates are in the pixel-area frame: pixel i covers [i, i+1], y down.
+// Typedefs shared by the app's modules. What crosses from the engine as JSON is not
+// written here but named from www/types.gen.d.ts, which a test generates from the JSON the
+// Rust code writes (tests/types_gen/): a Rust field renamed that the page still uses fails
+// `make typecheck`. What is left is the page's own: the arrays a plan or a detection is
+// read into (their getters' types are wasm-bindgen's pkg/turnpath.d.ts) and the panel.
+// Coordinates are in the pixel-area frame: pixel i covers [i, i+1], y down.
 // Nothing here runs; modules import the types with `import('./types.js').Name`.
 
 /**
- * @typedef {[number, number] | number[]} Point  an (x, y) pair in pixels
- * @typedef {Point[]} Polygon  corners in order
- * @typedef {{wheelbase_m:number, tread_m:number, max_steer_deg:number, length_m:number,
- *   width_m:number, turn_angle_deg:number}} Vehicle  (Rust `Vehicle`)
- * @typedef {{version?:number, width:number, height:number, start:Point, goal:Point,
- *   obstacles:Polygon[], margin?:number, vehicle?:Vehicle, scale_m_per_px?:number,
- *   visibility?:'exact'|'paper', search?:'dijkstra'|'modified', convexify?:boolean,
- *   smooth?:boolean, units?:string, y_up?:boolean, bounded?:boolean, map?:boolean, px_per_unit?:number,
- *   frame?:{origin:number[], resolution:number, height_px:number}}} Scene  (Rust `Scene`, its JSON
- *   form; `frame` is a ROS map's: origin [x, y, yaw] in metres, metres a pixel, height in pixels)
+ * @typedef {import('./types.gen.js').Point} Point  an (x, y) pair in pixels
+ * @typedef {import('./types.gen.js').Vehicle} Vehicle  (Rust `Vehicle`)
+ * @typedef {import('./types.gen.js').Scene} Scene  (Rust `Scene`, its JSON form)
+ * @typedef {import('./types.gen.js').Obstacle} Obstacle  a ring, or `{outer, holes}`
+ * @typedef {import('./types.gen.js').Why} Why  why there is no path (Rust `why::Why`)
+ * @typedef {import('./types.gen.js').PictureScene} PictureScene  the engine's scene of a
+ *   detected picture and how it read it (Rust `picture::PictureScene`)
+ * @typedef {import('./types.gen.js').DetectLimits} DetectLimits
+ *   what `detectLimits()` exports (`DetectOptions::limits_json`)
+ * @typedef {import('./types.gen.js').Layers & Record<string, boolean>} Layers  layer id → shown
+ *   (the link's layer keys, `Layers`; the page also looks them up by a control's id)
  */
 
 /**
- * @typedef {{k:number, c:number, radius:number, tb:number|null, threshold:'otsu'|number,
- *   obstacles:'dark'|'light', kind?:'auto'|'map'|'photo'}} DetectSettings  the detection panel's values (Rust `DetectOptions`)
- * @typedef {{min:number, max:number, default:number, minExclusive?:boolean}} Range
- * @typedef {{k:Range, c:Range, radius:Range, tb:{min:number, max:number, default:number|null},
- *   threshold:{min:number, max:number, default:'otsu'|number}, obstacles:{default:'dark'|'light'},
- *   simplify:Range}} DetectLimits
- *   what `detectLimits()` exports (`DetectOptions::limits_json`)
- * @typedef {Record<string, boolean>} Layers  layer id → shown (the link's layer keys, `Layers`)
- * @typedef {{layers:Layers, detect:DetectSettings, fromImage:boolean}} UiState  (Rust `ViewSettings`)
- * @typedef {{scene:Scene, ui:UiState}} SharedMap  what a share link decodes to
+ * @typedef {Omit<import('./types.gen.js').LinkDetect, 'raw'> & {raw?: boolean, kind?: 'auto'|'map'|'photo'}} DetectSettings
+ *   the detection panel's values: the link's (Rust `DetectOptions` through `ViewSettings`)
+ *   and how to read the picture (`kind`, which the link does not keep)
+ * @typedef {{layers:Layers, detect:DetectSettings, fromImage:boolean}} UiState  the page's
+ *   side of Rust `ViewSettings` (the link's `ui`)
+ * @typedef {{scene:Scene, ui:UiState}} SharedMap  what a share link holds
  */
 
 /**
@@ -35,15 +35,13 @@
  * @typedef {{reachable:boolean, reason:string|undefined, length:number, margin:number,
  *   obstacles:Polys, reshaped:Uint8Array, inflated:Polys, nodes:Float64Array, visible:Uint32Array, forbidden:Uint32Array|null,
  *   path:Float64Array, pathNodes:Uint32Array, smoothed:Float64Array|null, timings:number[],
- *   build:string, query:string, graph:string, why:object|null}} PlanView  one plan's arrays (Rust `Plan` through
- *   `Engine`); `why` is the diagnosis when there is no path (Rust `why::Why`, maps.js's `Why`);
+ *   build:string, query:string, graph:string, why:Why|null}} PlanView  one plan's arrays (Rust `Plan` through
+ *   `Engine`); `why` is the diagnosis when there is no path;
  *   `reshaped[i]` is 1 where the planner changed obstacle i's shape (Rust `Plan::reshaped`)
  * @typedef {{width:number, height:number, threshold:number, histogram:Uint32Array, gray:Uint8Array,
  *   binary:Uint8Array, edges:Uint8Array, boundaryPoints:Uint32Array, boundaryOffsets:Uint32Array,
  *   cornerIndices:Uint32Array, cornerOffsets:Uint32Array, turningPoints:Float64Array,
  *   turningOffsets:Uint32Array, timings:number[], tc:number}} DetectResult  (Rust `Detection`)
- * @typedef {{scene:Scene, kind:'map'|'photo', reason:string}} PictureScene  the engine's scene
- *   of a detected picture and how it read it (Rust `picture::PictureScene`)
  * @typedef {DetectResult & {image:ImageBitmap, downscaledFrom:number[]|null, workerMs:number,
  *   source:number, picture:PictureScene}} DetectReply  a detection as the worker posts it
  */

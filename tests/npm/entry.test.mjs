@@ -86,3 +86,36 @@ test('after a panic the engine is instantiated afresh and old engines are closed
   assert.throws(() => fresh.length(), /closed by an engine panic/);
   assert.equal((await t.plan(SCENE)).length, 5);
 });
+
+test("a TypeScript user of the package sees the engine's plan JSON, why and all", async () => {
+  const { mkdtempSync, writeFileSync, rmSync } = await import('node:fs');
+  const { spawnSync } = await import('node:child_process');
+  const { tmpdir } = await import('node:os');
+  const { join } = await import('node:path');
+  const pkgIndex = fileURLToPath(new URL('../../pkg/index.js', import.meta.url));
+  const tsc = fileURLToPath(new URL('../../node_modules/typescript/bin/tsc', import.meta.url));
+  const dir = mkdtempSync(join(tmpdir(), 'turnpath-npm-types-'));
+  try {
+    const use = (/** @type {string} */ field) =>
+      `import { plan, type PlanResult, type Scene } from ${JSON.stringify(pkgIndex)};
+const s: Scene = { start: [1, 1], goal: [2, 2], obstacles: [[[0, 0], [1, 0], [0, 1]]], width: 3, height: 3 };
+const r: PlanResult = await plan(s);
+export const seen = [r.why?.kind, r.why?.suggestion, r.graph, r.expanded, r.nudged?.start, r.${field}];
+`;
+    const check = (/** @type {string} */ field) => {
+      const file = join(dir, `use_${field}.ts`);
+      writeFileSync(file, use(field));
+      const args = ['--noEmit', '--strict', '--target', 'es2022', '--lib', 'esnext,dom'];
+      const run = spawnSync(process.execPath, [tsc, ...args, '--module', 'es2022', '--moduleResolution', 'bundler', file], {
+        encoding: 'utf8',
+      });
+      return { ok: run.status === 0, out: `${run.stdout}${run.stderr}` };
+    };
+    const good = check('reachable');
+    assert.ok(good.ok, good.out);
+    const bad = check('reachble');
+    assert.ok(!bad.ok && /Property 'reachble' does not exist/.test(bad.out), bad.out);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});

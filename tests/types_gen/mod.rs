@@ -18,6 +18,9 @@ use serde_json::Value;
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 
+/// An object's keys: each one's shape and how many of the objects seen had it.
+type Keys = BTreeMap<String, (Shape, usize)>;
+
 /// Every JSON shape seen at one place: each kind of value present at most once.
 #[derive(Default, Clone)]
 struct Shape {
@@ -29,7 +32,7 @@ struct Shape {
     /// The element shape and the lengths seen.
     array: Option<(Box<Shape>, BTreeSet<usize>)>,
     /// Each key's shape and how many samples had it, and how many objects were seen.
-    object: Option<(BTreeMap<String, (Shape, usize)>, usize)>,
+    object: Option<(Keys, usize)>,
 }
 
 impl Shape {
@@ -45,7 +48,9 @@ impl Shape {
             Value::Bool(_) => self.boolean = true,
             Value::Number(_) => self.number = true,
             Value::String(t) => {
-                self.string.get_or_insert_with(BTreeSet::new).insert(t.clone());
+                self.string
+                    .get_or_insert_with(BTreeSet::new)
+                    .insert(t.clone());
             }
             Value::Array(items) => {
                 let (elem, lens) = self
@@ -93,7 +98,8 @@ impl Shape {
             let mut out = String::from("{\n");
             for (k, (shape, count)) in keys {
                 let at = format!("{path}.{k}");
-                let optional = *count < *seen || rules.optional.contains(&at);
+                let optional = (*count < *seen || rules.optional.contains(&at))
+                    && !rules.required.contains(&at);
                 let q = if optional { "?" } else { "" };
                 let body = shape.render(&at, rules, indent + 1);
                 let _ = writeln!(out, "{pad}{k}{q}: {body};");
@@ -103,7 +109,7 @@ impl Shape {
             alts.push(out);
         }
         if self.is_pair() {
-            alts.push("[number, number]".into());
+            alts.push("Point".into());
         } else if let Some((elem, _)) = &self.array {
             let e = elem.render(&format!("{path}[]"), rules, indent);
             alts.push(if e.contains('|') || e.is_empty() {
@@ -139,6 +145,8 @@ struct Rules {
     closed: BTreeSet<String>,
     /// Keys the engine always writes but its reader does without.
     optional: BTreeSet<String>,
+    /// Keys the reader does without but the page's values always have.
+    required: BTreeSet<String>,
     /// Values that are another exported type (whose samples they are part of).
     refs: BTreeMap<String, String>,
 }
@@ -151,14 +159,14 @@ export type Why = NonNullable<Plan['why']>;
 export type Vehicle = NonNullable<Scene['vehicle']>;
 /** An obstacle entry: a ring, or `{outer, holes}` with holes (scene version 2 on). */
 export type Obstacle = Scene['obstacles'][number];
-/** A corner `[x, y]`. */
-export type Point = Scene['start'];
+/** A point `[x, y]` (the engine writes two numbers; the page builds them as arrays too). */
+export type Point = [number, number] | number[];
 /** A ROS map's frame: origin `[x, y, yaw]` in metres, metres a pixel, height in pixels. */
 export type MapFrame = NonNullable<Scene['frame']>;
 /** The link's UI state (`ViewSettings`). */
 export type UiState = SharedMap['ui'];
-/** The detection panel's values as the link keeps them. */
-export type DetectSettings = UiState['detect'];
+/** The detection values the link keeps (the panel's, less its picture kind). */
+export type LinkDetect = UiState['detect'];
 /** Layer id → shown (`Layers`). */
 export type Layers = UiState['layers'];
 ";
@@ -219,7 +227,10 @@ fn types_gen_d_ts_is_what_the_engine_writes() {
 fn a_renamed_field_changes_the_generated_types() {
     let (mut exports, rules) = samples::all();
     let before = generate(&exports, &rules);
-    let scene = exports.iter_mut().find(|e| e.name == "Scene").expect("Scene");
+    let scene = exports
+        .iter_mut()
+        .find(|e| e.name == "Scene")
+        .expect("Scene");
     for s in &mut scene.samples {
         let obj = s.as_object_mut().expect("scene object");
         if let Some(v) = obj.remove("obstacles") {
@@ -238,11 +249,11 @@ fn shapes_union_what_they_see() {
     s.add(&serde_json::json!({"a": [1, 2], "b": "x", "c": true}));
     assert_eq!(
         s.render("T", &rules, 0),
-        "{\n  a: [number, number];\n  b: string | null;\n  c?: boolean;\n}"
+        "{\n  a: Point;\n  b: string | null;\n  c?: boolean;\n}"
     );
     let ring = Shape::of(&serde_json::json!([[[0, 0], [1, 0]], {"outer": [[0, 0]], "holes": []}]));
     assert_eq!(
         ring.render("R", &rules, 0),
-        "Array<{\n  holes: Array<never>;\n  outer: [number, number][];\n} | [number, number][]>"
+        "Array<{\n  holes: Array<never>;\n  outer: Point[];\n} | Point[]>"
     );
 }

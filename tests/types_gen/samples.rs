@@ -119,6 +119,9 @@ pub(super) fn all() -> (Vec<Export>, Rules) {
     let mut rules = Rules::default();
     let scene_samples: Vec<Value> = scenes().iter().map(|s| json(&s.to_json())).collect();
     optional_scene_keys(&mut rules, &scene_samples);
+    // The reader takes the size from the content; the page's scenes always carry it.
+    rules.required.insert("Scene.width".into());
+    rules.required.insert("Scene.height".into());
     // Strings whose every value a sample holds (the plans assert all four kinds).
     for closed in [
         "Scene.visibility",
@@ -129,6 +132,9 @@ pub(super) fn all() -> (Vec<Export>, Rules) {
         "PictureScene.kind",
         "SharedMap.ui.detect.obstacles",
         "SharedMap.ui.detect.threshold",
+        // The engine's defaults, one value each: what the panel starts from.
+        "DetectLimits.obstacles.default",
+        "DetectLimits.threshold.default",
     ] {
         rules.closed.insert(closed.into());
     }
