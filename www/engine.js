@@ -229,7 +229,7 @@ export class EngineApi {
     return JSON.parse(this.engine.picture_scene(JSON.stringify(options)));
   }
 
-  /** An SVG drawing as a scene object (obstacles, start, goal); throws naming the element. @param {string} svg */
+  /** An SVG drawing as a scene object (obstacles, start, goal); throws naming the element. @param {string} svg @returns {Scene} */
   importSvg(svg) {
     return JSON.parse(this.engine.import_svg(svg));
   }
