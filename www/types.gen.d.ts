@@ -53,6 +53,11 @@ export type Plan = {
   path: Point[];
   reachable: boolean;
   reason: string | null;
+  smooth?: {
+    arcs: number;
+    infeasible: string[];
+    length: number;
+  };
   sweeps: number;
   visible_edges: number;
   why?: {

@@ -14,7 +14,7 @@ fn json(text: &str) -> Value {
 
 /// Scenes that between them set every field the scene JSON has (v1, v2 with holes and a
 /// bounded map, v3 maps with a vehicle, frame and units) and every visibility and search.
-const SCENES: [&str; 7] = [
+const SCENES: [&str; 8] = [
     include_str!("../data/figure9.json"),
     r#"{"start":[1,1],"goal":[9,9],"obstacles":[]}"#,
     r#"{"version":2,"width":40,"height":30,"bounded":true,"start":[2,2],"goal":[38,28],
@@ -29,6 +29,10 @@ const SCENES: [&str; 7] = [
         "frame":{"origin":[-1,-2,0.5],"resolution":0.05,"height_px":30}}"#,
     r#"{"version":3,"width":30,"height":30,"map":true,"start":[20,20],"goal":[5.2,4.6],
         "obstacles":[[[0,0],[10,0],[0,10]]]}"#,
+    r#"{"width":200,"height":150,"start":[10,10],"goal":[190,140],"smooth":true,"scale_m_per_px":0.05,
+        "obstacles":[[[80,40],[120,40],[120,110],[80,110]]],
+        "vehicle":{"wheelbase_m":0.3,"tread_m":0.2,"max_steer_deg":30,"length_m":0.4,
+                   "width_m":0.3,"turn_angle_deg":90}}"#,
     include_str!("../data/case2a.json"),
     include_str!("../data/case2b.json"),
 ];
@@ -80,6 +84,10 @@ fn plans() -> Vec<Value> {
     assert!(
         out.iter().any(|p| p.get("nudged").is_some()),
         "the map sample's start is nudged"
+    );
+    assert!(
+        out.iter().any(|p| p.get("smooth").is_some()),
+        "the vehicle sample is smoothed"
     );
     out
 }
