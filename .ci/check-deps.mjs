@@ -45,9 +45,6 @@ export const ALLOW = new Map([
   // Detection hands a map's outlines over as the occupancy importer's obstacles: goes with
   // the one polygon-with-holes type in geom (issue 26 item 1).
   ['detect -> scene::occupancy', "MapObstacles is the importers' type until geom has the polygon with holes"],
-  // Planning attaches the why-diagnosis to the plan it returns; callers are to run
-  // why::diagnose themselves (issue 26 item 2, the second half).
-  ['plan -> why', "Plan::why and the plan JSON's why member"],
   // A unit test of the occupancy grid reads a PGM to build it (the test belongs in ros.rs).
   ['scene::occupancy -> scene::ros', 'a test in occupancy.rs reads a PGM'],
 ]);

@@ -85,6 +85,8 @@ pub struct Engine {
     detection: Option<Detection>,
     scene: Option<Scene>,
     plan: Option<Plan>,
+    /// The last plan's diagnosis when it found no path (`why::diagnose`).
+    why: Option<crate::why::Why>,
     /// Work kept between plans: the full graph while one thing is dragged, the query
     /// graph while only the start or goal moves.
     planner: Planner,
@@ -108,6 +110,7 @@ impl Engine {
             detection: None,
             scene: None,
             plan: None,
+            why: None,
             planner: Planner::default(),
             full_graph: true,
             map: None,
@@ -319,7 +322,11 @@ impl Engine {
 #[wasm_bindgen]
 pub fn plan_json(scene_json: &str) -> Result<String, JsError> {
     let scene = Scene::from_json(scene_json).map_err(js_error)?;
-    Ok(crate::plan::plan(&scene).to_json())
+    Ok(crate::why::plan_json(
+        &scene,
+        &crate::plan::plan(&scene),
+        None,
+    ))
 }
 
 /// `[r_min_m, l_min_m]` for a vehicle (formulas 7 and 10); an invalid vehicle gives NaNs.
@@ -421,7 +428,9 @@ impl Engine {
         if self.only_ends {
             self.planner.same_obstacles_next();
         }
-        self.plan = Some(self.planner.plan(scene, &options));
+        let plan = self.planner.plan(scene, &options);
+        self.why = crate::why::diagnose(scene, &plan);
+        self.plan = Some(plan);
         self.only_ends = true;
         Ok(())
     }
@@ -695,9 +704,8 @@ impl Engine {
     /// The last plan's diagnosis when it found no path, as the plan JSON's `why`
     /// ([`crate::why::Why::to_json`]); "null" when it found one or before planning.
     pub fn why_json(&self) -> String {
-        self.plan
+        self.why
             .as_ref()
-            .and_then(|p| p.why.as_ref())
             .map_or_else(|| "null".into(), |w| w.to_json())
     }
 }

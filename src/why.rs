@@ -14,14 +14,14 @@
 //!     "obstacles":[[[18,0],[22,0],[22,17],[18,17]],[[18,23],[22,23],[22,40],[18,40]]],
 //!     "width":40,"height":40,"version":2,"bounded":true}"#).unwrap();
 //! let p = turnpath::plan::plan(&scene);
-//! let why = p.why.expect("no path, so a diagnosis");
+//! let why = turnpath::why::diagnose(&scene, &p).expect("no path, so a diagnosis");
 //! assert_eq!(why.kind, turnpath::why::WhyKind::DoorClosed);
 //! assert_eq!(why.obstacles, vec![0, 1]);
 //! assert!((why.gap.unwrap() - 6.0).abs() < 1e-9);
 //! ```
 
 use crate::geom::{dist, nearest_on_segment, point_strictly_inside_nonzero, pt, Bbox, Point};
-use crate::plan::Plan;
+use crate::plan::{Plan, PlanJsonExtras, PlanTimings};
 use crate::scene::Scene;
 use crate::stages::visibility::outside_world;
 use serde::{Serialize, Serializer};
@@ -108,10 +108,24 @@ const OFF_GEOMETRY: f64 = 1e-4;
 /// One edge of the scene's geometry and its obstacle (`None`: the map's edge).
 type Edge = (Point, Point, Option<usize>);
 
-/// Diagnose a plan of `scene` that found no path (`None` when it found one). A closed
+/// The plan JSON as the CLI prints it and `plan_json` returns it: [`Plan::to_json`] with
+/// the diagnosis (`"why"`) when there is no path, and the timings when given. Planning
+/// does not diagnose itself (a diagnosis may plan again, without the band), so the
+/// callers that answer a user ask here.
+pub fn plan_json(scene: &Scene, plan: &Plan, timings: Option<&PlanTimings>) -> String {
+    let why = diagnose(scene, plan)
+        .and_then(|w| serde_json::value::RawValue::from_string(w.to_json()).ok());
+    plan.to_json_with(PlanJsonExtras {
+        timings,
+        why: why.as_deref(),
+    })
+}
+
+/// Diagnose a plan of `scene` that found no path (`None` when it found one, or when the
+/// planner stopped at its work cap: then no path is known, which is not none). A closed
 /// door costs one more plan, without the band; everything else is tests on the scene.
 pub fn diagnose(scene: &Scene, plan: &Plan) -> Option<Why> {
-    if plan.reachable {
+    if plan.reachable || plan.truncated {
         return None;
     }
     let edges = scene_edges(scene);
@@ -410,6 +424,11 @@ mod tests {
         Scene::from_json(json).expect("test scene")
     }
 
+    /// The diagnosis of the scene's plan, as the CLI and the app ask for it.
+    fn why_of(s: &Scene) -> Option<Why> {
+        diagnose(s, &plan(s))
+    }
+
     /// Two walls with a door between them at y in [17, 23] (6 px), a band of `m` px.
     fn door_scene(m: f64) -> Scene {
         scene(&format!(
@@ -421,17 +440,19 @@ mod tests {
 
     #[test]
     fn a_reachable_plan_has_no_diagnosis() {
-        let p = plan(&door_scene(2.0));
+        let s = door_scene(2.0);
+        let p = plan(&s);
         assert!(p.reachable);
-        assert_eq!(p.why, None);
-        assert!(!p.to_json().contains("\"why\""));
+        assert_eq!(diagnose(&s, &p), None);
+        assert!(!plan_json(&s, &p, None).contains("\"why\""));
     }
 
     #[test]
     fn a_band_wider_than_a_door_names_both_sides_and_the_band() {
-        let p = plan(&door_scene(4.0));
+        let s = door_scene(4.0);
+        let p = plan(&s);
         assert!(!p.reachable);
-        let why = p.why.clone().expect("diagnosis");
+        let why = diagnose(&s, &p).expect("diagnosis");
         assert_eq!(why.kind, WhyKind::DoorClosed);
         assert_eq!(why.obstacles, vec![0, 1]);
         assert!(!why.map_edge);
@@ -447,8 +468,9 @@ mod tests {
             why.suggestion,
             "lower the band from 4.0 px to below 3.0 px (half the gap)"
         );
-        // The plan JSON carries it.
-        let v: serde_json::Value = serde_json::from_str(&p.to_json()).unwrap();
+        // The plan JSON carries it; the plan's own JSON, without the diagnosis, does not.
+        assert!(!p.to_json().contains("\"why\""));
+        let v: serde_json::Value = serde_json::from_str(&plan_json(&s, &p, None)).unwrap();
         assert_eq!(v["why"]["kind"], "door_closed");
         assert_eq!(v["why"]["obstacles"], serde_json::json!([0, 1]));
         assert_eq!(v["why"]["gap"], 6.0);
@@ -470,7 +492,7 @@ mod tests {
         s.scale_m_per_px = Some(s.vehicle.unwrap().l_min_m() / 4.0);
         let p = plan(&s);
         assert!(!p.reachable, "band {}", p.margin);
-        let why = p.why.unwrap();
+        let why = diagnose(&s, &p).unwrap();
         assert_eq!(why.kind, WhyKind::DoorClosed);
         assert!(
             why.suggestion.contains("smaller vehicle"),
@@ -483,7 +505,7 @@ mod tests {
     fn a_start_inside_an_obstacle_is_named() {
         let mut s = door_scene(1.0);
         s.start = pt(20.0, 5.0);
-        let why = plan(&s).why.unwrap();
+        let why = why_of(&s).unwrap();
         assert_eq!(why.kind, WhyKind::Inside);
         assert_eq!(why.end, Some("start"));
         assert_eq!(why.obstacles, vec![0]);
@@ -521,7 +543,11 @@ mod tests {
         let free = map(pt(4.5, 2.5));
         assert!(free.solid_at(free.start).is_some());
         let p = plan(&free);
-        assert!(p.reachable && p.why.is_none(), "{:?}", p.reason);
+        assert!(
+            p.reachable && diagnose(&free, &p).is_none(),
+            "{:?}",
+            p.reason
+        );
         let q = p.nudged[0].expect("moved to the wall's edge");
         assert!(
             (4.0..=5.0).contains(&q.x) && (2.0..=3.0).contains(&q.y),
@@ -529,7 +555,7 @@ mod tests {
         );
         // In the bump's blocked pixel: refused, and the bump is named.
         let wall = map(pt(5.5, 2.5));
-        let why = plan(&wall).why.expect("no path: the start is in a wall");
+        let why = why_of(&wall).expect("no path: the start is in a wall");
         assert_eq!(why.kind, WhyKind::Inside);
         assert_eq!(why.end, Some("start"));
         assert_eq!(
@@ -540,7 +566,7 @@ mod tests {
         let mut drawn = door_scene(1.0);
         drawn.convexify = true;
         drawn.start = pt(20.0, 5.0);
-        let why = plan(&drawn).why.unwrap();
+        let why = why_of(&drawn).unwrap();
         assert_eq!(why.suggestion, "move the start off obstacle 0");
     }
 
@@ -548,7 +574,7 @@ mod tests {
     fn a_goal_in_the_band_suggests_moving_it_or_a_lower_band() {
         let mut s = door_scene(2.0);
         s.goal = pt(23.0, 10.0); // 1 px right of obstacle 0
-        let why = plan(&s).why.unwrap();
+        let why = why_of(&s).unwrap();
         assert_eq!(why.kind, WhyKind::Inside);
         assert_eq!(why.end, Some("goal"));
         assert!(why.in_band);
@@ -563,11 +589,11 @@ mod tests {
     fn an_end_near_the_map_edge_is_off_the_band() {
         let mut s = door_scene(2.0);
         s.start = pt(1.0, 20.0);
-        let why = plan(&s).why.unwrap();
+        let why = why_of(&s).unwrap();
         assert_eq!(why.kind, WhyKind::OffMap);
         assert!(why.in_band && why.map_edge);
         s.start = pt(-5.0, 20.0);
-        let why = plan(&s).why.unwrap();
+        let why = why_of(&s).unwrap();
         assert_eq!(why.kind, WhyKind::OffMap);
         assert!(!why.in_band);
         assert_eq!(why.suggestion, "move the start onto the map");
@@ -581,7 +607,7 @@ mod tests {
             "obstacles":[{"outer":[[10,10],[30,10],[30,30],[10,30]],
                           "holes":[[[12,12],[28,12],[28,28],[12,28]]]}]}"#,
         );
-        let why = plan(&s).why.unwrap();
+        let why = why_of(&s).unwrap();
         assert_eq!(why.kind, WhyKind::WalledIn);
         assert_eq!(why.end, Some("start"));
         assert_eq!(why.obstacles, vec![0]);
@@ -595,7 +621,7 @@ mod tests {
             r#"{"version":2,"start":[5,20],"goal":[35,20],"margin":3,"width":40,"height":40,
             "obstacles":[[[18,0],[22,0],[22,35],[18,35]]]}"#,
         );
-        let why = plan(&s).why.unwrap();
+        let why = why_of(&s).unwrap();
         assert_eq!(why.kind, WhyKind::DoorClosed);
         assert!(why.map_edge);
         assert_eq!(why.obstacles, vec![0]);

@@ -580,7 +580,10 @@ fn json_output_shape() {
         p.visible.len()
     );
     assert_eq!(v["forbidden_edges"].as_u64().unwrap() as usize, p.forbidden);
-    let t = p.to_json_with_timings(&p.timings);
+    let t = p.to_json_with(turnpath::plan::PlanJsonExtras {
+        timings: Some(&p.timings),
+        why: None,
+    });
     assert!(
         t.ends_with(r#","timing_ms":{"total":0,"obstacles":0,"visibility":0,"search":0}}"#),
         "{t}"
@@ -776,7 +779,7 @@ fn touching_obstacles_and_the_box_close_the_way() {
     }
     // Without a band the why names the obstacles the start is on, not a band.
     let s = Scene::from_json(include_str!("data/repros/start_on_internal_edge.json")).unwrap();
-    let why = plan(&s).why.expect("why").message;
+    let why = turnpath::why::diagnose(&s, &plan(&s)).expect("why").message;
     assert!(
         why.contains("obstacle 0 and obstacle 1") && !why.contains("band"),
         "{why}"

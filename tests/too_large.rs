@@ -52,7 +52,7 @@ fn past_the_cap_a_room_map_has_no_path_and_says_too_large() {
         "{reason}"
     );
     // No diagnosis of a blocking obstacle: nothing is known to block.
-    assert!(p.why.is_none());
+    assert!(turnpath::why::diagnose(&scene, &p).is_none());
 
     // The plan JSON (the CLI's and plan_json's) carries the reason.
     let v: serde_json::Value = serde_json::from_str(&p.to_json()).unwrap();

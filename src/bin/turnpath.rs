@@ -681,7 +681,7 @@ fn cmd_plan(c: PlanCmd) -> Result<Output, Failure> {
         return Ok(Output::Bytes(bytes));
     }
     let Some(n) = c.bench else {
-        return Ok(Output::Line(p.to_json()));
+        return Ok(Output::Line(turnpath::why::plan_json(&scene, &p, None)));
     };
     let origin = std::time::Instant::now();
     let clock = move || origin.elapsed().as_secs_f64() * 1000.0;
@@ -701,5 +701,5 @@ fn cmd_plan(c: PlanCmd) -> Result<Output, Failure> {
         search: median(&|t| t.search),
         total: median(&|t| t.total),
     };
-    Ok(Output::Line(p.to_json_with_timings(&t)))
+    Ok(Output::Line(turnpath::why::plan_json(&scene, &p, Some(&t))))
 }

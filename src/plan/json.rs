@@ -4,6 +4,18 @@
 use super::{Plan, PlanTimings};
 use crate::num::Num;
 use serde::Serialize;
+use serde_json::value::RawValue;
+
+/// What the plan JSON carries beside the plan itself (all optional).
+#[derive(Debug, Default, Clone, Copy)]
+pub struct PlanJsonExtras<'a> {
+    /// The stage timings: a `"timing_ms"` member.
+    pub timings: Option<&'a PlanTimings>,
+    /// Why there is no path, as its JSON ([`crate::why::Why::to_json`]): a `"why"` member.
+    /// Raw JSON, so that planning does not depend on the diagnosis that reads it
+    /// ([`crate::why::plan_json`] fills it).
+    pub why: Option<&'a RawValue>,
+}
 
 impl Plan {
     /// The CLI's JSON:
@@ -13,19 +25,17 @@ impl Plan {
     /// nodes' passes) and `forbidden_edges` the examined segments the forbidden-path test
     /// rejected (the exact build examines only segments tangent at both ends, the paper's
     /// every pair). With smoothing a `"smooth":{"length":…,"arcs":n,"infeasible":[…]}`
-    /// member follows; with no path a `"why":{…}` member (see [`crate::why::Why::to_json`]);
+    /// member follows; with no path and [`crate::why::plan_json`] a `"why":{…}` member;
     /// with an end a map's simplified wall covered, `"nudged":{"start":[x,y],"goal":[x,y]}`
     /// (either key alone; see [`Plan::nudged`]; pixel-area frame, y down).
     pub fn to_json(&self) -> String {
-        self.json(None)
+        self.to_json_with(PlanJsonExtras::default())
     }
 
-    /// [`Plan::to_json`] plus `"timing_ms":{"total":…,"obstacles":…,"visibility":…,"search":…}`.
-    pub fn to_json_with_timings(&self, t: &PlanTimings) -> String {
-        self.json(Some(t))
-    }
-
-    fn json(&self, t: Option<&PlanTimings>) -> String {
+    /// [`Plan::to_json`] with the extras: `"timing_ms":{"total":…,"obstacles":…,
+    /// "visibility":…,"search":…}` and the `"why"` member.
+    pub fn to_json_with(&self, extras: PlanJsonExtras) -> String {
+        let t = extras.timings;
         let view = PlanJson {
             reachable: self.reachable,
             reason: self.reason.as_deref(),
@@ -42,7 +52,7 @@ impl Plan {
                 arcs: s.arcs.len(),
                 infeasible: s.infeasible.iter().map(|c| c.reason.as_str()).collect(),
             }),
-            why: self.why.as_ref(),
+            why: extras.why,
             nudged: (self.nudged != [None, None]).then(|| NudgedJson {
                 start: self.nudged[0].map(|p| [Num(p.x), Num(p.y)]),
                 goal: self.nudged[1].map(|p| [Num(p.x), Num(p.y)]),
@@ -75,7 +85,7 @@ struct PlanJson<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     smooth: Option<SmoothJson<'a>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    why: Option<&'a crate::why::Why>,
+    why: Option<&'a RawValue>,
     #[serde(skip_serializing_if = "Option::is_none")]
     nudged: Option<NudgedJson>,
     #[serde(skip_serializing_if = "Option::is_none")]

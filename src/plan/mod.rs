@@ -24,6 +24,7 @@ use std::sync::Arc;
 
 mod box_edge;
 mod json;
+pub use json::PlanJsonExtras;
 mod nudge;
 use box_edge::BoxRules;
 
@@ -120,9 +121,6 @@ pub struct Plan {
     /// The visibility build stopped at its work cap, so no path is given (`reason` says
     /// the map is too large to plan exactly): unknown, not unreachable.
     pub truncated: bool,
-    /// Why there is no path, as data: the blocking obstacle or closed door, a point to
-    /// mark and a suggestion (see [`crate::why`]; None when reachable).
-    pub why: Option<crate::why::Why>,
     /// Node indices of the shortest path, D1 … Dk.
     pub path_nodes: Vec<u32>,
     /// The shortest path as points, start to goal (pixel-area frame).
@@ -573,7 +571,6 @@ fn finish_plan(
     let mut p = Plan {
         reason: None,
         truncated: graph.truncated,
-        why: None,
         reachable,
         path_nodes: result.path_nodes,
         path,
@@ -623,9 +620,6 @@ fn finish_plan(
     p.visible = graph.edges;
     p.lengths = graph.lengths;
     p.blocked = graph.blocked;
-    if !truncated {
-        p.why = crate::why::diagnose(scene, &p);
-    }
     p
 }
 

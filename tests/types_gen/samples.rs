@@ -71,11 +71,16 @@ fn optional_scene_keys(rules: &mut Rules, samples: &[Value]) {
 fn plans() -> Vec<Value> {
     let mut out: Vec<Value> = scenes()
         .iter()
-        .map(|s| json(&turnpath::plan::plan(s).to_json()))
+        .map(|s| json(&turnpath::why::plan_json(s, &turnpath::plan::plan(s), None)))
         .collect();
     let mut kinds = std::collections::BTreeSet::new();
     for t in NO_PATH {
-        let p = json(&turnpath::plan::plan(&Scene::from_json(t).expect("scene")).to_json());
+        let s = Scene::from_json(t).expect("scene");
+        let p = json(&turnpath::why::plan_json(
+            &s,
+            &turnpath::plan::plan(&s),
+            None,
+        ));
         assert_eq!(p["reachable"], false, "{t}: {p}");
         kinds.insert(p["why"]["kind"].as_str().expect("why.kind").to_string());
         out.push(p);

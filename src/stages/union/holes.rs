@@ -40,7 +40,7 @@ pub(super) fn assemble(polys: Vec<Polygon>) -> Union {
 
 /// A region given as an outer ring and hole rings strictly inside it (either orientation,
 /// not touching) as one polygon: the outer ring counter-clockwise with each hole bridged
-/// in as [`union_polygons`] does, read by nonzero winding.
+/// in as [`super::union_polygons`] does, read by nonzero winding.
 pub fn bridge_holes(outer: &[Point], holes: &[Polygon]) -> Polygon {
     let mut hs: Vec<Polygon> = holes
         .iter()
