@@ -41,6 +41,13 @@ piece map-native cargo bench --bench map
 [ -f benches/pyvisgraph_plan.py ] && piece pyvisgraph python3 benches/pyvisgraph_plan.py
 # Polyanya (bench-only crate benches/polyanya/), native and wasm32-wasip1, same scenes.
 [ -f benches/polyanya_plan.mjs ] && piece polyanya node benches/polyanya_plan.mjs
+# Real maps at scale (issue 25): the shared Moving AI maps when ../shared is there, generated
+# ones always; the Polyanya peer built natively first, run by the bench on the same free region.
+big_maps() {
+  cargo build --release --manifest-path benches/polyanya/Cargo.toml >&2 &&
+    cargo bench --bench big_maps -- --peer benches/polyanya/target/release/polyanya-bench
+}
+piece big-maps big_maps
 # The shipped wasm's size (`make dist` built it above): what a visitor downloads, gzipped
 # as served (-n: no name or time in the header), beside wasm-opt -Oz's output, which
 # `make pkg` keeps only when it is smaller gzipped.

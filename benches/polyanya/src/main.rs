@@ -11,6 +11,10 @@
 //! a shortest path between points in the box (it stays in their hull); where the start is
 //! in a room (a hole of an obstacle, as on a map whose walls enclose the free space), that
 //! room's ring with the obstacles inside it as holes.
+//!
+//! A scene may list more problems on the same mesh, `"queries": [[sx, sy, gx, gy], …]`
+//! (benches/big_maps.rs writes them for the real maps): each is timed alone on the baked
+//! mesh and measured, in the line's `"queries"` array (`ms`, `cpu_ms`, `length`).
 
 use std::collections::HashMap;
 use std::time::Instant;
@@ -33,6 +37,8 @@ struct Scene {
     obstacles: Vec<Vec<P>>,
     /// The rooms of each obstacle (empty for a plain ring).
     holes: Vec<Vec<Vec<P>>>,
+    /// More problems on the same mesh (start, goal).
+    queries: Vec<(P, P)>,
 }
 
 fn point(v: &Value, what: &str) -> P {
@@ -78,6 +84,14 @@ fn read_scene(path: &str) -> Scene {
         goal: point(&v["goal"], "goal"),
         obstacles,
         holes,
+        queries: v["queries"].as_array().map_or(Vec::new(), |qs| {
+            qs.iter()
+                .map(|q| {
+                    let c = |i: usize| q[i].as_f64().expect("query: not a number");
+                    ((c(0), c(1)), (c(2), c(3)))
+                })
+                .collect()
+        }),
     }
 }
 
@@ -268,6 +282,23 @@ fn main() {
         };
         let (q, q_cpu) = query(s.goal);
         let (mq, mq_cpu) = query(goal2);
+        // The listed problems: each query alone on the baked mesh (fewer runs: a big map
+        // lists dozens).
+        let listed: Vec<Value> = s
+            .queries
+            .iter()
+            .map(|&(from, to)| {
+                let (ms, cpu_ms) = measure(runs, || {
+                    std::hint::black_box(mesh.path(v2(from), v2(to)));
+                });
+                let path = mesh.path(v2(from), v2(to));
+                serde_json::json!({
+                    "ms": ms,
+                    "cpu_ms": cpu_ms,
+                    "length": path.as_ref().map(|p| length_f64(&s, from, &p.path)),
+                })
+            })
+            .collect();
         let path = mesh.path(v2(s.start), v2(s.goal));
         let moved = mesh.path(v2(s.start), v2(goal2));
         let out = serde_json::json!({
@@ -286,6 +317,7 @@ fn main() {
             "length_f32": path.as_ref().map(|p| p.length),
             "moved_length": moved.as_ref().map(|p| length_f64(&s, s.start, &p.path)),
             "runs": runs,
+            "queries": listed,
         });
         println!("{out}");
     }

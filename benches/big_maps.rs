@@ -1,0 +1,461 @@
+//! Real maps at scale (issue 25, `make bench`): turnpath against Polyanya on big Moving AI
+//! grid maps, the ten of ../shared/realmaps/movingai-large/ when that folder is there
+//! (each map's six longest `.scen` problems) and generated maps of the same kinds
+//! (benches/common/grid_maps.rs) that every clone has.
+//!
+//! The same free region for both: each cell is 2 × 2 px (the importer's default,
+//! `CELL_PX_DEFAULT`); turnpath plans the map's scene at corner simplification 0 (the
+//! exact pixel outlines of the blocked cells, `convexify: false`, the map's edge a wall,
+//! margin 0); Polyanya bakes the exact outline of the 4-connected free cells that hold
+//! the start (its rings traced by turnpath's `trace_outlines` on the free mask; the
+//! blocked islands in it are its holes). A problem's ends are cell centres. Both close a
+//! diagonal pinch (no corner cutting). Every length is checked, to 1e-5 relative.
+//!
+//! Times (open, plan, bake: CPU ms of this thread where Linux gives it, means over
+//! batches; queries and drags: wall ms, too short for the CPU clock's ticks; the raw
+//! figures are JSON lines on stderr):
+//! - open: the `.map` text → cells → outlines → scene → the first problem's path, a fresh
+//!   planner (what the app does when a file is chosen, after reading it);
+//! - plan: the scene in memory → the first path, a fresh planner (Polyanya's bake +
+//!   query starts from its rings in memory too);
+//! - query: the six problems in turn on one planner (the ends moved across the map; the
+//!   obstacle stage and the corners' edges kept); Polyanya's query on its baked mesh;
+//! - drag: the first problem's goal moved a few cells a frame round a 3-cell circle.
+//!
+//! Usage: `cargo bench --bench big_maps -- [--peer PATH] [--only NAME]`; with a peer
+//! binary (benches/polyanya/, built by benches/run.sh) it is run on the written scenes.
+
+use std::time::Instant;
+
+use turnpath::geom::{pt, Point};
+use turnpath::plan::{Plan, PlanOptions, Planner};
+use turnpath::scene::movingai::parse_movingai;
+use turnpath::scene::occupancy::Cell;
+use turnpath::scene::Scene;
+use turnpath::stages::outline::{trace_outlines, Lattice};
+
+#[path = "common/grid_maps.rs"]
+mod grid_maps;
+use grid_maps::{Grid, Rng};
+
+const CELL_PX: usize = 2;
+const TOL: f64 = 1e-5;
+const PROBLEMS: usize = 6;
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn p95(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[((v.len() as f64 * 0.95).ceil() as usize).clamp(1, v.len()) - 1]
+}
+
+/// This thread's CPU ms (Linux /proc/thread-self/schedstat, ns), the clock the peer reads.
+fn cpu_ms() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    Some(s.split_whitespace().next()?.parse::<f64>().ok()? / 1e6)
+}
+
+/// Wall ms of each call, and the mean CPU ms over the batch (wall mean without the clock).
+fn batch<T>(runs: usize, mut f: impl FnMut(usize) -> T) -> (Vec<T>, Vec<f64>, f64) {
+    let c0 = cpu_ms();
+    let (mut out, mut wall) = (Vec::with_capacity(runs), Vec::with_capacity(runs));
+    for i in 0..runs {
+        let t = Instant::now();
+        out.push(f(i));
+        wall.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    let mean = wall.iter().sum::<f64>() / runs as f64;
+    let cpu = c0
+        .zip(cpu_ms())
+        .map_or(mean, |(a, b)| (b - a) / runs as f64);
+    (out, wall, cpu)
+}
+
+/// One map of the benchmark: its `.map` text and problems (cells: sx, sy, gx, gy).
+struct Case {
+    name: String,
+    text: String,
+    problems: Vec<[usize; 4]>,
+}
+
+/// The shared maps with their six longest `.scen` problems, when the folder is there.
+fn shared_cases() -> Vec<Case> {
+    let dir = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../shared/realmaps/movingai-large"
+    );
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return Vec::new();
+    };
+    let mut names: Vec<String> = entries
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter(|n| n.ends_with(".map"))
+        .collect();
+    names.sort();
+    names
+        .into_iter()
+        .filter_map(|n| {
+            let text = std::fs::read_to_string(format!("{dir}/{n}")).ok()?;
+            let scen = std::fs::read_to_string(format!("{dir}/{n}.scen")).ok()?;
+            let mut rows: Vec<(f64, [usize; 4])> = scen
+                .lines()
+                .skip(1)
+                .filter_map(|l| {
+                    let f: Vec<&str> = l.split('\t').collect();
+                    let c = |i: usize| f.get(i)?.parse::<usize>().ok();
+                    let p = [c(4)?, c(5)?, c(6)?, c(7)?];
+                    Some((f.get(8)?.parse().ok()?, p))
+                })
+                .collect();
+            rows.sort_by(|a, b| b.0.total_cmp(&a.0));
+            let problems = rows.into_iter().take(PROBLEMS).map(|r| r.1).collect();
+            Some(Case {
+                name: n.trim_end_matches(".map").to_string(),
+                text,
+                problems,
+            })
+        })
+        .collect()
+}
+
+/// Generated maps of the same kinds, 256 cells square.
+fn generated_cases() -> Vec<Case> {
+    let mut rng = Rng(20251224);
+    let n = 256;
+    let grids: Vec<(&str, Grid)> = vec![
+        ("gen-city-256", grid_maps::city(n, &mut rng)),
+        ("gen-maze-256", grid_maps::maze(n, 6, &mut rng)),
+        ("gen-random10-256", grid_maps::random(n, 10, &mut rng)),
+        ("gen-rooms-256", grid_maps::rooms(n, 31, &mut rng)),
+    ];
+    grids
+        .into_iter()
+        .map(|(name, g)| Case {
+            name: name.to_string(),
+            problems: g.long_problems(PROBLEMS, &mut rng),
+            text: g.map_text(),
+        })
+        .collect()
+}
+
+/// A cell's centre in pixels.
+fn centre(x: usize, y: usize) -> Point {
+    let c = CELL_PX as f64;
+    pt((x as f64 + 0.5) * c, (y as f64 + 0.5) * c)
+}
+
+/// The map's cells as a [`Grid`] (1 px per cell).
+fn grid_of(text: &str) -> Grid {
+    let m = parse_movingai(text, 1).expect("map");
+    Grid {
+        w: m.width,
+        h: m.height,
+        blocked: m.cells.iter().map(|&c| c != Cell::Free).collect(),
+    }
+}
+
+/// The open: `.map` text → the first path (fresh planner), and the scene it planned.
+fn open(text: &str, start: Point, goal: Point) -> (Scene, Plan) {
+    let map = parse_movingai(text, CELL_PX).expect("map");
+    let mut scene = Scene::from_json(&map.scene_json(false, 0.0)).expect("scene");
+    scene.start = start;
+    scene.goal = goal;
+    let p = Planner::default().plan(&scene, &PlanOptions::default());
+    (scene, p)
+}
+
+/// Polyanya's scene: the free component holding cell `at`, as a room (the one hole of a
+/// frame obstacle) with the blocked islands in it as obstacles; pixels.
+fn peer_scene(g: &Grid, at: usize, queries: &[[Point; 2]]) -> serde_json::Value {
+    let (w, h) = (g.w + 2, g.h + 2);
+    let mut free = vec![0u8; w * h];
+    for y in 0..g.h {
+        for x in 0..g.w {
+            free[(y + 1) * w + x + 1] = !g.blocked[y * g.w + x] as u8;
+        }
+    }
+    let px = |r: &[Lattice]| -> serde_json::Value {
+        r.iter()
+            .map(|p| {
+                let c = CELL_PX as f64;
+                serde_json::json!([(p[0] - 1) as f64 * c, (p[1] - 1) as f64 * c])
+            })
+            .collect()
+    };
+    let c = centre(at % g.w, at / g.w);
+    let holds = |r: &[Lattice]| {
+        let q = |p: &Lattice| {
+            let k = CELL_PX as f64;
+            ((p[0] - 1) as f64 * k, (p[1] - 1) as f64 * k)
+        };
+        let mut odd = false;
+        for i in 0..r.len() {
+            let (a, b) = (q(&r[i]), q(&r[(i + 1) % r.len()]));
+            if (a.1 > c.y) != (b.1 > c.y) && c.x < a.0 + (c.y - a.1) * (b.0 - a.0) / (b.1 - a.1) {
+                odd = !odd;
+            }
+        }
+        odd
+    };
+    let outline = trace_outlines(&free, w, h)
+        .into_iter()
+        .find(|o| holds(&o.outer) && !o.holes.iter().any(|r| holds(r)))
+        .expect("the start's free component");
+    let (fw, fh) = ((g.w * CELL_PX) as f64 + 4.0, (g.h * CELL_PX) as f64 + 4.0);
+    let frame = serde_json::json!([[-4.0, -4.0], [fw, -4.0], [fw, fh], [-4.0, fh]]);
+    let mut obstacles = vec![serde_json::json!({"outer": frame, "holes": [px(&outline.outer)]})];
+    obstacles.extend(outline.holes.iter().map(|r| px(r)));
+    let [s, t] = queries[0];
+    serde_json::json!({
+        "version": 2,
+        "width": g.w * CELL_PX,
+        "height": g.h * CELL_PX,
+        "start": [s.x, s.y],
+        "goal": [t.x, t.y],
+        "obstacles": obstacles,
+        "queries": queries.iter().map(|[a, b]| [a.x, a.y, b.x, b.y]).collect::<Vec<_>>(),
+    })
+}
+
+/// The drag: the first goal moved round a circle of 3 cells, the frames in free cells of
+/// the start's component.
+fn drag_goals(g: &Grid, goal: [usize; 2]) -> Vec<Point> {
+    let id = g.components();
+    let home = id[goal[1] * g.w + goal[0]];
+    (0..24)
+        .filter_map(|k| {
+            let a = k as f64 * std::f64::consts::TAU / 24.0;
+            let x = goal[0] as f64 + (3.0 * a.cos()).round();
+            let y = goal[1] as f64 + (3.0 * a.sin()).round();
+            let (x, y) = (x as usize, y as usize);
+            (x < g.w && y < g.h && id[y * g.w + x] == home).then(|| centre(x, y))
+        })
+        .collect()
+}
+
+/// turnpath's figures on one map (one JSON object).
+fn measure(case: &Case, queries: &[[Point; 2]], drags: usize) -> serde_json::Value {
+    let [s0, g0] = queries[0];
+    let (scene, first) = open(&case.text, s0, g0);
+    let corners = first.nodes.len() - 2;
+    let runs = if corners > 20_000 { 2 } else { 3 };
+    let (_, open_wall, open_cpu) = batch(runs, |_| open(&case.text, s0, g0).1.length);
+    let (_, plan_wall, plan_cpu) = batch(runs, |_| {
+        Planner::default()
+            .plan(&scene, &PlanOptions::default())
+            .length
+    });
+    // One plan with the stage clock: where a fresh plan's time goes.
+    let t0 = Instant::now();
+    let clock = || t0.elapsed().as_secs_f64() * 1e3;
+    let timed = PlanOptions {
+        clock: Some(&clock),
+        ..Default::default()
+    };
+    let profile = Planner::default().plan(&scene, &timed);
+    // The ends moved across the map: the problems in turn on one planner.
+    let mut planner = Planner::default();
+    let mut tests_before = planner.plan(&scene, &PlanOptions::default()).candidates;
+    let mut moved = scene.clone();
+    let problems = PROBLEMS.min(queries.len() - drags);
+    let rounds = 2;
+    let order: Vec<usize> = (0..rounds).flat_map(|_| (1..problems).chain([0])).collect();
+    let (answers, query_wall, query_cpu) = batch(order.len(), |i| {
+        [moved.start, moved.goal] = queries[order[i]];
+        planner.same_obstacles_next();
+        let p = planner.plan(&moved, &PlanOptions::default());
+        // A kept graph counts its tests since it was made: this query's are the increase.
+        let tests = p.candidates.saturating_sub(tests_before);
+        tests_before = p.candidates;
+        (order[i], p.length, p.expanded, tests)
+    });
+    let mut lengths = vec![f64::NAN; queries.len()];
+    let (mut passes, mut tests) = (0usize, 0usize);
+    for &(i, l, e, c) in &answers {
+        lengths[i] = l;
+        (passes, tests) = (passes + e, tests + c);
+    }
+    // The drag: the first problem's goal moved a few cells a frame.
+    [moved.start, moved.goal] = queries[0];
+    planner.plan(&moved, &PlanOptions::default());
+    let (drag, drag_wall, drag_cpu) = batch(drags, |i| {
+        moved.goal = queries[problems + i][1];
+        planner.same_obstacles_next();
+        let p = planner.plan(&moved, &PlanOptions::default());
+        (p.length, p.expanded)
+    });
+    for (i, &(l, _)) in drag.iter().enumerate() {
+        lengths[problems + i] = l;
+    }
+    let t = profile.timings;
+    serde_json::json!({
+        "map": case.name,
+        "cells": [scene.width as usize / CELL_PX, scene.height as usize / CELL_PX],
+        "corners": corners,
+        "open_ms": median(open_wall), "open_cpu_ms": open_cpu,
+        "plan_ms": median(plan_wall), "plan_cpu_ms": plan_cpu,
+        "obstacles_ms": t.obstacles, "visibility_ms": t.visibility, "search_ms": t.search,
+        "first_passes": profile.expanded, "first_tests": profile.candidates,
+        "query_ms": query_wall.iter().sum::<f64>() / query_wall.len() as f64,
+        "query_cpu_ms": query_cpu,
+        "query_passes": passes as f64 / answers.len() as f64,
+        "query_tests": tests as f64 / answers.len() as f64,
+        "drag_ms": median(drag_wall.clone()), "drag_p95_ms": p95(drag_wall), "drag_cpu_ms": drag_cpu,
+        "drag_passes": drag.iter().map(|d| d.1).sum::<usize>() as f64 / drag.len().max(1) as f64,
+        "reachable": first.reachable,
+        "lengths": lengths,
+    })
+}
+
+fn run_peer(peer: &str, file: &str) -> Option<serde_json::Value> {
+    let out = std::process::Command::new(peer).arg(file).output().ok()?;
+    if !out.status.success() {
+        eprintln!("{peer} {file}: {}", String::from_utf8_lossy(&out.stderr));
+        return None;
+    }
+    serde_json::from_slice(
+        String::from_utf8_lossy(&out.stdout)
+            .lines()
+            .next()?
+            .as_bytes(),
+    )
+    .ok()
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let opt = |k: &str| {
+        args.iter()
+            .position(|a| a == k)
+            .and_then(|i| args.get(i + 1).cloned())
+    };
+    let (peer, only) = (opt("--peer"), opt("--only"));
+    let shared = shared_cases();
+    let note = if shared.is_empty() {
+        "../shared/realmaps/movingai-large/ is not here: the shared maps are skipped, the generated ones measured."
+    } else {
+        "The ten shared maps (../shared/realmaps/movingai-large/, six longest `.scen` problems each) and the generated ones."
+    };
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench-scenes/maps");
+    std::fs::create_dir_all(dir).expect("target/bench-scenes/maps");
+    let mut rows = Vec::new();
+    for case in shared.into_iter().chain(generated_cases()) {
+        if only
+            .as_ref()
+            .is_some_and(|o| !case.name.contains(o.as_str()))
+        {
+            continue;
+        }
+        let g = grid_of(&case.text);
+        let [sx, sy, gx, gy] = case.problems[0];
+        let mut queries: Vec<[Point; 2]> = case
+            .problems
+            .iter()
+            .map(|&[a, b, c, d]| [centre(a, b), centre(c, d)])
+            .collect();
+        let drags = drag_goals(&g, [gx, gy]);
+        queries.extend(drags.iter().map(|&d| [centre(sx, sy), d]));
+        let ours = measure(&case, &queries, drags.len());
+        let file = format!("{dir}/{}.peer.json", case.name);
+        let theirs = peer.as_ref().and_then(|p| {
+            let scene = peer_scene(&g, sy * g.w + sx, &queries);
+            std::fs::write(&file, scene.to_string()).expect("write the peer scene");
+            run_peer(p, &file)
+        });
+        eprintln!("{ours}");
+        if let Some(t) = &theirs {
+            eprintln!("{t}");
+        }
+        rows.push((ours, theirs));
+    }
+    report(note, &rows);
+}
+
+/// The Markdown section.
+fn report(note: &str, rows: &[(serde_json::Value, Option<serde_json::Value>)]) {
+    let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
+    println!("\n### Real maps at scale: turnpath vs Polyanya (native)\n");
+    println!("{note} Each cell is 2 × 2 px; turnpath plans the map's scene at simplification 0 (the exact outline of the blocked cells, `convexify: false`, margin 0), Polyanya 0.18 (`default-features = false`, merged and baked mesh) the exact outline of the free cells around the start, so both see the same free region (ends at cell centres). Open, plan and bake: CPU ms of this thread (means over batches); queries and drags: wall ms (too short for the CPU clock's ticks). **open** = `.map` text → outlines → scene → first path, a fresh planner; **plan** = the scene in memory → first path, a fresh planner, beside Polyanya's **bake + query** (triangulate, merge, bake and one query, from its rings in memory); **query** = the six problems in turn on one planner (ends moved across the map) (mean wall ms per query) beside Polyanya's query on its baked mesh (the mean over the same problems of each one's median); **drag** = the first problem's goal moved round a 3-cell circle (p50 / p95 wall ms per frame) beside Polyanya's query there. Release build, LTO.\n");
+    println!("| map (cells) | corners | open ms | plan ms | Polyanya bake + query ms | plan ÷ P | query ms | Polyanya query ms | query ÷ P | drag p50 / p95 ms | Polyanya drag query ms | lengths equal |");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|");
+    let mut flags = Vec::new();
+    for (a, b) in rows {
+        let name = a["map"].as_str().unwrap_or("?");
+        let cells = &a["cells"];
+        let lengths: Vec<f64> = a["lengths"].as_array().map_or(Vec::new(), |l| {
+            l.iter()
+                .map(|x| x.as_f64().unwrap_or(f64::INFINITY))
+                .collect()
+        });
+        let (pq, pdrag, agree) = match b {
+            Some(b) => {
+                let qs = b["queries"].as_array().cloned().unwrap_or_default();
+                let theirs: Vec<f64> = qs
+                    .iter()
+                    .map(|q| q["length"].as_f64().unwrap_or(f64::INFINITY))
+                    .collect();
+                // Wall medians: a query is too short for the CPU clock's ticks.
+                let q_ms: Vec<f64> = qs
+                    .iter()
+                    .map(|q| q["ms"].as_f64().unwrap_or(f64::NAN))
+                    .collect();
+                let n = PROBLEMS.min(q_ms.len());
+                let mut bad = 0;
+                for (i, (x, y)) in lengths.iter().zip(&theirs).enumerate() {
+                    let same = (x - y).abs() <= TOL * x.abs().max(y.abs()) || x == y;
+                    if !same {
+                        bad += 1;
+                        flags.push(format!("{name}, query {i}: turnpath {x} vs Polyanya {y}"));
+                    }
+                }
+                let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
+                (
+                    mean(&q_ms[..n]),
+                    mean(&q_ms[n..]),
+                    if bad == 0 {
+                        format!("{} of {}", theirs.len(), theirs.len())
+                    } else {
+                        format!("**{bad} differ** of {}", theirs.len())
+                    },
+                )
+            }
+            None => (f64::NAN, f64::NAN, "no peer".to_string()),
+        };
+        let pb = b.as_ref().map_or(f64::NAN, |b| {
+            b["bake_query_cpu_ms"]
+                .as_f64()
+                .or(b["bake_query_ms"].as_f64())
+                .unwrap_or(f64::NAN)
+        });
+        println!(
+            "| {name} ({}×{}) | {} | {:.1} | {:.1} | {:.1} | {:.1}× | {:.2} | {:.2} | {:.1}× | {:.2} / {:.2} | {:.3} | {agree} |",
+            cells[0], cells[1], a["corners"], f(a, "open_cpu_ms"), f(a, "plan_cpu_ms"), pb,
+            f(a, "plan_cpu_ms") / pb, f(a, "query_ms"), pq, f(a, "query_ms") / pq,
+            f(a, "drag_ms"), f(a, "drag_p95_ms"), pdrag,
+        );
+    }
+    if !flags.is_empty() {
+        println!("\nLengths that differ (relative tolerance {TOL}):\n");
+        flags.iter().for_each(|x| println!("- {x}"));
+    }
+    println!("\nWhere turnpath's time goes (one fresh plan with the stage clock, wall ms; passes = per-node visibility passes, tests = segments the exact test examined):\n");
+    println!("| map | obstacles ms | visibility + A* ms | first plan passes | tests per pass | query passes | query tests per pass | drag passes |");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|");
+    for (a, _) in rows {
+        let per = |t: f64, p: f64| if p > 0.0 { t / p } else { 0.0 };
+        println!(
+            "| {} | {:.1} | {:.1} | {} | {:.0} | {:.1} | {:.0} | {:.1} |",
+            a["map"].as_str().unwrap_or("?"),
+            f(a, "obstacles_ms"),
+            f(a, "visibility_ms"),
+            a["first_passes"],
+            per(f(a, "first_tests"), f(a, "first_passes")),
+            f(a, "query_passes"),
+            per(f(a, "query_tests"), f(a, "query_passes")),
+            f(a, "drag_passes"),
+        );
+    }
+}
