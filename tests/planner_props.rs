@@ -448,3 +448,62 @@ proptest! {
         prop_assert!(followed * 2 >= planned, "{} of {} edits followed: {:?}", followed, planned, kinds);
     }
 }
+
+/// A grid map's scene as the importer makes it at simplification 0: `blocked` cells of
+/// 2 × 2 px, the map's edge a wall, concave walls kept.
+fn grid_scene(blocked: &[u8], w: usize) -> turnpath::scene::Scene {
+    let h = blocked.len() / w;
+    let px: Vec<u8> = (0..4 * w * h)
+        .map(|i| blocked[(i / (2 * w) / 2) * w + (i % (2 * w)) / 2])
+        .collect();
+    let m = turnpath::scene::occupancy::mask_obstacles(&px, 2 * w, 2 * h, 0.0);
+    let json = m.scene_json(2 * w, 2 * h, pt(1.0, 1.0), pt(3.0, 1.0), None, None);
+    turnpath::scene::Scene::from_json(&json).unwrap()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(40))]
+
+    #[test]
+    fn partial_passes_on_grid_maps_plan_the_full_graphs_length(
+        (w, cells) in (8usize..28).prop_flat_map(|w| (Just(w), prop::collection::vec(0u8..100, w * w))),
+        density in 5u8..35,
+        ends in prop::collection::vec((any::<prop::sample::Index>(), any::<prop::sample::Index>(), 0usize..5), 1..8),
+    ) {
+        // Random-fill maps (the benchmark's kinds, small), the ends moved over the free
+        // cells on one planner (both, or one, or the goal one cell on as a drag's frame
+        // moves it): the partial passes (a corner tests a target only when the search's
+        // bound reaches it; a drag's frame goes on with them) plan the full exact graph's
+        // length, and a fresh planner's.
+        let blocked: Vec<u8> = cells.iter().map(|&c| u8::from(c < density)).collect();
+        let free: Vec<usize> = (0..blocked.len()).filter(|&i| blocked[i] == 0).collect();
+        prop_assume!(free.len() >= 2);
+        let centre = |i: usize| pt(2.0 * (i % w) as f64 + 1.0, 2.0 * (i / w) as f64 + 1.0);
+        let mut s = grid_scene(&blocked, w);
+        let mut planner = Planner::default();
+        for (step, (a, b, keep)) in ends.iter().enumerate() {
+            if *keep != 1 || step == 0 {
+                s.start = centre(free[a.index(free.len())]);
+            }
+            if *keep >= 3 && step > 0 {
+                // The nearest other free cell a cell to the right or below.
+                let to = pt(s.goal.x + 2.0, s.goal.y + 2.0 * (*keep - 3) as f64);
+                let near = free.iter().map(|&i| centre(i)).filter(|&c| c != s.goal);
+                s.goal = near.min_by(|p, q| (*p - to).norm().total_cmp(&(*q - to).norm())).unwrap_or(s.goal);
+            } else if *keep != 2 || step == 0 {
+                s.goal = centre(free[b.index(free.len())]);
+            }
+            let kept = planner.plan(&s, &PlanOptions::default());
+            let once = plan(&s);
+            let full = plan_with(&s, &PlanOptions { graph: GraphMode::Full, ..Default::default() });
+            prop_assert_eq!(kept.graph, GraphMode::Query);
+            prop_assert_eq!(kept.reachable, full.reachable, "step {}", step);
+            prop_assert_eq!(once.reachable, full.reachable, "step {}", step);
+            if full.reachable {
+                let tol = 1e-9 * full.length.max(1.0);
+                prop_assert!((kept.length - full.length).abs() <= tol, "step {}: kept {} vs full {}", step, kept.length, full.length);
+                prop_assert!((once.length - full.length).abs() <= tol, "step {}: fresh {} vs full {}", step, once.length, full.length);
+            }
+        }
+    }
+}

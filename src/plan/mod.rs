@@ -14,7 +14,9 @@
 use crate::geom::{orient, Bbox, Orientation, Point, Polygon};
 use crate::scene::{Scene, SearchMethod, VisibilityMethod};
 use crate::stages::obstacles::{build_obstacles_kept, KeptPieces, Obstacles};
-use crate::stages::path::{astar, dijkstra, modified_dijkstra, Label, SearchResult, TraceEvent};
+use crate::stages::path::{
+    astar_partial, dijkstra, modified_dijkstra, Label, SearchResult, TraceEvent,
+};
 use crate::stages::smooth::{smooth_path, SmoothPath};
 use crate::stages::visibility::{
     block_outside, explain_exact, outside_world, LazyGraph, ObstacleIndex, VisibilityCache,
@@ -410,12 +412,12 @@ impl Planner {
             }
             _ => obs.faces(&nodes, lazy.owners()),
         };
-        let result = astar(&nodes, |u, from, out| {
-            lazy.neighbours(u, from, out);
+        let result = astar_partial(&nodes, |u, ask, out| {
+            let rest = lazy.successors(u, ask, out);
             if !faces.is_empty() {
                 out.retain(|&v| faces[v as usize] == faces[u]);
             }
-            !lazy.over_budget()
+            (!lazy.over_budget()).then_some(rest)
         });
         match result {
             Some(r) => {

@@ -144,10 +144,7 @@ mod tests {
     fn an_end_on_a_cut_corner_of_a_free_pixel_moves_to_the_edge_in_its_pixel() {
         // (4.1, 3.1) is in free pixel (4, 3), under the chord x + y = 8.
         let s = stair_room(pt(4.1, 3.1));
-        assert!(
-            s.solid_at(s.start).is_some(),
-            "the chord covers the start"
-        );
+        assert!(s.solid_at(s.start).is_some(), "the chord covers the start");
         let ([a, b], moved) = ends(&s);
         let q = moved[0].expect("moved");
         assert_eq!(a, q);

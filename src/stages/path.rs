@@ -345,6 +345,37 @@ pub fn astar(
     nodes: &[crate::geom::Point],
     mut neighbours: impl FnMut(usize, Option<usize>, &mut Vec<u32>) -> bool,
 ) -> Option<SearchResult> {
+    astar_partial(nodes, |u, ask, out| {
+        neighbours(u, ask.from, out).then_some(f64::INFINITY)
+    })
+}
+
+/// What [`astar_partial`] asks of a node's expansion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Expand {
+    /// The node u's cost comes through (`None` for the start).
+    pub from: Option<usize>,
+    /// The successors due now: those v with |uv| + h(v) up to this (h: the straight line
+    /// to the goal); the others may wait.
+    pub slack: f64,
+    /// A later part of the same expansion (the successors given before are not given
+    /// again; at least one more is due).
+    pub resume: bool,
+}
+
+/// A* as [`astar`], with expansions in parts (partial expansion): `successors(u, ask,
+/// out)` gives u's successors v with |uv| + h(v) ≤ `ask.slack` (it may give more) and
+/// returns the least |uv| + h(v) of those it has not given (∞ when none is left), or
+/// `None` to give up. The search comes back to u (`resume`) when its key g(u) + that
+/// value is the least in the queue, so every successor is in the queue before any node
+/// of a higher key is expanded: the same length as expanding u whole, while the costly
+/// successors of nodes far off the best path (their visibility tests) are never asked.
+pub fn astar_partial(
+    nodes: &[crate::geom::Point],
+    mut successors: impl FnMut(usize, Expand, &mut Vec<u32>) -> Option<f64>,
+) -> Option<SearchResult> {
+    // A resumed expansion's heap entry: the node with this bit set.
+    const RESUME: u32 = 1 << 31;
     let k = nodes.len();
     let mut labels = initial_labels(k);
     if k == 0 {
@@ -359,19 +390,31 @@ pub fn astar(
     let mut heap = BinaryHeap::new();
     let mut out = Vec::new();
     heap.push(HeapItem(h(0), 0));
-    while let Some(HeapItem(_, u)) = heap.pop() {
-        let u = u as usize;
+    while let Some(HeapItem(key, item)) = heap.pop() {
+        let (u, resume) = ((item & !RESUME) as usize, item & RESUME != 0);
         let c = labels[u].cost;
-        if c >= expanded_at[u] {
-            continue;
+        if resume {
+            // A part of an expansion that a cheaper one has replaced.
+            if c != expanded_at[u] {
+                continue;
+            }
+        } else {
+            if c >= expanded_at[u] {
+                continue;
+            }
+            expanded_at[u] = c;
+            if u == k - 1 {
+                break;
+            }
         }
-        expanded_at[u] = c;
-        if u == k - 1 {
-            break;
-        }
-        if !neighbours(u, labels[u].source.map(|s| s as usize), &mut out) {
-            return None;
-        }
+        // Due now: every successor whose key is at most the next entry's.
+        let bound = heap.peek().map_or(f64::INFINITY, |e| e.0).max(key);
+        let ask = Expand {
+            from: labels[u].source.map(|s| s as usize),
+            slack: bound - c,
+            resume,
+        };
+        let rest = successors(u, ask, &mut out)?;
         for &v in &out {
             let v = v as usize;
             let new = c + (nodes[v] - nodes[u]).norm();
@@ -383,6 +426,9 @@ pub fn astar(
                 };
                 heap.push(HeapItem(new + h(v), v as u32));
             }
+        }
+        if rest.is_finite() {
+            heap.push(HeapItem(c + rest, u as u32 | RESUME));
         }
     }
     Some(finish(labels, 1, Vec::new(), false))

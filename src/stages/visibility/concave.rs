@@ -158,18 +158,10 @@ pub(super) fn general_edges_from_node(
     first: usize,
     from: Option<Point>,
 ) {
-    let k = g.nodes.len();
-    let Some(pass) = PassFrom::new(g, index, u, first, from) else {
+    let Some(targets) = pass_targets(g, index, u, first, from) else {
         return;
     };
-    index.work += (k - first) as u64;
-    let mut targets: Vec<usize> = (first..k)
-        .filter(|&v| pass.candidate(g, index, v))
-        .collect();
     let pu = g.nodes[u];
-    if pass.on_demand && !index.bridged {
-        nearest_along_axes(pu, &g.nodes, &mut targets);
-    }
     // Tested in angular order around u, so that the edge that blocked one segment (the
     // index tries it first) blocks the next; pushed in the targets' order.
     let angles: Vec<f64> = targets
@@ -189,6 +181,28 @@ pub(super) fn general_edges_from_node(
             g.forbidden += 1;
         }
     }
+}
+
+/// The nodes the concave pass from `u` tests (see [`general_edges_from_node`]): from
+/// `first` on, the candidates of [`PassFrom`], on demand only the nearest along each axis;
+/// `None` when `u` has no pass. Its work is counted.
+pub(super) fn pass_targets(
+    g: &VisibilityGraph,
+    index: &mut ObstacleIndex,
+    u: usize,
+    first: usize,
+    from: Option<Point>,
+) -> Option<Vec<usize>> {
+    let k = g.nodes.len();
+    let pass = PassFrom::new(g, index, u, first, from)?;
+    index.work += (k - first) as u64;
+    let mut targets: Vec<usize> = (first..k)
+        .filter(|&v| pass.candidate(g, index, v))
+        .collect();
+    if pass.on_demand && !index.bridged {
+        nearest_along_axes(g.nodes[u], &g.nodes, &mut targets);
+    }
+    Some(targets)
 }
 
 /// A number that grows with the direction's angle (in [0, 4), no trigonometry); only

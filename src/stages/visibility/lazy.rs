@@ -37,6 +37,8 @@
 use super::*;
 use std::sync::Arc;
 
+mod partial;
+
 /// Work the on-demand passes may spend per n² ⌈log₂ n⌉ before the caller falls back to
 /// the full build: a pass looks at every node, not only later ones, so expanding every
 /// node costs about twice the full grid build; four times its budget leaves room for that.
@@ -99,6 +101,8 @@ enum Known {
     From(u32, Vec<u32>),
     /// A one-way pass from a start that has moved: the next ask looks everywhere.
     Stale,
+    /// A pass tested in parts, as the search's bound reaches its targets (`partial.rs`).
+    Partial(Box<partial::Partial>),
 }
 
 /// Whether `p` lies outside the closed box `w` (exact comparisons).
@@ -257,6 +261,8 @@ impl LazyGraph {
             };
             fresh[v] = was == usize::MAX || g.blocked[v] != self.graph.blocked[was];
         }
+        // The edit asks again what it may change in whole lists.
+        self.finish_partials();
         let mut old_corners = std::mem::take(&mut self.corners);
         let mut old_seen = std::mem::take(&mut self.seen);
         let mut corners: Vec<Option<Known>> = vec![None; k];
@@ -276,7 +282,7 @@ impl LazyGraph {
                     u32::MAX => continue,
                     f => (Some(f as usize), l),
                 },
-                Known::Stale => {
+                Known::Stale | Known::Partial(_) => {
                     corners[u] = Some(Known::Stale);
                     continue;
                 }
@@ -359,7 +365,12 @@ impl LazyGraph {
             // was; it is no longer one from the start (the next ask looks everywhere, kept
             // for good).
             for known in self.corners.iter_mut() {
-                if let Some(Known::From(0, _)) = known {
+                let from_start = match known {
+                    Some(Known::From(0, _)) => true,
+                    Some(Known::Partial(p)) => p.from == Some(0),
+                    _ => false,
+                };
+                if from_start {
                     *known = Some(Known::Stale);
                 }
             }
@@ -450,6 +461,7 @@ impl LazyGraph {
     /// every direction, kept from then on (a dragged start changes a few predecessors).
     pub fn neighbours(&mut self, u: usize, from: Option<usize>, out: &mut Vec<u32>) {
         out.clear();
+        self.finish_partial(u);
         let k = self.len();
         if u == 0 {
             out.extend_from_slice(&self.from_start);
@@ -488,7 +500,7 @@ impl LazyGraph {
                 }
                 None => out.extend_from_slice(found),
             },
-            Some(Known::Stale) | None => {}
+            Some(Known::Stale | Known::Partial(_)) | None => {}
         }
         if self.sees_goal[u] {
             out.push(k as u32 - 1);

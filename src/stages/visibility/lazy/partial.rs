@@ -1,0 +1,341 @@
+//! Partial expansion of the concave passes ([`LazyGraph::successors`], for
+//! [`crate::stages::path::astar_partial`]): a corner's pass finds its targets (tangent at
+//! both ends, the taut rule) once, orders them by |uv| + |v goal| (what a path through the
+//! target adds to the corner's cost, at least), and tests a target's segment only when
+//! the search's bound reaches it. On a big map a corner off the best path then tests the
+//! few targets towards the goal, not the hundreds behind it: the visibility tests follow
+//! the path's ellipse, not the map. A drag's frame (the goal moved a little) goes on with
+//! the same parts, their keys lowered by the move; a later query that asks the corner
+//! again (the goal moved further) and an obstacle edit first test the rest
+//! ([`LazyGraph::finish_partials`]), so re-plans and edits see whole lists, as before.
+
+use super::*;
+use crate::stages::path::Expand;
+
+/// Targets tested together at least (fewer, smaller parts; one angular order). One in
+/// the unit tests, so that small maps' passes come in many parts too.
+#[cfg(not(test))]
+const BATCH: usize = 32;
+#[cfg(test)]
+const BATCH: usize = 1;
+
+/// A goal moved by more than this share of its distance from a corner makes another
+/// query for the corner's pass in parts, which is then finished (below it, a drag's
+/// frame, the pass goes on, its keys taken that much lower).
+const SAME_QUERY_SHARE: f64 = 0.05;
+
+/// A corner's pass in parts.
+#[derive(Debug, Clone)]
+pub(super) struct Partial {
+    /// The node the pass looks on from (the taut rule), or every direction.
+    pub(super) from: Option<u32>,
+    /// The goal the keys were made for.
+    goal: Point,
+    /// The targets not tested yet, each with its key |uv| + |v goal|, in no order (a part
+    /// takes those due by one linear partition: a sort or a heap of all of them cost more
+    /// than testing the few a search takes).
+    order: Vec<(f64, u32)>,
+    /// The least key in `order` (∞ when it is empty).
+    least: f64,
+    /// The targets found visible so far.
+    found: Vec<u32>,
+}
+
+impl Partial {
+    /// Move the targets due (key ≤ `limit`, and at least [`BATCH`]) to the end of `order`
+    /// and return how many; `least` becomes the least key of the others.
+    fn take_due(&mut self, limit: f64) -> usize {
+        let o = &mut self.order;
+        let mut keep = 0;
+        for i in 0..o.len() {
+            if o[i].0 > limit {
+                o.swap(i, keep);
+                keep += 1;
+            }
+        }
+        if o.len() - keep < BATCH && keep > 0 {
+            // Too few due: the batch's rest are the least of the others.
+            let more = (BATCH - (o.len() - keep)).min(keep);
+            o[..keep].select_nth_unstable_by(keep - more, |a, b| b.0.total_cmp(&a.0));
+            keep -= more;
+        }
+        self.least = o[..keep].iter().fold(f64::INFINITY, |m, t| m.min(t.0));
+        o.len() - keep
+    }
+}
+
+/// The targets of corner `u`'s pass keyed by |uv| + |v goal|, and the least key.
+fn keyed(targets: &mut [(f64, u32)], nodes: &[Point], u: usize, goal: Point) -> f64 {
+    let pu = nodes[u];
+    let mut least = f64::INFINITY;
+    for t in targets.iter_mut() {
+        let pv = nodes[t.1 as usize];
+        t.0 = (pv - pu).norm() + (goal - pv).norm();
+        least = least.min(t.0);
+    }
+    least
+}
+
+impl LazyGraph {
+    /// The successors of node `u` that `ask` says are due (see
+    /// [`crate::stages::path::astar_partial`]), into `out` (cleared first); returns the
+    /// least |uv| + |v goal| of those not given yet (∞: none). The start, the goal and
+    /// convex obstacles' corners give every neighbour at once ([`Self::neighbours`]); a
+    /// concave corner's pass is tested in parts.
+    pub fn successors(&mut self, u: usize, ask: Expand, out: &mut Vec<u32>) -> f64 {
+        let k = self.len();
+        let whole = match &self.corners[u] {
+            Some(Known::All(_)) => true,
+            Some(Known::From(f, _)) => ask.from == Some(*f as usize),
+            _ => false,
+        };
+        if self.index.convex || u == 0 || u == k - 1 || whole {
+            if !ask.resume {
+                self.neighbours(u, ask.from, out);
+            } else {
+                out.clear();
+            }
+            return f64::INFINITY;
+        }
+        out.clear();
+        let kept = match self.corners[u].take() {
+            Some(Known::Partial(p))
+                if p.from.is_none() || p.from.map(|f| f as usize) == ask.from =>
+            {
+                Some(p)
+            }
+            other => {
+                self.corners[u] = other;
+                None
+            }
+        };
+        let mut p = match kept {
+            Some(p) if !ask.resume && self.later_query(u, &p) => {
+                self.corners[u] = Some(Known::Partial(p));
+                self.finish_partial(u);
+                self.neighbours(u, ask.from, out);
+                return f64::INFINITY;
+            }
+            Some(p) => p,
+            None => {
+                // A first pass from a predecessor looks one way; a second looks everywhere.
+                let via = ask.from.filter(|_| self.corners[u].is_none());
+                let at = via.map(|f| self.graph.nodes[f]);
+                self.passes += 1;
+                let Some(targets) = pass_targets(&self.graph, &mut self.index, u, 0, at) else {
+                    self.corners[u] = Some(match via {
+                        Some(f) => Known::From(f as u32, Vec::new()),
+                        None => Known::All(Vec::new()),
+                    });
+                    return f64::INFINITY;
+                };
+                let goal = self.graph.nodes[k - 1];
+                let mut order: Vec<(f64, u32)> = targets.iter().map(|&v| (0.0, v as u32)).collect();
+                Box::new(Partial {
+                    from: via.map(|f| f as u32),
+                    goal,
+                    least: keyed(&mut order, &self.graph.nodes, u, goal),
+                    order,
+                    found: Vec::new(),
+                })
+            }
+        };
+        // A pass in every direction serves any predecessor: its taut rule filters.
+        let rule = self.taut_from(u, ask.from).filter(|_| p.from.is_none());
+        let (pu, goal) = (self.graph.nodes[u], self.graph.nodes[k - 1]);
+        let allowed = |nodes: &[Point], v: u32| {
+            rule.is_none_or(|(f, side)| taut(f, pu, nodes[v as usize], side))
+        };
+        if !ask.resume {
+            let nodes = &self.graph.nodes;
+            out.extend(p.found.iter().copied().filter(|&v| allowed(nodes, v)));
+            if self.sees_goal[u] {
+                out.push(k as u32 - 1);
+            }
+        }
+        // A goal moved a little (the same query) shifts every key by at most the move: the
+        // keys stand, taken that much lower.
+        let shift = (goal - p.goal).norm();
+        // Due: every target whose key may be within the search's bound (guards for the
+        // float sums, which round apart), and at least a batch, tested in angular order
+        // around u (the segment test tries first the edge that blocked the last segment).
+        let limit = ask.slack * (1.0 + 1e-9) + 1e-9 + shift;
+        let at = p.order.len() - p.take_due(limit);
+        let before = p.found.len();
+        self.test_from(u, p.order.drain(at..), &mut p.found);
+        let nodes = &self.graph.nodes;
+        out.extend(
+            p.found[before..]
+                .iter()
+                .copied()
+                .filter(|&v| allowed(nodes, v)),
+        );
+        let rest = (p.least - shift).max(0.0);
+        self.corners[u] = Some(if rest.is_finite() {
+            Known::Partial(p)
+        } else {
+            whole_list(*p)
+        });
+        rest
+    }
+
+    /// Whether corner `u`'s pass in parts was made for another query (a goal moved by more
+    /// than a share of its distance): then it is finished, a whole list, as the lists of
+    /// every corner were before; re-plans on a static map cost what they cost then.
+    fn later_query(&self, u: usize, p: &Partial) -> bool {
+        let (pu, goal) = (self.graph.nodes[u], self.graph.nodes[self.len() - 1]);
+        (goal - p.goal).norm() > SAME_QUERY_SHARE * (goal - pu).norm()
+    }
+
+    /// Test the rest of every corner's pass in parts, so each corner's list is whole (an
+    /// obstacle edit asks again only what the edit may change in whole lists).
+    pub(super) fn finish_partials(&mut self) {
+        for u in 0..self.corners.len() {
+            self.finish_partial(u);
+        }
+    }
+
+    /// Test the rest of corner `u`'s pass in parts (if it has one).
+    pub(super) fn finish_partial(&mut self, u: usize) {
+        if !matches!(self.corners[u], Some(Known::Partial(_))) {
+            return;
+        }
+        let Some(Known::Partial(mut p)) = self.corners[u].take() else {
+            return;
+        };
+        self.test_from(u, std::mem::take(&mut p.order).into_iter(), &mut p.found);
+        self.corners[u] = Some(whole_list(*p));
+    }
+
+    /// Test the segments from corner `u` to `targets`, in angular order around u (the
+    /// segment test tries first the edge that blocked the last segment); the visible ones
+    /// become edges and go onto `found`.
+    fn test_from(
+        &mut self,
+        u: usize,
+        targets: impl Iterator<Item = (f64, u32)>,
+        found: &mut Vec<u32>,
+    ) {
+        let pu = self.graph.nodes[u];
+        let mut due: Vec<(f64, u32)> = targets
+            .map(|(_, v)| (angles::pseudo(self.graph.nodes[v as usize] - pu), v))
+            .collect();
+        due.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        for (_, v) in due {
+            self.graph.candidates += 1;
+            if general_visible(&self.graph, &mut self.index, u, v as usize) {
+                push_edge(&mut self.graph, u, v as usize);
+                found.push(v);
+            } else {
+                self.graph.forbidden += 1;
+            }
+        }
+    }
+}
+
+/// A pass in parts once every target is tested: a whole list.
+fn whole_list(p: Partial) -> Known {
+    match p.from {
+        Some(f) => Known::From(f, p.found),
+        None => Known::All(p.found),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    use crate::geom::{lcg, pt};
+    use crate::plan::{plan_with, GraphMode, PlanOptions, Planner, QueryBuild};
+
+    /// Random-fill grid maps (2 px cells, the map's edge a wall), the ends moved on one
+    /// planner, the goal also a cell at a time as a drag's frame moves it, and a piece of
+    /// wall moved (an edit finishes the parts): with a batch of one every pass comes in
+    /// parts, and each plan has the full exact graph's length.
+    #[test]
+    fn passes_in_parts_plan_the_full_graphs_length() {
+        let mut r = lcg(25);
+        let (mut parts, mut plans) = (0, 0);
+        // 400 maps: a resume key not lowered by a drag's move fails at map 373 (fewer
+        // under the wasm test runner, which is slower).
+        let maps = if cfg!(target_arch = "wasm32") {
+            60
+        } else {
+            400
+        };
+        for map in 0..maps {
+            let (w, h) = (10 + r(14) as usize, 8 + r(12) as usize);
+            let density = 8 + r(25);
+            let mut cells: Vec<u8> = (0..w * h).map(|_| u8::from(r(100) < density)).collect();
+            let px = |cells: &[u8]| -> Vec<u8> {
+                (0..4 * w * h)
+                    .map(|i| cells[(i / (2 * w) / 2) * w + (i % (2 * w)) / 2])
+                    .collect()
+            };
+            let scene_of = |cells: &[u8]| {
+                let m = crate::scene::occupancy::mask_obstacles(&px(cells), 2 * w, 2 * h, 0.0);
+                let json = m.scene_json(2 * w, 2 * h, pt(1.0, 1.0), pt(3.0, 1.0), None, None);
+                crate::scene::Scene::from_json(&json).unwrap()
+            };
+            let mut s = scene_of(&cells);
+            let free: Vec<usize> = (0..w * h).filter(|&i| cells[i] == 0).collect();
+            if free.len() < 2 {
+                continue;
+            }
+            let centre = |i: usize| pt(2.0 * (i % w) as f64 + 1.0, 2.0 * (i / w) as f64 + 1.0);
+            let mut planner = Planner::default();
+            for step in 0..8 {
+                match (step, r(4)) {
+                    (0, _) | (_, 0) => {
+                        s.start = centre(free[r(free.len() as u64) as usize]);
+                        s.goal = centre(free[r(free.len() as u64) as usize]);
+                    }
+                    (_, 1) if step > 2 => {
+                        // A blocked cell freed or a free one blocked, away from the ends.
+                        let c = r((w * h) as u64) as usize;
+                        let at = centre(c);
+                        if (at - s.start).norm() > 3.0 && (at - s.goal).norm() > 3.0 {
+                            cells[c] ^= 1;
+                            let moved = scene_of(&cells);
+                            (s.obstacles, s.holes) = (moved.obstacles, moved.holes);
+                        }
+                    }
+                    _ => {
+                        // A drag's frame: the goal moved within its free cell (2 px), so
+                        // the passes in parts go on with their keys lowered by the move.
+                        let c = pt(
+                            (s.goal.x / 2.0).floor() * 2.0 + 1.0,
+                            (s.goal.y / 2.0).floor() * 2.0 + 1.0,
+                        );
+                        let mut d = |n: u64| (r(n) as f64 / n as f64 - 0.5) * 1.8;
+                        s.goal = pt(c.x + d(97), c.y + d(89));
+                    }
+                }
+                let kept = planner.plan(&s, &PlanOptions::default());
+                let full = plan_with(
+                    &s,
+                    &PlanOptions {
+                        graph: GraphMode::Full,
+                        ..Default::default()
+                    },
+                );
+                assert_eq!(kept.graph, GraphMode::Query, "map {map} step {step}");
+                assert_eq!(kept.reachable, full.reachable, "map {map} step {step}");
+                if full.reachable {
+                    let tol = 1e-9 * full.length.max(1.0);
+                    assert!(
+                        (kept.length - full.length).abs() <= tol,
+                        "map {map} step {step} ({:?}): {} vs {}",
+                        planner.last_query,
+                        kept.length,
+                        full.length
+                    );
+                    plans += 1;
+                    parts += usize::from(planner.last_query != QueryBuild::None);
+                }
+            }
+        }
+        assert!(plans > 300 && parts == plans, "{parts} of {plans}");
+    }
+}
