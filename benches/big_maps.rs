@@ -104,7 +104,8 @@ fn shared_cases() -> Vec<Case> {
                 .lines()
                 .skip(1)
                 .filter_map(|l| {
-                    let f: Vec<&str> = l.split('\t').collect();
+                    // Tab-separated, or spaces in some of the older files.
+                    let f: Vec<&str> = l.split_whitespace().collect();
                     let c = |i: usize| f.get(i)?.parse::<usize>().ok();
                     let p = [c(4)?, c(5)?, c(6)?, c(7)?];
                     Some((f.get(8)?.parse().ok()?, p))
@@ -258,6 +259,10 @@ fn measure(case: &Case, queries: &[[Point; 2]], drags: usize) -> serde_json::Val
     let profile = Planner::default().plan(&scene, &timed);
     // The ends moved across the map: the problems in turn on one planner.
     let mut planner = Planner::default();
+    planner.plan(&scene, &PlanOptions::default());
+    // The rest of the first plan's passes in parts, as the app can do while the first
+    // path is shown: the queries then find whole lists.
+    let (_, _, finish_cpu) = batch(1, |_| planner.finish_passes());
     let mut tests_before = planner.plan(&scene, &PlanOptions::default()).candidates;
     let mut moved = scene.clone();
     let problems = PROBLEMS.min(queries.len() - drags);
@@ -299,6 +304,7 @@ fn measure(case: &Case, queries: &[[Point; 2]], drags: usize) -> serde_json::Val
         "plan_ms": median(plan_wall), "plan_cpu_ms": plan_cpu,
         "obstacles_ms": t.obstacles, "visibility_ms": t.visibility, "search_ms": t.search,
         "first_passes": profile.expanded, "first_tests": profile.candidates,
+        "finish_cpu_ms": finish_cpu,
         "query_ms": query_wall.iter().sum::<f64>() / query_wall.len() as f64,
         "query_cpu_ms": query_cpu,
         "query_passes": passes as f64 / answers.len() as f64,
@@ -350,7 +356,10 @@ fn main() {
             continue;
         }
         let g = grid_of(&case.text);
-        let [sx, sy, gx, gy] = case.problems[0];
+        let Some(&[sx, sy, gx, gy]) = case.problems.first() else {
+            eprintln!("{}: no problems, skipped", case.name);
+            continue;
+        };
         let mut queries: Vec<[Point; 2]> = case
             .problems
             .iter()
@@ -378,9 +387,9 @@ fn main() {
 fn report(note: &str, rows: &[(serde_json::Value, Option<serde_json::Value>)]) {
     let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
     println!("\n### Real maps at scale: turnpath vs Polyanya (native)\n");
-    println!("{note} Each cell is 2 × 2 px; turnpath plans the map's scene at simplification 0 (the exact outline of the blocked cells, `convexify: false`, margin 0), Polyanya 0.18 (`default-features = false`, merged and baked mesh) the exact outline of the free cells around the start, so both see the same free region (ends at cell centres). Open, plan and bake: CPU ms of this thread (means over batches); queries and drags: wall ms (too short for the CPU clock's ticks). **open** = `.map` text → outlines → scene → first path, a fresh planner; **plan** = the scene in memory → first path, a fresh planner, beside Polyanya's **bake + query** (triangulate, merge, bake and one query, from its rings in memory); **query** = the six problems in turn on one planner (ends moved across the map) (mean wall ms per query) beside Polyanya's query on its baked mesh (the mean over the same problems of each one's median); **drag** = the first problem's goal moved round a 3-cell circle (p50 / p95 wall ms per frame) beside Polyanya's query there. Release build, LTO.\n");
-    println!("| map (cells) | corners | open ms | plan ms | Polyanya bake + query ms | plan ÷ P | query ms | Polyanya query ms | query ÷ P | drag p50 / p95 ms | Polyanya drag query ms | lengths equal |");
-    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|");
+    println!("{note} Each cell is 2 × 2 px; turnpath plans the map's scene at simplification 0 (the exact outline of the blocked cells, `convexify: false`, margin 0), Polyanya 0.18 (`default-features = false`, merged and baked mesh) the exact outline of the free cells around the start, so both see the same free region (ends at cell centres). turnpath's times and Polyanya's bake: CPU ms of this thread (means over batches); Polyanya's queries and the drag frames' p50 / p95: wall ms (too short for the CPU clock's ticks). **open** = `.map` text → outlines → scene → first path, a fresh planner; **plan** = the scene in memory → first path, a fresh planner, beside Polyanya's **bake + query** (triangulate, merge, bake and one query, from its rings in memory); **then finish** = the rest of the first plan's visibility tests (`Planner::finish_passes`, idle time after the first path), before the queries; **query** = the six problems in turn on one planner, twice (ends moved across the map; mean CPU ms per query) beside Polyanya's query on its baked mesh (the mean over the same problems of each one's median); **drag** = the first problem's goal moved round a 3-cell circle (p50 / p95 wall ms per frame) beside Polyanya's query there. Release build, LTO.\n");
+    println!("| map (cells) | corners | open ms | plan ms | then finish ms | Polyanya bake + query ms | plan ÷ P | query ms | Polyanya query ms | query ÷ P | drag p50 / p95 ms | Polyanya drag query ms | lengths equal |");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|");
     let mut flags = Vec::new();
     for (a, b) in rows {
         let name = a["map"].as_str().unwrap_or("?");
@@ -431,9 +440,9 @@ fn report(note: &str, rows: &[(serde_json::Value, Option<serde_json::Value>)]) {
                 .unwrap_or(f64::NAN)
         });
         println!(
-            "| {name} ({}×{}) | {} | {:.1} | {:.1} | {:.1} | {:.1}× | {:.2} | {:.2} | {:.1}× | {:.2} / {:.2} | {:.3} | {agree} |",
-            cells[0], cells[1], a["corners"], f(a, "open_cpu_ms"), f(a, "plan_cpu_ms"), pb,
-            f(a, "plan_cpu_ms") / pb, f(a, "query_ms"), pq, f(a, "query_ms") / pq,
+            "| {name} ({}×{}) | {} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1}× | {:.2} | {:.2} | {:.1}× | {:.2} / {:.2} | {:.3} | {agree} |",
+            cells[0], cells[1], a["corners"], f(a, "open_cpu_ms"), f(a, "plan_cpu_ms"), f(a, "finish_cpu_ms"), pb,
+            f(a, "plan_cpu_ms") / pb, f(a, "query_cpu_ms"), pq, f(a, "query_cpu_ms") / pq,
             f(a, "drag_ms"), f(a, "drag_p95_ms"), pdrag,
         );
     }

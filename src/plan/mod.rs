@@ -367,6 +367,17 @@ impl Planner {
         self.trust_obstacles = true;
     }
 
+    /// Finish the kept query graph's passes in parts (see
+    /// [`LazyGraph::finish_partials`]): the rest of the visibility tests a first plan left
+    /// for later, so that the next queries on the same obstacles (the ends moved) find
+    /// every expanded corner's list whole. For idle time after a first path; plans are
+    /// the same with or without it.
+    pub fn finish_passes(&mut self) {
+        if let Some(l) = self.lazy.as_mut() {
+            l.finish_partials();
+        }
+    }
+
     /// A* over the on-demand graph (kept when only the ends moved); `None` when its work
     /// ran past the full build's budget (the full build then bounds the worst case).
     fn query(

@@ -71,6 +71,9 @@ pub struct LazyGraph {
     /// How many of `graph.edges`, from the first, are sorted and each once (see
     /// [`Self::graph`]).
     sorted: usize,
+    /// Whether concave passes run in parts (`partial.rs`): for a new graph's first query
+    /// (the map just opened); later queries and edits run whole passes, as before.
+    in_parts: bool,
 }
 
 /// What a corner's convex pass saw, for [`LazyGraph::edit_obstacles`]: its reach (see
@@ -153,6 +156,7 @@ impl LazyGraph {
             passes: 0,
             world,
             sorted: 0,
+            in_parts: true,
         };
         lazy.ends_passes([true, true]);
         lazy
@@ -335,6 +339,7 @@ impl LazyGraph {
         self.budget = WorkBudget::new(k, LAZY_WORK_PER_N2_LOG_N);
         self.index.work = 0;
         self.passes = 0;
+        self.in_parts = false;
         self.ends_passes([true, true]);
         true
     }
@@ -377,6 +382,7 @@ impl LazyGraph {
         }
         self.index.work = 0;
         self.passes = 0;
+        self.in_parts = false;
         self.ends_passes(moved);
     }
 

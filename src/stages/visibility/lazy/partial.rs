@@ -4,10 +4,12 @@
 //! target adds to the corner's cost, at least), and tests a target's segment only when
 //! the search's bound reaches it. On a big map a corner off the best path then tests the
 //! few targets towards the goal, not the hundreds behind it: the visibility tests follow
-//! the path's ellipse, not the map. A drag's frame (the goal moved a little) goes on with
-//! the same parts, their keys lowered by the move; a later query that asks the corner
-//! again (the goal moved further) and an obstacle edit first test the rest
-//! ([`LazyGraph::finish_partials`]), so re-plans and edits see whole lists, as before.
+//! the path's ellipse, not the map. Parts are for a new graph's first query (the map just
+//! opened): that is where a search meets most new corners at once. Later queries (the ends
+//! moved) and obstacle edits run whole passes as before, and first test the rest of a pass
+//! in parts they meet ([`LazyGraph::finish_partials`]: the edit asks again only what it
+//! may change in whole lists); a caller with idle time after the first path may finish
+//! them all ([`crate::plan::Planner::finish_passes`]).
 
 use super::*;
 use crate::stages::path::Expand;
@@ -19,18 +21,11 @@ const BATCH: usize = 32;
 #[cfg(test)]
 const BATCH: usize = 1;
 
-/// A goal moved by more than this share of its distance from a corner makes another
-/// query for the corner's pass in parts, which is then finished (below it, a drag's
-/// frame, the pass goes on, its keys taken that much lower).
-const SAME_QUERY_SHARE: f64 = 0.05;
-
 /// A corner's pass in parts.
 #[derive(Debug, Clone)]
 pub(super) struct Partial {
     /// The node the pass looks on from (the taut rule), or every direction.
     pub(super) from: Option<u32>,
-    /// The goal the keys were made for.
-    goal: Point,
     /// The targets not tested yet, each with its key |uv| + |v goal|, in no order (a part
     /// takes those due by one linear partition: a sort or a heap of all of them cost more
     /// than testing the few a search takes).
@@ -81,7 +76,8 @@ impl LazyGraph {
     /// [`crate::stages::path::astar_partial`]), into `out` (cleared first); returns the
     /// least |uv| + |v goal| of those not given yet (∞: none). The start, the goal and
     /// convex obstacles' corners give every neighbour at once ([`Self::neighbours`]); a
-    /// concave corner's pass is tested in parts.
+    /// concave corner's pass is tested in parts in a new graph's first query (later
+    /// queries and edits ask whole passes, finishing those in parts they meet).
     pub fn successors(&mut self, u: usize, ask: Expand, out: &mut Vec<u32>) -> f64 {
         let k = self.len();
         let whole = match &self.corners[u] {
@@ -89,7 +85,7 @@ impl LazyGraph {
             Some(Known::From(f, _)) => ask.from == Some(*f as usize),
             _ => false,
         };
-        if self.index.convex || u == 0 || u == k - 1 || whole {
+        if !self.in_parts || self.index.convex || u == 0 || u == k - 1 || whole {
             if !ask.resume {
                 self.neighbours(u, ask.from, out);
             } else {
@@ -110,12 +106,6 @@ impl LazyGraph {
             }
         };
         let mut p = match kept {
-            Some(p) if !ask.resume && self.later_query(u, &p) => {
-                self.corners[u] = Some(Known::Partial(p));
-                self.finish_partial(u);
-                self.neighbours(u, ask.from, out);
-                return f64::INFINITY;
-            }
             Some(p) => p,
             None => {
                 // A first pass from a predecessor looks one way; a second looks everywhere.
@@ -133,7 +123,6 @@ impl LazyGraph {
                 let mut order: Vec<(f64, u32)> = targets.iter().map(|&v| (0.0, v as u32)).collect();
                 Box::new(Partial {
                     from: via.map(|f| f as u32),
-                    goal,
                     least: keyed(&mut order, &self.graph.nodes, u, goal),
                     order,
                     found: Vec::new(),
@@ -142,7 +131,7 @@ impl LazyGraph {
         };
         // A pass in every direction serves any predecessor: its taut rule filters.
         let rule = self.taut_from(u, ask.from).filter(|_| p.from.is_none());
-        let (pu, goal) = (self.graph.nodes[u], self.graph.nodes[k - 1]);
+        let pu = self.graph.nodes[u];
         let allowed = |nodes: &[Point], v: u32| {
             rule.is_none_or(|(f, side)| taut(f, pu, nodes[v as usize], side))
         };
@@ -153,13 +142,10 @@ impl LazyGraph {
                 out.push(k as u32 - 1);
             }
         }
-        // A goal moved a little (the same query) shifts every key by at most the move: the
-        // keys stand, taken that much lower.
-        let shift = (goal - p.goal).norm();
         // Due: every target whose key may be within the search's bound (guards for the
         // float sums, which round apart), and at least a batch, tested in angular order
         // around u (the segment test tries first the edge that blocked the last segment).
-        let limit = ask.slack * (1.0 + 1e-9) + 1e-9 + shift;
+        let limit = ask.slack * (1.0 + 1e-9) + 1e-9;
         let at = p.order.len() - p.take_due(limit);
         let before = p.found.len();
         self.test_from(u, p.order.drain(at..), &mut p.found);
@@ -170,7 +156,7 @@ impl LazyGraph {
                 .copied()
                 .filter(|&v| allowed(nodes, v)),
         );
-        let rest = (p.least - shift).max(0.0);
+        let rest = p.least;
         self.corners[u] = Some(if rest.is_finite() {
             Known::Partial(p)
         } else {
@@ -179,17 +165,10 @@ impl LazyGraph {
         rest
     }
 
-    /// Whether corner `u`'s pass in parts was made for another query (a goal moved by more
-    /// than a share of its distance): then it is finished, a whole list, as the lists of
-    /// every corner were before; re-plans on a static map cost what they cost then.
-    fn later_query(&self, u: usize, p: &Partial) -> bool {
-        let (pu, goal) = (self.graph.nodes[u], self.graph.nodes[self.len() - 1]);
-        (goal - p.goal).norm() > SAME_QUERY_SHARE * (goal - pu).norm()
-    }
-
     /// Test the rest of every corner's pass in parts, so each corner's list is whole (an
-    /// obstacle edit asks again only what the edit may change in whole lists).
-    pub(super) fn finish_partials(&mut self) {
+    /// obstacle edit asks again only what the edit may change in whole lists; a caller
+    /// with time to spare after a first path, so that later queries find whole lists).
+    pub fn finish_partials(&mut self) {
         for u in 0..self.corners.len() {
             self.finish_partial(u);
         }
@@ -249,16 +228,16 @@ mod tests {
     use crate::geom::{lcg, pt};
     use crate::plan::{plan_with, GraphMode, PlanOptions, Planner, QueryBuild};
 
-    /// Random-fill grid maps (2 px cells, the map's edge a wall), the ends moved on one
-    /// planner, the goal also a cell at a time as a drag's frame moves it, and a piece of
-    /// wall moved (an edit finishes the parts): with a batch of one every pass comes in
-    /// parts, and each plan has the full exact graph's length.
+    /// Random-fill grid maps (2 px cells, the map's edge a wall): a new graph's first plan
+    /// runs its passes in parts (one target a part here, so small maps' passes come in
+    /// many parts too); then, on the same planner, the ends jump, the goal moves within
+    /// its cell as a drag's frame moves it, and a cell is blocked or freed (later queries
+    /// and edits finish the parts they meet). Each plan has the full exact graph's length.
     #[test]
     fn passes_in_parts_plan_the_full_graphs_length() {
         let mut r = lcg(25);
         let (mut parts, mut plans) = (0, 0);
-        // 400 maps: a resume key not lowered by a drag's move fails at map 373 (fewer
-        // under the wasm test runner, which is slower).
+        // (Fewer maps under the wasm test runner, which is slower.)
         let maps = if cfg!(target_arch = "wasm32") {
             60
         } else {
@@ -302,8 +281,7 @@ mod tests {
                         }
                     }
                     _ => {
-                        // A drag's frame: the goal moved within its free cell (2 px), so
-                        // the passes in parts go on with their keys lowered by the move.
+                        // A drag's frame: the goal moved within its free cell (2 px).
                         let c = pt(
                             (s.goal.x / 2.0).floor() * 2.0 + 1.0,
                             (s.goal.y / 2.0).floor() * 2.0 + 1.0,
@@ -332,10 +310,14 @@ mod tests {
                         full.length
                     );
                     plans += 1;
-                    parts += usize::from(planner.last_query != QueryBuild::None);
+                    parts += usize::from(step == 0 && planner.last_query == QueryBuild::New);
                 }
             }
         }
-        assert!(plans > 300 && parts == plans, "{parts} of {plans}");
+        // Every map's first plan was a new graph's, in parts.
+        assert!(
+            plans > 1000 && parts > 300,
+            "{parts} first plans of {plans}"
+        );
     }
 }
