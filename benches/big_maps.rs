@@ -249,9 +249,10 @@ fn measure(case: &Case, queries: &[[Point; 2]], drags: usize) -> serde_json::Val
             .plan(&scene, &PlanOptions::default())
             .length
     });
-    // One plan with the stage clock: where a fresh plan's time goes.
+    // One plan with the stage clock: where a fresh plan's time goes (this thread's CPU
+    // ms where Linux gives it: on a loaded machine wall time counts the waits).
     let t0 = Instant::now();
-    let clock = || t0.elapsed().as_secs_f64() * 1e3;
+    let clock = || cpu_ms().unwrap_or_else(|| t0.elapsed().as_secs_f64() * 1e3);
     let timed = PlanOptions {
         clock: Some(&clock),
         ..Default::default()
@@ -450,7 +451,7 @@ fn report(note: &str, rows: &[(serde_json::Value, Option<serde_json::Value>)]) {
         println!("\nLengths that differ (relative tolerance {TOL}):\n");
         flags.iter().for_each(|x| println!("- {x}"));
     }
-    println!("\nWhere turnpath's time goes (one fresh plan with the stage clock, wall ms; passes = per-node visibility passes, tests = segments the exact test examined):\n");
+    println!("\nWhere turnpath's time goes (one fresh plan with the stage clock, CPU ms, to a few ms: the clock ticks; passes = per-node visibility passes, tests = segments the exact test examined):\n");
     println!("| map | obstacles ms | visibility + A* ms | first plan passes | tests per pass | query passes | query tests per pass | drag passes |");
     println!("|---|---:|---:|---:|---:|---:|---:|---:|");
     for (a, _) in rows {
