@@ -369,6 +369,17 @@ fn main() {
         let drags = drag_goals(&g, [gx, gy]);
         queries.extend(drags.iter().map(|&d| [centre(sx, sy), d]));
         let ours = measure(&case, &queries, drags.len());
+        // The map and its problems for the wasm side (benches/wasm_big_maps.mjs), with the
+        // native lengths it must match.
+        let case_file = format!("{dir}/{}.case.json", case.name);
+        let case_json = serde_json::json!({
+            "map": case.name,
+            "text": case.text,
+            "queries": queries.iter().map(|[a, b]| [a.x, a.y, b.x, b.y]).collect::<Vec<_>>(),
+            "drags": drags.len(),
+            "lengths": ours["lengths"],
+        });
+        std::fs::write(&case_file, case_json.to_string()).expect("write the case");
         let file = format!("{dir}/{}.peer.json", case.name);
         let theirs = peer.as_ref().and_then(|p| {
             let scene = peer_scene(&g, sy * g.w + sx, &queries);

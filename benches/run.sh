@@ -48,6 +48,7 @@ big_maps() {
     cargo bench --bench big_maps -- --peer benches/polyanya/target/release/polyanya-bench
 }
 piece big-maps big_maps
+[ -f benches/wasm_big_maps.mjs ] && piece big-maps-wasm node benches/wasm_big_maps.mjs
 # The shipped wasm's size (`make dist` built it above): what a visitor downloads, gzipped
 # as served (-n: no name or time in the header), beside wasm-opt -Oz's output, which
 # `make pkg` keeps only when it is smaller gzipped.
