@@ -314,9 +314,9 @@ mod tests {
                 }
             }
         }
-        // Every map's first plan was a new graph's, in parts.
+        // Most maps' first plans were a new graph's, in parts (some maps have no two free cells).
         assert!(
-            plans > 1000 && parts > 300,
+            plans > 2 * maps && parts * 4 > 3 * maps,
             "{parts} first plans of {plans}"
         );
     }
