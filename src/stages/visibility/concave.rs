@@ -111,19 +111,24 @@ impl PassFrom {
         if v == self.u || g.blocked[v] || (self.corner_on_demand && (v == 0 || v == k - 1)) {
             return false;
         }
+        // What needs only v's point first (u's tangent, the taut rule: most nodes of a big
+        // map fail one), then v's corner from the table (a load per node passed).
+        let (pu, pv) = (self.pu, g.nodes[v]);
+        if self
+            .cu
+            .as_ref()
+            .is_some_and(|c| !tangent_at(pu, pv, c.prev, c.next))
+            || self
+                .taut_rule
+                .is_some_and(|(f, side)| !taut(f, pu, pv, side))
+        {
+            return false;
+        }
         let cv = corner_of(index, k, v);
         if self.on_demand && cv.as_ref().is_some_and(|c| !c.turns) {
             return false;
         }
-        let (pu, pv) = (self.pu, g.nodes[v]);
-        !(self
-            .cu
-            .as_ref()
-            .is_some_and(|c| !tangent_at(pu, pv, c.prev, c.next))
-            || cv.is_some_and(|c| !tangent_at(pv, pu, c.prev, c.next))
-            || self
-                .taut_rule
-                .is_some_and(|(f, side)| !taut(f, pu, pv, side)))
+        !cv.is_some_and(|c| !tangent_at(pv, pu, c.prev, c.next))
     }
 }
 
