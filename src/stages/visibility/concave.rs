@@ -128,7 +128,7 @@ impl PassFrom {
         if self.on_demand && cv.as_ref().is_some_and(|c| !c.turns) {
             return false;
         }
-        !cv.is_some_and(|c| !tangent_at(pv, pu, c.prev, c.next))
+        cv.is_none_or(|c| tangent_at(pv, pu, c.prev, c.next))
     }
 }
 
