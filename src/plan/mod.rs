@@ -14,7 +14,9 @@
 use crate::geom::{orient, Bbox, Orientation, Point, Polygon};
 use crate::scene::{Scene, SearchMethod, VisibilityMethod};
 use crate::stages::obstacles::{build_obstacles_kept, KeptPieces, Obstacles};
-use crate::stages::path::{astar, dijkstra, modified_dijkstra, Label, SearchResult, TraceEvent};
+use crate::stages::path::{
+    astar_partial, dijkstra, modified_dijkstra, Label, SearchResult, TraceEvent,
+};
 use crate::stages::smooth::{smooth_path, SmoothPath};
 use crate::stages::visibility::{
     block_outside, explain_exact, outside_world, LazyGraph, ObstacleIndex, VisibilityCache,
@@ -384,6 +386,17 @@ impl Planner {
         self.trust_obstacles = true;
     }
 
+    /// Finish the kept query graph's passes in parts (see
+    /// [`LazyGraph::finish_partials`]): the rest of the visibility tests a first plan left
+    /// for later, so that the next queries on the same obstacles (the ends moved) find
+    /// every expanded corner's list whole. For idle time after a first path; plans are
+    /// the same with or without it.
+    pub fn finish_passes(&mut self) {
+        if let Some(l) = self.lazy.as_mut() {
+            l.finish_partials();
+        }
+    }
+
     /// A* over the on-demand graph (kept when only the ends moved); `None` when its work
     /// ran past the full build's budget (the full build then bounds the worst case).
     fn query(
@@ -430,13 +443,13 @@ impl Planner {
             }
             _ => obs.faces(&nodes, lazy.owners()),
         };
-        let result = astar(&nodes, |u, from, out| {
-            lazy.neighbours(u, from, out);
+        let result = astar_partial(&nodes, |u, ask, out| {
+            let rest = lazy.successors(u, ask, out);
             if !faces.is_empty() {
                 out.retain(|&v| faces[v as usize] == faces[u]);
             }
             rules.keep(out, u, k);
-            !lazy.over_budget()
+            (!lazy.over_budget()).then_some(rest)
         });
         match result {
             Some(r) => {

@@ -108,19 +108,24 @@ impl PassFrom {
         if v == self.u || g.blocked[v] || (self.corner_on_demand && (v == 0 || v == k - 1)) {
             return false;
         }
+        // What needs only v's point first (u's tangent, the taut rule: most nodes of a big
+        // map fail one), then v's corner from the table (a load per node passed).
+        let (pu, pv) = (self.pu, g.nodes[v]);
+        if self
+            .cu
+            .as_ref()
+            .is_some_and(|c| !tangent_at(pu, pv, c.prev, c.next))
+            || self
+                .taut_rule
+                .is_some_and(|(f, side)| !taut(f, pu, pv, side))
+        {
+            return false;
+        }
         let cv = corner_of(index, k, v);
         if self.on_demand && cv.as_ref().is_some_and(|c| !c.turns) {
             return false;
         }
-        let (pu, pv) = (self.pu, g.nodes[v]);
-        !(self
-            .cu
-            .as_ref()
-            .is_some_and(|c| !tangent_at(pu, pv, c.prev, c.next))
-            || cv.is_some_and(|c| !tangent_at(pv, pu, c.prev, c.next))
-            || self
-                .taut_rule
-                .is_some_and(|(f, side)| !taut(f, pu, pv, side)))
+        cv.is_none_or(|c| tangent_at(pv, pu, c.prev, c.next))
     }
 }
 
@@ -155,18 +160,10 @@ pub(super) fn general_edges_from_node(
     first: usize,
     from: Option<Point>,
 ) {
-    let k = g.nodes.len();
-    let Some(pass) = PassFrom::new(g, index, u, first, from) else {
+    let Some(targets) = pass_targets(g, index, u, first, from) else {
         return;
     };
-    index.work += (k - first) as u64;
-    let mut targets: Vec<usize> = (first..k)
-        .filter(|&v| pass.candidate(g, index, v))
-        .collect();
     let pu = g.nodes[u];
-    if pass.on_demand && !index.bridged {
-        nearest_along_axes(pu, &g.nodes, &mut targets);
-    }
     // Tested in angular order around u, so that the edge that blocked one segment (the
     // index tries it first) blocks the next; pushed in the targets' order.
     let angles: Vec<f64> = targets
@@ -186,6 +183,28 @@ pub(super) fn general_edges_from_node(
             g.forbidden += 1;
         }
     }
+}
+
+/// The nodes the concave pass from `u` tests (see [`general_edges_from_node`]): from
+/// `first` on, the candidates of [`PassFrom`], on demand only the nearest along each axis;
+/// `None` when `u` has no pass. Its work is counted.
+pub(super) fn pass_targets(
+    g: &VisibilityGraph,
+    index: &mut ObstacleIndex,
+    u: usize,
+    first: usize,
+    from: Option<Point>,
+) -> Option<Vec<usize>> {
+    let k = g.nodes.len();
+    let pass = PassFrom::new(g, index, u, first, from)?;
+    index.work += (k - first) as u64;
+    let mut targets: Vec<usize> = (first..k)
+        .filter(|&v| pass.candidate(g, index, v))
+        .collect();
+    if pass.on_demand && !index.bridged {
+        nearest_along_axes(g.nodes[u], &g.nodes, &mut targets);
+    }
+    Some(targets)
 }
 
 /// A number that grows with the direction's angle (in [0, 4), no trigonometry); only
