@@ -1,7 +1,8 @@
 //! Accuracy of the vision pipeline on the paper's Tables 1 and 2, rendered, and on the
 //! variants of issue 3 item 3: noise + specks, JPEG q30 (native), rotation, colour,
 //! light-on-dark and twice the size. Every true vertex within 3 px, no extra corners,
-//! mean error ≤ 1 px (≤ 0.5 px on clean renders).
+//! mean error ≤ 1 px (≤ 0.5 px on clean renders); on clean renders every corner within
+//! 0.5 px antialiased and 1 px hard-edged (why: `hard_edged_corners_are_ambiguous`).
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -211,7 +212,7 @@ macro_rules! table_cases {
                 let rgba = render(&t, w, h, DARK, WHITE, false);
                 // Two grey levels, separate compact shapes: read as a photo by the rule
                 // (not forced), so the paper's pipeline finds the corners.
-                check(
+                let (_, max) = check(
                     "clean hard",
                     &t,
                     &rgba,
@@ -220,6 +221,9 @@ macro_rules! table_cases {
                     &DetectOptions::default(),
                     0.5,
                 );
+                // Not 0.5 px: a hard-edged picture leaves some corners of the paper's
+                // shapes free by about a pixel (see `hard_edged_corners_are_ambiguous`).
+                assert!(max <= 1.0, "clean hard: a corner {max:.3} px off");
             }
 
             #[test]
@@ -315,6 +319,42 @@ macro_rules! table_cases {
 
 table_cases!(table1, TABLE1);
 table_cases!(table2, TABLE2);
+
+/// Why the hard-edged renders are held to 1 px at a corner and the antialiased ones to
+/// 0.5: the paper's vertices are whole pixels, so pixel centres lie exactly on its sides,
+/// and a corner can slide along a side by almost a pixel without one pixel of the
+/// hard-edged picture changing, the true corner at one end of that range. No reading of
+/// the picture tells those polygons apart; the middle of them is ~0.5 px from the truth
+/// with the other corners exact, more where two such sides meet (Table 2's 16-gon: 0.92).
+#[test]
+fn hard_edged_corners_are_ambiguous() {
+    let (w, h, t) = load(TABLE2);
+    let (w, h) = (w as usize, h as usize);
+    let shape = &t[4];
+    let picture = raster::coverage(std::slice::from_ref(shape), w, h, 1);
+    let moved = |i: usize, dx: f64, dy: f64| {
+        let mut p = shape.clone();
+        p[i] = pt(p[i].x + dx, p[i].y + dy);
+        raster::coverage(&[p], w, h, 1) == picture
+    };
+    // Vertex 9, (809, 686): anywhere from x = 808.05 to 809 on y = 686, not beyond.
+    assert_eq!(shape[9], pt(809.0, 686.0));
+    for dx in [-0.95, -0.6, -0.3, -0.05] {
+        assert!(moved(9, dx, 0.0), "(809{dx:+}, 686) changes the picture");
+    }
+    assert!(!moved(9, -1.0, 0.0) && !moved(9, 0.05, 0.0) && !moved(9, 0.0, 0.05));
+    // Vertex 13, (885, 508): anywhere from y = 508 to 509 on x = 885.
+    assert_eq!(shape[13], pt(885.0, 508.0));
+    for dy in [0.05, 0.5, 0.95] {
+        assert!(moved(13, 0.0, dy), "(885, 508{dy:+}) changes the picture");
+    }
+    assert!(!moved(13, 0.0, -0.05) && !moved(13, 0.05, 0.0));
+    // Antialiased, the same moves change the picture: the grey levels place the corner.
+    let grey = raster::coverage(std::slice::from_ref(shape), w, h, 4);
+    let mut p = shape.clone();
+    p[9] = pt(808.5, 686.0);
+    assert_ne!(raster::coverage(&[p], w, h, 4), grey);
+}
 
 #[test]
 fn detector_reuse_gives_identical_results() {
