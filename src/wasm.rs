@@ -513,6 +513,16 @@ impl Engine {
             .map_or_else(Vec::new, |p| flat_points(&p.path))
     }
 
+    /// Where the last plan started and ended its search when a map's simplified wall
+    /// covered an end ([`crate::plan::Plan::nudged`]): `[sx, sy, gx, gy]`, NaN for an end
+    /// planned from where it is. The path itself still begins and ends at the real ends.
+    pub fn nudged_ends(&self) -> Vec<f64> {
+        let ends = self.plan.as_ref().map_or([None, None], |p| p.nudged);
+        ends.iter()
+            .flat_map(|e| e.map_or([f64::NAN; 2], |q| [q.x, q.y]))
+            .collect()
+    }
+
     /// The shortest path as node indices D1 … Dk (0-based).
     pub fn path_nodes(&self) -> Vec<u32> {
         self.plan

@@ -174,6 +174,9 @@ export class EngineApi {
       visible: opts.edges === false ? new Uint32Array(0) : e.visible_edges(),
       forbidden: opts.forbidden ? e.forbidden_edges(max) : null,
       path: e.path_points(),
+      // Where the search began and ended when a map's simplified wall covered an end
+      // (Rust Plan::nudged): sx, sy, gx, gy, NaN for an end planned from where it is.
+      nudged: e.nudged_ends(),
       pathNodes: e.path_nodes(),
       smoothed: this.scene?.smooth ? e.smoothed_path_points() : null,
       timings: Array.from(e.plan_timings()),

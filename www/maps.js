@@ -237,20 +237,21 @@ export function whyText(app) {
 
 /**
  * When the engine planned from beside a start or goal (on a map, free floor that a
- * simplified wall's chord covers: Rust `plan/nudge.rs`), the path begins or ends off it.
+ * simplified wall's chord covers: Rust `plan/nudge.rs`), it says where (`nudged`); the
+ * path still begins and ends at the real ends, with the step to the wall's edge.
  * @param {App} app
  */
 function movedEnds(app) {
   const e = app.planEnds,
-    path = app.plan?.path;
-  if (!path || path.length < 4 || e.length < 4) return '';
-  const k = path.length;
+    n = app.plan?.nudged;
+  if (!n || n.length < 4 || e.length < 4) return '';
   const ends = /** @type {const} */ ([
-    ['start', e[0], e[1], path[0], path[1]],
-    ['goal', e[2], e[3], path[k - 2], path[k - 1]],
+    ['start', e[0], e[1], n[0], n[1]],
+    ['goal', e[2], e[3], n[2], n[3]],
   ]);
   // An end on a chord moves by a hair only (rounding): not worth a word.
   const moved = ends
+    .filter(([, , , x]) => !Number.isNaN(x))
     .map(([name, ax, ay, x, y]) => ({ name, d: Math.hypot(x - ax, y - ay) }))
     .filter((m) => m.d >= 0.01);
   if (!moved.length) return '';

@@ -34,7 +34,7 @@
  * @typedef {{xy: Float64Array, offsets: Uint32Array}} Polys  flat points + offsets in points
  * @typedef {{reachable:boolean, reason:string|undefined, length:number, margin:number,
  *   obstacles:Polys, reshaped:Uint8Array, inflated:Polys, nodes:Float64Array, visible:Uint32Array, forbidden:Uint32Array|null,
- *   path:Float64Array, pathNodes:Uint32Array, smoothed:Float64Array|null, timings:number[],
+ *   path:Float64Array, nudged:Float64Array, pathNodes:Uint32Array, smoothed:Float64Array|null, timings:number[],
  *   build:string, query:string, graph:string, why:Why|null}} PlanView  one plan's arrays (Rust `Plan` through
  *   `Engine`); `why` is the diagnosis when there is no path;
  *   `reshaped[i]` is 1 where the planner changed obstacle i's shape (Rust `Plan::reshaped`)
