@@ -11,8 +11,9 @@
 // unit), and splitting it into eight crates would cost every build eight link steps on
 // these 2-core machines. The script sees what Cargo would: `crate::` paths, `super::` paths
 // (resolved against the file's module path), `use` trees with braces, and re-exports
-// (`pub use` counts as a use). Unit-test modules count too: a test that reaches upward is
-// still a dependency a reader has to follow.
+// (`pub use` counts as a use). Unit-test modules (`#[cfg(test)] mod … { … }`) do not: they
+// are not part of the library a caller builds, and a stage's test may check it against the
+// whole planner.
 //
 // No dependencies: plain Node. `node .ci/check-deps.mjs --self-test` runs it on the fixture
 // trees in .ci/deps-fixtures/ (one clean, one with a cycle, one reaching upward) whose
@@ -45,8 +46,6 @@ export const ALLOW = new Map([
   // Detection hands a map's outlines over as the occupancy importer's obstacles: goes with
   // the one polygon-with-holes type in geom (issue 26 item 1).
   ['detect -> scene::occupancy', "MapObstacles is the importers' type until geom has the polygon with holes"],
-  // A unit test of the occupancy grid reads a PGM to build it (the test belongs in ros.rs).
-  ['scene::occupancy -> scene::ros', 'a test in occupancy.rs reads a PGM'],
 ]);
 
 /** The layer index of a module path (`['stages','visibility']`), or -1 outside the crate's modules. */
@@ -125,6 +124,27 @@ export function codeOnly(text) {
     }
   }
   return out;
+}
+
+/** Code with every `#[cfg(test)]` module's body blanked (newlines kept). */
+export function withoutTestModules(code) {
+  const re = /#\[cfg\(test\)\]\s*(?:pub(?:\([^)]*\))?\s+)?mod\s+\w+\s*\{/g;
+  let out = '';
+  let from = 0;
+  let m;
+  while ((m = re.exec(code))) {
+    let depth = 1;
+    let i = m.index + m[0].length;
+    while (i < code.length && depth > 0) {
+      if (code[i] === '{') depth++;
+      else if (code[i] === '}') depth--;
+      i++;
+    }
+    out += code.slice(from, m.index) + code.slice(m.index, i).replace(/[^\n]/g, ' ');
+    from = i;
+    re.lastIndex = i;
+  }
+  return out + code.slice(from);
 }
 
 /** The module path of a source file under `src/` (`src/stages/visibility/lazy.rs` → stages::visibility::lazy). */
@@ -213,7 +233,7 @@ export function check(srcDir, allow = ALLOW) {
       problems.push(`${file}: module ${self.join('::')} is in no layer (add it to LAYERS)`);
       continue;
     }
-    const code = codeOnly(readFileSync(join(srcDir, file), 'utf8'));
+    const code = withoutTestModules(codeOnly(readFileSync(join(srcDir, file), 'utf8')));
     for (const target of referencedPaths(code, self)) {
       const toLayer = layerOf(target);
       if (toLayer < 0) continue; // `crate::Error` and other root items: the root re-exports leaves
@@ -272,7 +292,7 @@ function selfTest() {
   const cases = [
     ['clean', 0, ''],
     ['cycle', 1, 'import cycle: stages::a -> stages::b'],
-    ['upward', 1, 'stages::b (layer 2) uses plan::Planner'],
+    ['upward', 2, 'stages::b (layer 2) uses plan::Planner'],
   ];
   let failed = 0;
   for (const [name, count, needle] of cases) {
