@@ -529,14 +529,9 @@ mod tests {
         }
         let tol = crate::detect::SIMPLIFY_PX_DEFAULT;
         let map = |start: Point| {
-            let json = mask_obstacles(&blocked, w, h, tol).scene_json(
-                w,
-                h,
-                start,
-                pt(6.5, 4.5),
-                None,
-                None,
-            );
+            let json = mask_obstacles(&blocked, w, h, tol)
+                .scene(w, h, start, pt(6.5, 4.5), None, None)
+                .to_json();
             Scene::from_json(&json).unwrap()
         };
         // On free floor under the chord: planned from the wall's edge in its pixel.

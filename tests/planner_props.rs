@@ -693,7 +693,9 @@ fn grid_scene(blocked: &[u8], w: usize) -> turnpath::scene::Scene {
         .map(|i| blocked[(i / (2 * w) / 2) * w + (i % (2 * w)) / 2])
         .collect();
     let m = turnpath::scene::occupancy::mask_obstacles(&px, 2 * w, 2 * h, 0.0);
-    let json = m.scene_json(2 * w, 2 * h, pt(1.0, 1.0), pt(3.0, 1.0), None, None);
+    let json = m
+        .scene(2 * w, 2 * h, pt(1.0, 1.0), pt(3.0, 1.0), None, None)
+        .to_json();
     turnpath::scene::Scene::from_json(&json).unwrap()
 }
 

@@ -24,7 +24,9 @@ use turnpath::scene::Scene;
 /// The planner on the mask, the way `turnpath scene` builds a map's scene.
 fn planner(b: &[u8], w: usize, h: usize, s: [f64; 2], g: [f64; 2], tolerance: f64) -> Plan {
     let m = mask_obstacles(b, w, h, tolerance);
-    let json = m.scene_json(w, h, pt(s[0], s[1]), pt(g[0], g[1]), None, None);
+    let json = m
+        .scene(w, h, pt(s[0], s[1]), pt(g[0], g[1]), None, None)
+        .to_json();
     plan(&Scene::from_json(&json).expect("a map's scene reads back"))
 }
 
@@ -575,14 +577,17 @@ fn re_plans_across_rooms_equal_fresh_plans() {
         }
         let m = mask_obstacles(&b, w, h, SIMPLIFY_PX_DEFAULT);
         let at = |i: usize| centre(open[i * open.len() / 8], w);
-        let mut s = Scene::from_json(&m.scene_json(
-            w,
-            h,
-            pt(at(0)[0], at(0)[1]),
-            pt(at(1)[0], at(1)[1]),
-            None,
-            None,
-        ))
+        let mut s = Scene::from_json(
+            &m.scene(
+                w,
+                h,
+                pt(at(0)[0], at(0)[1]),
+                pt(at(1)[0], at(1)[1]),
+                None,
+                None,
+            )
+            .to_json(),
+        )
         .unwrap();
         let mut planner = Planner::default();
         for step in 0..14 {

@@ -137,8 +137,9 @@ mod tests {
             }
         }
         let tol = crate::detect::SIMPLIFY_PX_DEFAULT;
-        let json =
-            mask_obstacles(&blocked, w, h, tol).scene_json(w, h, start, pt(8.5, 6.5), None, None);
+        let json = mask_obstacles(&blocked, w, h, tol)
+            .scene(w, h, start, pt(8.5, 6.5), None, None)
+            .to_json();
         Scene::from_json(&json).unwrap()
     }
 

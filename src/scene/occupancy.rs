@@ -280,20 +280,6 @@ impl MapObstacles {
         scene.frame = frame.copied();
         scene
     }
-
-    /// [`MapObstacles::scene`] as JSON (version 3).
-    pub fn scene_json(
-        &self,
-        width: usize,
-        height: usize,
-        start: Point,
-        goal: Point,
-        scale_m_per_px: Option<f64>,
-        frame: Option<&MapFrame>,
-    ) -> String {
-        self.scene(width, height, start, goal, scale_m_per_px, frame)
-            .to_json()
-    }
 }
 
 /// The cells of the largest 4-connected free region (`blocked[i] == 0`), in scan order;

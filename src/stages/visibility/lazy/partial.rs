@@ -254,7 +254,9 @@ mod tests {
             };
             let scene_of = |cells: &[u8]| {
                 let m = crate::scene::occupancy::mask_obstacles(&px(cells), 2 * w, 2 * h, 0.0);
-                let json = m.scene_json(2 * w, 2 * h, pt(1.0, 1.0), pt(3.0, 1.0), None, None);
+                let json = m
+                    .scene(2 * w, 2 * h, pt(1.0, 1.0), pt(3.0, 1.0), None, None)
+                    .to_json();
                 crate::scene::Scene::from_json(&json).unwrap()
             };
             let mut s = scene_of(&cells);
