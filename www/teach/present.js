@@ -59,8 +59,9 @@ export function createPresenter(shared) {
   function onKey(e) {
     if (!on || e.ctrlKey || e.metaKey || e.altKey) return;
     const t = /** @type {HTMLElement|null} */ (e.target);
-    // The key sheet (a modal dialog) has its own keys; a select keeps its arrows.
-    if (t?.closest?.('dialog') || t?.tagName === 'SELECT') return;
+    // The key sheet (a modal dialog) has its own keys while it is open (focus may stay on
+    // its button a moment after it closes); a select keeps its arrows.
+    if (t?.closest?.('dialog')?.open || t?.tagName === 'SELECT') return;
     if (e.key === '?') {
       e.preventDefault();
       e.stopImmediatePropagation();
