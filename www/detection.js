@@ -4,6 +4,7 @@
 // with the panel's settings, and the note when an edit made a running one stale.
 // Coordinates are the pixel-area frame of the image (pixel i covers [i, i+1], y down).
 import { makeScene } from './examples.js';
+import { ringsOf } from './engine.js';
 import { detectOptions } from './jobs.js';
 import { syncControls } from './controls.js';
 
@@ -59,14 +60,7 @@ export function useDetection(app, r, endpoints, keepEnds, from) {
   let left = 0;
   for (let i = 0; i + 1 < r.turningOffsets.length; i++) if (r.turningOffsets[i + 1] - r.turningOffsets[i] < 3) left++;
   if (pic.kind === 'map') left = 0; // a map drops nothing
-  const used = pic.scene.obstacles.reduce(
-    (/** @type {number} */ n, /** @type {any} */ o) =>
-      n +
-      (Array.isArray(o)
-        ? o.length
-        : o.outer.length + o.holes.reduce((/** @type {number} */ m, /** @type {number[][]} */ h) => m + h.length, 0)),
-    0,
-  );
+  const used = pic.scene.obstacles.flatMap(ringsOf).reduce((n, ring) => n + ring.length, 0);
   const polys = pic.scene.obstacles;
   const old = app.editor.scene;
   const same = old && old.width === r.width && old.height === r.height;

@@ -37,6 +37,18 @@ export function outerRing(o) {
 }
 
 /**
+ * Every ring of an obstacle entry: a simple polygon alone, a wall `{outer, holes}` its outer
+ * ring then its holes (drawn together even-odd, they paint the solid part).
+ * @param {unknown} o @returns {number[][][]}
+ */
+export function ringsOf(o) {
+  if (Array.isArray(o)) return [o];
+  const holes = o && typeof o === 'object' && 'holes' in o && Array.isArray(o.holes) ? o.holes : [];
+  const outer = outerRing(o);
+  return outer.length ? [outer, ...holes] : [];
+}
+
+/**
  * @typedef {{startGoal: Float64Array, xy: Float64Array, offsets: Uint32Array}} FlatGeometry
  *   a scene's start, goal and outer rings as set_geometry takes them
  */

@@ -6,7 +6,7 @@
 // the setting that would change it (the engine's diagnosis, src/why.rs).
 // Coordinates on the map are the pixel-area frame (pixel i covers [i, i+1], y down); the
 // engine turns them into map metres through the scene's frame (nalgebra Isometry2).
-import { messageOf } from './engine.js';
+import { messageOf, ringsOf } from './engine.js';
 import { detectOptions } from './jobs.js';
 
 /** @param {string} id */
@@ -284,9 +284,8 @@ function drawWhy(ctx, view, app) {
   ctx.lineWidth = 3;
   ctx.setLineDash([]);
   for (const i of why.obstacles) {
-    const o = /** @type {any} */ (s.obstacles[i]);
     // A wall with rooms: its solid part only (the rooms cut out, even-odd), not its outline.
-    const rings = Array.isArray(o) ? [o] : o?.outer ? [o.outer, ...(o.holes ?? [])] : [];
+    const rings = ringsOf(s.obstacles[i]);
     ctx.beginPath();
     for (const ring of rings) if (ring.length >= 2) path(ring);
     ctx.fill('evenodd');

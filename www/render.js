@@ -1,7 +1,7 @@
 // @ts-check
 // Draws every layer of the map on the canvas. Geometry is drawn in world coordinates
 // (one transform), text and markers in screen coordinates so they stay legible at any zoom.
-import { outerRing } from './engine.js';
+import { outerRing, ringsOf } from './engine.js';
 
 /**
  * @typedef {import('./view.js').View} View
@@ -160,12 +160,12 @@ function fillRings(ctx, polys, fill) {
 export function fillHoled(ctx, obstacles, fill) {
   ctx.fillStyle = fill;
   for (const entry of obstacles) {
-    if (Array.isArray(entry) || !entry || typeof entry !== 'object') continue;
-    const o = /** @type {{outer?: unknown, holes?: number[][][]}} */ (entry);
-    if (!Array.isArray(o.outer)) continue;
+    if (Array.isArray(entry)) continue; // a simple polygon has no holes to cut out
+    const rings = ringsOf(entry);
+    if (!rings.length) continue;
     // One entry a path (its rings even-odd): entries do not overlap (see `eachPoly`).
     ctx.beginPath();
-    for (const ring of [/** @type {number[][]} */ (o.outer), ...(o.holes ?? [])]) {
+    for (const ring of rings) {
       if (ring.length < 2) continue;
       addRing(ctx, ring);
     }
@@ -549,8 +549,8 @@ function keepLabelsClear(labels, view, scene, plan, path, outlines) {
   if (!outlines || o.xy.length / 2 > CLEAR_SEGMENTS) return;
   for (let i = 0; i + 1 < o.offsets.length; i++) run(o.xy, o.offsets[i], o.offsets[i + 1], true);
   for (const p of scene.obstacles) {
-    const ring = Array.isArray(p) ? p : /** @type {{outer?: number[][]}} */ (p).outer;
-    if (Array.isArray(ring) && ring.length > 1) run(ring.flat(), 0, ring.length, true);
+    const ring = outerRing(p);
+    if (ring.length > 1) run(ring.flat(), 0, ring.length, true);
   }
 }
 
