@@ -12,7 +12,7 @@
 use std::time::Instant;
 
 use criterion::{black_box, Criterion};
-use turnpath::geom::{pt, Polygon};
+use turnpath::geom::{pt, Ring};
 use turnpath::plan::{plan, plan_with, GraphMode, PlanOptions, Planner};
 use turnpath::scene::{Scene, VisibilityMethod};
 use turnpath::stages::margin::Vehicle;
@@ -29,7 +29,7 @@ use concave_gen::{comb_scene, triangles_scene};
 /// The browser benchmark's drag scene (benches/browser_bench.mjs): 100 decagons on a
 /// 10 × 10 grid with the vehicle's safety band, 2,002 nodes once banded.
 fn drag_scene() -> Scene {
-    let mut obstacles: Vec<Polygon> = Vec::new();
+    let mut obstacles: Vec<Ring> = Vec::new();
     for i in 0..10 {
         for j in 0..10 {
             let cx = 60.0 + i as f64 * 100.0 + (j % 2) as f64 * 30.0;

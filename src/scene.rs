@@ -59,7 +59,7 @@
 //! assert_eq!(Scene::from_json(&s.to_json()).unwrap(), s);
 //! ```
 
-use crate::geom::{point_strictly_inside_nonzero, Point, Polygon};
+use crate::geom::{point_strictly_inside_nonzero, Point, Ring};
 use crate::stages::margin::Vehicle;
 use crate::Error;
 
@@ -92,13 +92,13 @@ pub struct Scene {
     pub goal: Point,
     /// Obstacles as given (either orientation; cleaned by the obstacles stage): each one's
     /// outer ring.
-    pub obstacles: Vec<Polygon>,
+    pub obstacles: Vec<Ring>,
     /// Free rooms inside obstacles: `holes[i]` are the hole rings of `obstacles[i]`.
     /// Either empty (no obstacle has holes) or exactly one entry per obstacle (most of
     /// them empty); [`Scene::with_holes`] keeps it that way. Each ring lies strictly
     /// inside its obstacle's outer ring, and the rings of one obstacle do not touch (see
     /// the module doc); an obstacle inside a room is a separate obstacle.
-    pub holes: Vec<Vec<Polygon>>,
+    pub holes: Vec<Vec<Ring>>,
     /// The world box [0, width] × [0, height] is a wall: no path leaves it, and a start or
     /// goal outside it is refused (`true` by default for version-2 scenes and scenes made
     /// from pictures; `false` for version 1 and [`Scene::new`]).
@@ -149,7 +149,7 @@ pub const MAX_SCENE_VERTICES: usize = 200_000;
 
 impl Scene {
     /// A scene with defaults for everything but the geometry.
-    pub fn new(start: Point, goal: Point, obstacles: Vec<Polygon>) -> Scene {
+    pub fn new(start: Point, goal: Point, obstacles: Vec<Ring>) -> Scene {
         let mut s = Scene {
             width: 0.0,
             height: 0.0,
@@ -178,7 +178,7 @@ impl Scene {
     /// The same scene with `holes[i]` the hole rings of `obstacles[i]` (missing entries
     /// are no holes, extra ones are dropped); stored empty when no obstacle has holes, so
     /// equal scenes compare equal.
-    pub fn with_holes(mut self, mut holes: Vec<Vec<Polygon>>) -> Scene {
+    pub fn with_holes(mut self, mut holes: Vec<Vec<Ring>>) -> Scene {
         holes.resize(self.obstacles.len(), Vec::new());
         if holes.iter().all(|h| h.is_empty()) {
             holes.clear();
@@ -188,7 +188,7 @@ impl Scene {
     }
 
     /// The hole rings of obstacle `i` (none when the scene has no holes).
-    pub fn holes_of(&self, i: usize) -> &[Polygon] {
+    pub fn holes_of(&self, i: usize) -> &[Ring] {
         self.holes.get(i).map_or(&[], |h| h.as_slice())
     }
 

@@ -9,7 +9,7 @@
 
 use serde::Serialize;
 
-use crate::geom::{Point, Polygon};
+use crate::geom::{Point, Ring};
 use crate::plan::Plan;
 use crate::scene::VisibilityMethod;
 use crate::stages::visibility::{chord, detection_points, half_plane, network_nodes};
@@ -115,7 +115,7 @@ impl Plan {
         (1 + self.inflated[..pi].iter().map(Vec::len).sum::<usize>() + j) as u32
     }
 
-    fn crossing(&self, pi: usize, poly: &Polygon, point: Point, edge: Option<usize>) -> Crossing {
+    fn crossing(&self, pi: usize, poly: &Ring, point: Point, edge: Option<usize>) -> Crossing {
         let n = poly.len();
         let hp = edge
             .filter(|_| self.convex)

@@ -10,7 +10,7 @@
 #![cfg_attr(not(target_arch = "wasm32"), allow(dead_code))]
 
 use crate::detect::DetectTimings;
-use crate::geom::{pt, Point, Polygon};
+use crate::geom::{pt, Point, Ring};
 use crate::plan::{Plan, PlanTimings};
 use crate::scene::link::ViewSettings;
 use crate::scene::occupancy::{waypoints, waypoints_csv, waypoints_yaml, MapFrame};
@@ -28,7 +28,7 @@ pub(crate) fn flat_points(points: &[Point]) -> Vec<f64> {
 }
 
 /// The offsets `[0, n0, n0+n1, …]` (in points) of a list of polygons.
-pub(crate) fn flat_polygon_offsets(polys: &[Polygon]) -> Vec<u32> {
+pub(crate) fn flat_polygon_offsets(polys: &[Ring]) -> Vec<u32> {
     offsets(polys.iter().map(Vec::len))
 }
 
@@ -50,7 +50,7 @@ pub(crate) fn flat_pairs(pairs: &[[u32; 2]]) -> Vec<u32> {
 
 /// Polygons from flat points and offsets, out-of-range offsets clamped (for drawing,
 /// where a bad offset must not abort the frame).
-pub(crate) fn polygons_clamped(xy: &[f64], offsets: &[u32]) -> Vec<Polygon> {
+pub(crate) fn polygons_clamped(xy: &[f64], offsets: &[u32]) -> Vec<Ring> {
     let npts = xy.len() / 2;
     offsets
         .windows(2)
@@ -69,7 +69,7 @@ pub(crate) fn geometry(
     start_goal: &[f64],
     xy: &[f64],
     offsets: &[u32],
-) -> Result<(Point, Point, Vec<Polygon>), &'static str> {
+) -> Result<(Point, Point, Vec<Ring>), &'static str> {
     if start_goal.len() != 4 {
         return Err("start_goal must be [sx, sy, gx, gy]");
     }

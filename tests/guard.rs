@@ -10,7 +10,7 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use turnpath::geom::{pt, Point, Polygon};
+use turnpath::geom::{pt, Point, Ring};
 use turnpath::plan::plan;
 use turnpath::scene::Scene;
 
@@ -23,7 +23,7 @@ use oracle::{inside as strictly_inside, on_seg, oracle_blocked};
 
 /// Shortest start → goal length over the original polygons (∞: no path), by dense
 /// Dijkstra over start, goal and every vertex not strictly inside an obstacle.
-fn oracle(start: Point, goal: Point, polys: &[Polygon]) -> f64 {
+fn oracle(start: Point, goal: Point, polys: &[Ring]) -> f64 {
     let blocked = |p: Point| polys.iter().any(|q| strictly_inside(p, q));
     if blocked(start) || blocked(goal) {
         return f64::INFINITY;
@@ -51,7 +51,7 @@ fn oracle(start: Point, goal: Point, polys: &[Polygon]) -> f64 {
     dist[k - 1]
 }
 
-fn concave_scene(start: Point, goal: Point, polys: Vec<Polygon>) -> Scene {
+fn concave_scene(start: Point, goal: Point, polys: Vec<Ring>) -> Scene {
     let mut s = Scene::new(start, goal, polys);
     s.convexify = false;
     s.margin = Some(0.0);
@@ -108,7 +108,7 @@ mod props {
 
     /// A convex n-gon or an n-pointed star around (cx, cy), coordinates rounded to
     /// integers or kept as floats.
-    fn polygon(cx: f64, cy: f64, r: f64, n: usize, rot: f64, star: bool, int: bool) -> Polygon {
+    fn polygon(cx: f64, cy: f64, r: f64, n: usize, rot: f64, star: bool, int: bool) -> Ring {
         let m = if star { 2 * n } else { n };
         (0..m)
             .map(|j| {
@@ -161,7 +161,7 @@ mod props {
             ends in ((0usize..5, 0usize..12, any::<bool>()), (0usize..5, 0usize..12, any::<bool>())),
             free_goal in prop_oneof![Just(None), (0.0..60.0f64, 0.0..60.0f64).prop_map(Some)],
         ) {
-            let polys: Vec<Polygon> = shapes
+            let polys: Vec<Ring> = shapes
                 .iter()
                 .map(|&(x, y, r, n, a, star)| polygon(x, y, r, n, a, star, int))
                 .collect();
@@ -253,7 +253,7 @@ mod self_crossing {
     /// A random outline on a small integer grid (most cross themselves), with no vertex
     /// on another edge and no repeated vertex: a touch is a pinch the planner closes and
     /// this oracle does not model (as for touching obstacles above).
-    fn ring() -> impl Strategy<Value = Polygon> {
+    fn ring() -> impl Strategy<Value = Ring> {
         prop::collection::vec((0i32..24, 0i32..24), 4..9).prop_map(|v| {
             v.into_iter()
                 .map(|(x, y)| pt(x as f64 + 4.0, y as f64 + 4.0))

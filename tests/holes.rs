@@ -13,14 +13,14 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
-use turnpath::geom::{pt, Point, Polygon};
+use turnpath::geom::{pt, Point, Ring};
 use turnpath::plan::plan;
 use turnpath::scene::Scene;
 
 /// An obstacle: outer ring and hole rings.
-type Holed = (Polygon, Vec<Polygon>);
+type Holed = (Ring, Vec<Ring>);
 
-fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Polygon {
+fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Ring {
     vec![pt(x0, y0), pt(x1, y0), pt(x1, y1), pt(x0, y1)]
 }
 
@@ -383,7 +383,7 @@ proptest! {
     fn random_room_maps_match_the_oracle((obs, start, goal) in room_map()) {
         // Pillars may overlap each other: the oracle's region test is per obstacle, so it
         // is exact only for disjoint pillars; skip overlapping draws.
-        let boxes: Vec<&Polygon> = obs[1..].iter().map(|o| &o.0).collect();
+        let boxes: Vec<&Ring> = obs[1..].iter().map(|o| &o.0).collect();
         for (i, a) in boxes.iter().enumerate() {
             for b in &boxes[i + 1..] {
                 prop_assume!(a[1].x < b[0].x || b[1].x < a[0].x || a[2].y < b[0].y || b[2].y < a[0].y);
@@ -456,7 +456,7 @@ fn furniture_clear_inside_a_room_is_its_own_obstacle_and_furniture_the_walls_ban
     let room = [
         10.0, 10.0, 90.0, 10.0, 90.0, 50.0, 50.0, 50.0, 50.0, 90.0, 10.0, 90.0,
     ];
-    let room: Polygon = room.chunks(2).map(|c| pt(c[0], c[1])).collect();
+    let room: Ring = room.chunks(2).map(|c| pt(c[0], c[1])).collect();
     let reach = |m: f64| m / (std::f64::consts::PI / 12.0).cos();
     for (margin, gap, alone) in [
         (0.0, 0.5, true),

@@ -5,7 +5,7 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use turnpath::geom::{dist_segment_segment, orient, pt, Orientation, Point, Polygon};
+use turnpath::geom::{dist_segment_segment, orient, pt, Orientation, Point, Ring};
 use turnpath::plan::{plan, plan_with, Plan, PlanOptions};
 use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
 use turnpath::stages::margin::Vehicle;
@@ -161,7 +161,7 @@ fn formula7_example() {
 
 // ---- degenerate geometry ---------------------------------------------------------------
 
-fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Polygon {
+fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Ring {
     vec![pt(x0, y0), pt(x1, y0), pt(x1, y1), pt(x0, y1)]
 }
 
@@ -303,7 +303,7 @@ fn unreachable_reasons() {
 }
 
 /// A U opening upward: prongs 2 wide, a pocket 6 wide and 8 deep.
-fn u_shape() -> Polygon {
+fn u_shape() -> Ring {
     vec![
         pt(0.0, 0.0),
         pt(10.0, 0.0),
@@ -410,7 +410,7 @@ fn narrow_u_band_fills_its_gap_without_overlapping_itself() {
     assert!(inside(pt(5.0, 5.0), &p.inflated[0]));
 }
 
-fn l_shape(x: f64, y: f64) -> Polygon {
+fn l_shape(x: f64, y: f64) -> Ring {
     vec![
         pt(x, y),
         pt(x + 4.0, y),
@@ -623,7 +623,7 @@ fn drag_reuses_the_graph_through_a_merge() {
         build_visibility, CachedBuild, VisibilityCache, VisibilityOptions,
     };
     // A row of squares; the second is dragged right into the third (they merge) and back.
-    let row = |dx: f64| -> Vec<Polygon> {
+    let row = |dx: f64| -> Vec<Ring> {
         (0..4)
             .map(|i| {
                 let x = 30.0 * i as f64 + if i == 1 { dx } else { 0.0 };

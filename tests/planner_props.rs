@@ -10,11 +10,11 @@ mod oracle;
 use oracle::*;
 
 use proptest::prelude::*;
-use turnpath::geom::{pt, winding_number, Point, Polygon, Vector};
+use turnpath::geom::{pt, winding_number, Point, Ring, Vector};
 use turnpath::plan::{plan, plan_with, GraphMode, PlanOptions, Planner, QueryBuild};
 use turnpath::scene::VisibilityMethod;
 
-fn regular(cx: f64, cy: f64, r: f64, n: usize, rot: f64) -> Polygon {
+fn regular(cx: f64, cy: f64, r: f64, n: usize, rot: f64) -> Ring {
     (0..n)
         .map(|j| {
             let a = rot + std::f64::consts::TAU * j as f64 / n as f64;
@@ -23,7 +23,7 @@ fn regular(cx: f64, cy: f64, r: f64, n: usize, rot: f64) -> Polygon {
         .collect()
 }
 
-fn star(cx: f64, cy: f64, r: f64, n: usize, rot: f64) -> Polygon {
+fn star(cx: f64, cy: f64, r: f64, n: usize, rot: f64) -> Ring {
     (0..2 * n)
         .map(|j| {
             let a = rot + std::f64::consts::PI * j as f64 / n as f64;
@@ -53,7 +53,7 @@ proptest! {
         goal in (0.0..100.0f64, 0.0..100.0f64),
         margin in prop_oneof![Just(0.0), 0.0..4.0f64],
     ) {
-        let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| regular(x, y, r, n, a)).collect();
+        let polys: Vec<Ring> = obs.iter().map(|&(x, y, r, n, a)| regular(x, y, r, n, a)).collect();
         let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys);
         s.margin = Some(margin);
         check_plan(&s);
@@ -66,7 +66,7 @@ proptest! {
         goal in (-20.0..200.0f64, -20.0..200.0f64),
     ) {
         // Many polygons on a 6×6 grid: exercises the occlusion shortcut of the exact build.
-        let polys: Vec<Polygon> = jitter
+        let polys: Vec<Ring> = jitter
             .iter()
             .enumerate()
             .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 6) as f64 + dx, 15.0 + 30.0 * (i / 6) as f64 + dy, r, n, a))
@@ -86,7 +86,7 @@ proptest! {
         use turnpath::stages::visibility::{build_visibility, VisibilityCache, VisibilityOptions};
         // A drag: each move shifts the start (0), the goal (1) or one obstacle, and the
         // cached build must give exactly the full build's graph.
-        let mut polys: Vec<Polygon> = jitter
+        let mut polys: Vec<Ring> = jitter
             .iter()
             .enumerate()
             .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 5) as f64 + dx, 15.0 + 30.0 * (i / 5) as f64 + dy, r, n, a))
@@ -127,7 +127,7 @@ proptest! {
         // The start and goal move over a static map (onto vertices and edge midpoints
         // too; one end at a time, as a drag moves them, or both): the kept query graph
         // plans what a fresh planner plans.
-        let polys: Vec<Polygon> = jitter
+        let polys: Vec<Ring> = jitter
             .iter()
             .enumerate()
             .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 5) as f64 + dx, 15.0 + 30.0 * (i / 5) as f64 + dy, r, n, a))
@@ -173,7 +173,7 @@ proptest! {
     ) {
         use turnpath::stages::obstacles::build_obstacles;
         use turnpath::stages::visibility::{build_visibility, ExactBuild, VisibilityOptions};
-        let polys: Vec<Polygon> = jitter
+        let polys: Vec<Ring> = jitter
             .iter()
             .enumerate()
             .map(|(i, &(dx, dy, r, n, a))| regular(15.0 + 30.0 * (i % 6) as f64 + dx, 15.0 + 30.0 * (i / 6) as f64 + dy, r, n, a))
@@ -206,7 +206,7 @@ proptest! {
     ) {
         use turnpath::stages::obstacles::build_obstacles;
         use turnpath::stages::visibility::{build_visibility, ExactBuild, VisibilityOptions};
-        let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
+        let polys: Vec<Ring> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
         let bands = build_obstacles(&polys, false, margin);
         prop_assume!(bands.inflated.iter().all(|p| turnpath::geom::is_simple(p)));
         let mut s = pt(start.0, start.1);
@@ -229,7 +229,7 @@ proptest! {
         start in (0.0..100.0f64, 0.0..100.0f64),
         goal in (0.0..100.0f64, 0.0..100.0f64),
     ) {
-        let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
+        let polys: Vec<Ring> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
         let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys);
         s.convexify = false;
         check_plan(&s);
@@ -244,7 +244,7 @@ proptest! {
     ) {
         // Stars' notches are often narrower than the band: the bands overlap
         // themselves and each other.
-        let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
+        let polys: Vec<Ring> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
         let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys.clone());
         s.convexify = false;
         s.margin = Some(margin);
@@ -280,7 +280,7 @@ proptest! {
     ) {
         // L shapes on a 10-unit grid in four turns: they touch at corners and along
         // edges, and overlap.
-        let polys: Vec<Polygon> = cells
+        let polys: Vec<Ring> = cells
             .iter()
             .map(|&(cx, cy, turn)| {
                 let (x, y) = (10.0 * cx as f64, 10.0 * cy as f64);
@@ -317,13 +317,13 @@ proptest! {
         margin in 0.5..5.0f64,
     ) {
         use turnpath::stages::margin::inflate_convex_with_step;
-        let polys: Vec<Polygon> = obs.iter().map(|&(x, y, r, n, a)| regular(x, y, r, n, a)).collect();
+        let polys: Vec<Ring> = obs.iter().map(|&(x, y, r, n, a)| regular(x, y, r, n, a)).collect();
         let mut s = scene(pt(-30.0, -30.0), pt(130.0, 130.0), polys);
         s.margin = Some(margin);
         let p = plan(&s);
         prop_assume!(p.reachable);
         // Near-round offset of the same obstacles (1° steps) as the reference optimum.
-        let fine: Vec<Polygon> = p.obstacles.iter().map(|o| inflate_convex_with_step(o, margin, 1f64.to_radians())).collect();
+        let fine: Vec<Ring> = p.obstacles.iter().map(|o| inflate_convex_with_step(o, margin, 1f64.to_radians())).collect();
         let g = turnpath::stages::visibility::build_visibility(s.start, s.goal, &fine, &turnpath::stages::visibility::VisibilityOptions::new(VisibilityMethod::Exact, true));
         let opt = turnpath::stages::path::dijkstra(g.nodes.len(), &g.edges, &g.lengths, false).length;
         prop_assume!(opt.is_finite());
@@ -332,7 +332,7 @@ proptest! {
 }
 
 /// Two rooms joined by a door, as the one hole of a wall (120 × 100).
-fn two_rooms() -> (Polygon, Polygon) {
+fn two_rooms() -> (Ring, Ring) {
     let wall = [0.0, 0.0, 120.0, 0.0, 120.0, 100.0, 0.0, 100.0];
     let wall = wall.chunks(2).map(|c| pt(c[0], c[1])).collect();
     let free = [
@@ -358,7 +358,7 @@ proptest! {
         // too, so outlines cross themselves and the count of polygons changes): the kept
         // query graph, following each edit, plans what the full exact graph gives a fresh
         // planner.
-        let furniture: Vec<Polygon> = slots
+        let furniture: Vec<Ring> = slots
             .iter()
             .zip(&shapes)
             .map(|(&k, &(r, n, a))| {
@@ -414,7 +414,7 @@ proptest! {
         // are moved, and one vertex at a time dragged (through its neighbours' line too):
         // the kept query graph, following each edit, plans what the full exact graph gives a
         // fresh planner.
-        let polys: Vec<Polygon> = slots
+        let polys: Vec<Ring> = slots
             .iter()
             .zip(&shapes)
             .map(|(&k, &(r, n, a, j))| regular(14.0 + 20.0 * (k % 7) as f64 + j, 10.0 + 20.0 * (k / 7) as f64 - j, r, n, a))

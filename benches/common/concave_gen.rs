@@ -3,7 +3,7 @@
 //! small random triangles that overlap (their union is concave, with pockets closed
 //! off). Coordinates in the pixel-area frame (y down).
 
-use turnpath::geom::{pt, Polygon};
+use turnpath::geom::{pt, Ring};
 use turnpath::scene::Scene;
 
 use super::scene_gen::Minstd;
@@ -12,7 +12,7 @@ use super::scene_gen::Minstd;
 /// (4t+2,100), (4t+4,100) (the last tooth's final point left out), then (4·teeth−2,110);
 /// start (1,5) in the first gap, goal (4·teeth−1,120) below the comb's back.
 pub fn comb_scene(teeth: usize) -> Scene {
-    let mut poly: Polygon = vec![pt(0.0, 110.0)];
+    let mut poly: Ring = vec![pt(0.0, 110.0)];
     for t in 0..teeth {
         let x = 4.0 * t as f64;
         poly.extend([pt(x, 10.0), pt(x + 2.0, 10.0), pt(x + 2.0, 100.0)]);
@@ -35,7 +35,7 @@ pub fn triangles_scene(n: usize, convexify: bool) -> Scene {
     let mut r = Minstd(2024);
     let side = 1000.0;
     let round3 = |x: f64| (x * 1000.0).round() / 1000.0;
-    let obstacles: Vec<Polygon> = (0..n)
+    let obstacles: Vec<Ring> = (0..n)
         .map(|_| {
             let cx = 12.0 + r.next() * (side - 24.0);
             let cy = 12.0 + r.next() * (side - 24.0);

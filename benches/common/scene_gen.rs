@@ -3,7 +3,7 @@
 //! coordinates rounded to 1e-3, so every language writes the same scene. Coordinates are
 //! in the pixel-area frame (y down).
 
-use turnpath::geom::{pt, Polygon};
+use turnpath::geom::{pt, Ring};
 use turnpath::scene::Scene;
 
 /// MINSTD generator, as in benches/scene_gen.py.
@@ -19,7 +19,7 @@ fn round3(x: f64) -> f64 {
     (x * 1000.0).round() / 1000.0
 }
 
-fn boxed(obstacles: Vec<Polygon>, w: f64, h: f64) -> Scene {
+fn boxed(obstacles: Vec<Ring>, w: f64, h: f64) -> Scene {
     let mut s = Scene::new(pt(0.0, 0.0), pt(w, h), obstacles);
     s.width = w;
     s.height = h;
@@ -32,7 +32,7 @@ pub fn disjoint_scene(n_vertices: usize) -> Scene {
     let polys = n_vertices / 10;
     let cols = (polys as f64).sqrt().ceil() as usize;
     let rows = polys.div_ceil(cols);
-    let mut obstacles: Vec<Polygon> = Vec::with_capacity(polys);
+    let mut obstacles: Vec<Ring> = Vec::with_capacity(polys);
     for i in 0..polys {
         let cx = 100.0 * ((i % cols) as f64 + 0.5) + (r.next() - 0.5) * 20.0;
         let cy = 100.0 * ((i / cols) as f64 + 0.5) + (r.next() - 0.5) * 20.0;
@@ -58,7 +58,7 @@ pub fn disjoint_scene(n_vertices: usize) -> Scene {
 pub fn random_scene(n_vertices: usize) -> Scene {
     let mut r = Minstd(54321);
     let side = (n_vertices as f64 / 6.5).sqrt().ceil() * 90.0;
-    let (mut obstacles, mut circles): (Vec<Polygon>, Vec<[f64; 3]>) = (Vec::new(), Vec::new());
+    let (mut obstacles, mut circles): (Vec<Ring>, Vec<[f64; 3]>) = (Vec::new(), Vec::new());
     let mut total = 0;
     while total < n_vertices {
         let rest = n_vertices - total;

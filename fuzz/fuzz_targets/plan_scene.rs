@@ -8,14 +8,14 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use turnpath::geom::{pt, Polygon};
+use turnpath::geom::{pt, Ring};
 use turnpath::plan::{plan, plan_with, GraphMode, PlanOptions, Planner};
 use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
 
 fn scene_of(data: &[u8]) -> Option<Scene> {
     let (&flags, mut rest) = data.split_first()?;
     let at = |b: &[u8]| pt(b[0] as f64 * 0.5, b[1] as f64 * 0.5);
-    let mut obstacles: Vec<Polygon> = Vec::new();
+    let mut obstacles: Vec<Ring> = Vec::new();
     while rest.len() > 4 && obstacles.len() < 12 {
         let n = 3 + (rest[0] % 6) as usize;
         if rest.len() < 1 + 2 * n + 4 {

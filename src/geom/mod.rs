@@ -27,8 +27,9 @@ pub type Point = Point2<f64>;
 /// A displacement in the plane.
 pub type Vector = Vector2<f64>;
 
-/// A polygon as its vertices in order (either orientation), not closed (last ≠ first).
-pub type Polygon = Vec<Point>;
+/// A closed ring: a polygon's boundary as its vertices in order (either orientation), not closed
+/// (last ≠ first). A polygon with holes is an exterior ring and its interior rings.
+pub type Ring = Vec<Point>;
 
 /// Shorthand constructor.
 #[inline]
@@ -245,7 +246,7 @@ impl Bbox {
 /// Convex hull (Andrew's monotone chain) with exact turns, counter-clockwise in maths axes
 /// (positive [`signed_area2`]), collinear and repeated points dropped. Fewer than 3
 /// non-collinear points give the distinct extreme points only.
-pub fn convex_hull(points: &[Point]) -> Polygon {
+pub fn convex_hull(points: &[Point]) -> Ring {
     let mut pts: Vec<Point> = points.to_vec();
     // By x, then y: two stable passes of the one shared sort (see `order_by`).
     sort_by_f64_key(&mut pts, |p| p.y);

@@ -11,7 +11,7 @@
 //! assert!((p.length - 2.0 * (17f64).sqrt() - 2.0).abs() < 1e-12);
 //! ```
 
-use crate::geom::{orient, Bbox, Orientation, Point, Polygon};
+use crate::geom::{orient, Bbox, Orientation, Point, Ring};
 use crate::scene::{Scene, SearchMethod, VisibilityMethod};
 use crate::stages::obstacles::{build_obstacles_kept, KeptPieces, Obstacles};
 use crate::stages::path::{
@@ -88,14 +88,14 @@ pub struct Plan {
     /// Cleaned obstacles before the band: with `convexify` merged and convex, without it
     /// one per scene obstacle, or per region of one whose outline crosses itself (their
     /// bands merge instead: see `obstacle_band`).
-    pub obstacles: Arc<Vec<Polygon>>,
+    pub obstacles: Arc<Vec<Ring>>,
     /// For each banded obstacle, the scene's obstacle indices merged into it.
     pub obstacle_sources: Arc<Vec<Vec<usize>>>,
     /// For each obstacle, the index of the banded obstacle that holds it (without
     /// `convexify`, obstacles whose bands touch or overlap share one).
     pub obstacle_band: Vec<usize>,
     /// The same obstacles offset by the margin: what the path must avoid.
-    pub inflated: Arc<Vec<Polygon>>,
+    pub inflated: Arc<Vec<Ring>>,
     /// Whether the obstacles are convex (the scene's `convexify`).
     pub convex: bool,
     /// Network nodes: D1 = start, the inflated obstacles' vertices in order, Dk = goal.
@@ -181,11 +181,11 @@ pub struct Planner {
 /// obstacles hands the same ones to its [`Plan`] without copying them).
 #[derive(Debug, Clone)]
 struct Stage {
-    polygons: Arc<Vec<Polygon>>,
+    polygons: Arc<Vec<Ring>>,
     sources: Arc<Vec<Vec<usize>>>,
-    inflated: Arc<Vec<Polygon>>,
+    inflated: Arc<Vec<Ring>>,
     band_of: Vec<usize>,
-    rooms: Vec<Polygon>,
+    rooms: Vec<Ring>,
     convex: bool,
     tangled: Option<usize>,
 }
@@ -212,8 +212,8 @@ impl Stage {
 /// What the obstacle stage reads from a scene: equal keys give equal stages.
 #[derive(Debug, Clone, PartialEq)]
 struct ObstacleKey {
-    obstacles: Vec<Polygon>,
-    holes: Vec<Vec<Polygon>>,
+    obstacles: Vec<Ring>,
+    holes: Vec<Vec<Ring>>,
     convexify: bool,
     margin: f64,
 }
@@ -641,7 +641,7 @@ impl Plan {
     /// merged with others, replaced by its hull, cleaned, cut at its crossings, or a wall
     /// with its rooms bridged in (the app outlines only these). `scene_obstacles` are the
     /// scene's rings it was planned from.
-    pub fn reshaped(&self, scene_obstacles: &[Polygon]) -> Vec<bool> {
+    pub fn reshaped(&self, scene_obstacles: &[Ring]) -> Vec<bool> {
         self.obstacles
             .iter()
             .zip(self.obstacle_sources.iter())

@@ -248,21 +248,21 @@ fn read_v3_fields(
 #[derive(Serialize)]
 #[serde(untagged)]
 enum ObstacleJson<'a> {
-    Ring(Ring<'a>),
+    Ring(RingJson<'a>),
     Holed {
-        outer: Ring<'a>,
-        holes: Vec<Ring<'a>>,
+        outer: RingJson<'a>,
+        holes: Vec<RingJson<'a>>,
     },
 }
 
 impl<'a> ObstacleJson<'a> {
-    fn new(outer: &'a [Point], holes: &'a [Polygon]) -> Self {
+    fn new(outer: &'a [Point], holes: &'a [Ring]) -> Self {
         if holes.is_empty() {
-            ObstacleJson::Ring(Ring(outer))
+            ObstacleJson::Ring(RingJson(outer))
         } else {
             ObstacleJson::Holed {
-                outer: Ring(outer),
-                holes: holes.iter().map(|h| Ring(h)).collect(),
+                outer: RingJson(outer),
+                holes: holes.iter().map(|h| RingJson(h)).collect(),
             }
         }
     }
@@ -296,7 +296,7 @@ impl From<&Vehicle> for VehicleJson {
 pub(super) fn read_obstacles(
     obs_v: &Value,
     version: u64,
-) -> Result<(Vec<Polygon>, Vec<Vec<Polygon>>), Error> {
+) -> Result<(Vec<Ring>, Vec<Vec<Ring>>), Error> {
     let obs_a = obs_v.as_array().ok_or_else(|| {
         bad(
             "obstacles",
@@ -304,7 +304,7 @@ pub(super) fn read_obstacles(
         )
     })?;
     let mut obstacles = Vec::with_capacity(obs_a.len());
-    let mut holes: Vec<Vec<Polygon>> = Vec::with_capacity(obs_a.len());
+    let mut holes: Vec<Vec<Ring>> = Vec::with_capacity(obs_a.len());
     let mut total = 0usize;
     for (i, pv) in obs_a.iter().enumerate() {
         let field = format!("obstacles[{i}]");
@@ -455,7 +455,7 @@ pub(super) fn point(v: &Value, field: &str) -> Result<Point, Error> {
 }
 
 /// A list of points (a ring); `field` names it in errors.
-pub(super) fn ring(v: &Value, field: &str) -> Result<Polygon, Error> {
+pub(super) fn ring(v: &Value, field: &str) -> Result<Ring, Error> {
     let pa = v.as_array().ok_or_else(|| {
         bad(
             field,
@@ -494,9 +494,9 @@ impl Serialize for Xy {
 }
 
 /// A ring as `[[x, y], …]`.
-struct Ring<'a>(&'a [Point]);
+struct RingJson<'a>(&'a [Point]);
 
-impl Serialize for Ring<'_> {
+impl Serialize for RingJson<'_> {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         s.collect_seq(self.0.iter().map(|&p| Xy(p)))
     }

@@ -16,7 +16,7 @@
 //! assert_eq!(found.holes[0].len(), 1, "the room is a hole in the wall");
 //! ```
 
-use crate::geom::{Point, Polygon};
+use crate::geom::{Point, Ring};
 use crate::stages::outline::{simplify_outlines, trace_outlines, Lattice};
 use crate::Error;
 use nalgebra::{Isometry2, Point2, Vector2};
@@ -242,9 +242,9 @@ pub struct OccupancyMap {
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct MapObstacles {
     /// Outer rings of the blocked regions.
-    pub obstacles: Vec<Polygon>,
+    pub obstacles: Vec<Ring>,
     /// The free rooms inside each obstacle.
-    pub holes: Vec<Vec<Polygon>>,
+    pub holes: Vec<Vec<Ring>>,
 }
 
 impl MapObstacles {
@@ -382,7 +382,7 @@ pub fn mask_obstacles(blocked: &[u8], width: usize, height: usize, tolerance: f6
     }
     let mut outlines = trace_outlines(&padded, w, h);
     simplify_outlines(&mut outlines, &padded, w, h, tolerance);
-    let ring = |r: &[Lattice]| -> Polygon {
+    let ring = |r: &[Lattice]| -> Ring {
         r.iter()
             .map(|p| Point::new(p[0] as f64 - 1.0, p[1] as f64 - 1.0))
             .collect()

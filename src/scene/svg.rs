@@ -40,7 +40,7 @@
 //! assert_eq!(s.start, turnpath::geom::pt(5.0, 5.0));
 //! ```
 
-use crate::geom::{pt, Point, Polygon};
+use crate::geom::{pt, Point, Ring};
 use crate::scene::{validate_obstacle, Scene, MAX_SCENE_VERTICES};
 use crate::Error;
 
@@ -519,8 +519,8 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
 /// The obstacles so far: outer rings, their holes, and the vertex count.
 #[derive(Default)]
 struct Painted {
-    outer: Vec<Polygon>,
-    holes: Vec<Vec<Polygon>>,
+    outer: Vec<Ring>,
+    holes: Vec<Vec<Ring>>,
     total: usize,
 }
 
@@ -528,9 +528,8 @@ impl Painted {
     /// Add a region (in the element's coordinates) mapped by `m`, checked as the scene
     /// checks it; errors name the element.
     fn push(&mut self, (outer, holes): Region, m: &Affine, el: &str) -> Result<(), Error> {
-        let map = |r: &Polygon| -> Polygon { r.iter().map(|p| m.apply(p.x, p.y)).collect() };
-        let (outer, holes): (Polygon, Vec<Polygon>) =
-            (map(&outer), holes.iter().map(map).collect());
+        let map = |r: &Ring| -> Ring { r.iter().map(|p| m.apply(p.x, p.y)).collect() };
+        let (outer, holes): (Ring, Vec<Ring>) = (map(&outer), holes.iter().map(map).collect());
         let named = |e: Error| match e {
             Error::BadScene { message, .. } => bad(el, message),
             other => other,
@@ -566,7 +565,7 @@ fn painted(
     let (fills, strokes) = (s.fill_blocks(page) && !is_line, s.stroke_blocks(page));
     let mut out = Vec::new();
     if fills {
-        let rings: Vec<Polygon> = shapes
+        let rings: Vec<Ring> = shapes
             .iter()
             .filter(|(pts, _)| !(strokes && crate::scene::validate::all_on_one_line(pts)))
             .map(|(pts, _)| pts.clone())

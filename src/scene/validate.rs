@@ -173,7 +173,7 @@ pub(super) fn validate_ring(poly: &[Point], field: &str) -> Result<(), Error> {
 /// Check the holes of obstacle `index` (its outer ring already checked): each ring valid,
 /// strictly inside the outer ring, and no two rings touching (exact predicates; a sweep
 /// over the edges' boxes, so only nearby edge pairs are tested).
-pub fn validate_holes(outer: &[Point], holes: &[Polygon], index: usize) -> Result<(), Error> {
+pub fn validate_holes(outer: &[Point], holes: &[Ring], index: usize) -> Result<(), Error> {
     use crate::geom::{on_boundary, segments_intersect, winding_number, Bbox};
     let field = |j: usize| format!("obstacles[{index}].holes[{j}]");
     for (j, h) in holes.iter().enumerate() {

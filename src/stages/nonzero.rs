@@ -24,7 +24,7 @@
 
 use crate::geom::{
     line_intersection, on_boundary, on_segment, orient, segments_cross_properly, signed_area2,
-    winding_number, Bbox, Orientation, Point, Polygon,
+    winding_number, Bbox, Orientation, Point, Ring,
 };
 use std::collections::HashMap;
 
@@ -37,9 +37,9 @@ pub const MAX_SELF_CROSSINGS: usize = 1000;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Region {
     /// The outer ring.
-    pub outer: Polygon,
+    pub outer: Ring,
     /// The free rooms inside it.
-    pub holes: Vec<Polygon>,
+    pub holes: Vec<Ring>,
 }
 
 /// How an outline reads by the nonzero rule.
@@ -139,7 +139,7 @@ fn split_points(poly: &[Point]) -> Option<(Vec<Vec<Point>>, Crossings)> {
 /// each pass's way in continues with the other's way out. The loops that result do not
 /// cross and keep the outline's directions. `None` when nothing is cut. Points passed
 /// more than twice are left as they are. Loops without area are dropped.
-fn cut_loops(seq: &[Point], crossings: &Crossings) -> Option<Vec<Polygon>> {
+fn cut_loops(seq: &[Point], crossings: &Crossings) -> Option<Vec<Ring>> {
     let l = seq.len();
     let mut passes: HashMap<(u64, u64), Vec<usize>> = HashMap::new();
     for (k, &p) in seq.iter().enumerate() {
@@ -159,10 +159,10 @@ fn cut_loops(seq: &[Point], crossings: &Crossings) -> Option<Vec<Polygon>> {
         return None;
     }
     let mut seen = vec![false; l];
-    let mut loops: Vec<Polygon> = Vec::new();
+    let mut loops: Vec<Ring> = Vec::new();
     for k0 in 0..l {
         let mut k = k0;
-        let mut lp: Polygon = Vec::new();
+        let mut lp: Ring = Vec::new();
         while !seen[k] {
             seen[k] = true;
             lp.push(seq[k]);
@@ -202,7 +202,7 @@ fn interleaved(seq: &[Point], k1: usize, k2: usize) -> bool {
 }
 
 /// The outer rings and holes among non-crossing loops (module doc).
-fn regions(mut loops: Vec<Polygon>) -> Vec<Region> {
+fn regions(mut loops: Vec<Ring>) -> Vec<Region> {
     // Largest first, so a loop's container comes before it.
     crate::geom::sort_by_f64_key(&mut loops, |l| -signed_area2(l).abs());
     let boxes: Vec<Bbox> = loops.iter().map(|l| Bbox::of(l)).collect();
@@ -277,14 +277,14 @@ fn splice_touching_holes(r: &mut Region) {
 /// `ring` with `other` inserted where they share a vertex (`ring` … x, `other` from x
 /// round to x, … `ring`): the same winding everywhere but at the point. `None` when they
 /// share no vertex.
-fn splice_at_shared_vertex(ring: &[Point], other: &[Point]) -> Option<Polygon> {
+fn splice_at_shared_vertex(ring: &[Point], other: &[Point]) -> Option<Ring> {
     let (i, j) = ring.iter().enumerate().find_map(|(i, p)| {
         other
             .iter()
             .position(|q| key(*q) == key(*p))
             .map(|j| (i, j))
     })?;
-    let mut out: Polygon = Vec::with_capacity(ring.len() + other.len() + 1);
+    let mut out: Ring = Vec::with_capacity(ring.len() + other.len() + 1);
     out.extend_from_slice(&ring[..=i]);
     let m = other.len();
     out.extend((1..m).map(|t| other[(j + t) % m]));
@@ -303,7 +303,7 @@ fn contains(outer: &[Point], inner: &[Point]) -> bool {
         .is_some_and(|m| winding_number(m, outer) != 0)
 }
 
-fn oriented(l: &[Point], ccw: bool) -> Polygon {
+fn oriented(l: &[Point], ccw: bool) -> Ring {
     if (signed_area2(l) > 0.0) == ccw {
         l.to_vec()
     } else {
@@ -342,7 +342,7 @@ mod tests {
     fn a_place_wound_around_once_each_way_is_free_and_a_keyhole_stays_simple() {
         // This outline winds around (2.1, 4.8) once each way: winding 0 there, walled in
         // by lobes that touch at crossings.
-        let r: Polygon = [(3, 5), (3, 3), (7, 4), (0, 6), (8, 1), (2, 4), (1, 5)]
+        let r: Ring = [(3, 5), (3, 3), (7, 4), (0, 6), (8, 1), (2, 4), (1, 5)]
             .iter()
             .map(|&(x, y)| pt(x as f64, y as f64))
             .collect();
@@ -386,7 +386,7 @@ mod tests {
         let probes = proptest::collection::vec((0i32..24, 0i32..24), 20);
         runner
             .run(&(ring, probes), |(ring, probes)| {
-                let poly: Polygon = ring.iter().map(|&(x, y)| pt(x as f64, y as f64)).collect();
+                let poly: Ring = ring.iter().map(|&(x, y)| pt(x as f64, y as f64)).collect();
                 let rs = match nonzero_regions(&poly) {
                     Outline::Simple => vec![Region {
                         outer: poly.clone(),
@@ -414,7 +414,7 @@ mod tests {
         // Read as loops, this outline leaves a free triangle (5, 6), (5.13, 6.13), (0, 8)
         // whose corners touch the outer loop: it becomes part of the outer ring (through
         // the touching points twice), not a hole bridged from a point it touches.
-        let r: Polygon = [
+        let r: Ring = [
             (0, 4),
             (0, 8),
             (10, 9),

@@ -15,7 +15,7 @@
 //! assert!((s.length - (16.0 + std::f64::consts::PI)).abs() < 1e-9);
 //! ```
 
-use crate::geom::{Point, Polygon, Vector};
+use crate::geom::{Point, Ring, Vector};
 use crate::stages::visibility::{explain_exact, ObstacleIndex};
 
 /// One rounded corner.
@@ -65,7 +65,7 @@ pub fn smooth_path(
     path: &[Point],
     nodes: &[u32],
     radius: f64,
-    obstacles: &[Polygon],
+    obstacles: &[Ring],
     convex: bool,
 ) -> SmoothPath {
     let n = path.len();

@@ -50,7 +50,7 @@
 
 use crate::geom::{
     line_intersection, on_boundary, on_segment, orient, segments_cross_properly, signed_area2,
-    winding_number, Bbox, Orientation, Point, Polygon,
+    winding_number, Bbox, Orientation, Point, Ring,
 };
 use std::collections::HashMap;
 
@@ -82,7 +82,7 @@ fn key(p: Point) -> (u64, u64) {
     ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits())
 }
 
-fn ccw(p: &[Point]) -> Polygon {
+fn ccw(p: &[Point]) -> Ring {
     if signed_area2(p) < 0.0 {
         p.iter().rev().copied().collect()
     } else {
@@ -116,14 +116,14 @@ fn ccw_turn(from: f64, to: f64) -> f64 {
 /// orientation, read by nonzero winding) as simple polygons, counter-clockwise (maths
 /// axes), one per connected part, holes bridged in (see the module doc). Touching
 /// pieces come out as one polygon.
-pub fn union_polygons(pieces: &[Polygon]) -> Vec<Polygon> {
+pub fn union_polygons(pieces: &[Ring]) -> Vec<Ring> {
     union_with_holes(pieces, &[], true)
 }
 
 /// [`union_polygons`]; with `snap_vertices` false the pieces' own vertices are kept
 /// exactly (right for polygons given by the user: a start on one of their vertices or
 /// edges must stay on the union's outline), and only computed crossings are rounded.
-pub fn union_polygons_with(pieces: &[Polygon], snap_vertices: bool) -> Vec<Polygon> {
+pub fn union_polygons_with(pieces: &[Ring], snap_vertices: bool) -> Vec<Ring> {
     union_with_holes(pieces, &[], snap_vertices)
 }
 
@@ -133,10 +133,10 @@ pub fn union_polygons_with(pieces: &[Polygon], snap_vertices: bool) -> Vec<Polyg
 /// so its rooms stay free unless other pieces cover them (then they are bridged in as the
 /// module doc says).
 pub fn union_with_holes(
-    pieces: &[Polygon],
-    holed: &[(Polygon, Vec<Polygon>)],
+    pieces: &[Ring],
+    holed: &[(Ring, Vec<Ring>)],
     snap_vertices: bool,
-) -> Vec<Polygon> {
+) -> Vec<Ring> {
     union_and_rooms(pieces, holed, snap_vertices).polygons
 }
 
@@ -144,20 +144,16 @@ pub fn union_with_holes(
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Union {
     /// As [`union_with_holes`] gives them.
-    pub polygons: Vec<Polygon>,
+    pub polygons: Vec<Ring>,
     /// The free rooms the union encloses (clockwise in maths axes), each bridged into one
     /// of `polygons`. The planner keeps paths from leaving or entering a room (see
     /// [`crate::stages::obstacles::Obstacles::faces`]): its bridge is a zero-width slit,
     /// and a rounded crossing on a room's rim must not open a way in.
-    pub rooms: Vec<Polygon>,
+    pub rooms: Vec<Ring>,
 }
 
 /// [`union_with_holes`] with the rooms it bridged in.
-pub fn union_and_rooms(
-    pieces: &[Polygon],
-    holed: &[(Polygon, Vec<Polygon>)],
-    snap_vertices: bool,
-) -> Union {
+pub fn union_and_rooms(pieces: &[Ring], holed: &[(Ring, Vec<Ring>)], snap_vertices: bool) -> Union {
     let cell = snap_cell(pieces, holed);
     let rings_of = piece_rings(pieces, holed, snap_vertices, cell);
     let mut edges: Vec<Edge> = Vec::new();
@@ -182,7 +178,7 @@ pub fn union_and_rooms(
 /// The snapping grid: about 2⁻⁴² of the scene's size. The bands' corner steps land a few
 /// ulps off the strips they meet, and snapping makes such near-contacts exact (it moves
 /// nothing by more than a 10¹²th of the scene).
-fn snap_cell(pieces: &[Polygon], holed: &[(Polygon, Vec<Polygon>)]) -> f64 {
+fn snap_cell(pieces: &[Ring], holed: &[(Ring, Vec<Ring>)]) -> f64 {
     let big = pieces
         .iter()
         .flatten()
@@ -205,13 +201,13 @@ fn snap(q: Point, cell: f64) -> Point {
 /// region is on the left of every edge. Rings are snapped (when `snap_vertices`), and
 /// ones left with fewer than 3 vertices or no area are dropped.
 fn piece_rings(
-    pieces: &[Polygon],
-    holed: &[(Polygon, Vec<Polygon>)],
+    pieces: &[Ring],
+    holed: &[(Ring, Vec<Ring>)],
     snap_vertices: bool,
     cell: f64,
-) -> Vec<Vec<Polygon>> {
-    let snapped = |p: &Polygon| -> Option<Polygon> {
-        let mut v: Polygon = if snap_vertices {
+) -> Vec<Vec<Ring>> {
+    let snapped = |p: &Ring| -> Option<Ring> {
+        let mut v: Ring = if snap_vertices {
             p.iter().map(|&q| snap(q, cell)).collect()
         } else {
             p.clone()
@@ -227,7 +223,7 @@ fn piece_rings(
                 .all(|&q| orient(v[0], v[1], q) == Orientation::Collinear);
         (!flat).then_some(v)
     };
-    let mut rings_of: Vec<Vec<Polygon>> = pieces
+    let mut rings_of: Vec<Vec<Ring>> = pieces
         .iter()
         .filter_map(|p| snapped(p).map(|p| vec![ccw(&p)]))
         .collect();
@@ -344,7 +340,7 @@ fn boundary_segments(
     edges: &[Edge],
     mut splits: Vec<Vec<Point>>,
     collinear: &[Vec<usize>],
-    rings_of: &[Vec<Polygon>],
+    rings_of: &[Vec<Ring>],
     exact_edges: bool,
 ) -> Vec<Seg> {
     let boxes: Vec<Bbox> = rings_of.iter().map(|r| Bbox::of(&r[0])).collect();
@@ -472,7 +468,7 @@ fn push_piece(segs: &mut Vec<Seg>, s: Seg, line: (Point, Point), exact_edges: bo
 /// Whether the region of `rings` (nonzero winding) lies left and right of the piece
 /// `p → q` of one of its edges: tested a little way off the piece's midpoint (no other
 /// edge comes near it there: every crossing and contact is a split point).
-fn own_sides(p: Point, q: Point, rings: &[Polygon]) -> (bool, bool) {
+fn own_sides(p: Point, q: Point, rings: &[Ring]) -> (bool, bool) {
     let d = q - p;
     let off = crate::geom::Vector::new(-d.y, d.x) * 1e-7;
     let mid = p + d * 0.5;
@@ -561,7 +557,7 @@ fn chain(segs: &[Seg]) -> Vec<Vec<Seg>> {
 }
 
 /// Loops as vertex lists, straight runs of one input edge joined, pinch points cut.
-fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Polygon> {
+fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Ring> {
     // Vertices: a piece's start, unless it continues the same input edge as the one before.
     let mut polys: Vec<Vec<Point>> = Vec::new();
     let mut visits: HashMap<(u64, u64), usize> = HashMap::new();
@@ -591,7 +587,7 @@ fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Polygon> {
                     && (v - p).dot(&(q - v)) > 0.0
             })
             .collect();
-        let poly: Polygon = (0..k).filter(|&i| !straight[i]).map(|i| poly[i]).collect();
+        let poly: Ring = (0..k).filter(|&i| !straight[i]).map(|i| poly[i]).collect();
         if poly.len() >= 3 {
             polys.push(poly);
         }
@@ -674,11 +670,11 @@ mod tests {
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
 
-    fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Polygon {
+    fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Ring {
         vec![pt(x0, y0), pt(x1, y0), pt(x1, y1), pt(x0, y1)]
     }
 
-    fn area(ps: &[Polygon]) -> f64 {
+    fn area(ps: &[Ring]) -> f64 {
         ps.iter().map(|p| signed_area2(p) / 2.0).sum()
     }
 
@@ -720,7 +716,7 @@ mod tests {
     fn three_edges_through_one_crossing_meet_at_one_point() {
         // Two bow-ties whose crossings lie on a third edge (through (13/3, 13/3)): the
         // three pairwise roundings are one point, so the loop closes.
-        let q = |v: &[(f64, f64)]| v.iter().map(|&(x, y)| pt(x, y)).collect::<Polygon>();
+        let q = |v: &[(f64, f64)]| v.iter().map(|&(x, y)| pt(x, y)).collect::<Ring>();
         let a = q(&[(4.0, 4.0), (8.0, 8.0), (4.0, 6.0), (7.0, 5.0)]);
         let b = q(&[(3.0, 4.0), (5.0, 1.0), (4.0, 6.0), (7.0, 5.0)]);
         let u = union_polygons_with(&[a, b], false);

@@ -7,7 +7,7 @@
 #![allow(dead_code)]
 
 use turnpath::geom::{
-    dist_point_segment, dist_segment_segment, orient, winding_number, Orientation, Point, Polygon,
+    dist_point_segment, dist_segment_segment, orient, winding_number, Orientation, Point, Ring,
 };
 use turnpath::plan::{plan, plan_with, GraphMode, Plan, PlanOptions};
 use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
@@ -37,7 +37,7 @@ pub fn inside(p: Point, poly: &[Point]) -> bool {
 
 /// Brute force: the open segment meets some polygon's interior. Every edge of every
 /// polygon is examined (O(n) per segment, O(n³) for the graph).
-pub fn oracle_blocked(a: Point, b: Point, polys: &[Polygon]) -> bool {
+pub fn oracle_blocked(a: Point, b: Point, polys: &[Ring]) -> bool {
     if a == b {
         return false;
     }
@@ -218,7 +218,7 @@ pub fn check_plan(scene: &Scene) -> Plan {
     p
 }
 
-pub fn scene(start: Point, goal: Point, obstacles: Vec<Polygon>) -> Scene {
+pub fn scene(start: Point, goal: Point, obstacles: Vec<Ring>) -> Scene {
     Scene::new(start, goal, obstacles)
 }
 

@@ -12,7 +12,7 @@ use crate::geom::{point_strictly_inside, segments_intersect, signed_area2, Bbox}
 const MAX_NESTING_WORK: usize = 4_000_000;
 
 /// The regions the fill of `rings` paints (each ring closed, with an area).
-pub(super) fn fill_regions(rings: Vec<Polygon>, evenodd: bool) -> Vec<Region> {
+pub(super) fn fill_regions(rings: Vec<Ring>, evenodd: bool) -> Vec<Region> {
     if rings.len() < 2 {
         return rings.into_iter().map(|r| (r, Vec::new())).collect();
     }
@@ -64,7 +64,7 @@ pub(super) fn fill_regions(rings: Vec<Polygon>, evenodd: bool) -> Vec<Region> {
 
 /// For each ring the smallest ring holding it, when no two rings touch or cross (`None`
 /// when some do, or when finding out would take too long).
-fn nesting(rings: &[Polygon]) -> Option<Vec<Option<usize>>> {
+fn nesting(rings: &[Ring]) -> Option<Vec<Option<usize>>> {
     let boxes: Vec<Bbox> = rings.iter().map(|r| Bbox::of(r)).collect();
     let area: Vec<f64> = rings.iter().map(|r| signed_area2(r).abs()).collect();
     let mut parent: Vec<Option<usize>> = vec![None; rings.len()];
@@ -102,7 +102,7 @@ fn rings_meet(a: &[Point], b: &[Point]) -> bool {
 mod tests {
     use super::*;
 
-    fn square(x0: f64, x1: f64, ccw: bool) -> Polygon {
+    fn square(x0: f64, x1: f64, ccw: bool) -> Ring {
         let r = vec![pt(x0, x0), pt(x1, x0), pt(x1, x1), pt(x0, x1)];
         if ccw {
             r

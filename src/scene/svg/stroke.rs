@@ -8,7 +8,7 @@ use super::*;
 use crate::geom::signed_area2;
 
 /// A region: an outer ring and the rings of its holes.
-pub(super) type Region = (Polygon, Vec<Polygon>);
+pub(super) type Region = (Ring, Vec<Ring>);
 
 type V = (f64, f64);
 
@@ -254,13 +254,13 @@ fn simple(r: &Region) -> bool {
 pub(super) fn stroke_regions(pts: &[Point], closed: bool, filled: bool, s: &Style) -> Vec<Region> {
     let h = s.stroke_width / 2.0;
     let p = distinct(pts, closed);
-    let to_ring = |r: Vec<V>| -> Polygon { r.into_iter().map(point).collect() };
+    let to_ring = |r: Vec<V>| -> Ring { r.into_iter().map(point).collect() };
     if p.len() < 2 || h <= 0.0 {
         return Vec::new();
     }
     let closed = closed && p.len() > 2;
     let one = if closed {
-        let ring: Polygon = p.iter().map(|&q| point(q)).collect();
+        let ring: Ring = p.iter().map(|&q| point(q)).collect();
         // The normal pointing out of the outline: to the right of a counter-clockwise ring.
         let out_sign = if signed_area2(&ring) > 0.0 { -1.0 } else { 1.0 };
         offset_ring(&p, out_sign, h, s).map(|outer| {
@@ -289,7 +289,7 @@ pub(super) fn stroke_regions(pts: &[Point], closed: bool, filled: bool, s: &Styl
 pub(super) fn grown((outer, holes): &Region, s: &Style) -> Option<Region> {
     let h = s.stroke_width / 2.0;
     // Away from the painted side: out of the outer ring, into each hole.
-    let away = |ring: &Polygon, out: bool| -> Option<Polygon> {
+    let away = |ring: &Ring, out: bool| -> Option<Ring> {
         let p = distinct(ring, true);
         let ccw = signed_area2(ring) > 0.0;
         let sign = if ccw == out { -1.0 } else { 1.0 };

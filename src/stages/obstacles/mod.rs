@@ -23,7 +23,7 @@
 
 use crate::geom::{
     convex_hull, convex_polygons_touch, is_simple, on_boundary, orient, signed_area2,
-    winding_number, Bbox, Orientation, Point, Polygon,
+    winding_number, Bbox, Orientation, Point, Ring,
 };
 use crate::stages::margin::{band_pieces, hole_band_pieces, inflate_convex, inflate_simple};
 use crate::stages::nonzero::{nonzero_regions, Outline};
@@ -34,9 +34,9 @@ use crate::stages::union::{bridge_holes, union_and_rooms};
 pub struct Obstacles {
     /// Cleaned (and, with `convexify`, merged and convex) polygons in the input's
     /// orientation (merged hulls: counter-clockwise in maths axes).
-    pub polygons: Vec<Polygon>,
+    pub polygons: Vec<Ring>,
     /// The same polygons offset outward by the margin: what a path must avoid.
-    pub inflated: Vec<Polygon>,
+    pub inflated: Vec<Ring>,
     /// For each polygon, the input obstacle indices it came from (sorted).
     pub sources: Vec<Vec<usize>>,
     /// For each polygon, the index of the banded polygon holding it (several obstacles
@@ -48,7 +48,7 @@ pub struct Obstacles {
     pub margin: f64,
     /// The free rooms bridged into `inflated` (walled-in free space: a scene's holes, or
     /// pockets that overlapping bands close), clockwise in maths axes. See [`Self::faces`].
-    pub rooms: Vec<Polygon>,
+    pub rooms: Vec<Ring>,
     /// The first input obstacle whose outline crosses itself too often to be read
     /// ([`crate::stages::nonzero::MAX_SELF_CROSSINGS`]): the planner refuses the map.
     pub tangled: Option<usize>,
@@ -70,8 +70,8 @@ impl Obstacles {
 
 /// [`Obstacles::faces`] from a stage's rooms and banded polygons.
 pub fn faces(
-    rooms: &[Polygon],
-    inflated: &[Polygon],
+    rooms: &[Ring],
+    inflated: &[Ring],
     nodes: &[Point],
     owner: &[Option<(u32, u32)>],
 ) -> Vec<u32> {
@@ -107,7 +107,7 @@ pub fn faces(
 
 /// The region of one point that is no obstacle's corner (a start or a goal), as
 /// [`faces`] gives it: a re-plan that moved only the ends updates just those two.
-pub fn face_of_end(rooms: &[Polygon], p: Point) -> u32 {
+pub fn face_of_end(rooms: &[Ring], p: Point) -> u32 {
     let key = (p.x.to_bits(), p.y.to_bits());
     // On a rim: that room (the last one, as `faces`' map keeps it).
     if let Some(r) = rooms
@@ -121,13 +121,13 @@ pub fn face_of_end(rooms: &[Polygon], p: Point) -> u32 {
 
 /// The smallest room around a point (rim included), by box then winding.
 struct RoomsAround<'a> {
-    rooms: &'a [Polygon],
+    rooms: &'a [Ring],
     boxes: Vec<Bbox>,
     area: Vec<f64>,
 }
 
 impl<'a> RoomsAround<'a> {
-    fn new(rooms: &'a [Polygon]) -> Self {
+    fn new(rooms: &'a [Ring]) -> Self {
         RoomsAround {
             rooms,
             boxes: rooms.iter().map(|r| Bbox::of(r)).collect(),
@@ -148,7 +148,7 @@ impl<'a> RoomsAround<'a> {
 /// Drop repeated and collinear vertices (exact), keeping the input's orientation and
 /// first vertex (so nodes are numbered as the user gave them, like the paper's D2 … D7).
 /// Returns fewer than 3 points when nothing with area is left.
-pub fn clean_polygon(poly: &[Point]) -> Polygon {
+pub fn clean_polygon(poly: &[Point]) -> Ring {
     let mut pts: Vec<Point> = Vec::with_capacity(poly.len());
     for &p in poly {
         if pts.last() != Some(&p) {
@@ -180,7 +180,7 @@ pub fn clean_polygon(poly: &[Point]) -> Polygon {
 
 /// The convex obstacle for one input polygon: the cleaned polygon itself when it is
 /// already convex (keeping its vertex order), else its convex hull.
-pub fn convexify_polygon(poly: &[Point]) -> Polygon {
+pub fn convexify_polygon(poly: &[Point]) -> Ring {
     let cleaned = clean_polygon(poly);
     let hull = if cleaned.len() == poly.len() {
         // Most inputs are convex already: their hull is then the polygon itself, so it
@@ -201,7 +201,7 @@ pub fn convexify_polygon(poly: &[Point]) -> Polygon {
 /// When `p` (no repeated points) is strictly convex (every turn the same way, exactly,
 /// and its edges turn once around), its convex hull exactly as [`convex_hull`] gives it:
 /// counter-clockwise from the least point by (x, y). `None` otherwise.
-fn hull_of_strictly_convex(p: &[Point]) -> Option<Polygon> {
+fn hull_of_strictly_convex(p: &[Point]) -> Option<Ring> {
     let n = p.len();
     if n < 3 {
         return None;
@@ -225,7 +225,7 @@ fn hull_of_strictly_convex(p: &[Point]) -> Option<Polygon> {
     if changes != 2 {
         return None;
     }
-    let mut h: Polygon = if turn == Orientation::CounterClockwise {
+    let mut h: Ring = if turn == Orientation::CounterClockwise {
         p.to_vec()
     } else {
         p.iter().rev().copied().collect()
@@ -238,7 +238,7 @@ fn hull_of_strictly_convex(p: &[Point]) -> Option<Polygon> {
 }
 
 /// Build the obstacle model: clean, (convexify and merge until stable), band.
-pub fn build_obstacles(input: &[Polygon], convexify: bool, margin: f64) -> Obstacles {
+pub fn build_obstacles(input: &[Ring], convexify: bool, margin: f64) -> Obstacles {
     let c = cleaned(input, 0..input.len(), convexify, margin);
     if !convexify {
         let mut obs = concave_obstacles(c.polygons, c.sources, &c.rooms, margin, &c.whole);
@@ -259,12 +259,12 @@ pub fn build_obstacles(input: &[Polygon], convexify: bool, margin: f64) -> Obsta
 /// with the rooms bridged in. `polygons[i]` of a holed obstacle is likewise its outer
 /// ring with its rooms bridged in (read by nonzero winding), counter-clockwise.
 pub fn build_obstacles_with_holes(
-    input: &[Polygon],
-    holes: &[Vec<Polygon>],
+    input: &[Ring],
+    holes: &[Vec<Ring>],
     convexify: bool,
     margin: f64,
 ) -> Obstacles {
-    let rooms: Vec<Vec<Polygon>> = (0..input.len())
+    let rooms: Vec<Vec<Ring>> = (0..input.len())
         .map(|i| {
             holes
                 .get(i)
@@ -305,9 +305,9 @@ pub fn build_obstacles_with_holes(
 /// The obstacle polygons [`cleaned`] keeps, with the input each came from and the rooms
 /// inside it (from an outline that crosses itself).
 struct Cleaned {
-    polygons: Vec<Polygon>,
+    polygons: Vec<Ring>,
     sources: Vec<Vec<usize>>,
-    rooms: Vec<Vec<Polygon>>,
+    rooms: Vec<Vec<Ring>>,
     tangled: Option<usize>,
     /// For each polygon cut from an outline that crosses itself, that whole outline.
     whole: Whole,
@@ -320,7 +320,7 @@ struct Cleaned {
 #[derive(Default)]
 struct Whole {
     of: Vec<Option<usize>>,
-    outlines: Vec<Polygon>,
+    outlines: Vec<Ring>,
 }
 
 /// The cleaned (with `convexify`: convex) polygons of the obstacles `which`, each with
@@ -328,7 +328,7 @@ struct Whole {
 /// `convexify` an outline that crosses itself becomes the regions it winds around
 /// ([`crate::stages::nonzero`]), each with its rooms.
 fn cleaned(
-    input: &[Polygon],
+    input: &[Ring],
     which: impl Iterator<Item = usize>,
     convexify: bool,
     margin: f64,
@@ -396,7 +396,7 @@ fn cleaned(
 
 /// The convex model's polygon for one input obstacle: its hull, cleaned (a wall with no
 /// area: the segment's hull), or none when it blocks nothing (no area and no band).
-fn convex_piece(p: &[Point], margin: f64) -> Option<Polygon> {
+fn convex_piece(p: &[Point], margin: f64) -> Option<Ring> {
     let mut c = convexify_polygon(p);
     if c.len() < 3 {
         c = convex_hull(p);
@@ -409,8 +409,8 @@ fn convex_piece(p: &[Point], margin: f64) -> Option<Polygon> {
 #[derive(Debug, Clone, Default)]
 pub struct KeptPieces {
     margin: f64,
-    input: Vec<Polygon>,
-    pieces: Vec<Option<(Polygon, Polygon)>>,
+    input: Vec<Ring>,
+    pieces: Vec<Option<(Ring, Ring)>>,
 }
 
 /// [`build_obstacles_with_holes`], the same obstacles, reusing `kept`'s polygon and band
@@ -418,8 +418,8 @@ pub struct KeptPieces {
 /// keeping this build's for the next. Only the convex model without holes keeps pieces;
 /// other scenes build afresh.
 pub fn build_obstacles_kept(
-    input: &[Polygon],
-    holes: &[Vec<Polygon>],
+    input: &[Ring],
+    holes: &[Vec<Ring>],
     convexify: bool,
     margin: f64,
     kept: &mut KeptPieces,
@@ -429,7 +429,7 @@ pub fn build_obstacles_kept(
         return build_obstacles_with_holes(input, holes, convexify, margin);
     }
     let same_margin = kept.margin.to_bits() == margin.to_bits();
-    let pieces: Vec<Option<(Polygon, Polygon)>> = (input.iter().enumerate())
+    let pieces: Vec<Option<(Ring, Ring)>> = (input.iter().enumerate())
         .map(|(i, p)| match kept.input.get(i) {
             // Taken, not copied: `kept` is replaced below.
             Some(q) if same_margin && q == p => kept.pieces[i].take(),
@@ -460,13 +460,13 @@ pub fn build_obstacles_kept(
 /// The convex model: band the convex polygons (the first bands may be given), merge those
 /// whose bands touch into the hull of their union, until stable.
 fn merge_convex(
-    mut polygons: Vec<Polygon>,
+    mut polygons: Vec<Ring>,
     mut sources: Vec<Vec<usize>>,
     margin: f64,
-    mut bands: Option<Vec<Polygon>>,
+    mut bands: Option<Vec<Ring>>,
 ) -> Obstacles {
     loop {
-        let inflated: Vec<Polygon> = bands
+        let inflated: Vec<Ring> = bands
             .take()
             .unwrap_or_else(|| polygons.iter().map(|p| inflate_convex(p, margin)).collect());
         let groups = touching_groups(&inflated);
@@ -512,14 +512,14 @@ fn merge_convex(
 /// list per polygon) are the hole rings of polygon i: such a polygon always takes the
 /// union (see [`build_obstacles_with_holes`]).
 fn concave_obstacles(
-    mut polygons: Vec<Polygon>,
+    mut polygons: Vec<Ring>,
     input_sources: Vec<Vec<usize>>,
-    rooms: &[Vec<Polygon>],
+    rooms: &[Vec<Ring>],
     margin: f64,
     whole: &Whole,
 ) -> Obstacles {
     let rooms_of = |i: usize| rooms.get(i).map_or(&[][..], |r| r.as_slice());
-    let raw: Vec<Polygon> = polygons.iter().map(|p| own_band(p, margin)).collect();
+    let raw: Vec<Ring> = polygons.iter().map(|p| own_band(p, margin)).collect();
     let mut inflated = Vec::new();
     let mut sources = Vec::new();
     let mut all_rooms = Vec::new();
@@ -541,8 +541,8 @@ fn concave_obstacles(
                 continue;
             }
         }
-        let mut pieces: Vec<Polygon> = Vec::new();
-        let mut holed: Vec<(Polygon, Vec<Polygon>)> = Vec::new();
+        let mut pieces: Vec<Ring> = Vec::new();
+        let mut holed: Vec<(Ring, Vec<Ring>)> = Vec::new();
         let mut taken: Vec<usize> = Vec::new();
         for &i in &g {
             if let Some(&Some(w)) = whole.of.get(i).filter(|_| margin == 0.0) {
@@ -621,7 +621,7 @@ fn polygons_touch(a: &[Point], b: &[Point]) -> bool {
 
 /// A cleaned polygon's own band, before any union (a wall without area: around the
 /// segment). Bands that touch ([`bands_touch`]) are merged.
-pub(crate) fn own_band(p: &[Point], margin: f64) -> Polygon {
+pub(crate) fn own_band(p: &[Point], margin: f64) -> Ring {
     if p.len() == 2 {
         inflate_convex(p, margin)
     } else {
@@ -632,11 +632,7 @@ pub(crate) fn own_band(p: &[Point], margin: f64) -> Polygon {
 /// Whether two obstacles' own bands (each with the rooms of its obstacle) touch, so that
 /// the concave model merges them: their closed regions meet, unless one lies clear inside
 /// a room of the other.
-pub(crate) fn bands_touch(
-    a: (&[Point], &[Polygon]),
-    b: (&[Point], &[Polygon]),
-    margin: f64,
-) -> bool {
+pub(crate) fn bands_touch(a: (&[Point], &[Ring]), b: (&[Point], &[Ring]), margin: f64) -> bool {
     polygons_touch(a.0, b.0)
         && !clear_inside_a_room(b.0, a.1, margin)
         && !clear_inside_a_room(a.0, b.1, margin)
@@ -647,7 +643,7 @@ pub(crate) fn bands_touch(
 /// the room the circumscribed steps, up to margin / cos(MITER_STEP / 2). At margin 0 the
 /// test is exact (no shared point); with a band the reach carries a guard, so a near call
 /// counts as touching (the union then decides).
-fn clear_inside_a_room(band: &[Point], rooms: &[Polygon], margin: f64) -> bool {
+fn clear_inside_a_room(band: &[Point], rooms: &[Ring], margin: f64) -> bool {
     let Some(&first) = band.first() else {
         return false;
     };
@@ -689,12 +685,12 @@ fn clear_inside_a_room(band: &[Point], rooms: &[Polygon], margin: f64) -> bool {
 /// Groups of convex polygons connected by touching (closed intersection), each group in
 /// increasing index order, groups ordered by their first index. Sweep over x on bounding
 /// boxes, so only nearby pairs are tested exactly.
-pub fn touching_groups(polys: &[Polygon]) -> Vec<Vec<usize>> {
+pub fn touching_groups(polys: &[Ring]) -> Vec<Vec<usize>> {
     touching_groups_by(polys, &|i, j| convex_polygons_touch(&polys[i], &polys[j]))
 }
 
 /// [`touching_groups`] with the exact contact test given.
-fn touching_groups_by(polys: &[Polygon], touch: &dyn Fn(usize, usize) -> bool) -> Vec<Vec<usize>> {
+fn touching_groups_by(polys: &[Ring], touch: &dyn Fn(usize, usize) -> bool) -> Vec<Vec<usize>> {
     let n = polys.len();
     // The boxes in order of min_x, packed together: each box is compared with the later
     // ones until their min_x passes its max_x (the pairs that overlap in x), reading

@@ -81,7 +81,7 @@ fn kept_pieces_build_what_a_fresh_build_does() {
     // inward or out, a wall with no area, obstacles added and dropped, the margin
     // changed): each build that keeps pieces equals a fresh build of the same input.
     let mut next = crate::geom::lcg(3);
-    let mut input: Vec<Polygon> = (0..16)
+    let mut input: Vec<Ring> = (0..16)
         .map(|i| {
             let (x, y) = (10.0 * (i % 4) as f64, 10.0 * (i / 4) as f64);
             vec![

@@ -2,14 +2,14 @@
 //! bridge (see the parent module's doc).
 
 use super::{angle, ccw, ccw_turn, not_outside, Union, BRIDGE_FAR, CUT};
-use crate::geom::{on_boundary, signed_area2, winding_number, Point, Polygon};
+use crate::geom::{on_boundary, signed_area2, winding_number, Point, Ring};
 
 /// Outer loops (counter-clockwise) with the holes inside each bridged in, and the holes.
-pub(super) fn assemble(polys: Vec<Polygon>) -> Union {
-    let (mut outers, holes): (Vec<Polygon>, Vec<Polygon>) =
+pub(super) fn assemble(polys: Vec<Ring>) -> Union {
+    let (mut outers, holes): (Vec<Ring>, Vec<Ring>) =
         polys.into_iter().partition(|p| signed_area2(p) > 0.0);
     crate::geom::sort_by_f64_key(&mut outers, |a| signed_area2(a));
-    let mut mine: Vec<Vec<Polygon>> = vec![Vec::new(); outers.len()];
+    let mut mine: Vec<Vec<Ring>> = vec![Vec::new(); outers.len()];
     for h in holes {
         // A hole vertex not on the outer boundary decides which outer holds it.
         let owner = outers.iter().position(|o| {
@@ -26,7 +26,7 @@ pub(super) fn assemble(polys: Vec<Polygon>) -> Union {
         .into_iter()
         .zip(mine)
         .map(|(o, mut hs)| {
-            let right = |h: &Polygon| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
+            let right = |h: &Ring| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
             crate::geom::sort_by_f64_key(&mut hs, |h| -right(h));
             hs.into_iter().fold(o, |o, h| {
                 let (o, rim) = bridge(o, &h);
@@ -41,8 +41,8 @@ pub(super) fn assemble(polys: Vec<Polygon>) -> Union {
 /// A region given as an outer ring and hole rings strictly inside it (either orientation,
 /// not touching) as one polygon: the outer ring counter-clockwise with each hole bridged
 /// in as [`super::union_polygons`] does, read by nonzero winding.
-pub fn bridge_holes(outer: &[Point], holes: &[Polygon]) -> Polygon {
-    let mut hs: Vec<Polygon> = holes
+pub fn bridge_holes(outer: &[Point], holes: &[Ring]) -> Ring {
+    let mut hs: Vec<Ring> = holes
         .iter()
         .map(|h| {
             let mut h = ccw(h);
@@ -50,7 +50,7 @@ pub fn bridge_holes(outer: &[Point], holes: &[Polygon]) -> Polygon {
             h
         })
         .collect();
-    let right = |h: &Polygon| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
+    let right = |h: &Ring| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
     crate::geom::sort_by_f64_key(&mut hs, |h| -right(h));
     hs.iter().fold(ccw(outer), |o, h| bridge(o, h).0)
 }
@@ -59,7 +59,7 @@ pub fn bridge_holes(outer: &[Point], holes: &[Polygon]) -> Polygon {
 /// rightmost vertex, along the middle of the band's angle there, to the first boundary
 /// that ray meets. Also the hole's ring with the bridge's far end on it (that end lies on
 /// the room's rim, and belongs to the room).
-fn bridge(o: Polygon, h: &Polygon) -> (Polygon, Polygon) {
+fn bridge(o: Ring, h: &Ring) -> (Ring, Ring) {
     let hn = h.len();
     let b = (0..hn)
         .max_by(|&i, &j| h[i].x.total_cmp(&h[j].x).then(h[i].y.total_cmp(&h[j].y)))

@@ -10,7 +10,7 @@ pub(super) struct BaseGraph {
     /// Whether `edges` hold the start's (the goal's) edges for `start` (`goal`).
     pub(super) has_start: bool,
     pub(super) has_goal: bool,
-    pub(super) kept: Vec<Polygon>,
+    pub(super) kept: Vec<Ring>,
     /// Edges among start, the kept polygons' vertices and goal, numbered in that order.
     pub(super) edges: Vec<[u32; 2]>,
     pub(super) candidates: usize,
@@ -28,7 +28,7 @@ pub(super) struct BaseGraph {
 /// cached; anything else builds in full.
 #[derive(Debug, Clone, Default)]
 pub struct VisibilityCache {
-    last: Option<(Point, Point, Vec<Polygon>, VisibilityGraph)>,
+    last: Option<(Point, Point, Vec<Ring>, VisibilityGraph)>,
     base: Option<BaseGraph>,
     /// How the last build was made (for tests and benchmarks).
     pub last_build: CachedBuild,
@@ -55,7 +55,7 @@ impl VisibilityCache {
         &mut self,
         start: Point,
         goal: Point,
-        inflated: &[Polygon],
+        inflated: &[Ring],
         options: &VisibilityOptions,
     ) -> VisibilityGraph {
         build_cached(start, goal, inflated, options, self)
@@ -65,7 +65,7 @@ impl VisibilityCache {
 fn build_cached(
     start: Point,
     goal: Point,
-    inflated: &[Polygon],
+    inflated: &[Ring],
     options: &VisibilityOptions,
     cache: &mut VisibilityCache,
 ) -> VisibilityGraph {
@@ -134,7 +134,7 @@ fn build_cached(
                     forbidden: 0,
                 }
             } else {
-                let kept: Vec<Polygon> = inflated
+                let kept: Vec<Ring> = inflated
                     .iter()
                     .enumerate()
                     .filter(|(i, _)| !since_last.moving.contains(i))
@@ -181,12 +181,12 @@ pub(super) struct Matching {
 }
 
 impl Matching {
-    pub(super) fn moving_nodes(&self, current: &[Polygon]) -> usize {
+    pub(super) fn moving_nodes(&self, current: &[Ring]) -> usize {
         self.moving.iter().map(|&i| current[i].len()).sum()
     }
 }
 
-pub(super) fn match_polygons(reference: &[Polygon], current: &[Polygon]) -> Matching {
+pub(super) fn match_polygons(reference: &[Ring], current: &[Ring]) -> Matching {
     let mut m = Matching {
         matched: vec![None; current.len()],
         moving: Vec::new(),
@@ -218,7 +218,7 @@ pub(super) fn compose(
     base: &BaseGraph,
     start: Point,
     goal: Point,
-    inflated: &[Polygon],
+    inflated: &[Ring],
 ) -> Option<(VisibilityGraph, usize)> {
     let m = match_polygons(&base.kept, inflated);
     // A vanished kept polygon's blocking is only still right if a moving polygon covers it.

@@ -18,7 +18,7 @@ use super::*;
 pub(super) fn build_exact_general(
     g: &mut VisibilityGraph,
     index: &mut ObstacleIndex,
-    inflated: &[Polygon],
+    inflated: &[Ring],
     budget_factor: f64,
     max_work: f64,
 ) {
@@ -276,7 +276,7 @@ pub(super) fn flip(o: Orientation) -> Orientation {
 pub(super) fn build_general_sweep(
     g: &mut VisibilityGraph,
     index: &mut ObstacleIndex,
-    inflated: &[Polygon],
+    inflated: &[Ring],
 ) {
     let k = g.nodes.len();
     let sweep = GeneralSweep::new(g, index, inflated);
@@ -309,7 +309,7 @@ pub(super) fn build_general_sweep(
 }
 
 /// The nodes v > u that node u may join: not blocked, and tangent at both ends.
-fn tangent_candidates(g: &VisibilityGraph, inflated: &[Polygon], u: usize) -> Vec<bool> {
+fn tangent_candidates(g: &VisibilityGraph, inflated: &[Ring], u: usize) -> Vec<bool> {
     let pu = g.nodes[u];
     let nbu = g.node_polygon[u].map(|pv| neighbours_of(inflated, pv));
     (0..g.nodes.len())
@@ -328,7 +328,7 @@ fn tangent_candidates(g: &VisibilityGraph, inflated: &[Polygon], u: usize) -> Ve
 /// What the concave sweep reads: the index's counter-clockwise polygons (copies, so the
 /// index stays free for the few segment tests done one by one), their edges and nodes.
 struct GeneralSweep {
-    polys: Vec<Polygon>,
+    polys: Vec<Ring>,
     reversed: Vec<bool>,
     first_node: Vec<usize>,
     /// Edges as (polygon, j): q_j → q_{j+1} of the counter-clockwise copy.
@@ -346,8 +346,8 @@ struct SweepState {
 }
 
 impl GeneralSweep {
-    fn new(g: &VisibilityGraph, index: &ObstacleIndex, inflated: &[Polygon]) -> GeneralSweep {
-        let polys: Vec<Polygon> = index.polygons.clone();
+    fn new(g: &VisibilityGraph, index: &ObstacleIndex, inflated: &[Ring]) -> GeneralSweep {
+        let polys: Vec<Ring> = index.polygons.clone();
         let mut edges: Vec<(u32, u32)> = Vec::new();
         for (qi, q) in polys.iter().enumerate() {
             edges.extend((0..q.len() as u32).map(|j| (qi as u32, j)));

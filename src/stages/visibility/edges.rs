@@ -80,7 +80,7 @@ impl EdgeGrid {
     /// (the counter-clockwise copies of `input`, `reversed` saying which were turned),
     /// empty when there are none; those with more than [`BIG_POLYGON`] are its
     /// [`Self::covers`].
-    pub(super) fn new(polygons: &[Polygon], input: &[Polygon], reversed: &[bool]) -> EdgeGrid {
+    pub(super) fn new(polygons: &[Ring], input: &[Ring], reversed: &[bool]) -> EdgeGrid {
         let mut g = EdgeGrid {
             corners: input
                 .iter()
@@ -270,7 +270,7 @@ impl EdgeGrid {
     /// plan's time). Otherwise `out` gets [`Self::edges_near`]'s list.
     pub(super) fn crossed_or_near(
         &mut self,
-        polygons: &[Polygon],
+        polygons: &[Ring],
         (u, v): (Point, Point),
         skip: [u32; 2],
         out: &mut Vec<u32>,

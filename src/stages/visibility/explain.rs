@@ -23,17 +23,12 @@ pub struct ExactReason {
 
 /// Explain the exact test on segment `u v`: `None` when it is not forbidden; otherwise the
 /// obstacle it enters first along u → v.
-pub fn explain_exact(
-    u: Point,
-    v: Point,
-    inflated: &[Polygon],
-    convex: bool,
-) -> Option<ExactReason> {
+pub fn explain_exact(u: Point, v: Point, inflated: &[Ring], convex: bool) -> Option<ExactReason> {
     let mut best: Option<(f64, ExactReason)> = None;
     for (pi, given) in inflated.iter().enumerate() {
         // Work on a counter-clockwise copy; report edges in the given numbering.
         let rev = crate::geom::signed_area2(given) < 0.0;
-        let ccw: Polygon = if rev {
+        let ccw: Ring = if rev {
             given.iter().rev().copied().collect()
         } else {
             given.clone()

@@ -60,7 +60,7 @@ const RING_STEP: f64 = 3.0;
 const MAX_RINGS: usize = 6;
 
 impl NodeScratch {
-    pub(super) fn new(inflated: &[Polygon]) -> NodeScratch {
+    pub(super) fn new(inflated: &[Ring]) -> NodeScratch {
         let mut first_node = Vec::with_capacity(inflated.len() + 1);
         let mut acc = 1usize;
         for p in inflated {
@@ -88,7 +88,7 @@ pub const GRID_WORK_PER_N2_LOG_N: f64 = 0.5;
 pub(super) fn build_exact_convex(
     g: &mut VisibilityGraph,
     index: &mut ObstacleIndex,
-    inflated: &[Polygon],
+    inflated: &[Ring],
     budget_factor: f64,
 ) {
     let goal = g.nodes.len() - 1;
@@ -163,7 +163,7 @@ pub(super) fn rings_pay(index: &ObstacleIndex, r0: f64) -> bool {
 pub(super) fn edges_from_node(
     g: &mut VisibilityGraph,
     index: &mut ObstacleIndex,
-    inflated: &[Polygon],
+    inflated: &[Ring],
     u: usize,
     targets: Targets,
     s: &mut NodeScratch,

@@ -54,7 +54,7 @@ pub struct LazyGraph {
     /// Nodes, their polygons and which are blocked; `edges` holds every edge found so far.
     graph: VisibilityGraph,
     index: ObstacleIndex,
-    inflated: Arc<Vec<Polygon>>,
+    inflated: Arc<Vec<Ring>>,
     /// Each corner's neighbours among the corners (start and goal left out), once asked,
     /// and what its convex pass saw.
     corners: Vec<Option<Known>>,
@@ -133,7 +133,7 @@ impl LazyGraph {
     pub fn new(
         start: Point,
         goal: Point,
-        inflated: &[Polygon],
+        inflated: &[Ring],
         convex: bool,
         world: Option<Bbox>,
     ) -> LazyGraph {
@@ -144,7 +144,7 @@ impl LazyGraph {
     pub fn shared(
         start: Point,
         goal: Point,
-        inflated: Arc<Vec<Polygon>>,
+        inflated: Arc<Vec<Ring>>,
         convex: bool,
         world: Option<Bbox>,
     ) -> LazyGraph {
@@ -176,7 +176,7 @@ impl LazyGraph {
     /// (Shared polygons compare by address first: the planner's kept obstacle stage.)
     pub fn same_obstacles(
         &self,
-        inflated: &Arc<Vec<Polygon>>,
+        inflated: &Arc<Vec<Ring>>,
         convex: bool,
         world: Option<Bbox>,
     ) -> bool {
@@ -206,7 +206,7 @@ impl LazyGraph {
     /// a room's bridge appearing or going): then make a new graph.
     pub fn edit_obstacles(
         &mut self,
-        inflated: &Arc<Vec<Polygon>>,
+        inflated: &Arc<Vec<Ring>>,
         convex: bool,
         world: Option<Bbox>,
     ) -> bool {
@@ -656,7 +656,7 @@ struct Window<'a> {
 fn reask_convex(
     g: &mut VisibilityGraph,
     index: &mut ObstacleIndex,
-    inflated: &[Polygon],
+    inflated: &[Ring],
     s: &mut NodeScratch,
     u: usize,
     w: Window,

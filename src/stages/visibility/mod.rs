@@ -56,7 +56,7 @@
 use crate::geom::{
     into_interior, orient, orient_value, point_strictly_inside_nonzero, segment_enters_convex,
     segment_enters_polygon, segment_enters_polygon_among, segments_cross_properly, Bbox,
-    Orientation, Point, Polygon, Vector,
+    Orientation, Point, Ring, Vector,
 };
 
 /// Which forbidden-path test builds the visibility graph.
@@ -162,7 +162,7 @@ pub fn neighbours(edges: &[[u32; 2]], node: u32) -> Vec<u32> {
 #[derive(Debug, Clone)]
 pub struct ObstacleIndex {
     /// The polygons, counter-clockwise (maths axes) copies of the input.
-    pub polygons: Vec<Polygon>,
+    pub polygons: Vec<Ring>,
     /// Whether each copy reverses its input polygon (node numbers follow the input).
     pub reversed: Vec<bool>,
     /// Polygons are convex and counter-clockwise (enables the fast exact test).
@@ -193,12 +193,12 @@ pub struct ObstacleIndex {
 
 impl ObstacleIndex {
     /// Index banded polygons of either orientation (convex when `convex`).
-    pub fn new(input: &[Polygon], convex: bool) -> ObstacleIndex {
+    pub fn new(input: &[Ring], convex: bool) -> ObstacleIndex {
         let reversed: Vec<bool> = input
             .iter()
             .map(|p| crate::geom::signed_area2(p) < 0.0)
             .collect();
-        let polygons: Vec<Polygon> = input
+        let polygons: Vec<Ring> = input
             .iter()
             .zip(&reversed)
             .map(|(p, &r)| {
@@ -612,7 +612,7 @@ pub const MAX_DETECTION_POINTS: usize = 1_000_000;
 pub fn network_nodes(
     start: Point,
     goal: Point,
-    inflated: &[Polygon],
+    inflated: &[Ring],
 ) -> (Vec<Point>, Vec<Option<(u32, u32)>>) {
     let k = inflated.iter().map(|p| p.len()).sum::<usize>() + 2;
     let mut nodes = Vec::with_capacity(k);
@@ -701,7 +701,7 @@ impl Default for ExactBuild {
 pub fn build_visibility(
     start: Point,
     goal: Point,
-    inflated: &[Polygon],
+    inflated: &[Ring],
     options: &VisibilityOptions,
 ) -> VisibilityGraph {
     let exact = options.method == VisibilityMethod::Exact;
@@ -733,7 +733,7 @@ pub fn build_visibility(
 fn edgeless_graph(
     start: Point,
     goal: Point,
-    inflated: &[Polygon],
+    inflated: &[Ring],
     index: &ObstacleIndex,
 ) -> VisibilityGraph {
     let (nodes, owner) = network_nodes(start, goal, inflated);
@@ -781,7 +781,7 @@ fn tangent_at(u: Point, w: Point, prev: Point, next: Point) -> bool {
     )
 }
 
-fn neighbours_of(inflated: &[Polygon], pv: (u32, u32)) -> (Point, Point) {
+fn neighbours_of(inflated: &[Ring], pv: (u32, u32)) -> (Point, Point) {
     let poly = &inflated[pv.0 as usize];
     let n = poly.len();
     let i = pv.1 as usize;

@@ -29,7 +29,7 @@ pub(super) fn build_paper(g: &mut VisibilityGraph, index: &ObstacleIndex) {
 pub(super) fn build_visibility_naive(
     start: Point,
     goal: Point,
-    inflated: &[Polygon],
+    inflated: &[Ring],
 ) -> VisibilityGraph {
     let (nodes, owner) = network_nodes(start, goal, inflated);
     let k = nodes.len();

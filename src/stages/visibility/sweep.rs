@@ -235,11 +235,7 @@ pub(super) struct SweepScratch {
 /// step compares in O(log m)), so O(n² log n) in all, whatever the scene. Same graph as
 /// [`build_exact_convex`]; the grid build is faster on typical maps, and falls back to
 /// this one when its work passes the bound (see [`build_visibility`]).
-pub(super) fn build_exact_sweep(
-    g: &mut VisibilityGraph,
-    index: &ObstacleIndex,
-    inflated: &[Polygon],
-) {
+pub(super) fn build_exact_sweep(g: &mut VisibilityGraph, index: &ObstacleIndex, inflated: &[Ring]) {
     let goal = g.nodes.len() - 1;
     let mut s = SweepScratch {
         first_node: NodeScratch::new(inflated).first_node,
@@ -256,7 +252,7 @@ pub(super) fn build_exact_sweep(
 pub(super) fn edges_from_node_sweep(
     g: &mut VisibilityGraph,
     index: &ObstacleIndex,
-    inflated: &[Polygon],
+    inflated: &[Ring],
     u: usize,
     s: &mut SweepScratch,
 ) {
@@ -324,7 +320,7 @@ struct Pass {
     cone: Option<(Vector, Vector)>,
 }
 
-/// Polygon qi's events for the pass: its near chain's ends (the chain enters the tree
+/// Ring qi's events for the pass: its near chain's ends (the chain enters the tree
 /// between them), and its tangent vertices as candidate targets (later polygons only).
 /// A polygon with no near chain has u on its boundary and goes to `touching`.
 fn polygon_events(

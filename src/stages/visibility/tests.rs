@@ -3,7 +3,7 @@ use crate::geom::{lcg, pt};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-fn square(x: f64, y: f64, s: f64) -> Polygon {
+fn square(x: f64, y: f64, s: f64) -> Ring {
     vec![pt(x, y), pt(x + s, y), pt(x + s, y + s), pt(x, y + s)]
 }
 
@@ -72,7 +72,7 @@ fn exact_graph_matches_naive_on_a_small_scene() {
 }
 
 /// A comb of `teeth` teeth on a bar (4 vertices a tooth, corners lined up along axes).
-fn comb(teeth: usize) -> Polygon {
+fn comb(teeth: usize) -> Ring {
     let mut p = vec![pt(0.0, 30.0)];
     for t in 0..teeth {
         let x = 4.0 * t as f64;
@@ -164,7 +164,7 @@ fn far_occluder_rings_keep_every_edge() {
         seed = (seed * 48271) % 2147483647;
         seed as f64 / 2147483647.0
     };
-    let mut obs: Vec<Polygon> = Vec::new();
+    let mut obs: Vec<Ring> = Vec::new();
     for i in 0..35 {
         for j in 0..35 {
             let (cx, cy) = (
@@ -227,7 +227,7 @@ fn the_outward_pass_finds_the_full_graphs_edges() {
         seed as f64 / 2147483647.0
     };
     let side = 1400.0;
-    let (mut obs, mut circles): (Vec<Polygon>, Vec<(f64, f64, f64)>) = (vec![], vec![]);
+    let (mut obs, mut circles): (Vec<Ring>, Vec<(f64, f64, f64)>) = (vec![], vec![]);
     while obs.len() < 450 {
         let rad = 6.0 + 30.0 * next();
         let (cx, cy) = (rad + side * next(), rad + side * next());
@@ -292,7 +292,7 @@ fn the_taut_rule_keeps_the_side_a_path_bends_to() {
 fn a_one_way_pass_finds_the_taut_edges_of_the_full_pass() {
     // Every corner, reached from every other node: the one-way pass keeps exactly the
     // full pass's edges on the taut side.
-    let polys: Vec<Polygon> = (0..12)
+    let polys: Vec<Ring> = (0..12)
         .map(|i| {
             let (cx, cy) = (10.0 + 17.0 * (i % 4) as f64, 10.0 + 15.0 * (i / 4) as f64);
             (0..5)
@@ -300,7 +300,7 @@ fn a_one_way_pass_finds_the_taut_edges_of_the_full_pass() {
                     let a = 1.3 * k as f64 + 0.4 * i as f64;
                     pt(cx + 5.0 * a.cos(), cy + 5.0 * a.sin())
                 })
-                .collect::<Polygon>()
+                .collect::<Ring>()
         })
         .map(|p| crate::stages::obstacles::convexify_polygon(&p))
         .collect();
@@ -369,11 +369,11 @@ fn an_obstacle_edit_leaves_every_corner_the_neighbours_a_fresh_graph_finds() {
         4.0, 4.0, 46.0, 4.0, 46.0, 44.0, 54.0, 44.0, 54.0, 4.0, 96.0, 4.0, 96.0, 96.0, 54.0, 96.0,
         54.0, 56.0, 46.0, 56.0, 46.0, 96.0, 4.0, 96.0,
     ];
-    let room: Polygon = room.chunks(2).map(|c| pt(c[0], c[1])).collect();
+    let room: Ring = room.chunks(2).map(|c| pt(c[0], c[1])).collect();
     let mut next = lcg(5);
     let mut followed = 0;
     for trial in 0..60 {
-        let mut input: Vec<Polygon> = (0..6)
+        let mut input: Vec<Ring> = (0..6)
             .map(|i| {
                 let (x, y) = (
                     12.0 + 12.0 * (i % 3) as f64 + 50.0 * (i / 3) as f64,
@@ -393,7 +393,7 @@ fn an_obstacle_edit_leaves_every_corner_the_neighbours_a_fresh_graph_finds() {
         let mut holes = vec![Vec::new(); input.len()];
         holes[6] = vec![room.clone()];
         let margin = if trial % 3 == 0 { 0.3 } else { 0.0 };
-        let bands = |input: &[Polygon]| {
+        let bands = |input: &[Ring]| {
             Arc::new(build_obstacles_with_holes(input, &holes, false, margin).inflated)
         };
         let (start, goal) = (pt(8.0, 90.0), pt(90.0, 8.0));
@@ -440,7 +440,7 @@ fn convex_edits_leave_every_corner_the_neighbours_a_fresh_graph_finds() {
     let mut next = lcg(17);
     let (mut followed, mut edits) = (0, 0);
     for trial in 0..40 {
-        let mut input: Vec<Polygon> = (0..36)
+        let mut input: Vec<Ring> = (0..36)
             .map(|i| {
                 let (x, y) = (
                     12.0 + 20.0 * (i % 6) as f64 + next(5) as f64,
@@ -457,7 +457,7 @@ fn convex_edits_leave_every_corner_the_neighbours_a_fresh_graph_finds() {
             })
             .collect();
         let margin = [0.0, 0.0, 1.5][trial % 3];
-        let bands = |input: &[Polygon]| Arc::new(build_obstacles(input, true, margin).inflated);
+        let bands = |input: &[Ring]| Arc::new(build_obstacles(input, true, margin).inflated);
         let (start, goal) = (pt(1.0, 1.0), pt(131.0, 129.0));
         let mut g = LazyGraph::shared(start, goal, bands(&input), true, None);
         let k = g.len();
