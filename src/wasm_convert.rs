@@ -1,12 +1,12 @@
 //! Plain conversions behind the browser boundary: flat arrays to and from points and
-//! polygons, timings and frames as number arrays, the texts `wasm.rs` returns. Kept apart
-//! from `wasm.rs` (the only file with `#[wasm_bindgen]`) so that they build and are tested
+//! polygons, timings and frames as number arrays, the texts `src/wasm/` returns. Kept apart
+//! from `src/wasm/` (the only module with `#[wasm_bindgen]`) so that they build and are tested
 //! natively. Coordinates are in the pixel-area frame (pixel i covers [i, i+1], y down).
 //!
 //! Flat layouts: points are `[x0, y0, x1, y1, …]`; a list of polygons is that plus an
 //! offsets array `[0, n0, n0+n1, …]` counted in points (length = polygons + 1).
 
-// Only wasm.rs calls these on wasm32; native builds use them in the tests below.
+// Only src/wasm/ calls these on wasm32; native builds use them in the tests below.
 #![cfg_attr(not(target_arch = "wasm32"), allow(dead_code))]
 
 use crate::detect::DetectTimings;

@@ -1,4 +1,4 @@
-//! The planner's wasm API (src/wasm.rs, planner section) under Node: the same answers as
+//! The planner's wasm API (src/wasm/planner.rs) under Node: the same answers as
 //! the core, in the flat layouts the front end reads.
 #![cfg(target_arch = "wasm32")]
 

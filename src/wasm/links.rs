@@ -1,0 +1,45 @@
+//! Share links and the defaults the app builds its controls from (part of [`crate::wasm`];
+//! converting only).
+
+use wasm_bindgen::prelude::*;
+
+use super::js_error;
+use crate::scene::Scene;
+use crate::wasm_convert as flat;
+
+/// The share link (`v1.…`, no `#`) for a scene and the UI state, both as JSON (the scene's
+/// form of [`Scene::from_json`], the UI's of
+/// [`ViewSettings::from_json`](crate::scene::link::ViewSettings::from_json)). A scene over
+/// the link limits is refused here, so that no one shares a link that will not open.
+#[wasm_bindgen]
+pub fn encode_link(scene_json: &str, ui_json: &str) -> Result<String, JsError> {
+    use crate::scene::link;
+    let scene = Scene::from_json(scene_json).map_err(js_error)?;
+    let view = link::ViewSettings::from_json(ui_json).map_err(js_error)?;
+    link::check_limits(&scene).map_err(js_error)?;
+    Ok(link::encode_link(&scene, &view))
+}
+
+/// Read a share link (`location.hash` as is: `#` and percent-encoding allowed) into
+/// `{"scene":<scene JSON>,"ui":<UI JSON>}`; a bad link throws an `Error` whose message says
+/// what is wrong, for the page to show.
+#[wasm_bindgen]
+pub fn decode_link(hash: &str) -> Result<String, JsError> {
+    let (scene, view) = crate::scene::link::decode_link(hash).map_err(js_error)?;
+    Ok(flat::link_json(&scene, &view))
+}
+
+/// Detection defaults and ranges as JSON ([`DetectOptions::limits_json`](crate::detect::DetectOptions::limits_json)):
+/// the app's detection fields take their min, max and starting value from here, so the app
+/// and the CLI start from the same settings.
+#[wasm_bindgen(js_name = detectLimits)]
+pub fn detect_limits() -> String {
+    crate::detect::DetectOptions::limits_json()
+}
+
+/// The layers a new map shows (`Layers::default`), as the share link's layer JSON
+/// (`{"image":true,…,"labels":false}`).
+#[wasm_bindgen(js_name = defaultLayers)]
+pub fn default_layers() -> String {
+    flat::default_layers_json()
+}
