@@ -98,4 +98,76 @@ impl fmt::Display for Error {
     }
 }
 
+impl Error {
+    /// The field, option, file part or element the message names (`vehicle.tread_m`,
+    /// `k`, `map.yaml: resolution`, `path#wall (line 12)`), or `None` when it names none:
+    /// the page marks that field instead of parsing the message.
+    pub fn field(&self) -> Option<&str> {
+        let field = match self {
+            Error::BadOption { name, .. } => name,
+            Error::BadScene { field, .. } => field,
+            Error::BadMap { what, .. } => what,
+            Error::BadSvg { element, .. } => element,
+            _ => return None,
+        };
+        (!field.is_empty()).then_some(field.as_str())
+    }
+
+    /// What is wrong with [`Error::field`], without the prefix naming it (`must be
+    /// positive`), for a page that shows the field by its own label; `None` without a field.
+    pub fn reason(&self) -> Option<&str> {
+        self.field()?;
+        match self {
+            Error::BadOption { message, .. }
+            | Error::BadScene { message, .. }
+            | Error::BadMap { message, .. }
+            | Error::BadSvg { message, .. } => Some(message),
+            _ => None,
+        }
+    }
+}
+
 impl std::error::Error for Error {}
+
+#[cfg(test)]
+mod tests {
+    use super::Error;
+
+    #[test]
+    fn an_error_names_its_field_and_the_reason_without_it() {
+        let scene = crate::scene::Scene::from_json(
+            r#"{"start":[0,0],"goal":[9,9],"obstacles":[[[1,1],[2,2]]]}"#,
+        )
+        .expect_err("a two-vertex obstacle");
+        assert_eq!(scene.field(), Some("obstacles[0]"));
+        let reason = scene.reason().expect("a reason");
+        assert_eq!(scene.to_string(), format!("scene: obstacles[0]: {reason}"));
+
+        let option = crate::detect::DetectOptions::from_json(r#"{"k":0}"#).expect_err("k = 0");
+        assert_eq!(option.field(), Some("k"));
+        assert_eq!(
+            option.to_string(),
+            format!("option k: {}", option.reason().expect("why"))
+        );
+
+        let map = crate::scene::ros::parse_yaml("image: a.pgm\nresolution: -1\n")
+            .expect_err("a negative resolution");
+        let field = map.field().expect("a map field");
+        assert!(field.contains("resolution"), "{field}");
+        assert!(map.to_string().contains(field));
+    }
+
+    #[test]
+    fn an_error_naming_nothing_has_no_field() {
+        for e in [
+            Error::EmptyImage,
+            Error::BadLink("truncated".into()),
+            Error::BadScene {
+                field: String::new(),
+                message: "no obstacles".into(),
+            },
+        ] {
+            assert_eq!((e.field(), e.reason()), (None, None), "{e}");
+        }
+    }
+}

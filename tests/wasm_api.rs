@@ -289,6 +289,32 @@ fn errors_carry_the_cli_message() {
     assert!(err.contains("obstacles[0]"), "{err}");
 }
 
+/// A thrown engine error carries, as data, the field its message names and the reason
+/// without that name (the page marks the field from these, parsing no text); an error
+/// naming nothing has `field: null`.
+#[cfg(target_arch = "wasm32")]
+#[test]
+fn a_thrown_error_names_its_field() {
+    use wasm_bindgen::JsValue;
+    let get = |e: &JsValue, k: &str| js_sys::Reflect::get(e, &k.into()).expect(k);
+    let err: JsValue = turnpath::wasm::plan_json(BAD_SCENE)
+        .expect_err("a two-vertex obstacle is refused")
+        .into();
+    assert_eq!(
+        get(&err, "field").as_string().as_deref(),
+        Some("obstacles[0]")
+    );
+    let reason = get(&err, "reason").as_string().expect("a reason");
+    let message = String::from(js_sys::Error::from(err.clone()).message());
+    assert_eq!(message, format!("scene: obstacles[0]: {reason}"));
+
+    let err: JsValue = turnpath::wasm::detect_json(&[], 0, 0, "{}")
+        .expect_err("an empty image is refused")
+        .into();
+    assert!(get(&err, "field").is_null(), "{err:?}");
+    assert!(get(&err, "reason").is_null(), "{err:?}");
+}
+
 /// `www/types.gen.d.ts` (tests/types_gen/), generated from the JSON the engine writes (natively; the wasm
 /// build writes the same bytes, which the tests above compare).
 #[cfg(not(target_arch = "wasm32"))]

@@ -74,8 +74,17 @@ pub(crate) fn now_ms() -> f64 {
         .unwrap_or_else(js_sys::Date::now)
 }
 
+/// `e` as a thrown JS `Error`: `message` is the CLI's message, `field` what it names (or
+/// null) and `reason` the message without that name (or null), so the page marks the field
+/// without parsing text. The clone is a second handle on the same JS object.
 fn js_error(e: crate::Error) -> JsError {
-    JsError::new(&e.to_string())
+    let error = JsError::new(&e.to_string());
+    let object = JsValue::from(error.clone());
+    let text = |s: Option<&str>| s.map_or(JsValue::NULL, JsValue::from_str);
+    // Setting a property on a fresh Error object cannot fail; the message is there either way.
+    let _ = js_sys::Reflect::set(&object, &"field".into(), &text(e.field()));
+    let _ = js_sys::Reflect::set(&object, &"reason".into(), &text(e.reason()));
+    error
 }
 
 /// The engine handle the front end keeps: it owns the detector's buffers (reused across
@@ -131,3 +140,8 @@ mod links;
 mod maps;
 mod planner;
 mod vision;
+
+// The free functions, where the Node-run tests (tests/wasm_api.rs, planner_wasm.rs) reach them.
+pub use links::{decode_link, default_layers, detect_limits, encode_link};
+pub use planner::{plan_json, vehicle_limits};
+pub use vision::{detect_json, render_polygons_rgba};

@@ -69,8 +69,12 @@ impl Engine {
         xy: &[f64],
         offsets: &[u32],
     ) -> Result<(), JsError> {
-        let (start, goal, obstacles) = flat::geometry(start_goal, xy, offsets)
-            .map_err(|m| JsError::new(&format!("scene: {m}")))?;
+        let (start, goal, obstacles) = flat::geometry(start_goal, xy, offsets).map_err(|m| {
+            js_error(crate::Error::BadScene {
+                field: String::new(),
+                message: m.into(),
+            })
+        })?;
         let mut scene = match &self.scene {
             Some(s) => s.clone(),
             None => Scene::new(start, goal, Vec::new()),
