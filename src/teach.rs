@@ -18,6 +18,12 @@ use crate::stages::visibility::{chord, detection_points, half_plane, network_nod
 /// samples up to [`MAX_DETECTION_POINTS`](crate::stages::visibility::MAX_DETECTION_POINTS)).
 pub const MAX_LISTED_DETECTION_POINTS: usize = 2000;
 
+/// The largest map that is taught, in nodes (its obstacles' corners plus the start and
+/// goal): up to this the engine records the search trace, and the page's Learn panel plans
+/// the map on an engine of its own; a larger map is planned in the worker only, and the
+/// panel says it is too big for its views.
+pub const TEACH_MAX_NODES: usize = 500;
+
 /// Where a forbidden segment crosses an obstacle's boundary.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Crossing {

@@ -5,12 +5,14 @@
 // generated pkg/turnpath.d.ts's.
 import init, {
   Engine,
+  debug_panic,
   decode_link,
   defaultLayers,
   detectLimits,
   encode_link,
   last_panic,
   render_polygons_rgba,
+  teachMaxNodes,
   vehicle_limits,
 } from '../pkg/turnpath.js';
 
@@ -91,15 +93,68 @@ function frameKeyOf(scene) {
   return JSON.stringify([s.frame ?? null, s.scale_m_per_px ?? null, s.height]);
 }
 
-/** Plain-words message of anything thrown (wasm throws Error objects with the engine's text). */
+/**
+ * @typedef {{message: string, field: string|null, reason: string|null}} EngineError
+ *   an engine error as data: the message, the field it names (`vehicle.tread_m`, `k`,
+ *   `map.yaml: resolution`; null when it names none) and what is wrong with that field
+ *   without its name (src/wasm/mod.rs `js_error`, Rust `Error::field` / `Error::reason`)
+ */
+
+/** Plain-words message of anything thrown (the engine throws Errors carrying its message). */
 export function messageOf(/** @type {unknown} */ e) {
   // A Rust panic reaches JS as "unreachable"; the panic hook kept its message.
-  if (e instanceof WebAssembly.RuntimeError) {
-    const panic = last_panic();
-    if (panic) return `the engine stopped on an internal error: ${panic}. Reload the page to go on.`;
-  }
+  const panic = panicOf(e);
+  if (panic) return `the engine stopped on an internal error: ${panic}`;
   if (e instanceof Error) return e.message;
   return String(e);
+}
+
+/**
+ * The message of the engine panic `e` is, or null when `e` is not one (a panic aborts the
+ * call and leaves that engine unusable: the caller makes a new one).
+ * @param {unknown} e
+ */
+export function panicOf(e) {
+  if (!(e instanceof WebAssembly.RuntimeError)) return null;
+  const message = last_panic() ?? e.message;
+  if (!seenPanics.has(e)) {
+    seenPanics.add(e);
+    for (const cb of panicHooks) cb(message);
+  }
+  return message;
+}
+
+/** Panics already reported to the hooks (one error may be read more than once). @type {WeakSet<object>} */
+const seenPanics = new WeakSet();
+/** @type {((message: string) => void)[]} */
+const panicHooks = [];
+
+/**
+ * Call `cb(message)` once for every engine panic this realm sees (through messageOf,
+ * errorOf or panicOf): the owner of the panicked engine makes a new one with its map.
+ * @param {(message: string) => void} cb
+ */
+export function onPanic(cb) {
+  panicHooks.push(cb);
+}
+
+/** Make the engine panic with `message` (the tests' way to check a panic surfaces). @param {string} message */
+export function debugPanic(message) {
+  debug_panic(message);
+}
+
+/**
+ * What the engine says about `e`, as data (the field from the thrown Error's `field`, never
+ * parsed from the text); anything else thrown has no field.
+ * @param {unknown} e @returns {EngineError}
+ */
+export function errorOf(e) {
+  const o = /** @type {{field?: unknown, reason?: unknown}} */ (e instanceof Error ? e : {});
+  return {
+    message: messageOf(e),
+    field: typeof o.field === 'string' ? o.field : null,
+    reason: typeof o.reason === 'string' ? o.reason : null,
+  };
 }
 
 export class EngineApi {
@@ -110,6 +165,114 @@ export class EngineApi {
     /** @type {Scene|null} */ this.scene = null;
     /** frameKeyOf the scene the engine holds (to_map needs only its frame). @type {string|null} */
     this.frameKey = null;
+    /**
+     * Changes to the engine's scene and plan (`plan`) and to its detection (`detect`), by
+     * this wrapper or a view: a view whose last state was changed since plays it again.
+     */
+    this.slots = { plan: 0, detect: 0 };
+  }
+
+  /**
+   * The Engine as one use sees it (the Learn panel's app map, step-through, comparison,
+   * vision views), all on this one Engine: a view records the calls that set its scene,
+   * plan or detection and, when another use changed them since, plays them again before it
+   * reads. `replay` stands in for the recorded calls (the app map's mirror: it plans the
+   * app's current map when stale); `refuse()` gives the message with which a plan or a
+   * detection is refused here (a map too big to plan on the page), else null.
+   * @param {{replay?: {stale: () => boolean, run: () => void}, refuse?: () => string|null}} [how]
+   * @returns {Engine}
+   */
+  view(how = {}) {
+    const api = this;
+    /** @type {Record<'plan'|'detect', [string, unknown[]][]>} */
+    const calls = { plan: [], detect: [] };
+    const mine = { plan: -1, detect: -1 };
+    /** @param {'plan'|'detect'} slot @param {string} name @param {unknown[]} args */
+    const change = (slot, name, args) => {
+      const e = /** @type {any} */ (api.engine);
+      if (name === 'plan') e.set_full_graph(true); // the teaching views read the whole graph
+      const r = e[name](...args);
+      if (name === 'plan') engines.plans++;
+      api.slots[slot]++;
+      mine[slot] = api.slots[slot];
+      // The wrapper's settings key and frame no longer describe what the Engine holds.
+      if (slot === 'plan') api.key = api.frameKey = null;
+      return r;
+    };
+    const refuse = () => {
+      const why = how.refuse?.();
+      if (why) throw new Error(why);
+    };
+    const catchUp = () => {
+      refuse();
+      if (how.replay && (how.replay.stale() || mine.plan !== api.slots.plan)) {
+        how.replay.run();
+        mine.plan = api.slots.plan;
+      }
+      for (const slot of /** @type {const} */ (['plan', 'detect'])) {
+        if (mine[slot] === api.slots[slot] || !calls[slot].length) continue;
+        for (const [name, args] of calls[slot]) change(slot, name, args);
+      }
+    };
+    return /** @type {Engine} */ (
+      new Proxy(/** @type {object} */ (api.engine), {
+        has: (_, prop) => prop in api.engine,
+        get(_, prop) {
+          const v = Reflect.get(api.engine, prop, api.engine);
+          if (typeof v !== 'function' || prop === 'constructor') return v;
+          if (prop === 'free') return () => {}; // the Engine is the app's, not this use's
+          const name = String(prop);
+          const slot = name === 'detect' ? 'detect' : VIEW_PLAN_CALLS.has(name) ? 'plan' : null;
+          return (/** @type {unknown[]} */ ...args) => {
+            if (!slot) {
+              catchUp();
+              return Reflect.apply(Reflect.get(api.engine, prop), api.engine, args);
+            }
+            // A new scene or detection starts the record again.
+            if (name === 'plan' || name === 'detect') refuse();
+            if (name === 'set_scene' || slot === 'detect') calls[slot] = [];
+            calls[slot].push([name, args]);
+            return change(slot, name, args);
+          };
+        },
+      })
+    );
+  }
+
+  /**
+   * After a panic (which leaves an Engine unusable): a new Engine, given the scene the old
+   * one held. False when even that fails (the caller's fallback is a page reload).
+   */
+  revive() {
+    const old = this.engine;
+    this.engine = newEngine();
+    try {
+      old.free();
+    } catch {
+      // A panicked Engine may refuse even that; the new one does not depend on it.
+    }
+    this.key = null;
+    this.slots.plan++;
+    this.slots.detect++;
+    if (!this.scene) return true;
+    try {
+      this.update(this.scene);
+      return true;
+    } catch (e) {
+      return !panicOf(e); // an ordinary refusal is the scene's, and a plan will say it
+    }
+  }
+
+  /**
+   * Plan `scene` here with the whole graph (the Learn panel's copy of the app's map, which
+   * the worker plans for the page).
+   * @param {Scene} scene
+   */
+  planHere(scene) {
+    this.update(scene);
+    this.engine.set_full_graph(true);
+    this.engine.plan();
+    engines.plans++;
   }
 
   /** R_min and L_min in metres for a vehicle. @param {Vehicle} v @returns {number[]} */
@@ -146,6 +309,7 @@ export class EngineApi {
       this.engine.set_geometry(g.startGoal, g.xy, g.offsets);
     }
     this.frameKey = frameKeyOf(scene);
+    this.slots.plan++;
   }
 
   /**
@@ -157,6 +321,7 @@ export class EngineApi {
     if (scene) return this.update(scene, flat);
     if (key !== this.key) throw new Error('the planning worker lost the map; edit it again');
     this.engine.set_geometry(flat.startGoal, flat.xy, flat.offsets);
+    this.slots.plan++;
   }
 
   /**
@@ -216,6 +381,7 @@ export class EngineApi {
   detect(rgba, w, h, options) {
     const e = this.engine;
     e.detect(rgba, w, h, JSON.stringify(options));
+    this.slots.detect++;
     return {
       width: e.image_width(),
       height: e.image_height(),
@@ -307,6 +473,7 @@ export class EngineApi {
     this.update(scene);
     this.engine.set_full_graph(false);
     this.engine.plan();
+    this.slots.plan++;
     return this.engine.waypoints(yaml);
   }
 
@@ -331,8 +498,45 @@ export function startingLayers() {
   return JSON.parse(defaultLayers());
 }
 
+/**
+ * The largest map the Learn panel plans on the page, in nodes (Rust
+ * `teach::TEACH_MAX_NODES`); nodesOf(scene) is the same count the engine makes.
+ */
+export function teachingLimit() {
+  return teachMaxNodes();
+}
+
+/** A scene's nodes as the engine counts them for teaching: its corners, the start and the goal. @param {Scene} scene */
+export function nodesOf(scene) {
+  let n = 2;
+  for (const o of scene.obstacles) n += outerRing(o).length;
+  return n;
+}
+
+/** Engine calls a view records as setting its scene and plan (the rest read). */
+const VIEW_PLAN_CALLS = new Set(['set_scene', 'set_geometry', 'set_ends', 'set_full_graph', 'plan']);
+
+/**
+ * Engines made in this realm (page or worker), those not freed, and plans made through
+ * views (the page's Learn panel); the browser tests read it.
+ */
+export const engines = { made: 0, live: 0, plans: 0 };
+
+/** A new raw Engine (the one way this realm makes one, so `engines` counts them all). */
+export function newEngine() {
+  const e = new Engine();
+  engines.made++;
+  engines.live++;
+  const free = e.free.bind(e);
+  e.free = () => {
+    engines.live--;
+    free();
+  };
+  return e;
+}
+
 /** Load the wasm module and make an engine handle. */
 export async function loadEngine() {
   await init();
-  return new EngineApi(new Engine());
+  return new EngineApi(newEngine());
 }

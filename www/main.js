@@ -2,7 +2,7 @@
 // Boots the app: one App owns the engine handle, the editing model, the view, the
 // planning worker (planner.js) and the detection jobs (jobs.js); an edit is sent to the
 // planner in the next animation frame and drawn when its plan arrives.
-import { loadEngine, messageOf, detectionLimits, startingLayers } from './engine.js';
+import { loadEngine, messageOf, errorOf, panicOf, onPanic, detectionLimits, startingLayers } from './engine.js';
 import { Editor } from './editor.js';
 import { View, unitOf } from './view.js';
 import { draw, setStageColour } from './render.js';
@@ -34,23 +34,30 @@ const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
 /** Above this many graph nodes the dense layers (visibility graph, forbidden paths) start off. */
 export const DENSE_NODES = 300;
 
-/** The panel's names for the scene fields the engine names in its messages. */
-const FIELD_LABELS = /** @type {Record<string, string>} */ ({
-  'vehicle.wheelbase_m': 'The wheelbase',
-  'vehicle.tread_m': 'The tread',
-  'vehicle.max_steer_deg': 'The maximum steering angle',
-  'vehicle.length_m': 'The body length',
-  'vehicle.width_m': 'The body width',
-  'vehicle.turn_angle_deg': 'The turning angle',
-  scale_m_per_px: 'Metres per pixel',
-  margin: 'The band',
+/** The panel's names and inputs for the scene fields the engine names in its errors (`field`). */
+const FIELDS = /** @type {Record<string, [string, string]>} */ ({
+  'vehicle.wheelbase_m': ['The wheelbase', 'v-wheelbase'],
+  'vehicle.tread_m': ['The tread', 'v-tread'],
+  'vehicle.max_steer_deg': ['The maximum steering angle', 'v-steer'],
+  'vehicle.length_m': ['The body length', 'v-length'],
+  'vehicle.width_m': ['The body width', 'v-width'],
+  'vehicle.turn_angle_deg': ['The turning angle', 'v-turn'],
+  scale_m_per_px: ['Metres per pixel', 'v-scale'],
+  margin: ['The band', 'v-margin'],
 });
 
-/** "scene: vehicle.max_steer_deg: must be positive" → "The maximum steering angle must be positive". @param {string} m */
-function humanize(m) {
-  const r = /^scene: ([\w.]+): (.*)$/i.exec(m);
-  const label = r && FIELD_LABELS[r[1]];
-  return label && r ? `${label} ${r[2]}` : m;
+/**
+ * An engine error in the panel's words ("The maximum steering angle must be positive"),
+ * from the field it names as data; the field's input is marked invalid until it is edited.
+ * @param {import('./engine.js').EngineError} e
+ */
+function humanize(e) {
+  const known = e.field ? FIELDS[e.field] : undefined;
+  if (!known) return e.message;
+  const input = document.getElementById(known[1]);
+  input?.setAttribute('aria-invalid', 'true');
+  input?.addEventListener('input', () => input.removeAttribute('aria-invalid'), { once: true });
+  return e.reason ? `${known[0]} ${e.reason}` : e.message;
 }
 
 /** The detection panel's starting values: the engine's defaults (the CLI's too). @returns {DetectSettings} */
@@ -86,15 +93,14 @@ export class App {
     /** @type {number[]} the start and goal `plan` was made for (x, y, x, y) */ this.planEnds = [];
     this.planner = new Planner({
       planned: (plan, req, ms) => this.planned(plan, req, ms),
-      failed: (message) => this.planFailed(message),
+      failed: (message, _req, error) => this.planFailed(message, error),
       slow: (since) => this.showPlanning(since),
+      panicked: (message) => this.planPanicked(message),
     });
     /** Round-trip milliseconds of the last plans, newest last (see `frame`). @type {number[]} */
     this.roundTrips = [];
     /** Round-trip milliseconds of the plan that landed since the last frame (for frameTimes). @type {number|null} */
     this.landed = null;
-    /** The editor version the main-thread engine last planned (the teaching panel reads it). */
-    this.mirrorVersion = -1;
     /** The next 'load' is a new map that gets its own history entry (Back returns to the one before). */
     this.newMap = false;
     this.jobs = new DetectionJobs({
@@ -152,6 +158,8 @@ export class App {
     /** Called when a new map opens (the teaching panel starts afresh). @type {(() => void)[]} */
     this.newMapHooks = [];
     /** @type {string|null} */ this.planError = null;
+    /** The planning worker panicked and the map was planned once more since the last plan. */
+    this.panicRetried = false;
     /** @type {ReturnType<typeof setTimeout>|undefined} */ this.alertTimer = undefined;
     /** @type {ReturnType<typeof setTimeout>|undefined} */ this.noticeTimer = undefined;
     /** @type {ReturnType<typeof setInterval>|undefined} */ this.planningTimer = undefined;
@@ -256,6 +264,7 @@ export class App {
     if (this.mainTimes.length > 2000) this.mainTimes.splice(0, 1000);
     if (this.planError) this.alert('');
     this.planError = null;
+    this.panicRetried = false;
     this.calmDenseLayers(plan);
     this.afterPlan();
   }
@@ -270,11 +279,42 @@ export class App {
     this.planEnds = [];
   }
 
-  /** The worker refused the map (the engine says why): the last good plan stays. @param {string} message */
-  planFailed(message) {
+  /**
+   * The worker refused the map (the engine says why, and which field): the last good plan stays.
+   * @param {string} message @param {import('./engine.js').EngineError} [error]
+   */
+  planFailed(message, error) {
     this.planError = message;
-    this.alert(`That shape cannot be planned: ${message}`);
+    this.alert(`That shape cannot be planned: ${humanize(error ?? { message, field: null, reason: null })}`);
     this.afterPlan();
+  }
+
+  /**
+   * The planning worker's engine panicked: say so with its message; the planner has already
+   * started a fresh worker with this map, which plans it once more (not again if that
+   * panics too: the user's next edit does).
+   * @param {string} message
+   */
+  planPanicked(message) {
+    const retry = !this.panicRetried;
+    this.panicRetried = true;
+    this.alert(
+      `The engine stopped on an internal error: ${message}. It was restarted with this map${retry ? '' : '; edit the map to plan again'}.`,
+    );
+    if (retry) this.requestCompute();
+  }
+
+  /**
+   * The page's engine panicked (the Learn panel's, or a map being opened): a new one is
+   * made with the map it held; a page reload is the fallback when even that fails.
+   * @param {string} message
+   */
+  enginePanicked(message) {
+    const ok = this.engine.revive();
+    this.alert(
+      `The engine stopped on an internal error: ${message}. ${ok ? 'It was restarted with this map.' : 'Reloading the page…'}`,
+    );
+    if (!ok) setTimeout(() => location.reload(), 3000);
   }
 
   afterPlan() {
@@ -312,16 +352,18 @@ export class App {
     this.planningTimer = setInterval(tick, 100);
   }
 
-  /** Stop a slow plan: the worker restarts, and the edit that asked for it is undone. */
+  /**
+   * Stop a slow plan: the worker restarts holding this map, which stays as it is, without a
+   * path (the last one was for the map before the change).
+   */
   cancelPlan() {
     if (!this.planner.cancel()) return;
     this.input.endDragQuietly();
-    if (this.editor.canUndo()) {
-      this.editor.undo();
-      this.notice('Planning cancelled: the last change was undone, so the map is the one before it.');
-    } else {
-      this.notice('Planning cancelled: this map is too large to plan here. Open or draw a smaller one.');
-    }
+    this.dropPlan();
+    this.redraw();
+    this.notice(
+      'Planning cancelled: the map is kept, without a path. Edit it or move the start or goal to plan again.',
+    );
   }
 
   /**
@@ -341,36 +383,6 @@ export class App {
     for (const id of off) this.ui.layers[id] = false;
     syncControls(this);
     note.textContent = `${nodes} nodes: the visibility graph and forbidden paths start off on a map this dense (they would cover it). Turn them on under Layers.`;
-  }
-
-  /**
-   * The app's Engine as the teaching panel reads it: any call first brings the main-thread
-   * engine up to the current map (plans run in the worker; the panel reads labels, traces
-   * and explanations from a plan of its own, made only when it asks).
-   */
-  teachEngine() {
-    const raw = this.engine.engine;
-    const app = this;
-    const ensure = () => {
-      if (app.mirrorVersion === app.editor.version && app.engine.scene === app.editor.scene) return;
-      try {
-        app.engine.update(app.editor.scene);
-        raw.plan();
-        app.mirrorVersion = app.editor.version;
-      } catch {
-        // The worker's alert already says why; the panel shows nothing for this map.
-      }
-    };
-    return new Proxy(raw, {
-      get(target, prop) {
-        const v = Reflect.get(target, prop, target);
-        if (typeof v !== 'function' || prop === 'constructor') return v;
-        return (/** @type {unknown[]} */ ...args) => {
-          ensure();
-          return v.apply(target, args);
-        };
-      },
-    });
   }
 
   render() {
@@ -435,7 +447,6 @@ export class App {
   /** Called by the editor after every change. @param {string} why @returns {void} */
   edited(why) {
     this.ui.fromImage = this.editor.fromImage;
-    this.mirrorVersion = -1;
     // The selected item follows the editor's selection (an added obstacle, a delete, undo).
     const sel = this.editor.selected,
       it = this.input.item;
@@ -463,7 +474,7 @@ export class App {
         this.engine.update(this.editor.scene);
       } catch (e) {
         if (this.editor.revertLast()) {
-          this.alert(`${humanize(messageOf(e))}. The setting was not applied.`);
+          this.alert(`${humanize(errorOf(e))}. The setting was not applied.`);
           return this.edited('revert');
         }
       }
@@ -730,13 +741,11 @@ async function boot() {
   }
   const app = new App(engine);
   win.turnpath = app;
-  // An engine panic nobody caught still shows its message (messageOf reads it).
-  window.addEventListener('error', (ev) => {
-    if (ev.error instanceof WebAssembly.RuntimeError) app.alert(messageOf(ev.error));
-  });
-  window.addEventListener('unhandledrejection', (ev) => {
-    if (ev.reason instanceof WebAssembly.RuntimeError) app.alert(messageOf(ev.reason));
-  });
+  // A panic of the page's engine, wherever it is read (messageOf, panicOf), is shown and
+  // the engine replaced; one nobody caught is read here.
+  onPanic((message) => app.enginePanicked(message));
+  window.addEventListener('error', (ev) => panicOf(ev.error));
+  window.addEventListener('unhandledrejection', (ev) => panicOf(ev.reason));
   const restored = location.hash.length > 1 ? share.readHash(app.shareApi) : null;
   if (restored && restored.scene) {
     app.openShared(restored, false);

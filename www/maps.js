@@ -159,7 +159,6 @@ function exportWaypoints(app, yaml) {
     app.alert(`The waypoints could not be made: ${messageOf(e)}`);
   }
   app.engine.engine.set_full_graph(true); // the teaching panel's plans build the whole graph
-  app.mirrorVersion = -1;
   if (!text) {
     if (!app.alertTimer) app.alert('There are no waypoints: the map has no frame in metres or no path.');
     return;

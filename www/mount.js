@@ -30,9 +30,8 @@ export function mountTeach(app, mod) {
   document.head.append(css);
   const body = el('teach-body');
   body.textContent = '';
-  const engine = app.teachEngine();
   app.teach = mod.mountTeaching(body, {
-    engine: { engine, vehicleLimits: (/** @type {import('./types.js').Vehicle} */ v) => app.engine.vehicleLimits(v) },
+    engine: app.engine, // the page's one engine: the panel plans on views of it (the app's plans are the worker's)
     getScene: () => app.editor.scene,
     onPlanned: (/** @type {() => void} */ cb) => app.plannedHooks.push(cb),
     requestRedraw: () => app.redraw(),

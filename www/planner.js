@@ -4,7 +4,8 @@
 // coalesced into one more plan of the latest map, so the page never queues stale work and
 // the last good path stays on screen until the new one arrives. A plan slower than
 // SLOW_MS reports itself (the page shows progress and a Cancel button); cancelling
-// terminates the worker and starts a fresh one.
+// terminates the worker and starts a fresh one. A fresh worker (after a cancel, a panic or
+// a crash) is given the last map sent, so the page's map is the worker's again.
 
 /**
  * @typedef {import('./types.js').Scene} Scene
@@ -14,12 +15,19 @@
  *   and goal as they were when asked (x, y, x, y)
  * @typedef {{
  *   planned: (plan: PlanView, request: PlanRequest, ms: number) => void,
- *   failed: (message: string, request: PlanRequest) => void,
+ *   failed: (message: string, request: PlanRequest, error?: import('./engine.js').EngineError) => void,
  *   slow: (since: number | null) => void,
- * }} PlannerHooks  `slow(t0)` when a plan passes SLOW_MS, `slow(null)` when it ends
+ *   panicked?: (message: string, request: PlanRequest|null) => void,
+ * }} PlannerHooks  `slow(t0)` when a plan passes SLOW_MS, `slow(null)` when it ends; `panicked` when
+ *   the worker's engine panicked (the worker is already replaced and given the map again)
  */
 
 import { flatGeometry, settingsKey } from './engine.js';
+
+/**
+ * @typedef {{type:string, id?:number, plan?:PlanView, message?:string, field?:string|null,
+ *   reason?:string|null, workerMs?:number, obstacles?:number|null}} WorkerReply  what the planning worker posts
+ */
 
 /**
  * @typedef {{key: string, scene: Scene|null, geometry: import('./engine.js').FlatGeometry}} PlanMessage
@@ -48,6 +56,9 @@ export class Planner {
     this.sentAt = 0;
     this.workerMs = NaN;
     /** Resolvers of `idle()`. @type {(() => void)[]} */ this.waiters = [];
+    /** The last map sent: a fresh worker is given it again. @type {Scene|null} */ this.lastScene = null;
+    /** Obstacles the worker said it holds after its last restore (null: none yet, or refused). @type {number|null} */
+    this.restored = null;
   }
 
   /** @returns {Worker} */
@@ -57,8 +68,8 @@ export class Planner {
     w.addEventListener('message', (ev) => this.onMessage(ev.data));
     w.addEventListener('error', () => {
       const req = this.inFlight;
-      this.reset();
-      if (req) this.hooks.failed('the planning worker stopped unexpectedly', req);
+      this.restart();
+      if (req) this.hooks.failed('the planning worker stopped unexpectedly; it was restarted with this map', req);
     });
     this.worker = w;
     return w;
@@ -79,6 +90,7 @@ export class Planner {
   /** @param {PlanRequest} request */
   send(request) {
     this.inFlight = request;
+    this.lastScene = request.scene;
     this.sentAt = performance.now();
     const id = ++this.seq;
     const geometry = flatGeometry(request.scene);
@@ -103,8 +115,14 @@ export class Planner {
     this.slowTimer = setTimeout(() => this.hooks.slow(this.sentAt), SLOW_MS);
   }
 
-  /** @param {{type:string, id:number, plan?:PlanView, message?:string, workerMs?:number}} m */
+  /** @param {WorkerReply} m */
   onMessage(m) {
+    if (m.type === 'restored') {
+      this.restored = m.obstacles ?? null;
+      if (m.obstacles == null) this.sentKey = null; // refused: the next map goes whole
+      return;
+    }
+    if (m.type === 'panic') return this.onPanic(m);
     if (m.type !== 'planned' && m.type !== 'plan-error') return;
     if (m.id !== this.seq || !this.inFlight) return; // from a cancelled worker's queue
     const req = this.inFlight;
@@ -121,8 +139,30 @@ export class Planner {
     this.next = null;
     if (next) this.send(next);
     if (m.type === 'planned' && m.plan) this.hooks.planned(m.plan, req, ms);
-    else this.hooks.failed(m.message ?? 'the plan failed', req);
+    else
+      this.hooks.failed(m.message ?? 'the plan failed', req, {
+        message: m.message ?? 'the plan failed',
+        field: m.field ?? null,
+        reason: m.reason ?? null,
+      });
     if (!this.inFlight) for (const ok of this.waiters.splice(0)) ok();
+  }
+
+  /**
+   * The worker's engine panicked (it is unusable now): a fresh worker gets the map, and the
+   * page is told, with the panic's message.
+   * @param {WorkerReply} m
+   */
+  onPanic(m) {
+    if (m.id !== this.seq) return; // from a cancelled worker
+    const req = this.inFlight;
+    this.restart();
+    this.hooks.panicked?.(m.message ?? 'the engine stopped', req);
+  }
+
+  /** The tests' hook: make the planning worker's engine panic with `message`. @param {string} message */
+  debugPanic(message) {
+    this.getWorker().postMessage({ type: 'debug-panic', id: this.seq, message });
   }
 
   /** Whether a plan is being computed. */
@@ -136,11 +176,21 @@ export class Planner {
     return new Promise((ok) => this.waiters.push(() => ok(undefined)));
   }
 
-  /** Stop the plan in flight: the worker (and its cache) is replaced by a fresh one. */
+  /** Stop the plan in flight: the worker (and its cache) is replaced by a fresh one holding the same map. */
   cancel() {
     const was = this.inFlight;
-    this.reset();
+    if (was) this.restart();
     return was;
+  }
+
+  /** A fresh worker, given the last map sent (its settings count as sent: the next edit goes flat). */
+  restart() {
+    this.reset();
+    const scene = this.lastScene;
+    if (!scene) return;
+    this.restored = null;
+    this.sentKey = settingsKey(scene);
+    this.getWorker().postMessage({ type: 'restore', scene });
   }
 
   reset() {

@@ -6,7 +6,7 @@
 // visibility cache the live drag reuses, plans each map it is sent (flat arrays, its
 // settings only when they change) and posts the plan's arrays back (planner.js on the
 // page's side).
-import { loadEngine, messageOf } from './engine.js';
+import { loadEngine, messageOf, errorOf, panicOf, debugPanic } from './engine.js';
 
 const MAX_SIDE = 4096;
 const BIG = 2_000_000; // pixels over which the page shows progress
@@ -108,7 +108,35 @@ async function plan(id, m, forbidden, graph, edges = true) {
     const transfer = arrays.flatMap((a) => (a ? [a.buffer] : []));
     self.postMessage({ id, type: 'planned', plan: p, workerMs }, { transfer });
   } catch (e) {
-    self.postMessage({ id, type: 'plan-error', message: messageOf(e) });
+    const panic = panicOf(e);
+    // A panic leaves this worker's engine unusable: the page replaces the worker.
+    if (panic) self.postMessage({ id, type: 'panic', message: panic });
+    else self.postMessage({ id, type: 'plan-error', ...errorOf(e) });
+  }
+}
+
+/**
+ * A fresh planning worker is given the map the page holds (after a cancel or a panic), so
+ * the next edit sends only its geometry; it answers with the obstacles it holds.
+ * @param {import('./types.js').Scene} scene
+ */
+async function restore(scene) {
+  const engine = await enginePromise;
+  try {
+    engine.update(scene);
+    self.postMessage({ type: 'restored', obstacles: scene.obstacles.length });
+  } catch (e) {
+    self.postMessage({ type: 'restored', obstacles: null, ...errorOf(e) });
+  }
+}
+
+/** The tests' hook: a panic inside this worker's engine, reported as a plan's would be. @param {number} id @param {string} message */
+async function panicNow(id, message) {
+  await enginePromise;
+  try {
+    debugPanic(message);
+  } catch (e) {
+    self.postMessage({ id, type: 'panic', message: panicOf(e) ?? messageOf(e) });
   }
 }
 
@@ -117,6 +145,10 @@ self.addEventListener('message', async (ev) => {
   try {
     if (m.type === 'plan') {
       await plan(m.id, m, m.forbidden, m.graph ?? true, m.edges ?? true);
+    } else if (m.type === 'restore') {
+      await restore(m.scene);
+    } else if (m.type === 'debug-panic') {
+      await panicNow(m.id, m.message);
     } else if (m.type === 'file') {
       if (m.file.size > 0 && m.file.size > 8_000_000) progress(m.id, 'Decoding the image…', 0.05);
       const d = await decode(m.file, m.id);

@@ -37,6 +37,13 @@ pub fn detect_limits() -> String {
     crate::detect::DetectOptions::limits_json()
 }
 
+/// The largest map the Learn panel plans on the page, in nodes
+/// ([`TEACH_MAX_NODES`](crate::teach::TEACH_MAX_NODES)).
+#[wasm_bindgen(js_name = teachMaxNodes)]
+pub fn teach_max_nodes() -> u32 {
+    crate::teach::TEACH_MAX_NODES as u32
+}
+
 /// The layers a new map shows (`Layers::default`), as the share link's layer JSON
 /// (`{"image":true,…,"labels":false}`).
 #[wasm_bindgen(js_name = defaultLayers)]

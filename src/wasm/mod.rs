@@ -142,6 +142,6 @@ mod planner;
 mod vision;
 
 // The free functions, where the Node-run tests (tests/wasm_api.rs, planner_wasm.rs) reach them.
-pub use links::{decode_link, default_layers, detect_limits, encode_link};
+pub use links::{decode_link, default_layers, detect_limits, encode_link, teach_max_nodes};
 pub use planner::{plan_json, vehicle_limits};
 pub use vision::{detect_json, render_polygons_rgba};

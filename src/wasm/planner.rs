@@ -43,9 +43,6 @@ pub fn vehicle_limits(
     flat::vehicle_limits(&v).to_vec()
 }
 
-/// Scenes up to this many nodes get a search trace (teaching); larger ones skip it.
-const TRACE_MAX_NODES: usize = 500;
-
 #[wasm_bindgen]
 impl Engine {
     /// Parse, validate and store a scene (obstacles and all settings).
@@ -113,7 +110,7 @@ impl Engine {
         let nodes = scene.obstacles.iter().map(Vec::len).sum::<usize>() + 2;
         let clock = || now_ms();
         let options = PlanOptions {
-            trace: self.full_graph && nodes <= TRACE_MAX_NODES,
+            trace: self.full_graph && nodes <= crate::teach::TEACH_MAX_NODES,
             graph: if self.full_graph {
                 GraphMode::Full
             } else {

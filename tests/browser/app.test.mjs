@@ -226,9 +226,9 @@ test('dragging a whole obstacle moves all its corners; a vertex moves alone', as
   const tri = await page.evaluate(() => window.turnpath.editor.scene.obstacles[0]);
   assert.ok(Math.abs(tri[0][0] - (v[0] + 30)) < 1.5 && Math.abs(tri[0][1] - (v[1] - 20)) < 1.5);
   assert.deepEqual(tri.slice(1), before[0].slice(1));
-  // Plans run in the worker: with no teaching section drawing on the map, the main
-  // thread's engine (the panel's mirror) has not planned the edited map (-1: stale).
-  assert.equal(await page.evaluate(() => window.turnpath.mirrorVersion), -1);
+  // Plans run in the worker: with no teaching section drawing on the map, the page's
+  // engine (the Learn panel's) has planned nothing.
+  assert.equal(await page.evaluate(async () => (await import('./www/engine.js')).engines.plans), 0);
   assert.deepEqual(problems, []);
   await context.close();
 });

@@ -445,6 +445,49 @@ describe('the panel in the app', () => {
     await context.close();
   });
 
+  test('one engine on the page: Figure 9 taught on it; a 512-cell map is too big for the views and not planned here', async () => {
+    const { page, problems, context } = await openApp();
+    const count = () => page.evaluate(async () => ({ ...(await import('./www/engine.js')).engines }));
+    await page.selectOption('#example', 'figure9');
+    for (const s of ['#teach-step', '#teach-why', '#teach-compare', '#teach-explain'])
+      await page.locator(`${s} > summary`).click();
+    await page.locator('.teach-compare-toggle').check();
+    await page.waitForSelector('.teach-disagree-count');
+    await stepToEnd(page);
+    assert.match(await page.locator('.teach-narration').textContent(), /length 37\.43/);
+    const small = await count();
+    // The app's engine is the only one on the page (the planning and vision engines are the workers').
+    assert.deepEqual([small.made, small.live], [1, 1], JSON.stringify(small));
+    assert.ok(small.plans >= 3, `the views planned Figure 9 here: ${small.plans}`);
+    assert.equal(await page.locator('.teach-too-big').isVisible(), false);
+    // A generated 512 × 512 Moving AI map: 8-cell pillars every 32 cells (4 corners each).
+    const rows = [];
+    for (let y = 0; y < 512; y++) {
+      let r = '';
+      for (let x = 0; x < 512; x++) r += x % 32 >= 12 && x % 32 < 20 && y % 32 >= 12 && y % 32 < 20 ? '@' : '.';
+      rows.push(r);
+    }
+    const text = `type octile\nheight 512\nwidth 512\nmap\n${rows.join('\n')}\n`;
+    await page
+      .locator('#open-map')
+      .setInputFiles({ name: 'pillars.map', mimeType: 'text/plain', buffer: Buffer.from(text) });
+    await page.waitForFunction(() => document.querySelector('#example-note')?.textContent?.startsWith('Map from'));
+    await page.evaluate(() => window.turnpath.settled());
+    assert.match(await page.locator('#summary').textContent(), /^256 obstacles · path/);
+    await new Promise((ok) => setTimeout(ok, 400)); // past the panel's refresh after a plan
+    const note = page.locator('.teach-too-big');
+    assert.equal(await note.isVisible(), true);
+    assert.match(await note.textContent(), /1,026 nodes: too big for these views.*up to 500 nodes/);
+    // Every section asks again (a step, a stage, the comparison): nothing is planned here.
+    await page.locator('.teach-compare-toggle').uncheck();
+    await page.locator('.teach-compare-toggle').check();
+    await stepToEnd(page);
+    const big = await count();
+    assert.deepEqual([big.made, big.live, big.plans], [1, 1, small.plans], JSON.stringify(big));
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
   test('explain views of an image map use the picture itself', async () => {
     const { page, problems, context } = await openApp();
     await page.selectOption('#example', 'table1');

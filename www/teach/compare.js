@@ -67,7 +67,14 @@ export function createCompare(shared) {
     clear(answer);
     cut = null;
     const scene = shared.scene();
+    // Compare the two tests' verdicts (forbidden sets), not the two graphs: the engine keeps
+    // only segments a shortest path can use, so a clear segment may be in neither graph.
+    const forbiddenOf = (/** @type {PlanView} */ p) =>
+      new Set(pairs(nums(call(p.engine, 'forbidden_edges', MAX_NODES))).map(([a, b]) => pairKey(a, b)));
+    // Each plan read before the next is made (the two share the page's one engine).
     exact = scene ? planWith(shared.exactEngine(), scene, { visibility: 'exact' }) : null;
+    const exactForbidden = exact ? forbiddenOf(exact) : new Set();
+    const list = exact ? pairs(nums(call(exact.engine, 'disagreements'))) : [];
     paper = scene ? planWith(shared.paperEngine(), scene, { visibility: 'paper' }) : null;
     disagree = [];
     if (!exact || !paper) {
@@ -75,13 +82,7 @@ export function createCompare(shared) {
       shared.redraw();
       return;
     }
-    // Compare the two tests' verdicts (forbidden sets), not the two graphs: the engine keeps
-    // only segments a shortest path can use, so a clear segment may be in neither graph.
-    const forbiddenOf = (/** @type {PlanView} */ p) =>
-      new Set(pairs(nums(call(p.engine, 'forbidden_edges', MAX_NODES))).map(([a, b]) => pairKey(a, b)));
-    const exactForbidden = forbiddenOf(exact);
     const paperForbidden = forbiddenOf(paper);
-    const list = pairs(nums(call(exact.engine, 'disagreements')));
     disagree = list.map(([a, b]) => ({ a, b, paperAllows: exactForbidden.has(pairKey(a, b)) }));
     cut = fillAnswer(answer, exact, paper, disagree, exactForbidden, shared.unit());
     out.append(legend);

@@ -6,11 +6,13 @@
 //
 //   mountTeaching(container, { engine, getScene, onPlanned, requestRedraw, setOverlay, canvasEl, toWorld })
 //
-// It plans on engines of its own (so choosing a search or a test here never changes the
-// app's map or plan) and reads the app's engine for what the user sees: the graph under the
-// pointer and the detection of an uploaded picture.
+// The app plans in its worker; the panel plans on the page's one engine (the app's
+// EngineApi), through a view per use (the app's map, the step-through's search, the
+// comparison's two tests, the vision views' detection), so choosing a search or a test here
+// never changes the app's map or plan. Only maps up to the engine's teaching limit
+// (teachingLimit) are planned here: for a bigger one the panel says so and plans nothing.
 import { el, button } from './dom.js';
-import { newEngine, rawEngine, call, has, nums } from './wasm.js';
+import { call, nums, unlessPanic } from './wasm.js';
 import { readPlan, sceneObject, unitOf } from './model.js';
 import { beginLabels } from './draw.js';
 import { createPresenter, presentKeyRows } from './present.js';
@@ -18,14 +20,14 @@ import { createStepper, STEP_ACTIONS } from './stepper.js';
 import { createForbidden, createCallout } from './forbidden.js';
 import { createCompare } from './compare.js';
 import { createStages } from './stages.js';
-import { detectionLimits } from '../engine.js';
+import { detectionLimits, nodesOf, teachingLimit } from '../engine.js';
 
 /** @typedef {import('./draw.js').View} View */
 /** @typedef {import('./wasm.js').Engine} Engine */
 /** @typedef {import('../types.js').Scene} Scene */
 /**
  * @typedef {{
- *   engine: import('../engine.js').EngineApi | Engine,
+ *   engine: import('../engine.js').EngineApi,
  *   getScene: () => string | Scene | null,
  *   onPlanned: (cb: () => void) => void,
  *   requestRedraw: () => void,
@@ -57,15 +59,35 @@ const INTRO =
  * @param {TeachContext} ctx
  */
 export function mountTeaching(container, ctx) {
-  const appEngine = rawEngine(ctx.engine);
-  // One engine per use, so each keeps its own plan: the step-through's search, and the
-  // exact and paper plans of the comparison; made from the app's engine class (the app has
-  // initialised the wasm module before mounting the panel).
+  const scene = () => sceneObject(ctx.getScene);
+  const limit = teachingLimit();
+  /** Why this map is not planned on the page (too big), or null. */
+  const tooBig = () => {
+    const s = scene();
+    const n = s ? nodesOf(s) : 0;
+    return n > limit
+      ? `This map has ${n.toLocaleString('en')} nodes: too big for these views, which plan on the page (up to ` +
+          `${limit} nodes). The path is planned as usual.`
+      : null;
+  };
+  // The app's map, planned here when a view reads it after an edit (the app's own plan is
+  // the worker's); one view per use of the one engine, so each keeps its own plan.
+  let appStale = true;
+  const appEngine = ctx.engine.view({
+    refuse: tooBig,
+    replay: {
+      stale: () => appStale,
+      run: () => {
+        appStale = false;
+        const s = scene();
+        if (s) ctx.engine.planHere(s);
+      },
+    },
+  });
   /** @type {{step: Engine|null, exact: Engine|null, paper: Engine|null, vision: Engine|null}} */
   const engines = { step: null, exact: null, paper: null, vision: null };
   let ready = false;
-  const scene = () => sceneObject(ctx.getScene);
-  const vision = visionSource(ctx, appEngine, engines, scene, () => ready);
+  const vision = visionSource(ctx, engines, scene, () => ready);
   /** @type {View|null} */
   let lastView = null;
   /** The app's plan, re-read after each re-plan. @type {import('./model.js').PlanView|null} */
@@ -92,7 +114,7 @@ export function mountTeaching(container, ctx) {
     },
   });
 
-  const { sections, root } = panel(stepper, forbidden, compare, stages);
+  const { sections, root, bigNote } = panel(stepper, forbidden, compare, stages);
   container.append(root);
   const [stepSec, whySec, compareSec, explainSec] = sections;
   // The host may fold the whole panel (the app's "Learn" card is a <details>).
@@ -101,11 +123,12 @@ export function mountTeaching(container, ctx) {
   /** A section is live when open and actually shown. @param {{details: HTMLDetailsElement}} sec */
   const live = (sec) => sec.details.open && shown();
 
-  // Engines are made once the wasm module is ready and shared by the sections.
+  // The views are made once the wasm module is ready and shared by the sections.
   const boot = Promise.resolve().then(() => {
-    engines.step = newEngine(appEngine);
-    engines.exact = newEngine(appEngine);
-    engines.paper = newEngine(appEngine);
+    engines.step = ctx.engine.view({ refuse: tooBig });
+    engines.exact = ctx.engine.view({ refuse: tooBig });
+    engines.paper = ctx.engine.view({ refuse: tooBig });
+    engines.vision = ctx.engine.view({ refuse: tooBig });
     ready = true;
     refreshOpen();
   });
@@ -114,6 +137,9 @@ export function mountTeaching(container, ctx) {
   let timer = null;
   function refreshOpen() {
     timer = null;
+    const big = tooBig();
+    bigNote.textContent = big ?? '';
+    bigNote.hidden = !big;
     if (!ready) return;
     if (stepLive()) stepper.refresh();
     if (live(whySec)) forbidden.update(true);
@@ -125,6 +151,7 @@ export function mountTeaching(container, ctx) {
 
   ctx.onPlanned(() => {
     appPlan = null;
+    appStale = true;
     vision.replanned();
     stepper.invalidate();
     compare.invalidate();
@@ -201,7 +228,6 @@ export function mountTeaching(container, ctx) {
       host?.removeEventListener('toggle', onHostToggle);
       stepper.stop();
       root.remove();
-      for (const e of Object.values(engines)) if (e && has(e, 'free')) e.free();
     },
   };
 }
@@ -276,25 +302,21 @@ function createParts(ctx, on) {
 }
 
 /**
- * The engine holding a detection for the vision stage views: the app's if it has one,
- * else a teaching engine that detects a picture of the map (re-detected at most once per
- * re-plan). `note()` says where the views' picture came from (null: the user's own).
- * @param {TeachContext} ctx @param {Engine|null} appEngine @param {{vision: Engine|null}} engines
- * @param {() => Scene|null} scene @param {() => boolean} ready whether the teaching engines exist
+ * The engine holding a detection for the vision stage views: the vision view of the page's
+ * engine, which detects the app's picture or, for a drawn map, a picture of it (re-detected
+ * at most once per re-plan). `note()` says where the views' picture came from (null: the
+ * user's own).
+ * @param {TeachContext} ctx @param {{vision: Engine|null}} engines
+ * @param {() => Scene|null} scene @param {() => boolean} ready whether the views exist
  */
-function visionSource(ctx, appEngine, engines, scene, ready) {
+function visionSource(ctx, engines, scene, ready) {
   /** Which plan the vision engine last detected for. */
   let visionFor = -1;
   let planGen = 0;
   /** @type {string|null} */
   let visionNote = null;
   function engine() {
-    if (Number(call(appEngine, 'image_width') ?? 0) > 0 && nums(call(appEngine, 'gray')).length > 0) {
-      visionNote = null;
-      return appEngine;
-    }
-    if (!ready()) return null;
-    if (!engines.vision) engines.vision = newEngine(appEngine);
+    if (!ready() || !engines.vision) return null;
     if (visionFor === planGen) return visionNote === 'none' ? null : engines.vision;
     visionFor = planGen;
     const photo = ctx.getImageData?.() ?? null;
@@ -306,7 +328,7 @@ function visionSource(ctx, appEngine, engines, scene, ready) {
     if (typeof p.k === 'number') options.k = p.k;
     if (typeof p.c === 'number') options.c = p.c;
     if (typeof p.r === 'number') options.radius = p.r;
-    if (!img || !engines.vision || !detectInto(engines.vision, img, options)) {
+    if (!img || !detectInto(engines.vision, img, options)) {
       visionNote = 'none';
       return null;
     }
@@ -335,7 +357,8 @@ function vehicleLimits(w, v) {
   try {
     const r = nums(w.vehicleLimits(v));
     return r.length >= 2 && r.every(Number.isFinite) ? [r[0], r[1]] : null;
-  } catch {
+  } catch (e) {
+    unlessPanic(e);
     return null;
   }
 }
@@ -429,12 +452,16 @@ function panel(stepper, forbidden, compare, stages) {
     section('teach-compare', 'Paper vs exact', compare.element),
     section('teach-explain', 'Explain each stage', stages.element),
   ];
+  // Shown when the map is too big for the views (tooBig): they show nothing then.
+  const bigNote = el('p', { class: 'teach-note teach-too-big', attrs: { role: 'status' } });
+  bigNote.hidden = true;
   const root = el('section', { class: 'teach', attrs: { 'aria-label': 'Learn the method' } }, [
     el('h2', { class: 'teach-title', text: 'Learn the method' }),
     el('p', { class: 'teach-note', text: INTRO }),
+    bigNote,
     ...sections.map((s) => s.details),
   ]);
-  return { sections, root };
+  return { sections, root, bigNote };
 }
 
 /**
@@ -533,7 +560,8 @@ function detectInto(engine, img, options) {
   try {
     engine.detect(bytes, img.width, img.height, JSON.stringify(options));
     return Number(call(engine, 'image_width') ?? 0) > 0;
-  } catch {
+  } catch (e) {
+    unlessPanic(e);
     return false;
   }
 }

@@ -2,7 +2,7 @@
 // A snapshot of one plan read from an engine: nodes, the graph, the obstacles the path must
 // avoid, which obstacle vertex each node is (the engine's numbering), the path. Every
 // teaching view reads plans through this, so the engine is asked once per re-plan.
-import { call, has, nums, points, pairs, polygons, parseJSON } from './wasm.js';
+import { call, has, nums, points, pairs, polygons, parseJSON, unlessPanic } from './wasm.js';
 
 /** @typedef {import('./wasm.js').Engine} Engine */
 /** @typedef {import('../types.js').Scene} Scene */
@@ -65,7 +65,8 @@ export function planWith(engine, scene, overrides) {
   try {
     engine.set_scene(text);
     engine.plan(); // the engine records its trace on maps small enough to step through
-  } catch {
+  } catch (e) {
+    unlessPanic(e);
     return null;
   }
   return readPlan(engine);

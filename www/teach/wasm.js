@@ -1,36 +1,17 @@
 // @ts-check
-// Loose access to the wasm engine for the teaching panel. The panel runs Engines of its own
-// (so choosing a search here never disturbs the app's plan), made from the class of the
-// engine the app hands over: the app's engine.js stays the only module that imports the
-// wasm package. A call that fails (nothing planned yet, or a method the build lacks) gives
-// `undefined` and the panel shows nothing for it: it computes no geometry or search itself.
+// Loose access to the wasm engine for the teaching panel, which plans on views of the
+// page's one engine (engine.js `EngineApi.view`): engine.js stays the only module that
+// imports the wasm package. A call that fails (nothing planned yet, a map too big for the
+// page, or a method the build lacks) gives `undefined` and the panel shows nothing for it:
+// it computes no geometry or search itself. A panic is not such a failure: it is thrown on
+// (engine.js `panicOf` has shown it and the app makes a new engine with the map).
+import { panicOf } from '../engine.js';
 
 /** @typedef {import('../../pkg/turnpath.js').Engine} Engine the wasm engine (its generated .d.ts) */
 
-/**
- * A fresh Engine of the same class as `like`, or null.
- * @param {Engine|null} like
- * @returns {Engine|null}
- */
-export function newEngine(like) {
-  const C = /** @type {(new () => Engine) | undefined} */ (like?.constructor);
-  if (typeof C !== 'function' || /** @type {unknown} */ (C) === Object) return null;
-  try {
-    return new C();
-  } catch {
-    return null;
-  }
-}
-
-/**
- * The raw Engine behind the app's engine wrapper (engine.js's `EngineApi`, which holds it
- * as `engine`), or an Engine handed over as it is.
- * @param {{engine: Engine} | Engine | null} e
- * @returns {Engine|null}
- */
-export function rawEngine(e) {
-  if (!e) return null;
-  return 'set_scene' in e ? e : e.engine;
+/** Rethrow `e` if it is an engine panic (it must surface), else let the caller go quiet. @param {unknown} e */
+export function unlessPanic(e) {
+  if (panicOf(e)) throw e;
 }
 
 /**
@@ -46,7 +27,8 @@ export function call(engine, name, ...args) {
   if (!engine || typeof f !== 'function') return undefined;
   try {
     return /** @type {Function} */ (f).apply(engine, args);
-  } catch {
+  } catch (e) {
+    unlessPanic(e);
     return undefined;
   }
 }

@@ -1,6 +1,6 @@
 // The teaching panel's fixture host: a bare canvas and panel standing in for the app, so
 // the panel can be tested through exactly the ctx the app passes (mountTeaching's contract).
-import { Engine } from '/pkg/turnpath.js';
+import { loadEngine } from '/www/engine.js';
 import { mountTeaching } from '/www/teach/index.js';
 import { exampleById } from '/www/examples.js';
 import { VERTICAL } from './scenes.js';
@@ -19,16 +19,9 @@ const scale = Math.min((canvas.width - 2 * pad) / scene.width, (canvas.height - 
 const toScreen = (x, y) => [pad + x * scale, pad + y * scale];
 const planned = [];
 let overlay = null;
-await import('/pkg/turnpath.js').then((m) => m.default());
-const engine = new Engine();
+// The page's one engine, as the app hands it over (the panel plans the map on it itself).
+const engine = await loadEngine();
 function replan() {
-  try {
-    engine.set_scene(JSON.stringify(scene));
-    engine.plan();
-  } catch (e) {
-    // An engine build without the planner: the vision views still work.
-    console.info(`fixture: no plan (${e.message})`);
-  }
   for (const cb of planned) cb();
   draw();
 }
