@@ -72,7 +72,9 @@ export class DetectionJobs {
       if (m.type === 'progress') this.host.progress(m.text, m.fraction);
       else {
         this.pending.delete(m.id);
-        if (m.type === 'error') p.reject(new Error(m.message));
+        if (m.panic) this.replaceWorker();
+        if (m.type === 'error')
+          p.reject(new Error(m.panic ? `${m.message}. The image worker was restarted` : m.message));
         else p.resolve(m);
       }
     });
@@ -83,6 +85,16 @@ export class DetectionJobs {
     });
     this.worker = w;
     return w;
+  }
+
+  /**
+   * The worker's engine panicked (it is unusable now): the next job starts a fresh worker,
+   * which holds no pixels, so a re-detection sends the image again (detection.js).
+   */
+  replaceWorker() {
+    this.worker?.terminate();
+    this.worker = null;
+    this.workerSource = 0;
   }
 
   /**

@@ -163,7 +163,15 @@ self.addEventListener('message', async (ev) => {
     }
   } catch (e) {
     // `source` tells the page whose pixels the worker holds now (a file may have failed).
-    self.postMessage({ id: m.id, type: 'error', message: messageOf(e), source: last?.source ?? 0 });
+    // A panic leaves this worker's engine unusable: the page replaces the worker (jobs.js).
+    const panic = !!panicOf(e);
+    self.postMessage({
+      id: m.id,
+      type: 'error',
+      message: messageOf(e),
+      panic,
+      source: panic ? 0 : (last?.source ?? 0),
+    });
   }
 });
 self.postMessage({ type: 'ready' });

@@ -224,7 +224,7 @@ function triangles(n, w = 4000, h = 4000) {
   return { version: 1, width: w, height: h, start: [2, 2], goal: [w - 2, h - 2], obstacles, margin: 1 };
 }
 
-test('planning runs in the worker: a slow plan shows progress, the page keeps running, Cancel restores the map', async () => {
+test('planning runs in the worker: a slow plan shows progress, the page keeps running, Cancel keeps the map', async () => {
   const { page, problems, context } = await open();
   await settled(page);
   const before = await page.evaluate(() => window.turnpath.plan.length);
@@ -242,13 +242,101 @@ test('planning runs in the worker: a slow plan shows progress, the page keeps ru
   );
   assert.ok(ticks >= 8, `frames while planning: ${ticks}`);
   assert.equal(await page.evaluate(() => window.turnpath.plan.length), before, 'the last good plan stays meanwhile');
+  const opened = await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene));
   await page.getByRole('button', { name: 'Cancel' }).click();
   await page.locator('#planning').waitFor({ state: 'hidden' });
-  assert.match(await page.locator('#notice').textContent(), /Planning cancelled/);
+  assert.match(await page.locator('#notice').textContent(), /Planning cancelled: the map is kept/);
+  // The map that was opened stays, without the old map's path, and the fresh worker holds it.
+  assert.equal(await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene)), opened);
+  assert.equal(await page.evaluate(() => window.turnpath.plan), null);
+  await page.waitForFunction(() => window.turnpath.planner.restored === 1500);
+  assert.equal(await page.locator('#planning').isVisible(), false, 'the cancelled map is not planned again by itself');
+  // The new worker plans: a small map opened after it gets its path.
+  await page.selectOption('#example', 'figure9');
   await settled(page);
-  assert.equal(await page.evaluate(() => window.turnpath.editor.scene.obstacles.length), 3);
-  assert.match(await summaryText(page), /^3 obstacles · path/);
+  assert.match(await summaryText(page), /path \d/);
   assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a panic in the planning worker is shown with its message; the worker restarts with the map and plans', async () => {
+  const { page, problems, context } = await open();
+  await settled(page);
+  const before = await page.evaluate(() => ({
+    scene: JSON.stringify(window.turnpath.editor.scene),
+    length: window.turnpath.plan.length,
+    worker: window.turnpath.planner.worker,
+  }));
+  await page.evaluate(() => window.turnpath.planner.debugPanic('test panic 4711'));
+  await page.waitForFunction(() => /test panic 4711/.test(document.querySelector('#alert')?.textContent ?? ''));
+  const alert = await page.locator('#alert').textContent();
+  assert.match(alert, /^The engine stopped on an internal error: test panic 4711 \(at src\/wasm\/mod\.rs:\d+\)/);
+  assert.match(alert, /restarted with this map/);
+  await settled(page);
+  const after = await page.evaluate(() => ({
+    scene: JSON.stringify(window.turnpath.editor.scene),
+    length: window.turnpath.plan?.length,
+    restored: window.turnpath.planner.restored,
+    fresh: window.turnpath.planner.worker !== null,
+  }));
+  assert.equal(after.scene, before.scene, 'the map is the same');
+  assert.equal(after.length, before.length, 'the map is planned again in the new worker');
+  assert.equal(after.restored, JSON.parse(before.scene).obstacles.length);
+  // A plan after it still works: the goal moved, a new length.
+  const moved = await page.evaluate(async () => {
+    const app = window.turnpath;
+    const s = structuredClone(app.editor.scene);
+    s.goal = [s.goal[0] - 3, s.goal[1]];
+    app.editor.load(s, false);
+    await app.settled();
+    return app.plan.length;
+  });
+  assert.ok(Number.isFinite(moved) && moved !== before.length, `${moved}`);
+  // The panic hook's console line is the one problem, and it was meant.
+  assert.deepEqual(
+    problems.map((p) => p.replace(/:\d+\)$/, ')')),
+    ['console.error: turnpath engine panicked: test panic 4711 (at src/wasm/mod.rs)'],
+  );
+  await context.close();
+});
+
+test('a panic of the page’s engine is shown and a new engine made with the map, which checks the next setting', async () => {
+  const { page, problems, context } = await open();
+  await settled(page);
+  const r = await page.evaluate(async () => {
+    const { debugPanic, messageOf, engines } = await import('./www/engine.js');
+    const app = window.turnpath;
+    const old = app.engine.engine;
+    let message = '';
+    try {
+      debugPanic('page panic 99');
+    } catch (e) {
+      message = messageOf(e);
+    }
+    // The revived engine holds the map: a setting it checks is refused by it, with its field.
+    let field = null;
+    try {
+      app.engine.update({ ...app.editor.scene, margin: -1 });
+    } catch (e) {
+      field = e.field;
+    }
+    return {
+      message,
+      alert: document.querySelector('#alert')?.textContent,
+      replaced: app.engine.engine !== old,
+      engines: { ...engines },
+      field,
+    };
+  });
+  assert.match(r.message, /internal error: page panic 99/);
+  assert.match(r.alert ?? '', /page panic 99.*It was restarted with this map\./);
+  assert.equal(r.replaced, true);
+  assert.deepEqual([r.engines.made, r.engines.live], [2, 1]);
+  assert.equal(r.field, 'margin');
+  assert.deepEqual(
+    problems.map((p) => p.replace(/:\d+\)$/, ')')),
+    ['console.error: turnpath engine panicked: page panic 99 (at src/wasm/mod.rs)'],
+  );
   await context.close();
 });
 
