@@ -200,6 +200,8 @@ test('dragging the goal changes the path; undo and redo restore it', async () =>
 test('dragging a whole obstacle moves all its corners; a vertex moves alone', async () => {
   const { page, problems, context } = await open();
   const before = await page.evaluate(() => window.turnpath.editor.scene.obstacles.map((p) => p.map((q) => q.slice())));
+  const pagePlans = () => page.evaluate(async () => (await import('./www/engine.js')).engines.plans);
+  const plans0 = await pagePlans();
   // The pentagon's centre (300, 300) is inside it.
   const [cx, cy] = await screenOf(page, [300, 300]);
   const [dx, dy] = await screenOf(page, [240, 300]);
@@ -227,8 +229,8 @@ test('dragging a whole obstacle moves all its corners; a vertex moves alone', as
   assert.ok(Math.abs(tri[0][0] - (v[0] + 30)) < 1.5 && Math.abs(tri[0][1] - (v[1] - 20)) < 1.5);
   assert.deepEqual(tri.slice(1), before[0].slice(1));
   // Plans run in the worker: with no teaching section drawing on the map, the page's
-  // engine (the Learn panel's) has planned nothing.
-  assert.equal(await page.evaluate(async () => (await import('./www/engine.js')).engines.plans), 0);
+  // engine (the Learn panel's) has planned none of the edited maps.
+  assert.equal(await pagePlans(), plans0);
   assert.deepEqual(problems, []);
   await context.close();
 });

@@ -259,6 +259,12 @@ test('planning runs in the worker: a slow plan shows progress, the page keeps ru
   await context.close();
 });
 
+/** The panic hook's console line is the one problem, and it was meant. */
+function onlyThePanic(problems, message) {
+  const lines = problems.map((p) => p.replace(/:\d+\)$/, ')'));
+  assert.deepEqual(lines, [`console.error: turnpath engine panicked: ${message} (at src/wasm/mod.rs)`]);
+}
+
 test('a panic in the planning worker is shown with its message; the worker restarts with the map and plans', async () => {
   const { page, problems, context } = await open();
   await settled(page);
@@ -292,11 +298,7 @@ test('a panic in the planning worker is shown with its message; the worker resta
     return app.plan.length;
   });
   assert.ok(Number.isFinite(moved) && moved !== before.length, `${moved}`);
-  // The panic hook's console line is the one problem, and it was meant.
-  assert.deepEqual(
-    problems.map((p) => p.replace(/:\d+\)$/, ')')),
-    ['console.error: turnpath engine panicked: test panic 4711 (at src/wasm/mod.rs)'],
-  );
+  onlyThePanic(problems, 'test panic 4711');
   await context.close();
 });
 
@@ -333,10 +335,7 @@ test('a panic of the page’s engine is shown and a new engine made with the map
   assert.equal(r.replaced, true);
   assert.deepEqual([r.engines.made, r.engines.live], [2, 1]);
   assert.equal(r.field, 'margin');
-  assert.deepEqual(
-    problems.map((p) => p.replace(/:\d+\)$/, ')')),
-    ['console.error: turnpath engine panicked: page panic 99 (at src/wasm/mod.rs)'],
-  );
+  onlyThePanic(problems, 'page panic 99');
   await context.close();
 });
 

@@ -60,30 +60,7 @@ const INTRO =
  */
 export function mountTeaching(container, ctx) {
   const scene = () => sceneObject(ctx.getScene);
-  const limit = teachingLimit();
-  /** Why this map is not planned on the page (too big), or null. */
-  const tooBig = () => {
-    const s = scene();
-    const n = s ? nodesOf(s) : 0;
-    return n > limit
-      ? `This map has ${n.toLocaleString('en')} nodes: too big for these views, which plan on the page (up to ` +
-          `${limit} nodes). The path is planned as usual.`
-      : null;
-  };
-  // The app's map, planned here when a view reads it after an edit (the app's own plan is
-  // the worker's); one view per use of the one engine, so each keeps its own plan.
-  let appStale = true;
-  const appEngine = ctx.engine.view({
-    refuse: tooBig,
-    replay: {
-      stale: () => appStale,
-      run: () => {
-        appStale = false;
-        const s = scene();
-        if (s) ctx.engine.planHere(s);
-      },
-    },
-  });
+  const { tooBig, appEngine, appChanged } = pageEngine(ctx, scene);
   /** @type {{step: Engine|null, exact: Engine|null, paper: Engine|null, vision: Engine|null}} */
   const engines = { step: null, exact: null, paper: null, vision: null };
   let ready = false;
@@ -151,7 +128,7 @@ export function mountTeaching(container, ctx) {
 
   ctx.onPlanned(() => {
     appPlan = null;
-    appStale = true;
+    appChanged();
     vision.replanned();
     stepper.invalidate();
     compare.invalidate();
@@ -228,6 +205,44 @@ export function mountTeaching(container, ctx) {
       host?.removeEventListener('toggle', onHostToggle);
       stepper.stop();
       root.remove();
+    },
+  };
+}
+
+/**
+ * The page's one engine as the panel uses it: `tooBig()` says why the map is not planned
+ * on the page (over the engine's teaching limit), else null; `appEngine` is the view
+ * holding the app's map, planned here when read after an edit (`appChanged`: the app's own
+ * plan is the worker's).
+ * @param {TeachContext} ctx @param {() => Scene|null} scene
+ */
+function pageEngine(ctx, scene) {
+  const limit = teachingLimit();
+  const tooBig = () => {
+    const s = scene();
+    const n = s ? nodesOf(s) : 0;
+    return n > limit
+      ? `This map has ${n.toLocaleString('en')} nodes: too big for these views, which plan on the page (up to ` +
+          `${limit} nodes). The path is planned as usual.`
+      : null;
+  };
+  let stale = true;
+  const appEngine = ctx.engine.view({
+    refuse: tooBig,
+    replay: {
+      stale: () => stale,
+      run: () => {
+        stale = false;
+        const s = scene();
+        if (s) ctx.engine.planHere(s);
+      },
+    },
+  });
+  return {
+    tooBig,
+    appEngine,
+    appChanged: () => {
+      stale = true;
     },
   };
 }
