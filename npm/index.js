@@ -13,7 +13,8 @@
  *
  * Coordinates are in the pixel-area frame: pixel i covers [i, i+1], y down. Scenes are the
  * JSON the turnpath CLI reads (`turnpath plan --help`); bad input throws an `Error` whose
- * message names the field. Arguments are checked here before they reach the engine (a
+ * message names the field, also given as data: `field` (e.g. `obstacles[0]`, or null when
+ * the message names none) and `reason` (the message without the field's name). Arguments are checked here before they reach the engine (a
  * number where text belongs reached it as a bad pointer, a width of 2³²+2 as 2). Should the
  * engine ever panic, the call throws an `Error` saying so, the module is instantiated
  * afresh, and engines made before it throw instead of answering from a broken state.

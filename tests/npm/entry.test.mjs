@@ -38,6 +38,12 @@ test('arguments are checked with a message naming them', async () => {
   assert.equal((await t.plan(SCENE)).length, 5);
   assert.equal(JSON.parse(t.plan_json(JSON.stringify(SCENE))).length, 5);
   assert.throws(() => t.plan_json('{"start":[0,0]}'), /^Error: scene: goal: missing/);
+  // … as data too: the field and what is wrong with it (the page marks the field from these).
+  assert.throws(
+    () => t.plan_json('{"start":[0,0]}'),
+    (err) => err.field === 'goal' && err.message === `scene: goal: ${err.reason}`,
+  );
+  assert.throws(() => t.detect_json(new Uint8Array(0), 0, 0, '{}'), (err) => err.field === null);
   e.set_scene(JSON.stringify(SCENE));
   e.plan();
   assert.equal(e.length(), 5);
