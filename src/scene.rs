@@ -7,7 +7,8 @@
 //!   "obstacles":[[[x,y],…], {"outer":[[x,y],…],"holes":[[[x,y],…],…]}, …],
 //!   "bounded":true,"convexify":true,"margin":px,"vehicle":{…},"scale_m_per_px":s,
 //!   "visibility":"exact"|"paper","search":"dijkstra"|"modified","smooth":false,
-//!   "units":"px"|"m"|"paper"|"cell"|label,"y_up":false,"map":true,"px_per_unit":n}`
+//!   "units":"px"|"m"|"paper"|"cell"|label,"y_up":false,"map":true,"px_per_unit":n,
+//!   "known":[x0,y0,x1,y1]}`
 //!
 //! `units` and `y_up` are for people and the view only (what a coordinate unit is, which
 //! way y points; the paper's figures use `"units":"paper","y_up":true`); both are
@@ -37,6 +38,8 @@
 //!   map's own unit: a Moving AI map at 2 px per cell is `"units":"cell","px_per_unit":2`,
 //!   a ROS map with a frame `"units":"m","px_per_unit":1/resolution`. Coordinates stay in
 //!   pixels.
+//! * **`"known":[x0,y0,x1,y1]`**: the box of a map's known pixels (not unknown), which the
+//!   page's Fit frames; `x0 ≤ x1`, `y0 ≤ y1`, coordinates in range.
 //!
 //! [`Scene::to_json`] writes version 3 only when one of them is set, so older scenes write
 //! as before; the share link carries both ([`link`], format v3).
@@ -69,6 +72,7 @@ pub mod occupancy;
 pub mod picture;
 pub mod ros;
 pub mod svg;
+pub mod units;
 pub(crate) mod json; // crate-visible: [`json::Num`] prints numbers for every JSON writer
 mod strict;
 mod validate;
@@ -128,6 +132,11 @@ pub struct Scene {
     /// of 2 px per cell (`units: "cell"`), 1/resolution for a ROS map with a frame
     /// (`units: "m"`), so the page can show the map's own unit.
     pub px_per_unit: Option<f64>,
+    /// The known part of a map (JSON `"known":[x0,y0,x1,y1]`, version 3): the box of the
+    /// pixels that are not unknown, from the occupancy grid when the map is opened. The
+    /// page's Fit frames it rather than the whole picture (a ROS map is mostly unknown
+    /// border); the planner does not read it.
+    pub known: Option<[f64; 4]>,
     // -- presentation: words and orientation only; the planner reads neither ------------
     /// What one coordinate unit is, for people: `"px"` (the meaning when absent), `"m"`,
     /// `"paper"` (the paper's own unnamed units) or another short label.
@@ -168,6 +177,7 @@ impl Scene {
             frame: None,
             map: false,
             px_per_unit: None,
+            known: None,
             units: None,
             y_up: false,
         };
@@ -524,6 +534,48 @@ mod tests {
             e(r#"{"version":4,"start":[0,0],"goal":[1,1],"obstacles":[]}"#)
                 .starts_with("scene: version: this turnpath reads versions 1 to 3")
         );
+    }
+
+    #[test]
+    fn the_known_box_reads_writes_and_is_checked() {
+        let text = r#"{"version":3,"start":[1,1],"goal":[5,5],"obstacles":[],"map":true,
+          "known":[1,2,30,40]}"#;
+        let s = Scene::from_json(text).unwrap();
+        assert_eq!(s.known, Some([1.0, 2.0, 30.0, 40.0]));
+        assert!(s.to_json().contains(r#""known":[1,2,30,40]"#));
+        assert_eq!(Scene::from_json(&s.to_json()).unwrap(), s);
+        let e = |t: &str| Scene::from_json(t).unwrap_err().to_string();
+        let base = r#""start":[0,0],"goal":[1,1],"obstacles":[]"#;
+        assert!(e(&format!(r#"{{{base},"known":[0,0,1,1]}}"#))
+            .starts_with("scene: known: needs \"version\":3"));
+        assert!(e(&format!(r#"{{"version":3,{base},"known":[0,0,1]}}"#))
+            .starts_with("scene: known: must be a box"));
+        assert!(e(&format!(r#"{{"version":3,{base},"known":[5,0,1,1]}}"#))
+            .starts_with("scene: known: the box's corners are swapped"));
+        assert!(e(&format!(r#"{{"version":3,{base},"known":[0,0,1,"a"]}}"#))
+            .starts_with("scene: known[3]: must be a"));
+        // A ROS map with an unknown border gets the box of its known cells.
+        use occupancy::{Cell, OccupancyMap};
+        let (w, h) = (10, 8);
+        let cells = (0..w * h)
+            .map(|i| {
+                let (x, y) = (i % w, i / w);
+                if (2..7).contains(&x) && (1..5).contains(&y) {
+                    if x == 2 {
+                        Cell::Occupied
+                    } else {
+                        Cell::Free
+                    }
+                } else {
+                    Cell::Unknown
+                }
+            })
+            .collect();
+        let map = OccupancyMap::new(w, h, cells).unwrap();
+        assert_eq!(map.known_box(), Some([2.0, 1.0, 7.0, 5.0]));
+        assert_eq!(map.scene(false, 0.0).known, Some([2.0, 1.0, 7.0, 5.0]));
+        let all_known = OccupancyMap::new(2, 2, vec![Cell::Free; 4]).unwrap();
+        assert_eq!(all_known.known_box(), None);
     }
 
     #[test]

@@ -4,8 +4,9 @@
 //! structured form (the plan JSON's `why`, present only when there is no path).
 //!
 //! Coordinates are the scene's (pixel-area frame: pixel i covers [i, i+1], y down unless
-//! the scene says `y_up`); obstacle numbers are scene indices (0-based), as the app and
-//! the reason text name them.
+//! the scene says `y_up`); `obstacles` holds scene indices (0-based, the JSON's own
+//! index), while the words name obstacles 1-based ([`obstacle_name`]) and give lengths in
+//! the scene's unit ([`Units`]: cells on a Moving AI map, metres on a framed ROS map).
 //!
 //! ```
 //! use turnpath::scene::Scene;
@@ -22,6 +23,7 @@
 
 use crate::geom::{dist, nearest_on_segment, point_strictly_inside_nonzero, pt, Bbox, Point};
 use crate::plan::{Plan, PlanJsonExtras, PlanTimings};
+use crate::scene::units::{obstacle_name, Units};
 use crate::scene::Scene;
 use crate::stages::visibility::outside_world;
 use serde::{Serialize, Serializer};
@@ -130,10 +132,23 @@ pub fn diagnose(scene: &Scene, plan: &Plan) -> Option<Why> {
     }
     let edges = scene_edges(scene);
     let last = plan.nodes.len().saturating_sub(1);
-    for (end, node, p) in [("start", 0, scene.start), ("goal", last, scene.goal)] {
-        if plan.blocked.get(node) == Some(&true) {
-            return Some(blocked_end(scene, plan, &edges, end, p));
+    let mut ends = [("start", 0, scene.start), ("goal", last, scene.goal)]
+        .into_iter()
+        .filter(|&(_, node, _)| plan.blocked.get(node) == Some(&true))
+        .map(|(end, _, p)| blocked_end(scene, plan, &edges, end, p));
+    if let Some(mut why) = ends.next() {
+        // Both ends blocked: both are named, so fixing one does not reveal the other.
+        if let Some(goal) = ends.next() {
+            why.message = format!("{}, and {}", why.message, goal.message);
+            why.suggestion = format!("{}; and {}", why.suggestion, goal.suggestion);
+            for o in goal.obstacles {
+                if !why.obstacles.contains(&o) {
+                    why.obstacles.push(o);
+                }
+            }
+            why.map_edge |= goal.map_edge;
         }
+        return Some(why);
     }
     if plan.margin > 0.0 {
         let mut open = scene.clone();
@@ -177,17 +192,19 @@ fn blocked_at(scene: &Scene, p: Point) -> bool {
 /// The setting that brings the band below `target` px: the band field, or the vehicle
 /// (its L_min sets the band when the scene gives none).
 fn band_setting(scene: &Scene, margin: f64, target: f64) -> String {
+    let u = Units::of(scene);
+    let (margin, target) = (u.length(margin), u.length(target));
     if scene.margin.is_some() {
-        format!("lower the band from {margin:.1} px to below {target:.1} px")
+        format!("lower the band from {margin} to below {target}")
     } else {
         format!(
-            "choose a smaller vehicle or a larger steering angle (its band, L_min, is {margin:.1} px; below {target:.1} px opens the way)"
+            "choose a smaller vehicle or a larger steering angle (its band, L_min, is {margin}; below {target} opens the way)"
         )
     }
 }
 
 fn name(o: Option<usize>) -> String {
-    o.map_or_else(|| "the map's edge".into(), |i| format!("obstacle {i}"))
+    o.map_or_else(|| "the map's edge".into(), obstacle_name)
 }
 
 /// The start or goal is a blocked node: off the map, inside an obstacle, or in a band.
@@ -213,7 +230,8 @@ fn blocked_end(scene: &Scene, plan: &Plan, edges: &[Edge], end: &'static str, p:
             why.message = format!("the {end} is within the band of the map's edge");
             let d = p.x.min(p.y).min(scene.width - p.x).min(scene.height - p.y);
             why.suggestion = format!(
-                "move the {end} at least {margin:.1} px from the edge, or {}",
+                "move the {end} at least {} from the edge, or {}",
+                Units::of(scene).length(margin),
                 band_setting(scene, margin, d)
             );
         } else {
@@ -224,8 +242,8 @@ fn blocked_end(scene: &Scene, plan: &Plan, edges: &[Edge], end: &'static str, p:
     }
     if let Some(i) = scene.solid_at(p) {
         why.obstacles = vec![i];
-        why.message = format!("the {end} is inside obstacle {i}");
-        why.suggestion = format!("move the {end} off obstacle {i}");
+        why.message = format!("the {end} is inside {}", obstacle_name(i));
+        why.suggestion = format!("move the {end} off {}", obstacle_name(i));
         // (On a map, an end on free floor that the corner simplification covered is
         // planned from the wall's edge instead: `plan/nudge.rs`. Only blocked pixels and
         // drawn obstacles get here.)
@@ -265,7 +283,8 @@ fn blocked_end(scene: &Scene, plan: &Plan, edges: &[Edge], end: &'static str, p:
         .map_or_else(|| "an obstacle".into(), |n| name(n.1));
     why.message = format!("the {end} is within the safety band of {what}");
     why.suggestion = format!(
-        "move the {end} at least {margin:.1} px from {what}, or {}",
+        "move the {end} at least {} from {what}, or {}",
+        Units::of(scene).length(margin),
         band_setting(scene, margin, closest)
     );
     why
@@ -353,7 +372,10 @@ fn door(scene: &Scene, margin: f64, edges: &[Edge], path: &[Point]) -> Why {
         gap: None,
         in_band: false,
         message: "the safety band closes a gap the path needs".into(),
-        suggestion: format!("a narrower band (now {margin:.1} px) opens it"),
+        suggestion: format!(
+            "a narrower band (now {}) opens it",
+            Units::of(scene).length(margin)
+        ),
     };
     if let Some((width, mid, sides)) = best {
         why.point = mid;
@@ -368,12 +390,15 @@ fn door(scene: &Scene, margin: f64, edges: &[Edge], path: &[Point]) -> Why {
             format!("in {}", name(sides[0]))
         } else {
             let mut n = [name(sides[0]), name(sides[1])];
-            if n[0] > n[1] {
-                n.swap(0, 1); // obstacle numbers first, the map's edge last
+            if sides[0].is_none() || (sides[1].is_some() && sides[0] > sides[1]) {
+                n.swap(0, 1); // lower obstacle numbers first, the map's edge last
             }
             format!("between {} and {}", n[0], n[1])
         };
-        why.message = format!("the safety band closes the {width:.1} px gap {between}");
+        why.message = format!(
+            "the safety band closes the {} gap {between}",
+            Units::of(scene).length(width)
+        );
         why.suggestion = format!(
             "{} (half the gap)",
             band_setting(scene, margin, width / 2.0)
@@ -394,8 +419,11 @@ fn walled_in(scene: &Scene) -> Why {
     };
     let (message, suggestion) = match wall {
         Some(i) => (
-            format!("the {end} is in a closed room of obstacle {i}"),
-            format!("move the {end} into the {other}'s area, or open a door in obstacle {i}"),
+            format!("the {end} is in a closed room of {}", obstacle_name(i)),
+            format!(
+                "move the {end} into the {other}'s area, or open a door in {}",
+                obstacle_name(i)
+            ),
         ),
         None => (
             "the start and the goal are in separate areas: obstacles wall one of them in".into(),
@@ -460,7 +488,7 @@ mod tests {
         // The door's middle: between x 18 and 22, y 20.
         assert!((why.point.y - 20.0).abs() < 1e-9 && (18.0..=22.0).contains(&why.point.x));
         assert!(
-            why.message.contains("between obstacle 0 and obstacle 1"),
+            why.message.contains("between obstacle 1 and obstacle 2"),
             "{}",
             why.message
         );
@@ -510,7 +538,7 @@ mod tests {
         assert_eq!(why.end, Some("start"));
         assert_eq!(why.obstacles, vec![0]);
         assert!(!why.in_band);
-        assert!(why.suggestion.contains("move the start off obstacle 0"));
+        assert!(why.suggestion.contains("move the start off obstacle 1"));
     }
 
     #[test]
@@ -555,14 +583,14 @@ mod tests {
         assert_eq!(why.end, Some("start"));
         assert_eq!(
             why.suggestion,
-            format!("move the start off obstacle {}", why.obstacles[0])
+            format!("move the start off obstacle {}", why.obstacles[0] + 1)
         );
         // A drawn scene whose obstacles become hulls (not a map) gets the same suggestion.
         let mut drawn = door_scene(1.0);
         drawn.convexify = true;
         drawn.start = pt(20.0, 5.0);
         let why = why_of(&drawn).unwrap();
-        assert_eq!(why.suggestion, "move the start off obstacle 0");
+        assert_eq!(why.suggestion, "move the start off obstacle 1");
     }
 
     #[test]
@@ -576,7 +604,7 @@ mod tests {
         assert_eq!(why.obstacles, vec![0]);
         assert_eq!(
             why.suggestion,
-            "move the goal at least 2.0 px from obstacle 0, or lower the band from 2.0 px to below 1.0 px"
+            "move the goal at least 2.0 px from obstacle 1, or lower the band from 2.0 px to below 1.0 px"
         );
     }
 
@@ -606,7 +634,7 @@ mod tests {
         assert_eq!(why.kind, WhyKind::WalledIn);
         assert_eq!(why.end, Some("start"));
         assert_eq!(why.obstacles, vec![0]);
-        assert!(why.message.contains("closed room of obstacle 0"));
+        assert!(why.message.contains("closed room of obstacle 1"));
     }
 
     #[test]
@@ -622,9 +650,67 @@ mod tests {
         assert_eq!(why.obstacles, vec![0]);
         assert!((why.gap.unwrap() - 5.0).abs() < 1e-9);
         assert!(
-            why.message.contains("obstacle 0 and the map's edge"),
+            why.message.contains("obstacle 1 and the map's edge"),
             "{}",
             why.message
+        );
+    }
+
+    #[test]
+    fn a_moving_ai_map_speaks_cells_and_a_framed_map_metres() {
+        // The door scene as a map of 2 px a cell: the 6-px door is 3 cells, the band 2.
+        let mut cells = door_scene(4.0);
+        (cells.map, cells.units, cells.px_per_unit) = (true, Some("cell".into()), Some(2.0));
+        let why = why_of(&cells).unwrap();
+        assert_eq!(
+            why.message,
+            "the safety band closes the 3.0 cells gap between obstacle 1 and obstacle 2"
+        );
+        assert_eq!(
+            why.suggestion,
+            "lower the band from 2.0 cells to below 1.5 cells (half the gap)"
+        );
+        // The same as a ROS map of 5 cm a pixel with its frame: metres, no px.
+        let mut ros = door_scene(4.0);
+        (ros.map, ros.units, ros.px_per_unit) = (true, Some("m".into()), Some(20.0));
+        ros.frame = Some(crate::scene::occupancy::MapFrame::from_scale(0.05, 40.0));
+        let why = why_of(&ros).unwrap();
+        assert!(why.message.contains("0.30 m gap"), "{}", why.message);
+        assert_eq!(
+            why.suggestion,
+            "lower the band from 0.20 m to below 0.15 m (half the gap)"
+        );
+        assert!(!why.suggestion.contains("px"));
+        // A goal in the band: the advice to move it is in the unit too.
+        ros.goal = pt(23.0, 10.0);
+        ros.margin = Some(2.0);
+        let why = why_of(&ros).unwrap();
+        assert_eq!(
+            why.suggestion,
+            "move the goal at least 0.10 m from obstacle 1, or lower the band from 0.10 m to below 0.05 m"
+        );
+    }
+
+    #[test]
+    fn both_blocked_ends_are_named() {
+        let mut s = door_scene(1.0);
+        s.start = pt(20.0, 5.0); // in obstacle 1
+        s.goal = pt(20.0, 35.0); // in obstacle 2
+        let why = why_of(&s).unwrap();
+        assert_eq!(
+            why.message,
+            "the start is inside obstacle 1, and the goal is inside obstacle 2"
+        );
+        assert_eq!(
+            why.suggestion,
+            "move the start off obstacle 1; and move the goal off obstacle 2"
+        );
+        assert_eq!(why.obstacles, vec![0, 1]);
+        let reason = plan(&s).reason.unwrap();
+        assert!(
+            reason.contains("start is inside obstacle 1")
+                && reason.contains("goal is inside obstacle 2"),
+            "{reason}"
         );
     }
 }

@@ -232,7 +232,7 @@ fn a_start_inside_a_lobe_of_a_bow_tie_is_inside() {
             };
             let p = turnpath::plan::plan_with(&s, &opts);
             assert!(!p.reachable, "margin {margin}, {graph:?}: {}", p.length);
-            assert_eq!(p.reason.as_deref(), Some("start is inside obstacle 0"));
+            assert_eq!(p.reason.as_deref(), Some("start is inside obstacle 1"));
         }
     }
     // Both lobes block: a goal beyond the crossing is reached around them.

@@ -307,7 +307,7 @@ fn islands_in_rooms_in_walls() {
         p.reason
             .as_deref()
             .unwrap_or("")
-            .contains("start is inside obstacle 1"),
+            .contains("start is inside obstacle 2"),
         "{:?}",
         p.reason
     );

@@ -687,7 +687,7 @@ mod properties {
                 visibility: if flags[2] { VisibilityMethod::Paper } else { VisibilityMethod::Exact },
                 search: if flags[3] { SearchMethod::Modified } else { SearchMethod::Dijkstra },
                 margin: if flags[4] { margin.map(|m| (m * 4.0).round() / 4.0) } else { margin },
-                vehicle, scale_m_per_px: scale, map: false, px_per_unit: None, units: None, y_up: false,
+                vehicle, scale_m_per_px: scale, map: false, px_per_unit: None, known: None, units: None, y_up: false,
                 frame: None,
             }
         }

@@ -266,16 +266,16 @@ fn unreachable_reasons() {
     );
     let p = check_plan(&s);
     assert!(!p.reachable);
-    assert_eq!(p.reason.as_deref(), Some("start is inside obstacle 0"));
+    assert_eq!(p.reason.as_deref(), Some("start is inside obstacle 1"));
     s.start = pt(-1.0, 5.0);
     s.goal = pt(29.0, 35.0);
     s.margin = Some(2.0);
     let p = check_plan(&s);
     assert_eq!(
         p.reason.as_deref(),
-        Some("start is inside obstacle 0 (with its safety margin)")
+        Some("start is inside obstacle 1 (with its safety margin)")
     );
-    assert!(p.to_json().starts_with(r#"{"reachable":false,"reason":"start is inside obstacle 0 (with its safety margin)","length":null,"path":[]"#));
+    assert!(p.to_json().starts_with(r#"{"reachable":false,"reason":"start is inside obstacle 1 (with its safety margin)","length":null,"path":[]"#));
     // A concave ring around the goal (convexify off): walled in.
     let ring = vec![
         pt(0.0, 0.0),
@@ -328,7 +328,7 @@ fn concave_obstacle_planned_exactly() {
     s.convexify = true;
     let p = plan(&s);
     assert!(!p.reachable);
-    assert_eq!(p.reason.as_deref(), Some("goal is inside obstacle 0"));
+    assert_eq!(p.reason.as_deref(), Some("goal is inside obstacle 1"));
 }
 
 /// Every pair of non-neighbouring edges of `poly` is disjoint, and neighbours share only
@@ -781,7 +781,7 @@ fn touching_obstacles_and_the_box_close_the_way() {
     let s = Scene::from_json(include_str!("data/repros/start_on_internal_edge.json")).unwrap();
     let why = turnpath::why::diagnose(&s, &plan(&s)).expect("why").message;
     assert!(
-        why.contains("obstacle 0 and obstacle 1") && !why.contains("band"),
+        why.contains("obstacle 1 and obstacle 2") && !why.contains("band"),
         "{why}"
     );
     // The goal on the merged outline next to the pinch: the length is the oracle's.

@@ -12,6 +12,7 @@
 //! ```
 
 use crate::geom::{orient, Bbox, Orientation, Point, Ring};
+use crate::scene::units::obstacle_name;
 use crate::scene::{Scene, SearchMethod, VisibilityMethod};
 use crate::stages::obstacles::{build_obstacles_kept, KeptPieces, Obstacles};
 use crate::stages::path::{
@@ -25,6 +26,7 @@ use crate::stages::visibility::{
 use std::sync::Arc;
 
 mod box_edge;
+mod corners;
 mod json;
 pub use json::PlanJsonExtras;
 mod nudge;
@@ -652,15 +654,20 @@ impl Plan {
             .collect()
     }
 
-    /// Name an obstacle for people: its scene index, and what it was merged with.
+    /// Name planned obstacle `i` for people: the scene obstacle it came from, 1-based
+    /// ([`obstacle_name`]), and what it was merged with.
     pub fn obstacle_name(&self, i: usize) -> String {
         match self.obstacle_sources.get(i).map(Vec::as_slice) {
-            Some([one]) => format!("obstacle {one}"),
+            Some([one]) => obstacle_name(*one),
             Some([first, rest @ ..]) => {
-                let rest: Vec<String> = rest.iter().map(|r| r.to_string()).collect();
-                format!("obstacle {first} (merged with {})", rest.join(", "))
+                let rest: Vec<String> = rest.iter().map(|r| (r + 1).to_string()).collect();
+                format!(
+                    "{} (merged with {})",
+                    obstacle_name(*first),
+                    rest.join(", ")
+                )
             }
-            _ => format!("obstacle {i}"),
+            _ => obstacle_name(i),
         }
     }
 
@@ -733,36 +740,44 @@ impl Plan {
     }
 }
 
+/// Words for a blocked start or goal (`what`) at `pt`: off the map, or in which obstacle.
+fn blocked_end_reason(p: &Plan, index: &ObstacleIndex, what: &str, pt: Point) -> String {
+    if outside_world(&p.world, pt) {
+        let band = if p.margin > 0.0 {
+            " or within the safety margin of it"
+        } else {
+            ""
+        };
+        return format!("{what} is off the map{band} (the map's edge is a wall)");
+    }
+    if let Some(pi) = index.containing(pt) {
+        let core = ObstacleIndex::new(&p.obstacles, p.convex);
+        let in_core = core
+            .containing(pt)
+            .and_then(|c| p.obstacle_band.get(c).copied())
+            == Some(pi);
+        let band = if in_core || p.margin == 0.0 {
+            ""
+        } else {
+            " (with its safety margin)"
+        };
+        return format!("{what} is inside {}{band}", p.obstacle_name(pi));
+    }
+    format!("{what} is inside an obstacle")
+}
+
 /// Words for why the goal cannot be reached.
 fn unreachable_reason(p: &Plan, g: &VisibilityGraph) -> String {
     let k = g.nodes.len();
     let index = ObstacleIndex::new(&p.inflated, p.convex);
-    for (what, node) in [("start", 0usize), ("goal", k.saturating_sub(1))] {
-        if g.blocked.get(node) == Some(&true) {
-            let pt = g.nodes[node];
-            if outside_world(&p.world, pt) {
-                let band = if p.margin > 0.0 {
-                    " or within the safety margin of it"
-                } else {
-                    ""
-                };
-                return format!("{what} is off the map{band} (the map's edge is a wall)");
-            }
-            if let Some(pi) = index.containing(pt) {
-                let core = ObstacleIndex::new(&p.obstacles, p.convex);
-                let in_core = core
-                    .containing(pt)
-                    .and_then(|c| p.obstacle_band.get(c).copied())
-                    == Some(pi);
-                let band = if in_core || p.margin == 0.0 {
-                    ""
-                } else {
-                    " (with its safety margin)"
-                };
-                return format!("{what} is inside {}{band}", p.obstacle_name(pi));
-            }
-            return format!("{what} is inside an obstacle");
-        }
+    // Both ends when both are blocked, so fixing one does not reveal the other.
+    let ends: Vec<String> = [("start", 0usize), ("goal", k.saturating_sub(1))]
+        .into_iter()
+        .filter(|&(_, node)| g.blocked.get(node) == Some(&true))
+        .map(|(what, node)| blocked_end_reason(p, &index, what, g.nodes[node]))
+        .collect();
+    if !ends.is_empty() {
+        return ends.join("; ");
     }
     // Walled in: whichever end cannot reach the outermost node (the leftmost one, which
     // no enclosure can contain).

@@ -17,7 +17,7 @@ impl Scene {
                 format!("must be a JSON object, not {}", type_name(&root)),
             )
         })?;
-        const KNOWN: [&str; 18] = [
+        const KNOWN: [&str; 19] = [
             "version",
             "width",
             "height",
@@ -36,13 +36,14 @@ impl Scene {
             "y_up",
             "map",
             "px_per_unit",
+            "known",
         ];
         // "frame" (a map's frame) is read by its own block below.
         if let Some(k) = obj
             .keys()
             .find(|k| !KNOWN.contains(&k.as_str()) && k.as_str() != "frame")
         {
-            return Err(bad(k.as_str(), "unknown field (known: version, width, height, start, goal, obstacles, bounded, convexify, margin, vehicle, scale_m_per_px, visibility, search, smooth, units, y_up, frame, map, px_per_unit)"));
+            return Err(bad(k.as_str(), "unknown field (known: version, width, height, start, goal, obstacles, bounded, convexify, margin, vehicle, scale_m_per_px, visibility, search, smooth, units, y_up, frame, map, px_per_unit, known)"));
         }
         let version = match obj.get("version") {
             None => 1,
@@ -152,7 +153,7 @@ impl Scene {
     /// Numbers as the shortest text that reads back equal; a non-finite one (which no
     /// reader accepts, so only a scene built by hand can hold it) as `null`.
     pub fn to_json(&self) -> String {
-        let v3 = self.map || self.px_per_unit.is_some();
+        let v3 = self.map || self.px_per_unit.is_some() || self.known.is_some();
         let v2 = v3 || self.has_holes() || self.bounded;
         let view = SceneJson {
             version: if v3 {
@@ -183,6 +184,7 @@ impl Scene {
             y_up: self.y_up,
             map: self.map,
             px_per_unit: self.px_per_unit.map(Num),
+            known: self.known.map(|b| b.map(Num)),
         };
         // Plain structs of numbers, strings and bools: serialising cannot fail.
         serde_json::to_string(&view).unwrap_or_default()
@@ -221,16 +223,18 @@ struct SceneJson<'a> {
     map: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
     px_per_unit: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    known: Option<[Num; 4]>,
 }
 
-/// Version 3's fields, `map` and `px_per_unit`: refused in older versions (as holes are in
+/// Version 3's fields, `map`, `px_per_unit` and `known`: refused in older versions (as holes are in
 /// version 1), so a file's version says what it holds.
 fn read_v3_fields(
     obj: &serde_json::Map<String, Value>,
     version: u64,
     scene: &mut Scene,
 ) -> Result<(), Error> {
-    for key in ["map", "px_per_unit"] {
+    for key in ["map", "px_per_unit", "known"] {
         if obj.contains_key(key) && version < 3 {
             return Err(bad(key, "needs \"version\":3"));
         }
@@ -240,6 +244,18 @@ fn read_v3_fields(
     }
     if let Some(v) = obj.get("px_per_unit") {
         scene.px_per_unit = Some(number(v, "px_per_unit")?);
+    }
+    if let Some(v) = obj.get("known") {
+        let b = match v.as_array() {
+            Some(a) if a.len() == 4 => [
+                number(&a[0], "known[0]")?,
+                number(&a[1], "known[1]")?,
+                number(&a[2], "known[2]")?,
+                number(&a[3], "known[3]")?,
+            ],
+            _ => return Err(bad("known", "must be a box [x0, y0, x1, y1]")),
+        };
+        scene.known = Some(b);
     }
     Ok(())
 }

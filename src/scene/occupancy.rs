@@ -487,7 +487,27 @@ impl OccupancyMap {
             scene.units = Some(name.clone());
             scene.px_per_unit = Some(*px);
         }
+        scene.known = self.known_box();
         scene
+    }
+
+    /// The box `[x0, y0, x1, y1]` (pixel-area frame) of the cells that are not unknown,
+    /// for Fit; `None` when no cell is unknown (the whole map is known) or every one is.
+    pub fn known_box(&self) -> Option<[f64; 4]> {
+        if !self.cells.contains(&Cell::Unknown) {
+            return None;
+        }
+        let mut b = [usize::MAX, usize::MAX, 0, 0];
+        for (i, _) in self
+            .cells
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| **c != Cell::Unknown)
+        {
+            let (x, y) = (i % self.width, i / self.width);
+            b = [b[0].min(x), b[1].min(y), b[2].max(x + 1), b[3].max(y + 1)];
+        }
+        (b[0] != usize::MAX).then(|| b.map(|v| v as f64))
     }
 
     /// The scene JSON (version 3, see [`MapObstacles::scene`]) of [`Self::scene`].

@@ -82,6 +82,17 @@ impl Scene {
                 "px_per_unit",
             )?;
         }
+        if let Some(b) = self.known {
+            for (j, v) in b.iter().enumerate() {
+                check_coordinate(*v, &format!("known[{j}]"))?;
+            }
+            if b[0] > b[2] || b[1] > b[3] {
+                return Err(Error::BadScene {
+                    field: "known".into(),
+                    message: "the box's corners are swapped (x0 ≤ x1 and y0 ≤ y1)".into(),
+                });
+            }
+        }
         if self.margin.is_none() && self.vehicle.is_some() && self.scale_m_per_px.is_some() {
             // The band L_min / scale that the planner would use.
             check_margin(self.effective_margin(), "scale_m_per_px").map_err(|e| match e {

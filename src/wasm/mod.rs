@@ -9,7 +9,8 @@
 //!
 //! One file per topic: [`vision`] (detection and its stage arrays), [`planner`] (scene,
 //! plan, teaching accessors, why), [`maps`] (pictures read as maps, ROS and Moving AI),
-//! [`links`] (share links and the defaults the controls start from), [`drawings`] (SVG).
+//! [`links`] (share links and the defaults the controls start from), [`drawings`] (SVG),
+//! [`units`] (lengths and places in the scene's unit, for the page's words).
 
 use wasm_bindgen::prelude::*;
 
@@ -131,3 +132,4 @@ mod links;
 mod maps;
 mod planner;
 mod vision;
+mod units;

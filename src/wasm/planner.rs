@@ -290,6 +290,18 @@ impl Engine {
         })
     }
 
+    /// The forbidden pairs between the nodes a picture's summary counts (the start, the
+    /// goal and the node nearest each scene corner: `Plan::corner_nodes`), flat; empty
+    /// above `max_nodes` nodes. The forbidden-paths layer draws these.
+    pub fn forbidden_corner_edges(&self, max_nodes: u32) -> Vec<u32> {
+        match (self.plan.as_ref(), self.scene.as_ref()) {
+            (Some(p), Some(s)) => {
+                flat_pairs(&p.forbidden_corner_pairs(&s.obstacles, max_nodes as usize))
+            }
+            _ => Vec::new(),
+        }
+    }
+
     /// [obstacles, visibility, search, total] in ms.
     pub fn plan_timings(&self) -> Vec<f64> {
         flat::plan_timings(&self.plan.as_ref().map(|p| p.timings).unwrap_or_default()).to_vec()

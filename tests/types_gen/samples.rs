@@ -26,7 +26,7 @@ const SCENES: [&str; 8] = [
         "scale_m_per_px":0.05,"smooth":true,"search":"dijkstra","visibility":"exact",
         "vehicle":{"wheelbase_m":0.3,"tread_m":0.2,"max_steer_deg":30,"length_m":0.4,
                    "width_m":0.3,"turn_angle_deg":90},
-        "frame":{"origin":[-1,-2,0.5],"resolution":0.05,"height_px":30}}"#,
+        "frame":{"origin":[-1,-2,0.5],"resolution":0.05,"height_px":30},"known":[2,3,28,29]}"#,
     r#"{"version":3,"width":30,"height":30,"map":true,"start":[20,20],"goal":[5.2,4.6],
         "obstacles":[[[0,0],[10,0],[0,10]]]}"#,
     r#"{"width":200,"height":150,"start":[10,10],"goal":[190,140],"smooth":true,"scale_m_per_px":0.05,

@@ -29,7 +29,9 @@
 //! Format v3 (`#v3.`) is v2 followed, before the presentation extension, by: a `map` bit
 //! (the scene is a map, [`Scene::map`]), a has-`px_per_unit` bit and, when set, the number
 //! as an exact decimal. The encoder writes v3 only when one of them is set, so every other
-//! link stays v1 or v2 as before.
+//! link stays v1 or v2 as before. A v3 link may end in the map extension (after the
+//! presentation one): a ROS map's frame and the box of its known pixels (`frame.rs`);
+//! links without it decode as before.
 //!
 //! Exp-Golomb codes (rather than byte varints) make every delta cost about twice its bit length
 //! only in the worst case and its bit length plus a few bits typically; with deflate on top this
@@ -45,7 +47,7 @@
 //!     obstacles: vec![vec![pt(100.0, 100.0), pt(150.0, 100.25), pt(125.0, 160.0)]],
 //!     holes: vec![], bounded: false, convexify: true, margin: Some(4.5), vehicle: None, scale_m_per_px: None,
 //!     visibility: Default::default(), search: Default::default(), smooth: false,
-//!     frame: None, map: false, px_per_unit: None, units: None, y_up: false,
+//!     frame: None, map: false, px_per_unit: None, known: None, units: None, y_up: false,
 //! };
 //! let link = encode_link(&scene, &ViewSettings::default());
 //! assert!(link.starts_with("v1."));
@@ -64,12 +66,14 @@ use crate::stages::margin::Vehicle;
 use crate::Error;
 
 mod bits;
+mod frame;
 mod text;
 mod view;
 #[cfg(test)]
 mod tests;
 
 use bits::*;
+use frame::*;
 use text::*;
 use view::*;
 pub use view::{Layers, ViewSettings, LAYER_COUNT};
@@ -263,7 +267,7 @@ pub fn encode_link(scene: &Scene, view: &ViewSettings) -> String {
         .iter()
         .map(|hs| hs.iter().map(q).collect())
         .collect();
-    let v3 = scene.map || scene.px_per_unit.is_some();
+    let v3 = scene.map || scene.px_per_unit.is_some() || has_map_extension(scene);
     let v2 = v3 || scene.has_holes() || scene.bounded;
     let unit = head
         .iter()
@@ -304,7 +308,11 @@ pub fn encode_link(scene: &Scene, view: &ViewSettings) -> String {
 
     // Presentation extension: written only when set, so links of other maps stay as they
     // were; old links end in zero padding, which reads as "none".
-    if scene.y_up || scene.units.is_some() {
+    let presentation = scene.y_up || scene.units.is_some();
+    if !presentation && has_map_extension(scene) {
+        w.bit(false); // no presentation extension; the map extension follows
+    }
+    if presentation {
         w.bit(true);
         w.bits(PRESENTATION_TAG as u128, 3);
         w.bit(scene.y_up);
@@ -321,6 +329,10 @@ pub fn encode_link(scene: &Scene, view: &ViewSettings) -> String {
                 }
             }
         }
+    }
+
+    if has_map_extension(scene) {
+        write_map_extension(&mut w, scene);
     }
 
     let packed = miniz_oxide::deflate::compress_to_vec_zlib(&w.bytes, 10);
@@ -551,6 +563,7 @@ fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> 
         }
     }
     let (units, y_up) = read_presentation(&mut r)?;
+    let (frame, known) = read_map_extension(&mut r)?;
     r.finish()?;
 
     let scene = Scene {
@@ -568,9 +581,10 @@ fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> 
         visibility,
         search,
         smooth,
-        frame: None,
+        frame,
         map,
         px_per_unit,
+        known,
         units,
         y_up,
     };

@@ -216,3 +216,61 @@ fn the_map_marker_and_px_per_unit_survive_a_link_and_old_links_stay() {
     let (back, _) = decode_link(&old).unwrap();
     assert!(!back.map && back.px_per_unit.is_none());
 }
+
+#[test]
+fn a_ros_maps_frame_and_known_box_survive_a_link_and_older_v3_links_decode() {
+    let text = r#"{"version":3,"width":40,"height":30,"start":[1.5,1.5],"goal":[30.5,20.5],
+      "obstacles":[[[10,10],[20,10],[20,20],[10,20]]],"map":true,"bounded":true,"convexify":false,
+      "units":"m","px_per_unit":20,"known":[2,3,38,29],
+      "frame":{"origin":[-10.05,-7.5,0.25],"resolution":0.05,"height_px":30}}"#;
+    let scene = Scene::from_json(text).unwrap();
+    let link = encode_link(&scene, &ViewSettings::default());
+    assert!(link.starts_with(LINK_PREFIX_V3), "{link}");
+    let (back, _) = decode_link(&link).unwrap();
+    assert_eq!(back, scene);
+    assert_eq!(back.frame.unwrap().origin, [-10.05, -7.5, 0.25]);
+    // Without the presentation extension (no units) the map extension still reads.
+    let mut bare = scene.clone();
+    bare.units = None;
+    let (back, _) = decode_link(&encode_link(&bare, &ViewSettings::default())).unwrap();
+    assert_eq!(back, bare);
+    // Frame alone, known alone.
+    let mut only = scene.clone();
+    only.known = None;
+    assert_eq!(
+        decode_link(&encode_link(&only, &ViewSettings::default()))
+            .unwrap()
+            .0,
+        only
+    );
+    only.frame = None;
+    only.known = scene.known;
+    assert_eq!(
+        decode_link(&encode_link(&only, &ViewSettings::default()))
+            .unwrap()
+            .0,
+        only
+    );
+    // Links the build before the frame wrote (the same map with and without units): they
+    // decode as before, with no frame; and without a frame or box a link is byte-for-byte
+    // what that build wrote.
+    let mut old = scene.clone();
+    (old.frame, old.known) = (None, None);
+    old.start = crate::geom::pt(1.5, 1.5);
+    for (link, units) in [
+        (
+            "v3.eNpjiNPg02CcsqBfQIrZfcXSAAU-Ru8eRu_a5q4EAGDhB84",
+            Some("m"),
+        ),
+        ("v3.eNpjiNPg02CcsqBfQIrZfcXSAAU-Ru8eRu_a5gYAWQkHZA", None),
+    ] {
+        old.units = units.map(String::from);
+        let (back, _) = decode_link(link).unwrap();
+        assert_eq!(back, old);
+        assert_eq!(encode_link(&old, &ViewSettings::default()), link);
+    }
+    // A damaged frame (resolution 0) is refused.
+    let mut bad = scene.clone();
+    bad.frame.as_mut().unwrap().resolution = 0.0;
+    assert!(decode_link(&encode_link(&bad, &ViewSettings::default())).is_err());
+}
