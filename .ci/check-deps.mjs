@@ -30,7 +30,8 @@ const LAYERS = [
   ['stages'],
   ['detect'],
   ['scene'],
-  ['scene::ros', 'scene::movingai', 'scene::occupancy', 'scene::svg', 'scene::picture'],
+  // (scene::units formats lengths and places for messages, through a ROS map's frame.)
+  ['scene::ros', 'scene::movingai', 'scene::occupancy', 'scene::svg', 'scene::picture', 'scene::units'],
   ['plan'],
   ['why'],
   ['teach'],
@@ -46,6 +47,9 @@ export const ALLOW = new Map([
   // Detection hands a map's outlines over as the occupancy importer's obstacles: goes with
   // the one polygon-with-holes type in geom (issue 26 item 1).
   ['detect -> scene::occupancy', "MapObstacles is the importers' type until geom has the polygon with holes"],
+  // The scene's `frame` field is the importers' MapFrame (the JSON reads it through
+  // MapFrame::from_json too); the share link carries it the same way (scene/link/frame.rs).
+  ['scene -> scene::occupancy', "the scene's frame is occupancy::MapFrame, which the link's map extension writes and reads"],
 ]);
 
 /** The layer index of a module path (`['stages','visibility']`), or -1 outside the crate's modules. */

@@ -3,6 +3,7 @@
 // share buttons. Reads and writes the app's state; never builds HTML from data.
 import { LAYERS } from './render.js';
 import { EXAMPLES, DEFAULT_VEHICLE, DEFAULT_SCALE, PAPER_VEHICLE } from './examples.js';
+import { obstacleLabel } from './units.js';
 
 /** @param {string} id */
 const $ = (id) => /** @type {HTMLInputElement} */ (document.getElementById(id));
@@ -320,7 +321,7 @@ export function syncItems(app) {
     add('Nothing', null);
     add('Start', { kind: 'start', index: -1 });
     add('Goal', { kind: 'goal', index: -1 });
-    for (let i = 0; i < n; i++) add(`Obstacle ${i + 1}`, { kind: 'obstacle', index: i });
+    for (let i = 0; i < n; i++) add(obstacleLabel(i), { kind: 'obstacle', index: i });
   }
   const it = app.input.item;
   const key = !it

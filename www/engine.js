@@ -5,11 +5,13 @@
 // generated pkg/turnpath.d.ts's.
 import init, {
   Engine,
+  Measure,
   decode_link,
   defaultLayers,
   detectLimits,
   encode_link,
   last_panic,
+  obstacle_name,
   render_polygons_rgba,
   vehicle_limits,
 } from '../pkg/turnpath.js';
@@ -184,7 +186,8 @@ export class EngineApi {
       inflated: { xy: e.inflated_points(), offsets: e.inflated_offsets() },
       nodes: e.nodes(),
       visible: opts.edges === false ? new Uint32Array(0) : e.visible_edges(),
-      forbidden: opts.forbidden ? e.forbidden_edges(max) : null,
+      // Between the corners (turning points) and the ends, not the band's extra vertices.
+      forbidden: opts.forbidden ? e.forbidden_corner_edges(max) : null,
       path: e.path_points(),
       // Where the search began and ended when a map's simplified wall covered an end
       // (Rust Plan::nudged): sx, sy, gx, gy, NaN for an end planned from where it is.
@@ -319,6 +322,36 @@ export class EngineApi {
   decodeLink(/** @type {string} */ hash) {
     return decode_link(hash);
   }
+}
+
+/** Scene obstacle `index` (0-based) as every message names it: "obstacle 1" (Rust `scene::units::obstacle_name`). @param {number} index */
+export function obstacleName(index) {
+  return obstacle_name(index);
+}
+
+/** The last Measure made and the unit fields it was made from (one scene's unit at a time). */
+let measured = { key: '', measure: /** @type {Measure|null} */ (null) };
+
+/**
+ * The engine's formatter of lengths and places in a scene's own unit (Rust
+ * `scene::units::Units`: cells, metres in a map frame, px), from the scene's `units`,
+ * `px_per_unit` and `frame`; the page never derives a unit itself. Needs the module loaded.
+ * @param {{units?: string, px_per_unit?: number, frame?: unknown} | null | undefined} scene
+ * @returns {Measure}
+ */
+export function measureOf(scene) {
+  const key = JSON.stringify({ units: scene?.units, px_per_unit: scene?.px_per_unit, frame: scene?.frame ?? null });
+  if (key !== measured.key || !measured.measure) {
+    measured.measure?.free();
+    let m;
+    try {
+      m = new Measure(key);
+    } catch {
+      m = new Measure('{}'); // (scenes are validated before they get here: px, not a throw)
+    }
+    measured = { key, measure: m };
+  }
+  return measured.measure;
 }
 
 /** Detection defaults and ranges, from the engine (`DetectOptions`). @returns {DetectLimits} */

@@ -8,7 +8,7 @@
 import { draw } from './render.js';
 import { lastFrame } from './labels.js';
 import { SvgRecorder } from './svg.js';
-import { unitOf } from './view.js';
+import { lengthText } from './units.js';
 
 /**
  * @typedef {import('./view.js').View} View
@@ -98,8 +98,7 @@ export function legendOf(state) {
   if (own.length) return own;
   const p = state.plan;
   if (!p || !p.reachable || !state.layers.path || state.overlays.some((o) => o.hidesPath?.())) return [];
-  const u = unitOf(state.scene);
-  return [{ color: '#7c3aed', text: `shortest path ${p.length.toFixed(2)}${u ? ` ${u}` : ''}` }];
+  return [{ color: '#7c3aed', text: `shortest path ${lengthText(state.scene, p.length)}` }];
 }
 
 /**

@@ -5,6 +5,7 @@
 // C / Shift+C through the selected obstacle's corners, arrows move the item.
 import { keySheet, openKeys } from './controls.js';
 import { cursorText } from './maps.js';
+import { obstacleLabel } from './units.js';
 import { outerRing } from './engine.js';
 
 /**
@@ -252,9 +253,9 @@ export class Input {
     if (hit.kind === 'start') return `Start${m(s.start)}: drag to move`;
     if (hit.kind === 'goal') return `Goal${m(s.goal)}: drag to move`;
     if (hit.kind === 'vertex' && hit.vertex !== undefined) {
-      return `Obstacle ${hit.index + 1}, corner ${hit.vertex + 1} ${xy(outerRing(s.obstacles[hit.index])[hit.vertex])}: drag to move, double-click to remove`;
+      return `${obstacleLabel(hit.index)}, corner ${hit.vertex + 1}${m(outerRing(s.obstacles[hit.index])[hit.vertex])}: drag to move, double-click to remove`;
     }
-    return `Obstacle ${hit.index + 1} (${outerRing(s.obstacles[hit.index]).length} corners): drag to move, Delete to remove`;
+    return `${obstacleLabel(hit.index)} (${outerRing(s.obstacles[hit.index]).length} corners): drag to move, Delete to remove`;
   }
 
   /** Apply the latest drag position (called by the app at the start of its frame). */

@@ -425,7 +425,9 @@ export class App {
     const bar = document.querySelector('.toolbar');
     const top = bar ? bar.getBoundingClientRect().bottom - this.canvas.getBoundingClientRect().top + 10 : 60;
     this.view.yUp = s.y_up === true; // the scene's orientation (the paper's figures: y up)
-    this.view.fit(s.width, s.height, Math.max(20, top));
+    // A map frames its known area (the engine's box of cells that are not unknown), not the
+    // whole picture: a ROS map is mostly unknown border.
+    this.view.fitBox(s.known ?? [0, 0, s.width, s.height], Math.max(20, top));
     this.fitted = true;
     this.redraw();
   }

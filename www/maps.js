@@ -8,6 +8,7 @@
 // engine turns them into map metres through the scene's frame (nalgebra Isometry2).
 import { messageOf, ringsOf } from './engine.js';
 import { detectOptions } from './jobs.js';
+import { inPixels, lengthAndPx, lengthText, pointText, sizeText } from './units.js';
 
 /** @param {string} id */
 const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
@@ -99,7 +100,7 @@ export async function openMapFiles(app, files, ends = null) {
   /** @type {HTMLSelectElement} */ (el('example')).value = 'custom';
   const scale = scene.scale_m_per_px ? `, ${scene.scale_m_per_px} m a pixel` : '';
   el('example-note').textContent =
-    `Map from ${what}: ${scene.width}×${scene.height} px${scale}. Drag the start or the goal.`;
+    `Map from ${what}: ${sizeText(scene, scene.width, scene.height)}${scale}. Drag the start or the goal.`;
 }
 
 /**
@@ -119,9 +120,6 @@ async function pictureRgba(file) {
   return { rgba: new Uint8Array(g.getImageData(0, 0, width, height).data.buffer), width, height };
 }
 
-/** "(1.23, -4.50) m" @param {number[]} m */
-const metres = (m) => `(${m[0].toFixed(2)}, ${m[1].toFixed(2)}) m`;
-
 /**
  * The map frame's read-out in the panel: start, goal and path length in metres (pixels
  * beside them); hidden when the scene has no frame or scale.
@@ -135,19 +133,21 @@ export function showFrame(app) {
   box.hidden = res === null;
   el('export-waypoints').toggleAttribute('disabled', res === null || !p?.reachable);
   if (res === null) return;
-  const at = (/** @type {number[]} */ q) => app.engine.toMap(s, q[0], q[1]);
-  const start = at(s.start),
-    goal = at(s.goal);
-  const path = p && p.reachable ? ` · path ${(p.length * res).toFixed(2)} m (${p.length.toFixed(1)} px)` : '';
-  const text = `Map frame, ${res} m a pixel: start ${start ? metres(start) : '?'} · goal ${goal ? metres(goal) : '?'}${path}`;
+  // Places and the length in the scene's unit (metres through the frame): the engine's words.
+  const at = (/** @type {number[]} */ q) => pointText(s, q[0], q[1]);
+  const path = p && p.reachable ? ` · path ${lengthAndPx(s, p.length)}` : '';
+  const text = `Map frame, ${res} m a pixel: start ${at(s.start)} · goal ${at(s.goal)}${path}`;
   if (el('map-frame-text').textContent !== text) el('map-frame-text').textContent = text;
 }
 
-/** The cursor's place for the hint line, in metres when the map has a frame. @param {App} app @param {number[]} w */
+/**
+ * The cursor's place for the hint line in the map's own unit (cells, metres in its frame),
+ * the pixels beside; '' on a scene in plain pixels (or the paper's units). @param {App} app @param {number[]} w
+ */
 export function cursorText(app, w) {
   const s = app.editor.scene;
-  const m = s && app.engine.toMap(s, w[0], w[1]);
-  return m ? `${metres(m)} · (${w[0].toFixed(1)}, ${w[1].toFixed(1)}) px` : '';
+  if (!s || inPixels(s) || s.px_per_unit === undefined) return '';
+  return `${pointText(s, w[0], w[1])} · (${w[0].toFixed(1)}, ${w[1].toFixed(1)}) px`;
 }
 
 /** Save the path as waypoints in metres with headings. @param {App} app @param {boolean} yaml */
@@ -255,7 +255,8 @@ function movedEnds(app) {
     .map(([name, ax, ay, x, y]) => ({ name, d: Math.hypot(x - ax, y - ay) }))
     .filter((m) => m.d >= 0.01);
   if (!moved.length) return '';
-  const what = moved.map((m) => `the ${m.name} from ${m.d.toFixed(2)} px away`);
+  const s = app.editor.scene;
+  const what = moved.map((m) => `the ${m.name} from ${lengthText(s, m.d)} away`);
   return `Planned ${what.join(' and ')}, on the wall's edge: the map's corner simplification covers that spot of free floor (at 0 it stays whole).`;
 }
 

@@ -26,6 +26,7 @@ import { outerRing, ringsOf } from './engine.js';
  */
 
 import { startFrame } from './labels.js';
+import { capNearest, capNote, drawCapNotes } from './dense.js';
 
 /** Layer ids (the share link's layer keys), their labels (exactly as the issue names them) and colours. */
 export const LAYERS = [
@@ -233,12 +234,15 @@ export function draw(ctx, view, s) {
     ctx.setLineDash([]);
   }
   if (L.obstacles) drawObstacles(ctx, scene, plan, det && (L.image || L.binary || L.edges), px);
-  if (plan) drawGraph(ctx, plan, L, px);
+  /** Notes of the dense layers drawn as a capped sample (dense.js: one rule). @type {string[]} */
+  const notes = [];
+  if (plan) drawGraph(ctx, view, plan, L, px, notes);
   if (plan && showPath && plan.reachable && plan.path.length >= 4) drawPath(ctx, plan, px);
 
   // Screen-space marks.
   ctx.setTransform(k, 0, 0, k, 0, 0);
-  if (det && L.turningPoints) drawTurningPoints(ctx, view, det.turningPoints);
+  if (det && L.turningPoints) drawTurningPoints(ctx, view, det.turningPoints, asDetected(scene, det.turningPoints));
+  drawCapNotes(ctx, view, notes);
 
   if (!s.exporting) drawHandles(ctx, view, s);
 
@@ -367,13 +371,19 @@ function drawObstacles(ctx, scene, plan, overImage, px) {
 }
 
 /**
- * The forbidden segments (dashed) and the visibility graph's edges.
- * @param {CanvasRenderingContext2D} ctx @param {PlanView} plan
- * @param {Record<string, boolean>} L @param {number} px
+ * The forbidden segments (dashed) and the visibility graph's edges, each capped by the one
+ * rule of dense layers (dense.js), whose notes go to `notes`.
+ * @param {CanvasRenderingContext2D} ctx @param {View} view @param {PlanView} plan
+ * @param {Record<string, boolean>} L @param {number} px @param {string[]} notes
  */
-function drawGraph(ctx, plan, L, px) {
+function drawGraph(ctx, view, plan, L, px, notes) {
+  const capped = (/** @type {string} */ name, /** @type {Uint32Array} */ all) => {
+    const c = capNearest(plan.nodes, all, view);
+    if (c.pairs !== all) notes.push(capNote(name, c.pairs.length / 2, c.total));
+    return c.pairs;
+  };
   if (L.forbidden && plan.forbidden && plan.forbidden.length) {
-    pairsPath(ctx, plan.nodes, plan.forbidden);
+    pairsPath(ctx, plan.nodes, capped('Forbidden paths', plan.forbidden));
     ctx.strokeStyle = C.forbidden;
     ctx.lineWidth = px;
     ctx.lineCap = 'butt';
@@ -383,7 +393,7 @@ function drawGraph(ctx, plan, L, px) {
     ctx.lineCap = 'round';
   }
   if (L.visibility && plan.visible.length) {
-    pairsPath(ctx, plan.nodes, plan.visible);
+    pairsPath(ctx, plan.nodes, capped('Visibility graph', plan.visible));
     ctx.strokeStyle = C.visible;
     ctx.lineWidth = px;
     ctx.lineCap = 'butt'; // thousands of thin segments: square ends are cheaper and look the same
@@ -423,11 +433,34 @@ function drawPath(ctx, plan, px) {
   }
 }
 
+/** Each detection's scene corners when it was first drawn (the scene it made). */
+const detectedCorners = new WeakMap();
+
 /**
- * The detected turning points, circled in screen space (centres of their pixels).
- * @param {CanvasRenderingContext2D} ctx @param {View} view @param {ArrayLike<number>} tp
+ * Whether the scene's corners changed since the detection made them (an obstacle moved,
+ * reshaped, added or removed): then the turning-point layer shows the detection as it
+ * was, and says so. Undo back to the detected map makes it current again.
+ * @param {Scene} scene @param {ArrayLike<number>} tp the detection's turning points (its identity)
  */
-function drawTurningPoints(ctx, view, tp) {
+function asDetected(scene, tp) {
+  const corners = scene.obstacles.map((o) => outerRing(o).join(';')).join('|');
+  const first = detectedCorners.get(/** @type {object} */ (tp));
+  if (first === undefined) detectedCorners.set(/** @type {object} */ (tp), corners);
+  return first !== undefined && first !== corners;
+}
+
+/**
+ * The detected turning points, circled in screen space (centres of their pixels); faded
+ * and labelled "as detected" when the map was edited since (`stale`), so the rings at the
+ * old places do not read as a second shape.
+ * @param {CanvasRenderingContext2D} ctx @param {View} view @param {ArrayLike<number>} tp @param {boolean} stale
+ */
+function drawTurningPoints(ctx, view, tp, stale) {
+  ctx.save();
+  if (stale) {
+    ctx.globalAlpha = 0.45;
+    ctx.setLineDash([3, 3]);
+  }
   ctx.beginPath();
   for (let i = 0; i + 1 < tp.length; i += 2) {
     const [x, y] = view.toScreen(tp[i] + 0.5, tp[i + 1] + 0.5);
@@ -440,6 +473,19 @@ function drawTurningPoints(ctx, view, tp) {
   ctx.strokeStyle = C.turning;
   ctx.lineWidth = 2;
   ctx.stroke();
+  ctx.restore();
+  if (stale && tp.length >= 2) {
+    // The tag beside the first ring: what these rings are.
+    const [x, y] = view.toScreen(tp[0] + 0.5, tp[1] + 0.5);
+    ctx.font = '12px system-ui, sans-serif';
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'middle';
+    const t = 'turning points as detected (the map was edited since)';
+    ctx.fillStyle = C.halo;
+    ctx.fillRect(x + 9, y - 8, ctx.measureText(t).width + 6, 16);
+    ctx.fillStyle = C.turning;
+    ctx.fillText(t, x + 12, y);
+  }
 }
 
 /** @param {number} scale */

@@ -3,7 +3,7 @@
 // the timings behind their details toggle. The summary stays one line: where the header
 // is narrow (a phone) it takes the longest of its shorter forms that fits whole, never
 // cut mid-number; its full text, with the suggestion when there is no path, is its tooltip.
-import { unitOf } from './view.js';
+import { inPixels, lengthAndPx, lengthText } from './units.js';
 import { outerRing } from './engine.js';
 import { showFrame, whyText } from './maps.js';
 
@@ -30,11 +30,11 @@ export function showStatus(app) {
   let title = '';
   if (p && p.reachable) {
     whyText(app); // hides the last "no path" note
-    const res = app.engine.metresPerPixel(s);
-    const u = unitOf(s);
-    const len = res === null ? `${p.length.toFixed(2)}${u ? ` ${u}` : ''}` : `${(p.length * res).toFixed(2)} m`;
-    parts.push(res === null ? `path ${len}` : `path ${len} (${p.length.toFixed(1)} px)`);
-    optional = res === null ? ['path '] : [` (${p.length.toFixed(1)} px)`, 'path '];
+    // In the map's own unit (cells, metres), the pixels beside: the engine's words (units.js).
+    const own = lengthText(s, p.length);
+    const full = lengthAndPx(s, p.length);
+    parts.push(`path ${full}`);
+    optional = inPixels(s) || full === own ? ['path '] : [full.slice(own.length), 'path '];
   } else if (p) {
     const why = whyText(app);
     parts.push(`no path: ${why.short}`);

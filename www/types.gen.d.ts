@@ -13,6 +13,7 @@ export type Scene = {
   };
   goal: Point;
   height: number;
+  known?: number[];
   map?: boolean;
   margin?: number;
   obstacles: Array<{

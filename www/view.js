@@ -52,6 +52,19 @@ export class View {
     this.ty = top + (ah - h * this.scale) / 2 + (this.yUp ? h * this.scale : 0);
   }
 
+  /**
+   * Fit the world box [x0, y0, x1, y1] in the canvas (a map's known area, or [0, 0, w, h]),
+   * leaving room for the toolbar on top.
+   * @param {number[]} box @param {number} [top] CSS pixels kept free at the top
+   */
+  fitBox(box, top = 60) {
+    const [x0, y0, x1, y1] = box;
+    this.fit(x1 - x0, y1 - y0, top);
+    // fit() put the box's corner (0, 0) where the box's corner goes: move it to (x0, y0).
+    this.tx -= x0 * this.scale;
+    this.ty -= (this.yUp ? -y0 : y0) * this.scale;
+  }
+
   /** Zoom by `factor` keeping screen point (sx, sy) still. @param {number} sx @param {number} sy @param {number} factor */
   zoomAt(sx, sy, factor) {
     const next = Math.min(200, Math.max(0.01, this.scale * factor));

@@ -64,11 +64,11 @@ mod tests {
         assert!(p.nodes.len() > 10, "the band adds nodes: {}", p.nodes.len());
         let corners = p.corner_nodes(&s.obstacles);
         assert_eq!(corners.len(), 8 + 2, "{corners:?}");
-        // Each corner node lies within the band's width of its corner.
+        // Each corner has its node near (circumscribed corners: a little beyond the band).
         for c in s.obstacles.iter().flatten() {
             let near = corners
                 .iter()
-                .any(|&n| crate::geom::dist(p.nodes[n], *c) <= 3.0 + 1e-9);
+                .any(|&n| crate::geom::dist(p.nodes[n], *c) <= 2.0 * 3.0);
             assert!(near, "no node within the band of {c:?}");
         }
         let all = p.forbidden_pairs(400);

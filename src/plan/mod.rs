@@ -20,7 +20,7 @@ use crate::stages::path::{
 };
 use crate::stages::smooth::{smooth_path, SmoothPath};
 use crate::stages::visibility::{
-    block_outside, explain_exact, outside_world, LazyGraph, ObstacleIndex, VisibilityCache,
+    block_outside, explain_exact, LazyGraph, ObstacleIndex, VisibilityCache,
     VisibilityGraph, VisibilityOptions,
 };
 use std::sync::Arc;
@@ -30,6 +30,8 @@ mod corners;
 mod json;
 pub use json::PlanJsonExtras;
 mod nudge;
+mod reason;
+use reason::unreachable_reason;
 use box_edge::BoxRules;
 
 /// Planner stage timings in milliseconds (filled when a clock is given).
@@ -737,79 +739,5 @@ impl Plan {
     /// Nodes visible from `node` in the graph the search used.
     pub fn visible_from(&self, node: u32) -> Vec<u32> {
         crate::stages::visibility::neighbours(&self.visible, node)
-    }
-}
-
-/// Words for a blocked start or goal (`what`) at `pt`: off the map, or in which obstacle.
-fn blocked_end_reason(p: &Plan, index: &ObstacleIndex, what: &str, pt: Point) -> String {
-    if outside_world(&p.world, pt) {
-        let band = if p.margin > 0.0 {
-            " or within the safety margin of it"
-        } else {
-            ""
-        };
-        return format!("{what} is off the map{band} (the map's edge is a wall)");
-    }
-    if let Some(pi) = index.containing(pt) {
-        let core = ObstacleIndex::new(&p.obstacles, p.convex);
-        let in_core = core
-            .containing(pt)
-            .and_then(|c| p.obstacle_band.get(c).copied())
-            == Some(pi);
-        let band = if in_core || p.margin == 0.0 {
-            ""
-        } else {
-            " (with its safety margin)"
-        };
-        return format!("{what} is inside {}{band}", p.obstacle_name(pi));
-    }
-    format!("{what} is inside an obstacle")
-}
-
-/// Words for why the goal cannot be reached.
-fn unreachable_reason(p: &Plan, g: &VisibilityGraph) -> String {
-    let k = g.nodes.len();
-    let index = ObstacleIndex::new(&p.inflated, p.convex);
-    // Both ends when both are blocked, so fixing one does not reveal the other.
-    let ends: Vec<String> = [("start", 0usize), ("goal", k.saturating_sub(1))]
-        .into_iter()
-        .filter(|&(_, node)| g.blocked.get(node) == Some(&true))
-        .map(|(what, node)| blocked_end_reason(p, &index, what, g.nodes[node]))
-        .collect();
-    if !ends.is_empty() {
-        return ends.join("; ");
-    }
-    // Walled in: whichever end cannot reach the outermost node (the leftmost one, which
-    // no enclosure can contain).
-    let mut adj = vec![Vec::new(); k];
-    for &[a, b] in &g.edges {
-        adj[a as usize].push(b as usize);
-        adj[b as usize].push(a as usize);
-    }
-    let mut seen = vec![false; k];
-    let mut stack = vec![0usize];
-    seen[0] = true;
-    while let Some(u) = stack.pop() {
-        for &v in &adj[u] {
-            if !seen[v] {
-                seen[v] = true;
-                stack.push(v);
-            }
-        }
-    }
-    let outer = (0..k).min_by(|&a, &b| {
-        g.nodes[a]
-            .x
-            .total_cmp(&g.nodes[b].x)
-            .then(g.nodes[a].y.total_cmp(&g.nodes[b].y))
-    });
-    let method = if p.visibility == VisibilityMethod::Paper {
-        " (by the paper's detection-point test)"
-    } else {
-        ""
-    };
-    match outer {
-        Some(o) if !seen[o] => format!("start is walled in by obstacles{method}"),
-        _ => format!("goal is walled in by obstacles{method}"),
     }
 }

@@ -328,6 +328,16 @@ test('the Table 2 stars example detects 5 stars with 60 turning points', async (
   const text = await summaryText(page);
   await screenshot(page, 'app-table2');
   assert.match(text, /^5 obstacles · 60 turning points · (path \d+\.\d\d px|no path: .+)$/);
+  // The forbidden-paths layer joins the nodes the summary counts (60 turning points, the
+  // start and the goal: one node per corner), not the band's extra vertices (#27 item 4).
+  await page.getByRole('checkbox', { name: 'Forbidden paths', exact: true }).check();
+  await page.waitForFunction(() => (window.turnpath.plan?.forbidden?.length ?? 0) > 0);
+  const layer = await page.evaluate(() => {
+    const p = window.turnpath.plan;
+    return { ends: [...new Set(p.forbidden)].length, nodes: p.nodes.length / 2, pairs: p.forbidden.length / 2 };
+  });
+  assert.ok(layer.ends <= 60 + 2, JSON.stringify(layer));
+  assert.ok(layer.nodes > 62, `the band adds nodes: ${JSON.stringify(layer)}`);
   assert.deepEqual(problems, []);
   await context.close();
 });

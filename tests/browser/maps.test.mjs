@@ -64,7 +64,7 @@ test('a PGM with its YAML opens as a map in metres: start, goal, path and cursor
   assert.equal(scene.width, W);
   assert.equal(scene.scale_m_per_px, RES);
   const summary = await summaryText(page);
-  const m = /path (\d+\.\d\d) m \((\d+\.\d) px\)$/.exec(summary);
+  const m = /path (\d+\.\d\d) m \((\d+\.\d\d) px\)$/.exec(summary);
   assert.ok(m, summary);
   assert.ok(Math.abs(Number(m[1]) - Number(m[2]) * RES) < 0.01, summary);
   // Through the door: longer than the straight line, and no wall crossed (the planner's own
@@ -137,7 +137,7 @@ test('a PGM alone, a dropped PGM + YAML pair and a Moving AI grid open; broken f
     },
     [[...roomPgm()], YAML],
   );
-  await page.waitForFunction(() => /m \(\d+\.\d px\)$/.test(document.querySelector('#summary')?.textContent ?? ''));
+  await page.waitForFunction(() => /m \(\d+\.\d\d px\)$/.test(document.querySelector('#summary')?.textContent ?? ''));
   assert.equal(await page.locator('#map-frame').isVisible(), true);
   // A Moving AI grid: 20 × 12 cells of 2 px, a wall with a gap.
   const rows = [];
@@ -150,7 +150,10 @@ test('a PGM alone, a dropped PGM + YAML pair and a Moving AI grid open; broken f
   await chooseMap(page, [{ name: 'gap.map', mimeType: 'text/plain', buffer: Buffer.from(grid) }]);
   const s = await page.evaluate(() => window.turnpath.editor.scene);
   assert.deepEqual([s.width, s.height], [40, 24]);
-  assert.match(await summaryText(page), /path \d+\.\d\d px$/);
+  // In cells, the pixels beside (2 px a cell).
+  const cells = /path (\d+\.\d\d) cells \((\d+\.\d\d) px\)$/.exec(await summaryText(page));
+  assert.ok(cells, await summaryText(page));
+  assert.ok(Math.abs(2 * Number(cells[1]) - Number(cells[2])) < 0.011, cells[0]);
   const good = await summaryText(page);
   // Broken files: an alert naming the file, the map kept.
   const alert = page.locator('#alert');
@@ -308,7 +311,7 @@ for (const viewport of [
     const summary = page.locator('#summary');
     assert.match(
       await summaryText(page),
-      /no path: the safety band closes the 6\.0 px gap between obstacle 0 and obstacle 1$/,
+      /no path: the safety band closes the 6\.0 px gap between obstacle 1 and obstacle 2$/,
     );
     const title = await summary.getAttribute('title');
     assert.match(title, /Try: lower the band from 4\.0 px to below 3\.0 px \(half the gap\)/);
@@ -333,8 +336,8 @@ for (const viewport of [
     assert.ok(red > redOk + 200, `the blocking walls are highlighted (${redOk} → ${red} red pixels)`);
     // The start inside a wall: named, with the move that fixes it.
     await openScene(page, doorScene(1, [20, 5]));
-    assert.match(await summaryText(page), /no path: the start is inside obstacle 0$/);
-    assert.match(await page.locator('#why-note').textContent(), /Try: move the start off obstacle 0\./);
+    assert.match(await summaryText(page), /no path: the start is inside obstacle 1$/);
+    assert.match(await page.locator('#why-note').textContent(), /Try: move the start off obstacle 1\./);
     assert.equal(await barHeight(), before);
     await screenshot(page, `maps-why-inside-${viewport.width}`);
     assert.deepEqual(problems, []);
@@ -352,13 +355,13 @@ test('a map whose rooms have no door says which end is walled in and marks the w
     e.nudge({ kind: 'goal', index: -1 }, 45.5 - e.scene.goal[0], 20.5 - e.scene.goal[1]);
   });
   await settled(page);
-  assert.match(await summaryText(page), /no path: the (start|goal) is in a closed room of obstacle 0$/);
+  assert.match(await summaryText(page), /no path: the (start|goal) is in a closed room of obstacle 1$/);
   const why = await page.evaluate(() => window.turnpath.plan.why);
   assert.equal(why.kind, 'walled_in');
   assert.deepEqual(why.obstacles, [0]);
   assert.match(
     await page.locator('#why-note').textContent(),
-    /Try: move the (start|goal) into the (start|goal)’?'?s area, or open a door in obstacle 0\./,
+    /Try: move the (start|goal) into the (start|goal)’?'?s area, or open a door in obstacle 1\./,
   );
   // The wall is marked: red on its solid part, the rooms (most of the map) left clear.
   const red = await redPixels(page);
@@ -488,11 +491,159 @@ test('a ROS YAML naming a PNG opens with its picture, in metres', async () => {
   assert.equal(scene.map, true);
   assert.equal(scene.units, 'm');
   assert.equal(scene.frame.resolution, RES);
-  assert.match(await summaryText(page), /path \d+\.\d\d m \(\d+\.\d px\)$/);
+  assert.match(await summaryText(page), /path \d+\.\d\d m \(\d+\.\d\d px\)$/);
   // The same map as the PGM with its YAML: the same obstacles.
   const fromPng = JSON.stringify(scene.obstacles);
   await chooseMap(page, [pgmFile(), yamlFile]);
   assert.equal(await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene.obstacles)), fromPng);
   assert.deepEqual(problems, []);
   await context.close();
+});
+
+// ---- #27 items 5 and 6: maps in their own units, Fit to the known area, links keep the frame ----
+
+/** A Moving AI grid, 20 × 12 cells: a wall at x = 10 from y = 4 down, a 4-cell gap above it. */
+function gapGrid() {
+  const rows = [];
+  for (let y = 0; y < 12; y++) {
+    let r = '';
+    for (let x = 0; x < 20; x++) r += x === 10 && y > 3 ? '@' : '.';
+    rows.push(r);
+  }
+  return {
+    name: 'gap.map',
+    mimeType: 'text/plain',
+    buffer: Buffer.from(`type octile\nheight 12\nwidth 20\nmap\n${rows.join('\n')}\n`),
+  };
+}
+
+/** Set the band field (px) as a user does. */
+async function setBand(page, px) {
+  await page.locator('#v-margin').fill(String(px));
+  await page.locator('#v-margin').dispatchEvent('change');
+  await page.waitForFunction((m) => window.turnpath.editor.scene.margin === m, px);
+  await settled(page);
+}
+
+test('a Moving AI map reads in cells and a framed ROS map in metres: header, size, cursor, no-path advice', async () => {
+  const { page, problems, context } = await open();
+  await chooseMap(page, [gapGrid()]);
+  assert.match(await page.locator('#example-note').textContent(), /^Map from gap\.map: 20×12 cells \(40×24 px\)\./);
+  assert.match(await summaryText(page), /path \d+\.\d\d cells \(\d+\.\d\d px\)$/);
+  const [cx, cy] = await screenOf(page, [11, 21]);
+  await page.mouse.move(cx, cy);
+  assert.equal(await page.locator('#hint').textContent(), '(5.5, 10.5) cells · (11.0, 21.0) px');
+  // A 5-px band closes the 8-px gap (or takes an end): the advice is in cells, never px.
+  await setBand(page, 5);
+  await page.waitForFunction(() => /no path/.test(document.querySelector('#summary')?.textContent ?? ''));
+  const cellsWhy = await page.locator('#why-note').textContent();
+  assert.match(cellsWhy, /No path: .+ Try: .*\d+\.\d cells/, cellsWhy);
+  assert.doesNotMatch(cellsWhy, / px\b/, cellsWhy);
+  await screenshot(page, 'maps-movingai-cells');
+
+  // The ROS room with its YAML (0.05 m a pixel): a 4-px band closes its 6-px door.
+  await chooseMap(page, [pgmFile(), yamlFile]);
+  assert.match(
+    await page.locator('#example-note').textContent(),
+    /^Map from room\.(pgm|yaml): 3×2 m \(60×40 px\), 0\.05 m a pixel\./,
+  );
+  assert.match(await summaryText(page), /path \d+\.\d\d m \(\d+\.\d\d px\)$/);
+  await setBand(page, 4);
+  await page.waitForFunction(() => /no path/.test(document.querySelector('#summary')?.textContent ?? ''));
+  const metresWhy = await page.locator('#why-note').textContent();
+  assert.match(metresWhy, /No path: .+ Try: .*\d\.\d\d m\b/, metresWhy);
+  assert.doesNotMatch(metresWhy, / px\b/, metresWhy);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+/** A ROS map mostly unknown: 200 × 150 px of unknown grey, a 40 × 30 walled room at (120, 90). */
+function islandPgm() {
+  const [w, h] = [200, 150];
+  const px = new Uint8Array(w * h).fill(205);
+  for (let y = 90; y < 120; y++)
+    for (let x = 120; x < 160; x++) px[y * w + x] = x < 122 || y < 92 || x >= 158 || y >= 118 ? 0 : 254;
+  return {
+    name: 'island.pgm',
+    mimeType: 'image/x-portable-graymap',
+    buffer: Buffer.concat([Buffer.from(`P5\n${w} ${h}\n255\n`), Buffer.from(px)]),
+  };
+}
+const islandYaml = {
+  name: 'island.yaml',
+  mimeType: 'application/yaml',
+  buffer: Buffer.from(
+    'image: island.pgm\nresolution: 0.05\norigin: [-3.0, -4.5, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n',
+  ),
+};
+
+/** The canvas box (CSS px) of world box [x0, y0, x1, y1] in the current view, and the canvas size. */
+async function viewBoxOf(page, b) {
+  return page.evaluate((box) => {
+    const v = window.turnpath.view;
+    const [ax, ay] = v.toScreen(box[0], box[1]);
+    const [bx, by] = v.toScreen(box[2], box[3]);
+    return {
+      w: Math.abs(bx - ax),
+      h: Math.abs(by - ay),
+      left: Math.min(ax, bx),
+      right: Math.max(ax, bx),
+      cw: v.width,
+      ch: v.height,
+    };
+  }, b);
+}
+
+test('Fit frames a ROS map’s known area, not its unknown border; a share link keeps the frame and the box', async () => {
+  const { page, problems, context } = await open();
+  await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(site.server.url).origin });
+  await chooseMap(page, [islandPgm(), islandYaml]);
+  const scene = await page.evaluate(() => window.turnpath.editor.scene);
+  assert.deepEqual(scene.known, [120, 90, 160, 120]);
+  const fitted = async () => {
+    const b = await viewBoxOf(page, scene.known);
+    // The known box fills the view's width (minus the 18-px pads) or its height, centred.
+    assert.ok(b.w >= b.cw - 2 * 18 - 1 || b.h >= b.ch * 0.75, JSON.stringify(b));
+    assert.ok(Math.abs(b.left + b.right - b.cw) < 2, `centred: ${JSON.stringify(b)}`);
+    // The whole 200 × 150 picture does not fit: its corners are off the canvas.
+    const all = await viewBoxOf(page, [0, 0, scene.width, scene.height]);
+    assert.ok(all.w > all.cw, JSON.stringify(all));
+  };
+  await fitted();
+  // Zoom away, then Fit: the same box again.
+  await page.evaluate(() => window.turnpath.view.zoomAt(100, 100, 0.3));
+  await page.locator('#fit').click();
+  await fitted();
+  await screenshot(page, 'maps-ros-known-fit');
+  // Share: the link carries the frame (metres, waypoints) and the known box.
+  await page.getByRole('button', { name: /copy link/i }).click();
+  await page.waitForFunction(async () => {
+    try {
+      return (await navigator.clipboard.readText()).includes('#v3.');
+    } catch {
+      return false;
+    }
+  });
+  const link = await page.evaluate(() => navigator.clipboard.readText());
+  const frameText = await page.locator('#map-frame-text').textContent();
+  assert.deepEqual(problems, []);
+  await context.close();
+
+  const again = await openPage(site.browser, link);
+  await waitReady(again.page);
+  await settled(again.page);
+  const back = await again.page.evaluate(() => window.turnpath.editor.scene);
+  assert.deepEqual(back.frame, scene.frame);
+  assert.deepEqual(back.known, scene.known);
+  assert.equal(await again.page.locator('#map-frame').isVisible(), true);
+  assert.equal(await again.page.locator('#map-frame-text').textContent(), frameText);
+  assert.match(await summaryText(again.page), /path \d+\.\d\d m \(\d+\.\d\d px\)$/);
+  assert.equal(await again.page.locator('#export-waypoints').isDisabled(), false);
+  const b = await viewBoxOf(again.page, back.known);
+  assert.ok(
+    b.w >= b.cw - 2 * 18 - 1 || b.h >= b.ch * 0.75,
+    `the reopened map fits its known box: ${JSON.stringify(b)}`,
+  );
+  assert.deepEqual(again.problems, []);
+  await again.context.close();
 });

@@ -17,7 +17,7 @@ const MAX_LIST = 12;
 const MAX_NODES = 400; // the forbidden sets are O(k²) tests
 
 /**
- * @param {{exactEngine: () => Engine|null, paperEngine: () => Engine|null, scene: () => Scene|null, redraw: () => void, unit: () => string, focus?: () => void}} shared
+ * @param {{exactEngine: () => Engine|null, paperEngine: () => Engine|null, scene: () => Scene|null, redraw: () => void, unit: () => string, length: (px: number) => string, focus?: () => void}} shared
  */
 export function createCompare(shared) {
   const root = el('div', { class: 'teach-compare' });
@@ -83,7 +83,7 @@ export function createCompare(shared) {
     const paperForbidden = forbiddenOf(paper);
     const list = pairs(nums(call(exact.engine, 'disagreements')));
     disagree = list.map(([a, b]) => ({ a, b, paperAllows: exactForbidden.has(pairKey(a, b)) }));
-    cut = fillAnswer(answer, exact, paper, disagree, exactForbidden, shared.unit());
+    cut = fillAnswer(answer, exact, paper, disagree, exactForbidden, shared.length);
     out.append(legend);
     if (disagree.length) {
       const ul = el('ul', { class: 'teach-disagree-list' });
@@ -131,7 +131,7 @@ export function createCompare(shared) {
   return {
     element: root,
     /** The slide legend's entries: both paths with their lengths, and the disagreements. */
-    legend: () => (on && exact && paper ? legendOf(exact, paper, disagree.length, shared.unit()) : []),
+    legend: () => (on && exact && paper ? legendOf(exact, paper, disagree.length, shared.length) : []),
     /**
      * The lines the map's labels keep clear of (drawn later, over them): both paths.
      * @param {import('../labels.js').Labels} labels @param {View} v
@@ -154,11 +154,10 @@ export function createCompare(shared) {
 
 /**
  * A slide legend for the comparison. @param {PlanView} exact @param {PlanView} paper
- * @param {number} disagree how many segments the tests disagree on @param {string} unit
+ * @param {number} disagree how many segments the tests disagree on @param {(px: number) => string} length
  */
-function legendOf(exact, paper, disagree, unit) {
-  const u = unit ? ` ${unit}` : '';
-  const len = (/** @type {PlanView} */ p) => (p.length === null ? 'no path' : `${fmt(p.length)}${u}`);
+function legendOf(exact, paper, disagree, length) {
+  const len = (/** @type {PlanView} */ p) => (p.length === null ? 'no path' : length(p.length));
   return [
     { color: COLORS.exact, text: `exact test: path ${len(exact)}` },
     { color: COLORS.paper, text: `paper’s test: path ${len(paper)}`, dash: true },
@@ -180,9 +179,9 @@ function keepPathClear(labels, v, p) {
  * cuts through an obstacle (named as the engine explains it), how often the tests disagree.
  * Returns that obstacle (the engine's numbering), or null.
  * @param {HTMLElement} answer @param {PlanView} exact @param {PlanView} paper
- * @param {{paperAllows: boolean}[]} disagree @param {Set<string>} exactForbidden @param {string} unit
+ * @param {{paperAllows: boolean}[]} disagree @param {Set<string>} exactForbidden @param {(px: number) => string} length
  */
-function fillAnswer(answer, exact, paper, disagree, exactForbidden, unit) {
+function fillAnswer(answer, exact, paper, disagree, exactForbidden, length) {
   /** @type {number|null} */
   let cut = null;
   const allowBad = disagree.filter((d) => d.paperAllows).length;
@@ -197,12 +196,11 @@ function fillAnswer(answer, exact, paper, disagree, exactForbidden, unit) {
   const cutText = paperCuts
     ? ` — its step ${dname(paper.path[hop - 1])} → ${dname(paper.path[hop])} cuts through ${cut === null ? 'an obstacle' : `obstacle O${cut + 1}`}`
     : '';
-  const u = unit ? ` ${unit}` : '';
   /** @param {PlanView} p */
   const route = (p) =>
     p.length === null
       ? 'no path'
-      : `path ${fmt(p.length)}${u} through ${p.path.length} nodes (${p.path.map(dname).join(' → ')})`;
+      : `path ${length(p.length)} through ${p.path.length} nodes (${p.path.map(dname).join(' → ')})`;
   answer.append(
     el('p', { class: 'teach-exact-len', text: `Exact test: ${route(exact)}.` }),
     el('p', {

@@ -33,7 +33,7 @@ const NODE_PX = 9;
 const SEGMENT_PX = 10;
 
 /**
- * @param {{plan: () => PlanView|null, redraw: () => void, view: () => View|null, unit: () => string, focus?: () => void,
+ * @param {{plan: () => PlanView|null, redraw: () => void, view: () => View|null, unit: () => string, length: (px: number) => string, focus?: () => void,
  *   callout?: ReturnType<typeof createCallout>}} shared
  */
 export function createForbidden(shared) {
@@ -128,12 +128,10 @@ export function createForbidden(shared) {
     if (hover) shared.focus?.();
     const plan = lastPlan;
     if (!plan || !hover) return;
-    const unit = shared.unit();
-    const u = unit ? ` ${unit}` : '';
     detail =
       hover.kind === 'node'
         ? explainNode(out, plan, hover.n, forbidden)
-        : explainSegment(out, plan, hover.a, hover.b, u);
+        : explainSegment(out, plan, hover.a, hover.b, shared.length);
     showCallout();
   }
 
@@ -289,11 +287,12 @@ function explainNode(out, plan, n, forbidden) {
 
 /**
  * Explain segment a–b in `out` in the engine's words: the exact test's reason, then the
- * paper's sampled test on the same segment. `u` is the unit suffix (" px", or "").
- * @param {HTMLElement} out @param {PlanView} plan @param {number} a @param {number} b @param {string} u
+ * paper's sampled test on the same segment; `length` a length in the scene's unit (cells,
+ * metres, px: the engine's words).
+ * @param {HTMLElement} out @param {PlanView} plan @param {number} a @param {number} b @param {(px: number) => string} length
  * @returns {Detail|null}
  */
-function explainSegment(out, plan, a, b, u) {
+function explainSegment(out, plan, a, b, length) {
   const A = plan.nodes[a];
   const B = plan.nodes[b];
   /** @type {Explanation|null} */
@@ -302,7 +301,7 @@ function explainSegment(out, plan, a, b, u) {
   out.append(
     el('p', {
       class: 'teach-explain-head',
-      text: `${dname(a)} ${fmtPoint(...A)} – ${dname(b)} ${fmtPoint(...B)}, length ${fmt(why.length)}${u}`,
+      text: `${dname(a)} ${fmtPoint(...A)} – ${dname(b)} ${fmtPoint(...B)}, length ${length(why.length)}`,
     }),
   );
   const ex = why.exact;

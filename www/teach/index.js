@@ -12,6 +12,7 @@
 import { el, button } from './dom.js';
 import { newEngine, rawEngine, call, has, nums } from './wasm.js';
 import { readPlan, sceneObject, unitOf } from './model.js';
+import { lengthText } from '../units.js';
 import { beginLabels } from './draw.js';
 import { createPresenter, presentKeyRows } from './present.js';
 import { createStepper, STEP_ACTIONS } from './stepper.js';
@@ -237,11 +238,14 @@ function hostHooks(ctx, parts) {
 function createParts(ctx, on) {
   const { engines, scene, planOfApp, vision, focus } = on;
   const unit = () => unitOf(scene());
+  // Lengths in the scene's own unit (cells, metres), formatted by the engine (units.js).
+  const length = (/** @type {number} */ px) => lengthText(scene(), px);
   const stepper = createStepper({
     engine: () => engines.step,
     scene,
     redraw: ctx.requestRedraw,
     unit,
+    length,
     focus: focus.step,
   });
   const forbidden = createForbidden({
@@ -249,6 +253,7 @@ function createParts(ctx, on) {
     redraw: ctx.requestRedraw,
     view: on.view,
     unit,
+    length,
     focus: focus.why,
     callout: createCallout(ctx.canvasEl),
   });
@@ -258,6 +263,7 @@ function createParts(ctx, on) {
     scene,
     redraw: ctx.requestRedraw,
     unit,
+    length,
     focus: focus.compare,
   });
   const stages = createStages({

@@ -5,7 +5,7 @@
 // drawn by hand, a teaching engine that detects a picture of the map rendered here (so a
 // learner always sees what the vision stages would do).
 import { el, button, select, clear, fmt, dname } from './dom.js';
-import { unitOf } from './model.js';
+import { lengthText } from '../units.js';
 import { call, nums, polygons, split } from './wasm.js';
 
 /** @typedef {[number, number]} Pt */
@@ -216,7 +216,7 @@ function stageViews(shared, boundaryView) {
       words:
         'Dijkstra’s search gives every node the cost of its cheapest route from D1 and remembers where that route came from. The paper’s variant evaluates the nodes in index order (forward mode) and, when a node turns out cheaper than the one before it, goes back over the earlier nodes from the later ones (reverse mode). Reading the sources back from Dk gives the shortest path.',
       formula: 'c₁ = 0;  c_i = min_j (c_j + d_ji),  L(i) = [D_j, c_i];  path = Dk ← source ← … ← D1',
-      render: (c, extra, p) => pathView(c, extra, p),
+      render: (c, extra, p) => pathView(c, extra, p, shared.scene()),
     },
   ];
 }
@@ -559,7 +559,7 @@ function band(c, extra, p, shared) {
     );
   if (typeof margin === 'number')
     lines.push(
-      `Band width used here: ${fmt(margin)} px${typeof rmin === 'number' && rmin > 0 ? `, R_min = ${fmt(rmin)} px` : ''}.`,
+      `Band width used here: ${lengthText(scene, margin)}${typeof rmin === 'number' && rmin > 0 ? `, R_min = ${lengthText(scene, rmin)}` : ''}.`,
     );
   for (const t of lines) extra.append(el('p', { class: 'teach-small', text: t }));
   vehicleFigure(extra, v ?? { wheelbase_m: 1.5, tread_m: 0.75, max_steer_deg: 25, length_m: 2, width_m: 1 }, lim);
@@ -693,8 +693,8 @@ function graph(c, extra, p) {
   return true;
 }
 
-/** @param {CanvasRenderingContext2D} c @param {HTMLElement} extra @param {PlanView} p */
-function pathView(c, extra, p) {
+/** @param {CanvasRenderingContext2D} c @param {HTMLElement} extra @param {PlanView} p @param {Scene|null} scene */
+function pathView(c, extra, p, scene) {
   if (p.nodes.length < 2) return false;
   const fit = planFit(p, null);
   for (const poly of p.obstacles) fillPoly(c, fit, poly, 'rgba(55,65,81,0.35)', '#374151');
@@ -714,7 +714,7 @@ function pathView(c, extra, p) {
     el('p', {
       class: 'teach-small',
       text: p.path.length
-        ? `Path ${p.path.map((i) => `D${i + 1}`).join(' → ')}, length ${fmt(p.length)} px.`
+        ? `Path ${p.path.map((i) => `D${i + 1}`).join(' → ')}, length ${lengthText(scene, p.length ?? NaN)}.`
         : 'There is no path on this map.',
     }),
   );
@@ -738,10 +738,9 @@ function seg(c, fit, a, b) {
  */
 function pipelineAnswer(plan, scene) {
   if (!plan || plan.nodes.length < 2) return '';
-  const u = unitOf(scene) ? ` ${unitOf(scene)}` : '';
   const path =
     plan.length === null
       ? 'no path from the start to the goal'
-      : `the path ${plan.path.map(dname).join(' → ')}, ${fmt(plan.length)}${u}`;
+      : `the path ${plan.path.map(dname).join(' → ')}, ${lengthText(scene, plan.length)}`;
   return `The answer on this map: ${plan.obstacles.length} obstacles with their bands → ${plan.nodes.length} nodes → ${path}.`;
 }

@@ -77,7 +77,7 @@ export function stepActionOf(key) {
 }
 
 /**
- * @param {{engine: () => Engine|null, scene: () => Scene|null, redraw: () => void, unit: () => string, focus?: () => void}} shared
+ * @param {{engine: () => Engine|null, scene: () => Scene|null, redraw: () => void, unit: () => string, length: (px: number) => string, focus?: () => void}} shared
  */
 export function createStepper(shared) {
   /** @type {'modified'|'dijkstra'} */
@@ -137,7 +137,7 @@ export function createStepper(shared) {
     }
     plan = scene ? planWith(shared.engine(), scene, { search: method }) : null;
     ({ trace, note: source.textContent } = searchTrace(plan));
-    ui.answer.textContent = answerOf(plan, shared.unit());
+    ui.answer.textContent = answerOf(plan, shared.length);
     st = stateAt([], 0, plan ? plan.nodes.length : 0);
     rows = labelRows(tbody, plan);
     go(keepStep ? step : 0);
@@ -297,14 +297,13 @@ function stepperPanel(act, on) {
 
 /**
  * The section's answer, first: the path's length and its nodes.
- * @param {PlanView|null} plan @param {string} unit
+ * @param {PlanView|null} plan @param {(px: number) => string} length a length in the scene's unit
  */
-function answerOf(plan, unit) {
+function answerOf(plan, length) {
   if (!plan || plan.nodes.length < 2) return '';
   if (plan.length === null) return 'The answer: there is no path from D1 to the goal on this map.';
-  const u = unit ? ` ${unit}` : '';
   return (
-    `The answer: the shortest path is ${fmt(plan.length)}${u}, through ${plan.path.length} nodes ` +
+    `The answer: the shortest path is ${length(plan.length)}, through ${plan.path.length} nodes ` +
     `${plan.path.map(dname).join(' → ')}. Step through to see how the search finds it.`
   );
 }

@@ -1,0 +1,49 @@
+// @ts-check
+// The page's words for lengths, places and sizes, in the scene's own unit: cells on a
+// Moving AI map, metres on a framed ROS map, px otherwise, the paper's unnamed units bare.
+// Rust formats every one of them (`scene::units::Units`, through the engine's Measure):
+// the same function the why-messages, the plan's reasons and the CLI use, so the unit
+// lives in the scene (`units`, `px_per_unit`, `frame`) and is never re-derived here.
+import { measureOf, obstacleName } from './engine.js';
+
+/** @typedef {{units?: string, px_per_unit?: number, frame?: unknown} | null | undefined} UnitFields */
+
+/** The unit's word: "px", "cells", "m", a label, or '' for the paper's units. @param {UnitFields} scene */
+export function unitOf(scene) {
+  return measureOf(scene).word();
+}
+
+/** A length of `px` pixels in the unit: "119.64 cells", "37.43". @param {UnitFields} scene @param {number} px */
+export function lengthText(scene, px, digits = 2) {
+  return measureOf(scene).length_at(px, digits);
+}
+
+/** The same with the pixels beside when the unit is not px: "119.64 cells (239.28 px)". @param {UnitFields} scene @param {number} px */
+export function lengthAndPx(scene, px, digits = 2) {
+  return measureOf(scene).length_and_px(px, digits);
+}
+
+/** A place: "(12.5, 4.5) cells", "(1.23, -4.50) m" in a map frame. @param {UnitFields} scene @param {number} x @param {number} y */
+export function pointText(scene, x, y) {
+  return measureOf(scene).point(x, y);
+}
+
+/** A map's size: "65×81 cells (130×162 px)". @param {UnitFields} scene @param {number} w @param {number} h */
+export function sizeText(scene, w, h) {
+  return measureOf(scene).size(w, h);
+}
+
+/** Whether lengths are plain pixels (no conversion to show). @param {UnitFields} scene */
+export function inPixels(scene) {
+  return measureOf(scene).is_px();
+}
+
+/**
+ * Scene obstacle `index` (0-based, the input's order) for a list or a hint, capitalised:
+ * "Obstacle 1", the engine's one numbering (the messages say "obstacle 1" too; the JSON
+ * keeps its 0-based index). @param {number} index
+ */
+export function obstacleLabel(index) {
+  const name = obstacleName(index);
+  return name.charAt(0).toUpperCase() + name.slice(1);
+}
