@@ -271,11 +271,12 @@ fn unreachable_reasons() {
     s.goal = pt(29.0, 35.0);
     s.margin = Some(2.0);
     let p = check_plan(&s);
-    assert_eq!(
-        p.reason.as_deref(),
-        Some("start is inside obstacle 1 (with its safety margin)")
-    );
-    assert!(p.to_json().starts_with(r#"{"reachable":false,"reason":"start is inside obstacle 1 (with its safety margin)","length":null,"path":[]"#));
+    // Both ends are in a band: both are named (the goal is 1 px from obstacle 2).
+    let both = "start is inside obstacle 1 (with its safety margin); goal is inside obstacle 2 (with its safety margin)";
+    assert_eq!(p.reason.as_deref(), Some(both));
+    assert!(p.to_json().starts_with(&format!(
+        r#"{{"reachable":false,"reason":"{both}","length":null,"path":[]"#
+    )));
     // A concave ring around the goal (convexify off): walled in.
     let ring = vec![
         pt(0.0, 0.0),
