@@ -341,17 +341,16 @@ let measured = { key: '', measure: /** @type {Measure|null} */ (null) };
  */
 export function measureOf(scene) {
   const key = JSON.stringify({ units: scene?.units, px_per_unit: scene?.px_per_unit, frame: scene?.frame ?? null });
-  if (key !== measured.key || !measured.measure) {
-    measured.measure?.free();
-    let m;
-    try {
-      m = new Measure(key);
-    } catch {
-      m = new Measure('{}'); // (scenes are validated before they get here: px, not a throw)
-    }
-    measured = { key, measure: m };
+  if (key === measured.key && measured.measure) return measured.measure;
+  measured.measure?.free();
+  let m;
+  try {
+    m = new Measure(key);
+  } catch {
+    m = new Measure('{}'); // (scenes are validated before they get here: px, not a throw)
   }
-  return measured.measure;
+  measured = { key, measure: m };
+  return m;
 }
 
 /** Detection defaults and ranges, from the engine (`DetectOptions`). @returns {DetectLimits} */

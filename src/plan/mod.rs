@@ -20,8 +20,8 @@ use crate::stages::path::{
 };
 use crate::stages::smooth::{smooth_path, SmoothPath};
 use crate::stages::visibility::{
-    block_outside, explain_exact, LazyGraph, ObstacleIndex, VisibilityCache,
-    VisibilityGraph, VisibilityOptions,
+    block_outside, explain_exact, LazyGraph, ObstacleIndex, VisibilityCache, VisibilityGraph,
+    VisibilityOptions,
 };
 use std::sync::Arc;
 
@@ -31,8 +31,8 @@ mod json;
 pub use json::PlanJsonExtras;
 mod nudge;
 mod reason;
-use reason::unreachable_reason;
 use box_edge::BoxRules;
+use reason::unreachable_reason;
 
 /// Planner stage timings in milliseconds (filled when a clock is given).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
