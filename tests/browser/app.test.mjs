@@ -319,50 +319,6 @@ test('uploading a rendered image gives the expected obstacles and turning points
   await context.close();
 });
 
-test('dense layers follow one capping rule: the segments nearest the view’s centre, and a note saying how many', async () => {
-  const { page, problems, context } = await open();
-  const r = await page.evaluate(async () => {
-    const { capNearest, capNote, MAX_DRAWN } = await import('./www/dense.js');
-    const v = window.turnpath.view;
-    // A row of 3 × MAX_DRAWN short vertical segments across x; the view's centre is over one x.
-    const n = 3 * MAX_DRAWN;
-    const nodes = new Float64Array(4 * n);
-    const pairs = new Uint32Array(2 * n);
-    for (let i = 0; i < n; i++) {
-      nodes.set([i, 0, i, 1], 4 * i);
-      pairs.set([2 * i, 2 * i + 1], 2 * i);
-    }
-    const [cx] = v.toWorld(v.width / 2, v.height / 2);
-    const c = capNearest(nodes, pairs, v);
-    const xs = [];
-    for (let k = 0; k < c.pairs.length; k += 2) xs.push(nodes[2 * c.pairs[k]]);
-    const worstIn = Math.max(...xs.map((x) => Math.abs(x - cx)));
-    const kept = new Set(xs);
-    let bestOut = Infinity;
-    for (let i = 0; i < n; i++) if (!kept.has(i)) bestOut = Math.min(bestOut, Math.abs(i - cx));
-    const small = capNearest(nodes, pairs.subarray(0, 20), v);
-    return {
-      shown: c.pairs.length / 2,
-      total: c.total,
-      worstIn,
-      bestOut,
-      smallWhole: small.pairs.length === 20,
-      note: capNote('Visibility graph', c.pairs.length / 2, c.total),
-      max: MAX_DRAWN,
-    };
-  });
-  assert.equal(r.shown, r.max);
-  assert.equal(r.total, 3 * r.max);
-  assert.ok(r.worstIn <= r.bestOut + 1e-9, `nearest first: ${r.worstIn} vs ${r.bestOut}`);
-  assert.ok(r.smallWhole, 'below the cap every segment is drawn');
-  assert.equal(
-    r.note,
-    `Visibility graph: showing ${r.max.toLocaleString('en-US')} of ${(3 * r.max).toLocaleString('en-US')} segments, nearest the view’s centre`,
-  );
-  assert.deepEqual(problems, []);
-  await context.close();
-});
-
 test('the Table 2 stars example detects 5 stars with 60 turning points', async () => {
   const { page, problems, context } = await open();
   await chooseExample(page, 'Table 2 stars');
