@@ -519,7 +519,7 @@ function gapGrid() {
 
 /** Set the band field (px) as a user does. */
 async function setBand(page, px) {
-  await page.locator('#vehicle-params').evaluate((d) => /** @type {HTMLDetailsElement} */ ((d).open = true));
+  await page.locator('#vehicle-params').evaluate((d) => /** @type {HTMLDetailsElement} */ (d.open = true));
   await page.locator('#v-margin').fill(String(px));
   await page.locator('#v-margin').dispatchEvent('change');
   await page.waitForFunction((m) => window.turnpath.editor.scene.margin === m, px);
