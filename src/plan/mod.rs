@@ -12,6 +12,7 @@
 //! ```
 
 use crate::geom::{orient, Bbox, Orientation, Point, Ring};
+use crate::scene::units::obstacle_name;
 use crate::scene::{Scene, SearchMethod, VisibilityMethod};
 use crate::stages::obstacles::{build_obstacles_kept, KeptPieces, Obstacles};
 use crate::stages::path::{
@@ -19,16 +20,19 @@ use crate::stages::path::{
 };
 use crate::stages::smooth::{smooth_path, SmoothPath};
 use crate::stages::visibility::{
-    block_outside, explain_exact, outside_world, LazyGraph, ObstacleIndex, VisibilityCache,
-    VisibilityGraph, VisibilityOptions,
+    block_outside, explain_exact, LazyGraph, ObstacleIndex, VisibilityCache, VisibilityGraph,
+    VisibilityOptions,
 };
 use std::sync::Arc;
 
 mod box_edge;
+mod corners;
 mod json;
 pub use json::PlanJsonExtras;
 mod nudge;
+mod reason;
 use box_edge::BoxRules;
+use reason::unreachable_reason;
 
 /// Planner stage timings in milliseconds (filled when a clock is given).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -652,15 +656,20 @@ impl Plan {
             .collect()
     }
 
-    /// Name an obstacle for people: its scene index, and what it was merged with.
+    /// Name planned obstacle `i` for people: the scene obstacle it came from, 1-based
+    /// ([`obstacle_name`]), and what it was merged with.
     pub fn obstacle_name(&self, i: usize) -> String {
         match self.obstacle_sources.get(i).map(Vec::as_slice) {
-            Some([one]) => format!("obstacle {one}"),
+            Some([one]) => obstacle_name(*one),
             Some([first, rest @ ..]) => {
-                let rest: Vec<String> = rest.iter().map(|r| r.to_string()).collect();
-                format!("obstacle {first} (merged with {})", rest.join(", "))
+                let rest: Vec<String> = rest.iter().map(|r| (r + 1).to_string()).collect();
+                format!(
+                    "{} (merged with {})",
+                    obstacle_name(*first),
+                    rest.join(", ")
+                )
             }
-            _ => format!("obstacle {i}"),
+            _ => obstacle_name(i),
         }
     }
 
@@ -730,71 +739,5 @@ impl Plan {
     /// Nodes visible from `node` in the graph the search used.
     pub fn visible_from(&self, node: u32) -> Vec<u32> {
         crate::stages::visibility::neighbours(&self.visible, node)
-    }
-}
-
-/// Words for why the goal cannot be reached.
-fn unreachable_reason(p: &Plan, g: &VisibilityGraph) -> String {
-    let k = g.nodes.len();
-    let index = ObstacleIndex::new(&p.inflated, p.convex);
-    for (what, node) in [("start", 0usize), ("goal", k.saturating_sub(1))] {
-        if g.blocked.get(node) == Some(&true) {
-            let pt = g.nodes[node];
-            if outside_world(&p.world, pt) {
-                let band = if p.margin > 0.0 {
-                    " or within the safety margin of it"
-                } else {
-                    ""
-                };
-                return format!("{what} is off the map{band} (the map's edge is a wall)");
-            }
-            if let Some(pi) = index.containing(pt) {
-                let core = ObstacleIndex::new(&p.obstacles, p.convex);
-                let in_core = core
-                    .containing(pt)
-                    .and_then(|c| p.obstacle_band.get(c).copied())
-                    == Some(pi);
-                let band = if in_core || p.margin == 0.0 {
-                    ""
-                } else {
-                    " (with its safety margin)"
-                };
-                return format!("{what} is inside {}{band}", p.obstacle_name(pi));
-            }
-            return format!("{what} is inside an obstacle");
-        }
-    }
-    // Walled in: whichever end cannot reach the outermost node (the leftmost one, which
-    // no enclosure can contain).
-    let mut adj = vec![Vec::new(); k];
-    for &[a, b] in &g.edges {
-        adj[a as usize].push(b as usize);
-        adj[b as usize].push(a as usize);
-    }
-    let mut seen = vec![false; k];
-    let mut stack = vec![0usize];
-    seen[0] = true;
-    while let Some(u) = stack.pop() {
-        for &v in &adj[u] {
-            if !seen[v] {
-                seen[v] = true;
-                stack.push(v);
-            }
-        }
-    }
-    let outer = (0..k).min_by(|&a, &b| {
-        g.nodes[a]
-            .x
-            .total_cmp(&g.nodes[b].x)
-            .then(g.nodes[a].y.total_cmp(&g.nodes[b].y))
-    });
-    let method = if p.visibility == VisibilityMethod::Paper {
-        " (by the paper's detection-point test)"
-    } else {
-        ""
-    };
-    match outer {
-        Some(o) if !seen[o] => format!("start is walled in by obstacles{method}"),
-        _ => format!("goal is walled in by obstacles{method}"),
     }
 }

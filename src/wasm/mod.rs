@@ -9,7 +9,8 @@
 //!
 //! One file per topic: [`vision`] (detection and its stage arrays), [`planner`] (scene,
 //! plan, teaching accessors, why), [`maps`] (pictures read as maps, ROS and Moving AI),
-//! [`links`] (share links and the defaults the controls start from), [`drawings`] (SVG).
+//! [`links`] (share links and the defaults the controls start from), [`drawings`] (SVG),
+//! [`units`] (lengths and places in the scene's unit, for the page's words).
 
 use wasm_bindgen::prelude::*;
 
@@ -139,9 +140,11 @@ mod drawings;
 mod links;
 mod maps;
 mod planner;
+mod units;
 mod vision;
 
 // The free functions, where the Node-run tests (tests/wasm_api.rs, planner_wasm.rs) reach them.
 pub use links::{decode_link, default_layers, detect_limits, encode_link, teach_max_nodes};
 pub use planner::{plan_json, vehicle_limits};
+pub use units::{obstacle_name, Measure};
 pub use vision::{detect_json, render_polygons_rgba};
