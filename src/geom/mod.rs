@@ -14,10 +14,12 @@
 
 use nalgebra::{Point2, Vector2};
 
+mod polygon;
 mod sort;
 #[cfg(test)]
 mod testing;
 
+pub use polygon::Polygon;
 pub use sort::{order_by, overlapping_pairs, sort_by_f64_key};
 #[cfg(test)]
 pub(crate) use testing::lcg;
@@ -28,7 +30,7 @@ pub type Point = Point2<f64>;
 pub type Vector = Vector2<f64>;
 
 /// A closed ring: a polygon's boundary as its vertices in order (either orientation), not closed
-/// (last ≠ first). A polygon with holes is an exterior ring and its interior rings.
+/// (last ≠ first). A polygon with holes is a [`Polygon`]: an exterior ring and its interior rings.
 pub type Ring = Vec<Point>;
 
 /// Shorthand constructor.

@@ -14,17 +14,17 @@
 //!
 //! ```
 //! use turnpath::geom::pt;
-//! use turnpath::stages::nonzero::{nonzero_regions, Outline};
+//! use turnpath::stages::nonzero::{nonzero_regions, Reading};
 //! // A bow-tie: two triangles meeting at (1, 1).
 //! let bowtie = vec![pt(0.0, 0.0), pt(2.0, 2.0), pt(2.0, 0.0), pt(0.0, 2.0)];
-//! let Outline::Regions(regions) = nonzero_regions(&bowtie) else { panic!() };
+//! let Reading::Regions(regions) = nonzero_regions(&bowtie) else { panic!() };
 //! assert_eq!(regions.len(), 2);
-//! assert!(regions.iter().all(|r| r.outer.len() == 3 && r.holes.is_empty()));
+//! assert!(regions.iter().all(|r| r.exterior.len() == 3 && r.interiors.is_empty()));
 //! ```
 
 use crate::geom::{
     line_intersection, on_boundary, on_segment, orient, segments_cross_properly, signed_area2,
-    winding_number, Bbox, Orientation, Point, Ring,
+    winding_number, Bbox, Orientation, Point, Polygon, Ring,
 };
 use std::collections::HashMap;
 
@@ -32,23 +32,14 @@ use std::collections::HashMap;
 /// (bounded work: the regions cost about the square of this).
 pub const MAX_SELF_CROSSINGS: usize = 1000;
 
-/// One region of a self-crossing outline: its outer ring (counter-clockwise in maths
-/// axes) and the holes inside it (clockwise).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Region {
-    /// The outer ring.
-    pub outer: Ring,
-    /// The free rooms inside it.
-    pub holes: Vec<Ring>,
-}
-
 /// How an outline reads by the nonzero rule.
 #[derive(Debug, Clone, PartialEq)]
-pub enum Outline {
+pub enum Reading {
     /// It neither crosses nor touches itself: the polygon as it is.
     Simple,
-    /// The regions it winds around (possibly none, when every loop cancels).
-    Regions(Vec<Region>),
+    /// The regions it winds around (possibly none, when every loop cancels): each an
+    /// exterior ring (counter-clockwise in maths axes) with its holes (clockwise).
+    Regions(Vec<Polygon>),
     /// It crosses or touches itself more than [`MAX_SELF_CROSSINGS`] times.
     TooTangled,
 }
@@ -62,13 +53,13 @@ fn key(p: Point) -> (u64, u64) {
 }
 
 /// Read `poly` by the nonzero rule (module doc).
-pub fn nonzero_regions(poly: &[Point]) -> Outline {
+pub fn nonzero_regions(poly: &[Point]) -> Reading {
     let n = poly.len();
     if n < 3 {
-        return Outline::Simple;
+        return Reading::Simple;
     }
     let Some((splits, crossings)) = split_points(poly) else {
-        return Outline::TooTangled;
+        return Reading::TooTangled;
     };
     // The outline with every contact point inserted along its edges, in order.
     let mut seq: Vec<Point> = Vec::with_capacity(n);
@@ -84,8 +75,8 @@ pub fn nonzero_regions(poly: &[Point]) -> Outline {
         seq.pop();
     }
     match cut_loops(&seq, &crossings) {
-        Some(loops) => Outline::Regions(regions(loops)),
-        None => Outline::Simple,
+        Some(loops) => Reading::Regions(regions(loops)),
+        None => Reading::Simple,
     }
 }
 
@@ -202,7 +193,7 @@ fn interleaved(seq: &[Point], k1: usize, k2: usize) -> bool {
 }
 
 /// The outer rings and holes among non-crossing loops (module doc).
-fn regions(mut loops: Vec<Ring>) -> Vec<Region> {
+fn regions(mut loops: Vec<Ring>) -> Vec<Polygon> {
     // Largest first, so a loop's container comes before it.
     crate::geom::sort_by_f64_key(&mut loops, |l| -signed_area2(l).abs());
     let boxes: Vec<Bbox> = loops.iter().map(|l| Bbox::of(l)).collect();
@@ -223,20 +214,17 @@ fn regions(mut loops: Vec<Ring>) -> Vec<Region> {
     }
     let outside = |i: usize| parent[i].map_or(0, |j| inside[j]);
     let mut region_of: Vec<Option<usize>> = vec![None; m];
-    let mut out: Vec<Region> = Vec::new();
+    let mut out: Vec<Polygon> = Vec::new();
     for i in 0..m {
         if outside(i) == 0 && inside[i] != 0 {
             region_of[i] = Some(out.len());
-            out.push(Region {
-                outer: oriented(&loops[i], true),
-                holes: Vec::new(),
-            });
+            out.push(Polygon::from(oriented(&loops[i], true)));
         } else if outside(i) != 0 && inside[i] == 0 {
             // The region around a hole is bounded by its nearest outer ring.
             let mut j = parent[i];
             while let Some(k) = j {
                 if let Some(r) = region_of[k] {
-                    out[r].holes.push(oriented(&loops[i], false));
+                    out[r].interiors.push(oriented(&loops[i], false));
                     break;
                 }
                 j = parent[k];
@@ -252,21 +240,21 @@ fn regions(mut loops: Vec<Ring>) -> Vec<Region> {
 /// Holes that touch their region's outer ring (or each other) at a crossing point are
 /// spliced into that ring there: one ring through the point twice (a pinch, which the
 /// union closes), not a hole whose bridge would start at the point it touches.
-fn splice_touching_holes(r: &mut Region) {
+fn splice_touching_holes(r: &mut Polygon) {
     let mut k = 0;
-    while k < r.holes.len() {
-        if let Some(merged) = splice_at_shared_vertex(&r.outer, &r.holes[k]) {
-            r.outer = merged;
-            r.holes.swap_remove(k);
+    while k < r.interiors.len() {
+        if let Some(merged) = splice_at_shared_vertex(&r.exterior, &r.interiors[k]) {
+            r.exterior = merged;
+            r.interiors.swap_remove(k);
             k = 0;
             continue;
         }
-        let other = (0..r.holes.len())
-            .filter(|&m| m != k)
-            .find_map(|m| splice_at_shared_vertex(&r.holes[m], &r.holes[k]).map(|h| (m, h)));
+        let other = (0..r.interiors.len()).filter(|&m| m != k).find_map(|m| {
+            splice_at_shared_vertex(&r.interiors[m], &r.interiors[k]).map(|h| (m, h))
+        });
         if let Some((m, h)) = other {
-            r.holes[m] = h;
-            r.holes.swap_remove(k);
+            r.interiors[m] = h;
+            r.interiors.swap_remove(k);
             k = 0;
             continue;
         }
@@ -318,24 +306,25 @@ mod tests {
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
 
-    fn regions_of(p: &[Point]) -> Vec<Region> {
+    fn regions_of(p: &[Point]) -> Vec<Polygon> {
         match nonzero_regions(p) {
-            Outline::Regions(r) => r,
+            Reading::Regions(r) => r,
             o => panic!("{o:?}"),
         }
     }
 
     /// Winding of `p` by the regions: 1 inside an outer ring and outside its holes.
-    fn in_regions(p: Point, rs: &[Region]) -> bool {
+    fn in_regions(p: Point, rs: &[Polygon]) -> bool {
         rs.iter().any(|r| {
-            winding_number(p, &r.outer) != 0 && r.holes.iter().all(|h| winding_number(p, h) == 0)
+            winding_number(p, &r.exterior) != 0
+                && r.interiors.iter().all(|h| winding_number(p, h) == 0)
         })
     }
 
     #[test]
     fn a_simple_polygon_is_simple() {
         let sq = vec![pt(0.0, 0.0), pt(4.0, 0.0), pt(4.0, 4.0), pt(0.0, 4.0)];
-        assert_eq!(nonzero_regions(&sq), Outline::Simple);
+        assert_eq!(nonzero_regions(&sq), Reading::Simple);
     }
 
     #[test]
@@ -368,7 +357,7 @@ mod tests {
             pt(4.0, 4.0),
         ]);
         k.extend([pt(4.0, 5.0), pt(0.0, 5.0)]);
-        assert_eq!(nonzero_regions(&k), Outline::Simple);
+        assert_eq!(nonzero_regions(&k), Reading::Simple);
     }
 
     /// The regions agree with the winding number of the outline itself at points off it
@@ -388,12 +377,9 @@ mod tests {
             .run(&(ring, probes), |(ring, probes)| {
                 let poly: Ring = ring.iter().map(|&(x, y)| pt(x as f64, y as f64)).collect();
                 let rs = match nonzero_regions(&poly) {
-                    Outline::Simple => vec![Region {
-                        outer: poly.clone(),
-                        holes: vec![],
-                    }],
-                    Outline::Regions(r) => r,
-                    Outline::TooTangled => return Ok(()),
+                    Reading::Simple => vec![Polygon::from(poly.clone())],
+                    Reading::Regions(r) => r,
+                    Reading::TooTangled => return Ok(()),
                 };
                 for (x, y) in probes {
                     // Probes on a half-grid off every integer line an edge may follow.
@@ -430,9 +416,9 @@ mod tests {
         let rs = regions_of(&r);
         for g in &rs {
             assert!(
-                g.holes
+                g.interiors
                     .iter()
-                    .all(|h| h.iter().all(|p| !g.outer.contains(p))),
+                    .all(|h| h.iter().all(|p| !g.exterior.contains(p))),
                 "{rs:?}"
             );
         }
@@ -453,6 +439,6 @@ mod tests {
         p.push(pt((MAX_SELF_CROSSINGS + 3) as f64, 0.0));
         p.push(pt((MAX_SELF_CROSSINGS + 3) as f64, 0.5));
         p.push(pt(0.0, 0.5));
-        assert_eq!(nonzero_regions(&p), Outline::TooTangled);
+        assert_eq!(nonzero_regions(&p), Reading::TooTangled);
     }
 }

@@ -26,7 +26,7 @@ use crate::geom::{
     winding_number, Bbox, Orientation, Point, Ring,
 };
 use crate::stages::margin::{band_pieces, hole_band_pieces, inflate_convex, inflate_simple};
-use crate::stages::nonzero::{nonzero_regions, Outline};
+use crate::stages::nonzero::{nonzero_regions, Reading};
 use crate::stages::union::{bridge_holes, union_and_rooms};
 
 /// The planner's obstacles: before and after the safety band.
@@ -358,21 +358,21 @@ fn cleaned(
         }
         if c.len() >= 3 && !is_simple(&c) {
             match nonzero_regions(&c) {
-                Outline::Simple => {}
-                Outline::TooTangled => {
+                Reading::Simple => {}
+                Reading::TooTangled => {
                     out.tangled.get_or_insert(i);
                 }
-                Outline::Regions(regions) => {
+                Reading::Regions(regions) => {
                     let w = out.whole.outlines.len();
                     out.whole.outlines.push(c.clone());
                     for r in regions {
-                        let outer = clean_polygon(&r.outer);
+                        let outer = clean_polygon(&r.exterior);
                         if outer.len() >= 3 {
                             out.polygons.push(outer);
                             out.whole.of.push(Some(w));
                             out.sources.push(vec![i]);
                             out.rooms.push(
-                                r.holes
+                                r.interiors
                                     .iter()
                                     .map(|h| clean_polygon(h))
                                     .filter(|h| h.len() >= 3)

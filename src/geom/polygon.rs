@@ -1,0 +1,70 @@
+//! The one polygon-with-holes type: an exterior ring and its interior rings (georust/geo's
+//! `Polygon` shape). A scene's obstacle, a map's blocked region, a detected object and a
+//! region of a self-crossing outline are all one of these.
+//!
+//! ```
+//! use turnpath::geom::{pt, Polygon};
+//! let square = vec![pt(0.0, 0.0), pt(4.0, 0.0), pt(4.0, 4.0), pt(0.0, 4.0)];
+//! let hole = vec![pt(1.0, 1.0), pt(3.0, 1.0), pt(3.0, 3.0), pt(1.0, 3.0)];
+//! let p = Polygon::new(square.clone(), vec![hole]);
+//! assert_eq!(p.vertex_count(), 8);
+//! assert_eq!(p.rings().count(), 2);
+//! assert!(p.contains(pt(0.5, 2.0)) && !p.contains(pt(2.0, 2.0)));
+//! assert!(Polygon::from(square).interiors.is_empty());
+//! ```
+
+use super::{point_strictly_inside_nonzero, Point, Ring};
+
+/// A polygon with holes: its exterior ring and the interior rings (holes, free rooms)
+/// inside it. Rings are in either orientation and not closed (last ≠ first); what holds
+/// them together (holes strictly inside, not touching) is the caller's contract, checked
+/// for scenes by [`crate::scene::validate_holes`].
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Polygon {
+    /// The outer boundary.
+    pub exterior: Ring,
+    /// The holes inside it.
+    pub interiors: Vec<Ring>,
+}
+
+impl Polygon {
+    /// A polygon of `exterior` with `interiors` as its holes.
+    pub fn new(exterior: Ring, interiors: Vec<Ring>) -> Polygon {
+        Polygon {
+            exterior,
+            interiors,
+        }
+    }
+
+    /// Every ring: the exterior, then the interiors in order.
+    pub fn rings(&self) -> impl Iterator<Item = &Ring> {
+        std::iter::once(&self.exterior).chain(&self.interiors)
+    }
+
+    /// Number of vertices over every ring.
+    pub fn vertex_count(&self) -> usize {
+        self.rings().map(Vec::len).sum()
+    }
+
+    /// Whether it has a hole.
+    pub fn has_holes(&self) -> bool {
+        !self.interiors.is_empty()
+    }
+
+    /// Whether `p` lies strictly inside the exterior (nonzero rule, boundary excluded) and
+    /// not strictly inside any hole: the solid part, a hole's outline counted solid.
+    pub fn contains(&self, p: Point) -> bool {
+        point_strictly_inside_nonzero(p, &self.exterior)
+            && !self
+                .interiors
+                .iter()
+                .any(|h| point_strictly_inside_nonzero(p, h))
+    }
+}
+
+/// A polygon without holes.
+impl From<Ring> for Polygon {
+    fn from(exterior: Ring) -> Polygon {
+        Polygon::new(exterior, Vec::new())
+    }
+}
