@@ -58,8 +58,11 @@ fn main() {
         planned.push(ms(t2));
         total.push(ms(t0));
         assert!(p.reachable, "{:?}", p.reason);
-        vertices = scene.obstacles.iter().map(Vec::len).sum::<usize>()
-            + scene.holes.iter().flatten().map(Vec::len).sum::<usize>();
+        vertices = scene
+            .obstacles
+            .iter()
+            .map(|o| o.vertex_count())
+            .sum::<usize>();
         (length, nodes) = (p.length, p.nodes.len());
         json.clear();
     }

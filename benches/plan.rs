@@ -62,12 +62,12 @@ fn drag_scene() -> Scene {
 
 /// One frame per step of the browser benchmark's drag of obstacle 55's first vertex.
 fn drag_frames(s: &Scene, frames: usize) -> Vec<Scene> {
-    let p0 = s.obstacles[55][0];
+    let p0 = s.obstacles[55].exterior[0];
     (1..=frames)
         .map(|i| {
             let a = std::f64::consts::TAU * i as f64 / frames as f64;
             let mut f = s.clone();
-            f.obstacles[55][0] = pt(
+            f.obstacles[55].exterior[0] = pt(
                 ((p0.x + 40.0 * a.sin()) * 100.0).round() / 100.0,
                 ((p0.y + 25.0 * (1.0 - a.cos())) * 100.0).round() / 100.0,
             );
@@ -224,7 +224,8 @@ fn main() {
             (Some(a), Some(b)) => format!("{:.2}", (b - a) / 31.0),
             _ => "—".to_string(),
         };
-        let obs = build_obstacles(&s.obstacles, true, 0.0);
+        let rings: Vec<_> = s.obstacles.iter().map(|o| o.exterior.clone()).collect();
+        let obs = build_obstacles(&rings, true, 0.0);
         let vis = median_ms(31, || {
             black_box(build_visibility(
                 s.start,

@@ -51,7 +51,7 @@ fn generator_agrees(file: &str, s: &Scene) -> Option<bool> {
 /// (one turn sign), so its hull is itself.
 fn obstacles_as_given(s: &Scene) -> bool {
     !s.convexify
-        || s.obstacles.iter().all(|o| {
+        || s.obstacles.iter().map(|o| &o.exterior).all(|o| {
             let k = o.len();
             let turns: Vec<f64> = (0..k)
                 .map(|i| {
@@ -71,12 +71,7 @@ fn main() {
     for file in &files {
         let text = std::fs::read_to_string(file).unwrap_or_else(|e| panic!("{file}: {e}"));
         let s = Scene::from_json(&text).unwrap_or_else(|e| panic!("{file}: {e}"));
-        let vertices: usize = s
-            .obstacles
-            .iter()
-            .chain(s.holes.iter().flatten())
-            .map(Vec::len)
-            .sum();
+        let vertices: usize = s.obstacles.iter().map(|o| o.vertex_count()).sum();
         let runs = match vertices {
             0..=2000 => 21,
             2001..=8000 => 9,

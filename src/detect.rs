@@ -188,14 +188,16 @@ impl Detection {
             .collect()
     }
 
-    /// [`Detection::polygons`] with each polygon's holes of at least three points
-    /// (`holes[i]` belongs to `polygons()[i]`), for a scene.
+    /// [`Detection::polygons`] with each polygon's holes of at least three points, for a
+    /// scene.
     pub fn obstacles_with_holes(&self) -> crate::scene::occupancy::MapObstacles {
         let kept = self.objects.iter().filter(|o| o.turning_points.len() >= 3);
         crate::scene::occupancy::MapObstacles {
-            obstacles: kept.clone().map(|o| o.turning_points.clone()).collect(),
-            holes: kept
-                .map(|o| o.holes.iter().filter(|h| h.len() >= 3).cloned().collect())
+            obstacles: kept
+                .map(|o| {
+                    let holes = o.holes.iter().filter(|h| h.len() >= 3).cloned();
+                    crate::geom::Polygon::new(o.turning_points.clone(), holes.collect())
+                })
                 .collect(),
         }
     }

@@ -59,7 +59,7 @@
 //! assert_eq!(Scene::from_json(&s.to_json()).unwrap(), s);
 //! ```
 
-use crate::geom::{point_strictly_inside_nonzero, Point, Ring};
+use crate::geom::{Point, Polygon, Ring};
 use crate::stages::margin::Vehicle;
 use crate::Error;
 
@@ -91,14 +91,10 @@ pub struct Scene {
     /// Goal point Dk (pixel-area frame).
     pub goal: Point,
     /// Obstacles as given (either orientation; cleaned by the obstacles stage): each one's
-    /// outer ring.
-    pub obstacles: Vec<Ring>,
-    /// Free rooms inside obstacles: `holes[i]` are the hole rings of `obstacles[i]`.
-    /// Either empty (no obstacle has holes) or exactly one entry per obstacle (most of
-    /// them empty); [`Scene::with_holes`] keeps it that way. Each ring lies strictly
-    /// inside its obstacle's outer ring, and the rings of one obstacle do not touch (see
-    /// the module doc); an obstacle inside a room is a separate obstacle.
-    pub holes: Vec<Vec<Ring>>,
+    /// exterior ring and its holes, the free rooms inside it. Each hole lies strictly
+    /// inside its obstacle's exterior, and the rings of one obstacle do not touch (see the
+    /// module doc); an obstacle inside a room is a separate obstacle.
+    pub obstacles: Vec<Polygon>,
     /// The world box [0, width] × [0, height] is a wall: no path leaves it, and a start or
     /// goal outside it is refused (`true` by default for version-2 scenes and scenes made
     /// from pictures; `false` for version 1 and [`Scene::new`]).
@@ -148,15 +144,15 @@ pub const MAX_UNITS_LABEL: usize = 16;
 pub const MAX_SCENE_VERTICES: usize = 200_000;
 
 impl Scene {
-    /// A scene with defaults for everything but the geometry.
-    pub fn new(start: Point, goal: Point, obstacles: Vec<Ring>) -> Scene {
+    /// A scene with defaults for everything but the geometry (obstacles as polygons, or
+    /// as rings for obstacles without holes).
+    pub fn new<P: Into<Polygon>>(start: Point, goal: Point, obstacles: Vec<P>) -> Scene {
         let mut s = Scene {
             width: 0.0,
             height: 0.0,
             start,
             goal,
-            obstacles,
-            holes: Vec::new(),
+            obstacles: obstacles.into_iter().map(Into::into).collect(),
             bounded: false,
             convexify: true,
             margin: None,
@@ -175,33 +171,10 @@ impl Scene {
         s
     }
 
-    /// The same scene with `holes[i]` the hole rings of `obstacles[i]` (missing entries
-    /// are no holes, extra ones are dropped); stored empty when no obstacle has holes, so
-    /// equal scenes compare equal.
-    pub fn with_holes(mut self, mut holes: Vec<Vec<Ring>>) -> Scene {
-        holes.resize(self.obstacles.len(), Vec::new());
-        if holes.iter().all(|h| h.is_empty()) {
-            holes.clear();
-        }
-        self.holes = holes;
-        self
-    }
-
-    /// The hole rings of obstacle `i` (none when the scene has no holes).
-    pub fn holes_of(&self, i: usize) -> &[Ring] {
-        self.holes.get(i).map_or(&[], |h| h.as_slice())
-    }
-
     /// The obstacle whose solid part holds `p` strictly inside (outside its holes), by the
     /// nonzero rule; `None` on free floor or on an outline.
     pub fn solid_at(&self, p: Point) -> Option<usize> {
-        (0..self.obstacles.len()).find(|&i| {
-            point_strictly_inside_nonzero(p, &self.obstacles[i])
-                && !self
-                    .holes_of(i)
-                    .iter()
-                    .any(|h| point_strictly_inside_nonzero(p, h))
-        })
+        self.obstacles.iter().position(|o| o.contains(p))
     }
 
     /// Whether the scene is a map's: the explicit marker `map` that every map importer
@@ -212,14 +185,14 @@ impl Scene {
 
     /// Whether some obstacle has a hole.
     pub fn has_holes(&self) -> bool {
-        self.holes.iter().any(|h| !h.is_empty())
+        self.obstacles.iter().any(Polygon::has_holes)
     }
 
     /// Width and height that hold the start, the goal and every obstacle.
     pub fn content_extent(&self) -> (f64, f64) {
         let mut w = self.start.x.max(self.goal.x);
         let mut h = self.start.y.max(self.goal.y);
-        for p in self.obstacles.iter().flatten() {
+        for p in self.obstacles.iter().flat_map(|o| &o.exterior) {
             w = w.max(p.x);
             h = h.max(p.y);
         }
@@ -452,9 +425,9 @@ mod tests {
     #[test]
     fn version_2_reads_holes_and_bounded() {
         let s = Scene::from_json(ROOMS).unwrap();
-        assert_eq!(s.holes.len(), 2);
-        assert_eq!(s.holes_of(0).len(), 2);
-        assert!(s.holes_of(1).is_empty() && s.holes_of(7).is_empty());
+        assert_eq!(s.obstacles.len(), 2);
+        assert_eq!(s.obstacles[0].interiors.len(), 2);
+        assert!(s.obstacles[1].interiors.is_empty());
         assert!(s.bounded && s.has_holes());
         let text = s.to_json();
         assert!(text.starts_with("{\"version\":2,") && text.contains("\"bounded\":true"));
@@ -464,7 +437,7 @@ mod tests {
         t.bounded = false;
         assert_eq!(Scene::from_json(&t.to_json()).unwrap(), t);
         let mut u = Scene::from_json(FULL).unwrap();
-        assert!(!u.bounded && u.holes.is_empty());
+        assert!(!u.bounded && !u.has_holes());
         assert!(u.to_json().starts_with("{\"version\":1,"));
         assert!(!u.to_json().contains("bounded"));
         u.bounded = true;
@@ -473,11 +446,15 @@ mod tests {
         // A v2 scene may spell its obstacles the v1 way and still be bounded by default.
         let v =
             Scene::from_json(r#"{"version":2,"start":[0,0],"goal":[1,1],"obstacles":[]}"#).unwrap();
-        assert!(v.bounded && v.holes.is_empty());
-        // with_holes normalises: all-empty is stored as none.
-        let w = Scene::new(pt(0.0, 0.0), pt(1.0, 1.0), vec![vec![pt(0.0, 0.0)]])
-            .with_holes(vec![vec![]]);
-        assert!(w.holes.is_empty());
+        assert!(v.bounded && !v.has_holes());
+        // A polygon without holes equals its ring as a plain obstacle.
+        let ring = vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(0.0, 1.0)];
+        let w = Scene::new(
+            pt(0.0, 0.0),
+            pt(1.0, 1.0),
+            vec![Polygon::new(ring.clone(), vec![])],
+        );
+        assert_eq!(w, Scene::new(pt(0.0, 0.0), pt(1.0, 1.0), vec![ring]));
     }
 
     #[test]
@@ -581,11 +558,11 @@ mod tests {
         );
         // Scenes built in code are held to the same rules.
         let mut s = Scene::from_json(ROOMS).unwrap();
-        s.holes.pop();
+        s.obstacles[0].interiors[1][0] = pt(30.0, 30.0);
         assert!(s
             .validate()
             .unwrap_err()
             .to_string()
-            .starts_with("scene: holes:"));
+            .starts_with("scene: obstacles[0].holes[1]:"));
     }
 }

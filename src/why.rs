@@ -150,8 +150,8 @@ pub fn diagnose(scene: &Scene, plan: &Plan) -> Option<Why> {
 /// when the scene is bounded.
 fn scene_edges(scene: &Scene) -> Vec<Edge> {
     let mut out = Vec::new();
-    for (i, outer) in scene.obstacles.iter().enumerate() {
-        for ring in std::iter::once(outer).chain(scene.holes_of(i)) {
+    for (i, poly) in scene.obstacles.iter().enumerate() {
+        for ring in poly.rings() {
             let n = ring.len();
             out.extend((0..n).map(|j| (ring[j], ring[(j + 1) % n], Some(i))));
         }
@@ -385,7 +385,7 @@ fn door(scene: &Scene, margin: f64, edges: &[Edge], path: &[Point]) -> Why {
 /// No path even without the band: name the obstacle whose room holds an end, if any.
 fn walled_in(scene: &Scene) -> Why {
     let room_of = |p: Point| {
-        (0..scene.obstacles.len()).find(|&i| point_strictly_inside_nonzero(p, &scene.obstacles[i]))
+        (scene.obstacles.iter()).position(|o| point_strictly_inside_nonzero(p, &o.exterior))
     };
     let (end, p, other, wall) = match (room_of(scene.start), room_of(scene.goal)) {
         (Some(i), g) if g != Some(i) => ("start", scene.start, "goal", Some(i)),

@@ -61,7 +61,9 @@ fn concave_scene(start: Point, goal: Point, polys: Vec<Ring>) -> Scene {
 /// Plan and compare with the oracle: same reachability, same length.
 fn agree(s: &Scene) -> Result<(), String> {
     let p = plan(s);
-    let want = oracle(s.start, s.goal, &s.obstacles);
+    assert!(!s.has_holes(), "the oracle reads rings without holes");
+    let rings: Vec<Ring> = s.obstacles.iter().map(|o| o.exterior.clone()).collect();
+    let want = oracle(s.start, s.goal, &rings);
     let ok = if want.is_finite() {
         p.reachable && (p.length - want).abs() <= 1e-9 * want.max(1.0)
     } else {

@@ -13,7 +13,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
-use turnpath::geom::{pt, Point, Ring};
+use turnpath::geom::{pt, Point, Polygon, Ring};
 use turnpath::plan::plan;
 use turnpath::scene::Scene;
 
@@ -25,8 +25,10 @@ fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Ring {
 }
 
 fn scene_of(start: Point, goal: Point, obstacles: &[Holed], margin: f64) -> Scene {
-    let mut s = Scene::new(start, goal, obstacles.iter().map(|o| o.0.clone()).collect())
-        .with_holes(obstacles.iter().map(|o| o.1.clone()).collect());
+    let polygons = obstacles
+        .iter()
+        .map(|o| Polygon::new(o.0.clone(), o.1.clone()));
+    let mut s = Scene::new(start, goal, polygons.collect());
     s.convexify = true; // holed obstacles are never convexified; the rest are
     s.margin = Some(margin);
     s.validate().expect("test scene is valid");
@@ -468,9 +470,11 @@ fn furniture_clear_inside_a_room_is_its_own_obstacle_and_furniture_the_walls_ban
         // diagonal lies reach(margin) nearer the wall's corner.
         let t = (gap + reach(margin)) / 2f64.sqrt();
         let c = 50.0 - t;
-        let input = vec![rect(c - 2.0, c - 2.0, c, c), wall.clone()];
-        let holes = vec![Vec::new(), vec![room.clone()]];
-        let obs = build_obstacles_with_holes(&input, &holes, false, margin);
+        let input = vec![
+            Polygon::from(rect(c - 2.0, c - 2.0, c, c)),
+            Polygon::new(wall.clone(), vec![room.clone()]),
+        ];
+        let obs = build_obstacles_with_holes(&input, false, margin);
         let slot = obs.band_of[0];
         assert_eq!(
             obs.sources[slot] == [0],

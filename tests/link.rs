@@ -6,7 +6,7 @@
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use turnpath::detect::{DetectOptions, Polarity, ThresholdMode};
-use turnpath::geom::{pt, Point};
+use turnpath::geom::{pt, Point, Polygon};
 use turnpath::scene::link::{
     decode_link, encode_link, Layers, ViewSettings, MAX_OBSTACLES, MAX_VERTICES,
     MAX_VERTICES_PER_OBSTACLE,
@@ -119,7 +119,14 @@ fn base64url(bytes: &[u8]) -> String {
 #[test]
 fn table2_star_map_round_trips_exactly_in_at_most_500_characters() {
     let scene = table2_stars();
-    assert_eq!(scene.obstacles.iter().map(Vec::len).sum::<usize>(), 60);
+    assert_eq!(
+        scene
+            .obstacles
+            .iter()
+            .map(Polygon::vertex_count)
+            .sum::<usize>(),
+        60
+    );
     let link = encode_link(&scene, &ViewSettings::default());
     let hash = format!("#{link}");
     eprintln!("Table 2 star map: {} characters", hash.len());
@@ -138,7 +145,7 @@ fn table2_star_map_with_subpixel_vertices_fits_500_characters() {
     // The same stars as detection reports them: refined to hundredths of a pixel.
     let mut scene = table2_stars();
     let mut rng = Lcg(7);
-    for v in scene.obstacles.iter_mut().flatten() {
+    for v in scene.obstacles.iter_mut().flat_map(|o| &mut o.exterior) {
         v.x = ((v.x + rng.next() * 2.0 - 1.0) * 100.0).round() / 100.0;
         v.y = ((v.y + rng.next() * 2.0 - 1.0) * 100.0).round() / 100.0;
     }
@@ -158,7 +165,14 @@ fn a_thousand_vertices_fit_6000_characters() {
         ("detected-like", detected_like(100, 1)),
         ("uniform random", uniform_random(1000, 2)),
     ] {
-        assert_eq!(scene.obstacles.iter().map(Vec::len).sum::<usize>(), 1000);
+        assert_eq!(
+            scene
+                .obstacles
+                .iter()
+                .map(Polygon::vertex_count)
+                .sum::<usize>(),
+            1000
+        );
         let hash = format!("#{}", encode_link(&scene, &ViewSettings::default()));
         eprintln!("1,000 vertices ({name}): {} characters", hash.len());
         assert!(
@@ -254,7 +268,11 @@ fn coordinates_are_quantised_to_hundredths() {
         ]],
     );
     let (back, _) = decode_link(&encode_link(&scene, &ViewSettings::default())).expect("decodes");
-    let got: Vec<(f64, f64)> = back.obstacles[0].iter().map(|p| (p.x, p.y)).collect();
+    let got: Vec<(f64, f64)> = back.obstacles[0]
+        .exterior
+        .iter()
+        .map(|p| (p.x, p.y))
+        .collect();
     assert_eq!(got, [(100.0, 100.01), (200.12, 100.0), (150.0, 200.0)]);
 }
 
@@ -417,7 +435,10 @@ fn rooms() -> Scene {
         pt(30.0, 70.0),
     ];
     let yard = vec![vec![pt(40.0, 40.0), pt(60.0, 40.0), pt(50.0, 60.0)]];
-    let mut s = scene_with(200.0, 100.0, vec![outer, island]).with_holes(vec![rooms, yard]);
+    let mut s = scene_with(200.0, 100.0, vec![outer, island]);
+    for (o, holes) in s.obstacles.iter_mut().zip([rooms, yard]) {
+        o.interiors = holes;
+    }
     s.bounded = true;
     s.start = pt(10.0, 10.0);
     s.goal = pt(150.0, 50.0);
@@ -431,13 +452,13 @@ fn holes_and_bounded_travel_in_a_v2_link() {
     assert!(link.starts_with("v2."), "{link}");
     let (back, _) = decode_link(&format!("#{link}")).unwrap();
     assert_eq!(back, scene);
-    assert_eq!(back.holes_of(0).len(), 2);
+    assert_eq!(back.obstacles[0].interiors.len(), 2);
     // Unbounded with holes and bounded without holes are v2 too, and survive.
     for (bounded, holes) in [(false, true), (true, false)] {
         let mut s = scene.clone();
         s.bounded = bounded;
         if !holes {
-            s = s.with_holes(Vec::new());
+            s.obstacles.iter_mut().for_each(|o| o.interiors.clear());
         }
         let link = encode_link(&s, &ViewSettings::default());
         assert!(link.starts_with("v2."));
@@ -445,7 +466,7 @@ fn holes_and_bounded_travel_in_a_v2_link() {
     }
     // A v2 link whose hole was moved onto the outer ring is refused like the JSON.
     let mut bad = scene.clone();
-    bad.holes[0][0][0] = pt(0.0, 5.0);
+    bad.obstacles[0].interiors[0][0] = pt(0.0, 5.0);
     let msg = bad_link_message(&encode_link(&bad, &ViewSettings::default()));
     assert!(msg.contains("obstacles[0].holes[0]"), "{msg}");
 }
@@ -458,7 +479,7 @@ fn v1_links_still_open() {
     let link = encode_link(&s, &ViewSettings::default());
     assert!(link.starts_with("v1."));
     let (back, _) = decode_link(&link).unwrap();
-    assert!(!back.bounded && back.holes.is_empty());
+    assert!(!back.bounded && !back.has_holes());
     assert_eq!(back, s);
 }
 
@@ -682,8 +703,8 @@ mod properties {
             scale in prop::option::of(1e-4f64..1.0),
         ) -> Scene {
             Scene {
-                width: size.0, height: size.1, start, goal, obstacles,
-                holes: Vec::new(), bounded: flags[5], convexify: flags[0], smooth: flags[1],
+                width: size.0, height: size.1, start, goal,
+                obstacles: obstacles.into_iter().map(Polygon::from).collect(), bounded: flags[5], convexify: flags[0], smooth: flags[1],
                 visibility: if flags[2] { VisibilityMethod::Paper } else { VisibilityMethod::Exact },
                 search: if flags[3] { SearchMethod::Modified } else { SearchMethod::Dijkstra },
                 margin: if flags[4] { margin.map(|m| (m * 4.0).round() / 4.0) } else { margin },
@@ -719,7 +740,7 @@ mod properties {
         s.height = q(s.height);
         s.start = pt(q(s.start.x), q(s.start.y));
         s.goal = pt(q(s.goal.x), q(s.goal.y));
-        for p in s.obstacles.iter_mut().flatten() {
+        for p in s.obstacles.iter_mut().flat_map(|o| &mut o.exterior) {
             *p = pt(q(p.x), q(p.y));
         }
         s

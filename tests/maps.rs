@@ -41,8 +41,7 @@ fn inside(p: Point, poly: &[Point]) -> bool {
 fn covered(p: Point, m: &MapObstacles) -> bool {
     m.obstacles
         .iter()
-        .zip(&m.holes)
-        .any(|(o, hs)| inside(p, o) && !hs.iter().any(|h| inside(p, h)))
+        .any(|o| inside(p, &o.exterior) && !o.interiors.iter().any(|h| inside(p, h)))
 }
 
 /// Does segment a–b pass through the open unit square of pixel (x, y)?
@@ -60,7 +59,7 @@ fn crosses_pixel(a: Point, b: Point, x: usize, y: usize) -> bool {
 }
 
 fn rings(m: &MapObstacles) -> Vec<&Vec<Point>> {
-    m.obstacles.iter().chain(m.holes.iter().flatten()).collect()
+    m.obstacles.iter().flat_map(|o| o.rings()).collect()
 }
 
 fn proper_cross(a: Point, b: Point, c: Point, d: Point) -> bool {
@@ -71,7 +70,6 @@ fn proper_cross(a: Point, b: Point, c: Point, d: Point) -> bool {
 
 /// The exactness checks; returns how many free pixels the simplification gave up.
 fn check_exact(blocked: &[u8], w: usize, h: usize, m: &MapObstacles, simplified: bool) -> usize {
-    assert_eq!(m.obstacles.len(), m.holes.len());
     // Blocked edge pixels reach one pixel out of the image (the edge is a wall); nothing
     // else lies off the map.
     let pad = 1.0;
@@ -148,8 +146,10 @@ fn check_exact(blocked: &[u8], w: usize, h: usize, m: &MapObstacles, simplified:
         }
     }
     if !simplified {
-        let area: f64 = m.obstacles.iter().map(|o| -area2(o)).sum::<f64>()
-            - m.holes.iter().flatten().map(|h| area2(h)).sum::<f64>();
+        let area: f64 = m.obstacles.iter().map(|o| -area2(&o.exterior)).sum::<f64>()
+            - (m.obstacles.iter().flat_map(|o| &o.interiors))
+                .map(|h| area2(h))
+                .sum::<f64>();
         let frame = edge_blocked as f64;
         assert_eq!(
             area / 2.0,
@@ -187,12 +187,16 @@ fn rooms_doors_islands_and_specks() {
     let (exact, _) = check_both(&b, w, h);
     // The walls (one region with its rooms), the table, the speck (a 1-px pillar), the
     // cabinet with its own room, the 1-px dot and the dotted wall's pieces are all kept.
-    let rooms = exact.holes.iter().map(Vec::len).sum::<usize>();
+    let rooms = exact
+        .obstacles
+        .iter()
+        .map(|o| o.interiors.len())
+        .sum::<usize>();
     assert!(rooms >= 3, "{rooms} rooms");
     let specks = exact
         .obstacles
         .iter()
-        .filter(|o| o.len() == 4 && area2(o).abs() == 2.0)
+        .filter(|o| o.exterior.len() == 4 && area2(&o.exterior).abs() == 2.0)
         .count();
     assert!(specks >= 2, "{specks} one-pixel obstacles");
 }
@@ -302,7 +306,7 @@ fn three_level_picture_is_a_map_and_unknown_is_blocked_unless_asked() {
         2,
         "the walls with the unknown band, and the speck"
     );
-    assert_eq!(m.holes[0].len(), 1, "the room is free");
+    assert_eq!(m.obstacles[0].interiors.len(), 1, "the room is free");
     let mask: Vec<u8> = gray.iter().map(|&g| (g <= 205) as u8).collect();
     check_exact(&mask, w, h, &m, true);
     let free = DetectOptions {
@@ -314,7 +318,7 @@ fn three_level_picture_is_a_map_and_unknown_is_blocked_unless_asked() {
     let mask: Vec<u8> = gray.iter().map(|&g| (g == 0) as u8).collect();
     check_exact(&mask, w, h, &m, true);
     assert!(
-        m.holes.iter().all(Vec::is_empty),
+        m.obstacles.iter().all(|o| o.interiors.is_empty()),
         "the room opens through the door into unknown space"
     );
     // The same picture as a photo drops the speck (the noise rule) and fills the room.
@@ -349,7 +353,7 @@ fn ros_map_from_pgm_and_yaml_and_moving_ai_grid() {
     let map = ros_map(&parse_pgm(&bytes).unwrap(), Some(&yaml)).unwrap();
     assert_eq!(map.resolution, Some(0.1));
     let m = map.obstacles(false, 1.0);
-    assert_eq!((m.obstacles.len(), m.holes[0].len()), (1, 1));
+    assert_eq!((m.obstacles.len(), m.obstacles[0].interiors.len()), (1, 1));
     check_exact(&map.blocked(false), w, h, &m, true);
     let frame = map.frame.unwrap();
     let corner = frame.to_map(Point::new(0.0, h as f64));
@@ -360,7 +364,7 @@ fn ros_map_from_pgm_and_yaml_and_moving_ai_grid() {
     let m = g.obstacles(false, 1.0);
     check_exact(&g.blocked(false), g.width, g.height, &m, true);
     assert_eq!(m.obstacles.len(), 1);
-    assert_eq!(m.holes[0].len(), 1, "one room of four cells");
+    assert_eq!(m.obstacles[0].interiors.len(), 1, "one room of four cells");
 }
 
 /// Corners of the convex hull of the blocked pixels' squares, collinear ones left out
@@ -430,10 +434,10 @@ mod properties {
             let poly = convex_polygon((w as f64 / 2.0, h as f64 / 2.0), (fx * r, fy * r), tilt, &turns);
             let b = polygon_mask(&[poly], w, h, rooms);
             let (_, simple) = check_both(&b, w, h);
-            let holes: Vec<&Vec<Point>> = simple.holes.iter().flatten().collect();
+            let holes: Vec<&Vec<Point>> = simple.obstacles.iter().flat_map(|o| &o.interiors).collect();
             // One piece only: a thin tip may break off (pixels touching at a corner).
             if !rooms && simple.obstacles.len() == 1 && holes.is_empty() {
-                prop_assert_eq!(simple.obstacles[0].len(), hull_corners(&b, w));
+                prop_assert_eq!(simple.obstacles[0].exterior.len(), hull_corners(&b, w));
             } else if rooms && holes.len() == 1 {
                 let free: Vec<u8> = b.iter().map(|&v| 1 - v).collect();
                 prop_assert!(holes[0].len() <= hull_corners(&free, w) + 3 * k, "{:?}", holes[0]);

@@ -698,7 +698,7 @@ fn reshaped_says_which_obstacles_the_planner_changed() {
         .obstacle_sources
         .iter()
         .cloned()
-        .zip(p.reshaped(&obstacles))
+        .zip(p.reshaped(&s.obstacles))
         .collect();
     assert!(by_source.contains(&(vec![0], false)), "{by_source:?}");
     assert!(by_source.contains(&(vec![1], true)), "{by_source:?}");
@@ -712,7 +712,7 @@ fn reshaped_says_which_obstacles_the_planner_changed() {
         .iter()
         .position(|s| s == &vec![1])
         .unwrap();
-    assert!(!p.reshaped(&obstacles)[i]);
+    assert!(!p.reshaped(&c.obstacles)[i]);
 }
 
 // ---- touching is closed (issue 28) ---------------------------------------------------

@@ -370,9 +370,7 @@ proptest! {
         let mut polys = furniture;
         polys.push(wall);
         let mut s = scene(pt(ends.0 .0, ends.0 .1), pt(ends.1 .0, ends.1 .1), polys.clone());
-        let mut holes = vec![Vec::new(); polys.len()];
-        holes[polys.len() - 1] = vec![room];
-        s.holes = holes;
+        s.obstacles[polys.len() - 1].interiors = vec![room];
         s.convexify = false;
         s.bounded = true;
         s.margin = Some(margin);
@@ -380,7 +378,7 @@ proptest! {
         planner.plan(&s, &PlanOptions::default());
         for (step, &(which, dx, dy, how, t)) in edits.iter().enumerate() {
             let i = which % (polys.len() - 1);
-            let o = &mut s.obstacles[i];
+            let o = &mut s.obstacles[i].exterior;
             // The first edit moves a piece at most 3.5 px, never by nothing.
             let (how, dx) = if step == 0 { (how % 2, dx + 0.5) } else { (how, dx) };
             match how {
@@ -425,7 +423,7 @@ proptest! {
         planner.plan(&s, &PlanOptions::default());
         let (mut followed, mut planned, mut kinds) = (0, 0, Vec::new());
         for (step, &(which, dx, dy, how, t)) in edits.iter().enumerate() {
-            let o = &mut s.obstacles[which % polys.len()];
+            let o = &mut s.obstacles[which % polys.len()].exterior;
             match how {
                 0 => o.iter_mut().for_each(|p| *p = pt(p.x + dx, p.y + dy)),
                 1 => o[0] = pt(o[0].x + dx, o[0].y + dy),

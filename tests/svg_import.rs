@@ -43,9 +43,9 @@ fn an_inkscape_drawing_opens_as_a_map() {
     assert_eq!(s.obstacles.len(), want.len(), "{:?}", s.obstacles);
     for (i, w) in want.iter().enumerate() {
         assert!(
-            close(&s.obstacles[i], w),
+            close(&s.obstacles[i].exterior, w),
             "obstacle {i}: {:?}",
-            s.obstacles[i]
+            s.obstacles[i].exterior
         );
     }
     // Defs, the hidden rect and the text are not obstacles.
@@ -73,22 +73,22 @@ fn a_draw_io_export_opens_as_a_map() {
     // The box's fill with its stroke: grown by half the stroke's width (1).
     assert!(
         close(
-            &s.obstacles[0],
+            &s.obstacles[0].exterior,
             &poly(&[(0.0, 0.0), (121.0, 0.0), (121.0, 61.0), (0.0, 61.0)])
         ),
         "{:?}",
-        s.obstacles[0]
+        s.obstacles[0].exterior
     );
     assert!(
         close(
-            &s.obstacles[1],
+            &s.obstacles[1].exterior,
             &poly(&[(120.5, 30.0), (194.13, 30.0), (194.13, 31.0), (120.5, 31.0)])
         ) || close(
-            &s.obstacles[1],
+            &s.obstacles[1].exterior,
             &poly(&[(120.5, 31.0), (194.13, 31.0), (194.13, 30.0), (120.5, 30.0)])
         ),
         "{:?}",
-        s.obstacles[1]
+        s.obstacles[1].exterior
     );
     // No start/goal elements: the map's corners.
     assert_eq!((s.start, s.goal), (pt(0.0, 0.0), pt(321.0, 201.0)));
@@ -105,12 +105,12 @@ fn transforms_nest_and_compose() {
     let s = import_svg(svg).unwrap();
     // skewX(45): (0,10) → (10,10); scale: (20,30); translate: (70,30).
     assert!(close(
-        &s.obstacles[0],
+        &s.obstacles[0].exterior,
         &poly(&[(50.0, 0.0), (70.0, 0.0), (70.0, 30.0)])
     ));
     // translate(1) first, then the quarter turn (x,y) → (20 − y, 20 + x).
     assert!(close(
-        &s.obstacles[1],
+        &s.obstacles[1].exterior,
         &poly(&[(20.0, 21.0), (20.0, 22.0), (19.0, 21.0)])
     ));
 }
@@ -169,7 +169,7 @@ fn open_shapes_are_obstacles_when_filled_and_lines_when_not() {
     let s = import_svg(svg).unwrap();
     assert_eq!(
         s.obstacles,
-        vec![poly(&[(0.0, 0.0), (10.0, 0.0), (10.0, 10.0)])]
+        vec![poly(&[(0.0, 0.0), (10.0, 0.0), (10.0, 10.0)]).into()]
     );
 }
 
@@ -224,7 +224,7 @@ fn lengths_and_the_root_size_in_svg_number_syntax() {
     .unwrap();
     assert_eq!((s.width, s.height), (20.0, 20.0));
     assert!(close(
-        &s.obstacles[0],
+        &s.obstacles[0].exterior,
         &poly(&[(15.0, 5.0), (17.0, 5.0), (17.0, 7.0), (15.0, 7.0)])
     ));
     let s = import_svg(
@@ -252,15 +252,18 @@ fn what_svg_paints_darker_than_the_page_blocks() {
   <path d="M2 2 H18 V18 H2 Z M4 4 V16 H16 V4 Z" fill="black"/>{ends}</svg>"#
     );
     let s = import_svg(&donut).unwrap();
-    assert_eq!((s.obstacles.len(), s.holes_of(0).len()), (1, 1));
+    assert_eq!((s.obstacles.len(), s.obstacles[0].interiors.len()), (1, 1));
     let p = plan(&s);
     assert!(p.reachable, "{:?}", p.reason);
     assert!((p.length - 128f64.sqrt()).abs() < 1e-9, "{}", p.length);
     // The same subpaths in one direction: nonzero fills the inside, evenodd does not.
     let same = donut.replace("M4 4 V16 H16 V4 Z", "M4 4 H16 V16 H4 Z");
-    assert!(import_svg(&same).unwrap().holes.is_empty());
+    assert!(!import_svg(&same).unwrap().has_holes());
     let evenodd = same.replace("fill=\"black\"", "fill=\"black\" fill-rule=\"evenodd\"");
-    assert_eq!(import_svg(&evenodd).unwrap().holes_of(0).len(), 1);
+    assert_eq!(
+        import_svg(&evenodd).unwrap().obstacles[0].interiors.len(),
+        1
+    );
 
     // Walls drawn as strokes: a line and an unfilled path, 2 wide.
     let walls = r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 20 20">
@@ -270,8 +273,8 @@ fn what_svg_paints_darker_than_the_page_blocks() {
     let s = import_svg(walls).unwrap();
     assert_eq!(s.obstacles.len(), 2, "{:?}", s.obstacles);
     for (o, x) in s.obstacles.iter().zip([9.0, 4.0]) {
-        let xs: Vec<f64> = o.iter().map(|p| p.x).collect();
-        let ys: Vec<f64> = o.iter().map(|p| p.y).collect();
+        let xs: Vec<f64> = o.exterior.iter().map(|p| p.x).collect();
+        let ys: Vec<f64> = o.exterior.iter().map(|p| p.y).collect();
         assert_eq!(xs.iter().cloned().fold(f64::MAX, f64::min), x, "{o:?}");
         assert_eq!(
             xs.iter().cloned().fold(f64::MIN, f64::max),
@@ -287,7 +290,7 @@ fn what_svg_paints_darker_than_the_page_blocks() {
   <rect x="5" y="5" width="10" height="10" fill="none" stroke="black"/>
   <circle id="start" cx="10" cy="10" r="0.5"/><circle id="goal" cx="18" cy="18" r="0.5"/></svg>"#;
     let s = import_svg(outline).unwrap();
-    assert_eq!((s.obstacles.len(), s.holes_of(0).len()), (1, 1));
+    assert_eq!((s.obstacles.len(), s.obstacles[0].interiors.len()), (1, 1));
     let bbox = |r: &[Point]| {
         let xs = r.iter().map(|p| p.x);
         (
@@ -295,8 +298,8 @@ fn what_svg_paints_darker_than_the_page_blocks() {
             xs.fold(f64::MIN, f64::max),
         )
     };
-    assert_eq!(bbox(&s.obstacles[0]), (4.5, 15.5));
-    assert_eq!(bbox(&s.holes_of(0)[0]), (5.5, 14.5));
+    assert_eq!(bbox(&s.obstacles[0].exterior), (4.5, 15.5));
+    assert_eq!(bbox(&s.obstacles[0].interiors[0]), (5.5, 14.5));
     let p = plan(&s);
     assert!(!p.reachable, "walled in");
     assert!(!p.reason.unwrap_or_default().contains("inside"));
@@ -337,7 +340,7 @@ fn an_imported_scene_reads_back_equal_from_its_json() {
     let exact =
         r#"{"start":[0,0],"goal":[1,1],"obstacles":[[[0,0],[200.47029201384254,1],[0,2]]]}"#;
     let read = Scene::from_json(exact).unwrap();
-    assert_eq!(read.obstacles[0][1].x, 200.47029201384254);
+    assert_eq!(read.obstacles[0].exterior[1].x, 200.47029201384254);
 }
 
 /// Messages stay one line whatever the attributes hold (fuzz/svg_import: a viewBox with a

@@ -55,7 +55,7 @@ fuzz_target!(|data: &[u8]| {
     let _ = planner.plan(&scene, &full);
     let mut moved = scene.clone();
     match moved.obstacles.first_mut() {
-        Some(o) => o.iter_mut().for_each(|p| p.x += 0.5),
+        Some(o) => o.exterior.iter_mut().for_each(|p| p.x += 0.5),
         None => moved.goal.x += 0.5,
     }
     if moved.validate().is_err() {

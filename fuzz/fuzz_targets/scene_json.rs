@@ -15,7 +15,7 @@ fuzz_target!(|data: &[u8]| {
         Ok(scene) => {
             let again = Scene::from_json(&scene.to_json()).expect("its own JSON reads back");
             assert_eq!(again, scene);
-            if scene.obstacles.iter().map(Vec::len).sum::<usize>() <= 64 {
+            if scene.obstacles.iter().map(|o| o.vertex_count()).sum::<usize>() <= 64 {
                 let p = turnpath::plan::plan(&scene);
                 assert_eq!(p.reachable, p.length.is_finite());
             }

@@ -3,7 +3,7 @@
 //! [`crate::stages::visibility::corner_off_world`]) is the segment between the two ends
 //! themselves, when both stand on one side of the box.
 
-use crate::geom::{Bbox, Point, Ring};
+use crate::geom::{Bbox, Point};
 use crate::stages::visibility::VisibilityGraph;
 
 /// What the box's wall takes from a plan's graph: the start–goal step (`cut`) and the ends
@@ -16,7 +16,7 @@ pub(super) struct BoxRules {
 impl BoxRules {
     /// The rules for `ends` in the free box `world`, with obstacles `walls` (the scene's
     /// rings without a band, the banded polygons with one).
-    pub(super) fn new(world: Option<Bbox>, ends: [Point; 2], walls: &[Ring]) -> BoxRules {
+    pub(super) fn new(world: Option<Bbox>, ends: [Point; 2], walls: &[&[Point]]) -> BoxRules {
         BoxRules {
             cut: ends_pass_the_box(world, ends, walls),
             walled: ends.map(|e| on_box_wall(world, e, walls)),
@@ -47,7 +47,7 @@ impl BoxRules {
 /// obstacle touching that side between them: the box is a wall, so the segment between
 /// them (along the side) passes where two walls touch. (Every other way along the box's
 /// edge runs through an obstacle corner on it, which `block_outside` blocks.)
-fn ends_pass_the_box(world: Option<Bbox>, [s, g]: [Point; 2], walls: &[Ring]) -> bool {
+fn ends_pass_the_box(world: Option<Bbox>, [s, g]: [Point; 2], walls: &[&[Point]]) -> bool {
     let Some(w) = world else {
         return false;
     };
@@ -86,7 +86,7 @@ fn drop_end_to_end(g: &mut VisibilityGraph) {
 /// the box: obstacles cover every one (an obstacle's edge along the box's side, or its
 /// corner filling the box's corner). There the obstacles and the box's wall meet all round,
 /// which is inside the blocked region (as an edge two obstacles share is).
-fn on_box_wall(world: Option<Bbox>, p: Point, walls: &[Ring]) -> bool {
+fn on_box_wall(world: Option<Bbox>, p: Point, walls: &[&[Point]]) -> bool {
     use std::f64::consts::{FRAC_PI_2, PI, TAU};
     let Some(w) = world else {
         return false;

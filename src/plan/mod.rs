@@ -11,7 +11,7 @@
 //! assert!((p.length - 2.0 * (17f64).sqrt() - 2.0).abs() < 1e-12);
 //! ```
 
-use crate::geom::{orient, Bbox, Orientation, Point, Ring};
+use crate::geom::{orient, Bbox, Orientation, Point, Polygon, Ring};
 use crate::scene::{Scene, SearchMethod, VisibilityMethod};
 use crate::stages::obstacles::{build_obstacles_kept, KeptPieces, Obstacles};
 use crate::stages::path::{
@@ -212,8 +212,7 @@ impl Stage {
 /// What the obstacle stage reads from a scene: equal keys give equal stages.
 #[derive(Debug, Clone, PartialEq)]
 struct ObstacleKey {
-    obstacles: Vec<Ring>,
-    holes: Vec<Vec<Ring>>,
+    obstacles: Vec<Polygon>,
     convexify: bool,
     margin: f64,
 }
@@ -267,12 +266,12 @@ impl Planner {
         let world = world_box(scene, margin);
         let (ends, nudged) = nudge::ends(scene);
         // Without a band the box's rules read the scene's own rings (the union's are rounded).
-        let walls = if margin == 0.0 {
-            &scene.obstacles
+        let walls: Vec<&[Point]> = if margin == 0.0 {
+            scene.obstacles.iter().map(|o| &o.exterior[..]).collect()
         } else {
-            &*obs.inflated
+            obs.inflated.iter().map(|r| &r[..]).collect()
         };
-        let rules = BoxRules::new(world, ends, walls);
+        let rules = BoxRules::new(world, ends, &walls);
         if let Some(i) = obs.tangled {
             return tangled_plan(scene, obs, i, (margin, world), [t0, t1], now);
         }
@@ -355,21 +354,18 @@ impl Planner {
                 || k.convexify == scene.convexify
                     && k.margin.to_bits() == margin.to_bits()
                     && k.obstacles == scene.obstacles
-                    && k.holes == scene.holes
         };
         match &self.obstacles {
             Some((k, obs)) if same(k) => obs.clone(),
             _ => {
                 let obs = Stage::new(build_obstacles_kept(
                     &scene.obstacles,
-                    &scene.holes,
                     scene.convexify,
                     margin,
                     &mut self.pieces,
                 ));
                 let key = ObstacleKey {
                     obstacles: scene.obstacles.clone(),
-                    holes: scene.holes.clone(),
                     convexify: scene.convexify,
                     margin,
                 };
@@ -641,12 +637,12 @@ impl Plan {
     /// merged with others, replaced by its hull, cleaned, cut at its crossings, or a wall
     /// with its rooms bridged in (the app outlines only these). `scene_obstacles` are the
     /// scene's rings it was planned from.
-    pub fn reshaped(&self, scene_obstacles: &[Ring]) -> Vec<bool> {
+    pub fn reshaped(&self, scene_obstacles: &[Polygon]) -> Vec<bool> {
         self.obstacles
             .iter()
             .zip(self.obstacle_sources.iter())
             .map(|(p, s)| match s[..] {
-                [j] => scene_obstacles.get(j) != Some(p),
+                [j] => scene_obstacles.get(j).map(|o| &o.exterior) != Some(p),
                 _ => true,
             })
             .collect()

@@ -51,7 +51,7 @@ fn nudged(scene: &Scene, p: Point) -> Option<Point> {
         Point::new(x0, y0 + 1.0),
     ];
     let mut best: Option<(f64, Point, Point, Point)> = None;
-    for ring in std::iter::once(&scene.obstacles[i]).chain(scene.holes_of(i)) {
+    for ring in scene.obstacles[i].rings() {
         for k in 0..ring.len() {
             let (a, b) = (ring[k], ring[(k + 1) % ring.len()]);
             if !segment_enters_convex(a, b, &square) {
@@ -83,11 +83,7 @@ fn nudged(scene: &Scene, p: Point) -> Option<Point> {
 
 /// The obstacle with `p` on one of its rings.
 fn on_edge(scene: &Scene, p: Point) -> Option<usize> {
-    (0..scene.obstacles.len()).find(|&i| {
-        std::iter::once(&scene.obstacles[i])
-            .chain(scene.holes_of(i))
-            .any(|r| on_boundary(p, r))
-    })
+    (scene.obstacles.iter()).position(|o| o.rings().any(|r| on_boundary(p, r)))
 }
 
 /// The part of segment `a b` inside the pixel [x0, x0 + 1] × [y0, y0 + 1] (Liang–Barsky).

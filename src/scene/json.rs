@@ -69,8 +69,8 @@ impl Scene {
         let obs_v = obj
             .get("obstacles")
             .ok_or_else(|| bad("obstacles", "missing (a list of polygons; [] for none)"))?;
-        let (obstacles, holes) = read_obstacles(obs_v, version)?;
-        let mut scene = Scene::new(start, goal, obstacles).with_holes(holes);
+        let obstacles = read_obstacles(obs_v, version)?;
+        let mut scene = Scene::new(start, goal, obstacles);
         scene.bounded = match obj.get("bounded") {
             Some(v) => boolean(v, "bounded")?,
             None => version >= 2,
@@ -166,9 +166,7 @@ impl Scene {
             height: Num(self.height),
             start: Xy(self.start),
             goal: Xy(self.goal),
-            obstacles: (0..self.obstacles.len())
-                .map(|i| ObstacleJson::new(&self.obstacles[i], self.holes_of(i)))
-                .collect(),
+            obstacles: self.obstacles.iter().map(ObstacleJson::new).collect(),
             // Version 1 has no `bounded` (always false there).
             bounded: v2.then_some(self.bounded),
             convexify: self.convexify,
@@ -256,13 +254,13 @@ enum ObstacleJson<'a> {
 }
 
 impl<'a> ObstacleJson<'a> {
-    fn new(outer: &'a [Point], holes: &'a [Ring]) -> Self {
-        if holes.is_empty() {
-            ObstacleJson::Ring(RingJson(outer))
+    fn new(p: &'a Polygon) -> Self {
+        if p.interiors.is_empty() {
+            ObstacleJson::Ring(RingJson(&p.exterior))
         } else {
             ObstacleJson::Holed {
-                outer: RingJson(outer),
-                holes: holes.iter().map(|h| RingJson(h)).collect(),
+                outer: RingJson(&p.exterior),
+                holes: p.interiors.iter().map(|h| RingJson(h)).collect(),
             }
         }
     }
@@ -292,11 +290,8 @@ impl From<&Vehicle> for VehicleJson {
     }
 }
 
-/// The `obstacles` list: outer rings and each one's holes, every ring checked.
-pub(super) fn read_obstacles(
-    obs_v: &Value,
-    version: u64,
-) -> Result<(Vec<Ring>, Vec<Vec<Ring>>), Error> {
+/// The `obstacles` list: each obstacle's outer ring and holes, every ring checked.
+pub(super) fn read_obstacles(obs_v: &Value, version: u64) -> Result<Vec<Polygon>, Error> {
     let obs_a = obs_v.as_array().ok_or_else(|| {
         bad(
             "obstacles",
@@ -304,7 +299,6 @@ pub(super) fn read_obstacles(
         )
     })?;
     let mut obstacles = Vec::with_capacity(obs_a.len());
-    let mut holes: Vec<Vec<Ring>> = Vec::with_capacity(obs_a.len());
     let mut total = 0usize;
     for (i, pv) in obs_a.iter().enumerate() {
         let field = format!("obstacles[{i}]");
@@ -356,11 +350,11 @@ pub(super) fn read_obstacles(
             ));
         }
         validate_obstacle(&outer, i)?;
-        validate_holes(&outer, &rings, i)?;
-        obstacles.push(outer);
-        holes.push(rings);
+        let poly = Polygon::new(outer, rings);
+        validate_holes(&poly, i)?;
+        obstacles.push(poly);
     }
-    Ok((obstacles, holes))
+    Ok(obstacles)
 }
 
 /// The `vehicle` object: every field required, the vehicle checked.

@@ -16,7 +16,7 @@
 //! assert_eq!(found.holes[0].len(), 1, "the room is a hole in the wall");
 //! ```
 
-use crate::geom::{Point, Ring};
+use crate::geom::{Point, Polygon, Ring};
 use crate::stages::outline::{simplify_outlines, trace_outlines, Lattice};
 use crate::Error;
 use nalgebra::{Isometry2, Point2, Vector2};
@@ -237,21 +237,18 @@ pub struct OccupancyMap {
     pub units: Option<(String, f64)>,
 }
 
-/// A map's obstacles: exact pixel outlines, simplified; `holes[i]` are the free rooms
-/// inside `obstacles[i]` (pixel-area frame, y down).
+/// A map's obstacles: exact pixel outlines, simplified, each blocked region with the free
+/// rooms inside it as its holes (pixel-area frame, y down).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct MapObstacles {
-    /// Outer rings of the blocked regions.
-    pub obstacles: Vec<Ring>,
-    /// The free rooms inside each obstacle.
-    pub holes: Vec<Vec<Ring>>,
+    /// The blocked regions.
+    pub obstacles: Vec<Polygon>,
 }
 
 impl MapObstacles {
     /// Number of vertices over every ring.
     pub fn vertex_count(&self) -> usize {
-        self.obstacles.iter().map(Vec::len).sum::<usize>()
-            + self.holes.iter().flatten().map(Vec::len).sum::<usize>()
+        self.obstacles.iter().map(Polygon::vertex_count).sum()
     }
 }
 
@@ -269,8 +266,7 @@ impl MapObstacles {
         scale_m_per_px: Option<f64>,
         frame: Option<&MapFrame>,
     ) -> crate::scene::Scene {
-        let mut scene = crate::scene::Scene::new(start, goal, self.obstacles.clone())
-            .with_holes(self.holes.clone());
+        let mut scene = crate::scene::Scene::new(start, goal, self.obstacles.clone());
         scene.width = width as f64;
         scene.height = height as f64;
         scene.bounded = true;
@@ -388,10 +384,8 @@ pub fn mask_obstacles(blocked: &[u8], width: usize, height: usize, tolerance: f6
             .collect()
     };
     MapObstacles {
-        obstacles: outlines.iter().map(|o| ring(&o.outer)).collect(),
-        holes: outlines
-            .iter()
-            .map(|o| o.holes.iter().map(|h| ring(h)).collect())
+        obstacles: (outlines.iter())
+            .map(|o| Polygon::new(ring(&o.outer), o.holes.iter().map(|h| ring(h)).collect()))
             .collect(),
     }
 }

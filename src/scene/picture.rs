@@ -171,7 +171,7 @@ pub fn detected_scene(found: &Detection, binary: &[u8], opts: &DetectOptions) ->
         }
     }
     let round = |v: f64| (v * 100.0).round() / 100.0;
-    let obstacles = found
+    let obstacles: Vec<crate::geom::Ring> = found
         .polygons()
         .iter()
         .map(|poly| poly.iter().map(|p| pt(round(p.x), round(p.y))).collect())

@@ -40,7 +40,7 @@
 //! assert_eq!(s.start, turnpath::geom::pt(5.0, 5.0));
 //! ```
 
-use crate::geom::{pt, Point, Ring};
+use crate::geom::{pt, Point, Polygon, Ring};
 use crate::scene::{validate_obstacle, Scene, MAX_SCENE_VERTICES};
 use crate::Error;
 
@@ -49,7 +49,6 @@ mod paint;
 mod stroke;
 mod xml;
 use paint::{Paint, Style};
-use stroke::Region;
 use xml::*;
 
 /// A shape's points and whether it is closed.
@@ -494,7 +493,7 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
             obstacles.push(region, &f.m, &el)?;
         }
     }
-    if size.is_none() && obstacles.outer.is_empty() && (start.is_none() || goal.is_none()) {
+    if size.is_none() && obstacles.polygons.is_empty() && (start.is_none() || goal.is_none()) {
         return Err(bad(
             "",
             "no obstacles and no size (viewBox or width/height)",
@@ -503,9 +502,8 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
     let provisional = Scene::new(
         start.unwrap_or(pt(0.0, 0.0)),
         goal.unwrap_or(pt(0.0, 0.0)),
-        obstacles.outer,
-    )
-    .with_holes(obstacles.holes);
+        obstacles.polygons,
+    );
     let (w, h) = size.unwrap_or_else(|| provisional.content_extent());
     let mut scene = provisional;
     scene.start = start.unwrap_or(pt(0.0, 0.0));
@@ -516,36 +514,37 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
     Ok(scene)
 }
 
-/// The obstacles so far: outer rings, their holes, and the vertex count.
+/// The obstacles so far and their vertex count.
 #[derive(Default)]
 struct Painted {
-    outer: Vec<Ring>,
-    holes: Vec<Vec<Ring>>,
+    polygons: Vec<Polygon>,
     total: usize,
 }
 
 impl Painted {
     /// Add a region (in the element's coordinates) mapped by `m`, checked as the scene
     /// checks it; errors name the element.
-    fn push(&mut self, (outer, holes): Region, m: &Affine, el: &str) -> Result<(), Error> {
+    fn push(&mut self, region: Polygon, m: &Affine, el: &str) -> Result<(), Error> {
         let map = |r: &Ring| -> Ring { r.iter().map(|p| m.apply(p.x, p.y)).collect() };
-        let (outer, holes): (Ring, Vec<Ring>) = (map(&outer), holes.iter().map(map).collect());
+        let poly = Polygon::new(
+            map(&region.exterior),
+            region.interiors.iter().map(map).collect(),
+        );
         let named = |e: Error| match e {
             Error::BadScene { message, .. } => bad(el, message),
             other => other,
         };
-        let i = self.outer.len();
-        validate_obstacle(&outer, i).map_err(named)?;
-        crate::scene::validate_holes(&outer, &holes, i).map_err(named)?;
-        self.total += outer.len() + holes.iter().map(Vec::len).sum::<usize>();
+        let i = self.polygons.len();
+        validate_obstacle(&poly.exterior, i).map_err(named)?;
+        crate::scene::validate_holes(&poly, i).map_err(named)?;
+        self.total += poly.vertex_count();
         if self.total > MAX_SCENE_VERTICES {
             return Err(bad(
                 "",
                 format!("more than {MAX_SCENE_VERTICES} vertices in all"),
             ));
         }
-        self.outer.push(outer);
-        self.holes.push(holes);
+        self.polygons.push(poly);
         Ok(())
     }
 }
@@ -561,7 +560,7 @@ fn painted(
     s: &Style,
     page: f64,
     el: &str,
-) -> Result<Vec<Region>, Error> {
+) -> Result<Vec<Polygon>, Error> {
     let (fills, strokes) = (s.fill_blocks(page) && !is_line, s.stroke_blocks(page));
     let mut out = Vec::new();
     if fills {
@@ -584,7 +583,7 @@ fn painted(
             return Ok(regions);
         }
         // Fill and stroke as one region each: the fill's outline grown by half the width.
-        let grown: Option<Vec<Region>> = regions.iter().map(|r| stroke::grown(r, s)).collect();
+        let grown: Option<Vec<Polygon>> = regions.iter().map(|r| stroke::grown(r, s)).collect();
         if let Some(g) = grown {
             return Ok(g);
         }

@@ -14,22 +14,10 @@ impl Scene {
             }
         }
         for (i, poly) in self.obstacles.iter().enumerate() {
-            validate_obstacle(poly, i)?;
+            validate_obstacle(&poly.exterior, i)?;
         }
-        if !self.holes.is_empty() {
-            if self.holes.len() != self.obstacles.len() {
-                return Err(bad(
-                    "holes",
-                    format!(
-                        "{} lists of holes for {} obstacles (one per obstacle, or none)",
-                        self.holes.len(),
-                        self.obstacles.len()
-                    ),
-                ));
-            }
-            for (i, (poly, hs)) in self.obstacles.iter().zip(&self.holes).enumerate() {
-                validate_holes(poly, hs, i)?;
-            }
+        for (i, poly) in self.obstacles.iter().enumerate() {
+            validate_holes(poly, i)?;
         }
         if let Some(m) = self.margin {
             if !m.is_finite() || m < 0.0 {
@@ -56,7 +44,7 @@ impl Scene {
         check_coordinate(self.width, "width")?;
         check_coordinate(self.height, "height")?;
         for (i, poly) in self.obstacles.iter().enumerate() {
-            for (j, p) in poly.iter().enumerate() {
+            for (j, p) in poly.exterior.iter().enumerate() {
                 // The field is named only when it is out of range (a drag frame checks
                 // every vertex: formatting each name cost more than the check).
                 if !crate::limits::coordinate_in_range(p.x) {
@@ -170,11 +158,12 @@ pub(super) fn validate_ring(poly: &[Point], field: &str) -> Result<(), Error> {
     ))
 }
 
-/// Check the holes of obstacle `index` (its outer ring already checked): each ring valid,
-/// strictly inside the outer ring, and no two rings touching (exact predicates; a sweep
+/// Check the holes of obstacle `index` (its exterior already checked): each ring valid,
+/// strictly inside the exterior, and no two rings touching (exact predicates; a sweep
 /// over the edges' boxes, so only nearby edge pairs are tested).
-pub fn validate_holes(outer: &[Point], holes: &[Ring], index: usize) -> Result<(), Error> {
+pub fn validate_holes(poly: &Polygon, index: usize) -> Result<(), Error> {
     use crate::geom::{on_boundary, segments_intersect, winding_number, Bbox};
+    let (outer, holes) = (poly.exterior.as_slice(), poly.interiors.as_slice());
     let field = |j: usize| format!("obstacles[{index}].holes[{j}]");
     for (j, h) in holes.iter().enumerate() {
         validate_ring(h, &field(j))?;

@@ -5,6 +5,7 @@ use wasm_bindgen::prelude::*;
 
 use super::now_ms;
 use super::{js_error, Engine};
+use crate::geom::{Polygon, Ring};
 use crate::plan::{GraphMode, PlanOptions};
 use crate::scene::Scene;
 use crate::stages::visibility::CachedBuild;
@@ -73,16 +74,19 @@ impl Engine {
             .map_err(|m| JsError::new(&format!("scene: {m}")))?;
         let mut scene = match &self.scene {
             Some(s) => s.clone(),
-            None => Scene::new(start, goal, Vec::new()),
+            None => Scene::new(start, goal, Vec::<Ring>::new()),
         };
         scene.start = start;
         scene.goal = goal;
         // Holes travel only in the scene JSON: an edit that changes the obstacle count
         // (added or deleted obstacle) drops them rather than pairing rooms with the wrong wall.
-        if scene.holes.len() != obstacles.len() {
-            scene.holes.clear();
+        if scene.obstacles.len() == obstacles.len() {
+            for (o, ring) in scene.obstacles.iter_mut().zip(obstacles) {
+                o.exterior = ring;
+            }
+        } else {
+            scene.obstacles = obstacles.into_iter().map(Polygon::from).collect();
         }
-        scene.obstacles = obstacles;
         scene.validate().map_err(js_error)?;
         self.scene = Some(scene);
         self.only_ends = false;
@@ -106,7 +110,12 @@ impl Engine {
             .scene
             .as_ref()
             .ok_or_else(|| JsError::new("no scene: call set_scene first"))?;
-        let nodes = scene.obstacles.iter().map(Vec::len).sum::<usize>() + 2;
+        let nodes = scene
+            .obstacles
+            .iter()
+            .map(|o| o.exterior.len())
+            .sum::<usize>()
+            + 2;
         let clock = || now_ms();
         let options = PlanOptions {
             trace: self.full_graph && nodes <= TRACE_MAX_NODES,

@@ -58,7 +58,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::detect::{DetectOptions, Polarity, ThresholdMode};
-use crate::geom::{pt, Point};
+use crate::geom::{pt, Point, Polygon};
 use crate::scene::{Scene, SearchMethod, VisibilityMethod};
 use crate::stages::margin::Vehicle;
 use crate::Error;
@@ -109,8 +109,8 @@ pub fn check_limits(scene: &Scene) -> Result<(), Error> {
         return Err(too_many_obstacles(scene.obstacles.len()));
     }
     let mut total = 0usize;
-    for (i, poly) in scene.obstacles.iter().enumerate() {
-        let rings = poly.len() + scene.holes_of(i).iter().map(Vec::len).sum::<usize>();
+    for poly in &scene.obstacles {
+        let rings = poly.vertex_count();
         if rings > MAX_VERTICES_PER_OBSTACLE {
             return Err(too_many_in_one(rings));
         }
@@ -127,17 +127,11 @@ pub fn check_limits(scene: &Scene) -> Result<(), Error> {
         scene.goal.x,
         scene.goal.y,
     ];
-    let all = coords
-        .into_iter()
-        .chain(scene.obstacles.iter().flatten().flat_map(|p| [p.x, p.y]))
-        .chain(
-            scene
-                .holes
-                .iter()
-                .flatten()
-                .flatten()
-                .flat_map(|p| [p.x, p.y]),
-        );
+    let all = coords.into_iter().chain(
+        (scene.obstacles.iter().flat_map(Polygon::rings))
+            .flatten()
+            .flat_map(|p| [p.x, p.y]),
+    );
     for v in all {
         if !v.is_finite() || v.abs() > MAX_COORDINATE_PX {
             return Err(coordinate_out_of_range());
@@ -257,18 +251,15 @@ pub fn encode_link(scene: &Scene, view: &ViewSettings) -> String {
     let q = |p: &Vec<Point>| -> Vec<[i64; 2]> {
         p.iter().map(|v| [quantise(v.x), quantise(v.y)]).collect()
     };
-    let polys: Vec<Vec<[i64; 2]>> = scene.obstacles.iter().map(q).collect();
-    let holes: Vec<Vec<Vec<[i64; 2]>>> = scene
-        .holes
-        .iter()
-        .map(|hs| hs.iter().map(q).collect())
+    // Each obstacle's rings quantised, exterior first.
+    let polys: Vec<Vec<Vec<[i64; 2]>>> = (scene.obstacles.iter())
+        .map(|o| o.rings().map(q).collect())
         .collect();
     let v3 = scene.map || scene.px_per_unit.is_some();
     let v2 = v3 || scene.has_holes() || scene.bounded;
     let unit = head
         .iter()
-        .chain(polys.iter().flatten().flatten())
-        .chain(holes.iter().flatten().flatten().flatten())
+        .chain(polys.iter().flatten().flatten().flatten())
         .fold(0u64, |g, &v| gcd(g, v.unsigned_abs()))
         .max(1);
     let unit_i = i64::try_from(unit).unwrap_or(1);
@@ -279,16 +270,17 @@ pub fn encode_link(scene: &Scene, view: &ViewSettings) -> String {
 
     w.exp_golomb(polys.len() as u64, 2);
     let mut prev = [0i64; 2];
-    for poly in &polys {
-        write_ring(&mut w, poly, unit_i, &mut prev);
+    // The format: every exterior, then (v2) each obstacle's holes.
+    for rings in &polys {
+        write_ring(&mut w, &rings[0], unit_i, &mut prev);
     }
     if v2 {
         w.bit(scene.bounded);
         w.bit(scene.has_holes());
         if scene.has_holes() {
-            for hs in &holes {
-                w.exp_golomb(hs.len() as u64, 0);
-                for h in hs {
+            for rings in &polys {
+                w.exp_golomb(rings.len() as u64 - 1, 0);
+                for h in &rings[1..] {
                     write_ring(&mut w, h, unit_i, &mut prev);
                 }
             }
@@ -536,13 +528,20 @@ fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> 
     if count > MAX_OBSTACLES as u64 {
         return Err(too_many_obstacles(count.try_into().unwrap_or(usize::MAX)));
     }
-    let mut obstacles = Vec::with_capacity(count as usize);
+    let mut obstacles: Vec<Polygon> = Vec::with_capacity(count as usize);
     let mut total = 0usize;
     let mut prev = [0i64; 2];
     for _ in 0..count {
-        obstacles.push(read_ring(&mut r, &coord, &mut total, &mut prev)?);
+        obstacles.push(read_ring(&mut r, &coord, &mut total, &mut prev)?.into());
     }
-    let (bounded, holes) = read_v2_tail(&mut r, version, count, &coord, &mut total, &mut prev)?;
+    let bounded = read_v2_tail(
+        &mut r,
+        version,
+        &mut obstacles,
+        &coord,
+        &mut total,
+        &mut prev,
+    )?;
     let (mut map, mut px_per_unit) = (false, None);
     if version >= 3 {
         map = r.flag()?;
@@ -559,7 +558,6 @@ fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> 
         start: pt(sx, sy),
         goal: pt(gx, gy),
         obstacles,
-        holes: Vec::new(),
         bounded,
         convexify,
         margin,
@@ -574,7 +572,6 @@ fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> 
         units,
         y_up,
     };
-    let scene = scene.with_holes(holes);
     Ok((
         scene,
         ViewSettings {
@@ -585,36 +582,31 @@ fn read_body(body: &[u8], version: u32) -> Result<(Scene, ViewSettings), Error> 
     ))
 }
 
-/// Each obstacle's hole rings.
-type Holes = Vec<Vec<Vec<Point>>>;
-
 /// Format v2's part after the obstacles: the `bounded` bit and each obstacle's holes
-/// (none before v2).
+/// (none before v2), read into `obstacles`.
 fn read_v2_tail(
     r: &mut BitReader,
     version: u32,
-    count: u64,
+    obstacles: &mut [Polygon],
     coord: &dyn Fn(i64) -> Result<f64, Error>,
     total: &mut usize,
     prev: &mut [i64; 2],
-) -> Result<(bool, Holes), Error> {
-    let mut holes: Holes = Vec::new();
+) -> Result<bool, Error> {
     if version < 2 {
-        return Ok((false, holes));
+        return Ok(false);
     }
     let bounded = r.flag()?;
     if r.flag()? {
-        for _ in 0..count {
+        for o in obstacles {
             // Each hole has ≥ 3 vertices, so the vertex limit bounds the count.
             let h = r.usize(0, MAX_VERTICES / 3, "the holes of one obstacle")?;
-            let mut hs = Vec::with_capacity(h);
+            o.interiors.reserve_exact(h);
             for _ in 0..h {
-                hs.push(read_ring(r, coord, total, prev)?);
+                o.interiors.push(read_ring(r, coord, total, prev)?);
             }
-            holes.push(hs);
         }
     }
-    Ok((bounded, holes))
+    Ok(bounded)
 }
 
 /// One ring as [`write_ring`] wrote it, counting its vertices into `total`.

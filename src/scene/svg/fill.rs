@@ -3,7 +3,6 @@
 //! there is not 0 (`nonzero`) or is odd (`evenodd`). Painted regions become obstacles,
 //! unpainted ones inside them their holes, painted ones inside those separate obstacles.
 
-use super::stroke::Region;
 use super::*;
 use crate::geom::{point_strictly_inside, segments_intersect, signed_area2, Bbox};
 
@@ -12,12 +11,12 @@ use crate::geom::{point_strictly_inside, segments_intersect, signed_area2, Bbox}
 const MAX_NESTING_WORK: usize = 4_000_000;
 
 /// The regions the fill of `rings` paints (each ring closed, with an area).
-pub(super) fn fill_regions(rings: Vec<Ring>, evenodd: bool) -> Vec<Region> {
+pub(super) fn fill_regions(rings: Vec<Ring>, evenodd: bool) -> Vec<Polygon> {
     if rings.len() < 2 {
-        return rings.into_iter().map(|r| (r, Vec::new())).collect();
+        return rings.into_iter().map(Polygon::from).collect();
     }
     let Some(parent) = nesting(&rings) else {
-        return rings.into_iter().map(|r| (r, Vec::new())).collect();
+        return rings.into_iter().map(Polygon::from).collect();
     };
     let n = rings.len();
     // Winding number and depth just inside each ring (outside the rings it holds).
@@ -47,16 +46,16 @@ pub(super) fn fill_regions(rings: Vec<Ring>, evenodd: bool) -> Vec<Region> {
         i
     };
     let mut region_of = vec![usize::MAX; n];
-    let mut out: Vec<Region> = Vec::new();
+    let mut out: Vec<Polygon> = Vec::new();
     for i in 0..n {
         if painted[i] && parent[i].is_none_or(|p| !painted[p]) {
             region_of[i] = out.len();
-            out.push((rings[i].clone(), Vec::new()));
+            out.push(Polygon::from(rings[i].clone()));
         }
     }
     for i in 0..n {
         if let Some(p) = parent[i].filter(|&p| painted[p] && !painted[i]) {
-            out[region_of[top(p)]].1.push(rings[i].clone());
+            out[region_of[top(p)]].interiors.push(rings[i].clone());
         }
     }
     out
@@ -117,13 +116,13 @@ mod tests {
         let donut = vec![square(0.0, 10.0, true), square(2.0, 8.0, false)];
         for evenodd in [false, true] {
             let r = fill_regions(donut.clone(), evenodd);
-            assert_eq!((r.len(), r[0].1.len()), (1, 1), "{evenodd}");
+            assert_eq!((r.len(), r[0].interiors.len()), (1, 1), "{evenodd}");
         }
         // The same direction: nonzero fills the inside (winding 2), evenodd does not.
         let same = vec![square(0.0, 10.0, true), square(2.0, 8.0, true)];
-        assert_eq!(fill_regions(same.clone(), false)[0].1.len(), 0);
+        assert_eq!(fill_regions(same.clone(), false)[0].interiors.len(), 0);
         assert_eq!(fill_regions(same.clone(), false).len(), 1);
-        assert_eq!(fill_regions(same, true)[0].1.len(), 1);
+        assert_eq!(fill_regions(same, true)[0].interiors.len(), 1);
         // Three deep, alternating: a wall, its room, an island in the room.
         let three = vec![
             square(0.0, 10.0, true),
@@ -132,9 +131,11 @@ mod tests {
         ];
         let r = fill_regions(three, false);
         assert_eq!(r.len(), 2);
-        assert_eq!((r[0].1.len(), r[1].1.len()), (1, 0));
+        assert_eq!((r[0].interiors.len(), r[1].interiors.len()), (1, 0));
         // Touching rings: each filled whole, as before.
         let touching = vec![square(0.0, 10.0, true), square(0.0, 5.0, false)];
-        assert!(fill_regions(touching, false).iter().all(|r| r.1.is_empty()));
+        assert!(fill_regions(touching, false)
+            .iter()
+            .all(|r| r.interiors.is_empty()));
     }
 }

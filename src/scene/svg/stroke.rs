@@ -7,9 +7,6 @@ use super::paint::{Cap, Join, Style};
 use super::*;
 use crate::geom::signed_area2;
 
-/// A region: an outer ring and the rings of its holes.
-pub(super) type Region = (Ring, Vec<Ring>);
-
 type V = (f64, f64);
 
 fn v(p: Point) -> V {
@@ -236,14 +233,14 @@ fn pieces(pts: &[V], closed: bool, h: f64, s: &Style) -> Vec<Vec<V>> {
     out
 }
 
-fn simple(r: &Region) -> bool {
+fn simple(r: &Polygon) -> bool {
     // `is_simple` is moving from the obstacle stage to geom (issue 26's one way down):
     // the two globs find it wherever it is, before and after that lands.
     #[allow(unused_imports)]
     use crate::geom::*;
     #[allow(unused_imports)]
     use crate::stages::obstacles::*;
-    is_simple(&r.0) && r.1.iter().all(|h| is_simple(h))
+    r.rings().all(|r| is_simple(r))
 }
 
 /// What the stroke of one outline paints, as regions in the outline's coordinates. A
@@ -251,7 +248,7 @@ fn simple(r: &Region) -> bool {
 /// outline shrunk by as much as its hole (none when `filled`: the fill covers it, or when
 /// the stroke eats a segment of it: then a little more blocks than SVG paints). Outlines
 /// whose stroke would fold over itself come as pieces.
-pub(super) fn stroke_regions(pts: &[Point], closed: bool, filled: bool, s: &Style) -> Vec<Region> {
+pub(super) fn stroke_regions(pts: &[Point], closed: bool, filled: bool, s: &Style) -> Vec<Polygon> {
     let h = s.stroke_width / 2.0;
     let p = distinct(pts, closed);
     let to_ring = |r: Vec<V>| -> Ring { r.into_iter().map(point).collect() };
@@ -268,16 +265,16 @@ pub(super) fn stroke_regions(pts: &[Point], closed: bool, filled: bool, s: &Styl
                 .then(|| offset_ring(&p, -out_sign, h, s))
                 .flatten()
                 .map(to_ring);
-            (to_ring(outer), hole.into_iter().collect::<Vec<_>>())
+            Polygon::new(to_ring(outer), hole.into_iter().collect())
         })
     } else {
-        stroke_open(&p, h, s).map(|r| (to_ring(r), Vec::new()))
+        stroke_open(&p, h, s).map(|r| Polygon::from(to_ring(r)))
     };
     match one {
         Some(r) if simple(&r) => vec![r],
         _ => pieces(&p, closed, h, s)
             .into_iter()
-            .map(|r| (to_ring(r), Vec::new()))
+            .map(|r| Polygon::from(to_ring(r)))
             .collect(),
     }
 }
@@ -286,7 +283,7 @@ pub(super) fn stroke_regions(pts: &[Point], closed: bool, filled: bool, s: &Styl
 /// hole shrunk by as much (gone when the stroke eats a segment of it). `None` when the
 /// grown outer ring would not be simple; the caller then keeps the fill and the stroke
 /// apart.
-pub(super) fn grown((outer, holes): &Region, s: &Style) -> Option<Region> {
+pub(super) fn grown(region: &Polygon, s: &Style) -> Option<Polygon> {
     let h = s.stroke_width / 2.0;
     // Away from the painted side: out of the outer ring, into each hole.
     let away = |ring: &Ring, out: bool| -> Option<Ring> {
@@ -295,9 +292,11 @@ pub(super) fn grown((outer, holes): &Region, s: &Style) -> Option<Region> {
         let sign = if ccw == out { -1.0 } else { 1.0 };
         offset_ring(&p, sign, h, s).map(|r| r.into_iter().map(point).collect())
     };
-    let r = (
-        away(outer, true)?,
-        holes.iter().filter_map(|h| away(h, false)).collect(),
+    let r = Polygon::new(
+        away(&region.exterior, true)?,
+        (region.interiors.iter())
+            .filter_map(|h| away(h, false))
+            .collect(),
     );
     simple(&r).then_some(r)
 }
@@ -306,9 +305,12 @@ pub(super) fn grown((outer, holes): &Region, s: &Style) -> Option<Region> {
 mod tests {
     use super::*;
 
-    fn area(r: &Region) -> f64 {
-        signed_area2(&r.0).abs() / 2.0
-            - r.1.iter().map(|h| signed_area2(h).abs() / 2.0).sum::<f64>()
+    fn area(r: &Polygon) -> f64 {
+        signed_area2(&r.exterior).abs() / 2.0
+            - r.interiors
+                .iter()
+                .map(|h| signed_area2(h).abs() / 2.0)
+                .sum::<f64>()
     }
 
     #[test]
@@ -336,19 +338,21 @@ mod tests {
         // A 10×10 square outline 2 wide: 12×12 outside, an 8×8 hole.
         let sqr = [pt(0.0, 0.0), pt(10.0, 0.0), pt(10.0, 10.0), pt(0.0, 10.0)];
         let r = stroke_regions(&sqr, true, false, &s);
-        assert_eq!((r.len(), r[0].1.len()), (1, 1));
+        assert_eq!((r.len(), r[0].interiors.len()), (1, 1));
         assert!(
             (area(&r[0]) - (144.0 - 64.0)).abs() < 1e-9,
             "{}",
             area(&r[0])
         );
         // Filled: no hole; stroked wider than the shape: no hole either.
-        assert!(stroke_regions(&sqr, true, true, &s)[0].1.is_empty());
+        assert!(stroke_regions(&sqr, true, true, &s)[0].interiors.is_empty());
         let wide = Style {
             stroke_width: 12.0,
             ..s
         };
-        assert!(stroke_regions(&sqr, true, false, &wide)[0].1.is_empty());
+        assert!(stroke_regions(&sqr, true, false, &wide)[0]
+            .interiors
+            .is_empty());
         // An L: one ring, its outer corner mitred: [0, 12] × [-1, 1] and [10, 12] × [1, 10].
         let l = [pt(0.0, 0.0), pt(11.0, 0.0), pt(11.0, 10.0)];
         let r = stroke_regions(&l, false, false, &s);

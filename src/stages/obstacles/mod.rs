@@ -23,7 +23,7 @@
 
 use crate::geom::{
     convex_hull, convex_polygons_touch, is_simple, on_boundary, orient, signed_area2,
-    winding_number, Bbox, Orientation, Point, Ring,
+    winding_number, Bbox, Orientation, Point, Polygon, Ring,
 };
 use crate::stages::margin::{band_pieces, hole_band_pieces, inflate_convex, inflate_simple};
 use crate::stages::nonzero::{nonzero_regions, Reading};
@@ -248,8 +248,8 @@ pub fn build_obstacles(input: &[Ring], convexify: bool, margin: f64) -> Obstacle
     merge_convex(c.polygons, c.sources, margin, None)
 }
 
-/// [`build_obstacles`] where `holes[i]` are free rooms inside `input[i]` (a scene's
-/// `holes`: empty, or one list per obstacle). An obstacle with holes is never
+/// [`build_obstacles`] of polygons whose holes are free rooms (a scene's obstacles). An
+/// obstacle with holes is never
 /// convexified (an enclosing wall is not its hull); the others are, with `convexify`,
 /// and are merged among themselves as usual. Then every obstacle goes through the concave
 /// model: a holed one's band is the union of its region (outer ring minus rooms), the
@@ -258,23 +258,18 @@ pub fn build_obstacles(input: &[Ring], convexify: bool, margin: f64) -> Obstacle
 /// is bridged in (see [`crate::stages::union`]). With margin 0 the band is the outer ring
 /// with the rooms bridged in. `polygons[i]` of a holed obstacle is likewise its outer
 /// ring with its rooms bridged in (read by nonzero winding), counter-clockwise.
-pub fn build_obstacles_with_holes(
-    input: &[Ring],
-    holes: &[Vec<Ring>],
-    convexify: bool,
-    margin: f64,
-) -> Obstacles {
-    let rooms: Vec<Vec<Ring>> = (0..input.len())
-        .map(|i| {
-            holes
-                .get(i)
-                .map_or(&[][..], |h| h.as_slice())
-                .iter()
+pub fn build_obstacles_with_holes(input: &[Polygon], convexify: bool, margin: f64) -> Obstacles {
+    let rooms: Vec<Vec<Ring>> = (input.iter())
+        .map(|p| {
+            (p.interiors.iter())
                 .map(|h| clean_polygon(h))
                 .filter(|h| h.len() >= 3)
                 .collect()
         })
         .collect();
+    // The stage below works on the exteriors, with the rooms beside them.
+    let input: Vec<Ring> = input.iter().map(|p| p.exterior.clone()).collect();
+    let input = input.as_slice();
     let holed: Vec<usize> = (0..input.len())
         .filter(|&i| !rooms[i].is_empty() && clean_polygon(&input[i]).len() >= 3)
         .collect();
@@ -409,7 +404,7 @@ fn convex_piece(p: &[Point], margin: f64) -> Option<Ring> {
 #[derive(Debug, Clone, Default)]
 pub struct KeptPieces {
     margin: f64,
-    input: Vec<Ring>,
+    input: Vec<Polygon>,
     pieces: Vec<Option<(Ring, Ring)>>,
 }
 
@@ -418,22 +413,21 @@ pub struct KeptPieces {
 /// keeping this build's for the next. Only the convex model without holes keeps pieces;
 /// other scenes build afresh.
 pub fn build_obstacles_kept(
-    input: &[Ring],
-    holes: &[Vec<Ring>],
+    input: &[Polygon],
     convexify: bool,
     margin: f64,
     kept: &mut KeptPieces,
 ) -> Obstacles {
-    if !convexify || holes.iter().any(|h| !h.is_empty()) {
+    if !convexify || input.iter().any(Polygon::has_holes) {
         *kept = KeptPieces::default();
-        return build_obstacles_with_holes(input, holes, convexify, margin);
+        return build_obstacles_with_holes(input, convexify, margin);
     }
     let same_margin = kept.margin.to_bits() == margin.to_bits();
     let pieces: Vec<Option<(Ring, Ring)>> = (input.iter().enumerate())
         .map(|(i, p)| match kept.input.get(i) {
             // Taken, not copied: `kept` is replaced below.
             Some(q) if same_margin && q == p => kept.pieces[i].take(),
-            _ => convex_piece(p, margin).map(|c| {
+            _ => convex_piece(&p.exterior, margin).map(|c| {
                 let band = inflate_convex(&c, margin);
                 (c, band)
             }),

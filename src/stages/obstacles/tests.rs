@@ -107,7 +107,8 @@ fn kept_pieces_build_what_a_fresh_build_does() {
             4 => input.push(input[i].iter().map(|p| pt(p.x + 2.0, p.y)).collect()),
             _ => margin = [0.0, 1.0, 2.5][next(3) as usize],
         }
-        let a = build_obstacles_kept(&input, &[], true, margin, &mut kept);
+        let polygons: Vec<Polygon> = input.iter().cloned().map(Polygon::from).collect();
+        let a = build_obstacles_kept(&polygons, true, margin, &mut kept);
         let b = build_obstacles(&input, true, margin);
         assert_eq!(
             (&a.polygons, &a.inflated, &a.sources, &a.band_of),
@@ -117,7 +118,8 @@ fn kept_pieces_build_what_a_fresh_build_does() {
         assert_eq!(a.convex, b.convex);
     }
     // Without convexify (or with holes) nothing is kept and the build is the plain one.
-    let a = build_obstacles_kept(&input, &[], false, margin, &mut kept);
+    let polygons: Vec<Polygon> = input.iter().cloned().map(Polygon::from).collect();
+    let a = build_obstacles_kept(&polygons, false, margin, &mut kept);
     assert_eq!(a.inflated, build_obstacles(&input, false, margin).inflated);
     assert!(kept.input.is_empty());
 }

@@ -362,6 +362,7 @@ fn an_obstacle_edit_leaves_every_corner_the_neighbours_a_fresh_graph_finds() {
     // A wall with two rooms joined by a door, furniture on slots in the rooms; corners
     // asked in every direction and one way (from a random node), then one piece moved:
     // the edited graph answers every question as a graph made afresh on the new map.
+    use crate::geom::Polygon;
     use crate::stages::obstacles::build_obstacles_with_holes;
     use std::sync::Arc;
     let wall = square(0.0, 0.0, 100.0);
@@ -390,11 +391,11 @@ fn an_obstacle_edit_leaves_every_corner_the_neighbours_a_fresh_graph_finds() {
             })
             .collect();
         input.push(wall.clone());
-        let mut holes = vec![Vec::new(); input.len()];
-        holes[6] = vec![room.clone()];
         let margin = if trial % 3 == 0 { 0.3 } else { 0.0 };
         let bands = |input: &[Ring]| {
-            Arc::new(build_obstacles_with_holes(input, &holes, false, margin).inflated)
+            let mut polygons: Vec<Polygon> = input.iter().cloned().map(Polygon::from).collect();
+            polygons[6].interiors = vec![room.clone()];
+            Arc::new(build_obstacles_with_holes(&polygons, false, margin).inflated)
         };
         let (start, goal) = (pt(8.0, 90.0), pt(90.0, 8.0));
         let before = bands(&input);

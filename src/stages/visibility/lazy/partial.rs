@@ -279,7 +279,7 @@ mod tests {
                         if (at - s.start).norm() > 3.0 && (at - s.goal).norm() > 3.0 {
                             cells[c] ^= 1;
                             let moved = scene_of(&cells);
-                            (s.obstacles, s.holes) = (moved.obstacles, moved.holes);
+                            s.obstacles = moved.obstacles;
                         }
                     }
                     _ => {
