@@ -96,7 +96,7 @@ fn main() {
         }
         let m = |f: fn(&DetectTimings) -> f64| median(all.iter().map(f).collect());
         let last = last.unwrap();
-        let vertices: usize = last.objects.iter().map(|o| o.turning_points.len()).sum();
+        let vertices: usize = last.objects.iter().map(|o| o.polygon.exterior.len()).sum();
         println!(
             "| {w}×{h} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {} | {} |",
             m(|t| t.total),

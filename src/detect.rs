@@ -14,13 +14,13 @@
 //! let rgba = render_polygons(&[square], 48, 48, DARK, WHITE, true);
 //! let found = Detector::new().detect(&rgba, 48, 48, &DetectOptions::default()).unwrap();
 //! assert_eq!(found.objects.len(), 1);
-//! let v = &found.objects[0].turning_points;
+//! let v = &found.objects[0].polygon.exterior;
 //! assert_eq!(v.len(), 4);
 //! assert!((v[0] - pt(8.0, 8.0)).norm() < 0.1);
 //! ```
 
 use crate::error::MAX_IMAGE_SIDE;
-use crate::geom::Point;
+use crate::geom::{Point, Polygon};
 pub use crate::stages::threshold::Polarity;
 use crate::stages::{boundaries, corners, edges, gray, outline, threshold};
 use crate::Error;
@@ -42,12 +42,13 @@ pub struct DetectedObject {
     pub candidates: Vec<u32>,
     /// Indices into `boundary` of the turning points kept after suppression and refinement.
     pub corners: Vec<u32>,
-    /// The polygon's vertices: sub-pixel refined, or the raw corner pixels with `raw`.
-    /// For a map: the simplified outline's corners (pixel corners), and `boundary` holds
-    /// the exact outline's corners, `corners` the indices of those kept.
-    pub turning_points: Vec<Point>,
-    /// The turning points of each free room inside the object (rings in the same frame).
-    pub holes: Vec<Vec<Point>>,
+    /// The turning points as a polygon: its exterior the object's turning points
+    /// (sub-pixel refined, or the raw corner pixels with `raw`; for a map the simplified
+    /// outline's corners, pixel corners, with `boundary` the exact outline's corners and
+    /// `corners` the indices of those kept), its interiors the turning points of each free
+    /// room inside the object (the same frame). The JSON calls them `turning_points` and
+    /// `holes`.
+    pub polygon: Polygon,
 }
 
 /// Stage timings in milliseconds (filled when a clock is given).
@@ -142,10 +143,8 @@ impl Detection {
                 .iter()
                 .map(|o| ObjectJson {
                     edge_points: o.boundary.len(),
-                    turning_points: o.turning_points.iter().map(json_point).collect(),
-                    holes: o
-                        .holes
-                        .iter()
+                    turning_points: o.polygon.exterior.iter().map(json_point).collect(),
+                    holes: (o.polygon.interiors.iter())
                         .map(|ring| ring.iter().map(json_point).collect())
                         .collect(),
                 })
@@ -183,20 +182,23 @@ impl Detection {
     pub fn polygons(&self) -> Vec<Vec<Point>> {
         self.objects
             .iter()
-            .filter(|o| o.turning_points.len() >= 3)
-            .map(|o| o.turning_points.clone())
+            .filter(|o| o.polygon.exterior.len() >= 3)
+            .map(|o| o.polygon.exterior.clone())
             .collect()
     }
 
     /// [`Detection::polygons`] with each polygon's holes of at least three points, for a
     /// scene.
     pub fn obstacles_with_holes(&self) -> crate::scene::occupancy::MapObstacles {
-        let kept = self.objects.iter().filter(|o| o.turning_points.len() >= 3);
+        let kept = self
+            .objects
+            .iter()
+            .filter(|o| o.polygon.exterior.len() >= 3);
         crate::scene::occupancy::MapObstacles {
             obstacles: kept
                 .map(|o| {
-                    let holes = o.holes.iter().filter(|h| h.len() >= 3).cloned();
-                    crate::geom::Polygon::new(o.turning_points.clone(), holes.collect())
+                    let holes = o.polygon.interiors.iter().filter(|h| h.len() >= 3);
+                    Polygon::new(o.polygon.exterior.clone(), holes.cloned().collect())
                 })
                 .collect(),
         }
@@ -248,7 +250,7 @@ fn object_corners(
         boundary.len(),
         &mut o.corners,
     );
-    o.turning_points = corners::refine_corners(&boundary, &mut o.corners, opts.k, opts.raw, img);
+    o.polygon.exterior = corners::refine_corners(&boundary, &mut o.corners, opts.k, opts.raw, img);
     o.boundary = boundary;
     o
 }
@@ -422,9 +424,9 @@ impl Detector {
         for (i, boundary) in self.traced.drain(..).enumerate() {
             let mut o = object_corners(boundary, opts, tc, &img);
             // A room's rim has turning points of its own, found the same way.
-            o.holes = holes.get(i).map_or(Vec::new(), |hs| {
+            o.polygon.interiors = holes.get(i).map_or(Vec::new(), |hs| {
                 hs.iter()
-                    .map(|h| object_corners(h.clone(), opts, tc, &img).turning_points)
+                    .map(|h| object_corners(h.clone(), opts, tc, &img).polygon.exterior)
                     .filter(|tp| tp.len() >= 3)
                     .collect()
             });
@@ -493,12 +495,12 @@ impl Detector {
                     g: vec![0.0; ring.len()],
                     candidates: Vec::new(),
                     corners,
-                    turning_points: o.outer.iter().map(point).collect(),
-                    holes: o
-                        .holes
-                        .iter()
-                        .map(|r| r.iter().map(point).collect())
-                        .collect(),
+                    polygon: Polygon::new(
+                        o.outer.iter().map(point).collect(),
+                        (o.holes.iter())
+                            .map(|r| r.iter().map(point).collect())
+                            .collect(),
+                    ),
                 }
             })
             .collect();
@@ -609,20 +611,19 @@ mod properties {
                 g,
                 candidates,
                 corners: corners_,
-                turning_points,
-                holes: Vec::new(),
+                polygon: Polygon::from(turning_points),
             }
         };
         let objects = traced
             .into_iter()
             .zip(tracer.holes())
-            .map(|(boundary, holes)| DetectedObject {
-                holes: holes
-                    .iter()
-                    .map(|h| corners_of(h.clone()).turning_points)
+            .map(|(boundary, holes)| {
+                let mut o = corners_of(boundary);
+                o.polygon.interiors = (holes.iter())
+                    .map(|h| corners_of(h.clone()).polygon.exterior)
                     .filter(|tp| tp.len() >= 3)
-                    .collect(),
-                ..corners_of(boundary)
+                    .collect();
+                o
             })
             .collect();
         Staged {

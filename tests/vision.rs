@@ -60,19 +60,20 @@ fn vertex_errors(truth: &[Vec<Point>], found: &Detection) -> Result<Vec<f64>, St
         let o = found
             .objects
             .iter()
-            .filter(|o| !o.turning_points.is_empty())
+            .filter(|o| !o.polygon.exterior.is_empty())
             .min_by(|a, b| {
-                let da = (centroid(&a.turning_points) - c).norm();
-                let db = (centroid(&b.turning_points) - c).norm();
+                let da = (centroid(&a.polygon.exterior) - c).norm();
+                let db = (centroid(&b.polygon.exterior) - c).norm();
                 da.total_cmp(&db)
             })
             .ok_or("no object with turning points")?;
-        if o.turning_points.len() != t.len() {
+        if o.polygon.exterior.len() != t.len() {
             return Err(format!(
                 "object {i}: {} turning points, {} expected: {:?}",
-                o.turning_points.len(),
+                o.polygon.exterior.len(),
                 t.len(),
-                o.turning_points
+                o.polygon
+                    .exterior
                     .iter()
                     .map(|p| (p.x, p.y))
                     .collect::<Vec<_>>()
@@ -80,7 +81,8 @@ fn vertex_errors(truth: &[Vec<Point>], found: &Detection) -> Result<Vec<f64>, St
         }
         for v in t {
             let e = o
-                .turning_points
+                .polygon
+                .exterior
                 .iter()
                 .map(|p| (p - v).norm())
                 .fold(f64::INFINITY, f64::min);

@@ -73,10 +73,10 @@ proptest! {
         prop_assert_eq!(found.objects.len(), 1);
         let o = &found.objects[0];
         for v in &poly {
-            let e = o.turning_points.iter().map(|p| (p - v).norm()).fold(f64::INFINITY, f64::min);
-            prop_assert!(e <= 3.0, "true vertex {:?} missed by {:.2} px; found {:?}", v, e, o.turning_points);
+            let e = o.polygon.exterior.iter().map(|p| (p - v).norm()).fold(f64::INFINITY, f64::min);
+            prop_assert!(e <= 3.0, "true vertex {:?} missed by {:.2} px; found {:?}", v, e, o.polygon.exterior);
         }
-        for p in &o.turning_points {
+        for p in &o.polygon.exterior {
             let e = poly.iter().map(|v| (p - v).norm()).fold(f64::INFINITY, f64::min);
             prop_assert!(e <= 3.0, "extra corner {:?} ({:.2} px from any vertex)", p, e);
         }

@@ -145,7 +145,7 @@ fn json_has_the_cli_shape() {
     };
     let m = Detector::new().detect(&rgba, 20, 20, &map).unwrap();
     assert!(m.map);
-    assert_eq!(m.objects[0].turning_points, r.objects[0].turning_points);
+    assert_eq!(m.objects[0].polygon.exterior, r.objects[0].polygon.exterior);
     let t = DetectTimings {
         total: 1.5,
         gray: 0.25,

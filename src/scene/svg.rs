@@ -51,8 +51,8 @@ mod xml;
 use paint::{Paint, Style};
 use xml::*;
 
-/// A shape's points and whether it is closed.
-type Outline = (Vec<Point>, bool);
+/// A subpath (or a basic shape): its points and whether it is closed.
+type Subpath = (Vec<Point>, bool);
 
 /// Largest SVG text read (the same as a scene file).
 pub const MAX_SVG_BYTES: usize = 20_000_000;
@@ -263,8 +263,8 @@ fn parse_transform(s: &str, el: &str) -> Result<Affine, Error> {
 }
 
 /// Subpaths of a path's `d`: points and whether `Z` closed them.
-fn path_subpaths(d: &str, el: &str) -> Result<Vec<Outline>, Error> {
-    let mut subs: Vec<Outline> = Vec::new();
+fn path_subpaths(d: &str, el: &str) -> Result<Vec<Subpath>, Error> {
+    let mut subs: Vec<Subpath> = Vec::new();
     let (mut cur, mut start) = (pt(0.0, 0.0), pt(0.0, 0.0));
     let mut rest = d;
     let mut cmd: Option<char> = None;
@@ -555,7 +555,7 @@ impl Painted {
 /// together as the fill grown by half the stroke. An outline with no area is refused
 /// when only its fill would paint it (it would block nothing), as before.
 fn painted(
-    shapes: &[Outline],
+    shapes: &[Subpath],
     is_line: bool,
     s: &Style,
     page: f64,
@@ -599,7 +599,7 @@ fn painted(
 
 /// The grey level of the page when the first painted shape is it: a rectangle covering
 /// the map (`size`) filled in a light paint (Inkscape and draw.io put one first).
-fn page_paint(shapes: &[Outline], local: &str, f: &Frame, size: Option<(f64, f64)>) -> Option<f64> {
+fn page_paint(shapes: &[Subpath], local: &str, f: &Frame, size: Option<(f64, f64)>) -> Option<f64> {
     let (w, h) = size?;
     let [_, b, c, ..] = f.m.0;
     let Paint::Grey(grey) = f.style.fill else {
@@ -625,7 +625,7 @@ fn shape(
     el: &str,
     id: Option<&str>,
     size: Option<(f64, f64)>,
-) -> Result<Option<Vec<Outline>>, Error> {
+) -> Result<Option<Vec<Subpath>>, Error> {
     let num = |k: &str| -> Result<f64, Error> {
         let Some(v) = tag.get(k) else { return Ok(0.0) };
         // A percentage of the map's size (draw.io's background is 100% × 100%).
@@ -689,7 +689,7 @@ fn shape(
 }
 
 /// Centre of the transformed points' bounding box.
-fn centre(shapes: &[Outline], m: &Affine) -> Option<Point> {
+fn centre(shapes: &[Subpath], m: &Affine) -> Option<Point> {
     let pts: Vec<Point> = shapes
         .iter()
         .flat_map(|(p, _)| p.iter().map(|q| m.apply(q.x, q.y)))

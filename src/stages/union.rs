@@ -50,7 +50,7 @@
 
 use crate::geom::{
     line_intersection, on_boundary, on_segment, orient, segments_cross_properly, signed_area2,
-    winding_number, Bbox, Orientation, Point, Ring,
+    winding_number, Bbox, Orientation, Point, Polygon, Ring,
 };
 use std::collections::HashMap;
 
@@ -132,11 +132,7 @@ pub fn union_polygons_with(pieces: &[Ring], snap_vertices: bool) -> Vec<Ring> {
 /// touching one another). A holed region covers what its outer ring covers but its holes,
 /// so its rooms stay free unless other pieces cover them (then they are bridged in as the
 /// module doc says).
-pub fn union_with_holes(
-    pieces: &[Ring],
-    holed: &[(Ring, Vec<Ring>)],
-    snap_vertices: bool,
-) -> Vec<Ring> {
+pub fn union_with_holes(pieces: &[Ring], holed: &[Polygon], snap_vertices: bool) -> Vec<Ring> {
     union_and_rooms(pieces, holed, snap_vertices).polygons
 }
 
@@ -153,7 +149,7 @@ pub struct Union {
 }
 
 /// [`union_with_holes`] with the rooms it bridged in.
-pub fn union_and_rooms(pieces: &[Ring], holed: &[(Ring, Vec<Ring>)], snap_vertices: bool) -> Union {
+pub fn union_and_rooms(pieces: &[Ring], holed: &[Polygon], snap_vertices: bool) -> Union {
     let cell = snap_cell(pieces, holed);
     let rings_of = piece_rings(pieces, holed, snap_vertices, cell);
     let mut edges: Vec<Edge> = Vec::new();
@@ -178,15 +174,11 @@ pub fn union_and_rooms(pieces: &[Ring], holed: &[(Ring, Vec<Ring>)], snap_vertic
 /// The snapping grid: about 2⁻⁴² of the scene's size. The bands' corner steps land a few
 /// ulps off the strips they meet, and snapping makes such near-contacts exact (it moves
 /// nothing by more than a 10¹²th of the scene).
-fn snap_cell(pieces: &[Ring], holed: &[(Ring, Vec<Ring>)]) -> f64 {
+fn snap_cell(pieces: &[Ring], holed: &[Polygon]) -> f64 {
     let big = pieces
         .iter()
         .flatten()
-        .chain(
-            holed
-                .iter()
-                .flat_map(|(o, hs)| o.iter().chain(hs.iter().flatten())),
-        )
+        .chain(holed.iter().flat_map(|p| p.rings().flatten()))
         .map(|q| q.x.abs().max(q.y.abs()))
         .fold(1.0, f64::max);
     2f64.powi(big.log2().ceil() as i32 - 42)
@@ -202,7 +194,7 @@ fn snap(q: Point, cell: f64) -> Point {
 /// ones left with fewer than 3 vertices or no area are dropped.
 fn piece_rings(
     pieces: &[Ring],
-    holed: &[(Ring, Vec<Ring>)],
+    holed: &[Polygon],
     snap_vertices: bool,
     cell: f64,
 ) -> Vec<Vec<Ring>> {
@@ -227,10 +219,10 @@ fn piece_rings(
         .iter()
         .filter_map(|p| snapped(p).map(|p| vec![ccw(&p)]))
         .collect();
-    for (o, hs) in holed {
-        if let Some(o) = snapped(o) {
+    for p in holed {
+        if let Some(o) = snapped(&p.exterior) {
             let mut rings = vec![ccw(&o)];
-            for h in hs.iter().filter_map(&snapped) {
+            for h in p.interiors.iter().filter_map(&snapped) {
                 let mut h = ccw(&h);
                 h.reverse();
                 rings.push(h);

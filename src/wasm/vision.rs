@@ -175,13 +175,13 @@ impl Engine {
     pub fn turning_points(&self) -> Vec<f64> {
         self.objects()
             .iter()
-            .flat_map(|o| o.turning_points.iter().flat_map(|p| [p.x, p.y]))
+            .flat_map(|o| o.polygon.exterior.iter().flat_map(|p| [p.x, p.y]))
             .collect()
     }
 
     /// Offsets into [`Engine::turning_points`] in points, one per object plus one.
     pub fn turning_point_offsets(&self) -> Vec<u32> {
-        self.offsets_of(|o| o.turning_points.len())
+        self.offsets_of(|o| o.polygon.exterior.len())
     }
 
     /// `[gray, threshold, edges, boundaries, corners, total]` in ms for the last detect.

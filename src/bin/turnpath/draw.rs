@@ -61,7 +61,7 @@ pub fn stage_png(
                     let p = o.boundary[i as usize];
                     put(p[0] as i64, p[1] as i64, [250, 200, 0]);
                 }
-                for v in &o.turning_points {
+                for v in &o.polygon.exterior {
                     let (x, y) = (v.x.floor() as i64, v.y.floor() as i64);
                     for d in -3..=3 {
                         put(x + d, y, [0, 0, 0]);

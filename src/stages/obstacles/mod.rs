@@ -536,7 +536,7 @@ fn concave_obstacles(
             }
         }
         let mut pieces: Vec<Ring> = Vec::new();
-        let mut holed: Vec<(Ring, Vec<Ring>)> = Vec::new();
+        let mut holed: Vec<Polygon> = Vec::new();
         let mut taken: Vec<usize> = Vec::new();
         for &i in &g {
             if let Some(&Some(w)) = whole.of.get(i).filter(|_| margin == 0.0) {
@@ -553,7 +553,7 @@ fn concave_obstacles(
             }
             // The region itself is one holed piece; its outer ring's strips and each
             // room's inward strips are ordinary pieces.
-            holed.push((band.swap_remove(0), rooms_of(i).to_vec()));
+            holed.push(Polygon::new(band.swap_remove(0), rooms_of(i).to_vec()));
             pieces.append(&mut band);
             for r in rooms_of(i) {
                 pieces.extend(hole_band_pieces(r, margin));
