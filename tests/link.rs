@@ -15,6 +15,11 @@ use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
 use turnpath::stages::margin::Vehicle;
 use turnpath::Error;
 
+/// Vertices over every ring of every obstacle.
+fn vertices(scene: &Scene) -> usize {
+    scene.obstacles.iter().map(Polygon::vertex_count).sum()
+}
+
 fn scene_with(width: f64, height: f64, obstacles: Vec<Vec<Point>>) -> Scene {
     let mut scene = Scene::new(pt(10.0, 10.0), pt(width - 10.0, height - 10.0), obstacles);
     (scene.width, scene.height) = (width, height);
@@ -119,14 +124,7 @@ fn base64url(bytes: &[u8]) -> String {
 #[test]
 fn table2_star_map_round_trips_exactly_in_at_most_500_characters() {
     let scene = table2_stars();
-    assert_eq!(
-        scene
-            .obstacles
-            .iter()
-            .map(Polygon::vertex_count)
-            .sum::<usize>(),
-        60
-    );
+    assert_eq!(vertices(&scene), 60);
     let link = encode_link(&scene, &ViewSettings::default());
     let hash = format!("#{link}");
     eprintln!("Table 2 star map: {} characters", hash.len());
@@ -165,14 +163,7 @@ fn a_thousand_vertices_fit_6000_characters() {
         ("detected-like", detected_like(100, 1)),
         ("uniform random", uniform_random(1000, 2)),
     ] {
-        assert_eq!(
-            scene
-                .obstacles
-                .iter()
-                .map(Polygon::vertex_count)
-                .sum::<usize>(),
-            1000
-        );
+        assert_eq!(vertices(&scene), 1000);
         let hash = format!("#{}", encode_link(&scene, &ViewSettings::default()));
         eprintln!("1,000 vertices ({name}): {} characters", hash.len());
         assert!(
@@ -435,10 +426,8 @@ fn rooms() -> Scene {
         pt(30.0, 70.0),
     ];
     let yard = vec![vec![pt(40.0, 40.0), pt(60.0, 40.0), pt(50.0, 60.0)]];
-    let mut s = scene_with(200.0, 100.0, vec![outer, island]);
-    for (o, holes) in s.obstacles.iter_mut().zip([rooms, yard]) {
-        o.interiors = holes;
-    }
+    let mut s = scene_with(200.0, 100.0, vec![]);
+    s.obstacles = vec![Polygon::new(outer, rooms), Polygon::new(island, yard)];
     s.bounded = true;
     s.start = pt(10.0, 10.0);
     s.goal = pt(150.0, 50.0);
