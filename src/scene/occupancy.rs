@@ -13,7 +13,7 @@
 //! let map = OccupancyMap::new(4, 3, cells).unwrap();
 //! let found = map.obstacles(false, 1.0);
 //! assert_eq!(found.obstacles.len(), 1);
-//! assert_eq!(found.holes[0].len(), 1, "the room is a hole in the wall");
+//! assert_eq!(found.obstacles[0].interiors.len(), 1, "the room is a hole in the wall");
 //! ```
 
 use crate::geom::{Point, Polygon, Ring};

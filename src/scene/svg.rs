@@ -36,7 +36,7 @@
 //!   <circle id="start" cx="5" cy="5" r="2"/><circle id="goal" cx="95" cy="75" r="2"/></svg>"#;
 //! let s = turnpath::scene::svg::import_svg(svg).unwrap();
 //! assert_eq!((s.width, s.height), (100.0, 80.0));
-//! assert_eq!(s.obstacles[0][0], turnpath::geom::pt(30.0, 20.0));
+//! assert_eq!(s.obstacles[0].exterior[0], turnpath::geom::pt(30.0, 20.0));
 //! assert_eq!(s.start, turnpath::geom::pt(5.0, 5.0));
 //! ```
 

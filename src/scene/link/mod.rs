@@ -42,8 +42,8 @@
 //!
 //! let scene = Scene {
 //!     width: 320.0, height: 240.0, start: pt(10.0, 10.0), goal: pt(300.0, 220.0),
-//!     obstacles: vec![vec![pt(100.0, 100.0), pt(150.0, 100.25), pt(125.0, 160.0)]],
-//!     holes: vec![], bounded: false, convexify: true, margin: Some(4.5), vehicle: None, scale_m_per_px: None,
+//!     obstacles: vec![vec![pt(100.0, 100.0), pt(150.0, 100.25), pt(125.0, 160.0)].into()],
+//!     bounded: false, convexify: true, margin: Some(4.5), vehicle: None, scale_m_per_px: None,
 //!     visibility: Default::default(), search: Default::default(), smooth: false,
 //!     frame: None, map: false, px_per_unit: None, units: None, y_up: false,
 //! };
