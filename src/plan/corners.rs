@@ -5,12 +5,12 @@
 //! between their corners rather than hundreds between the band's vertices.
 
 use super::Plan;
-use crate::geom::{dist, Ring};
+use crate::geom::{dist, Polygon};
 
 impl Plan {
-    /// The start (node 0), the goal (the last node) and, for each corner of `rings` (the
-    /// scene's outer rings), the node nearest it, each once, in node order.
-    pub fn corner_nodes(&self, rings: &[Ring]) -> Vec<usize> {
+    /// The start (node 0), the goal (the last node) and, for each corner of `obstacles`'
+    /// outer rings (the scene's), the node nearest it, each once, in node order.
+    pub fn corner_nodes(&self, obstacles: &[Polygon]) -> Vec<usize> {
         let k = self.nodes.len();
         let mut keep = vec![false; k];
         if k == 0 {
@@ -19,7 +19,7 @@ impl Plan {
         keep[0] = true;
         keep[k - 1] = true;
         let inner = 1..k.saturating_sub(1);
-        for &c in rings.iter().flatten() {
+        for &c in obstacles.iter().flat_map(|o| &o.exterior) {
             let nearest = inner
                 .clone()
                 .min_by(|&a, &b| dist(self.nodes[a], c).total_cmp(&dist(self.nodes[b], c)));
@@ -32,12 +32,12 @@ impl Plan {
 
     /// [`Plan::forbidden_pairs`] between [`Plan::corner_nodes`] only; empty above
     /// `max_nodes` nodes (as it is).
-    pub fn forbidden_corner_pairs(&self, rings: &[Ring], max_nodes: usize) -> Vec<[u32; 2]> {
+    pub fn forbidden_corner_pairs(&self, obstacles: &[Polygon], max_nodes: usize) -> Vec<[u32; 2]> {
         if self.nodes.len() > max_nodes {
             return Vec::new();
         }
         let mut corner = vec![false; self.nodes.len()];
-        for i in self.corner_nodes(rings) {
+        for i in self.corner_nodes(obstacles) {
             corner[i] = true;
         }
         let mut pairs = self.forbidden_pairs(max_nodes);
@@ -65,7 +65,7 @@ mod tests {
         let corners = p.corner_nodes(&s.obstacles);
         assert_eq!(corners.len(), 8 + 2, "{corners:?}");
         // Each corner has its node near (circumscribed corners: a little beyond the band).
-        for c in s.obstacles.iter().flatten() {
+        for c in s.obstacles.iter().flat_map(|o| &o.exterior) {
             let near = corners
                 .iter()
                 .any(|&n| crate::geom::dist(p.nodes[n], *c) <= 2.0 * 3.0);

@@ -36,11 +36,11 @@
 //!   <circle id="start" cx="5" cy="5" r="2"/><circle id="goal" cx="95" cy="75" r="2"/></svg>"#;
 //! let s = turnpath::scene::svg::import_svg(svg).unwrap();
 //! assert_eq!((s.width, s.height), (100.0, 80.0));
-//! assert_eq!(s.obstacles[0][0], turnpath::geom::pt(30.0, 20.0));
+//! assert_eq!(s.obstacles[0].exterior[0], turnpath::geom::pt(30.0, 20.0));
 //! assert_eq!(s.start, turnpath::geom::pt(5.0, 5.0));
 //! ```
 
-use crate::geom::{pt, Point, Ring};
+use crate::geom::{pt, Point, Polygon, Ring};
 use crate::scene::{validate_obstacle, Scene, MAX_SCENE_VERTICES};
 use crate::Error;
 
@@ -49,11 +49,10 @@ mod paint;
 mod stroke;
 mod xml;
 use paint::{Paint, Style};
-use stroke::Region;
 use xml::*;
 
-/// A shape's points and whether it is closed.
-type Outline = (Vec<Point>, bool);
+/// A subpath (or a basic shape): its points and whether it is closed.
+type Subpath = (Vec<Point>, bool);
 
 /// Largest SVG text read (the same as a scene file).
 pub const MAX_SVG_BYTES: usize = 20_000_000;
@@ -264,8 +263,8 @@ fn parse_transform(s: &str, el: &str) -> Result<Affine, Error> {
 }
 
 /// Subpaths of a path's `d`: points and whether `Z` closed them.
-fn path_subpaths(d: &str, el: &str) -> Result<Vec<Outline>, Error> {
-    let mut subs: Vec<Outline> = Vec::new();
+fn path_subpaths(d: &str, el: &str) -> Result<Vec<Subpath>, Error> {
+    let mut subs: Vec<Subpath> = Vec::new();
     let (mut cur, mut start) = (pt(0.0, 0.0), pt(0.0, 0.0));
     let mut rest = d;
     let mut cmd: Option<char> = None;
@@ -494,7 +493,7 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
             obstacles.push(region, &f.m, &el)?;
         }
     }
-    if size.is_none() && obstacles.outer.is_empty() && (start.is_none() || goal.is_none()) {
+    if size.is_none() && obstacles.polygons.is_empty() && (start.is_none() || goal.is_none()) {
         return Err(bad(
             "",
             "no obstacles and no size (viewBox or width/height)",
@@ -503,9 +502,8 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
     let provisional = Scene::new(
         start.unwrap_or(pt(0.0, 0.0)),
         goal.unwrap_or(pt(0.0, 0.0)),
-        obstacles.outer,
-    )
-    .with_holes(obstacles.holes);
+        obstacles.polygons,
+    );
     let (w, h) = size.unwrap_or_else(|| provisional.content_extent());
     let mut scene = provisional;
     scene.start = start.unwrap_or(pt(0.0, 0.0));
@@ -516,36 +514,37 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
     Ok(scene)
 }
 
-/// The obstacles so far: outer rings, their holes, and the vertex count.
+/// The obstacles so far and their vertex count.
 #[derive(Default)]
 struct Painted {
-    outer: Vec<Ring>,
-    holes: Vec<Vec<Ring>>,
+    polygons: Vec<Polygon>,
     total: usize,
 }
 
 impl Painted {
     /// Add a region (in the element's coordinates) mapped by `m`, checked as the scene
     /// checks it; errors name the element.
-    fn push(&mut self, (outer, holes): Region, m: &Affine, el: &str) -> Result<(), Error> {
+    fn push(&mut self, region: Polygon, m: &Affine, el: &str) -> Result<(), Error> {
         let map = |r: &Ring| -> Ring { r.iter().map(|p| m.apply(p.x, p.y)).collect() };
-        let (outer, holes): (Ring, Vec<Ring>) = (map(&outer), holes.iter().map(map).collect());
+        let poly = Polygon::new(
+            map(&region.exterior),
+            region.interiors.iter().map(map).collect(),
+        );
         let named = |e: Error| match e {
             Error::BadScene { message, .. } => bad(el, message),
             other => other,
         };
-        let i = self.outer.len();
-        validate_obstacle(&outer, i).map_err(named)?;
-        crate::scene::validate_holes(&outer, &holes, i).map_err(named)?;
-        self.total += outer.len() + holes.iter().map(Vec::len).sum::<usize>();
+        let i = self.polygons.len();
+        validate_obstacle(&poly.exterior, i).map_err(named)?;
+        crate::scene::validate_holes(&poly, i).map_err(named)?;
+        self.total += poly.vertex_count();
         if self.total > MAX_SCENE_VERTICES {
             return Err(bad(
                 "",
                 format!("more than {MAX_SCENE_VERTICES} vertices in all"),
             ));
         }
-        self.outer.push(outer);
-        self.holes.push(holes);
+        self.polygons.push(poly);
         Ok(())
     }
 }
@@ -556,12 +555,12 @@ impl Painted {
 /// together as the fill grown by half the stroke. An outline with no area is refused
 /// when only its fill would paint it (it would block nothing), as before.
 fn painted(
-    shapes: &[Outline],
+    shapes: &[Subpath],
     is_line: bool,
     s: &Style,
     page: f64,
     el: &str,
-) -> Result<Vec<Region>, Error> {
+) -> Result<Vec<Polygon>, Error> {
     let (fills, strokes) = (s.fill_blocks(page) && !is_line, s.stroke_blocks(page));
     let mut out = Vec::new();
     if fills {
@@ -584,7 +583,7 @@ fn painted(
             return Ok(regions);
         }
         // Fill and stroke as one region each: the fill's outline grown by half the width.
-        let grown: Option<Vec<Region>> = regions.iter().map(|r| stroke::grown(r, s)).collect();
+        let grown: Option<Vec<Polygon>> = regions.iter().map(|r| stroke::grown(r, s)).collect();
         if let Some(g) = grown {
             return Ok(g);
         }
@@ -600,7 +599,7 @@ fn painted(
 
 /// The grey level of the page when the first painted shape is it: a rectangle covering
 /// the map (`size`) filled in a light paint (Inkscape and draw.io put one first).
-fn page_paint(shapes: &[Outline], local: &str, f: &Frame, size: Option<(f64, f64)>) -> Option<f64> {
+fn page_paint(shapes: &[Subpath], local: &str, f: &Frame, size: Option<(f64, f64)>) -> Option<f64> {
     let (w, h) = size?;
     let [_, b, c, ..] = f.m.0;
     let Paint::Grey(grey) = f.style.fill else {
@@ -626,7 +625,7 @@ fn shape(
     el: &str,
     id: Option<&str>,
     size: Option<(f64, f64)>,
-) -> Result<Option<Vec<Outline>>, Error> {
+) -> Result<Option<Vec<Subpath>>, Error> {
     let num = |k: &str| -> Result<f64, Error> {
         let Some(v) = tag.get(k) else { return Ok(0.0) };
         // A percentage of the map's size (draw.io's background is 100% × 100%).
@@ -690,7 +689,7 @@ fn shape(
 }
 
 /// Centre of the transformed points' bounding box.
-fn centre(shapes: &[Outline], m: &Affine) -> Option<Point> {
+fn centre(shapes: &[Subpath], m: &Affine) -> Option<Point> {
     let pts: Vec<Point> = shapes
         .iter()
         .flat_map(|(p, _)| p.iter().map(|q| m.apply(q.x, q.y)))
