@@ -71,7 +71,7 @@ export function useDetection(app, r, endpoints, keepEnds, from) {
       : { start: pic.scene.start, goal: pic.scene.goal });
   // Re-detections in a row (say, while typing a value) share one undo step: the map
   // before the first of them. Any edit in between starts a new step.
-  const collapse = keepEnds && !app.editor.canRedo() && app.lastRedetect === app.editor.snapshot();
+  const collapse = keepEnds && !app.editor.canRedo() && app.lastRedetect === app.editor.version;
   const replaced = app.editor.imageId;
   const imageId = ++app.imageSeq;
   if (collapse) app.detections.delete(replaced);
@@ -102,7 +102,7 @@ export function useDetection(app, r, endpoints, keepEnds, from) {
     );
   app.newMap = !keepEnds;
   app.editor.load(scene, true, !collapse, imageId, from.settings);
-  app.lastRedetect = keepEnds ? app.editor.snapshot() : '';
+  app.lastRedetect = keepEnds ? app.editor.version : -1;
 }
 
 /**

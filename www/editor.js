@@ -1,6 +1,7 @@
 // @ts-check
-// The editing model: the scene (plain JSON), an undo/redo history of snapshots, hit
-// testing and the edits themselves. Nothing here draws or talks to the engine.
+// The editing model: the scene (plain JSON), an undo/redo history of what each edit
+// changed (deltas, not snapshots), hit testing and the edits themselves. Nothing here
+// draws or talks to the engine.
 
 /**
  * @typedef {{kind:'start'|'goal'|'vertex'|'obstacle', index:number, vertex?:number}} Hit
@@ -9,7 +10,6 @@
  * @typedef {import('./types.js').Scene} Scene
  * @typedef {import('./types.js').Point} Point
  * @typedef {Point | Point[]} Origin  a point (start, goal, corner) or a polygon (obstacle)
- * @typedef {{scene:Scene, fromImage:boolean, imageId:number, detect:DetectSettings|null}} Snapshot
  */
 
 import { outerRing } from './engine.js';
@@ -35,6 +35,11 @@ function mapRings(o, f) {
   return { ...o, outer: f(o.outer), holes: (o.holes ?? []).map(f) };
 }
 
+/** The entry with its outer ring replaced (a new entry: history keeps the old one). @param {any} o @param {number[][]} ring */
+function withOuter(o, ring) {
+  return Array.isArray(o) ? ring : { ...o, outer: ring };
+}
+
 /** @param {number[]} pt @param {number[][]} poly */
 export function pointInPolygon(pt, poly) {
   let c = false;
@@ -45,6 +50,33 @@ export function pointInPolygon(pt, poly) {
   }
   return c;
 }
+
+/**
+ * Consecutive arrow-key moves of the same item within this many milliseconds of the last
+ * one are one undo step, as a drag is (holding an arrow, or five Shift+Arrow taps).
+ */
+export const NUDGE_BURST_MS = 1000;
+
+/**
+ * What the map was or became in a whole-map change (a load): held by reference, never
+ * serialised; the edits after it replace parts of it rather than mutate them.
+ * @typedef {{scene:Scene, fromImage:boolean, imageId:number, detect:DetectSettings|null}} MapState
+ */
+
+/**
+ * One change of an undo step, with its value before and after (undefined: absent). Values
+ * are shared with the scene, so edits replace an obstacle entry or a field, never mutate it.
+ * `order`: the scene's key order before and after, when a field was added or removed (the
+ * scene's JSON, which the example list compares, comes back exactly).
+ * @typedef {{op:'field', key:string, before:unknown, after:unknown, order?:string[][]}
+ *   | {op:'obstacle', index:number, before:unknown, after:unknown}
+ *   | {op:'insert', index:number, entry:unknown}
+ *   | {op:'remove', index:number, entry:unknown}
+ *   | {op:'map', before:MapState, after:MapState}} Change
+ * @typedef {{changes: Change[], version: number, burst?: string, at?: number}} Step
+ *   version: the editor's version when the step last changed (nothing happened since when
+ *   it equals the current one); burst and at: the item and time of a nudge burst
+ */
 
 export class Editor {
   /** @param {(why: string) => void} onChange */
@@ -57,37 +89,104 @@ export class Editor {
     this.detect = null;
     /** Counts every change of the map (edits, loads, undo, redo), a drag's from its first move. */
     this.version = 0;
-    /** @type {string[]} */ this.undoStack = [];
-    /** @type {string[]} */ this.redoStack = [];
+    /** @type {Step[]} */ this.undoStack = [];
+    /** @type {Step[]} */ this.redoStack = [];
     this.selected = -1;
     this.onChange = onChange;
   }
 
-  snapshot() {
-    return JSON.stringify({ scene: this.scene, fromImage: this.fromImage, imageId: this.imageId, detect: this.detect });
+  /** @returns {MapState} */
+  state() {
+    return { scene: this.scene, fromImage: this.fromImage, imageId: this.imageId, detect: this.detect };
   }
 
-  /** Remember the current map before an edit. */
+  /** Start a new undo step before an edit (its changes are recorded as they are made). */
   push() {
     this.version++;
-    this.undoStack.push(this.snapshot());
+    this.undoStack.push({ changes: [], version: this.version });
     if (this.undoStack.length > MAX_HISTORY) this.undoStack.shift();
     this.redoStack = [];
   }
 
+  /** Add a change to the current step (opening one if there is none). @param {Change} c */
+  record(c) {
+    if (!this.undoStack.length) this.push();
+    const step = /** @type {Step} */ (this.undoStack[this.undoStack.length - 1]);
+    const last = step.changes[step.changes.length - 1];
+    // A drag's frames replace the same item again and again: one change, its latest value.
+    const same =
+      (last?.op === 'field' && c.op === 'field' && last.key === c.key && !last.order && !c.order) ||
+      (last?.op === 'obstacle' && c.op === 'obstacle' && last.index === c.index);
+    if (same && last && (last.op === 'field' || last.op === 'obstacle')) {
+      last.after = /** @type {{after: unknown}} */ (c).after;
+      step.version = this.version;
+      return;
+    }
+    step.changes.push(c);
+    step.version = this.version;
+  }
+
+  /** Set (or, with undefined, remove) a scene field. @param {string} key @param {unknown} value */
+  setField(key, value) {
+    const scene = /** @type {Record<string, unknown>} */ (/** @type {unknown} */ (this.scene));
+    const had = key in scene;
+    const before = scene[key];
+    const orderBefore = Object.keys(scene);
+    if (value === undefined) delete scene[key];
+    else scene[key] = value;
+    /** @type {Change} */
+    const c = { op: 'field', key, before, after: value };
+    if (had !== (value !== undefined)) c.order = [orderBefore, Object.keys(scene)];
+    this.record(c);
+  }
+
+  /** Replace obstacle entry i. @param {number} i @param {unknown} entry */
+  setObstacle(i, entry) {
+    const obs = /** @type {unknown[]} */ (this.scene.obstacles);
+    this.record({ op: 'obstacle', index: i, before: obs[i], after: entry });
+    obs[i] = entry;
+  }
+
+  /** Insert an obstacle entry at i. @param {number} i @param {unknown} entry */
+  insertObstacle(i, entry) {
+    /** @type {unknown[]} */ (this.scene.obstacles).splice(i, 0, entry);
+    this.record({ op: 'insert', index: i, entry });
+  }
+
+  /** Remove obstacle entry i. @param {number} i */
+  removeObstacle(i) {
+    const [entry] = /** @type {unknown[]} */ (this.scene.obstacles).splice(i, 1);
+    this.record({ op: 'remove', index: i, entry });
+  }
+
   /**
-   * Replace the whole map (an example, an image, a file) — undoable.
+   * Replace the whole map (an example, an image, a file). Undoable: one step holding the
+   * old map by reference. Not undoable: the map replaces the last step's result when that
+   * step was this kind of load and nothing happened since (re-detections in a row), else
+   * the history starts afresh (its changes were of another map).
    * @param {Scene} scene @param {boolean} fromImage @param {boolean} [undoable] @param {number} [imageId]
    * @param {DetectSettings|null} [detect] the detection settings that made it
    */
   load(scene, fromImage, undoable = true, imageId = 0, detect = null) {
+    const before = this.state();
+    const top = this.undoStack[this.undoStack.length - 1];
+    const amend = !undoable && top?.version === this.version && top.changes.length === 1 && top.changes[0].op === 'map';
     if (undoable && this.scene) this.push();
+    else if (!amend) {
+      this.undoStack = [];
+      this.redoStack = [];
+    }
     this.version++;
     this.scene = scene;
     this.fromImage = fromImage;
     this.imageId = imageId;
     this.detect = detect ? { ...detect } : null;
     this.selected = -1;
+    if (undoable && before.scene) this.record({ op: 'map', before, after: this.state() });
+    else if (amend && top && top.changes[0].op === 'map') {
+      top.changes[0].after = this.state();
+      top.version = this.version;
+    }
     this.onChange('load');
   }
 
@@ -99,39 +198,85 @@ export class Editor {
   }
 
   undo() {
-    const s = this.undoStack.pop();
-    if (!s) return false;
-    this.redoStack.push(this.snapshot());
-    this.restore(s);
+    const step = this.undoStack.pop();
+    if (!step) return false;
+    this.redoStack.push(step);
+    this.apply(step, false);
     this.onChange('undo');
     return true;
   }
 
   redo() {
-    const s = this.redoStack.pop();
-    if (!s) return false;
-    this.undoStack.push(this.snapshot());
-    this.restore(s);
+    const step = this.redoStack.pop();
+    if (!step) return false;
+    this.undoStack.push(step);
+    this.apply(step, true);
     this.onChange('redo');
     return true;
   }
 
-  /** @param {string} s */
-  restore(s) {
-    const snap = /** @type {Snapshot} */ (JSON.parse(s));
+  /** Play a step forward (redo) or back (undo). @param {Step} step @param {boolean} forward */
+  apply(step, forward) {
+    const list = forward ? step.changes : [...step.changes].reverse();
+    for (const c of list) this.applyChange(c, forward);
     this.version++;
-    this.scene = snap.scene;
-    this.fromImage = snap.fromImage;
-    this.imageId = snap.imageId ?? 0;
-    this.detect = snap.detect ?? null;
+    step.version = -1; // an undone or redone step is never amended or extended
     if (this.selected >= this.scene.obstacles.length) this.selected = -1;
+  }
+
+  /** @param {Change} c @param {boolean} forward */
+  applyChange(c, forward) {
+    const obs = /** @type {unknown[]} */ (this.scene.obstacles);
+    if (c.op === 'map') {
+      const m = forward ? c.after : c.before;
+      this.scene = m.scene;
+      this.fromImage = m.fromImage;
+      this.imageId = m.imageId;
+      this.detect = m.detect;
+    } else if (c.op === 'obstacle') obs[c.index] = forward ? c.after : c.before;
+    else if (c.op === 'insert' || c.op === 'remove') {
+      // Inserting forward and removing backward put the entry in; the other two take it out.
+      if ((c.op === 'insert') === forward) obs.splice(c.index, 0, c.entry);
+      else obs.splice(c.index, 1);
+    } else {
+      const scene = /** @type {Record<string, unknown>} */ (/** @type {unknown} */ (this.scene));
+      const v = forward ? c.after : c.before;
+      if (v === undefined) delete scene[c.key];
+      else scene[c.key] = v;
+      const order = c.order?.[forward ? 1 : 0];
+      if (order) {
+        const vals = { ...scene };
+        for (const k of Object.keys(scene)) delete scene[k];
+        for (const k of order) if (k in vals) scene[k] = vals[k];
+      }
+    }
   }
 
   /** Take back the last edit without a redo entry (the engine refused it). */
   revertLast() {
-    const s = this.undoStack.pop();
-    if (s) this.restore(s);
-    return !!s;
+    const step = this.undoStack.pop();
+    if (step) this.apply(step, false);
+    return !!step;
+  }
+
+  /**
+   * What the history holds: steps, and the bytes of the values its changes keep (as JSON;
+   * a whole map a load replaced is kept by reference and counted in `maps`, not in bytes).
+   */
+  historySize() {
+    let bytes = 0,
+      maps = 0,
+      steps = 0;
+    for (const step of [...this.undoStack, ...this.redoStack]) {
+      steps++;
+      for (const c of step.changes) {
+        if (c.op === 'map') maps++;
+        else if (c.op === 'field' || c.op === 'obstacle')
+          bytes += (JSON.stringify(c.before) ?? '').length + (JSON.stringify(c.after) ?? '').length;
+        else bytes += JSON.stringify(c.entry).length;
+      }
+    }
+    return { steps, bytes, maps };
   }
 
   /**
@@ -181,11 +326,13 @@ export class Editor {
       return [r2(c[0]), r2(c[1])];
     };
     const point = /** @type {Point} */ (origin);
-    if (hit.kind === 'start') s.start = at(point);
-    else if (hit.kind === 'goal') s.goal = at(point);
-    else if (hit.kind === 'vertex' && hit.vertex !== undefined)
-      outerRing(s.obstacles[hit.index])[hit.vertex] = at(point);
-    else if (hit.kind === 'obstacle') {
+    if (hit.kind === 'start') this.setField('start', at(point));
+    else if (hit.kind === 'goal') this.setField('goal', at(point));
+    else if (hit.kind === 'vertex' && hit.vertex !== undefined) {
+      const ring = outerRing(s.obstacles[hit.index]).slice();
+      ring[hit.vertex] = at(point);
+      this.setObstacle(hit.index, withOuter(s.obstacles[hit.index], ring));
+    } else if (hit.kind === 'obstacle') {
       // Keep the whole shape on the map: limit the delta by its bounding box. A wall with
       // rooms moves with its rooms.
       const entry = /** @type {any} */ (origin);
@@ -202,9 +349,11 @@ export class Editor {
       }
       const dx = Math.min(s.width - x1, Math.max(-x0, delta[0]));
       const dy = Math.min(s.height - y1, Math.max(-y0, delta[1]));
-      s.obstacles[hit.index] = mapRings(entry, (ring) => ring.map(([x, y]) => [r2(x + dx), r2(y + dy)]));
+      this.setObstacle(
+        hit.index,
+        mapRings(entry, (ring) => ring.map(([x, y]) => [r2(x + dx), r2(y + dy)])),
+      );
     }
-    this.touched();
   }
 
   /** The geometry a drag starts from. @param {Hit} hit @returns {Origin} */
@@ -216,14 +365,24 @@ export class Editor {
     return mapRings(s.obstacles[hit.index], (ring) => ring.map((q) => q.slice()));
   }
 
-  /** A map detected from an image keeps that origin (its polygons are ordinary, editable obstacles). */
-  touched() {}
-
-  /** Move an item by (dx, dy) pixels (keyboard editing), undoable. @param {Hit} hit @param {number} dx @param {number} dy */
-  nudge(hit, dx, dy) {
+  /**
+   * Move an item by (dx, dy) pixels (keyboard editing), undoable: moves of the same item in
+   * a burst (each within NUDGE_BURST_MS of the last, nothing else in between) are one step.
+   * @param {Hit} hit @param {number} dx @param {number} dy @param {number} [now] milliseconds
+   */
+  nudge(hit, dx, dy, now = performance.now()) {
     if (hit.index >= this.scene.obstacles.length) return false;
-    this.push();
+    const burst = `${hit.kind} ${hit.index} ${hit.vertex ?? ''}`;
+    const top = this.undoStack[this.undoStack.length - 1];
+    const extend =
+      top?.burst === burst && top.version === this.version && now - (top.at ?? -Infinity) <= NUDGE_BURST_MS;
+    if (extend) this.version++;
+    else this.push();
     this.moveTo(hit, this.originOf(hit), [dx, dy]);
+    const step = /** @type {Step} */ (this.undoStack[this.undoStack.length - 1]);
+    step.burst = burst;
+    step.at = now;
+    step.version = this.version;
     this.onChange('nudge');
     return true;
   }
@@ -231,18 +390,27 @@ export class Editor {
   /** @param {number[][]} poly */
   addObstacle(poly) {
     this.push();
-    this.scene.obstacles.push(poly.map((q) => this.clamp(q)));
+    this.insertObstacle(
+      this.scene.obstacles.length,
+      poly.map((q) => this.clamp(q)),
+    );
     this.selected = this.scene.obstacles.length - 1;
-    this.touched();
     this.onChange('add');
   }
 
   /** Remove one corner (a polygon keeps at least three). @param {number} i @param {number} j */
   deleteVertex(i, j) {
-    const poly = outerRing(this.scene.obstacles[i]);
+    const entry = this.scene.obstacles[i];
+    const poly = outerRing(entry);
     if (poly.length <= 3) return false;
     this.push();
-    poly.splice(j, 1);
+    this.setObstacle(
+      i,
+      withOuter(
+        entry,
+        poly.filter((_, k) => k !== j),
+      ),
+    );
     this.onChange('vertex');
     return true;
   }
@@ -274,11 +442,13 @@ export class Editor {
     }
     if (!best) return false;
     this.push();
-    outerRing(obs[best.i]).splice(
+    const ring = outerRing(obs[best.i]).slice();
+    ring.splice(
       best.j + 1,
       0,
       best.q.map((v) => Math.round(v * 100) / 100),
     );
+    this.setObstacle(best.i, withOuter(obs[best.i], ring));
     this.selected = best.i;
     this.onChange('vertex');
     return true;
@@ -287,9 +457,8 @@ export class Editor {
   deleteSelected() {
     if (this.selected < 0 || this.selected >= this.scene.obstacles.length) return false;
     this.push();
-    this.scene.obstacles.splice(this.selected, 1);
+    this.removeObstacle(this.selected);
     this.selected = -1;
-    this.touched();
     this.onChange('delete');
     return true;
   }
@@ -297,11 +466,7 @@ export class Editor {
   /** Change settings fields of the scene (undoable). @param {Partial<Scene>} fields */
   setFields(fields) {
     this.push();
-    const scene = /** @type {Record<string, unknown>} */ (/** @type {unknown} */ (this.scene));
-    for (const [k, v] of Object.entries(fields)) {
-      if (v === undefined) delete scene[k];
-      else scene[k] = v;
-    }
+    for (const [k, v] of Object.entries(fields)) this.setField(k, v);
     this.onChange('settings');
   }
 }

@@ -158,8 +158,8 @@ export class App {
     this.fitted = false;
     this.dims = '';
     this.imageSeq = 0;
-    /** The editor's snapshot right after the last re-detection (consecutive ones share one undo step). */
-    this.lastRedetect = '';
+    /** The editor's version right after the last re-detection (consecutive ones share one undo step). */
+    this.lastRedetect = -1;
     this.input = new Input(this);
     setupControls(this);
     this.observeSize();
