@@ -2,6 +2,7 @@
 // The side panel: examples, layers, detection, vehicle and method settings, export and
 // share buttons. Reads and writes the app's state; never builds HTML from data.
 import { LAYERS } from './render.js';
+import { bindButtons, syncButtons } from './actions.js';
 import { EXAMPLES, DEFAULT_VEHICLE, DEFAULT_SCALE, PAPER_VEHICLE } from './examples.js';
 
 /** @param {string} id */
@@ -113,28 +114,12 @@ export function setupControls(app) {
     app.editor.setFields({ vehicle: { ...DEFAULT_VEHICLE }, margin: undefined }),
   );
 
-  for (const b of document.querySelectorAll('[data-tool]')) {
-    const tool = b.getAttribute('data-tool');
-    if (tool === 'move' || tool === 'polygon' || tool === 'regular')
-      b.addEventListener('click', () => app.input.setTool(tool));
-  }
-  $('delete').addEventListener('click', () => app.input.deleteItem());
+  // The toolbar's buttons (tools, delete, undo, redo, zoom, fit) and "?" are the action table's.
+  bindButtons(app.input.host);
   const items = /** @type {HTMLSelectElement} */ (document.getElementById('item-select'));
   items.addEventListener('change', () => app.input.selectItem(items.value ? JSON.parse(items.value) : null));
   $('cancel-plan').addEventListener('click', () => app.cancelPlan());
   $('learn-open').addEventListener('click', () => openLearn());
-  $('keys-open').addEventListener('click', () => openKeys());
-  $('undo').addEventListener('click', () => app.undo());
-  $('redo').addEventListener('click', () => app.redo());
-  $('fit').addEventListener('click', () => app.fit());
-  $('zoom-in').addEventListener('click', () => {
-    app.view.zoomAt(app.view.width / 2, app.view.height / 2, 1.25);
-    app.redraw();
-  });
-  $('zoom-out').addEventListener('click', () => {
-    app.view.zoomAt(app.view.width / 2, app.view.height / 2, 0.8);
-    app.redraw();
-  });
 
   const toggle = $('panel-toggle');
   toggle.addEventListener('click', () => {
@@ -154,45 +139,6 @@ export function openLearn() {
   window.scrollTo({ top: 0 });
   teach.scrollIntoView({ block: 'start' });
   /** @type {HTMLElement} */ (teach.querySelector('summary')).focus({ preventScroll: true });
-}
-
-/**
- * The key sheet's rows by mode, registered by the parts that own the keys (input.js the
- * map's, the teaching panel the step-through's and presentation's).
- * @type {Map<string, {title: string, rows: {keys: string, what: string}[]}>}
- */
-const SHEETS = new Map();
-
-/** Register the keys of a mode for the sheet. @param {string} mode @param {string} title @param {{keys: string, what: string}[]} rows */
-export function keySheet(mode, title, rows) {
-  SHEETS.set(mode, { title, rows });
-}
-
-/** Show the keyboard sheet: every key of the mode the page is in (presenting, or the map and Learn). */
-export function openKeys() {
-  const d = /** @type {HTMLDialogElement} */ (document.getElementById('keys'));
-  const present = document.body.classList.contains('tp-present');
-  const list = /** @type {HTMLElement} */ (document.getElementById('keys-list'));
-  list.replaceChildren();
-  for (const mode of present ? ['present'] : ['map', 'learn']) {
-    const sheet = SHEETS.get(mode);
-    if (!sheet) continue;
-    const h = document.createElement('h3');
-    h.textContent = sheet.title;
-    const dl = document.createElement('dl');
-    for (const r of sheet.rows) {
-      const dt = document.createElement('dt');
-      dt.textContent = r.keys;
-      const dd = document.createElement('dd');
-      dd.textContent = r.what;
-      dl.append(dt, dd);
-    }
-    list.append(h, dl);
-  }
-  /** @type {HTMLElement} */ (document.getElementById('keys-title')).textContent = present
-    ? 'Keys while presenting'
-    : 'Keyboard';
-  if (!d.open) d.showModal();
 }
 
 /**
@@ -294,9 +240,7 @@ export function syncControls(app) {
   const scale = s.scale_m_per_px ?? DEFAULT_SCALE;
   $('limits').textContent =
     `R_min ${round(rMin, 2)} m (${round(rMin / scale, 1)} px) · L_min ${round(lMin, 2)} m (${round(lMin / scale, 1)} px)`;
-  $('undo').disabled = !app.editor.canUndo();
-  $('redo').disabled = !app.editor.canRedo();
-  $('delete').disabled = !app.input.item && app.editor.selected < 0;
+  syncButtons(app.input.host);
   syncItems(app);
 }
 

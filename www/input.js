@@ -3,7 +3,7 @@
 // moves are only recorded here; the app applies the latest one in its animation frame.
 // The keyboard reaches every item: N / Shift+N step through start, goal and obstacles,
 // C / Shift+C through the selected obstacle's corners, arrows move the item.
-import { keySheet, openKeys } from './controls.js';
+import { openKeys, performKey, keyOf } from './actions.js';
 import { cursorText } from './maps.js';
 import { outerRing } from './engine.js';
 
@@ -14,20 +14,6 @@ import { outerRing } from './engine.js';
  */
 
 const HANDLE_PX = 9;
-
-/** The map's keys as the key sheet lists them (onKey below does what they say). */
-const MAP_KEYS = [
-  { keys: 'Tab', what: 'Focus the map (or the “Selected” list in the panel)' },
-  { keys: 'N / Shift+N', what: 'Select the next / previous item: start, goal, obstacles' },
-  { keys: 'C / Shift+C', what: 'Select the next / previous corner of the selected obstacle' },
-  { keys: 'Arrows', what: 'Move the selected item 1 px (Shift: 10 px); with nothing selected, pan' },
-  { keys: 'Delete', what: 'Remove the selected obstacle or corner' },
-  { keys: 'Ctrl+Z / Ctrl+Shift+Z', what: 'Undo / redo' },
-  { keys: 'M, P, R', what: 'Move tool, add a polygon, add a regular polygon' },
-  { keys: 'Enter / Esc', what: 'Finish / cancel a polygon; Esc also clears the selection' },
-  { keys: '+ / − / 0', what: 'Zoom in / out / fit the map' },
-  { keys: '?', what: 'This sheet' },
-];
 
 export class Input {
   /** @param {import('./main.js').App} app */
@@ -47,7 +33,8 @@ export class Input {
     /** @type {number[]|null} */ this.regularCentre = null;
     /** @type {number[]|null} */ this.downAt = null;
     this.moved = false;
-    keySheet('map', 'On the map', MAP_KEYS);
+    /** What the action table (actions.js) acts on. @type {import('./actions.js').ActionHost} */
+    this.host = this.actionHost();
     this.bind();
   }
 
@@ -392,107 +379,59 @@ export class Input {
     this.downAt = null;
   }
 
-  /** @param {KeyboardEvent} e */
+  /** The few things the map's actions need (actions.js). @returns {import('./actions.js').ActionHost} */
+  actionHost() {
+    const app = this.app;
+    return {
+      undo: () => app.undo(),
+      redo: () => app.redo(),
+      canUndo: () => app.editor.canUndo(),
+      canRedo: () => app.editor.canRedo(),
+      zoom: (f) => {
+        app.view.zoomAt(app.view.width / 2, app.view.height / 2, f);
+        app.redraw();
+      },
+      fit: () => app.fit(),
+      pan: (dx, dy) => {
+        app.view.pan(dx, dy);
+        app.redraw();
+      },
+      setTool: (t) => this.setTool(t),
+      drafting: () => this.tool === 'polygon' && !!this.draft?.length,
+      finishDraft: () => {
+        if (this.tool !== 'polygon') return false;
+        this.finishDraft();
+        return true;
+      },
+      popDraft: () => {
+        this.draft?.pop();
+        app.redraw();
+        return true;
+      },
+      cancel: () => {
+        this.cancelDraft();
+        this.setTool('move');
+        this.selectItem(null);
+      },
+      stepItem: (dir) => this.stepItem(dir),
+      stepCorner: (dir) => this.stepCorner(dir),
+      nudge: (dx, dy) => {
+        if (!this.item || !app.editor.nudge(this.item, dx, dy)) return false;
+        app.hint(this.describe(this.item).replace(/: drag.*$/, ''));
+        return true;
+      },
+      deleteItem: () => this.deleteItem(),
+      hasSelection: () => !!this.item || app.editor.selected >= 0,
+      showKeys: openKeys,
+    };
+  }
+
+  /** A key on the page: the action table's, unless a field or the key sheet has the focus. @param {KeyboardEvent} e */
   onKey(e) {
     const t = /** @type {HTMLElement} */ (e.target);
     // The key sheet (a modal dialog) has its own keys: Esc closes it.
     if (t?.closest?.('dialog')) return;
-    const typing = t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA');
-    const mod = e.ctrlKey || e.metaKey;
-    const key = e.key.toLowerCase();
-    if (mod && key === 'z' && !typing) {
-      e.preventDefault();
-      if (e.shiftKey) this.app.redo();
-      else this.app.undo();
-      return;
-    }
-    if (mod && key === 'y' && !typing) {
-      e.preventDefault();
-      this.app.redo();
-      return;
-    }
-    if (typing || mod || e.altKey) return;
-    const onCanvas = t === this.canvas;
-    const v = this.app.view;
-    if (e.key === '?') {
-      openKeys();
-      e.preventDefault();
-      return;
-    }
-    switch (e.key) {
-      case 'Escape':
-        this.cancelDraft();
-        this.setTool('move');
-        this.selectItem(null);
-        break;
-      case 'n':
-      case 'N':
-        if (!onCanvas) return;
-        this.stepItem(e.shiftKey ? -1 : 1);
-        break;
-      case 'c':
-      case 'C':
-        if (!onCanvas || !this.stepCorner(e.shiftKey ? -1 : 1)) return;
-        break;
-      case 'Enter':
-        if (this.tool === 'polygon') this.finishDraft();
-        else return;
-        break;
-      case 'Delete':
-      case 'Backspace':
-        if (this.tool === 'polygon' && this.draft?.length) {
-          this.draft.pop();
-          this.app.redraw();
-        } else if (!this.deleteItem()) return;
-        break;
-      case 'm':
-      case 'M':
-        this.setTool('move');
-        break;
-      case 'p':
-      case 'P':
-        this.setTool('polygon');
-        break;
-      case 'r':
-      case 'R':
-        this.setTool('regular');
-        break;
-      case '+':
-      case '=':
-        v.zoomAt(v.width / 2, v.height / 2, 1.25);
-        this.app.redraw();
-        break;
-      case '-':
-      case '_':
-        v.zoomAt(v.width / 2, v.height / 2, 0.8);
-        this.app.redraw();
-        break;
-      case '0':
-        this.app.fit();
-        break;
-      case 'ArrowLeft':
-      case 'ArrowRight':
-      case 'ArrowUp':
-      case 'ArrowDown': {
-        if (!onCanvas) return;
-        const step = e.shiftKey ? 10 : 1;
-        const ndx = e.key === 'ArrowLeft' ? -step : e.key === 'ArrowRight' ? step : 0;
-        const ndy = e.key === 'ArrowUp' ? -step : e.key === 'ArrowDown' ? step : 0;
-        if (this.item && this.app.editor.nudge(this.item, ndx, ndy)) {
-          this.app.hint(this.describe(this.item).replace(/: drag.*$/, ''));
-          break;
-        }
-        const s = 40;
-        v.pan(
-          e.key === 'ArrowLeft' ? s : e.key === 'ArrowRight' ? -s : 0,
-          e.key === 'ArrowUp' ? s : e.key === 'ArrowDown' ? -s : 0,
-        );
-        this.app.redraw();
-        break;
-      }
-      default:
-        return;
-    }
-    e.preventDefault();
+    if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA')) return;
+    if (performKey(keyOf(e), this.host, t === this.canvas)) e.preventDefault();
   }
 }

@@ -7,6 +7,7 @@ import { Editor } from './editor.js';
 import { View, unitOf } from './view.js';
 import { draw, setStageColour } from './render.js';
 import { Input } from './input.js';
+import { syncButtons } from './actions.js';
 import { setupControls, syncControls, syncItems } from './controls.js';
 import { EXAMPLES, IMAGE_ENDPOINTS, exampleById, cloneScene, regularPolygon } from './examples.js';
 import * as io from './io.js';
@@ -486,7 +487,7 @@ export class App {
   select(i, item) {
     this.editor.selected = i;
     this.input.item = item !== undefined ? item : i >= 0 ? { kind: 'obstacle', index: i } : null;
-    el('delete').toggleAttribute('disabled', !this.input.item && i < 0);
+    syncButtons(this.input.host);
     syncItems(this);
     this.redraw();
   }

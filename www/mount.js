@@ -2,7 +2,7 @@
 // What the app mounts after its first paint: the teaching panel (optional: the app works
 // without it) and the service worker (offline and install).
 import { messageOf } from './engine.js';
-import { keySheet, openKeys } from './controls.js';
+import { keySheet, openKeys } from './actions.js';
 
 /** @typedef {import('./main.js').App} App */
 
