@@ -3,40 +3,31 @@
 // share buttons. Reads and writes the app's state; never builds HTML from data.
 import { LAYERS } from './render.js';
 import { bindButtons, syncButtons } from './actions.js';
+import {
+  buildFields,
+  idsOf,
+  readDetect,
+  readField,
+  writeField,
+  showSettings,
+  sceneDefaults,
+  VEHICLE_KEYS,
+  round,
+} from './settings.js';
 import { EXAMPLES, DEFAULT_VEHICLE, DEFAULT_SCALE, PAPER_VEHICLE } from './examples.js';
 
 /** @param {string} id */
 const $ = (id) => /** @type {HTMLInputElement} */ (document.getElementById(id));
 
-const DETECT_FIELDS = ['p-k', 'p-c', 'p-radius', 'p-tb', 'p-threshold-mode', 'p-threshold', 'p-polarity', 'p-kind'];
-
-const VEHICLE_FIELDS = /** @type {const} */ ([
-  ['v-wheelbase', 'wheelbase_m'],
-  ['v-tread', 'tread_m'],
-  ['v-steer', 'max_steer_deg'],
-  ['v-length', 'length_m'],
-  ['v-width', 'width_m'],
-  ['v-turn', 'turn_angle_deg'],
-]);
-
 /** @typedef {import('./main.js').App} App */
+
+/** The scene defaults Rust defines (settings.js reads them from the engine once). @type {import('./settings.js').SceneDefaults|null} */
+let defaults = null;
 
 /** Build the panel's dynamic parts and wire every control. @param {App} app */
 export function setupControls(app) {
-  // The detection fields' ranges are the engine's (DetectOptions), one definition for all.
-  const lim = app.limits;
-  for (const [id, r] of /** @type {const} */ ([
-    ['p-k', lim.k],
-    ['p-c', lim.c],
-    ['p-radius', lim.radius],
-    ['p-tb', lim.tb],
-  ])) {
-    // C's lower bound is exclusive: the field's min is the smallest step above it.
-    $(id).min = String(id === 'p-c' ? 0.1 : r.min);
-    $(id).max = String(r.max);
-  }
-  $('p-threshold').min = String(lim.threshold.min);
-  $('p-threshold').max = String(lim.threshold.max);
+  // The settings fields, built from the one table (settings.js) with the engine's ranges.
+  buildFields(app.limits);
   const select = /** @type {HTMLSelectElement} */ (document.getElementById('example'));
   for (const ex of EXAMPLES) {
     const o = document.createElement('option');
@@ -77,11 +68,11 @@ export function setupControls(app) {
   // Detection parameters re-run detection on the image the map came from, live while
   // typing or spinning ("input"); "change" catches browsers that only send that. The app
   // keeps one job in the worker and skips settings the map already shows.
-  for (const id of DETECT_FIELDS) {
+  for (const id of idsOf('detect')) {
     const changed = () => {
       const d = readDetect(app.limits);
       if (!d) return; // a half-typed or out-of-range value: wait for a usable one
-      $('p-threshold').disabled = d.threshold === 'otsu';
+      writeField('p-threshold', String(readField('p-threshold', { text: true })), d.threshold === 'otsu');
       app.ui.detect = d;
       app.redetect();
     };
@@ -94,19 +85,18 @@ export function setupControls(app) {
   }
 
   // Vehicle fields and the band.
-  for (const [id] of VEHICLE_FIELDS) $(id).addEventListener('change', () => vehicleChanged(app));
-  $('v-scale').addEventListener('change', () => vehicleChanged(app));
-  $('v-margin').addEventListener('change', () => vehicleChanged(app));
-  $('v-auto').addEventListener('change', () => vehicleChanged(app));
+  for (const id of [...idsOf('vehicle'), ...idsOf('band')]) $(id).addEventListener('change', () => vehicleChanged(app));
 
-  for (const r of document.querySelectorAll('input[name="visibility"], input[name="search"]')) {
-    r.addEventListener('change', () => {
-      const el = /** @type {HTMLInputElement} */ (r);
-      if (el.checked) app.editor.setFields({ [el.name]: el.value });
-    });
+  // The methods: each field is the scene key of its name.
+  for (const id of ['visibility', 'search']) {
+    for (const r of document.querySelectorAll(`input[name="${id}"]`))
+      r.addEventListener('change', () => app.editor.setFields({ [id]: readField(id) }));
   }
-  $('m-convexify').addEventListener('change', () => app.editor.setFields({ convexify: $('m-convexify').checked }));
-  $('m-smooth').addEventListener('change', () => app.editor.setFields({ smooth: $('m-smooth').checked }));
+  for (const [id, key] of [
+    ['m-convexify', 'convexify'],
+    ['m-smooth', 'smooth'],
+  ])
+    $(id).addEventListener('change', () => app.editor.setFields({ [key]: readField(id) }));
   $('v-paper').addEventListener('click', () =>
     app.editor.setFields({ vehicle: { ...PAPER_VEHICLE }, margin: undefined }),
   );
@@ -141,51 +131,19 @@ export function openLearn() {
   /** @type {HTMLElement} */ (teach.querySelector('summary')).focus({ preventScroll: true });
 }
 
-/**
- * The detection fields, or null while one is below the engine's lower bound.
- * @param {import('./types.js').DetectLimits} lim
- * @returns {import('./types.js').DetectSettings|null}
- */
-export function readDetect(lim) {
-  const num = (/** @type {string} */ id) => $(id).valueAsNumber;
-  const k = num('p-k'),
-    c = num('p-c'),
-    radius = num('p-radius');
-  const tbRaw = $('p-tb').value.trim();
-  const mode = $('p-threshold-mode').value;
-  // Below a lower bound is a value still being typed ("0" on the way to "0.5"): wait. Above
-  // an upper bound goes to the engine, whose refusal names the field and its range.
-  if (!(k >= lim.k.min) || !(c > lim.c.min) || !(radius >= lim.radius.min)) return null;
-  if (tbRaw !== '' && !(Number(tbRaw) >= lim.tb.min)) return null;
-  return {
-    k: Math.round(k),
-    c,
-    radius: Math.round(radius),
-    tb: tbRaw === '' ? null : Math.max(0, Math.round(Number(tbRaw))),
-    threshold:
-      mode === 'auto'
-        ? 'otsu'
-        : Math.min(lim.threshold.max, Math.max(lim.threshold.min, Math.round(num('p-threshold') || 0))),
-    obstacles: $('p-polarity').value === 'light' ? 'light' : 'dark',
-    kind: /** @type {'auto'|'map'|'photo'} */ (
-      ['map', 'photo'].includes($('p-kind').value) ? $('p-kind').value : 'auto'
-    ),
-  };
-}
-
 /** @param {App} app */
 function vehicleChanged(app) {
   /** @type {Record<string, number>} */ const read = {};
-  for (const [id, key] of VEHICLE_FIELDS) {
-    const x = $(id).valueAsNumber;
+  for (const [id, key] of VEHICLE_KEYS) {
+    const x = /** @type {number} */ (readField(id));
     if (!Number.isFinite(x)) return;
     read[key] = x;
   }
   const v = /** @type {import('./types.js').Vehicle} */ (/** @type {unknown} */ (read));
-  const scale = $('v-scale').valueAsNumber;
+  const scale = /** @type {number} */ (readField('v-scale'));
   if (!(scale > 0)) return;
-  const auto = $('v-auto').checked;
-  const margin = $('v-margin').valueAsNumber;
+  const auto = readField('v-auto');
+  const margin = /** @type {number} */ (readField('v-margin'));
   app.editor.setFields({
     vehicle: v,
     scale_m_per_px: scale,
@@ -197,51 +155,49 @@ function vehicleChanged(app) {
 export function syncControls(app) {
   const s = app.editor.scene,
     ui = app.ui;
-  for (const l of LAYERS) {
-    const box = $(`layer-${l.id}`);
-    box.checked = !!ui.layers[l.id];
-    // Image stages only exist for a map detected from a picture: dim them otherwise.
-    const label = /** @type {HTMLElement} */ (box.parentElement);
-    label.classList.toggle('inactive', !!l.image && !app.detection);
-    label.title = l.image && !app.detection ? 'Open an image to see this stage' : '';
-  }
-  const d = ui.detect;
-  // A detection result can land while the user is still typing in one of these fields
-  // (say "2." on the way to "2.5"): never rewrite the field that has the focus.
-  const put = (/** @type {string} */ id, /** @type {string} */ v) => {
-    if (document.activeElement !== $(id)) $(id).value = v;
-  };
-  put('p-k', String(d.k));
-  put('p-c', String(d.c));
-  put('p-radius', String(d.radius));
-  put('p-tb', d.tb == null ? '' : String(d.tb));
-  put('p-threshold-mode', d.threshold === 'otsu' ? 'auto' : 'manual');
-  $('p-threshold').disabled = d.threshold === 'otsu';
-  if (d.threshold !== 'otsu') put('p-threshold', String(d.threshold));
-  put('p-polarity', d.obstacles);
-  put('p-kind', d.kind ?? 'auto');
+  syncLayers(app);
+  defaults ??= sceneDefaults(app.shareApi);
+  showSettings({ scene: s, detect: ui.detect, defaults, margin: app.engine.marginOf(s) });
   const v = s.vehicle ?? DEFAULT_VEHICLE;
-  for (const [id, key] of VEHICLE_FIELDS) $(id).value = String(v[key]);
-  $('v-scale').value = String(s.scale_m_per_px ?? DEFAULT_SCALE);
-  $('v-auto').checked = typeof s.margin !== 'number';
-  $('v-margin').disabled = typeof s.margin !== 'number';
-  $('v-margin').value = String(round(app.engine.marginOf(s), 2));
-  for (const r of document.querySelectorAll('input[name="visibility"]')) {
-    const el = /** @type {HTMLInputElement} */ (r);
-    el.checked = el.value === (s.visibility ?? 'exact');
-  }
-  for (const r of document.querySelectorAll('input[name="search"]')) {
-    const el = /** @type {HTMLInputElement} */ (r);
-    el.checked = el.value === (s.search ?? 'dijkstra');
-  }
-  $('m-convexify').checked = s.convexify !== false;
-  $('m-smooth').checked = !!s.smooth;
   const [rMin, lMin] = app.engine.vehicleLimits(v);
   const scale = s.scale_m_per_px ?? DEFAULT_SCALE;
   $('limits').textContent =
     `R_min ${round(rMin, 2)} m (${round(rMin / scale, 1)} px) · L_min ${round(lMin, 2)} m (${round(lMin / scale, 1)} px)`;
   syncButtons(app.input.host);
   syncItems(app);
+}
+
+/**
+ * Why a layer shows nothing on this map even when ticked ('' when it can draw): the one
+ * place the greyed boxes' words come from.
+ * @param {(typeof LAYERS)[number]} l @param {App} app
+ */
+export function layerIdle(l, app) {
+  const plan = app.plan;
+  if (l.image && !app.detection) return 'Open an image to see this stage: this map was not detected from a picture';
+  if (l.id === 'margin' && plan && !(plan.margin > 0)) return 'The band is 0 px on this map: there is no band to draw';
+  if (l.id === 'path' && plan && !plan.reachable) return 'There is no path on this map (the summary says why)';
+  if (l.id === 'path' && app.overlays.some((o) => o.hidesPath?.()))
+    return 'Hidden until the step-through reaches the goal (Learn: “Hide the path…”)';
+  return '';
+}
+
+/**
+ * The layer boxes: ticked as the view says; a box whose layer cannot draw here is dimmed
+ * and says why (its tooltip and its accessible description). Called after each plan too.
+ * @param {App} app
+ */
+export function syncLayers(app) {
+  for (const l of LAYERS) {
+    const box = $(`layer-${l.id}`);
+    box.checked = !!app.ui.layers[l.id];
+    const why = layerIdle(l, app);
+    const label = /** @type {HTMLElement} */ (box.parentElement);
+    label.classList.toggle('inactive', !!why);
+    label.title = why;
+    if (why) box.setAttribute('aria-description', why);
+    else box.removeAttribute('aria-description');
+  }
 }
 
 /** At most this many obstacles are listed in the "Selected" list (the keys reach every one). */
@@ -271,10 +227,4 @@ export function syncItems(app) {
     ? ''
     : JSON.stringify(it.kind === 'vertex' ? { kind: 'obstacle', index: it.index } : { kind: it.kind, index: it.index });
   if (select.value !== key && document.activeElement !== select) select.value = key;
-}
-
-/** @param {number} v @param {number} d */
-function round(v, d) {
-  const f = 10 ** d;
-  return Math.round(v * f) / f;
 }

@@ -8,7 +8,8 @@ import { View, unitOf } from './view.js';
 import { draw, setStageColour } from './render.js';
 import { Input } from './input.js';
 import { syncButtons } from './actions.js';
-import { setupControls, syncControls, syncItems } from './controls.js';
+import { sharedDetect } from './settings.js';
+import { setupControls, syncControls, syncItems, syncLayers } from './controls.js';
 import { EXAMPLES, IMAGE_ENDPOINTS, exampleById, cloneScene, regularPolygon } from './examples.js';
 import * as io from './io.js';
 import { Planner, QUICK_MS } from './planner.js';
@@ -31,6 +32,9 @@ import { isMapFile, openMapFiles, setupMaps } from './maps.js';
 
 /** @param {string} id */
 const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
+
+/** The examples' scenes as a share link gives them back (App.linkForm). @type {Map<string, string>} */
+const LINK_FORMS = new Map();
 
 /** Above this many graph nodes the dense layers (visibility graph, forbidden paths) start off. */
 export const DENSE_NODES = 300;
@@ -279,6 +283,7 @@ export class App {
   }
 
   afterPlan() {
+    syncLayers(this); // a layer this plan has nothing for says so
     for (const cb of this.plannedHooks) {
       try {
         cb();
@@ -562,21 +567,13 @@ export class App {
     const ui = restored.ui && typeof restored.ui === 'object' ? restored.ui : {};
     for (const [k, v] of Object.entries(ui.layers ?? {}))
       if (k in this.ui.layers && typeof v === 'boolean') this.ui.layers[k] = v;
-    const d = ui.detect;
-    if (d) {
-      const l = this.limits;
-      if (d.k >= l.k.min && d.k <= l.k.max) this.ui.detect.k = d.k;
-      if (d.c > l.c.min && d.c <= l.c.max) this.ui.detect.c = d.c;
-      if (d.radius >= l.radius.min && d.radius <= l.radius.max) this.ui.detect.radius = d.radius;
-      this.ui.detect.tb = typeof d.tb === 'number' ? d.tb : null;
-      if (d.threshold === 'otsu' || typeof d.threshold === 'number') this.ui.detect.threshold = d.threshold;
-      if (d.obstacles === 'dark' || d.obstacles === 'light') this.ui.detect.obstacles = d.obstacles;
-    }
+    if (ui.detect) this.ui.detect = sharedDetect(ui.detect, this.limits, this.ui.detect); // the settings table's ranges
     this.dropPlan();
     this.editor.load(restored.scene, !!ui.fromImage, undoable, 0, ui.fromImage ? this.ui.detect : null);
     for (const cb of this.newMapHooks) cb(); // a shared map (a link, Back or Forward) is a new map too
-    /** @type {HTMLSelectElement} */ (el('example')).value = 'custom';
-    el('example-note').textContent = 'A shared map. Drag anything to edit it.';
+    // The load named the example when the link holds one unchanged (Back to Figure 9).
+    if (/** @type {HTMLSelectElement} */ (el('example')).value === 'custom')
+      el('example-note').textContent = 'A shared map. Drag anything to edit it.';
   }
 
   // ---- maps ----------------------------------------------------------------------------
@@ -605,10 +602,31 @@ export class App {
     }
   }
 
+  /**
+   * An example's scene as a share link gives it back (the engine's JSON: its field order,
+   * its defaults filled in), so a map opened from a link, or by Back and Forward, is
+   * recognised as the example it is. Once per example.
+   * @param {import('./examples.js').Example} ex
+   */
+  linkForm(ex) {
+    let form = LINK_FORMS.get(ex.id);
+    if (form === undefined) {
+      try {
+        const code = this.engine.encodeLink(JSON.stringify(ex.scene), JSON.stringify(this.uiState()));
+        form = JSON.stringify(JSON.parse(this.engine.decodeLink(code)).scene);
+      } catch {
+        form = ''; // an example too large for a link is never opened from one
+      }
+      LINK_FORMS.set(ex.id, form);
+    }
+    return form;
+  }
+
   updateExampleSelect() {
     const select = /** @type {HTMLSelectElement} */ (el('example'));
     const s = this.editor.scene;
-    const match = EXAMPLES.find((e) => e.scene && JSON.stringify(e.scene) === JSON.stringify(s));
+    const json = JSON.stringify(s);
+    const match = EXAMPLES.find((e) => e.scene && (JSON.stringify(e.scene) === json || this.linkForm(e) === json));
     if (match) select.value = match.id;
     else if (!this.editor.imageId || this.editor.fromImage === false) {
       if (select.value !== 'custom')

@@ -1,7 +1,9 @@
-// The map's action table (www/actions.js) in headless Chromium: every key the "?" sheet
-// lists does what the sheet says (driven by the sheet's own rows: a row without a check
-// here fails), a toolbar button and its key are one action (one perform, greyed
-// together), and arrow-key nudges in a burst are one undo step.
+// The panel's tables in headless Chromium. The map's actions (www/actions.js): every key
+// the "?" sheet lists does what the sheet says (driven by the sheet's own rows: a row
+// without a check here fails), a toolbar button and its key are one action (one perform,
+// greyed together), arrow-key nudges in a burst are one undo step. The settings
+// (www/settings.js): every field built from the table with the engine's ranges and
+// defaults. And the Example list after Back/Forward, and why a greyed layer box is idle.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useServerAndBrowser, openPage, waitReady, screenOf } from './harness.mjs';
@@ -296,6 +298,121 @@ test('five Shift+Arrow moves in a row are one undo step; after a pause a move is
   await page.keyboard.press('Control+KeyZ');
   assert.deepEqual(await start(), s0, 'the five moves together');
   assert.equal(await page.locator('#undo').isDisabled(), true);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the settings fields are built from the table, ranges and defaults from the engine', async () => {
+  const { page, problems, context } = await open();
+  const r = await page.evaluate(async () => {
+    const { SETTINGS } = await import('./www/settings.js');
+    const wasm = await import('./pkg/turnpath.js');
+    const lim = JSON.parse(wasm.detectLimits());
+    const fields = SETTINGS.map((s) => {
+      const els =
+        s.kind === 'radio'
+          ? [...document.querySelectorAll(`input[name="${s.name}"]`)]
+          : [document.getElementById(s.id)].filter(Boolean);
+      return {
+        id: s.id,
+        kind: s.kind,
+        count: els.length,
+        label:
+          s.kind === 'radio'
+            ? els[0]?.closest('fieldset')?.querySelector('legend')?.textContent
+            : [...(els[0]?.labels?.[0]?.childNodes ?? [])]
+                .filter((n) => n.nodeType === Node.TEXT_NODE)
+                .map((n) => n.textContent)
+                .join('')
+                .trim(),
+        want: s.label,
+        min: els[0]?.min,
+        max: els[0]?.max,
+        range: s.range ? s.range(lim) : null,
+        step: els[0]?.step,
+      };
+    });
+    // A scene that names none of the methods: the panel shows the engine's defaults.
+    const app = window.turnpath;
+    const bare = structuredClone(app.editor.scene);
+    for (const k of ['visibility', 'search', 'convexify', 'smooth']) delete bare[k];
+    app.editor.load(bare, false);
+    const shown = {
+      visibility: document.querySelector('input[name="visibility"]:checked')?.value,
+      search: document.querySelector('input[name="search"]:checked')?.value,
+      convexify: document.getElementById('m-convexify').checked,
+      smooth: document.getElementById('m-smooth').checked,
+    };
+    const code = wasm.encode_link(JSON.stringify(bare), '{}');
+    const engine = JSON.parse(wasm.decode_link(code)).scene;
+    return { fields, shown, engine, lim };
+  });
+  assert.ok(r.fields.length >= 20, `${r.fields.length} settings`);
+  for (const f of r.fields) {
+    assert.ok(f.count >= 1, `${f.id} is in the panel`);
+    assert.equal(f.label, f.want, `${f.id} is labelled as the table says`);
+    if (f.range) {
+      const min = f.range.min + (f.range.minExclusive ? Number(f.step) : 0);
+      assert.equal(Number(f.min), min, `${f.id}: min from the engine`);
+      assert.equal(Number(f.max), f.range.max, `${f.id}: max from the engine`);
+    }
+  }
+  assert.deepEqual(r.shown, {
+    visibility: r.engine.visibility,
+    search: r.engine.search,
+    convexify: r.engine.convexify,
+    smooth: r.engine.smooth,
+  });
+  // The share link's detection settings go through the table's ranges: k out of range is
+  // refused, C in range taken.
+  await page.evaluate(
+    ({ k }) =>
+      window.turnpath.openShared({
+        scene: structuredClone(window.turnpath.editor.scene),
+        ui: { detect: { k, c: 2.5, radius: 3, threshold: 'otsu', obstacles: 'light' } },
+      }),
+    { k: r.lim.k.max + 1 },
+  );
+  const d = await page.evaluate(() => window.turnpath.ui.detect);
+  assert.equal(d.k, r.lim.k.default);
+  assert.equal(d.c, 2.5);
+  assert.equal(d.obstacles, 'light');
+  assert.equal(await page.locator('#p-c').inputValue(), '2.5');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('after Back and Forward the Example list names the example shown; an idle layer box says why', async () => {
+  const { page, problems, context } = await open();
+  await page.waitForFunction(() => location.hash.length > 4);
+  const example = () => page.locator('#example').inputValue();
+  await page.getByLabel('Example').selectOption('figure9');
+  await page.waitForFunction(
+    () => location.hash.length > 4 && /37\.43/.test(document.querySelector('#summary').textContent),
+  );
+  await page.getByLabel('Example').selectOption('maze');
+  await page.waitForFunction(() => document.getElementById('example').value === 'maze');
+  await page.goBack();
+  await page.waitForFunction(() => window.turnpath.editor.scene.y_up === true);
+  assert.equal(await example(), 'figure9', 'Back to Figure 9 names it');
+  assert.doesNotMatch(await page.locator('#example-note').textContent(), /shared map|Your map/);
+  await page.goForward();
+  await page.waitForFunction(() => window.turnpath.editor.scene.y_up !== true);
+  assert.equal(await example(), 'maze');
+  // Not from a picture: the image layers are ticked but idle, and say why.
+  const image = page.locator('#layer-image');
+  assert.equal(await image.isChecked(), true);
+  assert.match(await image.getAttribute('aria-description'), /Open an image/);
+  assert.match(await page.locator('label:has(#layer-image)').getAttribute('title'), /Open an image/);
+  assert.equal(await page.locator('label:has(#layer-image)').evaluate((l) => l.classList.contains('inactive')), true);
+  assert.equal(await page.locator('#layer-path').getAttribute('aria-description'), null, 'the path layer draws');
+  // From a picture: they draw, and say nothing.
+  await page.getByLabel('Example').selectOption({ label: 'Table 1 polygons' });
+  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, {
+    timeout: 20000,
+  });
+  assert.equal(await image.getAttribute('aria-description'), null);
+  assert.equal(await page.locator('label:has(#layer-image)').evaluate((l) => l.classList.contains('inactive')), false);
   assert.deepEqual(problems, []);
   await context.close();
 });
