@@ -416,3 +416,70 @@ test('after Back and Forward the Example list names the example shown; an idle l
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('every key the sheet lists for Learn steps the step-through as it says', async () => {
+  const { page, problems, context } = await open();
+  await page.selectOption('#example', 'figure9');
+  await page.waitForFunction(() => /37\.43/.test(document.querySelector('#summary')?.textContent ?? ''));
+  await page.locator('#learn-open').click();
+  await page.locator('#teach-step > summary').click();
+  const stepper = page.locator('#teach-step .teach-stepper');
+  await stepper.waitFor();
+  await page.locator('#view').focus();
+  await page.keyboard.press('?');
+  const rows = await page.evaluate(() =>
+    [...document.querySelectorAll('#keys-list h3')]
+      .filter((h) => /^Learn/.test(h.textContent))
+      .flatMap((h) =>
+        [...h.nextElementSibling.querySelectorAll('dt')].map((dt) => ({
+          label: dt.textContent,
+          what: dt.nextElementSibling?.textContent,
+        })),
+      ),
+  );
+  await page.keyboard.press('Escape');
+  // The sheet's rows are the step-through's table (STEP_ACTIONS), one each.
+  const table = await page.evaluate(async () =>
+    (await import('./www/teach/stepper.js')).STEP_ACTIONS.map((a) => ({
+      id: a.id,
+      label: a.label,
+      keys: a.keys,
+      what: a.what,
+    })),
+  );
+  assert.equal(rows.length, table.length);
+  const counter = stepper.locator('.teach-counter');
+  const at = async () => {
+    const [, n, total] = /^Step (\d+) of (\d+)$/.exec(await counter.textContent()) ?? [];
+    return { n: Number(n), total: Number(total) };
+  };
+  const button = (name) => stepper.getByRole('button', { name, exact: true });
+  for (const row of rows) {
+    const a = table.find((t) => t.label === row.label && t.what === row.what);
+    assert.ok(a, `the sheet's row “${row.label}: ${row.what}” is one of the step-through's actions`);
+    for (const key of a.keys) {
+      // From step 2, with the focus in the step-through (not on a button: Space presses that).
+      if (await button('Reset').isEnabled()) await button('Reset').click();
+      await button('Step').click();
+      await button('Step').click();
+      await stepper.locator('.teach-narration').evaluate((p) => {
+        p.tabIndex = -1;
+        p.focus();
+      });
+      const before = await at();
+      assert.equal(before.n, 2);
+      await page.keyboard.press(key === ' ' ? 'Space' : /^[a-z]$/i.test(key) ? `Key${key.toUpperCase()}` : key);
+      const after = await at();
+      const want = { step: 3, back: 1, reset: 0, end: before.total }[a.id];
+      if (want !== undefined) assert.equal(after.n, want, `${a.id} (${JSON.stringify(key)})`);
+      else if (a.id === 'nextLabel') assert.ok(after.n > before.n, `${a.id}: ${after.n} after ${before.n}`);
+      else if (a.id === 'run') {
+        await button('Pause').waitFor({ timeout: 2000 });
+        await page.keyboard.press(`Key${key.toUpperCase()}`); // again: pause
+        await button('Run').waitFor({ timeout: 2000 });
+      } else assert.fail(`no check for the step-through's ${a.id}`);
+    }
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
