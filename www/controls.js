@@ -1,6 +1,7 @@
 // @ts-check
-// The side panel: examples, layers, detection, vehicle and method settings, export and
-// share buttons. Reads and writes the app's state; never builds HTML from data.
+// The side panel: examples, layers, detection, vehicle and method settings (their fields
+// from settings.js's table), export and share buttons (the toolbar's are actions.js's).
+// Reads and writes the app's state; never builds HTML from strings.
 import { LAYERS } from './render.js';
 import { bindButtons, syncButtons } from './actions.js';
 import {
@@ -19,7 +20,11 @@ import { EXAMPLES, DEFAULT_VEHICLE, DEFAULT_SCALE, PAPER_VEHICLE } from './examp
 /** @param {string} id */
 const $ = (id) => /** @type {HTMLInputElement} */ (document.getElementById(id));
 
-/** @typedef {import('./main.js').App} App */
+/**
+ * @typedef {import('./main.js').App} App
+ * @typedef {{ui: {layers: import('./types.js').Layers}, plan: import('./types.js').PlanView|null,
+ *   detection: unknown, overlays: import('./render.js').Overlay[]}} LayerState  what the layer boxes read
+ */
 
 /** The scene defaults Rust defines (settings.js reads them from the engine once). @type {import('./settings.js').SceneDefaults|null} */
 let defaults = null;
@@ -170,7 +175,7 @@ export function syncControls(app) {
 /**
  * Why a layer shows nothing on this map even when ticked ('' when it can draw): the one
  * place the greyed boxes' words come from.
- * @param {(typeof LAYERS)[number]} l @param {App} app
+ * @param {(typeof LAYERS)[number]} l @param {LayerState} app
  */
 export function layerIdle(l, app) {
   const plan = app.plan;
@@ -185,7 +190,7 @@ export function layerIdle(l, app) {
 /**
  * The layer boxes: ticked as the view says; a box whose layer cannot draw here is dimmed
  * and says why (its tooltip and its accessible description). Called after each plan too.
- * @param {App} app
+ * @param {LayerState} app
  */
 export function syncLayers(app) {
   for (const l of LAYERS) {
