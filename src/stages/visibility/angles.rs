@@ -1,5 +1,5 @@
 //! Directions around a node and sets of them, for the convex pass's occlusion shortcuts
-//! (`grid.rs`): which rays from the node are surely blocked before some distance.
+//! (`grid.rs`, `outward.rs`): which rays from the node are surely blocked before some distance.
 //!
 //! A direction is kept as a *pseudo-angle* in (−2, 2]: y / (|x| + |y|), moved onto the
 //! left half-plane's branches, a map that increases with the angle (half a turn is 2)
@@ -8,7 +8,7 @@
 //! nearby directions round by ~1e-16; every "inside" test keeps [`GUARD`] to spare, so
 //! a direction is called covered only when it truly is.
 
-use super::{Point, Vector};
+use crate::geom::{Point, Vector};
 
 /// A set of directions: sorted, merged intervals of pseudo-angles within (−2, 2].
 pub(super) type Dirs = [(f64, f64)];

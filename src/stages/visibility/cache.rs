@@ -1,20 +1,26 @@
 //! Stage 8, live editing: reuse the graph of everything but what is being dragged.
 
-use super::*;
+use super::grid::{edges_from_node, NodeScratch, Targets};
+use super::index::ObstacleIndex;
+use super::{
+    build_visibility, edgeless_graph, sort_edges, ExactBuild, VisibilityGraph, VisibilityMethod,
+    VisibilityOptions,
+};
+use crate::geom::{orient, segment_enters_convex, Bbox, Orientation, Point, Ring};
 
 /// A graph over some of the polygons (the *kept* ones), to be completed by the rest.
 #[derive(Debug, Clone)]
-pub(super) struct BaseGraph {
-    pub(super) start: Point,
-    pub(super) goal: Point,
+struct BaseGraph {
+    start: Point,
+    goal: Point,
     /// Whether `edges` hold the start's (the goal's) edges for `start` (`goal`).
-    pub(super) has_start: bool,
-    pub(super) has_goal: bool,
-    pub(super) kept: Vec<Ring>,
+    has_start: bool,
+    has_goal: bool,
+    kept: Vec<Ring>,
     /// Edges among start, the kept polygons' vertices and goal, numbered in that order.
-    pub(super) edges: Vec<[u32; 2]>,
-    pub(super) candidates: usize,
-    pub(super) forbidden: usize,
+    edges: Vec<[u32; 2]>,
+    candidates: usize,
+    forbidden: usize,
 }
 
 /// Reuse between visibility builds while something moves — the start, the goal or
@@ -214,7 +220,7 @@ pub(super) fn match_polygons(reference: &[Ring], current: &[Ring]) -> Matching {
 /// The base's edges that still hold, plus the moving items' own edges; `None` when the
 /// base does not fit (a kept polygon vanished without a moving one covering it). Also
 /// returns how many nodes had to be rebuilt.
-pub(super) fn compose(
+fn compose(
     base: &BaseGraph,
     start: Point,
     goal: Point,

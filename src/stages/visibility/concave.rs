@@ -2,7 +2,12 @@
 //! Lee's sweep over obstacle edges.
 
 use super::edges::Corner;
-use super::*;
+use super::grid::{clear_for_sweep, NodeScratch, WorkBudget};
+use super::index::ObstacleIndex;
+use super::sweep::{angle_order, nearer_on_ray, sort_events, RayTreap, SweepEvent};
+use super::taut::{taut, taut_side};
+use super::{neighbours_of, push_edge, tangent_at, VisibilityGraph};
+use crate::geom::{into_interior, orient, Orientation, Point, Ring, Vector};
 
 /// The exact build for concave obstacles: every pair tangent at both ends, each tested
 /// on the grid. Past the same work budget as the convex build (or past `max_work`, if
@@ -273,11 +278,7 @@ pub(super) fn flip(o: Orientation) -> Orientation {
 /// only at shared vertices, so their order along rays never changes); the vertices on
 /// the ray itself are taken nearest first, each closing the ray beyond it if the ray
 /// passes into an interior there.
-pub(super) fn build_general_sweep(
-    g: &mut VisibilityGraph,
-    index: &mut ObstacleIndex,
-    inflated: &[Ring],
-) {
+fn build_general_sweep(g: &mut VisibilityGraph, index: &mut ObstacleIndex, inflated: &[Ring]) {
     let k = g.nodes.len();
     let sweep = GeneralSweep::new(g, index, inflated);
     let mut state = SweepState {

@@ -3,7 +3,7 @@
 //! thousands of edges, and testing them all made every segment O(n)), and a blocked
 //! segment is found at its first proper crossing, walking out from its start.
 
-use super::*;
+use crate::geom::{orient, Bbox, Orientation, Point, Ring};
 
 /// Polygons with more vertices than this are tested through the edge grid; smaller ones
 /// whole (scanning a few edges costs less than walking cells).
@@ -29,7 +29,7 @@ pub(super) struct Corner {
 /// of at most 180°, where a path gains nothing by bending, and no segment tangent at
 /// both ends reaches it from the free side, so its pass and the tests towards it can
 /// only fail (a comb's tooth gaps made half of all tests).
-pub(super) fn turns_at(prev: Point, w: Point, next: Point, reversed: bool) -> bool {
+fn turns_at(prev: Point, w: Point, next: Point, reversed: bool) -> bool {
     let convex = if reversed {
         Orientation::Clockwise
     } else {
@@ -248,7 +248,7 @@ impl EdgeGrid {
 
     /// The global ids of the edges near the closed segment a–b, sorted (so grouped by
     /// polygon), into `out`.
-    pub(super) fn edges_near(&self, a: Point, b: Point, out: &mut Vec<u32>) {
+    fn edges_near(&self, a: Point, b: Point, out: &mut Vec<u32>) {
         out.clear();
         if self.nx == 0 {
             return;
@@ -320,7 +320,7 @@ impl EdgeGrid {
 
     /// The part of sorted global ids `near` that belongs to polygon `pi`, as its edge
     /// indices.
-    pub(super) fn of_polygon<'a>(
+    fn of_polygon<'a>(
         &self,
         near: &'a [u32],
         pi: usize,

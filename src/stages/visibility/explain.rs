@@ -2,8 +2,12 @@
 //! where it leaves the obstacle again, and the paper's detection points (its sampling,
 //! which [`ObstacleIndex::paper_detection`] tests).
 
-use super::*;
+use super::index::MAX_DETECTION_POINTS;
 use crate::geom::{dist_point_segment, point_strictly_inside_nonzero, signed_area2};
+use crate::geom::{
+    orient_value, segment_enters_convex, segment_enters_polygon, segments_cross_properly, Point,
+    Ring,
+};
 
 /// Why the exact test forbids a segment: the obstacle, the edge whose half-plane
 /// (formula 15) the segment enters through, and where.

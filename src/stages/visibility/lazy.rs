@@ -12,7 +12,7 @@
 //!
 //! On convex obstacles a node's pass is local: it visits the polygons outward, ring by
 //! ring of grid cells, and stops once every direction is shadowed by polygons wholly
-//! nearer than what is left (`grid.rs`, directions as pseudo-angles in `angles.rs`), so
+//! nearer than what is left (`outward.rs`, directions as pseudo-angles in `angles.rs`), so
 //! in a dense scene it costs the node's neighbourhood, not the whole map. The concave
 //! pass still looks at every node.
 //!
@@ -34,19 +34,22 @@
 //! ([`LAZY_WORK_PER_N2_LOG_N`], [`LazyGraph::over_budget`]) the caller falls back to the
 //! full build, whose rotational sweep bounds the worst case.
 
-use super::*;
+use super::concave::general_edges_from_node;
+use super::grid::{edges_from_node, NodeScratch, Targets, WorkBudget, GRID_WORK_PER_N2_LOG_N};
+use super::index::ObstacleIndex;
+use super::outward::Reach;
+use super::taut::{taut, taut_side};
+use super::{edgeless_graph, neighbours_of, VisibilityGraph};
+use crate::geom::{Bbox, Orientation, Point, Ring};
 use std::sync::Arc;
 
+mod edit;
 mod partial;
 
 /// Work the on-demand passes may spend per n² ⌈log₂ n⌉ before the caller falls back to
 /// the full build: a pass looks at every node, not only later ones, so expanding every
 /// node costs about twice the full grid build; four times its budget leaves room for that.
 pub const LAZY_WORK_PER_N2_LOG_N: f64 = 4.0 * GRID_WORK_PER_N2_LOG_N;
-
-/// The share of the nodes an obstacle edit may change for [`LazyGraph::edit_obstacles`]
-/// to follow it (past that a new graph costs about as much).
-const EDIT_MAX_SHARE: f64 = 0.125;
 
 /// The visibility graph, built as the search asks.
 #[derive(Debug, Clone)]
@@ -183,179 +186,6 @@ impl LazyGraph {
         self.index.convex == convex
             && self.world == world
             && (Arc::ptr_eq(&self.inflated, inflated) || self.inflated == *inflated)
-    }
-
-    /// Follow an edit of a few obstacles (one dragged) instead of starting over:
-    /// `inflated` must be this graph's banded polygons, in the same order, with a few of
-    /// them changed, added or gone. A corner's neighbours can change only towards a node
-    /// that is new (or became blocked or free) and along a segment that meets the box of a
-    /// changed polygon, before or after the edit; every other segment sees the same edges
-    /// in the same exact test. New corners, and one-way passes from a node that is gone,
-    /// are asked afresh; the ends' passes run again. A known corner:
-    ///
-    /// - on concave obstacles keeps the rest of its list and asks its pass's questions
-    ///   (tangent, taut, free) again only for those;
-    /// - on convex ones keeps its whole list when every changed box lies beyond its pass's
-    ///   reach (each direction it looked in was blocked nearer, by polygons that stayed)
-    ///   or its directions to them are blocked by nearer polygons it saw; else it looks
-    ///   again in those directions only.
-    ///
-    /// A convex pass that counted the directions leaving the polygons' box as blocked is
-    /// asked afresh when a polygon moves out of that box. Returns `false`, the graph
-    /// unchanged, when it does not apply (more than an eighth of the nodes and 16 changed,
-    /// a room's bridge appearing or going): then make a new graph.
-    pub fn edit_obstacles(
-        &mut self,
-        inflated: &Arc<Vec<Ring>>,
-        convex: bool,
-        world: Option<Bbox>,
-    ) -> bool {
-        let old = Arc::clone(&self.inflated);
-        if convex != self.index.convex || world != self.world {
-            return false;
-        }
-        let m = super::cache::match_polygons(&old, inflated);
-        let changed_nodes =
-            m.moving_nodes(inflated) + m.vanished.iter().map(|&j| old[j].len()).sum::<usize>();
-        if changed_nodes as f64 > EDIT_MAX_SHARE * self.len() as f64 + 16.0 {
-            return false;
-        }
-        let mut index = ObstacleIndex::new(inflated, convex);
-        if index.bridged != self.index.bridged {
-            return false;
-        }
-        let boxes: Vec<Bbox> = (m.moving.iter().map(|&i| Bbox::of(&inflated[i])))
-            .chain(m.vanished.iter().map(|&j| Bbox::of(&old[j])))
-            .collect();
-        // A convex pass may have taken the directions leaving the polygons' box as free
-        // of polygons (`visit_outward`): a polygon moved out of it breaks that.
-        let grew = !boxes[..m.moving.len()]
-            .iter()
-            .all(|b| inside_grid(&self.index, b));
-        // The nodes before and after: matched polygons keep their vertices in order.
-        let (k0, ends) = (
-            self.len(),
-            [self.graph.nodes[0], self.graph.nodes[self.len() - 1]],
-        );
-        let (nodes, owner) = network_nodes(ends[0], ends[1], inflated);
-        let k = nodes.len();
-        let mut scratch = NodeScratch::new(inflated);
-        let mut new_of = vec![u32::MAX; k0];
-        (new_of[0], new_of[k0 - 1]) = (0, k as u32 - 1);
-        for (i, j) in m.matched.iter().enumerate() {
-            if let Some(j) = *j {
-                let (a, b) = (self.scratch.first_node[j], scratch.first_node[i]);
-                for t in 0..inflated[i].len() {
-                    new_of[a + t] = (b + t) as u32;
-                }
-            }
-        }
-        let mut old_of = vec![usize::MAX; k];
-        for (o, &n) in new_of.iter().enumerate() {
-            if n != u32::MAX {
-                old_of[n as usize] = o;
-            }
-        }
-        // Blocked flags: the old one where nothing around the node changed.
-        let mut g = VisibilityGraph {
-            nodes,
-            node_polygon: owner,
-            blocked: vec![false; k],
-            ..Default::default()
-        };
-        let mut fresh = vec![false; k];
-        for v in 0..k {
-            let p = g.nodes[v];
-            let was = old_of[v];
-            g.blocked[v] = if was != usize::MAX && !boxes.iter().any(|b| b.contains(p)) {
-                self.graph.blocked[was]
-            } else {
-                index.containing(p).is_some()
-                    || if g.node_polygon[v].is_some() {
-                        corner_off_world(&world, p)
-                    } else {
-                        outside_world(&world, p)
-                    }
-            };
-            fresh[v] = was == usize::MAX || g.blocked[v] != self.graph.blocked[was];
-        }
-        // The edit asks again what it may change in whole lists.
-        self.finish_partials();
-        let mut old_corners = std::mem::take(&mut self.corners);
-        let mut old_seen = std::mem::take(&mut self.seen);
-        let mut corners: Vec<Option<Known>> = vec![None; k];
-        let mut seen = vec![Seen::unknown(); k];
-        let mut was = vec![false; k];
-        for o in 0..k0 {
-            let (Some(known), u) = (old_corners[o].take(), new_of[o]) else {
-                continue;
-            };
-            if u == u32::MAX {
-                continue;
-            }
-            let u = u as usize;
-            let (from, mut list) = match known {
-                Known::All(l) => (None, l),
-                Known::From(f, l) => match new_of[f as usize] {
-                    u32::MAX => continue,
-                    f => (Some(f as usize), l),
-                },
-                Known::Stale | Known::Partial(_) => {
-                    corners[u] = Some(Known::Stale);
-                    continue;
-                }
-            };
-            if fresh[u] || from.is_some_and(|f| fresh[f]) {
-                continue;
-            }
-            keep(&mut list, |w| {
-                *w = new_of[*w as usize];
-                *w != u32::MAX
-            });
-            if convex {
-                if grew && old_seen[o].reach.exits {
-                    continue;
-                }
-                let view = Window {
-                    boxes: &boxes,
-                    from,
-                    list,
-                    seen: std::mem::replace(&mut old_seen[o], Seen::unknown()),
-                };
-                if let Some((list, s)) =
-                    reask_convex(&mut g, &mut index, inflated, &mut scratch, u, view)
-                {
-                    seen[u] = s;
-                    corners[u] = Some(match from {
-                        Some(f) => Known::From(f as u32, list),
-                        None => Known::All(list),
-                    });
-                }
-                continue;
-            }
-            let Some(pass) = PassFrom::new(&g, &index, u, 0, from.map(|f| g.nodes[f])) else {
-                continue;
-            };
-            let next = relist(&g, &mut index, &pass, u, &list, &fresh, &boxes, &mut was);
-            corners[u] = match (next, from) {
-                (None, _) => None,
-                (Some(next), Some(f)) => Some(Known::From(f as u32, next)),
-                (Some(next), None) => Some(Known::All(next)),
-            };
-        }
-        // The edges: the corners' lists as they stand (sorted), then the ends' passes.
-        g.edges = sorted_edges(&corners);
-        self.sorted = g.edges.len();
-        (self.graph, self.corners, self.index, self.scratch) = (g, corners, index, scratch);
-        self.seen = seen;
-        self.inflated = Arc::clone(inflated);
-        self.sees_goal = vec![false; k];
-        self.budget = WorkBudget::new(k, LAZY_WORK_PER_N2_LOG_N);
-        self.index.work = 0;
-        self.passes = 0;
-        self.in_parts = false;
-        self.ends_passes([true, true]);
-        true
     }
 
     /// Move the start and the goal, keeping every corner-to-corner edge found so far.
@@ -591,181 +421,6 @@ impl LazyGraph {
         );
         g.clone()
     }
-}
-
-/// A known corner's list after an obstacle edit ([`LazyGraph::edit_obstacles`]): `list`
-/// (its neighbours before, renumbered) where nothing changed, its pass's questions asked
-/// again towards `fresh` nodes and along segments that meet one of `boxes`; `None` when
-/// its whole pass must run again. `was` is all false on entry and on return.
-#[allow(clippy::too_many_arguments)]
-fn relist(
-    g: &VisibilityGraph,
-    index: &mut ObstacleIndex,
-    pass: &PassFrom,
-    u: usize,
-    list: &[u32],
-    fresh: &[bool],
-    boxes: &[Bbox],
-    was: &mut [bool],
-) -> Option<Vec<u32>> {
-    list.iter().for_each(|&v| was[v as usize] = true);
-    let pu = g.nodes[u];
-    let mut next = Vec::with_capacity(list.len() + 4);
-    let mut again = false;
-    for (v, &pv) in g.nodes.iter().enumerate() {
-        if !fresh[v] && !boxes.iter().any(|b| b.meets_segment(pu, pv)) {
-            if was[v] {
-                next.push(v as u32);
-            }
-            continue;
-        }
-        // The nearest-along-axes filter (no bridges) looks at other nodes: a touched
-        // target on an axis through u gets u's whole pass again.
-        if !index.bridged && (pu.x == pv.x || pu.y == pv.y) {
-            again = true;
-            break;
-        }
-        if pass.candidate(g, index, v) && general_visible(g, index, u, v) {
-            next.push(v as u32);
-        }
-    }
-    list.iter().for_each(|&v| was[v as usize] = false);
-    (!again).then_some(next)
-}
-
-/// What [`reask_convex`] asks again: a known convex corner's list and what its pass saw,
-/// the node it was reached from (a one-way pass) and the changed polygons' boxes.
-struct Window<'a> {
-    boxes: &'a [Bbox],
-    from: Option<usize>,
-    list: Vec<u32>,
-    seen: Seen,
-}
-
-/// A known convex corner's list after an edit (see [`LazyGraph::edit_obstacles`]), or
-/// `None` when it lies in a changed box (its whole pass runs again). It stands as it was
-/// when every changed box lies beyond the pass's reach, or when its directions are settled
-/// by polygons nearer than every changed box (its own wedges, the taut rule, the shadows
-/// it saw: [`window_hidden`]); a segment meeting no changed box sees the same exact test.
-/// Else those directions are looked in again, by a pass that skips every other direction,
-/// and the rest of the list is kept. That pass runs 1e-6 wider than the boxes' directions
-/// (1e-9 wider decides which answer a direction takes), far over the angle sets' guard,
-/// so where its answer is taken it gives a whole pass's. The reach becomes the larger:
-/// outside the window the old pass's blocking polygons all stayed. Shadows that may be a
-/// changed polygon's (not surely nearer than every changed box) are dropped.
-fn reask_convex(
-    g: &mut VisibilityGraph,
-    index: &mut ObstacleIndex,
-    inflated: &[Ring],
-    s: &mut NodeScratch,
-    u: usize,
-    w: Window,
-) -> Option<(Vec<u32>, Seen)> {
-    let pu = g.nodes[u];
-    let near = (w.boxes.iter()).fold(f64::INFINITY, |d, b| d.min(b.distance_to(pu)));
-    // Guards for the float distance and the float reach.
-    let nearer = near / (1.0 + 1e-9) - 1e-9;
-    let mut seen = w.seen;
-    keep(&mut seen.shadows, |s| s.0 < nearer);
-    if near > seen.reach.far * (1.0 + 1e-9) + 1e-9 {
-        return Some((w.list, seen));
-    }
-    let (mut asked, mut looked) = (Vec::new(), Vec::new());
-    for b in w.boxes {
-        let (lo, hi) = angles::box_span(pu, b)?;
-        let wider = |m: f64| (angles::wrap(lo - m), angles::wrap(hi + m));
-        let ((a, b), (c, d)) = (wider(1e-9), wider(1e-6));
-        angles::push(&mut asked, a, b);
-        angles::push(&mut looked, c, d);
-    }
-    let nb = g.node_polygon[u].map(|pv| neighbours_of(inflated, pv));
-    let from = w.from.map(|f| g.nodes[f]);
-    if window_hidden((pu, nb, from), &seen.shadows, nearer, &asked, &mut s.probe) {
-        return Some((w.list, seen));
-    }
-    angles::merge(&mut looked);
-    let mut skip = Vec::new();
-    angles::complement(&looked, &mut skip);
-    let direction = |v: u32| angles::pseudo(g.nodes[v as usize] - pu);
-    let mut list: Vec<u32> = w.list;
-    keep(&mut list, |v| !angles::within(&asked, direction(*v)));
-    let targets = from.map_or(Targets::All, Targets::From);
-    let before = g.edges.len();
-    let reach = edges_from_node(g, index, inflated, u, targets, s, &skip);
-    let k = g.nodes.len() as u32;
-    for i in before..g.edges.len() {
-        let [a, b] = g.edges[i];
-        let v = if a as usize == u { b } else { a };
-        if v != 0 && v != k - 1 && angles::within(&asked, angles::pseudo(g.nodes[v as usize] - pu))
-        {
-            list.push(v);
-        }
-    }
-    g.edges.truncate(before);
-    seen.reach = Reach {
-        far: seen.reach.far.max(reach.far),
-        exits: seen.reach.exits || reach.exits,
-    };
-    Some((list, seen))
-}
-
-/// The edges of the corners' lists, sorted and each once, as [`LazyGraph::graph`] keeps
-/// them: bucketed by their smaller end (a counting sort), each bucket sorted alone (a few
-/// dozen edges, where sorting every edge of a big map at once cost more than the edit).
-fn sorted_edges(corners: &[Option<Known>]) -> Vec<[u32; 2]> {
-    let lists = || {
-        corners.iter().enumerate().filter_map(|(u, c)| match c {
-            Some(Known::All(l) | Known::From(_, l)) => Some((u as u32, l)),
-            _ => None,
-        })
-    };
-    let mut at = vec![0usize; corners.len() + 1];
-    for (u, l) in lists() {
-        for &v in l.iter() {
-            at[u.min(v) as usize + 1] += 1;
-        }
-    }
-    for i in 1..at.len() {
-        at[i] += at[i - 1];
-    }
-    let starts = at.clone();
-    let mut edges = vec![[0u32; 2]; at[corners.len()]];
-    for (u, l) in lists() {
-        for &v in l.iter() {
-            let a = u.min(v) as usize;
-            edges[at[a]] = [u.min(v), u.max(v)];
-            at[a] += 1;
-        }
-    }
-    for w in starts.windows(2) {
-        edges[w[0]..w[1]].sort_unstable();
-    }
-    edges.dedup();
-    edges
-}
-
-/// Keep the entries of `v` that `keep` (which may change them) says, in order: a plain
-/// loop, where each `retain` closure is a bigger copy in the wasm.
-fn keep<T: Copy>(v: &mut Vec<T>, mut keep: impl FnMut(&mut T) -> bool) {
-    let mut n = 0;
-    for i in 0..v.len() {
-        let mut x = v[i];
-        if keep(&mut x) {
-            v[n] = x;
-            n += 1;
-        }
-    }
-    v.truncate(n);
-}
-
-/// Whether box `b` lies within the grid of `index` (closed).
-fn inside_grid(index: &ObstacleIndex, b: &Bbox) -> bool {
-    let (o, w, h) = (
-        index.origin,
-        index.nx as f64 * index.cell,
-        index.ny as f64 * index.cell,
-    );
-    b.min_x >= o.x && b.min_y >= o.y && b.max_x <= o.x + w && b.max_y <= o.y + h
 }
 
 /// Block the nodes of `g` outside `world` (corners: also on its edge, see

@@ -1,7 +1,9 @@
 //! Stage 8, reference builds: the paper's detection-point test (formula 15) and the naive
 //! O(n³) exact build that the tests compare against.
 
-use super::*;
+use super::index::ObstacleIndex;
+use super::{network_nodes, push_edge, VisibilityGraph};
+use crate::geom::{segment_enters_polygon, Point, Ring};
 
 pub(super) fn build_paper(g: &mut VisibilityGraph, index: &ObstacleIndex) {
     let k = g.nodes.len();

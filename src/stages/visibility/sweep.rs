@@ -1,15 +1,18 @@
 //! Stage 8, exact convex build by Lee's rotational sweep: the O(n² log n) fallback.
 
-use super::*;
+use super::grid::NodeScratch;
+use super::index::ObstacleIndex;
+use super::{edge_signs, neighbours_of, push_edge, tangent_at, VisibilityGraph};
+use crate::geom::{orient, segment_enters_convex, Orientation, Point, Ring, Vector};
 
 // ---- the rotational sweep (Lee): the exact convex build in O(n² log n) -----------------
 
 /// How a polygon looks from the sweep's centre u: its vertex at the least angle (`lo`)
 /// and at the greatest (`hi`, counter-clockwise), the near chain running from `hi` to `lo`.
 #[derive(Debug, Clone, Copy, Default)]
-pub(super) struct SeenFrom {
-    pub(super) lo: u32,
-    pub(super) hi: u32,
+struct SeenFrom {
+    lo: u32,
+    hi: u32,
 }
 
 /// A sweep event: at the angle of `p`, a polygon ends (0), a candidate is asked (1) or a
@@ -30,12 +33,12 @@ pub(super) struct RayTreap {
     pub(super) poly: Vec<u32>,
     pub(super) left: Vec<u32>,
     pub(super) right: Vec<u32>,
-    pub(super) prio: Vec<u32>,
-    pub(super) root: u32,
+    prio: Vec<u32>,
+    root: u32,
     pub(super) seed: u32,
 }
 
-pub(super) const NIL: u32 = u32::MAX;
+const NIL: u32 = u32::MAX;
 
 impl RayTreap {
     pub(super) fn clear(&mut self) {
@@ -103,12 +106,7 @@ impl RayTreap {
         self.root = self.remove_from(self.root, poly, &mut before);
     }
 
-    pub(super) fn remove_from(
-        &mut self,
-        t: u32,
-        poly: u32,
-        before: &mut impl FnMut(u32) -> bool,
-    ) -> u32 {
+    fn remove_from(&mut self, t: u32, poly: u32, before: &mut impl FnMut(u32) -> bool) -> u32 {
         if t == NIL {
             debug_assert!(false, "removing a polygon the sweep does not hold");
             return NIL;
@@ -186,7 +184,7 @@ pub(super) fn nearer_on_ray(u: Point, p: Point, q: Point) -> bool {
 
 /// The near-chain edge of polygon `q` (seen from u as `sf`) that the ray u → e crosses,
 /// e's direction strictly inside the polygon's angular interval (binary search).
-pub(super) fn crossed_edge(u: Point, e: Point, q: &[Point], sf: SeenFrom) -> (Point, Point) {
+fn crossed_edge(u: Point, e: Point, q: &[Point], sf: SeenFrom) -> (Point, Point) {
     let m = q.len();
     let len = (sf.lo as usize + m - sf.hi as usize) % m;
     let at = |t: usize| q[(sf.hi as usize + t) % m];
@@ -205,7 +203,7 @@ pub(super) fn crossed_edge(u: Point, e: Point, q: &[Point], sf: SeenFrom) -> (Po
 
 /// Whether point e (on no polygon's interior) lies before polygon q along the ray u → e,
 /// where the ray meets q (crossing it, or touching it at an end of its interval).
-pub(super) fn before_polygon(u: Point, e: Point, q: &[Point], sf: SeenFrom) -> bool {
+fn before_polygon(u: Point, e: Point, q: &[Point], sf: SeenFrom) -> bool {
     let (lo, hi) = (q[sf.lo as usize], q[sf.hi as usize]);
     if orient(u, lo, e) == Orientation::Collinear {
         return nearer_on_ray(u, e, lo);
@@ -220,14 +218,14 @@ pub(super) fn before_polygon(u: Point, e: Point, q: &[Point], sf: SeenFrom) -> b
 
 /// Scratch for [`edges_from_node_sweep`].
 #[derive(Default)]
-pub(super) struct SweepScratch {
-    pub(super) first_node: Vec<usize>,
-    pub(super) seen: Vec<SeenFrom>,
-    pub(super) in_tree: Vec<bool>,
-    pub(super) signs: Vec<i8>,
-    pub(super) events: Vec<SweepEvent>,
-    pub(super) touching: Vec<usize>,
-    pub(super) tree: RayTreap,
+struct SweepScratch {
+    first_node: Vec<usize>,
+    seen: Vec<SeenFrom>,
+    in_tree: Vec<bool>,
+    signs: Vec<i8>,
+    events: Vec<SweepEvent>,
+    touching: Vec<usize>,
+    tree: RayTreap,
 }
 
 /// The exact convex build by a rotational sweep around every node: O(n log n) per node
@@ -249,7 +247,7 @@ pub(super) fn build_exact_sweep(g: &mut VisibilityGraph, index: &ObstacleIndex, 
 }
 
 /// The sweep's pass from node u: edges to later polygons' vertices and the goal.
-pub(super) fn edges_from_node_sweep(
+fn edges_from_node_sweep(
     g: &mut VisibilityGraph,
     index: &ObstacleIndex,
     inflated: &[Ring],

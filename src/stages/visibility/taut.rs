@@ -6,7 +6,8 @@
 //! consistent heuristic; tests compare such searches with Dijkstra over the full graph.
 
 use super::angles::{self, merge as merge_intervals};
-use super::*;
+use super::grid::Targets;
+use crate::geom::{orient, Orientation, Point};
 
 /// The taut rule's side at corner `u` reached from `from`: a shortest path bends at a
 /// corner only towards its obstacle, so it leaves `u` on the side of the line

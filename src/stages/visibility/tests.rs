@@ -1,4 +1,7 @@
+use super::grid::{near_radius, rings_pay};
+use super::taut::{taut, taut_side};
 use super::*;
+use crate::geom::segment_enters_polygon;
 use crate::geom::{lcg, pt};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;

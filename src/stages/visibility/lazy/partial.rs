@@ -11,8 +11,13 @@
 //! may change in whole lists); a caller with idle time after the first path may finish
 //! them all ([`crate::plan::Planner::finish_passes`]).
 
-use super::*;
+use super::{Known, LazyGraph};
+use crate::geom::Point;
 use crate::stages::path::Expand;
+use crate::stages::visibility::angles;
+use crate::stages::visibility::concave::{general_visible, pass_targets};
+use crate::stages::visibility::push_edge;
+use crate::stages::visibility::taut::taut;
 
 /// Targets tested together at least (fewer, smaller parts; one angular order). One in
 /// the unit tests, so that small maps' passes come in many parts too.
