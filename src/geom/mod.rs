@@ -14,10 +14,12 @@
 
 use nalgebra::{Point2, Vector2};
 
+mod edge_index;
 mod sort;
 #[cfg(test)]
 mod testing;
 
+pub use edge_index::{rings_touch, EdgeIndex, RingRef, EDGE_INDEX_MIN};
 pub use sort::{order_by, overlapping_pairs, sort_by_f64_key};
 #[cfg(test)]
 pub(crate) use testing::lcg;

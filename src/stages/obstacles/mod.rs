@@ -22,8 +22,8 @@
 //! ```
 
 use crate::geom::{
-    convex_hull, convex_polygons_touch, is_simple, on_boundary, orient, signed_area2,
-    winding_number, Bbox, Orientation, Point, Ring,
+    convex_hull, convex_polygons_touch, is_simple, on_boundary, orient, rings_touch, signed_area2,
+    winding_number, Bbox, EdgeIndex, Orientation, Point, Ring, RingRef, EDGE_INDEX_MIN,
 };
 use crate::stages::margin::{band_pieces, hole_band_pieces, inflate_convex, inflate_simple};
 use crate::stages::nonzero::{nonzero_regions, Outline};
@@ -527,8 +527,17 @@ fn concave_obstacles(
     // A band clear inside a holed obstacle's room does not touch that obstacle's region
     // (though it lies within its outer ring): furniture in a room stays its own obstacle,
     // out of the walls' union (which an edit of it then leaves alone).
+    // Big bands (a map's wall outline) get an edge index, made the first time a pair asks:
+    // a band touching many small ones is tested in the edges near each, not every pair of
+    // edges (on a 1024-cell city map that was most of the obstacle stage).
+    let indexes: Vec<std::cell::OnceCell<EdgeIndex>> = vec![Default::default(); raw.len()];
+    let band = |i: usize| RingRef {
+        ring: &raw[i],
+        index: (raw[i].len() >= EDGE_INDEX_MIN)
+            .then(|| indexes[i].get_or_init(|| EdgeIndex::new(&raw[i]))),
+    };
     let touch =
-        |i: usize, j: usize| bands_touch((&raw[i], rooms_of(i)), (&raw[j], rooms_of(j)), margin);
+        |i: usize, j: usize| bands_touch((band(i), rooms_of(i)), (band(j), rooms_of(j)), margin);
     for g in touching_groups_by(&raw, &touch) {
         if let [i] = g[..] {
             if rooms_of(i).is_empty()
@@ -614,11 +623,6 @@ fn concave_obstacles(
     }
 }
 
-/// Whether the closed regions of two simple polygons share a point (exact).
-fn polygons_touch(a: &[Point], b: &[Point]) -> bool {
-    convex_polygons_touch(a, b)
-}
-
 /// A cleaned polygon's own band, before any union (a wall without area: around the
 /// segment). Bands that touch ([`bands_touch`]) are merged.
 pub(crate) fn own_band(p: &[Point], margin: f64) -> Ring {
@@ -632,10 +636,10 @@ pub(crate) fn own_band(p: &[Point], margin: f64) -> Ring {
 /// Whether two obstacles' own bands (each with the rooms of its obstacle) touch, so that
 /// the concave model merges them: their closed regions meet, unless one lies clear inside
 /// a room of the other.
-pub(crate) fn bands_touch(a: (&[Point], &[Ring]), b: (&[Point], &[Ring]), margin: f64) -> bool {
-    polygons_touch(a.0, b.0)
-        && !clear_inside_a_room(b.0, a.1, margin)
-        && !clear_inside_a_room(a.0, b.1, margin)
+fn bands_touch(a: (RingRef, &[Ring]), b: (RingRef, &[Ring]), margin: f64) -> bool {
+    rings_touch(a.0, b.0)
+        && !clear_inside_a_room(b.0.ring, a.1, margin)
+        && !clear_inside_a_room(a.0.ring, b.1, margin)
 }
 
 /// Whether `band` (an obstacle's band) lies inside one of `rooms` farther from its ring
