@@ -144,8 +144,11 @@ pub const MAX_PX_PER_UNIT: f64 = 1e6;
 /// Longest `units` label a scene may carry.
 pub const MAX_UNITS_LABEL: usize = 16;
 
-/// Largest number of obstacle vertices a scene may have (keeps every input plannable).
-pub const MAX_SCENE_VERTICES: usize = 200_000;
+/// Largest number of obstacle vertices a scene may have: a bound on what a reader holds
+/// (16 bytes a vertex, some 30 MB of JSON), not on what plans. Whether a scene is too
+/// large to plan is the planner's work cap's to say ("too large to plan exactly", see
+/// [`crate::stages::visibility::MAX_WORK`]): a 700 × 700 noisy map (some 350,000) reads.
+pub const MAX_SCENE_VERTICES: usize = 2_000_000;
 
 impl Scene {
     /// A scene with defaults for everything but the geometry.

@@ -9,7 +9,13 @@
 #[path = "common/cli.rs"]
 mod common_cli;
 
+#[path = "../benches/common/grid_maps.rs"]
+#[allow(dead_code)]
+mod grid_maps;
+
+use turnpath::geom::pt;
 use turnpath::plan::{plan_with, GraphMode, PlanOptions};
+use turnpath::scene::movingai::parse_movingai;
 use turnpath::scene::Scene;
 
 /// A square wall 20..80 with a room 30..70 inside (a band with a bridge: not a simple
@@ -62,12 +68,71 @@ fn past_the_cap_a_room_map_has_no_path_and_says_too_large() {
 }
 
 #[test]
-fn a_simple_polygon_is_swept_past_the_cap_not_stopped() {
+fn the_cap_bounds_the_sweep_of_a_simple_polygon_too() {
     let scene = Scene::from_json(BLOCK).unwrap();
     let want = plan_with(&scene, &full(None));
+    assert!(!want.truncated && want.reachable, "{:?}", want.reason);
+    // A cap of 0 stops the grid build and the sweep it would hand over to alike.
     let p = plan_with(&scene, &full(Some(0.0)));
+    assert!(p.truncated && !p.reachable, "{:?}", p.reason);
+    // A cap between the grid build's start and the sweep's end: the handover happens
+    // (the grid's budget is about 2¹⁵ units here) and the sweep's work is counted.
+    let p = plan_with(&scene, &full(Some(1e6)));
     assert!(!p.truncated && p.reachable, "{:?}", p.reason);
     assert!((p.length - want.length).abs() <= 1e-9 * want.length);
+}
+
+/// A generated Moving AI map's scene (2 px per cell, as the importer reads `.map` files)
+/// with the ends at the centres of its longest problem's cells.
+fn map_scene(g: &grid_maps::Grid, rng: &mut grid_maps::Rng) -> Scene {
+    let map = parse_movingai(&g.map_text(), 2).expect("map");
+    let mut scene = Scene::from_json(&map.scene_json(false, 0.0)).expect("scene");
+    let [sx, sy, gx, gy] = g.long_problems(1, rng)[0];
+    let c = |x: usize, y: usize| pt(2.0 * x as f64 + 1.0, 2.0 * y as f64 + 1.0);
+    (scene.start, scene.goal) = (c(sx, sy), c(gx, gy));
+    scene
+}
+
+#[test]
+fn a_noisy_map_past_a_small_cap_is_too_large_in_both_graphs() {
+    let mut rng = grid_maps::Rng(28);
+    let g = grid_maps::random(64, 30, &mut rng);
+    let scene = map_scene(&g, &mut rng);
+    let ok = plan_with(&scene, &PlanOptions::default());
+    assert!(ok.reachable && !ok.truncated, "{:?}", ok.reason);
+    for graph in [GraphMode::Query, GraphMode::Full] {
+        let options = PlanOptions {
+            graph,
+            max_work: Some(1000.0),
+            ..Default::default()
+        };
+        let p = plan_with(&scene, &options);
+        assert!(
+            p.truncated && !p.reachable && p.path.is_empty(),
+            "{graph:?}"
+        );
+        let reason = p.reason.unwrap_or_default();
+        assert!(reason.starts_with(TOO_LARGE), "{graph:?}: {reason}");
+    }
+}
+
+#[test]
+fn the_default_cap_plans_maps_of_the_ten_shared_kinds() {
+    // The kinds of benches/big_maps.rs's generated maps (a city, a maze, 10 % random,
+    // rooms with doors), smaller: the default cap must not refuse them.
+    let mut rng = grid_maps::Rng(20251224);
+    let n = 128;
+    let grids = [
+        grid_maps::city(n, &mut rng),
+        grid_maps::maze(n, 6, &mut rng),
+        grid_maps::random(n, 10, &mut rng),
+        grid_maps::rooms(n, 31, &mut rng),
+    ];
+    for (i, g) in grids.iter().enumerate() {
+        let scene = map_scene(g, &mut rng);
+        let p = plan_with(&scene, &PlanOptions::default());
+        assert!(p.reachable && !p.truncated, "map {i}: {:?}", p.reason);
+    }
 }
 
 #[test]
@@ -145,13 +210,54 @@ mod cli {
             "{err}"
         );
 
-        // The default cap answers; so does the query graph, whose own budget this map
-        // stays within.
-        for args in [vec!["plan", &f], vec!["plan", &f, "--max-work", "0"]] {
+        // The default cap answers, and so does the query graph; at a cap of 0 it stops too.
+        for args in [vec!["plan", &f], vec!["plan", &f, "--svg", &svg]] {
             let (code, out, err) = run(&args);
             assert_eq!(code, 0, "{err}");
             assert!(out.contains(r#""reachable":true"#), "{out}");
         }
+        let (code, out, err) = run(&["plan", &f, "--max-work", "0"]);
+        assert_eq!(code, 1, "{err}");
+        assert!(out.is_empty() && err.contains("--max-work"), "{err}");
+    }
+
+    #[test]
+    fn a_map_over_the_old_size_limit_is_too_large_not_bad_input() {
+        // A 700 × 700 noisy map: more corners than the scene reader's old limit (200,000
+        // vertices, a scene-field error, exit 2). The reader takes it; the planner's cap
+        // says it is too large to plan (exit 1, naming --max-work).
+        let d = std::env::temp_dir().join(format!("turnpath-big-map-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        let mut rng = grid_maps::Rng(700);
+        let g = grid_maps::random(700, 35, &mut rng);
+        let map = d.join("noisy.map");
+        std::fs::write(&map, g.map_text()).unwrap();
+        let (code, text, err) = run(&["scene", &map.to_string_lossy()]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let rings = |o: &serde_json::Value| match o {
+            serde_json::Value::Array(r) => r.len(),
+            o => {
+                let holes = o["holes"].as_array().map_or(0, |h| {
+                    h.iter().map(|r| r.as_array().map_or(0, Vec::len)).sum()
+                });
+                o["outer"].as_array().map_or(0, Vec::len) + holes
+            }
+        };
+        let vertices: usize = v["obstacles"].as_array().unwrap().iter().map(rings).sum();
+        assert!(
+            vertices > 200_000,
+            "a map this noisy has many corners: {vertices}"
+        );
+        let scene = d.join("noisy.json");
+        std::fs::write(&scene, &text).unwrap();
+        let scene = scene.to_string_lossy();
+        let (code, out, err) = run(&["plan", &scene, "--max-work", "1000000"]);
+        assert_eq!(code, 1, "{err}");
+        assert!(out.is_empty(), "{out}");
+        assert!(err.starts_with(&format!("turnpath: {TOO_LARGE}")), "{err}");
+        assert!(err.contains("--max-work"), "{err}");
+        std::fs::remove_dir_all(&d).ok();
     }
 
     #[test]

@@ -95,7 +95,7 @@ Examples:
   turnpath plan drawing.svg
 
 \"No path\" is an answer: {\"reachable\":false,\"reason\":\"…\"} with exit status 0. A map too
-large to plan exactly (walls around rooms, past --max-work) is not: its one-line message goes
+large to plan exactly (its visibility tests past --max-work) is not: its one-line message goes
 to stderr, no JSON to stdout, exit status 1.
 
 Exit status: 0 an answer, 1 a failure while running, 2 bad usage or bad input.")]
@@ -232,12 +232,11 @@ struct PlanCmd {
     /// Also draw the plan as SVG; - writes it to standard output instead of the JSON.
     #[arg(long, value_name = "FILE")]
     svg: Option<String>,
-    /// The most work the exact build may spend on a concave map it cannot sweep (walls
-    /// around rooms), per n² ⌈log₂ n⌉ for n corners, before it stops with "too large".
-    /// The on-demand graph has its own budget and hands over to that build past it;
-    /// --svg builds it at once.
+    /// The most work the visibility tests may spend, in work units (one per grid cell
+    /// visited, polygon vertex or edge looked at, node scanned: a few ns each), before
+    /// the plan stops with "too large" (the query graph and --svg's full build alike).
     #[arg(long, value_name = "W", allow_negative_numbers = true,
-          default_value_t = turnpath::stages::visibility::MAX_GRID_WORK_PER_N2_LOG_N)]
+          default_value_t = turnpath::stages::visibility::MAX_WORK)]
     max_work: f64,
     /// Write the path as waypoints in metres with headings (a map scene with a frame or a
     /// scale): a YAML list of poses when FILE ends in .yaml or .yml, else CSV (x,y,yaw);

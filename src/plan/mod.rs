@@ -20,7 +20,7 @@ use crate::stages::path::{
 use crate::stages::smooth::{smooth_path, SmoothPath};
 use crate::stages::visibility::{
     block_outside, explain_exact, outside_world, LazyGraph, ObstacleIndex, VisibilityCache,
-    VisibilityGraph, VisibilityOptions,
+    VisibilityGraph, VisibilityOptions, MAX_WORK,
 };
 use std::sync::Arc;
 
@@ -76,9 +76,10 @@ pub struct PlanOptions<'a> {
     pub graph: GraphMode,
     /// Clock for the stage timings, in milliseconds (timings are 0 without one).
     pub clock: Option<&'a dyn Fn() -> f64>,
-    /// The full build's work cap on concave maps it cannot sweep
-    /// ([`VisibilityOptions::max_work`]; `None`: its default). Past it the plan has no
-    /// path and says the map is too large.
+    /// The work cap of the visibility tests, in work units
+    /// ([`crate::stages::visibility::MAX_WORK`] when `None`): the query graph's passes
+    /// and each full build stop past it, and the plan has no path and says the map is
+    /// too large.
     pub max_work: Option<f64>,
 }
 
@@ -280,10 +281,11 @@ impl Planner {
             || options.trace
             || scene.visibility == VisibilityMethod::Paper
             || scene.search == SearchMethod::Modified;
+        let max_work = options.max_work.unwrap_or(MAX_WORK);
         let queried = if full {
             None
         } else {
-            self.query(ends, &obs, world, &rules)
+            self.query(ends, &obs, (world, max_work), &rules)
         };
         let mode = if queried.is_some() {
             GraphMode::Query
@@ -296,7 +298,7 @@ impl Planner {
             None => {
                 self.last_query = QueryBuild::None;
                 let mut vis = VisibilityOptions::new(scene.visibility, obs.convex);
-                vis.max_work = options.max_work.unwrap_or(vis.max_work);
+                vis.max_work = max_work;
                 let mut graph = self.visibility.build(ends[0], ends[1], &obs.inflated, &vis);
                 block_outside(&mut graph, &world);
                 let faces = obs.faces(&graph.nodes, &graph.node_polygon);
@@ -398,12 +400,14 @@ impl Planner {
     }
 
     /// A* over the on-demand graph (kept when only the ends moved); `None` when its work
-    /// ran past the full build's budget (the full build then bounds the worst case).
+    /// ran past the full build's budget (the full build then bounds the worst case). Past
+    /// `max_work` work units the search stops: the graph found so far, `truncated`, and
+    /// no path.
     fn query(
         &mut self,
         [start, goal]: [Point; 2],
         obs: &Stage,
-        world: Option<Bbox>,
+        (world, max_work): (Option<Bbox>, f64),
         rules: &BoxRules,
     ) -> Option<(VisibilityGraph, SearchResult)> {
         let (inflated, convex) = (&obs.inflated, obs.convex);
@@ -449,8 +453,16 @@ impl Planner {
                 out.retain(|&v| faces[v as usize] == faces[u]);
             }
             rules.keep(out, u, k);
-            (!lazy.over_budget()).then_some(rest)
+            (!lazy.over_budget() && lazy.work() as f64 <= max_work).then_some(rest)
         });
+        if result.is_none() && lazy.work() as f64 > max_work {
+            // Past the cap: no full build (it would cost more), no path.
+            let mut g = lazy.graph();
+            g.truncated = true;
+            self.lazy = None;
+            let none = dijkstra(g.nodes.len(), &[], &[], false);
+            return Some((g, none));
+        }
         match result {
             Some(r) => {
                 let mut g = lazy.graph();
@@ -621,8 +633,8 @@ fn finish_plan(
     let truncated = graph.truncated;
     if truncated {
         p.reason = Some(format!(
-            "the map is too large to plan exactly: its {} corners and walls around rooms need \
-             more work than the planner allows; simplify the map (a larger corner tolerance) \
+            "the map is too large to plan exactly: its {} corners need more work than the \
+             planner allows (its work cap); simplify the map (a larger corner tolerance) \
              or plan a smaller part",
             graph.nodes.len().saturating_sub(2)
         ));

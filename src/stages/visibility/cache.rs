@@ -85,7 +85,9 @@ fn build_cached(
             let g = build_visibility(start, goal, inflated, options);
             cache.base = None;
             cache.last_build = CachedBuild::Full;
-            cache.last = cacheable.then(|| (start, goal, inflated.to_vec(), g.clone()));
+            // A graph cut short at the work cap is not a base to build on.
+            cache.last =
+                (cacheable && !g.truncated).then(|| (start, goal, inflated.to_vec(), g.clone()));
             return g;
         }
     };
@@ -147,6 +149,12 @@ fn build_cached(
                     .map(|(_, p)| p.clone())
                     .collect();
                 let b = build_visibility(start, goal, &kept, options);
+                if b.truncated {
+                    // Past the work cap: the whole graph is cut short too (no base kept).
+                    cache.base = None;
+                    cache.last_build = CachedBuild::Full;
+                    return build_visibility(start, goal, inflated, options);
+                }
                 BaseGraph {
                     start,
                     goal,

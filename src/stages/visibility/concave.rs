@@ -6,14 +6,15 @@ use super::grid::{clear_for_sweep, NodeScratch, WorkBudget};
 use super::index::ObstacleIndex;
 use super::sweep::{angle_order, nearer_on_ray, sort_events, RayTreap, SweepEvent};
 use super::taut::{taut, taut_side};
-use super::{neighbours_of, push_edge, tangent_at, VisibilityGraph};
+use super::{neighbours_of, push_edge, tangent_at, VisibilityGraph, MAX_GRID_WORK_PER_N2_LOG_N};
 use crate::geom::{into_interior, orient, Orientation, Point, Ring, Vector};
 
 /// The exact build for concave obstacles: every pair tangent at both ends, each tested
-/// on the grid. Past the same work budget as the convex build (or past `max_work`, if
-/// lower) it hands over to a rotational sweep over the obstacles' edges (Lee's
-/// algorithm), O(n² log n), when the obstacles are simple polygons; otherwise it goes
-/// on up to `max_work` (per n² ⌈log₂ n⌉) and stops there, the graph `truncated`. A band with a room bridge (an obstacle with holes, or
+/// on the grid. Past the same work budget as the convex build it hands over to a
+/// rotational sweep over the obstacles' edges (Lee's algorithm), O(n² log n), when the
+/// obstacles are simple polygons; otherwise it goes on up to
+/// [`MAX_GRID_WORK_PER_N2_LOG_N`] and stops there, the graph `truncated`. Past `cap`
+/// work units in all (grid build and sweep) it is `truncated` too. A band with a room bridge (an obstacle with holes, or
 /// bands enclosing a room) is not, and stays on the grid build: its two bridge edges
 /// cross each other, so along rays through the crossing their order flips, and the
 /// sweep's treap, ordered by comparisons made at each insertion's ray, would then hold a
@@ -25,29 +26,33 @@ pub(super) fn build_exact_general(
     index: &mut ObstacleIndex,
     inflated: &[Ring],
     budget_factor: f64,
-    max_work: f64,
+    cap: u64,
 ) {
     let k = g.nodes.len();
     let budget = WorkBudget::new(k, budget_factor);
     // Whether the sweep can take over (asked once, the first time the budget runs out).
     let mut sweepable: Option<bool> = None;
     index.work = 0;
-    let cap = WorkBudget::new(k, max_work);
+    let bound = WorkBudget::new(k, MAX_GRID_WORK_PER_N2_LOG_N);
     for u in 0..k {
         general_edges_from_node(g, index, u, u + 1, None);
         g.grid_work = budget.fraction(index.work);
-        let over_cap = index.work > cap.limit;
-        if !over_cap && index.work <= budget.limit {
+        if index.work > cap {
+            g.truncated = true;
+            return;
+        }
+        let over_bound = index.work > bound.limit;
+        if !over_bound && index.work <= budget.limit {
             continue;
         }
         if *sweepable
             .get_or_insert_with(|| index.polygons.iter().all(|p| crate::geom::is_simple(p)))
         {
             clear_for_sweep(g);
-            build_general_sweep(g, index, inflated);
+            build_general_sweep(g, index, inflated, cap);
             return;
         }
-        if over_cap {
+        if over_bound {
             g.truncated = true;
             return;
         }
@@ -277,8 +282,14 @@ pub(super) fn flip(o: Orientation) -> Orientation {
 /// strictly, nearest first, in a treap (simple, pairwise disjoint polygons: edges meet
 /// only at shared vertices, so their order along rays never changes); the vertices on
 /// the ray itself are taken nearest first, each closing the ray beyond it if the ray
-/// passes into an interior there.
-fn build_general_sweep(g: &mut VisibilityGraph, index: &mut ObstacleIndex, inflated: &[Ring]) {
+/// passes into an interior there. Each node's pass counts the nodes and events it looks
+/// at as work; past `cap` in all the graph is `truncated`.
+fn build_general_sweep(
+    g: &mut VisibilityGraph,
+    index: &mut ObstacleIndex,
+    inflated: &[Ring],
+    cap: u64,
+) {
     let k = g.nodes.len();
     let sweep = GeneralSweep::new(g, index, inflated);
     let mut state = SweepState {
@@ -305,6 +316,11 @@ fn build_general_sweep(g: &mut VisibilityGraph, index: &mut ObstacleIndex, infla
             continue;
         }
         sweep.events_around(g, u, &candidate, &mut state.events);
+        index.work += (k + state.events.len()) as u64;
+        if index.work > cap {
+            g.truncated = true;
+            return;
+        }
         sweep.sweep_around(g, index, u, &candidate, &mut state);
     }
 }

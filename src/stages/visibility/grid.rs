@@ -72,12 +72,13 @@ pub const GRID_WORK_PER_N2_LOG_N: f64 = 0.5;
 
 /// The exact convex build: the grid build while its work stays within
 /// `budget_factor` · (n² ⌈log₂ n⌉ + 2¹⁶), else the rotational sweep, so O(n² log n) on
-/// every input.
+/// every input; past `cap` work units in all the graph is `truncated`.
 pub(super) fn build_exact_convex(
     g: &mut VisibilityGraph,
     index: &mut ObstacleIndex,
     inflated: &[Ring],
     budget_factor: f64,
+    cap: u64,
 ) {
     let goal = g.nodes.len() - 1;
     let budget = WorkBudget::new(g.nodes.len(), budget_factor);
@@ -86,9 +87,13 @@ pub(super) fn build_exact_convex(
     for u in 0..goal {
         edges_from_node(g, index, inflated, u, Targets::Later, &mut s, &[]);
         g.grid_work = budget.fraction(index.work);
+        if index.work > cap {
+            g.truncated = true;
+            return;
+        }
         if index.work > budget.limit {
             clear_for_sweep(g);
-            build_exact_sweep(g, index, inflated);
+            build_exact_sweep(g, index, inflated, cap);
             return;
         }
     }

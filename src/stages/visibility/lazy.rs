@@ -379,6 +379,12 @@ impl LazyGraph {
         self.index.work > self.budget.limit
     }
 
+    /// Work units (see [`super::MAX_WORK`]) the passes spent since the graph was made, its
+    /// ends last moved or its obstacles were last edited: what a plan's work cap limits.
+    pub fn work(&self) -> u64 {
+        self.index.work
+    }
+
     /// Per-node passes run since the graph was made or its ends last moved.
     pub fn passes(&self) -> usize {
         self.passes

@@ -131,15 +131,31 @@ pub struct VisibilityGraph {
     pub swept: bool,
     /// The grid build's work as a fraction of n² ⌈log₂ n⌉ (0 for the other builds).
     pub grid_work: f64,
-    /// The build stopped at its work cap ([`VisibilityOptions::max_work`]) before testing
-    /// every pair: the graph is incomplete, and the planner says the map is too large
-    /// instead of giving a path that may not be the shortest.
+    /// The build stopped at its work cap ([`VisibilityOptions::max_work`], or where the
+    /// sweep cannot take over, [`MAX_GRID_WORK_PER_N2_LOG_N`]) before testing every pair:
+    /// the graph is incomplete, and the planner says the map is too large instead of
+    /// giving a path that may not be the shortest.
     pub truncated: bool,
 }
 
 /// The most work (per n² ⌈log₂ n⌉) the concave grid build may spend where the rotational
 /// sweep cannot take over (walls around rooms: their bridges are not simple polygons).
 pub const MAX_GRID_WORK_PER_N2_LOG_N: f64 = 16.0 * GRID_WORK_PER_N2_LOG_N;
+
+/// The default work cap of one plan's visibility tests, in work units: one unit is one
+/// step of the exact tests — a grid cell visited, a polygon vertex or edge looked at, a
+/// node scanned by a pass or a sweep (a few nanoseconds each, natively). Every build
+/// counts them (the on-demand passes, the grid builds, the sweeps, the paper's test) and
+/// stops past the cap with [`VisibilityGraph::truncated`], so no input plans for
+/// minutes. The ten shared 512- and 1024-cell maps need at most about a fifth of it
+/// (random512-10-1, the densest; see the README).
+pub const MAX_WORK: f64 = 2e10;
+
+/// A work cap given as a number of units (≥ 0; NaN and negatives cap at 0).
+fn work_cap(max_work: f64) -> u64 {
+    // `as` saturates: NaN → 0, ∞ → u64::MAX.
+    max_work as u64
+}
 
 /// The nodes joined to `node` by `edges` (pairs of node indices), sorted, each once.
 pub fn neighbours(edges: &[[u32; 2]], node: u32) -> Vec<u32> {
@@ -189,8 +205,8 @@ pub struct VisibilityOptions {
     pub convex: bool,
     /// Which exact build runs (ignored by the paper's test).
     pub build: ExactBuild,
-    /// The most work (per n² ⌈log₂ n⌉) the concave grid build may spend where the sweep
-    /// cannot take over, then [`VisibilityGraph::truncated`] ([`MAX_GRID_WORK_PER_N2_LOG_N`]).
+    /// The most work (work units, [`MAX_WORK`] by default) the build may spend, then
+    /// [`VisibilityGraph::truncated`].
     pub max_work: f64,
 }
 
@@ -201,7 +217,7 @@ impl Default for VisibilityOptions {
             method: VisibilityMethod::Exact,
             convex: true,
             build: ExactBuild::default(),
-            max_work: MAX_GRID_WORK_PER_N2_LOG_N,
+            max_work: MAX_WORK,
         }
     }
 }
@@ -256,15 +272,15 @@ pub fn build_visibility(
     if exact && options.build == ExactBuild::Naive {
         return build_visibility_naive(start, goal, inflated);
     }
-    let (convex, cap) = (options.convex, options.max_work);
+    let (convex, cap) = (options.convex, work_cap(options.max_work));
     let mut index = ObstacleIndex::new(inflated, convex);
     let mut g = edgeless_graph(start, goal, inflated, &index);
     match (options.method, options.build) {
-        (VisibilityMethod::Paper, _) => build_paper(&mut g, &index),
-        (_, ExactBuild::Sweep) if convex => build_exact_sweep(&mut g, &index, inflated),
+        (VisibilityMethod::Paper, _) => build_paper(&mut g, &mut index, cap),
+        (_, ExactBuild::Sweep) if convex => build_exact_sweep(&mut g, &mut index, inflated, cap),
         (_, ExactBuild::Sweep) => build_exact_general(&mut g, &mut index, inflated, 0.0, cap),
         (_, ExactBuild::Grid { budget }) if convex => {
-            build_exact_convex(&mut g, &mut index, inflated, budget)
+            build_exact_convex(&mut g, &mut index, inflated, budget, cap)
         }
         (_, ExactBuild::Grid { budget }) => {
             build_exact_general(&mut g, &mut index, inflated, budget, cap)

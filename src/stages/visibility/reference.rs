@@ -5,16 +5,24 @@ use super::index::ObstacleIndex;
 use super::{network_nodes, push_edge, VisibilityGraph};
 use crate::geom::{segment_enters_polygon, Point, Ring};
 
-pub(super) fn build_paper(g: &mut VisibilityGraph, index: &ObstacleIndex) {
+/// The paper's build: every pair, by its detection points; each pair counts one work
+/// unit and one per detection point, and past `cap` in all the graph is `truncated`.
+pub(super) fn build_paper(g: &mut VisibilityGraph, index: &mut ObstacleIndex, cap: u64) {
     let k = g.nodes.len();
     for u in 0..k {
         if g.blocked[u] {
             continue;
         }
+        if index.work > cap {
+            g.truncated = true;
+            return;
+        }
         for v in u + 1..k {
             if g.blocked[v] {
                 continue;
             }
+            // (The points are x steps between the ends: about |Δx| of them.)
+            index.work += 1 + (g.nodes[v].x - g.nodes[u].x).abs() as u64;
             g.candidates += 1;
             if index.paper_detection(g.nodes[u], g.nodes[v]).is_none() {
                 push_edge(g, u, v);

@@ -232,8 +232,14 @@ struct SweepScratch {
 /// (the tangent scan is linear; events sort in O(P log P) for P polygons, and each treap
 /// step compares in O(log m)), so O(n² log n) in all, whatever the scene. Same graph as
 /// [`build_exact_convex`]; the grid build is faster on typical maps, and falls back to
-/// this one when its work passes the bound (see [`build_visibility`]).
-pub(super) fn build_exact_sweep(g: &mut VisibilityGraph, index: &ObstacleIndex, inflated: &[Ring]) {
+/// this one when its work passes the bound (see [`build_visibility`]). Each node's pass
+/// counts the nodes it scans as work; past `cap` in all the graph is `truncated`.
+pub(super) fn build_exact_sweep(
+    g: &mut VisibilityGraph,
+    index: &mut ObstacleIndex,
+    inflated: &[Ring],
+    cap: u64,
+) {
     let goal = g.nodes.len() - 1;
     let mut s = SweepScratch {
         first_node: NodeScratch::new(inflated).first_node,
@@ -243,6 +249,12 @@ pub(super) fn build_exact_sweep(g: &mut VisibilityGraph, index: &ObstacleIndex, 
     };
     for u in 0..goal {
         edges_from_node_sweep(g, index, inflated, u, &mut s);
+        // The tangent scan looks at every polygon's vertices.
+        index.work += goal as u64 + 1;
+        if index.work > cap {
+            g.truncated = true;
+            return;
+        }
     }
 }
 
