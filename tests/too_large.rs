@@ -75,8 +75,8 @@ fn the_cap_bounds_the_sweep_of_a_simple_polygon_too() {
     // A cap of 0 stops the grid build and the sweep it would hand over to alike.
     let p = plan_with(&scene, &full(Some(0.0)));
     assert!(p.truncated && !p.reachable, "{:?}", p.reason);
-    // A cap between the grid build's start and the sweep's end: the handover happens
-    // (the grid's budget is about 2¹⁵ units here) and the sweep's work is counted.
+    // A cap above what it needs plans as the default does (the sweep's own cap is
+    // tested in the visibility stage's unit tests).
     let p = plan_with(&scene, &full(Some(1e6)));
     assert!(!p.truncated && p.reachable, "{:?}", p.reason);
     assert!((p.length - want.length).abs() <= 1e-9 * want.length);

@@ -4,7 +4,7 @@
 //! Each answer is the brute-force one (the same exact predicates on the edges that can
 //! matter), found in about the edges of the cells asked.
 
-use super::{on_segment, orient, point_strictly_inside, segments_intersect, Bbox, Orientation};
+use super::{flips_parity, on_segment, point_strictly_inside, segments_intersect, Bbox};
 use super::{Point, Ring};
 
 /// Rings with at least this many edges are worth an index (below it every edge is cheaper).
@@ -150,15 +150,7 @@ impl EdgeIndex {
                 if on_segment(p, a, b) {
                     return false;
                 }
-                if (a.y > p.y) != (b.y > p.y) {
-                    let o = orient(a, b, p);
-                    let upward = b.y > a.y;
-                    if (upward && o == Orientation::CounterClockwise)
-                        || (!upward && o == Orientation::Clockwise)
-                    {
-                        inside = !inside;
-                    }
-                }
+                inside ^= flips_parity(p, a, b);
             }
         }
         inside

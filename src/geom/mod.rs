@@ -140,18 +140,20 @@ pub fn point_strictly_inside(p: Point, poly: &[Point]) -> bool {
         if on_segment(p, a, b) {
             return false;
         }
-        // Half-open rule on y so each crossing counts once.
-        if (a.y > p.y) != (b.y > p.y) {
-            let o = orient(a, b, p);
-            let upward = b.y > a.y;
-            if (upward && o == Orientation::CounterClockwise)
-                || (!upward && o == Orientation::Clockwise)
-            {
-                inside = !inside;
-            }
-        }
+        inside ^= flips_parity(p, a, b);
     }
     inside
+}
+
+/// Whether edge `a b` crosses the ray from `p` towards +x, by the half-open rule on y so
+/// that each crossing counts once: one step of [`point_strictly_inside`]'s parity.
+pub(crate) fn flips_parity(p: Point, a: Point, b: Point) -> bool {
+    if (a.y > p.y) == (b.y > p.y) {
+        return false;
+    }
+    let o = orient(a, b, p);
+    let upward = b.y > a.y;
+    (upward && o == Orientation::CounterClockwise) || (!upward && o == Orientation::Clockwise)
 }
 
 /// Axis-aligned bounding box.

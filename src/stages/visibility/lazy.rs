@@ -126,7 +126,7 @@ pub fn corner_off_world(w: &Option<Bbox>, p: Point) -> bool {
 
 impl LazyGraph {
     /// A graph over `inflated` (convex, counter-clockwise and disjoint when `convex`, as
-    /// for [`build_visibility`]) with no edges yet but the start's and the goal's.
+    /// for [`super::build_visibility`]) with no edges yet but the start's and the goal's.
     ///
     /// With a `world` box (a bounded scene, shrunk by the band) every node outside it is
     /// blocked, and every obstacle corner on its edge ([`corner_off_world`]): the box is
@@ -391,7 +391,7 @@ impl LazyGraph {
     }
 
     /// The graph found so far: every node, the edges of the nodes that were expanded
-    /// (sorted and each once, as [`build_visibility`] gives them).
+    /// (sorted and each once, as [`super::build_visibility`] gives them).
     pub fn graph(&mut self) -> VisibilityGraph {
         // Sorted in place, not in a copy: the next call (after a re-plan moved the ends
         // and ran a few passes) sorts only the new tail and merges it with the sorted run

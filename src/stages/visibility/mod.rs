@@ -147,8 +147,8 @@ pub const MAX_GRID_WORK_PER_N2_LOG_N: f64 = 16.0 * GRID_WORK_PER_N2_LOG_N;
 /// node scanned by a pass or a sweep (a few nanoseconds each, natively). Every build
 /// counts them (the on-demand passes, the grid builds, the sweeps, the paper's test) and
 /// stops past the cap with [`VisibilityGraph::truncated`], so no input plans for
-/// minutes. The ten shared 512- and 1024-cell maps need at most about a fifth of it
-/// (random512-10-1, the densest; see the README).
+/// minutes. Each of the ten shared 512- and 1024-cell maps plans a long query within a
+/// fifth of it (see the README).
 pub const MAX_WORK: f64 = 2e10;
 
 /// A work cap given as a number of units (≥ 0; NaN and negatives cap at 0).

@@ -503,3 +503,32 @@ fn convex_edits_leave_every_corner_the_neighbours_a_fresh_graph_finds() {
         "{followed} of {edits} edits followed"
     );
 }
+
+#[test]
+fn every_build_stops_at_the_work_cap() {
+    let obs = vec![square(10.0, -2.0, 4.0), square(30.0, 3.0, 4.0)];
+    let (s, t) = (pt(0.0, 0.0), pt(50.0, 0.0));
+    let builds = [
+        ExactBuild::Sweep,
+        ExactBuild::default(),
+        ExactBuild::Grid { budget: 0.0 },
+    ];
+    for convex in [true, false] {
+        for method in [VisibilityMethod::Exact, VisibilityMethod::Paper] {
+            for build in builds {
+                let options = VisibilityOptions {
+                    build,
+                    ..VisibilityOptions::new(method, convex)
+                };
+                let g = build_visibility(s, t, &obs, &options);
+                assert!(!g.truncated && !g.edges.is_empty(), "{options:?}");
+                let capped = VisibilityOptions {
+                    max_work: 0.0,
+                    ..options
+                };
+                let g = build_visibility(s, t, &obs, &capped);
+                assert!(g.truncated, "{capped:?}");
+            }
+        }
+    }
+}
