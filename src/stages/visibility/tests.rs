@@ -1,4 +1,7 @@
+use super::grid::{near_radius, rings_pay};
+use super::taut::{taut, taut_side};
 use super::*;
+use crate::geom::segment_enters_polygon;
 use crate::geom::{lcg, pt};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -500,4 +503,33 @@ fn convex_edits_leave_every_corner_the_neighbours_a_fresh_graph_finds() {
         followed * 10 >= edits * 9,
         "{followed} of {edits} edits followed"
     );
+}
+
+#[test]
+fn every_build_stops_at_the_work_cap() {
+    let obs = vec![square(10.0, -2.0, 4.0), square(30.0, 3.0, 4.0)];
+    let (s, t) = (pt(0.0, 0.0), pt(50.0, 0.0));
+    let builds = [
+        ExactBuild::Sweep,
+        ExactBuild::default(),
+        ExactBuild::Grid { budget: 0.0 },
+    ];
+    for convex in [true, false] {
+        for method in [VisibilityMethod::Exact, VisibilityMethod::Paper] {
+            for build in builds {
+                let options = VisibilityOptions {
+                    build,
+                    ..VisibilityOptions::new(method, convex)
+                };
+                let g = build_visibility(s, t, &obs, &options);
+                assert!(!g.truncated && !g.edges.is_empty(), "{options:?}");
+                let capped = VisibilityOptions {
+                    max_work: 0.0,
+                    ..options
+                };
+                let g = build_visibility(s, t, &obs, &capped);
+                assert!(g.truncated, "{capped:?}");
+            }
+        }
+    }
 }
