@@ -4,17 +4,24 @@
 //! points on it, each node's polygon, the label table and the search trace as JSON.
 //!
 //! Coordinates are in the scene's frame (the pixel-area frame, y down, unless the scene
-//! says y up); node indices are 0-based (D1 = 0) except in [`Plan::labels_json`], which
+//! says y up); node indices are 0-based (D1 = 0) except in [`Teaching::labels_json`], which
 //! numbers nodes like the paper.
+//!
+//! These are the [`Teaching`] methods of a [`Plan`]: the planner (`crate::plan`) plans and
+//! keeps each stage's result; what the teaching layers and the Learn panel ask of a plan
+//! is here, behind `use turnpath::teach::Teaching`.
 
 use serde::Serialize;
 
 use crate::geom::{Point, Ring};
 use crate::plan::Plan;
 use crate::scene::VisibilityMethod;
-use crate::stages::visibility::{chord, detection_points, half_plane, network_nodes};
+use crate::stages::visibility::{
+    chord, detection_points, explain_exact, half_plane, neighbours, network_nodes, ExactReason,
+    ObstacleIndex,
+};
 
-/// Most detection points [`Plan::explain_segment`] lists for drawing (the test itself
+/// Most detection points [`Teaching::explain_segment`] lists for drawing (the test itself
 /// samples up to [`MAX_DETECTION_POINTS`](crate::stages::visibility::MAX_DETECTION_POINTS)).
 pub const MAX_LISTED_DETECTION_POINTS: usize = 2000;
 
@@ -100,38 +107,125 @@ fn xy(p: Point) -> [f64; 2] {
     [p.x, p.y]
 }
 
-impl Plan {
+/// What the teaching layers and the Learn panel ask of a [`Plan`] (node indices are
+/// 0-based unless a method says otherwise).
+pub trait Teaching {
+    /// Why the exact test forbids segment a–b (node indices), or `None` if it does not:
+    /// the obstacle and the edge where the segment first enters it.
+    fn explain_exact(&self, a: usize, b: usize) -> Option<ExactReason>;
+    /// The paper's test on segment a–b: the first detection point inside an obstacle and
+    /// that obstacle, or `None` when the paper connects them.
+    fn explain_paper(&self, a: usize, b: usize) -> Option<(Point, usize)>;
+    /// Node pairs (a < b) on which the paper's test and the exact one disagree, for
+    /// scenes of at most `max_nodes` nodes (empty above: it is O(n²) tests).
+    fn disagreements(&self, max_nodes: usize) -> Vec<[u32; 2]>;
+    /// Every node pair (a < b) the scene's test forbids, for scenes of at most
+    /// `max_nodes` nodes (for drawing; O(n²) tests).
+    fn forbidden_pairs(&self, max_nodes: usize) -> Vec<[u32; 2]>;
+    /// Nodes visible from `node` in the graph the search used.
+    fn visible_from(&self, node: u32) -> Vec<u32>;
     /// For each node D1 … Dk, its banded obstacle and vertex index (`None` for the start
     /// and the goal): the numbering the visibility stage gives the nodes.
-    pub fn node_owners(&self) -> Vec<Option<(u32, u32)>> {
+    fn node_owners(&self) -> Vec<Option<(u32, u32)>>;
+    /// Why the exact test forbids segment a–b (node indices), or `None` if it does not:
+    /// the obstacle it runs through first, its entry and exit, and a point inside.
+    fn explain_exact_why(&self, a: usize, b: usize) -> Option<ExactWhy>;
+    /// The paper's test on segment a–b with the detection points it looks at.
+    fn explain_paper_why(&self, a: usize, b: usize) -> PaperWhy;
+    /// Both tests on segment a–b (0-based node indices), or `None` for a bad index.
+    fn explain_segment(&self, a: usize, b: usize) -> Option<SegmentExplanation>;
+    /// [`Teaching::explain_segment`] as JSON (`null` for a bad node index).
+    fn explain_segment_json(&self, a: usize, b: usize) -> String;
+    /// The label table as JSON, 1-based like the paper's D1 … Dk:
+    /// `[{"node":1,"source":null|i,"cost":c|null,"mode":"start"|"forward"|"reverse"|"dijkstra"|"none"},…]`
+    /// (`"none"` and a `null` cost for a node never reached).
+    fn labels_json(&self) -> String;
+    /// The search's step trace as JSON: the [`TraceEvent`](crate::stages::path::TraceEvent)s,
+    /// 0-based, each with its kind in `"event"`. Empty when planned without a trace.
+    fn search_trace_json(&self) -> String;
+}
+
+/// The node index of vertex `j` of banded obstacle `pi`.
+fn node_of(p: &Plan, pi: usize, j: usize) -> u32 {
+    (1 + p.inflated[..pi].iter().map(Vec::len).sum::<usize>() + j) as u32
+}
+
+fn crossing(p: &Plan, pi: usize, poly: &Ring, point: Point, edge: Option<usize>) -> Crossing {
+    let n = poly.len();
+    let hp = edge.filter(|_| p.convex).and_then(|j| half_plane(poly, j));
+    Crossing {
+        point: xy(point),
+        edge,
+        edge_nodes: edge.map(|j| [node_of(p, pi, j), node_of(p, pi, (j + 1) % n)]),
+        normal: hp.map(|h| h.0),
+        offset: hp.map(|h| h.1),
+    }
+}
+
+/// All node pairs (a < b) of `p` for which `keep` holds, or none above `max_nodes` nodes.
+fn pairs_where(
+    p: &Plan,
+    max_nodes: usize,
+    mut keep: impl FnMut(&mut ObstacleIndex, usize, usize) -> bool,
+) -> Vec<[u32; 2]> {
+    let k = p.nodes.len();
+    if k > max_nodes {
+        return Vec::new();
+    }
+    let mut index = ObstacleIndex::new(&p.inflated, p.convex);
+    let mut out = Vec::new();
+    for a in 0..k {
+        for b in a + 1..k {
+            if keep(&mut index, a, b) {
+                out.push([a as u32, b as u32]);
+            }
+        }
+    }
+    out
+}
+
+impl Teaching for Plan {
+    fn explain_exact(&self, a: usize, b: usize) -> Option<ExactReason> {
+        let (pa, pb) = (*self.nodes.get(a)?, *self.nodes.get(b)?);
+        explain_exact(pa, pb, &self.inflated, self.convex)
+    }
+
+    fn explain_paper(&self, a: usize, b: usize) -> Option<(Point, usize)> {
+        let (pa, pb) = (*self.nodes.get(a)?, *self.nodes.get(b)?);
+        ObstacleIndex::new(&self.inflated, self.convex).paper_detection(pa, pb)
+    }
+
+    fn disagreements(&self, max_nodes: usize) -> Vec<[u32; 2]> {
+        pairs_where(self, max_nodes, |index, a, b| {
+            let (pa, pb) = (self.nodes[a], self.nodes[b]);
+            index.segment_blocked(pa, pb, [u32::MAX; 2]) != index.paper_detection(pa, pb).is_some()
+        })
+    }
+
+    fn forbidden_pairs(&self, max_nodes: usize) -> Vec<[u32; 2]> {
+        pairs_where(self, max_nodes, |index, a, b| {
+            let (pa, pb) = (self.nodes[a], self.nodes[b]);
+            self.blocked[a]
+                || self.blocked[b]
+                || match self.visibility {
+                    VisibilityMethod::Exact => index.segment_blocked(pa, pb, [u32::MAX; 2]),
+                    VisibilityMethod::Paper => index.paper_detection(pa, pb).is_some(),
+                }
+        })
+    }
+
+    fn visible_from(&self, node: u32) -> Vec<u32> {
+        neighbours(&self.visible, node)
+    }
+
+    fn node_owners(&self) -> Vec<Option<(u32, u32)>> {
         match (self.nodes.first(), self.nodes.last()) {
             (Some(&s), Some(&g)) => network_nodes(s, g, &self.inflated).1,
             _ => Vec::new(),
         }
     }
 
-    /// The node index of vertex `j` of banded obstacle `pi`.
-    fn node_of(&self, pi: usize, j: usize) -> u32 {
-        (1 + self.inflated[..pi].iter().map(Vec::len).sum::<usize>() + j) as u32
-    }
-
-    fn crossing(&self, pi: usize, poly: &Ring, point: Point, edge: Option<usize>) -> Crossing {
-        let n = poly.len();
-        let hp = edge
-            .filter(|_| self.convex)
-            .and_then(|j| half_plane(poly, j));
-        Crossing {
-            point: xy(point),
-            edge,
-            edge_nodes: edge.map(|j| [self.node_of(pi, j), self.node_of(pi, (j + 1) % n)]),
-            normal: hp.map(|h| h.0),
-            offset: hp.map(|h| h.1),
-        }
-    }
-
-    /// Why the exact test forbids segment a–b (node indices), or `None` if it does not:
-    /// the obstacle it runs through first, its entry and exit, and a point inside.
-    pub fn explain_exact_why(&self, a: usize, b: usize) -> Option<ExactWhy> {
+    fn explain_exact_why(&self, a: usize, b: usize) -> Option<ExactWhy> {
         let r = self.explain_exact(a, b)?;
         let (u, v) = (self.nodes[a], self.nodes[b]);
         let poly = &self.inflated[r.obstacle];
@@ -139,14 +233,14 @@ impl Plan {
             Some((t_in, t_out, e_in, e_out)) => {
                 let at = |t: f64| u + (v - u) * t;
                 (
-                    self.crossing(r.obstacle, poly, at(t_in), e_in),
-                    self.crossing(r.obstacle, poly, at(t_out), e_out),
+                    crossing(self, r.obstacle, poly, at(t_in), e_in),
+                    crossing(self, r.obstacle, poly, at(t_out), e_out),
                     at((t_in + t_out) / 2.0),
                 )
             }
             // Too thin a sliver for floating point to find: the exact test's entry point.
             None => {
-                let c = self.crossing(r.obstacle, poly, r.point, r.edge);
+                let c = crossing(self, r.obstacle, poly, r.point, r.edge);
                 (c.clone(), c, r.point)
             }
         };
@@ -162,8 +256,7 @@ impl Plan {
         })
     }
 
-    /// The paper's test on segment a–b with the detection points it looks at.
-    pub fn explain_paper_why(&self, a: usize, b: usize) -> PaperWhy {
+    fn explain_paper_why(&self, a: usize, b: usize) -> PaperWhy {
         let (u, v) = (self.nodes[a], self.nodes[b]);
         let hit = self.explain_paper(a, b);
         let mut samples = Vec::new();
@@ -182,8 +275,7 @@ impl Plan {
         }
     }
 
-    /// Both tests on segment a–b (0-based node indices), or `None` for a bad index.
-    pub fn explain_segment(&self, a: usize, b: usize) -> Option<SegmentExplanation> {
+    fn explain_segment(&self, a: usize, b: usize) -> Option<SegmentExplanation> {
         let (pa, pb) = (*self.nodes.get(a)?, *self.nodes.get(b)?);
         let exact = self.explain_exact_why(a, b);
         let paper = self.explain_paper_why(a, b);
@@ -208,15 +300,11 @@ impl Plan {
         })
     }
 
-    /// [`Plan::explain_segment`] as JSON (`null` for a bad node index).
-    pub fn explain_segment_json(&self, a: usize, b: usize) -> String {
+    fn explain_segment_json(&self, a: usize, b: usize) -> String {
         serde_json::to_string(&self.explain_segment(a, b)).unwrap_or_else(|_| "null".into())
     }
 
-    /// The label table as JSON, 1-based like the paper's D1 … Dk:
-    /// `[{"node":1,"source":null|i,"cost":c|null,"mode":"start"|"forward"|"reverse"|"dijkstra"|"none"},…]`
-    /// (`"none"` and a `null` cost for a node never reached).
-    pub fn labels_json(&self) -> String {
+    fn labels_json(&self) -> String {
         #[derive(Serialize)]
         struct Row {
             node: usize,
@@ -242,15 +330,14 @@ impl Plan {
         serde_json::to_string(&rows).unwrap_or_else(|_| "[]".into())
     }
 
-    /// The search's step trace as JSON: the [`TraceEvent`](crate::stages::path::TraceEvent)s,
-    /// 0-based, each with its kind in `"event"`. Empty when planned without a trace.
-    pub fn search_trace_json(&self) -> String {
+    fn search_trace_json(&self) -> String {
         serde_json::to_string(&self.trace).unwrap_or_else(|_| "[]".into())
     }
 }
 
 #[cfg(test)]
 mod tests {
+    use super::Teaching;
     use crate::geom::{point_strictly_inside_nonzero, pt};
     use crate::scene::Scene;
     #[cfg(target_arch = "wasm32")]

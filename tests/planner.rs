@@ -10,6 +10,7 @@ use turnpath::plan::{plan, plan_with, Plan, PlanOptions};
 use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
 use turnpath::stages::margin::Vehicle;
 use turnpath::stages::path::LabelMode;
+use turnpath::teach::Teaching;
 
 #[path = "common/oracle.rs"]
 mod oracle;

@@ -19,8 +19,8 @@ use crate::stages::path::{
 };
 use crate::stages::smooth::{smooth_path, SmoothPath};
 use crate::stages::visibility::{
-    block_outside, explain_exact, outside_world, LazyGraph, ObstacleIndex, VisibilityCache,
-    VisibilityGraph, VisibilityOptions,
+    block_outside, outside_world, LazyGraph, ObstacleIndex, VisibilityCache, VisibilityGraph,
+    VisibilityOptions,
 };
 use std::sync::Arc;
 
@@ -662,74 +662,6 @@ impl Plan {
             }
             _ => format!("obstacle {i}"),
         }
-    }
-
-    /// Why the exact test forbids segment a–b (node indices), or `None` if it does not
-    /// (the teaching panel's fuller answers are in [`crate::teach`]).
-    pub fn explain_exact(
-        &self,
-        a: usize,
-        b: usize,
-    ) -> Option<crate::stages::visibility::ExactReason> {
-        let (pa, pb) = (*self.nodes.get(a)?, *self.nodes.get(b)?);
-        explain_exact(pa, pb, &self.inflated, self.convex)
-    }
-
-    /// The paper's test on segment a–b: the first detection point inside an obstacle and
-    /// that obstacle, or `None` when the paper connects them.
-    pub fn explain_paper(&self, a: usize, b: usize) -> Option<(Point, usize)> {
-        let (pa, pb) = (*self.nodes.get(a)?, *self.nodes.get(b)?);
-        ObstacleIndex::new(&self.inflated, self.convex).paper_detection(pa, pb)
-    }
-
-    /// Node pairs (a < b) on which the paper's test and the exact one disagree, for
-    /// scenes of at most `max_nodes` nodes (empty above: it is O(n²) tests).
-    pub fn disagreements(&self, max_nodes: usize) -> Vec<[u32; 2]> {
-        self.pairs_where(max_nodes, |index, a, b| {
-            let (pa, pb) = (self.nodes[a], self.nodes[b]);
-            index.segment_blocked(pa, pb, [u32::MAX; 2]) != index.paper_detection(pa, pb).is_some()
-        })
-    }
-
-    /// Every node pair (a < b) the scene's test forbids, for scenes of at most
-    /// `max_nodes` nodes (for drawing; O(n²) tests).
-    pub fn forbidden_pairs(&self, max_nodes: usize) -> Vec<[u32; 2]> {
-        self.pairs_where(max_nodes, |index, a, b| {
-            let (pa, pb) = (self.nodes[a], self.nodes[b]);
-            self.blocked[a]
-                || self.blocked[b]
-                || match self.visibility {
-                    VisibilityMethod::Exact => index.segment_blocked(pa, pb, [u32::MAX; 2]),
-                    VisibilityMethod::Paper => index.paper_detection(pa, pb).is_some(),
-                }
-        })
-    }
-
-    /// All node pairs (a < b) for which `keep` holds, or none above `max_nodes` nodes.
-    fn pairs_where(
-        &self,
-        max_nodes: usize,
-        mut keep: impl FnMut(&mut ObstacleIndex, usize, usize) -> bool,
-    ) -> Vec<[u32; 2]> {
-        let k = self.nodes.len();
-        if k > max_nodes {
-            return Vec::new();
-        }
-        let mut index = ObstacleIndex::new(&self.inflated, self.convex);
-        let mut out = Vec::new();
-        for a in 0..k {
-            for b in a + 1..k {
-                if keep(&mut index, a, b) {
-                    out.push([a as u32, b as u32]);
-                }
-            }
-        }
-        out
-    }
-
-    /// Nodes visible from `node` in the graph the search used.
-    pub fn visible_from(&self, node: u32) -> Vec<u32> {
-        crate::stages::visibility::neighbours(&self.visible, node)
     }
 }
 

@@ -8,6 +8,7 @@ use super::{js_error, Engine};
 use crate::plan::{GraphMode, PlanOptions};
 use crate::scene::Scene;
 use crate::stages::visibility::CachedBuild;
+use crate::teach::Teaching;
 use crate::wasm_convert as flat;
 use crate::wasm_convert::{flat_pairs, flat_points, flat_polygon_offsets};
 
@@ -295,7 +296,7 @@ impl Engine {
         flat::plan_timings(&self.plan.as_ref().map(|p| p.timings).unwrap_or_default()).to_vec()
     }
 
-    /// The label table, 1-based (see `Plan::labels_json`).
+    /// The label table, 1-based (see `Teaching::labels_json`).
     pub fn labels_json(&self) -> String {
         self.plan
             .as_ref()
@@ -303,7 +304,7 @@ impl Engine {
     }
 
     /// The search's steps, 0-based, each with its kind in `"event"` (see
-    /// `Plan::search_trace_json`; empty above 500 nodes).
+    /// `Teaching::search_trace_json`; empty above 500 nodes).
     pub fn search_trace_json(&self) -> String {
         self.plan
             .as_ref()

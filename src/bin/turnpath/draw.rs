@@ -1,6 +1,7 @@
 //! The CLI's pictures: a detection stage as PNG bytes and a plan as SVG text.
 
 use turnpath::detect::{Detection, Detector};
+use turnpath::teach::Teaching;
 
 /// A stage the CLI can draw (`detect --stage`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
