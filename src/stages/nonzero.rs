@@ -109,7 +109,7 @@ fn split_points(poly: &[Point]) -> Option<(Vec<Vec<Point>>, Crossings)> {
     crate::geom::overlapping_pairs(&boxes, &mut |i, j| {
         let ((a, b), (c, d)) = (edge(i), edge(j));
         if segments_cross_properly(a, b, c, d) {
-            if let Some(x) = line_intersection(a, b, c, d) {
+            if let Some(x) = canonical_crossing((a, b), (c, d)) {
                 splits[i].push(x);
                 splits[j].push(x);
                 crossings.insert(key(x), 0);
@@ -134,11 +134,33 @@ fn split_points(poly: &[Point]) -> Option<(Vec<Vec<Point>>, Crossings)> {
     Some((splits, crossings))
 }
 
+/// The crossing point of two edges' lines, the same bits whichever way each edge runs and
+/// whichever comes first: an outline that runs back along one of its edges crosses a third
+/// edge there twice, and the two passes must meet at one point, not at two a rounding
+/// apart (which would cut the outline at a point it passes three times).
+fn canonical_crossing(e: (Point, Point), f: (Point, Point)) -> Option<Point> {
+    let sorted = |(p, q): (Point, Point)| {
+        if (p.x, p.y) <= (q.x, q.y) {
+            (p, q)
+        } else {
+            (q, p)
+        }
+    };
+    let (e, f) = (sorted(e), sorted(f));
+    let ((a, b), (c, d)) = if (e.0.x, e.0.y, e.1.x, e.1.y) <= (f.0.x, f.0.y, f.1.x, f.1.y) {
+        (e, f)
+    } else {
+        (f, e)
+    };
+    line_intersection(a, b, c, d)
+}
+
 /// Cut a closed sequence of points where it crosses itself: at a point passed twice
 /// where the two passes cross (a proper crossing, or a vertex whose passes interleave),
 /// each pass's way in continues with the other's way out. The loops that result do not
-/// cross and keep the outline's directions. `None` when nothing is cut. Points passed
-/// more than twice are left as they are. Loops without area are dropped.
+/// cross and keep the outline's directions. `None` when nothing is cut. At a point passed
+/// three times or more, the ways in and out are paired as [`pair_without_crossing`] says.
+/// Loops without area are dropped.
 fn cut_loops(seq: &[Point], crossings: &Crossings) -> Option<Vec<Ring>> {
     let l = seq.len();
     let mut passes: HashMap<(u64, u64), Vec<usize>> = HashMap::new();
@@ -153,6 +175,8 @@ fn cut_loops(seq: &[Point], crossings: &Crossings) -> Option<Vec<Ring>> {
                 (next[k1], next[k2]) = (next[k2], next[k1]);
                 cut = true;
             }
+        } else if ks.len() > 2 {
+            cut |= pair_without_crossing(seq, ks, &mut next);
         }
     }
     if !cut {
@@ -173,6 +197,50 @@ fn cut_loops(seq: &[Point], crossings: &Crossings) -> Option<Vec<Ring>> {
         }
     }
     Some(loops)
+}
+
+/// At a point `seq[k]` passed at each `k` of `ks` (three or more times), pair each way in
+/// with a way out so that no two of the loops cross there: by angle around the point, a
+/// way in is a `(` and a way out a `)`, matched as brackets are (counter-clockwise, from
+/// where the count is lowest). Any pairing keeps every point's winding number (the edges
+/// are the same); leaving the passes as they are, as at a point passed twice that only
+/// touches, can leave loops that cross (three edges through one crossing point). Whether
+/// the pairing changed.
+fn pair_without_crossing(seq: &[Point], ks: &[usize], next: &mut [usize]) -> bool {
+    let l = seq.len();
+    let x = seq[ks[0]];
+    let angle = |p: Point| (p.y - x.y).atan2(p.x - x.x);
+    // (angle, +1 for a way in at pass k or −1 for a way out, k)
+    let mut rays: Vec<(f64, i32, usize)> = ks
+        .iter()
+        .flat_map(|&k| {
+            [
+                (angle(seq[(k + l - 1) % l]), 1, k),
+                (angle(seq[(k + 1) % l]), -1, k),
+            ]
+        })
+        .collect();
+    rays.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.1.cmp(&a.1)));
+    let mut depth = 0;
+    let mut start = 0;
+    let mut lowest = 0;
+    for (i, r) in rays.iter().enumerate() {
+        depth += r.1;
+        if depth < lowest {
+            (lowest, start) = (depth, i + 1);
+        }
+    }
+    let was: Vec<usize> = ks.iter().map(|&k| next[k]).collect();
+    let mut open: Vec<usize> = Vec::new();
+    for t in 0..rays.len() {
+        let (_, kind, k) = rays[(start + t) % rays.len()];
+        if kind > 0 {
+            open.push(k);
+        } else if let Some(k_in) = open.pop() {
+            next[k_in] = (k + 1) % l;
+        }
+    }
+    ks.iter().zip(&was).any(|(&k, &w)| next[k] != w)
 }
 
 /// Whether the two passes through `seq[k1] == seq[k2]` cross there: the second pass's
@@ -407,6 +475,26 @@ mod tests {
                 Ok(())
             })
             .unwrap();
+    }
+
+    /// The two outlines the random test above found (about 1 run in 17 at 300 cases): one
+    /// runs back along its edge (5, 11)–(6, 0), so a third edge is crossed there twice and
+    /// the two crossings must be one point; in the other, three edges cross at (5, 4).
+    #[test]
+    fn an_edge_run_twice_and_a_triple_crossing_keep_their_winding_numbers() {
+        let outlines: [&[(i32, i32)]; 2] = [
+            &[(6, 0), (5, 11), (9, 3), (5, 0), (7, 2), (5, 8), (0, 0), (5, 11)],
+            &[(8, 4), (8, 6), (2, 8), (8, 0), (11, 8), (2, 2), (2, 4)],
+        ];
+        for ring in outlines {
+            let poly: Ring = ring.iter().map(|&(x, y)| pt(x as f64, y as f64)).collect();
+            let rs = regions_of(&poly);
+            for (x, y) in (0..24).flat_map(|x| (0..24).map(move |y| (x, y))) {
+                let p = pt(x as f64 * 0.5 + 0.25, y as f64 * 0.5 + 0.125);
+                let want = winding_number(p, &poly) != 0;
+                assert_eq!(in_regions(p, &rs), want, "{poly:?} at {p:?}: {rs:?}");
+            }
+        }
     }
 
     #[test]
