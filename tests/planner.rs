@@ -789,3 +789,30 @@ fn touching_obstacles_and_the_box_close_the_way() {
     let s = Scene::from_json(include_str!("data/repros/pinch_pocket_goal_on_edge.json")).unwrap();
     check_plan(&s);
 }
+
+/// An end on a bounded scene's edge where an obstacle touches it is inside the wall the
+/// two make (issue 28): the reason names the map's edge and the obstacle, not "an obstacle".
+#[test]
+fn an_end_where_an_obstacle_touches_the_box_is_inside_the_edge() {
+    let bounded = |start: &str, obstacle: &str| {
+        Scene::from_json(&format!(
+            r#"{{"version":2,"width":8,"height":8,"bounded":true,"start":{start},"goal":[4,4],"obstacles":[{obstacle}]}}"#
+        ))
+        .unwrap()
+    };
+    // On an edge the obstacle shares with the box: a triangle's base, and its side.
+    for (start, obstacle) in [
+        ("[1,0]", "[[0,0],[4,0],[2,2]]"),
+        ("[0,3]", "[[0,2],[2,3],[0,4]]"),
+    ] {
+        let p = plan(&bounded(start, obstacle));
+        assert!(!p.reachable, "{start}");
+        assert_eq!(
+            p.reason.as_deref(),
+            Some("start is inside the map's edge where obstacle 0 touches it (the edge of a bounded scene is a wall)"),
+            "{start}"
+        );
+    }
+    // On the box's edge beside the obstacle (on the outline, not in it) the start is fine.
+    assert!(plan(&bounded("[0,2]", "[[0,2],[2,3],[0,4]]")).reachable);
+}

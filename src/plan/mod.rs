@@ -19,8 +19,8 @@ use crate::stages::path::{
 };
 use crate::stages::smooth::{smooth_path, SmoothPath};
 use crate::stages::visibility::{
-    block_outside, outside_world, LazyGraph, ObstacleIndex, VisibilityCache, VisibilityGraph,
-    VisibilityOptions,
+    block_outside, corner_off_world, outside_world, LazyGraph, ObstacleIndex, VisibilityCache,
+    VisibilityGraph, VisibilityOptions,
 };
 use std::sync::Arc;
 
@@ -692,6 +692,18 @@ fn unreachable_reason(p: &Plan, g: &VisibilityGraph) -> String {
                     " (with its safety margin)"
                 };
                 return format!("{what} is inside {}{band}", p.obstacle_name(pi));
+            }
+            if corner_off_world(&p.world, pt) {
+                // On a bounded scene's edge where an obstacle touches it: the edge is a
+                // wall, so the end is inside the two of them (not "an obstacle").
+                let by = (0..p.inflated.len())
+                    .find(|&i| crate::geom::on_boundary(pt, &p.inflated[i]))
+                    .map_or_else(String::new, |i| {
+                        format!(" where {} touches it", p.obstacle_name(i))
+                    });
+                return format!(
+                    "{what} is inside the map's edge{by} (the edge of a bounded scene is a wall)"
+                );
             }
             return format!("{what} is inside an obstacle");
         }
