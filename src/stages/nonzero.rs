@@ -483,7 +483,16 @@ mod tests {
     #[test]
     fn an_edge_run_twice_and_a_triple_crossing_keep_their_winding_numbers() {
         let outlines: [&[(i32, i32)]; 2] = [
-            &[(6, 0), (5, 11), (9, 3), (5, 0), (7, 2), (5, 8), (0, 0), (5, 11)],
+            &[
+                (6, 0),
+                (5, 11),
+                (9, 3),
+                (5, 0),
+                (7, 2),
+                (5, 8),
+                (0, 0),
+                (5, 11),
+            ],
             &[(8, 4), (8, 6), (2, 8), (8, 0), (11, 8), (2, 2), (2, 4)],
         ];
         for ring in outlines {
