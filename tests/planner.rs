@@ -1,6 +1,7 @@
 //! Planner reference cases (paper Figure 9, Case 2, formula 7), degenerate geometry and
 //! the paper's sampled test's blind spots, checked against the brute-force oracle of
-//! tests/common/oracle.rs. The property tests over random scenes are in planner_props.rs.
+//! tests/common/oracle.rs. The property tests over random scenes are in planner/planner_props.rs; the
+//! files in tests/planner/ are modules of this binary (listed at the end).
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -816,3 +817,16 @@ fn an_end_where_an_obstacle_touches_the_box_is_inside_the_edge() {
     // On the box's edge beside the obstacle (on the outline, not in it) the start is fine.
     assert!(plan(&bounded("[0,2]", "[[0,2],[2,3],[0,4]]")).reachable);
 }
+
+// The planner's other test files, modules of this one binary (one link per topic, not six:
+// link time is most of a test build on two cores). Each keeps its own imports and names.
+#[path = "planner/guard.rs"]
+mod guard;
+#[path = "planner/holes.rs"]
+mod holes;
+#[path = "planner/planner_props.rs"]
+mod planner_props;
+#[path = "planner/planner_wasm.rs"]
+mod planner_wasm;
+#[path = "planner/too_large.rs"]
+mod too_large;

@@ -388,3 +388,9 @@ fn traced_points_are_obstacle_pixels_and_close() {
         assert!(o.corners.windows(2).all(|c| c[0] < c[1]));
     }
 }
+
+// The vision stages' other test files, modules of this one binary (one link per topic).
+#[path = "vision/vision_cli.rs"]
+mod vision_cli;
+#[path = "vision/vision_props.rs"]
+mod vision_props;

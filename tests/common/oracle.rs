@@ -1,7 +1,7 @@
 //! The planner tests' brute-force oracle: O(n³) segment-against-every-edge tests and a
 //! Dijkstra over them, written independently of the planner (pixel-area frame), and
 //! `check_plan`, which compares a plan with it. Shared by tests/planner.rs and
-//! tests/planner_props.rs.
+//! tests/planner/planner_props.rs.
 
 // Each test file uses part of it.
 #![allow(dead_code)]

@@ -1,7 +1,7 @@
 //! The `detect` and `scene` subcommands end to end (native only: they read files).
 #![cfg(not(target_arch = "wasm32"))]
 
-#[path = "common/cli.rs"]
+#[path = "../common/cli.rs"]
 mod common_cli;
 
 use std::path::PathBuf;

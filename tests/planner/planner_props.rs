@@ -5,7 +5,7 @@
 
 #![cfg(not(target_arch = "wasm32"))]
 
-#[path = "common/oracle.rs"]
+#[path = "../common/oracle.rs"]
 mod oracle;
 use oracle::*;
 
@@ -451,7 +451,7 @@ proptest! {
 
 // ---- touching scenes against the lattice oracle (issue 28) ---------------------------
 
-#[path = "common/lattice.rs"]
+#[path = "../common/lattice.rs"]
 mod lattice;
 use lattice::{Obstacle, World, Q};
 

@@ -17,7 +17,7 @@ use turnpath::scene::Scene;
 // The planner tests' segment and point tests (exact predicates; a piece of segment between
 // the vertices on it is decided at a rounded sample point), applied here to the original
 // polygons.
-#[path = "common/oracle.rs"]
+#[path = "../common/oracle.rs"]
 mod oracle;
 use oracle::{inside as strictly_inside, on_seg, oracle_blocked};
 

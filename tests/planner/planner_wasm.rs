@@ -7,7 +7,7 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 use turnpath::scene::Scene;
 use turnpath::wasm::{plan_json, vehicle_limits, Engine};
 
-const FIGURE9: &str = include_str!("data/figure9.json");
+const FIGURE9: &str = include_str!("../data/figure9.json");
 
 #[test]
 fn plan_json_is_the_cli_json() {

@@ -6,7 +6,7 @@
 //! to the app) and the CLI are tested on it.
 
 #[cfg(not(target_arch = "wasm32"))]
-#[path = "common/cli.rs"]
+#[path = "../common/cli.rs"]
 mod common_cli;
 
 use turnpath::plan::{plan_with, GraphMode, PlanOptions};
