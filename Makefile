@@ -159,8 +159,10 @@ typecheck: node-deps pkg
 lint-js: node-deps
 	npx prettier --check www tests/browser sw.js .ci
 
+# Two test files at a time (one per core): each serves dist/ on a port of its own and
+# launches its own browser, so they share nothing but the screenshot folder's distinct names.
 test-browser: node-deps dist
-	node --test --test-concurrency=1 tests/browser/
+	node --test --test-concurrency=2 tests/browser/
 
 # --- benchmarks ---------------------------------------------------------------
 bench: pkg-node node-deps dist wasi-target
