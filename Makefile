@@ -168,7 +168,7 @@ test-browser: node-deps dist
 bench: pkg-node node-deps dist wasi-target
 	bash benches/run.sh
 
-fuzz:
+fuzz: pkg
 	bash fuzz/run.sh
 
 fmt:

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `make fuzz`: fuzz the share-link decoder, the scene JSON reader, the planner, the SVG reader and the
 # map readers (PGM, map_server YAML, Moving AI .map), each for a bounded time
-# (FUZZ_SECONDS, default 60).
+# (FUZZ_SECONDS, default 60); then the npm package's entry points (npm.mjs, on pkg/).
 # Installs cargo-fuzz (and nightly) if missing; exits non-zero when the fuzzer finds a crash.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -25,3 +25,6 @@ for target in decode_link scene_json plan_scene svg_import map_readers; do
   cargo +nightly fuzz run "$target" "corpus/$target" -- \
     -max_total_time="$SECONDS_TO_RUN" -max_len=4096 -print_final_stats=1
 done
+# The npm entry points: random and invalid arguments at every function and Engine method
+# of pkg/index.js (built by `make pkg`), each returning or throwing a clear Error.
+FUZZ_SECONDS="$SECONDS_TO_RUN" node npm.mjs
