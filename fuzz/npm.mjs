@@ -35,7 +35,26 @@ const SCENES = [
   '{"start":[0,0],"goal":[25,25],"obstacles":[[[5,5],[3,9],[5,13],[10,13],[12,9],[10,5]]]}',
   '{"version":2,"width":8,"height":8,"bounded":true,"start":[1,1],"goal":[7,7],"obstacles":[{"outer":[[2,0],[4,0],[4,8],[2,8]],"holes":[]}]}',
 ];
-const NUMBERS = [0, 1, -1, 0.5, 2, 7, 255, 256, 2 ** 31, 2 ** 32 - 1, 2 ** 32, 2 ** 32 + 2, 2 ** 53, -0, NaN, Infinity, -Infinity, 1e308];
+const NUMBERS = [
+  0,
+  1,
+  -1,
+  0.5,
+  2,
+  7,
+  255,
+  256,
+  2 ** 31,
+  2 ** 32 - 1,
+  2 ** 32,
+  2 ** 32 + 2,
+  2 ** 53,
+  -0,
+  NaN,
+  Infinity,
+  -Infinity,
+  1e308,
+];
 
 /** Text: a good scene cut or mutated, JSON of the wrong shape, or random characters. */
 function text() {
@@ -46,7 +65,8 @@ function text() {
     }
     case 1: {
       const s = [...pick(SCENES)];
-      for (let k = int(4); k >= 0; k--) s[int(s.length)] = pick(['[', ']', '{', '}', ',', '-', '9', 'e', '"', '1e999', 'null']);
+      for (let k = int(4); k >= 0; k--)
+        s[int(s.length)] = pick(['[', ']', '{', '}', ',', '-', '9', 'e', '"', '1e999', 'null']);
       return s.join('');
     }
     case 2:
@@ -54,7 +74,16 @@ function text() {
     case 3:
       return Array.from({ length: int(40) }, () => String.fromCharCode(int(0x3000))).join('');
     case 4:
-      return pick(['', '{}', '[]', 'null', 'P5 2 2 255\n\0\0\0\0', 'type octile\nheight 2\nwidth 2\nmap\n..\n..\n', '<svg/>', '#']);
+      return pick([
+        '',
+        '{}',
+        '[]',
+        'null',
+        'P5 2 2 255\n\0\0\0\0',
+        'type octile\nheight 2\nwidth 2\nmap\n..\n..\n',
+        '<svg/>',
+        '#',
+      ]);
     default:
       return pick(SCENES);
   }
@@ -74,11 +103,17 @@ function value(depth = 1) {
     case 4:
       return rand() < 0.5;
     case 5:
-      return pick([new Uint8Array(int(64)), new Float64Array(int(16)).map(() => pick(NUMBERS)), new Uint32Array(int(8))]);
+      return pick([
+        new Uint8Array(int(64)),
+        new Float64Array(int(16)).map(() => pick(NUMBERS)),
+        new Uint32Array(int(8)),
+      ]);
     case 6:
       return Array.from({ length: int(6) }, () => value(depth - 1));
     case 7:
-      return Object.fromEntries(Array.from({ length: int(4) }, () => [pick(['start', 'goal', 'obstacles', 'x', '']), value(depth - 1)]));
+      return Object.fromEntries(
+        Array.from({ length: int(4) }, () => [pick(['start', 'goal', 'obstacles', 'x', '']), value(depth - 1)]),
+      );
     default:
       return Array.from({ length: int(12) }, () => int(300) - 20);
   }
@@ -152,13 +187,24 @@ const BROKEN = /memory access out of bounds|recursive use of an object|unreachab
 function judge(what, e) {
   const clear = e instanceof Error && e.message.length > 0 && !BROKEN.test(`${e.name}: ${e.message}`);
   if (!clear) {
-    console.error(`fuzz/npm.mjs (FUZZ_SEED=${seed}): ${what} threw ${e instanceof Error ? `${e.name}: ${e.message}` : `a non-Error: ${String(e)}`}`);
+    console.error(
+      `fuzz/npm.mjs (FUZZ_SEED=${seed}): ${what} threw ${e instanceof Error ? `${e.name}: ${e.message}` : `a non-Error: ${String(e)}`}`,
+    );
     process.exit(1);
   }
 }
 
 /** @param {unknown[]} a */
-const show = (a) => a.map((v) => (typeof v === 'string' ? JSON.stringify(v.slice(0, 80)) : v instanceof Uint8Array ? `Uint8Array(${v.length})` : JSON.stringify(v) ?? String(v))).join(', ');
+const show = (a) =>
+  a
+    .map((v) =>
+      typeof v === 'string'
+        ? JSON.stringify(v.slice(0, 80))
+        : v instanceof Uint8Array
+          ? `Uint8Array(${v.length})`
+          : (JSON.stringify(v) ?? String(v)),
+    )
+    .join(', ');
 
 let engine = new t.Engine();
 let calls = 0;
@@ -186,4 +232,6 @@ while (Date.now() < end) {
     process.exit(1);
   }
 }
-console.log(`fuzz/npm.mjs: ${calls} calls in ${seconds} s (FUZZ_SEED=${seed}), each returned or threw a clear Error (${JSON.stringify(outcomes)}: checked = refused by the wrapper, refused = by the engine)`);
+console.log(
+  `fuzz/npm.mjs: ${calls} calls in ${seconds} s (FUZZ_SEED=${seed}), each returned or threw a clear Error (${JSON.stringify(outcomes)}: checked = refused by the wrapper, refused = by the engine)`,
+);
