@@ -17,8 +17,8 @@ use turnpath::scene::Scene;
 // The planner tests' segment and point tests (exact predicates; a piece of segment between
 // the vertices on it is decided at a rounded sample point), applied here to the original
 // polygons.
-#[path = "../common/oracle.rs"]
-mod oracle;
+// The planner binary's one copy of the oracle (tests/planner.rs loads it).
+use crate::oracle;
 use oracle::{inside as strictly_inside, on_seg, oracle_blocked};
 
 /// Shortest start → goal length over the original polygons (∞: no path), by dense

@@ -5,8 +5,8 @@
 
 #![cfg(not(target_arch = "wasm32"))]
 
-#[path = "../common/oracle.rs"]
-mod oracle;
+// The planner binary's one copy of the oracle (tests/planner.rs loads it).
+use crate::oracle;
 use oracle::*;
 
 use proptest::prelude::*;
