@@ -131,3 +131,7 @@ mod links;
 mod maps;
 mod planner;
 mod vision;
+// The free functions where Rust callers (the wasm32 tests) named them before the split.
+pub use links::{decode_link, default_layers, detect_limits, encode_link};
+pub use planner::{plan_json, vehicle_limits};
+pub use vision::{detect_json, render_polygons_rgba};
