@@ -671,6 +671,10 @@ proptest! {
 /// the pocket's bridge then meet within 10⁻¹² px of the crossing, and the full graph's
 /// segment test reads a corner made of such tiny edges: a path enters an obstacle there
 /// (the query graph plans it right). Found by the lattice property at 10,000 cases.
+/// Still so after the nonzero fix of session 12: the full graph's path (length 5.44 against
+/// the oracle's 7.64) is start (2.25, 6.5) → (3.1428571428596, 2.0000000000018) →
+/// (3.142858000001559, 2.0000000000018) → (4, 2), through the two vertices of the pinch cut
+/// at the crossing (22/7, 2): the full build's segment test lets it into the cut's gap.
 #[test]
 #[ignore = "known: a pocket pinched to the outline at its rightmost corner (issue 28 follow-up)"]
 fn a_pocket_pinched_at_its_rightmost_corner_matches_the_lattice_oracle() {
