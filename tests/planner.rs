@@ -1,6 +1,7 @@
 //! Planner reference cases (paper Figure 9, Case 2, formula 7), degenerate geometry and
 //! the paper's sampled test's blind spots, checked against the brute-force oracle of
-//! tests/common/oracle.rs. The property tests over random scenes are in planner_props.rs.
+//! tests/common/oracle.rs. The property tests over random scenes are in planner/planner_props.rs; the
+//! files in tests/planner/ are modules of this binary (listed at the end).
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -10,6 +11,7 @@ use turnpath::plan::{plan, plan_with, Plan, PlanOptions};
 use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
 use turnpath::stages::margin::Vehicle;
 use turnpath::stages::path::LabelMode;
+use turnpath::teach::Teaching;
 
 #[path = "common/oracle.rs"]
 mod oracle;
@@ -789,3 +791,43 @@ fn touching_obstacles_and_the_box_close_the_way() {
     let s = Scene::from_json(include_str!("data/repros/pinch_pocket_goal_on_edge.json")).unwrap();
     check_plan(&s);
 }
+
+/// An end on a bounded scene's edge where an obstacle touches it is inside the wall the
+/// two make (issue 28): the reason names the map's edge and the obstacle, not "an obstacle".
+#[test]
+fn an_end_where_an_obstacle_touches_the_box_is_inside_the_edge() {
+    let bounded = |start: &str, obstacle: &str| {
+        Scene::from_json(&format!(
+            r#"{{"version":2,"width":8,"height":8,"bounded":true,"start":{start},"goal":[4,4],"obstacles":[{obstacle}]}}"#
+        ))
+        .unwrap()
+    };
+    // On an edge the obstacle shares with the box: a triangle's base, and its side.
+    for (start, obstacle) in [
+        ("[1,0]", "[[0,0],[4,0],[2,2]]"),
+        ("[0,3]", "[[0,2],[2,3],[0,4]]"),
+    ] {
+        let p = plan(&bounded(start, obstacle));
+        assert!(!p.reachable, "{start}");
+        assert_eq!(
+            p.reason.as_deref(),
+            Some("start is inside the map's edge where obstacle 0 touches it (the edge of a bounded scene is a wall)"),
+            "{start}"
+        );
+    }
+    // On the box's edge beside the obstacle (on the outline, not in it) the start is fine.
+    assert!(plan(&bounded("[0,2]", "[[0,2],[2,3],[0,4]]")).reachable);
+}
+
+// The planner's other test files, modules of this one binary (one link per topic, not six:
+// link time is most of a test build on two cores). Each keeps its own imports and names.
+#[path = "planner/guard.rs"]
+mod guard;
+#[path = "planner/holes.rs"]
+mod holes;
+#[path = "planner/planner_props.rs"]
+mod planner_props;
+#[path = "planner/planner_wasm.rs"]
+mod planner_wasm;
+#[path = "planner/too_large.rs"]
+mod too_large;

@@ -4,7 +4,7 @@
 use super::Plan;
 use crate::geom::Point;
 use crate::scene::VisibilityMethod;
-use crate::stages::visibility::{outside_world, ObstacleIndex, VisibilityGraph};
+use crate::stages::visibility::{corner_off_world, outside_world, ObstacleIndex, VisibilityGraph};
 
 /// Words for a blocked start or goal (`what`) at `pt`: off the map, or in which obstacle.
 fn blocked_end_reason(p: &Plan, index: &ObstacleIndex, what: &str, pt: Point) -> String {
@@ -28,6 +28,18 @@ fn blocked_end_reason(p: &Plan, index: &ObstacleIndex, what: &str, pt: Point) ->
             " (with its safety margin)"
         };
         return format!("{what} is inside {}{band}", p.obstacle_name(pi));
+    }
+    if corner_off_world(&p.world, pt) {
+        // On a bounded scene's edge where an obstacle touches it: the edge is a wall, so
+        // the end is inside the two of them (not "an obstacle").
+        let by = (0..p.inflated.len())
+            .find(|&i| crate::geom::on_boundary(pt, &p.inflated[i]))
+            .map_or_else(String::new, |i| {
+                format!(" where {} touches it", p.obstacle_name(i))
+            });
+        return format!(
+            "{what} is inside the map's edge{by} (the edge of a bounded scene is a wall)"
+        );
     }
     format!("{what} is inside an obstacle")
 }

@@ -4,8 +4,9 @@
 //! the one nearest it, and the start and the goal, so five shapes show the segments
 //! between their corners rather than hundreds between the band's vertices.
 
-use super::Plan;
+use super::Teaching;
 use crate::geom::{dist, Polygon};
+use crate::plan::Plan;
 
 impl Plan {
     /// The start (node 0), the goal (the last node) and, for each corner of `obstacles`'
@@ -49,6 +50,7 @@ impl Plan {
 #[cfg(test)]
 mod tests {
     use crate::scene::Scene;
+    use crate::teach::Teaching;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
 

@@ -6,10 +6,10 @@
 //! to the app) and the CLI are tested on it.
 
 #[cfg(not(target_arch = "wasm32"))]
-#[path = "common/cli.rs"]
+#[path = "../common/cli.rs"]
 mod common_cli;
 
-#[path = "../benches/common/grid_maps.rs"]
+#[path = "../../benches/common/grid_maps.rs"]
 #[allow(dead_code)]
 mod grid_maps;
 
