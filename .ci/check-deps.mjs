@@ -49,7 +49,10 @@ export const ALLOW = new Map([
   ['detect -> scene::occupancy', "MapObstacles is the importers' type until geom has the polygon with holes"],
   // The scene's `frame` field is the importers' MapFrame (the JSON reads it through
   // MapFrame::from_json too); the share link carries it the same way (scene/link/frame.rs).
-  ['scene -> scene::occupancy', "the scene's frame is occupancy::MapFrame, which the link's map extension writes and reads"],
+  [
+    'scene -> scene::occupancy',
+    "the scene's frame is occupancy::MapFrame, which the link's map extension writes and reads",
+  ],
 ]);
 
 /** The layer index of a module path (`['stages','visibility']`), or -1 outside the crate's modules. */
