@@ -29,8 +29,10 @@ wasm-target:
 	@rustup target list --installed | grep -qx $(WASM_TARGET) || rustup target add $(WASM_TARGET)
 
 # The Polyanya peer's wasm build (benches/polyanya/, bench only) runs under Node's node:wasi.
+# Where rustup cannot fetch the target, the bench skips Polyanya's wasm figures with a note.
 wasi-target:
-	@rustup target list --installed | grep -qx wasm32-wasip1 || rustup target add wasm32-wasip1
+	@rustup target list --installed | grep -qx wasm32-wasip1 || rustup target add wasm32-wasip1 || \
+	  echo "note: rustup could not add wasm32-wasip1; make bench skips Polyanya's wasm figures" >&2
 
 # The CLI must match the crate's exact wasm-bindgen pin. No --locked: the registry here
 # lacks one version the CLI's lock file pins.

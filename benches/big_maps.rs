@@ -37,10 +37,15 @@ use turnpath::stages::outline::{trace_outlines, Lattice};
 #[path = "common/grid_maps.rs"]
 mod grid_maps;
 use grid_maps::{Grid, Rng};
+#[path = "common/map_edits.rs"]
+mod map_edits;
+use map_edits::Edit;
 
 const CELL_PX: usize = 2;
 const TOL: f64 = 1e-5;
 const PROBLEMS: usize = 6;
+/// Frames of each obstacle edit (issue 25 item 3).
+const EDIT_FRAMES: usize = 60;
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
@@ -122,7 +127,9 @@ fn shared_cases() -> Vec<Case> {
         .collect()
 }
 
-/// Generated maps of the same kinds, 256 cells square.
+/// Generated maps of the same kinds, 256 cells square, and cities of 512 and 1024 cells
+/// (the sizes of the issue's targets; the browser bench opens them when ../shared is
+/// not there).
 fn generated_cases() -> Vec<Case> {
     let mut rng = Rng(20251224);
     let n = 256;
@@ -132,14 +139,19 @@ fn generated_cases() -> Vec<Case> {
         ("gen-random10-256", grid_maps::random(n, 10, &mut rng)),
         ("gen-rooms-256", grid_maps::rooms(n, 31, &mut rng)),
     ];
-    grids
-        .into_iter()
-        .map(|(name, g)| Case {
-            name: name.to_string(),
-            problems: g.long_problems(PROBLEMS, &mut rng),
-            text: g.map_text(),
-        })
-        .collect()
+    let case = |(name, g): (&str, Grid), rng: &mut Rng| Case {
+        name: name.to_string(),
+        problems: g.long_problems(PROBLEMS, rng),
+        text: g.map_text(),
+    };
+    let mut cases: Vec<Case> = grids.into_iter().map(|x| case(x, &mut rng)).collect();
+    // Their own numbers: the 256-cell maps above stay what they were.
+    let mut rng = Rng(20261224);
+    for n in [512, 1024] {
+        let g = grid_maps::city(n, &mut rng);
+        cases.push(case((&format!("gen-city-{n}"), g), &mut rng));
+    }
+    cases
 }
 
 /// A cell's centre in pixels.
@@ -237,8 +249,13 @@ fn drag_goals(g: &Grid, goal: [usize; 2]) -> Vec<Point> {
         .collect()
 }
 
-/// turnpath's figures on one map (one JSON object).
-fn measure(case: &Case, queries: &[[Point; 2]], drags: usize) -> serde_json::Value {
+/// turnpath's figures on one map (one JSON object), and its edits for the wasm side.
+fn measure(
+    case: &Case,
+    g: &Grid,
+    queries: &[[Point; 2]],
+    drags: usize,
+) -> (serde_json::Value, Vec<serde_json::Value>) {
     let [s0, g0] = queries[0];
     let (scene, first) = open(&case.text, s0, g0);
     let corners = first.nodes.len() - 2;
@@ -296,8 +313,22 @@ fn measure(case: &Case, queries: &[[Point; 2]], drags: usize) -> serde_json::Val
     for (i, &(l, _)) in drag.iter().enumerate() {
         lengths[problems + i] = l;
     }
+    // The obstacle edits, on the first problem, on the same planner.
+    [moved.start, moved.goal] = queries[0];
+    let cell = |p: Point| (p.y as usize / CELL_PX) * g.w + p.x as usize / CELL_PX;
+    let ends = [cell(queries[0][0]), cell(queries[0][1])];
+    let c = CELL_PX as f64;
+    let chosen = [
+        map_edits::furniture(g, &scene, &first.path, &ends, c, EDIT_FRAMES),
+        map_edits::wall_corner(g, &scene, &first.path, &ends, c, EDIT_FRAMES),
+    ];
+    let (edits, edit_cases): (Vec<_>, Vec<_>) = chosen
+        .iter()
+        .flatten()
+        .map(|e| measure_edit(&mut planner, &mut moved, e))
+        .unzip();
     let t = profile.timings;
-    serde_json::json!({
+    let row = serde_json::json!({
         "map": case.name,
         "cells": [scene.width as usize / CELL_PX, scene.height as usize / CELL_PX],
         "corners": corners,
@@ -314,7 +345,59 @@ fn measure(case: &Case, queries: &[[Point; 2]], drags: usize) -> serde_json::Val
         "drag_passes": drag.iter().map(|d| d.1).sum::<usize>() as f64 / drag.len().max(1) as f64,
         "reachable": first.reachable,
         "lengths": lengths,
-    })
+        "edits": edits,
+    });
+    (row, edit_cases)
+}
+
+/// One obstacle edit's frames through the planner's live-edit path (`Planner::plan` on
+/// the edited scene, as the Engine's `set_geometry` + `plan` do in wasm; every frame's
+/// scene checked first, as `set_geometry` checks it, outside the clock): wall ms per
+/// frame, the lengths, and the edit for the wasm side.
+fn measure_edit(
+    planner: &mut Planner,
+    scene: &mut Scene,
+    edit: &Edit,
+) -> (serde_json::Value, serde_json::Value) {
+    edit.apply(scene, None);
+    planner.plan(scene, &PlanOptions::default());
+    let (mut wall, mut cpu, mut lengths, mut builds) = (vec![], vec![], vec![], vec![]);
+    let mut invalid = None;
+    for k in 0..edit.offsets.len() {
+        edit.apply(scene, Some(k));
+        if let Err(e) = scene.validate() {
+            invalid = Some(format!("frame {k}: {e}"));
+            break;
+        }
+        let (t, c0) = (Instant::now(), cpu_ms());
+        let p = planner.plan(scene, &PlanOptions::default());
+        wall.push(t.elapsed().as_secs_f64() * 1e3);
+        cpu.push(c0.zip(cpu_ms()).map_or(f64::NAN, |(a, b)| b - a));
+        lengths.push(p.length);
+        builds.push(planner.last_query.name());
+    }
+    edit.apply(scene, None);
+    let edited = builds.iter().filter(|&&b| b == "edited").count();
+    let max = wall.iter().copied().fold(f64::NAN, f64::max);
+    let row = serde_json::json!({
+        "kind": edit.kind,
+        "obstacle": edit.obstacle,
+        "vertices": edit.vertices.len(),
+        "frames": wall.len(),
+        "p50_ms": if wall.is_empty() { f64::NAN } else { median(wall.clone()) },
+        "p95_ms": if wall.is_empty() { f64::NAN } else { p95(wall.clone()) },
+        "max_ms": max,
+        "cpu_p50_ms": if cpu.is_empty() { f64::NAN } else { median(cpu.clone()) },
+        "cpu_p95_ms": if cpu.is_empty() { f64::NAN } else { p95(cpu) },
+        "edited_builds": edited,
+        "invalid": invalid,
+    });
+    let case = if invalid.is_none() {
+        edit.to_json(&lengths)
+    } else {
+        serde_json::Value::Null
+    };
+    (row, case)
 }
 
 fn run_peer(peer: &str, file: &str) -> Option<serde_json::Value> {
@@ -341,6 +424,18 @@ fn main() {
     };
     let (peer, only) = (opt("--peer"), opt("--only"));
     let shared = shared_cases();
+    if let Some(name) = opt("--memory") {
+        let case = shared
+            .into_iter()
+            .chain(generated_cases())
+            .find(|c| c.name == name);
+        let case = case.expect("--memory: no map of that name");
+        let queries = case_queries(&case, &grid_of(&case.text))
+            .expect("problems")
+            .0;
+        println!("{}", memory_run(&case, &queries));
+        return;
+    }
     let note = if shared.is_empty() {
         "../shared/realmaps/movingai-large/ is not here: the shared maps are skipped, the generated ones measured."
     } else {
@@ -357,18 +452,14 @@ fn main() {
             continue;
         }
         let g = grid_of(&case.text);
-        let Some(&[sx, sy, gx, gy]) = case.problems.first() else {
+        let Some((queries, drags)) = case_queries(&case, &g) else {
             eprintln!("{}: no problems, skipped", case.name);
             continue;
         };
-        let mut queries: Vec<[Point; 2]> = case
-            .problems
-            .iter()
-            .map(|&[a, b, c, d]| [centre(a, b), centre(c, d)])
-            .collect();
-        let drags = drag_goals(&g, [gx, gy]);
-        queries.extend(drags.iter().map(|&d| [centre(sx, sy), d]));
-        let ours = measure(&case, &queries, drags.len());
+        let [sx, sy, ..] = case.problems[0];
+        let (mut ours, edits) = measure(&case, &g, &queries, drags);
+        // The memory peak in a process of its own (this one's holds every map before).
+        ours["memory"] = memory_of(&case.name).unwrap_or_default();
         // The map and its problems for the wasm side (benches/wasm_big_maps.mjs), with the
         // native lengths it must match.
         let case_file = format!("{dir}/{}.case.json", case.name);
@@ -376,8 +467,9 @@ fn main() {
             "map": case.name,
             "text": case.text,
             "queries": queries.iter().map(|[a, b]| [a.x, a.y, b.x, b.y]).collect::<Vec<_>>(),
-            "drags": drags.len(),
+            "drags": drags,
             "lengths": ours["lengths"],
+            "edits": edits,
         });
         std::fs::write(&case_file, case_json.to_string()).expect("write the case");
         let file = format!("{dir}/{}.peer.json", case.name);
@@ -393,6 +485,119 @@ fn main() {
         rows.push((ours, theirs));
     }
     report(note, &rows);
+    report_edits(&rows);
+}
+
+/// A map's problems as points (the `.scen` or generated ones, then the drag's frames: the
+/// first start, the goal round a 3-cell circle), and how many drag frames there are.
+fn case_queries(case: &Case, g: &Grid) -> Option<(Vec<[Point; 2]>, usize)> {
+    let &[sx, sy, gx, gy] = case.problems.first()?;
+    let mut queries: Vec<[Point; 2]> = case
+        .problems
+        .iter()
+        .map(|&[a, b, c, d]| [centre(a, b), centre(c, d)])
+        .collect();
+    let drags = drag_goals(g, [gx, gy]);
+    queries.extend(drags.iter().map(|&d| [centre(sx, sy), d]));
+    Some((queries, drags.len()))
+}
+
+/// A field of /proc/self/status in MB ("VmHWM:": the peak resident set), Linux only.
+fn status_mb(key: &str) -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/self/status").ok()?;
+    let kb: f64 = s
+        .lines()
+        .find(|l| l.starts_with(key))?
+        .split_whitespace()
+        .nth(1)?
+        .parse()
+        .ok()?;
+    Some(kb / 1024.0)
+}
+
+/// The child's run for the memory figure (issue 25 item 5): the map opened (text → first
+/// path, a fresh planner), then on one planner its first path, the rest of its passes and
+/// the problems in turn; the process's peak resident set, and its resident set before.
+fn memory_run(case: &Case, queries: &[[Point; 2]]) -> serde_json::Value {
+    let before = status_mb("VmRSS:");
+    let [s0, g0] = queries[0];
+    let (mut scene, _) = open(&case.text, s0, g0);
+    let mut planner = Planner::default();
+    planner.plan(&scene, &PlanOptions::default());
+    planner.finish_passes();
+    for &[s, t] in queries.iter().take(PROBLEMS) {
+        [scene.start, scene.goal] = [s, t];
+        planner.same_obstacles_next();
+        planner.plan(&scene, &PlanOptions::default());
+    }
+    serde_json::json!({"peak_mb": status_mb("VmHWM:"), "before_mb": before})
+}
+
+/// [`memory_run`] in a child process (this binary with `--memory NAME`).
+fn memory_of(name: &str) -> Option<serde_json::Value> {
+    let exe = std::env::current_exe().ok()?;
+    let out = std::process::Command::new(exe)
+        .args(["--memory", name])
+        .output()
+        .ok()?;
+    if !out.status.success() {
+        eprintln!("memory of {name}: {}", String::from_utf8_lossy(&out.stderr));
+        return None;
+    }
+    serde_json::from_slice(out.stdout.trim_ascii()).ok()
+}
+
+/// The Markdown section of the obstacle edits and the memory peaks.
+fn report_edits(rows: &[(serde_json::Value, Option<serde_json::Value>)]) {
+    let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
+    println!("\n### Real maps at scale: obstacle edits and memory (native)\n");
+    println!("On the first problem of each map, the planner kept from the rows above. **furniture**: the small obstacle (at most 8 × 8 cells, free cells 2 round it) nearest the first path, moved round a 1.5-px circle, 1.5 px a frame; **wall corner**: the convex wall corner nearest the path (2 × 2 blocked cells on one side, the 12 cells round them free), dragged the same way into the free cells; {EDIT_FRAMES} frames each, every frame re-planned through the live-edit path (`Planner::plan` on the edited scene: the obstacle stage's kept pieces, the query graph edited; the Engine's `set_geometry` + `plan` in wasm), wall ms per frame (p50 / p95 / max) and this thread's CPU ms per frame (p50 / p95; the wall time counts waiting for a core on a shared machine); target p95 ≤ 16 ms at 512 cells (judged on the CPU p95); edited = frames whose query graph was edited in place rather than made anew. **memory**: the peak resident set (VmHWM) of a child process that opens the map (text → first path), then plans its first path, the rest of its passes and its six problems on one planner; before = its resident set before the map was opened (the binary and every map's text). Target ≤ 300 MB at 1024 cells.\n");
+    println!("| map (cells) | furniture: wall p50 / p95 / max ms; CPU p50 / p95 (edited) | wall corner: the same | CPU p95 ≤ 16 ms | memory peak MB (before) |");
+    println!("|---|---:|---:|---|---:|");
+    for (a, _) in rows {
+        let edit = |kind: &str| {
+            let e = a["edits"]
+                .as_array()
+                .and_then(|v| v.iter().find(|e| e["kind"] == kind));
+            match e {
+                None => ("none found".to_string(), f64::NAN),
+                Some(e) if !e["invalid"].is_null() => {
+                    (format!("refused: {}", e["invalid"]), f64::NAN)
+                }
+                Some(e) => (
+                    format!(
+                        "{:.2} / {:.2} / {:.2}; CPU {:.2} / {:.2} ({} of {})",
+                        f(e, "p50_ms"),
+                        f(e, "p95_ms"),
+                        f(e, "max_ms"),
+                        f(e, "cpu_p50_ms"),
+                        f(e, "cpu_p95_ms"),
+                        e["edited_builds"],
+                        e["frames"]
+                    ),
+                    f(e, "cpu_p95_ms"),
+                ),
+            }
+        };
+        let ((fu, fp), (wc, wp)) = (edit("furniture"), edit("wall corner"));
+        let worst = fp.max(wp);
+        let met = if worst.is_nan() {
+            "—"
+        } else if worst <= 16.0 {
+            "yes"
+        } else {
+            "**no**"
+        };
+        let m = &a["memory"];
+        println!(
+            "| {} ({}×{}) | {fu} | {wc} | {met} | {:.1} ({:.1}) |",
+            a["map"].as_str().unwrap_or("?"),
+            a["cells"][0],
+            a["cells"][1],
+            f(m, "peak_mb"),
+            f(m, "before_mb"),
+        );
+    }
 }
 
 /// The Markdown section.

@@ -182,6 +182,136 @@ async function vertexDrag(browser, scene) {
   return { scene, summary0, drawOnly, nodes, edges, problems, ...d, vertices };
 }
 
+/**
+ * The big-map cases benches/big_maps.rs wrote (target/bench-scenes/maps/*.case.json): the
+ * shared Paris (512 cells) and NewYork (1024) when they were measured, else the generated
+ * cities of those sizes. @returns {[number, string][]}
+ */
+function bigCases() {
+  const dir = ROOT + 'target/bench-scenes/maps/';
+  /** @param {string[]} names */
+  const pick = (names) => names.map((n) => `${dir}${n}.case.json`).find((f) => existsSync(f));
+  /** @type {[number, string|undefined][]} */
+  const all = [
+    [512, pick(['Paris_0_512', 'gen-city-512'])],
+    [1024, pick(['NewYork_1_1024', 'gen-city-1024'])],
+  ];
+  return /** @type {[number, string][]} */ (all.filter(([, f]) => f));
+}
+
+/**
+ * What the tab holds: the page's JS heap (DevTools protocol: Performance.getMetrics and
+ * Runtime.getHeapUsage), each wasm instance's memory (the page's and each worker's: the
+ * engine module's init returns its instance once loaded) and the worker JS heaps where the
+ * protocol reaches them; and the renderer processes' peak resident set (/proc, Linux).
+ * @param {import('playwright-core').Page} page @param {import('playwright-core').CDPSession} cdp
+ * @param {import('playwright-core').Browser} browser
+ */
+async function tabMemory(page, cdp, browser) {
+  const MB = 1024 * 1024;
+  const metrics = /** @type {any} */ (await cdp.send('Performance.getMetrics')).metrics;
+  const metric = (/** @type {string} */ n) => metrics.find((/** @type {any} */ m) => m.name === n)?.value ?? NaN;
+  const heap = /** @type {any} */ (await cdp.send('Runtime.getHeapUsage'));
+  const wasmOf = async (/** @type {any} */ where) =>
+    where
+      .evaluate(async () => {
+        const g = /** @type {any} */ (globalThis);
+        const url = new URL(g.document ? 'pkg/turnpath.js' : '../pkg/turnpath.js', g.location.href).href;
+        const m = await import(url);
+        return (await m.default()).memory.buffer.byteLength;
+      })
+      .catch(() => NaN);
+  const pageWasm = await wasmOf(page);
+  const workerWasm = await Promise.all(page.workers().map(wasmOf));
+  let rendererPeak = NaN;
+  try {
+    const b = await browser.newBrowserCDPSession();
+    const info = /** @type {any} */ (await b.send('SystemInfo.getProcessInfo')).processInfo;
+    for (const p of info.filter((/** @type {any} */ p) => p.type === 'renderer')) {
+      const st = readFileSync(`/proc/${p.id}/status`, 'utf8');
+      const kb = Number(/VmHWM:\s+(\d+)/.exec(st)?.[1] ?? NaN);
+      rendererPeak = Number.isNaN(rendererPeak) ? kb / 1024 : Math.max(rendererPeak, kb / 1024);
+    }
+    await b.detach();
+  } catch {
+    /* not Linux, or the protocol lacks it */
+  }
+  const wasm = [pageWasm, ...workerWasm].filter((x) => !Number.isNaN(x));
+  return {
+    jsHeapUsed: metric('JSHeapUsedSize') / MB,
+    jsHeapTotal: metric('JSHeapTotalSize') / MB,
+    backing: (heap.backingStorageSize ?? NaN) / MB,
+    wasm: wasm.reduce((a, b) => a + b, 0) / MB,
+    wasmEach: wasm.map((x) => x / MB),
+    rendererPeak,
+  };
+}
+
+/**
+ * A big city map opened as a user opens it (the `.map` file chosen in the map file input),
+ * then its longest problem set (both ends moved, as the editor's nudge moves them), then
+ * the goal dragged FRAMES frames round a 15-px circle on screen; the tab's memory after.
+ * Each time runs from the action in the page to the first animation frame after the plan
+ * for the new map or ends landed (the frame that draws it).
+ * @param {import('playwright-core').Browser} browser @param {number} cells @param {string} file
+ */
+async function bigMap(browser, cells, file) {
+  const c = JSON.parse(readFileSync(file, 'utf8'));
+  const { page, context, problems } = await openPage(browser, server.url);
+  await waitReady(page);
+  const cdp = await context.newCDPSession(page);
+  await cdp.send('Performance.enable');
+  await page.evaluate(() => {
+    const app = /** @type {any} */ (window).turnpath;
+    const b = { t0: NaN, /** @type {any} */ want: null, /** @type {any} */ expect: null };
+    /** @type {any} */ (window).__bench = b;
+    document.addEventListener('change', (ev) => {
+      if (/** @type {any} */ (ev.target)?.id === 'open-map') b.t0 = performance.now();
+    }, { capture: true });
+    // A plan for the map on screen and its current ends: resolve at the frame after it
+    // (queued behind the frame the app asks for to draw it).
+    app.plannedHooks.push(() => {
+      const w = b.want, s = app.editor.scene, e = app.planEnds;
+      if (!w || !s?.map || s.width !== w.width) return;
+      if (!(e.length === 4 && e[0] === s.start[0] && e[1] === s.start[1] && e[2] === s.goal[0] && e[3] === s.goal[1])) return;
+      b.want = null;
+      queueMicrotask(() => requestAnimationFrame(() => w.resolve(performance.now())));
+    });
+    b.expect = (/** @type {number} */ width) => new Promise((resolve) => { b.want = { width, resolve }; });
+  });
+  const width = 2 * cells;
+  const opened = page.evaluate((w) => {
+    const b = /** @type {any} */ (window).__bench;
+    return b.expect(w).then((/** @type {number} */ t1) => t1 - b.t0);
+  }, width);
+  await page.locator('#open-map').setInputFiles([{ name: `${c.map}.map`, mimeType: 'text/plain', buffer: Buffer.from(c.text) }]);
+  const firstPath = await opened;
+  await page.evaluate(() => /** @type {any} */ (window).turnpath.settled());
+  const firstSummary = await page.evaluate(() => document.querySelector('#summary')?.textContent ?? '');
+  // The longest problem: both ends moved in one go, timed to the drawn answer.
+  const q = c.queries[0];
+  const longest = await page.evaluate(([q, w]) => {
+    const app = /** @type {any} */ (window).turnpath, b = /** @type {any} */ (window).__bench;
+    const done = b.expect(w);
+    const t0 = performance.now();
+    const e = app.editor, s = e.scene;
+    e.nudge({ kind: 'start', index: -1 }, q[0] - s.start[0], q[1] - s.start[1]);
+    e.nudge({ kind: 'goal', index: -1 }, q[2] - s.goal[0], q[3] - s.goal[1]);
+    return done.then((/** @type {number} */ t1) => t1 - t0);
+  }, [q, width]);
+  await page.evaluate(() => /** @type {any} */ (window).turnpath.settled());
+  const summary = await page.evaluate(() => document.querySelector('#summary')?.textContent ?? '');
+  const nodes = await page.evaluate(() => /** @type {any} */ (window).turnpath.plan.nodes.length / 2);
+  const goal = await page.evaluate(() => /** @type {any} */ (window).turnpath.editor.scene.goal);
+  const d = await drag(page, await screenOf(page, goal), (i) => {
+    const a = (2 * Math.PI * i) / FRAMES;
+    return [15 * Math.sin(a), 15 * (1 - Math.cos(a))];
+  }, FRAMES);
+  const memory = await tabMemory(page, cdp, browser);
+  await context.close();
+  return { map: c.map, cells, firstPath, firstSummary, longest, summary, nodes, drag: d, memory, problems };
+}
+
 const server = await serveDist('/');
 const browser = await launch();
 try {
@@ -207,6 +337,10 @@ try {
 
   // 3. The SLAM-like map, opened through the map file input as a user opens it.
   const slam = await slamDrags(browser);
+
+  // 4. Big city maps (issue 25 items 4 and 5), opened through the map file input.
+  const big = [];
+  for (const [cells, file] of bigCases()) big.push(await bigMap(browser, cells, file));
 
   const engineNote = native && native.length
     ? `engine build lacks: ${native.join(', ')}`
@@ -248,6 +382,21 @@ try {
     }
   } else {
     console.log('| SLAM map | not measured: target/bench-scenes/slam_600x500.pgm is missing (run `cargo bench --bench map` first) |');
+  }
+  if (!big.length) console.log('| big maps | not measured: no target/bench-scenes/maps/*.case.json (run `cargo bench --bench big_maps` first) |');
+  for (const r of big) {
+    const [target, mark] = r.cells > 512 ? [1500, '1.5 s'] : [500, '0.5 s'];
+    const ok = (/** @type {number} */ t, /** @type {number} */ lim) => (t <= lim ? 'met' : '**not met**');
+    const t = r.drag.times, m = r.memory;
+    const name = `${r.map} (${r.cells} cells, the .map chosen in the map file input)`;
+    console.log(`| ${name}: file chosen → first path drawn (target ≤ ${mark}) | ${f(r.firstPath)} ms, ${ok(r.firstPath, target)}; ${r.firstSummary} |`);
+    console.log(`| ${name}: its longest problem, both ends moved → path drawn (target ≤ ${mark}) | ${f(r.longest)} ms, ${ok(r.longest, target)}; ${r.nodes} nodes; ${r.summary} |`);
+    console.log(`| ${name}: goal dragged round a 15-px circle, compute + draw per frame, p50 / p95 / max (${t.length} of ${FRAMES} frames answered; target p95 ≤ 33 ms) | ${spread(t)} ms, ${ok(quantile(t, 0.95), 33)} |`);
+    if (r.drag.mainTimes.length) console.log(`| ${name}: drag, main thread p50 / p95 / max; plan in the worker p50 / p95 / max | ${spread(r.drag.mainTimes)} ms; ${spread(r.drag.workerTimes)} ms |`);
+    console.log(`| ${name}: drag, query graph builds | ${Object.entries(r.drag.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
+    const total = m.jsHeapUsed + m.wasm;
+    console.log(`| ${name}: memory after the drag: page JS heap used / total (Performance.getMetrics), ArrayBuffer backing stores (Runtime.getHeapUsage), wasm memories (page + workers), renderer peak RSS (target ≤ 300 MB) | ${f(m.jsHeapUsed)} / ${f(m.jsHeapTotal)} MB; ${f(m.backing)} MB; ${f(m.wasm)} MB (${m.wasmEach.map(f).join(' + ')}); peak RSS ${f(m.rendererPeak)} MB; JS heap + wasm ${f(total)} MB, ${ok(Math.max(total, Number.isNaN(m.rendererPeak) ? 0 : m.rendererPeak), 300)} |`);
+    if (r.problems.length) console.log(`| ${name}: page problems | ${r.problems.join('; ')} |`);
   }
   console.log('');
   let load = '';

@@ -51,8 +51,16 @@ run("cargo", ["build", "--release", "--manifest-path", peer + "Cargo.toml"]);
 const theirs = jsonLines(run(peer + "target/release/polyanya-bench", files));
 
 // --- wasm ----------------------------------------------------------------------------
-run("cargo", ["build", "--release", "--target", "wasm32-wasip1", "--manifest-path", peer + "Cargo.toml"]);
+// Without the wasm32-wasip1 target (rustup could not fetch it) Polyanya's wasm columns are
+// skipped with a note, not the piece.
+let wasiNote = "";
+try {
+  run("cargo", ["build", "--release", "--target", "wasm32-wasip1", "--manifest-path", peer + "Cargo.toml"]);
+} catch {
+  wasiNote = "Polyanya's wasm32-wasip1 build failed (is the target installed? `make wasi-target`): its wasm columns are empty.";
+}
 function polyanyaWasi() {
+  if (wasiNote) return scenes.map(() => ({}));
   const outFile = root + "target/polyanya-wasi.out";
   const fd = openSync(outFile, "w");
   const wasi = new WASI({
@@ -145,9 +153,9 @@ console.log("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
 scenes.forEach((s, i) => {
   const [a, b, aw, bw] = [ours[i], theirs[i], oursWasm[i], theirsWasm[i]];
   const name = s.n ? `${s.kind} ${s.n}` : s.kind;
-  const lengths = [["turnpath native", a.length], ["turnpath wasm", aw.length], ["Polyanya wasm", bw.length]];
+  const lengths = [["turnpath native", a.length], ["turnpath wasm", aw.length], ...(wasiNote ? [] : [["Polyanya wasm", bw.length]])];
   for (const [who, l] of lengths) if (!agree(l, b.length, s.tol)) flags.push(`${name}: ${who} length ${l} vs Polyanya native ${b.length}`);
-  for (const [who, l] of [["turnpath native", a.moved_length], ["turnpath wasm", aw.moved_length], ["Polyanya wasm", bw.moved_length]]) {
+  for (const [who, l] of [["turnpath native", a.moved_length], ["turnpath wasm", aw.moved_length], ...(wasiNote ? [] : [["Polyanya wasm", bw.moved_length]])]) {
     if (!agree(l, b.moved_length, s.tol)) flags.push(`${name} (moved goal): ${who} length ${l} vs Polyanya native ${b.moved_length}`);
   }
   if (a.generator_agrees === false) flags.push(`${name}: the scene file differs from benches/common/scene_gen.rs`);
@@ -159,6 +167,7 @@ scenes.forEach((s, i) => {
   const row = (x, y) => `${f(ms(x, "plan_ms"))} | ${f(ms(y, "bake_query_ms"))} (${f(ms(y, "query_ms"), 3)}) | ${ratio(ms(x, "plan_ms"), ms(y, "bake_query_ms"))} | ${f(ms(x, "replan_ms"), 3)} vs ${f(ms(y, "moved_query_ms"), 3)}`;
   console.log(`| ${s.kind} | ${a.vertices} | ${row(a, b)} | ${row(aw, bw)} | ${f(a.length, 4)}${mark} | ${f(b.length, 4)}${mark} |`);
 });
+if (wasiNote) console.log(`\n${wasiNote}`);
 console.log(flags.length ? `\nDisagreements (relative tolerance ${TOL}):\n\n${flags.map((x) => `- ${x}`).join("\n")}` : `\nAll lengths agree to ${TOL} relative, the SLAM map's to 1e-9 (corner and moved goal, native and wasm, both engines).`);
 
 console.log("\nWhere turnpath's native time goes (one plan with the stage clock, wall ms; passes = per-node visibility passes the A* query ran, of the nodes):\n");

@@ -58,13 +58,20 @@ wasm_size() {
   [ -f "$shipped" ] || { echo "no $shipped" >&2; return 1; }
   echo "### wasm size"
   echo
-  echo "Bytes of the engine's wasm (\`make dist\`, opt-level s, name section removed); the budget is 300 KB (307,200 bytes) gzipped."
+  # The budget's one definition is the Makefile's (WASM_BUDGET_GZ, which `make wasm-size` checks).
+  local budget
+  budget=$(sed -n 's/^WASM_BUDGET_GZ := *//p' Makefile)
+  echo "Bytes of the engine's wasm (\`make dist\`, opt-level s, name section removed); the budget is $((budget / 1024)) KB ($(echo "$budget" | sed ':a;s/\B[0-9]\{3\}\>/,&/;ta') bytes) gzipped (the Makefile's WASM_BUDGET_GZ)."
   echo
   echo "| file | bytes | gzip -9 bytes |"
   echo "|---|---:|---:|"
   row "wasm-bindgen output" "$bindgen"
   row "wasm-opt -Oz output" "$opt"
   row "shipped (dist/pkg/turnpath_bg.wasm)" "$shipped"
+  local gz
+  gz=$(gzip -9n < "$shipped" | wc -c)
+  echo
+  echo "Shipped, gzipped: $gz of $budget bytes ($(( (budget - gz) / 1024 )) KB left)."
 }
 piece wasm-size wasm_size
 # The app in headless Chromium.

@@ -3,43 +3,164 @@
 // `make bench` does), planned by the wasm Engine (target/pkg-node, `make pkg-node`) in query
 // mode: open = Engine.open_movingai (2 px per cell, simplification 0) → set_scene → plan, a
 // fresh Engine; query = set_ends + plan on the same Engine, the six problems in turn, twice;
-// drag = the first problem's goal moved round a 3-cell circle. Every length must equal the
-// native one to 1e-9 relative. CPU ms of this thread (means over batches); drag frames as
-// wall p50 / p95. Prints a Markdown section.
-import { readdirSync, readFileSync } from "node:fs";
+// drag = the first problem's goal moved round a 3-cell circle; edits = the native bench's
+// furniture and wall corner, 60 frames each, through the app's live-edit path (set_geometry
+// + plan for an outer ring, set_scene + plan for a room's wall, as www/engine.js hands them
+// over). Every length must equal the native one to 1e-9 relative. CPU ms of this thread
+// (means over batches); drag and edit frames as wall p50 / p95 (and CPU p95 for edits).
+// Memory: each map again in a child Node process (`--memory FILE`): the wasm memory's size
+// after the map (it only grows: the engine's peak) and the process's peak resident set.
+// Polyanya as wasm32-wasip1 under node:wasi on the same free region (the *.peer.json files
+// the native bench wrote with --peer), when its wasm build is there. Prints a Markdown section.
+import { execFileSync } from "node:child_process";
+import { closeSync, existsSync, openSync, readdirSync, readFileSync } from "node:fs";
 import { createRequire } from "node:module";
 import { performance } from "node:perf_hooks";
+import { WASI } from "node:wasi";
 
 const require = createRequire(import.meta.url);
 const root = new URL("..", import.meta.url).pathname;
+// The engine's instance, for its memory's size: wasm-bindgen's Node glue does not export it.
+let engineInstance = null;
+const Instance = WebAssembly.Instance;
+WebAssembly.Instance = new Proxy(Instance, {
+  construct(target, args) {
+    const i = Reflect.construct(target, args);
+    engineInstance ??= i;
+    return i;
+  },
+});
 const tp = require(root + "target/pkg-node/turnpath.js");
+WebAssembly.Instance = Instance;
 const dir = root + "target/bench-scenes/maps/";
 const cpuMs = () => {
   try { return Number(readFileSync("/proc/thread-self/schedstat", "utf8").split(" ")[0]) / 1e6; } catch { return NaN; }
 };
 const sorted = (v) => [...v].sort((a, b) => a - b);
-const at = (v, q) => sorted(v)[Math.min(v.length - 1, Math.floor(q * v.length))];
+const at = (v, q) => (v.length ? sorted(v)[Math.min(v.length - 1, Math.floor(q * v.length))] : NaN);
+const same = (l, n) => Math.abs(l - n) <= 1e-9 * Math.max(l, n) || l === n || (l === Infinity && n === null);
 const PROBLEMS = 6;
+const MB = 1024 * 1024;
 
-const rows = [], flags = [];
-for (const f of readdirSync(dir).filter((n) => n.endsWith(".case.json")).sort()) {
+/** A fresh Engine with the map open and problem i planned; its scene object too. */
+function open(c, i) {
+  const e = new tp.Engine();
+  e.set_full_graph(false);
+  const scene = JSON.parse(e.open_movingai(c.text, 2, '{"simplify":0}'));
+  [scene.start, scene.goal] = [c.queries[i].slice(0, 2), c.queries[i].slice(2)];
+  e.set_scene(JSON.stringify(scene));
+  e.plan();
+  return { e, scene };
+}
+
+// The child's run for the memory figure: open, then the problems in turn on one Engine.
+const memoryArg = process.argv.indexOf("--memory");
+if (memoryArg >= 0) {
+  const c = JSON.parse(readFileSync(process.argv[memoryArg + 1], "utf8"));
+  const { e } = open(c, 0);
+  for (let i = 1; i < Math.min(PROBLEMS, c.queries.length - c.drags); i++) {
+    e.set_ends(new Float64Array(c.queries[i]));
+    e.plan();
+  }
+  const wasm = engineInstance?.exports.memory?.buffer?.byteLength ?? NaN;
+  const u = process.memoryUsage();
+  console.log(JSON.stringify({ wasm_mb: wasm / MB, rss_peak_mb: process.resourceUsage().maxRSS / 1024, js_heap_mb: u.heapUsed / MB }));
+  process.exit(0);
+}
+
+/** The flat geometry set_geometry takes (outer rings; holes stay in the scene JSON). */
+function flat(scene) {
+  const rings = scene.obstacles.map((o) => (Array.isArray(o) ? o : o.outer));
+  const offsets = new Uint32Array(rings.length + 1);
+  let n = 0;
+  rings.forEach((r, i) => { n += r.length; offsets[i + 1] = n; });
+  const xy = new Float64Array(2 * n);
+  rings.forEach((r, i) => r.forEach((p, k) => { xy[2 * (offsets[i] + k)] = p[0]; xy[2 * (offsets[i] + k) + 1] = p[1]; }));
+  return { xy, offsets };
+}
+
+/** One edit's frames on Engine `e` (its scene `scene`): wall and CPU ms per frame, lengths. */
+function edit(e, scene, ed, ends, flags, name) {
+  const o = scene.obstacles[ed.obstacle];
+  const ring = ed.hole === null ? (Array.isArray(o) ? o : o.outer) : o.holes[ed.hole];
+  const home = ed.vertices.map((v) => [...ring[v]]);
+  if (home[0][0] !== ed.first[0] || home[0][1] !== ed.first[1]) {
+    flags.push(`${name}, ${ed.kind}: obstacle ${ed.obstacle} is not the native bench's (vertex ${home[0]} vs ${ed.first})`);
+    return null;
+  }
+  const g = flat(scene);
+  const base = ed.hole === null ? g.offsets[ed.obstacle] : 0;
+  const put = (k) => {
+    const [dx, dy] = k < 0 ? [0, 0] : ed.offsets[k];
+    ed.vertices.forEach((v, i) => {
+      const p = [home[i][0] + dx, home[i][1] + dy];
+      if (ed.hole === null) [g.xy[2 * (base + v)], g.xy[2 * (base + v) + 1]] = p;
+      else ring[v] = p;
+    });
+    if (ed.hole === null) e.set_geometry(ends, g.xy, g.offsets);
+    else e.set_scene(JSON.stringify(scene));
+  };
+  put(-1);
+  e.plan();
+  const wall = [], cpu = [];
+  let bad = 0;
+  ed.offsets.forEach((_, k) => {
+    const [t, c0] = [performance.now(), cpuMs()];
+    put(k);
+    e.plan();
+    [wall[k], cpu[k]] = [performance.now() - t, cpuMs() - c0];
+    if (!same(e.length(), ed.lengths[k])) {
+      bad++;
+      flags.push(`${name}, ${ed.kind} frame ${k}: wasm ${e.length()} vs native ${ed.lengths[k]}`);
+    }
+  });
+  put(-1);
+  return { wall, cpu, bad };
+}
+
+/** Polyanya (wasm32-wasip1, node:wasi) on the peer scenes, or why not. */
+function polyanyaWasi(files) {
+  const wasmFile = root + "benches/polyanya/target/wasm32-wasip1/release/polyanya-bench.wasm";
+  if (!existsSync(wasmFile)) {
+    try {
+      execFileSync("cargo", ["build", "--release", "--target", "wasm32-wasip1", "--manifest-path", root + "benches/polyanya/Cargo.toml"], { stdio: ["ignore", "ignore", "inherit"] });
+    } catch {
+      return { note: "Polyanya's wasm32-wasip1 build failed or the target is not installed (`make wasi-target`: `rustup target add wasm32-wasip1`); its wasm figures are skipped." };
+    }
+  }
+  if (!files.length) return { note: "no *.peer.json (run the native bench with --peer, as `make bench` does): Polyanya's wasm figures are skipped." };
+  const outFile = root + "target/polyanya-wasi-maps.out";
+  const fd = openSync(outFile, "w");
+  const wasi = new WASI({
+    version: "preview1",
+    args: ["polyanya-bench", ...files.map((f) => `/maps/${f}`)],
+    // /proc: the CPU clock (benches/polyanya/src/main.rs reads /proc/thread-self/schedstat).
+    preopens: { "/maps": dir, "/proc": "/proc" },
+    stdout: fd,
+    returnOnExit: true,
+  });
+  const instance = new WebAssembly.Instance(new WebAssembly.Module(readFileSync(wasmFile)), wasi.getImportObject());
+  const code = wasi.start(instance);
+  closeSync(fd);
+  if (code !== 0) return { note: `polyanya-bench.wasm exited with ${code}: its wasm figures are skipped.` };
+  const lines = readFileSync(outFile, "utf8").split("\n").filter((l) => l.startsWith("{"));
+  lines.forEach((l) => console.error(l));
+  return { byFile: new Map(files.map((f, i) => [f, JSON.parse(lines[i] ?? "null")])) };
+}
+
+const rows = [], editRows = [], flags = [];
+const cases = readdirSync(dir).filter((n) => n.endsWith(".case.json")).sort();
+const peerFiles = cases.map((f) => f.replace(".case.json", ".peer.json")).filter((f) => existsSync(dir + f));
+const peer = polyanyaWasi(peerFiles);
+for (const f of cases) {
   const c = JSON.parse(readFileSync(dir + f, "utf8"));
   const problems = c.queries.length - c.drags;
   const lengths = new Array(c.queries.length).fill(NaN);
-  const open = (i) => {
-    const e = new tp.Engine();
-    e.set_full_graph(false);
-    const scene = JSON.parse(e.open_movingai(c.text, 2, '{"simplify":0}'));
-    [scene.start, scene.goal] = [c.queries[i].slice(0, 2), c.queries[i].slice(2)];
-    e.set_scene(JSON.stringify(scene));
-    e.plan();
-    return e;
-  };
   const runs = 2;
   let c0 = cpuMs();
-  for (let r = 0; r < runs; r++) open(0).free();
+  for (let r = 0; r < runs; r++) open(c, 0).e.free();
   const openCpu = (cpuMs() - c0) / runs;
-  const e = open(0);
+  const { e, scene } = open(c, 0);
   lengths[0] = e.length();
   const order = [];
   for (let r = 0; r < 2; r++) for (let i = 1; i <= problems; i++) order.push(i % problems);
@@ -53,7 +174,6 @@ for (const f of readdirSync(dir).filter((n) => n.endsWith(".case.json")).sort())
   e.set_ends(new Float64Array(c.queries[0]));
   e.plan();
   const frames = [];
-  c0 = cpuMs();
   for (let i = problems; i < c.queries.length; i++) {
     e.set_ends(new Float64Array(c.queries[i]));
     const t = performance.now();
@@ -61,21 +181,50 @@ for (const f of readdirSync(dir).filter((n) => n.endsWith(".case.json")).sort())
     frames.push(performance.now() - t);
     lengths[i] = e.length();
   }
-  e.free();
   let bad = 0;
   lengths.forEach((l, i) => {
-    const n = c.lengths[i];
-    if (!(Math.abs(l - n) <= 1e-9 * Math.max(l, n) || l === n)) {
+    if (!same(l, c.lengths[i])) {
       bad++;
-      flags.push(`${c.map}, query ${i}: wasm ${l} vs native ${n}`);
+      flags.push(`${c.map}, query ${i}: wasm ${l} vs native ${c.lengths[i]}`);
     }
   });
-  console.error(JSON.stringify({ map: c.map, open_cpu_ms: openCpu, query_cpu_ms: queryCpu, frames }));
-  rows.push(`| ${c.map} | ${openCpu.toFixed(1)} | ${queryCpu.toFixed(2)} | ${at(frames, 0.5).toFixed(2)} / ${at(frames, 0.95).toFixed(2)} | ${bad ? `**${bad} differ**` : "all"} of ${lengths.length} |`);
+  // The edits, on the first problem, on the same Engine (as natively).
+  const ends = new Float64Array(c.queries[0]);
+  e.set_ends(ends);
+  const edits = {};
+  for (const ed of c.edits ?? []) if (ed) edits[ed.kind] = edit(e, scene, ed, ends, flags, c.map);
+  e.free();
+  // Memory: the map again in a child process.
+  let mem = {};
+  try {
+    mem = JSON.parse(execFileSync(process.execPath, [new URL(import.meta.url).pathname, "--memory", dir + f], { encoding: "utf8", maxBuffer: 1 << 24 }));
+  } catch (err) {
+    flags.push(`${c.map}: the memory run failed (${String(err).split("\n")[0]})`);
+  }
+  const p = peer.byFile?.get(f.replace(".case.json", ".peer.json"));
+  const pq = p?.queries?.slice(0, PROBLEMS).map((q) => q.ms) ?? [];
+  const pQuery = pq.length ? pq.reduce((a, b) => a + b, 0) / pq.length : NaN;
+  const pBake = p ? (p.bake_query_cpu_ms ?? p.bake_query_ms) : NaN;
+  if (p) (p.queries ?? []).forEach((q, i) => {
+    const n = c.lengths[i];
+    if (q.length !== n && !(Math.abs(q.length - n) <= 1e-5 * Math.max(q.length, n))) flags.push(`${c.map}, query ${i}: Polyanya wasm ${q.length} vs turnpath native ${n}`);
+  });
+  const f1 = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : "—");
+  console.error(JSON.stringify({ map: c.map, open_cpu_ms: openCpu, query_cpu_ms: queryCpu, frames, memory: mem, polyanya: p ?? null }));
+  rows.push(`| ${c.map} | ${openCpu.toFixed(1)} | ${f1(pBake)} | ${f1(openCpu / pBake)}× | ${queryCpu.toFixed(2)} | ${f1(pQuery, 2)} | ${f1(queryCpu / pQuery)}× | ${at(frames, 0.5).toFixed(2)} / ${at(frames, 0.95).toFixed(2)} | ${bad ? `**${bad} differ**` : "all"} of ${lengths.length} |`);
+  const cell = (r) => (r ? `${f1(at(r.wall, 0.5), 2)} / ${f1(at(r.wall, 0.95), 2)} / ${f1(Math.max(...r.wall), 2)}; CPU ${f1(at(r.cpu, 0.95), 2)}${r.bad ? ` (**${r.bad} differ**)` : ""}` : "none");
+  const worst = Math.max(...Object.values(edits).filter(Boolean).map((r) => at(r.cpu, 0.95)));
+  const met = Number.isFinite(worst) ? (worst <= 16 ? "yes" : "**no**") : "—";
+  editRows.push(`| ${c.map} | ${cell(edits.furniture)} | ${cell(edits["wall corner"])} | ${met} | ${f1(mem.wasm_mb)} | ${f1(mem.rss_peak_mb)} |`);
 }
 console.log(`\n### Real maps at scale in wasm (Node ${process.version}, Engine in query mode)\n`);
-console.log("The maps and problems of the native table above, 2 px per cell, simplification 0. open = `Engine.open_movingai` → `set_scene` → `plan`, a fresh Engine (CPU ms); query = `set_ends` + `plan`, the six problems in turn, twice (mean CPU ms); drag = the first problem's goal moved round a 3-cell circle (wall ms per frame, p50 / p95). Lengths checked against the native ones to 1e-9 relative.\n");
-console.log("| map | open ms | query ms | drag p50 / p95 ms | lengths equal to native |");
-console.log("|---|---:|---:|---:|---|");
+console.log("The maps and problems of the native tables above, 2 px per cell, simplification 0. open = `Engine.open_movingai` → `set_scene` → `plan`, a fresh Engine (CPU ms; it includes reading the map's text, as the app's open does), beside Polyanya 0.18 as wasm32-wasip1 under `node:wasi` on the same free region (bake + one query, from its rings in memory; CPU ms); query = `set_ends` + `plan`, the six problems in turn, twice (mean CPU ms), beside Polyanya's query on its baked mesh (mean over the six of each one's wall median, too short for the CPU clock); drag = the first problem's goal moved round a 3-cell circle (wall ms per frame, p50 / p95). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n");
+if (peer.note) console.log(`${peer.note}\n`);
+console.log("| map | open ms | Polyanya wasm bake + query ms | open ÷ P | query ms | Polyanya wasm query ms | query ÷ P | drag p50 / p95 ms | lengths equal to native |");
+console.log("|---|---:|---:|---:|---:|---:|---:|---:|---|");
 rows.forEach((r) => console.log(r));
-if (flags.length) console.log(`\nLengths that differ:\n\n${flags.map((x) => `- ${x}`).join("\n")}`);
+console.log("\nObstacle edits in wasm (the native bench's furniture and wall corner, 60 frames each, first problem): each frame `set_geometry` (an outer ring; `set_scene` with the scene JSON for a room's wall, as the page hands it to the worker) + `plan`, wall ms p50 / p95 / max and CPU ms p95 (target p95 ≤ 16 ms at 512 cells). Memory: the same map opened in a child Node process and its six problems planned: the wasm memory's size after them (it only grows, so this is the engine's peak) and the process's peak resident set (Node itself is about 40 MB of it); target ≤ 300 MB at 1024 cells.\n");
+console.log("| map | furniture: wall p50 / p95 / max ms; CPU p95 | wall corner: the same | CPU p95 ≤ 16 ms | wasm memory MB | Node peak RSS MB |");
+console.log("|---|---:|---:|---|---:|---:|");
+editRows.forEach((r) => console.log(r));
+if (flags.length) console.log(`\nLengths that differ, and other problems:\n\n${flags.map((x) => `- ${x}`).join("\n")}`);
