@@ -202,8 +202,10 @@ function bigCases() {
 /**
  * What the tab holds: the page's JS heap (DevTools protocol: Performance.getMetrics and
  * Runtime.getHeapUsage), each wasm instance's memory (the page's and each worker's: the
- * engine module's init returns its instance once loaded) and the worker JS heaps where the
- * protocol reaches them; and the renderer processes' peak resident set (/proc, Linux).
+ * engine module's init returns its instance once loaded; a wasm memory never shrinks, so
+ * its size is its peak), and the renderer processes' peak resident set (/proc, Linux; it
+ * holds Chromium's own share too). The workers' JS heaps are not read (their messages
+ * are the plan's typed arrays, counted in the wasm memories they are copied from).
  * @param {import('playwright-core').Page} page @param {import('playwright-core').CDPSession} cdp
  * @param {import('playwright-core').Browser} browser
  */
@@ -277,7 +279,12 @@ async function bigMap(browser, cells, file) {
       b.want = null;
       queueMicrotask(() => requestAnimationFrame(() => w.resolve(performance.now())));
     });
-    b.expect = (/** @type {number} */ width) => new Promise((resolve) => { b.want = { width, resolve }; });
+    // NaN after two minutes: an answer that never came is reported, not waited for.
+    b.expect = (/** @type {number} */ width) =>
+      new Promise((resolve) => {
+        b.want = { width, resolve };
+        setTimeout(() => resolve(NaN), 120_000);
+      });
   });
   const width = 2 * cells;
   const opened = page.evaluate((w) => {
@@ -315,74 +322,87 @@ async function bigMap(browser, cells, file) {
 const server = await serveDist('/');
 const browser = await launch();
 try {
-  // 1. First useful paint.
-  const paints = [];
-  let native = null;
-  for (let i = 0; i < LOADS; i++) {
-    const { page, context } = await openPage(browser, server.url);
-    await waitReady(page);
-    paints.push(await page.evaluate(() => window.turnpathReadyAt));
-    native = await page.evaluate(() => window.turnpath.engine.missing);
-    await context.close();
+  // BIG_ONLY=1: only the big maps (4).
+  if (process.env.BIG_ONLY !== '1') {
+    // 1. First useful paint.
+    const paints = [];
+    let native = null;
+    for (let i = 0; i < LOADS; i++) {
+      const { page, context } = await openPage(browser, server.url);
+      await waitReady(page);
+      paints.push(await page.evaluate(() => window.turnpathReadyAt));
+      native = await page.evaluate(() => window.turnpath.engine.missing);
+      await context.close();
+    }
+
+    // 2. Drag a vertex in a 1,000-vertex scene, then in a 5,000-vertex one.
+    // The 5,000-vertex scenes: the same decagons with the vehicle's band (10,002 nodes), and
+    // the Polyanya benchmark's disjoint decagons (no band; benches/plan.rs writes it).
+    const small = await vertexDrag(browser, bigScene());
+    const large = await vertexDrag(browser, bigScene(25, 20));
+    const benchFile = ROOT + 'target/bench-scenes/disjoint_5000.json';
+    const disjoint = existsSync(benchFile) ? await vertexDrag(browser, JSON.parse(readFileSync(benchFile, 'utf8'))) : null;
+    const { scene, summary0, drawOnly, nodes, edges, times, mainTimes, workerTimes, planTimes, kinds, problems } = small;
+
+    // 3. The SLAM-like map, opened through the map file input as a user opens it.
+    const slam = await slamDrags(browser);
+
+    const engineNote = native && native.length
+      ? `engine build lacks: ${native.join(', ')}`
+      : 'wasm engine, every entry point present';
+    console.log('### Browser: first paint and live editing (headless Chromium, loopback)');
+    console.log('');
+    console.log('| measure | value |');
+    console.log('|---|---|');
+    console.log(`| first useful paint, default map (median of ${LOADS} loads) | ${f(quantile(paints, 0.5))} ms (min ${f(Math.min(...paints))}, max ${f(Math.max(...paints))}) |`);
+    console.log(`| drag scene | ${scene.obstacles.length} obstacles, 1000 vertices, ${nodes} nodes, ${edges} visible edges |`);
+    console.log(`| frames measured while dragging | ${times.length} |`);
+    console.log(`| compute + draw per frame, p50 | ${f(quantile(times, 0.5))} ms |`);
+    console.log(`| compute + draw per frame, p95 | ${f(quantile(times, 0.95))} ms |`);
+    if (mainTimes.length) {
+      console.log(`| main thread per drag frame (move, post, draw), p50 / p95 | ${f(quantile(mainTimes, 0.5))} / ${f(quantile(mainTimes, 0.95))} ms |`);
+      console.log(`| plan inside the worker (update + plan + arrays), p50 / p95 | ${f(quantile(workerTimes, 0.5))} / ${f(quantile(workerTimes, 0.95))} ms |`);
+    }
+    console.log(`| compute + draw per frame, max | ${f(Math.max(...times))} ms |`);
+    console.log(`| draw only (all default layers), p50 / p95 | ${f(quantile(drawOnly, 0.5))} / ${f(quantile(drawOnly, 0.95))} ms |`);
+    console.log(`| visibility builds while dragging | ${Object.entries(kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
+    console.log(`| last plan's stages (obstacles / visibility / search / total) | ${planTimes.map(f).join(' / ')} ms |`);
+    console.log(`| engine | ${engineNote} |`);
+    for (const [what, r] of [['decagons with the vehicle band', large], ['disjoint decagons of the Polyanya bench', disjoint]]) {
+      if (!r) continue;
+      const ok = r.times.filter((t) => t <= 16).length;
+      const name = `${r.vertices}-vertex scene, ${what}`;
+      const edges = r.edges ? `, ${r.edges} query edges` : ', the graph layers off';
+      console.log(`| ${name} (${r.scene.obstacles.length} obstacles, ${r.nodes} nodes${edges}): a vertex dragged, compute + draw per frame, p50 / p95 / max (${r.times.length} frames, ${ok} ≤ 16 ms) | ${spread(r.times)} ms |`);
+      if (r.mainTimes.length) console.log(`| ${name}: main thread, p50 / p95 / max; plan in the worker, p50 / p95 / max | ${spread(r.mainTimes)} ms; ${spread(r.workerTimes)} ms |`);
+      console.log(`| ${name}: draw only (all default layers), p50 / p95 | ${f(quantile(r.drawOnly, 0.5))} / ${f(quantile(r.drawOnly, 0.95))} ms |`);
+      console.log(`| ${name}: visibility builds while dragging | ${Object.entries(r.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
+    }
+    if (slam) {
+      console.log(`| SLAM map (600×500 PGM opened in the map file input; the bench's start, goal row) | ${slam.nodes} nodes; ${slam.summary} |`);
+      for (const [name, r] of [['goal dragged 1 px a frame across its room', slam.goal], ['a furniture corner beside the goal dragged round a 6-px circle', slam.corner]]) {
+        console.log(`| SLAM map, ${name}: compute + draw per frame, p50 / p95 / max (${r.times.length} frames, ${r.times.filter((t) => t <= 16).length} ≤ 16 ms) | ${spread(r.times)} ms |`);
+        if (r.mainTimes.length) console.log(`| SLAM map, ${name}: main thread, p50 / p95 / max; plan in the worker, p50 / p95 / max | ${spread(r.mainTimes)} ms; ${spread(r.workerTimes)} ms |`);
+        console.log(`| SLAM map, ${name}: visibility builds | ${Object.entries(r.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
+      }
+    } else {
+      console.log('| SLAM map | not measured: target/bench-scenes/slam_600x500.pgm is missing (run `cargo bench --bench map` first) |');
+    }
+    console.log('');
+    let load = '';
+    try { load = readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' '); } catch { /* not Linux */ }
+    if (load) console.log(`Machine load average during the run: ${load} (these figures scale with it).`);
+    console.log(`Before the drag: ${summary0}.${problems.length ? ` Page problems: ${problems.join('; ')}` : ''}`);
   }
-
-  // 2. Drag a vertex in a 1,000-vertex scene, then in a 5,000-vertex one.
-  // The 5,000-vertex scenes: the same decagons with the vehicle's band (10,002 nodes), and
-  // the Polyanya benchmark's disjoint decagons (no band; benches/plan.rs writes it).
-  const small = await vertexDrag(browser, bigScene());
-  const large = await vertexDrag(browser, bigScene(25, 20));
-  const benchFile = ROOT + 'target/bench-scenes/disjoint_5000.json';
-  const disjoint = existsSync(benchFile) ? await vertexDrag(browser, JSON.parse(readFileSync(benchFile, 'utf8'))) : null;
-  const { scene, summary0, drawOnly, nodes, edges, times, mainTimes, workerTimes, planTimes, kinds, problems } = small;
-
-  // 3. The SLAM-like map, opened through the map file input as a user opens it.
-  const slam = await slamDrags(browser);
 
   // 4. Big city maps (issue 25 items 4 and 5), opened through the map file input.
   const big = [];
   for (const [cells, file] of bigCases()) big.push(await bigMap(browser, cells, file));
-
-  const engineNote = native && native.length
-    ? `engine build lacks: ${native.join(', ')}`
-    : 'wasm engine, every entry point present';
-  console.log('### Browser: first paint and live editing (headless Chromium, loopback)');
+  console.log('\n### Browser: big maps (issue 25; headless Chromium, loopback)\n');
+  console.log(`The city maps of the big-map bench (benches/big_maps.rs writes their .map text; the shared Paris_0_512 and NewYork_1_1024 when it read ../shared, else its generated cities), 2 px a cell, in a 1280 × 800 page with the default layers; times from the action in the page (the file input's change event; the editor's nudge of both ends) to the first animation frame after the answer landed from the worker; the drag as the app times its frames (the worker's round trip + the draw), ${FRAMES} frames.`);
   console.log('');
   console.log('| measure | value |');
   console.log('|---|---|');
-  console.log(`| first useful paint, default map (median of ${LOADS} loads) | ${f(quantile(paints, 0.5))} ms (min ${f(Math.min(...paints))}, max ${f(Math.max(...paints))}) |`);
-  console.log(`| drag scene | ${scene.obstacles.length} obstacles, 1000 vertices, ${nodes} nodes, ${edges} visible edges |`);
-  console.log(`| frames measured while dragging | ${times.length} |`);
-  console.log(`| compute + draw per frame, p50 | ${f(quantile(times, 0.5))} ms |`);
-  console.log(`| compute + draw per frame, p95 | ${f(quantile(times, 0.95))} ms |`);
-  if (mainTimes.length) {
-    console.log(`| main thread per drag frame (move, post, draw), p50 / p95 | ${f(quantile(mainTimes, 0.5))} / ${f(quantile(mainTimes, 0.95))} ms |`);
-    console.log(`| plan inside the worker (update + plan + arrays), p50 / p95 | ${f(quantile(workerTimes, 0.5))} / ${f(quantile(workerTimes, 0.95))} ms |`);
-  }
-  console.log(`| compute + draw per frame, max | ${f(Math.max(...times))} ms |`);
-  console.log(`| draw only (all default layers), p50 / p95 | ${f(quantile(drawOnly, 0.5))} / ${f(quantile(drawOnly, 0.95))} ms |`);
-  console.log(`| visibility builds while dragging | ${Object.entries(kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
-  console.log(`| last plan's stages (obstacles / visibility / search / total) | ${planTimes.map(f).join(' / ')} ms |`);
-  console.log(`| engine | ${engineNote} |`);
-  for (const [what, r] of [['decagons with the vehicle band', large], ['disjoint decagons of the Polyanya bench', disjoint]]) {
-    if (!r) continue;
-    const ok = r.times.filter((t) => t <= 16).length;
-    const name = `${r.vertices}-vertex scene, ${what}`;
-    const edges = r.edges ? `, ${r.edges} query edges` : ', the graph layers off';
-    console.log(`| ${name} (${r.scene.obstacles.length} obstacles, ${r.nodes} nodes${edges}): a vertex dragged, compute + draw per frame, p50 / p95 / max (${r.times.length} frames, ${ok} ≤ 16 ms) | ${spread(r.times)} ms |`);
-    if (r.mainTimes.length) console.log(`| ${name}: main thread, p50 / p95 / max; plan in the worker, p50 / p95 / max | ${spread(r.mainTimes)} ms; ${spread(r.workerTimes)} ms |`);
-    console.log(`| ${name}: draw only (all default layers), p50 / p95 | ${f(quantile(r.drawOnly, 0.5))} / ${f(quantile(r.drawOnly, 0.95))} ms |`);
-    console.log(`| ${name}: visibility builds while dragging | ${Object.entries(r.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
-  }
-  if (slam) {
-    console.log(`| SLAM map (600×500 PGM opened in the map file input; the bench's start, goal row) | ${slam.nodes} nodes; ${slam.summary} |`);
-    for (const [name, r] of [['goal dragged 1 px a frame across its room', slam.goal], ['a furniture corner beside the goal dragged round a 6-px circle', slam.corner]]) {
-      console.log(`| SLAM map, ${name}: compute + draw per frame, p50 / p95 / max (${r.times.length} frames, ${r.times.filter((t) => t <= 16).length} ≤ 16 ms) | ${spread(r.times)} ms |`);
-      if (r.mainTimes.length) console.log(`| SLAM map, ${name}: main thread, p50 / p95 / max; plan in the worker, p50 / p95 / max | ${spread(r.mainTimes)} ms; ${spread(r.workerTimes)} ms |`);
-      console.log(`| SLAM map, ${name}: visibility builds | ${Object.entries(r.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
-    }
-  } else {
-    console.log('| SLAM map | not measured: target/bench-scenes/slam_600x500.pgm is missing (run `cargo bench --bench map` first) |');
-  }
   if (!big.length) console.log('| big maps | not measured: no target/bench-scenes/maps/*.case.json (run `cargo bench --bench big_maps` first) |');
   for (const r of big) {
     const [target, mark] = r.cells > 512 ? [1500, '1.5 s'] : [500, '0.5 s'];
@@ -395,14 +415,15 @@ try {
     if (r.drag.mainTimes.length) console.log(`| ${name}: drag, main thread p50 / p95 / max; plan in the worker p50 / p95 / max | ${spread(r.drag.mainTimes)} ms; ${spread(r.drag.workerTimes)} ms |`);
     console.log(`| ${name}: drag, query graph builds | ${Object.entries(r.drag.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
     const total = m.jsHeapUsed + m.wasm;
-    console.log(`| ${name}: memory after the drag: page JS heap used / total (Performance.getMetrics), ArrayBuffer backing stores (Runtime.getHeapUsage), wasm memories (page + workers), renderer peak RSS (target ≤ 300 MB) | ${f(m.jsHeapUsed)} / ${f(m.jsHeapTotal)} MB; ${f(m.backing)} MB; ${f(m.wasm)} MB (${m.wasmEach.map(f).join(' + ')}); peak RSS ${f(m.rendererPeak)} MB; JS heap + wasm ${f(total)} MB, ${ok(Math.max(total, Number.isNaN(m.rendererPeak) ? 0 : m.rendererPeak), 300)} |`);
+    console.log(`| ${name}: memory after the drag: page JS heap used / total (Performance.getMetrics), ArrayBuffer backing stores (Runtime.getHeapUsage), wasm memories (page + workers), renderer peak RSS (target ≤ 300 MB) | ${f(m.jsHeapUsed)} / ${f(m.jsHeapTotal)} MB; ${f(m.backing)} MB; ${f(m.wasm)} MB (${m.wasmEach.map(f).join(' + ')}); peak RSS ${f(m.rendererPeak)} MB; JS heap + wasm ${f(total)} MB, ${ok(total, 300)} |`);
     if (r.problems.length) console.log(`| ${name}: page problems | ${r.problems.join('; ')} |`);
   }
-  console.log('');
-  let load = '';
-  try { load = readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' '); } catch { /* not Linux */ }
-  if (load) console.log(`Machine load average during the run: ${load} (these figures scale with it).`);
-  console.log(`Before the drag: ${summary0}.${problems.length ? ` Page problems: ${problems.join('; ')}` : ''}`);
+  try {
+    const load = readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' ');
+    console.log(`\nMachine load average after the big maps: ${load}.`);
+  } catch {
+    /* not Linux */
+  }
 } finally {
   await browser.close();
   await server.close();

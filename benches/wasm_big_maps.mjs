@@ -202,7 +202,7 @@ for (const f of cases) {
     flags.push(`${c.map}: the memory run failed (${String(err).split("\n")[0]})`);
   }
   const p = peer.byFile?.get(f.replace(".case.json", ".peer.json"));
-  const pq = p?.queries?.slice(0, PROBLEMS).map((q) => q.ms) ?? [];
+  const pq = p?.queries?.slice(0, PROBLEMS).map((q) => q.cpu_ms ?? q.ms) ?? [];
   const pQuery = pq.length ? pq.reduce((a, b) => a + b, 0) / pq.length : NaN;
   const pBake = p ? (p.bake_query_cpu_ms ?? p.bake_query_ms) : NaN;
   if (p) (p.queries ?? []).forEach((q, i) => {
@@ -218,7 +218,7 @@ for (const f of cases) {
   editRows.push(`| ${c.map} | ${cell(edits.furniture)} | ${cell(edits["wall corner"])} | ${met} | ${f1(mem.wasm_mb)} | ${f1(mem.rss_peak_mb)} |`);
 }
 console.log(`\n### Real maps at scale in wasm (Node ${process.version}, Engine in query mode)\n`);
-console.log("The maps and problems of the native tables above, 2 px per cell, simplification 0. open = `Engine.open_movingai` → `set_scene` → `plan`, a fresh Engine (CPU ms; it includes reading the map's text, as the app's open does), beside Polyanya 0.18 as wasm32-wasip1 under `node:wasi` on the same free region (bake + one query, from its rings in memory; CPU ms); query = `set_ends` + `plan`, the six problems in turn, twice (mean CPU ms), beside Polyanya's query on its baked mesh (mean over the six of each one's wall median, too short for the CPU clock); drag = the first problem's goal moved round a 3-cell circle (wall ms per frame, p50 / p95). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n");
+console.log("The maps and problems of the native tables above, 2 px per cell, simplification 0. open = `Engine.open_movingai` → `set_scene` → `plan`, a fresh Engine (CPU ms; it includes reading the map's text, as the app's open does), beside Polyanya 0.18 as wasm32-wasip1 under `node:wasi` on the same free region (bake + one query, from its rings in memory; CPU ms); query = `set_ends` + `plan`, the six problems in turn, twice (mean CPU ms), beside Polyanya's query on its baked mesh (mean over the six of each one's CPU ms, a mean over its batch of runs); drag = the first problem's goal moved round a 3-cell circle (wall ms per frame, p50 / p95). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n");
 if (peer.note) console.log(`${peer.note}\n`);
 console.log("| map | open ms | Polyanya wasm bake + query ms | open ÷ P | query ms | Polyanya wasm query ms | query ÷ P | drag p50 / p95 ms | lengths equal to native |");
 console.log("|---|---:|---:|---:|---:|---:|---:|---:|---|");
