@@ -317,11 +317,15 @@ fn measure(
     [moved.start, moved.goal] = queries[0];
     let cell = |p: Point| (p.y as usize / CELL_PX) * g.w + p.x as usize / CELL_PX;
     let ends = [cell(queries[0][0]), cell(queries[0][1])];
-    let c = CELL_PX as f64;
-    let chosen = [
-        map_edits::furniture(g, &scene, &first.path, &ends, c, EDIT_FRAMES),
-        map_edits::wall_corner(g, &scene, &first.path, &ends, c, EDIT_FRAMES),
-    ];
+    let site = map_edits::Site {
+        g,
+        scene: &scene,
+        path: &first.path,
+        ends: &ends,
+        cell_px: CELL_PX as f64,
+        frames: EDIT_FRAMES,
+    };
+    let chosen = [map_edits::furniture(&site), map_edits::wall_corner(&site)];
     let (edits, edit_cases): (Vec<_>, Vec<_>) = chosen
         .iter()
         .flatten()

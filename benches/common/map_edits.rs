@@ -89,6 +89,18 @@ fn window_clear(g: &Grid, outer: [isize; 4], inner: [isize; 4], ends: &[usize]) 
     })
 }
 
+/// Where the edits are chosen: the map's cells, its scene, the first path, the cells of
+/// the ends (kept clear of every edit), the cell size (px) and the frames of an edit.
+#[derive(Clone, Copy)]
+pub struct Site<'a> {
+    pub g: &'a Grid,
+    pub scene: &'a Scene,
+    pub path: &'a [Point],
+    pub ends: &'a [usize],
+    pub cell_px: f64,
+    pub frames: usize,
+}
+
 /// Squared distance from `p` to the nearest of `path`'s vertices.
 fn near(path: &[Point], p: Point) -> f64 {
     path.iter()
@@ -98,17 +110,10 @@ fn near(path: &[Point], p: Point) -> f64 {
 
 /// The furniture nearest `path`: an obstacle without rooms at most 8 × 8 cells whose
 /// cells 2 round it are free and hold neither end (`ends`: cell indices).
-pub fn furniture(
-    g: &Grid,
-    scene: &Scene,
-    path: &[Point],
-    ends: &[usize],
-    cell_px: f64,
-    frames: usize,
-) -> Option<Edit> {
+pub fn furniture(site: &Site) -> Option<Edit> {
     let mut best: Option<(f64, usize)> = None;
-    for (i, ring) in scene.obstacles.iter().enumerate() {
-        if scene.holes.get(i).is_some_and(|h| !h.is_empty()) {
+    for (i, ring) in site.scene.obstacles.iter().enumerate() {
+        if site.scene.holes.get(i).is_some_and(|h| !h.is_empty()) {
             continue;
         }
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
@@ -116,97 +121,112 @@ pub fn furniture(
             lo = [lo[0].min(p.x), lo[1].min(p.y)];
             hi = [hi[0].max(p.x), hi[1].max(p.y)];
         }
-        let cells = |v: f64| (v / cell_px).round() as isize;
+        let cells = |v: f64| (v / site.cell_px).round() as isize;
         let b = [cells(lo[0]), cells(lo[1]), cells(hi[0]), cells(hi[1])];
         if b[2] - b[0] > 8 || b[3] - b[1] > 8 {
             continue;
         }
-        if !window_clear(g, [b[0] - 2, b[1] - 2, b[2] + 2, b[3] + 2], b, ends) {
+        if !window_clear(
+            site.g,
+            [b[0] - 2, b[1] - 2, b[2] + 2, b[3] + 2],
+            b,
+            site.ends,
+        ) {
             continue;
         }
         let c = Point::new((lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0);
-        let d = near(path, c);
+        let d = near(site.path, c);
         if best.is_none_or(|(e, _)| d < e) {
             best = Some((d, i));
         }
     }
     let (_, i) = best?;
-    let ring = scene.obstacles[i].clone();
+    let ring = site.scene.obstacles[i].clone();
     Some(Edit {
         kind: "furniture",
         obstacle: i,
         hole: None,
         vertices: (0..ring.len()).collect(),
-        offsets: circle(frames, [1.0, 1.0]),
+        offsets: circle(site.frames, [1.0, 1.0]),
         ring,
     })
 }
 
-/// The wall corner nearest `path`: a vertex of any ring at a cell corner where the 2 × 2
-/// cells on one diagonal side are blocked and the other 12 of the 4 × 4 round it free
-/// (and hold neither end), dragged round a circle into the free side.
-pub fn wall_corner(
-    g: &Grid,
-    scene: &Scene,
-    path: &[Point],
-    ends: &[usize],
-    cell_px: f64,
-    frames: usize,
-) -> Option<Edit> {
-    let mut best: Option<(f64, usize, Option<usize>, usize, [f64; 2])> = None;
+/// The way into the free cells from a cell corner (cx, cy) where the 2 × 2 cells on one
+/// diagonal side are blocked and the other 12 of the 4 × 4 round it free and hold neither
+/// end; `None` at any other corner.
+fn corner_dir(g: &Grid, cx: isize, cy: isize, ends: &[usize]) -> Option<[f64; 2]> {
+    let blocked = |x: isize, y: isize| {
+        x >= 0
+            && y >= 0
+            && (x as usize) < g.w
+            && (y as usize) < g.h
+            && g.blocked[y as usize * g.w + x as usize]
+    };
+    // The blocked quadrant: (qx, qy) = -1 or 1 of the corner; outward is -q.
+    [(-1, -1), (1, -1), (-1, 1), (1, 1)]
+        .into_iter()
+        .find_map(|(qx, qy)| {
+            let (x0, y0) = (
+                if qx < 0 { cx - 2 } else { cx },
+                if qy < 0 { cy - 2 } else { cy },
+            );
+            let inner = [x0, y0, x0 + 2, y0 + 2];
+            let all_blocked = (y0..y0 + 2).all(|y| (x0..x0 + 2).all(|x| blocked(x, y)));
+            (all_blocked && window_clear(g, [cx - 2, cy - 2, cx + 2, cy + 2], inner, ends))
+                .then_some([-qx as f64, -qy as f64])
+        })
+}
+
+/// A wall corner found by [`wall_corner`].
+struct Corner {
+    d: f64,
+    obstacle: usize,
+    hole: Option<usize>,
+    vertex: usize,
+    dir: [f64; 2],
+}
+
+/// The wall corner nearest `path`: a vertex of any ring at a cell corner where
+/// [`corner_dir`] finds a way into free cells, dragged round a circle that way.
+pub fn wall_corner(site: &Site) -> Option<Edit> {
+    let mut best: Option<Corner> = None;
     let no_holes = Vec::new();
-    for (i, outer) in scene.obstacles.iter().enumerate() {
-        let holes = scene.holes.get(i).unwrap_or(&no_holes);
+    for (obstacle, outer) in site.scene.obstacles.iter().enumerate() {
+        let holes = site.scene.holes.get(obstacle).unwrap_or(&no_holes);
         let rings = std::iter::once((None, outer))
             .chain(holes.iter().enumerate().map(|(j, h)| (Some(j), h)));
         for (hole, ring) in rings {
-            for (v, p) in ring.iter().enumerate() {
-                let (cx, cy) = (p.x / cell_px, p.y / cell_px);
-                if cx.fract() != 0.0 || cy.fract() != 0.0 {
+            for (vertex, p) in ring.iter().enumerate() {
+                let (cx, cy) = (p.x / site.cell_px, p.y / site.cell_px);
+                let d = near(site.path, *p);
+                if cx.fract() != 0.0 || cy.fract() != 0.0 || best.as_ref().is_some_and(|b| d >= b.d)
+                {
                     continue;
                 }
-                let (cx, cy) = (cx as isize, cy as isize);
-                let d = near(path, *p);
-                if best.as_ref().is_some_and(|b| d >= b.0) {
-                    continue;
-                }
-                // The blocked quadrant: (qx, qy) = -1 or 1 of the corner; outward is -q.
-                for (qx, qy) in [(-1, -1), (1, -1), (-1, 1), (1, 1)] {
-                    let inner = [
-                        if qx < 0 { cx - 2 } else { cx },
-                        if qy < 0 { cy - 2 } else { cy },
-                        if qx < 0 { cx } else { cx + 2 },
-                        if qy < 0 { cy } else { cy + 2 },
-                    ];
-                    let all_blocked = (inner[1]..inner[3]).all(|y| {
-                        (inner[0]..inner[2]).all(|x| {
-                            x >= 0
-                                && y >= 0
-                                && (x as usize) < g.w
-                                && (y as usize) < g.h
-                                && g.blocked[y as usize * g.w + x as usize]
-                        })
+                if let Some(dir) = corner_dir(site.g, cx as isize, cy as isize, site.ends) {
+                    best = Some(Corner {
+                        d,
+                        obstacle,
+                        hole,
+                        vertex,
+                        dir,
                     });
-                    if all_blocked && window_clear(g, [cx - 2, cy - 2, cx + 2, cy + 2], inner, ends)
-                    {
-                        best = Some((d, i, hole, v, [-qx as f64, -qy as f64]));
-                        break;
-                    }
                 }
             }
         }
     }
-    let (_, i, hole, v, dir) = best?;
-    let ring = match hole {
-        None => scene.obstacles[i].clone(),
-        Some(j) => scene.holes[i][j].clone(),
+    let c = best?;
+    let ring = match c.hole {
+        None => site.scene.obstacles[c.obstacle].clone(),
+        Some(j) => site.scene.holes[c.obstacle][j].clone(),
     };
     Some(Edit {
         kind: "wall corner",
-        obstacle: i,
-        hole,
-        vertices: vec![v],
-        offsets: circle(frames, dir),
+        obstacle: c.obstacle,
+        hole: c.hole,
+        vertices: vec![c.vertex],
+        offsets: circle(site.frames, c.dir),
         ring,
     })
 }
