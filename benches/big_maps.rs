@@ -46,6 +46,9 @@ const TOL: f64 = 1e-5;
 const PROBLEMS: usize = 6;
 /// Frames of each obstacle edit (issue 25 item 3).
 const EDIT_FRAMES: usize = 60;
+/// Wall seconds after which an edit's frames stop (a frame of seconds on a big map would
+/// hold the whole run for minutes).
+const EDIT_BUDGET_S: f64 = 30.0;
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
@@ -367,7 +370,12 @@ fn measure_edit(
     planner.plan(scene, &PlanOptions::default());
     let (mut wall, mut cpu, mut lengths, mut builds) = (vec![], vec![], vec![], vec![]);
     let mut invalid = None;
+    let t0 = Instant::now();
     for k in 0..edit.offsets.len() {
+        // A slow edit stops after EDIT_BUDGET_S of frames (the row says how many ran).
+        if t0.elapsed().as_secs_f64() > EDIT_BUDGET_S {
+            break;
+        }
         edit.apply(scene, Some(k));
         if let Err(e) = scene.validate() {
             invalid = Some(format!("frame {k}: {e}"));
@@ -555,7 +563,7 @@ fn memory_of(name: &str) -> Option<serde_json::Value> {
 fn report_edits(rows: &[(serde_json::Value, Option<serde_json::Value>)]) {
     let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
     println!("\n### Real maps at scale: obstacle edits and memory (native)\n");
-    println!("On the first problem of each map, the planner kept from the rows above. **furniture**: the small obstacle (at most 8 × 8 cells, free cells 2 round it) nearest the first path, moved round a 1.5-px circle, 1.5 px a frame; **wall corner**: the convex wall corner nearest the path (2 × 2 blocked cells on one side, the 12 cells round them free), dragged the same way into the free cells; {EDIT_FRAMES} frames each, every frame re-planned through the live-edit path (`Planner::plan` on the edited scene: the obstacle stage's kept pieces, the query graph edited; the Engine's `set_geometry` + `plan` in wasm), wall ms per frame (p50 / p95 / max) and this thread's CPU ms per frame (p50 / p95; the wall time counts waiting for a core on a shared machine); target p95 ≤ 16 ms at 512 cells (judged on the CPU p95); edited = frames whose query graph was edited in place rather than made anew. **memory**: the peak resident set (VmHWM) of a child process that opens the map (text → first path), then plans its first path, the rest of its passes and its six problems on one planner; before = its resident set before the map was opened (the binary and every map's text). Target ≤ 300 MB at 1024 cells.\n");
+    println!("On the first problem of each map, the planner kept from the rows above. **furniture**: the small obstacle (at most 8 × 8 cells, free cells 2 round it) nearest the first path, moved round a 1.5-px circle, 1.5 px a frame; **wall corner**: the convex wall corner nearest the path (2 × 2 blocked cells on one side, the 12 cells round them free), dragged the same way into the free cells; {EDIT_FRAMES} frames each (fewer where they ran past {EDIT_BUDGET_S} s of wall time: the row says how many), every frame re-planned through the live-edit path (`Planner::plan` on the edited scene: the obstacle stage's kept pieces, the query graph edited; the Engine's `set_geometry` + `plan` in wasm), wall ms per frame (p50 / p95 / max) and this thread's CPU ms per frame (p50 / p95; the wall time counts waiting for a core on a shared machine); target p95 ≤ 16 ms at 512 cells (judged on the CPU p95); edited = frames whose query graph was edited in place rather than made anew. **memory**: the peak resident set (VmHWM) of a child process that opens the map (text → first path), then plans its first path, the rest of its passes and its six problems on one planner; before = its resident set before the map was opened (the binary and every map's text). Target ≤ 300 MB at 1024 cells.\n");
     println!("| map (cells) | furniture: wall p50 / p95 / max ms; CPU p50 / p95 (edited) | wall corner: the same | CPU p95 ≤ 16 ms | memory peak MB (before) |");
     println!("|---|---:|---:|---|---:|");
     for (a, _) in rows {

@@ -12,6 +12,7 @@
 // after the map (it only grows: the engine's peak) and the process's peak resident set.
 // Polyanya as wasm32-wasip1 under node:wasi on the same free region (the *.peer.json files
 // the native bench wrote with --peer), when its wasm build is there. Prints a Markdown section.
+// Usage: node benches/wasm_big_maps.mjs [--only NAME]
 import { execFileSync } from "node:child_process";
 import { closeSync, existsSync, openSync, readdirSync, readFileSync } from "node:fs";
 import { createRequire } from "node:module";
@@ -104,7 +105,10 @@ function edit(e, scene, ed, ends, flags, name) {
   e.plan();
   const wall = [], cpu = [];
   let bad = 0;
+  // A slow edit stops after 30 s of frames (as natively; the row says how many ran).
+  const t00 = performance.now();
   ed.offsets.forEach((_, k) => {
+    if (performance.now() - t00 > 30_000 || k >= ed.lengths.length) return;
     const [t, c0] = [performance.now(), cpuMs()];
     put(k);
     e.plan();
@@ -149,7 +153,10 @@ function polyanyaWasi(files) {
 }
 
 const rows = [], editRows = [], flags = [];
-const cases = readdirSync(dir).filter((n) => n.endsWith(".case.json")).sort();
+// `--only NAME`: the maps whose name holds NAME (as the native bench's --only).
+const onlyArg = process.argv.indexOf("--only");
+const only = onlyArg >= 0 ? process.argv[onlyArg + 1] : "";
+const cases = readdirSync(dir).filter((n) => n.endsWith(".case.json") && n.includes(only)).sort();
 const peerFiles = cases.map((f) => f.replace(".case.json", ".peer.json")).filter((f) => existsSync(dir + f));
 const peer = polyanyaWasi(peerFiles);
 for (const f of cases) {
@@ -212,7 +219,7 @@ for (const f of cases) {
   const f1 = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : "—");
   console.error(JSON.stringify({ map: c.map, open_cpu_ms: openCpu, query_cpu_ms: queryCpu, frames, memory: mem, polyanya: p ?? null }));
   rows.push(`| ${c.map} | ${openCpu.toFixed(1)} | ${f1(pBake)} | ${f1(openCpu / pBake)}× | ${queryCpu.toFixed(2)} | ${f1(pQuery, 2)} | ${f1(queryCpu / pQuery)}× | ${at(frames, 0.5).toFixed(2)} / ${at(frames, 0.95).toFixed(2)} | ${bad ? `**${bad} differ**` : "all"} of ${lengths.length} |`);
-  const cell = (r) => (r ? `${f1(at(r.wall, 0.5), 2)} / ${f1(at(r.wall, 0.95), 2)} / ${f1(Math.max(...r.wall), 2)}; CPU ${f1(at(r.cpu, 0.95), 2)}${r.bad ? ` (**${r.bad} differ**)` : ""}` : "none");
+  const cell = (r) => (r ? `${f1(at(r.wall, 0.5), 2)} / ${f1(at(r.wall, 0.95), 2)} / ${f1(Math.max(...r.wall), 2)}; CPU ${f1(at(r.cpu, 0.95), 2)} (${r.wall.length} frames)${r.bad ? ` (**${r.bad} differ**)` : ""}` : "none");
   const worst = Math.max(...Object.values(edits).filter(Boolean).map((r) => at(r.cpu, 0.95)));
   const met = Number.isFinite(worst) ? (worst <= 16 ? "yes" : "**no**") : "—";
   editRows.push(`| ${c.map} | ${cell(edits.furniture)} | ${cell(edits["wall corner"])} | ${met} | ${f1(mem.wasm_mb)} | ${f1(mem.rss_peak_mb)} |`);
@@ -223,7 +230,7 @@ if (peer.note) console.log(`${peer.note}\n`);
 console.log("| map | open ms | Polyanya wasm bake + query ms | open ÷ P | query ms | Polyanya wasm query ms | query ÷ P | drag p50 / p95 ms | lengths equal to native |");
 console.log("|---|---:|---:|---:|---:|---:|---:|---:|---|");
 rows.forEach((r) => console.log(r));
-console.log("\nObstacle edits in wasm (the native bench's furniture and wall corner, 60 frames each, first problem): each frame `set_geometry` (an outer ring; `set_scene` with the scene JSON for a room's wall, as the page hands it to the worker) + `plan`, wall ms p50 / p95 / max and CPU ms p95 (target p95 ≤ 16 ms at 512 cells). Memory: the same map opened in a child Node process and its six problems planned: the wasm memory's size after them (it only grows, so this is the engine's peak) and the process's peak resident set (Node itself is about 40 MB of it); target ≤ 300 MB at 1024 cells.\n");
+console.log("\nObstacle edits in wasm (the native bench's furniture and wall corner, 60 frames each, first problem): each frame `set_geometry` (an outer ring; `set_scene` with the scene JSON for a room's wall, as the page hands it to the worker) + `plan`, wall ms p50 / p95 / max and CPU ms p95 (target p95 ≤ 16 ms at 512 cells; fewer frames where they ran past 30 s). Memory: the same map opened in a child Node process and its six problems planned: the wasm memory's size after them (it only grows, so this is the engine's peak) and the process's peak resident set (Node itself is about 40 MB of it); target ≤ 300 MB at 1024 cells.\n");
 console.log("| map | furniture: wall p50 / p95 / max ms; CPU p95 | wall corner: the same | CPU p95 ≤ 16 ms | wasm memory MB | Node peak RSS MB |");
 console.log("|---|---:|---:|---|---:|---:|");
 editRows.forEach((r) => console.log(r));
