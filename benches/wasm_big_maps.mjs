@@ -12,7 +12,7 @@
 // after the map (it only grows: the engine's peak) and the process's peak resident set.
 // Polyanya as wasm32-wasip1 under node:wasi on the same free region (the *.peer.json files
 // the native bench wrote with --peer), when its wasm build is there. Prints a Markdown section.
-// Usage: node benches/wasm_big_maps.mjs [--only NAME]
+// Usage: node benches/wasm_big_maps.mjs [--only NAME[,NAME…]]
 import { execFileSync } from "node:child_process";
 import { closeSync, existsSync, openSync, readdirSync, readFileSync } from "node:fs";
 import { createRequire } from "node:module";
@@ -153,10 +153,10 @@ function polyanyaWasi(files) {
 }
 
 const rows = [], editRows = [], flags = [];
-// `--only NAME`: the maps whose name holds NAME (as the native bench's --only).
+// `--only NAME[,NAME…]`: the maps whose name holds one of them (as the native bench's --only).
 const onlyArg = process.argv.indexOf("--only");
-const only = onlyArg >= 0 ? process.argv[onlyArg + 1] : "";
-const cases = readdirSync(dir).filter((n) => n.endsWith(".case.json") && n.includes(only)).sort();
+const only = onlyArg >= 0 ? process.argv[onlyArg + 1].split(",") : [""];
+const cases = readdirSync(dir).filter((n) => n.endsWith(".case.json") && only.some((o) => n.includes(o))).sort();
 const peerFiles = cases.map((f) => f.replace(".case.json", ".peer.json")).filter((f) => existsSync(dir + f));
 const peer = polyanyaWasi(peerFiles);
 for (const f of cases) {

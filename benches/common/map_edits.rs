@@ -73,7 +73,7 @@ fn circle(frames: usize, dir: [f64; 2]) -> Vec<[f64; 2]> {
 }
 
 /// Whether every cell of `[x0, x1) × [y0, y1)` is in the grid and blocked only inside
-/// `[bx0, bx1) × [by0, by1)` (`inner` says whether those inner cells must be blocked).
+/// `[bx0, bx1) × [by0, by1)` (`inner`; those may be either), and none of them an end.
 fn window_clear(g: &Grid, outer: [isize; 4], inner: [isize; 4], ends: &[usize]) -> bool {
     let [x0, y0, x1, y1] = outer;
     if x0 < 0 || y0 < 0 || x1 > g.w as isize || y1 > g.h as isize {
@@ -152,9 +152,10 @@ pub fn furniture(site: &Site) -> Option<Edit> {
     })
 }
 
-/// The way into the free cells from a cell corner (cx, cy) where the 2 × 2 cells on one
-/// diagonal side are blocked and the other 12 of the 4 × 4 round it free and hold neither
-/// end; `None` at any other corner.
+/// The way into the free cells from a cell corner (cx, cy) where the cell on one diagonal
+/// side is blocked and the 12 cells of the 4 × 4 round the corner outside that side's
+/// 2 × 2 are free and hold neither end (a wall one cell thick counts: the dragged corner
+/// stays within 1.5 px of its free side); `None` at any other corner.
 fn corner_dir(g: &Grid, cx: isize, cy: isize, ends: &[usize]) -> Option<[f64; 2]> {
     let blocked = |x: isize, y: isize| {
         x >= 0
@@ -163,7 +164,7 @@ fn corner_dir(g: &Grid, cx: isize, cy: isize, ends: &[usize]) -> Option<[f64; 2]
             && (y as usize) < g.h
             && g.blocked[y as usize * g.w + x as usize]
     };
-    // The blocked quadrant: (qx, qy) = -1 or 1 of the corner; outward is -q.
+    // The blocked side: (qx, qy) = -1 or 1 of the corner; outward is -q.
     [(-1, -1), (1, -1), (-1, 1), (1, 1)]
         .into_iter()
         .find_map(|(qx, qy)| {
@@ -172,8 +173,11 @@ fn corner_dir(g: &Grid, cx: isize, cy: isize, ends: &[usize]) -> Option<[f64; 2]
                 if qy < 0 { cy - 2 } else { cy },
             );
             let inner = [x0, y0, x0 + 2, y0 + 2];
-            let all_blocked = (y0..y0 + 2).all(|y| (x0..x0 + 2).all(|x| blocked(x, y)));
-            (all_blocked && window_clear(g, [cx - 2, cy - 2, cx + 2, cy + 2], inner, ends))
+            let next = blocked(
+                if qx < 0 { cx - 1 } else { cx },
+                if qy < 0 { cy - 1 } else { cy },
+            );
+            (next && window_clear(g, [cx - 2, cy - 2, cx + 2, cy + 2], inner, ends))
                 .then_some([-qx as f64, -qy as f64])
         })
 }
