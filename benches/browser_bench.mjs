@@ -182,78 +182,248 @@ async function vertexDrag(browser, scene) {
   return { scene, summary0, drawOnly, nodes, edges, problems, ...d, vertices };
 }
 
+/**
+ * The big-map cases benches/big_maps.rs wrote (target/bench-scenes/maps/*.case.json): the
+ * shared Paris (512 cells) and NewYork (1024) when they were measured, else the generated
+ * cities of those sizes. @returns {[number, string][]}
+ */
+function bigCases() {
+  const dir = ROOT + 'target/bench-scenes/maps/';
+  /** @param {string[]} names */
+  const pick = (names) => names.map((n) => `${dir}${n}.case.json`).find((f) => existsSync(f));
+  /** @type {[number, string|undefined][]} */
+  const all = [
+    [512, pick(['Paris_0_512', 'gen-city-512'])],
+    [1024, pick(['NewYork_1_1024', 'gen-city-1024'])],
+  ];
+  return /** @type {[number, string][]} */ (all.filter(([, f]) => f));
+}
+
+/**
+ * What the tab holds: the page's JS heap (DevTools protocol: Performance.getMetrics and
+ * Runtime.getHeapUsage), each wasm instance's memory (the page's and each worker's: the
+ * engine module's init returns its instance once loaded; a wasm memory never shrinks, so
+ * its size is its peak), and the renderer processes' peak resident set (/proc, Linux; it
+ * holds Chromium's own share too). The workers' JS heaps are not read (their messages
+ * are the plan's typed arrays, counted in the wasm memories they are copied from).
+ * @param {import('playwright-core').Page} page @param {import('playwright-core').CDPSession} cdp
+ * @param {import('playwright-core').Browser} browser
+ */
+async function tabMemory(page, cdp, browser) {
+  const MB = 1024 * 1024;
+  const metrics = /** @type {any} */ (await cdp.send('Performance.getMetrics')).metrics;
+  const metric = (/** @type {string} */ n) => metrics.find((/** @type {any} */ m) => m.name === n)?.value ?? NaN;
+  const heap = /** @type {any} */ (await cdp.send('Runtime.getHeapUsage'));
+  const wasmOf = async (/** @type {any} */ where) =>
+    where
+      .evaluate(async () => {
+        const g = /** @type {any} */ (globalThis);
+        const url = new URL(g.document ? 'pkg/turnpath.js' : '../pkg/turnpath.js', g.location.href).href;
+        const m = await import(url);
+        return (await m.default()).memory.buffer.byteLength;
+      })
+      .catch(() => NaN);
+  const pageWasm = await wasmOf(page);
+  const workerWasm = await Promise.all(page.workers().map(wasmOf));
+  let rendererPeak = NaN;
+  try {
+    const b = await browser.newBrowserCDPSession();
+    const info = /** @type {any} */ (await b.send('SystemInfo.getProcessInfo')).processInfo;
+    for (const p of info.filter((/** @type {any} */ p) => p.type === 'renderer')) {
+      const st = readFileSync(`/proc/${p.id}/status`, 'utf8');
+      const kb = Number(/VmHWM:\s+(\d+)/.exec(st)?.[1] ?? NaN);
+      rendererPeak = Number.isNaN(rendererPeak) ? kb / 1024 : Math.max(rendererPeak, kb / 1024);
+    }
+    await b.detach();
+  } catch {
+    /* not Linux, or the protocol lacks it */
+  }
+  const wasm = [pageWasm, ...workerWasm].filter((x) => !Number.isNaN(x));
+  return {
+    jsHeapUsed: metric('JSHeapUsedSize') / MB,
+    jsHeapTotal: metric('JSHeapTotalSize') / MB,
+    backing: (heap.backingStorageSize ?? NaN) / MB,
+    wasm: wasm.reduce((a, b) => a + b, 0) / MB,
+    wasmEach: wasm.map((x) => x / MB),
+    rendererPeak,
+  };
+}
+
+/**
+ * A big city map opened as a user opens it (the `.map` file chosen in the map file input),
+ * then its longest problem set (both ends moved, as the editor's nudge moves them), then
+ * the goal dragged FRAMES frames round a 15-px circle on screen; the tab's memory after.
+ * Each time runs from the action in the page to the first animation frame after the plan
+ * for the new map or ends landed (the frame that draws it).
+ * @param {import('playwright-core').Browser} browser @param {number} cells @param {string} file
+ */
+async function bigMap(browser, cells, file) {
+  const c = JSON.parse(readFileSync(file, 'utf8'));
+  const { page, context, problems } = await openPage(browser, server.url);
+  await waitReady(page);
+  const cdp = await context.newCDPSession(page);
+  await cdp.send('Performance.enable');
+  await page.evaluate(() => {
+    const app = /** @type {any} */ (window).turnpath;
+    const b = { t0: NaN, /** @type {any} */ want: null, /** @type {any} */ expect: null };
+    /** @type {any} */ (window).__bench = b;
+    document.addEventListener('change', (ev) => {
+      if (/** @type {any} */ (ev.target)?.id === 'open-map') b.t0 = performance.now();
+    }, { capture: true });
+    // A plan for the map on screen and its current ends: resolve at the frame after it
+    // (queued behind the frame the app asks for to draw it).
+    app.plannedHooks.push(() => {
+      const w = b.want, s = app.editor.scene, e = app.planEnds;
+      if (!w || !s?.map || s.width !== w.width) return;
+      if (!(e.length === 4 && e[0] === s.start[0] && e[1] === s.start[1] && e[2] === s.goal[0] && e[3] === s.goal[1])) return;
+      b.want = null;
+      queueMicrotask(() => requestAnimationFrame(() => w.resolve(performance.now())));
+    });
+    // NaN after two minutes: an answer that never came is reported, not waited for.
+    b.expect = (/** @type {number} */ width) =>
+      new Promise((resolve) => {
+        b.want = { width, resolve };
+        setTimeout(() => resolve(NaN), 120_000);
+      });
+  });
+  const width = 2 * cells;
+  const opened = page.evaluate((w) => {
+    const b = /** @type {any} */ (window).__bench;
+    return b.expect(w).then((/** @type {number} */ t1) => t1 - b.t0);
+  }, width);
+  await page.locator('#open-map').setInputFiles([{ name: `${c.map}.map`, mimeType: 'text/plain', buffer: Buffer.from(c.text) }]);
+  const firstPath = await opened;
+  await page.evaluate(() => /** @type {any} */ (window).turnpath.settled());
+  const firstSummary = await page.evaluate(() => document.querySelector('#summary')?.textContent ?? '');
+  // The longest problem: both ends moved in one go, timed to the drawn answer.
+  const q = c.queries[0];
+  const longest = await page.evaluate(([q, w]) => {
+    const app = /** @type {any} */ (window).turnpath, b = /** @type {any} */ (window).__bench;
+    const done = b.expect(w);
+    const t0 = performance.now();
+    const e = app.editor, s = e.scene;
+    e.nudge({ kind: 'start', index: -1 }, q[0] - s.start[0], q[1] - s.start[1]);
+    e.nudge({ kind: 'goal', index: -1 }, q[2] - s.goal[0], q[3] - s.goal[1]);
+    return done.then((/** @type {number} */ t1) => t1 - t0);
+  }, [q, width]);
+  await page.evaluate(() => /** @type {any} */ (window).turnpath.settled());
+  const summary = await page.evaluate(() => document.querySelector('#summary')?.textContent ?? '');
+  const nodes = await page.evaluate(() => /** @type {any} */ (window).turnpath.plan.nodes.length / 2);
+  const goal = await page.evaluate(() => /** @type {any} */ (window).turnpath.editor.scene.goal);
+  const d = await drag(page, await screenOf(page, goal), (i) => {
+    const a = (2 * Math.PI * i) / FRAMES;
+    return [15 * Math.sin(a), 15 * (1 - Math.cos(a))];
+  }, FRAMES);
+  const memory = await tabMemory(page, cdp, browser);
+  await context.close();
+  return { map: c.map, cells, firstPath, firstSummary, longest, summary, nodes, drag: d, memory, problems };
+}
+
 const server = await serveDist('/');
 const browser = await launch();
 try {
-  // 1. First useful paint.
-  const paints = [];
-  let native = null;
-  for (let i = 0; i < LOADS; i++) {
-    const { page, context } = await openPage(browser, server.url);
-    await waitReady(page);
-    paints.push(await page.evaluate(() => window.turnpathReadyAt));
-    native = await page.evaluate(() => window.turnpath.engine.missing);
-    await context.close();
+  // BIG_ONLY=1: only the big maps (4).
+  if (process.env.BIG_ONLY !== '1') {
+    // 1. First useful paint.
+    const paints = [];
+    let native = null;
+    for (let i = 0; i < LOADS; i++) {
+      const { page, context } = await openPage(browser, server.url);
+      await waitReady(page);
+      paints.push(await page.evaluate(() => window.turnpathReadyAt));
+      native = await page.evaluate(() => window.turnpath.engine.missing);
+      await context.close();
+    }
+
+    // 2. Drag a vertex in a 1,000-vertex scene, then in a 5,000-vertex one.
+    // The 5,000-vertex scenes: the same decagons with the vehicle's band (10,002 nodes), and
+    // the Polyanya benchmark's disjoint decagons (no band; benches/plan.rs writes it).
+    const small = await vertexDrag(browser, bigScene());
+    const large = await vertexDrag(browser, bigScene(25, 20));
+    const benchFile = ROOT + 'target/bench-scenes/disjoint_5000.json';
+    const disjoint = existsSync(benchFile) ? await vertexDrag(browser, JSON.parse(readFileSync(benchFile, 'utf8'))) : null;
+    const { scene, summary0, drawOnly, nodes, edges, times, mainTimes, workerTimes, planTimes, kinds, problems } = small;
+
+    // 3. The SLAM-like map, opened through the map file input as a user opens it.
+    const slam = await slamDrags(browser);
+
+    const engineNote = native && native.length
+      ? `engine build lacks: ${native.join(', ')}`
+      : 'wasm engine, every entry point present';
+    console.log('### Browser: first paint and live editing (headless Chromium, loopback)');
+    console.log('');
+    console.log('| measure | value |');
+    console.log('|---|---|');
+    console.log(`| first useful paint, default map (median of ${LOADS} loads) | ${f(quantile(paints, 0.5))} ms (min ${f(Math.min(...paints))}, max ${f(Math.max(...paints))}) |`);
+    console.log(`| drag scene | ${scene.obstacles.length} obstacles, 1000 vertices, ${nodes} nodes, ${edges} visible edges |`);
+    console.log(`| frames measured while dragging | ${times.length} |`);
+    console.log(`| compute + draw per frame, p50 | ${f(quantile(times, 0.5))} ms |`);
+    console.log(`| compute + draw per frame, p95 | ${f(quantile(times, 0.95))} ms |`);
+    if (mainTimes.length) {
+      console.log(`| main thread per drag frame (move, post, draw), p50 / p95 | ${f(quantile(mainTimes, 0.5))} / ${f(quantile(mainTimes, 0.95))} ms |`);
+      console.log(`| plan inside the worker (update + plan + arrays), p50 / p95 | ${f(quantile(workerTimes, 0.5))} / ${f(quantile(workerTimes, 0.95))} ms |`);
+    }
+    console.log(`| compute + draw per frame, max | ${f(Math.max(...times))} ms |`);
+    console.log(`| draw only (all default layers), p50 / p95 | ${f(quantile(drawOnly, 0.5))} / ${f(quantile(drawOnly, 0.95))} ms |`);
+    console.log(`| visibility builds while dragging | ${Object.entries(kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
+    console.log(`| last plan's stages (obstacles / visibility / search / total) | ${planTimes.map(f).join(' / ')} ms |`);
+    console.log(`| engine | ${engineNote} |`);
+    for (const [what, r] of [['decagons with the vehicle band', large], ['disjoint decagons of the Polyanya bench', disjoint]]) {
+      if (!r) continue;
+      const ok = r.times.filter((t) => t <= 16).length;
+      const name = `${r.vertices}-vertex scene, ${what}`;
+      const edges = r.edges ? `, ${r.edges} query edges` : ', the graph layers off';
+      console.log(`| ${name} (${r.scene.obstacles.length} obstacles, ${r.nodes} nodes${edges}): a vertex dragged, compute + draw per frame, p50 / p95 / max (${r.times.length} frames, ${ok} ≤ 16 ms) | ${spread(r.times)} ms |`);
+      if (r.mainTimes.length) console.log(`| ${name}: main thread, p50 / p95 / max; plan in the worker, p50 / p95 / max | ${spread(r.mainTimes)} ms; ${spread(r.workerTimes)} ms |`);
+      console.log(`| ${name}: draw only (all default layers), p50 / p95 | ${f(quantile(r.drawOnly, 0.5))} / ${f(quantile(r.drawOnly, 0.95))} ms |`);
+      console.log(`| ${name}: visibility builds while dragging | ${Object.entries(r.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
+    }
+    if (slam) {
+      console.log(`| SLAM map (600×500 PGM opened in the map file input; the bench's start, goal row) | ${slam.nodes} nodes; ${slam.summary} |`);
+      for (const [name, r] of [['goal dragged 1 px a frame across its room', slam.goal], ['a furniture corner beside the goal dragged round a 6-px circle', slam.corner]]) {
+        console.log(`| SLAM map, ${name}: compute + draw per frame, p50 / p95 / max (${r.times.length} frames, ${r.times.filter((t) => t <= 16).length} ≤ 16 ms) | ${spread(r.times)} ms |`);
+        if (r.mainTimes.length) console.log(`| SLAM map, ${name}: main thread, p50 / p95 / max; plan in the worker, p50 / p95 / max | ${spread(r.mainTimes)} ms; ${spread(r.workerTimes)} ms |`);
+        console.log(`| SLAM map, ${name}: visibility builds | ${Object.entries(r.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
+      }
+    } else {
+      console.log('| SLAM map | not measured: target/bench-scenes/slam_600x500.pgm is missing (run `cargo bench --bench map` first) |');
+    }
+    console.log('');
+    let load = '';
+    try { load = readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' '); } catch { /* not Linux */ }
+    if (load) console.log(`Machine load average during the run: ${load} (these figures scale with it).`);
+    console.log(`Before the drag: ${summary0}.${problems.length ? ` Page problems: ${problems.join('; ')}` : ''}`);
   }
 
-  // 2. Drag a vertex in a 1,000-vertex scene, then in a 5,000-vertex one.
-  // The 5,000-vertex scenes: the same decagons with the vehicle's band (10,002 nodes), and
-  // the Polyanya benchmark's disjoint decagons (no band; benches/plan.rs writes it).
-  const small = await vertexDrag(browser, bigScene());
-  const large = await vertexDrag(browser, bigScene(25, 20));
-  const benchFile = ROOT + 'target/bench-scenes/disjoint_5000.json';
-  const disjoint = existsSync(benchFile) ? await vertexDrag(browser, JSON.parse(readFileSync(benchFile, 'utf8'))) : null;
-  const { scene, summary0, drawOnly, nodes, edges, times, mainTimes, workerTimes, planTimes, kinds, problems } = small;
-
-  // 3. The SLAM-like map, opened through the map file input as a user opens it.
-  const slam = await slamDrags(browser);
-
-  const engineNote = native && native.length
-    ? `engine build lacks: ${native.join(', ')}`
-    : 'wasm engine, every entry point present';
-  console.log('### Browser: first paint and live editing (headless Chromium, loopback)');
+  // 4. Big city maps (issue 25 items 4 and 5), opened through the map file input.
+  const big = [];
+  for (const [cells, file] of bigCases()) big.push(await bigMap(browser, cells, file));
+  console.log('\n### Browser: big maps (issue 25; headless Chromium, loopback)\n');
+  console.log(`The city maps of the big-map bench (benches/big_maps.rs writes their .map text; the shared Paris_0_512 and NewYork_1_1024 when it read ../shared, else its generated cities), 2 px a cell, in a 1280 × 800 page with the default layers; times from the action in the page (the file input's change event; the editor's nudge of both ends) to the first animation frame after the answer landed from the worker; the drag as the app times its frames (the worker's round trip + the draw), ${FRAMES} frames.`);
   console.log('');
   console.log('| measure | value |');
   console.log('|---|---|');
-  console.log(`| first useful paint, default map (median of ${LOADS} loads) | ${f(quantile(paints, 0.5))} ms (min ${f(Math.min(...paints))}, max ${f(Math.max(...paints))}) |`);
-  console.log(`| drag scene | ${scene.obstacles.length} obstacles, 1000 vertices, ${nodes} nodes, ${edges} visible edges |`);
-  console.log(`| frames measured while dragging | ${times.length} |`);
-  console.log(`| compute + draw per frame, p50 | ${f(quantile(times, 0.5))} ms |`);
-  console.log(`| compute + draw per frame, p95 | ${f(quantile(times, 0.95))} ms |`);
-  if (mainTimes.length) {
-    console.log(`| main thread per drag frame (move, post, draw), p50 / p95 | ${f(quantile(mainTimes, 0.5))} / ${f(quantile(mainTimes, 0.95))} ms |`);
-    console.log(`| plan inside the worker (update + plan + arrays), p50 / p95 | ${f(quantile(workerTimes, 0.5))} / ${f(quantile(workerTimes, 0.95))} ms |`);
+  if (!big.length) console.log('| big maps | not measured: no target/bench-scenes/maps/*.case.json (run `cargo bench --bench big_maps` first) |');
+  for (const r of big) {
+    const [target, mark] = r.cells > 512 ? [1500, '1.5 s'] : [500, '0.5 s'];
+    const ok = (/** @type {number} */ t, /** @type {number} */ lim) => (t <= lim ? 'met' : '**not met**');
+    const t = r.drag.times, m = r.memory;
+    const name = `${r.map} (${r.cells} cells, the .map chosen in the map file input)`;
+    console.log(`| ${name}: file chosen → first path drawn (target ≤ ${mark}) | ${f(r.firstPath)} ms, ${ok(r.firstPath, target)}; ${r.firstSummary} |`);
+    console.log(`| ${name}: its longest problem, both ends moved → path drawn (target ≤ ${mark}) | ${f(r.longest)} ms, ${ok(r.longest, target)}; ${r.nodes} nodes; ${r.summary} |`);
+    console.log(`| ${name}: goal dragged round a 15-px circle, compute + draw per frame, p50 / p95 / max (${t.length} of ${FRAMES} frames answered; target p95 ≤ 33 ms) | ${spread(t)} ms, ${ok(quantile(t, 0.95), 33)} |`);
+    if (r.drag.mainTimes.length) console.log(`| ${name}: drag, main thread p50 / p95 / max; plan in the worker p50 / p95 / max | ${spread(r.drag.mainTimes)} ms; ${spread(r.drag.workerTimes)} ms |`);
+    console.log(`| ${name}: drag, query graph builds | ${Object.entries(r.drag.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
+    const total = m.jsHeapUsed + m.wasm;
+    console.log(`| ${name}: memory after the drag: page JS heap used / total (Performance.getMetrics), ArrayBuffer backing stores (Runtime.getHeapUsage), wasm memories (page + workers), renderer peak RSS (target ≤ 300 MB) | ${f(m.jsHeapUsed)} / ${f(m.jsHeapTotal)} MB; ${f(m.backing)} MB; ${f(m.wasm)} MB (${m.wasmEach.map(f).join(' + ')}); peak RSS ${f(m.rendererPeak)} MB; JS heap + wasm ${f(total)} MB, ${ok(total, 300)} |`);
+    if (r.problems.length) console.log(`| ${name}: page problems | ${r.problems.join('; ')} |`);
   }
-  console.log(`| compute + draw per frame, max | ${f(Math.max(...times))} ms |`);
-  console.log(`| draw only (all default layers), p50 / p95 | ${f(quantile(drawOnly, 0.5))} / ${f(quantile(drawOnly, 0.95))} ms |`);
-  console.log(`| visibility builds while dragging | ${Object.entries(kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
-  console.log(`| last plan's stages (obstacles / visibility / search / total) | ${planTimes.map(f).join(' / ')} ms |`);
-  console.log(`| engine | ${engineNote} |`);
-  for (const [what, r] of [['decagons with the vehicle band', large], ['disjoint decagons of the Polyanya bench', disjoint]]) {
-    if (!r) continue;
-    const ok = r.times.filter((t) => t <= 16).length;
-    const name = `${r.vertices}-vertex scene, ${what}`;
-    const edges = r.edges ? `, ${r.edges} query edges` : ', the graph layers off';
-    console.log(`| ${name} (${r.scene.obstacles.length} obstacles, ${r.nodes} nodes${edges}): a vertex dragged, compute + draw per frame, p50 / p95 / max (${r.times.length} frames, ${ok} ≤ 16 ms) | ${spread(r.times)} ms |`);
-    if (r.mainTimes.length) console.log(`| ${name}: main thread, p50 / p95 / max; plan in the worker, p50 / p95 / max | ${spread(r.mainTimes)} ms; ${spread(r.workerTimes)} ms |`);
-    console.log(`| ${name}: draw only (all default layers), p50 / p95 | ${f(quantile(r.drawOnly, 0.5))} / ${f(quantile(r.drawOnly, 0.95))} ms |`);
-    console.log(`| ${name}: visibility builds while dragging | ${Object.entries(r.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
+  try {
+    const load = readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' ');
+    console.log(`\nMachine load average after the big maps: ${load}.`);
+  } catch {
+    /* not Linux */
   }
-  if (slam) {
-    console.log(`| SLAM map (600×500 PGM opened in the map file input; the bench's start, goal row) | ${slam.nodes} nodes; ${slam.summary} |`);
-    for (const [name, r] of [['goal dragged 1 px a frame across its room', slam.goal], ['a furniture corner beside the goal dragged round a 6-px circle', slam.corner]]) {
-      console.log(`| SLAM map, ${name}: compute + draw per frame, p50 / p95 / max (${r.times.length} frames, ${r.times.filter((t) => t <= 16).length} ≤ 16 ms) | ${spread(r.times)} ms |`);
-      if (r.mainTimes.length) console.log(`| SLAM map, ${name}: main thread, p50 / p95 / max; plan in the worker, p50 / p95 / max | ${spread(r.mainTimes)} ms; ${spread(r.workerTimes)} ms |`);
-      console.log(`| SLAM map, ${name}: visibility builds | ${Object.entries(r.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
-    }
-  } else {
-    console.log('| SLAM map | not measured: target/bench-scenes/slam_600x500.pgm is missing (run `cargo bench --bench map` first) |');
-  }
-  console.log('');
-  let load = '';
-  try { load = readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' '); } catch { /* not Linux */ }
-  if (load) console.log(`Machine load average during the run: ${load} (these figures scale with it).`);
-  console.log(`Before the drag: ${summary0}.${problems.length ? ` Page problems: ${problems.join('; ')}` : ''}`);
 } finally {
   await browser.close();
   await server.close();
