@@ -12,5 +12,6 @@ pub mod nonzero;
 pub mod margin;
 pub mod union;
 pub mod visibility;
+pub mod mesh;
 pub mod path;
 pub mod smooth;

@@ -1,0 +1,360 @@
+//! Beside stage 8: a navigation mesh of the free region and an exact interval search over
+//! it, for big maps, where the visibility graph's cost follows the map and not the query.
+//!
+//! This is an addition to Wu et al. (whose stage 8 builds a visibility graph): the search
+//! is Polyanya (Cui, Harabor & Grastien, "Compromise-free Pathfinding on a Navigation
+//! Mesh", IJCAI 2017), written here from the paper. The mesh is a constrained Delaunay
+//! triangulation (the `spade` crate, exact predicates) of a box holding every blocked
+//! ring, its triangles split into free and blocked by the rings' sides; every vertex is an
+//! input vertex (no Steiner points), so every mesh vertex is a corner of the blocked
+//! region or of the box, and a path bends only there.
+//!
+//! Touching is closed as elsewhere: where two blocked parts meet at one vertex (a pinch),
+//! the free triangles round it form separate fans ([`NavMesh::sector`]), and the search
+//! turns at a vertex only into the fan it arrived in, so no path passes through the pinch.
+//!
+//! ```
+//! use turnpath::geom::{pt, Bbox};
+//! use turnpath::stages::mesh::{search, NavMesh};
+//! // A 2 × 2 square in a 10 × 10 box: round one of its corners.
+//! let square = vec![pt(4.0, 4.0), pt(6.0, 4.0), pt(6.0, 6.0), pt(4.0, 6.0)];
+//! let world = Bbox { min_x: 0.0, min_y: 0.0, max_x: 10.0, max_y: 10.0 };
+//! let mesh = NavMesh::build(&[square], world).unwrap();
+//! let path = search(&mesh, pt(1.0, 5.0), pt(9.0, 5.0)).unwrap();
+//! assert_eq!(path.points.len(), 4); // start, two corners of one side, goal
+//! assert!((path.length - (2.0 * 10f64.sqrt() + 2.0)).abs() < 1e-12);
+//! ```
+
+use crate::geom::{orient, signed_area2, Bbox, Orientation, Point, Ring};
+use spade::{ConstrainedDelaunayTriangulation, Point2, Triangulation};
+use std::collections::HashMap;
+
+mod search;
+#[cfg(test)]
+mod tests;
+
+pub use search::{search, MeshPath};
+
+/// No neighbour (a wall, a blocked triangle or the box's edge).
+pub const NONE: u32 = u32::MAX;
+
+/// The free triangles of a constrained triangulation, with their adjacency.
+#[derive(Debug, Clone)]
+pub struct NavMesh {
+    /// The mesh's vertices: the rings' vertices (each once) and the box's corners.
+    pub points: Vec<Point>,
+    /// Free triangles as vertex indices, counter-clockwise in maths axes. Edge `i` of
+    /// triangle `t` runs from `tris[t][i]` to `tris[t][(i + 1) % 3]`.
+    pub tris: Vec<[u32; 3]>,
+    /// Across edge `i` of triangle `t`: `3 t' + i'` (triangle `t'`, its edge `i'`), or
+    /// [`NONE`] where the other side is blocked or outside the box.
+    pub adj: Vec<[u32; 3]>,
+    /// For each corner `3 t + i`, the fan of free triangles round its vertex that it
+    /// belongs to (a corner index standing for the fan): two corners of one vertex share
+    /// a fan when free triangles join them without crossing a wall.
+    pub sector: Vec<u32>,
+    /// The box the mesh covers (its edge is a wall).
+    pub world: Bbox,
+    grid: Locator,
+}
+
+impl NavMesh {
+    /// The mesh of `world` minus the interiors of `rings` (each a ring's interior by its
+    /// orientation; a ring that visits a point twice, a bridge to a room, is read as its
+    /// sides give it). `None` when a ring's vertex lies outside `world`, when two rings'
+    /// edges cross (not a union), or when a number is not finite: the caller plans
+    /// another way.
+    pub fn build(rings: &[Ring], world: Bbox) -> Option<NavMesh> {
+        let mut index: HashMap<(u64, u64), u32> = HashMap::new();
+        let mut points: Vec<Point> = Vec::new();
+        let mut id = |p: Point, points: &mut Vec<Point>| -> u32 {
+            *index.entry((p.x.to_bits(), p.y.to_bits())).or_insert_with(|| {
+                points.push(p);
+                points.len() as u32 - 1
+            })
+        };
+        for c in [
+            Point::new(world.min_x, world.min_y),
+            Point::new(world.max_x, world.min_y),
+            Point::new(world.max_x, world.max_y),
+            Point::new(world.min_x, world.max_y),
+        ] {
+            id(c, &mut points);
+        }
+        // Each ring edge's sides: bit 0, blocked left of (low → high index); bit 1, right.
+        let mut sides: HashMap<(u32, u32), u8> = HashMap::new();
+        for ring in rings {
+            let area = signed_area2(ring);
+            if ring.len() < 3 || area == 0.0 || !area.is_finite() {
+                continue;
+            }
+            let ids: Vec<u32> = ring.iter().map(|&p| id(p, &mut points)).collect();
+            for (k, &a) in ids.iter().enumerate() {
+                let b = ids[(k + 1) % ids.len()];
+                if a == b {
+                    continue;
+                }
+                // The interior is left of a → b in a counter-clockwise ring.
+                let left_of_low = (a < b) == (area > 0.0);
+                *sides.entry((a.min(b), a.max(b))).or_insert(0) |= if left_of_low { 1 } else { 2 };
+            }
+        }
+        if points.iter().any(|p| !world.contains(*p)) {
+            return None;
+        }
+        let verts: Vec<Point2<f64>> = points.iter().map(|p| Point2::new(p.x, p.y)).collect();
+        let edges: Vec<[usize; 2]> = sides.keys().map(|&(a, b)| [a as usize, b as usize]).collect();
+        let mut conflict = false;
+        let cdt = ConstrainedDelaunayTriangulation::<Point2<f64>>::try_bulk_load_cdt(
+            verts,
+            edges,
+            |_| conflict = true,
+        )
+        .ok()?;
+        if conflict || cdt.num_vertices() != points.len() {
+            return None;
+        }
+        let (tris, adj) = free_triangles(&cdt, &sides)?;
+        let sector = sectors(&tris, &adj);
+        let grid = Locator::new(&points, &tris, world);
+        Some(NavMesh {
+            points,
+            tris,
+            adj,
+            sector,
+            world,
+            grid,
+        })
+    }
+
+    /// The free triangles whose closed area holds `p` (several when `p` is on an edge or
+    /// a vertex; none when it is blocked or outside the box).
+    pub fn locate(&self, p: Point) -> Vec<u32> {
+        self.grid
+            .candidates(p)
+            .iter()
+            .copied()
+            .filter(|&t| self.holds(t, p))
+            .collect()
+    }
+
+    /// Whether triangle `t`'s closed area holds `p`.
+    pub fn holds(&self, t: u32, p: Point) -> bool {
+        let [a, b, c] = self.corners(t);
+        orient(a, b, p) != Orientation::Clockwise
+            && orient(b, c, p) != Orientation::Clockwise
+            && orient(c, a, p) != Orientation::Clockwise
+    }
+
+    /// Triangle `t`'s three vertices.
+    pub fn corners(&self, t: u32) -> [Point; 3] {
+        self.tris[t as usize].map(|v| self.points[v as usize])
+    }
+
+    /// The fan that corner `i` of triangle `t` belongs to (see [`NavMesh::sector`]).
+    pub fn fan(&self, t: u32, i: usize) -> u32 {
+        self.sector[3 * t as usize + i]
+    }
+}
+
+type Cdt = ConstrainedDelaunayTriangulation<Point2<f64>>;
+
+/// Free or blocked, as far as known.
+#[derive(Clone, Copy, PartialEq)]
+enum Side {
+    Unknown,
+    Free,
+    Blocked,
+}
+
+/// The triangulation's free triangles and their adjacency: a triangle beside a ring edge
+/// is blocked on the ring's interior side; the rest take their neighbours' side across
+/// edges that are no ring's (a flood). `None` when the sides disagree (rings not a union).
+fn free_triangles(cdt: &Cdt, sides: &HashMap<(u32, u32), u8>) -> Option<(Vec<[u32; 3]>, Vec<[u32; 3]>)> {
+    let n = cdt.num_inner_faces();
+    let mut tri = vec![[0u32; 3]; n];
+    // Across each edge: the neighbour's (face, edge) or NONE for the outer face; walls
+    // (ring edges) are marked apart.
+    let mut across = vec![[NONE; 3]; n];
+    let mut wall = vec![[false; 3]; n];
+    let mut side = vec![Side::Unknown; n];
+    for f in cdt.inner_faces() {
+        let t = f.fix().index() - 1;
+        let es = f.adjacent_edges();
+        for (i, e) in es.iter().enumerate() {
+            let (a, b) = (e.from().fix().index() as u32, e.to().fix().index() as u32);
+            tri[t][i] = a;
+            if let Some(&s) = sides.get(&(a.min(b), a.max(b))) {
+                wall[t][i] = true;
+                // The triangle is left of a → b.
+                let blocked = if a < b { s & 1 != 0 } else { s & 2 != 0 };
+                let mine = if blocked { Side::Blocked } else { Side::Free };
+                if side[t] == Side::Unknown || mine == Side::Blocked {
+                    side[t] = mine;
+                }
+            }
+            if let Some(g) = e.rev().face().as_inner() {
+                let g_edges = g.adjacent_edges();
+                let j = g_edges.iter().position(|x| x.fix() == e.rev().fix())?;
+                across[t][i] = (3 * (g.fix().index() - 1) + j) as u32;
+            }
+        }
+    }
+    // Flood the known sides across edges that are no wall.
+    let mut stack: Vec<usize> = (0..n).filter(|&t| side[t] != Side::Unknown).collect();
+    while let Some(t) = stack.pop() {
+        for i in 0..3 {
+            let x = across[t][i];
+            if x == NONE || wall[t][i] {
+                continue;
+            }
+            let u = x as usize / 3;
+            match side[u] {
+                Side::Unknown => {
+                    side[u] = side[t];
+                    stack.push(u);
+                }
+                s if s != side[t] => return None,
+                _ => {}
+            }
+        }
+    }
+    // Parts no ring edge bounds are open floor.
+    let mut new_id = vec![NONE; n];
+    let mut tris = Vec::new();
+    for t in 0..n {
+        if side[t] != Side::Blocked {
+            new_id[t] = tris.len() as u32;
+            tris.push(tri[t]);
+        }
+    }
+    let mut adj = vec![[NONE; 3]; tris.len()];
+    for t in 0..n {
+        if new_id[t] == NONE {
+            continue;
+        }
+        for i in 0..3 {
+            let x = across[t][i];
+            if x != NONE && new_id[x as usize / 3] != NONE {
+                adj[new_id[t] as usize][i] = 3 * new_id[x as usize / 3] + x % 3;
+            }
+        }
+    }
+    Some((tris, adj))
+}
+
+/// Each corner's fan (see [`NavMesh::sector`]): corners of one vertex joined across free
+/// edges, by union–find.
+fn sectors(tris: &[[u32; 3]], adj: &[[u32; 3]]) -> Vec<u32> {
+    let mut parent: Vec<u32> = (0..3 * tris.len() as u32).collect();
+    fn find(parent: &mut [u32], mut x: u32) -> u32 {
+        while parent[x as usize] != x {
+            let up = parent[parent[x as usize] as usize];
+            parent[x as usize] = up;
+            x = up;
+        }
+        x
+    }
+    for (t, row) in adj.iter().enumerate() {
+        for (i, &x) in row.iter().enumerate() {
+            if x == NONE {
+                continue;
+            }
+            let (u, j) = (x / 3, x % 3);
+            // Edge i of t runs v_i → v_{i+1}; edge j of u runs the other way.
+            let t = t as u32;
+            for (a, b) in [(3 * t + i as u32, 3 * u + (j + 1) % 3), (3 * t + (i as u32 + 1) % 3, 3 * u + j)] {
+                let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
+                if ra != rb {
+                    parent[ra.max(rb) as usize] = ra.min(rb);
+                }
+            }
+        }
+    }
+    (0..parent.len() as u32).map(|x| find(&mut parent, x)).collect()
+}
+
+/// A bucket grid over the box: each cell lists the triangles whose bounding box meets it.
+#[derive(Debug, Clone, Default)]
+struct Locator {
+    origin: Point,
+    cell: f64,
+    cols: usize,
+    rows: usize,
+    start: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl Locator {
+    fn new(points: &[Point], tris: &[[u32; 3]], world: Bbox) -> Locator {
+        let (w, h) = (world.max_x - world.min_x, world.max_y - world.min_y);
+        let cells = (tris.len() / 2).clamp(1, 1 << 20) as f64;
+        let cell = ((w * h / cells).sqrt()).max(w.max(h) / 1024.0).max(f64::MIN_POSITIVE);
+        let cols = ((w / cell).ceil() as usize).max(1);
+        let rows = ((h / cell).ceil() as usize).max(1);
+        let mut g = Locator {
+            origin: Point::new(world.min_x, world.min_y),
+            cell,
+            cols,
+            rows,
+            start: vec![0; cols * rows + 1],
+            items: Vec::new(),
+        };
+        let span = |g: &Locator, t: &[u32; 3]| {
+            let b = Bbox::of(&t.map(|v| points[v as usize]));
+            let (c0, r0) = g.cell_of(Point::new(b.min_x, b.min_y));
+            let (c1, r1) = g.cell_of(Point::new(b.max_x, b.max_y));
+            (c0, r0, c1, r1)
+        };
+        // Two passes: count, then fill (one flat array).
+        for t in tris {
+            let (c0, r0, c1, r1) = span(&g, t);
+            for r in r0..=r1 {
+                for c in c0..=c1 {
+                    g.start[r * cols + c + 1] += 1;
+                }
+            }
+        }
+        for k in 1..g.start.len() {
+            g.start[k] += g.start[k - 1];
+        }
+        let mut fill = g.start.clone();
+        g.items = vec![0; *g.start.last().unwrap_or(&0) as usize];
+        for (ti, t) in tris.iter().enumerate() {
+            let (c0, r0, c1, r1) = span(&g, t);
+            for r in r0..=r1 {
+                for c in c0..=c1 {
+                    let k = r * cols + c;
+                    g.items[fill[k] as usize] = ti as u32;
+                    fill[k] += 1;
+                }
+            }
+        }
+        g
+    }
+
+    fn cell_of(&self, p: Point) -> (usize, usize) {
+        let c = ((p.x - self.origin.x) / self.cell).floor().max(0.0) as usize;
+        let r = ((p.y - self.origin.y) / self.cell).floor().max(0.0) as usize;
+        (c.min(self.cols - 1), r.min(self.rows - 1))
+    }
+
+    /// The triangles listed in `p`'s cell (and its neighbours when `p` is on a cell's
+    /// edge, where rounding of the division may pick either).
+    fn candidates(&self, p: Point) -> Vec<u32> {
+        if self.items.is_empty() || !p.x.is_finite() || !p.y.is_finite() {
+            return Vec::new();
+        }
+        let (c, r) = self.cell_of(p);
+        let mut out = Vec::new();
+        for rr in r.saturating_sub(1)..=(r + 1).min(self.rows - 1) {
+            for cc in c.saturating_sub(1)..=(c + 1).min(self.cols - 1) {
+                let k = rr * self.cols + cc;
+                out.extend_from_slice(&self.items[self.start[k] as usize..self.start[k + 1] as usize]);
+            }
+        }
+        out.sort_unstable();
+        out.dedup();
+        out
+    }
+}

@@ -1,0 +1,114 @@
+use super::*;
+use crate::geom::pt;
+
+fn square(x: f64, y: f64, s: f64) -> Ring {
+    vec![pt(x, y), pt(x + s, y), pt(x + s, y + s), pt(x, y + s)]
+}
+
+fn world(w: f64, h: f64) -> Bbox {
+    Bbox {
+        min_x: 0.0,
+        min_y: 0.0,
+        max_x: w,
+        max_y: h,
+    }
+}
+
+#[test]
+fn empty_box_is_two_free_triangles_and_a_straight_path() {
+    let mesh = NavMesh::build(&[], world(4.0, 3.0)).unwrap();
+    assert_eq!(mesh.tris.len(), 2);
+    for t in 0..2 {
+        let [a, b, c] = mesh.corners(t);
+        assert_eq!(orient(a, b, c), Orientation::CounterClockwise);
+    }
+    let p = search(&mesh, pt(0.5, 0.5), pt(3.5, 2.5)).unwrap();
+    assert_eq!(p.points, vec![pt(0.5, 0.5), pt(3.5, 2.5)]);
+}
+
+#[test]
+fn square_obstacle_is_blocked_either_orientation() {
+    for ring in [square(4.0, 4.0, 2.0), square(4.0, 4.0, 2.0).into_iter().rev().collect()] {
+        let mesh = NavMesh::build(&[ring], world(10.0, 10.0)).unwrap();
+        assert!(mesh.locate(pt(5.0, 5.0)).is_empty(), "inside the square");
+        assert!(!mesh.locate(pt(4.0, 5.0)).is_empty(), "its edge is free");
+        let p = search(&mesh, pt(5.0, 1.0), pt(5.0, 9.0)).unwrap();
+        assert!((p.length - (2.0 * 10f64.sqrt() + 2.0)).abs() < 1e-12, "{}", p.length);
+        assert_eq!(p.vertices.len(), 2);
+    }
+}
+
+#[test]
+fn pocket_path_leaves_by_its_mouth() {
+    // A U open to the top: from inside the cup to below it, out over the lip.
+    let cup = vec![
+        pt(2.0, 2.0),
+        pt(8.0, 2.0),
+        pt(8.0, 8.0),
+        pt(7.0, 8.0),
+        pt(7.0, 3.0),
+        pt(3.0, 3.0),
+        pt(3.0, 8.0),
+        pt(2.0, 8.0),
+    ];
+    let mesh = NavMesh::build(&[cup], world(10.0, 10.0)).unwrap();
+    let p = search(&mesh, pt(5.0, 4.0), pt(5.0, 1.0)).unwrap();
+    // Up to the inner lip (3, 8), over the outer lip (2, 8), down to (2, 2), on.
+    let want = (pt(3.0, 8.0) - pt(5.0, 4.0)).norm() + 1.0 + 6.0 + (pt(5.0, 1.0) - pt(2.0, 2.0)).norm();
+    assert!((p.length - want).abs() < 1e-12, "{} vs {want}", p.length);
+}
+
+#[test]
+fn pinch_is_closed_as_one_ring_or_two() {
+    let one = vec![
+        pt(0.0, 0.0),
+        pt(2.0, 0.0),
+        pt(2.0, 2.0),
+        pt(4.0, 2.0),
+        pt(4.0, 4.0),
+        pt(2.0, 4.0),
+        pt(2.0, 2.0),
+        pt(0.0, 2.0),
+    ];
+    let two = vec![square(0.0, 0.0, 2.0), square(2.0, 2.0, 2.0)];
+    for rings in [vec![one], two] {
+        let mesh = NavMesh::build(&rings, world(6.0, 6.0)).unwrap();
+        let fans: std::collections::HashSet<u32> = (0..mesh.tris.len() as u32)
+            .flat_map(|t| (0..3).map(move |i| (t, i)))
+            .filter(|&(t, i)| mesh.points[mesh.tris[t as usize][i] as usize] == pt(2.0, 2.0))
+            .map(|(t, i)| mesh.fan(t, i))
+            .collect();
+        assert_eq!(fans.len(), 2, "two fans meet at the pinch");
+        let p = search(&mesh, pt(1.0, 3.0), pt(3.0, 1.0)).unwrap();
+        let want = 4.0 + 2.0 * 2f64.sqrt();
+        assert!((p.length - want).abs() < 1e-12, "{} vs {want}", p.length);
+    }
+}
+
+#[test]
+fn walled_in_goal_has_no_path() {
+    // A ring of wall with a room: the room's inside is free but closed.
+    let wall = vec![
+        pt(2.0, 2.0),
+        pt(8.0, 2.0),
+        pt(8.0, 8.0),
+        pt(2.0, 8.0),
+        pt(2.0, 2.0),
+        pt(3.0, 3.0),
+        pt(3.0, 7.0),
+        pt(7.0, 7.0),
+        pt(7.0, 3.0),
+        pt(3.0, 3.0),
+    ];
+    let mesh = NavMesh::build(&[wall], world(10.0, 10.0)).unwrap();
+    assert!(!mesh.locate(pt(5.0, 5.0)).is_empty(), "the room is free");
+    assert!(mesh.locate(pt(2.5, 5.0)).is_empty(), "the wall is not");
+    assert!(search(&mesh, pt(1.0, 1.0), pt(5.0, 5.0)).is_none());
+    assert!(search(&mesh, pt(4.0, 4.0), pt(6.0, 6.5)).is_some());
+}
+
+#[test]
+fn crossing_rings_or_a_ring_outside_the_box_are_refused() {
+    assert!(NavMesh::build(&[square(0.0, 0.0, 2.0), square(1.0, 1.0, 2.0)], world(5.0, 5.0)).is_none());
+    assert!(NavMesh::build(&[square(4.0, 4.0, 2.0)], world(5.0, 5.0)).is_none());
+}
