@@ -745,3 +745,84 @@ proptest! {
         }
     }
 }
+
+/// The mesh query's options ([`GraphMode::Mesh`]).
+fn meshed() -> PlanOptions<'static> {
+    PlanOptions {
+        graph: GraphMode::Mesh,
+        ..Default::default()
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(120))]
+
+    #[test]
+    fn mesh_plans_grid_maps_at_the_full_graphs_length(
+        (w, cells) in (6usize..32).prop_flat_map(|w| (Just(w), prop::collection::vec(0u8..100, w * w))),
+        density in 5u8..45,
+        ends in prop::collection::vec((any::<prop::sample::Index>(), any::<prop::sample::Index>(), 0usize..3), 1..6),
+    ) {
+        // Random-fill maps (diagonal pinches everywhere), the ends moved on one planner:
+        // the mesh is built once and reused, and every path is the full exact graph's length.
+        let blocked: Vec<u8> = cells.iter().map(|&c| u8::from(c < density)).collect();
+        let free: Vec<usize> = (0..blocked.len()).filter(|&i| blocked[i] == 0).collect();
+        prop_assume!(free.len() >= 2);
+        let centre = |i: usize| pt(2.0 * (i % w) as f64 + 1.0, 2.0 * (i / w) as f64 + 1.0);
+        let mut s = grid_scene(&blocked, w);
+        let mut planner = Planner::default();
+        for (step, (a, b, keep)) in ends.iter().enumerate() {
+            if *keep != 1 || step == 0 {
+                s.start = centre(free[a.index(free.len())]);
+            }
+            if *keep != 2 || step == 0 {
+                s.goal = centre(free[b.index(free.len())]);
+            }
+            let kept = planner.plan(&s, &meshed());
+            let full = plan_with(&s, &PlanOptions { graph: GraphMode::Full, ..Default::default() });
+            prop_assert_eq!(kept.reachable, full.reachable, "step {}", step);
+            if full.reachable {
+                if kept.graph != GraphMode::Mesh { std::fs::write("/tmp/mesh-dbg/fail.json", s.to_json()).unwrap(); }
+                prop_assert_eq!(kept.graph, GraphMode::Mesh, "step {}", step);
+                let want = if step == 0 { QueryBuild::Mesh } else { QueryBuild::MeshReused };
+                prop_assert_eq!(planner.last_query, want, "step {}", step);
+                let tol = 1e-9 * full.length.max(1.0);
+                prop_assert!((kept.length - full.length).abs() <= tol, "step {}: mesh {} vs full {}", step, kept.length, full.length);
+                prop_assert_eq!(kept.path.first(), Some(&s.start));
+                prop_assert_eq!(kept.path.last(), Some(&s.goal));
+            }
+        }
+    }
+
+    #[test]
+    fn mesh_plans_polygon_scenes_at_the_full_graphs_length(
+        obs in prop::collection::vec((obstacle(), any::<bool>()), 0..9),
+        start in (0.0..100.0f64, 0.0..100.0f64),
+        goal in (0.0..100.0f64, 0.0..100.0f64),
+        convexify in any::<bool>(),
+        margin in prop_oneof![Just(0.0), 0.0..4.0f64],
+    ) {
+        // Regular polygons and stars that overlap, touch or nest, with and without
+        // convexify and a band: the mesh's path is the full exact graph's length.
+        let polys: Vec<Ring> = obs
+            .iter()
+            .map(|&((x, y, r, n, a), concave)| if concave { star(x, y, r, n, a) } else { regular(x, y, r, n, a) })
+            .collect();
+        let mut s = scene(pt(start.0, start.1), pt(goal.0, goal.1), polys);
+        s.convexify = convexify;
+        s.margin = Some(margin);
+        let m = plan_with(&s, &meshed());
+        let full = plan_with(&s, &PlanOptions { graph: GraphMode::Full, ..Default::default() });
+        prop_assert_eq!(m.reachable, full.reachable);
+        if full.reachable {
+            // Convex bands are disjoint rings (no rooms): the mesh applies. Overlapping
+            // concave ones cross or bridge rooms, where the plan falls back to the query
+            // graph (also checked here).
+            if convexify {
+                prop_assert_eq!(m.graph, GraphMode::Mesh);
+            }
+            let tol = 1e-9 * full.length.max(1.0);
+            prop_assert!((m.length - full.length).abs() <= tol, "mesh {} vs full {}", m.length, full.length);
+        }
+    }
+}

@@ -23,6 +23,11 @@ impl BoxRules {
         }
     }
 
+    /// Whether the rules take anything (an end in the wall, or the step between the ends).
+    pub(super) fn any(&self) -> bool {
+        self.cut || self.walled.contains(&true)
+    }
+
     /// Drop what the rules take from a built graph.
     pub(super) fn apply(&self, g: &mut VisibilityGraph) {
         if self.cut {

@@ -26,6 +26,7 @@ use std::sync::Arc;
 
 mod box_edge;
 mod json;
+mod mesh;
 pub use json::PlanJsonExtras;
 mod nudge;
 use box_edge::BoxRules;
@@ -55,6 +56,12 @@ pub enum GraphMode {
     /// The whole visibility graph (what the graph layers, the teaching panel and
     /// `--svg` show), searched by the scene's method.
     Full,
+    /// A navigation mesh of the free region and an interval search over it (Polyanya,
+    /// [`crate::stages::mesh`]): the cost follows the path, not the map. The plan's
+    /// `visible` edges are the path's. Where the mesh does not apply (obstacles past a
+    /// bounded scene's box slanted, rooms bridged into a band, an end in the box's wall)
+    /// or finds no path, as [`Self::Query`]. The plan's `nodes` are then the path's own.
+    Mesh,
 }
 
 impl GraphMode {
@@ -63,6 +70,7 @@ impl GraphMode {
         match self {
             GraphMode::Query => "query",
             GraphMode::Full => "full",
+            GraphMode::Mesh => "mesh",
         }
     }
 }
@@ -175,6 +183,8 @@ pub struct Planner {
     faces: Vec<u32>,
     /// Set by [`Planner::same_obstacles_next`].
     trust_obstacles: bool,
+    /// The mesh of the last [`GraphMode::Mesh`] plan's obstacles.
+    mesh: mesh::MeshCache,
 }
 
 /// The obstacle stage as a plan keeps it: its big parts shared (a re-plan on the same
@@ -231,6 +241,10 @@ pub enum QueryBuild {
     /// The last plan's graph following an edit of a few of its obstacles
     /// ([`LazyGraph::edit_obstacles`]).
     Edited,
+    /// A navigation mesh built for these obstacles ([`GraphMode::Mesh`]).
+    Mesh,
+    /// The last plan's navigation mesh, the same obstacles with new start and goal.
+    MeshReused,
 }
 
 impl QueryBuild {
@@ -241,6 +255,8 @@ impl QueryBuild {
             QueryBuild::New => "new",
             QueryBuild::Reused => "reused",
             QueryBuild::Edited => "edited",
+            QueryBuild::Mesh => "mesh",
+            QueryBuild::MeshReused => "mesh reused",
         }
     }
 }
@@ -280,17 +296,35 @@ impl Planner {
             || options.trace
             || scene.visibility == VisibilityMethod::Paper
             || scene.search == SearchMethod::Modified;
-        let queried = if full {
-            None
-        } else {
-            self.query(ends, &obs, world, &rules)
+        let meshed = (!full && options.graph == GraphMode::Mesh && !rules.any())
+            .then(|| {
+                let rings = || mesh::mesh_rings(scene, margin, &obs.inflated, obs.rooms.len());
+                self.mesh.query(ends, &obs.inflated, world, rings)
+            })
+            .flatten();
+        let (queried, mode, expanded) = match meshed {
+            Some(q) => {
+                self.last_query = if self.mesh.reused {
+                    QueryBuild::MeshReused
+                } else {
+                    QueryBuild::Mesh
+                };
+                (Some(q), GraphMode::Mesh, self.mesh.expanded)
+            }
+            None => {
+                let queried = if full {
+                    None
+                } else {
+                    self.query(ends, &obs, world, &rules)
+                };
+                let mode = if queried.is_some() {
+                    GraphMode::Query
+                } else {
+                    GraphMode::Full
+                };
+                (queried, mode, self.lazy.as_ref().map_or(0, |l| l.passes()))
+            }
         };
-        let mode = if queried.is_some() {
-            GraphMode::Query
-        } else {
-            GraphMode::Full
-        };
-        let expanded = self.lazy.as_ref().map_or(0, |l| l.passes());
         let (graph, result, t2) = match queried {
             Some((g, r)) => (g, r, now()),
             None => {
@@ -337,11 +371,7 @@ impl Planner {
                 p.length += (scene.goal - q).norm();
             }
         }
-        p.expanded = if mode == GraphMode::Query {
-            expanded
-        } else {
-            0
-        };
+        p.expanded = if mode != GraphMode::Full { expanded } else { 0 };
         p
     }
 

@@ -55,66 +55,87 @@ pub struct NavMesh {
     pub sector: Vec<u32>,
     /// The box the mesh covers (its edge is a wall).
     pub world: Bbox,
+    /// For each vertex, the index of its first occurrence among all the rings' vertices
+    /// taken in order ([`NONE`]: a box corner that no ring has).
+    pub first: Vec<u32>,
     grid: Locator,
 }
 
 impl NavMesh {
-    /// The mesh of `world` minus the interiors of `rings` (each a ring's interior by its
-    /// orientation; a ring that visits a point twice, a bridge to a room, is read as its
-    /// sides give it). `None` when a ring's vertex lies outside `world`, when two rings'
-    /// edges cross (not a union), or when a number is not finite: the caller plans
-    /// another way.
+    /// The mesh of `world` minus the interiors of `rings` (nonzero winding: a ring that
+    /// visits a point twice, a bridge to a room, or two rings sharing an edge read as the
+    /// region they wind round). Rings may reach past `world`'s edge (a map's border walls
+    /// do): the box's edge is a wall. `None` when two rings' edges cross (not a union),
+    /// when an edge leaves the box slanted (its crossing would be rounded), or when a
+    /// number is not finite: the caller plans another way.
     pub fn build(rings: &[Ring], world: Bbox) -> Option<NavMesh> {
-        let mut index: HashMap<(u64, u64), u32> = HashMap::new();
-        let mut points: Vec<Point> = Vec::new();
-        let mut id = |p: Point, points: &mut Vec<Point>| -> u32 {
-            *index.entry((p.x.to_bits(), p.y.to_bits())).or_insert_with(|| {
-                points.push(p);
-                points.len() as u32 - 1
-            })
+        let mut v = Vertices::default();
+        let all: Vec<Point> = rings.iter().flatten().copied().collect();
+        let reach = if all.is_empty() {
+            world
+        } else {
+            Bbox::of(&all)
         };
-        for c in [
-            Point::new(world.min_x, world.min_y),
-            Point::new(world.max_x, world.min_y),
-            Point::new(world.max_x, world.max_y),
-            Point::new(world.min_x, world.max_y),
-        ] {
-            id(c, &mut points);
+        // An outer box past everything: its hull triangles wind 0.
+        let outer = Bbox {
+            min_x: world.min_x.min(reach.min_x) - 1.0,
+            min_y: world.min_y.min(reach.min_y) - 1.0,
+            max_x: world.max_x.max(reach.max_x) + 1.0,
+            max_y: world.max_y.max(reach.max_y) + 1.0,
+        };
+        for b in [outer, world] {
+            for c in corners(b) {
+                v.id(c, NONE);
+            }
         }
-        // Each ring edge's sides: bit 0, blocked left of (low → high index); bit 1, right.
-        let mut sides: HashMap<(u32, u32), u8> = HashMap::new();
+        // Each edge's winding step: the winding left of (low → high index) less right.
+        let mut delta: HashMap<(u32, u32), i32> = HashMap::new();
+        let mut offset = 0u32;
         for ring in rings {
+            let at = offset;
+            offset += ring.len() as u32;
             let area = signed_area2(ring);
             if ring.len() < 3 || area == 0.0 || !area.is_finite() {
                 continue;
             }
-            let ids: Vec<u32> = ring.iter().map(|&p| id(p, &mut points)).collect();
-            for (k, &a) in ids.iter().enumerate() {
-                let b = ids[(k + 1) % ids.len()];
-                if a == b {
-                    continue;
+            let n = ring.len();
+            let ids: Vec<u32> = (0..n).map(|k| v.id(ring[k], at + k as u32)).collect();
+            for k in 0..n {
+                let mut chain = vec![ids[k]];
+                for c in crossings(ring[k], ring[(k + 1) % n], world)? {
+                    chain.push(v.id(c, NONE));
                 }
-                // The interior is left of a → b in a counter-clockwise ring.
-                let left_of_low = (a < b) == (area > 0.0);
-                *sides.entry((a.min(b), a.max(b))).or_insert(0) |= if left_of_low { 1 } else { 2 };
+                chain.push(ids[(k + 1) % n]);
+                for w in chain.windows(2) {
+                    let (a, b) = (w[0], w[1]);
+                    if a != b {
+                        *delta.entry((a.min(b), a.max(b))).or_insert(0) +=
+                            if a < b { 1 } else { -1 };
+                    }
+                }
             }
         }
-        if points.iter().any(|p| !world.contains(*p)) {
-            return None;
-        }
+        delta.retain(|_, d| *d != 0);
+        let mut walls: Vec<[usize; 2]> = delta
+            .keys()
+            .map(|&(a, b)| [a as usize, b as usize])
+            .collect();
+        walls.extend(box_sides(&v.points, world));
+        walls.sort_unstable();
+        walls.dedup();
+        let Vertices { points, first, .. } = v;
         let verts: Vec<Point2<f64>> = points.iter().map(|p| Point2::new(p.x, p.y)).collect();
-        let edges: Vec<[usize; 2]> = sides.keys().map(|&(a, b)| [a as usize, b as usize]).collect();
         let mut conflict = false;
         let cdt = ConstrainedDelaunayTriangulation::<Point2<f64>>::try_bulk_load_cdt(
             verts,
-            edges,
+            walls,
             |_| conflict = true,
         )
         .ok()?;
         if conflict || cdt.num_vertices() != points.len() {
             return None;
         }
-        let (tris, adj) = free_triangles(&cdt, &sides)?;
+        let (tris, adj) = free_triangles(&cdt, &delta, &points, world)?;
         let sector = sectors(&tris, &adj);
         let grid = Locator::new(&points, &tris, world);
         Some(NavMesh {
@@ -123,6 +144,7 @@ impl NavMesh {
             adj,
             sector,
             world,
+            first,
             grid,
         })
     }
@@ -159,71 +181,174 @@ impl NavMesh {
 
 type Cdt = ConstrainedDelaunayTriangulation<Point2<f64>>;
 
-/// Free or blocked, as far as known.
-#[derive(Clone, Copy, PartialEq)]
-enum Side {
-    Unknown,
-    Free,
-    Blocked,
+/// The mesh's vertices, each point once, and where each first came from.
+#[derive(Default)]
+struct Vertices {
+    index: HashMap<(u64, u64), u32>,
+    points: Vec<Point>,
+    first: Vec<u32>,
 }
 
-/// The triangulation's free triangles and their adjacency: a triangle beside a ring edge
-/// is blocked on the ring's interior side; the rest take their neighbours' side across
-/// edges that are no ring's (a flood). `None` when the sides disagree (rings not a union).
-fn free_triangles(cdt: &Cdt, sides: &HashMap<(u32, u32), u8>) -> Option<(Vec<[u32; 3]>, Vec<[u32; 3]>)> {
-    let n = cdt.num_inner_faces();
-    let mut tri = vec![[0u32; 3]; n];
-    // Across each edge: the neighbour's (face, edge) or NONE for the outer face; walls
-    // (ring edges) are marked apart.
-    let mut across = vec![[NONE; 3]; n];
-    let mut wall = vec![[false; 3]; n];
-    let mut side = vec![Side::Unknown; n];
-    for f in cdt.inner_faces() {
-        let t = f.fix().index() - 1;
-        let es = f.adjacent_edges();
-        for (i, e) in es.iter().enumerate() {
-            let (a, b) = (e.from().fix().index() as u32, e.to().fix().index() as u32);
-            tri[t][i] = a;
-            if let Some(&s) = sides.get(&(a.min(b), a.max(b))) {
-                wall[t][i] = true;
-                // The triangle is left of a → b.
-                let blocked = if a < b { s & 1 != 0 } else { s & 2 != 0 };
-                let mine = if blocked { Side::Blocked } else { Side::Free };
-                if side[t] == Side::Unknown || mine == Side::Blocked {
-                    side[t] = mine;
+impl Vertices {
+    fn id(&mut self, p: Point, at: u32) -> u32 {
+        let (points, first) = (&mut self.points, &mut self.first);
+        let v = *self
+            .index
+            .entry((p.x.to_bits(), p.y.to_bits()))
+            .or_insert_with(|| {
+                points.push(p);
+                first.push(at);
+                points.len() as u32 - 1
+            });
+        if first[v as usize] == NONE {
+            first[v as usize] = at;
+        }
+        v
+    }
+}
+
+fn corners(b: Bbox) -> [Point; 4] {
+    [
+        Point::new(b.min_x, b.min_y),
+        Point::new(b.max_x, b.min_y),
+        Point::new(b.max_x, b.max_y),
+        Point::new(b.min_x, b.max_y),
+    ]
+}
+
+/// Where the open segment a–b crosses the edge of `world`, in order from a: exact only
+/// where the segment is square to the side it crosses (`None` otherwise).
+fn crossings(a: Point, b: Point, world: Bbox) -> Option<Vec<Point>> {
+    let mut out: Vec<(f64, Point)> = Vec::new();
+    let across = |u: f64, w: f64, c: f64| (u < c && w > c) || (u > c && w < c);
+    for x in [world.min_x, world.max_x] {
+        if across(a.x, b.x, x) {
+            let t = (x - a.x) / (b.x - a.x);
+            let y = a.y + t * (b.y - a.y);
+            if y >= world.min_y - 1.0 && y <= world.max_y + 1.0 {
+                if a.y != b.y {
+                    return None;
                 }
-            }
-            if let Some(g) = e.rev().face().as_inner() {
-                let g_edges = g.adjacent_edges();
-                let j = g_edges.iter().position(|x| x.fix() == e.rev().fix())?;
-                across[t][i] = (3 * (g.fix().index() - 1) + j) as u32;
+                if y >= world.min_y && y <= world.max_y {
+                    out.push((t, Point::new(x, a.y)));
+                }
             }
         }
     }
-    // Flood the known sides across edges that are no wall.
-    let mut stack: Vec<usize> = (0..n).filter(|&t| side[t] != Side::Unknown).collect();
+    for y in [world.min_y, world.max_y] {
+        if across(a.y, b.y, y) {
+            let t = (y - a.y) / (b.y - a.y);
+            let x = a.x + t * (b.x - a.x);
+            if x >= world.min_x - 1.0 && x <= world.max_x + 1.0 {
+                if a.x != b.x {
+                    return None;
+                }
+                if x >= world.min_x && x <= world.max_x {
+                    out.push((t, Point::new(a.x, y)));
+                }
+            }
+        }
+    }
+    out.sort_by(|p, q| p.0.total_cmp(&q.0));
+    Some(out.into_iter().map(|(_, p)| p).collect())
+}
+
+/// The box's sides as walls, cut at every vertex on them.
+fn box_sides(points: &[Point], w: Bbox) -> Vec<[usize; 2]> {
+    let mut sides: [Vec<(f64, usize)>; 4] = Default::default();
+    for (i, p) in points.iter().enumerate() {
+        let (in_x, in_y) = (
+            p.x >= w.min_x && p.x <= w.max_x,
+            p.y >= w.min_y && p.y <= w.max_y,
+        );
+        if in_x && p.y == w.min_y {
+            sides[0].push((p.x, i));
+        }
+        if in_x && p.y == w.max_y {
+            sides[1].push((p.x, i));
+        }
+        if in_y && p.x == w.min_x {
+            sides[2].push((p.y, i));
+        }
+        if in_y && p.x == w.max_x {
+            sides[3].push((p.y, i));
+        }
+    }
+    let mut out = Vec::new();
+    for mut side in sides {
+        side.sort_by(|p, q| p.0.total_cmp(&q.0));
+        for pair in side.windows(2) {
+            let (a, b) = (pair[0].1, pair[1].1);
+            out.push([a.min(b), a.max(b)]);
+        }
+    }
+    out
+}
+
+/// The triangulation's free triangles and their adjacency: each triangle's winding number
+/// by a flood from the outer box's hull (0) across every edge, adding the rings' steps;
+/// free where it is 0 inside `world`. `None` when the windings disagree (rings not closed).
+fn free_triangles(
+    cdt: &Cdt,
+    delta: &HashMap<(u32, u32), i32>,
+    points: &[Point],
+    world: Bbox,
+) -> Option<(Vec<[u32; 3]>, Vec<[u32; 3]>)> {
+    let n = cdt.num_inner_faces();
+    let mut tri = vec![[0u32; 3]; n];
+    // Across each edge: the neighbour's (face, edge), NONE for the outer face.
+    let mut across = vec![[NONE; 3]; n];
+    let mut step = vec![[0i32; 3]; n];
+    let mut seed = None;
+    for f in cdt.inner_faces() {
+        let t = f.fix().index() - 1;
+        for (i, e) in f.adjacent_edges().iter().enumerate() {
+            let (a, b) = (e.from().fix().index() as u32, e.to().fix().index() as u32);
+            tri[t][i] = a;
+            if let Some(&d) = delta.get(&(a.min(b), a.max(b))) {
+                // The triangle is left of a → b: the right side winds less by this.
+                step[t][i] = if a < b { d } else { -d };
+            }
+            match e.rev().face().as_inner() {
+                Some(g) => {
+                    let j = g
+                        .adjacent_edges()
+                        .iter()
+                        .position(|x| x.fix() == e.rev().fix())?;
+                    across[t][i] = (3 * (g.fix().index() - 1) + j) as u32;
+                }
+                None => seed = Some(t),
+            }
+        }
+    }
+    let mut wind = vec![i32::MIN; n];
+    let seed = seed?;
+    wind[seed] = 0;
+    let mut stack = vec![seed];
     while let Some(t) = stack.pop() {
         for i in 0..3 {
             let x = across[t][i];
-            if x == NONE || wall[t][i] {
+            if x == NONE {
                 continue;
             }
-            let u = x as usize / 3;
-            match side[u] {
-                Side::Unknown => {
-                    side[u] = side[t];
-                    stack.push(u);
-                }
-                s if s != side[t] => return None,
-                _ => {}
+            let (u, w) = (x as usize / 3, wind[t] - step[t][i]);
+            if wind[u] == i32::MIN {
+                wind[u] = w;
+                stack.push(u);
+            } else if wind[u] != w {
+                return None;
             }
         }
     }
-    // Parts no ring edge bounds are open floor.
     let mut new_id = vec![NONE; n];
     let mut tris = Vec::new();
     for t in 0..n {
-        if side[t] != Side::Blocked {
+        let c = tri[t].map(|v| points[v as usize]);
+        let centre = Point::new(
+            (c[0].x + c[1].x + c[2].x) / 3.0,
+            (c[0].y + c[1].y + c[2].y) / 3.0,
+        );
+        if wind[t] == 0 && world.contains(centre) {
             new_id[t] = tris.len() as u32;
             tris.push(tri[t]);
         }
@@ -263,7 +388,10 @@ fn sectors(tris: &[[u32; 3]], adj: &[[u32; 3]]) -> Vec<u32> {
             let (u, j) = (x / 3, x % 3);
             // Edge i of t runs v_i → v_{i+1}; edge j of u runs the other way.
             let t = t as u32;
-            for (a, b) in [(3 * t + i as u32, 3 * u + (j + 1) % 3), (3 * t + (i as u32 + 1) % 3, 3 * u + j)] {
+            for (a, b) in [
+                (3 * t + i as u32, 3 * u + (j + 1) % 3),
+                (3 * t + (i as u32 + 1) % 3, 3 * u + j),
+            ] {
                 let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
                 if ra != rb {
                     parent[ra.max(rb) as usize] = ra.min(rb);
@@ -271,7 +399,9 @@ fn sectors(tris: &[[u32; 3]], adj: &[[u32; 3]]) -> Vec<u32> {
             }
         }
     }
-    (0..parent.len() as u32).map(|x| find(&mut parent, x)).collect()
+    (0..parent.len() as u32)
+        .map(|x| find(&mut parent, x))
+        .collect()
 }
 
 /// A bucket grid over the box: each cell lists the triangles whose bounding box meets it.
@@ -289,7 +419,9 @@ impl Locator {
     fn new(points: &[Point], tris: &[[u32; 3]], world: Bbox) -> Locator {
         let (w, h) = (world.max_x - world.min_x, world.max_y - world.min_y);
         let cells = (tris.len() / 2).clamp(1, 1 << 20) as f64;
-        let cell = ((w * h / cells).sqrt()).max(w.max(h) / 1024.0).max(f64::MIN_POSITIVE);
+        let cell = ((w * h / cells).sqrt())
+            .max(w.max(h) / 1024.0)
+            .max(f64::MIN_POSITIVE);
         let cols = ((w / cell).ceil() as usize).max(1);
         let rows = ((h / cell).ceil() as usize).max(1);
         let mut g = Locator {
@@ -350,7 +482,9 @@ impl Locator {
         for rr in r.saturating_sub(1)..=(r + 1).min(self.rows - 1) {
             for cc in c.saturating_sub(1)..=(c + 1).min(self.cols - 1) {
                 let k = rr * self.cols + cc;
-                out.extend_from_slice(&self.items[self.start[k] as usize..self.start[k + 1] as usize]);
+                out.extend_from_slice(
+                    &self.items[self.start[k] as usize..self.start[k + 1] as usize],
+                );
             }
         }
         out.sort_unstable();

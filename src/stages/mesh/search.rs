@@ -282,6 +282,26 @@ impl Search<'_> {
                 }
             }
         }
+        // A ray through O: the fan beyond O, on either side of the ray, is seen from O
+        // (a path on through O, or bending there): O a root, turning round it both ways.
+        if op == Co || oq == Co {
+            if let Some((nr, ng)) = self.new_root(n.root, n.g, t, (k + 2) % 3) {
+                self.push_across(nr, ng, t, eop, o, p);
+                self.push_across(nr, ng, t, eqo, q, o);
+            }
+        }
+        // A ray along an edge from an interval's end at a vertex: past that edge is seen
+        // from the vertex.
+        if op == Co && ip == p {
+            if let Some((nr, ng)) = self.new_root(n.root, n.g, t, k) {
+                self.push_across(nr, ng, t, eop, o, p);
+            }
+        }
+        if oq == Co && iq == q {
+            if let Some((nr, ng)) = self.new_root(n.root, n.g, t, (k + 1) % 3) {
+                self.push_across(nr, ng, t, eqo, q, o);
+            }
+        }
         // Non-observable: behind an interval's end at a vertex, with that vertex the root.
         if ip == p && op != Co {
             if let Some((nr, ng)) = self.new_root(n.root, n.g, t, k) {

@@ -28,12 +28,19 @@ fn empty_box_is_two_free_triangles_and_a_straight_path() {
 
 #[test]
 fn square_obstacle_is_blocked_either_orientation() {
-    for ring in [square(4.0, 4.0, 2.0), square(4.0, 4.0, 2.0).into_iter().rev().collect()] {
+    for ring in [
+        square(4.0, 4.0, 2.0),
+        square(4.0, 4.0, 2.0).into_iter().rev().collect(),
+    ] {
         let mesh = NavMesh::build(&[ring], world(10.0, 10.0)).unwrap();
         assert!(mesh.locate(pt(5.0, 5.0)).is_empty(), "inside the square");
         assert!(!mesh.locate(pt(4.0, 5.0)).is_empty(), "its edge is free");
         let p = search(&mesh, pt(5.0, 1.0), pt(5.0, 9.0)).unwrap();
-        assert!((p.length - (2.0 * 10f64.sqrt() + 2.0)).abs() < 1e-12, "{}", p.length);
+        assert!(
+            (p.length - (2.0 * 10f64.sqrt() + 2.0)).abs() < 1e-12,
+            "{}",
+            p.length
+        );
         assert_eq!(p.vertices.len(), 2);
     }
 }
@@ -54,7 +61,8 @@ fn pocket_path_leaves_by_its_mouth() {
     let mesh = NavMesh::build(&[cup], world(10.0, 10.0)).unwrap();
     let p = search(&mesh, pt(5.0, 4.0), pt(5.0, 1.0)).unwrap();
     // Up to the inner lip (3, 8), over the outer lip (2, 8), down to (2, 2), on.
-    let want = (pt(3.0, 8.0) - pt(5.0, 4.0)).norm() + 1.0 + 6.0 + (pt(5.0, 1.0) - pt(2.0, 2.0)).norm();
+    let want =
+        (pt(3.0, 8.0) - pt(5.0, 4.0)).norm() + 1.0 + 6.0 + (pt(5.0, 1.0) - pt(2.0, 2.0)).norm();
     assert!((p.length - want).abs() < 1e-12, "{} vs {want}", p.length);
 }
 
@@ -108,7 +116,31 @@ fn walled_in_goal_has_no_path() {
 }
 
 #[test]
-fn crossing_rings_or_a_ring_outside_the_box_are_refused() {
-    assert!(NavMesh::build(&[square(0.0, 0.0, 2.0), square(1.0, 1.0, 2.0)], world(5.0, 5.0)).is_none());
-    assert!(NavMesh::build(&[square(4.0, 4.0, 2.0)], world(5.0, 5.0)).is_none());
+fn crossing_rings_or_a_slanted_edge_across_the_box_are_refused() {
+    assert!(NavMesh::build(
+        &[square(0.0, 0.0, 2.0), square(1.0, 1.0, 2.0)],
+        world(5.0, 5.0)
+    )
+    .is_none());
+    let slanted = vec![pt(4.0, 1.0), pt(6.0, 2.0), pt(4.0, 3.0)];
+    assert!(NavMesh::build(&[slanted], world(5.0, 5.0)).is_none());
+}
+
+#[test]
+fn a_wall_past_the_box_is_cut_at_its_edge() {
+    // A border wall reaching 1 past the box (as the map importers draw them), and a
+    // block touching the box's right side: the corridor between stays closed there.
+    let border = vec![pt(-1.0, -1.0), pt(11.0, -1.0), pt(11.0, 1.0), pt(-1.0, 1.0)];
+    let block = vec![pt(6.0, 1.0), pt(10.0, 1.0), pt(10.0, 5.0), pt(6.0, 5.0)];
+    let mesh = NavMesh::build(&[border, block], world(10.0, 10.0)).unwrap();
+    assert!(
+        mesh.locate(pt(5.0, 0.5)).is_empty(),
+        "the wall inside the box"
+    );
+    assert!(mesh.tris.iter().all(|t| t
+        .iter()
+        .all(|&v| mesh.world.contains(mesh.points[v as usize]))));
+    let p = search(&mesh, pt(2.0, 3.0), pt(9.0, 6.0)).unwrap();
+    let want = (pt(6.0, 5.0) - pt(2.0, 3.0)).norm() + (pt(9.0, 6.0) - pt(6.0, 5.0)).norm();
+    assert!((p.length - want).abs() < 1e-12, "{} vs {want}", p.length);
 }
