@@ -28,7 +28,7 @@
 use std::time::Instant;
 
 use turnpath::geom::{pt, Point};
-use turnpath::plan::{Plan, PlanOptions, Planner};
+use turnpath::plan::{GraphMode, Plan, PlanOptions, Planner};
 use turnpath::scene::movingai::parse_movingai;
 use turnpath::scene::occupancy::Cell;
 use turnpath::scene::Scene;
@@ -317,6 +317,62 @@ fn measure(case: &Case, queries: &[[Point; 2]], drags: usize) -> serde_json::Val
     })
 }
 
+/// The mesh planner's figures on one map ([`GraphMode::Mesh`]): open, the queries, the drag,
+/// as [`measure`] takes them for the query graph, and its lengths.
+fn measure_mesh(case: &Case, queries: &[[Point; 2]], drags: usize) -> serde_json::Value {
+    let mesh = PlanOptions {
+        graph: GraphMode::Mesh,
+        ..Default::default()
+    };
+    let [s0, g0] = queries[0];
+    let map = parse_movingai(&case.text, CELL_PX).expect("map");
+    let mut scene = Scene::from_json(&map.scene_json(false, 0.0)).expect("scene");
+    [scene.start, scene.goal] = [s0, g0];
+    let first = Planner::default().plan(&scene, &mesh);
+    let runs = 3;
+    let (_, _, open_cpu) = batch(runs, |_| {
+        let map = parse_movingai(&case.text, CELL_PX).expect("map");
+        let mut s = Scene::from_json(&map.scene_json(false, 0.0)).expect("scene");
+        [s.start, s.goal] = [s0, g0];
+        Planner::default().plan(&s, &mesh).length
+    });
+    let (_, _, plan_cpu) = batch(runs, |_| Planner::default().plan(&scene, &mesh).length);
+    let mut planner = Planner::default();
+    planner.plan(&scene, &mesh);
+    let problems = PROBLEMS.min(queries.len() - drags);
+    let order: Vec<usize> = (0..2).flat_map(|_| (1..problems).chain([0])).collect();
+    let mut moved = scene.clone();
+    let (answers, query_wall, query_cpu) = batch(order.len(), |i| {
+        [moved.start, moved.goal] = queries[order[i]];
+        planner.same_obstacles_next();
+        let p = planner.plan(&moved, &mesh);
+        (order[i], p.length, p.graph == GraphMode::Mesh, p.expanded)
+    });
+    let mut lengths = vec![f64::NAN; queries.len()];
+    for &(i, l, _, _) in &answers {
+        lengths[i] = l;
+    }
+    [moved.start, moved.goal] = queries[0];
+    planner.plan(&moved, &mesh);
+    let (drag, drag_wall, _) = batch(drags, |i| {
+        moved.goal = queries[problems + i][1];
+        planner.same_obstacles_next();
+        planner.plan(&moved, &mesh).length
+    });
+    for (i, &l) in drag.iter().enumerate() {
+        lengths[problems + i] = l;
+    }
+    serde_json::json!({
+        "meshed": first.graph == GraphMode::Mesh && answers.iter().all(|a| a.2),
+        "open_cpu_ms": open_cpu, "plan_cpu_ms": plan_cpu,
+        "query_ms": query_wall.iter().sum::<f64>() / query_wall.len() as f64,
+        "query_cpu_ms": query_cpu,
+        "query_expanded": answers.iter().map(|a| a.3).sum::<usize>() as f64 / answers.len() as f64,
+        "drag_ms": median(drag_wall.clone()), "drag_p95_ms": p95(drag_wall),
+        "lengths": lengths,
+    })
+}
+
 fn run_peer(peer: &str, file: &str) -> Option<serde_json::Value> {
     let out = std::process::Command::new(peer).arg(file).output().ok()?;
     if !out.status.success() {
@@ -368,7 +424,8 @@ fn main() {
             .collect();
         let drags = drag_goals(&g, [gx, gy]);
         queries.extend(drags.iter().map(|&d| [centre(sx, sy), d]));
-        let ours = measure(&case, &queries, drags.len());
+        let mut ours = measure(&case, &queries, drags.len());
+        ours["mesh"] = measure_mesh(&case, &queries, drags.len());
         // The map and its problems for the wasm side (benches/wasm_big_maps.mjs), with the
         // native lengths it must match.
         let case_file = format!("{dir}/{}.case.json", case.name);
@@ -462,6 +519,7 @@ fn report(note: &str, rows: &[(serde_json::Value, Option<serde_json::Value>)]) {
         println!("\nLengths that differ (relative tolerance {TOL}):\n");
         flags.iter().for_each(|x| println!("- {x}"));
     }
+    mesh_report(rows);
     println!("\nWhere turnpath's time goes (one fresh plan with the stage clock, CPU ms, to a few ms: the clock ticks; passes = per-node visibility passes, tests = segments the exact test examined):\n");
     println!("| map | obstacles ms | visibility + A* ms | first plan passes | tests per pass | query passes | query tests per pass | drag passes |");
     println!("|---|---:|---:|---:|---:|---:|---:|---:|");
@@ -477,6 +535,68 @@ fn report(note: &str, rows: &[(serde_json::Value, Option<serde_json::Value>)]) {
             f(a, "query_passes"),
             per(f(a, "query_tests"), f(a, "query_passes")),
             f(a, "drag_passes"),
+        );
+    }
+}
+
+/// The mesh planner's table ([`GraphMode::Mesh`]): its lengths checked against the query
+/// graph's and Polyanya's.
+fn mesh_report(rows: &[(serde_json::Value, Option<serde_json::Value>)]) {
+    let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
+    println!("\n### The mesh planner (`GraphMode::Mesh`: navigation mesh + interval search)\n");
+    println!("Same maps, problems and clocks as above: **open** = `.map` text → first path, a fresh planner (mesh built); **plan** = scene in memory → first path; **query** = the six problems in turn on one planner (the mesh kept), mean CPU ms; **drag** = p50 / p95 wall ms per frame. Lengths: against the query graph's (1e-9 relative) and Polyanya's ({TOL} relative).\n");
+    println!("| map | mesh used | open ms | plan ms | Polyanya bake + query ms | plan ÷ P | query ms | Polyanya query ms | query ÷ P | expanded per query | drag p50 / p95 ms | = query graph | = Polyanya |");
+    println!("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|");
+    for (a, b) in rows {
+        let m = &a["mesh"];
+        let nums = |v: &serde_json::Value| -> Vec<f64> {
+            v.as_array().map_or(Vec::new(), |l| {
+                l.iter()
+                    .map(|x| x.as_f64().unwrap_or(f64::INFINITY))
+                    .collect()
+            })
+        };
+        let (mine, graph) = (nums(&m["lengths"]), nums(&a["lengths"]));
+        let same = |x: &[f64], y: &[f64], tol: f64| {
+            let bad = x
+                .iter()
+                .zip(y)
+                .filter(|(p, q)| !((*p - *q).abs() <= tol * p.abs().max(q.abs()) || p == q))
+                .count();
+            if bad == 0 {
+                format!("{} of {}", x.len().min(y.len()), x.len().min(y.len()))
+            } else {
+                format!("**{bad} differ**")
+            }
+        };
+        let (pb, pq, theirs) = match b {
+            Some(b) => {
+                let qs = b["queries"].as_array().cloned().unwrap_or_default();
+                let q_ms: Vec<f64> = qs
+                    .iter()
+                    .map(|q| q["ms"].as_f64().unwrap_or(f64::NAN))
+                    .collect();
+                let n = PROBLEMS.min(q_ms.len());
+                let t: Vec<f64> = qs
+                    .iter()
+                    .map(|q| q["length"].as_f64().unwrap_or(f64::INFINITY))
+                    .collect();
+                (
+                    b["bake_query_cpu_ms"]
+                        .as_f64()
+                        .or(b["bake_query_ms"].as_f64())
+                        .unwrap_or(f64::NAN),
+                    q_ms[..n].iter().sum::<f64>() / n.max(1) as f64,
+                    same(&mine, &t, TOL),
+                )
+            }
+            None => (f64::NAN, f64::NAN, "no peer".to_string()),
+        };
+        println!(
+            "| {} | {} | {:.1} | {:.1} | {:.1} | {:.2}× | {:.3} | {:.3} | {:.2}× | {:.0} | {:.2} / {:.2} | {} | {theirs} |",
+            a["map"].as_str().unwrap_or("?"), m["meshed"], f(m, "open_cpu_ms"), f(m, "plan_cpu_ms"), pb,
+            f(m, "plan_cpu_ms") / pb, f(m, "query_cpu_ms"), pq, f(m, "query_cpu_ms") / pq,
+            f(m, "query_expanded"), f(m, "drag_ms"), f(m, "drag_p95_ms"), same(&mine, &graph, 1e-9),
         );
     }
 }

@@ -23,8 +23,10 @@
 //! Beside them: [`stages::union`] (exact union of concave bands that touch or overlap,
 //! used by stage 6 without `convexify`), [`stages::nonzero`] (an outline that crosses
 //! itself read as the region it winds around, likewise), [`stages::smooth`] (car-like arcs on the path,
-//! after stage 9) and [`stages::visibility::VisibilityCache`] (stage 8 reused while the
-//! user drags one thing).
+//! after stage 9), [`stages::visibility::VisibilityCache`] (stage 8 reused while the
+//! user drags one thing) and [`stages::mesh`] (a navigation mesh of the free region and
+//! Polyanya's interval search, Cui, Harabor & Grastien 2017, instead of stages 8–9 for big
+//! maps: [`plan::GraphMode::Mesh`]).
 //!
 //! Around the stages: [`geom`] is the one predicates kernel; [`limits`] the numeric
 //! contract (the ranges every number must lie in); [`detect`] runs stages 1–5

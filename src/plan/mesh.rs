@@ -3,16 +3,65 @@
 //! (a moved start or goal reuses it; an obstacle edit builds it again), searched by
 //! intervals, its path handed over as a plan's graph of the path's own nodes and segments.
 
+use super::{GraphMode, QueryBuild};
 use crate::geom::{Bbox, Point, Ring};
 use crate::stages::mesh::{search, NavMesh};
 use crate::stages::path::{Label, LabelMode, SearchResult};
 use crate::stages::visibility::VisibilityGraph;
 use std::sync::Arc;
 
+type Queried = Option<(VisibilityGraph, SearchResult)>;
+
+impl super::Planner {
+    /// The mesh's answer when the plan asks for it and it applies, else the on-demand
+    /// graph's (`full`: neither, the caller builds the whole graph); with the graph mode
+    /// the plan used and the search's work (mesh nodes or graph passes).
+    pub(super) fn mesh_or_query(
+        &mut self,
+        scene: &crate::scene::Scene,
+        options: &super::PlanOptions,
+        full: bool,
+        obs: &super::Stage,
+        (ends, world): ([Point; 2], Option<Bbox>),
+        rules: &super::BoxRules,
+    ) -> (Queried, GraphMode, usize) {
+        let margin = scene.effective_margin();
+        let meshed = (!full && options.graph == GraphMode::Mesh && !rules.any())
+            .then(|| {
+                let rings = || mesh_rings(scene, margin, &obs.inflated, obs.rooms.len());
+                self.mesh.query(ends, &obs.inflated, world, rings)
+            })
+            .flatten();
+        if meshed.is_some() {
+            self.last_query = if self.mesh.reused {
+                QueryBuild::MeshReused
+            } else {
+                QueryBuild::Mesh
+            };
+            return (meshed, GraphMode::Mesh, self.mesh.expanded);
+        }
+        let queried = if full {
+            None
+        } else {
+            self.query(ends, obs, world, rules)
+        };
+        let mode = if queried.is_some() {
+            GraphMode::Query
+        } else {
+            GraphMode::Full
+        };
+        (queried, mode, self.lazy.as_ref().map_or(0, |l| l.passes()))
+    }
+}
+
+/// The banded obstacles and world a mesh was built for, and the mesh (`None`: it does
+/// not apply there).
+type Kept = (Arc<Vec<Ring>>, Option<Bbox>, Option<NavMesh>);
+
 /// A mesh and what it was built from (`mesh` is `None` where the mesh does not apply).
 #[derive(Debug, Default)]
 pub(super) struct MeshCache {
-    kept: Option<(Arc<Vec<Ring>>, Option<Bbox>, Option<NavMesh>)>,
+    kept: Option<Kept>,
     /// Search nodes the last query expanded.
     pub(super) expanded: usize,
     /// Whether the last query reused the kept mesh.
@@ -32,7 +81,7 @@ impl MeshCache {
         inflated: &Arc<Vec<Ring>>,
         world: Option<Bbox>,
         rings: impl FnOnce() -> Option<Vec<Ring>>,
-    ) -> Option<(VisibilityGraph, SearchResult)> {
+    ) -> Queried {
         let fits = |m: &Option<NavMesh>| {
             m.as_ref()
                 .is_none_or(|m| world.is_some() || ends.iter().all(|&e| m.world.contains(e)))

@@ -61,6 +61,8 @@ pub enum GraphMode {
     /// `visible` edges are the path's. Where the mesh does not apply (obstacles past a
     /// bounded scene's box slanted, rooms bridged into a band, an end in the box's wall)
     /// or finds no path, as [`Self::Query`]. The plan's `nodes` are then the path's own.
+    /// Not the default: on some grid maps its path is still longer than the shortest
+    /// (the ignored proptest `mesh_plans_grid_maps_at_the_full_graphs_length` finds them).
     Mesh,
 }
 
@@ -296,35 +298,8 @@ impl Planner {
             || options.trace
             || scene.visibility == VisibilityMethod::Paper
             || scene.search == SearchMethod::Modified;
-        let meshed = (!full && options.graph == GraphMode::Mesh && !rules.any())
-            .then(|| {
-                let rings = || mesh::mesh_rings(scene, margin, &obs.inflated, obs.rooms.len());
-                self.mesh.query(ends, &obs.inflated, world, rings)
-            })
-            .flatten();
-        let (queried, mode, expanded) = match meshed {
-            Some(q) => {
-                self.last_query = if self.mesh.reused {
-                    QueryBuild::MeshReused
-                } else {
-                    QueryBuild::Mesh
-                };
-                (Some(q), GraphMode::Mesh, self.mesh.expanded)
-            }
-            None => {
-                let queried = if full {
-                    None
-                } else {
-                    self.query(ends, &obs, world, &rules)
-                };
-                let mode = if queried.is_some() {
-                    GraphMode::Query
-                } else {
-                    GraphMode::Full
-                };
-                (queried, mode, self.lazy.as_ref().map_or(0, |l| l.passes()))
-            }
-        };
+        let (queried, mode, expanded) =
+            self.mesh_or_query(scene, options, full, &obs, (ends, world), &rules);
         let (graph, result, t2) = match queried {
             Some((g, r)) => (g, r, now()),
             None => {

@@ -181,6 +181,9 @@ impl NavMesh {
 
 type Cdt = ConstrainedDelaunayTriangulation<Point2<f64>>;
 
+/// Three vertex or neighbour indices of a triangle.
+type Tri = [u32; 3];
+
 /// The mesh's vertices, each point once, and where each first came from.
 #[derive(Default)]
 struct Vertices {
@@ -293,7 +296,7 @@ fn free_triangles(
     delta: &HashMap<(u32, u32), i32>,
     points: &[Point],
     world: Bbox,
-) -> Option<(Vec<[u32; 3]>, Vec<[u32; 3]>)> {
+) -> Option<(Vec<Tri>, Vec<Tri>)> {
     let n = cdt.num_inner_faces();
     let mut tri = vec![[0u32; 3]; n];
     // Across each edge: the neighbour's (face, edge), NONE for the outer face.
