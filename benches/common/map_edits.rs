@@ -37,8 +37,8 @@ impl Edit {
     pub fn apply(&self, scene: &mut Scene, k: Option<usize>) {
         let [dx, dy] = k.map_or([0.0; 2], |k| self.offsets[k]);
         let ring = match self.hole {
-            None => &mut scene.obstacles[self.obstacle],
-            Some(j) => &mut scene.holes[self.obstacle][j],
+            None => &mut scene.obstacles[self.obstacle].exterior,
+            Some(j) => &mut scene.obstacles[self.obstacle].interiors[j],
         };
         for &v in &self.vertices {
             ring[v].x = self.ring[v].x + dx;
@@ -112,10 +112,11 @@ fn near(path: &[Point], p: Point) -> f64 {
 /// cells 2 round it are free and hold neither end (`ends`: cell indices).
 pub fn furniture(site: &Site) -> Option<Edit> {
     let mut best: Option<(f64, usize)> = None;
-    for (i, ring) in site.scene.obstacles.iter().enumerate() {
-        if site.scene.holes.get(i).is_some_and(|h| !h.is_empty()) {
+    for (i, obstacle) in site.scene.obstacles.iter().enumerate() {
+        if obstacle.has_holes() {
             continue;
         }
+        let ring = &obstacle.exterior;
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
         for p in ring {
             lo = [lo[0].min(p.x), lo[1].min(p.y)];
@@ -141,7 +142,7 @@ pub fn furniture(site: &Site) -> Option<Edit> {
         }
     }
     let (_, i) = best?;
-    let ring = site.scene.obstacles[i].clone();
+    let ring = site.scene.obstacles[i].exterior.clone();
     Some(Edit {
         kind: "furniture",
         obstacle: i,
@@ -195,11 +196,14 @@ struct Corner {
 /// [`corner_dir`] finds a way into free cells, dragged round a circle that way.
 pub fn wall_corner(site: &Site) -> Option<Edit> {
     let mut best: Option<Corner> = None;
-    let no_holes = Vec::new();
-    for (obstacle, outer) in site.scene.obstacles.iter().enumerate() {
-        let holes = site.scene.holes.get(obstacle).unwrap_or(&no_holes);
-        let rings = std::iter::once((None, outer))
-            .chain(holes.iter().enumerate().map(|(j, h)| (Some(j), h)));
+    for (obstacle, polygon) in site.scene.obstacles.iter().enumerate() {
+        let rings = std::iter::once((None, &polygon.exterior)).chain(
+            polygon
+                .interiors
+                .iter()
+                .enumerate()
+                .map(|(j, h)| (Some(j), h)),
+        );
         for (hole, ring) in rings {
             for (vertex, p) in ring.iter().enumerate() {
                 let (cx, cy) = (p.x / site.cell_px, p.y / site.cell_px);
@@ -222,8 +226,8 @@ pub fn wall_corner(site: &Site) -> Option<Edit> {
     }
     let c = best?;
     let ring = match c.hole {
-        None => site.scene.obstacles[c.obstacle].clone(),
-        Some(j) => site.scene.holes[c.obstacle][j].clone(),
+        None => site.scene.obstacles[c.obstacle].exterior.clone(),
+        Some(j) => site.scene.obstacles[c.obstacle].interiors[j].clone(),
     };
     Some(Edit {
         kind: "wall corner",

@@ -26,6 +26,7 @@ use std::sync::Arc;
 
 mod box_edge;
 mod json;
+mod mesh;
 pub use json::PlanJsonExtras;
 mod nudge;
 mod reason;
@@ -57,6 +58,14 @@ pub enum GraphMode {
     /// The whole visibility graph (what the graph layers, the teaching panel and
     /// `--svg` show), searched by the scene's method.
     Full,
+    /// A navigation mesh of the free region and an interval search over it (Polyanya,
+    /// [`crate::stages::mesh`]): the cost follows the path, not the map. The plan's
+    /// `visible` edges are the path's. Where the mesh does not apply (obstacles past a
+    /// bounded scene's box slanted, rooms bridged into a band, an end in the box's wall)
+    /// or finds no path, as [`Self::Query`]. The plan's `nodes` are then the path's own.
+    /// Not the default: on some grid maps its path is still longer than the shortest
+    /// (the ignored proptest `mesh_plans_grid_maps_at_the_full_graphs_length` finds them).
+    Mesh,
 }
 
 impl GraphMode {
@@ -65,6 +74,7 @@ impl GraphMode {
         match self {
             GraphMode::Query => "query",
             GraphMode::Full => "full",
+            GraphMode::Mesh => "mesh",
         }
     }
 }
@@ -178,6 +188,8 @@ pub struct Planner {
     faces: Vec<u32>,
     /// Set by [`Planner::same_obstacles_next`].
     trust_obstacles: bool,
+    /// The mesh of the last [`GraphMode::Mesh`] plan's obstacles.
+    mesh: mesh::MeshCache,
 }
 
 /// The obstacle stage as a plan keeps it: its big parts shared (a re-plan on the same
@@ -233,6 +245,10 @@ pub enum QueryBuild {
     /// The last plan's graph following an edit of a few of its obstacles
     /// ([`LazyGraph::edit_obstacles`]).
     Edited,
+    /// A navigation mesh built for these obstacles ([`GraphMode::Mesh`]).
+    Mesh,
+    /// The last plan's navigation mesh, the same obstacles with new start and goal.
+    MeshReused,
 }
 
 impl QueryBuild {
@@ -243,6 +259,8 @@ impl QueryBuild {
             QueryBuild::New => "new",
             QueryBuild::Reused => "reused",
             QueryBuild::Edited => "edited",
+            QueryBuild::Mesh => "mesh",
+            QueryBuild::MeshReused => "mesh reused",
         }
     }
 }
@@ -283,17 +301,8 @@ impl Planner {
             || scene.visibility == VisibilityMethod::Paper
             || scene.search == SearchMethod::Modified;
         let max_work = options.max_work.unwrap_or(MAX_WORK);
-        let queried = if full {
-            None
-        } else {
-            self.query(ends, &obs, (world, max_work), &rules)
-        };
-        let mode = if queried.is_some() {
-            GraphMode::Query
-        } else {
-            GraphMode::Full
-        };
-        let expanded = self.lazy.as_ref().map_or(0, |l| l.passes());
+        let (queried, mode, expanded) =
+            self.mesh_or_query(scene, options, full, &obs, (ends, world, max_work), &rules);
         let (graph, result, t2) = match queried {
             Some((g, r)) => (g, r, now()),
             None => {
@@ -340,11 +349,7 @@ impl Planner {
                 p.length += (scene.goal - q).norm();
             }
         }
-        p.expanded = if mode == GraphMode::Query {
-            expanded
-        } else {
-            0
-        };
+        p.expanded = if mode != GraphMode::Full { expanded } else { 0 };
         p
     }
 
