@@ -811,7 +811,7 @@ fn an_end_where_an_obstacle_touches_the_box_is_inside_the_edge() {
         assert!(!p.reachable, "{start}");
         assert_eq!(
             p.reason.as_deref(),
-            Some("start is inside the map's edge where obstacle 0 touches it (the edge of a bounded scene is a wall)"),
+            Some("start is inside the map's edge where obstacle 1 touches it (the edge of a bounded scene is a wall)"),
             "{start}"
         );
     }
