@@ -33,7 +33,7 @@
 //! assert!(read.scene.solid_at(read.scene.start).is_none());
 //! ```
 
-use crate::detect::{DetectOptions, Detection, Detector, Polarity, Reading};
+use crate::detect::{map_pixel_blocked, DetectOptions, Detection, Detector, Polarity, Reading};
 use crate::geom::pt;
 use crate::scene::occupancy::{Cell, OccupancyMap};
 use crate::scene::ros::{ros_map, MapMode, MapYaml, Pgm};
@@ -146,20 +146,35 @@ pub fn read_picture(
     }
     let mut detector = Detector::new();
     let found = detector.detect(rgba, width, height, opts)?;
-    Ok(detected_scene(&found, detector.binary(), opts))
+    Ok(detected_scene(&found, &detector, opts))
 }
 
-/// The scene of a picture already detected: `found` and `binary` from
-/// [`Detector::detect`] with `opts` (the app's engine keeps both). A map's blocked mask is
-/// the detector's binary image (map_server's rule, [`crate::detect::map_blocked_into`]),
-/// so this is [`read_picture`]'s scene without detecting again.
-pub fn detected_scene(found: &Detection, binary: &[u8], opts: &DetectOptions) -> PictureScene {
+/// The scene of a picture already detected: `found` from [`Detector::detect`] with `opts`,
+/// and the `detector` that holds its grey and binary images (the app's engine keeps both).
+/// A map's blocked mask is the detector's binary image (map_server's rule,
+/// [`crate::detect::map_blocked_into`]), so this is [`read_picture`]'s scene without
+/// detecting again.
+pub fn detected_scene(
+    found: &Detection,
+    detector: &Detector,
+    opts: &DetectOptions,
+) -> PictureScene {
     let reading = Reading::new(found.map, found.reason.clone());
     let (w, h) = (found.width as usize, found.height as usize);
     if found.map {
-        let cells = binary
-            .iter()
-            .map(|&b| if b != 0 { Cell::Occupied } else { Cell::Free })
+        // Blocked pixels that are map_server's unknown stay unknown (blocked all the same),
+        // so the scene's known box (Fit) is the PGM importer's for the same greys.
+        let unknown = |g: u8| {
+            let sum = 3 * g as u16;
+            map_pixel_blocked(sum, opts.polarity, false)
+                && !map_pixel_blocked(sum, opts.polarity, true)
+        };
+        let cells = (detector.binary().iter().zip(detector.gray()))
+            .map(|(&b, &g)| match (b != 0, unknown(g)) {
+                (false, _) => Cell::Free,
+                (true, true) => Cell::Unknown,
+                (true, false) => Cell::Occupied,
+            })
             .collect();
         // The detector checked the size, and the binary image is w × h.
         if let Ok(map) = OccupancyMap::new(w, h, cells) {

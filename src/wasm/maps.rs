@@ -20,7 +20,7 @@ impl Engine {
             .detection
             .as_ref()
             .ok_or_else(|| JsError::new("there is no detected picture"))?;
-        Ok(crate::scene::picture::detected_scene(found, self.detector.binary(), &opts).to_json())
+        Ok(crate::scene::picture::detected_scene(found, &self.detector, &opts).to_json())
     }
 
     /// Open a ROS map whose YAML names a picture (PNG, JPEG, BMP…): its RGBA pixels as the

@@ -105,7 +105,7 @@ fn pictures() -> (Vec<Value>, Vec<Value>) {
         let mut detector = Detector::new();
         let found = detector.detect(&rgba, w, h, &opts).expect("detect");
         detections.push(json(&found.to_json()));
-        let scene = turnpath::scene::picture::detected_scene(&found, detector.binary(), &opts);
+        let scene = turnpath::scene::picture::detected_scene(&found, &detector, &opts);
         pictures.push(json(&scene.to_json()));
     }
     (detections, pictures)
