@@ -202,57 +202,64 @@ pub fn rings_touch(a: RingRef, b: RingRef) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geom::{convex_polygons_touch, pt};
-    use proptest::prelude::*;
+    use crate::geom::pt;
 
-    /// A ring of `n` vertices on a small lattice: repeated vertices, touching vertices,
-    /// collinear overlaps and self-crossings all happen.
-    fn lattice_ring(n: usize) -> impl Strategy<Value = Ring> {
-        proptest::collection::vec((0u8..9, 0u8..9), n)
-            .prop_map(|v| v.into_iter().map(|(x, y)| pt(x as f64, y as f64)).collect())
-    }
+    // Native only: proptest is not a wasm32 dev-dependency.
+    #[cfg(not(target_arch = "wasm32"))]
+    mod props {
+        use super::*;
+        use crate::geom::convex_polygons_touch;
+        use proptest::prelude::*;
 
-    /// A long ring (an index with many cells): a staircase outline on the lattice with
-    /// random steps, closed back along the bottom.
-    fn stair_ring() -> impl Strategy<Value = Ring> {
-        proptest::collection::vec((1u8..3, 0u8..9), 8..60).prop_map(|steps| {
-            let mut r = vec![pt(0.0, 0.0)];
-            let mut x = 0.0;
-            for (dx, y) in steps {
-                let y = 1.0 + y as f64;
-                r.push(pt(x, y));
-                x += dx as f64;
-                r.push(pt(x, y));
+        /// A ring of `n` vertices on a small lattice: repeated vertices, touching vertices,
+        /// collinear overlaps and self-crossings all happen.
+        fn lattice_ring(n: usize) -> impl Strategy<Value = Ring> {
+            proptest::collection::vec((0u8..9, 0u8..9), n)
+                .prop_map(|v| v.into_iter().map(|(x, y)| pt(x as f64, y as f64)).collect())
+        }
+
+        /// A long ring (an index with many cells): a staircase outline on the lattice with
+        /// random steps, closed back along the bottom.
+        fn stair_ring() -> impl Strategy<Value = Ring> {
+            proptest::collection::vec((1u8..3, 0u8..9), 8..60).prop_map(|steps| {
+                let mut r = vec![pt(0.0, 0.0)];
+                let mut x = 0.0;
+                for (dx, y) in steps {
+                    let y = 1.0 + y as f64;
+                    r.push(pt(x, y));
+                    x += dx as f64;
+                    r.push(pt(x, y));
+                }
+                r.push(pt(x, 0.0));
+                r
+            })
+        }
+
+        proptest! {
+            #![proptest_config(ProptestConfig::with_cases(400))]
+
+            #[test]
+            fn the_index_answers_as_every_edge(
+                big in prop_oneof![stair_ring(), lattice_ring(40)],
+                small in lattice_ring(4),
+                points in proptest::collection::vec((0u8..19, 0u8..19), 12),
+            ) {
+                let index = EdgeIndex::new(&big);
+                for &(x, y) in &points {
+                    // Half-lattice points too: on edges, on vertices, between.
+                    let p = pt(x as f64 / 2.0 - 0.5, y as f64 / 2.0);
+                    prop_assert_eq!(index.strictly_inside(p), point_strictly_inside(p, &big), "{:?}", p);
+                }
+                let fast = rings_touch(
+                    RingRef { ring: &small, index: None },
+                    RingRef { ring: &big, index: Some(&index) },
+                );
+                prop_assert_eq!(fast, convex_polygons_touch(&small, &big));
+                let b = Bbox::of(&small);
+                let near = index.any_near(&b, |_| true);
+                let brute = (0..big.len()).any(|j| index.edge_box(j).overlaps(&b));
+                prop_assert_eq!(near, brute);
             }
-            r.push(pt(x, 0.0));
-            r
-        })
-    }
-
-    proptest! {
-        #![proptest_config(ProptestConfig::with_cases(400))]
-
-        #[test]
-        fn the_index_answers_as_every_edge(
-            big in prop_oneof![stair_ring(), lattice_ring(40)],
-            small in lattice_ring(4),
-            points in proptest::collection::vec((0u8..19, 0u8..19), 12),
-        ) {
-            let index = EdgeIndex::new(&big);
-            for &(x, y) in &points {
-                // Half-lattice points too: on edges, on vertices, between.
-                let p = pt(x as f64 / 2.0 - 0.5, y as f64 / 2.0);
-                prop_assert_eq!(index.strictly_inside(p), point_strictly_inside(p, &big), "{:?}", p);
-            }
-            let fast = rings_touch(
-                RingRef { ring: &small, index: None },
-                RingRef { ring: &big, index: Some(&index) },
-            );
-            prop_assert_eq!(fast, convex_polygons_touch(&small, &big));
-            let b = Bbox::of(&small);
-            let near = index.any_near(&b, |_| true);
-            let brute = (0..big.len()).any(|j| index.edge_box(j).overlaps(&b));
-            prop_assert_eq!(near, brute);
         }
     }
 

@@ -1,3 +1,4 @@
+#[cfg(not(target_arch = "wasm32"))]
 use super::grid::{near_radius, rings_pay};
 use super::taut::{taut, taut_side};
 use super::*;
