@@ -118,7 +118,7 @@ fn engine_drag_reuses_the_graph_and_plans_the_same() {
     let mut e = Engine::new();
     let mut builds = Vec::new();
     for step in 0..4 {
-        for p in scene.obstacles[1].iter_mut() {
+        for p in scene.obstacles[1].exterior.iter_mut() {
             p.x += 0.5 * step as f64;
         }
         e.set_scene(&scene.to_json()).ok().unwrap();
