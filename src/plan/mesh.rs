@@ -26,7 +26,11 @@ impl super::Planner {
         rules: &super::BoxRules,
     ) -> (Queried, GraphMode, usize) {
         let margin = scene.effective_margin();
-        let meshed = (!full && options.graph == GraphMode::Mesh && !rules.any())
+        // Native only until the mesh search is exact on every map (its grid-map property
+        // test is ignored): the wasm build leaves it out, which keeps spade's bytes out of
+        // the page's budget.
+        let offered = !cfg!(target_arch = "wasm32");
+        let meshed = (offered && !full && options.graph == GraphMode::Mesh && !rules.any())
             .then(|| {
                 let rings = || mesh_rings(scene, margin, &obs.inflated, obs.rooms.len());
                 self.mesh.query(ends, &obs.inflated, world, rings)

@@ -786,7 +786,6 @@ proptest! {
             let full = plan_with(&s, &PlanOptions { graph: GraphMode::Full, ..Default::default() });
             prop_assert_eq!(kept.reachable, full.reachable, "step {}", step);
             if full.reachable {
-                if kept.graph != GraphMode::Mesh { std::fs::write("/tmp/mesh-dbg/fail.json", s.to_json()).unwrap(); }
                 // Known gap: a shortest path through several collinear corners (a diagonal
                 // grazing pinches) can make the interval search miss; the plan then falls
                 // back to the query graph (same length, checked below).
