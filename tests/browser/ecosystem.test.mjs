@@ -275,7 +275,7 @@ test('an engine panic shows its message in the alert and the console', async () 
   const alert = await page.locator('#alert').textContent();
   assert.match(
     alert,
-    /^The engine stopped on an internal error: ecosystem test panic 42 \(at src\/wasm\.rs:\d+\)\. Reload the page/,
+    /^The engine stopped on an internal error: ecosystem test panic 42 \(at src\/wasm\/mod\.rs:\d+\)\. It was restarted with this map/,
   );
   assert.ok(
     logged.some((t) => t.includes('turnpath engine panicked: ecosystem test panic 42')),
