@@ -73,6 +73,10 @@ pub struct Why {
     pub kind: WhyKind,
     /// Whether the map's edge is one side of the closed door (or the wall an end is near).
     pub map_edge: bool,
+    /// Every place to ring on the map: `point`, then the goal when both ends are blocked
+    /// (`[[x, y], …]` in JSON).
+    #[serde(serialize_with = "xys")]
+    pub marks: Vec<Point>,
     /// One line naming what blocks the way.
     pub message: String,
     /// Scene obstacles to highlight: the one an end is in (or nearest to, in its band),
@@ -86,7 +90,7 @@ pub struct Why {
 }
 
 impl Why {
-    /// `{"end":…,"gap":w|null,"in_band":…,"kind":…,"map_edge":…,"message":…,
+    /// `{"end":…,"gap":w|null,"in_band":…,"kind":…,"map_edge":…,"marks":[[x,y],…],"message":…,
     /// "obstacles":[…],"point":[x,y],"suggestion":…}`: the fields above, keys sorted.
     pub fn to_json(&self) -> String {
         // Numbers, strings and lists: serialising cannot fail (a non-finite gap is null).
@@ -97,6 +101,11 @@ impl Why {
 
 fn xy<S: Serializer>(p: &Point, s: S) -> Result<S::Ok, S::Error> {
     [p.x, p.y].serialize(s)
+}
+
+fn xys<S: Serializer>(ps: &[Point], s: S) -> Result<S::Ok, S::Error> {
+    let xy: Vec<[f64; 2]> = ps.iter().map(|p| [p.x, p.y]).collect();
+    xy.serialize(s)
 }
 
 /// Path samples the door search looks at, at most (the path is sampled evenly).
@@ -130,6 +139,13 @@ pub fn diagnose(scene: &Scene, plan: &Plan) -> Option<Why> {
     if plan.reachable || plan.truncated {
         return None;
     }
+    let mut why = what_blocks(scene, plan);
+    why.marks.insert(0, why.point);
+    Some(why)
+}
+
+/// The diagnosis, `marks` holding only what `point` does not (a second blocked end).
+fn what_blocks(scene: &Scene, plan: &Plan) -> Why {
     let edges = scene_edges(scene);
     let last = plan.nodes.len().saturating_sub(1);
     let mut ends = [("start", 0, scene.start), ("goal", last, scene.goal)]
@@ -147,18 +163,19 @@ pub fn diagnose(scene: &Scene, plan: &Plan) -> Option<Why> {
                 }
             }
             why.map_edge |= goal.map_edge;
+            why.marks.push(goal.point);
         }
-        return Some(why);
+        return why;
     }
     if plan.margin > 0.0 {
         let mut open = scene.clone();
         open.margin = Some(0.0);
         let wide = crate::plan::plan(&open);
         if wide.reachable {
-            return Some(door(scene, plan.margin, &edges, &wide.path));
+            return door(scene, plan.margin, &edges, &wide.path);
         }
     }
-    Some(walled_in(scene))
+    walled_in(scene)
 }
 
 /// Every ring edge of the scene's obstacles (outer rings and holes), and the map's edge
@@ -193,7 +210,8 @@ fn blocked_at(scene: &Scene, p: Point) -> bool {
 /// (its L_min sets the band when the scene gives none).
 fn band_setting(scene: &Scene, margin: f64, target: f64) -> String {
     let u = Units::of(scene);
-    let (margin, target) = (u.length(margin), u.length(target));
+    // The way stays closed at `target` itself: "below" rounds down to stay true.
+    let (margin, target) = (u.length(margin), u.below(target));
     if scene.margin.is_some() {
         format!("lower the band from {margin} to below {target}")
     } else {
@@ -216,6 +234,7 @@ fn blocked_end(scene: &Scene, plan: &Plan, edges: &[Edge], end: &'static str, p:
         end: Some(end),
         obstacles: Vec::new(),
         map_edge: false,
+        marks: Vec::new(),
         point: p,
         gap: None,
         in_band: false,
@@ -231,7 +250,7 @@ fn blocked_end(scene: &Scene, plan: &Plan, edges: &[Edge], end: &'static str, p:
             let d = p.x.min(p.y).min(scene.width - p.x).min(scene.height - p.y);
             why.suggestion = format!(
                 "move the {end} at least {} from the edge, or {}",
-                Units::of(scene).length(margin),
+                Units::of(scene).at_least(margin),
                 band_setting(scene, margin, d)
             );
         } else {
@@ -284,7 +303,7 @@ fn blocked_end(scene: &Scene, plan: &Plan, edges: &[Edge], end: &'static str, p:
     why.message = format!("the {end} is within the safety band of {what}");
     why.suggestion = format!(
         "move the {end} at least {} from {what}, or {}",
-        Units::of(scene).length(margin),
+        Units::of(scene).at_least(margin),
         band_setting(scene, margin, closest)
     );
     why
@@ -368,6 +387,7 @@ fn door(scene: &Scene, margin: f64, edges: &[Edge], path: &[Point]) -> Why {
         end: None,
         obstacles: Vec::new(),
         map_edge: false,
+        marks: Vec::new(),
         point: path.first().copied().unwrap_or(scene.start),
         gap: None,
         in_band: false,
@@ -435,6 +455,7 @@ fn walled_in(scene: &Scene) -> Why {
         end: wall.map(|_| end),
         obstacles: wall.into_iter().collect(),
         map_edge: false,
+        marks: Vec::new(),
         point: p,
         gap: None,
         in_band: false,
@@ -706,11 +727,44 @@ mod tests {
             "move the start off obstacle 1; and move the goal off obstacle 2"
         );
         assert_eq!(why.obstacles, vec![0, 1]);
+        // Both ends are ringed on the map, the start first.
+        assert_eq!(why.marks, vec![s.start, s.goal]);
+        assert!(why
+            .to_json()
+            .contains(r#""marks":[[20.0,5.0],[20.0,35.0]]"#));
         let reason = plan(&s).reason.unwrap();
         assert!(
             reason.contains("start is inside obstacle 1")
                 && reason.contains("goal is inside obstacle 2"),
             "{reason}"
+        );
+    }
+
+    #[test]
+    fn advice_limits_round_the_way_that_keeps_the_advice_true() {
+        // A 7-px door on a map of 2 px a cell: 3.5 cells, so a band below 1.75 cells opens
+        // it. "below 1.8 cells" would be false advice (1.77 keeps it shut): 1.7.
+        let mut s = scene(
+            r#"{"start":[5,20],"goal":[35,20],"margin":4,"width":40,"height":40,
+            "version":2,"bounded":true,"convexify":false,
+            "obstacles":[[[18,0],[22,0],[22,17],[18,17]],[[18,24],[22,24],[22,40],[18,40]]]}"#,
+        );
+        (s.map, s.units, s.px_per_unit) = (true, Some("cell".into()), Some(2.0));
+        let why = why_of(&s).unwrap();
+        assert_eq!(why.kind, WhyKind::DoorClosed);
+        assert_eq!(
+            why.suggestion,
+            "lower the band from 2.0 cells to below 1.7 cells (half the gap)"
+        );
+        assert_eq!(why.marks, vec![why.point]);
+        // A goal 1.5 px (0.75 cells) from obstacle 1 with a band of 3.5 px (1.75 cells):
+        // "at least" rounds up (1.8 cells), "below" down (0.7 cells).
+        s.goal = pt(23.5, 10.0);
+        s.margin = Some(3.5);
+        let why = why_of(&s).unwrap();
+        assert_eq!(
+            why.suggestion,
+            "move the goal at least 1.8 cells from obstacle 1, or lower the band from 1.8 cells to below 0.7 cells"
         );
     }
 }

@@ -50,7 +50,7 @@ impl Plan {
             smooth: self.smoothed.as_ref().map(|s| SmoothJson {
                 length: Num(s.length),
                 arcs: s.arcs.len(),
-                infeasible: s.infeasible.iter().map(|c| c.reason.as_str()).collect(),
+                infeasible: self.smooth_reasons.iter().map(String::as_str).collect(),
             }),
             why: extras.why,
             nudged: (self.nudged != [None, None]).then(|| NudgedJson {

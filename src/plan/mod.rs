@@ -31,7 +31,7 @@ pub use json::PlanJsonExtras;
 mod nudge;
 mod reason;
 use box_edge::BoxRules;
-use reason::unreachable_reason;
+use reason::{corner_reason, unreachable_reason};
 
 /// Planner stage timings in milliseconds (filled when a clock is given).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -162,6 +162,9 @@ pub struct Plan {
     pub world: Option<Bbox>,
     /// The car-like smoothed path (scene `smooth` with a vehicle).
     pub smoothed: Option<SmoothPath>,
+    /// Why each of the smoothed path's sharp corners (`smoothed.infeasible`, in order)
+    /// stays sharp, in words: the scene's unit, obstacles 1-based.
+    pub smooth_reasons: Vec<String>,
     /// Where the start and the goal were planned from when a map's corner simplification
     /// covered them but not their free pixel: the nearest point of the wall's edge in
     /// that pixel (`None`: planned from where they are). See `nudge.rs`.
@@ -618,6 +621,7 @@ fn finish_plan(
         margin,
         r_min_px,
         smoothed,
+        smooth_reasons: Vec::new(),
         timings: PlanTimings {
             obstacles: t1 - t0,
             visibility: t2 - t1,
@@ -633,6 +637,12 @@ fn finish_plan(
         lengths: Vec::new(),
         blocked: Vec::new(),
     };
+    if let Some(s) = &p.smoothed {
+        let units = crate::scene::units::Units::of(scene);
+        p.smooth_reasons = (s.infeasible.iter())
+            .map(|c| corner_reason(&p, &units, c))
+            .collect();
+    }
     let truncated = graph.truncated;
     if truncated {
         p.reason = Some(format!(

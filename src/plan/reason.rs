@@ -1,9 +1,12 @@
 //! Words for "no path" ([`Plan::reason`]): a blocked start or goal (both named when both
-//! are), or which end is walled in. The structured diagnosis is [`crate::why`].
+//! are), or which end is walled in. The structured diagnosis is [`crate::why`]. Also why
+//! a smoothed path's corner stays sharp ([`Plan::smooth_reasons`]).
 
 use super::Plan;
 use crate::geom::Point;
+use crate::scene::units::Units;
 use crate::scene::VisibilityMethod;
+use crate::stages::smooth::{InfeasibleCorner, SharpCorner};
 use crate::stages::visibility::{corner_off_world, outside_world, ObstacleIndex, VisibilityGraph};
 
 /// Words for a blocked start or goal (`what`) at `pt`: off the map, or in which obstacle.
@@ -89,5 +92,23 @@ pub(super) fn unreachable_reason(p: &Plan, g: &VisibilityGraph) -> String {
     match outer {
         Some(o) if !seen[o] => format!("start is walled in by obstacles{method}"),
         _ => format!("goal is walled in by obstacles{method}"),
+    }
+}
+
+/// Words for why corner `c` of the smoothed path stays sharp: lengths in the scene's unit
+/// (`units`), the obstacle by the scene's 1-based numbering ([`Plan::obstacle_name`]).
+pub(super) fn corner_reason(p: &Plan, units: &Units, c: &InfeasibleCorner) -> String {
+    let radius = units.length_at(p.r_min_px, 2);
+    let at = format!("corner at D{}: an arc of radius {radius}", c.node + 1);
+    match c.why {
+        SharpCorner::ShortLegs { needed, free } => format!(
+            "{at} needs {} of straight path on each side, only {} is free",
+            units.length_at(needed, 2),
+            units.length_at(free, 2)
+        ),
+        SharpCorner::CutsInto { obstacle } => {
+            let what = obstacle.map_or_else(|| "an obstacle".to_string(), |i| p.obstacle_name(i));
+            format!("{at} would cut into {what}")
+        }
     }
 }

@@ -96,9 +96,67 @@ impl Units {
         self.length_at(px, self.digits())
     }
 
+    /// A limit that advice says to stay below ("lower the band to below …"), rounded down
+    /// at the messages' precision so the advice stays true: 1.75 cells reads "1.7 cells"
+    /// (every band below 1.7 is below 1.75; "below 1.8" would not be). A limit that
+    /// rounds down to 0 takes more decimals ("0.04 px", not the impossible "below 0.0").
+    pub fn below(&self, px: f64) -> String {
+        self.limit(px, f64::floor)
+    }
+
+    /// A limit that advice says to reach ("move the goal at least …"), rounded up at the
+    /// messages' precision so the advice stays true: 1.72 cells reads "1.8 cells".
+    pub fn at_least(&self, px: f64) -> String {
+        self.limit(px, f64::ceil)
+    }
+
+    /// `px` in the unit, rounded by `toward` (floor or ceil) at the messages' precision
+    /// (more decimals while that leaves a positive limit at 0).
+    fn limit(&self, px: f64, toward: fn(f64) -> f64) -> String {
+        let v = px / self.px_per_unit;
+        let base = self.digits();
+        let mut digits = base;
+        loop {
+            let f = 10f64.powi(digits as i32);
+            let scaled = v * f;
+            // A value already at the precision (3.0 from 2.9999999999999996) is kept: the
+            // rounding is for the digits a message leaves out, not for float noise.
+            let near = scaled.round();
+            let r = if (scaled - near).abs() <= 1e-9 * near.abs().max(1.0) {
+                near
+            } else {
+                toward(scaled)
+            };
+            if r != 0.0 || v <= 0.0 || !v.is_finite() || digits >= base + 3 {
+                return self.with_word(r / f, digits);
+            }
+            digits += 1;
+        }
+    }
+
     /// A length of `px` pixels in the unit at `digits` decimals: "119.64 cells", "37.43".
     pub fn length_at(&self, px: f64, digits: usize) -> String {
         self.with_word(px / self.px_per_unit, digits)
+    }
+
+    /// A length of `px` pixels as a bare number in the unit at `digits` decimals, for a
+    /// table whose head names the unit: "119.64" (cells), "∞" when not finite.
+    pub fn number(&self, px: f64, digits: usize) -> String {
+        if px.is_finite() {
+            format!("{:.digits$}", px / self.px_per_unit)
+        } else {
+            "∞".to_string()
+        }
+    }
+
+    /// `px` pixels in the unit (a field that shows the unit: the band in cells).
+    pub fn in_unit(&self, px: f64) -> f64 {
+        px / self.px_per_unit
+    }
+
+    /// A value given in the unit, in pixels (what the engine takes back from such a field).
+    pub fn to_px(&self, value: f64) -> f64 {
+        value * self.px_per_unit
     }
 
     /// A length at `digits` decimals, with the pixels beside it when the unit is not px:
@@ -180,6 +238,18 @@ mod tests {
         assert_eq!(m.length(7.0), "0.35 m");
         assert_eq!(m.length_and_px(100.0, 2), "5.00 m (100.00 px)");
         assert_eq!(m.point(pt(20.0, 100.0)), "(0.00, -2.00) m");
+        assert_eq!(cells.number(239.284, 2), "119.64");
+        assert_eq!(cells.number(f64::INFINITY, 2), "∞");
+        assert_eq!(cells.to_px(cells.in_unit(7.0)), 7.0);
+        // Advice limits round the way that keeps the advice true.
+        assert_eq!(cells.below(3.5), "1.7 cells");
+        assert_eq!(cells.length(3.5), "1.8 cells");
+        assert_eq!(cells.at_least(3.44), "1.8 cells");
+        assert_eq!(cells.below(6.0), "3.0 cells");
+        assert_eq!(px.below(3.0 - 1e-15), "3.0 px");
+        assert_eq!(px.below(0.04), "0.04 px");
+        assert_eq!(m.below(5.0 * 0.99), "0.24 m");
+        assert_eq!(m.at_least(4.1), "0.21 m");
         // Without px_per_unit the frame is not used (the coordinates are the unit).
         assert_eq!(
             Units::new(Some("m"), None, Some(f)).point(pt(1.0, 2.0)),

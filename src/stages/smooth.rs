@@ -42,8 +42,28 @@ pub struct InfeasibleCorner {
     pub corner: usize,
     /// The network node at the corner (0-based; D(node + 1) in the paper's numbering).
     pub node: u32,
-    /// Why, in words.
-    pub reason: String,
+    /// Why, as data: the words (in the scene's unit, obstacles by the scene's numbering)
+    /// are the plan's (`Plan::smooth_reasons`), since this stage knows neither.
+    pub why: SharpCorner,
+}
+
+/// Why a corner stays sharp.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SharpCorner {
+    /// The arc's tangent length (`needed`, px) is more than the straight path free on
+    /// either leg (`free`, px).
+    ShortLegs {
+        /// Straight path the arc needs on each side (px).
+        needed: f64,
+        /// Straight path free on the shorter side (px).
+        free: f64,
+    },
+    /// The arc would cut into obstacle `obstacle` (an index into the obstacles given to
+    /// [`smooth_path`]; `None` when the exact test did not name one).
+    CutsInto {
+        /// The obstacle's index in the given obstacles.
+        obstacle: Option<usize>,
+    },
 }
 
 /// The smoothed path.
@@ -102,13 +122,10 @@ pub fn smooth_path(
             out.infeasible.push(InfeasibleCorner {
                 corner: i,
                 node,
-                reason: format!(
-                    "corner at D{}: an arc of radius {:.2} needs {:.2} px of straight path on each side, only {:.2} px is free",
-                    node + 1,
-                    radius,
-                    t,
-                    avail_in.min(avail_out)
-                ),
+                why: SharpCorner::ShortLegs {
+                    needed: t,
+                    free: avail_in.min(avail_out),
+                },
             });
             out.points.push(p);
             continue;
@@ -130,30 +147,21 @@ pub fn smooth_path(
                 center + Vector::new(ang.cos(), ang.sin()) * radius
             })
             .collect();
+        // Some(None): blocked, by an obstacle the exact test did not name.
         let hit = samples.windows(2).find_map(|w| {
             if let Some(o) = index.containing(w[0]) {
-                Some(o)
+                Some(Some(o))
             } else if index.segment_blocked(w[0], w[1], [u32::MAX; 2]) {
-                explain_exact(w[0], w[1], obstacles, convex)
-                    .map_or(Some(usize::MAX), |r| Some(r.obstacle))
+                Some(explain_exact(w[0], w[1], obstacles, convex).map(|r| r.obstacle))
             } else {
                 None
             }
         });
-        if let Some(obs) = hit {
-            let what = if obs == usize::MAX {
-                "an obstacle".to_string()
-            } else {
-                format!("obstacle {obs}")
-            };
+        if let Some(obstacle) = hit {
             out.infeasible.push(InfeasibleCorner {
                 corner: i,
                 node,
-                reason: format!(
-                    "corner at D{}: an arc of radius {:.2} would cut into {what}",
-                    node + 1,
-                    radius
-                ),
+                why: SharpCorner::CutsInto { obstacle },
             });
             out.points.push(p);
             continue;
@@ -188,7 +196,11 @@ mod tests {
         let s = smooth_path(&path, &[0, 4, 5, 9], 3.0, &[], true);
         assert!(s.arcs.is_empty());
         assert_eq!(s.infeasible.len(), 2);
-        assert!(s.infeasible[0].reason.starts_with("corner at D5"));
+        assert_eq!(s.infeasible[0].node, 4);
+        assert!(matches!(
+            s.infeasible[0].why,
+            SharpCorner::ShortLegs { needed, free } if needed > free
+        ));
     }
 
     #[test]
@@ -198,8 +210,9 @@ mod tests {
         let obs = vec![vec![pt(8.0, 0.5), pt(9.5, 0.5), pt(9.5, 2.0), pt(8.0, 2.0)]];
         let s = smooth_path(&path, &[0, 1, 2], 4.0, &obs, true);
         assert!(s.arcs.is_empty());
-        assert!(
-            s.infeasible[0].reason.contains("obstacle 0"),
+        assert_eq!(
+            s.infeasible[0].why,
+            SharpCorner::CutsInto { obstacle: Some(0) },
             "{:?}",
             s.infeasible
         );
