@@ -4,11 +4,11 @@
 // planner in the next animation frame and drawn when its plan arrives.
 import { loadEngine, messageOf, errorOf, panicOf, onPanic, detectionLimits, startingLayers } from './engine.js';
 import { Editor } from './editor.js';
-import { View, unitOf } from './view.js';
+import { View } from './view.js';
 import { draw, setStageColour } from './render.js';
 import { Input } from './input.js';
 import { syncButtons } from './actions.js';
-import { sharedDetect } from './settings.js';
+import { readField, sharedDetect } from './settings.js';
 import { setupControls, syncControls, syncItems, syncLayers } from './controls.js';
 import { EXAMPLES, IMAGE_ENDPOINTS, exampleById, cloneScene, regularPolygon } from './examples.js';
 import * as io from './io.js';
@@ -473,7 +473,6 @@ export class App {
     const s = this.editor.scene;
     const dims = `${s.width}x${s.height}`;
     if (why === 'load' || dims !== this.dims) this.fit(); // a new map, or undo back to one of another size
-    el('reg-unit').textContent = unitOf(s) || 'units'; // the radius is in the map's units (the paper's have no name)
     this.dims = dims;
     if (why === 'settings') {
       // A setting the engine refuses (it says why, at once: set_scene checks the fields
@@ -544,7 +543,7 @@ export class App {
    * 25 × 25 units).
    */
   regularRadius() {
-    const v = /** @type {HTMLInputElement} */ (el('reg-radius')).valueAsNumber;
+    const v = /** @type {number} */ (readField('reg-radius')); // px (the field shows the map's unit)
     const s = this.editor.scene;
     const cap = s ? Math.min(s.width, s.height) / 10 : 40;
     return Math.min(v > 0 ? v : 40, cap);

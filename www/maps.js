@@ -8,7 +8,8 @@
 // engine turns them into map metres through the scene's frame (nalgebra Isometry2).
 import { messageOf, ringsOf } from './engine.js';
 import { detectOptions } from './jobs.js';
-import { inPixels, lengthAndPx, lengthText, pointText, sizeText } from './units.js';
+import { fieldValue, inPixels, lengthAndPx, lengthText, pointText, sizeText, unitOf } from './units.js';
+import { readField, round, settingOf, writeField } from './settings.js';
 
 /** @param {string} id */
 const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
@@ -27,7 +28,7 @@ let last = null;
 
 /** The corner simplification field's value (px), the engine's default until it is changed. @param {App} app */
 function simplifyPx(app) {
-  const v = Number(/** @type {HTMLInputElement} */ (el('map-simplify')).value);
+  const v = /** @type {number} */ (readField('map-simplify'));
   return Number.isFinite(v) ? v : app.limits.simplify.default;
 }
 
@@ -183,18 +184,22 @@ function exportWaypoints(app, yaml) {
 function setupSimplify(app) {
   const input = /** @type {HTMLInputElement} */ (el('map-simplify'));
   const lim = app.limits.simplify;
+  // The engine's range into the table (px), which shows it in the map's unit.
+  Object.assign(settingOf('map-simplify'), { min: lim.min, max: lim.max });
   input.min = String(lim.min);
   input.max = String(lim.max);
-  input.value = String(lim.default);
-  let good = input.value;
+  writeField('map-simplify', lim.default);
+  let good = lim.default;
   input.addEventListener('change', async () => {
-    const v = input.value.trim() === '' ? NaN : Number(input.value);
+    const v = /** @type {number} */ (readField('map-simplify'));
     if (!(v >= lim.min && v <= lim.max)) {
-      app.alert(`Map corner simplification must be a number of px from ${lim.min} to ${lim.max}; it stays ${good}.`);
-      input.value = good;
+      const s = app.editor.scene;
+      const [lo, hi, now] = [lim.min, lim.max, good].map((px) => round(fieldValue(s, px), 4));
+      app.alert(`Map corner simplification must be a number of ${unitOf(s) || 'units'} from ${lo} to ${hi}; it stays ${now}.`);
+      writeField('map-simplify', good);
       return;
     }
-    good = input.value;
+    good = v;
     const s = app.editor.scene;
     if (last && s && last.scene === s)
       await openMapFiles(app, last.files, { start: s.start.slice(), goal: s.goal.slice() });
@@ -303,15 +308,19 @@ function drawWhy(ctx, view, app) {
     ctx.stroke();
     ctx.setLineDash([]);
   }
-  const [x, y] = view.toScreen(why.point[0], why.point[1]);
+  // A ring at every place the engine marks: the end, both ends when both are blocked, or the door.
   const r = Math.max(12, ((why.gap ?? 0) / 2) * view.scale);
   ctx.lineWidth = 2.5;
-  ctx.beginPath();
-  ctx.arc(x, y, r, 0, 2 * Math.PI);
-  ctx.stroke();
-  ctx.setLineDash([4, 4]);
-  ctx.beginPath();
-  ctx.arc(x, y, r + 6, 0, 2 * Math.PI);
-  ctx.stroke();
+  for (const m of why.marks ?? [why.point]) {
+    const [x, y] = view.toScreen(m[0], m[1]);
+    ctx.setLineDash([]);
+    ctx.beginPath();
+    ctx.arc(x, y, r, 0, 2 * Math.PI);
+    ctx.stroke();
+    ctx.setLineDash([4, 4]);
+    ctx.beginPath();
+    ctx.arc(x, y, r + 6, 0, 2 * Math.PI);
+    ctx.stroke();
+  }
   ctx.restore();
 }

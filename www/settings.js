@@ -7,7 +7,11 @@
 // Ranges and defaults Rust defines come from the engine: the detection fields' from
 // detectLimits(), the methods' from a scene the engine filled in (sceneDefaults); the
 // vehicle's starting values are the page's own small robot (examples.js).
+// Lengths (the band, the corner simplification, a regular polygon's radius) are px to the
+// engine and the scene's own unit on the panel (cells on a Moving AI map, metres on a
+// framed ROS map): readField and writeField convert, through the engine's Measure, here only.
 import { DEFAULT_VEHICLE, DEFAULT_SCALE } from './examples.js';
+import { fieldPx, fieldValue, unitOf } from './units.js';
 
 /**
  * @typedef {import('./types.js').Scene} Scene
@@ -18,14 +22,17 @@ import { DEFAULT_VEHICLE, DEFAULT_SCALE } from './examples.js';
  *   what the panel shows: the map's settings, the detection settings, the engine's defaults
  *   and the band the planner uses (px)
  * @typedef {{
- *   id: string, group: 'detect'|'vehicle'|'band'|'methods', label: string,
+ *   id: string, group: 'detect'|'vehicle'|'band'|'methods'|'map'|'regular', label: string,
  *   kind: 'number'|'check'|'radio'|'select', options?: string[][], name?: string,
  *   key?: string, range?: (lim: DetectLimits) => Range, min?: number, max?: number, step?: number,
- *   placeholder?: string, initial?: string, legend?: string,
- *   show: (s: Shown) => string|boolean, disabled?: (s: Shown) => boolean,
+ *   placeholder?: string, initial?: string, legend?: string, length?: boolean, inPage?: boolean,
+ *   show?: (s: Shown) => string|boolean, disabled?: (s: Shown) => boolean,
  * }} Setting
  *   key: the detection setting or vehicle field it holds; range: the engine's for it; a radio
- *   setting is one field per option, named `name`
+ *   setting is one field per option, named `name`; length: a length in px the panel shows in
+ *   the scene's unit (its label says which; min, max and step are px); inPage: a field
+ *   index.html holds (its page part sets and reads it, through readField and writeField);
+ *   show: the value to show (a length's in px), none for a field its page part keeps
  * @typedef {{min: number, max?: number, minExclusive?: boolean}} Range
  */
 
@@ -162,11 +169,12 @@ export const SETTINGS = [
   {
     id: 'v-margin',
     group: 'vehicle',
-    label: 'Band (px)',
+    label: 'Band',
     kind: 'number',
+    length: true,
     min: 0,
     step: 0.5,
-    show: (s) => String(round(s.margin, 2)),
+    show: (s) => String(s.margin),
     disabled: (s) => typeof s.scene.margin !== 'number',
   },
   {
@@ -216,6 +224,10 @@ export const SETTINGS = [
     kind: 'check',
     show: (s) => s.scene.smooth ?? s.defaults.smooth,
   },
+  // Read and written by their page parts (maps.js re-opens the map with it; main.js sizes
+  // a click's polygon): px behind, the scene's unit shown.
+  { id: 'map-simplify', group: 'map', label: 'Map corner simplification', kind: 'number', length: true, inPage: true, step: 0.5 },
+  { id: 'reg-radius', group: 'regular', label: 'Radius', kind: 'number', length: true, inPage: true, min: 2, max: 5000, step: 1 },
 ];
 
 /** @param {string} id */
@@ -247,6 +259,7 @@ export function sceneDefaults(codec) {
  */
 export function buildFields(lim) {
   for (const s of SETTINGS) {
+    if (s.inPage) continue;
     const box = /** @type {HTMLElement} */ (document.querySelector(`[data-settings="${s.group}"]`));
     box.append(s.kind === 'radio' ? radioField(s) : field(s, lim));
   }
@@ -260,7 +273,8 @@ function field(s, lim) {
     label.append(input(s, 'checkbox'), ` ${s.label}`);
     return label;
   }
-  label.append(`${s.label} `);
+  // A length's unit is px until a scene is shown (showUnitsOf).
+  label.append(s.length ? `${s.label} (px) ` : `${s.label} `);
   if (s.kind === 'select') {
     const sel = document.createElement('select');
     sel.id = s.id;
@@ -325,7 +339,7 @@ export function readField(id, opts = {}) {
   const box = $(id);
   if (s.kind === 'check') return box.checked;
   if (s.kind === 'select' || opts.text) return box.value.trim();
-  return box.valueAsNumber;
+  return s.length ? lengthIn(id, box) : box.valueAsNumber;
 }
 
 /**
@@ -346,12 +360,67 @@ export function writeField(id, value, disabled) {
   const box = $(id);
   if (disabled !== undefined) box.disabled = disabled;
   if (s.kind === 'check') box.checked = !!value;
+  else if (s.length) box.value = lengthOut(id, Number(value));
   else if (s.group !== 'detect' || document.activeElement !== box) box.value = String(value);
+}
+
+/** The scene whose unit the length fields show (null: px, before any map). @type {import('./units.js').UnitFields} */
+let unitScene = null;
+/** Each length field's px behind the text it shows, so an untouched field reads back exactly. @type {Map<string, {text: string, px: number}>} */
+const shownPx = new Map();
+
+/**
+ * A length field's text for `px`, in the shown unit, to about a hundredth of a pixel (two
+ * decimals of px, three of 2-px cells, four of 5-cm metres). @param {string} id @param {number} px
+ */
+function lengthOut(id, px) {
+  const digits = 2 + Math.max(0, Math.ceil(Math.log10(fieldPx(unitScene, 1))));
+  const text = Number.isFinite(px) ? String(round(fieldValue(unitScene, px), digits)) : '';
+  shownPx.set(id, { text, px });
+  return text;
+}
+
+/** A length field's value in px (NaN while empty or half typed). @param {string} id @param {HTMLInputElement} box */
+function lengthIn(id, box) {
+  const held = shownPx.get(id);
+  if (held && held.text === box.value) return held.px;
+  return box.value.trim() === '' ? NaN : fieldPx(unitScene, box.valueAsNumber);
+}
+
+/**
+ * Show the length fields in `scene`'s unit: each keeps its px (a typed value read in the
+ * unit it was typed in), its label, range and step say and take the new unit.
+ * @param {import('./units.js').UnitFields} scene
+ */
+export function showUnitsOf(scene) {
+  const key = (/** @type {import('./units.js').UnitFields} */ s) =>
+    JSON.stringify([s?.units, s?.px_per_unit, s?.frame ?? null]);
+  if (shownPx.size && key(scene) === key(unitScene)) {
+    unitScene = scene;
+    return;
+  }
+  const lengths = SETTINGS.filter((s) => s.length);
+  const px = lengths.map((s) => readField(s.id));
+  unitScene = scene;
+  const word = unitOf(scene) || 'units';
+  lengths.forEach((s, i) => {
+    const box = $(s.id);
+    const label = box.labels?.[0];
+    const text = [...(label?.childNodes ?? [])].find((n) => n.nodeType === Node.TEXT_NODE);
+    if (text) text.textContent = `${s.label} (${word}) `;
+    for (const a of /** @type {const} */ (['min', 'max', 'step'])) {
+      const v = s[a];
+      if (v !== undefined) box[a] = String(round(fieldValue(scene, v), 6));
+    }
+    box.value = lengthOut(s.id, px[i]);
+  });
 }
 
 /** Show every setting of the table. @param {Shown} shown */
 export function showSettings(shown) {
+  showUnitsOf(shown.scene);
   for (const s of SETTINGS) {
+    if (!s.show) continue;
     const v = s.show(shown);
     // A manual threshold field keeps its last number while Otsu is chosen.
     if (s.id === 'p-threshold' && v === '') writeField(s.id, $(s.id).value, true);

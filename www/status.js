@@ -1,8 +1,9 @@
 // @ts-check
 // The header's summary line (obstacles, turning points, the path or why there is none) and
-// the timings behind their details toggle. The summary stays one line: where the header
-// is narrow (a phone) it takes the longest of its shorter forms that fits whole, never
-// cut mid-number; its full text, with the suggestion when there is no path, is its tooltip.
+// the timings behind their details toggle. The summary keeps to its box (one line on a
+// desktop, two on a phone's own row, the CSS): where that is narrow it takes the longest
+// of its shorter forms that fits whole, never cut mid-number; its full text, with the
+// suggestion when there is no path, is its tooltip.
 import { inPixels, lengthAndPx, lengthText } from './units.js';
 import { outerRing } from './engine.js';
 import { showFrame, whyText } from './maps.js';
@@ -104,16 +105,49 @@ function answerSpans(text, optional) {
 }
 
 /**
- * Leave out the answer's optional words, in their order, until the summary fits its line:
- * never a number cut by the ellipsis (which stays only for a header too narrow for the rest).
+ * Shorten the summary until it fits its box: the answer's optional words, in their order,
+ * then the counts before it, then whole words from its end (an ellipsis in their place).
+ * Never a number cut: what is left out is out of view only, the text stays whole.
  * @param {HTMLElement} se the summary
  */
 function fitAnswer(se) {
+  const fits = () => se.scrollWidth <= se.clientWidth && se.scrollHeight <= se.clientHeight + 1;
   const spans = [...se.querySelectorAll('.summary-optional')].sort(
     (a, b) => Number(/** @type {HTMLElement} */ (a).dataset.rank) - Number(/** @type {HTMLElement} */ (b).dataset.rank),
   );
   for (const span of spans) {
-    if (se.scrollWidth <= se.clientWidth) return;
+    if (fits()) return;
     span.classList.add('summary-left-out');
   }
+  if (fits()) return;
+  se.querySelector('.summary-detail')?.classList.add('summary-left-out');
+  if (!fits()) cutWords(se, fits);
+}
+
+/**
+ * Keep the most whole words of the answer's last text that fit (a binary search), the
+ * rest in a left-out span after an ellipsis mark (CSS `::after`, so not in the text).
+ * @param {HTMLElement} se the summary @param {() => boolean} fits
+ */
+function cutWords(se, fits) {
+  const node = [...se.childNodes].filter((n) => n.nodeType === Node.TEXT_NODE).pop();
+  if (!node) return;
+  const words = (node.textContent ?? '').split(/(?<=\s)/);
+  const more = document.createElement('span');
+  more.className = 'summary-more';
+  const rest = document.createElement('span');
+  rest.className = 'summary-left-out';
+  node.after(more, rest);
+  const keep = (/** @type {number} */ k) => {
+    node.textContent = words.slice(0, k).join('');
+    rest.textContent = words.slice(k).join('');
+  };
+  let [lo, hi] = [0, words.length - 1];
+  while (lo < hi) {
+    const mid = Math.ceil((lo + hi) / 2);
+    keep(mid);
+    if (fits()) lo = mid;
+    else hi = mid - 1;
+  }
+  keep(lo);
 }

@@ -67,6 +67,7 @@ export type Plan = {
     in_band: boolean;
     kind: "door_closed" | "inside" | "off_map" | "walled_in";
     map_edge: boolean;
+    marks: Point[];
     message: string;
     obstacles: number[];
     point: Point;

@@ -23,6 +23,25 @@ export function lengthAndPx(scene, px, digits = 2) {
   return measureOf(scene).length_and_px(px, digits);
 }
 
+/** A length as a bare number in the unit, for a table whose head names it: "119.64", "∞". @param {UnitFields} scene @param {number} px */
+export function numberText(scene, px, digits = 2) {
+  return measureOf(scene).number(px, digits);
+}
+
+/**
+ * The one conversion of a panel field shown in the scene's unit (the band, the corner
+ * simplification, a regular polygon's radius): the field's value from `px`, and back.
+ * @param {UnitFields} scene @param {number} px
+ */
+export function fieldValue(scene, px) {
+  return measureOf(scene).in_unit(px);
+}
+
+/** A panel field's value (in the scene's unit) in px, for the engine. @param {UnitFields} scene @param {number} v */
+export function fieldPx(scene, v) {
+  return measureOf(scene).to_px(v);
+}
+
 /** A place: "(12.5, 4.5) cells", "(1.23, -4.50) m" in a map frame. @param {UnitFields} scene @param {number} x @param {number} y */
 export function pointText(scene, x, y) {
   return measureOf(scene).point(x, y);

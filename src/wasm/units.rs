@@ -45,6 +45,22 @@ impl Measure {
         self.0.length_and_px(px, digits as usize)
     }
 
+    /// A length as a bare number in the unit at `digits` decimals ("119.64"; "∞"), for a
+    /// table whose head names the unit.
+    pub fn number(&self, px: f64, digits: u32) -> String {
+        self.0.number(px, digits as usize)
+    }
+
+    /// `px` pixels in the unit (a panel field shown in the unit).
+    pub fn in_unit(&self, px: f64) -> f64 {
+        self.0.in_unit(px)
+    }
+
+    /// A value typed in the unit, in pixels (what the engine takes).
+    pub fn to_px(&self, value: f64) -> f64 {
+        self.0.to_px(value)
+    }
+
     /// A place in the unit ("(12.5, 4.5) cells", "(1.23, -4.50) m" in a map frame).
     pub fn point(&self, x: f64, y: f64) -> String {
         self.0.point(crate::geom::pt(x, y))

@@ -3,7 +3,8 @@
 // Dijkstra or the paper's modified Dijkstra, the node-label table of Figure 9 updating at
 // each step, the node being evaluated and the edge being tried highlighted on the canvas,
 // and at the end the path traced back from Dk through the sources.
-import { el, button, select, checkbox, clear, fmt, fmtPoint, dname } from './dom.js';
+import { el, button, select, checkbox, clear, fmtPoint, dname } from './dom.js';
+import { fieldValue, numberText, unitOf } from '../units.js';
 import { call, parseJSON } from './wasm.js';
 import { planWith } from './model.js';
 import { readTrace, stateAt, applyEvent, describe, focusNode, goalStep } from './narrate.js';
@@ -113,8 +114,14 @@ export function createStepper(shared) {
   });
   const { methodSel, hideSwitch, status, source } = ui;
   const { step: stepBtn, back: backBtn, nextLabel: labelBtn, run: runBtn, reset: resetBtn, end: endBtn } = ui.buttons;
-  const { costHead, thead, tbody, tableWrap } = ui.table;
+  const { costHead, xyHead, thead, tbody, tableWrap } = ui.table;
 
+  /**
+   * A cost in the scene's own unit, bare (the table's head names the unit): cells on a
+   * Moving AI map, metres on a framed ROS map; the engine formats it (units.js).
+   * @param {number|null|undefined} v
+   */
+  const cost = (v) => (v === null || v === undefined || !Number.isFinite(v) ? '∞' : numberText(shared.scene(), v));
   /** @type {PlanView|null} */
   let plan = null;
   /** @type {TraceEvent[]} */
@@ -157,10 +164,15 @@ export function createStepper(shared) {
   }
 
   function render() {
-    costHead.textContent = shared.unit() ? `Cost (${shared.unit()})` : 'Cost';
-    renderStatus(status, st, step, trace.length);
+    // The costs' unit is the scene's own (cells, m), as `cost` writes them.
+    const unit = unitOf(shared.scene());
+    costHead.textContent = unit ? `Cost (${unit})` : 'Cost';
+    // The nodes' places stay the scene's coordinates: px on a map (cells of 2 px, metres
+    // by a frame), said so there.
+    xyHead.textContent = fieldValue(shared.scene(), 1) === 1 ? '(x, y)' : '(x, y) px';
+    renderStatus(status, st, step, trace.length, cost);
     const focus = focusNode(st.current);
-    paintRows(rows, st, focus);
+    paintRows(rows, st, focus, cost);
     const row = focus ?? (step >= trace.length && trace.length ? rows.length - 1 : null);
     scrollToRow(tableWrap, thead, row === null ? null : rows[row]);
     for (const b of [stepBtn, endBtn, labelBtn]) b.disabled = step >= trace.length;
@@ -186,7 +198,7 @@ export function createStepper(shared) {
 
   /** @param {CanvasRenderingContext2D} g @param {View} v */
   function draw(g, v) {
-    if (plan && step > 0) drawSearch(g, v, plan.nodes, st);
+    if (plan && step > 0) drawSearch(g, v, plan.nodes, st, cost);
   }
 
   return {
@@ -359,11 +371,12 @@ function nextLabelStep(trace, step) {
  * The step counter, the narration of the current event and the mode badge.
  * @param {{counter: HTMLElement, narration: HTMLElement, modeBadge: HTMLElement}} status
  * @param {SearchState} st @param {number} step @param {number} steps the trace's length
+ * @param {(v: number|null) => string} cost a cost in the scene's unit
  */
-function renderStatus(status, st, step, steps) {
+function renderStatus(status, st, step, steps, cost) {
   status.counter.textContent = steps ? `Step ${step} of ${steps}` : '';
   status.narration.textContent = st.current
-    ? describe(st.current, dname, fmt)
+    ? describe(st.current, dname, cost)
     : steps
       ? 'Press Step to begin at D1.'
       : '';
@@ -378,9 +391,12 @@ function labelTable() {
   const table = el('table', { class: 'teach-labels' });
   const caption = el('caption', { text: 'Node labels L(i) = [source, cost], as in the paper’s Figure 9 hand count' });
   const costHead = el('th', { attrs: { scope: 'col' }, text: 'Cost' });
+  const xyHead = el('th', { attrs: { scope: 'col' }, text: '(x, y)' });
   const thead = el('thead', {}, [
     el('tr', {}, [
-      ...['Node', '(x, y)', 'Source'].map((h) => el('th', { attrs: { scope: 'col' }, text: h })),
+      el('th', { attrs: { scope: 'col' }, text: 'Node' }),
+      xyHead,
+      el('th', { attrs: { scope: 'col' }, text: 'Source' }),
       costHead,
       el('th', { attrs: { scope: 'col' }, text: 'Mode' }),
     ]),
@@ -396,7 +412,7 @@ function labelTable() {
     },
     [table],
   );
-  return { costHead, thead, tbody, tableWrap };
+  return { costHead, xyHead, thead, tbody, tableWrap };
 }
 
 /**
@@ -434,14 +450,15 @@ function labelRows(tbody, plan) {
  * Write the search state's labels into the rows and mark settled, on-path, changed and
  * current nodes.
  * @param {HTMLTableRowElement[]} rows @param {SearchState} st @param {number|null} focus
+ * @param {(v: number|null) => string} cost a cost in the scene's unit
  */
-function paintRows(rows, st, focus) {
+function paintRows(rows, st, focus, cost) {
   const onPath = new Set(st.path ?? st.back);
   rows.forEach((tr, i) => {
     const l = st.labels[i];
     const cells = tr.children;
     cells[2].textContent = l.source === null ? '–' : dname(l.source);
-    cells[3].textContent = l.cost === null ? '∞' : fmt(l.cost);
+    cells[3].textContent = cost(l.cost);
     cells[4].textContent = l.mode ? MODE_WORDS[l.mode] : '';
     tr.className = [
       l.mode ? `teach-row-${l.mode}` : '',
@@ -472,8 +489,9 @@ function scrollToRow(tableWrap, thead, tr) {
  * The search so far on the map: the label tree, settled nodes, the current event's node or
  * edge, the read-back and the path.
  * @param {CanvasRenderingContext2D} g @param {View} v @param {Pt[]} nodes @param {SearchState} st
+ * @param {(v: number|null) => string} cost a cost in the scene's unit
  */
-function drawSearch(g, v, nodes, st) {
+function drawSearch(g, v, nodes, st, cost) {
   // The label tree so far: each labelled node joined to its source, in its mode's colour.
   st.labels.forEach((l, i) => {
     if (l.source !== null && nodes[l.source] && l.mode)
@@ -484,14 +502,14 @@ function drawSearch(g, v, nodes, st) {
   if (cur?.event === 'relax' && nodes[cur.from] && nodes[cur.to]) {
     line(g, v, nodes[cur.from], nodes[cur.to], cur.better ? COLORS[cur.mode] : COLORS.start, 4);
     ring(g, v, nodes[cur.to], COLORS[cur.mode], 9);
-    tag(g, v, nodes[cur.to], `${dname(cur.to)}: ${fmt(cur.new)}`, COLORS.ink);
+    tag(g, v, nodes[cur.to], `${dname(cur.to)}: ${cost(cur.new)}`, COLORS.ink);
   } else if ((cur?.event === 'settle' || cur?.event === 'evaluate') && nodes[cur.node]) {
     ring(g, v, nodes[cur.node], COLORS[cur.event === 'settle' ? 'dijkstra' : cur.mode], 10);
     tag(g, v, nodes[cur.node], dname(cur.node), COLORS.ink);
   } else if (cur?.event === 'back' && nodes[cur.node] && nodes[cur.source]) {
     polyline(g, v, nodes, st.back, COLORS.path, 6);
     ring(g, v, nodes[cur.source], COLORS.path, 10);
-    tag(g, v, nodes[cur.node], `L(${cur.node + 1}) = [${dname(cur.source)}, ${fmt(cur.cost)}]`, COLORS.ink);
+    tag(g, v, nodes[cur.node], `L(${cur.node + 1}) = [${dname(cur.source)}, ${cost(cur.cost)}]`, COLORS.ink);
   } else if (cur?.event === 'label' && nodes[cur.node]) {
     if (cur.source !== null && nodes[cur.source]) line(g, v, nodes[cur.source], nodes[cur.node], COLORS[cur.mode], 4);
     ring(g, v, nodes[cur.node], COLORS[cur.mode], 10);
@@ -499,7 +517,7 @@ function drawSearch(g, v, nodes, st) {
       g,
       v,
       nodes[cur.node],
-      `L(${cur.node + 1}) = [${cur.source === null ? '–' : dname(cur.source)}, ${fmt(cur.cost)}]`,
+      `L(${cur.node + 1}) = [${cur.source === null ? '–' : dname(cur.source)}, ${cost(cur.cost)}]`,
       COLORS.ink,
     );
   }
