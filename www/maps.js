@@ -195,7 +195,9 @@ function setupSimplify(app) {
     if (!(v >= lim.min && v <= lim.max)) {
       const s = app.editor.scene;
       const [lo, hi, now] = [lim.min, lim.max, good].map((px) => round(fieldValue(s, px), 4));
-      app.alert(`Map corner simplification must be a number of ${unitOf(s) || 'units'} from ${lo} to ${hi}; it stays ${now}.`);
+      app.alert(
+        `Map corner simplification must be a number of ${unitOf(s) || 'units'} from ${lo} to ${hi}; it stays ${now}.`,
+      );
       writeField('map-simplify', good);
       return;
     }

@@ -226,8 +226,26 @@ export const SETTINGS = [
   },
   // Read and written by their page parts (maps.js re-opens the map with it; main.js sizes
   // a click's polygon): px behind, the scene's unit shown.
-  { id: 'map-simplify', group: 'map', label: 'Map corner simplification', kind: 'number', length: true, inPage: true, step: 0.5 },
-  { id: 'reg-radius', group: 'regular', label: 'Radius', kind: 'number', length: true, inPage: true, min: 2, max: 5000, step: 1 },
+  {
+    id: 'map-simplify',
+    group: 'map',
+    label: 'Map corner simplification',
+    kind: 'number',
+    length: true,
+    inPage: true,
+    step: 0.5,
+  },
+  {
+    id: 'reg-radius',
+    group: 'regular',
+    label: 'Radius',
+    kind: 'number',
+    length: true,
+    inPage: true,
+    min: 2,
+    max: 5000,
+    step: 1,
+  },
 ];
 
 /** @param {string} id */
@@ -346,7 +364,7 @@ export function readField(id, opts = {}) {
  * The one way a field is written. A detection field that has the focus is left alone (a
  * detection can land while the user is typing "2." on the way to "2.5"); the others change
  * only on "change", so they show the value in use (a refused one is put back).
- * @param {string} id @param {string|boolean} value @param {boolean} [disabled]
+ * @param {string} id @param {string|number|boolean} value (a length: its px) @param {boolean} [disabled]
  */
 export function writeField(id, value, disabled) {
   const s = settingOf(id);
@@ -400,7 +418,7 @@ export function showUnitsOf(scene) {
     return;
   }
   const lengths = SETTINGS.filter((s) => s.length);
-  const px = lengths.map((s) => readField(s.id));
+  const px = lengths.map((s) => /** @type {number} */ (readField(s.id)));
   unitScene = scene;
   const word = unitOf(scene) || 'units';
   lengths.forEach((s, i) => {

@@ -306,6 +306,8 @@ test('the settings fields are built from the table, ranges and defaults from the
   const { page, problems, context } = await open();
   const r = await page.evaluate(async () => {
     const { SETTINGS } = await import('./www/settings.js');
+    const { unitOf } = await import('./www/units.js');
+    const app = window.turnpath;
     const wasm = await import('./pkg/turnpath.js');
     const lim = JSON.parse(wasm.detectLimits());
     const fields = SETTINGS.map((s) => {
@@ -325,7 +327,8 @@ test('the settings fields are built from the table, ranges and defaults from the
                 .map((n) => n.textContent)
                 .join('')
                 .trim(),
-        want: s.label,
+        // A length's label says the unit the scene shows it in (units.test.mjs).
+        want: s.length ? `${s.label} (${unitOf(app.editor.scene) || 'units'})` : s.label,
         min: els[0]?.min,
         max: els[0]?.max,
         range: s.range ? s.range(lim) : null,
@@ -333,7 +336,6 @@ test('the settings fields are built from the table, ranges and defaults from the
       };
     });
     // A scene that names none of the methods: the panel shows the engine's defaults.
-    const app = window.turnpath;
     const bare = structuredClone(app.editor.scene);
     for (const k of ['visibility', 'search', 'convexify', 'smooth']) delete bare[k];
     app.editor.load(bare, false);

@@ -315,13 +315,14 @@ for (const viewport of [
     );
     const title = await summary.getAttribute('title');
     assert.match(title, /Try: lower the band from 4\.0 px to below 3\.0 px \(half the gap\)/);
-    // One line whatever it says: the header keeps its height and the text ends in an ellipsis.
+    // Its box whatever it says (one line on a desktop, two on a phone's own row): the
+    // header keeps its height, and the text fits it (units.test.mjs: never a word cut).
     assert.equal(await barHeight(), before);
     const lines = await summary.evaluate((e) =>
       Math.round(e.getBoundingClientRect().height / parseFloat(getComputedStyle(e).lineHeight || '20')),
     );
-    assert.ok(lines <= 1, `summary lines ${lines}`);
-    assert.equal(await summary.evaluate((e) => getComputedStyle(e).textOverflow), 'ellipsis');
+    assert.ok(lines <= (viewport.width < 760 ? 2 : 1), `summary lines ${lines}`);
+    assert.ok(await summary.evaluate((e) => e.scrollWidth <= e.clientWidth && e.scrollHeight <= e.clientHeight + 1));
     // A phone's header shows the answer first: the counts before it are left out there.
     const shown = await summary.evaluate((e) => /** @type {HTMLElement} */ (e).innerText);
     assert.match(shown, viewport.width < 760 ? /^no path: / : /^\d+ obstacles? · no path: /);
@@ -517,10 +518,10 @@ function gapGrid() {
   };
 }
 
-/** Set the band field (px) as a user does. */
-async function setBand(page, px) {
+/** Set the band field as a user does: `shown` in the map's unit, `px` for the engine. */
+async function setBand(page, shown, px) {
   await page.locator('#vehicle-params').evaluate((d) => /** @type {HTMLDetailsElement} */ (d.open = true));
-  await page.locator('#v-margin').fill(String(px));
+  await page.locator('#v-margin').fill(String(shown));
   await page.locator('#v-margin').dispatchEvent('change');
   await page.waitForFunction((m) => window.turnpath.editor.scene.margin === m, px);
   await settled(page);
@@ -534,8 +535,9 @@ test('a Moving AI map reads in cells and a framed ROS map in metres: header, siz
   const [cx, cy] = await screenOf(page, [11, 21]);
   await page.mouse.move(cx, cy);
   assert.equal(await page.locator('#hint').textContent(), '(5.5, 10.5) cells · (11.0, 21.0) px');
-  // A 5-px band closes the 8-px gap (or takes an end): the advice is in cells, never px.
-  await setBand(page, 5);
+  // A 5-px band (2.5 cells in the field) closes the 8-px gap (or takes an end): the advice
+  // is in cells, never px.
+  await setBand(page, 2.5, 5);
   await page.waitForFunction(() => /no path/.test(document.querySelector('#summary')?.textContent ?? ''));
   const cellsWhy = await page.locator('#why-note').textContent();
   assert.match(cellsWhy, /No path: .+ Try: .*\d+\.\d cells/, cellsWhy);
@@ -549,7 +551,7 @@ test('a Moving AI map reads in cells and a framed ROS map in metres: header, siz
     /^Map from room\.(pgm|yaml): 3×2 m \(60×40 px\), 0\.05 m a pixel\./,
   );
   assert.match(await summaryText(page), /path \d+\.\d\d m \(\d+\.\d\d px\)$/);
-  await setBand(page, 4);
+  await setBand(page, 0.2, 4); // the field in metres: 0.2 m is 4 px
   await page.waitForFunction(() => /no path/.test(document.querySelector('#summary')?.textContent ?? ''));
   const metresWhy = await page.locator('#why-note').textContent();
   assert.match(metresWhy, /No path: .+ Try: .*\d\.\d\d m\b/, metresWhy);

@@ -101,7 +101,10 @@ test('Add regular polygon on a y-up map: centred where clicked, a corner up, siz
   await page.selectOption('#example', 'case2-paper');
   await settled(page);
   // The radius field is in the map's units: the paper's have no name.
-  assert.equal(await page.locator('#reg-unit').textContent(), 'units');
+  assert.equal(
+    await page.locator('label:has(#reg-radius)').evaluate((l) => l.firstChild?.textContent?.trim()),
+    'Radius (units)',
+  );
   await page.locator('[data-tool="regular"]').click();
   await page.locator('#reg-sides').fill('4');
   const c = [5, 20];

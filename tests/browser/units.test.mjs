@@ -6,7 +6,16 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { useServerAndBrowser, openPage, screenshot, waitReady, frames, summaryText, screenOf, ROOT } from './harness.mjs';
+import {
+  useServerAndBrowser,
+  openPage,
+  screenshot,
+  waitReady,
+  frames,
+  summaryText,
+  screenOf,
+  ROOT,
+} from './harness.mjs';
 
 const site = useServerAndBrowser();
 
@@ -144,7 +153,10 @@ for (const viewport of [
     assert.equal(s.full.replace(/^.* · no path/, 'no path'), `no path: ${why.message}`);
     assert.ok(s.fits, `the summary fits its box: ${JSON.stringify(s)}`);
     // Whatever is left out is whole words: what shows is the full answer's first words.
-    const words = s.seen.replace(/^.* · /, '').trim().split(/\s+/);
+    const words = s.seen
+      .replace(/^.* · /, '')
+      .trim()
+      .split(/\s+/);
     const all = `no path: ${why.message}`.split(/\s+/);
     assert.deepEqual(words, all.slice(0, words.length), s.seen);
     if (viewport.width !== 800) assert.equal(words.length, all.length, `the whole answer shows: ${s.seen}`);
@@ -164,7 +176,7 @@ for (const viewport of [
 /** A field's label text (its own text, the input's value not included). */
 const labelOf = (page, id) =>
   page.locator(`#${id}`).evaluate((e) =>
-    [...(/** @type {HTMLInputElement} */ (e).labels?.[0]?.childNodes ?? [])]
+    [.../** @type {HTMLInputElement} */ (e.labels?.[0]?.childNodes ?? [])]
       .filter((n) => n.nodeType === Node.TEXT_NODE)
       .map((n) => n.textContent)
       .join('')
@@ -204,7 +216,9 @@ test('the panel’s length fields show the scene’s unit and give the engine px
   await page.locator('#map-simplify').dispatchEvent('change');
   assert.match(
     (await page.locator('#alert').textContent()) ?? '',
-    new RegExp(`must be a number of m from ${limits.min / 20} to ${limits.max / 20}; it stays ${limits.default / 20}\\.`),
+    new RegExp(
+      `must be a number of m from ${limits.min / 20} to ${limits.max / 20}; it stays ${limits.default / 20}\\.`,
+    ),
   );
   assert.equal(Number(await page.locator('#map-simplify').inputValue()), limits.default / 20);
 

@@ -116,12 +116,6 @@ export function createStepper(shared) {
   const { step: stepBtn, back: backBtn, nextLabel: labelBtn, run: runBtn, reset: resetBtn, end: endBtn } = ui.buttons;
   const { costHead, xyHead, thead, tbody, tableWrap } = ui.table;
 
-  /**
-   * A cost in the scene's own unit, bare (the table's head names the unit): cells on a
-   * Moving AI map, metres on a framed ROS map; the engine formats it (units.js).
-   * @param {number|null|undefined} v
-   */
-  const cost = (v) => (v === null || v === undefined || !Number.isFinite(v) ? '∞' : numberText(shared.scene(), v));
   /** @type {PlanView|null} */
   let plan = null;
   /** @type {TraceEvent[]} */
@@ -164,15 +158,10 @@ export function createStepper(shared) {
   }
 
   function render() {
-    // The costs' unit is the scene's own (cells, m), as `cost` writes them.
-    const unit = unitOf(shared.scene());
-    costHead.textContent = unit ? `Cost (${unit})` : 'Cost';
-    // The nodes' places stay the scene's coordinates: px on a map (cells of 2 px, metres
-    // by a frame), said so there.
-    xyHead.textContent = fieldValue(shared.scene(), 1) === 1 ? '(x, y)' : '(x, y) px';
-    renderStatus(status, st, step, trace.length, cost);
+    tableHeads(costHead, xyHead, shared.scene());
+    renderStatus(status, st, step, trace.length, costsOf(shared.scene()));
     const focus = focusNode(st.current);
-    paintRows(rows, st, focus, cost);
+    paintRows(rows, st, focus, costsOf(shared.scene()));
     const row = focus ?? (step >= trace.length && trace.length ? rows.length - 1 : null);
     scrollToRow(tableWrap, thead, row === null ? null : rows[row]);
     for (const b of [stepBtn, endBtn, labelBtn]) b.disabled = step >= trace.length;
@@ -198,7 +187,7 @@ export function createStepper(shared) {
 
   /** @param {CanvasRenderingContext2D} g @param {View} v */
   function draw(g, v) {
-    if (plan && step > 0) drawSearch(g, v, plan.nodes, st, cost);
+    if (plan && step > 0) drawSearch(g, v, plan.nodes, st, costsOf(shared.scene()));
   }
 
   return {
@@ -365,6 +354,27 @@ function nextLabelStep(trace, step) {
   let n = step + 1;
   while (n < trace.length && !['label', 'back', 'path'].includes(trace[n - 1].event)) n++;
   return n;
+}
+
+/**
+ * The table's heads that name units: the costs' is the scene's own (cells, m), as
+ * `costsOf` writes them; the nodes' places stay the scene's coordinates, px on a map
+ * (cells of 2 px, metres by a frame), said so there.
+ * @param {HTMLElement} costHead @param {HTMLElement} xyHead @param {Scene|null} scene
+ */
+function tableHeads(costHead, xyHead, scene) {
+  const unit = unitOf(scene);
+  costHead.textContent = unit ? `Cost (${unit})` : 'Cost';
+  xyHead.textContent = fieldValue(scene, 1) === 1 ? '(x, y)' : '(x, y) px';
+}
+
+/**
+ * Costs in the scene's own unit, bare (the table's head names the unit): cells on a
+ * Moving AI map, metres on a framed ROS map; the engine formats them (units.js).
+ * @param {Scene|null} scene @returns {(v: number|null|undefined) => string}
+ */
+function costsOf(scene) {
+  return (v) => (v === null || v === undefined || !Number.isFinite(v) ? '∞' : numberText(scene, v));
 }
 
 /**
