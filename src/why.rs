@@ -604,7 +604,7 @@ mod tests {
         assert_eq!(why.end, Some("start"));
         assert_eq!(
             why.suggestion,
-            format!("move the start off obstacle {}", why.obstacles[0] + 1)
+            format!("move the start off {}", obstacle_name(why.obstacles[0]))
         );
         // A drawn scene whose obstacles become hulls (not a map) gets the same suggestion.
         let mut drawn = door_scene(1.0);

@@ -136,6 +136,26 @@ export async function canvasHash(page, selector = '#view') {
   }, selector);
 }
 
+/** Open the app (a new context at `viewport`) and wait until it is ready. @param {{browser: any, server: {url: string}}} site */
+export async function openReady(site, viewport) {
+  const o = await openPage(site.browser, site.server.url, viewport);
+  await waitReady(o.page);
+  return o;
+}
+
+/** Wait for the engine's answer to the last edit and its frames. */
+export async function settled(page) {
+  await page.evaluate(() => window.turnpath.settled());
+  await frames(page, 2);
+}
+
+/** Open map files through the "Open map…" picker and wait for the map's plan. */
+export async function chooseMap(page, files) {
+  await page.locator('#open-map').setInputFiles(files);
+  await page.waitForFunction(() => document.querySelector('#example-note')?.textContent?.startsWith('Map from'));
+  await settled(page);
+}
+
 /** The summary sentence. */
 export async function summaryText(page) {
   return (await page.locator('#summary').textContent()) ?? '';

@@ -6,7 +6,18 @@
 // The maps are made here (a room with a wall and a door), not copied from anywhere.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useServerAndBrowser, openPage, screenshot, waitReady, frames, summaryText, screenOf } from './harness.mjs';
+import {
+  useServerAndBrowser,
+  openPage,
+  openReady,
+  screenshot,
+  settled,
+  chooseMap,
+  waitReady,
+  frames,
+  summaryText,
+  screenOf,
+} from './harness.mjs';
 
 const site = useServerAndBrowser();
 
@@ -35,22 +46,7 @@ const YAML = `image: room.pgm\nresolution: ${RES}\norigin: [${ORIGIN[0]}, ${ORIG
 /** The ROS map_server convention, written out here: pixel-area (x, y down) → metres (y up). */
 const toMetres = (p) => [ORIGIN[0] + p[0] * RES, ORIGIN[1] + (H - p[1]) * RES];
 
-async function open(viewport) {
-  const o = await openPage(site.browser, site.server.url, viewport);
-  await waitReady(o.page);
-  return o;
-}
-
-async function settled(page) {
-  await page.evaluate(() => window.turnpath.settled());
-  await frames(page, 2);
-}
-
-async function chooseMap(page, files) {
-  await page.locator('#open-map').setInputFiles(files);
-  await page.waitForFunction(() => document.querySelector('#example-note')?.textContent?.startsWith('Map from'));
-  await settled(page);
-}
+const open = (viewport) => openReady(site, viewport);
 
 const pgmFile = (door = true) => ({ name: 'room.pgm', mimeType: 'image/x-portable-graymap', buffer: roomPgm(door) });
 const yamlFile = { name: 'room.yaml', mimeType: 'application/yaml', buffer: Buffer.from(YAML) };

@@ -8,9 +8,10 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import {
   useServerAndBrowser,
-  openPage,
+  openReady,
+  settled,
+  chooseMap,
   screenshot,
-  waitReady,
   frames,
   summaryText,
   screenOf,
@@ -34,22 +35,7 @@ const rosFiles = () => [
   { name: 'room_png.yaml', mimeType: 'application/yaml', buffer: readFileSync(join(ROOT, 'tests/data/room_png.yaml')) },
 ];
 
-async function open(viewport) {
-  const o = await openPage(site.browser, site.server.url, viewport);
-  await waitReady(o.page);
-  return o;
-}
-
-async function settled(page) {
-  await page.evaluate(() => window.turnpath.settled());
-  await frames(page, 2);
-}
-
-async function chooseMap(page, files) {
-  await page.locator('#open-map').setInputFiles(files);
-  await page.waitForFunction(() => document.querySelector('#example-note')?.textContent?.startsWith('Map from'));
-  await settled(page);
-}
+const open = (viewport) => openReady(site, viewport);
 
 /** Put the start and the goal at `s` and `g` (px), as dragging them does. */
 async function moveEnds(page, s, g) {

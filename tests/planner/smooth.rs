@@ -6,27 +6,20 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use turnpath::plan::plan;
 use turnpath::scene::Scene;
-use turnpath::stages::margin::Vehicle;
 
 #[test]
 fn a_sharp_corner_is_named_in_the_scenes_unit_and_numbering() {
     // A square (scene obstacle 2; obstacle 1 is far off) the path bends round with no
     // band: every arc of R_min (the paper's vehicle at 0.1 m a px: about 25 px) would cut
     // into the square. The reasons read in cells (2 px a cell) and name "obstacle 2".
-    let mut s = Scene::from_json(
+    let s = Scene::from_json(
         r#"{"version":3,"width":100,"height":100,"start":[10,50],"goal":[90,50],"margin":0,
         "units":"cell","px_per_unit":2,"scale_m_per_px":0.1,"smooth":true,
+        "vehicle":{"wheelbase_m":1.5,"tread_m":0.75,"max_steer_deg":25,"length_m":2,
+            "width_m":1,"turn_angle_deg":60},
         "obstacles":[[[90,90],[95,90],[95,95],[90,95]],[[40,40],[60,40],[60,60],[40,60]]]}"#,
     )
     .unwrap();
-    s.vehicle = Some(Vehicle {
-        wheelbase_m: 1.5,
-        tread_m: 0.75,
-        max_steer_deg: 25.0,
-        length_m: 2.0,
-        width_m: 1.0,
-        turn_angle_deg: 60.0,
-    });
     let p = plan(&s);
     let sm = p.smoothed.as_ref().expect("smoothing requested");
     assert!(!sm.infeasible.is_empty(), "{sm:?}");
