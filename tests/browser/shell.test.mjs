@@ -434,10 +434,11 @@ test('a large scene file without width and height opens (no spread of its points
   await context.close();
 });
 
-test('phone: the header keeps one line and the canvas never moves during a drag; touch tips; readable Controls', async () => {
+test('phone: the header keeps its height and the canvas never moves during a drag; touch tips; readable Controls', async () => {
   const { page, problems, context } = await open({ width: 390, height: 844 }, { hasTouch: true, isMobile: true });
   const barH = await page.locator('.bar').evaluate((b) => b.getBoundingClientRect().height);
-  assert.ok(barH < 60, `header ${barH} px`);
+  // The buttons' row and the answer's own row of two lines (status.js), whatever it says.
+  assert.ok(barH < 100, `header ${barH} px`);
   // Touch tips, and no tip about keys the phone does not have.
   for (const t of await page.locator('.tip-touch').all()) assert.equal(await t.isVisible(), true);
   for (const t of await page.locator('.tip-desktop').all()) assert.equal(await t.isVisible(), false);
