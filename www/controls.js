@@ -25,12 +25,19 @@ const $ = (id) => /** @type {HTMLInputElement} */ (document.getElementById(id));
  * @typedef {import('./main.js').App} App
  * @typedef {{ui: {layers: import('./types.js').Layers}, plan: import('./types.js').PlanView|null,
  *   detection: unknown, overlays: import('./render.js').Overlay[]}} LayerState  what the layer boxes read
+ * @typedef {LayerState & Pick<App, 'limits' | 'ui' | 'shareApi' | 'loadExample' | 'layersChanged' | 'redetect' |
+ *   'cancelPlan'> & {
+ *   editor: Pick<import('./editor.js').Editor, 'scene' | 'setFields'>,
+ *   engine: Pick<import('./engine.js').EngineApi, 'marginOf' | 'vehicleLimits'>,
+ *   input: Pick<import('./input.js').Input, 'host' | 'item' | 'selectItem'>,
+ * }} ControlsHost  what the panel reads and calls (main.js's App is one): the map's settings
+ *   through the editor, the engine's margin and limits, the selection, the app's commands
  */
 
 /** The scene defaults Rust defines (settings.js reads them from the engine once). @type {import('./settings.js').SceneDefaults|null} */
 let defaults = null;
 
-/** Build the panel's dynamic parts and wire every control. @param {App} app */
+/** Build the panel's dynamic parts and wire every control. @param {ControlsHost} app */
 export function setupControls(app) {
   // The settings fields, built from the one table (settings.js) with the engine's ranges.
   buildFields(app.limits);
@@ -137,7 +144,7 @@ export function openLearn() {
   /** @type {HTMLElement} */ (teach.querySelector('summary')).focus({ preventScroll: true });
 }
 
-/** @param {App} app */
+/** @param {Pick<ControlsHost, 'editor'>} app */
 function vehicleChanged(app) {
   /** @type {Record<string, number>} */ const read = {};
   for (const [id, key] of VEHICLE_KEYS) {
@@ -157,7 +164,7 @@ function vehicleChanged(app) {
   });
 }
 
-/** Show the app's current state in the panel. @param {App} app */
+/** Show the app's current state in the panel. @param {ControlsHost} app */
 export function syncControls(app) {
   const s = app.editor.scene,
     ui = app.ui;
@@ -209,7 +216,10 @@ export function syncLayers(app) {
 /** At most this many obstacles are listed in the "Selected" list (the keys reach every one). */
 const MAX_LISTED = 500;
 
-/** The "Selected" list: start, goal and the obstacles, the keyboard's other way in. @param {App} app */
+/**
+ * The "Selected" list: start, goal and the obstacles, the keyboard's other way in.
+ * @param {{editor: Pick<ControlsHost['editor'], 'scene'>, input: Pick<ControlsHost['input'], 'item'>}} app
+ */
 export function syncItems(app) {
   const select = /** @type {HTMLSelectElement} */ (document.getElementById('item-select'));
   const s = app.editor.scene;

@@ -13,6 +13,21 @@ import { syncControls } from './controls.js';
  * @typedef {import('./render.js').DetectionView} DetectionView
  * @typedef {import('./types.js').DetectReply} DetectReply
  * @typedef {import('./jobs.js').Endpoints} Endpoints
+ * @typedef {import('./editor.js').Editor} Editor
+ */
+
+/**
+ * What a detection's result reads and writes of the app (main.js's App is one): the
+ * editor's map and its undo state, the detections kept per image, the panel (through
+ * controls.js), notices, and the worker's jobs for a re-detection.
+ * @typedef {import('./controls.js').ControlsHost & Pick<App, 'notice' | 'lastTimings' | 'newMap' |
+ *   'lastRedetect' | 'imageSeq' | 'detections'> & {
+ *   editor: Pick<Editor, 'detect' | 'scene' | 'imageId' | 'version' | 'canRedo' | 'load'>,
+ * }} DetectionHost
+ * @typedef {Pick<App, 'detection' | 'ui' | 'imageData' | 'detectImage'> & {
+ *   jobs: Pick<App['jobs'], 'mayStart' | 'failed' | 'workerSource'>,
+ * }} RedetectHost  what a re-detection reads: the map's detection, the panel's settings,
+ *   the worker's jobs and the image's pixels
  */
 
 /** @param {string} id */
@@ -22,7 +37,7 @@ const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
  * The map was edited while a re-detection ran: keep the user's map, drop the result and
  * show the settings the map was made with again, unless a setting changed after the edit
  * (that detection runs next).
- * @param {App} app
+ * @param {DetectionHost} app
  */
 export function dropDetection(app) {
   if (app.editor.detect) app.ui.detect = { ...app.editor.detect };
@@ -33,7 +48,7 @@ export function dropDetection(app) {
 }
 
 /**
- * @param {App} app @param {DetectReply} r worker result @param {Endpoints|undefined} endpoints
+ * @param {DetectionHost} app @param {DetectReply} r worker result @param {Endpoints|undefined} endpoints
  * @param {boolean} keepEnds a re-detection of the current image
  * @param {import('./jobs.js').JobOrigin} from the image's source id and the settings used
  */
@@ -110,7 +125,7 @@ export function useDetection(app, r, endpoints, keepEnds, from) {
  * in the worker: a change while one runs is remembered, and when it ends one more job
  * runs with the settings of that moment, so the latest settings win and no older result
  * lands after a newer one.
- * @param {App} app
+ * @param {RedetectHost} app
  */
 export function redetect(app) {
   const det = app.detection;

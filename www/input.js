@@ -12,12 +12,26 @@ import { outerRing } from './engine.js';
  * @typedef {import('./editor.js').Hit} Hit
  * @typedef {import('./editor.js').Origin} Origin
  * @typedef {{hit:Hit, origin:Origin, down:number[], pushed:boolean}} Drag
+ * @typedef {import('./main.js').App} App
+ */
+
+/**
+ * What the map's pointer and keys read and call (main.js's App is one): the canvas and
+ * its view, the editor's hit tests and edits, the hover and the selection, the hint line,
+ * notices, and the few app commands the keys run.
+ * @typedef {Pick<App, 'canvas' | 'hover' | 'hint' | 'notice' | 'redraw' | 'select' | 'requestCompute' |
+ *   'regularAt' | 'regularRadius' | 'edited' | 'undo' | 'redo' | 'fit'> & {
+ *   view: Pick<import('./view.js').View, 'toWorld' | 'scale' | 'zoomAt' | 'pan' | 'width' | 'height'>,
+ *   editor: Pick<import('./editor.js').Editor, 'scene' | 'selected' | 'hitTest' | 'deleteVertex' |
+ *     'insertVertexNear' | 'originOf' | 'clamp' | 'push' | 'moveTo' | 'addObstacle' | 'nudge' |
+ *     'deleteSelected' | 'canUndo' | 'canRedo'>,
+ * }} InputHost
  */
 
 const HANDLE_PX = 9;
 
 export class Input {
-  /** @param {import('./main.js').App} app */
+  /** @param {InputHost} app */
   constructor(app) {
     this.app = app;
     this.canvas = app.canvas;

@@ -142,7 +142,8 @@ export function showFrame(app) {
 
 /**
  * The cursor's place for the hint line in the map's own unit (cells, metres in its frame),
- * the pixels beside; '' on a scene in plain pixels (or the paper's units). @param {App} app @param {number[]} w
+ * the pixels beside; '' on a scene in plain pixels (or the paper's units).
+ * @param {{editor: {scene: import('./types.js').Scene}}} app @param {number[]} w
  */
 export function cursorText(app, w) {
   const s = app.editor.scene;
