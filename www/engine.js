@@ -371,6 +371,15 @@ export class EngineApi {
     };
   }
 
+  /**
+   * "Paper vs exact" on the map this engine holds (Rust `teach::compare::Comparison`): both
+   * tests' plans, made here (the planning worker's engine), for the Learn panel to draw.
+   * @returns {import('./types.gen.js').Comparison|null}
+   */
+  comparison() {
+    return JSON.parse(this.engine.comparison_json());
+  }
+
   /** Dark polygons on white as RGBA. @param {Float64Array} xy @param {Uint32Array} offsets @param {number} w @param {number} h */
   renderPolygons(xy, offsets, w, h, antialias = true) {
     return render_polygons_rgba(xy, offsets, w, h, antialias);

@@ -33,6 +33,7 @@ export function mountTeach(app, mod) {
   app.teach = mod.mountTeaching(body, {
     engine: app.engine, // the page's one engine: the panel plans on views of it (the app's plans are the worker's)
     getScene: () => app.editor.scene,
+    compare: () => app.planner.compare(), // planned in the worker, never on the page
     onPlanned: (/** @type {() => void} */ cb) => app.plannedHooks.push(cb),
     requestRedraw: () => app.redraw(),
     setOverlay: (/** @type {import('./render.js').Overlay} */ fn) => {

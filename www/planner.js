@@ -26,7 +26,8 @@ import { flatGeometry, settingsKey } from './engine.js';
 
 /**
  * @typedef {{type:string, id?:number, plan?:PlanView, message?:string, field?:string|null,
- *   reason?:string|null, workerMs?:number, obstacles?:number|null}} WorkerReply  what the planning worker posts
+ *   reason?:string|null, workerMs?:number, obstacles?:number|null, ask?:number,
+ *   comparison?:import('./types.gen.js').Comparison|null}} WorkerReply  what the planning worker posts
  */
 
 /**
@@ -59,6 +60,22 @@ export class Planner {
     /** The last map sent: a fresh worker is given it again. @type {Scene|null} */ this.lastScene = null;
     /** Obstacles the worker said it holds after its last restore (null: none yet, or refused). @type {number|null} */
     this.restored = null;
+    /** Resolvers of `compare()` by their ask id. @type {Map<number, (c: import('./types.gen.js').Comparison|null) => void>} */
+    this.asks = new Map();
+    this.askSeq = 0;
+  }
+
+  /**
+   * "Paper vs exact" on the map the worker holds (the last one sent), planned there with
+   * both tests for the Learn panel; null when the worker was replaced before it answered.
+   * @returns {Promise<import('./types.gen.js').Comparison|null>}
+   */
+  compare() {
+    const ask = ++this.askSeq;
+    return new Promise((ok) => {
+      this.asks.set(ask, ok);
+      this.getWorker().postMessage({ type: 'compare', id: this.seq, ask });
+    });
   }
 
   /** @returns {Worker} */
@@ -120,6 +137,11 @@ export class Planner {
     if (m.type === 'restored') {
       this.restored = m.obstacles ?? null;
       if (m.obstacles == null) this.sentKey = null; // refused: the next map goes whole
+      return;
+    }
+    if (m.type === 'compared') {
+      this.asks.get(m.ask ?? -1)?.(m.comparison ?? null);
+      this.asks.delete(m.ask ?? -1);
       return;
     }
     if (m.type === 'panic') return this.onPanic(m);
@@ -203,5 +225,7 @@ export class Planner {
     clearTimeout(this.slowTimer);
     this.hooks.slow(null);
     for (const ok of this.waiters.splice(0)) ok();
+    for (const ok of this.asks.values()) ok(null); // a terminated worker answers no question
+    this.asks.clear();
   }
 }

@@ -125,6 +125,35 @@ export type SharedMap = {
   };
 };
 
+/** The Learn panel's paper vs exact (`teach::compare::Comparison`, `Engine.comparison_json`): both tests' paths as node indices, their disagreements (`null` above 300 nodes), the paper's first step through an obstacle. */
+export type Comparison = {
+  cut: {
+    a: number;
+    b: number;
+    inside: Point;
+    obstacle: number;
+  } | null;
+  disagreements: {
+    a: number;
+    b: number;
+    paper_allows: boolean;
+  }[] | null;
+  exact: {
+    length: number | null;
+    path: number[];
+    reachable: boolean;
+    reason: string | null;
+  };
+  nodes: Point[];
+  paper: {
+    length: number | null;
+    path: number[];
+    reachable: boolean;
+    reason: string | null;
+  } | null;
+  paper_note: string | null;
+};
+
 /** The detection fields' ranges and defaults (`DetectOptions::limits_json`, `detectLimits`). */
 export type DetectLimits = {
   c: {

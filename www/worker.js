@@ -5,7 +5,7 @@
 // stage's arrays back with their buffers transferred; planning holds an Engine whose
 // visibility cache the live drag reuses, plans each map it is sent (flat arrays, its
 // settings only when they change) and posts the plan's arrays back (planner.js on the
-// page's side).
+// page's side); it also plans the Learn panel's Paper vs exact on the map it holds.
 import { loadEngine, messageOf, errorOf, panicOf, debugPanic } from './engine.js';
 
 const MAX_SIDE = 4096;
@@ -130,6 +130,22 @@ async function restore(scene) {
   }
 }
 
+/**
+ * The Learn panel's "Paper vs exact" on the map this worker holds (planned here with both
+ * tests, so the page plans nothing for it); `ask` is the page's id for the question.
+ * @param {number} id @param {number} ask
+ */
+async function compare(id, ask) {
+  const engine = await enginePromise;
+  try {
+    self.postMessage({ id, ask, type: 'compared', comparison: engine.comparison() });
+  } catch (e) {
+    const panic = panicOf(e);
+    if (panic) self.postMessage({ id, type: 'panic', message: panic });
+    else self.postMessage({ id, ask, type: 'compared', comparison: null, ...errorOf(e) });
+  }
+}
+
 /** The tests' hook: a panic inside this worker's engine, reported as a plan's would be. @param {number} id @param {string} message */
 async function panicNow(id, message) {
   await enginePromise;
@@ -147,8 +163,11 @@ self.addEventListener('message', async (ev) => {
       await plan(m.id, m, m.forbidden, m.graph ?? true, m.edges ?? true);
     } else if (m.type === 'restore') {
       await restore(m.scene);
+    } else if (m.type === 'compare') {
+      await compare(m.id, m.ask);
     } else if (m.type === 'debug-panic') {
       await panicNow(m.id, m.message);
+
     } else if (m.type === 'file') {
       if (m.file.size > 0 && m.file.size > 8_000_000) progress(m.id, 'Decoding the image…', 0.05);
       const d = await decode(m.file, m.id);

@@ -11,6 +11,7 @@
 //! keeps each stage's result; what the teaching layers and the Learn panel ask of a plan
 //! is here, behind `use turnpath::teach::Teaching`.
 
+pub mod compare;
 mod corners;
 
 use serde::Serialize;

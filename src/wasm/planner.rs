@@ -367,6 +367,18 @@ impl Engine {
             .map_or_else(Vec::new, |p| p.visible_from(node))
     }
 
+    /// "Paper vs exact" on the stored scene: planned with both segment tests (the paper's
+    /// up to [`crate::teach::compare::PAPER_MAX_NODES`] nodes), as
+    /// [`crate::teach::compare::Comparison`]'s JSON; "null" without a scene. The Learn
+    /// panel reads it from the planning worker, so no map is planned for it on the page.
+    pub fn comparison_json(&self) -> String {
+        use crate::teach::compare::{Comparison, PAPER_MAX_NODES};
+        self.scene.as_ref().map_or_else(
+            || "null".into(),
+            |s| Comparison::of(s, PAPER_MAX_NODES).to_json(),
+        )
+    }
+
     /// The last plan's diagnosis when it found no path, as the plan JSON's `why`
     /// ([`crate::why::Why::to_json`]); "null" when it found one or before planning.
     pub fn why_json(&self) -> String {

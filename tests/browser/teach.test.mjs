@@ -445,7 +445,7 @@ describe('the panel in the app', () => {
     await context.close();
   });
 
-  test('one engine on the page: Figure 9 taught on it; a 512-cell map is too big for the views and not planned here', async () => {
+  test('one engine on the page: Figure 9 taught on it; a 512-cell map is not planned here, Paper vs exact is the worker’s', async () => {
     const { page, problems, context } = await openApp();
     const count = () => page.evaluate(async () => ({ ...(await import('./www/engine.js')).engines }));
     await page.selectOption('#example', 'figure9');
@@ -458,7 +458,9 @@ describe('the panel in the app', () => {
     const small = await count();
     // The app's engine is the only one on the page (the planning and vision engines are the workers').
     assert.deepEqual([small.made, small.live], [1, 1], JSON.stringify(small));
-    assert.ok(small.plans >= 3, `the views planned Figure 9 here: ${small.plans}`);
+    // The step-through and the app's map here; Paper vs exact's two plans are the worker's.
+    assert.ok(small.plans >= 2, `the views planned Figure 9 here: ${small.plans}`);
+    assert.match(await page.locator('.teach-exact-len').textContent(), /path 37\.43/);
     assert.equal(await page.locator('.teach-too-big').isVisible(), false);
     // A generated 512 × 512 Moving AI map: 8-cell pillars every 32 cells (4 corners each).
     const rows = [];
@@ -477,7 +479,23 @@ describe('the panel in the app', () => {
     await new Promise((ok) => setTimeout(ok, 400)); // past the panel's refresh after a plan
     const note = page.locator('.teach-too-big');
     assert.equal(await note.isVisible(), true);
-    assert.match(await note.textContent(), /1,026 nodes: too big for these views.*up to 500 nodes/);
+    assert.match(await note.textContent(), /1,026 nodes: too big for the step-through.*up to 500 nodes/);
+    // Paper vs exact shows the worker's two plans: the exact length is the app's own path's.
+    const paperLen = page.locator('.teach-paper-len');
+    await page.waitForFunction(
+      () => /^Paper’s test: path [\d.]+ cells/.test(document.querySelector('.teach-paper-len')?.textContent ?? ''),
+      null,
+      { timeout: 120000 },
+    );
+    const appLength = await page.evaluate(async () => {
+      const { lengthText } = await import('./www/units.js');
+      const app = window.turnpath;
+      return lengthText(app.editor.scene, app.plan.length);
+    });
+    const exactText = await page.locator('.teach-exact-len').textContent();
+    assert.ok(exactText.startsWith(`Exact test: path ${appLength} through `), `${exactText} vs ${appLength}`);
+    assert.match(await paperLen.textContent(), /^Paper’s test: path [\d.]+ cells through \d+ nodes/);
+    assert.match(await page.locator('.teach-disagree-count').textContent(), /1,026 nodes: too many to list/);
     // Every section asks again (a step, a stage, the comparison): nothing is planned here.
     await page.locator('.teach-compare-toggle').uncheck();
     await page.locator('.teach-compare-toggle').check();

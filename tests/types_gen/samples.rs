@@ -97,6 +97,47 @@ fn plans() -> Vec<Value> {
     out
 }
 
+/// What the planning worker posts for the Learn panel's "Paper vs exact"
+/// (`Engine.comparison_json`): every sample scene, one without a path, and one over the
+/// paper's node limit (no paper plan, a note instead).
+fn comparisons() -> Vec<Value> {
+    use turnpath::teach::compare::{Comparison, PAPER_MAX_NODES};
+    let mut out: Vec<Value> = scenes()
+        .iter()
+        .map(|s| json(&Comparison::of(s, PAPER_MAX_NODES).to_json()))
+        .collect();
+    let no_path = Scene::from_json(NO_PATH[0]).expect("scene");
+    out.push(json(&Comparison::of(&no_path, PAPER_MAX_NODES).to_json()));
+    out.push(json(&Comparison::of(&scenes()[0], 0).to_json()));
+    // Over the disagreements' 300 nodes: 81 squares (324 corners), the paper's test left out.
+    let squares: Vec<String> = (0..81)
+        .map(|i| {
+            let (x, y) = (10 + 20 * (i % 9), 10 + 20 * (i / 9));
+            format!(
+                "[[{x},{y}],[{},{y}],[{},{}],[{x},{}]]",
+                x + 5,
+                x + 5,
+                y + 5,
+                y + 5
+            )
+        })
+        .collect();
+    let grid = format!(
+        r#"{{"width":200,"height":200,"start":[2,2],"goal":[198,198],"obstacles":[{}]}}"#,
+        squares.join(",")
+    );
+    let grid = Scene::from_json(&grid).expect("grid scene");
+    out.push(json(&Comparison::of(&grid, 0).to_json()));
+    assert!(
+        out.iter().any(|c| c["cut"].is_object()),
+        "a sample's paper path cuts through an obstacle"
+    );
+    assert!(out
+        .iter()
+        .any(|c| c["disagreements"].as_array().is_some_and(|d| !d.is_empty())));
+    out
+}
+
 /// The map picture (tests/wasm_api.rs's rooms) and the paper's Table 1 photo.
 fn pictures() -> (Vec<Value>, Vec<Value>) {
     let (mut detections, mut pictures) = (Vec::new(), Vec::new());
@@ -186,6 +227,11 @@ pub(super) fn all() -> (Vec<Export>, Rules) {
             name: "SharedMap",
             doc: "What a share link decodes to (`decode_link`): the scene and the UI state (`ViewSettings::to_json`).",
             samples: links,
+        },
+        Export {
+            name: "Comparison",
+            doc: "The Learn panel's paper vs exact (`teach::compare::Comparison`, `Engine.comparison_json`): both tests' paths as node indices, their disagreements (`null` above 300 nodes), the paper's first step through an obstacle.",
+            samples: comparisons(),
         },
         Export {
             name: "DetectLimits",

@@ -1,23 +1,23 @@
 // @ts-check
 // Paper vs exact: the same map planned twice by the engine, once with the exact segment
 // test and once with the paper's sampled detection points, the segments where the two
-// tests disagree (the engine's `disagreements`) highlighted, and both paths with their
-// lengths.
+// tests disagree highlighted, and both paths with their lengths. The planning worker
+// makes both plans (Rust `teach::compare::Comparison`, through `comparison()`), on a map
+// of any size: nothing is planned on the page for this section.
 import { el, checkbox, clear, fmt, dname } from './dom.js';
-import { call, nums, pairs, parseJSON } from './wasm.js';
-import { planWith, pairKey } from './model.js';
-import { COLORS, line, polyline, tag, obstacleTag } from './draw.js';
+import { COLORS, line, polyline, tag } from './draw.js';
 
-/** @typedef {import('./model.js').PlanView} PlanView */
-/** @typedef {import('./wasm.js').Engine} Engine */
-/** @typedef {import('../types.js').Scene} Scene */
+/** @typedef {import('../types.gen.js').Comparison} Comparison */
 /** @typedef {import('./draw.js').View} View */
+/** @typedef {[number, number]} Pt */
+/** @typedef {{nodes: Pt[], path: number[], length: number|null}} Route one test's path as the overlay draws it */
+/** @typedef {{a: number, b: number, paperAllows: boolean}} Disagree */
 
 const MAX_LIST = 12;
-const MAX_NODES = 400; // the forbidden sets are O(k²) tests
 
 /**
- * @param {{exactEngine: () => Engine|null, paperEngine: () => Engine|null, scene: () => Scene|null, redraw: () => void, unit: () => string, length: (px: number) => string, focus?: () => void}} shared
+ * @param {{comparison: () => Promise<Comparison|null>, redraw: () => void, unit: () => string,
+ *   length: (px: number) => string, focus?: () => void}} shared
  */
 export function createCompare(shared) {
   const root = el('div', { class: 'teach-compare' });
@@ -51,40 +51,47 @@ export function createCompare(shared) {
     el('li', { class: 'teach-key-disagree', text: 'segments the tests disagree on' }),
   ]);
 
-  /** @type {PlanView|null} */
+  /** @type {Route|null} */
   let exact = null;
-  /** @type {PlanView|null} */
+  /** @type {Route|null} */
   let paper = null;
-  /** @type {{a: number, b: number, paperAllows: boolean}[]} */
+  /** @type {Disagree[]} */
   let disagree = [];
   let dirty = true;
-  /** The obstacle the paper's path cuts through (the engine's numbering), or null. @type {number|null} */
+  /** The obstacle the paper's path cuts through and a point of it inside (the engine's numbering), or null. @type {{obstacle: number, inside: Pt}|null} */
   let cut = null;
+  /** The question asked last: an answer to an older one (the map changed since) is dropped. */
+  let asked = 0;
 
   function update() {
     dirty = false;
+    const mine = ++asked;
+    // The last answer is for the map before: say the worker is planning this one.
+    clear(answer);
+    answer.append(el('p', { class: 'teach-pending', text: 'Planning the map with both tests…' }));
+    shared.comparison().then(
+      (c) => mine === asked && show(c),
+      () => mine === asked && show(null),
+    );
+  }
+
+  /** Draw the worker's answer into the section and onto the map. @param {Comparison|null} c */
+  function show(c) {
     clear(out);
     clear(answer);
-    cut = null;
-    const scene = shared.scene();
-    // Compare the two tests' verdicts (forbidden sets), not the two graphs: the engine keeps
-    // only segments a shortest path can use, so a clear segment may be in neither graph.
-    const forbiddenOf = (/** @type {PlanView} */ p) =>
-      new Set(pairs(nums(call(p.engine, 'forbidden_edges', MAX_NODES))).map(([a, b]) => pairKey(a, b)));
-    // Each plan read before the next is made (the two share the page's one engine).
-    exact = scene ? planWith(shared.exactEngine(), scene, { visibility: 'exact' }) : null;
-    const exactForbidden = exact ? forbiddenOf(exact) : new Set();
-    const list = exact ? pairs(nums(call(exact.engine, 'disagreements'))) : [];
-    paper = scene ? planWith(shared.paperEngine(), scene, { visibility: 'paper' }) : null;
-    disagree = [];
-    if (!exact || !paper) {
+    const nodes = /** @type {Pt[]} */ (c?.nodes ?? []);
+    /** @param {Comparison['exact']|null|undefined} t @returns {Route|null} */
+    const route = (t) => (t ? { nodes, path: t.path, length: t.length } : null);
+    exact = route(c?.exact);
+    paper = route(c?.paper);
+    cut = c?.cut ? { obstacle: c.cut.obstacle, inside: /** @type {Pt} */ (c.cut.inside) } : null;
+    disagree = (c?.disagreements ?? []).map((d) => ({ a: d.a, b: d.b, paperAllows: d.paper_allows }));
+    if (!c || !exact) {
       answer.append(el('p', { text: 'Nothing to compare yet.' }));
       shared.redraw();
       return;
     }
-    const paperForbidden = forbiddenOf(paper);
-    disagree = list.map(([a, b]) => ({ a, b, paperAllows: exactForbidden.has(pairKey(a, b)) }));
-    cut = fillAnswer(answer, exact, paper, disagree, exactForbidden, shared.length);
+    fillAnswer(answer, c, shared.length);
     out.append(legend);
     if (disagree.length) {
       const ul = el('ul', { class: 'teach-disagree-list' });
@@ -103,7 +110,7 @@ export function createCompare(shared) {
 
   /** @param {CanvasRenderingContext2D} g @param {View} v */
   function draw(g, v) {
-    if (!on || !exact || !paper) return;
+    if (!on || !exact) return;
     for (const d of disagree) {
       const A = exact.nodes[d.a];
       const B = exact.nodes[d.b];
@@ -120,28 +127,29 @@ export function createCompare(shared) {
         );
     }
     polyline(g, v, exact.nodes, exact.path, COLORS.exact, 5);
-    polyline(g, v, paper.nodes, paper.path, COLORS.paper, 3, [10, 6]);
+    if (paper) polyline(g, v, paper.nodes, paper.path, COLORS.paper, 3, [10, 6]);
     // Both lengths beside the goal; the label placer keeps them apart.
     const ge = exact.nodes[exact.nodes.length - 1];
     if (ge && exact.length !== null) tag(g, v, ge, `exact ${fmt(exact.length)}`, COLORS.exact);
-    const gp = paper.nodes[paper.nodes.length - 1];
-    if (gp && paper.length !== null) tag(g, v, gp, `paper ${fmt(paper.length)}`, COLORS.paper);
-    if (cut !== null) obstacleTag(g, v, exact, cut); // the answer names it
+    if (ge && paper && paper.length !== null) tag(g, v, ge, `paper ${fmt(paper.length)}`, COLORS.paper);
+    // The obstacle the answer names, tagged where the paper's step runs inside it.
+    if (cut !== null) tag(g, v, cut.inside, `O${cut.obstacle + 1}`, COLORS.forbidden);
   }
 
   return {
     element: root,
     /** The slide legend's entries: both paths with their lengths, and the disagreements. */
-    legend: () => (on && exact && paper ? legendOf(exact, paper, disagree.length, shared.length) : []),
+    legend: () => (on && exact ? legendOf(exact, paper, disagree.length, shared.length) : []),
     /**
      * The lines the map's labels keep clear of (drawn later, over them): both paths.
      * @param {import('../labels.js').Labels} labels @param {View} v
      */
     keepClear(labels, v) {
-      if (on && exact && paper) for (const p of [exact, paper]) keepPathClear(labels, v, p);
+      if (on) for (const p of [exact, paper]) if (p) keepPathClear(labels, v, p);
     },
     invalidate() {
       dirty = true;
+      asked++; // an answer on its way is for the map before
     },
     /** The section is open: its answer is computed (the overlay on the map waits for the box). */
     refresh() {
@@ -154,19 +162,20 @@ export function createCompare(shared) {
 }
 
 /**
- * A slide legend for the comparison. @param {PlanView} exact @param {PlanView} paper
- * @param {number} disagree how many segments the tests disagree on @param {(px: number) => string} length
+ * A slide legend for the comparison. @param {Route} exact @param {Route|null} paper (null: not
+ * planned, the map is too big for the paper's test) @param {number} disagree how many
+ * segments the tests disagree on @param {(px: number) => string} length
  */
 function legendOf(exact, paper, disagree, length) {
-  const len = (/** @type {PlanView} */ p) => (p.length === null ? 'no path' : length(p.length));
+  const len = (/** @type {Route} */ p) => (p.length === null ? 'no path' : length(p.length));
   return [
     { color: COLORS.exact, text: `exact test: path ${len(exact)}` },
-    { color: COLORS.paper, text: `paper’s test: path ${len(paper)}`, dash: true },
+    ...(paper ? [{ color: COLORS.paper, text: `paper’s test: path ${len(paper)}`, dash: true }] : []),
     ...(disagree ? [{ color: COLORS.disagree, text: `${disagree} segments the tests disagree on` }] : []),
   ];
 }
 
-/** Keep labels off a plan's path. @param {import('../labels.js').Labels} labels @param {View} v @param {PlanView} p */
+/** Keep labels off a plan's path. @param {import('../labels.js').Labels} labels @param {View} v @param {Route} p */
 function keepPathClear(labels, v, p) {
   for (let i = 0; i + 1 < p.path.length; i++) {
     const a = p.nodes[p.path[i]],
@@ -177,46 +186,37 @@ function keepPathClear(labels, v, p) {
 
 /**
  * The section's answer: both paths with their lengths and nodes, the paper's step that
- * cuts through an obstacle (named as the engine explains it), how often the tests disagree.
- * Returns that obstacle (the engine's numbering), or null.
- * @param {HTMLElement} answer @param {PlanView} exact @param {PlanView} paper
- * @param {{paperAllows: boolean}[]} disagree @param {Set<string>} exactForbidden @param {(px: number) => string} length
+ * cuts through an obstacle (the one the engine found), how often the tests disagree.
+ * @param {HTMLElement} answer @param {Comparison} c @param {(px: number) => string} length
  */
-function fillAnswer(answer, exact, paper, disagree, exactForbidden, length) {
-  /** @type {number|null} */
-  let cut = null;
-  const allowBad = disagree.filter((d) => d.paperAllows).length;
-  const missGood = disagree.length - allowBad;
-  // The paper's step the exact test forbids, and the obstacle it crosses (the engine's reason).
-  const hop = paper.path.findIndex((n, i) => i > 0 && exactForbidden.has(pairKey(paper?.path[i - 1] ?? n, n)));
-  const paperCuts = hop > 0;
-  if (paperCuts) {
-    const why = parseJSON(call(exact.engine, 'explain_segment_json', paper.path[hop - 1], paper.path[hop]));
-    cut = typeof why?.exact?.obstacle === 'number' ? why.exact.obstacle : null;
-  }
-  const cutText = paperCuts
-    ? ` — its step ${dname(paper.path[hop - 1])} → ${dname(paper.path[hop])} cuts through ${cut === null ? 'an obstacle' : `obstacle O${cut + 1}`}`
+function fillAnswer(answer, c, length) {
+  const list = c.disagreements;
+  const allowBad = (list ?? []).filter((d) => d.paper_allows).length;
+  const missGood = (list ?? []).length - allowBad;
+  const cutText = c.cut
+    ? ` — its step ${dname(c.cut.a)} → ${dname(c.cut.b)} cuts through obstacle O${c.cut.obstacle + 1}`
     : '';
-  /** @param {PlanView} p */
+  /** @param {Comparison['exact']} p */
   const route = (p) =>
     p.length === null
       ? 'no path'
       : `path ${length(p.length)} through ${p.path.length} nodes (${p.path.map(dname).join(' → ')})`;
+  const k = c.nodes.length;
   answer.append(
-    el('p', { class: 'teach-exact-len', text: `Exact test: ${route(exact)}.` }),
+    el('p', { class: 'teach-exact-len', text: `Exact test: ${route(c.exact)}.` }),
     el('p', {
       class: 'teach-paper-len',
-      text: `Paper’s test: ${route(paper)}${cutText}.`,
+      text: c.paper ? `Paper’s test: ${route(c.paper)}${cutText}.` : `Paper’s test: ${c.paper_note ?? 'not planned'}`,
     }),
     el('p', {
       class: 'teach-disagree-count',
-      text:
-        disagree.length === 0
+      text: !list
+        ? `This map has ${k.toLocaleString('en')} nodes: too many to list every segment where the two tests disagree (up to 300 nodes).`
+        : list.length === 0
           ? 'The two tests agree on every segment of this map.'
-          : `They disagree on ${disagree.length} segment${disagree.length === 1 ? '' : 's'}: the paper’s test lets ${allowBad} through that cross an obstacle` +
+          : `They disagree on ${list.length} segment${list.length === 1 ? '' : 's'}: the paper’s test lets ${allowBad} through that cross an obstacle` +
             (missGood ? ` and forbids ${missGood} that are free` : '') +
             '.',
     }),
   );
-  return cut;
 }

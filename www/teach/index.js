@@ -4,13 +4,14 @@
 // present it all full screen. Every answer is the engine's; this only draws and narrates.
 // The app wires it with one call:
 //
-//   mountTeaching(container, { engine, getScene, onPlanned, requestRedraw, setOverlay, canvasEl, toWorld })
+//   mountTeaching(container, { engine, getScene, compare, onPlanned, requestRedraw, setOverlay, canvasEl, toWorld })
 //
-// The app plans in its worker; the panel plans on the page's one engine (the app's
-// EngineApi), through a view per use (the app's map, the step-through's search, the
-// comparison's two tests, the vision views' detection), so choosing a search or a test here
-// never changes the app's map or plan. Only maps up to the engine's teaching limit
-// (teachingLimit) are planned here: for a bigger one the panel says so and plans nothing.
+// The app plans in its worker, and so does the comparison of the two segment tests
+// (`compare`: the worker's answer, on a map of any size). What is interactive (the
+// step-through's search, the forbidden segments pointed at, the stage views) plans on the
+// page's one engine (the app's EngineApi), through a view per use, so choosing a search
+// here never changes the app's map or plan. Only maps up to the engine's teaching limit
+// (teachingLimit) are planned here: for a bigger one those views say so and plan nothing.
 import { el, button } from './dom.js';
 import { call, nums, unlessPanic } from './wasm.js';
 import { readPlan, sceneObject, unitOf } from './model.js';
@@ -30,6 +31,7 @@ import { detectionLimits, nodesOf, teachingLimit } from '../engine.js';
  * @typedef {{
  *   engine: import('../engine.js').EngineApi,
  *   getScene: () => string | Scene | null,
+ *   compare?: () => Promise<import('../types.gen.js').Comparison|null>,
  *   onPlanned: (cb: () => void) => void,
  *   requestRedraw: () => void,
  *   setOverlay: (draw: (g: CanvasRenderingContext2D, view: View) => void) => void,
@@ -62,8 +64,8 @@ const INTRO =
 export function mountTeaching(container, ctx) {
   const scene = () => sceneObject(ctx.getScene);
   const { tooBig, appEngine, appChanged } = pageEngine(ctx, scene);
-  /** @type {{step: Engine|null, exact: Engine|null, paper: Engine|null, vision: Engine|null}} */
-  const engines = { step: null, exact: null, paper: null, vision: null };
+  /** @type {{step: Engine|null, vision: Engine|null}} */
+  const engines = { step: null, vision: null };
   let ready = false;
   const vision = visionSource(ctx, engines, scene, () => ready);
   /** @type {View|null} */
@@ -104,8 +106,6 @@ export function mountTeaching(container, ctx) {
   // The views are made once the wasm module is ready and shared by the sections.
   const boot = Promise.resolve().then(() => {
     engines.step = ctx.engine.view({ refuse: tooBig });
-    engines.exact = ctx.engine.view({ refuse: tooBig });
-    engines.paper = ctx.engine.view({ refuse: tooBig });
     engines.vision = ctx.engine.view({ refuse: tooBig });
     ready = true;
     refreshOpen();
@@ -223,8 +223,8 @@ function pageEngine(ctx, scene) {
     const s = scene();
     const n = s ? nodesOf(s) : 0;
     return n > limit
-      ? `This map has ${n.toLocaleString('en')} nodes: too big for these views, which plan on the page (up to ` +
-          `${limit} nodes). The path is planned as usual.`
+      ? `This map has ${n.toLocaleString('en')} nodes: too big for the step-through, the forbidden segments and ` +
+          `the stages, which plan on the page (up to ${limit} nodes). The path and Paper vs exact are planned as usual.`
       : null;
   };
   let stale = true;
@@ -271,7 +271,7 @@ function hostHooks(ctx, parts) {
 /**
  * The four sections' parts, each reading the app and the teaching engines through `on`.
  * @param {TeachContext} ctx
- * @param {{engines: {step: Engine|null, exact: Engine|null, paper: Engine|null}, scene: () => Scene|null,
+ * @param {{engines: {step: Engine|null}, scene: () => Scene|null,
  *   planOfApp: () => import('./model.js').PlanView|null, view: () => View|null,
  *   vision: ReturnType<typeof visionSource>,
  *   focus: {step: () => void, why: () => void, compare: () => void}}} on
@@ -299,9 +299,7 @@ function createParts(ctx, on) {
     callout: createCallout(ctx.canvasEl),
   });
   const compare = createCompare({
-    exactEngine: () => engines.exact,
-    paperEngine: () => engines.paper,
-    scene,
+    comparison: () => ctx.compare?.() ?? Promise.resolve(null),
     redraw: ctx.requestRedraw,
     unit,
     length,

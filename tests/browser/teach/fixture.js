@@ -1,6 +1,7 @@
 // The teaching panel's fixture host: a bare canvas and panel standing in for the app, so
 // the panel can be tested through exactly the ctx the app passes (mountTeaching's contract).
 import { loadEngine } from '/www/engine.js';
+import { Planner } from '/www/planner.js';
 import { mountTeaching } from '/www/teach/index.js';
 import { exampleById } from '/www/examples.js';
 import { VERTICAL } from './scenes.js';
@@ -21,6 +22,8 @@ const planned = [];
 let overlay = null;
 // The page's one engine, as the app hands it over (the panel plans the map on it itself).
 const engine = await loadEngine();
+// A planning worker, as the app's: Paper vs exact is its answer on the map it was sent.
+const planner = new Planner({ planned: () => {}, failed: () => {}, slow: () => {} });
 function replan() {
   for (const cb of planned) cb();
   draw();
@@ -39,6 +42,11 @@ function draw() {
 window.teach = mountTeaching(document.querySelector('#panel'), {
   engine,
   getScene: () => JSON.stringify(scene),
+  compare: async () => {
+    planner.request({ scene: structuredClone(scene), forbidden: false, graph: false });
+    await planner.idle();
+    return planner.compare();
+  },
   onPlanned: (cb) => planned.push(cb),
   requestRedraw: () => requestAnimationFrame(draw),
   setOverlay: (d) => (overlay = d),
