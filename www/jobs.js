@@ -10,7 +10,7 @@ import { messageOf } from './engine.js';
  * @typedef {import('./types.js').Point} Point
  * @typedef {import('./engine.js').DetectOptionsJson} DetectOptionsJson
  * @typedef {{type:'file', file:Blob} | {type:'rgba', rgba:Uint8Array, width:number, height:number}
- *   | {type:'redetect'}} JobMessage
+ *   | {type:'redetect'} | {type:'debug-panic-job', message:string}} JobMessage  (the last: the tests' panic)
  * @typedef {{start:Point, goal:Point}} Endpoints
  * @typedef {{source:number, key:string, settings:DetectSettings}} JobOrigin  the image's source id and
  *   the settings used (as the engine's options JSON and as the panel's)
@@ -160,6 +160,15 @@ export class DetectionJobs {
     }
     this.wanted = false;
     return true;
+  }
+
+  /**
+   * The tests' hook: a job during which the vision worker's engine panics with `message`,
+   * answered as a detection's panic is (the worker replaced, the app told, the map kept).
+   * @param {string} message
+   */
+  debugPanic(message) {
+    return this.run({ type: 'debug-panic-job', message });
   }
 
   /** @type {(() => void) | undefined} called when a waiting re-detection may run */

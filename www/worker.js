@@ -167,7 +167,10 @@ self.addEventListener('message', async (ev) => {
       await compare(m.id, m.ask);
     } else if (m.type === 'debug-panic') {
       await panicNow(m.id, m.message);
-
+    } else if (m.type === 'debug-panic-job') {
+      // The tests' hook for the vision role: a panic inside a job, reported below as a detection's.
+      await enginePromise;
+      debugPanic(m.message);
     } else if (m.type === 'file') {
       if (m.file.size > 0 && m.file.size > 8_000_000) progress(m.id, 'Decoding the image…', 0.05);
       const d = await decode(m.file, m.id);

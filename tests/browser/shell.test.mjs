@@ -302,6 +302,32 @@ test('a panic in the planning worker is shown with its message; the worker resta
   await context.close();
 });
 
+test('a panic in the vision worker is shown with its message; the map stays and the next detection runs in a new worker', async () => {
+  const { page, problems, context } = await open();
+  await settled(page);
+  const before = await page.evaluate(() => JSON.stringify(window.turnpath.editor.scene));
+  await page.evaluate(() => window.turnpath.jobs.debugPanic('vision panic 808'));
+  await page.waitForFunction(() => /vision panic 808/.test(document.querySelector('#alert')?.textContent ?? ''));
+  assert.match(
+    await page.locator('#alert').textContent(),
+    /internal error: vision panic 808 \(at src\/wasm\/mod\.rs:\d+\)\. The image worker was restarted/,
+  );
+  const after = await page.evaluate(() => ({
+    scene: JSON.stringify(window.turnpath.editor.scene),
+    gone: window.turnpath.jobs.worker === null,
+  }));
+  assert.equal(after.scene, before, 'the map is the same');
+  assert.ok(after.gone, 'the panicked worker was terminated');
+  // The next detection runs in a fresh worker: the paper's Table 1 photo.
+  await page.selectOption('#example', 'table1');
+  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary')?.textContent ?? ''), null, {
+    timeout: 20000,
+  });
+  assert.equal(await page.evaluate(() => window.turnpath.jobs.worker !== null), true);
+  onlyThePanic(problems, 'vision panic 808');
+  await context.close();
+});
+
 test('a panic of the page’s engine is shown and a new engine made with the map, which checks the next setting', async () => {
   const { page, problems, context } = await open();
   await settled(page);
