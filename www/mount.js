@@ -4,7 +4,14 @@
 import { messageOf } from './engine.js';
 import { keySheet, openKeys } from './actions.js';
 
-/** @typedef {import('./main.js').App} App */
+/**
+ * @typedef {import('./main.js').App} App
+ * @typedef {Pick<App, 'teach' | 'engine' | 'plannedHooks' | 'newMapHooks' | 'redraw' | 'overlays' |
+ *   'baseOverlays' | 'canvas' | 'imageData' | 'ui'> & {
+ *   editor: Pick<App['editor'], 'scene'>, planner: Pick<App['planner'], 'compare'>,
+ *   view: Pick<App['view'], 'toWorld'>,
+ * }} TeachHost  what the teaching panel is wired to (main.js's App is one)
+ */
 
 /** @param {string} id */
 const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
@@ -21,7 +28,7 @@ export async function loadOptional(url) {
   }
 }
 
-/** Mount the teaching panel into the "Learn" section. @param {App} app @param {{mountTeaching?: Function}|null} mod */
+/** Mount the teaching panel into the "Learn" section. @param {TeachHost} app @param {{mountTeaching?: Function}|null} mod */
 export function mountTeach(app, mod) {
   if (!mod?.mountTeaching) return;
   const css = document.createElement('link');
