@@ -11,9 +11,11 @@ use crate::plan::{plan_with, GraphMode, Plan, PlanOptions};
 use crate::scene::{Scene, VisibilityMethod};
 
 /// The largest map whose paper plan the comparison makes, in nodes: the paper's test
-/// builds the whole graph (every node pair sampled pixel by pixel), which at 1,026 nodes
-/// takes about a second; above this the comparison gives the exact plan alone and says why.
-pub const PAPER_MAX_NODES: usize = 2000;
+/// builds the whole graph (every node pair sampled pixel by pixel, so its work grows as
+/// the square of the nodes): both plans of a 512-cell map of 1,026 nodes took 3.3 s in the
+/// wasm worker on a loaded 2-core machine, and the worker plans no edit meanwhile. Above
+/// this the comparison gives the exact plan alone and says why.
+pub const PAPER_MAX_NODES: usize = 1500;
 
 /// The largest map whose disagreements are listed, in nodes (both tests on every pair).
 pub const DISAGREEMENT_MAX_NODES: usize = 300;

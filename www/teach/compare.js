@@ -62,17 +62,33 @@ export function createCompare(shared) {
   let cut = null;
   /** The question asked last: an answer to an older one (the map changed since) is dropped. */
   let asked = 0;
+  /**
+   * At most one question is with the worker (a big map's paper plan takes seconds, and the
+   * worker plans no edit meanwhile): edits while it works ask once more when it answers.
+   */
+  let inFlight = false;
+  let again = false;
 
   function update() {
     dirty = false;
+    if (inFlight) {
+      again = true;
+      return;
+    }
     const mine = ++asked;
+    inFlight = true;
     // The last answer is for the map before: say the worker is planning this one.
     clear(answer);
     answer.append(el('p', { class: 'teach-pending', text: 'Planning the map with both tests…' }));
-    shared.comparison().then(
-      (c) => mine === asked && show(c),
-      () => mine === asked && show(null),
-    );
+    /** @param {Comparison|null} c */
+    const answered = (c) => {
+      inFlight = false;
+      if (again) {
+        again = false;
+        update();
+      } else if (mine === asked) show(c);
+    };
+    shared.comparison().then(answered, () => answered(null));
   }
 
   /** Draw the worker's answer into the section and onto the map. @param {Comparison|null} c */
