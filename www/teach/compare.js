@@ -60,35 +60,15 @@ export function createCompare(shared) {
   let dirty = true;
   /** The obstacle the paper's path cuts through and a point of it inside (the engine's numbering), or null. @type {{obstacle: number, inside: Pt}|null} */
   let cut = null;
-  /** The question asked last: an answer to an older one (the map changed since) is dropped. */
-  let asked = 0;
-  /**
-   * At most one question is with the worker (a big map's paper plan takes seconds, and the
-   * worker plans no edit meanwhile): edits while it works ask once more when it answers.
-   */
-  let inFlight = false;
-  let again = false;
-
-  function update() {
-    dirty = false;
-    if (inFlight) {
-      again = true;
-      return;
-    }
-    const mine = ++asked;
-    inFlight = true;
+  const question = oneQuestion(shared.comparison, show, () => {
     // The last answer is for the map before: say the worker is planning this one.
     clear(answer);
     answer.append(el('p', { class: 'teach-pending', text: 'Planning the map with both tests…' }));
-    /** @param {Comparison|null} c */
-    const answered = (c) => {
-      inFlight = false;
-      if (again) {
-        again = false;
-        update();
-      } else if (mine === asked) show(c);
-    };
-    shared.comparison().then(answered, () => answered(null));
+  });
+
+  function update() {
+    dirty = false;
+    question.ask();
   }
 
   /** Draw the worker's answer into the section and onto the map. @param {Comparison|null} c */
@@ -165,7 +145,7 @@ export function createCompare(shared) {
     },
     invalidate() {
       dirty = true;
-      asked++; // an answer on its way is for the map before
+      question.stale(); // an answer on its way is for the map before
     },
     /** The section is open: its answer is computed (the overlay on the map waits for the box). */
     refresh() {
@@ -174,6 +154,44 @@ export function createCompare(shared) {
     draw,
     isOn: () => on,
     disagreements: () => disagree,
+  };
+}
+
+/**
+ * The worker's comparison, one question at a time (a big map's paper plan takes seconds,
+ * and the worker plans no edit meanwhile): asked while one is out, it asks once more when
+ * that answers. `show` gets the answer for the latest map only (`stale()`: the map
+ * changed, an answer on its way is dropped); `asking` runs as each question goes out.
+ * @param {() => Promise<Comparison|null>} comparison @param {(c: Comparison|null) => void} show
+ * @param {() => void} asking
+ */
+function oneQuestion(comparison, show, asking) {
+  let asked = 0;
+  let inFlight = false;
+  let again = false;
+  const ask = () => {
+    if (inFlight) {
+      again = true;
+      return;
+    }
+    const mine = ++asked;
+    inFlight = true;
+    asking();
+    /** @param {Comparison|null} c */
+    const answered = (c) => {
+      inFlight = false;
+      if (again) {
+        again = false;
+        ask();
+      } else if (mine === asked) show(c);
+    };
+    comparison().then(answered, () => answered(null));
+  };
+  return {
+    ask,
+    stale: () => {
+      asked++;
+    },
   };
 }
 
