@@ -760,7 +760,6 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(120))]
 
     #[test]
-    #[ignore = "known to fail: on some random grid maps the mesh's path is longer (paths through several collinear corners); GraphMode::Mesh is off by default until it passes"]
     fn mesh_plans_grid_maps_at_the_full_graphs_length(
         (w, cells) in (6usize..32).prop_flat_map(|w| (Just(w), prop::collection::vec(0u8..100, w * w))),
         density in 5u8..45,
@@ -786,10 +785,9 @@ proptest! {
             let full = plan_with(&s, &PlanOptions { graph: GraphMode::Full, ..Default::default() });
             prop_assert_eq!(kept.reachable, full.reachable, "step {}", step);
             if full.reachable {
-                // Known gap: a shortest path through several collinear corners (a diagonal
-                // grazing pinches) can make the interval search miss; the plan then falls
-                // back to the query graph (same length, checked below).
-                if kept.graph == GraphMode::Mesh {
+                // Grid maps' outlines never cross: the mesh applies, built once.
+                prop_assert_eq!(kept.graph, GraphMode::Mesh, "step {}", step);
+                {
                     let reused = matches!(planner.last_query, QueryBuild::MeshReused);
                     prop_assert!(reused || planner.last_query == QueryBuild::Mesh, "step {}", step);
                     prop_assert!(step == 0 || reused || meshes == 0, "step {}: the mesh is kept", step);

@@ -53,6 +53,9 @@ pub struct NavMesh {
     /// belongs to (a corner index standing for the fan): two corners of one vertex share
     /// a fan when free triangles join them without crossing a wall.
     pub sector: Vec<u32>,
+    /// For each corner `3 t + i`, whether its fan has a wall (the vertex is a corner of
+    /// the free region, where a path may bend); a fan closed round its vertex has none.
+    pub open: Vec<bool>,
     /// The box the mesh covers (its edge is a wall).
     pub world: Bbox,
     /// For each vertex, the index of its first occurrence among all the rings' vertices
@@ -137,12 +140,14 @@ impl NavMesh {
         }
         let (tris, adj) = free_triangles(&cdt, &delta, &points, world)?;
         let sector = sectors(&tris, &adj);
+        let open = open_fans(&adj, &sector);
         let grid = Locator::new(&points, &tris, world);
         Some(NavMesh {
             points,
             tris,
             adj,
             sector,
+            open,
             world,
             first,
             grid,
@@ -405,6 +410,20 @@ fn sectors(tris: &[[u32; 3]], adj: &[[u32; 3]]) -> Vec<u32> {
     (0..parent.len() as u32)
         .map(|x| find(&mut parent, x))
         .collect()
+}
+
+/// Each corner's [`NavMesh::open`]: a fan is open when a corner in it has a wall on
+/// either of its two sides.
+fn open_fans(adj: &[[u32; 3]], sector: &[u32]) -> Vec<bool> {
+    let mut open = vec![false; sector.len()];
+    for (t, row) in adj.iter().enumerate() {
+        for i in 0..3 {
+            if row[i] == NONE || row[(i + 2) % 3] == NONE {
+                open[sector[3 * t + i] as usize] = true;
+            }
+        }
+    }
+    sector.iter().map(|&s| open[s as usize]).collect()
 }
 
 /// A bucket grid over the box: each cell lists the triangles whose bounding box meets it.

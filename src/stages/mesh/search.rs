@@ -2,11 +2,18 @@
 //! 2017). A search node is a root (the start, or a mesh vertex the path bends at) and an
 //! interval of one triangle edge seen from it, with the triangle beyond; its successors
 //! are the parts of that triangle's other edges the interval's rays reach (observable:
-//! same root) and, where an interval ends at a vertex, the parts behind it (non-observable:
-//! that vertex the new root). g is the length to the root, h the length from the root
-//! through the interval to the goal (the goal mirrored in the interval's line when it is on
-//! the root's side). A vertex is a root once per fan ([`NavMesh::fan`]): a node that reaches
-//! a fan's vertex later than the best so far is dropped (root-level pruning).
+//! same root) and, where an interval ends at a corner (a vertex with a wall in its fan),
+//! the parts behind it (non-observable: that vertex the new root). g is the length to the
+//! root, h the length from the root through the interval to the goal (the goal mirrored in
+//! the interval's line when it is on the root's side). A vertex is a root once per fan
+//! ([`NavMesh::fan`]): a node whose root reached that fan later than the best is dropped
+//! (root-level pruning); a node with one successor is expanded at once (intermediate
+//! pruning), and a triangle with no way on that holds no goal is never entered.
+//!
+//! Exact: every interval end lies on a ray from the root through a mesh vertex (the
+//! start's triangle's edges end at vertices, and a cut end stays on the ray that cut it),
+//! so each end keeps that ray as two input points and every side test is the kernel's
+//! exact [`orient`] on them; the computed crossing is only used for h and the path.
 
 use super::{NavMesh, NONE};
 use crate::geom::{orient, Orientation, Point};
@@ -26,24 +33,36 @@ pub struct MeshPath {
     pub expanded: usize,
 }
 
-/// The roots a search made: each vertex (or the start, [`NONE`]) and the root before it.
+/// The roots a search made: each vertex (or the start, [`NONE`]), the root before it, its
+/// g and its fan ([`NONE`] for the start).
 struct Root {
     vertex: u32,
     at: Point,
     parent: u32,
+    g: f64,
+    fan: u32,
 }
 
-/// A search node: root, g, the triangle entered and the interval on its entering edge
+/// An interval's end: where it is, and the ray it lies on (from the point of root `from`
+/// through vertex `through`, the end at or past it); `on_vertex` when it is that vertex.
+#[derive(Clone, Copy)]
+struct End {
+    at: Point,
+    from: u32,
+    through: u32,
+    on_vertex: bool,
+}
+
+/// A search node: root, the triangle entered and the interval on its entering edge
 /// (`edge`: its index in the triangle, from P = corner `edge` to Q = the next corner;
 /// `ip` is the interval's end nearer P, `iq` the one nearer Q).
 #[derive(Clone, Copy)]
 struct Node {
     root: u32,
-    g: f64,
     tri: u32,
     edge: u8,
-    ip: Point,
-    iq: Point,
+    ip: End,
+    iq: End,
 }
 
 /// A heap entry: f (then larger g first), the node or the goal (`node == NONE`: `root`
@@ -67,6 +86,9 @@ impl PartialOrd for Entry {
         Some(self.cmp(o))
     }
 }
+
+/// Root-level pruning's slack: a root no longer than the best by this (relative) is kept.
+const SLACK: f64 = 1e-12;
 
 /// The shortest path from `start` to `goal` over the free triangles of `mesh`, `None`
 /// when none joins them (or either is not in a free triangle).
@@ -92,27 +114,53 @@ pub fn search(mesh: &NavMesh, start: Point, goal: Point) -> Option<MeshPath> {
             vertex: NONE,
             at: start,
             parent: NONE,
+            g: 0.0,
+            fan: NONE,
         }],
         nodes: Vec::new(),
         heap: BinaryHeap::new(),
         best: vec![f64::INFINITY; mesh.sector.len()],
+        next: Vec::new(),
+        expanded: 0,
     };
     for &t in &starts {
-        let [a, b, c] = mesh.corners(t);
-        for (i, (p, q)) in [(a, b), (b, c), (c, a)].into_iter().enumerate() {
-            if orient(p, q, start) == Orientation::Collinear {
+        let tri = mesh.tris[t as usize];
+        for i in 0..3 {
+            let (p, q) = (tri[i], tri[(i + 1) % 3]);
+            if orient(mesh.points[p as usize], mesh.points[q as usize], start)
+                == Orientation::Collinear
+            {
                 continue; // The start is on this edge: the triangle beyond holds it too.
             }
-            s.push_across(0, 0.0, t, i, p, q);
+            let (x, y) = (s.vertex(0, p), s.vertex(0, q));
+            s.push_across(0, t, i, x, y);
         }
     }
-    let mut expanded = 0;
+    s.flush();
     while let Some(e) = s.heap.pop() {
         if e.node == NONE {
-            return Some(s.path(e.root, expanded));
+            return Some(s.path(e.root));
         }
-        expanded += 1;
-        s.expand(s.nodes[e.node as usize]);
+        let mut n = s.nodes[e.node as usize];
+        loop {
+            let root = &s.roots[n.root as usize];
+            if root.fan != NONE && root.g > s.best[root.fan as usize] * (1.0 + SLACK) {
+                break; // A cheaper way to this fan's vertex was found since.
+            }
+            s.expanded += 1;
+            s.expand(n);
+            // Intermediate pruning: a lone successor is expanded now, not queued.
+            match s.next.as_slice() {
+                [one] if !s.goals.contains(&one.tri) => {
+                    n = *one;
+                    s.next.clear();
+                }
+                _ => {
+                    s.flush();
+                    break;
+                }
+            }
+        }
     }
     None
 }
@@ -126,10 +174,15 @@ struct Search<'a> {
     heap: BinaryHeap<Entry>,
     /// The best g each fan's vertex was made a root with.
     best: Vec<f64>,
+    /// The successors of the node being expanded, not yet queued.
+    next: Vec<Node>,
+    expanded: usize,
 }
 
+use Orientation::{Clockwise as Cw, Collinear as Co, CounterClockwise as Ccw};
+
 impl Search<'_> {
-    fn path(&self, mut r: u32, expanded: usize) -> MeshPath {
+    fn path(&self, mut r: u32) -> MeshPath {
         let mut points = vec![self.goal];
         let mut vertices = Vec::new();
         while r != NONE {
@@ -147,63 +200,129 @@ impl Search<'_> {
             points,
             vertices,
             length,
-            expanded,
+            expanded: self.expanded,
         }
     }
 
-    /// Push the node seen from root `r` (g `g`) through the part [x, y] of edge `i` of
-    /// triangle `t` (x nearer the edge's start), into the triangle beyond it.
-    fn push_across(&mut self, r: u32, g: f64, t: u32, i: usize, x: Point, y: Point) {
-        if x == y {
+    /// Vertex `v` as an interval's end seen from root `r`.
+    fn vertex(&self, r: u32, v: u32) -> End {
+        End {
+            at: self.mesh.points[v as usize],
+            from: r,
+            through: v,
+            on_vertex: true,
+        }
+    }
+
+    /// The side of `e`'s ray that `z` is on (exact).
+    fn side(&self, e: &End, z: Point) -> Orientation {
+        orient(
+            self.roots[e.from as usize].at,
+            self.mesh.points[e.through as usize],
+            z,
+        )
+    }
+
+    /// Where `e`'s ray meets the segment from vertex `x` to vertex `y` (which it crosses
+    /// or touches): a vertex when the ray passes through it (exact), else the crossing.
+    fn hit(&self, e: &End, x: u32, y: u32) -> End {
+        let (px, py) = (self.mesh.points[x as usize], self.mesh.points[y as usize]);
+        if self.side(e, px) == Co {
+            return self.vertex(e.from, x);
+        }
+        if self.side(e, py) == Co {
+            return self.vertex(e.from, y);
+        }
+        let a = self.roots[e.from as usize].at;
+        let dir = self.mesh.points[e.through as usize] - a;
+        let den = (py - px).perp(&dir);
+        if den == 0.0 {
+            return self.vertex(e.from, y); // Parallel: not called so (it crosses).
+        }
+        let s = ((a - px).perp(&dir) / den).clamp(0.0, 1.0);
+        End {
+            at: px + (py - px) * s,
+            on_vertex: false,
+            ..*e
+        }
+    }
+
+    /// Queue the node seen from root `r` through the part [x, y] of edge `i` of triangle
+    /// `t` (x nearer the edge's start), into the triangle beyond it: not when that is a
+    /// wall, the part is one vertex, or the triangle beyond is a dead end (its other two
+    /// sides walls) without the goal.
+    fn push_across(&mut self, r: u32, t: u32, i: usize, x: End, y: End) {
+        if x.on_vertex && y.on_vertex && x.through == y.through {
             return;
         }
         let a = self.mesh.adj[t as usize][i];
         if a == NONE {
             return;
         }
+        let (u, j) = (a / 3, (a % 3) as usize);
+        let row = self.mesh.adj[u as usize];
+        if row[(j + 1) % 3] == NONE && row[(j + 2) % 3] == NONE && !self.goals.contains(&u) {
+            return;
+        }
         // Beyond, the edge runs the other way: P' is this edge's end, so ip' = y.
-        let node = Node {
+        self.next.push(Node {
             root: r,
-            g,
-            tri: a / 3,
-            edge: (a % 3) as u8,
+            tri: u,
+            edge: j as u8,
             ip: y,
             iq: x,
-        };
-        let f = g + self.h(self.roots[r as usize].at, y, x);
-        self.nodes.push(node);
-        self.heap.push(Entry {
-            f,
-            g,
-            node: self.nodes.len() as u32 - 1,
-            root: r,
         });
     }
 
-    /// A new root at corner `c` of triangle `t` (reached from root `r` with g `g`), or
-    /// `None` when its fan was reached more cheaply before.
-    fn new_root(&mut self, r: u32, g: f64, t: u32, c: usize) -> Option<(u32, f64)> {
-        let v = self.mesh.tris[t as usize][c];
-        let at = self.mesh.points[v as usize];
-        let g = g + (at - self.roots[r as usize].at).norm();
-        let fan = self.mesh.fan(t, c) as usize;
-        if g > self.best[fan] * (1.0 + 1e-12) {
+    /// Move the successors in `next` to the heap.
+    fn flush(&mut self) {
+        for k in 0..self.next.len() {
+            let n = self.next[k];
+            let root = &self.roots[n.root as usize];
+            let f = root.g + self.h(root.at, n.ip.at, n.iq.at);
+            self.nodes.push(n);
+            self.heap.push(Entry {
+                f,
+                g: root.g,
+                node: self.nodes.len() as u32 - 1,
+                root: n.root,
+            });
+        }
+        self.next.clear();
+    }
+
+    /// A new root at corner `c` of triangle `t` (reached from root `r`), or `None` when
+    /// that vertex's fan has no wall (a path never bends there) or was reached more
+    /// cheaply before.
+    fn new_root(&mut self, r: u32, t: u32, c: usize) -> Option<u32> {
+        let slot = 3 * t as usize + c;
+        if !self.mesh.open[slot] {
             return None;
         }
-        self.best[fan] = self.best[fan].min(g);
+        let v = self.mesh.tris[t as usize][c];
+        let at = self.mesh.points[v as usize];
+        let from = &self.roots[r as usize];
+        let g = from.g + (at - from.at).norm();
+        let fan = self.mesh.sector[slot];
+        if g > self.best[fan as usize] * (1.0 + SLACK) {
+            return None;
+        }
+        self.best[fan as usize] = self.best[fan as usize].min(g);
         self.roots.push(Root {
             vertex: v,
             at,
             parent: r,
+            g,
+            fan,
         });
-        Some((self.roots.len() as u32 - 1, g))
+        Some(self.roots.len() as u32 - 1)
     }
 
     /// h: the length from `root` through the interval [a, b] to the goal.
     fn h(&self, root: Point, a: Point, b: Point) -> f64 {
         let g = self.goal;
         let ro = orient(a, b, root);
-        if ro == Orientation::Collinear {
+        if ro == Co {
             return (g - root).norm();
         }
         // The goal on the root's side of the line: its mirror image.
@@ -215,7 +334,7 @@ impl Search<'_> {
             g
         };
         let (oa, ob) = (orient(root, a, g), orient(root, b, g));
-        if oa != ob || oa == Orientation::Collinear {
+        if oa != ob || oa == Co {
             (g - root).norm()
         } else {
             ((a - root).norm() + (g - a).norm()).min((b - root).norm() + (g - b).norm())
@@ -226,130 +345,119 @@ impl Search<'_> {
         let mesh = self.mesh;
         let (t, k) = (n.tri, n.edge as usize);
         let tri = mesh.tris[t as usize];
-        let [p, q, o] = [k, (k + 1) % 3, (k + 2) % 3].map(|i| mesh.points[tri[i] as usize]);
-        let r = self.roots[n.root as usize].at;
-        use Orientation::{Clockwise as Cw, Collinear as Co, CounterClockwise as Ccw};
+        let (kq, ko) = ((k + 1) % 3, (k + 2) % 3);
+        let [vp, vq, vo] = [tri[k], tri[kq], tri[ko]];
+        let [p, q, o] = [vp, vq, vo].map(|v| mesh.points[v as usize]);
+        let root = n.root;
+        let r = self.roots[root as usize].at;
+        // Edge Q–O is the triangle's edge kq, O–P its edge ko.
+        let (eqo, eop) = (kq, ko);
         if orient(p, q, r) == Co {
             // A root on the entering edge is a corner of this triangle: all of it is seen.
             if r == p || r == q {
                 if self.goals.contains(&t) {
-                    self.goal_via(n.root, n.g);
+                    self.goal_via(root);
                 }
-                self.push_across(n.root, n.g, t, (k + 1) % 3, q, o);
-                self.push_across(n.root, n.g, t, (k + 2) % 3, o, p);
+                let [xq, xo, xp] = [vq, vo, vp].map(|v| self.vertex(root, v));
+                self.push_across(root, t, eqo, xq, xo);
+                self.push_across(root, t, eop, xo, xp);
             }
             return;
         }
         let (ip, iq) = (n.ip, n.iq);
+        let (at_p, at_q) = (
+            ip.on_vertex && ip.through == vp,
+            iq.on_vertex && iq.through == vq,
+        );
         if self.goals.contains(&t) {
-            let (gp, gq) = (orient(r, ip, self.goal), orient(r, iq, self.goal));
+            let (gp, gq) = (self.side(&ip, self.goal), self.side(&iq, self.goal));
             if gp != Ccw && gq != Cw {
-                self.goal_via(n.root, n.g);
-            } else if gp == Ccw && ip == p {
-                if let Some((nr, ng)) = self.new_root(n.root, n.g, t, k) {
-                    self.goal_via(nr, ng);
+                self.goal_via(root);
+            } else if gp == Ccw && at_p {
+                if let Some(nr) = self.new_root(root, t, k) {
+                    self.goal_via(nr);
                 }
-            } else if gq == Cw && iq == q {
-                if let Some((nr, ng)) = self.new_root(n.root, n.g, t, (k + 1) % 3) {
-                    self.goal_via(nr, ng);
+            } else if gq == Cw && at_q {
+                if let Some(nr) = self.new_root(root, t, kq) {
+                    self.goal_via(nr);
                 }
             }
         }
-        let (op, oq) = (orient(r, ip, o), orient(r, iq, o));
-        let (eqo, eop) = ((k + 1) % 3, (k + 2) % 3);
+        let (op, oq) = (self.side(&ip, o), self.side(&iq, o));
+        let xo = self.vertex(root, vo);
         // Where the rays through ip and iq leave the triangle: on Q–O, at O, or on O–P.
         let xp = match op {
-            Cw => hit(r, ip, o, p),
-            Co => o,
-            Ccw => hit(r, ip, q, o),
+            Cw => self.hit(&ip, vo, vp),
+            Co => xo,
+            Ccw => self.hit(&ip, vq, vo),
         };
         let xq = match oq {
-            Ccw => hit(r, iq, q, o),
-            Co => o,
-            Cw => hit(r, iq, o, p),
+            Ccw => self.hit(&iq, vq, vo),
+            Co => xo,
+            Cw => self.hit(&iq, vo, vp),
         };
         // Observable: the boundary from xq to xp (walking Q → O → P).
         match (oq, op) {
-            (Ccw, Ccw) => self.push_across(n.root, n.g, t, eqo, xq, xp),
-            (Cw, Cw) => self.push_across(n.root, n.g, t, eop, xq, xp),
-            (Cw, Ccw) => {} // An empty cone (rounding).
+            (Ccw, Ccw) => self.push_across(root, t, eqo, xq, xp),
+            (Cw, Cw) => self.push_across(root, t, eop, xq, xp),
+            (Cw, Ccw) => {} // An empty cone.
             _ => {
                 if oq == Ccw {
-                    self.push_across(n.root, n.g, t, eqo, xq, o);
+                    self.push_across(root, t, eqo, xq, xo);
                 }
                 if op == Cw {
-                    self.push_across(n.root, n.g, t, eop, o, xp);
+                    self.push_across(root, t, eop, xo, xp);
                 }
             }
         }
-        // A ray through O: the fan beyond O, on either side of the ray, is seen from O
-        // (a path on through O, or bending there): O a root, turning round it both ways.
+        // A cone's side through a corner O: what lies past O round it, on the far side of
+        // that ray, is seen from O.
         if op == Co || oq == Co {
-            if let Some((nr, ng)) = self.new_root(n.root, n.g, t, (k + 2) % 3) {
-                self.push_across(nr, ng, t, eop, o, p);
-                self.push_across(nr, ng, t, eqo, q, o);
+            if let Some(nr) = self.new_root(root, t, ko) {
+                let [xq, xo, xp] = [vq, vo, vp].map(|v| self.vertex(nr, v));
+                self.push_across(nr, t, eop, xo, xp);
+                self.push_across(nr, t, eqo, xq, xo);
             }
         }
-        // A ray along an edge from an interval's end at a vertex: past that edge is seen
-        // from the vertex.
-        if op == Co && ip == p {
-            if let Some((nr, ng)) = self.new_root(n.root, n.g, t, k) {
-                self.push_across(nr, ng, t, eop, o, p);
-            }
-        }
-        if oq == Co && iq == q {
-            if let Some((nr, ng)) = self.new_root(n.root, n.g, t, (k + 1) % 3) {
-                self.push_across(nr, ng, t, eqo, q, o);
-            }
-        }
-        // Non-observable: behind an interval's end at a vertex, with that vertex the root.
-        if ip == p && op != Co {
-            if let Some((nr, ng)) = self.new_root(n.root, n.g, t, k) {
-                if op == Ccw {
-                    self.push_across(nr, ng, t, eqo, xp, o);
-                    self.push_across(nr, ng, t, eop, o, p);
-                } else {
-                    self.push_across(nr, ng, t, eop, xp, p);
+        // Non-observable: behind an interval's end at a corner, with that corner the root
+        // (the ray through it cuts the triangle at xp or xq, or runs along O–P / Q–O).
+        if at_p {
+            if let Some(nr) = self.new_root(root, t, k) {
+                let [xo, xp0] = [vo, vp].map(|v| self.vertex(nr, v));
+                match op {
+                    Ccw => {
+                        self.push_across(nr, t, eqo, xp, xo);
+                        self.push_across(nr, t, eop, xo, xp0);
+                    }
+                    Co => self.push_across(nr, t, eop, xo, xp0),
+                    Cw => self.push_across(nr, t, eop, xp, xp0),
                 }
             }
         }
-        if iq == q && oq != Co {
-            if let Some((nr, ng)) = self.new_root(n.root, n.g, t, (k + 1) % 3) {
-                if oq == Cw {
-                    self.push_across(nr, ng, t, eqo, q, o);
-                    self.push_across(nr, ng, t, eop, o, xq);
-                } else {
-                    self.push_across(nr, ng, t, eqo, q, xq);
+        if at_q {
+            if let Some(nr) = self.new_root(root, t, kq) {
+                let [xq0, xo] = [vq, vo].map(|v| self.vertex(nr, v));
+                match oq {
+                    Cw => {
+                        self.push_across(nr, t, eqo, xq0, xo);
+                        self.push_across(nr, t, eop, xo, xq);
+                    }
+                    Co => self.push_across(nr, t, eqo, xq0, xo),
+                    Ccw => self.push_across(nr, t, eqo, xq0, xq),
                 }
             }
         }
     }
 
-    /// The goal, seen from root `r` (g `g`).
-    fn goal_via(&mut self, r: u32, g: f64) {
-        let f = g + (self.goal - self.roots[r as usize].at).norm();
+    /// The goal, seen from root `r`.
+    fn goal_via(&mut self, r: u32) {
+        let root = &self.roots[r as usize];
+        let f = root.g + (self.goal - root.at).norm();
         self.heap.push(Entry {
             f,
             g: f,
             node: NONE,
             root: r,
         });
-    }
-}
-
-/// Where the ray from `r` through `d` meets segment x–y (clamped to it; its ends exactly).
-fn hit(r: Point, d: Point, x: Point, y: Point) -> Point {
-    let dir = d - r;
-    let den = (y - x).perp(&dir);
-    if den == 0.0 {
-        return y;
-    }
-    let s = ((r - x).perp(&dir) / den).clamp(0.0, 1.0);
-    if s == 0.0 {
-        x
-    } else if s == 1.0 {
-        y
-    } else {
-        x + (y - x) * s
     }
 }

@@ -144,3 +144,38 @@ fn a_wall_past_the_box_is_cut_at_its_edge() {
     let want = (pt(6.0, 5.0) - pt(2.0, 2.0)).norm() + (pt(9.0, 6.0) - pt(6.0, 5.0)).norm();
     assert!((p.length - want).abs() < 1e-12, "{} vs {want}", p.length);
 }
+
+#[test]
+fn a_path_grazing_a_corner_on_its_way_to_a_bend() {
+    // Grid cells (2 px each): the shortest path from (19, 19) runs through the corner
+    // (22, 20) collinearly and bends at (28, 22).
+    let rings = vec![
+        vec![
+            pt(24.0, 16.0),
+            pt(24.0, 18.0),
+            pt(26.0, 18.0),
+            pt(26.0, 16.0),
+        ],
+        vec![
+            pt(22.0, 18.0),
+            pt(22.0, 20.0),
+            pt(24.0, 20.0),
+            pt(24.0, 18.0),
+        ],
+        vec![
+            pt(26.0, 22.0),
+            pt(26.0, 24.0),
+            pt(28.0, 24.0),
+            pt(28.0, 22.0),
+        ],
+    ];
+    let mesh = NavMesh::build(&rings, world(36.0, 36.0)).unwrap();
+    let p = search(&mesh, pt(19.0, 19.0), pt(29.0, 23.0)).unwrap();
+    let want = (pt(28.0, 22.0) - pt(19.0, 19.0)).norm() + 2f64.sqrt();
+    assert!(
+        (p.length - want).abs() < 1e-12,
+        "{} vs {want}: {:?}",
+        p.length,
+        p.points
+    );
+}
