@@ -26,9 +26,8 @@ impl super::Planner {
         rules: &super::BoxRules,
     ) -> (Queried, GraphMode, usize) {
         let margin = scene.effective_margin();
-        // Native only until the mesh search is exact on every map (its grid-map property
-        // test is ignored): the wasm build leaves it out, which keeps spade's bytes out of
-        // the page's budget.
+        // Native only: the wasm build leaves it out, which keeps spade's ~47 KB gzipped out
+        // of the page's budget (it would be just over it).
         let offered = !cfg!(target_arch = "wasm32");
         let meshed = (offered && !full && options.graph == GraphMode::Mesh && !rules.any())
             .then(|| {

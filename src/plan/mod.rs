@@ -63,8 +63,8 @@ pub enum GraphMode {
     /// `visible` edges are the path's. Where the mesh does not apply (obstacles past a
     /// bounded scene's box slanted, rooms bridged into a band, an end in the box's wall)
     /// or finds no path, as [`Self::Query`]. The plan's `nodes` are then the path's own.
-    /// Not the default: on some grid maps its path is still longer than the shortest
-    /// (the ignored proptest `mesh_plans_grid_maps_at_the_full_graphs_length` finds them).
+    /// Opt-in, native only (the wasm build leaves it out for its bytes); exact (the
+    /// proptests `mesh_plans_*_at_the_full_graphs_length` check it against the full graph).
     Mesh,
 }
 

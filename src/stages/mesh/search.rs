@@ -410,15 +410,9 @@ impl Search<'_> {
                 }
             }
         }
-        // A cone's side through a corner O: what lies past O round it, on the far side of
-        // that ray, is seen from O.
-        if op == Co || oq == Co {
-            if let Some(nr) = self.new_root(root, t, ko) {
-                let [xq, xo, xp] = [vq, vo, vp].map(|v| self.vertex(nr, v));
-                self.push_across(nr, t, eop, xo, xp);
-                self.push_across(nr, t, eqo, xq, xo);
-            }
-        }
+        // A cone's side through O needs no root there: past O on the cone's side is seen
+        // through [xq, O] or [O, xp] (and behind O from their ends, if it is a corner); on
+        // the far side the node beyond that side's ray (the same ray) does the same.
         // Non-observable: behind an interval's end at a corner, with that corner the root
         // (the ray through it cuts the triangle at xp or xq, or runs along O–P / Q–O).
         if at_p {
