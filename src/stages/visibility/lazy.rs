@@ -34,15 +34,16 @@
 //! ([`LAZY_WORK_PER_N2_LOG_N`], [`LazyGraph::over_budget`]) the caller falls back to the
 //! full build, whose rotational sweep bounds the worst case.
 
-use super::concave::general_edges_from_node;
+use super::concave::{general_edges_from_node, general_visible, PassFrom};
 use super::grid::{edges_from_node, NodeScratch, Targets, WorkBudget, GRID_WORK_PER_N2_LOG_N};
 use super::index::ObstacleIndex;
 use super::outward::Reach;
 use super::taut::{taut, taut_side};
-use super::{edgeless_graph, neighbours_of, VisibilityGraph};
+use super::{edgeless_graph, neighbours_of, push_edge, VisibilityGraph};
 use crate::geom::{Bbox, Orientation, Point, Ring};
 use std::sync::Arc;
 
+mod cells;
 mod edit;
 mod partial;
 
@@ -62,9 +63,14 @@ pub struct LazyGraph {
     /// and what its convex pass saw.
     corners: Vec<Option<Known>>,
     seen: Vec<Seen>,
-    /// The start's neighbours (the goal included) and whether each node sees the goal.
+    /// The start's neighbours (the goal included) and whether each node sees the goal:
+    /// on convex obstacles every node's, from the goal's pass; on concave ones those of
+    /// the nodes asked since the goal last moved (`goal_asked[v] == goal_epoch`, see
+    /// [`Self::goal_in_sight`]).
     from_start: Vec<u32>,
     sees_goal: Vec<bool>,
+    goal_asked: Vec<u32>,
+    goal_epoch: u32,
     budget: WorkBudget,
     passes: usize,
     /// The convex pass's buffers, made once per graph (not once per expanded node).
@@ -74,9 +80,11 @@ pub struct LazyGraph {
     /// How many of `graph.edges`, from the first, are sorted and each once (see
     /// [`Self::graph`]).
     sorted: usize,
-    /// Whether concave passes run in parts (`partial.rs`): for a new graph's first query
-    /// (the map just opened); later queries and edits run whole passes, as before.
+    /// Whether concave passes run in parts (`partial.rs`): every query (an obstacle edit
+    /// turns it off and runs whole passes; the next query's [`Self::set_ends`] turns it on).
     in_parts: bool,
+    /// The corners on a grid, for the passes in parts (made when first needed).
+    cells: Option<Arc<cells::NodeGrid>>,
 }
 
 /// What a corner's convex pass saw, for [`LazyGraph::edit_obstacles`]: its reach (see
@@ -164,11 +172,14 @@ impl LazyGraph {
             seen: vec![Seen::unknown(); k],
             from_start: Vec::new(),
             sees_goal: vec![false; k],
+            goal_asked: Vec::new(),
+            goal_epoch: 0,
             budget: WorkBudget::new(k, LAZY_WORK_PER_N2_LOG_N),
             passes: 0,
             world,
             sorted: 0,
             in_parts: true,
+            cells: None,
         };
         lazy.ends_passes([true, true]);
         lazy
@@ -226,7 +237,7 @@ impl LazyGraph {
         }
         self.index.work = 0;
         self.passes = 0;
-        self.in_parts = false;
+        self.in_parts = true;
         self.ends_passes(moved);
     }
 
@@ -239,19 +250,58 @@ impl LazyGraph {
             self.from_start = self.pass(0, None).0;
             self.from_start.retain(|&v| v != 0);
         }
-        if goal {
+        if goal && self.index.convex {
             self.sees_goal.iter_mut().for_each(|s| *s = false);
             for v in self.pass(k - 1, None).0 {
                 self.sees_goal[v as usize] = true;
             }
-            if !start {
-                // The kept start pass saw the goal where it was: the goal's pass says now.
-                self.from_start.retain(|&v| v as usize != k - 1);
-                if self.sees_goal[0] {
-                    self.from_start.push(k as u32 - 1);
-                }
+        } else if goal {
+            // On concave obstacles a node is asked when the search meets it: a goal's
+            // whole pass tests a segment to every corner tangent towards it, over the
+            // whole map, where the search meets a few hundred (a drag moves the goal each
+            // frame).
+            if self.goal_asked.len() != k || self.goal_epoch == u32::MAX {
+                (self.goal_asked, self.goal_epoch) = (vec![0; k], 0);
+            }
+            self.sees_goal.resize(k, false);
+            self.goal_epoch += 1;
+        }
+        if goal && !start {
+            // The kept start pass saw the goal where it was: ask again.
+            self.from_start.retain(|&v| v as usize != k - 1);
+            if self.goal_in_sight(0) {
+                self.from_start.push(k as u32 - 1);
             }
         }
+    }
+
+    /// Whether node `v` sees the goal: the goal's pass said (convex obstacles), or the
+    /// question that pass asks of v, asked once per goal (concave): v a target of the
+    /// goal's pass (not blocked, tangent at v, a corner a path turns at) and the segment
+    /// free, then an edge of the graph. (The goal's whole pass keeps only the nearest
+    /// target straight along each axis; a farther one asked here is an edge of the full
+    /// graph too.)
+    fn goal_in_sight(&mut self, v: usize) -> bool {
+        let k = self.len();
+        if self.index.convex || self.goal_asked[v] == self.goal_epoch {
+            return self.sees_goal[v];
+        }
+        self.goal_asked[v] = self.goal_epoch;
+        let g = &mut self.graph;
+        let seen = PassFrom::new(g, &self.index, k - 1, 0, None)
+            .is_some_and(|pass| pass.candidate(g, &self.index, v))
+            && {
+                g.candidates += 1;
+                let free = general_visible(g, &mut self.index, v, k - 1);
+                if free {
+                    push_edge(g, v, k - 1);
+                } else {
+                    g.forbidden += 1;
+                }
+                free
+            };
+        self.sees_goal[v] = seen;
+        seen
     }
 
     /// The nodes joined to `u` by an edge, found by u's own pass: all of them, or with
@@ -318,7 +368,9 @@ impl LazyGraph {
             return;
         }
         if u == k - 1 {
-            out.extend((0..k as u32).filter(|&v| self.sees_goal[v as usize]));
+            // (The search stops at the goal: those known to see it.)
+            let known = |v: usize| self.index.convex || self.goal_asked[v] == self.goal_epoch;
+            out.extend((0..k as u32).filter(|&v| known(v as usize) && self.sees_goal[v as usize]));
             return;
         }
         let from_here = |known: &Option<Known>| match (known, from) {
@@ -352,7 +404,7 @@ impl LazyGraph {
             },
             Some(Known::Stale | Known::Partial(_)) | None => {}
         }
-        if self.sees_goal[u] {
+        if self.goal_in_sight(u) {
             out.push(k as u32 - 1);
         }
     }

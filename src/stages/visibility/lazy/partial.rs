@@ -1,23 +1,26 @@
 //! Partial expansion of the concave passes ([`LazyGraph::successors`], for
 //! [`crate::stages::path::astar_partial`]): a corner's pass finds its targets (tangent at
-//! both ends, the taut rule) once, orders them by |uv| + |v goal| (what a path through the
-//! target adds to the corner's cost, at least), and tests a target's segment only when
-//! the search's bound reaches it. On a big map a corner off the best path then tests the
-//! few targets towards the goal, not the hundreds behind it: the visibility tests follow
-//! the path's ellipse, not the map. Parts are for a new graph's first query (the map just
-//! opened): that is where a search meets most new corners at once. Later queries (the ends
-//! moved) and obstacle edits run whole passes as before, and first test the rest of a pass
-//! in parts they meet ([`LazyGraph::finish_partials`]: the edit asks again only what it
-//! may change in whole lists); a caller with idle time after the first path may finish
-//! them all ([`crate::plan::Planner::finish_passes`]).
+//! both ends, the taut rule) cell by cell of the corners' grid (`cells.rs`), the cells in
+//! the order of the least |uv| + |v goal| they can hold (what a path through the target
+//! adds to the corner's cost, at least), and tests a target's segment only when the
+//! search's bound reaches it. On a big map a corner off the best path then looks at the
+//! few corners towards the goal and tests their segments, not the thousands of the map:
+//! both follow the path's ellipse, not the map. Every query runs its passes in parts; one
+//! whose goal moved keys the targets found and the cells' frontier again when it meets a
+//! pass. Obstacle edits run whole passes, and first test the rest of every pass in parts
+//! ([`LazyGraph::finish_partials`]: the edit asks again only what it may change in whole
+//! lists); a caller with idle time after a path may finish them all
+//! ([`crate::plan::Planner::finish_passes`]).
 
+use super::cells::{CellScan, NodeGrid};
 use super::{Known, LazyGraph};
 use crate::geom::Point;
 use crate::stages::path::Expand;
 use crate::stages::visibility::angles;
-use crate::stages::visibility::concave::{general_visible, pass_targets};
-use crate::stages::visibility::push_edge;
+use crate::stages::visibility::concave::{general_visible, PassFrom};
 use crate::stages::visibility::taut::taut;
+use crate::stages::visibility::{push_edge, ObstacleIndex, VisibilityGraph};
+use std::sync::Arc;
 
 /// Targets tested together at least (fewer, smaller parts; one angular order). One in
 /// the unit tests, so that small maps' passes come in many parts too.
@@ -31,14 +34,23 @@ const BATCH: usize = 1;
 pub(super) struct Partial {
     /// The node the pass looks on from (the taut rule), or every direction.
     pub(super) from: Option<u32>,
-    /// The targets not tested yet, each with its key |uv| + |v goal|, in no order (a part
-    /// takes those due by one linear partition: a sort or a heap of all of them cost more
-    /// than testing the few a search takes).
+    /// The goal the keys are for (a later query keys them again for its own).
+    goal: Point,
+    /// The cells whose corners were looked at (the pass's targets found in them are in
+    /// `order` or tested), and the frontier of those not yet.
+    cells: CellScan,
+    /// The targets found and not tested yet, each with its key |uv| + |v goal|, in no
+    /// order (a part takes those due by one linear partition: a sort or a heap of all of
+    /// them cost more than testing the few a search takes).
     order: Vec<(f64, u32)>,
     /// The least key in `order` (∞ when it is empty).
     least: f64,
     /// The targets found visible so far.
     found: Vec<u32>,
+    /// The nearest target found so far straight along each axis from u (+x, −x, +y, −y):
+    /// a farther one there is no target (see `nearest_along_axes` in `concave.rs`; `None`
+    /// where a polygon has a room bridged in, as there).
+    axis: Option<[f64; 4]>,
 }
 
 impl Partial {
@@ -62,27 +74,92 @@ impl Partial {
         self.least = o[..keep].iter().fold(f64::INFINITY, |m, t| m.min(t.0));
         o.len() - keep
     }
+
+    /// Key the targets and the cells for `goal` (the ends moved since they were keyed).
+    fn rekey(&mut self, grid: &NodeGrid, nodes: &[Point], pu: Point, goal: Point) {
+        if self.goal == goal {
+            return;
+        }
+        self.goal = goal;
+        self.least = f64::INFINITY;
+        for t in self.order.iter_mut() {
+            t.0 = key(nodes, pu, t.1, goal);
+            self.least = self.least.min(t.0);
+        }
+        self.cells.rekey(grid, pu, goal);
+    }
+
+    /// The least key of the targets not tested yet, found or in cells not looked at (a
+    /// lower bound there: the cells' [`NodeGrid`] bound); ∞ when none is left.
+    fn rest(&self) -> f64 {
+        self.least.min(self.cells.least())
+    }
 }
 
-/// The targets of corner `u`'s pass keyed by |uv| + |v goal|, and the least key.
-fn keyed(targets: &mut [(f64, u32)], nodes: &[Point], u: usize, goal: Point) -> f64 {
-    let pu = nodes[u];
-    let mut least = f64::INFINITY;
-    for t in targets.iter_mut() {
-        let pv = nodes[t.1 as usize];
-        t.0 = (pv - pu).norm() + (goal - pv).norm();
-        least = least.min(t.0);
+/// |uv| + |v goal|: what a path through target v adds to u's cost, at least.
+fn key(nodes: &[Point], pu: Point, v: u32, goal: Point) -> f64 {
+    let pv = nodes[v as usize];
+    (pv - pu).norm() + (goal - pv).norm()
+}
+
+/// Whether target `pv` of a pass from `pu` stays one under the nearest-along-axes rule,
+/// `axis` holding the nearest found so far straight along each axis (updated). A farther
+/// one found before the nearest stays (one more segment tested, an edge of the full graph).
+fn along_axes_keeps(axis: &mut [f64; 4], pu: Point, pv: Point) -> bool {
+    let d = pv - pu;
+    let (slot, dist) = match (d.x, d.y) {
+        (x, y) if y == 0.0 && x > 0.0 => (0, x),
+        (x, y) if y == 0.0 && x < 0.0 => (1, -x),
+        (x, y) if x == 0.0 && y > 0.0 => (2, y),
+        (x, y) if x == 0.0 && y < 0.0 => (3, -y),
+        _ => return true,
+    };
+    if dist > axis[slot] {
+        return false;
     }
-    least
+    axis[slot] = dist;
+    true
+}
+
+/// Look at the corners of every cell of `p`'s scan whose bound is at most `limit`: the
+/// targets of `pass` among them go onto `p.order`, keyed. Returns the work (cells and
+/// corners looked at).
+fn scan_within(
+    p: &mut Partial,
+    grid: &NodeGrid,
+    g: &VisibilityGraph,
+    index: &ObstacleIndex,
+    (pass, pu): (&PassFrom, Point),
+    limit: f64,
+) -> u64 {
+    let mut work = 0;
+    while let Some(c) = p.cells.next_within(grid, pu, p.goal, limit) {
+        let corners = grid.corners(c);
+        work += 1 + corners.len() as u64;
+        for &v in corners {
+            if !pass.candidate(g, index, v as usize) {
+                continue;
+            }
+            if let Some(axis) = p.axis.as_mut() {
+                if !along_axes_keeps(axis, pu, g.nodes[v as usize]) {
+                    continue;
+                }
+            }
+            let t = key(&g.nodes, pu, v, p.goal);
+            p.least = p.least.min(t);
+            p.order.push((t, v));
+        }
+    }
+    work
 }
 
 impl LazyGraph {
     /// The successors of node `u` that `ask` says are due (see
-    /// [`crate::stages::path::astar_partial`]), into `out` (cleared first); returns the
-    /// least |uv| + |v goal| of those not given yet (∞: none). The start, the goal and
-    /// convex obstacles' corners give every neighbour at once ([`Self::neighbours`]); a
-    /// concave corner's pass is tested in parts in a new graph's first query (later
-    /// queries and edits ask whole passes, finishing those in parts they meet).
+    /// [`crate::stages::path::astar_partial`]), into `out` (cleared first); returns a lower
+    /// bound of the least |uv| + |v goal| of those not given yet (∞: none). The start, the
+    /// goal and convex obstacles' corners give every neighbour at once
+    /// ([`Self::neighbours`]); a concave corner's pass is tested in parts, its targets
+    /// found cell by cell of the corners' grid as the search's bound reaches them.
     pub fn successors(&mut self, u: usize, ask: Expand, out: &mut Vec<u32>) -> f64 {
         let k = self.len();
         let whole = match &self.corners[u] {
@@ -110,47 +187,57 @@ impl LazyGraph {
                 None
             }
         };
+        let (pu, goal) = (self.graph.nodes[u], self.graph.nodes[k - 1]);
+        let grid = self.node_grid();
+        let grid = &*grid;
         let mut p = match kept {
             Some(p) => p,
             None => {
                 // A first pass from a predecessor looks one way; a second looks everywhere.
                 let via = ask.from.filter(|_| self.corners[u].is_none());
-                let at = via.map(|f| self.graph.nodes[f]);
                 self.passes += 1;
-                let Some(targets) = pass_targets(&self.graph, &mut self.index, u, 0, at) else {
+                let at = via.map(|f| self.graph.nodes[f]);
+                if PassFrom::new(&self.graph, &self.index, u, 0, at).is_none() {
                     self.corners[u] = Some(match via {
                         Some(f) => Known::From(f as u32, Vec::new()),
                         None => Known::All(Vec::new()),
                     });
                     return f64::INFINITY;
-                };
-                let goal = self.graph.nodes[k - 1];
-                let mut order: Vec<(f64, u32)> = targets.iter().map(|&v| (0.0, v as u32)).collect();
+                }
                 Box::new(Partial {
                     from: via.map(|f| f as u32),
-                    least: keyed(&mut order, &self.graph.nodes, u, goal),
-                    order,
+                    goal,
+                    cells: CellScan::new(grid, pu, goal),
+                    order: Vec::new(),
+                    least: f64::INFINITY,
                     found: Vec::new(),
+                    axis: (!self.index.bridged).then_some([f64::INFINITY; 4]),
                 })
             }
         };
+        p.rekey(grid, &self.graph.nodes, pu, goal);
         // A pass in every direction serves any predecessor: its taut rule filters.
         let rule = self.taut_from(u, ask.from).filter(|_| p.from.is_none());
-        let pu = self.graph.nodes[u];
         let allowed = |nodes: &[Point], v: u32| {
             rule.is_none_or(|(f, side)| taut(f, pu, nodes[v as usize], side))
         };
         if !ask.resume {
             let nodes = &self.graph.nodes;
             out.extend(p.found.iter().copied().filter(|&v| allowed(nodes, v)));
-            if self.sees_goal[u] {
+            if self.goal_in_sight(u) {
                 out.push(k as u32 - 1);
             }
         }
         // Due: every target whose key may be within the search's bound (guards for the
-        // float sums, which round apart), and at least a batch, tested in angular order
-        // around u (the segment test tries first the edge that blocked the last segment).
+        // float sums, which round apart), found in the cells the bound reaches, and at
+        // least a batch, tested in angular order around u (the segment test tries first
+        // the edge that blocked the last segment).
         let limit = ask.slack * (1.0 + 1e-9) + 1e-9;
+        let from = p.from.map(|f| self.graph.nodes[f as usize]);
+        let pass = PassFrom::new(&self.graph, &self.index, u, 0, from);
+        if let Some(pass) = pass {
+            self.index.work += scan_within(&mut p, grid, &self.graph, &self.index, (&pass, pu), limit);
+        }
         let at = p.order.len() - p.take_due(limit);
         let before = p.found.len();
         self.test_from(u, p.order.drain(at..), &mut p.found);
@@ -161,13 +248,25 @@ impl LazyGraph {
                 .copied()
                 .filter(|&v| allowed(nodes, v)),
         );
-        let rest = p.least;
+        let rest = p.rest();
         self.corners[u] = Some(if rest.is_finite() {
             Known::Partial(p)
         } else {
             whole_list(*p)
         });
         rest
+    }
+
+    /// The corners' grid of this graph's polygons, made if there is none (a new graph, or
+    /// an obstacle edit renumbered the nodes).
+    fn node_grid(&mut self) -> Arc<NodeGrid> {
+        match &self.cells {
+            Some(c) if c.is_of(&self.inflated) => Arc::clone(c),
+            _ => Arc::clone(
+                self.cells
+                    .insert(Arc::new(NodeGrid::new(&self.graph.nodes, &self.inflated))),
+            ),
+        }
     }
 
     /// Test the rest of every corner's pass in parts, so each corner's list is whole (an
@@ -179,7 +278,8 @@ impl LazyGraph {
         }
     }
 
-    /// Test the rest of corner `u`'s pass in parts (if it has one).
+    /// Test the rest of corner `u`'s pass in parts (if it has one): every cell not looked
+    /// at yet, then every target not tested.
     pub(super) fn finish_partial(&mut self, u: usize) {
         if !matches!(self.corners[u], Some(Known::Partial(_))) {
             return;
@@ -187,6 +287,14 @@ impl LazyGraph {
         let Some(Known::Partial(mut p)) = self.corners[u].take() else {
             return;
         };
+        let pu = self.graph.nodes[u];
+        let from = p.from.map(|f| self.graph.nodes[f as usize]);
+        let pass = PassFrom::new(&self.graph, &self.index, u, 0, from);
+        if let Some(pass) = pass {
+            let grid = self.node_grid();
+            let work = scan_within(&mut p, &grid, &self.graph, &self.index, (&pass, pu), f64::INFINITY);
+            self.index.work += work;
+        }
         self.test_from(u, std::mem::take(&mut p.order).into_iter(), &mut p.found);
         self.corners[u] = Some(whole_list(*p));
     }
