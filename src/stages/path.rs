@@ -407,8 +407,10 @@ pub fn astar_partial(
                 break;
             }
         }
-        // Due now: every successor whose key is at most the next entry's.
-        let bound = heap.peek().map_or(f64::INFINITY, |e| e.0).max(key);
+        // Due now: every successor whose key is at most the next entry's (or u's own,
+        // with none: the start's first part gives those on its straight line to the goal,
+        // and the rest come as their keys are reached).
+        let bound = heap.peek().map_or(key, |e| e.0).max(key);
         let ask = Expand {
             from: labels[u].source.map(|s| s as usize),
             slack: bound - c,

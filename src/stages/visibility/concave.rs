@@ -249,13 +249,8 @@ fn nearest_along_axes(p: Point, nodes: &[Point], targets: &mut Vec<usize>) {
         b.0 = f64::INFINITY;
     }
     targets.retain(|&v| {
-        let d = nodes[v] - p;
-        let (slot, dist) = match (d.x, d.y) {
-            (x, y) if y == 0.0 && x > 0.0 => (0, x),
-            (x, y) if y == 0.0 && x < 0.0 => (1, -x),
-            (x, y) if x == 0.0 && y > 0.0 => (2, y),
-            (x, y) if x == 0.0 && y < 0.0 => (3, -y),
-            _ => return true,
+        let Some((slot, dist)) = axis_slot(nodes[v] - p) else {
+            return true;
         };
         let b = &mut best[slot];
         if dist < b.0 {
@@ -267,6 +262,18 @@ fn nearest_along_axes(p: Point, nodes: &[Point], targets: &mut Vec<usize>) {
     });
     for (_, vs) in best {
         targets.extend(vs);
+    }
+}
+
+/// The axis direction `d` runs straight along (0: +x, 1: −x, 2: +y, 3: −y) and its
+/// length; `None` off the axes (or zero).
+pub(super) fn axis_slot(d: Vector) -> Option<(usize, f64)> {
+    match (d.x, d.y) {
+        (x, y) if y == 0.0 && x > 0.0 => Some((0, x)),
+        (x, y) if y == 0.0 && x < 0.0 => Some((1, -x)),
+        (x, y) if x == 0.0 && y > 0.0 => Some((2, y)),
+        (x, y) if x == 0.0 && y < 0.0 => Some((3, -y)),
+        _ => None,
     }
 }
 

@@ -63,7 +63,8 @@ pub struct LazyGraph {
     /// and what its convex pass saw.
     corners: Vec<Option<Known>>,
     seen: Vec<Seen>,
-    /// The start's neighbours (the goal included) and whether each node sees the goal:
+    /// The start's neighbours (the goal included; on concave obstacles its pass is kept
+    /// in `corners[0]` as a corner's) and whether each node sees the goal:
     /// on convex obstacles every node's, from the goal's pass; on concave ones those of
     /// the nodes asked since the goal last moved (`goal_asked[v] == goal_epoch`, see
     /// [`Self::goal_in_sight`]).
@@ -246,9 +247,13 @@ impl LazyGraph {
     /// update when the ends move).
     fn ends_passes(&mut self, [start, goal]: [bool; 2]) {
         let k = self.graph.nodes.len();
-        if start {
+        if start && self.index.convex {
             self.from_start = self.pass(0, None).0;
             self.from_start.retain(|&v| v != 0);
+        } else if start {
+            // On concave obstacles the start's pass runs in parts as a corner's does, when
+            // the search expands it (`partial.rs`).
+            self.corners[0] = None;
         }
         if goal && self.index.convex {
             self.sees_goal.iter_mut().for_each(|s| *s = false);
@@ -266,7 +271,7 @@ impl LazyGraph {
             self.sees_goal.resize(k, false);
             self.goal_epoch += 1;
         }
-        if goal && !start {
+        if goal && !start && self.index.convex {
             // The kept start pass saw the goal where it was: ask again.
             self.from_start.retain(|&v| v as usize != k - 1);
             if self.goal_in_sight(0) {
@@ -363,7 +368,7 @@ impl LazyGraph {
         out.clear();
         self.finish_partial(u);
         let k = self.len();
-        if u == 0 {
+        if u == 0 && self.index.convex {
             out.extend_from_slice(&self.from_start);
             return;
         }

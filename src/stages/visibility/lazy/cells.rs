@@ -12,8 +12,9 @@
 use crate::geom::{Point, Ring};
 use std::sync::Arc;
 
-/// About this many corners a cell (fewer cells to flood; more corners looked at per cell).
-const CORNERS_PER_CELL: f64 = 4.0;
+/// About this many corners a cell (fewer cells to flood; more corners looked at per cell:
+/// 4 spent about half of a NewYork query in the flood).
+const CORNERS_PER_CELL: f64 = 12.0;
 
 /// The corners (nodes 1 … k − 2) by cell.
 #[derive(Debug, Clone)]
@@ -108,14 +109,31 @@ impl NodeGrid {
     /// points off the grid are put in them).
     fn bound(&self, c: usize, pu: Point, goal: Point) -> f64 {
         let (i, j) = (c % self.nx, c / self.nx);
-        let x0 = if i == 0 { f64::NEG_INFINITY } else { self.origin.x + i as f64 * self.cell };
-        let y0 = if j == 0 { f64::NEG_INFINITY } else { self.origin.y + j as f64 * self.cell };
-        let x1 = if i + 1 == self.nx { f64::INFINITY } else { self.origin.x + (i + 1) as f64 * self.cell };
-        let y1 = if j + 1 == self.ny { f64::INFINITY } else { self.origin.y + (j + 1) as f64 * self.cell };
+        let x0 = if i == 0 {
+            f64::NEG_INFINITY
+        } else {
+            self.origin.x + i as f64 * self.cell
+        };
+        let y0 = if j == 0 {
+            f64::NEG_INFINITY
+        } else {
+            self.origin.y + j as f64 * self.cell
+        };
+        let x1 = if i + 1 == self.nx {
+            f64::INFINITY
+        } else {
+            self.origin.x + (i + 1) as f64 * self.cell
+        };
+        let y1 = if j + 1 == self.ny {
+            f64::INFINITY
+        } else {
+            self.origin.y + (j + 1) as f64 * self.cell
+        };
         let d = |p: Point| {
             let dx = (x0 - p.x).max(p.x - x1).max(0.0);
             let dy = (y0 - p.y).max(p.y - y1).max(0.0);
-            dx.hypot(dy)
+            // (Not `hypot`: this is most of a pass's flood, and the bound is shrunk below.)
+            (dx * dx + dy * dy).sqrt()
         };
         // Shrunk a little: the float box edges and sums round (the keys are compared
         // with guards too).
@@ -167,7 +185,7 @@ impl CellScan {
         goal: Point,
         limit: f64,
     ) -> Option<usize> {
-        if self.frontier.is_empty() || !(self.least() <= limit) {
+        if self.frontier.is_empty() || self.least() > limit {
             return None;
         }
         let c = self.pop() as usize;
@@ -186,6 +204,20 @@ impl CellScan {
             }
         }
         Some(c)
+    }
+
+    /// Every cell not taken yet (the frontier's, then those never reached), all taken now:
+    /// a pass finished whole needs no order.
+    pub(super) fn take_rest(&mut self, grid: &NodeGrid) -> Vec<usize> {
+        let mut rest: Vec<usize> = self.frontier.drain(..).map(|e| e.1 as usize).collect();
+        for c in 0..grid.len() {
+            let (w, b) = (c / 64, 1u64 << (c % 64));
+            if self.reached[w] & b == 0 {
+                self.reached[w] |= b;
+                rest.push(c);
+            }
+        }
+        rest
     }
 
     /// Put cell `c` on the frontier unless it was reached before.
@@ -282,8 +314,7 @@ mod tests {
                         assert!(!taken[c], "case {case}: cell {c} taken twice");
                         taken[c] = true;
                     }
-                    for v in 1..nodes.len() - 1 {
-                        let c = cell_of[v];
+                    for (v, &c) in cell_of.iter().enumerate().take(n + 1).skip(1) {
                         assert!(grid.corners(c).contains(&(v as u32)), "case {case}");
                         if key(v) <= limit {
                             assert!(taken[c], "case {case}: corner {v} within {limit} not taken");

@@ -17,7 +17,7 @@ use super::{Known, LazyGraph};
 use crate::geom::Point;
 use crate::stages::path::Expand;
 use crate::stages::visibility::angles;
-use crate::stages::visibility::concave::{general_visible, PassFrom};
+use crate::stages::visibility::concave::{axis_slot, general_visible, PassFrom};
 use crate::stages::visibility::taut::taut;
 use crate::stages::visibility::{push_edge, ObstacleIndex, VisibilityGraph};
 use std::sync::Arc;
@@ -106,13 +106,8 @@ fn key(nodes: &[Point], pu: Point, v: u32, goal: Point) -> f64 {
 /// `axis` holding the nearest found so far straight along each axis (updated). A farther
 /// one found before the nearest stays (one more segment tested, an edge of the full graph).
 fn along_axes_keeps(axis: &mut [f64; 4], pu: Point, pv: Point) -> bool {
-    let d = pv - pu;
-    let (slot, dist) = match (d.x, d.y) {
-        (x, y) if y == 0.0 && x > 0.0 => (0, x),
-        (x, y) if y == 0.0 && x < 0.0 => (1, -x),
-        (x, y) if x == 0.0 && y > 0.0 => (2, y),
-        (x, y) if x == 0.0 && y < 0.0 => (3, -y),
-        _ => return true,
+    let Some((slot, dist)) = axis_slot(pv - pu) else {
+        return true;
     };
     if dist > axis[slot] {
         return false;
@@ -121,9 +116,9 @@ fn along_axes_keeps(axis: &mut [f64; 4], pu: Point, pv: Point) -> bool {
     true
 }
 
-/// Look at the corners of every cell of `p`'s scan whose bound is at most `limit`: the
-/// targets of `pass` among them go onto `p.order`, keyed. Returns the work (cells and
-/// corners looked at).
+/// Look at the corners of every cell of `p`'s scan whose bound is at most `limit` (and at
+/// least [`BATCH`] corners): the targets of `pass` among them go onto `p.order`, keyed.
+/// Returns the work (cells and corners looked at).
 fn scan_within(
     p: &mut Partial,
     grid: &NodeGrid,
@@ -132,34 +127,79 @@ fn scan_within(
     (pass, pu): (&PassFrom, Point),
     limit: f64,
 ) -> u64 {
-    let mut work = 0;
-    while let Some(c) = p.cells.next_within(grid, pu, p.goal, limit) {
-        let corners = grid.corners(c);
-        work += 1 + corners.len() as u64;
-        for &v in corners {
-            if !pass.candidate(g, index, v as usize) {
-                continue;
-            }
-            if let Some(axis) = p.axis.as_mut() {
-                if !along_axes_keeps(axis, pu, g.nodes[v as usize]) {
-                    continue;
-                }
-            }
-            let t = key(&g.nodes, pu, v, p.goal);
-            p.least = p.least.min(t);
-            p.order.push((t, v));
-        }
+    let (mut work, mut looked) = (0, 0);
+    // At least a batch of corners a part, past the limit if need be: a part that found
+    // none due would come back for the next cell alone, each time through the heap.
+    loop {
+        let within = if looked < BATCH { f64::INFINITY } else { limit };
+        let Some(c) = p.cells.next_within(grid, pu, p.goal, within) else {
+            break;
+        };
+        looked += grid.corners(c).len();
+        work += take_cell(p, grid, g, index, (pass, pu), c);
     }
     work
+}
+
+/// Corners a part may look at past its due ones ([`look_ahead`]).
+const LOOK_AHEAD: usize = 4 * BATCH;
+
+/// Look at more cells of `p`'s scan while the least bound of those left is below the
+/// least key of the targets found and not tested (up to [`LOOK_AHEAD`] corners): then the
+/// part's rest is most often a target's key, not a cell's bound, and the search comes
+/// back when a target is due rather than for each next cell. Returns the work.
+fn look_ahead(
+    p: &mut Partial,
+    grid: &NodeGrid,
+    g: &VisibilityGraph,
+    index: &ObstacleIndex,
+    (pass, pu): (&PassFrom, Point),
+) -> u64 {
+    let (mut work, mut looked) = (0, 0);
+    while looked < LOOK_AHEAD && p.cells.least() < p.least {
+        let Some(c) = p.cells.next_within(grid, pu, p.goal, f64::INFINITY) else {
+            break;
+        };
+        looked += grid.corners(c).len();
+        work += take_cell(p, grid, g, index, (pass, pu), c);
+    }
+    work
+}
+
+/// Put the targets of `pass` in cell `c` onto `p.order`, keyed; returns the work.
+fn take_cell(
+    p: &mut Partial,
+    grid: &NodeGrid,
+    g: &VisibilityGraph,
+    index: &ObstacleIndex,
+    (pass, pu): (&PassFrom, Point),
+    c: usize,
+) -> u64 {
+    let corners = grid.corners(c);
+    for &v in corners {
+        if !pass.candidate(g, index, v as usize) {
+            continue;
+        }
+        if let Some(axis) = p.axis.as_mut() {
+            if !along_axes_keeps(axis, pu, g.nodes[v as usize]) {
+                continue;
+            }
+        }
+        let t = key(&g.nodes, pu, v, p.goal);
+        p.least = p.least.min(t);
+        p.order.push((t, v));
+    }
+    1 + corners.len() as u64
 }
 
 impl LazyGraph {
     /// The successors of node `u` that `ask` says are due (see
     /// [`crate::stages::path::astar_partial`]), into `out` (cleared first); returns a lower
-    /// bound of the least |uv| + |v goal| of those not given yet (∞: none). The start, the
-    /// goal and convex obstacles' corners give every neighbour at once
-    /// ([`Self::neighbours`]); a concave corner's pass is tested in parts, its targets
-    /// found cell by cell of the corners' grid as the search's bound reaches them.
+    /// bound of the least |uv| + |v goal| of those not given yet (∞: none). The goal and
+    /// convex obstacles' corners and start give every neighbour at once
+    /// ([`Self::neighbours`]); on concave obstacles the start's pass and a corner's are
+    /// tested in parts, their targets found cell by cell of the corners' grid as the
+    /// search's bound reaches them.
     pub fn successors(&mut self, u: usize, ask: Expand, out: &mut Vec<u32>) -> f64 {
         let k = self.len();
         let whole = match &self.corners[u] {
@@ -167,7 +207,7 @@ impl LazyGraph {
             Some(Known::From(f, _)) => ask.from == Some(*f as usize),
             _ => false,
         };
-        if !self.in_parts || self.index.convex || u == 0 || u == k - 1 || whole {
+        if !self.in_parts || self.index.convex || u == k - 1 || whole {
             if !ask.resume {
                 self.neighbours(u, ask.from, out);
             } else {
@@ -235,12 +275,16 @@ impl LazyGraph {
         let limit = ask.slack * (1.0 + 1e-9) + 1e-9;
         let from = p.from.map(|f| self.graph.nodes[f as usize]);
         let pass = PassFrom::new(&self.graph, &self.index, u, 0, from);
-        if let Some(pass) = pass {
-            self.index.work += scan_within(&mut p, grid, &self.graph, &self.index, (&pass, pu), limit);
+        if let Some(pass) = &pass {
+            self.index.work +=
+                scan_within(&mut p, grid, &self.graph, &self.index, (pass, pu), limit);
         }
         let at = p.order.len() - p.take_due(limit);
         let before = p.found.len();
         self.test_from(u, p.order.drain(at..), &mut p.found);
+        if let Some(pass) = &pass {
+            self.index.work += look_ahead(&mut p, grid, &self.graph, &self.index, (pass, pu));
+        }
         let nodes = &self.graph.nodes;
         out.extend(
             p.found[before..]
@@ -292,8 +336,10 @@ impl LazyGraph {
         let pass = PassFrom::new(&self.graph, &self.index, u, 0, from);
         if let Some(pass) = pass {
             let grid = self.node_grid();
-            let work = scan_within(&mut p, &grid, &self.graph, &self.index, (&pass, pu), f64::INFINITY);
-            self.index.work += work;
+            for c in p.cells.take_rest(&grid) {
+                self.index.work +=
+                    take_cell(&mut p, &grid, &self.graph, &self.index, (&pass, pu), c);
+            }
         }
         self.test_from(u, std::mem::take(&mut p.order).into_iter(), &mut p.found);
         self.corners[u] = Some(whole_list(*p));
