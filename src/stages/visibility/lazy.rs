@@ -252,8 +252,12 @@ impl LazyGraph {
             self.from_start.retain(|&v| v != 0);
         } else if start {
             // On concave obstacles the start's pass runs in parts as a corner's does, when
-            // the search expands it (`partial.rs`).
+            // the search expands it (`partial.rs`); whether it sees the goal is asked again
+            // (0 is no goal's epoch).
             self.corners[0] = None;
+            if let Some(asked) = self.goal_asked.first_mut() {
+                *asked = 0;
+            }
         }
         if goal && self.index.convex {
             self.sees_goal.iter_mut().for_each(|s| *s = false);
