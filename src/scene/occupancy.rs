@@ -278,36 +278,65 @@ impl MapObstacles {
     }
 }
 
-/// The cells of the largest 4-connected free region (`blocked[i] == 0`), in scan order;
-/// `None` when nothing is free. Ties go to the region met first in scan order.
-fn largest_free_region(blocked: &[u8], w: usize, h: usize) -> Option<Vec<usize>> {
-    let mut seen = vec![false; blocked.len()];
-    let mut best: Option<Vec<usize>> = None;
+/// The largest 4-connected free region (`blocked[i] == 0`) as each cell's region label
+/// and the largest's label and first cell in scan order; `None` when nothing is free. Ties
+/// go to the region met first in scan order. Labels, not cell lists: a 2048-px map is 4
+/// million cells, and a sorted list of them cost more than the rest of the open.
+fn largest_free_region(blocked: &[u8], w: usize, h: usize) -> Option<(Vec<u32>, u32, usize)> {
+    let mut label = vec![u32::MAX; blocked.len()];
+    let mut best: Option<(u32, usize, usize)> = None; // label, size, first cell
     let mut stack = Vec::new();
+    let mut next = 0u32;
     for s in 0..blocked.len() {
-        if blocked[s] != 0 || seen[s] {
+        if blocked[s] != 0 || label[s] != u32::MAX {
             continue;
         }
-        let mut region = Vec::new();
-        seen[s] = true;
+        let mut size = 0;
+        label[s] = next;
         stack.push(s);
         while let Some(i) = stack.pop() {
-            region.push(i);
+            size += 1;
             for j in neighbours4(i, w, h) {
-                if blocked[j] == 0 && !seen[j] {
-                    seen[j] = true;
+                if blocked[j] == 0 && label[j] == u32::MAX {
+                    label[j] = next;
                     stack.push(j);
                 }
             }
         }
-        if best.as_ref().is_none_or(|b| region.len() > b.len()) {
-            best = Some(region);
+        if best.is_none_or(|b| size > b.1) {
+            best = Some((next, size, s));
+        }
+        next += 1;
+    }
+    best.map(|(l, _, first)| (label, l, first))
+}
+
+/// Which cells have every cell within `r` (a `(2r+1)²` window, inside the map) free: two
+/// running counts of free cells, along rows then down columns, so each cell costs O(1).
+fn clear_cells(blocked: &[u8], w: usize, h: usize, r: usize) -> Vec<bool> {
+    let side = 2 * r + 1;
+    // Free cells in a row ending at each cell, then whether the row window about it is free.
+    let mut row_clear = vec![false; blocked.len()];
+    for y in 0..h {
+        let mut run = 0;
+        for x in 0..w {
+            run = if blocked[y * w + x] == 0 { run + 1 } else { 0 };
+            if run >= side {
+                row_clear[y * w + x - r] = true;
+            }
         }
     }
-    best.map(|mut r| {
-        r.sort_unstable();
-        r
-    })
+    let mut clear = vec![false; blocked.len()];
+    for x in 0..w {
+        let mut run = 0;
+        for y in 0..h {
+            run = if row_clear[y * w + x] { run + 1 } else { 0 };
+            if run >= side {
+                clear[(y - r) * w + x] = true;
+            }
+        }
+    }
+    clear
 }
 
 /// The 4-neighbours of cell `i` inside a `w × h` grid.
@@ -325,20 +354,18 @@ fn neighbours4(i: usize, w: usize, h: usize) -> impl Iterator<Item = usize> {
 
 /// The free cell farthest (breadth-first, 4-connected) from `from` among those `wanted`
 /// (the farthest of all when none is wanted); the first in scan order among equals.
-fn farthest(
-    blocked: &[u8],
-    w: usize,
-    h: usize,
-    from: usize,
-    wanted: &dyn Fn(usize) -> bool,
-) -> usize {
+fn farthest(blocked: &[u8], w: usize, h: usize, from: usize, wanted: &[bool]) -> usize {
     let mut dist = vec![u32::MAX; blocked.len()];
-    let mut queue = std::collections::VecDeque::from([from]);
+    // A breadth-first queue that is never popped from the front: each cell enters once.
+    let mut queue = Vec::with_capacity(blocked.len().min(1 << 20));
+    queue.push(from);
     dist[from] = 0;
     let (mut best, mut best_any) = (None::<usize>, from);
-    while let Some(i) = queue.pop_front() {
+    let mut head = 0;
+    while let Some(&i) = queue.get(head) {
+        head += 1;
         let better = |b: usize| dist[i] > dist[b] || (dist[i] == dist[b] && i < b);
-        if wanted(i) && best.is_none_or(better) {
+        if wanted[i] && best.is_none_or(better) {
             best = Some(i);
         }
         if better(best_any) {
@@ -347,7 +374,7 @@ fn farthest(
         for j in neighbours4(i, w, h) {
             if blocked[j] == 0 && dist[j] == u32::MAX {
                 dist[j] = dist[i] + 1;
-                queue.push_back(j);
+                queue.push(j);
             }
         }
     }
@@ -440,25 +467,14 @@ impl OccupancyMap {
         let blocked = self.blocked(unknown_free);
         let (w, h) = (self.width, self.height);
         let centre = |i: usize| Point::new((i % w) as f64 + 0.5, (i / w) as f64 + 0.5);
-        let Some(region) = largest_free_region(&blocked, w, h) else {
+        let Some((label, region, first)) = largest_free_region(&blocked, w, h) else {
             return (Point::new(0.0, 0.0), Point::new(w as f64, h as f64));
         };
-        const R: usize = 3;
-        let clear = |i: usize| {
-            let (x, y) = (i % w, i / w);
-            x >= R
-                && y >= R
-                && x + R < w
-                && y + R < h
-                && (y - R..=y + R).all(|yy| {
-                    blocked[yy * w + x - R..=yy * w + x + R]
-                        .iter()
-                        .all(|&b| b == 0)
-                })
-        };
-        let any_clear = region.iter().any(|&i| clear(i));
-        let wanted = |i: usize| !any_clear || clear(i);
-        let first = region[0];
+        let mut wanted = clear_cells(&blocked, w, h, 3);
+        let any_clear = (wanted.iter().zip(&label)).any(|(&c, &l)| c && l == region);
+        if !any_clear {
+            wanted.fill(true);
+        }
         let a = farthest(&blocked, w, h, first, &wanted);
         let b = farthest(&blocked, w, h, a, &wanted);
         let (s, g) = if a <= b { (a, b) } else { (b, a) };
@@ -704,5 +720,77 @@ mod tests {
             Err(Error::BadMap { .. })
         ));
         assert_eq!(OccupancyMap::new(0, 3, vec![]), Err(Error::EmptyImage));
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// The ends as first written: the largest region's cells listed and sorted, the 7 × 7
+    /// window looked at cell by cell (the oracle of the linear-time version).
+    fn naive_free_ends(blocked: &[u8], w: usize, h: usize) -> Option<(usize, usize)> {
+        let mut seen = vec![false; blocked.len()];
+        let mut best: Option<Vec<usize>> = None;
+        for s in 0..blocked.len() {
+            if blocked[s] != 0 || seen[s] {
+                continue;
+            }
+            let (mut region, mut stack) = (Vec::new(), vec![s]);
+            seen[s] = true;
+            while let Some(i) = stack.pop() {
+                region.push(i);
+                for j in neighbours4(i, w, h) {
+                    if blocked[j] == 0 && !seen[j] {
+                        seen[j] = true;
+                        stack.push(j);
+                    }
+                }
+            }
+            if best.as_ref().is_none_or(|b| region.len() > b.len()) {
+                best = Some(region);
+            }
+        }
+        let mut region = best?;
+        region.sort_unstable();
+        const R: usize = 3;
+        let clear = |i: usize| {
+            let (x, y) = (i % w, i / w);
+            x >= R
+                && y >= R
+                && x + R < w
+                && y + R < h
+                && (y - R..=y + R).all(|yy| {
+                    blocked[yy * w + x - R..=yy * w + x + R]
+                        .iter()
+                        .all(|&b| b == 0)
+                })
+        };
+        let any_clear = region.iter().any(|&i| clear(i));
+        let wanted: Vec<bool> = (0..blocked.len()).map(|i| !any_clear || clear(i)).collect();
+        let a = farthest(blocked, w, h, region[0], &wanted);
+        let b = farthest(blocked, w, h, a, &wanted);
+        Some((a.min(b), a.max(b)))
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(300))]
+        /// Random maps (sparse and dense, rooms big enough for a clear 7 × 7 and not): the
+        /// same ends as the oracle.
+        #[test]
+        fn free_ends_match_the_cell_by_cell_rule(
+            (w, h, bits, density) in (1usize..40, 1usize..40, 0u8..4).prop_flat_map(|(w, h, d)| {
+                (Just(w), Just(h), proptest::collection::vec(0u8..16, w * h), Just(d))
+            })
+        ) {
+            let blocked: Vec<u8> = bits.iter().map(|&b| u8::from(b < density * 2)).collect();
+            let cells = blocked.iter().map(|&b| if b != 0 { Cell::Occupied } else { Cell::Free }).collect();
+            let map = OccupancyMap::new(w, h, cells).unwrap();
+            let centre = |i: usize| Point::new((i % w) as f64 + 0.5, (i / w) as f64 + 0.5);
+            let want = naive_free_ends(&blocked, w, h)
+                .map_or((Point::new(0.0, 0.0), Point::new(w as f64, h as f64)), |(s, g)| (centre(s), centre(g)));
+            prop_assert_eq!(map.free_ends(false), want);
+        }
     }
 }
