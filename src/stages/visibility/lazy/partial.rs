@@ -27,21 +27,75 @@ const BATCH: usize = 32;
 const BATCH: usize = 1;
 
 /// A corner's pass in parts.
+///
+/// Only the targets whose key is within a horizon are held (a big map's pass has tens of
+/// thousands of targets, nearly all far beyond what its search reaches: held whole, the
+/// first plan of a 1024-cell city held 1.1 GB of them). When the search's bound passes
+/// the horizon, the pass's targets are found again (the same ones: the same corner, its
+/// predecessor's point, the map unchanged) and those in the wider horizon are added.
 #[derive(Debug, Clone)]
 pub(super) struct Partial {
     /// The node the pass looks on from (the taut rule), or every direction.
     pub(super) from: Option<u32>,
-    /// The targets not tested yet, each with its key |uv| + |v goal|, in no order (a part
-    /// takes those due by one linear partition: a sort or a heap of all of them cost more
-    /// than testing the few a search takes).
+    /// That node's point when the pass was made (its targets are found again from it).
+    at: Option<Point>,
+    /// The goal the keys were measured to.
+    goal: Point,
+    /// The held targets not tested yet, each with its key |uv| + |v goal|, in no order (a
+    /// part takes those due by one linear partition: a sort or a heap of all of them cost
+    /// more than testing the few a search takes).
     order: Vec<(f64, u32)>,
     /// The least key in `order` (∞ when it is empty).
     least: f64,
+    /// The least key of all the pass's targets, and the horizon: every target keyed at
+    /// most `horizon` has been held; the others wait, the least of them keyed `beyond`
+    /// (∞: none).
+    base: f64,
+    horizon: f64,
+    beyond: f64,
     /// The targets found visible so far.
     found: Vec<u32>,
 }
 
+/// A part due by `limit` needs every target keyed within it and at least [`BATCH`] of
+/// the least others: held targets are all keyed below those waiting, so enough are held
+/// when the waiting ones are beyond the limit and a batch is held.
+fn needs_more(p: &Partial, limit: f64) -> bool {
+    p.beyond.is_finite() && (p.beyond <= limit || p.order.len() < BATCH)
+}
+
 impl Partial {
+    /// The least key of the targets not tested yet, held or waiting (∞: none).
+    fn rest(&self) -> f64 {
+        self.least.min(self.beyond)
+    }
+
+    /// Hold the targets keyed past the horizon and at most `upto` (the horizon becomes
+    /// `upto`); the others' least key is `beyond`.
+    fn hold(&mut self, targets: &[usize], nodes: &[Point], u: usize, upto: f64) {
+        let pu = nodes[u];
+        self.beyond = f64::INFINITY;
+        for &v in targets {
+            let pv = nodes[v];
+            let key = (pv - pu).norm() + (self.goal - pv).norm();
+            self.base = self.base.min(key);
+            if key > upto {
+                self.beyond = self.beyond.min(key);
+            } else if key > self.horizon {
+                self.order.push((key, v as u32));
+                self.least = self.least.min(key);
+            }
+        }
+        self.horizon = upto;
+    }
+
+    /// The next horizon for a part due by `limit`: past it and the least waiting key,
+    /// twice as far above the pass's least key (a few refills per corner at most).
+    fn next_horizon(&self, limit: f64) -> f64 {
+        let reach = limit.max(self.beyond).max(self.base);
+        reach + (reach - self.base) + self.base / 8.0
+    }
+
     /// Move the targets due (key ≤ `limit`, and at least [`BATCH`]) to the end of `order`
     /// and return how many; `least` becomes the least key of the others.
     fn take_due(&mut self, limit: f64) -> usize {
@@ -62,18 +116,6 @@ impl Partial {
         self.least = o[..keep].iter().fold(f64::INFINITY, |m, t| m.min(t.0));
         o.len() - keep
     }
-}
-
-/// The targets of corner `u`'s pass keyed by |uv| + |v goal|, and the least key.
-fn keyed(targets: &mut [(f64, u32)], nodes: &[Point], u: usize, goal: Point) -> f64 {
-    let pu = nodes[u];
-    let mut least = f64::INFINITY;
-    for t in targets.iter_mut() {
-        let pv = nodes[t.1 as usize];
-        t.0 = (pv - pu).norm() + (goal - pv).norm();
-        least = least.min(t.0);
-    }
-    least
 }
 
 impl LazyGraph {
@@ -110,6 +152,7 @@ impl LazyGraph {
                 None
             }
         };
+        let mut fresh = None;
         let mut p = match kept {
             Some(p) => p,
             None => {
@@ -124,14 +167,21 @@ impl LazyGraph {
                     });
                     return f64::INFINITY;
                 };
-                let goal = self.graph.nodes[k - 1];
-                let mut order: Vec<(f64, u32)> = targets.iter().map(|&v| (0.0, v as u32)).collect();
-                Box::new(Partial {
+                let mut p = Box::new(Partial {
                     from: via.map(|f| f as u32),
-                    least: keyed(&mut order, &self.graph.nodes, u, goal),
-                    order,
+                    at,
+                    goal: self.graph.nodes[k - 1],
+                    order: Vec::new(),
+                    least: f64::INFINITY,
+                    base: f64::INFINITY,
+                    horizon: f64::NEG_INFINITY,
+                    beyond: f64::INFINITY,
                     found: Vec::new(),
-                })
+                });
+                // None held yet: the least key, for the first horizon.
+                p.hold(&targets, &self.graph.nodes, u, f64::NEG_INFINITY);
+                fresh = Some(targets);
+                p
             }
         };
         // A pass in every direction serves any predecessor: its taut rule filters.
@@ -151,6 +201,13 @@ impl LazyGraph {
         // float sums, which round apart), and at least a batch, tested in angular order
         // around u (the segment test tries first the edge that blocked the last segment).
         let limit = ask.slack * (1.0 + 1e-9) + 1e-9;
+        if needs_more(&p, limit) {
+            let targets = fresh.unwrap_or_else(|| self.targets_again(u, p.at));
+            while needs_more(&p, limit) {
+                let upto = p.next_horizon(limit);
+                p.hold(&targets, &self.graph.nodes, u, upto);
+            }
+        }
         let at = p.order.len() - p.take_due(limit);
         let before = p.found.len();
         self.test_from(u, p.order.drain(at..), &mut p.found);
@@ -161,7 +218,7 @@ impl LazyGraph {
                 .copied()
                 .filter(|&v| allowed(nodes, v)),
         );
-        let rest = p.least;
+        let rest = p.rest();
         self.corners[u] = Some(if rest.is_finite() {
             Known::Partial(p)
         } else {
@@ -187,8 +244,24 @@ impl LazyGraph {
         let Some(Known::Partial(mut p)) = self.corners[u].take() else {
             return;
         };
+        if p.beyond.is_finite() {
+            let targets = self.targets_again(u, p.at);
+            p.hold(&targets, &self.graph.nodes, u, f64::INFINITY);
+        }
         self.test_from(u, std::mem::take(&mut p.order).into_iter(), &mut p.found);
         self.corners[u] = Some(whole_list(*p));
+    }
+
+    /// Corner `u`'s pass targets found again, for a pass in parts whose search went past
+    /// its horizon: the map and the corner are those of the first time (an edit finishes
+    /// the passes in parts before it changes them; a pass from a start that moves is
+    /// dropped), so they are the same targets. Their work is not counted again: the work
+    /// cap stays the measure of the passes and tests themselves, as before horizons.
+    fn targets_again(&mut self, u: usize, at: Option<Point>) -> Vec<usize> {
+        let work = self.index.work;
+        let targets = pass_targets(&self.graph, &mut self.index, u, 0, at);
+        self.index.work = work;
+        targets.unwrap_or_default()
     }
 
     /// Test the segments from corner `u` to `targets`, in angular order around u (the
