@@ -5,6 +5,7 @@
 // generated pkg/turnpath.d.ts's.
 import init, {
   Engine,
+  checkLinkCounts,
   debug_panic,
   Measure,
   decode_link,
@@ -478,6 +479,15 @@ export class EngineApi {
     this.engine.plan();
     this.slots.plan++;
     return this.engine.waypoints(yaml);
+  }
+
+  /**
+   * Throw the share encoder's message when `scene` has more obstacles or vertices than a
+   * link carries (the count limits alone: no JSON written, so a big map costs a loop).
+   * @param {Scene} scene
+   */
+  checkLinkCounts(scene) {
+    checkLinkCounts(Uint32Array.from(scene.obstacles, (o) => ringsOf(o).reduce((n, r) => n + r.length, 0)));
   }
 
   /** The share code (`v1.…`) of a scene and UI JSON; throws the engine's message. */

@@ -2,7 +2,7 @@
 // Boots the app: one App owns the engine handle, the editing model, the view, the
 // planning worker (planner.js) and the detection jobs (jobs.js); an edit is sent to the
 // planner in the next animation frame and drawn when its plan arrives.
-import { loadEngine, messageOf, errorOf, panicOf, onPanic, detectionLimits, startingLayers } from './engine.js';
+import { loadEngine, messageOf, errorOf, panicOf, onPanic, detectionLimits, startingLayers, nodesOf } from './engine.js';
 import { Editor } from './editor.js';
 import { View, unitOf } from './view.js';
 import { draw, setStageColour } from './render.js';
@@ -155,6 +155,7 @@ export class App {
     this.shareApi = {
       decodeLink: (h) => engine.decodeLink(h),
       encodeLink: (s, u) => engine.encodeLink(s, u),
+      checkCounts: (s) => engine.checkLinkCounts(s),
       alert: (m) => this.alert(m),
     };
     /** @type {unknown} */ this.teach = null;
@@ -270,7 +271,7 @@ export class App {
     if (this.planError) this.alert('');
     this.planError = null;
     this.panicRetried = false;
-    this.calmDenseLayers(plan);
+    this.calmDenseLayers(plan.nodes.length / 2);
     this.afterPlan();
   }
 
@@ -375,19 +376,21 @@ export class App {
   /**
    * On a dense map the visibility graph and forbidden paths hide everything else: above
    * DENSE_NODES nodes they start off (unless the user set them), with a note saying so.
-   * @param {PlanView} plan
+   * Asked when a map loads (its corners and ends, so that the first plan of a big map does
+   * not build the whole graph only for a layer that then turns off) and after each plan.
+   * @param {number} nodes
    */
-  calmDenseLayers(plan) {
-    const nodes = plan.nodes.length / 2;
+  calmDenseLayers(nodes) {
     const note = el('dense-note');
     if (nodes <= DENSE_NODES) {
       note.textContent = '';
       return;
     }
     const off = ['visibility', 'forbidden'].filter((id) => this.ui.layers[id] && !this.layersTouched.has(id));
-    if (!off.length) return;
+    // The note written at the load names the plan's own count once it lands.
+    if (!off.length && !note.textContent) return;
     for (const id of off) this.ui.layers[id] = false;
-    syncControls(this);
+    if (off.length) syncControls(this);
     note.textContent = `${nodes} nodes: the visibility graph and forbidden paths start off on a map this dense (they would cover it). Turn them on under Layers.`;
   }
 
@@ -460,6 +463,7 @@ export class App {
       it = this.input.item;
     if (sel < 0 && it && it.index >= 0) this.input.item = null;
     else if (sel >= 0 && (!it || it.index !== sel)) this.input.item = { kind: 'obstacle', index: sel };
+    const pushed = why === 'load' && this.newMap && !!this.follower;
     if (why === 'load' && this.newMap) {
       this.dropPlan();
       this.follower?.push();
@@ -467,6 +471,7 @@ export class App {
     }
     this.newMap = false;
     if (why === 'load' || why === 'undo' || why === 'redo') this.attachDetection();
+    if (why === 'load') this.calmDenseLayers(nodesOf(this.editor.scene));
     // The panel shows the settings the restored map was detected with (no new detection:
     // they are the ones its image layers show).
     if ((why === 'undo' || why === 'redo') && this.editor.detect) this.ui.detect = { ...this.editor.detect };
@@ -487,10 +492,16 @@ export class App {
         }
       }
     }
-    this.requestCompute();
+    if (why === 'load') {
+      // Sent now, not at the next frame: the link's write (a microtask after this load)
+      // then encodes while the worker plans, not before it is asked.
+      this.compute();
+      this.redraw();
+    } else this.requestCompute();
     syncControls(this);
     this.updateExampleSelect();
-    this.follower?.schedule();
+    // A new map's link is written by push(), once.
+    if (!pushed) this.follower?.schedule();
   }
 
   /** The image layers belong to the map they were detected from. */

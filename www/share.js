@@ -11,10 +11,12 @@
  * @typedef {{
  *   decodeLink: (hash: string) => string,
  *   encodeLink: (sceneJson: string, uiJson: string) => string,
+ *   checkCounts?: (scene: import('./types.js').Scene) => void,
  *   alert?: (message: string) => void,
  * }} ShareApi
- *   The codec: engine.js's EngineApi methods (the Rust codec through wasm), and where
- *   messages go. Where none is given, the last one handed over is used.
+ *   The codec: engine.js's EngineApi methods (the Rust codec through wasm; `checkCounts`
+ *   throws the encoder's message for a map over the link's counts, before any JSON is
+ *   written), and where messages go. Where none is given, the last one handed over is used.
  * @typedef {{ schedule: () => void, flush: () => void, push: () => void, stop: () => void }} Follower
  * @typedef {import('./types.gen.js').SharedMap} DecodedMap
  */
@@ -112,6 +114,8 @@ function codeFor(state, api) {
   try {
     const codec = codecOf(api);
     if (!codec) throw new Error('this build has no link encoder');
+    // A big map over the counts: refused without writing its JSON (megabytes, twice).
+    if (state.scene && typeof state.scene === 'object') codec.checkCounts?.(state.scene);
     return codec.encodeLink(asJson(state.scene), asJson(state.ui ?? {}));
   } catch (e) {
     return e instanceof Error ? e : new Error(messageOf(e));

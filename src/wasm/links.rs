@@ -20,6 +20,15 @@ pub fn encode_link(scene_json: &str, ui_json: &str) -> Result<String, JsError> {
     Ok(link::encode_link(&scene, &view))
 }
 
+/// Whether a scene whose obstacles have these vertex counts (each obstacle's, holes
+/// included) fits a share link's count limits
+/// ([`check_counts`](crate::scene::link::check_counts)); throws [`encode_link`]'s message
+/// when not, so the page need not write a big map's JSON to learn that it cannot be shared.
+#[wasm_bindgen(js_name = checkLinkCounts)]
+pub fn check_link_counts(vertex_counts: &[u32]) -> Result<(), JsError> {
+    crate::scene::link::check_counts(vertex_counts.iter().map(|&n| n as usize)).map_err(js_error)
+}
+
 /// Read a share link (`location.hash` as is: `#` and percent-encoding allowed) into
 /// `{"scene":<scene JSON>,"ui":<UI JSON>}`; a bad link throws an `Error` whose message says
 /// what is wrong, for the page to show.

@@ -694,3 +694,48 @@ test('dense layers follow one capping rule: the segments nearest the view’s ce
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('a big map’s first plan answers the query alone (the dense layers off before it) and no link JSON is written', async () => {
+  const { page, problems, context } = await open();
+  // 200 × 200 cells with a one-cell pillar every 3 cells: 4,356 pillars, 17,424 corners
+  // (past the link's 2,000 obstacles and 10,000 vertices, and the dense layers' 300 nodes).
+  const n = 200;
+  const rows = [];
+  for (let y = 0; y < n; y++) {
+    let row = '';
+    for (let x = 0; x < n; x++) row += x % 3 === 1 && y % 3 === 1 ? '@' : '.';
+    rows.push(row);
+  }
+  const grid = `type octile\nheight ${n}\nwidth ${n}\nmap\n${rows.join('\n')}\n`;
+  await page.evaluate(() => {
+    const app = window.turnpath;
+    const seen = (window.__seen = { graphs: /** @type {string[]} */ ([]), encoded: 0 });
+    app.plannedHooks.push(() => seen.graphs.push(app.plan.graph));
+    const encode = app.shareApi.encodeLink;
+    app.shareApi.encodeLink = (s, u) => {
+      seen.encoded++;
+      return encode(s, u);
+    };
+  });
+  assert.equal(await page.locator('#layer-visibility').isChecked(), true, 'the default map shows the graph');
+  await chooseMap(page, [{ name: 'pillars.map', mimeType: 'text/plain', buffer: Buffer.from(grid) }]);
+  await frames(page, 20); // the link's write, queued after the load
+  const r = await page.evaluate(() => ({
+    seen: window.__seen,
+    corners: window.turnpath.editor.scene.obstacles.reduce((k, o) => k + (Array.isArray(o) ? o.length : o.outer.length), 0),
+    reachable: window.turnpath.plan.reachable,
+    hash: location.hash,
+  }));
+  assert.ok(r.corners > 10_000, `${r.corners} corners`);
+  assert.equal(r.seen.graphs[0], 'query', `the first plan of the map built ${r.seen.graphs[0]}`);
+  assert.ok(r.reachable);
+  assert.equal(await page.locator('#layer-visibility').isChecked(), false);
+  assert.match(await page.locator('#dense-note').textContent(), /^\d+ nodes: the visibility graph and forbidden paths start off/);
+  assert.equal(r.seen.encoded, 0, 'a map over the link limits is refused before its JSON is written');
+  assert.equal(r.hash, '', 'no stale link of the map before');
+  // Sharing it still says why it cannot be.
+  await page.locator('#copy-link').click();
+  await page.waitForFunction(() => /vertices|obstacles/.test(document.querySelector('#share-note')?.textContent ?? ''));
+  assert.deepEqual(problems, []);
+  await context.close();
+});

@@ -109,20 +109,7 @@ const QUANTA_PER_PX: f64 = 100.0;
 /// Whether `scene` fits the limits every decoded link is held to (counts and coordinate
 /// range); the wasm encoder checks this so that no one shares a link that will not open.
 pub fn check_limits(scene: &Scene) -> Result<(), Error> {
-    if scene.obstacles.len() > MAX_OBSTACLES {
-        return Err(too_many_obstacles(scene.obstacles.len()));
-    }
-    let mut total = 0usize;
-    for poly in &scene.obstacles {
-        let rings = poly.vertex_count();
-        if rings > MAX_VERTICES_PER_OBSTACLE {
-            return Err(too_many_in_one(rings));
-        }
-        total += rings;
-    }
-    if total > MAX_VERTICES {
-        return Err(too_many_vertices(total));
-    }
+    check_counts(scene.obstacles.iter().map(Polygon::vertex_count))?;
     let coords = [
         scene.width,
         scene.height,
@@ -140,6 +127,26 @@ pub fn check_limits(scene: &Scene) -> Result<(), Error> {
         if !v.is_finite() || v.abs() > MAX_COORDINATE_PX {
             return Err(coordinate_out_of_range());
         }
+    }
+    Ok(())
+}
+
+/// Whether obstacles of these vertex counts (each obstacle's, its holes included) fit the
+/// link's count limits: [`check_limits`]' first checks, which the page asks before it
+/// writes a big map's JSON only to have the encoder refuse it.
+pub fn check_counts(vertex_counts: impl ExactSizeIterator<Item = usize>) -> Result<(), Error> {
+    if vertex_counts.len() > MAX_OBSTACLES {
+        return Err(too_many_obstacles(vertex_counts.len()));
+    }
+    let mut total = 0usize;
+    for rings in vertex_counts {
+        if rings > MAX_VERTICES_PER_OBSTACLE {
+            return Err(too_many_in_one(rings));
+        }
+        total += rings;
+    }
+    if total > MAX_VERTICES {
+        return Err(too_many_vertices(total));
     }
     Ok(())
 }
