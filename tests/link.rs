@@ -541,6 +541,22 @@ fn counts_over_the_limits_are_refused_with_the_limit() {
     assert!(decode_link(&encode_link(&at, &ViewSettings::default())).is_ok());
     assert!(turnpath::scene::link::check_limits(&split).is_err());
     assert!(turnpath::scene::link::check_limits(&at).is_ok());
+    // The counts alone (what the page asks before writing a big map's JSON) say the same.
+    use turnpath::scene::link::check_counts;
+    let counts = |s: &turnpath::scene::Scene| -> Vec<usize> {
+        s.obstacles.iter().map(|o| o.vertex_count()).collect()
+    };
+    for s in [&big, &split] {
+        let m = check_counts(counts(s).into_iter()).unwrap_err().to_string();
+        assert_eq!(
+            m,
+            turnpath::scene::link::check_limits(s)
+                .unwrap_err()
+                .to_string()
+        );
+    }
+    assert!(check_counts(counts(&at).into_iter()).is_ok());
+    assert!(check_counts(vec![3; MAX_OBSTACLES + 1].into_iter()).is_err());
 }
 
 #[test]

@@ -228,6 +228,9 @@ test('planning runs in the worker: a slow plan shows progress, the page keeps ru
   const { page, problems, context } = await open();
   await settled(page);
   const before = await page.evaluate(() => window.turnpath.plan.length);
+  // The visibility layer kept on by hand, so the first plan builds the whole graph (slow);
+  // a dense map's first plan would otherwise answer the query alone.
+  await page.evaluate(() => window.turnpath.layersTouched.add('visibility'));
   await page.evaluate((s) => window.turnpath.editor.load(s, false), triangles(1500));
   await page.locator('#planning').waitFor({ state: 'visible', timeout: 5000 });
   // The main thread is free: animation frames keep coming while the worker plans.
