@@ -41,10 +41,11 @@ pub(super) struct Partial {
     at: Option<Point>,
     /// The goal the keys were measured to.
     goal: Point,
-    /// The held targets not tested yet, each with its key |uv| + |v goal|, in no order (a
-    /// part takes those due by one linear partition: a sort or a heap of all of them cost
-    /// more than testing the few a search takes).
-    order: Vec<(f64, u32)>,
+    /// The held targets not tested yet, each with its key |uv| + |v goal| rounded down to
+    /// an `f32` (half the bytes; a key a little low only tests its target a little early),
+    /// in no order (a part takes those due by one linear partition: a sort or a heap of all
+    /// of them cost more than testing the few a search takes).
+    order: Vec<(f32, u32)>,
     /// The least key in `order` (∞ when it is empty).
     least: f64,
     /// The least key of all the pass's targets, and the horizon: every target keyed at
@@ -73,19 +74,29 @@ impl Partial {
     /// Hold the targets keyed past the horizon and at most `upto` (the horizon becomes
     /// `upto`); the others' least key is `beyond`.
     fn hold(&mut self, targets: &[usize], nodes: &[Point], u: usize, upto: f64) {
-        let pu = nodes[u];
-        self.beyond = f64::INFINITY;
+        let (pu, goal) = (nodes[u], self.goal);
+        let key = |v: usize| (nodes[v] - pu).norm() + (goal - nodes[v]).norm();
+        // Counted first, so `order` grows once to its size (doubling left up to half unused).
+        let (mut more, mut beyond) = (0, f64::INFINITY);
         for &v in targets {
-            let pv = nodes[v];
-            let key = (pv - pu).norm() + (self.goal - pv).norm();
-            self.base = self.base.min(key);
-            if key > upto {
-                self.beyond = self.beyond.min(key);
-            } else if key > self.horizon {
-                self.order.push((key, v as u32));
-                self.least = self.least.min(key);
+            let k = key(v);
+            self.base = self.base.min(k);
+            if k > upto {
+                beyond = beyond.min(k);
+            } else if k > self.horizon {
+                more += 1;
             }
         }
+        self.order.reserve_exact(more);
+        for &v in targets {
+            let k = key(v);
+            if k <= upto && k > self.horizon {
+                let low = down_f32(k);
+                self.order.push((low, v as u32));
+                self.least = self.least.min(f64::from(low));
+            }
+        }
+        self.beyond = beyond;
         self.horizon = upto;
     }
 
@@ -102,7 +113,7 @@ impl Partial {
         let o = &mut self.order;
         let mut keep = 0;
         for i in 0..o.len() {
-            if o[i].0 > limit {
+            if f64::from(o[i].0) > limit {
                 o.swap(i, keep);
                 keep += 1;
             }
@@ -113,7 +124,9 @@ impl Partial {
             o[..keep].select_nth_unstable_by(keep - more, |a, b| b.0.total_cmp(&a.0));
             keep -= more;
         }
-        self.least = o[..keep].iter().fold(f64::INFINITY, |m, t| m.min(t.0));
+        self.least = o[..keep]
+            .iter()
+            .fold(f64::INFINITY, |m, t| m.min(f64::from(t.0)));
         o.len() - keep
     }
 }
@@ -211,6 +224,9 @@ impl LazyGraph {
         let at = p.order.len() - p.take_due(limit);
         let before = p.found.len();
         self.test_from(u, p.order.drain(at..), &mut p.found);
+        if p.order.capacity() > 2 * p.order.len() + BATCH {
+            p.order.shrink_to_fit(); // the tested part's room, given back
+        }
         let nodes = &self.graph.nodes;
         out.extend(
             p.found[before..]
@@ -270,7 +286,7 @@ impl LazyGraph {
     fn test_from(
         &mut self,
         u: usize,
-        targets: impl Iterator<Item = (f64, u32)>,
+        targets: impl Iterator<Item = (f32, u32)>,
         found: &mut Vec<u32>,
     ) {
         let pu = self.graph.nodes[u];
@@ -287,6 +303,16 @@ impl LazyGraph {
                 self.graph.forbidden += 1;
             }
         }
+    }
+}
+
+/// The `f32` at most `x` (x ≥ 0) nearest it: a held key stays a lower bound.
+fn down_f32(x: f64) -> f32 {
+    let f = x as f32;
+    if f64::from(f) > x {
+        f.next_down()
+    } else {
+        f
     }
 }
 
