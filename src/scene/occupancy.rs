@@ -278,37 +278,41 @@ impl MapObstacles {
     }
 }
 
-/// The largest 4-connected free region (`blocked[i] == 0`) as each cell's region label
-/// and the largest's label and first cell in scan order; `None` when nothing is free. Ties
-/// go to the region met first in scan order. Labels, not cell lists: a 2048-px map is 4
-/// million cells, and a sorted list of them cost more than the rest of the open.
-fn largest_free_region(blocked: &[u8], w: usize, h: usize) -> Option<(Vec<u32>, u32, usize)> {
-    let mut label = vec![u32::MAX; blocked.len()];
-    let mut best: Option<(u32, usize, usize)> = None; // label, size, first cell
+/// The largest 4-connected free region (`blocked[i] == 0`): its first cell in scan order
+/// and whether any of its cells is `clear`; `None` when nothing is free. Ties go to the
+/// region met first in scan order. No list of its cells: a 2048-px map is 4 million
+/// cells, and a sorted list of them cost more than the rest of the open.
+fn largest_free_region(
+    blocked: &[u8],
+    w: usize,
+    h: usize,
+    clear: &[bool],
+) -> Option<(usize, bool)> {
+    let mut seen = vec![false; blocked.len()];
+    let mut best: Option<(usize, usize, bool)> = None; // size, first cell, any clear
     let mut stack = Vec::new();
-    let mut next = 0u32;
     for s in 0..blocked.len() {
-        if blocked[s] != 0 || label[s] != u32::MAX {
+        if blocked[s] != 0 || seen[s] {
             continue;
         }
-        let mut size = 0;
-        label[s] = next;
+        let (mut size, mut any_clear) = (0, false);
+        seen[s] = true;
         stack.push(s);
         while let Some(i) = stack.pop() {
             size += 1;
+            any_clear |= clear[i];
             for j in neighbours4(i, w, h) {
-                if blocked[j] == 0 && label[j] == u32::MAX {
-                    label[j] = next;
+                if blocked[j] == 0 && !seen[j] {
+                    seen[j] = true;
                     stack.push(j);
                 }
             }
         }
-        if best.is_none_or(|b| size > b.1) {
-            best = Some((next, size, s));
+        if best.is_none_or(|b| size > b.0) {
+            best = Some((size, s, any_clear));
         }
-        next += 1;
     }
-    best.map(|(l, _, first)| (label, l, first))
+    best.map(|(_, first, any_clear)| (first, any_clear))
 }
 
 /// Which cells have every cell within `r` (a `(2r+1)²` window, inside the map) free: two
@@ -467,11 +471,10 @@ impl OccupancyMap {
         let blocked = self.blocked(unknown_free);
         let (w, h) = (self.width, self.height);
         let centre = |i: usize| Point::new((i % w) as f64 + 0.5, (i / w) as f64 + 0.5);
-        let Some((label, region, first)) = largest_free_region(&blocked, w, h) else {
+        let mut wanted = clear_cells(&blocked, w, h, 3);
+        let Some((first, any_clear)) = largest_free_region(&blocked, w, h, &wanted) else {
             return (Point::new(0.0, 0.0), Point::new(w as f64, h as f64));
         };
-        let mut wanted = clear_cells(&blocked, w, h, 3);
-        let any_clear = (wanted.iter().zip(&label)).any(|(&c, &l)| c && l == region);
         if !any_clear {
             wanted.fill(true);
         }
