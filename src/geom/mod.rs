@@ -381,10 +381,26 @@ pub fn segment_enters_polygon(u: Point, v: Point, poly: &[Point]) -> bool {
         v,
         poly,
         EdgeSet::All(poly.len()),
-        &|i| poly.iter().filter(|&&q| q == poly[i]).count() > 1,
+        &|i| shared_corner(poly, i),
         &|p| point_strictly_inside_nonzero(p, poly),
         signed_area2(poly) > 0.0,
     )
+}
+
+/// Whether vertex `i` of `poly` is a corner its own two edges do not describe: it occurs
+/// more than once or lies on another edge (touching is closed), or one of its edges
+/// crosses another edge (a room's bridge, or a pinch cut that rounding left across one):
+/// the region may then lie on both sides of it, so the segment test decides there by a
+/// point, not by the corner.
+pub fn shared_corner(poly: &[Point], i: usize) -> bool {
+    let n = poly.len();
+    let (p, prev, next) = (poly[i], poly[(i + n - 1) % n], poly[(i + 1) % n]);
+    (0..n).any(|j| {
+        let (a, b) = (poly[j], poly[(j + 1) % n]);
+        (j != i && (j + 1) % n != i && on_segment(p, a, b))
+            || segments_cross_properly(prev, p, a, b)
+            || segments_cross_properly(p, next, a, b)
+    })
 }
 
 /// The edges of a polygon a test looks at (edge i runs from vertex i to i + 1): all `n`,
@@ -410,8 +426,8 @@ impl<'a> EdgeSet<'a> {
 
 /// [`segment_enters_polygon`] looking only at the edges `edges` (edge i runs from vertex i
 /// to i + 1), which must include every edge that meets the closed segment `u v`: an
-/// index over a big polygon passes the edges near the segment. `repeated(i)` says whether
-/// vertex i occurs more than once in the polygon (a room bridge's ends), and
+/// index over a big polygon passes the edges near the segment. `shared(i)` says whether
+/// vertex i is a [`shared_corner`] (a room bridge's ends, a touching point), and
 /// `strictly_inside(p)` whether a point of the segment lies strictly inside the polygon
 /// (asked only where no listed edge decides); `ccw` whether the polygon's signed area is
 /// positive (given, so that a test near a few edges of a big polygon stays O(those edges)).
@@ -420,7 +436,7 @@ pub fn segment_enters_polygon_among(
     v: Point,
     poly: &[Point],
     edges: EdgeSet,
-    repeated: &dyn Fn(usize) -> bool,
+    shared: &dyn Fn(usize) -> bool,
     strictly_inside: &dyn Fn(Point) -> bool,
     ccw: bool,
 ) -> bool {
@@ -509,7 +525,7 @@ pub fn segment_enters_polygon_among(
         for (end, towards) in [(w[0], p1), (w[1], p0)] {
             let here = point_at(end);
             match end.1 {
-                Some(i) if !repeated(i) => {
+                Some(i) if !shared(i) => {
                     let (mut prev, mut next) = (poly[(i + n - 1) % n], poly[(i + 1) % n]);
                     if !ccw {
                         std::mem::swap(&mut prev, &mut next);
@@ -542,7 +558,7 @@ pub fn segment_enters_polygon_among(
                 }
             }
         }
-        // A piece between repeated vertices (a band's room bridge): its midpoint decides.
+        // A piece between shared corners (a band's room bridge): its midpoint decides.
         let m = u + d * ((w[0].0 + w[1].0) * 0.5);
         strictly_inside(m)
     })

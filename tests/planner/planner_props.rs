@@ -664,17 +664,14 @@ proptest! {
     }
 }
 
-/// Known and not fixed (issue 28 follow-up): a pocket walled in by bow-ties and pinched to
-/// the outline at a rounded crossing that is also its rightmost corner. The pinch cut and
-/// the pocket's bridge then meet within 10⁻¹² px of the crossing, and the full graph's
-/// segment test reads a corner made of such tiny edges: a path enters an obstacle there
-/// (the query graph plans it right). Found by the lattice property at 10,000 cases.
-/// Still so after the nonzero fix of session 12: the full graph's path (length 5.44 against
-/// the oracle's 7.64) is start (2.25, 6.5) → (3.1428571428596, 2.0000000000018) →
-/// (3.142858000001559, 2.0000000000018) → (4, 2), through the two vertices of the pinch cut
-/// at the crossing (22/7, 2): the full build's segment test lets it into the cut's gap.
+/// Issue 28 follow-up, found by the lattice property at 10,000 cases: a pocket walled in by
+/// bow-ties and pinched to the outline at a rounded crossing (22/7, 2) that is also its
+/// rightmost corner. The union's pinch cut and the pocket's bridge meet within 10⁻¹² px of
+/// the crossing and leave a vertex lying on another edge of the polygon; the full graph's
+/// segment test read that vertex's own two edges alone and let the path from the start
+/// (on an obstacle's edge) through the obstacle to it (length 5.44 against the oracle's
+/// 7.64). A vertex another edge touches no longer decides by its own corner.
 #[test]
-#[ignore = "known: a pocket pinched to the outline at its rightmost corner (issue 28 follow-up)"]
 fn a_pocket_pinched_at_its_rightmost_corner_matches_the_lattice_oracle() {
     let pool = [(3, 2), (4, 2), (0, 0), (1, 7), (4, 0), (6, 5)];
     let rings = [

@@ -65,8 +65,9 @@ pub(super) struct EdgeGrid {
     /// Per obstacle vertex, in node order (node i + 1): its neighbours in the given
     /// polygon and whether a path can turn there, read by every on-demand pass.
     corners: Vec<Corner>,
-    /// Per global edge id: whether its first vertex occurs more than once in the polygon.
-    repeated: Vec<bool>,
+    /// Per global edge id: whether its first vertex is a [`crate::geom::shared_corner`]
+    /// (its own two edges do not tell the segment test the sides there).
+    shared: Vec<bool>,
     /// Per global edge id: the scan that last saw it (each edge is in several cells).
     seen: Vec<u32>,
     scan: u32,
@@ -112,21 +113,9 @@ impl EdgeGrid {
                 continue;
             }
             g.first[pi] = g.edge_poly.len() as u32;
-            let key = |q: &Point| (q.x.to_bits(), q.y.to_bits());
-            let mut seen: std::collections::HashMap<(u64, u64), u32> = Default::default();
-            if g.big[pi] {
-                for q in p {
-                    *seen.entry(key(q)).or_default() += 1;
-                }
-            }
-            for (i, q) in p.iter().enumerate() {
+            for i in 0..p.len() {
                 g.edge_poly.push(pi as u32);
                 g.edge_index.push(i as u32);
-                g.repeated.push(if g.big[pi] {
-                    seen[&key(q)] > 1
-                } else {
-                    p.iter().filter(|&r| r == q).count() > 1
-                });
             }
             let b = Bbox::of(p);
             bb = Some(match bb {
@@ -186,7 +175,42 @@ impl EdgeGrid {
             }
         }
         g.seen = vec![0; m];
+        g.shared = g.shared_corners(polygons);
         g
+    }
+
+    /// Per global edge id: whether its first vertex is a [`crate::geom::shared_corner`],
+    /// from the pairs of one polygon's edges that share a cell (edges that meet do).
+    fn shared_corners(&self, polygons: &[Ring]) -> Vec<bool> {
+        let mut shared = vec![false; self.edge_poly.len()];
+        let ends = |e: u32| {
+            let p = &polygons[self.edge_poly[e as usize] as usize];
+            let i = self.edge_index[e as usize] as usize;
+            (p[i], p[(i + 1) % p.len()])
+        };
+        for c in 0..self.nx * self.ny {
+            let cell = &self.items[self.start[c] as usize..self.start[c + 1] as usize];
+            for &e in cell {
+                let (pi, (a, b)) = (self.edge_poly[e as usize], ends(e));
+                let n = self.lens[pi as usize];
+                let before = self.first[pi as usize] + (self.edge_index[e as usize] + n - 1) % n;
+                for &f in cell {
+                    if f == e || self.edge_poly[f as usize] != pi {
+                        continue;
+                    }
+                    let (c, d) = ends(f);
+                    if f != before && crate::geom::on_segment(a, c, d) {
+                        shared[e as usize] = true;
+                    }
+                    if crate::geom::segments_cross_properly(a, b, c, d) {
+                        let next = self.first[pi as usize] + (self.edge_index[e as usize] + 1) % n;
+                        shared[e as usize] = true;
+                        shared[next as usize] = true;
+                    }
+                }
+            }
+        }
+        shared
     }
 
     /// Whether polygon `pi` is tested through the grid (a big one; the small ones' edges
@@ -354,9 +378,10 @@ impl EdgeGrid {
         &self.corners[i]
     }
 
-    /// Whether vertex `i` of big polygon `pi` occurs more than once in it.
-    pub(super) fn repeated(&self, pi: usize, i: usize) -> bool {
-        self.repeated[self.first[pi] as usize + i]
+    /// Whether vertex `i` of polygon `pi` (of three or more vertices) is a
+    /// [`crate::geom::shared_corner`].
+    pub(super) fn shared(&self, pi: usize, i: usize) -> bool {
+        self.shared[self.first[pi] as usize + i]
     }
 
     /// Whether `p` lies strictly inside big polygon `pi` (nonzero winding), from the

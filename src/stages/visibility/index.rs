@@ -5,8 +5,8 @@
 use super::edges::{self, EdgeGrid};
 use super::explain::detection_points;
 use crate::geom::{
-    orient, point_strictly_inside_nonzero, segment_enters_convex, segment_enters_polygon,
-    segment_enters_polygon_among, Bbox, Orientation, Point, Ring, Vector,
+    orient, point_strictly_inside_nonzero, segment_enters_convex, segment_enters_polygon_among,
+    Bbox, EdgeSet, Orientation, Point, Ring, Vector,
 };
 
 /// The banded obstacles with a uniform grid for fast segment rejection.
@@ -366,12 +366,23 @@ impl ObstacleIndex {
                     v,
                     poly,
                     g.edge_set(&near, pi),
-                    &|i| g.repeated(pi, i),
+                    &|i| g.shared(pi, i),
                     &|p| g.strictly_inside(p, poly, pi),
                     g.ccw(pi),
                 )
             } else {
-                segment_enters_polygon(u, v, poly)
+                // The grid's shared corners, found once rather than on every test.
+                let g = &me.edge_grid;
+                poly.len() >= 3
+                    && segment_enters_polygon_among(
+                        u,
+                        v,
+                        poly,
+                        EdgeSet::All(poly.len()),
+                        &|i| g.shared(pi, i),
+                        &|p| point_strictly_inside_nonzero(p, poly),
+                        g.ccw(pi),
+                    )
             }
         });
         self.near = near;

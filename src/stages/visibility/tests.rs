@@ -22,6 +22,36 @@ fn vertical_segment_blocked_exactly_but_not_by_the_paper() {
 }
 
 #[test]
+fn a_vertex_on_another_edge_is_closed_both_ways() {
+    // A V-notch from the top whose tip (2, 0) lies on the bottom edge (touching is
+    // closed): the tip's own corner is reflex, yet below it is outside and beside it
+    // inside. Small (tested whole) and big (through the edge grid: the left side split).
+    let mut w = vec![
+        pt(0.0, 0.0),
+        pt(4.0, 0.0),
+        pt(4.0, 4.0),
+        pt(3.0, 4.0),
+        pt(2.0, 0.0),
+        pt(1.0, 4.0),
+    ];
+    let small = {
+        let mut p = w.clone();
+        p.push(pt(0.0, 4.0));
+        p
+    };
+    w.extend((0..60).map(|k| pt(0.0, 4.0 - k as f64 / 15.0)));
+    for obs in [small, w] {
+        let mut idx = ObstacleIndex::new(&[obs.clone()], false);
+        let tip = pt(2.0, 0.0);
+        let blocked = |idx: &mut ObstacleIndex, q| idx.segment_blocked(tip, q, [u32::MAX; 2]);
+        assert!(!blocked(&mut idx, pt(2.0, -1.0)), "{} vertices", obs.len());
+        assert!(!blocked(&mut idx, pt(2.0, 3.0)), "{} vertices", obs.len());
+        assert!(blocked(&mut idx, pt(1.0, 1.0)), "{} vertices", obs.len());
+        assert!(blocked(&mut idx, pt(3.5, 0.5)), "{} vertices", obs.len());
+    }
+}
+
+#[test]
 fn sliver_thinner_than_a_step() {
     // A wall 0.2 px thick between detection points x = 1 and x = 2.
     let obs = vec![vec![
@@ -117,6 +147,33 @@ fn the_edge_grid_answers_as_the_whole_polygon_test() {
             );
         }
     }
+}
+
+#[test]
+fn the_edge_grid_finds_the_shared_corners_of_the_whole_polygon_test() {
+    // Random lattice outlines on a 7 × 7 board (vertices on other edges, edges crossing,
+    // vertices repeated), small and big, several to a scene: the grid's shared corners are
+    // [`crate::geom::shared_corner`]'s.
+    let mut next = lcg(2024);
+    let mut found = 0;
+    for _ in 0..200 {
+        let polys: Vec<Ring> = (0..1 + next(3))
+            .map(|_| {
+                let big = next(2) == 0;
+                let n = 3 + next(if big { 70 } else { 8 }) as usize;
+                (0..n).map(|_| pt(next(7) as f64, next(7) as f64)).collect()
+            })
+            .collect();
+        let idx = ObstacleIndex::new(&polys, false);
+        for (pi, p) in idx.polygons.iter().enumerate() {
+            for i in 0..p.len() {
+                let want = crate::geom::shared_corner(p, i);
+                found += usize::from(want);
+                assert_eq!(idx.edge_grid.shared(pi, i), want, "{p:?} vertex {i}");
+            }
+        }
+    }
+    assert!(found > 100, "{found}");
 }
 
 #[test]
