@@ -36,12 +36,11 @@ use turnpath::stages::outline::{trace_outlines, Lattice};
 
 #[path = "common/grid_maps.rs"]
 mod grid_maps;
-use grid_maps::{Grid, Rng};
+use grid_maps::{cell_centre as centre, map_scene, Grid, Rng, CELL_PX};
 #[path = "common/map_edits.rs"]
 mod map_edits;
 use map_edits::Edit;
 
-const CELL_PX: usize = 2;
 const TOL: f64 = 1e-5;
 const PROBLEMS: usize = 6;
 /// Frames of each obstacle edit (issue 25 item 3).
@@ -157,12 +156,6 @@ fn generated_cases() -> Vec<Case> {
     cases
 }
 
-/// A cell's centre in pixels.
-fn centre(x: usize, y: usize) -> Point {
-    let c = CELL_PX as f64;
-    pt((x as f64 + 0.5) * c, (y as f64 + 0.5) * c)
-}
-
 /// The map's cells as a [`Grid`] (1 px per cell).
 fn grid_of(text: &str) -> Grid {
     let m = parse_movingai(text, 1).expect("map");
@@ -175,8 +168,7 @@ fn grid_of(text: &str) -> Grid {
 
 /// The open: `.map` text → the first path (fresh planner), and the scene it planned.
 fn open(text: &str, start: Point, goal: Point) -> (Scene, Plan) {
-    let map = parse_movingai(text, CELL_PX).expect("map");
-    let mut scene = Scene::from_json(&map.scene_json(false, 0.0)).expect("scene");
+    let mut scene = map_scene(text);
     scene.start = start;
     scene.goal = goal;
     let p = Planner::default().plan(&scene, &PlanOptions::default());
@@ -420,14 +412,12 @@ fn measure_mesh(case: &Case, queries: &[[Point; 2]], drags: usize) -> serde_json
         ..Default::default()
     };
     let [s0, g0] = queries[0];
-    let map = parse_movingai(&case.text, CELL_PX).expect("map");
-    let mut scene = Scene::from_json(&map.scene_json(false, 0.0)).expect("scene");
+    let mut scene = map_scene(&case.text);
     [scene.start, scene.goal] = [s0, g0];
     let first = Planner::default().plan(&scene, &mesh);
     let runs = 3;
     let (_, _, open_cpu) = batch(runs, |_| {
-        let map = parse_movingai(&case.text, CELL_PX).expect("map");
-        let mut s = Scene::from_json(&map.scene_json(false, 0.0)).expect("scene");
+        let mut s = map_scene(&case.text);
         [s.start, s.goal] = [s0, g0];
         Planner::default().plan(&s, &mesh).length
     });

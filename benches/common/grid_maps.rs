@@ -19,7 +19,42 @@ impl Rng {
     }
 }
 
+/// Pixels per cell of the scenes made from `.map` text here (the benchmark's and the tests').
+pub const CELL_PX: usize = 2;
+
+/// The scene the importer makes of Moving AI `.map` text: [`CELL_PX`] px per cell, corner
+/// simplification 0 (the map's edge a wall, concave walls kept), the importer's ends.
+pub fn map_scene(text: &str) -> turnpath::scene::Scene {
+    let map = turnpath::scene::movingai::parse_movingai(text, CELL_PX).expect("map");
+    turnpath::scene::Scene::from_json(&map.scene_json(false, 0.0)).expect("scene")
+}
+
+/// Cell `(x, y)`'s centre in the pixels of a [`map_scene`].
+pub fn cell_centre(x: usize, y: usize) -> turnpath::geom::Point {
+    let c = CELL_PX as f64;
+    turnpath::geom::pt((x as f64 + 0.5) * c, (y as f64 + 0.5) * c)
+}
+
 impl Grid {
+    /// The grid of row-major cells `blocked`, `w` to a row.
+    pub fn of_cells(w: usize, blocked: Vec<bool>) -> Grid {
+        Grid {
+            w,
+            h: blocked.len() / w.max(1),
+            blocked,
+        }
+    }
+
+    /// Its [`map_scene`], through its `.map` text (the importer's path).
+    pub fn scene(&self) -> turnpath::scene::Scene {
+        map_scene(&self.map_text())
+    }
+
+    /// Cell `i`'s (row-major) [`cell_centre`].
+    pub fn centre(&self, i: usize) -> turnpath::geom::Point {
+        cell_centre(i % self.w, i / self.w)
+    }
+
     fn new(w: usize, h: usize, blocked: bool) -> Grid {
         Grid {
             w,

@@ -12,6 +12,15 @@ use turnpath::geom::{
 use turnpath::plan::{plan, plan_with, GraphMode, Plan, PlanOptions};
 use turnpath::scene::{Scene, SearchMethod, VisibilityMethod};
 
+/// A property's case count: `default` in `make test`, `PROPTEST_CASES` when set (a
+/// config made by `ProptestConfig::with_cases` would ignore the variable).
+pub fn cases(default: u32) -> u32 {
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
+}
+
 pub fn proper_cross(a: Point, b: Point, c: Point, d: Point) -> bool {
     let o = |p, q, r| orient(p, q, r);
     let (o1, o2, o3, o4) = (o(a, b, c), o(a, b, d), o(c, d, a), o(c, d, b));

@@ -151,7 +151,7 @@ mod props {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(160))]
+        #![proptest_config(ProptestConfig::with_cases(crate::oracle::cases(160)))]
 
         // It found a start on the rim of a free pocket (a star's notch closed off by an
         // overlapping triangle) escaping along the pocket's bridge or a rounded crossing:

@@ -379,7 +379,7 @@ prop_compose! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(ProptestConfig::with_cases(crate::oracle::cases(48)))]
 
     #[test]
     fn random_room_maps_match_the_oracle((obs, start, goal) in room_map()) {

@@ -9,13 +9,9 @@
 #[path = "../common/cli.rs"]
 mod common_cli;
 
-#[path = "../../benches/common/grid_maps.rs"]
-#[allow(dead_code)]
-mod grid_maps;
+use crate::grid_maps;
 
-use turnpath::geom::pt;
 use turnpath::plan::{plan_with, GraphMode, PlanOptions};
-use turnpath::scene::movingai::parse_movingai;
 use turnpath::scene::Scene;
 
 /// A square wall 20..80 with a room 30..70 inside (a band with a bridge: not a simple
@@ -82,13 +78,12 @@ fn the_cap_bounds_the_sweep_of_a_simple_polygon_too() {
     assert!((p.length - want.length).abs() <= 1e-9 * want.length);
 }
 
-/// A generated Moving AI map's scene (2 px per cell, as the importer reads `.map` files)
-/// with the ends at the centres of its longest problem's cells.
+/// A generated Moving AI map's scene (as the importer reads `.map` files) with the ends at
+/// the centres of its longest problem's cells.
 fn map_scene(g: &grid_maps::Grid, rng: &mut grid_maps::Rng) -> Scene {
-    let map = parse_movingai(&g.map_text(), 2).expect("map");
-    let mut scene = Scene::from_json(&map.scene_json(false, 0.0)).expect("scene");
+    let mut scene = g.scene();
     let [sx, sy, gx, gy] = g.long_problems(1, rng)[0];
-    let c = |x: usize, y: usize| pt(2.0 * x as f64 + 1.0, 2.0 * y as f64 + 1.0);
+    let c = grid_maps::cell_centre;
     (scene.start, scene.goal) = (c(sx, sy), c(gx, gy));
     scene
 }
