@@ -41,7 +41,7 @@ fn a_vertex_on_another_edge_is_closed_both_ways() {
     };
     w.extend((0..60).map(|k| pt(0.0, 4.0 - k as f64 / 15.0)));
     for obs in [small, w] {
-        let mut idx = ObstacleIndex::new(&[obs.clone()], false);
+        let mut idx = ObstacleIndex::new(std::slice::from_ref(&obs), false);
         let tip = pt(2.0, 0.0);
         let blocked = |idx: &mut ObstacleIndex, q| idx.segment_blocked(tip, q, [u32::MAX; 2]);
         assert!(!blocked(&mut idx, pt(2.0, -1.0)), "{} vertices", obs.len());
