@@ -44,7 +44,12 @@ fn obstacle() -> impl Strategy<Value = (f64, f64, f64, usize, f64)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(oracle::cases(96)))]
+    // The sweep property skips scenes whose bands are not simple (about one in ten): a long
+    // run needs room for as many skips.
+    #![proptest_config(ProptestConfig {
+        max_global_rejects: oracle::cases(96).max(1024),
+        ..ProptestConfig::with_cases(oracle::cases(96))
+    })]
 
     #[test]
     fn convex_scenes_match_the_oracle(
