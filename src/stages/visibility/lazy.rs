@@ -45,6 +45,7 @@ use std::sync::Arc;
 
 mod edit;
 mod partial;
+mod relist;
 
 /// Work the on-demand passes may spend per n² ⌈log₂ n⌉ before the caller falls back to
 /// the full build: a pass looks at every node, not only later ones, so expanding every

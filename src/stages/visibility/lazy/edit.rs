@@ -3,11 +3,12 @@
 //! before and after, renumber the nodes, decide which nodes are fresh (new, or blocked or
 //! freed), and carry each known corner's list over.
 
+use super::relist::Relister;
 use super::{Known, LazyGraph, Seen, LAZY_WORK_PER_N2_LOG_N};
 use crate::geom::{Bbox, Ring};
 use crate::stages::visibility::angles;
 use crate::stages::visibility::cache::{match_polygons, Matching};
-use crate::stages::visibility::concave::{general_visible, PassFrom};
+use crate::stages::visibility::concave::PassFrom;
 use crate::stages::visibility::grid::{edges_from_node, NodeScratch, Targets, WorkBudget};
 use crate::stages::visibility::index::ObstacleIndex;
 use crate::stages::visibility::outward::{window_hidden, Reach};
@@ -196,7 +197,8 @@ impl LazyGraph {
         let mut old_seen = std::mem::take(&mut self.seen);
         let mut corners: Vec<Option<Known>> = vec![None; k];
         let mut seen = vec![Seen::unknown(); k];
-        let mut was = vec![false; k];
+        // Only the concave passes are relisted (the convex ones look again by angle).
+        let mut relister = (!e.convex).then(|| Relister::new(&g.nodes, fresh));
         for o in 0..k0 {
             let (Some(known), u) = (old_corners[o].take(), new_of[o]) else {
                 continue;
@@ -245,7 +247,10 @@ impl LazyGraph {
             let Some(pass) = PassFrom::new(g, index, u, 0, from.map(|f| g.nodes[f])) else {
                 continue;
             };
-            let next = relist(g, index, &pass, u, &list, fresh, &e.boxes, &mut was);
+            let Some(relister) = relister.as_mut() else {
+                continue;
+            };
+            let next = relister.relist(g, index, (&pass, u), &list, &e.boxes);
             corners[u] = match (next, from) {
                 (None, _) => None,
                 (Some(next), Some(f)) => Some(Known::From(f as u32, next)),
@@ -254,46 +259,6 @@ impl LazyGraph {
         }
         (corners, seen)
     }
-}
-
-/// A known corner's list after an obstacle edit ([`LazyGraph::edit_obstacles`]): `list`
-/// (its neighbours before, renumbered) where nothing changed, its pass's questions asked
-/// again towards `fresh` nodes and along segments that meet one of `boxes`; `None` when
-/// its whole pass must run again. `was` is all false on entry and on return.
-#[allow(clippy::too_many_arguments)]
-fn relist(
-    g: &VisibilityGraph,
-    index: &mut ObstacleIndex,
-    pass: &PassFrom,
-    u: usize,
-    list: &[u32],
-    fresh: &[bool],
-    boxes: &[Bbox],
-    was: &mut [bool],
-) -> Option<Vec<u32>> {
-    list.iter().for_each(|&v| was[v as usize] = true);
-    let pu = g.nodes[u];
-    let mut next = Vec::with_capacity(list.len() + 4);
-    let mut again = false;
-    for (v, &pv) in g.nodes.iter().enumerate() {
-        if !fresh[v] && !boxes.iter().any(|b| b.meets_segment(pu, pv)) {
-            if was[v] {
-                next.push(v as u32);
-            }
-            continue;
-        }
-        // The nearest-along-axes filter (no bridges) looks at other nodes: a touched
-        // target on an axis through u gets u's whole pass again.
-        if !index.bridged && (pu.x == pv.x || pu.y == pv.y) {
-            again = true;
-            break;
-        }
-        if pass.candidate(g, index, v) && general_visible(g, index, u, v) {
-            next.push(v as u32);
-        }
-    }
-    list.iter().for_each(|&v| was[v as usize] = false);
-    (!again).then_some(next)
 }
 
 /// What [`reask_convex`] asks again: a known convex corner's list and what its pass saw,
