@@ -823,6 +823,18 @@ fn an_end_where_an_obstacle_touches_the_box_is_inside_the_edge() {
 // link time is most of a test build on two cores). Each keeps its own imports and names.
 #[path = "planner/guard.rs"]
 mod guard;
+// The bench's grid maps and obstacle edits, shared with planner/edits.rs.
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "../benches/common/grid_maps.rs"]
+#[allow(dead_code)]
+mod grid_maps;
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "../benches/common/map_edits.rs"]
+#[allow(dead_code)]
+mod map_edits;
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "planner/edits.rs"]
+mod edits;
 #[path = "planner/holes.rs"]
 mod holes;
 #[path = "planner/planner_props.rs"]

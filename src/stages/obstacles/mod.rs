@@ -29,6 +29,9 @@ use crate::stages::margin::{band_pieces, hole_band_pieces, inflate_convex, infla
 use crate::stages::nonzero::{nonzero_regions, Reading};
 use crate::stages::union::{bridge_holes, union_and_rooms};
 
+mod incremental;
+pub use incremental::{build_concave_kept, KeptConcave};
+
 /// The planner's obstacles: before and after the safety band.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Obstacles {
@@ -406,19 +409,26 @@ pub struct KeptPieces {
     margin: f64,
     input: Vec<Polygon>,
     pieces: Vec<Option<(Ring, Ring)>>,
+    /// The concave model's groups of touching bands (`convexify: false`).
+    concave: KeptConcave,
 }
 
 /// [`build_obstacles_with_holes`], the same obstacles, reusing `kept`'s polygon and band
 /// for each input obstacle equal to the last build's at its index (same margin), and
 /// keeping this build's for the next. Only the convex model without holes keeps pieces;
-/// other scenes build afresh.
+/// the concave model keeps its groups of touching bands instead ([`build_concave_kept`]);
+/// convex scenes with holes build afresh.
 pub fn build_obstacles_kept(
     input: &[Polygon],
     convexify: bool,
     margin: f64,
     kept: &mut KeptPieces,
 ) -> Obstacles {
-    if !convexify || input.iter().any(Polygon::has_holes) {
+    if !convexify {
+        (kept.input, kept.pieces) = (Vec::new(), Vec::new());
+        return build_concave_kept(input, margin, &mut kept.concave);
+    }
+    if input.iter().any(Polygon::has_holes) {
         *kept = KeptPieces::default();
         return build_obstacles_with_holes(input, convexify, margin);
     }
@@ -447,6 +457,7 @@ pub fn build_obstacles_kept(
         margin,
         input: input.to_vec(),
         pieces,
+        concave: KeptConcave::default(),
     };
     merge_convex(polygons, sources, margin, Some(bands))
 }

@@ -45,6 +45,7 @@ use std::sync::Arc;
 
 mod edit;
 mod partial;
+mod patch;
 mod relist;
 
 /// Work the on-demand passes may spend per n² ⌈log₂ n⌉ before the caller falls back to

@@ -3,6 +3,7 @@
 //! before and after, renumber the nodes, decide which nodes are fresh (new, or blocked or
 //! freed), and carry each known corner's list over.
 
+use super::patch::{patch_rings, Patch};
 use super::relist::Relister;
 use super::{Known, LazyGraph, Seen, LAZY_WORK_PER_N2_LOG_N};
 use crate::geom::{Bbox, Ring};
@@ -50,7 +51,9 @@ impl LazyGraph {
     ///   again in those directions only.
     ///
     /// A convex pass that counted the directions leaving the polygons' box as blocked is
-    /// asked afresh when a polygon moves out of that box. Returns `false`, the graph
+    /// asked afresh when a polygon moves out of that box. A big concave ring changed in
+    /// one short run (a wall corner dragged, `patch.rs`) keeps the nodes of its other
+    /// vertices, and its box is the changed run's. Returns `false`, the graph
     /// unchanged, when it does not apply (more than an eighth of the nodes and 16 changed,
     /// a room's bridge appearing or going): then make a new graph.
     pub fn edit_obstacles(
@@ -63,9 +66,16 @@ impl LazyGraph {
         if convex != self.index.convex || world != self.world {
             return false;
         }
-        let m = match_polygons(&old, inflated);
-        let changed_nodes =
-            m.moving_nodes(inflated) + m.vanished.iter().map(|&j| old[j].len()).sum::<usize>();
+        let mut m = match_polygons(&old, inflated);
+        // A big concave ring changed near one place keeps its other nodes.
+        let patches = if convex {
+            Vec::new()
+        } else {
+            patch_rings(&old, inflated, &mut m)
+        };
+        let changed_nodes = m.moving_nodes(inflated)
+            + m.vanished.iter().map(|&j| old[j].len()).sum::<usize>()
+            + patches.iter().map(|p| p.changed).sum::<usize>();
         if changed_nodes as f64 > EDIT_MAX_SHARE * self.len() as f64 + 16.0 {
             return false;
         }
@@ -75,6 +85,7 @@ impl LazyGraph {
         }
         let boxes: Vec<Bbox> = (m.moving.iter().map(|&i| Bbox::of(&inflated[i])))
             .chain(m.vanished.iter().map(|&j| Bbox::of(&old[j])))
+            .chain(patches.iter().map(|p| p.bbox))
             .collect();
         // A convex pass may have taken the directions leaving the polygons' box as free
         // of polygons (`visit_outward`): a polygon moved out of it breaks that.
@@ -82,7 +93,7 @@ impl LazyGraph {
             .iter()
             .all(|b| inside_grid(&self.index, b));
         let mut scratch = NodeScratch::new(inflated);
-        let (mut g, new_of, old_of) = self.renumber(&m, inflated, &scratch);
+        let (mut g, new_of, old_of) = self.renumber((&m, &patches), inflated, &scratch);
         let fresh = self.mark_fresh(&mut g, &mut index, &old_of, &boxes);
         let edit = Edit {
             inflated,
@@ -116,7 +127,7 @@ impl LazyGraph {
     /// vertices in order.
     fn renumber(
         &self,
-        m: &Matching,
+        (m, patches): (&Matching, &[Patch]),
         inflated: &[Ring],
         scratch: &NodeScratch,
     ) -> (VisibilityGraph, Vec<u32>, Vec<usize>) {
@@ -133,6 +144,14 @@ impl LazyGraph {
                 let (a, b) = (self.scratch.first_node[j], scratch.first_node[i]);
                 for t in 0..inflated[i].len() {
                     new_of[a + t] = (b + t) as u32;
+                }
+            }
+        }
+        for p in patches {
+            let (a, b) = (self.scratch.first_node[p.old], scratch.first_node[p.new]);
+            for (t, &was) in p.map.iter().enumerate() {
+                if was != u32::MAX {
+                    new_of[a + was as usize] = (b + t) as u32;
                 }
             }
         }
@@ -251,11 +270,10 @@ impl LazyGraph {
                 continue;
             };
             let next = relister.relist(g, index, (&pass, u), &list, &e.boxes);
-            corners[u] = match (next, from) {
-                (None, _) => None,
-                (Some(next), Some(f)) => Some(Known::From(f as u32, next)),
-                (Some(next), None) => Some(Known::All(next)),
-            };
+            corners[u] = Some(match from {
+                Some(f) => Known::From(f as u32, next),
+                None => Known::All(next),
+            });
         }
         (corners, seen)
     }

@@ -7,10 +7,11 @@
 //!
 //! [`LazyGraph::edit_obstacles`]: super::LazyGraph::edit_obstacles
 
-use crate::geom::{convex_hull, Bbox, Point};
+use crate::geom::{Bbox, Point, Vector};
 use crate::stages::visibility::concave::{general_visible, PassFrom};
 use crate::stages::visibility::index::ObstacleIndex;
 use crate::stages::visibility::VisibilityGraph;
+use std::collections::HashMap;
 
 /// The nodes bucketed by grid cell (about two a cell).
 struct NodeGrid {
@@ -88,11 +89,12 @@ impl NodeGrid {
     /// node instead).
     ///
     /// Such a v is u + t (q − u) for a point q of the box and t ≥ 1, and t ≤ s = (the
-    /// farthest node from u) / (u's distance to the box) + 1; so it lies in the hull of
-    /// the box's corners and their images under the homothety of ratio s about u (a
-    /// convex set holding every point between q and its image). The hull is walked row
-    /// by row of cells, each row a cell wider on every side than the hull's float extent
-    /// in it.
+    /// farthest node from u) / (u's distance to the box) + 2; so it lies in the convex
+    /// region swept by the box under the homotheties of ratio 1 to s about u. That
+    /// region's boundary lies on the box's edges, their images at ratio s and the
+    /// corners' segments between, so its extent in a row of cells is theirs: each row is
+    /// walked over the cells of that extent (widened by a millionth of a cell, far over
+    /// the floats' error).
     fn shadow(&self, pu: Point, b: &Bbox, mut f: impl FnMut(u32)) -> bool {
         let d = b.distance_to(pu);
         if !(d > self.cell) {
@@ -104,35 +106,48 @@ impl NodeGrid {
             Point::new(self.bounds.max_x, self.bounds.max_y),
         ]);
         let s = (far.max_x - far.min_x).hypot(far.max_y - far.min_y) / d + 2.0;
-        let corners = [
+        let near = [
             Point::new(b.min_x, b.min_y),
             Point::new(b.max_x, b.min_y),
             Point::new(b.max_x, b.max_y),
             Point::new(b.min_x, b.max_y),
         ];
-        let mut pts: Vec<Point> = corners.to_vec();
-        pts.extend(corners.iter().map(|&c| pu + (c - pu) * s));
-        let hull = convex_hull(&pts);
-        let hb = Bbox::of(&hull);
+        let far = near.map(|c| pu + (c - pu) * s);
+        let mut sides = [(near[0], near[0]); 12];
+        for i in 0..4 {
+            let j = (i + 1) % 4;
+            sides[3 * i] = (near[i], near[j]);
+            sides[3 * i + 1] = (far[i], far[j]);
+            sides[3 * i + 2] = (near[i], far[i]);
+        }
+        let eps = self.cell * 1e-6;
+        let all = Bbox::of(&[near, far].concat());
+        let last = (self.nx as isize - 1, self.ny as isize - 1);
         let (r0, r1) = (
-            (self.row(hb.min_y) - 1).max(0),
-            (self.row(hb.max_y) + 1).min(self.ny as isize - 1),
+            self.row(all.min_y - eps).clamp(0, last.1),
+            self.row(all.max_y + eps).clamp(0, last.1),
         );
         for r in r0..=r1 {
-            let y0 = self.origin.y + (r - 1) as f64 * self.cell;
-            let y1 = self.origin.y + (r + 2) as f64 * self.cell;
-            let Some((x0, x1)) = extent_in_slab(&hull, y0, y1) else {
+            // The first and last rows hold the nodes clamped into them.
+            let y0 = if r == 0 {
+                f64::NEG_INFINITY
+            } else {
+                self.origin.y + r as f64 * self.cell - eps
+            };
+            let y1 = if r == last.1 {
+                f64::INFINITY
+            } else {
+                self.origin.y + (r + 1) as f64 * self.cell + eps
+            };
+            let Some((x0, x1)) = extent_in_slab(&sides, y0, y1) else {
                 continue;
             };
-            let c0 = (self.column(x0) - 1).max(0);
-            let c1 = (self.column(x1) + 1).min(self.nx as isize - 1);
-            if c0 > c1 {
-                continue;
-            }
+            let c0 = self.column(x0 - eps).clamp(0, last.0) as usize;
+            let c1 = self.column(x1 + eps).clamp(0, last.0) as usize;
             let row = r as usize * self.nx;
             let (a, z) = (
-                self.start[row + c0 as usize] as usize,
-                self.start[row + c1 as usize + 1] as usize,
+                self.start[row + c0] as usize,
+                self.start[row + c1 + 1] as usize,
             );
             self.items[a..z].iter().for_each(|&v| f(v));
         }
@@ -140,13 +155,11 @@ impl NodeGrid {
     }
 }
 
-/// The x extent of convex polygon `p` within the slab y0 ≤ y ≤ y1 (float), `None` when
-/// they do not meet: a convex region's extremes in the slab lie on its boundary.
-fn extent_in_slab(p: &[Point], y0: f64, y1: f64) -> Option<(f64, f64)> {
+/// The x extent of `sides` (segments) within the slab y0 ≤ y ≤ y1 (float), `None` when
+/// none meets it.
+fn extent_in_slab(sides: &[(Point, Point)], y0: f64, y1: f64) -> Option<(f64, f64)> {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    let n = p.len();
-    for i in 0..n {
-        let (a, b) = (p[i], p[(i + 1) % n]);
+    for &(a, b) in sides {
         if a.y.max(b.y) < y0 || a.y.min(b.y) > y1 {
             continue;
         }
@@ -165,6 +178,17 @@ fn extent_in_slab(p: &[Point], y0: f64, y1: f64) -> Option<(f64, f64)> {
     (lo <= hi).then_some((lo, hi))
 }
 
+/// The nodes grouped by one coordinate's bits (−0 as +0), each group in node order.
+fn by_bits(nodes: &[Point], coordinate: impl Fn(&Point) -> f64) -> HashMap<u64, Vec<u32>> {
+    let mut out: HashMap<u64, Vec<u32>> = HashMap::new();
+    for (v, p) in nodes.iter().enumerate() {
+        out.entry((coordinate(p) + 0.0).to_bits())
+            .or_default()
+            .push(v as u32);
+    }
+    out
+}
+
 /// What [`Relister::relist`] keeps between the known corners of one edit: the node grid,
 /// the fresh nodes, and marks.
 pub(super) struct Relister {
@@ -174,6 +198,22 @@ pub(super) struct Relister {
     mark: Vec<u32>,
     stamp: u32,
     touched: Vec<u32>,
+    /// The nodes by their y (rows) and by their x (columns), as bits (−0 as +0).
+    rows: HashMap<u64, Vec<u32>>,
+    columns: HashMap<u64, Vec<u32>>,
+}
+
+/// The ray from a node along which `d` (to another node) lies, as the on-demand pass's
+/// nearest-along-axes filter numbers them: 0 = +x, 1 = −x, 2 = +y, 3 = −y; `None` off
+/// the axes (or at the node itself).
+fn axis_ray(d: Vector) -> Option<usize> {
+    match (d.x, d.y) {
+        (x, y) if y == 0.0 && x > 0.0 => Some(0),
+        (x, y) if y == 0.0 && x < 0.0 => Some(1),
+        (x, y) if x == 0.0 && y > 0.0 => Some(2),
+        (x, y) if x == 0.0 && y < 0.0 => Some(3),
+        _ => None,
+    }
 }
 
 impl Relister {
@@ -187,13 +227,16 @@ impl Relister {
             mark: vec![0; nodes.len()],
             stamp: 0,
             touched: Vec::new(),
+            rows: by_bits(nodes, |p| p.y),
+            columns: by_bits(nodes, |p| p.x),
         }
     }
 
     /// A known corner's list after the edit: `list` (its neighbours before, renumbered)
     /// where nothing changed, its pass's questions asked again towards fresh nodes and
-    /// along segments that meet one of `boxes`; `None` when its whole pass must run again.
-    /// The list comes out in increasing order, as a pass over every node gives it.
+    /// along segments that meet one of `boxes`, and along each axis ray from the corner
+    /// with such a node on it. The list comes out in increasing order, as a pass over
+    /// every node gives it.
     pub(super) fn relist(
         &mut self,
         g: &VisibilityGraph,
@@ -201,7 +244,7 @@ impl Relister {
         (pass, u): (&PassFrom, usize),
         list: &[u32],
         boxes: &[Bbox],
-    ) -> Option<Vec<u32>> {
+    ) -> Vec<u32> {
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
             self.mark.iter_mut().for_each(|m| *m = u32::MAX);
@@ -230,26 +273,54 @@ impl Relister {
                     .for_each(&mut touch);
             }
         }
-        // The nearest-along-axes filter (no bridges) looks at other nodes: a touched
-        // target on an axis through u gets u's whole pass again.
-        let on_axis = |v: &u32| {
-            let pv = g.nodes[*v as usize];
-            pu.x == pv.x || pu.y == pv.y
-        };
-        if !index.bridged && self.touched.iter().any(on_axis) {
-            return None;
+        // Without bridges an on-demand pass tests, of its targets straight along each axis
+        // from u, only the nearest (`nearest_along_axes`): a ray with a touched node on it
+        // is looked along again whole.
+        let mut rays = [false; 4];
+        if !index.bridged {
+            for &v in &self.touched {
+                if let Some(r) = axis_ray(g.nodes[v as usize] - pu) {
+                    rays[r] = true;
+                }
+            }
         }
+        let on_touched_ray = |v: u32| axis_ray(g.nodes[v as usize] - pu).is_some_and(|r| rays[r]);
         let mut next: Vec<u32> = (list.iter().copied())
-            .filter(|&v| self.mark[v as usize] != stamp)
+            .filter(|&v| self.mark[v as usize] != stamp && !on_touched_ray(v))
             .collect();
         self.touched.sort_unstable();
         for &v in &self.touched {
+            if on_touched_ray(v) {
+                continue;
+            }
             let v = v as usize;
             if pass.candidate(g, index, v) && general_visible(g, index, u, v) {
                 next.push(v as u32);
             }
         }
+        for (r, _) in rays.iter().enumerate().filter(|(_, &t)| t) {
+            let line = if r < 2 { &self.rows } else { &self.columns };
+            let key = (if r < 2 { pu.y } else { pu.x } + 0.0).to_bits();
+            let (mut best, mut nearest) = (f64::INFINITY, Vec::new());
+            for &w in line.get(&key).map_or(&[][..], Vec::as_slice) {
+                let d = g.nodes[w as usize] - pu;
+                if axis_ray(d) != Some(r) || !pass.candidate(g, index, w as usize) {
+                    continue;
+                }
+                let dist = d.x.abs() + d.y.abs();
+                if dist < best {
+                    (best, nearest) = (dist, vec![w]);
+                } else if dist == best {
+                    nearest.push(w);
+                }
+            }
+            for w in nearest {
+                if general_visible(g, index, u, w as usize) {
+                    next.push(w);
+                }
+            }
+        }
         next.sort_unstable();
-        Some(next)
+        next
     }
 }

@@ -1,0 +1,176 @@
+//! Obstacle edits on generated grid maps (issue 25 item 3): the bench's edits
+//! (benches/common/map_edits.rs: a piece of furniture moved, a wall corner dragged) on
+//! maps of the bench's kinds (benches/common/grid_maps.rs), every frame planned by one
+//! planner that follows the edit in place and checked against a fresh planner's full
+//! exact graph on the edited scene.
+
+use crate::grid_maps::{self, Grid, Rng};
+use crate::map_edits::{self, Edit, Site};
+use proptest::prelude::*;
+use turnpath::geom::pt;
+use turnpath::plan::{plan_with, GraphMode, PlanOptions, Planner, QueryBuild};
+use turnpath::scene::movingai::parse_movingai;
+use turnpath::scene::Scene;
+
+/// One of the bench's map kinds, `n` cells a side.
+fn grid(kind: usize, n: usize, rng: &mut Rng) -> Grid {
+    match kind {
+        0 => grid_maps::city(n, rng),
+        1 => grid_maps::maze(n, 4, rng),
+        2 => grid_maps::random(n, 10, rng),
+        _ => grid_maps::rooms(n, 11, rng),
+    }
+}
+
+/// The map's scene (2 px a cell) with the ends at its longest problem's cell centres, and
+/// the cells of the ends.
+fn map_scene(g: &Grid, rng: &mut Rng) -> Option<(Scene, [usize; 2])> {
+    let map = parse_movingai(&g.map_text(), 2).ok()?;
+    let mut scene = Scene::from_json(&map.scene_json(false, 0.0)).ok()?;
+    let [sx, sy, gx, gy] = *g.long_problems(1, rng).first()?;
+    let c = |x: usize, y: usize| pt(2.0 * x as f64 + 1.0, 2.0 * y as f64 + 1.0);
+    (scene.start, scene.goal) = (c(sx, sy), c(gx, gy));
+    Some((scene, [sy * g.w + sx, gy * g.w + gx]))
+}
+
+/// The furniture and wall-corner edits of the bench near the first path, `frames` each.
+fn edits(g: &Grid, scene: &Scene, ends: &[usize; 2], frames: usize) -> Vec<Edit> {
+    let first = plan_with(scene, &PlanOptions::default());
+    let site = Site {
+        g,
+        scene,
+        path: &first.path,
+        ends,
+        cell_px: 2.0,
+        frames,
+    };
+    [map_edits::furniture(&site), map_edits::wall_corner(&site)]
+        .into_iter()
+        .flatten()
+        .collect()
+}
+
+/// Plan every frame of `edit` on `planner` and on a fresh planner's full graph: the
+/// lengths must agree (1e-9 relative). Returns how each frame's query graph was made.
+fn follow(
+    planner: &mut Planner,
+    scene: &mut Scene,
+    edit: &Edit,
+) -> Result<Vec<QueryBuild>, String> {
+    let full = PlanOptions {
+        graph: GraphMode::Full,
+        ..Default::default()
+    };
+    let mut builds = Vec::new();
+    for k in 0..edit.offsets.len() {
+        edit.apply(scene, Some(k));
+        if scene.validate().is_err() {
+            break;
+        }
+        let kept = planner.plan(scene, &PlanOptions::default());
+        builds.push(planner.last_query);
+        let fresh = plan_with(scene, &full);
+        let same = kept.reachable == fresh.reachable
+            && (!fresh.reachable
+                || (kept.length - fresh.length).abs() <= 1e-9 * fresh.length.max(1.0));
+        if !same {
+            return Err(format!(
+                "{} frame {k}: kept {} ({}), fresh {} ({})",
+                edit.kind, kept.length, kept.reachable, fresh.length, fresh.reachable
+            ));
+        }
+    }
+    edit.apply(scene, None);
+    Ok(builds)
+}
+
+#[test]
+fn furniture_and_a_wall_corner_on_a_random_map_are_followed_in_place() {
+    let mut rng = Rng(20261224);
+    let g = grid_maps::random(40, 10, &mut rng);
+    let (mut scene, ends) = map_scene(&g, &mut rng).expect("a problem");
+    let found = edits(&g, &scene, &ends, 6);
+    let kinds: Vec<&str> = found.iter().map(|e| e.kind).collect();
+    assert_eq!(kinds, ["furniture", "wall corner"]);
+    let mut planner = Planner::default();
+    planner.plan(&scene, &PlanOptions::default());
+    for edit in &found {
+        let builds = follow(&mut planner, &mut scene, edit).unwrap();
+        assert_eq!(builds.len(), 6);
+        // Every frame's query graph is the last one's, edited (the wall's outline patched
+        // near the dragged corner).
+        assert!(
+            builds.iter().all(|&b| b == QueryBuild::Edited),
+            "{}: {builds:?}",
+            edit.kind
+        );
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    #[test]
+    fn edits_on_generated_grid_maps_plan_as_fresh_plans(
+        seed in 1u64..2_000_000_000,
+        kind in 0usize..4,
+        frames in 2usize..7,
+    ) {
+        let mut rng = Rng(seed);
+        let g = grid(kind, 36, &mut rng);
+        let Some((mut scene, ends)) = map_scene(&g, &mut rng) else {
+            return Ok(());
+        };
+        let mut planner = Planner::default();
+        planner.plan(&scene, &PlanOptions::default());
+        for edit in edits(&g, &scene, &ends, frames) {
+            let r = follow(&mut planner, &mut scene, &edit);
+            prop_assert!(r.is_ok(), "seed {} kind {}: {:?}", seed, kind, r);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+
+    #[test]
+    fn the_kept_concave_stage_equals_a_fresh_one_after_each_edit(
+        seed in 1u64..2_000_000_000,
+        kind in 0usize..4,
+        margin in prop_oneof![Just(0.0), 0.2..0.9f64],
+        moves in prop::collection::vec((0usize..1000, 0usize..1000, -3i32..4, -3i32..4), 1..6),
+    ) {
+        // The obstacle stage the planner keeps between edits (each group of touching bands
+        // redone only when an edit can change it) is the very stage a fresh build makes:
+        // obstacles moved or one vertex dragged (cells, so bands touch and merge, walls
+        // are reached and rooms closed), on maps of the bench's kinds.
+        use turnpath::stages::obstacles::{build_concave_kept, build_obstacles_with_holes, KeptConcave};
+        let mut rng = Rng(seed);
+        let g = grid(kind, 24, &mut rng);
+        let Some((mut scene, _)) = map_scene(&g, &mut rng) else {
+            return Ok(());
+        };
+        let mut kept = KeptConcave::default();
+        let first = build_concave_kept(&scene.obstacles, margin, &mut kept);
+        prop_assert_eq!(&first, &build_obstacles_with_holes(&scene.obstacles, false, margin));
+        for (step, &(which, vertex, dx, dy)) in moves.iter().enumerate() {
+            let mut next = scene.clone();
+            let o = &mut next.obstacles[which % scene.obstacles.len()];
+            let (dx, dy) = (f64::from(dx) * 0.5, f64::from(dy) * 0.5);
+            if vertex % 2 == 0 && !o.has_holes() {
+                o.exterior.iter_mut().for_each(|p| *p = pt(p.x + dx, p.y + dy));
+            } else {
+                let v = vertex % o.exterior.len();
+                o.exterior[v] = pt(o.exterior[v].x + dx, o.exterior[v].y + dy);
+            }
+            // Only scenes the app accepts (set_geometry checks each frame).
+            if next.validate().is_err() {
+                continue;
+            }
+            scene = next;
+            let kept_stage = build_concave_kept(&scene.obstacles, margin, &mut kept);
+            let fresh = build_obstacles_with_holes(&scene.obstacles, false, margin);
+            prop_assert_eq!(&kept_stage, &fresh, "step {}", step);
+        }
+    }
+}
