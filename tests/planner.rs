@@ -823,8 +823,7 @@ fn an_end_where_an_obstacle_touches_the_box_is_inside_the_edge() {
 // link time is most of a test build on two cores). Each keeps its own imports and names.
 #[path = "planner/guard.rs"]
 mod guard;
-// The bench's grid maps and obstacle edits, shared with planner/edits.rs.
-#[cfg(not(target_arch = "wasm32"))]
+// The bench's grid maps (planner/too_large.rs, planner/edits.rs) and obstacle edits.
 #[path = "../benches/common/grid_maps.rs"]
 #[allow(dead_code)]
 mod grid_maps;

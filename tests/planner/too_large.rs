@@ -9,9 +9,7 @@
 #[path = "../common/cli.rs"]
 mod common_cli;
 
-#[path = "../../benches/common/grid_maps.rs"]
-#[allow(dead_code)]
-mod grid_maps;
+use crate::grid_maps;
 
 use turnpath::geom::pt;
 use turnpath::plan::{plan_with, GraphMode, PlanOptions};

@@ -156,7 +156,8 @@ mod tests {
                 assert_eq!(a[was as usize], b[t]);
             }
         }
-        assert_eq!(Bbox::of(&[a[6], a[7], a[8], b[(7 + 40 - 11) % 40]]), bbox);
+        // b[36] is a[7] moved (36 + 11 = 7 + 40).
+        assert_eq!(Bbox::of(&[a[6], a[7], a[8], b[36]]), bbox);
         // Turned the other way round, it is no patch.
         let back: Ring = b.iter().rev().copied().collect();
         assert!(patch(&a, &back).is_none());

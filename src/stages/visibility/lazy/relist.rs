@@ -36,10 +36,11 @@ impl NodeGrid {
         let side = w.max(h);
         let mut cell = (w * h * 2.0 / nodes.len().max(1) as f64).sqrt();
         let least = side / MAX_CELLS_PER_SIDE as f64;
-        if !(cell >= least) {
+        // (NaN from an empty or degenerate box takes the fallbacks.)
+        if cell.is_nan() || cell < least {
             cell = least;
         }
-        if !(cell > 0.0) {
+        if cell.is_nan() || cell <= 0.0 {
             cell = 1.0;
         }
         let count = |len: f64| ((len / cell) as usize + 1).min(MAX_CELLS_PER_SIDE);
@@ -97,7 +98,7 @@ impl NodeGrid {
     /// the floats' error).
     fn shadow(&self, pu: Point, b: &Bbox, mut f: impl FnMut(u32)) -> bool {
         let d = b.distance_to(pu);
-        if !(d > self.cell) {
+        if d.is_nan() || d <= self.cell {
             return false;
         }
         let far = Bbox::of(&[
