@@ -727,6 +727,17 @@ fn reshaped_says_which_obstacles_the_planner_changed() {
 // link time is most of a test build on two cores). Each keeps its own imports and names.
 #[path = "planner/guard.rs"]
 mod guard;
+// The bench's grid maps (planner/too_large.rs, planner/edits.rs) and obstacle edits.
+#[path = "../benches/common/grid_maps.rs"]
+#[allow(dead_code)]
+mod grid_maps;
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "../benches/common/map_edits.rs"]
+#[allow(dead_code)]
+mod map_edits;
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "planner/edits.rs"]
+mod edits;
 #[path = "planner/holes.rs"]
 mod holes;
 #[path = "planner/planner_props.rs"]

@@ -46,6 +46,8 @@ use std::sync::Arc;
 mod cells;
 mod edit;
 mod partial;
+mod patch;
+mod relist;
 
 /// Work the on-demand passes may spend per n² ⌈log₂ n⌉ before the caller falls back to
 /// the full build: a pass looks at every node, not only later ones, so expanding every

@@ -3,11 +3,13 @@
 //! before and after, renumber the nodes, decide which nodes are fresh (new, or blocked or
 //! freed), and carry each known corner's list over.
 
+use super::patch::{patch_rings, Patch};
+use super::relist::Relister;
 use super::{Known, LazyGraph, Seen, LAZY_WORK_PER_N2_LOG_N};
 use crate::geom::{Bbox, Ring};
 use crate::stages::visibility::angles;
 use crate::stages::visibility::cache::{match_polygons, Matching};
-use crate::stages::visibility::concave::{general_visible, PassFrom};
+use crate::stages::visibility::concave::PassFrom;
 use crate::stages::visibility::grid::{edges_from_node, NodeScratch, Targets, WorkBudget};
 use crate::stages::visibility::index::ObstacleIndex;
 use crate::stages::visibility::outward::{window_hidden, Reach};
@@ -49,7 +51,9 @@ impl LazyGraph {
     ///   again in those directions only.
     ///
     /// A convex pass that counted the directions leaving the polygons' box as blocked is
-    /// asked afresh when a polygon moves out of that box. Returns `false`, the graph
+    /// asked afresh when a polygon moves out of that box. A big concave ring changed in
+    /// one short run (a wall corner dragged, `patch.rs`) keeps the nodes of its other
+    /// vertices, and its box is the changed run's. Returns `false`, the graph
     /// unchanged, when it does not apply (more than an eighth of the nodes and 16 changed,
     /// a room's bridge appearing or going): then make a new graph.
     pub fn edit_obstacles(
@@ -62,9 +66,16 @@ impl LazyGraph {
         if convex != self.index.convex || world != self.world {
             return false;
         }
-        let m = match_polygons(&old, inflated);
-        let changed_nodes =
-            m.moving_nodes(inflated) + m.vanished.iter().map(|&j| old[j].len()).sum::<usize>();
+        let mut m = match_polygons(&old, inflated);
+        // A big concave ring changed near one place keeps its other nodes.
+        let patches = if convex {
+            Vec::new()
+        } else {
+            patch_rings(&old, inflated, &mut m)
+        };
+        let changed_nodes = m.moving_nodes(inflated)
+            + m.vanished.iter().map(|&j| old[j].len()).sum::<usize>()
+            + patches.iter().map(|p| p.changed).sum::<usize>();
         if changed_nodes as f64 > EDIT_MAX_SHARE * self.len() as f64 + 16.0 {
             return false;
         }
@@ -74,6 +85,7 @@ impl LazyGraph {
         }
         let boxes: Vec<Bbox> = (m.moving.iter().map(|&i| Bbox::of(&inflated[i])))
             .chain(m.vanished.iter().map(|&j| Bbox::of(&old[j])))
+            .chain(patches.iter().map(|p| p.bbox))
             .collect();
         // A convex pass may have taken the directions leaving the polygons' box as free
         // of polygons (`visit_outward`): a polygon moved out of it breaks that.
@@ -81,7 +93,7 @@ impl LazyGraph {
             .iter()
             .all(|b| inside_grid(&self.index, b));
         let mut scratch = NodeScratch::new(inflated);
-        let (mut g, new_of, old_of) = self.renumber(&m, inflated, &scratch);
+        let (mut g, new_of, old_of) = self.renumber((&m, &patches), inflated, &scratch);
         let fresh = self.mark_fresh(&mut g, &mut index, &old_of, &boxes);
         let edit = Edit {
             inflated,
@@ -115,7 +127,7 @@ impl LazyGraph {
     /// vertices in order.
     fn renumber(
         &self,
-        m: &Matching,
+        (m, patches): (&Matching, &[Patch]),
         inflated: &[Ring],
         scratch: &NodeScratch,
     ) -> (VisibilityGraph, Vec<u32>, Vec<usize>) {
@@ -132,6 +144,14 @@ impl LazyGraph {
                 let (a, b) = (self.scratch.first_node[j], scratch.first_node[i]);
                 for t in 0..inflated[i].len() {
                     new_of[a + t] = (b + t) as u32;
+                }
+            }
+        }
+        for p in patches {
+            let (a, b) = (self.scratch.first_node[p.old], scratch.first_node[p.new]);
+            for (t, &was) in p.map.iter().enumerate() {
+                if was != u32::MAX {
+                    new_of[a + was as usize] = (b + t) as u32;
                 }
             }
         }
@@ -196,7 +216,8 @@ impl LazyGraph {
         let mut old_seen = std::mem::take(&mut self.seen);
         let mut corners: Vec<Option<Known>> = vec![None; k];
         let mut seen = vec![Seen::unknown(); k];
-        let mut was = vec![false; k];
+        // Only the concave passes are relisted (the convex ones look again by angle).
+        let mut relister = (!e.convex).then(|| Relister::new(&g.nodes, fresh));
         for o in 0..k0 {
             let (Some(known), u) = (old_corners[o].take(), new_of[o]) else {
                 continue;
@@ -245,55 +266,17 @@ impl LazyGraph {
             let Some(pass) = PassFrom::new(g, index, u, 0, from.map(|f| g.nodes[f])) else {
                 continue;
             };
-            let next = relist(g, index, &pass, u, &list, fresh, &e.boxes, &mut was);
-            corners[u] = match (next, from) {
-                (None, _) => None,
-                (Some(next), Some(f)) => Some(Known::From(f as u32, next)),
-                (Some(next), None) => Some(Known::All(next)),
+            let Some(relister) = relister.as_mut() else {
+                continue;
             };
+            let next = relister.relist(g, index, (&pass, u), &list, &e.boxes);
+            corners[u] = Some(match from {
+                Some(f) => Known::From(f as u32, next),
+                None => Known::All(next),
+            });
         }
         (corners, seen)
     }
-}
-
-/// A known corner's list after an obstacle edit ([`LazyGraph::edit_obstacles`]): `list`
-/// (its neighbours before, renumbered) where nothing changed, its pass's questions asked
-/// again towards `fresh` nodes and along segments that meet one of `boxes`; `None` when
-/// its whole pass must run again. `was` is all false on entry and on return.
-#[allow(clippy::too_many_arguments)]
-fn relist(
-    g: &VisibilityGraph,
-    index: &mut ObstacleIndex,
-    pass: &PassFrom,
-    u: usize,
-    list: &[u32],
-    fresh: &[bool],
-    boxes: &[Bbox],
-    was: &mut [bool],
-) -> Option<Vec<u32>> {
-    list.iter().for_each(|&v| was[v as usize] = true);
-    let pu = g.nodes[u];
-    let mut next = Vec::with_capacity(list.len() + 4);
-    let mut again = false;
-    for (v, &pv) in g.nodes.iter().enumerate() {
-        if !fresh[v] && !boxes.iter().any(|b| b.meets_segment(pu, pv)) {
-            if was[v] {
-                next.push(v as u32);
-            }
-            continue;
-        }
-        // The nearest-along-axes filter (no bridges) looks at other nodes: a touched
-        // target on an axis through u gets u's whole pass again.
-        if !index.bridged && (pu.x == pv.x || pu.y == pv.y) {
-            again = true;
-            break;
-        }
-        if pass.candidate(g, index, v) && general_visible(g, index, u, v) {
-            next.push(v as u32);
-        }
-    }
-    list.iter().for_each(|&v| was[v as usize] = false);
-    (!again).then_some(next)
 }
 
 /// What [`reask_convex`] asks again: a known convex corner's list and what its pass saw,

@@ -1,0 +1,327 @@
+//! A known concave corner's list after an obstacle edit ([`LazyGraph::edit_obstacles`]),
+//! asking again only about the nodes the edit touches: the fresh ones, and those whose
+//! segment from the corner meets a changed polygon's box. Those are found through a grid
+//! of the nodes, walking only the cells of each box's shadow seen from the corner (the
+//! box and what lies behind it), not every node: testing every node's segment against
+//! the boxes, for every known corner, was most of an edit frame on a 512-cell map.
+//!
+//! [`LazyGraph::edit_obstacles`]: super::LazyGraph::edit_obstacles
+
+use crate::geom::{Bbox, Point, Vector};
+use crate::stages::visibility::concave::{general_visible, PassFrom};
+use crate::stages::visibility::index::ObstacleIndex;
+use crate::stages::visibility::VisibilityGraph;
+use std::collections::HashMap;
+
+/// The nodes bucketed by grid cell (about two a cell).
+struct NodeGrid {
+    origin: Point,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    /// Cell c's nodes are `items[start[c]..start[c + 1]]`.
+    start: Vec<u32>,
+    items: Vec<u32>,
+    /// The nodes' box.
+    bounds: Bbox,
+}
+
+/// Cells along a side at most (a few thousand: the grid stays small on any map).
+const MAX_CELLS_PER_SIDE: usize = 2048;
+
+impl NodeGrid {
+    fn new(nodes: &[Point]) -> NodeGrid {
+        let bounds = Bbox::of(nodes);
+        let (w, h) = (bounds.max_x - bounds.min_x, bounds.max_y - bounds.min_y);
+        let side = w.max(h);
+        let mut cell = (w * h * 2.0 / nodes.len().max(1) as f64).sqrt();
+        let least = side / MAX_CELLS_PER_SIDE as f64;
+        // (NaN from an empty or degenerate box takes the fallbacks.)
+        if cell.is_nan() || cell < least {
+            cell = least;
+        }
+        if cell.is_nan() || cell <= 0.0 {
+            cell = 1.0;
+        }
+        let count = |len: f64| ((len / cell) as usize + 1).min(MAX_CELLS_PER_SIDE);
+        let (nx, ny) = (count(w), count(h));
+        let origin = Point::new(bounds.min_x, bounds.min_y);
+        let mut grid = NodeGrid {
+            origin,
+            cell,
+            nx,
+            ny,
+            start: vec![0; nx * ny + 1],
+            items: vec![0; nodes.len()],
+            bounds,
+        };
+        let at: Vec<usize> = nodes.iter().map(|&p| grid.cell_of(p)).collect();
+        for &c in &at {
+            grid.start[c + 1] += 1;
+        }
+        for c in 1..grid.start.len() {
+            grid.start[c] += grid.start[c - 1];
+        }
+        let mut fill = grid.start.clone();
+        for (v, &c) in at.iter().enumerate() {
+            grid.items[fill[c] as usize] = v as u32;
+            fill[c] += 1;
+        }
+        grid
+    }
+
+    fn column(&self, x: f64) -> isize {
+        ((x - self.origin.x) / self.cell).floor() as isize
+    }
+
+    fn row(&self, y: f64) -> isize {
+        ((y - self.origin.y) / self.cell).floor() as isize
+    }
+
+    fn cell_of(&self, p: Point) -> usize {
+        let c = self.column(p.x).clamp(0, self.nx as isize - 1) as usize;
+        let r = self.row(p.y).clamp(0, self.ny as isize - 1) as usize;
+        r * self.nx + c
+    }
+
+    /// Call `f` for every node in a cell that may hold a node v whose segment from `pu`
+    /// meets `b` (a superset: the caller tests each exactly); `false`, calling nothing,
+    /// when `pu` is within a cell of the box (its shadow is most of the map: look at every
+    /// node instead).
+    ///
+    /// Such a v is u + t (q − u) for a point q of the box and t ≥ 1, and t ≤ s = (the
+    /// farthest node from u) / (u's distance to the box) + 2; so it lies in the convex
+    /// region swept by the box under the homotheties of ratio 1 to s about u. That
+    /// region's boundary lies on the box's edges, their images at ratio s and the
+    /// corners' segments between, so its extent in a row of cells is theirs: each row is
+    /// walked over the cells of that extent (widened by a millionth of a cell, far over
+    /// the floats' error).
+    fn shadow(&self, pu: Point, b: &Bbox, mut f: impl FnMut(u32)) -> bool {
+        let d = b.distance_to(pu);
+        if d.is_nan() || d <= self.cell {
+            return false;
+        }
+        let far = Bbox::of(&[
+            pu,
+            Point::new(self.bounds.min_x, self.bounds.min_y),
+            Point::new(self.bounds.max_x, self.bounds.max_y),
+        ]);
+        let s = (far.max_x - far.min_x).hypot(far.max_y - far.min_y) / d + 2.0;
+        let near = [
+            Point::new(b.min_x, b.min_y),
+            Point::new(b.max_x, b.min_y),
+            Point::new(b.max_x, b.max_y),
+            Point::new(b.min_x, b.max_y),
+        ];
+        let far = near.map(|c| pu + (c - pu) * s);
+        let mut sides = [(near[0], near[0]); 12];
+        for i in 0..4 {
+            let j = (i + 1) % 4;
+            sides[3 * i] = (near[i], near[j]);
+            sides[3 * i + 1] = (far[i], far[j]);
+            sides[3 * i + 2] = (near[i], far[i]);
+        }
+        let eps = self.cell * 1e-6;
+        let all = Bbox::of(&[near, far].concat());
+        let last = (self.nx as isize - 1, self.ny as isize - 1);
+        let (r0, r1) = (
+            self.row(all.min_y - eps).clamp(0, last.1),
+            self.row(all.max_y + eps).clamp(0, last.1),
+        );
+        for r in r0..=r1 {
+            // The first and last rows hold the nodes clamped into them.
+            let y0 = if r == 0 {
+                f64::NEG_INFINITY
+            } else {
+                self.origin.y + r as f64 * self.cell - eps
+            };
+            let y1 = if r == last.1 {
+                f64::INFINITY
+            } else {
+                self.origin.y + (r + 1) as f64 * self.cell + eps
+            };
+            let Some((x0, x1)) = extent_in_slab(&sides, y0, y1) else {
+                continue;
+            };
+            let c0 = self.column(x0 - eps).clamp(0, last.0) as usize;
+            let c1 = self.column(x1 + eps).clamp(0, last.0) as usize;
+            let row = r as usize * self.nx;
+            let (a, z) = (
+                self.start[row + c0] as usize,
+                self.start[row + c1 + 1] as usize,
+            );
+            self.items[a..z].iter().for_each(|&v| f(v));
+        }
+        true
+    }
+}
+
+/// The x extent of `sides` (segments) within the slab y0 ≤ y ≤ y1 (float), `None` when
+/// none meets it.
+fn extent_in_slab(sides: &[(Point, Point)], y0: f64, y1: f64) -> Option<(f64, f64)> {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for &(a, b) in sides {
+        if a.y.max(b.y) < y0 || a.y.min(b.y) > y1 {
+            continue;
+        }
+        let (ta, tb) = if a.y == b.y {
+            (0.0, 1.0)
+        } else {
+            let t = |y: f64| ((y - a.y) / (b.y - a.y)).clamp(0.0, 1.0);
+            (t(y0), t(y1))
+        };
+        for t in [ta, tb] {
+            let x = a.x + (b.x - a.x) * t;
+            lo = lo.min(x);
+            hi = hi.max(x);
+        }
+    }
+    (lo <= hi).then_some((lo, hi))
+}
+
+/// The nodes grouped by one coordinate's bits (−0 as +0), each group in node order.
+fn by_bits(nodes: &[Point], coordinate: impl Fn(&Point) -> f64) -> HashMap<u64, Vec<u32>> {
+    let mut out: HashMap<u64, Vec<u32>> = HashMap::new();
+    for (v, p) in nodes.iter().enumerate() {
+        out.entry((coordinate(p) + 0.0).to_bits())
+            .or_default()
+            .push(v as u32);
+    }
+    out
+}
+
+/// What [`Relister::relist`] keeps between the known corners of one edit: the node grid,
+/// the fresh nodes, and marks.
+pub(super) struct Relister {
+    grid: NodeGrid,
+    fresh: Vec<u32>,
+    /// `mark[v] == stamp`: v is touched for the corner being relisted.
+    mark: Vec<u32>,
+    stamp: u32,
+    touched: Vec<u32>,
+    /// The nodes by their y (rows) and by their x (columns), as bits (−0 as +0).
+    rows: HashMap<u64, Vec<u32>>,
+    columns: HashMap<u64, Vec<u32>>,
+}
+
+/// The ray from a node along which `d` (to another node) lies, as the on-demand pass's
+/// nearest-along-axes filter numbers them: 0 = +x, 1 = −x, 2 = +y, 3 = −y; `None` off
+/// the axes (or at the node itself).
+fn axis_ray(d: Vector) -> Option<usize> {
+    match (d.x, d.y) {
+        (x, y) if y == 0.0 && x > 0.0 => Some(0),
+        (x, y) if y == 0.0 && x < 0.0 => Some(1),
+        (x, y) if x == 0.0 && y > 0.0 => Some(2),
+        (x, y) if x == 0.0 && y < 0.0 => Some(3),
+        _ => None,
+    }
+}
+
+impl Relister {
+    /// For an edit whose new nodes are `nodes`, `fresh` saying which are fresh.
+    pub(super) fn new(nodes: &[Point], fresh: &[bool]) -> Relister {
+        Relister {
+            grid: NodeGrid::new(nodes),
+            fresh: (0..fresh.len() as u32)
+                .filter(|&v| fresh[v as usize])
+                .collect(),
+            mark: vec![0; nodes.len()],
+            stamp: 0,
+            touched: Vec::new(),
+            rows: by_bits(nodes, |p| p.y),
+            columns: by_bits(nodes, |p| p.x),
+        }
+    }
+
+    /// A known corner's list after the edit: `list` (its neighbours before, renumbered)
+    /// where nothing changed, its pass's questions asked again towards fresh nodes and
+    /// along segments that meet one of `boxes`, and along each axis ray from the corner
+    /// with such a node on it. The list comes out in increasing order, as a pass over
+    /// every node gives it.
+    pub(super) fn relist(
+        &mut self,
+        g: &VisibilityGraph,
+        index: &mut ObstacleIndex,
+        (pass, u): (&PassFrom, usize),
+        list: &[u32],
+        boxes: &[Bbox],
+    ) -> Vec<u32> {
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.mark.iter_mut().for_each(|m| *m = u32::MAX);
+            self.stamp = 1;
+        }
+        let (stamp, pu) = (self.stamp, g.nodes[u]);
+        self.touched.clear();
+        let (mark, touched) = (&mut self.mark, &mut self.touched);
+        let mut touch = |v: u32| {
+            if mark[v as usize] != stamp {
+                mark[v as usize] = stamp;
+                touched.push(v);
+            }
+        };
+        self.fresh.iter().for_each(|&v| touch(v));
+        for b in boxes {
+            let walked = self.grid.shadow(pu, b, |v| {
+                if b.meets_segment(pu, g.nodes[v as usize]) {
+                    touch(v);
+                }
+            });
+            if !walked {
+                // By the box: every node's segment is tested.
+                (0..g.nodes.len() as u32)
+                    .filter(|&v| b.meets_segment(pu, g.nodes[v as usize]))
+                    .for_each(&mut touch);
+            }
+        }
+        // Without bridges an on-demand pass tests, of its targets straight along each axis
+        // from u, only the nearest (`nearest_along_axes`): a ray with a touched node on it
+        // is looked along again whole.
+        let mut rays = [false; 4];
+        if !index.bridged {
+            for &v in &self.touched {
+                if let Some(r) = axis_ray(g.nodes[v as usize] - pu) {
+                    rays[r] = true;
+                }
+            }
+        }
+        let on_touched_ray = |v: u32| axis_ray(g.nodes[v as usize] - pu).is_some_and(|r| rays[r]);
+        let mut next: Vec<u32> = (list.iter().copied())
+            .filter(|&v| self.mark[v as usize] != stamp && !on_touched_ray(v))
+            .collect();
+        self.touched.sort_unstable();
+        for &v in &self.touched {
+            if on_touched_ray(v) {
+                continue;
+            }
+            let v = v as usize;
+            if pass.candidate(g, index, v) && general_visible(g, index, u, v) {
+                next.push(v as u32);
+            }
+        }
+        for (r, _) in rays.iter().enumerate().filter(|(_, &t)| t) {
+            let line = if r < 2 { &self.rows } else { &self.columns };
+            let key = (if r < 2 { pu.y } else { pu.x } + 0.0).to_bits();
+            let (mut best, mut nearest) = (f64::INFINITY, Vec::new());
+            for &w in line.get(&key).map_or(&[][..], Vec::as_slice) {
+                let d = g.nodes[w as usize] - pu;
+                if axis_ray(d) != Some(r) || !pass.candidate(g, index, w as usize) {
+                    continue;
+                }
+                let dist = d.x.abs() + d.y.abs();
+                if dist < best {
+                    (best, nearest) = (dist, vec![w]);
+                } else if dist == best {
+                    nearest.push(w);
+                }
+            }
+            for w in nearest {
+                if general_visible(g, index, u, w as usize) {
+                    next.push(w);
+                }
+            }
+        }
+        next.sort_unstable();
+        next
+    }
+}
