@@ -17,7 +17,7 @@ use turnpath::teach::Teaching;
 mod oracle;
 use oracle::*;
 // The benchmark's grid maps, the scene the importer makes of each (too_large.rs,
-// planner_props.rs).
+// planner_props.rs, edits.rs).
 #[path = "../benches/common/grid_maps.rs"]
 #[allow(dead_code)]
 mod grid_maps;
@@ -727,10 +727,7 @@ fn reshaped_says_which_obstacles_the_planner_changed() {
 // link time is most of a test build on two cores). Each keeps its own imports and names.
 #[path = "planner/guard.rs"]
 mod guard;
-// The bench's grid maps (planner/too_large.rs, planner/edits.rs) and obstacle edits.
-#[path = "../benches/common/grid_maps.rs"]
-#[allow(dead_code)]
-mod grid_maps;
+// The bench's obstacle edits (planner/edits.rs; its grid maps are `grid_maps` above).
 #[cfg(not(target_arch = "wasm32"))]
 #[path = "../benches/common/map_edits.rs"]
 #[allow(dead_code)]
