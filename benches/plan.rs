@@ -230,14 +230,14 @@ fn main() {
             black_box(build_visibility(
                 s.start,
                 s.goal,
-                &obs.inflated,
+                &obs.rings(),
                 &VisibilityOptions::new(VisibilityMethod::Exact, true),
             ));
         });
         let work = build_visibility(
             s.start,
             s.goal,
-            &obs.inflated,
+            &obs.rings(),
             &VisibilityOptions::new(VisibilityMethod::Exact, true),
         )
         .grid_work;
@@ -245,7 +245,7 @@ fn main() {
             black_box(build_visibility(
                 s.start,
                 s.goal,
-                &obs.inflated,
+                &obs.rings(),
                 &VisibilityOptions {
                     build: ExactBuild::Sweep,
                     ..VisibilityOptions::default()
@@ -258,7 +258,7 @@ fn main() {
                 black_box(build_visibility(
                     s.start,
                     s.goal,
-                    &obs.inflated,
+                    &obs.rings(),
                     &VisibilityOptions {
                         build: ExactBuild::Naive,
                         ..VisibilityOptions::default()
@@ -269,7 +269,7 @@ fn main() {
                 black_box(build_visibility(
                     s.start,
                     s.goal,
-                    &obs.inflated,
+                    &obs.rings(),
                     &VisibilityOptions::new(VisibilityMethod::Paper, true),
                 ));
             });

@@ -642,13 +642,13 @@ fn drag_reuses_the_graph_through_a_merge() {
         let cached = cache.build(
             s,
             g,
-            &obs.inflated,
+            &obs.rings(),
             &VisibilityOptions::new(VisibilityMethod::Exact, true),
         );
         let full = build_visibility(
             s,
             g,
-            &obs.inflated,
+            &obs.rings(),
             &VisibilityOptions::new(VisibilityMethod::Exact, true),
         );
         assert_eq!(cached.edges, full.edges, "dx = {dx}");

@@ -184,7 +184,8 @@ pub struct Planner {
     pieces: KeptPieces,
     /// How the last plan's query graph was made.
     pub last_query: QueryBuild,
-    /// The free region of each of the kept query graph's nodes ([`Obstacles::faces`]).
+    /// The free region of each of the kept query graph's nodes
+    /// ([`crate::stages::obstacles::faces`]).
     faces: Vec<u32>,
     /// Set by [`Planner::same_obstacles_next`].
     trust_obstacles: bool,
@@ -207,18 +208,20 @@ struct Stage {
 
 impl Stage {
     fn new(o: Obstacles) -> Stage {
+        // The visibility stage, smoothing and drawing read keyhole rings (made in one place).
+        let bands = crate::stages::union::keyholes(&o.inflated);
         Stage {
-            polygons: Arc::new(o.polygons),
+            polygons: Arc::new(crate::stages::union::keyholes(&o.polygons).rings),
             sources: Arc::new(o.sources),
-            inflated: Arc::new(o.inflated),
+            inflated: Arc::new(bands.rings),
             band_of: o.band_of,
-            rooms: o.rooms,
+            rooms: bands.rooms,
             convex: o.convex,
             tangled: o.tangled,
         }
     }
 
-    /// [`Obstacles::faces`] of this stage.
+    /// [`crate::stages::obstacles::faces`] of this stage.
     fn faces(&self, nodes: &[Point], owner: &[Option<(u32, u32)>]) -> Vec<u32> {
         crate::stages::obstacles::faces(&self.rooms, &self.inflated, nodes, owner)
     }
@@ -483,7 +486,7 @@ impl Planner {
 }
 
 /// Drop the edges between different free regions (`faces` from
-/// [`crate::stages::obstacles::Obstacles::faces`]; empty: one region).
+/// [`crate::stages::obstacles::faces`]; empty: one region).
 fn keep_within_faces(g: &mut VisibilityGraph, faces: &[u32]) {
     if faces.is_empty() {
         return;

@@ -32,10 +32,9 @@
 //!   union then meets the point once and no path passes through it. A path may still bend
 //!   at the point inside the widest sector, and an end placed at it stands in that sector.
 //! * **Holes.** A free region enclosed by the union (a room walled in by obstacles) is
-//!   kept free: it is joined to the outer boundary by a bridge of two edges that *cross*
-//!   each other, so a segment running along either bridge edge crosses the other one and
-//!   is forbidden. The bridge leaves a free notch thinner than a millionth of the edge it
-//!   starts on; nothing can reach it but a start or goal placed inside it.
+//!   kept free: it is an interior ring of the polygon around it ([`Polygon`]), clockwise,
+//!   never joined to the exterior by a bridge. The visibility stage's keyhole rings are
+//!   made from these polygons in one place ([`keyholes`]).
 //!
 //! ```
 //! use turnpath::geom::pt;
@@ -45,7 +44,8 @@
 //! let b = vec![pt(1.0, 0.0), pt(2.0, 0.0), pt(2.0, 1.0), pt(1.0, 1.0)];
 //! let u = union_polygons(&[a, b]);
 //! assert_eq!(u.len(), 1);
-//! assert_eq!(u[0].len(), 4);
+//! assert_eq!(u[0].exterior.len(), 4);
+//! assert!(u[0].interiors.is_empty());
 //! ```
 
 use crate::geom::{
@@ -56,11 +56,11 @@ use std::collections::HashMap;
 
 mod holes;
 use holes::assemble;
-pub use holes::bridge_holes;
+pub use holes::{keyholes, Keyholes};
 
-/// Fraction of an edge that a pinch cut or a bridge's near end takes.
+/// Fraction of an edge that a pinch cut or a keyhole bridge's near end takes.
 const CUT: f64 = 1e-6;
-/// Fraction of the hole's edge that a bridge's far end takes.
+/// Fraction of the hole's edge that a keyhole bridge's far end takes.
 const BRIDGE_FAR: f64 = 1e-3;
 
 struct Edge {
@@ -113,43 +113,25 @@ fn ccw_turn(from: f64, to: f64) -> f64 {
 }
 
 /// The union of the closed regions of `pieces` (each a simple polygon of either
-/// orientation, read by nonzero winding) as simple polygons, counter-clockwise (maths
-/// axes), one per connected part, holes bridged in (see the module doc). Touching
-/// pieces come out as one polygon.
-pub fn union_polygons(pieces: &[Ring]) -> Vec<Ring> {
+/// orientation, read by nonzero winding) as polygons with holes, one per connected part:
+/// exteriors counter-clockwise (maths axes), the free rooms they enclose their interiors,
+/// clockwise (see the module doc). Touching pieces come out as one polygon.
+pub fn union_polygons(pieces: &[Ring]) -> Vec<Polygon> {
     union_with_holes(pieces, &[], true)
 }
 
 /// [`union_polygons`]; with `snap_vertices` false the pieces' own vertices are kept
 /// exactly (right for polygons given by the user: a start on one of their vertices or
 /// edges must stay on the union's outline), and only computed crossings are rounded.
-pub fn union_polygons_with(pieces: &[Ring], snap_vertices: bool) -> Vec<Ring> {
+pub fn union_polygons_with(pieces: &[Ring], snap_vertices: bool) -> Vec<Polygon> {
     union_with_holes(pieces, &[], snap_vertices)
 }
 
 /// [`union_polygons_with`] of `pieces` and of `holed` regions: each an outer ring with hole
 /// rings strictly inside it (a wall around free rooms; rings of either orientation, not
 /// touching one another). A holed region covers what its outer ring covers but its holes,
-/// so its rooms stay free unless other pieces cover them (then they are bridged in as the
-/// module doc says).
-pub fn union_with_holes(pieces: &[Ring], holed: &[Polygon], snap_vertices: bool) -> Vec<Ring> {
-    union_and_rooms(pieces, holed, snap_vertices).polygons
-}
-
-/// A union's polygons (holes bridged in) and the holes themselves.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct Union {
-    /// As [`union_with_holes`] gives them.
-    pub polygons: Vec<Ring>,
-    /// The free rooms the union encloses (clockwise in maths axes), each bridged into one
-    /// of `polygons`. The planner keeps paths from leaving or entering a room (see
-    /// [`crate::stages::obstacles::Obstacles::faces`]): its bridge is a zero-width slit,
-    /// and a rounded crossing on a room's rim must not open a way in.
-    pub rooms: Vec<Ring>,
-}
-
-/// [`union_with_holes`] with the rooms it bridged in.
-pub fn union_and_rooms(pieces: &[Ring], holed: &[Polygon], snap_vertices: bool) -> Union {
+/// so its rooms stay free (interiors of the result) unless other pieces cover them.
+pub fn union_with_holes(pieces: &[Ring], holed: &[Polygon], snap_vertices: bool) -> Vec<Polygon> {
     let cell = snap_cell(pieces, holed);
     let rings_of = piece_rings(pieces, holed, snap_vertices, cell);
     let mut edges: Vec<Edge> = Vec::new();
@@ -666,15 +648,18 @@ mod tests {
         vec![pt(x0, y0), pt(x1, y0), pt(x1, y1), pt(x0, y1)]
     }
 
-    fn area(ps: &[Ring]) -> f64 {
-        ps.iter().map(|p| signed_area2(p) / 2.0).sum()
+    fn area(ps: &[Polygon]) -> f64 {
+        ps.iter()
+            .flat_map(Polygon::rings)
+            .map(|p| signed_area2(p) / 2.0)
+            .sum()
     }
 
     #[test]
     fn overlapping_squares_make_one_polygon_of_their_area() {
         let u = union_polygons(&[rect(0.0, 0.0, 2.0, 2.0), rect(1.0, 1.0, 3.0, 3.0)]);
         assert_eq!(u.len(), 1);
-        assert_eq!(u[0].len(), 8);
+        assert_eq!(u[0].exterior.len(), 8);
         assert!((area(&u) - 7.0).abs() < 1e-12);
     }
 
@@ -684,8 +669,8 @@ mod tests {
         assert_eq!(u.len(), 1);
         // The touching point is visited once; one 90° sector got a tiny triangle.
         let x = pt(1.0, 1.0);
-        assert_eq!(u[0].iter().filter(|&&q| q == x).count(), 1);
-        assert_eq!(u[0].len(), 9);
+        assert_eq!(u[0].exterior.iter().filter(|&&q| q == x).count(), 1);
+        assert_eq!(u[0].exterior.len(), 9);
         assert!((area(&u) - 2.0).abs() < 1e-9);
     }
 
@@ -698,7 +683,7 @@ mod tests {
         let u = union_polygons_with(&[bowtie, sq], false);
         assert_eq!(u.len(), 1, "{u:?}");
         assert!((area(&u) - 4.0).abs() < 1e-9, "{}", area(&u));
-        let p = &u[0];
+        let p = &u[0].exterior;
         assert!(!on_boundary(pt(2.0, 1.0), p) && winding_number(pt(2.0, 1.0), p) != 0);
         // The lobes meet at (1, 1) once (a pinch, closed on its narrow side).
         assert_eq!(p.iter().filter(|&&q| q == pt(1.0, 1.0)).count(), 1);
@@ -715,12 +700,12 @@ mod tests {
         assert_eq!(u.len(), 1, "{u:?}");
         // (4.75, 5.75) is on the edge the two share: inside the union.
         let p = pt(4.75, 5.75);
-        assert!(!on_boundary(p, &u[0]) && winding_number(p, &u[0]) != 0);
+        assert!(u[0].contains(p));
     }
 
     #[test]
-    fn enclosed_room_stays_free() {
-        // Four walls around a room: one polygon, the room's centre outside it.
+    fn enclosed_room_stays_free_as_an_interior_without_a_bridge() {
+        // Four walls around a room: one polygon whose interior is the room, exactly.
         let walls = [
             rect(0.0, 0.0, 10.0, 1.0),
             rect(9.0, 0.0, 10.0, 10.0),
@@ -729,23 +714,26 @@ mod tests {
         ];
         let u = union_polygons(&walls);
         assert_eq!(u.len(), 1);
-        // The bridge's crossed edges count a sliver twice: the area is a little over 36.
-        let a = area(&u);
-        assert!(a > 36.0 - 1e-9 && a < 36.01, "{a}");
-        // No two edges cross except the bridge's pair.
-        let p = &u[0];
-        let n = p.len();
-        let mut crossings = 0;
-        for i in 0..n {
-            for j in i + 1..n {
-                if segments_cross_properly(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n]) {
-                    crossings += 1;
-                }
-            }
+        assert_eq!(u[0].interiors.len(), 1);
+        assert!((area(&u) - 36.0).abs() < 1e-9, "{}", area(&u));
+        // Each ring is simple, the room's clockwise, and no edge of one ring meets another
+        // ring (no bridge between them).
+        let (o, h) = (&u[0].exterior, &u[0].interiors[0]);
+        assert!(crate::geom::is_simple(o) && crate::geom::is_simple(h));
+        assert!(signed_area2(o) > 0.0 && signed_area2(h) < 0.0);
+        assert_eq!(o.len(), 4);
+        assert_eq!(h.len(), 4);
+        for q in h {
+            assert!(!on_boundary(*q, o) && winding_number(*q, o) != 0);
         }
-        assert_eq!(crossings, 1);
-        assert_eq!(winding_number(pt(5.0, 5.0), &u[0]), 0);
-        assert_ne!(winding_number(pt(0.5, 5.0), &u[0]), 0);
-        assert_eq!(winding_number(pt(-1.0, 5.0), &u[0]), 0);
+        assert!(!u[0].contains(pt(5.0, 5.0)));
+        assert!(u[0].contains(pt(0.5, 5.0)));
+        assert!(!u[0].contains(pt(-1.0, 5.0)));
+        // The keyhole ring the visibility stage reads joins them by two crossed edges.
+        let k = keyholes(&u);
+        assert_eq!(k.rings.len(), 1);
+        assert_eq!(k.rooms.len(), 1);
+        assert_eq!(winding_number(pt(5.0, 5.0), &k.rings[0]), 0);
+        assert_ne!(winding_number(pt(0.5, 5.0), &k.rings[0]), 0);
     }
 }

@@ -108,8 +108,8 @@ proptest! {
                 }
             }
             let obs = build_obstacles(&polys, true, margin);
-            let cached = cache.build(s, g, &obs.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, true));
-            let full = build_visibility(s, g, &obs.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, true));
+            let cached = cache.build(s, g, &obs.rings(), &VisibilityOptions::new(VisibilityMethod::Exact, true));
+            let full = build_visibility(s, g, &obs.rings(), &VisibilityOptions::new(VisibilityMethod::Exact, true));
             prop_assert_eq!(&cached.edges, &full.edges, "step {} ({:?})", step, cache.last_build);
             prop_assert_eq!(&cached.lengths, &full.lengths);
             prop_assert_eq!(&cached.blocked, &full.blocked);
@@ -183,14 +183,14 @@ proptest! {
         let g = pt(goal.0, goal.1);
         if on_boundary > 0 {
             // The start on a banded obstacle's vertex or edge midpoint.
-            let q = &obs.inflated[0];
+            let q = &obs.inflated[0].exterior;
             s = if on_boundary == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
         }
-        let grid = build_visibility(s, g, &obs.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, true));
-        let sweep = build_visibility(s, g, &obs.inflated, &VisibilityOptions { build: ExactBuild::Sweep, ..VisibilityOptions::default() });
+        let grid = build_visibility(s, g, &obs.rings(), &VisibilityOptions::new(VisibilityMethod::Exact, true));
+        let sweep = build_visibility(s, g, &obs.rings(), &VisibilityOptions { build: ExactBuild::Sweep, ..VisibilityOptions::default() });
         prop_assert_eq!(&sweep.edges, &grid.edges);
         // A spent budget hands over to the sweep mid-build: same graph.
-        let handed = build_visibility(s, g, &obs.inflated, &VisibilityOptions { build: ExactBuild::Grid { budget: 0.0 }, ..VisibilityOptions::new(VisibilityMethod::Exact, true) });
+        let handed = build_visibility(s, g, &obs.rings(), &VisibilityOptions { build: ExactBuild::Grid { budget: 0.0 }, ..VisibilityOptions::new(VisibilityMethod::Exact, true) });
         prop_assert!(handed.swept);
         prop_assert_eq!(&handed.edges, &grid.edges);
         prop_assert_eq!(&handed.lengths, &grid.lengths);
@@ -208,17 +208,17 @@ proptest! {
         use turnpath::stages::visibility::{build_visibility, ExactBuild, VisibilityOptions};
         let polys: Vec<Ring> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
         let bands = build_obstacles(&polys, false, margin);
-        prop_assume!(bands.inflated.iter().all(|p| turnpath::geom::is_simple(p)));
+        prop_assume!(bands.rings().iter().all(|p| turnpath::geom::is_simple(p)));
         let mut s = pt(start.0, start.1);
         let g = pt(goal.0, goal.1);
         // The start on a band's vertex, or an edge's rounded midpoint (on it or an ulp
         // off it: both builds decide exactly).
         if on_boundary > 0 {
-            let q = &bands.inflated[0];
+            let q = &bands.inflated[0].exterior;
             s = if on_boundary == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
         }
-        let grid = build_visibility(s, g, &bands.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, false));
-        let sweep = build_visibility(s, g, &bands.inflated, &VisibilityOptions { build: ExactBuild::Grid { budget: 0.0 }, ..VisibilityOptions::new(VisibilityMethod::Exact, false) });
+        let grid = build_visibility(s, g, &bands.rings(), &VisibilityOptions::new(VisibilityMethod::Exact, false));
+        let sweep = build_visibility(s, g, &bands.rings(), &VisibilityOptions { build: ExactBuild::Grid { budget: 0.0 }, ..VisibilityOptions::new(VisibilityMethod::Exact, false) });
         prop_assert!(sweep.swept);
         prop_assert_eq!(&sweep.edges, &grid.edges);
     }

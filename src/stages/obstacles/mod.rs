@@ -18,6 +18,7 @@
 //! let b = vec![pt(1.0, 0.0), pt(2.0, 0.0), pt(2.0, 1.0), pt(1.0, 1.0)];
 //! let obs = build_obstacles(&[a, b], true, 0.0);
 //! assert_eq!(obs.polygons.len(), 1);
+//! assert!(obs.inflated[0].interiors.is_empty());
 //! assert_eq!(obs.sources[0], vec![0, 1]);
 //! ```
 
@@ -27,16 +28,20 @@ use crate::geom::{
 };
 use crate::stages::margin::{band_pieces, hole_band_pieces, inflate_convex, inflate_simple};
 use crate::stages::nonzero::{nonzero_regions, Reading};
-use crate::stages::union::{bridge_holes, union_and_rooms};
+use crate::stages::union::{keyholes, union_with_holes};
 
-/// The planner's obstacles: before and after the safety band.
+/// The planner's obstacles: before and after the safety band, as polygons with holes (a
+/// free room walled in is an interior; nothing is bridged).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Obstacles {
     /// Cleaned (and, with `convexify`, merged and convex) polygons in the input's
-    /// orientation (merged hulls: counter-clockwise in maths axes).
-    pub polygons: Vec<Ring>,
-    /// The same polygons offset outward by the margin: what a path must avoid.
-    pub inflated: Vec<Ring>,
+    /// orientation (merged hulls: counter-clockwise in maths axes); an obstacle with
+    /// holes keeps its rooms as interiors, its exterior counter-clockwise.
+    pub polygons: Vec<Polygon>,
+    /// The same polygons offset outward by the margin: what a path must avoid. The free
+    /// rooms inside a band (a scene's holes, or pockets that overlapping bands close) are
+    /// its interiors, clockwise in maths axes.
+    pub inflated: Vec<Polygon>,
     /// For each polygon, the input obstacle indices it came from (sorted).
     pub sources: Vec<Vec<usize>>,
     /// For each polygon, the index of the banded polygon holding it (several obstacles
@@ -46,29 +51,27 @@ pub struct Obstacles {
     pub convex: bool,
     /// The band width used (pixels).
     pub margin: f64,
-    /// The free rooms bridged into `inflated` (walled-in free space: a scene's holes, or
-    /// pockets that overlapping bands close), clockwise in maths axes. See [`Self::faces`].
-    pub rooms: Vec<Ring>,
     /// The first input obstacle whose outline crosses itself too often to be read
     /// ([`crate::stages::nonzero::MAX_SELF_CROSSINGS`]): the planner refuses the map.
     pub tangled: Option<usize>,
 }
 
 impl Obstacles {
-    /// Which free region each node lies in: 0 for the open floor, `r + 1` for room `r`
-    /// (the smallest room around it, rim included). `owner` is each node's (inflated
-    /// polygon, vertex), `None` for the start and the goal.
-    ///
-    /// A room's bridge is a zero-width slit and its rim holds rounded crossings, so the
-    /// visibility stage alone could let a segment slip in or out along them; a segment
-    /// between nodes of different regions is never a path (walls lie between them).
-    /// Empty when there are no rooms.
-    pub fn faces(&self, nodes: &[Point], owner: &[Option<(u32, u32)>]) -> Vec<u32> {
-        faces(&self.rooms, &self.inflated, nodes, owner)
+    /// The banded polygons as the visibility stage reads them (see [`keyholes`]).
+    pub fn rings(&self) -> Vec<Ring> {
+        keyholes(&self.inflated).rings
     }
 }
 
-/// [`Obstacles::faces`] from a stage's rooms and banded polygons.
+/// Which free region each node lies in: 0 for the open floor, `r + 1` for room `r`
+/// (the smallest room around it, rim included). `owner` is each node's (keyhole ring,
+/// vertex), `None` for the start and the goal; `rooms` and `inflated` are
+/// [`crate::stages::union::Keyholes`]' rooms and rings.
+///
+/// A room's bridge is a zero-width slit and its rim holds rounded crossings, so the
+/// visibility stage alone could let a segment slip in or out along them; a segment
+/// between nodes of different regions is never a path (walls lie between them).
+/// Empty when there are no rooms.
 pub fn faces(
     rooms: &[Ring],
     inflated: &[Ring],
@@ -255,9 +258,9 @@ pub fn build_obstacles(input: &[Ring], convexify: bool, margin: f64) -> Obstacle
 /// model: a holed one's band is the union of its region (outer ring minus rooms), the
 /// outward band of its outer ring and the inward band of each room's ring, so walls grow
 /// into rooms, a door narrower than twice the margin closes and what is left of each room
-/// is bridged in (see [`crate::stages::union`]). With margin 0 the band is the outer ring
-/// with the rooms bridged in. `polygons[i]` of a holed obstacle is likewise its outer
-/// ring with its rooms bridged in (read by nonzero winding), counter-clockwise.
+/// is an interior of the band (see [`crate::stages::union`]). With margin 0 the band is
+/// the outer ring with the rooms as its interiors. `polygons[i]` of a holed obstacle is
+/// likewise its outer ring, counter-clockwise, with its rooms.
 pub fn build_obstacles_with_holes(input: &[Polygon], convexify: bool, margin: f64) -> Obstacles {
     let rooms: Vec<Vec<Ring>> = (input.iter())
         .map(|p| {
@@ -283,7 +286,8 @@ pub fn build_obstacles_with_holes(input: &[Polygon], convexify: bool, margin: f6
     if convexify {
         whole = Whole::default();
         let merged = merge_convex(polygons, sources, margin, None);
-        (polygons, sources) = (merged.polygons, merged.sources);
+        polygons = merged.polygons.into_iter().map(|p| p.exterior).collect();
+        sources = merged.sources;
         polygon_rooms = vec![Vec::new(); polygons.len()];
     }
     for i in holed {
@@ -467,12 +471,11 @@ fn merge_convex(
         if groups.iter().all(|g| g.len() == 1) {
             return Obstacles {
                 band_of: (0..polygons.len()).collect(),
-                polygons,
-                inflated,
+                polygons: polygons.into_iter().map(Polygon::from).collect(),
+                inflated: inflated.into_iter().map(Polygon::from).collect(),
                 sources,
                 convex: true,
                 margin,
-                rooms: Vec::new(),
                 tangled: None,
             };
         }
@@ -506,7 +509,7 @@ fn merge_convex(
 /// list per polygon) are the hole rings of polygon i: such a polygon always takes the
 /// union (see [`build_obstacles_with_holes`]).
 fn concave_obstacles(
-    mut polygons: Vec<Ring>,
+    polygons: Vec<Ring>,
     input_sources: Vec<Vec<usize>>,
     rooms: &[Vec<Ring>],
     margin: f64,
@@ -516,7 +519,6 @@ fn concave_obstacles(
     let raw: Vec<Ring> = polygons.iter().map(|p| own_band(p, margin)).collect();
     let mut inflated = Vec::new();
     let mut sources = Vec::new();
-    let mut all_rooms = Vec::new();
     let mut band_of = vec![0; polygons.len()];
     // A band clear inside a holed obstacle's room does not touch that obstacle's region
     // (though it lies within its outer ring): furniture in a room stays its own obstacle,
@@ -539,7 +541,7 @@ fn concave_obstacles(
                 && (raw[i].len() == polygons[i].len() || is_simple(&polygons[i]))
             {
                 band_of[i] = inflated.len();
-                inflated.push(raw[i].clone());
+                inflated.push(Polygon::from(raw[i].clone()));
                 sources.push(input_sources[i].clone());
                 continue;
             }
@@ -570,22 +572,28 @@ fn concave_obstacles(
         }
         let first = inflated.len();
         // Without a band the pieces are the user's polygons: their vertices stay exact.
-        let u = union_and_rooms(&pieces, &holed, margin > 0.0);
-        let mut merged = u.polygons;
+        let mut merged = union_with_holes(&pieces, &holed, margin > 0.0);
         if merged.is_empty() {
             // Nothing came out (rounding broke every loop): keep the raw bands, which the
             // visibility stage reads by nonzero winding.
-            merged = g.iter().map(|&i| raw[i].clone()).collect();
-        } else {
-            all_rooms.extend(u.rooms);
+            merged = g.iter().map(|&i| Polygon::from(raw[i].clone())).collect();
         }
         let mut src: Vec<Vec<usize>> = vec![Vec::new(); merged.len()];
         for &i in &g {
-            // The band holding this obstacle: the smallest one around its first vertex.
+            // The band holding this obstacle: the smallest one around its first vertex
+            // (its region or a room's rim).
             let v = polygons[i][0];
+            let around = |k: usize| {
+                let (o, rooms) = (&merged[k].exterior, &merged[k].interiors);
+                (on_boundary(v, o) || winding_number(v, o) != 0)
+                    && !rooms
+                        .iter()
+                        .any(|r| !on_boundary(v, r) && winding_number(v, r) != 0)
+            };
+            let area = |k: usize| signed_area2(&merged[k].exterior);
             let k = (0..merged.len())
-                .filter(|&k| on_boundary(v, &merged[k]) || winding_number(v, &merged[k]) != 0)
-                .min_by(|&a, &b| signed_area2(&merged[a]).total_cmp(&signed_area2(&merged[b])))
+                .filter(|&k| around(k))
+                .min_by(|&a, &b| area(a).total_cmp(&area(b)))
                 .unwrap_or(0);
             band_of[i] = first + k;
             src[k].extend_from_slice(&input_sources[i]);
@@ -598,13 +606,20 @@ fn concave_obstacles(
             sources.push(s);
         }
     }
-    // A holed core is its outer ring with its rooms bridged in (what smoothing, drawing
-    // and "start is inside obstacle i" read).
-    for (i, r) in rooms.iter().enumerate() {
-        if !r.is_empty() {
-            polygons[i] = bridge_holes(&polygons[i], r);
-        }
-    }
+    // A holed core is its outer ring, counter-clockwise, with its rooms.
+    let polygons = (polygons.into_iter().enumerate())
+        .map(|(i, p)| match rooms_of(i) {
+            [] => Polygon::from(p),
+            r => {
+                let o = if signed_area2(&p) < 0.0 {
+                    p.into_iter().rev().collect()
+                } else {
+                    p
+                };
+                Polygon::new(o, r.to_vec())
+            }
+        })
+        .collect();
     Obstacles {
         polygons,
         inflated,
@@ -612,7 +627,6 @@ fn concave_obstacles(
         band_of,
         convex: false,
         margin,
-        rooms: all_rooms,
         tangled: None,
     }
 }

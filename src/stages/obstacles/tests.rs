@@ -70,7 +70,7 @@ fn bands_that_touch_merge_until_stable() {
     assert_eq!(build_obstacles(&input, true, 0.9).polygons.len(), 4);
     let o = build_obstacles(&input, true, 1.0);
     assert_eq!(o.sources, vec![vec![0, 1, 2], vec![3]]);
-    assert_eq!(o.polygons[0].len(), 4);
+    assert_eq!(o.polygons[0].exterior.len(), 4);
     // Concave mode keeps them apart (the union is avoided exactly).
     assert_eq!(build_obstacles(&input, false, 1.0).polygons.len(), 4);
 }

@@ -1,11 +1,13 @@
-//! The union's holes: free rooms it encloses, joined to the loop around them by a crossed
-//! bridge (see the parent module's doc).
+//! The union's holes: the free rooms it encloses, each an interior ring of the polygon
+//! around it; and the keyhole rings the visibility stage reads, made from such polygons
+//! here and nowhere else ([`keyholes`]).
 
-use super::{angle, ccw, ccw_turn, not_outside, Union, BRIDGE_FAR, CUT};
-use crate::geom::{on_boundary, signed_area2, winding_number, Point, Ring};
+use super::{angle, ccw, ccw_turn, not_outside, BRIDGE_FAR, CUT};
+use crate::geom::{on_boundary, signed_area2, winding_number, Point, Polygon, Ring};
 
-/// Outer loops (counter-clockwise) with the holes inside each bridged in, and the holes.
-pub(super) fn assemble(polys: Vec<Ring>) -> Union {
+/// Outer loops (counter-clockwise) with the holes inside each (clockwise) as its
+/// interiors, largest outer last.
+pub(super) fn assemble(polys: Vec<Ring>) -> Vec<Polygon> {
     let (mut outers, holes): (Vec<Ring>, Vec<Ring>) =
         polys.into_iter().partition(|p| signed_area2(p) > 0.0);
     crate::geom::sort_by_f64_key(&mut outers, |a| signed_area2(a));
@@ -21,38 +23,54 @@ pub(super) fn assemble(polys: Vec<Ring>) -> Union {
             mine[o].push(h);
         }
     }
-    let mut rooms = Vec::new();
-    let polygons = outers
+    outers
         .into_iter()
         .zip(mine)
-        .map(|(o, mut hs)| {
-            let right = |h: &Ring| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
-            crate::geom::sort_by_f64_key(&mut hs, |h| -right(h));
-            hs.into_iter().fold(o, |o, h| {
-                let (o, rim) = bridge(o, &h);
-                rooms.push(rim);
-                o
-            })
-        })
-        .collect();
-    Union { polygons, rooms }
+        .map(|(o, hs)| Polygon::new(o, hs))
+        .collect()
 }
 
-/// A region given as an outer ring and hole rings strictly inside it (either orientation,
-/// not touching) as one polygon: the outer ring counter-clockwise with each hole bridged
-/// in as [`super::union_polygons`] does, read by nonzero winding.
-pub fn bridge_holes(outer: &[Point], holes: &[Ring]) -> Ring {
-    let mut hs: Vec<Ring> = holes
-        .iter()
-        .map(|h| {
-            let mut h = ccw(h);
-            h.reverse();
-            h
-        })
-        .collect();
-    let right = |h: &Ring| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
-    crate::geom::sort_by_f64_key(&mut hs, |h| -right(h));
-    hs.iter().fold(ccw(outer), |o, h| bridge(o, h).0)
+/// The visibility stage's rings for banded polygons with holes: each polygon's exterior
+/// (counter-clockwise when it has holes) with its holes bridged in, and the rooms.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Keyholes {
+    /// One ring per polygon, read by nonzero winding: a holed polygon's exterior with
+    /// each hole joined by a crossed bridge of two edges (a zero-width slit; a segment
+    /// along either edge crosses the other).
+    pub rings: Vec<Ring>,
+    /// The rooms bridged in (clockwise in maths axes), each with its bridge's far end on
+    /// its rim. The planner keeps paths from leaving or entering a room
+    /// ([`crate::stages::obstacles::faces`]): the slit and a rounded crossing on a rim
+    /// must not open a way in.
+    pub rooms: Vec<Ring>,
+}
+
+/// [`Keyholes`] of `polygons` (holes strictly inside their exterior, not touching; rings
+/// of either orientation). A polygon without holes is its exterior as given.
+pub fn keyholes(polygons: &[Polygon]) -> Keyholes {
+    let mut out = Keyholes::default();
+    for p in polygons {
+        if !p.has_holes() {
+            out.rings.push(p.exterior.clone());
+            continue;
+        }
+        let mut hs: Vec<Ring> = (p.interiors.iter())
+            .map(|h| {
+                let mut h = ccw(h);
+                h.reverse();
+                h
+            })
+            .collect();
+        let right = |h: &Ring| h.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
+        crate::geom::sort_by_f64_key(&mut hs, |h| -right(h));
+        let ring = hs.iter().fold(ccw(&p.exterior), |o, h| {
+            let (o, rim) = bridge(o, h);
+            out.rooms.push(rim);
+            o
+        });
+        out.rings.push(ring);
+    }
+    out
 }
 
 /// Join hole `h` (clockwise) into outer polygon `o` by a crossed bridge from the hole's

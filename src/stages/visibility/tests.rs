@@ -399,7 +399,7 @@ fn an_obstacle_edit_leaves_every_corner_the_neighbours_a_fresh_graph_finds() {
         let bands = |input: &[Ring]| {
             let mut polygons: Vec<Polygon> = input.iter().cloned().map(Polygon::from).collect();
             polygons[6].interiors = vec![room.clone()];
-            Arc::new(build_obstacles_with_holes(&polygons, false, margin).inflated)
+            Arc::new(build_obstacles_with_holes(&polygons, false, margin).rings())
         };
         let (start, goal) = (pt(8.0, 90.0), pt(90.0, 8.0));
         let before = bands(&input);
@@ -462,7 +462,7 @@ fn convex_edits_leave_every_corner_the_neighbours_a_fresh_graph_finds() {
             })
             .collect();
         let margin = [0.0, 0.0, 1.5][trial % 3];
-        let bands = |input: &[Ring]| Arc::new(build_obstacles(input, true, margin).inflated);
+        let bands = |input: &[Ring]| Arc::new(build_obstacles(input, true, margin).rings());
         let (start, goal) = (pt(1.0, 1.0), pt(131.0, 129.0));
         let mut g = LazyGraph::shared(start, goal, bands(&input), true, None);
         let k = g.len();
