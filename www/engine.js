@@ -348,7 +348,7 @@ export class EngineApi {
       margin: e.margin(),
       obstacles: { xy: e.obstacle_points(), offsets: e.obstacle_offsets() },
       reshaped: e.reshaped_obstacles(),
-      inflated: { xy: e.inflated_points(), offsets: e.inflated_offsets() },
+      inflated: { xy: e.inflated_points(), offsets: e.inflated_offsets(), holeOf: e.inflated_hole_of() },
       nodes: e.nodes(),
       visible: opts.edges === false ? new Uint32Array(0) : e.visible_edges(),
       // Between the corners (turning points) and the ends, not the band's extra vertices.

@@ -112,6 +112,36 @@ function eachPoly(ctx, xy, offsets, paint, keep) {
   }
 }
 
+/**
+ * Paint each band as its own path (as `eachPoly`): its exterior ring and the rings of its
+ * rooms, each closed on itself. The engine lists every exterior first (ring i is band i),
+ * then every room; `holeOf[j]` is the band of room ring `exteriors + j`.
+ * @param {CanvasRenderingContext2D} ctx @param {import('./types.js').Polys} bands @param {() => void} paint
+ */
+function eachBand(ctx, bands, paint) {
+  const { xy, offsets } = bands;
+  const holeOf = bands.holeOf ?? new Uint32Array(0);
+  if (holeOf.length === 0) return eachPoly(ctx, xy, offsets, paint);
+  const exteriors = offsets.length - 1 - holeOf.length;
+  /** @type {number[][]} */
+  const rooms = Array.from({ length: exteriors }, () => []);
+  holeOf.forEach((band, j) => rooms[band]?.push(exteriors + j));
+  const ring = (/** @type {number} */ i) => {
+    const a = offsets[i],
+      b = offsets[i + 1];
+    if (b - a < 2) return;
+    ctx.moveTo(xy[2 * a], xy[2 * a + 1]);
+    for (let k = a + 1; k < b; k++) ctx.lineTo(xy[2 * k], xy[2 * k + 1]);
+    ctx.closePath();
+  };
+  for (let i = 0; i < exteriors; i++) {
+    ctx.beginPath();
+    ring(i);
+    for (const h of rooms[i]) ring(h);
+    paint();
+  }
+}
+
 /** Outlines of more vertices than this are drawn one screen pixel wide. */
 const DENSE_OUTLINE_VERTICES = 2000;
 
@@ -222,12 +252,13 @@ export function draw(ctx, view, s) {
   drawWorkspace(ctx, view, scene, s.exporting, px);
   if (det) drawImageStages(ctx, view, det, L, px);
   if (plan && L.margin && plan.margin > 0) {
-    // Bands that touch are one polygon, so they never overlap: one path each.
+    // Bands that touch are one polygon, so they never overlap: one path each, its rooms'
+    // rings in it (no ring is bridged to another; even-odd keeps a room clear).
     ctx.fillStyle = C.marginFill;
     ctx.strokeStyle = C.marginLine;
     ctx.lineWidth = (denseOutlines(plan) ? 1 : 1.2) * px;
     ctx.setLineDash([5 * px, 4 * px]);
-    eachPoly(ctx, plan.inflated.xy, plan.inflated.offsets, () => {
+    eachBand(ctx, plan.inflated, () => {
       ctx.fill('evenodd');
       ctx.stroke();
     });

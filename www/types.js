@@ -31,7 +31,8 @@
  */
 
 /**
- * @typedef {{xy: Float64Array, offsets: Uint32Array}} Polys  flat points + offsets in points
+ * @typedef {{xy: Float64Array, offsets: Uint32Array, holeOf?: Uint32Array}} Polys  flat points + offsets in points
+ *   (holeOf: for rings listed after every exterior, the polygon each is a hole of)
  * @typedef {{reachable:boolean, reason:string|undefined, length:number, margin:number,
  *   obstacles:Polys, reshaped:Uint8Array, inflated:Polys, nodes:Float64Array, visible:Uint32Array, forbidden:Uint32Array|null,
  *   path:Float64Array, nudged:Float64Array, pathNodes:Uint32Array, smoothed:Float64Array|null, timings:number[],

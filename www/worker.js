@@ -98,6 +98,7 @@ async function plan(id, m, forbidden, graph, edges = true) {
       p.reshaped,
       p.inflated.xy,
       p.inflated.offsets,
+      p.inflated.holeOf,
       p.nodes,
       p.visible,
       p.forbidden,

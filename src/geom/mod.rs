@@ -387,6 +387,22 @@ pub fn segment_enters_polygon(u: Point, v: Point, poly: &[Point]) -> bool {
     )
 }
 
+/// Whether the open segment `u v` meets the open outside of the closed region of hole
+/// ring `h`, given clockwise (maths axes; the wall on the left of its edges): whether it
+/// is not wholly within the closed hole. A segment enters a polygon with holes when it
+/// enters its exterior and leaves each of its holes (the holes lie strictly inside, apart).
+pub fn segment_leaves_hole(u: Point, v: Point, h: &[Point]) -> bool {
+    segment_enters_polygon_among(
+        u,
+        v,
+        h,
+        EdgeSet::All(h.len()),
+        &|i| h.iter().filter(|&&q| q == h[i]).count() > 1,
+        &|p| !on_boundary(p, h) && winding_number(p, h) == 0,
+        true,
+    )
+}
+
 /// The edges of a polygon a test looks at (edge i runs from vertex i to i + 1): all `n`,
 /// or those listed by global id, less the polygon's first id. One type for both keeps
 /// one copy of [`segment_enters_polygon_among`] in the wasm.

@@ -13,7 +13,10 @@
 //! assert!(Polygon::from(square).interiors.is_empty());
 //! ```
 
-use super::{point_strictly_inside_nonzero, Point, Ring};
+use super::{
+    point_strictly_inside_nonzero, segment_enters_polygon, segment_leaves_hole, signed_area2,
+    Point, Ring,
+};
 
 /// A polygon with holes: its exterior ring and the interior rings (holes, free rooms)
 /// inside it. Rings are in either orientation and not closed (last ≠ first); what holds
@@ -59,6 +62,22 @@ impl Polygon {
                 .interiors
                 .iter()
                 .any(|h| point_strictly_inside_nonzero(p, h))
+    }
+}
+
+impl Polygon {
+    /// Whether the open segment `u v` passes through the solid part's interior (exact):
+    /// it enters the exterior and is not wholly within one closed hole.
+    pub fn segment_enters(&self, u: Point, v: Point) -> bool {
+        segment_enters_polygon(u, v, &self.exterior)
+            && self.interiors.iter().all(|h| {
+                let cw: Ring = if signed_area2(h) < 0.0 {
+                    h.clone()
+                } else {
+                    h.iter().rev().copied().collect()
+                };
+                segment_leaves_hole(u, v, &cw)
+            })
     }
 }
 

@@ -32,7 +32,7 @@ impl super::Planner {
         let offered = !cfg!(target_arch = "wasm32");
         let meshed = (offered && !full && options.graph == GraphMode::Mesh && !rules.any())
             .then(|| {
-                let rings = || mesh_rings(scene, margin, &obs.inflated, obs.rooms.len());
+                let rings = || mesh_rings(scene, margin, &obs.inflated, obs.holes.of.len());
                 self.mesh.query(ends, &obs.inflated, world, rings)
             })
             .flatten();

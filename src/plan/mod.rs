@@ -20,7 +20,8 @@ use crate::stages::path::{
 };
 use crate::stages::smooth::{smooth_path, SmoothPath};
 use crate::stages::visibility::{
-    block_outside, LazyGraph, VisibilityCache, VisibilityGraph, VisibilityOptions, MAX_WORK,
+    block_outside, build_visibility_with_holes, Holes, LazyGraph, VisibilityCache, VisibilityGraph,
+    VisibilityOptions, MAX_WORK,
 };
 use std::sync::Arc;
 
@@ -101,14 +102,22 @@ pub struct Plan {
     /// Cleaned obstacles before the band: with `convexify` merged and convex, without it
     /// one per scene obstacle, or per region of one whose outline crosses itself (their
     /// bands merge instead: see `obstacle_band`).
+    /// Rings: every polygon's exterior (ring i is obstacle i), then its rooms
+    /// ([`Self::obstacle_holes`]).
     pub obstacles: Arc<Vec<Ring>>,
+    /// Which of `obstacles`' rings are rooms (holes).
+    pub obstacle_holes: Arc<Holes>,
     /// For each banded obstacle, the scene's obstacle indices merged into it.
     pub obstacle_sources: Arc<Vec<Vec<usize>>>,
     /// For each obstacle, the index of the banded obstacle that holds it (without
     /// `convexify`, obstacles whose bands touch or overlap share one).
     pub obstacle_band: Vec<usize>,
-    /// The same obstacles offset by the margin: what the path must avoid.
+    /// The same obstacles offset by the margin: what the path must avoid. Rings: every
+    /// band's exterior (ring i is banded obstacle i), then the free rooms inside the bands
+    /// ([`Self::inflated_holes`]); no ring is bridged to another.
     pub inflated: Arc<Vec<Ring>>,
+    /// Which of `inflated`'s rings are rooms (holes), and of which band.
+    pub inflated_holes: Arc<Holes>,
     /// Whether the obstacles are convex (the scene's `convexify`).
     pub convex: bool,
     /// Network nodes: D1 = start, the inflated obstacles' vertices in order, Dk = goal.
@@ -184,9 +193,6 @@ pub struct Planner {
     pieces: KeptPieces,
     /// How the last plan's query graph was made.
     pub last_query: QueryBuild,
-    /// The free region of each of the kept query graph's nodes
-    /// ([`crate::stages::obstacles::faces`]).
-    faces: Vec<u32>,
     /// Set by [`Planner::same_obstacles_next`].
     trust_obstacles: bool,
     /// The mesh of the last [`GraphMode::Mesh`] plan's obstacles.
@@ -198,32 +204,30 @@ pub struct Planner {
 #[derive(Debug, Clone)]
 struct Stage {
     polygons: Arc<Vec<Ring>>,
+    polygon_holes: Arc<Holes>,
     sources: Arc<Vec<Vec<usize>>>,
     inflated: Arc<Vec<Ring>>,
+    holes: Arc<Holes>,
     band_of: Vec<usize>,
-    rooms: Vec<Ring>,
     convex: bool,
     tangled: Option<usize>,
 }
 
 impl Stage {
     fn new(o: Obstacles) -> Stage {
-        // The visibility stage, smoothing and drawing read keyhole rings (made in one place).
-        let bands = crate::stages::union::keyholes(&o.inflated);
+        // The visibility stage, smoothing and drawing read rings, holes listed.
+        let (polygons, polygon_holes) = Holes::flatten(&o.polygons);
+        let (inflated, holes) = Holes::flatten(&o.inflated);
         Stage {
-            polygons: Arc::new(crate::stages::union::keyholes(&o.polygons).rings),
+            polygons: Arc::new(polygons),
+            polygon_holes: Arc::new(polygon_holes),
             sources: Arc::new(o.sources),
-            inflated: Arc::new(bands.rings),
+            inflated: Arc::new(inflated),
+            holes: Arc::new(holes),
             band_of: o.band_of,
-            rooms: bands.rooms,
             convex: o.convex,
             tangled: o.tangled,
         }
-    }
-
-    /// [`crate::stages::obstacles::faces`] of this stage.
-    fn faces(&self, nodes: &[Point], owner: &[Option<(u32, u32)>]) -> Vec<u32> {
-        crate::stages::obstacles::faces(&self.rooms, &self.inflated, nodes, owner)
     }
 }
 
@@ -312,10 +316,13 @@ impl Planner {
                 self.last_query = QueryBuild::None;
                 let mut vis = VisibilityOptions::new(scene.visibility, obs.convex);
                 vis.max_work = max_work;
-                let mut graph = self.visibility.build(ends[0], ends[1], &obs.inflated, &vis);
+                // (Rooms only without `convexify`, which the cache does not keep.)
+                let mut graph = if obs.holes.any() {
+                    build_visibility_with_holes(ends[0], ends[1], &obs.inflated, &obs.holes, &vis)
+                } else {
+                    self.visibility.build(ends[0], ends[1], &obs.inflated, &vis)
+                };
                 block_outside(&mut graph, &world);
-                let faces = obs.faces(&graph.nodes, &graph.node_polygon);
-                keep_within_faces(&mut graph, &faces);
                 rules.apply(&mut graph);
                 let t2 = now();
                 let k = graph.nodes.len();
@@ -417,10 +424,13 @@ impl Planner {
         rules: &BoxRules,
     ) -> Option<(VisibilityGraph, SearchResult)> {
         let (inflated, convex) = (&obs.inflated, obs.convex);
+        let holes = &*obs.holes;
         let kept = match self.lazy.as_mut() {
-            Some(l) if l.same_obstacles(inflated, convex, world) => Some(QueryBuild::Reused),
+            Some(l) if l.holes() == holes && l.same_obstacles(inflated, convex, world) => {
+                Some(QueryBuild::Reused)
+            }
             Some(l) => l
-                .edit_obstacles(inflated, convex, world)
+                .edit_obstacles(inflated, holes, convex, world)
                 .then_some(QueryBuild::Edited),
             None => None,
         };
@@ -432,32 +442,20 @@ impl Planner {
             }
             _ => {
                 self.last_query = QueryBuild::New;
-                self.lazy.insert(LazyGraph::shared(
+                self.lazy.insert(LazyGraph::shared_with_holes(
                     start,
                     goal,
                     Arc::clone(inflated),
+                    holes,
                     convex,
                     world,
                 ))
             }
         };
         let nodes = lazy.nodes().to_vec();
-        // The corners' regions hold while the graph is kept: only the ends' are new.
         let k = nodes.len();
-        let faces = match std::mem::take(&mut self.faces) {
-            mut f if self.last_query == QueryBuild::Reused && f.len() == k && k > 0 => {
-                for i in [0, k - 1] {
-                    f[i] = crate::stages::obstacles::face_of_end(&obs.rooms, nodes[i]);
-                }
-                f
-            }
-            _ => obs.faces(&nodes, lazy.owners()),
-        };
         let result = astar_partial(&nodes, |u, ask, out| {
             let rest = lazy.successors(u, ask, out);
-            if !faces.is_empty() {
-                out.retain(|&v| faces[v as usize] == faces[u]);
-            }
             rules.keep(out, u, k);
             (!lazy.over_budget() && lazy.work() as f64 <= max_work).then_some(rest)
         });
@@ -472,9 +470,7 @@ impl Planner {
         match result {
             Some(r) => {
                 let mut g = lazy.graph();
-                keep_within_faces(&mut g, &faces);
                 rules.apply(&mut g);
-                self.faces = faces;
                 Some((g, r))
             }
             None => {
@@ -483,22 +479,6 @@ impl Planner {
             }
         }
     }
-}
-
-/// Drop the edges between different free regions (`faces` from
-/// [`crate::stages::obstacles::faces`]; empty: one region).
-fn keep_within_faces(g: &mut VisibilityGraph, faces: &[u32]) {
-    if faces.is_empty() {
-        return;
-    }
-    let (edges, lengths): (Vec<[u32; 2]>, Vec<f64>) = g
-        .edges
-        .iter()
-        .zip(&g.lengths)
-        .filter(|(&[a, b], _)| faces[a as usize] == faces[b as usize])
-        .map(|(&e, &l)| (e, l))
-        .unzip();
-    (g.edges, g.lengths) = (edges, lengths);
 }
 
 /// A `bounded` scene's free box: [0, width] × [0, height] shrunk by the band (the map's
@@ -595,6 +575,7 @@ fn finish_plan(
             &result.path_nodes,
             r_min_px,
             &obs.polygons,
+            &obs.polygon_holes,
             obs.convex,
         )
     });
@@ -610,9 +591,11 @@ fn finish_plan(
         trace: result.trace,
         sweeps: result.sweeps,
         obstacles: obs.polygons,
+        obstacle_holes: obs.polygon_holes,
         obstacle_sources: obs.sources,
         obstacle_band: obs.band_of,
         inflated: obs.inflated,
+        inflated_holes: obs.holes,
         convex: obs.convex,
         candidates: graph.candidates,
         forbidden: graph.forbidden,
@@ -656,18 +639,21 @@ fn finish_plan(
 
 impl Plan {
     /// For each of [`Plan::obstacles`], whether the planner changed the scene's shape:
-    /// merged with others, replaced by its hull, cleaned, cut at its crossings, or a wall
-    /// with its rooms bridged in (the app outlines only these). `scene_obstacles` are the
+    /// merged with others, replaced by its hull, cleaned or cut at its crossings (the app
+    /// outlines only these). `scene_obstacles` are the
     /// scene's rings it was planned from.
+    /// A room's ring is the scene's own (false).
     pub fn reshaped(&self, scene_obstacles: &[Polygon]) -> Vec<bool> {
-        self.obstacles
-            .iter()
+        let exteriors = self.obstacles.len() - self.obstacle_holes.of.len();
+        let mut out: Vec<bool> = (self.obstacles[..exteriors].iter())
             .zip(self.obstacle_sources.iter())
             .map(|(p, s)| match s[..] {
                 [j] => scene_obstacles.get(j).map(|o| &o.exterior) != Some(p),
                 _ => true,
             })
-            .collect()
+            .collect();
+        out.resize(self.obstacles.len(), false);
+        out
     }
 
     /// Name planned obstacle `i` for people: the scene obstacle it came from, 1-based

@@ -17,7 +17,7 @@ fn blocked_end_reason(p: &Plan, index: &ObstacleIndex, what: &str, pt: Point) ->
         return format!("{what} is off the map{band} (the map's edge is a wall)");
     }
     if let Some(pi) = index.containing(pt) {
-        let core = ObstacleIndex::new(&p.obstacles, p.convex);
+        let core = ObstacleIndex::with_holes(&p.obstacles, &p.obstacle_holes, p.convex);
         let in_core = core
             .containing(pt)
             .and_then(|c| p.obstacle_band.get(c).copied())
@@ -35,7 +35,9 @@ fn blocked_end_reason(p: &Plan, index: &ObstacleIndex, what: &str, pt: Point) ->
         let by = (0..p.inflated.len())
             .find(|&i| crate::geom::on_boundary(pt, &p.inflated[i]))
             .map_or_else(String::new, |i| {
-                format!(" where {} touches it", p.obstacle_name(i))
+                // (A room's rim names the band around it.)
+                let band = p.inflated_holes.polygon(i, p.inflated.len());
+                format!(" where {} touches it", p.obstacle_name(band))
             });
         return format!(
             "{what} is inside the map's edge{by} (the edge of a bounded scene is a wall)"
@@ -47,7 +49,7 @@ fn blocked_end_reason(p: &Plan, index: &ObstacleIndex, what: &str, pt: Point) ->
 /// Words for why the goal cannot be reached.
 pub(super) fn unreachable_reason(p: &Plan, g: &VisibilityGraph) -> String {
     let k = g.nodes.len();
-    let index = ObstacleIndex::new(&p.inflated, p.convex);
+    let index = ObstacleIndex::with_holes(&p.inflated, &p.inflated_holes, p.convex);
     // Both ends when both are blocked, so fixing one does not reveal the other.
     let ends: Vec<String> = [("start", 0usize), ("goal", k.saturating_sub(1))]
         .into_iter()

@@ -10,13 +10,13 @@
 //! use turnpath::geom::pt;
 //! use turnpath::stages::smooth::smooth_path;
 //! let path = [pt(0.0, 0.0), pt(10.0, 0.0), pt(10.0, 10.0)];
-//! let s = smooth_path(&path, &[0, 1, 2], 2.0, &[], true);
+//! let s = smooth_path(&path, &[0, 1, 2], 2.0, &[], &Default::default(), true);
 //! assert_eq!(s.arcs.len(), 1);
 //! assert!((s.length - (16.0 + std::f64::consts::PI)).abs() < 1e-9);
 //! ```
 
 use crate::geom::{Point, Ring, Vector};
-use crate::stages::visibility::{explain_exact, ObstacleIndex};
+use crate::stages::visibility::{explain_exact, Holes, ObstacleIndex};
 
 /// One rounded corner.
 #[derive(Debug, Clone, PartialEq)]
@@ -60,12 +60,14 @@ pub struct SmoothPath {
 }
 
 /// Round the corners of `path` (node indices in `nodes`) with arcs of `radius`, keeping
-/// clear of `obstacles` (the original polygons, convex and counter-clockwise if `convex`).
+/// clear of `obstacles` (the original polygons, convex and counter-clockwise if `convex`;
+/// some of the rings may be `holes`, as the visibility stage reads them).
 pub fn smooth_path(
     path: &[Point],
     nodes: &[u32],
     radius: f64,
     obstacles: &[Ring],
+    holes: &Holes,
     convex: bool,
 ) -> SmoothPath {
     let n = path.len();
@@ -73,7 +75,7 @@ pub fn smooth_path(
     if n == 0 {
         return out;
     }
-    let mut index = ObstacleIndex::new(obstacles, convex);
+    let mut index = ObstacleIndex::with_holes(obstacles, holes, convex);
     let seg_len: Vec<f64> = path.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
     out.length = seg_len.iter().sum();
     out.points.push(path[0]);
@@ -134,7 +136,7 @@ pub fn smooth_path(
             if let Some(o) = index.containing(w[0]) {
                 Some(o)
             } else if index.segment_blocked(w[0], w[1], [u32::MAX; 2]) {
-                explain_exact(w[0], w[1], obstacles, convex)
+                explain_exact(w[0], w[1], obstacles, holes, convex)
                     .map_or(Some(usize::MAX), |r| Some(r.obstacle))
             } else {
                 None
@@ -185,7 +187,7 @@ mod tests {
     #[test]
     fn short_legs_are_named() {
         let path = [pt(0.0, 0.0), pt(10.0, 0.0), pt(10.0, 1.0), pt(20.0, 1.0)];
-        let s = smooth_path(&path, &[0, 4, 5, 9], 3.0, &[], true);
+        let s = smooth_path(&path, &[0, 4, 5, 9], 3.0, &[], &Default::default(), true);
         assert!(s.arcs.is_empty());
         assert_eq!(s.infeasible.len(), 2);
         assert!(s.infeasible[0].reason.starts_with("corner at D5"));
@@ -196,7 +198,7 @@ mod tests {
         let path = [pt(0.0, 0.0), pt(10.0, 0.0), pt(10.0, 10.0)];
         // The obstacle sits right inside the corner.
         let obs = vec![vec![pt(8.0, 0.5), pt(9.5, 0.5), pt(9.5, 2.0), pt(8.0, 2.0)]];
-        let s = smooth_path(&path, &[0, 1, 2], 4.0, &obs, true);
+        let s = smooth_path(&path, &[0, 1, 2], 4.0, &obs, &Default::default(), true);
         assert!(s.arcs.is_empty());
         assert!(
             s.infeasible[0].reason.contains("obstacle 0"),

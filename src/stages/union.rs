@@ -33,8 +33,8 @@
 //!   at the point inside the widest sector, and an end placed at it stands in that sector.
 //! * **Holes.** A free region enclosed by the union (a room walled in by obstacles) is
 //!   kept free: it is an interior ring of the polygon around it ([`Polygon`]), clockwise,
-//!   never joined to the exterior by a bridge. The visibility stage's keyhole rings are
-//!   made from these polygons in one place ([`keyholes`]).
+//!   never joined to the exterior by a bridge (the visibility stage reads rings with
+//!   holes: [`crate::stages::visibility::Holes`]).
 //!
 //! ```
 //! use turnpath::geom::pt;
@@ -56,12 +56,9 @@ use std::collections::HashMap;
 
 mod holes;
 use holes::assemble;
-pub use holes::{keyholes, Keyholes};
 
-/// Fraction of an edge that a pinch cut or a keyhole bridge's near end takes.
+/// Fraction of an edge that a pinch cut takes.
 const CUT: f64 = 1e-6;
-/// Fraction of the hole's edge that a keyhole bridge's far end takes.
-const BRIDGE_FAR: f64 = 1e-3;
 
 struct Edge {
     a: Point,
@@ -729,11 +726,5 @@ mod tests {
         assert!(!u[0].contains(pt(5.0, 5.0)));
         assert!(u[0].contains(pt(0.5, 5.0)));
         assert!(!u[0].contains(pt(-1.0, 5.0)));
-        // The keyhole ring the visibility stage reads joins them by two crossed edges.
-        let k = keyholes(&u);
-        assert_eq!(k.rings.len(), 1);
-        assert_eq!(k.rooms.len(), 1);
-        assert_eq!(winding_number(pt(5.0, 5.0), &k.rings[0]), 0);
-        assert_ne!(winding_number(pt(0.5, 5.0), &k.rings[0]), 0);
     }
 }

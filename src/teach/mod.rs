@@ -180,7 +180,7 @@ fn pairs_where(
     if k > max_nodes {
         return Vec::new();
     }
-    let mut index = ObstacleIndex::new(&p.inflated, p.convex);
+    let mut index = ObstacleIndex::with_holes(&p.inflated, &p.inflated_holes, p.convex);
     let mut out = Vec::new();
     for a in 0..k {
         for b in a + 1..k {
@@ -195,12 +195,13 @@ fn pairs_where(
 impl Teaching for Plan {
     fn explain_exact(&self, a: usize, b: usize) -> Option<ExactReason> {
         let (pa, pb) = (*self.nodes.get(a)?, *self.nodes.get(b)?);
-        explain_exact(pa, pb, &self.inflated, self.convex)
+        explain_exact(pa, pb, &self.inflated, &self.inflated_holes, self.convex)
     }
 
     fn explain_paper(&self, a: usize, b: usize) -> Option<(Point, usize)> {
         let (pa, pb) = (*self.nodes.get(a)?, *self.nodes.get(b)?);
-        ObstacleIndex::new(&self.inflated, self.convex).paper_detection(pa, pb)
+        ObstacleIndex::with_holes(&self.inflated, &self.inflated_holes, self.convex)
+            .paper_detection(pa, pb)
     }
 
     fn disagreements(&self, max_nodes: usize) -> Vec<[u32; 2]> {

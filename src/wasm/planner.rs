@@ -287,6 +287,14 @@ impl Engine {
             .map_or_else(|| vec![0], |p| flat_polygon_offsets(&p.inflated))
     }
 
+    /// For each ring of [`Engine::inflated_offsets`] after every band's exterior (ring i
+    /// is band i's), the band it is a room of: each band is its exterior and these rings.
+    pub fn inflated_hole_of(&self) -> Vec<u32> {
+        self.plan
+            .as_ref()
+            .map_or_else(Vec::new, |p| p.inflated_holes.of.clone())
+    }
+
     /// Visibility-graph edges as flat node-index pairs (0-based).
     pub fn visible_edges(&self) -> Vec<u32> {
         self.plan

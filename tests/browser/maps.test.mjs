@@ -694,3 +694,62 @@ test('dense layers follow one capping rule: the segments nearest the view’s ce
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('a map with rooms draws its band as the engine’s rings, each closed on itself: no bridge edge', async () => {
+  const { page, problems, context } = await open();
+  await chooseMap(page, [pgmFile(), yamlFile]);
+  await setBand(page, 2);
+  // The rings of the paths the next frame fills in the band's paint (dashed, amber).
+  const { drawn, rings, holeOf } = await page.evaluate(async () => {
+    const P = CanvasRenderingContext2D.prototype;
+    const saved = { beginPath: P.beginPath, moveTo: P.moveTo, lineTo: P.lineTo, fill: P.fill };
+    /** @type {number[][][]} */
+    let path = [];
+    /** @type {number[][][][]} */
+    const bands = [];
+    P.beginPath = function () {
+      path = [];
+      return saved.beginPath.call(this);
+    };
+    P.moveTo = function (x, y) {
+      path.push([[x, y]]);
+      return saved.moveTo.call(this, x, y);
+    };
+    P.lineTo = function (x, y) {
+      path.at(-1)?.push([x, y]);
+      return saved.lineTo.call(this, x, y);
+    };
+    P.fill = function (...a) {
+      if (this.getLineDash().length > 0 && String(this.fillStyle).includes('251, 191, 36')) bands.push(path);
+      return saved.fill.apply(this, a);
+    };
+    const app = /** @type {any} */ (window).turnpath;
+    app.redraw();
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    Object.assign(P, saved);
+    const o = app.plan.inflated;
+    const rings = [];
+    for (let i = 0; i + 1 < o.offsets.length; i++) {
+      const ring = [];
+      for (let j = o.offsets[i]; j < o.offsets[i + 1]; j++) ring.push([o.xy[2 * j], o.xy[2 * j + 1]]);
+      rings.push(ring);
+    }
+    return { drawn: bands, rings, holeOf: [...(o.holeOf ?? [])] };
+  });
+  // The map's walls are one polygon whose floor is a room: its exterior, then the room.
+  assert.ok(holeOf.length >= 1, `rooms: ${holeOf}`);
+  assert.equal(drawn.length, rings.length - holeOf.length, 'one path per band, its rooms in it');
+  const flat = drawn.flat();
+  assert.equal(flat.length, rings.length, 'every ring drawn once');
+  const key = (/** @type {number[][]} */ r) => JSON.stringify(r);
+  const want = new Set(rings.map(key));
+  for (const r of flat) {
+    // Each drawn ring is one of the engine's, closed on itself; a keyhole ring (a bridge
+    // to a room) would visit its bridge's ends twice.
+    assert.ok(want.has(key(r)), `a drawn ring of ${r.length} points is not the engine's`);
+    assert.equal(new Set(r.map((q) => q.join())).size, r.length, 'a ring visits a point twice');
+  }
+  await screenshot(page, 'maps-band-rooms-1280');
+  assert.deepEqual(problems, []);
+  await context.close();
+});

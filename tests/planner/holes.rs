@@ -484,3 +484,71 @@ fn furniture_clear_inside_a_room_is_its_own_obstacle_and_furniture_the_walls_ban
         );
     }
 }
+
+/// Whether two closed segments share a point (exact enough for the integer-ish maps here:
+/// orientation signs of the band's rounded vertices).
+fn segments_meet(a: Point, b: Point, c: Point, d: Point) -> bool {
+    let o = |p: Point, q: Point, r: Point| (q - p).perp(&(r - p));
+    let (d1, d2, d3, d4) = (o(a, b, c), o(a, b, d), o(c, d, a), o(c, d, b));
+    let within = |p: Point, q: Point, r: Point| {
+        r.x >= p.x.min(q.x) && r.x <= p.x.max(q.x) && r.y >= p.y.min(q.y) && r.y <= p.y.max(q.y)
+    };
+    (d1 * d2 < 0.0 && d3 * d4 < 0.0)
+        || (d1 == 0.0 && within(a, b, c))
+        || (d2 == 0.0 && within(a, b, d))
+        || (d3 == 0.0 && within(c, d, a))
+        || (d4 == 0.0 && within(c, d, b))
+}
+
+#[test]
+fn a_walls_band_is_rings_with_holes_and_no_bridge() {
+    use turnpath::stages::obstacles::build_obstacles_with_holes;
+    // A wall around three rooms (one door between the first two), banded by 1.5: one band
+    // whose interiors are what is left of the two walled-in spaces.
+    let (wall, xs) = room_row(&[40.0, 30.0, 40.0], &[Some((10.0, 6.0)), None]);
+    let input = [Polygon::new(wall.0.clone(), wall.1.clone())];
+    let obs = build_obstacles_with_holes(&input, false, 1.5);
+    assert_eq!(obs.inflated.len(), 1);
+    let band = &obs.inflated[0];
+    assert_eq!(band.interiors.len(), 2, "{band:?}");
+    // Every ring is closed on itself: no edge of one ring meets an edge of another (a
+    // bridge would join the exterior to a room), and no ring touches itself but at
+    // neighbouring edges.
+    let rings: Vec<&Ring> = band.rings().collect();
+    let edges = |r: &Ring| -> Vec<(Point, Point)> {
+        (0..r.len()).map(|i| (r[i], r[(i + 1) % r.len()])).collect()
+    };
+    for (i, a) in rings.iter().enumerate() {
+        assert!(turnpath::geom::is_simple(a), "ring {i} is not simple");
+        for b in &rings[i + 1..] {
+            for (p, q) in edges(a) {
+                for (r, s) in edges(b) {
+                    assert!(!segments_meet(p, q, r, s), "rings {i} and another meet");
+                }
+            }
+        }
+    }
+    // The rooms stay free, the wall between them is solid.
+    assert!(!band.contains(pt(20.0, 30.0)) && !band.contains(pt(xs[2].0 + 20.0, 30.0)));
+    assert!(band.contains(pt(xs[2].0 - 1.0, 30.0)));
+    // The plan reads the same rings, exterior first, then the rooms (nothing else: no
+    // bridge edge can be drawn), and a path from the open floor into a closed room is
+    // none, with no slit or region rule to keep it out.
+    let s = scene_of(
+        pt(-10.0, 30.0),
+        pt(xs[2].0 + 20.0, 30.0),
+        &[wall.clone()],
+        1.5,
+    );
+    let p = plan(&s);
+    let flat: Vec<Ring> = band.rings().cloned().collect();
+    assert_eq!(*p.inflated, flat);
+    assert_eq!(p.inflated_holes.of, vec![0, 0]);
+    assert!(!p.reachable);
+    // Within the first two rooms (joined by the door) a path goes round the wall.
+    let (a, b) = (pt(10.0, 50.0), pt(xs[1].0 + 15.0, 50.0));
+    let q = plan(&scene_of(a, b, &[wall], 1.5));
+    assert!(q.reachable);
+    // Down to the door (y 10 … 16) and up again.
+    assert!(q.length > (b - a).norm() + 40.0, "{}", q.length);
+}

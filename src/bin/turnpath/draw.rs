@@ -115,20 +115,27 @@ pub fn plan_svg(scene: &turnpath::scene::Scene, p: &turnpath::plan::Plan) -> Str
         b.max_x - b.min_x + 2.0 * pad,
         b.max_y - b.min_y + 2.0 * pad
     );
-    let poly = |o: &mut String, pts: &[turnpath::geom::Point], style: &str| {
-        let d: Vec<String> = pts.iter().map(|q| format!("{},{}", q.x, q.y)).collect();
-        let _ = writeln!(o, "<polygon points=\"{}\" {style}/>", d.join(" "));
-    };
-    for q in p.inflated.iter() {
-        poly(
-            &mut o,
-            q,
-            &format!("fill=\"#fde7c8\" stroke=\"#e0a050\" stroke-width=\"{stroke}\""),
+    // Every ring of the bands (rooms included) in one path, filled even-odd: a room
+    // inside a band stays white, and each ring is closed on itself.
+    let rings = |o: &mut String, rings: &[turnpath::geom::Ring], style: &str| {
+        let d: Vec<String> = (rings.iter().filter(|r| !r.is_empty()))
+            .map(|r| {
+                let pts: Vec<String> = r.iter().map(|q| format!("{},{}", q.x, q.y)).collect();
+                format!("M{}Z", pts.join(" L"))
+            })
+            .collect();
+        let _ = writeln!(
+            o,
+            "<path d=\"{}\" fill-rule=\"evenodd\" {style}/>",
+            d.join(" ")
         );
-    }
-    for q in p.obstacles.iter() {
-        poly(&mut o, q, "fill=\"#555\"");
-    }
+    };
+    rings(
+        &mut o,
+        &p.inflated,
+        &format!("fill=\"#fde7c8\" stroke=\"#e0a050\" stroke-width=\"{stroke}\""),
+    );
+    rings(&mut o, &p.obstacles, "fill=\"#555\"");
     let line = |o: &mut String, a: turnpath::geom::Point, c: turnpath::geom::Point, style: &str| {
         let _ = writeln!(
             o,

@@ -28,7 +28,8 @@ use crate::geom::{
 };
 use crate::stages::margin::{band_pieces, hole_band_pieces, inflate_convex, inflate_simple};
 use crate::stages::nonzero::{nonzero_regions, Reading};
-use crate::stages::union::{keyholes, union_with_holes};
+use crate::stages::union::union_with_holes;
+use crate::stages::visibility::Holes;
 
 /// The planner's obstacles: before and after the safety band, as polygons with holes (a
 /// free room walled in is an interior; nothing is bridged).
@@ -57,94 +58,10 @@ pub struct Obstacles {
 }
 
 impl Obstacles {
-    /// The banded polygons as the visibility stage reads them (see [`keyholes`]).
+    /// The banded polygons' rings as the visibility stage reads them (exteriors, then
+    /// interiors: [`Holes::flatten`], which also says which are holes).
     pub fn rings(&self) -> Vec<Ring> {
-        keyholes(&self.inflated).rings
-    }
-}
-
-/// Which free region each node lies in: 0 for the open floor, `r + 1` for room `r`
-/// (the smallest room around it, rim included). `owner` is each node's (keyhole ring,
-/// vertex), `None` for the start and the goal; `rooms` and `inflated` are
-/// [`crate::stages::union::Keyholes`]' rooms and rings.
-///
-/// A room's bridge is a zero-width slit and its rim holds rounded crossings, so the
-/// visibility stage alone could let a segment slip in or out along them; a segment
-/// between nodes of different regions is never a path (walls lie between them).
-/// Empty when there are no rooms.
-pub fn faces(
-    rooms: &[Ring],
-    inflated: &[Ring],
-    nodes: &[Point],
-    owner: &[Option<(u32, u32)>],
-) -> Vec<u32> {
-    if rooms.is_empty() {
-        return Vec::new();
-    }
-    let around = RoomsAround::new(rooms);
-    let mut on_rim: std::collections::HashMap<(u64, u64), u32> = Default::default();
-    for (r, room) in rooms.iter().enumerate() {
-        for q in room {
-            on_rim.insert((q.x.to_bits(), q.y.to_bits()), r as u32 + 1);
-        }
-    }
-    // A polygon's outer ring lies in one region: its first vertex (bridging keeps the
-    // outer ring's first) decides for every vertex not on a room's rim.
-    let mut ring: Vec<Option<u32>> = vec![None; inflated.len()];
-    nodes
-        .iter()
-        .zip(owner)
-        .map(|(&p, o)| {
-            if let Some(&f) = on_rim.get(&(p.x.to_bits(), p.y.to_bits())) {
-                return f;
-            }
-            match *o {
-                Some((pi, _)) => {
-                    *ring[pi as usize].get_or_insert_with(|| around.face(inflated[pi as usize][0]))
-                }
-                None => around.face(p),
-            }
-        })
-        .collect()
-}
-
-/// The region of one point that is no obstacle's corner (a start or a goal), as
-/// [`faces`] gives it: a re-plan that moved only the ends updates just those two.
-pub fn face_of_end(rooms: &[Ring], p: Point) -> u32 {
-    let key = (p.x.to_bits(), p.y.to_bits());
-    // On a rim: that room (the last one, as `faces`' map keeps it).
-    if let Some(r) = rooms
-        .iter()
-        .rposition(|room| room.iter().any(|q| (q.x.to_bits(), q.y.to_bits()) == key))
-    {
-        return r as u32 + 1;
-    }
-    RoomsAround::new(rooms).face(p)
-}
-
-/// The smallest room around a point (rim included), by box then winding.
-struct RoomsAround<'a> {
-    rooms: &'a [Ring],
-    boxes: Vec<Bbox>,
-    area: Vec<f64>,
-}
-
-impl<'a> RoomsAround<'a> {
-    fn new(rooms: &'a [Ring]) -> Self {
-        RoomsAround {
-            rooms,
-            boxes: rooms.iter().map(|r| Bbox::of(r)).collect(),
-            area: rooms.iter().map(|r| signed_area2(r).abs()).collect(),
-        }
-    }
-
-    /// 0 outside every room, `r + 1` in room `r`.
-    fn face(&self, p: Point) -> u32 {
-        (0..self.rooms.len())
-            .filter(|&r| self.boxes[r].contains(p))
-            .filter(|&r| on_boundary(p, &self.rooms[r]) || winding_number(p, &self.rooms[r]) != 0)
-            .min_by(|&a, &b| self.area[a].total_cmp(&self.area[b]))
-            .map_or(0, |r| r as u32 + 1)
+        Holes::flatten(&self.inflated).0
     }
 }
 

@@ -14,13 +14,9 @@ use crate::geom::{into_interior, orient, Orientation, Point, Ring, Vector};
 /// rotational sweep over the obstacles' edges (Lee's algorithm), O(n² log n), when the
 /// obstacles are simple polygons; otherwise it goes on up to
 /// [`MAX_GRID_WORK_PER_N2_LOG_N`] and stops there, the graph `truncated`. Past `cap`
-/// work units in all (grid build and sweep) it is `truncated` too. A band with a room bridge (an obstacle with holes, or
-/// bands enclosing a room) is not, and stays on the grid build: its two bridge edges
-/// cross each other, so along rays through the crossing their order flips, and the
-/// sweep's treap, ordered by comparisons made at each insertion's ray, would then hold a
-/// wrong nearest edge. Taking them needs the bridge as a zero-width slit whose two visits
-/// of each end act as one vertex (a segment along the slit runs through the wall on both
-/// sides), which the sweep's per-vertex wedge tests do not model yet.
+/// work units in all (grid build and sweep) it is `truncated` too. A polygon with holes
+/// (a wall around rooms) stays on the grid build: the sweep reads every ring as a solid
+/// polygon, and a room's ring bounds free space.
 pub(super) fn build_exact_general(
     g: &mut VisibilityGraph,
     index: &mut ObstacleIndex,
@@ -45,9 +41,10 @@ pub(super) fn build_exact_general(
         if !over_bound && index.work <= budget.limit {
             continue;
         }
-        if *sweepable
-            .get_or_insert_with(|| index.polygons.iter().all(|p| crate::geom::is_simple(p)))
-        {
+        if *sweepable.get_or_insert_with(|| {
+            // (The sweep reads every ring as a solid polygon: not a hole.)
+            !index.has_holes() && index.polygons.iter().all(|p| crate::geom::is_simple(p))
+        }) {
             clear_for_sweep(g);
             build_general_sweep(g, index, inflated, cap);
             return;
@@ -239,9 +236,9 @@ fn pseudo_angle(d: Vector) -> f64 {
 /// and combs line their corners up along axes: a tooth's tip otherwise tested a segment
 /// to every other tip, each running past all the tips between (O(n) passes of O(n)
 /// segments of O(n)). Other directions are rarely shared and kept as they are. Not used
-/// where a polygon has a room bridged in: a bridge's ends are rounded a few ulps into
-/// the wall and a room's rim belongs to another region, so such a corner on the line
-/// need not carry the line on (a random room map found a longer path).
+/// where a ring visits a point twice (an outline kept whole across its crossings): such
+/// a corner on the line need not carry the line on. (Rooms are rings of their own, no
+/// longer bridged in with rounded ends, and take the filter.)
 fn nearest_along_axes(p: Point, nodes: &[Point], targets: &mut Vec<usize>) {
     // Per direction (+x, −x, +y, −y): the nearest distance and the targets at it.
     let mut best: [(f64, Vec<usize>); 4] = Default::default();

@@ -359,6 +359,17 @@ impl EdgeGrid {
         self.repeated[self.first[pi] as usize + i]
     }
 
+    /// Whether `p` lies on an edge of big polygon `pi` (the edges of its cell).
+    pub(super) fn on_edge(&self, p: Point, poly: &[Point], pi: usize) -> bool {
+        let mut near = Vec::new();
+        self.edges_near(p, p, &mut near);
+        let n = poly.len();
+        let on = self
+            .of_polygon(&near, pi)
+            .any(|i| crate::geom::on_segment(p, poly[i], poly[(i + 1) % n]));
+        on
+    }
+
     /// Whether `p` lies strictly inside big polygon `pi` (nonzero winding), from the
     /// edges along the shortest axis ray from p out of the grid: exactly the edges that
     /// ray can cross, plus those through p itself.

@@ -26,10 +26,30 @@ pub struct ExactReason {
 }
 
 /// Explain the exact test on segment `u v`: `None` when it is not forbidden; otherwise the
-/// obstacle it enters first along u → v.
-pub fn explain_exact(u: Point, v: Point, inflated: &[Ring], convex: bool) -> Option<ExactReason> {
+/// obstacle it enters first along u → v (a polygon: some of the rings may be `holes`).
+pub fn explain_exact(
+    u: Point,
+    v: Point,
+    inflated: &[Ring],
+    holes: &super::Holes,
+    convex: bool,
+) -> Option<ExactReason> {
     let mut best: Option<(f64, ExactReason)> = None;
-    for (pi, given) in inflated.iter().enumerate() {
+    let first_hole = inflated.len() - holes.of.len();
+    // Within a closed hole of polygon `pi`: not through its solid part.
+    let in_a_room = |pi: usize| {
+        (holes.of.iter().zip(&inflated[first_hole..]))
+            .filter(|(&o, _)| o as usize == pi)
+            .any(|(_, h)| {
+                let cw: Ring = if signed_area2(h) < 0.0 {
+                    h.clone()
+                } else {
+                    h.iter().rev().copied().collect()
+                };
+                !crate::geom::segment_leaves_hole(u, v, &cw)
+            })
+    };
+    for (pi, given) in inflated[..first_hole].iter().enumerate() {
         // Work on a counter-clockwise copy; report edges in the given numbering.
         let rev = crate::geom::signed_area2(given) < 0.0;
         let ccw: Ring = if rev {
@@ -51,7 +71,7 @@ pub fn explain_exact(u: Point, v: Point, inflated: &[Ring], convex: bool) -> Opt
         } else {
             segment_enters_polygon(u, v, poly)
         };
-        if !enters {
+        if !enters || in_a_room(pi) {
             continue;
         }
         let n = poly.len();

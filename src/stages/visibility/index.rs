@@ -4,18 +4,28 @@
 
 use super::edges::{self, EdgeGrid};
 use super::explain::detection_points;
+use super::Holes;
 use crate::geom::{
-    orient, point_strictly_inside_nonzero, segment_enters_convex, segment_enters_polygon,
-    segment_enters_polygon_among, Bbox, Orientation, Point, Ring, Vector,
+    on_boundary, orient, point_strictly_inside_nonzero, segment_enters_convex,
+    segment_enters_polygon, segment_enters_polygon_among, segment_leaves_hole, winding_number,
+    Bbox, Orientation, Point, Ring, Vector,
 };
 
 /// The banded obstacles with a uniform grid for fast segment rejection.
 #[derive(Debug, Clone)]
 pub struct ObstacleIndex {
-    /// The polygons, counter-clockwise (maths axes) copies of the input.
+    /// The polygons, counter-clockwise (maths axes) copies of the input; holes'
+    /// rings (from [`Self::first_hole`] on) clockwise: the wall on every edge's left.
     pub polygons: Vec<Ring>,
     /// Whether each copy reverses its input polygon (node numbers follow the input).
     pub reversed: Vec<bool>,
+    /// The first hole's ring (the number of polygons); the grid holds only the rings
+    /// before it, each exterior's holes listed in `holes_of`.
+    pub first_hole: usize,
+    /// Per exterior ring, its holes' rings.
+    holes_of: Vec<Vec<u32>>,
+    /// Which rings are holes, as given.
+    pub holes: Holes,
     /// Polygons are convex and counter-clockwise (enables the fast exact test).
     pub convex: bool,
     boxes: Vec<Bbox>,
@@ -38,17 +48,27 @@ pub struct ObstacleIndex {
     pub(super) edge_grid: EdgeGrid,
     /// Scratch for the edges near one segment.
     near: Vec<u32>,
-    /// Some polygon visits a point twice (a room's bridge): see `nearest_along_axes`.
+    /// Some polygon visits a point twice (an outline that crosses itself, kept whole):
+    /// see `nearest_along_axes`.
     pub(super) bridged: bool,
 }
 
 impl ObstacleIndex {
     /// Index banded polygons of either orientation (convex when `convex`).
     pub fn new(input: &[Ring], convex: bool) -> ObstacleIndex {
-        let reversed: Vec<bool> = input
-            .iter()
-            .map(|p| crate::geom::signed_area2(p) < 0.0)
+        Self::with_holes(input, &Holes::default(), convex)
+    }
+
+    /// [`Self::new`] over rings some of which are `holes` (of either orientation).
+    pub fn with_holes(input: &[Ring], holes: &Holes, convex: bool) -> ObstacleIndex {
+        let first_hole = input.len() - holes.of.len();
+        let reversed: Vec<bool> = (input.iter().enumerate())
+            .map(|(i, p)| (crate::geom::signed_area2(p) < 0.0) != (i >= first_hole))
             .collect();
+        let mut holes_of: Vec<Vec<u32>> = vec![Vec::new(); first_hole];
+        for (j, &pi) in holes.of.iter().enumerate() {
+            holes_of[pi as usize].push((first_hole + j) as u32);
+        }
         let polygons: Vec<Ring> = input
             .iter()
             .zip(&reversed)
@@ -126,6 +146,9 @@ impl ObstacleIndex {
         let mut index = ObstacleIndex {
             polygons,
             reversed,
+            first_hole,
+            holes_of,
+            holes: holes.clone(),
             convex,
             boxes,
             inner_radius,
@@ -155,7 +178,7 @@ impl ObstacleIndex {
         }
         if nx > 0 {
             let mut counts = vec![0u32; nx * ny];
-            for b in &index.boxes {
+            for b in &index.boxes[..first_hole] {
                 let (x0, y0, x1, y1) = index.cell_range(b);
                 for cy in y0..=y1 {
                     for cx in x0..=x1 {
@@ -171,7 +194,7 @@ impl ObstacleIndex {
             index.cell_start[nx * ny] = acc;
             index.cell_items = vec![0; acc as usize];
             let mut fill = index.cell_start.clone();
-            for (pi, b) in index.boxes.iter().enumerate() {
+            for (pi, b) in index.boxes[..first_hole].iter().enumerate() {
                 let (x0, y0, x1, y1) = index.cell_range(b);
                 for cy in y0..=y1 {
                     for cx in x0..=x1 {
@@ -369,13 +392,65 @@ impl ObstacleIndex {
                     &|i| g.repeated(pi, i),
                     &|p| g.strictly_inside(p, poly, pi),
                     g.ccw(pi),
-                )
+                ) && !me.within_a_hole(pi, (u, v), &sb, &near)
             } else {
-                segment_enters_polygon(u, v, poly)
+                segment_enters_polygon(u, v, poly) && !me.within_a_hole(pi, (u, v), &sb, &near)
             }
         });
         self.near = near;
         blocked
+    }
+
+    /// Whether the segment u–v (box `sb`) lies wholly within one closed hole of polygon
+    /// `pi` (`near`: the edges near it, from the edge grid). Only a hole whose box holds
+    /// the segment's can.
+    fn within_a_hole(&self, pi: usize, (u, v): (Point, Point), sb: &Bbox, near: &[u32]) -> bool {
+        self.holes_of[pi].iter().any(|&h| {
+            let (h, b) = (h as usize, &self.boxes[h as usize]);
+            let holds = b.min_x <= sb.min_x
+                && b.min_y <= sb.min_y
+                && b.max_x >= sb.max_x
+                && b.max_y >= sb.max_y;
+            let ring = &self.polygons[h];
+            holds
+                && !if self.edge_grid.covers(h) {
+                    let g = &self.edge_grid;
+                    // The wall is on the left of the clockwise ring: its side is "inside".
+                    segment_enters_polygon_among(
+                        u,
+                        v,
+                        ring,
+                        g.edge_set(near, h),
+                        &|i| g.repeated(h, i),
+                        &|p| !g.strictly_inside(p, ring, h) && !g.on_edge(p, ring, h),
+                        true,
+                    )
+                } else {
+                    segment_leaves_hole(u, v, ring)
+                }
+        })
+    }
+
+    /// Whether `p` lies in a closed hole of polygon `pi` (rim included).
+    fn in_a_hole(&self, pi: usize, p: Point) -> bool {
+        self.holes_of[pi].iter().any(|&h| {
+            let (h, ring) = (h as usize, &self.polygons[h as usize]);
+            let b = &self.boxes[h];
+            p.x >= b.min_x
+                && p.x <= b.max_x
+                && p.y >= b.min_y
+                && p.y <= b.max_y
+                && if self.edge_grid.covers(h) {
+                    self.edge_grid.strictly_inside(p, ring, h) || self.edge_grid.on_edge(p, ring, h)
+                } else {
+                    on_boundary(p, ring) || winding_number(p, ring) != 0
+                }
+        })
+    }
+
+    /// Whether some polygon has a hole.
+    pub fn has_holes(&self) -> bool {
+        self.first_hole < self.polygons.len()
     }
 
     /// Whether polygon `qi`'s bounding circle lies wholly outside the double cone of
@@ -432,6 +507,7 @@ impl ObstacleIndex {
                     && p.y > b.min_y
                     && p.y < b.max_y
                     && self.strictly_inside(p, pi)
+                    && !self.in_a_hole(pi, p)
             })
     }
 

@@ -39,7 +39,7 @@ use super::grid::{edges_from_node, NodeScratch, Targets, WorkBudget, GRID_WORK_P
 use super::index::ObstacleIndex;
 use super::outward::Reach;
 use super::taut::{taut, taut_side};
-use super::{edgeless_graph, neighbours_of, VisibilityGraph};
+use super::{edgeless_graph, neighbours_of, Holes, VisibilityGraph};
 use crate::geom::{Bbox, Orientation, Point, Ring};
 use std::sync::Arc;
 
@@ -151,7 +151,20 @@ impl LazyGraph {
         convex: bool,
         world: Option<Bbox>,
     ) -> LazyGraph {
-        let index = ObstacleIndex::new(&inflated, convex);
+        Self::shared_with_holes(start, goal, inflated, &Holes::default(), convex, world)
+    }
+
+    /// [`Self::shared`] over rings some of which are `holes` ([`Self::edit_obstacles`]
+    /// is then not asked: the caller builds afresh).
+    pub fn shared_with_holes(
+        start: Point,
+        goal: Point,
+        inflated: Arc<Vec<Ring>>,
+        holes: &Holes,
+        convex: bool,
+        world: Option<Bbox>,
+    ) -> LazyGraph {
+        let index = ObstacleIndex::with_holes(&inflated, holes, convex);
         let mut graph = edgeless_graph(start, goal, &inflated, &index);
         block_outside(&mut graph, &world);
         let k = graph.nodes.len();
@@ -186,6 +199,11 @@ impl LazyGraph {
         self.index.convex == convex
             && self.world == world
             && (Arc::ptr_eq(&self.inflated, inflated) || self.inflated == *inflated)
+    }
+
+    /// Which of its rings are holes.
+    pub fn holes(&self) -> &Holes {
+        &self.index.holes
     }
 
     /// Move the start and the goal, keeping every corner-to-corner edge found so far.

@@ -31,8 +31,14 @@
 //! treap, nearest first), so the exact convex build is O(n² log n) on every input and
 //! O(n + edges) in memory. [`ExactBuild::Sweep`] runs the sweep alone. The concave
 //! build (`convexify: false`) does the same over the obstacles' edges (Lee's sweep with
-//! the vertices on the ray taken nearest first), for simple polygons; a band holding an
-//! enclosed room is joined to it by crossing bridge edges, and stays on the grid build.
+//! the vertices on the ray taken nearest first), for simple polygons without holes; a
+//! band holding an enclosed room stays on the grid build.
+//!
+//! Polygons with holes (a wall around free rooms) are read as rings ([`Holes`]): every
+//! exterior, then every interior, each ring's vertices nodes. A segment enters such a
+//! polygon when it enters its exterior and is not wholly within one closed hole; a hole's
+//! corner is a turning point where the wall is convex towards the room. No ring is joined
+//! to another, so a segment from the open floor into a room crosses a ring's edge.
 //!
 //! Files: the README's layout table names each file of this folder and what it holds.
 //!
@@ -53,7 +59,48 @@
 //! assert!(g.edges.contains(&[0, 1])); // start → (4,−1)
 //! ```
 
-use crate::geom::{orient, Orientation, Point, Ring};
+use crate::geom::{orient, Orientation, Point, Polygon, Ring};
+
+/// Which rings of a banded ring list are holes. The list holds every polygon's exterior
+/// first (ring `i < P` is polygon `i`'s exterior, so a node's ring below `P` is its
+/// polygon, as without holes), then every interior: ring `P + j` is a hole of polygon
+/// `of[j]`. Empty: no holes (every ring is its own polygon).
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Holes {
+    /// For each hole ring (from `P` on), the polygon (its exterior's ring) it belongs to.
+    pub of: Vec<u32>,
+}
+
+impl Holes {
+    /// The rings of `polygons` as the visibility stage reads them (exteriors, then
+    /// interiors), and which are holes: the one place polygons with holes become rings.
+    pub fn flatten(polygons: &[Polygon]) -> (Vec<Ring>, Holes) {
+        let mut rings: Vec<Ring> = polygons.iter().map(|p| p.exterior.clone()).collect();
+        let mut of = Vec::new();
+        for (i, p) in polygons.iter().enumerate() {
+            for h in &p.interiors {
+                rings.push(h.clone());
+                of.push(i as u32);
+            }
+        }
+        (rings, Holes { of })
+    }
+
+    /// Whether some ring is a hole.
+    pub fn any(&self) -> bool {
+        !self.of.is_empty()
+    }
+
+    /// The polygon of ring `r` in a list of `n` rings.
+    pub fn polygon(&self, r: usize, n: usize) -> usize {
+        let first_hole = n - self.of.len();
+        if r < first_hole {
+            r
+        } else {
+            self.of[r - first_hole] as usize
+        }
+    }
+}
 
 /// Which forbidden-path test builds the visibility graph.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -105,6 +152,7 @@ pub use explain::{chord, detection_points, explain_exact, half_plane, ExactReaso
 use grid::build_exact_convex;
 pub use grid::GRID_WORK_PER_N2_LOG_N;
 pub use index::{ObstacleIndex, MAX_DETECTION_POINTS};
+
 pub use lazy::{block_outside, corner_off_world, outside_world, LazyGraph, LAZY_WORK_PER_N2_LOG_N};
 use reference::{build_paper, build_visibility_naive};
 use sweep::build_exact_sweep;
@@ -139,7 +187,7 @@ pub struct VisibilityGraph {
 }
 
 /// The most work (per n² ⌈log₂ n⌉) the concave grid build may spend where the rotational
-/// sweep cannot take over (walls around rooms: their bridges are not simple polygons).
+/// sweep cannot take over (walls around rooms: polygons with holes).
 pub const MAX_GRID_WORK_PER_N2_LOG_N: f64 = 16.0 * GRID_WORK_PER_N2_LOG_N;
 
 /// The default work cap of one plan's visibility tests, in work units: one unit is one
@@ -268,12 +316,23 @@ pub fn build_visibility(
     inflated: &[Ring],
     options: &VisibilityOptions,
 ) -> VisibilityGraph {
+    build_visibility_with_holes(start, goal, inflated, &Holes::default(), options)
+}
+
+/// [`build_visibility`] over rings some of which are `holes` (not with `convex`).
+pub fn build_visibility_with_holes(
+    start: Point,
+    goal: Point,
+    inflated: &[Ring],
+    holes: &Holes,
+    options: &VisibilityOptions,
+) -> VisibilityGraph {
     let exact = options.method == VisibilityMethod::Exact;
     if exact && options.build == ExactBuild::Naive {
-        return build_visibility_naive(start, goal, inflated);
+        return build_visibility_naive(start, goal, inflated, holes);
     }
     let (convex, cap) = (options.convex, work_cap(options.max_work));
-    let mut index = ObstacleIndex::new(inflated, convex);
+    let mut index = ObstacleIndex::with_holes(inflated, holes, convex);
     let mut g = edgeless_graph(start, goal, inflated, &index);
     match (options.method, options.build) {
         (VisibilityMethod::Paper, _) => build_paper(&mut g, &mut index, cap),

@@ -3,7 +3,7 @@
 
 use super::index::ObstacleIndex;
 use super::{network_nodes, push_edge, VisibilityGraph};
-use crate::geom::{segment_enters_polygon, Point, Ring};
+use crate::geom::{Point, Polygon, Ring};
 
 /// The paper's build: every pair, by its detection points; each pair counts one work
 /// unit and one per detection point, and past `cap` in all the graph is `truncated`.
@@ -40,7 +40,16 @@ pub(super) fn build_visibility_naive(
     start: Point,
     goal: Point,
     inflated: &[Ring],
+    holes: &super::Holes,
 ) -> VisibilityGraph {
+    // The polygons again (each exterior with its holes), tested whole.
+    let first_hole = inflated.len() - holes.of.len();
+    let mut polygons: Vec<Polygon> = (inflated[..first_hole].iter())
+        .map(|r| Polygon::from(r.clone()))
+        .collect();
+    for (h, &pi) in inflated[first_hole..].iter().zip(&holes.of) {
+        polygons[pi as usize].interiors.push(h.clone());
+    }
     let (nodes, owner) = network_nodes(start, goal, inflated);
     let k = nodes.len();
     let mut g = VisibilityGraph {
@@ -53,7 +62,7 @@ pub(super) fn build_visibility_naive(
         for v in u + 1..k {
             g.candidates += 1;
             let (a, b) = (g.nodes[u], g.nodes[v]);
-            if inflated.iter().any(|p| segment_enters_polygon(a, b, p)) {
+            if polygons.iter().any(|p| p.segment_enters(a, b)) {
                 g.forbidden += 1;
             } else {
                 push_edge(&mut g, u, v);

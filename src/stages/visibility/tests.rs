@@ -33,7 +33,7 @@ fn sliver_thinner_than_a_step() {
     let mut idx = ObstacleIndex::new(&obs, true);
     assert!(idx.segment_blocked(pt(0.0, 0.0), pt(3.0, 0.0), [u32::MAX; 2]));
     assert!(idx.paper_detection(pt(0.0, 0.0), pt(3.0, 0.0)).is_none());
-    let why = explain_exact(pt(0.0, 0.0), pt(3.0, 0.0), &obs, true).unwrap();
+    let why = explain_exact(pt(0.0, 0.0), pt(3.0, 0.0), &obs, &Default::default(), true).unwrap();
     assert_eq!(why.edge, Some(3)); // enters through the left side x = 1.4
     assert!((why.point.x - 1.4).abs() < 1e-12);
 }
@@ -399,11 +399,14 @@ fn an_obstacle_edit_leaves_every_corner_the_neighbours_a_fresh_graph_finds() {
         let bands = |input: &[Ring]| {
             let mut polygons: Vec<Polygon> = input.iter().cloned().map(Polygon::from).collect();
             polygons[6].interiors = vec![room.clone()];
-            Arc::new(build_obstacles_with_holes(&polygons, false, margin).rings())
+            let (rings, holes) =
+                Holes::flatten(&build_obstacles_with_holes(&polygons, false, margin).inflated);
+            (Arc::new(rings), holes)
         };
         let (start, goal) = (pt(8.0, 90.0), pt(90.0, 8.0));
-        let before = bands(&input);
-        let mut g = LazyGraph::shared(start, goal, Arc::clone(&before), false, None);
+        let (before, holes) = bands(&input);
+        let mut g =
+            LazyGraph::shared_with_holes(start, goal, Arc::clone(&before), &holes, false, None);
         let k = g.len();
         let asks: Vec<(usize, Option<usize>)> = (0..k / 2)
             .map(|_| {
@@ -422,13 +425,14 @@ fn an_obstacle_edit_leaves_every_corner_the_neighbours_a_fresh_graph_finds() {
         input[piece]
             .iter_mut()
             .for_each(|p| *p = pt(p.x + dx, p.y + dy));
-        let after = bands(&input);
+        let (after, holes) = bands(&input);
         assert_eq!(after.len(), before.len());
-        if !g.edit_obstacles(&after, false, None) {
+        if !g.edit_obstacles(&after, &holes, false, None) {
             continue;
         }
         followed += 1;
-        let mut fresh = LazyGraph::shared(start, goal, Arc::clone(&after), false, None);
+        let mut fresh =
+            LazyGraph::shared_with_holes(start, goal, Arc::clone(&after), &holes, false, None);
         same_answers(&mut g, &mut fresh, &asks, trial);
     }
     assert!(followed >= 50, "{followed} of 60 edits followed");
@@ -491,7 +495,7 @@ fn convex_edits_leave_every_corner_the_neighbours_a_fresh_graph_finds() {
             }
             let after = bands(&input);
             edits += 1;
-            if g.edit_obstacles(&after, true, None) {
+            if g.edit_obstacles(&after, &Default::default(), true, None) {
                 followed += 1;
             } else {
                 g = LazyGraph::shared(start, goal, Arc::clone(&after), true, None);

@@ -11,6 +11,7 @@ use crate::stages::visibility::concave::{general_visible, PassFrom};
 use crate::stages::visibility::grid::{edges_from_node, NodeScratch, Targets, WorkBudget};
 use crate::stages::visibility::index::ObstacleIndex;
 use crate::stages::visibility::outward::{window_hidden, Reach};
+use crate::stages::visibility::Holes;
 use crate::stages::visibility::{
     corner_off_world, neighbours_of, network_nodes, outside_world, VisibilityGraph,
 };
@@ -51,10 +52,12 @@ impl LazyGraph {
     /// A convex pass that counted the directions leaving the polygons' box as blocked is
     /// asked afresh when a polygon moves out of that box. Returns `false`, the graph
     /// unchanged, when it does not apply (more than an eighth of the nodes and 16 changed,
-    /// a room's bridge appearing or going): then make a new graph.
+    /// a ring visiting a point twice appearing or going): then make a new graph. `holes`
+    /// says which of the new rings are rooms ([`Holes`]).
     pub fn edit_obstacles(
         &mut self,
         inflated: &Arc<Vec<Ring>>,
+        holes: &Holes,
         convex: bool,
         world: Option<Bbox>,
     ) -> bool {
@@ -68,7 +71,7 @@ impl LazyGraph {
         if changed_nodes as f64 > EDIT_MAX_SHARE * self.len() as f64 + 16.0 {
             return false;
         }
-        let mut index = ObstacleIndex::new(inflated, convex);
+        let mut index = ObstacleIndex::with_holes(inflated, holes, convex);
         if index.bridged != self.index.bridged {
             return false;
         }
