@@ -557,7 +557,9 @@ fn enclosed_room_stays_reachable_from_inside() {
     s.convexify = false;
     s.margin = Some(1.0);
     let p = check_plan(&s);
-    assert_eq!(p.inflated.len(), 1);
+    // One band: its exterior, then the room as a ring of its own.
+    assert_eq!(p.inflated.len(), 2);
+    assert_eq!(p.inflated_holes.of, vec![0]);
     assert!((p.length - 200f64.sqrt()).abs() < 1e-9);
     s.start = pt(-5.0, 10.0);
     let p = check_plan(&s);

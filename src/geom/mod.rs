@@ -21,7 +21,7 @@ mod sort;
 mod testing;
 
 pub use edge_index::{rings_touch, EdgeIndex, RingRef, EDGE_INDEX_MIN};
-pub use polygon::Polygon;
+pub use polygon::{segment_leaves_hole, Holes, Polygon};
 pub use sort::{order_by, overlapping_pairs, sort_by_f64_key};
 #[cfg(test)]
 pub(crate) use testing::lcg;
@@ -384,22 +384,6 @@ pub fn segment_enters_polygon(u: Point, v: Point, poly: &[Point]) -> bool {
         &|i| poly.iter().filter(|&&q| q == poly[i]).count() > 1,
         &|p| point_strictly_inside_nonzero(p, poly),
         signed_area2(poly) > 0.0,
-    )
-}
-
-/// Whether the open segment `u v` meets the open outside of the closed region of hole
-/// ring `h`, given clockwise (maths axes; the wall on the left of its edges): whether it
-/// is not wholly within the closed hole. A segment enters a polygon with holes when it
-/// enters its exterior and leaves each of its holes (the holes lie strictly inside, apart).
-pub fn segment_leaves_hole(u: Point, v: Point, h: &[Point]) -> bool {
-    segment_enters_polygon_among(
-        u,
-        v,
-        h,
-        EdgeSet::All(h.len()),
-        &|i| h.iter().filter(|&&q| q == h[i]).count() > 1,
-        &|p| !on_boundary(p, h) && winding_number(p, h) == 0,
-        true,
     )
 }
 

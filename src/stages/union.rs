@@ -34,7 +34,7 @@
 //! * **Holes.** A free region enclosed by the union (a room walled in by obstacles) is
 //!   kept free: it is an interior ring of the polygon around it ([`Polygon`]), clockwise,
 //!   never joined to the exterior by a bridge (the visibility stage reads rings with
-//!   holes: [`crate::stages::visibility::Holes`]).
+//!   holes: [`crate::geom::Holes`]).
 //!
 //! ```
 //! use turnpath::geom::pt;

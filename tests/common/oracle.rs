@@ -38,17 +38,32 @@ pub fn inside(p: Point, poly: &[Point]) -> bool {
 /// Brute force: the open segment meets some polygon's interior. Every edge of every
 /// polygon is examined (O(n) per segment, O(n³) for the graph).
 pub fn oracle_blocked(a: Point, b: Point, polys: &[Ring]) -> bool {
-    if a == b {
+    polys
+        .iter()
+        .any(|p| oracle_blocked_region(a, b, std::slice::from_ref(p)))
+}
+
+/// Whether `p` is in a region given as its exterior ring and its holes: strictly inside
+/// the exterior, not in a hole (a hole's rim is free).
+pub fn inside_region(p: Point, rings: &[Ring]) -> bool {
+    inside(p, &rings[0])
+        && !rings[1..]
+            .iter()
+            .any(|h| inside(p, h) || (0..h.len()).any(|i| on_seg(p, h[i], h[(i + 1) % h.len()])))
+}
+
+/// [`oracle_blocked`] for one region: `rings[0]` its exterior, the rest its holes. The
+/// segment is cut at every ring's vertices on it; a proper crossing of any ring's edge,
+/// or a piece whose sample is inside the region, blocks it.
+pub fn oracle_blocked_region(a: Point, b: Point, rings: &[Ring]) -> bool {
+    if a == b || rings[0].len() < 3 {
         return false;
     }
-    for poly in polys {
+    let t_of = |c: Point| (c - a).dot(&(b - a)) / (b - a).norm_squared();
+    let mut ts = vec![0.0, 1.0];
+    let mut along = Vec::new();
+    for poly in rings {
         let n = poly.len();
-        if n < 3 {
-            continue;
-        }
-        let t_of = |c: Point| (c - a).dot(&(b - a)) / (b - a).norm_squared();
-        let mut ts = vec![0.0, 1.0];
-        let mut along = Vec::new();
         for i in 0..n {
             let (c, d) = (poly[i], poly[(i + 1) % n]);
             if proper_cross(a, b, c, d) {
@@ -63,15 +78,37 @@ pub fn oracle_blocked(a: Point, b: Point, polys: &[Ring]) -> bool {
                 along.push((t_of(c).min(t_of(d)), t_of(c).max(t_of(d))));
             }
         }
-        ts.sort_by(f64::total_cmp);
-        for w in ts.windows(2) {
-            let on_edge = along.iter().any(|&(lo, hi)| lo <= w[0] && w[1] <= hi);
-            if w[1] > w[0] && !on_edge && inside(piece_sample(a, b, w[0], w[1], poly), poly) {
-                return true;
-            }
+    }
+    ts.sort_by(f64::total_cmp);
+    let all: Ring = rings.iter().flatten().copied().collect();
+    for w in ts.windows(2) {
+        let on_edge = along.iter().any(|&(lo, hi)| lo <= w[0] && w[1] <= hi);
+        // (The sample keeps clear of every ring's vertices and of the exterior's edges.)
+        let sample = piece_sample(
+            a,
+            b,
+            w[0],
+            w[1],
+            if rings.len() > 1 { &all } else { &rings[0] },
+        );
+        if w[1] > w[0] && !on_edge && inside_region(sample, rings) {
+            return true;
         }
     }
     false
+}
+
+/// A plan's banded obstacles as regions (exterior, then its rooms).
+pub fn band_regions(p: &Plan) -> Vec<Vec<Ring>> {
+    let first_hole = p.inflated.len() - p.inflated_holes.of.len();
+    let mut out: Vec<Vec<Ring>> = p.inflated[..first_hole]
+        .iter()
+        .map(|r| vec![r.clone()])
+        .collect();
+    for (h, &o) in p.inflated[first_hole..].iter().zip(&p.inflated_holes.of) {
+        out[o as usize].push(h.clone());
+    }
+    out
 }
 
 /// A point of the piece t0..t1 of a–b to decide it by: with no crossing and no vertex
@@ -99,10 +136,12 @@ pub fn piece_sample(a: Point, b: Point, t0: f64, t1: f64, poly: &[Point]) -> Poi
 /// obstacles, by O(n²) Dijkstra on a dense matrix.
 pub fn oracle_length(p: &Plan) -> f64 {
     let k = p.nodes.len();
+    let regions = band_regions(p);
+    let blocked = |u: Point, v: Point| regions.iter().any(|r| oracle_blocked_region(u, v, r));
     let ok: Vec<bool> = p
         .nodes
         .iter()
-        .map(|&v| !p.inflated.iter().any(|poly| inside(v, poly)))
+        .map(|&v| !regions.iter().any(|r| inside_region(v, r)))
         .collect();
     let mut dist = vec![f64::INFINITY; k];
     let mut done = vec![false; k];
@@ -120,7 +159,7 @@ pub fn oracle_length(p: &Plan) -> f64 {
         };
         done[u] = true;
         for v in 0..k {
-            if !done[v] && ok[v] && !oracle_blocked(p.nodes[u], p.nodes[v], &p.inflated) {
+            if !done[v] && ok[v] && !blocked(p.nodes[u], p.nodes[v]) {
                 let d = dist[u] + (p.nodes[v] - p.nodes[u]).norm();
                 if d < dist[v] {
                     dist[v] = d;
@@ -160,14 +199,23 @@ pub fn check_plan(scene: &Scene) -> Plan {
         assert!((measured - p.length).abs() <= 1e-9 * want.max(1.0));
         assert_eq!(p.path.first(), Some(&scene.start));
         assert_eq!(p.path.last(), Some(&scene.goal));
+        let regions = band_regions(&p);
+        let rooms = p.obstacles.len() - p.obstacle_holes.of.len();
         for w in p.path.windows(2) {
             assert!(
-                !oracle_blocked(w[0], w[1], &p.inflated),
+                !regions.iter().any(|r| oracle_blocked_region(w[0], w[1], r)),
                 "segment {:?} enters an obstacle",
                 w
             );
             for (oi, o) in p.obstacles.iter().enumerate() {
-                let d = dist_segment_polygon(w[0], w[1], o);
+                // (A room's ring: the distance to its edges, the room being free.)
+                let d = if oi < rooms {
+                    dist_segment_polygon(w[0], w[1], o)
+                } else {
+                    (0..o.len())
+                        .map(|i| dist_segment_segment(w[0], w[1], o[i], o[(i + 1) % o.len()]))
+                        .fold(f64::INFINITY, f64::min)
+                };
                 assert!(
                     d >= p.margin - 1e-9 * p.margin.max(1.0),
                     "clearance {d} < margin {} at obstacle {oi}",

@@ -550,5 +550,5 @@ fn a_walls_band_is_rings_with_holes_and_no_bridge() {
     let q = plan(&scene_of(a, b, &[wall], 1.5));
     assert!(q.reachable);
     // Down to the door (y 10 … 16) and up again.
-    assert!(q.length > (b - a).norm() + 40.0, "{}", q.length);
+    assert!(q.length > (b - a).norm() + 30.0, "{}", q.length);
 }

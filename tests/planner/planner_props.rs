@@ -10,7 +10,7 @@ use crate::oracle;
 use oracle::*;
 
 use proptest::prelude::*;
-use turnpath::geom::{pt, winding_number, Point, Ring, Vector};
+use turnpath::geom::{pt, Point, Ring, Vector};
 use turnpath::plan::{plan, plan_with, GraphMode, PlanOptions, Planner, QueryBuild};
 use turnpath::scene::VisibilityMethod;
 
@@ -250,8 +250,8 @@ proptest! {
         s.margin = Some(margin);
         let p = check_plan(&s);
         // Every band edge with free space on one side keeps the margin from every
-        // obstacle. The edges that bridge an enclosed free room into its band run
-        // through the band's inside (band on both sides) and are not boundary.
+        // obstacle (a room's ring too: rooms are rings of their own, never bridged).
+        let regions = band_regions(&p);
         for band in p.inflated.iter() {
             let nb = band.len();
             let edge = |j: usize| (band[j], band[(j + 1) % nb]);
@@ -259,7 +259,7 @@ proptest! {
                 let (a, b) = edge(j);
                 let (m, t) = (a + (b - a) * 0.5, b - a);
                 let n = Vector::new(-t.y, t.x) * (1e-6 / t.norm().max(1e-300));
-                let inside = |q: Point| p.inflated.iter().any(|o| winding_number(q, o) != 0);
+                let inside = |q: Point| regions.iter().any(|r| inside_region(q, r));
                 if inside(m + n) && inside(m - n) {
                     continue;
                 }

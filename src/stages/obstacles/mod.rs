@@ -24,12 +24,12 @@
 
 use crate::geom::{
     convex_hull, convex_polygons_touch, is_simple, on_boundary, orient, rings_touch, signed_area2,
-    winding_number, Bbox, EdgeIndex, Orientation, Point, Polygon, Ring, RingRef, EDGE_INDEX_MIN,
+    winding_number, Bbox, EdgeIndex, Holes, Orientation, Point, Polygon, Ring, RingRef,
+    EDGE_INDEX_MIN,
 };
 use crate::stages::margin::{band_pieces, hole_band_pieces, inflate_convex, inflate_simple};
 use crate::stages::nonzero::{nonzero_regions, Reading};
 use crate::stages::union::union_with_holes;
-use crate::stages::visibility::Holes;
 
 /// The planner's obstacles: before and after the safety band, as polygons with holes (a
 /// free room walled in is an interior; nothing is bridged).

@@ -59,48 +59,8 @@
 //! assert!(g.edges.contains(&[0, 1])); // start → (4,−1)
 //! ```
 
-use crate::geom::{orient, Orientation, Point, Polygon, Ring};
-
-/// Which rings of a banded ring list are holes. The list holds every polygon's exterior
-/// first (ring `i < P` is polygon `i`'s exterior, so a node's ring below `P` is its
-/// polygon, as without holes), then every interior: ring `P + j` is a hole of polygon
-/// `of[j]`. Empty: no holes (every ring is its own polygon).
-#[derive(Debug, Clone, PartialEq, Eq, Default)]
-pub struct Holes {
-    /// For each hole ring (from `P` on), the polygon (its exterior's ring) it belongs to.
-    pub of: Vec<u32>,
-}
-
-impl Holes {
-    /// The rings of `polygons` as the visibility stage reads them (exteriors, then
-    /// interiors), and which are holes: the one place polygons with holes become rings.
-    pub fn flatten(polygons: &[Polygon]) -> (Vec<Ring>, Holes) {
-        let mut rings: Vec<Ring> = polygons.iter().map(|p| p.exterior.clone()).collect();
-        let mut of = Vec::new();
-        for (i, p) in polygons.iter().enumerate() {
-            for h in &p.interiors {
-                rings.push(h.clone());
-                of.push(i as u32);
-            }
-        }
-        (rings, Holes { of })
-    }
-
-    /// Whether some ring is a hole.
-    pub fn any(&self) -> bool {
-        !self.of.is_empty()
-    }
-
-    /// The polygon of ring `r` in a list of `n` rings.
-    pub fn polygon(&self, r: usize, n: usize) -> usize {
-        let first_hole = n - self.of.len();
-        if r < first_hole {
-            r
-        } else {
-            self.of[r - first_hole] as usize
-        }
-    }
-}
+pub use crate::geom::Holes;
+use crate::geom::{orient, Orientation, Point, Ring};
 
 /// Which forbidden-path test builds the visibility graph.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
