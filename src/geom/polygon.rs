@@ -14,8 +14,8 @@
 //! ```
 
 use super::{
-    point_strictly_inside_nonzero, segment_enters_polygon, segment_leaves_hole, signed_area2,
-    Point, Ring,
+    on_boundary, point_strictly_inside_nonzero, segment_enters_polygon,
+    segment_enters_polygon_among, signed_area2, winding_number, EdgeSet, Point, Ring,
 };
 
 /// A polygon with holes: its exterior ring and the interior rings (holes, free rooms)
