@@ -537,7 +537,7 @@ fn a_walls_band_is_rings_with_holes_and_no_bridge() {
     let s = scene_of(
         pt(-10.0, 30.0),
         pt(xs[2].0 + 20.0, 30.0),
-        &[wall.clone()],
+        std::slice::from_ref(&wall),
         1.5,
     );
     let p = plan(&s);
