@@ -562,7 +562,9 @@ fn enclosed_room_stays_reachable_from_inside() {
     s.convexify = false;
     s.margin = Some(1.0);
     let p = check_plan(&s);
-    assert_eq!(p.inflated.len(), 1);
+    // One band: its exterior, then the room as a ring of its own.
+    assert_eq!(p.inflated.len(), 2);
+    assert_eq!(p.inflated_holes.of, vec![0]);
     assert!((p.length - 200f64.sqrt()).abs() < 1e-9);
     s.start = pt(-5.0, 10.0);
     let p = check_plan(&s);
@@ -647,13 +649,13 @@ fn drag_reuses_the_graph_through_a_merge() {
         let cached = cache.build(
             s,
             g,
-            &obs.inflated,
+            &obs.rings(),
             &VisibilityOptions::new(VisibilityMethod::Exact, true),
         );
         let full = build_visibility(
             s,
             g,
-            &obs.inflated,
+            &obs.rings(),
             &VisibilityOptions::new(VisibilityMethod::Exact, true),
         );
         assert_eq!(cached.edges, full.edges, "dx = {dx}");

@@ -21,7 +21,7 @@ mod sort;
 mod testing;
 
 pub use edge_index::{rings_touch, EdgeIndex, RingRef, EDGE_INDEX_MIN};
-pub use polygon::Polygon;
+pub use polygon::{segment_leaves_hole, Holes, Polygon};
 pub use sort::{order_by, overlapping_pairs, sort_by_f64_key};
 #[cfg(test)]
 pub(crate) use testing::lcg;

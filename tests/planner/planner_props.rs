@@ -10,7 +10,7 @@ use crate::oracle;
 use oracle::*;
 
 use proptest::prelude::*;
-use turnpath::geom::{pt, winding_number, Point, Ring, Vector};
+use turnpath::geom::{pt, Point, Ring, Vector};
 use turnpath::plan::{plan, plan_with, GraphMode, PlanOptions, Planner, QueryBuild};
 use turnpath::scene::VisibilityMethod;
 
@@ -113,8 +113,8 @@ proptest! {
                 }
             }
             let obs = build_obstacles(&polys, true, margin);
-            let cached = cache.build(s, g, &obs.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, true));
-            let full = build_visibility(s, g, &obs.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, true));
+            let cached = cache.build(s, g, &obs.rings(), &VisibilityOptions::new(VisibilityMethod::Exact, true));
+            let full = build_visibility(s, g, &obs.rings(), &VisibilityOptions::new(VisibilityMethod::Exact, true));
             prop_assert_eq!(&cached.edges, &full.edges, "step {} ({:?})", step, cache.last_build);
             prop_assert_eq!(&cached.lengths, &full.lengths);
             prop_assert_eq!(&cached.blocked, &full.blocked);
@@ -188,14 +188,14 @@ proptest! {
         let g = pt(goal.0, goal.1);
         if on_boundary > 0 {
             // The start on a banded obstacle's vertex or edge midpoint.
-            let q = &obs.inflated[0];
+            let q = &obs.inflated[0].exterior;
             s = if on_boundary == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
         }
-        let grid = build_visibility(s, g, &obs.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, true));
-        let sweep = build_visibility(s, g, &obs.inflated, &VisibilityOptions { build: ExactBuild::Sweep, ..VisibilityOptions::default() });
+        let grid = build_visibility(s, g, &obs.rings(), &VisibilityOptions::new(VisibilityMethod::Exact, true));
+        let sweep = build_visibility(s, g, &obs.rings(), &VisibilityOptions { build: ExactBuild::Sweep, ..VisibilityOptions::default() });
         prop_assert_eq!(&sweep.edges, &grid.edges);
         // A spent budget hands over to the sweep mid-build: same graph.
-        let handed = build_visibility(s, g, &obs.inflated, &VisibilityOptions { build: ExactBuild::Grid { budget: 0.0 }, ..VisibilityOptions::new(VisibilityMethod::Exact, true) });
+        let handed = build_visibility(s, g, &obs.rings(), &VisibilityOptions { build: ExactBuild::Grid { budget: 0.0 }, ..VisibilityOptions::new(VisibilityMethod::Exact, true) });
         prop_assert!(handed.swept);
         prop_assert_eq!(&handed.edges, &grid.edges);
         prop_assert_eq!(&handed.lengths, &grid.lengths);
@@ -213,17 +213,17 @@ proptest! {
         use turnpath::stages::visibility::{build_visibility, ExactBuild, VisibilityOptions};
         let polys: Vec<Ring> = obs.iter().map(|&(x, y, r, n, a)| star(x, y, r, n, a)).collect();
         let bands = build_obstacles(&polys, false, margin);
-        prop_assume!(bands.inflated.iter().all(|p| turnpath::geom::is_simple(p)));
+        prop_assume!(bands.rings().iter().all(|p| turnpath::geom::is_simple(p)));
         let mut s = pt(start.0, start.1);
         let g = pt(goal.0, goal.1);
         // The start on a band's vertex, or an edge's rounded midpoint (on it or an ulp
         // off it: both builds decide exactly).
         if on_boundary > 0 {
-            let q = &bands.inflated[0];
+            let q = &bands.inflated[0].exterior;
             s = if on_boundary == 1 { q[0] } else { pt((q[0].x + q[1].x) / 2.0, (q[0].y + q[1].y) / 2.0) };
         }
-        let grid = build_visibility(s, g, &bands.inflated, &VisibilityOptions::new(VisibilityMethod::Exact, false));
-        let sweep = build_visibility(s, g, &bands.inflated, &VisibilityOptions { build: ExactBuild::Grid { budget: 0.0 }, ..VisibilityOptions::new(VisibilityMethod::Exact, false) });
+        let grid = build_visibility(s, g, &bands.rings(), &VisibilityOptions::new(VisibilityMethod::Exact, false));
+        let sweep = build_visibility(s, g, &bands.rings(), &VisibilityOptions { build: ExactBuild::Grid { budget: 0.0 }, ..VisibilityOptions::new(VisibilityMethod::Exact, false) });
         prop_assert!(sweep.swept);
         prop_assert_eq!(&sweep.edges, &grid.edges);
     }
@@ -255,8 +255,8 @@ proptest! {
         s.margin = Some(margin);
         let p = check_plan(&s);
         // Every band edge with free space on one side keeps the margin from every
-        // obstacle. The edges that bridge an enclosed free room into its band run
-        // through the band's inside (band on both sides) and are not boundary.
+        // obstacle (a room's ring too: rooms are rings of their own, never bridged).
+        let regions = band_regions(&p);
         for band in p.inflated.iter() {
             let nb = band.len();
             let edge = |j: usize| (band[j], band[(j + 1) % nb]);
@@ -264,7 +264,7 @@ proptest! {
                 let (a, b) = edge(j);
                 let (m, t) = (a + (b - a) * 0.5, b - a);
                 let n = Vector::new(-t.y, t.x) * (1e-6 / t.norm().max(1e-300));
-                let inside = |q: Point| p.inflated.iter().any(|o| winding_number(q, o) != 0);
+                let inside = |q: Point| regions.iter().any(|r| inside_region(q, r));
                 if inside(m + n) && inside(m - n) {
                     continue;
                 }

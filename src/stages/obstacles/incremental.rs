@@ -260,7 +260,7 @@ fn regroup(kept: &KeptConcave, which: &[usize]) -> Vec<(Vec<usize>, Option<Obsta
 fn assemble(kept: &KeptConcave, groups: &[(Vec<usize>, Obstacles)]) -> Obstacles {
     let n = kept.layout.len();
     let mut out = Obstacles {
-        polygons: vec![Vec::new(); n],
+        polygons: vec![Polygon::default(); n],
         band_of: vec![0; n],
         convex: false,
         margin: kept.margin,
@@ -274,7 +274,6 @@ fn assemble(kept: &KeptConcave, groups: &[(Vec<usize>, Obstacles)]) -> Obstacles
         }
         out.inflated.extend(stage.inflated.iter().cloned());
         out.sources.extend(stage.sources.iter().cloned());
-        out.rooms.extend(stage.rooms.iter().cloned());
     }
     // The first obstacle without rooms that is too tangled (a fresh build's `cleaned`).
     out.tangled = (kept.pieces.iter()).position(|p| !p.holed && p.tangled);

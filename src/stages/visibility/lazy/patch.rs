@@ -197,7 +197,10 @@ mod tests {
                 g.neighbours(u, from, &mut out);
             }
             // 40 vertices of 42 nodes changed as a whole ring: only the patch follows it.
-            assert!(g.edit_obstacles(&after, false, None), "trial {trial}");
+            assert!(
+                g.edit_obstacles(&after, &Default::default(), false, None),
+                "trial {trial}"
+            );
             let mut fresh = LazyGraph::shared(start, goal, after, false, None);
             let mut want = Vec::new();
             for &(u, from) in asks.iter().chain(&[(0, None), (k - 1, None)]) {
