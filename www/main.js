@@ -2,7 +2,16 @@
 // Boots the app: one App owns the engine handle, the editing model, the view, the
 // planning worker (planner.js) and the detection jobs (jobs.js); an edit is sent to the
 // planner in the next animation frame and drawn when its plan arrives.
-import { loadEngine, messageOf, errorOf, panicOf, onPanic, detectionLimits, startingLayers, nodesOf } from './engine.js';
+import {
+  loadEngine,
+  messageOf,
+  errorOf,
+  panicOf,
+  onPanic,
+  detectionLimits,
+  startingLayers,
+  nodesOf,
+} from './engine.js';
 import { Editor } from './editor.js';
 import { View } from './view.js';
 import { draw, setStageColour } from './render.js';

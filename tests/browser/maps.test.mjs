@@ -720,7 +720,10 @@ test('a big map’s first plan answers the query alone (the dense layers off bef
   await frames(page, 20); // the link's write, queued after the load
   const r = await page.evaluate(() => ({
     seen: window.__seen,
-    corners: window.turnpath.editor.scene.obstacles.reduce((k, o) => k + (Array.isArray(o) ? o.length : o.outer.length), 0),
+    corners: window.turnpath.editor.scene.obstacles.reduce(
+      (k, o) => k + (Array.isArray(o) ? o.length : o.outer.length),
+      0,
+    ),
     reachable: window.turnpath.plan.reachable,
     hash: location.hash,
   }));
@@ -728,7 +731,10 @@ test('a big map’s first plan answers the query alone (the dense layers off bef
   assert.equal(r.seen.graphs[0], 'query', `the first plan of the map built ${r.seen.graphs[0]}`);
   assert.ok(r.reachable);
   assert.equal(await page.locator('#layer-visibility').isChecked(), false);
-  assert.match(await page.locator('#dense-note').textContent(), /^\d+ nodes: the visibility graph and forbidden paths start off/);
+  assert.match(
+    await page.locator('#dense-note').textContent(),
+    /^\d+ nodes: the visibility graph and forbidden paths start off/,
+  );
   assert.equal(r.seen.encoded, 0, 'a map over the link limits is refused before its JSON is written');
   assert.equal(r.hash, '', 'no stale link of the map before');
   // Sharing it still says why it cannot be.
