@@ -711,7 +711,8 @@ test('a big map’s first plan answers the query alone (the dense layers off bef
     app.plannedHooks.push(() => seen.graphs.push(app.plan.graph));
     const encode = app.shareApi.encodeLink;
     app.shareApi.encodeLink = (s, u) => {
-      seen.encoded++;
+      // Only the big map's link counts (the panel's defaults go through the codec with a bare scene).
+      if (JSON.parse(s).obstacles.length > 2000) seen.encoded++;
       return encode(s, u);
     };
   });
@@ -747,7 +748,7 @@ test('a big map’s first plan answers the query alone (the dense layers off bef
 test('a map with rooms draws its band as the engine’s rings, each closed on itself: no bridge edge', async () => {
   const { page, problems, context } = await open();
   await chooseMap(page, [pgmFile(), yamlFile]);
-  await setBand(page, 2);
+  await setBand(page, 0.1, 2); // the field in metres: 0.1 m is 2 px
   // The rings of the paths the next frame fills in the band's paint (dashed, amber).
   const { drawn, rings, holeOf } = await page.evaluate(async () => {
     const P = CanvasRenderingContext2D.prototype;
