@@ -39,7 +39,33 @@ pub(super) fn ends(scene: &Scene) -> ([Point; 2], [Option<Point>; 2]) {
 /// an end a rounding error inside.
 fn nudged(scene: &Scene, p: Point) -> Option<Point> {
     let i = scene.solid_at(p).or_else(|| on_edge(scene, p))?;
-    let (x0, y0) = (p.x.floor(), p.y.floor());
+    // Every pixel whose closed square holds p: an end on a pixel's side or corner stands
+    // in each pixel there (on a wall's face it stands on the free pixel beside it).
+    let below = |v: f64| {
+        let f = v.floor();
+        if f == v {
+            vec![f - 1.0, f]
+        } else {
+            vec![f]
+        }
+    };
+    let mut best: Option<(f64, Point)> = None;
+    for &y0 in &below(p.y) {
+        for &x0 in &below(p.x) {
+            if let Some(q) = nudged_in(scene, i, p, x0, y0) {
+                let d2 = (q - p).norm_squared();
+                if best.is_none_or(|(b2, _)| d2 < b2) {
+                    best = Some((d2, q));
+                }
+            }
+        }
+    }
+    best.map(|(_, q)| q)
+}
+
+/// [`nudged`] within pixel (x0, y0): the nearest point of wall `i`'s edges through it, a
+/// hair to the free side; `None` when the wall covers the pixel whole or it is off the map.
+fn nudged_in(scene: &Scene, i: usize, p: Point, x0: f64, y0: f64) -> Option<Point> {
     if !(x0 >= 0.0 && y0 >= 0.0 && x0 < scene.width && y0 < scene.height) {
         return None; // off the map (or NaN): no pixel to stand on
     }
@@ -182,5 +208,49 @@ mod tests {
         let mut drawn = stair_room(pt(4.1, 3.1));
         drawn.map = false;
         assert_eq!(ends(&drawn).1, [None, None]);
+    }
+
+    #[test]
+    fn an_end_on_a_wall_pixels_face_plans_at_every_simplification() {
+        // The repro start_on_wall_face.pgm: (7.5, 2) is on the top face of blocked pixel
+        // (7, 2), the bottom side of free pixel (7, 1).
+        let rows = [
+            "..........",
+            "#.....#..#",
+            "##..#.####",
+            ".#....#...",
+            "..........",
+            ".....#....",
+            ".##....#..",
+            "##..##....",
+            "....##....",
+            "....#..#.#",
+            ".#.....##.",
+            "...#.#.##.",
+            "..##....#.",
+            "..#.....##",
+            "..#.....#.",
+        ];
+        let (w, h) = (10, 15);
+        let blocked: Vec<u8> = rows
+            .iter()
+            .flat_map(|r| r.bytes().map(|b| (b == b'#') as u8))
+            .collect();
+        for tol in [0.0, crate::detect::SIMPLIFY_PX_DEFAULT] {
+            let json = mask_obstacles(&blocked, w, h, tol)
+                .scene(w, h, pt(7.5, 2.0), pt(3.5, 8.5), None, None)
+                .to_json();
+            let s = Scene::from_json(&json).unwrap();
+            let p = crate::plan::plan(&s);
+            assert!(p.reachable, "simplification {tol}: {:?}", p.reason);
+            assert_eq!(p.path[0], s.start, "simplification {tol}");
+            if let Some(q) = p.nudged[0] {
+                // Moved within the free pixel (7, 1) it stands beside.
+                assert!(
+                    (7.0..=8.0).contains(&q.x) && (1.0..=2.0).contains(&q.y),
+                    "{q:?}"
+                );
+            }
+        }
     }
 }
