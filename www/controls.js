@@ -16,7 +16,7 @@ import {
   round,
 } from './settings.js';
 import { EXAMPLES, DEFAULT_VEHICLE, DEFAULT_SCALE, PAPER_VEHICLE } from './examples.js';
-import { obstacleLabel } from './units.js';
+import { lengthText, obstacleLabel, unitOf } from './units.js';
 
 /** @param {string} id */
 const $ = (id) => /** @type {HTMLInputElement} */ (document.getElementById(id));
@@ -174,8 +174,13 @@ export function syncControls(app) {
   const v = s.vehicle ?? DEFAULT_VEHICLE;
   const [rMin, lMin] = app.engine.vehicleLimits(v);
   const scale = s.scale_m_per_px ?? DEFAULT_SCALE;
+  // Beside the metres, the map's own unit (cells on a Moving AI map; nothing more on a map
+  // in metres; px on a drawing or the paper's unnamed units).
+  const unit = unitOf(s);
+  const inMap = (/** @type {number} */ px) =>
+    unit === 'm' ? '' : unit === '' ? ` (${round(px, 1)} px)` : ` (${lengthText(s, px, 1)})`;
   $('limits').textContent =
-    `R_min ${round(rMin, 2)} m (${round(rMin / scale, 1)} px) · L_min ${round(lMin, 2)} m (${round(lMin / scale, 1)} px)`;
+    `R_min ${round(rMin, 2)} m${inMap(rMin / scale)} · L_min ${round(lMin, 2)} m${inMap(lMin / scale)}`;
   syncButtons(app.input.host);
   syncItems(app);
 }

@@ -80,17 +80,3 @@ export class View {
     this.ty += dy;
   }
 }
-
-/**
- * The unit a scene's lengths are in, for the page's words: the scene's `units` ("px" when
- * it has none), '' for the paper's unnamed units (`"units":"paper"`). A scene with
- * `px_per_unit` (a map in cells or metres) still has its lengths in px: "px" until the
- * page converts them.
- * @param {{units?: string, px_per_unit?: number} | null | undefined} scene
- */
-export function unitOf(scene) {
-  if (scene?.px_per_unit !== undefined) return 'px';
-  const u = scene?.units;
-  if (u === 'paper') return '';
-  return typeof u === 'string' && u ? u : 'px';
-}

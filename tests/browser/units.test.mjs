@@ -178,6 +178,11 @@ test('the panel’s length fields show the scene’s unit and give the engine px
   assert.equal(await labelOf(page, 'reg-radius'), 'Radius (cells)');
   assert.equal(Number(await page.locator('#map-simplify').inputValue()), limits.default / 2);
   assert.equal(await page.locator('#v-margin').getAttribute('step'), '0.25');
+  // The vehicle's limits beside their metres in cells, not px.
+  assert.match(
+    (await page.locator('#limits').textContent()) ?? '',
+    /^R_min \d+\.\d+ m \(\d+(\.\d)? cells\) · L_min \d+\.\d+ m \(\d+(\.\d)? cells\)$/,
+  );
   // A band typed in cells reaches the engine in px (2 px a cell).
   await page.locator('#vehicle-params').evaluate((d) => /** @type {HTMLDetailsElement} */ (d.open = true));
   await page.locator('#v-margin').fill('1.5');
@@ -194,6 +199,7 @@ test('the panel’s length fields show the scene’s unit and give the engine px
   await chooseMap(page, rosFiles());
   assert.equal(await labelOf(page, 'v-margin'), 'Band (m)');
   assert.equal(await labelOf(page, 'map-simplify'), 'Map corner simplification (m)');
+  assert.match((await page.locator('#limits').textContent()) ?? '', /^R_min \d+\.\d+ m · L_min \d+\.\d+ m$/);
   assert.equal(Number(await page.locator('#map-simplify').inputValue()), limits.default / 20);
   const margin = await page.evaluate(() => window.turnpath.editor.scene.margin);
   assert.equal(Number(await page.locator('#v-margin').inputValue()), margin / 20);

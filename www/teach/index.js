@@ -14,8 +14,8 @@
 // (teachingLimit) are planned here: for a bigger one those views say so and plan nothing.
 import { el, button } from './dom.js';
 import { call, nums, unlessPanic } from './wasm.js';
-import { readPlan, sceneObject, unitOf } from './model.js';
-import { lengthText } from '../units.js';
+import { readPlan, sceneObject } from './model.js';
+import { lengthText, unitOf } from '../units.js';
 import { beginLabels } from './draw.js';
 import { createPresenter, presentKeyRows } from './present.js';
 import { createStepper, STEP_ACTIONS } from './stepper.js';

@@ -92,5 +92,3 @@ export function sceneObject(getScene) {
   if (typeof s === 'string') return parseJSON(s) ?? null;
   return s && typeof s === 'object' ? /** @type {Scene} */ (s) : null;
 }
-
-export { unitOf } from '../view.js';
