@@ -9,7 +9,7 @@
 //! holds from any connected set of visited cells holding u's, so when the goal moves the
 //! frontier is keyed again and the flood goes on ([`CellScan::rekey`]).
 
-use crate::geom::{Point, Ring};
+use crate::geom::{bucket_by_cell, Point, Ring};
 use std::sync::Arc;
 
 /// About this many corners a cell (fewer cells to flood; more corners looked at per cell:
@@ -57,22 +57,14 @@ impl NodeGrid {
             cell,
             nx,
             ny,
-            start: vec![0; nx * ny + 1],
-            items: vec![0; corners.len()],
+            start: Vec::new(),
+            items: Vec::new(),
             of: Arc::clone(of),
         };
         let cells: Vec<u32> = corners.iter().map(|&p| grid.cell_of(p) as u32).collect();
-        for &c in &cells {
-            grid.start[c as usize + 1] += 1;
-        }
-        for c in 1..grid.start.len() {
-            grid.start[c] += grid.start[c - 1];
-        }
-        let mut at = grid.start.clone();
-        for (i, &c) in cells.iter().enumerate() {
-            grid.items[at[c as usize] as usize] = i as u32 + 1;
-            at[c as usize] += 1;
-        }
+        (grid.start, grid.items) = bucket_by_cell(&cells, nx * ny);
+        // Node numbers: the corners are nodes 1 … k − 2.
+        grid.items.iter_mut().for_each(|v| *v += 1);
         grid
     }
 

@@ -7,7 +7,7 @@
 //!
 //! [`LazyGraph::edit_obstacles`]: super::LazyGraph::edit_obstacles
 
-use crate::geom::{Bbox, Point, Vector};
+use crate::geom::{bucket_by_cell, Bbox, Point, Vector};
 use crate::stages::visibility::concave::{general_visible, PassFrom};
 use crate::stages::visibility::index::ObstacleIndex;
 use crate::stages::visibility::VisibilityGraph;
@@ -51,22 +51,12 @@ impl NodeGrid {
             cell,
             nx,
             ny,
-            start: vec![0; nx * ny + 1],
-            items: vec![0; nodes.len()],
+            start: Vec::new(),
+            items: Vec::new(),
             bounds,
         };
-        let at: Vec<usize> = nodes.iter().map(|&p| grid.cell_of(p)).collect();
-        for &c in &at {
-            grid.start[c + 1] += 1;
-        }
-        for c in 1..grid.start.len() {
-            grid.start[c] += grid.start[c - 1];
-        }
-        let mut fill = grid.start.clone();
-        for (v, &c) in at.iter().enumerate() {
-            grid.items[fill[c] as usize] = v as u32;
-            fill[c] += 1;
-        }
+        let at: Vec<u32> = nodes.iter().map(|&p| grid.cell_of(p) as u32).collect();
+        (grid.start, grid.items) = bucket_by_cell(&at, nx * ny);
         grid
     }
 
