@@ -22,6 +22,8 @@ use crate::Error;
 use nalgebra::{Isometry2, Point2, Vector2};
 use serde::Serialize;
 
+mod ends;
+
 /// One map cell's class.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[repr(u8)]
@@ -278,113 +280,6 @@ impl MapObstacles {
     }
 }
 
-/// The largest 4-connected free region (`blocked[i] == 0`): its first cell in scan order
-/// and whether any of its cells is `clear`; `None` when nothing is free. Ties go to the
-/// region met first in scan order. No list of its cells: a 2048-px map is 4 million
-/// cells, and a sorted list of them cost more than the rest of the open.
-fn largest_free_region(
-    blocked: &[u8],
-    w: usize,
-    h: usize,
-    clear: &[bool],
-) -> Option<(usize, bool)> {
-    let mut seen = vec![false; blocked.len()];
-    let mut best: Option<(usize, usize, bool)> = None; // size, first cell, any clear
-    let mut stack = Vec::new();
-    for s in 0..blocked.len() {
-        if blocked[s] != 0 || seen[s] {
-            continue;
-        }
-        let (mut size, mut any_clear) = (0, false);
-        seen[s] = true;
-        stack.push(s);
-        while let Some(i) = stack.pop() {
-            size += 1;
-            any_clear |= clear[i];
-            for j in neighbours4(i, w, h) {
-                if blocked[j] == 0 && !seen[j] {
-                    seen[j] = true;
-                    stack.push(j);
-                }
-            }
-        }
-        if best.is_none_or(|b| size > b.0) {
-            best = Some((size, s, any_clear));
-        }
-    }
-    best.map(|(_, first, any_clear)| (first, any_clear))
-}
-
-/// Which cells have every cell within `r` (a `(2r+1)²` window, inside the map) free: two
-/// running counts of free cells, along rows then down columns, so each cell costs O(1).
-fn clear_cells(blocked: &[u8], w: usize, h: usize, r: usize) -> Vec<bool> {
-    let side = 2 * r + 1;
-    // Free cells in a row ending at each cell, then whether the row window about it is free.
-    let mut row_clear = vec![false; blocked.len()];
-    for y in 0..h {
-        let mut run = 0;
-        for x in 0..w {
-            run = if blocked[y * w + x] == 0 { run + 1 } else { 0 };
-            if run >= side {
-                row_clear[y * w + x - r] = true;
-            }
-        }
-    }
-    let mut clear = vec![false; blocked.len()];
-    for x in 0..w {
-        let mut run = 0;
-        for y in 0..h {
-            run = if row_clear[y * w + x] { run + 1 } else { 0 };
-            if run >= side {
-                clear[(y - r) * w + x] = true;
-            }
-        }
-    }
-    clear
-}
-
-/// The 4-neighbours of cell `i` inside a `w × h` grid.
-fn neighbours4(i: usize, w: usize, h: usize) -> impl Iterator<Item = usize> {
-    let (x, y) = (i % w, i / w);
-    [
-        (x > 0).then(|| i - 1),
-        (x + 1 < w).then(|| i + 1),
-        (y > 0).then(|| i - w),
-        (y + 1 < h).then(|| i + w),
-    ]
-    .into_iter()
-    .flatten()
-}
-
-/// The free cell farthest (breadth-first, 4-connected) from `from` among those `wanted`
-/// (the farthest of all when none is wanted); the first in scan order among equals.
-fn farthest(blocked: &[u8], w: usize, h: usize, from: usize, wanted: &[bool]) -> usize {
-    let mut dist = vec![u32::MAX; blocked.len()];
-    // A breadth-first queue that is never popped from the front: each cell enters once.
-    let mut queue = Vec::with_capacity(blocked.len().min(1 << 20));
-    queue.push(from);
-    dist[from] = 0;
-    let (mut best, mut best_any) = (None::<usize>, from);
-    let mut head = 0;
-    while let Some(&i) = queue.get(head) {
-        head += 1;
-        let better = |b: usize| dist[i] > dist[b] || (dist[i] == dist[b] && i < b);
-        if wanted[i] && best.is_none_or(better) {
-            best = Some(i);
-        }
-        if better(best_any) {
-            best_any = i;
-        }
-        for j in neighbours4(i, w, h) {
-            if blocked[j] == 0 && dist[j] == u32::MAX {
-                dist[j] = dist[i] + 1;
-                queue.push(j);
-            }
-        }
-    }
-    best.unwrap_or(best_any)
-}
-
 /// Exact obstacles of a blocked mask (`width × height`, non-zero = blocked), simplified
 /// with `tolerance` px (see [`crate::stages::outline`]).
 ///
@@ -468,20 +363,12 @@ impl OccupancyMap {
     /// [`crate::detect::SIMPLIFY_PX_MAX`], so these stay free). The end earlier in scan
     /// order is the start. The image's corners when nothing is free.
     pub fn free_ends(&self, unknown_free: bool) -> (Point, Point) {
-        let blocked = self.blocked(unknown_free);
         let (w, h) = (self.width, self.height);
         let centre = |i: usize| Point::new((i % w) as f64 + 0.5, (i / w) as f64 + 0.5);
-        let mut wanted = clear_cells(&blocked, w, h, 3);
-        let Some((first, any_clear)) = largest_free_region(&blocked, w, h, &wanted) else {
-            return (Point::new(0.0, 0.0), Point::new(w as f64, h as f64));
-        };
-        if !any_clear {
-            wanted.fill(true);
+        match ends::free_ends(&self.blocked(unknown_free), w, h) {
+            Some((s, g)) => (centre(s), centre(g)),
+            None => (Point::new(0.0, 0.0), Point::new(w as f64, h as f64)),
         }
-        let a = farthest(&blocked, w, h, first, &wanted);
-        let b = farthest(&blocked, w, h, a, &wanted);
-        let (s, g) = if a <= b { (a, b) } else { (b, a) };
-        (centre(s), centre(g))
     }
 
     /// This map's scene (see [`MapObstacles::scene`]): exact obstacles simplified by
@@ -723,77 +610,5 @@ mod tests {
             Err(Error::BadMap { .. })
         ));
         assert_eq!(OccupancyMap::new(0, 3, vec![]), Err(Error::EmptyImage));
-    }
-}
-
-#[cfg(all(test, not(target_arch = "wasm32")))]
-mod properties {
-    use super::*;
-    use proptest::prelude::*;
-
-    /// The ends as first written: the largest region's cells listed and sorted, the 7 × 7
-    /// window looked at cell by cell (the oracle of the linear-time version).
-    fn naive_free_ends(blocked: &[u8], w: usize, h: usize) -> Option<(usize, usize)> {
-        let mut seen = vec![false; blocked.len()];
-        let mut best: Option<Vec<usize>> = None;
-        for s in 0..blocked.len() {
-            if blocked[s] != 0 || seen[s] {
-                continue;
-            }
-            let (mut region, mut stack) = (Vec::new(), vec![s]);
-            seen[s] = true;
-            while let Some(i) = stack.pop() {
-                region.push(i);
-                for j in neighbours4(i, w, h) {
-                    if blocked[j] == 0 && !seen[j] {
-                        seen[j] = true;
-                        stack.push(j);
-                    }
-                }
-            }
-            if best.as_ref().is_none_or(|b| region.len() > b.len()) {
-                best = Some(region);
-            }
-        }
-        let mut region = best?;
-        region.sort_unstable();
-        const R: usize = 3;
-        let clear = |i: usize| {
-            let (x, y) = (i % w, i / w);
-            x >= R
-                && y >= R
-                && x + R < w
-                && y + R < h
-                && (y - R..=y + R).all(|yy| {
-                    blocked[yy * w + x - R..=yy * w + x + R]
-                        .iter()
-                        .all(|&b| b == 0)
-                })
-        };
-        let any_clear = region.iter().any(|&i| clear(i));
-        let wanted: Vec<bool> = (0..blocked.len()).map(|i| !any_clear || clear(i)).collect();
-        let a = farthest(blocked, w, h, region[0], &wanted);
-        let b = farthest(blocked, w, h, a, &wanted);
-        Some((a.min(b), a.max(b)))
-    }
-
-    proptest! {
-        #![proptest_config(ProptestConfig::with_cases(300))]
-        /// Random maps (sparse and dense, rooms big enough for a clear 7 × 7 and not): the
-        /// same ends as the oracle.
-        #[test]
-        fn free_ends_match_the_cell_by_cell_rule(
-            (w, h, bits, density) in (1usize..40, 1usize..40, 0u8..4).prop_flat_map(|(w, h, d)| {
-                (Just(w), Just(h), proptest::collection::vec(0u8..16, w * h), Just(d))
-            })
-        ) {
-            let blocked: Vec<u8> = bits.iter().map(|&b| u8::from(b < density * 2)).collect();
-            let cells = blocked.iter().map(|&b| if b != 0 { Cell::Occupied } else { Cell::Free }).collect();
-            let map = OccupancyMap::new(w, h, cells).unwrap();
-            let centre = |i: usize| Point::new((i % w) as f64 + 0.5, (i / w) as f64 + 0.5);
-            let want = naive_free_ends(&blocked, w, h)
-                .map_or((Point::new(0.0, 0.0), Point::new(w as f64, h as f64)), |(s, g)| (centre(s), centre(g)));
-            prop_assert_eq!(map.free_ends(false), want);
-        }
     }
 }

@@ -1,0 +1,297 @@
+//! The start and goal a map opens with ([`super::OccupancyMap::free_ends`]): in the
+//! largest 4-connected free region, each end the farthest pixel (breadth-first) of a sweep
+//! from the other, preferring pixels with 3 px of free floor all round.
+//!
+//! On a 1024-cell Moving AI map (2048 × 2048 px) these sweeps were most of the open, so
+//! they are laid out for speed, not changed: the floor gets a blocked border one pixel
+//! wide (a pixel's four neighbours need no bounds test; indices keep scan order), the
+//! region search sweeps each region breadth-first from its first pixel (so the largest
+//! region's first sweep comes with it, not as a pass of its own), and the clear-floor
+//! window runs row by row (the column pass read the map a column at a time, one cache
+//! line a pixel). The tests check the result against the rule written plainly.
+
+/// The clear-floor window's reach (px): a pixel is preferred when every pixel within it
+/// (a 7 × 7 window inside the map) is free.
+const CLEAR_PX: usize = 3;
+
+/// The ends (pixel indices, row-major, the start first in scan order) for a blocked mask
+/// (`blocked[i] != 0`); `None` when nothing is free.
+pub(super) fn free_ends(blocked: &[u8], w: usize, h: usize) -> Option<(usize, usize)> {
+    let stride = w + 2;
+    let pad = |x: usize, y: usize| (y + 1) * stride + x + 1;
+    let clear = clear_cells(blocked, w, h, CLEAR_PX);
+    let len = stride * (h + 2);
+    let (mut free, mut wanted) = (vec![false; len], vec![false; len]);
+    for y in 0..h {
+        for x in 0..w {
+            free[pad(x, y)] = blocked[y * w + x] == 0;
+            wanted[pad(x, y)] = clear[y * w + x];
+        }
+    }
+    drop(clear);
+    let mut sweep = Sweep {
+        free: &free,
+        stride,
+        dist: vec![u32::MAX; len],
+        queue: Vec::with_capacity(len.min(1 << 20)),
+    };
+    // The largest region (the first met in scan order among equals): its size, whether
+    // any of its pixels is clear, and the farthest pixel of the sweep from its first.
+    let mut best: Option<(usize, bool, usize)> = None;
+    for y in 0..h {
+        for x in 0..w {
+            let s = pad(x, y);
+            if !free[s] || sweep.dist[s] != u32::MAX {
+                continue;
+            }
+            let r = sweep.from(s, &wanted);
+            if best.is_none_or(|b| r.size > b.0) {
+                best = Some((r.size, r.any_wanted, r.far()));
+            }
+        }
+    }
+    let (_, any_clear, a) = best?;
+    if !any_clear {
+        // No pixel of the region is clear: any pixel will do.
+        wanted.fill(true);
+    }
+    sweep.dist.fill(u32::MAX);
+    let b = sweep.from(a, &wanted).far();
+    let unpad = |i: usize| (i / stride - 1) * w + i % stride - 1;
+    let (a, b) = (unpad(a), unpad(b));
+    Some((a.min(b), a.max(b)))
+}
+
+/// Breadth-first sweeps over the padded floor (`dist`: u32::MAX where no sweep has been).
+struct Sweep<'a> {
+    free: &'a [bool],
+    stride: usize,
+    dist: Vec<u32>,
+    queue: Vec<u32>,
+}
+
+/// What one sweep found: its region's size, whether a pixel of it is wanted, the farthest
+/// wanted pixel and the farthest of all (the first in scan order among equals).
+struct Swept {
+    size: usize,
+    any_wanted: bool,
+    best: Option<usize>,
+    best_any: usize,
+}
+
+impl Swept {
+    /// The farthest wanted pixel, else the farthest of all.
+    fn far(&self) -> usize {
+        self.best.unwrap_or(self.best_any)
+    }
+}
+
+impl Sweep<'_> {
+    /// Sweep the region of `from` (not yet swept), breadth-first.
+    fn from(&mut self, from: usize, wanted: &[bool]) -> Swept {
+        let (free, stride, dist) = (self.free, self.stride, &mut self.dist);
+        self.queue.clear();
+        self.queue.push(from as u32);
+        dist[from] = 0;
+        let mut out = Swept {
+            size: 0,
+            any_wanted: false,
+            best: None,
+            best_any: from,
+        };
+        let mut head = 0;
+        while let Some(&i) = self.queue.get(head) {
+            head += 1;
+            let i = i as usize;
+            let d = dist[i];
+            // Farther, or as far and earlier in scan order.
+            let better = |b: usize| d > dist[b] || (d == dist[b] && i < b);
+            if wanted[i] {
+                out.any_wanted = true;
+                if out.best.is_none_or(better) {
+                    out.best = Some(i);
+                }
+            }
+            if better(out.best_any) {
+                out.best_any = i;
+            }
+            // The border is blocked: every pixel swept has its four neighbours in the grid.
+            for j in [i - 1, i + 1, i - stride, i + stride] {
+                if free[j] && dist[j] == u32::MAX {
+                    dist[j] = d + 1;
+                    self.queue.push(j as u32);
+                }
+            }
+        }
+        out.size = head;
+        out
+    }
+}
+
+/// Which cells have every cell within `r` (a `(2r+1)²` window, inside the map) free: two
+/// running counts of free cells, along rows then down columns (every column's count kept
+/// while the rows go by), so each cell costs O(1).
+fn clear_cells(blocked: &[u8], w: usize, h: usize, r: usize) -> Vec<bool> {
+    let side = 2 * r + 1;
+    // Free cells in a row ending at each cell, then whether the row window about it is free.
+    let mut row_clear = vec![false; blocked.len()];
+    for y in 0..h {
+        let mut run = 0;
+        for x in 0..w {
+            run = if blocked[y * w + x] == 0 { run + 1 } else { 0 };
+            if run >= side {
+                row_clear[y * w + x - r] = true;
+            }
+        }
+    }
+    let mut clear = vec![false; blocked.len()];
+    let mut runs = vec![0usize; w];
+    for y in 0..h {
+        for (x, run) in runs.iter_mut().enumerate() {
+            *run = if row_clear[y * w + x] { *run + 1 } else { 0 };
+            if *run >= side {
+                clear[(y - r) * w + x] = true;
+            }
+        }
+    }
+    clear
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod properties {
+    use super::super::{Cell, OccupancyMap};
+    use super::*;
+    use crate::geom::Point;
+    use proptest::prelude::*;
+
+    /// The 4-neighbours of cell `i` inside a `w × h` grid.
+    fn neighbours4(i: usize, w: usize, h: usize) -> impl Iterator<Item = usize> {
+        let (x, y) = (i % w, i / w);
+        [
+            (x > 0).then(|| i - 1),
+            (x + 1 < w).then(|| i + 1),
+            (y > 0).then(|| i - w),
+            (y + 1 < h).then(|| i + w),
+        ]
+        .into_iter()
+        .flatten()
+    }
+
+    /// The free cell farthest (breadth-first, 4-connected) from `from` among those `wanted`
+    /// (the farthest of all when none is wanted); the first in scan order among equals.
+    fn farthest(blocked: &[u8], w: usize, h: usize, from: usize, wanted: &[bool]) -> usize {
+        let mut dist = vec![u32::MAX; blocked.len()];
+        let mut queue = std::collections::VecDeque::from([from]);
+        dist[from] = 0;
+        let (mut best, mut best_any) = (None::<usize>, from);
+        while let Some(i) = queue.pop_front() {
+            let better = |b: usize| dist[i] > dist[b] || (dist[i] == dist[b] && i < b);
+            if wanted[i] && best.is_none_or(better) {
+                best = Some(i);
+            }
+            if better(best_any) {
+                best_any = i;
+            }
+            for j in neighbours4(i, w, h) {
+                if blocked[j] == 0 && dist[j] == u32::MAX {
+                    dist[j] = dist[i] + 1;
+                    queue.push_back(j);
+                }
+            }
+        }
+        best.unwrap_or(best_any)
+    }
+
+    /// The ends as first written: the largest region's cells listed and sorted, the 7 × 7
+    /// window looked at cell by cell, each sweep a plain breadth-first search (the oracle
+    /// of the linear-time version).
+    fn naive_free_ends(blocked: &[u8], w: usize, h: usize) -> Option<(usize, usize)> {
+        let mut seen = vec![false; blocked.len()];
+        let mut best: Option<Vec<usize>> = None;
+        for s in 0..blocked.len() {
+            if blocked[s] != 0 || seen[s] {
+                continue;
+            }
+            let (mut region, mut stack) = (Vec::new(), vec![s]);
+            seen[s] = true;
+            while let Some(i) = stack.pop() {
+                region.push(i);
+                for j in neighbours4(i, w, h) {
+                    if blocked[j] == 0 && !seen[j] {
+                        seen[j] = true;
+                        stack.push(j);
+                    }
+                }
+            }
+            if best.as_ref().is_none_or(|b| region.len() > b.len()) {
+                best = Some(region);
+            }
+        }
+        let mut region = best?;
+        region.sort_unstable();
+        const R: usize = 3;
+        let clear = |i: usize| {
+            let (x, y) = (i % w, i / w);
+            x >= R
+                && y >= R
+                && x + R < w
+                && y + R < h
+                && (y - R..=y + R).all(|yy| {
+                    blocked[yy * w + x - R..=yy * w + x + R]
+                        .iter()
+                        .all(|&b| b == 0)
+                })
+        };
+        let any_clear = region.iter().any(|&i| clear(i));
+        let wanted: Vec<bool> = (0..blocked.len()).map(|i| !any_clear || clear(i)).collect();
+        let a = farthest(blocked, w, h, region[0], &wanted);
+        let b = farthest(blocked, w, h, a, &wanted);
+        Some((a.min(b), a.max(b)))
+    }
+
+    /// The map's ends against the oracle's, as points (the image's corners when nothing is free).
+    fn check(blocked: &[u8], w: usize, h: usize) -> Result<(), TestCaseError> {
+        let cells = blocked
+            .iter()
+            .map(|&b| if b != 0 { Cell::Occupied } else { Cell::Free })
+            .collect();
+        let map = OccupancyMap::new(w, h, cells).unwrap();
+        let centre = |i: usize| Point::new((i % w) as f64 + 0.5, (i / w) as f64 + 0.5);
+        let want = naive_free_ends(blocked, w, h).map_or(
+            (Point::new(0.0, 0.0), Point::new(w as f64, h as f64)),
+            |(s, g)| (centre(s), centre(g)),
+        );
+        prop_assert_eq!(map.free_ends(false), want);
+        Ok(())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(300))]
+        /// Random maps (sparse and dense, rooms big enough for a clear 7 × 7 and not): the
+        /// same ends as the oracle.
+        #[test]
+        fn free_ends_match_the_cell_by_cell_rule(
+            (w, h, bits, density) in (1usize..40, 1usize..40, 0u8..4).prop_flat_map(|(w, h, d)| {
+                (Just(w), Just(h), proptest::collection::vec(0u8..16, w * h), Just(d))
+            })
+        ) {
+            let blocked: Vec<u8> = bits.iter().map(|&b| u8::from(b < density * 2)).collect();
+            check(&blocked, w, h)?;
+        }
+
+        /// Grids as the Moving AI importer makes them (each cell n × n px, n from 1 to 3):
+        /// ties between equally far pixels are the rule there, and still the oracle's ends.
+        #[test]
+        fn free_ends_of_upscaled_grids_match_the_rule(
+            (w, h, n, bits, density) in (1usize..30, 1usize..30, 1usize..4, 0u8..4).prop_flat_map(|(w, h, n, d)| {
+                (Just(w), Just(h), Just(n), proptest::collection::vec(0u8..16, w * h), Just(d))
+            })
+        ) {
+            let (pw, ph) = (w * n, h * n);
+            let blocked: Vec<u8> = (0..pw * ph)
+                .map(|i| u8::from(bits[(i / pw / n) * w + (i % pw) / n] < density * 2))
+                .collect();
+            check(&blocked, pw, ph)?;
+        }
+    }
+}
