@@ -451,7 +451,23 @@ pub(super) fn number(v: &Value, field: &str) -> Result<f64, Error> {
     }
 }
 
+/// A point `[x, y]` of two finite numbers, else `None` (then [`point`] says what is wrong):
+/// a ring's points are read without writing their field names, which cost more than the
+/// reading (a 1024-cell map's scene has 22,000 points, three names each).
+fn finite_xy(v: &Value) -> Option<Point> {
+    match v.as_array()?.as_slice() {
+        [x, y] => {
+            let (x, y) = (x.as_f64()?, y.as_f64()?);
+            (x.is_finite() && y.is_finite()).then(|| Point::new(x, y))
+        }
+        _ => None,
+    }
+}
+
 pub(super) fn point(v: &Value, field: &str) -> Result<Point, Error> {
+    if let Some(p) = finite_xy(v) {
+        return Ok(p);
+    }
     match v.as_array() {
         Some(a) if a.len() == 2 => Ok(Point::new(
             number(&a[0], &format!("{field}[0]"))?,
@@ -474,7 +490,7 @@ pub(super) fn ring(v: &Value, field: &str) -> Result<Ring, Error> {
     })?;
     pa.iter()
         .enumerate()
-        .map(|(j, qv)| point(qv, &format!("{field}[{j}]")))
+        .map(|(j, qv)| finite_xy(qv).map_or_else(|| point(qv, &format!("{field}[{j}]")), Ok))
         .collect()
 }
 
