@@ -444,6 +444,20 @@ mod properties {
             }
         }
 
+        /// A Moving AI grid's scene (rooms as holes, the ends, 2 px a cell) reads back from
+        /// its JSON equal to the bit, at simplification 0 and the default: what the page's
+        /// check and the planning worker read when the map opens.
+        #[test]
+        fn moving_ai_scenes_read_back_from_their_json((w, h, seed) in (4usize..40, 4usize..40, any::<u64>()), simplify in any::<bool>()) {
+            let b = room_map(w, h, seed, OUTLINE_ROOMS);
+            let rows: Vec<String> = b.chunks(w).map(|r| r.iter().map(|&c| if c != 0 { '@' } else { '.' }).collect()).collect();
+            let text = format!("type octile\nheight {h}\nwidth {w}\nmap\n{}\n", rows.join("\n"));
+            let map = parse_movingai(&text, 2).unwrap();
+            let scene = map.scene(false, if simplify { 1.5 } else { 0.0 });
+            let back = turnpath::scene::Scene::from_json(&scene.to_json()).unwrap();
+            prop_assert_eq!(back, scene);
+        }
+
         #[test]
         fn random_noise_maps_are_exact(
             (w, h, bits) in (1usize..20, 1usize..20).prop_flat_map(|(w, h)| {
