@@ -286,6 +286,9 @@ async function bigMap(browser, cells, file) {
         setTimeout(() => resolve(NaN), 120_000);
       });
   });
+  // The default map's load measured its own open: only this map's phases are read below.
+  await page.evaluate(() => performance.clearMeasures());
+  for (const w of page.workers()) await w.evaluate(() => performance.clearMeasures()).catch(() => {});
   const width = 2 * cells;
   const opened = page.evaluate((w) => {
     const b = /** @type {any} */ (window).__bench;
@@ -295,6 +298,7 @@ async function bigMap(browser, cells, file) {
   const firstPath = await opened;
   await page.evaluate(() => /** @type {any} */ (window).turnpath.settled());
   const firstSummary = await page.evaluate(() => document.querySelector('#summary')?.textContent ?? '');
+  const phases = await openPhases(page);
   // The longest problem: both ends moved in one go, timed to the drawn answer.
   const q = c.queries[0];
   const longest = await page.evaluate(([q, w]) => {
@@ -316,7 +320,51 @@ async function bigMap(browser, cells, file) {
   }, FRAMES);
   const memory = await tabMemory(page, cdp, browser);
   await context.close();
-  return { map: c.map, cells, firstPath, firstSummary, longest, summary, nodes, drag: d, memory, problems };
+  return { map: c.map, cells, firstPath, firstSummary, phases, longest, summary, nodes, drag: d, memory, problems };
+}
+
+/**
+ * Where the open of a map went (www/phases.js): the page's and the planning worker's
+ * `open:` measures (ms, in the order they ran), the first plan's stages (obstacles /
+ * visibility / search / total, the engine's clock), what crossed the worker boundary
+ * (the scene as JSON, the plan's typed arrays: bytes) and the draw of the opened map
+ * (app.render, every default layer; median of 10).
+ * @param {import('playwright-core').Page} page
+ */
+async function openPhases(page) {
+  const read = () =>
+    performance
+      .getEntriesByType('measure')
+      .filter((m) => m.name.startsWith('open:'))
+      .map((m) => [m.name.slice(6), m.duration, performance.timeOrigin + m.startTime]);
+  /** @type {[string, number, number][]} */
+  const marks = await page.evaluate(read);
+  for (const w of page.workers()) marks.push(...(await w.evaluate(read).catch(() => [])));
+  const page2 = await page.evaluate(() => {
+    const app = /** @type {any} */ (window).turnpath;
+    const draws = [];
+    for (let i = 0; i < 10; i++) {
+      const t = performance.now();
+      app.render();
+      draws.push(performance.now() - t);
+    }
+    draws.sort((a, b) => a - b);
+    const p = app.plan;
+    let arrays = 0;
+    for (const v of Object.values(p)) if (ArrayBuffer.isView(v)) arrays += v.byteLength;
+    for (const k of ['obstacles', 'inflated']) for (const v of Object.values(p[k])) if (ArrayBuffer.isView(v)) arrays += v.byteLength;
+    const s = app.editor.scene;
+    return {
+      draw: draws[5],
+      stages: app.lastTimings.plan,
+      sceneJson: JSON.stringify(s).length,
+      arrays,
+      vertices: s.obstacles.reduce((n, o) => n + (Array.isArray(o) ? o.length : o.outer.length + o.holes.reduce((m, h) => m + h.length, 0)), 0),
+      obstacles: s.obstacles.length,
+    };
+  });
+  // Each realm's clock from its own origin: the epoch times put them in one order.
+  return { marks: marks.sort((a, b) => a[2] - b[2]), ...page2 };
 }
 
 const server = await serveDist('/');
@@ -410,6 +458,10 @@ try {
     const t = r.drag.times, m = r.memory;
     const name = `${r.map} (${r.cells} cells, the .map chosen in the map file input)`;
     console.log(`| ${name}: file chosen → first path drawn (target ≤ ${mark}) | ${f(r.firstPath)} ms, ${ok(r.firstPath, target)}; ${r.firstSummary} |`);
+    const ph = r.phases;
+    const marks = ph.marks.map(([n, ms]) => `${n} ${f(ms)}`).join('; ');
+    console.log(`| ${name}: the open's phases, ms (www/phases.js, page and worker, in the order they began) | ${marks}; plan stages (obstacles / visibility / search / total) ${(ph.stages ?? []).map(f).join(' / ')}; draw (app.render, median of 10) ${f(ph.draw)} |`);
+    console.log(`| ${name}: what the open moved | ${ph.obstacles} obstacles, ${ph.vertices} vertices; scene JSON ${(ph.sceneJson / 1024).toFixed(0)} KiB; plan arrays back ${(ph.arrays / 1024).toFixed(0)} KiB |`);
     console.log(`| ${name}: its longest problem, both ends moved → path drawn (target ≤ ${mark}) | ${f(r.longest)} ms, ${ok(r.longest, target)}; ${r.nodes} nodes; ${r.summary} |`);
     console.log(`| ${name}: goal dragged round a 15-px circle, compute + draw per frame, p50 / p95 / max (${t.length} of ${FRAMES} frames answered; target p95 ≤ 33 ms) | ${spread(t)} ms, ${ok(quantile(t, 0.95), 33)} |`);
     if (r.drag.mainTimes.length) console.log(`| ${name}: drag, main thread p50 / p95 / max; plan in the worker p50 / p95 / max | ${spread(r.drag.mainTimes)} ms; ${spread(r.drag.workerTimes)} ms |`);

@@ -10,6 +10,7 @@ import { messageOf, ringsOf } from './engine.js';
 import { detectOptions } from './jobs.js';
 import { fieldValue, inPixels, lengthAndPx, lengthText, pointText, sizeText, unitOf } from './units.js';
 import { readField, round, settingOf, writeField } from './settings.js';
+import { phase } from './phases.js';
 
 /** @param {string} id */
 const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
@@ -58,7 +59,8 @@ export async function openMapFiles(app, files, ends = null) {
   try {
     if (grids.length) {
       what = grids[0].name;
-      scene = app.engine.openMovingAi(await grids[0].text(), options);
+      const text = await phase('open: read the file', () => grids[0].text());
+      scene = phase('open: .map → scene (Rust import + JSON.parse)', () => app.engine.openMovingAi(text, options));
     } else {
       let yaml = '';
       /** @type {File|undefined} */ let pgm = pgms[0];
@@ -89,14 +91,14 @@ export async function openMapFiles(app, files, ends = null) {
     // The band the panel shows: an explicit 0 unless the map has a vehicle (the panel would
     // otherwise say "auto, L_min" over a band of 0).
     if (scene.margin === undefined && !scene.vehicle) scene.margin = 0;
-    app.engine.update(scene); // the engine's own validation, with its message
+    phase('open: scene checked on the page (engine.update)', () => app.engine.update(scene)); // the engine's own validation, with its message
   } catch (e) {
     app.engine.key = null;
     app.alert(`“${what}” cannot be opened as a map: ${messageOf(e)}. The map is unchanged.`);
     return;
   }
   app.newMap = !ends;
-  app.editor.load(scene, false);
+  phase('open: editor.load (history, fit, sent to the worker)', () => app.editor.load(scene, false));
   last = { files, scene };
   /** @type {HTMLSelectElement} */ (el('example')).value = 'custom';
   const scale = scene.scale_m_per_px ? `, ${scene.scale_m_per_px} m a pixel` : '';

@@ -23,6 +23,7 @@
  */
 
 import { flatGeometry, settingsKey } from './engine.js';
+import { phase } from './phases.js';
 
 /**
  * @typedef {{type:string, id?:number, plan?:PlanView, message?:string, field?:string|null,
@@ -115,7 +116,8 @@ export class Planner {
     const scene = key === this.sentKey ? null : request.scene;
     this.sentKey = key;
     const transfer = [geometry.startGoal.buffer, geometry.xy.buffer, geometry.offsets.buffer];
-    this.getWorker().postMessage(
+    const timed = scene ? phase : (/** @type {string} */ _, /** @type {() => void} */ fn) => fn();
+    timed('open: the map posted to the worker (structured clone)', () => this.getWorker().postMessage(
       {
         type: 'plan',
         id,
@@ -127,7 +129,7 @@ export class Planner {
         edges: request.edges,
       },
       { transfer },
-    );
+    ));
     clearTimeout(this.slowTimer);
     this.slowTimer = setTimeout(() => this.hooks.slow(this.sentAt), SLOW_MS);
   }

@@ -7,6 +7,7 @@
 // settings only when they change) and posts the plan's arrays back (planner.js on the
 // page's side); it also plans the Learn panel's Paper vs exact on the map it holds.
 import { loadEngine, messageOf, errorOf, panicOf, debugPanic } from './engine.js';
+import { phase } from './phases.js';
 
 const MAX_SIDE = 4096;
 const BIG = 2_000_000; // pixels over which the page shows progress
@@ -89,8 +90,12 @@ async function plan(id, m, forbidden, graph, edges = true) {
   const engine = await enginePromise;
   try {
     const t0 = performance.now();
-    engine.updateFlat(m.key, m.scene, m.geometry);
-    const p = engine.plan({ forbidden, graph, edges });
+    // A new map (its scene sent whole) is measured phase by phase (phases.js); a drag's frames are not.
+    const timed = m.scene ? phase : (/** @type {string} */ _, /** @type {() => any} */ fn) => fn();
+    timed('open: worker takes the scene (JSON + set_scene)', () => engine.updateFlat(m.key, m.scene, m.geometry));
+    const p = timed('open: worker plans and reads the arrays', () => engine.plan({ forbidden, graph, edges }), {
+      stages: 'obstacles / visibility / search / total in the plan timings',
+    });
     const workerMs = performance.now() - t0;
     const arrays = [
       p.obstacles.xy,

@@ -160,7 +160,6 @@ fn clear_cells(blocked: &[u8], w: usize, h: usize, r: usize) -> Vec<bool> {
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod properties {
     use super::super::{Cell, OccupancyMap};
-    use super::*;
     use crate::geom::Point;
     use proptest::prelude::*;
 
