@@ -12,15 +12,21 @@
  */
 export function phase(name, fn, detail) {
   const start = performance.now();
-  const done = () => {
-    try {
-      performance.measure(name, { start, detail });
-    } catch {
-      // A realm without User Timing Level 3 (options object) measures nothing.
-    }
-  };
+  const done = () => measured(name, start, detail);
   const r = fn();
   if (r instanceof Promise) return /** @type {T} */ (r.finally(done));
   done();
   return r;
+}
+
+/**
+ * Record the measure `name` from `start` (a `performance.now()` reading) to now.
+ * @param {string} name @param {number} start @param {unknown} [detail]
+ */
+export function measured(name, start, detail) {
+  try {
+    performance.measure(name, { start, detail });
+  } catch {
+    // A realm without User Timing Level 3 (options object) measures nothing.
+  }
 }

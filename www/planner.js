@@ -23,7 +23,7 @@
  */
 
 import { flatGeometry, settingsKey } from './engine.js';
-import { phase } from './phases.js';
+import { measured } from './phases.js';
 
 /**
  * @typedef {{type:string, id?:number, plan?:PlanView, message?:string, field?:string|null,
@@ -116,8 +116,8 @@ export class Planner {
     const scene = key === this.sentKey ? null : request.scene;
     this.sentKey = key;
     const transfer = [geometry.startGoal.buffer, geometry.xy.buffer, geometry.offsets.buffer];
-    const timed = scene ? phase : (/** @type {string} */ _, /** @type {() => void} */ fn) => fn();
-    timed('open: the map posted to the worker (structured clone)', () => this.getWorker().postMessage(
+    const posting = performance.now();
+    this.getWorker().postMessage(
       {
         type: 'plan',
         id,
@@ -129,7 +129,9 @@ export class Planner {
         edges: request.edges,
       },
       { transfer },
-    ));
+    );
+    // A new map's post is one of its open's phases (phases.js); a drag frame's is not measured.
+    if (scene) measured('open: the map posted to the worker (structured clone)', posting);
     clearTimeout(this.slowTimer);
     this.slowTimer = setTimeout(() => this.hooks.slow(this.sentAt), SLOW_MS);
   }
