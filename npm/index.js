@@ -281,6 +281,7 @@ const METHODS = {
   ],
   waypoints: [['yaml', 'bool']],
   import_svg: [['svg', 'str']],
+  import_svg_noted: [['svg', 'str']],
 };
 
 /**

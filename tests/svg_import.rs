@@ -358,3 +358,54 @@ fn messages_quoting_attributes_stay_one_line() {
         assert!(!e.contains('\n') && !e.contains('\r'), "{e:?}");
     }
 }
+
+/// A floor plan as draw.io and Inkscape save one (issue 27, item 7): the white page
+/// first, walls as strokes, a donut by its fill rule, a width in exponent syntax, a white rug
+/// as light as the page; the reading says what became what.
+#[test]
+fn a_floor_plans_reading_says_what_was_read_how() {
+    let (s, read) =
+        turnpath::scene::svg::read_svg(include_str!("data/floor_plan.svg")).expect("imports");
+    // The outer wall (a ring), the middle wall's two pieces, the shelf, the donut, the table.
+    assert_eq!(s.obstacles.len(), 6, "{:?}", s.obstacles);
+    assert_eq!((s.width, s.height), (400.0, 300.0));
+    let holes: Vec<usize> = s.obstacles.iter().map(|o| o.interiors.len()).collect();
+    assert_eq!(
+        holes.iter().sum::<usize>(),
+        2,
+        "the room inside the outer wall, the donut's hole"
+    );
+    let table = s.obstacles.last().unwrap();
+    assert!(close(
+        &table.exterior,
+        &poly(&[
+            (270.0, 200.0),
+            (285.0, 200.0),
+            (285.0, 240.0),
+            (270.0, 240.0)
+        ])
+    ));
+    assert_eq!(
+        read,
+        turnpath::scene::svg::Reading {
+            filled: 2,
+            stroked: 3,
+            filled_and_stroked: 0,
+            holes: 2,
+            light: 1,
+            page: Some("rect#page (line 3)".into()),
+        }
+    );
+    assert_eq!(
+        read.note(),
+        "Read: 2 filled shapes, 3 strokes as walls of their width, 2 free insides (holes), \
+         rect#page (line 3) as the page, not an obstacle, 1 shape no darker than the page left out."
+    );
+    assert!(plan(&s).reachable);
+    // Nothing that blocks: said so.
+    let blank = r#"<svg viewBox="0 0 10 10"><rect width="10" height="10" fill="white"/></svg>"#;
+    assert_eq!(
+        turnpath::scene::svg::read_svg(blank).unwrap().1.note(),
+        "Read: rect (line 1) as the page, not an obstacle."
+    );
+}

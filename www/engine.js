@@ -423,9 +423,13 @@ export class EngineApi {
     return JSON.parse(this.engine.picture_scene(JSON.stringify(options)));
   }
 
-  /** An SVG drawing as a scene object (obstacles, start, goal); throws naming the element. @param {string} svg @returns {Scene} */
-  importSvg(svg) {
-    return JSON.parse(this.engine.import_svg(svg));
+  /**
+   * An SVG drawing as its scene and the engine's note saying how its shapes were read
+   * (“Read: 2 filled shapes, 3 strokes as walls…”); throws naming the element.
+   * @param {string} svg @returns {{scene: Scene, note: string}}
+   */
+  importSvgNoted(svg) {
+    return JSON.parse(this.engine.import_svg_noted(svg));
   }
 
   /**

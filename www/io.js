@@ -184,11 +184,16 @@ export async function openSceneFile(app, file) {
     scene.width = Math.ceil(x * 1.05) || 100;
     scene.height = Math.ceil(y * 1.05) || 100;
   }
-  loadScene(app, scene, 'That scene');
+  const name = /** @type {File} */ (file).name;
+  loadScene(app, scene, 'That scene', `Scene from ${name || 'a file'}. Drag anything to edit it.`);
 }
 
-/** Hand a scene to the engine and, if it takes it, to the editor; else the map stays. @param {any} app @param {any} scene @param {string} what */
-function loadScene(app, scene, what) {
+/**
+ * Hand a scene to the engine and, if it takes it, to the editor; else the map stays. The
+ * note says where the map came from (unless it is an example): the last map's never stays.
+ * @param {any} app @param {any} scene @param {string} what @param {string} note
+ */
+function loadScene(app, scene, what, note) {
   if (scene.version !== 2 && scene.version !== 3) scene.version = 1; // 2: walls with holes, a bounded world; 3: a map
   try {
     app.engine.update(scene); // the engine's own validation, with its message
@@ -199,6 +204,7 @@ function loadScene(app, scene, what) {
   }
   app.newMap = true;
   app.editor.load(scene, false);
+  if (/** @type {HTMLSelectElement} */ (el('example')).value === 'custom') el('example-note').textContent = note;
 }
 
 /**
@@ -211,14 +217,15 @@ export async function openSvgFile(app, file) {
     app.alert('That drawing is too large (over 20 MB); the map is unchanged.');
     return;
   }
-  let scene;
+  let read;
   try {
-    scene = app.engine.importSvg(await file.text());
+    read = app.engine.importSvgNoted(await file.text());
   } catch (e) {
     app.alert(`That drawing cannot be a map: ${e instanceof Error ? e.message : String(e)}. The map is unchanged.`);
     return;
   }
-  loadScene(app, scene, 'That drawing');
+  const name = /** @type {File} */ (file).name || 'the drawing';
+  loadScene(app, read.scene, 'That drawing', `Drawing ${name}. ${read.note} Drag anything to edit it.`);
 }
 
 /** A first shape check, so a wrong file gets a clear message. @param {Record<string, unknown>} s */

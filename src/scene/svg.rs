@@ -46,9 +46,12 @@ use crate::Error;
 
 mod fill;
 mod paint;
+mod rule;
 mod stroke;
 mod xml;
 use paint::{Paint, Style};
+pub use rule::Reading;
+use rule::{page_paint, painted};
 use xml::*;
 
 /// A subpath (or a basic shape): its points and whether it is closed.
@@ -385,6 +388,11 @@ const IGNORED: [&str; 13] = [
 
 /// Read an SVG drawing as a scene (see the module documentation).
 pub fn import_svg(text: &str) -> Result<Scene, Error> {
+    read_svg(text).map(|(scene, _)| scene)
+}
+
+/// Read an SVG drawing as a scene, with how the paint rule read its shapes.
+pub fn read_svg(text: &str) -> Result<(Scene, Reading), Error> {
     if text.len() > MAX_SVG_BYTES {
         return Err(bad(
             "",
@@ -399,6 +407,7 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
     // The page's grey level, and whether a shape has been painted yet (the first, when
     // it covers the map in a light paint, is the page).
     let (mut page, mut painted_any) = (1.0, false);
+    let mut reading = Reading::default();
     for tag in tags {
         let Some(tag) = tag else {
             stack.pop();
@@ -486,10 +495,13 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
         if paints && !std::mem::replace(&mut painted_any, true) {
             if let Some(grey) = page_paint(&shapes, local, &f, size) {
                 page = grey;
+                reading.page = Some(el);
                 continue;
             }
         }
-        for region in painted(&shapes, local == "line", &f.style, page, &el)? {
+        let regions = painted(&shapes, local == "line", &f.style, page, &el)?;
+        reading.count(&regions, local == "line", &f.style, page);
+        for region in regions {
             obstacles.push(region, &f.m, &el)?;
         }
     }
@@ -511,7 +523,7 @@ pub fn import_svg(text: &str) -> Result<Scene, Error> {
     scene.width = w;
     scene.height = h;
     scene.validate()?;
-    Ok(scene)
+    Ok((scene, reading))
 }
 
 /// The obstacles so far and their vertex count.
@@ -547,75 +559,6 @@ impl Painted {
         self.polygons.push(poly);
         Ok(())
     }
-}
-
-/// The paint rule: what an element paints darker than the page (grey level `page`), as
-/// regions in its own coordinates. The fill (of every outline, an open one closed as SVG
-/// fills it; never of a `line`) by the fill rule; the stroke as walls of its width; both
-/// together as the fill grown by half the stroke. An outline with no area is refused
-/// when only its fill would paint it (it would block nothing), as before.
-fn painted(
-    shapes: &[Subpath],
-    is_line: bool,
-    s: &Style,
-    page: f64,
-    el: &str,
-) -> Result<Vec<Polygon>, Error> {
-    let (fills, strokes) = (s.fill_blocks(page) && !is_line, s.stroke_blocks(page));
-    let mut out = Vec::new();
-    if fills {
-        let rings: Vec<Ring> = shapes
-            .iter()
-            .filter(|(pts, _)| !(strokes && crate::scene::validate::all_on_one_line(pts)))
-            .map(|(pts, _)| pts.clone())
-            .collect();
-        if let Some(r) = rings
-            .iter()
-            .find(|r| crate::scene::validate::all_on_one_line(r))
-        {
-            validate_obstacle(r, 0).map_err(|e| match e {
-                Error::BadScene { message, .. } => bad(el, message),
-                other => other,
-            })?;
-        }
-        let regions = fill::fill_regions(rings, s.evenodd);
-        if !strokes {
-            return Ok(regions);
-        }
-        // Fill and stroke as one region each: the fill's outline grown by half the width.
-        let grown: Option<Vec<Polygon>> = regions.iter().map(|r| stroke::grown(r, s)).collect();
-        if let Some(g) = grown {
-            return Ok(g);
-        }
-        out = regions;
-    }
-    if strokes {
-        for (pts, closed) in shapes {
-            out.extend(stroke::stroke_regions(pts, *closed, false, s));
-        }
-    }
-    Ok(out)
-}
-
-/// The grey level of the page when the first painted shape is it: a rectangle covering
-/// the map (`size`) filled in a light paint (Inkscape and draw.io put one first).
-fn page_paint(shapes: &[Subpath], local: &str, f: &Frame, size: Option<(f64, f64)>) -> Option<f64> {
-    let (w, h) = size?;
-    let [_, b, c, ..] = f.m.0;
-    let Paint::Grey(grey) = f.style.fill else {
-        return None;
-    };
-    if local != "rect"
-        || b != 0.0
-        || c != 0.0
-        || grey < 0.5
-        || f.style.fill_opacity * f.style.opacity < 1.0
-    {
-        return None;
-    }
-    let pts: Vec<Point> = shapes[0].0.iter().map(|p| f.m.apply(p.x, p.y)).collect();
-    let bb = crate::geom::Bbox::of(&pts);
-    (bb.min_x <= 0.0 && bb.min_y <= 0.0 && bb.max_x >= w && bb.max_y >= h).then_some(grey)
 }
 
 /// An element's outlines in its own coordinates (`None`: not a shape), `closed` each.

@@ -13,4 +13,14 @@ impl Engine {
             .map(|s| s.to_json())
             .map_err(js_error)
     }
+
+    /// An SVG drawing as `{"scene": …, "note": "Read: …"}`: the scene JSON of
+    /// [`Engine::import_svg`] and the sentence saying how the paint rule read its shapes
+    /// ([`crate::scene::svg::Reading::note`]), the note the page shows beside the map.
+    pub fn import_svg_noted(&self, svg: &str) -> Result<String, JsError> {
+        let (scene, reading) = crate::scene::svg::read_svg(svg).map_err(js_error)?;
+        let note =
+            serde_json::to_string(&reading.note()).map_err(|e| JsError::new(&e.to_string()))?;
+        Ok(format!("{{\"scene\":{},\"note\":{note}}}", scene.to_json()))
+    }
 }

@@ -1,5 +1,6 @@
 // Issue 15 in the browser: an Inkscape SVG opens (and drops) as a map, a curve is refused
-// naming the element with the map kept; an engine panic shows its message; and the app and
+// naming the element with the map kept; a floor plan's page, stroked walls and donut read by
+// the one paint rule, as its note says (issue 27, item 7); an engine panic shows its message; and the app and
 // the CLI read the same pictures the same way (a transparent PNG, a colour-profiled JPEG).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -253,6 +254,67 @@ test('an Inkscape SVG opens and drops as a map; a curve is refused naming the el
       .dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
   }, INKSCAPE);
   await page.waitForFunction(() => window.turnpath.editor.scene.obstacles[0][1][0] === 50, null, { timeout: 15000 });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a floor plan SVG: the white page is no obstacle, strokes are walls, the note says what was read how', async () => {
+  const { page, context, problems } = await openPage(site.browser, site.server.url);
+  await waitReady(page);
+  // A Moving AI map first: its note must not stay once the drawing is shown.
+  const rows = Array.from({ length: 6 }, (_, r) => (r === 3 ? '..@@@@....' : '..........'));
+  await page.locator('#open-map').setInputFiles({
+    name: 'grid.map',
+    mimeType: 'text/plain',
+    buffer: Buffer.from(`type octile\nheight 6\nwidth 10\nmap\n${rows.join('\n')}\n`),
+  });
+  await page.waitForFunction(() => /^Map from grid\.map/.test(document.querySelector('#example-note').textContent));
+  await page.setInputFiles('#open-image', {
+    name: 'floor_plan.svg',
+    mimeType: 'image/svg+xml',
+    buffer: readFileSync(join(ROOT, 'tests', 'data', 'floor_plan.svg')),
+  });
+  await page.waitForFunction(() => window.turnpath.editor.scene.width === 400, null, { timeout: 15000 });
+  await page.evaluate(() => window.turnpath.settled());
+  const map = await page.evaluate(() => {
+    const s = window.turnpath.editor.scene;
+    const box = (ring) => {
+      const xs = ring.map((p) => p[0]);
+      const ys = ring.map((p) => p[1]);
+      return [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)];
+    };
+    return {
+      boxes: s.obstacles.map((o) => box(Array.isArray(o) ? o : o.outer)),
+      holes: s.obstacles.map((o) => (Array.isArray(o) ? 0 : (o.holes ?? []).length)),
+      summary: document.querySelector('#summary').textContent,
+      note: document.querySelector('#example-note').textContent,
+    };
+  });
+  // The page rect (0 0 400 300) is not among them; the outer wall is the stroke's ring, 6 wide.
+  assert.equal(map.boxes.length, 6, JSON.stringify(map.boxes));
+  assert.ok(!map.boxes.some((b) => b[0] <= 0 && b[1] <= 0 && b[2] >= 400 && b[3] >= 300), 'no obstacle is the page');
+  assert.deepEqual(map.boxes[0], [7, 7, 393, 293], 'the outer wall: the stroke, half its width each side');
+  assert.deepEqual(map.boxes[5], [270, 200, 285, 240], 'the table 1.5e1 wide');
+  assert.equal(
+    map.holes.reduce((a, b) => a + b, 0),
+    2,
+    'the room inside the outer wall and the donut’s hole are free',
+  );
+  assert.match(map.summary, /^6 obstacles · path \d+\.\d\d px$/);
+  assert.equal(
+    map.note,
+    'Drawing floor_plan.svg. Read: 2 filled shapes, 3 strokes as walls of their width, 2 free insides (holes), ' +
+      'rect#page (line 3) as the page, not an obstacle, 1 shape no darker than the page left out. Drag anything to edit it.',
+  );
+  // The next map has its own note.
+  await page.setInputFiles('#open-image', {
+    name: 'classroom.svg',
+    mimeType: 'image/svg+xml',
+    buffer: Buffer.from(INKSCAPE),
+  });
+  await page.waitForFunction(() =>
+    /^Drawing classroom\.svg\. Read: /.test(document.querySelector('#example-note').textContent),
+  );
   assert.deepEqual(problems, []);
   await context.close();
 });
