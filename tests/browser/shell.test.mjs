@@ -608,29 +608,48 @@ test('calm defaults: summary first, timings behind a toggle, dark mode, dense la
   await dark.context.close();
 });
 
-test('accessibility: axe-core finds no serious or critical violations (desktop and phone, light and dark, presenting)', async () => {
+test('accessibility: axe-core finds no moderate, serious or critical violations (desktop and phone, light and dark, Learn, presenting)', async () => {
   const source = await readFile(new URL('../../node_modules/axe-core/axe.min.js', import.meta.url), 'utf8');
   const desktop = { width: 1280, height: 800 };
   const phone = { width: 390, height: 844 };
+  /** Presenting Figure 9's search, five steps in; with `keys`, the "?" sheet open over it. */
+  const presenting = (keys) => async (page) => {
+    await page.waitForFunction(() => !!document.querySelector('.teach'));
+    await page.locator('#present').click();
+    await page.waitForSelector('body.tp-present .teach-dock .teach-stepper');
+    for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
+    if (keys) {
+      await page.keyboard.press('?');
+      await page.waitForFunction(() => document.querySelector('#keys').open);
+    }
+  };
+  /** Learn open on Figure 9, the step-through five steps in (the phone's split view). */
+  const learning = async (page) => {
+    await page.waitForFunction(() => !!document.querySelector('.teach'));
+    await page.selectOption('#example', 'figure9');
+    await page.waitForFunction(() => /37\.43/.test(document.querySelector('#summary')?.textContent ?? ''));
+    await page.getByRole('button', { name: 'Learn' }).click();
+    await page.locator('#teach-step > summary').click();
+    const step = page.getByRole('button', { name: 'Step', exact: true });
+    for (let i = 0; i < 5; i++) await step.click();
+  };
   const cases = [];
   for (const colorScheme of ['light', 'dark']) {
-    cases.push([desktop, { colorScheme }, false], [phone, { hasTouch: true, isMobile: true, colorScheme }, false]);
-    cases.push([desktop, { colorScheme }, true]);
+    const touch = { hasTouch: true, isMobile: true, colorScheme };
+    cases.push([desktop, { colorScheme }, null, ''], [phone, touch, null, '']);
+    cases.push([desktop, { colorScheme }, presenting(false), 'presenting']);
+    cases.push([desktop, { colorScheme }, presenting(true), 'presenting, keys sheet']);
+    cases.push([desktop, { colorScheme }, learning, 'Learn'], [phone, touch, learning, 'Learn']);
   }
-  for (const [viewport, options, present] of cases) {
+  for (const [viewport, options, setup, what] of cases) {
     const { page, context } = await open(viewport, options);
-    if (present) {
-      await page.waitForFunction(() => !!document.querySelector('.teach'));
-      await page.locator('#present').click();
-      await page.waitForSelector('body.tp-present .teach-dock .teach-stepper');
-      for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
-    }
+    if (setup) await setup(page);
     // Evaluated through the debugger protocol, so the page's CSP (no inline scripts) stands.
     await page.evaluate(source);
     const found = await page.evaluate(async () => {
       const r = await window.axe.run(document, { resultTypes: ['violations'] });
       return r.violations
-        .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+        .filter((v) => v.impact !== 'minor')
         .map(
           (v) =>
             `${v.id}: ${v.nodes
@@ -639,7 +658,7 @@ test('accessibility: axe-core finds no serious or critical violations (desktop a
               .join(', ')}`,
         );
     });
-    assert.deepEqual(found, [], `${viewport.width} px, ${options.colorScheme}${present ? ', presenting' : ''}`);
+    assert.deepEqual(found, [], `${viewport.width} px, ${options.colorScheme}${what ? `, ${what}` : ''}`);
     await context.close();
   }
 });

@@ -40,7 +40,8 @@ export function createPresenter(shared) {
     class: 'teach-keys',
     text: [...STEP_ACTIONS.slice(0, 5), OWN_KEYS[0]].map((a) => `${a.label} ${a.short}`).join(' · '),
   });
-  dock.append(el('div', { class: 'teach-dock-head' }, [el('h2', { text: 'Step through the search' }), exit]), keys);
+  // h1: while presenting the header (the page's heading) is hidden, so the dock's title is it.
+  dock.append(el('div', { class: 'teach-dock-head' }, [el('h1', { text: 'Step through the search' }), exit]), keys);
   const stageBox = /** @type {HTMLDetailsElement} */ (
     el('details', { class: 'teach-dock-stages' }, [el('summary', { text: 'Stage views (enlarged)' })])
   );
