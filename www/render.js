@@ -512,10 +512,14 @@ function drawTurningPoints(ctx, view, tp, stale) {
     ctx.textAlign = 'left';
     ctx.textBaseline = 'middle';
     const t = 'turning points as detected (the map was edited since)';
+    const w = ctx.measureText(t).width + 6;
+    // Right of the ring, or left of it where the view ends first (never cut off at its edge).
+    const left = x + 9 + w > view.width ? Math.max(0, x - 9 - w) : x + 9;
+    const top = Math.min(Math.max(y - 8, 0), view.height - 16);
     ctx.fillStyle = C.halo;
-    ctx.fillRect(x + 9, y - 8, ctx.measureText(t).width + 6, 16);
+    ctx.fillRect(left, top, w, 16);
     ctx.fillStyle = C.turning;
-    ctx.fillText(t, x + 12, y);
+    ctx.fillText(t, left + 3, top + 8);
   }
 }
 

@@ -5,6 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useServerAndBrowser, openPage, waitReady, frames, summaryText, screenOf } from './harness.mjs';
 import { encodeGif, rasterize } from './gif.mjs';
+import { mapTexts } from './teach/app.mjs';
 
 const site = useServerAndBrowser();
 
@@ -642,6 +643,53 @@ test('undo and redo put back the detection settings of the map they restore, wit
   await inputOnly(page, 'p-c', '1.5');
   await settled(page);
   assert.deepEqual(await counts(page), await engineCounts(page, { ...DEFAULTS, c: 1.5 }));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('after an edit the turning-point rings say they are as detected, inside the view; undo back to the detected map makes them current', async () => {
+  const { page, problems, context } = await openPage(site.browser, site.server.url);
+  await waitReady(page);
+  // Table 2's first turning point is near the map's right edge: the tag must not run off it.
+  await page.getByLabel('Example').selectOption({ label: 'Table 2 stars' });
+  await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, {
+    timeout: 15000,
+  });
+  const TAG = 'turning points as detected (the map was edited since)';
+  const tagged = async () => (await mapTexts(page)).includes(TAG);
+  assert.equal(await page.locator('[data-layer="turningPoints"]').isChecked(), true, 'the layer is on');
+  assert.equal(await tagged(), false, 'as detected, the rings are the map’s corners');
+  // Move obstacle 1 by 40 px from the keyboard (N: start, goal, obstacle 1).
+  await page.locator('#view').focus();
+  for (let i = 0; i < 3; i++) await page.keyboard.press('n');
+  for (let i = 0; i < 4; i++) await page.keyboard.press('Shift+ArrowRight');
+  await page.evaluate(() => window.turnpath.settled());
+  await frames(page, 2);
+  assert.equal(await tagged(), true, 'the rings at the old place are marked');
+  // On the screen: the tag's text lies inside the canvas (recorded as the map is drawn).
+  const drawn = await page.evaluate(async (tag) => {
+    const proto = CanvasRenderingContext2D.prototype;
+    const fillText = proto.fillText;
+    const seen = [];
+    proto.fillText = function (t, x, y, ...rest) {
+      if (t === tag && this.canvas.id === 'view') {
+        const m = this.getTransform();
+        const w = this.measureText(t).width;
+        seen.push({ left: m.a * x + m.e, right: m.a * (x + w) + m.e, canvas: this.canvas.width });
+      }
+      return fillText.call(this, t, x, y, ...rest);
+    };
+    window.turnpath.redraw();
+    await new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
+    proto.fillText = fillText;
+    return seen;
+  }, TAG);
+  assert.ok(drawn.length >= 1, 'drawn on the canvas');
+  for (const d of drawn) assert.ok(d.left >= 0 && d.right <= d.canvas, `inside the canvas: ${JSON.stringify(d)}`);
+  await page.keyboard.press('Control+z');
+  await page.evaluate(() => window.turnpath.settled());
+  await frames(page, 2);
+  assert.equal(await tagged(), false, 'undo: the detected map again');
   assert.deepEqual(problems, []);
   await context.close();
 });
