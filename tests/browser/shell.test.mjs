@@ -24,6 +24,17 @@ async function open(viewport, options) {
   return o;
 }
 
+/** Figure 9 with Learn open and its step-through five steps in (the phone's split view); the Step button. */
+async function learnFigure9(page) {
+  await page.selectOption('#example', 'figure9');
+  await page.waitForFunction(() => /37\.43/.test(document.querySelector('#summary')?.textContent ?? ''));
+  await page.getByRole('button', { name: 'Learn' }).click();
+  await page.locator('#teach-step > summary').click();
+  const step = page.getByRole('button', { name: 'Step', exact: true });
+  for (let i = 0; i < 5; i++) await step.click();
+  return step;
+}
+
 /** Wait until the planner has answered for the latest map. */
 const settled = (page) => page.evaluate(() => window.turnpath.settled());
 
@@ -539,12 +550,7 @@ test('phone: the header answer shortens to fit whole, the map grows when Control
     );
     await page.locator('#panel-toggle').click();
     // Learn: the map stays on screen while the search is stepped below it.
-    await page.selectOption('#example', 'figure9');
-    await page.waitForFunction(() => /37\.43/.test(document.querySelector('#summary')?.textContent ?? ''));
-    await page.getByRole('button', { name: 'Learn' }).click();
-    await page.locator('#teach-step > summary').click();
-    const step = page.getByRole('button', { name: 'Step', exact: true });
-    for (let i = 0; i < 5; i++) await step.click();
+    const step = await learnFigure9(page);
     const map = await page.locator('#view').boundingBox();
     assert.ok(map.y >= 0 && map.y + map.height <= 844 && map.height >= 200, `map in view: ${JSON.stringify(map)}`);
     const stepBox = await step.boundingBox();
@@ -623,15 +629,9 @@ test('accessibility: axe-core finds no moderate, serious or critical violations 
       await page.waitForFunction(() => document.querySelector('#keys').open);
     }
   };
-  /** Learn open on Figure 9, the step-through five steps in (the phone's split view). */
   const learning = async (page) => {
     await page.waitForFunction(() => !!document.querySelector('.teach'));
-    await page.selectOption('#example', 'figure9');
-    await page.waitForFunction(() => /37\.43/.test(document.querySelector('#summary')?.textContent ?? ''));
-    await page.getByRole('button', { name: 'Learn' }).click();
-    await page.locator('#teach-step > summary').click();
-    const step = page.getByRole('button', { name: 'Step', exact: true });
-    for (let i = 0; i < 5; i++) await step.click();
+    await learnFigure9(page);
   };
   const cases = [];
   for (const colorScheme of ['light', 'dark']) {
