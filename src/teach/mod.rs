@@ -13,6 +13,7 @@
 
 pub mod compare;
 mod corners;
+pub mod lesson;
 
 use serde::Serialize;
 
@@ -28,10 +29,10 @@ use crate::stages::visibility::{
 /// samples up to [`MAX_DETECTION_POINTS`](crate::stages::visibility::MAX_DETECTION_POINTS)).
 pub const MAX_LISTED_DETECTION_POINTS: usize = 2000;
 
-/// The largest map that is taught, in nodes (its obstacles' corners plus the start and
-/// goal): up to this the engine records the search trace, and the page's Learn panel plans
-/// the map on an engine of its own; a larger map is planned in the worker only, and the
-/// panel says it is too big for its views.
+/// The largest map whose plans on the wasm `Engine` record the search trace, in
+/// nodes (its obstacles' corners plus the start and goal; the npm package's step-through).
+/// The app's Learn panel asks its planning worker for a [`lesson::Lesson`] instead, up to
+/// [`lesson::LESSON_MAX_NODES`].
 pub const TEACH_MAX_NODES: usize = 500;
 
 /// Where a forbidden segment crosses an obstacle's boundary.

@@ -137,6 +137,7 @@ impl Default for Engine {
 }
 
 mod drawings;
+mod lesson;
 mod links;
 mod maps;
 mod planner;
@@ -144,6 +145,7 @@ mod units;
 mod vision;
 
 // The free functions, where the Node-run tests (tests/wasm_api.rs, planner_wasm.rs) reach them.
+pub use lesson::Lesson;
 pub use links::{decode_link, default_layers, detect_limits, encode_link, teach_max_nodes};
 pub use planner::{plan_json, vehicle_limits};
 pub use units::{obstacle_name, Measure};
