@@ -15,7 +15,6 @@ import init, {
   last_panic,
   obstacle_name,
   render_polygons_rgba,
-  teachMaxNodes,
   vehicle_limits,
 } from '../pkg/turnpath.js';
 
@@ -176,8 +175,7 @@ export class EngineApi {
   }
 
   /**
-   * The Engine as one use sees it (the Learn panel's app map, step-through, comparison,
-   * vision views), all on this one Engine: a view records the calls that set its scene,
+   * The Engine as one use sees it (the Learn panel's vision views), all on this one Engine: a view records the calls that set its scene,
    * plan or detection and, when another use changed them since, plays them again before it
    * reads. `replay` stands in for the recorded calls (the app map's mirror: it plans the
    * app's current map when stale); `refuse()` gives the message with which a plan or a
@@ -264,18 +262,6 @@ export class EngineApi {
     } catch (e) {
       return !panicOf(e); // an ordinary refusal is the scene's, and a plan will say it
     }
-  }
-
-  /**
-   * Plan `scene` here with the whole graph (the Learn panel's copy of the app's map, which
-   * the worker plans for the page).
-   * @param {Scene} scene
-   */
-  planHere(scene) {
-    this.update(scene);
-    this.engine.set_full_graph(true);
-    this.engine.plan();
-    engines.plans++;
   }
 
   /** R_min and L_min in metres for a vehicle. @param {Vehicle} v @returns {number[]} */
@@ -379,6 +365,17 @@ export class EngineApi {
    */
   comparison() {
     return JSON.parse(this.engine.comparison_json());
+  }
+
+  /**
+   * A lesson on the map this engine holds (Rust `teach::lesson::Lesson`: the whole graph
+   * and the search's steps up to `LESSON_MAX_NODES`), for the planning worker to answer the
+   * Learn panel's step-through, forbidden segments and stage views; `search` '' for the
+   * scene's own. The caller frees it when the map changes.
+   * @param {''|'modified'|'dijkstra'} search
+   */
+  lesson(search) {
+    return this.engine.lesson(search);
   }
 
   /** Dark polygons on white as RGBA. @param {Float64Array} xy @param {Uint32Array} offsets @param {number} w @param {number} h */
@@ -547,14 +544,6 @@ export function detectionLimits() {
 /** The layers a new map shows, from the engine (`Layers::default`). @returns {Layers} */
 export function startingLayers() {
   return JSON.parse(defaultLayers());
-}
-
-/**
- * The largest map the Learn panel plans on the page, in nodes (Rust
- * `teach::TEACH_MAX_NODES`); nodesOf(scene) is the same count the engine makes.
- */
-export function teachingLimit() {
-  return teachMaxNodes();
 }
 
 /** A scene's nodes as the engine counts them for teaching: its corners, the start and the goal. @param {Scene} scene */

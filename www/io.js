@@ -10,9 +10,23 @@ const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
 
 const MAX_SCENE_BYTES = 20_000_000;
 
-/** @typedef {import('./main.js').App} App */
+/**
+ * @typedef {import('./main.js').App} App
+ * @typedef {Pick<App, 'plan' | 'detection' | 'overlays'> & {
+ *   editor: Pick<App['editor'], 'scene'>, ui: Pick<App['ui'], 'layers'>,
+ * }} ExportHost  what an export draws (main.js's App is one): the map, its plan, detection,
+ *   layers and overlays
+ * @typedef {Pick<App, 'alert' | 'newMap'> & {
+ *   editor: Pick<App['editor'], 'load'>,
+ *   engine: Pick<import('./engine.js').EngineApi, 'update' | 'key' | 'importSvg'>,
+ * }} SceneHost  what opening a scene file or a drawing calls: the engine's reader and
+ *   validation, the editor's load, alerts
+ * @typedef {ExportHost & SceneHost & Pick<App, 'openFiles' | 'openFile' | 'notice' | 'alert' | 'redraw' | 'view' |
+ *   'shareState' | 'shareApi'>} IOHost  what the file inputs, drops, pastes, exports and
+ *   the share button call
+ */
 
-/** @param {App} app */
+/** @param {IOHost} app */
 export function setupIO(app) {
   const image = /** @type {HTMLInputElement} */ (el('open-image'));
   image.addEventListener('change', () => {
@@ -122,7 +136,7 @@ export function setupIO(app) {
 
 /**
  * What the canvas shows, for an export: no selection, hover or draft.
- * @param {App} app @returns {import('./render.js').RenderState}
+ * @param {ExportHost} app @returns {import('./render.js').RenderState}
  */
 export function exportState(app) {
   return {
@@ -152,7 +166,7 @@ function download(blob, name) {
 
 /**
  * Restore a scene JSON file. The engine validates it; on any problem the map stays.
- * @param {App} app @param {Blob} file
+ * @param {SceneHost} app @param {Blob} file
  */
 export async function openSceneFile(app, file) {
   if (file.size > MAX_SCENE_BYTES) {
@@ -187,7 +201,7 @@ export async function openSceneFile(app, file) {
   loadScene(app, scene, 'That scene');
 }
 
-/** Hand a scene to the engine and, if it takes it, to the editor; else the map stays. @param {any} app @param {any} scene @param {string} what */
+/** Hand a scene to the engine and, if it takes it, to the editor; else the map stays. @param {SceneHost} app @param {any} scene @param {string} what */
 function loadScene(app, scene, what) {
   if (scene.version !== 2 && scene.version !== 3) scene.version = 1; // 2: walls with holes, a bounded world; 3: a map
   try {
@@ -204,7 +218,7 @@ function loadScene(app, scene, what) {
 /**
  * Open an SVG drawing (Inkscape, draw.io) as a map: the engine turns its polygons, rects and
  * straight paths into obstacles, or names the element it cannot read; the map stays then.
- * @param {import('./main.js').App} app @param {Blob} file
+ * @param {SceneHost} app @param {Blob} file
  */
 export async function openSvgFile(app, file) {
   if (file.size > MAX_SCENE_BYTES) {

@@ -16,6 +16,27 @@ const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
 
 /** @typedef {import('./main.js').App} App */
 /** @typedef {import('./types.js').Why} Why  the plan JSON's `why` (Rust `why::Why`) */
+/** @typedef {import('./engine.js').EngineApi} EngineApi */
+/**
+ * What the no-path words and marks read (main.js's App is one): the map and its plan, with
+ * the ends it was planned for.
+ * @typedef {Pick<App, 'plan' | 'planEnds'> & {editor: Pick<App['editor'], 'scene'>}} PlanHost
+ */
+/**
+ * The map frame's read-out: the plan, and the engine's metres through the scene's frame.
+ * @typedef {PlanHost & {engine: Pick<EngineApi, 'metresPerPixel'>}} FrameHost
+ */
+/**
+ * What opening a map, the simplification field, the waypoints and the no-path overlay read
+ * and call: the editor's load, the engine's importers and validation, alerts, the
+ * engine's limits and the panel's detection settings, the app's overlays.
+ * @typedef {FrameHost & Pick<App, 'alert' | 'alertTimer' | 'limits' | 'newMap' | 'baseOverlays' | 'overlays'> & {
+ *   ui: Pick<App['ui'], 'detect'>,
+ *   editor: Pick<App['editor'], 'scene' | 'load'>,
+ *   engine: Pick<EngineApi, 'metresPerPixel' | 'openMovingAi' | 'yamlImage' | 'openPictureMap' | 'openPgm' |
+ *     'update' | 'key' | 'waypoints' | 'engine'>,
+ * }} MapsHost
+ */
 
 const MAX_MAP_BYTES = 50_000_000;
 
@@ -26,7 +47,7 @@ const MAX_MAP_BYTES = 50_000_000;
  */
 let last = null;
 
-/** The corner simplification field's value (px), the engine's default until it is changed. @param {App} app */
+/** The corner simplification field's value (px), the engine's default until it is changed. @param {Pick<MapsHost, 'limits'>} app */
 function simplifyPx(app) {
   const v = /** @type {number} */ (readField('map-simplify'));
   return Number.isFinite(v) ? v : app.limits.simplify.default;
@@ -42,7 +63,7 @@ export function isMapFile(f) {
  * the YAML that names it. A broken file gets an alert naming it and the map stays.
  * `ends`: keep this start and goal (a re-open with a new simplification) instead of the
  * map's own.
- * @param {App} app @param {File[]} files @param {{start:number[], goal:number[]}|null} [ends]
+ * @param {MapsHost} app @param {File[]} files @param {{start:number[], goal:number[]}|null} [ends]
  */
 export async function openMapFiles(app, files, ends = null) {
   const of = (/** @type {RegExp} */ re) => files.filter((f) => re.test(f.name));
@@ -124,7 +145,7 @@ async function pictureRgba(file) {
 /**
  * The map frame's read-out in the panel: start, goal and path length in metres (pixels
  * beside them); hidden when the scene has no frame or scale.
- * @param {App} app
+ * @param {FrameHost} app
  */
 export function showFrame(app) {
   const s = app.editor.scene,
@@ -152,7 +173,7 @@ export function cursorText(app, w) {
   return `${pointText(s, w[0], w[1])} · (${w[0].toFixed(1)}, ${w[1].toFixed(1)}) px`;
 }
 
-/** Save the path as waypoints in metres with headings. @param {App} app @param {boolean} yaml */
+/** Save the path as waypoints in metres with headings. @param {MapsHost} app @param {boolean} yaml */
 function exportWaypoints(app, yaml) {
   let text = '';
   try {
@@ -180,7 +201,7 @@ function exportWaypoints(app, yaml) {
  * The corner simplification field: its range and default from the engine; a change
  * re-opens the last map with it (keeping the start and goal), a bad value is refused with
  * a message naming the field and the map stays.
- * @param {App} app
+ * @param {MapsHost} app
  */
 function setupSimplify(app) {
   const input = /** @type {HTMLInputElement} */ (el('map-simplify'));
@@ -209,7 +230,7 @@ function setupSimplify(app) {
   });
 }
 
-/** The waypoint buttons, the simplification field and the diagnosis overlay. @param {App} app */
+/** The waypoint buttons, the simplification field and the diagnosis overlay. @param {MapsHost} app */
 export function setupMaps(app) {
   setupSimplify(app);
   el('export-waypoints').addEventListener('click', () => {
@@ -222,13 +243,13 @@ export function setupMaps(app) {
   app.overlays.push(why);
 }
 
-/** The diagnosis of the current plan, if it found no path. @param {App} app @returns {Why|null} */
+/** The diagnosis of the current plan, if it found no path. @param {Pick<App, 'plan'>} app @returns {Why|null} */
 export function whyOf(app) {
   const p = /** @type {any} */ (app.plan);
   return p && !p.reachable && p.why ? p.why : null;
 }
 
-/** The header's words for no path, and the panel's fuller note with the suggestion. @param {App} app */
+/** The header's words for no path, and the panel's fuller note with the suggestion. @param {PlanHost} app */
 export function whyText(app) {
   const p = app.plan;
   const why = whyOf(app);
@@ -246,7 +267,7 @@ export function whyText(app) {
  * When the engine planned from beside a start or goal (on a map, free floor that a
  * simplified wall's chord covers: Rust `plan/nudge.rs`), it says where (`nudged`); the
  * path still begins and ends at the real ends, with the step to the wall's edge.
- * @param {App} app
+ * @param {PlanHost} app
  */
 function movedEnds(app) {
   const e = app.planEnds,
@@ -271,7 +292,7 @@ function movedEnds(app) {
  * Highlight what blocks the way: the named obstacles outlined in the alert colour, the
  * map's edge when it is one side, and a ring at the end or the closed door. Drawn in
  * screen pixels (overlays run after the markers, as the SVG export records them too).
- * @param {CanvasRenderingContext2D} ctx @param {import('./view.js').View} view @param {App} app
+ * @param {CanvasRenderingContext2D} ctx @param {import('./view.js').View} view @param {PlanHost} app
  */
 function drawWhy(ctx, view, app) {
   const why = whyOf(app);

@@ -8,7 +8,7 @@ import { keySheet, openKeys } from './actions.js';
  * @typedef {import('./main.js').App} App
  * @typedef {Pick<App, 'teach' | 'engine' | 'plannedHooks' | 'newMapHooks' | 'redraw' | 'overlays' |
  *   'baseOverlays' | 'canvas' | 'imageData' | 'ui'> & {
- *   editor: Pick<App['editor'], 'scene'>, planner: Pick<App['planner'], 'compare'>,
+ *   editor: Pick<App['editor'], 'scene'>, planner: Pick<App['planner'], 'compare' | 'teach'>,
  *   view: Pick<App['view'], 'toWorld'>,
  * }} TeachHost  what the teaching panel is wired to (main.js's App is one)
  */
@@ -38,9 +38,10 @@ export function mountTeach(app, mod) {
   const body = el('teach-body');
   body.textContent = '';
   app.teach = mod.mountTeaching(body, {
-    engine: app.engine, // the page's one engine: the panel plans on views of it (the app's plans are the worker's)
+    engine: app.engine, // the page's one engine: the vision views detect a picture on it; nothing is planned there
     getScene: () => app.editor.scene,
     compare: () => app.planner.compare(), // planned in the worker, never on the page
+    teach: (/** @type {import('./planner.js').TeachQuestion} */ q) => app.planner.teach(q), // the lesson: the worker's too
     onPlanned: (/** @type {() => void} */ cb) => app.plannedHooks.push(cb),
     requestRedraw: () => app.redraw(),
     setOverlay: (/** @type {import('./render.js').Overlay} */ fn) => {

@@ -27,7 +27,17 @@ import { flatGeometry, settingsKey } from './engine.js';
 /**
  * @typedef {{type:string, id?:number, plan?:PlanView, message?:string, field?:string|null,
  *   reason?:string|null, workerMs?:number, obstacles?:number|null, ask?:number,
- *   comparison?:import('./types.gen.js').Comparison|null}} WorkerReply  what the planning worker posts
+ *   comparison?:import('./types.gen.js').Comparison|null, answer?:unknown}} WorkerReply  what the planning worker posts
+ */
+
+/**
+ * @typedef {{kind: 'lesson', search: ''|'modified'|'dijkstra'} | {kind: 'explain', a: number, b: number}
+ *   | {kind: 'sight', node: number}} TeachQuestion  a Learn panel question to the planning worker
+ *   (worker.js `teach`): the lesson's plan and search steps, why segment a–b is forbidden, what a node sees
+ */
+/**
+ * @typedef {{lesson: import('./types.gen.js').LessonView, explain: import('./types.gen.js').SegmentExplanation,
+ *   sight: import('./types.gen.js').Sight}} TeachAnswers  each question's answer (Rust `teach::lesson`)
  */
 
 /**
@@ -60,7 +70,7 @@ export class Planner {
     /** The last map sent: a fresh worker is given it again. @type {Scene|null} */ this.lastScene = null;
     /** Obstacles the worker said it holds after its last restore (null: none yet, or refused). @type {number|null} */
     this.restored = null;
-    /** Resolvers of `compare()` by their ask id. @type {Map<number, (c: import('./types.gen.js').Comparison|null) => void>} */
+    /** Resolvers of `compare()` and `teach()` by their ask id. @type {Map<number, (answer: any) => void>} */
     this.asks = new Map();
     this.askSeq = 0;
   }
@@ -75,6 +85,22 @@ export class Planner {
     return new Promise((ok) => {
       this.asks.set(ask, ok);
       this.getWorker().postMessage({ type: 'compare', id: this.seq, ask });
+    });
+  }
+
+  /**
+   * A Learn panel question on the map the worker holds, answered from the lesson it keeps
+   * on that map (planned there, never on the page); null when the worker was replaced
+   * before it answered, or refused the map.
+   * @template {TeachQuestion} Q
+   * @param {Q} question
+   * @returns {Promise<TeachAnswers[Q['kind']]|null>}
+   */
+  teach(question) {
+    const ask = ++this.askSeq;
+    return new Promise((ok) => {
+      this.asks.set(ask, ok);
+      this.getWorker().postMessage({ type: 'teach', id: this.seq, ask, question });
     });
   }
 
@@ -139,8 +165,8 @@ export class Planner {
       if (m.obstacles == null) this.sentKey = null; // refused: the next map goes whole
       return;
     }
-    if (m.type === 'compared') {
-      this.asks.get(m.ask ?? -1)?.(m.comparison ?? null);
+    if (m.type === 'compared' || m.type === 'taught') {
+      this.asks.get(m.ask ?? -1)?.((m.type === 'compared' ? m.comparison : m.answer) ?? null);
       this.asks.delete(m.ask ?? -1);
       return;
     }

@@ -8,12 +8,18 @@ import { inPixels, lengthAndPx, lengthText } from './units.js';
 import { outerRing } from './engine.js';
 import { showFrame, whyText } from './maps.js';
 
-/** @typedef {import('./main.js').App} App */
+/**
+ * @typedef {import('./main.js').App} App
+ * @typedef {import('./maps.js').FrameHost & Pick<App, 'planError' | 'lastTimings' | 'detection'> & {
+ *   ui: Pick<App['ui'], 'fromImage'>,
+ * }} StatusHost  what the summary and the timings read (main.js's App is one): the map, its
+ *   plan or the refusal, the frame's read-out, the last timings
+ */
 
 /** @param {string} id */
 const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
 
-/** @param {App} app */
+/** @param {StatusHost} app */
 export function showStatus(app) {
   const s = app.editor.scene,
     p = app.plan;

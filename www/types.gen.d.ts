@@ -155,6 +155,86 @@ export type Comparison = {
   paper_note: string | null;
 };
 
+/** The Learn panel's lesson on a map (`teach::lesson::LessonView`, the worker's 'teach' answer): the plan with the whole graph and the search's steps (`null` above `LESSON_MAX_NODES`), the forbidden pairs (`null` above 400 nodes). */
+export type LessonView = {
+  forbidden: Point[] | null;
+  length: number | null;
+  margin: number;
+  nodes: Point[];
+  note: string | null;
+  obstacles: Point[][];
+  path: number[];
+  r_min_px: number;
+  reason: string | null;
+  search: string;
+  trace: Array<{
+    at?: number;
+    better?: boolean;
+    closing?: boolean;
+    cost?: number;
+    event: string;
+    from?: number;
+    length?: number | null;
+    mode?: string;
+    new?: number;
+    node?: number;
+    nodes?: number[];
+    old?: number | null;
+    source?: number | null;
+    sweep?: number;
+    to?: number;
+  }> | null;
+  visible: Point[] | null;
+};
+
+/** Why a segment is or is not forbidden, by both tests (`teach::SegmentExplanation`, the lesson's `explain`). */
+export type SegmentExplanation = {
+  a: number;
+  b: number;
+  blocked_end: number | null;
+  exact: {
+    convex: boolean;
+    entry: {
+      edge: number | null;
+      edge_nodes: Point | null;
+      normal: Point | null;
+      offset: number | null;
+      point: Point;
+    };
+    exit: {
+      edge: number | null;
+      edge_nodes: Point | null;
+      normal: Point | null;
+      offset: number | null;
+      point: Point;
+    };
+    inside: Point;
+    merged: boolean;
+    name: string;
+    obstacle: number;
+    vertices: number;
+  } | null;
+  in_graph: boolean;
+  length: number;
+  paper: {
+    detection_point: Point | null;
+    forbidden: boolean;
+    obstacle: number | null;
+    samples: Point[];
+    unsampled: boolean;
+  };
+  visible: boolean;
+};
+
+/** What a node sees (`teach::lesson::Sight`, the lesson's `sight`): its graph neighbours and the clear lines the graph leaves out. */
+export type Sight = {
+  clear_only: number[];
+  in_graph: boolean;
+  node: number;
+  sees: number[];
+  tested: number;
+};
+
 /** The detection fields' ranges and defaults (`DetectOptions::limits_json`, `detectLimits`). */
 export type DetectLimits = {
   c: {

@@ -5,7 +5,8 @@
 // stage's arrays back with their buffers transferred; planning holds an Engine whose
 // visibility cache the live drag reuses, plans each map it is sent (flat arrays, its
 // settings only when they change) and posts the plan's arrays back (planner.js on the
-// page's side); it also plans the Learn panel's Paper vs exact on the map it holds.
+// page's side); it also plans the Learn panel's Paper vs exact on the map it holds, and
+// keeps a lesson on that map (teach::lesson) whose questions the panel asks one by one.
 import { loadEngine, messageOf, errorOf, panicOf, debugPanic } from './engine.js';
 
 const MAX_SIDE = 4096;
@@ -15,6 +16,18 @@ const BIG = 2_000_000; // pixels over which the page shows progress
 const enginePromise = loadEngine();
 /** The pixels of the last image read, for re-detection; `source` is the page's id for it. @type {{rgba:Uint8Array, width:number, height:number, source:number}|null} */
 let last = null;
+
+/**
+ * The Learn panel's lesson on the map the planning engine holds (made at the first question
+ * about a map, dropped when the next map arrives) and its plan as the page draws it.
+ * @type {{search: string, lesson: import('../pkg/turnpath.js').Lesson, view: import('./types.gen.js').LessonView}|null}
+ */
+let lesson = null;
+
+function dropLesson() {
+  lesson?.lesson.free();
+  lesson = null;
+}
 
 /** @param {number} id @param {string} text @param {number} fraction */
 function progress(id, text, fraction) {
@@ -87,6 +100,7 @@ async function detect(id, rgba, width, height, options, downscaledFrom, bigSourc
  */
 async function plan(id, m, forbidden, graph, edges = true) {
   const engine = await enginePromise;
+  dropLesson(); // a new map (or the same one edited): the next question makes a new lesson
   try {
     const t0 = performance.now();
     engine.updateFlat(m.key, m.scene, m.geometry);
@@ -123,6 +137,7 @@ async function plan(id, m, forbidden, graph, edges = true) {
  */
 async function restore(scene) {
   const engine = await enginePromise;
+  dropLesson();
   try {
     engine.update(scene);
     self.postMessage({ type: 'restored', obstacles: scene.obstacles.length });
@@ -147,6 +162,37 @@ async function compare(id, ask) {
   }
 }
 
+/**
+ * One of the Learn panel's questions on the map this worker holds, answered from its lesson
+ * (made here, with the step-through's search when it asks one, else the scene's own):
+ * `lesson` the plan and the search's steps, `explain` why segment a–b is forbidden, `sight`
+ * what a node sees. `ask` is the page's id for the question; null answers a map refused.
+ * @param {number} id @param {number} ask @param {import('./planner.js').TeachQuestion} q
+ */
+async function teach(id, ask, q) {
+  const engine = await enginePromise;
+  try {
+    const search = q.kind === 'lesson' ? q.search : '';
+    if (!lesson || (search !== '' && search !== lesson.search)) {
+      dropLesson();
+      const l = engine.lesson(search);
+      const view = JSON.parse(l.view_json());
+      lesson = { search: view.search, lesson: l, view };
+    }
+    const answer =
+      q.kind === 'lesson'
+        ? lesson.view
+        : q.kind === 'explain'
+          ? JSON.parse(lesson.lesson.explain_json(q.a, q.b))
+          : JSON.parse(lesson.lesson.sight_json(q.node));
+    self.postMessage({ id, ask, type: 'taught', answer });
+  } catch (e) {
+    const panic = panicOf(e);
+    if (panic) self.postMessage({ id, type: 'panic', message: panic });
+    else self.postMessage({ id, ask, type: 'taught', answer: null, ...errorOf(e) });
+  }
+}
+
 /** The tests' hook: a panic inside this worker's engine, reported as a plan's would be. @param {number} id @param {string} message */
 async function panicNow(id, message) {
   await enginePromise;
@@ -166,6 +212,8 @@ self.addEventListener('message', async (ev) => {
       await restore(m.scene);
     } else if (m.type === 'compare') {
       await compare(m.id, m.ask);
+    } else if (m.type === 'teach') {
+      await teach(m.id, m.ask, m.question);
     } else if (m.type === 'debug-panic') {
       await panicNow(m.id, m.message);
     } else if (m.type === 'debug-panic-job') {

@@ -52,8 +52,28 @@ async function row(page, n) {
     .evaluate((tr) => [...tr.children].map((c) => c.textContent));
 }
 
+/** Wait for the step-through's trace from the worker (`method`: with that search). */
+async function traced(page, method = '') {
+  await page.waitForSelector(method ? `.teach-stepper[data-trace="${method}"]` : '.teach-stepper[data-trace]', {
+    timeout: 60000,
+  });
+}
+
+/** Wait for the worker's answer about `key` ('segment:a,b' or 'node:n', 0-based) in the why-forbidden section. */
+async function explained(page, key) {
+  await page.waitForSelector(`.teach-explain[data-shown="${key}"]`, { timeout: 60000 });
+  return page.locator('.teach-explain').textContent();
+}
+
+/** Pick stage view `id` and wait until it has drawn (a plan view waits for the worker's lesson). */
+async function stageShown(page, id) {
+  await page.selectOption('.teach-stage-pick', id);
+  await page.waitForSelector(`figure.teach-stage[data-stage="${id}"][data-rendered="true"]`, { timeout: 60000 });
+}
+
 /** Press Step until it is disabled (the trace's end); returns the number of steps. */
 async function stepToEnd(page) {
+  await traced(page);
   return page.evaluate(() => {
     const b = [...document.querySelectorAll('.teach-stepper button')].find((x) => x.textContent === 'Step');
     let n = 0;
@@ -105,6 +125,7 @@ describe('the panel on a fixture host, on the engine', () => {
     const { page, problems, context } = await open('figure9');
     await page.locator('#teach-step > summary').click();
     await page.selectOption('.teach-method', 'dijkstra');
+    await traced(page, 'dijkstra');
     const before = await inked(page, '#view');
     await page.getByRole('button', { name: 'Step', exact: true }).click();
     await page.getByRole('button', { name: 'Step', exact: true }).click();
@@ -132,6 +153,7 @@ describe('the panel on a fixture host, on the engine', () => {
     assert.equal(await page.locator('tr.teach-on-path').count(), 0, 'before the read-back no node is on the path');
 
     await page.selectOption('.teach-method', 'modified');
+    await traced(page, 'modified');
     await stepToEnd(page);
     assert.deepEqual((await row(page, 6)).slice(2), ['D7', '15.65', 'reverse']);
     assert.deepEqual((await row(page, 12)).slice(2), ['D13', '28.22', 'reverse']);
@@ -166,8 +188,7 @@ describe('the panel on a fixture host, on the engine', () => {
     const [x, y] = await page.evaluate(() => window.worldToClient(7.5, 9.75));
     await page.mouse.move(x, y);
     const out = page.locator('.teach-explain');
-    await page.waitForFunction(() => /Forbidden/.test(document.querySelector('.teach-explain')?.textContent ?? ''));
-    const text = await out.textContent();
+    const text = await explained(page, 'segment:0,4');
     assert.match(text, /D1 \(0, 0\) – D5 \(10, 13\)/);
     assert.match(text, /runs through obstacle O1, so M\(1, 5\) = ∞/);
     assert.match(text, /line of edge D\d+–D\d+ at \([\d.]+, [\d.]+\) into that edge’s half-plane/);
@@ -182,11 +203,11 @@ describe('the panel on a fixture host, on the engine', () => {
     assert.match(await out.textContent(), /D1/);
     // The keyboard routes: a select of nodes and one of forbidden segments.
     await page.selectOption('.teach-node-pick', '6');
-    assert.match(await out.textContent(), /D7 \(10, 5\) sees \d+ nodes/);
+    assert.match(await explained(page, 'node:6'), /D7 \(10, 5\) sees \d+ nodes/);
     const options = await page.locator('.teach-forbidden-pick option').count();
     assert.ok(options > 10);
     await page.selectOption('.teach-forbidden-pick', '1,5');
-    assert.match(await out.textContent(), /D2 \(5, 5\) – D6 \(12, 9\)/);
+    assert.match(await explained(page, 'segment:1,5'), /D2 \(5, 5\) – D6 \(12, 9\)/);
     await screenshot(page, 'teach-fixture-why');
     assert.deepEqual(problems, []);
     await context.close();
@@ -219,7 +240,7 @@ describe('the panel on a fixture host, on the engine', () => {
     const { page, problems, context } = await open('figure9');
     await page.locator('#teach-explain > summary').click();
     for (const id of ['band', 'visibility', 'path']) {
-      await page.selectOption('.teach-stage-pick', id);
+      await stageShown(page, id);
       const fig = page.locator(`figure.teach-stage[data-stage="${id}"]`);
       assert.equal(await fig.getAttribute('data-rendered'), 'true', id);
       assert.ok((await fig.locator('.teach-formula').textContent()).length > 10);
@@ -242,11 +263,13 @@ describe('the panel on a fixture host: the engine’s own trace and reasons', ()
     await page.waitForSelector('body[data-ready="true"]');
     await page.locator('#teach-step > summary').click();
     await page.selectOption('.teach-method', 'dijkstra');
+    await traced(page, 'dijkstra');
     assert.match(await page.locator('.teach-stepper').textContent(), /Steps from the engine’s own search/);
     await stepToEnd(page);
     assert.deepEqual((await row(page, 14)).slice(2, 4), ['D12', '37.43']);
     assert.equal((await row(page, 14))[4], 'Dijkstra');
     await page.selectOption('.teach-method', 'modified');
+    await traced(page, 'modified');
     assert.match(await page.locator('.teach-stepper').textContent(), /Steps from the engine’s own search/);
     await stepToEnd(page);
     assert.deepEqual((await row(page, 6)).slice(2), ['D7', '15.65', 'reverse']);
@@ -287,14 +310,14 @@ describe('the panel on a fixture host: the engine’s own trace and reasons', ()
     await page.waitForSelector('body[data-ready="true"]');
     await page.locator('#teach-why > summary').click();
     await page.selectOption('.teach-forbidden-pick', '0,4');
-    const text = await page.locator('.teach-explain').textContent();
+    const text = await explained(page, 'segment:0,4');
     assert.match(text, /Forbidden: the straight line from D1 to D5 passes through obstacle O1/);
     assert.match(text, /runs through obstacle O1, so M\(1, 5\) = ∞/);
     // The engine's entering edge is O1's first, D2–D3, crossed at (4.55, 5.91).
     assert.match(text, /crosses the line of edge D2–D3 at \(4\.55, 5\.91\) into that edge’s half-plane/);
     assert.match(text, /Dt = \(5, 6\.50\) falls inside O1/);
     await page.selectOption('.teach-node-pick', '0');
-    assert.match(await page.locator('.teach-explain').textContent(), /D1 \(0, 0\) sees \d+ nodes in the graph/);
+    assert.match(await explained(page, 'node:0'), /D1 \(0, 0\) sees \d+ nodes in the graph/);
     await page.locator('#teach-compare > summary').click();
     await page.locator('.teach-compare-toggle').check();
     await page.waitForSelector('.teach-disagree-list');
@@ -368,10 +391,12 @@ describe('the panel in the app', () => {
     await page.selectOption('#example', 'figure9');
     await page.locator('#teach-step > summary').click();
     await page.selectOption('.teach-method', 'dijkstra');
+    await traced(page, 'dijkstra');
     await stepToEnd(page);
     // The app's Figure 9 is the paper's own map, in its units: D14 = 37.43.
     assert.deepEqual((await row(page, 14)).slice(2, 4), ['D12', '37.43']);
     await page.selectOption('.teach-method', 'modified');
+    await traced(page, 'modified');
     await stepToEnd(page);
     assert.deepEqual([(await row(page, 6))[2], (await row(page, 6))[4]], ['D7', 'reverse']);
     assert.deepEqual([(await row(page, 12))[2], (await row(page, 12))[4]], ['D13', 'reverse']);
@@ -407,7 +432,7 @@ describe('the panel in the app', () => {
     await page.selectOption('#example', 'figure9');
     await page.locator('#teach-why > summary').click();
     await page.selectOption('.teach-forbidden-pick', '0,4');
-    const text = await page.locator('.teach-explain').textContent();
+    const text = await explained(page, 'segment:0,4');
     assert.match(text, /Forbidden: the straight line from D1 to D5 passes through obstacle O1/);
     assert.match(text, /line of edge D\d+–D\d+ at .* into that edge’s half-plane/);
     assert.match(text, /Dt = \(/);
@@ -429,7 +454,8 @@ describe('the panel in the app', () => {
       await page.waitForFunction(() => /obstacle/.test(document.querySelector('#summary')?.textContent ?? ''), null, {
         timeout: 20000,
       });
-      await new Promise((ok) => setTimeout(ok, 300)); // the panel re-plans after the edit settles
+      await new Promise((ok) => setTimeout(ok, 300)); // the panel asks the worker after the edit settles
+      await traced(page);
       await page.getByRole('button', { name: 'Run' }).click();
       await page.getByRole('button', { name: 'Run' }).click(); // pause again
       await stepToEnd(page);
@@ -437,6 +463,7 @@ describe('the panel in the app', () => {
       assert.match(last, /Follow the sources back|no path|too many/, id);
       const stages = await page.locator('.teach-stage-pick option').evaluateAll((os) => os.map((o) => o.value));
       for (const st of stages) await page.selectOption('.teach-stage-pick', st);
+      await page.waitForSelector('figure.teach-stage[data-rendered="true"]');
       const options = await page.locator('.teach-forbidden-pick option').count();
       if (options > 1) await page.selectOption('.teach-forbidden-pick', { index: 1 });
       assert.match(await page.locator('.teach-disagree-count').textContent(), /agree|disagree/, id);
@@ -445,7 +472,7 @@ describe('the panel in the app', () => {
     await context.close();
   });
 
-  test('one engine on the page: Figure 9 taught on it; a 512-cell map is not planned here, Paper vs exact is the worker’s', async () => {
+  test('nothing planned on the page: Figure 9 and a 512-cell map (1,026 nodes) stepped through and hovered, all the worker’s answers', async () => {
     const { page, problems, context } = await openApp();
     const count = () => page.evaluate(async () => ({ ...(await import('./www/engine.js')).engines }));
     await page.selectOption('#example', 'figure9');
@@ -455,13 +482,13 @@ describe('the panel in the app', () => {
     await page.waitForSelector('.teach-disagree-count');
     await stepToEnd(page);
     assert.match(await page.locator('.teach-narration').textContent(), /length 37\.43/);
+    await stageShown(page, 'path');
     const small = await count();
-    // The app's engine is the only one on the page (the planning and vision engines are the workers').
-    assert.deepEqual([small.made, small.live], [1, 1], JSON.stringify(small));
-    // The step-through and the app's map here; Paper vs exact's two plans are the worker's.
-    assert.ok(small.plans >= 2, `the views planned Figure 9 here: ${small.plans}`);
+    // The app's engine is the only one on the page (the planning and vision engines are the
+    // workers'), and nothing is planned on it: the step-through, the segments, the stages
+    // and Paper vs exact are the planning worker's answers.
+    assert.deepEqual([small.made, small.live, small.plans], [1, 1, 0], JSON.stringify(small));
     assert.match(await page.locator('.teach-exact-len').textContent(), /path 37\.43/);
-    assert.equal(await page.locator('.teach-too-big').isVisible(), false);
     // A generated 512 × 512 Moving AI map: 8-cell pillars every 32 cells (4 corners each).
     const rows = [];
     for (let y = 0; y < 512; y++) {
@@ -476,32 +503,69 @@ describe('the panel in the app', () => {
     await page.waitForFunction(() => document.querySelector('#example-note')?.textContent?.startsWith('Map from'));
     await page.evaluate(() => window.turnpath.settled());
     assert.match(await page.locator('#summary').textContent(), /^256 obstacles · path/);
-    await new Promise((ok) => setTimeout(ok, 400)); // past the panel's refresh after a plan
-    const note = page.locator('.teach-too-big');
-    assert.equal(await note.isVisible(), true);
-    assert.match(await note.textContent(), /1,026 nodes: too big for the step-through.*up to 500 nodes/);
-    // Paper vs exact shows the worker's two plans: the exact length is the app's own path's.
-    const paperLen = page.locator('.teach-paper-len');
-    await page.waitForFunction(
-      () => /^Paper’s test: path [\d.]+ cells/.test(document.querySelector('.teach-paper-len')?.textContent ?? ''),
-      null,
-      { timeout: 120000 },
-    );
     const appLength = await page.evaluate(async () => {
       const { lengthText } = await import('./www/units.js');
       const app = window.turnpath;
       return lengthText(app.editor.scene, app.plan.length);
     });
+    // The step-through: the worker's plan and trace of all 1,026 nodes, read back to the app's length.
+    const t0 = Date.now();
+    await traced(page);
+    const traceMs = Date.now() - t0;
+    assert.match(await page.locator('#teach-step .teach-answer').textContent(), /shortest path is [\d.]+ cells/);
+    assert.match(await page.locator('.teach-stepper').textContent(), /Steps from the engine’s own search/);
+    const steps = Number((await page.locator('.teach-counter').textContent()).match(/of (\d+)/)?.[1]);
+    assert.ok(steps > 1026, `a step per event: ${steps}`);
+    await page.getByRole('button', { name: 'Step', exact: true }).click();
+    assert.match(await page.locator('.teach-counter').textContent(), /^Step 1 of \d+$/);
+    await page.getByRole('button', { name: 'End', exact: true }).click();
+    assert.match(
+      await page.locator('.teach-narration').textContent(),
+      new RegExp(`length ${appLength.split(' ')[0].replace('.', '\\.')}\\.$`),
+    );
+    assert.equal(await page.locator('.teach-labels tbody tr').count(), 401, '400 rows and a row saying how many more');
+    // The hover: pointing at a node asks the worker what it sees (no forbidden list above 400 nodes).
+    assert.match(
+      await page.locator('.teach-forbidden > .teach-answer').textContent(),
+      /1026 nodes: too many to list its forbidden segments/,
+    );
+    const at = await page.evaluate(() => {
+      const app = window.turnpath;
+      const nodes = app.teach.forbidden.plan().nodes;
+      const r = app.canvas.getBoundingClientRect();
+      // The node nearest the canvas's middle (on screen, clear of the panels).
+      let best = 0;
+      let bestD = Infinity;
+      nodes.forEach((q, i) => {
+        const [x, y] = app.view.toScreen(q[0], q[1]);
+        const d = Math.hypot(x - r.width / 2, y - r.height / 2);
+        if (d < bestD) [best, bestD] = [i, d];
+      });
+      const [x, y] = app.view.toScreen(...nodes[best]);
+      return { n: best, x: r.left + x, y: r.top + y };
+    });
+    await page.mouse.move(at.x, at.y);
+    const why = await explained(page, `node:${at.n}`);
+    assert.match(why, new RegExp(`^D${at.n + 1} \\([\\d., ]+\\) sees \\d+ nodes? in the graph`));
+    // Moving on: the latest node pointed at is the one answered.
+    await page.mouse.move(at.x + 200, at.y + 200);
+    await page.mouse.move(at.x, at.y + 1);
+    assert.match(await explained(page, `node:${at.n}`), /sees \d+ node/);
+    // The stages read the same lesson; Paper vs exact the worker's two plans.
+    await stageShown(page, 'visibility');
+    assert.match(await page.locator('figure.teach-stage').textContent(), /1026 nodes, \d+ pairs: \d+ joined/);
+    await page.waitForFunction(
+      () => /^Paper’s test: path [\d.]+ cells/.test(document.querySelector('.teach-paper-len')?.textContent ?? ''),
+      null,
+      { timeout: 120000 },
+    );
     const exactText = await page.locator('.teach-exact-len').textContent();
     assert.ok(exactText.startsWith(`Exact test: path ${appLength} through `), `${exactText} vs ${appLength}`);
-    assert.match(await paperLen.textContent(), /^Paper’s test: path [\d.]+ cells through \d+ nodes/);
-    assert.match(await page.locator('.teach-disagree-count').textContent(), /1,026 nodes: too many to list/);
-    // Every section asks again (a step, a stage, the comparison): nothing is planned here.
-    await page.locator('.teach-compare-toggle').uncheck();
-    await page.locator('.teach-compare-toggle').check();
-    await stepToEnd(page);
     const big = await count();
-    assert.deepEqual([big.made, big.live, big.plans], [1, 1, small.plans], JSON.stringify(big));
+    assert.deepEqual([big.made, big.live, big.plans], [1, 1, 0], JSON.stringify(big));
+    console.log(
+      `# 512-cell map, 1,026 nodes: the worker's lesson (full graph and trace) in ${traceMs} ms, ${steps} steps`,
+    );
     assert.deepEqual(problems, []);
     await context.close();
   });

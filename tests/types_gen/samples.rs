@@ -138,6 +138,65 @@ fn comparisons() -> Vec<Value> {
     out
 }
 
+/// What the planning worker posts for the Learn panel's lesson (`teach::lesson`, the
+/// worker's 'teach' message): the plan views (both searches, one without a path, one over
+/// the lesson's node limit: no graph, no trace), every segment's explanation and every
+/// node's sight on Figure 9 and the vertical square, and the big lesson's sights.
+fn lessons() -> (Vec<Value>, Vec<Value>, Vec<Value>) {
+    use turnpath::stages::path::SearchMethod;
+    use turnpath::teach::lesson::{to_json, Lesson, LESSON_MAX_NODES};
+    let (mut views, mut explanations, mut sights) = (Vec::new(), Vec::new(), Vec::new());
+    let figure9 = Scene::from_json(SCENES[0]).expect("figure 9");
+    let vertical = Scene::from_json(
+        r#"{"width":200,"height":200,"start":[100,10],"goal":[100,190],"margin":0,
+            "obstacles":[[[80,80],[120,80],[120,120],[80,120]]]}"#,
+    )
+    .expect("scene");
+    let no_path = Scene::from_json(NO_PATH[0]).expect("scene");
+    let cases = [
+        (&figure9, Some(SearchMethod::Modified), LESSON_MAX_NODES),
+        (&figure9, Some(SearchMethod::Dijkstra), LESSON_MAX_NODES),
+        (&vertical, None, LESSON_MAX_NODES),
+        (&no_path, None, LESSON_MAX_NODES),
+        (&figure9, None, 3),
+    ];
+    // Over the forbidden list's 400 nodes (100 squares, the query graph): `forbidden` null.
+    let squares: Vec<String> = (0..100)
+        .map(|i| {
+            let (x, y) = (10 + 20 * (i % 10), 10 + 20 * (i / 10));
+            format!(
+                "[[{x},{y}],[{},{y}],[{},{}],[{x},{}]]",
+                x + 5,
+                x + 5,
+                y + 5,
+                y + 5
+            )
+        })
+        .collect();
+    let grid = format!(
+        r#"{{"width":220,"height":220,"start":[2,2],"goal":[218,218],"obstacles":[{}]}}"#,
+        squares.join(",")
+    );
+    let grid = Scene::from_json(&grid).expect("grid scene");
+    let mut big = Lesson::of(&grid, None, 0);
+    let view = json(&to_json(&big.view()));
+    assert!(view["forbidden"].is_null() && view["trace"].is_null());
+    views.push(view);
+    sights.push(json(&to_json(&big.sight(0))));
+    for (scene, search, max) in cases {
+        let mut l = Lesson::of(scene, search, max);
+        views.push(json(&to_json(&l.view())));
+        let k = l.plan().nodes.len();
+        for a in 0..k {
+            sights.push(json(&to_json(&l.sight(a))));
+            for b in a + 1..k {
+                explanations.push(json(&to_json(&l.explain(a, b))));
+            }
+        }
+    }
+    (views, explanations, sights)
+}
+
 /// The map picture (tests/wasm_api.rs's rooms) and the paper's Table 1 photo.
 fn pictures() -> (Vec<Value>, Vec<Value>) {
     let (mut detections, mut pictures) = (Vec::new(), Vec::new());
@@ -193,6 +252,7 @@ pub(super) fn all() -> (Vec<Export>, Rules) {
         rules.closed.insert(closed.into());
     }
     let (detections, pictures) = pictures();
+    let (lesson_views, explanations, sights) = lessons();
     let links = shared_maps();
     // The scenes inside are Scenes: their samples join the Scene type's.
     let mut scene_samples = scene_samples;
@@ -232,6 +292,21 @@ pub(super) fn all() -> (Vec<Export>, Rules) {
             name: "Comparison",
             doc: "The Learn panel's paper vs exact (`teach::compare::Comparison`, `Engine.comparison_json`): both tests' paths as node indices, their disagreements (`null` above 300 nodes), the paper's first step through an obstacle.",
             samples: comparisons(),
+        },
+        Export {
+            name: "LessonView",
+            doc: "The Learn panel's lesson on a map (`teach::lesson::LessonView`, the worker's 'teach' answer): the plan with the whole graph and the search's steps (`null` above `LESSON_MAX_NODES`), the forbidden pairs (`null` above 400 nodes).",
+            samples: lesson_views,
+        },
+        Export {
+            name: "SegmentExplanation",
+            doc: "Why a segment is or is not forbidden, by both tests (`teach::SegmentExplanation`, the lesson's `explain`).",
+            samples: explanations,
+        },
+        Export {
+            name: "Sight",
+            doc: "What a node sees (`teach::lesson::Sight`, the lesson's `sight`): its graph neighbours and the clear lines the graph leaves out.",
+            samples: sights,
         },
         Export {
             name: "DetectLimits",

@@ -6,6 +6,7 @@
 // of any size: nothing is planned on the page for this section.
 import { el, checkbox, clear, fmt, dname } from './dom.js';
 import { COLORS, line, polyline, tag } from './draw.js';
+import { latestWins } from './model.js';
 
 /** @typedef {import('../types.gen.js').Comparison} Comparison */
 /** @typedef {import('./draw.js').View} View */
@@ -60,15 +61,17 @@ export function createCompare(shared) {
   let dirty = true;
   /** The obstacle the paper's path cuts through and a point of it inside (the engine's numbering), or null. @type {{obstacle: number, inside: Pt}|null} */
   let cut = null;
-  const question = oneQuestion(shared.comparison, show, () => {
-    // The last answer is for the map before: say the worker is planning this one.
-    clear(answer);
-    answer.append(el('p', { class: 'teach-pending', text: 'Planning the map with both tests…' }));
-  });
+  // One comparison with the worker at a time (a big map's paper plan takes seconds, and
+  // the worker plans no edit meanwhile): asked again meanwhile, the latest question waits
+  // for it, and only the latest map's answer is shown.
+  const question = latestWins();
 
   function update() {
     dirty = false;
-    question.ask();
+    // The last answer is for the map before: say the worker is planning this one.
+    clear(answer);
+    answer.append(el('p', { class: 'teach-pending', text: 'Planning the map with both tests…' }));
+    question.ask(shared.comparison, show);
   }
 
   /** Draw the worker's answer into the section and onto the map. @param {Comparison|null} c */
@@ -145,7 +148,7 @@ export function createCompare(shared) {
     },
     invalidate() {
       dirty = true;
-      question.stale(); // an answer on its way is for the map before
+      question.forget(); // an answer on its way is for the map before
     },
     /** The section is open: its answer is computed (the overlay on the map waits for the box). */
     refresh() {
@@ -154,44 +157,6 @@ export function createCompare(shared) {
     draw,
     isOn: () => on,
     disagreements: () => disagree,
-  };
-}
-
-/**
- * The worker's comparison, one question at a time (a big map's paper plan takes seconds,
- * and the worker plans no edit meanwhile): asked while one is out, it asks once more when
- * that answers. `show` gets the answer for the latest map only (`stale()`: the map
- * changed, an answer on its way is dropped); `asking` runs as each question goes out.
- * @param {() => Promise<Comparison|null>} comparison @param {(c: Comparison|null) => void} show
- * @param {() => void} asking
- */
-function oneQuestion(comparison, show, asking) {
-  let asked = 0;
-  let inFlight = false;
-  let again = false;
-  const ask = () => {
-    if (inFlight) {
-      again = true;
-      return;
-    }
-    const mine = ++asked;
-    inFlight = true;
-    asking();
-    /** @param {Comparison|null} c */
-    const answered = (c) => {
-      inFlight = false;
-      if (again) {
-        again = false;
-        ask();
-      } else if (mine === asked) show(c);
-    };
-    comparison().then(answered, () => answered(null));
-  };
-  return {
-    ask,
-    stale: () => {
-      asked++;
-    },
   };
 }
 

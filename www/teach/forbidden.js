@@ -4,9 +4,11 @@
 // (`explain_segment_json`): which obstacle, the edge and half-plane aᵀD ≤ b of formula 15
 // it crosses into, where it leaves, and what the paper's detection-point test finds on
 // it. Point at a node to see the nodes it sees. A select lists the forbidden segments
-// too, so the same explanations work by keyboard.
+// too, so the same explanations work by keyboard. The planning worker answers each
+// question from its lesson on the map (model.js `lessonSource`), the latest pointed at
+// winning: an answer for a segment the pointer has left is dropped.
 import { el, select, clear, fmt, fmtPoint, dname } from './dom.js';
-import { call, nums, parseJSON } from './wasm.js';
+import { latestWins } from './model.js';
 import {
   COLORS,
   line,
@@ -24,17 +26,20 @@ import {
 /** @typedef {[number, number]} Pt */
 /** @typedef {import('./model.js').PlanView} PlanView */
 /** @typedef {import('./model.js').Explanation} Explanation */
+/** @typedef {import('./model.js').Sight} Sight */
 /** @typedef {import('./draw.js').View} View */
 /** @typedef {{kind: 'segment', a: number, b: number} | {kind: 'node', n: number}} Target what the pointer or a select picks */
 /** @typedef {{kind: 'node', n: number, sees: number[], clearOnly: number[]} | {kind: 'segment', a: number, b: number, why: Explanation}} Detail what the panel explains */
 
-const MAX_NODES = 400; // forbidden_edges is O(k²): beyond this only the node hover works
 const NODE_PX = 9;
 const SEGMENT_PX = 10;
 
 /**
- * @param {{plan: () => PlanView|null, redraw: () => void, view: () => View|null, unit: () => string, length: (px: number) => string, focus?: () => void,
- *   callout?: ReturnType<typeof createCallout>}} shared
+ * `plan()` the lesson's plan (its nodes and forbidden pairs), `explain` and `sight` the
+ * worker's answers about it (null: no answer, e.g. the map changed meanwhile).
+ * @param {{plan: () => Promise<PlanView|null>, explain: (a: number, b: number) => Promise<Explanation|null>,
+ *   sight: (n: number) => Promise<Sight|null>, redraw: () => void, view: () => View|null, unit: () => string,
+ *   length: (px: number) => string, focus?: () => void, callout?: ReturnType<typeof createCallout>}} shared
  */
 export function createForbidden(shared) {
   const root = el('div', { class: 'teach-forbidden' });
@@ -80,26 +85,20 @@ export function createForbidden(shared) {
   /** Where the pointer was (canvas px), for the callout beside it; null: beside what was picked. @type {Pt|null} */
   let anchor = null;
 
-  /**
-   * Re-read the plan after a re-plan. The forbidden list is O(k²) tests, so during a drag
-   * only the nodes are refreshed (`full` false) and the list follows when the edit settles.
-   * @param {boolean} [full]
-   */
-  function update(full = true) {
-    const plan = shared.plan();
-    const sameNodes = lastPlan && plan && lastPlan.nodes.length === plan.nodes.length;
+  const asking = latestWins();
+  /** Which update is the latest (an earlier one's answer is dropped). */
+  let updates = 0;
+
+  /** Re-read the lesson's plan after a re-plan (the worker's: asked once per map). */
+  async function update() {
+    const mine = ++updates;
+    const plan = await shared.plan();
+    if (mine !== updates) return;
     lastPlan = plan;
-    if (!full && sameNodes) {
-      if (hover) explain();
-      return;
-    }
-    forbidden = [];
-    if (plan && plan.nodes.length <= MAX_NODES) {
-      const flat = nums(call(plan.engine, 'forbidden_edges', MAX_NODES));
-      for (let i = 0; i + 1 < flat.length; i += 2) forbidden.push([flat[i], flat[i + 1]]);
-    }
+    forbidden = plan?.forbidden ?? [];
     fillPicks(pick.select, nodePick.select, plan, forbidden);
     answer.textContent = forbiddenAnswer(plan, forbidden.length);
+    root.dataset.nodes = String(plan?.nodes.length ?? 0);
     if (hover) explain();
   }
 
@@ -109,7 +108,7 @@ export function createForbidden(shared) {
    */
   function pointAt(w) {
     // The pointer may arrive before the section's toggle handler has read the plan.
-    if (!lastPlan) update(true);
+    if (!lastPlan) void update();
     const plan = lastPlan;
     const v = shared.view();
     if (!plan || !v) return;
@@ -122,17 +121,42 @@ export function createForbidden(shared) {
     shared.redraw();
   }
 
+  /** Ask the worker about what is pointed at; its answer (the latest question's) draws. */
   function explain() {
-    clear(out);
-    detail = null;
     if (hover) shared.focus?.();
     const plan = lastPlan;
-    if (!plan || !hover) return;
-    detail =
-      hover.kind === 'node'
-        ? explainNode(out, plan, hover.n, forbidden)
-        : explainSegment(out, plan, hover.a, hover.b, shared.length);
-    showCallout();
+    const target = hover;
+    if (!plan || !target) {
+      asking.forget();
+      clear(out);
+      detail = null;
+      shared.callout?.hide();
+      return;
+    }
+    const key = target.kind === 'node' ? `node:${target.n}` : `segment:${target.a},${target.b}`;
+    delete out.dataset.shown;
+    /** @param {(() => Detail|null)} write */
+    const shown = (write) => {
+      if (plan !== lastPlan) return;
+      clear(out);
+      detail = write();
+      out.dataset.shown = key; // what the answer is about (the tests wait for it)
+      showCallout();
+      shared.redraw();
+    };
+    if (target.kind === 'node')
+      asking.ask(
+        () => shared.sight(target.n),
+        (s) => shown(() => (s ? explainNode(out, plan, /** @type {Sight} */ (s)) : null)),
+      );
+    else
+      asking.ask(
+        () => shared.explain(target.a, target.b),
+        (why) =>
+          shown(() =>
+            why ? explainSegment(out, plan, target.a, target.b, /** @type {Explanation} */ (why), shared.length) : null,
+          ),
+      );
   }
 
   /** The answer's first, plain line beside the pointer (or what was picked), where the eye is. */
@@ -161,9 +185,12 @@ export function createForbidden(shared) {
     draw,
     /** What is being explained (for tests and the compare view). */
     current: () => detail,
+    /** The lesson's plan the section last read (its nodes, for tests pointing at one). */
+    plan: () => lastPlan,
     clear() {
       hover = null;
       detail = null;
+      asking.forget();
       pick.select.value = '';
       clear(out);
       shared.callout?.hide();
@@ -180,7 +207,7 @@ export function createForbidden(shared) {
 function forbiddenAnswer(plan, n) {
   const k = plan?.nodes.length ?? 0;
   if (k < 2) return '';
-  if (k > MAX_NODES)
+  if (!plan?.forbidden)
     return `This map has ${k} nodes: too many to list its forbidden segments; point at a node to see what it sees.`;
   return (
     `The answer: ${n} of the ${(k * (k - 1)) / 2} segments between the ${k} nodes are forbidden paths (red dashed ` +
@@ -248,24 +275,21 @@ function sameTarget(next, hover) {
 }
 
 /**
- * Explain node n in `out`: the nodes it sees, and those with a clear line the graph leaves out.
- * @param {HTMLElement} out @param {PlanView} plan @param {number} n @param {[number, number][]} forbidden
+ * Explain node n in `out` from the worker's answer: the nodes it sees, and those with a
+ * clear line the graph leaves out (the engine keeps only segments a shortest path can use).
+ * @param {HTMLElement} out @param {PlanView} plan @param {Sight} sight
  * @returns {Detail}
  */
-function explainNode(out, plan, n, forbidden) {
-  const seen = nums(call(plan.engine, 'visible_from', n));
-  // Clear segments the graph leaves out: neither forbidden nor kept (the engine keeps
-  // only segments a shortest path can use).
-  const blocked = new Set(forbidden.filter(([a, b]) => a === n || b === n).map(([a, b]) => (a === n ? b : a)));
-  const seenSet = new Set(seen);
-  /** @type {number[]} */
-  const clearOnly = [];
-  if (forbidden.length > 0 || plan.nodes.length <= MAX_NODES) {
-    for (let j = 0; j < plan.nodes.length; j++) if (j !== n && !seenSet.has(j) && !blocked.has(j)) clearOnly.push(j);
-  }
+function explainNode(out, plan, sight) {
+  const n = sight.node;
+  const seen = sight.sees;
+  const clearOnly = sight.clear_only;
+  const where = sight.in_graph
+    ? 'in the graph'
+    : `with a clear line (of the ${sight.tested.toLocaleString('en')} nearest; this map is too big for its whole graph)`;
   out.append(
     el('p', {
-      text: `${dname(n)} ${fmtPoint(...plan.nodes[n])} sees ${seen.length} node${seen.length === 1 ? '' : 's'} in the graph: ${seen.map(dname).join(', ') || 'none'}.`,
+      text: `${dname(n)} ${fmtPoint(...plan.nodes[n])} sees ${seen.length} node${seen.length === 1 ? '' : 's'} ${where}: ${seen.map(dname).join(', ') || 'none'}.`,
     }),
     el('p', {
       class: 'teach-small',
@@ -286,18 +310,17 @@ function explainNode(out, plan, n, forbidden) {
 }
 
 /**
- * Explain segment a–b in `out` in the engine's words: the exact test's reason, then the
- * paper's sampled test on the same segment; `length` a length in the scene's unit (cells,
- * metres, px: the engine's words).
- * @param {HTMLElement} out @param {PlanView} plan @param {number} a @param {number} b @param {(px: number) => string} length
+ * Explain segment a–b in `out` in the engine's words (`why`, the worker's answer): the
+ * exact test's reason, then the paper's sampled test on the same segment; `length` a
+ * length in the scene's unit (cells, metres, px: the engine's words).
+ * @param {HTMLElement} out @param {PlanView} plan @param {number} a @param {number} b @param {Explanation} why
+ * @param {(px: number) => string} length
  * @returns {Detail|null}
  */
-function explainSegment(out, plan, a, b, length) {
+function explainSegment(out, plan, a, b, why, length) {
   const A = plan.nodes[a];
   const B = plan.nodes[b];
-  /** @type {Explanation|null} */
-  const why = parseJSON(call(plan.engine, 'explain_segment_json', a, b)) ?? null;
-  if (!A || !B || !why) return null;
+  if (!A || !B) return null;
   out.append(
     el('p', {
       class: 'teach-explain-head',
@@ -345,18 +368,18 @@ function explainSegment(out, plan, a, b, length) {
     if (en.edge === null) words.push(`It leaves ${dname(a)}, a corner of ${o}, straight into its interior.`);
     else if (en.normal && en.offset !== null) {
       words.push(
-        `It crosses the line of edge ${edgeName(en)} at ${fmtPoint(...en.point)} into that edge’s half-plane ` +
-          `aᵀD ≤ b, with a = ${fmtPoint(...en.normal)} (the edge’s outward normal, the arrow) and b = ${fmt(en.offset)}. ` +
+        `It crosses the line of edge ${edgeName(en)} at ${fmtPoint(en.point[0], en.point[1])} into that edge’s half-plane ` +
+          `aᵀD ≤ b, with a = ${fmtPoint(en.normal[0], en.normal[1])} (the edge’s outward normal, the arrow) and b = ${fmt(en.offset)}. ` +
           `It is the last of ${o}’s half-planes the segment enters: the others already hold there.`,
       );
-    } else words.push(`It enters ${o} across edge ${edgeName(en)} at ${fmtPoint(...en.point)}.`);
+    } else words.push(`It enters ${o} across edge ${edgeName(en)} at ${fmtPoint(en.point[0], en.point[1])}.`);
     const xt = ex.exit;
     if (xt.edge === null) words.push(`It reaches ${dname(b)} from inside.`);
-    else words.push(`It leaves across edge ${edgeName(xt)} at ${fmtPoint(...xt.point)}.`);
+    else words.push(`It leaves across edge ${edgeName(xt)} at ${fmtPoint(xt.point[0], xt.point[1])}.`);
     words.push(
       ex.convex
-        ? `In between, a point such as ${fmtPoint(...ex.inside)} satisfies all ${ex.vertices} inequalities aⱼᵀD ≤ bⱼ of formula 15 strictly: it lies inside ${o}.`
-        : `In between, a point such as ${fmtPoint(...ex.inside)} lies inside ${o}: this obstacle is not convex, so it is not an intersection of half-planes, and the test follows its edges instead.`,
+        ? `In between, a point such as ${fmtPoint(ex.inside[0], ex.inside[1])} satisfies all ${ex.vertices} inequalities aⱼᵀD ≤ bⱼ of formula 15 strictly: it lies inside ${o}.`
+        : `In between, a point such as ${fmtPoint(ex.inside[0], ex.inside[1])} lies inside ${o}: this obstacle is not convex, so it is not an intersection of half-planes, and the test follows its edges instead.`,
     );
     for (const w of words) out.append(el('p', { text: w }));
   }
@@ -367,7 +390,7 @@ function explainSegment(out, plan, a, b, length) {
       el('p', {
         text:
           `The paper’s test steps x by 1 along the segment and checks each detection point Dt; ` +
-          `Dt = ${fmtPoint(...pp.detection_point)} falls inside${pp.obstacle === null ? ' an obstacle' : ` O${pp.obstacle + 1}`}, so it also calls the segment forbidden.`,
+          `Dt = ${fmtPoint(pp.detection_point[0], pp.detection_point[1])} falls inside${pp.obstacle === null ? ' an obstacle' : ` O${pp.obstacle + 1}`}, so it also calls the segment forbidden.`,
       }),
     );
   } else {
@@ -419,23 +442,28 @@ function drawDetail(g, v, plan, detail) {
   }
   line(g, v, A, B, ex ? COLORS.forbidden : COLORS.sees, 3, [8, 5]);
   if (ex) {
-    line(g, v, ex.entry.point, ex.exit.point, COLORS.forbidden, 6);
-    dot(g, v, ex.entry.point, COLORS.forbidden, 4);
-    dot(g, v, ex.exit.point, COLORS.forbidden, 4);
+    line(g, v, pt(ex.entry.point), pt(ex.exit.point), COLORS.forbidden, 6);
+    dot(g, v, pt(ex.entry.point), COLORS.forbidden, 4);
+    dot(g, v, pt(ex.exit.point), COLORS.forbidden, 4);
   }
   // Detection points (thinned to about one per 4 screen pixels).
   const pp = detail.why.paper;
   const every = Math.max(1, Math.ceil(4 / Math.max(v.scale, 1e-9)));
   pp.samples.forEach((q, i) => {
-    if (i % every === 0) dot(g, v, q, COLORS.paper, 1.6);
+    if (i % every === 0) dot(g, v, pt(q), COLORS.paper, 1.6);
   });
-  if (pp.detection_point) cross(g, v, pp.detection_point, COLORS.paper, 6);
+  if (pp.detection_point) cross(g, v, pt(pp.detection_point), COLORS.paper, 6);
   if (ex && poly && ex.entry.edge !== null && ex.entry.normal)
-    normalArrow(g, v, ex.entry.normal, poly[ex.entry.edge], poly[(ex.entry.edge + 1) % poly.length]);
+    normalArrow(g, v, pt(ex.entry.normal), poly[ex.entry.edge], poly[(ex.entry.edge + 1) % poly.length]);
   tag(g, v, A, dname(detail.a), COLORS.ink);
   tag(g, v, B, dname(detail.b), COLORS.ink);
   // The obstacles the text names, named on the map too.
   for (const o of new Set([ex?.obstacle, pp.obstacle])) if (typeof o === 'number') obstacleTag(g, v, plan, o);
+}
+
+/** A point of the engine's JSON as the drawing helpers take it. @param {number[]} q @returns {Pt} */
+function pt(q) {
+  return [q[0], q[1]];
 }
 
 /**

@@ -4,17 +4,18 @@
 // present it all full screen. Every answer is the engine's; this only draws and narrates.
 // The app wires it with one call:
 //
-//   mountTeaching(container, { engine, getScene, compare, onPlanned, requestRedraw, setOverlay, canvasEl, toWorld })
+//   mountTeaching(container, { engine, getScene, compare, teach, onPlanned, requestRedraw, setOverlay, canvasEl, toWorld })
 //
-// The app plans in its worker, and so does the comparison of the two segment tests
-// (`compare`: the worker's answer, on a map of any size). What is interactive (the
-// step-through's search, the forbidden segments pointed at, the stage views) plans on the
-// page's one engine (the app's EngineApi), through a view per use, so choosing a search
-// here never changes the app's map or plan. Only maps up to the engine's teaching limit
-// (teachingLimit) are planned here: for a bigger one those views say so and plan nothing.
+// The app plans in its worker, and so does everything this panel plans: the comparison of
+// the two segment tests (`compare`) and the lesson on the map (`teach`: the step-through's
+// plan and trace, why a segment is forbidden, what a node sees, the plan stage views),
+// asked question by question (model.js `lessonSource`), on a map of any size; choosing a
+// search here never changes the app's map or plan. The page's engine (the app's EngineApi)
+// plans nothing for the panel: the vision stage views detect on it a picture of the map,
+// at most 1024 × 1024 pixels (or the app's own picture), through a view of their own.
 import { el, button } from './dom.js';
 import { call, nums, unlessPanic } from './wasm.js';
-import { readPlan, sceneObject } from './model.js';
+import { lessonSource, sceneObject } from './model.js';
 import { lengthText, unitOf } from '../units.js';
 import { beginLabels } from './draw.js';
 import { createPresenter, presentKeyRows } from './present.js';
@@ -22,7 +23,7 @@ import { createStepper, STEP_ACTIONS } from './stepper.js';
 import { createForbidden, createCallout } from './forbidden.js';
 import { createCompare } from './compare.js';
 import { createStages } from './stages.js';
-import { detectionLimits, nodesOf, teachingLimit } from '../engine.js';
+import { detectionLimits } from '../engine.js';
 
 /** @typedef {import('./draw.js').View} View */
 /** @typedef {import('./wasm.js').Engine} Engine */
@@ -32,6 +33,7 @@ import { detectionLimits, nodesOf, teachingLimit } from '../engine.js';
  *   engine: import('../engine.js').EngineApi,
  *   getScene: () => string | Scene | null,
  *   compare?: () => Promise<import('../types.gen.js').Comparison|null>,
+ *   teach?: import('./model.js').Ask,
  *   onPlanned: (cb: () => void) => void,
  *   requestRedraw: () => void,
  *   setOverlay: (draw: (g: CanvasRenderingContext2D, view: View) => void) => void,
@@ -45,7 +47,7 @@ import { detectionLimits, nodesOf, teachingLimit } from '../engine.js';
  * }} TeachContext
  */
 
-const REFRESH_MS = 120; // re-plan the teaching engines this long after the last edit
+const REFRESH_MS = 120; // ask the worker again this long after the last edit
 
 const INTRO =
   'How turnpath finds the path, in four ideas. (1) The obstacles are found in the picture and each one ' +
@@ -63,28 +65,21 @@ const INTRO =
  */
 export function mountTeaching(container, ctx) {
   const scene = () => sceneObject(ctx.getScene);
-  const { tooBig, appEngine, appChanged } = pageEngine(ctx, scene);
-  /** @type {{step: Engine|null, vision: Engine|null}} */
-  const engines = { step: null, vision: null };
+  const lessons = lessonSource(ctx.teach);
+  /** @type {{vision: Engine|null}} */
+  const engines = { vision: null };
   let ready = false;
   const vision = visionSource(ctx, engines, scene, () => ready);
   /** @type {View|null} */
   let lastView = null;
-  /** The app's plan, re-read after each re-plan. @type {import('./model.js').PlanView|null} */
-  let appPlan = null;
-  const planOfApp = () => {
-    if (!appPlan) appPlan = appEngine ? readPlan(appEngine) : null;
-    return appPlan;
-  };
 
   // The section used last owns the map's overlay (see `active`).
   const used = usageOrder();
   /** @param {() => {details: HTMLDetailsElement}} sec */
   const bring = (sec) => () => used.use(sec());
   const { stepper, forbidden, compare, stages } = createParts(ctx, {
-    engines,
+    lessons,
     scene,
-    planOfApp,
     view: () => lastView,
     vision,
     focus: {
@@ -94,7 +89,7 @@ export function mountTeaching(container, ctx) {
     },
   });
 
-  const { sections, root, bigNote } = panel(stepper, forbidden, compare, stages);
+  const { sections, root } = panel(stepper, forbidden, compare, stages);
   container.append(root);
   const [stepSec, whySec, compareSec, explainSec] = sections;
   // The host may fold the whole panel (the app's "Learn" card is a <details>).
@@ -103,10 +98,9 @@ export function mountTeaching(container, ctx) {
   /** A section is live when open and actually shown. @param {{details: HTMLDetailsElement}} sec */
   const live = (sec) => sec.details.open && shown();
 
-  // The views are made once the wasm module is ready and shared by the sections.
+  // The vision views' engine view is made once the wasm module is ready.
   const boot = Promise.resolve().then(() => {
-    engines.step = ctx.engine.view({ refuse: tooBig });
-    engines.vision = ctx.engine.view({ refuse: tooBig });
+    engines.vision = ctx.engine.view();
     ready = true;
     refreshOpen();
   });
@@ -115,12 +109,9 @@ export function mountTeaching(container, ctx) {
   let timer = null;
   function refreshOpen() {
     timer = null;
-    const big = tooBig();
-    bigNote.textContent = big ?? '';
-    bigNote.hidden = !big;
     if (!ready) return;
     if (stepLive()) stepper.refresh();
-    if (live(whySec)) forbidden.update(true);
+    if (live(whySec)) void forbidden.update();
     if (live(compareSec)) compare.refresh();
     if (live(explainSec)) stages.refresh();
   }
@@ -128,12 +119,12 @@ export function mountTeaching(container, ctx) {
   hostHooks(ctx, { stepper, forbidden, compare });
 
   ctx.onPlanned(() => {
-    appPlan = null;
-    appChanged();
+    // Answers on their way are for the map before; the sections ask again once the edits
+    // settle (a lesson per drag frame would hold up the worker's plans).
+    lessons.changed();
     vision.replanned();
     stepper.invalidate();
     compare.invalidate();
-    if (live(whySec)) forbidden.update(false);
     if (timer !== null) clearTimeout(timer);
     timer = window.setTimeout(refreshOpen, REFRESH_MS);
   });
@@ -144,7 +135,7 @@ export function mountTeaching(container, ctx) {
     s.details.addEventListener('toggle', () => {
       used.toggled(s);
       if (s === whySec) {
-        if (s.details.open) forbidden.update();
+        if (s.details.open) void forbidden.update();
         else forbidden.clear();
       }
       if (s === stepSec && !s.details.open) stepper.stop();
@@ -178,7 +169,7 @@ export function mountTeaching(container, ctx) {
       const a = active();
       return a === compareSec ? compare : a === stepSec ? stepper : a === whySec ? forbidden : null;
     },
-    { hidesPath: () => stepLive() && stepper.hidesPath(), planOfApp, seen: (v) => (lastView = v) },
+    { hidesPath: () => stepLive() && stepper.hidesPath(), planOfApp: lessons.last, seen: (v) => (lastView = v) },
   );
   ctx.setOverlay(overlay);
 
@@ -211,44 +202,6 @@ export function mountTeaching(container, ctx) {
 }
 
 /**
- * The page's one engine as the panel uses it: `tooBig()` says why the map is not planned
- * on the page (over the engine's teaching limit), else null; `appEngine` is the view
- * holding the app's map, planned here when read after an edit (`appChanged`: the app's own
- * plan is the worker's).
- * @param {TeachContext} ctx @param {() => Scene|null} scene
- */
-function pageEngine(ctx, scene) {
-  const limit = teachingLimit();
-  const tooBig = () => {
-    const s = scene();
-    const n = s ? nodesOf(s) : 0;
-    return n > limit
-      ? `This map has ${n.toLocaleString('en')} nodes: too big for the step-through, the forbidden segments and ` +
-          `the stages, which plan on the page (up to ${limit} nodes). The path and Paper vs exact are planned as usual.`
-      : null;
-  };
-  let stale = true;
-  const appEngine = ctx.engine.view({
-    refuse: tooBig,
-    replay: {
-      stale: () => stale,
-      run: () => {
-        stale = false;
-        const s = scene();
-        if (s) ctx.engine.planHere(s);
-      },
-    },
-  });
-  return {
-    tooBig,
-    appEngine,
-    appChanged: () => {
-      stale = true;
-    },
-  };
-}
-
-/**
  * What the host tells the panel and the panel tells the host: a new map (an example, a
  * file, a picture) starts the teaching afresh, no step tag, explanation or search of the
  * last map left on it; the key sheet lists the step-through's keys in the panel and every
@@ -269,20 +222,19 @@ function hostHooks(ctx, parts) {
 }
 
 /**
- * The four sections' parts, each reading the app and the teaching engines through `on`.
+ * The four sections' parts, each reading the app and the worker's lesson through `on`.
  * @param {TeachContext} ctx
- * @param {{engines: {step: Engine|null}, scene: () => Scene|null,
- *   planOfApp: () => import('./model.js').PlanView|null, view: () => View|null,
+ * @param {{lessons: ReturnType<typeof lessonSource>, scene: () => Scene|null, view: () => View|null,
  *   vision: ReturnType<typeof visionSource>,
  *   focus: {step: () => void, why: () => void, compare: () => void}}} on
  */
 function createParts(ctx, on) {
-  const { engines, scene, planOfApp, vision, focus } = on;
+  const { lessons, scene, vision, focus } = on;
   const unit = () => unitOf(scene());
   // Lengths in the scene's own unit (cells, metres), formatted by the engine (units.js).
   const length = (/** @type {number} */ px) => lengthText(scene(), px);
   const stepper = createStepper({
-    engine: () => engines.step,
+    lesson: (search) => lessons.plan(search),
     scene,
     redraw: ctx.requestRedraw,
     unit,
@@ -290,7 +242,10 @@ function createParts(ctx, on) {
     focus: focus.step,
   });
   const forbidden = createForbidden({
-    plan: planOfApp,
+    // Any search's lesson: the segments and what a node sees do not depend on it.
+    plan: () => (lessons.last() ? Promise.resolve(lessons.last()) : lessons.plan('')),
+    explain: lessons.explain,
+    sight: lessons.sight,
     redraw: ctx.requestRedraw,
     view: on.view,
     unit,
@@ -305,10 +260,16 @@ function createParts(ctx, on) {
     length,
     focus: focus.compare,
   });
+  // The plan views draw the lesson's plan; the first view of a map asks for it and redraws.
+  const stagePlan = () => {
+    const p = lessons.last();
+    if (!p) void lessons.plan('').then((v) => v && stages.refresh());
+    return p;
+  };
   const stages = createStages({
     vision: () => vision.engine(),
     visionNote: () => vision.note(),
-    plan: planOfApp,
+    plan: stagePlan,
     scene,
     limits: (v) => vehicleLimits(ctx.engine, v),
     // The app's detection settings; the engine's defaults where it sets none.
@@ -402,8 +363,7 @@ function reservedLabels(p, view) {
 
 /**
  * The map's teaching overlay: the section drawing now (`drawing`: the one used last, the
- * step-through while presenting) draws; only those three draw, else the plan is not read
- * (that re-plans on the main thread).
+ * step-through while presenting) draws; only those three draw.
  * @param {() => ({draw: (g: CanvasRenderingContext2D, v: View) => void, legend?: () => import('../render.js').LegendEntry[],
  *   keepClear?: (l: import('../labels.js').Labels, v: View) => void} | null)} drawing
  * @param {{hidesPath: () => boolean, planOfApp: () => import('./model.js').PlanView|null, seen: (v: View) => void}} on
@@ -471,16 +431,12 @@ function panel(stepper, forbidden, compare, stages) {
     section('teach-compare', 'Paper vs exact', compare.element),
     section('teach-explain', 'Explain each stage', stages.element),
   ];
-  // Shown when the map is too big for the views (tooBig): they show nothing then.
-  const bigNote = el('p', { class: 'teach-note teach-too-big', attrs: { role: 'status' } });
-  bigNote.hidden = true;
   const root = el('section', { class: 'teach', attrs: { 'aria-label': 'Learn the method' } }, [
     el('h2', { class: 'teach-title', text: 'Learn the method' }),
     el('p', { class: 'teach-note', text: INTRO }),
-    bigNote,
     ...sections.map((s) => s.details),
   ]);
-  return { sections, root, bigNote };
+  return { sections, root };
 }
 
 /**

@@ -3,7 +3,8 @@
 // picture drawn from that stage's own output, a few sentences in plain words and the
 // formula. Vision views read an engine that holds a detection: the app's, or, for a map
 // drawn by hand, a teaching engine that detects a picture of the map rendered here (so a
-// learner always sees what the vision stages would do).
+// learner always sees what the vision stages would do). Plan views read the planning
+// worker's lesson on the map (model.js), nothing planned here.
 import { el, button, select, clear, fmt, dname } from './dom.js';
 import { lengthText } from '../units.js';
 import { call, nums, polygons, split } from './wasm.js';
@@ -547,8 +548,8 @@ function band(c, extra, p, shared) {
   const fit = planFit(p, scene);
   for (const poly of p.obstacles) fillPoly(c, fit, poly, 'rgba(217,119,6,0.25)', '#d97706');
   for (const poly of sceneObstacles(scene)) fillPoly(c, fit, poly, '#374151', '#111827');
-  const margin = call(p.engine, 'margin');
-  const rmin = call(p.engine, 'r_min_px');
+  const margin = p.margin;
+  const rmin = p.rMinPx;
   const v = scene?.vehicle;
   const lim = v ? shared.limits(v) : null;
   const lines = [];
@@ -663,7 +664,7 @@ function graph(c, extra, p) {
   if (p.nodes.length < 2) return false;
   const fit = planFit(p, null);
   for (const poly of p.obstacles) fillPoly(c, fit, poly, 'rgba(55,65,81,0.35)', '#374151');
-  const forb = p.nodes.length <= 200 ? nums(call(p.engine, 'forbidden_edges', 200)) : [];
+  const forb = p.nodes.length <= 200 ? (p.forbidden ?? []).flat() : [];
   c.strokeStyle = 'rgba(220,38,38,0.6)';
   c.setLineDash([3, 3]);
   c.lineWidth = 0.8;
@@ -681,7 +682,8 @@ function graph(c, extra, p) {
   const pairsAll = (k * (k - 1)) / 2;
   const nForb = forb.length / 2;
   const lines = [`${k} nodes, ${pairsAll} pairs: ${p.visible.length} joined in the graph (thin lines)`];
-  if (k <= 200) {
+  if (!p.full) lines[0] = p.note ?? `${k} nodes: the whole graph is not drawn`;
+  else if (k <= 200) {
     lines.push(`${nForb} forbidden (red dashed)`);
     const unused = pairsAll - p.visible.length - nForb;
     if (unused > 0)

@@ -5,8 +5,6 @@
 // and at the end the path traced back from Dk through the sources.
 import { el, button, select, checkbox, clear, fmtPoint, dname } from './dom.js';
 import { fieldValue, numberText, unitOf } from '../units.js';
-import { call, parseJSON } from './wasm.js';
-import { planWith } from './model.js';
 import { readTrace, stateAt, applyEvent, describe, focusNode, goalStep } from './narrate.js';
 import { COLORS, line, dot, ring, polyline, tag } from './draw.js';
 
@@ -14,7 +12,6 @@ import { COLORS, line, dot, ring, polyline, tag } from './draw.js';
 /** @typedef {import('./narrate.js').SearchState} SearchState */
 /** @typedef {[number, number]} Pt */
 /** @typedef {import('./model.js').PlanView} PlanView */
-/** @typedef {import('./wasm.js').Engine} Engine */
 /** @typedef {import('../types.js').Scene} Scene */
 /** @typedef {import('./draw.js').View} View */
 
@@ -78,7 +75,10 @@ export function stepActionOf(key) {
 }
 
 /**
- * @param {{engine: () => Engine|null, scene: () => Scene|null, redraw: () => void, unit: () => string, length: (px: number) => string, focus?: () => void}} shared
+ * `lesson(search)` is the planning worker's plan and trace of the app's map with that
+ * search (model.js `lessonSource`): the step-through plans nothing itself.
+ * @param {{lesson: (search: 'modified'|'dijkstra') => Promise<PlanView|null>, scene: () => Scene|null, redraw: () => void,
+ *   unit: () => string, length: (px: number) => string, focus?: () => void}} shared
  */
 export function createStepper(shared) {
   /** @type {'modified'|'dijkstra'} */
@@ -101,7 +101,21 @@ export function createStepper(shared) {
       go(trace.length);
     },
   };
-  const ui = stepperPanel(actions, {
+  // While the worker's trace is on its way, the keys and buttons pressed wait for it and
+  // then run in order (a lecture's first → is not lost).
+  let loading = false;
+  /** @type {StepAction[]} */
+  const queued = [];
+  /** @param {StepAction} id */
+  const perform = (id) => {
+    if (dirty && !loading) void rebuild(true);
+    if (loading) queued.push(id);
+    else actions[id]();
+  };
+  const performs = /** @type {Record<StepAction, () => void>} */ (
+    Object.fromEntries(STEP_ACTIONS.map((a) => [a.id, () => perform(a.id)]))
+  );
+  const ui = stepperPanel(performs, {
     method: (v) => {
       method = v === 'dijkstra' ? 'dijkstra' : 'modified';
       methodChosen = true;
@@ -128,25 +142,44 @@ export function createStepper(shared) {
   /** The state at `step`, advanced event by event (Back replays from the start). */
   let st = stateAt([], 0, 0);
 
-  /** Re-plan on the teaching engine with the chosen search and rebuild the trace. @param {boolean} keepStep */
-  function rebuild(keepStep) {
+  /** Which rebuild is the latest (an answer for an earlier one is dropped). */
+  let builds = 0;
+  /**
+   * Ask the worker for the map's plan and trace with the chosen search, then rebuild the
+   * table (the root's `data-trace` names the search once its steps are in).
+   * @param {boolean} keepStep
+   */
+  async function rebuild(keepStep) {
     dirty = false;
     const scene = shared.scene();
     if (scene && !methodChosen && (scene.search === 'dijkstra' || scene.search === 'modified')) {
       method = scene.search;
       methodSel.select.value = method;
     }
-    plan = scene ? planWith(shared.engine(), scene, { search: method }) : null;
-    ({ trace, note: source.textContent } = searchTrace(plan));
+    const mine = ++builds;
+    loading = true;
+    delete ui.root.dataset.trace;
+    if (!plan) source.textContent = 'Planning the search…';
+    const next = scene ? await shared.lesson(method) : null;
+    if (mine !== builds) return; // asked again meanwhile: that answer draws
+    if (dirty) {
+      loading = false; // the map changed meanwhile: the next refresh or key asks again
+      return;
+    }
+    plan = next;
+    ({ trace, note: source.textContent } = searchTrace(plan, scene !== null));
     ui.answer.textContent = answerOf(plan, shared.length);
     st = stateAt([], 0, plan ? plan.nodes.length : 0);
     rows = labelRows(tbody, plan);
+    ui.root.dataset.trace = method;
+    loading = false;
     go(keepStep ? step : 0);
+    for (const id of queued.splice(0)) actions[id]();
   }
 
   /** @param {number} n */
   function go(n) {
-    if (dirty) rebuild(true);
+    if (dirty) void rebuild(true);
     shared.focus?.();
     const next = Math.max(0, Math.min(n, trace.length));
     const k = plan ? plan.nodes.length : 0;
@@ -195,12 +228,13 @@ export function createStepper(shared) {
     /** The map changed: the trace is rebuilt the next time it is shown. */
     invalidate() {
       dirty = true;
+      delete ui.root.dataset.trace;
     },
     /** Rebuild now if the map changed (called when the section is open). */
     refresh() {
       if (dirty) {
         run.stop();
-        rebuild(true);
+        void rebuild(true);
       }
     },
     draw,
@@ -214,6 +248,8 @@ export function createStepper(shared) {
       st = stateAt([], 0, 0);
       rows = labelRows(tbody, null);
       dirty = true;
+      queued.length = 0;
+      delete ui.root.dataset.trace;
       render();
     },
     /** Whether the app's path layer waits: the switch is on and the search has not reached the goal. */
@@ -225,7 +261,7 @@ export function createStepper(shared) {
       shared.redraw();
     },
     /** The keyboard's actions (STEP_ACTIONS), in presentation mode and in the panel. @param {StepAction} id */
-    act: (id) => actions[id](),
+    act: (id) => perform(id),
     /** The table's scroll box (its current row stays in view). */
     tableWrap,
   };
@@ -333,16 +369,18 @@ function runner(runBtn) {
 
 /**
  * The engine's trace of the plan's search, and a line saying where the steps come from.
- * @param {PlanView|null} plan
+ * @param {PlanView|null} plan @param {boolean} asked whether there was a map to ask about
  * @returns {{trace: TraceEvent[], note: string}}
  */
-function searchTrace(plan) {
+function searchTrace(plan, asked) {
+  if (!plan && asked)
+    return { trace: [], note: 'The planning worker did not answer for this map; edit it to try again.' };
   if (!plan || plan.nodes.length < 2)
     return { trace: [], note: 'Nothing to search yet: the map has no start and goal.' };
-  const trace = readTrace(parseJSON(call(plan.engine, 'search_trace_json')));
+  const trace = readTrace(plan.trace);
   const note = trace.length
     ? 'Steps from the engine’s own search.'
-    : `This map has ${plan.nodes.length} nodes: too many for the engine to record its search step by step. Try a smaller map.`;
+    : `${plan.note ?? 'The engine recorded no steps for this map.'} Try a smaller map.`;
   return { trace, note };
 }
 

@@ -1,8 +1,9 @@
 // @ts-check
-// Loose access to the wasm engine for the teaching panel, which plans on views of the
-// page's one engine (engine.js `EngineApi.view`): engine.js stays the only module that
-// imports the wasm package. A call that fails (nothing planned yet, a map too big for the
-// page, or a method the build lacks) gives `undefined` and the panel shows nothing for it:
+// Loose access to the wasm engine for the teaching panel's vision views, which detect on a
+// view of the page's one engine (engine.js `EngineApi.view`; the panel's plans are the
+// planning worker's): engine.js stays the only module that imports the wasm package. A
+// call that fails (nothing detected yet, or a method the build lacks) gives `undefined`
+// and the panel shows nothing for it:
 // it computes no geometry or search itself. A panic is not such a failure: it is thrown on
 // (engine.js `panicOf` has shown it and the app makes a new engine with the map).
 import { panicOf } from '../engine.js';
@@ -33,11 +34,6 @@ export function call(engine, name, ...args) {
   }
 }
 
-/** @param {Engine|null|undefined} engine @param {keyof Engine} name */
-export function has(engine, name) {
-  return !!engine && typeof engine[name] === 'function';
-}
-
 /** A typed array or array as a plain number array. @param {unknown} v @returns {number[]} */
 export function nums(v) {
   if (!v || typeof (/** @type {{length?: unknown}} */ (v).length) !== 'number') return [];
@@ -51,9 +47,6 @@ export function points(flat) {
   for (let i = 0; i + 1 < flat.length; i += 2) out.push([flat[i], flat[i + 1]]);
   return out;
 }
-
-/** Flat [a0,b0,…] → [[a0,b0],…]. @param {number[]} flat @returns {[number, number][]} */
-export const pairs = points;
 
 /**
  * Flat points + offsets (counted in points) → polygons.

@@ -20,11 +20,14 @@ const scale = Math.min((canvas.width - 2 * pad) / scene.width, (canvas.height - 
 const toScreen = (x, y) => [pad + x * scale, pad + y * scale];
 const planned = [];
 let overlay = null;
-// The page's one engine, as the app hands it over (the panel plans the map on it itself).
+// The page's one engine, as the app hands it over (the panel's vision views detect on it).
 const engine = await loadEngine();
-// A planning worker, as the app's: Paper vs exact is its answer on the map it was sent.
+// A planning worker, as the app's: it is sent each map, and Paper vs exact and the lesson
+// (step-through, why forbidden, stages) are its answers on the map it holds.
 const planner = new Planner({ planned: () => {}, failed: () => {}, slow: () => {} });
-function replan() {
+async function replan() {
+  planner.request({ scene: structuredClone(scene), forbidden: false, graph: false });
+  await planner.idle();
   for (const cb of planned) cb();
   draw();
 }
@@ -42,11 +45,8 @@ function draw() {
 window.teach = mountTeaching(document.querySelector('#panel'), {
   engine,
   getScene: () => JSON.stringify(scene),
-  compare: async () => {
-    planner.request({ scene: structuredClone(scene), forbidden: false, graph: false });
-    await planner.idle();
-    return planner.compare();
-  },
+  compare: () => planner.compare(),
+  teach: (q) => planner.teach(q),
   onPlanned: (cb) => planned.push(cb),
   requestRedraw: () => requestAnimationFrame(draw),
   setOverlay: (d) => (overlay = d),
@@ -58,7 +58,7 @@ window.teach = mountTeaching(document.querySelector('#panel'), {
 });
 window.moveGoal = (x, y) => {
   scene.goal = [x, y];
-  replan();
+  return replan();
 };
 window.worldToClient = (x, y) => {
   const r = canvas.getBoundingClientRect();
@@ -66,5 +66,5 @@ window.worldToClient = (x, y) => {
   return [r.left + sx, r.top + sy];
 };
 await window.teach.ready;
-replan();
+await replan();
 document.body.dataset.ready = 'true';
