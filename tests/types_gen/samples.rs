@@ -97,6 +97,24 @@ fn plans() -> Vec<Value> {
     out
 }
 
+/// A grid of n × n 5-px squares 20 px apart (4n² corners), the ends at its far corners.
+fn squares(n: usize) -> Scene {
+    let squares: Vec<String> = (0..n * n)
+        .map(|i| {
+            let (x, y) = (10 + 20 * (i % n), 10 + 20 * (i / n));
+            let (x1, y1) = (x + 5, y + 5);
+            format!("[[{x},{y}],[{x1},{y}],[{x1},{y1}],[{x},{y1}]]")
+        })
+        .collect();
+    let side = 20 * n + 20;
+    let grid = format!(
+        r#"{{"width":{side},"height":{side},"start":[2,2],"goal":[{g},{g}],"obstacles":[{}]}}"#,
+        squares.join(","),
+        g = side - 2
+    );
+    Scene::from_json(&grid).expect("grid scene")
+}
+
 /// What the planning worker posts for the Learn panel's "Paper vs exact"
 /// (`Engine.comparison_json`): every sample scene, one without a path, and one over the
 /// paper's node limit (no paper plan, a note instead).
@@ -110,23 +128,7 @@ fn comparisons() -> Vec<Value> {
     out.push(json(&Comparison::of(&no_path, PAPER_MAX_NODES).to_json()));
     out.push(json(&Comparison::of(&scenes()[0], 0).to_json()));
     // Over the disagreements' 300 nodes: 81 squares (324 corners), the paper's test left out.
-    let squares: Vec<String> = (0..81)
-        .map(|i| {
-            let (x, y) = (10 + 20 * (i % 9), 10 + 20 * (i / 9));
-            format!(
-                "[[{x},{y}],[{},{y}],[{},{}],[{x},{}]]",
-                x + 5,
-                x + 5,
-                y + 5,
-                y + 5
-            )
-        })
-        .collect();
-    let grid = format!(
-        r#"{{"width":200,"height":200,"start":[2,2],"goal":[198,198],"obstacles":[{}]}}"#,
-        squares.join(",")
-    );
-    let grid = Scene::from_json(&grid).expect("grid scene");
+    let grid = squares(9);
     out.push(json(&Comparison::of(&grid, 0).to_json()));
     assert!(
         out.iter().any(|c| c["cut"].is_object()),
@@ -161,23 +163,7 @@ fn lessons() -> (Vec<Value>, Vec<Value>, Vec<Value>) {
         (&figure9, None, 3),
     ];
     // Over the forbidden list's 400 nodes (100 squares, the query graph): `forbidden` null.
-    let squares: Vec<String> = (0..100)
-        .map(|i| {
-            let (x, y) = (10 + 20 * (i % 10), 10 + 20 * (i / 10));
-            format!(
-                "[[{x},{y}],[{},{y}],[{},{}],[{x},{}]]",
-                x + 5,
-                x + 5,
-                y + 5,
-                y + 5
-            )
-        })
-        .collect();
-    let grid = format!(
-        r#"{{"width":220,"height":220,"start":[2,2],"goal":[218,218],"obstacles":[{}]}}"#,
-        squares.join(",")
-    );
-    let grid = Scene::from_json(&grid).expect("grid scene");
+    let grid = squares(10);
     let mut big = Lesson::of(&grid, None, 0);
     let view = json(&to_json(&big.view()));
     assert!(view["forbidden"].is_null() && view["trace"].is_null());

@@ -101,21 +101,14 @@ export function createStepper(shared) {
       go(trace.length);
     },
   };
-  // While the worker's trace is on its way, the keys and buttons pressed wait for it and
-  // then run in order (a lecture's first → is not lost).
   let loading = false;
-  /** @type {StepAction[]} */
-  const queued = [];
-  /** @param {StepAction} id */
-  const perform = (id) => {
-    if (dirty && !loading) void rebuild(true);
-    if (loading) queued.push(id);
-    else actions[id]();
-  };
-  const performs = /** @type {Record<StepAction, () => void>} */ (
-    Object.fromEntries(STEP_ACTIONS.map((a) => [a.id, () => perform(a.id)]))
-  );
-  const ui = stepperPanel(performs, {
+  const pending = waitForTrace(actions, {
+    loading: () => loading,
+    catchUp: () => {
+      if (dirty && !loading) void rebuild(true);
+    },
+  });
+  const ui = stepperPanel(pending.performs, {
     method: (v) => {
       method = v === 'dijkstra' ? 'dijkstra' : 'modified';
       methodChosen = true;
@@ -126,9 +119,8 @@ export function createStepper(shared) {
       shared.redraw();
     },
   });
-  const { methodSel, hideSwitch, status, source } = ui;
-  const { step: stepBtn, back: backBtn, nextLabel: labelBtn, run: runBtn, reset: resetBtn, end: endBtn } = ui.buttons;
-  const { costHead, xyHead, thead, tbody, tableWrap } = ui.table;
+  const { methodSel, hideSwitch, source } = ui;
+  const { tbody, tableWrap } = ui.table;
 
   /** @type {PlanView|null} */
   let plan = null;
@@ -136,7 +128,7 @@ export function createStepper(shared) {
   let trace = [];
   let step = 0;
   let dirty = true;
-  const run = runner(runBtn);
+  const run = runner(ui.buttons.run);
   /** @type {HTMLTableRowElement[]} */
   let rows = [];
   /** The state at `step`, advanced event by event (Back replays from the start). */
@@ -174,7 +166,7 @@ export function createStepper(shared) {
     ui.root.dataset.trace = method;
     loading = false;
     go(keepStep ? step : 0);
-    for (const id of queued.splice(0)) actions[id]();
+    pending.flush();
   }
 
   /** @param {number} n */
@@ -190,18 +182,7 @@ export function createStepper(shared) {
     shared.redraw();
   }
 
-  function render() {
-    tableHeads(costHead, xyHead, shared.scene());
-    renderStatus(status, st, step, trace.length, costsOf(shared.scene()));
-    const focus = focusNode(st.current);
-    paintRows(rows, st, focus, costsOf(shared.scene()));
-    const row = focus ?? (step >= trace.length && trace.length ? rows.length - 1 : null);
-    scrollToRow(tableWrap, thead, row === null ? null : rows[row]);
-    for (const b of [stepBtn, endBtn, labelBtn]) b.disabled = step >= trace.length;
-    backBtn.disabled = step <= 0;
-    runBtn.disabled = trace.length === 0;
-    resetBtn.disabled = step === 0 && !run.running();
-  }
+  const render = () => renderPanel(ui, { st, step, steps: trace.length, rows, running: run.running() }, shared.scene());
 
   function toggleRun() {
     if (run.running()) {
@@ -248,7 +229,7 @@ export function createStepper(shared) {
       st = stateAt([], 0, 0);
       rows = labelRows(tbody, null);
       dirty = true;
-      queued.length = 0;
+      pending.clear();
       delete ui.root.dataset.trace;
       render();
     },
@@ -261,9 +242,61 @@ export function createStepper(shared) {
       shared.redraw();
     },
     /** The keyboard's actions (STEP_ACTIONS), in presentation mode and in the panel. @param {StepAction} id */
-    act: (id) => perform(id),
+    act: (id) => pending.perform(id),
     /** The table's scroll box (its current row stays in view). */
     tableWrap,
+  };
+}
+
+/**
+ * The panel at the search's state: the table's heads, the status line, the rows (the
+ * current one kept in view) and which buttons apply.
+ * @param {ReturnType<typeof stepperPanel>} ui @param {Scene|null} scene
+ * @param {{st: SearchState, step: number, steps: number, rows: HTMLTableRowElement[], running: boolean}} at
+ */
+function renderPanel(ui, at, scene) {
+  const { st, step, steps, rows } = at;
+  const b = ui.buttons;
+  tableHeads(ui.table.costHead, ui.table.xyHead, scene);
+  renderStatus(ui.status, st, step, steps, costsOf(scene));
+  const focus = focusNode(st.current);
+  paintRows(rows, st, focus, costsOf(scene));
+  const row = focus ?? (step >= steps && steps ? rows.length - 1 : null);
+  scrollToRow(ui.table.tableWrap, ui.table.thead, row === null ? null : rows[row]);
+  for (const x of [b.step, b.end, b.nextLabel]) x.disabled = step >= steps;
+  b.back.disabled = step <= 0;
+  b.run.disabled = steps === 0;
+  b.reset.disabled = step === 0 && !at.running;
+}
+
+/**
+ * The actions as the keys and buttons run them: while the worker's trace is on its way
+ * (`on.loading()`) they wait for it and run in order when it is in (`flush`), so a
+ * lecture's first → is not lost; `on.catchUp()` asks for the trace when the map changed.
+ * @param {Record<StepAction, () => void>} actions
+ * @param {{loading: () => boolean, catchUp: () => void}} on
+ */
+function waitForTrace(actions, on) {
+  /** @type {StepAction[]} */
+  const queued = [];
+  /** @param {StepAction} id */
+  const perform = (id) => {
+    on.catchUp();
+    if (on.loading()) queued.push(id);
+    else actions[id]();
+  };
+  const performs = /** @type {Record<StepAction, () => void>} */ (
+    Object.fromEntries(STEP_ACTIONS.map((a) => [a.id, () => perform(a.id)]))
+  );
+  return {
+    perform,
+    performs,
+    flush: () => {
+      for (const id of queued.splice(0)) actions[id]();
+    },
+    clear: () => {
+      queued.length = 0;
+    },
   };
 }
 
