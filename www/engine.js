@@ -558,7 +558,8 @@ const VIEW_PLAN_CALLS = new Set(['set_scene', 'set_geometry', 'set_ends', 'set_f
 
 /**
  * Engines made in this realm (page or worker), those not freed, and plans made through
- * views (the page's Learn panel); the browser tests read it.
+ * views (none on the page: the Learn panel's plans are the planning worker's); the browser
+ * tests read it.
  */
 export const engines = { made: 0, live: 0, plans: 0 };
 

@@ -181,7 +181,7 @@ function exportWaypoints(app, yaml) {
   } catch (e) {
     app.alert(`The waypoints could not be made: ${messageOf(e)}`);
   }
-  app.engine.engine.set_full_graph(true); // the teaching panel's plans build the whole graph
+  app.engine.engine.set_full_graph(true); // back to the engine's default (whole graphs)
   if (!text) {
     if (!app.alertTimer) app.alert('There are no waypoints: the map has no frame in metres or no path.');
     return;
