@@ -597,7 +597,12 @@ fn re_plans_across_rooms_equal_fresh_plans() {
             } else {
                 s.start = pt(p[0], p[1]);
             }
-            let kept = planner.plan(&s, &PlanOptions::default());
+            // (The query graph asked for: a map's default is the mesh.)
+            let query = PlanOptions {
+                graph: turnpath::plan::GraphMode::Query,
+                ..Default::default()
+            };
+            let kept = planner.plan(&s, &query);
             reused += usize::from(planner.last_query == QueryBuild::Reused);
             let fresh = plan(&s);
             assert_eq!(kept.reachable, fresh.reachable, "seed {seed} step {step}");

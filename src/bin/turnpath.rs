@@ -620,11 +620,11 @@ fn cmd_plan(c: PlanCmd) -> Result<Output, Failure> {
             Search::Modified => SearchMethod::Modified,
         };
     }
-    // The SVG draws the whole graph; the JSON needs only the query's.
+    // The SVG draws the whole graph; the JSON needs only the query's (a map's: the mesh).
     let graph = if c.svg.is_some() {
         GraphMode::Full
     } else {
-        GraphMode::Query
+        GraphMode::Auto
     };
     if c.svg.as_deref() == Some("-") && c.waypoints.as_deref() == Some("-") {
         return Err(input(

@@ -5,15 +5,16 @@
 
 use super::{GraphMode, QueryBuild};
 use crate::geom::{Bbox, Point, Ring};
-use crate::stages::mesh::{search, NavMesh};
-use crate::stages::path::{Label, LabelMode, SearchResult};
+use crate::stages::mesh::{search_within, NavMesh, Searched};
+use crate::stages::path::{dijkstra, Label, LabelMode, SearchResult};
 use crate::stages::visibility::VisibilityGraph;
 use std::sync::Arc;
 
 type Queried = Option<(VisibilityGraph, SearchResult)>;
 
 impl super::Planner {
-    /// The mesh's answer when the plan asks for it and it applies, else the on-demand
+    /// The mesh's answer when the plan asks for it ([`GraphMode::Mesh`], or
+    /// [`GraphMode::Auto`] on a map) and it applies, else the on-demand
     /// graph's (`full`: neither, the caller builds the whole graph); with the graph mode
     /// the plan used and the search's work (mesh nodes or graph passes).
     pub(super) fn mesh_or_query(
@@ -29,10 +30,15 @@ impl super::Planner {
         // Native only: the wasm build leaves it out, which keeps spade's ~47 KB gzipped out
         // of the page's budget (it would be just over it).
         let offered = !cfg!(target_arch = "wasm32");
-        let meshed = (offered && !full && options.graph == GraphMode::Mesh && !rules.any())
+        let wanted = match options.graph {
+            GraphMode::Mesh => true,
+            GraphMode::Auto => scene.is_map(),
+            GraphMode::Query | GraphMode::Full => false,
+        };
+        let meshed = (offered && !full && wanted && !rules.any())
             .then(|| {
-                let rings = || mesh_rings(scene, margin, &obs.inflated, obs.holes.of.len());
-                self.mesh.query(ends, &obs.inflated, world, rings)
+                let rings = || mesh_rings(scene, margin, &obs.inflated, &obs.holes);
+                self.mesh.query(ends, (&obs.inflated, world, max_work), rings)
             })
             .flatten();
         if meshed.is_some() {
@@ -73,17 +79,16 @@ pub(super) struct MeshCache {
 
 impl MeshCache {
     /// The shortest path between `ends` in `world` (`None`: an open world), as a graph and
-    /// a search result. `inflated` is the stage's banded obstacles (its `Arc` says whether
-    /// they changed); `rings` gives the mesh's rings when they did (see [`mesh_rings`]).
-    /// `None` when the mesh does not apply (rings that cross, an edge leaving the box
-    /// slanted, rooms bridged into a band) or finds no path: the caller plans another way
-    /// and says why.
+    /// a search result; no path (see [`no_path`]) and past `max_work` expanded search nodes
+    /// (a truncated graph) are answers too. `inflated` is the stage's banded obstacles (its
+    /// `Arc` says whether they changed); `rings` gives the mesh's rings when they did (see
+    /// [`mesh_rings`]). `None` when the mesh does not apply (rings that cross): the caller
+    /// plans another way.
     pub(super) fn query(
         &mut self,
         ends: [Point; 2],
-        inflated: &Arc<Vec<Ring>>,
-        world: Option<Bbox>,
-        rings: impl FnOnce() -> Option<Vec<Ring>>,
+        (inflated, world, max_work): (&Arc<Vec<Ring>>, Option<Bbox>, f64),
+        rings: impl FnOnce() -> Vec<Ring>,
     ) -> Queried {
         let fits = |m: &Option<NavMesh>| {
             m.as_ref()
@@ -91,46 +96,112 @@ impl MeshCache {
         };
         self.reused = matches!(&self.kept, Some((i, w, m)) if Arc::ptr_eq(i, inflated) && *w == world && fits(m));
         if !self.reused {
-            let mesh = rings().and_then(|rings| {
-                let bounds = world.unwrap_or_else(|| open_box(&rings, ends));
-                NavMesh::build(&rings, bounds)
-            });
+            let rings = rings();
+            let bounds = world.unwrap_or_else(|| open_box(&rings, ends));
+            let mesh = NavMesh::build(&rings, bounds);
             self.kept = Some((Arc::clone(inflated), world, mesh));
         }
         let mesh = self.kept.as_ref()?.2.as_ref()?;
-        let path = search(mesh, ends[0], ends[1])?;
-        self.expanded = path.expanded;
-        Some(result(&path))
+        // (`as` saturates: a cap past usize is no cap.)
+        let cap = max_work as usize;
+        Some(match search_within(mesh, ends[0], ends[1], cap) {
+            Searched::Found(path) => {
+                self.expanded = path.expanded;
+                result(&path)
+            }
+            Searched::NoPath(n) => {
+                self.expanded = n;
+                no_path(mesh, ends, inflated)
+            }
+            Searched::Capped(n) => {
+                self.expanded = n;
+                let mut nodes = vec![ends[0]];
+                nodes.extend(inflated.iter().flatten());
+                nodes.push(ends[1]);
+                let k = nodes.len();
+                let g = VisibilityGraph {
+                    nodes,
+                    node_polygon: vec![None; k],
+                    blocked: vec![false; k],
+                    truncated: true,
+                    ..Default::default()
+                };
+                (g, dijkstra(k, &[], &[], false))
+            }
+        })
     }
 }
 
-/// The rings the mesh avoids: without a band or `convexify`, the scene's own obstacles
-/// (outer rings counter-clockwise) and their holes (clockwise), exact where the union's
-/// rings are rounded at pinches and bridge their rooms with slits; otherwise the banded
-/// obstacles, if no room is bridged into them (`None`: the mesh does not apply).
+/// A plan's graph when the mesh finds no path, for the reasons
+/// ([`super::reason::unreachable_reason`], [`crate::why`]): the ends, blocked where no free
+/// triangle holds them; when neither is, between them the outermost corner (the leftmost
+/// of the banded rings' vertices, which no enclosure holds: the node the reason asks the
+/// start to reach), joined to the start when the start's free triangles reach it.
+fn no_path(mesh: &NavMesh, [s, g]: [Point; 2], inflated: &[Ring]) -> (VisibilityGraph, SearchResult) {
+    let (starts, goals) = (mesh.locate(s), mesh.locate(g));
+    let mut nodes = vec![s];
+    let (mut edges, mut lengths) = (Vec::new(), Vec::new());
+    if !starts.is_empty() && !goals.is_empty() {
+        let by_x = |a: &Point, b: &Point| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y));
+        let all = inflated.iter().flatten().copied().chain([s, g]);
+        if let Some(w) = all.min_by(by_x).filter(|&w| w != s && w != g) {
+            let seen = mesh.component(&starts);
+            if mesh.locate(w).iter().any(|&t| seen[t as usize]) {
+                edges.push([0, 1]);
+                lengths.push((w - s).norm());
+            }
+            nodes.push(w);
+        }
+    }
+    nodes.push(g);
+    let k = nodes.len();
+    let mut blocked = vec![false; k];
+    (blocked[0], blocked[k - 1]) = (starts.is_empty(), goals.is_empty());
+    let result = dijkstra(k, &edges, &lengths, false);
+    let graph = VisibilityGraph {
+        nodes,
+        node_polygon: vec![None; k],
+        blocked,
+        edges,
+        lengths,
+        ..Default::default()
+    };
+    (graph, result)
+}
+
+/// The rings the mesh avoids, each exterior counter-clockwise and each hole (a free room)
+/// clockwise, so that the mesh's summed winding is the planner's one rule
+/// ([`crate::geom::Polygon::contains`]: inside an exterior and in none of its holes):
+/// polygons of a union (or a scene's that nest without crossing) wind 1 in their solid
+/// part and 0 in their holes, a room's furniture 1 again. Without a band or `convexify`,
+/// the scene's own rings (exact, where the union's are rounded at pinches); otherwise the
+/// banded obstacles' rings, `holes` saying which are rooms.
 pub(super) fn mesh_rings(
     scene: &crate::scene::Scene,
     margin: f64,
     inflated: &[Ring],
-    rooms: usize,
-) -> Option<Vec<Ring>> {
+    holes: &crate::geom::Holes,
+) -> Vec<Ring> {
+    let oriented = |r: &Ring, ccw: bool| {
+        let mut r = r.clone();
+        if (crate::geom::signed_area2(&r) > 0.0) != ccw {
+            r.reverse();
+        }
+        r
+    };
     if margin == 0.0 && !scene.convexify {
-        let oriented = |r: &Ring, ccw: bool| {
-            let mut r = r.clone();
-            if (crate::geom::signed_area2(&r) > 0.0) != ccw {
-                r.reverse();
-            }
-            r
-        };
         let mut rings: Vec<Ring> = (scene.obstacles.iter())
             .map(|o| oriented(&o.exterior, true))
             .collect();
         for o in &scene.obstacles {
             rings.extend(o.interiors.iter().map(|r| oriented(r, false)));
         }
-        return Some(rings);
+        return rings;
     }
-    (rooms == 0).then(|| inflated.to_vec())
+    let exteriors = inflated.len() - holes.of.len();
+    (inflated.iter().enumerate())
+        .map(|(i, r)| oriented(r, i < exteriors))
+        .collect()
 }
 
 /// A box round everything an open world's path can reach (it stays in the convex hull of

@@ -50,29 +50,37 @@ pub struct PlanTimings {
 /// Which graph the planner builds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum GraphMode {
+    /// The default: [`Self::Mesh`] on a map's scene ([`Scene::is_map`]: big real maps,
+    /// where the query graph's cost follows the map), [`Self::Query`] on a drawing. A
+    /// plan's [`Plan::graph`] names the one it used, never this.
+    #[default]
+    Auto,
     /// Only what the query needs: A* over the visibility graph expanded on demand
     /// ([`LazyGraph`]); the plan's `visible` edges are those of the expanded nodes.
     /// Used when the scene asks for the exact test and Dijkstra and nothing needs the
     /// whole graph; otherwise the planner builds the full graph.
-    #[default]
     Query,
     /// The whole visibility graph (what the graph layers, the teaching panel and
     /// `--svg` show), searched by the scene's method.
     Full,
     /// A navigation mesh of the free region and an interval search over it (Polyanya,
     /// [`crate::stages::mesh`]): the cost follows the path, not the map. The plan's
-    /// `visible` edges are the path's. Where the mesh does not apply (obstacles past a
-    /// bounded scene's box slanted, rooms bridged into a band, an end in the box's wall)
-    /// or finds no path, as [`Self::Query`]. The plan's `nodes` are then the path's own.
-    /// Opt-in, native only (the wasm build leaves it out for its bytes); exact (the
-    /// proptests `mesh_plans_*_at_the_full_graphs_length` check it against the full graph).
+    /// `visible` edges are the path's, its `nodes` the path's own and `expanded` the
+    /// search nodes expanded (the unit of the work cap here). Rooms in bands are the
+    /// holes of its rings. Where the mesh does not apply, as [`Self::Query`]: two rings
+    /// that cross (scene obstacles overlapping without a band), an end in the box's wall,
+    /// the paper's test, the modified search or a trace (they need the whole graph).
+    /// Native only for now (the wasm build leaves it out for its bytes); exact (the
+    /// proptests `mesh_*_at_the_full_graphs_length` check it against the full graph).
     Mesh,
 }
 
 impl GraphMode {
-    /// `"query"` or `"full"` (the plan JSON's `graph`).
+    /// `"query"`, `"full"` or `"mesh"` (the plan JSON's `graph`; `"auto"` is never a
+    /// plan's).
     pub fn name(self) -> &'static str {
         match self {
+            GraphMode::Auto => "auto",
             GraphMode::Query => "query",
             GraphMode::Full => "full",
             GraphMode::Mesh => "mesh",

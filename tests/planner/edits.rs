@@ -50,12 +50,14 @@ fn edits(g: &Grid, scene: &Scene, ends: &[usize; 2], frames: usize) -> Vec<Edit>
         .collect()
 }
 
-/// Plan every frame of `edit` on `planner` and on a fresh planner's full graph: the
-/// lengths must agree (1e-9 relative). Returns how each frame's query graph was made.
+/// Plan every frame of `edit` on `planner` (by `graph`: the query graph, or the map's
+/// default, the mesh) and on a fresh planner's full graph: the lengths must agree (1e-9
+/// relative). Returns how each frame's query graph or mesh was made.
 fn follow(
     planner: &mut Planner,
     scene: &mut Scene,
     edit: &Edit,
+    graph: GraphMode,
 ) -> Result<Vec<QueryBuild>, String> {
     let full = PlanOptions {
         graph: GraphMode::Full,
@@ -67,7 +69,13 @@ fn follow(
         if scene.validate().is_err() {
             break;
         }
-        let kept = planner.plan(scene, &PlanOptions::default());
+        let kept = planner.plan(
+            scene,
+            &PlanOptions {
+                graph,
+                ..Default::default()
+            },
+        );
         builds.push(planner.last_query);
         let fresh = plan_with(scene, &full);
         let same = kept.reachable == fresh.reachable
@@ -92,15 +100,30 @@ fn furniture_and_a_wall_corner_on_a_random_map_are_followed_in_place() {
     let found = edits(&g, &scene, &ends, 6);
     let kinds: Vec<&str> = found.iter().map(|e| e.kind).collect();
     assert_eq!(kinds, ["furniture", "wall corner"]);
+    let query = PlanOptions {
+        graph: GraphMode::Query,
+        ..Default::default()
+    };
     let mut planner = Planner::default();
-    planner.plan(&scene, &PlanOptions::default());
+    planner.plan(&scene, &query);
     for edit in &found {
-        let builds = follow(&mut planner, &mut scene, edit).unwrap();
+        let builds = follow(&mut planner, &mut scene, edit, GraphMode::Query).unwrap();
         assert_eq!(builds.len(), 6);
         // Every frame's query graph is the last one's, edited (the wall's outline patched
         // near the dragged corner).
         assert!(
             builds.iter().all(|&b| b == QueryBuild::Edited),
+            "{}: {builds:?}",
+            edit.kind
+        );
+    }
+    // The map's default, the mesh: built again for each frame's obstacles.
+    let mut planner = Planner::default();
+    planner.plan(&scene, &PlanOptions::default());
+    for edit in &found {
+        let builds = follow(&mut planner, &mut scene, edit, GraphMode::Auto).unwrap();
+        assert!(
+            builds.iter().all(|&b| b == QueryBuild::Mesh),
             "{}: {builds:?}",
             edit.kind
         );
@@ -121,11 +144,14 @@ proptest! {
         let Some((mut scene, ends)) = map_scene(&g, &mut rng) else {
             return Ok(());
         };
-        let mut planner = Planner::default();
-        planner.plan(&scene, &PlanOptions::default());
-        for edit in edits(&g, &scene, &ends, frames) {
-            let r = follow(&mut planner, &mut scene, &edit);
-            prop_assert!(r.is_ok(), "seed {} kind {}: {:?}", seed, kind, r);
+        // The query graph following each edit, and the map's default (the mesh).
+        for graph in [GraphMode::Query, GraphMode::Auto] {
+            let mut planner = Planner::default();
+            planner.plan(&scene, &PlanOptions { graph, ..Default::default() });
+            for edit in edits(&g, &scene, &ends, frames) {
+                let r = follow(&mut planner, &mut scene, &edit, graph);
+                prop_assert!(r.is_ok(), "seed {} kind {} {:?}: {:?}", seed, kind, graph, r);
+            }
         }
     }
 }

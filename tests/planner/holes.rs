@@ -14,7 +14,7 @@
 
 use proptest::prelude::*;
 use turnpath::geom::{pt, Point, Polygon, Ring};
-use turnpath::plan::plan;
+use turnpath::plan::{plan, plan_with, GraphMode, PlanOptions};
 use turnpath::scene::Scene;
 
 /// An obstacle: outer ring and hole rings.
@@ -139,10 +139,18 @@ fn oracle(start: Point, goal: Point, obs: &[Holed]) -> f64 {
     dist[k - 1]
 }
 
-/// Plan, compare with the oracle (margin 0), and check no sample of the path is blocked.
+/// Plan, compare with the oracle (margin 0), and check no sample of the path is blocked;
+/// the mesh's plan too (rooms are holes of its rings), at the same length.
 fn check(start: Point, goal: Point, obs: &[Holed]) -> turnpath::plan::Plan {
-    let p = plan(&scene_of(start, goal, obs, 0.0));
+    let scene = scene_of(start, goal, obs, 0.0);
+    let p = plan(&scene);
     let want = oracle(start, goal, obs);
+    let m = turnpath::plan::plan_with(&scene, &meshed());
+    assert_eq!(m.reachable, want.is_finite(), "mesh: {:?}", m.reason);
+    if want.is_finite() {
+        assert_eq!(m.graph, GraphMode::Mesh);
+        assert!((m.length - want).abs() <= 1e-9 * want.max(1.0), "mesh {} vs {want}", m.length);
+    }
     assert_eq!(
         p.reachable,
         want.is_finite(),
@@ -163,6 +171,14 @@ fn check(start: Point, goal: Point, obs: &[Holed]) -> turnpath::plan::Plan {
         }
     }
     p
+}
+
+/// The mesh query's options.
+fn meshed() -> PlanOptions<'static> {
+    PlanOptions {
+        graph: GraphMode::Mesh,
+        ..Default::default()
+    }
 }
 
 // ---- maps -------------------------------------------------------------------------------
@@ -392,6 +408,25 @@ proptest! {
             }
         }
         check(start, goal, &obs);
+    }
+
+    #[test]
+    fn random_room_maps_with_a_band_mesh_at_the_full_graphs_length(
+        (obs, start, goal) in room_map(),
+        margin in 0.25..3.0f64,
+    ) {
+        // The wall's band is a ring with holes (the rooms shrunk by the band), pillars'
+        // bands are islands in them or merged into the wall's: the mesh triangulates every
+        // ring and finds the full exact graph's length, doors the band closes closed.
+        let s = scene_of(start, goal, &obs, margin);
+        let m = plan_with(&s, &meshed());
+        let full = plan_with(&s, &PlanOptions { graph: GraphMode::Full, ..Default::default() });
+        prop_assert_eq!(m.reachable, full.reachable, "{:?} / {:?}", m.reason, full.reason);
+        if full.reachable {
+            prop_assert_eq!(m.graph, GraphMode::Mesh);
+            let tol = 1e-9 * full.length.max(1.0);
+            prop_assert!((m.length - full.length).abs() <= tol, "mesh {} vs full {}", m.length, full.length);
+        }
     }
 }
 

@@ -490,7 +490,7 @@ proptest! {
             } else if *keep != 2 || step == 0 {
                 s.goal = free[b.index(free.len())];
             }
-            let kept = planner.plan(&s, &PlanOptions::default());
+            let kept = planner.plan(&s, &PlanOptions { graph: GraphMode::Query, ..Default::default() });
             let once = plan(&s);
             let full = plan_with(&s, &PlanOptions { graph: GraphMode::Full, ..Default::default() });
             prop_assert_eq!(kept.graph, GraphMode::Query);
@@ -521,11 +521,15 @@ proptest! {
         (w, cells) in (6usize..32).prop_flat_map(|w| (Just(w), prop::collection::vec(0u8..100, w * w))),
         density in 5u8..45,
         ends in prop::collection::vec((any::<prop::sample::Index>(), any::<prop::sample::Index>(), 0usize..3), 1..6),
+        margin in prop_oneof![Just(0.0), 0.1..1.2f64],
     ) {
-        // Random-fill maps (diagonal pinches everywhere), the ends moved on one planner:
-        // the mesh is built once and reused, and every path is the full exact graph's length.
+        // Random-fill maps (diagonal pinches everywhere, free rooms walled in by blocked
+        // cells), the ends moved on one planner: the mesh is built once and reused, and
+        // every path is the full exact graph's length; with a band too (the walls' bands
+        // are rings with holes, pinches closed where the bands meet).
         let blocked: Vec<u8> = cells.iter().map(|&c| u8::from(c < density)).collect();
         let (mut s, free) = grid_scene(&blocked, w);
+        s.margin = Some(margin);
         prop_assume!(free.len() >= 2);
         let mut planner = Planner::default();
         let mut meshes = 0;

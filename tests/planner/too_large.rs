@@ -109,6 +109,35 @@ fn a_noisy_map_past_a_small_cap_is_too_large_in_both_graphs() {
         let reason = p.reason.unwrap_or_default();
         assert!(reason.starts_with(TOO_LARGE), "{graph:?}: {reason}");
     }
+    // The map's default, the mesh: its cap counts the interval search's expanded nodes;
+    // at what it needs it plans, one below it stops the same way.
+    assert_eq!(ok.graph, GraphMode::Mesh);
+    assert!(ok.expanded > 1, "{}", ok.expanded);
+    let capped = |max_work| {
+        plan_with(
+            &scene,
+            &PlanOptions {
+                max_work: Some(max_work),
+                ..Default::default()
+            },
+        )
+    };
+    let p = capped(ok.expanded as f64);
+    assert!(p.reachable && (p.length - ok.length).abs() <= 1e-9 * ok.length);
+    let p = capped((ok.expanded - 1) as f64);
+    assert!(p.truncated && !p.reachable && p.path.is_empty());
+    let reason = p.reason.unwrap_or_default();
+    assert!(reason.starts_with(TOO_LARGE), "mesh: {reason}");
+    assert!(
+        reason.contains(&format!("its {} corners", ok_corners(&scene))),
+        "{reason}"
+    );
+}
+
+/// The banded obstacles' vertices of `scene`'s plan (what the too-large reason counts).
+fn ok_corners(scene: &Scene) -> usize {
+    let p = plan_with(scene, &full(None));
+    p.nodes.len() - 2
 }
 
 #[test]
@@ -127,6 +156,7 @@ fn the_default_cap_plans_maps_of_the_ten_shared_kinds() {
         let scene = map_scene(g, &mut rng);
         let p = plan_with(&scene, &PlanOptions::default());
         assert!(p.reachable && !p.truncated, "map {i}: {:?}", p.reason);
+        assert_eq!(p.graph, GraphMode::Mesh, "map {i}: a map's default");
     }
 }
 
@@ -219,8 +249,8 @@ mod cli {
     #[test]
     fn a_map_over_the_old_size_limit_is_too_large_not_bad_input() {
         // A 700 × 700 noisy map: more corners than the scene reader's old limit (200,000
-        // vertices, a scene-field error, exit 2). The reader takes it; the planner's cap
-        // says it is too large to plan (exit 1, naming --max-work).
+        // vertices, a scene-field error, exit 2). The reader takes it; past the planner's
+        // cap it is too large to plan (exit 1, naming --max-work).
         let d = std::env::temp_dir().join(format!("turnpath-big-map-{}", std::process::id()));
         std::fs::create_dir_all(&d).unwrap();
         let mut rng = grid_maps::Rng(700);
@@ -247,7 +277,11 @@ mod cli {
         let scene = d.join("noisy.json");
         std::fs::write(&scene, &text).unwrap();
         let scene = scene.to_string_lossy();
-        let (code, out, err) = run(&["plan", &scene, "--max-work", "1000000"]);
+        // A map's default is the mesh, whose cap counts the search's expanded nodes: a
+        // million is plenty; none at all is too few.
+        let (_, _, err) = run(&["plan", &scene, "--max-work", "1000000"]);
+        assert!(!err.contains(TOO_LARGE), "{err}");
+        let (code, out, err) = run(&["plan", &scene, "--max-work", "0"]);
         assert_eq!(code, 1, "{err}");
         assert!(out.is_empty(), "{out}");
         assert!(err.starts_with(&format!("turnpath: {TOO_LARGE}")), "{err}");

@@ -33,7 +33,7 @@ mod search;
 #[cfg(test)]
 mod tests;
 
-pub use search::{search, MeshPath};
+pub use search::{search, search_within, MeshPath, Searched};
 
 /// No neighbour (a wall, a blocked triangle or the box's edge).
 pub const NONE: u32 = u32::MAX;
@@ -68,9 +68,9 @@ impl NavMesh {
     /// The mesh of `world` minus the interiors of `rings` (nonzero winding: a ring that
     /// visits a point twice, a bridge to a room, or two rings sharing an edge read as the
     /// region they wind round). Rings may reach past `world`'s edge (a map's border walls
-    /// do): the box's edge is a wall. `None` when two rings' edges cross (not a union),
-    /// when an edge leaves the box slanted (its crossing would be rounded), or when a
-    /// number is not finite: the caller plans another way.
+    /// do): the box's edge is a wall (where a ring's edge crosses it slanted, the crossing
+    /// is rounded: see [`crossings`]). `None` when two rings' edges cross (not a union)
+    /// or when a number is not finite: the caller plans another way.
     pub fn build(rings: &[Ring], world: Bbox) -> Option<NavMesh> {
         let mut v = Vertices::default();
         let all: Vec<Point> = rings.iter().flatten().copied().collect();
@@ -105,7 +105,7 @@ impl NavMesh {
             let ids: Vec<u32> = (0..n).map(|k| v.id(ring[k], at + k as u32)).collect();
             for k in 0..n {
                 let mut chain = vec![ids[k]];
-                for c in crossings(ring[k], ring[(k + 1) % n], world)? {
+                for c in crossings(ring[k], ring[(k + 1) % n], world) {
                     chain.push(v.id(c, NONE));
                 }
                 chain.push(ids[(k + 1) % n]);
@@ -163,6 +163,25 @@ impl NavMesh {
             .copied()
             .filter(|&t| self.holds(t, p))
             .collect()
+    }
+
+    /// For each free triangle, whether it is joined to one of `from` across free edges
+    /// (a flood: a pinch is a vertex, never crossed).
+    pub fn component(&self, from: &[u32]) -> Vec<bool> {
+        let mut seen = vec![false; self.tris.len()];
+        let mut stack: Vec<u32> = from.to_vec();
+        for &t in from {
+            seen[t as usize] = true;
+        }
+        while let Some(t) = stack.pop() {
+            for &x in &self.adj[t as usize] {
+                if x != NONE && !seen[x as usize / 3] {
+                    seen[x as usize / 3] = true;
+                    stack.push(x / 3);
+                }
+            }
+        }
+        seen
     }
 
     /// Whether triangle `t`'s closed area holds `p`.
@@ -224,41 +243,36 @@ fn corners(b: Bbox) -> [Point; 4] {
     ]
 }
 
-/// Where the open segment a–b crosses the edge of `world`, in order from a: exact only
-/// where the segment is square to the side it crosses (`None` otherwise).
-fn crossings(a: Point, b: Point, world: Bbox) -> Option<Vec<Point>> {
+/// Where the open segment a–b crosses the edge of `world`, in order from a: exact where
+/// the segment is square to the side it crosses, else rounded along that side (a band's
+/// arc, or a side a rounding ulp off square). The rounding is harmless: where a ring's
+/// edge crosses the box's wall the free region has a convex corner, which no shortest
+/// path bends at or passes, so moving it along the wall by an ulp moves no path.
+fn crossings(a: Point, b: Point, world: Bbox) -> Vec<Point> {
     let mut out: Vec<(f64, Point)> = Vec::new();
     let across = |u: f64, w: f64, c: f64| (u < c && w > c) || (u > c && w < c);
+    // The coordinate along the side at parameter t, kept within the segment's span.
+    let along = |u: f64, w: f64, t: f64| (u + t * (w - u)).clamp(u.min(w), u.max(w));
     for x in [world.min_x, world.max_x] {
         if across(a.x, b.x, x) {
             let t = (x - a.x) / (b.x - a.x);
-            let y = a.y + t * (b.y - a.y);
-            if y >= world.min_y - 1.0 && y <= world.max_y + 1.0 {
-                if a.y != b.y {
-                    return None;
-                }
-                if y >= world.min_y && y <= world.max_y {
-                    out.push((t, Point::new(x, a.y)));
-                }
+            let y = along(a.y, b.y, t);
+            if y >= world.min_y && y <= world.max_y {
+                out.push((t, Point::new(x, y)));
             }
         }
     }
     for y in [world.min_y, world.max_y] {
         if across(a.y, b.y, y) {
             let t = (y - a.y) / (b.y - a.y);
-            let x = a.x + t * (b.x - a.x);
-            if x >= world.min_x - 1.0 && x <= world.max_x + 1.0 {
-                if a.x != b.x {
-                    return None;
-                }
-                if x >= world.min_x && x <= world.max_x {
-                    out.push((t, Point::new(a.x, y)));
-                }
+            let x = along(a.x, b.x, t);
+            if x >= world.min_x && x <= world.max_x {
+                out.push((t, Point::new(x, y)));
             }
         }
     }
     out.sort_by(|p, q| p.0.total_cmp(&q.0));
-    Some(out.into_iter().map(|(_, p)| p).collect())
+    out.into_iter().map(|(_, p)| p).collect()
 }
 
 /// The box's sides as walls, cut at every vertex on them.

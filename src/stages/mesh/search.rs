@@ -93,13 +93,33 @@ const SLACK: f64 = 1e-12;
 /// The shortest path from `start` to `goal` over the free triangles of `mesh`, `None`
 /// when none joins them (or either is not in a free triangle).
 pub fn search(mesh: &NavMesh, start: Point, goal: Point) -> Option<MeshPath> {
+    match search_within(mesh, start, goal, usize::MAX) {
+        Searched::Found(p) => Some(p),
+        _ => None,
+    }
+}
+
+/// What [`search_within`] found.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Searched {
+    /// The shortest path.
+    Found(MeshPath),
+    /// No path joins the ends (or one is not in a free triangle), after this many nodes.
+    NoPath(usize),
+    /// The search expanded more nodes than it was allowed (this many): not known.
+    Capped(usize),
+}
+
+/// [`search`], stopping once it has expanded more than `max_expanded` search nodes (the
+/// planner's work cap on the mesh).
+pub fn search_within(mesh: &NavMesh, start: Point, goal: Point, max_expanded: usize) -> Searched {
     let starts = mesh.locate(start);
     let goals = mesh.locate(goal);
     if starts.is_empty() || goals.is_empty() {
-        return None;
+        return Searched::NoPath(0);
     }
     if starts.iter().any(|t| goals.contains(t)) {
-        return Some(MeshPath {
+        return Searched::Found(MeshPath {
             points: vec![start, goal],
             vertices: Vec::new(),
             length: (goal - start).norm(),
@@ -139,7 +159,7 @@ pub fn search(mesh: &NavMesh, start: Point, goal: Point) -> Option<MeshPath> {
     s.flush();
     while let Some(e) = s.heap.pop() {
         if e.node == NONE {
-            return Some(s.path(e.root));
+            return Searched::Found(s.path(e.root));
         }
         let mut n = s.nodes[e.node as usize];
         loop {
@@ -148,6 +168,9 @@ pub fn search(mesh: &NavMesh, start: Point, goal: Point) -> Option<MeshPath> {
                 break; // A cheaper way to this fan's vertex was found since.
             }
             s.expanded += 1;
+            if s.expanded > max_expanded {
+                return Searched::Capped(s.expanded);
+            }
             s.expand(n);
             // Intermediate pruning: a lone successor is expanded now, not queued.
             match s.next.as_slice() {
@@ -162,7 +185,7 @@ pub fn search(mesh: &NavMesh, start: Point, goal: Point) -> Option<MeshPath> {
             }
         }
     }
-    None
+    Searched::NoPath(s.expanded)
 }
 
 struct Search<'a> {

@@ -116,14 +116,25 @@ fn walled_in_goal_has_no_path() {
 }
 
 #[test]
-fn crossing_rings_or_a_slanted_edge_across_the_box_are_refused() {
+fn crossing_rings_are_refused() {
     assert!(NavMesh::build(
         &[square(0.0, 0.0, 2.0), square(1.0, 1.0, 2.0)],
         world(5.0, 5.0)
     )
     .is_none());
+}
+
+#[test]
+fn a_slanted_edge_across_the_box_is_cut_there() {
+    // A triangle through the box's right side: no way past it on that side, round its
+    // two corners inside instead.
     let slanted = vec![pt(4.0, 1.0), pt(6.0, 2.0), pt(4.0, 3.0)];
-    assert!(NavMesh::build(&[slanted], world(5.0, 5.0)).is_none());
+    let mesh = NavMesh::build(&[slanted], world(5.0, 5.0)).unwrap();
+    assert!(mesh.locate(pt(4.8, 2.0)).is_empty());
+    assert!(!mesh.locate(pt(4.9, 1.2)).is_empty());
+    let p = search(&mesh, pt(4.5, 0.5), pt(4.5, 3.5)).unwrap();
+    let want = 2.0 + 2f64.sqrt();
+    assert!((p.length - want).abs() < 1e-12, "{} vs {want}", p.length);
 }
 
 #[test]
@@ -178,4 +189,56 @@ fn a_path_grazing_a_corner_on_its_way_to_a_bend() {
         p.length,
         p.points
     );
+}
+
+/// A 20 × 20 wall round a room 2..18 (the hole clockwise), a 4 × 4 table in the room's
+/// middle and a diamond stool by the room's side, its tip on the rim's vertex (18, 16).
+fn walled_room() -> Vec<Ring> {
+    let hole = vec![
+        pt(2.0, 2.0),
+        pt(2.0, 18.0),
+        pt(18.0, 18.0),
+        pt(18.0, 16.0),
+        pt(18.0, 2.0),
+    ];
+    vec![
+        square(0.0, 0.0, 20.0),
+        hole,
+        square(8.0, 8.0, 4.0),
+        vec![pt(16.0, 16.0), pt(17.0, 15.0), pt(18.0, 16.0), pt(17.0, 17.0)],
+    ]
+}
+
+#[test]
+fn a_room_in_a_walls_band_is_free_and_its_furniture_blocked() {
+    let mesh = NavMesh::build(&walled_room(), world(24.0, 24.0)).unwrap();
+    for (p, free) in [
+        (pt(1.0, 10.0), false), // the wall
+        (pt(5.0, 10.0), true),  // the room
+        (pt(10.0, 10.0), false), // the table
+        (pt(17.0, 16.0), false), // the stool
+        (pt(22.0, 10.0), true), // outside
+    ] {
+        assert_eq!(!mesh.locate(p).is_empty(), free, "{p:?}");
+    }
+    // Round the table: two of its corners.
+    let p = search(&mesh, pt(5.0, 10.0), pt(15.0, 10.0)).unwrap();
+    let want = 2.0 * 13f64.sqrt() + 4.0;
+    assert!((p.length - want).abs() < 1e-12, "{} vs {want}", p.length);
+    // From outside into the room: none (the room is closed).
+    assert!(search(&mesh, pt(22.0, 10.0), pt(5.0, 10.0)).is_none());
+}
+
+#[test]
+fn a_pinch_between_furniture_and_a_rooms_rim_is_closed() {
+    // The stool's tip meets the rim at (18, 16): the way between them is shut, so a path
+    // from just above to just below the tip goes round the stool's other side.
+    let mesh = NavMesh::build(&walled_room(), world(24.0, 24.0)).unwrap();
+    let (a, b) = (pt(17.9, 17.5), pt(17.9, 14.5));
+    let p = search(&mesh, a, b).unwrap();
+    let want = (pt(17.0, 17.0) - a).norm()
+        + (pt(16.0, 16.0) - pt(17.0, 17.0)).norm()
+        + (pt(17.0, 15.0) - pt(16.0, 16.0)).norm()
+        + (b - pt(17.0, 15.0)).norm();
+    assert!((p.length - want).abs() < 1e-12, "{} vs {want}: {:?}", p.length, p.points);
 }

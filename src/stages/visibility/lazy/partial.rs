@@ -451,7 +451,12 @@ mod tests {
                         s.goal = pt(c.x + d(97), c.y + d(89));
                     }
                 }
-                let kept = planner.plan(&s, &PlanOptions::default());
+                // (The query graph asked for: a map's default is the mesh.)
+                let query = PlanOptions {
+                    graph: GraphMode::Query,
+                    ..Default::default()
+                };
+                let kept = planner.plan(&s, &query);
                 let full = plan_with(
                     &s,
                     &PlanOptions {
