@@ -20,7 +20,7 @@ pub struct PlanJsonExtras<'a> {
 impl Plan {
     /// The CLI's JSON:
     /// `{"reachable":…,"reason":…,"length":L|null,"path":[[x,y],…],"nodes":k,
-    /// "visible_edges":e,"forbidden_edges":f,"sweeps":s,"graph":"query"|"full","expanded":x}`
+    /// "visible_edges":e,"forbidden_edges":f,"sweeps":s,"graph":"query"|"full"|"mesh","expanded":x}`
     /// where `visible_edges` counts the graph's edges (the query's: those of the `expanded`
     /// nodes' passes) and `forbidden_edges` the examined segments the forbidden-path test
     /// rejected (the exact build examines only segments tangent at both ends, the paper's

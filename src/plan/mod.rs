@@ -169,10 +169,11 @@ pub struct Plan {
     pub trace: Vec<TraceEvent>,
     /// Sweeps of the modified search (Dijkstra: 1).
     pub sweeps: u32,
-    /// Which graph `visible` is: the whole graph, or the edges of the nodes the query
-    /// expanded.
+    /// Which graph `visible` is: the whole graph, the edges of the nodes the query
+    /// expanded, or the mesh's path (never [`GraphMode::Auto`]).
     pub graph: GraphMode,
-    /// Per-node passes the query ran (0 for a full build).
+    /// Per-node passes the query ran, or the search nodes the mesh's search expanded (0
+    /// for a full build).
     pub expanded: usize,
     /// A bounded scene's free box (the world box shrunk by the band); nodes outside it
     /// are blocked.

@@ -147,9 +147,15 @@ fn check(start: Point, goal: Point, obs: &[Holed]) -> turnpath::plan::Plan {
     let want = oracle(start, goal, obs);
     let m = turnpath::plan::plan_with(&scene, &meshed());
     assert_eq!(m.reachable, want.is_finite(), "mesh: {:?}", m.reason);
+    assert_eq!(m.graph, GraphMode::Mesh);
     if want.is_finite() {
-        assert_eq!(m.graph, GraphMode::Mesh);
         assert!((m.length - want).abs() <= 1e-9 * want.max(1.0), "mesh {} vs {want}", m.length);
+    } else {
+        // No path: the mesh's plan says why in the query graph's words, and `why` finds
+        // the same.
+        assert_eq!(m.reason, p.reason);
+        let why = |q: &turnpath::plan::Plan| turnpath::why::diagnose(&scene, q).map(|w| w.message);
+        assert_eq!(why(&m), why(&p));
     }
     assert_eq!(
         p.reachable,
