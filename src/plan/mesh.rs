@@ -38,7 +38,8 @@ impl super::Planner {
         let meshed = (offered && !full && wanted && !rules.any())
             .then(|| {
                 let rings = || mesh_rings(scene, margin, &obs.inflated, &obs.holes);
-                self.mesh.query(ends, (&obs.inflated, world, max_work), rings)
+                self.mesh
+                    .query(ends, (&obs.inflated, world, max_work), rings)
             })
             .flatten();
         if meshed.is_some() {
@@ -137,7 +138,11 @@ impl MeshCache {
 /// triangle holds them; when neither is, between them the outermost corner (the leftmost
 /// of the banded rings' vertices, which no enclosure holds: the node the reason asks the
 /// start to reach), joined to the start when the start's free triangles reach it.
-fn no_path(mesh: &NavMesh, [s, g]: [Point; 2], inflated: &[Ring]) -> (VisibilityGraph, SearchResult) {
+fn no_path(
+    mesh: &NavMesh,
+    [s, g]: [Point; 2],
+    inflated: &[Ring],
+) -> (VisibilityGraph, SearchResult) {
     let (starts, goals) = (mesh.locate(s), mesh.locate(g));
     let mut nodes = vec![s];
     let (mut edges, mut lengths) = (Vec::new(), Vec::new());

@@ -149,7 +149,11 @@ fn check(start: Point, goal: Point, obs: &[Holed]) -> turnpath::plan::Plan {
     assert_eq!(m.reachable, want.is_finite(), "mesh: {:?}", m.reason);
     assert_eq!(m.graph, GraphMode::Mesh);
     if want.is_finite() {
-        assert!((m.length - want).abs() <= 1e-9 * want.max(1.0), "mesh {} vs {want}", m.length);
+        assert!(
+            (m.length - want).abs() <= 1e-9 * want.max(1.0),
+            "mesh {} vs {want}",
+            m.length
+        );
     } else {
         // No path: the mesh's plan says why in the query graph's words, and `why` finds
         // the same.

@@ -205,7 +205,12 @@ fn walled_room() -> Vec<Ring> {
         square(0.0, 0.0, 20.0),
         hole,
         square(8.0, 8.0, 4.0),
-        vec![pt(16.0, 16.0), pt(17.0, 15.0), pt(18.0, 16.0), pt(17.0, 17.0)],
+        vec![
+            pt(16.0, 16.0),
+            pt(17.0, 15.0),
+            pt(18.0, 16.0),
+            pt(17.0, 17.0),
+        ],
     ]
 }
 
@@ -213,11 +218,11 @@ fn walled_room() -> Vec<Ring> {
 fn a_room_in_a_walls_band_is_free_and_its_furniture_blocked() {
     let mesh = NavMesh::build(&walled_room(), world(24.0, 24.0)).unwrap();
     for (p, free) in [
-        (pt(1.0, 10.0), false), // the wall
-        (pt(5.0, 10.0), true),  // the room
+        (pt(1.0, 10.0), false),  // the wall
+        (pt(5.0, 10.0), true),   // the room
         (pt(10.0, 10.0), false), // the table
         (pt(17.0, 16.0), false), // the stool
-        (pt(22.0, 10.0), true), // outside
+        (pt(22.0, 10.0), true),  // outside
     ] {
         assert_eq!(!mesh.locate(p).is_empty(), free, "{p:?}");
     }
@@ -240,5 +245,10 @@ fn a_pinch_between_furniture_and_a_rooms_rim_is_closed() {
         + (pt(16.0, 16.0) - pt(17.0, 17.0)).norm()
         + (pt(17.0, 15.0) - pt(16.0, 16.0)).norm()
         + (b - pt(17.0, 15.0)).norm();
-    assert!((p.length - want).abs() < 1e-12, "{} vs {want}: {:?}", p.length, p.points);
+    assert!(
+        (p.length - want).abs() < 1e-12,
+        "{} vs {want}: {:?}",
+        p.length,
+        p.points
+    );
 }
