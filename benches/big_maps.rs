@@ -258,7 +258,8 @@ fn measure(
 ) -> (serde_json::Value, Vec<serde_json::Value>) {
     let [s0, g0] = queries[0];
     let (scene, first) = open(&case.text, s0, g0);
-    let corners = first.nodes.len() - 2;
+    // (The banded rings' vertices: a mesh plan's nodes are only its path's.)
+    let corners: usize = first.inflated.iter().map(Vec::len).sum();
     let runs = if corners > 20_000 { 2 } else { 3 };
     let (_, open_wall, open_cpu) = batch(runs, |_| open(&case.text, s0, g0).1.length);
     let (_, plan_wall, plan_cpu) = batch(runs, |_| {
