@@ -210,6 +210,16 @@ impl Bbox {
         p.x >= self.min_x && p.x <= self.max_x && p.y >= self.min_y && p.y <= self.max_y
     }
 
+    /// Its four corners, counter-clockwise in maths axes from (min_x, min_y).
+    pub fn corners(&self) -> [Point; 4] {
+        [
+            Point::new(self.min_x, self.min_y),
+            Point::new(self.max_x, self.min_y),
+            Point::new(self.max_x, self.max_y),
+            Point::new(self.min_x, self.max_y),
+        ]
+    }
+
     /// The distance from `p` to the closed box (0 inside it); float.
     pub fn distance_to(&self, p: Point) -> f64 {
         let dx = (self.min_x - p.x).max(p.x - self.max_x).max(0.0);

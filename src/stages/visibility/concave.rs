@@ -7,7 +7,7 @@ use super::index::ObstacleIndex;
 use super::sweep::{angle_order, nearer_on_ray, sort_events, RayTreap, SweepEvent};
 use super::taut::{taut, taut_side};
 use super::{neighbours_of, push_edge, tangent_at, VisibilityGraph, MAX_GRID_WORK_PER_N2_LOG_N};
-use crate::geom::{into_interior, orient, Orientation, Point, Ring, Vector};
+use crate::geom::{into_interior, orient, Bbox, Orientation, Point, Ring, Vector};
 
 /// The exact build for concave obstacles: every pair tangent at both ends, each tested
 /// on the grid. Past the same work budget as the convex build it hands over to a
@@ -133,6 +133,28 @@ impl PassFrom {
             return false;
         }
         cv.is_none_or(|c| tangent_at(pv, pu, c.prev, c.next))
+    }
+
+    /// Whether no node v whose segment from u meets box `b` is a candidate, by u's end
+    /// alone: every point of the box lies strictly off u's tangent lines (its neighbours
+    /// strictly on either side) or strictly on the side the taut rule leaves out. Each
+    /// test is the sign of orient(u, w, ·) or orient(from, u, w), linear in w: strict at
+    /// the box's four corners, it holds over the box, and at every such v (u + t (w − u),
+    /// t ≥ 1, for a point w of the box), so the edit path need not look behind the box.
+    pub(super) fn rules_out_box(&self, b: &Bbox) -> bool {
+        use Orientation::{Clockwise as Cw, CounterClockwise as Ccw};
+        let corners = b.corners();
+        let pu = self.pu;
+        let off_tangent = self.cu.as_ref().is_some_and(|c| {
+            let sides = |w: &Point| (orient(pu, *w, c.prev), orient(pu, *w, c.next));
+            let first = sides(&corners[0]);
+            matches!(first, (Ccw, Cw) | (Cw, Ccw)) && corners[1..].iter().all(|w| sides(w) == first)
+        });
+        off_tangent
+            || self.taut_rule.is_some_and(|(f, side)| {
+                let other = if side == Ccw { Cw } else { Ccw };
+                side != Orientation::Collinear && corners.iter().all(|&w| orient(f, pu, w) == other)
+            })
     }
 }
 

@@ -285,6 +285,27 @@ impl EdgeGrid {
         out.dedup();
     }
 
+    /// Whether `f` holds for an edge (its two ends, of `polygons`) listed in a cell near
+    /// the segment a–b, the cells asked from a on (an edge in several cells may be asked
+    /// more than once). The edit path looks here for an edge hiding a box
+    /// (`lazy/relist.rs`).
+    pub(super) fn any_edge_along(
+        &self,
+        polygons: &[Ring],
+        (a, b): (Point, Point),
+        mut f: impl FnMut(Point, Point) -> bool,
+    ) -> bool {
+        self.nx != 0
+            && self.cells_near(a, b, |c| {
+                let cell = &self.items[self.start[c] as usize..self.start[c + 1] as usize];
+                cell.iter().any(|&e| {
+                    let p = &polygons[self.edge_poly[e as usize] as usize];
+                    let i = self.edge_index[e as usize] as usize;
+                    f(p[i], p[(i + 1) % p.len()])
+                })
+            })
+    }
+
     /// The segment test's first step: whether the segment u–v crosses an edge of a
     /// polygon (not in `skip`) properly, at a point inside both. It then passes into that
     /// polygon's interior, as [`crate::geom::segment_enters_polygon_among`] would answer

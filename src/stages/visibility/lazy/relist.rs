@@ -7,7 +7,7 @@
 //!
 //! [`LazyGraph::edit_obstacles`]: super::LazyGraph::edit_obstacles
 
-use crate::geom::{bucket_by_cell, Bbox, Point, Vector};
+use crate::geom::{bucket_by_cell, segments_cross_properly, Bbox, Point, Vector};
 use crate::stages::visibility::concave::{general_visible, PassFrom};
 use crate::stages::visibility::index::ObstacleIndex;
 use crate::stages::visibility::VisibilityGraph;
@@ -169,6 +169,26 @@ fn extent_in_slab(sides: &[(Point, Point)], y0: f64, y1: f64) -> Option<(f64, f6
     (lo <= hi).then_some((lo, hi))
 }
 
+/// Whether one edge outside every changed box (so there before the edit and after it)
+/// crosses properly each segment from `pu` to a corner of box `b`. Then it crosses every
+/// segment from `pu` that meets the box (the points behind an edge seen from `pu` are a
+/// convex set), and a segment crossing an edge properly passes into an obstacle
+/// ([`ObstacleIndex::segment_blocked`]'s first step): each such segment is blocked before
+/// and after, and the box changes nothing of u's list. The edge is looked for along the
+/// segment to the box's centre, which it must cross.
+fn hidden_behind_an_edge(index: &ObstacleIndex, pu: Point, b: &Bbox, boxes: &[Bbox]) -> bool {
+    let corners = b.corners();
+    let centre = Point::new((b.min_x + b.max_x) / 2.0, (b.min_y + b.max_y) / 2.0);
+    let polygons = &index.polygons;
+    index
+        .edge_grid
+        .any_edge_along(polygons, (pu, centre), |p, q| {
+            let e = Bbox::of(&[p, q]);
+            !boxes.iter().any(|x| x.overlaps(&e))
+                && (corners.iter()).all(|&c| segments_cross_properly(pu, c, p, q))
+        })
+}
+
 /// The nodes grouped by one coordinate's bits (−0 as +0), each group in node order.
 fn by_bits(nodes: &[Point], coordinate: impl Fn(&Point) -> f64) -> HashMap<u64, Vec<u32>> {
     let mut out: HashMap<u64, Vec<u32>> = HashMap::new();
@@ -252,6 +272,10 @@ impl Relister {
         };
         self.fresh.iter().for_each(|&v| touch(v));
         for b in boxes {
+            // A box every segment through which u's pass would not ask about.
+            if pass.rules_out_box(b) || hidden_behind_an_edge(index, pu, b, boxes) {
+                continue;
+            }
             let walked = self.grid.shadow(pu, b, |v| {
                 if b.meets_segment(pu, g.nodes[v as usize]) {
                     touch(v);
@@ -313,5 +337,72 @@ impl Relister {
         }
         next.sort_unstable();
         next
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::pt;
+    use crate::stages::visibility::edgeless_graph;
+
+    fn square(x: f64, y: f64, w: f64, h: f64) -> Vec<Point> {
+        vec![pt(x, y), pt(x + w, y), pt(x + w, y + h), pt(x, y + h)]
+    }
+
+    fn bbox(x0: f64, y0: f64, x1: f64, y1: f64) -> Bbox {
+        Bbox::of(&[pt(x0, y0), pt(x1, y1)])
+    }
+
+    #[test]
+    fn a_box_wholly_behind_one_edge_is_hidden_and_one_peeking_past_it_is_not() {
+        // A wall 2 wide from y = −20 to 20 between u and the boxes.
+        let index = ObstacleIndex::new(&[square(10.0, -20.0, 2.0, 40.0)], false);
+        let u = pt(0.0, 0.0);
+        let behind = bbox(20.0, -1.0, 22.0, 1.0);
+        assert!(hidden_behind_an_edge(&index, u, &behind, &[behind]));
+        // Past the wall's end the box is seen (from u, the wall covers |y| < 2 x / 1).
+        let peeking = bbox(20.0, 30.0, 22.0, 50.0);
+        assert!(!hidden_behind_an_edge(&index, u, &peeking, &[peeking]));
+        // The wall's edge inside a changed box is not there both before and after.
+        let wall_moved = bbox(9.0, -21.0, 13.0, 21.0);
+        assert!(!hidden_behind_an_edge(
+            &index,
+            u,
+            &behind,
+            &[behind, wall_moved]
+        ));
+        // A box touching the segment from u: nothing between.
+        let open = bbox(2.0, -1.0, 4.0, 1.0);
+        assert!(!hidden_behind_an_edge(&index, u, &open, &[open]));
+    }
+
+    #[test]
+    fn a_box_off_a_corners_tangents_or_its_taut_side_is_ruled_out() {
+        // The square's corner (0, 0) (node 1): neighbours (0, 10) and (10, 0); a small
+        // square's corner (10, −22) straight behind the box b below.
+        let rings = vec![square(0.0, 0.0, 10.0, 10.0), square(8.0, -24.0, 2.0, 2.0)];
+        let index = ObstacleIndex::new(&rings, false);
+        let g = edgeless_graph(pt(-20.0, 30.0), pt(40.0, 30.0), &rings, &index);
+        assert_eq!(g.nodes[1], pt(0.0, 0.0));
+        let v = (g.nodes.iter())
+            .position(|&p| p == pt(10.0, -22.0))
+            .unwrap();
+        let all = PassFrom::new(&g, &index, 1, 0, None).expect("a corner a path turns at");
+        // Into the square, and straight away from it: no tangent line through them.
+        assert!(all.rules_out_box(&bbox(4.0, 4.0, 6.0, 6.0)));
+        assert!(all.rules_out_box(&bbox(-6.0, -6.0, -4.0, -4.0)));
+        // Up and to the left: tangent directions; and a box across a tangent line.
+        assert!(!all.rules_out_box(&bbox(-6.0, 4.0, -4.0, 6.0)));
+        assert!(!all.rules_out_box(&bbox(-1.0, -6.0, 1.0, -4.0)));
+        let b = bbox(4.0, -12.0, 6.0, -10.0);
+        assert!(b.meets_segment(g.nodes[1], g.nodes[v]));
+        assert!(!all.rules_out_box(&b) && all.candidate(&g, &index, v));
+        // Reached from up and to the left, a path bends left round the corner: b is on
+        // the side the taut rule leaves out, and so is v.
+        let from = PassFrom::new(&g, &index, 1, 0, Some(pt(-10.0, 10.0))).expect("a pass");
+        assert!(from.rules_out_box(&b) && !from.candidate(&g, &index, v));
+        // A box with a corner on the line it came along is not.
+        assert!(!from.rules_out_box(&bbox(4.0, -4.0, 6.0, -2.0)));
     }
 }
