@@ -168,7 +168,8 @@ export function referencedPaths(code, self) {
   const useRe = /\buse\s+([^;]+);/g;
   let m;
   const rest = code.replace(useRe, (_, tree) => {
-    for (const p of expandTree(tree.replace(/\s+/g, ''))) found.push(p);
+    // Renames (`a as b`) go before the spaces do: `stages as st` is `stages`, not `stagesasst`.
+    for (const p of expandTree(tree.replace(/\s+as\s+\w+/g, '').replace(/\s+/g, ''))) found.push(p);
     return ' ';
   });
   const pathRe = /\b((?:crate|super|self)(?:::(?:super|[A-Za-z_]\w*))+)/g;
@@ -316,8 +317,15 @@ function selfTest() {
     console.error(`self-test expandTree: ${tree.join(' ')}`);
     failed++;
   }
+  const renamed = referencedPaths('use crate::plan as p;\nuse crate::{stages as s, geom::{f as g}};', ['geom'])
+    .map((p) => p.join('::'))
+    .join(' ');
+  if (renamed !== 'plan stages geom::f') {
+    console.error(`self-test renamed uses: ${renamed}`);
+    failed++;
+  }
   if (failed) process.exit(1);
-  console.log(`check-deps self-test: ${cases.length + 1} passed, 0 failed`);
+  console.log(`check-deps self-test: ${cases.length + 2} passed, 0 failed`);
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
