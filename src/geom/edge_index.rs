@@ -4,6 +4,7 @@
 //! Each answer is the brute-force one (the same exact predicates on the edges that can
 //! matter), found in about the edges of the cells asked.
 
+use super::grid::{Buckets, Grid};
 use super::{flips_parity, on_segment, point_strictly_inside, segments_intersect, Bbox};
 use super::{Point, Ring};
 
@@ -14,65 +15,26 @@ pub const EDGE_INDEX_MIN: usize = 32;
 #[derive(Debug, Clone)]
 pub struct EdgeIndex {
     ring: Ring,
-    origin: Point,
-    cell: f64,
-    nx: usize,
-    ny: usize,
-    /// Cell c's edges are `items[start[c]..start[c + 1]]`.
-    start: Vec<u32>,
-    items: Vec<u32>,
+    /// Each edge in the cells its box covers.
+    cells: Buckets,
 }
 
 impl EdgeIndex {
     /// Index `ring`'s edges on about one cell per edge.
     pub fn new(ring: &[Point]) -> EdgeIndex {
         let n = ring.len();
-        let all = Bbox::of(ring);
-        let (w, h) = (
-            (all.max_x - all.min_x).max(1e-9),
-            (all.max_y - all.min_y).max(1e-9),
-        );
-        let cell = ((w * h) / n.max(1) as f64).sqrt().max(w.max(h) / 4096.0);
-        let mut index = EdgeIndex {
+        let grid = Grid::over(&Bbox::of(ring), n as f64, 4096);
+        let edge_box = |i: usize| Bbox::of(&[ring[i], ring[(i + 1) % n]]);
+        let cells = Buckets::new(grid, n, |i, emit| {
+            grid.box_cells(&edge_box(i), |c| {
+                emit(c);
+                false
+            });
+        });
+        EdgeIndex {
             ring: ring.to_vec(),
-            origin: Point::new(all.min_x, all.min_y),
-            cell,
-            nx: ((w / cell).ceil() as usize).max(1),
-            ny: ((h / cell).ceil() as usize).max(1),
-            start: Vec::new(),
-            items: Vec::new(),
-        };
-        if n == 0 || !all.min_x.is_finite() {
-            (index.nx, index.ny) = (0, 0);
-            return index;
+            cells,
         }
-        // Counting sort of (cell, edge): two passes over each edge's cells.
-        let mut counts = vec![0u32; index.nx * index.ny + 1];
-        for i in 0..n {
-            let [x0, y0, x1, y1] = index.cells_of(&index.edge_box(i));
-            for cy in y0..=y1 {
-                for cx in x0..=x1 {
-                    counts[cy * index.nx + cx + 1] += 1;
-                }
-            }
-        }
-        for c in 1..counts.len() {
-            counts[c] += counts[c - 1];
-        }
-        let mut fill = counts.clone();
-        index.items = vec![0; counts[index.nx * index.ny] as usize];
-        for i in 0..n {
-            let [x0, y0, x1, y1] = index.cells_of(&index.edge_box(i));
-            for cy in y0..=y1 {
-                for cx in x0..=x1 {
-                    let c = cy * index.nx + cx;
-                    index.items[fill[c] as usize] = i as u32;
-                    fill[c] += 1;
-                }
-            }
-        }
-        index.start = counts;
-        index
     }
 
     /// The ring indexed.
@@ -89,61 +51,35 @@ impl EdgeIndex {
         Bbox::of(&[a, b])
     }
 
-    /// The cell column (row) of coordinate `v` along x (y): monotone in `v`, clamped to
-    /// the grid, so a box's cells hold every point of it that lies in the grid.
-    fn col(&self, v: f64, o: f64, n: usize) -> usize {
-        let c = ((v - o) / self.cell).floor();
-        c.clamp(0.0, (n - 1) as f64) as usize
-    }
-
-    /// [x0, y0, x1, y1]: the cells a box covers.
-    fn cells_of(&self, b: &Bbox) -> [usize; 4] {
-        let (ox, oy) = (self.origin.x, self.origin.y);
-        [
-            self.col(b.min_x, ox, self.nx),
-            self.col(b.min_y, oy, self.ny),
-            self.col(b.max_x, ox, self.nx),
-            self.col(b.max_y, oy, self.ny),
-        ]
-    }
-
     /// Whether `f` says true of some edge whose box overlaps `b` (edges of the cells `b`
     /// covers; an edge may be asked more than once).
     pub fn any_near(&self, b: &Bbox, mut f: impl FnMut(usize) -> bool) -> bool {
-        if self.nx == 0 {
+        if self.cells.is_empty() {
             return false;
         }
-        let [x0, y0, x1, y1] = self.cells_of(b);
-        for cy in y0..=y1 {
-            for cx in x0..=x1 {
-                let c = cy * self.nx + cx;
-                for &i in &self.items[self.start[c] as usize..self.start[c + 1] as usize] {
-                    let i = i as usize;
-                    if self.edge_box(i).overlaps(b) && f(i) {
-                        return true;
-                    }
-                }
-            }
-        }
-        false
+        self.cells.grid().box_cells(b, |c| {
+            self.cells.cell(c).iter().any(|&i| {
+                let i = i as usize;
+                self.edge_box(i).overlaps(b) && f(i)
+            })
+        })
     }
 
     /// [`point_strictly_inside`] of the ring, on the edges of p's row of cells from p's
     /// cell rightwards (each edge once): only edges whose y-range holds p.y and that reach
     /// p.x can count, and an edge through p lies in p's cell.
     pub fn strictly_inside(&self, p: Point) -> bool {
-        if self.nx == 0 {
+        if self.cells.is_empty() {
             return false;
         }
-        let (ox, oy) = (self.origin.x, self.origin.y);
-        let (px, py) = (self.col(p.x, ox, self.nx), self.col(p.y, oy, self.ny));
+        let g = self.cells.grid();
+        let (px, row) = (g.column(p.x), g.row(p.y) * g.nx);
         let mut inside = false;
-        for cx in px..self.nx {
-            let c = py * self.nx + cx;
-            for &i in &self.items[self.start[c] as usize..self.start[c + 1] as usize] {
+        for cx in px..g.nx {
+            for &i in self.cells.cell(row + cx) {
                 let i = i as usize;
                 // Each edge once: in the first cell of this scan it lies in.
-                if cx != self.col(self.edge_box(i).min_x, ox, self.nx).max(px) {
+                if cx != g.column(self.edge_box(i).min_x).max(px) {
                     continue;
                 }
                 let (a, b) = self.edge(i);

@@ -15,6 +15,7 @@
 use nalgebra::{Point2, Vector2};
 
 mod edge_index;
+pub mod grid;
 mod polygon;
 mod segment;
 mod sort;
@@ -27,7 +28,7 @@ pub use segment::{
     into_interior, runs_into_interior, segment_enters_convex, segment_enters_polygon,
     segment_enters_polygon_among, shared_corner, EdgeSet,
 };
-pub use sort::{bucket_by_cell, order_by, overlapping_pairs, sort_by_f64_key};
+pub use sort::{order_by, overlapping_pairs, sort_by_f64_key};
 #[cfg(test)]
 pub(crate) use testing::lcg;
 

@@ -42,29 +42,3 @@ pub fn order_by(keys: &[f64]) -> Vec<u32> {
     idx.sort_by(|&a, &b| keys[a as usize].total_cmp(&keys[b as usize]));
     idx
 }
-
-/// Items bucketed by cell (a counting sort): item i is in cell `cells[i]` (< `n_cells`).
-/// Returns `(start, items)`: cell c holds `items[start[c]..start[c + 1]]`, item indices in
-/// increasing order. The one construction behind the planner's uniform grids of points.
-///
-/// ```
-/// let (start, items) = turnpath::geom::bucket_by_cell(&[2, 0, 2, 1], 3);
-/// assert_eq!(start, [0, 1, 2, 4]);
-/// assert_eq!(items, [1, 3, 0, 2]);
-/// ```
-pub fn bucket_by_cell(cells: &[u32], n_cells: usize) -> (Vec<u32>, Vec<u32>) {
-    let mut start = vec![0u32; n_cells + 1];
-    for &c in cells {
-        start[c as usize + 1] += 1;
-    }
-    for c in 1..start.len() {
-        start[c] += start[c - 1];
-    }
-    let mut fill = start.clone();
-    let mut items = vec![0u32; cells.len()];
-    for (i, &c) in cells.iter().enumerate() {
-        items[fill[c as usize] as usize] = i as u32;
-        fill[c as usize] += 1;
-    }
-    (start, items)
-}

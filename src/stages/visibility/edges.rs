@@ -3,15 +3,12 @@
 //! thousands of edges, and testing them all made every segment O(n)), and a blocked
 //! segment is found at its first proper crossing, walking out from its start.
 
+use crate::geom::grid::{Buckets, Grid};
 use crate::geom::{orient, Bbox, Orientation, Point, Ring};
 
 /// Polygons with more vertices than this are tested through the edge grid; smaller ones
 /// whole (scanning a few edges costs less than walking cells).
 pub(super) const BIG_POLYGON: usize = 48;
-
-/// The guard, in cells, around what a segment meets: far above the rounding of grid
-/// coordinates (about 1e-12 cells), far below a cell.
-const CELL_GUARD: f64 = 1e-6;
 
 /// An obstacle vertex as the concave passes see it.
 #[derive(Debug, Clone, Copy)]
@@ -44,12 +41,8 @@ type QuarterTurn = fn(Point) -> Point;
 /// Edges of the big polygons, bucketed by the cells they pass near.
 #[derive(Debug, Clone, Default)]
 pub(super) struct EdgeGrid {
-    origin: Point,
-    cell: f64,
-    nx: usize,
-    ny: usize,
-    start: Vec<u32>,
-    items: Vec<u32>,
+    /// Each edge (global id) in the cells of [`Grid::segment_cells`] along it.
+    cells: Buckets,
     /// Per global edge id: its polygon and its index there (edge i: vertex i → i + 1).
     edge_poly: Vec<u32>,
     edge_index: Vec<u32>,
@@ -130,50 +123,20 @@ impl EdgeGrid {
         }
         let Some(bb) = bb else { return g };
         let m = g.edge_poly.len();
-        let w = (bb.max_x - bb.min_x).max(1e-9);
-        let h = (bb.max_y - bb.min_y).max(1e-9);
         // About one edge per cell, at most 2²² cells.
-        g.cell = ((w * h) / m as f64)
-            .sqrt()
-            .max(w.max(h) / 4096.0)
-            .max((w * h / (1 << 22) as f64).sqrt());
-        g.nx = ((w / g.cell).ceil() as usize).max(1);
-        g.ny = ((h / g.cell).ceil() as usize).max(1);
-        g.origin = Point::new(bb.min_x, bb.min_y);
+        let grid = Grid::over(&bb, m.min(1 << 22) as f64, 4096);
         let ends = |e: usize| {
             let p = &polygons[g.edge_poly[e] as usize];
             let i = g.edge_index[e] as usize;
             (p[i], p[(i + 1) % p.len()])
         };
-        let mut counts = vec![0u32; g.nx * g.ny];
-        for e in 0..m {
+        g.cells = Buckets::new(grid, m, |e, emit| {
             let (a, b) = ends(e);
-            g.cells_near(a, b, |c| {
-                counts[c] += 1;
+            grid.segment_cells(a, b, |c| {
+                emit(c);
                 false
             });
-        }
-        g.start = Vec::with_capacity(counts.len() + 1);
-        let mut acc = 0u32;
-        for c in &counts {
-            g.start.push(acc);
-            acc += c;
-        }
-        g.start.push(acc);
-        g.items = vec![0; acc as usize];
-        let mut fill = g.start.clone();
-        for e in 0..m {
-            let (a, b) = ends(e);
-            let mut cells = Vec::new();
-            g.cells_near(a, b, |c| {
-                cells.push(c);
-                false
-            });
-            for c in cells {
-                g.items[fill[c] as usize] = e as u32;
-                fill[c] += 1;
-            }
-        }
+        });
         g.seen = vec![0; m];
         g.shared = g.shared_corners(polygons);
         g
@@ -188,8 +151,8 @@ impl EdgeGrid {
             let i = self.edge_index[e as usize] as usize;
             (p[i], p[(i + 1) % p.len()])
         };
-        for c in 0..self.nx * self.ny {
-            let cell = &self.items[self.start[c] as usize..self.start[c + 1] as usize];
+        for c in 0..self.cells.grid().len() {
+            let cell = self.cells.cell(c);
             for &e in cell {
                 let (pi, (a, b)) = (self.edge_poly[e as usize], ends(e));
                 let n = self.lens[pi as usize];
@@ -219,66 +182,15 @@ impl EdgeGrid {
         self.big.get(pi).is_some_and(|&b| b)
     }
 
-    /// Every cell whose closed square the closed segment a–b meets, and a few next to it
-    /// where rounding could decide (a guard of [`CELL_GUARD`] cells, wider along x where
-    /// the segment is nearly flat and its x at a row's edge is ill-conditioned). Two
-    /// segments that meet share the cell of their common point, so an edge that can touch
-    /// a segment is among the edges of that segment's cells. Rows and columns are taken
-    /// from a's side, so a scan that stops at the first hit looks near a first. Stops
-    /// when `f` returns true, and says whether it did.
-    fn cells_near(&self, a: Point, b: Point, mut f: impl FnMut(usize) -> bool) -> bool {
-        let gx = |x: f64| (x - self.origin.x) / self.cell;
-        let gy = |y: f64| (y - self.origin.y) / self.cell;
-        let (ax, ay, bx, by) = (gx(a.x), gy(a.y), gx(b.x), gy(b.y));
-        let clamp = |v: f64, n: usize| v.floor().clamp(0.0, (n - 1) as f64) as usize;
-        let (ylo, yhi) = (ay.min(by), ay.max(by));
-        let (sxlo, sxhi) = (ax.min(bx), ax.max(bx));
-        let e = CELL_GUARD;
-        if yhi < -e || ylo > self.ny as f64 + e || sxhi < -e || sxlo > self.nx as f64 + e {
-            return false;
-        }
-        // x along the segment is exact to about 1e-12 cells times its slope dx/dy.
-        let slope = if ay == by {
-            f64::INFINITY
-        } else {
-            ((bx - ax) / (by - ay)).abs()
-        };
-        let ex = e + slope * 1e-9;
-        let (r0, r1) = (clamp(ylo - e, self.ny), clamp(yhi + e, self.ny));
-        for i in 0..=r1 - r0 {
-            let r = if ay <= by { r0 + i } else { r1 - i };
-            // The segment's x-range over the row's band (and the guard).
-            let (band_lo, band_hi) = (r as f64 - e, r as f64 + 1.0 + e);
-            let (xlo, xhi) = if !ex.is_finite() {
-                (sxlo, sxhi)
-            } else {
-                let t = |y: f64| ((y - ay) / (by - ay)).clamp(0.0, 1.0);
-                let (x0, x1) = (ax + (bx - ax) * t(band_lo), ax + (bx - ax) * t(band_hi));
-                ((x0.min(x1) - ex).max(sxlo), (x0.max(x1) + ex).min(sxhi))
-            };
-            if xhi < -e || xlo > self.nx as f64 + e {
-                continue;
-            }
-            let (c0, c1) = (clamp(xlo - e, self.nx), clamp(xhi + e, self.nx));
-            for j in 0..=c1 - c0 {
-                let c = if ax <= bx { c0 + j } else { c1 - j };
-                if f(r * self.nx + c) {
-                    return true;
-                }
-            }
-        }
-        false
-    }
-
     /// The global ids of the edges near the closed segment a–b, sorted (so grouped by
     /// polygon), into `out`.
     fn edges_near(&self, a: Point, b: Point, out: &mut Vec<u32>) {
         out.clear();
-        if self.nx == 0 {
+        if self.cells.is_empty() {
             return;
         }
-        self.cells_near(a, b, |c| {
-            out.extend_from_slice(&self.items[self.start[c] as usize..self.start[c + 1] as usize]);
+        self.cells.grid().segment_cells(a, b, |c| {
+            out.extend_from_slice(self.cells.cell(c));
             false
         });
         out.sort_unstable();
@@ -300,7 +212,7 @@ impl EdgeGrid {
         out: &mut Vec<u32>,
     ) -> bool {
         out.clear();
-        if self.nx == 0 {
+        if self.cells.is_empty() {
             return false;
         }
         self.scan = self.scan.wrapping_add(1);
@@ -321,8 +233,8 @@ impl EdgeGrid {
             return true;
         }
         let (scan, mut seen, mut hint) = (self.scan, std::mem::take(&mut self.seen), self.hint);
-        let crossed = self.cells_near(u, v, |c| {
-            for &e in &self.items[self.start[c] as usize..self.start[c + 1] as usize] {
+        let crossed = self.cells.grid().segment_cells(u, v, |c| {
+            for &e in self.cells.cell(c) {
                 if seen[e as usize] == scan {
                     continue;
                 }
@@ -399,12 +311,13 @@ impl EdgeGrid {
     /// edges along the shortest axis ray from p out of the grid: exactly the edges that
     /// ray can cross, plus those through p itself.
     pub(super) fn strictly_inside(&self, p: Point, poly: &[Point], pi: usize) -> bool {
-        if self.nx == 0 {
+        if self.cells.is_empty() {
             return false;
         }
-        let (x0, y0) = (self.origin.x - self.cell, self.origin.y - self.cell);
-        let x1 = self.origin.x + self.cell * (self.nx as f64 + 1.0);
-        let y1 = self.origin.y + self.cell * (self.ny as f64 + 1.0);
+        let g = self.cells.grid();
+        let (x0, y0) = (g.origin.x - g.cell, g.origin.y - g.cell);
+        let x1 = g.origin.x + g.cell * (g.nx as f64 + 1.0);
+        let y1 = g.origin.y + g.cell * (g.ny as f64 + 1.0);
         // Ray directions +x, −x, +y, −y, each with the exact quarter turn taking it to
         // +x (turns keep orientations, so the winding number is the same).
         let rays: [(f64, Point, QuarterTurn); 4] = [

@@ -9,26 +9,29 @@
 //! holds from any connected set of visited cells holding u's, so when the goal moves the
 //! frontier is keyed again and the flood goes on ([`CellScan::rekey`]).
 
-use crate::geom::{bucket_by_cell, Point, Ring};
+use crate::geom::grid::{Buckets, Grid};
+use crate::geom::{Bbox, Point, Ring};
 use std::sync::Arc;
 
 /// About this many corners a cell (fewer cells to flood; more corners looked at per cell:
 /// 4 spent about half of a NewYork query in the flood).
 const CORNERS_PER_CELL: f64 = 12.0;
 
-/// The corners (nodes 1 … k − 2) by cell.
+/// The corners (nodes 1 … k − 2) by cell: a [`Buckets`] of points, its [`Grid`] read
+/// through (`Deref`: the scan's flood walks the grid's cells).
 #[derive(Debug, Clone)]
 pub(super) struct NodeGrid {
-    origin: Point,
-    cell: f64,
-    nx: usize,
-    ny: usize,
-    /// Cell c holds `items[start[c]..start[c + 1]]`.
-    start: Vec<u32>,
-    items: Vec<u32>,
+    cells: Buckets,
     /// The polygons whose corners these are (an obstacle edit renumbers the nodes: a grid
     /// of other polygons is made again).
     of: Arc<Vec<Ring>>,
+}
+
+impl std::ops::Deref for NodeGrid {
+    type Target = Grid;
+    fn deref(&self) -> &Grid {
+        self.cells.grid()
+    }
 }
 
 impl NodeGrid {
@@ -36,36 +39,13 @@ impl NodeGrid {
     pub(super) fn new(nodes: &[Point], of: &Arc<Vec<Ring>>) -> NodeGrid {
         // (Start and goal are always there: k ≥ 2.)
         let corners = &nodes[1..nodes.len().max(2) - 1];
-        let mut lo = Point::new(f64::INFINITY, f64::INFINITY);
-        let mut hi = Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY);
-        for p in corners {
-            lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
-            hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
-        }
-        let (nx, ny, cell, origin) = if corners.is_empty() {
-            (1, 1, 1.0, Point::new(0.0, 0.0))
-        } else {
-            let (w, h) = ((hi.x - lo.x).max(1e-9), (hi.y - lo.y).max(1e-9));
-            let target = (corners.len() as f64 / CORNERS_PER_CELL).clamp(1.0, (1 << 20) as f64);
-            let cell = ((w * h) / target).sqrt().max(w.max(h) / 2048.0);
-            let nx = ((w / cell).floor() as usize + 1).max(1);
-            let ny = ((h / cell).floor() as usize + 1).max(1);
-            (nx, ny, cell, lo)
-        };
-        let mut grid = NodeGrid {
-            origin,
-            cell,
-            nx,
-            ny,
-            start: Vec::new(),
-            items: Vec::new(),
+        let target = (corners.len() as f64 / CORNERS_PER_CELL).clamp(1.0, (1 << 20) as f64);
+        let grid = Grid::over(&Bbox::of(corners), target, 2048);
+        NodeGrid {
+            // Node numbers: the corners are nodes 1 … k − 2.
+            cells: Buckets::of_points(grid, corners).numbered_from(1),
             of: Arc::clone(of),
-        };
-        let cells: Vec<u32> = corners.iter().map(|&p| grid.cell_of(p) as u32).collect();
-        (grid.start, grid.items) = bucket_by_cell(&cells, nx * ny);
-        // Node numbers: the corners are nodes 1 … k − 2.
-        grid.items.iter_mut().for_each(|v| *v += 1);
-        grid
+        }
     }
 
     /// Whether this grid holds the corners of `of`.
@@ -73,27 +53,9 @@ impl NodeGrid {
         Arc::ptr_eq(&self.of, of)
     }
 
-    /// The number of cells.
-    pub(super) fn len(&self) -> usize {
-        self.nx * self.ny
-    }
-
-    /// The cell holding `p` (points off the grid in the nearest edge cell).
-    fn cell_of(&self, p: Point) -> usize {
-        let at = |v: f64, o: f64, n: usize| {
-            let i = ((v - o) / self.cell).floor();
-            if i.is_nan() || i < 0.0 {
-                0
-            } else {
-                (i as usize).min(n - 1)
-            }
-        };
-        at(p.y, self.origin.y, self.ny) * self.nx + at(p.x, self.origin.x, self.nx)
-    }
-
     /// The corners in cell `c`.
     pub(super) fn corners(&self, c: usize) -> &[u32] {
-        &self.items[self.start[c] as usize..self.start[c + 1] as usize]
+        self.cells.cell(c)
     }
 
     /// A lower bound of |up| + |p goal| over the points p of cell `c` (the two distances to

@@ -7,7 +7,8 @@
 //!
 //! [`LazyGraph::edit_obstacles`]: super::LazyGraph::edit_obstacles
 
-use crate::geom::{bucket_by_cell, Bbox, Point, Vector};
+use crate::geom::grid::{Buckets, Grid};
+use crate::geom::{Bbox, Point, Vector};
 use crate::stages::visibility::concave::{general_visible, PassFrom};
 use crate::stages::visibility::index::ObstacleIndex;
 use crate::stages::visibility::VisibilityGraph;
@@ -15,13 +16,7 @@ use std::collections::HashMap;
 
 /// The nodes bucketed by grid cell (about two a cell).
 struct NodeGrid {
-    origin: Point,
-    cell: f64,
-    nx: usize,
-    ny: usize,
-    /// Cell c's nodes are `items[start[c]..start[c + 1]]`.
-    start: Vec<u32>,
-    items: Vec<u32>,
+    cells: Buckets,
     /// The nodes' box.
     bounds: Bbox,
 }
@@ -32,46 +27,11 @@ const MAX_CELLS_PER_SIDE: usize = 2048;
 impl NodeGrid {
     fn new(nodes: &[Point]) -> NodeGrid {
         let bounds = Bbox::of(nodes);
-        let (w, h) = (bounds.max_x - bounds.min_x, bounds.max_y - bounds.min_y);
-        let side = w.max(h);
-        let mut cell = (w * h * 2.0 / nodes.len().max(1) as f64).sqrt();
-        let least = side / MAX_CELLS_PER_SIDE as f64;
-        // (NaN from an empty or degenerate box takes the fallbacks.)
-        if cell.is_nan() || cell < least {
-            cell = least;
-        }
-        if cell.is_nan() || cell <= 0.0 {
-            cell = 1.0;
-        }
-        let count = |len: f64| ((len / cell) as usize + 1).min(MAX_CELLS_PER_SIDE);
-        let (nx, ny) = (count(w), count(h));
-        let origin = Point::new(bounds.min_x, bounds.min_y);
-        let mut grid = NodeGrid {
-            origin,
-            cell,
-            nx,
-            ny,
-            start: Vec::new(),
-            items: Vec::new(),
+        let grid = Grid::over(&bounds, nodes.len() as f64 / 2.0, MAX_CELLS_PER_SIDE);
+        NodeGrid {
+            cells: Buckets::of_points(grid, nodes),
             bounds,
-        };
-        let at: Vec<u32> = nodes.iter().map(|&p| grid.cell_of(p) as u32).collect();
-        (grid.start, grid.items) = bucket_by_cell(&at, nx * ny);
-        grid
-    }
-
-    fn column(&self, x: f64) -> isize {
-        ((x - self.origin.x) / self.cell).floor() as isize
-    }
-
-    fn row(&self, y: f64) -> isize {
-        ((y - self.origin.y) / self.cell).floor() as isize
-    }
-
-    fn cell_of(&self, p: Point) -> usize {
-        let c = self.column(p.x).clamp(0, self.nx as isize - 1) as usize;
-        let r = self.row(p.y).clamp(0, self.ny as isize - 1) as usize;
-        r * self.nx + c
+        }
     }
 
     /// Call `f` for every node in a cell that may hold a node v whose segment from `pu`
@@ -87,8 +47,9 @@ impl NodeGrid {
     /// walked over the cells of that extent (widened by a millionth of a cell, far over
     /// the floats' error).
     fn shadow(&self, pu: Point, b: &Bbox, mut f: impl FnMut(u32)) -> bool {
+        let g = self.cells.grid();
         let d = b.distance_to(pu);
-        if d.is_nan() || d <= self.cell {
+        if d.is_nan() || d <= g.cell {
             return false;
         }
         let far = Bbox::of(&[
@@ -111,36 +72,29 @@ impl NodeGrid {
             sides[3 * i + 1] = (far[i], far[j]);
             sides[3 * i + 2] = (near[i], far[i]);
         }
-        let eps = self.cell * 1e-6;
+        let eps = g.cell * 1e-6;
         let all = Bbox::of(&[near, far].concat());
-        let last = (self.nx as isize - 1, self.ny as isize - 1);
-        let (r0, r1) = (
-            self.row(all.min_y - eps).clamp(0, last.1),
-            self.row(all.max_y + eps).clamp(0, last.1),
-        );
-        for r in r0..=r1 {
+        for r in g.row(all.min_y - eps)..=g.row(all.max_y + eps) {
             // The first and last rows hold the nodes clamped into them.
             let y0 = if r == 0 {
                 f64::NEG_INFINITY
             } else {
-                self.origin.y + r as f64 * self.cell - eps
+                g.origin.y + r as f64 * g.cell - eps
             };
-            let y1 = if r == last.1 {
+            let y1 = if r + 1 == g.ny {
                 f64::INFINITY
             } else {
-                self.origin.y + (r + 1) as f64 * self.cell + eps
+                g.origin.y + (r + 1) as f64 * g.cell + eps
             };
             let Some((x0, x1)) = extent_in_slab(&sides, y0, y1) else {
                 continue;
             };
-            let c0 = self.column(x0 - eps).clamp(0, last.0) as usize;
-            let c1 = self.column(x1 + eps).clamp(0, last.0) as usize;
-            let row = r as usize * self.nx;
-            let (a, z) = (
-                self.start[row + c0] as usize,
-                self.start[row + c1 + 1] as usize,
-            );
-            self.items[a..z].iter().for_each(|&v| f(v));
+            let (c0, c1) = (g.column(x0 - eps), g.column(x1 + eps));
+            let row = r * g.nx;
+            self.cells
+                .run(row + c0, row + c1)
+                .iter()
+                .for_each(|&v| f(v));
         }
         true
     }
