@@ -116,8 +116,9 @@ test: lint lint-js test-native test-wasm typecheck package-check test-npm test-b
 # its fixtures first), files over 800 lines or functions over 150 listed as warnings
 # (.ci/check-size.mjs, its scanner checked first), formatted, clippy-clean natively and in wasm32, docs that
 # build without warnings (the public API documented). The wasm32 lint is of the engine
-# alone, as the wasm is built (--no-default-features: no decoders, no clap).
-lint: wasm-target
+# alone, as the wasm is built (--no-default-features: no decoders, no clap). A Rust type the
+# page does not follow fails it too (`typecheck`, run once under `make test`).
+lint: wasm-target typecheck
 	node .ci/check-deps.mjs --self-test
 	node .ci/check-deps.mjs
 	node .ci/check-size.mjs --self-test
