@@ -215,12 +215,12 @@ fn peer_scene(g: &Grid, at: usize, queries: &[[Point; 2]]) -> serde_json::Value 
     };
     let outline = trace_outlines(&free, w, h)
         .into_iter()
-        .find(|o| holds(&o.outer) && !o.holes.iter().any(|r| holds(r)))
+        .find(|o| holds(&o.exterior) && !o.interiors.iter().any(|r| holds(r)))
         .expect("the start's free component");
     let (fw, fh) = ((g.w * CELL_PX) as f64 + 4.0, (g.h * CELL_PX) as f64 + 4.0);
     let frame = serde_json::json!([[-4.0, -4.0], [fw, -4.0], [fw, fh], [-4.0, fh]]);
-    let mut obstacles = vec![serde_json::json!({"outer": frame, "holes": [px(&outline.outer)]})];
-    obstacles.extend(outline.holes.iter().map(|r| px(r)));
+    let mut obstacles = vec![serde_json::json!({"outer": frame, "holes": [px(&outline.exterior)]})];
+    obstacles.extend(outline.interiors.iter().map(|r| px(r)));
     let [s, t] = queries[0];
     serde_json::json!({
         "version": 2,

@@ -474,7 +474,8 @@ impl Detector {
         let mut outlines = outline::trace_outlines(&self.binary, w, h);
         let t3 = now();
         timings.boundaries = t3 - t2;
-        let exact: Vec<Vec<outline::Lattice>> = outlines.iter().map(|o| o.outer.clone()).collect();
+        let exact: Vec<Vec<outline::Lattice>> =
+            outlines.iter().map(|o| o.exterior.clone()).collect();
         outline::simplify_outlines(&mut outlines, &self.binary, w, h, opts.simplify);
         let point = |p: &outline::Lattice| Point::new(p[0] as f64, p[1] as f64);
         let objects = outlines
@@ -482,9 +483,9 @@ impl Detector {
             .zip(exact)
             .map(|(o, ring)| {
                 // The simplified ring keeps a subsequence of the exact ring's corners.
-                let mut corners = Vec::with_capacity(o.outer.len());
+                let mut corners = Vec::with_capacity(o.exterior.len());
                 let mut k = 0;
-                for v in &o.outer {
+                for v in &o.exterior {
                     while k < ring.len() && ring[k] != *v {
                         k += 1;
                     }
@@ -495,12 +496,7 @@ impl Detector {
                     g: vec![0.0; ring.len()],
                     candidates: Vec::new(),
                     corners,
-                    polygon: Polygon::new(
-                        o.outer.iter().map(point).collect(),
-                        (o.holes.iter())
-                            .map(|r| r.iter().map(point).collect())
-                            .collect(),
-                    ),
+                    polygon: o.map(point),
                 }
             })
             .collect();

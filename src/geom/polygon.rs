@@ -21,18 +21,20 @@ use super::{
 /// A polygon with holes: its exterior ring and the interior rings (holes, free rooms)
 /// inside it. Rings are in either orientation and not closed (last ≠ first); what holds
 /// them together (holes strictly inside, not touching) is the caller's contract, checked
-/// for scenes by [`crate::scene::validate_holes`].
+/// for scenes by [`crate::scene::validate_holes`]. The vertices are points; a map's
+/// traced outline is the same shape on the pixel lattice
+/// ([`crate::stages::outline::Outline`], `Polygon<Lattice>`).
 #[derive(Debug, Clone, PartialEq, Default)]
-pub struct Polygon {
+pub struct Polygon<V = Point> {
     /// The outer boundary.
-    pub exterior: Ring,
+    pub exterior: Vec<V>,
     /// The holes inside it.
-    pub interiors: Vec<Ring>,
+    pub interiors: Vec<Vec<V>>,
 }
 
-impl Polygon {
+impl<V> Polygon<V> {
     /// A polygon of `exterior` with `interiors` as its holes.
-    pub fn new(exterior: Ring, interiors: Vec<Ring>) -> Polygon {
+    pub fn new(exterior: Vec<V>, interiors: Vec<Vec<V>>) -> Polygon<V> {
         Polygon {
             exterior,
             interiors,
@@ -40,7 +42,7 @@ impl Polygon {
     }
 
     /// Every ring: the exterior, then the interiors in order.
-    pub fn rings(&self) -> impl Iterator<Item = &Ring> {
+    pub fn rings(&self) -> impl Iterator<Item = &Vec<V>> {
         std::iter::once(&self.exterior).chain(&self.interiors)
     }
 
@@ -54,6 +56,18 @@ impl Polygon {
         !self.interiors.is_empty()
     }
 
+    /// The same polygon, every vertex mapped by `f` (a traced outline's lattice corners
+    /// as points, say).
+    pub fn map<W>(&self, f: impl Fn(&V) -> W) -> Polygon<W> {
+        let ring = |r: &Vec<V>| r.iter().map(&f).collect();
+        Polygon::new(
+            ring(&self.exterior),
+            self.interiors.iter().map(ring).collect(),
+        )
+    }
+}
+
+impl Polygon {
     /// Whether `p` lies strictly inside the exterior (nonzero rule, boundary excluded) and
     /// not strictly inside any hole: the solid part, a hole's outline counted solid.
     pub fn contains(&self, p: Point) -> bool {

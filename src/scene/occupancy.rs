@@ -16,7 +16,7 @@
 //! assert_eq!(found.obstacles[0].interiors.len(), 1, "the room is a hole in the wall");
 //! ```
 
-use crate::geom::{Point, Polygon, Ring};
+use crate::geom::{Point, Polygon};
 use crate::stages::outline::{simplify_outlines, trace_outlines, Lattice};
 use crate::Error;
 use nalgebra::{Isometry2, Point2, Vector2};
@@ -409,15 +409,10 @@ pub fn mask_obstacles(blocked: &[u8], width: usize, height: usize, tolerance: f6
     }
     let mut outlines = trace_outlines(&padded, w, h);
     simplify_outlines(&mut outlines, &padded, w, h, tolerance);
-    let ring = |r: &[Lattice]| -> Ring {
-        r.iter()
-            .map(|p| Point::new(p[0] as f64 - 1.0, p[1] as f64 - 1.0))
-            .collect()
-    };
+    // (Back from the padded lattice: one pixel up and left.)
+    let point = |p: &Lattice| Point::new(p[0] as f64 - 1.0, p[1] as f64 - 1.0);
     MapObstacles {
-        obstacles: (outlines.iter())
-            .map(|o| Polygon::new(ring(&o.outer), o.holes.iter().map(|h| ring(h)).collect()))
-            .collect(),
+        obstacles: outlines.iter().map(|o| o.map(point)).collect(),
     }
 }
 

@@ -30,22 +30,18 @@
 //!                1, 1, 1, 0, 0];
 //! let o = trace_outlines(&blocked, 5, 3);
 //! assert_eq!(o.len(), 2);
-//! assert_eq!(o[0].outer.len(), 4);
-//! assert_eq!(o[0].holes, vec![vec![[1, 2], [1, 1], [2, 1], [2, 2]]]);
-//! assert_eq!(o[1].outer, vec![[4, 1], [4, 2], [5, 2], [5, 1]]);
+//! assert_eq!(o[0].exterior.len(), 4);
+//! assert_eq!(o[0].interiors, vec![vec![[1, 2], [1, 1], [2, 1], [2, 2]]]);
+//! assert_eq!(o[1].exterior, vec![[4, 1], [4, 2], [5, 2], [5, 1]]);
 //! ```
 
 /// A lattice point (pixel corner) `[x, y]`.
 pub type Lattice = [i32; 2];
 
-/// One 4-connected blocked region: its outer ring and the rings of the free rooms inside it.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Outline {
-    /// Corners of the outer ring, blocked on the left (negative shoelace area, y down).
-    pub outer: Vec<Lattice>,
-    /// Corners of each hole's ring, blocked on the left (positive shoelace area).
-    pub holes: Vec<Vec<Lattice>>,
-}
+/// One 4-connected blocked region, the one polygon-with-holes shape on the lattice: its
+/// exterior's corners, blocked on the left (negative shoelace area, y down), and each free
+/// room's ring inside it, blocked on the left (positive shoelace area).
+pub type Outline = crate::geom::Polygon<Lattice>;
 
 mod simplify;
 pub use simplify::simplify_outlines;
@@ -83,12 +79,12 @@ pub fn trace_outlines(blocked: &[u8], width: usize, height: usize) -> Vec<Outlin
             if area2(&ring) < 0 {
                 flood(&at, width, x, y, out.len() as u32, &mut label, &mut stack);
                 out.push(Outline {
-                    outer: ring,
-                    holes: Vec::new(),
+                    exterior: ring,
+                    interiors: Vec::new(),
                 });
             } else {
                 // A hole's rim: its region was met earlier in the scan (it lies above).
-                out[label[i] as usize].holes.push(ring);
+                out[label[i] as usize].interiors.push(ring);
             }
         }
     }
@@ -183,8 +179,10 @@ mod tests {
         let (b, w, h) = grid(&["#.", ".#"]);
         let o = trace_outlines(&b, w, h);
         assert_eq!(o.len(), 2);
-        assert!(o.iter().all(|o| o.outer.len() == 4 && o.holes.is_empty()));
-        assert!(o[0].outer.contains(&[1, 1]) && o[1].outer.contains(&[1, 1]));
+        assert!(o
+            .iter()
+            .all(|o| o.exterior.len() == 4 && o.interiors.is_empty()));
+        assert!(o[0].exterior.contains(&[1, 1]) && o[1].exterior.contains(&[1, 1]));
     }
 
     #[test]
@@ -195,15 +193,15 @@ mod tests {
         ]);
         let o = trace_outlines(&b, w, h);
         assert_eq!(o.len(), 2, "{o:?}");
-        assert_eq!(o[0].holes.len(), 1);
-        assert_eq!(o[1].holes.len(), 1, "the island has its own room");
-        assert!(area2(&o[0].outer) < 0 && area2(&o[0].holes[0]) > 0);
-        assert_eq!(area2(&o[1].holes[0]), 2);
+        assert_eq!(o[0].interiors.len(), 1);
+        assert_eq!(o[1].interiors.len(), 1, "the island has its own room");
+        assert!(area2(&o[0].exterior) < 0 && area2(&o[0].interiors[0]) > 0);
+        assert_eq!(area2(&o[1].interiors[0]), 2);
         // A room joined to the outside through a diagonal step only is still a hole of
         // nothing: free space is 8-connected, so the wall's outer ring runs through it.
         let (b, w, h) = grid(&["###", "#.#", "##."]);
         let o = trace_outlines(&b, w, h);
         assert_eq!(o.len(), 1);
-        assert!(o[0].holes.is_empty(), "{o:?}");
+        assert!(o[0].interiors.is_empty(), "{o:?}");
     }
 }

@@ -44,8 +44,8 @@ pub fn simplify_outlines(
         passing: Vec::new(),
     };
     for o in outlines.iter_mut() {
-        o.outer = s.ring(&o.outer);
-        for hole in &mut o.holes {
+        o.exterior = s.ring(&o.exterior);
+        for hole in &mut o.interiors {
             *hole = s.ring(hole);
         }
     }
@@ -318,11 +318,11 @@ mod tests {
             }
         }
         let mut o = trace_outlines(&b, n, n);
-        assert!(o[0].outer.len() >= 2 * n);
+        assert!(o[0].exterior.len() >= 2 * n);
         simplify_outlines(&mut o, &b, n, n, 1.0);
         // Its hull: the map's corners, (40, 39), the chord back to (1, 0), and (0, 0).
         assert_eq!(
-            o[0].outer,
+            o[0].exterior,
             vec![[0, 0], [0, 40], [40, 40], [40, 39], [1, 0]]
         );
     }
@@ -340,10 +340,10 @@ mod tests {
             };
             let b: Vec<u8> = (0..w * h).map(|i| below(i % w, i / w) as u8).collect();
             let mut o = trace_outlines(&b, w, h);
-            let steps = o[0].outer.len();
+            let steps = o[0].exterior.len();
             assert!(steps > 100, "{steps}");
             simplify_outlines(&mut o, &b, w, h, 1.5);
-            let ring = &o[0].outer;
+            let ring = &o[0].exterior;
             // The map's three edges, and the wall's hull: its leaning line and a few
             // corners where the wall meets the map's edge.
             assert!(
@@ -372,14 +372,14 @@ mod tests {
         let (b, w, h) = grid(&["......", "......", "##.###", "######"]);
         let mut o = trace_outlines(&b, w, h);
         simplify_outlines(&mut o, &b, w, h, 1.5);
-        let ring = &o[0].outer;
+        let ring = &o[0].exterior;
         // Area 12 would be the wall without the notch; a chord may cut off half of it.
         assert!(area2(ring).abs() < 24, "{ring:?} swallowed the notch");
         // Without the notch the top is one straight edge and stays so.
         let (b2, _, _) = grid(&["......", "......", "######", "######"]);
         let mut o2 = trace_outlines(&b2, w, h);
         simplify_outlines(&mut o2, &b2, w, h, 1.5);
-        assert_eq!(o2[0].outer.len(), 4);
+        assert_eq!(o2[0].exterior.len(), 4);
     }
 
     #[test]
