@@ -411,6 +411,35 @@ fn the_readmes_console_examples_print_what_they_show() {
     }
 }
 
+/// The README's scene file examples (its `json` blocks) are scenes the CLI reads and plans
+/// as shown: `turnpath plan -` answers each with a path (the console test above covers
+/// the `console` blocks; these have no command to run).
+#[test]
+fn the_readmes_scene_files_read_and_plan() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let mut blocks: Vec<String> = Vec::new();
+    let mut open: Option<String> = None;
+    for line in readme.lines() {
+        match (&mut open, line.trim()) {
+            (None, "```json") => open = Some(String::new()),
+            (Some(b), "```") => blocks.push(std::mem::take(b)),
+            (Some(b), _) => b.push_str(line),
+            _ => {}
+        }
+        if line.trim() == "```" {
+            open = None;
+        }
+    }
+    assert!(!blocks.is_empty(), "the README shows a scene file");
+    for block in &blocks {
+        let (code, out, err) = run_in(&["plan", "-"], block.as_bytes());
+        assert_eq!(code, 0, "README scene {block}: {err}");
+        let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        assert_eq!(v["reachable"], true, "README scene {block}: {v}");
+    }
+}
+
 /// Headers that claim impossible sizes and SVGs that end inside a declaration are refused
 /// with one line naming the line or field (they panicked: exit 101, or 134 out of memory).
 #[test]

@@ -57,4 +57,13 @@ test('npm pack → install → import → plan Figure 9', (t) => {
   }
   assert.deepEqual(out.plan.path, [[0, 0], [10, 5], [22, 15], [23, 16], [25, 25]]);
   assert.equal(out.refused, 'scene: goal: missing (the goal point [x, y])');
+
+  // The README's npm example (its `js` block) runs as written in the same project.
+  const readme = readFileSync(join(ROOT, 'README.md'), 'utf8');
+  const example = readme.match(/^```js\n([\s\S]*?)^```$/m)?.[1];
+  assert.ok(example?.includes("from 'turnpath'"), 'the README shows the npm package in a js block');
+  writeFileSync(join(project, 'readme.mjs'), `${example}\nconsole.log(JSON.stringify(r));\n`);
+  const r = JSON.parse(execFileSync('node', ['readme.mjs'], { cwd: project, encoding: 'utf8' }));
+  assert.equal(r.reachable, true, 'the README example finds a path');
+  assert.ok(r.length > Math.hypot(25, 25), `the README example's path goes round the triangle: ${r.length}`);
 });
