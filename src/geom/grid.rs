@@ -119,7 +119,7 @@ impl Grid {
     }
 
     /// Every cell whose closed square the closed segment a–b meets, each once, and a few
-    /// next to it where rounding could decide (a guard of [`CELL_GUARD`] cells, wider
+    /// next to it where rounding could decide (a guard of a millionth of a cell, wider
     /// along x where the segment is nearly flat and its x at a row's edge is
     /// ill-conditioned); nothing for its parts beyond the grid (not clamped into the rim:
     /// build the grid over the items walked). Two segments that meet
