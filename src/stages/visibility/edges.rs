@@ -207,10 +207,9 @@ impl EdgeGrid {
         (a, b): (Point, Point),
         mut f: impl FnMut(Point, Point) -> bool,
     ) -> bool {
-        self.nx != 0
-            && self.cells_near(a, b, |c| {
-                let cell = &self.items[self.start[c] as usize..self.start[c + 1] as usize];
-                cell.iter().any(|&e| {
+        !self.cells.is_empty()
+            && self.cells.grid().segment_cells(a, b, |c| {
+                self.cells.cell(c).iter().any(|&e| {
                     let p = &polygons[self.edge_poly[e as usize] as usize];
                     let i = self.edge_index[e as usize] as usize;
                     f(p[i], p[(i + 1) % p.len()])
