@@ -9,7 +9,13 @@ WASM_BINDGEN_VERSION := $(shell sed -n '/^name = "wasm-bindgen"$$/{n;s/^version 
 # the SIMD that .cargo/config.toml turns on.
 BINARYEN_VERSION := 132.0.0
 WASM_OPT := target/binaryen/node_modules/.bin/wasm-opt
-WASM_OPT_FLAGS := -Oz --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int \
+# -Oz without four of its passes: with them its output was 16 KB larger gzipped than its input
+# (so none was shipped). Inlining after LLVM's copies bodies; local-cse and ssa-nomerge add
+# locals; merge-similar-functions' thunks: each gzips worse than what it replaces. Without
+# them -Oz takes 10 KB off the gzipped wasm with the mesh linked (428,962 → 418,639).
+WASM_OPT_FLAGS := -Oz --skip-pass=inlining-optimizing --skip-pass=local-cse --skip-pass=merge-similar-functions \
+                  --skip-pass=ssa-nomerge \
+                  --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int \
                   --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue
 WASM_TARGET := wasm32-unknown-unknown
 WASM_OUT := target/$(WASM_TARGET)/release/turnpath.wasm
