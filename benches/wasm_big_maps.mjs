@@ -169,6 +169,8 @@ for (const f of cases) {
   const openCpu = (cpuMs() - c0) / runs;
   const { e, scene } = open(c, 0);
   lengths[0] = e.length();
+  // Which planner answered: "mesh", "query" or "full" (the open's, then the queries').
+  const planners = new Set([e.graph_mode()]);
   const order = [];
   for (let r = 0; r < 2; r++) for (let i = 1; i <= problems; i++) order.push(i % problems);
   c0 = cpuMs();
@@ -176,6 +178,7 @@ for (const f of cases) {
     e.set_ends(new Float64Array(c.queries[i]));
     e.plan();
     lengths[i] = e.length();
+    planners.add(e.graph_mode());
   }
   const queryCpu = (cpuMs() - c0) / order.length;
   e.set_ends(new Float64Array(c.queries[0]));
@@ -218,17 +221,17 @@ for (const f of cases) {
   });
   const f1 = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : "—");
   console.error(JSON.stringify({ map: c.map, open_cpu_ms: openCpu, query_cpu_ms: queryCpu, frames, memory: mem, polyanya: p ?? null }));
-  rows.push(`| ${c.map} | ${openCpu.toFixed(1)} | ${f1(pBake)} | ${f1(openCpu / pBake)}× | ${queryCpu.toFixed(2)} | ${f1(pQuery, 2)} | ${f1(queryCpu / pQuery)}× | ${at(frames, 0.5).toFixed(2)} / ${at(frames, 0.95).toFixed(2)} | ${bad ? `**${bad} differ**` : "all"} of ${lengths.length} |`);
+  rows.push(`| ${c.map} | ${openCpu.toFixed(1)} | ${f1(pBake)} | ${f1(openCpu / pBake)}× | ${queryCpu.toFixed(2)} | ${f1(pQuery, 2)} | ${f1(queryCpu / pQuery)}× | ${at(frames, 0.5).toFixed(2)} / ${at(frames, 0.95).toFixed(2)} | ${[...planners].join(", ")} | ${bad ? `**${bad} differ**` : "all"} of ${lengths.length} |`);
   const cell = (r) => (r ? `${f1(at(r.wall, 0.5), 2)} / ${f1(at(r.wall, 0.95), 2)} / ${f1(Math.max(...r.wall), 2)}; CPU ${f1(at(r.cpu, 0.95), 2)} (${r.wall.length} frames)${r.bad ? ` (**${r.bad} differ**)` : ""}` : "none");
   const worst = Math.max(...Object.values(edits).filter(Boolean).map((r) => at(r.cpu, 0.95)));
   const met = Number.isFinite(worst) ? (worst <= 16 ? "yes" : "**no**") : "—";
   editRows.push(`| ${c.map} | ${cell(edits.furniture)} | ${cell(edits["wall corner"])} | ${met} | ${f1(mem.wasm_mb)} | ${f1(mem.rss_peak_mb)} |`);
 }
 console.log(`\n### Real maps at scale in wasm (Node ${process.version}, Engine in query mode)\n`);
-console.log("The maps and problems of the native tables above, 2 px per cell, simplification 0. open = `Engine.open_movingai` → `set_scene` → `plan`, a fresh Engine (CPU ms; it includes reading the map's text, as the app's open does), beside Polyanya 0.18 as wasm32-wasip1 under `node:wasi` on the same free region (bake + one query, from its rings in memory; CPU ms); query = `set_ends` + `plan`, the six problems in turn, twice (mean CPU ms), beside Polyanya's query on its baked mesh (mean over the six of each one's CPU ms, a mean over its batch of runs); drag = the first problem's goal moved round a 3-cell circle (wall ms per frame, p50 / p95). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n");
+console.log("The maps and problems of the native tables above, 2 px per cell, simplification 0. open = `Engine.open_movingai` → `set_scene` → `plan`, a fresh Engine (CPU ms; it includes reading the map's text, as the app's open does), beside Polyanya 0.18 as wasm32-wasip1 under `node:wasi` on the same free region (bake + one query, from its rings in memory; CPU ms); query = `set_ends` + `plan`, the six problems in turn, twice (mean CPU ms), beside Polyanya's query on its baked mesh (mean over the six of each one's CPU ms, a mean over its batch of runs); drag = the first problem's goal moved round a 3-cell circle (wall ms per frame, p50 / p95); planner = the graph modes that answered (`Engine.graph_mode`: mesh, query or full). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n");
 if (peer.note) console.log(`${peer.note}\n`);
-console.log("| map | open ms | Polyanya wasm bake + query ms | open ÷ P | query ms | Polyanya wasm query ms | query ÷ P | drag p50 / p95 ms | lengths equal to native |");
-console.log("|---|---:|---:|---:|---:|---:|---:|---:|---|");
+console.log("| map | open ms | Polyanya wasm bake + query ms | open ÷ P | query ms | Polyanya wasm query ms | query ÷ P | drag p50 / p95 ms | planner | lengths equal to native |");
+console.log("|---|---:|---:|---:|---:|---:|---:|---:|---|---|");
 rows.forEach((r) => console.log(r));
 console.log("\nObstacle edits in wasm (the native bench's furniture and wall corner, 60 frames each, first problem): each frame `set_geometry` (an outer ring; `set_scene` with the scene JSON for a room's wall, as the page hands it to the worker) + `plan`, wall ms p50 / p95 / max and CPU ms p95 (target p95 ≤ 16 ms at 512 cells; fewer frames where they ran past 30 s). Memory: the same map opened in a child Node process and its six problems planned: the wasm memory's size after them (it only grows, so this is the engine's peak) and the process's peak resident set (Node itself is about 40 MB of it); target ≤ 300 MB at 1024 cells.\n");
 console.log("| map | furniture: wall p50 / p95 / max ms; CPU p95 | wall corner: the same | CPU p95 ≤ 16 ms | wasm memory MB | Node peak RSS MB |");
