@@ -211,7 +211,9 @@ fn pair_without_crossing(seq: &[Point], ks: &[usize], next: &mut [usize]) -> boo
             ]
         })
         .collect();
-    rays.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.1.cmp(&a.1)));
+    // By angle, ties by step (+1 first): two passes of the one stable f64-key sort.
+    crate::geom::sort_by_f64_key(&mut rays, |r| -f64::from(r.1));
+    crate::geom::sort_by_f64_key(&mut rays, |r| r.0);
     let mut depth = 0;
     let mut start = 0;
     let mut lowest = 0;

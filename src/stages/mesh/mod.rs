@@ -124,7 +124,9 @@ impl NavMesh {
             .map(|&(a, b)| [a as usize, b as usize])
             .collect();
         walls.extend(box_sides(&v.points, world));
-        walls.sort_unstable();
+        // In (a, b) order by two passes of the one stable f64-key sort (exact: ids < 2^53).
+        crate::geom::sort_by_f64_key(&mut walls, |w| w[1] as f64);
+        crate::geom::sort_by_f64_key(&mut walls, |w| w[0] as f64);
         walls.dedup();
         let Vertices { points, first, .. } = v;
         let verts: Vec<Point2<f64>> = points.iter().map(|p| Point2::new(p.x, p.y)).collect();
@@ -257,7 +259,7 @@ fn crossings(a: Point, b: Point, world: Bbox) -> Option<Vec<Point>> {
             }
         }
     }
-    out.sort_by(|p, q| p.0.total_cmp(&q.0));
+    crate::geom::sort_by_f64_key(&mut out, |c| c.0);
     Some(out.into_iter().map(|(_, p)| p).collect())
 }
 
@@ -284,7 +286,7 @@ fn box_sides(points: &[Point], w: Bbox) -> Vec<[usize; 2]> {
     }
     let mut out = Vec::new();
     for mut side in sides {
-        side.sort_by(|p, q| p.0.total_cmp(&q.0));
+        crate::geom::sort_by_f64_key(&mut side, |p| p.0);
         for pair in side.windows(2) {
             let (a, b) = (pair[0].1, pair[1].1);
             out.push([a.min(b), a.max(b)]);

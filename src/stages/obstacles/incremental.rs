@@ -212,7 +212,8 @@ pub fn build_concave_kept(input: &[Polygon], margin: f64, kept: &mut KeptConcave
         }
     }
     // The fresh build's order: groups by their first polygon.
-    groups.sort_by_key(|(members, _)| members[0]);
+    // (The one f64-key sort: a `sort_by_key` here was a whole copy of a stable sort.)
+    crate::geom::sort_by_f64_key(&mut groups, |(members, _)| members[0] as f64);
     let groups: Vec<(Vec<usize>, Obstacles)> = (groups.into_iter())
         .map(|(m, s)| (m, s.unwrap_or_default()))
         .collect();
