@@ -183,12 +183,13 @@ for (const f of cases) {
   const queryCpu = (cpuMs() - c0) / order.length;
   e.set_ends(new Float64Array(c.queries[0]));
   e.plan();
-  const frames = [];
+  const frames = [], frameCpu = [];
   for (let i = problems; i < c.queries.length; i++) {
     e.set_ends(new Float64Array(c.queries[i]));
-    const t = performance.now();
+    const [t, c1] = [performance.now(), cpuMs()];
     e.plan();
     frames.push(performance.now() - t);
+    frameCpu.push(cpuMs() - c1);
     lengths[i] = e.length();
   }
   let bad = 0;
@@ -220,17 +221,17 @@ for (const f of cases) {
     if (q.length !== n && !(Math.abs(q.length - n) <= 1e-5 * Math.max(q.length, n))) flags.push(`${c.map}, query ${i}: Polyanya wasm ${q.length} vs turnpath native ${n}`);
   });
   const f1 = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : "—");
-  console.error(JSON.stringify({ map: c.map, open_cpu_ms: openCpu, query_cpu_ms: queryCpu, frames, memory: mem, polyanya: p ?? null }));
-  rows.push(`| ${c.map} | ${openCpu.toFixed(1)} | ${f1(pBake)} | ${f1(openCpu / pBake)}× | ${queryCpu.toFixed(2)} | ${f1(pQuery, 2)} | ${f1(queryCpu / pQuery)}× | ${at(frames, 0.5).toFixed(2)} / ${at(frames, 0.95).toFixed(2)} | ${[...planners].join(", ")} | ${bad ? `**${bad} differ**` : "all"} of ${lengths.length} |`);
+  console.error(JSON.stringify({ map: c.map, open_cpu_ms: openCpu, query_cpu_ms: queryCpu, frames, frame_cpu: frameCpu, memory: mem, polyanya: p ?? null }));
+  rows.push(`| ${c.map} | ${openCpu.toFixed(1)} | ${f1(pBake)} | ${f1(openCpu / pBake)}× | ${queryCpu.toFixed(2)} | ${f1(pQuery, 2)} | ${f1(queryCpu / pQuery)}× | ${at(frames, 0.5).toFixed(2)} / ${at(frames, 0.95).toFixed(2)}; CPU ${f1(at(frameCpu, 0.95), 2)} | ${[...planners].join(", ")} | ${bad ? `**${bad} differ**` : "all"} of ${lengths.length} |`);
   const cell = (r) => (r ? `${f1(at(r.wall, 0.5), 2)} / ${f1(at(r.wall, 0.95), 2)} / ${f1(Math.max(...r.wall), 2)}; CPU ${f1(at(r.cpu, 0.95), 2)} (${r.wall.length} frames)${r.bad ? ` (**${r.bad} differ**)` : ""}` : "none");
   const worst = Math.max(...Object.values(edits).filter(Boolean).map((r) => at(r.cpu, 0.95)));
   const met = Number.isFinite(worst) ? (worst <= 16 ? "yes" : "**no**") : "—";
   editRows.push(`| ${c.map} | ${cell(edits.furniture)} | ${cell(edits["wall corner"])} | ${met} | ${f1(mem.wasm_mb)} | ${f1(mem.rss_peak_mb)} |`);
 }
 console.log(`\n### Real maps at scale in wasm (Node ${process.version}, Engine in query mode)\n`);
-console.log("The maps and problems of the native tables above, 2 px per cell, simplification 0. open = `Engine.open_movingai` → `set_scene` → `plan`, a fresh Engine (CPU ms; it includes reading the map's text, as the app's open does), beside Polyanya 0.18 as wasm32-wasip1 under `node:wasi` on the same free region (bake + one query, from its rings in memory; CPU ms); query = `set_ends` + `plan`, the six problems in turn, twice (mean CPU ms), beside Polyanya's query on its baked mesh (mean over the six of each one's CPU ms, a mean over its batch of runs); drag = the first problem's goal moved round a 3-cell circle (wall ms per frame, p50 / p95); planner = the graph modes that answered (`Engine.graph_mode`: mesh, query or full). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n");
+console.log("The maps and problems of the native tables above, 2 px per cell, simplification 0. open = `Engine.open_movingai` → `set_scene` → `plan`, a fresh Engine (CPU ms; it includes reading the map's text, as the app's open does), beside Polyanya 0.18 as wasm32-wasip1 under `node:wasi` on the same free region (bake + one query, from its rings in memory; CPU ms); query = `set_ends` + `plan`, the six problems in turn, twice (mean CPU ms), beside Polyanya's query on its baked mesh (mean over the six of each one's CPU ms, a mean over its batch of runs); drag = the first problem's goal moved round a 3-cell circle (wall ms per frame, p50 / p95, and CPU ms p95: on a shared machine the wall time includes waiting for a core); planner = the graph modes that answered (`Engine.graph_mode`: mesh, query or full). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n");
 if (peer.note) console.log(`${peer.note}\n`);
-console.log("| map | open ms | Polyanya wasm bake + query ms | open ÷ P | query ms | Polyanya wasm query ms | query ÷ P | drag p50 / p95 ms | planner | lengths equal to native |");
+console.log("| map | open ms | Polyanya wasm bake + query ms | open ÷ P | query ms | Polyanya wasm query ms | query ÷ P | drag p50 / p95 ms; CPU p95 | planner | lengths equal to native |");
 console.log("|---|---:|---:|---:|---:|---:|---:|---:|---|---|");
 rows.forEach((r) => console.log(r));
 console.log("\nObstacle edits in wasm (the native bench's furniture and wall corner, 60 frames each, first problem): each frame `set_geometry` (an outer ring; `set_scene` with the scene JSON for a room's wall, as the page hands it to the worker) + `plan`, wall ms p50 / p95 / max and CPU ms p95 (target p95 ≤ 16 ms at 512 cells; fewer frames where they ran past 30 s). Memory: the same map opened in a child Node process and its six problems planned: the wasm memory's size after them (it only grows, so this is the engine's peak) and the process's peak resident set (Node itself is about 40 MB of it); target ≤ 300 MB at 1024 cells.\n");
