@@ -467,22 +467,32 @@ proptest! {
     fn partial_passes_on_grid_maps_plan_the_full_graphs_length(
         (w, cells) in (8usize..28).prop_flat_map(|w| (Just(w), prop::collection::vec(0u8..100, w * w))),
         density in 5u8..35,
-        ends in prop::collection::vec((any::<prop::sample::Index>(), any::<prop::sample::Index>(), 0usize..5), 1..8),
+        ends in prop::collection::vec((any::<prop::sample::Index>(), any::<prop::sample::Index>(), 0usize..7, (0u32..101, 0u32..101)), 1..8),
     ) {
         // Random-fill maps (the benchmark's kinds, small), the ends moved over the free
         // cells on one planner (both, or one, or the goal one cell on as a drag's frame
-        // moves it): the partial passes (a corner tests a target only when the search's
-        // bound reaches it; a drag's frame goes on with them) plan the full exact graph's
-        // length, and a fresh planner's.
+        // moves it, or off the cells' centres by a fraction of a cell to a few cells, as
+        // a pointer drags it): the partial passes (a corner tests a target only when the
+        // search's bound reaches it; a drag's frame goes on with them, their keys kept
+        // for the old goal while it moved less than a grid cell) plan the full exact
+        // graph's length, and a fresh planner's.
         let blocked: Vec<u8> = cells.iter().map(|&c| u8::from(c < density)).collect();
         let (mut s, free) = grid_scene(&blocked, w);
         prop_assume!(free.len() >= 2);
         let mut planner = Planner::default();
-        for (step, (a, b, keep)) in ends.iter().enumerate() {
-            if *keep != 1 || step == 0 {
+        for (step, (a, b, keep, (fx, fy))) in ends.iter().enumerate() {
+            if (*keep != 1 && *keep < 5) || step == 0 {
                 s.start = free[a.index(free.len())];
             }
-            if *keep >= 3 && step > 0 {
+            if *keep >= 5 && step > 0 {
+                // A pointer's frame: up to three cells each way, then off the centre of
+                // the free cell nearest there (within it: the goal stays free).
+                let (i, j) = (a.index(7) as f64 - 3.0, b.index(7) as f64 - 3.0);
+                let to = pt(s.goal.x + 2.0 * i, s.goal.y + 2.0 * j);
+                let c = free.iter().copied().min_by(|p, q| (*p - to).norm().total_cmp(&(*q - to).norm())).unwrap_or(s.goal);
+                let f = |x: u32| (f64::from(x) / 100.0 - 0.5) * 1.8;
+                s.goal = pt(c.x + f(*fx), c.y + f(*fy));
+            } else if *keep >= 3 && step > 0 {
                 // The nearest other free cell a cell to the right or below.
                 let to = pt(s.goal.x + 2.0, s.goal.y + 2.0 * (*keep - 3) as f64);
                 let near = free.iter().copied().filter(|&c| c != s.goal);

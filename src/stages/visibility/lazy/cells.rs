@@ -73,6 +73,11 @@ impl NodeGrid {
         Arc::ptr_eq(&self.of, of)
     }
 
+    /// A cell's side.
+    pub(super) fn cell_size(&self) -> f64 {
+        self.cell
+    }
+
     /// The number of cells.
     pub(super) fn len(&self) -> usize {
         self.nx * self.ny
@@ -133,14 +138,26 @@ impl NodeGrid {
     }
 }
 
+/// The `f32` at most `x` nearest it: a key or bound held in half the bytes stays a lower
+/// bound (a big map's passes in parts hold millions of them; one a little low is only
+/// taken a little early).
+pub(super) fn f32_below(x: f64) -> f32 {
+    let f = x as f32;
+    if f64::from(f) > x {
+        f.next_down()
+    } else {
+        f
+    }
+}
+
 /// Which cells a pass in parts has looked at: a flood from u's cell, its frontier keyed by
 /// [`NodeGrid::bound`] for the goal the pass was last asked for.
 #[derive(Debug, Clone)]
 pub(super) struct CellScan {
     /// Cells reached (scanned, or on the frontier), one bit each.
     reached: Vec<u64>,
-    /// The frontier: (bound, cell), a binary min-heap.
-    frontier: Vec<(f64, u32)>,
+    /// The frontier: (bound, rounded down, [`f32_below`]; cell), a binary min-heap.
+    frontier: Vec<(f32, u32)>,
 }
 
 impl CellScan {
@@ -157,13 +174,15 @@ impl CellScan {
 
     /// The least bound of the cells not scanned (∞: every cell is).
     pub(super) fn least(&self) -> f64 {
-        self.frontier.first().map_or(f64::INFINITY, |e| e.0)
+        self.frontier
+            .first()
+            .map_or(f64::INFINITY, |e| f64::from(e.0))
     }
 
     /// Key the frontier for a new goal.
     pub(super) fn rekey(&mut self, grid: &NodeGrid, pu: Point, goal: Point) {
         for e in self.frontier.iter_mut() {
-            e.0 = grid.bound(e.1 as usize, pu, goal);
+            e.0 = f32_below(grid.bound(e.1 as usize, pu, goal));
         }
         self.frontier.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
     }
@@ -219,7 +238,8 @@ impl CellScan {
             return;
         }
         self.reached[w] |= b;
-        self.frontier.push((grid.bound(c, pu, goal), c as u32));
+        self.frontier
+            .push((f32_below(grid.bound(c, pu, goal)), c as u32));
         let h = &mut self.frontier;
         let mut i = h.len() - 1;
         while i > 0 {

@@ -12,7 +12,7 @@
 //! lists); a caller with idle time after a path may finish them all
 //! ([`crate::plan::Planner::finish_passes`]).
 
-use super::cells::{CellScan, NodeGrid};
+use super::cells::{f32_below, CellScan, NodeGrid};
 use super::{Known, LazyGraph};
 use crate::geom::Point;
 use crate::stages::path::Expand;
@@ -34,15 +34,16 @@ const BATCH: usize = 1;
 pub(super) struct Partial {
     /// The node the pass looks on from (the taut rule), or every direction.
     pub(super) from: Option<u32>,
-    /// The goal the keys are for (a later query keys them again for its own).
+    /// The goal the keys are for (a goal moved more than a cell keys them again, see
+    /// [`Partial::rekey`]).
     goal: Point,
     /// The cells whose corners were looked at (the pass's targets found in them are in
     /// `order` or tested), and the frontier of those not yet.
     cells: CellScan,
-    /// The targets found and not tested yet, each with its key |uv| + |v goal|, in no
-    /// order (a part takes those due by one linear partition: a sort or a heap of all of
-    /// them cost more than testing the few a search takes).
-    order: Vec<(f64, u32)>,
+    /// The targets found and not tested yet, each with its key |uv| + |v goal| rounded
+    /// down ([`f32_below`]), in no order (a part takes those due by one linear partition:
+    /// a sort or a heap of all of them cost more than testing the few a search takes).
+    order: Vec<(f32, u32)>,
     /// The least key in `order` (∞ when it is empty).
     least: f64,
     /// The targets found visible so far.
@@ -60,7 +61,7 @@ impl Partial {
         let o = &mut self.order;
         let mut keep = 0;
         for i in 0..o.len() {
-            if o[i].0 > limit {
+            if f64::from(o[i].0) > limit {
                 o.swap(i, keep);
                 keep += 1;
             }
@@ -71,22 +72,34 @@ impl Partial {
             o[..keep].select_nth_unstable_by(keep - more, |a, b| b.0.total_cmp(&a.0));
             keep -= more;
         }
-        self.least = o[..keep].iter().fold(f64::INFINITY, |m, t| m.min(t.0));
+        self.least = o[..keep]
+            .iter()
+            .fold(f64::INFINITY, |m, t| m.min(f64::from(t.0)));
         o.len() - keep
     }
 
-    /// Key the targets and the cells for `goal` (the ends moved since they were keyed).
-    fn rekey(&mut self, grid: &NodeGrid, nodes: &[Point], pu: Point, goal: Point) {
-        if self.goal == goal {
-            return;
+    /// Key the targets and the cells for `goal` if it moved more than a cell since they
+    /// were keyed; returns by how much the kept keys may exceed the new ones (0 when keyed
+    /// anew): a goal moved by d changes each |v goal| by at most d, so a key less d is a
+    /// lower bound for the new goal (a drag's frame then costs a pass nothing here).
+    fn rekey(&mut self, grid: &NodeGrid, nodes: &[Point], pu: Point, goal: Point) -> f64 {
+        let d = (goal - self.goal).norm();
+        if d <= grid.cell_size() {
+            // Guards for the float distances (the triangle inequality holds exactly).
+            return if d == 0.0 {
+                0.0
+            } else {
+                d * (1.0 + 1e-9) + 1e-9
+            };
         }
         self.goal = goal;
         self.least = f64::INFINITY;
         for t in self.order.iter_mut() {
-            t.0 = key(nodes, pu, t.1, goal);
-            self.least = self.least.min(t.0);
+            t.0 = f32_below(key(nodes, pu, t.1, goal));
+            self.least = self.least.min(f64::from(t.0));
         }
         self.cells.rekey(grid, pu, goal);
+        0.0
     }
 
     /// The least key of the targets not tested yet, found or in cells not looked at (a
@@ -185,8 +198,8 @@ fn take_cell(
                 continue;
             }
         }
-        let t = key(&g.nodes, pu, v, p.goal);
-        p.least = p.least.min(t);
+        let t = f32_below(key(&g.nodes, pu, v, p.goal));
+        p.least = p.least.min(f64::from(t));
         p.order.push((t, v));
     }
     1 + corners.len() as u64
@@ -255,7 +268,7 @@ impl LazyGraph {
                 })
             }
         };
-        p.rekey(grid, &self.graph.nodes, pu, goal);
+        let drift = p.rekey(grid, &self.graph.nodes, pu, goal);
         // A pass in every direction serves any predecessor: its taut rule filters.
         let rule = self.taut_from(u, ask.from).filter(|_| p.from.is_none());
         let allowed = |nodes: &[Point], v: u32| {
@@ -271,8 +284,9 @@ impl LazyGraph {
         // Due: every target whose key may be within the search's bound (guards for the
         // float sums, which round apart), found in the cells the bound reaches, and at
         // least a batch, tested in angular order around u (the segment test tries first
-        // the edge that blocked the last segment).
-        let limit = ask.slack * (1.0 + 1e-9) + 1e-9;
+        // the edge that blocked the last segment). Keys are the pass's goal's: the limit
+        // grows by the drift.
+        let limit = ask.slack * (1.0 + 1e-9) + 1e-9 + drift;
         let from = p.from.map(|f| self.graph.nodes[f as usize]);
         let pass = PassFrom::new(&self.graph, &self.index, u, 0, from);
         if let Some(pass) = &pass {
@@ -285,6 +299,11 @@ impl LazyGraph {
         if let Some(pass) = &pass {
             self.index.work += look_ahead(&mut p, grid, &self.graph, &self.index, (pass, pu));
         }
+        if p.order.capacity() > 2 * p.order.len() + BATCH {
+            // The tested part's room given back: a big map's first plan holds thousands
+            // of passes in parts, most never asked again (kept, their room was 3/4 empty).
+            p.order.shrink_to_fit();
+        }
         let nodes = &self.graph.nodes;
         out.extend(
             p.found[before..]
@@ -292,7 +311,7 @@ impl LazyGraph {
                 .copied()
                 .filter(|&v| allowed(nodes, v)),
         );
-        let rest = p.rest();
+        let rest = p.rest() - drift;
         self.corners[u] = Some(if rest.is_finite() {
             Known::Partial(p)
         } else {
@@ -351,7 +370,7 @@ impl LazyGraph {
     fn test_from(
         &mut self,
         u: usize,
-        targets: impl Iterator<Item = (f64, u32)>,
+        targets: impl Iterator<Item = (f32, u32)>,
         found: &mut Vec<u32>,
     ) {
         let pu = self.graph.nodes[u];
@@ -442,11 +461,21 @@ mod tests {
                         }
                     }
                     _ => {
-                        // A drag's frame: the goal moved within its free cell (2 px).
-                        let c = pt(
-                            (s.goal.x / 2.0).floor() * 2.0 + 1.0,
-                            (s.goal.y / 2.0).floor() * 2.0 + 1.0,
-                        );
+                        // A drag's frame: the goal moved within its free cell (2 px), or
+                        // into a free cell up to three away (the passes' kept keys then
+                        // drift by the move, or are keyed again past a grid cell).
+                        let near: Vec<usize> = free
+                            .iter()
+                            .copied()
+                            .filter(|&i| (centre(i) - s.goal).norm() <= 6.5)
+                            .collect();
+                        let c = match r(2) {
+                            0 => pt(
+                                (s.goal.x / 2.0).floor() * 2.0 + 1.0,
+                                (s.goal.y / 2.0).floor() * 2.0 + 1.0,
+                            ),
+                            _ => centre(near[r(near.len() as u64) as usize]),
+                        };
                         let mut d = |n: u64| (r(n) as f64 / n as f64 - 0.5) * 1.8;
                         s.goal = pt(c.x + d(97), c.y + d(89));
                     }
