@@ -6,10 +6,11 @@
 //! search's bound reaches it. On a big map a corner off the best path then looks at the
 //! few corners towards the goal and tests their segments, not the thousands of the map:
 //! both follow the path's ellipse, not the map. Every query runs its passes in parts; one
-//! whose goal moved keys the targets found and the cells' frontier again when it meets a
-//! pass. Obstacle edits run whole passes, and first test the rest of every pass in parts
-//! ([`LazyGraph::finish_partials`]: the edit asks again only what it may change in whole
-//! lists); a caller with idle time after a path may finish them all
+//! whose goal moved more than a grid cell keys the targets found and the cells' frontier
+//! again when it meets a pass (less, as a drag's frame moves it: the old keys less the
+//! move, [`Partial::rekey`]). Obstacle edits run whole passes, and first test the rest of
+//! every pass in parts ([`LazyGraph::finish_partials`]: the edit asks again only what it
+//! may change in whole lists); a caller with idle time after a path may finish them all
 //! ([`crate::plan::Planner::finish_passes`]).
 
 use super::cells::{f32_below, CellScan, NodeGrid};
