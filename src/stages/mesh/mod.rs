@@ -69,7 +69,7 @@ impl NavMesh {
     /// visits a point twice, a bridge to a room, or two rings sharing an edge read as the
     /// region they wind round). Rings may reach past `world`'s edge (a map's border walls
     /// do): the box's edge is a wall (where a ring's edge crosses it slanted, the crossing
-    /// is rounded: see [`crossings`]). `None` when two rings' edges cross (not a union)
+    /// is rounded: see `crossings`). `None` when two rings' edges cross (not a union)
     /// or when a number is not finite: the caller plans another way.
     pub fn build(rings: &[Ring], world: Bbox) -> Option<NavMesh> {
         let mut v = Vertices::default();
