@@ -5,7 +5,7 @@
 // C / Shift+C through the selected obstacle's corners, arrows move the item.
 import { openKeys, performKey, keyOf } from './actions.js';
 import { cursorText } from './maps.js';
-import { obstacleLabel } from './units.js';
+import { nudgeText, obstacleLabel } from './units.js';
 import { outerRing } from './engine.js';
 
 /**
@@ -291,7 +291,7 @@ export class Input {
     // The tip for the device in hand: keys with a keyboard, a finger on a touch screen.
     const how = matchMedia('(hover: none) and (pointer: coarse)').matches
       ? ': drag it with one finger'
-      : ': arrows move it, Shift for 10 px';
+      : `: arrows move it ${nudgeText(s)}`;
     this.app.hint(hit ? this.describe(hit).replace(/: drag.*$/, how) : '');
   }
 

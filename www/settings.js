@@ -11,7 +11,7 @@
 // engine and the scene's own unit on the panel (cells on a Moving AI map, metres on a
 // framed ROS map): readField and writeField convert, through the engine's Measure, here only.
 import { DEFAULT_VEHICLE, DEFAULT_SCALE } from './examples.js';
-import { fieldPx, fieldValue, unitOf } from './units.js';
+import { fieldPx, fieldValue, nudgeText, unitOf } from './units.js';
 
 /**
  * @typedef {import('./types.js').Scene} Scene
@@ -420,6 +420,9 @@ export function showUnitsOf(scene) {
   const lengths = SETTINGS.filter((s) => s.length);
   const px = lengths.map((s) => /** @type {number} */ (readField(s.id)));
   unitScene = scene;
+  // The arrow keys step in px; the tip says what that is in the map's unit.
+  const note = document.getElementById('item-note');
+  if (note) note.textContent = `Arrow keys move the selected item on the map ${nudgeText(scene)}; Delete removes it.`;
   const word = unitOf(scene) || 'units';
   lengths.forEach((s, i) => {
     const box = $(s.id);

@@ -52,6 +52,18 @@ export function sizeText(scene, w, h) {
   return measureOf(scene).size(w, h);
 }
 
+/**
+ * The arrow keys' steps (1 px, Shift 10 px), said in the scene's unit too where it is not
+ * px: "1 px = 0.50 cells (Shift: 10 px = 5.00 cells)", "1 px (Shift: 10 px)".
+ * @param {UnitFields} scene
+ */
+export function nudgeText(scene) {
+  const one = lengthText(scene, 1);
+  return lengthAndPx(scene, 1) === one
+    ? '1 px (Shift: 10 px)'
+    : `1 px = ${one} (Shift: 10 px = ${lengthText(scene, 10)})`;
+}
+
 /** Whether lengths are plain pixels (no conversion to show). @param {UnitFields} scene */
 export function inPixels(scene) {
   return measureOf(scene).is_px();

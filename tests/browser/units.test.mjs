@@ -178,6 +178,11 @@ test('the panel’s length fields show the scene’s unit and give the engine px
   assert.equal(await labelOf(page, 'reg-radius'), 'Radius (cells)');
   assert.equal(Number(await page.locator('#map-simplify').inputValue()), limits.default / 2);
   assert.equal(await page.locator('#v-margin').getAttribute('step'), '0.25');
+  // The arrow keys' steps (px) said in cells too.
+  assert.match(
+    (await page.locator('#item-note').textContent()) ?? '',
+    /1 px = 0\.50 cells \(Shift: 10 px = 5\.00 cells\)/,
+  );
   // The vehicle's limits beside their metres in cells, not px.
   assert.match(
     (await page.locator('#limits').textContent()) ?? '',
@@ -198,6 +203,7 @@ test('the panel’s length fields show the scene’s unit and give the engine px
   // The framed ROS map: metres (20 px a metre); the band shows its px in metres.
   await chooseMap(page, rosFiles());
   assert.equal(await labelOf(page, 'v-margin'), 'Band (m)');
+  assert.match((await page.locator('#item-note').textContent()) ?? '', /1 px = 0\.05 m \(Shift: 10 px = 0\.50 m\)/);
   assert.equal(await labelOf(page, 'map-simplify'), 'Map corner simplification (m)');
   assert.match((await page.locator('#limits').textContent()) ?? '', /^R_min \d+\.\d+ m · L_min \d+\.\d+ m$/);
   assert.equal(Number(await page.locator('#map-simplify').inputValue()), limits.default / 20);
