@@ -20,6 +20,7 @@ import { syncButtons } from './actions.js';
 import { readField, sharedDetect } from './settings.js';
 import { setupControls, syncControls, syncItems, syncLayers } from './controls.js';
 import { EXAMPLES, IMAGE_ENDPOINTS, exampleById, cloneScene, regularPolygon } from './examples.js';
+import { showExampleOf } from './example-select.js';
 import * as io from './io.js';
 import { Planner, QUICK_MS } from './planner.js';
 import { DetectionJobs } from './jobs.js';
@@ -41,9 +42,6 @@ import { isMapFile, openMapFiles, setupMaps } from './maps.js';
 
 /** @param {string} id */
 const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
-
-/** The examples' scenes as a share link gives them back (App.linkForm). @type {Map<string, string>} */
-const LINK_FORMS = new Map();
 
 /** Above this many graph nodes the dense layers (visibility graph, forbidden paths) start off. */
 export const DENSE_NODES = 300;
@@ -507,7 +505,7 @@ export class App {
       this.redraw();
     } else this.requestCompute();
     syncControls(this);
-    this.updateExampleSelect();
+    showExampleOf(this);
     // A new map's link is written by push(), once.
     if (!pushed) this.follower?.schedule();
   }
@@ -632,41 +630,6 @@ export class App {
       const rgba = this.engine.renderPolygons(xy, offsets, width, height, true);
       await this.detectImage({ type: 'rgba', rgba, width, height }, IMAGE_ENDPOINTS[id]);
     }
-  }
-
-  /**
-   * An example's scene as a share link gives it back (the engine's JSON: its field order,
-   * its defaults filled in), so a map opened from a link, or by Back and Forward, is
-   * recognised as the example it is. Once per example.
-   * @param {import('./examples.js').Example} ex
-   */
-  linkForm(ex) {
-    let form = LINK_FORMS.get(ex.id);
-    if (form === undefined) {
-      try {
-        const code = this.engine.encodeLink(JSON.stringify(ex.scene), JSON.stringify(this.uiState()));
-        form = JSON.stringify(JSON.parse(this.engine.decodeLink(code)).scene);
-      } catch {
-        form = ''; // an example too large for a link is never opened from one
-      }
-      LINK_FORMS.set(ex.id, form);
-    }
-    return form;
-  }
-
-  updateExampleSelect() {
-    const select = /** @type {HTMLSelectElement} */ (el('example'));
-    const s = this.editor.scene;
-    const json = JSON.stringify(s);
-    const match = EXAMPLES.find((e) => e.scene && (JSON.stringify(e.scene) === json || this.linkForm(e) === json));
-    if (match) select.value = match.id;
-    else if (!this.editor.imageId || this.editor.fromImage === false) {
-      if (select.value !== 'custom')
-        el('example-note').textContent = 'Your map: drag the start, the goal, any corner or a whole obstacle.';
-      select.value = 'custom';
-    }
-    const ex = exampleById(select.value);
-    if (ex && match) el('example-note').textContent = ex.note;
   }
 
   /**
