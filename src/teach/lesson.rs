@@ -91,7 +91,8 @@ impl Lesson {
         if let Some(m) = search {
             s.search = m;
         }
-        let nodes = 2 + s.obstacles.iter().map(|o| o.exterior.len()).sum::<usize>();
+        // Every ring's corners are nodes, a room's too (a wall's outline may be small, its rooms not).
+        let nodes = 2 + s.obstacles.iter().map(|o| o.vertex_count()).sum::<usize>();
         let full = nodes <= max_nodes;
         let options = PlanOptions {
             trace: full,

@@ -115,7 +115,7 @@ impl Engine {
         let nodes = scene
             .obstacles
             .iter()
-            .map(|o| o.exterior.len())
+            .map(|o| o.vertex_count())
             .sum::<usize>()
             + 2;
         let clock = || now_ms();
