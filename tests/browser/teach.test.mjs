@@ -694,7 +694,7 @@ describe('the panel in the app', () => {
     // Why D13 → D14 is forbidden: straight from D13, O2's corner, into O2, out across D11–D12.
     await page.locator('#teach-why > summary').click();
     await page.selectOption('.teach-forbidden-pick', '12,13');
-    const why = await page.locator('.teach-explain').textContent();
+    const why = await explained(page, 'segment:12,13'); // the worker's answer, not the box before it
     assert.match(
       why,
       /It leaves D13, a corner of O2, straight into its interior\.It leaves across edge D11–D12 at \(22\.54, 16\.80\)/,
