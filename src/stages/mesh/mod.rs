@@ -4,7 +4,7 @@
 //! This is an addition to Wu et al. (whose stage 8 builds a visibility graph): the search
 //! is Polyanya (Cui, Harabor & Grastien, "Compromise-free Pathfinding on a Navigation
 //! Mesh", IJCAI 2017), written here from the paper. The mesh is a constrained Delaunay
-//! triangulation (the `spade` crate, exact predicates) of a box holding every blocked
+//! triangulation ([`cdt`], exact predicates) of a box holding every blocked
 //! ring, its triangles split into free and blocked by the rings' sides; every vertex is an
 //! input vertex (no Steiner points), so every mesh vertex is a corner of the blocked
 //! region or of the box, and a path bends only there.
@@ -26,9 +26,9 @@
 //! ```
 
 use crate::geom::{orient, signed_area2, Bbox, Orientation, Point, Ring};
-use spade::{ConstrainedDelaunayTriangulation, Point2, Triangulation};
 use std::collections::HashMap;
 
+pub mod cdt;
 mod search;
 #[cfg(test)]
 mod tests;
@@ -129,17 +129,7 @@ impl NavMesh {
         crate::geom::sort_by_f64_key(&mut walls, |w| w[0] as f64);
         walls.dedup();
         let Vertices { points, first, .. } = v;
-        let verts: Vec<Point2<f64>> = points.iter().map(|p| Point2::new(p.x, p.y)).collect();
-        let mut conflict = false;
-        let cdt = ConstrainedDelaunayTriangulation::<Point2<f64>>::try_bulk_load_cdt(
-            verts,
-            walls,
-            |_| conflict = true,
-        )
-        .ok()?;
-        if conflict || cdt.num_vertices() != points.len() {
-            return None;
-        }
+        let cdt = cdt::triangulate(&points, &walls)?;
         let (tris, adj) = free_triangles(&cdt, &delta, &points, world)?;
         let sector = sectors(&tris, &adj);
         let open = open_fans(&adj, &sector);
@@ -204,8 +194,6 @@ impl NavMesh {
         self.sector[3 * t as usize + i]
     }
 }
-
-type Cdt = ConstrainedDelaunayTriangulation<Point2<f64>>;
 
 /// Three vertex or neighbour indices of a triangle.
 type Tri = [u32; 3];
@@ -313,35 +301,25 @@ fn box_sides(points: &[Point], w: Bbox) -> Vec<[usize; 2]> {
 /// by a flood from the outer box's hull (0) across every edge, adding the rings' steps;
 /// free where it is 0 inside `world`. `None` when the windings disagree (rings not closed).
 fn free_triangles(
-    cdt: &Cdt,
+    cdt: &cdt::Triangulation,
     delta: &HashMap<(u32, u32), i32>,
     points: &[Point],
     world: Bbox,
 ) -> Option<(Vec<Tri>, Vec<Tri>)> {
-    let n = cdt.num_inner_faces();
-    let mut tri = vec![[0u32; 3]; n];
-    // Across each edge: the neighbour's (face, edge), NONE for the outer face.
-    let mut across = vec![[NONE; 3]; n];
+    let (tri, across) = (&cdt.tris, &cdt.across);
+    let n = tri.len();
+    // Each edge's winding step, and a hull triangle (next to the outer box: winding 0).
     let mut step = vec![[0i32; 3]; n];
     let mut seed = None;
-    for f in cdt.inner_faces() {
-        let t = f.fix().index() - 1;
-        for (i, e) in f.adjacent_edges().iter().enumerate() {
-            let (a, b) = (e.from().fix().index() as u32, e.to().fix().index() as u32);
-            tri[t][i] = a;
+    for t in 0..n {
+        for i in 0..3 {
+            let (a, b) = (tri[t][i], tri[t][(i + 1) % 3]);
             if let Some(&d) = delta.get(&(a.min(b), a.max(b))) {
                 // The triangle is left of a → b: the right side winds less by this.
                 step[t][i] = if a < b { d } else { -d };
             }
-            match e.rev().face().as_inner() {
-                Some(g) => {
-                    let j = g
-                        .adjacent_edges()
-                        .iter()
-                        .position(|x| x.fix() == e.rev().fix())?;
-                    across[t][i] = (3 * (g.fix().index() - 1) + j) as u32;
-                }
-                None => seed = Some(t),
+            if across[t][i] == NONE {
+                seed = Some(t);
             }
         }
     }
