@@ -19,7 +19,10 @@ use turnpath::scene::Scene;
 // polygons.
 // The planner binary's one copy of the oracle (tests/planner.rs loads it).
 use crate::oracle;
-use oracle::{inside as strictly_inside, on_seg, oracle_blocked};
+use oracle::{inside as strictly_inside, oracle_blocked};
+// Only the property tests (native only) use it.
+#[cfg(not(target_arch = "wasm32"))]
+use oracle::on_seg;
 
 /// Shortest start → goal length over the original polygons (∞: no path), by dense
 /// Dijkstra over start, goal and every vertex not strictly inside an obstacle.
