@@ -295,12 +295,11 @@ pub fn mask_obstacles(blocked: &[u8], width: usize, height: usize, tolerance: f6
     assert_eq!(blocked.len(), width * height, "blocked map size");
     let (w, h) = (width + 2, height + 2);
     let mut padded = vec![0u8; w * h];
-    for y in 0..h {
+    for (y, row) in padded.chunks_exact_mut(w).enumerate() {
         let sy = y.saturating_sub(1).min(height - 1);
-        for x in 0..w {
-            let sx = x.saturating_sub(1).min(width - 1);
-            padded[y * w + x] = blocked[sy * width + sx];
-        }
+        let src = &blocked[sy * width..(sy + 1) * width];
+        row[1..=width].copy_from_slice(src);
+        (row[0], row[w - 1]) = (src[0], src[width - 1]);
     }
     let mut outlines = trace_outlines(&padded, w, h);
     simplify_outlines(&mut outlines, &padded, w, h, tolerance);
@@ -358,9 +357,14 @@ impl OccupancyMap {
     /// [`crate::detect::SIMPLIFY_PX_MAX`], so these stay free). The end earlier in scan
     /// order is the start. The image's corners when nothing is free.
     pub fn free_ends(&self, unknown_free: bool) -> (Point, Point) {
+        self.ends_of(&self.blocked(unknown_free))
+    }
+
+    /// [`Self::free_ends`] of this map's blocked mask.
+    fn ends_of(&self, blocked: &[u8]) -> (Point, Point) {
         let (w, h) = (self.width, self.height);
         let centre = |i: usize| Point::new((i % w) as f64 + 0.5, (i / w) as f64 + 0.5);
-        match ends::free_ends(&self.blocked(unknown_free), w, h) {
+        match ends::free_ends(blocked, w, h) {
             Some((s, g)) => (centre(s), centre(g)),
             None => (Point::new(0.0, 0.0), Point::new(w as f64, h as f64)),
         }
@@ -369,8 +373,12 @@ impl OccupancyMap {
     /// This map's scene (see [`MapObstacles::scene`]): exact obstacles simplified by
     /// `tolerance` px, start and goal from [`Self::free_ends`], the map's unit.
     pub fn scene(&self, unknown_free: bool, tolerance: f64) -> crate::scene::Scene {
-        let (start, goal) = self.free_ends(unknown_free);
-        let mut scene = self.obstacles(unknown_free, tolerance).scene(
+        // One mask for both (a 2048² map's is 4 MB).
+        let blocked = self.blocked(unknown_free);
+        let (start, goal) = self.ends_of(&blocked);
+        let obstacles = mask_obstacles(&blocked, self.width, self.height, tolerance);
+        drop(blocked);
+        let mut scene = obstacles.scene(
             self.width,
             self.height,
             start,
@@ -432,9 +440,12 @@ impl OccupancyMap {
         check_size(self.width * n, self.height * n)?;
         let (w, h) = (self.width * n, self.height * n);
         let mut cells = Vec::with_capacity(w * h);
-        for y in 0..h {
-            for x in 0..w {
-                cells.push(self.cells[(y / n) * self.width + x / n]);
+        // Each row of cells widened once, then repeated n times.
+        for row in self.cells.chunks_exact(self.width) {
+            let start = cells.len();
+            cells.extend(row.iter().flat_map(|&c| std::iter::repeat_n(c, n)));
+            for _ in 1..n {
+                cells.extend_from_within(start..start + w);
             }
         }
         Ok(OccupancyMap {

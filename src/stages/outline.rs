@@ -93,7 +93,7 @@ pub fn trace_outlines(blocked: &[u8], width: usize, height: usize) -> Vec<Outlin
 
 /// Follow the crack ring through the westward top edge that starts at `start`.
 fn follow(
-    at: &dyn Fn(i32, i32) -> bool,
+    at: &impl Fn(i32, i32) -> bool,
     width: usize,
     start: Lattice,
     top_done: &mut [bool],
@@ -136,7 +136,7 @@ fn follow(
 
 /// Label the 4-connected blocked region of (x, y).
 fn flood(
-    at: &dyn Fn(i32, i32) -> bool,
+    at: &impl Fn(i32, i32) -> bool,
     width: usize,
     x: i32,
     y: i32,

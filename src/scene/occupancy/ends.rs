@@ -3,37 +3,46 @@
 //! from the other, preferring pixels with 3 px of free floor all round.
 //!
 //! On a 1024-cell Moving AI map (2048 × 2048 px) these sweeps were most of the open, so
-//! they are laid out for speed, not changed: the floor gets a blocked border one pixel
-//! wide (a pixel's four neighbours need no bounds test; indices keep scan order), the
-//! region search sweeps each region breadth-first from its first pixel (so the largest
+//! they are laid out for speed, not changed: one byte a pixel holds whether it is free,
+//! wanted (clear floor) and swept by each sweep, with a blocked border one pixel wide (a
+//! pixel's four neighbours need no bounds test; indices keep scan order); a sweep goes
+//! layer by layer (breadth-first: every pixel of a layer is one step farther than the
+//! layer before), so the farthest pixel is the first in scan order of its last layer and
+//! no distance is stored, and only two layers are held at a time, not a queue of the
+//! whole region (a 2048² map's distances and queue were 32 MB, which the wasm memory
+//! keeps); the region search sweeps each region from its first pixel (so the largest
 //! region's first sweep comes with it, not as a pass of its own), and the clear-floor
-//! window runs row by row (the column pass read the map a column at a time, one cache
-//! line a pixel). The tests check the result against the rule written plainly.
+//! window runs row by row. The tests check the result against the rule written plainly.
 
 /// The clear-floor window's reach (px): a pixel is preferred when every pixel within it
 /// (a 7 × 7 window inside the map) is free.
 const CLEAR_PX: usize = 3;
+
+/// A padded pixel's bits: free floor, clear floor (wanted as an end), swept by the region
+/// search, swept by the second sweep.
+const FREE: u8 = 1;
+const WANTED: u8 = 2;
+const SEEN_REGIONS: u8 = 4;
+const SEEN_SECOND: u8 = 8;
 
 /// The ends (pixel indices, row-major, the start first in scan order) for a blocked mask
 /// (`blocked[i] != 0`); `None` when nothing is free.
 pub(super) fn free_ends(blocked: &[u8], w: usize, h: usize) -> Option<(usize, usize)> {
     let stride = w + 2;
     let pad = |x: usize, y: usize| (y + 1) * stride + x + 1;
-    let clear = clear_cells(blocked, w, h, CLEAR_PX);
-    let len = stride * (h + 2);
-    let (mut free, mut wanted) = (vec![false; len], vec![false; len]);
+    let mut flags = vec![0u8; stride * (h + 2)];
     for y in 0..h {
-        for x in 0..w {
-            free[pad(x, y)] = blocked[y * w + x] == 0;
-            wanted[pad(x, y)] = clear[y * w + x];
+        let row = &blocked[y * w..(y + 1) * w];
+        for (f, &b) in flags[pad(0, y)..pad(0, y) + w].iter_mut().zip(row) {
+            *f = u8::from(b == 0) * FREE;
         }
     }
-    drop(clear);
+    clear_cells(blocked, w, h, CLEAR_PX, |x, y| flags[pad(x, y)] |= WANTED);
     let mut sweep = Sweep {
-        free: &free,
+        flags,
         stride,
-        dist: vec![u32::MAX; len],
-        queue: Vec::with_capacity(len.min(1 << 20)),
+        layer: Vec::new(),
+        next: Vec::new(),
     };
     // The largest region (the first met in scan order among equals): its size, whether
     // any of its pixels is clear, and the farthest pixel of the sweep from its first.
@@ -41,40 +50,36 @@ pub(super) fn free_ends(blocked: &[u8], w: usize, h: usize) -> Option<(usize, us
     for y in 0..h {
         for x in 0..w {
             let s = pad(x, y);
-            if !free[s] || sweep.dist[s] != u32::MAX {
+            if sweep.flags[s] & (FREE | SEEN_REGIONS) != FREE {
                 continue;
             }
-            let r = sweep.from(s, &wanted);
+            let r = sweep.from(s, SEEN_REGIONS, false);
             if best.is_none_or(|b| r.size > b.0) {
-                best = Some((r.size, r.any_wanted, r.far()));
+                best = Some((r.size, r.best.is_some(), r.far()));
             }
         }
     }
     let (_, any_clear, a) = best?;
-    if !any_clear {
-        // No pixel of the region is clear: any pixel will do.
-        wanted.fill(true);
-    }
-    sweep.dist.fill(u32::MAX);
-    let b = sweep.from(a, &wanted).far();
+    // No pixel of the region is clear: any pixel will do.
+    let b = sweep.from(a, SEEN_SECOND, !any_clear).far();
     let unpad = |i: usize| (i / stride - 1) * w + i % stride - 1;
     let (a, b) = (unpad(a), unpad(b));
     Some((a.min(b), a.max(b)))
 }
 
-/// Breadth-first sweeps over the padded floor (`dist`: u32::MAX where no sweep has been).
-struct Sweep<'a> {
-    free: &'a [bool],
+/// Breadth-first sweeps over the padded floor, a layer at a time.
+struct Sweep {
+    flags: Vec<u8>,
     stride: usize,
-    dist: Vec<u32>,
-    queue: Vec<u32>,
+    /// The layer being swept and the next one (padded indices, in the order met).
+    layer: Vec<u32>,
+    next: Vec<u32>,
 }
 
-/// What one sweep found: its region's size, whether a pixel of it is wanted, the farthest
-/// wanted pixel and the farthest of all (the first in scan order among equals).
+/// What one sweep found: its region's size, the farthest wanted pixel and the farthest of
+/// all (the first in scan order among equals).
 struct Swept {
     size: usize,
-    any_wanted: bool,
     best: Option<usize>,
     best_any: usize,
 }
@@ -86,52 +91,54 @@ impl Swept {
     }
 }
 
-impl Sweep<'_> {
-    /// Sweep the region of `from` (not yet swept), breadth-first.
-    fn from(&mut self, from: usize, wanted: &[bool]) -> Swept {
-        let (free, stride, dist) = (self.free, self.stride, &mut self.dist);
-        self.queue.clear();
-        self.queue.push(from as u32);
-        dist[from] = 0;
+impl Sweep {
+    /// Sweep the region of `from` (not yet marked `seen`), breadth-first, marking it
+    /// `seen`; every pixel is wanted when `all_wanted`.
+    fn from(&mut self, from: usize, seen: u8, all_wanted: bool) -> Swept {
+        let (flags, stride) = (&mut self.flags, self.stride);
+        self.layer.clear();
+        self.layer.push(from as u32);
+        flags[from] |= seen;
         let mut out = Swept {
             size: 0,
-            any_wanted: false,
             best: None,
             best_any: from,
         };
-        let mut head = 0;
-        while let Some(&i) = self.queue.get(head) {
-            head += 1;
-            let i = i as usize;
-            let d = dist[i];
-            // Farther, or as far and earlier in scan order.
-            let better = |b: usize| d > dist[b] || (d == dist[b] && i < b);
-            if wanted[i] {
-                out.any_wanted = true;
-                if out.best.is_none_or(better) {
-                    out.best = Some(i);
+        let wanted = if all_wanted { FREE } else { WANTED };
+        while !self.layer.is_empty() {
+            // Each layer is farther than every one before: its first pixels in scan order
+            // (wanted, and of all) are the farthest so far.
+            let (mut first, mut first_wanted) = (u32::MAX, u32::MAX);
+            for &i in &self.layer {
+                first = first.min(i);
+                let i = i as usize;
+                if flags[i] & wanted != 0 {
+                    first_wanted = first_wanted.min(i as u32);
+                }
+                // The border is blocked: every pixel swept has its four neighbours in the grid.
+                for j in [i - 1, i + 1, i - stride, i + stride] {
+                    if flags[j] & (FREE | seen) == FREE {
+                        flags[j] |= seen;
+                        self.next.push(j as u32);
+                    }
                 }
             }
-            if better(out.best_any) {
-                out.best_any = i;
+            out.size += self.layer.len();
+            out.best_any = first as usize;
+            if first_wanted != u32::MAX {
+                out.best = Some(first_wanted as usize);
             }
-            // The border is blocked: every pixel swept has its four neighbours in the grid.
-            for j in [i - 1, i + 1, i - stride, i + stride] {
-                if free[j] && dist[j] == u32::MAX {
-                    dist[j] = d + 1;
-                    self.queue.push(j as u32);
-                }
-            }
+            std::mem::swap(&mut self.layer, &mut self.next);
+            self.next.clear();
         }
-        out.size = head;
         out
     }
 }
 
-/// Which cells have every cell within `r` (a `(2r+1)²` window, inside the map) free: two
-/// running counts of free cells, along rows then down columns (every column's count kept
-/// while the rows go by), so each cell costs O(1).
-fn clear_cells(blocked: &[u8], w: usize, h: usize, r: usize) -> Vec<bool> {
+/// Calls `set(x, y)` for each cell that has every cell within `r` (a `(2r+1)²` window,
+/// inside the map) free: two running counts of free cells, along rows then down columns
+/// (every column's count kept while the rows go by), so each cell costs O(1).
+fn clear_cells(blocked: &[u8], w: usize, h: usize, r: usize, mut set: impl FnMut(usize, usize)) {
     let side = 2 * r + 1;
     // Free cells in a row ending at each cell, then whether the row window about it is free.
     let mut row_clear = vec![false; blocked.len()];
@@ -144,17 +151,15 @@ fn clear_cells(blocked: &[u8], w: usize, h: usize, r: usize) -> Vec<bool> {
             }
         }
     }
-    let mut clear = vec![false; blocked.len()];
     let mut runs = vec![0usize; w];
     for y in 0..h {
         for (x, run) in runs.iter_mut().enumerate() {
             *run = if row_clear[y * w + x] { *run + 1 } else { 0 };
             if *run >= side {
-                clear[(y - r) * w + x] = true;
+                set(x, y - r);
             }
         }
     }
-    clear
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
