@@ -42,8 +42,11 @@ function linkForm(app, ex) {
 export function showExampleOf(app) {
   const select = /** @type {HTMLSelectElement} */ (el('example'));
   const s = app.editor.scene;
-  const json = JSON.stringify(s);
-  const match = EXAMPLES.find((e) => e.scene && (JSON.stringify(e.scene) === json || linkForm(app, e) === json));
+  // No example is a map (a grid or ROS map's scene): a map's JSON (a city's is 240 KB, on
+  // every drag frame) is not written to be compared.
+  const maybe = EXAMPLES.filter((e) => e.scene && !e.scene.map === !s.map);
+  const json = maybe.length ? JSON.stringify(s) : '';
+  const match = maybe.find((e) => JSON.stringify(e.scene) === json || linkForm(app, e) === json);
   if (match) select.value = match.id;
   else if (!app.editor.imageId || app.editor.fromImage === false) {
     if (select.value !== 'custom')

@@ -29,13 +29,13 @@ const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
  */
 /**
  * What opening a map, the simplification field, the waypoints and the no-path overlay read
- * and call: the editor's load, the engine's importers and validation, alerts, the
- * engine's limits and the panel's detection settings, the app's overlays.
+ * and call: the editor's load, the planning worker's importers (the planner's open),
+ * alerts, the engine's limits and the panel's detection settings, the app's overlays.
  * @typedef {FrameHost & Pick<App, 'alert' | 'alertTimer' | 'limits' | 'newMap' | 'baseOverlays' | 'overlays'> & {
  *   ui: Pick<App['ui'], 'detect'>,
  *   editor: Pick<App['editor'], 'scene' | 'load'>,
- *   engine: Pick<EngineApi, 'metresPerPixel' | 'openMovingAi' | 'yamlImage' | 'openPictureMap' | 'openPgm' |
- *     'update' | 'key' | 'waypoints' | 'engine'>,
+ *   engine: Pick<EngineApi, 'metresPerPixel' | 'yamlImage' | 'key' | 'waypoints' | 'engine'>,
+ *   planner: Pick<import('./planner.js').Planner, 'open'>,
  * }} MapsHost
  */
 
@@ -76,12 +76,14 @@ export async function openMapFiles(app, files, ends = null) {
   }
   const options = { ...detectOptions(app.ui.detect), simplify: simplifyPx(app) };
   let what = files[0]?.name ?? 'That file';
-  /** @type {import('./types.js').Scene} */ let scene;
+  // What the planning worker's importer reads (planner.js `open`), its buffers moved there.
+  /** @type {import('./planner.js').OpenRequest} */ let request;
+  /** @type {Transferable[]} */ let transfer = [];
   try {
     if (grids.length) {
       what = grids[0].name;
       const text = await phase('open: read the file', () => grids[0].text());
-      scene = phase('open: .map → scene (Rust import + JSON.parse)', () => app.engine.openMovingAi(text, options));
+      request = { kind: 'movingai', text, options, ends };
     } else {
       let yaml = '';
       /** @type {File|undefined} */ let pgm = pgms[0];
@@ -101,23 +103,37 @@ export async function openMapFiles(app, files, ends = null) {
       if (picture) {
         what = picture.name;
         const px = await pictureRgba(picture);
-        scene = app.engine.openPictureMap(px.rgba, px.width, px.height, yaml, options);
+        request = { kind: 'picture', ...px, yaml, options, ends };
+        transfer = [px.rgba.buffer];
       } else {
         if (!pgm) return;
         what = pgm.name;
-        scene = app.engine.openPgm(new Uint8Array(await pgm.arrayBuffer()), yaml, options);
+        const bytes = new Uint8Array(await pgm.arrayBuffer());
+        request = { kind: 'pgm', bytes, yaml, options, ends };
+        transfer = [bytes.buffer];
       }
     }
-    if (ends) Object.assign(scene, ends);
-    // The band the panel shows: an explicit 0 unless the map has a vehicle (the panel would
-    // otherwise say "auto, L_min" over a band of 0).
-    if (scene.margin === undefined && !scene.vehicle) scene.margin = 0;
-    phase('open: scene checked on the page (engine.update)', () => app.engine.update(scene)); // the engine's own validation, with its message
   } catch (e) {
-    app.engine.key = null;
     app.alert(`“${what}” cannot be opened as a map: ${messageOf(e)}. The map is unchanged.`);
     return;
   }
+  // The import and the engine's check run once, in the planning worker, which then holds
+  // the map (the first plan of it sends no geometry); the page's engine is not given it (a
+  // 1024-cell map's JSON written and read on the main thread) and is sent it whole at its
+  // next use (no key: it holds the map before).
+  const opened = await phase('open: the map imported and checked in the planning worker', () =>
+    app.planner.open(request, transfer),
+  );
+  if (!opened) {
+    app.alert(`“${what}” was not opened: the planning worker was restarted. The map is unchanged.`);
+    return;
+  }
+  if ('error' in opened) {
+    app.alert(`“${what}” cannot be opened as a map: ${opened.error.message}. The map is unchanged.`);
+    return;
+  }
+  const scene = opened.scene;
+  app.engine.key = null;
   app.newMap = !ends;
   phase('open: editor.load (history, fit, sent to the worker)', () => app.editor.load(scene, false));
   last = { files, scene };

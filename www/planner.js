@@ -28,7 +28,7 @@ import { measured } from './phases.js';
 /**
  * @typedef {{type:string, id?:number, plan?:PlanView, message?:string, field?:string|null,
  *   reason?:string|null, workerMs?:number, obstacles?:number|null, ask?:number,
- *   comparison?:import('./types.gen.js').Comparison|null, answer?:unknown}} WorkerReply  what the planning worker posts
+ *   comparison?:import('./types.gen.js').Comparison|null, answer?:unknown, opened?:Opened}} WorkerReply  what the planning worker posts
  */
 
 /**
@@ -42,10 +42,23 @@ import { measured } from './phases.js';
  */
 
 /**
- * @typedef {{key: string, scene: Scene|null, geometry: import('./engine.js').FlatGeometry}} PlanMessage
+ * @typedef {{key: string, scene: Scene|null, geometry: import('./engine.js').FlatGeometry|null}} PlanMessage
  *   a map as the worker receives it: flat geometry (transferred, not cloned: a drag at
  *   5,000 vertices spent 1.5 ms a frame cloning the nested arrays), and the scene only
- *   when its settings changed since the last map sent
+ *   when its settings changed since the last map sent; neither for the map the worker
+ *   opened, as it holds it
+ */
+
+/**
+ * @typedef {({kind: 'movingai', text: string} | {kind: 'pgm', bytes: Uint8Array, yaml: string}
+ *   | {kind: 'picture', rgba: Uint8Array, width: number, height: number, yaml: string}) & {
+ *   options: import('./engine.js').DetectOptionsJson & {simplify: number},
+ *   ends: {start: number[], goal: number[]} | null,
+ * }} OpenRequest  a map file for the planning worker's importer (worker.js `open`): a Moving AI
+ *   grid's text, a PGM's bytes, a picture's pixels (with the YAML's text, '' for none); `ends`
+ *   kept instead of the map's own (a re-open with a new simplification)
+ * @typedef {{scene: Scene} | {error: import('./engine.js').EngineError}} Opened  the scene the
+ *   worker's importer made (and its engine now holds), or the engine's error
  */
 
 /** A plan slower than this (one or two frames) shows progress. */
@@ -71,9 +84,49 @@ export class Planner {
     /** The last map sent: a fresh worker is given it again. @type {Scene|null} */ this.lastScene = null;
     /** Obstacles the worker said it holds after its last restore (null: none yet, or refused). @type {number|null} */
     this.restored = null;
-    /** Resolvers of `compare()` and `teach()` by their ask id. @type {Map<number, (answer: any) => void>} */
+    /** Resolvers of `compare()`, `teach()` and `open()` by their ask id. @type {Map<number, (answer: any) => void>} */
     this.asks = new Map();
     this.askSeq = 0;
+    /** Maps sent to the worker so far (an open is adopted only when none was sent after it). */
+    this.sends = 0;
+    /** The scene the worker made and holds as it is (opened, not yet planned): its first plan sends no geometry. @type {Scene|null} */
+    this.held = null;
+    /**
+     * Opens not finished: asked, or answered with a map the page has not sent a plan of
+     * yet (busy() holds until that plan is asked, so settling waits for the map's path).
+     */
+    this.opening = 0;
+  }
+
+  /**
+   * Open a map file in the planning worker (its engine's importer and check, worker.js
+   * `open`, off the main thread, and the scene made once: the page neither imports it nor
+   * sends it back); the scene it made comes back for the editor, and the next plan of that
+   * scene object sends no geometry. On the engine's error the worker keeps the map it had.
+   * null when the worker was replaced before it answered (a cancel, a panic).
+   * @param {OpenRequest} request @param {Transferable[]} [transfer] the request's buffers
+   * @returns {Promise<Opened|null>}
+   */
+  open(request, transfer = []) {
+    const ask = ++this.askSeq;
+    const sends = this.sends;
+    // Until the answer, a map sent goes whole: the worker may hold the opened one by then.
+    this.sentKey = null;
+    this.opening++;
+    return new Promise((ok) => {
+      this.asks.set(ask, (/** @type {Opened|null} */ r) => {
+        // Held only when nothing was sent after the open (the worker's last map is this one).
+        if (r && 'scene' in r && this.sends === sends) {
+          this.sentKey = settingsKey(r.scene);
+          this.held = r.scene;
+          this.lastScene = r.scene;
+        }
+        ok(r);
+        // A map comes back to be loaded, and its plan sent (send() ends the open then).
+        if (!r || !('scene' in r)) this.opened();
+      });
+      this.getWorker().postMessage({ ...request, type: 'open', id: this.seq, ask }, { transfer });
+    });
   }
 
   /**
@@ -125,6 +178,7 @@ export class Planner {
    */
   request(request) {
     if (this.inFlight) {
+      this.held = null; // the map may be edited before it is sent: it goes as geometry
       this.next = request;
       return;
     }
@@ -134,14 +188,19 @@ export class Planner {
   /** @param {PlanRequest} request */
   send(request) {
     this.inFlight = request;
+    this.opening = 0; // the opened map (if any) is loaded: its plan is this one or later
     this.lastScene = request.scene;
     this.sentAt = performance.now();
     const id = ++this.seq;
-    const geometry = flatGeometry(request.scene);
+    this.sends++;
     const key = settingsKey(request.scene);
+    // The map the worker just opened, as it made it: planned as it holds it (no geometry).
+    const held = this.held === request.scene && key === this.sentKey;
+    this.held = null;
+    const geometry = held ? null : flatGeometry(request.scene);
     const scene = key === this.sentKey ? null : request.scene;
     this.sentKey = key;
-    const transfer = [geometry.startGoal.buffer, geometry.xy.buffer, geometry.offsets.buffer];
+    const transfer = geometry ? [geometry.startGoal.buffer, geometry.xy.buffer, geometry.offsets.buffer] : [];
     const posting = performance.now();
     this.getWorker().postMessage(
       {
@@ -169,8 +228,9 @@ export class Planner {
       if (m.obstacles == null) this.sentKey = null; // refused: the next map goes whole
       return;
     }
-    if (m.type === 'compared' || m.type === 'taught') {
-      this.asks.get(m.ask ?? -1)?.((m.type === 'compared' ? m.comparison : m.answer) ?? null);
+    if (m.type === 'compared' || m.type === 'taught' || m.type === 'opened') {
+      const answer = m.type === 'compared' ? m.comparison : m.type === 'taught' ? m.answer : m.opened;
+      this.asks.get(m.ask ?? -1)?.(answer ?? null);
       this.asks.delete(m.ask ?? -1);
       return;
     }
@@ -197,7 +257,7 @@ export class Planner {
         field: m.field ?? null,
         reason: m.reason ?? null,
       });
-    if (!this.inFlight) for (const ok of this.waiters.splice(0)) ok();
+    if (!this.busy()) for (const ok of this.waiters.splice(0)) ok();
   }
 
   /**
@@ -219,12 +279,18 @@ export class Planner {
 
   /** Whether a plan is being computed. */
   busy() {
-    return !!this.inFlight;
+    return !!this.inFlight || this.opening > 0;
   }
 
-  /** Resolves when no plan is in flight (tests and benchmarks wait on it). */
+  /** An open ended without a map to plan (refused, or the worker replaced). */
+  opened() {
+    this.opening = Math.max(0, this.opening - 1);
+    if (!this.busy()) for (const ok of this.waiters.splice(0)) ok();
+  }
+
+  /** Resolves when no plan is in flight nor a map being opened (tests and benchmarks wait on it). */
   idle() {
-    if (!this.inFlight) return Promise.resolve();
+    if (!this.busy()) return Promise.resolve();
     return new Promise((ok) => this.waiters.push(() => ok(undefined)));
   }
 
@@ -249,6 +315,7 @@ export class Planner {
     this.worker?.terminate();
     this.worker = null;
     this.sentKey = null;
+    this.held = null;
     this.inFlight = null;
     this.next = null;
     this.seq++;

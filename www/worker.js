@@ -104,9 +104,12 @@ async function plan(id, m, forbidden, graph, edges = true) {
   dropLesson(); // a new map (or the same one edited): the next question makes a new lesson
   try {
     const t0 = performance.now();
-    // A new map (its scene sent whole) is measured phase by phase (phases.js); a drag's frames are not.
-    const timed = m.scene ? phase : (/** @type {string} */ _, /** @type {() => any} */ fn) => fn();
-    timed('open: worker takes the scene (JSON + set_scene)', () => engine.updateFlat(m.key, m.scene, m.geometry));
+    const g = m.geometry;
+    // A new map (its scene sent whole, or opened here) is measured phase by phase (phases.js); a drag's frames are not.
+    const timed = m.scene || !g ? phase : (/** @type {string} */ _, /** @type {() => any} */ fn) => fn();
+    // The map this worker just opened is planned as it holds it (the page sent no geometry).
+    if (g) timed('open: worker takes the scene (JSON + set_scene)', () => engine.updateFlat(m.key, m.scene, g));
+    else if (m.key !== engine.key) throw new Error('the planning worker lost the map; open it again');
     const p = timed('open: worker plans and reads the arrays', () => engine.plan({ forbidden, graph, edges }), {
       stages: 'obstacles / visibility / search / total in the plan timings',
     });
@@ -132,6 +135,37 @@ async function plan(id, m, forbidden, graph, edges = true) {
     // A panic leaves this worker's engine unusable: the page replaces the worker.
     if (panic) self.postMessage({ id, type: 'panic', message: panic });
     else self.postMessage({ id, type: 'plan-error', ...errorOf(e) });
+  }
+}
+
+/**
+ * Open a map file (planner.js `open`): the engine's importer reads it into a scene (Moving
+ * AI grid, PGM, picture with its YAML), with the given ends kept and the band an explicit 0
+ * unless the map has a vehicle (the panel would otherwise say "auto, L_min" over a band of
+ * 0); this engine then holds it (set_scene: its own check, with its message) and the scene
+ * goes to the page. On an error the engine keeps the map it had.
+ * @param {number} id @param {number} ask @param {import('./planner.js').OpenRequest} m
+ */
+async function open(id, ask, m) {
+  const engine = await enginePromise;
+  try {
+    const scene = phase('open: the file → scene in the worker (Rust import + JSON.parse)', () =>
+      m.kind === 'movingai'
+        ? engine.openMovingAi(m.text, m.options)
+        : m.kind === 'pgm'
+          ? engine.openPgm(m.bytes, m.yaml, m.options)
+          : engine.openPictureMap(m.rgba, m.width, m.height, m.yaml, m.options),
+    );
+    if (m.ends) Object.assign(scene, m.ends);
+    if (scene.margin === undefined && !scene.vehicle) scene.margin = 0;
+    phase('open: worker takes the scene (JSON + set_scene)', () => engine.update(scene));
+    dropLesson(); // a new map: the next question makes a new lesson
+    self.postMessage({ id, ask, type: 'opened', opened: { scene } });
+  } catch (e) {
+    const panic = panicOf(e);
+    self.postMessage({ id, ask, type: 'opened', opened: { error: errorOf(e) } });
+    // A panic leaves this worker's engine unusable: the page replaces the worker.
+    if (panic) self.postMessage({ id, type: 'panic', message: panic });
   }
 }
 
@@ -213,6 +247,8 @@ self.addEventListener('message', async (ev) => {
   try {
     if (m.type === 'plan') {
       await plan(m.id, m, m.forbidden, m.graph ?? true, m.edges ?? true);
+    } else if (m.type === 'open') {
+      await open(m.id, m.ask, m);
     } else if (m.type === 'restore') {
       await restore(m.scene);
     } else if (m.type === 'compare') {
