@@ -302,6 +302,21 @@ export class EngineApi {
   }
 
   /**
+   * Take `scene` as the one the engine holds already (its importer just made it and kept
+   * it, Rust `Engine::open_*`; `ends` then moved there): recorded as update() records a
+   * scene, nothing sent again. The band may differ only as an absent margin and an explicit
+   * 0 without a vehicle, which plan alike.
+   * @param {Scene} scene @param {{start: number[], goal: number[]} | null} [ends]
+   */
+  adopt(scene, ends = null) {
+    if (ends) this.engine.set_ends(new Float64Array([...ends.start, ...ends.goal]));
+    this.scene = scene;
+    this.key = settingsKey(scene);
+    this.frameKey = frameKeyOf(scene);
+    this.slots.plan++;
+  }
+
+  /**
    * update() as the planning worker receives a map: flat geometry, and the scene only
    * when its settings (`key`, settingsKey) changed since the last one it was sent.
    * @param {string} key @param {Scene|null} scene @param {FlatGeometry} flat

@@ -142,7 +142,8 @@ async function plan(id, m, forbidden, graph, edges = true) {
  * Open a map file (planner.js `open`): the engine's importer reads it into a scene (Moving
  * AI grid, PGM, picture with its YAML), with the given ends kept and the band an explicit 0
  * unless the map has a vehicle (the panel would otherwise say "auto, L_min" over a band of
- * 0); this engine then holds it (set_scene: its own check, with its message) and the scene
+ * 0); this engine then holds it (the importer keeps the scene it made, checked as set_scene
+ * checks one, with its message; no JSON written and read again) and the scene
  * goes to the page. On an error the engine keeps the map it had.
  * @param {number} id @param {number} ask @param {import('./planner.js').OpenRequest} m
  */
@@ -158,10 +159,12 @@ async function open(id, ask, m) {
     );
     if (m.ends) Object.assign(scene, m.ends);
     if (scene.margin === undefined && !scene.vehicle) scene.margin = 0;
-    phase('open: worker takes the scene (JSON + set_scene)', () => engine.update(scene));
+    // The engine kept the scene it made (checked): only the ends are moved there.
+    phase('open: worker takes the scene (its importer kept it; set_ends)', () => engine.adopt(scene, m.ends));
     dropLesson(); // a new map: the next question makes a new lesson
     self.postMessage({ id, ask, type: 'opened', opened: { scene } });
   } catch (e) {
+    engine.key = null; // the importer may have kept the new map: the next one is sent whole
     const panic = panicOf(e);
     self.postMessage({ id, ask, type: 'opened', opened: { error: errorOf(e) } });
     // A panic leaves this worker's engine unusable: the page replaces the worker.

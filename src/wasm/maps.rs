@@ -26,8 +26,8 @@ impl Engine {
     /// Open a ROS map whose YAML names a picture (PNG, JPEG, BMP…): its RGBA pixels as the
     /// page decoded them (transparency on white) and the YAML's text, read as the PGM is
     /// ([`crate::scene::picture::picture_map`]: map_server's grey, the YAML's `negate`,
-    /// `mode` and thresholds). Returns the scene JSON as [`Engine::open_pgm`] does; on
-    /// error the map opened before stays.
+    /// `mode` and thresholds). Returns the scene JSON as [`Engine::open_pgm`] does, and
+    /// stores that scene as [`Engine::set_scene`] would; on error the map opened before stays.
     pub fn open_picture_map(
         &mut self,
         rgba: &[u8],
@@ -41,16 +41,15 @@ impl Engine {
         let map =
             crate::scene::picture::picture_map(rgba, width, height, Some(&yaml), opts.polarity)
                 .map_err(js_error)?;
-        let json = map.scene_json(opts.unknown_free, opts.simplify);
-        self.map = Some(map);
-        Ok(json)
+        self.opened(map, &opts)
     }
 
     /// Open a ROS map: the PGM's bytes and, when the user gave it, the YAML's text ("" for
     /// none: map_server's default thresholds, no scale, no frame). `options_json` is the
     /// detection options (`simplify`, `unknown_free` apply). Returns the scene JSON
-    /// (version 2: rooms as holes, `bounded`, `scale_m_per_px` and `frame` from the YAML);
-    /// on error the map opened before stays.
+    /// (version 2: rooms as holes, `bounded`, `scale_m_per_px` and `frame` from the YAML)
+    /// and stores that scene as [`Engine::set_scene`] would (the worker that opened it plans
+    /// it without writing and reading its JSON again); on error the map opened before stays.
     pub fn open_pgm(
         &mut self,
         pgm: &[u8],
@@ -66,13 +65,11 @@ impl Engine {
         };
         let map = ros::ros_map(&ros::parse_pgm(pgm).map_err(js_error)?, yaml.as_ref())
             .map_err(js_error)?;
-        let json = map.scene_json(opts.unknown_free, opts.simplify);
-        self.map = Some(map);
-        Ok(json)
+        self.opened(map, &opts)
     }
 
     /// Open a Moving AI `.map` text with each cell `cell_px` pixels (0: the default, 2).
-    /// Returns the scene JSON as [`Engine::open_pgm`] does; on error the map stays.
+    /// Returns and stores the scene as [`Engine::open_pgm`] does; on error the map stays.
     pub fn open_movingai(
         &mut self,
         text: &str,
@@ -87,9 +84,7 @@ impl Engine {
             cell_px as usize
         };
         let map = movingai::parse_movingai(text, n).map_err(js_error)?;
-        let json = map.scene_json(opts.unknown_free, opts.simplify);
-        self.map = Some(map);
-        Ok(json)
+        self.opened(map, &opts)
     }
 
     /// The "image" field of the YAML text (the PGM it names), to find the file that goes
@@ -135,5 +130,24 @@ impl Engine {
             (Some(f), Some(plan)) => flat::waypoints_text(plan, &f, yaml),
             _ => String::new(),
         }
+    }
+}
+
+impl Engine {
+    /// Keep `map` as the map opened and its scene as the stored one (checked as
+    /// [`Engine::set_scene`] checks a scene), so the caller plans it without sending it
+    /// back; returns the scene JSON. On error nothing changes.
+    fn opened(
+        &mut self,
+        map: crate::scene::occupancy::OccupancyMap,
+        opts: &crate::detect::DetectOptions,
+    ) -> Result<String, JsError> {
+        let scene = map.scene(opts.unknown_free, opts.simplify);
+        scene.validate().map_err(js_error)?;
+        let json = scene.to_json();
+        self.scene = Some(scene);
+        self.only_ends = false;
+        self.map = Some(map);
+        Ok(json)
     }
 }

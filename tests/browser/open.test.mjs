@@ -57,7 +57,8 @@ test('a map is imported and checked once, in the planning worker, and its first 
   assert.ok(!m.page.some((n) => /Rust import|engine\.update|structured clone/.test(n)), JSON.stringify(m));
   // The worker read the file once and took its scene once: the plan that followed sent none.
   assert.equal(count(m.workers, 'the file → scene in the worker (Rust import + JSON.parse)'), 1, JSON.stringify(m));
-  assert.equal(count(m.workers, 'worker takes the scene (JSON + set_scene)'), 1, JSON.stringify(m));
+  assert.equal(count(m.workers, 'worker takes the scene (its importer kept it; set_ends)'), 1, JSON.stringify(m));
+  assert.equal(count(m.workers, 'worker takes the scene (JSON + set_scene)'), 0, JSON.stringify(m));
   assert.equal(count(m.workers, 'worker plans and reads the arrays'), 1, JSON.stringify(m));
   const s = await page.evaluate(() => window.turnpath.editor.scene);
   assert.deepEqual([s.width, s.height, s.map, s.margin, s.units], [80, 48, true, 0, 'cell']);

@@ -185,3 +185,42 @@ fn moved_ends_after_a_moved_obstacle_plan_the_moved_obstacle() {
         want.length
     );
 }
+
+#[test]
+fn an_opened_map_is_the_stored_scene_and_plans_without_set_scene() {
+    // A 12 × 8 room (2 px a cell) with a wall and a gap: opened, then planned at once.
+    let mut rows = vec!["@".repeat(12)];
+    for y in 1..7 {
+        let row: String = (0..12)
+            .map(|x| {
+                if x == 0 || x == 11 || (x == 6 && y > 2) {
+                    '@'
+                } else {
+                    '.'
+                }
+            })
+            .collect();
+        rows.push(row);
+    }
+    rows.push("@".repeat(12));
+    let text = format!(
+        "type octile\nheight 8\nwidth 12\nmap\n{}\n",
+        rows.join("\n")
+    );
+    let mut e = Engine::new();
+    let json = e.open_movingai(&text, 0, r#"{"simplify":1}"#).ok().unwrap();
+    // The engine holds what it returned, as set_scene would have read it.
+    assert_eq!(e.scene_json(), Scene::from_json(&json).unwrap().to_json());
+    e.plan().ok().unwrap();
+    let want = turnpath::plan::plan(&Scene::from_json(&json).unwrap());
+    assert!(e.reachable() && want.reachable);
+    assert!(
+        (e.length() - want.length).abs() < 1e-9,
+        "{} vs {}",
+        e.length(),
+        want.length
+    );
+    // A broken file keeps it.
+    assert!(e.open_movingai("type octile\nheight x\n", 0, "{}").is_err());
+    assert_eq!(e.scene_json(), Scene::from_json(&json).unwrap().to_json());
+}
