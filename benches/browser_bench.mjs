@@ -328,10 +328,12 @@ async function bigMap(browser, cells, file) {
 
 /**
  * Where the open of a map went (www/phases.js): the page's and the planning worker's
- * `open:` measures (ms, in the order they ran), the first plan's stages (obstacles /
- * visibility / search / total, the engine's clock), what crossed the worker boundary
- * (the scene as JSON, the plan's typed arrays: bytes) and the draw of the opened map
- * (app.render, every default layer; median of 10).
+ * `open:` measures (ms, in the order they ran; the page's "imported and checked in the
+ * planning worker" spans the worker's import and its taking the scene, and the post back),
+ * the first plan's stages (obstacles / visibility / search / total, the engine's clock),
+ * what crossed the worker boundary (the scene, once, sized as JSON; the plan's typed
+ * arrays: bytes) and the draw of the opened map (app.render, every default layer; median
+ * of 10).
  * @param {import('playwright-core').Page} page
  */
 async function openPhases(page) {
