@@ -65,9 +65,11 @@ async function drag(page, at, step, n) {
     app.frameTimes.length = 0;
     if (app.mainTimes) app.mainTimes.length = app.workerTimes.length = 0;
     app.buildKinds = [];
-    // The query graph's own kind (new, reused, edited) when the plan used it.
+    // The query graph's own kind (new, reused, edited) when the plan used it; a map's mesh (built or reused).
     app.plannedHooks.push(() =>
-      app.buildKinds.push(app.plan.graph === 'query' ? `${app.plan.query} (query graph)` : `${app.plan.build} (full graph)`),
+      app.buildKinds.push(
+        app.plan.graph === 'query' ? `${app.plan.query} (query graph)` : app.plan.graph === 'mesh' ? app.plan.query : `${app.plan.build} (full graph)`,
+      ),
     );
   });
   for (let i = 1; i <= n; i++) {

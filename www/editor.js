@@ -16,6 +16,9 @@ import { outerRing } from './engine.js';
 
 const MAX_HISTORY = 200;
 
+/** Whether a scene field is the start or the goal (what a drag of an end changes). @param {string} key */
+const isEnd = (key) => key === 'start' || key === 'goal';
+
 /**
  * Whether p is on an obstacle entry's solid part: inside its outer ring and not inside one
  * of its holes (a room in a wall is floor, not the wall). @param {number[]} p @param {any} o
@@ -89,6 +92,12 @@ export class Editor {
     this.detect = null;
     /** Counts every change of the map (edits, loads, undo, redo), a drag's from its first move. */
     this.version = 0;
+    /**
+     * Counts the changes of everything but the start and the goal (obstacles, settings, a
+     * new map): two plans asked at the same count differ only in their ends, so the page
+     * sends a drag of an end as its four numbers (planner.js), whatever the map's size.
+     */
+    this.shapes = 0;
     /** @type {Step[]} */ this.undoStack = [];
     /** @type {Step[]} */ this.redoStack = [];
     this.selected = -1;
@@ -137,6 +146,7 @@ export class Editor {
     /** @type {Change} */
     const c = { op: 'field', key, before, after: value };
     if (had !== (value !== undefined)) c.order = [orderBefore, Object.keys(scene)];
+    if (!isEnd(key)) this.shapes++;
     this.record(c);
   }
 
@@ -145,17 +155,20 @@ export class Editor {
     const obs = /** @type {unknown[]} */ (this.scene.obstacles);
     this.record({ op: 'obstacle', index: i, before: obs[i], after: entry });
     obs[i] = entry;
+    this.shapes++;
   }
 
   /** Insert an obstacle entry at i. @param {number} i @param {unknown} entry */
   insertObstacle(i, entry) {
     /** @type {unknown[]} */ (this.scene.obstacles).splice(i, 0, entry);
+    this.shapes++;
     this.record({ op: 'insert', index: i, entry });
   }
 
   /** Remove obstacle entry i. @param {number} i */
   removeObstacle(i) {
     const [entry] = /** @type {unknown[]} */ (this.scene.obstacles).splice(i, 1);
+    this.shapes++;
     this.record({ op: 'remove', index: i, entry });
   }
 
@@ -177,6 +190,7 @@ export class Editor {
       this.redoStack = [];
     }
     this.version++;
+    this.shapes++;
     this.scene = scene;
     this.fromImage = fromImage;
     this.imageId = imageId;
@@ -227,6 +241,7 @@ export class Editor {
   /** @param {Change} c @param {boolean} forward */
   applyChange(c, forward) {
     const obs = /** @type {unknown[]} */ (this.scene.obstacles);
+    if (c.op !== 'field' || !isEnd(c.key)) this.shapes++;
     if (c.op === 'map') {
       const m = forward ? c.after : c.before;
       this.scene = m.scene;

@@ -314,12 +314,25 @@ export class EngineApi {
   }
 
   /**
+   * Only the start and the goal of the map the engine holds moved (`startGoal`: sx, sy, gx,
+   * gy), as the planning worker receives a drag of an end: nothing else is read or copied,
+   * and the next plan reuses the obstacles (Rust `Engine::set_ends`).
+   * @param {string} key the settingsKey of the map it holds @param {Float64Array} startGoal
+   */
+  updateEnds(key, startGoal) {
+    if (key !== this.key) throw new Error('the planning worker lost the map; edit it again');
+    this.engine.set_ends(startGoal);
+    this.slots.plan++;
+  }
+
+  /**
    * Plan the last scene given to update() and read what the view draws.
    * `graph: false` answers the query alone (A* over the graph expanded on demand; `visible`
    * then holds the expanded nodes' edges); the default builds the whole graph. `edges: false`
    * leaves `visible` empty (no layer draws it: a big map's query edges are most of what a
-   * drag frame copies).
-   * @param {{forbidden?:boolean, maxForbiddenNodes?:number, graph?:boolean, edges?:boolean}} [opts]
+   * drag frame copies). `obstacles: false` leaves `obstacles`, `reshaped` and `inflated`
+   * empty: they are the last plan's (only the ends moved since), which the caller holds.
+   * @param {{forbidden?:boolean, maxForbiddenNodes?:number, graph?:boolean, edges?:boolean, obstacles?:boolean}} [opts]
    * @returns {PlanView}
    */
   plan(opts = {}) {
@@ -328,14 +341,18 @@ export class EngineApi {
     e.set_full_graph(opts.graph ?? true);
     e.plan();
     const reachable = e.reachable();
+    const read = opts.obstacles !== false;
+    const none = () => ({ xy: new Float64Array(0), offsets: new Uint32Array(0) });
     return {
       reachable,
       reason: reachable ? undefined : (e.reason() ?? 'no path'),
       length: reachable ? e.length() : NaN,
       margin: e.margin(),
-      obstacles: { xy: e.obstacle_points(), offsets: e.obstacle_offsets() },
-      reshaped: e.reshaped_obstacles(),
-      inflated: { xy: e.inflated_points(), offsets: e.inflated_offsets(), holeOf: e.inflated_hole_of() },
+      obstacles: read ? { xy: e.obstacle_points(), offsets: e.obstacle_offsets() } : none(),
+      reshaped: read ? e.reshaped_obstacles() : new Uint8Array(0),
+      inflated: read
+        ? { xy: e.inflated_points(), offsets: e.inflated_offsets(), holeOf: e.inflated_hole_of() }
+        : { ...none(), holeOf: new Uint32Array(0) },
       nodes: e.nodes(),
       visible: opts.edges === false ? new Uint32Array(0) : e.visible_edges(),
       // Between the corners (turning points) and the ends, not the band's extra vertices.

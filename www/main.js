@@ -252,6 +252,7 @@ export class App {
       edges: !!L.visibility,
       // Copied now: a drag moves the scene's ends before this plan lands.
       ends: s ? [s.start[0], s.start[1], s.goal[0], s.goal[1]] : [],
+      shapes: this.editor.shapes,
     });
   }
 
@@ -278,7 +279,8 @@ export class App {
     if (this.planError) this.alert('');
     this.planError = null;
     this.panicRetried = false;
-    this.calmDenseLayers(plan.nodes.length / 2);
+    // A mesh's plan holds the path's own nodes: the graph layers would show the band's corners.
+    this.calmDenseLayers(plan.graph === 'mesh' ? plan.inflated.xy.length / 2 + 2 : plan.nodes.length / 2);
     this.afterPlan();
   }
 

@@ -10,9 +10,10 @@
 /**
  * @typedef {import('./types.js').Scene} Scene
  * @typedef {import('./types.js').PlanView} PlanView
- * @typedef {{scene:Scene, forbidden:boolean, graph:boolean, edges?:boolean, ends?:number[]}} PlanRequest  `graph`: build the whole
+ * @typedef {{scene:Scene, forbidden:boolean, graph:boolean, edges?:boolean, ends?:number[], shapes?:number}} PlanRequest  `graph`: build the whole
  *   visibility graph (a layer shows it); `edges: false`: send back no edges (no layer draws them); `ends`: the start
- *   and goal as they were when asked (x, y, x, y)
+ *   and goal as they were when asked (x, y, x, y); `shapes`: the editor's count of changes to anything but the ends
+ *   (editor.js `shapes`): asked again at the last sent map's count, only the ends go
  * @typedef {{
  *   planned: (plan: PlanView, request: PlanRequest, ms: number) => void,
  *   failed: (message: string, request: PlanRequest, error?: import('./engine.js').EngineError) => void,
@@ -28,7 +29,8 @@ import { measured } from './phases.js';
 /**
  * @typedef {{type:string, id?:number, plan?:PlanView, message?:string, field?:string|null,
  *   reason?:string|null, workerMs?:number, obstacles?:number|null, ask?:number,
- *   comparison?:import('./types.gen.js').Comparison|null, answer?:unknown}} WorkerReply  what the planning worker posts
+ *   comparison?:import('./types.gen.js').Comparison|null, answer?:unknown, same?:boolean}} WorkerReply  what the planning
+ *   worker posts (`same`: a plan of the ends alone, its obstacles' arrays left out: the last plan's)
  */
 
 /**
@@ -42,10 +44,11 @@ import { measured } from './phases.js';
  */
 
 /**
- * @typedef {{key: string, scene: Scene|null, geometry: import('./engine.js').FlatGeometry}} PlanMessage
+ * @typedef {{key: string, scene: Scene|null, geometry: import('./engine.js').FlatGeometry|null, ends?: Float64Array}} PlanMessage
  *   a map as the worker receives it: flat geometry (transferred, not cloned: a drag at
  *   5,000 vertices spent 1.5 ms a frame cloning the nested arrays), and the scene only
- *   when its settings changed since the last map sent
+ *   when its settings changed since the last map sent; or, when only the start and the
+ *   goal moved since it (a drag of an end), `ends` alone (sx, sy, gx, gy) and no geometry
  */
 
 /** A plan slower than this (one or two frames) shows progress. */
@@ -64,6 +67,14 @@ export class Planner {
     this.seq = 0;
     /** settingsKey of the last map sent to the worker (null: send the next one whole). @type {string|null} */
     this.sentKey = null;
+    /**
+     * The last map sent with its geometry and the editor's `shapes` count then (null: the
+     * next map sends its geometry): the same two again moved only the ends.
+     * @type {{scene: Scene, shapes: number}|null}
+     */
+    this.sentShapes = null;
+    /** The last plan's obstacles' arrays, for a plan of the ends alone (which leaves them out). @type {Pick<PlanView, 'obstacles'|'reshaped'|'inflated'>|null} */
+    this.kept = null;
     /** @type {ReturnType<typeof setTimeout>|undefined} */ this.slowTimer = undefined;
     this.sentAt = 0;
     this.workerMs = NaN;
@@ -137,27 +148,26 @@ export class Planner {
     this.lastScene = request.scene;
     this.sentAt = performance.now();
     const id = ++this.seq;
-    const geometry = flatGeometry(request.scene);
-    const key = settingsKey(request.scene);
-    const scene = key === this.sentKey ? null : request.scene;
-    this.sentKey = key;
-    const transfer = [geometry.startGoal.buffer, geometry.xy.buffer, geometry.offsets.buffer];
+    const was = this.sentShapes;
+    const s = request.scene;
+    const flags = { forbidden: request.forbidden, graph: request.graph, edges: request.edges };
     const posting = performance.now();
-    this.getWorker().postMessage(
-      {
-        type: 'plan',
-        id,
-        key,
-        scene,
-        geometry,
-        forbidden: request.forbidden,
-        graph: request.graph,
-        edges: request.edges,
-      },
-      { transfer },
-    );
-    // A new map's post is one of its open's phases (phases.js); a drag frame's is not measured.
-    if (scene) measured('open: the map posted to the worker (structured clone)', posting);
+    // Only the ends moved (a drag of the start or goal): four numbers, no walk over the map.
+    if (this.sentKey !== null && was && was.scene === s && request.shapes === was.shapes) {
+      const ends = new Float64Array([s.start[0], s.start[1], s.goal[0], s.goal[1]]);
+      const m = { type: 'plan', id, key: this.sentKey, scene: null, geometry: null, ends, ...flags };
+      this.getWorker().postMessage(m, { transfer: [ends.buffer] });
+    } else {
+      const geometry = flatGeometry(s);
+      const key = settingsKey(s);
+      const scene = key === this.sentKey ? null : s;
+      this.sentKey = key;
+      this.sentShapes = request.shapes === undefined ? null : { scene: s, shapes: request.shapes };
+      const transfer = [geometry.startGoal.buffer, geometry.xy.buffer, geometry.offsets.buffer];
+      this.getWorker().postMessage({ type: 'plan', id, key, scene, geometry, ...flags }, { transfer });
+      // A new map's post is one of its open's phases (phases.js); a drag frame's is not measured.
+      if (scene) measured('open: the map posted to the worker (structured clone)', posting);
+    }
     clearTimeout(this.slowTimer);
     this.slowTimer = setTimeout(() => this.hooks.slow(this.sentAt), SLOW_MS);
   }
@@ -166,7 +176,7 @@ export class Planner {
   onMessage(m) {
     if (m.type === 'restored') {
       this.restored = m.obstacles ?? null;
-      if (m.obstacles == null) this.sentKey = null; // refused: the next map goes whole
+      if (m.obstacles == null) [this.sentKey, this.sentShapes] = [null, null]; // refused: the next map goes whole
       return;
     }
     if (m.type === 'compared' || m.type === 'taught') {
@@ -185,12 +195,12 @@ export class Planner {
     /** The last plan's time inside the worker (update + plan + reading the arrays), ms. */
     this.workerMs = m.workerMs ?? NaN;
     // A refused map leaves the worker without settings: the next map goes whole.
-    if (m.type !== 'planned') this.sentKey = null;
+    if (m.type !== 'planned') [this.sentKey, this.sentShapes] = [null, null];
     // Send the waiting map first, so the worker starts on it while this one is drawn.
     const next = this.next;
     this.next = null;
     if (next) this.send(next);
-    if (m.type === 'planned' && m.plan) this.hooks.planned(m.plan, req, ms);
+    if (m.type === 'planned' && m.plan) this.hooks.planned(this.whole(m.plan, !!m.same), req, ms);
     else
       this.hooks.failed(m.message ?? 'the plan failed', req, {
         message: m.message ?? 'the plan failed',
@@ -198,6 +208,17 @@ export class Planner {
         reason: m.reason ?? null,
       });
     if (!this.inFlight) for (const ok of this.waiters.splice(0)) ok();
+  }
+
+  /**
+   * A plan with its obstacles' arrays: a plan of the ends alone (`same`) has the last
+   * plan's (the obstacles did not change); any other plan's are kept for the next.
+   * @param {PlanView} plan @param {boolean} same @returns {PlanView}
+   */
+  whole(plan, same) {
+    if (same && this.kept) return { ...plan, ...this.kept };
+    this.kept = { obstacles: plan.obstacles, reshaped: plan.reshaped, inflated: plan.inflated };
+    return plan;
   }
 
   /**
@@ -249,6 +270,7 @@ export class Planner {
     this.worker?.terminate();
     this.worker = null;
     this.sentKey = null;
+    this.sentShapes = null; // (a restored worker holds the map, but sends its geometry once more)
     this.inFlight = null;
     this.next = null;
     this.seq++;

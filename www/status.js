@@ -76,7 +76,8 @@ export function showStatus(app) {
     );
   if (t.plan)
     bits.push(
-      `plan ${ms(t.plan[3])} ms (obstacles ${ms(t.plan[0])}, visibility ${ms(t.plan[1])}, search ${ms(t.plan[2])})`,
+      // (A map's plan over its navigation mesh: the mesh's build and search are the middle two.)
+      `plan ${ms(t.plan[3])} ms (obstacles ${ms(t.plan[0])}, ${p?.graph === 'mesh' ? 'mesh' : 'visibility'} ${ms(t.plan[1])}, search ${ms(t.plan[2])})`,
     );
   if (t.frame) bits.push(`frame ${ms(t.frame)} ms`);
   const tt = bits.join(' · ');

@@ -4,7 +4,7 @@
 // downscales anything over 4096×4096, runs the engine's detection stages and posts every
 // stage's arrays back with their buffers transferred; planning holds an Engine whose
 // visibility cache the live drag reuses, plans each map it is sent (flat arrays, its
-// settings only when they change) and posts the plan's arrays back (planner.js on the
+// settings only when they change, its ends alone while only they move) and posts the plan's arrays back (planner.js on the
 // page's side); it also plans the Learn panel's Paper vs exact on the map it holds, and
 // keeps a lesson on that map (teach::lesson) whose questions the panel asks one by one.
 import { loadEngine, messageOf, errorOf, panicOf, debugPanic } from './engine.js';
@@ -106,10 +106,16 @@ async function plan(id, m, forbidden, graph, edges = true) {
     const t0 = performance.now();
     // A new map (its scene sent whole) is measured phase by phase (phases.js); a drag's frames are not.
     const timed = m.scene ? phase : (/** @type {string} */ _, /** @type {() => any} */ fn) => fn();
-    timed('open: worker takes the scene (JSON + set_scene)', () => engine.updateFlat(m.key, m.scene, m.geometry));
-    const p = timed('open: worker plans and reads the arrays', () => engine.plan({ forbidden, graph, edges }), {
-      stages: 'obstacles / visibility / search / total in the plan timings',
-    });
+    timed('open: worker takes the scene (JSON + set_scene)', () =>
+      m.geometry ? engine.updateFlat(m.key, m.scene, m.geometry) : engine.updateEnds(m.key, m.ends ?? new Float64Array(0)),
+    );
+    // Only the ends moved: the obstacles' arrays are the last plan's, which the page holds (planner.js).
+    const same = !m.geometry;
+    const p = timed(
+      'open: worker plans and reads the arrays',
+      () => engine.plan({ forbidden, graph, edges, obstacles: !same }),
+      { stages: 'obstacles / visibility / search / total in the plan timings' },
+    );
     const workerMs = performance.now() - t0;
     const arrays = [
       p.obstacles.xy,
@@ -126,7 +132,7 @@ async function plan(id, m, forbidden, graph, edges = true) {
       p.smoothed,
     ];
     const transfer = arrays.flatMap((a) => (a ? [a.buffer] : []));
-    self.postMessage({ id, type: 'planned', plan: p, workerMs }, { transfer });
+    self.postMessage({ id, type: 'planned', plan: p, workerMs, same }, { transfer });
   } catch (e) {
     const panic = panicOf(e);
     // A panic leaves this worker's engine unusable: the page replaces the worker.

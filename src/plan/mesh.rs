@@ -27,15 +27,12 @@ impl super::Planner {
         rules: &super::BoxRules,
     ) -> (Queried, GraphMode, usize) {
         let margin = scene.effective_margin();
-        // Native only: the wasm build leaves it out, which keeps spade's ~47 KB gzipped out
-        // of the page's budget (it would be just over it).
-        let offered = !cfg!(target_arch = "wasm32");
         let wanted = match options.graph {
             GraphMode::Mesh => true,
             GraphMode::Auto => scene.is_map(),
             GraphMode::Query | GraphMode::Full => false,
         };
-        let meshed = (offered && !full && wanted && !rules.any())
+        let meshed = (!full && wanted && !rules.any())
             .then(|| {
                 let rings = || mesh_rings(scene, margin, &obs.inflated, &obs.holes);
                 self.mesh

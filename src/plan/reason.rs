@@ -8,9 +8,12 @@ use crate::scene::units::Units;
 use crate::scene::VisibilityMethod;
 use crate::stages::smooth::{InfeasibleCorner, SharpCorner};
 use crate::stages::visibility::{corner_off_world, outside_world, ObstacleIndex, VisibilityGraph};
+use std::cell::OnceCell;
 
 /// Words for a blocked start or goal (`what`) at `pt`: off the map, or in which obstacle.
-fn blocked_end_reason(p: &Plan, index: &ObstacleIndex, what: &str, pt: Point) -> String {
+/// `index` is the bands' index, built at the first end that is on the map (an index of a
+/// big map costs far more than a drag frame's plan, and an end off the map needs none).
+fn blocked_end_reason(p: &Plan, index: &OnceCell<ObstacleIndex>, what: &str, pt: Point) -> String {
     if outside_world(&p.world, pt) {
         let band = if p.margin > 0.0 {
             " or within the safety margin of it"
@@ -19,13 +22,17 @@ fn blocked_end_reason(p: &Plan, index: &ObstacleIndex, what: &str, pt: Point) ->
         };
         return format!("{what} is off the map{band} (the map's edge is a wall)");
     }
+    let index =
+        index.get_or_init(|| ObstacleIndex::with_holes(&p.inflated, &p.inflated_holes, p.convex));
     if let Some(pi) = index.containing(pt) {
-        let core = ObstacleIndex::with_holes(&p.obstacles, &p.obstacle_holes, p.convex);
-        let in_core = core
-            .containing(pt)
-            .and_then(|c| p.obstacle_band.get(c).copied())
-            == Some(pi);
-        let band = if in_core || p.margin == 0.0 {
+        // (Without a band the obstacles are their bands: no second index.)
+        let in_core = || {
+            let core = ObstacleIndex::with_holes(&p.obstacles, &p.obstacle_holes, p.convex);
+            core.containing(pt)
+                .and_then(|c| p.obstacle_band.get(c).copied())
+                == Some(pi)
+        };
+        let band = if p.margin == 0.0 || in_core() {
             ""
         } else {
             " (with its safety margin)"
@@ -52,7 +59,7 @@ fn blocked_end_reason(p: &Plan, index: &ObstacleIndex, what: &str, pt: Point) ->
 /// Words for why the goal cannot be reached.
 pub(super) fn unreachable_reason(p: &Plan, g: &VisibilityGraph) -> String {
     let k = g.nodes.len();
-    let index = ObstacleIndex::with_holes(&p.inflated, &p.inflated_holes, p.convex);
+    let index = OnceCell::new();
     // Both ends when both are blocked, so fixing one does not reveal the other.
     let ends: Vec<String> = [("start", 0usize), ("goal", k.saturating_sub(1))]
         .into_iter()

@@ -121,10 +121,11 @@ impl Engine {
         let clock = || now_ms();
         let options = PlanOptions {
             trace: self.full_graph && nodes <= crate::teach::TEACH_MAX_NODES,
+            // Not the whole graph: the mesh on a map, else the query graph (GraphMode::Auto).
             graph: if self.full_graph {
                 GraphMode::Full
             } else {
-                GraphMode::Query
+                GraphMode::Auto
             },
             clock: Some(&clock),
             max_work: None,
@@ -140,14 +141,16 @@ impl Engine {
     }
 
     /// Build the whole visibility graph in later plans (`true`, the default: the graph
-    /// layers and the teaching panel show it) or only what the query needs (`false`:
-    /// A* over the graph expanded on demand, kept while only the start or goal moves).
+    /// layers and the teaching panel show it) or only what the query needs (`false`: a
+    /// map's navigation mesh, else A* over the graph expanded on demand; either is kept
+    /// while only the start or goal moves).
     pub fn set_full_graph(&mut self, on: bool) {
         self.full_graph = on;
     }
 
-    /// Which graph the last plan's `visible_edges` are: "full", or "query" (the edges of
-    /// the nodes the search expanded).
+    /// Which graph the last plan's `visible_edges` are: "full", "query" (the edges of
+    /// the nodes the search expanded) or "mesh" (a map's plan over its navigation mesh:
+    /// the path's own segments).
     pub fn graph_mode(&self) -> String {
         self.plan
             .as_ref()

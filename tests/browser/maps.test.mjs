@@ -693,7 +693,7 @@ test('dense layers follow one capping rule: the segments nearest the view’s ce
   await context.close();
 });
 
-test('a big map’s first plan answers the query alone (the dense layers off before it) and no link JSON is written', async () => {
+test('a big map’s first plan answers the query alone, over its mesh (the dense layers off before it), and no link JSON is written', async () => {
   const { page, problems, context } = await open();
   // 200 × 200 cells with a one-cell pillar every 3 cells: 4,356 pillars, 17,424 corners
   // (past the link's 2,000 obstacles and 10,000 vertices, and the dense layers' 300 nodes).
@@ -729,7 +729,7 @@ test('a big map’s first plan answers the query alone (the dense layers off bef
     hash: location.hash,
   }));
   assert.ok(r.corners > 10_000, `${r.corners} corners`);
-  assert.equal(r.seen.graphs[0], 'query', `the first plan of the map built ${r.seen.graphs[0]}`);
+  assert.equal(r.seen.graphs[0], 'mesh', `the first plan of the map built ${r.seen.graphs[0]}`);
   assert.ok(r.reachable);
   assert.equal(await page.locator('#layer-visibility').isChecked(), false);
   assert.match(
@@ -741,6 +741,81 @@ test('a big map’s first plan answers the query alone (the dense layers off bef
   // Sharing it still says why it cannot be.
   await page.locator('#copy-link').click();
   await page.waitForFunction(() => /vertices|obstacles/.test(document.querySelector('#share-note')?.textContent ?? ''));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a map plans over its mesh and a drawn scene over the query graph; a drag of the goal sends only its ends', async () => {
+  const { page, problems, context } = await open();
+  // The graph layers off (they ask for the whole graph): the engine answers the query alone.
+  for (const id of ['#layer-visibility', '#layer-forbidden']) {
+    if (await page.locator(id).isChecked()) await page.locator(id).uncheck();
+  }
+  await settled(page);
+  const drawn = await page.evaluate(() => ({ graph: window.turnpath.plan.graph, map: !!window.turnpath.editor.scene.map }));
+  assert.deepEqual(drawn, { graph: 'query', map: false }, 'a drawn scene plans over the query graph');
+  await chooseMap(page, [pgmFile(), yamlFile]);
+  // What the page posts to the planning worker from here on, and each plan's graph.
+  await page.evaluate(() => {
+    const app = window.turnpath;
+    const seen = (window.__posts = { posts: /** @type {string[]} */ ([]), plans: /** @type {string[]} */ ([]) });
+    const w = app.planner.getWorker();
+    const post = w.postMessage.bind(w);
+    w.postMessage = (m, t) => {
+      if (m.type === 'plan') seen.posts.push(m.geometry ? 'geometry' : m.ends?.length === 4 ? 'ends' : 'neither');
+      return post(m, t);
+    };
+    app.plannedHooks.push(() => seen.plans.push(`${app.plan.graph} ${app.plan.query}`));
+  });
+  const bands = () => {
+    const p = window.turnpath.plan;
+    return [p.obstacles.xy.length, p.obstacles.offsets.length, p.reshaped.length, p.inflated.xy.length, p.inflated.holeOf?.length];
+  };
+  const plan0 = await page.evaluate(() => ({ graph: window.turnpath.plan.graph, reachable: window.turnpath.plan.reachable }));
+  assert.deepEqual(plan0, { graph: 'mesh', reachable: true }, 'a map plans over its navigation mesh');
+  const bands0 = await page.evaluate(bands);
+  assert.ok(bands0[0] > 0 && bands0[3] > 0, `the map's obstacles and band: ${bands0}`);
+  // The goal dragged a few pixels a frame (the map's own ends lie on free floor).
+  const goal = await page.evaluate(() => window.turnpath.editor.scene.goal);
+  const [gx, gy] = await screenOf(page, goal);
+  const px = await page.evaluate(() => window.turnpath.view.scale ?? 1);
+  await page.mouse.move(gx, gy);
+  await page.mouse.down();
+  for (let i = 1; i <= 6; i++) {
+    await page.mouse.move(gx - i * px, gy);
+    await frames(page, 1);
+  }
+  await page.mouse.up();
+  await settled(page);
+  const dragged = await page.evaluate(() => ({
+    ...window.__posts,
+    goal: window.turnpath.editor.scene.goal,
+    last: Array.from(window.turnpath.plan.path.slice(-2)),
+    reachable: window.turnpath.plan.reachable,
+  }));
+  assert.ok(dragged.goal[0] < goal[0], `the goal moved: ${dragged.goal} from ${goal}`);
+  assert.ok(dragged.posts.length > 0 && dragged.posts.every((k) => k === 'ends'), `posts ${dragged.posts}`);
+  assert.ok(dragged.plans.length > 0, 'the drag was planned');
+  for (const p of dragged.plans) assert.equal(p, 'mesh mesh reused', `a drag frame's plan: ${dragged.plans}`);
+  assert.ok(dragged.reachable);
+  assert.deepEqual(dragged.last, dragged.goal, 'the path ends at the dragged goal');
+  // The worker left the obstacles' arrays out of those plans: the page kept the last ones.
+  assert.deepEqual(await page.evaluate(bands), bands0, 'the drag frames draw the same obstacles and band');
+  // A wall's corner moved: its geometry goes again, and the mesh is built again for it.
+  await page.evaluate(() => {
+    const app = window.turnpath;
+    window.__posts.posts.length = window.__posts.plans.length = 0;
+    app.editor.nudge({ kind: 'vertex', index: 0, vertex: 0 }, 0, 0.5);
+  });
+  await settled(page);
+  await page.evaluate(() => {
+    const e = window.turnpath.editor;
+    e.nudge({ kind: 'goal', index: -1 }, -1, 0);
+  });
+  await settled(page);
+  const edited = await page.evaluate(() => window.__posts);
+  assert.deepEqual(edited.posts, ['geometry', 'ends'], 'an edit sends the geometry, the next drag of an end its ends');
+  assert.deepEqual(edited.plans, ['mesh mesh', 'mesh mesh reused']);
   assert.deepEqual(problems, []);
   await context.close();
 });
