@@ -107,7 +107,9 @@ async function plan(id, m, forbidden, graph, edges = true) {
     // A new map (its scene sent whole) is measured phase by phase (phases.js); a drag's frames are not.
     const timed = m.scene ? phase : (/** @type {string} */ _, /** @type {() => any} */ fn) => fn();
     timed('open: worker takes the scene (JSON + set_scene)', () =>
-      m.geometry ? engine.updateFlat(m.key, m.scene, m.geometry) : engine.updateEnds(m.key, m.ends ?? new Float64Array(0)),
+      m.geometry
+        ? engine.updateFlat(m.key, m.scene, m.geometry)
+        : engine.updateEnds(m.key, m.ends ?? new Float64Array(0)),
     );
     // Only the ends moved: the obstacles' arrays are the last plan's, which the page holds (planner.js).
     const same = !m.geometry;

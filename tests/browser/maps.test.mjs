@@ -752,7 +752,10 @@ test('a map plans over its mesh and a drawn scene over the query graph; a drag o
     if (await page.locator(id).isChecked()) await page.locator(id).uncheck();
   }
   await settled(page);
-  const drawn = await page.evaluate(() => ({ graph: window.turnpath.plan.graph, map: !!window.turnpath.editor.scene.map }));
+  const drawn = await page.evaluate(() => ({
+    graph: window.turnpath.plan.graph,
+    map: !!window.turnpath.editor.scene.map,
+  }));
   assert.deepEqual(drawn, { graph: 'query', map: false }, 'a drawn scene plans over the query graph');
   await chooseMap(page, [pgmFile(), yamlFile]);
   // What the page posts to the planning worker from here on, and each plan's graph.
@@ -769,9 +772,18 @@ test('a map plans over its mesh and a drawn scene over the query graph; a drag o
   });
   const bands = () => {
     const p = window.turnpath.plan;
-    return [p.obstacles.xy.length, p.obstacles.offsets.length, p.reshaped.length, p.inflated.xy.length, p.inflated.holeOf?.length];
+    return [
+      p.obstacles.xy.length,
+      p.obstacles.offsets.length,
+      p.reshaped.length,
+      p.inflated.xy.length,
+      p.inflated.holeOf?.length,
+    ];
   };
-  const plan0 = await page.evaluate(() => ({ graph: window.turnpath.plan.graph, reachable: window.turnpath.plan.reachable }));
+  const plan0 = await page.evaluate(() => ({
+    graph: window.turnpath.plan.graph,
+    reachable: window.turnpath.plan.reachable,
+  }));
   assert.deepEqual(plan0, { graph: 'mesh', reachable: true }, 'a map plans over its navigation mesh');
   const bands0 = await page.evaluate(bands);
   assert.ok(bands0[0] > 0 && bands0[3] > 0, `the map's obstacles and band: ${bands0}`);

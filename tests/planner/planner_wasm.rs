@@ -4,6 +4,8 @@
 
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
+use turnpath::geom::pt;
+use turnpath::plan::{GraphMode, PlanOptions};
 use turnpath::scene::Scene;
 use turnpath::wasm::{plan_json, vehicle_limits, Engine};
 
@@ -184,4 +186,79 @@ fn moved_ends_after_a_moved_obstacle_plan_the_moved_obstacle() {
         e.length(),
         want.length
     );
+}
+
+#[test]
+fn a_map_plans_over_its_mesh_and_a_drawn_scene_over_the_query_graph() {
+    // A 40 × 30-cell Moving AI map (2 px a cell): a wall across the middle with a gap at
+    // its foot, and a block beside the way.
+    let mut rows = Vec::new();
+    for y in 0..30 {
+        let row: String = (0..40)
+            .map(|x| {
+                let wall = x == 20 && y < 24;
+                let block = (8..12).contains(&x) && (10..14).contains(&y);
+                if wall || block {
+                    '@'
+                } else {
+                    '.'
+                }
+            })
+            .collect();
+        rows.push(row);
+    }
+    let text = format!("type octile\nheight 30\nwidth 40\nmap\n{}\n", rows.join("\n"));
+    let mut e = Engine::new();
+    e.set_full_graph(false);
+    let json = e.open_movingai(&text, 2, r#"{"simplify":0}"#).ok().unwrap();
+    e.set_scene(&json).ok().unwrap();
+    let mut scene = Scene::from_json(&json).unwrap();
+    assert!(scene.is_map());
+    // The query graph's length, natively, for ends (sx, sy, gx, gy).
+    let query = |scene: &mut Scene, [sx, sy, gx, gy]: [f64; 4]| {
+        (scene.start, scene.goal) = (pt(sx, sy), pt(gx, gy));
+        let options = PlanOptions {
+            graph: GraphMode::Query,
+            ..Default::default()
+        };
+        turnpath::plan::plan_with(scene, &options)
+    };
+    let mut builds = Vec::new();
+    // The way round the wall, then the goal dragged, as a drag of an end sends it.
+    for ends in [
+        [5.0, 5.0, 75.0, 5.0],
+        [5.0, 5.0, 74.0, 6.0],
+        [5.0, 5.0, 73.0, 7.5],
+    ] {
+        e.set_ends(&ends).ok().unwrap();
+        e.plan().ok().unwrap();
+        assert_eq!(e.graph_mode(), "mesh", "{ends:?}");
+        builds.push(e.query_build());
+        let want = query(&mut scene, ends);
+        assert!(want.reachable && e.reachable(), "{ends:?}");
+        assert!((e.length() - want.length).abs() <= 1e-9 * want.length, "{ends:?}");
+        assert_eq!(e.path_points().len(), 2 * want.path.len(), "{ends:?}");
+    }
+    assert_eq!(builds, ["mesh", "mesh reused", "mesh reused"]);
+    // The goal dragged off the map: no path, said by the mesh's plan, the mesh kept.
+    e.set_ends(&[5.0, 5.0, 85.0, 7.5]).ok().unwrap();
+    e.plan().ok().unwrap();
+    assert!(!e.reachable());
+    assert_eq!((e.graph_mode(), e.query_build()), ("mesh".into(), "mesh reused".into()));
+    let want = query(&mut scene, [5.0, 5.0, 85.0, 7.5]);
+    assert_eq!(e.reason(), want.reason);
+    assert!(e.reason().unwrap().contains("off the map"), "{:?}", e.reason());
+    // The graph layers ask for the whole visibility graph: the paper's, not the mesh.
+    e.set_full_graph(true);
+    e.set_ends(&[5.0, 5.0, 75.0, 5.0]).ok().unwrap();
+    e.plan().ok().unwrap();
+    assert_eq!(e.graph_mode(), "full");
+    assert!(e.visible_edges().len() > 2 * e.path_nodes().len());
+    // A drawn scene (not a map) plans over the query graph.
+    let mut drawn = Engine::new();
+    drawn.set_full_graph(false);
+    drawn.set_scene(FIGURE9).ok().unwrap();
+    drawn.plan().ok().unwrap();
+    assert_eq!(drawn.graph_mode(), "query");
+    assert!((drawn.length() - 37.4346).abs() < 5e-5);
 }
