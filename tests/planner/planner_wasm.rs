@@ -207,7 +207,10 @@ fn a_map_plans_over_its_mesh_and_a_drawn_scene_over_the_query_graph() {
             .collect();
         rows.push(row);
     }
-    let text = format!("type octile\nheight 30\nwidth 40\nmap\n{}\n", rows.join("\n"));
+    let text = format!(
+        "type octile\nheight 30\nwidth 40\nmap\n{}\n",
+        rows.join("\n")
+    );
     let mut e = Engine::new();
     e.set_full_graph(false);
     let json = e.open_movingai(&text, 2, r#"{"simplify":0}"#).ok().unwrap();
@@ -236,7 +239,10 @@ fn a_map_plans_over_its_mesh_and_a_drawn_scene_over_the_query_graph() {
         builds.push(e.query_build());
         let want = query(&mut scene, ends);
         assert!(want.reachable && e.reachable(), "{ends:?}");
-        assert!((e.length() - want.length).abs() <= 1e-9 * want.length, "{ends:?}");
+        assert!(
+            (e.length() - want.length).abs() <= 1e-9 * want.length,
+            "{ends:?}"
+        );
         assert_eq!(e.path_points().len(), 2 * want.path.len(), "{ends:?}");
     }
     assert_eq!(builds, ["mesh", "mesh reused", "mesh reused"]);
@@ -244,21 +250,31 @@ fn a_map_plans_over_its_mesh_and_a_drawn_scene_over_the_query_graph() {
     e.set_ends(&[5.0, 5.0, 85.0, 7.5]).ok().unwrap();
     e.plan().ok().unwrap();
     assert!(!e.reachable());
-    assert_eq!((e.graph_mode(), e.query_build()), ("mesh".into(), "mesh reused".into()));
+    assert_eq!(
+        (e.graph_mode(), e.query_build()),
+        ("mesh".into(), "mesh reused".into())
+    );
     let want = query(&mut scene, [5.0, 5.0, 85.0, 7.5]);
     assert_eq!(e.reason(), want.reason);
-    assert!(e.reason().unwrap().contains("off the map"), "{:?}", e.reason());
+    assert!(
+        e.reason().unwrap().contains("off the map"),
+        "{:?}",
+        e.reason()
+    );
     // The graph layers ask for the whole visibility graph: the paper's, not the mesh.
     e.set_full_graph(true);
     e.set_ends(&[5.0, 5.0, 75.0, 5.0]).ok().unwrap();
     e.plan().ok().unwrap();
     assert_eq!(e.graph_mode(), "full");
     assert!(e.visible_edges().len() > 2 * e.path_nodes().len());
-    // A drawn scene (not a map) plans over the query graph.
+    // A drawn scene (not a map) plans over the query graph (Figure 9 asks for the paper's
+    // search, which needs the whole graph: case 2a does not).
+    let case2a = include_str!("../data/case2a.json");
     let mut drawn = Engine::new();
     drawn.set_full_graph(false);
-    drawn.set_scene(FIGURE9).ok().unwrap();
+    drawn.set_scene(case2a).ok().unwrap();
     drawn.plan().ok().unwrap();
     assert_eq!(drawn.graph_mode(), "query");
-    assert!((drawn.length() - 37.4346).abs() < 5e-5);
+    let want = turnpath::plan::plan(&Scene::from_json(case2a).unwrap());
+    assert_eq!(drawn.length(), want.length);
 }
