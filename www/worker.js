@@ -106,13 +106,14 @@ async function plan(id, m, forbidden, graph, edges = true) {
     const t0 = performance.now();
     // A new map (its scene sent whole) is measured phase by phase (phases.js); a drag's frames are not.
     const timed = m.scene ? phase : (/** @type {string} */ _, /** @type {() => any} */ fn) => fn();
+    // Only the ends moved (`ends`, no geometry): the obstacles' arrays are the last plan's,
+    // which the page holds (planner.js), and are not read again.
+    const same = !!m.ends;
     timed('open: worker takes the scene (JSON + set_scene)', () =>
-      m.geometry
-        ? engine.updateFlat(m.key, m.scene, m.geometry)
-        : engine.updateEnds(m.key, m.ends ?? new Float64Array(0)),
+      m.ends
+        ? engine.updateEnds(m.key, m.ends)
+        : engine.updateFlat(m.key, m.scene, /** @type {import('./engine.js').FlatGeometry} */ (m.geometry)),
     );
-    // Only the ends moved: the obstacles' arrays are the last plan's, which the page holds (planner.js).
-    const same = !m.geometry;
     const p = timed(
       'open: worker plans and reads the arrays',
       () => engine.plan({ forbidden, graph, edges, obstacles: !same }),
