@@ -4,7 +4,7 @@
 // downscales anything over 4096×4096, runs the engine's detection stages and posts every
 // stage's arrays back with their buffers transferred; planning holds an Engine whose
 // visibility cache the live drag reuses, plans each map it is sent (flat arrays, its
-// settings only when they change) and posts the plan's arrays back (planner.js on the
+// settings only when they change, its ends alone while only they move) and posts the plan's arrays back (planner.js on the
 // page's side); it also plans the Learn panel's Paper vs exact on the map it holds, and
 // keeps a lesson on that map (teach::lesson) whose questions the panel asks one by one.
 import { loadEngine, messageOf, errorOf, panicOf, debugPanic } from './engine.js';
@@ -106,13 +106,19 @@ async function plan(id, m, forbidden, graph, edges = true) {
     const t0 = performance.now();
     const g = m.geometry;
     // A new map (its scene sent whole, or opened here) is measured phase by phase (phases.js); a drag's frames are not.
-    const timed = m.scene || !g ? phase : (/** @type {string} */ _, /** @type {() => any} */ fn) => fn();
+    const timed = m.scene || (!g && !m.ends) ? phase : (/** @type {string} */ _, /** @type {() => any} */ fn) => fn();
+    // Only the ends moved (`ends`, no geometry): the obstacles' arrays are the last plan's,
+    // which the page holds (planner.js), and are not read again.
+    const same = !!m.ends;
+    if (m.ends) engine.updateEnds(m.key, m.ends);
     // The map this worker just opened is planned as it holds it (the page sent no geometry).
-    if (g) timed('open: worker takes the scene (JSON + set_scene)', () => engine.updateFlat(m.key, m.scene, g));
+    else if (g) timed('open: worker takes the scene (JSON + set_scene)', () => engine.updateFlat(m.key, m.scene, g));
     else if (m.key !== engine.key) throw new Error('the planning worker lost the map; open it again');
-    const p = timed('open: worker plans and reads the arrays', () => engine.plan({ forbidden, graph, edges }), {
-      stages: 'obstacles / visibility / search / total in the plan timings',
-    });
+    const p = timed(
+      'open: worker plans and reads the arrays',
+      () => engine.plan({ forbidden, graph, edges, obstacles: !same }),
+      { stages: 'obstacles / visibility / search / total in the plan timings' },
+    );
     const workerMs = performance.now() - t0;
     const arrays = [
       p.obstacles.xy,
@@ -129,7 +135,7 @@ async function plan(id, m, forbidden, graph, edges = true) {
       p.smoothed,
     ];
     const transfer = arrays.flatMap((a) => (a ? [a.buffer] : []));
-    self.postMessage({ id, type: 'planned', plan: p, workerMs }, { transfer });
+    self.postMessage({ id, type: 'planned', plan: p, workerMs, same }, { transfer });
   } catch (e) {
     const panic = panicOf(e);
     // A panic leaves this worker's engine unusable: the page replaces the worker.
