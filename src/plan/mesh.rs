@@ -26,7 +26,6 @@ impl super::Planner {
         (ends, world, max_work): ([Point; 2], Option<Bbox>, f64),
         rules: &super::BoxRules,
     ) -> (Queried, GraphMode, usize) {
-        let margin = scene.effective_margin();
         // Native only: the wasm build leaves it out, which keeps spade's ~47 KB gzipped out
         // of the page's budget (it would be just over it).
         let offered = !cfg!(target_arch = "wasm32");
@@ -37,9 +36,25 @@ impl super::Planner {
         };
         let meshed = (offered && !full && wanted && !rules.any())
             .then(|| {
-                let rings = || mesh_rings(scene, margin, &obs.inflated, &obs.holes);
-                self.mesh
-                    .query(ends, (&obs.inflated, world, max_work), rings)
+                // (At margin 0 the scene's own rings: the stage's union is not made.)
+                let rings = obs.mesh_rings(&mut self.pieces, |made| {
+                    mesh_rings(scene, made.map(|m| (&m.inflated[..], &*m.holes)))
+                });
+                let rings = Arc::clone(rings);
+                let mut answer = self
+                    .mesh
+                    .query(ends, (&rings, world, max_work), || rings.to_vec());
+                if let Some((g, r)) = answer
+                    .as_mut()
+                    .filter(|(g, r)| g.truncated || !r.reachable())
+                {
+                    // The reasons count and name the banded obstacles' corners (those of
+                    // the scene's own rings differ where obstacles touch): made now, as
+                    // a plan without a path reads them anyway.
+                    let made = obs.made(&mut self.pieces);
+                    self.mesh.banded_answer((g, r), ends, &made.inflated);
+                }
+                answer
             })
             .flatten();
         if meshed.is_some() {
@@ -116,21 +131,47 @@ impl MeshCache {
             }
             Searched::Capped(n) => {
                 self.expanded = n;
-                let mut nodes = vec![ends[0]];
-                nodes.extend(inflated.iter().flatten());
-                nodes.push(ends[1]);
-                let k = nodes.len();
-                let g = VisibilityGraph {
-                    nodes,
-                    node_polygon: vec![None; k],
-                    blocked: vec![false; k],
-                    truncated: true,
-                    ..Default::default()
-                };
-                (g, dijkstra(k, &[], &[], false))
+                capped(ends, inflated)
             }
         })
     }
+}
+
+impl MeshCache {
+    /// A capped or pathless answer `g`, `r` of the last query again, from the stage's
+    /// banded rings `inflated` instead of the rings the mesh was given.
+    fn banded_answer(
+        &self,
+        (g, r): (&mut VisibilityGraph, &mut SearchResult),
+        ends: [Point; 2],
+        inflated: &[Ring],
+    ) {
+        let Some((_, _, Some(mesh))) = &self.kept else {
+            return;
+        };
+        (*g, *r) = if g.truncated {
+            capped(ends, inflated)
+        } else {
+            no_path(mesh, ends, inflated)
+        };
+    }
+}
+
+/// A plan's graph past the work cap: the ends and every corner of `inflated`, no edge (the
+/// reason counts the corners), truncated.
+fn capped([s, g]: [Point; 2], inflated: &[Ring]) -> (VisibilityGraph, SearchResult) {
+    let mut nodes = vec![s];
+    nodes.extend(inflated.iter().flatten());
+    nodes.push(g);
+    let k = nodes.len();
+    let graph = VisibilityGraph {
+        nodes,
+        node_polygon: vec![None; k],
+        blocked: vec![false; k],
+        truncated: true,
+        ..Default::default()
+    };
+    (graph, dijkstra(k, &[], &[], false))
 }
 
 /// A plan's graph when the mesh finds no path, for the reasons
@@ -179,13 +220,12 @@ fn no_path(
 /// ([`crate::geom::Polygon::contains`]: inside an exterior and in none of its holes):
 /// polygons of a union (or a scene's that nest without crossing) wind 1 in their solid
 /// part and 0 in their holes, a room's furniture 1 again. Without a band or `convexify`,
-/// the scene's own rings (exact, where the union's are rounded at pinches); otherwise the
-/// banded obstacles' rings, `holes` saying which are rooms.
+/// the scene's own rings (exact, where the union's are rounded at pinches; `banded` is
+/// then `None`: the stage's union is not needed); otherwise the banded obstacles' rings,
+/// their holes saying which are rooms.
 pub(super) fn mesh_rings(
     scene: &crate::scene::Scene,
-    margin: f64,
-    inflated: &[Ring],
-    holes: &crate::geom::Holes,
+    banded: Option<(&[Ring], &crate::geom::Holes)>,
 ) -> Vec<Ring> {
     let oriented = |r: &Ring, ccw: bool| {
         let mut r = r.clone();
@@ -194,7 +234,7 @@ pub(super) fn mesh_rings(
         }
         r
     };
-    if margin == 0.0 && !scene.convexify {
+    let Some((inflated, holes)) = banded else {
         let mut rings: Vec<Ring> = (scene.obstacles.iter())
             .map(|o| oriented(&o.exterior, true))
             .collect();
@@ -202,7 +242,7 @@ pub(super) fn mesh_rings(
             rings.extend(o.interiors.iter().map(|r| oriented(r, false)));
         }
         return rings;
-    }
+    };
     let exteriors = inflated.len() - holes.of.len();
     (inflated.iter().enumerate())
         .map(|(i, r)| oriented(r, i < exteriors))

@@ -14,7 +14,7 @@
 use crate::geom::{orient, Bbox, Orientation, Point, Polygon, Ring};
 use crate::scene::units::obstacle_name;
 use crate::scene::{Scene, SearchMethod, VisibilityMethod};
-use crate::stages::obstacles::{build_obstacles_kept, KeptPieces, Obstacles};
+use crate::stages::obstacles::KeptPieces;
 use crate::stages::path::{
     astar_partial, dijkstra, modified_dijkstra, Label, SearchResult, TraceEvent,
 };
@@ -31,8 +31,11 @@ mod mesh;
 pub use json::PlanJsonExtras;
 mod nudge;
 mod reason;
+mod stage;
 use box_edge::BoxRules;
 use reason::{corner_reason, unreachable_reason};
+use stage::Stage;
+pub use stage::Staged;
 
 /// Planner stage timings in milliseconds (filled when a clock is given).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -112,20 +115,22 @@ pub struct Plan {
     /// bands merge instead: see `obstacle_band`).
     /// Rings: every polygon's exterior (ring i is obstacle i), then its rooms
     /// ([`Self::obstacle_holes`]).
-    pub obstacles: Arc<Vec<Ring>>,
+    /// This and the other obstacle-stage fields are [`Staged`]: a plan that did not need
+    /// them (a map on its mesh at margin 0) makes them when first read.
+    pub obstacles: Staged<Vec<Ring>>,
     /// Which of `obstacles`' rings are rooms (holes).
-    pub obstacle_holes: Arc<Holes>,
+    pub obstacle_holes: Staged<Holes>,
     /// For each banded obstacle, the scene's obstacle indices merged into it.
-    pub obstacle_sources: Arc<Vec<Vec<usize>>>,
+    pub obstacle_sources: Staged<Vec<Vec<usize>>>,
     /// For each obstacle, the index of the banded obstacle that holds it (without
     /// `convexify`, obstacles whose bands touch or overlap share one).
-    pub obstacle_band: Vec<usize>,
+    pub obstacle_band: Staged<Vec<usize>>,
     /// The same obstacles offset by the margin: what the path must avoid. Rings: every
     /// band's exterior (ring i is banded obstacle i), then the free rooms inside the bands
     /// ([`Self::inflated_holes`]); no ring is bridged to another.
-    pub inflated: Arc<Vec<Ring>>,
+    pub inflated: Staged<Vec<Ring>>,
     /// Which of `inflated`'s rings are rooms (holes), and of which band.
-    pub inflated_holes: Arc<Holes>,
+    pub inflated_holes: Staged<Holes>,
     /// Whether the obstacles are convex (the scene's `convexify`).
     pub convex: bool,
     /// Network nodes: D1 = start, the inflated obstacles' vertices in order, Dk = goal.
@@ -211,42 +216,10 @@ pub struct Planner {
     mesh: mesh::MeshCache,
 }
 
-/// The obstacle stage as a plan keeps it: its big parts shared (a re-plan on the same
-/// obstacles hands the same ones to its [`Plan`] without copying them).
-#[derive(Debug, Clone)]
-struct Stage {
-    polygons: Arc<Vec<Ring>>,
-    polygon_holes: Arc<Holes>,
-    sources: Arc<Vec<Vec<usize>>>,
-    inflated: Arc<Vec<Ring>>,
-    holes: Arc<Holes>,
-    band_of: Vec<usize>,
-    convex: bool,
-    tangled: Option<usize>,
-}
-
-impl Stage {
-    fn new(o: Obstacles) -> Stage {
-        // The visibility stage, smoothing and drawing read rings, holes listed.
-        let (polygons, polygon_holes) = Holes::flatten(&o.polygons);
-        let (inflated, holes) = Holes::flatten(&o.inflated);
-        Stage {
-            polygons: Arc::new(polygons),
-            polygon_holes: Arc::new(polygon_holes),
-            sources: Arc::new(o.sources),
-            inflated: Arc::new(inflated),
-            holes: Arc::new(holes),
-            band_of: o.band_of,
-            convex: o.convex,
-            tangled: o.tangled,
-        }
-    }
-}
-
 /// What the obstacle stage reads from a scene: equal keys give equal stages.
 #[derive(Debug, Clone, PartialEq)]
 struct ObstacleKey {
-    obstacles: Vec<Polygon>,
+    obstacles: Arc<Vec<Polygon>>,
     convexify: bool,
     margin: f64,
 }
@@ -309,7 +282,8 @@ impl Planner {
         let walls: Vec<&[Point]> = if margin == 0.0 {
             scene.obstacles.iter().map(|o| &o.exterior[..]).collect()
         } else {
-            obs.inflated.iter().map(|r| &r[..]).collect()
+            let made = obs.made(&mut self.pieces);
+            made.inflated.iter().map(|r| &r[..]).collect()
         };
         let rules = BoxRules::new(world, ends, &walls);
         if let Some(i) = obs.tangled {
@@ -328,11 +302,13 @@ impl Planner {
                 self.last_query = QueryBuild::None;
                 let mut vis = VisibilityOptions::new(scene.visibility, obs.convex);
                 vis.max_work = max_work;
+                let made = obs.made(&mut self.pieces);
                 // (Rooms only without `convexify`, which the cache does not keep.)
-                let mut graph = if obs.holes.any() {
-                    build_visibility_with_holes(ends[0], ends[1], &obs.inflated, &obs.holes, &vis)
+                let mut graph = if made.holes.any() {
+                    build_visibility_with_holes(ends[0], ends[1], &made.inflated, &made.holes, &vis)
                 } else {
-                    self.visibility.build(ends[0], ends[1], &obs.inflated, &vis)
+                    self.visibility
+                        .build(ends[0], ends[1], &made.inflated, &vis)
                 };
                 block_outside(&mut graph, &world);
                 rules.apply(&mut graph);
@@ -384,19 +360,16 @@ impl Planner {
             trusted
                 || k.convexify == scene.convexify
                     && k.margin.to_bits() == margin.to_bits()
-                    && k.obstacles == scene.obstacles
+                    && *k.obstacles == scene.obstacles
         };
         match &self.obstacles {
             Some((k, obs)) if same(k) => obs.clone(),
             _ => {
-                let obs = Stage::new(build_obstacles_kept(
-                    &scene.obstacles,
-                    scene.convexify,
-                    margin,
-                    &mut self.pieces,
-                ));
+                // Built when first needed (see `stage.rs`).
+                let input = Arc::new(scene.obstacles.clone());
+                let obs = Stage::new(Arc::clone(&input), scene.convexify, margin);
                 let key = ObstacleKey {
-                    obstacles: scene.obstacles.clone(),
+                    obstacles: input,
                     convexify: scene.convexify,
                     margin,
                 };
@@ -435,8 +408,9 @@ impl Planner {
         (world, max_work): (Option<Bbox>, f64),
         rules: &BoxRules,
     ) -> Option<(VisibilityGraph, SearchResult)> {
-        let (inflated, convex) = (&obs.inflated, obs.convex);
-        let holes = &*obs.holes;
+        let made = obs.made(&mut self.pieces);
+        let (inflated, convex) = (&made.inflated, obs.convex);
+        let holes = &*made.holes;
         let kept = match self.lazy.as_mut() {
             Some(l) if l.holes() == holes && l.same_obstacles(inflated, convex, world) => {
                 Some(QueryBuild::Reused)
@@ -586,8 +560,8 @@ fn finish_plan(
             &path,
             &result.path_nodes,
             r_min_px,
-            &obs.polygons,
-            &obs.polygon_holes,
+            &obs.products().polygons,
+            &obs.products().polygon_holes,
             obs.convex,
         )
     });
@@ -602,12 +576,12 @@ fn finish_plan(
         labels: result.labels,
         trace: result.trace,
         sweeps: result.sweeps,
-        obstacles: obs.polygons,
-        obstacle_holes: obs.polygon_holes,
-        obstacle_sources: obs.sources,
-        obstacle_band: obs.band_of,
-        inflated: obs.inflated,
-        inflated_holes: obs.holes,
+        obstacles: obs.part(|o| &o.polygons),
+        obstacle_holes: obs.part(|o| &o.polygon_holes),
+        obstacle_sources: obs.part(|o| &o.sources),
+        obstacle_band: obs.part(|o| &o.band_of),
+        inflated: obs.part(|o| &o.inflated),
+        inflated_holes: obs.part(|o| &o.holes),
         convex: obs.convex,
         candidates: graph.candidates,
         forbidden: graph.forbidden,

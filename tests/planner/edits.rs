@@ -200,3 +200,73 @@ proptest! {
         }
     }
 }
+
+/// A plan's obstacle-stage fields, read (made now if the plan did not need them).
+type StageFields = (
+    Vec<turnpath::geom::Ring>,
+    turnpath::geom::Holes,
+    Vec<Vec<usize>>,
+    Vec<usize>,
+    Vec<turnpath::geom::Ring>,
+    turnpath::geom::Holes,
+    bool,
+);
+
+fn stage_of(p: &turnpath::plan::Plan) -> StageFields {
+    (
+        p.obstacles.to_vec(),
+        (*p.obstacle_holes).clone(),
+        p.obstacle_sources.to_vec(),
+        p.obstacle_band.to_vec(),
+        p.inflated.to_vec(),
+        (*p.inflated_holes).clone(),
+        p.convex,
+    )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(16))]
+
+    #[test]
+    fn a_mesh_plan_makes_the_obstacle_stage_only_when_read_and_as_a_fresh_plan(
+        seed in 1u64..2_000_000_000,
+        kind in 0usize..4,
+        frames in 2usize..5,
+    ) {
+        // A map at margin 0 on its mesh reads the scene's own rings: its obstacle stage
+        // (the union of touching obstacles) is made only when read, and then equals a
+        // fresh plan's, whether one planner made it with the pieces it kept from frames
+        // before (a query plan after the mesh plan) or the plan made it alone (a read).
+        let mut rng = Rng(seed);
+        let g = grid(kind, 30, &mut rng);
+        let Some((mut scene, ends)) = map_scene(&g, &mut rng) else {
+            return Ok(());
+        };
+        let query = PlanOptions { graph: GraphMode::Query, ..Default::default() };
+        let mut planner = Planner::default();
+        let mut frame = 0;
+        for edit in edits(&g, &scene, &ends, frames) {
+            for k in 0..edit.offsets.len() {
+                edit.apply(&mut scene, Some(k));
+                if scene.validate().is_err() {
+                    break;
+                }
+                frame += 1;
+                let m = planner.plan(&scene, &PlanOptions::default());
+                let fresh = plan_with(&scene, &query);
+                let lazy = m.graph == GraphMode::Mesh && m.reachable;
+                prop_assert!(!lazy || !m.inflated.is_made(), "frame {}: made", frame);
+                if frame % 2 == 0 {
+                    // The planner makes it (its kept pieces), the mesh plan reads it.
+                    let q = planner.plan(&scene, &query);
+                    prop_assert_eq!(stage_of(&q), stage_of(&fresh), "frame {}", frame);
+                }
+                prop_assert!(!lazy || m.inflated.is_made() == (frame % 2 == 0));
+                prop_assert_eq!(stage_of(&m), stage_of(&fresh), "frame {}", frame);
+                prop_assert_eq!(m.reachable, fresh.reachable);
+                prop_assert!(!m.reachable || (m.length - fresh.length).abs() <= 1e-9 * fresh.length);
+            }
+            edit.apply(&mut scene, None);
+        }
+    }
+}

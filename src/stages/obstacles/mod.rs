@@ -270,11 +270,7 @@ fn cleaned(
             }
             continue;
         }
-        let mut c = clean_polygon(p);
-        if c.len() < 3 {
-            // A wall with no area: nothing to block without a band, a band around the segment with one.
-            c = convex_hull(p);
-        }
+        let c = concave_outline(p);
         if c.len() >= 3 && !is_simple(&c) {
             match nonzero_regions(&c) {
                 Reading::Simple => {}
@@ -311,6 +307,38 @@ fn cleaned(
         }
     }
     out
+}
+
+/// One obstacle's cleaned outline as the concave model reads it (a wall with no area:
+/// nothing to block without a band, a band around the segment with one: its hull).
+fn concave_outline(p: &[Point]) -> Ring {
+    let c = clean_polygon(p);
+    if c.len() < 3 {
+        return convex_hull(p);
+    }
+    c
+}
+
+/// The first of `input` (a scene's obstacles) whose outline the concave model refuses as
+/// crossing itself too often: what [`build_obstacles_with_holes`] without `convexify`
+/// says in [`Obstacles::tangled`], without building the rest (an obstacle with rooms keeps
+/// a simple outer ring; only the others are read).
+pub fn first_tangled(input: &[Polygon]) -> Option<usize> {
+    input.iter().position(|p| {
+        let c = concave_outline(&p.exterior);
+        !walls_rooms(p)
+            && c.len() >= 3
+            && !is_simple(&c)
+            && matches!(nonzero_regions(&c), Reading::TooTangled)
+    })
+}
+
+/// Whether the stage reads `p` as walls round free rooms (its outer ring and a room keep
+/// their area when cleaned): never convexified, banded by the concave model, so that a
+/// stage with one is not [`Obstacles::convex`] even with `convexify`.
+pub fn walls_rooms(p: &Polygon) -> bool {
+    clean_polygon(&p.exterior).len() >= 3
+        && (p.interiors.iter()).any(|h| clean_polygon(h).len() >= 3)
 }
 
 /// The convex model's polygon for one input obstacle: its hull, cleaned (a wall with no

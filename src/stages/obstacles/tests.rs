@@ -123,3 +123,51 @@ fn kept_pieces_build_what_a_fresh_build_does() {
     assert_eq!(a.inflated, build_obstacles(&input, false, margin).inflated);
     assert!(kept.input.is_empty());
 }
+
+#[test]
+fn the_tangle_check_alone_finds_what_the_whole_build_finds() {
+    use crate::stages::nonzero::MAX_SELF_CROSSINGS;
+    // A zigzag across a thin bar crossing it past the limit, the same with a few teeth
+    // (read), a bow tie, a room wall (its rooms: not read), a square.
+    let zigzag = |k: usize| {
+        let mut ring = vec![pt(0.0, 10.0)];
+        for i in 0..k {
+            let x = 2.0 * i as f64 + 1.0;
+            ring.extend([pt(x, 5.0), pt(x + 1.0, 15.0)]);
+        }
+        let end = 2.0 * k as f64 + 1.0;
+        ring.extend([pt(end, 10.0), pt(end, 11.0), pt(0.0, 11.0)]);
+        ring
+    };
+    let tangled = Polygon::from(zigzag(MAX_SELF_CROSSINGS / 2 + 2));
+    let few = Polygon::from(zigzag(5));
+    let bowtie = Polygon::from(vec![pt(0.0, 0.0), pt(4.0, 4.0), pt(4.0, 0.0), pt(0.0, 4.0)]);
+    let square = |x: f64| vec![pt(x, 0.0), pt(x + 2.0, 0.0), pt(x + 2.0, 2.0), pt(x, 2.0)];
+    let room = Polygon::new(
+        vec![pt(50.0, 0.0), pt(60.0, 0.0), pt(60.0, 10.0), pt(50.0, 10.0)],
+        vec![vec![
+            pt(52.0, 2.0),
+            pt(58.0, 2.0),
+            pt(58.0, 8.0),
+            pt(52.0, 8.0),
+        ]],
+    );
+    let cases: Vec<Vec<Polygon>> = vec![
+        vec![Polygon::from(square(80.0)), few.clone(), bowtie.clone()],
+        vec![room.clone(), few.clone(), tangled.clone(), bowtie.clone()],
+        vec![tangled.clone(), tangled.clone()],
+        vec![
+            Polygon::from(square(90.0)),
+            room,
+            Polygon::from(vec![pt(0.0, 0.0), pt(1.0, 1.0)]),
+        ],
+    ];
+    let found: Vec<Option<usize>> = cases.iter().map(|c| first_tangled(c)).collect();
+    assert_eq!(found, [None, Some(2), Some(0), None]);
+    for c in &cases {
+        assert_eq!(
+            first_tangled(c),
+            build_obstacles_with_holes(c, false, 0.0).tangled
+        );
+    }
+}
