@@ -92,7 +92,12 @@ impl NavMesh {
             }
         }
         // Each edge's winding step: the winding left of (low → high index) less right.
-        let mut delta: HashMap<(u32, u32), i32> = HashMap::new();
+        let mut raw: Vec<([u32; 2], i32)> = Vec::new();
+        let mut step = |a: u32, b: u32| {
+            if a != b {
+                raw.push(([a.min(b), a.max(b)], if a < b { 1 } else { -1 }));
+            }
+        };
         let mut offset = 0u32;
         for ring in rings {
             let at = offset;
@@ -104,24 +109,22 @@ impl NavMesh {
             let n = ring.len();
             let ids: Vec<u32> = (0..n).map(|k| v.id(ring[k], at + k as u32)).collect();
             for k in 0..n {
-                let mut chain = vec![ids[k]];
-                for c in crossings(ring[k], ring[(k + 1) % n], world) {
-                    chain.push(v.id(c, NONE));
-                }
-                chain.push(ids[(k + 1) % n]);
-                for w in chain.windows(2) {
-                    let (a, b) = (w[0], w[1]);
-                    if a != b {
-                        *delta.entry((a.min(b), a.max(b))).or_insert(0) +=
-                            if a < b { 1 } else { -1 };
+                let (p, q) = (ring[k], ring[(k + 1) % n]);
+                let mut from = ids[k];
+                // (An edge with both ends in the box crosses none of its sides.)
+                if !(world.contains(p) && world.contains(q)) {
+                    for c in crossings(p, q, world) {
+                        let id = v.id(c, NONE);
+                        step(from, id);
+                        from = id;
                     }
                 }
+                step(from, ids[(k + 1) % n]);
             }
         }
-        delta.retain(|_, d| *d != 0);
-        let mut walls: Vec<[usize; 2]> = delta
-            .keys()
-            .map(|&(a, b)| [a as usize, b as usize])
+        let delta = Steps::new(raw, v.points.len());
+        let mut walls: Vec<[usize; 2]> = (delta.edges.iter())
+            .map(|&[a, b]| [a as usize, b as usize])
             .collect();
         walls.extend(box_sides(&v.points, world));
         // In (a, b) order by two passes of the one stable f64-key sort (exact: ids < 2^53).
@@ -131,8 +134,7 @@ impl NavMesh {
         let Vertices { points, first, .. } = v;
         let cdt = cdt::triangulate(&points, &walls)?;
         let (tris, adj) = free_triangles(&cdt, &delta, &points, world)?;
-        let sector = sectors(&tris, &adj);
-        let open = open_fans(&adj, &sector);
+        let (sector, open) = fans(&adj);
         let grid = Locator::new(&points, &tris, world);
         Some(NavMesh {
             points,
@@ -198,10 +200,81 @@ impl NavMesh {
 /// Three vertex or neighbour indices of a triangle.
 type Tri = [u32; 3];
 
+/// The rings' edges whose winding step is not 0 (the walls), as (low, high) vertex ids in
+/// order, each with its step: the winding left of low → high less right; and where each
+/// low id's edges start (a vertex has a few).
+struct Steps {
+    edges: Vec<[u32; 2]>,
+    step: Vec<i32>,
+    start: Vec<u32>,
+}
+
+impl Steps {
+    /// The steps summed per edge from each ring edge's own (`raw`), over `vertices` ids.
+    fn new(mut raw: Vec<([u32; 2], i32)>, vertices: usize) -> Steps {
+        // By (low, high): two passes of the one stable f64-key sort (exact: ids < 2^53).
+        crate::geom::sort_by_f64_key(&mut raw, |e| e.0[1] as f64);
+        crate::geom::sort_by_f64_key(&mut raw, |e| e.0[0] as f64);
+        let (mut edges, mut step): (Vec<[u32; 2]>, Vec<i32>) = (Vec::new(), Vec::new());
+        for (e, d) in raw {
+            match (edges.last(), step.last_mut()) {
+                (Some(&last), Some(sum)) if last == e => *sum += d,
+                _ => {
+                    edges.push(e);
+                    step.push(d);
+                }
+            }
+        }
+        let mut keep = step.iter().map(|&d| d != 0);
+        edges.retain(|_| keep.next().unwrap_or(false));
+        step.retain(|&d| d != 0);
+        let mut start = vec![0u32; vertices + 1];
+        for e in &edges {
+            start[e[0] as usize + 1] += 1;
+        }
+        for i in 1..start.len() {
+            start[i] += start[i - 1];
+        }
+        Steps { edges, step, start }
+    }
+
+    /// The step of edge (a, b), a < b (`None`: not a wall).
+    fn get(&self, a: u32, b: u32) -> Option<i32> {
+        let (from, to) = (self.start[a as usize], self.start[a as usize + 1]);
+        (from as usize..to as usize)
+            .find(|&k| self.edges[k][1] == b)
+            .map(|k| self.step[k])
+    }
+}
+
+/// Hashes a point's two coordinates' bits for [`Vertices`], cheaper than the std default
+/// (SipHash, made to resist chosen keys, which a map's corners are not), mixed so that the
+/// low bits, all zero in a map's whole and half coordinates, do not alone pick buckets.
+#[derive(Default)]
+struct BitsHasher(u64);
+
+impl std::hash::Hasher for BitsHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(b as u64);
+        }
+    }
+    fn write_u64(&mut self, x: u64) {
+        // MurmurHash3's 64-bit finaliser of the state and the word.
+        let mut h = self.0 ^ x;
+        h = (h ^ (h >> 33)).wrapping_mul(0xff51_afd7_ed55_8ccd);
+        h = (h ^ (h >> 33)).wrapping_mul(0xc4ce_b9fe_1a85_ec53);
+        self.0 = h ^ (h >> 33);
+    }
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
 /// The mesh's vertices, each point once, and where each first came from.
 #[derive(Default)]
 struct Vertices {
-    index: HashMap<(u64, u64), u32>,
+    index: HashMap<(u64, u64), u32, std::hash::BuildHasherDefault<BitsHasher>>,
     points: Vec<Point>,
     first: Vec<u32>,
 }
@@ -302,7 +375,7 @@ fn box_sides(points: &[Point], w: Bbox) -> Vec<[usize; 2]> {
 /// free where it is 0 inside `world`. `None` when the windings disagree (rings not closed).
 fn free_triangles(
     cdt: &cdt::Triangulation,
-    delta: &HashMap<(u32, u32), i32>,
+    delta: &Steps,
     points: &[Point],
     world: Bbox,
 ) -> Option<(Vec<Tri>, Vec<Tri>)> {
@@ -314,7 +387,7 @@ fn free_triangles(
     for t in 0..n {
         for i in 0..3 {
             let (a, b) = (tri[t][i], tri[t][(i + 1) % 3]);
-            if let Some(&d) = delta.get(&(a.min(b), a.max(b))) {
+            if let Some(d) = delta.get(a.min(b), a.max(b)) {
                 // The triangle is left of a → b: the right side winds less by this.
                 step[t][i] = if a < b { d } else { -d };
             }
@@ -370,54 +443,54 @@ fn free_triangles(
     Some((tris, adj))
 }
 
-/// Each corner's fan (see [`NavMesh::sector`]): corners of one vertex joined across free
-/// edges, by union–find.
-fn sectors(tris: &[[u32; 3]], adj: &[[u32; 3]]) -> Vec<u32> {
-    let mut parent: Vec<u32> = (0..3 * tris.len() as u32).collect();
-    fn find(parent: &mut [u32], mut x: u32) -> u32 {
-        while parent[x as usize] != x {
-            let up = parent[parent[x as usize] as usize];
-            parent[x as usize] = up;
-            x = up;
+/// Each corner's fan and whether the fan is open (see [`NavMesh::sector`] and
+/// [`NavMesh::open`]): corners of one vertex joined across free edges, found by a walk
+/// round the vertex from a corner not yet seen, one way until a wall or back to the corner
+/// (a closed fan), then, from a wall, the other way to the next wall. A fan is named by
+/// its least corner.
+fn fans(adj: &[Tri]) -> (Vec<u32>, Vec<bool>) {
+    let m = 3 * adj.len();
+    let (mut sector, mut open) = (vec![NONE; m], vec![false; m]);
+    let mut fan: Vec<u32> = Vec::new();
+    for c in 0..m as u32 {
+        if sector[c as usize] != NONE {
+            continue;
         }
-        x
-    }
-    for (t, row) in adj.iter().enumerate() {
-        for (i, &x) in row.iter().enumerate() {
+        fan.clear();
+        fan.push(c);
+        // Across edge i of t (v_i → v_{i+1}) into u's edge j (v_{i+1} → v_i): the corner
+        // at v_i is u's (j + 1) % 3. Round a vertex the corners form a cycle or a path.
+        let mut at = c;
+        let wall = loop {
+            let x = adj[at as usize / 3][at as usize % 3];
             if x == NONE {
-                continue;
+                break true;
             }
-            let (u, j) = (x / 3, x % 3);
-            // Edge i of t runs v_i → v_{i+1}; edge j of u runs the other way.
-            let t = t as u32;
-            for (a, b) in [
-                (3 * t + i as u32, 3 * u + (j + 1) % 3),
-                (3 * t + (i as u32 + 1) % 3, 3 * u + j),
-            ] {
-                let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
-                if ra != rb {
-                    parent[ra.max(rb) as usize] = ra.min(rb);
+            at = 3 * (x / 3) + (x % 3 + 1) % 3;
+            if at == c {
+                break false;
+            }
+            fan.push(at);
+        };
+        if wall {
+            // The other way: across edge i + 2 (v_{i+2} → v_i) into u's edge j
+            // (v_i → v_{i+2}): the corner at v_i is u's j.
+            let mut at = c;
+            loop {
+                let x = adj[at as usize / 3][(at as usize % 3 + 2) % 3];
+                if x == NONE {
+                    break;
                 }
+                at = x;
+                fan.push(at);
             }
         }
-    }
-    (0..parent.len() as u32)
-        .map(|x| find(&mut parent, x))
-        .collect()
-}
-
-/// Each corner's [`NavMesh::open`]: a fan is open when a corner in it has a wall on
-/// either of its two sides.
-fn open_fans(adj: &[[u32; 3]], sector: &[u32]) -> Vec<bool> {
-    let mut open = vec![false; sector.len()];
-    for (t, row) in adj.iter().enumerate() {
-        for i in 0..3 {
-            if row[i] == NONE || row[(i + 2) % 3] == NONE {
-                open[sector[3 * t + i] as usize] = true;
-            }
+        let name = fan.iter().copied().min().unwrap_or(c);
+        for &f in &fan {
+            (sector[f as usize], open[f as usize]) = (name, wall);
         }
     }
-    sector.iter().map(|&s| open[s as usize]).collect()
+    (sector, open)
 }
 
 /// A bucket grid over the box: each cell lists the triangles whose bounding box meets it.
