@@ -145,15 +145,15 @@ impl<'a> Mesh<'a> {
             })
             .collect();
         crate::geom::sort_by_f64_key(&mut order, |o| o.0);
-        let mut near = 0;
+        let (mut near, mut edges) = (0, Vec::new());
         for (_, v) in order {
             let p = self.pts[v as usize];
-            let new = match self.locate(near, p)? {
-                Found::Inside(t) => self.split_inside(t, v),
-                Found::OnEdge(t, i) => self.split_edge(t, i, v),
+            match self.locate(near, p)? {
+                Found::Inside(t) => self.split_inside(t, v, &mut edges),
+                Found::OnEdge(t, i) => self.split_edge(t, i, v, &mut edges),
                 Found::Vertex => return None,
-            };
-            self.legalize_round(v, new);
+            }
+            self.legalize_round(v, &mut edges);
             near = self.vtri[v as usize];
         }
         Some(())
@@ -193,8 +193,9 @@ impl<'a> Mesh<'a> {
         }
     }
 
-    /// Split triangle `t` at `v` (strictly inside) into three; their edges opposite `v`.
-    fn split_inside(&mut self, t: u32, v: u32) -> Vec<u32> {
+    /// Split triangle `t` at `v` (strictly inside) into three; their edges opposite `v`
+    /// go on `edges`.
+    fn split_inside(&mut self, t: u32, v: u32, edges: &mut Vec<u32>) {
         let [a, b, c] = self.tris[t as usize];
         let [na, nb, nc] = self.adj[t as usize];
         let f = self.fixed[t as usize];
@@ -218,12 +219,12 @@ impl<'a> Mesh<'a> {
             [nc, 3 * t + 2, 3 * t1 + 1],
             [f[2], false, false],
         );
-        vec![3 * t, 3 * t1, 3 * t2]
+        edges.extend([3 * t, 3 * t1, 3 * t2]);
     }
 
     /// Split edge `i` of triangle `t` at `v` (strictly inside the edge), and the
-    /// triangle across it if any; the new triangles' edges opposite `v`.
-    fn split_edge(&mut self, t: u32, i: usize, v: u32) -> Vec<u32> {
+    /// triangle across it if any; the new triangles' edges opposite `v` go on `edges`.
+    fn split_edge(&mut self, t: u32, i: usize, v: u32, edges: &mut Vec<u32>) {
         let tri = self.tris[t as usize];
         let (p, q, r) = (tri[i], tri[(i + 1) % 3], tri[(i + 2) % 3]);
         let (na, f) = (self.adj[t as usize], self.fixed[t as usize]);
@@ -243,7 +244,8 @@ impl<'a> Mesh<'a> {
                 [na[(i + 1) % 3], 3 * t + 2, NONE],
                 [f[(i + 1) % 3], false, f[i]],
             );
-            return vec![3 * t, 3 * t1];
+            edges.extend([3 * t, 3 * t1]);
+            return;
         }
         let (u, j) = (x / 3, x as usize % 3);
         let s = self.tris[u as usize][(j + 2) % 3];
@@ -275,13 +277,13 @@ impl<'a> Mesh<'a> {
             [nu[(j + 2) % 3], 3 * t1 + 2, 3 * u + 1],
             [g[(j + 2) % 3], w, false],
         );
-        vec![3 * t, 3 * t1, 3 * u, 3 * u1]
+        edges.extend([3 * t, 3 * t1, 3 * u, 3 * u1]);
     }
 
     /// Lawson's flips round a new vertex `v`: `edges` are edges opposite `v`; each one
     /// whose far vertex is inside its triangle's circle is flipped, and the two edges
     /// that then face `v` are checked in turn.
-    fn legalize_round(&mut self, v: u32, mut edges: Vec<u32>) {
+    fn legalize_round(&mut self, v: u32, edges: &mut Vec<u32>) {
         while let Some(h) = edges.pop() {
             let (t, i) = (h / 3, h as usize % 3);
             if self.tris[t as usize][(i + 2) % 3] != v || !self.should_flip(t, i) {
@@ -302,7 +304,7 @@ impl<'a> Mesh<'a> {
         if x == NONE || self.fixed[t as usize][i] {
             return false;
         }
-        let s = self.tris[x as usize / 3][(x as usize % 3 + 2) % 3];
+        let s = self.far(t, i);
         let [a, b, c] = self.corners(t);
         incircle(a, b, c, self.pts[s as usize]) && self.convex(t, i)
     }
@@ -310,10 +312,9 @@ impl<'a> Mesh<'a> {
     /// Whether the two triangles across edge `i` of `t` make a strictly convex quad (so
     /// the other diagonal gives two counter-clockwise triangles).
     fn convex(&self, t: u32, i: usize) -> bool {
-        let x = self.adj[t as usize][i];
         let tri = self.tris[t as usize];
         let (p, q, r) = (tri[i], tri[(i + 1) % 3], tri[(i + 2) % 3]);
-        let s = self.tris[x as usize / 3][(x as usize % 3 + 2) % 3];
+        let s = self.far(t, i);
         let at = |k: u32| self.pts[k as usize];
         orient(at(r), at(p), at(s)) == Orientation::CounterClockwise
             && orient(at(s), at(q), at(r)) == Orientation::CounterClockwise
@@ -370,6 +371,12 @@ impl<'a> Mesh<'a> {
                 self.fixed[x as usize / 3][x as usize % 3] = walls[k];
             }
         }
+    }
+
+    /// The vertex across edge `i` of `t` (which is not on the hull).
+    fn far(&self, t: u32, i: usize) -> u32 {
+        let x = self.adj[t as usize][i] as usize;
+        self.tris[x / 3][(x % 3 + 2) % 3]
     }
 
     fn corners(&self, t: u32) -> [Point; 3] {

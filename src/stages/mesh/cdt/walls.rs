@@ -85,8 +85,7 @@ impl Mesh<'_> {
                 continue;
             }
             let r = self.tris[t as usize][(i + 2) % 3];
-            let x = self.adj[t as usize][i] as usize;
-            let s = self.tris[x / 3][(x % 3 + 2) % 3];
+            let s = self.far(t, i);
             self.flip(t, i);
             let (or, os) = (orient(pa, pe, at(r)), orient(pa, pe, at(s)));
             let ends = [r, s].iter().any(|&v| v == a || v == end);
@@ -152,8 +151,7 @@ impl Mesh<'_> {
             }
             let tri = self.tris[t as usize];
             let (p, q, r) = (tri[i], tri[(i + 1) % 3], tri[(i + 2) % 3]);
-            let x = self.adj[t as usize][i] as usize;
-            let s = self.tris[x / 3][(x % 3 + 2) % 3];
+            let s = self.far(t, i);
             self.flip(t, i);
             stack.extend([(r, p), (p, s), (s, q), (q, r)]);
         }
