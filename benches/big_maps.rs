@@ -22,7 +22,8 @@
 //!   obstacle stage and the corners' edges kept); Polyanya's query on its baked mesh;
 //! - drag: the first problem's goal moved a few cells a frame round a 3-cell circle.
 //!
-//! Usage: `cargo bench --bench big_maps -- [--peer PATH] [--only NAME]`; with a peer
+//! Usage: `cargo bench --bench big_maps -- [--peer PATH] [--only NAME] [--graph query]`
+//! (`--graph`: the graph turnpath plans with, the planner's choice without it); with a peer
 //! binary (benches/polyanya/, built by benches/run.sh) it is run on the written scenes.
 
 use std::time::Instant;
@@ -53,6 +54,18 @@ const EDIT_FRAMES: usize = 60;
 /// Wall seconds after which an edit's frames stop (a frame of seconds on a big map would
 /// hold the whole run for minutes).
 const EDIT_BUDGET_S: f64 = 30.0;
+
+/// The graph turnpath's figures use (`--graph query|full|mesh`; the planner's default,
+/// [`GraphMode::Auto`], without it): `query` measures the query graph, which plans every
+/// map in the page until the mesh ships in the wasm.
+static GRAPH: std::sync::OnceLock<GraphMode> = std::sync::OnceLock::new();
+
+fn options() -> PlanOptions<'static> {
+    PlanOptions {
+        graph: GRAPH.get().copied().unwrap_or_default(),
+        ..Default::default()
+    }
+}
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
@@ -176,7 +189,7 @@ fn open(text: &str, start: Point, goal: Point) -> (Scene, Plan) {
     let mut scene = map_scene(text);
     scene.start = start;
     scene.goal = goal;
-    let p = Planner::default().plan(&scene, &PlanOptions::default());
+    let p = Planner::default().plan(&scene, &options());
     (scene, p)
 }
 
@@ -262,27 +275,24 @@ fn measure(
     let corners: usize = first.inflated.iter().map(Vec::len).sum();
     let runs = if corners > 20_000 { 2 } else { 3 };
     let (_, open_wall, open_cpu) = batch(runs, |_| open(&case.text, s0, g0).1.length);
-    let (_, plan_wall, plan_cpu) = batch(runs, |_| {
-        Planner::default()
-            .plan(&scene, &PlanOptions::default())
-            .length
-    });
+    let (_, plan_wall, plan_cpu) =
+        batch(runs, |_| Planner::default().plan(&scene, &options()).length);
     // One plan with the stage clock: where a fresh plan's time goes (this thread's CPU
     // ms where Linux gives it: on a loaded machine wall time counts the waits).
     let t0 = Instant::now();
     let clock = || cpu_ms().unwrap_or_else(|| t0.elapsed().as_secs_f64() * 1e3);
     let timed = PlanOptions {
         clock: Some(&clock),
-        ..Default::default()
+        ..options()
     };
     let profile = Planner::default().plan(&scene, &timed);
     // The ends moved across the map: the problems in turn on one planner.
     let mut planner = Planner::default();
-    planner.plan(&scene, &PlanOptions::default());
+    planner.plan(&scene, &options());
     // The rest of the first plan's passes in parts, as the app can do while the first
     // path is shown: the queries then find whole lists.
     let (_, _, finish_cpu) = batch(1, |_| planner.finish_passes());
-    let mut tests_before = planner.plan(&scene, &PlanOptions::default()).candidates;
+    let mut tests_before = planner.plan(&scene, &options()).candidates;
     let mut moved = scene.clone();
     let problems = PROBLEMS.min(queries.len() - drags);
     let rounds = 2;
@@ -290,7 +300,7 @@ fn measure(
     let (answers, query_wall, query_cpu) = batch(order.len(), |i| {
         [moved.start, moved.goal] = queries[order[i]];
         planner.same_obstacles_next();
-        let p = planner.plan(&moved, &PlanOptions::default());
+        let p = planner.plan(&moved, &options());
         // A kept graph counts its tests since it was made: this query's are the increase.
         let tests = p.candidates.saturating_sub(tests_before);
         tests_before = p.candidates;
@@ -304,11 +314,11 @@ fn measure(
     }
     // The drag: the first problem's goal moved a few cells a frame.
     [moved.start, moved.goal] = queries[0];
-    planner.plan(&moved, &PlanOptions::default());
+    planner.plan(&moved, &options());
     let (drag, drag_wall, drag_cpu) = batch(drags, |i| {
         moved.goal = queries[problems + i][1];
         planner.same_obstacles_next();
-        let p = planner.plan(&moved, &PlanOptions::default());
+        let p = planner.plan(&moved, &options());
         (p.length, p.expanded)
     });
     for (i, &(l, _)) in drag.iter().enumerate() {
@@ -365,7 +375,7 @@ fn measure_edit(
     edit: &Edit,
 ) -> (serde_json::Value, serde_json::Value) {
     edit.apply(scene, None);
-    planner.plan(scene, &PlanOptions::default());
+    planner.plan(scene, &options());
     let (mut wall, mut cpu, mut lengths, mut builds) = (vec![], vec![], vec![], vec![]);
     let mut invalid = None;
     let t0 = Instant::now();
@@ -380,7 +390,7 @@ fn measure_edit(
             break;
         }
         let (t, c0) = (Instant::now(), cpu_ms());
-        let p = planner.plan(scene, &PlanOptions::default());
+        let p = planner.plan(scene, &options());
         wall.push(t.elapsed().as_secs_f64() * 1e3);
         cpu.push(c0.zip(cpu_ms()).map_or(f64::NAN, |(a, b)| b - a));
         lengths.push(p.length);
@@ -487,6 +497,14 @@ fn main() {
             .and_then(|i| args.get(i + 1).cloned())
     };
     let (peer, only) = (opt("--peer"), opt("--only"));
+    let graph = match opt("--graph").as_deref() {
+        None | Some("auto") => GraphMode::Auto,
+        Some("query") => GraphMode::Query,
+        Some("full") => GraphMode::Full,
+        Some("mesh") => GraphMode::Mesh,
+        Some(g) => panic!("--graph {g}: query, full or mesh"),
+    };
+    GRAPH.set(graph).expect("set once");
     let shared = shared_cases();
     if let Some(name) = opt("--memory") {
         let case = shared
@@ -588,12 +606,12 @@ fn memory_run(case: &Case, queries: &[[Point; 2]]) -> serde_json::Value {
     let [s0, g0] = queries[0];
     let (mut scene, _) = open(&case.text, s0, g0);
     let mut planner = Planner::default();
-    planner.plan(&scene, &PlanOptions::default());
+    planner.plan(&scene, &options());
     planner.finish_passes();
     for &[s, t] in queries.iter().take(PROBLEMS) {
         [scene.start, scene.goal] = [s, t];
         planner.same_obstacles_next();
-        planner.plan(&scene, &PlanOptions::default());
+        planner.plan(&scene, &options());
     }
     serde_json::json!({"peak_mb": status_mb("VmHWM:"), "before_mb": before})
 }
@@ -602,7 +620,12 @@ fn memory_run(case: &Case, queries: &[[Point; 2]]) -> serde_json::Value {
 fn memory_of(name: &str) -> Option<serde_json::Value> {
     let exe = std::env::current_exe().ok()?;
     let out = std::process::Command::new(exe)
-        .args(["--memory", name])
+        .args([
+            "--memory",
+            name,
+            "--graph",
+            GRAPH.get().map_or("auto", |g| g.name()),
+        ])
         .output()
         .ok()?;
     if !out.status.success() {
