@@ -56,7 +56,8 @@ pub enum GraphMode {
     #[default]
     Auto,
     /// Only what the query needs: A* over the visibility graph expanded on demand
-    /// ([`LazyGraph`]); the plan's `visible` edges are those of the expanded nodes.
+    /// ([`LazyGraph`]); the plan's `visible` edges are those of the nodes this query
+    /// expanded (not those earlier queries on a kept graph found: [`LazyGraph::graph`]).
     /// Used when the scene asks for the exact test and Dijkstra and nothing needs the
     /// whole graph; otherwise the planner builds the full graph.
     Query,

@@ -8,7 +8,7 @@ use crate::grid_maps::{self, Grid, Rng};
 use crate::map_edits::{self, Edit, Site};
 use proptest::prelude::*;
 use turnpath::geom::pt;
-use turnpath::plan::{plan_with, GraphMode, PlanOptions, Planner, QueryBuild};
+use turnpath::plan::{plan_with, GraphMode, Plan, PlanOptions, Planner, QueryBuild};
 use turnpath::scene::movingai::parse_movingai;
 use turnpath::scene::Scene;
 
@@ -50,6 +50,33 @@ fn edits(g: &Grid, scene: &Scene, ends: &[usize; 2], frames: usize) -> Vec<Edit>
         .collect()
 }
 
+/// What a query plan shows of its graph (`visible`, `lengths`, see `LazyGraph::graph`):
+/// sorted pairs each once, every one an edge of the full graph `full` over the same nodes,
+/// each length the distance between its ends; none when the plan asked nothing.
+fn shows_full_edges(kept: &Plan, full: &Plan) -> Result<(), String> {
+    if kept.nodes != full.nodes {
+        return Err("the query graph's nodes are not the full graph's".into());
+    }
+    if !kept.visible.windows(2).all(|w| w[0] < w[1]) {
+        return Err("visible edges not sorted and each once".into());
+    }
+    if kept.reachable && kept.visible.is_empty() {
+        return Err("a path and no edges shown".into());
+    }
+    let n = &kept.nodes;
+    for (e, &l) in kept.visible.iter().zip(&kept.lengths) {
+        if full.visible.binary_search(e).is_err() {
+            return Err(format!("edge {e:?} is not the full graph's"));
+        }
+        if l != (n[e[1] as usize] - n[e[0] as usize]).norm() {
+            return Err(format!("edge {e:?}: length {l}"));
+        }
+    }
+    (kept.lengths.len() == kept.visible.len())
+        .then_some(())
+        .ok_or_else(|| "a length per edge".into())
+}
+
 /// Plan every frame of `edit` on `planner` (by `graph`: the query graph, or the map's
 /// default, the mesh) and on a fresh planner's full graph: the lengths must agree (1e-9
 /// relative). Returns how each frame's query graph or mesh was made.
@@ -86,6 +113,9 @@ fn follow(
                 "{} frame {k}: kept {} ({}), fresh {} ({})",
                 edit.kind, kept.length, kept.reachable, fresh.length, fresh.reachable
             ));
+        }
+        if kept.graph == GraphMode::Query {
+            shows_full_edges(&kept, &fresh).map_err(|e| format!("{} frame {k}: {e}", edit.kind))?;
         }
     }
     edit.apply(scene, None);
@@ -197,6 +227,54 @@ proptest! {
             let kept_stage = build_concave_kept(&scene.obstacles, margin, &mut kept);
             let fresh = build_obstacles_with_holes(&scene.obstacles, false, margin);
             prop_assert_eq!(&kept_stage, &fresh, "step {}", step);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    #[test]
+    fn a_drag_on_a_kept_query_graph_shows_full_graph_edges(
+        seed in 1u64..2_000_000_000,
+        kind in 0usize..4,
+        finish in any::<bool>(),
+        steps in prop::collection::vec((-3i32..4, -3i32..4), 1..6),
+    ) {
+        // The goal dragged a cell or so a frame on one planner's query graph (its passes
+        // finished first or not), every frame against a fresh full graph: the same length,
+        // and the edges shown (those of what the frame asked, not the graph's every list)
+        // are full-graph edges with their lengths.
+        let mut rng = Rng(seed);
+        let g = grid(kind, 30, &mut rng);
+        let Some((mut scene, _)) = map_scene(&g, &mut rng) else {
+            return Ok(());
+        };
+        let query = PlanOptions { graph: GraphMode::Query, ..Default::default() };
+        let full = PlanOptions { graph: GraphMode::Full, ..Default::default() };
+        let mut planner = Planner::default();
+        let first = planner.plan(&scene, &query);
+        prop_assert!(shows_full_edges(&first, &plan_with(&scene, &full)).is_ok());
+        if finish {
+            planner.finish_passes();
+        }
+        for (i, &(dx, dy)) in steps.iter().enumerate() {
+            let (x, y) = (scene.goal.x + 2.0 * f64::from(dx), scene.goal.y + 2.0 * f64::from(dy));
+            if x <= 0.0 || y <= 0.0 || x >= scene.width || y >= scene.height {
+                continue;
+            }
+            scene.goal = pt(x, y);
+            planner.same_obstacles_next();
+            let kept = planner.plan(&scene, &query);
+            prop_assert_eq!(planner.last_query, QueryBuild::Reused);
+            let fresh = plan_with(&scene, &full);
+            prop_assert_eq!(kept.reachable, fresh.reachable, "frame {}", i);
+            if fresh.reachable {
+                prop_assert!((kept.length - fresh.length).abs() <= 1e-9 * fresh.length.max(1.0),
+                    "frame {}: kept {} fresh {}", i, kept.length, fresh.length);
+            }
+            let shown = shows_full_edges(&kept, &fresh);
+            prop_assert!(shown.is_ok(), "frame {}: {:?}", i, shown);
         }
     }
 }

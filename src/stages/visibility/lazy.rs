@@ -57,7 +57,8 @@ pub const LAZY_WORK_PER_N2_LOG_N: f64 = 4.0 * GRID_WORK_PER_N2_LOG_N;
 /// The visibility graph, built as the search asks.
 #[derive(Debug, Clone)]
 pub struct LazyGraph {
-    /// Nodes, their polygons and which are blocked; `edges` holds every edge found so far.
+    /// Nodes, their polygons and which are blocked; `edges` holds the edges the passes
+    /// found since the ends last moved (the corners' lists keep the rest).
     graph: VisibilityGraph,
     index: ObstacleIndex,
     inflated: Arc<Vec<Ring>>,
@@ -80,11 +81,12 @@ pub struct LazyGraph {
     scratch: NodeScratch,
     /// The world box of a bounded scene: nodes outside it are blocked (see [`Self::new`]).
     world: Option<Bbox>,
-    /// How many of `graph.edges`, from the first, are sorted and each once (see
-    /// [`Self::graph`]).
-    sorted: usize,
-    /// Whether concave passes run in parts (`partial.rs`): every query (an obstacle edit
-    /// turns it off and runs whole passes; the next query's [`Self::set_ends`] turns it on).
+    /// The nodes whose neighbours were asked since the ends last moved, each once
+    /// (`asked_mark`): a plan's edges are theirs (see [`Self::graph`]).
+    asked: Vec<u32>,
+    asked_mark: Vec<bool>,
+    /// Whether concave passes run in parts (`partial.rs`): in every query ([`Self::set_ends`]
+    /// turns it on; an obstacle edit turns it off until then).
     in_parts: bool,
     /// The corners on a grid, for the passes in parts (made when first needed).
     cells: Option<Arc<cells::NodeGrid>>,
@@ -193,7 +195,8 @@ impl LazyGraph {
             budget: WorkBudget::new(k, LAZY_WORK_PER_N2_LOG_N),
             passes: 0,
             world,
-            sorted: 0,
+            asked: Vec::new(),
+            asked_mark: vec![false; k],
             in_parts: true,
             cells: None,
         };
@@ -232,15 +235,14 @@ impl LazyGraph {
             g.blocked[i] = self.index.containing(g.nodes[i]).is_some()
                 || outside_world(&self.world, g.nodes[i]);
         }
-        // Dropping edges keeps the order, so the sorted run shrinks by what it lost.
-        let (mut i, mut kept, sorted) = (0, 0, self.sorted);
-        g.edges.retain(|&[a, b]| {
-            let keep = !((a == 0 && moved[0]) || (b as usize == k - 1 && moved[1]));
-            kept += usize::from(keep && i < sorted);
-            i += 1;
-            keep
-        });
-        self.sorted = kept;
+        // A new query: the edges it shows are found again from what it asks (the lists
+        // kept), not copied from every query before (a drag's frame would cost the map).
+        g.edges.clear();
+        g.lengths.clear();
+        for &u in &self.asked {
+            self.asked_mark[u as usize] = false;
+        }
+        self.asked.clear();
         if moved[0] {
             // A corner's one-way pass from the start looked away from where the start
             // was; it is no longer one from the start (the next ask looks everywhere, kept
@@ -390,6 +392,7 @@ impl LazyGraph {
     /// every direction, kept from then on (a dragged start changes a few predecessors).
     pub fn neighbours(&mut self, u: usize, from: Option<usize>, out: &mut Vec<u32>) {
         out.clear();
+        self.mark_asked(u);
         self.finish_partial(u);
         let k = self.len();
         if u == 0 && self.index.convex {
@@ -471,42 +474,61 @@ impl LazyGraph {
         self.passes
     }
 
-    /// The graph found so far: every node, the edges of the nodes that were expanded
-    /// (sorted and each once, as [`super::build_visibility`] gives them).
-    pub fn graph(&mut self) -> VisibilityGraph {
-        // Sorted in place, not in a copy: the next call (after a re-plan moved the ends
-        // and ran a few passes) sorts only the new tail and merges it with the sorted run
-        // in linear time instead of sorting every edge again.
-        let g = &mut self.graph;
-        let sorted = self.sorted.min(g.edges.len());
-        if sorted < g.edges.len() {
-            g.edges[sorted..].sort_unstable();
-            let mut merged = Vec::with_capacity(g.edges.len());
-            let (old, new) = g.edges.split_at(sorted);
-            let (mut i, mut j) = (0, 0);
-            while i < old.len() || j < new.len() {
-                let e = if j == new.len() || (i < old.len() && old[i] <= new[j]) {
-                    i += 1;
-                    old[i - 1]
-                } else {
-                    j += 1;
-                    new[j - 1]
-                };
-                if merged.last() != Some(&e) {
-                    merged.push(e);
-                }
-            }
-            g.edges = merged;
+    /// Note that the search asked for `u`'s neighbours (see [`Self::graph`]).
+    fn mark_asked(&mut self, u: usize) {
+        if !self.asked_mark[u] {
+            self.asked_mark[u] = true;
+            self.asked.push(u as u32);
         }
-        self.sorted = g.edges.len();
+    }
+
+    /// The graph of this query: every node, and the edges of the nodes whose neighbours
+    /// were asked since the ends last moved (or the graph was made) with the edges the
+    /// passes found meanwhile (the ends' among them), sorted and each once as
+    /// [`super::build_visibility`] gives them. Its cost follows what the query asked, not
+    /// what the graph holds: a drag's frame on a kept graph shows the lists it read.
+    /// (A new graph's first query shows every edge found, as the full build's of those
+    /// nodes; a kept one does not show the lists of earlier queries.)
+    pub fn graph(&self) -> VisibilityGraph {
+        let g = &self.graph;
+        let k = g.nodes.len();
+        let mut edges = g.edges.clone();
+        let add = |edges: &mut Vec<[u32; 2]>, u: u32, list: &[u32]| {
+            edges.extend(list.iter().map(|&v| [u.min(v), u.max(v)]));
+        };
+        for &u in &self.asked {
+            let i = u as usize;
+            if i == 0 && self.index.convex {
+                add(&mut edges, 0, &self.from_start);
+            }
+            match &self.corners[i] {
+                Some(Known::All(l) | Known::From(_, l)) => add(&mut edges, u, l),
+                Some(Known::Partial(p)) => add(&mut edges, u, &p.found),
+                Some(Known::Stale) | None => {}
+            }
+            let known = self.index.convex || self.goal_asked[i] == self.goal_epoch;
+            if i != k - 1 && known && self.sees_goal[i] {
+                edges.push([u, k as u32 - 1]);
+            }
+        }
+        edges.sort_unstable();
+        edges.dedup();
         let nodes = &g.nodes;
-        g.lengths.clear();
-        g.lengths.extend(
-            g.edges
-                .iter()
-                .map(|&[a, b]| (nodes[b as usize] - nodes[a as usize]).norm()),
-        );
-        g.clone()
+        let lengths = (edges.iter())
+            .map(|&[a, b]| (nodes[b as usize] - nodes[a as usize]).norm())
+            .collect();
+        VisibilityGraph {
+            nodes: g.nodes.clone(),
+            node_polygon: g.node_polygon.clone(),
+            blocked: g.blocked.clone(),
+            edges,
+            lengths,
+            candidates: g.candidates,
+            forbidden: g.forbidden,
+            swept: g.swept,
+            grid_work: g.grid_work,
+            truncated: g.truncated,
+        }
     }
 }
 

@@ -106,17 +106,16 @@ impl LazyGraph {
             new_of,
             fresh,
         };
-        // The edit asks again what it may change in whole lists.
-        self.finish_partials();
+        // The edit asks again what it may change in whole lists; a pass in parts is
+        // dropped (`carry_corners`), not finished first.
         let (corners, seen) = self.carry_corners(&edit, &mut g, &mut index, &mut scratch);
-        // The edges: the corners' lists as they stand (sorted), then the ends' passes.
-        g.edges = sorted_edges(&corners);
-        self.sorted = g.edges.len();
+        // (No edges: a plan shows those of the nodes its query asks, from their lists.)
         (self.graph, self.corners, self.index, self.scratch) = (g, corners, index, scratch);
         self.seen = seen;
         self.inflated = Arc::clone(inflated);
         let k = self.len();
         self.sees_goal = vec![false; k];
+        (self.asked, self.asked_mark) = (Vec::new(), vec![false; k]);
         self.budget = WorkBudget::new(k, LAZY_WORK_PER_N2_LOG_N);
         self.index.work = 0;
         self.passes = 0;
@@ -205,7 +204,11 @@ impl LazyGraph {
 
     /// Each known corner's list and what its pass saw, carried over to the new numbering
     /// (see [`Self::edit_obstacles`]): kept, asked again where the edit may change it, or
-    /// left unknown (asked afresh) when it is fresh or its one-way pass's node is.
+    /// left unknown (asked afresh) when it is fresh or its one-way pass's node is, or its
+    /// pass ran in parts. (Finishing those first tested every target left of every pass
+    /// the last frame began, over the whole map: a third of an edit frame in the wasm on a
+    /// 512-cell map; asked afresh, a pass the next search meets tests only what its bound
+    /// reaches.)
     fn carry_corners(
         &mut self,
         e: &Edit,
@@ -235,10 +238,11 @@ impl LazyGraph {
                     u32::MAX => continue,
                     f => (Some(f as usize), l),
                 },
-                Known::Stale | Known::Partial(_) => {
+                Known::Stale => {
                     corners[u] = Some(Known::Stale);
                     continue;
                 }
+                Known::Partial(_) => continue,
             };
             if fresh[u] || from.is_some_and(|f| fresh[f]) {
                 continue;
@@ -356,41 +360,6 @@ fn reask_convex(
         exits: seen.reach.exits || reach.exits,
     };
     Some((list, seen))
-}
-
-/// The edges of the corners' lists, sorted and each once, as [`LazyGraph::graph`] keeps
-/// them: bucketed by their smaller end (a counting sort), each bucket sorted alone (a few
-/// dozen edges, where sorting every edge of a big map at once cost more than the edit).
-fn sorted_edges(corners: &[Option<Known>]) -> Vec<[u32; 2]> {
-    let lists = || {
-        corners.iter().enumerate().filter_map(|(u, c)| match c {
-            Some(Known::All(l) | Known::From(_, l)) => Some((u as u32, l)),
-            _ => None,
-        })
-    };
-    let mut at = vec![0usize; corners.len() + 1];
-    for (u, l) in lists() {
-        for &v in l.iter() {
-            at[u.min(v) as usize + 1] += 1;
-        }
-    }
-    for i in 1..at.len() {
-        at[i] += at[i - 1];
-    }
-    let starts = at.clone();
-    let mut edges = vec![[0u32; 2]; at[corners.len()]];
-    for (u, l) in lists() {
-        for &v in l.iter() {
-            let a = u.min(v) as usize;
-            edges[at[a]] = [u.min(v), u.max(v)];
-            at[a] += 1;
-        }
-    }
-    for w in starts.windows(2) {
-        edges[w[0]..w[1]].sort_unstable();
-    }
-    edges.dedup();
-    edges
 }
 
 /// Keep the entries of `v` that `keep` (which may change them) says, in order: a plain

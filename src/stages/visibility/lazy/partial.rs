@@ -8,10 +8,11 @@
 //! both follow the path's ellipse, not the map. Every query runs its passes in parts; one
 //! whose goal moved more than a grid cell keys the targets found and the cells' frontier
 //! again when it meets a pass (less, as a drag's frame moves it: the old keys less the
-//! move, [`Partial::rekey`]). Obstacle edits run whole passes, and first test the rest of
-//! every pass in parts ([`LazyGraph::finish_partials`]: the edit asks again only what it
-//! may change in whole lists); a caller with idle time after a path may finish them all
-//! ([`crate::plan::Planner::finish_passes`]).
+//! move, [`Partial::rekey`]). An obstacle edit asks again only what it may change in whole
+//! lists and drops the passes in parts (the next search asks them afresh, in parts); a
+//! caller with idle time after a path may finish them all ([`LazyGraph::finish_partials`],
+//! [`crate::plan::Planner::finish_passes`]), so that later queries and edits find whole
+//! lists.
 
 use super::cells::{f32_below, CellScan, NodeGrid};
 use super::{Known, LazyGraph};
@@ -48,7 +49,7 @@ pub(super) struct Partial {
     /// The least key in `order` (∞ when it is empty).
     least: f64,
     /// The targets found visible so far.
-    found: Vec<u32>,
+    pub(super) found: Vec<u32>,
     /// The nearest target found so far straight along each axis from u (+x, −x, +y, −y):
     /// a farther one there is no target (see `nearest_along_axes` in `concave.rs`; `None`
     /// where a polygon has a room bridged in, as there).
@@ -216,6 +217,7 @@ impl LazyGraph {
     /// search's bound reaches them.
     pub fn successors(&mut self, u: usize, ask: Expand, out: &mut Vec<u32>) -> f64 {
         let k = self.len();
+        self.mark_asked(u);
         let whole = match &self.corners[u] {
             Some(Known::All(_)) => true,
             Some(Known::From(f, _)) => ask.from == Some(*f as usize),
