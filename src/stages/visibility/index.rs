@@ -167,10 +167,13 @@ impl ObstacleIndex {
             bridged: false,
         };
         if !convex {
+            // A ring visiting a point twice (by bits), found by a sort: a hash set per
+            // index (each obstacle edit makes one) hashed every vertex, slowly in the wasm.
             index.bridged = index.polygons.iter().any(|p| {
-                let mut seen = std::collections::HashSet::with_capacity(p.len());
-                !p.iter()
-                    .all(|q| seen.insert((q.x.to_bits(), q.y.to_bits())))
+                let mut at: Vec<(u64, u64)> =
+                    p.iter().map(|q| (q.x.to_bits(), q.y.to_bits())).collect();
+                at.sort_unstable();
+                at.windows(2).any(|w| w[0] == w[1])
             });
         }
         if !convex {

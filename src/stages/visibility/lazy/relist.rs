@@ -12,7 +12,6 @@ use crate::geom::{segments_cross_properly, Bbox, Point, Vector};
 use crate::stages::visibility::concave::{general_visible, PassFrom};
 use crate::stages::visibility::index::ObstacleIndex;
 use crate::stages::visibility::VisibilityGraph;
-use std::collections::HashMap;
 
 /// The nodes bucketed by grid cell (about two a cell).
 struct NodeGrid {
@@ -143,15 +142,29 @@ fn hidden_behind_an_edge(index: &ObstacleIndex, pu: Point, b: &Bbox, boxes: &[Bb
         })
 }
 
-/// The nodes grouped by one coordinate's bits (−0 as +0), each group in node order.
-fn by_bits(nodes: &[Point], coordinate: impl Fn(&Point) -> f64) -> HashMap<u64, Vec<u32>> {
-    let mut out: HashMap<u64, Vec<u32>> = HashMap::new();
-    for (v, p) in nodes.iter().enumerate() {
-        out.entry((coordinate(p) + 0.0).to_bits())
-            .or_default()
-            .push(v as u32);
-    }
+/// The nodes by one coordinate's bits (−0 as +0: `axis` 0 their y, 1 their x), sorted,
+/// so those on one line are a run in node order: a sort, where a hash map per edit hashed
+/// every node (SipHash, slow in the wasm) for the few rays an edit looks along.
+fn by_bits(nodes: &[Point], axis: usize) -> Vec<(u64, u32)> {
+    let mut out: Vec<(u64, u32)> = (nodes.iter().enumerate())
+        .map(|(v, p)| {
+            (
+                (if axis == 0 { p.y } else { p.x } + 0.0).to_bits(),
+                v as u32,
+            )
+        })
+        .collect();
+    out.sort_unstable();
     out
+}
+
+/// The nodes of `line` ([`by_bits`]) whose coordinate has bits `key`, in node order.
+fn on_line(line: &[(u64, u32)], key: u64) -> impl Iterator<Item = u32> + '_ {
+    let from = line.partition_point(|e| e.0 < key);
+    line[from..]
+        .iter()
+        .take_while(move |e| e.0 == key)
+        .map(|e| e.1)
 }
 
 /// What [`Relister::relist`] keeps between the known corners of one edit: the node grid,
@@ -163,9 +176,9 @@ pub(super) struct Relister {
     mark: Vec<u32>,
     stamp: u32,
     touched: Vec<u32>,
-    /// The nodes by their y (rows) and by their x (columns), as bits (−0 as +0).
-    rows: HashMap<u64, Vec<u32>>,
-    columns: HashMap<u64, Vec<u32>>,
+    /// The nodes by their y (rows) and by their x (columns) ([`by_bits`]), made when a
+    /// relist first looks along a ray.
+    lines: [Option<Vec<(u64, u32)>>; 2],
 }
 
 /// The ray from a node along which `d` (to another node) lies, as the on-demand pass's
@@ -192,8 +205,7 @@ impl Relister {
             mark: vec![0; nodes.len()],
             stamp: 0,
             touched: Vec::new(),
-            rows: by_bits(nodes, |p| p.y),
-            columns: by_bits(nodes, |p| p.x),
+            lines: [None, None],
         }
     }
 
@@ -268,10 +280,11 @@ impl Relister {
             }
         }
         for (r, _) in rays.iter().enumerate().filter(|(_, &t)| t) {
-            let line = if r < 2 { &self.rows } else { &self.columns };
+            let axis = usize::from(r >= 2);
+            let line = self.lines[axis].get_or_insert_with(|| by_bits(&g.nodes, axis));
             let key = (if r < 2 { pu.y } else { pu.x } + 0.0).to_bits();
             let (mut best, mut nearest) = (f64::INFINITY, Vec::new());
-            for &w in line.get(&key).map_or(&[][..], Vec::as_slice) {
+            for w in on_line(line, key) {
                 let d = g.nodes[w as usize] - pu;
                 if axis_ray(d) != Some(r) || !pass.candidate(g, index, w as usize) {
                     continue;
