@@ -85,8 +85,8 @@ pub struct LazyGraph {
     /// (`asked_mark`): a plan's edges are theirs (see [`Self::graph`]).
     asked: Vec<u32>,
     asked_mark: Vec<bool>,
-    /// Whether concave passes run in parts (`partial.rs`): in every query ([`Self::set_ends`]
-    /// turns it on; an obstacle edit turns it off until then).
+    /// Whether concave passes run in parts (`partial.rs`): every query (an obstacle edit
+    /// turns it off and runs whole passes; the next query's [`Self::set_ends`] turns it on).
     in_parts: bool,
     /// The corners on a grid, for the passes in parts (made when first needed).
     cells: Option<Arc<cells::NodeGrid>>,

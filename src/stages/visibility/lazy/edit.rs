@@ -106,8 +106,8 @@ impl LazyGraph {
             new_of,
             fresh,
         };
-        // The edit asks again what it may change in whole lists; a pass in parts is
-        // dropped (`carry_corners`), not finished first.
+        // The edit asks again what it may change in whole lists.
+        self.finish_partials();
         let (corners, seen) = self.carry_corners(&edit, &mut g, &mut index, &mut scratch);
         // (No edges: a plan shows those of the nodes its query asks, from their lists.)
         (self.graph, self.corners, self.index, self.scratch) = (g, corners, index, scratch);
@@ -204,11 +204,7 @@ impl LazyGraph {
 
     /// Each known corner's list and what its pass saw, carried over to the new numbering
     /// (see [`Self::edit_obstacles`]): kept, asked again where the edit may change it, or
-    /// left unknown (asked afresh) when it is fresh or its one-way pass's node is, or its
-    /// pass ran in parts. (Finishing those first tested every target left of every pass
-    /// the last frame began, over the whole map: a third of an edit frame in the wasm on a
-    /// 512-cell map; asked afresh, a pass the next search meets tests only what its bound
-    /// reaches.)
+    /// left unknown (asked afresh) when it is fresh or its one-way pass's node is.
     fn carry_corners(
         &mut self,
         e: &Edit,
@@ -238,11 +234,10 @@ impl LazyGraph {
                     u32::MAX => continue,
                     f => (Some(f as usize), l),
                 },
-                Known::Stale => {
+                Known::Stale | Known::Partial(_) => {
                     corners[u] = Some(Known::Stale);
                     continue;
                 }
-                Known::Partial(_) => continue,
             };
             if fresh[u] || from.is_some_and(|f| fresh[f]) {
                 continue;

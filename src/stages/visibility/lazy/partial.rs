@@ -8,11 +8,10 @@
 //! both follow the path's ellipse, not the map. Every query runs its passes in parts; one
 //! whose goal moved more than a grid cell keys the targets found and the cells' frontier
 //! again when it meets a pass (less, as a drag's frame moves it: the old keys less the
-//! move, [`Partial::rekey`]). An obstacle edit asks again only what it may change in whole
-//! lists and drops the passes in parts (the next search asks them afresh, in parts); a
-//! caller with idle time after a path may finish them all ([`LazyGraph::finish_partials`],
-//! [`crate::plan::Planner::finish_passes`]), so that later queries and edits find whole
-//! lists.
+//! move, [`Partial::rekey`]). Obstacle edits run whole passes, and first test the rest of
+//! every pass in parts ([`LazyGraph::finish_partials`]: the edit asks again only what it
+//! may change in whole lists); a caller with idle time after a path may finish them all
+//! ([`crate::plan::Planner::finish_passes`]).
 
 use super::cells::{f32_below, CellScan, NodeGrid};
 use super::{Known, LazyGraph};
