@@ -48,7 +48,7 @@ pub(super) struct Partial {
     /// The least key in `order` (∞ when it is empty).
     least: f64,
     /// The targets found visible so far.
-    found: Vec<u32>,
+    pub(super) found: Vec<u32>,
     /// The nearest target found so far straight along each axis from u (+x, −x, +y, −y):
     /// a farther one there is no target (see `nearest_along_axes` in `concave.rs`; `None`
     /// where a polygon has a room bridged in, as there).
@@ -216,6 +216,7 @@ impl LazyGraph {
     /// search's bound reaches them.
     pub fn successors(&mut self, u: usize, ask: Expand, out: &mut Vec<u32>) -> f64 {
         let k = self.len();
+        self.mark_asked(u);
         let whole = match &self.corners[u] {
             Some(Known::All(_)) => true,
             Some(Known::From(f, _)) => ask.from == Some(*f as usize),
