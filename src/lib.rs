@@ -26,7 +26,7 @@
 //! after stage 9), [`stages::visibility::VisibilityCache`] (stage 8 reused while the
 //! user drags one thing) and [`stages::mesh`] (a navigation mesh of the free region and
 //! Polyanya's interval search, Cui, Harabor & Grastien 2017, instead of stages 8–9 for big
-//! maps: [`plan::GraphMode::Mesh`], a map's default natively).
+//! maps: [`plan::GraphMode::Mesh`], a map's default, natively and in the page).
 //!
 //! Around the stages: [`geom`] is the one predicates kernel; [`limits`] the numeric
 //! contract (the ranges every number must lie in); [`detect`] runs stages 1–5

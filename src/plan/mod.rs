@@ -74,8 +74,8 @@ pub enum GraphMode {
     /// holes of its rings. Where the mesh does not apply, as [`Self::Query`]: two rings
     /// that cross (scene obstacles overlapping without a band), an end in the box's wall,
     /// the paper's test, the modified search or a trace (they need the whole graph).
-    /// Native only for now (the wasm build leaves it out for its bytes); exact (the
-    /// proptests `mesh_*_at_the_full_graphs_length` check it against the full graph).
+    /// Natively and in the page alike (its triangulation is turnpath's own,
+    /// [`crate::stages::mesh::cdt`]); exact (the proptests `mesh_*_at_the_full_graphs_length` check it against the full graph).
     Mesh,
 }
 
