@@ -42,37 +42,12 @@ const SEGMENT_PX = 10;
  *   length: (px: number) => string, focus?: () => void, callout?: ReturnType<typeof createCallout>}} shared
  */
 export function createForbidden(shared) {
-  const root = el('div', { class: 'teach-forbidden' });
-  root.append(
-    el('p', {
-      class: 'teach-note',
-      text:
-        'A segment between two nodes is a forbidden path when it runs through an obstacle: its distance in the ' +
-        'matrix M is ∞. Point at a red dashed segment on the map (or pick one below) to see what blocks it; ' +
-        'point at a node to see every node it can see.',
-    }),
-  );
-  const pick = select('Forbidden segment', [['', '—']], (v) => {
-    const m = /^(\d+),(\d+)$/.exec(v);
-    hover = m ? { kind: 'segment', a: Number(m[1]), b: Number(m[2]) } : null;
+  const { root, pick, nodePick, out, answer } = forbiddenControls((target) => {
+    hover = target;
     anchor = null;
-    nodePick.select.value = '';
     explain();
     shared.redraw();
   });
-  pick.select.classList.add('teach-forbidden-pick');
-  const nodePick = select('Node', [['', '—']], (v) => {
-    hover = v === '' ? null : { kind: 'node', n: Number(v) };
-    anchor = null;
-    pick.select.value = '';
-    explain();
-    shared.redraw();
-  });
-  nodePick.select.classList.add('teach-node-pick');
-  const out = el('div', { class: 'teach-explain', attrs: { 'aria-live': 'polite' } });
-  const answer = el('p', { class: 'teach-answer' });
-  root.prepend(answer);
-  root.append(pick.wrap, nodePick.wrap, out);
 
   /** @type {Target | null} */
   let hover = null;
@@ -198,6 +173,41 @@ export function createForbidden(shared) {
     /** Hide the callout (the section or the panel closed); the answer stays in the panel. */
     hideCallout: () => shared.callout?.hide(),
   };
+}
+
+/**
+ * The section's DOM: its note, the answer line, the two picks (a forbidden segment, a node)
+ * and the box the explanations go in. Picking in one select clears the other and hands
+ * `choose` what was picked (null for "—").
+ * @param {(target: Target|null) => void} choose
+ */
+function forbiddenControls(choose) {
+  const root = el('div', { class: 'teach-forbidden' });
+  root.append(
+    el('p', {
+      class: 'teach-note',
+      text:
+        'A segment between two nodes is a forbidden path when it runs through an obstacle: its distance in the ' +
+        'matrix M is ∞. Point at a red dashed segment on the map (or pick one below) to see what blocks it; ' +
+        'point at a node to see every node it can see.',
+    }),
+  );
+  const pick = select('Forbidden segment', [['', '—']], (v) => {
+    const m = /^(\d+),(\d+)$/.exec(v);
+    nodePick.select.value = '';
+    choose(m ? { kind: 'segment', a: Number(m[1]), b: Number(m[2]) } : null);
+  });
+  pick.select.classList.add('teach-forbidden-pick');
+  const nodePick = select('Node', [['', '—']], (v) => {
+    pick.select.value = '';
+    choose(v === '' ? null : { kind: 'node', n: Number(v) });
+  });
+  nodePick.select.classList.add('teach-node-pick');
+  const out = el('div', { class: 'teach-explain', attrs: { 'aria-live': 'polite' } });
+  const answer = el('p', { class: 'teach-answer' });
+  root.prepend(answer);
+  root.append(pick.wrap, nodePick.wrap, out);
+  return { root, pick, nodePick, out, answer };
 }
 
 /**

@@ -86,21 +86,13 @@ export function createStepper(shared) {
   let methodChosen = false;
   // A lecture should not show the answer first: the app's path waits for the read-back.
   let hidePath = false;
-  /** @type {Record<StepAction, () => void>} */
-  const actions = {
-    step: () => go(step + 1),
-    back: () => go(step - 1),
-    nextLabel: () => go(nextLabelStep(trace, step)),
-    run: () => toggleRun(),
-    reset: () => {
-      run.stop();
-      go(0);
-    },
-    end: () => {
-      run.stop();
-      go(trace.length);
-    },
-  };
+  const actions = stepActions({
+    go: (n) => go(n),
+    at: () => step,
+    trace: () => trace,
+    run: () => run,
+    render: () => render(),
+  });
   let loading = false;
   const pending = waitForTrace(actions, {
     loading: () => loading,
@@ -184,21 +176,6 @@ export function createStepper(shared) {
 
   const render = () => renderPanel(ui, { st, step, steps: trace.length, rows, running: run.running() }, shared.scene());
 
-  function toggleRun() {
-    if (run.running()) {
-      run.stop();
-      render();
-      return;
-    }
-    if (step >= trace.length) go(0);
-    const per = Math.max(1, Math.ceil((trace.length - step) / (RUN_TOTAL_MS / RUN_MS)));
-    run.start(() => {
-      if (step < trace.length) return go(step + per);
-      run.stop();
-      render();
-    });
-  }
-
   /** @param {CanvasRenderingContext2D} g @param {View} v */
   function draw(g, v) {
     if (plan && step > 0) drawSearch(g, v, plan.nodes, st, costsOf(shared.scene()));
@@ -245,6 +222,46 @@ export function createStepper(shared) {
     act: (id) => pending.perform(id),
     /** The table's scroll box (its current row stays in view). */
     tableWrap,
+  };
+}
+
+/**
+ * What each step action (STEP_ACTIONS) does to the step-through: `go(n)` shows step n of
+ * `trace()`, `at()` is the step shown, `run()` the Run button's timer, `render()` redraws
+ * the panel. Run plays to the end (faster on a long trace) and pauses when pressed again.
+ * @param {{go: (n: number) => void, at: () => number, trace: () => TraceEvent[],
+ *   run: () => ReturnType<typeof runner>, render: () => void}} c
+ * @returns {Record<StepAction, () => void>}
+ */
+function stepActions(c) {
+  function toggleRun() {
+    const run = c.run();
+    if (run.running()) {
+      run.stop();
+      c.render();
+      return;
+    }
+    if (c.at() >= c.trace().length) c.go(0);
+    const per = Math.max(1, Math.ceil((c.trace().length - c.at()) / (RUN_TOTAL_MS / RUN_MS)));
+    run.start(() => {
+      if (c.at() < c.trace().length) return c.go(c.at() + per);
+      run.stop();
+      c.render();
+    });
+  }
+  return {
+    step: () => c.go(c.at() + 1),
+    back: () => c.go(c.at() - 1),
+    nextLabel: () => c.go(nextLabelStep(c.trace(), c.at())),
+    run: toggleRun,
+    reset: () => {
+      c.run().stop();
+      c.go(0);
+    },
+    end: () => {
+      c.run().stop();
+      c.go(c.trace().length);
+    },
   };
 }
 
