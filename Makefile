@@ -174,6 +174,8 @@ test-browser: node-deps dist
 	node --test --test-concurrency=2 tests/browser/
 
 # --- benchmarks ---------------------------------------------------------------
+# `make bench BENCH_MAPS=Paris,gen-city-1024 BENCH_PIECES=big-maps,big-maps-wasm,browser,issue25`:
+# some maps, some pieces (benches/run.sh); the last section is issue 25's targets, met or not.
 bench: pkg-node node-deps dist wasi-target
 	bash benches/run.sh
 

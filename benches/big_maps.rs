@@ -22,8 +22,10 @@
 //!   obstacle stage and the corners' edges kept); Polyanya's query on its baked mesh;
 //! - drag: the first problem's goal moved a few cells a frame round a 3-cell circle.
 //!
-//! Usage: `cargo bench --bench big_maps -- [--peer PATH] [--only NAME]`; with a peer
-//! binary (benches/polyanya/, built by benches/run.sh) it is run on the written scenes.
+//! Usage: `cargo bench --bench big_maps -- [--peer PATH] [--only NAME[,NAME…]]` (or
+//! `BENCH_MAPS=NAME[,NAME…]`; `BENCH_REALMAPS=DIR` for another folder of shared maps); with
+//! a peer binary (benches/polyanya/, built by benches/run.sh) it is run on the written
+//! scenes. The rows' raw figures go to target/bench/big_maps.json for benches/issue25.mjs.
 
 use std::time::Instant;
 
@@ -93,13 +95,35 @@ struct Case {
     problems: Vec<[usize; 4]>,
 }
 
+/// Where the shared maps are: `BENCH_REALMAPS` when set (a folder that is not there runs
+/// the bench as a clone without ../shared does), else ../shared/realmaps/movingai-large.
+fn shared_dir() -> String {
+    std::env::var("BENCH_REALMAPS").unwrap_or_else(|_| {
+        concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../shared/realmaps/movingai-large"
+        )
+        .to_string()
+    })
+}
+
+/// The maps to run: `--only NAME[,NAME…]`, else `BENCH_MAPS=NAME[,NAME…]` (`make bench`
+/// passes it through), else all; a map runs when its name holds one of the names.
+fn map_filter(only: Option<String>) -> Vec<String> {
+    let names = only.or_else(|| std::env::var("BENCH_MAPS").ok());
+    names.map_or(Vec::new(), |n| {
+        n.split(',')
+            .map(str::trim)
+            .filter(|x| !x.is_empty())
+            .map(String::from)
+            .collect()
+    })
+}
+
 /// The shared maps with their six longest `.scen` problems, when the folder is there.
 fn shared_cases() -> Vec<Case> {
-    let dir = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../shared/realmaps/movingai-large"
-    );
-    let Ok(entries) = std::fs::read_dir(dir) else {
+    let dir = shared_dir();
+    let Ok(entries) = std::fs::read_dir(&dir) else {
         return Vec::new();
     };
     let mut names: Vec<String> = entries
@@ -180,6 +204,13 @@ fn open(text: &str, start: Point, goal: Point) -> (Scene, Plan) {
     (scene, p)
 }
 
+/// The graph modes that answered (`GraphMode::name`: the default planner's choice), in order.
+fn add_graph(graphs: &mut Vec<&'static str>, g: GraphMode) {
+    if !graphs.contains(&g.name()) {
+        graphs.push(g.name());
+    }
+}
+
 /// Polyanya's scene: the free component holding cell `at`, as a room (the one hole of a
 /// frame obstacle) with the blocked islands in it as obstacles; pixels.
 fn peer_scene(g: &Grid, at: usize, queries: &[[Point; 2]]) -> serde_json::Value {
@@ -258,6 +289,8 @@ fn measure(
 ) -> (serde_json::Value, Vec<serde_json::Value>) {
     let [s0, g0] = queries[0];
     let (scene, first) = open(&case.text, s0, g0);
+    let mut graphs = Vec::new();
+    add_graph(&mut graphs, first.graph);
     // (The banded rings' vertices: a mesh plan's nodes are only its path's.)
     let corners: usize = first.inflated.iter().map(Vec::len).sum();
     let runs = if corners > 20_000 { 2 } else { 3 };
@@ -291,6 +324,7 @@ fn measure(
         [moved.start, moved.goal] = queries[order[i]];
         planner.same_obstacles_next();
         let p = planner.plan(&moved, &PlanOptions::default());
+        add_graph(&mut graphs, p.graph);
         // A kept graph counts its tests since it was made: this query's are the increase.
         let tests = p.candidates.saturating_sub(tests_before);
         tests_before = p.candidates;
@@ -309,6 +343,7 @@ fn measure(
         moved.goal = queries[problems + i][1];
         planner.same_obstacles_next();
         let p = planner.plan(&moved, &PlanOptions::default());
+        add_graph(&mut graphs, p.graph);
         (p.length, p.expanded)
     });
     for (i, &(l, _)) in drag.iter().enumerate() {
@@ -337,6 +372,7 @@ fn measure(
         "map": case.name,
         "cells": [scene.width as usize / CELL_PX, scene.height as usize / CELL_PX],
         "corners": corners,
+        "graphs": graphs,
         "open_ms": median(open_wall), "open_cpu_ms": open_cpu,
         "plan_ms": median(plan_wall), "plan_cpu_ms": plan_cpu,
         "obstacles_ms": t.obstacles, "visibility_ms": t.visibility, "search_ms": t.search,
@@ -500,19 +536,28 @@ fn main() {
         println!("{}", memory_run(&case, &queries));
         return;
     }
-    let note = if shared.is_empty() {
-        "../shared/realmaps/movingai-large/ is not here: the shared maps are skipped, the generated ones measured."
+    let filter = map_filter(only);
+    let mut note = if shared.is_empty() {
+        format!(
+            "{} is not here: the shared maps are skipped, the generated ones measured.",
+            shared_dir()
+        )
     } else {
-        "The ten shared maps (../shared/realmaps/movingai-large/, six longest `.scen` problems each) and the generated ones."
+        "The ten shared maps (../shared/realmaps/movingai-large/, six longest `.scen` problems each) and the generated ones.".to_string()
     };
+    if !filter.is_empty() {
+        note += &format!(
+            " Only the maps whose name holds one of: {} (`BENCH_MAPS`).",
+            filter.join(", ")
+        );
+    }
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench-scenes/maps");
     std::fs::create_dir_all(dir).expect("target/bench-scenes/maps");
+    let generated = generated_cases();
+    write_openable(dir, &generated);
     let mut rows = Vec::new();
-    for case in shared.into_iter().chain(generated_cases()) {
-        if only
-            .as_ref()
-            .is_some_and(|o| !case.name.contains(o.as_str()))
-        {
+    for case in shared.into_iter().chain(generated) {
+        if !filter.is_empty() && !filter.iter().any(|o| case.name.contains(o.as_str())) {
             continue;
         }
         let g = grid_of(&case.text);
@@ -549,8 +594,37 @@ fn main() {
         }
         rows.push((ours, theirs));
     }
-    report(note, &rows);
+    report(&note, &rows);
     report_edits(&rows);
+    // Every row's raw figures for the one table of issue 25's targets (benches/issue25.mjs).
+    let all: Vec<_> = rows
+        .iter()
+        .map(|(a, b)| serde_json::json!({"turnpath": a, "polyanya": b}))
+        .collect();
+    let out = serde_json::json!({"note": note, "maps": all});
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench/big_maps.json");
+    std::fs::create_dir_all(std::path::Path::new(file).parent().expect("target/bench"))
+        .expect("target/bench");
+    std::fs::write(file, out.to_string()).expect("write target/bench/big_maps.json");
+}
+
+/// Each generated map's `.map` text and problems (`NAME.open.json`: map, text, queries in
+/// px), whatever the filter: the browser bench opens the 1024-cell city from it for the
+/// tab's memory when this run measured no case file for it.
+fn write_openable(dir: &str, cases: &[Case]) {
+    for case in cases {
+        let g = grid_of(&case.text);
+        let Some((queries, _)) = case_queries(case, &g) else {
+            continue;
+        };
+        let open = serde_json::json!({
+            "map": case.name,
+            "text": case.text,
+            "queries": queries.iter().map(|[a, b]| [a.x, a.y, b.x, b.y]).collect::<Vec<_>>(),
+        });
+        std::fs::write(format!("{dir}/{}.open.json", case.name), open.to_string())
+            .expect("write the open file");
+    }
 }
 
 /// A map's problems as points (the `.scen` or generated ones, then the drag's frames: the

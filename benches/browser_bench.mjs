@@ -12,7 +12,7 @@
 //     planning worker), the longest problem, the goal dragged, the tab's memory.
 // Prints one Markdown section on stdout. Run after `make dist` and `cargo bench --bench map`
 // (which writes target/bench-scenes/slam_600x500.pgm): node benches/browser_bench.mjs
-import { existsSync, readFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { serveDist, launch, openPage, waitReady, frames, screenOf, ROOT } from '../tests/browser/harness.mjs';
 
 const LOADS = 5;
@@ -187,17 +187,25 @@ async function vertexDrag(browser, scene) {
 
 /**
  * The big-map cases benches/big_maps.rs wrote (target/bench-scenes/maps/*.case.json): the
- * shared Paris (512 cells) and NewYork (1024) when they were measured, else the generated
- * cities of those sizes. @returns {[number, string][]}
+ * shared Paris (512 cells, else the generated 512-cell city) and NewYork (1024) when they
+ * were measured, and always the generated 1024-cell city (the tab's memory on a map every
+ * clone has: its `.open.json`, which every run of big_maps writes, when no case was
+ * measured for it). With `BENCH_MAPS=NAME[,NAME…]` (as big_maps) only the shared and
+ * 512-cell maps named there. @returns {[number, string][]}
  */
 function bigCases() {
   const dir = ROOT + 'target/bench-scenes/maps/';
+  const only = (process.env.BENCH_MAPS ?? '').split(',').map((x) => x.trim()).filter(Boolean);
+  const wanted = (/** @type {string} */ n) => !only.length || only.some((o) => n.includes(o));
   /** @param {string[]} names */
-  const pick = (names) => names.map((n) => `${dir}${n}.case.json`).find((f) => existsSync(f));
+  const pick = (names) =>
+    names.filter(wanted).map((n) => `${dir}${n}.case.json`).find((f) => existsSync(f));
+  const city = ['gen-city-1024.case.json', 'gen-city-1024.open.json'].map((n) => dir + n).find((f) => existsSync(f));
   /** @type {[number, string|undefined][]} */
   const all = [
     [512, pick(['Paris_0_512', 'gen-city-512'])],
-    [1024, pick(['NewYork_1_1024', 'gen-city-1024'])],
+    [1024, pick(['NewYork_1_1024'])],
+    [1024, city],
   ];
   return /** @type {[number, string][]} */ (all.filter(([, f]) => f));
 }
@@ -449,8 +457,24 @@ try {
   // 4. Big city maps (issue 25 items 4 and 5), opened through the map file input.
   const big = [];
   for (const [cells, file] of bigCases()) big.push(await bigMap(browser, cells, file));
+  // Each big map's figures for the one table of issue 25's targets (benches/issue25.mjs).
+  mkdirSync(ROOT + 'target/bench', { recursive: true });
+  writeFileSync(
+    ROOT + 'target/bench/browser_big_maps.json',
+    JSON.stringify({
+      maps: big.map((r) => ({
+        map: r.map,
+        cells: r.cells,
+        first_path_ms: r.firstPath,
+        longest_ms: r.longest,
+        drag_p95_ms: quantile(r.drag.times, 0.95),
+        drag_frames: r.drag.times.length,
+        memory: r.memory,
+      })),
+    }),
+  );
   console.log('\n### Browser: big maps (issue 25; headless Chromium, loopback)\n');
-  console.log(`The city maps of the big-map bench (benches/big_maps.rs writes their .map text; the shared Paris_0_512 and NewYork_1_1024 when it read ../shared, else its generated cities), 2 px a cell, in a 1280 × 800 page with the default layers; times from the action in the page (the file input's change event; the editor's nudge of both ends) to the first animation frame after the answer landed from the worker; the drag as the app times its frames (the worker's round trip + the draw), ${FRAMES} frames.`);
+  console.log(`The city maps of the big-map bench (benches/big_maps.rs writes their .map text; the shared Paris_0_512 and NewYork_1_1024 when it read ../shared, else its generated 512-cell city; and its generated 1024-cell city always), 2 px a cell, in a 1280 × 800 page with the default layers; times from the action in the page (the file input's change event; the editor's nudge of both ends) to the first animation frame after the answer landed from the worker; the drag as the app times its frames (the worker's round trip + the draw), ${FRAMES} frames.`);
   console.log('');
   console.log('| measure | value |');
   console.log('|---|---|');

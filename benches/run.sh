@@ -2,6 +2,14 @@
 # `make bench`: every benchmark piece in one run, on this machine, as one Markdown report.
 # Each piece prints a Markdown section (### title + table) on stdout; their chatter goes to
 # target/bench/bench.log. The report is also written to target/bench/bench.md.
+# On a loaded machine a whole run takes long; two filters keep it to what is asked:
+#   BENCH_MAPS=NAME[,NAME…]   the big-map pieces run only the maps whose name holds one
+#                             (e.g. BENCH_MAPS=Paris,brc203d,maze,gen-city-1024);
+#   BENCH_PIECES=NAME[,NAME…] only these pieces (names as below: detect-native, plan-native,
+#                             map-native, …, big-maps, big-maps-wasm, wasm-size, browser,
+#                             issue25), e.g. BENCH_PIECES=big-maps,big-maps-wasm,issue25.
+# (BIG_ONLY=1 runs only the browser piece's big maps: the generated 1024-cell city always,
+# Paris and NewYork when measured.)
 set -uo pipefail
 cd "$(dirname "$0")/.."
 mkdir -p target/bench
@@ -12,13 +20,18 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
 {
   echo "## turnpath benchmarks"
   echo
-  echo "$(date -u +%Y-%m-%d), ${cpu:-unknown CPU}, $(nproc) cores, rustc $(rustc --version | cut -d' ' -f2), node $(node --version)"
+  echo "$(date -u +%Y-%m-%d), ${cpu:-unknown CPU}, $(nproc) cores, rustc $(rustc --version | cut -d' ' -f2), node $(node --version), load average $(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)"
+  [ -n "${BENCH_MAPS:-}" ] && echo && echo "Big maps: only those named in BENCH_MAPS=$BENCH_MAPS."
+  [ -n "${BENCH_PIECES:-}" ] && echo && echo "Pieces: only BENCH_PIECES=$BENCH_PIECES."
   echo
 } | tee "$out"
+# The big-map pieces' raw figures for the issue 25 table: this run's only.
+rm -f target/bench/big_maps.json target/bench/wasm_big_maps.json target/bench/browser_big_maps.json
 
 status=0
 piece() { # name, command…
   local name=$1; shift
+  if [ -n "${BENCH_PIECES:-}" ] && [[ ",$BENCH_PIECES," != *",$name,"* ]]; then return 0; fi
   echo "== $name: $*" >> "$log"
   if ! "$@" 2>> "$log" | tee -a "$log" | sed -n '/^###/,$p' | tee -a "$out"; then
     echo "(bench piece '$name' failed; see $log)" | tee -a "$out"
@@ -43,9 +56,15 @@ piece map-native cargo bench --bench map
 [ -f benches/polyanya_plan.mjs ] && piece polyanya node benches/polyanya_plan.mjs
 # Real maps at scale (issue 25): the shared Moving AI maps when ../shared is there, generated
 # ones always; the Polyanya peer built natively first, run by the bench on the same free region.
+# Without the peer (its build failed: no registry, say) turnpath's figures still run, the
+# Polyanya columns empty ("no peer").
 big_maps() {
-  cargo build --release --manifest-path benches/polyanya/Cargo.toml >&2 &&
+  if cargo build --release --manifest-path benches/polyanya/Cargo.toml >&2; then
     cargo bench --bench big_maps -- --peer benches/polyanya/target/release/polyanya-bench
+  else
+    echo "note: the Polyanya peer (benches/polyanya) did not build; big maps run without it" >&2
+    cargo bench --bench big_maps
+  fi
 }
 piece big-maps big_maps
 [ -f benches/wasm_big_maps.mjs ] && piece big-maps-wasm node benches/wasm_big_maps.mjs
@@ -76,5 +95,7 @@ wasm_size() {
 piece wasm-size wasm_size
 # The app in headless Chromium.
 [ -f benches/browser_bench.mjs ] && piece browser node benches/browser_bench.mjs
+# Issue 25's targets in one table, from the big-map pieces' figures above.
+piece issue25 node benches/issue25.mjs
 echo "report: $out (full log: $log)"
 exit $status

@@ -12,9 +12,12 @@
 // after the map (it only grows: the engine's peak) and the process's peak resident set.
 // Polyanya as wasm32-wasip1 under node:wasi on the same free region (the *.peer.json files
 // the native bench wrote with --peer), when its wasm build is there. Prints a Markdown section.
-// Usage: node benches/wasm_big_maps.mjs [--only NAME[,NAME…]]
+// Usage: node benches/wasm_big_maps.mjs [--only NAME[,NAME…]] (or BENCH_MAPS=NAME[,NAME…]).
+// The rows' raw figures go to target/bench/wasm_big_maps.json for benches/issue25.mjs.
+// BENCH_WASI_TARGET names Polyanya's wasm target (default wasm32-wasip1; a target that is
+// not installed shows the note a machine without it gets).
 import { execFileSync } from "node:child_process";
-import { closeSync, existsSync, openSync, readdirSync, readFileSync } from "node:fs";
+import { closeSync, existsSync, mkdirSync, openSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
 import { createRequire } from "node:module";
 import { performance } from "node:perf_hooks";
 import { WASI } from "node:wasi";
@@ -124,12 +127,13 @@ function edit(e, scene, ed, ends, flags, name) {
 
 /** Polyanya (wasm32-wasip1, node:wasi) on the peer scenes, or why not. */
 function polyanyaWasi(files) {
-  const wasmFile = root + "benches/polyanya/target/wasm32-wasip1/release/polyanya-bench.wasm";
+  const target = process.env.BENCH_WASI_TARGET || "wasm32-wasip1";
+  const wasmFile = root + `benches/polyanya/target/${target}/release/polyanya-bench.wasm`;
   if (!existsSync(wasmFile)) {
     try {
-      execFileSync("cargo", ["build", "--release", "--target", "wasm32-wasip1", "--manifest-path", root + "benches/polyanya/Cargo.toml"], { stdio: ["ignore", "ignore", "inherit"] });
+      execFileSync("cargo", ["build", "--release", "--target", target, "--manifest-path", root + "benches/polyanya/Cargo.toml"], { stdio: ["ignore", "ignore", "inherit"] });
     } catch {
-      return { note: "Polyanya's wasm32-wasip1 build failed or the target is not installed (`make wasi-target`: `rustup target add wasm32-wasip1`); its wasm figures are skipped." };
+      return { note: `Polyanya's ${target} build failed or the target is not installed (\`make wasi-target\`: \`rustup target add ${target}\`); its wasm figures are skipped.` };
     }
   }
   if (!files.length) return { note: "no *.peer.json (run the native bench with --peer, as `make bench` does): Polyanya's wasm figures are skipped." };
@@ -153,9 +157,13 @@ function polyanyaWasi(files) {
 }
 
 const rows = [], editRows = [], flags = [];
+// Each map's figures for the one table of issue 25's targets (benches/issue25.mjs).
+const raw = [];
 // `--only NAME[,NAME…]`: the maps whose name holds one of them (as the native bench's --only).
 const onlyArg = process.argv.indexOf("--only");
-const only = onlyArg >= 0 ? process.argv[onlyArg + 1].split(",") : [""];
+const onlyList = onlyArg >= 0 ? process.argv[onlyArg + 1] : (process.env.BENCH_MAPS ?? "");
+const only = onlyList.split(",").map((x) => x.trim()).filter(Boolean);
+if (!only.length) only.push("");
 const cases = readdirSync(dir).filter((n) => n.endsWith(".case.json") && only.some((o) => n.includes(o))).sort();
 const peerFiles = cases.map((f) => f.replace(".case.json", ".peer.json")).filter((f) => existsSync(dir + f));
 const peer = polyanyaWasi(peerFiles);
@@ -216,12 +224,23 @@ for (const f of cases) {
   const pq = p?.queries?.slice(0, PROBLEMS).map((q) => q.cpu_ms ?? q.ms) ?? [];
   const pQuery = pq.length ? pq.reduce((a, b) => a + b, 0) / pq.length : NaN;
   const pBake = p ? (p.bake_query_cpu_ms ?? p.bake_query_ms) : NaN;
+  let pBad = 0;
   if (p) (p.queries ?? []).forEach((q, i) => {
     const n = c.lengths[i];
-    if (q.length !== n && !(Math.abs(q.length - n) <= 1e-5 * Math.max(q.length, n))) flags.push(`${c.map}, query ${i}: Polyanya wasm ${q.length} vs turnpath native ${n}`);
+    if (q.length !== n && !(Math.abs(q.length - n) <= 1e-5 * Math.max(q.length, n))) {
+      pBad++;
+      flags.push(`${c.map}, query ${i}: Polyanya wasm ${q.length} vs turnpath native ${n}`);
+    }
   });
   const f1 = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : "—");
   console.error(JSON.stringify({ map: c.map, open_cpu_ms: openCpu, query_cpu_ms: queryCpu, frames, frame_cpu: frameCpu, memory: mem, polyanya: p ?? null }));
+  const editRaw = Object.fromEntries(Object.entries(edits).filter(([, r]) => r).map(([k, r]) => [k, { wall_p95_ms: at(r.wall, 0.95), cpu_p95_ms: at(r.cpu, 0.95), frames: r.wall.length, bad: r.bad }]));
+  raw.push({
+    map: c.map, graphs: [...planners], open_cpu_ms: openCpu, query_cpu_ms: queryCpu,
+    drag_wall_p50_ms: at(frames, 0.5), drag_wall_p95_ms: at(frames, 0.95), drag_cpu_p95_ms: at(frameCpu, 0.95),
+    edits: editRaw, memory: mem, lengths_differ: bad, lengths: lengths.length,
+    polyanya: p ? { bake_query_ms: pBake, query_ms: pQuery, lengths_differ: pBad, lengths: (p.queries ?? []).length } : null,
+  });
   rows.push(`| ${c.map} | ${openCpu.toFixed(1)} | ${f1(pBake)} | ${f1(openCpu / pBake)}× | ${queryCpu.toFixed(2)} | ${f1(pQuery, 2)} | ${f1(queryCpu / pQuery)}× | ${at(frames, 0.5).toFixed(2)} / ${at(frames, 0.95).toFixed(2)}; CPU ${f1(at(frameCpu, 0.95), 2)} | ${[...planners].join(", ")} | ${bad ? `**${bad} differ**` : "all"} of ${lengths.length} |`);
   const cell = (r) => (r ? `${f1(at(r.wall, 0.5), 2)} / ${f1(at(r.wall, 0.95), 2)} / ${f1(Math.max(...r.wall), 2)}; CPU ${f1(at(r.cpu, 0.95), 2)} (${r.wall.length} frames)${r.bad ? ` (**${r.bad} differ**)` : ""}` : "none");
   const worst = Math.max(...Object.values(edits).filter(Boolean).map((r) => at(r.cpu, 0.95)));
@@ -238,4 +257,6 @@ console.log("\nObstacle edits in wasm (the native bench's furniture and wall cor
 console.log("| map | furniture: wall p50 / p95 / max ms; CPU p95 | wall corner: the same | CPU p95 ≤ 16 ms | wasm memory MB | Node peak RSS MB |");
 console.log("|---|---:|---:|---|---:|---:|");
 editRows.forEach((r) => console.log(r));
+mkdirSync(root + "target/bench", { recursive: true });
+writeFileSync(root + "target/bench/wasm_big_maps.json", JSON.stringify({ node: process.version, polyanya_note: peer.note ?? null, maps: raw }));
 if (flags.length) console.log(`\nLengths that differ, and other problems:\n\n${flags.map((x) => `- ${x}`).join("\n")}`);

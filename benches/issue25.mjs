@@ -1,0 +1,122 @@
+// Issue 25's targets in one table (`make bench`, after the big-map pieces): every map the
+// native bench measured (benches/big_maps.rs → target/bench/big_maps.json), beside its wasm
+// figures (benches/wasm_big_maps.mjs → target/bench/wasm_big_maps.json) and, for the maps
+// the browser bench opened, the tab's memory (benches/browser_bench.mjs →
+// target/bench/browser_big_maps.json); each figure next to Polyanya's from the same run and
+// a met / not met per target. A piece that did not run leaves its columns empty with a note.
+// Reads only those files (no planning here). Usage: node benches/issue25.mjs
+import { existsSync, readFileSync } from "node:fs";
+
+const root = new URL("..", import.meta.url).pathname;
+const read = (name) => {
+  const f = `${root}target/bench/${name}`;
+  return existsSync(f) ? JSON.parse(readFileSync(f, "utf8")) : null;
+};
+const native = read("big_maps.json");
+const wasm = read("wasm_big_maps.json");
+const browser = read("browser_big_maps.json");
+
+const TOL = 1e-5;
+const PROBLEMS = 6;
+/** Issue 25's bounds (item 3: open, query, drag, edit; item 5: memory). */
+const DRAG_MS = 8, EDIT_MS = 16, MEMORY_MB = 300;
+
+const num = (x) => (typeof x === "number" && Number.isFinite(x) ? x : NaN);
+const f = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : "—");
+const mean = (v) => (v.length ? v.reduce((a, b) => a + b, 0) / v.length : NaN);
+/** "figure" and met / not met against `bound` (— when either is missing). */
+function judged(figure, bound, d = 1) {
+  if (!Number.isFinite(figure) || !Number.isFinite(bound)) return { text: f(figure, d), met: null };
+  const met = figure <= bound;
+  return { text: `${f(figure, d)}, ${met ? "met" : "**not met**"}`, met };
+}
+/** Ours against Polyanya's: "ours vs theirs (ratio×), met" with the target ours ≤ 1.0 × theirs. */
+function versus(ours, theirs, d = 1) {
+  if (!Number.isFinite(ours)) return { text: "—", met: null };
+  if (!Number.isFinite(theirs)) return { text: `${f(ours, d)} vs — (no peer)`, met: null };
+  const met = ours <= theirs;
+  return { text: `${f(ours, d)} vs ${f(theirs, d)} (${(ours / theirs).toFixed(2)}×), ${met ? "met" : "**not met**"}`, met };
+}
+const sameLength = (a, b) => a === b || Math.abs(a - b) <= TOL * Math.max(Math.abs(a), Math.abs(b));
+
+console.log("\n### Issue 25: every target, native and wasm, beside Polyanya in the same run\n");
+if (!native) {
+  console.log("No target/bench/big_maps.json: the native big-map piece did not run or failed (see target/bench/bench.log); nothing to judge.");
+  process.exit(0);
+}
+const wasmOf = new Map((wasm?.maps ?? []).map((m) => [m.map, m]));
+const tabOf = new Map((browser?.maps ?? []).map((m) => [m.map, m]));
+console.log(
+  `${native.note} A cell is 2 × 2 px (cell (x, y) covers [2x, 2x + 2] × [2y, 2y + 2] in the pixel-area frame, y down; ` +
+    "a problem's ends at its cells' centres, (2x + 1, 2y + 1)); turnpath plans the map's scene at corner simplification 0 " +
+    "(the exact outline of the blocked cells, `convexify: false`, margin 0) and Polyanya 0.18 (`default-features = false`, " +
+    "merged and baked mesh) the exact outline of the free cells around the start: the same free region. " +
+    "**graph** = the planner the engine picked by default (`Plan::graph` natively: `GraphMode::Auto`; wasm: `Engine.graph_mode()` " +
+    "with the page's choice for a map, `set_full_graph(false)`). Times are CPU ms of the measuring thread unless marked wall. " +
+    "**open** = map → first path, a fresh planner: natively the `.map` text (in memory, not read from disk) → cells → outlines → " +
+    "scene → path; in wasm `Engine.open_movingai` (the same text) → `set_scene` → `plan`, a fresh Engine; beside Polyanya's " +
+    "bake + one query (triangulate, merge, bake, query, from the free region's rings in memory: its tracing of the cells is " +
+    "not counted), natively and as wasm32-wasip1 under Node. **query** = the six problems in turn on one planner, twice " +
+    "(the ends moved across the map; mean per query) beside Polyanya's query on its baked mesh (natively the mean of each " +
+    "problem's wall median, in wasm of its CPU ms). **drag** = the first goal moved round a 3-cell circle in wasm, CPU p95 " +
+    `per frame (wall p95 after it), target ≤ ${DRAG_MS} ms at 1024 cells. **edit** = the worse of the furniture and the ` +
+    `wall-corner edit (60 frames each through the live-edit path), CPU p95 per frame, target ≤ ${EDIT_MS} ms at 512 cells. ` +
+    "**memory** = natively the peak resident set of a child process that opens the map and plans its problems; in the tab the " +
+    "page's JS heap + every wasm memory (page and workers) over the DevTools protocol after the map was opened, its longest " +
+    `problem planned and the goal dragged (only the maps the browser bench opens); target ≤ ${MEMORY_MB} MB at 1024 cells. ` +
+    "The drag, edit and memory bounds are applied to every map (a map smaller than the target's is judged by the same bound). " +
+    `**lengths** = turnpath native vs Polyanya native and wasm (${TOL} relative) and turnpath wasm vs native (1e-9).\n`,
+);
+if (!wasm) console.log("No target/bench/wasm_big_maps.json: the wasm piece did not run or failed; its columns are empty.\n");
+else if (wasm.polyanya_note) console.log(`${wasm.polyanya_note}\n`);
+if (!browser) console.log("No target/bench/browser_big_maps.json: the browser bench did not run or failed; the tab's memory is empty.\n");
+
+console.log("| map (cells) | graph: native; wasm | open native ms vs Polyanya | open wasm ms vs Polyanya wasm | query native ms vs Polyanya | query wasm ms vs Polyanya wasm | drag wasm CPU p95 ms (wall p95) | edit native CPU p95 ms | edit wasm CPU p95 ms | memory native peak MB | memory in the tab MB | lengths equal |");
+console.log("|---|---|---|---|---|---|---|---|---|---|---|---|");
+const tally = { met: 0, not: 0, missing: 0 };
+const count = (c) => (c.met === true ? tally.met++ : c.met === false ? tally.not++ : tally.missing++);
+for (const { turnpath: a, polyanya: b } of native.maps) {
+  const w = wasmOf.get(a.map), tab = tabOf.get(a.map);
+  const qs = b?.queries ?? [];
+  const pQuery = mean(qs.slice(0, PROBLEMS).map((q) => num(q.ms)));
+  const pBake = num(b?.bake_query_cpu_ms ?? b?.bake_query_ms);
+  const nativeEdits = (a.edits ?? []).filter((e) => e.invalid === null || e.invalid === undefined);
+  const worst = (list) => (list.some(Number.isFinite) ? Math.max(...list.filter(Number.isFinite)) : NaN);
+  const cells = [
+    versus(num(a.open_cpu_ms), pBake),
+    versus(num(w?.open_cpu_ms), num(w?.polyanya?.bake_query_ms)),
+    versus(num(a.query_cpu_ms), pQuery, 2),
+    versus(num(w?.query_cpu_ms), num(w?.polyanya?.query_ms), 2),
+  ];
+  const drag = judged(num(w?.drag_cpu_p95_ms), DRAG_MS, 2);
+  drag.text += w ? ` (${f(num(w.drag_wall_p95_ms), 2)})` : "";
+  const editN = judged(worst(nativeEdits.map((e) => num(e.cpu_p95_ms))), EDIT_MS, 2);
+  const editW = judged(worst(Object.values(w?.edits ?? {}).map((e) => num(e.cpu_p95_ms))), EDIT_MS, 2);
+  const memN = judged(num(a.memory?.peak_mb), MEMORY_MB);
+  // Not opened in the tab: the wasm memory under Node (wasm_big_maps.mjs), not judged.
+  const node = w?.memory?.wasm_mb === undefined ? "" : `; wasm under Node ${f(num(w.memory.wasm_mb))}`;
+  const memT = tab ? judged(num(tab.memory?.jsHeapUsed) + num(tab.memory?.wasm), MEMORY_MB) : { text: `not opened in the tab${node}`, met: null };
+  [...cells, drag, editN, editW, memN].forEach(count);
+  if (tab) count(memT);
+  // Lengths: turnpath native against Polyanya native, and the wasm pieces' own checks.
+  const ours = (a.lengths ?? []).map((x) => (x === null ? Infinity : x));
+  const theirs = qs.map((q) => (q.length === null ? Infinity : q.length));
+  const differ = [];
+  if (b) {
+    const n = ours.filter((x, i) => i < theirs.length && !sameLength(x, theirs[i])).length;
+    if (n) differ.push(`${n} vs Polyanya`);
+  }
+  if (w?.lengths_differ) differ.push(`${w.lengths_differ} wasm vs native`);
+  if (w?.polyanya?.lengths_differ) differ.push(`${w.polyanya.lengths_differ} Polyanya wasm`);
+  const checked = [b ? "Polyanya" : null, w ? "wasm" : null, w?.polyanya ? "Polyanya wasm" : null].filter(Boolean);
+  const lengths = differ.length ? `**${differ.join(", ")} differ** of ${ours.length}` : checked.length ? `all ${ours.length} (${checked.join(", ")})` : "no peer, no wasm";
+  const graphs = `${(a.graphs ?? []).join(", ") || "—"}; ${(w?.graphs ?? []).join(", ") || "—"}`;
+  const [wc, hc] = a.cells ?? [];
+  console.log(`| ${a.map} (${wc}×${hc}) | ${graphs} | ${cells.map((c) => c.text).join(" | ")} | ${drag.text} | ${editN.text} | ${editW.text} | ${memN.text} | ${memT.text} | ${lengths} |`);
+}
+console.log(`\nTargets met: ${tally.met}; not met: ${tally.not}; not measured (a piece or the peer missing): ${tally.missing}.`);
+try {
+  console.log(`Machine load average at the end: ${readFileSync("/proc/loadavg", "utf8").split(" ").slice(0, 3).join(" ")} (wall figures scale with it; CPU figures much less).`);
+} catch {
+  /* not Linux */
+}
