@@ -37,6 +37,7 @@ function versus(ours, theirs, d = 1) {
   const met = ours <= theirs;
   return { text: `${f(ours, d)} vs ${f(theirs, d)} (${(ours / theirs).toFixed(2)}×), ${met ? "met" : "**not met**"}`, met };
 }
+const wall = (c) => ({ ...c, text: `${c.text} (wall)` });
 const sameLength = (a, b) => a === b || Math.abs(a - b) <= TOL * Math.max(Math.abs(a), Math.abs(b));
 
 console.log("\n### Issue 25: every target, native and wasm, beside Polyanya in the same run\n");
@@ -85,7 +86,8 @@ for (const { turnpath: a, polyanya: b } of native.maps) {
   const cells = [
     versus(num(a.open_cpu_ms), pBake),
     versus(num(w?.open_cpu_ms), num(w?.polyanya?.bake_query_ms)),
-    versus(num(a.query_cpu_ms), pQuery, 2),
+    // Below the CPU clock's tick a batch reads 0: the wall mean then (marked).
+    a.query_cpu_ms > 0 ? versus(num(a.query_cpu_ms), pQuery, 2) : wall(versus(num(a.query_ms), pQuery, 2)),
     versus(num(w?.query_cpu_ms), num(w?.polyanya?.query_ms), 2),
   ];
   const drag = judged(num(w?.drag_cpu_p95_ms), DRAG_MS, 2);
