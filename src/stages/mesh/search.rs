@@ -126,90 +126,145 @@ pub fn search_within(mesh: &NavMesh, start: Point, goal: Point, max_expanded: us
             expanded: 0,
         });
     }
+    // The last search's buffers, cleared: no allocation or fill that follows the map.
+    let mut scratch = SCRATCH.with(|s| s.take());
+    scratch.begin(mesh.sector.len());
     let mut s = Search {
         mesh,
         goal,
         goals,
-        roots: vec![Root {
-            vertex: NONE,
-            at: start,
-            parent: NONE,
-            g: 0.0,
-            fan: NONE,
-        }],
-        nodes: Vec::new(),
-        heap: BinaryHeap::new(),
-        best: vec![f64::INFINITY; mesh.sector.len()],
-        next: Vec::new(),
+        scratch,
         expanded: 0,
     };
-    for &t in &starts {
-        let tri = mesh.tris[t as usize];
-        for i in 0..3 {
-            let (p, q) = (tri[i], tri[(i + 1) % 3]);
-            if orient(mesh.points[p as usize], mesh.points[q as usize], start)
-                == Orientation::Collinear
-            {
-                continue; // The start is on this edge: the triangle beyond holds it too.
-            }
-            let (x, y) = (s.vertex(0, p), s.vertex(0, q));
-            s.push_across(0, t, i, x, y);
+    let found = s.run(start, &starts, max_expanded);
+    SCRATCH.with(|k| k.replace(s.scratch));
+    found
+}
+
+thread_local! {
+    /// One search's buffers, kept for the next (a query on a kept mesh allocates nothing
+    /// in proportion to the map: `best` is reset by a generation stamp, not a fill).
+    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::default();
+}
+
+/// A search's working storage (see [`SCRATCH`]).
+#[derive(Default)]
+struct Scratch {
+    roots: Vec<Root>,
+    nodes: Vec<Node>,
+    heap: BinaryHeap<Entry>,
+    /// The successors of the node being expanded, not yet queued.
+    next: Vec<Node>,
+    /// The best g each fan's vertex was made a root with, where `stamp` is this search's.
+    best: Vec<f64>,
+    stamp: Vec<u32>,
+    generation: u32,
+}
+
+impl Scratch {
+    /// Ready for a search over a mesh of `fans` corners.
+    fn begin(&mut self, fans: usize) {
+        self.roots.clear();
+        self.nodes.clear();
+        self.heap.clear();
+        self.next.clear();
+        if self.best.len() < fans {
+            self.best.resize(fans, f64::INFINITY);
+            self.stamp.resize(fans, 0);
+        }
+        self.generation = self.generation.wrapping_add(1);
+        if self.generation == 0 {
+            self.stamp.fill(0);
+            self.generation = 1;
         }
     }
-    s.flush();
-    while let Some(e) = s.heap.pop() {
-        if e.node == NONE {
-            return Searched::Found(s.path(e.root));
-        }
-        let mut n = s.nodes[e.node as usize];
-        loop {
-            let root = &s.roots[n.root as usize];
-            if root.fan != NONE && root.g > s.best[root.fan as usize] * (1.0 + SLACK) {
-                break; // A cheaper way to this fan's vertex was found since.
-            }
-            s.expanded += 1;
-            if s.expanded > max_expanded {
-                return Searched::Capped(s.expanded);
-            }
-            s.expand(n);
-            // Intermediate pruning: a lone successor is expanded now, not queued.
-            match s.next.as_slice() {
-                [one] if !s.goals.contains(&one.tri) => {
-                    n = *one;
-                    s.next.clear();
-                }
-                _ => {
-                    s.flush();
-                    break;
-                }
-            }
+
+    /// The best g fan `f`'s vertex was a root with in this search (∞: not yet).
+    fn best(&self, f: u32) -> f64 {
+        if self.stamp[f as usize] == self.generation {
+            self.best[f as usize]
+        } else {
+            f64::INFINITY
         }
     }
-    Searched::NoPath(s.expanded)
+
+    fn set_best(&mut self, f: u32, g: f64) {
+        self.stamp[f as usize] = self.generation;
+        self.best[f as usize] = g;
+    }
 }
 
 struct Search<'a> {
     mesh: &'a NavMesh,
     goal: Point,
     goals: Vec<u32>,
-    roots: Vec<Root>,
-    nodes: Vec<Node>,
-    heap: BinaryHeap<Entry>,
-    /// The best g each fan's vertex was made a root with.
-    best: Vec<f64>,
-    /// The successors of the node being expanded, not yet queued.
-    next: Vec<Node>,
+    scratch: Scratch,
     expanded: usize,
 }
 
 use Orientation::{Clockwise as Cw, Collinear as Co, CounterClockwise as Ccw};
 
 impl Search<'_> {
+    /// The search proper, from `start` in its triangles `starts`.
+    fn run(&mut self, start: Point, starts: &[u32], max_expanded: usize) -> Searched {
+        let mesh = self.mesh;
+        self.scratch.roots.push(Root {
+            vertex: NONE,
+            at: start,
+            parent: NONE,
+            g: 0.0,
+            fan: NONE,
+        });
+        for &t in starts {
+            let tri = mesh.tris[t as usize];
+            for i in 0..3 {
+                let (p, q) = (tri[i], tri[(i + 1) % 3]);
+                if orient(mesh.points[p as usize], mesh.points[q as usize], start)
+                    == Orientation::Collinear
+                {
+                    continue; // The start is on this edge: the triangle beyond holds it too.
+                }
+                let (x, y) = (self.vertex(0, p), self.vertex(0, q));
+                self.push_across(0, t, i, x, y);
+            }
+        }
+        self.flush();
+        while let Some(e) = self.scratch.heap.pop() {
+            if e.node == NONE {
+                return Searched::Found(self.path(e.root));
+            }
+            let mut n = self.scratch.nodes[e.node as usize];
+            loop {
+                let root = &self.scratch.roots[n.root as usize];
+                if root.fan != NONE && root.g > self.scratch.best(root.fan) * (1.0 + SLACK) {
+                    break; // A cheaper way to this fan's vertex was found since.
+                }
+                self.expanded += 1;
+                if self.expanded > max_expanded {
+                    return Searched::Capped(self.expanded);
+                }
+                self.expand(n);
+                // Intermediate pruning: a lone successor is expanded now, not queued.
+                match self.scratch.next.as_slice() {
+                    [one] if !self.goals.contains(&one.tri) => {
+                        n = *one;
+                        self.scratch.next.clear();
+                    }
+                    _ => {
+                        self.flush();
+                        break;
+                    }
+                }
+            }
+        }
+        Searched::NoPath(self.expanded)
+    }
+
     fn path(&self, mut r: u32) -> MeshPath {
         let mut points = vec![self.goal];
         let mut vertices = Vec::new();
         while r != NONE {
-            let root = &self.roots[r as usize];
+            let root = &self.scratch.roots[r as usize];
             points.push(root.at);
             if root.vertex != NONE {
                 vertices.push(root.vertex);
@@ -240,7 +295,7 @@ impl Search<'_> {
     /// The side of `e`'s ray that `z` is on (exact).
     fn side(&self, e: &End, z: Point) -> Orientation {
         orient(
-            self.roots[e.from as usize].at,
+            self.scratch.roots[e.from as usize].at,
             self.mesh.points[e.through as usize],
             z,
         )
@@ -256,7 +311,7 @@ impl Search<'_> {
         if self.side(e, py) == Co {
             return self.vertex(e.from, y);
         }
-        let a = self.roots[e.from as usize].at;
+        let a = self.scratch.roots[e.from as usize].at;
         let dir = self.mesh.points[e.through as usize] - a;
         let den = (py - px).perp(&dir);
         if den == 0.0 {
@@ -288,7 +343,7 @@ impl Search<'_> {
             return;
         }
         // Beyond, the edge runs the other way: P' is this edge's end, so ip' = y.
-        self.next.push(Node {
+        self.scratch.next.push(Node {
             root: r,
             tri: u,
             edge: j as u8,
@@ -299,19 +354,19 @@ impl Search<'_> {
 
     /// Move the successors in `next` to the heap.
     fn flush(&mut self) {
-        for k in 0..self.next.len() {
-            let n = self.next[k];
-            let root = &self.roots[n.root as usize];
+        for k in 0..self.scratch.next.len() {
+            let n = self.scratch.next[k];
+            let root = &self.scratch.roots[n.root as usize];
             let f = root.g + self.h(root.at, n.ip.at, n.iq.at);
-            self.nodes.push(n);
-            self.heap.push(Entry {
+            self.scratch.nodes.push(n);
+            self.scratch.heap.push(Entry {
                 f,
                 g: root.g,
-                node: self.nodes.len() as u32 - 1,
+                node: self.scratch.nodes.len() as u32 - 1,
                 root: n.root,
             });
         }
-        self.next.clear();
+        self.scratch.next.clear();
     }
 
     /// A new root at corner `c` of triangle `t` (reached from root `r`), or `None` when
@@ -324,21 +379,22 @@ impl Search<'_> {
         }
         let v = self.mesh.tris[t as usize][c];
         let at = self.mesh.points[v as usize];
-        let from = &self.roots[r as usize];
+        let from = &self.scratch.roots[r as usize];
         let g = from.g + (at - from.at).norm();
         let fan = self.mesh.sector[slot];
-        if g > self.best[fan as usize] * (1.0 + SLACK) {
+        let best = self.scratch.best(fan);
+        if g > best * (1.0 + SLACK) {
             return None;
         }
-        self.best[fan as usize] = self.best[fan as usize].min(g);
-        self.roots.push(Root {
+        self.scratch.set_best(fan, best.min(g));
+        self.scratch.roots.push(Root {
             vertex: v,
             at,
             parent: r,
             g,
             fan,
         });
-        Some(self.roots.len() as u32 - 1)
+        Some(self.scratch.roots.len() as u32 - 1)
     }
 
     /// h: the length from `root` through the interval [a, b] to the goal.
@@ -372,7 +428,7 @@ impl Search<'_> {
         let [vp, vq, vo] = [tri[k], tri[kq], tri[ko]];
         let [p, q, o] = [vp, vq, vo].map(|v| mesh.points[v as usize]);
         let root = n.root;
-        let r = self.roots[root as usize].at;
+        let r = self.scratch.roots[root as usize].at;
         // Edge Q–O is the triangle's edge kq, O–P its edge ko.
         let (eqo, eop) = (kq, ko);
         if orient(p, q, r) == Co {
@@ -468,9 +524,9 @@ impl Search<'_> {
 
     /// The goal, seen from root `r`.
     fn goal_via(&mut self, r: u32) {
-        let root = &self.roots[r as usize];
+        let root = &self.scratch.roots[r as usize];
         let f = root.g + (self.goal - root.at).norm();
-        self.heap.push(Entry {
+        self.scratch.heap.push(Entry {
             f,
             g: f,
             node: NONE,
