@@ -79,6 +79,14 @@ pub(super) struct MeshCache {
 }
 
 impl MeshCache {
+    /// Whether the kept mesh is of `inflated` (the same stage) and holds `p` strictly
+    /// inside a free triangle ([`NavMesh::strictly_free`]); false when unsure. The mesh's
+    /// blocked region covers the scene's obstacles (their own rings, or their bands), so
+    /// such a `p` is on no obstacle's edge and in none.
+    pub(super) fn free_at(&self, inflated: &Arc<Vec<Ring>>, p: Point) -> bool {
+        matches!(&self.kept, Some((i, _, Some(m))) if Arc::ptr_eq(i, inflated) && m.strictly_free(p))
+    }
+
     /// The shortest path between `ends` in `world` (`None`: an open world), as a graph and
     /// a search result; no path (see [`no_path`]) and past `max_work` expanded search nodes
     /// (a truncated graph) are answers too. `inflated` is the stage's banded obstacles (its

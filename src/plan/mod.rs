@@ -304,7 +304,11 @@ impl Planner {
         let obs = self.obstacles(scene, margin);
         let t1 = now();
         let world = world_box(scene, margin);
-        let (ends, nudged) = nudge::ends(scene);
+        // A kept mesh of the scene's own rings (no band, no hulls) spares the nudge its test
+        // of every ring where it holds an end strictly inside a free triangle.
+        let own = margin == 0.0 && !scene.convexify;
+        let free = |p| own && self.mesh.free_at(&obs.inflated, p);
+        let (ends, nudged) = nudge::ends_unless(scene, free);
         // Without a band the box's rules read the scene's own rings (the union's are rounded).
         let walls: Vec<&[Point]> = if margin == 0.0 {
             scene.obstacles.iter().map(|o| &o.exterior[..]).collect()

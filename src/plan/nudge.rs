@@ -18,9 +18,21 @@ use crate::scene::Scene;
 
 /// Where the plan starts and ends: `scene.start`/`scene.goal`, or the point each was
 /// moved to (see the module doc).
+#[cfg(test)]
 pub(super) fn ends(scene: &Scene) -> ([Point; 2], [Option<Point>; 2]) {
+    ends_unless(scene, |_| false)
+}
+
+/// [`ends`], taking an end where `free` says it is on free floor (off every ring, in no
+/// obstacle: a kept mesh answers that in O(1), where testing every ring follows the map)
+/// as not moved.
+pub(super) fn ends_unless(
+    scene: &Scene,
+    free: impl Fn(Point) -> bool,
+) -> ([Point; 2], [Option<Point>; 2]) {
+    let from = |p: Point| if free(p) { None } else { nudged(scene, p) };
     let moved = if scene.is_map() {
-        [nudged(scene, scene.start), nudged(scene, scene.goal)]
+        [from(scene.start), from(scene.goal)]
     } else {
         [None, None]
     };
@@ -208,6 +220,32 @@ mod tests {
         let mut drawn = stair_room(pt(4.1, 3.1));
         drawn.map = false;
         assert_eq!(ends(&drawn).1, [None, None]);
+    }
+
+    #[test]
+    fn a_kept_mesh_nudges_the_ends_as_a_fresh_plan_does() {
+        // The stair room (no band, no hulls): its mesh is of the scene's own rings. Ends
+        // on free floor, on a wall's face and on a cut corner, each planned fresh and on
+        // a planner that kept the mesh from the plan before (the nudge's shortcut).
+        let mut planner = crate::plan::Planner::default();
+        let mesh = crate::plan::PlanOptions {
+            graph: crate::plan::GraphMode::Mesh,
+            ..Default::default()
+        };
+        for start in [
+            pt(10.5, 7.5),
+            pt(7.5, 2.0),
+            pt(4.5, 3.0),
+            pt(2.0, 6.5),
+            pt(9.0, 5.0),
+        ] {
+            let s = stair_room(start);
+            let fresh = crate::plan::plan_with(&s, &mesh);
+            let kept = planner.plan(&s, &mesh);
+            assert_eq!(kept.nudged, fresh.nudged, "start {start:?}");
+            assert_eq!(kept.path, fresh.path, "start {start:?}");
+            assert_eq!(kept.length, fresh.length, "start {start:?}");
+        }
     }
 
     #[test]

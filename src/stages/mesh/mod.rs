@@ -157,6 +157,17 @@ impl NavMesh {
             .collect()
     }
 
+    /// Whether `p` lies strictly inside a free triangle (exact): then it is on no ring's
+    /// edge and inside no blocked region, which a caller may take as "free floor" without
+    /// testing every ring (the planner's nudge of a map's ends does).
+    pub fn strictly_free(&self, p: Point) -> bool {
+        let ccw = |a, b| orient(a, b, p) == Orientation::CounterClockwise;
+        (self.grid.candidates(p).iter()).any(|&t| {
+            let [a, b, c] = self.corners(t);
+            ccw(a, b) && ccw(b, c) && ccw(c, a)
+        })
+    }
+
     /// For each free triangle, whether it is joined to one of `from` across free edges
     /// (a flood: a pinch is a vertex, never crossed).
     pub fn component(&self, from: &[u32]) -> Vec<bool> {
