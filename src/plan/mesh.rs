@@ -13,6 +13,20 @@ use std::sync::Arc;
 type Queried = Option<(VisibilityGraph, SearchResult)>;
 
 impl super::Planner {
+    /// The rings the mesh avoids for the stage `obs` ([`mesh_rings`]), made once per
+    /// stage (the same `Arc` while the obstacles stay: the kept mesh's key). At margin 0
+    /// the scene's own rings: the stage's union is not made.
+    pub(super) fn mesh_rings_of(
+        &mut self,
+        scene: &crate::scene::Scene,
+        obs: &super::Stage,
+    ) -> Arc<Vec<Ring>> {
+        let rings = obs.mesh_rings(&mut self.pieces, |made| {
+            mesh_rings(scene, made.map(|m| (&m.inflated[..], &*m.holes)))
+        });
+        Arc::clone(rings)
+    }
+
     /// The mesh's answer when the plan asks for it ([`GraphMode::Mesh`], or
     /// [`GraphMode::Auto`] on a map) and it applies, else the on-demand
     /// graph's (`full`: neither, the caller builds the whole graph); with the graph mode
@@ -33,11 +47,7 @@ impl super::Planner {
         };
         let meshed = (!full && wanted && !rules.any())
             .then(|| {
-                // (At margin 0 the scene's own rings: the stage's union is not made.)
-                let rings = obs.mesh_rings(&mut self.pieces, |made| {
-                    mesh_rings(scene, made.map(|m| (&m.inflated[..], &*m.holes)))
-                });
-                let rings = Arc::clone(rings);
+                let rings = self.mesh_rings_of(scene, obs);
                 let mut answer = self
                     .mesh
                     .query(ends, (&rings, world, max_work), || rings.to_vec());
@@ -91,12 +101,12 @@ pub(super) struct MeshCache {
 }
 
 impl MeshCache {
-    /// Whether the kept mesh is of `inflated` (the same stage) and holds `p` strictly
-    /// inside a free triangle ([`NavMesh::strictly_free`]); false when unsure. The mesh's
+    /// Whether the kept mesh is of `rings` (the same stage's, [`super::Planner::mesh_rings_of`])
+    /// and holds `p` strictly inside a free triangle ([`NavMesh::strictly_free`]); false when unsure. The mesh's
     /// blocked region covers the scene's obstacles (their own rings, or their bands), so
     /// such a `p` is on no obstacle's edge and in none.
-    pub(super) fn free_at(&self, inflated: &Arc<Vec<Ring>>, p: Point) -> bool {
-        matches!(&self.kept, Some((i, _, Some(m))) if Arc::ptr_eq(i, inflated) && m.strictly_free(p))
+    pub(super) fn free_at(&self, rings: &Arc<Vec<Ring>>, p: Point) -> bool {
+        matches!(&self.kept, Some((i, _, Some(m))) if Arc::ptr_eq(i, rings) && m.strictly_free(p))
     }
 
     /// The shortest path between `ends` in `world` (`None`: an open world), as a graph and

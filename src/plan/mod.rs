@@ -280,8 +280,10 @@ impl Planner {
         let world = world_box(scene, margin);
         // A kept mesh of the scene's own rings (no band, no hulls) spares the nudge its test
         // of every ring where it holds an end strictly inside a free triangle.
-        let own = margin == 0.0 && !scene.convexify;
-        let free = |p| own && self.mesh.free_at(&obs.inflated, p);
+        // (A map's only: a drawn scene plans on the query graph.)
+        let own = margin == 0.0 && !scene.convexify && scene.is_map();
+        let own_rings = own.then(|| self.mesh_rings_of(scene, &obs));
+        let free = |p| own_rings.as_ref().is_some_and(|r| self.mesh.free_at(r, p));
         let (ends, nudged) = nudge::ends_unless(scene, free);
         // Without a band the box's rules read the scene's own rings (the union's are rounded).
         let walls: Vec<&[Point]> = if margin == 0.0 {
