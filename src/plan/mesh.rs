@@ -5,7 +5,7 @@
 
 use super::{GraphMode, QueryBuild};
 use crate::geom::{Bbox, Point, Ring};
-use crate::stages::mesh::{search_within, NavMesh, Searched};
+use crate::stages::mesh::{search_within, EditableMesh, NavMesh, Searched};
 use crate::stages::path::{dijkstra, Label, LabelMode, SearchResult};
 use crate::stages::visibility::VisibilityGraph;
 use std::sync::Arc;
@@ -45,6 +45,8 @@ impl super::Planner {
         if meshed.is_some() {
             self.last_query = if self.mesh.reused {
                 QueryBuild::MeshReused
+            } else if self.mesh.patched {
+                QueryBuild::MeshPatched
             } else {
                 QueryBuild::Mesh
             };
@@ -66,7 +68,7 @@ impl super::Planner {
 
 /// The banded obstacles and world a mesh was built for, and the mesh (`None`: it does
 /// not apply there).
-type Kept = (Arc<Vec<Ring>>, Option<Bbox>, Option<NavMesh>);
+type Kept = (Arc<Vec<Ring>>, Option<Bbox>, Option<EditableMesh>);
 
 /// A mesh and what it was built from (`mesh` is `None` where the mesh does not apply).
 #[derive(Debug, Default)]
@@ -76,6 +78,8 @@ pub(super) struct MeshCache {
     pub(super) expanded: usize,
     /// Whether the last query reused the kept mesh.
     pub(super) reused: bool,
+    /// Whether the last query patched the kept mesh after an obstacle edit.
+    pub(super) patched: bool,
 }
 
 impl MeshCache {
@@ -91,18 +95,35 @@ impl MeshCache {
         (inflated, world, max_work): (&Arc<Vec<Ring>>, Option<Bbox>, f64),
         rings: impl FnOnce() -> Vec<Ring>,
     ) -> Queried {
-        let fits = |m: &Option<NavMesh>| {
+        let fits = |m: &Option<EditableMesh>| {
             m.as_ref()
-                .is_none_or(|m| world.is_some() || ends.iter().all(|&e| m.world.contains(e)))
+                .is_none_or(|m| world.is_some() || ends.iter().all(|&e| m.world().contains(e)))
         };
         self.reused = matches!(&self.kept, Some((i, w, m)) if Arc::ptr_eq(i, inflated) && *w == world && fits(m));
+        self.patched = false;
         if !self.reused {
             let rings = rings();
-            let bounds = world.unwrap_or_else(|| open_box(&rings, ends));
-            let mesh = NavMesh::build(&rings, bounds);
-            self.kept = Some((Arc::clone(inflated), world, mesh));
+            // An edit of a map's obstacles: the kept mesh patched where that applies.
+            let rings = match self.kept.as_mut() {
+                Some((kept, w, Some(mesh))) if w.is_some() && *w == world => {
+                    match mesh.edit(rings) {
+                        Ok(()) => {
+                            *kept = Arc::clone(inflated);
+                            self.patched = true;
+                            None
+                        }
+                        Err(back) => Some(back),
+                    }
+                }
+                _ => Some(rings),
+            };
+            if let Some(rings) = rings {
+                let bounds = world.unwrap_or_else(|| open_box(&rings, ends));
+                let mesh = EditableMesh::new(rings, bounds);
+                self.kept = Some((Arc::clone(inflated), world, mesh));
+            }
         }
-        let mesh = self.kept.as_ref()?.2.as_ref()?;
+        let mesh = self.kept.as_ref()?.2.as_ref()?.mesh();
         // (`as` saturates: a cap past usize is no cap.)
         let cap = max_work as usize;
         Some(match search_within(mesh, ends[0], ends[1], cap) {

@@ -268,6 +268,9 @@ pub enum QueryBuild {
     Mesh,
     /// The last plan's navigation mesh, the same obstacles with new start and goal.
     MeshReused,
+    /// The last plan's navigation mesh patched round an obstacle edit
+    /// ([`crate::stages::mesh::EditableMesh::edit`]).
+    MeshPatched,
 }
 
 impl QueryBuild {
@@ -280,6 +283,7 @@ impl QueryBuild {
             QueryBuild::Edited => "edited",
             QueryBuild::Mesh => "mesh",
             QueryBuild::MeshReused => "mesh reused",
+            QueryBuild::MeshPatched => "mesh patched",
         }
     }
 }

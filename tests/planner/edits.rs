@@ -117,13 +117,13 @@ fn furniture_and_a_wall_corner_on_a_random_map_are_followed_in_place() {
             edit.kind
         );
     }
-    // The map's default, the mesh: built again for each frame's obstacles.
+    // The map's default, the mesh: the last frame's, patched round the edit.
     let mut planner = Planner::default();
     planner.plan(&scene, &PlanOptions::default());
     for edit in &found {
         let builds = follow(&mut planner, &mut scene, edit, GraphMode::Auto).unwrap();
         assert!(
-            builds.iter().all(|&b| b == QueryBuild::Mesh),
+            builds.iter().all(|&b| b == QueryBuild::MeshPatched),
             "{}: {builds:?}",
             edit.kind
         );

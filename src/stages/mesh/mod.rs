@@ -29,10 +29,12 @@ use crate::geom::{orient, signed_area2, Bbox, Orientation, Point, Ring};
 use std::collections::HashMap;
 
 pub mod cdt;
+mod patch;
 mod search;
 #[cfg(test)]
 mod tests;
 
+pub use patch::EditableMesh;
 pub use search::{search, search_within, MeshPath, Searched};
 
 /// No neighbour (a wall, a blocked triangle or the box's edge).
@@ -72,6 +74,11 @@ impl NavMesh {
     /// is rounded: see `crossings`). `None` when two rings' edges cross (not a union)
     /// or when a number is not finite: the caller plans another way.
     pub fn build(rings: &[Ring], world: Bbox) -> Option<NavMesh> {
+        Self::build_kept(rings, world).map(|k| k.mesh)
+    }
+
+    /// [`NavMesh::build`], with what [`EditableMesh`] keeps to patch the mesh later.
+    fn build_kept(rings: &[Ring], world: Bbox) -> Option<patch::Built> {
         let mut v = Vertices::default();
         let all: Vec<Point> = rings.iter().flatten().copied().collect();
         let reach = if all.is_empty() {
@@ -128,13 +135,17 @@ impl NavMesh {
         crate::geom::sort_by_f64_key(&mut walls, |w| w[1] as f64);
         crate::geom::sort_by_f64_key(&mut walls, |w| w[0] as f64);
         walls.dedup();
-        let Vertices { points, first, .. } = v;
+        let Vertices {
+            points,
+            first,
+            index,
+        } = v;
         let cdt = cdt::triangulate(&points, &walls)?;
         let (tris, adj) = free_triangles(&cdt, &delta, &points, world)?;
         let sector = sectors(&tris, &adj);
         let open = open_fans(&adj, &sector);
         let grid = Locator::new(&points, &tris, world);
-        Some(NavMesh {
+        let mesh = NavMesh {
             points,
             tris,
             adj,
@@ -143,6 +154,12 @@ impl NavMesh {
             world,
             first,
             grid,
+        };
+        Some(patch::Built {
+            mesh,
+            index,
+            delta,
+            cdt,
         })
     }
 

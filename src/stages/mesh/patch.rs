@@ -1,0 +1,736 @@
+//! Obstacle edits patch the navigation mesh ([`EditableMesh`]) instead of building it
+//! again: the triangles round the rings an edit changed (the cavity) are triangulated
+//! again with the new rings, and the rest of the triangulation is kept.
+//!
+//! Why the patched mesh answers as a fresh one: the cavity is every triangle whose
+//! bounding box meets the box B of the changed rings, old and new. Those triangles cover
+//! B with B inside (every triangle holding a point of B is one of them), so every changed
+//! ring's corner and side lies inside the cavity and the cavity's outline is made of
+//! sides no edit touched. Triangulating the cavity's vertices that are still ring
+//! corners, with its outline, the rings' sides inside it and the new rings' sides as
+//! walls, gives a constrained triangulation of the same vertices and walls a fresh build
+//! triangulates. It need not be the Delaunay one: the interval search is exact on any
+//! triangulation whose vertices are the region's corners. The cavity's windings follow
+//! from the triangles outside its outline. Edits that reach the map's edge (where the
+//! box's sides and the rounded crossings are walls), and those whose cavity is a large
+//! part of the map, build the mesh again.
+
+use super::{cdt, NavMesh, Tri, NONE};
+use crate::geom::{signed_area2, Bbox, Point, Ring};
+use std::collections::HashMap;
+
+/// No winding found yet (and a dead slot's).
+const UNSET: i32 = i32::MIN;
+
+/// What [`NavMesh::build`] made besides the mesh, kept by [`EditableMesh`].
+pub(super) struct Built {
+    pub(super) mesh: NavMesh,
+    /// Each point's vertex (by its coordinates' bits).
+    pub(super) index: HashMap<(u64, u64), u32>,
+    /// Each edge's winding step (see [`NavMesh::build`]).
+    pub(super) delta: HashMap<(u32, u32), i32>,
+    pub(super) cdt: cdt::Triangulation,
+}
+
+/// A navigation mesh that follows edits of its rings ([`EditableMesh::edit`]), answering
+/// as [`NavMesh::build`] on the edited rings does. (After an edit, [`NavMesh::first`] is
+/// [`NONE`] for the vertices the edit added.)
+#[derive(Debug, Clone)]
+pub struct EditableMesh {
+    mesh: NavMesh,
+    rings: Vec<Ring>,
+    index: HashMap<(u64, u64), u32>,
+    delta: HashMap<(u32, u32), i32>,
+    /// Per vertex, how many ring corners are at it.
+    uses: Vec<u32>,
+    /// The whole triangulation, free and blocked, slot by slot (a dead slot: `[NONE; 3]`),
+    /// the neighbours across each edge (as [`cdt::Triangulation::across`]) and the windings.
+    tris: Vec<Tri>,
+    across: Vec<Tri>,
+    wind: Vec<i32>,
+    /// Dead slots.
+    spare: Vec<u32>,
+    /// Per vertex, a triangle having it ([`NONE`]: none, the vertex left the mesh).
+    at: Vec<u32>,
+    /// Per slot, the edit that last put it in a cavity.
+    mark: Vec<u32>,
+    stamp: u32,
+}
+
+/// A cavity: its slots, and its outline's sides (a → b as the cavity's triangle has
+/// them, counter-clockwise round the cavity) with the slot edge outside each.
+struct Cavity {
+    slots: Vec<u32>,
+    outline: Vec<(u32, u32, u32)>,
+}
+
+impl EditableMesh {
+    /// The mesh of `world` minus `rings` ([`NavMesh::build`]; `None` where that is).
+    /// What only an edit needs (the windings, the vertices' uses) waits for the first
+    /// edit, so that a first plan costs what a plain build does.
+    pub fn new(rings: Vec<Ring>, world: Bbox) -> Option<EditableMesh> {
+        let Built {
+            mesh,
+            index,
+            delta,
+            cdt,
+        } = NavMesh::build_kept(&rings, world)?;
+        Some(EditableMesh {
+            mesh,
+            rings,
+            index,
+            delta,
+            uses: Vec::new(),
+            tris: cdt.tris,
+            across: cdt.across,
+            wind: Vec::new(),
+            spare: Vec::new(),
+            at: Vec::new(),
+            mark: Vec::new(),
+            stamp: 0,
+        })
+    }
+
+    /// The windings, uses and per-vertex triangles, once (see [`EditableMesh::new`]).
+    fn prepare(&mut self) -> Option<()> {
+        if !self.wind.is_empty() {
+            return Some(());
+        }
+        let (tris, across) = (&self.tris, &self.across);
+        let n = tris.len();
+        let mut wind = vec![UNSET; n];
+        let seed = (0..n).find(|&t| across[t].contains(&NONE))?;
+        wind[seed] = 0;
+        if !flood(tris, across, &self.delta, &mut wind, vec![seed as u32]) {
+            return None;
+        }
+        let mut uses = vec![0; self.mesh.points.len()];
+        for p in self.rings.iter().filter(|r| counted(r)).flatten() {
+            uses[*self.index.get(&key(*p))? as usize] += 1;
+        }
+        let mut at = vec![NONE; self.mesh.points.len()];
+        for (t, tri) in tris.iter().enumerate() {
+            for &v in tri {
+                at[v as usize] = t as u32;
+            }
+        }
+        (self.wind, self.uses, self.at, self.mark) = (wind, uses, at, vec![0; n]);
+        Some(())
+    }
+
+    /// The mesh.
+    pub fn mesh(&self) -> &NavMesh {
+        &self.mesh
+    }
+
+    /// The box the mesh covers.
+    pub fn world(&self) -> Bbox {
+        self.mesh.world
+    }
+
+    /// Follow the rings to `rings` by patching the triangles round those that changed.
+    /// `Err` gives `rings` back when the patch does not apply (an edit at the map's edge,
+    /// a cavity of a large part of the map, no old ring changed, or walls that cross):
+    /// then `self` is spent and the caller builds the mesh anew ([`EditableMesh::new`]),
+    /// which also says whether the mesh applies at all.
+    pub fn edit(&mut self, rings: Vec<Ring>) -> Result<(), Vec<Ring>> {
+        let (removed, added) = changed(&self.rings, &rings);
+        if removed.is_empty() && added.is_empty() {
+            self.rings = rings;
+            return Ok(());
+        }
+        let old = removed.iter().map(|&i| &self.rings[i]);
+        let new = added.iter().map(|&i| &rings[i]);
+        let moved: Vec<Point> = (old.chain(new))
+            .filter(|r| counted(r))
+            .flatten()
+            .copied()
+            .collect();
+        let inside = moved.iter().all(|&p| self.strictly_inside(p));
+        if moved.is_empty() || !inside || self.prepare().is_none() {
+            return Err(rings);
+        }
+        let Some(cavity) = self.cavity(&removed, Bbox::of(&moved)) else {
+            return Err(rings);
+        };
+        let olds = std::mem::replace(&mut self.rings, rings);
+        let news: Vec<Ring> = added.iter().map(|&i| self.rings[i].clone()).collect();
+        let done = (removed.iter().map(|&i| &olds[i]))
+            .filter(|r| counted(r))
+            .all(|r| self.count(r, -1).is_some());
+        let added_ids: Option<Vec<Vec<u32>>> = (news.iter().filter(|r| counted(r)))
+            .map(|r| self.count(r, 1))
+            .collect();
+        match added_ids {
+            Some(ids) if done && self.fill(&cavity, &ids).is_some() => {
+                self.refresh();
+                Ok(())
+            }
+            _ => Err(std::mem::take(&mut self.rings)),
+        }
+    }
+
+    fn strictly_inside(&self, p: Point) -> bool {
+        let w = self.mesh.world;
+        p.x > w.min_x && p.x < w.max_x && p.y > w.min_y && p.y < w.max_y
+    }
+
+    /// The live slots whose bounding boxes meet `b` (closed), by a flood across edges
+    /// from the triangles at the removed rings' first corners, and the cavity's outline;
+    /// `None` when a vertex of it is not strictly inside the box or it is a large part
+    /// of the map.
+    fn cavity(&mut self, removed: &[usize], b: Bbox) -> Option<Cavity> {
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.mark.iter_mut().for_each(|m| *m = 0);
+            self.stamp = 1;
+        }
+        let meets = |t: &Tri, points: &[Point]| {
+            let c = Bbox::of(&t.map(|v| points[v as usize]));
+            c.min_x <= b.max_x && c.max_x >= b.min_x && c.min_y <= b.max_y && c.max_y >= b.min_y
+        };
+        let mut slots = Vec::new();
+        for &i in removed {
+            let Some(&p) = self.rings[i].first() else {
+                continue;
+            };
+            let t = *self
+                .index
+                .get(&key(p))
+                .and_then(|&v| self.at.get(v as usize))?;
+            if t != NONE && self.mark[t as usize] != self.stamp {
+                self.mark[t as usize] = self.stamp;
+                slots.push(t);
+            }
+        }
+        let mut k = 0;
+        while k < slots.len() {
+            let t = slots[k] as usize;
+            k += 1;
+            for x in self.across[t] {
+                let u = x as usize / 3;
+                if x != NONE
+                    && self.mark[u] != self.stamp
+                    && meets(&self.tris[u], &self.mesh.points)
+                {
+                    self.mark[u] = self.stamp;
+                    slots.push(u as u32);
+                }
+            }
+        }
+        if slots.len() > self.tris.len() / 4 {
+            return None;
+        }
+        let mut outline = Vec::new();
+        for &t in &slots {
+            let t = t as usize;
+            for i in 0..3 {
+                let x = self.across[t][i];
+                if x == NONE || self.mark[x as usize / 3] != self.stamp {
+                    // (`NONE`: the outer box's edge, outside which the winding is 0.)
+                    outline.push((self.tris[t][i], self.tris[t][(i + 1) % 3], x));
+                }
+            }
+        }
+        Some(Cavity { slots, outline })
+    }
+
+    /// Take ring `r`'s corners and sides in (`sign` 1) or out (-1) of the vertices' uses
+    /// and the edges' winding steps; its vertices (`None`: a corner taken out that was
+    /// never in).
+    fn count(&mut self, r: &Ring, sign: i32) -> Option<Vec<u32>> {
+        let mut ids = Vec::with_capacity(r.len());
+        for &p in r {
+            let v = match self.index.get(&key(p)) {
+                Some(&v) => v,
+                None if sign > 0 => {
+                    let v = self.mesh.points.len() as u32;
+                    self.index.insert(key(p), v);
+                    self.mesh.points.push(p);
+                    self.mesh.first.push(NONE);
+                    self.uses.push(0);
+                    self.at.push(NONE);
+                    v
+                }
+                None => return None,
+            };
+            let u = &mut self.uses[v as usize];
+            *u = u.checked_add_signed(sign)?;
+            ids.push(v);
+        }
+        for k in 0..ids.len() {
+            let (a, b) = (ids[k], ids[(k + 1) % ids.len()]);
+            if a == b {
+                continue;
+            }
+            let e = (a.min(b), a.max(b));
+            let d = self.delta.entry(e).or_insert(0);
+            *d += if a < b { sign } else { -sign };
+            if *d == 0 {
+                self.delta.remove(&e);
+            }
+        }
+        Some(ids)
+    }
+
+    /// Triangulate the cavity again (its vertices still in use, the new rings' corners;
+    /// its outline, the walls inside it and the new rings' sides as walls), windings from
+    /// outside its outline, into its slots (and spare or new ones).
+    fn fill(&mut self, cavity: &Cavity, added: &[Vec<u32>]) -> Option<()> {
+        // The local vertices: four corners of a box round them first, then the rest.
+        let mut local: HashMap<u32, u32> = HashMap::new();
+        let mut glob: Vec<u32> = (1..=4).map(|k| NONE - k).collect();
+        let mut keep = |v: u32, glob: &mut Vec<u32>| {
+            local.entry(v).or_insert_with(|| {
+                glob.push(v);
+                glob.len() as u32 - 1
+            });
+        };
+        for &(a, _, _) in &cavity.outline {
+            keep(a, &mut glob);
+        }
+        // A vertex stays while a ring has it, or on or past the box's edge (the boxes'
+        // corners, the crossings: no edit moves those).
+        for &t in &cavity.slots {
+            for v in self.tris[t as usize] {
+                if self.uses[v as usize] > 0 || !self.strictly_inside(self.mesh.points[v as usize])
+                {
+                    keep(v, &mut glob);
+                }
+            }
+        }
+        for &v in added.iter().flatten() {
+            keep(v, &mut glob);
+        }
+        let mut walls: Vec<[usize; 2]> = Vec::new();
+        let mut wall = |a: u32, b: u32, local: &HashMap<u32, u32>| -> Option<()> {
+            let (x, y) = (*local.get(&a)? as usize, *local.get(&b)? as usize);
+            walls.push([x.min(y), x.max(y)]);
+            Some(())
+        };
+        for &(a, b, _) in &cavity.outline {
+            wall(a, b, &local)?;
+        }
+        let inner = cavity.slots.iter().flat_map(|&t| {
+            let t = self.tris[t as usize];
+            (0..3).map(move |i| (t[i], t[(i + 1) % 3]))
+        });
+        let ring_sides = added
+            .iter()
+            .flat_map(|ids| (0..ids.len()).map(move |k| (ids[k], ids[(k + 1) % ids.len()])));
+        let w = self.mesh.world;
+        let points = &self.mesh.points;
+        // The box's sides (cut at every vertex on them) are walls; no edit reaches them.
+        let on_side = |a: u32, b: u32| {
+            let (p, q) = (points[a as usize], points[b as usize]);
+            let along = |u: f64, v: f64, lo: f64, hi: f64| u >= lo && u <= hi && v >= lo && v <= hi;
+            ((p.y == w.min_y && q.y == w.min_y) || (p.y == w.max_y && q.y == w.max_y))
+                && along(p.x, q.x, w.min_x, w.max_x)
+                || ((p.x == w.min_x && q.x == w.min_x) || (p.x == w.max_x && q.x == w.max_x))
+                    && along(p.y, q.y, w.min_y, w.max_y)
+        };
+        for (a, b) in inner.chain(ring_sides) {
+            if a != b && (self.delta.contains_key(&(a.min(b), a.max(b))) || on_side(a, b)) {
+                wall(a, b, &local)?;
+            }
+        }
+        crate::geom::sort_by_f64_key(&mut walls, |w| w[1] as f64);
+        crate::geom::sort_by_f64_key(&mut walls, |w| w[0] as f64);
+        walls.dedup();
+        let inner_pts: Vec<Point> = glob[4..]
+            .iter()
+            .map(|&v| self.mesh.points[v as usize])
+            .collect();
+        let b = Bbox::of(&inner_pts);
+        let pad = 1.0 + (b.max_x - b.min_x).max(b.max_y - b.min_y);
+        let mut pts = super::corners(Bbox {
+            min_x: b.min_x - pad,
+            min_y: b.min_y - pad,
+            max_x: b.max_x + pad,
+            max_y: b.max_y + pad,
+        })
+        .to_vec();
+        pts.extend(inner_pts);
+        let cdt::Triangulation { tris, mut across } = cdt::triangulate(&pts, &walls)?;
+        let tris: Vec<Tri> = tris.iter().map(|t| t.map(|v| glob[v as usize])).collect();
+        self.place(cavity, &tris, &mut across)
+    }
+
+    /// Put the cavity's new triangles (`tris` in global vertex ids, the box's corners
+    /// past every vertex; `across` local) in place: the ones inside the outline, found
+    /// by a flood from it, windings from outside it.
+    fn place(&mut self, cavity: &Cavity, tris: &[Tri], across: &mut [Tri]) -> Option<()> {
+        let mut by_edge: HashMap<(u32, u32), (u32, usize)> = HashMap::new();
+        for (t, tri) in tris.iter().enumerate() {
+            for i in 0..3 {
+                by_edge.insert((tri[i], tri[(i + 1) % 3]), (t as u32, i));
+            }
+        }
+        let mut wind = vec![UNSET; tris.len()];
+        let mut links = Vec::with_capacity(cavity.outline.len());
+        let mut seeds = Vec::new();
+        for &(a, b, x) in &cavity.outline {
+            let &(t, i) = by_edge.get(&(a, b))?;
+            // Outside, edge x runs b → a.
+            let w = match x {
+                NONE => 0,
+                x => self.wind[x as usize / 3] - step(&self.delta, b, a),
+            };
+            if wind[t as usize] == UNSET {
+                wind[t as usize] = w;
+                seeds.push(t);
+            } else if wind[t as usize] != w {
+                return None;
+            }
+            across[t as usize][i] = NONE;
+            links.push((t, i, x));
+        }
+        if !flood(tris, across, &self.delta, &mut wind, seeds) {
+            return None;
+        }
+        let kept: Vec<usize> = (0..tris.len()).filter(|&t| wind[t] != UNSET).collect();
+        if kept.iter().any(|&t| tris[t].iter().any(|&v| v >= NONE - 4)) {
+            return None;
+        }
+        // Slots: the cavity's, then spare ones, then new ones; the cavity's left over die.
+        let mut slot = vec![NONE; tris.len()];
+        let mut free = cavity.slots.iter().rev().copied().collect::<Vec<u32>>();
+        for &t in &kept {
+            slot[t] = free.pop().or_else(|| self.spare.pop()).unwrap_or_else(|| {
+                self.tris.push([NONE; 3]);
+                self.across.push([NONE; 3]);
+                self.wind.push(UNSET);
+                self.mark.push(0);
+                self.tris.len() as u32 - 1
+            });
+        }
+        for s in free {
+            let s = s as usize;
+            (self.tris[s], self.across[s], self.wind[s]) = ([NONE; 3], [NONE; 3], UNSET);
+            self.spare.push(s as u32);
+        }
+        for &t in &cavity.slots {
+            for v in self.tris[t as usize] {
+                if v != NONE {
+                    self.at[v as usize] = NONE;
+                }
+            }
+        }
+        for &t in &kept {
+            let s = slot[t] as usize;
+            self.tris[s] = tris[t];
+            self.wind[s] = wind[t];
+            self.across[s] = across[t].map(|x| {
+                if x == NONE {
+                    NONE
+                } else {
+                    3 * slot[x as usize / 3] + x % 3
+                }
+            });
+            for v in tris[t] {
+                self.at[v as usize] = s as u32;
+            }
+        }
+        for (t, i, x) in links {
+            let s = slot[t as usize];
+            self.across[s as usize][i] = x;
+            if x != NONE {
+                self.across[x as usize / 3][x as usize % 3] = 3 * s + i as u32;
+            }
+        }
+        Some(())
+    }
+
+    /// The mesh's free part from the whole triangulation (winding 0, in the box), and
+    /// its fans, open corners and locator.
+    fn refresh(&mut self) {
+        let world = self.mesh.world;
+        let points = &self.mesh.points;
+        let mut id = vec![NONE; self.tris.len()];
+        let mut tris = Vec::new();
+        for (s, t) in self.tris.iter().enumerate() {
+            if self.wind[s] == 0 && world.contains(centre(t.map(|v| points[v as usize]))) {
+                id[s] = tris.len() as u32;
+                tris.push(*t);
+            }
+        }
+        let mut adj = vec![[NONE; 3]; tris.len()];
+        for (s, &f) in id.iter().enumerate() {
+            if f == NONE {
+                continue;
+            }
+            for i in 0..3 {
+                let x = self.across[s][i];
+                if x != NONE && id[x as usize / 3] != NONE {
+                    adj[f as usize][i] = 3 * id[x as usize / 3] + x % 3;
+                }
+            }
+        }
+        let m = &mut self.mesh;
+        m.sector = super::sectors(&tris, &adj);
+        m.open = super::open_fans(&adj, &m.sector);
+        m.grid = super::Locator::new(&m.points, &tris, world);
+        (m.tris, m.adj) = (tris, adj);
+    }
+}
+
+/// The rings of `old` that are not in `new` and those of `new` not in `old`, as indices
+/// (each ring matched once: a multiset difference).
+fn changed(old: &[Ring], new: &[Ring]) -> (Vec<usize>, Vec<usize>) {
+    let tag = |r: &Ring| {
+        let at = |k: usize| r.get(k).map_or((0, 0), |p| key(*p));
+        (r.len(), at(0), at(1))
+    };
+    let mut head: HashMap<(usize, (u64, u64), (u64, u64)), u32> = HashMap::with_capacity(old.len());
+    let mut next = vec![NONE; old.len()];
+    for (i, r) in old.iter().enumerate() {
+        if let Some(h) = head.insert(tag(r), i as u32) {
+            next[i] = h;
+        }
+    }
+    let mut used = vec![false; old.len()];
+    let mut added = Vec::new();
+    for (j, r) in new.iter().enumerate() {
+        let mut i = head.get(&tag(r)).copied().unwrap_or(NONE);
+        while i != NONE && (used[i as usize] || old[i as usize] != *r) {
+            i = next[i as usize];
+        }
+        if i == NONE {
+            added.push(j);
+        } else {
+            used[i as usize] = true;
+        }
+    }
+    let removed = (0..old.len()).filter(|&i| !used[i]).collect();
+    (removed, added)
+}
+
+/// Whether [`NavMesh::build`] reads the ring (at least three corners, an area).
+fn counted(r: &Ring) -> bool {
+    let area = signed_area2(r);
+    r.len() >= 3 && area != 0.0 && area.is_finite()
+}
+
+fn key(p: Point) -> (u64, u64) {
+    (p.x.to_bits(), p.y.to_bits())
+}
+
+fn centre(c: [Point; 3]) -> Point {
+    Point::new(
+        (c[0].x + c[1].x + c[2].x) / 3.0,
+        (c[0].y + c[1].y + c[2].y) / 3.0,
+    )
+}
+
+/// The winding step across the side a → b of the triangle left of it (see
+/// [`NavMesh::build`]'s `delta`): the right side winds less by this.
+fn step(delta: &HashMap<(u32, u32), i32>, a: u32, b: u32) -> i32 {
+    delta
+        .get(&(a.min(b), a.max(b)))
+        .map_or(0, |&d| if a < b { d } else { -d })
+}
+
+/// Windings across edges from the triangles on `stack` (theirs set) to every triangle
+/// joined to them (`across`, [`NONE`] not crossed); false when two ways disagree.
+fn flood(
+    tris: &[Tri],
+    across: &[Tri],
+    delta: &HashMap<(u32, u32), i32>,
+    wind: &mut [i32],
+    mut stack: Vec<u32>,
+) -> bool {
+    while let Some(t) = stack.pop() {
+        let t = t as usize;
+        for i in 0..3 {
+            let x = across[t][i];
+            if x == NONE {
+                continue;
+            }
+            let (u, w) = (
+                x as usize / 3,
+                wind[t] - step(delta, tris[t][i], tris[t][(i + 1) % 3]),
+            );
+            if wind[u] == UNSET {
+                wind[u] = w;
+                stack.push(u as u32);
+            } else if wind[u] != w {
+                return false;
+            }
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::pt;
+    use crate::stages::mesh::search;
+    use proptest::prelude::*;
+
+    fn rect(x: f64, y: f64, w: f64, h: f64) -> Ring {
+        vec![pt(x, y), pt(x + w, y), pt(x + w, y + h), pt(x, y + h)]
+    }
+
+    fn world() -> Bbox {
+        Bbox {
+            min_x: 0.0,
+            min_y: 0.0,
+            max_x: 40.0,
+            max_y: 40.0,
+        }
+    }
+
+    /// The free area, each free triangle counter-clockwise and its neighbours agreeing.
+    fn checked_area(m: &NavMesh) -> f64 {
+        let mut area = 0.0;
+        for t in 0..m.tris.len() {
+            let [a, b, c] = m.corners(t as u32);
+            let twice = (b - a).perp(&(c - a));
+            assert!(twice > 0.0, "triangle {t} is not counter-clockwise");
+            area += twice / 2.0;
+            for i in 0..3 {
+                let x = m.adj[t][i];
+                if x != NONE {
+                    let (u, j) = (x as usize / 3, x as usize % 3);
+                    assert_eq!(m.adj[u][j] as usize, 3 * t + i);
+                    assert_eq!(m.tris[u][j], m.tris[t][(i + 1) % 3]);
+                }
+            }
+        }
+        area
+    }
+
+    /// The patched mesh answers as a fresh one: the same free area, and the same
+    /// lengths (1e-9) or no path between each pair of `probes`.
+    fn same_answers(patched: &NavMesh, fresh: &NavMesh, probes: &[Point]) -> Result<(), String> {
+        let (a, b) = (checked_area(patched), checked_area(fresh));
+        if (a - b).abs() > 1e-9 * b.max(1.0) {
+            return Err(format!("free area {a} against {b}"));
+        }
+        for s in probes {
+            for g in probes {
+                let (p, f) = (search(patched, *s, *g), search(fresh, *s, *g));
+                let same = match (&p, &f) {
+                    (Some(p), Some(f)) => (p.length - f.length).abs() <= 1e-9 * f.length.max(1.0),
+                    (None, None) => true,
+                    _ => false,
+                };
+                if !same {
+                    return Err(format!(
+                        "{s:?} → {g:?}: {:?} against {:?}",
+                        p.map(|p| p.length),
+                        f.map(|f| f.length)
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn furniture_moved_inside_a_room_is_patched_and_answers_as_fresh() {
+        // A walled room (outer ring, its free inside a clockwise hole) with furniture.
+        let mut rings = vec![
+            rect(0.0, 0.0, 40.0, 40.0),
+            rect(10.0, 10.0, 4.0, 4.0),
+            rect(20.0, 22.0, 3.0, 6.0),
+        ];
+        let hole: Ring = rect(2.0, 2.0, 36.0, 36.0).into_iter().rev().collect();
+        rings.push(hole);
+        let mut em = EditableMesh::new(rings.clone(), world()).unwrap();
+        let probes = [
+            pt(3.0, 3.0),
+            pt(37.0, 37.0),
+            pt(15.0, 25.0),
+            pt(12.0, 9.0),
+            pt(1.0, 1.0),
+        ];
+        for (k, (dx, dy)) in [(0.5, 0.0), (0.5, 1.25), (-3.0, 2.0), (7.0, 7.5)]
+            .into_iter()
+            .enumerate()
+        {
+            rings[1] = rect(10.0 + dx, 10.0 + dy, 4.0, 4.0);
+            // A wall corner dragged too: one vertex of the other piece.
+            rings[2][2] = pt(23.0 + dy, 28.0 - dx);
+            assert!(em.edit(rings.clone()).is_ok(), "edit {k}");
+            let fresh = NavMesh::build(&rings, world()).unwrap();
+            same_answers(em.mesh(), &fresh, &probes).unwrap();
+            // The old corners left the mesh: every vertex a triangle has is a ring's or a box's.
+            for t in &em.mesh().tris {
+                for &v in t {
+                    assert!(
+                        em.uses[v as usize] > 0
+                            || !em.strictly_inside(em.mesh().points[v as usize])
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn edits_at_the_edge_or_crossing_are_refused_and_a_fresh_build_decides() {
+        let mut rings = vec![rect(5.0, 5.0, 4.0, 4.0), rect(20.0, 20.0, 4.0, 4.0)];
+        let mut em = EditableMesh::new(rings.clone(), world()).unwrap();
+        // Onto the map's edge: the box's sides are walls the patch does not redo.
+        rings[0] = rect(0.0, 5.0, 4.0, 4.0);
+        let back = em.edit(rings.clone()).unwrap_err();
+        assert_eq!(back, rings);
+        let mut em = EditableMesh::new(rings.clone(), world()).unwrap();
+        // Across the other: no mesh, as a fresh build says.
+        rings[1] = rect(2.0, 6.0, 4.0, 2.0);
+        assert!(em.edit(rings.clone()).is_err());
+        assert!(NavMesh::build(&rings, world()).is_none());
+        // Nothing changed: kept as it is.
+        let rings = vec![rect(5.0, 5.0, 4.0, 4.0)];
+        let mut em = EditableMesh::new(rings.clone(), world()).unwrap();
+        let before = em.mesh().tris.clone();
+        assert!(em.edit(rings).is_ok());
+        assert_eq!(em.mesh().tris, before);
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+
+        #[test]
+        fn random_edits_patch_as_fresh_builds(
+            sizes in prop::collection::vec((1u8..=6, 1u8..=6), 16),
+            moves in prop::collection::vec((0usize..16, 0usize..4, -6i8..7, -6i8..7, any::<bool>()), 1..8),
+        ) {
+            // A 4 × 4 grid of blocks in 10 × 10 cells (touching where a block fills its
+            // cell), moved whole or one corner dragged by quarter pixels; the mesh
+            // (patched, or built again where the patch does not apply) against a fresh one.
+            let cell = |k: usize| (10.0 * (k % 4) as f64, 10.0 * (k / 4) as f64);
+            let mut rings: Vec<Ring> = (sizes.iter().enumerate())
+                .map(|(k, &(w, h))| {
+                    let (x, y) = cell(k);
+                    let (w, h) = (f64::from(w) * 10.0 / 6.0, f64::from(h) * 10.0 / 6.0);
+                    rect(x + 5.0 - w / 2.0, y + 5.0 - h / 2.0, w, h)
+                })
+                .collect();
+            let mut em = EditableMesh::new(rings.clone(), world());
+            let probes: Vec<Point> = (0..4).flat_map(|i| [pt(0.5 + 10.0 * i as f64, 0.5), pt(9.7, 1.0 + 10.0 * i as f64)]).collect();
+            for &(k, v, dx, dy, whole) in &moves {
+                let (dx, dy) = (f64::from(dx) * 0.25, f64::from(dy) * 0.25);
+                if whole {
+                    rings[k].iter_mut().for_each(|p| *p = pt(p.x + dx, p.y + dy));
+                } else {
+                    rings[k][v] = pt(rings[k][v].x + dx, rings[k][v].y + dy);
+                }
+                em = match em.take() {
+                    Some(mut m) => match m.edit(rings.clone()) {
+                        Ok(()) => Some(m),
+                        Err(back) => EditableMesh::new(back, world()),
+                    },
+                    None => EditableMesh::new(rings.clone(), world()),
+                };
+                let fresh = NavMesh::build(&rings, world());
+                prop_assert_eq!(em.is_some(), fresh.is_some());
+                if let (Some(m), Some(f)) = (&em, &fresh) {
+                    let r = same_answers(m.mesh(), f, &probes);
+                    prop_assert!(r.is_ok(), "{:?}", r);
+                }
+            }
+        }
+    }
+}
