@@ -139,18 +139,18 @@ impl EditableMesh {
             self.rings = rings;
             return Ok(());
         }
-        let old = removed.iter().map(|&i| &self.rings[i]);
-        let new = added.iter().map(|&i| &rings[i]);
-        let moved: Vec<Point> = (old.chain(new))
-            .filter(|r| counted(r))
-            .flatten()
-            .copied()
-            .collect();
-        let inside = moved.iter().all(|&p| self.strictly_inside(p));
+        let olds: Vec<&Ring> = removed.iter().map(|&i| &self.rings[i]).collect();
+        let news: Vec<&Ring> = added.iter().map(|&i| &rings[i]).collect();
+        let Region { moved, ends, seeds } = region(&olds, &news);
+        let w = self.mesh.world;
+        let within =
+            |p: &Point| p.x >= w.min_x && p.x <= w.max_x && p.y >= w.min_y && p.y <= w.max_y;
+        let inside = moved.iter().all(|&p| self.strictly_inside(p)) && ends.iter().all(within);
         if moved.is_empty() || !inside || self.prepare().is_none() {
             return Err(rings);
         }
-        let Some(cavity) = self.cavity(&removed, Bbox::of(&moved)) else {
+        let all: Vec<Point> = moved.into_iter().chain(ends).collect();
+        let Some(cavity) = self.cavity(&seeds, Bbox::of(&all)) else {
             return Err(rings);
         };
         let olds = std::mem::replace(&mut self.rings, rings);
@@ -176,10 +176,9 @@ impl EditableMesh {
     }
 
     /// The live slots whose bounding boxes meet `b` (closed), by a flood across edges
-    /// from the triangles at the removed rings' first corners, and the cavity's outline;
-    /// `None` when a vertex of it is not strictly inside the box or it is a large part
-    /// of the map.
-    fn cavity(&mut self, removed: &[usize], b: Bbox) -> Option<Cavity> {
+    /// from the triangles at the `seeds` (old corners in `b`), and the cavity's outline;
+    /// `None` when it is a large part of the map.
+    fn cavity(&mut self, seeds: &[Point], b: Bbox) -> Option<Cavity> {
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
             self.mark.iter_mut().for_each(|m| *m = 0);
@@ -190,10 +189,7 @@ impl EditableMesh {
             c.min_x <= b.max_x && c.max_x >= b.min_x && c.min_y <= b.max_y && c.max_y >= b.min_y
         };
         let mut slots = Vec::new();
-        for &i in removed {
-            let Some(&p) = self.rings[i].first() else {
-                continue;
-            };
+        for &p in seeds {
             let t = *self
                 .index
                 .get(&key(p))
@@ -218,7 +214,7 @@ impl EditableMesh {
                 }
             }
         }
-        if slots.len() > self.tris.len() / 4 {
+        if slots.len() > (self.tris.len() / 4).max(256) {
             return None;
         }
         let mut outline = Vec::new();
@@ -299,17 +295,23 @@ impl EditableMesh {
                 }
             }
         }
+        // (The new rings' other corners are the cavity's or lie outside it, unchanged.)
         for &v in added.iter().flatten() {
-            keep(v, &mut glob);
+            if self.at[v as usize] == NONE {
+                keep(v, &mut glob);
+            }
         }
         let mut walls: Vec<[usize; 2]> = Vec::new();
-        let mut wall = |a: u32, b: u32, local: &HashMap<u32, u32>| -> Option<()> {
-            let (x, y) = (*local.get(&a)? as usize, *local.get(&b)? as usize);
-            walls.push([x.min(y), x.max(y)]);
-            Some(())
+        // (A side with a corner outside the cavity is an unchanged one outside it: every
+        // side through the cavity is a side of its triangles or of its outline.)
+        let mut wall = |a: u32, b: u32, local: &HashMap<u32, u32>| {
+            if let (Some(&x), Some(&y)) = (local.get(&a), local.get(&b)) {
+                let (x, y) = (x as usize, y as usize);
+                walls.push([x.min(y), x.max(y)]);
+            }
         };
         for &(a, b, _) in &cavity.outline {
-            wall(a, b, &local)?;
+            wall(a, b, &local);
         }
         let inner = cavity.slots.iter().flat_map(|&t| {
             let t = self.tris[t as usize];
@@ -331,7 +333,7 @@ impl EditableMesh {
         };
         for (a, b) in inner.chain(ring_sides) {
             if a != b && (self.delta.contains_key(&(a.min(b), a.max(b))) || on_side(a, b)) {
-                wall(a, b, &local)?;
+                wall(a, b, &local);
             }
         }
         crate::geom::sort_by_f64_key(&mut walls, |w| w[1] as f64);
@@ -472,6 +474,56 @@ impl EditableMesh {
         m.grid = super::Locator::new(&m.points, &tris, world);
         (m.tris, m.adj) = (tris, adj);
     }
+}
+
+/// Where an edit changed the rings: the corners it moved (old and new places), the
+/// unmoved corners at the ends of the sides it changed, and the old corners there.
+struct Region {
+    moved: Vec<Point>,
+    ends: Vec<Point>,
+    seeds: Vec<Point>,
+}
+
+/// The [`Region`] of an edit that took the rings `olds` out and put `news` in: where the
+/// k-th of each have as many corners and most of them stay (a dragged corner), only the
+/// corners that moved and their sides; otherwise the whole rings.
+fn region(olds: &[&Ring], news: &[&Ring]) -> Region {
+    let mut r = Region {
+        moved: Vec::new(),
+        ends: Vec::new(),
+        seeds: Vec::new(),
+    };
+    let paired = olds.len() == news.len();
+    for k in 0..olds.len().max(news.len()) {
+        let (old, new) = (
+            olds.get(k).filter(|o| counted(o)),
+            news.get(k).filter(|n| counted(n)),
+        );
+        if let (true, Some(old), Some(new)) = (paired, old, new) {
+            let n = old.len();
+            let diff: Vec<usize> = (0..n)
+                .filter(|&v| new.len() == n && old[v] != new[v])
+                .collect();
+            if new.len() == n && 2 * diff.len() <= n {
+                for &v in &diff {
+                    r.moved.extend([old[v], new[v]]);
+                    r.seeds.push(old[v]);
+                    for nb in [(v + n - 1) % n, (v + 1) % n] {
+                        if old[nb] == new[nb] {
+                            r.ends.push(old[nb]);
+                            r.seeds.push(old[nb]);
+                        }
+                    }
+                }
+                continue;
+            }
+        }
+        for ring in old.iter().chain(&new) {
+            r.moved.extend(ring.iter());
+        }
+        r.seeds.extend(old.iter().flat_map(|o| o.iter()));
+    }
+    r
 }
 
 /// The rings of `old` that are not in `new` and those of `new` not in `old`, as indices
@@ -665,6 +717,31 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    #[test]
+    fn a_corner_dragged_on_a_wall_along_the_edge_is_patched_near_it() {
+        // A wall along the map's bottom edge (an L): its inner corner dragged; the patch
+        // redoes the triangles round that corner and its two sides only.
+        let wall = vec![
+            pt(0.0, 0.0),
+            pt(40.0, 0.0),
+            pt(40.0, 3.0),
+            pt(20.0, 3.0),
+            pt(20.0, 6.0),
+            pt(0.0, 6.0),
+        ];
+        let mut rings = vec![wall, rect(25.0, 20.0, 4.0, 4.0), rect(8.0, 14.0, 3.0, 3.0)];
+        let mut em = EditableMesh::new(rings.clone(), world()).unwrap();
+        let probes = [pt(30.0, 10.0), pt(5.0, 39.0), pt(21.0, 4.0), pt(39.0, 39.0)];
+        for (dx, dy) in [(0.75, 0.5), (1.5, 1.25), (-2.0, 3.0)] {
+            rings[0][3] = pt(20.0 + dx, 3.0 + dy);
+            let tris = em.tris.len();
+            assert!(em.edit(rings.clone()).is_ok());
+            assert!(em.tris.len() <= tris + 4, "a few slots more at most");
+            let fresh = NavMesh::build(&rings, world()).unwrap();
+            same_answers(em.mesh(), &fresh, &probes).unwrap();
         }
     }
 
