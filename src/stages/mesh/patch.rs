@@ -723,6 +723,37 @@ mod tests {
     }
 
     #[test]
+    fn a_corner_dragged_on_a_wall_along_the_edge_is_patched_near_it() {
+        // A wall along the map's bottom edge (an L): its inner corner dragged; the patch
+        // redoes the triangles round that corner and its two sides only (the wall's
+        // other sides lie on the map's edge, where the patch does not go).
+        let wall = vec![
+            pt(0.0, 0.0),
+            pt(40.0, 0.0),
+            pt(40.0, 3.0),
+            pt(20.0, 3.0),
+            pt(20.0, 6.0),
+            pt(0.0, 6.0),
+        ];
+        let mut rings = vec![wall, rect(25.0, 20.0, 4.0, 4.0), rect(8.0, 14.0, 3.0, 3.0)];
+        let mut em = EditableMesh::new(rings.clone(), world()).unwrap();
+        let probes = [pt(30.0, 10.0), pt(5.0, 39.0), pt(21.0, 4.0), pt(39.0, 39.0)];
+        for (dx, dy) in [(0.75, 0.5), (1.5, 1.25), (-1.0, 2.0)] {
+            rings[0][3] = pt(20.0 + dx, 3.0 + dy);
+            let tris = em.tris.len();
+            assert!(em.edit(rings.clone()).is_ok(), "{dx} {dy}");
+            // The same corners, so as many triangles: the cavity's slots reused.
+            assert_eq!(em.tris.len(), tris);
+            let fresh = NavMesh::build(&rings, world()).unwrap();
+            same_answers(em.mesh(), &fresh, &probes).unwrap();
+        }
+        // Dragged onto its own side (a ring through its own corner): no mesh, as fresh.
+        rings[0][3] = pt(18.0, 6.0);
+        assert!(em.edit(rings.clone()).is_err());
+        assert!(NavMesh::build(&rings, world()).is_none());
+    }
+
+    #[test]
     fn edits_at_the_edge_or_crossing_are_refused_and_a_fresh_build_decides() {
         let mut rings = vec![rect(5.0, 5.0, 4.0, 4.0), rect(20.0, 20.0, 4.0, 4.0)];
         let mut em = EditableMesh::new(rings.clone(), world()).unwrap();
