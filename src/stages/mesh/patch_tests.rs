@@ -1,0 +1,202 @@
+//! Tests of [`super::EditableMesh`]: patched meshes against fresh builds.
+
+use super::*;
+use crate::geom::pt;
+use crate::stages::mesh::search;
+use proptest::prelude::*;
+
+fn rect(x: f64, y: f64, w: f64, h: f64) -> Ring {
+    vec![pt(x, y), pt(x + w, y), pt(x + w, y + h), pt(x, y + h)]
+}
+
+fn world() -> Bbox {
+    Bbox {
+        min_x: 0.0,
+        min_y: 0.0,
+        max_x: 40.0,
+        max_y: 40.0,
+    }
+}
+
+/// The free area, each free triangle counter-clockwise and its neighbours agreeing.
+fn checked_area(m: &NavMesh) -> f64 {
+    let mut area = 0.0;
+    for t in 0..m.tris.len() {
+        let [a, b, c] = m.corners(t as u32);
+        let twice = (b - a).perp(&(c - a));
+        assert!(twice > 0.0, "triangle {t} is not counter-clockwise");
+        area += twice / 2.0;
+        for i in 0..3 {
+            let x = m.adj[t][i];
+            if x != NONE {
+                let (u, j) = (x as usize / 3, x as usize % 3);
+                assert_eq!(m.adj[u][j] as usize, 3 * t + i);
+                assert_eq!(m.tris[u][j], m.tris[t][(i + 1) % 3]);
+            }
+        }
+    }
+    area
+}
+
+/// The patched mesh answers as a fresh one: the same free area, and the same
+/// lengths (1e-9) or no path between each pair of `probes`.
+fn same_answers(patched: &NavMesh, fresh: &NavMesh, probes: &[Point]) -> Result<(), String> {
+    let (a, b) = (checked_area(patched), checked_area(fresh));
+    if (a - b).abs() > 1e-9 * b.max(1.0) {
+        return Err(format!("free area {a} against {b}"));
+    }
+    for s in probes {
+        for g in probes {
+            let (p, f) = (search(patched, *s, *g), search(fresh, *s, *g));
+            let same = match (&p, &f) {
+                (Some(p), Some(f)) => (p.length - f.length).abs() <= 1e-9 * f.length.max(1.0),
+                (None, None) => true,
+                _ => false,
+            };
+            if !same {
+                return Err(format!(
+                    "{s:?} → {g:?}: {:?} against {:?}",
+                    p.map(|p| p.length),
+                    f.map(|f| f.length)
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn furniture_moved_inside_a_room_is_patched_and_answers_as_fresh() {
+    // A walled room (outer ring, its free inside a clockwise hole) with furniture.
+    let mut rings = vec![
+        rect(0.0, 0.0, 40.0, 40.0),
+        rect(10.0, 10.0, 4.0, 4.0),
+        rect(20.0, 22.0, 3.0, 6.0),
+    ];
+    let hole: Ring = rect(2.0, 2.0, 36.0, 36.0).into_iter().rev().collect();
+    rings.push(hole);
+    let mut em = EditableMesh::new(rings.clone(), world()).unwrap();
+    let probes = [
+        pt(3.0, 3.0),
+        pt(37.0, 37.0),
+        pt(15.0, 25.0),
+        pt(12.0, 9.0),
+        pt(1.0, 1.0),
+    ];
+    for (k, (dx, dy)) in [(0.5, 0.0), (0.5, 1.25), (-3.0, 2.0), (7.0, 7.5)]
+        .into_iter()
+        .enumerate()
+    {
+        rings[1] = rect(10.0 + dx, 10.0 + dy, 4.0, 4.0);
+        // A wall corner dragged too: one vertex of the other piece.
+        rings[2][2] = pt(23.0 + dy, 28.0 - dx);
+        assert!(em.edit(rings.clone()).is_ok(), "edit {k}");
+        let fresh = NavMesh::build(&rings, world()).unwrap();
+        same_answers(em.mesh(), &fresh, &probes).unwrap();
+        // The old corners left the mesh: every vertex a triangle has is a ring's or a box's.
+        for t in &em.mesh().tris {
+            for &v in t {
+                assert!(
+                    em.uses[v as usize] > 0 || !em.strictly_inside(em.mesh().points[v as usize])
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_corner_dragged_on_a_wall_along_the_edge_is_patched_near_it() {
+    // A wall along the map's bottom edge (an L): its inner corner dragged; the patch
+    // redoes the triangles round that corner and its two sides only (the wall's
+    // other sides lie on the map's edge, where the patch does not go).
+    let wall = vec![
+        pt(0.0, 0.0),
+        pt(40.0, 0.0),
+        pt(40.0, 3.0),
+        pt(20.0, 3.0),
+        pt(20.0, 6.0),
+        pt(0.0, 6.0),
+    ];
+    let mut rings = vec![wall, rect(25.0, 20.0, 4.0, 4.0), rect(8.0, 14.0, 3.0, 3.0)];
+    let mut em = EditableMesh::new(rings.clone(), world()).unwrap();
+    let probes = [pt(30.0, 10.0), pt(5.0, 39.0), pt(21.0, 4.0), pt(39.0, 39.0)];
+    for (dx, dy) in [(0.75, 0.5), (1.5, 1.25), (-1.0, 2.0)] {
+        rings[0][3] = pt(20.0 + dx, 3.0 + dy);
+        let tris = em.tris.len();
+        assert!(em.edit(rings.clone()).is_ok(), "{dx} {dy}");
+        // The same corners, so as many triangles: the cavity's slots reused.
+        assert_eq!(em.tris.len(), tris);
+        let fresh = NavMesh::build(&rings, world()).unwrap();
+        same_answers(em.mesh(), &fresh, &probes).unwrap();
+    }
+    // Dragged onto its own side (a ring through its own corner): no mesh, as fresh.
+    rings[0][3] = pt(18.0, 6.0);
+    assert!(em.edit(rings.clone()).is_err());
+    assert!(NavMesh::build(&rings, world()).is_none());
+}
+
+#[test]
+fn edits_at_the_edge_or_crossing_are_refused_and_a_fresh_build_decides() {
+    let mut rings = vec![rect(5.0, 5.0, 4.0, 4.0), rect(20.0, 20.0, 4.0, 4.0)];
+    let mut em = EditableMesh::new(rings.clone(), world()).unwrap();
+    // Onto the map's edge: the box's sides are walls the patch does not redo.
+    rings[0] = rect(0.0, 5.0, 4.0, 4.0);
+    let back = em.edit(rings.clone()).unwrap_err();
+    assert_eq!(back, rings);
+    let mut em = EditableMesh::new(rings.clone(), world()).unwrap();
+    // Across the other: no mesh, as a fresh build says.
+    rings[1] = rect(2.0, 6.0, 4.0, 2.0);
+    assert!(em.edit(rings.clone()).is_err());
+    assert!(NavMesh::build(&rings, world()).is_none());
+    // Nothing changed: kept as it is.
+    let rings = vec![rect(5.0, 5.0, 4.0, 4.0)];
+    let mut em = EditableMesh::new(rings.clone(), world()).unwrap();
+    let before = em.mesh().tris.clone();
+    assert!(em.edit(rings).is_ok());
+    assert_eq!(em.mesh().tris, before);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    #[test]
+    fn random_edits_patch_as_fresh_builds(
+        sizes in prop::collection::vec((1u8..=6, 1u8..=6), 16),
+        moves in prop::collection::vec((0usize..16, 0usize..4, -6i8..7, -6i8..7, any::<bool>()), 1..8),
+    ) {
+        // A 4 × 4 grid of blocks in 10 × 10 cells (touching where a block fills its
+        // cell), moved whole or one corner dragged by quarter pixels; the mesh
+        // (patched, or built again where the patch does not apply) against a fresh one.
+        let cell = |k: usize| (10.0 * (k % 4) as f64, 10.0 * (k / 4) as f64);
+        let mut rings: Vec<Ring> = (sizes.iter().enumerate())
+            .map(|(k, &(w, h))| {
+                let (x, y) = cell(k);
+                let (w, h) = (f64::from(w) * 10.0 / 6.0, f64::from(h) * 10.0 / 6.0);
+                rect(x + 5.0 - w / 2.0, y + 5.0 - h / 2.0, w, h)
+            })
+            .collect();
+        let mut em = EditableMesh::new(rings.clone(), world());
+        let probes: Vec<Point> = (0..4).flat_map(|i| [pt(0.5 + 10.0 * i as f64, 0.5), pt(9.7, 1.0 + 10.0 * i as f64)]).collect();
+        for &(k, v, dx, dy, whole) in &moves {
+            let (dx, dy) = (f64::from(dx) * 0.25, f64::from(dy) * 0.25);
+            if whole {
+                rings[k].iter_mut().for_each(|p| *p = pt(p.x + dx, p.y + dy));
+            } else {
+                rings[k][v] = pt(rings[k][v].x + dx, rings[k][v].y + dy);
+            }
+            em = match em.take() {
+                Some(mut m) => match m.edit(rings.clone()) {
+                    Ok(()) => Some(m),
+                    Err(back) => EditableMesh::new(back, world()),
+                },
+                None => EditableMesh::new(rings.clone(), world()),
+            };
+            let fresh = NavMesh::build(&rings, world());
+            prop_assert_eq!(em.is_some(), fresh.is_some());
+            if let (Some(m), Some(f)) = (&em, &fresh) {
+                let r = same_answers(m.mesh(), f, &probes);
+                prop_assert!(r.is_ok(), "{:?}", r);
+            }
+        }
+    }
+}
