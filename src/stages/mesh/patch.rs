@@ -1,0 +1,620 @@
+//! Obstacle edits patch the navigation mesh ([`EditableMesh`]) instead of building it
+//! again: the triangles round the rings an edit changed (the cavity) are triangulated
+//! again with the new rings, and the rest of the triangulation is kept.
+//!
+//! Why the patched mesh answers as a fresh one: the cavity is every triangle whose
+//! bounding box meets the box B of the changed rings, old and new. Those triangles cover
+//! B with B inside (every triangle holding a point of B is one of them), so every changed
+//! ring's corner and side lies inside the cavity and the cavity's outline is made of
+//! sides no edit touched. Triangulating the cavity's vertices that are still ring
+//! corners, with its outline, the rings' sides inside it and the new rings' sides as
+//! walls, gives a constrained triangulation of the same vertices and walls a fresh build
+//! triangulates. It need not be the Delaunay one: the interval search is exact on any
+//! triangulation whose vertices are the region's corners. The cavity's windings follow
+//! from the triangles outside its outline. Edits that reach the map's edge (where the
+//! box's sides and the rounded crossings are walls), and those whose cavity is a large
+//! part of the map, build the mesh again.
+
+use super::{cdt, NavMesh, Tri, NONE};
+use crate::geom::{signed_area2, Bbox, Point, Ring};
+use std::collections::HashMap;
+
+/// No winding found yet (and a dead slot's).
+const UNSET: i32 = i32::MIN;
+
+/// What [`NavMesh::build`] made besides the mesh, kept by [`EditableMesh`].
+pub(super) struct Built {
+    pub(super) mesh: NavMesh,
+    /// Each point's vertex (by its coordinates' bits).
+    pub(super) index: HashMap<(u64, u64), u32>,
+    /// Each edge's winding step (see [`NavMesh::build`]).
+    pub(super) delta: HashMap<(u32, u32), i32>,
+    pub(super) cdt: cdt::Triangulation,
+}
+
+/// A navigation mesh that follows edits of its rings ([`EditableMesh::edit`]), answering
+/// as [`NavMesh::build`] on the edited rings does. (After an edit, [`NavMesh::first`] is
+/// [`NONE`] for the vertices the edit added.)
+#[derive(Debug, Clone)]
+pub struct EditableMesh {
+    mesh: NavMesh,
+    rings: Vec<Ring>,
+    index: HashMap<(u64, u64), u32>,
+    delta: HashMap<(u32, u32), i32>,
+    /// Per vertex, how many ring corners are at it.
+    uses: Vec<u32>,
+    /// The whole triangulation, free and blocked, slot by slot (a dead slot: `[NONE; 3]`),
+    /// the neighbours across each edge (as [`cdt::Triangulation::across`]) and the windings.
+    tris: Vec<Tri>,
+    across: Vec<Tri>,
+    wind: Vec<i32>,
+    /// Dead slots.
+    spare: Vec<u32>,
+    /// Per vertex, a triangle having it ([`NONE`]: none, the vertex left the mesh).
+    at: Vec<u32>,
+    /// Per slot, the edit that last put it in a cavity.
+    mark: Vec<u32>,
+    stamp: u32,
+}
+
+/// A cavity: its slots, and its outline's sides (a → b as the cavity's triangle has
+/// them, counter-clockwise round the cavity) with the slot edge outside each.
+struct Cavity {
+    slots: Vec<u32>,
+    outline: Vec<(u32, u32, u32)>,
+}
+
+impl EditableMesh {
+    /// The mesh of `world` minus `rings` ([`NavMesh::build`]; `None` where that is).
+    /// What only an edit needs (the windings, the vertices' uses) waits for the first
+    /// edit, so that a first plan costs what a plain build does.
+    pub fn new(rings: Vec<Ring>, world: Bbox) -> Option<EditableMesh> {
+        let Built {
+            mesh,
+            index,
+            delta,
+            cdt,
+        } = NavMesh::build_kept(&rings, world)?;
+        Some(EditableMesh {
+            mesh,
+            rings,
+            index,
+            delta,
+            uses: Vec::new(),
+            tris: cdt.tris,
+            across: cdt.across,
+            wind: Vec::new(),
+            spare: Vec::new(),
+            at: Vec::new(),
+            mark: Vec::new(),
+            stamp: 0,
+        })
+    }
+
+    /// The windings, uses and per-vertex triangles, once (see [`EditableMesh::new`]).
+    fn prepare(&mut self) -> Option<()> {
+        if !self.wind.is_empty() {
+            return Some(());
+        }
+        let (tris, across) = (&self.tris, &self.across);
+        let n = tris.len();
+        let mut wind = vec![UNSET; n];
+        let seed = (0..n).find(|&t| across[t].contains(&NONE))?;
+        wind[seed] = 0;
+        if !flood(tris, across, &self.delta, &mut wind, vec![seed as u32]) {
+            return None;
+        }
+        let mut uses = vec![0; self.mesh.points.len()];
+        for p in self.rings.iter().filter(|r| counted(r)).flatten() {
+            uses[*self.index.get(&key(*p))? as usize] += 1;
+        }
+        let mut at = vec![NONE; self.mesh.points.len()];
+        for (t, tri) in tris.iter().enumerate() {
+            for &v in tri {
+                at[v as usize] = t as u32;
+            }
+        }
+        (self.wind, self.uses, self.at, self.mark) = (wind, uses, at, vec![0; n]);
+        Some(())
+    }
+
+    /// The mesh.
+    pub fn mesh(&self) -> &NavMesh {
+        &self.mesh
+    }
+
+    /// The box the mesh covers.
+    pub fn world(&self) -> Bbox {
+        self.mesh.world
+    }
+
+    /// Follow the rings to `rings` by patching the triangles round those that changed.
+    /// `Err` gives `rings` back when the patch does not apply (an edit at the map's edge,
+    /// a cavity of a large part of the map, no old ring changed, or walls that cross):
+    /// then `self` is spent and the caller builds the mesh anew ([`EditableMesh::new`]),
+    /// which also says whether the mesh applies at all.
+    pub fn edit(&mut self, rings: Vec<Ring>) -> Result<(), Vec<Ring>> {
+        let (removed, added) = changed(&self.rings, &rings);
+        if removed.is_empty() && added.is_empty() {
+            self.rings = rings;
+            return Ok(());
+        }
+        let olds: Vec<&Ring> = removed.iter().map(|&i| &self.rings[i]).collect();
+        let news: Vec<&Ring> = added.iter().map(|&i| &rings[i]).collect();
+        let Region { moved, ends, seeds } = region(&olds, &news);
+        let w = self.mesh.world;
+        let within =
+            |p: &Point| p.x >= w.min_x && p.x <= w.max_x && p.y >= w.min_y && p.y <= w.max_y;
+        let inside = moved.iter().all(|&p| self.strictly_inside(p)) && ends.iter().all(within);
+        if moved.is_empty() || !inside || self.prepare().is_none() {
+            return Err(rings);
+        }
+        let all: Vec<Point> = moved.into_iter().chain(ends).collect();
+        let Some(cavity) = self.cavity(&seeds, Bbox::of(&all)) else {
+            return Err(rings);
+        };
+        let olds = std::mem::replace(&mut self.rings, rings);
+        let news: Vec<Ring> = added.iter().map(|&i| self.rings[i].clone()).collect();
+        let done = (removed.iter().map(|&i| &olds[i]))
+            .filter(|r| counted(r))
+            .all(|r| self.count(r, -1).is_some());
+        let added_ids: Option<Vec<Vec<u32>>> = (news.iter().filter(|r| counted(r)))
+            .map(|r| self.count(r, 1))
+            .collect();
+        match added_ids {
+            Some(ids) if done && self.fill(&cavity, &ids).is_some() => {
+                self.refresh();
+                Ok(())
+            }
+            _ => Err(std::mem::take(&mut self.rings)),
+        }
+    }
+
+    fn strictly_inside(&self, p: Point) -> bool {
+        let w = self.mesh.world;
+        p.x > w.min_x && p.x < w.max_x && p.y > w.min_y && p.y < w.max_y
+    }
+
+    /// The live slots whose bounding boxes meet `b` (closed), by a flood across edges
+    /// from the triangles at the `seeds` (old corners in `b`), and the cavity's outline;
+    /// `None` when it is a large part of the map.
+    fn cavity(&mut self, seeds: &[Point], b: Bbox) -> Option<Cavity> {
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.mark.iter_mut().for_each(|m| *m = 0);
+            self.stamp = 1;
+        }
+        let meets = |t: &Tri, points: &[Point]| {
+            let c = Bbox::of(&t.map(|v| points[v as usize]));
+            c.min_x <= b.max_x && c.max_x >= b.min_x && c.min_y <= b.max_y && c.max_y >= b.min_y
+        };
+        let mut slots = Vec::new();
+        for &p in seeds {
+            let t = *self
+                .index
+                .get(&key(p))
+                .and_then(|&v| self.at.get(v as usize))?;
+            if t != NONE && self.mark[t as usize] != self.stamp {
+                self.mark[t as usize] = self.stamp;
+                slots.push(t);
+            }
+        }
+        let mut k = 0;
+        while k < slots.len() {
+            let t = slots[k] as usize;
+            k += 1;
+            for x in self.across[t] {
+                let u = x as usize / 3;
+                if x != NONE
+                    && self.mark[u] != self.stamp
+                    && meets(&self.tris[u], &self.mesh.points)
+                {
+                    self.mark[u] = self.stamp;
+                    slots.push(u as u32);
+                }
+            }
+        }
+        if slots.len() > (self.tris.len() / 4).max(256) {
+            return None;
+        }
+        let mut outline = Vec::new();
+        for &t in &slots {
+            let t = t as usize;
+            for i in 0..3 {
+                let x = self.across[t][i];
+                if x == NONE || self.mark[x as usize / 3] != self.stamp {
+                    // (`NONE`: the outer box's edge, outside which the winding is 0.)
+                    outline.push((self.tris[t][i], self.tris[t][(i + 1) % 3], x));
+                }
+            }
+        }
+        Some(Cavity { slots, outline })
+    }
+
+    /// Take ring `r`'s corners and sides in (`sign` 1) or out (-1) of the vertices' uses
+    /// and the edges' winding steps; its vertices (`None`: a corner taken out that was
+    /// never in).
+    fn count(&mut self, r: &Ring, sign: i32) -> Option<Vec<u32>> {
+        let mut ids = Vec::with_capacity(r.len());
+        for &p in r {
+            let v = match self.index.get(&key(p)) {
+                Some(&v) => v,
+                None if sign > 0 => {
+                    let v = self.mesh.points.len() as u32;
+                    self.index.insert(key(p), v);
+                    self.mesh.points.push(p);
+                    self.mesh.first.push(NONE);
+                    self.uses.push(0);
+                    self.at.push(NONE);
+                    v
+                }
+                None => return None,
+            };
+            let u = &mut self.uses[v as usize];
+            *u = u.checked_add_signed(sign)?;
+            ids.push(v);
+        }
+        for k in 0..ids.len() {
+            let (a, b) = (ids[k], ids[(k + 1) % ids.len()]);
+            if a == b {
+                continue;
+            }
+            let e = (a.min(b), a.max(b));
+            let d = self.delta.entry(e).or_insert(0);
+            *d += if a < b { sign } else { -sign };
+            if *d == 0 {
+                self.delta.remove(&e);
+            }
+        }
+        Some(ids)
+    }
+
+    /// Triangulate the cavity again (its vertices still in use, the new rings' corners;
+    /// its outline, the walls inside it and the new rings' sides as walls), windings from
+    /// outside its outline, into its slots (and spare or new ones).
+    fn fill(&mut self, cavity: &Cavity, added: &[Vec<u32>]) -> Option<()> {
+        // The local vertices: four corners of a box round them first, then the rest.
+        let mut local: HashMap<u32, u32> = HashMap::new();
+        let mut glob: Vec<u32> = (1..=4).map(|k| NONE - k).collect();
+        let mut keep = |v: u32, glob: &mut Vec<u32>| {
+            local.entry(v).or_insert_with(|| {
+                glob.push(v);
+                glob.len() as u32 - 1
+            });
+        };
+        for &(a, _, _) in &cavity.outline {
+            keep(a, &mut glob);
+        }
+        // A vertex stays while a ring has it, or on or past the box's edge (the boxes'
+        // corners, the crossings: no edit moves those).
+        for &t in &cavity.slots {
+            for v in self.tris[t as usize] {
+                if self.uses[v as usize] > 0 || !self.strictly_inside(self.mesh.points[v as usize])
+                {
+                    keep(v, &mut glob);
+                }
+            }
+        }
+        // (The new rings' other corners are the cavity's or lie outside it, unchanged.)
+        for &v in added.iter().flatten() {
+            if self.at[v as usize] == NONE {
+                keep(v, &mut glob);
+            }
+        }
+        let mut walls: Vec<[usize; 2]> = Vec::new();
+        // (A side with a corner outside the cavity is an unchanged one outside it: every
+        // side through the cavity is a side of its triangles or of its outline.)
+        let mut wall = |a: u32, b: u32, local: &HashMap<u32, u32>| {
+            if let (Some(&x), Some(&y)) = (local.get(&a), local.get(&b)) {
+                let (x, y) = (x as usize, y as usize);
+                walls.push([x.min(y), x.max(y)]);
+            }
+        };
+        for &(a, b, _) in &cavity.outline {
+            wall(a, b, &local);
+        }
+        let inner = cavity.slots.iter().flat_map(|&t| {
+            let t = self.tris[t as usize];
+            (0..3).map(move |i| (t[i], t[(i + 1) % 3]))
+        });
+        let ring_sides = added
+            .iter()
+            .flat_map(|ids| (0..ids.len()).map(move |k| (ids[k], ids[(k + 1) % ids.len()])));
+        let w = self.mesh.world;
+        let points = &self.mesh.points;
+        // The box's sides (cut at every vertex on them) are walls; no edit reaches them.
+        let on_side = |a: u32, b: u32| {
+            let (p, q) = (points[a as usize], points[b as usize]);
+            let along = |u: f64, v: f64, lo: f64, hi: f64| u >= lo && u <= hi && v >= lo && v <= hi;
+            ((p.y == w.min_y && q.y == w.min_y) || (p.y == w.max_y && q.y == w.max_y))
+                && along(p.x, q.x, w.min_x, w.max_x)
+                || ((p.x == w.min_x && q.x == w.min_x) || (p.x == w.max_x && q.x == w.max_x))
+                    && along(p.y, q.y, w.min_y, w.max_y)
+        };
+        for (a, b) in inner.chain(ring_sides) {
+            if a != b && (self.delta.contains_key(&(a.min(b), a.max(b))) || on_side(a, b)) {
+                wall(a, b, &local);
+            }
+        }
+        crate::geom::sort_by_f64_key(&mut walls, |w| w[1] as f64);
+        crate::geom::sort_by_f64_key(&mut walls, |w| w[0] as f64);
+        walls.dedup();
+        let inner_pts: Vec<Point> = glob[4..]
+            .iter()
+            .map(|&v| self.mesh.points[v as usize])
+            .collect();
+        let b = Bbox::of(&inner_pts);
+        let pad = 1.0 + (b.max_x - b.min_x).max(b.max_y - b.min_y);
+        let mut pts = super::corners(Bbox {
+            min_x: b.min_x - pad,
+            min_y: b.min_y - pad,
+            max_x: b.max_x + pad,
+            max_y: b.max_y + pad,
+        })
+        .to_vec();
+        pts.extend(inner_pts);
+        let cdt::Triangulation { tris, mut across } = cdt::triangulate(&pts, &walls)?;
+        let tris: Vec<Tri> = tris.iter().map(|t| t.map(|v| glob[v as usize])).collect();
+        self.place(cavity, &tris, &mut across)
+    }
+
+    /// Put the cavity's new triangles (`tris` in global vertex ids, the box's corners
+    /// past every vertex; `across` local) in place: the ones inside the outline, found
+    /// by a flood from it, windings from outside it.
+    fn place(&mut self, cavity: &Cavity, tris: &[Tri], across: &mut [Tri]) -> Option<()> {
+        let mut by_edge: HashMap<(u32, u32), (u32, usize)> = HashMap::new();
+        for (t, tri) in tris.iter().enumerate() {
+            for i in 0..3 {
+                by_edge.insert((tri[i], tri[(i + 1) % 3]), (t as u32, i));
+            }
+        }
+        let mut wind = vec![UNSET; tris.len()];
+        let mut links = Vec::with_capacity(cavity.outline.len());
+        let mut seeds = Vec::new();
+        for &(a, b, x) in &cavity.outline {
+            let &(t, i) = by_edge.get(&(a, b))?;
+            // Outside, edge x runs b → a.
+            let w = match x {
+                NONE => 0,
+                x => self.wind[x as usize / 3] - step(&self.delta, b, a),
+            };
+            if wind[t as usize] == UNSET {
+                wind[t as usize] = w;
+                seeds.push(t);
+            } else if wind[t as usize] != w {
+                return None;
+            }
+            across[t as usize][i] = NONE;
+            links.push((t, i, x));
+        }
+        if !flood(tris, across, &self.delta, &mut wind, seeds) {
+            return None;
+        }
+        let kept: Vec<usize> = (0..tris.len()).filter(|&t| wind[t] != UNSET).collect();
+        if kept.iter().any(|&t| tris[t].iter().any(|&v| v >= NONE - 4)) {
+            return None;
+        }
+        // Slots: the cavity's, then spare ones, then new ones; the cavity's left over die.
+        let mut slot = vec![NONE; tris.len()];
+        let mut free = cavity.slots.iter().rev().copied().collect::<Vec<u32>>();
+        for &t in &kept {
+            slot[t] = free.pop().or_else(|| self.spare.pop()).unwrap_or_else(|| {
+                self.tris.push([NONE; 3]);
+                self.across.push([NONE; 3]);
+                self.wind.push(UNSET);
+                self.mark.push(0);
+                self.tris.len() as u32 - 1
+            });
+        }
+        for s in free {
+            let s = s as usize;
+            (self.tris[s], self.across[s], self.wind[s]) = ([NONE; 3], [NONE; 3], UNSET);
+            self.spare.push(s as u32);
+        }
+        for &t in &cavity.slots {
+            for v in self.tris[t as usize] {
+                if v != NONE {
+                    self.at[v as usize] = NONE;
+                }
+            }
+        }
+        for &t in &kept {
+            let s = slot[t] as usize;
+            self.tris[s] = tris[t];
+            self.wind[s] = wind[t];
+            self.across[s] = across[t].map(|x| {
+                if x == NONE {
+                    NONE
+                } else {
+                    3 * slot[x as usize / 3] + x % 3
+                }
+            });
+            for v in tris[t] {
+                self.at[v as usize] = s as u32;
+            }
+        }
+        for (t, i, x) in links {
+            let s = slot[t as usize];
+            self.across[s as usize][i] = x;
+            if x != NONE {
+                self.across[x as usize / 3][x as usize % 3] = 3 * s + i as u32;
+            }
+        }
+        Some(())
+    }
+
+    /// The mesh's free part from the whole triangulation (winding 0, in the box), and
+    /// its fans, open corners and locator.
+    fn refresh(&mut self) {
+        let world = self.mesh.world;
+        let points = &self.mesh.points;
+        let mut id = vec![NONE; self.tris.len()];
+        let mut tris = Vec::new();
+        for (s, t) in self.tris.iter().enumerate() {
+            if self.wind[s] == 0 && world.contains(centre(t.map(|v| points[v as usize]))) {
+                id[s] = tris.len() as u32;
+                tris.push(*t);
+            }
+        }
+        let mut adj = vec![[NONE; 3]; tris.len()];
+        for (s, &f) in id.iter().enumerate() {
+            if f == NONE {
+                continue;
+            }
+            for (i, &x) in self.across[s].iter().enumerate() {
+                if x != NONE && id[x as usize / 3] != NONE {
+                    adj[f as usize][i] = 3 * id[x as usize / 3] + x % 3;
+                }
+            }
+        }
+        let m = &mut self.mesh;
+        m.sector = super::sectors(&tris, &adj);
+        m.open = super::open_fans(&adj, &m.sector);
+        m.grid = super::Locator::new(&m.points, &tris, world);
+        (m.tris, m.adj) = (tris, adj);
+    }
+}
+
+/// Where an edit changed the rings: the corners it moved (old and new places), the
+/// unmoved corners at the ends of the sides it changed, and the old corners there.
+struct Region {
+    moved: Vec<Point>,
+    ends: Vec<Point>,
+    seeds: Vec<Point>,
+}
+
+/// The [`Region`] of an edit that took the rings `olds` out and put `news` in: where the
+/// k-th of each have as many corners and most of them stay (a dragged corner), only the
+/// corners that moved and their sides; otherwise the whole rings.
+fn region(olds: &[&Ring], news: &[&Ring]) -> Region {
+    let mut r = Region {
+        moved: Vec::new(),
+        ends: Vec::new(),
+        seeds: Vec::new(),
+    };
+    let paired = olds.len() == news.len();
+    for k in 0..olds.len().max(news.len()) {
+        let (old, new) = (
+            olds.get(k).filter(|o| counted(o)),
+            news.get(k).filter(|n| counted(n)),
+        );
+        if let (true, Some(old), Some(new)) = (paired, old, new) {
+            let n = old.len();
+            let diff: Vec<usize> = (0..n)
+                .filter(|&v| new.len() == n && old[v] != new[v])
+                .collect();
+            if new.len() == n && 2 * diff.len() <= n {
+                for &v in &diff {
+                    r.moved.extend([old[v], new[v]]);
+                    r.seeds.push(old[v]);
+                    for nb in [(v + n - 1) % n, (v + 1) % n] {
+                        if old[nb] == new[nb] {
+                            r.ends.push(old[nb]);
+                            r.seeds.push(old[nb]);
+                        }
+                    }
+                }
+                continue;
+            }
+        }
+        for ring in old.iter().chain(&new) {
+            r.moved.extend(ring.iter());
+        }
+        r.seeds.extend(old.iter().flat_map(|o| o.iter()));
+    }
+    r
+}
+
+/// A ring's length and first two corners: rings that differ there differ.
+type RingTag = (usize, (u64, u64), (u64, u64));
+
+/// The rings of `old` that are not in `new` and those of `new` not in `old`, as indices
+/// (each ring matched once: a multiset difference).
+fn changed(old: &[Ring], new: &[Ring]) -> (Vec<usize>, Vec<usize>) {
+    let tag = |r: &Ring| {
+        let at = |k: usize| r.get(k).map_or((0, 0), |p| key(*p));
+        (r.len(), at(0), at(1))
+    };
+    let mut head: HashMap<RingTag, u32> = HashMap::with_capacity(old.len());
+    let mut next = vec![NONE; old.len()];
+    for (i, r) in old.iter().enumerate() {
+        if let Some(h) = head.insert(tag(r), i as u32) {
+            next[i] = h;
+        }
+    }
+    let mut used = vec![false; old.len()];
+    let mut added = Vec::new();
+    for (j, r) in new.iter().enumerate() {
+        let mut i = head.get(&tag(r)).copied().unwrap_or(NONE);
+        while i != NONE && (used[i as usize] || old[i as usize] != *r) {
+            i = next[i as usize];
+        }
+        if i == NONE {
+            added.push(j);
+        } else {
+            used[i as usize] = true;
+        }
+    }
+    let removed = (0..old.len()).filter(|&i| !used[i]).collect();
+    (removed, added)
+}
+
+/// Whether [`NavMesh::build`] reads the ring (at least three corners, an area).
+fn counted(r: &Ring) -> bool {
+    let area = signed_area2(r);
+    r.len() >= 3 && area != 0.0 && area.is_finite()
+}
+
+fn key(p: Point) -> (u64, u64) {
+    (p.x.to_bits(), p.y.to_bits())
+}
+
+fn centre(c: [Point; 3]) -> Point {
+    Point::new(
+        (c[0].x + c[1].x + c[2].x) / 3.0,
+        (c[0].y + c[1].y + c[2].y) / 3.0,
+    )
+}
+
+/// The winding step across the side a → b of the triangle left of it (see
+/// [`NavMesh::build`]'s `delta`): the right side winds less by this.
+fn step(delta: &HashMap<(u32, u32), i32>, a: u32, b: u32) -> i32 {
+    delta
+        .get(&(a.min(b), a.max(b)))
+        .map_or(0, |&d| if a < b { d } else { -d })
+}
+
+/// Windings across edges from the triangles on `stack` (theirs set) to every triangle
+/// joined to them (`across`, [`NONE`] not crossed); false when two ways disagree.
+fn flood(
+    tris: &[Tri],
+    across: &[Tri],
+    delta: &HashMap<(u32, u32), i32>,
+    wind: &mut [i32],
+    mut stack: Vec<u32>,
+) -> bool {
+    while let Some(t) = stack.pop() {
+        let t = t as usize;
+        for i in 0..3 {
+            let x = across[t][i];
+            if x == NONE {
+                continue;
+            }
+            let (u, w) = (
+                x as usize / 3,
+                wind[t] - step(delta, tris[t][i], tris[t][(i + 1) % 3]),
+            );
+            if wind[u] == UNSET {
+                wind[u] = w;
+                stack.push(u as u32);
+            } else if wind[u] != w {
+                return false;
+            }
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+#[path = "patch_tests.rs"]
+mod tests;
