@@ -110,7 +110,7 @@ impl MeshCache {
     /// blocked region covers the scene's obstacles (their own rings, or their bands), so
     /// such a `p` is on no obstacle's edge and in none.
     pub(super) fn free_at(&self, rings: &Arc<Vec<Ring>>, p: Point) -> bool {
-        matches!(&self.kept, Some((i, _, Some(m))) if Arc::ptr_eq(i, rings) && m.strictly_free(p))
+        matches!(&self.kept, Some((i, _, Some(m))) if Arc::ptr_eq(i, rings) && m.mesh().strictly_free(p))
     }
 
     /// The shortest path between `ends` in `world` (`None`: an open world), as a graph and
@@ -188,7 +188,7 @@ impl MeshCache {
         (*g, *r) = if g.truncated {
             capped(ends, inflated)
         } else {
-            no_path(mesh, ends, inflated)
+            no_path(mesh.mesh(), ends, inflated)
         };
     }
 }

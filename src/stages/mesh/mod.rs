@@ -231,6 +231,7 @@ type Tri = [u32; 3];
 /// The rings' edges whose winding step is not 0 (the walls), as (low, high) vertex ids in
 /// order, each with its step: the winding left of low → high less right; and where each
 /// low id's edges start (a vertex has a few).
+#[derive(Debug, Clone)]
 struct Steps {
     edges: Vec<[u32; 2]>,
     step: Vec<i32>,
@@ -275,6 +276,9 @@ impl Steps {
     }
 }
 
+/// Each point's vertex, by its coordinates' bits.
+type VertexIndex = HashMap<(u64, u64), u32, std::hash::BuildHasherDefault<BitsHasher>>;
+
 /// Hashes a point's two coordinates' bits for [`Vertices`], cheaper than the std default
 /// (SipHash, made to resist chosen keys, which a map's corners are not), mixed so that the
 /// low bits, all zero in a map's whole and half coordinates, do not alone pick buckets.
@@ -302,7 +306,7 @@ impl std::hash::Hasher for BitsHasher {
 /// The mesh's vertices, each point once, and where each first came from.
 #[derive(Default)]
 struct Vertices {
-    index: HashMap<(u64, u64), u32, std::hash::BuildHasherDefault<BitsHasher>>,
+    index: VertexIndex,
     points: Vec<Point>,
     first: Vec<u32>,
 }

@@ -26,9 +26,9 @@ const UNSET: i32 = i32::MIN;
 pub(super) struct Built {
     pub(super) mesh: NavMesh,
     /// Each point's vertex (by its coordinates' bits).
-    pub(super) index: HashMap<(u64, u64), u32>,
+    pub(super) index: super::VertexIndex,
     /// Each edge's winding step (see [`NavMesh::build`]).
-    pub(super) delta: HashMap<(u32, u32), i32>,
+    pub(super) delta: super::Steps,
     pub(super) cdt: cdt::Triangulation,
 }
 
@@ -39,8 +39,11 @@ pub(super) struct Built {
 pub struct EditableMesh {
     mesh: NavMesh,
     rings: Vec<Ring>,
-    index: HashMap<(u64, u64), u32>,
+    index: super::VertexIndex,
+    /// Each wall's winding step, as a map an edit updates (made from `steps`, the
+    /// build's sorted list, at the first edit).
     delta: HashMap<(u32, u32), i32>,
+    steps: Option<super::Steps>,
     /// Per vertex, how many ring corners are at it.
     uses: Vec<u32>,
     /// The whole triangulation, free and blocked, slot by slot (a dead slot: `[NONE; 3]`),
@@ -79,7 +82,8 @@ impl EditableMesh {
             mesh,
             rings,
             index,
-            delta,
+            delta: HashMap::new(),
+            steps: Some(delta),
             uses: Vec::new(),
             tris: cdt.tris,
             across: cdt.across,
@@ -95,6 +99,10 @@ impl EditableMesh {
     fn prepare(&mut self) -> Option<()> {
         if !self.wind.is_empty() {
             return Some(());
+        }
+        if let Some(s) = self.steps.take() {
+            let walls = s.edges.iter().zip(&s.step);
+            self.delta = walls.map(|(&[a, b], &d)| ((a, b), d)).collect();
         }
         let (tris, across) = (&self.tris, &self.across);
         let n = tris.len();
@@ -468,8 +476,7 @@ impl EditableMesh {
             }
         }
         let m = &mut self.mesh;
-        m.sector = super::sectors(&tris, &adj);
-        m.open = super::open_fans(&adj, &m.sector);
+        (m.sector, m.open) = super::fans(&adj);
         m.grid = super::Locator::new(&m.points, &tris, world);
         (m.tris, m.adj) = (tris, adj);
     }
