@@ -3,7 +3,6 @@
 use super::*;
 use crate::geom::pt;
 use crate::stages::mesh::search;
-use proptest::prelude::*;
 
 fn rect(x: f64, y: f64, w: f64, h: f64) -> Ring {
     vec![pt(x, y), pt(x + w, y), pt(x + w, y + h), pt(x, y + h)]
@@ -156,46 +155,53 @@ fn edits_at_the_edge_or_crossing_are_refused_and_a_fresh_build_decides() {
     assert_eq!(em.mesh().tris, before);
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+// Native only: proptest is a native dev-dependency.
+#[cfg(not(target_arch = "wasm32"))]
+mod props {
+    use super::*;
+    use proptest::prelude::*;
 
-    #[test]
-    fn random_edits_patch_as_fresh_builds(
-        sizes in prop::collection::vec((1u8..=6, 1u8..=6), 16),
-        moves in prop::collection::vec((0usize..16, 0usize..4, -6i8..7, -6i8..7, any::<bool>()), 1..8),
-    ) {
-        // A 4 × 4 grid of blocks in 10 × 10 cells (touching where a block fills its
-        // cell), moved whole or one corner dragged by quarter pixels; the mesh
-        // (patched, or built again where the patch does not apply) against a fresh one.
-        let cell = |k: usize| (10.0 * (k % 4) as f64, 10.0 * (k / 4) as f64);
-        let mut rings: Vec<Ring> = (sizes.iter().enumerate())
-            .map(|(k, &(w, h))| {
-                let (x, y) = cell(k);
-                let (w, h) = (f64::from(w) * 10.0 / 6.0, f64::from(h) * 10.0 / 6.0);
-                rect(x + 5.0 - w / 2.0, y + 5.0 - h / 2.0, w, h)
-            })
-            .collect();
-        let mut em = EditableMesh::new(rings.clone(), world());
-        let probes: Vec<Point> = (0..4).flat_map(|i| [pt(0.5 + 10.0 * i as f64, 0.5), pt(9.7, 1.0 + 10.0 * i as f64)]).collect();
-        for &(k, v, dx, dy, whole) in &moves {
-            let (dx, dy) = (f64::from(dx) * 0.25, f64::from(dy) * 0.25);
-            if whole {
-                rings[k].iter_mut().for_each(|p| *p = pt(p.x + dx, p.y + dy));
-            } else {
-                rings[k][v] = pt(rings[k][v].x + dx, rings[k][v].y + dy);
-            }
-            em = match em.take() {
-                Some(mut m) => match m.edit(rings.clone()) {
-                    Ok(()) => Some(m),
-                    Err(back) => EditableMesh::new(back, world()),
-                },
-                None => EditableMesh::new(rings.clone(), world()),
-            };
-            let fresh = NavMesh::build(&rings, world());
-            prop_assert_eq!(em.is_some(), fresh.is_some());
-            if let (Some(m), Some(f)) = (&em, &fresh) {
-                let r = same_answers(m.mesh(), f, &probes);
-                prop_assert!(r.is_ok(), "{:?}", r);
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+
+        #[test]
+        fn random_edits_patch_as_fresh_builds(
+            sizes in prop::collection::vec((1u8..=6, 1u8..=6), 16),
+            moves in prop::collection::vec((0usize..16, 0usize..4, -6i8..7, -6i8..7, any::<bool>()), 1..8),
+        ) {
+            // A 4 × 4 grid of blocks in 10 × 10 cells (touching where a block fills its
+            // cell), moved whole or one corner dragged by quarter pixels; the mesh
+            // (patched, or built again where the patch does not apply) against a fresh one.
+            let cell = |k: usize| (10.0 * (k % 4) as f64, 10.0 * (k / 4) as f64);
+            let mut rings: Vec<Ring> = (sizes.iter().enumerate())
+                .map(|(k, &(w, h))| {
+                    let (x, y) = cell(k);
+                    let (w, h) = (f64::from(w) * 10.0 / 6.0, f64::from(h) * 10.0 / 6.0);
+                    rect(x + 5.0 - w / 2.0, y + 5.0 - h / 2.0, w, h)
+                })
+                .collect();
+            let mut em = EditableMesh::new(rings.clone(), world());
+            let probes: Vec<Point> = (0..4).flat_map(|i| [pt(0.5 + 10.0 * i as f64, 0.5), pt(9.7, 1.0 + 10.0 * i as f64)]).collect();
+            for &(k, v, dx, dy, whole) in &moves {
+                let (dx, dy) = (f64::from(dx) * 0.25, f64::from(dy) * 0.25);
+                if whole {
+                    rings[k].iter_mut().for_each(|p| *p = pt(p.x + dx, p.y + dy));
+                } else {
+                    rings[k][v] = pt(rings[k][v].x + dx, rings[k][v].y + dy);
+                }
+                em = match em.take() {
+                    Some(mut m) => match m.edit(rings.clone()) {
+                        Ok(()) => Some(m),
+                        Err(back) => EditableMesh::new(back, world()),
+                    },
+                    None => EditableMesh::new(rings.clone(), world()),
+                };
+                let fresh = NavMesh::build(&rings, world());
+                prop_assert_eq!(em.is_some(), fresh.is_some());
+                if let (Some(m), Some(f)) = (&em, &fresh) {
+                    let r = same_answers(m.mesh(), f, &probes);
+                    prop_assert!(r.is_ok(), "{:?}", r);
+                }
             }
         }
     }
