@@ -151,6 +151,12 @@ export async function settled(page) {
 
 /** Open map files through the "Open map…" picker and wait for the map's plan. */
 export async function chooseMap(page, files) {
+  // The note is the open's last step; blank it first so that a second open waits for its
+  // own note, not the previous map's (seen: the summary read before the new map's plan).
+  await page.evaluate(() => {
+    const note = document.querySelector('#example-note');
+    if (note) note.textContent = '';
+  });
   await page.locator('#open-map').setInputFiles(files);
   await page.waitForFunction(() => document.querySelector('#example-note')?.textContent?.startsWith('Map from'));
   await settled(page);
