@@ -414,6 +414,7 @@ export class App {
       draft: this.input.draft,
       draftCursor: this.input.draftCursor,
       overlays: this.overlays,
+      sceneVersion: this.editor.shapes, // keeps the map's static layer while only the ends move
     });
   }
 

@@ -20,13 +20,16 @@ import { outerRing, ringsOf } from './engine.js';
  *   draws that the node labels, placed before it draws, must not sit under)
  * @typedef {{scene:Scene, plan:PlanView|null, detection:DetectionView|null, layers:Record<string, boolean>,
  *   selected:number, hover:{kind:string, index:number, vertex?:number}|null, draft:number[][]|null, draftCursor:number[]|null,
- *   overlays:Overlay[], exporting?:boolean, labelBounds?:number[]}} RenderState
+ *   overlays:Overlay[], exporting?:boolean, labelBounds?:number[], sceneVersion?:number}} RenderState
  *   (exporting: a picture for slides: white around the map, no grid, shadow or editing handles;
- *   labelBounds: the screen box [x0, y0, x1, y1] labels stay inside, the whole view by default)
+ *   labelBounds: the screen box [x0, y0, x1, y1] labels stay inside, the whole view by default;
+ *   sceneVersion: the editor's count of changes other than the ends (`Editor.shapes`), which
+ *   keys the static layer's cache: without it nothing is cached)
  */
 
 import { startFrame } from './labels.js';
 import { capNearest, capNote, drawCapNotes } from './dense.js';
+import { keptLayer } from './layercache.js';
 
 /** Layer ids (the share link's layer keys), their labels (exactly as the issue names them) and colours. */
 export const LAYERS = [
@@ -232,20 +235,50 @@ function pairsPath(ctx, nodes, pairs) {
 }
 
 /**
- * Draw the whole view.
+ * The one key of the static layer (`drawStatic`, kept by layercache.js): what its pixels
+ * depend on, compared item by item (===). The canvas and the view (pan, zoom, resize, dpr); the stage colour (the theme); the map
+ * (the editor's count of changes other than the ends, the scene and detection objects); the
+ * layers it draws; the plan's arrays it draws (a plan of the ends alone keeps the last
+ * plan's obstacles and bands, planner.js `whole`; the graph's arrays are new with every
+ * plan, and hold the ends' own edges, so with a graph layer on the layer is kept only while
+ * the plan stays). Null: not cached (an export, or a caller that gives no `sceneVersion`).
  * @param {CanvasRenderingContext2D} ctx @param {View} view @param {RenderState} s
+ * @returns {unknown[]|null}
  */
-export function draw(ctx, view, s) {
+function staticKey(ctx, view, s) {
+  if (s.exporting || s.sceneVersion === undefined) return null;
+  const { plan: p, layers: L } = s;
+  return [
+    ...[ctx, ctx.canvas.width, ctx.canvas.height, view.width, view.height, view.dpr],
+    ...[view.scale, view.tx, view.ty, view.yUp, C.outside],
+    ...[s.sceneVersion, s.scene, s.detection],
+    ...[L.image, L.binary, L.edges, L.boundaries, L.margin, L.obstacles, L.visibility, L.forbidden],
+    ...[p?.margin, p?.inflated, p?.obstacles, p?.reshaped],
+    ...(p && (L.visibility || L.forbidden) ? [p.nodes, p.visible, p.forbidden] : []),
+  ];
+}
+
+/**
+ * Everything draw() paints before the path, none of which moves with the ends: the stage,
+ * the workspace, the picture's layers, the bands, the obstacles and the graph layers. Leaves
+ * the world transform set; returns the notes of the dense layers drawn as a capped sample
+ * (dense.js: one rule).
+ * @param {CanvasRenderingContext2D} ctx @param {View} view @param {RenderState} s @param {number} px
+ */
+function drawStatic(ctx, view, s, px) {
   const { scene, plan, detection: det, layers: L } = s;
   const k = view.dpr;
-  ctx.setTransform(k, 0, 0, k, 0, 0);
   ctx.fillStyle = s.exporting ? C.map : C.outside;
-  ctx.fillRect(0, 0, view.width, view.height);
-
-  const px = 1 / view.scale; // one CSS pixel in world units
+  if (s.exporting) {
+    ctx.setTransform(k, 0, 0, k, 0, 0);
+    ctx.fillRect(0, 0, view.width, view.height); // the picture's box (an SVG records it as one rect)
+  } else {
+    // Every device pixel (the view's CSS size times the dpr may fall short of the canvas's
+    // rounded size): the layer never shows what was drawn before it, cached or not.
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.fillRect(0, 0, ctx.canvas.width, ctx.canvas.height);
+  }
   ctx.setTransform(...view.matrix(k));
-  // A teaching overlay may hold the path back (the step-through has not reached the goal).
-  const showPath = L.path && !s.overlays.some((o) => o.hidesPath?.());
   ctx.lineJoin = 'round';
   ctx.lineCap = 'round';
 
@@ -265,9 +298,36 @@ export function draw(ctx, view, s) {
     ctx.setLineDash([]);
   }
   if (L.obstacles) drawObstacles(ctx, scene, plan, det && (L.image || L.binary || L.edges), px);
-  /** Notes of the dense layers drawn as a capped sample (dense.js: one rule). @type {string[]} */
+  /** @type {string[]} */
   const notes = [];
   if (plan) drawGraph(ctx, view, plan, L, px, notes);
+  return notes;
+}
+
+/**
+ * Draw the whole view: the static layer (`drawStatic`: blitted from its cache while its key
+ * stays), then what moves with the ends, the hover and the overlays.
+ * @param {CanvasRenderingContext2D} ctx @param {View} view @param {RenderState} s
+ */
+export function draw(ctx, view, s) {
+  // Every frame from the same state: nothing one frame (or an overlay) leaves set shows in the next.
+  ctx.save();
+  try {
+    drawFrame(ctx, view, s);
+  } finally {
+    ctx.restore();
+  }
+}
+
+/** @param {CanvasRenderingContext2D} ctx @param {View} view @param {RenderState} s */
+function drawFrame(ctx, view, s) {
+  const { scene, plan, detection: det, layers: L } = s;
+  const k = view.dpr;
+  const px = 1 / view.scale; // one CSS pixel in world units
+  const notes = keptLayer(ctx, staticKey(ctx, view, s), () => drawStatic(ctx, view, s, px));
+  ctx.setTransform(...view.matrix(k));
+  // A teaching overlay may hold the path back (the step-through has not reached the goal).
+  const showPath = L.path && !s.overlays.some((o) => o.hidesPath?.());
   if (plan && showPath && plan.reachable && plan.path.length >= 4) drawPath(ctx, plan, px);
 
   // Screen-space marks.
