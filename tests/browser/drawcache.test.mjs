@@ -111,6 +111,12 @@ async function layer(page, /** @type {string} */ id, /** @type {boolean} */ on) 
   await settled(page);
 }
 
+/** Turn the graph layers off: the plan's graph is not drawn then, so a drag's frames blit. @param {import('playwright-core').Page} page */
+async function graphOff(page) {
+  await layer(page, 'visibility', false);
+  await layer(page, 'forbidden', false);
+}
+
 /** The map canvas's middle, in page coordinates. @param {import('playwright-core').Page} page */
 const middle = (page) =>
   page.evaluate(() => {
@@ -124,9 +130,7 @@ test('the static layer blits the picture painting gives: a drawn scene, graph on
   await assertExact(page, 'the default scene, its graph layer on');
   await dragGoal(page, 8, () => assertExact(page, 'mid-drag, graph on'));
   await assertExact(page, 'after the drag, graph on');
-  // With the graph layers off the plan's graph is not drawn: the drag's own frames blit.
-  await layer(page, 'visibility', false);
-  await layer(page, 'forbidden', false);
+  await graphOff(page);
   await assertExact(page, 'graph off');
   const before = await counters(page);
   await dragGoal(page, 8, () => assertExact(page, 'mid-drag, graph off'));
@@ -146,8 +150,7 @@ test('the static layer blits the picture painting gives: a drawn scene, graph on
 
 test('a layer toggled, a zoom and a pan: each frame after them is the painted one, and a pan copies nothing', async () => {
   const { page, problems, context } = await openReady(site);
-  await layer(page, 'visibility', false);
-  await layer(page, 'forbidden', false);
+  await graphOff(page);
   const base = await assertExact(page, 'graph off');
   // Layers the static picture draws and no plan depends on: only the cache's key sees them.
   await layer(page, 'margin', false);
@@ -219,8 +222,7 @@ test('a map with the graph layer on: the cache is exact on a phone viewport at d
 
 test('an obstacle moved after a drag is drawn where it went, and back after undo (the edit invalidates the cache)', async () => {
   const { page, problems, context } = await openReady(site);
-  await layer(page, 'visibility', false);
-  await layer(page, 'forbidden', false);
+  await graphOff(page);
   await dragGoal(page, 6);
   const painted = await assertExact(page, 'after the drag');
   // Obstacle 0 (the default map's triangle, 104 px wide) moved 120 px right: the point
