@@ -5,13 +5,40 @@ use wasm_bindgen::prelude::*;
 
 use super::now_ms;
 use super::{js_error, Engine};
-use crate::geom::{Polygon, Ring};
+use crate::geom::{Holes, Polygon, Ring};
 use crate::plan::{GraphMode, PlanOptions};
 use crate::scene::Scene;
 use crate::stages::visibility::CachedBuild;
 use crate::teach::Teaching;
 use crate::wasm_convert as flat;
 use crate::wasm_convert::{flat_pairs, flat_points, flat_polygon_offsets};
+
+/// Whose rings the last plan avoided (see [`Engine::inflated_points`]).
+enum Avoided<'a> {
+    /// The obstacle stage's bands.
+    Stage(&'a crate::plan::Plan),
+    /// The scene's own rings (the stage was not made).
+    Own(&'a Scene),
+    /// No plan yet.
+    None,
+}
+
+impl Engine {
+    /// The last plan when it made its obstacle stage (or nothing needed a scene's own rings).
+    fn made_plan(&self) -> Option<&crate::plan::Plan> {
+        self.plan
+            .as_ref()
+            .filter(|p| p.inflated.is_made() || self.scene.is_none())
+    }
+
+    fn avoided(&self) -> Avoided<'_> {
+        match (&self.plan, &self.scene) {
+            (Some(p), Some(s)) if !p.inflated.is_made() => Avoided::Own(s),
+            (Some(p), _) => Avoided::Stage(p),
+            _ => Avoided::None,
+        }
+    }
+}
 
 /// Plan a scene given as JSON and return exactly the CLI's JSON (without timings).
 #[wasm_bindgen]
@@ -252,50 +279,62 @@ impl Engine {
             .map_or_else(Vec::new, |p| flat_points(&p.nodes))
     }
 
-    /// Merged (and convexified) obstacles before the band.
+    /// Merged (and convexified) obstacles before the band; empty when the last plan did
+    /// not make the obstacle stage (see [`Engine::inflated_points`]).
     pub fn obstacle_points(&self) -> Vec<f64> {
-        self.plan.as_ref().map_or_else(Vec::new, |p| {
+        self.made_plan().map_or_else(Vec::new, |p| {
             p.obstacles.iter().flat_map(|q| flat_points(q)).collect()
         })
     }
 
     /// Offsets into [`Engine::obstacle_points`] in points.
     pub fn obstacle_offsets(&self) -> Vec<u32> {
-        self.plan
-            .as_ref()
+        self.made_plan()
             .map_or_else(|| vec![0], |p| flat_polygon_offsets(&p.obstacles))
     }
 
     /// 1 for each of [`Engine::obstacle_offsets`]' polygons the planner reshaped (merged,
     /// convexified, cleaned: [`crate::plan::Plan::reshaped`]), else 0.
     pub fn reshaped_obstacles(&self) -> Vec<u8> {
-        match (&self.plan, &self.scene) {
+        match (self.made_plan(), &self.scene) {
             (Some(p), Some(s)) => p.reshaped(&s.obstacles).into_iter().map(u8::from).collect(),
             (Some(p), None) => vec![1; p.obstacles.len()],
             _ => Vec::new(),
         }
     }
 
-    /// Obstacles with the safety band.
+    /// The rings the path avoids: the obstacles with the safety band. When the last plan
+    /// did not make the obstacle stage (a map planned on its mesh at margin 0, which
+    /// avoids the scene's own rings: [`crate::plan::Plan::obstacles`]), those rings, the
+    /// stage not made only to be read here (on a 1024-cell map it was a third of the
+    /// first plan in the page).
     pub fn inflated_points(&self) -> Vec<f64> {
-        self.plan.as_ref().map_or_else(Vec::new, |p| {
-            p.inflated.iter().flat_map(|q| flat_points(q)).collect()
-        })
+        match self.avoided() {
+            Avoided::Stage(p) => p.inflated.iter().flat_map(|q| flat_points(q)).collect(),
+            Avoided::Own(s) => (Holes::flatten(&s.obstacles).0.iter())
+                .flat_map(|r| flat_points(r))
+                .collect(),
+            Avoided::None => Vec::new(),
+        }
     }
 
     /// Offsets into [`Engine::inflated_points`] in points.
     pub fn inflated_offsets(&self) -> Vec<u32> {
-        self.plan
-            .as_ref()
-            .map_or_else(|| vec![0], |p| flat_polygon_offsets(&p.inflated))
+        match self.avoided() {
+            Avoided::Stage(p) => flat_polygon_offsets(&p.inflated),
+            Avoided::Own(s) => flat_polygon_offsets(&Holes::flatten(&s.obstacles).0),
+            Avoided::None => vec![0],
+        }
     }
 
     /// For each ring of [`Engine::inflated_offsets`] after every band's exterior (ring i
     /// is band i's), the band it is a room of: each band is its exterior and these rings.
     pub fn inflated_hole_of(&self) -> Vec<u32> {
-        self.plan
-            .as_ref()
-            .map_or_else(Vec::new, |p| p.inflated_holes.of.clone())
+        match self.avoided() {
+            Avoided::Stage(p) => p.inflated_holes.of.clone(),
+            Avoided::Own(s) => Holes::flatten(&s.obstacles).1.of,
+            Avoided::None => Vec::new(),
+        }
     }
 
     /// Visibility-graph edges as flat node-index pairs (0-based).
