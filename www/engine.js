@@ -164,6 +164,8 @@ export class EngineApi {
   constructor(engine) {
     this.engine = engine;
     /** @type {string|null} */ this.key = null;
+    /** The engine holds a map its importer made whose key the page has not told yet (`adopt`). */
+    this.unkeyed = false;
     /** @type {Scene|null} */ this.scene = null;
     /** frameKeyOf the scene the engine holds (to_map needs only its frame). @type {string|null} */
     this.frameKey = null;
@@ -287,6 +289,7 @@ export class EngineApi {
    */
   update(scene, flat) {
     this.scene = scene;
+    this.unkeyed = false;
     const key = settingsKey(scene);
     if (key !== this.key) {
       // A refused scene leaves no key: the next update sends the settings again.
@@ -302,18 +305,30 @@ export class EngineApi {
   }
 
   /**
-   * Take `scene` as the one the engine holds already (its importer just made it and kept
-   * it, Rust `Engine::open_*`; `ends` then moved there): recorded as update() records a
-   * scene, nothing sent again. The band may differ only as an absent margin and an explicit
-   * 0 without a vehicle, which plan alike.
-   * @param {Scene} scene @param {{start: number[], goal: number[]} | null} [ends]
+   * Take the map its importer just made and kept (Rust `Engine::open_*`; `ends` then moved
+   * there) as the one the engine holds, nothing sent again and no JSON read here: the page
+   * parses the scene (planner.js `open`), so its settingsKey is the page's to tell
+   * (`takeKey`). Until then a map sent without its settings is refused as lost.
+   * @param {{start: number[], goal: number[]} | null} [ends]
    */
-  adopt(scene, ends = null) {
+  adopt(ends = null) {
     if (ends) this.engine.set_ends(new Float64Array([...ends.start, ...ends.goal]));
-    this.scene = scene;
-    this.key = settingsKey(scene);
-    this.frameKey = frameKeyOf(scene);
+    this.scene = null;
+    this.key = null;
+    this.unkeyed = true;
+    this.frameKey = null;
     this.slots.plan++;
+  }
+
+  /**
+   * The settingsKey of the map `adopt` took, as the page made its scene from the JSON the
+   * importer wrote (the band an explicit 0 without a vehicle, which plans as the importer's
+   * absent one); only right after an adopt, before any other map.
+   * @param {string} key
+   */
+  takeKey(key) {
+    if (this.unkeyed) this.key = key;
+    this.unkeyed = false;
   }
 
   /**
@@ -377,7 +392,7 @@ export class EngineApi {
       // (Rust Plan::nudged): sx, sy, gx, gy, NaN for an end planned from where it is.
       nudged: e.nudged_ends(),
       pathNodes: e.path_nodes(),
-      smoothed: this.scene?.smooth ? e.smoothed_path_points() : null,
+      smoothed: smoothedOrNull(e.smoothed_path_points()),
       timings: Array.from(e.plan_timings()),
       // How the visibility graph was made: 'full', 'unchanged', 'new base' or 'reused'.
       build: e.visibility_build(),
@@ -462,26 +477,20 @@ export class EngineApi {
   }
 
   /**
-   * Open a ROS map: a PGM's bytes with its YAML's text ('' for none). Returns the scene
-   * (version 2, rooms as holes, the YAML's scale and frame); throws the engine's message.
-   * @param {Uint8Array} pgm @param {string} yaml @param {DetectOptionsJson} options @returns {Scene}
+   * Open a map file with the engine's importer (a Moving AI grid's text, a ROS map's PGM
+   * bytes or picture pixels with the YAML's text, '' for none: planner.js `OpenRequest`),
+   * which keeps the scene it made, checked as set_scene checks one; returns that scene's
+   * JSON (version 2 or 3: rooms as holes, the YAML's scale and frame), not parsed here (the
+   * planning worker posts the text; the page parses it once). Throws the engine's message;
+   * the engine then keeps the map it had.
+   * @param {import('./planner.js').OpenRequest} m @returns {string}
    */
-  openPgm(pgm, yaml, options) {
-    return JSON.parse(this.engine.open_pgm(pgm, yaml, JSON.stringify(options)));
-  }
-
-  /**
-   * Open a ROS map whose YAML names a picture: the picture's RGBA pixels and the YAML's
-   * text. Returns the scene as openPgm does; throws the engine's message.
-   * @param {Uint8Array} rgba @param {number} w @param {number} h @param {string} yaml @param {DetectOptionsJson} options @returns {Scene}
-   */
-  openPictureMap(rgba, w, h, yaml, options) {
-    return JSON.parse(this.engine.open_picture_map(rgba, w, h, yaml, JSON.stringify(options)));
-  }
-
-  /** Open a Moving AI `.map` (cells of the engine's default size). @param {string} text @param {DetectOptionsJson} options @returns {Scene} */
-  openMovingAi(text, options) {
-    return JSON.parse(this.engine.open_movingai(text, 0, JSON.stringify(options)));
+  openMap(m) {
+    const options = JSON.stringify(m.options);
+    const e = this.engine;
+    if (m.kind === 'movingai') return e.open_movingai(m.text, 0, options); // cells of the default size
+    if (m.kind === 'pgm') return e.open_pgm(m.bytes, m.yaml, options);
+    return e.open_picture_map(m.rgba, m.width, m.height, m.yaml, options);
   }
 
   /** The PGM a map YAML names (its `image`); throws the engine's message. @param {string} yaml */
@@ -541,6 +550,11 @@ export class EngineApi {
   decodeLink(/** @type {string} */ hash) {
     return decode_link(hash);
   }
+}
+
+/** The smoothed path, or null when the engine has none (smoothing off: an empty array). @param {Float64Array} xy */
+function smoothedOrNull(xy) {
+  return xy.length ? xy : null;
 }
 
 /** Scene obstacle `index` (0-based) as every message names it: "obstacle 1" (Rust `scene::units::obstacle_name`). @param {number} index */

@@ -22,13 +22,14 @@ import { setupControls, syncControls, syncItems, syncLayers } from './controls.j
 import { EXAMPLES, IMAGE_ENDPOINTS, exampleById, cloneScene, regularPolygon } from './examples.js';
 import { showExampleOf } from './example-select.js';
 import * as io from './io.js';
-import { Planner, QUICK_MS } from './planner.js';
+import { Planner, QUICK_MS, DENSE_LAYERS, planFlags } from './planner.js';
 import { DetectionJobs } from './jobs.js';
 import * as share from './share.js';
 import { loadOptional, mountTeach, registerServiceWorker } from './mount.js';
 import { dropDetection, useDetection, redetect } from './detection.js';
 import { showStatus } from './status.js';
 import { isMapFile, openMapFiles, setupMaps } from './maps.js';
+import { Opening } from './opening.js';
 
 /**
  * @typedef {import('./render.js').DetectionView} DetectionView
@@ -136,6 +137,8 @@ export class App {
     this.needCompute = false;
     this.needDraw = false;
     this.frameRequested = false;
+    /** A map file being opened, until its first path is drawn (opening.js). @type {Opening|null} */
+    this.opening = null;
     /** compute + draw milliseconds of recent frames (read by the browser benchmark). @type {number[]} */
     this.frameTimes = [];
     /** Main-thread milliseconds of each drag frame (apply the move, post it, draw). @type {number[]} */
@@ -228,6 +231,7 @@ export class App {
     const t0 = performance.now();
     this.render();
     const dt = performance.now() - t0;
+    if (this.opening?.drawn(t0)) this.openEnded();
     if (dragged) this.mainTimes.push(performance.now() - t00);
     if (this.landed !== null) {
       // A plan landed: its round trip through the worker (compute + transfer) plus this draw.
@@ -240,16 +244,24 @@ export class App {
     this.showStatus();
   }
 
+  /** A map file's open starts: it ends at its first path drawn (opening.js). */
+  openStarts() {
+    this.openEnded(); // an open before this one ends here
+    this.opening = new Opening(() => this.follower?.push());
+  }
+
+  /** The open of a map file ended (its first path drawn, refused, cancelled, or the map edited). */
+  openEnded() {
+    this.opening?.end();
+    this.opening = null;
+  }
+
   /** Send the current map to the planning worker; the last good plan stays until it answers. */
   compute() {
-    const L = this.ui.layers;
-    // The whole visibility graph only when a layer shows it; else the engine answers the query alone.
     const s = this.editor.scene;
     this.planner.request({
       scene: s,
-      forbidden: !!L.forbidden,
-      graph: !!(L.visibility || L.forbidden),
-      edges: !!L.visibility,
+      ...planFlags(this.ui.layers),
       // Copied now: a drag moves the scene's ends before this plan lands.
       ends: s ? [s.start[0], s.start[1], s.goal[0], s.goal[1]] : [],
       shapes: this.editor.shapes,
@@ -268,6 +280,7 @@ export class App {
   /** A plan arrived from the worker. @param {PlanView} plan @param {import('./planner.js').PlanRequest} req @param {number} ms */
   planned(plan, req, ms) {
     this.plan = plan;
+    this.opening?.planned();
     this.planEnds = req.ends ?? [];
     this.lastTimings.plan = plan.timings;
     this.landed = ms;
@@ -299,6 +312,7 @@ export class App {
    * @param {string} message @param {import('./engine.js').EngineError} [error]
    */
   planFailed(message, error) {
+    this.openEnded();
     this.planError = message;
     this.alert(`That shape cannot be planned: ${humanize(error ?? { message, field: null, reason: null })}`);
     this.afterPlan();
@@ -311,6 +325,7 @@ export class App {
    * @param {string} message
    */
   planPanicked(message) {
+    this.openEnded();
     const retry = !this.panicRetried;
     this.panicRetried = true;
     this.alert(
@@ -374,6 +389,7 @@ export class App {
    */
   cancelPlan() {
     if (!this.planner.cancel()) return;
+    this.openEnded();
     this.input.endDragQuietly();
     this.dropPlan();
     this.redraw();
@@ -395,7 +411,7 @@ export class App {
       note.textContent = '';
       return;
     }
-    const off = ['visibility', 'forbidden'].filter((id) => this.ui.layers[id] && !this.layersTouched.has(id));
+    const off = DENSE_LAYERS.filter((id) => this.ui.layers[id] && !this.layersTouched.has(id));
     // The note written at the load names the plan's own count once it lands.
     if (!off.length && !note.textContent) return;
     for (const id of off) this.ui.layers[id] = false;
@@ -473,12 +489,17 @@ export class App {
     if (sel < 0 && it && it.index >= 0) this.input.item = null;
     else if (sel >= 0 && (!it || it.index !== sel)) this.input.item = { kind: 'obstacle', index: sel };
     const pushed = why === 'load' && this.newMap && !!this.follower;
+    // An edit or another map before an opened map's first path: its link goes into its own entry first.
+    if (this.opening && !(why === 'load' && this.opening.fresh)) this.openEnded();
     if (why === 'load' && this.newMap) {
       this.dropPlan();
-      this.follower?.push();
+      // An opened map's link waits for its first path (opening.js).
+      if (this.opening) this.opening.pushing = true;
+      else this.follower?.push();
       for (const cb of this.newMapHooks) cb();
     }
     this.newMap = false;
+    if (this.opening) this.opening.fresh = false;
     if (why === 'load' || why === 'undo' || why === 'redo') this.attachDetection();
     if (why === 'load') this.calmDenseLayers(nodesOf(this.editor.scene));
     // The panel shows the settings the restored map was detected with (no new detection:

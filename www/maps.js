@@ -11,6 +11,7 @@ import { detectOptions } from './jobs.js';
 import { fieldValue, inPixels, lengthAndPx, lengthText, pointText, sizeText, unitOf } from './units.js';
 import { readField, round, settingOf, writeField } from './settings.js';
 import { phase } from './phases.js';
+import { firstPlanFlags } from './planner.js';
 
 /** @param {string} id */
 const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
@@ -31,8 +32,8 @@ const el = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
  * What opening a map, the simplification field, the waypoints and the no-path overlay read
  * and call: the editor's load, the planning worker's importers (the planner's open),
  * alerts, the engine's limits and the panel's detection settings, the app's overlays.
- * @typedef {FrameHost & Pick<App, 'alert' | 'alertTimer' | 'limits' | 'newMap' | 'baseOverlays' | 'overlays'> & {
- *   ui: Pick<App['ui'], 'detect'>,
+ * @typedef {FrameHost & Pick<App, 'alert' | 'alertTimer' | 'limits' | 'newMap' | 'baseOverlays' | 'overlays' | 'layersTouched' | 'openStarts'> & {
+ *   ui: Pick<App['ui'], 'detect' | 'layers'>,
  *   editor: Pick<App['editor'], 'scene' | 'load'>,
  *   engine: Pick<EngineApi, 'metresPerPixel' | 'yamlImage' | 'key' | 'waypoints' | 'engine'>,
  *   planner: Pick<import('./planner.js').Planner, 'open'>,
@@ -121,6 +122,8 @@ export async function openMapFiles(app, files, ends = null) {
   // the map (the first plan of it sends no geometry); the page's engine is not given it (a
   // 1024-cell map's JSON written and read on the main thread) and is sent it whole at its
   // next use (no key: it holds the map before).
+  // The worker plans the map at once, as the page's first plan of a big map would ask.
+  request.firstPlan = firstPlanFlags(app.ui.layers, app.layersTouched);
   const opened = await phase('open: the map imported and checked in the planning worker', () =>
     app.planner.open(request, transfer),
   );
@@ -135,6 +138,7 @@ export async function openMapFiles(app, files, ends = null) {
   const scene = opened.scene;
   app.engine.key = null;
   app.newMap = !ends;
+  app.openStarts(); // its first path drawn is the open's last phase (opening.js)
   phase('open: editor.load (history, fit, sent to the worker)', () => app.editor.load(scene, false));
   last = { files, scene };
   /** @type {HTMLSelectElement} */ (el('example')).value = 'custom';

@@ -20,12 +20,13 @@ export function phase(name, fn, detail) {
 }
 
 /**
- * Record the measure `name` from `start` (a `performance.now()` reading) to now.
- * @param {string} name @param {number} start @param {unknown} [detail]
+ * Record the measure `name` from `start` (a `performance.now()` reading) to `end` (now
+ * when not given).
+ * @param {string} name @param {number} start @param {unknown} [detail] @param {number} [end]
  */
-export function measured(name, start, detail) {
+export function measured(name, start, detail, end) {
   try {
-    performance.measure(name, { start, detail });
+    performance.measure(name, end === undefined ? { start, detail } : { start, end, detail });
   } catch {
     // A realm without User Timing Level 3 (options object) measures nothing.
   }

@@ -24,13 +24,16 @@
  */
 
 import { flatGeometry, settingsKey } from './engine.js';
-import { measured } from './phases.js';
+import { measured, phase } from './phases.js';
 
 /**
  * @typedef {{type:string, id?:number, plan?:PlanView, message?:string, field?:string|null,
  *   reason?:string|null, workerMs?:number, obstacles?:number|null, ask?:number,
- *   comparison?:import('./types.gen.js').Comparison|null, answer?:unknown, opened?:Opened, same?:boolean}} WorkerReply
- *   what the planning worker posts (`same`: a plan of the ends alone, its obstacles' arrays left out: the last plan's)
+ *   comparison?:import('./types.gen.js').Comparison|null, answer?:unknown, opened?:OpenedText, same?:boolean,
+ *   early?:number, postedAt?:number}} WorkerReply
+ *   what the planning worker posts (`same`: a plan of the ends alone, its obstacles' arrays left out: the last plan's;
+ *   `early`: the ask of the open whose map the worker planned at once, unasked; `postedAt`: when a new map's
+ *   reply was posted, on the epoch clock, for the open's phases)
  */
 
 /**
@@ -53,13 +56,20 @@ import { measured } from './phases.js';
  */
 
 /**
+ * @typedef {{forbidden: boolean, graph: boolean, edges: boolean}} PlanFlags  what a plan builds
+ *   and sends back (PlanRequest's flags)
  * @typedef {({kind: 'movingai', text: string} | {kind: 'pgm', bytes: Uint8Array, yaml: string}
  *   | {kind: 'picture', rgba: Uint8Array, width: number, height: number, yaml: string}) & {
  *   options: import('./engine.js').DetectOptionsJson & {simplify: number},
  *   ends: {start: number[], goal: number[]} | null,
+ *   firstPlan?: PlanFlags,
  * }} OpenRequest  a map file for the planning worker's importer (worker.js `open`): a Moving AI
  *   grid's text, a PGM's bytes, a picture's pixels (with the YAML's text, '' for none); `ends`
- *   kept instead of the map's own (a re-open with a new simplification)
+ *   kept instead of the map's own (a re-open with a new simplification); `firstPlan`: what
+ *   the page's first plan of the map will most likely ask (main.js `firstPlanFlags`), which
+ *   the worker plans at once, unasked
+ * @typedef {{json: string} | {error: import('./engine.js').EngineError}} OpenedText  what the
+ *   worker answers an open with: the scene's JSON as its importer wrote it, or the error
  * @typedef {{scene: Scene} | {error: import('./engine.js').EngineError}} Opened  the scene the
  *   worker's importer made (and its engine now holds), or the engine's error
  */
@@ -69,6 +79,35 @@ export const SLOW_MS = 50;
 
 /** A drag whose plans come back within this (ms) waits for each to draw (main.js `frame`). */
 export const QUICK_MS = 12;
+
+/** The dense layers, which a map of more than main.js `DENSE_NODES` nodes starts without. */
+export const DENSE_LAYERS = ['visibility', 'forbidden'];
+
+/**
+ * What a plan builds for these layers: the whole visibility graph only when a layer shows
+ * it (else the engine answers the query alone), its edges only when drawn.
+ * @param {import('./types.js').Layers} L @returns {PlanFlags}
+ */
+export function planFlags(L) {
+  return { forbidden: !!L.forbidden, graph: !!(L.visibility || L.forbidden), edges: !!L.visibility };
+}
+
+/**
+ * What the first plan of an opened map asks if the map is dense (a real map is: main.js
+ * `calmDenseLayers` turns the dense layers off unless `touched`), for the worker to plan it
+ * at once; a map that is not dense asks again with its own layers.
+ * @param {import('./types.js').Layers} L @param {Set<string>} touched
+ */
+export function firstPlanFlags(L, touched) {
+  const dense = { ...L };
+  for (const id of DENSE_LAYERS) if (!touched.has(id)) dense[id] = false;
+  return planFlags(dense);
+}
+
+/** @param {PlanFlags} a @param {PlanFlags} b */
+function sameFlags(a, b) {
+  return a.forbidden === b.forbidden && a.graph === b.graph && a.edges === b.edges;
+}
 
 export class Planner {
   /** @param {PlannerHooks} hooks */
@@ -95,7 +134,7 @@ export class Planner {
     /** The last map sent: a fresh worker is given it again. @type {Scene|null} */ this.lastScene = null;
     /** Obstacles the worker said it holds after its last restore (null: none yet, or refused). @type {number|null} */
     this.restored = null;
-    /** Resolvers of `compare()`, `teach()` and `open()` by their ask id. @type {Map<number, (answer: any) => void>} */
+    /** Resolvers of `compare()`, `teach()` and `open()` by their ask id (and when the worker posted the answer, on the epoch clock, for an open). @type {Map<number, (answer: any, postedAt?: number) => void>} */
     this.asks = new Map();
     this.askSeq = 0;
     /** Maps sent to the worker so far (an open is adopted only when none was sent after it). */
@@ -107,6 +146,15 @@ export class Planner {
      * yet (busy() holds until that plan is asked, so settling waits for the map's path).
      */
     this.opening = 0;
+    /** The ask of the last open (only the last one's map can be the worker's). */
+    this.lastOpen = 0;
+    /**
+     * The plan the worker makes at once of the map it opened (worker.js `open`), with the
+     * flags it was made with: `id` once the page's first plan of that map is this one
+     * (send), `reply` once it arrived before that.
+     * @type {{ask: number, flags: PlanFlags, id?: number, reply?: WorkerReply}|null}
+     */
+    this.early = null;
   }
 
   /**
@@ -121,23 +169,47 @@ export class Planner {
   open(request, transfer = []) {
     const ask = ++this.askSeq;
     const sends = this.sends;
+    this.lastOpen = ask;
+    // A plan of a map opened before is not this one's (unless a send took it: it is in flight).
+    if (this.early?.id === undefined) this.early = null;
     // Until the answer, a map sent goes whole: the worker may hold the opened one by then.
     this.sentKey = null;
     this.opening++;
     return new Promise((ok) => {
-      this.asks.set(ask, (/** @type {Opened|null} */ r) => {
-        // Held only when nothing was sent after the open (the worker's last map is this one).
-        if (r && 'scene' in r && this.sends === sends) {
-          this.sentKey = settingsKey(r.scene);
-          this.held = r.scene;
-          this.lastScene = r.scene;
+      this.asks.set(ask, (/** @type {OpenedText|null} */ r, /** @type {number|undefined} */ postedAt) => {
+        if (postedAt !== undefined)
+          measured('open: the scene posted back to the page', postedAt - performance.timeOrigin);
+        const opened = r && 'json' in r ? { scene: this.sceneOf(r.json, request) } : r;
+        // Held only when nothing was sent nor opened after the open (the worker's last map is this one).
+        if (opened && 'scene' in opened && this.sends === sends && this.lastOpen === ask) {
+          this.sentKey = settingsKey(opened.scene);
+          this.held = opened.scene;
+          this.lastScene = opened.scene;
+          // The worker took the scene without parsing it: its key is the one the page made.
+          this.getWorker().postMessage({ type: 'key', key: this.sentKey });
+          if (request.firstPlan && this.early?.id === undefined) this.early = { ask, flags: request.firstPlan };
         }
-        ok(r);
+        ok(opened);
         // A map comes back to be loaded, and its plan sent (send() ends the open then).
-        if (!r || !('scene' in r)) this.opened();
+        if (!opened || !('scene' in opened)) this.opened();
       });
       this.getWorker().postMessage({ ...request, type: 'open', id: this.seq, ask }, { transfer });
     });
+  }
+
+  /**
+   * The scene of an opened map's JSON (the importer's, as the worker's engine holds it),
+   * with the ends the open kept instead of the map's own, and the band an explicit 0 unless
+   * the map has a vehicle (the panel would otherwise say "auto, L_min" over a band of 0;
+   * both plan alike).
+   * @param {string} json @param {OpenRequest} request @returns {Scene}
+   */
+  sceneOf(json, request) {
+    /** @type {Scene} */
+    const scene = phase('open: the scene JSON parsed on the page', () => JSON.parse(json));
+    if (request.ends) Object.assign(scene, request.ends);
+    if (scene.margin === undefined && !scene.vehicle) scene.margin = 0;
+    return scene;
   }
 
   /**
@@ -209,7 +281,20 @@ export class Planner {
     // The map the worker just opened, as it made it: planned as it holds it (no geometry).
     const opened = this.held === s;
     this.held = null;
-    const flags = { forbidden: request.forbidden, graph: request.graph, edges: request.edges };
+    const flags = { forbidden: request.forbidden, graph: request.graph, edges: request.edges ?? true };
+    const early = this.early;
+    this.early = null;
+    clearTimeout(this.slowTimer);
+    this.slowTimer = setTimeout(() => this.hooks.slow(this.sentAt), SLOW_MS);
+    // The worker planned that map at once with these flags: its plan is this one's answer.
+    if (opened && early && sameFlags(early.flags, flags) && settingsKey(s) === this.sentKey) {
+      this.sentShapes = request.shapes === undefined ? null : { scene: s, shapes: request.shapes };
+      if (early.reply) {
+        const reply = { ...early.reply, id, early: undefined };
+        queueMicrotask(() => this.onMessage(reply));
+      } else this.early = { ...early, id };
+      return;
+    }
     const posting = performance.now();
     // Only the ends moved (a drag of the start or goal): four numbers, no walk over the map.
     if (this.sentKey !== null && was && was.scene === s && request.shapes === was.shapes) {
@@ -227,8 +312,6 @@ export class Planner {
       // A new map's post is one of its open's phases (phases.js); a drag frame's is not measured.
       if (scene) measured('open: the map posted to the worker (structured clone)', posting);
     }
-    clearTimeout(this.slowTimer);
-    this.slowTimer = setTimeout(() => this.hooks.slow(this.sentAt), SLOW_MS);
   }
 
   /** @param {WorkerReply} m */
@@ -240,13 +323,27 @@ export class Planner {
     }
     if (m.type === 'compared' || m.type === 'taught' || m.type === 'opened') {
       const answer = m.type === 'compared' ? m.comparison : m.type === 'taught' ? m.answer : m.opened;
-      this.asks.get(m.ask ?? -1)?.(answer ?? null);
+      this.asks.get(m.ask ?? -1)?.(answer ?? null, m.postedAt);
       this.asks.delete(m.ask ?? -1);
       return;
+    }
+    if (m.early !== undefined) {
+      // The plan the worker made at once of a map it opened: the answer to the page's first
+      // plan of it when that took it (send), kept until then, else dropped.
+      const e = this.early;
+      if (!e || e.ask !== m.early) return;
+      if (e.id === undefined) {
+        this.early = { ...e, reply: m };
+        return;
+      }
+      this.early = null;
+      m = { ...m, id: e.id, early: undefined };
     }
     if (m.type === 'panic') return this.onPanic(m);
     if (m.type !== 'planned' && m.type !== 'plan-error') return;
     if (m.id !== this.seq || !this.inFlight) return; // from a cancelled worker's queue
+    if (m.postedAt !== undefined)
+      measured('open: the plan posted back to the page', m.postedAt - performance.timeOrigin);
     const req = this.inFlight;
     this.inFlight = null;
     clearTimeout(this.slowTimer);
@@ -337,6 +434,7 @@ export class Planner {
     this.worker = null;
     this.sentKey = null;
     this.held = null;
+    this.early = null;
     this.sentShapes = null; // (a restored worker holds the map, but sends its geometry once more)
     this.inFlight = null;
     this.next = null;

@@ -95,25 +95,32 @@ async function detect(id, rgba, width, height, options, downscaledFrom, bigSourc
   self.postMessage(msg, { transfer });
 }
 
+/** Now on the epoch clock (ms), which the page's and this worker's clocks share: the page measures a reply's way back. */
+const epochNow = () => performance.timeOrigin + performance.now();
+
 /**
  * @param {number} id @param {import('./planner.js').PlanMessage} m the map (its settings
  * only when they changed) @param {boolean} forbidden @param {boolean} graph
+ * @param {number} [early] the ask of the open whose map this plans at once, unasked (the
+ *   page takes it as the answer to its first plan of that map: planner.js `send`)
  */
-async function plan(id, m, forbidden, graph, edges = true) {
+async function plan(id, m, forbidden, graph, edges = true, early = undefined) {
   const engine = await enginePromise;
   dropLesson(); // a new map (or the same one edited): the next question makes a new lesson
   try {
     const t0 = performance.now();
     const g = m.geometry;
     // A new map (its scene sent whole, or opened here) is measured phase by phase (phases.js); a drag's frames are not.
-    const timed = m.scene || (!g && !m.ends) ? phase : (/** @type {string} */ _, /** @type {() => any} */ fn) => fn();
+    const isNew = !!m.scene || (!g && !m.ends);
+    const timed = isNew ? phase : (/** @type {string} */ _, /** @type {() => any} */ fn) => fn();
     // Only the ends moved (`ends`, no geometry): the obstacles' arrays are the last plan's,
     // which the page holds (planner.js), and are not read again.
     const same = !!m.ends;
     if (m.ends) engine.updateEnds(m.key, m.ends);
     // The map this worker just opened is planned as it holds it (the page sent no geometry).
     else if (g) timed('open: worker takes the scene (JSON + set_scene)', () => engine.updateFlat(m.key, m.scene, g));
-    else if (m.key !== engine.key) throw new Error('the planning worker lost the map; open it again');
+    else if (early === undefined && m.key !== engine.key)
+      throw new Error('the planning worker lost the map; open it again');
     const p = timed(
       'open: worker plans and reads the arrays',
       () => engine.plan({ forbidden, graph, edges, obstacles: !same }),
@@ -135,47 +142,46 @@ async function plan(id, m, forbidden, graph, edges = true) {
       p.smoothed,
     ];
     const transfer = arrays.flatMap((a) => (a ? [a.buffer] : []));
-    self.postMessage({ id, type: 'planned', plan: p, workerMs, same }, { transfer });
+    const postedAt = isNew ? epochNow() : undefined;
+    self.postMessage({ id, type: 'planned', plan: p, workerMs, same, early, postedAt }, { transfer });
   } catch (e) {
     const panic = panicOf(e);
     // A panic leaves this worker's engine unusable: the page replaces the worker.
-    if (panic) self.postMessage({ id, type: 'panic', message: panic });
-    else self.postMessage({ id, type: 'plan-error', ...errorOf(e) });
+    if (panic) self.postMessage({ id, type: 'panic', message: panic, early });
+    else self.postMessage({ id, type: 'plan-error', ...errorOf(e), early });
   }
 }
 
 /**
  * Open a map file (planner.js `open`): the engine's importer reads it into a scene (Moving
- * AI grid, PGM, picture with its YAML), with the given ends kept and the band an explicit 0
- * unless the map has a vehicle (the panel would otherwise say "auto, L_min" over a band of
- * 0); this engine then holds it (the importer keeps the scene it made, checked as set_scene
- * checks one, with its message; no JSON written and read again) and the scene
- * goes to the page. On an error the engine keeps the map it had.
+ * AI grid, PGM, picture with its YAML), with the given ends kept; this engine then holds it
+ * (the importer keeps the scene it made, checked as set_scene checks one, with its message)
+ * and the scene's JSON text goes to the page, which parses it (the text crosses as one
+ * string: no parse here and no structured clone of every corner). Then, when the page said
+ * what its first plan of a map would build (`firstPlan`), that plan is made at once, while
+ * the page parses and loads the scene, rather than after the round trip. On an error the
+ * engine keeps the map it had.
  * @param {number} id @param {number} ask @param {import('./planner.js').OpenRequest} m
  */
 async function open(id, ask, m) {
   const engine = await enginePromise;
+  let json;
   try {
-    const scene = phase('open: the file → scene in the worker (Rust import + JSON.parse)', () =>
-      m.kind === 'movingai'
-        ? engine.openMovingAi(m.text, m.options)
-        : m.kind === 'pgm'
-          ? engine.openPgm(m.bytes, m.yaml, m.options)
-          : engine.openPictureMap(m.rgba, m.width, m.height, m.yaml, m.options),
-    );
-    if (m.ends) Object.assign(scene, m.ends);
-    if (scene.margin === undefined && !scene.vehicle) scene.margin = 0;
+    json = phase('open: the file → scene in the worker (Rust import, check, JSON)', () => engine.openMap(m));
     // The engine kept the scene it made (checked): only the ends are moved there.
-    phase('open: worker takes the scene (its importer kept it; set_ends)', () => engine.adopt(scene, m.ends));
-    dropLesson(); // a new map: the next question makes a new lesson
-    self.postMessage({ id, ask, type: 'opened', opened: { scene } });
+    phase('open: worker takes the scene (its importer kept it; set_ends)', () => engine.adopt(m.ends));
   } catch (e) {
     engine.key = null; // the importer may have kept the new map: the next one is sent whole
     const panic = panicOf(e);
     self.postMessage({ id, ask, type: 'opened', opened: { error: errorOf(e) } });
     // A panic leaves this worker's engine unusable: the page replaces the worker.
     if (panic) self.postMessage({ id, type: 'panic', message: panic });
+    return;
   }
+  dropLesson(); // a new map: the next question makes a new lesson
+  self.postMessage({ id, ask, type: 'opened', opened: { json }, postedAt: epochNow() });
+  const f = m.firstPlan;
+  if (f) await plan(id, { key: '', scene: null, geometry: null }, f.forbidden, f.graph, f.edges, ask);
 }
 
 /**
@@ -258,6 +264,8 @@ self.addEventListener('message', async (ev) => {
       await plan(m.id, m, m.forbidden, m.graph ?? true, m.edges ?? true);
     } else if (m.type === 'open') {
       await open(m.id, m.ask, m);
+    } else if (m.type === 'key') {
+      (await enginePromise).takeKey(m.key);
     } else if (m.type === 'restore') {
       await restore(m.scene);
     } else if (m.type === 'compare') {

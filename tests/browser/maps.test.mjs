@@ -786,7 +786,9 @@ test('a map plans over its mesh and a drawn scene over the query graph; a drag o
   }));
   assert.deepEqual(plan0, { graph: 'mesh', reachable: true }, 'a map plans over its navigation mesh');
   const bands0 = await page.evaluate(bands);
-  assert.ok(bands0[0] > 0 && bands0[3] > 0, `the map's obstacles and band: ${bands0}`);
+  // At margin 0 the mesh plans round the scene's own rings: the band is those rings, and the
+  // merged obstacles (the obstacle stage, which the plan did not need) are not made for it.
+  assert.ok(bands0[0] === 0 && bands0[1] === 1 && bands0[3] > 0, `the map's obstacles and band: ${bands0}`);
   // The goal dragged a few pixels a frame (the map's own ends lie on free floor).
   const goal = await page.evaluate(() => window.turnpath.editor.scene.goal);
   const [gx, gy] = await screenOf(page, goal);

@@ -1,7 +1,8 @@
 // Opening a map file (issue 25 item 4): the import runs once, in the planning worker, which
 // then holds the scene it made, so the page neither imports nor checks it and the first
-// plan sends no geometry back; a broken file after it, undo and an edit keep the worker's
-// map and the page's the same. The grids are made here.
+// plan sends no geometry back; on a dense map the worker plans it at once, unasked, and the
+// page takes that plan as its first; a broken file after it, undo and an edit keep the
+// worker's map and the page's the same. The grids are made here.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useServerAndBrowser, openReady, settled, chooseMap, summaryText } from './harness.mjs';
@@ -26,6 +27,34 @@ function grid(w, h, door) {
     mimeType: 'text/plain',
     buffer: Buffer.from(`type octile\nheight ${h}\nwidth ${w}\nmap\n${rows.join('\n')}\n`),
   };
+}
+
+/** A Moving AI grid `w` × `h` cells of one-cell pillars every third cell: four corners each, a dense map. */
+function pillars(w, h) {
+  const rows = [];
+  for (let y = 0; y < h; y++) {
+    let r = '';
+    for (let x = 0; x < w; x++) r += x % 3 === 1 && y % 3 === 1 ? '@' : '.';
+    rows.push(r);
+  }
+  return {
+    name: `pillars${w}.map`,
+    mimeType: 'text/plain',
+    buffer: Buffer.from(`type octile\nheight ${h}\nwidth ${w}\nmap\n${rows.join('\n')}\n`),
+  };
+}
+
+/** Record the types of the messages the page posts to its planning worker (in `window.posted`). */
+async function recordPosts(page) {
+  await page.evaluate(() => {
+    const w = window.turnpath.planner.getWorker();
+    const post = w.postMessage.bind(w);
+    window.posted = [];
+    w.postMessage = (m, t) => {
+      window.posted.push(m.type);
+      return post(m, t);
+    };
+  });
 }
 
 /** The `open:` measures (www/phases.js) of the page and of every worker, by name. */
@@ -56,10 +85,11 @@ test('a map is imported and checked once, in the planning worker, and its first 
   assert.equal(count(m.page, 'the map imported and checked in the planning worker'), 1, JSON.stringify(m));
   assert.ok(!m.page.some((n) => /Rust import|engine\.update|structured clone/.test(n)), JSON.stringify(m));
   // The worker read the file once and took its scene once: the plan that followed sent none.
-  assert.equal(count(m.workers, 'the file → scene in the worker (Rust import + JSON.parse)'), 1, JSON.stringify(m));
+  assert.equal(count(m.workers, 'the file → scene in the worker (Rust import, check, JSON)'), 1, JSON.stringify(m));
   assert.equal(count(m.workers, 'worker takes the scene (its importer kept it; set_ends)'), 1, JSON.stringify(m));
   assert.equal(count(m.workers, 'worker takes the scene (JSON + set_scene)'), 0, JSON.stringify(m));
-  assert.equal(count(m.workers, 'worker plans and reads the arrays'), 1, JSON.stringify(m));
+  // Its plan at once (as a dense map's first plan), then the page's with the layers of a map this small.
+  assert.equal(count(m.workers, 'worker plans and reads the arrays'), 2, JSON.stringify(m));
   const s = await page.evaluate(() => window.turnpath.editor.scene);
   assert.deepEqual([s.width, s.height, s.map, s.margin, s.units], [80, 48, true, 0, 'cell']);
   assert.match(await summaryText(page), /path \d+\.\d\d cells \(\d+\.\d\d px\)$/);
@@ -71,6 +101,72 @@ test('a map is imported and checked once, in the planning worker, and its first 
     if ((x0 - 40) * (x1 - 40) <= 0 && x0 !== x1) door.push(y0 + ((40 - x0) * (y1 - y0)) / (x1 - x0));
   }
   assert.ok(door.length > 0 && door.every((y) => y >= 34 && y <= 40), `${door} ${path}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a dense map is planned in the worker at once: the page asks no plan of it, and its path is the map shown', async () => {
+  const { page, problems, context } = await openReady(site);
+  await clearMeasures(page);
+  await recordPosts(page);
+  await chooseMap(page, [pillars(60, 45)]);
+  // The open, the page's key for the scene it parsed; no plan asked (the worker's was taken).
+  assert.deepEqual(await page.evaluate(() => window.posted), ['open', 'key']);
+  const m = await measures(page);
+  assert.equal(count(m.workers, 'worker plans and reads the arrays'), 1, JSON.stringify(m));
+  for (const name of [
+    'the scene posted back to the page',
+    'the scene JSON parsed on the page',
+    'the plan posted back to the page',
+    'the first draw with the path (app.render)',
+  ])
+    assert.equal(count(m.page, name), 1, `${name}: ${JSON.stringify(m)}`);
+  const app = await page.evaluate(() => ({
+    nodes: window.turnpath.editor.scene.obstacles.reduce(
+      (n, o) => n + (Array.isArray(o) ? o.length : o.outer.length),
+      2,
+    ),
+    layers: [window.turnpath.ui.layers.visibility, window.turnpath.ui.layers.forbidden],
+    ends: window.turnpath.planEnds,
+    scene: [...window.turnpath.editor.scene.start, ...window.turnpath.editor.scene.goal],
+    graph: window.turnpath.plan.graph,
+  }));
+  assert.ok(app.nodes > 300, `${app.nodes} nodes`);
+  assert.deepEqual(app.layers, [false, false], 'the dense layers turned off, as the worker guessed');
+  assert.deepEqual(app.ends, app.scene, 'the plan is of the ends shown');
+  assert.equal(app.graph, 'mesh');
+  assert.match(await summaryText(page), /path \d+\.\d\d cells/);
+  // A drag of the goal after it sends the ends alone (the worker took the page's key).
+  const moved = await page.evaluate(async () => {
+    const app = window.turnpath;
+    window.posted.length = 0;
+    app.editor.nudge({ kind: 'goal', index: -1 }, -3, 0);
+    await app.settled();
+    return {
+      posted: window.posted,
+      ends: app.planEnds,
+      goal: app.editor.scene.goal,
+      alert: document.querySelector('#alert')?.textContent ?? '',
+    };
+  });
+  assert.deepEqual(moved.posted, ['plan']);
+  assert.deepEqual(moved.ends.slice(2), moved.goal);
+  assert.equal(moved.alert, '');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a map that is not dense is planned with the layers shown: the worker’s guess is not taken', async () => {
+  const { page, problems, context } = await openReady(site);
+  await recordPosts(page);
+  await chooseMap(page, [grid(40, 24, 18)]);
+  assert.deepEqual(await page.evaluate(() => window.posted), ['open', 'key', 'plan']);
+  const p = await page.evaluate(() => ({
+    graph: window.turnpath.plan.graph,
+    edges: window.turnpath.plan.visible.length,
+  }));
+  assert.equal(p.graph, 'full', 'the visibility layer is on: the whole graph');
+  assert.ok(p.edges > 0);
   assert.deepEqual(problems, []);
   await context.close();
 });
