@@ -262,17 +262,28 @@ async function tabMemory(page, cdp, browser) {
   };
 }
 
+/** The phone the big maps' first path is also measured on: a 390 × 844 CSS px page at 2 device px a CSS px. */
+const PHONE = { viewport: { width: 390, height: 844 }, deviceScaleFactor: 2 };
+
 /**
- * A big city map opened as a user opens it (the `.map` file chosen in the map file input),
- * then its longest problem set (both ends moved, as the editor's nudge moves them), then
- * the goal dragged FRAMES frames round a 15-px circle on screen; the tab's memory after.
- * Each time runs from the action in the page to the first animation frame after the plan
- * for the new map or ends landed (the frame that draws it).
- * @param {import('playwright-core').Browser} browser @param {number} cells @param {string} file
+ * A big city map's case `c` opened as a user opens it (the `.map` file chosen in the map
+ * file input), in a fresh page (`phone`: the phone's viewport and pixel ratio, else a
+ * 1280 × 800 page): the time from the file input's change event to the first animation
+ * frame after the new map's first plan landed (the frame that draws it), and where it went
+ * (openPhases). The page stays open for the caller (`b.expect(width)` times its next plan).
+ * @param {import('playwright-core').Browser} browser @param {any} c @param {number} cells @param {boolean} phone
  */
-async function bigMap(browser, cells, file) {
-  const c = JSON.parse(readFileSync(file, 'utf8'));
-  const { page, context, problems } = await openPage(browser, server.url);
+async function openBig(browser, c, cells, phone) {
+  const { page, context, problems } = phone
+    ? await (async () => {
+        const context = await browser.newContext(PHONE);
+        const page = await context.newPage();
+        const problems = /** @type {string[]} */ ([]);
+        page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+        await page.goto(server.url);
+        return { page, context, problems };
+      })()
+    : await openPage(browser, server.url);
   await waitReady(page);
   const cdp = await context.newCDPSession(page);
   await cdp.send('Performance.enable');
@@ -311,7 +322,22 @@ async function bigMap(browser, cells, file) {
   const firstPath = await opened;
   await page.evaluate(() => /** @type {any} */ (window).turnpath.settled());
   const firstSummary = await page.evaluate(() => document.querySelector('#summary')?.textContent ?? '');
-  const phases = await openPhases(page);
+  const t0 = await page.evaluate(() => performance.timeOrigin + /** @type {any} */ (window).__bench.t0);
+  const phases = await openPhases(page, t0);
+  return { page, context, problems, cdp, width, firstPath, firstSummary, phases };
+}
+
+/**
+ * A big city map opened (openBig), then its longest problem set (both ends moved, as the
+ * editor's nudge moves them), then the goal dragged FRAMES frames round a 15-px circle on
+ * screen; the tab's memory after; and the open again in a phone's page (first path only).
+ * Each time runs from the action in the page to the first animation frame after the plan
+ * for the new map or ends landed (the frame that draws it).
+ * @param {import('playwright-core').Browser} browser @param {number} cells @param {string} file
+ */
+async function bigMap(browser, cells, file) {
+  const c = JSON.parse(readFileSync(file, 'utf8'));
+  const { page, context, problems, cdp, width, firstPath, firstSummary, phases } = await openBig(browser, c, cells, false);
   // The longest problem: both ends moved in one go, timed to the drawn answer.
   const q = c.queries[0];
   const longest = await page.evaluate(([q, w]) => {
@@ -333,7 +359,10 @@ async function bigMap(browser, cells, file) {
   }, FRAMES);
   const memory = await tabMemory(page, cdp, browser);
   await context.close();
-  return { map: c.map, cells, firstPath, firstSummary, phases, longest, summary, nodes, drag: d, memory, problems };
+  const phone = await openBig(browser, c, cells, true);
+  await phone.context.close();
+  problems.push(...phone.problems);
+  return { map: c.map, cells, firstPath, firstSummary, phases, phone, longest, summary, nodes, drag: d, memory, problems };
 }
 
 /**
@@ -343,10 +372,11 @@ async function bigMap(browser, cells, file) {
  * the first plan's stages (obstacles / visibility / search / total, the engine's clock),
  * what crossed the worker boundary (the scene, once, sized as JSON; the plan's typed
  * arrays: bytes) and the draw of the opened map (app.render, every default layer; median
- * of 10).
- * @param {import('playwright-core').Page} page
+ * of 10). Each measure is [name, ms, start (ms after `t0`, the file input's change, on the
+ * epoch clock every realm shares)].
+ * @param {import('playwright-core').Page} page @param {number} t0
  */
-async function openPhases(page) {
+async function openPhases(page, t0) {
   const read = () =>
     performance
       .getEntriesByType('measure')
@@ -379,7 +409,8 @@ async function openPhases(page) {
     };
   });
   // Each realm's clock from its own origin: the epoch times put them in one order.
-  return { marks: marks.sort((a, b) => a[2] - b[2]), ...page2 };
+  marks.sort((a, b) => a[2] - b[2]);
+  return { marks: marks.map(([n, ms, at]) => [n, ms, at - t0]), ...page2 };
 }
 
 const server = await serveDist('/');
@@ -470,6 +501,7 @@ try {
         map: r.map,
         cells: r.cells,
         first_path_ms: r.firstPath,
+        first_path_phone_ms: r.phone.firstPath,
         longest_ms: r.longest,
         drag_p95_ms: quantile(r.drag.times, 0.95),
         drag_frames: r.drag.times.length,
@@ -490,8 +522,12 @@ try {
     const name = `${r.map} (${r.cells} cells, the .map chosen in the map file input)`;
     console.log(`| ${name}: file chosen → first path drawn (target ≤ ${mark}) | ${f(r.firstPath)} ms, ${ok(r.firstPath, target)}; ${r.firstSummary} |`);
     const ph = r.phases;
-    const marks = ph.marks.map(([n, ms]) => `${n} ${f(ms)}`).join('; ');
-    console.log(`| ${name}: the open's phases, ms (www/phases.js, page and worker, in the order they began) | ${marks}; plan stages (obstacles / visibility / search / total) ${(ph.stages ?? []).map(f).join(' / ')}; draw (app.render, median of 10) ${f(ph.draw)} |`);
+    const marks = ph.marks.map(([n, ms, at]) => `${n} ${f(ms)} (at ${f(at)})`).join('; ');
+    console.log(`| ${name}: the open's phases, ms (www/phases.js, page and worker, in the order they began; at: ms after the file was chosen) | ${marks}; plan stages (obstacles / visibility / search / total) ${(ph.stages ?? []).map(f).join(' / ')}; draw (app.render, median of 10) ${f(ph.draw)} |`);
+    const p = r.phone;
+    const phoneName = `${r.map} on a phone (${PHONE.viewport.width} × ${PHONE.viewport.height} CSS px, ${PHONE.deviceScaleFactor} device px a CSS px)`;
+    console.log(`| ${phoneName}: file chosen → first path drawn (target ≤ ${mark}) | ${f(p.firstPath)} ms, ${ok(p.firstPath, target)}; ${p.firstSummary} |`);
+    console.log(`| ${phoneName}: the open's phases, ms | ${p.phases.marks.map(([n, ms, at]) => `${n} ${f(ms)} (at ${f(at)})`).join('; ')}; draw (app.render, median of 10) ${f(p.phases.draw)} |`);
     console.log(`| ${name}: what the open moved | ${ph.obstacles} obstacles, ${ph.vertices} vertices; scene JSON ${(ph.sceneJson / 1024).toFixed(0)} KiB; plan arrays back ${(ph.arrays / 1024).toFixed(0)} KiB |`);
     console.log(`| ${name}: its longest problem, both ends moved → path drawn (target ≤ ${mark}) | ${f(r.longest)} ms, ${ok(r.longest, target)}; ${r.nodes} nodes; ${r.summary} |`);
     console.log(`| ${name}: goal dragged round a 15-px circle, compute + draw per frame, p50 / p95 / max (${t.length} of ${FRAMES} frames answered; target p95 ≤ 33 ms) | ${spread(t)} ms, ${ok(quantile(t, 0.95), 33)} |`);
