@@ -317,3 +317,55 @@ fn a_map_plans_over_its_mesh_and_a_drawn_scene_over_the_query_graph() {
     let want = turnpath::plan::plan(&Scene::from_json(case2a).unwrap());
     assert_eq!(drawn.length(), want.length);
 }
+
+#[test]
+fn a_map_on_its_mesh_at_margin_0_reads_its_own_rings_not_the_obstacle_stage() {
+    // A 30 × 20-cell Moving AI map (2 px a cell): a block, and a walled room (a wall
+    // round free floor: an obstacle with a hole).
+    let rows: Vec<String> = (0..20)
+        .map(|y| {
+            (0..30)
+                .map(|x| {
+                    let block = (4..8).contains(&x) && (4..8).contains(&y);
+                    let room = (14..22).contains(&x) && (4..12).contains(&y);
+                    let inside = (15..21).contains(&x) && (5..11).contains(&y);
+                    if block || (room && !inside) {
+                        '@'
+                    } else {
+                        '.'
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let text = format!(
+        "type octile\nheight 20\nwidth 30\nmap\n{}\n",
+        rows.join("\n")
+    );
+    let mut e = Engine::new();
+    e.set_full_graph(false);
+    let json = e.open_movingai(&text, 2, r#"{"simplify":0}"#).ok().unwrap();
+    let scene = Scene::from_json(&json).unwrap();
+    e.plan().ok().unwrap();
+    assert_eq!(e.graph_mode(), "mesh");
+    assert!(e.reachable());
+    // The plan did not need the obstacle stage: the band is the scene's own rings (what
+    // the mesh avoided), the merged obstacles are not made for the read.
+    let (rings, holes) = turnpath::geom::Holes::flatten(&scene.obstacles);
+    assert!(holes.any(), "the room is a hole of its wall");
+    let own: Vec<f64> = rings.iter().flatten().flat_map(|p| [p.x, p.y]).collect();
+    assert_eq!(e.inflated_points(), own);
+    assert_eq!(e.inflated_offsets().len(), rings.len() + 1);
+    assert_eq!(e.inflated_hole_of(), holes.of);
+    assert!(e.obstacle_points().is_empty());
+    assert_eq!(e.obstacle_offsets(), vec![0]);
+    assert!(e.reshaped_obstacles().is_empty());
+    // With a band the mesh avoids the stage's rings: they are read.
+    let mut banded = scene.clone();
+    banded.margin = Some(1.5);
+    e.set_scene(&banded.to_json()).ok().unwrap();
+    e.plan().ok().unwrap();
+    assert_eq!(e.graph_mode(), "mesh");
+    assert!(!e.obstacle_points().is_empty());
+    assert_ne!(e.inflated_points(), own);
+}
