@@ -38,7 +38,9 @@
  *   path:Float64Array, nudged:Float64Array, pathNodes:Uint32Array, smoothed:Float64Array|null, timings:number[],
  *   build:string, query:string, graph:string, why:Why|null}} PlanView  one plan's arrays (Rust `Plan` through
  *   `Engine`); `why` is the diagnosis when there is no path;
- *   `reshaped[i]` is 1 where the planner changed obstacle i's shape (Rust `Plan::reshaped`)
+ *   `reshaped[i]` is 1 where the planner changed obstacle i's shape (Rust `Plan::reshaped`); a map
+ *   planned on its mesh at margin 0 has no `obstacles` nor `reshaped` (the obstacle stage is not made
+ *   for them) and its own rings as `inflated` (Rust `Engine::inflated_points`)
  * @typedef {{width:number, height:number, threshold:number, histogram:Uint32Array, gray:Uint8Array,
  *   binary:Uint8Array, edges:Uint8Array, boundaryPoints:Uint32Array, boundaryOffsets:Uint32Array,
  *   cornerIndices:Uint32Array, cornerOffsets:Uint32Array, turningPoints:Float64Array,
