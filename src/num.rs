@@ -38,9 +38,93 @@ impl Serialize for Num {
     }
 }
 
+/// A decimal number's text read correctly rounded, in Rust's `f64` syntax less `inf` and
+/// `nan` (an optional sign, digits with an optional point and a digit on one side of it at
+/// least, an optional exponent): rewritten as JSON and read by serde_json's parser, which
+/// the wasm carries anyway, where core's `str::parse::<f64>` added a second parser and its
+/// 10 KB table of powers of five. `None` for other text and past f64's range.
+pub fn parse_f64(s: &str) -> Option<f64> {
+    let signed = |s: &str| match s.as_bytes().first() {
+        Some(b'-') => ("-", s[1..].to_string()),
+        Some(b'+') => ("", s[1..].to_string()),
+        _ => ("", s.to_string()),
+    };
+    let digits = |t: &str| t.bytes().all(|b| b.is_ascii_digit());
+    // JSON's own form: no leading zeros, no '+', a digit on each side of a point.
+    let no_leading_zeros = |t: &str| match t.trim_start_matches('0') {
+        "" => "0".to_string(),
+        t => t.to_string(),
+    };
+    let (sign, s) = signed(s);
+    let (mantissa, exp) = match s.split_once(['e', 'E']) {
+        Some((m, e)) => (m, Some(e)),
+        None => (&s[..], None),
+    };
+    let (int, frac) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    if int.len() + frac.len() == 0 || !digits(int) || !digits(frac) {
+        return None;
+    }
+    let mut json = format!("{sign}{}", no_leading_zeros(int));
+    if !frac.is_empty() {
+        json = format!("{json}.{frac}");
+    }
+    if let Some(e) = exp {
+        let (sign, d) = signed(e);
+        if d.is_empty() || !digits(&d) {
+            return None;
+        }
+        json = format!("{json}e{sign}{}", no_leading_zeros(&d));
+    }
+    // (Through `Value`, the monomorphisation the scene reader already has.)
+    serde_json::from_str::<serde_json::Value>(&json)
+        .ok()?
+        .as_f64()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn decimal_text_reads_as_rusts_parse_reads_it() {
+        let texts = [
+            "0",
+            "-0",
+            "+1",
+            "1.",
+            ".5",
+            "-.5",
+            "+.5e1",
+            "007.50",
+            "1e5",
+            "1E+05",
+            "2.5e-3",
+            "0.1",
+            "123456789012345678901234567890",
+            "4.9e-324",
+            "1e-400",
+            "1.7976931348623157e308",
+            "0.050000",
+            "-10.0",
+            "1e0000000000000000000005",
+        ];
+        for t in texts {
+            let want: f64 = t.parse().unwrap();
+            let got = parse_f64(t).unwrap_or_else(|| panic!("{t} not read"));
+            assert_eq!(got.to_bits(), want.to_bits(), "{t}");
+        }
+        // Rust's parse refuses these (or reads them as not finite, which no caller wants).
+        for t in [
+            "", "-", "+", ".", "e5", "1e", "1e+", "1.2.3", "1,5", " 1", "0x10", "inf", "nan",
+            "1e400", "--1", "1e-", "1_000", "١",
+        ] {
+            let rust = t.parse::<f64>().ok().filter(|x| x.is_finite());
+            assert_eq!(rust, None, "{t}");
+            assert_eq!(parse_f64(t), None, "{t}");
+        }
+    }
 
     #[test]
     fn numbers_print_as_the_shortest_round_trip_with_javascripts_thresholds() {

@@ -221,8 +221,7 @@ pub const OCCUPIED_THRESH_DEFAULT: f64 = crate::detect::MAP_OCCUPIED_THRESH;
 pub const FREE_THRESH_DEFAULT: f64 = crate::detect::MAP_FREE_THRESH;
 
 fn yaml_number(key: &str, v: &str) -> Result<f64, Error> {
-    v.parse::<f64>()
-        .ok()
+    crate::num::parse_f64(v)
         .filter(|x| x.is_finite())
         .ok_or_else(|| {
             bad(

@@ -127,30 +127,6 @@ fn clip(s: &str) -> String {
         .collect()
 }
 
-/// An SVG number (already checked by [`number_prefix`]) read by serde_json's float parser,
-/// which the wasm carries anyway: core's `str::parse::<f64>` would add about 50 KB. JSON
-/// wants a digit before and after the point and no `+`.
-fn json_f64(s: &str) -> Option<f64> {
-    let s = s.strip_prefix('+').unwrap_or(s);
-    let mut j = String::with_capacity(s.len() + 2);
-    let mut prev = ' ';
-    for c in s.chars() {
-        if c == '.' && !prev.is_ascii_digit() {
-            j.push('0');
-        }
-        if prev == '.' && !c.is_ascii_digit() {
-            j.push('0');
-        }
-        j.push(c);
-        prev = c;
-    }
-    if prev == '.' {
-        j.push('0');
-    }
-    // Through `Value`, the monomorphisation the scene reader already has.
-    serde_json::from_str::<serde_json::Value>(&j).ok()?.as_f64()
-}
-
 /// The number at the start of `s` and its length in bytes.
 fn number_prefix(s: &str) -> Option<(f64, usize)> {
     let b = s.as_bytes();
@@ -183,7 +159,7 @@ fn number_prefix(s: &str) -> Option<(f64, usize)> {
             i = j;
         }
     }
-    let v = json_f64(&s[..i])?;
+    let v = crate::num::parse_f64(&s[..i])?;
     v.is_finite().then_some((v, i))
 }
 
