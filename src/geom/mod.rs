@@ -423,6 +423,16 @@ mod tests {
         sort_by_f64_key(&mut v, |x| -x.0);
         let names: String = v.iter().map(|x| x.1).collect();
         assert_eq!(names, "acbed");
+        // Longer lists (every cycle shape of the in-place permutation), with owned
+        // elements, against the standard library's stable sort.
+        let mut key = small_ints(7, 9);
+        for n in [0, 1, 2, 5, 40, 300] {
+            let mut v: Vec<(f64, String)> = (0..n).map(|i| (key(), i.to_string())).collect();
+            let mut want = v.clone();
+            want.sort_by(|a, b| a.0.total_cmp(&b.0));
+            sort_by_f64_key(&mut v, |x| x.0);
+            assert_eq!(v, want, "{n} elements");
+        }
     }
 
     /// Pseudo-random integers in [0, n) as f64.

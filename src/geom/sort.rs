@@ -7,11 +7,29 @@ use super::Bbox;
 /// Sort `v` stably by `key` in f64's total order (equal keys keep their order). One sort
 /// serves every caller: each `sort_by` closure is a copy of the whole stable sort (~4 KB
 /// of wasm); the keys are computed once, not at every comparison.
-pub fn sort_by_f64_key<T>(v: &mut Vec<T>, key: impl Fn(&T) -> f64) {
+pub fn sort_by_f64_key<T>(v: &mut [T], key: impl Fn(&T) -> f64) {
     let keys: Vec<f64> = v.iter().map(key).collect();
-    let order = order_by(&keys);
-    let mut old: Vec<Option<T>> = std::mem::take(v).into_iter().map(Some).collect();
-    v.extend(order.iter().filter_map(|&i| old[i as usize].take()));
+    permute(v, order_by(&keys));
+}
+
+/// Put element `order[k]` at `k`, in place, cycle by cycle (`order` a permutation, each
+/// entry marked done as its place is filled): per element type only a loop of swaps,
+/// where collecting into a new vector was two more generic functions each in the wasm.
+fn permute<T>(v: &mut [T], mut order: Vec<u32>) {
+    const DONE: u32 = u32::MAX;
+    for start in 0..v.len() {
+        // Place k receives the element at `order[k]`; the cycle closes back at `start`,
+        // whose element has by then moved on to the cycle's last place.
+        let mut k = start;
+        while order[k] != DONE {
+            let from = order[k] as usize;
+            order[k] = DONE;
+            if from != start {
+                v.swap(k, from);
+                k = from;
+            }
+        }
+    }
 }
 
 /// Every pair of boxes that overlap, each once as `(i, j)` with `j` seen earlier in a

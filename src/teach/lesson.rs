@@ -154,10 +154,15 @@ impl Lesson {
         let from = *p.nodes.get(n)?;
         let mut others: Vec<usize> = (0..p.nodes.len()).filter(|&j| j != n).collect();
         if !self.full && others.len() > SIGHT_MAX_NODES {
-            let d = |j: &usize| (p.nodes[*j] - from).norm();
-            others.select_nth_unstable_by(SIGHT_MAX_NODES, |a, b| d(a).total_cmp(&d(b)));
-            others.truncate(SIGHT_MAX_NODES);
-            others.sort_unstable();
+            // The nearest by the one f64-key sort (ties by index): a `select_nth_unstable_by`
+            // here was a whole copy of the unstable sort in the wasm, for a cold path.
+            let d: Vec<f64> = others.iter().map(|&j| (p.nodes[j] - from).norm()).collect();
+            let order = crate::geom::order_by(&d);
+            let mut near: Vec<usize> = (order[..SIGHT_MAX_NODES].iter())
+                .map(|&i| others[i as usize])
+                .collect();
+            near.sort_unstable();
+            others = near;
         }
         let index = &mut self.index;
         let blocked = &p.blocked;

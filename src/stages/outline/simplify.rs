@@ -58,9 +58,9 @@ struct Simplifier<'a> {
     tolerance: f64,
     /// Free pixels some chord has given up (in part).
     claimed: Vec<bool>,
-    /// Scratch: the pixels a chord crosses (sorted), the sliver's row crossings, the
-    /// chords that pass the direction test.
-    crossed: Vec<(i32, i32)>,
+    /// Scratch: the pixels a chord crosses (sorted, see [`Pixel`]), the sliver's row
+    /// crossings, the chords that pass the direction test.
+    crossed: Vec<Pixel>,
     rows: Vec<(i32, f64)>,
     passing: Vec<usize>,
 }
@@ -218,14 +218,14 @@ impl Simplifier<'_> {
         crossed.clear();
         chord_pixels(chain[0], end, &mut crossed);
         crossed.sort_unstable();
-        let (w, h) = (self.width as i32, self.height as i32);
-        let ok = crossed.iter().all(|&(x, y)| {
+        let (w, h) = (self.width as u32, self.height as u32);
+        let ok = crossed.iter().all(|&[x, y]| {
             let p = (y * w + x) as usize;
-            // Off the map the sliver would leave the map.
-            x >= 0 && y >= 0 && x < w && y < h && self.blocked[p] == 0 && !self.claimed[p]
+            // Off the map the sliver would leave the map (left or above: past w or h).
+            x < w && y < h && self.blocked[p] == 0 && !self.claimed[p]
         }) && !self.holds_a_whole_pixel(chain, end, &crossed);
         if ok {
-            for &(x, y) in &crossed {
+            for &[x, y] in &crossed {
                 self.claimed[(y * w + x) as usize] = true;
             }
         }
@@ -238,12 +238,7 @@ impl Simplifier<'_> {
     /// so its centre decides: a free pixel wholly given up would close a door or a notch,
     /// and an end on it would end up inside the wall. An even-odd scan of the pixel centres'
     /// rows: the cost is the chain's length and the sliver's area, not its bounding box.
-    fn holds_a_whole_pixel(
-        &mut self,
-        chain: &[Lattice],
-        end: Lattice,
-        crossed: &[(i32, i32)],
-    ) -> bool {
+    fn holds_a_whole_pixel(&mut self, chain: &[Lattice], end: Lattice, crossed: &[Pixel]) -> bool {
         self.rows.clear();
         let n = chain.len() + 1;
         let at = |k: usize| if k < chain.len() { chain[k] } else { end };
@@ -269,13 +264,23 @@ impl Simplifier<'_> {
             let first = (x0 - 0.5).floor() as i32 + 1;
             (first..)
                 .take_while(|&c| (c as f64) + 0.5 < x1)
-                .any(|c| crossed.binary_search(&(c, r)).is_err())
+                .any(|c| crossed.binary_search(&pixel(c, r)).is_err())
         })
     }
 }
 
+/// A pixel (x, y) as the crossed list holds it: x and y as `u32` (a pixel left of or above
+/// the map wraps past its width or height). Sorted so, the list shares the visibility
+/// stage's `[u32; 2]` sort (each element type is a whole copy of the sort in the wasm);
+/// its binary search needs only that same order.
+type Pixel = [u32; 2];
+
+fn pixel(x: i32, y: i32) -> Pixel {
+    [x as u32, y as u32]
+}
+
 /// Pixels (x, y) whose open square the segment a→b crosses (exact, integer arithmetic).
-fn chord_pixels(a: Lattice, b: Lattice, out: &mut Vec<(i32, i32)>) {
+fn chord_pixels(a: Lattice, b: Lattice, out: &mut Vec<Pixel>) {
     let (a, b) = if a[0] <= b[0] { (a, b) } else { (b, a) };
     let dx = (b[0] - a[0]) as i64;
     let dy = (b[1] - a[1]) as i64;
@@ -292,7 +297,7 @@ fn chord_pixels(a: Lattice, b: Lattice, out: &mut Vec<(i32, i32)>) {
         let mut r = first;
         while r * dx < hi {
             if (r + 1) * dx > lo {
-                out.push((cx, r as i32));
+                out.push(pixel(cx, r as i32));
             }
             r += 1;
         }
@@ -386,12 +391,17 @@ mod tests {
     fn chord_pixels_are_the_crossed_squares() {
         let mut v = Vec::new();
         chord_pixels([0, 0], [2, 2], &mut v);
-        assert_eq!(v, vec![(0, 0), (1, 1)]);
+        assert_eq!(v, vec![[0, 0], [1, 1]]);
         v.clear();
         chord_pixels([0, 0], [2, 1], &mut v);
-        assert_eq!(v, vec![(0, 0), (1, 0)]);
+        assert_eq!(v, vec![[0, 0], [1, 0]]);
         v.clear();
         chord_pixels([0, 2], [3, 0], &mut v);
-        assert_eq!(v, vec![(0, 1), (1, 0), (1, 1), (2, 0)]);
+        assert_eq!(v, vec![[0, 1], [1, 0], [1, 1], [2, 0]]);
+        // Left of the map: past any width.
+        v.clear();
+        chord_pixels([-1, 0], [0, 1], &mut v);
+        assert_eq!(v, vec![pixel(-1, 0)]);
+        assert!(v[0][0] > 1 << 30);
     }
 }

@@ -365,7 +365,7 @@ fn build_rings(
 ) -> usize {
     let mut used = 0;
     if !far.is_empty() {
-        far.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        crate::geom::sort_by_f64_key(far, |a| a.0);
         let mut taken = 0;
         let mut reach = r0;
         while used < MAX_RINGS && taken < far.len() {
