@@ -370,17 +370,21 @@ impl EditableMesh {
     /// past every vertex; `across` local) in place: the ones inside the outline, found
     /// by a flood from it, windings from outside it.
     fn place(&mut self, cavity: &Cavity, tris: &[Tri], across: &mut [Tri]) -> Option<()> {
-        let mut by_edge: HashMap<(u32, u32), (u32, usize)> = HashMap::new();
+        // Each edge's corner `3 t + i`, as an i32: the map's type is then the winding
+        // steps' (one copy of the hash table's code in the wasm).
+        let mut by_edge: HashMap<(u32, u32), i32> = HashMap::new();
         for (t, tri) in tris.iter().enumerate() {
             for i in 0..3 {
-                by_edge.insert((tri[i], tri[(i + 1) % 3]), (t as u32, i));
+                by_edge.insert((tri[i], tri[(i + 1) % 3]), (3 * t + i) as i32);
             }
         }
         let mut wind = vec![UNSET; tris.len()];
         let mut links = Vec::with_capacity(cavity.outline.len());
         let mut seeds = Vec::new();
         for &(a, b, x) in &cavity.outline {
-            let &(t, i) = by_edge.get(&(a, b))?;
+            let (t, i) = by_edge
+                .get(&(a, b))
+                .map(|&c| (c as u32 / 3, c as usize % 3))?;
             // Outside, edge x runs b → a.
             let w = match x {
                 NONE => 0,
@@ -532,17 +536,14 @@ fn region(olds: &[&Ring], news: &[&Ring]) -> Region {
     r
 }
 
-/// A ring's length and first two corners: rings that differ there differ.
-type RingTag = (usize, (u64, u64), (u64, u64));
-
 /// The rings of `old` that are not in `new` and those of `new` not in `old`, as indices
 /// (each ring matched once: a multiset difference).
 fn changed(old: &[Ring], new: &[Ring]) -> (Vec<usize>, Vec<usize>) {
-    let tag = |r: &Ring| {
-        let at = |k: usize| r.get(k).map_or((0, 0), |p| key(*p));
-        (r.len(), at(0), at(1))
-    };
-    let mut head: HashMap<RingTag, u32> = HashMap::with_capacity(old.len());
+    // Rings listed by their first corner (rings that differ there differ), in the
+    // vertices' own map type: one copy of the hash table's code in the wasm.
+    let tag = |r: &Ring| r.first().map_or((0, 0), |p| key(*p));
+    let mut head = super::VertexIndex::default();
+    head.reserve(old.len());
     let mut next = vec![NONE; old.len()];
     for (i, r) in old.iter().enumerate() {
         if let Some(h) = head.insert(tag(r), i as u32) {
