@@ -1,7 +1,8 @@
 //! The planner's mesh query ([`GraphMode::Mesh`](super::GraphMode::Mesh)): the banded
 //! obstacles' navigation mesh ([`crate::stages::mesh`]), kept while they stay the same
-//! (a moved start or goal reuses it; an obstacle edit patches it, natively: [`PATCHED`]), searched by
-//! intervals, its path handed over as a plan's graph of the path's own nodes and segments.
+//! (a moved start or goal reuses it; an obstacle edit patches it, [`EditableMesh::edit`],
+//! in the wasm too), searched by intervals, its path handed over as a plan's graph of the
+//! path's own nodes and segments.
 
 use super::{GraphMode, QueryBuild};
 use crate::geom::{Bbox, Point, Ring};
@@ -88,12 +89,6 @@ impl super::Planner {
     }
 }
 
-/// Whether an obstacle edit patches the kept mesh ([`EditableMesh::edit`]) rather than
-/// building it again. Native only for now: in the wasm the patch costs 12.5 KB gzipped
-/// (measured 25 Dec), past the page's 400 KB budget, so there an edit builds the mesh
-/// again (the same answers, slower).
-const PATCHED: bool = !cfg!(target_arch = "wasm32");
-
 /// The banded obstacles and world a mesh was built for, and the mesh (`None`: it does
 /// not apply there).
 type Kept = (Arc<Vec<Ring>>, Option<Bbox>, Option<EditableMesh>);
@@ -141,7 +136,7 @@ impl MeshCache {
             let rings = rings();
             // An edit of a map's obstacles: the kept mesh patched where that applies.
             let rings = match self.kept.as_mut() {
-                Some((kept, w, Some(mesh))) if PATCHED && w.is_some() && *w == world => {
+                Some((kept, w, Some(mesh))) if w.is_some() && *w == world => {
                     match mesh.edit(rings) {
                         Ok(()) => {
                             *kept = Arc::clone(inflated);

@@ -227,10 +227,9 @@ fn an_opened_map_is_the_stored_scene_and_plans_without_set_scene() {
     assert_eq!(e.scene_json(), Scene::from_json(&json).unwrap().to_json());
 }
 
-#[test]
-fn a_map_plans_over_its_mesh_and_a_drawn_scene_over_the_query_graph() {
-    // A 40 × 30-cell Moving AI map (2 px a cell): a wall across the middle with a gap at
-    // its foot, and a block beside the way.
+/// A 40 × 30-cell Moving AI map (2 px a cell): a wall across the middle with a gap at
+/// its foot, and a block (cells 8–11 × 10–13) beside the way round it.
+fn wall_and_block_map() -> String {
     let mut rows = Vec::new();
     for y in 0..30 {
         let row: String = (0..40)
@@ -246,10 +245,15 @@ fn a_map_plans_over_its_mesh_and_a_drawn_scene_over_the_query_graph() {
             .collect();
         rows.push(row);
     }
-    let text = format!(
+    format!(
         "type octile\nheight 30\nwidth 40\nmap\n{}\n",
         rows.join("\n")
-    );
+    )
+}
+
+#[test]
+fn a_map_plans_over_its_mesh_and_a_drawn_scene_over_the_query_graph() {
+    let text = wall_and_block_map();
     let mut e = Engine::new();
     e.set_full_graph(false);
     let json = e.open_movingai(&text, 2, r#"{"simplify":0}"#).ok().unwrap();
@@ -316,4 +320,63 @@ fn a_map_plans_over_its_mesh_and_a_drawn_scene_over_the_query_graph() {
     assert_eq!(drawn.graph_mode(), "query");
     let want = turnpath::plan::plan(&Scene::from_json(case2a).unwrap());
     assert_eq!(drawn.length(), want.length);
+}
+
+#[test]
+fn an_obstacle_dragged_on_a_map_patches_the_mesh_and_plans_as_a_fresh_planner() {
+    let mut e = Engine::new();
+    e.set_full_graph(false);
+    let json = e
+        .open_movingai(&wall_and_block_map(), 2, r#"{"simplify":0}"#)
+        .ok()
+        .unwrap();
+    let mut scene = Scene::from_json(&json).unwrap();
+    (scene.start, scene.goal) = (pt(5.0, 5.0), pt(75.0, 5.0));
+    e.set_scene(&scene.to_json()).ok().unwrap();
+    e.plan().ok().unwrap();
+    assert_eq!(
+        (e.graph_mode(), e.query_build()),
+        ("mesh".into(), "mesh".into())
+    );
+    // The block (px 16–24 × 20–28) lies across the way from the start to the wall's gap.
+    let block = (scene.obstacles.iter())
+        .position(|o| o.exterior.iter().all(|p| (16.0..=24.0).contains(&p.x)))
+        .expect("the block is an obstacle of its own");
+    let mut lengths = Vec::new();
+    // Dragged down and right in half-cell steps, through the app's live-edit path
+    // (set_geometry with the outer rings, as www/engine.js sends a drag).
+    for k in 1..=4 {
+        for p in &mut scene.obstacles[block].exterior {
+            (p.x, p.y) = (p.x + 1.0, p.y + 0.5 * k as f64);
+        }
+        let offsets: Vec<u32> = std::iter::once(0)
+            .chain(scene.obstacles.iter().scan(0, |n, o| {
+                *n += o.exterior.len() as u32;
+                Some(*n)
+            }))
+            .collect();
+        let xy: Vec<f64> = (scene.obstacles.iter())
+            .flat_map(|o| o.exterior.iter().flat_map(|p| [p.x, p.y]))
+            .collect();
+        e.set_geometry(&[5.0, 5.0, 75.0, 5.0], &xy, &offsets)
+            .ok()
+            .unwrap();
+        e.plan().ok().unwrap();
+        assert_eq!(
+            (e.graph_mode(), e.query_build()),
+            ("mesh".into(), "mesh patched".into()),
+            "frame {k}"
+        );
+        let fresh = turnpath::plan::plan(&scene);
+        assert!(fresh.reachable && e.reachable(), "frame {k}");
+        assert!(
+            (e.length() - fresh.length).abs() <= 1e-9 * fresh.length,
+            "frame {k}: patched {} vs fresh {}",
+            e.length(),
+            fresh.length
+        );
+        lengths.push(e.length());
+    }
+    // The block was in the way: moving it changed the path.
+    assert!(lengths.windows(2).any(|w| w[0] != w[1]), "{lengths:?}");
 }
