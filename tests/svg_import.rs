@@ -348,7 +348,8 @@ fn an_imported_scene_reads_back_equal_from_its_json() {
 #[test]
 fn messages_quoting_attributes_stay_one_line() {
     for svg in [
-        "<svg viewBox=\"10 20 200 091\n\"/>",
+        // (A number with leading zeros, 091, reads as SVG has it: 0x91 is no number.)
+        "<svg viewBox=\"10 20 200 0x91\n\"/>",
         "<svg viewBox=\"0 0 9 9\"><rect id=\"a\nb\" width=\"1\nx\" height=\"1\"/></svg>",
         "<svg viewBox=\"0 0 9 9\"><rect transform=\"tr\nanslate(1)\" width=\"1\" height=\"1\"/></svg>",
         "<svg viewBox=\"0 0 9 9\"><rect transform=\"scale\n(1 2 3)\" width=\"1\" height=\"1\"/></svg>",
@@ -357,6 +358,15 @@ fn messages_quoting_attributes_stay_one_line() {
         let e = svg_error(svg);
         assert!(!e.contains('\n') && !e.contains('\r'), "{e:?}");
     }
+}
+
+/// SVG's number syntax allows leading zeros (`091`), and a leading `+` and `.5`.
+#[test]
+fn numbers_with_leading_zeros_read_as_svg_has_them() {
+    let s = import_svg("<svg viewBox=\"10 20 +200.0 091\"/>").expect("imports");
+    assert_eq!((s.width, s.height), (200.0, 91.0));
+    let s = import_svg("<svg viewBox=\"0 0 007.50 .5e2\"/>").expect("imports");
+    assert_eq!((s.width, s.height), (7.5, 50.0));
 }
 
 /// A floor plan as draw.io and Inkscape save one (issue 27, item 7): the white page
