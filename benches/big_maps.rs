@@ -11,16 +11,18 @@
 //! blocked islands in it are its holes). A problem's ends are cell centres. Both close a
 //! diagonal pinch (no corner cutting). Every length is checked, to 1e-5 relative.
 //!
-//! Times (open, plan, bake: CPU ms of this thread where Linux gives it, means over
-//! batches; queries and drags: wall ms, too short for the CPU clock's ticks; the raw
-//! figures are JSON lines on stderr):
+//! Times (CPU ms of this thread, benches/common/cpu_clock.rs: `CLOCK_THREAD_CPUTIME_ID`; means
+//! over batches that ran at least `BATCH_MS` of CPU; the raw figures are JSON lines on
+//! stderr):
 //! - open: the `.map` text → cells → outlines → scene → the first problem's path, a fresh
 //!   planner (what the app does when a file is chosen, after reading it);
 //! - plan: the scene in memory → the first path, a fresh planner (Polyanya's bake +
 //!   query starts from its rings in memory too);
 //! - query: the six problems in turn on one planner (the ends moved across the map; the
-//!   obstacle stage and the corners' edges kept); Polyanya's query on its baked mesh;
-//! - drag: the first problem's goal moved a few cells a frame round a 3-cell circle.
+//!   obstacle stage and the corners' edges kept), round after round until the batch is
+//!   long enough; Polyanya's query on its baked mesh, batched the same way;
+//! - drag: the first problem's goal moved a few cells a frame round a 3-cell circle, round
+//!   after round likewise (per-frame CPU p95 too).
 //!
 //! Usage: `cargo bench --bench big_maps -- [--peer PATH] [--only NAME[,NAME…]] [--graph query]`
 //! (or `BENCH_MAPS=NAME[,NAME…]`; `BENCH_REALMAPS=DIR` for another folder of shared maps;
@@ -48,6 +50,10 @@ mod map_edits;
 mod report;
 use map_edits::Edit;
 use report::{report, report_edits};
+
+#[path = "common/cpu_clock.rs"]
+mod cpu_clock;
+use cpu_clock::{batch, cpu_ms, BATCH_MS};
 
 const TOL: f64 = 1e-5;
 const PROBLEMS: usize = 6;
@@ -77,28 +83,6 @@ fn median(mut v: Vec<f64>) -> f64 {
 fn p95(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[((v.len() as f64 * 0.95).ceil() as usize).clamp(1, v.len()) - 1]
-}
-
-/// This thread's CPU ms (Linux /proc/thread-self/schedstat, ns), the clock the peer reads.
-fn cpu_ms() -> Option<f64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    Some(s.split_whitespace().next()?.parse::<f64>().ok()? / 1e6)
-}
-
-/// Wall ms of each call, and the mean CPU ms over the batch (wall mean without the clock).
-fn batch<T>(runs: usize, mut f: impl FnMut(usize) -> T) -> (Vec<T>, Vec<f64>, f64) {
-    let c0 = cpu_ms();
-    let (mut out, mut wall) = (Vec::with_capacity(runs), Vec::with_capacity(runs));
-    for i in 0..runs {
-        let t = Instant::now();
-        out.push(f(i));
-        wall.push(t.elapsed().as_secs_f64() * 1e3);
-    }
-    let mean = wall.iter().sum::<f64>() / runs as f64;
-    let cpu = c0
-        .zip(cpu_ms())
-        .map_or(mean, |(a, b)| (b - a) / runs as f64);
-    (out, wall, cpu)
 }
 
 /// One map of the benchmark: its `.map` text and problems (cells: sx, sy, gx, gy).
@@ -225,8 +209,10 @@ fn add_graph(graphs: &mut Vec<&'static str>, g: GraphMode) {
 }
 
 /// Polyanya's scene: the free component holding cell `at`, as a room (the one hole of a
-/// frame obstacle) with the blocked islands in it as obstacles; pixels.
-fn peer_scene(g: &Grid, at: usize, queries: &[[Point; 2]]) -> serde_json::Value {
+/// frame obstacle) with the blocked islands in it as obstacles; pixels. The first
+/// `problems` queries are the map's problems, the rest the drag's frames (the peer times
+/// each group as one batch).
+fn peer_scene(g: &Grid, at: usize, queries: &[[Point; 2]], problems: usize) -> serde_json::Value {
     let (w, h) = (g.w + 2, g.h + 2);
     let mut free = vec![0u8; w * h];
     for y in 0..g.h {
@@ -274,6 +260,7 @@ fn peer_scene(g: &Grid, at: usize, queries: &[[Point; 2]]) -> serde_json::Value 
         "goal": [t.x, t.y],
         "obstacles": obstacles,
         "queries": queries.iter().map(|[a, b]| [a.x, a.y, b.x, b.y]).collect::<Vec<_>>(),
+        "problems": problems,
     })
 }
 
@@ -307,9 +294,10 @@ fn measure(
     // (The banded rings' vertices: a mesh plan's nodes are only its path's.)
     let corners: usize = first.inflated.iter().map(Vec::len).sum();
     let runs = if corners > 20_000 { 2 } else { 3 };
-    let (_, open_wall, open_cpu) = batch(runs, |_| open(&case.text, s0, g0).1.length);
-    let (_, plan_wall, plan_cpu) =
-        batch(runs, |_| Planner::default().plan(&scene, &options()).length);
+    let opens = batch(1, runs, false, |_| open(&case.text, s0, g0).1.length);
+    let plans = batch(1, runs, false, |_| {
+        Planner::default().plan(&scene, &options()).length
+    });
     // One plan with the stage clock: where a fresh plan's time goes (this thread's CPU
     // ms where Linux gives it: on a loaded machine wall time counts the waits).
     let t0 = Instant::now();
@@ -324,13 +312,16 @@ fn measure(
     planner.plan(&scene, &options());
     // The rest of the first plan's passes in parts, as the app can do while the first
     // path is shown: the queries then find whole lists.
-    let (_, _, finish_cpu) = batch(1, |_| planner.finish_passes());
+    // (Once: a second call has nothing left to do.)
+    let c0 = cpu_ms();
+    planner.finish_passes();
+    let finish_cpu = c0.zip(cpu_ms()).map_or(f64::NAN, |(a, b)| b - a);
     let mut tests_before = planner.plan(&scene, &options()).candidates;
     let mut moved = scene.clone();
     let problems = PROBLEMS.min(queries.len() - drags);
-    let rounds = 2;
-    let order: Vec<usize> = (0..rounds).flat_map(|_| (1..problems).chain([0])).collect();
-    let (answers, query_wall, query_cpu) = batch(order.len(), |i| {
+    // The six in turn, at least twice, until the batch has used BATCH_MS of CPU.
+    let order: Vec<usize> = (1..problems).chain([0]).collect();
+    let asked = batch(order.len(), 2, false, |i| {
         [moved.start, moved.goal] = queries[order[i]];
         planner.same_obstacles_next();
         let p = planner.plan(&moved, &options());
@@ -342,20 +333,22 @@ fn measure(
     });
     let mut lengths = vec![f64::NAN; queries.len()];
     let (mut passes, mut tests) = (0usize, 0usize);
-    for &(i, l, e, c) in &answers {
+    for &(i, l, e, c) in &asked.out {
         lengths[i] = l;
         (passes, tests) = (passes + e, tests + c);
     }
     // The drag: the first problem's goal moved a few cells a frame.
     [moved.start, moved.goal] = queries[0];
     planner.plan(&moved, &options());
-    let (drag, drag_wall, drag_cpu) = batch(drags, |i| {
+    // Round the circle (its last frame is next to its first) until BATCH_MS of CPU.
+    let dragged = batch(drags, 1, true, |i| {
         moved.goal = queries[problems + i][1];
         planner.same_obstacles_next();
         let p = planner.plan(&moved, &options());
         add_graph(&mut graphs, p.graph);
         (p.length, p.expanded)
     });
+    let drag = &dragged.out;
     for (i, &(l, _)) in drag.iter().enumerate() {
         lengths[problems + i] = l;
     }
@@ -383,16 +376,19 @@ fn measure(
         "cells": [scene.width as usize / CELL_PX, scene.height as usize / CELL_PX],
         "corners": corners,
         "graphs": graphs,
-        "open_ms": median(open_wall), "open_cpu_ms": open_cpu,
-        "plan_ms": median(plan_wall), "plan_cpu_ms": plan_cpu,
+        "open_ms": median(opens.wall.clone()), "open_cpu_ms": opens.mean, "open_runs": opens.calls(),
+        "plan_ms": median(plans.wall.clone()), "plan_cpu_ms": plans.mean, "plan_runs": plans.calls(),
         "obstacles_ms": t.obstacles, "visibility_ms": t.visibility, "search_ms": t.search,
         "first_passes": profile.expanded, "first_tests": profile.candidates,
         "finish_cpu_ms": finish_cpu,
-        "query_ms": query_wall.iter().sum::<f64>() / query_wall.len() as f64,
-        "query_cpu_ms": query_cpu,
-        "query_passes": passes as f64 / answers.len() as f64,
-        "query_tests": tests as f64 / answers.len() as f64,
-        "drag_ms": median(drag_wall.clone()), "drag_p95_ms": p95(drag_wall), "drag_cpu_ms": drag_cpu,
+        "query_ms": asked.wall.iter().sum::<f64>() / asked.calls() as f64,
+        "query_cpu_ms": asked.mean,
+        "query_calls": asked.calls(),
+        "query_passes": passes as f64 / asked.out.len() as f64,
+        "query_tests": tests as f64 / asked.out.len() as f64,
+        "drag_ms": median(dragged.wall.clone()), "drag_p95_ms": p95(dragged.wall.clone()),
+        "drag_cpu_ms": dragged.mean, "drag_cpu_p95_ms": p95(dragged.cpu.clone()),
+        "drag_calls": dragged.calls(),
         "drag_passes": drag.iter().map(|d| d.1).sum::<usize>() as f64 / drag.len().max(1) as f64,
         "reachable": first.reachable,
         "lengths": lengths,
@@ -468,44 +464,49 @@ fn measure_mesh(case: &Case, queries: &[[Point; 2]], drags: usize) -> serde_json
     [scene.start, scene.goal] = [s0, g0];
     let first = Planner::default().plan(&scene, &mesh);
     let runs = 3;
-    let (_, _, open_cpu) = batch(runs, |_| {
+    let opens = batch(1, runs, false, |_| {
         let mut s = map_scene(&case.text);
         [s.start, s.goal] = [s0, g0];
         Planner::default().plan(&s, &mesh).length
     });
-    let (_, _, plan_cpu) = batch(runs, |_| Planner::default().plan(&scene, &mesh).length);
+    let plans = batch(1, runs, false, |_| {
+        Planner::default().plan(&scene, &mesh).length
+    });
     let mut planner = Planner::default();
     planner.plan(&scene, &mesh);
     let problems = PROBLEMS.min(queries.len() - drags);
-    let order: Vec<usize> = (0..2).flat_map(|_| (1..problems).chain([0])).collect();
+    let order: Vec<usize> = (1..problems).chain([0]).collect();
     let mut moved = scene.clone();
-    let (answers, query_wall, query_cpu) = batch(order.len(), |i| {
+    let asked = batch(order.len(), 2, false, |i| {
         [moved.start, moved.goal] = queries[order[i]];
         planner.same_obstacles_next();
         let p = planner.plan(&moved, &mesh);
         (order[i], p.length, p.graph == GraphMode::Mesh, p.expanded)
     });
+    let answers = &asked.out;
     let mut lengths = vec![f64::NAN; queries.len()];
-    for &(i, l, _, _) in &answers {
+    for &(i, l, _, _) in answers {
         lengths[i] = l;
     }
     [moved.start, moved.goal] = queries[0];
     planner.plan(&moved, &mesh);
-    let (drag, drag_wall, _) = batch(drags, |i| {
+    let dragged = batch(drags, 1, true, |i| {
         moved.goal = queries[problems + i][1];
         planner.same_obstacles_next();
         planner.plan(&moved, &mesh).length
     });
-    for (i, &l) in drag.iter().enumerate() {
+    for (i, &l) in dragged.out.iter().enumerate() {
         lengths[problems + i] = l;
     }
     serde_json::json!({
         "meshed": first.graph == GraphMode::Mesh && answers.iter().all(|a| a.2),
-        "open_cpu_ms": open_cpu, "plan_cpu_ms": plan_cpu,
-        "query_ms": query_wall.iter().sum::<f64>() / query_wall.len() as f64,
-        "query_cpu_ms": query_cpu,
+        "open_cpu_ms": opens.mean, "plan_cpu_ms": plans.mean,
+        "query_ms": asked.wall.iter().sum::<f64>() / asked.calls() as f64,
+        "query_cpu_ms": asked.mean, "query_calls": asked.calls(),
         "query_expanded": answers.iter().map(|a| a.3).sum::<usize>() as f64 / answers.len() as f64,
-        "drag_ms": median(drag_wall.clone()), "drag_p95_ms": p95(drag_wall),
+        "drag_ms": median(dragged.wall.clone()), "drag_p95_ms": p95(dragged.wall.clone()),
+        "drag_cpu_ms": dragged.mean, "drag_cpu_p95_ms": p95(dragged.cpu.clone()),
+        "drag_calls": dragged.calls(),
         "lengths": lengths,
     })
 }
@@ -598,11 +599,13 @@ fn main() {
             "drags": drags,
             "lengths": ours["lengths"],
             "edits": edits,
+            // The batches' least CPU ms: the wasm side batches as this run did.
+            "batch_ms": BATCH_MS,
         });
         std::fs::write(&case_file, case_json.to_string()).expect("write the case");
         let file = format!("{dir}/{}.peer.json", case.name);
         let theirs = peer.as_ref().and_then(|p| {
-            let scene = peer_scene(&g, sy * g.w + sx, &queries);
+            let scene = peer_scene(&g, sy * g.w + sx, &queries, queries.len() - drags);
             std::fs::write(&file, scene.to_string()).expect("write the peer scene");
             run_peer(p, &file)
         });
@@ -619,7 +622,7 @@ fn main() {
         .iter()
         .map(|(a, b)| serde_json::json!({"turnpath": a, "polyanya": b}))
         .collect();
-    let out = serde_json::json!({"note": note, "maps": all});
+    let out = serde_json::json!({"note": note, "maps": all, "batch_ms": BATCH_MS});
     let file = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench/big_maps.json");
     std::fs::create_dir_all(std::path::Path::new(file).parent().expect("target/bench"))
         .expect("target/bench");

@@ -17,13 +17,11 @@ const wasm = read("wasm_big_maps.json");
 const browser = read("browser_big_maps.json");
 
 const TOL = 1e-5;
-const PROBLEMS = 6;
 /** Issue 25's bounds (item 3: open, query, drag, edit; item 5: memory). */
 const DRAG_MS = 8, EDIT_MS = 16, MEMORY_MB = 300;
 
 const num = (x) => (typeof x === "number" && Number.isFinite(x) ? x : NaN);
 const f = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : "—");
-const mean = (v) => (v.length ? v.reduce((a, b) => a + b, 0) / v.length : NaN);
 /** "figure" and met / not met against `bound` (— when either is missing). */
 function judged(figure, bound, d = 1) {
   if (!Number.isFinite(figure) || !Number.isFinite(bound)) return { text: f(figure, d), met: null };
@@ -53,18 +51,25 @@ console.log(
     "(the exact outline of the blocked cells, `convexify: false`, margin 0) and Polyanya 0.18 (`default-features = false`, " +
     "merged and baked mesh) the exact outline of the free cells around the start: the same free region. " +
     "**graph** = the planner the engine picked by default (`Plan::graph` natively: `GraphMode::Auto`; wasm: `Engine.graph_mode()` " +
-    "with the page's choice for a map, `set_full_graph(false)`). Times are CPU ms of the measuring thread unless marked wall. " +
+    "with the page's choice for a map, `set_full_graph(false)`). Times are CPU ms of the measuring thread unless marked wall " +
+    "(`CLOCK_THREAD_CPUTIME_ID` everywhere: natively `clock_gettime`, in Node and in Polyanya's wasm32-wasip1 build `node:wasi`'s " +
+    "`clock_time_get` of the thread's CPU clock, which reads the same; benches/common/cpu_clock.rs, benches/cpu_clock.mjs), " +
+    `each mean over a batch that ran at least ${f(num(native.batch_ms), 0)} ms of CPU (never one short call against the clock; the calls per batch are listed under the table). ` +
     "**open** = map → first path, a fresh planner: natively the `.map` text (in memory, not read from disk) → cells → outlines → " +
     "scene → path; in wasm `Engine.open_movingai` (the same text) → `set_scene` → `plan`, a fresh Engine; beside Polyanya's " +
     "bake + one query (triangulate, merge, bake, query, from the free region's rings in memory: its tracing of the cells is " +
-    "not counted), natively and as wasm32-wasip1 under Node. **query** = the six problems in turn on one planner, twice " +
-    "(the ends moved across the map; mean per query) beside Polyanya's query on its baked mesh (natively the mean of each " +
-    "problem's wall median, in wasm of its CPU ms). **drag** = the first goal moved round a 3-cell circle in wasm, CPU p95 " +
-    `per frame (wall p95 after it), target ≤ ${DRAG_MS} ms at 1024 cells. **edit** = the worse of the furniture and the ` +
+    "not counted), natively and as wasm32-wasip1 under Node. **query** = the six problems in turn on one planner, " +
+    "round after round (at least two) until the batch is long enough (the ends moved across the map; mean per query), beside " +
+    "Polyanya's query on its baked mesh, the same problems batched the same way (natively and as wasm32-wasip1). **drag** = the first " +
+    "goal moved round a 3-cell circle in wasm, round after round likewise, CPU p95 per frame over every frame " +
+    `(wall p95 after it), target ≤ ${DRAG_MS} ms at 1024 cells. **edit** = the worse of the furniture and the ` +
     `wall-corner edit (60 frames each through the live-edit path), CPU p95 per frame, target ≤ ${EDIT_MS} ms at 512 cells. ` +
-    "**memory** = natively the peak resident set of a child process that opens the map and plans its problems; in the tab the " +
-    "page's JS heap + every wasm memory (page and workers) over the DevTools protocol after the map was opened, its longest " +
-    `problem planned and the goal dragged (only the maps the browser bench opens); target ≤ ${MEMORY_MB} MB at 1024 cells. ` +
+    "**memory** = natively the peak resident set (VmHWM) of a child process that opens the map and plans its problems; in the tab the " +
+    "JS heaps at their peak (the page's + the workers', `Runtime.getHeapUsage` over a DevTools session of playwright-core, sampled every 250 ms " +
+    "while the map was opened, its longest problem planned and the goal dragged) + every wasm memory (`memory.buffer.byteLength` of the page's " +
+    "and the workers' instances; a wasm memory never shrinks, so its size is its peak), judged; beside it " +
+    "the renderer process's peak resident set (VmHWM: the workers' JS heaps and Chromium's own share in it), not judged " +
+    `(only the maps the browser bench opens); target ≤ ${MEMORY_MB} MB at 1024 cells. ` +
     "The drag, edit and memory bounds are applied to every map (a map smaller than the target's is judged by the same bound). " +
     `**lengths** = turnpath native vs Polyanya native and wasm (${TOL} relative) and turnpath wasm vs native (1e-9).\n`,
 );
@@ -79,15 +84,16 @@ const count = (c) => (c.met === true ? tally.met++ : c.met === false ? tally.not
 for (const { turnpath: a, polyanya: b } of native.maps) {
   const w = wasmOf.get(a.map), tab = tabOf.get(a.map);
   const qs = b?.queries ?? [];
-  const pQuery = mean(qs.slice(0, PROBLEMS).map((q) => num(q.ms)));
+  // Its batch of the problems in turn, timed as ours.
+  const pQuery = num(b?.problems_query?.cpu_ms);
   const pBake = num(b?.bake_query_cpu_ms ?? b?.bake_query_ms);
   const nativeEdits = (a.edits ?? []).filter((e) => e.invalid === null || e.invalid === undefined);
   const worst = (list) => (list.some(Number.isFinite) ? Math.max(...list.filter(Number.isFinite)) : NaN);
   const cells = [
     versus(num(a.open_cpu_ms), pBake),
     versus(num(w?.open_cpu_ms), num(w?.polyanya?.bake_query_ms)),
-    // Below the CPU clock's tick a batch reads 0: the wall mean then (marked).
-    a.query_cpu_ms > 0 ? versus(num(a.query_cpu_ms), pQuery, 2) : wall(versus(num(a.query_ms), pQuery, 2)),
+    // Without a CPU figure (no thread clock) the wall mean (marked).
+    Number.isFinite(num(a.query_cpu_ms)) ? versus(num(a.query_cpu_ms), pQuery, 2) : wall(versus(num(a.query_ms), pQuery, 2)),
     versus(num(w?.query_cpu_ms), num(w?.polyanya?.query_ms), 2),
   ];
   const drag = judged(num(w?.drag_cpu_p95_ms), DRAG_MS, 2);
@@ -97,7 +103,10 @@ for (const { turnpath: a, polyanya: b } of native.maps) {
   const memN = judged(num(a.memory?.peak_mb), MEMORY_MB);
   // Not opened in the tab: the wasm memory under Node (wasm_big_maps.mjs), not judged.
   const node = w?.memory?.wasm_mb === undefined ? "" : `; wasm under Node ${f(num(w.memory.wasm_mb))}`;
-  const memT = tab ? judged(num(tab.memory?.jsHeapUsed) + num(tab.memory?.wasm), MEMORY_MB) : { text: `not opened in the tab${node}`, met: null };
+  const tm = tab?.memory;
+  const heap = num(tm?.jsHeapPeak);
+  const memT = tab ? judged(heap + num(tm?.wasm), MEMORY_MB) : { text: `not opened in the tab${node}`, met: null };
+  if (tab) memT.text += ` (JS heaps ${f(heap)} + wasm ${f(num(tm?.wasm))}; renderer peak RSS ${f(num(tm?.rendererPeak))})`;
   [...cells, drag, editN, editW, memN].forEach(count);
   if (tab) count(memT);
   // Lengths: turnpath native against Polyanya native, and the wasm pieces' own checks.
@@ -116,6 +125,12 @@ for (const { turnpath: a, polyanya: b } of native.maps) {
   const [wc, hc] = a.cells ?? [];
   console.log(`| ${a.map} (${wc}×${hc}) | ${graphs} | ${cells.map((c) => c.text).join(" | ")} | ${drag.text} | ${editN.text} | ${editW.text} | ${memN.text} | ${memT.text} | ${lengths} |`);
 }
+const calls = (x) => (Number.isFinite(x) ? String(x) : "—");
+const sizes = native.maps.map(({ turnpath: a, polyanya: b }) => {
+  const w = wasmOf.get(a.map);
+  return `${a.map} ${calls(a.query_calls)} / ${calls(b?.problems_query?.calls)}; ${calls(w?.query_calls)} / ${calls(w?.polyanya?.query_calls)}; ${calls(w?.drag_calls)}`;
+});
+console.log(`\nCalls per batch (query native: turnpath / Polyanya; query wasm: turnpath / Polyanya; drag frames in wasm): ${sizes.join(" · ")}.`);
 console.log(`\nTargets met: ${tally.met}; not met: ${tally.not}; not measured (a piece or the peer missing): ${tally.missing}.`);
 try {
   console.log(`Machine load average at the end: ${readFileSync("/proc/loadavg", "utf8").split(" ").slice(0, 3).join(" ")} (wall figures scale with it; CPU figures much less).`);

@@ -17,6 +17,12 @@ use turnpath::scene::Scene;
 mod slam_map;
 use slam_map::{slam_pgm, SLAM_GOAL, SLAM_H, SLAM_START, SLAM_W};
 
+// This thread's CPU ms, the clock the Polyanya comparison reads: on a shared machine wall
+// time includes waiting for a core.
+#[path = "common/cpu_clock.rs"]
+mod cpu_clock;
+use cpu_clock::cpu_ms;
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
@@ -24,13 +30,6 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 fn ms(t: Instant) -> f64 {
     t.elapsed().as_secs_f64() * 1e3
-}
-
-/// This thread's CPU ms (Linux /proc/thread-self/schedstat, ns), the clock the Polyanya
-/// comparison reads: on a shared machine wall time includes waiting for a core.
-fn cpu_ms() -> Option<f64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    Some(s.split_whitespace().next()?.parse::<f64>().ok()? / 1e6)
 }
 
 fn main() {
@@ -66,8 +65,7 @@ fn main() {
         (length, nodes) = (p.length, p.nodes.len());
         json.clear();
     }
-    // Mean CPU ms of a whole run (the kernel adds to schedstat at ticks and switches, too
-    // coarsely for one run).
+    // Mean CPU ms of a whole run.
     let total_cpu = c0.zip(cpu_ms()).map_or("—".to_string(), |(a, b)| {
         format!("{:.2}", (b - a) / runs as f64)
     });

@@ -25,6 +25,11 @@ use scene_gen::{disjoint_scene, random_scene};
 #[path = "common/concave_gen.rs"]
 mod concave_gen;
 use concave_gen::{comb_scene, triangles_scene};
+// This thread's CPU ms (the planner runs on the calling thread): on a shared machine wall
+// time includes waiting for a core, so the summary shows both.
+#[path = "common/cpu_clock.rs"]
+mod cpu_clock;
+use cpu_clock::cpu_ms;
 
 /// The browser benchmark's drag scene (benches/browser_bench.mjs): 100 decagons on a
 /// 10 × 10 grid with the vehicle's safety band, 2,002 nodes once banded.
@@ -92,16 +97,6 @@ fn median_ms(runs: usize, mut f: impl FnMut()) -> f64 {
         .collect();
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
-}
-
-/// This process's CPU time in ms (Linux /proc; None elsewhere). On a shared machine wall
-/// time includes waiting for a core, so the summary shows both.
-fn cpu_ms() -> Option<f64> {
-    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
-    let rest = stat.rsplit_once(')')?.1;
-    let f: Vec<&str> = rest.split_whitespace().collect();
-    let ticks: f64 = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
-    Some(ticks * 10.0) // USER_HZ = 100 on Linux
 }
 
 /// The live-editing table: a drag re-plans every frame.

@@ -17,6 +17,8 @@ import { basename } from "node:path";
 import { createRequire } from "node:module";
 import { performance } from "node:perf_hooks";
 import { WASI } from "node:wasi";
+// This thread's CPU ms: the clock every part of this piece reads (the peer's wasm the same one).
+import { cpuMs } from "./cpu_clock.mjs";
 import { sceneFile } from "./scene_gen.mjs";
 
 const require = createRequire(import.meta.url);
@@ -66,8 +68,7 @@ function polyanyaWasi() {
   const wasi = new WASI({
     version: "preview1",
     args: ["polyanya-bench", ...scenes.map((s) => `/scenes/${basename(s.file)}`)],
-    // /proc: the CPU clock (benches/polyanya/src/main.rs reads /proc/thread-self/schedstat).
-    preopens: { "/scenes": root + "target/bench-scenes", "/proc": "/proc" },
+    preopens: { "/scenes": root + "target/bench-scenes" },
     stdout: fd,
     returnOnExit: true,
   });
@@ -80,9 +81,6 @@ function polyanyaWasi() {
 }
 const theirsWasm = polyanyaWasi();
 
-// This thread's CPU ms (Linux /proc/thread-self/schedstat, ns): the clock every part of this
-// piece reads, since on a loaded machine wall time includes waiting for a core.
-const cpuMs = () => Number(readFileSync("/proc/thread-self/schedstat", "utf8").split(" ")[0]) / 1e6;
 const median = (v) => { const s = [...v].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
 const runsFor = (n) => (n <= 2000 ? 21 : n <= 8000 ? 9 : 5);
 function turnpathWasm(text, n) {
@@ -90,9 +88,9 @@ function turnpathWasm(text, n) {
   const engine = () => { const e = new tp.Engine(); e.set_full_graph(false); e.set_scene(text); return e; };
   // A fresh Engine per whole plan (an Engine keeps its query graph between plans).
   // Plan alone: the scene is parsed before (set_scene), as Polyanya's scene is read
-  // before its clock starts. The CPU clock ticks too coarsely for one call, so the
-  // engines are all made first and one CPU reading spans the batch of plan() calls
-  // (subtracting a separately timed set-up loop, as before, carried its GC noise).
+  // before its clock starts. The engines are all made first and one CPU reading spans
+  // the batch of plan() calls (subtracting a separately timed set-up loop, as before,
+  // carried its GC noise).
   const whole = [];
   let length = NaN, query = true;
   const warm = engine(); warm.plan(); warm.free();
@@ -111,7 +109,7 @@ function turnpathWasm(text, n) {
   }
   // Static map, moving goal: the same Engine, the goal moved as in benches/vs_polyanya.rs
   // (Engine.set_ends: only the ends change, nothing is parsed). CPU over the whole batch,
-  // as benches/vs_polyanya.rs and the Polyanya peer take it: one schedstat read per call
+  // as benches/vs_polyanya.rs and the Polyanya peer take it: one clock read per call
   // would count the read itself.
   const s = JSON.parse(text);
   const ends = new Float64Array([...s.start, ...s.goal]);

@@ -12,6 +12,10 @@ use turnpath::geom::pt;
 use turnpath::plan::{plan, GraphMode, PlanOptions, Planner, QueryBuild};
 use turnpath::scene::Scene;
 
+#[path = "common/cpu_clock.rs"]
+mod cpu_clock;
+use cpu_clock::cpu_ms;
+
 #[path = "common/scene_gen.rs"]
 mod scene_gen;
 
@@ -24,13 +28,6 @@ fn time_ms<T>(f: impl FnOnce() -> T) -> (T, f64) {
     let t = Instant::now();
     let out = f();
     (out, t.elapsed().as_secs_f64() * 1000.0)
-}
-
-/// This thread's CPU time in ms (Linux /proc/thread-self/schedstat, ns), the clock
-/// benches/polyanya/ reads too: on a loaded machine wall time includes waiting for a core.
-fn cpu_ms() -> Option<f64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    Some(s.split_whitespace().next()?.parse::<f64>().ok()? / 1e6)
 }
 
 /// Whether `file` (target/bench-scenes/KIND_N.json) holds what the generator makes.
@@ -78,8 +75,7 @@ fn main() {
             _ => 5,
         };
         let first = plan(&s);
-        // Median wall ms; mean CPU ms over the batch (the kernel adds to schedstat at ticks
-        // and switches, so it cannot time one short plan).
+        // Median wall ms; mean CPU ms over the batch.
         let c0 = cpu_ms();
         let whole = median((0..runs).map(|_| time_ms(|| plan(&s)).1).collect());
         let whole_cpu = c0.zip(cpu_ms()).map(|(a, b)| (b - a) / runs as f64);

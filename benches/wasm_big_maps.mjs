@@ -2,12 +2,14 @@
 // wrote to target/bench-scenes/maps/*.case.json (run `cargo bench --bench big_maps` first;
 // `make bench` does), planned by the wasm Engine (target/pkg-node, `make pkg-node`) in query
 // mode: open = Engine.open_movingai (2 px per cell, simplification 0) → set_scene → plan, a
-// fresh Engine; query = set_ends + plan on the same Engine, the six problems in turn, twice;
-// drag = the first problem's goal moved round a 3-cell circle; edits = the native bench's
-// furniture and wall corner, 60 frames each, through the app's live-edit path (set_geometry
-// + plan for an outer ring, set_scene + plan for a room's wall, as www/engine.js hands them
-// over). Every length must equal the native one to 1e-9 relative. CPU ms of this thread
-// (means over batches); drag and edit frames as wall p50 / p95 (and CPU p95 for edits).
+// fresh Engine; query = set_ends + plan on the same Engine, the six problems in turn, round
+// after round; drag = the first problem's goal moved round a 3-cell circle, round after round;
+// edits = the native bench's furniture and wall corner, 60 frames each, through the app's
+// live-edit path (set_geometry + plan for an outer ring, set_scene + plan for a room's wall,
+// as www/engine.js hands them over). Every length must equal the native one to 1e-9 relative. CPU ms of this thread
+// (benches/cpu_clock.mjs), each figure a mean over a batch of at least the native run's
+// BATCH_MS (the case files' batch_ms), Polyanya's in its wasm likewise; drag and edit frames
+// also per frame (wall p50 / p95, CPU p95).
 // Memory: each map again in a child Node process (`--memory FILE`): the wasm memory's size
 // after the map (it only grows: the engine's peak) and the process's peak resident set.
 // Polyanya as wasm32-wasip1 under node:wasi on the same free region (the *.peer.json files
@@ -21,6 +23,7 @@ import { closeSync, existsSync, mkdirSync, openSync, readdirSync, readFileSync, 
 import { createRequire } from "node:module";
 import { performance } from "node:perf_hooks";
 import { WASI } from "node:wasi";
+import { CLOCK, batch, cpuMs } from "./cpu_clock.mjs";
 
 const require = createRequire(import.meta.url);
 const root = new URL("..", import.meta.url).pathname;
@@ -37,9 +40,6 @@ WebAssembly.Instance = new Proxy(Instance, {
 const tp = require(root + "target/pkg-node/turnpath.js");
 WebAssembly.Instance = Instance;
 const dir = root + "target/bench-scenes/maps/";
-const cpuMs = () => {
-  try { return Number(readFileSync("/proc/thread-self/schedstat", "utf8").split(" ")[0]) / 1e6; } catch { return NaN; }
-};
 const sorted = (v) => [...v].sort((a, b) => a - b);
 const at = (v, q) => (v.length ? sorted(v)[Math.min(v.length - 1, Math.floor(q * v.length))] : NaN);
 const same = (l, n) => Math.abs(l - n) <= 1e-9 * Math.max(l, n) || l === n || (l === Infinity && n === null);
@@ -129,12 +129,12 @@ function edit(e, scene, ed, ends, flags, name) {
 function polyanyaWasi(files) {
   const target = process.env.BENCH_WASI_TARGET || "wasm32-wasip1";
   const wasmFile = root + `benches/polyanya/target/${target}/release/polyanya-bench.wasm`;
-  if (!existsSync(wasmFile)) {
-    try {
-      execFileSync("cargo", ["build", "--release", "--target", target, "--manifest-path", root + "benches/polyanya/Cargo.toml"], { stdio: ["ignore", "ignore", "inherit"] });
-    } catch {
-      return { note: `Polyanya's ${target} build failed or the target is not installed (\`make wasi-target\`: \`rustup target add ${target}\`); its wasm figures are skipped.` };
-    }
+  // Built every run (cargo does nothing when it is up to date): a wasm left from an older
+  // peer source would time another way.
+  try {
+    execFileSync("cargo", ["build", "--release", "--target", target, "--manifest-path", root + "benches/polyanya/Cargo.toml"], { stdio: ["ignore", "ignore", "inherit"] });
+  } catch {
+    return { note: `Polyanya's ${target} build failed or the target is not installed (\`make wasi-target\`: \`rustup target add ${target}\`); its wasm figures are skipped.` };
   }
   if (!files.length) return { note: "no *.peer.json (run the native bench with --peer, as `make bench` does): Polyanya's wasm figures are skipped." };
   const outFile = root + "target/polyanya-wasi-maps.out";
@@ -142,8 +142,7 @@ function polyanyaWasi(files) {
   const wasi = new WASI({
     version: "preview1",
     args: ["polyanya-bench", ...files.map((f) => `/maps/${f}`)],
-    // /proc: the CPU clock (benches/polyanya/src/main.rs reads /proc/thread-self/schedstat).
-    preopens: { "/maps": dir, "/proc": "/proc" },
+    preopens: { "/maps": dir },
     stdout: fd,
     returnOnExit: true,
   });
@@ -157,6 +156,8 @@ function polyanyaWasi(files) {
 }
 
 const rows = [], editRows = [], flags = [];
+// The batches' least CPU ms of the cases read (one value unless case files of two runs mix).
+const batchesMs = new Set();
 // Each map's figures for the one table of issue 25's targets (benches/issue25.mjs).
 const raw = [];
 // `--only NAME[,NAME…]`: the maps whose name holds one of them (as the native bench's --only).
@@ -171,35 +172,42 @@ for (const f of cases) {
   const c = JSON.parse(readFileSync(dir + f, "utf8"));
   const problems = c.queries.length - c.drags;
   const lengths = new Array(c.queries.length).fill(NaN);
-  const runs = 2;
-  let c0 = cpuMs();
-  for (let r = 0; r < runs; r++) open(c, 0).e.free();
-  const openCpu = (cpuMs() - c0) / runs;
+  // The batches' least CPU ms, as the native run that wrote the case batched (its BATCH_MS).
+  const batchMs = c.batch_ms;
+  if (!(batchMs > 0)) throw new Error(`${f} has no batch_ms: written by an older native bench; run \`cargo bench --bench big_maps\` again`);
+  batchesMs.add(batchMs);
+  const opens = batch(1, 2, batchMs, false, () => open(c, 0).e.free());
+  const openCpu = opens.mean;
   const { e, scene } = open(c, 0);
   lengths[0] = e.length();
   // Which planner answered: "mesh", "query" or "full" (the open's, then the queries').
   const planners = new Set([e.graph_mode()]);
+  // The six in turn (1 … 5, 0), at least twice, until the batch has used batchMs of CPU.
   const order = [];
-  for (let r = 0; r < 2; r++) for (let i = 1; i <= problems; i++) order.push(i % problems);
-  c0 = cpuMs();
-  for (const i of order) {
+  for (let i = 1; i <= problems; i++) order.push(i % problems);
+  let repeatsDiffer = 0;
+  const asked = batch(order.length, 2, batchMs, false, (k, round) => {
+    const i = order[k];
     e.set_ends(new Float64Array(c.queries[i]));
     e.plan();
-    lengths[i] = e.length();
+    if (round === 0) lengths[i] = e.length();
+    else if (!same(e.length(), lengths[i])) repeatsDiffer++;
     planners.add(e.graph_mode());
-  }
-  const queryCpu = (cpuMs() - c0) / order.length;
+  });
+  const queryCpu = asked.mean;
   e.set_ends(new Float64Array(c.queries[0]));
   e.plan();
-  const frames = [], frameCpu = [];
-  for (let i = problems; i < c.queries.length; i++) {
+  // Round the circle (its last frame is next to its first) until batchMs of CPU; the p95s
+  // over every frame.
+  const dragged = batch(c.queries.length - problems, 1, batchMs, true, (k, round) => {
+    const i = problems + k;
     e.set_ends(new Float64Array(c.queries[i]));
-    const [t, c1] = [performance.now(), cpuMs()];
     e.plan();
-    frames.push(performance.now() - t);
-    frameCpu.push(cpuMs() - c1);
-    lengths[i] = e.length();
-  }
+    if (round === 0) lengths[i] = e.length();
+    else if (!same(e.length(), lengths[i])) repeatsDiffer++;
+  });
+  const [frames, frameCpu] = [dragged.wall, dragged.cpu];
+  if (repeatsDiffer) flags.push(`${c.map}: ${repeatsDiffer} repeated queries answered another length than their first`);
   let bad = 0;
   lengths.forEach((l, i) => {
     if (!same(l, c.lengths[i])) {
@@ -221,8 +229,8 @@ for (const f of cases) {
     flags.push(`${c.map}: the memory run failed (${String(err).split("\n")[0]})`);
   }
   const p = peer.byFile?.get(f.replace(".case.json", ".peer.json"));
-  const pq = p?.queries?.slice(0, PROBLEMS).map((q) => q.cpu_ms ?? q.ms) ?? [];
-  const pQuery = pq.length ? pq.reduce((a, b) => a + b, 0) / pq.length : NaN;
+  // Its batch of the problems in turn, timed inside its wasm as ours are here.
+  const pQuery = p?.problems_query?.cpu_ms ?? NaN;
   const pBake = p ? (p.bake_query_cpu_ms ?? p.bake_query_ms) : NaN;
   let pBad = 0;
   if (p) (p.queries ?? []).forEach((q, i) => {
@@ -236,21 +244,22 @@ for (const f of cases) {
   console.error(JSON.stringify({ map: c.map, open_cpu_ms: openCpu, query_cpu_ms: queryCpu, frames, frame_cpu: frameCpu, memory: mem, polyanya: p ?? null }));
   const editRaw = Object.fromEntries(Object.entries(edits).filter(([, r]) => r).map(([k, r]) => [k, { wall_p95_ms: at(r.wall, 0.95), cpu_p95_ms: at(r.cpu, 0.95), frames: r.wall.length, bad: r.bad }]));
   raw.push({
-    map: c.map, graphs: [...planners], open_cpu_ms: openCpu, query_cpu_ms: queryCpu,
+    map: c.map, graphs: [...planners], open_cpu_ms: openCpu, open_calls: opens.calls, query_cpu_ms: queryCpu, query_calls: asked.calls,
     drag_wall_p50_ms: at(frames, 0.5), drag_wall_p95_ms: at(frames, 0.95), drag_cpu_p95_ms: at(frameCpu, 0.95),
+    drag_cpu_ms: dragged.mean, drag_calls: dragged.calls,
     edits: editRaw, memory: mem, lengths_differ: bad, lengths: lengths.length,
-    polyanya: p ? { bake_query_ms: pBake, query_ms: pQuery, lengths_differ: pBad, lengths: (p.queries ?? []).length } : null,
+    polyanya: p ? { bake_query_ms: pBake, query_ms: pQuery, query_calls: p.problems_query?.calls ?? null, drag_query_ms: p.drag_query?.cpu_ms ?? null, lengths_differ: pBad, lengths: (p.queries ?? []).length } : null,
   });
-  rows.push(`| ${c.map} | ${openCpu.toFixed(1)} | ${f1(pBake)} | ${f1(openCpu / pBake)}× | ${queryCpu.toFixed(2)} | ${f1(pQuery, 2)} | ${f1(queryCpu / pQuery)}× | ${at(frames, 0.5).toFixed(2)} / ${at(frames, 0.95).toFixed(2)}; CPU ${f1(at(frameCpu, 0.95), 2)} | ${[...planners].join(", ")} | ${bad ? `**${bad} differ**` : "all"} of ${lengths.length} |`);
+  rows.push(`| ${c.map} | ${openCpu.toFixed(1)} | ${f1(pBake)} | ${f1(openCpu / pBake)}× | ${queryCpu.toFixed(3)} (${asked.calls}) | ${f1(pQuery, 3)} (${p?.problems_query?.calls ?? "—"}) | ${f1(queryCpu / pQuery, 2)}× | ${at(frames, 0.5).toFixed(2)} / ${at(frames, 0.95).toFixed(2)}; CPU ${f1(dragged.mean, 3)} / ${f1(at(frameCpu, 0.95), 3)} (${dragged.calls}) | ${[...planners].join(", ")} | ${bad ? `**${bad} differ**` : "all"} of ${lengths.length} |`);
   const cell = (r) => (r ? `${f1(at(r.wall, 0.5), 2)} / ${f1(at(r.wall, 0.95), 2)} / ${f1(Math.max(...r.wall), 2)}; CPU ${f1(at(r.cpu, 0.95), 2)} (${r.wall.length} frames)${r.bad ? ` (**${r.bad} differ**)` : ""}` : "none");
   const worst = Math.max(...Object.values(edits).filter(Boolean).map((r) => at(r.cpu, 0.95)));
   const met = Number.isFinite(worst) ? (worst <= 16 ? "yes" : "**no**") : "—";
   editRows.push(`| ${c.map} | ${cell(edits.furniture)} | ${cell(edits["wall corner"])} | ${met} | ${f1(mem.wasm_mb)} | ${f1(mem.rss_peak_mb)} |`);
 }
 console.log(`\n### Real maps at scale in wasm (Node ${process.version}, Engine in query mode)\n`);
-console.log("The maps and problems of the native tables above, 2 px per cell, simplification 0. open = `Engine.open_movingai` → `set_scene` → `plan`, a fresh Engine (CPU ms; it includes reading the map's text, as the app's open does), beside Polyanya 0.18 as wasm32-wasip1 under `node:wasi` on the same free region (bake + one query, from its rings in memory; CPU ms); query = `set_ends` + `plan`, the six problems in turn, twice (mean CPU ms), beside Polyanya's query on its baked mesh (mean over the six of each one's CPU ms, a mean over its batch of runs); drag = the first problem's goal moved round a 3-cell circle (wall ms per frame, p50 / p95, and CPU ms p95: on a shared machine the wall time includes waiting for a core); planner = the graph modes that answered (`Engine.graph_mode`: mesh, query or full). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n");
+console.log(`The maps and problems of the native tables above, 2 px per cell, simplification 0. open = \`Engine.open_movingai\` → \`set_scene\` → \`plan\`, a fresh Engine (CPU ms: ${CLOCK}; it includes reading the map's text, as the app's open does), beside Polyanya 0.18 as wasm32-wasip1 under \`node:wasi\` on the same free region (bake + one query, from its rings in memory; CPU ms); query = \`set_ends\` + \`plan\`, the six problems in turn, round after round (at least two) until the batch has used ${[...batchesMs].join(" / ")} ms of this thread's CPU (mean CPU ms per query; the calls in brackets), beside Polyanya's query on its baked mesh (the same six in turn, batched the same way inside its wasm); drag = the first problem's goal moved round a 3-cell circle, round after round likewise (wall ms per frame, p50 / p95; CPU ms, the batch's mean per frame / the p95 of each frame's; frames in brackets: on a shared machine the wall time includes waiting for a core); planner = the graph modes that answered (\`Engine.graph_mode\`: mesh, query or full). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n`);
 if (peer.note) console.log(`${peer.note}\n`);
-console.log("| map | open ms | Polyanya wasm bake + query ms | open ÷ P | query ms | Polyanya wasm query ms | query ÷ P | drag p50 / p95 ms; CPU p95 | planner | lengths equal to native |");
+console.log("| map | open ms | Polyanya wasm bake + query ms | open ÷ P | query ms (calls) | Polyanya wasm query ms (calls) | query ÷ P | drag wall p50 / p95 ms; CPU mean / p95 (frames) | planner | lengths equal to native |");
 console.log("|---|---:|---:|---:|---:|---:|---:|---:|---|---|");
 rows.forEach((r) => console.log(r));
 console.log("\nObstacle edits in wasm (the native bench's furniture and wall corner, 60 frames each, first problem): each frame `set_geometry` (an outer ring; `set_scene` with the scene JSON for a room's wall, as the page hands it to the worker) + `plan`, wall ms p50 / p95 / max and CPU ms p95 (target p95 ≤ 16 ms at 512 cells; fewer frames where they ran past 30 s). Memory: the same map opened in a child Node process and its six problems planned: the wasm memory's size after them (it only grows, so this is the engine's peak) and the process's peak resident set (Node itself is about 40 MB of it); target ≤ 300 MB at 1024 cells.\n");

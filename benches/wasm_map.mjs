@@ -7,6 +7,9 @@
 import { readFileSync } from "node:fs";
 import { createRequire } from "node:module";
 import { performance } from "node:perf_hooks";
+// This thread's CPU ms (NaN without the clock): on a shared machine wall time includes
+// waiting for a core.
+import { cpuMs } from "./cpu_clock.mjs";
 
 const require = createRequire(import.meta.url);
 const root = new URL("..", import.meta.url).pathname;
@@ -16,11 +19,6 @@ const pgm = readFileSync(root + "target/bench-scenes/slam_600x500.pgm");
 const START = [60.5, 60.5];
 const GOAL = [530.5, 430.5];
 
-// This thread's CPU ms (Linux /proc/thread-self/schedstat, ns): on a shared machine wall
-// time includes waiting for a core. NaN elsewhere.
-const cpuMs = () => {
-  try { return Number(readFileSync("/proc/thread-self/schedstat", "utf8").split(" ")[0]) / 1e6; } catch { return NaN; }
-};
 const median = (v) => { const s = [...v].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
 
 const runs = 21;

@@ -5,6 +5,7 @@
 import { createRequire } from "node:module";
 import { performance } from "node:perf_hooks";
 import { sceneFile } from "./scene_gen.mjs";
+import { cpuMs } from "./cpu_clock.mjs";
 
 const require = createRequire(import.meta.url);
 const root = new URL("..", import.meta.url).pathname;
@@ -20,8 +21,8 @@ function sceneText(n) {
 const median = (v) => { const s = [...v].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
 
 console.log("\n### Planner in wasm (Node, Engine.plan)\n");
-// CPU ms per plan (process.cpuUsage) beside wall time: on a shared machine wall time
-// includes waiting for a core.
+// CPU ms per plan (this thread's, benches/cpu_clock.mjs: process.cpuUsage counts V8's
+// other threads too) beside wall time: on a shared machine wall time includes waiting for a core.
 console.log("| vertices | nodes | plan ms wall (median) | plan ms CPU (mean) | visibility ms | search ms | frames ≤ 16 ms wall |");
 console.log("|---:|---:|---:|---:|---:|---:|---:|");
 for (const n of [1000, 5000]) {
@@ -32,15 +33,14 @@ for (const n of [1000, 5000]) {
   const fresh = () => { const e = new tp.Engine(); e.set_scene(text); return e; };
   for (let i = 0; i < 3; i++) { const e = fresh(); e.plan(); e.free(); }
   const totals = [], vis = [], search = [];
-  let cpuUs = 0, nodes = 0;
+  let cpuTotal = 0, nodes = 0;
   for (let i = 0; i < runs; i++) {
     const engine = fresh();
-    const cpu0 = process.cpuUsage();
+    const cpu0 = cpuMs();
     const t0 = performance.now();
     engine.plan();
     totals.push(performance.now() - t0);
-    const cpu = process.cpuUsage(cpu0);
-    cpuUs += cpu.user + cpu.system;
+    cpuTotal += cpuMs() - cpu0;
     if (engine.visibility_build() !== 'full') throw new Error('expected a full build');
     const t = engine.plan_timings();
     vis.push(t[1]);
@@ -48,7 +48,7 @@ for (const n of [1000, 5000]) {
     nodes = engine.nodes().length / 2;
     engine.free();
   }
-  const cpuMs = cpuUs / 1000 / runs;
+  const cpuMean = cpuTotal / runs;
   const within = totals.filter((t) => t <= 16).length;
-  console.log(`| ${n} | ${nodes} | ${median(totals).toFixed(2)} | ${cpuMs.toFixed(2)} | ${median(vis).toFixed(2)} | ${median(search).toFixed(2)} | ${within}/${runs} |`);
+  console.log(`| ${n} | ${nodes} | ${median(totals).toFixed(2)} | ${cpuMean.toFixed(2)} | ${median(vis).toFixed(2)} | ${median(search).toFixed(2)} | ${within}/${runs} |`);
 }

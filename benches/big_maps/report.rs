@@ -2,11 +2,17 @@
 
 use super::*;
 
+/// Polyanya's mean CPU ms per query over its batch of `group` ("problems_query",
+/// "drag_query": its queries in turn until the batch was `BATCH_MS` of CPU, as ours).
+pub fn peer_query(b: &serde_json::Value, group: &str) -> f64 {
+    b[group]["cpu_ms"].as_f64().unwrap_or(f64::NAN)
+}
+
 /// The Markdown section of the obstacle edits and the memory peaks.
 pub fn report_edits(rows: &[(serde_json::Value, Option<serde_json::Value>)]) {
     let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
     println!("\n### Real maps at scale: obstacle edits and memory (native)\n");
-    println!("On the first problem of each map, the planner kept from the rows above. **furniture**: the small obstacle (at most 8 × 8 cells, free cells 2 round it) nearest the first path, moved round a 1.5-px circle, 1.5 px a frame; **wall corner**: the convex wall corner nearest the path (its cell blocked on one diagonal side, the 12 cells of the 4 × 4 round the corner outside that side's 2 × 2 free), dragged the same way into the free cells; {EDIT_FRAMES} frames each (fewer where they ran past {EDIT_BUDGET_S} s of wall time: the row says how many), every frame re-planned through the live-edit path (`Planner::plan` on the edited scene: the obstacle stage's kept pieces, the query graph edited; the Engine's `set_geometry` + `plan` in wasm), wall ms per frame (p50 / p95 / max) and this thread's CPU ms per frame (p50 / p95; the wall time counts waiting for a core on a shared machine); target p95 ≤ 16 ms at 512 cells (judged on the CPU p95); edited = frames whose query graph was edited in place rather than made anew. **memory**: the peak resident set (VmHWM) of a child process that opens the map (text → first path), then plans its first path, the rest of its passes and its six problems on one planner; before = its resident set before the map was opened (the binary and every map's text). Target ≤ 300 MB at 1024 cells.\n");
+    println!("On the first problem of each map, the planner kept from the rows above. **furniture**: the small obstacle (at most 8 × 8 cells, free cells 2 round it) nearest the first path, moved round a 1.5-px circle, 1.5 px a frame; **wall corner**: the convex wall corner nearest the path (its cell blocked on one diagonal side, the 12 cells of the 4 × 4 round the corner outside that side's 2 × 2 free), dragged the same way into the free cells; {EDIT_FRAMES} frames each (fewer where they ran past {EDIT_BUDGET_S} s of wall time: the row says how many), every frame re-planned through the live-edit path (`Planner::plan` on the edited scene: the obstacle stage's kept pieces, the query graph edited; the Engine's `set_geometry` + `plan` in wasm), wall ms per frame (p50 / p95 / max) and this thread's CPU ms per frame (p50 / p95, `CLOCK_THREAD_CPUTIME_ID`, exact for one frame; the wall time counts waiting for a core on a shared machine); target p95 ≤ 16 ms at 512 cells (judged on the CPU p95); edited = frames whose query graph was edited in place rather than made anew. **memory**: the peak resident set (VmHWM) of a child process that opens the map (text → first path), then plans its first path, the rest of its passes and its six problems on one planner; before = its resident set before the map was opened (the binary and every map's text). Target ≤ 300 MB at 1024 cells.\n");
     println!("| map (cells) | furniture: wall p50 / p95 / max ms; CPU p50 / p95 (edited) | wall corner: the same | CPU p95 ≤ 16 ms | memory peak MB (before) |");
     println!("|---|---:|---:|---|---:|");
     for (a, _) in rows {
@@ -59,8 +65,8 @@ pub fn report_edits(rows: &[(serde_json::Value, Option<serde_json::Value>)]) {
 pub fn report(note: &str, rows: &[(serde_json::Value, Option<serde_json::Value>)]) {
     let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
     println!("\n### Real maps at scale: turnpath vs Polyanya (native)\n");
-    println!("{note} Each cell is 2 × 2 px; turnpath plans the map's scene at simplification 0 (the exact outline of the blocked cells, `convexify: false`, margin 0), Polyanya 0.18 (`default-features = false`, merged and baked mesh) the exact outline of the free cells around the start, so both see the same free region (ends at cell centres). turnpath's times and Polyanya's bake: CPU ms of this thread (means over batches); Polyanya's queries and the drag frames' p50 / p95: wall ms (too short for the CPU clock's ticks). **open** = `.map` text → outlines → scene → first path, a fresh planner; **plan** = the scene in memory → first path, a fresh planner, beside Polyanya's **bake + query** (triangulate, merge, bake and one query, from its rings in memory); **then finish** = the rest of the first plan's visibility tests (`Planner::finish_passes`, idle time after the first path), before the queries; **query** = the six problems in turn on one planner, twice (ends moved across the map; mean CPU ms per query) beside Polyanya's query on its baked mesh (the mean over the same problems of each one's median); **drag** = the first problem's goal moved round a 3-cell circle (p50 / p95 wall ms per frame) beside Polyanya's query there. Release build, LTO.\n");
-    println!("| map (cells) | corners | open ms | plan ms | then finish ms | Polyanya bake + query ms | plan ÷ P | query ms | Polyanya query ms | query ÷ P | drag p50 / p95 ms | Polyanya drag query ms | lengths equal |");
+    println!("{note} Each cell is 2 × 2 px; turnpath plans the map's scene at simplification 0 (the exact outline of the blocked cells, `convexify: false`, margin 0), Polyanya 0.18 (`default-features = false`, merged and baked mesh) the exact outline of the free cells around the start, so both see the same free region (ends at cell centres). Times: CPU ms of the measuring thread (`CLOCK_THREAD_CPUTIME_ID`, benches/common/cpu_clock.rs; the peer reads the same clock), means over batches that ran at least {BATCH_MS} ms of CPU (a call repeated, or a set of queries in turn round after round; the calls per batch in brackets). **open** = `.map` text → outlines → scene → first path, a fresh planner; **plan** = the scene in memory → first path, a fresh planner, beside Polyanya's **bake + query** (triangulate, merge, bake and one query, from its rings in memory); **then finish** = the rest of the first plan's visibility tests (`Planner::finish_passes`, idle time after the first path), before the queries; **query** = the six problems in turn on one planner, at least twice and until the batch is {BATCH_MS} ms (ends moved across the map; mean CPU ms per query) beside Polyanya's query on its baked mesh (the same problems in turn, batched the same way); **drag** = the first problem's goal moved round a 3-cell circle, round after round likewise (mean / p95 CPU ms per frame) beside Polyanya's query there (batched the same way). Release build, LTO.\n");
+    println!("| map (cells) | corners | open ms | plan ms | then finish ms | Polyanya bake + query ms | plan ÷ P | query ms (calls) | Polyanya query ms | query ÷ P | drag mean / p95 ms (frames) | Polyanya drag query ms | lengths equal |");
     println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|");
     let mut flags = Vec::new();
     for (a, b) in rows {
@@ -78,12 +84,6 @@ pub fn report(note: &str, rows: &[(serde_json::Value, Option<serde_json::Value>)
                     .iter()
                     .map(|q| q["length"].as_f64().unwrap_or(f64::INFINITY))
                     .collect();
-                // Wall medians: a query is too short for the CPU clock's ticks.
-                let q_ms: Vec<f64> = qs
-                    .iter()
-                    .map(|q| q["ms"].as_f64().unwrap_or(f64::NAN))
-                    .collect();
-                let n = PROBLEMS.min(q_ms.len());
                 let mut bad = 0;
                 for (i, (x, y)) in lengths.iter().zip(&theirs).enumerate() {
                     let same = (x - y).abs() <= TOL * x.abs().max(y.abs()) || x == y;
@@ -92,10 +92,9 @@ pub fn report(note: &str, rows: &[(serde_json::Value, Option<serde_json::Value>)
                         flags.push(format!("{name}, query {i}: turnpath {x} vs Polyanya {y}"));
                     }
                 }
-                let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
                 (
-                    mean(&q_ms[..n]),
-                    mean(&q_ms[n..]),
+                    peer_query(b, "problems_query"),
+                    peer_query(b, "drag_query"),
                     if bad == 0 {
                         format!("{} of {}", theirs.len(), theirs.len())
                     } else {
@@ -112,10 +111,10 @@ pub fn report(note: &str, rows: &[(serde_json::Value, Option<serde_json::Value>)
                 .unwrap_or(f64::NAN)
         });
         println!(
-            "| {name} ({}×{}) | {} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1}× | {:.2} | {:.2} | {:.1}× | {:.2} / {:.2} | {:.3} | {agree} |",
+            "| {name} ({}×{}) | {} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1}× | {:.3} ({}) | {:.3} | {:.2}× | {:.3} / {:.3} ({}) | {:.3} | {agree} |",
             cells[0], cells[1], a["corners"], f(a, "open_cpu_ms"), f(a, "plan_cpu_ms"), f(a, "finish_cpu_ms"), pb,
-            f(a, "plan_cpu_ms") / pb, f(a, "query_cpu_ms"), pq, f(a, "query_cpu_ms") / pq,
-            f(a, "drag_ms"), f(a, "drag_p95_ms"), pdrag,
+            f(a, "plan_cpu_ms") / pb, f(a, "query_cpu_ms"), a["query_calls"], pq, f(a, "query_cpu_ms") / pq,
+            f(a, "drag_cpu_ms"), f(a, "drag_cpu_p95_ms"), a["drag_calls"], pdrag,
         );
     }
     if !flags.is_empty() {
@@ -123,7 +122,7 @@ pub fn report(note: &str, rows: &[(serde_json::Value, Option<serde_json::Value>)
         flags.iter().for_each(|x| println!("- {x}"));
     }
     mesh_report(rows);
-    println!("\nWhere turnpath's time goes (one fresh plan with the stage clock, CPU ms, to a few ms: the clock ticks; passes = per-node visibility passes, tests = segments the exact test examined):\n");
+    println!("\nWhere turnpath's time goes (one fresh plan with the stage clock, this thread's CPU ms; passes = per-node visibility passes, tests = segments the exact test examined):\n");
     println!("| map | obstacles ms | visibility + A* ms | first plan passes | tests per pass | query passes | query tests per pass | drag passes |");
     println!("|---|---:|---:|---:|---:|---:|---:|---:|");
     for (a, _) in rows {
@@ -147,8 +146,8 @@ pub fn report(note: &str, rows: &[(serde_json::Value, Option<serde_json::Value>)
 fn mesh_report(rows: &[(serde_json::Value, Option<serde_json::Value>)]) {
     let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
     println!("\n### The mesh planner (`GraphMode::Mesh`: navigation mesh + interval search)\n");
-    println!("Same maps, problems and clocks as above: **open** = `.map` text → first path, a fresh planner (mesh built); **plan** = scene in memory → first path; **query** = the six problems in turn on one planner (the mesh kept), mean CPU ms; **drag** = p50 / p95 wall ms per frame. Lengths: against the query graph's (1e-9 relative) and Polyanya's ({TOL} relative).\n");
-    println!("| map | mesh used | open ms | plan ms | Polyanya bake + query ms | plan ÷ P | query ms | Polyanya query ms | query ÷ P | expanded per query | drag p50 / p95 ms | = query graph | = Polyanya |");
+    println!("Same maps, problems and clocks as above: **open** = `.map` text → first path, a fresh planner (mesh built); **plan** = scene in memory → first path; **query** = the six problems in turn on one planner (the mesh kept), round after round until the batch is {BATCH_MS} ms of CPU, mean CPU ms per query (calls in brackets); **drag** = mean / p95 CPU ms per frame, batched the same way. Lengths: against the query graph's (1e-9 relative) and Polyanya's ({TOL} relative).\n");
+    println!("| map | mesh used | open ms | plan ms | Polyanya bake + query ms | plan ÷ P | query ms (calls) | Polyanya query ms | query ÷ P | expanded per query | drag mean / p95 ms (frames) | = query graph | = Polyanya |");
     println!("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|");
     for (a, b) in rows {
         let m = &a["mesh"];
@@ -175,11 +174,6 @@ fn mesh_report(rows: &[(serde_json::Value, Option<serde_json::Value>)]) {
         let (pb, pq, theirs) = match b {
             Some(b) => {
                 let qs = b["queries"].as_array().cloned().unwrap_or_default();
-                let q_ms: Vec<f64> = qs
-                    .iter()
-                    .map(|q| q["ms"].as_f64().unwrap_or(f64::NAN))
-                    .collect();
-                let n = PROBLEMS.min(q_ms.len());
                 let t: Vec<f64> = qs
                     .iter()
                     .map(|q| q["length"].as_f64().unwrap_or(f64::INFINITY))
@@ -189,17 +183,17 @@ fn mesh_report(rows: &[(serde_json::Value, Option<serde_json::Value>)]) {
                         .as_f64()
                         .or(b["bake_query_ms"].as_f64())
                         .unwrap_or(f64::NAN),
-                    q_ms[..n].iter().sum::<f64>() / n.max(1) as f64,
+                    peer_query(b, "problems_query"),
                     same(&mine, &t, TOL),
                 )
             }
             None => (f64::NAN, f64::NAN, "no peer".to_string()),
         };
         println!(
-            "| {} | {} | {:.1} | {:.1} | {:.1} | {:.2}× | {:.3} | {:.3} | {:.2}× | {:.0} | {:.2} / {:.2} | {} | {theirs} |",
+            "| {} | {} | {:.1} | {:.1} | {:.1} | {:.2}× | {:.3} ({}) | {:.3} | {:.2}× | {:.0} | {:.3} / {:.3} ({}) | {} | {theirs} |",
             a["map"].as_str().unwrap_or("?"), m["meshed"], f(m, "open_cpu_ms"), f(m, "plan_cpu_ms"), pb,
-            f(m, "plan_cpu_ms") / pb, f(m, "query_cpu_ms"), pq, f(m, "query_cpu_ms") / pq,
-            f(m, "query_expanded"), f(m, "drag_ms"), f(m, "drag_p95_ms"), same(&mine, &graph, 1e-9),
+            f(m, "plan_cpu_ms") / pb, f(m, "query_cpu_ms"), m["query_calls"], pq, f(m, "query_cpu_ms") / pq,
+            f(m, "query_expanded"), f(m, "drag_cpu_ms"), f(m, "drag_cpu_p95_ms"), m["drag_calls"], same(&mine, &graph, 1e-9),
         );
     }
 }

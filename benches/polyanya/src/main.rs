@@ -13,14 +13,27 @@
 //! room's ring with the obstacles inside it as holes.
 //!
 //! A scene may list more problems on the same mesh, `"queries": [[sx, sy, gx, gy], …]`
-//! (benches/big_maps.rs writes them for the real maps): each is timed alone on the baked
-//! mesh and measured, in the line's `"queries"` array (`ms`, `cpu_ms`, `length`).
+//! (benches/big_maps.rs writes them for the real maps), the first `"problems"` of them the
+//! map's problems and the rest a drag's frames: each one's length is in the line's
+//! `"queries"` array (`length`; `ms`, the median wall ms of a few runs of it alone, for the
+//! log), and each group is timed as one batch, its queries in turn round after round (at
+//! least two) until the batch has used `BATCH_MS` of CPU (`"problems_query"`,
+//! `"drag_query"`: the mean CPU ms per query, the calls and the batch's CPU ms), as
+//! benches/big_maps.rs times turnpath's.
+//!
+//! Every timed figure is such a batch (benches/common/cpu_clock.rs, the clock and the
+//! batches turnpath's benches use: this thread's CPU time, natively and under node:wasi):
+//! a mean per call over at least `BATCH_MS` of CPU, never one short call against a clock.
 
 use std::collections::HashMap;
 use std::time::Instant;
 
 use polyanya::{Mesh, Triangulation};
 use serde_json::Value;
+
+#[path = "../../common/cpu_clock.rs"]
+mod cpu_clock;
+use cpu_clock::batch;
 
 /// How far the outer rectangle reaches past the scene's box, so start and goal on its
 /// corners are inside the mesh.
@@ -39,6 +52,9 @@ struct Scene {
     holes: Vec<Vec<Vec<P>>>,
     /// More problems on the same mesh (start, goal).
     queries: Vec<(P, P)>,
+    /// How many of `queries` are the map's problems (the rest: a drag's frames); all of
+    /// them when the scene does not say.
+    problems: usize,
 }
 
 fn point(v: &Value, what: &str) -> P {
@@ -84,6 +100,7 @@ fn read_scene(path: &str) -> Scene {
         goal: point(&v["goal"], "goal"),
         obstacles,
         holes,
+        problems: v["problems"].as_u64().map_or(usize::MAX, |n| n as usize),
         queries: v["queries"].as_array().map_or(Vec::new(), |qs| {
             qs.iter()
                 .map(|q| {
@@ -207,36 +224,11 @@ fn ms(t: Instant) -> f64 {
     t.elapsed().as_secs_f64() * 1000.0
 }
 
-/// This thread's CPU time in ms, from Linux's /proc/thread-self/schedstat (ns). On a
-/// shared, loaded machine wall time includes waiting for a core; CPU time does not.
-/// Under node:wasi the host's /proc is preopened, so the wasm build reads the same clock
-/// (the Node thread running it). None where there is no such file.
-fn cpu_ms() -> Option<f64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    Some(s.split_whitespace().next()?.parse::<f64>().ok()? / 1e6)
-}
-
-/// Median wall ms per call, and mean CPU ms per call over the batch: the kernel adds to
-/// schedstat at ticks and switches, so it cannot time one short call.
+/// Median wall ms per call and mean CPU ms per call (None without a thread clock) of one
+/// call repeated: at least `runs` times and until it has used `BATCH_MS` of CPU.
 fn measure(runs: usize, mut f: impl FnMut()) -> (f64, Option<f64>) {
-    let c = cpu_ms();
-    let wall = measure_wall(runs, &mut f);
-    let cpu = match (c, cpu_ms()) {
-        (Some(a), Some(b)) => Some((b - a) / runs as f64),
-        _ => None,
-    };
-    (wall, cpu)
-}
-
-fn measure_wall(runs: usize, f: &mut impl FnMut()) -> f64 {
-    let wall: Vec<f64> = (0..runs)
-        .map(|_| {
-            let t = Instant::now();
-            f();
-            ms(t)
-        })
-        .collect();
-    median(wall)
+    let b = batch(1, runs, false, |_| f());
+    (median(b.wall.clone()), b.on_cpu.then_some(b.mean))
 }
 
 /// The goal moved for the re-plan row (the same point benches/polyanya_plan.mjs gives
@@ -282,23 +274,44 @@ fn main() {
         };
         let (q, q_cpu) = query(s.goal);
         let (mq, mq_cpu) = query(goal2);
-        // The listed problems: each query alone on the baked mesh (fewer runs: a big map
-        // lists dozens).
+        // The listed problems: each one's length (and, for the log, the median wall ms of
+        // a few runs of it alone); the groups' batches below time them.
         let listed: Vec<Value> = s
             .queries
             .iter()
             .map(|&(from, to)| {
-                let (ms, cpu_ms) = measure(runs, || {
-                    std::hint::black_box(mesh.path(v2(from), v2(to)));
-                });
+                let wall: Vec<f64> = (0..runs)
+                    .map(|_| {
+                        let t = Instant::now();
+                        std::hint::black_box(mesh.path(v2(from), v2(to)));
+                        ms(t)
+                    })
+                    .collect();
                 let path = mesh.path(v2(from), v2(to));
                 serde_json::json!({
-                    "ms": ms,
-                    "cpu_ms": cpu_ms,
+                    "ms": median(wall),
                     "length": path.as_ref().map(|p| length_f64(&s, from, &p.path)),
                 })
             })
             .collect();
+        // Each group of listed queries as one batch (none: null).
+        let group = |qs: &[(P, P)]| {
+            (!qs.is_empty()).then(|| {
+                let b = batch(qs.len(), 2, false, |i| {
+                    let (from, to) = qs[i];
+                    std::hint::black_box(mesh.path(v2(from), v2(to)));
+                });
+                serde_json::json!({
+                    "cpu_ms": b.on_cpu.then_some(b.mean),
+                    "wall_median_ms": median(b.wall.clone()),
+                    "calls": b.calls(),
+                    "batch_cpu_ms": b.on_cpu.then_some(b.spent),
+                })
+            })
+        };
+        let split = s.problems.min(s.queries.len());
+        let problems_query = group(&s.queries[..split]);
+        let drag_query = group(&s.queries[split..]);
         let path = mesh.path(v2(s.start), v2(s.goal));
         let moved = mesh.path(v2(s.start), v2(goal2));
         let out = serde_json::json!({
@@ -318,6 +331,8 @@ fn main() {
             "moved_length": moved.as_ref().map(|p| length_f64(&s, s.start, &p.path)),
             "runs": runs,
             "queries": listed,
+            "problems_query": problems_query,
+            "drag_query": drag_query,
         });
         println!("{out}");
     }
