@@ -213,24 +213,106 @@ function bigCases() {
 }
 
 /**
- * What the tab holds: the page's JS heap (DevTools protocol: Performance.getMetrics and
- * Runtime.getHeapUsage), each wasm instance's memory (the page's and each worker's: the
- * engine module's init returns its instance once loaded; a wasm memory never shrinks, so
- * its size is its peak), and the renderer processes' peak resident set (/proc, Linux; it
- * holds Chromium's own share too). The workers' JS heaps are not read (their messages
- * are the plan's typed arrays, counted in the wasm memories they are copied from).
- * @param {import('playwright-core').Page} page @param {import('playwright-core').CDPSession} cdp
- * @param {import('playwright-core').Browser} browser
+ * The JS heaps of the tab, read over the page's DevTools session (playwright-core's
+ * CDPSession): the page's own (Runtime.getHeapUsage) and each dedicated worker's (the
+ * planning worker holds the map's scene and its plan's arrays). A worker is a child target
+ * of the page: auto-attached on this session in the non-flat mode (a Playwright CDPSession
+ * cannot address a flat child session) and asked through Target.sendMessageToTarget.
+ * Resolves to a reader of {page, workers: [used bytes…]} (a worker that does not answer
+ * within 2 s reads NaN).
+ * @param {import('playwright-core').CDPSession} cdp
  */
-async function tabMemory(page, cdp, browser) {
+async function heapReader(cdp) {
+  /** @type {Set<string>} */
+  const workers = new Set();
+  /** @type {Map<number, (r: any) => void>} */
+  const pending = new Map();
+  let next = 0;
+  cdp.on('Target.attachedToTarget', (/** @type {any} */ e) => {
+    if (e.targetInfo?.type === 'worker') workers.add(e.sessionId);
+  });
+  cdp.on('Target.detachedFromTarget', (/** @type {any} */ e) => workers.delete(e.sessionId));
+  cdp.on('Target.receivedMessageFromTarget', (/** @type {any} */ e) => {
+    const m = JSON.parse(e.message);
+    pending.get(m.id)?.(m.result ?? null);
+    pending.delete(m.id);
+  });
+  // Attaches to the workers already there too, and to those made later.
+  await cdp.send('Target.setAutoAttach', { autoAttach: true, waitForDebuggerOnStart: false, flatten: false });
+  const ask = (/** @type {string} */ sessionId, /** @type {string} */ method) =>
+    new Promise((resolve) => {
+      const id = ++next;
+      pending.set(id, resolve);
+      cdp.send('Target.sendMessageToTarget', { sessionId, message: JSON.stringify({ id, method, params: {} }) }).catch(() => resolve(null));
+      setTimeout(() => pending.delete(id) && resolve(null), 2000);
+    });
+  return async () => ({
+    page: /** @type {any} */ (await cdp.send('Runtime.getHeapUsage')).usedSize,
+    workers: await Promise.all([...workers].map(async (w) => /** @type {any} */ (await ask(w, 'Runtime.getHeapUsage'))?.usedSize ?? NaN)),
+  });
+}
+
+/**
+ * The tab's JS heaps sampled every 250 ms until `stop()`: the peak of their sum (page +
+ * workers at one sample; a heap shrinks after a collection, so its size at the end is not
+ * its peak), and the page's and the workers' own peaks.
+ * @param {() => Promise<{page: number, workers: number[]}>} read
+ */
+function sampleHeaps(read) {
+  const peak = { sum: NaN, page: NaN, workers: NaN, samples: 0, workersSeen: 0 };
+  let busy = false;
+  const max = (/** @type {number} */ a, /** @type {number} */ b) => (Number.isNaN(a) ? b : Math.max(a, b));
+  const take = async () => {
+    if (busy) return;
+    busy = true;
+    try {
+      const h = await read();
+      const w = h.workers.filter(Number.isFinite).reduce((a, b) => a + b, 0);
+      peak.sum = max(peak.sum, h.page + w);
+      peak.page = max(peak.page, h.page);
+      peak.workers = max(peak.workers, w);
+      peak.workersSeen = Math.max(peak.workersSeen, h.workers.length);
+      peak.samples++;
+    } catch {
+      /* the page closing */
+    } finally {
+      busy = false;
+    }
+  };
+  const timer = setInterval(take, 250);
+  return {
+    peak,
+    async stop() {
+      clearInterval(timer);
+      while (busy) await new Promise((r) => setTimeout(r, 10));
+      await take(); // one more now: the end of the drag
+    },
+  };
+}
+
+/**
+ * What the tab holds (issue 25 item 5): the JS heaps' peak (page + workers, sampled over the
+ * open, the longest problem and the drag: `heaps`), each wasm instance's memory (the page's
+ * and each worker's that loaded the engine: the engine module's init returns its instance
+ * once loaded; a wasm memory never shrinks, so its size now is its peak) and, as a check,
+ * the renderer processes' peak resident set (/proc VmHWM, Linux: the tab's true peak,
+ * Chromium's own share in it too). Also the page's heap after the drag (Performance.getMetrics)
+ * and its ArrayBuffer backing stores (Runtime.getHeapUsage).
+ * @param {import('playwright-core').Page} page @param {import('playwright-core').CDPSession} cdp
+ * @param {import('playwright-core').Browser} browser @param {ReturnType<typeof sampleHeaps>['peak']} heaps
+ */
+async function tabMemory(page, cdp, browser, heaps) {
   const MB = 1024 * 1024;
   const metrics = /** @type {any} */ (await cdp.send('Performance.getMetrics')).metrics;
   const metric = (/** @type {string} */ n) => metrics.find((/** @type {any} */ m) => m.name === n)?.value ?? NaN;
   const heap = /** @type {any} */ (await cdp.send('Runtime.getHeapUsage'));
+  // Only where the engine's wasm was fetched: importing the package elsewhere would make a
+  // fresh instance, and count its first memory.
   const wasmOf = async (/** @type {any} */ where) =>
     where
       .evaluate(async () => {
         const g = /** @type {any} */ (globalThis);
+        if (!performance.getEntriesByType('resource').some((e) => /turnpath_bg\.wasm/.test(e.name))) return NaN;
         const url = new URL(g.document ? 'pkg/turnpath.js' : '../pkg/turnpath.js', g.location.href).href;
         const m = await import(url);
         return (await m.default()).memory.buffer.byteLength;
@@ -253,6 +335,12 @@ async function tabMemory(page, cdp, browser) {
   }
   const wasm = [pageWasm, ...workerWasm].filter((x) => !Number.isNaN(x));
   return {
+    // The peak of the JS heaps' sum (page + workers), and each side's own peak.
+    jsHeapPeak: heaps.sum / MB,
+    pageHeapPeak: heaps.page / MB,
+    workerHeapPeak: heaps.workers / MB,
+    workers: heaps.workersSeen,
+    heapSamples: heaps.samples,
     jsHeapUsed: metric('JSHeapUsedSize') / MB,
     jsHeapTotal: metric('JSHeapTotalSize') / MB,
     backing: (heap.backingStorageSize ?? NaN) / MB,
@@ -276,6 +364,8 @@ async function bigMap(browser, cells, file) {
   await waitReady(page);
   const cdp = await context.newCDPSession(page);
   await cdp.send('Performance.enable');
+  // The tab's JS heaps sampled from before the file is chosen to after the drag.
+  const heaps = sampleHeaps(await heapReader(cdp));
   await page.evaluate(() => {
     const app = /** @type {any} */ (window).turnpath;
     const b = { t0: NaN, /** @type {any} */ want: null, /** @type {any} */ expect: null };
@@ -331,7 +421,8 @@ async function bigMap(browser, cells, file) {
     const a = (2 * Math.PI * i) / FRAMES;
     return [15 * Math.sin(a), 15 * (1 - Math.cos(a))];
   }, FRAMES);
-  const memory = await tabMemory(page, cdp, browser);
+  await heaps.stop();
+  const memory = await tabMemory(page, cdp, browser, heaps.peak);
   await context.close();
   return { map: c.map, cells, firstPath, firstSummary, phases, longest, summary, nodes, drag: d, memory, problems };
 }
@@ -497,8 +588,9 @@ try {
     console.log(`| ${name}: goal dragged round a 15-px circle, compute + draw per frame, p50 / p95 / max (${t.length} of ${FRAMES} frames answered; target p95 ≤ 33 ms) | ${spread(t)} ms, ${ok(quantile(t, 0.95), 33)} |`);
     if (r.drag.mainTimes.length) console.log(`| ${name}: drag, main thread p50 / p95 / max; plan in the worker p50 / p95 / max | ${spread(r.drag.mainTimes)} ms; ${spread(r.drag.workerTimes)} ms |`);
     console.log(`| ${name}: drag, query graph builds | ${Object.entries(r.drag.kinds).map(([k, v]) => `${v} ${k}`).join(', ')} |`);
-    const total = m.jsHeapUsed + m.wasm;
-    console.log(`| ${name}: memory after the drag: page JS heap used / total (Performance.getMetrics), ArrayBuffer backing stores (Runtime.getHeapUsage), wasm memories (page + workers), renderer peak RSS (target ≤ 300 MB) | ${f(m.jsHeapUsed)} / ${f(m.jsHeapTotal)} MB; ${f(m.backing)} MB; ${f(m.wasm)} MB (${m.wasmEach.map(f).join(' + ')}); peak RSS ${f(m.rendererPeak)} MB; JS heap + wasm ${f(total)} MB, ${ok(total, 300)} |`);
+    const total = m.jsHeapPeak + m.wasm;
+    console.log(`| ${name}: tab memory: JS heaps' peak, page + ${m.workers} worker(s) (Runtime.getHeapUsage over the DevTools protocol, ${m.heapSamples} samples 250 ms apart from the open to the end of the drag; the page's own peak / the workers'), + wasm memories (memory.buffer.byteLength of the page's and each worker's instance: a wasm memory never shrinks, so its size is its peak) (target ≤ 300 MB) | ${f(m.jsHeapPeak)} (${f(m.pageHeapPeak)} / ${f(m.workerHeapPeak)}) + ${f(m.wasm)} (${m.wasmEach.map(f).join(' + ')}) = ${f(total)} MB, ${ok(total, 300)} |`);
+    console.log(`| ${name}: beside it, not judged: the page's JS heap used / total after the drag (Performance.getMetrics); ArrayBuffer backing stores (Runtime.getHeapUsage); the renderer processes' peak resident set (VmHWM: Chromium's own share in it too) | ${f(m.jsHeapUsed)} / ${f(m.jsHeapTotal)} MB; ${f(m.backing)} MB; ${f(m.rendererPeak)} MB |`);
     if (r.problems.length) console.log(`| ${name}: page problems | ${r.problems.join('; ')} |`);
   }
   try {
