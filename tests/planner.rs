@@ -751,3 +751,5 @@ mod too_large;
 mod touching;
 #[path = "planner/lattice_props.rs"]
 mod lattice_props;
+#[path = "planner/edge_ends.rs"]
+mod edge_ends;

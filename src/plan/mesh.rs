@@ -108,6 +108,9 @@ pub(super) struct MeshCache {
     pub(super) reused: bool,
     /// Whether the last query patched the kept mesh after an obstacle edit.
     pub(super) patched: bool,
+    /// When the last query found no path: the free areas of the start's and the goal's
+    /// regions, when both are on free floor (for [`super::reason::unreachable_reason`]).
+    pub(super) areas: Option<[f64; 2]>,
 }
 
 impl MeshCache {
@@ -137,6 +140,7 @@ impl MeshCache {
         };
         self.reused = matches!(&self.kept, Some((i, w, m)) if Arc::ptr_eq(i, inflated) && *w == world && fits(m));
         self.patched = false;
+        self.areas = None;
         if !self.reused {
             let rings = rings();
             // An edit of a map's obstacles: the kept mesh patched where that applies.
@@ -169,7 +173,9 @@ impl MeshCache {
             }
             Searched::NoPath(n) => {
                 self.expanded = n;
-                no_path(mesh, ends, inflated)
+                let (answer, areas) = no_path(mesh, ends, inflated);
+                self.areas = areas;
+                answer
             }
             Searched::Capped(n) => {
                 self.expanded = n;
@@ -194,7 +200,7 @@ impl MeshCache {
         (*g, *r) = if g.truncated {
             capped(ends, inflated)
         } else {
-            no_path(mesh.mesh(), ends, inflated)
+            no_path(mesh.mesh(), ends, inflated).0
         };
     }
 }
@@ -220,20 +226,24 @@ fn capped([s, g]: [Point; 2], inflated: &[Ring]) -> (VisibilityGraph, SearchResu
 /// ([`super::reason::unreachable_reason`], [`crate::why`]): the ends, blocked where no free
 /// triangle holds them; when neither is, between them the outermost corner (the leftmost
 /// of the banded rings' vertices, which no enclosure holds: the node the reason asks the
-/// start to reach), joined to the start when the start's free triangles reach it.
+/// start to reach), joined to the start when the start's free triangles reach it; and,
+/// when neither is blocked, the free areas of the start's and the goal's regions (what
+/// names the walled-in end of a bounded scene, [`free_areas`]).
 fn no_path(
     mesh: &NavMesh,
     [s, g]: [Point; 2],
     inflated: &[Ring],
-) -> (VisibilityGraph, SearchResult) {
+) -> ((VisibilityGraph, SearchResult), Option<[f64; 2]>) {
     let (starts, goals) = (mesh.locate(s), mesh.locate(g));
     let mut nodes = vec![s];
     let (mut edges, mut lengths) = (Vec::new(), Vec::new());
+    let mut areas = None;
     if !starts.is_empty() && !goals.is_empty() {
+        let seen = mesh.component(&starts);
+        areas = Some([mesh.area_of(&seen), mesh.area_of(&mesh.component(&goals))]);
         let by_x = |a: &Point, b: &Point| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y));
         let all = inflated.iter().flatten().copied().chain([s, g]);
         if let Some(w) = all.min_by(by_x).filter(|&w| w != s && w != g) {
-            let seen = mesh.component(&starts);
             if mesh.locate(w).iter().any(|&t| seen[t as usize]) {
                 edges.push([0, 1]);
                 lengths.push((w - s).norm());
@@ -254,7 +264,25 @@ fn no_path(
         lengths,
         ..Default::default()
     };
-    (graph, result)
+    ((graph, result), areas)
+}
+
+/// The free areas of the regions holding `ends` in a bounded scene's free box `world`
+/// around the banded obstacles `inflated` (rooms: `holes`), from a mesh made for the
+/// question (a plan without a path on another graph): `None` when the mesh does not apply
+/// or an end is on no free triangle.
+pub(super) fn free_areas(
+    inflated: &[Ring],
+    holes: &crate::geom::Holes,
+    world: Bbox,
+    ends: [Point; 2],
+) -> Option<[f64; 2]> {
+    let mesh = NavMesh::build(&oriented_rings(inflated, holes), world)?;
+    let [s, g] = ends.map(|e| mesh.locate(e));
+    if s.is_empty() || g.is_empty() {
+        return None;
+    }
+    Some([s, g].map(|from| mesh.area_of(&mesh.component(&from))))
 }
 
 /// The rings the mesh avoids, each exterior counter-clockwise and each hole (a free room)
@@ -269,13 +297,6 @@ pub(super) fn mesh_rings(
     scene: &crate::scene::Scene,
     banded: Option<(&[Ring], &crate::geom::Holes)>,
 ) -> Vec<Ring> {
-    let oriented = |r: &Ring, ccw: bool| {
-        let mut r = r.clone();
-        if (crate::geom::signed_area2(&r) > 0.0) != ccw {
-            r.reverse();
-        }
-        r
-    };
     let Some((inflated, holes)) = banded else {
         let mut rings: Vec<Ring> = (scene.obstacles.iter())
             .map(|o| oriented(&o.exterior, true))
@@ -285,10 +306,25 @@ pub(super) fn mesh_rings(
         }
         return rings;
     };
+    oriented_rings(inflated, holes)
+}
+
+/// The banded obstacles' rings `inflated` turned as [`mesh_rings`] turns them: exteriors
+/// counter-clockwise, the rooms (`holes`) clockwise.
+fn oriented_rings(inflated: &[Ring], holes: &crate::geom::Holes) -> Vec<Ring> {
     let exteriors = inflated.len() - holes.of.len();
     (inflated.iter().enumerate())
         .map(|(i, r)| oriented(r, i < exteriors))
         .collect()
+}
+
+/// `r` turned counter-clockwise (`ccw`) or clockwise.
+fn oriented(r: &Ring, ccw: bool) -> Ring {
+    let mut r = r.clone();
+    if (crate::geom::signed_area2(&r) > 0.0) != ccw {
+        r.reverse();
+    }
+    r
 }
 
 /// A box round everything an open world's path can reach (it stays in the convex hull of

@@ -336,11 +336,12 @@ impl Planner {
                 (graph, result, t2)
             }
         };
+        // (The mesh's free areas, when its search found no path: for the reason.)
+        let areas = self.mesh.areas.filter(|_| mode == GraphMode::Mesh);
         let mut p = finish_plan(
             scene,
             obs,
-            graph,
-            result,
+            (graph, result, areas),
             (margin, world),
             [t0, t1, t2],
             now,
@@ -527,7 +528,7 @@ fn tangled_plan(
         ..Default::default()
     };
     let result = dijkstra(2, &[], &[], false);
-    let mut p = finish_plan(scene, obs, graph, result, ends, [t0, t1, t1], now);
+    let mut p = finish_plan(scene, obs, (graph, result, None), ends, [t0, t1, t1], now);
     p.reason = Some(format!(
         "obstacles[{i}] crosses itself more than {} times: too tangled to plan exactly; \
          draw it as several simpler polygons",
@@ -536,12 +537,13 @@ fn tangled_plan(
     p
 }
 
-/// The plan from the obstacles, the graph and the search's result.
+/// The plan from the obstacles, the graph and the search's result (and, when there is no
+/// path, the free areas of the ends' regions if the search knows them: see
+/// [`unreachable_reason`]).
 fn finish_plan(
     scene: &Scene,
     obs: Stage,
-    graph: VisibilityGraph,
-    result: SearchResult,
+    (graph, result, areas): (VisibilityGraph, SearchResult, Option<[f64; 2]>),
     (margin, world): (f64, Option<Bbox>),
     [t0, t1, t2]: [f64; 3],
     now: impl Fn() -> f64,
@@ -632,7 +634,7 @@ fn finish_plan(
             graph.nodes.len().saturating_sub(2)
         ));
     } else if !reachable {
-        p.reason = Some(unreachable_reason(&p, &graph));
+        p.reason = Some(unreachable_reason(&p, &graph, areas));
     }
     p.nodes = graph.nodes;
     p.visible = graph.edges;

@@ -56,8 +56,10 @@ fn blocked_end_reason(p: &Plan, index: &OnceCell<ObstacleIndex>, what: &str, pt:
     format!("{what} is inside an obstacle")
 }
 
-/// Words for why the goal cannot be reached.
-pub(super) fn unreachable_reason(p: &Plan, g: &VisibilityGraph) -> String {
+/// Words for why the goal cannot be reached. `areas`: the free areas of the start's and the
+/// goal's regions when the planner knows them (its mesh did the search), else made here
+/// when a bounded scene needs them ([`walled_in_start`]).
+pub(super) fn unreachable_reason(p: &Plan, g: &VisibilityGraph, areas: Option<[f64; 2]>) -> String {
     let k = g.nodes.len();
     let index = OnceCell::new();
     // Both ends when both are blocked, so fixing one does not reveal the other.
@@ -69,8 +71,37 @@ pub(super) fn unreachable_reason(p: &Plan, g: &VisibilityGraph) -> String {
     if !ends.is_empty() {
         return ends.join("; ");
     }
-    // Walled in: whichever end cannot reach the outermost node (the leftmost one, which
-    // no enclosure can contain).
+    let method = if p.visibility == VisibilityMethod::Paper {
+        " (by the paper's detection-point test)"
+    } else {
+        ""
+    };
+    let end = if walled_in_start(p, g, areas) {
+        "start"
+    } else {
+        "goal"
+    };
+    format!("{end} is walled in by obstacles{method}")
+}
+
+/// Which end of a plan without a path (neither end blocked) is walled in: the start when
+/// true. In an open world the end that cannot reach the outside (the start when neither
+/// can); a bounded scene has no outside (its box is a wall, and its leftmost corners lie
+/// on it, where they are blocked), so there it is the end in the smaller free region
+/// (issue 25: a pocket at the map's edge is walled in, not the rest of the map), the start
+/// when the two are as large (to 1e-9, as the mesh's and the full graph's rings differ by
+/// the union's rounding). The areas are `areas`, or a mesh's made here.
+fn walled_in_start(p: &Plan, g: &VisibilityGraph, areas: Option<[f64; 2]>) -> bool {
+    let k = g.nodes.len();
+    if let Some(world) = p.world {
+        let ends = [g.nodes[0], g.nodes[k - 1]];
+        let areas =
+            areas.or_else(|| super::mesh::free_areas(&p.inflated, &p.inflated_holes, world, ends));
+        if let Some([a, b]) = areas {
+            return a <= b || (a - b).abs() <= 1e-9 * a.max(b);
+        }
+    }
+    // The outermost node (the leftmost one, which no enclosure can contain).
     let mut adj = vec![Vec::new(); k];
     for &[a, b] in &g.edges {
         adj[a as usize].push(b as usize);
@@ -93,15 +124,7 @@ pub(super) fn unreachable_reason(p: &Plan, g: &VisibilityGraph) -> String {
             .total_cmp(&g.nodes[b].x)
             .then(g.nodes[a].y.total_cmp(&g.nodes[b].y))
     });
-    let method = if p.visibility == VisibilityMethod::Paper {
-        " (by the paper's detection-point test)"
-    } else {
-        ""
-    };
-    match outer {
-        Some(o) if !seen[o] => format!("start is walled in by obstacles{method}"),
-        _ => format!("goal is walled in by obstacles{method}"),
-    }
+    matches!(outer, Some(o) if !seen[o])
 }
 
 /// Words for why corner `c` of the smoothed path stays sharp: lengths in the scene's unit

@@ -206,6 +206,15 @@ impl NavMesh {
         seen
     }
 
+    /// The area of the free triangles `part` marks (a [`NavMesh::component`]): how much
+    /// free floor a region holds (the planner's reason names the end in the smaller one).
+    pub fn area_of(&self, part: &[bool]) -> f64 {
+        (0..self.tris.len() as u32)
+            .filter(|&t| part[t as usize])
+            .map(|t| signed_area2(&self.corners(t)).abs() / 2.0)
+            .sum()
+    }
+
     /// Whether triangle `t`'s closed area holds `p`.
     pub fn holds(&self, t: u32, p: Point) -> bool {
         let [a, b, c] = self.corners(t);
