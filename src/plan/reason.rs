@@ -88,7 +88,7 @@ pub(super) fn unreachable_reason(p: &Plan, g: &VisibilityGraph, areas: Option<[f
 /// true. In an open world the end that cannot reach the outside (the start when neither
 /// can); a bounded scene has no outside (its box is a wall, and its leftmost corners lie
 /// on it, where they are blocked), so there it is the end in the smaller free region
-/// (issue 25: a pocket at the map's edge is walled in, not the rest of the map), the start
+/// (issue 25: a pocket at the map's edge is walled in, not the rest of the map), the goal
 /// when the two are as large (to 1e-9, as the mesh's and the full graph's rings differ by
 /// the union's rounding). The areas are `areas`, or a mesh's made here.
 fn walled_in_start(p: &Plan, g: &VisibilityGraph, areas: Option<[f64; 2]>) -> bool {
@@ -98,7 +98,7 @@ fn walled_in_start(p: &Plan, g: &VisibilityGraph, areas: Option<[f64; 2]>) -> bo
         let areas =
             areas.or_else(|| super::mesh::free_areas(&p.inflated, &p.inflated_holes, world, ends));
         if let Some([a, b]) = areas {
-            return a <= b || (a - b).abs() <= 1e-9 * a.max(b);
+            return a < b && b - a > 1e-9 * b;
         }
     }
     // The outermost node (the leftmost one, which no enclosure can contain).
