@@ -172,7 +172,7 @@ impl NavMesh {
             .candidates(p)
             .iter()
             .copied()
-            .filter(|&t| self.holds(t, p))
+            .filter(|&t| (t as usize) < self.tris.len() && self.holds(t, p))
             .collect()
     }
 
@@ -182,6 +182,9 @@ impl NavMesh {
     pub fn strictly_free(&self, p: Point) -> bool {
         let ccw = |a, b| orient(a, b, p) == Orientation::CounterClockwise;
         (self.grid.candidates(p).iter()).any(|&t| {
+            if t as usize >= self.tris.len() {
+                return false;
+            }
             let [a, b, c] = self.corners(t);
             ccw(a, b) && ccw(b, c) && ccw(c, a)
         })
@@ -485,44 +488,49 @@ fn fans(adj: &[Tri]) -> (Vec<u32>, Vec<bool>) {
     let (mut sector, mut open) = (vec![NONE; m], vec![false; m]);
     let mut fan: Vec<u32> = Vec::new();
     for c in 0..m as u32 {
-        if sector[c as usize] != NONE {
-            continue;
-        }
-        fan.clear();
-        fan.push(c);
-        // Across edge i of t (v_i → v_{i+1}) into u's edge j (v_{i+1} → v_i): the corner
-        // at v_i is u's (j + 1) % 3. Round a vertex the corners form a cycle or a path.
-        let mut at = c;
-        let wall = loop {
-            let x = adj[at as usize / 3][at as usize % 3];
-            if x == NONE {
-                break true;
-            }
-            at = 3 * (x / 3) + (x % 3 + 1) % 3;
-            if at == c {
-                break false;
-            }
-            fan.push(at);
-        };
-        if wall {
-            // The other way: across edge i + 2 (v_{i+2} → v_i) into u's edge j
-            // (v_i → v_{i+2}): the corner at v_i is u's j.
-            let mut at = c;
-            loop {
-                let x = adj[at as usize / 3][(at as usize % 3 + 2) % 3];
-                if x == NONE {
-                    break;
-                }
-                at = x;
-                fan.push(at);
-            }
-        }
-        let name = fan.iter().copied().min().unwrap_or(c);
-        for &f in &fan {
-            (sector[f as usize], open[f as usize]) = (name, wall);
+        if sector[c as usize] == NONE {
+            fan_of(adj, c, &mut fan, &mut sector, &mut open);
         }
     }
     (sector, open)
+}
+
+/// The fan of corner `c` (see [`fans`]) into `sector` and `open`, its corners left in
+/// `fan` (an edit redoes the fans round the triangles it changed with this).
+fn fan_of(adj: &[Tri], c: u32, fan: &mut Vec<u32>, sector: &mut [u32], open: &mut [bool]) {
+    fan.clear();
+    fan.push(c);
+    // Across edge i of t (v_i → v_{i+1}) into u's edge j (v_{i+1} → v_i): the corner
+    // at v_i is u's (j + 1) % 3. Round a vertex the corners form a cycle or a path.
+    let mut at = c;
+    let wall = loop {
+        let x = adj[at as usize / 3][at as usize % 3];
+        if x == NONE {
+            break true;
+        }
+        at = 3 * (x / 3) + (x % 3 + 1) % 3;
+        if at == c {
+            break false;
+        }
+        fan.push(at);
+    };
+    if wall {
+        // The other way: across edge i + 2 (v_{i+2} → v_i) into u's edge j
+        // (v_i → v_{i+2}): the corner at v_i is u's j.
+        let mut at = c;
+        loop {
+            let x = adj[at as usize / 3][(at as usize % 3 + 2) % 3];
+            if x == NONE {
+                break;
+            }
+            at = x;
+            fan.push(at);
+        }
+    }
+    let name = fan.iter().copied().min().unwrap_or(c);
+    for &f in fan.iter() {
+        (sector[f as usize], open[f as usize]) = (name, wall);
+    }
 }
 
 /// A bucket grid over the box: each cell lists the triangles whose bounding box meets it.
@@ -534,6 +542,12 @@ struct Locator {
     rows: usize,
     start: Vec<u32>,
     items: Vec<u32>,
+    /// The triangles an edit made or renumbered since the grid was made that meet a
+    /// cell ([`Locator::add`]): `extra[extra_at[cell]]` ([`NONE`]: none; `extra_at` is
+    /// empty before the first edit). (The cells' first lists may then name triangles gone
+    /// or renumbered, and ids past the mesh's: every caller tests a candidate exactly.)
+    extra_at: Vec<u32>,
+    extra: Vec<Vec<u32>>,
 }
 
 impl Locator {
@@ -552,13 +566,10 @@ impl Locator {
             rows,
             start: vec![0; cols * rows + 1],
             items: Vec::new(),
+            extra_at: Vec::new(),
+            extra: Vec::new(),
         };
-        let span = |g: &Locator, t: &[u32; 3]| {
-            let b = Bbox::of(&t.map(|v| points[v as usize]));
-            let (c0, r0) = g.cell_of(Point::new(b.min_x, b.min_y));
-            let (c1, r1) = g.cell_of(Point::new(b.max_x, b.max_y));
-            (c0, r0, c1, r1)
-        };
+        let span = |g: &Locator, t: &[u32; 3]| g.span(points, t);
         // Two passes: count, then fill (one flat array).
         for t in tris {
             let (c0, r0, c1, r1) = span(&g, t);
@@ -586,6 +597,41 @@ impl Locator {
         g
     }
 
+    /// The cells (columns c0..=c1, rows r0..=r1) triangle `t`'s bounding box meets.
+    fn span(&self, points: &[Point], t: &Tri) -> (usize, usize, usize, usize) {
+        let b = Bbox::of(&t.map(|v| points[v as usize]));
+        let (c0, r0) = self.cell_of(Point::new(b.min_x, b.min_y));
+        let (c1, r1) = self.cell_of(Point::new(b.max_x, b.max_y));
+        (c0, r0, c1, r1)
+    }
+
+    /// List free triangle `t` (of `tris`, made or renumbered by an edit) in the cells its
+    /// box meets; a cell's extra entries that no longer meet it (or are past `tris`) go.
+    fn add(&mut self, points: &[Point], tris: &[Tri], t: u32) {
+        if self.extra_at.is_empty() {
+            self.extra_at = vec![NONE; self.cols * self.rows];
+        }
+        let (c0, r0, c1, r1) = self.span(points, &tris[t as usize]);
+        for r in r0..=r1 {
+            for c in c0..=c1 {
+                let k = r * self.cols + c;
+                if self.extra_at[k] == NONE {
+                    self.extra_at[k] = self.extra.len() as u32;
+                    self.extra.push(Vec::new());
+                }
+                let mut kept = std::mem::take(&mut self.extra[self.extra_at[k] as usize]);
+                kept.retain(|&u| {
+                    (u as usize) < tris.len() && u != t && {
+                        let (a0, b0, a1, b1) = self.span(points, &tris[u as usize]);
+                        (a0..=a1).contains(&c) && (b0..=b1).contains(&r)
+                    }
+                });
+                kept.push(t);
+                self.extra[self.extra_at[k] as usize] = kept;
+            }
+        }
+    }
+
     fn cell_of(&self, p: Point) -> (usize, usize) {
         let c = ((p.x - self.origin.x) / self.cell).floor().max(0.0) as usize;
         let r = ((p.y - self.origin.y) / self.cell).floor().max(0.0) as usize;
@@ -595,7 +641,8 @@ impl Locator {
     /// The triangles listed in `p`'s cell (and its neighbours when `p` is on a cell's
     /// edge, where rounding of the division may pick either).
     fn candidates(&self, p: Point) -> Vec<u32> {
-        if self.items.is_empty() || !p.x.is_finite() || !p.y.is_finite() {
+        if (self.items.is_empty() && self.extra.is_empty()) || !p.x.is_finite() || !p.y.is_finite()
+        {
             return Vec::new();
         }
         let (c, r) = self.cell_of(p);
@@ -606,6 +653,9 @@ impl Locator {
                 out.extend_from_slice(
                     &self.items[self.start[k] as usize..self.start[k + 1] as usize],
                 );
+                if let Some(&e) = self.extra_at.get(k).filter(|&&e| e != NONE) {
+                    out.extend_from_slice(&self.extra[e as usize]);
+                }
             }
         }
         out.sort_unstable();

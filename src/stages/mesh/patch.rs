@@ -58,6 +58,10 @@ pub struct EditableMesh {
     /// Per slot, the edit that last put it in a cavity.
     mark: Vec<u32>,
     stamp: u32,
+    /// Per slot, its triangle in the mesh's free part ([`NONE`]: blocked, outside the
+    /// box or dead), and per free triangle its slot: an edit renumbers only what it made.
+    free: Vec<u32>,
+    slot_of: Vec<u32>,
 }
 
 /// A cavity: its slots, and its outline's sides (a → b as the cavity's triangle has
@@ -92,6 +96,8 @@ impl EditableMesh {
             at: Vec::new(),
             mark: Vec::new(),
             stamp: 0,
+            free: Vec::new(),
+            slot_of: Vec::new(),
         })
     }
 
@@ -122,8 +128,30 @@ impl EditableMesh {
                 at[v as usize] = t as u32;
             }
         }
+        // The build's free part is its free slots in order (`free_triangles`).
+        let (mut free, mut slot_of) = (vec![NONE; n], Vec::new());
+        for s in 0..n {
+            if self.is_free(s, &wind) {
+                free[s] = slot_of.len() as u32;
+                slot_of.push(s as u32);
+            }
+        }
+        let same = slot_of.len() == self.mesh.tris.len()
+            && (slot_of.iter().zip(&self.mesh.tris)).all(|(&s, t)| tris[s as usize] == *t);
+        if !same {
+            return None;
+        }
         (self.wind, self.uses, self.at, self.mark) = (wind, uses, at, vec![0; n]);
+        (self.free, self.slot_of) = (free, slot_of);
         Some(())
+    }
+
+    /// Whether slot `s` is in the free part (winding 0, in the box), by windings `wind`.
+    fn is_free(&self, s: usize, wind: &[i32]) -> bool {
+        let t = self.tris[s];
+        wind[s] == 0
+            && t[0] != NONE
+            && (self.mesh.world).contains(centre(t.map(|v| self.mesh.points[v as usize])))
     }
 
     /// The mesh.
@@ -147,35 +175,84 @@ impl EditableMesh {
             self.rings = rings;
             return Ok(());
         }
-        let olds: Vec<&Ring> = removed.iter().map(|&i| &self.rings[i]).collect();
-        let news: Vec<&Ring> = added.iter().map(|&i| &rings[i]).collect();
-        let Region { moved, ends, seeds } = region(&olds, &news);
+        // (The uses are counted on the rings before the edit.)
+        if self.prepare().is_none() {
+            return Err(rings);
+        }
+        let olds: Vec<Ring> = removed.iter().map(|&i| self.rings[i].clone()).collect();
+        let news: Vec<Ring> = added.iter().map(|&i| rings[i].clone()).collect();
+        self.rings = rings;
+        if self.patch(&olds, &news) {
+            Ok(())
+        } else {
+            Err(std::mem::take(&mut self.rings))
+        }
+    }
+
+    /// [`EditableMesh::edit`] given what changed: ring `i` is now `r` for each `(i, r)` of
+    /// `changes` (the rest stay), so that an edit costs what it touches, not the ring
+    /// list. False where `edit` gives `Err` (then `self` is spent), and for an index past
+    /// the rings.
+    pub fn edit_at(&mut self, changes: Vec<(usize, Ring)>) -> bool {
+        if changes.iter().any(|(i, _)| *i >= self.rings.len()) {
+            return false;
+        }
+        if changes.iter().all(|(i, r)| self.rings[*i] == *r) {
+            return true;
+        }
+        // (The uses are counted on the rings before the edit.)
+        if self.prepare().is_none() {
+            return false;
+        }
+        let (mut olds, mut news) = (Vec::new(), Vec::new());
+        for (i, r) in changes {
+            if self.rings[i] != r {
+                news.push(r.clone());
+                olds.push(std::mem::replace(&mut self.rings[i], r));
+            }
+        }
+        self.patch(&olds, &news)
+    }
+
+    /// Patch the mesh for rings `olds` taken out and `news` put in (`self.rings` already
+    /// the new list, [`EditableMesh::prepare`] done before it changed); false when the
+    /// patch does not apply (see [`EditableMesh::edit`]).
+    fn patch(&mut self, olds: &[Ring], news: &[Ring]) -> bool {
+        if olds.is_empty() && news.is_empty() {
+            return true;
+        }
+        let Region { moved, ends, seeds } = {
+            let (o, n): (Vec<&Ring>, Vec<&Ring>) = (olds.iter().collect(), news.iter().collect());
+            region(&o, &n)
+        };
         let w = self.mesh.world;
         let within =
             |p: &Point| p.x >= w.min_x && p.x <= w.max_x && p.y >= w.min_y && p.y <= w.max_y;
         let inside = moved.iter().all(|&p| self.strictly_inside(p)) && ends.iter().all(within);
-        if moved.is_empty() || !inside || self.prepare().is_none() {
-            return Err(rings);
+        if moved.is_empty() || !inside || self.wind.is_empty() {
+            return false;
         }
         let all: Vec<Point> = moved.into_iter().chain(ends).collect();
         let Some(cavity) = self.cavity(&seeds, Bbox::of(&all)) else {
-            return Err(rings);
+            return false;
         };
-        let olds = std::mem::replace(&mut self.rings, rings);
-        let news: Vec<Ring> = added.iter().map(|&i| self.rings[i].clone()).collect();
-        let done = (removed.iter().map(|&i| &olds[i]))
-            .filter(|r| counted(r))
-            .all(|r| self.count(r, -1).is_some());
+        let done = (olds.iter().filter(|r| counted(r))).all(|r| self.count(r, -1).is_some());
         let added_ids: Option<Vec<Vec<u32>>> = (news.iter().filter(|r| counted(r)))
             .map(|r| self.count(r, 1))
             .collect();
-        match added_ids {
-            Some(ids) if done && self.fill(&cavity, &ids).is_some() => {
-                self.refresh();
-                Ok(())
-            }
-            _ => Err(std::mem::take(&mut self.rings)),
-        }
+        // The cavity's free triangles leave the free part (their numbers reused).
+        let gone: Vec<u32> = (cavity.slots.iter())
+            .map(|&s| std::mem::replace(&mut self.free[s as usize], NONE))
+            .filter(|&f| f != NONE)
+            .collect();
+        let Some(ids) = added_ids.filter(|_| done) else {
+            return false;
+        };
+        let Some(made) = self.fill(&cavity, &ids) else {
+            return false;
+        };
+        self.refresh(gone, &made);
+        true
     }
 
     fn strictly_inside(&self, p: Point) -> bool {
@@ -280,7 +357,7 @@ impl EditableMesh {
     /// Triangulate the cavity again (its vertices still in use, the new rings' corners;
     /// its outline, the walls inside it and the new rings' sides as walls), windings from
     /// outside its outline, into its slots (and spare or new ones).
-    fn fill(&mut self, cavity: &Cavity, added: &[Vec<u32>]) -> Option<()> {
+    fn fill(&mut self, cavity: &Cavity, added: &[Vec<u32>]) -> Option<Vec<u32>> {
         // The local vertices: four corners of a box round them first, then the rest.
         let mut local: HashMap<u32, u32> = HashMap::new();
         let mut glob: Vec<u32> = (1..=4).map(|k| NONE - k).collect();
@@ -368,8 +445,8 @@ impl EditableMesh {
 
     /// Put the cavity's new triangles (`tris` in global vertex ids, the box's corners
     /// past every vertex; `across` local) in place: the ones inside the outline, found
-    /// by a flood from it, windings from outside it.
-    fn place(&mut self, cavity: &Cavity, tris: &[Tri], across: &mut [Tri]) -> Option<()> {
+    /// by a flood from it, windings from outside it; the slots they went to.
+    fn place(&mut self, cavity: &Cavity, tris: &[Tri], across: &mut [Tri]) -> Option<Vec<u32>> {
         let mut by_edge: HashMap<(u32, u32), (u32, usize)> = HashMap::new();
         for (t, tri) in tris.iter().enumerate() {
             for i in 0..3 {
@@ -411,6 +488,7 @@ impl EditableMesh {
                 self.across.push([NONE; 3]);
                 self.wind.push(UNSET);
                 self.mark.push(0);
+                self.free.push(NONE);
                 self.tris.len() as u32 - 1
             });
         }
@@ -448,37 +526,108 @@ impl EditableMesh {
                 self.across[x as usize / 3][x as usize % 3] = 3 * s + i as u32;
             }
         }
-        Some(())
+        Some(kept.iter().map(|&t| slot[t]).collect())
     }
 
-    /// The mesh's free part from the whole triangulation (winding 0, in the box), and
-    /// its fans, open corners and locator.
-    fn refresh(&mut self) {
-        let world = self.mesh.world;
-        let points = &self.mesh.points;
-        let mut id = vec![NONE; self.tris.len()];
-        let mut tris = Vec::new();
-        for (s, t) in self.tris.iter().enumerate() {
-            if self.wind[s] == 0 && world.contains(centre(t.map(|v| points[v as usize]))) {
-                id[s] = tris.len() as u32;
-                tris.push(*t);
-            }
+    /// The mesh's free part after a patch: the cavity's free triangles (numbers `gone`)
+    /// out, the free ones of the slots `made` in (in the gone numbers first, the last
+    /// triangles moved down into those left over), and the adjacency, fans and locator
+    /// redone round them only.
+    fn refresh(&mut self, mut gone: Vec<u32>, made: &[u32]) {
+        for &f in &gone {
+            self.slot_of[f as usize] = NONE;
         }
-        let mut adj = vec![[NONE; 3]; tris.len()];
-        for (s, &f) in id.iter().enumerate() {
-            if f == NONE {
+        // The slots whose free number is new (made free ones, moved ones).
+        let mut renumbered = Vec::new();
+        gone.sort_unstable_by(|a, b| b.cmp(a));
+        for &s in made {
+            if !self.is_free(s as usize, &self.wind) {
                 continue;
             }
-            for (i, &x) in self.across[s].iter().enumerate() {
-                if x != NONE && id[x as usize / 3] != NONE {
-                    adj[f as usize][i] = 3 * id[x as usize / 3] + x % 3;
+            let f = gone.pop().unwrap_or_else(|| {
+                let m = &mut self.mesh;
+                m.tris.push([NONE; 3]);
+                m.adj.push([NONE; 3]);
+                m.sector.extend([NONE; 3]);
+                m.open.extend([false; 3]);
+                self.slot_of.push(NONE);
+                m.tris.len() as u32 - 1
+            });
+            self.mesh.tris[f as usize] = self.tris[s as usize];
+            (self.slot_of[f as usize], self.free[s as usize]) = (s, f);
+            renumbered.push(s);
+        }
+        // Numbers left over: the last free triangles move down into them.
+        gone.reverse();
+        for h in gone {
+            while self.slot_of.last() == Some(&NONE) {
+                self.pop_free();
+            }
+            let last = self.slot_of.len() as u32;
+            if h >= last {
+                continue;
+            }
+            let last = last - 1;
+            let s = self.slot_of[last as usize];
+            self.mesh.tris[h as usize] = self.mesh.tris[last as usize];
+            (self.slot_of[h as usize], self.free[s as usize]) = (s, h);
+            self.pop_free();
+            renumbered.push(s);
+        }
+        while self.slot_of.last() == Some(&NONE) {
+            self.pop_free();
+        }
+        // Adjacency both ways across every edge of the slots made or renumbered.
+        let (free, across) = (&self.free, &self.across);
+        let adj = &mut self.mesh.adj;
+        let mut seeds: Vec<u32> = Vec::new();
+        for &s in made.iter().chain(&renumbered) {
+            let f = free[s as usize];
+            for i in 0..3 {
+                let x = across[s as usize][i];
+                let u = if x == NONE {
+                    NONE
+                } else {
+                    free[x as usize / 3]
+                };
+                if f != NONE {
+                    adj[f as usize][i] = if u == NONE { NONE } else { 3 * u + x % 3 };
+                    seeds.push(3 * f + i as u32);
+                }
+                if u != NONE {
+                    let j = x % 3;
+                    adj[u as usize][j as usize] = if f == NONE { NONE } else { 3 * f + i as u32 };
+                    // (A fan outside the cavity may have been cut at this edge.)
+                    seeds.extend([3 * u + j, 3 * u + (j + 1) % 3]);
                 }
             }
         }
+        // The fans through the corners whose triangle or neighbours changed.
+        seeds.sort_unstable();
+        seeds.dedup();
         let m = &mut self.mesh;
-        (m.sector, m.open) = super::fans(&adj);
-        m.grid = super::Locator::new(&m.points, &tris, world);
-        (m.tris, m.adj) = (tris, adj);
+        let mut fan = Vec::new();
+        let mut done = std::collections::HashSet::new();
+        for c in seeds {
+            if done.insert(c) {
+                super::fan_of(&m.adj, c, &mut fan, &mut m.sector, &mut m.open);
+                done.extend(fan.iter().copied());
+            }
+        }
+        for &s in &renumbered {
+            let f = self.free[s as usize];
+            m.grid.add(&m.points, &m.tris, f);
+        }
+    }
+
+    /// Drop the mesh's last free triangle (its number past the rest).
+    fn pop_free(&mut self) {
+        let m = &mut self.mesh;
+        m.tris.pop();
+        m.adj.pop();
+        m.sector.truncate(3 * m.tris.len());
+        m.open.truncate(3 * m.tris.len());
+        self.slot_of.pop();
     }
 }
 

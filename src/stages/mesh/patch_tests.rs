@@ -37,9 +37,65 @@ fn checked_area(m: &NavMesh) -> f64 {
     area
 }
 
-/// The patched mesh answers as a fresh one: the same free area, and the same
-/// lengths (1e-9) or no path between each pair of `probes`.
+/// The free part an edit updated in place is the one its triangles make, worked out
+/// whole: each edge's neighbour the free triangle with the reversed edge, the fans and
+/// their walls those of [`super::super::fans`] on that adjacency (fans named alike up to
+/// renaming), and each triangle found by the locator at its centre.
+fn consistent(m: &NavMesh) -> Result<(), String> {
+    let mut by_edge = HashMap::new();
+    for (t, tri) in m.tris.iter().enumerate() {
+        for i in 0..3 {
+            if by_edge
+                .insert((tri[i], tri[(i + 1) % 3]), 3 * t as u32 + i as u32)
+                .is_some()
+            {
+                return Err(format!("edge {i} of triangle {t} twice"));
+            }
+        }
+    }
+    for (t, tri) in m.tris.iter().enumerate() {
+        for i in 0..3 {
+            let back = by_edge
+                .get(&(tri[(i + 1) % 3], tri[i]))
+                .copied()
+                .unwrap_or(NONE);
+            if m.adj[t][i] != back {
+                return Err(format!(
+                    "triangle {t} edge {i}: adj {} not {back}",
+                    m.adj[t][i]
+                ));
+            }
+        }
+    }
+    let (sector, open) = super::super::fans(&m.adj);
+    if m.sector.len() != sector.len() || m.open != open {
+        return Err("the fans' walls differ from a whole recount".into());
+    }
+    let mut names = HashMap::new();
+    let mut back = HashMap::new();
+    for (c, (&a, &b)) in m.sector.iter().zip(&sector).enumerate() {
+        if *names.entry(a).or_insert(b) != b || *back.entry(b).or_insert(a) != a {
+            return Err(format!("corner {c}: fan {a} where a recount has {b}"));
+        }
+        if m.sector[a as usize] != a {
+            return Err(format!(
+                "corner {c}: fan {a} not named by one of its corners"
+            ));
+        }
+    }
+    for t in 0..m.tris.len() as u32 {
+        let centre = super::centre(m.corners(t));
+        if !m.locate(centre).contains(&t) {
+            return Err(format!("triangle {t} not located at its centre"));
+        }
+    }
+    Ok(())
+}
+
+/// The patched mesh answers as a fresh one: its free part whole ([`consistent`]), the
+/// same free area, and the same lengths (1e-9) or no path between each pair of `probes`.
 fn same_answers(patched: &NavMesh, fresh: &NavMesh, probes: &[Point]) -> Result<(), String> {
+    consistent(patched)?;
     let (a, b) = (checked_area(patched), checked_area(fresh));
     if (a - b).abs() > 1e-9 * b.max(1.0) {
         return Err(format!("free area {a} against {b}"));
@@ -75,6 +131,8 @@ fn furniture_moved_inside_a_room_is_patched_and_answers_as_fresh() {
     let hole: Ring = rect(2.0, 2.0, 36.0, 36.0).into_iter().rev().collect();
     rings.push(hole);
     let mut em = EditableMesh::new(rings.clone(), world()).unwrap();
+    // The same edits told by ring (`edit_at`, as the planner tells an obstacle edit).
+    let mut by_ring = EditableMesh::new(rings.clone(), world()).unwrap();
     let probes = [
         pt(3.0, 3.0),
         pt(37.0, 37.0),
@@ -90,8 +148,11 @@ fn furniture_moved_inside_a_room_is_patched_and_answers_as_fresh() {
         // A wall corner dragged too: one vertex of the other piece.
         rings[2][2] = pt(23.0 + dy, 28.0 - dx);
         assert!(em.edit(rings.clone()).is_ok(), "edit {k}");
+        let changes = vec![(1, rings[1].clone()), (2, rings[2].clone())];
+        assert!(by_ring.edit_at(changes), "edit {k} by ring");
         let fresh = NavMesh::build(&rings, world()).unwrap();
         same_answers(em.mesh(), &fresh, &probes).unwrap();
+        same_answers(by_ring.mesh(), &fresh, &probes).unwrap();
         // The old corners left the mesh: every vertex a triangle has is a ring's or a box's.
         for t in &em.mesh().tris {
             for &v in t {
