@@ -13,20 +13,6 @@ use std::sync::Arc;
 type Queried = Option<(VisibilityGraph, SearchResult)>;
 
 impl super::Planner {
-    /// The rings the mesh avoids for the stage `obs` ([`mesh_rings`]), made once per
-    /// stage (the same `Arc` while the obstacles stay: the kept mesh's key). At margin 0
-    /// the scene's own rings: the stage's union is not made.
-    pub(super) fn mesh_rings_of(
-        &mut self,
-        scene: &crate::scene::Scene,
-        obs: &super::Stage,
-    ) -> Arc<Vec<Ring>> {
-        let rings = obs.mesh_rings(&mut self.pieces, |made| {
-            mesh_rings(scene, made.map(|m| (&m.inflated[..], &*m.holes)))
-        });
-        Arc::clone(rings)
-    }
-
     /// The mesh's answer when the plan asks for it ([`GraphMode::Mesh`], or
     /// [`GraphMode::Auto`] on a map) and it applies, else the on-demand
     /// graph's (`full`: neither, the caller builds the whole graph); with the graph mode
@@ -47,10 +33,14 @@ impl super::Planner {
         };
         let meshed = (!full && wanted && !rules.any())
             .then(|| {
-                let rings = self.mesh_rings_of(scene, obs);
-                let mut answer = self
-                    .mesh
-                    .query(ends, (&rings, world, max_work), || rings.to_vec());
+                let pieces = &mut self.pieces;
+                let rings = || {
+                    let rings = obs.mesh_rings(pieces, |made| {
+                        mesh_rings(scene, made.map(|m| (&m.inflated[..], &*m.holes)))
+                    });
+                    Arc::clone(rings)
+                };
+                let mut answer = self.mesh.query(ends, (obs.id(), world, max_work), rings);
                 if let Some((g, r)) = answer
                     .as_mut()
                     .filter(|(g, r)| g.truncated || !r.reachable())
@@ -65,10 +55,10 @@ impl super::Planner {
             })
             .flatten();
         if meshed.is_some() {
-            self.last_query = if self.mesh.reused {
-                QueryBuild::MeshReused
-            } else if self.mesh.patched {
+            self.last_query = if self.mesh.patched {
                 QueryBuild::MeshPatched
+            } else if self.mesh.reused {
+                QueryBuild::MeshReused
             } else {
                 QueryBuild::Mesh
             };
@@ -94,9 +84,9 @@ impl super::Planner {
 /// again (the same answers, slower).
 const PATCHED: bool = !cfg!(target_arch = "wasm32");
 
-/// The banded obstacles and world a mesh was built for, and the mesh (`None`: it does
-/// not apply there).
-type Kept = (Arc<Vec<Ring>>, Option<Bbox>, Option<EditableMesh>);
+/// The obstacle stage ([`super::Stage::id`]) and world a mesh was built for, and the
+/// mesh (`None`: it does not apply there).
+type Kept = (u64, Option<Bbox>, Option<EditableMesh>);
 
 /// A mesh and what it was built from (`mesh` is `None` where the mesh does not apply).
 #[derive(Debug, Default)]
@@ -111,52 +101,93 @@ pub(super) struct MeshCache {
 }
 
 impl MeshCache {
-    /// Whether the kept mesh is of `rings` (the same stage's, [`super::Planner::mesh_rings_of`])
-    /// and holds `p` strictly inside a free triangle ([`NavMesh::strictly_free`]); false when unsure. The mesh's
-    /// blocked region covers the scene's obstacles (their own rings, or their bands), so
-    /// such a `p` is on no obstacle's edge and in none.
-    pub(super) fn free_at(&self, rings: &Arc<Vec<Ring>>, p: Point) -> bool {
-        matches!(&self.kept, Some((i, _, Some(m))) if Arc::ptr_eq(i, rings) && m.mesh().strictly_free(p))
+    /// Whether the kept mesh is of the stage `stage` and holds `p` strictly inside a free
+    /// triangle ([`NavMesh::strictly_free`]); false when unsure. The mesh's blocked region
+    /// covers the scene's obstacles (their own rings, or their bands), so such a `p` is on
+    /// no obstacle's edge and in none.
+    pub(super) fn free_at(&self, stage: u64, p: Point) -> bool {
+        matches!(&self.kept, Some((s, _, Some(m))) if *s == stage && m.mesh().strictly_free(p))
+    }
+
+    /// Bring the kept mesh to the stage `obs` when `obs` is an edit of the stage the mesh
+    /// is of ([`super::Stage::edited`]) and the mesh avoids the scene's own rings: only
+    /// the changed obstacles' rings are read ([`EditableMesh::edit_at`]), so the edit
+    /// costs what it touches. Where the patch does not apply the kept mesh goes (the
+    /// next query builds one). Sets `patched` either way.
+    pub(super) fn advance(
+        &mut self,
+        scene: &crate::scene::Scene,
+        obs: &super::Stage,
+        world: Option<Bbox>,
+    ) {
+        self.patched = false;
+        let (Some((parent, changed)), true) = (obs.parent(), PATCHED && obs.own_rings()) else {
+            return;
+        };
+        let Some((at, w, Some(mesh))) = self.kept.as_mut() else {
+            return;
+        };
+        if *at != parent || w.is_none() || *w != world {
+            return;
+        }
+        let rings = own_rings_at(scene, changed);
+        if mesh.edit_at(rings) {
+            *at = obs.id();
+            self.patched = true;
+        } else {
+            self.kept = None;
+        }
     }
 
     /// The shortest path between `ends` in `world` (`None`: an open world), as a graph and
     /// a search result; no path (see [`no_path`]) and past `max_work` expanded search nodes
-    /// (a truncated graph) are answers too. `inflated` is the stage's banded obstacles (its
-    /// `Arc` says whether they changed); `rings` gives the mesh's rings when they did (see
-    /// [`mesh_rings`]). `None` when the mesh does not apply (rings that cross): the caller
-    /// plans another way.
+    /// (a truncated graph) are answers too. `stage` is the obstacle stage's number (the
+    /// kept mesh's key); `rings` gives the mesh's rings ([`mesh_rings`]) when it is not
+    /// the kept mesh's, or an answer reads them. `None` when the mesh does not apply
+    /// (rings that cross): the caller plans another way.
     pub(super) fn query(
         &mut self,
         ends: [Point; 2],
-        (inflated, world, max_work): (&Arc<Vec<Ring>>, Option<Bbox>, f64),
-        rings: impl FnOnce() -> Vec<Ring>,
+        (stage, world, max_work): (u64, Option<Bbox>, f64),
+        rings: impl FnOnce() -> Arc<Vec<Ring>>,
     ) -> Queried {
         let fits = |m: &Option<EditableMesh>| {
             m.as_ref()
                 .is_none_or(|m| world.is_some() || ends.iter().all(|&e| m.world().contains(e)))
         };
-        self.reused = matches!(&self.kept, Some((i, w, m)) if Arc::ptr_eq(i, inflated) && *w == world && fits(m));
-        self.patched = false;
+        self.reused =
+            matches!(&self.kept, Some((s, w, m)) if *s == stage && *w == world && fits(m));
+        let mut rings = Some(rings);
+        let mut made: Option<Arc<Vec<Ring>>> = None;
+        let mut read = || match made.as_ref() {
+            Some(r) => Arc::clone(r),
+            None => {
+                let r = (rings.take().expect("made once"))();
+                made = Some(Arc::clone(&r));
+                r
+            }
+        };
         if !self.reused {
-            let rings = rings();
+            self.patched = false;
+            let owned = |r: Arc<Vec<Ring>>| Arc::try_unwrap(r).unwrap_or_else(|r| r.to_vec());
             // An edit of a map's obstacles: the kept mesh patched where that applies.
             let rings = match self.kept.as_mut() {
                 Some((kept, w, Some(mesh))) if PATCHED && w.is_some() && *w == world => {
-                    match mesh.edit(rings) {
+                    match mesh.edit(read().to_vec()) {
                         Ok(()) => {
-                            *kept = Arc::clone(inflated);
+                            *kept = stage;
                             self.patched = true;
                             None
                         }
                         Err(back) => Some(back),
                     }
                 }
-                _ => Some(rings),
+                _ => Some(owned(read())),
             };
             if let Some(rings) = rings {
                 let bounds = world.unwrap_or_else(|| open_box(&rings, ends));
                 let mesh = EditableMesh::new(rings, bounds);
-                self.kept = Some((Arc::clone(inflated), world, mesh));
+                self.kept = Some((stage, world, mesh));
             }
         }
         let mesh = self.kept.as_ref()?.2.as_ref()?.mesh();
@@ -169,11 +200,11 @@ impl MeshCache {
             }
             Searched::NoPath(n) => {
                 self.expanded = n;
-                no_path(mesh, ends, inflated)
+                no_path(mesh, ends, &read())
             }
             Searched::Capped(n) => {
                 self.expanded = n;
-                capped(ends, inflated)
+                capped(ends, &read())
             }
         })
     }
@@ -269,13 +300,6 @@ pub(super) fn mesh_rings(
     scene: &crate::scene::Scene,
     banded: Option<(&[Ring], &crate::geom::Holes)>,
 ) -> Vec<Ring> {
-    let oriented = |r: &Ring, ccw: bool| {
-        let mut r = r.clone();
-        if (crate::geom::signed_area2(&r) > 0.0) != ccw {
-            r.reverse();
-        }
-        r
-    };
     let Some((inflated, holes)) = banded else {
         let mut rings: Vec<Ring> = (scene.obstacles.iter())
             .map(|o| oriented(&o.exterior, true))
@@ -289,6 +313,35 @@ pub(super) fn mesh_rings(
     (inflated.iter().enumerate())
         .map(|(i, r)| oriented(r, i < exteriors))
         .collect()
+}
+
+/// `r` wound counter-clockwise (`ccw`) or clockwise, as [`mesh_rings`] has it.
+fn oriented(r: &Ring, ccw: bool) -> Ring {
+    let mut r = r.clone();
+    if (crate::geom::signed_area2(&r) > 0.0) != ccw {
+        r.reverse();
+    }
+    r
+}
+
+/// The rings [`mesh_rings`] makes of the scene's own rings, of the obstacles at `changed`
+/// only, each with its index in that list (every exterior, then every obstacle's rooms).
+fn own_rings_at(scene: &crate::scene::Scene, changed: &[usize]) -> Vec<(usize, Ring)> {
+    let obstacles = &scene.obstacles;
+    let mut out = Vec::new();
+    // (The rooms' rings follow the exteriors, obstacle by obstacle.)
+    let (mut before, mut upto) = (0, 0);
+    for &i in changed {
+        out.push((i, oriented(&obstacles[i].exterior, true)));
+        before += (obstacles[upto..i].iter())
+            .map(|o| o.interiors.len())
+            .sum::<usize>();
+        upto = i;
+        let first = obstacles.len() + before;
+        let rooms = obstacles[i].interiors.iter().enumerate();
+        out.extend(rooms.map(|(j, r)| (first + j, oriented(r, false))));
+    }
+    out
 }
 
 /// A box round everything an open world's path can reach (it stays in the convex hull of

@@ -285,9 +285,10 @@ impl Planner {
         // A kept mesh of the scene's own rings (no band, no hulls) spares the nudge its test
         // of every ring where it holds an end strictly inside a free triangle.
         // (A map's only: a drawn scene plans on the query graph.)
+        // An edit patches the kept mesh first (where it applies), so that it answers here.
+        self.mesh.advance(scene, &obs, world);
         let own = margin == 0.0 && !scene.convexify && scene.is_map();
-        let own_rings = own.then(|| self.mesh_rings_of(scene, &obs));
-        let free = |p| own_rings.as_ref().is_some_and(|r| self.mesh.free_at(r, p));
+        let free = |p| own && self.mesh.free_at(obs.id(), p);
         let (ends, nudged) = nudge::ends_unless(scene, free);
         // Without a band the box's rules read the scene's own rings (the union's are rounded).
         let walls: Vec<&[Point]> = if margin == 0.0 {
@@ -364,30 +365,61 @@ impl Planner {
 
     /// The obstacle stage of `scene`, the last plan's when the scene's obstacles, holes,
     /// convexify and margin are the same (a moved start or goal, a changed search or
-    /// layer): copying it costs a fraction of building it again.
+    /// layer): copying it costs a fraction of building it again. When a few obstacles
+    /// changed, the last stage's edit ([`stage::Lineage::edited`]): what follows reads
+    /// only those (the tangle check, a kept mesh's patch).
     fn obstacles(&mut self, scene: &Scene, margin: f64) -> Stage {
         let trusted = std::mem::take(&mut self.trust_obstacles);
-        let same = |k: &ObstacleKey| {
-            trusted
-                || k.convexify == scene.convexify
-                    && k.margin.to_bits() == margin.to_bits()
-                    && *k.obstacles == scene.obstacles
-        };
-        match &self.obstacles {
-            Some((k, obs)) if same(k) => obs.clone(),
-            _ => {
-                // Built when first needed (see `stage.rs`).
-                let input = Arc::new(scene.obstacles.clone());
-                let obs = Stage::new(Arc::clone(&input), scene.convexify, margin);
-                let key = ObstacleKey {
-                    obstacles: input,
-                    convexify: scene.convexify,
-                    margin,
-                };
-                self.obstacles = Some((key, obs.clone()));
-                obs
-            }
+        if let (true, Some((_, obs))) = (trusted, &self.obstacles) {
+            return obs.clone();
         }
+        // One pass over the obstacles: the same ones (the last stage), or an edit of a
+        // few of them (as many, the same convexify and margin, the changed ones keeping
+        // their rooms' count), which is that stage's edit (see `stage.rs`).
+        let edit = self.obstacles.take().and_then(|(k, obs)| {
+            let (old, new) = (&k.obstacles, &scene.obstacles);
+            let alike = k.convexify == scene.convexify
+                && k.margin.to_bits() == margin.to_bits()
+                && old.len() == new.len();
+            if !alike {
+                return None;
+            }
+            let changed: Vec<usize> = (0..new.len()).filter(|&i| old[i] != new[i]).collect();
+            let rooms = |&i: &usize| old[i].interiors.len() == new[i].interiors.len();
+            changed.iter().all(rooms).then_some((k, obs, changed))
+        });
+        let obs = match edit {
+            Some((k, obs, changed)) if changed.is_empty() => {
+                self.obstacles = Some((k, obs.clone()));
+                return obs;
+            }
+            Some((k, last, changed)) => {
+                // The stage's copy of the obstacles updated in place when no plan shares
+                // it (the last stage holds it too: let that go first), so that an edit
+                // copies what it changed, not the map.
+                let parent = last.lineage();
+                let mut input = k.obstacles;
+                drop(last);
+                match Arc::get_mut(&mut input) {
+                    Some(mine) => {
+                        for &i in &changed {
+                            mine[i].clone_from(&scene.obstacles[i]);
+                        }
+                    }
+                    None => input = Arc::new(scene.obstacles.clone()),
+                }
+                parent.edited(input, changed)
+            }
+            // Built when first needed (see `stage.rs`).
+            None => Stage::new(Arc::new(scene.obstacles.clone()), scene.convexify, margin),
+        };
+        let key = ObstacleKey {
+            obstacles: Arc::clone(obs.input()),
+            convexify: scene.convexify,
+            margin,
+        };
+        self.obstacles = Some((key, obs.clone()));
+        obs
     }
 
     /// The caller's word that the next plan's obstacles, holes, convexify and margin are

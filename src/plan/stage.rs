@@ -8,7 +8,11 @@ use crate::geom::{Holes, Polygon, Ring};
 use crate::stages::obstacles::{
     build_obstacles_kept, first_tangled, walls_rooms, KeptPieces, Obstacles,
 };
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, OnceLock};
+
+/// The next stage's number ([`Stage::id`]).
+static NEXT_ID: AtomicU64 = AtomicU64::new(1);
 
 /// The stage's products (what [`crate::stages::obstacles`] builds), their big parts shared
 /// (a re-plan on the same obstacles hands the same ones to its [`super::Plan`]).
@@ -47,6 +51,12 @@ pub(super) struct StageCell {
     products: OnceLock<Products>,
     /// The rings the mesh avoids ([`super::mesh::mesh_rings`]), once asked for.
     mesh_rings: OnceLock<Arc<Vec<Ring>>>,
+    /// This stage's number (a kept mesh says which stage it is of), and the stage it is
+    /// an edit of with the obstacles changed since (see [`Stage::edited`]).
+    id: u64,
+    parent: Option<(u64, Arc<Vec<usize>>)>,
+    /// The obstacles too tangled to read, in order (without `convexify`).
+    tangles: Vec<usize>,
 }
 
 impl StageCell {
@@ -77,14 +87,42 @@ pub(super) struct Stage {
 impl Stage {
     /// The stage of `input` (a scene's obstacles), nothing built yet but the tangle check.
     pub(super) fn new(input: Arc<Vec<Polygon>>, convexify: bool, margin: f64) -> Stage {
+        // The convex model never refuses an outline (it takes hulls).
+        let tangles = if convexify {
+            Vec::new()
+        } else {
+            tangled_in(&input, 0..input.len())
+        };
+        Stage::made_of(input, convexify, margin, tangles, None)
+    }
+
+    /// What [`Lineage::edited`] needs of this stage (not its obstacles, which an edit
+    /// may then update in place).
+    pub(super) fn lineage(&self) -> Lineage {
+        let c = &self.cell;
+        Lineage {
+            id: c.id,
+            convexify: c.convexify,
+            margin: c.margin,
+            tangles: c.tangles.clone(),
+        }
+    }
+
+    /// The obstacles the stage is of.
+    pub(super) fn input(&self) -> &Arc<Vec<Polygon>> {
+        &self.cell.input
+    }
+
+    fn made_of(
+        input: Arc<Vec<Polygon>>,
+        convexify: bool,
+        margin: f64,
+        tangles: Vec<usize>,
+        parent: Option<(u64, Arc<Vec<usize>>)>,
+    ) -> Stage {
         // (Walls round rooms take the concave model, whose polygons may not be convex.)
         let convex = convexify && !input.iter().any(walls_rooms);
-        // The convex model never refuses an outline (it takes hulls).
-        let tangled = if convexify {
-            None
-        } else {
-            first_tangled(&input)
-        };
+        let tangled = tangles.first().copied();
         Stage {
             cell: Arc::new(StageCell {
                 input,
@@ -92,10 +130,29 @@ impl Stage {
                 margin,
                 products: OnceLock::new(),
                 mesh_rings: OnceLock::new(),
+                id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
+                parent,
+                tangles,
             }),
             convex,
             tangled,
         }
+    }
+
+    /// This stage's number: equal for the same stage (a plan's clone), never reused.
+    pub(super) fn id(&self) -> u64 {
+        self.cell.id
+    }
+
+    /// The stage this one is an edit of ([`Stage::edited`]), and the obstacles changed.
+    pub(super) fn parent(&self) -> Option<(u64, &[usize])> {
+        (self.cell.parent.as_ref()).map(|(id, changed)| (*id, &changed[..]))
+    }
+
+    /// Whether the mesh avoids the scene's own rings here (margin 0, no hulls): then
+    /// `mesh_rings` makes no union.
+    pub(super) fn own_rings(&self) -> bool {
+        self.cell.margin == 0.0 && !self.cell.convexify
     }
 
     /// The products, made with the planner's kept pieces (an edit bands only what it
@@ -122,7 +179,7 @@ impl Stage {
     ) -> &Arc<Vec<Ring>> {
         let c = &self.cell;
         c.mesh_rings.get_or_init(|| {
-            let own = c.margin == 0.0 && !c.convexify;
+            let own = self.own_rings();
             Arc::new(make((!own).then(|| self.made(kept))))
         })
     }
@@ -130,6 +187,32 @@ impl Stage {
     /// A plan's view of one product.
     pub(super) fn part<T: 'static>(&self, part: fn(&Products) -> &Arc<T>) -> Staged<T> {
         Staged(Inner::Lazy(Arc::clone(&self.cell), part))
+    }
+}
+
+/// A stage's number, model and tangles, for the stage of an edit of its obstacles.
+pub(super) struct Lineage {
+    id: u64,
+    convexify: bool,
+    margin: f64,
+    tangles: Vec<usize>,
+}
+
+impl Lineage {
+    /// The stage of `input`, an edit of this stage's obstacles (as many, the same
+    /// convexify and margin) that changed those at `changed` (in order) and kept their
+    /// rooms' count: only those are checked for tangles, and the stage remembers which
+    /// it is an edit of (a kept mesh then patches only what changed).
+    pub(super) fn edited(self, input: Arc<Vec<Polygon>>, changed: Vec<usize>) -> Stage {
+        let mut tangles: Vec<usize> = (self.tangles.into_iter())
+            .filter(|i| changed.binary_search(i).is_err())
+            .collect();
+        if !self.convexify {
+            tangles.extend(tangled_in(&input, changed.iter().copied()));
+            tangles.sort_unstable();
+        }
+        let parent = Some((self.id, Arc::new(changed)));
+        Stage::made_of(input, self.convexify, self.margin, tangles, parent)
     }
 }
 
@@ -202,4 +285,10 @@ impl<T: std::fmt::Debug> std::fmt::Debug for Staged<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         (**self).fmt(f)
     }
+}
+
+/// The obstacles of `input` at `at` too tangled to read ([`first_tangled`] of each).
+fn tangled_in(input: &[Polygon], at: impl Iterator<Item = usize>) -> Vec<usize> {
+    at.filter(|&i| first_tangled(std::slice::from_ref(&input[i])).is_some())
+        .collect()
 }
