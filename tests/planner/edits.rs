@@ -348,3 +348,75 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+
+    #[test]
+    fn random_edit_sequences_on_one_planner_plan_as_fresh_planners(
+        seed in 1u64..2_000_000_000,
+        kind in 0usize..4,
+        model in 0usize..4,
+        moves in prop::collection::vec(
+            (0usize..1000, 0usize..1000, -6i32..7, -6i32..7, 0usize..4), 1..10),
+    ) {
+        // One planner on the map's default graph through random frames (obstacles moved
+        // whole or one vertex dragged by quarter pixels, one or two at once, now and then
+        // the goal moved too): the mesh patched where an edit allows, at margin 0 (the
+        // scene's own rings, only the changed obstacles read), with a band (the banded
+        // rings), with hulls (`convexify`), or the paper's test (the full graph). Every
+        // frame against fresh planners on the edited scene: the same reachability and
+        // reason as a fresh one with the same options, the length of a fresh full exact
+        // graph (1e-9; the paper's test: its own fresh full graph's).
+        let mut rng = Rng(seed);
+        let g = grid(kind, 28, &mut rng);
+        let Some((mut scene, _)) = map_scene(&g, &mut rng) else {
+            return Ok(());
+        };
+        match model {
+            1 => scene.margin = Some(0.5),
+            2 => scene.convexify = true,
+            3 => scene.visibility = turnpath::scene::VisibilityMethod::Paper,
+            _ => {}
+        }
+        let full = PlanOptions { graph: GraphMode::Full, ..Default::default() };
+        let mut planner = Planner::default();
+        planner.plan(&scene, &PlanOptions::default());
+        let mut patched = 0;
+        for (step, &(which, vertex, dx, dy, how)) in moves.iter().enumerate() {
+            let mut next = scene.clone();
+            let n = scene.obstacles.len();
+            let (dx, dy) = (f64::from(dx) * 0.25, f64::from(dy) * 0.25);
+            for o in [which % n, (which + vertex) % n].iter().take(1 + how / 3) {
+                let o = &mut next.obstacles[*o];
+                if how % 2 == 0 && !o.has_holes() {
+                    o.exterior.iter_mut().for_each(|p| *p = pt(p.x + dx, p.y + dy));
+                } else {
+                    let v = vertex % o.exterior.len();
+                    o.exterior[v] = pt(o.exterior[v].x + dx, o.exterior[v].y + dy);
+                }
+            }
+            if how == 2 {
+                next.goal = pt(next.goal.x + dy, next.goal.y + dx);
+            }
+            if next.validate().is_err() {
+                continue;
+            }
+            scene = next;
+            let kept = planner.plan(&scene, &PlanOptions::default());
+            patched += usize::from(planner.last_query == QueryBuild::MeshPatched);
+            let fresh = plan_with(&scene, &PlanOptions::default());
+            let exact = plan_with(&scene, &full);
+            prop_assert_eq!(kept.reachable, fresh.reachable, "step {}", step);
+            prop_assert_eq!(&kept.reason, &fresh.reason, "step {}", step);
+            prop_assert_eq!(kept.nudged, fresh.nudged, "step {}", step);
+            prop_assert_eq!(kept.reachable, exact.reachable, "step {}", step);
+            prop_assert!(
+                !exact.reachable || (kept.length - exact.length).abs() <= 1e-9 * exact.length.max(1.0),
+                "step {}: kept {} exact {} ({:?})", step, kept.length, exact.length, planner.last_query
+            );
+        }
+        // (The paper's test plans on the full graph: no mesh to patch.)
+        prop_assert!(model != 3 || patched == 0);
+    }
+}
