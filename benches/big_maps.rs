@@ -433,7 +433,10 @@ fn measure_edit(
         builds.push(planner.last_query.name());
     }
     edit.apply(scene, None);
-    let edited = builds.iter().filter(|&&b| b == "edited").count();
+    // Frames that followed the edit in place: the query graph edited, or the mesh patched.
+    let edited = (builds.iter())
+        .filter(|&&b| b == "edited" || b == "mesh patched")
+        .count();
     let max = wall.iter().copied().fold(f64::NAN, f64::max);
     let row = serde_json::json!({
         "kind": edit.kind,
