@@ -32,8 +32,6 @@ use std::time::Instant;
 
 use turnpath::geom::Point;
 use turnpath::plan::{GraphMode, Plan, PlanOptions, Planner};
-use turnpath::scene::movingai::parse_movingai;
-use turnpath::scene::occupancy::Cell;
 use turnpath::scene::Scene;
 use turnpath::stages::outline::{trace_outlines, Lattice};
 
@@ -196,16 +194,6 @@ fn generated_cases() -> Vec<Case> {
         cases.push(case((&format!("gen-city-{n}"), g), &mut rng));
     }
     cases
-}
-
-/// The map's cells as a [`Grid`] (1 px per cell).
-fn grid_of(text: &str) -> Grid {
-    let m = parse_movingai(text, 1).expect("map");
-    Grid {
-        w: m.width,
-        h: m.height,
-        blocked: m.cells.iter().map(|&c| c != Cell::Free).collect(),
-    }
 }
 
 /// The open: `.map` text → the first path (fresh planner), and the scene it planned.
@@ -551,7 +539,7 @@ fn main() {
             .chain(generated_cases())
             .find(|c| c.name == name);
         let case = case.expect("--memory: no map of that name");
-        let queries = case_queries(&case, &grid_of(&case.text))
+        let queries = case_queries(&case, &Grid::of_map_text(&case.text))
             .expect("problems")
             .0;
         println!("{}", memory_run(&case, &queries));
@@ -581,7 +569,7 @@ fn main() {
         if !filter.is_empty() && !filter.iter().any(|o| case.name.contains(o.as_str())) {
             continue;
         }
-        let g = grid_of(&case.text);
+        let g = Grid::of_map_text(&case.text);
         let Some((queries, drags)) = case_queries(&case, &g) else {
             eprintln!("{}: no problems, skipped", case.name);
             continue;
@@ -634,7 +622,7 @@ fn main() {
 /// tab's memory when this run measured no case file for it.
 fn write_openable(dir: &str, cases: &[Case]) {
     for case in cases {
-        let g = grid_of(&case.text);
+        let g = Grid::of_map_text(&case.text);
         let Some((queries, _)) = case_queries(case, &g) else {
             continue;
         };

@@ -12,8 +12,6 @@ use std::collections::BTreeMap;
 use std::time::Instant;
 use turnpath::geom::Point;
 use turnpath::plan::{PlanOptions, Planner};
-use turnpath::scene::movingai::parse_movingai;
-use turnpath::scene::occupancy::Cell;
 
 #[path = "../benches/common/grid_maps.rs"]
 #[allow(dead_code)]
@@ -22,16 +20,6 @@ use grid_maps::{cell_centre as centre, map_scene, Grid, Rng, CELL_PX};
 #[path = "../benches/common/map_edits.rs"]
 #[allow(dead_code)]
 mod map_edits;
-
-/// The map's cells (1 px per cell).
-fn grid_of(text: &str) -> Grid {
-    let m = parse_movingai(text, 1).expect("map");
-    Grid {
-        w: m.width,
-        h: m.height,
-        blocked: m.cells.iter().map(|&c| c != Cell::Free).collect(),
-    }
-}
 
 /// The map's text and its longest problem (cells: sx, sy, gx, gy), as the bench picks
 /// them.
@@ -66,7 +54,7 @@ fn main() {
         .and_then(|i| args.get(i + 1)?.parse().ok())
         .unwrap_or(60);
     let (text, [sx, sy, gx, gy]) = case(name);
-    let g = grid_of(&text);
+    let g = Grid::of_map_text(&text);
     let mut scene = map_scene(&text);
     (scene.start, scene.goal) = (centre(sx, sy), centre(gx, gy));
     let opts = PlanOptions::default();

@@ -45,6 +45,13 @@ impl Grid {
         }
     }
 
+    /// The cells of Moving AI `.map` text (the importer's reading: all but free blocked).
+    pub fn of_map_text(text: &str) -> Grid {
+        let m = turnpath::scene::movingai::parse_movingai(text, 1).expect("map");
+        let free = turnpath::scene::occupancy::Cell::Free;
+        Grid::of_cells(m.width, m.cells.iter().map(|&c| c != free).collect())
+    }
+
     /// Its [`map_scene`], through its `.map` text (the importer's path).
     pub fn scene(&self) -> turnpath::scene::Scene {
         map_scene(&self.map_text())

@@ -130,9 +130,9 @@ impl EditableMesh {
         }
         // The build's free part is its free slots in order (`free_triangles`).
         let (mut free, mut slot_of) = (vec![NONE; n], Vec::new());
-        for s in 0..n {
+        for (s, f) in free.iter_mut().enumerate() {
             if self.is_free(s, &wind) {
-                free[s] = slot_of.len() as u32;
+                *f = slot_of.len() as u32;
                 slot_of.push(s as u32);
             }
         }
