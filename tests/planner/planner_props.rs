@@ -571,6 +571,34 @@ proptest! {
     }
 
     #[test]
+    fn mesh_plans_mazes_at_the_full_graphs_length(
+        n in 10usize..36,
+        corridor in 1usize..5,
+        seed in 1u64..1_000_000,
+        ends in prop::collection::vec((any::<prop::sample::Index>(), any::<prop::sample::Index>()), 1..5),
+    ) {
+        // Mazes (the benchmark's kind, small): corridors whose triangles merge into long
+        // convex faces with straight corners where side corridors open; the mesh's path
+        // is the full exact graph's length.
+        let g = crate::grid_maps::maze(n, corridor, &mut crate::grid_maps::Rng(seed));
+        let mut s = g.scene();
+        let free: Vec<Point> = (0..g.blocked.len()).filter(|&i| !g.blocked[i]).map(|i| g.centre(i)).collect();
+        prop_assume!(free.len() >= 2);
+        let mut planner = Planner::default();
+        for (step, (a, b)) in ends.iter().enumerate() {
+            (s.start, s.goal) = (free[a.index(free.len())], free[b.index(free.len())]);
+            let kept = planner.plan(&s, &meshed());
+            let full = plan_with(&s, &PlanOptions { graph: GraphMode::Full, ..Default::default() });
+            prop_assert_eq!(kept.reachable, full.reachable, "step {}", step);
+            if full.reachable {
+                prop_assert_eq!(kept.graph, GraphMode::Mesh, "step {}", step);
+                let tol = 1e-9 * full.length.max(1.0);
+                prop_assert!((kept.length - full.length).abs() <= tol, "step {}: mesh {} vs full {}", step, kept.length, full.length);
+            }
+        }
+    }
+
+    #[test]
     fn mesh_plans_polygon_scenes_at_the_full_graphs_length(
         obs in prop::collection::vec((obstacle(), any::<bool>()), 0..9),
         start in (0.0..100.0f64, 0.0..100.0f64),

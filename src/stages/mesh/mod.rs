@@ -29,6 +29,7 @@ use crate::geom::{orient, signed_area2, Bbox, Orientation, Point, Ring};
 use std::collections::HashMap;
 
 pub mod cdt;
+mod faces;
 mod patch;
 mod search;
 #[cfg(test)]
@@ -64,6 +65,8 @@ pub struct NavMesh {
     /// taken in order ([`NONE`]: a box corner that no ring has).
     pub first: Vec<u32>,
     grid: Locator,
+    /// The free triangles merged into convex faces, which the search walks.
+    faces: faces::Faces,
 }
 
 impl NavMesh {
@@ -147,7 +150,7 @@ impl NavMesh {
         let (tris, adj) = free_triangles(&cdt, &delta, &points, world)?;
         let (sector, open) = fans(&adj);
         let grid = Locator::new(&points, &tris, world);
-        let mesh = NavMesh {
+        let mut mesh = NavMesh {
             points,
             tris,
             adj,
@@ -156,7 +159,9 @@ impl NavMesh {
             world,
             first,
             grid,
+            faces: faces::Faces::default(),
         };
+        mesh.faces = faces::Faces::merge(&mesh);
         Some(patch::Built {
             mesh,
             index,
@@ -174,6 +179,16 @@ impl NavMesh {
             .copied()
             .filter(|&t| self.holds(t, p))
             .collect()
+    }
+
+    /// The convex faces ([`faces`]) whose closed area holds `p`, each once.
+    fn locate_faces(&self, p: Point) -> Vec<u32> {
+        let mut out: Vec<u32> = (self.locate(p).iter())
+            .map(|&t| self.faces.of_tri[t as usize])
+            .collect();
+        out.sort_unstable();
+        out.dedup();
+        out
     }
 
     /// Whether `p` lies strictly inside a free triangle (exact): then it is on no ring's

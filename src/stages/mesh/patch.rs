@@ -479,6 +479,7 @@ impl EditableMesh {
         (m.sector, m.open) = super::fans(&adj);
         m.grid = super::Locator::new(&m.points, &tris, world);
         (m.tris, m.adj) = (tris, adj);
+        m.faces = super::faces::Faces::merge(m);
     }
 }
 

@@ -1,21 +1,22 @@
 //! The interval search over a [`NavMesh`] (Polyanya, Cui, Harabor & Grastien, IJCAI
-//! 2017). A search node is a root (the start, or a mesh vertex the path bends at) and an
-//! interval of one triangle edge seen from it, with the triangle beyond; its successors
-//! are the parts of that triangle's other edges the interval's rays reach (observable:
-//! same root) and, where an interval ends at a corner (a vertex with a wall in its fan),
-//! the parts behind it (non-observable: that vertex the new root). g is the length to the
+//! 2017), over the mesh's free triangles merged into convex faces ([`Faces`]). A search
+//! node is a root (the start, or a mesh vertex the path bends at) and an interval of one
+//! face edge seen from it, with the face beyond; its successors are the parts of that
+//! face's other edges the interval's rays reach (observable: same root) and, where an
+//! interval ends at a corner (a vertex with a wall in its fan), the parts behind it
+//! (non-observable: that vertex the new root). g is the length to the
 //! root, h the length from the root through the interval to the goal (the goal mirrored in
 //! the interval's line when it is on the root's side). A vertex is a root once per fan
 //! ([`NavMesh::fan`]): a node whose root reached that fan later than the best is dropped
 //! (root-level pruning); a node with one successor is expanded at once (intermediate
-//! pruning), and a triangle with no way on that holds no goal is never entered.
+//! pruning), and a face with no way on that holds no goal is never entered.
 //!
 //! Exact: every interval end lies on a ray from the root through a mesh vertex (the
-//! start's triangle's edges end at vertices, and a cut end stays on the ray that cut it),
+//! start's face's edges end at vertices, and a cut end stays on the ray that cut it),
 //! so each end keeps that ray as two input points and every side test is the kernel's
 //! exact [`orient`] on them; the computed crossing is only used for h and the path.
 
-use super::{NavMesh, NONE};
+use super::{faces::Faces, NavMesh, NONE};
 use crate::geom::{orient, Orientation, Point};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -53,14 +54,14 @@ struct End {
     on_vertex: bool,
 }
 
-/// A search node: root, the triangle entered and the interval on its entering edge
-/// (`edge`: its index in the triangle, from P = corner `edge` to Q = the next corner;
-/// `ip` is the interval's end nearer P, `iq` the one nearer Q).
+/// A search node: root, the face entered and the interval on its entering edge (`slot`:
+/// the edge's slot in [`Faces`], from P = its corner to Q = the next corner; `ip` is the
+/// interval's end nearer P, `iq` the one nearer Q).
 #[derive(Clone, Copy)]
 struct Node {
     root: u32,
-    tri: u32,
-    edge: u8,
+    face: u32,
+    slot: u32,
     ip: End,
     iq: End,
 }
@@ -86,6 +87,10 @@ impl PartialOrd for Entry {
         Some(self.cmp(o))
     }
 }
+
+/// Corners of a face expanded from arrays on the stack (a bigger face, rare, from a
+/// vector).
+const CHAIN: usize = 32;
 
 /// Root-level pruning's slack: a root no longer than the best by this (relative) is kept.
 const SLACK: f64 = 1e-12;
@@ -113,12 +118,13 @@ pub enum Searched {
 /// [`search`], stopping once it has expanded more than `max_expanded` search nodes (the
 /// planner's work cap on the mesh).
 pub fn search_within(mesh: &NavMesh, start: Point, goal: Point, max_expanded: usize) -> Searched {
-    let starts = mesh.locate(start);
-    let goals = mesh.locate(goal);
+    let starts = mesh.locate_faces(start);
+    let goals = mesh.locate_faces(goal);
     if starts.is_empty() || goals.is_empty() {
         return Searched::NoPath(0);
     }
-    if starts.iter().any(|t| goals.contains(t)) {
+    // A face is convex: the ends in one see each other.
+    if starts.iter().any(|f| goals.contains(f)) {
         return Searched::Found(MeshPath {
             points: vec![start, goal],
             vertices: Vec::new(),
@@ -131,6 +137,7 @@ pub fn search_within(mesh: &NavMesh, start: Point, goal: Point, max_expanded: us
     scratch.begin(mesh.sector.len());
     let mut s = Search {
         mesh,
+        faces: &mesh.faces,
         goal,
         goals,
         scratch,
@@ -196,6 +203,7 @@ impl Scratch {
 
 struct Search<'a> {
     mesh: &'a NavMesh,
+    faces: &'a Faces,
     goal: Point,
     goals: Vec<u32>,
     scratch: Scratch,
@@ -205,7 +213,7 @@ struct Search<'a> {
 use Orientation::{Clockwise as Cw, Collinear as Co, CounterClockwise as Ccw};
 
 impl Search<'_> {
-    /// The search proper, from `start` in its triangles `starts`.
+    /// The search proper, from `start` in its faces `starts`.
     fn run(&mut self, start: Point, starts: &[u32], max_expanded: usize) -> Searched {
         let mesh = self.mesh;
         self.scratch.roots.push(Root {
@@ -215,17 +223,14 @@ impl Search<'_> {
             g: 0.0,
             fan: NONE,
         });
-        for &t in starts {
-            let tri = mesh.tris[t as usize];
-            for i in 0..3 {
-                let (p, q) = (tri[i], tri[(i + 1) % 3]);
-                if orient(mesh.points[p as usize], mesh.points[q as usize], start)
-                    == Orientation::Collinear
-                {
-                    continue; // The start is on this edge: the triangle beyond holds it too.
+        for &f in starts {
+            for k in self.faces.slots(f) {
+                let (p, q) = (self.faces.vertex[k], self.faces.vertex[self.next(k)]);
+                if start == mesh.points[p as usize] || start == mesh.points[q as usize] {
+                    continue; // The start is this corner: the face beyond holds it too.
                 }
                 let (x, y) = (self.vertex(0, p), self.vertex(0, q));
-                self.push_across(0, t, i, x, y);
+                self.push_across(0, k, x, y);
             }
         }
         self.flush();
@@ -246,7 +251,7 @@ impl Search<'_> {
                 self.expand(n);
                 // Intermediate pruning: a lone successor is expanded now, not queued.
                 match self.scratch.next.as_slice() {
-                    [one] if !self.goals.contains(&one.tri) => {
+                    [one] if !self.goals.contains(&one.face) => {
                         n = *one;
                         self.scratch.next.clear();
                     }
@@ -325,28 +330,64 @@ impl Search<'_> {
         }
     }
 
-    /// Queue the node seen from root `r` through the part [x, y] of edge `i` of triangle
-    /// `t` (x nearer the edge's start), into the triangle beyond it: not when that is a
-    /// wall, the part is one vertex, or the triangle beyond is a dead end (its other two
-    /// sides walls) without the goal.
-    fn push_across(&mut self, r: u32, t: u32, i: usize, x: End, y: End) {
+    /// The slot after `k` round its face.
+    fn next(&self, k: usize) -> usize {
+        let f = self.faces.face[k] as usize;
+        if k + 1 == self.faces.start[f + 1] as usize {
+            self.faces.start[f] as usize
+        } else {
+            k + 1
+        }
+    }
+
+    /// Queue the node seen from root `r` through the part [x, y] of the edge of slot `k`
+    /// (x nearer the edge's start), into the face beyond it: not when that is a wall, the
+    /// part is one vertex, or the face beyond is a dead end (its other sides walls)
+    /// without the goal.
+    fn push_across(&mut self, r: u32, k: usize, x: End, y: End) {
         if x.on_vertex && y.on_vertex && x.through == y.through {
             return;
         }
-        let a = self.mesh.adj[t as usize][i];
+        let a = self.faces.adj[k];
         if a == NONE {
             return;
         }
-        let (u, j) = (a / 3, (a % 3) as usize);
-        let row = self.mesh.adj[u as usize];
-        if row[(j + 1) % 3] == NONE && row[(j + 2) % 3] == NONE && !self.goals.contains(&u) {
+        let u = self.faces.face[a as usize];
+        if self.faces.ways[u as usize] < 2 && !self.goals.contains(&u) {
             return;
         }
+        let kn = self.next(k);
+        let (vx, vy) = (self.faces.vertex[k], self.faces.vertex[kn]);
+        let (px, py) = (self.mesh.points[vx as usize], self.mesh.points[vy as usize]);
+        let at = self.scratch.roots[r as usize].at;
+        if at != px && at != py && orient(px, py, at) == Co {
+            // The root is on the edge's line past an end (a straight run of a face's side,
+            // which a merged face has): it sees the edge end-on, so the way into the face
+            // beyond runs along the line to the nearer end and bends there. The run is on
+            // the face's closed side or on the root's cone's side ray, so the root sees
+            // that end. (A start inside the edge: the face beyond holds it too.)
+            let inside = |a: f64, b: f64, c: f64| a.min(b) <= c && c <= a.max(b);
+            if inside(px.x, py.x, at.x) && inside(px.y, py.y, at.y) {
+                return;
+            }
+            let near_x = (at - px).norm() <= (at - py).norm();
+            if let Some(nr) = self.new_root(r, if near_x { k } else { kn }) {
+                let (x, y) = (self.vertex(nr, vx), self.vertex(nr, vy));
+                self.push_node(nr, u, a, x, y);
+            }
+            return;
+        }
+        self.push_node(r, u, a, x, y);
+    }
+
+    /// Queue the node of root `r` into face `u` across its slot `a`, seen through [x, y]
+    /// (x nearer the start of the edge as the face behind has it).
+    fn push_node(&mut self, r: u32, u: u32, a: u32, x: End, y: End) {
         // Beyond, the edge runs the other way: P' is this edge's end, so ip' = y.
         self.scratch.next.push(Node {
             root: r,
-            tri: u,
-            edge: j as u8,
+            face: u,
+            slot: a,
             ip: y,
             iq: x,
         });
@@ -369,19 +410,18 @@ impl Search<'_> {
         self.scratch.next.clear();
     }
 
-    /// A new root at corner `c` of triangle `t` (reached from root `r`), or `None` when
+    /// A new root at the corner of slot `slot` (reached from root `r`), or `None` when
     /// that vertex's fan has no wall (a path never bends there) or was reached more
     /// cheaply before.
-    fn new_root(&mut self, r: u32, t: u32, c: usize) -> Option<u32> {
-        let slot = 3 * t as usize + c;
-        if !self.mesh.open[slot] {
+    fn new_root(&mut self, r: u32, slot: usize) -> Option<u32> {
+        if !self.faces.open[slot] {
             return None;
         }
-        let v = self.mesh.tris[t as usize][c];
+        let v = self.faces.vertex[slot];
         let at = self.mesh.points[v as usize];
         let from = &self.scratch.roots[r as usize];
         let g = from.g + (at - from.at).norm();
-        let fan = self.mesh.sector[slot];
+        let fan = self.faces.sector[slot];
         let best = self.scratch.best(fan);
         if g > best * (1.0 + SLACK) {
             return None;
@@ -420,26 +460,69 @@ impl Search<'_> {
         }
     }
 
+    /// The chain's first vertex (after Q = `chain[0]`) not right of `e`'s ray, and its
+    /// side (collinear or left); the chain ends at P, which is never right of it.
+    fn exit(&self, e: &End, chain: &[u32]) -> (usize, Orientation) {
+        for (j, &w) in chain.iter().enumerate().skip(1) {
+            let o = self.side(e, self.mesh.points[w as usize]);
+            if o != Cw {
+                return (j, o);
+            }
+        }
+        (chain.len() - 1, Co)
+    }
+
     fn expand(&mut self, n: Node) {
+        let faces = self.faces;
+        let (f, s) = (n.face, n.slot as usize);
+        let range = faces.slots(f);
+        // The face's corners from Q round to P (the chain beyond the entering edge P–Q),
+        // and each one's slot: chain edge j runs from chain[j] to chain[j + 1].
+        let (len, from) = (range.len(), s - range.start);
+        let mut chain = [0u32; CHAIN];
+        let mut slots = [0usize; CHAIN];
+        if len > CHAIN {
+            return self.expand_big(n);
+        }
+        for j in 0..len {
+            let k = range.start + (from + 1 + j) % len;
+            (chain[j], slots[j]) = (faces.vertex[k], k);
+        }
+        let (chain, slots) = (&chain[..len], &slots[..len]);
+        self.expand_chain(n, s, chain, slots);
+    }
+
+    /// [`Search::expand`] for a face of more than [`CHAIN`] corners.
+    fn expand_big(&mut self, n: Node) {
+        let faces = self.faces;
+        let range = faces.slots(n.face);
+        let s = n.slot as usize;
+        let (len, from) = (range.len(), s - range.start);
+        let slots: Vec<usize> = (0..len)
+            .map(|j| range.start + (from + 1 + j) % len)
+            .collect();
+        let chain: Vec<u32> = slots.iter().map(|&k| faces.vertex[k]).collect();
+        self.expand_chain(n, s, &chain, &slots);
+    }
+
+    fn expand_chain(&mut self, n: Node, s: usize, chain: &[u32], slots: &[usize]) {
         let mesh = self.mesh;
-        let (t, k) = (n.tri, n.edge as usize);
-        let tri = mesh.tris[t as usize];
-        let (kq, ko) = ((k + 1) % 3, (k + 2) % 3);
-        let [vp, vq, vo] = [tri[k], tri[kq], tri[ko]];
-        let [p, q, o] = [vp, vq, vo].map(|v| mesh.points[v as usize]);
+        let last = chain.len() - 1;
+        let (vq, vp) = (chain[0], chain[last]);
+        let [p, q] = [vp, vq].map(|v| mesh.points[v as usize]);
         let root = n.root;
         let r = self.scratch.roots[root as usize].at;
-        // Edge Q–O is the triangle's edge kq, O–P its edge ko.
-        let (eqo, eop) = (kq, ko);
+        let holds_goal = self.goals.contains(&n.face);
         if orient(p, q, r) == Co {
-            // A root on the entering edge is a corner of this triangle: all of it is seen.
+            // A root on the entering edge is a corner of this face: all of it is seen.
             if r == p || r == q {
-                if self.goals.contains(&t) {
+                if holds_goal {
                     self.goal_via(root);
                 }
-                let [xq, xo, xp] = [vq, vo, vp].map(|v| self.vertex(root, v));
-                self.push_across(root, t, eqo, xq, xo);
-                self.push_across(root, t, eop, xo, xp);
+                for e in 0..last {
+                    let (x, y) = (self.vertex(root, chain[e]), self.vertex(root, chain[e + 1]));
+                    self.push_across(root, slots[e], x, y);
+                }
             }
             return;
         }
@@ -448,75 +531,78 @@ impl Search<'_> {
             ip.on_vertex && ip.through == vp,
             iq.on_vertex && iq.through == vq,
         );
-        if self.goals.contains(&t) {
+        if holds_goal {
             let (gp, gq) = (self.side(&ip, self.goal), self.side(&iq, self.goal));
             if gp != Ccw && gq != Cw {
                 self.goal_via(root);
             } else if gp == Ccw && at_p {
-                if let Some(nr) = self.new_root(root, t, k) {
+                if let Some(nr) = self.new_root(root, s) {
                     self.goal_via(nr);
                 }
             } else if gq == Cw && at_q {
-                if let Some(nr) = self.new_root(root, t, kq) {
+                if let Some(nr) = self.new_root(root, slots[0]) {
                     self.goal_via(nr);
                 }
             }
         }
-        let (op, oq) = (self.side(&ip, o), self.side(&iq, o));
-        let xo = self.vertex(root, vo);
-        // Where the rays through ip and iq leave the triangle: on Q–O, at O, or on O–P.
-        let xp = match op {
-            Cw => self.hit(&ip, vo, vp),
-            Co => xo,
-            Ccw => self.hit(&ip, vq, vo),
+        // Where the rays through iq and ip leave the face: at chain vertex jq / jp
+        // (collinear) or on the chain edge before it (left).
+        let (jq, oq) = self.exit(&iq, chain);
+        let (jp, op) = self.exit(&ip, chain);
+        let xq = if oq == Co {
+            self.vertex(root, chain[jq])
+        } else {
+            self.hit(&iq, chain[jq - 1], chain[jq])
         };
-        let xq = match oq {
-            Ccw => self.hit(&iq, vq, vo),
-            Co => xo,
-            Cw => self.hit(&iq, vo, vp),
+        let xp = if op == Co {
+            self.vertex(root, chain[jp])
+        } else {
+            self.hit(&ip, chain[jp - 1], chain[jp])
         };
-        // Observable: the boundary from xq to xp (walking Q → O → P).
-        match (oq, op) {
-            (Ccw, Ccw) => self.push_across(root, t, eqo, xq, xp),
-            (Cw, Cw) => self.push_across(root, t, eop, xq, xp),
-            (Cw, Ccw) => {} // An empty cone.
-            _ => {
-                if oq == Ccw {
-                    self.push_across(root, t, eqo, xq, xo);
-                }
-                if op == Cw {
-                    self.push_across(root, t, eop, xo, xp);
-                }
-            }
+        // Observable: the chain from xq to xp, edge by edge.
+        let eq = if oq == Co { jq } else { jq - 1 };
+        for e in eq..jp {
+            let x = if e == eq {
+                xq
+            } else {
+                self.vertex(root, chain[e])
+            };
+            let y = if e + 1 == jp {
+                xp
+            } else {
+                self.vertex(root, chain[e + 1])
+            };
+            self.push_across(root, slots[e], x, y);
         }
-        // A cone's side through O needs no root there: past O on the cone's side is seen
-        // through [xq, O] or [O, xp] (and behind O from their ends, if it is a corner); on
-        // the far side the node beyond that side's ray (the same ray) does the same.
-        // Non-observable: behind an interval's end at a corner, with that corner the root
-        // (the ray through it cuts the triangle at xp or xq, or runs along O–P / Q–O).
+        // A cone's side through a corner needs no root there: past it on the cone's side
+        // is seen through the chain edges beside it (and behind it from their ends, if it
+        // is a corner); on the far side the node beyond that side's ray does the same.
+        // Non-observable: behind an interval's end at a corner, with that corner the root:
+        // the chain from where the ray through it leaves the face back to it.
         if at_p {
-            if let Some(nr) = self.new_root(root, t, k) {
-                let [xo, xp0] = [vo, vp].map(|v| self.vertex(nr, v));
-                match op {
-                    Ccw => {
-                        self.push_across(nr, t, eqo, xp, xo);
-                        self.push_across(nr, t, eop, xo, xp0);
-                    }
-                    Co => self.push_across(nr, t, eop, xo, xp0),
-                    Cw => self.push_across(nr, t, eop, xp, xp0),
+            if let Some(nr) = self.new_root(root, s) {
+                let e0 = if op == Co { jp } else { jp - 1 };
+                for e in e0..last {
+                    let x = if e == e0 && op != Co {
+                        xp
+                    } else {
+                        self.vertex(nr, chain[e])
+                    };
+                    let y = self.vertex(nr, chain[e + 1]);
+                    self.push_across(nr, slots[e], x, y);
                 }
             }
         }
         if at_q {
-            if let Some(nr) = self.new_root(root, t, kq) {
-                let [xq0, xo] = [vq, vo].map(|v| self.vertex(nr, v));
-                match oq {
-                    Cw => {
-                        self.push_across(nr, t, eqo, xq0, xo);
-                        self.push_across(nr, t, eop, xo, xq);
-                    }
-                    Co => self.push_across(nr, t, eqo, xq0, xo),
-                    Ccw => self.push_across(nr, t, eqo, xq0, xq),
+            if let Some(nr) = self.new_root(root, slots[0]) {
+                for e in 0..jq {
+                    let x = self.vertex(nr, chain[e]);
+                    let y = if e + 1 == jq && oq != Co {
+                        xq
+                    } else {
+                        self.vertex(nr, chain[e + 1])
+                    };
+                    self.push_across(nr, slots[e], x, y);
                 }
             }
         }

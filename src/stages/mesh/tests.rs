@@ -252,3 +252,137 @@ fn a_pinch_between_furniture_and_a_rooms_rim_is_closed() {
         p.points
     );
 }
+
+/// The blocked cells of a `w`-wide grid (row-major, `true` blocked) as unit squares, and
+/// the centres of its free cells.
+fn cells(blocked: &[bool], w: usize) -> (Vec<Ring>, Vec<Point>) {
+    let (mut rings, mut free) = (Vec::new(), Vec::new());
+    for (i, &b) in blocked.iter().enumerate() {
+        let (x, y) = ((i % w) as f64, (i / w) as f64);
+        if b {
+            rings.push(square(x, y, 1.0));
+        } else {
+            free.push(pt(x + 0.5, y + 0.5));
+        }
+    }
+    (rings, free)
+}
+
+/// Each face convex (corners counter-clockwise or straight on), its neighbours agreeing,
+/// and the faces tiling the free triangles (each triangle's centre in its face).
+fn check_faces(m: &NavMesh) {
+    let f = &m.faces;
+    let p = |s: usize| m.points[f.vertex[s] as usize];
+    let mut area = 0.0;
+    for face in 0..f.len() as u32 {
+        let r = f.slots(face);
+        let n = r.len();
+        assert!(n >= 3);
+        for k in r.clone() {
+            let at = |j: usize| r.start + (k - r.start + j) % n;
+            let (a, b, c) = (p(k), p(at(1)), p(at(2)));
+            let turn = orient(a, b, c);
+            assert!(
+                turn == Orientation::CounterClockwise
+                    || (turn == Orientation::Collinear && (b - a).dot(&(c - b)) > 0.0),
+                "face {face} not convex at {b:?}"
+            );
+            area += a.x * b.y - b.x * a.y;
+            assert_eq!(f.face[k], face);
+            let x = f.adj[k];
+            if x != NONE {
+                assert_eq!(f.adj[x as usize], k as u32);
+                let r2 = f.slots(f.face[x as usize]);
+                let after = r2.start + (x as usize - r2.start + 1) % r2.len();
+                assert_eq!(
+                    (f.vertex[x as usize], f.vertex[after]),
+                    (f.vertex[at(1)], f.vertex[k])
+                );
+            }
+        }
+    }
+    let tris: f64 = (0..m.tris.len() as u32)
+        .map(|t| signed_area2(&m.corners(t)))
+        .sum();
+    assert!(
+        (area - tris).abs() <= 1e-9 * tris.max(1.0),
+        "{area} vs {tris}"
+    );
+    for t in 0..m.tris.len() as u32 {
+        let c = m.corners(t);
+        let centre = pt(
+            (c[0].x + c[1].x + c[2].x) / 3.0,
+            (c[0].y + c[1].y + c[2].y) / 3.0,
+        );
+        let face = f.of_tri[t as usize];
+        assert!(f.slots(face).all(|k| {
+            let r = f.slots(face);
+            let next = r.start + (k - r.start + 1) % r.len();
+            orient(p(k), p(next), centre) == Orientation::CounterClockwise
+        }));
+    }
+}
+
+#[test]
+fn a_corridor_is_one_face() {
+    // A 1-wide corridor round a 3 × 1 block in a 5 × 3 box: four rectangles' worth of
+    // triangles merge into few faces (a straight corner allowed), and the path is the same.
+    let mesh = NavMesh::build(
+        &[
+            square(1.0, 1.0, 1.0),
+            square(2.0, 1.0, 1.0),
+            square(3.0, 1.0, 1.0),
+        ],
+        world(5.0, 3.0),
+    )
+    .unwrap();
+    check_faces(&mesh);
+    assert!(
+        mesh.faces.len() * 2 <= mesh.tris.len(),
+        "{} faces of {} triangles",
+        mesh.faces.len(),
+        mesh.tris.len()
+    );
+    let p = search(&mesh, pt(0.5, 1.5), pt(4.5, 1.5)).unwrap();
+    let want = 2.0 * (0.5f64.powi(2) + 0.5f64.powi(2)).sqrt() + 3.0;
+    assert!((p.length - want).abs() < 1e-12, "{} vs {want}", p.length);
+}
+
+// Native only: proptest is a native dev-dependency.
+#[cfg(not(target_arch = "wasm32"))]
+mod props {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+
+        #[test]
+        fn merged_faces_search_as_the_triangles(
+            (w, fill) in (4usize..20).prop_flat_map(|w| (Just(w), prop::collection::vec(0u8..100, w * w))),
+            density in 5u8..50,
+            pairs in prop::collection::vec((any::<prop::sample::Index>(), any::<prop::sample::Index>()), 1..8),
+        ) {
+            // Random grid maps (pinches, rooms, corridors with straight corners): the merged
+            // faces are convex and tile the free region, and their search finds the length
+            // the triangles' finds, or no path where it finds none.
+            let blocked: Vec<bool> = fill.iter().map(|&c| c < density).collect();
+            let (rings, free) = cells(&blocked, w);
+            prop_assume!(free.len() >= 2);
+            let Some(merged) = NavMesh::build(&rings, world(w as f64, w as f64)) else {
+                return Ok(());
+            };
+            check_faces(&merged);
+            let mut tri = merged.clone();
+            tri.faces = faces::Faces::triangles(&tri);
+            for (a, b) in &pairs {
+                let (s, g) = (free[a.index(free.len())], free[b.index(free.len())]);
+                let (m, t) = (search(&merged, s, g), search(&tri, s, g));
+                prop_assert_eq!(m.is_some(), t.is_some(), "{:?} → {:?}", s, g);
+                if let (Some(m), Some(t)) = (m, t) {
+                    prop_assert!((m.length - t.length).abs() <= 1e-9 * t.length.max(1.0), "{:?} → {:?}: {} vs {}", s, g, m.length, t.length);
+                }
+            }
+        }
+    }
+}
