@@ -180,6 +180,7 @@ impl Faces {
     }
 
     /// How many faces there are.
+    #[cfg(test)]
     pub fn len(&self) -> usize {
         self.start.len() - 1
     }
