@@ -536,7 +536,7 @@ impl EditableMesh {
     /// The mesh's free part after a patch: the cavity's free triangles (numbers `gone`)
     /// out, the free ones of the slots `made` in (in the gone numbers first, the last
     /// triangles moved down into those left over), and the adjacency, fans and locator
-    /// redone round them only.
+    /// redone round them only (the convex faces over the whole free part).
     fn refresh(&mut self, mut gone: Vec<u32>, made: &[u32]) {
         for &f in &gone {
             self.slot_of[f as usize] = NONE;
@@ -622,6 +622,10 @@ impl EditableMesh {
             let f = self.free[s as usize];
             m.grid.add(&m.points, &m.tris, f);
         }
+        // The convex faces the search walks, merged again over the whole free part: the
+        // one step of a patch that is still O(mesh) (one linear pass; a patch of the faces
+        // round the cavity alone is future work).
+        m.faces = super::faces::Faces::merge(m);
     }
 
     /// Drop the mesh's last free triangle (its number past the rest).
