@@ -45,8 +45,8 @@ impl Faces {
         Faces::of(mesh, true)
     }
 
-    /// The triangles themselves as faces (the merge's oracle in the tests).
-    #[cfg(test)]
+    /// The triangles themselves as faces (the merge's oracle in the native property test).
+    #[cfg(all(test, not(target_arch = "wasm32")))]
     pub fn triangles(mesh: &NavMesh) -> Faces {
         Faces::of(mesh, false)
     }

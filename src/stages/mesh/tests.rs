@@ -254,7 +254,8 @@ fn a_pinch_between_furniture_and_a_rooms_rim_is_closed() {
 }
 
 /// The blocked cells of a `w`-wide grid (row-major, `true` blocked) as unit squares, and
-/// the centres of its free cells.
+/// the centres of its free cells (for the native property test).
+#[cfg(not(target_arch = "wasm32"))]
 fn cells(blocked: &[bool], w: usize) -> (Vec<Ring>, Vec<Point>) {
     let (mut rings, mut free) = (Vec::new(), Vec::new());
     for (i, &b) in blocked.iter().enumerate() {
