@@ -3,7 +3,9 @@
 // figures (benches/wasm_big_maps.mjs → target/bench/wasm_big_maps.json) and, for the maps
 // the browser bench opened, the tab's memory (benches/browser_bench.mjs →
 // target/bench/browser_big_maps.json); each figure next to Polyanya's from the same run and
-// a met / not met per target. A piece that did not run leaves its columns empty with a note.
+// a met / not met per target. A figure that is missing says why: "not measured (why)" (a
+// piece that did not run or stopped early, a map whose run crashed, no peer), and counts as
+// not measured.
 // Reads only those files (no planning here). Usage: node benches/issue25.mjs
 import { existsSync, readFileSync } from "node:fs";
 
@@ -22,16 +24,18 @@ const DRAG_MS = 8, EDIT_MS = 16, MEMORY_MB = 300;
 
 const num = (x) => (typeof x === "number" && Number.isFinite(x) ? x : NaN);
 const f = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : "—");
-/** "figure" and met / not met against `bound` (— when either is missing). */
-function judged(figure, bound, d = 1) {
-  if (!Number.isFinite(figure) || !Number.isFinite(bound)) return { text: f(figure, d), met: null };
+/** A figure, or "not measured (why)" when it is missing. */
+const fig = (x, d, why) => (Number.isFinite(x) ? f(x, d) : `not measured (${why ?? "no figure"})`);
+/** "figure" and met / not met against `bound`; "not measured (why)" without the figure. */
+function judged(figure, bound, d = 1, why = null) {
+  if (!Number.isFinite(figure) || !Number.isFinite(bound)) return { text: fig(figure, d, why), met: null };
   const met = figure <= bound;
   return { text: `${f(figure, d)}, ${met ? "met" : "**not met**"}`, met };
 }
-/** Ours against Polyanya's: "ours vs theirs (ratio×), met" with the target ours ≤ 1.0 × theirs. */
-function versus(ours, theirs, d = 1) {
-  if (!Number.isFinite(ours)) return { text: "—", met: null };
-  if (!Number.isFinite(theirs)) return { text: `${f(ours, d)} vs — (no peer)`, met: null };
+/** Ours against Polyanya's: "ours vs theirs (ratio×), met" with the target ours ≤ 1.0 × theirs; a missing side "not measured (why)". */
+function versus(ours, theirs, d = 1, whyOurs = null, whyTheirs = null) {
+  if (!Number.isFinite(ours)) return { text: fig(ours, d, whyOurs), met: null };
+  if (!Number.isFinite(theirs)) return { text: `${f(ours, d)} vs ${fig(theirs, d, whyTheirs ?? "no peer")}`, met: null };
   const met = ours <= theirs;
   return { text: `${f(ours, d)} vs ${f(theirs, d)} (${(ours / theirs).toFixed(2)}×), ${met ? "met" : "**not met**"}`, met };
 }
@@ -45,6 +49,18 @@ if (!native) {
 }
 const wasmOf = new Map((wasm?.maps ?? []).map((m) => [m.map, m]));
 const tabOf = new Map((browser?.maps ?? []).map((m) => [m.map, m]));
+/** Why a map has no turnpath wasm figures (null: it has them). */
+function wasmWhy(w) {
+  if (!wasm) return "the wasm piece did not run or failed";
+  if (!w) return wasm.complete === false ? "the wasm piece stopped before this map" : "not in the wasm run";
+  return w.why ?? null;
+}
+/** Why a map has no Polyanya wasm figures (null: it has them). */
+function peerWasmWhy(w) {
+  if (!wasm || !w) return wasmWhy(w);
+  if (w.polyanya) return null;
+  return w.polyanya_why ?? (wasm.polyanya_note ? "no Polyanya wasm build" : "no Polyanya wasm figures");
+}
 console.log(
   `${native.note} A cell is 2 × 2 px (cell (x, y) covers [2x, 2x + 2] × [2y, 2y + 2] in the pixel-area frame, y down; ` +
     "a problem's ends at its cells' centres, (2x + 1, 2y + 1)); turnpath plans the map's scene at corner simplification 0 " +
@@ -73,8 +89,11 @@ console.log(
     "The drag, edit and memory bounds are applied to every map (a map smaller than the target's is judged by the same bound). " +
     `**lengths** = turnpath native vs Polyanya native and wasm (${TOL} relative) and turnpath wasm vs native (1e-9).\n`,
 );
-if (!wasm) console.log("No target/bench/wasm_big_maps.json: the wasm piece did not run or failed; its columns are empty.\n");
-else if (wasm.polyanya_note) console.log(`${wasm.polyanya_note}\n`);
+if (!wasm) console.log("No target/bench/wasm_big_maps.json: the wasm piece did not run or failed; its figures are not measured.\n");
+else {
+  if (wasm.complete === false) console.log("The wasm piece stopped before its last map (see target/bench/bench.log): the maps after are not measured in wasm.\n");
+  if (wasm.polyanya_note) console.log(`${wasm.polyanya_note}\n`);
+}
 if (!browser) console.log("No target/bench/browser_big_maps.json: the browser bench did not run or failed; the tab's memory is empty.\n");
 
 console.log("| map (cells) | graph: native; wasm | open native ms vs Polyanya | open wasm ms vs Polyanya wasm | query native ms vs Polyanya | query wasm ms vs Polyanya wasm | drag wasm CPU p95 ms (wall p95) | edit native CPU p95 ms | edit wasm CPU p95 ms | memory native peak MB | memory in the tab MB | lengths equal |");
@@ -89,23 +108,26 @@ for (const { turnpath: a, polyanya: b } of native.maps) {
   const pBake = num(b?.bake_query_cpu_ms ?? b?.bake_query_ms);
   const nativeEdits = (a.edits ?? []).filter((e) => e.invalid === null || e.invalid === undefined);
   const worst = (list) => (list.some(Number.isFinite) ? Math.max(...list.filter(Number.isFinite)) : NaN);
+  const [wWhy, pwWhy] = [wasmWhy(w), peerWasmWhy(w)];
+  const peerWhy = b ? null : "no native peer in this run";
   const cells = [
-    versus(num(a.open_cpu_ms), pBake),
-    versus(num(w?.open_cpu_ms), num(w?.polyanya?.bake_query_ms)),
+    versus(num(a.open_cpu_ms), pBake, 1, null, peerWhy),
+    versus(num(w?.open_cpu_ms), num(w?.polyanya?.bake_query_ms), 1, wWhy, pwWhy),
     // Without a CPU figure (no thread clock) the wall mean (marked).
-    Number.isFinite(num(a.query_cpu_ms)) ? versus(num(a.query_cpu_ms), pQuery, 2) : wall(versus(num(a.query_ms), pQuery, 2)),
-    versus(num(w?.query_cpu_ms), num(w?.polyanya?.query_ms), 2),
+    Number.isFinite(num(a.query_cpu_ms)) ? versus(num(a.query_cpu_ms), pQuery, 2, null, peerWhy) : wall(versus(num(a.query_ms), pQuery, 2, null, peerWhy)),
+    versus(num(w?.query_cpu_ms), num(w?.polyanya?.query_ms), 2, wWhy, pwWhy),
   ];
-  const drag = judged(num(w?.drag_cpu_p95_ms), DRAG_MS, 2);
-  drag.text += w ? ` (${f(num(w.drag_wall_p95_ms), 2)})` : "";
-  const editN = judged(worst(nativeEdits.map((e) => num(e.cpu_p95_ms))), EDIT_MS, 2);
-  const editW = judged(worst(Object.values(w?.edits ?? {}).map((e) => num(e.cpu_p95_ms))), EDIT_MS, 2);
-  const memN = judged(num(a.memory?.peak_mb), MEMORY_MB);
+  const drag = judged(num(w?.drag_cpu_p95_ms), DRAG_MS, 2, wWhy);
+  drag.text += w && !wWhy ? ` (${f(num(w.drag_wall_p95_ms), 2)})` : "";
+  const editN = judged(worst(nativeEdits.map((e) => num(e.cpu_p95_ms))), EDIT_MS, 2, "no valid edit");
+  const editW = judged(worst(Object.values(w?.edits ?? {}).map((e) => num(e.cpu_p95_ms))), EDIT_MS, 2, wWhy ?? "no edit");
+  const memN = judged(num(a.memory?.peak_mb), MEMORY_MB, 1, "no memory run");
   // Not opened in the tab: the wasm memory under Node (wasm_big_maps.mjs), not judged.
   const node = w?.memory?.wasm_mb === undefined ? "" : `; wasm under Node ${f(num(w.memory.wasm_mb))}`;
   const tm = tab?.memory;
   const heap = num(tm?.jsHeapPeak);
-  const memT = tab ? judged(heap + num(tm?.wasm), MEMORY_MB) : { text: `not opened in the tab${node}`, met: null };
+  const notInTab = browser ? `not opened in the tab${node}` : `not measured (the browser piece did not run or failed)${node}`;
+  const memT = tab ? judged(heap + num(tm?.wasm), MEMORY_MB, 1, "no heap figure") : { text: notInTab, met: null };
   if (tab) memT.text += ` (JS heaps ${f(heap)} + wasm ${f(num(tm?.wasm))}; renderer peak RSS ${f(num(tm?.rendererPeak))})`;
   [...cells, drag, editN, editW, memN].forEach(count);
   if (tab) count(memT);
@@ -119,7 +141,7 @@ for (const { turnpath: a, polyanya: b } of native.maps) {
   }
   if (w?.lengths_differ) differ.push(`${w.lengths_differ} wasm vs native`);
   if (w?.polyanya?.lengths_differ) differ.push(`${w.polyanya.lengths_differ} Polyanya wasm`);
-  const checked = [b ? "Polyanya" : null, w ? "wasm" : null, w?.polyanya ? "Polyanya wasm" : null].filter(Boolean);
+  const checked = [b ? "Polyanya" : null, w && !wWhy ? "wasm" : null, w?.polyanya ? "Polyanya wasm" : null].filter(Boolean);
   const lengths = differ.length ? `**${differ.join(", ")} differ** of ${ours.length}` : checked.length ? `all ${ours.length} (${checked.join(", ")})` : "no peer, no wasm";
   const graphs = `${(a.graphs ?? []).join(", ") || "—"}; ${(w?.graphs ?? []).join(", ") || "—"}`;
   const [wc, hc] = a.cells ?? [];

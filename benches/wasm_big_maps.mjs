@@ -6,39 +6,53 @@
 // after round; drag = the first problem's goal moved round a 3-cell circle, round after round;
 // edits = the native bench's furniture and wall corner, 60 frames each, through the app's
 // live-edit path (set_geometry + plan for an outer ring, set_scene + plan for a room's wall,
-// as www/engine.js hands them over). Every length must equal the native one to 1e-9 relative. CPU ms of this thread
-// (benches/cpu_clock.mjs), each figure a mean over a batch of at least the native run's
-// BATCH_MS (the case files' batch_ms), Polyanya's in its wasm likewise; drag and edit frames
-// also per frame (wall p50 / p95, CPU p95).
+// as www/engine.js hands them over). Every length must equal the native one to 1e-9
+// relative. CPU ms of this thread (benches/cpu_clock.mjs), each figure a mean over a batch of
+// at least the native run's BATCH_MS (the case files' batch_ms), Polyanya's in its wasm
+// likewise; drag and edit frames also per frame (wall p50 / p95, CPU p95).
 // Memory: each map again in a child Node process (`--memory FILE`): the wasm memory's size
 // after the map (it only grows: the engine's peak) and the process's peak resident set.
 // Polyanya as wasm32-wasip1 under node:wasi on the same free region (the *.peer.json files
-// the native bench wrote with --peer), when its wasm build is there. Prints a Markdown section.
+// the native bench wrote with --peer), when its wasm build is there (benches/polyanya_wasi.mjs).
+// Every map's three runs (turnpath's figures, `--map FILE`; its memory; Polyanya's) are
+// child processes (benches/child.mjs): a crash of Node in one (Polyanya's wasm aborted Node
+// on gen-city-1024: why in benches/polyanya_wasi.mjs) costs that run's figures on that map,
+// which the JSON and the tables name "not measured (why)"; the rest are measured.
+// Prints a Markdown section.
 // Usage: node benches/wasm_big_maps.mjs [--only NAME[,NAME…]] (or BENCH_MAPS=NAME[,NAME…]).
-// The rows' raw figures go to target/bench/wasm_big_maps.json for benches/issue25.mjs.
+// The rows' raw figures go to target/bench/wasm_big_maps.json for benches/issue25.mjs,
+// written again after every map (`complete: true` once the last is in).
 // BENCH_WASI_TARGET names Polyanya's wasm target (default wasm32-wasip1; a target that is
 // not installed shows the note a machine without it gets).
-import { execFileSync } from "node:child_process";
-import { closeSync, existsSync, mkdirSync, openSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
+import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
 import { createRequire } from "node:module";
 import { performance } from "node:perf_hooks";
-import { WASI } from "node:wasi";
+import { fileURLToPath } from "node:url";
+import { nodeChild } from "./child.mjs";
 import { CLOCK, batch, cpuMs } from "./cpu_clock.mjs";
+import { buildPolyanyaWasi, runPolyanyaWasi } from "./polyanya_wasi.mjs";
 
 const require = createRequire(import.meta.url);
 const root = new URL("..", import.meta.url).pathname;
+const self = fileURLToPath(import.meta.url);
 // The engine's instance, for its memory's size: wasm-bindgen's Node glue does not export it.
 let engineInstance = null;
-const Instance = WebAssembly.Instance;
-WebAssembly.Instance = new Proxy(Instance, {
-  construct(target, args) {
-    const i = Reflect.construct(target, args);
-    engineInstance ??= i;
-    return i;
-  },
-});
-const tp = require(root + "target/pkg-node/turnpath.js");
-WebAssembly.Instance = Instance;
+/** The wasm Engine's module (target/pkg-node), loaded on first use: only the children plan. */
+let tpModule = null;
+function engine() {
+  if (tpModule) return tpModule;
+  const Instance = WebAssembly.Instance;
+  WebAssembly.Instance = new Proxy(Instance, {
+    construct(target, args) {
+      const i = Reflect.construct(target, args);
+      engineInstance ??= i;
+      return i;
+    },
+  });
+  tpModule = require(root + "target/pkg-node/turnpath.js");
+  WebAssembly.Instance = Instance;
+  return tpModule;
+}
 const dir = root + "target/bench-scenes/maps/";
 const sorted = (v) => [...v].sort((a, b) => a - b);
 const at = (v, q) => (v.length ? sorted(v)[Math.min(v.length - 1, Math.floor(q * v.length))] : NaN);
@@ -48,7 +62,7 @@ const MB = 1024 * 1024;
 
 /** A fresh Engine with the map open and problem i planned; its scene object too. */
 function open(c, i) {
-  const e = new tp.Engine();
+  const e = new (engine().Engine)();
   e.set_full_graph(false);
   const scene = JSON.parse(e.open_movingai(c.text, 2, '{"simplify":0}'));
   [scene.start, scene.goal] = [c.queries[i].slice(0, 2), c.queries[i].slice(2)];
@@ -125,59 +139,15 @@ function edit(e, scene, ed, ends, flags, name) {
   return { wall, cpu, bad };
 }
 
-/** Polyanya (wasm32-wasip1, node:wasi) on the peer scenes, or why not. */
-function polyanyaWasi(files) {
-  const target = process.env.BENCH_WASI_TARGET || "wasm32-wasip1";
-  const wasmFile = root + `benches/polyanya/target/${target}/release/polyanya-bench.wasm`;
-  // Built every run (cargo does nothing when it is up to date): a wasm left from an older
-  // peer source would time another way.
-  try {
-    execFileSync("cargo", ["build", "--release", "--target", target, "--manifest-path", root + "benches/polyanya/Cargo.toml"], { stdio: ["ignore", "ignore", "inherit"] });
-  } catch {
-    return { note: `Polyanya's ${target} build failed or the target is not installed (\`make wasi-target\`: \`rustup target add ${target}\`); its wasm figures are skipped.` };
-  }
-  if (!files.length) return { note: "no *.peer.json (run the native bench with --peer, as `make bench` does): Polyanya's wasm figures are skipped." };
-  const outFile = root + "target/polyanya-wasi-maps.out";
-  const fd = openSync(outFile, "w");
-  const wasi = new WASI({
-    version: "preview1",
-    args: ["polyanya-bench", ...files.map((f) => `/maps/${f}`)],
-    preopens: { "/maps": dir },
-    stdout: fd,
-    returnOnExit: true,
-  });
-  const instance = new WebAssembly.Instance(new WebAssembly.Module(readFileSync(wasmFile)), wasi.getImportObject());
-  const code = wasi.start(instance);
-  closeSync(fd);
-  if (code !== 0) return { note: `polyanya-bench.wasm exited with ${code}: its wasm figures are skipped.` };
-  const lines = readFileSync(outFile, "utf8").split("\n").filter((l) => l.startsWith("{"));
-  lines.forEach((l) => console.error(l));
-  return { byFile: new Map(files.map((f, i) => [f, JSON.parse(lines[i] ?? "null")])) };
-}
-
-const rows = [], editRows = [], flags = [];
-// The batches' least CPU ms of the cases read (one value unless case files of two runs mix).
-const batchesMs = new Set();
-// Each map's figures for the one table of issue 25's targets (benches/issue25.mjs).
-const raw = [];
-// `--only NAME[,NAME…]`: the maps whose name holds one of them (as the native bench's --only).
-const onlyArg = process.argv.indexOf("--only");
-const onlyList = onlyArg >= 0 ? process.argv[onlyArg + 1] : (process.env.BENCH_MAPS ?? "");
-const only = onlyList.split(",").map((x) => x.trim()).filter(Boolean);
-if (!only.length) only.push("");
-const cases = readdirSync(dir).filter((n) => n.endsWith(".case.json") && only.some((o) => n.includes(o))).sort();
-const peerFiles = cases.map((f) => f.replace(".case.json", ".peer.json")).filter((f) => existsSync(dir + f));
-const peer = polyanyaWasi(peerFiles);
-for (const f of cases) {
-  const c = JSON.parse(readFileSync(dir + f, "utf8"));
+/** Turnpath's wasm figures on one case file (the `--map` child's work): the JSON row's fields and the problems found. */
+function measureMap(file) {
+  const c = JSON.parse(readFileSync(file, "utf8"));
+  const flags = [];
   const problems = c.queries.length - c.drags;
   const lengths = new Array(c.queries.length).fill(NaN);
   // The batches' least CPU ms, as the native run that wrote the case batched (its BATCH_MS).
   const batchMs = c.batch_ms;
-  if (!(batchMs > 0)) throw new Error(`${f} has no batch_ms: written by an older native bench; run \`cargo bench --bench big_maps\` again`);
-  batchesMs.add(batchMs);
   const opens = batch(1, 2, batchMs, false, () => open(c, 0).e.free());
-  const openCpu = opens.mean;
   const { e, scene } = open(c, 0);
   lengths[0] = e.length();
   // Which planner answered: "mesh", "query" or "full" (the open's, then the queries').
@@ -194,7 +164,6 @@ for (const f of cases) {
     else if (!same(e.length(), lengths[i])) repeatsDiffer++;
     planners.add(e.graph_mode());
   });
-  const queryCpu = asked.mean;
   e.set_ends(new Float64Array(c.queries[0]));
   e.plan();
   // Round the circle (its last frame is next to its first) until batchMs of CPU; the p95s
@@ -206,7 +175,6 @@ for (const f of cases) {
     if (round === 0) lengths[i] = e.length();
     else if (!same(e.length(), lengths[i])) repeatsDiffer++;
   });
-  const [frames, frameCpu] = [dragged.wall, dragged.cpu];
   if (repeatsDiffer) flags.push(`${c.map}: ${repeatsDiffer} repeated queries answered another length than their first`);
   let bad = 0;
   lengths.forEach((l, i) => {
@@ -219,45 +187,109 @@ for (const f of cases) {
   const ends = new Float64Array(c.queries[0]);
   e.set_ends(ends);
   const edits = {};
-  for (const ed of c.edits ?? []) if (ed) edits[ed.kind] = edit(e, scene, ed, ends, flags, c.map);
-  e.free();
-  // Memory: the map again in a child process.
-  let mem = {};
-  try {
-    mem = JSON.parse(execFileSync(process.execPath, [new URL(import.meta.url).pathname, "--memory", dir + f], { encoding: "utf8", maxBuffer: 1 << 24 }));
-  } catch (err) {
-    flags.push(`${c.map}: the memory run failed (${String(err).split("\n")[0]})`);
+  for (const ed of c.edits ?? []) {
+    const r = ed && edit(e, scene, ed, ends, flags, c.map);
+    if (r) edits[ed.kind] = { wall_p50_ms: at(r.wall, 0.5), wall_p95_ms: at(r.wall, 0.95), wall_max_ms: Math.max(...r.wall), cpu_p95_ms: at(r.cpu, 0.95), frames: r.wall.length, bad: r.bad };
   }
-  const p = peer.byFile?.get(f.replace(".case.json", ".peer.json"));
-  // Its batch of the problems in turn, timed inside its wasm as ours are here.
-  const pQuery = p?.problems_query?.cpu_ms ?? NaN;
-  const pBake = p ? (p.bake_query_cpu_ms ?? p.bake_query_ms) : NaN;
+  e.free();
+  const { wall: frames, cpu: frameCpu } = dragged;
+  console.error(JSON.stringify({ map: c.map, open_cpu_ms: opens.mean, query_cpu_ms: asked.mean, frames, frame_cpu: frameCpu }));
+  const row = {
+    map: c.map, graphs: [...planners], open_cpu_ms: opens.mean, open_calls: opens.calls, query_cpu_ms: asked.mean, query_calls: asked.calls,
+    drag_wall_p50_ms: at(frames, 0.5), drag_wall_p95_ms: at(frames, 0.95), drag_cpu_p95_ms: at(frameCpu, 0.95),
+    drag_cpu_ms: dragged.mean, drag_calls: dragged.calls, edits, lengths_differ: bad, lengths: lengths.length,
+  };
+  return { row, flags };
+}
+
+// The child's run for one map's turnpath figures: one JSON line on stdout.
+const mapArg = process.argv.indexOf("--map");
+if (mapArg >= 0) {
+  console.log(JSON.stringify(measureMap(process.argv[mapArg + 1])));
+  process.exit(0);
+}
+
+/** Polyanya's figures in its wasm on one peer scene (checked against the native lengths), or why there are none. */
+function peerOf(peer, f, c, flags) {
+  const file = f.replace(".case.json", ".peer.json");
+  if (peer.note) return { why: "no wasm32-wasip1 build" };
+  if (!existsSync(dir + file)) return { why: "no peer scene: the native bench ran without --peer" };
+  const r = runPolyanyaWasi(peer.wasm, dir, [file]);
+  if (!("lines" in r)) {
+    flags.push(`${c.map}: ${r.why}`);
+    return r;
+  }
+  const p = r.lines[0];
+  console.error(JSON.stringify({ map: c.map, polyanya: p }));
   let pBad = 0;
-  if (p) (p.queries ?? []).forEach((q, i) => {
+  (p.queries ?? []).forEach((q, i) => {
     const n = c.lengths[i];
     if (q.length !== n && !(Math.abs(q.length - n) <= 1e-5 * Math.max(q.length, n))) {
       pBad++;
       flags.push(`${c.map}, query ${i}: Polyanya wasm ${q.length} vs turnpath native ${n}`);
     }
   });
-  const f1 = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : "—");
-  console.error(JSON.stringify({ map: c.map, open_cpu_ms: openCpu, query_cpu_ms: queryCpu, frames, frame_cpu: frameCpu, memory: mem, polyanya: p ?? null }));
-  const editRaw = Object.fromEntries(Object.entries(edits).filter(([, r]) => r).map(([k, r]) => [k, { wall_p95_ms: at(r.wall, 0.95), cpu_p95_ms: at(r.cpu, 0.95), frames: r.wall.length, bad: r.bad }]));
-  raw.push({
-    map: c.map, graphs: [...planners], open_cpu_ms: openCpu, open_calls: opens.calls, query_cpu_ms: queryCpu, query_calls: asked.calls,
-    drag_wall_p50_ms: at(frames, 0.5), drag_wall_p95_ms: at(frames, 0.95), drag_cpu_p95_ms: at(frameCpu, 0.95),
-    drag_cpu_ms: dragged.mean, drag_calls: dragged.calls,
-    edits: editRaw, memory: mem, lengths_differ: bad, lengths: lengths.length,
-    polyanya: p ? { bake_query_ms: pBake, query_ms: pQuery, query_calls: p.problems_query?.calls ?? null, drag_query_ms: p.drag_query?.cpu_ms ?? null, lengths_differ: pBad, lengths: (p.queries ?? []).length } : null,
-  });
-  rows.push(`| ${c.map} | ${openCpu.toFixed(1)} | ${f1(pBake)} | ${f1(openCpu / pBake)}× | ${queryCpu.toFixed(3)} (${asked.calls}) | ${f1(pQuery, 3)} (${p?.problems_query?.calls ?? "—"}) | ${f1(queryCpu / pQuery, 2)}× | ${at(frames, 0.5).toFixed(2)} / ${at(frames, 0.95).toFixed(2)}; CPU ${f1(dragged.mean, 3)} / ${f1(at(frameCpu, 0.95), 3)} (${dragged.calls}) | ${[...planners].join(", ")} | ${bad ? `**${bad} differ**` : "all"} of ${lengths.length} |`);
-  const cell = (r) => (r ? `${f1(at(r.wall, 0.5), 2)} / ${f1(at(r.wall, 0.95), 2)} / ${f1(Math.max(...r.wall), 2)}; CPU ${f1(at(r.cpu, 0.95), 2)} (${r.wall.length} frames)${r.bad ? ` (**${r.bad} differ**)` : ""}` : "none");
-  const worst = Math.max(...Object.values(edits).filter(Boolean).map((r) => at(r.cpu, 0.95)));
-  const met = Number.isFinite(worst) ? (worst <= 16 ? "yes" : "**no**") : "—";
-  editRows.push(`| ${c.map} | ${cell(edits.furniture)} | ${cell(edits["wall corner"])} | ${met} | ${f1(mem.wasm_mb)} | ${f1(mem.rss_peak_mb)} |`);
+  // Its batch of the problems in turn, timed inside its wasm as ours are here.
+  const pBake = p.bake_query_cpu_ms ?? p.bake_query_ms;
+  return { polyanya: { bake_query_ms: pBake, query_ms: p.problems_query?.cpu_ms ?? NaN, query_calls: p.problems_query?.calls ?? null, drag_query_ms: p.drag_query?.cpu_ms ?? null, lengths_differ: pBad, lengths: (p.queries ?? []).length } };
 }
+
+const rows = [], editRows = [], flags = [];
+// The batches' least CPU ms of the cases read (one value unless case files of two runs mix).
+const batchesMs = new Set();
+// Each map's figures for the one table of issue 25's targets (benches/issue25.mjs).
+const raw = [];
+// `--only NAME[,NAME…]`: the maps whose name holds one of them (as the native bench's --only).
+const onlyArg = process.argv.indexOf("--only");
+const onlyList = onlyArg >= 0 ? process.argv[onlyArg + 1] : (process.env.BENCH_MAPS ?? "");
+const only = onlyList.split(",").map((x) => x.trim()).filter(Boolean);
+if (!only.length) only.push("");
+const cases = readdirSync(dir).filter((n) => n.endsWith(".case.json") && only.some((o) => n.includes(o))).sort();
+const peer = buildPolyanyaWasi();
+const jsonFile = root + "target/bench/wasm_big_maps.json";
+mkdirSync(root + "target/bench", { recursive: true });
+// Written after every map, `complete` only after the last: what ran is kept whatever stops the run.
+const save = (complete) => writeFileSync(jsonFile, JSON.stringify({ node: process.version, polyanya_note: peer.note ?? null, complete, maps: raw }));
+const f1 = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : "—");
+for (const f of cases) {
+  const c = JSON.parse(readFileSync(dir + f, "utf8"));
+  if (!(c.batch_ms > 0)) throw new Error(`${f} has no batch_ms: written by an older native bench; run \`cargo bench --bench big_maps\` again`);
+  batchesMs.add(c.batch_ms);
+  // Each side in its own child: a crash of either costs its figures on this map only.
+  const ours = nodeChild("turnpath wasm", [self, "--map", dir + f]);
+  const got = "out" in ours ? JSON.parse(ours.out.trim().split("\n").pop()) : null;
+  if (got) flags.push(...got.flags);
+  else flags.push(`${c.map}: ${ours.why}`);
+  const r = got?.row ?? { map: c.map, why: ours.why };
+  // Memory: the map again in a child process.
+  const m = nodeChild("the memory run", [self, "--memory", dir + f]);
+  if ("out" in m) r.memory = JSON.parse(m.out);
+  else flags.push(`${c.map}: ${m.why}`);
+  const mem = r.memory ?? {};
+  const pr = peerOf(peer, f, c, flags);
+  const p = pr.polyanya;
+  r.polyanya = p ?? null;
+  if (!p) r.polyanya_why = pr.why;
+  raw.push(r);
+  save(false);
+  const pCell = (x, d) => (p ? f1(x, d) : `not measured (${pr.why})`);
+  const ratio = (a, b, d) => (Number.isFinite(a / b) ? `${f1(a / b, d)}×` : "—");
+  if (got) {
+    const g = got.row;
+    rows.push(`| ${c.map} | ${g.open_cpu_ms.toFixed(1)} | ${pCell(p?.bake_query_ms, 1)} | ${ratio(g.open_cpu_ms, p?.bake_query_ms, 1)} | ${g.query_cpu_ms.toFixed(3)} (${g.query_calls}) | ${pCell(p?.query_ms, 3)} (${p?.query_calls ?? "—"}) | ${ratio(g.query_cpu_ms, p?.query_ms, 2)} | ${f1(g.drag_wall_p50_ms, 2)} / ${f1(g.drag_wall_p95_ms, 2)}; CPU ${f1(g.drag_cpu_ms, 3)} / ${f1(g.drag_cpu_p95_ms, 3)} (${g.drag_calls}) | ${g.graphs.join(", ")} | ${g.lengths_differ ? `**${g.lengths_differ} differ**` : "all"} of ${g.lengths} |`);
+  } else {
+    rows.push(`| ${c.map} | not measured (${ours.why}) | ${pCell(p?.bake_query_ms, 1)} | — | — | ${pCell(p?.query_ms, 3)} (${p?.query_calls ?? "—"}) | — | — | — | — |`);
+  }
+  const cell = (x) => (x ? `${f1(x.wall_p50_ms, 2)} / ${f1(x.wall_p95_ms, 2)} / ${f1(x.wall_max_ms, 2)}; CPU ${f1(x.cpu_p95_ms, 2)} (${x.frames} frames)${x.bad ? ` (**${x.bad} differ**)` : ""}` : got ? "none" : `not measured (${ours.why})`);
+  const edits = got?.row.edits ?? {};
+  const worst = Math.max(...Object.values(edits).map((x) => x.cpu_p95_ms));
+  const met = Number.isFinite(worst) ? (worst <= 16 ? "yes" : "**no**") : "—";
+  editRows.push(`| ${c.map} | ${cell(edits.furniture)} | ${cell(edits["wall corner"])} | ${met} | ${"out" in m ? f1(mem.wasm_mb) : `not measured (${m.why})`} | ${f1(mem.rss_peak_mb)} |`);
+}
+save(true);
 console.log(`\n### Real maps at scale in wasm (Node ${process.version}, Engine in query mode)\n`);
 console.log(`The maps and problems of the native tables above, 2 px per cell, simplification 0. open = \`Engine.open_movingai\` → \`set_scene\` → \`plan\`, a fresh Engine (CPU ms: ${CLOCK}; it includes reading the map's text, as the app's open does), beside Polyanya 0.18 as wasm32-wasip1 under \`node:wasi\` on the same free region (bake + one query, from its rings in memory; CPU ms); query = \`set_ends\` + \`plan\`, the six problems in turn, round after round (at least two) until the batch has used ${[...batchesMs].join(" / ")} ms of this thread's CPU (mean CPU ms per query; the calls in brackets), beside Polyanya's query on its baked mesh (the same six in turn, batched the same way inside its wasm); drag = the first problem's goal moved round a 3-cell circle, round after round likewise (wall ms per frame, p50 / p95; CPU ms, the batch's mean per frame / the p95 of each frame's; frames in brackets: on a shared machine the wall time includes waiting for a core); planner = the graph modes that answered (\`Engine.graph_mode\`: mesh, query or full). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n`);
+console.log("Each map is measured in three child Node processes (benches/child.mjs): turnpath's figures, its memory, and Polyanya's, the last with `--no-turbo-fast-api-calls` (node:wasi's fast calls can abort Node: benches/polyanya_wasi.mjs); a run that crashed leaves its cells \"not measured (why)\".\n");
 if (peer.note) console.log(`${peer.note}\n`);
 console.log("| map | open ms | Polyanya wasm bake + query ms | open ÷ P | query ms (calls) | Polyanya wasm query ms (calls) | query ÷ P | drag wall p50 / p95 ms; CPU mean / p95 (frames) | planner | lengths equal to native |");
 console.log("|---|---:|---:|---:|---:|---:|---:|---:|---|---|");
@@ -266,6 +298,4 @@ console.log("\nObstacle edits in wasm (the native bench's furniture and wall cor
 console.log("| map | furniture: wall p50 / p95 / max ms; CPU p95 | wall corner: the same | CPU p95 ≤ 16 ms | wasm memory MB | Node peak RSS MB |");
 console.log("|---|---:|---:|---|---:|---:|");
 editRows.forEach((r) => console.log(r));
-mkdirSync(root + "target/bench", { recursive: true });
-writeFileSync(root + "target/bench/wasm_big_maps.json", JSON.stringify({ node: process.version, polyanya_note: peer.note ?? null, maps: raw }));
 if (flags.length) console.log(`\nLengths that differ, and other problems:\n\n${flags.map((x) => `- ${x}`).join("\n")}`);
