@@ -17,9 +17,10 @@ const TIMEOUT_S = Number(process.env.BENCH_CHILD_TIMEOUT_S) || 3600;
 export function nodeChild(who, args) {
   const r = spawnSync(process.execPath, args, { encoding: "utf8", maxBuffer: 1 << 28, timeout: TIMEOUT_S * 1000, stdio: ["ignore", "pipe", "pipe"] });
   if (r.stderr) process.stderr.write(r.stderr);
-  // What it said: a panic's or an error's first line, else its last line.
+  // What it said: a Rust panic (its place and message: two lines), an error's first line, else its last line.
   const said = (r.stderr ?? "").split("\n").map((l) => l.trim()).filter(Boolean);
-  const last = said.find((l) => / panicked at /.test(l)) ?? said.find((l) => /^\w*Error\b/.test(l)) ?? said.pop() ?? "";
+  const panic = said.findIndex((l) => / panicked at /.test(l));
+  const last = panic >= 0 ? said.slice(panic, panic + 2).join(" ") : (said.find((l) => /^\w*Error\b/.test(l)) ?? said.pop() ?? "");
   if (r.error && /ETIMEDOUT/.test(String(r.error.message))) return { why: `${who} timed out after ${TIMEOUT_S} s` };
   if (r.error) return { why: `${who} did not run (${r.error.message})` };
   if (r.signal) return { why: `${who} crashed (signal ${r.signal})` };

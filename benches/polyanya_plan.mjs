@@ -12,13 +12,13 @@
 // Polyanya: the bench-only crate benches/polyanya/ (its own workspace), built natively and
 // for wasm32-wasip1 and run here under node:wasi. Prints a Markdown section.
 import { execFileSync } from "node:child_process";
-import { closeSync, existsSync, openSync, readFileSync } from "node:fs";
+import { existsSync, readFileSync } from "node:fs";
 import { basename } from "node:path";
 import { createRequire } from "node:module";
 import { performance } from "node:perf_hooks";
-import { WASI } from "node:wasi";
 // This thread's CPU ms: the clock every part of this piece reads (the peer's wasm the same one).
 import { cpuMs } from "./cpu_clock.mjs";
+import { buildPolyanyaWasi, runPolyanyaWasi } from "./polyanya_wasi.mjs";
 import { sceneFile } from "./scene_gen.mjs";
 
 const require = createRequire(import.meta.url);
@@ -54,30 +54,19 @@ const theirs = jsonLines(run(peer + "target/release/polyanya-bench", files));
 
 // --- wasm ----------------------------------------------------------------------------
 // Without the wasm32-wasip1 target (rustup could not fetch it) Polyanya's wasm columns are
-// skipped with a note, not the piece.
-let wasiNote = "";
-try {
-  run("cargo", ["build", "--release", "--target", "wasm32-wasip1", "--manifest-path", peer + "Cargo.toml"]);
-} catch {
-  wasiNote = "Polyanya's wasm32-wasip1 build failed (is the target installed? `make wasi-target`): its wasm columns are empty.";
-}
+// skipped with a note, not the piece; likewise when its child process crashes
+// (benches/polyanya_wasi.mjs: it runs there, apart from turnpath's figures).
+const built = buildPolyanyaWasi();
+let wasiNote = "note" in built ? built.note : "";
 function polyanyaWasi() {
-  if (wasiNote) return scenes.map(() => ({}));
-  const outFile = root + "target/polyanya-wasi.out";
-  const fd = openSync(outFile, "w");
-  const wasi = new WASI({
-    version: "preview1",
-    args: ["polyanya-bench", ...scenes.map((s) => `/scenes/${basename(s.file)}`)],
-    preopens: { "/scenes": root + "target/bench-scenes" },
-    stdout: fd,
-    returnOnExit: true,
-  });
-  const module = new WebAssembly.Module(readFileSync(peer + "target/wasm32-wasip1/release/polyanya-bench.wasm"));
-  const instance = new WebAssembly.Instance(module, wasi.getImportObject());
-  const code = wasi.start(instance);
-  closeSync(fd);
-  if (code !== 0) throw new Error(`polyanya-bench.wasm exited with ${code}`);
-  return jsonLines(readFileSync(outFile, "utf8"));
+  if (!("wasm" in built)) return scenes.map(() => ({}));
+  const r = runPolyanyaWasi(built.wasm, root + "target/bench-scenes", scenes.map((s) => basename(s.file)));
+  if (!("lines" in r)) {
+    wasiNote = `${r.why}: its wasm columns are empty.`;
+    return scenes.map(() => ({}));
+  }
+  r.lines.forEach((l) => console.error(JSON.stringify(l)));
+  return r.lines;
 }
 const theirsWasm = polyanyaWasi();
 

@@ -29,12 +29,27 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
 rm -f target/bench/big_maps.json target/bench/wasm_big_maps.json target/bench/browser_big_maps.json
 
 status=0
+# A piece that fails (non-zero exit, a crash) is reported with the end of its stderr, and the
+# run goes on with the next piece; `make bench` exits non-zero at the end.
+err=target/bench/piece.err
 piece() { # name, command…
   local name=$1; shift
   if [ -n "${BENCH_PIECES:-}" ] && [[ ",$BENCH_PIECES," != *",$name,"* ]]; then return 0; fi
   echo "== $name: $*" >> "$log"
-  if ! "$@" 2>> "$log" | tee -a "$log" | sed -n '/^###/,$p' | tee -a "$out"; then
-    echo "(bench piece '$name' failed; see $log)" | tee -a "$out"
+  # Its stderr into the log as it comes and into $err for the tail (fd 3: its stdout, past
+  # the stderr pipe, into the report's).
+  { "$@" 2>&1 >&3 3>&- | tee -a "$log" > "$err"; } 3>&1 | tee -a "$log" | sed -n '/^###/,$p' | tee -a "$out"
+  local rc=$? how
+  if [ "$rc" -ne 0 ]; then
+    how="exit code $rc"
+    [ "$rc" -gt 128 ] && how="signal SIG$(kill -l $((rc - 128)))"
+    {
+      echo "(bench piece '$name' failed, $how; the end of its stderr, all of it in $log:)"
+      echo
+      echo '```'
+      tail -n 15 "$err" | cut -c1-300
+      echo '```'
+    } | tee -a "$out"
     status=1
   fi
   echo | tee -a "$out"

@@ -276,9 +276,9 @@ for (const f of cases) {
   const ratio = (a, b, d) => (Number.isFinite(a / b) ? `${f1(a / b, d)}×` : "—");
   if (got) {
     const g = got.row;
-    rows.push(`| ${c.map} | ${g.open_cpu_ms.toFixed(1)} | ${pCell(p?.bake_query_ms, 1)} | ${ratio(g.open_cpu_ms, p?.bake_query_ms, 1)} | ${g.query_cpu_ms.toFixed(3)} (${g.query_calls}) | ${pCell(p?.query_ms, 3)} (${p?.query_calls ?? "—"}) | ${ratio(g.query_cpu_ms, p?.query_ms, 2)} | ${f1(g.drag_wall_p50_ms, 2)} / ${f1(g.drag_wall_p95_ms, 2)}; CPU ${f1(g.drag_cpu_ms, 3)} / ${f1(g.drag_cpu_p95_ms, 3)} (${g.drag_calls}) | ${g.graphs.join(", ")} | ${g.lengths_differ ? `**${g.lengths_differ} differ**` : "all"} of ${g.lengths} |`);
+    rows.push(`| ${c.map} | ${g.open_cpu_ms.toFixed(1)} | ${pCell(p?.bake_query_ms, 1)} | ${ratio(g.open_cpu_ms, p?.bake_query_ms, 1)} | ${g.query_cpu_ms.toFixed(3)} (${g.query_calls}) | ${pCell(p?.query_ms, 3)}${p ? ` (${p.query_calls ?? "—"})` : ""} | ${ratio(g.query_cpu_ms, p?.query_ms, 2)} | ${f1(g.drag_wall_p50_ms, 2)} / ${f1(g.drag_wall_p95_ms, 2)}; CPU ${f1(g.drag_cpu_ms, 3)} / ${f1(g.drag_cpu_p95_ms, 3)} (${g.drag_calls}) | ${g.graphs.join(", ")} | ${g.lengths_differ ? `**${g.lengths_differ} differ**` : "all"} of ${g.lengths} |`);
   } else {
-    rows.push(`| ${c.map} | not measured (${ours.why}) | ${pCell(p?.bake_query_ms, 1)} | — | — | ${pCell(p?.query_ms, 3)} (${p?.query_calls ?? "—"}) | — | — | — | — |`);
+    rows.push(`| ${c.map} | not measured (${ours.why}) | ${pCell(p?.bake_query_ms, 1)} | — | — | ${pCell(p?.query_ms, 3)}${p ? ` (${p.query_calls ?? "—"})` : ""} | — | — | — | — |`);
   }
   const cell = (x) => (x ? `${f1(x.wall_p50_ms, 2)} / ${f1(x.wall_p95_ms, 2)} / ${f1(x.wall_max_ms, 2)}; CPU ${f1(x.cpu_p95_ms, 2)} (${x.frames} frames)${x.bad ? ` (**${x.bad} differ**)` : ""}` : got ? "none" : `not measured (${ours.why})`);
   const edits = got?.row.edits ?? {};
