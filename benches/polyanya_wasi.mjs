@@ -10,11 +10,13 @@
 // which may finish a garbage collection inside the fast call. That collection ran the WASI
 // object's weak callback while the program was still in it (~WASI → uvwasi_destroy), and
 // uvwasi's destroy of the fd table's mutex, held by the running fd_write, fails (EBUSY):
-// libuv aborts without a word. A big map's memory growth made the collection due just when
-// the peer printed its figures, so all of them were lost; no stack or memory setting
-// changes that. `--no-turbo-fast-api-calls` makes every WASI call an ordinary API call, which
-// may collect safely; the child runs with it (only the peer's calls to the clock and to
-// stdout are affected: a few per batch of queries, each well under a microsecond).
+// libuv aborts without a word. The wasm memory's growth counts as external memory, so on a
+// big map a collection was due when the peer printed its figures, and all of them were
+// lost; no stack or memory setting changes that. (A wasip1 program that grows its memory by
+// 32 MB and then prints 20,000 lines aborted Node 20.20 three times in three; 16 MB did not.)
+// `--no-turbo-fast-api-calls` makes every WASI call an ordinary API call, which may collect
+// safely (the same program: three runs in three clean); the child runs with it. Only the
+// peer's calls to the clock and to stdout are affected: a few per batch of queries.
 //
 // As a program: node --no-turbo-fast-api-calls benches/polyanya_wasi.mjs WASM DIR FILE…
 // runs WASM with DIR preopened as /maps on /maps/FILE…; the peer's JSON lines on stdout.
