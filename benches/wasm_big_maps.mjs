@@ -212,7 +212,7 @@ if (mapArg >= 0) {
 /** Polyanya's figures in its wasm on one peer scene (checked against the native lengths), or why there are none. */
 function peerOf(peer, f, c, flags) {
   const file = f.replace(".case.json", ".peer.json");
-  if (peer.note) return { why: "no wasm32-wasip1 build" };
+  if (peer.note) return { why: "no Polyanya wasm build: see the note above the table" };
   if (!existsSync(dir + file)) return { why: "no peer scene: the native bench ran without --peer" };
   const r = runPolyanyaWasi(peer.wasm, dir, [file]);
   if (!("lines" in r)) {
