@@ -15,7 +15,9 @@
 //! over batches that ran at least `BATCH_MS` of CPU; the raw figures are JSON lines on
 //! stderr):
 //! - open: the `.map` text → cells → outlines → scene → the first problem's path, a fresh
-//!   planner (what the app does when a file is chosen, after reading it);
+//!   planner (what the app does when a file is chosen, after reading it), the problem's
+//!   ends given to the importer as Polyanya is given its query (a file opened without ends
+//!   also sweeps the map for its own: `OccupancyMap::free_ends`);
 //! - plan: the scene in memory → the first path, a fresh planner (Polyanya's bake +
 //!   query starts from its rings in memory too);
 //! - query: the six problems in turn on one planner (the ends moved across the map; the
@@ -41,7 +43,7 @@ use turnpath::stages::outline::{trace_outlines, Lattice};
 #[path = "common/grid_maps.rs"]
 #[allow(dead_code)]
 mod grid_maps;
-use grid_maps::{cell_centre as centre, map_scene, Grid, Rng, CELL_PX};
+use grid_maps::{cell_centre as centre, map_scene_at, Grid, Rng, CELL_PX};
 #[path = "common/map_edits.rs"]
 mod map_edits;
 #[path = "big_maps/report.rs"]
@@ -182,9 +184,7 @@ fn generated_cases() -> Vec<Case> {
 
 /// The open: `.map` text → the first path (fresh planner), and the scene it planned.
 fn open(text: &str, start: Point, goal: Point) -> (Scene, Plan) {
-    let mut scene = map_scene(text);
-    scene.start = start;
-    scene.goal = goal;
+    let scene = map_scene_at(text, Some((start, goal)));
     let p = Planner::default().plan(&scene, &options());
     (scene, p)
 }
@@ -451,13 +451,11 @@ fn measure_mesh(case: &Case, queries: &[[Point; 2]], drags: usize) -> serde_json
         ..Default::default()
     };
     let [s0, g0] = queries[0];
-    let mut scene = map_scene(&case.text);
-    [scene.start, scene.goal] = [s0, g0];
+    let scene = map_scene_at(&case.text, Some((s0, g0)));
     let first = Planner::default().plan(&scene, &mesh);
     let runs = 3;
     let opens = batch(1, runs, false, |_| {
-        let mut s = map_scene(&case.text);
-        [s.start, s.goal] = [s0, g0];
+        let s = map_scene_at(&case.text, Some((s0, g0)));
         Planner::default().plan(&s, &mesh).length
     });
     let plans = batch(1, runs, false, |_| {

@@ -1,8 +1,8 @@
 // Real maps at scale in wasm under Node (issue 25): the maps and problems benches/big_maps.rs
 // wrote to target/bench-scenes/maps/*.case.json (run `cargo bench --bench big_maps` first;
 // `make bench` does), planned by the wasm Engine (target/pkg-node, `make pkg-node`) in query
-// mode: open = Engine.open_movingai (2 px per cell, simplification 0) → set_scene → plan, a
-// fresh Engine; query = set_ends + plan on the same Engine, the six problems in turn, round
+// mode: open = Engine.open_movingai (2 px per cell, simplification 0) → set_ends → plan, a
+// fresh Engine (as the app's worker opens a map: the importer keeps its scene); query = set_ends + plan on the same Engine, the six problems in turn, round
 // after round; drag = the first problem's goal moved round a 3-cell circle, round after round;
 // edits = the native bench's furniture and wall corner, 60 frames each, through the app's
 // live-edit path (set_geometry + plan for an outer ring, set_scene + plan for a room's wall,
@@ -46,15 +46,26 @@ const same = (l, n) => Math.abs(l - n) <= 1e-9 * Math.max(l, n) || l === n || (l
 const PROBLEMS = 6;
 const MB = 1024 * 1024;
 
-/** A fresh Engine with the map open and problem i planned; its scene object too. */
+/**
+ * A fresh Engine with the map open and problem i planned, as the app's worker opens a map
+ * (www/worker.js `open`): the importer keeps the scene it made, only the ends are moved
+ * (set_ends), no JSON goes back in; the scene's JSON text too (the page parses it, on its
+ * own thread: `sceneOf` here, outside the timed open).
+ */
 function open(c, i) {
   const e = new tp.Engine();
   e.set_full_graph(false);
-  const scene = JSON.parse(e.open_movingai(c.text, 2, '{"simplify":0}'));
-  [scene.start, scene.goal] = [c.queries[i].slice(0, 2), c.queries[i].slice(2)];
-  e.set_scene(JSON.stringify(scene));
+  const text = e.open_movingai(c.text, 2, '{"simplify":0}');
+  e.set_ends(new Float64Array(c.queries[i]));
   e.plan();
-  return { e, scene };
+  return { e, text };
+}
+
+/** The scene object of an open's JSON text, with problem i's ends (as the Engine holds it). */
+function sceneOf(text, c, i) {
+  const scene = JSON.parse(text);
+  [scene.start, scene.goal] = [c.queries[i].slice(0, 2), c.queries[i].slice(2)];
+  return scene;
 }
 
 // The child's run for the memory figure: open, then the problems in turn on one Engine.
@@ -178,7 +189,9 @@ for (const f of cases) {
   batchesMs.add(batchMs);
   const opens = batch(1, 2, batchMs, false, () => open(c, 0).e.free());
   const openCpu = opens.mean;
-  const { e, scene } = open(c, 0);
+  const opened = open(c, 0);
+  const e = opened.e;
+  const scene = sceneOf(opened.text, c, 0);
   lengths[0] = e.length();
   // Which planner answered: "mesh", "query" or "full" (the open's, then the queries').
   const planners = new Set([e.graph_mode()]);
@@ -257,7 +270,7 @@ for (const f of cases) {
   editRows.push(`| ${c.map} | ${cell(edits.furniture)} | ${cell(edits["wall corner"])} | ${met} | ${f1(mem.wasm_mb)} | ${f1(mem.rss_peak_mb)} |`);
 }
 console.log(`\n### Real maps at scale in wasm (Node ${process.version}, Engine in query mode)\n`);
-console.log(`The maps and problems of the native tables above, 2 px per cell, simplification 0. open = \`Engine.open_movingai\` → \`set_scene\` → \`plan\`, a fresh Engine (CPU ms: ${CLOCK}; it includes reading the map's text, as the app's open does), beside Polyanya 0.18 as wasm32-wasip1 under \`node:wasi\` on the same free region (bake + one query, from its rings in memory; CPU ms); query = \`set_ends\` + \`plan\`, the six problems in turn, round after round (at least two) until the batch has used ${[...batchesMs].join(" / ")} ms of this thread's CPU (mean CPU ms per query; the calls in brackets), beside Polyanya's query on its baked mesh (the same six in turn, batched the same way inside its wasm); drag = the first problem's goal moved round a 3-cell circle, round after round likewise (wall ms per frame, p50 / p95; CPU ms, the batch's mean per frame / the p95 of each frame's; frames in brackets: on a shared machine the wall time includes waiting for a core); planner = the graph modes that answered (\`Engine.graph_mode\`: mesh, query or full). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n`);
+console.log(`The maps and problems of the native tables above, 2 px per cell, simplification 0. open = \`Engine.open_movingai\` → \`set_ends\` → \`plan\`, a fresh Engine (the importer keeps the scene it made, as in the app's worker) (CPU ms: ${CLOCK}; it includes reading the map's text, as the app's open does), beside Polyanya 0.18 as wasm32-wasip1 under \`node:wasi\` on the same free region (bake + one query, from its rings in memory; CPU ms); query = \`set_ends\` + \`plan\`, the six problems in turn, round after round (at least two) until the batch has used ${[...batchesMs].join(" / ")} ms of this thread's CPU (mean CPU ms per query; the calls in brackets), beside Polyanya's query on its baked mesh (the same six in turn, batched the same way inside its wasm); drag = the first problem's goal moved round a 3-cell circle, round after round likewise (wall ms per frame, p50 / p95; CPU ms, the batch's mean per frame / the p95 of each frame's; frames in brackets: on a shared machine the wall time includes waiting for a core); planner = the graph modes that answered (\`Engine.graph_mode\`: mesh, query or full). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n`);
 if (peer.note) console.log(`${peer.note}\n`);
 console.log("| map | open ms | Polyanya wasm bake + query ms | open ÷ P | query ms (calls) | Polyanya wasm query ms (calls) | query ÷ P | drag wall p50 / p95 ms; CPU mean / p95 (frames) | planner | lengths equal to native |");
 console.log("|---|---:|---:|---:|---:|---:|---:|---:|---|---|");

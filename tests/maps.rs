@@ -468,3 +468,41 @@ mod properties {
         }
     }
 }
+
+// The benchmark's generated maps (cities, mazes, random fill, rooms with doors).
+#[path = "../benches/common/grid_maps.rs"]
+#[allow(dead_code)]
+mod grid_maps;
+
+/// The app's open of a `.map` (the scene found on the cells, `open_movingai`) is the scene
+/// of the map's pixels (`parse_movingai` → `scene`) to the bit, on the benchmark's kinds of
+/// map, unsimplified and simplified, at 1 to 3 px a cell.
+#[test]
+fn moving_ai_opens_are_the_scenes_of_their_pixels() {
+    use grid_maps::{city, maze, random, rooms, Rng};
+    use turnpath::scene::movingai::open_movingai;
+    let mut rng = Rng(20261225);
+    let n = 96;
+    let grids = [
+        city(n, &mut rng),
+        maze(n, 4, &mut rng),
+        random(n, 10, &mut rng),
+        random(n, 40, &mut rng),
+        rooms(n, 13, &mut rng),
+    ];
+    for g in &grids {
+        let text = g.map_text();
+        for cell_px in 1..=3 {
+            for tolerance in [0.0, 1.5] {
+                let (cells, opened) = open_movingai(&text, cell_px, tolerance, None).unwrap();
+                let pixels = parse_movingai(&text, cell_px).unwrap();
+                assert_eq!(cells.upscaled(cell_px).unwrap(), pixels);
+                assert_eq!(
+                    opened,
+                    pixels.scene(false, tolerance),
+                    "{cell_px} px, {tolerance}"
+                );
+            }
+        }
+    }
+}

@@ -23,10 +23,21 @@ impl Rng {
 pub const CELL_PX: usize = 2;
 
 /// The scene the importer makes of Moving AI `.map` text: [`CELL_PX`] px per cell, corner
-/// simplification 0 (the map's edge a wall, concave walls kept), the importer's ends.
+/// simplification 0 (the map's edge a wall, concave walls kept), the importer's ends (its
+/// JSON reads back to the same scene: tests/maps.rs).
 pub fn map_scene(text: &str) -> turnpath::scene::Scene {
-    let map = turnpath::scene::movingai::parse_movingai(text, CELL_PX).expect("map");
-    turnpath::scene::Scene::from_json(&map.scene_json(false, 0.0)).expect("scene")
+    map_scene_at(text, None)
+}
+
+/// [`map_scene`] with `ends` as its start and goal when given (the importer then does not
+/// choose its own).
+pub fn map_scene_at(
+    text: &str,
+    ends: Option<(turnpath::geom::Point, turnpath::geom::Point)>,
+) -> turnpath::scene::Scene {
+    turnpath::scene::movingai::open_movingai(text, CELL_PX, 0.0, ends)
+        .expect("map")
+        .1
 }
 
 /// Cell `(x, y)`'s centre in the pixels of a [`map_scene`].

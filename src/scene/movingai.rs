@@ -10,7 +10,9 @@
 //! assert_eq!(map.blocked(false).iter().filter(|&&b| b == 1).count(), 8);
 //! ```
 
+use crate::geom::Point;
 use crate::scene::occupancy::{Cell, OccupancyMap};
+use crate::scene::Scene;
 use crate::Error;
 
 /// Pixels per cell side when a `.map` opens (a 1-cell corridor is 2 px wide).
@@ -50,6 +52,27 @@ fn clip(line: &str) -> String {
 
 /// Parse a `.map` with each cell as `cell_px × cell_px` pixels.
 pub fn parse_movingai(text: &str, cell_px: usize) -> Result<OccupancyMap, Error> {
+    parse_cells(text, cell_px)?.upscaled(cell_px)
+}
+
+/// A `.map` opened as the app opens it: its cells (one pixel each, as [`parse_movingai`]
+/// with `cell_px` 1 reads them) and the scene of the map at `cell_px` per cell, which is
+/// [`OccupancyMap::scene`] of [`parse_movingai`]`(text, cell_px)`, found on the cells
+/// ([`OccupancyMap::scene_scaled`]: no pixels are made unless `tolerance` simplifies), with
+/// `ends` as its start and goal when given (else the map's [`OccupancyMap::free_ends`]).
+pub fn open_movingai(
+    text: &str,
+    cell_px: usize,
+    tolerance: f64,
+    ends: Option<(Point, Point)>,
+) -> Result<(OccupancyMap, Scene), Error> {
+    let map = parse_cells(text, cell_px)?;
+    let scene = map.scene_scaled(cell_px, false, tolerance, ends);
+    Ok((map, scene))
+}
+
+/// The cells of a `.map` (one pixel each), its sides checked for `cell_px` per cell.
+fn parse_cells(text: &str, cell_px: usize) -> Result<OccupancyMap, Error> {
     if !(1..=CELL_PX_MAX).contains(&cell_px) {
         return Err(Error::BadOption {
             name: "cell_px".into(),
@@ -100,6 +123,15 @@ pub fn parse_movingai(text: &str, cell_px: usize) -> Result<OccupancyMap, Error>
             )
         })?;
         let line = line.trim_end();
+        // The common case, one byte a cell, read by a table; anything else (a row of
+        // another length, a character that is not a terrain) is named below.
+        if line.len() == width && line.bytes().all(|b| TERRAIN[b as usize].is_some()) {
+            cells.extend(
+                line.bytes()
+                    .map(|b| TERRAIN[b as usize].unwrap_or(Cell::Free)),
+            );
+            continue;
+        }
         if line.chars().count() != width {
             return Err(bad(
                 format!("row {row}"),
@@ -130,8 +162,21 @@ pub fn parse_movingai(text: &str, cell_px: usize) -> Result<OccupancyMap, Error>
     }
     let mut map = OccupancyMap::new(width, height, cells)?;
     map.units = Some(("cell".into(), 1.0));
-    map.upscaled(cell_px)
+    Ok(map)
 }
+
+/// Each byte's terrain: `None` for a byte that is none (the slow path names it).
+const TERRAIN: [Option<Cell>; 256] = {
+    let mut t = [None; 256];
+    t[b'.' as usize] = Some(Cell::Free);
+    t[b'G' as usize] = Some(Cell::Free);
+    t[b'S' as usize] = Some(Cell::Free);
+    t[b'@' as usize] = Some(Cell::Occupied);
+    t[b'O' as usize] = Some(Cell::Occupied);
+    t[b'T' as usize] = Some(Cell::Occupied);
+    t[b'W' as usize] = Some(Cell::Occupied);
+    t
+};
 
 #[cfg(test)]
 mod tests {

@@ -292,7 +292,63 @@ impl MapObstacles {
 /// too, but it makes every room a hole of one obstacle, which the planner's hole bridges
 /// handle worse.)
 pub fn mask_obstacles(blocked: &[u8], width: usize, height: usize, tolerance: f64) -> MapObstacles {
+    mask_obstacles_scaled(blocked, width, height, 1, tolerance)
+}
+
+/// [`mask_obstacles`] of the mask with each cell of `blocked` (`width × height` cells)
+/// drawn `n × n` px, traced on the cells: n² times fewer pixels, the same rings vertex for
+/// vertex (the tests compare them). A crack ring turns only where cells meet, and the scan
+/// meets the rings in the order of their cells, so each ring of the pixels is the cells'
+/// ring with its lattice points scaled; the margin copying the map's edge is one cell wide
+/// here and one pixel wide in the pixels, so its lattice points map to the pixel margin's.
+/// Only the corner simplification looks at pixels: their mask is made when it runs.
+pub fn mask_obstacles_scaled(
+    blocked: &[u8],
+    width: usize,
+    height: usize,
+    n: usize,
+    tolerance: f64,
+) -> MapObstacles {
     assert_eq!(blocked.len(), width * height, "blocked map size");
+    assert!(n >= 1, "pixels per cell");
+    let padded = edge_padded(blocked, width, height);
+    let mut outlines = trace_outlines(&padded, width + 2, height + 2);
+    if n > 1 {
+        // The padded cells' lattice → the padded pixels': the margin is a pixel wide.
+        let k = n as i32;
+        let px = |c: i32, side: i32| match c {
+            0 => 0,
+            c if c > side + 1 => side * k + 2,
+            c => (c - 1) * k + 1,
+        };
+        let (w, h) = (width as i32, height as i32);
+        for o in &mut outlines {
+            for ring in std::iter::once(&mut o.exterior).chain(o.interiors.iter_mut()) {
+                for p in ring.iter_mut() {
+                    *p = [px(p[0], w), px(p[1], h)];
+                }
+            }
+        }
+    }
+    if tolerance > 0.0 && tolerance.is_finite() {
+        let (w, h) = (width * n, height * n);
+        let pixels = if n == 1 {
+            padded
+        } else {
+            edge_padded(&upscale(blocked, width, n), w, h)
+        };
+        simplify_outlines(&mut outlines, &pixels, w + 2, h + 2, tolerance);
+    }
+    // (Back from the padded lattice: one pixel up and left.)
+    let point = |p: &Lattice| Point::new(p[0] as f64 - 1.0, p[1] as f64 - 1.0);
+    MapObstacles {
+        obstacles: outlines.iter().map(|o| o.map(point)).collect(),
+    }
+}
+
+/// The mask with a margin one pixel wide copying the nearest edge pixel (see
+/// [`mask_obstacles`]).
+fn edge_padded(blocked: &[u8], width: usize, height: usize) -> Vec<u8> {
     let (w, h) = (width + 2, height + 2);
     let mut padded = vec![0u8; w * h];
     for (y, row) in padded.chunks_exact_mut(w).enumerate() {
@@ -301,13 +357,21 @@ pub fn mask_obstacles(blocked: &[u8], width: usize, height: usize, tolerance: f6
         row[1..=width].copy_from_slice(src);
         (row[0], row[w - 1]) = (src[0], src[width - 1]);
     }
-    let mut outlines = trace_outlines(&padded, w, h);
-    simplify_outlines(&mut outlines, &padded, w, h, tolerance);
-    // (Back from the padded lattice: one pixel up and left.)
-    let point = |p: &Lattice| Point::new(p[0] as f64 - 1.0, p[1] as f64 - 1.0);
-    MapObstacles {
-        obstacles: outlines.iter().map(|o| o.map(point)).collect(),
+    padded
+}
+
+/// Each cell of `cells` (`width` a row) as `n × n`: each row widened once, then repeated.
+fn upscale<T: Copy>(cells: &[T], width: usize, n: usize) -> Vec<T> {
+    let w = width * n;
+    let mut out = Vec::with_capacity(cells.len() * n * n);
+    for row in cells.chunks_exact(width) {
+        let start = out.len();
+        out.extend(row.iter().flat_map(|&c| std::iter::repeat_n(c, n)));
+        for _ in 1..n {
+            out.extend_from_within(start..start + w);
+        }
     }
+    out
 }
 
 impl OccupancyMap {
@@ -357,14 +421,14 @@ impl OccupancyMap {
     /// [`crate::detect::SIMPLIFY_PX_MAX`], so these stay free). The end earlier in scan
     /// order is the start. The image's corners when nothing is free.
     pub fn free_ends(&self, unknown_free: bool) -> (Point, Point) {
-        self.ends_of(&self.blocked(unknown_free))
+        self.ends_of(&self.blocked(unknown_free), 1)
     }
 
-    /// [`Self::free_ends`] of this map's blocked mask.
-    fn ends_of(&self, blocked: &[u8]) -> (Point, Point) {
-        let (w, h) = (self.width, self.height);
+    /// [`Self::free_ends`] of this map's blocked mask with each cell drawn `n × n` px.
+    fn ends_of(&self, blocked: &[u8], n: usize) -> (Point, Point) {
+        let (w, h) = (self.width * n, self.height * n);
         let centre = |i: usize| Point::new((i % w) as f64 + 0.5, (i / w) as f64 + 0.5);
-        match ends::free_ends(blocked, w, h) {
+        match ends::free_ends(blocked, self.width, self.height, n) {
             Some((s, g)) => (centre(s), centre(g)),
             None => (Point::new(0.0, 0.0), Point::new(w as f64, h as f64)),
         }
@@ -373,24 +437,41 @@ impl OccupancyMap {
     /// This map's scene (see [`MapObstacles::scene`]): exact obstacles simplified by
     /// `tolerance` px, start and goal from [`Self::free_ends`], the map's unit.
     pub fn scene(&self, unknown_free: bool, tolerance: f64) -> crate::scene::Scene {
+        self.scene_scaled(1, unknown_free, tolerance, None)
+    }
+
+    /// The scene of this map with each cell drawn `n × n` px: [`Self::scene`] of
+    /// [`Self::upscaled`]`(n)`, bit for bit, found on the cells (see
+    /// [`mask_obstacles_scaled`]; the pixels are made only for a simplification). With
+    /// `ends`, those are its start and goal and [`Self::free_ends`]' sweeps (most of an
+    /// open's time without them) are not run. The caller has checked the upscaled size
+    /// (as [`Self::upscaled`] does).
+    pub fn scene_scaled(
+        &self,
+        n: usize,
+        unknown_free: bool,
+        tolerance: f64,
+        ends: Option<(Point, Point)>,
+    ) -> crate::scene::Scene {
         // One mask for both (a 2048² map's is 4 MB).
         let blocked = self.blocked(unknown_free);
-        let (start, goal) = self.ends_of(&blocked);
-        let obstacles = mask_obstacles(&blocked, self.width, self.height, tolerance);
+        let (start, goal) = ends.unwrap_or_else(|| self.ends_of(&blocked, n));
+        let obstacles = mask_obstacles_scaled(&blocked, self.width, self.height, n, tolerance);
         drop(blocked);
+        let (resolution, frame, units) = self.scaled_frame(n);
         let mut scene = obstacles.scene(
-            self.width,
-            self.height,
+            self.width * n,
+            self.height * n,
             start,
             goal,
-            self.resolution,
-            self.frame.as_ref(),
+            resolution,
+            frame.as_ref(),
         );
-        if let Some((name, px)) = &self.units {
-            scene.units = Some(name.clone());
-            scene.px_per_unit = Some(*px);
+        if let Some((name, px)) = units {
+            scene.units = Some(name);
+            scene.px_per_unit = Some(px);
         }
-        scene.known = self.known_box();
+        scene.known = self.known_box().map(|b| b.map(|v| v * n as f64));
         scene
     }
 
@@ -438,28 +519,29 @@ impl OccupancyMap {
     /// and frame, if any, are divided accordingly.
     pub fn upscaled(&self, n: usize) -> Result<OccupancyMap, Error> {
         check_size(self.width * n, self.height * n)?;
-        let (w, h) = (self.width * n, self.height * n);
-        let mut cells = Vec::with_capacity(w * h);
-        // Each row of cells widened once, then repeated n times.
-        for row in self.cells.chunks_exact(self.width) {
-            let start = cells.len();
-            cells.extend(row.iter().flat_map(|&c| std::iter::repeat_n(c, n)));
-            for _ in 1..n {
-                cells.extend_from_within(start..start + w);
-            }
-        }
+        let (resolution, frame, units) = self.scaled_frame(n);
         Ok(OccupancyMap {
-            width: w,
-            height: h,
-            cells,
-            resolution: self.resolution.map(|r| r / n as f64),
-            frame: self.frame.map(|f| MapFrame {
+            width: self.width * n,
+            height: self.height * n,
+            cells: upscale(&self.cells, self.width, n),
+            resolution,
+            frame,
+            units,
+        })
+    }
+
+    /// The resolution, frame and unit of this map with each cell drawn `n × n` px.
+    #[allow(clippy::type_complexity)]
+    fn scaled_frame(&self, n: usize) -> (Option<f64>, Option<MapFrame>, Option<(String, f64)>) {
+        (
+            self.resolution.map(|r| r / n as f64),
+            self.frame.map(|f| MapFrame {
                 resolution: f.resolution / n as f64,
                 height_px: f.height_px * n as f64,
                 ..f
             }),
-            units: self.units.clone().map(|(u, px)| (u, px * n as f64)),
-        })
+            self.units.clone().map(|(u, px)| (u, px * n as f64)),
+        )
     }
 }
 
@@ -616,5 +698,52 @@ mod tests {
             Err(Error::BadMap { .. })
         ));
         assert_eq!(OccupancyMap::new(0, 3, vec![]), Err(Error::EmptyImage));
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(200))]
+        /// A scene found on the cells is the scene of the upscaled map (traced, simplified
+        /// and swept for its ends on the pixels), to the bit: random maps sparse to dense,
+        /// unknown cells read either way, a frame and a unit to scale, 1 to 4 px a cell,
+        /// unsimplified and simplified; the exact one passes every scene check.
+        #[test]
+        fn scenes_of_cells_are_the_scenes_of_their_pixels(
+            (w, h, bits, density, n) in (1usize..24, 1usize..24, 0u8..16, 1usize..5)
+                .prop_flat_map(|(w, h, d, n)| {
+                    (Just(w), Just(h), proptest::collection::vec(0u8..32, w * h), Just(d), Just(n))
+                }),
+            unknown_free in any::<bool>(),
+            simplify in any::<bool>(),
+        ) {
+            let cells = bits
+                .iter()
+                .map(|&b| match b {
+                    b if b < density => Cell::Occupied,
+                    b if b >= 30 => Cell::Unknown,
+                    _ => Cell::Free,
+                })
+                .collect();
+            let mut map = OccupancyMap::new(w, h, cells).unwrap();
+            map.resolution = Some(0.05);
+            map.frame = Some(MapFrame { origin: [1.0, -2.0, 0.3], resolution: 0.05, height_px: h as f64 });
+            map.units = Some(("m".into(), 20.0));
+            let tolerance = if simplify { 1.5 } else { 0.0 };
+            let want = map.upscaled(n).unwrap().scene(unknown_free, tolerance);
+            let got = map.scene_scaled(n, unknown_free, tolerance, None);
+            prop_assert_eq!(&got, &want);
+            if !simplify {
+                prop_assert!(got.validate().is_ok(), "{:?}", got.validate());
+            }
+            let ends = (Point::new(0.5, 0.5), Point::new(1.5, 0.5));
+            let given = map.scene_scaled(n, unknown_free, tolerance, Some(ends));
+            prop_assert_eq!((given.start, given.goal), ends);
+            prop_assert_eq!(&given.obstacles, &want.obstacles);
+        }
     }
 }

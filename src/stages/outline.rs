@@ -43,6 +43,8 @@ pub type Lattice = [i32; 2];
 /// room's ring inside it, blocked on the left (positive shoelace area).
 pub type Outline = crate::geom::Polygon<Lattice>;
 
+#[cfg(test)]
+mod reference;
 mod simplify;
 pub use simplify::simplify_outlines;
 
@@ -59,100 +61,166 @@ pub fn area2(ring: &[Lattice]) -> i64 {
 
 /// Every blocked region of `blocked` (`width × height`, non-zero = blocked), in scan order
 /// of its first pixel, with its holes in scan order of their lowest rows.
+///
+/// Laid out for speed (a map's open traces every cell): the mask is copied once with a free
+/// border one pixel wide, so the crack follower looks at a vertex's four pixels by fixed
+/// index offsets with no bounds test, and keeps whether a pixel's top edge was traced in
+/// the same byte; a hole's region is found through the rows' blocked runs joined into
+/// regions (union-find over runs, not a flood over every pixel). The tests compare it
+/// with the tracer as first written (`reference.rs`).
 pub fn trace_outlines(blocked: &[u8], width: usize, height: usize) -> Vec<Outline> {
     assert_eq!(blocked.len(), width * height, "blocked map size");
-    let (w, h) = (width as i32, height as i32);
-    let at =
-        |x: i32, y: i32| x >= 0 && y >= 0 && x < w && y < h && blocked[(y * w + x) as usize] != 0;
-    // The top edge of pixel i was traced (every ring has a westward top edge).
-    let mut top_done = vec![false; width * height];
-    let mut label = vec![u32::MAX; width * height];
-    let mut out: Vec<Outline> = Vec::new();
-    let mut stack = Vec::new();
-    for y in 0..h {
-        for x in 0..w {
-            let i = (y * w + x) as usize;
-            if !at(x, y) || at(x, y - 1) || top_done[i] {
+    if width == 0 || height == 0 {
+        return Vec::new();
+    }
+    let stride = width + 2;
+    let mut m = vec![0u8; stride * (height + 2)];
+    // Each row's blocked runs [x0, x1) (row y's are runs[row_start[y]..row_start[y + 1]]).
+    let mut runs: Vec<[u32; 2]> = Vec::new();
+    let mut row_start = Vec::with_capacity(height + 1);
+    for (y, row) in blocked.chunks_exact(width).enumerate() {
+        row_start.push(runs.len());
+        let dst = &mut m[(y + 1) * stride + 1..(y + 1) * stride + 1 + width];
+        let mut x = 0;
+        while x < width {
+            if row[x] == 0 {
+                x += 1;
                 continue;
             }
-            let ring = follow(&at, width, [x + 1, y], &mut top_done);
-            if area2(&ring) < 0 {
-                flood(&at, width, x, y, out.len() as u32, &mut label, &mut stack);
-                out.push(Outline {
-                    exterior: ring,
-                    interiors: Vec::new(),
-                });
-            } else {
-                // A hole's rim: its region was met earlier in the scan (it lies above).
-                out[label[i] as usize].interiors.push(ring);
+            let x0 = x;
+            while x < width && row[x] != 0 {
+                x += 1;
+            }
+            dst[x0..x].fill(BLOCKED);
+            runs.push([x0 as u32, x as u32]);
+        }
+    }
+    row_start.push(runs.len());
+    let mut regions = Regions::of_runs(&runs, &row_start);
+    // The outline of each region (by its root run), once its exterior is traced.
+    let mut outline_of = vec![u32::MAX; runs.len()];
+    let mut out: Vec<Outline> = Vec::new();
+    for y in 0..height {
+        for r in row_start[y]..row_start[y + 1] {
+            let [x0, x1] = runs[r];
+            for x in x0 as usize..x1 as usize {
+                let i = (y + 1) * stride + x + 1;
+                if m[i - stride] & BLOCKED != 0 || m[i] & TOP_DONE != 0 {
+                    continue;
+                }
+                let ring = follow(&mut m, stride, [x as i32 + 1, y as i32]);
+                let root = regions.root(r);
+                if area2(&ring) < 0 {
+                    outline_of[root] = out.len() as u32;
+                    out.push(Outline {
+                        exterior: ring,
+                        interiors: Vec::new(),
+                    });
+                } else {
+                    // A hole's rim: its region was met earlier in the scan (it lies above).
+                    out[outline_of[root] as usize].interiors.push(ring);
+                }
             }
         }
     }
     out
 }
 
-/// Follow the crack ring through the westward top edge that starts at `start`.
-fn follow(
-    at: &impl Fn(i32, i32) -> bool,
-    width: usize,
-    start: Lattice,
-    top_done: &mut [bool],
-) -> Vec<Lattice> {
-    let d0 = [-1, 0];
-    let (mut v, mut d) = (start, d0);
-    let mut ring = Vec::new();
-    loop {
-        if d == d0 {
-            top_done[v[1] as usize * width + v[0] as usize - 1] = true;
-        }
-        v = [v[0] + d[0], v[1] + d[1]];
-        // Left and right of d as seen on screen (y down).
-        let (l, r) = ([d[1], -d[0]], [-d[1], d[0]]);
-        // The pixel ahead on the given side of v: centre v + (d + side)/2.
-        let ahead = |s: Lattice| {
-            let px = v[0] + if d[0] + s[0] > 0 { 0 } else { -1 };
-            let py = v[1] + if d[1] + s[1] > 0 { 0 } else { -1 };
-            at(px, py)
+/// A padded pixel's bits: blocked, and its top edge traced (every ring has a westward top
+/// edge, and the scan starts a ring at the first one it meets).
+const BLOCKED: u8 = 1;
+const TOP_DONE: u8 = 2;
+
+/// The 4-connected blocked regions as sets of runs: a run joins each run of the row above
+/// that it overlaps (by at least one column).
+struct Regions {
+    parent: Vec<u32>,
+}
+
+impl Regions {
+    fn of_runs(runs: &[[u32; 2]], row_start: &[usize]) -> Regions {
+        let mut g = Regions {
+            parent: (0..runs.len() as u32).collect(),
         };
-        // Blocked on the left: turn left when the pixel ahead-left is free (at a saddle
-        // too, which keeps diagonal blocked pixels apart), straight on when only the
-        // pixel ahead-right is free, else right.
-        let nd = if !ahead(l) {
-            l
-        } else if !ahead(r) {
-            d
-        } else {
-            r
-        };
-        if nd != d {
-            ring.push(v);
+        for y in 1..row_start.len().saturating_sub(1) {
+            let (mut a, a_end) = (row_start[y - 1], row_start[y]);
+            let (mut b, b_end) = (row_start[y], row_start[y + 1]);
+            // Both rows' runs in order: each pair that overlaps is met once.
+            while a < a_end && b < b_end {
+                let ([a0, a1], [b0, b1]) = (runs[a], runs[b]);
+                if a0 < b1 && b0 < a1 {
+                    g.join(a, b);
+                }
+                if a1 <= b1 {
+                    a += 1;
+                } else {
+                    b += 1;
+                }
+            }
         }
-        d = nd;
-        if v == start && d == d0 {
-            return ring;
+        g
+    }
+
+    fn root(&mut self, mut r: usize) -> usize {
+        while self.parent[r] as usize != r {
+            let up = self.parent[self.parent[r] as usize];
+            self.parent[r] = up;
+            r = up as usize;
         }
+        r
+    }
+
+    fn join(&mut self, a: usize, b: usize) {
+        let (ra, rb) = (self.root(a), self.root(b));
+        // The smaller index stays the root (either would do: only the sets matter).
+        let (lo, hi) = (ra.min(rb), ra.max(rb));
+        self.parent[hi] = lo as u32;
     }
 }
 
-/// Label the 4-connected blocked region of (x, y).
-fn flood(
-    at: &impl Fn(i32, i32) -> bool,
-    width: usize,
-    x: i32,
-    y: i32,
-    id: u32,
-    label: &mut [u32],
-    stack: &mut Vec<(i32, i32)>,
-) {
-    stack.clear();
-    stack.push((x, y));
-    label[y as usize * width + x as usize] = id;
-    while let Some((x, y)) = stack.pop() {
-        for (nx, ny) in [(x - 1, y), (x + 1, y), (x, y - 1), (x, y + 1)] {
-            if at(nx, ny) && label[ny as usize * width + nx as usize] == u32::MAX {
-                label[ny as usize * width + nx as usize] = id;
-                stack.push((nx, ny));
-            }
+/// Directions in turning order (each the right turn of the one before), on screen (y down):
+/// west, north, east, south; a lattice step of each.
+const STEP: [Lattice; 4] = [[-1, 0], [0, -1], [1, 0], [0, 1]];
+
+/// Follow the crack ring through the westward top edge that starts at `start` (lattice,
+/// unpadded), marking the top edges it runs along westward as traced.
+fn follow(m: &mut [u8], stride: usize, start: Lattice) -> Vec<Lattice> {
+    let s = stride as isize;
+    // A lattice point's index: that of the pixel below and right of it (padded), so the
+    // four pixels round it are at 0, -1, -s and -s - 1.
+    let at = |v: Lattice| (v[1] as isize + 1) * s + v[0] as isize + 1;
+    let step = [-1, -s, 1, s];
+    // The pixels ahead on the left and on the right of each direction, from the point
+    // reached: west has the south-west and north-west pixels, north the north-west and
+    // north-east, east the north-east and south-east, south the south-east and south-west.
+    let left = [-1, -s - 1, -s, 0];
+    let right = [-s - 1, -s, 0, -1];
+    let (mut v, mut k) = (start, 0usize);
+    let (mut b, b0) = (at(start), at(start));
+    let mut ring = Vec::new();
+    loop {
+        if k == 0 {
+            // The pixel whose top edge runs west from v.
+            m[(b - 1) as usize] |= TOP_DONE;
+        }
+        v = [v[0] + STEP[k][0], v[1] + STEP[k][1]];
+        b += step[k];
+        // Blocked on the left: turn left when the pixel ahead-left is free (at a saddle
+        // too, which keeps diagonal blocked pixels apart), straight on when only the
+        // pixel ahead-right is free, else right.
+        let nk = if m[(b + left[k]) as usize] & BLOCKED == 0 {
+            (k + 3) & 3
+        } else if m[(b + right[k]) as usize] & BLOCKED == 0 {
+            k
+        } else {
+            (k + 1) & 3
+        };
+        if nk != k {
+            ring.push(v);
+        }
+        k = nk;
+        if b == b0 && k == 0 {
+            return ring;
         }
     }
 }
@@ -203,5 +271,29 @@ mod tests {
         let o = trace_outlines(&b, w, h);
         assert_eq!(o.len(), 1);
         assert!(o[0].interiors.is_empty(), "{o:?}");
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod properties {
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(400))]
+        /// Random masks, sparse to dense (rooms, islands in rooms, saddles, one-pixel
+        /// rows and columns): the same outlines, ring by ring and vertex by vertex, as the
+        /// tracer as first written.
+        #[test]
+        fn outlines_match_the_first_tracer(
+            (w, h, bits, density) in (1usize..48, 1usize..48, 0u8..16).prop_flat_map(|(w, h, d)| {
+                (Just(w), Just(h), proptest::collection::vec(0u8..16, w * h), Just(d))
+            })
+        ) {
+            let b: Vec<u8> = bits.iter().map(|&v| u8::from(v < density)).collect();
+            prop_assert_eq!(
+                super::trace_outlines(&b, w, h),
+                super::reference::trace_outlines(&b, w, h)
+            );
+        }
     }
 }

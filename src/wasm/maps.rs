@@ -41,7 +41,8 @@ impl Engine {
         let map =
             crate::scene::picture::picture_map(rgba, width, height, Some(&yaml), opts.polarity)
                 .map_err(js_error)?;
-        self.opened(map, &opts)
+        let scene = map.scene(opts.unknown_free, opts.simplify);
+        self.opened(map, 1, scene, opts.simplify)
     }
 
     /// Open a ROS map: the PGM's bytes and, when the user gave it, the YAML's text ("" for
@@ -65,11 +66,14 @@ impl Engine {
         };
         let map = ros::ros_map(&ros::parse_pgm(pgm).map_err(js_error)?, yaml.as_ref())
             .map_err(js_error)?;
-        self.opened(map, &opts)
+        let scene = map.scene(opts.unknown_free, opts.simplify);
+        self.opened(map, 1, scene, opts.simplify)
     }
 
     /// Open a Moving AI `.map` text with each cell `cell_px` pixels (0: the default, 2).
     /// Returns and stores the scene as [`Engine::open_pgm`] does; on error the map stays.
+    /// The scene is found on the cells ([`crate::scene::movingai::open_movingai`]): the
+    /// map's pixels are never made unless `simplify` asks for them.
     pub fn open_movingai(
         &mut self,
         text: &str,
@@ -83,8 +87,9 @@ impl Engine {
         } else {
             cell_px as usize
         };
-        let map = movingai::parse_movingai(text, n).map_err(js_error)?;
-        self.opened(map, &opts)
+        let (map, scene) =
+            movingai::open_movingai(text, n, opts.simplify, None).map_err(js_error)?;
+        self.opened(map, n, scene, opts.simplify)
     }
 
     /// The "image" field of the YAML text (the PGM it names), to find the file that goes
@@ -93,19 +98,22 @@ impl Engine {
         Ok(crate::scene::ros::parse_yaml(yaml).map_err(js_error)?.image)
     }
 
-    /// The opened map as RGBA (free 254, unknown 205, occupied 0); empty when none.
+    /// The opened map as RGBA (free 254, unknown 205, occupied 0), a pixel of the scene
+    /// each; empty when none.
     pub fn map_rgba(&self) -> Vec<u8> {
-        self.map.as_ref().map_or(Vec::new(), |m| m.rgba())
+        self.map.as_ref().map_or(Vec::new(), |(m, n)| {
+            m.upscaled(*n).map(|m| m.rgba()).unwrap_or_default()
+        })
     }
 
-    /// The opened map's width in cells (0 when none).
+    /// The opened map's width in pixels of the scene (0 when none).
     pub fn map_width(&self) -> u32 {
-        self.map.as_ref().map_or(0, |m| m.width as u32)
+        self.map.as_ref().map_or(0, |(m, n)| (m.width * n) as u32)
     }
 
-    /// The opened map's height in cells (0 when none).
+    /// The opened map's height in pixels of the scene (0 when none).
     pub fn map_height(&self) -> u32 {
-        self.map.as_ref().map_or(0, |m| m.height as u32)
+        self.map.as_ref().map_or(0, |(m, n)| (m.height * n) as u32)
     }
 
     /// The stored scene's map frame as `[origin_x, origin_y, yaw, resolution, height_px]`
@@ -134,20 +142,32 @@ impl Engine {
 }
 
 impl Engine {
-    /// Keep `map` as the map opened and its scene as the stored one (checked as
-    /// [`Engine::set_scene`] checks a scene), so the caller plans it without sending it
-    /// back; returns the scene JSON. On error nothing changes.
+    /// Keep `map` (each cell `cell_px` pixels of the scene) as the map opened and `scene`,
+    /// its scene, as the stored one, so the caller plans it without sending it back;
+    /// returns the scene JSON. The scene is checked as [`Engine::set_scene`] checks one,
+    /// but for what holds by construction: the exact crack rings (`simplify` 0) are valid
+    /// rings and holes (a blocked region's outer ring and its rooms' rings, each room
+    /// strictly inside and meeting no other ring, since free pixels touching at a corner
+    /// are one free region and so one ring; tests/maps.rs reads such scenes back through
+    /// every check), so only the numeric ranges are checked; a simplified scene is checked
+    /// whole. On error nothing changes.
     fn opened(
         &mut self,
         map: crate::scene::occupancy::OccupancyMap,
-        opts: &crate::detect::DetectOptions,
+        cell_px: usize,
+        scene: crate::scene::Scene,
+        simplify: f64,
     ) -> Result<String, JsError> {
-        let scene = map.scene(opts.unknown_free, opts.simplify);
-        scene.validate().map_err(js_error)?;
+        if simplify > 0.0 {
+            scene.validate()
+        } else {
+            scene.check_ranges()
+        }
+        .map_err(js_error)?;
         let json = scene.to_json();
         self.scene = Some(scene);
         self.only_ends = false;
-        self.map = Some(map);
+        self.map = Some((map, cell_px));
         Ok(json)
     }
 }

@@ -104,8 +104,9 @@ pub struct Engine {
     /// Whether plans build the whole visibility graph (for the layers and the teaching
     /// panel that show it) or only what the query needs.
     full_graph: bool,
-    /// The last map opened (PGM with or without YAML, or Moving AI grid).
-    map: Option<crate::scene::occupancy::OccupancyMap>,
+    /// The last map opened (PGM with or without YAML, or Moving AI grid) and the pixels of
+    /// its scene a cell (a Moving AI grid's cells are kept, not their pixels).
+    map: Option<(crate::scene::occupancy::OccupancyMap, usize)>,
     /// Only the ends moved since the last plan ([`Engine::set_ends`]): the next plan
     /// need not compare the obstacles with the kept ones.
     only_ends: bool,

@@ -12,7 +12,9 @@
 //! whole region (a 2048² map's distances and queue were 32 MB, which the wasm memory
 //! keeps); the region search sweeps each region from its first pixel (so the largest
 //! region's first sweep comes with it, not as a pass of its own), and the clear-floor
-//! window runs row by row. The tests check the result against the rule written plainly.
+//! window runs row by row. A Moving AI map's cells fill the bytes directly (each cell
+//! `n × n` px), with no pixel mask made first. The tests check the result against the rule
+//! written plainly.
 
 /// The clear-floor window's reach (px): a pixel is preferred when every pixel within it
 /// (a 7 × 7 window inside the map) is free.
@@ -26,18 +28,25 @@ const SEEN_REGIONS: u8 = 4;
 const SEEN_SECOND: u8 = 8;
 
 /// The ends (pixel indices, row-major, the start first in scan order) for a blocked mask
-/// (`blocked[i] != 0`); `None` when nothing is free.
-pub(super) fn free_ends(blocked: &[u8], w: usize, h: usize) -> Option<(usize, usize)> {
+/// (`blocked[i] != 0`, `w × h` cells) with each cell drawn `n × n` px (pixel indices of
+/// that `w·n × h·n` mask, which is never made: the sweeps' bytes are filled from the cells);
+/// `None` when nothing is free.
+pub(super) fn free_ends(blocked: &[u8], w: usize, h: usize, n: usize) -> Option<(usize, usize)> {
+    let (cw, w, h) = (w, w * n, h * n);
     let stride = w + 2;
     let pad = |x: usize, y: usize| (y + 1) * stride + x + 1;
     let mut flags = vec![0u8; stride * (h + 2)];
-    for y in 0..h {
-        let row = &blocked[y * w..(y + 1) * w];
-        for (f, &b) in flags[pad(0, y)..pad(0, y) + w].iter_mut().zip(row) {
-            *f = u8::from(b == 0) * FREE;
+    for (cy, cells) in blocked.chunks_exact(cw.max(1)).enumerate() {
+        // The row of pixels once, then its copies below.
+        let first = pad(0, cy * n);
+        for (px, &b) in flags[first..first + w].chunks_exact_mut(n).zip(cells) {
+            px.fill(u8::from(b == 0) * FREE);
+        }
+        for k in 1..n {
+            flags.copy_within(first..first + w, pad(0, cy * n + k));
         }
     }
-    clear_cells(blocked, w, h, CLEAR_PX, |x, y| flags[pad(x, y)] |= WANTED);
+    mark_clear(&mut flags, stride, w, h, CLEAR_PX);
     let mut sweep = Sweep {
         flags,
         stride,
@@ -135,28 +144,30 @@ impl Sweep {
     }
 }
 
-/// Calls `set(x, y)` for each cell that has every cell within `r` (a `(2r+1)²` window,
-/// inside the map) free: two running counts of free cells, along rows then down columns
-/// (every column's count kept while the rows go by), so each cell costs O(1).
-fn clear_cells(blocked: &[u8], w: usize, h: usize, r: usize, mut set: impl FnMut(usize, usize)) {
+/// Marks [`WANTED`] each free pixel of the padded `flags` (`w × h` inside a border one
+/// pixel wide, `stride` a row) that has every pixel within `r` (a `(2r+1)²` window, inside
+/// the map) free: two running counts of free pixels, along each row (a row's windows found
+/// as the row comes) then down the columns (every column's count kept while the rows go
+/// by), so each pixel costs O(1).
+fn mark_clear(flags: &mut [u8], stride: usize, w: usize, h: usize, r: usize) {
     let side = 2 * r + 1;
-    // Free cells in a row ending at each cell, then whether the row window about it is free.
-    let mut row_clear = vec![false; blocked.len()];
-    for y in 0..h {
-        let mut run = 0;
-        for x in 0..w {
-            run = if blocked[y * w + x] == 0 { run + 1 } else { 0 };
-            if run >= side {
-                row_clear[y * w + x - r] = true;
-            }
-        }
-    }
+    let pad = |x: usize, y: usize| (y + 1) * stride + x + 1;
+    // Whether the row window about each pixel of the current row is free.
+    let mut row_clear = vec![false; w];
     let mut runs = vec![0usize; w];
     for y in 0..h {
+        row_clear.fill(false);
+        let mut run = 0;
+        for (x, &f) in flags[pad(0, y)..pad(0, y) + w].iter().enumerate() {
+            run = if f & FREE != 0 { run + 1 } else { 0 };
+            if run >= side {
+                row_clear[x - r] = true;
+            }
+        }
         for (x, run) in runs.iter_mut().enumerate() {
-            *run = if row_clear[y * w + x] { *run + 1 } else { 0 };
+            *run = if row_clear[x] { *run + 1 } else { 0 };
             if *run >= side {
-                set(x, y - r);
+                flags[pad(x, y - r)] |= WANTED;
             }
         }
     }
