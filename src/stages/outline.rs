@@ -101,8 +101,9 @@ pub fn trace_outlines(blocked: &[u8], width: usize, height: usize) -> Vec<Outlin
     let mut outline_of = vec![u32::MAX; runs.len()];
     let mut out: Vec<Outline> = Vec::new();
     for y in 0..height {
-        for r in row_start[y]..row_start[y + 1] {
-            let [x0, x1] = runs[r];
+        let first = row_start[y];
+        for (r, &[x0, x1]) in runs[first..row_start[y + 1]].iter().enumerate() {
+            let r = first + r;
             for x in x0 as usize..x1 as usize {
                 let i = (y + 1) * stride + x + 1;
                 if m[i - stride] & BLOCKED != 0 || m[i] & TOP_DONE != 0 {
