@@ -17,6 +17,7 @@ use nalgebra::{Point2, Vector2};
 mod edge_index;
 pub mod grid;
 mod polygon;
+mod sector;
 mod segment;
 mod sort;
 #[cfg(test)]
@@ -24,6 +25,7 @@ mod testing;
 
 pub use edge_index::{rings_touch, EdgeIndex, RingRef, EDGE_INDEX_MIN};
 pub use polygon::{segment_leaves_hole, Holes, Polygon};
+pub use sector::pinch_sector;
 pub use segment::{
     into_interior, runs_into_interior, segment_enters_convex, segment_enters_polygon,
     segment_enters_polygon_among, shared_corner, EdgeSet,

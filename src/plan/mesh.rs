@@ -260,7 +260,7 @@ fn no_path(
     [s, g]: [Point; 2],
     inflated: &[Ring],
 ) -> ((VisibilityGraph, SearchResult), Option<[f64; 2]>) {
-    let (starts, goals) = (mesh.locate(s), mesh.locate(g));
+    let (starts, goals) = (mesh.locate_end(s), mesh.locate_end(g));
     let mut nodes = vec![s];
     let (mut edges, mut lengths) = (Vec::new(), Vec::new());
     let mut areas = None;
@@ -304,7 +304,7 @@ pub(super) fn free_areas(
     ends: [Point; 2],
 ) -> Option<[f64; 2]> {
     let mesh = NavMesh::build(&oriented_rings(inflated, holes), world)?;
-    let [s, g] = ends.map(|e| mesh.locate(e));
+    let [s, g] = ends.map(|e| mesh.locate_end(e));
     if s.is_empty() || g.is_empty() {
         return None;
     }

@@ -26,11 +26,14 @@
 //!
 //! * **Pinch points.** Where the union touches itself at a point (two obstacles corner to
 //!   corner, a band closing a gap exactly), a path could pass through the point. Every
-//!   free sector at such a point but the widest is closed by a tiny triangle at its apex
-//!   (the sector is narrower than 180°, so no shortest path bends in it; the cut points are
+//!   free sector at such a point but one is closed by a tiny triangle at its apex (the
+//!   sector is narrower than 180°, so no shortest path bends in it; the cut points are
 //!   rounded onto the union's side, so the rest of the cut edges stays on the outline): the
-//!   union then meets the point once and no path passes through it. A path may still bend
-//!   at the point inside the widest sector, and an end placed at it stands in that sector.
+//!   union then meets the point once and no path passes through it. The one kept is the
+//!   sector an end placed at the point stands in ([`crate::geom::pinch_sector`]: the
+//!   widest, equal ones by a fixed order, decided exactly; the mesh of the scene's own
+//!   rings applies the same rule to its ends). A path may still bend at the point inside
+//!   it.
 //! * **Holes.** A free region enclosed by the union (a room walled in by obstacles) is
 //!   kept free: it is an interior ring of the polygon around it ([`Polygon`]), clockwise,
 //!   never joined to the exterior by a bridge (the visibility stage reads rings with
@@ -49,8 +52,8 @@
 //! ```
 
 use crate::geom::{
-    line_intersection, on_boundary, on_segment, orient, segments_cross_properly, signed_area2,
-    winding_number, Bbox, Orientation, Point, Polygon, Ring,
+    line_intersection, on_boundary, on_segment, orient, pinch_sector, segments_cross_properly,
+    signed_area2, winding_number, Bbox, Orientation, Point, Polygon, Ring,
 };
 use std::collections::HashMap;
 
@@ -563,10 +566,12 @@ fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Ring> {
             polys.push(poly);
         }
     }
-    // For each pinch point, every visit but the one with the widest free sector is cut.
-    // Per point: (loop, vertex, free sector's angle) of each visit.
-    type Visits = Vec<(usize, usize, f64)>;
-    let mut at: HashMap<(u64, u64), Visits> = HashMap::new();
+    // For each pinch point, every visit but the one whose free sector an end there stands
+    // in (the widest, ties by a fixed order: the one rule, `pinch_sector`) is cut.
+    // Per point: (loop, vertex, free sector: counter-clockwise from the ray to the vertex
+    // before to the ray to the one after) of each visit.
+    type Visits = Vec<(usize, usize, [Point; 2])>;
+    let mut at: HashMap<(u64, u64), (Point, Visits)> = HashMap::new();
     for (li, p) in polys.iter().enumerate() {
         let n = p.len();
         for i in 0..n {
@@ -574,18 +579,21 @@ fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Ring> {
                 continue;
             }
             let (pin, x, pout) = (p[(i + n - 1) % n], p[i], p[(i + 1) % n]);
-            let sector = ccw_turn(angle(pin - x), angle(pout - x));
-            at.entry(key(x)).or_default().push((li, i, sector));
+            let entry = at.entry(key(x)).or_insert_with(|| (x, Vec::new()));
+            entry.1.push((li, i, [pin, pout]));
         }
     }
     let mut cuts: Vec<Vec<usize>> = vec![Vec::new(); polys.len()];
-    for (_, mut v) in at {
+    for (_, (x, v)) in at {
         if v.len() < 2 {
             continue;
         }
-        crate::geom::sort_by_f64_key(&mut v, |a| -a.2);
-        for &(li, i, _) in &v[1..] {
-            cuts[li].push(i);
+        let sectors: Vec<[Point; 2]> = v.iter().map(|s| s.2).collect();
+        let kept = pinch_sector(x, &sectors);
+        for (k, &(li, i, _)) in v.iter().enumerate() {
+            if Some(k) != kept {
+                cuts[li].push(i);
+            }
         }
     }
     polys

@@ -12,6 +12,8 @@
 //! Touching is closed as elsewhere: where two blocked parts meet at one vertex (a pinch),
 //! the free triangles round it form separate fans ([`NavMesh::sector`]), and the search
 //! turns at a vertex only into the fan it arrived in, so no path passes through the pinch.
+//! An end placed exactly at a pinch stands in one fan, by the planner's one rule
+//! ([`NavMesh::locate_end`], [`crate::geom::pinch_sector`]).
 //!
 //! ```
 //! use turnpath::geom::{pt, Bbox};
@@ -181,9 +183,57 @@ impl NavMesh {
             .collect()
     }
 
-    /// The convex faces ([`faces`]) whose closed area holds `p`, each once.
+    /// The free triangles an end placed at `p` stands in: [`NavMesh::locate`]'s, but at a
+    /// pinch point strictly inside the box (a vertex whose free triangles form two or more
+    /// fans, each a free sector between walls) only those of the fan that
+    /// [`crate::geom::pinch_sector`] picks: the one rule the union stage keeps for the
+    /// exact graph (README, "Touching is closed"), so an end there leaves through that
+    /// sector alone on either. (On the box's edge every fan stays: the box is no obstacle
+    /// there, as on the graphs, and an end between an obstacle and the box goes both ways.)
+    pub fn locate_end(&self, p: Point) -> Vec<u32> {
+        let mut found = self.locate(p);
+        let w = self.world;
+        if !(w.min_x < p.x && p.x < w.max_x && w.min_y < p.y && p.y < w.max_y) {
+            return found;
+        }
+        // Each triangle's corner at p (none when p is not a vertex of it).
+        let corner = |t: u32| (0..3).find(|&i| self.points[self.tris[t as usize][i] as usize] == p);
+        // Per fan: its first wall's ray (a triangle's edge p → next with a wall across)
+        // and its last (an edge prev → p with a wall across): the free sector runs
+        // counter-clockwise from the one to the other, as a triangle's corner does.
+        let mut fans: Vec<(u32, [Point; 2])> = Vec::new();
+        for &t in &found {
+            let Some(i) = corner(t) else { continue };
+            let (fan, v, adj) = (self.fan(t, i), self.tris[t as usize], self.adj[t as usize]);
+            let k = match fans.iter().position(|f| f.0 == fan) {
+                Some(k) => k,
+                None => {
+                    fans.push((fan, [p, p]));
+                    fans.len() - 1
+                }
+            };
+            if adj[i] == NONE {
+                fans[k].1[0] = self.points[v[(i + 1) % 3] as usize];
+            }
+            if adj[(i + 2) % 3] == NONE {
+                fans[k].1[1] = self.points[v[(i + 2) % 3] as usize];
+            }
+        }
+        // (A fan with a wall missing is closed round p: p is no pinch.)
+        if fans.len() < 2 || fans.iter().any(|f| f.1.contains(&p)) {
+            return found;
+        }
+        let sectors: Vec<[Point; 2]> = fans.iter().map(|f| f.1).collect();
+        if let Some(k) = crate::geom::pinch_sector(p, &sectors) {
+            found.retain(|&t| corner(t).is_none_or(|i| self.fan(t, i) == fans[k].0));
+        }
+        found
+    }
+
+    /// The convex faces ([`faces`]) an end at `p` stands in ([`NavMesh::locate_end`]), each
+    /// once.
     fn locate_faces(&self, p: Point) -> Vec<u32> {
-        let mut out: Vec<u32> = (self.locate(p).iter())
+        let mut out: Vec<u32> = (self.locate_end(p).iter())
             .map(|&t| self.faces.of_tri[t as usize])
             .collect();
         out.sort_unstable();
