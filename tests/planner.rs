@@ -493,13 +493,18 @@ fn four_l_shapes_touching_at_corners_are_one_wall() {
         oracle_length(&p)
     );
     assert!((p.length - want).abs() < 1e-9, "{}", p.length);
-    let near = *p
-        .nodes
-        .iter()
-        .find(|q| q.y == 30.0 && q.x > 29.9 && q.x < 30.0)
-        .expect("the pinch cut's vertex on the lower right L's edge y = 30");
+    // (The pinch cut at (30, 30) was then in the free sector left of and below it, y down;
+    // the pinch rule, geom::pinch_sector, now keeps that one and cuts the one right of and
+    // above it: the cut's vertices are on obstacle 2's edge x = 30 and obstacle 4's y = 30.)
+    let cut: Vec<Point> = (p.nodes.iter())
+        .copied()
+        .filter(|&q| q != pt(30.0, 30.0) && (q - pt(30.0, 30.0)).norm() < 1e-4)
+        .collect();
+    assert_eq!(cut.len(), 2, "the pinch cut's vertices: {cut:?}");
     assert!(inside(pt(25.0, 27.5), &p.inflated[0]));
-    assert!(oracle_blocked(near, pt(10.0, 20.0), &p.inflated));
+    for near in cut {
+        assert!(oracle_blocked(near, pt(10.0, 20.0), &p.inflated), "{near:?}");
+    }
 }
 
 #[test]

@@ -149,7 +149,7 @@ pub fn union_with_holes(pieces: &[Ring], holed: &[Polygon], snap_vertices: bool)
     let (splits, collinear) = split_points(&edges, cell);
     let segs = boundary_segments(&edges, splits, &collinear, &rings_of, !snap_vertices);
     let loops = chain(&segs);
-    let loops = cut_pinches(loops);
+    let loops = cut_pinches(loops, &edges);
     assemble(loops)
 }
 
@@ -530,8 +530,9 @@ fn chain(segs: &[Seg]) -> Vec<Vec<Seg>> {
     loops
 }
 
-/// Loops as vertex lists, straight runs of one input edge joined, pinch points cut.
-fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Ring> {
+/// Loops as vertex lists, straight runs of one input edge joined, pinch points cut
+/// (`edges`: the input edges the pieces' `parent`s name).
+fn cut_pinches(loops: Vec<Vec<Seg>>, edges: &[Edge]) -> Vec<Ring> {
     // Vertices: a piece's start, unless it continues the same input edge as the one before.
     let mut polys: Vec<Vec<Point>> = Vec::new();
     let mut visits: HashMap<(u64, u64), usize> = HashMap::new();
@@ -540,16 +541,35 @@ fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Ring> {
             *visits.entry(key(s.a)).or_default() += 1;
         }
     }
+    // The ray from `x` along the input edge that piece `s` runs on, towards `to`: as a
+    // point on it, the edge's far end (exact: the piece's own end may be a rounded
+    // crossing or a stub's); the piece's end when it is on no input edge through `x`.
+    let ray = |s: &Seg, x: Point, to: Point| match edges.get(s.parent) {
+        Some(e) if on_segment(x, e.a, e.b) => {
+            if (e.b - e.a).dot(&(to - x)) > 0.0 {
+                e.b
+            } else {
+                e.a
+            }
+        }
+        _ => to,
+    };
+    // Per polygon, each pinch vertex's free sector ([`pinch_sector`]'s form: counter-
+    // clockwise from the ray back along the way in to the ray along the way out).
+    let mut sectors: Vec<Vec<Option<[Point; 2]>>> = Vec::new();
     for lp in &loops {
         let n = lp.len();
         let mut poly = Vec::with_capacity(n);
+        let mut pinched = Vec::with_capacity(n);
         for i in 0..n {
             let prev = lp[(i + n - 1) % n];
             let s = lp[i];
-            if prev.parent == s.parent && visits[&key(s.a)] == 1 {
+            let seen = visits[&key(s.a)];
+            if prev.parent == s.parent && seen == 1 {
                 continue;
             }
             poly.push(s.a);
+            pinched.push((seen > 1).then(|| [ray(&prev, s.a, prev.a), ray(&s, s.a, s.b)]));
         }
         // Vertices where the boundary runs straight on (two inputs' collinear edges).
         let k = poly.len();
@@ -564,23 +584,26 @@ fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Ring> {
         let poly: Ring = (0..k).filter(|&i| !straight[i]).map(|i| poly[i]).collect();
         if poly.len() >= 3 {
             polys.push(poly);
+            sectors.push(
+                (0..k)
+                    .filter(|&i| !straight[i])
+                    .map(|i| pinched[i])
+                    .collect(),
+            );
         }
     }
     // For each pinch point, every visit but the one whose free sector an end there stands
     // in (the widest, ties by a fixed order: the one rule, `pinch_sector`) is cut.
-    // Per point: (loop, vertex, free sector: counter-clockwise from the ray to the vertex
-    // before to the ray to the one after) of each visit.
+    // Per point: (polygon, vertex, free sector) of each visit.
     type Visits = Vec<(usize, usize, [Point; 2])>;
     let mut at: HashMap<(u64, u64), (Point, Visits)> = HashMap::new();
     for (li, p) in polys.iter().enumerate() {
-        let n = p.len();
-        for i in 0..n {
-            if visits.get(&key(p[i])).copied().unwrap_or(0) < 2 {
-                continue;
+        for (i, sector) in sectors[li].iter().enumerate() {
+            if let Some(sector) = *sector {
+                let x = p[i];
+                let entry = at.entry(key(x)).or_insert_with(|| (x, Vec::new()));
+                entry.1.push((li, i, sector));
             }
-            let (pin, x, pout) = (p[(i + n - 1) % n], p[i], p[(i + 1) % n]);
-            let entry = at.entry(key(x)).or_insert_with(|| (x, Vec::new()));
-            entry.1.push((li, i, [pin, pout]));
         }
     }
     let mut cuts: Vec<Vec<usize>> = vec![Vec::new(); polys.len()];

@@ -15,7 +15,9 @@
 //! A segment is a path when, at each point where it meets an edge and at the middle of
 //! each piece between such points, one of its two sides is free (the open half-disk on
 //! that side holds no edge and is off the region). The shortest length is Dijkstra over
-//! the segments between the ends, the obstacles' vertices and their edges' crossings.
+//! the segments between the ends, the obstacles' vertices and their edges' crossings. An
+//! end at a pinch point stands in one free sector there, by the planner's rule (the
+//! widest; see `pinch_sector`).
 
 #![allow(dead_code)]
 
@@ -252,8 +254,8 @@ impl World {
     }
 
     /// Whether an end at `x` is refused: every direction from it is blocked. `None` when
-    /// it stands where the free directions form more than one sector (a pinch point):
-    /// the planner puts such an end in its widest sector, which this oracle does not model.
+    /// it stands where the free directions form more than one sector (a pinch point: see
+    /// [`Self::pinch_sector`]).
     pub fn end_inside(&self, x: Q) -> Option<bool> {
         let rays = self.sorted_rays(x);
         let free = (0..rays.len().max(1))
@@ -264,6 +266,50 @@ impl World {
             1 => Some(false),
             _ => None,
         }
+    }
+
+    /// The free sector an end at `x` stands in when the free directions there form more
+    /// than one (a pinch point), as an index into [`Self::sorted_rays`]'s gaps: the planner's
+    /// rule (README, "Touching"), the widest, of equal ones the one whose first ray comes
+    /// first counter-clockwise from +x (the rays' own order). `None`: at most one sector.
+    fn pinch_sector(&self, x: Q) -> Option<usize> {
+        let rays = self.sorted_rays(x);
+        let k = rays.len();
+        let free: Vec<usize> = (0..k).filter(|&i| self.gap_free(x, &rays, i)).collect();
+        if free.len() < 2 {
+            return None;
+        }
+        // A gap's width class ((0, π), π, (π, 2π), a full turn) and its dot and cross.
+        let width = |i: usize| {
+            let (u, v) = (rays[i], rays[(i + 1) % k]);
+            let (d, c) = (u.0 * v.0 + u.1 * v.1, cross(u, v));
+            let class = match c.signum() {
+                1 => 0,
+                -1 => 2,
+                _ if d > 0 => 3,
+                _ => 1,
+            };
+            (class, d, c)
+        };
+        // Within a class the cotangent d / c falls as the width grows.
+        let wider = |i: usize, j: usize| {
+            let ((ki, di, ci), (kj, dj, cj)) = (width(i), width(j));
+            if ki != kj || ki % 2 == 1 {
+                ki > kj
+            } else {
+                dj * ci - di * cj > 0
+            }
+        };
+        free.into_iter()
+            .reduce(|best, i| if wider(i, best) { i } else { best })
+    }
+
+    /// Whether `x` is on a bounded scene's box or outside it.
+    fn off_box_inside(&self, x: Q) -> bool {
+        self.bounded.is_some_and(|(w, h)| {
+            let (w, h) = (w as i128 * x.d, h as i128 * x.d);
+            !(0 < x.x && x.x < w && 0 < x.y && x.y < h)
+        })
     }
 
     /// Whether the segment u v is a path (module doc).
@@ -309,16 +355,22 @@ impl World {
     }
 
     /// The shortest path length from `s` to `g`, `None` when there is none; `Err(())` when
-    /// an end stands at a pinch point (see [`Self::end_inside`]).
+    /// an end stands at a pinch point that the box makes or meets (not modelled).
     pub fn shortest(&self, s: Q, g: Q) -> Result<Option<f64>, ()> {
-        // (The planner picks a pinch end's sector among the obstacles' own, the box aside.)
+        // (The planner picks a pinch end's sector among the obstacles' own, the box aside:
+        // strictly inside the box, where no box side passes, the rays are the same.)
         let unboxed = World {
             obstacles: self.obstacles.clone(),
             bounded: None,
         };
-        for e in [s, g] {
+        let mut sector = [None, None];
+        for (e, at) in [s, g].into_iter().zip(&mut sector) {
             if unboxed.end_inside(e).is_none() {
-                return Err(());
+                if self.off_box_inside(e) {
+                    return Err(());
+                }
+                *at = self.pinch_sector(e);
+                continue;
             }
             match self.end_inside(e) {
                 None => return Err(()),
@@ -373,10 +425,12 @@ impl World {
         let mut free: std::collections::HashMap<(usize, usize), bool> = Default::default();
         let mut dist = vec![f64::INFINITY; total];
         let mut done = vec![false; total];
-        // The start's one free sector.
-        let s0 = (0..slots[0])
-            .find(|&i| self.gap_free(s, &rays[0], i))
-            .unwrap_or(0);
+        // The start's one free sector (at a pinch, the rule's).
+        let s0 = sector[0].unwrap_or_else(|| {
+            (0..slots[0])
+                .find(|&i| self.gap_free(s, &rays[0], i))
+                .unwrap_or(0)
+        });
         dist[base[0] + s0] = 0.0;
         let node_of = |st: usize| (0..k).rev().find(|&n| base[n] <= st).unwrap_or(0);
         loop {
@@ -387,7 +441,8 @@ impl World {
                 return Ok(None);
             };
             let u = node_of(st);
-            if u == k - 1 {
+            // (At a pinch the goal is reached in the rule's sector only.)
+            if u == k - 1 && sector[1].is_none_or(|g0| st - base[u] == g0) {
                 return Ok(Some(dist[st]));
             }
             done[st] = true;

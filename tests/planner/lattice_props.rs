@@ -132,8 +132,8 @@ fn touching_case(
 }
 
 /// Plan the case and compare with the oracle: reachability exactly, length to 1e-9.
-/// Cases with an end at a pinch point (the planner stands it in the widest sector) are
-/// skipped.
+/// Ends at pinch points stand in the sector the planner's rule gives (the oracle's
+/// `pinch_sector`); cases with an end at a pinch that the box makes or meets are skipped.
 fn check_touching(case: Option<(World, String, Q, Q)>) -> Result<(), TestCaseError> {
     let Some((world, json, s, g)) = case else {
         return Ok(());
