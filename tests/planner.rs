@@ -503,7 +503,10 @@ fn four_l_shapes_touching_at_corners_are_one_wall() {
     assert_eq!(cut.len(), 2, "the pinch cut's vertices: {cut:?}");
     assert!(inside(pt(25.0, 27.5), &p.inflated[0]));
     for near in cut {
-        assert!(oracle_blocked(near, pt(10.0, 20.0), &p.inflated), "{near:?}");
+        assert!(
+            oracle_blocked(near, pt(10.0, 20.0), &p.inflated),
+            "{near:?}"
+        );
     }
 }
 

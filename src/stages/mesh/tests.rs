@@ -90,6 +90,29 @@ fn pinch_is_closed_as_one_ring_or_two() {
         let p = search(&mesh, pt(1.0, 3.0), pt(3.0, 1.0)).unwrap();
         let want = 4.0 + 2.0 * 2f64.sqrt();
         assert!((p.length - want).abs() < 1e-12, "{} vs {want}", p.length);
+        // An end at the pinch stands in one fan (geom::pinch_sector: of the two 90°
+        // sectors, the one whose first ray, (0, 1), comes first from +x): towards (1, 3).
+        let x = pt(2.0, 2.0);
+        let at = mesh.locate_end(x);
+        assert!(mesh.locate(x).len() > at.len() && !at.is_empty());
+        for &t in &at {
+            let c = mesh.corners(t);
+            let centre = pt(
+                (c[0].x + c[1].x + c[2].x) / 3.0,
+                (c[0].y + c[1].y + c[2].y) / 3.0,
+            );
+            assert!(centre.x < 2.0 && centre.y > 2.0, "{c:?}");
+        }
+        let near = search(&mesh, x, pt(1.0, 3.0)).unwrap();
+        assert!((near.length - 2f64.sqrt()).abs() < 1e-12, "{}", near.length);
+        // The other side: round either square, three of its sides and √2.
+        let far = search(&mesh, pt(3.0, 1.0), x).unwrap();
+        let want = 6.0 + 2f64.sqrt();
+        assert!(
+            (far.length - want).abs() < 1e-12,
+            "{} vs {want}",
+            far.length
+        );
     }
 }
 
