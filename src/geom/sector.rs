@@ -94,14 +94,14 @@ fn ray_cmp(x: Point, a: Point, b: Point) -> Ordering {
 /// The dot and cross products of the rays x → a and x → b, exactly.
 fn dot_cross(x: Point, [a, b]: [Point; 2]) -> (Exact, Exact) {
     // Each difference as its two terms, each product of them exact.
-    let (u, v) = ([[a.x, -x.x], [a.y, -x.y]], [[b.x, -x.x], [b.y, -x.y]]);
+    let (u, v) = ([(a.x, a.y), (-x.x, -x.y)], [(b.x, b.y), (-x.x, -x.y)]);
     let (mut dot, mut cross) = (Exact::default(), Exact::default());
-    for i in 0..2 {
-        for j in 0..2 {
-            dot.add_product(u[0][i], v[0][j]);
-            dot.add_product(u[1][i], v[1][j]);
-            cross.add_product(u[0][i], v[1][j]);
-            cross.add_product(-u[1][i], v[0][j]);
+    for &(ux, uy) in &u {
+        for &(vx, vy) in &v {
+            dot.add_product(ux, vx);
+            dot.add_product(uy, vy);
+            cross.add_product(ux, vy);
+            cross.add_product(-uy, vx);
         }
     }
     (dot, cross)
