@@ -26,11 +26,14 @@
 //!
 //! * **Pinch points.** Where the union touches itself at a point (two obstacles corner to
 //!   corner, a band closing a gap exactly), a path could pass through the point. Every
-//!   free sector at such a point but the widest is closed by a tiny triangle at its apex
-//!   (the sector is narrower than 180°, so no shortest path bends in it; the cut points are
+//!   free sector at such a point but one is closed by a tiny triangle at its apex (the
+//!   sector is narrower than 180°, so no shortest path bends in it; the cut points are
 //!   rounded onto the union's side, so the rest of the cut edges stays on the outline): the
-//!   union then meets the point once and no path passes through it. A path may still bend
-//!   at the point inside the widest sector, and an end placed at it stands in that sector.
+//!   union then meets the point once and no path passes through it. The one kept is the
+//!   sector an end placed at the point stands in ([`crate::geom::pinch_sector`]: the
+//!   widest, equal ones by a fixed order, decided exactly; the mesh of the scene's own
+//!   rings applies the same rule to its ends). A path may still bend at the point inside
+//!   it.
 //! * **Holes.** A free region enclosed by the union (a room walled in by obstacles) is
 //!   kept free: it is an interior ring of the polygon around it ([`Polygon`]), clockwise,
 //!   never joined to the exterior by a bridge (the visibility stage reads rings with
@@ -49,8 +52,8 @@
 //! ```
 
 use crate::geom::{
-    line_intersection, on_boundary, on_segment, orient, segments_cross_properly, signed_area2,
-    winding_number, Bbox, Orientation, Point, Polygon, Ring,
+    line_intersection, on_boundary, on_segment, orient, pinch_sector, segments_cross_properly,
+    signed_area2, winding_number, Bbox, Orientation, Point, Polygon, Ring,
 };
 use std::collections::HashMap;
 
@@ -146,7 +149,7 @@ pub fn union_with_holes(pieces: &[Ring], holed: &[Polygon], snap_vertices: bool)
     let (splits, collinear) = split_points(&edges, cell);
     let segs = boundary_segments(&edges, splits, &collinear, &rings_of, !snap_vertices);
     let loops = chain(&segs);
-    let loops = cut_pinches(loops);
+    let loops = cut_pinches(loops, &edges);
     assemble(loops)
 }
 
@@ -527,8 +530,9 @@ fn chain(segs: &[Seg]) -> Vec<Vec<Seg>> {
     loops
 }
 
-/// Loops as vertex lists, straight runs of one input edge joined, pinch points cut.
-fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Ring> {
+/// Loops as vertex lists, straight runs of one input edge joined, pinch points cut
+/// (`edges`: the input edges the pieces' `parent`s name).
+fn cut_pinches(loops: Vec<Vec<Seg>>, edges: &[Edge]) -> Vec<Ring> {
     // Vertices: a piece's start, unless it continues the same input edge as the one before.
     let mut polys: Vec<Vec<Point>> = Vec::new();
     let mut visits: HashMap<(u64, u64), usize> = HashMap::new();
@@ -537,16 +541,35 @@ fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Ring> {
             *visits.entry(key(s.a)).or_default() += 1;
         }
     }
+    // The ray from `x` along the input edge that piece `s` runs on, towards `to`: as a
+    // point on it, the edge's far end (exact: the piece's own end may be a rounded
+    // crossing or a stub's); the piece's end when it is on no input edge through `x`.
+    let ray = |s: &Seg, x: Point, to: Point| match edges.get(s.parent) {
+        Some(e) if on_segment(x, e.a, e.b) => {
+            if (e.b - e.a).dot(&(to - x)) > 0.0 {
+                e.b
+            } else {
+                e.a
+            }
+        }
+        _ => to,
+    };
+    // Per polygon, each pinch vertex's free sector ([`pinch_sector`]'s form: counter-
+    // clockwise from the ray back along the way in to the ray along the way out).
+    let mut sectors: Vec<Vec<Option<[Point; 2]>>> = Vec::new();
     for lp in &loops {
         let n = lp.len();
         let mut poly = Vec::with_capacity(n);
+        let mut pinched = Vec::with_capacity(n);
         for i in 0..n {
             let prev = lp[(i + n - 1) % n];
             let s = lp[i];
-            if prev.parent == s.parent && visits[&key(s.a)] == 1 {
+            let seen = visits[&key(s.a)];
+            if prev.parent == s.parent && seen == 1 {
                 continue;
             }
             poly.push(s.a);
+            pinched.push((seen > 1).then(|| [ray(&prev, s.a, prev.a), ray(&s, s.a, s.b)]));
         }
         // Vertices where the boundary runs straight on (two inputs' collinear edges).
         let k = poly.len();
@@ -561,31 +584,39 @@ fn cut_pinches(loops: Vec<Vec<Seg>>) -> Vec<Ring> {
         let poly: Ring = (0..k).filter(|&i| !straight[i]).map(|i| poly[i]).collect();
         if poly.len() >= 3 {
             polys.push(poly);
+            sectors.push(
+                (0..k)
+                    .filter(|&i| !straight[i])
+                    .map(|i| pinched[i])
+                    .collect(),
+            );
         }
     }
-    // For each pinch point, every visit but the one with the widest free sector is cut.
-    // Per point: (loop, vertex, free sector's angle) of each visit.
-    type Visits = Vec<(usize, usize, f64)>;
-    let mut at: HashMap<(u64, u64), Visits> = HashMap::new();
+    // For each pinch point, every visit but the one whose free sector an end there stands
+    // in (the widest, ties by a fixed order: the one rule, `pinch_sector`) is cut.
+    // Per point: (polygon, vertex, free sector) of each visit.
+    type Visits = Vec<(usize, usize, [Point; 2])>;
+    let mut at: HashMap<(u64, u64), (Point, Visits)> = HashMap::new();
     for (li, p) in polys.iter().enumerate() {
-        let n = p.len();
-        for i in 0..n {
-            if visits.get(&key(p[i])).copied().unwrap_or(0) < 2 {
-                continue;
+        for (i, sector) in sectors[li].iter().enumerate() {
+            if let Some(sector) = *sector {
+                let x = p[i];
+                let entry = at.entry(key(x)).or_insert_with(|| (x, Vec::new()));
+                entry.1.push((li, i, sector));
             }
-            let (pin, x, pout) = (p[(i + n - 1) % n], p[i], p[(i + 1) % n]);
-            let sector = ccw_turn(angle(pin - x), angle(pout - x));
-            at.entry(key(x)).or_default().push((li, i, sector));
         }
     }
     let mut cuts: Vec<Vec<usize>> = vec![Vec::new(); polys.len()];
-    for (_, mut v) in at {
+    for (_, (x, v)) in at {
         if v.len() < 2 {
             continue;
         }
-        crate::geom::sort_by_f64_key(&mut v, |a| -a.2);
-        for &(li, i, _) in &v[1..] {
-            cuts[li].push(i);
+        let sectors: Vec<[Point; 2]> = v.iter().map(|s| s.2).collect();
+        let kept = pinch_sector(x, &sectors);
+        for (k, &(li, i, _)) in v.iter().enumerate() {
+            if Some(k) != kept {
+                cuts[li].push(i);
+            }
         }
     }
     polys
