@@ -62,6 +62,9 @@ pub struct EditableMesh {
     /// box or dead), and per free triangle its slot: an edit renumbers only what it made.
     free: Vec<u32>,
     slot_of: Vec<u32>,
+    /// Per corner of the free part, the edit that last redid its fan (`fan_stamp`).
+    fan_seen: Vec<u32>,
+    fan_stamp: u32,
 }
 
 /// A cavity: its slots, and its outline's sides (a → b as the cavity's triangle has
@@ -98,6 +101,8 @@ impl EditableMesh {
             stamp: 0,
             free: Vec::new(),
             slot_of: Vec::new(),
+            fan_seen: Vec::new(),
+            fan_stamp: 0,
         })
     }
 
@@ -535,12 +540,20 @@ impl EditableMesh {
 
     /// The mesh's free part after a patch: the cavity's free triangles (numbers `gone`)
     /// out, the free ones of the slots `made` in (in the gone numbers first, the last
-    /// triangles moved down into those left over), and the adjacency, fans and locator
-    /// redone round them only (the convex faces over the whole free part).
+    /// triangles moved down into those left over), and the adjacency, fans, locator and
+    /// convex faces redone round them only.
     fn refresh(&mut self, mut gone: Vec<u32>, made: &[u32]) {
+        // The faces holding a gone triangle go; their other triangles (by slot: their
+        // numbers may move below) are merged again with the made ones at the end.
+        let mut faces = std::mem::take(&mut self.mesh.faces);
+        let held = faces.drop_holding(&self.mesh, &gone);
         for &f in &gone {
             self.slot_of[f as usize] = NONE;
         }
+        let orphans: Vec<u32> = (held.iter())
+            .map(|&t| self.slot_of[t as usize])
+            .filter(|&s| s != NONE)
+            .collect();
         // The slots whose free number is new (made free ones, moved ones).
         let mut renumbered = Vec::new();
         gone.sort_unstable_by(|a, b| b.cmp(a));
@@ -554,6 +567,7 @@ impl EditableMesh {
                 m.adj.push([NONE; 3]);
                 m.sector.extend([NONE; 3]);
                 m.open.extend([false; 3]);
+                faces.push_tri();
                 self.slot_of.push(NONE);
                 m.tris.len() as u32 - 1
             });
@@ -565,7 +579,7 @@ impl EditableMesh {
         gone.reverse();
         for h in gone {
             while self.slot_of.last() == Some(&NONE) {
-                self.pop_free();
+                self.pop_free(&mut faces);
             }
             let last = self.slot_of.len() as u32;
             if h >= last {
@@ -574,12 +588,13 @@ impl EditableMesh {
             let last = last - 1;
             let s = self.slot_of[last as usize];
             self.mesh.tris[h as usize] = self.mesh.tris[last as usize];
+            faces.move_tri(last, h);
             (self.slot_of[h as usize], self.free[s as usize]) = (s, h);
-            self.pop_free();
+            self.pop_free(&mut faces);
             renumbered.push(s);
         }
         while self.slot_of.last() == Some(&NONE) {
-            self.pop_free();
+            self.pop_free(&mut faces);
         }
         // Adjacency both ways across every edge of the slots made or renumbered.
         let (free, across) = (&self.free, &self.across);
@@ -606,35 +621,49 @@ impl EditableMesh {
                 }
             }
         }
-        // The fans through the corners whose triangle or neighbours changed.
+        // The fans through the corners whose triangle or neighbours changed, each once
+        // (a corner is done when a fan before took it in: `fan_seen` holds this edit's
+        // stamp); `refanned` lists every corner of them.
         seeds.sort_unstable();
         seeds.dedup();
         let m = &mut self.mesh;
-        let mut fan = Vec::new();
-        let mut done = std::collections::HashSet::new();
+        self.fan_seen.resize(m.sector.len(), 0);
+        self.fan_stamp = self.fan_stamp.wrapping_add(1);
+        if self.fan_stamp == 0 {
+            self.fan_seen.fill(0);
+            self.fan_stamp = 1;
+        }
+        let (mut fan, mut refanned) = (Vec::new(), Vec::new());
         for c in seeds {
-            if done.insert(c) {
+            if self.fan_seen[c as usize] != self.fan_stamp {
                 super::fan_of(&m.adj, c, &mut fan, &mut m.sector, &mut m.open);
-                done.extend(fan.iter().copied());
+                for &k in &fan {
+                    self.fan_seen[k as usize] = self.fan_stamp;
+                }
+                refanned.extend_from_slice(&fan);
             }
         }
         for &s in &renumbered {
             let f = self.free[s as usize];
             m.grid.add(&m.points, &m.tris, f);
         }
-        // The convex faces the search walks, merged again over the whole free part: the
-        // one step of a patch that is still O(mesh) (one linear pass; a patch of the faces
-        // round the cavity alone is future work).
-        m.faces = super::faces::Faces::merge(m);
+        // The convex faces round the cavity merged again (see [`super::faces`]).
+        let again: Vec<u32> = (orphans.iter().chain(made))
+            .map(|&s| self.free[s as usize])
+            .filter(|&f| f != NONE)
+            .collect();
+        faces.remerge(m, &again, &refanned);
+        m.faces = faces;
     }
 
     /// Drop the mesh's last free triangle (its number past the rest).
-    fn pop_free(&mut self) {
+    fn pop_free(&mut self, faces: &mut super::faces::Faces) {
         let m = &mut self.mesh;
         m.tris.pop();
         m.adj.pop();
         m.sector.truncate(3 * m.tris.len());
         m.open.truncate(3 * m.tris.len());
+        faces.pop_tri();
         self.slot_of.pop();
     }
 }

@@ -96,6 +96,8 @@ fn consistent(m: &NavMesh) -> Result<(), String> {
 /// same free area, and the same lengths (1e-9) or no path between each pair of `probes`.
 fn same_answers(patched: &NavMesh, fresh: &NavMesh, probes: &[Point]) -> Result<(), String> {
     consistent(patched)?;
+    // The faces patched round the cavity: convex, tiling the free part, linked.
+    crate::stages::mesh::tests::check_faces(patched);
     let (a, b) = (checked_area(patched), checked_area(fresh));
     if (a - b).abs() > 1e-9 * b.max(1.0) {
         return Err(format!("free area {a} against {b}"));
@@ -265,5 +267,105 @@ mod props {
                 }
             }
         }
+
+        #[test]
+        fn many_edits_in_a_row_keep_the_faces_a_tiling_the_search_exact_on(
+            fill in prop::collection::vec(0u8..100, 100),
+            density in 5u8..40,
+            pieces in prop::collection::vec((0usize..100, 1u8..=3), 1..5),
+            moves in prop::collection::vec((0usize..5, 0usize..4, -8i8..9, -8i8..9, any::<bool>()), 8..40),
+        ) {
+            // A 10 × 10 grid map of 4-pixel cells (walls, pinches, corridors with straight
+            // corners: faces that an edit splits and merges) with furniture in free cells,
+            // moved whole or by a corner many times in a row, near walls and the map's
+            // edge: after each edit (patched, or built again where the patch does not
+            // apply) the faces are convex and tile the free part ([`check_faces`]) and
+            // the search on them answers as a fresh build's.
+            let blocked: Vec<bool> = fill.iter().map(|&c| c < density).collect();
+            let mut rings: Vec<Ring> = (0..100)
+                .filter(|&i| blocked[i])
+                .map(|i| rect(4.0 * (i % 10) as f64, 4.0 * (i / 10) as f64, 4.0, 4.0))
+                .collect();
+            let walls = rings.len();
+            let open: Vec<usize> = (0..100).filter(|&i| !blocked[i]).collect();
+            prop_assume!(open.len() >= 4);
+            for &(c, size) in &pieces {
+                let i = open[c % open.len()];
+                let s = f64::from(size);
+                rings.push(rect(4.0 * (i % 10) as f64 + 2.0 - s / 2.0, 4.0 * (i / 10) as f64 + 2.0 - s / 2.0, s, s));
+            }
+            let probes: Vec<Point> = (0..6)
+                .map(|k| open[k * 7 % open.len()])
+                .map(|i| pt(4.0 * (i % 10) as f64 + 0.25, 4.0 * (i / 10) as f64 + 0.25))
+                .collect();
+            let mut em = EditableMesh::new(rings.clone(), world());
+            let (mut patched, mut compacted) = (0, false);
+            for &(k, v, dx, dy, whole) in &moves {
+                let k = walls + k % pieces.len();
+                let (dx, dy) = (f64::from(dx) * 0.25, f64::from(dy) * 0.25);
+                if whole {
+                    rings[k].iter_mut().for_each(|p| *p = pt(p.x + dx, p.y + dy));
+                } else {
+                    // A corner dragged while the piece stays convex (a ring whose sides
+                    // overlap is another matter: see the report of session 18).
+                    let mut r = rings[k].clone();
+                    r[v] = pt(r[v].x + dx, r[v].y + dy);
+                    let turn = |j: usize| crate::geom::orient(r[j], r[(j + 1) % 4], r[(j + 2) % 4]);
+                    if (0..4).all(|j| turn(j) == crate::geom::Orientation::CounterClockwise) {
+                        rings[k] = r;
+                    }
+                }
+                em = match em.take() {
+                    Some(mut m) => {
+                        let before = m.mesh().faces.vertex.len();
+                        if m.edit_at(vec![(k, rings[k].clone())]) {
+                            patched += 1;
+                            compacted |= m.mesh().faces.vertex.len() < before;
+                            Some(m)
+                        } else {
+                            EditableMesh::new(rings.clone(), world())
+                        }
+                    }
+                    None => EditableMesh::new(rings.clone(), world()),
+                };
+                let fresh = NavMesh::build(&rings, world());
+                prop_assert_eq!(em.is_some(), fresh.is_some());
+                if let (Some(m), Some(f)) = (&em, &fresh) {
+                    let r = same_answers(m.mesh(), f, &probes);
+                    prop_assert!(r.is_ok(), "{:?}", r);
+                }
+            }
+            // (Which edits patch depends on the map; the sequences as a whole do.)
+            let _ = (patched, compacted);
+        }
     }
+}
+
+#[test]
+fn a_piece_moved_round_a_room_a_hundred_times_keeps_few_faces_and_compacts() {
+    // One piece of furniture dragged in small steps round a room with a pillar: every
+    // edit patches, the faces stay about as few as a fresh build's (the greedy rule on
+    // the triangles round the cavity), and the dropped faces' slots are given back.
+    let mut rings = vec![rect(15.0, 15.0, 10.0, 3.0), rect(5.0, 5.0, 2.0, 2.0)];
+    let mut em = EditableMesh::new(rings.clone(), world()).unwrap();
+    let probes = [pt(1.0, 1.0), pt(39.0, 39.0), pt(20.0, 30.0), pt(38.0, 2.0)];
+    let mut compacted = false;
+    for k in 0..100 {
+        let a = k as f64 * std::f64::consts::TAU / 100.0;
+        let (x, y) = (19.0 - 13.0 * a.cos(), 16.5 - 13.0 * a.sin());
+        rings[1] = rect((4.0 * x).round() / 4.0, (4.0 * y).round() / 4.0, 2.0, 2.0);
+        let before = em.mesh().faces.vertex.len();
+        assert!(em.edit_at(vec![(1, rings[1].clone())]), "edit {k}");
+        compacted |= em.mesh().faces.vertex.len() < before;
+        let fresh = NavMesh::build(&rings, world()).unwrap();
+        same_answers(em.mesh(), &fresh, &probes).unwrap();
+        let f = &em.mesh().faces;
+        let live = f.dead.iter().filter(|&&d| !d).count();
+        assert!(
+            live <= 2 * fresh.faces.len(),
+            "edit {k}: {live} faces against a fresh build's {}",
+            fresh.faces.len()
+        );
+    }
+    assert!(compacted, "no compaction in 100 edits");
 }

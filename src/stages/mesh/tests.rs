@@ -271,12 +271,18 @@ fn cells(blocked: &[bool], w: usize) -> (Vec<Ring>, Vec<Point>) {
 
 /// Each face convex (corners counter-clockwise or straight on), its neighbours agreeing,
 /// and the faces tiling the free triangles (each triangle's centre in its face).
-fn check_faces(m: &NavMesh) {
+/// Faces an edit dropped are skipped, and no live face's neighbour or free triangle's
+/// face is one of them.
+pub(super) fn check_faces(m: &NavMesh) {
     let f = &m.faces;
     let p = |s: usize| m.points[f.vertex[s] as usize];
     let mut area = 0.0;
-    for face in 0..f.len() as u32 {
+    assert_eq!(f.dead.len(), f.len());
+    assert_eq!(f.of_tri.len(), m.tris.len());
+    for face in (0..f.len() as u32).filter(|&g| !f.dead[g as usize]) {
         let r = f.slots(face);
+        let ways = r.clone().filter(|&k| f.adj[k] != NONE).count().min(2);
+        assert_eq!(f.ways[face as usize] as usize, ways, "face {face}'s ways");
         let n = r.len();
         assert!(n >= 3);
         for k in r.clone() {
@@ -292,6 +298,10 @@ fn check_faces(m: &NavMesh) {
             assert_eq!(f.face[k], face);
             let x = f.adj[k];
             if x != NONE {
+                assert!(
+                    !f.dead[f.face[x as usize] as usize],
+                    "face {face} beside a dropped one"
+                );
                 assert_eq!(f.adj[x as usize], k as u32);
                 let r2 = f.slots(f.face[x as usize]);
                 let after = r2.start + (x as usize - r2.start + 1) % r2.len();
@@ -316,6 +326,21 @@ fn check_faces(m: &NavMesh) {
             (c[0].y + c[1].y + c[2].y) / 3.0,
         );
         let face = f.of_tri[t as usize];
+        assert!(!f.dead[face as usize], "triangle {t} in a dropped face");
+        // The slot at each of the triangle's corners on its face's boundary is that edge's.
+        for i in 0..3 {
+            let k = f.corner[3 * t as usize + i];
+            if k != NONE {
+                assert_eq!(f.face[k as usize], face);
+                assert_eq!(f.vertex[k as usize], m.tris[t as usize][i]);
+                assert_eq!(
+                    f.sector[k as usize],
+                    m.sector[3 * t as usize + i],
+                    "triangle {t} corner {i}'s fan"
+                );
+                assert_eq!(f.open[k as usize], m.open[3 * t as usize + i]);
+            }
+        }
         assert!(f.slots(face).all(|k| {
             let r = f.slots(face);
             let next = r.start + (k - r.start + 1) % r.len();
