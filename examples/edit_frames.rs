@@ -82,7 +82,8 @@ fn main() {
             let (mut wall, mut builds, mut sum) = (Vec::new(), BTreeMap::new(), 0.0);
             for k in 0..edit.offsets.len() {
                 edit.apply(&mut scene, Some(k));
-                if let Err(e) = scene.validate() {
+                // (As the page's set_geometry: only the moved obstacle is checked.)
+                if let Err(e) = scene.validate_changed(&[edit.obstacle]) {
                     println!("frame {k} refused: {e}");
                     break;
                 }

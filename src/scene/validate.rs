@@ -8,11 +8,7 @@ impl Scene {
     /// Check a scene built in code (e.g. from the front end's drag frames) as
     /// [`Scene::from_json`] would.
     pub fn validate(&self) -> Result<(), Error> {
-        for (name, p) in [("start", self.start), ("goal", self.goal)] {
-            if !p.x.is_finite() || !p.y.is_finite() {
-                return Err(bad(name, "must be finite numbers"));
-            }
-        }
+        self.check_ends()?;
         for (i, poly) in self.obstacles.iter().enumerate() {
             validate_obstacle(&poly.exterior, i)?;
         }
@@ -37,23 +33,10 @@ impl Scene {
     /// derived from the vehicle and scale) and the scale in range; errors name the field.
     pub fn check_ranges(&self) -> Result<(), Error> {
         use crate::limits::{check_coordinate, check_margin, check_scale};
-        for (name, p) in [("start", self.start), ("goal", self.goal)] {
-            check_coordinate(p.x, &format!("{name}[0]"))?;
-            check_coordinate(p.y, &format!("{name}[1]"))?;
-        }
         check_coordinate(self.width, "width")?;
         check_coordinate(self.height, "height")?;
-        for (i, poly) in self.obstacles.iter().enumerate() {
-            for (j, p) in poly.exterior.iter().enumerate() {
-                // The field is named only when it is out of range (a drag frame checks
-                // every vertex: formatting each name cost more than the check).
-                if !crate::limits::coordinate_in_range(p.x) {
-                    check_coordinate(p.x, &format!("obstacles[{i}][{j}][0]"))?;
-                }
-                if !crate::limits::coordinate_in_range(p.y) {
-                    check_coordinate(p.y, &format!("obstacles[{i}][{j}][1]"))?;
-                }
-            }
+        for i in 0..self.obstacles.len() {
+            self.check_obstacle_range(i)?;
         }
         if let Some(m) = self.margin {
             check_margin(m, "margin")?;
@@ -90,6 +73,52 @@ impl Scene {
                 },
                 e => e,
             })?;
+        }
+        Ok(())
+    }
+
+    /// [`Scene::validate`] of a scene that passed it and then had its start, goal and
+    /// the obstacles `changed` (indices) replaced, nothing else: only those are checked
+    /// (a drag frame on a big map moves one obstacle of thousands), with the same errors.
+    pub fn validate_changed(&self, changed: &[usize]) -> Result<(), Error> {
+        self.check_ends()?;
+        for &i in changed {
+            validate_obstacle(&self.obstacles[i].exterior, i)?;
+        }
+        for &i in changed {
+            validate_holes(&self.obstacles[i], i)?;
+        }
+        for &i in changed {
+            self.check_obstacle_range(i)?;
+        }
+        Ok(())
+    }
+
+    /// The start and goal: finite and in range.
+    fn check_ends(&self) -> Result<(), Error> {
+        for (name, p) in [("start", self.start), ("goal", self.goal)] {
+            if !p.x.is_finite() || !p.y.is_finite() {
+                return Err(bad(name, "must be finite numbers"));
+            }
+        }
+        for (name, p) in [("start", self.start), ("goal", self.goal)] {
+            crate::limits::check_coordinate(p.x, &format!("{name}[0]"))?;
+            crate::limits::check_coordinate(p.y, &format!("{name}[1]"))?;
+        }
+        Ok(())
+    }
+
+    /// Obstacle `i`'s outer ring's coordinates in range.
+    fn check_obstacle_range(&self, i: usize) -> Result<(), Error> {
+        for (j, p) in self.obstacles[i].exterior.iter().enumerate() {
+            // The field is named only when it is out of range (a drag frame checks
+            // every vertex: formatting each name cost more than the check).
+            if !crate::limits::coordinate_in_range(p.x) {
+                crate::limits::check_coordinate(p.x, &format!("obstacles[{i}][{j}][0]"))?;
+            }
+            if !crate::limits::coordinate_in_range(p.y) {
+                crate::limits::check_coordinate(p.y, &format!("obstacles[{i}][{j}][1]"))?;
+            }
         }
         Ok(())
     }
@@ -257,4 +286,78 @@ pub(super) fn all_on_one_line(poly: &[Point]) -> bool {
     };
     poly.iter()
         .all(|&q| orient(a, b, q) == Orientation::Collinear)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::pt;
+
+    fn square(x: f64, y: f64) -> Vec<Point> {
+        vec![
+            pt(x, y),
+            pt(x + 2.0, y),
+            pt(x + 2.0, y + 2.0),
+            pt(x, y + 2.0),
+        ]
+    }
+
+    #[test]
+    fn a_changed_obstacle_alone_is_checked_with_the_whole_checks_errors() {
+        // Three obstacles, the middle one a room (a hole); each edit of it (and of the
+        // ends) is refused by the narrow check exactly when, and with the error that,
+        // the whole one gives.
+        let mut room = Polygon::from(vec![
+            pt(10.0, 0.0),
+            pt(20.0, 0.0),
+            pt(20.0, 10.0),
+            pt(10.0, 10.0),
+        ]);
+        room.interiors.push(square(12.0, 2.0));
+        let scene = Scene::new(
+            pt(0.0, 30.0),
+            pt(30.0, 30.0),
+            vec![
+                Polygon::from(square(0.0, 0.0)),
+                room,
+                Polygon::from(square(25.0, 0.0)),
+            ],
+        );
+        assert_eq!(scene.validate_changed(&[0, 1, 2]), scene.validate());
+        let far = 2.0 * crate::limits::MAX_COORDINATE_PX;
+        let edits: Vec<(Vec<Point>, Option<Point>)> = vec![
+            (
+                vec![pt(9.0, -1.0), pt(21.0, -1.0), pt(21.0, 11.0), pt(9.0, 11.0)],
+                None,
+            ),
+            (vec![pt(10.0, 0.0), pt(f64::NAN, 0.0), pt(20.0, 10.0)], None),
+            (vec![pt(10.0, 0.0), pt(far, 0.0), pt(20.0, 10.0)], None),
+            (vec![pt(10.0, 0.0), pt(15.0, 0.0), pt(20.0, 0.0)], None),
+            // The room's hole now touches the outer ring.
+            (
+                vec![pt(12.0, 0.0), pt(20.0, 0.0), pt(20.0, 10.0), pt(12.0, 10.0)],
+                None,
+            ),
+            (
+                vec![pt(10.0, 0.0), pt(20.0, 0.0), pt(20.0, 10.0), pt(10.0, 10.0)],
+                Some(pt(f64::INFINITY, 1.0)),
+            ),
+            (
+                vec![pt(10.0, 0.0), pt(20.0, 0.0), pt(20.0, 10.0), pt(10.0, 10.0)],
+                Some(pt(far, 1.0)),
+            ),
+        ];
+        let mut refused = 0;
+        for (ring, start) in edits {
+            let mut s = scene.clone();
+            s.obstacles[1].exterior = ring;
+            if let Some(p) = start {
+                s.start = p;
+            }
+            let whole = s.validate();
+            refused += usize::from(whole.is_err());
+            assert_eq!(s.validate_changed(&[1]), whole);
+        }
+        assert_eq!(refused, 6, "the edits meant to be bad are");
+    }
 }

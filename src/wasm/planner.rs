@@ -101,6 +101,30 @@ impl Engine {
                 message: m.into(),
             })
         })?;
+        // A drag frame: the same obstacles, a few of them moved. Only those are swapped in
+        // and checked ([`Scene::validate_changed`]), in place, and put back on an error:
+        // no copy of the scene, no pass over the unchanged obstacles' corners.
+        if let Some(scene) = (self.scene.as_mut()).filter(|s| s.obstacles.len() == obstacles.len())
+        {
+            let mut changed: Vec<(usize, Ring)> = Vec::new();
+            for (i, (o, ring)) in scene.obstacles.iter_mut().zip(obstacles).enumerate() {
+                if o.exterior != ring {
+                    changed.push((i, std::mem::replace(&mut o.exterior, ring)));
+                }
+            }
+            let ends = (scene.start, scene.goal);
+            (scene.start, scene.goal) = (start, goal);
+            let at: Vec<usize> = changed.iter().map(|c| c.0).collect();
+            if let Err(e) = scene.validate_changed(&at) {
+                for (i, old) in changed {
+                    scene.obstacles[i].exterior = old;
+                }
+                (scene.start, scene.goal) = ends;
+                return Err(js_error(e));
+            }
+            self.only_ends = false;
+            return Ok(());
+        }
         let mut scene = match &self.scene {
             Some(s) => s.clone(),
             None => Scene::new(start, goal, Vec::<Ring>::new()),

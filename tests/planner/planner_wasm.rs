@@ -85,6 +85,42 @@ fn set_geometry_validates_and_keeps_the_scene() {
 }
 
 #[test]
+fn set_geometry_checks_the_moved_obstacle_and_puts_it_back_on_an_error() {
+    // Two obstacles, one dragged (the drag frame's narrow check): a bad frame leaves the
+    // stored scene as it was, its error naming the moved obstacle's field; a good one
+    // moves it, the other kept.
+    let mut e = Engine::new();
+    let ends = [0.0, 0.0, 40.0, 0.0];
+    let a = [10.0, -2.0, 14.0, -2.0, 14.0, 2.0, 10.0, 2.0];
+    let b = [20.0, -2.0, 24.0, -2.0, 24.0, 2.0, 20.0, 2.0];
+    let both = |a: &[f64], b: &[f64]| [a, b].concat();
+    e.set_geometry(&ends, &both(&a, &b), &[0, 4, 8])
+        .ok()
+        .unwrap();
+    let before = e.scene_json();
+    let mut bad = b;
+    bad[3] = 2.0e9;
+    let err = e
+        .set_geometry(&ends, &both(&a, &bad), &[0, 4, 8])
+        .err()
+        .unwrap();
+    let err = wasm_bindgen::JsValue::from(err);
+    let field = js_sys::Reflect::get(&err, &"field".into()).expect("field");
+    assert_eq!(field.as_string().as_deref(), Some("obstacles[1][1][1]"));
+    assert_eq!(e.scene_json(), before);
+    let mut moved = b;
+    moved[0] = 19.0;
+    e.set_geometry(&[1.0, 0.0, 40.0, 0.0], &both(&a, &moved), &[0, 4, 8])
+        .ok()
+        .unwrap();
+    e.plan().ok().unwrap();
+    let s = Scene::from_json(&e.scene_json()).unwrap();
+    assert_eq!(s.obstacles[1].exterior[0], pt(19.0, -2.0));
+    assert_eq!(s.obstacles[0].exterior[0], pt(10.0, -2.0));
+    assert_eq!(s.start, pt(1.0, 0.0));
+}
+
+#[test]
 fn set_ends_moves_only_the_ends() {
     let mut e = Engine::new();
     assert!(e.set_ends(&[0.0, 0.0, 1.0, 1.0]).is_err(), "no scene yet");
