@@ -668,87 +668,6 @@ impl EditableMesh {
     }
 }
 
-/// Where an edit changed the rings: the corners it moved (old and new places), the
-/// unmoved corners at the ends of the sides it changed, and the old corners there.
-struct Region {
-    moved: Vec<Point>,
-    ends: Vec<Point>,
-    seeds: Vec<Point>,
-}
-
-/// The [`Region`] of an edit that took the rings `olds` out and put `news` in: where the
-/// k-th of each have as many corners and most of them stay (a dragged corner), only the
-/// corners that moved and their sides; otherwise the whole rings.
-fn region(olds: &[&Ring], news: &[&Ring]) -> Region {
-    let mut r = Region {
-        moved: Vec::new(),
-        ends: Vec::new(),
-        seeds: Vec::new(),
-    };
-    let paired = olds.len() == news.len();
-    for k in 0..olds.len().max(news.len()) {
-        let (old, new) = (
-            olds.get(k).filter(|o| counted(o)),
-            news.get(k).filter(|n| counted(n)),
-        );
-        if let (true, Some(old), Some(new)) = (paired, old, new) {
-            let n = old.len();
-            let diff: Vec<usize> = (0..n)
-                .filter(|&v| new.len() == n && old[v] != new[v])
-                .collect();
-            if new.len() == n && 2 * diff.len() <= n {
-                for &v in &diff {
-                    r.moved.extend([old[v], new[v]]);
-                    r.seeds.push(old[v]);
-                    for nb in [(v + n - 1) % n, (v + 1) % n] {
-                        if old[nb] == new[nb] {
-                            r.ends.push(old[nb]);
-                            r.seeds.push(old[nb]);
-                        }
-                    }
-                }
-                continue;
-            }
-        }
-        for ring in old.iter().chain(&new) {
-            r.moved.extend(ring.iter());
-        }
-        r.seeds.extend(old.iter().flat_map(|o| o.iter()));
-    }
-    r
-}
-
-/// The rings of `old` that are not in `new` and those of `new` not in `old`, as indices
-/// (each ring matched once: a multiset difference).
-fn changed(old: &[Ring], new: &[Ring]) -> (Vec<usize>, Vec<usize>) {
-    // Rings listed by their first corner (rings that differ there differ), in the
-    // vertices' own map type: one copy of the hash table's code in the wasm.
-    let tag = |r: &Ring| r.first().map_or((0, 0), |p| key(*p));
-    let mut head = super::VertexIndex::default();
-    head.reserve(old.len());
-    let mut next = vec![NONE; old.len()];
-    for (i, r) in old.iter().enumerate() {
-        if let Some(h) = head.insert(tag(r), i as u32) {
-            next[i] = h;
-        }
-    }
-    let mut used = vec![false; old.len()];
-    let mut added = Vec::new();
-    for (j, r) in new.iter().enumerate() {
-        let mut i = head.get(&tag(r)).copied().unwrap_or(NONE);
-        while i != NONE && (used[i as usize] || old[i as usize] != *r) {
-            i = next[i as usize];
-        }
-        if i == NONE {
-            added.push(j);
-        } else {
-            used[i as usize] = true;
-        }
-    }
-    let removed = (0..old.len()).filter(|&i| !used[i]).collect();
-    (removed, added)
-}
-
 /// Whether [`NavMesh::build`] reads the ring (at least three corners, an area).
 fn counted(r: &Ring) -> bool {
     let area = signed_area2(r);
@@ -804,6 +723,10 @@ fn flood(
     }
     true
 }
+
+#[path = "patch_region.rs"]
+mod region;
+use region::{changed, region, Region};
 
 #[cfg(test)]
 #[path = "patch_tests.rs"]

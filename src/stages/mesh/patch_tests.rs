@@ -122,6 +122,21 @@ fn same_answers(patched: &NavMesh, fresh: &NavMesh, probes: &[Point]) -> Result<
     Ok(())
 }
 
+/// The mesh followed through edits (`None`: no mesh) against a fresh build on `rings`:
+/// both there or both not, and then [`same_answers`].
+#[cfg(not(target_arch = "wasm32"))]
+fn as_fresh(em: Option<&EditableMesh>, rings: &[Ring], probes: &[Point]) -> Result<(), String> {
+    match (em, NavMesh::build(rings, world())) {
+        (Some(m), Some(f)) => same_answers(m.mesh(), &f, probes),
+        (None, None) => Ok(()),
+        (m, f) => Err(format!(
+            "followed {} against fresh {}",
+            m.is_some(),
+            f.is_some()
+        )),
+    }
+}
+
 #[test]
 fn furniture_moved_inside_a_room_is_patched_and_answers_as_fresh() {
     // A walled room (outer ring, its free inside a clockwise hole) with furniture.
@@ -259,12 +274,8 @@ mod props {
                     },
                     None => EditableMesh::new(rings.clone(), world()),
                 };
-                let fresh = NavMesh::build(&rings, world());
-                prop_assert_eq!(em.is_some(), fresh.is_some());
-                if let (Some(m), Some(f)) = (&em, &fresh) {
-                    let r = same_answers(m.mesh(), f, &probes);
-                    prop_assert!(r.is_ok(), "{:?}", r);
-                }
+                let r = as_fresh(em.as_ref(), &rings, &probes);
+                prop_assert!(r.is_ok(), "{:?}", r);
             }
         }
 
@@ -299,7 +310,6 @@ mod props {
                 .map(|i| pt(4.0 * (i % 10) as f64 + 0.25, 4.0 * (i / 10) as f64 + 0.25))
                 .collect();
             let mut em = EditableMesh::new(rings.clone(), world());
-            let (mut patched, mut compacted) = (0, false);
             for &(k, v, dx, dy, whole) in &moves {
                 let k = walls + k % pieces.len();
                 let (dx, dy) = (f64::from(dx) * 0.25, f64::from(dy) * 0.25);
@@ -316,27 +326,15 @@ mod props {
                     }
                 }
                 em = match em.take() {
-                    Some(mut m) => {
-                        let before = m.mesh().faces.vertex.len();
-                        if m.edit_at(vec![(k, rings[k].clone())]) {
-                            patched += 1;
-                            compacted |= m.mesh().faces.vertex.len() < before;
-                            Some(m)
-                        } else {
-                            EditableMesh::new(rings.clone(), world())
-                        }
-                    }
+                    Some(mut m) => match m.edit_at(vec![(k, rings[k].clone())]) {
+                        true => Some(m),
+                        false => EditableMesh::new(rings.clone(), world()),
+                    },
                     None => EditableMesh::new(rings.clone(), world()),
                 };
-                let fresh = NavMesh::build(&rings, world());
-                prop_assert_eq!(em.is_some(), fresh.is_some());
-                if let (Some(m), Some(f)) = (&em, &fresh) {
-                    let r = same_answers(m.mesh(), f, &probes);
-                    prop_assert!(r.is_ok(), "{:?}", r);
-                }
+                let r = as_fresh(em.as_ref(), &rings, &probes);
+                prop_assert!(r.is_ok(), "{:?}", r);
             }
-            // (Which edits patch depends on the map; the sequences as a whole do.)
-            let _ = (patched, compacted);
         }
     }
 }
