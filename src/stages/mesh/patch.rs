@@ -62,6 +62,9 @@ pub struct EditableMesh {
     /// box or dead), and per free triangle its slot: an edit renumbers only what it made.
     free: Vec<u32>,
     slot_of: Vec<u32>,
+    /// Per corner of the free part, the edit that last redid its fan (`fan_stamp`).
+    fan_seen: Vec<u32>,
+    fan_stamp: u32,
 }
 
 /// A cavity: its slots, and its outline's sides (a → b as the cavity's triangle has
@@ -98,6 +101,8 @@ impl EditableMesh {
             stamp: 0,
             free: Vec::new(),
             slot_of: Vec::new(),
+            fan_seen: Vec::new(),
+            fan_stamp: 0,
         })
     }
 
@@ -535,12 +540,20 @@ impl EditableMesh {
 
     /// The mesh's free part after a patch: the cavity's free triangles (numbers `gone`)
     /// out, the free ones of the slots `made` in (in the gone numbers first, the last
-    /// triangles moved down into those left over), and the adjacency, fans and locator
-    /// redone round them only (the convex faces over the whole free part).
+    /// triangles moved down into those left over), and the adjacency, fans, locator and
+    /// convex faces redone round them only.
     fn refresh(&mut self, mut gone: Vec<u32>, made: &[u32]) {
+        // The faces holding a gone triangle go; their other triangles (by slot: their
+        // numbers may move below) are merged again with the made ones at the end.
+        let mut faces = std::mem::take(&mut self.mesh.faces);
+        let held = faces.drop_holding(&self.mesh, &gone);
         for &f in &gone {
             self.slot_of[f as usize] = NONE;
         }
+        let orphans: Vec<u32> = (held.iter())
+            .map(|&t| self.slot_of[t as usize])
+            .filter(|&s| s != NONE)
+            .collect();
         // The slots whose free number is new (made free ones, moved ones).
         let mut renumbered = Vec::new();
         gone.sort_unstable_by(|a, b| b.cmp(a));
@@ -554,6 +567,7 @@ impl EditableMesh {
                 m.adj.push([NONE; 3]);
                 m.sector.extend([NONE; 3]);
                 m.open.extend([false; 3]);
+                faces.push_tri();
                 self.slot_of.push(NONE);
                 m.tris.len() as u32 - 1
             });
@@ -565,7 +579,7 @@ impl EditableMesh {
         gone.reverse();
         for h in gone {
             while self.slot_of.last() == Some(&NONE) {
-                self.pop_free();
+                self.pop_free(&mut faces);
             }
             let last = self.slot_of.len() as u32;
             if h >= last {
@@ -574,12 +588,13 @@ impl EditableMesh {
             let last = last - 1;
             let s = self.slot_of[last as usize];
             self.mesh.tris[h as usize] = self.mesh.tris[last as usize];
+            faces.move_tri(last, h);
             (self.slot_of[h as usize], self.free[s as usize]) = (s, h);
-            self.pop_free();
+            self.pop_free(&mut faces);
             renumbered.push(s);
         }
         while self.slot_of.last() == Some(&NONE) {
-            self.pop_free();
+            self.pop_free(&mut faces);
         }
         // Adjacency both ways across every edge of the slots made or renumbered.
         let (free, across) = (&self.free, &self.across);
@@ -606,118 +621,51 @@ impl EditableMesh {
                 }
             }
         }
-        // The fans through the corners whose triangle or neighbours changed.
+        // The fans through the corners whose triangle or neighbours changed, each once
+        // (a corner is done when a fan before took it in: `fan_seen` holds this edit's
+        // stamp); `refanned` lists every corner of them.
         seeds.sort_unstable();
         seeds.dedup();
         let m = &mut self.mesh;
-        let mut fan = Vec::new();
-        let mut done = std::collections::HashSet::new();
+        self.fan_seen.resize(m.sector.len(), 0);
+        self.fan_stamp = self.fan_stamp.wrapping_add(1);
+        if self.fan_stamp == 0 {
+            self.fan_seen.fill(0);
+            self.fan_stamp = 1;
+        }
+        let (mut fan, mut refanned) = (Vec::new(), Vec::new());
         for c in seeds {
-            if done.insert(c) {
+            if self.fan_seen[c as usize] != self.fan_stamp {
                 super::fan_of(&m.adj, c, &mut fan, &mut m.sector, &mut m.open);
-                done.extend(fan.iter().copied());
+                for &k in &fan {
+                    self.fan_seen[k as usize] = self.fan_stamp;
+                }
+                refanned.extend_from_slice(&fan);
             }
         }
         for &s in &renumbered {
             let f = self.free[s as usize];
             m.grid.add(&m.points, &m.tris, f);
         }
-        // The convex faces the search walks, merged again over the whole free part: the
-        // one step of a patch that is still O(mesh) (one linear pass; a patch of the faces
-        // round the cavity alone is future work).
-        m.faces = super::faces::Faces::merge(m);
+        // The convex faces round the cavity merged again (see [`super::faces`]).
+        let again: Vec<u32> = (orphans.iter().chain(made))
+            .map(|&s| self.free[s as usize])
+            .filter(|&f| f != NONE)
+            .collect();
+        faces.remerge(m, &again, &refanned);
+        m.faces = faces;
     }
 
     /// Drop the mesh's last free triangle (its number past the rest).
-    fn pop_free(&mut self) {
+    fn pop_free(&mut self, faces: &mut super::faces::Faces) {
         let m = &mut self.mesh;
         m.tris.pop();
         m.adj.pop();
         m.sector.truncate(3 * m.tris.len());
         m.open.truncate(3 * m.tris.len());
+        faces.pop_tri();
         self.slot_of.pop();
     }
-}
-
-/// Where an edit changed the rings: the corners it moved (old and new places), the
-/// unmoved corners at the ends of the sides it changed, and the old corners there.
-struct Region {
-    moved: Vec<Point>,
-    ends: Vec<Point>,
-    seeds: Vec<Point>,
-}
-
-/// The [`Region`] of an edit that took the rings `olds` out and put `news` in: where the
-/// k-th of each have as many corners and most of them stay (a dragged corner), only the
-/// corners that moved and their sides; otherwise the whole rings.
-fn region(olds: &[&Ring], news: &[&Ring]) -> Region {
-    let mut r = Region {
-        moved: Vec::new(),
-        ends: Vec::new(),
-        seeds: Vec::new(),
-    };
-    let paired = olds.len() == news.len();
-    for k in 0..olds.len().max(news.len()) {
-        let (old, new) = (
-            olds.get(k).filter(|o| counted(o)),
-            news.get(k).filter(|n| counted(n)),
-        );
-        if let (true, Some(old), Some(new)) = (paired, old, new) {
-            let n = old.len();
-            let diff: Vec<usize> = (0..n)
-                .filter(|&v| new.len() == n && old[v] != new[v])
-                .collect();
-            if new.len() == n && 2 * diff.len() <= n {
-                for &v in &diff {
-                    r.moved.extend([old[v], new[v]]);
-                    r.seeds.push(old[v]);
-                    for nb in [(v + n - 1) % n, (v + 1) % n] {
-                        if old[nb] == new[nb] {
-                            r.ends.push(old[nb]);
-                            r.seeds.push(old[nb]);
-                        }
-                    }
-                }
-                continue;
-            }
-        }
-        for ring in old.iter().chain(&new) {
-            r.moved.extend(ring.iter());
-        }
-        r.seeds.extend(old.iter().flat_map(|o| o.iter()));
-    }
-    r
-}
-
-/// The rings of `old` that are not in `new` and those of `new` not in `old`, as indices
-/// (each ring matched once: a multiset difference).
-fn changed(old: &[Ring], new: &[Ring]) -> (Vec<usize>, Vec<usize>) {
-    // Rings listed by their first corner (rings that differ there differ), in the
-    // vertices' own map type: one copy of the hash table's code in the wasm.
-    let tag = |r: &Ring| r.first().map_or((0, 0), |p| key(*p));
-    let mut head = super::VertexIndex::default();
-    head.reserve(old.len());
-    let mut next = vec![NONE; old.len()];
-    for (i, r) in old.iter().enumerate() {
-        if let Some(h) = head.insert(tag(r), i as u32) {
-            next[i] = h;
-        }
-    }
-    let mut used = vec![false; old.len()];
-    let mut added = Vec::new();
-    for (j, r) in new.iter().enumerate() {
-        let mut i = head.get(&tag(r)).copied().unwrap_or(NONE);
-        while i != NONE && (used[i as usize] || old[i as usize] != *r) {
-            i = next[i as usize];
-        }
-        if i == NONE {
-            added.push(j);
-        } else {
-            used[i as usize] = true;
-        }
-    }
-    let removed = (0..old.len()).filter(|&i| !used[i]).collect();
-    (removed, added)
 }
 
 /// Whether [`NavMesh::build`] reads the ring (at least three corners, an area).
@@ -775,6 +723,10 @@ fn flood(
     }
     true
 }
+
+#[path = "patch_region.rs"]
+mod region;
+use region::{changed, region, Region};
 
 #[cfg(test)]
 #[path = "patch_tests.rs"]
