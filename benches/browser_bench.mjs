@@ -12,10 +12,12 @@
 //     planning worker), the longest problem, the goal dragged, the tab's memory.
 // Prints one Markdown section on stdout. Run after `make dist` and `cargo bench --bench map`
 // (which writes target/bench-scenes/slam_600x500.pgm): node benches/browser_bench.mjs
-import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { serveDist, launch, openPage, waitReady, frames, screenOf, ROOT } from '../tests/browser/harness.mjs';
 
 const LOADS = 5;
+/** BIG_QUICK=1: the big maps without the phone's page and the generated city (a quick look at the shared two). */
+const QUICK = process.env.BIG_QUICK === '1';
 const FRAMES = Number(process.env.FRAMES ?? 120);
 
 /** Decagons (10 vertices each) on a `cols` × `rows` grid: 10 × 10 is 1,000 vertices. */
@@ -202,7 +204,7 @@ function bigCases() {
   /** @param {string[]} names */
   const pick = (names) =>
     names.filter(wanted).map((n) => `${dir}${n}.case.json`).find((f) => existsSync(f));
-  const city = ['gen-city-1024.case.json', 'gen-city-1024.open.json'].map((n) => dir + n).find((f) => existsSync(f));
+  const city = QUICK ? undefined : ['gen-city-1024.case.json', 'gen-city-1024.open.json'].map((n) => dir + n).find((f) => existsSync(f));
   /** @type {[number, string|undefined][]} */
   const all = [
     [512, pick(['Paris_0_512', 'gen-city-512'])],
@@ -350,6 +352,55 @@ async function tabMemory(page, cdp, browser, heaps) {
   };
 }
 
+/**
+ * CPU time of the page's renderer process's threads so far, ms by thread name (Linux /proc:
+ * each thread's utime + stime, 10-ms ticks): the page's main thread (`main`), the workers
+ * (DedicatedWorker thread), the thread pool (V8's background compiles and GC, raster:
+ * ThreadPoolForeg…), the compositor and the rest; the difference
+ * of two readings is what an action cost each, whatever the machine's load (wall times
+ * scale with it). Null off Linux.
+ * @param {import('playwright-core').Browser} browser @returns {Promise<Record<string, number>|null>}
+ */
+async function threadCpu(browser) {
+  try {
+    const b = await browser.newBrowserCDPSession();
+    const info = /** @type {any} */ (await b.send('SystemInfo.getProcessInfo')).processInfo;
+    await b.detach();
+    /** @type {Record<string, number>} */
+    const by = {};
+    for (const p of info.filter((/** @type {any} */ p) => p.type === 'renderer')) {
+      /** @type {[string, number][]} */
+      const threads = [];
+      for (const tid of readdirSync(`/proc/${p.id}/task`)) {
+        let st;
+        try {
+          st = readFileSync(`/proc/${p.id}/task/${tid}/stat`, 'utf8');
+        } catch {
+          continue; // the thread ended
+        }
+        // The process's own thread keeps the executable's name: it is the renderer's main thread.
+        const name = tid === String(p.id) ? 'main' : st.slice(st.indexOf('(') + 1, st.lastIndexOf(')'));
+        const f = st.slice(st.lastIndexOf(')') + 2).split(' ');
+        threads.push([name, (Number(f[11]) + Number(f[12])) * 10]);
+      }
+      // Only the page's renderer: the one its workers run in (spare renderers idle beside it).
+      if (!threads.some(([n]) => n.startsWith('DedicatedWorker'))) continue;
+      for (const [name, ms] of threads) by[name] = (by[name] ?? 0) + ms;
+    }
+    return by;
+  } catch {
+    return null;
+  }
+}
+
+/** "main 120, DedicatedWorker thread 340, …" ms: what `after` holds over `before` (threadCpu), the largest first. @param {Record<string, number>|null} before @param {Record<string, number>|null} after */
+function cpuSpent(before, after) {
+  if (!before || !after) return 'not read (Linux /proc only)';
+  const d = Object.entries(after).map(([k, v]) => /** @type {[string, number]} */ ([k, v - (before[k] ?? 0)])).filter(([, v]) => v > 0);
+  d.sort((a, b) => b[1] - a[1]);
+  return d.map(([k, v]) => `${k} ${v}`).join(', ') || 'none';
+}
+
 /** The phone the big maps' first path is also measured on: a 390 × 844 CSS px page at 2 device px a CSS px. */
 const PHONE = { viewport: { width: 390, height: 844 }, deviceScaleFactor: 2 };
 
@@ -373,6 +424,15 @@ async function openBig(browser, c, cells, phone) {
       })()
     : await openPage(browser, server.url);
   await waitReady(page);
+  // The planning worker warms up once the default map is planned (worker.js): a user takes
+  // longer than that to choose a file; how long it took after the first paint is printed.
+  const warm = await page
+    .waitForFunction(() => {
+      const app = /** @type {any} */ (window).turnpath, w = app?.planner.warmed;
+      return w && { ...w, after: w.at - /** @type {any} */ (window).turnpathReadyAt };
+    }, null, { timeout: 60_000 })
+    .then((h) => h.jsonValue())
+    .catch(() => null);
   const cdp = await context.newCDPSession(page);
   await cdp.send('Performance.enable');
   // The tab's JS heaps sampled from before the file is chosen to after the drag.
@@ -408,13 +468,15 @@ async function openBig(browser, c, cells, phone) {
     const b = /** @type {any} */ (window).__bench;
     return b.expect(w).then((/** @type {number} */ t1) => t1 - b.t0);
   }, width);
+  const cpu0 = await threadCpu(browser);
   await page.locator('#open-map').setInputFiles([{ name: `${c.map}.map`, mimeType: 'text/plain', buffer: Buffer.from(c.text) }]);
   const firstPath = await opened;
+  const cpu = cpuSpent(cpu0, await threadCpu(browser));
   await page.evaluate(() => /** @type {any} */ (window).turnpath.settled());
   const firstSummary = await page.evaluate(() => document.querySelector('#summary')?.textContent ?? '');
   const t0 = await page.evaluate(() => performance.timeOrigin + /** @type {any} */ (window).__bench.t0);
   const phases = await openPhases(page, t0);
-  return { page, context, problems, cdp, width, firstPath, firstSummary, phases };
+  return { page, context, problems, cdp, heaps, width, firstPath, firstSummary, phases, warm, cpu };
 }
 
 /**
@@ -427,7 +489,7 @@ async function openBig(browser, c, cells, phone) {
  */
 async function bigMap(browser, cells, file) {
   const c = JSON.parse(readFileSync(file, 'utf8'));
-  const { page, context, problems, cdp, width, firstPath, firstSummary, phases } = await openBig(browser, c, cells, false);
+  const { page, context, problems, cdp, heaps, width, firstPath, firstSummary, phases, warm, cpu } = await openBig(browser, c, cells, false);
   // The longest problem: both ends moved in one go, timed to the drawn answer.
   const q = c.queries[0];
   const longest = await page.evaluate(([q, w]) => {
@@ -450,10 +512,11 @@ async function bigMap(browser, cells, file) {
   await heaps.stop();
   const memory = await tabMemory(page, cdp, browser, heaps.peak);
   await context.close();
-  const phone = await openBig(browser, c, cells, true);
-  await phone.context.close();
-  problems.push(...phone.problems);
-  return { map: c.map, cells, firstPath, firstSummary, phases, phone, longest, summary, nodes, drag: d, memory, problems };
+  // BIG_QUICK=1: no phone's page (and no generated city, bigCases).
+  const phone = QUICK ? null : await openBig(browser, c, cells, true);
+  await phone?.context.close();
+  problems.push(...(phone?.problems ?? []));
+  return { map: c.map, cells, firstPath, firstSummary, phases, warm, cpu, phone, longest, summary, nodes, drag: d, memory, problems };
 }
 
 /**
@@ -592,7 +655,7 @@ try {
         map: r.map,
         cells: r.cells,
         first_path_ms: r.firstPath,
-        first_path_phone_ms: r.phone.firstPath,
+        first_path_phone_ms: r.phone?.firstPath ?? null,
         longest_ms: r.longest,
         drag_p95_ms: quantile(r.drag.times, 0.95),
         drag_frames: r.drag.times.length,
@@ -615,10 +678,15 @@ try {
     const ph = r.phases;
     const marks = ph.marks.map(([n, ms, at]) => `${n} ${f(ms)} (at ${f(at)})`).join('; ');
     console.log(`| ${name}: the open's phases, ms (www/phases.js, page and worker, in the order they began; at: ms after the file was chosen) | ${marks}; plan stages (obstacles / visibility / search / total) ${(ph.stages ?? []).map(f).join(' / ')}; draw (app.render, median of 10) ${f(ph.draw)} |`);
+    console.log(`| ${name}: CPU ms of the open by thread, file chosen → first path drawn (the renderer's threads, /proc) | ${r.cpu} |`);
+    const w = r.warm;
+    console.log(`| ${name}: the planning worker's warm-up before the file was chosen (worker.js: a 256-cell city opened and planned) | ${w ? `${f(w.ms)} ms in its steps, ended ${f(w.after)} ms after the first paint${w.message ? `; failed: ${w.message}` : ''}` : 'none (not ended within 60 s)'} |`);
     const p = r.phone;
     const phoneName = `${r.map} on a phone (${PHONE.viewport.width} × ${PHONE.viewport.height} CSS px, ${PHONE.deviceScaleFactor} device px a CSS px)`;
-    console.log(`| ${phoneName}: file chosen → first path drawn (target ≤ ${mark}) | ${f(p.firstPath)} ms, ${ok(p.firstPath, target)}; ${p.firstSummary} |`);
-    console.log(`| ${phoneName}: the open's phases, ms | ${p.phases.marks.map(([n, ms, at]) => `${n} ${f(ms)} (at ${f(at)})`).join('; ')}; draw (app.render, median of 10) ${f(p.phases.draw)} |`);
+    if (p) {
+      console.log(`| ${phoneName}: file chosen → first path drawn (target ≤ ${mark}) | ${f(p.firstPath)} ms, ${ok(p.firstPath, target)}; ${p.firstSummary} |`);
+      console.log(`| ${phoneName}: the open's phases, ms | ${p.phases.marks.map(([n, ms, at]) => `${n} ${f(ms)} (at ${f(at)})`).join('; ')}; draw (app.render, median of 10) ${f(p.phases.draw)} |`);
+    }
     console.log(`| ${name}: what the open moved | ${ph.obstacles} obstacles, ${ph.vertices} vertices; scene JSON ${(ph.sceneJson / 1024).toFixed(0)} KiB; plan arrays back ${(ph.arrays / 1024).toFixed(0)} KiB |`);
     console.log(`| ${name}: its longest problem, both ends moved → path drawn (target ≤ ${mark}) | ${f(r.longest)} ms, ${ok(r.longest, target)}; ${r.nodes} nodes; ${r.summary} |`);
     console.log(`| ${name}: goal dragged round a 15-px circle, compute + draw per frame, p50 / p95 / max (${t.length} of ${FRAMES} frames answered; target p95 ≤ 33 ms) | ${spread(t)} ms, ${ok(quantile(t, 0.95), 33)} |`);
