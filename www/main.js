@@ -231,7 +231,7 @@ export class App {
     const t0 = performance.now();
     this.render();
     const dt = performance.now() - t0;
-    if (this.opening?.drawn(t0)) this.openEnded();
+    if (this.opening?.drawn(t0)) this.openEnded(true);
     if (dragged) this.mainTimes.push(performance.now() - t00);
     if (this.landed !== null) {
       // A plan landed: its round trip through the worker (compute + transfer) plus this draw.
@@ -250,9 +250,13 @@ export class App {
     this.opening = new Opening(() => this.follower?.push());
   }
 
-  /** The open of a map file ended (its first path drawn, refused, cancelled, or the map edited). */
-  openEnded() {
-    this.opening?.end();
+  /**
+   * The open of a map file ended (its first path drawn, refused, cancelled, or the map
+   * edited); `drawn`: by the frame that drew its path, which is shown before its link is written.
+   * @param {boolean} [drawn]
+   */
+  openEnded(drawn = false) {
+    this.opening?.end(drawn);
     this.opening = null;
   }
 

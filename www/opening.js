@@ -1,8 +1,9 @@
 // @ts-check
 // A map file being opened, from its load to its first path drawn: the last of the open's
 // phases (phases.js: the plan landed → its frame, the draws) and the map's link, which is
-// written once that path is drawn (share.js `push`: the link's deflate of a few thousand
-// corners held the main thread while the path came back from the planning worker).
+// written once that path is shown (share.js `push`: the link's deflate of a few thousand
+// corners held the main thread while the path came back from the planning worker, and then
+// the frame that drew it).
 import { measured } from './phases.js';
 
 export class Opening {
@@ -41,9 +42,17 @@ export class Opening {
     return true;
   }
 
-  /** The open ended (its path drawn, refused, cancelled, or the map edited): its link is written. */
-  end() {
-    if (this.pushing) this.push();
+  /**
+   * The open ended (its path drawn, refused, cancelled, or the map edited): its link is
+   * written; `later`, in a task after this one (the frame that drew the path is shown
+   * first: the link's deflate of a 512-cell city held that frame 100–200 ms).
+   * @param {boolean} [later]
+   */
+  end(later = false) {
+    if (this.pushing) {
+      if (later) setTimeout(this.push, 0);
+      else this.push();
+    }
     this.pushing = false;
   }
 }
