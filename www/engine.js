@@ -488,7 +488,10 @@ export class EngineApi {
   openMap(m) {
     const options = JSON.stringify(m.options);
     const e = this.engine;
-    if (m.kind === 'movingai') return e.open_movingai(m.text, 0, options); // cells of the default size
+    if (m.kind === 'movingai') {
+      if (typeof m.text !== 'string') throw new Error('a Moving AI map is opened from its text (read its file first)');
+      return e.open_movingai(m.text, 0, options); // cells of the default size
+    }
     if (m.kind === 'pgm') return e.open_pgm(m.bytes, m.yaml, options);
     return e.open_picture_map(m.rgba, m.width, m.height, m.yaml, options);
   }

@@ -83,8 +83,8 @@ export async function openMapFiles(app, files, ends = null) {
   try {
     if (grids.length) {
       what = grids[0].name;
-      const text = await phase('open: read the file', () => grids[0].text());
-      request = { kind: 'movingai', text, options, ends };
+      // The file itself: the worker reads its text (a File crosses as a handle, not copied).
+      request = { kind: 'movingai', text: grids[0], options, ends };
     } else {
       let yaml = '';
       /** @type {File|undefined} */ let pgm = pgms[0];

@@ -30,10 +30,10 @@ import { measured, phase } from './phases.js';
  * @typedef {{type:string, id?:number, plan?:PlanView, message?:string, field?:string|null,
  *   reason?:string|null, workerMs?:number, obstacles?:number|null, ask?:number,
  *   comparison?:import('./types.gen.js').Comparison|null, answer?:unknown, opened?:OpenedText, same?:boolean,
- *   early?:number, postedAt?:number}} WorkerReply
+ *   early?:number, postedAt?:number, ms?:number}} WorkerReply
  *   what the planning worker posts (`same`: a plan of the ends alone, its obstacles' arrays left out: the last plan's;
  *   `early`: the ask of the open whose map the worker planned at once, unasked; `postedAt`: when a new map's
- *   reply was posted, on the epoch clock, for the open's phases)
+ *   reply was posted, on the epoch clock, for the open's phases; `ms`: the warm-up's, when it ended)
  */
 
 /**
@@ -58,13 +58,13 @@ import { measured, phase } from './phases.js';
 /**
  * @typedef {{forbidden: boolean, graph: boolean, edges: boolean}} PlanFlags  what a plan builds
  *   and sends back (PlanRequest's flags)
- * @typedef {({kind: 'movingai', text: string} | {kind: 'pgm', bytes: Uint8Array, yaml: string}
+ * @typedef {({kind: 'movingai', text: string | Blob} | {kind: 'pgm', bytes: Uint8Array, yaml: string}
  *   | {kind: 'picture', rgba: Uint8Array, width: number, height: number, yaml: string}) & {
  *   options: import('./engine.js').DetectOptionsJson & {simplify: number},
  *   ends: {start: number[], goal: number[]} | null,
  *   firstPlan?: PlanFlags,
  * }} OpenRequest  a map file for the planning worker's importer (worker.js `open`): a Moving AI
- *   grid's text, a PGM's bytes, a picture's pixels (with the YAML's text, '' for none); `ends`
+ *   grid's text (or its file, read there), a PGM's bytes, a picture's pixels (with the YAML's text, '' for none); `ends`
  *   kept instead of the map's own (a re-open with a new simplification); `firstPlan`: what
  *   the page's first plan of the map will most likely ask (main.js `firstPlanFlags`), which
  *   the worker plans at once, unasked
@@ -155,6 +155,12 @@ export class Planner {
      * @type {{ask: number, flags: PlanFlags, id?: number, reply?: WorkerReply}|null}
      */
     this.early = null;
+    /**
+     * The worker's warm-up (worker.js `startWarmUp`), once it ended: its steps' ms, when
+     * it ended (performance.now()), and its error's message (null: none). Null until then.
+     * @type {{ms: number, at: number, message: string|null}|null}
+     */
+    this.warmed = null;
   }
 
   /**
@@ -316,6 +322,10 @@ export class Planner {
 
   /** @param {WorkerReply} m */
   onMessage(m) {
+    if (m.type === 'warmed') {
+      this.warmed = { ms: m.ms ?? NaN, at: performance.now(), message: m.message ?? null };
+      return;
+    }
     if (m.type === 'restored') {
       this.restored = m.obstacles ?? null;
       if (m.obstacles == null) [this.sentKey, this.sentShapes] = [null, null]; // refused: the next map goes whole
@@ -435,6 +445,7 @@ export class Planner {
     this.sentKey = null;
     this.held = null;
     this.early = null;
+    this.warmed = null; // a fresh worker warms up again
     this.sentShapes = null; // (a restored worker holds the map, but sends its geometry once more)
     this.inFlight = null;
     this.next = null;

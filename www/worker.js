@@ -7,7 +7,7 @@
 // settings only when they change, its ends alone while only they move) and posts the plan's arrays back (planner.js on the
 // page's side); it also plans the Learn panel's Paper vs exact on the map it holds, and
 // keeps a lesson on that map (teach::lesson) whose questions the panel asks one by one.
-import { loadEngine, messageOf, errorOf, panicOf, debugPanic } from './engine.js';
+import { loadEngine, messageOf, errorOf, panicOf, debugPanic, EngineApi, newEngine } from './engine.js';
 import { phase } from './phases.js';
 
 const MAX_SIDE = 4096;
@@ -167,6 +167,11 @@ async function open(id, ask, m) {
   const engine = await enginePromise;
   let json;
   try {
+    // A Moving AI map comes as its file: read here, not on the page's thread.
+    if (m.kind === 'movingai' && typeof m.text !== 'string') {
+      const file = m.text;
+      m = { ...m, text: await phase('open: read the file (in the worker)', () => file.text()) };
+    }
     json = phase('open: the file → scene in the worker (Rust import, check, JSON)', () => engine.openMap(m));
     // The engine kept the scene it made (checked): only the ends are moved there.
     phase('open: worker takes the scene (its importer kept it; set_ends)', () => engine.adopt(m.ends));
@@ -257,8 +262,101 @@ async function panicNow(id, message) {
   }
 }
 
+/**
+ * A Moving AI grid of `n` × `n` cells for the warm-up: blocks of three kinds a city map
+ * has (plain, a staircase edge the simplification cuts, a courtyard: a wall with a room),
+ * one in each 16-cell square, none on the map's edge.
+ * @param {number} n
+ */
+function warmMapText(n) {
+  const rows = [];
+  for (let y = 0; y < n; y++) {
+    let r = '';
+    for (let x = 0; x < n; x++) {
+      const [i, j, bx, by] = [x >> 4, y >> 4, x & 15, y & 15];
+      const v = (i * 7 + j * 13) % 5;
+      const inBlock = bx >= 2 && bx < 14 && by >= 2 && by < 14;
+      const wall =
+        (i + j) % 4 === 0
+          ? inBlock && !(bx >= 5 && bx < 11 && by >= 5 && by < 11)
+          : (i + 2 * j) % 3 === 0
+            ? inBlock && bx + by < 18 + v
+            : bx >= 2 && bx < 8 + v && by >= 3 && by < 7 + ((i * 3 + j) % 6);
+      r += wall ? '@' : '.';
+    }
+    rows.push(r);
+  }
+  return `type octile\nheight ${n}\nwidth ${n}\nmap\n${rows.join('\n')}\n`;
+}
+
+/**
+ * The planning engine's warm-up: a 256-cell city opened, planned over its mesh and its
+ * goal moved, on an Engine of its own, once the worker has planned its first map. The
+ * browser compiles a wasm function when it is first called and optimises it once it has
+ * run for a while, so the first map file opened paid for compiling the importer and the
+ * mesh (a 512-cell city's open and first path took three times the CPU of the second
+ * open under V8: 221 against 68 ms in Node, benches/browser_bench.mjs for the tab); after
+ * this the first file is opened by code already compiled. One step a task, each after
+ * `WARM_QUIET_MS` without a message (real work goes first; the steps left resume later).
+ */
+const WARM_QUIET_MS = 100;
+const warm = {
+  /** @type {(() => void)[]|null} the steps left (null: not started) */ steps: null,
+  /** @type {ReturnType<typeof setTimeout>|undefined} */ timer: undefined,
+  cpu: 0,
+};
+
+function startWarmUp() {
+  if (!warm.steps) {
+    /** @type {{api: EngineApi, start: number[], goal: number[]}|null} */
+    let w = null;
+    const text = warmMapText(256);
+    warm.steps = [
+      () => {
+        const api = new EngineApi(newEngine());
+        const s = JSON.parse(api.engine.open_movingai(text, 0, '{}'));
+        api.adopt();
+        w = { api, start: s.start, goal: s.goal };
+      },
+      () => w?.api.plan({ graph: false, edges: false }),
+      () => {
+        // The drag's frames: the ends alone moved, the mesh reused.
+        for (let k = 1; k <= 3 && w; k++) {
+          w.api.engine.set_ends(new Float64Array([...w.start, w.goal[0] - 4 * k, w.goal[1]]));
+          w.api.plan({ graph: false, edges: false, obstacles: false });
+        }
+      },
+      () => {
+        w?.api.engine.free();
+        w = null;
+        self.postMessage({ type: 'warmed', ms: warm.cpu });
+      },
+    ];
+  }
+  clearTimeout(warm.timer);
+  if (warm.steps.length) warm.timer = setTimeout(warmStep, WARM_QUIET_MS);
+}
+
+function warmStep() {
+  const step = warm.steps?.shift();
+  if (!step) return;
+  const t0 = performance.now();
+  try {
+    step();
+  } catch (e) {
+    // Never the page's map: the warm-up ends, and a panic shows at the next plan.
+    warm.steps = [];
+    self.postMessage({ type: 'warmed', ms: NaN, message: messageOf(e) });
+    return;
+  }
+  warm.cpu += performance.now() - t0;
+  if (warm.steps?.length) warm.timer = setTimeout(warmStep, 0);
+}
+
 self.addEventListener('message', async (ev) => {
   const m = ev.data;
+  // A message first: the warm-up's next step waits until the worker is quiet again.
+  clearTimeout(warm.timer);
   try {
     if (m.type === 'plan') {
       await plan(m.id, m, m.forbidden, m.graph ?? true, m.edges ?? true);
@@ -278,7 +376,10 @@ self.addEventListener('message', async (ev) => {
       // The tests' hook for the vision role: a panic inside a job, reported below as a detection's.
       await enginePromise;
       debugPanic(m.message);
-    } else if (m.type === 'file') {
+    }
+    // The planning role (a map planned, opened or restored): warm up, or go on warming up.
+    if (['plan', 'open', 'restore', 'key', 'compare', 'teach'].includes(m.type)) startWarmUp();
+    if (m.type === 'file') {
       if (m.file.size > 0 && m.file.size > 8_000_000) progress(m.id, 'Decoding the image…', 0.05);
       const d = await decode(m.file, m.id);
       last = { rgba: d.rgba, width: d.width, height: d.height, source: m.source ?? 0 };

@@ -2,7 +2,8 @@
 // then holds the scene it made, so the page neither imports nor checks it and the first
 // plan sends no geometry back; on a dense map the worker plans it at once, unasked, and the
 // page takes that plan as its first; a broken file after it, undo and an edit keep the
-// worker's map and the page's the same. The grids are made here.
+// worker's map and the page's the same; the worker's warm-up (a map of its own, planned
+// before any file is chosen) leaves the page's map its own. The grids are made here.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useServerAndBrowser, openReady, settled, chooseMap, summaryText } from './harness.mjs';
@@ -84,6 +85,9 @@ test('a map is imported and checked once, in the planning worker, and its first 
   // The page asked the worker and loaded what came back; it imported and checked nothing.
   assert.equal(count(m.page, 'the map imported and checked in the planning worker'), 1, JSON.stringify(m));
   assert.ok(!m.page.some((n) => /Rust import|engine\.update|structured clone/.test(n)), JSON.stringify(m));
+  // The file went to the worker as it was, and was read there, not on the page.
+  assert.equal(count(m.workers, 'read the file (in the worker)'), 1, JSON.stringify(m));
+  assert.ok(!m.page.some((n) => /read the file/.test(n)), JSON.stringify(m));
   // The worker read the file once and took its scene once: the plan that followed sent none.
   assert.equal(count(m.workers, 'the file → scene in the worker (Rust import, check, JSON)'), 1, JSON.stringify(m));
   assert.equal(count(m.workers, 'worker takes the scene (its importer kept it; set_ends)'), 1, JSON.stringify(m));
@@ -218,6 +222,48 @@ test('after an opened map, a broken file, undo and an edit keep the page and the
   }));
   assert.deepEqual(back, { width: 80, alert: '' });
   assert.equal(await summaryText(page), first);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the planning worker warms up on an engine of its own once it planned the first map: the map it holds stays the page’s', async () => {
+  const { page, problems, context } = await openReady(site);
+  const before = await page.evaluate(() => ({
+    length: window.turnpath.plan.length,
+    goal: window.turnpath.editor.scene.goal,
+  }));
+  const warmed = await page.evaluate(
+    () =>
+      new Promise((ok) => {
+        const wait = () => (window.turnpath.planner.warmed ? ok(window.turnpath.planner.warmed) : setTimeout(wait, 50));
+        wait();
+      }),
+  );
+  assert.equal(warmed.message, null, 'the warm-up map opened and planned');
+  assert.ok(warmed.ms > 0, JSON.stringify(warmed));
+  await recordPosts(page);
+  // The goal moved and back: the worker plans the page's map from the ends alone, as before.
+  const after = await page.evaluate(async () => {
+    const app = window.turnpath;
+    app.editor.nudge({ kind: 'goal', index: -1 }, -1, 0);
+    await app.settled();
+    app.editor.nudge({ kind: 'goal', index: -1 }, 1, 0);
+    await app.settled();
+    return {
+      length: app.plan.length,
+      goal: app.editor.scene.goal,
+      ends: app.planEnds,
+      alert: document.querySelector('#alert')?.textContent ?? '',
+    };
+  });
+  assert.deepEqual(after.goal, before.goal);
+  assert.deepEqual(after.ends.slice(2), before.goal);
+  assert.equal(after.length, before.length);
+  assert.equal(after.alert, '');
+  assert.deepEqual(await page.evaluate(() => window.posted), ['plan', 'plan']);
+  // A map opened after it is the worker's as before (its file read there, its path shown).
+  await chooseMap(page, [grid(40, 24, 18)]);
+  assert.match(await summaryText(page), /path \d+\.\d\d cells/);
   assert.deepEqual(problems, []);
   await context.close();
 });
