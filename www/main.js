@@ -250,11 +250,7 @@ export class App {
     this.opening = new Opening(() => this.follower?.push());
   }
 
-  /**
-   * The open of a map file ended (its first path drawn, refused, cancelled, or the map
-   * edited); `drawn`: by the frame that drew its path, which is shown before its link is written.
-   * @param {boolean} [drawn]
-   */
+  /** The open of a map file ended (its first path `drawn`: its link is written after that frame; refused, cancelled, edited). @param {boolean} [drawn] */
   openEnded(drawn = false) {
     this.opening?.end(drawn);
     this.opening = null;

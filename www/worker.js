@@ -6,7 +6,9 @@
 // visibility cache the live drag reuses, plans each map it is sent (flat arrays, its
 // settings only when they change, its ends alone while only they move) and posts the plan's arrays back (planner.js on the
 // page's side); it also plans the Learn panel's Paper vs exact on the map it holds, and
-// keeps a lesson on that map (teach::lesson) whose questions the panel asks one by one.
+// keeps a lesson on that map (teach::lesson) whose questions the panel asks one by one;
+// once it has planned its first map it warms its engine up on a map of its own, so that
+// the first map file opened runs compiled code (`startWarmUp`).
 import { loadEngine, messageOf, errorOf, panicOf, debugPanic, EngineApi, newEngine } from './engine.js';
 import { phase } from './phases.js';
 
