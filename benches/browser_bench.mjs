@@ -7,9 +7,11 @@
 //  3. the 600 × 500 SLAM-like map (issue #11 item 9), opened as a user opens it (the PGM
 //     chosen in the map file input), then the goal dragged across its room and a corner of
 //     a piece of furniture beside the goal dragged round a small circle, per frame as in 2;
-//  4. the big city maps (issue 25, `BIG_ONLY=1` for these alone): file chosen → first path
-//     drawn, with where the open went (www/phases.js's measures in the page and the
-//     planning worker), the longest problem, the goal dragged, the tab's memory.
+//  4. the big city maps (issue 25, `BIG_ONLY=1` for these alone; `BIG_QUICK=1` the shared
+//     two alone, no phone page): file chosen (after the planning worker's warm-up) → first
+//     path drawn, with where the open went (www/phases.js's measures in the page and the
+//     planning worker) and its CPU by thread (Linux /proc: wall times scale with the load),
+//     the longest problem, the goal dragged, the tab's memory.
 // Prints one Markdown section on stdout. Run after `make dist` and `cargo bench --bench map`
 // (which writes target/bench-scenes/slam_600x500.pgm): node benches/browser_bench.mjs
 import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';

@@ -305,7 +305,7 @@ const WARM_QUIET_MS = 100;
 const warm = {
   /** @type {(() => void)[]|null} the steps left (null: not started) */ steps: null,
   /** @type {ReturnType<typeof setTimeout>|undefined} */ timer: undefined,
-  cpu: 0,
+  /** The steps' wall time so far (ms). */ ms: 0,
 };
 
 function startWarmUp() {
@@ -331,7 +331,7 @@ function startWarmUp() {
       () => {
         w?.api.engine.free();
         w = null;
-        self.postMessage({ type: 'warmed', ms: warm.cpu });
+        self.postMessage({ type: 'warmed', ms: warm.ms });
       },
     ];
   }
@@ -351,7 +351,7 @@ function warmStep() {
     self.postMessage({ type: 'warmed', ms: NaN, message: messageOf(e) });
     return;
   }
-  warm.cpu += performance.now() - t0;
+  warm.ms += performance.now() - t0;
   if (warm.steps?.length) warm.timer = setTimeout(warmStep, 0);
 }
 
