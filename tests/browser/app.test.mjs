@@ -13,6 +13,7 @@ import {
   canvasHash,
   summaryText,
   screenOf,
+  settled,
 } from './harness.mjs';
 
 const site = useServerAndBrowser();
@@ -310,6 +311,7 @@ test('uploading a rendered image gives the expected obstacles and turning points
   await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, {
     timeout: 15000,
   });
+  await settled(page); // the detection shows first; its map's path lands after
   const m = PATH_RE.exec(await summaryText(page));
   assert.ok(m, await summaryText(page));
   assert.equal(m[1], '5');
@@ -327,6 +329,7 @@ test('the Table 2 stars example detects 5 stars with 60 turning points', async (
   await page.waitForFunction(() => /turning points/.test(document.querySelector('#summary').textContent), null, {
     timeout: 15000,
   });
+  await settled(page); // the detection shows first; its map's path lands after
   const text = await summaryText(page);
   await screenshot(page, 'app-table2');
   assert.match(text, /^5 obstacles · 60 turning points · (path \d+\.\d\d px|no path: .+)$/);
