@@ -72,14 +72,34 @@ pub fn orient(a: Point, b: Point, c: Point) -> Orientation {
 }
 
 /// Exact sign (and approximate magnitude) of the cross product (b − a) × (c − a).
+///
+/// `robust::orient2d`'s first stage is written out here, inline: the same products, the
+/// same error bound, so where it decides it returns the same value `robust` returns; only
+/// where it cannot decide is `robust` called (which computes the stage again, then
+/// exactly). In the wasm, built for size, the call stayed a call per test: 14 % of a mesh
+/// query's time on a 256-cell maze under Node.
 #[inline]
 pub fn orient_value(a: Point, b: Point, c: Point) -> f64 {
+    let detleft = (a.x - c.x) * (b.y - c.y);
+    let detright = (a.y - c.y) * (b.x - c.x);
+    let det = detleft - detright;
+    // robust 1.2's bound (Ozaki et al.'s θ for the one-branch test); its test
+    // `det >= bound || -det >= bound` is `|det| >= bound` (the bound is not negative; NaN
+    // fails both), in fewer instructions at each of the kernel's many inlined calls.
+    let errbound = ORIENT_THETA * (detleft + detright).abs();
+    if det.abs() >= errbound {
+        return det;
+    }
     robust::orient2d(
         robust::Coord { x: a.x, y: a.y },
         robust::Coord { x: b.x, y: b.y },
         robust::Coord { x: c.x, y: c.y },
     )
 }
+
+/// The relative error bound of [`orient_value`]'s first stage: `robust::orient2d`'s THETA
+/// (a bound a value past it is exact in sign).
+const ORIENT_THETA: f64 = 3.3306690621773722e-16;
 
 /// Twice the signed area of a polygon (shoelace); positive for counter-clockwise in maths axes.
 pub fn signed_area2(poly: &[Point]) -> f64 {
@@ -579,5 +599,70 @@ mod tests {
             dist_point_segment(pt(3.0, 0.0), pt(0.0, 0.0), pt(2.0, 0.0)),
             1.0
         );
+    }
+}
+
+// Native only: proptest is not a wasm32 dev-dependency.
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod orient_props {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// `robust::orient2d` itself: the exact kernel [`orient_value`]'s inline first stage
+    /// must agree with.
+    fn exact(a: Point, b: Point, c: Point) -> f64 {
+        let k = |p: Point| robust::Coord { x: p.x, y: p.y };
+        robust::orient2d(k(a), k(b), k(c))
+    }
+
+    /// `p` moved by `n` ulps in x and `m` in y (towards +∞ for positive counts).
+    fn ulps(p: Point, n: i64, m: i64) -> Point {
+        let step = |v: f64, k: i64| {
+            let mut v = v;
+            for _ in 0..k.unsigned_abs() {
+                v = if k > 0 { v.next_up() } else { v.next_down() };
+            }
+            v
+        };
+        pt(step(p.x, n), step(p.y, m))
+    }
+
+    fn coord() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            -1e3f64..1e3,
+            // A map's whole and half cells.
+            (-2048i32..2048).prop_map(|v| v as f64 / 2.0),
+            -1e-6f64..1e-6,
+            -1e12f64..1e12,
+        ]
+    }
+
+    fn point() -> impl Strategy<Value = Point> {
+        (coord(), coord()).prop_map(|(x, y)| pt(x, y))
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(2000))]
+
+        /// Any three points: the same value, bit for bit.
+        #[test]
+        fn orient_value_is_robusts_on_any_points(a in point(), b in point(), c in point()) {
+            prop_assert_eq!(orient_value(a, b, c).to_bits(), exact(a, b, c).to_bits());
+        }
+
+        /// Nearly collinear points, where the first stage cannot decide: c on the line a b
+        /// (rounded), moved a few ulps, and a point of the line far past the segment.
+        #[test]
+        fn orient_value_is_robusts_near_a_line(
+            a in point(),
+            b in point(),
+            t in -3.0f64..4.0,
+            (n, m) in (-3i64..4, -3i64..4),
+        ) {
+            let c = ulps(a + (b - a) * t, n, m);
+            prop_assert_eq!(orient_value(a, b, c).to_bits(), exact(a, b, c).to_bits());
+            prop_assert_eq!(orient(a, b, c), orient(b, c, a));
+            prop_assert_eq!(orient_value(c, a, b).to_bits(), exact(c, a, b).to_bits());
+        }
     }
 }
