@@ -186,6 +186,7 @@ impl Faces {
     }
 
     /// Face `f`'s slots.
+    #[inline]
     pub fn slots(&self, f: u32) -> std::ops::Range<usize> {
         self.start[f as usize] as usize..self.start[f as usize + 1] as usize
     }

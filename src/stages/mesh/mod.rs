@@ -242,8 +242,12 @@ impl NavMesh {
     }
 
     /// Triangle `t`'s three vertices.
+    #[inline]
     pub fn corners(&self, t: u32) -> [Point; 3] {
-        self.tris[t as usize].map(|v| self.points[v as usize])
+        // (Not `map`: in the wasm, built for size, an array's `map` stays a call.)
+        let [a, b, c] = self.tris[t as usize];
+        let p = &self.points;
+        [p[a as usize], p[b as usize], p[c as usize]]
     }
 
     /// The fan that corner `i` of triangle `t` belongs to (see [`NavMesh::sector`]).
@@ -662,28 +666,24 @@ impl Locator {
         (c.min(self.cols - 1), r.min(self.rows - 1))
     }
 
-    /// The triangles listed in `p`'s cell (and its neighbours when `p` is on a cell's
-    /// edge, where rounding of the division may pick either).
+    /// The triangles listed in `p`'s cell: every free triangle whose closed area holds `p`
+    /// is among them, in increasing order. (A triangle is listed in the cells from its
+    /// box's low corner's to its high corner's, and [`Locator::cell_of`] is monotone in
+    /// each coordinate, rounding included, so a point of the box falls in one of them:
+    /// no neighbouring cell is needed, even on a cell's edge.)
     fn candidates(&self, p: Point) -> Vec<u32> {
         if (self.items.is_empty() && self.extra.is_empty()) || !p.x.is_finite() || !p.y.is_finite()
         {
             return Vec::new();
         }
         let (c, r) = self.cell_of(p);
-        let mut out = Vec::new();
-        for rr in r.saturating_sub(1)..=(r + 1).min(self.rows - 1) {
-            for cc in c.saturating_sub(1)..=(c + 1).min(self.cols - 1) {
-                let k = rr * self.cols + cc;
-                out.extend_from_slice(
-                    &self.items[self.start[k] as usize..self.start[k + 1] as usize],
-                );
-                if let Some(&e) = self.extra_at.get(k).filter(|&&e| e != NONE) {
-                    out.extend_from_slice(&self.extra[e as usize]);
-                }
-            }
+        let k = r * self.cols + c;
+        let mut out = self.items[self.start[k] as usize..self.start[k + 1] as usize].to_vec();
+        if let Some(&e) = self.extra_at.get(k).filter(|&&e| e != NONE) {
+            out.extend_from_slice(&self.extra[e as usize]);
+            out.sort_unstable();
+            out.dedup();
         }
-        out.sort_unstable();
-        out.dedup();
         out
     }
 }

@@ -187,6 +187,7 @@ impl Scratch {
     }
 
     /// The best g fan `f`'s vertex was a root with in this search (∞: not yet).
+    #[inline]
     fn best(&self, f: u32) -> f64 {
         if self.stamp[f as usize] == self.generation {
             self.best[f as usize]
@@ -195,6 +196,7 @@ impl Scratch {
         }
     }
 
+    #[inline]
     fn set_best(&mut self, f: u32, g: f64) {
         self.stamp[f as usize] = self.generation;
         self.best[f as usize] = g;
@@ -212,6 +214,10 @@ struct Search<'a> {
 
 use Orientation::{Clockwise as Cw, Collinear as Co, CounterClockwise as Ccw};
 
+// The inner loop's helpers are inline (`always` where the hint was not enough): the wasm is
+// built for size, where each stayed a call (and f64::min, an array's `map`, a call too):
+// under Node a query on gen-maze-256 took 0.23 ms of CPU before, 0.15 with the hints and
+// the kernel's orient inline, 0.12 with these forced (as the wasm at opt-level 3).
 impl Search<'_> {
     /// The search proper, from `start` in its faces `starts`.
     fn run(&mut self, start: Point, starts: &[u32], max_expanded: usize) -> Searched {
@@ -288,6 +294,7 @@ impl Search<'_> {
     }
 
     /// Vertex `v` as an interval's end seen from root `r`.
+    #[inline]
     fn vertex(&self, r: u32, v: u32) -> End {
         End {
             at: self.mesh.points[v as usize],
@@ -298,6 +305,7 @@ impl Search<'_> {
     }
 
     /// The side of `e`'s ray that `z` is on (exact).
+    #[inline]
     fn side(&self, e: &End, z: Point) -> Orientation {
         orient(
             self.scratch.roots[e.from as usize].at,
@@ -308,6 +316,7 @@ impl Search<'_> {
 
     /// Where `e`'s ray meets the segment from vertex `x` to vertex `y` (which it crosses
     /// or touches): a vertex when the ray passes through it (exact), else the crossing.
+    #[inline(always)]
     fn hit(&self, e: &End, x: u32, y: u32) -> End {
         let (px, py) = (self.mesh.points[x as usize], self.mesh.points[y as usize]);
         if self.side(e, px) == Co {
@@ -331,6 +340,7 @@ impl Search<'_> {
     }
 
     /// The slot after `k` round its face.
+    #[inline]
     fn next(&self, k: usize) -> usize {
         let f = self.faces.face[k] as usize;
         if k + 1 == self.faces.start[f + 1] as usize {
@@ -344,6 +354,7 @@ impl Search<'_> {
     /// (x nearer the edge's start), into the face beyond it: not when that is a wall, the
     /// part is one vertex, or the face beyond is a dead end (its other sides walls)
     /// without the goal.
+    #[inline(always)]
     fn push_across(&mut self, r: u32, k: usize, x: End, y: End) {
         if x.on_vertex && y.on_vertex && x.through == y.through {
             return;
@@ -366,7 +377,8 @@ impl Search<'_> {
             // beyond runs along the line to the nearer end and bends there. The run is on
             // the face's closed side or on the root's cone's side ray, so the root sees
             // that end. (A start inside the edge: the face beyond holds it too.)
-            let inside = |a: f64, b: f64, c: f64| a.min(b) <= c && c <= a.max(b);
+            // (Comparisons, not f64::min/max: those are calls in the wasm.)
+            let inside = |a: f64, b: f64, c: f64| (a <= c && c <= b) || (b <= c && c <= a);
             if inside(px.x, py.x, at.x) && inside(px.y, py.y, at.y) {
                 return;
             }
@@ -382,6 +394,7 @@ impl Search<'_> {
 
     /// Queue the node of root `r` into face `u` across its slot `a`, seen through [x, y]
     /// (x nearer the start of the edge as the face behind has it).
+    #[inline]
     fn push_node(&mut self, r: u32, u: u32, a: u32, x: End, y: End) {
         // Beyond, the edge runs the other way: P' is this edge's end, so ip' = y.
         self.scratch.next.push(Node {
@@ -394,6 +407,7 @@ impl Search<'_> {
     }
 
     /// Move the successors in `next` to the heap.
+    #[inline(always)]
     fn flush(&mut self) {
         for k in 0..self.scratch.next.len() {
             let n = self.scratch.next[k];
@@ -413,6 +427,7 @@ impl Search<'_> {
     /// A new root at the corner of slot `slot` (reached from root `r`), or `None` when
     /// that vertex's fan has no wall (a path never bends there) or was reached more
     /// cheaply before.
+    #[inline(always)]
     fn new_root(&mut self, r: u32, slot: usize) -> Option<u32> {
         if !self.faces.open[slot] {
             return None;
@@ -426,7 +441,8 @@ impl Search<'_> {
         if g > best * (1.0 + SLACK) {
             return None;
         }
-        self.scratch.set_best(fan, best.min(g));
+        // (g ≤ best here but for the slack; not f64::min, a call in the wasm.)
+        self.scratch.set_best(fan, if g < best { g } else { best });
         self.scratch.roots.push(Root {
             vertex: v,
             at,
@@ -438,6 +454,7 @@ impl Search<'_> {
     }
 
     /// h: the length from `root` through the interval [a, b] to the goal.
+    #[inline(always)]
     fn h(&self, root: Point, a: Point, b: Point) -> f64 {
         let g = self.goal;
         let ro = orient(a, b, root);
@@ -456,12 +473,22 @@ impl Search<'_> {
         if oa != ob || oa == Co {
             (g - root).norm()
         } else {
-            ((a - root).norm() + (g - a).norm()).min((b - root).norm() + (g - b).norm())
+            let (via_a, via_b) = (
+                (a - root).norm() + (g - a).norm(),
+                (b - root).norm() + (g - b).norm(),
+            );
+            // (Not f64::min: a call in the wasm.)
+            if via_a <= via_b {
+                via_a
+            } else {
+                via_b
+            }
         }
     }
 
     /// The chain's first vertex (after Q = `chain[0]`) not right of `e`'s ray, and its
     /// side (collinear or left); the chain ends at P, which is never right of it.
+    #[inline(always)]
     fn exit(&self, e: &End, chain: &[u32]) -> (usize, Orientation) {
         for (j, &w) in chain.iter().enumerate().skip(1) {
             let o = self.side(e, self.mesh.points[w as usize]);
@@ -509,7 +536,8 @@ impl Search<'_> {
         let mesh = self.mesh;
         let last = chain.len() - 1;
         let (vq, vp) = (chain[0], chain[last]);
-        let [p, q] = [vp, vq].map(|v| mesh.points[v as usize]);
+        // (Not an array's `map`: a call in the wasm.)
+        let (p, q) = (mesh.points[vp as usize], mesh.points[vq as usize]);
         let root = n.root;
         let r = self.scratch.roots[root as usize].at;
         let holds_goal = self.goals.contains(&n.face);
@@ -609,6 +637,7 @@ impl Search<'_> {
     }
 
     /// The goal, seen from root `r`.
+    #[inline(always)]
     fn goal_via(&mut self, r: u32) {
         let root = &self.scratch.roots[r as usize];
         let f = root.g + (self.goal - root.at).norm();
