@@ -61,18 +61,20 @@ pub fn debug_panic(message: &str) {
     panic!("{message}");
 }
 
+#[wasm_bindgen]
+extern "C" {
+    /// `performance.now()`, called directly: one host call (looking `performance` and
+    /// `now` up by name each time was six, 6 % of a query on a 256-cell maze under Node).
+    /// Throws where the host has no `performance`.
+    #[wasm_bindgen(catch, js_namespace = performance, js_name = now)]
+    fn performance_now() -> Result<f64, JsValue>;
+}
+
 /// Milliseconds from the host's monotonic clock (`performance.now()` in a page, a worker
-/// or Node); `std::time::Instant` is not available on wasm32-unknown-unknown.
+/// or Node; `Date.now()` where there is none); `std::time::Instant` is not available on
+/// wasm32-unknown-unknown.
 pub(crate) fn now_ms() -> f64 {
-    let global = js_sys::global();
-    js_sys::Reflect::get(&global, &JsValue::from_str("performance"))
-        .ok()
-        .and_then(|perf| {
-            let now = js_sys::Reflect::get(&perf, &JsValue::from_str("now")).ok()?;
-            let now: js_sys::Function = now.dyn_into().ok()?;
-            now.call0(&perf).ok()?.as_f64()
-        })
-        .unwrap_or_else(js_sys::Date::now)
+    performance_now().unwrap_or_else(|_| js_sys::Date::now())
 }
 
 /// `e` as a thrown JS `Error`: `message` is the CLI's message, `field` what it names (or
