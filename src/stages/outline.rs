@@ -43,7 +43,8 @@ pub type Lattice = [i32; 2];
 /// room's ring inside it, blocked on the left (positive shoelace area).
 pub type Outline = crate::geom::Polygon<Lattice>;
 
-#[cfg(test)]
+// The first tracer, the oracle of the native proptest below (proptest is not in the wasm tests).
+#[cfg(all(test, not(target_arch = "wasm32")))]
 mod reference;
 mod simplify;
 pub use simplify::simplify_outlines;
