@@ -34,9 +34,11 @@ mod patch;
 mod search;
 #[cfg(test)]
 mod tests;
+mod tree;
 
 pub use patch::EditableMesh;
 pub use search::{search, search_within, MeshPath, Searched};
+pub use tree::{SearchTree, MAX_NODES};
 
 /// No neighbour (a wall, a blocked triangle or the box's edge).
 pub const NONE: u32 = u32::MAX;

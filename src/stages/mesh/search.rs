@@ -36,18 +36,18 @@ pub struct MeshPath {
 
 /// The roots a search made: each vertex (or the start, [`NONE`]), the root before it, its
 /// g and its fan ([`NONE`] for the start).
-struct Root {
-    vertex: u32,
-    at: Point,
-    parent: u32,
-    g: f64,
-    fan: u32,
+pub(super) struct Root {
+    pub(super) vertex: u32,
+    pub(super) at: Point,
+    pub(super) parent: u32,
+    pub(super) g: f64,
+    pub(super) fan: u32,
 }
 
 /// An interval's end: where it is, and the ray it lies on (from the point of root `from`
 /// through vertex `through`, the end at or past it); `on_vertex` when it is that vertex.
 #[derive(Clone, Copy)]
-struct End {
+pub(super) struct End {
     at: Point,
     from: u32,
     through: u32,
@@ -58,10 +58,10 @@ struct End {
 /// the edge's slot in [`Faces`], from P = its corner to Q = the next corner; `ip` is the
 /// interval's end nearer P, `iq` the one nearer Q).
 #[derive(Clone, Copy)]
-struct Node {
-    root: u32,
-    face: u32,
-    slot: u32,
+pub(super) struct Node {
+    pub(super) root: u32,
+    pub(super) face: u32,
+    pub(super) slot: u32,
     ip: End,
     iq: End,
 }
@@ -69,11 +69,11 @@ struct Node {
 /// A heap entry: f (then larger g first), the node or the goal (`node == NONE`: `root`
 /// reaches the goal directly).
 #[derive(Clone, Copy, PartialEq)]
-struct Entry {
-    f: f64,
-    g: f64,
-    node: u32,
-    root: u32,
+pub(super) struct Entry {
+    pub(super) f: f64,
+    pub(super) g: f64,
+    pub(super) node: u32,
+    pub(super) root: u32,
 }
 
 impl Eq for Entry {}
@@ -118,34 +118,41 @@ pub enum Searched {
 /// [`search`], stopping once it has expanded more than `max_expanded` search nodes (the
 /// planner's work cap on the mesh).
 pub fn search_within(mesh: &NavMesh, start: Point, goal: Point, max_expanded: usize) -> Searched {
+    let (starts, goals) = match ends(mesh, start, goal) {
+        Ok(faces) => faces,
+        Err(answer) => return answer,
+    };
+    // The last search's buffers, cleared: no allocation or fill that follows the map.
+    let mut scratch = SCRATCH.with(|s| s.take());
+    scratch.begin(mesh.sector.len());
+    let mut s = Search::new(mesh, goal, goals, scratch, false);
+    let found = s.run(start, &starts, max_expanded);
+    SCRATCH.with(|k| k.replace(s.scratch));
+    found
+}
+
+/// The faces holding `start` and `goal`, or the answer that needs no search: no path when
+/// either is in none, the segment when one face holds both.
+pub(super) fn ends(
+    mesh: &NavMesh,
+    start: Point,
+    goal: Point,
+) -> Result<(Vec<u32>, Vec<u32>), Searched> {
     let starts = mesh.locate_faces(start);
     let goals = mesh.locate_faces(goal);
     if starts.is_empty() || goals.is_empty() {
-        return Searched::NoPath(0);
+        return Err(Searched::NoPath(0));
     }
     // A face is convex: the ends in one see each other.
     if starts.iter().any(|f| goals.contains(f)) {
-        return Searched::Found(MeshPath {
+        return Err(Searched::Found(MeshPath {
             points: vec![start, goal],
             vertices: Vec::new(),
             length: (goal - start).norm(),
             expanded: 0,
-        });
+        }));
     }
-    // The last search's buffers, cleared: no allocation or fill that follows the map.
-    let mut scratch = SCRATCH.with(|s| s.take());
-    scratch.begin(mesh.sector.len());
-    let mut s = Search {
-        mesh,
-        faces: &mesh.faces,
-        goal,
-        goals,
-        scratch,
-        expanded: 0,
-    };
-    let found = s.run(start, &starts, max_expanded);
-    SCRATCH.with(|k| k.replace(s.scratch));
-    found
+    Ok((starts, goals))
 }
 
 thread_local! {
@@ -154,27 +161,33 @@ thread_local! {
     static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::default();
 }
 
-/// A search's working storage (see [`SCRATCH`]).
+/// A search's working storage (see [`SCRATCH`]; a [`super::SearchTree`] keeps its own).
 #[derive(Default)]
-struct Scratch {
-    roots: Vec<Root>,
-    nodes: Vec<Node>,
-    heap: BinaryHeap<Entry>,
+pub(super) struct Scratch {
+    pub(super) roots: Vec<Root>,
+    pub(super) nodes: Vec<Node>,
+    pub(super) heap: BinaryHeap<Entry>,
     /// The successors of the node being expanded, not yet queued.
     next: Vec<Node>,
     /// The best g each fan's vertex was made a root with, where `stamp` is this search's.
     best: Vec<f64>,
     stamp: Vec<u32>,
     generation: u32,
+    /// A tree search's index of its nodes by the face they enter (see
+    /// [`Search::record`]): the last node into face `f` is `by_face[f]`, the one before
+    /// each node `link[node]` ([`NONE`]: no more).
+    pub(super) by_face: Vec<u32>,
+    pub(super) link: Vec<u32>,
 }
 
 impl Scratch {
     /// Ready for a search over a mesh of `fans` corners.
-    fn begin(&mut self, fans: usize) {
+    pub(super) fn begin(&mut self, fans: usize) {
         self.roots.clear();
         self.nodes.clear();
         self.heap.clear();
         self.next.clear();
+        self.link.clear();
         if self.best.len() < fans {
             self.best.resize(fans, f64::INFINITY);
             self.stamp.resize(fans, 0);
@@ -201,20 +214,77 @@ impl Scratch {
     }
 }
 
-struct Search<'a> {
+pub(super) struct Search<'a> {
     mesh: &'a NavMesh,
-    faces: &'a Faces,
-    goal: Point,
-    goals: Vec<u32>,
-    scratch: Scratch,
-    expanded: usize,
+    pub(super) faces: &'a Faces,
+    pub(super) goal: Point,
+    pub(super) goals: Vec<u32>,
+    pub(super) scratch: Scratch,
+    pub(super) expanded: usize,
+    /// A tree's search ([`super::SearchTree`]): every node it makes is indexed by its
+    /// face ([`Search::record`]) and dead-end faces are entered (a later goal may be in
+    /// one), so that a later goal is answered from the nodes made for earlier ones.
+    tree: bool,
+}
+
+/// Why [`Search::resume`] stopped.
+pub(super) enum Stop {
+    /// The goal, reached from this root.
+    Goal(u32),
+    /// The open list's least f reached the bound: nothing left in it is shorter.
+    Bound,
+    /// The open list is empty.
+    Empty,
+    /// Past the expansions allowed.
+    Capped,
+}
+
+/// How a node's root reaches the goal in the face the node enters ([`Search::goal_way`]).
+pub(super) enum Way {
+    /// Straight: the goal is in the interval's wedge.
+    Straight,
+    /// Round the corner of this slot (an end of the entering edge that is the interval's
+    /// end), when that corner is one a path may bend at.
+    Round(usize),
+    /// Not from this node: another node's interval sees it.
+    Unseen,
 }
 
 use Orientation::{Clockwise as Cw, Collinear as Co, CounterClockwise as Ccw};
 
+impl<'a> Search<'a> {
+    pub(super) fn new(
+        mesh: &'a NavMesh,
+        goal: Point,
+        goals: Vec<u32>,
+        scratch: Scratch,
+        tree: bool,
+    ) -> Search<'a> {
+        Search {
+            mesh,
+            faces: &mesh.faces,
+            goal,
+            goals,
+            scratch,
+            expanded: 0,
+            tree,
+        }
+    }
+}
+
 impl Search<'_> {
     /// The search proper, from `start` in its faces `starts`.
     fn run(&mut self, start: Point, starts: &[u32], max_expanded: usize) -> Searched {
+        self.seed(start, starts);
+        match self.resume(max_expanded, f64::INFINITY) {
+            Stop::Goal(r) => Searched::Found(self.path(r)),
+            Stop::Capped => Searched::Capped(self.expanded),
+            Stop::Bound | Stop::Empty => Searched::NoPath(self.expanded),
+        }
+    }
+
+    /// The first root, `start` in its faces `starts`, and its nodes queued.
+    pub(super) fn seed(&mut self, start: Point, starts: &[u32]) {
         let mesh = self.mesh;
         self.scratch.roots.push(Root {
             vertex: NONE,
@@ -234,9 +304,19 @@ impl Search<'_> {
             }
         }
         self.flush();
-        while let Some(e) = self.scratch.heap.pop() {
+    }
+
+    /// Expand the open list's nodes, least f first, until the goal is reached, or the
+    /// least f is `bound` or more (a goal found otherwise that long), or the list is
+    /// empty, or more than `max_expanded` nodes were expanded in all.
+    pub(super) fn resume(&mut self, max_expanded: usize, bound: f64) -> Stop {
+        while let Some(&e) = self.scratch.heap.peek() {
+            if e.f >= bound {
+                return Stop::Bound;
+            }
+            self.scratch.heap.pop();
             if e.node == NONE {
-                return Searched::Found(self.path(e.root));
+                return Stop::Goal(e.root);
             }
             let mut n = self.scratch.nodes[e.node as usize];
             loop {
@@ -246,14 +326,18 @@ impl Search<'_> {
                 }
                 self.expanded += 1;
                 if self.expanded > max_expanded {
-                    return Searched::Capped(self.expanded);
+                    return Stop::Capped;
                 }
                 self.expand(n);
-                // Intermediate pruning: a lone successor is expanded now, not queued.
+                // Intermediate pruning: a lone successor is expanded now, not queued (a
+                // tree's search indexes it all the same).
                 match self.scratch.next.as_slice() {
                     [one] if !self.goals.contains(&one.face) => {
                         n = *one;
                         self.scratch.next.clear();
+                        if self.tree {
+                            self.record(n);
+                        }
                     }
                     _ => {
                         self.flush();
@@ -262,10 +346,23 @@ impl Search<'_> {
                 }
             }
         }
-        Searched::NoPath(self.expanded)
+        Stop::Empty
     }
 
-    fn path(&self, mut r: u32) -> MeshPath {
+    /// Node `n` kept (its index); a tree's search indexes it by its face too.
+    fn record(&mut self, n: Node) -> u32 {
+        let k = self.scratch.nodes.len() as u32;
+        self.scratch.nodes.push(n);
+        if self.tree {
+            let head = &mut self.scratch.by_face[n.face as usize];
+            self.scratch.link.push(*head);
+            *head = k;
+        }
+        k
+    }
+
+    /// The path to the goal from root `r`.
+    pub(super) fn path(&self, mut r: u32) -> MeshPath {
         let mut points = vec![self.goal];
         let mut vertices = Vec::new();
         while r != NONE {
@@ -353,7 +450,7 @@ impl Search<'_> {
             return;
         }
         let u = self.faces.face[a as usize];
-        if self.faces.ways[u as usize] < 2 && !self.goals.contains(&u) {
+        if self.faces.ways[u as usize] < 2 && !self.tree && !self.goals.contains(&u) {
             return;
         }
         let kn = self.next(k);
@@ -397,13 +494,12 @@ impl Search<'_> {
     fn flush(&mut self) {
         for k in 0..self.scratch.next.len() {
             let n = self.scratch.next[k];
-            let root = &self.scratch.roots[n.root as usize];
-            let f = root.g + self.h(root.at, n.ip.at, n.iq.at);
-            self.scratch.nodes.push(n);
+            let (f, g) = (self.f(&n), self.scratch.roots[n.root as usize].g);
+            let node = self.record(n);
             self.scratch.heap.push(Entry {
                 f,
-                g: root.g,
-                node: self.scratch.nodes.len() as u32 - 1,
+                g,
+                node,
                 root: n.root,
             });
         }
@@ -417,24 +513,34 @@ impl Search<'_> {
         if !self.faces.open[slot] {
             return None;
         }
+        let root = self.corner(r, slot);
+        let best = self.scratch.best(root.fan);
+        if root.g > best * (1.0 + SLACK) {
+            return None;
+        }
+        self.scratch.set_best(root.fan, best.min(root.g));
+        self.scratch.roots.push(root);
+        Some(self.scratch.roots.len() as u32 - 1)
+    }
+
+    /// The root at the corner of slot `slot`, reached from root `r`.
+    pub(super) fn corner(&self, r: u32, slot: usize) -> Root {
         let v = self.faces.vertex[slot];
         let at = self.mesh.points[v as usize];
         let from = &self.scratch.roots[r as usize];
-        let g = from.g + (at - from.at).norm();
-        let fan = self.faces.sector[slot];
-        let best = self.scratch.best(fan);
-        if g > best * (1.0 + SLACK) {
-            return None;
-        }
-        self.scratch.set_best(fan, best.min(g));
-        self.scratch.roots.push(Root {
+        Root {
             vertex: v,
             at,
             parent: r,
-            g,
-            fan,
-        });
-        Some(self.scratch.roots.len() as u32 - 1)
+            g: from.g + (at - from.at).norm(),
+            fan: self.faces.sector[slot],
+        }
+    }
+
+    /// f of node `n` for this search's goal: g, and h from its root through its interval.
+    pub(super) fn f(&self, n: &Node) -> f64 {
+        let root = &self.scratch.roots[n.root as usize];
+        root.g + self.h(root.at, n.ip.at, n.iq.at)
     }
 
     /// h: the length from `root` through the interval [a, b] to the goal.
@@ -512,13 +618,20 @@ impl Search<'_> {
         let [p, q] = [vp, vq].map(|v| mesh.points[v as usize]);
         let root = n.root;
         let r = self.scratch.roots[root as usize].at;
-        let holds_goal = self.goals.contains(&n.face);
+        if self.goals.contains(&n.face) {
+            match self.goal_way(&n) {
+                Way::Straight => self.goal_via(root),
+                Way::Round(k) => {
+                    if let Some(nr) = self.new_root(root, k) {
+                        self.goal_via(nr);
+                    }
+                }
+                Way::Unseen => {}
+            }
+        }
         if orient(p, q, r) == Co {
             // A root on the entering edge is a corner of this face: all of it is seen.
             if r == p || r == q {
-                if holds_goal {
-                    self.goal_via(root);
-                }
                 for e in 0..last {
                     let (x, y) = (self.vertex(root, chain[e]), self.vertex(root, chain[e + 1]));
                     self.push_across(root, slots[e], x, y);
@@ -531,20 +644,6 @@ impl Search<'_> {
             ip.on_vertex && ip.through == vp,
             iq.on_vertex && iq.through == vq,
         );
-        if holds_goal {
-            let (gp, gq) = (self.side(&ip, self.goal), self.side(&iq, self.goal));
-            if gp != Ccw && gq != Cw {
-                self.goal_via(root);
-            } else if gp == Ccw && at_p {
-                if let Some(nr) = self.new_root(root, s) {
-                    self.goal_via(nr);
-                }
-            } else if gq == Cw && at_q {
-                if let Some(nr) = self.new_root(root, slots[0]) {
-                    self.goal_via(nr);
-                }
-            }
-        }
         // Where the rays through iq and ip leave the face: at chain vertex jq / jp
         // (collinear) or on the chain edge before it (left).
         let (jq, oq) = self.exit(&iq, chain);
@@ -608,10 +707,44 @@ impl Search<'_> {
         }
     }
 
+    /// How node `n`'s root reaches the goal, which is in the face `n` enters (Polyanya's
+    /// goal successor): straight when the goal is in the interval's wedge, else round the
+    /// interval's end on the goal's side when that end is a corner of the entering edge.
+    /// (A root on the entering edge's line sees the face whole from a corner of it.)
+    pub(super) fn goal_way(&self, n: &Node) -> Way {
+        let s = n.slot as usize;
+        let sq = self.next(s);
+        let (vp, vq) = (self.faces.vertex[s], self.faces.vertex[sq]);
+        let [p, q] = [vp, vq].map(|v| self.mesh.points[v as usize]);
+        let r = self.scratch.roots[n.root as usize].at;
+        if orient(p, q, r) == Co {
+            return if r == p || r == q {
+                Way::Straight
+            } else {
+                Way::Unseen
+            };
+        }
+        let (ip, iq) = (n.ip, n.iq);
+        let (gp, gq) = (self.side(&ip, self.goal), self.side(&iq, self.goal));
+        if gp != Ccw && gq != Cw {
+            Way::Straight
+        } else if gp == Ccw && ip.on_vertex && ip.through == vp {
+            Way::Round(s)
+        } else if gq == Cw && iq.on_vertex && iq.through == vq {
+            Way::Round(sq)
+        } else {
+            Way::Unseen
+        }
+    }
+
+    /// The length to the goal straight from `root`.
+    pub(super) fn to_goal(&self, root: &Root) -> f64 {
+        root.g + (self.goal - root.at).norm()
+    }
+
     /// The goal, seen from root `r`.
     fn goal_via(&mut self, r: u32) {
-        let root = &self.scratch.roots[r as usize];
-        let f = root.g + (self.goal - root.at).norm();
+        let f = self.to_goal(&self.scratch.roots[r as usize]);
         self.scratch.heap.push(Entry {
             f,
             g: f,

@@ -1,11 +1,11 @@
 use super::*;
 use crate::geom::pt;
 
-fn square(x: f64, y: f64, s: f64) -> Ring {
+pub(super) fn square(x: f64, y: f64, s: f64) -> Ring {
     vec![pt(x, y), pt(x + s, y), pt(x + s, y + s), pt(x, y + s)]
 }
 
-fn world(w: f64, h: f64) -> Bbox {
+pub(super) fn world(w: f64, h: f64) -> Bbox {
     Bbox {
         min_x: 0.0,
         min_y: 0.0,
@@ -256,7 +256,7 @@ fn a_pinch_between_furniture_and_a_rooms_rim_is_closed() {
 /// The blocked cells of a `w`-wide grid (row-major, `true` blocked) as unit squares, and
 /// the centres of its free cells (for the native property test).
 #[cfg(not(target_arch = "wasm32"))]
-fn cells(blocked: &[bool], w: usize) -> (Vec<Ring>, Vec<Point>) {
+pub(super) fn cells(blocked: &[bool], w: usize) -> (Vec<Ring>, Vec<Point>) {
     let (mut rings, mut free) = (Vec::new(), Vec::new());
     for (i, &b) in blocked.iter().enumerate() {
         let (x, y) = ((i % w) as f64, (i / w) as f64);
