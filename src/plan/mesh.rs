@@ -2,11 +2,12 @@
 //! obstacles' navigation mesh ([`crate::stages::mesh`]), kept while they stay the same
 //! (a moved start or goal reuses it; an obstacle edit patches it, [`EditableMesh::edit`],
 //! in the wasm too), searched by intervals, its path handed over as a plan's graph of the
-//! path's own nodes and segments.
+//! path's own nodes and segments. The search's tree is kept with it while one end stays
+//! put ([`SearchTree`]: a dragged end's frame is answered from it).
 
 use super::{GraphMode, QueryBuild};
 use crate::geom::{Bbox, Point, Ring};
-use crate::stages::mesh::{search_within, EditableMesh, NavMesh, Searched};
+use crate::stages::mesh::{EditableMesh, NavMesh, SearchTree, Searched};
 use crate::stages::path::{dijkstra, Label, LabelMode, SearchResult};
 use crate::stages::visibility::VisibilityGraph;
 use std::sync::Arc;
@@ -87,6 +88,8 @@ type Kept = (u64, Option<Bbox>, Option<EditableMesh>);
 #[derive(Debug, Default)]
 pub(super) struct MeshCache {
     kept: Option<Kept>,
+    /// The last query's search tree, from the end that stayed (dropped with the mesh).
+    tree: SearchTree,
     /// Search nodes the last query expanded.
     pub(super) expanded: usize,
     /// Whether the last query reused the kept mesh.
@@ -129,6 +132,7 @@ impl MeshCache {
             return;
         }
         let rings = own_rings_at(scene, changed);
+        self.tree.clear();
         if mesh.edit_at(rings) {
             *at = obs.id();
             self.patched = true;
@@ -168,6 +172,7 @@ impl MeshCache {
         };
         if !self.reused {
             self.patched = false;
+            self.tree.clear();
             let owned = |r: Arc<Vec<Ring>>| Arc::try_unwrap(r).unwrap_or_else(|r| r.to_vec());
             // An edit of a map's obstacles: the kept mesh patched where that applies.
             let rings = match self.kept.as_mut() {
@@ -192,7 +197,7 @@ impl MeshCache {
         let mesh = self.kept.as_ref()?.2.as_ref()?.mesh();
         // (`as` saturates: a cap past usize is no cap.)
         let cap = max_work as usize;
-        Some(match search_within(mesh, ends[0], ends[1], cap) {
+        Some(match self.tree.search(mesh, ends[0], ends[1], cap) {
             Searched::Found(path) => {
                 self.expanded = path.expanded;
                 result(&path)
