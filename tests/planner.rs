@@ -753,3 +753,5 @@ mod touching;
 mod lattice_props;
 #[path = "planner/edge_ends.rs"]
 mod edge_ends;
+#[path = "planner/drag.rs"]
+mod drag;

@@ -1,6 +1,6 @@
 //! A search tree kept from one end of a drag ([`SearchTree`]): while one end stays put and
 //! the other moves (a dragged goal, or a dragged start), each frame's path over the
-//! [`NavMesh`] is answered from the interval search ([`super::search`]) already grown from
+//! [`NavMesh`] is answered from the interval search ([`super::search_within`]) already grown from
 //! the end that stayed, grown further only when the new end needs more.
 //!
 //! The search from a root end makes nodes whose g and root-level pruning do not depend on
