@@ -52,8 +52,8 @@ pub struct SearchTree {
     root: Option<(Point, Vec<u32>)>,
     /// The goal the open list's f are for.
     keyed: Point,
-    /// The last query's other end.
-    target: Option<Point>,
+    /// The last query's ends.
+    last: Option<[Point; 2]>,
     max_nodes: usize,
 }
 
@@ -88,7 +88,7 @@ impl SearchTree {
             scratch: Scratch::default(),
             root: None,
             keyed: Point::new(0.0, 0.0),
-            target: None,
+            last: None,
             max_nodes,
         }
     }
@@ -96,7 +96,7 @@ impl SearchTree {
     /// Forget the tree (its mesh changed).
     pub fn clear(&mut self) {
         self.root = None;
-        self.target = None;
+        self.last = None;
     }
 
     /// The nodes the tree holds.
@@ -106,9 +106,10 @@ impl SearchTree {
 
     /// [`super::search_within`]`(mesh, start, goal, max_expanded)`, from the tree when one
     /// end is the one it grows from (`expanded`: this query's expansions). A new tree
-    /// grows from the end the last query had too (it stayed while the other moved), else
-    /// from the start. `mesh` must be the mesh the tree was grown on (else [`Self::clear`]
-    /// first).
+    /// grows from the end the last query had too (it stayed while the other moved); a
+    /// query sharing no end with the last is a plain search (a tree's search enters dead
+    /// ends and indexes its nodes, which only a drag's next frame pays back). `mesh` must
+    /// be the mesh the tree was grown on (else [`Self::clear`] first).
     pub fn search(
         &mut self,
         mesh: &NavMesh,
@@ -120,10 +121,16 @@ impl SearchTree {
             Ok(faces) => faces,
             Err(answer) => return answer,
         };
-        let from_start = match &self.root {
-            Some((r, _)) if *r == start => true,
-            Some((r, _)) if *r == goal => false,
-            _ => self.target != Some(goal),
+        let last = self.last.replace([start, goal]);
+        let from_start = match (&self.root, last) {
+            (Some((r, _)), _) if *r == start => true,
+            (Some((r, _)), _) if *r == goal => false,
+            (_, Some([_, g])) if g == goal => false,
+            (_, Some([s, _])) if s == start => true,
+            _ => {
+                self.root = None;
+                return super::search_within(mesh, start, goal, max_expanded);
+            }
         };
         let (root, faces, to, tos) = if from_start {
             (start, starts, goal, goals)
@@ -134,7 +141,6 @@ impl SearchTree {
         if fresh {
             self.root = Some((root, faces));
         }
-        self.target = Some(to);
         let found = self.answer(mesh, fresh, (to, tos), max_expanded);
         let drop =
             matches!(found, Searched::Capped(_)) || self.scratch.nodes.len() > self.max_nodes;
@@ -301,7 +307,8 @@ mod tests {
         let faces = mesh.locate_faces(inside);
         assert!(faces.iter().all(|&f| mesh.faces.ways[f as usize] < 2));
         let mut tree = SearchTree::default();
-        for g in [far, inside, far, pt(2.2, 0.9), inside] {
+        // (The first query is a plain search; the second grows the tree.)
+        for g in [far, pt(4.5, 0.7), inside, far, pt(2.2, 0.9), inside] {
             same(&mut tree, &mesh, s, g).unwrap();
         }
         // Into it from the goal's end too (the start dragged in).
