@@ -761,3 +761,5 @@ mod touching;
 mod lattice_props;
 #[path = "planner/edge_ends.rs"]
 mod edge_ends;
+#[path = "planner/drag.rs"]
+mod drag;
