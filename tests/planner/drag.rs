@@ -128,16 +128,8 @@ proptest! {
                 }
                 2 => s.start = near(s.start, *dx, *dy),
                 3 => {
-                    // An edit: a cell flipped.
-                    // (Not a cell an end is on: there a kept planner's patched mesh
-                    // has been seen to name the end free where a fresh one refuses it,
-                    // a question of the patch, not of the tree.)
+                    // An edit: a cell flipped (under an end too: a new obstacle there).
                     let i = at.index(g.blocked.len());
-                    let c = g.centre(i);
-                    let on = |p: Point| (p.x - c.x).abs() <= 1.0 && (p.y - c.y).abs() <= 1.0;
-                    if on(s.start) || on(s.goal) {
-                        continue;
-                    }
                     g.blocked[i] = !g.blocked[i];
                     let mut e = scene_of(&g, tolerance);
                     (e.start, e.goal) = (s.start, s.goal);
@@ -227,4 +219,30 @@ fn a_goal_nudged_off_a_simplified_wall_while_dragged() {
         }
     }
     assert!(nudged >= 4, "{nudged} goals nudged");
+}
+
+#[test]
+fn a_cell_blocked_under_the_start_is_not_planned_as_free_floor() {
+    // A one-cell obstacle added in free space under the start (a kept planner's mesh
+    // patched with a ring and no old one): the start is inside it, as a fresh planner says.
+    let after = "type octile\nheight 9\nwidth 9\nmap\n@.@......\n......@.@\n@@@@@....\n.....@...\n.........\n.....@...\n.........\n..@..@...\n.........\n";
+    let before = after.replace("......@.@", "........@");
+    let scene = |text: &str| {
+        let m = parse_movingai(text, grid_maps::CELL_PX).expect("map");
+        let mut s = Scene::from_json(&m.scene_json(false, 0.0)).expect("scene");
+        (s.start, s.goal) = (pt(13.0, 3.0), pt(15.0, 15.0));
+        s
+    };
+    let (s0, s1) = (scene(&before), scene(&after));
+    let mut planner = Planner::default();
+    assert!(planner.plan(&s0, &meshed()).reachable);
+    let kept = planner.plan(&s1, &meshed());
+    let fresh = plan_with(&s1, &meshed());
+    assert!(!fresh.reachable);
+    assert!(
+        !kept.reachable,
+        "kept planner found a path of {}",
+        kept.length
+    );
+    assert_eq!(kept.reason, fresh.reason);
 }

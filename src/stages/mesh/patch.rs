@@ -234,7 +234,11 @@ impl EditableMesh {
         let within =
             |p: &Point| p.x >= w.min_x && p.x <= w.max_x && p.y >= w.min_y && p.y <= w.max_y;
         let inside = moved.iter().all(|&p| self.strictly_inside(p)) && ends.iter().all(within);
-        if moved.is_empty() || !inside || self.wind.is_empty() {
+        // No seed: only rings added, none taken out or moved (a new obstacle in free
+        // space). The cavity grows from the old rings' corners, so it would be empty and the
+        // new ring's triangles would lie over free ones; build anew instead (found by the
+        // drag proptest: a cell blocked under the start was planned as free floor).
+        if moved.is_empty() || seeds.is_empty() || !inside || self.wind.is_empty() {
             return false;
         }
         let all: Vec<Point> = moved.into_iter().chain(ends).collect();

@@ -535,7 +535,8 @@ impl Search<'_> {
             return None;
         }
         // (g ≤ best here but for the slack; not f64::min, a call in the wasm.)
-        self.scratch.set_best(root.fan, if root.g < best { root.g } else { best });
+        self.scratch
+            .set_best(root.fan, if root.g < best { root.g } else { best });
         self.scratch.roots.push(root);
         Some(self.scratch.roots.len() as u32 - 1)
     }
