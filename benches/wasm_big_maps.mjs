@@ -1,7 +1,7 @@
 // Real maps at scale in wasm under Node (issue 25): the maps and problems benches/big_maps.rs
 // wrote to target/bench-scenes/maps/*.case.json (run `cargo bench --bench big_maps` first;
 // `make bench` does), planned by the wasm Engine (target/pkg-node, `make pkg-node`) in query
-// mode: open = Engine.open_movingai (2 px per cell, simplification 0) → set_ends → plan, a
+// mode: open = Engine.open_movingai (2 px per cell, simplification 0, the problem's ends) → plan, a
 // fresh Engine (as the app's worker opens a map: the importer keeps its scene); query = set_ends + plan on the same Engine, the six problems in turn, round
 // after round; drag = the first problem's goal moved round a 3-cell circle, round after round;
 // edits = the native bench's furniture and wall corner, 60 frames each, through the app's
@@ -62,15 +62,15 @@ const MB = 1024 * 1024;
 
 /**
  * A fresh Engine with the map open and problem i planned, as the app's worker opens a map
- * (www/worker.js `open`): the importer keeps the scene it made, only the ends are moved
- * (set_ends), no JSON goes back in; the scene's JSON text too (the page parses it, on its
- * own thread: `sceneOf` here, outside the timed open).
+ * with its ends known (www/worker.js `open` of a share link or a re-open): the importer is
+ * handed problem i's ends (as the native bench hands them, and Polyanya gets its query)
+ * and keeps the scene it made, no JSON goes back in; the scene's JSON text too (the page
+ * parses it, on its own thread: `sceneOf` here, outside the timed open).
  */
 function open(c, i) {
   const e = new (engine().Engine)();
   e.set_full_graph(false);
-  const text = e.open_movingai(c.text, 2, '{"simplify":0}');
-  e.set_ends(new Float64Array(c.queries[i]));
+  const text = e.open_movingai(c.text, 2, '{"simplify":0}', new Float64Array(c.queries[i]));
   e.plan();
   return { e, text };
 }
@@ -301,7 +301,7 @@ for (const f of cases) {
 }
 save(true);
 console.log(`\n### Real maps at scale in wasm (Node ${process.version}, Engine in query mode)\n`);
-console.log(`The maps and problems of the native tables above, 2 px per cell, simplification 0. open = \`Engine.open_movingai\` → \`set_ends\` → \`plan\`, a fresh Engine (the importer keeps the scene it made, as in the app's worker) (CPU ms: ${CLOCK}; it includes reading the map's text, as the app's open does), beside Polyanya 0.18 as wasm32-wasip1 under \`node:wasi\` on the same free region (bake + one query, from its rings in memory; CPU ms); query = \`set_ends\` + \`plan\`, the six problems in turn, round after round (at least two) until the batch has used ${[...batchesMs].join(" / ")} ms of this thread's CPU (mean CPU ms per query; the calls in brackets), beside Polyanya's query on its baked mesh (the same six in turn, batched the same way inside its wasm); drag = the first problem's goal moved round a 3-cell circle, round after round likewise (wall ms per frame, p50 / p95; CPU ms, the batch's mean per frame / the p95 of each frame's; frames in brackets: on a shared machine the wall time includes waiting for a core); planner = the graph modes that answered (\`Engine.graph_mode\`: mesh, query or full). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n`);
+console.log(`The maps and problems of the native tables above, 2 px per cell, simplification 0. open = \`Engine.open_movingai\` with the problem's ends → \`plan\`, a fresh Engine (the importer keeps the scene it made, as in the app's worker) (CPU ms: ${CLOCK}; it includes reading the map's text, as the app's open does), beside Polyanya 0.18 as wasm32-wasip1 under \`node:wasi\` on the same free region (bake + one query, from its rings in memory; CPU ms); query = \`set_ends\` + \`plan\`, the six problems in turn, round after round (at least two) until the batch has used ${[...batchesMs].join(" / ")} ms of this thread's CPU (mean CPU ms per query; the calls in brackets), beside Polyanya's query on its baked mesh (the same six in turn, batched the same way inside its wasm); drag = the first problem's goal moved round a 3-cell circle, round after round likewise (wall ms per frame, p50 / p95; CPU ms, the batch's mean per frame / the p95 of each frame's; frames in brackets: on a shared machine the wall time includes waiting for a core); planner = the graph modes that answered (\`Engine.graph_mode\`: mesh, query or full). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n`);
 console.log("Each map is measured in three child Node processes (benches/child.mjs): turnpath's figures, its memory, and Polyanya's, the last with `--no-turbo-fast-api-calls` (node:wasi's fast calls can abort Node: benches/polyanya_wasi.mjs); a run that crashed leaves its cells \"not measured (why)\".\n");
 if (peer.note) console.log(`${peer.note}\n`);
 console.log("| map | open ms | Polyanya wasm bake + query ms | open ÷ P | query ms (calls) | Polyanya wasm query ms (calls) | query ÷ P | drag wall p50 / p95 ms; CPU mean / p95 (frames) | planner | lengths equal to native |");

@@ -29,7 +29,7 @@ for (let i = 0; i < runs + 2; i++) {
   const e = new tp.Engine();
   e.set_full_graph(false);
   const t0 = performance.now();
-  const scene = JSON.parse(e.open_pgm(pgm, "", "{}"));
+  const scene = JSON.parse(e.open_pgm(pgm, "", "{}", new Float64Array()));
   scene.start = START;
   scene.goal = GOAL;
   e.set_scene(JSON.stringify(scene));
@@ -49,7 +49,7 @@ for (let i = 0; i < runs + 2; i++) {
 const totalCpu = (cpuMs() - c0) / runs; // includes the Engine's creation and freeing
 const e = new tp.Engine();
 e.set_full_graph(false);
-const scene = JSON.parse(e.open_pgm(pgm, "", "{}"));
+const scene = JSON.parse(e.open_pgm(pgm, "", "{}", new Float64Array()));
 scene.start = START;
 const frames = [];
 for (let k = 0; k < 60; k++) {

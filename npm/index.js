@@ -269,11 +269,13 @@ const METHODS = {
     ['pgm', 'u8s'],
     ['yaml', 'str'],
     ['options_json', 'str'],
+    ['start_goal', 'f64s'],
   ],
   open_movingai: [
     ['text', 'str'],
     ['cell_px', 'u32'],
     ['options_json', 'str'],
+    ['start_goal', 'f64s'],
   ],
   to_map: [
     ['x', 'f64'],

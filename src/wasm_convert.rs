@@ -113,6 +113,42 @@ pub(crate) fn ends(start_goal: &[f64]) -> Result<(Point, Point), crate::Error> {
     Ok((pt(sx, sy), pt(gx, gy)))
 }
 
+/// The ends an importer is handed: `None` for an empty array (the importer chooses them),
+/// else `[sx, sy, gx, gy]` checked as [`ends`] checks them.
+pub(crate) fn given_ends(start_goal: &[f64]) -> Result<Option<(Point, Point)>, crate::Error> {
+    if start_goal.is_empty() {
+        return Ok(None);
+    }
+    ends(start_goal).map(Some)
+}
+
+/// Both ends on a map of `width × height` px: the workspace the page clamps a dragged end
+/// to, its edges included (an importer's chosen ends always are: pixel centres, or the
+/// corners when nothing is free).
+pub(crate) fn ends_on_map(
+    start: Point,
+    goal: Point,
+    width: f64,
+    height: f64,
+) -> Result<(), crate::Error> {
+    for (name, p) in [("start", start), ("goal", goal)] {
+        if !(0.0..=width).contains(&p.x) || !(0.0..=height).contains(&p.y) {
+            let n = crate::num::json_num;
+            return Err(crate::Error::BadScene {
+                field: name.into(),
+                message: format!(
+                    "({}, {}) is off the map (0…{} × 0…{} px)",
+                    n(p.x),
+                    n(p.y),
+                    n(width),
+                    n(height)
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
 /// `[gray, threshold, edges, boundaries, corners, total]` in ms.
 pub(crate) fn detect_timings(t: &DetectTimings) -> [f64; 6] {
     [
@@ -210,6 +246,30 @@ mod tests {
         assert!(geometry(&[0.0; 4], &xy, &[1, 3]).is_err());
         // An offset past the points is clamped when drawing.
         assert_eq!(polygons_clamped(&xy, &[0, 9])[0].len(), 3);
+    }
+
+    #[test]
+    fn importer_ends_are_none_or_on_the_map() {
+        assert_eq!(given_ends(&[]).unwrap(), None);
+        let field = |e: crate::Error| e.field().unwrap_or("").to_string();
+        assert_eq!(
+            field(given_ends(&[1.0, 1.0, 2.0]).unwrap_err()),
+            "start_goal"
+        );
+        let nan = given_ends(&[1.0, f64::NAN, 2.0, 1.0]).unwrap_err();
+        assert_eq!(field(nan), "start[1]");
+        let (s, g) = given_ends(&[0.0, 2.0, 4.0, 0.5]).unwrap().unwrap();
+        assert_eq!((s, g), (pt(0.0, 2.0), pt(4.0, 0.5)));
+        // The map's edges are on it (the page clamps a dragged end to them).
+        assert!(ends_on_map(s, g, 4.0, 2.0).is_ok());
+        let off = ends_on_map(s, pt(4.5, 1.0), 4.0, 2.0).unwrap_err();
+        assert!(
+            off.to_string().contains("off the map (0…4 × 0…2 px)"),
+            "{off}"
+        );
+        assert_eq!(field(off), "goal");
+        let off = ends_on_map(pt(1.0, -0.5), g, 4.0, 2.0).unwrap_err();
+        assert_eq!(field(off), "start");
     }
 
     #[test]

@@ -481,16 +481,18 @@ export class EngineApi {
    * bytes or picture pixels with the YAML's text, '' for none: planner.js `OpenRequest`),
    * which keeps the scene it made, checked as set_scene checks one; returns that scene's
    * JSON (version 2 or 3: rooms as holes, the YAML's scale and frame), not parsed here (the
-   * planning worker posts the text; the page parses it once). Throws the engine's message;
-   * the engine then keeps the map it had.
+   * planning worker posts the text; the page parses it once). The request's `ends`, when
+   * given, are the scene's (the importer then does not choose its own: most of a big map's
+   * open). Throws the engine's message; the engine then keeps the map it had.
    * @param {import('./planner.js').OpenRequest} m @returns {string}
    */
   openMap(m) {
     const options = JSON.stringify(m.options);
     const e = this.engine;
-    if (m.kind === 'movingai') return e.open_movingai(m.text, 0, options); // cells of the default size
-    if (m.kind === 'pgm') return e.open_pgm(m.bytes, m.yaml, options);
-    return e.open_picture_map(m.rgba, m.width, m.height, m.yaml, options);
+    const ends = new Float64Array(m.ends ? [...m.ends.start, ...m.ends.goal] : []); // empty: chosen
+    if (m.kind === 'movingai') return e.open_movingai(m.text, 0, options, ends); // cells of the default size
+    if (m.kind === 'pgm') return e.open_pgm(m.bytes, m.yaml, options, ends);
+    return e.open_picture_map(m.rgba, m.width, m.height, m.yaml, options, ends);
   }
 
   /** The PGM a map YAML names (its `image`); throws the engine's message. @param {string} yaml */

@@ -26,8 +26,9 @@ impl Engine {
     /// Open a ROS map whose YAML names a picture (PNG, JPEG, BMP…): its RGBA pixels as the
     /// page decoded them (transparency on white) and the YAML's text, read as the PGM is
     /// ([`crate::scene::picture::picture_map`]: map_server's grey, the YAML's `negate`,
-    /// `mode` and thresholds). Returns the scene JSON as [`Engine::open_pgm`] does, and
-    /// stores that scene as [`Engine::set_scene`] would; on error the map opened before stays.
+    /// `mode` and thresholds). `start_goal` as [`Engine::open_pgm`] takes it. Returns the
+    /// scene JSON as [`Engine::open_pgm`] does, and stores that scene as
+    /// [`Engine::set_scene`] would; on error the map opened before stays.
     pub fn open_picture_map(
         &mut self,
         rgba: &[u8],
@@ -35,27 +36,32 @@ impl Engine {
         height: u32,
         yaml: &str,
         options_json: &str,
+        start_goal: &[f64],
     ) -> Result<String, JsError> {
         let opts = crate::detect::DetectOptions::from_json(options_json).map_err(js_error)?;
         let yaml = crate::scene::ros::parse_yaml(yaml).map_err(js_error)?;
         let map =
             crate::scene::picture::picture_map(rgba, width, height, Some(&yaml), opts.polarity)
                 .map_err(js_error)?;
-        let scene = map.scene(opts.unknown_free, opts.simplify);
-        self.opened(map, 1, scene, opts.simplify)
+        self.open_map(map, &opts, start_goal)
     }
 
     /// Open a ROS map: the PGM's bytes and, when the user gave it, the YAML's text ("" for
     /// none: map_server's default thresholds, no scale, no frame). `options_json` is the
-    /// detection options (`simplify`, `unknown_free` apply). Returns the scene JSON
-    /// (version 2: rooms as holes, `bounded`, `scale_m_per_px` and `frame` from the YAML)
-    /// and stores that scene as [`Engine::set_scene`] would (the worker that opened it plans
-    /// it without writing and reading its JSON again); on error the map opened before stays.
+    /// detection options (`simplify`, `unknown_free` apply). `start_goal`: the scene's
+    /// `[sx, sy, gx, gy]` (pixel-area frame, on the map) when the caller has them (a share
+    /// link, an opened problem, a re-open), which spares the importer choosing them
+    /// ([`crate::scene::occupancy::OccupancyMap::free_ends`]); empty to have them chosen.
+    /// Returns the scene JSON (version 2: rooms as holes, `bounded`, `scale_m_per_px` and
+    /// `frame` from the YAML) and stores that scene as [`Engine::set_scene`] would (the
+    /// worker that opened it plans it without writing and reading its JSON again); on error
+    /// (a bad `start_goal` too, its field named) the map opened before stays.
     pub fn open_pgm(
         &mut self,
         pgm: &[u8],
         yaml: &str,
         options_json: &str,
+        start_goal: &[f64],
     ) -> Result<String, JsError> {
         use crate::scene::ros;
         let opts = crate::detect::DetectOptions::from_json(options_json).map_err(js_error)?;
@@ -66,19 +72,21 @@ impl Engine {
         };
         let map = ros::ros_map(&ros::parse_pgm(pgm).map_err(js_error)?, yaml.as_ref())
             .map_err(js_error)?;
-        let scene = map.scene(opts.unknown_free, opts.simplify);
-        self.opened(map, 1, scene, opts.simplify)
+        self.open_map(map, &opts, start_goal)
     }
 
-    /// Open a Moving AI `.map` text with each cell `cell_px` pixels (0: the default, 2).
-    /// Returns and stores the scene as [`Engine::open_pgm`] does; on error the map stays.
-    /// The scene is found on the cells ([`crate::scene::movingai::open_movingai`]): the
-    /// map's pixels are never made unless `simplify` asks for them.
+    /// Open a Moving AI `.map` text with each cell `cell_px` pixels (0: the default, 2);
+    /// `start_goal` as [`Engine::open_pgm`] takes it (in pixels: a `.scen` problem's cells
+    /// times `cell_px`). Returns and stores the scene as [`Engine::open_pgm`] does; on error
+    /// the map stays. The scene is found on the cells
+    /// ([`crate::scene::movingai::open_movingai`]): the map's pixels are never made unless
+    /// `simplify` asks for them.
     pub fn open_movingai(
         &mut self,
         text: &str,
         cell_px: u32,
         options_json: &str,
+        start_goal: &[f64],
     ) -> Result<String, JsError> {
         use crate::scene::movingai;
         let opts = crate::detect::DetectOptions::from_json(options_json).map_err(js_error)?;
@@ -87,8 +95,9 @@ impl Engine {
         } else {
             cell_px as usize
         };
+        let ends = flat::given_ends(start_goal).map_err(js_error)?;
         let (map, scene) =
-            movingai::open_movingai(text, n, opts.simplify, None).map_err(js_error)?;
+            movingai::open_movingai(text, n, opts.simplify, ends).map_err(js_error)?;
         self.opened(map, n, scene, opts.simplify)
     }
 
@@ -142,6 +151,20 @@ impl Engine {
 }
 
 impl Engine {
+    /// Open `map` (each cell one pixel of the scene) with the ends `start_goal` names,
+    /// else chosen ([`crate::scene::occupancy::OccupancyMap::scene_scaled`]), kept as
+    /// [`Engine::opened`] keeps it.
+    fn open_map(
+        &mut self,
+        map: crate::scene::occupancy::OccupancyMap,
+        opts: &crate::detect::DetectOptions,
+        start_goal: &[f64],
+    ) -> Result<String, JsError> {
+        let ends = flat::given_ends(start_goal).map_err(js_error)?;
+        let scene = map.scene_scaled(1, opts.unknown_free, opts.simplify, ends);
+        self.opened(map, 1, scene, opts.simplify)
+    }
+
     /// Keep `map` (each cell `cell_px` pixels of the scene) as the map opened and `scene`,
     /// its scene, as the stored one, so the caller plans it without sending it back;
     /// returns the scene JSON. The scene is checked as [`Engine::set_scene`] checks one,
@@ -150,7 +173,7 @@ impl Engine {
     /// strictly inside and meeting no other ring, since free pixels touching at a corner
     /// are one free region and so one ring; tests/maps.rs reads such scenes back through
     /// every check), so only the numeric ranges are checked; a simplified scene is checked
-    /// whole. On error nothing changes.
+    /// whole; the ends, given or chosen, must be on the map. On error nothing changes.
     fn opened(
         &mut self,
         map: crate::scene::occupancy::OccupancyMap,
@@ -163,6 +186,7 @@ impl Engine {
         } else {
             scene.check_ranges()
         }
+        .and_then(|()| flat::ends_on_map(scene.start, scene.goal, scene.width, scene.height))
         .map_err(js_error)?;
         let json = scene.to_json();
         self.scene = Some(scene);

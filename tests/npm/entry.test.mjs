@@ -32,7 +32,7 @@ test('arguments are checked with a message naming them', async () => {
   assert.throws(() => t.detect_json('pixels', 2, 2, '{}'), /rgba must be bytes/);
   const e = new t.Engine();
   assert.throws(() => e.set_scene({}), /Engine\.set_scene\(scene_json\): scene_json must be text/);
-  assert.throws(() => e.open_movingai('type octile', -1, '{}'), /cell_px must be a whole number/);
+  assert.throws(() => e.open_movingai('type octile', -1, '{}', []), /cell_px must be a whole number/);
   assert.throws(() => e.forbidden_edges(2 ** 32), /max_nodes must be a whole number/);
   // Good calls still answer, and the engine's own refusals name the field.
   assert.equal((await t.plan(SCENE)).length, 5);
@@ -59,7 +59,7 @@ test('hostile map and SVG headers are refused in the wasm too, and the engine ke
   const e = new t.Engine();
   for (const width of ['9223372036854775858', '4611686018427387929']) {
     assert.throws(
-      () => e.open_movingai(`type octile\nheight 1\nwidth ${width}\nmap\n..\n`, 0, '{}'),
+      () => e.open_movingai(`type octile\nheight 1\nwidth ${width}\nmap\n..\n`, 0, '{}', []),
       new RegExp(`^Error: map: width \\(line 3\\): ${width} cells; the largest`),
     );
   }
@@ -67,9 +67,17 @@ test('hostile map and SVG headers are refused in the wasm too, and the engine ke
   for (const end of ['<!', '<!DOCTYPE x [']) {
     assert.throws(() => e.import_svg(svg + end), /^Error: svg: a declaration \(<!…\) at line 1 is not closed/);
   }
-  assert.throws(() => e.open_pgm(new Uint8Array([0x50, 0x35, 0x32, 0x20, 0x32]), '', '{}'), /not a greyscale PGM/);
-  const opened = JSON.parse(e.open_movingai('type octile\nheight 1\nwidth 2\nmap\n..\n', 0, '{}'));
+  assert.throws(() => e.open_pgm(new Uint8Array([0x50, 0x35, 0x32, 0x20, 0x32]), '', '{}', []), /not a greyscale PGM/);
+  const opened = JSON.parse(e.open_movingai('type octile\nheight 1\nwidth 2\nmap\n..\n', 0, '{}', []));
   assert.equal(opened.width, 4);
+  // Ends given are the scene's; ends off the map are refused by name, the map kept.
+  const given = JSON.parse(e.open_movingai('type octile\nheight 1\nwidth 2\nmap\n..\n', 0, '{}', [0.5, 1, 3.5, 1]));
+  assert.deepEqual([given.start, given.goal], [[0.5, 1], [3.5, 1]]);
+  assert.throws(
+    () => e.open_movingai('type octile\nheight 1\nwidth 3\nmap\n...\n', 0, '{}', [0.5, 1, 6.5, 1]),
+    (err) => err.field === 'goal' && /off the map/.test(err.message),
+  );
+  assert.equal(JSON.parse(e.scene_json()).width, 4);
 });
 
 test('after a panic the engine is instantiated afresh and old engines are closed', async () => {

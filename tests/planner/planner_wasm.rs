@@ -210,7 +210,10 @@ fn an_opened_map_is_the_stored_scene_and_plans_without_set_scene() {
         rows.join("\n")
     );
     let mut e = Engine::new();
-    let json = e.open_movingai(&text, 0, r#"{"simplify":1}"#).ok().unwrap();
+    let json = e
+        .open_movingai(&text, 0, r#"{"simplify":1}"#, &[])
+        .ok()
+        .unwrap();
     // The engine holds what it returned, as set_scene would have read it.
     assert_eq!(e.scene_json(), Scene::from_json(&json).unwrap().to_json());
     e.plan().ok().unwrap();
@@ -223,8 +226,30 @@ fn an_opened_map_is_the_stored_scene_and_plans_without_set_scene() {
         want.length
     );
     // A broken file keeps it.
-    assert!(e.open_movingai("type octile\nheight x\n", 0, "{}").is_err());
+    assert!(e
+        .open_movingai("type octile\nheight x\n", 0, "{}", &[])
+        .is_err());
     assert_eq!(e.scene_json(), Scene::from_json(&json).unwrap().to_json());
+    // Ends given (a share link's, a problem's) are the scene's, nothing else changes; a bad
+    // ends array is refused naming its field and the map opened before stays.
+    let given = e
+        .open_movingai(&text, 0, r#"{"simplify":1}"#, &[3.0, 4.5, 20.0, 11.0])
+        .ok()
+        .unwrap();
+    let mut want = Scene::from_json(&json).unwrap();
+    (want.start, want.goal) = (pt(3.0, 4.5), pt(20.0, 11.0));
+    assert_eq!(Scene::from_json(&given).unwrap().to_json(), want.to_json());
+    for (bad, field) in [
+        (vec![1.0, 2.0, 3.0], "start_goal"),
+        (vec![1.0, f64::NAN, 3.0, 4.0], "start[1]"),
+        (vec![1.0, 2.0, 24.5, 4.0], "goal"),
+        (vec![1.0, -2.0, 3.0, 4.0], "start"),
+    ] {
+        let err = wasm_bindgen::JsValue::from(e.open_movingai(&text, 0, "{}", &bad).err().unwrap());
+        let named = js_sys::Reflect::get(&err, &"field".into()).unwrap();
+        assert_eq!(named.as_string().as_deref(), Some(field), "{bad:?}");
+        assert_eq!(e.scene_json(), want.to_json(), "{bad:?}");
+    }
 }
 
 /// A 40 × 30-cell Moving AI map (2 px a cell): a wall across the middle with a gap at
@@ -256,7 +281,10 @@ fn a_map_plans_over_its_mesh_and_a_drawn_scene_over_the_query_graph() {
     let text = wall_and_block_map();
     let mut e = Engine::new();
     e.set_full_graph(false);
-    let json = e.open_movingai(&text, 2, r#"{"simplify":0}"#).ok().unwrap();
+    let json = e
+        .open_movingai(&text, 2, r#"{"simplify":0}"#, &[])
+        .ok()
+        .unwrap();
     e.set_scene(&json).ok().unwrap();
     let mut scene = Scene::from_json(&json).unwrap();
     assert!(scene.is_map());
@@ -348,7 +376,10 @@ fn a_map_on_its_mesh_at_margin_0_reads_its_own_rings_not_the_obstacle_stage() {
     );
     let mut e = Engine::new();
     e.set_full_graph(false);
-    let json = e.open_movingai(&text, 2, r#"{"simplify":0}"#).ok().unwrap();
+    let json = e
+        .open_movingai(&text, 2, r#"{"simplify":0}"#, &[])
+        .ok()
+        .unwrap();
     let scene = Scene::from_json(&json).unwrap();
     e.plan().ok().unwrap();
     assert_eq!(e.graph_mode(), "mesh");
@@ -379,7 +410,7 @@ fn an_obstacle_dragged_on_a_map_patches_the_mesh_and_plans_as_a_fresh_planner() 
     let mut e = Engine::new();
     e.set_full_graph(false);
     let json = e
-        .open_movingai(&wall_and_block_map(), 2, r#"{"simplify":0}"#)
+        .open_movingai(&wall_and_block_map(), 2, r#"{"simplify":0}"#, &[])
         .ok()
         .unwrap();
     let mut scene = Scene::from_json(&json).unwrap();
