@@ -15,6 +15,14 @@
 //! window runs row by row. A Moving AI map's cells fill the bytes directly (each cell
 //! `n × n` px), with no pixel mask made first. The tests check the result against the rule
 //! written plainly.
+//!
+//! The sweeps stay on the pixels, not the cells: a pixel's distance on an upscaled map is
+//! not its cell's distance times `n` (a U-turn round a wall's end costs 1 px, not `n`, so
+//! a winding corridor is shorter in pixels than its cells say), so sweeping the cells would
+//! change which pixels are farthest. At 2 px a cell a cell's four pixels are already the
+//! four ways into it (from the left or right, from above or below), so nothing smaller
+//! than the pixels holds the distances. A caller that has the ends skips all this
+//! ([`super::OccupancyMap::scene_scaled`]'s `ends`; the wasm open's `start_goal`).
 
 /// The clear-floor window's reach (px): a pixel is preferred when every pixel within it
 /// (a 7 × 7 window inside the map) is free.
