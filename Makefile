@@ -13,8 +13,12 @@ WASM_OPT := target/binaryen/node_modules/.bin/wasm-opt
 # (so none was shipped). Inlining after LLVM's copies bodies; local-cse and ssa-nomerge add
 # locals; merge-similar-functions' thunks: each gzips worse than what it replaces. Without
 # them -Oz takes 10 KB off the gzipped wasm with the mesh linked (428,962 → 418,639).
-WASM_OPT_FLAGS := -Oz --skip-pass=inlining-optimizing --skip-pass=local-cse --skip-pass=merge-similar-functions \
-                  --skip-pass=ssa-nomerge \
+# --converge repeats the passes while the output shrinks: 794 B more (418,016 → 417,222),
+# the wasm query bench unchanged. (Measured and not kept: skipping code-folding, 317 B,
+# but 458 B worse with --converge; skipping coalesce-locals, 108 B; -Os, reorder-functions,
+# skipping precompute-propagate, reorder-locals or optimize-instructions: all larger.)
+WASM_OPT_FLAGS := -Oz --converge --skip-pass=inlining-optimizing --skip-pass=local-cse \
+                  --skip-pass=merge-similar-functions --skip-pass=ssa-nomerge \
                   --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int \
                   --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue
 WASM_TARGET := wasm32-unknown-unknown
@@ -75,10 +79,13 @@ pkg: wasm-target wasm-bindgen-cli wasm-opt-tool
 	@# wasm-opt's output is kept only when it is smaller gzipped, as it is served.
 	wasm-bindgen --target web --remove-name-section --out-dir pkg $(WASM_OUT)
 	@mkdir -p target/wasm-opt
-	@if cmp -s pkg/turnpath_bg.wasm target/wasm-opt/in.wasm && [ -f target/wasm-opt/out.wasm ]; then \
+	@# The cache is keyed on the flags too: a new flag must not reuse the old output.
+	@if cmp -s pkg/turnpath_bg.wasm target/wasm-opt/in.wasm && [ -f target/wasm-opt/out.wasm ] && \
+	  [ "$$(cat target/wasm-opt/flags 2>/dev/null)" = "$(WASM_OPT_FLAGS)" ]; then \
 	  echo "wasm-opt: unchanged input, cached output"; \
 	else \
 	  cp pkg/turnpath_bg.wasm target/wasm-opt/in.wasm; \
+	  echo "$(WASM_OPT_FLAGS)" > target/wasm-opt/flags; \
 	  $(WASM_OPT) $(WASM_OPT_FLAGS) target/wasm-opt/in.wasm -o target/wasm-opt/opt.wasm; \
 	  if [ "$$(gzip -9c target/wasm-opt/opt.wasm | wc -c)" -lt "$$(gzip -9c target/wasm-opt/in.wasm | wc -c)" ]; then \
 	    mv target/wasm-opt/opt.wasm target/wasm-opt/out.wasm; \
