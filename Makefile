@@ -17,8 +17,10 @@ WASM_OPT := target/binaryen/node_modules/.bin/wasm-opt
 # the wasm query bench unchanged. (Measured and not kept: skipping code-folding, 317 B,
 # but 458 B worse with --converge; skipping coalesce-locals, 108 B; -Os, reorder-functions,
 # skipping precompute-propagate, reorder-locals or optimize-instructions: all larger.)
+# The producers and target_features sections are for tools, not browsers: 223 B more.
 WASM_OPT_FLAGS := -Oz --converge --skip-pass=inlining-optimizing --skip-pass=local-cse \
                   --skip-pass=merge-similar-functions --skip-pass=ssa-nomerge \
+                  --strip-producers --strip-target-features \
                   --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int \
                   --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue
 WASM_TARGET := wasm32-unknown-unknown
