@@ -316,7 +316,7 @@ function startWarmUp() {
     warm.steps = [
       () => {
         const api = new EngineApi(newEngine());
-        const s = JSON.parse(api.engine.open_movingai(text, 0, '{}'));
+        const s = JSON.parse(api.engine.open_movingai(text, 0, '{}', new Float64Array(0))); // its own ends
         api.adopt();
         w = { api, start: s.start, goal: s.goal };
       },

@@ -233,7 +233,7 @@ fn a_cell_blocked_under_the_start_is_not_planned_as_free_floor() {
         (s.start, s.goal) = (pt(13.0, 3.0), pt(15.0, 15.0));
         s
     };
-    let (s0, s1) = (scene(&before), scene(&after));
+    let (s0, s1) = (scene(&before), scene(after));
     let mut planner = Planner::default();
     assert!(planner.plan(&s0, &meshed()).reachable);
     let kept = planner.plan(&s1, &meshed());
