@@ -45,7 +45,7 @@ use std::collections::BinaryHeap;
 pub const MAX_NODES: usize = 1 << 21;
 
 /// The interval search from one end, kept between queries that move only the other end
-/// (see the [module](self)).
+/// (the module `stages::mesh::tree` says how).
 pub struct SearchTree {
     scratch: Scratch,
     /// The end the tree grows from, and its faces (`None`: no tree yet).
