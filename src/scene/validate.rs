@@ -33,6 +33,12 @@ impl Scene {
     /// derived from the vehicle and scale) and the scale in range; errors name the field.
     pub fn check_ranges(&self) -> Result<(), Error> {
         use crate::limits::{check_coordinate, check_margin, check_scale};
+        // The ends first: a scene without a width takes it from them, and the field the
+        // user wrote is the one to name.
+        for (name, p) in [("start", self.start), ("goal", self.goal)] {
+            check_coordinate(p.x, &format!("{name}[0]"))?;
+            check_coordinate(p.y, &format!("{name}[1]"))?;
+        }
         check_coordinate(self.width, "width")?;
         check_coordinate(self.height, "height")?;
         for i in 0..self.obstacles.len() {
