@@ -305,14 +305,12 @@ export class EngineApi {
   }
 
   /**
-   * Take the map its importer just made and kept (Rust `Engine::open_*`; `ends` then moved
-   * there) as the one the engine holds, nothing sent again and no JSON read here: the page
+   * Take the map its importer just made and kept (Rust `Engine::open_*`, with the ends it was
+   * given or chose) as the one the engine holds, nothing sent again and no JSON read here: the page
    * parses the scene (planner.js `open`), so its settingsKey is the page's to tell
    * (`takeKey`). Until then a map sent without its settings is refused as lost.
-   * @param {{start: number[], goal: number[]} | null} [ends]
    */
-  adopt(ends = null) {
-    if (ends) this.engine.set_ends(new Float64Array([...ends.start, ...ends.goal]));
+  adopt() {
     this.scene = null;
     this.key = null;
     this.unkeyed = true;

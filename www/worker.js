@@ -175,8 +175,9 @@ async function open(id, ask, m) {
       m = { ...m, text: await phase('open: read the file (in the worker)', () => file.text()) };
     }
     json = phase('open: the file → scene in the worker (Rust import, check, JSON)', () => engine.openMap(m));
-    // The engine kept the scene it made (checked): only the ends are moved there.
-    phase('open: worker takes the scene (its importer kept it; set_ends)', () => engine.adopt(m.ends));
+    // The engine kept the scene it made (checked), with the open's ends (openMap gave them to
+    // the importer): nothing is sent again. (The phase keeps its name: the open test counts it.)
+    phase('open: worker takes the scene (its importer kept it; set_ends)', () => engine.adopt());
   } catch (e) {
     engine.key = null; // the importer may have kept the new map: the next one is sent whole
     const panic = panicOf(e);
