@@ -59,6 +59,8 @@ export function createForbidden(shared) {
   let detail = null;
   /** Where the pointer was (canvas px), for the callout beside it; null: beside what was picked. @type {Pt|null} */
   let anchor = null;
+  /** Where the pointer was while the plan was still on its way (null: nowhere waiting). @type {Pt|null} */
+  let waiting = null;
 
   const asking = latestWins();
   /** Which update is the latest (an earlier one's answer is dropped). */
@@ -75,6 +77,12 @@ export function createForbidden(shared) {
     answer.textContent = forbiddenAnswer(plan, forbidden.length);
     root.dataset.nodes = String(plan?.nodes.length ?? 0);
     if (hover) explain();
+    else if (waiting) {
+      // The pointer came before the plan: answer where it is now rather than wait for it to move.
+      const w = waiting;
+      waiting = null;
+      pointAt(w);
+    }
   }
 
   /**
@@ -83,10 +91,14 @@ export function createForbidden(shared) {
    */
   function pointAt(w) {
     // The pointer may arrive before the section's toggle handler has read the plan.
-    if (!lastPlan) void update();
+    if (!lastPlan) {
+      waiting = w;
+      void update();
+    }
     const plan = lastPlan;
     const v = shared.view();
     if (!plan || !v) return;
+    waiting = null;
     const next = hitTest(w, plan, v, forbidden);
     if (sameTarget(next, hover)) return;
     if (next === null && (pick.select.value || nodePick.select.value)) return; // keep a picked one
