@@ -392,9 +392,13 @@ proptest! {
                 // Towards the next vertex and past it.
                 _ => o[0] = pt(o[0].x + t * (o[1].x - o[0].x), o[0].y + t * (o[1].y - o[0].y)),
             }
+            let simple = turnpath::geom::is_simple(&s.obstacles[i].exterior);
             let kept = planner.plan(&s, &PlanOptions::default());
-            if step == 0 && margin == 0.0 {
-                // Furniture clear of the walls and of each other is followed in place.
+            if step == 0 && margin == 0.0 && simple {
+                // Furniture clear of the walls and of each other is followed in place (a
+                // vertex dragged across its own outline is not: the repaired outline may
+                // have many more corners than the few the edit moved, and a new graph is
+                // the cheaper answer on a map this small).
                 prop_assert_eq!(planner.last_query, QueryBuild::Edited);
             }
             let fresh = plan_with(&s, &PlanOptions { graph: GraphMode::Full, ..Default::default() });
