@@ -7,7 +7,7 @@
 // piece that did not run or stopped early, a map whose run crashed, no peer), and counts as
 // not measured.
 // Reads only those files (no planning here). Usage: node benches/issue25.mjs
-import { existsSync, readFileSync } from "node:fs";
+import { existsSync, readFileSync, statSync } from "node:fs";
 
 const root = new URL("..", import.meta.url).pathname;
 const read = (name) => {
@@ -17,6 +17,11 @@ const read = (name) => {
 const native = read("big_maps.json");
 const wasm = read("wasm_big_maps.json");
 const browser = read("browser_big_maps.json");
+/** When a piece's figures were written (a piece left out of this run keeps its last run's file). */
+const written = (name) => {
+  const f = `${root}target/bench/${name}`;
+  return existsSync(f) ? statSync(f).mtime.toISOString().slice(0, 16).replace("T", " ") + " UTC" : null;
+};
 
 const TOL = 1e-5;
 /** Issue 25's bounds (item 3: open, query, drag, edit; item 5: memory). */
@@ -47,6 +52,9 @@ if (!native) {
   console.log("No target/bench/big_maps.json: the native big-map piece did not run or failed (see target/bench/bench.log); nothing to judge.");
   process.exit(0);
 }
+console.log(
+  `Figures written: native ${written("big_maps.json")}, wasm ${written("wasm_big_maps.json") ?? "none"}, browser ${written("browser_big_maps.json") ?? "none"} (a piece not run now keeps its last run's figures).\n`,
+);
 const wasmOf = new Map((wasm?.maps ?? []).map((m) => [m.map, m]));
 const tabOf = new Map((browser?.maps ?? []).map((m) => [m.map, m]));
 /** Why a map has no turnpath wasm figures (null: it has them). */

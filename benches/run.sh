@@ -25,16 +25,21 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
   [ -n "${BENCH_PIECES:-}" ] && echo && echo "Pieces: only BENCH_PIECES=$BENCH_PIECES."
   echo
 } | tee "$out"
-# The big-map pieces' raw figures for the issue 25 table: this run's only.
-rm -f target/bench/big_maps.json target/bench/wasm_big_maps.json target/bench/browser_big_maps.json
-
 status=0
+# Whether piece NAME runs in this run (BENCH_PIECES).
+runs() { [ -z "${BENCH_PIECES:-}" ] || [[ ",$BENCH_PIECES," == *",$1,"* ]]; }
+# The big-map pieces' raw figures for the issue 25 table: a piece that runs now replaces its
+# file; one left out keeps its last run's (so `BENCH_PIECES=big-maps-wasm,issue25` still judges
+# the native figures, and the table says which run each came from).
+runs big-maps && rm -f target/bench/big_maps.json
+runs big-maps-wasm && rm -f target/bench/wasm_big_maps.json
+runs browser && rm -f target/bench/browser_big_maps.json
 # A piece that fails (non-zero exit, a crash) is reported with the end of its stderr, and the
 # run goes on with the next piece; `make bench` exits non-zero at the end.
 err=target/bench/piece.err
 piece() { # name, command…
   local name=$1; shift
-  if [ -n "${BENCH_PIECES:-}" ] && [[ ",$BENCH_PIECES," != *",$name,"* ]]; then return 0; fi
+  runs "$name" || return 0
   echo "== $name: $*" >> "$log"
   # Its stderr into the log as it comes and into $err for the tail (fd 3: its stdout, past
   # the stderr pipe, into the report's).
