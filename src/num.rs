@@ -32,6 +32,12 @@ impl Serialize for Num {
         if !self.0.is_finite() {
             return s.serialize_none();
         }
+        // A whole number below 2⁵³ (every corner of a map's crack rings) as an integer:
+        // the same digits json_num writes (no exponent below 10²¹, -0 as 0), without the
+        // text a RawValue parses again to check (most of a map scene's JSON in wasm).
+        if self.0.fract() == 0.0 && self.0.abs() < 9_007_199_254_740_992.0 {
+            return s.serialize_i64(self.0 as i64);
+        }
         serde_json::value::RawValue::from_string(json_num(self.0))
             .map_err(serde::ser::Error::custom)?
             .serialize(s)
@@ -138,5 +144,34 @@ mod tests {
         }
         assert_eq!(serde_json::to_string(&Num(f64::NAN)).unwrap(), "null");
         assert_eq!(serde_json::to_string(&Num(2.5)).unwrap(), "2.5");
+    }
+
+    #[test]
+    fn whole_numbers_serialise_as_json_num_writes_them() {
+        // Either side of the integer path's bound (2⁵³), zeros, and exponents json_num
+        // writes in full below 10²¹ and as `1e21` from there.
+        let big = 9_007_199_254_740_992.0_f64;
+        for x in [
+            0.0,
+            -0.0,
+            1.0,
+            -7.0,
+            2048.0,
+            1e6,
+            -1e15,
+            big - 1.0,
+            big,
+            -big,
+            big * 2.0,
+            1e20,
+            1e21,
+            -3e22,
+            0.5,
+            -1e-7,
+        ] {
+            let text = serde_json::to_string(&Num(x)).unwrap();
+            assert_eq!(text, json_num(x), "{x:e}");
+            assert_eq!(text.parse::<f64>().unwrap(), if x == 0.0 { 0.0 } else { x });
+        }
     }
 }
