@@ -73,7 +73,9 @@ console.log(
     `each mean over a batch that ran at least ${f(num(native.batch_ms), 0)} ms of CPU (never one short call against the clock; the calls per batch are listed under the table). ` +
     "**open** = map → first path, a fresh planner: natively the `.map` text (in memory, not read from disk) → cells → outlines → " +
     "scene → path (the problem's ends given to the importer, as Polyanya is given its query); in wasm `Engine.open_movingai` " +
-    "(the same text and the problem's ends, given to its open likewise) → `plan`, a fresh Engine; beside Polyanya's " +
+    "(the same text and the problem's ends, given to its open likewise) → `plan`, a fresh Engine, after one open of the same map " +
+    "(as Polyanya's follows a warm-up bake and the app's worker compiles the open's code first: V8 compiles a wasm function at its " +
+    "first call; the first open's figure is in the wasm piece's table); beside Polyanya's " +
     "bake + one query (triangulate, merge, bake, query, from the free region's rings in memory: its tracing of the cells is " +
     "not counted), natively and as wasm32-wasip1 under Node. **query** = the six problems in turn on one planner, " +
     "round after round (at least two) until the batch is long enough (the ends moved across the map; mean per query), beside " +

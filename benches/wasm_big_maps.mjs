@@ -2,7 +2,8 @@
 // wrote to target/bench-scenes/maps/*.case.json (run `cargo bench --bench big_maps` first;
 // `make bench` does), planned by the wasm Engine (target/pkg-node, `make pkg-node`) in query
 // mode: open = Engine.open_movingai (2 px per cell, simplification 0, the problem's ends) → plan, a
-// fresh Engine (as the app's worker opens a map: the importer keeps its scene); query = set_ends + plan on the same Engine, the six problems in turn, round
+// fresh Engine (as the app's worker opens a map: the importer keeps its scene), timed after
+// one open of the same map (the first open, in the fresh process, is its own figure); query = set_ends + plan on the same Engine, the six problems in turn, round
 // after round; drag = the first problem's goal moved round a 3-cell circle, round after round;
 // edits = the native bench's furniture and wall corner, 60 frames each, through the app's
 // live-edit path (set_geometry + plan for an outer ring, set_scene + plan for a room's wall,
@@ -158,6 +159,15 @@ function measureMap(file) {
   const lengths = new Array(c.queries.length).fill(NaN);
   // The batches' least CPU ms, as the native run that wrote the case batched (its BATCH_MS).
   const batchMs = c.batch_ms;
+  // The first open in this fresh process, alone: V8 compiles each wasm function when it is
+  // first called and runs it in its baseline tier until it is hot (28 of 50 ms of
+  // maze512's first open; --no-wasm-lazy-compilation took it to 22). The app's worker opens
+  // a 256-cell city to compile the same code before the user's first map (www/worker.js
+  // `startWarmUp`), and Polyanya's figure follows a warm-up bake: the open column is timed
+  // after this one, the first kept beside it.
+  const c0 = cpuMs();
+  open(c, 0).e.free();
+  const first = cpuMs() - c0;
   const opens = batch(1, 2, batchMs, false, () => open(c, 0).e.free());
   const opened = open(c, 0);
   const e = opened.e;
@@ -208,7 +218,7 @@ function measureMap(file) {
   const { wall: frames, cpu: frameCpu } = dragged;
   console.error(JSON.stringify({ map: c.map, open_cpu_ms: opens.mean, query_cpu_ms: asked.mean, frames, frame_cpu: frameCpu }));
   const row = {
-    map: c.map, graphs: [...planners], open_cpu_ms: opens.mean, open_calls: opens.calls, query_cpu_ms: asked.mean, query_calls: asked.calls,
+    map: c.map, graphs: [...planners], open_cpu_ms: opens.mean, open_calls: opens.calls, open_first_cpu_ms: first, query_cpu_ms: asked.mean, query_calls: asked.calls,
     drag_wall_p50_ms: at(frames, 0.5), drag_wall_p95_ms: at(frames, 0.95), drag_cpu_p95_ms: at(frameCpu, 0.95),
     drag_cpu_ms: dragged.mean, drag_calls: dragged.calls, edits, lengths_differ: bad, lengths: lengths.length,
   };
@@ -289,9 +299,9 @@ for (const f of cases) {
   const ratio = (a, b, d) => (Number.isFinite(a / b) ? `${f1(a / b, d)}×` : "—");
   if (got) {
     const g = got.row;
-    rows.push(`| ${c.map} | ${g.open_cpu_ms.toFixed(1)} | ${pCell(p?.bake_query_ms, 1)} | ${ratio(g.open_cpu_ms, p?.bake_query_ms, 1)} | ${g.query_cpu_ms.toFixed(3)} (${g.query_calls}) | ${pCell(p?.query_ms, 3)}${p ? ` (${p.query_calls ?? "—"})` : ""} | ${ratio(g.query_cpu_ms, p?.query_ms, 2)} | ${f1(g.drag_wall_p50_ms, 2)} / ${f1(g.drag_wall_p95_ms, 2)}; CPU ${f1(g.drag_cpu_ms, 3)} / ${f1(g.drag_cpu_p95_ms, 3)} (${g.drag_calls}) | ${g.graphs.join(", ")} | ${g.lengths_differ ? `**${g.lengths_differ} differ**` : "all"} of ${g.lengths} |`);
+    rows.push(`| ${c.map} | ${g.open_cpu_ms.toFixed(1)} (${g.open_calls}) | ${f1(g.open_first_cpu_ms)} | ${pCell(p?.bake_query_ms, 1)} | ${ratio(g.open_cpu_ms, p?.bake_query_ms, 1)} | ${g.query_cpu_ms.toFixed(3)} (${g.query_calls}) | ${pCell(p?.query_ms, 3)}${p ? ` (${p.query_calls ?? "—"})` : ""} | ${ratio(g.query_cpu_ms, p?.query_ms, 2)} | ${f1(g.drag_wall_p50_ms, 2)} / ${f1(g.drag_wall_p95_ms, 2)}; CPU ${f1(g.drag_cpu_ms, 3)} / ${f1(g.drag_cpu_p95_ms, 3)} (${g.drag_calls}) | ${g.graphs.join(", ")} | ${g.lengths_differ ? `**${g.lengths_differ} differ**` : "all"} of ${g.lengths} |`);
   } else {
-    rows.push(`| ${c.map} | not measured (${ours.why}) | ${pCell(p?.bake_query_ms, 1)} | — | — | ${pCell(p?.query_ms, 3)}${p ? ` (${p.query_calls ?? "—"})` : ""} | — | — | — | — |`);
+    rows.push(`| ${c.map} | not measured (${ours.why}) | — | ${pCell(p?.bake_query_ms, 1)} | — | — | ${pCell(p?.query_ms, 3)}${p ? ` (${p.query_calls ?? "—"})` : ""} | — | — | — | — |`);
   }
   const cell = (x) => (x ? `${f1(x.wall_p50_ms, 2)} / ${f1(x.wall_p95_ms, 2)} / ${f1(x.wall_max_ms, 2)}; CPU ${f1(x.cpu_p95_ms, 2)} (${x.frames} frames)${x.bad ? ` (**${x.bad} differ**)` : ""}` : got ? "none" : `not measured (${ours.why})`);
   const edits = got?.row.edits ?? {};
@@ -301,11 +311,11 @@ for (const f of cases) {
 }
 save(true);
 console.log(`\n### Real maps at scale in wasm (Node ${process.version}, Engine in query mode)\n`);
-console.log(`The maps and problems of the native tables above, 2 px per cell, simplification 0. open = \`Engine.open_movingai\` with the problem's ends → \`plan\`, a fresh Engine (the importer keeps the scene it made, as in the app's worker) (CPU ms: ${CLOCK}; it includes reading the map's text, as the app's open does), beside Polyanya 0.18 as wasm32-wasip1 under \`node:wasi\` on the same free region (bake + one query, from its rings in memory; CPU ms); query = \`set_ends\` + \`plan\`, the six problems in turn, round after round (at least two) until the batch has used ${[...batchesMs].join(" / ")} ms of this thread's CPU (mean CPU ms per query; the calls in brackets), beside Polyanya's query on its baked mesh (the same six in turn, batched the same way inside its wasm); drag = the first problem's goal moved round a 3-cell circle, round after round likewise (wall ms per frame, p50 / p95; CPU ms, the batch's mean per frame / the p95 of each frame's; frames in brackets: on a shared machine the wall time includes waiting for a core); planner = the graph modes that answered (\`Engine.graph_mode\`: mesh, query or full). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n`);
+console.log(`The maps and problems of the native tables above, 2 px per cell, simplification 0. open = \`Engine.open_movingai\` with the problem's ends → \`plan\`, a fresh Engine (the importer keeps the scene it made, as in the app's worker) (CPU ms: ${CLOCK}; it includes reading the map's text, as the app's open does), the mean of a batch (calls in brackets) after one open of the same map, as Polyanya's figure follows a warm-up bake and as the app's worker compiles the open's code before the user's first map (www/worker.js \`startWarmUp\`); first open = that first one, in a fresh Node process, where V8 compiles each function as it is first called, beside Polyanya 0.18 as wasm32-wasip1 under \`node:wasi\` on the same free region (bake + one query, from its rings in memory; CPU ms); query = \`set_ends\` + \`plan\`, the six problems in turn, round after round (at least two) until the batch has used ${[...batchesMs].join(" / ")} ms of this thread's CPU (mean CPU ms per query; the calls in brackets), beside Polyanya's query on its baked mesh (the same six in turn, batched the same way inside its wasm); drag = the first problem's goal moved round a 3-cell circle, round after round likewise (wall ms per frame, p50 / p95; CPU ms, the batch's mean per frame / the p95 of each frame's; frames in brackets: on a shared machine the wall time includes waiting for a core); planner = the graph modes that answered (\`Engine.graph_mode\`: mesh, query or full). Lengths checked against the native ones to 1e-9 relative (Polyanya's to 1e-5).\n`);
 console.log("Each map is measured in three child Node processes (benches/child.mjs): turnpath's figures, its memory, and Polyanya's, the last with `--no-turbo-fast-api-calls` (node:wasi's fast calls can abort Node: benches/polyanya_wasi.mjs); a run that crashed leaves its cells \"not measured (why)\".\n");
 if (peer.note) console.log(`${peer.note}\n`);
-console.log("| map | open ms | Polyanya wasm bake + query ms | open ÷ P | query ms (calls) | Polyanya wasm query ms (calls) | query ÷ P | drag wall p50 / p95 ms; CPU mean / p95 (frames) | planner | lengths equal to native |");
-console.log("|---|---:|---:|---:|---:|---:|---:|---:|---|---|");
+console.log("| map | open ms (calls) | first open ms | Polyanya wasm bake + query ms | open ÷ P | query ms (calls) | Polyanya wasm query ms (calls) | query ÷ P | drag wall p50 / p95 ms; CPU mean / p95 (frames) | planner | lengths equal to native |");
+console.log("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|");
 rows.forEach((r) => console.log(r));
 console.log("\nObstacle edits in wasm (the native bench's furniture and wall corner, 60 frames each, first problem): each frame `set_geometry` (an outer ring; `set_scene` with the scene JSON for a room's wall, as the page hands it to the worker) + `plan`, wall ms p50 / p95 / max and CPU ms p95 (target p95 ≤ 16 ms at 512 cells; fewer frames where they ran past 30 s). Memory: the same map opened in a child Node process and its six problems planned: the wasm memory's size after them (it only grows, so this is the engine's peak) and the process's peak resident set (Node itself is about 40 MB of it); target ≤ 300 MB at 1024 cells.\n");
 console.log("| map | furniture: wall p50 / p95 / max ms; CPU p95 | wall corner: the same | CPU p95 ≤ 16 ms | wasm memory MB | Node peak RSS MB |");
