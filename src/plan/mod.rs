@@ -213,6 +213,8 @@ pub struct Planner {
     pub last_query: QueryBuild,
     /// Set by [`Planner::same_obstacles_next`].
     trust_obstacles: bool,
+    /// Set by [`Planner::simple_rings_next`].
+    simple_rings: bool,
     /// The mesh of the last [`GraphMode::Mesh`] plan's obstacles.
     mesh: mesh::MeshCache,
 }
@@ -371,6 +373,7 @@ impl Planner {
     /// only those (the tangle check, a kept mesh's patch).
     fn obstacles(&mut self, scene: &Scene, margin: f64) -> Stage {
         let trusted = std::mem::take(&mut self.trust_obstacles);
+        let check_tangles = !std::mem::take(&mut self.simple_rings);
         if let (true, Some((_, obs))) = (trusted, &self.obstacles) {
             return obs.clone();
         }
@@ -409,10 +412,15 @@ impl Planner {
                     }
                     None => input = Arc::new(scene.obstacles.clone()),
                 }
-                parent.edited(input, changed)
+                parent.edited(input, changed, check_tangles)
             }
             // Built when first needed (see `stage.rs`).
-            None => Stage::new(Arc::new(scene.obstacles.clone()), scene.convexify, margin),
+            None => Stage::new(
+                Arc::new(scene.obstacles.clone()),
+                scene.convexify,
+                margin,
+                check_tangles,
+            ),
         };
         let key = ObstacleKey {
             obstacles: Arc::clone(obs.input()),
@@ -428,6 +436,15 @@ impl Planner {
     /// O(n) per re-plan. A word given wrongly plans the old obstacles.
     pub fn same_obstacles_next(&mut self) {
         self.trust_obstacles = true;
+    }
+
+    /// The caller's word that no ring of the next plan's obstacles crosses itself or runs
+    /// along itself (an importer's exact crack rings, which may only touch themselves at a
+    /// corner: `wasm::Engine`'s open), so none can be too tangled to read: that plan reads
+    /// none for tangles (a tenth of a 512-cell map's first plan in wasm); edits after it
+    /// are read as ever. A word given wrongly plans a tangled outline as if it were not.
+    pub fn simple_rings_next(&mut self) {
+        self.simple_rings = true;
     }
 
     /// Finish the kept query graph's passes in parts (see

@@ -85,10 +85,16 @@ pub(super) struct Stage {
 }
 
 impl Stage {
-    /// The stage of `input` (a scene's obstacles), nothing built yet but the tangle check.
-    pub(super) fn new(input: Arc<Vec<Polygon>>, convexify: bool, margin: f64) -> Stage {
+    /// The stage of `input` (a scene's obstacles), nothing built yet but the tangle check
+    /// (none without `check_tangles`: the caller's word that no ring crosses itself).
+    pub(super) fn new(
+        input: Arc<Vec<Polygon>>,
+        convexify: bool,
+        margin: f64,
+        check_tangles: bool,
+    ) -> Stage {
         // The convex model never refuses an outline (it takes hulls).
-        let tangles = if convexify {
+        let tangles = if convexify || !check_tangles {
             Vec::new()
         } else {
             tangled_in(&input, 0..input.len())
@@ -202,12 +208,18 @@ impl Lineage {
     /// The stage of `input`, an edit of this stage's obstacles (as many, the same
     /// convexify and margin) that changed those at `changed` (in order) and kept their
     /// rooms' count: only those are checked for tangles, and the stage remembers which
-    /// it is an edit of (a kept mesh then patches only what changed).
-    pub(super) fn edited(self, input: Arc<Vec<Polygon>>, changed: Vec<usize>) -> Stage {
+    /// it is an edit of (a kept mesh then patches only what changed). Without
+    /// `check_tangles` (the caller's word that no changed ring crosses itself) they are not.
+    pub(super) fn edited(
+        self,
+        input: Arc<Vec<Polygon>>,
+        changed: Vec<usize>,
+        check_tangles: bool,
+    ) -> Stage {
         let mut tangles: Vec<usize> = (self.tangles.into_iter())
             .filter(|i| changed.binary_search(i).is_err())
             .collect();
-        if !self.convexify {
+        if !self.convexify && check_tangles {
             tangles.extend(tangled_in(&input, changed.iter().copied()));
             tangles.sort_unstable();
         }

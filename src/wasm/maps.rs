@@ -191,6 +191,8 @@ impl Engine {
         let json = scene.to_json();
         self.scene = Some(scene);
         self.only_ends = false;
+        // (The same construction spares the first plan's tangle check.)
+        self.simple_rings = simplify <= 0.0;
         self.map = Some((map, cell_px));
         Ok(json)
     }

@@ -112,6 +112,10 @@ pub struct Engine {
     /// Only the ends moved since the last plan ([`Engine::set_ends`]): the next plan
     /// need not compare the obstacles with the kept ones.
     only_ends: bool,
+    /// The stored scene is an importer's exact crack rings, not planned yet: rings that
+    /// never cross themselves by construction (`Engine::opened`), so its first plan reads
+    /// none for tangles.
+    simple_rings: bool,
 }
 
 #[wasm_bindgen]
@@ -129,6 +133,7 @@ impl Engine {
             full_graph: true,
             map: None,
             only_ends: false,
+            simple_rings: false,
         }
     }
 }

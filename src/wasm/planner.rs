@@ -78,6 +78,7 @@ impl Engine {
     pub fn set_scene(&mut self, scene_json: &str) -> Result<(), JsError> {
         self.scene = Some(Scene::from_json(scene_json).map_err(js_error)?);
         self.only_ends = false;
+        self.simple_rings = false;
         Ok(())
     }
 
@@ -123,6 +124,7 @@ impl Engine {
                 return Err(js_error(e));
             }
             self.only_ends = false;
+            self.simple_rings = false;
             return Ok(());
         }
         let mut scene = match &self.scene {
@@ -143,6 +145,7 @@ impl Engine {
         scene.validate().map_err(js_error)?;
         self.scene = Some(scene);
         self.only_ends = false;
+        self.simple_rings = false;
         Ok(())
     }
 
@@ -183,6 +186,9 @@ impl Engine {
         };
         if self.only_ends {
             self.planner.same_obstacles_next();
+        }
+        if std::mem::take(&mut self.simple_rings) {
+            self.planner.simple_rings_next();
         }
         let plan = self.planner.plan(scene, &options);
         self.why = crate::why::diagnose(scene, &plan);

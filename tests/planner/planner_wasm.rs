@@ -288,6 +288,57 @@ fn an_opened_map_is_the_stored_scene_and_plans_without_set_scene() {
     }
 }
 
+/// An opened map's first plan skips the tangle check (its exact crack rings never cross
+/// themselves): on a blocked region whose outer ring touches itself at a corner (a free
+/// pocket that meets the rest of the floor only there), from inside the pocket, it
+/// answers as the same scene read from its JSON, every check run, and as natively.
+#[test]
+fn an_opened_map_whose_ring_touches_itself_plans_as_its_checked_scene() {
+    // Cells (x, y): the blocked C round the pocket (2, 2), closed but for the corner
+    // where (3, 2) and (2, 3) meet, at which the free (3, 3) touches the pocket.
+    let blocked = [(1, 1), (2, 1), (3, 1), (1, 2), (3, 2), (1, 3), (2, 3)];
+    let rows: Vec<String> = (0..10)
+        .map(|y| {
+            (0..10)
+                .map(|x| if blocked.contains(&(x, y)) { '@' } else { '.' })
+                .collect()
+        })
+        .collect();
+    let text = format!(
+        "type octile\nheight 10\nwidth 10\nmap\n{}\n",
+        rows.join("\n")
+    );
+    let ends = [5.0, 5.0, 17.0, 3.0];
+    let mut opened = Engine::new();
+    opened.set_full_graph(false);
+    let json = opened
+        .open_movingai(&text, 2, r#"{"simplify":0}"#, &ends)
+        .ok()
+        .unwrap();
+    opened.plan().ok().unwrap();
+    let mut checked = Engine::new();
+    checked.set_full_graph(false);
+    checked.set_scene(&json).ok().unwrap();
+    checked.plan().ok().unwrap();
+    let native = turnpath::plan::plan(&Scene::from_json(&json).unwrap());
+    assert_eq!(opened.reason(), checked.reason());
+    assert_eq!(opened.reachable(), checked.reachable());
+    assert_eq!(opened.reachable(), native.reachable);
+    // (Through the corner or not, the three agree; a length where there is a path.)
+    let lengths = if native.reachable {
+        vec![checked.length(), native.length]
+    } else {
+        Vec::new()
+    };
+    for l in lengths {
+        assert!(
+            (opened.length() - l).abs() <= 1e-9 * l.max(1.0),
+            "{} vs {l}",
+            opened.length()
+        );
+    }
+}
+
 /// A 40 × 30-cell Moving AI map (2 px a cell): a wall across the middle with a gap at
 /// its foot, and a block (cells 8–11 × 10–13) beside the way round it.
 fn wall_and_block_map() -> String {
