@@ -29,6 +29,20 @@ fn main() {
             println!("{path}: open with ends given, least of {n}: {t:.3} ms");
             continue;
         }
+        // OPEN_PLAN=N: the whole native open (text → scene → first path on a fresh
+        // planner, the ends given: the map's own), N times (for a profiler: the mesh build's share).
+        if let Some(n) = std::env::var("OPEN_PLAN").ok().and_then(|v| v.parse().ok()) {
+            let own = open_movingai(&text, 2, 0.0, None).unwrap().1;
+            let given = Some((own.start, own.goal));
+            let (t, len) = ms(n, || {
+                let scene = open_movingai(&text, 2, 0.0, given).unwrap().1;
+                Planner::default()
+                    .plan(&scene, &PlanOptions::default())
+                    .length
+            });
+            println!("{path}: open + first path, least of {n}: {t:.3} ms (len {len:.3})");
+            continue;
+        }
         let (parse, map) = ms(runs, || parse_movingai(&text, 2).unwrap());
         let (blocked, mask) = ms(runs, || map.blocked(false));
         let (ends, _) = ms(runs, || map.free_ends(false));

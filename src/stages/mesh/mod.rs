@@ -136,14 +136,22 @@ impl NavMesh {
                 step(from, ids[(k + 1) % n]);
             }
         }
-        let delta = Steps::new(raw, v.points.len());
-        let mut walls: Vec<[usize; 2]> = (delta.edges.iter())
-            .map(|&[a, b]| [a as usize, b as usize])
-            .collect();
-        walls.extend(box_sides(&v.points, world));
-        // In (a, b) order by two passes of the one stable f64-key sort (exact: ids < 2^53).
-        crate::geom::sort_by_f64_key(&mut walls, |w| w[1] as f64);
-        crate::geom::sort_by_f64_key(&mut walls, |w| w[0] as f64);
+        let n = v.points.len();
+        let delta = Steps::new(raw, n);
+        // The walls in (a, b) order, each once: the steps' edges are so already, so only
+        // the box's few sides are sorted, then merged in.
+        let mut sides = box_sides(&v.points, world);
+        sort_pairs(&mut sides, n);
+        let mut walls: Vec<[usize; 2]> = Vec::with_capacity(delta.edges.len() + sides.len());
+        let mut rest = sides.into_iter().peekable();
+        for w in delta.edges.iter().map(|&[a, b]| [a as usize, b as usize]) {
+            while let Some(s) = rest.next_if(|s| *s < w) {
+                walls.push(s);
+            }
+            rest.next_if_eq(&w);
+            walls.push(w);
+        }
+        walls.extend(rest);
         walls.dedup();
         let Vertices {
             points,
@@ -324,9 +332,7 @@ struct Steps {
 impl Steps {
     /// The steps summed per edge from each ring edge's own (`raw`), over `vertices` ids.
     fn new(mut raw: Vec<([u32; 2], i32)>, vertices: usize) -> Steps {
-        // By (low, high): two passes of the one stable f64-key sort (exact: ids < 2^53).
-        crate::geom::sort_by_f64_key(&mut raw, |e| e.0[1] as f64);
-        crate::geom::sort_by_f64_key(&mut raw, |e| e.0[0] as f64);
+        sort_pairs_by(&mut raw, vertices, |e| e.0);
         let (mut edges, mut step): (Vec<[u32; 2]>, Vec<i32>) = (Vec::new(), Vec::new());
         for (e, d) in raw {
             match (edges.last(), step.last_mut()) {
@@ -356,6 +362,27 @@ impl Steps {
         (from as usize..to as usize)
             .find(|&k| self.edges[k][1] == b)
             .map(|k| self.step[k])
+    }
+}
+
+/// Sort vertex-id pairs `[a, b]` (ids below `n`) into (a, b) order, stably.
+fn sort_pairs(v: &mut [[usize; 2]], n: usize) {
+    sort_pairs_by(v, n, |w| [w[0] as u32, w[1] as u32]);
+}
+
+/// Sort `v` stably by its pairs `pair` of vertex ids below `n`, in (a, b) order, by the
+/// one stable f64-key sort: one pass keyed `a n + b` where that is exact (n² ≤ 2^53, any
+/// mesh that fits in memory), else two (by b, then by a).
+fn sort_pairs_by<T>(v: &mut [T], n: usize, pair: impl Fn(&T) -> [u32; 2]) {
+    let n = n as f64;
+    if n * n <= 9_007_199_254_740_992.0 {
+        crate::geom::sort_by_f64_key(v, |x| {
+            let [a, b] = pair(x);
+            f64::from(a) * n + f64::from(b)
+        });
+    } else {
+        crate::geom::sort_by_f64_key(v, |x| f64::from(pair(x)[1]));
+        crate::geom::sort_by_f64_key(v, |x| f64::from(pair(x)[0]));
     }
 }
 
@@ -649,10 +676,9 @@ impl Locator {
             extra_at: Vec::new(),
             extra: Vec::new(),
         };
-        let span = |g: &Locator, t: &[u32; 3]| g.span(points, t);
-        // Two passes: count, then fill (one flat array).
-        for t in tris {
-            let (c0, r0, c1, r1) = span(&g, t);
+        // Two passes: count, then fill (one flat array); each span found once.
+        let spans: Vec<_> = tris.iter().map(|t| g.span(points, t)).collect();
+        for &(c0, r0, c1, r1) in &spans {
             for r in r0..=r1 {
                 for c in c0..=c1 {
                     g.start[r * cols + c + 1] += 1;
@@ -664,8 +690,7 @@ impl Locator {
         }
         let mut fill = g.start.clone();
         g.items = vec![0; *g.start.last().unwrap_or(&0) as usize];
-        for (ti, t) in tris.iter().enumerate() {
-            let (c0, r0, c1, r1) = span(&g, t);
+        for (ti, &(c0, r0, c1, r1)) in spans.iter().enumerate() {
             for r in r0..=r1 {
                 for c in c0..=c1 {
                     let k = r * cols + c;
