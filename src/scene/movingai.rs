@@ -125,12 +125,19 @@ fn parse_cells(text: &str, cell_px: usize) -> Result<OccupancyMap, Error> {
         let line = line.trim_end();
         // The common case, one byte a cell, read by a table; anything else (a row of
         // another length, a character that is not a terrain) is named below.
-        if line.len() == width && line.bytes().all(|b| TERRAIN[b as usize].is_some()) {
-            cells.extend(
-                line.bytes()
-                    .map(|b| TERRAIN[b as usize].unwrap_or(Cell::Free)),
-            );
-            continue;
+        // (One pass: the row's cells pushed while checking them, taken back if one fails.)
+        if line.len() == width {
+            let at = cells.len();
+            let mut known = true;
+            cells.extend(line.bytes().map(|b| {
+                let c = TERRAIN[b as usize];
+                known &= c.is_some();
+                c.unwrap_or(Cell::Free)
+            }));
+            if known {
+                continue;
+            }
+            cells.truncate(at);
         }
         if line.chars().count() != width {
             return Err(bad(
