@@ -185,7 +185,10 @@ fn generated_cases() -> Vec<Case> {
 /// The open: `.map` text → the first path (fresh planner), and the scene it planned.
 fn open(text: &str, start: Point, goal: Point) -> (Scene, Plan) {
     let scene = map_scene_at(text, Some((start, goal)));
-    let p = Planner::default().plan(&scene, &options());
+    let mut planner = Planner::default();
+    // The importer's exact crack rings at simplification 0, as the wasm Engine's open says.
+    planner.simple_rings_next();
+    let p = planner.plan(&scene, &options());
     (scene, p)
 }
 
