@@ -3,11 +3,13 @@
 //! (a moved start or goal reuses it; an obstacle edit patches it, [`EditableMesh::edit`],
 //! in the wasm too), searched by intervals, its path handed over as a plan's graph of the
 //! path's own nodes and segments. The search's tree is kept with it while one end stays
-//! put ([`SearchTree`]: a dragged end's frame is answered from it).
+//! put ([`SearchTree`]: a dragged end's frame is answered from it), and the last path
+//! while its ends stay and every edit since left it shortest (an edit far from it:
+//! [`EditableMesh::last_edit_keeps`]; that frame then searches nothing).
 
 use super::{GraphMode, QueryBuild};
 use crate::geom::{Bbox, Point, Ring};
-use crate::stages::mesh::{EditableMesh, NavMesh, SearchTree, Searched};
+use crate::stages::mesh::{EditableMesh, MeshPath, NavMesh, SearchTree, Searched};
 use crate::stages::path::{dijkstra, Label, LabelMode, SearchResult};
 use crate::stages::visibility::VisibilityGraph;
 use std::sync::Arc;
@@ -90,6 +92,9 @@ pub(super) struct MeshCache {
     kept: Option<Kept>,
     /// The last query's search tree, from the end that stayed (dropped with the mesh).
     tree: SearchTree,
+    /// The last path found on the kept mesh and its ends: a shortest path between them
+    /// on the mesh as it is (dropped with the mesh, and by an edit that may change it).
+    found: Option<([Point; 2], MeshPath)>,
     /// Search nodes the last query expanded.
     pub(super) expanded: usize,
     /// Whether the last query reused the kept mesh.
@@ -136,8 +141,10 @@ impl MeshCache {
         if mesh.edit_at(rings) {
             *at = obs.id();
             self.patched = true;
+            self.found = self.found.take().filter(|f| kept_by(mesh, f));
         } else {
             self.kept = None;
+            self.found = None;
         }
     }
 
@@ -181,6 +188,7 @@ impl MeshCache {
                         Ok(()) => {
                             *kept = stage;
                             self.patched = true;
+                            self.found = self.found.take().filter(|f| kept_by(mesh, f));
                             None
                         }
                         Err(back) => Some(back),
@@ -192,24 +200,37 @@ impl MeshCache {
                 let bounds = world.unwrap_or_else(|| open_box(&rings, ends));
                 let mesh = EditableMesh::new(rings, bounds);
                 self.kept = Some((stage, world, mesh));
+                self.found = None;
             }
         }
         let mesh = self.kept.as_ref()?.2.as_ref()?.mesh();
         // (`as` saturates: a cap past usize is no cap.)
         let cap = max_work as usize;
+        // The same ends as the last path, which every edit since left shortest: it again
+        // (found within the cap: a fresh search would be too).
+        if let Some((_, path)) =
+            (self.found.as_ref()).filter(|(e, p)| *e == ends && p.expanded <= cap)
+        {
+            self.expanded = 0;
+            return Some(result(path));
+        }
         Some(match self.tree.search(mesh, ends[0], ends[1], cap) {
             Searched::Found(path) => {
                 self.expanded = path.expanded;
-                result(&path)
+                let answer = result(&path);
+                self.found = Some((ends, path));
+                answer
             }
             Searched::NoPath(n) => {
                 self.expanded = n;
+                self.found = None;
                 let (answer, areas) = no_path(mesh, ends, &read());
                 self.areas = areas;
                 answer
             }
             Searched::Capped(n) => {
                 self.expanded = n;
+                self.found = None;
                 capped(ends, &read())
             }
         })
@@ -234,6 +255,11 @@ impl MeshCache {
             no_path(mesh.mesh(), ends, inflated).0
         };
     }
+}
+
+/// Whether the last edit of `mesh` left the path `found` (between its ends) shortest.
+fn kept_by(mesh: &EditableMesh, (ends, path): &([Point; 2], MeshPath)) -> bool {
+    mesh.last_edit_keeps(ends[0], ends[1], path.length)
 }
 
 /// A plan's graph past the work cap: the ends and every corner of `inflated`, no edge (the

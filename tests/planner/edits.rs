@@ -420,3 +420,79 @@ proptest! {
         prop_assert!(model != 3 || patched == 0);
     }
 }
+
+/// A bounded 40 × 40 scene of `rings`, from (2, 20) to (38, 20).
+fn boxed(rings: Vec<turnpath::geom::Ring>) -> Scene {
+    let mut s = Scene::new(pt(2.0, 20.0), pt(38.0, 20.0), rings);
+    (s.width, s.height, s.bounded) = (40.0, 40.0, true);
+    s
+}
+
+fn rect(x: f64, y: f64, w: f64, h: f64) -> turnpath::geom::Ring {
+    vec![pt(x, y), pt(x + w, y), pt(x + w, y + h), pt(x, y + h)]
+}
+
+#[test]
+fn a_far_edit_keeps_the_mesh_path_and_near_ones_opening_or_closing_the_way_plan_again() {
+    // A block the path bends round and a piece far from it; each frame on one planner's
+    // patched mesh against a fresh full exact graph. `kept`: the frame searches nothing.
+    let mesh = PlanOptions {
+        graph: GraphMode::Mesh,
+        ..Default::default()
+    };
+    let full = PlanOptions {
+        graph: GraphMode::Full,
+        ..Default::default()
+    };
+    let (block, piece) = (rect(18.0, 14.0, 4.0, 12.0), rect(4.0, 34.0, 2.0, 2.0));
+    let mut planner = Planner::default();
+    let first = planner.plan(&boxed(vec![block.clone(), piece.clone()]), &mesh);
+    assert!(first.reachable && first.expanded > 0);
+    let frames = [
+        (
+            "far piece moved",
+            vec![block.clone(), rect(4.5, 33.5, 2.0, 2.0)],
+            true,
+        ),
+        ("far piece back", vec![block.clone(), piece.clone()], true),
+        (
+            "block taller",
+            vec![rect(18.0, 12.0, 4.0, 16.0), piece.clone()],
+            false,
+        ),
+        (
+            "shortcut opened",
+            vec![rect(18.0, 30.0, 4.0, 4.0), piece.clone()],
+            false,
+        ),
+        // (The goal in no free triangle: no path, without a search.)
+        (
+            "goal walled in",
+            vec![rect(18.0, 30.0, 4.0, 4.0), rect(37.0, 19.0, 2.0, 2.0)],
+            true,
+        ),
+        ("way open again", vec![block.clone(), piece.clone()], false),
+    ];
+    let mut last = first.length;
+    for (what, rings, kept) in frames {
+        let scene = boxed(rings);
+        let p = planner.plan(&scene, &mesh);
+        let fresh = plan_with(&scene, &full);
+        assert_eq!(p.graph, GraphMode::Mesh, "{what}");
+        assert_eq!(planner.last_query, QueryBuild::MeshPatched, "{what}");
+        assert_eq!(p.reachable, fresh.reachable, "{what}");
+        if fresh.reachable {
+            assert!(
+                (p.length - fresh.length).abs() <= 1e-9 * fresh.length,
+                "{what}: {} against {}",
+                p.length,
+                fresh.length
+            );
+        }
+        assert_eq!(p.expanded == 0, kept, "{what}: {} expanded", p.expanded);
+        if kept && p.reachable {
+            assert_eq!(p.length, last, "{what}");
+        }
+        last = p.length;
+    }
+}

@@ -65,6 +65,9 @@ pub struct EditableMesh {
     /// Per corner of the free part, the edit that last redid its fan (`fan_stamp`).
     fan_seen: Vec<u32>,
     fan_stamp: u32,
+    /// The rings the last edit took out and put in (see [`EditableMesh::last_edit_keeps`];
+    /// `None`: no edit since the build).
+    edited: Option<(Vec<Ring>, Vec<Ring>)>,
 }
 
 /// A cavity: its slots, and its outline's sides (a → b as the cavity's triangle has
@@ -103,6 +106,7 @@ impl EditableMesh {
             slot_of: Vec::new(),
             fan_seen: Vec::new(),
             fan_stamp: 0,
+            edited: None,
         })
     }
 
@@ -176,6 +180,7 @@ impl EditableMesh {
     /// which also says whether the mesh applies at all.
     pub fn edit(&mut self, rings: Vec<Ring>) -> Result<(), Vec<Ring>> {
         let (removed, added) = changed(&self.rings, &rings);
+        self.edited = Some((Vec::new(), Vec::new()));
         if removed.is_empty() && added.is_empty() {
             self.rings = rings;
             return Ok(());
@@ -188,6 +193,7 @@ impl EditableMesh {
         let news: Vec<Ring> = added.iter().map(|&i| rings[i].clone()).collect();
         self.rings = rings;
         if self.patch(&olds, &news) {
+            self.edited = Some((olds, news));
             Ok(())
         } else {
             Err(std::mem::take(&mut self.rings))
@@ -199,6 +205,7 @@ impl EditableMesh {
     /// list. False where `edit` gives `Err` (then `self` is spent), and for an index past
     /// the rings.
     pub fn edit_at(&mut self, changes: Vec<(usize, Ring)>) -> bool {
+        self.edited = Some((Vec::new(), Vec::new()));
         if changes.iter().any(|(i, _)| *i >= self.rings.len()) {
             return false;
         }
@@ -216,7 +223,18 @@ impl EditableMesh {
                 olds.push(std::mem::replace(&mut self.rings[i], r));
             }
         }
-        self.patch(&olds, &news)
+        let patched = self.patch(&olds, &news);
+        self.edited = Some((olds, news));
+        patched
+    }
+
+    /// Whether the last edit ([`EditableMesh::edit`], [`EditableMesh::edit_at`]) left every
+    /// way from `s` to `g` no longer than `length` as it was, so that a shortest path of
+    /// that length between them before it is one still (an edit far from the path; see
+    /// [`region::leaves_ways`]). False when unsure, and before any edit.
+    pub fn last_edit_keeps(&self, s: Point, g: Point, length: f64) -> bool {
+        (self.edited.as_ref())
+            .is_some_and(|(olds, news)| region::leaves_ways([s, g], length, olds, news))
     }
 
     /// Patch the mesh for rings `olds` taken out and `news` put in (`self.rings` already

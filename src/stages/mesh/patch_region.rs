@@ -2,7 +2,7 @@
 //! ([`changed`]) and where in them ([`region`]), which bounds the cavity a patch redoes.
 
 use super::{counted, key};
-use crate::geom::{Point, Ring};
+use crate::geom::{dist_point_segment, winding_number, Point, Ring};
 use crate::stages::mesh::NONE;
 
 /// Where an edit changed the rings: the corners it moved (old and new places), the
@@ -84,4 +84,52 @@ pub(super) fn changed(old: &[Ring], new: &[Ring]) -> (Vec<usize>, Vec<usize>) {
     }
     let removed = (0..old.len()).filter(|&i| !used[i]).collect();
     (removed, added)
+}
+
+/// Whether an edit that took the rings `olds` out and put `news` in leaves every way
+/// between the ends `[s, g]` no longer than `length` as it was (the free part it runs
+/// through the same), so that a shortest path of that length before the edit is one
+/// still. Such a way lies in the ellipse E of the points x with |x − s| + |x − g| ≤
+/// `length`, which is convex and holds s. When no changed ring's side comes within E
+/// (each side's least sum is past `length`, by a margin far above rounding), each ring
+/// winds one number round all of E, so the edit changes the summed winding (the mesh's
+/// rule of free and blocked) by one number all over E: its change at s, none when the
+/// windings round s sum as before. An edit near the path (which may open a shortcut, or
+/// close the way) is never kept: the rings' sides are then within E.
+pub(super) fn leaves_ways([s, g]: [Point; 2], length: f64, olds: &[Ring], news: &[Ring]) -> bool {
+    let reach = length * (1.0 + 1e-9);
+    if !reach.is_finite() {
+        return false;
+    }
+    let beyond = |r: &Ring| {
+        let n = r.len();
+        (0..n).all(|i| side_beyond([s, g], r[i], r[(i + 1) % n], reach))
+    };
+    let wound = |rings: &[Ring]| rings.iter().map(|r| winding_number(s, r)).sum::<i32>();
+    olds.iter().chain(news).all(beyond) && wound(olds) == wound(news)
+}
+
+/// Whether every point x of the segment a b has |x − s| + |x − g| > `reach` (to within
+/// rounding: the caller's margin is far above it).
+fn side_beyond([s, g]: [Point; 2], a: Point, b: Point, reach: f64) -> bool {
+    // The distances to the side bound the sum from below: most sides are decided so.
+    if dist_point_segment(s, a, b) + dist_point_segment(g, a, b) > reach {
+        return true;
+    }
+    // The sum is convex along the side: its least value by ternary search (each step
+    // keeps the least, to within rounding; 100 steps leave (2/3)^100 of the side).
+    let sum = |t: f64| {
+        let x = a + (b - a) * t;
+        (x - s).norm() + (x - g).norm()
+    };
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    for _ in 0..100 {
+        let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
+        if sum(m1) <= sum(m2) {
+            hi = m2;
+        } else {
+            lo = m1;
+        }
+    }
+    sum((lo + hi) / 2.0) > reach
 }

@@ -233,6 +233,15 @@ fn edits_at_the_edge_or_crossing_are_refused_and_a_fresh_build_decides() {
     assert_eq!(em.mesh().tris, before);
 }
 
+/// Every ordered pair of two different `probes`.
+#[cfg(not(target_arch = "wasm32"))]
+fn pairs(probes: &[Point]) -> impl Iterator<Item = (Point, Point)> + '_ {
+    let all = probes
+        .iter()
+        .flat_map(|&s| probes.iter().map(move |&g| (s, g)));
+    all.filter(|(s, g)| s != g)
+}
+
 // Native only: proptest is a native dev-dependency.
 #[cfg(not(target_arch = "wasm32"))]
 mod props {
@@ -311,6 +320,8 @@ mod props {
                 .collect();
             let mut em = EditableMesh::new(rings.clone(), world());
             for &(k, v, dx, dy, whole) in &moves {
+                // The probes' paths before the edit, to check those it says it keeps.
+                let before: Vec<_> = em.as_ref().map(|m| pairs(&probes).map(|(s, g)| (s, g, search(m.mesh(), s, g))).collect()).unwrap_or_default();
                 let k = walls + k % pieces.len();
                 let (dx, dy) = (f64::from(dx) * 0.25, f64::from(dy) * 0.25);
                 if whole {
@@ -334,6 +345,17 @@ mod props {
                 };
                 let r = as_fresh(em.as_ref(), &rings, &probes);
                 prop_assert!(r.is_ok(), "{:?}", r);
+                // A path the edit says it keeps is as long as a fresh build's.
+                if let (Some(m), Some(fresh)) = (em.as_ref(), NavMesh::build(&rings, world())) {
+                    for (s, g, path) in &before {
+                        let Some(p) = path.as_ref().filter(|p| m.last_edit_keeps(*s, *g, p.length)) else {
+                            continue;
+                        };
+                        let now = search(&fresh, *s, *g).map(|f| f.length);
+                        prop_assert!(now.is_some_and(|l| (l - p.length).abs() <= 1e-9 * l.max(1.0)),
+                            "{:?} → {:?}: kept {} against {:?}", s, g, p.length, now);
+                    }
+                }
             }
         }
     }
@@ -366,4 +388,57 @@ fn a_piece_moved_round_a_room_a_hundred_times_keeps_few_faces_and_compacts() {
         );
     }
     assert!(compacted, "no compaction in 100 edits");
+}
+
+#[test]
+fn an_edit_far_from_a_path_keeps_it_one_near_it_or_round_an_end_does_not() {
+    // A block the path from s to g bends round, and a piece far from it.
+    let (s, g) = (pt(2.0, 20.0), pt(38.0, 20.0));
+    let mut rings = vec![rect(18.0, 14.0, 4.0, 12.0), rect(4.0, 34.0, 2.0, 2.0)];
+    let mut em = EditableMesh::new(rings.clone(), world()).unwrap();
+    let length = search(em.mesh(), s, g).unwrap().length;
+    // The far piece moved: kept, and a fresh build agrees.
+    rings[1] = rect(4.5, 33.5, 2.0, 2.0);
+    assert!(em.edit_at(vec![(1, rings[1].clone())]));
+    assert!(em.last_edit_keeps(s, g, length));
+    let fresh = search(&NavMesh::build(&rings, world()).unwrap(), s, g).unwrap();
+    assert!((fresh.length - length).abs() <= 1e-9 * length);
+    // The block made taller (its corners the path's bends): not kept; the way is longer.
+    rings[0] = rect(18.0, 12.0, 4.0, 16.0);
+    assert!(em.edit(rings.clone()).is_ok());
+    assert!(!em.last_edit_keeps(s, g, length));
+    let moved = search(em.mesh(), s, g).unwrap().length;
+    assert!(moved > length + 1e-6, "{moved} against {length}");
+    // Moved off the line between the ends (a shortcut opened): not kept.
+    rings[0] = rect(18.0, 30.0, 4.0, 4.0);
+    assert!(em.edit(rings.clone()).is_ok());
+    assert!(!em.last_edit_keeps(s, g, moved));
+    // Nothing changed: kept.
+    assert!(em.edit(rings.clone()).is_ok());
+    assert!(em.last_edit_keeps(s, g, 36.0));
+}
+
+#[test]
+fn a_far_edit_of_a_room_round_the_ends_keeps_their_path_a_ring_put_round_them_does_not() {
+    // The ends inside a room (a clockwise hole in a wall): its far corner dragged leaves
+    // the windings round the ends as they were.
+    let hole: Ring = rect(2.0, 2.0, 36.0, 36.0).into_iter().rev().collect();
+    let mut moved = hole.clone();
+    let corner = moved.iter().position(|p| *p == pt(38.0, 38.0)).unwrap();
+    moved[corner] = pt(37.0, 37.5);
+    let (s, g) = (pt(10.0, 20.0), pt(30.0, 20.0));
+    let (olds, news) = (vec![hole.clone()], vec![moved]);
+    assert!(region::leaves_ways([s, g], 20.0, &olds, &news));
+    // The path's ellipse reached: not kept.
+    assert!(!region::leaves_ways([s, g], 40.0, &olds, &news));
+    // A ring put round both ends, far from them: the windings differ.
+    assert!(!region::leaves_ways(
+        [s, g],
+        20.0,
+        &[],
+        &[rect(1.0, 1.0, 38.0, 38.0)]
+    ));
+    // The room's wall taken out (the same ring back as an exterior): differ too.
+    let wall = rect(2.0, 2.0, 36.0, 36.0);
+    assert!(!region::leaves_ways([s, g], 20.0, &olds, &[wall]));
 }
