@@ -30,7 +30,7 @@ pub use segment::{
     into_interior, runs_into_interior, segment_enters_convex, segment_enters_polygon,
     segment_enters_polygon_among, shared_corner, EdgeSet,
 };
-pub use sort::{order_by, overlapping_pairs, sort_by_f64_key};
+pub use sort::{order_by, overlapping_pairs, sort_by_f64_key, total_order_key};
 #[cfg(test)]
 pub(crate) use testing::lcg;
 
@@ -454,6 +454,31 @@ mod tests {
             want.sort_by(|a, b| a.0.total_cmp(&b.0));
             sort_by_f64_key(&mut v, |x| x.0);
             assert_eq!(v, want, "{n} elements");
+        }
+    }
+
+    #[test]
+    fn total_order_keys_order_as_total_cmp() {
+        // Every kind of f64 (both zeros and NaNs, subnormals, infinities) in both orders.
+        let xs = [
+            f64::NAN,
+            -f64::NAN,
+            f64::NEG_INFINITY,
+            -1e300,
+            -1.5,
+            -f64::MIN_POSITIVE / 4.0,
+            -0.0,
+            0.0,
+            f64::MIN_POSITIVE / 4.0,
+            2.0,
+            1e300,
+            f64::INFINITY,
+        ];
+        for a in xs {
+            for b in xs {
+                let key = total_order_key(a).cmp(&total_order_key(b));
+                assert_eq!(key, a.total_cmp(&b), "{a:?} against {b:?}");
+            }
         }
     }
 

@@ -1,6 +1,6 @@
-//! Sorting and sweeping helpers beside the kernel: one f64-key sort for every caller (each
-//! `sort_by` closure would be a whole copy of a sort in the wasm) and the box sweep that
-//! finds overlapping pairs.
+//! Sorting and sweeping helpers beside the kernel: one sort of (u64 key, u32 index) pairs
+//! for every keyed caller (each `sort_by` closure, and each element type, would be a whole
+//! copy of a sort in the wasm) and the box sweep that finds overlapping pairs.
 
 use super::Bbox;
 
@@ -52,11 +52,26 @@ pub fn overlapping_pairs(boxes: &[Bbox], pair: &mut dyn FnMut(usize, usize) -> b
     }
 }
 
-/// The stable order of `keys` (indices), in f64's total order: the one sort of f64 keys
-/// in the wasm (each `sort_by` or `sort_unstable_by` closure is a whole copy of a sort).
+/// The stable order of `keys` (indices), in f64's total order: (key, index) pairs through
+/// the one keyed sort, the index breaking ties, so an unstable sort gives the stable order
+/// (each `sort_by` or `sort_unstable_by` closure would be a whole copy of a sort).
 #[inline(never)]
 pub fn order_by(keys: &[f64]) -> Vec<u32> {
-    let mut idx: Vec<u32> = (0..keys.len() as u32).collect();
-    idx.sort_by(|&a, &b| keys[a as usize].total_cmp(&keys[b as usize]));
-    idx
+    let mut pairs: Vec<(u64, u32)> = (keys.iter().zip(0..))
+        .map(|(&k, i)| (total_order_key(k), i))
+        .collect();
+    pairs.sort_unstable();
+    pairs.into_iter().map(|(_, i)| i).collect()
+}
+
+/// `x`'s place in f64's total order ([`f64::total_cmp`]) as an unsigned key, for the
+/// (u64, u32) sort: a negative number's bits flipped whole (the larger magnitude first),
+/// a positive one's sign bit set (above every negative), so −0 < +0 as there.
+pub fn total_order_key(x: f64) -> u64 {
+    let b = x.to_bits();
+    if b >> 63 == 1 {
+        !b
+    } else {
+        b | 1 << 63
+    }
 }

@@ -560,7 +560,10 @@ impl EditableMesh {
             .collect();
         // The slots whose free number is new (made free ones, moved ones).
         let mut renumbered = Vec::new();
-        gone.sort_unstable_by(|a, b| b.cmp(a));
+        // Descending, so `pop` takes the least (up, then reversed: a sort closure would be
+        // one more copy of the whole sort in the wasm).
+        gone.sort_unstable();
+        gone.reverse();
         for &s in made {
             if !self.is_free(s as usize, &self.wind) {
                 continue;

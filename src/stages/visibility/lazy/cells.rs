@@ -141,7 +141,8 @@ impl CellScan {
         for e in self.frontier.iter_mut() {
             e.0 = f32_below(grid.bound(e.1 as usize, pu, goal));
         }
-        self.frontier.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        // (Sorted is a heap; the one f64-key sort: a closure here was a copy of a sort.)
+        crate::geom::sort_by_f64_key(&mut self.frontier, |e| f64::from(e.0));
     }
 
     /// The next cell to scan if its bound is at most `limit` (its neighbours join the

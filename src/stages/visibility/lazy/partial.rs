@@ -15,7 +15,7 @@
 
 use super::cells::{f32_below, CellScan, NodeGrid};
 use super::{Known, LazyGraph};
-use crate::geom::Point;
+use crate::geom::{total_order_key, Point};
 use crate::stages::path::Expand;
 use crate::stages::visibility::angles;
 use crate::stages::visibility::concave::{axis_slot, general_visible, PassFrom};
@@ -376,10 +376,11 @@ impl LazyGraph {
         found: &mut Vec<u32>,
     ) {
         let pu = self.graph.nodes[u];
-        let mut due: Vec<(f64, u32)> = targets
-            .map(|(_, v)| (angles::pseudo(self.graph.nodes[v as usize] - pu), v))
+        // (Angle as a total-order key, node): the one (u64, u32) sort, no closure's copy.
+        let mut due: Vec<(u64, u32)> = targets
+            .map(|(_, v)| (total_order_key(angles::pseudo(self.graph.nodes[v as usize] - pu)), v))
             .collect();
-        due.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        due.sort_unstable();
         for (_, v) in due {
             self.graph.candidates += 1;
             if general_visible(&self.graph, &mut self.index, u, v as usize) {
