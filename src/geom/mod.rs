@@ -30,7 +30,10 @@ pub use segment::{
     into_interior, runs_into_interior, segment_enters_convex, segment_enters_polygon,
     segment_enters_polygon_among, shared_corner, EdgeSet,
 };
-pub use sort::{order_by, overlapping_pairs, sort_by_f64_key, total_order_key};
+pub use sort::{
+    from_total_order_key, order_by, overlapping_pairs, sort_by_f64_key, sort_u32_pairs,
+    total_order_key,
+};
 #[cfg(test)]
 pub(crate) use testing::lcg;
 
@@ -479,7 +482,21 @@ mod tests {
                 let key = total_order_key(a).cmp(&total_order_key(b));
                 assert_eq!(key, a.total_cmp(&b), "{a:?} against {b:?}");
             }
+            // The inverse reads the same bits back (NaN payloads and −0 included).
+            assert_eq!(from_total_order_key(total_order_key(a)).to_bits(), a.to_bits());
         }
+    }
+
+    #[test]
+    fn u32_pairs_sort_first_then_second() {
+        let mut next = lcg(11);
+        let mut v: Vec<[u32; 2]> = (0..200)
+            .map(|_| [next(5) as u32, [0, 7, u32::MAX][next(3) as usize]])
+            .collect();
+        let mut want = v.clone();
+        want.sort();
+        sort_u32_pairs(&mut v);
+        assert_eq!(v, want);
     }
 
     /// Pseudo-random integers in [0, n) as f64.

@@ -1,5 +1,5 @@
-//! Sorting and sweeping helpers beside the kernel: one sort of (u64 key, u32 index) pairs
-//! for every keyed caller (each `sort_by` closure, and each element type, would be a whole
+//! Sorting and sweeping helpers beside the kernel: one sort of (u64, u64) pairs for every
+//! keyed or paired caller (each `sort_by` closure, and each element type, would be a whole
 //! copy of a sort in the wasm) and the box sweep that finds overlapping pairs.
 
 use super::Bbox;
@@ -53,19 +53,32 @@ pub fn overlapping_pairs(boxes: &[Bbox], pair: &mut dyn FnMut(usize, usize) -> b
 }
 
 /// The stable order of `keys` (indices), in f64's total order: (key, index) pairs through
-/// the one keyed sort, the index breaking ties, so an unstable sort gives the stable order
+/// the one pair sort, the index breaking ties, so an unstable sort gives the stable order
 /// (each `sort_by` or `sort_unstable_by` closure would be a whole copy of a sort).
 #[inline(never)]
 pub fn order_by(keys: &[f64]) -> Vec<u32> {
-    let mut pairs: Vec<(u64, u32)> = (keys.iter().zip(0..))
+    let mut pairs: Vec<(u64, u64)> = (keys.iter().zip(0..))
         .map(|(&k, i)| (total_order_key(k), i))
         .collect();
     pairs.sort_unstable();
-    pairs.into_iter().map(|(_, i)| i).collect()
+    pairs.into_iter().map(|(_, i)| i as u32).collect()
+}
+
+/// Sort `[u32; 2]` pairs (first, then second) through the one pair sort: widened to
+/// (u64, u64), the same order, sorted and written back (their own sort was a third
+/// copy of the sort in the wasm, for the graphs' edges and the outline's pixels).
+pub fn sort_u32_pairs(v: &mut [[u32; 2]]) {
+    let mut wide: Vec<(u64, u64)> = (v.iter())
+        .map(|&[a, b]| (u64::from(a), u64::from(b)))
+        .collect();
+    wide.sort_unstable();
+    for (e, (a, b)) in v.iter_mut().zip(wide) {
+        *e = [a as u32, b as u32];
+    }
 }
 
 /// `x`'s place in f64's total order ([`f64::total_cmp`]) as an unsigned key, for the
-/// (u64, u32) sort: a negative number's bits flipped whole (the larger magnitude first),
+/// (u64, u64) sort: a negative number's bits flipped whole (the larger magnitude first),
 /// a positive one's sign bit set (above every negative), so −0 < +0 as there.
 pub fn total_order_key(x: f64) -> u64 {
     let b = x.to_bits();
@@ -74,4 +87,10 @@ pub fn total_order_key(x: f64) -> u64 {
     } else {
         b | 1 << 63
     }
+}
+
+/// The f64 whose [`total_order_key`] is `k` (its inverse: a list sorted by keys reads its
+/// numbers back).
+pub fn from_total_order_key(k: u64) -> f64 {
+    f64::from_bits(if k >> 63 == 1 { k & !(1 << 63) } else { !k })
 }

@@ -12,6 +12,7 @@
 //! so a wall of any length costs its length, not a fixed number of steps.
 
 use super::{area2, Lattice, Outline};
+use crate::geom::{from_total_order_key, total_order_key};
 use std::f64::consts::{PI, TAU};
 
 /// Most slivers tried from one corner (farthest chord first), as a chord used to replace
@@ -59,9 +60,10 @@ struct Simplifier<'a> {
     /// Free pixels some chord has given up (in part).
     claimed: Vec<bool>,
     /// Scratch: the pixels a chord crosses (sorted, see [`Pixel`]), the sliver's row
-    /// crossings, the chords that pass the direction test.
+    /// crossings ((row, x), each as its [`total_order_key`]: in that order, the pairs
+    /// share the one (u64, u64) sort of the wasm), the chords that pass the direction test.
     crossed: Vec<Pixel>,
-    rows: Vec<(i32, f64)>,
+    rows: Vec<(u64, u64)>,
     passing: Vec<usize>,
 }
 
@@ -217,7 +219,7 @@ impl Simplifier<'_> {
         let mut crossed = std::mem::take(&mut self.crossed);
         crossed.clear();
         chord_pixels(chain[0], end, &mut crossed);
-        crossed.sort_unstable();
+        crate::geom::sort_u32_pairs(&mut crossed);
         let (w, h) = (self.width as u32, self.height as u32);
         let ok = crossed.iter().all(|&[x, y]| {
             let p = (y * w + x) as usize;
@@ -252,13 +254,13 @@ impl Simplifier<'_> {
             let slope = (q[0] - p[0]) as f64 / (q[1] - p[1]) as f64;
             for r in lo..hi {
                 let x = p[0] as f64 + (r as f64 + 0.5 - p[1] as f64) * slope;
-                self.rows.push((r, x));
+                self.rows.push((total_order_key(f64::from(r)), total_order_key(x)));
             }
         }
-        self.rows
-            .sort_unstable_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        self.rows.sort_unstable();
         self.rows.chunks_exact(2).any(|pair| {
-            let (r, x0, x1) = (pair[0].0, pair[0].1, pair[1].1);
+            let r = from_total_order_key(pair[0].0) as i32;
+            let (x0, x1) = (from_total_order_key(pair[0].1), from_total_order_key(pair[1].1));
             // Pixels c with x0 < c + ½ < x1 (a centre never lies on a chain edge; one on the
             // chord belongs to a crossed pixel).
             let first = (x0 - 0.5).floor() as i32 + 1;
@@ -270,9 +272,9 @@ impl Simplifier<'_> {
 }
 
 /// A pixel (x, y) as the crossed list holds it: x and y as `u32` (a pixel left of or above
-/// the map wraps past its width or height). Sorted so, the list shares the visibility
-/// stage's `[u32; 2]` sort (each element type is a whole copy of the sort in the wasm);
-/// its binary search needs only that same order.
+/// the map wraps past its width or height), sorted by [`crate::geom::sort_u32_pairs`]
+/// (each element type is a whole copy of the sort in the wasm); its binary search needs
+/// only that same order.
 type Pixel = [u32; 2];
 
 fn pixel(x: i32, y: i32) -> Pixel {

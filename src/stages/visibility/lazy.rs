@@ -511,7 +511,7 @@ impl LazyGraph {
                 edges.push([u, k as u32 - 1]);
             }
         }
-        edges.sort_unstable();
+        crate::geom::sort_u32_pairs(&mut edges);
         edges.dedup();
         let nodes = &g.nodes;
         let lengths = (edges.iter())

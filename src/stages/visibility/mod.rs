@@ -336,7 +336,7 @@ fn edgeless_graph(
 /// Edges in (a, b) order, each once, lengths to match: every build, full or cached,
 /// hands the search the same list.
 fn sort_edges(g: &mut VisibilityGraph) {
-    g.edges.sort_unstable();
+    crate::geom::sort_u32_pairs(&mut g.edges);
     g.edges.dedup();
     let nodes = &g.nodes;
     g.lengths = g

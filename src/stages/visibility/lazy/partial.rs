@@ -376,16 +376,19 @@ impl LazyGraph {
         found: &mut Vec<u32>,
     ) {
         let pu = self.graph.nodes[u];
-        // (Angle as a total-order key, node): the one (u64, u32) sort, no closure's copy.
-        let mut due: Vec<(u64, u32)> = targets
-            .map(|(_, v)| (total_order_key(angles::pseudo(self.graph.nodes[v as usize] - pu)), v))
+        // (Angle as a total-order key, node): the one (u64, u64) sort, no closure's copy.
+        let mut due: Vec<(u64, u64)> = targets
+            .map(|(_, v)| {
+                let a = angles::pseudo(self.graph.nodes[v as usize] - pu);
+                (total_order_key(a), u64::from(v))
+            })
             .collect();
         due.sort_unstable();
         for (_, v) in due {
             self.graph.candidates += 1;
             if general_visible(&self.graph, &mut self.index, u, v as usize) {
                 push_edge(&mut self.graph, u, v as usize);
-                found.push(v);
+                found.push(v as u32);
             } else {
                 self.graph.forbidden += 1;
             }

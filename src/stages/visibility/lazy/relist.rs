@@ -144,13 +144,14 @@ fn hidden_behind_an_edge(index: &ObstacleIndex, pu: Point, b: &Bbox, boxes: &[Bb
 
 /// The nodes by one coordinate's bits (−0 as +0: `axis` 0 their y, 1 their x), sorted,
 /// so those on one line are a run in node order: a sort, where a hash map per edit hashed
-/// every node (SipHash, slow in the wasm) for the few rays an edit looks along.
-fn by_bits(nodes: &[Point], axis: usize) -> Vec<(u64, u32)> {
-    let mut out: Vec<(u64, u32)> = (nodes.iter().enumerate())
+/// every node (SipHash, slow in the wasm) for the few rays an edit looks along. (The node
+/// as u64: the pairs share the one (u64, u64) sort of the wasm.)
+fn by_bits(nodes: &[Point], axis: usize) -> Vec<(u64, u64)> {
+    let mut out: Vec<(u64, u64)> = (nodes.iter().enumerate())
         .map(|(v, p)| {
             (
                 (if axis == 0 { p.y } else { p.x } + 0.0).to_bits(),
-                v as u32,
+                v as u64,
             )
         })
         .collect();
@@ -159,12 +160,12 @@ fn by_bits(nodes: &[Point], axis: usize) -> Vec<(u64, u32)> {
 }
 
 /// The nodes of `line` ([`by_bits`]) whose coordinate has bits `key`, in node order.
-fn on_line(line: &[(u64, u32)], key: u64) -> impl Iterator<Item = u32> + '_ {
+fn on_line(line: &[(u64, u64)], key: u64) -> impl Iterator<Item = u32> + '_ {
     let from = line.partition_point(|e| e.0 < key);
     line[from..]
         .iter()
         .take_while(move |e| e.0 == key)
-        .map(|e| e.1)
+        .map(|e| e.1 as u32)
 }
 
 /// What [`Relister::relist`] keeps between the known corners of one edit: the node grid,
@@ -178,7 +179,7 @@ pub(super) struct Relister {
     touched: Vec<u32>,
     /// The nodes by their y (rows) and by their x (columns) ([`by_bits`]), made when a
     /// relist first looks along a ray.
-    lines: [Option<Vec<(u64, u32)>>; 2],
+    lines: [Option<Vec<(u64, u64)>>; 2],
 }
 
 /// The ray from a node along which `d` (to another node) lies, as the on-demand pass's
