@@ -483,7 +483,10 @@ mod tests {
                 assert_eq!(key, a.total_cmp(&b), "{a:?} against {b:?}");
             }
             // The inverse reads the same bits back (NaN payloads and −0 included).
-            assert_eq!(from_total_order_key(total_order_key(a)).to_bits(), a.to_bits());
+            assert_eq!(
+                from_total_order_key(total_order_key(a)).to_bits(),
+                a.to_bits()
+            );
         }
     }
 

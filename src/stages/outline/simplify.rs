@@ -254,13 +254,17 @@ impl Simplifier<'_> {
             let slope = (q[0] - p[0]) as f64 / (q[1] - p[1]) as f64;
             for r in lo..hi {
                 let x = p[0] as f64 + (r as f64 + 0.5 - p[1] as f64) * slope;
-                self.rows.push((total_order_key(f64::from(r)), total_order_key(x)));
+                self.rows
+                    .push((total_order_key(f64::from(r)), total_order_key(x)));
             }
         }
         self.rows.sort_unstable();
         self.rows.chunks_exact(2).any(|pair| {
             let r = from_total_order_key(pair[0].0) as i32;
-            let (x0, x1) = (from_total_order_key(pair[0].1), from_total_order_key(pair[1].1));
+            let (x0, x1) = (
+                from_total_order_key(pair[0].1),
+                from_total_order_key(pair[1].1),
+            );
             // Pixels c with x0 < c + ½ < x1 (a centre never lies on a chain edge; one on the
             // chord belongs to a crossed pixel).
             let first = (x0 - 0.5).floor() as i32 + 1;
