@@ -160,9 +160,11 @@ test-npm: pkg wasm-size
 
 # The shipped wasm's budget, gzipped as served (gzip -9n). Issue 25 asks for 400 KB (409,600
 # bytes); session 18's speed work (the mesh search's inner loop inline, the kept drag tree,
-# the incremental face patch) took it to 422 KB at opt-level s, and opt-level z, 354 KB, makes
-# a wasm query 2-3x slower, so the check holds at 420 KiB until the next trims land (one
-# shared sort: core's sort is 78 KB of the raw wasm, instantiated per element type).
+# the incremental face patch) took it to 422,647 B at opt-level s (opt-level z, 354 KB, makes
+# a wasm query 2-3x slower). One shared sort (session 19: the keyed and paired sorts through
+# one (u64, u64) instantiation, geom::sort) took it to 410,164 B, still over, so the check
+# holds at 420 KiB until the next trims land (left: the sweep's event sort, hot; the lazy
+# graph's select; iterator plumbing, from_iter / extend / fold, ~30 KB gzipped).
 WASM_BUDGET_GZ := 430080
 wasm-size: pkg
 	@gz=$$(gzip -9n < pkg/turnpath_bg.wasm | wc -c); \
