@@ -104,9 +104,10 @@ proptest! {
     ) {
         // Random-fill maps (as simplified by the importer's default, now and then), the
         // start fixed and the goal moved a pixel or a few a frame (off the cells' centres,
-        // into walls: nudged or refused), by jumps, into dead ends; now and then the start
-        // moved instead (a tree from the goal), or a cell blocked or freed between frames
-        // (the tree dropped with the mesh).
+        // into walls: nudged or refused), by jumps, into dead ends, in runs one way and
+        // then back where the run began (the tree's keys lifted far past their goal's);
+        // now and then the start moved instead (a tree from the goal), or a cell blocked
+        // or freed between frames (the tree dropped with the mesh).
         let mut g = Grid::of_cells(w, cells.iter().map(|&c| c < density).collect());
         let tolerance = if simplified { turnpath::detect::SIMPLIFY_PX_DEFAULT } else { 0.0 };
         let mut s = scene_of(&g, tolerance);
@@ -127,6 +128,15 @@ proptest! {
                     }
                 }
                 2 => s.start = near(s.start, *dx, *dy),
+                4 => {
+                    let back = s.goal;
+                    for k in 0..6 {
+                        s.goal = near(s.goal, *dx, *dy);
+                        let kept = planner.plan(&s, &meshed());
+                        same(&s, &kept, &format!("step {step}, run {k}: {:?} → {:?}\n{}", s.start, s.goal, g.map_text()))?;
+                    }
+                    s.goal = back;
+                }
                 3 => {
                     // An edit: a cell flipped (under an end too: a new obstacle there).
                     let i = at.index(g.blocked.len());

@@ -40,7 +40,7 @@ mod tree;
 
 pub use patch::EditableMesh;
 pub use search::{search, search_within, MeshPath, Searched};
-pub use tree::{SearchTree, MAX_NODES};
+pub use tree::{SearchTree, TreeFrame, MAX_NODES};
 
 /// No neighbour (a wall, a blocked triangle or the box's edge).
 pub const NONE: u32 = u32::MAX;

@@ -66,14 +66,13 @@ pub(super) struct Node {
     iq: End,
 }
 
-/// A heap entry: f (then larger g first), the node or the goal (`node == NONE`: `root`
-/// reaches the goal directly).
+/// A heap entry: node `node`'s key (its f plus the search's [`Search::lift`] when it was
+/// keyed; then larger g first).
 #[derive(Clone, Copy, PartialEq)]
 pub(super) struct Entry {
     pub(super) f: f64,
     pub(super) g: f64,
     pub(super) node: u32,
-    pub(super) root: u32,
 }
 
 impl Eq for Entry {}
@@ -94,6 +93,11 @@ const CHAIN: usize = 32;
 
 /// Root-level pruning's slack: a root no longer than the best by this (relative) is kept.
 const SLACK: f64 = 1e-12;
+
+/// The fewest entries a tree's resume re-keys one by one off the top before it re-keys
+/// all those under its bound at once ([`Search::rekey_below`]; also past a sixteenth of
+/// the open list: a heapify costs a few steps an entry, a sift off the top a few a level).
+pub(super) const SWEEP: usize = 64;
 
 /// The shortest path from `start` to `goal` over the free triangles of `mesh`, `None`
 /// when none joins them (or either is not in a free triangle).
@@ -216,6 +220,16 @@ impl Scratch {
     }
 }
 
+/// The shortest way to the goal a search has found: its length, the root it leaves from,
+/// and the slot of the corner it turns round after that root (`None`: straight from it; a
+/// tree's answer from a node it made earlier, [`super::SearchTree`], has no root there).
+#[derive(Clone, Copy)]
+pub(super) struct Found {
+    pub(super) f: f64,
+    pub(super) root: u32,
+    pub(super) via: Option<usize>,
+}
+
 pub(super) struct Search<'a> {
     mesh: &'a NavMesh,
     pub(super) faces: &'a Faces,
@@ -223,6 +237,20 @@ pub(super) struct Search<'a> {
     pub(super) goals: Vec<u32>,
     pub(super) scratch: Scratch,
     pub(super) expanded: usize,
+    /// The shortest way to the goal found so far: the open list is expanded while its
+    /// least f is less.
+    pub(super) found: Option<Found>,
+    /// What the heap's keys are lifted by: 0 in a plain search; in a tree's, the sum of
+    /// the goal's moves since the tree was seeded (D* Lite's k_m). f is 1-Lipschitz in the
+    /// goal, so a key made for an earlier goal, less the lift now, is a lower bound of
+    /// the node's f now: the heap's order stays a lower bound's without re-keying it, and
+    /// an entry is re-keyed only when it comes to the top ([`Search::resume`]).
+    pub(super) lift: f64,
+    /// Entries a tree's search put back with a new key (this query's).
+    pub(super) rekeyed: usize,
+    /// The entries re-keyed one by one before the rest under the bound are at once
+    /// ([`SWEEP`]; the tests' trees take others).
+    pub(super) sweep: usize,
     /// A tree's search ([`super::SearchTree`]): every node it makes is indexed by its
     /// face ([`Search::record`]) and dead-end faces are entered (a later goal may be in
     /// one), so that a later goal is answered from the nodes made for earlier ones.
@@ -231,12 +259,9 @@ pub(super) struct Search<'a> {
 
 /// Why [`Search::resume`] stopped.
 pub(super) enum Stop {
-    /// The goal, reached from this root.
-    Goal(u32),
-    /// The open list's least f reached the bound: nothing left in it is shorter.
-    Bound,
-    /// The open list is empty.
-    Empty,
+    /// The open list's least f reached the shortest way found ([`Search::found`]) or
+    /// the list is empty: what was found (if anything) is the shortest.
+    Done,
     /// Past the expansions allowed.
     Capped,
 }
@@ -269,6 +294,10 @@ impl<'a> Search<'a> {
             goals,
             scratch,
             expanded: 0,
+            found: None,
+            lift: 0.0,
+            rekeyed: 0,
+            sweep: SWEEP,
             tree,
         }
     }
@@ -282,10 +311,10 @@ impl Search<'_> {
     /// The search proper, from `start` in its faces `starts`.
     fn run(&mut self, start: Point, starts: &[u32], max_expanded: usize) -> Searched {
         self.seed(start, starts);
-        match self.resume(max_expanded, f64::INFINITY) {
-            Stop::Goal(r) => Searched::Found(self.path(r)),
-            Stop::Capped => Searched::Capped(self.expanded),
-            Stop::Bound | Stop::Empty => Searched::NoPath(self.expanded),
+        match (self.resume(max_expanded), self.found) {
+            (Stop::Capped, _) => Searched::Capped(self.expanded),
+            (Stop::Done, Some(b)) => Searched::Found(self.path(b.root)),
+            (Stop::Done, None) => Searched::NoPath(self.expanded),
         }
     }
 
@@ -312,23 +341,42 @@ impl Search<'_> {
         self.flush();
     }
 
-    /// Expand the open list's nodes, least f first, until the goal is reached, or the
-    /// least f is `bound` or more (a goal found otherwise that long), or the list is
-    /// empty, or more than `max_expanded` nodes were expanded in all.
-    pub(super) fn resume(&mut self, max_expanded: usize, bound: f64) -> Stop {
+    /// Expand the open list's nodes, least f first, until its least f is the shortest
+    /// way found or more ([`Search::found`]), or it is empty, or more than `max_expanded`
+    /// nodes were expanded in all. In a tree's search a key may be an earlier goal's (a
+    /// lower bound, see [`Search::lift`]): the entry on top is re-keyed, and put back when
+    /// its key rose.
+    pub(super) fn resume(&mut self, max_expanded: usize) -> Stop {
+        let (mut rekeyed, mut swept) = (0, false);
         while let Some(&e) = self.scratch.heap.peek() {
-            if e.f >= bound {
-                return Stop::Bound;
-            }
-            self.scratch.heap.pop();
-            if e.node == NONE {
-                return Stop::Goal(e.root);
+            let bound = self.found.map_or(f64::INFINITY, |b| b.f);
+            if e.f - self.lift >= bound {
+                return Stop::Done;
             }
             let mut n = self.scratch.nodes[e.node as usize];
+            // (No lift: the goal has not moved since the keys were made. A pruned node is
+            // dropped below, whatever its key.)
+            if self.tree && self.lift > 0.0 && !self.pruned(&n) {
+                let f = self.f(&n) + self.lift;
+                if f > e.f {
+                    // Its key now, sifted down in place.
+                    if let Some(mut top) = self.scratch.heap.peek_mut() {
+                        top.f = f;
+                    }
+                    (self.rekeyed, rekeyed) = (self.rekeyed + 1, rekeyed + 1);
+                    // Many under the bound: all of them at once, then one heapify.
+                    let many = self.sweep.max(self.scratch.heap.len() / 16);
+                    if !swept && bound < f64::INFINITY && rekeyed > many {
+                        self.rekey_below(bound);
+                        swept = true;
+                    }
+                    continue;
+                }
+            }
+            self.scratch.heap.pop();
             loop {
-                let root = &self.scratch.roots[n.root as usize];
-                if root.fan != NONE && root.g > self.scratch.best(root.fan) * (1.0 + SLACK) {
-                    break; // A cheaper way to this fan's vertex was found since.
+                if self.pruned(&n) {
+                    break; // A cheaper way to its root's fan's vertex was found since.
                 }
                 self.expanded += 1;
                 if self.expanded > max_expanded {
@@ -352,7 +400,33 @@ impl Search<'_> {
                 }
             }
         }
-        Stop::Empty
+        Stop::Done
+    }
+
+    /// Whether node `n`'s root reached its vertex's fan later than the cheapest way there
+    /// (root-level pruning): nothing it makes is needed.
+    #[inline(always)]
+    fn pruned(&self, n: &Node) -> bool {
+        let root = &self.scratch.roots[n.root as usize];
+        root.fan != NONE && root.g > self.scratch.best(root.fan) * (1.0 + SLACK)
+    }
+
+    /// A tree's open list with every entry whose lower bound (its key less the lift) is
+    /// under `bound` keyed by its f now ([`Search::lift`]), and heapified once: what
+    /// re-keying them one by one off the top costs more than, when they are many (a goal
+    /// moved so that the answer grew past many open nodes' old f).
+    fn rekey_below(&mut self, bound: f64) {
+        let mut open = std::mem::take(&mut self.scratch.heap).into_vec();
+        for e in &mut open {
+            if e.f - self.lift < bound {
+                let f = self.f(&self.scratch.nodes[e.node as usize]) + self.lift;
+                if f > e.f {
+                    e.f = f;
+                    self.rekeyed += 1;
+                }
+            }
+        }
+        self.scratch.heap = BinaryHeap::from(open);
     }
 
     /// Node `n` kept (its index); a tree's search indexes it by its face too.
@@ -451,7 +525,7 @@ impl Search<'_> {
     /// Queue the node seen from root `r` through the part [x, y] of the edge of slot `k`
     /// (x nearer the edge's start), into the face beyond it: not when that is a wall, the
     /// part is one vertex, or the face beyond is a dead end (its other sides walls)
-    /// without the goal.
+    /// without the goal (a tree's search keeps such a node, unqueued: see [`Search::push_node`]).
     #[inline(always)]
     fn push_across(&mut self, r: u32, k: usize, x: End, y: End) {
         if x.on_vertex && y.on_vertex && x.through == y.through {
@@ -462,7 +536,8 @@ impl Search<'_> {
             return;
         }
         let u = self.faces.face[a as usize];
-        if self.faces.ways[u as usize] < 2 && !self.tree && !self.goals.contains(&u) {
+        let dead = self.faces.ways[u as usize] < 2 && !self.goals.contains(&u);
+        if dead && !self.tree {
             return;
         }
         let kn = self.next(k);
@@ -483,25 +558,33 @@ impl Search<'_> {
             let near_x = (at - px).norm() <= (at - py).norm();
             if let Some(nr) = self.new_root(r, if near_x { k } else { kn }) {
                 let (x, y) = (self.vertex(nr, vx), self.vertex(nr, vy));
-                self.push_node(nr, u, a, x, y);
+                self.push_node(nr, (u, a, dead), x, y);
             }
             return;
         }
-        self.push_node(r, u, a, x, y);
+        self.push_node(r, (u, a, dead), x, y);
     }
 
     /// Queue the node of root `r` into face `u` across its slot `a`, seen through [x, y]
-    /// (x nearer the start of the edge as the face behind has it).
+    /// (x nearer the start of the edge as the face behind has it). Into a `dead` end (a
+    /// tree's search only): the node is indexed, not queued. Its expansion would make
+    /// nothing (no way on; the goal is elsewhere), and a later goal in that face is
+    /// answered from it as from any node made into the goal's face.
     #[inline]
-    fn push_node(&mut self, r: u32, u: u32, a: u32, x: End, y: End) {
+    fn push_node(&mut self, r: u32, (u, a, dead): (u32, u32, bool), x: End, y: End) {
         // Beyond, the edge runs the other way: P' is this edge's end, so ip' = y.
-        self.scratch.next.push(Node {
+        let n = Node {
             root: r,
             face: u,
             slot: a,
             ip: y,
             iq: x,
-        });
+        };
+        if dead {
+            self.record(n);
+        } else {
+            self.scratch.next.push(n);
+        }
     }
 
     /// Move the successors in `next` to the heap.
@@ -509,14 +592,12 @@ impl Search<'_> {
     fn flush(&mut self) {
         for k in 0..self.scratch.next.len() {
             let n = self.scratch.next[k];
-            let (f, g) = (self.f(&n), self.scratch.roots[n.root as usize].g);
+            let (f, g) = (
+                self.f(&n) + self.lift,
+                self.scratch.roots[n.root as usize].g,
+            );
             let node = self.record(n);
-            self.scratch.heap.push(Entry {
-                f,
-                g,
-                node,
-                root: n.root,
-            });
+            self.scratch.heap.push(Entry { f, g, node });
         }
         self.scratch.next.clear();
     }
@@ -776,15 +857,16 @@ impl Search<'_> {
         root.g + (self.goal - root.at).norm()
     }
 
-    /// The goal, seen from root `r`.
+    /// The goal, seen from root `r`: the shortest way found when it is shorter.
     #[inline(always)]
     fn goal_via(&mut self, r: u32) {
         let f = self.to_goal(&self.scratch.roots[r as usize]);
-        self.scratch.heap.push(Entry {
-            f,
-            g: f,
-            node: NONE,
-            root: r,
-        });
+        if self.found.is_none_or(|b| f < b.f) {
+            self.found = Some(Found {
+                f,
+                root: r,
+                via: None,
+            });
+        }
     }
 }

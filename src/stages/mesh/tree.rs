@@ -7,14 +7,20 @@
 //! the goal; only the order of its open list does. So a new goal is answered by (1) the
 //! nodes made so far that enter the goal's face: each gives a path (Polyanya's goal
 //! successor: straight from its root when the goal is in its wedge, else round the
-//! interval's end at a corner), the shortest of them a bound; (2) the open list, re-keyed
-//! by the new goal's f (A*'s order, so optimal), expanded until its least f reaches that
-//! bound or it reaches the goal. Every node is indexed by its face, those intermediate
-//! pruning expands at once too, and dead-end faces are entered (a goal may be in one),
-//! so no goal is missed. When the goal has moved by d since the keys were made, a key
-//! less d is a lower bound still (h is 1-Lipschitz in the goal: the length of a shortest
-//! way through an interval to a point), so a bound within the open list's least key less
-//! d needs no re-keying at all: a frame near an earlier goal costs its face's nodes.
+//! interval's end at a corner), the shortest of them a bound; (2) the open list in the new
+//! goal's f order (A*'s, so optimal), expanded until its least f reaches that bound or a
+//! shorter way is found. Every node is indexed by its face, those intermediate pruning
+//! expands at once too, and those into dead-end faces (which the plain search drops) are
+//! kept, unexpanded (a goal may be in one), so no goal is missed.
+//!
+//! The open list is re-keyed lazily (D* Lite's k_m): h is 1-Lipschitz in the goal (the
+//! length of a shortest way through an interval to a point), so when the goal has moved
+//! by d a key less d is a lower bound still. The tree sums the goal's moves (the lift);
+//! a key made with lift l₀ (its f plus l₀), less the lift now, is a lower bound of the
+//! node's f now, one offset for the whole heap, so its order needs no rebuild. Only the
+//! entry on top is re-keyed, and sifted down when its key rose (or, when many are under
+//! the bound, all of those at once and one heapify): a frame costs its face's nodes and
+//! the entries whose bound is below its answer, not the open list.
 //!
 //! Exact as the search is: the same nodes, the same kernel tests. The tree is the caller's
 //! to drop when the mesh changes ([`SearchTree::clear`]); past [`MAX_NODES`] nodes it is
@@ -35,10 +41,9 @@
 //! }
 //! ```
 
-use super::search::{ends, Scratch, Search, Searched, Stop, Way};
+use super::search::{ends, Found, Scratch, Search, Searched, Stop, Way};
 use super::{MeshPath, NavMesh, NONE};
 use crate::geom::Point;
-use std::collections::BinaryHeap;
 
 /// The most nodes a tree keeps (about 100 bytes each, with their index, roots and open
 /// list): past it the tree is dropped after the frame.
@@ -50,11 +55,37 @@ pub struct SearchTree {
     scratch: Scratch,
     /// The end the tree grows from, and its faces (`None`: no tree yet).
     root: Option<(Point, Vec<u32>)>,
-    /// The goal the open list's f are for.
+    /// The other end at the last query, and the sum of its moves since the tree was
+    /// seeded: the open list's keys are lifted by that sum as it was when each was made
+    /// (see the module's text).
     keyed: Point,
+    lift: f64,
     /// The last query's ends.
     last: Option<[Point; 2]>,
+    /// What the last query did.
+    frame: TreeFrame,
     max_nodes: usize,
+    /// The search's [`super::search::SWEEP`] (the tests take others, to cover both ways).
+    sweep: usize,
+}
+
+/// What a [`SearchTree`]'s last query did: where a drag frame's time goes.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct TreeFrame {
+    /// Whether it seeded a new tree (else it grew or read the kept one).
+    pub fresh: bool,
+    /// The nodes entering the goal's faces tested as ways to the goal.
+    pub scanned: usize,
+    /// The nodes it expanded.
+    pub expanded: usize,
+    /// The open list's entries it re-keyed for the new goal (put back with a higher key).
+    pub rekeyed: usize,
+    /// The nodes the tree holds after it.
+    pub nodes: usize,
+    /// The entries of the tree's open list after it.
+    pub open: usize,
+    /// Whether the tree was dropped after it (capped, or past [`MAX_NODES`]).
+    pub dropped: bool,
 }
 
 impl Default for SearchTree {
@@ -72,15 +103,6 @@ impl std::fmt::Debug for SearchTree {
     }
 }
 
-/// The shortest way to the goal among a tree's nodes: its length, the root, and the slot
-/// of the corner it turns round after the root (`None`: straight).
-#[derive(Clone, Copy)]
-struct Best {
-    f: f64,
-    root: u32,
-    via: Option<usize>,
-}
-
 impl SearchTree {
     /// A tree kept while it holds at most `max_nodes` nodes.
     pub fn with_cap(max_nodes: usize) -> SearchTree {
@@ -88,8 +110,11 @@ impl SearchTree {
             scratch: Scratch::default(),
             root: None,
             keyed: Point::new(0.0, 0.0),
+            lift: 0.0,
             last: None,
+            frame: TreeFrame::default(),
             max_nodes,
+            sweep: super::search::SWEEP,
         }
     }
 
@@ -104,12 +129,19 @@ impl SearchTree {
         self.root.as_ref().map_or(0, |_| self.scratch.nodes.len())
     }
 
+    /// What the last query did.
+    pub fn last_frame(&self) -> TreeFrame {
+        self.frame
+    }
+
     /// [`super::search_within`]`(mesh, start, goal, max_expanded)`, from the tree when one
     /// end is the one it grows from (`expanded`: this query's expansions). A new tree
-    /// grows from the end the last query had too (it stayed while the other moved); a
-    /// query sharing no end with the last is a plain search (a tree's search enters dead
-    /// ends and indexes its nodes, which only a drag's next frame pays back). `mesh` must
-    /// be the mesh the tree was grown on (else [`Self::clear`] first).
+    /// grows from the goal when only the start moved since the last query, else from the
+    /// start: a query sharing no end with the last seeds a tree too, so that the first
+    /// frame of a goal's drag after it is answered from a tree. (A tree's search expands
+    /// what the plain one does; it indexes its nodes by face and keeps those into dead
+    /// ends unexpanded.) `mesh` must be the mesh the tree was grown on (else
+    /// [`Self::clear`] first).
     pub fn search(
         &mut self,
         mesh: &NavMesh,
@@ -117,6 +149,7 @@ impl SearchTree {
         goal: Point,
         max_expanded: usize,
     ) -> Searched {
+        self.frame = TreeFrame::default();
         let (starts, goals) = match ends(mesh, start, goal) {
             Ok(faces) => faces,
             Err(answer) => return answer,
@@ -125,12 +158,10 @@ impl SearchTree {
         let from_start = match (&self.root, last) {
             (Some((r, _)), _) if *r == start => true,
             (Some((r, _)), _) if *r == goal => false,
-            (_, Some([_, g])) if g == goal => false,
-            (_, Some([s, _])) if s == start => true,
-            _ => {
-                self.root = None;
-                return super::search_within(mesh, start, goal, max_expanded);
-            }
+            // The start moved and the goal stayed: a tree from the goal.
+            (_, Some([s, g])) if s != start && g == goal => false,
+            // Else from the start: a goal dragged next is answered from it.
+            _ => true,
         };
         let (root, faces, to, tos) = if from_start {
             (start, starts, goal, goals)
@@ -144,6 +175,8 @@ impl SearchTree {
         let found = self.answer(mesh, fresh, (to, tos), max_expanded);
         let drop =
             matches!(found, Searched::Capped(_)) || self.scratch.nodes.len() > self.max_nodes;
+        (self.frame.fresh, self.frame.dropped) = (fresh, drop);
+        (self.frame.nodes, self.frame.open) = (self.scratch.nodes.len(), self.scratch.heap.len());
         if drop {
             // (Capped: the last expansion was not finished.)
             self.root = None;
@@ -166,42 +199,39 @@ impl SearchTree {
     ) -> Searched {
         let scratch = std::mem::take(&mut self.scratch);
         let mut s = Search::new(mesh, to, tos, scratch, true);
+        s.sweep = self.sweep;
         if fresh {
             let (root, faces) = self.root.as_ref().expect("a root");
             s.scratch.begin(mesh.sector.len());
             s.scratch.by_face.clear();
             s.scratch.by_face.resize(mesh.faces.start.len() - 1, NONE);
+            (self.keyed, self.lift) = (to, 0.0);
             s.seed(*root, faces);
+        } else {
+            // The keys made for earlier goals stay lower bounds less the goal's moves.
+            self.lift += (to - self.keyed).norm();
             self.keyed = to;
+            s.lift = self.lift;
         }
-        let best = best_made(&s);
-        // A lower bound of every open node's f for `to` (see the module's text).
-        let moved = (self.keyed - to).norm();
-        let open = s.scratch.heap.peek().map_or(f64::INFINITY, |e| e.f - moved);
-        let stop = match best {
-            Some(b) if b.f <= open => Stop::Bound,
-            _ => {
-                if self.keyed != to {
-                    rekey(&mut s);
-                    self.keyed = to;
-                }
-                s.resume(max_expanded, best.map_or(f64::INFINITY, |b| b.f))
-            }
-        };
-        let found = match (stop, best) {
-            (Stop::Goal(r), _) => Searched::Found(s.path(r)),
+        let scanned;
+        (s.found, scanned) = best_made(&s);
+        let found = match (s.resume(max_expanded), s.found) {
             (Stop::Capped, _) => Searched::Capped(s.expanded),
-            (_, Some(b)) => Searched::Found(path_of(&mut s, b)),
-            (_, None) => Searched::NoPath(s.expanded),
+            (Stop::Done, Some(b)) => Searched::Found(path_of(&mut s, b)),
+            (Stop::Done, None) => Searched::NoPath(s.expanded),
         };
+        (self.frame.scanned, self.frame.expanded, self.frame.rekeyed) =
+            (scanned, s.expanded, s.rekeyed);
         self.scratch = s.scratch;
         found
     }
 }
 
-/// The shortest way to the goal through the nodes `s` has made into the goal's faces.
-fn best_made(s: &Search) -> Option<Best> {
-    let mut best: Option<Best> = None;
+/// The shortest way to the goal through the nodes `s` has made into the goal's faces, and
+/// how many nodes those are.
+fn best_made(s: &Search) -> (Option<Found>, usize) {
+    let mut best: Option<Found> = None;
+    let mut scanned = 0;
     for &f in &s.goals {
         let mut k = s.scratch.by_face[f as usize];
         while k != NONE {
@@ -216,30 +246,21 @@ fn best_made(s: &Search) -> Option<Best> {
                 _ => None,
             };
             if let Some((f, via)) = way.filter(|w| best.is_none_or(|b| w.0 < b.f)) {
-                best = Some(Best {
+                best = Some(Found {
                     f,
                     root: n.root,
                     via,
                 });
             }
+            scanned += 1;
             k = s.scratch.link[k as usize];
         }
     }
-    best
-}
-
-/// The open list keyed by `s`'s goal (an earlier goal's entries dropped).
-fn rekey(s: &mut Search) {
-    let mut open = std::mem::take(&mut s.scratch.heap).into_vec();
-    open.retain(|e| e.node != NONE);
-    for e in &mut open {
-        e.f = s.f(&s.scratch.nodes[e.node as usize]);
-    }
-    s.scratch.heap = BinaryHeap::from(open);
+    (best, scanned)
 }
 
 /// The path of way `b`: round its corner through a root made for the path alone.
-fn path_of(s: &mut Search, b: Best) -> MeshPath {
+fn path_of(s: &mut Search, b: Found) -> MeshPath {
     let Some(slot) = b.via else {
         return s.path(b.root);
     };
@@ -307,7 +328,6 @@ mod tests {
         let faces = mesh.locate_faces(inside);
         assert!(faces.iter().all(|&f| mesh.faces.ways[f as usize] < 2));
         let mut tree = SearchTree::default();
-        // (The first query is a plain search; the second grows the tree.)
         for g in [far, pt(4.5, 0.7), inside, far, pt(2.2, 0.9), inside] {
             same(&mut tree, &mesh, s, g).unwrap();
         }
@@ -372,24 +392,40 @@ mod tests {
                 (w, fill) in (4usize..22).prop_flat_map(|w| (Just(w), prop::collection::vec(0u8..100, w * w))),
                 density in 5u8..50,
                 start in any::<prop::sample::Index>(),
-                moves in prop::collection::vec((0u8..4, any::<prop::sample::Index>(), -1.5..1.5f64, -1.5..1.5f64), 1..24),
+                moves in prop::collection::vec((0u8..5, any::<prop::sample::Index>(), -1.5..1.5f64, -1.5..1.5f64), 1..24),
+                sweep in 0usize..3,
             ) {
                 // Random grid maps, one end fixed and the other moved in small steps (off
-                // the cells' centres, into walls) and by jumps, now and then the other end
-                // moved: every answer is the plain search's.
+                // the cells' centres, into walls), by jumps, and in runs of steps one way
+                // then a jump back (the lift grows past the keys' slack); now and then the
+                // other end moved: every answer is the plain search's.
                 let blocked: Vec<bool> = fill.iter().map(|&c| c < density).collect();
                 let (rings, free) = cells(&blocked, w);
                 prop_assume!(free.len() >= 2);
                 let Some(mesh) = NavMesh::build(&rings, world(w as f64, w as f64)) else {
                     return Ok(());
                 };
+                // The open list re-keyed off the top alone, or all under the bound early
+                // (past a sixteenth of the open list), or as the search has it.
                 let mut tree = SearchTree::default();
+                tree.sweep = [usize::MAX, 0, tree.sweep][sweep];
                 let (mut s, mut g) = (free[start.index(free.len())], free[0]);
                 for (kind, at, dx, dy) in &moves {
+                    let step = |g: Point| pt((g.x + dx).clamp(0.0, w as f64), (g.y + dy).clamp(0.0, w as f64));
                     match kind {
                         0 => g = free[at.index(free.len())],
                         1 => s = free[at.index(free.len())],
-                        _ => g = pt((g.x + dx).clamp(0.0, w as f64), (g.y + dy).clamp(0.0, w as f64)),
+                        2 => {
+                            let back = g;
+                            for _ in 0..8 {
+                                g = step(g);
+                                if let Err(e) = same(&mut tree, &mesh, s, g) {
+                                    return Err(TestCaseError::fail(e));
+                                }
+                            }
+                            g = back;
+                        }
+                        _ => g = step(g),
                     }
                     if let Err(e) = same(&mut tree, &mesh, s, g) {
                         return Err(TestCaseError::fail(e));
