@@ -231,7 +231,7 @@ impl EditableMesh {
     /// Whether the last edit ([`EditableMesh::edit`], [`EditableMesh::edit_at`]) left every
     /// way from `s` to `g` no longer than `length` as it was, so that a shortest path of
     /// that length between them before it is one still (an edit far from the path; see
-    /// [`region::leaves_ways`]). False when unsure, and before any edit.
+    /// `leaves_ways` in patch_region.rs). False when unsure, and before any edit.
     pub fn last_edit_keeps(&self, s: Point, g: Point, length: f64) -> bool {
         (self.edited.as_ref())
             .is_some_and(|(olds, news)| region::leaves_ways([s, g], length, olds, news))
