@@ -84,9 +84,18 @@ fn consistent(m: &NavMesh) -> Result<(), String> {
         }
     }
     for t in 0..m.tris.len() as u32 {
-        let centre = super::centre(m.corners(t));
-        if !m.locate(centre).contains(&t) {
-            return Err(format!("triangle {t} not located at its centre"));
+        // At its corners and its centre: points its closed area holds (a sliver's
+        // rounded centre may fall a hair outside it — an edge dragged through another
+        // ring's corner leaves one — and then need not be located in it).
+        let corners = m.corners(t);
+        let centre = super::centre(corners);
+        let held = corners
+            .into_iter()
+            .chain(m.holds(t, centre).then_some(centre));
+        for (i, p) in held.enumerate() {
+            if !m.locate(p).contains(&t) {
+                return Err(format!("triangle {t} not located at its point {i}, {p:?}"));
+            }
         }
     }
     Ok(())

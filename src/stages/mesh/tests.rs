@@ -364,11 +364,18 @@ pub(super) fn check_faces(m: &NavMesh) {
                 assert_eq!(f.open[k as usize], m.open[3 * t as usize + i]);
             }
         }
-        assert!(f.slots(face).all(|k| {
-            let r = f.slots(face);
-            let next = r.start + (k - r.start + 1) % r.len();
-            orient(p(k), p(next), centre) == Orientation::CounterClockwise
-        }));
+        // (A sliver's rounded centre may fall a hair outside it — an edge dragged through
+        // another ring's corner leaves one — and says nothing then.)
+        let inside =
+            (0..3).all(|i| orient(c[i], c[(i + 1) % 3], centre) == Orientation::CounterClockwise);
+        assert!(
+            !inside
+                || f.slots(face).all(|k| {
+                    let r = f.slots(face);
+                    let next = r.start + (k - r.start + 1) % r.len();
+                    orient(p(k), p(next), centre) == Orientation::CounterClockwise
+                })
+        );
     }
 }
 
