@@ -255,22 +255,6 @@ fn peer_scene(g: &Grid, at: usize, queries: &[[Point; 2]], problems: usize) -> s
     })
 }
 
-/// The drag: the first goal moved round a circle of 3 cells, the frames in free cells of
-/// the start's component.
-fn drag_goals(g: &Grid, goal: [usize; 2]) -> Vec<Point> {
-    let id = g.components();
-    let home = id[goal[1] * g.w + goal[0]];
-    (0..24)
-        .filter_map(|k| {
-            let a = k as f64 * std::f64::consts::TAU / 24.0;
-            let x = goal[0] as f64 + (3.0 * a.cos()).round();
-            let y = goal[1] as f64 + (3.0 * a.sin()).round();
-            let (x, y) = (x as usize, y as usize);
-            (x < g.w && y < g.h && id[y * g.w + x] == home).then(|| centre(x, y))
-        })
-        .collect()
-}
-
 /// turnpath's figures on one map (one JSON object), and its edits for the wasm side.
 fn measure(
     case: &Case,
@@ -649,7 +633,7 @@ fn case_queries(case: &Case, g: &Grid) -> Option<(Vec<[Point; 2]>, usize)> {
         .iter()
         .map(|&[a, b, c, d]| [centre(a, b), centre(c, d)])
         .collect();
-    let drags = drag_goals(g, [gx, gy]);
+    let drags = g.drag_goals([gx, gy]);
     queries.extend(drags.iter().map(|&d| [centre(sx, sy), d]));
     Some((queries, drags.len()))
 }

@@ -10,7 +10,7 @@
 //! `gen-city-1024` (the bench's generated cities); ROUNDS times round the circle (default
 //! 3); `--frames` prints every frame, not only each round's summary.
 
-use turnpath::geom::{signed_area2, Bbox, Point, Ring};
+use turnpath::geom::{signed_area2, Bbox, Ring};
 use turnpath::plan::{GraphMode, PlanOptions, Planner};
 use turnpath::stages::mesh::{NavMesh, SearchTree, Searched};
 
@@ -42,33 +42,7 @@ fn case(name: &str) -> (String, [usize; 4]) {
         }
         return made.expect("gen-city-512 or gen-city-1024");
     }
-    let text = std::fs::read_to_string(name).expect("the .map file");
-    let scen = std::fs::read_to_string(format!("{name}.scen")).expect("its .map.scen");
-    let mut rows: Vec<(f64, [usize; 4])> = (scen.lines().skip(1))
-        .filter_map(|l| {
-            let f: Vec<&str> = l.split_whitespace().collect();
-            let c = |i: usize| f.get(i)?.parse::<usize>().ok();
-            Some((f.get(8)?.parse().ok()?, [c(4)?, c(5)?, c(6)?, c(7)?]))
-        })
-        .collect();
-    rows.sort_by(|a, b| b.0.total_cmp(&a.0));
-    (text, rows[0].1)
-}
-
-/// The bench's drag goals: round a 3-cell circle about `goal`, in free cells of its
-/// component.
-fn drag_goals(g: &Grid, goal: [usize; 2]) -> Vec<Point> {
-    let id = g.components();
-    let home = id[goal[1] * g.w + goal[0]];
-    (0..24)
-        .filter_map(|k| {
-            let a = k as f64 * std::f64::consts::TAU / 24.0;
-            let x = goal[0] as f64 + (3.0 * a.cos()).round();
-            let y = goal[1] as f64 + (3.0 * a.sin()).round();
-            let (x, y) = (x as usize, y as usize);
-            (x < g.w && y < g.h && id[y * g.w + x] == home).then(|| centre(x, y))
-        })
-        .collect()
+    grid_maps::longest_scen_problem(name)
 }
 
 /// p50, p95 and max of `v` (ms).
@@ -90,7 +64,7 @@ fn main() {
     let (text, [sx, sy, gx, gy]) = case(name);
     let g = Grid::of_map_text(&text);
     let (start, goal) = (centre(sx, sy), centre(gx, gy));
-    let goals = drag_goals(&g, [gx, gy]);
+    let goals = g.drag_goals([gx, gy]);
     let mut scene = map_scene_at(&text, Some((start, goal)));
     let opts = PlanOptions {
         graph: GraphMode::Mesh,

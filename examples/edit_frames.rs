@@ -31,17 +31,7 @@ fn case(name: &str) -> (String, [usize; 4]) {
         let p = g.long_problems(6, &mut rng)[0];
         return (g.map_text(), p);
     }
-    let text = std::fs::read_to_string(name).expect("the .map file");
-    let scen = std::fs::read_to_string(format!("{name}.scen")).expect("its .map.scen");
-    let mut rows: Vec<(f64, [usize; 4])> = (scen.lines().skip(1))
-        .filter_map(|l| {
-            let f: Vec<&str> = l.split_whitespace().collect();
-            let c = |i: usize| f.get(i)?.parse::<usize>().ok();
-            Some((f.get(8)?.parse().ok()?, [c(4)?, c(5)?, c(6)?, c(7)?]))
-        })
-        .collect();
-    rows.sort_by(|a, b| b.0.total_cmp(&a.0));
-    (text, rows[0].1)
+    grid_maps::longest_scen_problem(name)
 }
 
 fn main() {

@@ -158,6 +158,22 @@ impl Grid {
         pairs.sort_by_key(|&(d, p)| (std::cmp::Reverse(d), p));
         pairs.into_iter().take(count).map(|(_, p)| p).collect()
     }
+
+    /// The bench's drag: goals round a circle of 3 cells about cell `goal`, in free cells
+    /// of its component (benches/big_maps.rs, examples/drag_frames.rs).
+    pub fn drag_goals(&self, goal: [usize; 2]) -> Vec<turnpath::geom::Point> {
+        let id = self.components();
+        let home = id[goal[1] * self.w + goal[0]];
+        (0..24)
+            .filter_map(|k| {
+                let a = k as f64 * std::f64::consts::TAU / 24.0;
+                let x = goal[0] as f64 + (3.0 * a.cos()).round();
+                let y = goal[1] as f64 + (3.0 * a.sin()).round();
+                let (x, y) = (x as usize, y as usize);
+                (x < self.w && y < self.h && id[y * self.w + x] == home).then(|| cell_centre(x, y))
+            })
+            .collect()
+    }
 }
 
 /// A city: blocks of 6–20 cells between streets 2–4 wide, each block split into one to
@@ -286,4 +302,20 @@ pub fn rooms(n: usize, room: usize, rng: &mut Rng) -> Grid {
         }
     }
     g
+}
+
+/// A Moving AI map file's text and the longest problem of its `.scen` beside it
+/// (`NAME.scen`; [sx, sy, gx, gy]), for the profiling examples (examples/).
+pub fn longest_scen_problem(name: &str) -> (String, [usize; 4]) {
+    let text = std::fs::read_to_string(name).expect("the .map file");
+    let scen = std::fs::read_to_string(format!("{name}.scen")).expect("its .map.scen");
+    let mut rows: Vec<(f64, [usize; 4])> = (scen.lines().skip(1))
+        .filter_map(|l| {
+            let f: Vec<&str> = l.split_whitespace().collect();
+            let c = |i: usize| f.get(i)?.parse::<usize>().ok();
+            Some((f.get(8)?.parse().ok()?, [c(4)?, c(5)?, c(6)?, c(7)?]))
+        })
+        .collect();
+    rows.sort_by(|a, b| b.0.total_cmp(&a.0));
+    (text, rows[0].1)
 }
