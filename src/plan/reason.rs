@@ -8,12 +8,11 @@ use crate::scene::units::Units;
 use crate::scene::VisibilityMethod;
 use crate::stages::smooth::{InfeasibleCorner, SharpCorner};
 use crate::stages::visibility::{corner_off_world, outside_world, ObstacleIndex, VisibilityGraph};
-use std::cell::OnceCell;
 
-/// Words for a blocked start or goal (`what`) at `pt`: off the map, or in which obstacle.
-/// `index` is the bands' index, built at the first end that is on the map (an index of a
-/// big map costs far more than a drag frame's plan, and an end off the map needs none).
-fn blocked_end_reason(p: &Plan, index: &OnceCell<ObstacleIndex>, what: &str, pt: Point) -> String {
+/// Words for a blocked start or goal (`what`) at `pt`: off the map, or in which obstacle
+/// (one pass over the bands' rings, [`ObstacleIndex::containing_once`]: building their
+/// index for one point would cost a big map's drag frame far more than its plan).
+fn blocked_end_reason(p: &Plan, what: &str, pt: Point) -> String {
     if outside_world(&p.world, pt) {
         let band = if p.margin > 0.0 {
             " or within the safety margin of it"
@@ -22,13 +21,10 @@ fn blocked_end_reason(p: &Plan, index: &OnceCell<ObstacleIndex>, what: &str, pt:
         };
         return format!("{what} is off the map{band} (the map's edge is a wall)");
     }
-    let index =
-        index.get_or_init(|| ObstacleIndex::with_holes(&p.inflated, &p.inflated_holes, p.convex));
-    if let Some(pi) = index.containing(pt) {
-        // (Without a band the obstacles are their bands: no second index.)
+    if let Some(pi) = ObstacleIndex::containing_once(&p.inflated, &p.inflated_holes, p.convex, pt) {
+        // (Without a band the obstacles are their bands: no second pass.)
         let in_core = || {
-            let core = ObstacleIndex::with_holes(&p.obstacles, &p.obstacle_holes, p.convex);
-            core.containing(pt)
+            ObstacleIndex::containing_once(&p.obstacles, &p.obstacle_holes, p.convex, pt)
                 .and_then(|c| p.obstacle_band.get(c).copied())
                 == Some(pi)
         };
@@ -61,12 +57,11 @@ fn blocked_end_reason(p: &Plan, index: &OnceCell<ObstacleIndex>, what: &str, pt:
 /// when a bounded scene needs them ([`walled_in_start`]).
 pub(super) fn unreachable_reason(p: &Plan, g: &VisibilityGraph, areas: Option<[f64; 2]>) -> String {
     let k = g.nodes.len();
-    let index = OnceCell::new();
     // Both ends when both are blocked, so fixing one does not reveal the other.
     let ends: Vec<String> = [("start", 0usize), ("goal", k.saturating_sub(1))]
         .into_iter()
         .filter(|&(_, node)| g.blocked.get(node) == Some(&true))
-        .map(|(what, node)| blocked_end_reason(p, &index, what, g.nodes[node]))
+        .map(|(what, node)| blocked_end_reason(p, what, g.nodes[node]))
         .collect();
     if !ends.is_empty() {
         return ends.join("; ");

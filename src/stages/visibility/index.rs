@@ -526,6 +526,48 @@ impl ObstacleIndex {
             })
     }
 
+    /// [`ObstacleIndex::containing`]'s answer for one point by one pass over the rings
+    /// `input` (holes as [`ObstacleIndex::with_holes`] takes them), without building the
+    /// index: for a single question on a big map, where the build costs far more than
+    /// the pass (a blocked end's reason on each frame of a drag: 8,578 rings, 38k corners).
+    /// The same tests in the same order, so the same obstacle.
+    pub fn containing_once(input: &[Ring], holes: &Holes, convex: bool, p: Point) -> Option<usize> {
+        let first_hole = input.len() - holes.of.len();
+        let strict_box = |r: &Ring| {
+            let b = Bbox::of(r);
+            p.x > b.min_x && p.x < b.max_x && p.y > b.min_y && p.y < b.max_y
+        };
+        let inside = |r: &Ring| {
+            if convex {
+                // As the index's counter-clockwise copy: each edge taken the way round that
+                // copy runs.
+                let (n, ccw) = (r.len(), crate::geom::signed_area2(r) >= 0.0);
+                n >= 3
+                    && (0..n).all(|j| {
+                        let (a, b) = (r[j], r[(j + 1) % n]);
+                        let (a, b) = if ccw { (a, b) } else { (b, a) };
+                        orient(a, b, p) == Orientation::CounterClockwise
+                    })
+            } else {
+                point_strictly_inside_nonzero(p, r)
+            }
+        };
+        let in_a_hole = |pi: usize| {
+            (holes.of.iter().enumerate())
+                .filter(|&(_, &of)| of as usize == pi)
+                .any(|(j, _)| {
+                    let ring = &input[first_hole + j];
+                    let b = Bbox::of(ring);
+                    p.x >= b.min_x
+                        && p.x <= b.max_x
+                        && p.y >= b.min_y
+                        && p.y <= b.max_y
+                        && (on_boundary(p, ring) || winding_number(p, ring) != 0)
+                })
+        };
+        (0..first_hole).find(|&pi| strict_box(&input[pi]) && inside(&input[pi]) && !in_a_hole(pi))
+    }
+
     pub(super) fn strictly_inside(&self, p: Point, pi: usize) -> bool {
         let poly = &self.polygons[pi];
         if self.convex {

@@ -595,3 +595,70 @@ fn every_build_stops_at_the_work_cap() {
         }
     }
 }
+
+#[test]
+fn one_pass_containment_names_the_obstacle_the_index_names() {
+    // Rooms in a wall with furniture in them (some touching, some banded, convexified or
+    // not), probed on a quarter-pixel lattice and at every corner and side's middle:
+    // the one pass over the rings answers as the built index.
+    use crate::geom::Polygon;
+    use crate::stages::obstacles::build_obstacles_with_holes;
+    let room: Ring = [
+        4.0, 4.0, 26.0, 4.0, 26.0, 20.0, 34.0, 20.0, 34.0, 4.0, 56.0, 4.0, 56.0, 36.0, 4.0, 36.0,
+    ]
+    .chunks(2)
+    .map(|c| pt(c[0], c[1]))
+    .collect();
+    let mut next = lcg(11);
+    for trial in 0..24 {
+        let mut polygons: Vec<Polygon> = (0..5)
+            .map(|i| {
+                let (x, y) = (10.0 + 10.0 * i as f64, 10.0 + next(18) as f64);
+                let n = 3 + next(5) as usize;
+                let r = 2.0 + next(5) as f64;
+                let ring: Ring = (0..n)
+                    .map(|j| {
+                        // Every other corner pulled in on the odd trials: concave pieces.
+                        let k = if trial % 2 == 1 && j % 2 == 1 {
+                            0.5
+                        } else {
+                            1.0
+                        };
+                        let a = 0.4 * trial as f64 + std::f64::consts::TAU * j as f64 / n as f64;
+                        pt((x + k * r * a.cos()).round(), (y + k * r * a.sin()).round())
+                    })
+                    .collect();
+                Polygon::from(ring)
+            })
+            .collect();
+        let mut wall = Polygon::from(square(0.0, 0.0, 60.0));
+        wall.interiors = vec![room.clone()];
+        polygons.push(wall);
+        let (convexify, margin) = (trial % 3 == 0, if trial % 4 == 0 { 0.7 } else { 0.0 });
+        let made = build_obstacles_with_holes(&polygons, convexify, margin);
+        let (rings, holes) = Holes::flatten(&made.inflated);
+        let index = ObstacleIndex::with_holes(&rings, &holes, made.convex);
+        let lattice =
+            (0..=240).flat_map(|i| (0..=160).map(move |j| pt(i as f64 * 0.25, j as f64 * 0.25)));
+        let on_rings = rings.iter().flat_map(|r| {
+            (0..r.len()).flat_map(move |k| {
+                let (a, b) = (r[k], r[(k + 1) % r.len()]);
+                [a, pt((a.x + b.x) / 2.0, (a.y + b.y) / 2.0)]
+            })
+        });
+        let mut inside = 0;
+        for p in lattice.chain(on_rings) {
+            let want = index.containing(p);
+            inside += usize::from(want.is_some());
+            assert_eq!(
+                ObstacleIndex::containing_once(&rings, &holes, made.convex, p),
+                want,
+                "trial {trial} at {p:?}"
+            );
+        }
+        assert!(
+            inside > 100,
+            "trial {trial}: the probes reach inside obstacles"
+        );
+    }
+}
