@@ -353,6 +353,11 @@ export class EngineApi {
     this.slots.plan++;
   }
 
+  /** The work the last plan left for later (Rust `Planner::finish_passes`), for idle time: plans are the same with or without it. */
+  finishPasses() {
+    this.engine.finish_passes();
+  }
+
   /**
    * Plan the last scene given to update() and read what the view draws.
    * `graph: false` answers the query alone (A* over the graph expanded on demand; `visible`

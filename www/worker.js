@@ -146,6 +146,8 @@ async function plan(id, m, forbidden, graph, edges = true, early = undefined) {
     const transfer = arrays.flatMap((a) => (a ? [a.buffer] : []));
     const postedAt = isNew ? epochNow() : undefined;
     self.postMessage({ id, type: 'planned', plan: p, workerMs, same, early, postedAt }, { transfer });
+    // What the first plan of a map left for later, in the worker's next quiet time.
+    if (isNew) quietFirst.push(() => engine.finishPasses());
   } catch (e) {
     const panic = panicOf(e);
     // A panic leaves this worker's engine unusable: the page replaces the worker.
@@ -303,6 +305,14 @@ function warmMapText(n) {
  * `WARM_QUIET_MS` without a message (real work goes first; the steps left resume later).
  */
 const WARM_QUIET_MS = 100;
+/**
+ * Work for the same quiet time, before the warm-up's steps: what a map's first plan left
+ * for later (`finishPasses`: on a 1024-cell city its banded walls, which the first frame
+ * of a drag into a wall would otherwise make, 26–41 ms natively). Not counted in the
+ * warm-up's time; a panic in it shows at the next plan, as the engine is then gone.
+ * @type {(() => void)[]}
+ */
+const quietFirst = [];
 const warm = {
   /** @type {(() => void)[]|null} the steps left (null: not started) */ steps: null,
   /** @type {ReturnType<typeof setTimeout>|undefined} */ timer: undefined,
@@ -337,12 +347,23 @@ function startWarmUp() {
     ];
   }
   clearTimeout(warm.timer);
-  if (warm.steps.length) warm.timer = setTimeout(warmStep, WARM_QUIET_MS);
+  if (quietFirst.length || warm.steps.length) warm.timer = setTimeout(warmStep, WARM_QUIET_MS);
 }
 
 function warmStep() {
-  const step = warm.steps?.shift();
-  if (!step) return;
+  const mine = quietFirst.shift();
+  if (mine) {
+    try {
+      mine();
+    } catch {
+      // (The engine's panic shows at the next plan.)
+    }
+  }
+  const step = mine ? null : warm.steps?.shift();
+  if (!step) {
+    if (quietFirst.length || warm.steps?.length) warm.timer = setTimeout(warmStep, 0);
+    return;
+  }
   const t0 = performance.now();
   try {
     step();
@@ -353,7 +374,7 @@ function warmStep() {
     return;
   }
   warm.ms += performance.now() - t0;
-  if (warm.steps?.length) warm.timer = setTimeout(warmStep, 0);
+  if (quietFirst.length || warm.steps?.length) warm.timer = setTimeout(warmStep, 0);
 }
 
 self.addEventListener('message', async (ev) => {

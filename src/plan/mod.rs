@@ -447,14 +447,19 @@ impl Planner {
         self.simple_rings = true;
     }
 
-    /// Finish the kept query graph's passes in parts (see
-    /// [`LazyGraph::finish_partials`]): the rest of the visibility tests a first plan left
-    /// for later, so that the next queries on the same obstacles (the ends moved) find
-    /// every expanded corner's list whole. For idle time after a first path; plans are
-    /// the same with or without it.
+    /// The work a first plan left for later, for idle time after a first path; plans are
+    /// the same with or without it. The kept query graph's passes in parts (see
+    /// [`LazyGraph::finish_partials`]): the rest of the visibility tests, so that the next
+    /// queries on the same obstacles (the ends moved) find every expanded corner's list
+    /// whole. And a map's banded obstacles when its mesh answered without them: a frame
+    /// whose end is dragged into a wall names that wall from them, and would make them
+    /// then (tens of ms on a 1024-cell city, once per map).
     pub fn finish_passes(&mut self) {
         if let Some(l) = self.lazy.as_mut() {
             l.finish_partials();
+        }
+        if let Some((_, obs)) = &self.obstacles {
+            obs.made(&mut self.pieces);
         }
     }
 

@@ -197,6 +197,13 @@ impl Engine {
         Ok(())
     }
 
+    /// The work the last plan left for later ([`crate::plan::Planner::finish_passes`]),
+    /// for the worker's idle time after a map's first path: the frames after it do not
+    /// pay it. Plans are the same with or without it.
+    pub fn finish_passes(&mut self) {
+        self.planner.finish_passes();
+    }
+
     /// Build the whole visibility graph in later plans (`true`, the default: the graph
     /// layers and the teaching panel show it) or only what the query needs (`false`: a
     /// map's navigation mesh, else A* over the graph expanded on demand; either is kept

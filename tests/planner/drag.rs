@@ -256,3 +256,31 @@ fn a_cell_blocked_under_the_start_is_not_planned_as_free_floor() {
     );
     assert_eq!(kept.reason, fresh.reason);
 }
+
+#[test]
+fn a_goal_dragged_through_walls_after_the_idle_work_plans_as_fresh() {
+    // As the browser bench drags: a 15-px circle across a city's blocks, so that some
+    // frames put the goal inside a building. The idle work of a map's first plan
+    // (`finish_passes`: the banded walls a blocked frame names) changes no answer.
+    let g = grid_maps::city(64, &mut Rng(7));
+    let mut s = scene_of(&g, 0.0);
+    let [sx, sy, gx, gy] = g.long_problems(1, &mut Rng(11))[0];
+    (s.start, s.goal) = (
+        grid_maps::cell_centre(sx, sy),
+        grid_maps::cell_centre(gx, gy),
+    );
+    let mut planner = Planner::default();
+    planner.plan(&s, &meshed());
+    planner.finish_passes();
+    let c = grid_maps::cell_centre(gx, gy);
+    let mut blocked = 0;
+    for k in 0..30 {
+        let a = k as f64 * std::f64::consts::TAU / 30.0;
+        s.goal = pt(c.x + 15.0 * a.cos(), c.y + 15.0 * a.sin());
+        planner.same_obstacles_next();
+        let p = planner.plan(&s, &meshed());
+        blocked += usize::from(!p.reachable);
+        same(&s, &p, &format!("frame {k}")).unwrap();
+    }
+    assert!(blocked > 0, "some frames' goals are inside a building");
+}
