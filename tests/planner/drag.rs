@@ -154,11 +154,9 @@ proptest! {
     }
 }
 
-#[test]
-fn a_goal_dragged_round_a_circle_is_answered_from_the_tree() {
-    // A bench kind's map (a city's blocks), the goal round a 3-cell circle as the bench
-    // drags it, twice round: the kept planner's frames equal fresh ones and expand far
-    // fewer search nodes (the second time round, next to none).
+/// A bench kind's map (a 64-cell city's blocks) with its long problem's ends, the goal's
+/// cell, and a planner that has planned it once.
+fn city_planned() -> (Grid, Scene, [usize; 2], Planner) {
     let g = grid_maps::city(64, &mut Rng(7));
     let mut s = scene_of(&g, 0.0);
     let [sx, sy, gx, gy] = g.long_problems(1, &mut Rng(11))[0];
@@ -168,6 +166,15 @@ fn a_goal_dragged_round_a_circle_is_answered_from_the_tree() {
     );
     let mut planner = Planner::default();
     planner.plan(&s, &meshed());
+    (g, s, [gx, gy], planner)
+}
+
+#[test]
+fn a_goal_dragged_round_a_circle_is_answered_from_the_tree() {
+    // A bench kind's map (a city's blocks), the goal round a 3-cell circle as the bench
+    // drags it, twice round: the kept planner's frames equal fresh ones and expand far
+    // fewer search nodes (the second time round, next to none).
+    let (g, mut s, [gx, gy], mut planner) = city_planned();
     let (mut kept, mut fresh) = ([0usize; 2], [0usize; 2]);
     for round in 0..2 {
         for k in 0..24 {
@@ -262,15 +269,7 @@ fn a_goal_dragged_through_walls_after_the_idle_work_plans_as_fresh() {
     // As the browser bench drags: a 15-px circle across a city's blocks, so that some
     // frames put the goal inside a building. The idle work of a map's first plan
     // (`finish_passes`: the banded walls a blocked frame names) changes no answer.
-    let g = grid_maps::city(64, &mut Rng(7));
-    let mut s = scene_of(&g, 0.0);
-    let [sx, sy, gx, gy] = g.long_problems(1, &mut Rng(11))[0];
-    (s.start, s.goal) = (
-        grid_maps::cell_centre(sx, sy),
-        grid_maps::cell_centre(gx, gy),
-    );
-    let mut planner = Planner::default();
-    planner.plan(&s, &meshed());
+    let (_, mut s, [gx, gy], mut planner) = city_planned();
     planner.finish_passes();
     let c = grid_maps::cell_centre(gx, gy);
     let mut blocked = 0;
