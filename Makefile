@@ -162,7 +162,7 @@ test-npm: pkg wasm-size
 # bytes); session 18's speed work (the mesh search's inner loop inline, the kept drag tree,
 # the incremental face patch) took it to 422,647 B at opt-level s (opt-level z, 354 KB, makes
 # a wasm query 2-3x slower). One shared sort (session 19: the keyed and paired sorts through
-# one (u64, u64) instantiation, geom::sort) took it to 410,164 B (412,108 with the rest of
+# one (u64, u64) instantiation, geom::sort) took it to 410,164 B (412,158 with the rest of
 # session 19: the re-keyed drag tree, the kept path), still over, so the check
 # holds at 420 KiB until the next trims land (left: the sweep's event sort, hot; the lazy
 # graph's select; iterator plumbing, from_iter / extend / fold, ~30 KB gzipped).
